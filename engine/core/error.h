@@ -1,0 +1,40 @@
+// Errors are exceptions with context, caught once in each main (tools/lampa/main.cpp), which maps them
+// to the documented exit codes (README.md, "Exit codes").
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace lampa {
+
+// Bad command line. Exit code 2.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Bad input file (scene, PNG, state JSON). The message names the file and the object, e.g.
+// "scene.gltf: accessors[3]: byteOffset + size exceeds bufferViews[1]". Exit code 2.
+struct InputError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// No usable device / driver / display, or a Vulkan or GL call failed. Exit code 3.
+struct DeviceError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Could not write an output file. Exit code 4.
+struct OutputError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+namespace exit_code {
+inline constexpr int kOk = 0;
+inline constexpr int kDifferent = 1;  // compare: over tolerance
+inline constexpr int kBadInput = 2;   // usage or input error
+inline constexpr int kDevice = 3;     // device, driver or display failure
+inline constexpr int kOutput = 4;     // output could not be written
+inline constexpr int kInternal = 70;  // unexpected internal error (a bug)
+}  // namespace exit_code
+
+}  // namespace lampa

@@ -1,0 +1,106 @@
+// The OpenGL 1.x fixed-function lighting state, as plain values. No Vulkan, no GL calls.
+// GL's defaults live here and only here (the glGet tables of the GL 2.1 spec, section 6.2).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <glm/glm.hpp>
+
+namespace lampa {
+
+inline constexpr int kMaxLights = 8;  // GL_MAX_LIGHTS is at least 8; lampa has exactly 8.
+
+enum class Face : uint8_t { Front, Back, FrontAndBack };
+enum class CullMode : uint8_t { None, Front, Back, FrontAndBack };
+enum class FrontFace : uint8_t { CCW, CW };
+enum class ShadeModel : uint8_t { Smooth, Flat };
+enum class ColorControl : uint8_t { SingleColor, SeparateSpecular };
+// glColorMaterial modes. None means GL_COLOR_MATERIAL is disabled.
+enum class ColorMaterialMode : uint8_t { None, Emission, Ambient, Diffuse, Specular, AmbientAndDiffuse };
+
+// glLight*. Position and spot direction are given in the light's own space (for lampa: world space);
+// GL transforms them by the modelview current at glLight time, which the renderers set to the view matrix.
+struct GlLight {
+    bool enabled = false;
+    glm::vec4 ambient{0, 0, 0, 1};
+    glm::vec4 diffuse{0, 0, 0, 1};   // GL_LIGHT0: (1,1,1,1), see defaultLight()
+    glm::vec4 specular{0, 0, 0, 1};  // GL_LIGHT0: (1,1,1,1)
+    glm::vec4 position{0, 0, 1, 0};  // w == 0: directional
+    glm::vec3 spotDirection{0, 0, -1};
+    float spotExponent = 0;          // [0,128]
+    float spotCutoff = 180;          // [0,90] or 180
+    float constantAttenuation = 1;
+    float linearAttenuation = 0;     // the lecture notes say 1: erratum, GL says 0
+    float quadraticAttenuation = 0;  // the lecture notes say 1: erratum, GL says 0
+
+    bool operator==(const GlLight&) const = default;
+};
+
+// glMaterial* for one face.
+struct GlMaterialFace {
+    glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+    glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1};
+    glm::vec4 specular{0, 0, 0, 1};
+    glm::vec4 emission{0, 0, 0, 1};
+    float shininess = 0;  // [0,128]
+
+    bool operator==(const GlMaterialFace&) const = default;
+};
+
+// Both faces plus glColorMaterial (which tracks the vertex colour, COLOR_0).
+struct GlMaterial {
+    GlMaterialFace front;
+    GlMaterialFace back;
+    Face colorMaterialFace = Face::FrontAndBack;                    // GL default when enabled
+    ColorMaterialMode colorMaterialMode = ColorMaterialMode::None;  // None: GL_COLOR_MATERIAL disabled
+
+    bool operator==(const GlMaterial&) const = default;
+};
+
+// glLightModel*.
+struct GlLightModel {
+    glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+    bool localViewer = false;
+    bool twoSide = false;
+    ColorControl colorControl = ColorControl::SingleColor;
+
+    bool operator==(const GlLightModel&) const = default;
+};
+
+// Everything glEnable/glLight/glLightModel/... sets that lampa reproduces, except the per-object material.
+struct GlState {
+    bool lighting = false;  // glEnable(GL_LIGHTING); scene files default it to on (docs/LAMPA_fixed_function.md)
+    std::array<GlLight, kMaxLights> lights = defaultLights();
+    GlLightModel lightModel;
+    bool normalize = false;      // GL_NORMALIZE
+    bool rescaleNormal = false;  // GL_RESCALE_NORMAL
+    FrontFace frontFace = FrontFace::CCW;
+    CullMode cullFace = CullMode::None;  // glEnable(GL_CULL_FACE) off; glCullFace default GL_BACK when on
+    ShadeModel shadeModel = ShadeModel::Smooth;
+
+    bool operator==(const GlState&) const = default;
+
+    // GL_LIGHT0 differs from lights 1..7: its diffuse and specular default to white.
+    static GlLight defaultLight(int index) {
+        GlLight l;
+        if (index == 0) {
+            l.diffuse = {1, 1, 1, 1};
+            l.specular = {1, 1, 1, 1};
+        }
+        return l;
+    }
+    static std::array<GlLight, kMaxLights> defaultLights() {
+        std::array<GlLight, kMaxLights> ls;
+        for (int i = 0; i < kMaxLights; ++i) ls[i] = defaultLight(i);
+        return ls;
+    }
+};
+
+const char* toString(CullMode);
+const char* toString(FrontFace);
+const char* toString(ShadeModel);
+const char* toString(ColorControl);
+const char* toString(ColorMaterialMode);
+const char* toString(Face);
+
+}  // namespace lampa

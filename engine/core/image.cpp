@@ -1,0 +1,145 @@
+#include "core/image.h"
+
+#include <png.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+#include "core/error.h"
+
+namespace lampa {
+namespace {
+
+struct FileCloser {
+    void operator()(FILE* f) const { std::fclose(f); }
+};
+using FilePtr = std::unique_ptr<FILE, FileCloser>;
+
+void pngError(png_structp png, png_const_charp msg) {
+    auto* what = static_cast<std::string*>(png_get_error_ptr(png));
+    *what = msg;
+    png_longjmp(png, 1);
+}
+void pngWarning(png_structp, png_const_charp) {}
+
+}  // namespace
+
+void removeStale(const std::string& path) {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+}
+
+void writePng(const std::string& path, const Image& image, const TextChunks& text) {
+    if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
+        throw OutputError(path + ": internal: image has no pixels");
+    const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+    std::string what;
+    {
+        FilePtr f(std::fopen(tmp.c_str(), "wb"));
+        if (!f) throw OutputError(path + ": cannot write: " + std::strerror(errno));
+        png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &what, pngError, pngWarning);
+        png_infop info = png ? png_create_info_struct(png) : nullptr;
+        if (!info) {
+            png_destroy_write_struct(&png, nullptr);
+            std::remove(tmp.c_str());
+            throw OutputError(path + ": out of memory");
+        }
+        std::vector<png_text> chunks(text.size());
+        bool failed = false;
+        if (setjmp(png_jmpbuf(png))) {
+            failed = true;
+        } else {
+            png_init_io(png, f.get());
+            // Cheap encoding: fast zlib level and a single filter; lossless either way.
+            png_set_compression_level(png, 1);
+            png_set_filter(png, 0, PNG_FILTER_SUB);
+            png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+                         PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+            for (size_t i = 0; i < text.size(); ++i) {
+                chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
+                chunks[i].key = const_cast<char*>(text[i].first.c_str());
+                chunks[i].text = const_cast<char*>(text[i].second.c_str());
+                chunks[i].text_length = text[i].second.size();
+            }
+            if (!chunks.empty()) png_set_text(png, info, chunks.data(), int(chunks.size()));
+            png_write_info(png, info);
+            for (int y = 0; y < image.height; ++y)
+                png_write_row(png, image.rgba.data() + size_t(y) * image.width * 4);
+            png_write_end(png, info);
+        }
+        png_destroy_write_struct(&png, &info);
+        if (!failed && std::fflush(f.get()) != 0) {
+            failed = true;
+            what = std::strerror(errno);
+        }
+        if (failed) {
+            f.reset();
+            std::remove(tmp.c_str());
+            throw OutputError(path + ": cannot write PNG: " + what);
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string err = std::strerror(errno);
+        std::remove(tmp.c_str());
+        throw OutputError(path + ": cannot write: " + err);
+    }
+}
+
+Image readPng(const std::string& path, TextChunks* text) {
+    FilePtr f(std::fopen(path.c_str(), "rb"));
+    if (!f) throw InputError(path + ": cannot open: " + std::strerror(errno));
+    unsigned char sig[8];
+    if (std::fread(sig, 1, 8, f.get()) != 8 || png_sig_cmp(sig, 0, 8) != 0)
+        throw InputError(path + ": not a PNG file");
+    std::string what;
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &what, pngError, pngWarning);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) {
+        png_destroy_read_struct(&png, nullptr, nullptr);
+        throw InputError(path + ": out of memory");
+    }
+    Image img;
+    bool failed = false;
+    if (setjmp(png_jmpbuf(png))) {
+        failed = true;
+    } else {
+        png_init_io(png, f.get());
+        png_set_sig_bytes(png, 8);
+        png_set_user_limits(png, 32768, 32768);
+        png_read_info(png, info);
+        png_uint_32 w = 0, h = 0;
+        int depth = 0, type = 0;
+        png_get_IHDR(png, info, &w, &h, &depth, &type, nullptr, nullptr, nullptr);
+        if (depth == 16) png_set_strip_16(png);
+        if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+        if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+        if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+        if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+        if (!(type & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS))
+            png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+        png_set_interlace_handling(png);
+        png_read_update_info(png, info);
+        img.width = int(w);
+        img.height = int(h);
+        img.rgba.resize(size_t(w) * h * 4);
+        std::vector<png_bytep> rows(h);
+        for (png_uint_32 y = 0; y < h; ++y) rows[y] = img.rgba.data() + size_t(y) * w * 4;
+        png_read_image(png, rows.data());
+        png_read_end(png, info);
+        if (text) {
+            png_textp t = nullptr;
+            int n = png_get_text(png, info, &t, nullptr);
+            for (int i = 0; i < n; ++i) text->emplace_back(t[i].key, std::string(t[i].text, t[i].text_length));
+        }
+    }
+    png_destroy_read_struct(&png, &info, nullptr);
+    if (failed) throw InputError(path + ": bad PNG: " + what);
+    return img;
+}
+
+}  // namespace lampa

@@ -1,0 +1,86 @@
+// A loaded scene as plain values: what both renderers (Vulkan and the GL reference) draw.
+// Geometry is already triangle lists (strips and fans converted with GL's vertex order, so the provoking
+// vertex -- GL's last -- is the last index of every triangle), in the primitive's own space.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/gl_state.h"
+
+namespace lampa {
+
+// One vertex as the GPU reads it (tightly packed, 48 bytes).
+struct Vertex {
+    glm::vec3 position{0};
+    glm::vec3 normal{0, 0, 1};
+    glm::vec4 color{1, 1, 1, 1};  // COLOR_0 (glColor), else (1,1,1,1)
+    glm::vec2 uv{0};
+};
+static_assert(sizeof(Vertex) == 48);
+
+struct Primitive {
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices;  // triangle list, always indexed (non-indexed glTF gets 0..n-1)
+    int material = -1;              // index into Scene::materials; -1: the default material
+    bool hasColors = false;         // COLOR_0 present
+};
+
+struct Mesh {
+    std::string name;
+    std::vector<int> primitives;  // indices into Scene::primitives
+};
+
+// A material as GL sees it, plus the glTF facts that decide culling / two-sidedness when the scene
+// extension does not say (docs/LAMPA_fixed_function.md).
+struct Material {
+    std::string name;
+    GlMaterial gl;
+    bool doubleSided = false;
+};
+
+// One thing to draw: a primitive under a world matrix.
+struct DrawItem {
+    int primitive = 0;
+    glm::mat4 world{1.0f};
+    bool mirrored = false;  // det(world) < 0: glTF flips the winding, so the front face is reversed
+    std::string nodeName;
+};
+
+struct Camera {
+    enum class Type { Perspective, Orthographic };
+    std::string name;
+    Type type = Type::Perspective;
+    float yfov = 0.8f;               // radians
+    std::optional<float> aspect;     // absent: the target's aspect
+    float znear = 0.1f;
+    std::optional<float> zfar;       // absent: infinite projection
+    float xmag = 1, ymag = 1;        // orthographic half extents
+    glm::mat4 world{1.0f};           // camera-to-world (the node's world matrix, no scale expected)
+};
+
+struct Scene {
+    std::string name;
+    std::string sourcePath;
+    std::vector<Primitive> primitives;
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;
+    std::vector<DrawItem> draws;
+    std::vector<Camera> cameras;
+    std::vector<std::string> lightNames;  // node/light name of each GL light in use (for messages and UIs)
+    // GL state of the scene. Light positions and spot directions are in world space.
+    GlState gl;
+    // Scene extension fields that, when absent, glTF decides per material (doubleSided):
+    std::optional<CullMode> cullFace;
+    std::optional<bool> twoSide;
+    glm::vec3 boundsMin{0}, boundsMax{0};  // world-space bounds of all draws (auto-fit camera)
+    std::vector<std::string> warnings;
+};
+
+// The default material (glTF's default material, mapped: docs/LAMPA_fixed_function.md).
+Material defaultMaterial();
+
+}  // namespace lampa

@@ -1,0 +1,54 @@
+// Headless rendering of a Scene on a Vulkan device (lavapipe): one submit and wait, readback to memory.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "core/camera.h"
+#include "core/image.h"
+#include "core/scene.h"
+
+namespace lampa::vk {
+
+struct ContextOptions {
+    bool validation = false;  // Khronos validation layer + debug messenger; also on when LAMPA_VALIDATION=1
+    bool needSurface = false; // instance extensions for a GLFW window (viewer)
+};
+
+struct DeviceInfo {
+    std::string deviceName;  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    std::string driverName;  // e.g. "llvmpipe"
+    std::string driverInfo;  // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
+    std::string apiVersion;  // e.g. "1.3.230"
+};
+
+struct RenderSettings {
+    int width = 1280, height = 720;
+    glm::vec4 background{0, 0, 0, 1};
+};
+
+class HeadlessRenderer {
+public:
+    // Creates the instance, device and pipelines; uploads the scene's geometry once.
+    HeadlessRenderer(const Scene& scene, const ContextOptions& options = {});
+    ~HeadlessRenderer();
+    HeadlessRenderer(const HeadlessRenderer&) = delete;
+    HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
+
+    // Draws the scene (its current GL state and materials) from `view` into an RGBA8 target.
+    Image render(const ViewSetup& view, const RenderSettings& settings);
+    // Same into an RGBA32F target (the sensitive detector for float drift).
+    ImageF renderFloat(const ViewSetup& view, const RenderSettings& settings);
+
+    DeviceInfo deviceInfo() const;
+    // Validation messages seen so far (only counted when validation is on).
+    int validationMessageCount() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lampa::vk

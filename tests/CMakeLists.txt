@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary; every tests/*.cpp is part of it.
+file(GLOB LAMPA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(lampa_tests ${LAMPA_TEST_SOURCES})
+target_include_directories(lampa_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools)
+target_link_libraries(lampa_tests PRIVATE lampa_vk lampa_reference lampa_compare GTest::gtest_main)
+target_compile_definitions(lampa_tests PRIVATE
+  LAMPA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LAMPA_BINARY="$<TARGET_FILE:lampa>"
+  LAMPA_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
+add_dependencies(lampa_tests lampa)
+
+# Tests run on lavapipe with the Khronos validation layer on; any validation message fails a test
+# (engine/vk/context.cpp counts them; tests/test_support.h checks the count).
+set(LAMPA_TEST_ENV
+  "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+  "LAMPA_VALIDATION=1"
+  "GALLIUM_DRIVER=llvmpipe")
+gtest_discover_tests(lampa_tests
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}"
+  DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,12 @@
+// The subcommands of the lampa executable. Each parses its own arguments (argv[0] is the subcommand
+// name) and returns an exit code; errors are thrown as lampa::*Error and mapped in main.cpp.
+#pragma once
+
+namespace lampa::cli {
+
+int render(int argc, char** argv);     // cmd_render.cpp
+int reference(int argc, char** argv);  // cmd_reference.cpp
+int compare(int argc, char** argv);    // cmd_compare.cpp
+int view(int argc, char** argv);       // cmd_view.cpp
+
+}  // namespace lampa::cli

@@ -1,0 +1,70 @@
+// lampa: GL fixed-function lighting on Vulkan. Dispatches subcommands and maps errors to exit codes.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "core/error.h"
+#include "lampa/commands.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: lampa <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  render SCENE -o OUT.png     render a glTF scene headless with Vulkan (lavapipe)\n"
+    "  reference SCENE -o OUT.png  render the same scene through legacy OpenGL (OSMesa / EGL)\n"
+    "  compare A.png B.png         compare two images; or: compare SCENE... --out DIR\n"
+    "  view SCENE                  open the interactive viewer\n"
+    "\n"
+    "  lampa <command> --help      options of a command\n"
+    "  lampa --version             version\n"
+    "\n"
+    "exit codes: 0 ok, 1 images differ (compare), 2 bad usage or bad input,\n"
+    "            3 device/driver/display failure, 4 output not writable, 70 internal error\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace lampa;
+    if (argc < 2) {
+        std::fputs(kUsage, stderr);
+        return exit_code::kBadInput;
+    }
+    const std::string cmd = argv[1];
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+        std::fputs(kUsage, stdout);
+        return exit_code::kOk;
+    }
+    if (cmd == "--version") {
+        std::printf("lampa %s\n", LAMPA_VERSION);
+        return exit_code::kOk;
+    }
+    try {
+        if (cmd == "render") return cli::render(argc - 1, argv + 1);
+        if (cmd == "reference") return cli::reference(argc - 1, argv + 1);
+        if (cmd == "compare") return cli::compare(argc - 1, argv + 1);
+        if (cmd == "view") return cli::view(argc - 1, argv + 1);
+        std::fprintf(stderr, "lampa: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
+        return exit_code::kBadInput;
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "lampa: %s\n", e.what());
+        return exit_code::kBadInput;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "lampa: %s\n", e.what());
+        return exit_code::kBadInput;
+    } catch (const DeviceError& e) {
+        std::fprintf(stderr, "lampa: %s\n", e.what());
+        return exit_code::kDevice;
+    } catch (const OutputError& e) {
+        std::fprintf(stderr, "lampa: %s\n", e.what());
+        return exit_code::kOutput;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "lampa: out of memory\n");
+        return exit_code::kInternal;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lampa: internal error: %s\n", e.what());
+        return exit_code::kInternal;
+    }
+}
