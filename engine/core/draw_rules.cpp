@@ -1,0 +1,23 @@
+#include "core/draw_rules.h"
+
+namespace lampa {
+
+const Material& materialOf(const Scene& scene, const Primitive& primitive) {
+    static const Material kDefault = defaultMaterial();  // immutable constant, not state
+    if (primitive.material >= 0 && size_t(primitive.material) < scene.materials.size())
+        return scene.materials[size_t(primitive.material)];
+    return kDefault;
+}
+
+ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw) {
+    ResolvedDraw r;
+    r.material = &materialOf(scene, scene.primitives.at(size_t(draw.primitive)));
+    r.cull = scene.cullFace ? *scene.cullFace : (r.material->doubleSided ? CullMode::None : CullMode::Back);
+    r.twoSide = scene.twoSide ? *scene.twoSide : r.material->doubleSided;
+    FrontFace ff = scene.gl.frontFace;
+    if (draw.mirrored) ff = (ff == FrontFace::CCW) ? FrontFace::CW : FrontFace::CCW;
+    r.frontFace = ff;
+    return r;
+}
+
+}  // namespace lampa

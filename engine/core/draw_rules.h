@@ -1,0 +1,26 @@
+// Per-draw GL state, resolved from the scene's global switches and the glTF material, the same way for
+// both renderers (so they can disagree only in how they draw, never in what they draw).
+#pragma once
+
+#include "core/scene.h"
+
+namespace lampa {
+
+struct ResolvedDraw {
+    CullMode cull = CullMode::None;
+    FrontFace frontFace = FrontFace::CCW;  // in object winding terms, already flipped for mirrored nodes
+    bool twoSide = false;
+    const Material* material = nullptr;
+};
+
+// Rules (docs/LAMPA_fixed_function.md):
+// - cullFace: the scene extension's value when present; otherwise glTF's: doubleSided ? NONE : BACK.
+// - twoSide: the scene extension's lightModel.twoSide when present; otherwise glTF's doubleSided.
+// - frontFace: the scene's glFrontFace, reversed when the node's world matrix has a negative determinant
+//   (glTF 2.0, "the winding order is flipped").
+ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw);
+
+// The material a primitive uses (the default material when it has none).
+const Material& materialOf(const Scene& scene, const Primitive& primitive);
+
+}  // namespace lampa
