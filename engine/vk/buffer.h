@@ -1,0 +1,34 @@
+// Buffers and images with their memory. lavapipe's memory is host-visible, so buffers are mapped once
+// and written directly (no staging copies).
+#pragma once
+
+#include "vk/context.h"
+#include "vk/unique.h"
+
+namespace lampa::vk {
+
+struct Buffer {
+    UniqueBuffer buffer;
+    UniqueMemory memory;
+    void* mapped = nullptr;
+    VkDeviceSize size = 0;
+};
+
+// A host-visible, coherent, persistently mapped buffer.
+Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage);
+
+struct Image2D {
+    UniqueImage image;
+    UniqueMemory memory;
+    UniqueImageView view;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+};
+
+Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                    VkImageAspectFlags aspect);
+
+// The depth format closest to OSMesa's 24-bit depth buffer that the device supports.
+VkFormat pickDepthFormat(const Context& ctx);
+
+}  // namespace lampa::vk

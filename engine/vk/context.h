@@ -1,0 +1,62 @@
+// Instance, physical device, device and graphics queue. The only owner of VkInstance and VkDevice.
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "vk/headless_renderer.h"
+
+namespace lampa::vk {
+
+struct ContextCreateInfo {
+    bool validation = false;                     // also forced on by LAMPA_VALIDATION=1
+    std::vector<const char*> instanceExtensions; // e.g. from glfwGetRequiredInstanceExtensions
+    bool swapchain = false;                      // enable VK_KHR_swapchain on the device
+};
+
+class Context {
+public:
+    explicit Context(const ContextCreateInfo& info);
+    ~Context();
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+
+    VkInstance instance() const { return instance_; }
+    VkPhysicalDevice physicalDevice() const { return physical_; }
+    VkDevice device() const { return device_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queueFamily() const { return queueFamily_; }
+    const DeviceInfo& info() const { return info_; }
+    const VkPhysicalDeviceLimits& limits() const { return limits_; }
+    bool provokingVertexLast() const { return provokingLast_; }
+    bool depthClipNegativeOneToOne() const { return depthClipControl_; }
+
+    // Finds a memory type with `required` properties among `typeBits`. Throws DeviceError.
+    uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
+
+    // Validation messages seen (warnings and errors; each is also printed to stderr).
+    int validationMessages() const { return messages_.load(); }
+
+private:
+    static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                    VkDebugUtilsMessageTypeFlagsEXT,
+                                                    const VkDebugUtilsMessengerCallbackDataEXT*, void*);
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queueFamily_ = 0;
+    VkPhysicalDeviceMemoryProperties memory_{};
+    VkPhysicalDeviceLimits limits_{};
+    DeviceInfo info_;
+    bool provokingLast_ = false;
+    bool depthClipControl_ = false;
+    std::atomic<int> messages_{0};
+};
+
+}  // namespace lampa::vk

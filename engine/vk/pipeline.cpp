@@ -1,0 +1,127 @@
+#include "vk/pipeline.h"
+
+#include "core/scene.h"
+#include "fixed_function_frag.h"
+#include "fixed_function_flat_frag.h"
+#include "fixed_function_flat_vert.h"
+#include "fixed_function_vert.h"
+#include "vk/check.h"
+
+namespace lampa::vk {
+namespace {
+
+UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) {
+    VkShaderModuleCreateInfo ci{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = bytes, .pCode = code};
+    VkShaderModule m = VK_NULL_HANDLE;
+    check(vkCreateShaderModule(dev, &ci, nullptr, &m), "vkCreateShaderModule");
+    return UniqueShaderModule(dev, m);
+}
+
+}  // namespace
+
+FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
+    VkDevice dev = ctx.device();
+    VkDescriptorSetLayoutBinding binding{.binding = 0,
+                                         .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                                         .descriptorCount = 1,
+                                         .stageFlags = VK_SHADER_STAGE_VERTEX_BIT};
+    VkDescriptorSetLayoutCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                        .bindingCount = 1,
+                                        .pBindings = &binding};
+    VkDescriptorSetLayout dsl = VK_NULL_HANDLE;
+    check(vkCreateDescriptorSetLayout(dev, &dci, nullptr, &dsl), "vkCreateDescriptorSetLayout");
+    setLayout_ = UniqueDescriptorSetLayout(dev, dsl);
+    VkPushConstantRange push{.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT, .offset = 0, .size = sizeof(FragmentPush)};
+    VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                   .setLayoutCount = 1,
+                                   .pSetLayouts = &dsl,
+                                   .pushConstantRangeCount = 1,
+                                   .pPushConstantRanges = &push};
+    VkPipelineLayout pl = VK_NULL_HANDLE;
+    check(vkCreatePipelineLayout(dev, &lci, nullptr, &pl), "vkCreatePipelineLayout");
+    layout_ = UniquePipelineLayout(dev, pl);
+}
+
+VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
+    for (const Entry& e : pipelines_)
+        if (e.key == key) return e.pipeline;
+    VkDevice dev = ctx_.device();
+    UniqueShaderModule vert = key.flat ? makeModule(dev, spirv_fixed_function_flat_vert, sizeof spirv_fixed_function_flat_vert)
+                                       : makeModule(dev, spirv_fixed_function_vert, sizeof spirv_fixed_function_vert);
+    UniqueShaderModule frag = key.flat ? makeModule(dev, spirv_fixed_function_flat_frag, sizeof spirv_fixed_function_flat_frag)
+                                       : makeModule(dev, spirv_fixed_function_frag, sizeof spirv_fixed_function_frag);
+    VkPipelineShaderStageCreateInfo stages[2] = {
+        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT,
+         .module = vert, .pName = "main"},
+        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+         .module = frag, .pName = "main"}};
+    VkVertexInputBindingDescription vb{.binding = 0, .stride = sizeof(Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
+    VkVertexInputAttributeDescription attrs[3] = {
+        {.location = 0, .binding = 0, .format = VK_FORMAT_R32G32B32_SFLOAT, .offset = offsetof(Vertex, position)},
+        {.location = 1, .binding = 0, .format = VK_FORMAT_R32G32B32_SFLOAT, .offset = offsetof(Vertex, normal)},
+        {.location = 2, .binding = 0, .format = VK_FORMAT_R32G32B32A32_SFLOAT, .offset = offsetof(Vertex, color)}};
+    VkPipelineVertexInputStateCreateInfo vi{.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
+                                            .vertexBindingDescriptionCount = 1,
+                                            .pVertexBindingDescriptions = &vb,
+                                            .vertexAttributeDescriptionCount = 3,
+                                            .pVertexAttributeDescriptions = attrs};
+    VkPipelineInputAssemblyStateCreateInfo ia{.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
+                                              .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
+    // GL clip z in [-1,1]: the viewport maps it as glDepthRange(0,1) does.
+    VkPipelineViewportDepthClipControlCreateInfoEXT clip{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_DEPTH_CLIP_CONTROL_CREATE_INFO_EXT, .negativeOneToOne = VK_TRUE};
+    VkPipelineViewportStateCreateInfo vp{.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
+                                         .pNext = ctx_.depthClipNegativeOneToOne() ? &clip : nullptr,
+                                         .viewportCount = 1,
+                                         .scissorCount = 1};
+    // GL's provoking vertex: the last one.
+    VkPipelineRasterizationProvokingVertexStateCreateInfoEXT provoking{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT,
+        .provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT};
+    VkPipelineRasterizationStateCreateInfo rs{.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
+                                              .pNext = ctx_.provokingVertexLast() ? &provoking : nullptr,
+                                              .polygonMode = VK_POLYGON_MODE_FILL,
+                                              .cullMode = VK_CULL_MODE_NONE,
+                                              .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+                                              .lineWidth = 1.0f};
+    VkPipelineMultisampleStateCreateInfo ms{.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
+                                            .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+    VkPipelineDepthStencilStateCreateInfo ds{.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
+                                             .depthTestEnable = VK_TRUE,
+                                             .depthWriteEnable = VK_TRUE,
+                                             .depthCompareOp = VK_COMPARE_OP_LESS};  // GL_LESS
+    VkPipelineColorBlendAttachmentState blend{.blendEnable = VK_FALSE,
+                                              .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                                                VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+    VkPipelineColorBlendStateCreateInfo cb{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
+                                           .attachmentCount = 1,
+                                           .pAttachments = &blend};
+    VkDynamicState dyn[4] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
+                             VK_DYNAMIC_STATE_FRONT_FACE};
+    VkPipelineDynamicStateCreateInfo dy{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
+                                        .dynamicStateCount = 4,
+                                        .pDynamicStates = dyn};
+    VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+                                            .colorAttachmentCount = 1,
+                                            .pColorAttachmentFormats = &key.colorFormat,
+                                            .depthAttachmentFormat = key.depthFormat};
+    VkGraphicsPipelineCreateInfo gci{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+                                     .pNext = &rendering,
+                                     .stageCount = 2,
+                                     .pStages = stages,
+                                     .pVertexInputState = &vi,
+                                     .pInputAssemblyState = &ia,
+                                     .pViewportState = &vp,
+                                     .pRasterizationState = &rs,
+                                     .pMultisampleState = &ms,
+                                     .pDepthStencilState = &ds,
+                                     .pColorBlendState = &cb,
+                                     .pDynamicState = &dy,
+                                     .layout = layout_};
+    VkPipeline p = VK_NULL_HANDLE;
+    check(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &gci, nullptr, &p), "vkCreateGraphicsPipelines");
+    pipelines_.push_back({key, UniquePipeline(dev, p)});
+    return p;
+}
+
+}  // namespace lampa::vk

@@ -1,0 +1,39 @@
+// The fixed-function graphics pipeline: one layout, one pipeline per (shade model, target formats).
+#pragma once
+
+#include "vk/context.h"
+#include "vk/unique.h"
+
+namespace lampa::vk {
+
+struct PipelineKey {
+    bool flat = false;
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    bool operator==(const PipelineKey&) const = default;
+};
+
+struct FragmentPush {
+    int32_t separateSpecular;
+};
+
+class FixedFunctionPipeline {
+public:
+    explicit FixedFunctionPipeline(const Context& ctx);
+    VkPipelineLayout layout() const { return layout_; }
+    VkDescriptorSetLayout setLayout() const { return setLayout_; }
+    // Created on first use; cull mode, front face, viewport and scissor are dynamic state.
+    VkPipeline get(const PipelineKey& key);
+
+private:
+    const Context& ctx_;
+    UniqueDescriptorSetLayout setLayout_;
+    UniquePipelineLayout layout_;
+    struct Entry {
+        PipelineKey key;
+        UniquePipeline pipeline;
+    };
+    std::vector<Entry> pipelines_;
+};
+
+}  // namespace lampa::vk

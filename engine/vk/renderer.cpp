@@ -1,0 +1,171 @@
+#include "vk/renderer.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/draw_rules.h"
+#include "core/fixed_function_constants.h"
+#include "vk/check.h"
+
+namespace lampa::vk {
+namespace {
+
+VkCullModeFlags toVk(CullMode m) {
+    switch (m) {
+        case CullMode::None: return VK_CULL_MODE_NONE;
+        case CullMode::Front: return VK_CULL_MODE_FRONT_BIT;
+        case CullMode::Back: return VK_CULL_MODE_BACK_BIT;
+        case CullMode::FrontAndBack: return VK_CULL_MODE_FRONT_AND_BACK;
+    }
+    return VK_CULL_MODE_NONE;
+}
+
+// With the negative viewport height (GL's y-up window), Vulkan's counter-clockwise is GL's.
+VkFrontFace toVk(FrontFace f) {
+    return f == FrontFace::CCW ? VK_FRONT_FACE_COUNTER_CLOCKWISE : VK_FRONT_FACE_CLOCKWISE;
+}
+
+void barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+             VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+             VkAccessFlags2 dstAccess) {
+    VkImageMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                            .srcStageMask = srcStage,
+                            .srcAccessMask = srcAccess,
+                            .dstStageMask = dstStage,
+                            .dstAccessMask = dstAccess,
+                            .oldLayout = from,
+                            .newLayout = to,
+                            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                            .image = image,
+                            .subresourceRange = {aspect, 0, 1, 0, 1}};
+    VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1,
+                         .pImageMemoryBarriers = &b};
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+}  // namespace
+
+Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(scene), pipeline_(ctx) {
+    // Geometry: all primitives in one vertex and one index buffer, uploaded once.
+    size_t vcount = 0, icount = 0;
+    for (const Primitive& p : scene.primitives) {
+        vcount += p.vertices.size();
+        icount += p.indices.size();
+    }
+    vertices_ = createBuffer(ctx, std::max<size_t>(vcount, 1) * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    indices_ = createBuffer(ctx, std::max<size_t>(icount, 1) * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    auto* vdst = static_cast<Vertex*>(vertices_.mapped);
+    auto* idst = static_cast<uint32_t*>(indices_.mapped);
+    size_t vo = 0, io = 0;
+    for (const Primitive& p : scene.primitives) {
+        ranges_.push_back({uint32_t(io), uint32_t(p.indices.size()), int32_t(vo)});
+        std::copy(p.vertices.begin(), p.vertices.end(), vdst + vo);
+        std::copy(p.indices.begin(), p.indices.end(), idst + io);
+        vo += p.vertices.size();
+        io += p.indices.size();
+    }
+
+    // One GpuDraw per draw item, at the device's dynamic-offset alignment.
+    const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minUniformBufferOffsetAlignment, 16);
+    drawStride_ = (sizeof(gpu::GpuDraw) + align - 1) / align * align;
+    uniforms_ = createBuffer(ctx, drawStride_ * std::max<size_t>(scene.draws.size(), 1),
+                             VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+
+    VkDevice dev = ctx.device();
+    VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, .descriptorCount = 1};
+    VkDescriptorPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                   .maxSets = 1,
+                                   .poolSizeCount = 1,
+                                   .pPoolSizes = &size};
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    check(vkCreateDescriptorPool(dev, &pci, nullptr, &pool), "vkCreateDescriptorPool");
+    pool_ = UniqueDescriptorPool(dev, pool);
+    VkDescriptorSetLayout dsl = pipeline_.setLayout();
+    VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                   .descriptorPool = pool,
+                                   .descriptorSetCount = 1,
+                                   .pSetLayouts = &dsl};
+    check(vkAllocateDescriptorSets(dev, &ai, &set_), "vkAllocateDescriptorSets");
+    VkDescriptorBufferInfo bi{.buffer = uniforms_.buffer, .offset = 0, .range = sizeof(gpu::GpuDraw)};
+    VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                           .dstSet = set_,
+                           .dstBinding = 0,
+                           .descriptorCount = 1,
+                           .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                           .pBufferInfo = &bi};
+    vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+}
+
+void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetup& view, const glm::vec4& bg) {
+    // Per-draw constants, exactly as Mesa computes its program's state (engine/core/fixed_function_constants).
+    const FrameConstants frame = prepareFrame(scene_.gl, view);
+    auto* base = static_cast<uint8_t*>(uniforms_.mapped);
+    for (size_t i = 0; i < scene_.draws.size(); ++i)
+        fillDraw(*reinterpret_cast<gpu::GpuDraw*>(base + i * drawStride_), scene_, scene_.draws[i], frame);
+
+    barrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+            VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    barrier(cmd, t.depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+            VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0,
+            VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+
+    VkRenderingAttachmentInfo color{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                    .imageView = t.colorView,
+                                    .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                    .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                    .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                                    .clearValue = {.color = {{bg.r, bg.g, bg.b, bg.a}}}};
+    VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                    .imageView = t.depthView,
+                                    .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                    .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                    .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                    .clearValue = {.depthStencil = {1.0f, 0}}};
+    VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                       .renderArea = {{0, 0}, t.extent},
+                       .layerCount = 1,
+                       .colorAttachmentCount = 1,
+                       .pColorAttachments = &color,
+                       .pDepthAttachment = &depth};
+    vkCmdBeginRendering(cmd, &ri);
+    if (!scene_.draws.empty()) {
+        VkPipeline p = pipeline_.get({scene_.gl.shadeModel == ShadeModel::Flat, t.colorFormat, t.depthFormat});
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
+        // GL's window has y up: a negative viewport height keeps GL's clip convention and winding.
+        VkViewport vp{0.0f, float(t.extent.height), float(t.extent.width), -float(t.extent.height), 0.0f, 1.0f};
+        VkRect2D scissor{{0, 0}, t.extent};
+        vkCmdSetViewport(cmd, 0, 1, &vp);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        VkDeviceSize zero = 0;
+        VkBuffer vb = vertices_.buffer;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+        vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+        const FragmentPush push{scene_.gl.lighting && scene_.gl.lightModel.colorControl == ColorControl::SeparateSpecular};
+        vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+        for (size_t i = 0; i < scene_.draws.size(); ++i) {
+            const DrawItem& d = scene_.draws[i];
+            const PrimitiveRange& r = ranges_[size_t(d.primitive)];
+            if (r.indexCount == 0) continue;
+            const ResolvedDraw rd = resolveDraw(scene_, d);
+            vkCmdSetCullMode(cmd, toVk(rd.cull));
+            vkCmdSetFrontFace(cmd, toVk(rd.frontFace));
+            const uint32_t offset = uint32_t(i * drawStride_);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set_, 1, &offset);
+            vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
+        }
+    }
+    vkCmdEndRendering(cmd);
+
+    if (t.finalLayout != VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL) {
+        const bool transfer = t.finalLayout == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        barrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, t.finalLayout,
+                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                transfer ? VK_PIPELINE_STAGE_2_COPY_BIT : VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT,
+                transfer ? VK_ACCESS_2_TRANSFER_READ_BIT : 0);
+    }
+}
+
+}  // namespace lampa::vk

@@ -1,0 +1,152 @@
+#version 450
+// GL fixed-function vertex stage: transform, eye-space (or object-space) normal, per-vertex lighting for
+// front and back faces, colours clamped to [0,1] per vertex (Gouraud).
+#extension GL_GOOGLE_include_directive : require
+#include "shared/gpu_state.h"
+#include "lighting.glsl"
+
+layout(std140, set = 0, binding = 0) uniform DrawBlock { GpuDraw d; };
+
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec4 inColor;
+
+#ifdef LAMPA_FLAT
+#define SHADE flat
+#else
+#define SHADE
+#endif
+layout(location = 0) SHADE out vec4 frontPrimary;
+layout(location = 1) SHADE out vec4 frontSecondary;
+layout(location = 2) SHADE out vec4 backPrimary;
+layout(location = 3) SHADE out vec4 backSecondary;
+
+bool has(int bits, int bit) { return (bits & bit) != 0; }
+
+// The material colour for one face, or the vertex colour when glColorMaterial tracks it.
+vec4 materialColour(vec4 value, int face, int bit) {
+    return has(d.flags.y >> (4 * face), bit) ? inColor : value;
+}
+
+// Lights one face. `side` is +1 for the front and -1 for the back (Mesa negates N.L and N.H for the back).
+void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
+               out vec4 primary, out vec4 secondary) {
+    const int f = d.flags.x;
+    const bool separate = has(f, LAMPA_SEPARATE_SPECULAR);
+    const bool shin0 = has(f, LAMPA_SHININESS_ZERO);
+    vec4 ambientMat = materialColour(d.materialAmbient[face], face, LAMPA_CM_AMBIENT);
+    vec4 diffuseMat = materialColour(d.materialDiffuse[face], face, LAMPA_CM_DIFFUSE);
+    vec4 specularMat = materialColour(d.materialSpecular[face], face, LAMPA_CM_SPECULAR);
+    vec4 emissionMat = materialColour(d.materialEmission[face], face, LAMPA_CM_EMISSION);
+    float shininess = face == 0 ? d.params.x : d.params.y;
+
+    // Scene colour: emission + light-model ambient x material ambient; alpha is the diffuse alpha.
+    precise vec3 c0 = d.lightModelAmbient.xyz * ambientMat.xyz + emissionMat.xyz;
+    precise vec3 c1 = vec3(0.0);
+
+    for (int i = 0; i < d.flags.z; ++i) {
+        const GpuLight l = d.lights[i];
+        const int lf = l.flags.x;
+        if (!has(lf, LAMPA_LIGHT_ENABLED)) continue;
+        vec3 vp;           // direction to the light (unit)
+        vec3 halfVec = vec3(0.0);
+        float att = 1.0;
+        bool attenuated = false;
+        if (!has(lf, LAMPA_LIGHT_POSITIONAL)) {
+            vp = l.position.xyz;  // normalised on the CPU (STATE_LIGHT_POSITION_NORMALIZED)
+            if (!shin0)
+                halfVec = has(f, LAMPA_LOCAL_VIEWER) ? normalize3(vp - eyeHat) : l.halfVector.xyz;
+        } else {
+            precise vec3 v = l.position.xyz - eyePos;
+            float d2 = dp3(v, v);
+            float rsq = inversesqrt(d2);
+            vp = v * rsq;
+            if (has(lf, LAMPA_LIGHT_ATTENUATED)) {
+                // 1 / (k0 + k1*d + k2*d^2), as the program forms it: d = sqrt(d2), k0 scaled by rsq*d.
+                float dist = sqrt(d2);
+                precise float da = l.attenuation.z * d2 + l.attenuation.y * dist;
+                da = da + l.attenuation.x * (rsq * dist);
+                att = 1.0 / da;
+                attenuated = true;
+            }
+            if (!shin0) {
+                precise vec3 h = has(f, LAMPA_LOCAL_VIEWER) ? vp - eyeHat : vec3(vp.xy, vp.z + 1.0);
+                halfVec = normalize3(h);
+            }
+        }
+        if (has(lf, LAMPA_LIGHT_SPOT)) {
+            // Spot factor (also for directional lights): (cosCutoff < -VP.dir) ? pow(|-VP.dir|, e) : 0.
+            precise float sc = -(vp.z * l.spotDirection.z) + -(vp.y * l.spotDirection.y);
+            sc = sc + -(vp.x * l.spotDirection.x);
+            float inside = (l.spotDirection.w < sc) ? 1.0 : 0.0;
+            float spot = inside * pow(abs(sc), l.attenuation.w);
+            att = attenuated ? att * spot : spot;
+            attenuated = true;
+        }
+
+        float nDotL = side * dp3(n, vp);
+        vec2 factors;
+        if (shin0) {
+            // Mesa: all dots are N.L; LIT only runs for attenuated lights (pow(max(N.L,0), N.L)).
+            factors = attenuated ? lit(nDotL, nDotL, nDotL) : degenerateLit(nDotL);
+        } else {
+            factors = lit(nDotL, side * dp3(n, halfVec), shininess);
+        }
+
+        precise vec3 ambientProduct = l.ambient.xyz * ambientMat.xyz;
+        precise vec3 diffuseProduct = l.diffuse.xyz * diffuseMat.xyz;
+        precise vec3 specularProduct = l.specular.xyz * specularMat.xyz;
+        if (attenuated) {
+            precise vec2 fa = factors * att;
+            c0 = att * ambientProduct + c0;
+            factors = fa;
+        } else {
+            c0 = ambientProduct + c0;
+        }
+        c0 = factors.x * diffuseProduct + c0;
+        if (separate)
+            c1 = factors.y * specularProduct + c1;
+        else
+            c0 = factors.y * specularProduct + c0;
+    }
+    primary = clamp(vec4(c0, diffuseMat.w), 0.0, 1.0);
+    secondary = clamp(vec4(c1, 1.0), 0.0, 1.0);
+}
+
+void main() {
+    const vec4 pos = vec4(inPosition, 1.0);
+    gl_Position = transform4(d.mvp, pos);
+    const int f = d.flags.x;
+    if (!has(f, LAMPA_LIGHTING)) {
+        // Lighting off: the vertex colour as is (clamped, as the pipeline clamps vertex colours).
+        frontPrimary = clamp(inColor, 0.0, 1.0);
+        frontSecondary = vec4(0.0, 0.0, 0.0, 1.0);
+        backPrimary = frontPrimary;
+        backSecondary = frontSecondary;
+        return;
+    }
+    vec3 n;
+    vec3 eyePos = vec3(0.0);
+    vec3 eyeHat = vec3(0.0);
+    if (has(f, LAMPA_EYE_SPACE)) {
+        // Eye space: N' = rows of the inverse transpose . N (three DP3s), then normalize or rescale.
+        n = vec3(dp3(inNormal, d.normalRows[0].xyz), dp3(inNormal, d.normalRows[1].xyz),
+                 dp3(inNormal, d.normalRows[2].xyz));
+        if (has(f, LAMPA_NORMALIZE))
+            n = normalize3(n);
+        else if (has(f, LAMPA_RESCALE))
+            n = n * d.params.z;
+        eyePos = transform4(d.modelview, pos).xyz;
+        if (has(f, LAMPA_LOCAL_VIEWER)) eyeHat = normalize3(eyePos);
+    } else {
+        // Object space (Mesa's branch when no eye coordinates are needed): the raw normal.
+        n = has(f, LAMPA_NORMALIZE) ? normalize3(inNormal) : inNormal;
+    }
+    lightFace(0, 1.0, n, eyePos, eyeHat, frontPrimary, frontSecondary);
+    if (has(f, LAMPA_TWO_SIDE)) {
+        lightFace(1, -1.0, n, eyePos, eyeHat, backPrimary, backSecondary);
+    } else {
+        backPrimary = frontPrimary;
+        backSecondary = frontSecondary;
+    }
+}

@@ -1,0 +1,74 @@
+// The GPU block the fixed-function vertex shader reads: ONE definition, compiled by GLSL (std140 uniform
+// block) and by C++ (static_asserts in engine/vk/gpu_layout.cpp check every offset).
+// Members are vec4 / ivec4 / mat4 only, so std140 adds no hidden padding.
+// The values are filled by engine/core/fixed_function_constants.cpp exactly as Mesa computes them.
+#ifndef LAMPA_GPU_STATE_H
+#define LAMPA_GPU_STATE_H
+
+#define LAMPA_MAX_LIGHTS 8
+
+// GpuDraw.flags.x bits: the parts of Mesa's fixed-function state key that do not vary per light.
+#define LAMPA_LIGHTING 1            // GL_LIGHTING
+#define LAMPA_EYE_SPACE 2           // Mesa's need_eye_coords: light in eye space (else object space)
+#define LAMPA_NORMALIZE 4           // GL_NORMALIZE
+#define LAMPA_RESCALE 8             // GL_RESCALE_NORMAL (only acted on in eye space, as Mesa does)
+#define LAMPA_TWO_SIDE 16           // GL_LIGHT_MODEL_TWO_SIDE (effective for this draw)
+#define LAMPA_SEPARATE_SPECULAR 32  // GL_SEPARATE_SPECULAR_COLOR
+#define LAMPA_LOCAL_VIEWER 64       // GL_LIGHT_MODEL_LOCAL_VIEWER
+#define LAMPA_SHININESS_ZERO 128    // Mesa's material_shininess_is_zero (degenerate LIT)
+// GpuDraw.flags.y: colour-material mask, 4 bits per face (front: bits 0-3, back: bits 4-7).
+#define LAMPA_CM_EMISSION 1
+#define LAMPA_CM_AMBIENT 2
+#define LAMPA_CM_DIFFUSE 4
+#define LAMPA_CM_SPECULAR 8
+// GpuLight.flags.x bits (per light part of the state key).
+#define LAMPA_LIGHT_ENABLED 1
+#define LAMPA_LIGHT_POSITIONAL 2    // !eyepos3_is_zero
+#define LAMPA_LIGHT_SPOT 4          // !spotcutoff_is_180
+#define LAMPA_LIGHT_ATTENUATED 8    // attenuation != (1,0,0)
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+namespace lampa::gpu {
+using vec4 = glm::vec4;
+using ivec4 = glm::ivec4;
+using mat4 = glm::mat4;
+#define LAMPA_STRUCT(name) struct name
+#else
+#define LAMPA_STRUCT(name) struct name
+#endif
+
+LAMPA_STRUCT(GpuLight) {
+    vec4 position;       // positional: Mesa's _Position (eye space, divided by w);
+                         // directional: STATE_LIGHT_POSITION_NORMALIZED (eye or object space)
+    vec4 halfVector;     // directional, infinite viewer: STATE_LIGHT_HALF_VECTOR
+    vec4 spotDirection;  // xyz: STATE_LIGHT_SPOT_DIR_NORMALIZED, w: _CosCutoff
+    vec4 attenuation;    // x,y,z: constant, linear, quadratic; w: spot exponent
+    vec4 ambient;        // GL_AMBIENT   (light products are formed per vertex: light x material)
+    vec4 diffuse;        // GL_DIFFUSE
+    vec4 specular;       // GL_SPECULAR
+    ivec4 flags;         // x: LAMPA_LIGHT_* bits
+};
+
+LAMPA_STRUCT(GpuDraw) {
+    mat4 mvp;            // STATE_MVP_MATRIX: Mesa's matmul4(projection, modelview); GL clip convention
+    mat4 modelview;      // STATE_MODELVIEW_MATRIX (columns, for the eye-space position)
+    mat4 normalRows;     // rows 0..2 of STATE_MODELVIEW_MATRIX_INVTRANS in columns 0..2 (xyz)
+    vec4 materialAmbient[2];   // [0] front, [1] back
+    vec4 materialDiffuse[2];
+    vec4 materialSpecular[2];
+    vec4 materialEmission[2];
+    vec4 lightModelAmbient;    // GL_LIGHT_MODEL_AMBIENT
+    vec4 params;               // x: front shininess, y: back shininess, z: STATE_NORMAL_SCALE (eye space)
+    ivec4 flags;               // x: LAMPA_* bits, y: colour-material mask, z: number of lights to loop over
+    GpuLight lights[LAMPA_MAX_LIGHTS];
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(GpuLight) == 8 * 16);
+static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128);
+}  // namespace lampa::gpu
+#endif
+
+#undef LAMPA_STRUCT
+#endif

@@ -1,0 +1,76 @@
+// Helpers for tests: scenes built in code, pixel access, corpus location.
+#pragma once
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "core/camera.h"
+#include "core/image.h"
+#include "core/scene.h"
+
+namespace lampa::test {
+
+// A square of (n x n) quads in the z = 0 plane spanning [-size, size]^2, normal +z, CCW seen from +z.
+inline Primitive squareGrid(int n, float size, glm::vec4 color = {1, 1, 1, 1}) {
+    Primitive p;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            Vertex v;
+            v.position = {-size + 2 * size * float(i) / float(n), -size + 2 * size * float(j) / float(n), 0};
+            v.normal = {0, 0, 1};
+            v.color = color;
+            p.vertices.push_back(v);
+        }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, c = a + uint32_t(n + 1), d = c + 1;
+            p.indices.insert(p.indices.end(), {a, b, d, a, d, c});
+        }
+    return p;
+}
+
+// One primitive, one material, drawn once under `world`, camera at (0,0,3) looking down -z.
+inline Scene singleSurfaceScene(const Primitive& prim, const Material& material, glm::mat4 world = glm::mat4(1)) {
+    Scene s;
+    s.name = "test";
+    s.sourcePath = "test-scene";
+    s.primitives.push_back(prim);
+    s.primitives.back().material = 0;
+    s.materials.push_back(material);
+    s.meshes.push_back({"mesh", {0}});
+    DrawItem d;
+    d.primitive = 0;
+    d.world = world;
+    d.mirrored = glm::determinant(glm::mat3(world)) < 0;
+    s.draws.push_back(d);
+    Camera c;
+    c.name = "front";
+    c.yfov = 0.8f;
+    c.znear = 0.5f;
+    c.zfar = 20.0f;
+    c.world = glm::mat4(1);
+    c.world[3] = glm::vec4(0, 0, 3, 1);
+    s.cameras.push_back(c);
+    s.gl.lighting = true;
+    s.boundsMin = glm::vec3(-1, -1, 0);
+    s.boundsMax = glm::vec3(1, 1, 0);
+    return s;
+}
+
+inline glm::ivec4 pixelAt(const Image& img, int x, int y) {
+    const uint8_t* p = img.pixel(x, y);
+    return {p[0], p[1], p[2], p[3]};
+}
+
+inline glm::ivec4 centre(const Image& img) { return pixelAt(img, img.width / 2, img.height / 2); }
+
+// GL's conversion of a clamped float colour to an 8-bit unorm channel: round(c * 255).
+inline int toByte(float c) { return int(std::lround(std::fmin(std::fmax(c, 0.0f), 1.0f) * 255.0f)); }
+
+inline std::string corpusDir() { return LAMPA_CORPUS_DIR; }
+inline bool haveCorpus() { return std::filesystem::is_directory(corpusDir()); }
+
+}  // namespace lampa::test

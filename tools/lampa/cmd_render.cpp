@@ -1,0 +1,75 @@
+// lampa render SCENE -o OUT.png: headless Vulkan render of a glTF scene to PNG.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/camera.h"
+#include "core/error.h"
+#include "core/gltf_loader.h"
+#include "core/image.h"
+#include "lampa/cli_common.h"
+#include "lampa/commands.h"
+#include "vk/headless_renderer.h"
+
+namespace lampa::cli {
+
+int render(int argc, char** argv) {
+    CLI::App app{"Render a glTF 2.0 scene headless with GL fixed-function lighting on Vulkan (lavapipe).",
+                 "lampa render"};
+    std::string scenePath, out, size = "1280x720", camera, background = "0,0,0,1";
+    int sceneIndex = -1;
+    bool quiet = false;
+    app.add_option("scene", scenePath, "glTF scene (.gltf or .glb)")->required();
+    app.add_option("-o,--output", out, "output PNG path")->required();
+    app.add_option("--size", size, "image size WxH")->capture_default_str();
+    app.add_option("--camera", camera, "camera index or name (camera or node name), or 'auto'; default: the first camera, else auto-fit");
+    app.add_option("--scene", sceneIndex, "scene index in the file (default: the file's default scene)");
+    app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
+    app.add_flag("-q,--quiet", quiet, "no summary line");
+    app.footer("Exit codes: 0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable.\n"
+               "A failed run leaves no file at the output path.");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::fputs(app.help().c_str(), stdout);
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        throw UsageError(std::string("render: ") + e.what() + " (see lampa render --help)");
+    }
+    // Nothing stale may survive a failed run at the output path.
+    removeStale(out);
+    const std::filesystem::path outDir = std::filesystem::path(out).parent_path();
+    if (!outDir.empty() && !std::filesystem::is_directory(outDir))
+        throw OutputError(out + ": directory " + outDir.string() + " does not exist");
+
+    vk::RenderSettings settings;
+    parseSize(size, settings.width, settings.height);
+    settings.background = parseColor(background);
+
+    LoadOptions lo;
+    lo.sceneIndex = sceneIndex;
+    Scene scene = loadScene(scenePath, lo);
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
+    const Camera cam = selectCamera(scene, camera);
+    const ViewSetup view = viewSetup(cam, settings.width, settings.height);
+
+    vk::HeadlessRenderer renderer(scene);
+    const Image image = renderer.render(view, settings);
+    const vk::DeviceInfo dev = renderer.deviceInfo();
+    if (renderer.validationMessageCount() > 0)
+        throw DeviceError(std::to_string(renderer.validationMessageCount()) + " Vulkan validation message(s)");
+    writePng(out, image,
+             {{"Software", std::string("lampa ") + LAMPA_VERSION},
+              {"Renderer", "lampa render (Vulkan)"},
+              {"Device", dev.deviceName},
+              {"Driver", dev.driverName + " " + dev.driverInfo},
+              {"Source", scenePath},
+              {"Camera", cam.name}});
+    if (!quiet)
+        std::printf("lampa: wrote %s (%dx%d, camera \"%s\", %s, %s)\n", out.c_str(), settings.width,
+                    settings.height, cam.name.c_str(), dev.deviceName.c_str(), dev.driverInfo.c_str());
+    return 0;
+}
+
+}  // namespace lampa::cli
