@@ -1,0 +1,43 @@
+// The glTF extensions lampa reads, parsed from the JSON document (where "absent" and "0" differ) and
+// validated: KHR_lights_punctual (gltf_khr_lights.cpp) and the project's own LAMPA_fixed_function
+// (lampa_extension.cpp, specified in docs/LAMPA_fixed_function.md). Messages name the file and the object.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/gl_mapping.h"
+#include "core/scene.h"
+
+namespace lampa::gltf {
+
+inline constexpr const char* kLampaExtension = "LAMPA_fixed_function";
+
+// extensions.KHR_lights_punctual.lights, validated (type, color in [0,1], intensity >= 0, range > 0,
+// 0 <= innerConeAngle < outerConeAngle <= pi/2). Empty when the file has none.
+std::vector<KhrLight> parseKhrLights(const std::string& file, const nlohmann::json& doc);
+
+// nodes[node].extensions.KHR_lights_punctual.light, checked against lightCount; -1 when absent.
+int nodeLight(const std::string& file, const nlohmann::json& doc, size_t node, size_t lightCount);
+
+// The JSON object of extensions.LAMPA_fixed_function on obj, or nullptr.
+const nlohmann::json* lampaExtension(const nlohmann::json& obj);
+
+// scenes[i].extensions.LAMPA_fixed_function onto the scene: gl (lighting, lightModel, normalize,
+// rescaleNormal, shadeModel, frontFace, cullFace) and, when present, Scene::cullFace / Scene::twoSide.
+// `where` names the object, e.g. "scenes[0].extensions.LAMPA_fixed_function".
+void applySceneExtension(const std::string& file, const std::string& where, const nlohmann::json& ext, Scene& scene);
+
+// A light's extension onto the GL light mapped from KHR. spotDirection (node space) is returned through
+// nodeSpotDirection when given, so the loader can move it to world space.
+void applyLightExtension(const std::string& file, const std::string& where, const nlohmann::json& ext,
+                         GlLight& light, glm::vec3& nodeSpotDirection);
+
+// materials[i].extensions.LAMPA_fixed_function as a complete GlMaterial (absent fields: glMaterial defaults;
+// absent back: same as front; absent colorMaterial: off).
+GlMaterial parseMaterialExtension(const std::string& file, const std::string& where, const nlohmann::json& ext);
+
+}  // namespace lampa::gltf

@@ -1,0 +1,283 @@
+#include "core/gltf_json_check.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <regex>
+#include <set>
+
+#include "core/error.h"
+
+namespace lampa::gltf {
+namespace {
+
+using nlohmann::json;
+
+const std::array<const char*, 13> kCollections = {"accessors", "animations", "buffers",  "bufferViews", "cameras",
+                                                  "images",    "materials",  "meshes",   "nodes",       "samplers",
+                                                  "scenes",    "skins",      "textures"};
+
+// Parses "major.minor" (glTF's version pattern ^[0-9]+\.[0-9]+$).
+bool parseVersion(const std::string& s, int& major, int& minor) {
+    static const std::regex re("^([0-9]{1,6})\\.([0-9]{1,6})$");
+    std::smatch m;
+    if (!std::regex_match(s, m, re)) return false;
+    major = std::stoi(m[1].str());
+    minor = std::stoi(m[2].str());
+    return true;
+}
+
+void checkAsset(const std::string& f, const json& doc) {
+    auto it = doc.find("asset");
+    if (it == doc.end()) throw InputError(f + ": asset: missing (required)");
+    if (!it->is_object()) throw InputError(f + ": asset: not an object");
+    auto v = it->find("version");
+    if (v == it->end() || !v->is_string()) throw InputError(f + ": asset.version: missing or not a string");
+    int major = 0, minor = 0;
+    if (!parseVersion(v->get<std::string>(), major, minor))
+        throw InputError(f + ": asset.version: \"" + v->get<std::string>() + "\" is not of the form major.minor");
+    if (major != 2) throw InputError(f + ": asset.version: glTF " + v->get<std::string>() + " is not supported (only 2.x)");
+    auto mv = it->find("minVersion");
+    if (mv != it->end()) {
+        int mmaj = 0, mmin = 0;
+        if (!mv->is_string() || !parseVersion(mv->get<std::string>(), mmaj, mmin))
+            throw InputError(f + ": asset.minVersion: not of the form major.minor");
+        if (mmaj != major || mmin > minor)
+            throw InputError(f + ": asset.minVersion: " + mv->get<std::string>() + " is greater than asset.version");
+        if (mmaj > 2 || (mmaj == 2 && mmin > 0))
+            throw InputError(f + ": asset.minVersion: the file needs glTF " + mv->get<std::string>() +
+                             "; lampa implements 2.0");
+    }
+}
+
+std::set<std::string> stringSet(const std::string& f, const json& doc, const char* key) {
+    std::set<std::string> out;
+    auto it = doc.find(key);
+    if (it == doc.end()) return out;
+    if (!it->is_array()) throw InputError(f + ": " + key + ": not an array");
+    for (size_t i = 0; i < it->size(); ++i) {
+        const json& e = (*it)[i];
+        const std::string where = f + ": " + key + "[" + std::to_string(i) + "]";
+        if (!e.is_string()) throw InputError(where + ": not a string");
+        if (!out.insert(e.get<std::string>()).second) throw InputError(where + ": \"" + e.get<std::string>() + "\" listed twice");
+    }
+    return out;
+}
+
+// Every array of the glTF schema has minItems 1; every "extensions" value is an object of objects whose
+// names are declared in extensionsUsed. "extras" is application data and is not looked into.
+void walk(const std::string& f, const json& v, const std::string& where, const std::set<std::string>& used,
+          int depth) {
+    if (depth > 64) throw InputError(f + ": " + where + ": nested too deeply");
+    if (v.is_array()) {
+        if (v.empty()) throw InputError(f + ": " + where + ": empty array (glTF requires at least one element)");
+        for (size_t i = 0; i < v.size(); ++i) walk(f, v[i], where + "[" + std::to_string(i) + "]", used, depth + 1);
+        return;
+    }
+    if (v.is_number_float() && !std::isfinite(v.get<double>()))
+        throw InputError(f + ": " + where + ": number is not finite");
+    // tinygltf narrows integers to int (wrapping); lampa's limits keep every valid integer below 2^31.
+    if (v.is_number_integer() && (v.get<int64_t>() > INT32_MAX || v.get<int64_t>() < INT32_MIN ||
+                                  (v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT32_MAX))))
+        throw InputError(f + ": " + where + ": integer out of range");
+    if (!v.is_object()) return;
+    for (auto it = v.begin(); it != v.end(); ++it) {
+        const std::string child = where.empty() ? it.key() : where + "." + it.key();
+        if (it.key() == "extras") continue;
+        if (it.key() == "extensions") {
+            if (!it->is_object()) throw InputError(f + ": " + child + ": not an object");
+            for (auto e = it->begin(); e != it->end(); ++e) {
+                if (!e->is_object()) throw InputError(f + ": " + child + "." + e.key() + ": not an object");
+                if (!used.count(e.key()))
+                    throw InputError(f + ": " + child + "." + e.key() + ": extension not declared in extensionsUsed");
+                walk(f, *e, child + "." + e.key(), used, depth + 1);
+            }
+            continue;
+        }
+        walk(f, *it, child, used, depth + 1);
+    }
+}
+
+bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+// "data:[<mediatype>][;base64],<data>": returns the media type, or throws when it is not a data uri we read.
+std::string dataUriMime(const std::string& uri, const std::string& where) {
+    const size_t comma = uri.find(',');
+    if (comma == std::string::npos) throw InputError(where + ": data uri without ','");
+    const std::string head = uri.substr(5, comma - 5);
+    const size_t semi = head.find(';');
+    if (semi == std::string::npos || head.substr(semi) != ";base64")
+        throw InputError(where + ": data uri is not base64");
+    return head.substr(0, semi);
+}
+
+int64_t requiredPositiveInt(const std::string& where, const json& o, const char* key) {
+    auto it = o.find(key);
+    if (it == o.end()) throw InputError(where + "." + key + ": missing (required)");
+    if (!it->is_number_integer() || it->get<int64_t>() < 1) throw InputError(where + "." + key + ": not an integer >= 1");
+    return it->get<int64_t>();
+}
+
+void checkBuffers(const SceneFile& s, const json& doc, const LoadLimits& limits) {
+    auto it = doc.find("buffers");
+    if (it == doc.end()) return;
+    uint64_t total = 0;
+    for (size_t i = 0; i < it->size(); ++i) {
+        const json& b = (*it)[i];
+        const std::string where = s.path + ": buffers[" + std::to_string(i) + "]";
+        const uint64_t len = uint64_t(requiredPositiveInt(where, b, "byteLength"));
+        if (len > limits.maxBufferBytes || total + len > limits.maxBufferBytes)
+            throw InputError(where + ": buffers total more than the limit of " + std::to_string(limits.maxBufferBytes) + " bytes");
+        total += len;
+        auto u = b.find("uri");
+        if (u == b.end()) {
+            if (!s.binary || i != 0) throw InputError(where + ".uri: missing (only a GLB's first buffer may omit it)");
+            if (!s.hasBinChunk) throw InputError(where + ": refers to the GLB BIN chunk, but the file has none");
+            // glTF 2.0 section 4.4.3.3: the BIN chunk may be up to 3 bytes longer (padding), never shorter.
+            if (s.binSize < len || s.binSize - len > 3)
+                throw InputError(where + ".byteLength: " + std::to_string(len) + " does not match the BIN chunk (" +
+                                 std::to_string(s.binSize) + " bytes)");
+            continue;
+        }
+        if (!u->is_string()) throw InputError(where + ".uri: not a string");
+        const std::string uri = u->get<std::string>();
+        if (startsWith(uri, "data:")) {
+            const std::string mime = dataUriMime(uri, where + ".uri");
+            if (mime != "application/octet-stream" && mime != "application/gltf-buffer")
+                throw InputError(where + ".uri: data uri media type \"" + mime + "\" is not a buffer type");
+            continue;
+        }
+        uint64_t size = 0;
+        resolveContained(s, uri, where, limits.maxFileBytes, &size);
+        if (size != len)
+            throw InputError(where + ".byteLength: " + std::to_string(len) + " but the file has " + std::to_string(size) + " bytes");
+    }
+}
+
+std::string readHeader(const std::string& path, size_t n, std::vector<unsigned char>& out) {
+    out.assign(n, 0);
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) return "cannot open";
+    size_t done = 0;
+    while (done < n) {
+        const ssize_t r = ::read(fd, out.data() + done, n - done);
+        if (r <= 0) break;
+        done += size_t(r);
+    }
+    ::close(fd);
+    out.resize(done);
+    return {};
+}
+
+void checkImages(const SceneFile& s, const json& doc, const LoadLimits& limits) {
+    auto it = doc.find("images");
+    if (it == doc.end()) return;
+    for (size_t i = 0; i < it->size(); ++i) {
+        const json& im = (*it)[i];
+        const std::string where = s.path + ": images[" + std::to_string(i) + "]";
+        const bool hasUri = im.contains("uri"), hasView = im.contains("bufferView");
+        if (hasUri == hasView) throw InputError(where + ": needs exactly one of uri and bufferView");
+        if (auto m = im.find("mimeType"); m != im.end()) {
+            if (!m->is_string() || (*m != "image/png" && *m != "image/jpeg"))
+                throw InputError(where + ".mimeType: only image/png and image/jpeg are allowed");
+        } else if (hasView) {
+            throw InputError(where + ".mimeType: required when the image is in a bufferView");
+        }
+        if (!hasUri) continue;
+        if (!im["uri"].is_string()) throw InputError(where + ".uri: not a string");
+        const std::string uri = im["uri"].get<std::string>();
+        if (startsWith(uri, "data:")) {
+            const std::string mime = dataUriMime(uri, where + ".uri");
+            if (mime != "image/png" && mime != "image/jpeg")
+                throw InputError(where + ".uri: data uri media type \"" + mime + "\" is not image/png or image/jpeg");
+            continue;  // the bytes are checked when tinygltf hands them to our image callback
+        }
+        const std::string path = resolveContained(s, uri, where, limits.maxFileBytes);
+        std::vector<unsigned char> head;
+        readHeader(path, 256 * 1024, head);
+        const std::string why = checkImageHeader(head.data(), head.size(), limits.maxImagePixels);
+        if (!why.empty()) throw InputError(where + ": " + why);
+    }
+}
+
+}  // namespace
+
+bool isImplementedExtension(const std::string& name) {
+    return name == "KHR_lights_punctual" || name == "LAMPA_fixed_function" || name == "KHR_mesh_quantization";
+}
+
+void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits) {
+    const std::string& f = s.path;
+    if (!doc.is_object()) throw InputError(f + ": the JSON document is not an object");
+    checkAsset(f, doc);
+    for (const char* key : kCollections) {
+        auto it = doc.find(key);
+        if (it == doc.end()) continue;
+        if (!it->is_array()) throw InputError(f + ": " + key + ": not an array");
+        if (it->empty()) throw InputError(f + ": " + key + ": empty array (omit it instead)");
+        if (it->size() > limits.maxObjects)
+            throw InputError(f + ": " + key + ": " + std::to_string(it->size()) + " entries, over the limit of " +
+                             std::to_string(limits.maxObjects));
+        for (size_t i = 0; i < it->size(); ++i)
+            if (!(*it)[i].is_object()) throw InputError(f + ": " + key + "[" + std::to_string(i) + "]: not an object");
+    }
+    const std::set<std::string> used = stringSet(f, doc, "extensionsUsed");
+    const std::set<std::string> required = stringSet(f, doc, "extensionsRequired");
+    for (const std::string& r : required) {
+        if (!used.count(r)) throw InputError(f + ": extensionsRequired: \"" + r + "\" is not in extensionsUsed");
+        if (!isImplementedExtension(r))
+            throw InputError(f + ": extensionsRequired: \"" + r + "\" is not implemented by lampa, and the file says it cannot be shown without it");
+    }
+    if (used.count("KHR_mesh_quantization") && !required.count("KHR_mesh_quantization"))
+        throw InputError(f + ": extensionsUsed: KHR_mesh_quantization must also be in extensionsRequired (its spec says so)");
+    walk(f, doc, "", used, 0);
+    if (auto sc = doc.find("scene"); sc != doc.end() && !sc->is_number_integer())
+        throw InputError(f + ": scene: not an integer");
+    checkBuffers(s, doc, limits);
+    checkImages(s, doc, limits);
+}
+
+std::string checkImageHeader(const unsigned char* d, uint64_t n, uint64_t maxPixels) {
+    auto be32 = [&](uint64_t at) {
+        return uint32_t(d[at]) << 24 | uint32_t(d[at + 1]) << 16 | uint32_t(d[at + 2]) << 8 | uint32_t(d[at + 3]);
+    };
+    auto sizeOk = [&](uint64_t w, uint64_t h) -> std::string {
+        if (w == 0 || h == 0) return "image has zero width or height";
+        if (w > maxPixels / h) return "image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the pixel limit";
+        return {};
+    };
+    static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (n >= 8 && std::equal(kPng, kPng + 8, d)) {
+        // signature, then the IHDR chunk: length 13, "IHDR", width, height, 5 bytes, CRC.
+        if (n < 33) return "PNG ends inside its IHDR header";
+        if (be32(8) != 13 || d[12] != 'I' || d[13] != 'H' || d[14] != 'D' || d[15] != 'R')
+            return "PNG does not start with an IHDR chunk";
+        return sizeOk(be32(16), be32(20));
+    }
+    if (n >= 3 && d[0] == 0xFF && d[1] == 0xD8 && d[2] == 0xFF) {
+        // Walk the marker segments to the first start-of-frame (SOF0..SOF15 except DHT, JPG, DAC).
+        uint64_t p = 2;
+        while (p + 4 <= n) {
+            if (d[p] != 0xFF) return "JPEG segment does not start with a marker";
+            const unsigned m = d[p + 1];
+            if (m == 0xFF) { ++p; continue; }
+            if (m == 0x01 || (m >= 0xD0 && m <= 0xD7)) { p += 2; continue; }
+            if (m < 0xC0 || m == 0xD8 || m == 0xD9 || m == 0xDA) return "JPEG has no frame header before its data";
+            const uint64_t len = uint64_t(d[p + 2]) << 8 | d[p + 3];
+            if (len < 2) return "JPEG segment length is invalid";
+            const bool sof = m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC;
+            if (sof) {
+                if (p + 9 > n) return "JPEG ends inside its frame header";
+                return sizeOk(uint64_t(d[p + 7]) << 8 | d[p + 8], uint64_t(d[p + 5]) << 8 | d[p + 6]);
+            }
+            p += 2 + len;
+        }
+        return "JPEG ends before its frame header";
+    }
+    return "image is neither PNG nor JPEG";
+}
+
+}  // namespace lampa::gltf

@@ -1,0 +1,339 @@
+// loadScene: read (gltf_files) -> check the JSON (gltf_json_check) -> parse (tinygltf, contained file
+// access, no image decoding) -> validate the model (gltf_validate) -> convert to lampa::Scene.
+// Nothing of the file is used before both validation stages have passed.
+#include "core/gltf_loader.h"
+
+#include <map>
+#include <optional>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.h"
+#include "core/gl_mapping.h"
+#include "core/gltf_extensions.h"
+#include "core/gltf_files.h"
+#include "core/gltf_json_check.h"
+#include "core/gltf_primitive.h"
+#include "core/gltf_validate.h"
+
+namespace lampa {
+namespace {
+
+using nlohmann::json;
+
+struct ImageCheck {
+    uint64_t maxPixels;
+};
+
+// tinygltf's image callback. Images are never decoded. Data-uri images get their header checked here;
+// bufferView images are not touched (their view is not validated yet: gltf_validate.cpp checks them).
+bool checkImageCallback(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                        const unsigned char* bytes, int size, void* user) {
+    if (image->bufferView != -1) return true;
+    const std::string why = gltf::checkImageHeader(bytes, size > 0 ? uint64_t(size) : 0,
+                                                   static_cast<const ImageCheck*>(user)->maxPixels);
+    if (!why.empty() && err) *err += "images[" + std::to_string(index) + "]: " + why;
+    return why.empty();
+}
+
+std::string firstLine(const std::string& s) {
+    const size_t nl = s.find('\n');
+    return nl == std::string::npos ? s : s.substr(0, nl);
+}
+
+tinygltf::Model parseModel(const gltf::SceneFile& file, const LoadLimits& limits) {
+    tinygltf::TinyGLTF loader;
+    gltf::ContainedFs fs(file, limits.maxFileBytes);
+    tinygltf::FsCallbacks callbacks{};
+    fs.install(callbacks);
+    loader.SetFsCallbacks(callbacks);
+    ImageCheck imageCheck{limits.maxImagePixels};
+    loader.SetImageLoader(&checkImageCallback, &imageCheck);
+    loader.SetStoreOriginalJSONForExtrasAndExtensions(false);
+    tinygltf::Model model;
+    std::string err, warn;
+    bool ok = false;
+    try {
+        if (file.binary)
+            ok = loader.LoadBinaryFromMemory(&model, &err, &warn, file.bytes.data(), unsigned(file.bytes.size()), file.rootDir);
+        else
+            ok = loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(file.bytes.data()),
+                                            unsigned(file.bytes.size()), file.rootDir);
+    } catch (const std::exception& e) {
+        throw InputError(file.path + ": glTF parser failed: " + e.what());
+    }
+    if (!ok) {
+        const std::string why = !fs.refusal().empty() ? fs.refusal() : firstLine(err.empty() ? warn : err);
+        throw InputError(file.path + ": " + (why.empty() ? std::string("not a valid glTF file") : why));
+    }
+    return model;
+}
+
+glm::dmat4 localMatrix(const tinygltf::Node& n) {
+    if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());  // column-major, as glTF stores it
+    glm::dmat4 m(1.0);
+    if (n.translation.size() == 3) m = glm::translate(m, glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
+    if (n.rotation.size() == 4) m *= glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
+    if (n.scale.size() == 3) m = glm::scale(m, glm::dvec3(n.scale[0], n.scale[1], n.scale[2]));
+    return m;
+}
+
+class Converter {
+public:
+    Converter(const gltf::SceneFile& file, const json& doc, const tinygltf::Model& model, const LoadOptions& options)
+        : f_(file.path), doc_(doc), m_(model), o_(options),
+          budget_{options.limits.maxVertices, options.limits.maxIndices} {}
+
+    Scene run() {
+        s_.sourcePath = f_;
+        for (const std::string& e : m_.extensionsUsed)
+            if (!gltf::isImplementedExtension(e)) s_.warnings.push_back(f_ + ": extension " + e + " is used but ignored");
+        materials();
+        khrLights_ = gltf::parseKhrLights(f_, doc_);
+        const int sceneIndex = chooseScene();
+        const json* sceneExt = nullptr;
+        if (sceneIndex >= 0) {
+            s_.name = m_.scenes[size_t(sceneIndex)].name;
+            sceneExt = gltf::lampaExtension(doc_.at("scenes").at(size_t(sceneIndex)));
+        }
+        if (sceneExt) {
+            s_.gl = GlState{};
+            for (GlLight& l : s_.gl.lights) l.enabled = false;
+            gltf::applySceneExtension(f_, "scenes[" + std::to_string(sceneIndex) + "].extensions.LAMPA_fixed_function",
+                                      *sceneExt, s_);
+        } else {
+            s_.gl = mapping::sceneStateWithoutExtension();
+        }
+        if (sceneIndex >= 0) walk(m_.scenes[size_t(sceneIndex)].nodes);
+        placeLights();
+        bounds();
+        return std::move(s_);
+    }
+
+private:
+    int chooseScene() const {
+        if (o_.sceneIndex >= 0) {
+            if (size_t(o_.sceneIndex) >= m_.scenes.size())
+                throw InputError(f_ + ": scenes[" + std::to_string(o_.sceneIndex) + "]: no such scene (the file has " +
+                                 std::to_string(m_.scenes.size()) + ")");
+            return o_.sceneIndex;
+        }
+        if (m_.defaultScene >= 0) return m_.defaultScene;
+        return m_.scenes.empty() ? -1 : 0;
+    }
+
+    void materials() {
+        for (size_t i = 0; i < m_.materials.size(); ++i) {
+            const tinygltf::Material& src = m_.materials[i];
+            Material mat;
+            mat.name = src.name;
+            mat.doubleSided = src.doubleSided;
+            const json& j = doc_.at("materials").at(i);
+            if (const json* ext = gltf::lampaExtension(j)) {
+                mat.gl = gltf::parseMaterialExtension(f_, "materials[" + std::to_string(i) + "].extensions.LAMPA_fixed_function", *ext);
+                colorFactor_.push_back(glm::vec4(1));
+                fromExtension_.push_back(true);
+            } else {
+                PbrMaterialInput pbr;
+                const auto& p = src.pbrMetallicRoughness;
+                pbr.baseColorFactor = glm::vec4(p.baseColorFactor[0], p.baseColorFactor[1], p.baseColorFactor[2], p.baseColorFactor[3]);
+                pbr.metallicFactor = float(p.metallicFactor);
+                pbr.roughnessFactor = float(p.roughnessFactor);
+                pbr.emissiveFactor = glm::vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
+                pbr.emissiveStrength = emissiveStrength(i, j);
+                mat.gl = mapping::materialFromPbr(pbr);
+                colorFactor_.push_back(pbr.baseColorFactor);
+                fromExtension_.push_back(false);
+            }
+            s_.materials.push_back(mat);
+        }
+    }
+
+    float emissiveStrength(size_t i, const json& j) const {
+        auto e = j.find("extensions");
+        if (e == j.end() || !e->contains("KHR_materials_emissive_strength")) return 1;
+        const json& k = e->at("KHR_materials_emissive_strength");
+        if (!k.contains("emissiveStrength")) return 1;
+        const json& v = k.at("emissiveStrength");
+        if (!v.is_number() || !(v.get<double>() >= 0))
+            throw InputError(f_ + ": materials[" + std::to_string(i) + "].extensions.KHR_materials_emissive_strength.emissiveStrength: must be >= 0");
+        return v.get<float>();
+    }
+
+    // A mapped material drawn with COLOR_0 gets its own copy with glColorMaterial(AMBIENT_AND_DIFFUSE):
+    // glTF multiplies COLOR_0 into the base colour, which the vertex colour then carries.
+    int colorMaterialFor(int material) {
+        auto it = colorVariant_.find(material);
+        if (it != colorVariant_.end()) return it->second;
+        Material mat = material >= 0 ? s_.materials[size_t(material)] : defaultMaterial();
+        mat.name += " (COLOR_0)";
+        mat.gl.colorMaterialFace = Face::FrontAndBack;
+        mat.gl.colorMaterialMode = ColorMaterialMode::AmbientAndDiffuse;
+        s_.materials.push_back(mat);
+        return colorVariant_[material] = int(s_.materials.size() - 1);
+    }
+
+    const std::vector<int>& meshPrimitives(int mesh) {
+        auto it = meshMap_.find(mesh);
+        if (it != meshMap_.end()) return s_.meshes[size_t(it->second)].primitives;
+        const tinygltf::Mesh& src = m_.meshes[size_t(mesh)];
+        Mesh out;
+        out.name = src.name;
+        for (size_t pi = 0; pi < src.primitives.size(); ++pi) {
+            const tinygltf::Primitive& p = src.primitives[pi];
+            const bool ext = p.material >= 0 && fromExtension_[size_t(p.material)];
+            const glm::vec4 factor = p.material >= 0 ? colorFactor_[size_t(p.material)] : glm::vec4(1);
+            const std::string where = f_ + ": meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(pi) + "]";
+            std::optional<Primitive> prim = gltf::convertPrimitive(m_, p, where, factor, budget_, s_.warnings);
+            if (!prim) continue;
+            prim->material = p.material;
+            if (prim->hasColors && !ext) prim->material = colorMaterialFor(p.material);
+            s_.primitives.push_back(std::move(*prim));
+            out.primitives.push_back(int(s_.primitives.size() - 1));
+        }
+        s_.meshes.push_back(out);
+        meshMap_[mesh] = int(s_.meshes.size() - 1);
+        return s_.meshes.back().primitives;
+    }
+
+    // Depth-first over the scene's node trees with an explicit stack (validation proved it a forest).
+    void walk(const std::vector<int>& roots) {
+        std::vector<std::pair<int, glm::dmat4>> stack;
+        for (auto r = roots.rbegin(); r != roots.rend(); ++r) stack.push_back({*r, glm::dmat4(1.0)});
+        while (!stack.empty()) {
+            const auto [index, parent] = stack.back();
+            stack.pop_back();
+            const tinygltf::Node& n = m_.nodes[size_t(index)];
+            const glm::dmat4 world = parent * localMatrix(n);
+            visit(index, n, world);
+            for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, world});
+        }
+    }
+
+    void visit(int index, const tinygltf::Node& n, const glm::dmat4& world) {
+        const glm::mat4 wf(world);
+        if (n.mesh >= 0) {
+            const bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
+            for (int prim : meshPrimitives(n.mesh)) s_.draws.push_back(DrawItem{prim, wf, mirrored, n.name});
+        }
+        if (n.camera >= 0) camera(n, wf);
+        const int light = gltf::nodeLight(f_, doc_, size_t(index), khrLights_.size());
+        if (light >= 0) lightNodes_.push_back({light, index, world});
+    }
+
+    void camera(const tinygltf::Node& n, const glm::mat4& world) {
+        const tinygltf::Camera& src = m_.cameras[size_t(n.camera)];
+        Camera c;
+        c.name = !src.name.empty() ? src.name : n.name;
+        c.world = world;
+        if (src.type == "perspective") {
+            c.type = Camera::Type::Perspective;
+            c.yfov = float(src.perspective.yfov);
+            if (src.perspective.aspectRatio > 0) c.aspect = float(src.perspective.aspectRatio);
+            c.znear = float(src.perspective.znear);
+            if (src.perspective.zfar > 0) c.zfar = float(src.perspective.zfar);
+        } else {
+            c.type = Camera::Type::Orthographic;
+            c.xmag = float(src.orthographic.xmag);
+            c.ymag = float(src.orthographic.ymag);
+            c.znear = float(src.orthographic.znear);
+            c.zfar = float(src.orthographic.zfar);
+        }
+        s_.cameras.push_back(c);
+    }
+
+    // Lights in world space: point/spot at the node's origin (w = 1); directional w = 0 with position
+    // -(world3x3 * (0,0,-1)); spot direction = world3x3 * node-space direction. Not normalized: GL does.
+    void placeLights() {
+        std::vector<GlLight> lights;
+        for (const LightNode& ln : lightNodes_) {
+            const KhrLight& k = khrLights_[size_t(ln.light)];
+            GlLight l = mapping::lightFromKhr(k);
+            glm::vec3 dir(0, 0, -1);
+            const json& lightJson = doc_.at("extensions").at("KHR_lights_punctual").at("lights").at(size_t(ln.light));
+            if (const json* ext = gltf::lampaExtension(lightJson))
+                gltf::applyLightExtension(f_, "extensions.KHR_lights_punctual.lights[" + std::to_string(ln.light) +
+                                                  "].extensions.LAMPA_fixed_function", *ext, l, dir);
+            const glm::dmat3 r(ln.world);
+            l.spotDirection = glm::vec3(r * glm::dvec3(dir));
+            if (k.type == KhrLight::Type::Directional)
+                l.position = glm::vec4(-glm::vec3(r * glm::dvec3(0, 0, -1)), 0.0f);
+            else
+                l.position = glm::vec4(glm::vec3(ln.world[3]), 1.0f);
+            const std::string& nodeName = m_.nodes[size_t(ln.node)].name;
+            if (lights.size() == size_t(kMaxLights)) {
+                s_.warnings.push_back(f_ + ": nodes[" + std::to_string(ln.node) + "]: more than " + std::to_string(kMaxLights) +
+                                      " lights; this one is dropped (GL has " + std::to_string(kMaxLights) + ")");
+                continue;
+            }
+            lights.push_back(l);
+            s_.lightNames.push_back(!k.name.empty() ? k.name : !nodeName.empty() ? nodeName
+                                                          : "lights[" + std::to_string(ln.light) + "]");
+        }
+        if (lights.empty()) {
+            lights.push_back(mapping::defaultSceneLight());
+            s_.lightNames.push_back("default light");
+        }
+        for (size_t i = 0; i < lights.size(); ++i) s_.gl.lights[i] = lights[i];
+    }
+
+    void bounds() {
+        bool any = false;
+        glm::vec3 lo(0), hi(0);
+        for (const DrawItem& d : s_.draws)
+            for (const Vertex& v : s_.primitives[size_t(d.primitive)].vertices) {
+                const glm::vec3 p = glm::vec3(d.world * glm::vec4(v.position, 1.0f));
+                lo = any ? glm::min(lo, p) : p;
+                hi = any ? glm::max(hi, p) : p;
+                any = true;
+            }
+        s_.boundsMin = lo;
+        s_.boundsMax = hi;
+    }
+
+    struct LightNode {
+        int light;
+        int node;
+        glm::dmat4 world;
+    };
+
+    const std::string& f_;
+    const json& doc_;
+    const tinygltf::Model& m_;
+    const LoadOptions& o_;
+    gltf::PrimitiveBudget budget_;
+    Scene s_;
+    std::vector<KhrLight> khrLights_;
+    std::vector<LightNode> lightNodes_;
+    std::vector<glm::vec4> colorFactor_;
+    std::vector<bool> fromExtension_;
+    std::map<int, int> colorVariant_;
+    std::map<int, int> meshMap_;
+};
+
+}  // namespace
+
+Scene loadScene(const std::string& path, const LoadOptions& options) {
+    const gltf::SceneFile file = gltf::readSceneFile(path, options.limits);
+    if (file.json.size() >= 3 && uint8_t(file.json[0]) == 0xEF && uint8_t(file.json[1]) == 0xBB && uint8_t(file.json[2]) == 0xBF)
+        throw InputError(path + ": JSON starts with a byte order mark (glTF forbids it)");
+    json doc;
+    try {
+        doc = json::parse(file.json.begin(), file.json.end());
+    } catch (const std::exception& e) {
+        throw InputError(path + ": invalid JSON: " + e.what());
+    }
+    gltf::checkDocument(file, doc, options.limits);
+    const bool quantization = doc.contains("extensionsRequired") && [&] {
+        for (const json& e : doc["extensionsRequired"])
+            if (e == "KHR_mesh_quantization") return true;
+        return false;
+    }();
+    const tinygltf::Model model = parseModel(file, options.limits);
+    gltf::validateModel(model, doc, gltf::ValidateOptions{path, quantization, options.limits});
+    return Converter(file, doc, model, options).run();
+}
+
+}  // namespace lampa
