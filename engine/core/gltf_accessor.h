@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <tiny_gltf.h>
+#include "core/tinygltf_config.h"
 
 namespace lampa::gltf {
 

@@ -10,7 +10,7 @@
 #include <cstring>
 #include <memory>
 
-#include <tiny_gltf.h>
+#include "core/tinygltf_config.h"
 
 #include "core/error.h"
 

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <regex>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 
@@ -67,6 +69,82 @@ std::set<std::string> stringSet(const std::string& f, const json& doc, const cha
     return out;
 }
 
+// The kind of object an "extensions" member belongs to, from its JSON path.
+std::string objectKind(const std::string& path) {
+    static const std::vector<std::pair<std::regex, const char*>> kinds = {
+        {std::regex("^$"), "root"},
+        {std::regex("^nodes\\[\\d+\\]$"), "node"},
+        {std::regex("^scenes\\[\\d+\\]$"), "scene"},
+        {std::regex("^materials\\[\\d+\\]$"), "material"},
+        {std::regex("^textures\\[\\d+\\]$"), "texture"},
+        {std::regex("^accessors\\[\\d+\\]$"), "accessor"},
+        {std::regex("^buffers\\[\\d+\\]$"), "buffer"},
+        {std::regex("^bufferViews\\[\\d+\\]$"), "bufferView"},
+        {std::regex("^meshes\\[\\d+\\]\\.primitives\\[\\d+\\]$"), "primitive"},
+        {std::regex("^meshes\\[\\d+\\]$"), "mesh"},
+        {std::regex("^animations\\[\\d+\\]\\.channels\\[\\d+\\]\\.target$"), "channelTarget"},
+        {std::regex("^extensions\\.KHR_lights_punctual\\.lights\\[\\d+\\]$"), "khrLight"},
+        {std::regex("^materials\\[\\d+\\]\\..*Texture$"), "textureInfo"},
+    };
+    for (const auto& [re, kind] : kinds)
+        if (std::regex_match(path, re)) return kind;
+    return "other";
+}
+
+// Where the extensions lampa knows of may appear (their specifications); others may appear anywhere.
+bool extensionAllowedOn(const std::string& ext, const std::string& kind) {
+    if (ext == "KHR_lights_punctual") return kind == "root" || kind == "node";
+    if (ext == "LAMPA_fixed_function") return kind == "scene" || kind == "material" || kind == "khrLight";
+    if (ext == "KHR_mesh_quantization") return false;  // declares formats only; it has no extension objects
+    if (ext == "KHR_texture_transform") return kind == "textureInfo";
+    if (ext == "KHR_materials_variants") return kind == "root" || kind == "primitive";
+    if (ext == "KHR_node_visibility") return kind == "node";
+    if (ext == "KHR_animation_pointer") return kind == "channelTarget";
+    if (ext == "EXT_texture_webp" || ext == "KHR_texture_basisu") return kind == "texture";
+    if (ext == "KHR_draco_mesh_compression") return kind == "primitive";
+    if (ext.rfind("KHR_materials_", 0) == 0) return kind == "material";
+    return true;
+}
+
+// Ranges of the ignored KHR material extensions' factors (their JSON schemas), so that a file lampa
+// accepts is one their specifications accept. {extension, property, min, max}; arrays: per component.
+void checkKnownExtensionValues(const std::string& where, const std::string& ext, const json& v) {
+    struct Range { const char* ext; const char* prop; double lo, hi; };
+    static const Range kRanges[] = {
+        {"KHR_materials_specular", "specularFactor", 0, 1},
+        {"KHR_materials_specular", "specularColorFactor", 0, HUGE_VAL},
+        {"KHR_materials_volume", "thicknessFactor", 0, HUGE_VAL},
+        {"KHR_materials_volume", "attenuationColor", 0, 1},
+        {"KHR_materials_anisotropy", "anisotropyStrength", 0, 1},
+        {"KHR_materials_dispersion", "dispersion", 0, HUGE_VAL},
+        {"KHR_materials_emissive_strength", "emissiveStrength", 0, HUGE_VAL},
+        {"KHR_materials_clearcoat", "clearcoatFactor", 0, 1},
+        {"KHR_materials_clearcoat", "clearcoatRoughnessFactor", 0, 1},
+        {"KHR_materials_sheen", "sheenColorFactor", 0, 1},
+        {"KHR_materials_sheen", "sheenRoughnessFactor", 0, 1},
+        {"KHR_materials_transmission", "transmissionFactor", 0, 1},
+        {"KHR_materials_iridescence", "iridescenceFactor", 0, 1},
+        {"KHR_materials_iridescence", "iridescenceIor", 1, HUGE_VAL},
+    };
+    auto inRange = [](const json& x, double lo, double hi) { return x.is_number() && x.get<double>() >= lo && x.get<double>() <= hi; };
+    for (const Range& r : kRanges) {
+        if (ext != r.ext || !v.contains(r.prop)) continue;
+        const json& x = v.at(r.prop);
+        bool ok = x.is_array() ? !x.empty() : inRange(x, r.lo, r.hi);
+        if (x.is_array())
+            for (const json& c : x) ok = ok && inRange(c, r.lo, r.hi);
+        if (!ok) throw InputError(where + "." + r.prop + ": out of range");
+    }
+    if (ext == "KHR_materials_ior" && v.contains("ior")) {
+        const json& x = v.at("ior");
+        if (!x.is_number() || !(x.get<double>() == 0 || x.get<double>() >= 1)) throw InputError(where + ".ior: must be 0 or >= 1");
+    }
+    if (ext == "KHR_materials_volume" && v.contains("attenuationDistance")) {
+        const json& x = v.at("attenuationDistance");
+        if (!x.is_number() || !(x.get<double>() > 0)) throw InputError(where + ".attenuationDistance: must be > 0");
+    }
+}
+
 // Every array of the glTF schema has minItems 1; every "extensions" value is an object of objects whose
 // names are declared in extensionsUsed. "extras" is application data and is not looked into.
 void walk(const std::string& f, const json& v, const std::string& where, const std::set<std::string>& used,
@@ -93,6 +171,9 @@ void walk(const std::string& f, const json& v, const std::string& where, const s
                 if (!e->is_object()) throw InputError(f + ": " + child + "." + e.key() + ": not an object");
                 if (!used.count(e.key()))
                     throw InputError(f + ": " + child + "." + e.key() + ": extension not declared in extensionsUsed");
+                if (!extensionAllowedOn(e.key(), objectKind(where)))
+                    throw InputError(f + ": " + child + "." + e.key() + ": this extension does not belong on this object");
+                checkKnownExtensionValues(f + ": " + child + "." + e.key(), e.key(), *e);
                 walk(f, *e, child + "." + e.key(), used, depth + 1);
             }
             continue;
@@ -236,6 +317,16 @@ void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits
     walk(f, doc, "", used, 0);
     if (auto sc = doc.find("scene"); sc != doc.end() && !sc->is_number_integer())
         throw InputError(f + ": scene: not an integer");
+    if (auto acc = doc.find("accessors"); acc != doc.end())
+        for (size_t i = 0; i < acc->size(); ++i)
+            if ((*acc)[i].contains("byteOffset") && !(*acc)[i].contains("bufferView"))
+                throw InputError(f + ": accessors[" + std::to_string(i) + "].byteOffset: given without a bufferView");
+    if (auto nodes = doc.find("nodes"); nodes != doc.end())
+        for (size_t i = 0; i < nodes->size(); ++i) {
+            const json& n = (*nodes)[i];
+            if (n.contains("matrix") && (n.contains("translation") || n.contains("rotation") || n.contains("scale")))
+                throw InputError(f + ": nodes[" + std::to_string(i) + "]: has both matrix and translation/rotation/scale");
+        }
     checkBuffers(s, doc, limits);
     checkImages(s, doc, limits);
 }

@@ -92,6 +92,7 @@ public:
             if (!gltf::isImplementedExtension(e)) s_.warnings.push_back(f_ + ": extension " + e + " is used but ignored");
         materials();
         khrLights_ = gltf::parseKhrLights(f_, doc_);
+        for (size_t n = 0; n < m_.nodes.size(); ++n) gltf::nodeLight(f_, doc_, n, khrLights_.size());  // all, not just drawn ones
         const int sceneIndex = chooseScene();
         const json* sceneExt = nullptr;
         if (sceneIndex >= 0) {

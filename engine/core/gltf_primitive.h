@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <tiny_gltf.h>
+#include "core/tinygltf_config.h"
 
 #include "core/scene.h"
 

@@ -58,6 +58,7 @@ private:
                 fail(o + ".byteStride", "must be a multiple of 4 in [4, 252]");
             if (v.target != 0 && v.target != TINYGLTF_TARGET_ARRAY_BUFFER && v.target != TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER)
                 fail(o + ".target", "unknown target " + std::to_string(v.target));
+            if (v.byteStride > v.byteLength) fail(o + ".byteStride", "larger than byteLength");
             if (v.byteStride != 0 && v.target == TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER)
                 fail(o + ".byteStride", "not allowed on an index (ELEMENT_ARRAY_BUFFER) bufferView");
         }
@@ -212,7 +213,9 @@ private:
                     if (!knownSemantic(name)) fail(ao, "unknown attribute semantic (application ones start with '_')");
                     ref(ao, ai, m_.accessors.size(), "accessors", false);
                     const Accessor& a = m_.accessors[size_t(ai)];
+                    if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) fail(ao, "vertex attributes must not use UNSIGNED_INT");
                     if (name[0] != '_') attributeFormat(ao, name, a);
+                    if (name[0] != '_') attributeValues(ao, name, ai);
                     if (count == 0) count = a.count;
                     if (a.count != count) fail(ao, "count differs from the primitive's other attributes");
                     if (a.bufferView >= 0) attributeViews[a.bufferView].insert(ai);
@@ -221,8 +224,9 @@ private:
                     for (int k = 1; k < 8; ++k)
                         if (p.attributes.count(set + std::to_string(k)) && !p.attributes.count(set + std::to_string(k - 1)))
                             fail(po + ".attributes." + set + std::to_string(k), "sets must be numbered without gaps");
-                if (p.attributes.count("JOINTS_0") != p.attributes.count("WEIGHTS_0"))
-                    fail(po + ".attributes", "JOINTS_0 and WEIGHTS_0 must come together");
+                for (int k = 0; k < 8; ++k)
+                    if (p.attributes.count("JOINTS_" + std::to_string(k)) != p.attributes.count("WEIGHTS_" + std::to_string(k)))
+                        fail(po + ".attributes", "JOINTS_" + std::to_string(k) + " and WEIGHTS_" + std::to_string(k) + " must come together");
                 if (p.indices != -1) indices(po + ".indices", p.indices, count);
                 for (size_t ti = 0; ti < p.targets.size(); ++ti)
                     for (const auto& [name, ai] : p.targets[ti]) {
@@ -244,6 +248,32 @@ private:
                 fail(idx("bufferViews", size_t(view)), "shared by several vertex attributes, so byteStride is required");
     }
 
+    // Value rules of the core vertex semantics (glTF 2.0 section 3.7.2.1): unit normals, tangent w = +-1,
+    // colours in [0, 1], weights >= 0 summing to 1. Tolerances allow for exporters' float rounding.
+    void attributeValues(const std::string& o, const std::string& name, int ai) const {
+        const Accessor& a = m_.accessors[size_t(ai)];
+        const bool isFloat = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+        const std::vector<double> v = readAccessorRaw(m_, ai);
+        const size_t nc = size_t(componentCount(a.type));
+        auto value = [&](size_t k) { return a.normalized ? normalizedValue(v[k], a.componentType) : v[k]; };
+        for (size_t e = 0; e < a.count; ++e) {
+            const size_t b = e * nc;
+            if ((name == "NORMAL" || name == "TANGENT") && (isFloat || a.normalized)) {
+                const double len = std::sqrt(value(b) * value(b) + value(b + 1) * value(b + 1) + value(b + 2) * value(b + 2));
+                const double tol = isFloat ? 1e-2 : 2e-2;
+                if (std::fabs(len - 1.0) > tol) fail(o, "element " + std::to_string(e) + " is not a unit vector");
+                if (name == "TANGENT" && std::fabs(std::fabs(value(b + 3)) - 1.0) > 1e-3)
+                    fail(o, "element " + std::to_string(e) + ": tangent w must be 1 or -1");
+            }
+            if (name.rfind("COLOR_", 0) == 0 && isFloat)
+                for (size_t c = 0; c < nc; ++c)
+                    if (v[b + c] < 0 || v[b + c] > 1) fail(o, "element " + std::to_string(e) + ": colour outside [0, 1]");
+            if (name.rfind("WEIGHTS_", 0) == 0)
+                for (size_t c = 0; c < nc; ++c)
+                    if (value(b + c) < 0) fail(o, "element " + std::to_string(e) + ": negative weight");
+        }
+    }
+
     // Index accessors: unsigned SCALAR, not normalized, tightly packed, and every value < vertex count
     // (this also refuses primitive-restart values).
     void indices(const std::string& o, int ai, uint64_t vertexCount) const {
@@ -260,6 +290,10 @@ private:
             if (v.target == TINYGLTF_TARGET_ARRAY_BUFFER) fail(o, "index data in an ARRAY_BUFFER bufferView");
         }
         const std::vector<double> values = readAccessorRaw(m_, ai);
+        const double restart = ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ? 255.0 : ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 65535.0 : 4294967295.0;
+        for (size_t k = 0; k < values.size(); ++k)
+            if (values[k] == restart)
+                fail(o, "index at position " + std::to_string(k) + " is the primitive-restart value " + std::to_string(uint64_t(restart)));
         for (size_t k = 0; k < values.size(); ++k)
             if (values[k] >= double(vertexCount))
                 fail(o, "index " + std::to_string(uint64_t(values[k])) + " at position " + std::to_string(k) +
@@ -404,6 +438,24 @@ private:
                 if (a.count < s.joints.size()) fail(o + ".inverseBindMatrices", "fewer matrices than joints");
                 if (a.bufferView >= 0 && m_.bufferViews[size_t(a.bufferView)].byteStride != 0)
                     fail(o + ".inverseBindMatrices", "bufferView must not have a byteStride");
+                const std::vector<double> mats = readAccessorRaw(m_, s.inverseBindMatrices);
+                for (size_t k = 0; k + 15 < mats.size(); k += 16)
+                    if (mats[k + 3] != 0 || mats[k + 7] != 0 || mats[k + 11] != 0 || mats[k + 15] != 1)
+                        fail(o + ".inverseBindMatrices", "matrix " + std::to_string(k / 16) + " is not affine");
+            }
+            // All joints in one tree, and the skeleton (when given) an ancestor of every joint.
+            auto isAncestor = [&](int anc, int n) {
+                for (int p = n; p != -1; p = parent_[size_t(p)])
+                    if (p == anc) return true;
+                return false;
+            };
+            auto root = [&](int n) {
+                while (parent_[size_t(n)] != -1) n = parent_[size_t(n)];
+                return n;
+            };
+            for (int j : s.joints) {
+                if (root(j) != root(s.joints[0])) fail(o + ".joints", "joints do not have a common root");
+                if (s.skeleton != -1 && !isAncestor(s.skeleton, j)) fail(o + ".skeleton", "not an ancestor of every joint");
             }
         }
     }
@@ -424,6 +476,11 @@ private:
                     fail(co + ".target.path", "unknown path \"" + p + "\"");
                 if (ch.target_node >= 0 && !targets.insert({ch.target_node, p}).second)
                     fail(co + ".target", "another channel already targets this node and path");
+                if (ch.target_node >= 0 && p == "weights") {
+                    const int mesh = m_.nodes[size_t(ch.target_node)].mesh;
+                    if (mesh < 0 || m_.meshes[size_t(mesh)].primitives[0].targets.empty())
+                        fail(co + ".target", "animates weights of a node without morph targets");
+                }
                 if (ch.target_node >= 0 && !m_.nodes[size_t(ch.target_node)].matrix.empty())
                     fail(co + ".target.node", "an animated node must not have a matrix");
             }

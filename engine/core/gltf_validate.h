@@ -6,7 +6,7 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
-#include <tiny_gltf.h>
+#include "core/tinygltf_config.h"
 
 #include "core/gltf_loader.h"
 
