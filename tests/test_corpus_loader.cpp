@@ -51,9 +51,11 @@ bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0
 // Files the validator rejects only for data lampa never reads (docs/loader.md, "What is not validated"):
 // KHR_materials_variants, EXT_texture_webp and the tangent-space needs of KHR_materials_anisotropy /
 // clearcoat (extensions lampa ignores when they are not required), and skins outside the scene (lampa
-// does not skin). They may load.
+// does not skin). They may load. Also gltf-sdk/CubeNoBuffer.glb: its one buffer is a data: uri, which
+// glTF 2.0 allows in a GLB (section 4.4.3.3 only says the BIN chunk is for buffers[0] *when it has no uri*).
 bool ignoredDataError(const std::string& file) {
     static const char* const kFiles[] = {
+        "gltf-sdk/CubeNoBuffer.glb",
         "gltf-validator/base/data/skin/no_joints_in_scene.gltf",
         "gltf-validator/ext/EXT_texture_webp/data/texture/unresolved_source.gltf",
         "gltf-validator/ext/KHR_materials_anisotropy/data/material/no_tangent_space.gltf",
@@ -81,7 +83,10 @@ TEST(CorpusValid, EveryMainFileLoads) {
         SCOPED_TRACE(file.string());
         try {
             const lampa::Scene s = lampa::loadScene(file.string());
-            EXPECT_FALSE(s.draws.empty()) << "nothing to draw";
+            // Points- or lines-only models have nothing lampa draws, and say so in the warnings.
+            const std::string modes = row.at("modes");
+            if (modes.find_first_of("456") != std::string::npos) EXPECT_FALSE(s.draws.empty()) << "nothing to draw";
+            else EXPECT_FALSE(s.warnings.empty());
             EXPECT_FALSE(s.lightNames.empty());
             for (const auto& d : s.draws) {
                 ASSERT_LT(size_t(d.primitive), s.primitives.size());
