@@ -67,8 +67,12 @@ inline glm::ivec4 pixelAt(const Image& img, int x, int y) {
 
 inline glm::ivec4 centre(const Image& img) { return pixelAt(img, img.width / 2, img.height / 2); }
 
-// GL's conversion of a clamped float colour to an 8-bit unorm channel: round(c * 255).
-inline int toByte(float c) { return int(std::lround(std::fmin(std::fmax(c, 0.0f), 1.0f) * 255.0f)); }
+// Conversion of a clamped float colour to an 8-bit unorm channel as llvmpipe/lavapipe do it: the product
+// c * 255 in float, then round to nearest, ties to even (0.3f -> 76.5f -> 76; measured).
+inline int toByte(float c) {
+    const float scaled = std::fmin(std::fmax(c, 0.0f), 1.0f) * 255.0f;
+    return int(std::nearbyint(scaled));
+}
 
 inline std::string corpusDir() { return LAMPA_CORPUS_DIR; }
 inline bool haveCorpus() { return std::filesystem::is_directory(corpusDir()); }
