@@ -1,7 +1,9 @@
 // lampa render SCENE -o OUT.png: headless Vulkan render of a glTF scene to PNG.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/camera.h"
@@ -14,7 +16,29 @@
 
 namespace lampa::cli {
 
+namespace {
+
+// LAMPA_TIMING=1 prints how long each phase took (stderr), for benchmarks and profiling.
+class PhaseTimer {
+public:
+    PhaseTimer() : on_(std::getenv("LAMPA_TIMING") != nullptr), last_(std::chrono::steady_clock::now()) {}
+    void mark(const char* phase) {
+        if (!on_) return;
+        const auto now = std::chrono::steady_clock::now();
+        std::fprintf(stderr, "lampa: timing: %-10s %7.2f ms\n", phase,
+                     std::chrono::duration<double, std::milli>(now - last_).count());
+        last_ = now;
+    }
+
+private:
+    bool on_;
+    std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace
+
 int render(int argc, char** argv) {
+    PhaseTimer timer;
     CLI::App app{"Render a glTF 2.0 scene headless with GL fixed-function lighting on Vulkan (lavapipe).",
                  "lampa render"};
     std::string scenePath, out, size = "1280x720", camera, background = "0,0,0,1";
@@ -51,11 +75,14 @@ int render(int argc, char** argv) {
     lo.sceneIndex = sceneIndex;
     Scene scene = loadScene(scenePath, lo);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
+    timer.mark("load");
     const Camera cam = selectCamera(scene, camera);
     const ViewSetup view = viewSetup(cam, settings.width, settings.height);
 
     vk::HeadlessRenderer renderer(scene);
+    timer.mark("device");
     const Image image = renderer.render(view, settings);
+    timer.mark("render");
     const vk::DeviceInfo dev = renderer.deviceInfo();
     if (renderer.validationMessageCount() > 0)
         throw DeviceError(std::to_string(renderer.validationMessageCount()) + " Vulkan validation message(s)");
@@ -66,6 +93,7 @@ int render(int argc, char** argv) {
               {"Driver", dev.driverName + " " + dev.driverInfo},
               {"Source", scenePath},
               {"Camera", cam.name}});
+    timer.mark("png");
     if (!quiet)
         std::printf("lampa: wrote %s (%dx%d, camera \"%s\", %s, %s)\n", out.c_str(), settings.width,
                     settings.height, cam.name.c_str(), dev.deviceName.c_str(), dev.driverInfo.c_str());

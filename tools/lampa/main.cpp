@@ -1,6 +1,8 @@
 // lampa: GL fixed-function lighting on Vulkan. Dispatches subcommands and maps errors to exit codes.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <exception>
 #include <string>
 
@@ -24,6 +26,17 @@ const char* kUsage =
     "exit codes: 0 ok, 1 images differ (compare), 2 bad usage or bad input,\n"
     "            3 device/driver/display failure, 4 output not writable, 70 internal error\n";
 
+// lampa's exactness is measured on lavapipe, so it is the default device when installed. Pinning it also
+// spares the Vulkan loader from loading every other installed driver (about 40 ms per run here).
+// A user who names drivers (VK_ICD_FILENAMES / VK_DRIVER_FILES) keeps that choice.
+void preferLavapipe() {
+    for (const char* v : {"VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_ADD_DRIVER_FILES", "VK_LOADER_DRIVERS_SELECT"})
+        if (std::getenv(v)) return;
+    const char* lvp = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(lvp, ec)) setenv("VK_DRIVER_FILES", lvp, 0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -41,6 +54,7 @@ int main(int argc, char** argv) {
         std::printf("lampa %s\n", LAMPA_VERSION);
         return exit_code::kOk;
     }
+    preferLavapipe();
     try {
         if (cmd == "render") return cli::render(argc - 1, argv + 1);
         if (cmd == "reference") return cli::reference(argc - 1, argv + 1);
