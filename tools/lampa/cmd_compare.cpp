@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/gltf_loader.h"
 #include "core/image_compare.h"
+#include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "reference/reference_options.h"
 #include "reference/reference_renderer.h"
@@ -328,7 +329,7 @@ int compare(int argc, char** argv) {
         ->check(CLI::IsMember({"both", "gl", "vulkan"}))
         ->capture_default_str();
     app.add_option("--backend", backend, "scene mode: reference backend osmesa | egl")->capture_default_str();
-    app.add_option("--background", background, "scene mode: clear colour R,G,B[,A]")->capture_default_str();
+    app.add_option("--background", background, "scene mode: clear colour R,G,B[,A] or #rrggbb[aa]")->capture_default_str();
     app.add_flag("--float", o.floatTarget, "scene mode: also compare RGBA32F renders bit for bit");
     try {
         app.parse(argc, argv);
@@ -345,9 +346,9 @@ int compare(int argc, char** argv) {
     if (sceneCount != inputs.size()) throw UsageError("compare: do not mix PNG files and scene files");
     if (!jsonOut.empty() || !diffOut.empty())
         throw UsageError("compare: --json / --diff are for two PNGs; scene mode writes DIR/results.json");
-    o.size = reference::parseSize(size);
+    parseSize(size, o.size.x, o.size.y);
     o.backend = reference::parseBackend(backend);
-    o.background = reference::parseColor(background);
+    o.background = parseColor(background);
     return compareScenesCommand(inputs, o);
 }
 

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/gltf_loader.h"
 #include "core/image_compare.h"
+#include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "reference/reference_options.h"
 #include "reference/reference_renderer.h"
@@ -31,7 +32,7 @@ int reference(int argc, char** argv) {
     app.add_option("--convention", convention,
                    "gl | vulkan (glClipControl upper-left: edge ties fall as Vulkan's top-left rule)")
         ->capture_default_str();
-    app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1]")->capture_default_str();
+    app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
     app.add_option("--float", floatOut, "also write the RGBA32F render (LAMPAF32 raw float image)");
     app.add_option("--vertex-dump", vertexOut,
                    "also write every vertex's lit front colour (TSV, GL_POINTS into a float target)");
@@ -42,11 +43,9 @@ int reference(int argc, char** argv) {
         throw UsageError(std::string("reference: ") + e.what() + " (see lampa reference --help)");
     }
 
-    const glm::ivec2 wh = reference::parseSize(size);
     reference::ReferenceSettings settings;
-    settings.width = wh.x;
-    settings.height = wh.y;
-    settings.background = reference::parseColor(background);
+    parseSize(size, settings.width, settings.height);
+    settings.background = parseColor(background);
     settings.convention = reference::parseConvention(convention);
     const reference::GlBackend glBackend = reference::parseBackend(backend);
 

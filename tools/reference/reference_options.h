@@ -1,10 +1,8 @@
-// Command-line values shared by `lampa reference` and `lampa compare`, parsed with errors that name the
-// option, and the provenance text chunks of a reference PNG.
+// Reference-specific command-line values shared by `lampa reference` and `lampa compare` (size and colour
+// are tools/lampa/cli_common.h), and the provenance text chunks of a reference PNG.
 #pragma once
 
 #include <string>
-
-#include <glm/glm.hpp>
 
 #include "core/image.h"
 #include "reference/gl_context.h"
@@ -13,10 +11,6 @@
 
 namespace lampa::reference {
 
-// "WxH", 1..16384 each. Throws UsageError naming `option`.
-glm::ivec2 parseSize(const std::string& text, const std::string& option = "--size");
-// "R,G,B" or "R,G,B,A", each in [0,1] (alpha defaults to 1).
-glm::vec4 parseColor(const std::string& text, const std::string& option = "--background");
 GlBackend parseBackend(const std::string& text);           // osmesa | egl
 ClipConvention parseConvention(const std::string& text);   // gl | vulkan
 
