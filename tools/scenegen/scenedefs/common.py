@@ -62,7 +62,7 @@ def checker_colors(g, cell=0.25, palette=((0.9, 0.2, 0.15), (0.15, 0.55, 0.9), (
     return mesh.with_colors(g, color)
 
 
-def front_camera(doc, target=(0.0, 0.5, 0.0), distance=7.0, height=2.2, yfov=40.0, name="main"):
+def front_camera(doc, target=(0.0, 0.4, 0.0), distance=5.5, height=2.2, yfov=40.0, name="main"):
     """A camera on +z looking back at `target`."""
     eye = (target[0], height, target[2] + distance)
     return ff.camera_node(doc, name, eye, target, yfov_deg=yfov)

@@ -11,7 +11,7 @@ COLORS5 = [(0.85, 0.15, 0.12), (0.15, 0.7, 0.2), (0.15, 0.3, 0.9), (0.85, 0.85, 
 def diffuse(doc, spec):
     mats = [ff.material(doc, f"diffuse_{i}", ff.face(c, ambient=(0, 0, 0))) for i, c in enumerate(COLORS5)]
     floor_mat = ff.material(doc, "floor_diffuse_only", ff.face((0.5, 0.5, 0.5), ambient=(0, 0, 0)))
-    nodes = [common.floor(doc, 9, 4, 0.125, floor_mat)]
+    nodes = [common.floor(doc, 10, 6, 0.125, floor_mat)]
     nodes += common.sphere_row(doc, mats, [f"sphere_{i}" for i in range(5)])
     nodes.append(ff.point_light(doc, "key", (-2.5, 3.0, 2.5), (1, 1, 1)))
     nodes.append(common.front_camera(doc))
@@ -21,11 +21,11 @@ def diffuse(doc, spec):
 def ambient(doc, spec):
     mats = [ff.material(doc, f"ambient_{i}", ff.face((0.2, 0.2, 0.2), ambient=(0.9, 0.9, 0.9))) for i in range(5)]
     floor_mat = ff.material(doc, "floor_ambient", ff.face((0.15, 0.15, 0.15), ambient=(0.6, 0.6, 0.6)))
-    nodes = [common.floor(doc, 9, 4, 0.125, floor_mat)]
+    nodes = [common.floor(doc, 10, 6, 0.125, floor_mat)]
     nodes += common.sphere_row(doc, mats, [f"sphere_{i}" for i in range(5)], spacing=1.5)
     nodes.append(ff.point_light(doc, "orange_ambient", (4.2, 1.0, 0.0), (0.35, 0.35, 0.35),
                                 ambient=(0.9, 0.5, 0.1), specular=(0, 0, 0), attenuation=(0.4, 0.35, 0.0)))
-    nodes.append(common.front_camera(doc))
+    nodes.append(common.front_camera(doc, distance=6.0))
     doc.scene("ambient", nodes, ff.scene_state(ambient=(0.06, 0.08, 0.3)), spec.DESCRIPTION)
 
 
@@ -35,12 +35,12 @@ SHININESS = [0, 8, 16, 32, 64, 128]
 def specular(doc, spec):
     mats = [ff.material(doc, f"shininess_{s}", ff.face((0.45, 0.06, 0.05), specular=(1, 1, 1), shininess=s))
             for s in SHININESS]
-    nodes = [common.floor(doc, 10, 4, 0.25)]
+    nodes = [common.floor(doc, 10, 6, 0.25)]
     ball = mesh.sphere(0.5, 72, 48)
     nodes += common.sphere_row(doc, mats, [f"sphere_shininess_{s}" for s in SHININESS], spacing=1.25,
                                geometry=ball)
     nodes.append(ff.directional_light(doc, "key", (0.45, -0.55, -0.7), (1, 1, 1)))
-    nodes.append(common.front_camera(doc, yfov=42))
+    nodes.append(common.front_camera(doc, distance=6.0, yfov=42))
     doc.scene("specular", nodes, ff.scene_state(), spec.DESCRIPTION)
 
 
@@ -52,7 +52,7 @@ def emission(doc, spec):
              ff.face((0.5, 0.5, 0.5), specular=(0.6, 0.6, 0.6), emission=(0.35, 0.25, 0.0), shininess=40)]
     names = ["emission_red", "emission_green", "emission_blue", "lit_no_emission", "lit_plus_emission"]
     mats = [ff.material(doc, n, f) for n, f in zip(names, faces)]
-    nodes = [common.floor(doc, 9, 4, 0.25)]
+    nodes = [common.floor(doc, 10, 6, 0.25)]
     nodes += common.sphere_row(doc, mats, names)
     nodes.append(ff.point_light(doc, "dim_key", (-2.0, 3.0, 3.0), (0.6, 0.6, 0.6)))
     nodes.append(common.front_camera(doc))
@@ -62,12 +62,12 @@ def emission(doc, spec):
 def light_types(doc, spec):
     white = ff.material(doc, "white_matte", ff.face((0.85, 0.85, 0.85), ambient=(0.2, 0.2, 0.2),
                                                     specular=(0.3, 0.3, 0.3), shininess=20))
-    nodes = [common.floor(doc, 10, 5, 0.08)]
+    nodes = [common.floor(doc, 10, 7, 0.08)]
     nodes += common.sphere_row(doc, [white] * 5, [f"sphere_{i}" for i in range(5)], radius=0.4, spacing=1.8)
     nodes.append(ff.directional_light(doc, "red_directional", (1.0, -1.0, -0.4), (0.8, 0.1, 0.1)))
     nodes.append(ff.point_light(doc, "green_point", (0.0, 0.9, 1.0), (0.1, 0.85, 0.2)))
     nodes.append(common.marker(doc, "green_point_marker", (0.0, 0.9, 1.0), common.marker_material(doc)))
-    nodes.append(common.front_camera(doc, distance=7.5, height=3.0, yfov=45))
+    nodes.append(common.front_camera(doc, target=(0, 0.2, 0.3), distance=5.5, height=3.0, yfov=45))
     doc.scene("light_types", nodes, ff.scene_state(ambient=(0.05, 0.05, 0.05)), spec.DESCRIPTION)
 
 

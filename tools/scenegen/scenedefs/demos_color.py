@@ -9,7 +9,7 @@ BASE = ff.face((0.5, 0.5, 0.5), ambient=(0.2, 0.2, 0.2), specular=(0.5, 0.5, 0.5
 
 def color_material(doc, spec):
     ball = common.hue_colors(mesh.sphere(0.45, 48, 32))
-    nodes = [common.floor(doc, 10, 4, 0.25)]
+    nodes = [common.floor(doc, 10, 6, 0.25)]
     for x, mode in zip(common.row_x(len(MODES), 1.2, ), MODES):
         name = f"color_material_{mode.lower()}" if mode else "color_material_off"
         mat = ff.material(doc, name, BASE, color_material=("FRONT_AND_BACK", mode) if mode else None)
@@ -18,9 +18,9 @@ def color_material(doc, spec):
     bowl = common.hue_colors(mesh.sphere(0.5, 48, 16, lat=(-90, 0)))
     bowl_mat = ff.material(doc, "color_material_back_diffuse", BASE, back=BASE, color_material=("BACK", "DIFFUSE"))
     nodes.append(doc.node("bowl_back_face_colour", doc.mesh("bowl_back_face_colour", [(bowl, bowl_mat)]),
-                          translation=(0, 0.5, -0.9), rotation=ff.quat(vec.mat3_to_quat(vec.axis_angle((1, 0, 0), 25)))))
+                          translation=(0, 0.5, -1.0), rotation=ff.quat(vec.mat3_to_quat(vec.axis_angle((1, 0, 0), 40)))))
     nodes.append(ff.directional_light(doc, "key", (0.4, -0.7, -0.6), (0.8, 0.8, 0.8)))
-    nodes.append(common.front_camera(doc, target=(0, 0.3, 0), distance=7.0, height=3.0, yfov=42))
+    nodes.append(common.front_camera(doc, target=(0, 0.2, -0.2), distance=5.5, height=3.6, yfov=45))
     state = ff.scene_state(ambient=(0.35, 0.35, 0.35), two_side=True, cull="NONE")
     doc.scene("color_material", nodes, state, spec.DESCRIPTION)
 

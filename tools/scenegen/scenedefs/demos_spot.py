@@ -9,7 +9,7 @@ from .spec import Spec
 DOWN = (0.0, -1.0, 0.0)
 
 
-def _pool_row(doc, spec, radii, height, make_light, floor_z=3.0, spacing=0.06, top_height=None):
+def _pool_row(doc, spec, radii, height, make_light, floor_z=4.6, spacing=0.06):
     """Spotlights pointing straight down in a row along x, spaced so their pools (radii) do not overlap."""
     gap = 0.3
     xs, x = [], 0.0
@@ -20,13 +20,14 @@ def _pool_row(doc, spec, radii, height, make_light, floor_z=3.0, spacing=0.06, t
     shift = (xs[0] - radii[0] + xs[-1] + radii[-1]) / 2
     xs = [x - shift for x in xs]
     width = xs[-1] + radii[-1] - (xs[0] - radii[0]) + 1.0
-    nodes = [common.floor(doc, width, floor_z, spacing)]
+    floor_mat = ff.material(doc, "floor_light_grey", ff.face((0.8, 0.8, 0.8)))
+    nodes = [common.floor(doc, width, floor_z, spacing, floor_mat)]
     mark = common.marker_material(doc)
     for i, x in enumerate(xs):
         nodes.append(make_light(i, (x, height, 0.0)))
         nodes.append(common.marker(doc, f"light_{i}_marker", (x, height, 0.0), mark, radius=0.03))
-    nodes.append(common.front_camera(doc, target=(0, 0, 0), distance=width * 0.62, height=width * 0.45, yfov=40))
-    nodes.append(common.top_camera(doc, height=top_height or width * 0.62, yfov=60))
+    nodes.append(common.front_camera(doc, target=(0, 0, 0), distance=width * 0.58, height=width * 0.5, yfov=42))
+    nodes.append(common.top_camera(doc, height=width * 0.5, yfov=60))
     return nodes
 
 
@@ -37,7 +38,7 @@ def spot_cutoff(doc, spec):
     h = 0.8
     radii = [h * math.tan(math.radians(c)) for c in CUTOFFS]
     nodes = _pool_row(doc, spec, radii, h, lambda i, p: ff.spot_light(
-        doc, f"spot_cutoff_{CUTOFFS[i]}", p, DOWN, (0.9, 0.9, 0.9), cutoff=CUTOFFS[i], exponent=0))
+        doc, f"spot_cutoff_{CUTOFFS[i]}", p, DOWN, (0.9, 0.9, 0.9), cutoff=CUTOFFS[i], exponent=0), spacing=0.05)
     doc.scene("spot_cutoff", nodes, ff.scene_state(ambient=(0.1, 0.1, 0.1)), spec.DESCRIPTION)
 
 
@@ -69,7 +70,7 @@ def spot_directional(doc, spec):
     """Directional lights (all shining along -y) carrying spot parameters: the spot factor is the same for
     every vertex, since the light direction does not vary."""
     white = ff.material(doc, "white_matte", ff.face((0.85, 0.85, 0.85), ambient=(0.3, 0.3, 0.3)))
-    nodes = [common.floor(doc, 6, 3, 0.25)]
+    nodes = [common.floor(doc, 8, 6, 0.25)]
     nodes += common.sphere_row(doc, [white] * 3, ["sphere_0", "sphere_1", "sphere_2"], spacing=1.5)
     travel = vec.normalize((0.3, -1.0, -0.4))
     tilt = lambda deg: (0.0, math.sin(math.radians(deg)), -math.cos(math.radians(deg)))  # node space

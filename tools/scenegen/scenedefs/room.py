@@ -52,7 +52,7 @@ def _shell(doc, m):
     nodes = [doc.node("floor", doc.mesh("floor", [(floor, m["floor"])])),
              doc.node("ceiling", doc.mesh("ceiling", [(ceiling, m["ceiling"])])),
              doc.node("walls", doc.mesh("walls", [(walls, m["wall"])]))]
-    door = mesh.box((0.9, 2.05, 0.04), (8, 16, 1), center=(0, 1.025, -0.02))
+    door = mesh.box((0.9, 2.05, 0.04), (8, 16, 1), center=(0, 1.025, -0.02), omit=("+z", "-y"))  # not on wall/floor
     knob = mesh.sphere(0.03, 16, 8, center=(-0.36, 1.0, -0.07))
     nodes.append(doc.node("door", doc.mesh("door", [(door, m["door"]), (knob, m["brass"])]),
                           translation=(1.9, 0.0, hz)))
@@ -62,8 +62,8 @@ def _shell(doc, m):
 def _table(doc, m):
     tw, td = TABLE_SIZE
     top = mesh.box((tw, 0.04, td), (64, 1, 36), center=(0, TABLE_TOP_Y - 0.02, 0))
-    legs = [mesh.box((0.06, TABLE_TOP_Y - 0.04, 0.06), (1, 4, 1), center=(sx * (tw / 2 - 0.08), (TABLE_TOP_Y - 0.04) / 2,
-                                                                          sz * (td / 2 - 0.08)))
+    legs = [mesh.box((0.06, TABLE_TOP_Y - 0.04, 0.06), (1, 4, 1), omit=("-y",),   # no faces on the floor plane
+                     center=(sx * (tw / 2 - 0.08), (TABLE_TOP_Y - 0.04) / 2, sz * (td / 2 - 0.08)))
             for sx in (-1, 1) for sz in (-1, 1)]
     body = mesh.merge([top] + legs)
     return doc.node("table", doc.mesh("table", [(body, m["table"])]), translation=(TABLE_C[0], 0, TABLE_C[1]))
@@ -73,7 +73,7 @@ def _chair_mesh(doc, m):
     """A chair facing +z (the sitter looks along +z), seat centre above the origin."""
     seat = mesh.box((0.46, 0.07, 0.46), (8, 1, 8), center=(0, 0.475, 0))
     back = mesh.box((0.46, 0.46, 0.06), (8, 8, 1), center=(0, 0.78, -0.23))
-    legs = [mesh.box((0.035, 0.44, 0.035), (1, 3, 1), center=(sx * 0.2, 0.22, sz * 0.2))
+    legs = [mesh.box((0.035, 0.44, 0.035), (1, 3, 1), center=(sx * 0.2, 0.22, sz * 0.2), omit=("-y",))
             for sx in (-1, 1) for sz in (-1, 1)]
     posts = [mesh.box((0.035, 0.36, 0.035), (1, 3, 1), center=(sx * 0.2, 0.69, -0.2)) for sx in (-1, 1)]
     return doc.mesh("chair", [(mesh.merge([seat, back]), m["fabric"]), (mesh.merge(legs + posts), m["plastic"])])
@@ -100,7 +100,7 @@ def _table_lamp(doc, m):
     y0 = TABLE_TOP_Y
     shade_bottom, shade_h = y0 + 0.40, 0.16
     local = lambda x, y, z: (x - bx, y - y0, z - bz)    # lamp geometry is built relative to its base
-    base = mesh.cylinder(0.09, 0.025, 32, cap_rings=2)
+    base = mesh.merge([mesh.frustum(0.09, 0.09, 0.025, 32), mesh.disc(0.09, 32, 2, y=0.025)])  # no bottom on the table
     stem = mesh.rod(local(bx, y0 + 0.02, bz), local(bx, y0 + 0.52, bz), 0.011, 12)
     arm = mesh.rod(local(bx, y0 + 0.52, bz), local(sx, shade_bottom + shade_h + 0.01, sz), 0.009, 12)
     shade_out = mesh.translate(mesh.frustum(0.11, 0.035, shade_h, 48, 4), local(sx, shade_bottom, sz))
@@ -121,7 +121,7 @@ def _build(doc, spec):
     chair = _chair_mesh(doc, m)
     tx, tz = TABLE_C
     nodes.append(doc.node("chair_north", chair, translation=(tx - 0.25, 0, tz - 0.62)))
-    nodes.append(doc.node("chair_south", chair, translation=(tx + 0.38, 0, tz + 0.66),
+    nodes.append(doc.node("chair_south", chair, translation=(tx + 0.62, 0, tz + 0.66),
                           rotation=ff.quat(vec.quat_y(188.0))))
     nodes.append(doc.node("chair_east", chair, translation=(tx + 1.12, 0, tz + 0.05),
                           rotation=ff.quat(vec.quat_y(-100.0))))
