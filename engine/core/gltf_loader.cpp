@@ -327,6 +327,7 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
         throw InputError(path + ": invalid JSON: " + e.what());
     }
     gltf::checkDocument(file, doc, options.limits);
+    gltf::parseKhrLights(path, doc);  // validated here too: tinygltf's own light parsing names no object
     const bool quantization = doc.contains("extensionsRequired") && [&] {
         for (const json& e : doc["extensionsRequired"])
             if (e == "KHR_mesh_quantization") return true;
