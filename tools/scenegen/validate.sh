@@ -2,21 +2,24 @@
 # Runs the Khronos glTF-Validator over every scenes/*.gltf (one line per file) and exits 1 on any error.
 # The validator (npm package gltf-validator, pinned) is installed once into build/node-validator/,
 # which ignores itself in git. Usage: tools/scenegen/validate.sh [FILE.gltf...]
+# Exit codes: 0 no errors, 1 a file has errors, 77 validator unavailable (no node/npm, or the install failed:
+# ctest reports the test as skipped), 2 usage.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 VERSION="2.0.0-dev.3.10"
 PREFIX="${LAMPA_VALIDATOR_DIR:-$ROOT/build/node-validator}"
 
-command -v node >/dev/null || { echo "validate.sh: node not found" >&2; exit 2; }
+command -v node >/dev/null || { echo "validate.sh: node not found" >&2; exit 77; }
 
 installed="$(node -e "try{console.log(require('$PREFIX/node_modules/gltf-validator/package.json').version)}catch(e){}" 2>/dev/null || true)"
 if [[ "$installed" != "$VERSION" ]]; then
-  command -v npm >/dev/null || { echo "validate.sh: npm not found" >&2; exit 2; }
+  command -v npm >/dev/null || { echo "validate.sh: npm not found" >&2; exit 77; }
   mkdir -p "$PREFIX"
   printf '*\n' > "$PREFIX/.gitignore"
   echo "validate.sh: installing gltf-validator@$VERSION into $PREFIX" >&2
-  npm install --prefix "$PREFIX" --no-save --no-audit --no-fund --loglevel=error "gltf-validator@$VERSION" >&2
+  npm install --prefix "$PREFIX" --no-save --no-audit --no-fund --loglevel=error "gltf-validator@$VERSION" >&2 ||
+    { echo "validate.sh: could not install gltf-validator@$VERSION (offline?)" >&2; exit 77; }
 fi
 
 if [[ $# -gt 0 ]]; then
