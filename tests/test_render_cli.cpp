@@ -1,0 +1,109 @@
+// The `lampa render` command as a user runs it: exit codes, messages, no stale output, provenance chunks.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/image.h"
+
+namespace lampa {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+    int status = -1;
+    std::string output;  // stdout + stderr
+};
+
+CliResult runLampa(const std::string& args) {
+    const std::string cmd = std::string(LAMPA_BINARY) + " " + args + " 2>&1";
+    CliResult r;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 4096> buf{};
+    size_t n = 0;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+    const int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return r;
+}
+
+class RenderCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("lampa-render-cli-" + std::to_string(::getpid()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    std::string room() const { return std::string(LAMPA_SOURCE_DIR) + "/scenes/room.gltf"; }
+    fs::path dir_;
+};
+
+TEST_F(RenderCli, RendersTheRoomWithProvenance) {
+    const CliResult r = runLampa("render " + room() + " -o " + path("room.png") + " --size 160x90 --camera door");
+    ASSERT_EQ(r.status, 0) << r.output;
+    TextChunks text;
+    const Image img = readPng(path("room.png"), &text);
+    EXPECT_EQ(img.width, 160);
+    EXPECT_EQ(img.height, 90);
+    std::string device, camera;
+    for (const auto& [k, v] : text) {
+        if (k == "Device") device = v;
+        if (k == "Camera") camera = v;
+    }
+    EXPECT_FALSE(device.empty());
+    EXPECT_EQ(camera, "door");
+    // The image is not empty: the room is lit.
+    int lit = 0;
+    for (size_t i = 0; i < img.rgba.size(); i += 4) lit += (img.rgba[i] + img.rgba[i + 1] + img.rgba[i + 2]) > 60;
+    EXPECT_GT(lit, 160 * 90 / 2);
+}
+
+TEST_F(RenderCli, MissingSceneIsExitTwoNamingTheFileAndLeavesNoStaleOutput) {
+    const std::string out = path("stale.png");
+    std::ofstream(out) << "old";
+    const CliResult r = runLampa("render " + path("nope.gltf") + " -o " + out);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("nope.gltf"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << "a failed run must not leave a stale file";
+}
+
+TEST_F(RenderCli, BadInputNamesTheObject) {
+    const std::string scene = path("bad.gltf");
+    std::ofstream(scene) << R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":3}]})";
+    const CliResult r = runLampa("render " + scene + " -o " + path("bad.png"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("bad.gltf"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("nodes[0]"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("bad.png")));
+}
+
+TEST_F(RenderCli, UsageErrorsAreExitTwo) {
+    EXPECT_EQ(runLampa("render " + room() + " -o " + path("a.png") + " --size 0x10").status, 2);
+    EXPECT_EQ(runLampa("render " + room() + " -o " + path("a.png") + " --camera nosuchcamera").status, 2);
+    EXPECT_EQ(runLampa("render " + room()).status, 2);  // -o is required
+    EXPECT_EQ(runLampa("frobnicate").status, 2);
+    EXPECT_FALSE(fs::exists(path("a.png")));
+}
+
+TEST_F(RenderCli, UnwritableOutputIsExitFour) {
+    const CliResult r = runLampa("render " + room() + " -o " + path("no/such/dir/a.png") + " --size 32x32");
+    EXPECT_EQ(r.status, 4) << r.output;
+}
+
+TEST_F(RenderCli, HelpAndVersion) {
+    EXPECT_EQ(runLampa("--version").status, 0);
+    const CliResult h = runLampa("render --help");
+    EXPECT_EQ(h.status, 0);
+    EXPECT_NE(h.output.find("--camera"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lampa
