@@ -1,0 +1,156 @@
+// LAMPA_fixed_function (docs/LAMPA_fixed_function.md): every field parsed, bad values refused by name.
+#include "loader_test_support.h"
+
+using namespace lampa;
+using namespace lampa::test;
+
+namespace {
+
+// A scene with one material, one spot light and the extension on scene, light and material.
+GltfBuilder extensionScene(json sceneExt, json lightExt, json materialExt) {
+    GltfBuilder b;
+    b.use("KHR_lights_punctual");
+    b.use("LAMPA_fixed_function");
+    json light = {{"type", "spot"}, {"spot", {{"outerConeAngle", 0.5}}}};
+    if (!lightExt.is_null()) light["extensions"]["LAMPA_fixed_function"] = lightExt;
+    b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {light};
+    json mat = {{"name", "m"}, {"doubleSided", true}};
+    if (!materialExt.is_null()) mat["extensions"]["LAMPA_fixed_function"] = materialExt;
+    b.doc["materials"] = {mat};
+    const int mesh = b.triangleMesh({{"material", 0}});
+    const float s = std::sqrt(0.5f);
+    const int lightNode = b.node({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}},
+                                  {"translation", {0, 0, 4}}, {"rotation", {0, s, 0, s}}});  // 90 deg about y
+    json extra = json::object();
+    if (!sceneExt.is_null()) extra["extensions"]["LAMPA_fixed_function"] = sceneExt;
+    b.scene({b.node({{"mesh", mesh}}), lightNode}, extra);
+    return b;
+}
+
+}  // namespace
+
+TEST(LoaderExtension, EverySceneFieldIsParsed) {
+    TempDir dir;
+    const json ext = {{"lighting", false},
+                      {"lightModel", {{"ambient", {0.1, 0.2, 0.3, 0.4}}, {"localViewer", true}, {"twoSide", true},
+                                      {"colorControl", "SEPARATE_SPECULAR_COLOR"}}},
+                      {"normalize", true}, {"rescaleNormal", true}, {"shadeModel", "FLAT"},
+                      {"frontFace", "CW"}, {"cullFace", "FRONT_AND_BACK"}};
+    const Scene s = loadScene(extensionScene(ext, nullptr, nullptr).writeGltf(dir, "scene"));
+    EXPECT_FALSE(s.gl.lighting);
+    EXPECT_EQ(s.gl.lightModel.ambient, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f));
+    EXPECT_TRUE(s.gl.lightModel.localViewer);
+    EXPECT_TRUE(s.gl.lightModel.twoSide);
+    EXPECT_EQ(s.gl.lightModel.colorControl, ColorControl::SeparateSpecular);
+    EXPECT_TRUE(s.gl.normalize);
+    EXPECT_TRUE(s.gl.rescaleNormal);
+    EXPECT_EQ(s.gl.shadeModel, ShadeModel::Flat);
+    EXPECT_EQ(s.gl.frontFace, FrontFace::CW);
+    EXPECT_EQ(s.gl.cullFace, CullMode::FrontAndBack);
+    ASSERT_TRUE(s.cullFace && s.twoSide);
+    EXPECT_EQ(*s.cullFace, CullMode::FrontAndBack);
+    EXPECT_TRUE(*s.twoSide);
+}
+
+TEST(LoaderExtension, AbsentSceneFieldsTakeGlDefaultsButLightingIsOn) {
+    TempDir dir;
+    const Scene s = loadScene(extensionScene(json::object(), nullptr, nullptr).writeGltf(dir, "empty"));
+    EXPECT_TRUE(s.gl.lighting);
+    EXPECT_FALSE(s.gl.normalize);  // GL's default once the extension speaks
+    EXPECT_EQ(s.gl.lightModel, GlLightModel{});
+    EXPECT_EQ(s.gl.cullFace, CullMode::None);
+    EXPECT_FALSE(s.cullFace.has_value());  // absent: glTF's doubleSided rule per material
+    EXPECT_FALSE(s.twoSide.has_value());
+    const Scene none = loadScene(extensionScene(nullptr, nullptr, nullptr).writeGltf(dir, "none"));
+    EXPECT_TRUE(none.gl.normalize);  // rule S1 without the extension
+}
+
+TEST(LoaderExtension, EveryLightFieldIsParsed) {
+    TempDir dir;
+    const json ext = {{"ambient", {0.1, 0.1, 0.1, 1}}, {"diffuse", {0.5, 0.6, 0.7, 1}}, {"specular", {0.2, 0.3, 0.4, 1}},
+                      {"spotCutoff", 30}, {"spotExponent", 12}, {"spotDirection", {0, -1, 0}}, {"attenuation", {0.5, 0.25, 0.125}}};
+    const Scene s = loadScene(extensionScene(nullptr, ext, nullptr).writeGltf(dir, "light"));
+    const GlLight& l = s.gl.lights[0];
+    EXPECT_EQ(l.ambient, glm::vec4(0.1f, 0.1f, 0.1f, 1));
+    EXPECT_EQ(l.diffuse, glm::vec4(0.5f, 0.6f, 0.7f, 1));
+    EXPECT_EQ(l.specular, glm::vec4(0.2f, 0.3f, 0.4f, 1));
+    EXPECT_EQ(l.spotCutoff, 30.0f);
+    EXPECT_EQ(l.spotExponent, 12.0f);
+    EXPECT_EQ(l.constantAttenuation, 0.5f);
+    EXPECT_EQ(l.linearAttenuation, 0.25f);
+    EXPECT_EQ(l.quadraticAttenuation, 0.125f);
+    // Node-space (0,-1,0) under a rotation about y stays (0,-1,0); the position is the node's origin.
+    EXPECT_NEAR(l.spotDirection.y, -1.0f, 1e-6f);
+    EXPECT_EQ(l.position, glm::vec4(0, 0, 4, 1));
+    // Without spotDirection the node's -Z, rotated 90 degrees about y: world -X.
+    const Scene d = loadScene(extensionScene(nullptr, json::object(), nullptr).writeGltf(dir, "light2"));
+    EXPECT_NEAR(d.gl.lights[0].spotDirection.x, -1.0f, 1e-6f);
+    EXPECT_NEAR(d.gl.lights[0].spotCutoff, 0.5f * 180 / 3.14159265f, 1e-3f);  // KHR mapping kept
+}
+
+TEST(LoaderExtension, EveryMaterialFieldIsParsed) {
+    TempDir dir;
+    const json front = {{"ambient", {0.1, 0.2, 0.3, 1}}, {"diffuse", {0.4, 0.5, 0.6, 0.7}}, {"specular", {0.7, 0.8, 0.9, 1}},
+                        {"emission", {0.01, 0.02, 0.03, 1}}, {"shininess", 64}};
+    const json ext = {{"front", front}, {"back", {{"diffuse", {1, 0, 0, 1}}}},
+                      {"colorMaterial", {{"face", "BACK"}, {"mode", "SPECULAR"}}}};
+    const Scene s = loadScene(extensionScene(nullptr, nullptr, ext).writeGltf(dir, "mat"));
+    const Material& m = s.materials.at(0);
+    EXPECT_EQ(m.gl.front.ambient, glm::vec4(0.1f, 0.2f, 0.3f, 1));
+    EXPECT_EQ(m.gl.front.diffuse, glm::vec4(0.4f, 0.5f, 0.6f, 0.7f));
+    EXPECT_EQ(m.gl.front.specular, glm::vec4(0.7f, 0.8f, 0.9f, 1));
+    EXPECT_EQ(m.gl.front.emission, glm::vec4(0.01f, 0.02f, 0.03f, 1));
+    EXPECT_EQ(m.gl.front.shininess, 64.0f);
+    EXPECT_EQ(m.gl.back.diffuse, glm::vec4(1, 0, 0, 1));
+    EXPECT_EQ(m.gl.back.ambient, GlMaterialFace{}.ambient);  // absent fields: glMaterial defaults
+    EXPECT_EQ(m.gl.colorMaterialFace, Face::Back);
+    EXPECT_EQ(m.gl.colorMaterialMode, ColorMaterialMode::Specular);
+    EXPECT_TRUE(m.doubleSided);
+    const Scene d = loadScene(extensionScene(nullptr, nullptr, {{"front", front}}).writeGltf(dir, "mat2"));
+    EXPECT_EQ(d.materials.at(0).gl.back, d.materials.at(0).gl.front);  // absent back: as front
+    EXPECT_EQ(d.materials.at(0).gl.colorMaterialMode, ColorMaterialMode::None);
+    const Scene e = loadScene(extensionScene(nullptr, nullptr, {{"colorMaterial", json::object()}}).writeGltf(dir, "mat3"));
+    EXPECT_EQ(e.materials.at(0).gl.colorMaterialMode, ColorMaterialMode::AmbientAndDiffuse);  // GL's defaults
+    EXPECT_EQ(e.materials.at(0).gl.colorMaterialFace, Face::FrontAndBack);
+    EXPECT_EQ(e.materials.at(0).gl.front, GlMaterialFace{});
+}
+
+TEST(LoaderExtension, BadValuesAreRefusedByName) {
+    TempDir dir;
+    const std::string m = "materials[0].extensions.LAMPA_fixed_function";
+    const std::string l = "extensions.KHR_lights_punctual.lights[0].extensions.LAMPA_fixed_function";
+    const std::string sc = "scenes[0].extensions.LAMPA_fixed_function";
+    struct Case { json scene, light, material; std::string needle; };
+    const std::vector<Case> cases = {
+        {nullptr, nullptr, {{"front", {{"shininess", 129}}}}, m + ".front.shininess"},
+        {nullptr, nullptr, {{"back", {{"shininess", -1}}}}, m + ".back.shininess"},
+        {nullptr, nullptr, {{"front", {{"diffuse", {1, 1, 1}}}}}, m + ".front.diffuse: must be an array of 4 numbers"},
+        {nullptr, nullptr, {{"colorMaterial", {{"mode", "GLOW"}}}}, m + ".colorMaterial.mode: \"GLOW\" is not one of"},
+        {nullptr, nullptr, {{"colorMaterial", {{"face", "SIDE"}}}}, m + ".colorMaterial.face"},
+        {nullptr, nullptr, {{"frnt", json::object()}}, m + ".frnt: unknown property"},
+        {nullptr, {{"spotExponent", 200}}, nullptr, l + ".spotExponent"},
+        {nullptr, {{"spotCutoff", 95}}, nullptr, l + ".spotCutoff: must be in [0, 90] or 180"},
+        {nullptr, {{"spotCutoff", -1}}, nullptr, l + ".spotCutoff"},
+        {nullptr, {{"attenuation", {0, 0, 0}}}, nullptr, l + ".attenuation: factors must not all be zero"},
+        {nullptr, {{"attenuation", {1, -1, 0}}}, nullptr, l + ".attenuation: factors must be >= 0"},
+        {nullptr, {{"spotDirection", {0, 0, 0}}}, nullptr, l + ".spotDirection"},
+        {{{"shadeModel", "PHONG"}}, nullptr, nullptr, sc + ".shadeModel"},
+        {{{"frontFace", "LEFT"}}, nullptr, nullptr, sc + ".frontFace"},
+        {{{"cullFace", "BOTH"}}, nullptr, nullptr, sc + ".cullFace"},
+        {{{"lighting", 1}}, nullptr, nullptr, sc + ".lighting: not a boolean"},
+        {{{"lightModel", {{"colorControl", "SEPARATE"}}}}, nullptr, nullptr, sc + ".lightModel.colorControl"},
+        {{{"lightModel", {{"ambient", "grey"}}}}, nullptr, nullptr, sc + ".lightModel.ambient"},
+    };
+    int n = 0;
+    for (const Case& c : cases) expectRefused(extensionScene(c.scene, c.light, c.material).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);
+}
+
+TEST(LoaderExtension, MisplacedOrUndeclaredExtensionIsRefused) {
+    TempDir dir;
+    GltfBuilder b = extensionScene(nullptr, nullptr, nullptr);
+    b.doc["nodes"][0]["extensions"]["LAMPA_fixed_function"] = json::object();
+    expectRefused(b.writeGltf(dir, "node"), "nodes[0].extensions.LAMPA_fixed_function: this extension does not belong on this object");
+    GltfBuilder c = extensionScene(nullptr, nullptr, {{"front", json::object()}});
+    c.doc["extensionsUsed"] = {"KHR_lights_punctual"};
+    expectRefused(c.writeGltf(dir, "undeclared"), "not declared in extensionsUsed");
+}
