@@ -134,7 +134,7 @@ def _build(doc, spec):
     nodes.append(ff.spot_light(doc, "table_lamp_light", bulb, (0.0, -1.0, 0.0), (1.0, 0.88, 0.66),
                                specular=(1.0, 0.92, 0.75), cutoff=38.0, exponent=6.0, attenuation=(1.0, 0.0, 1.0)))
 
-    nodes.append(ff.camera_node(doc, "door", (1.9, 1.75, 2.2), (-0.5, 0.55, -0.6), yfov_deg=60))
+    nodes.append(ff.camera_node(doc, "door", (1.9, 1.7, 2.25), (-0.45, 0.85, -0.75), yfov_deg=58))
     nodes.append(ff.camera_node(doc, "table", (0.35, 1.55, 0.75), (-0.72, 0.75, -0.55), yfov_deg=45))
     nodes.append(ff.camera_node(doc, "eye_level", (0.0, 1.6, 2.3), rotation=(0.0, 0.0, 0.0, 1.0), yfov_deg=60))
 
