@@ -22,3 +22,6 @@ gtest_discover_tests(lampa_tests
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}"
   DISCOVERY_TIMEOUT 60)
+
+# Scene generator consistency, generator unit checks, Khronos glTF-Validator over scenes/.
+add_subdirectory(scenes)
