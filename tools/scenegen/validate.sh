@@ -8,18 +8,21 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 VERSION="2.0.0-dev.3.10"
+# In CI (CI=true) an unavailable validator is a failure, not a skip: CI must prove the scenes validate.
+UNAVAILABLE=77
+if [[ "${CI:-}" == "true" ]]; then UNAVAILABLE=1; fi
 PREFIX="${LAMPA_VALIDATOR_DIR:-$ROOT/build/node-validator}"
 
-command -v node >/dev/null || { echo "validate.sh: node not found" >&2; exit 77; }
+command -v node >/dev/null || { echo "validate.sh: node not found" >&2; exit "$UNAVAILABLE"; }
 
 installed="$(node -e "try{console.log(require('$PREFIX/node_modules/gltf-validator/package.json').version)}catch(e){}" 2>/dev/null || true)"
 if [[ "$installed" != "$VERSION" ]]; then
-  command -v npm >/dev/null || { echo "validate.sh: npm not found" >&2; exit 77; }
+  command -v npm >/dev/null || { echo "validate.sh: npm not found" >&2; exit "$UNAVAILABLE"; }
   mkdir -p "$PREFIX"
   printf '*\n' > "$PREFIX/.gitignore"
   echo "validate.sh: installing gltf-validator@$VERSION into $PREFIX" >&2
   npm install --prefix "$PREFIX" --no-save --no-audit --no-fund --loglevel=error "gltf-validator@$VERSION" >&2 ||
-    { echo "validate.sh: could not install gltf-validator@$VERSION (offline?)" >&2; exit 77; }
+    { echo "validate.sh: could not install gltf-validator@$VERSION (offline?)" >&2; exit "$UNAVAILABLE"; }
 fi
 
 if [[ $# -gt 0 ]]; then
