@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config git python3 nodejs npm
+  build-essential cmake ninja-build pkg-config git python3
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libpng-dev libstb-dev libcli11-dev
@@ -24,6 +24,10 @@ if [ "${LAMPA_SKIP_APT:-0}" != "1" ]; then
   for p in "${PACKAGES[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
+  # Node.js runs the Khronos glTF-Validator in the tests; keep an existing installation (e.g. NodeSource's,
+  # which bundles npm and conflicts with Debian's npm package).
+  command -v node >/dev/null || missing+=(nodejs)
+  command -v npm >/dev/null || missing+=(npm)
   if [ "${#missing[@]}" -gt 0 ]; then
     echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
     $SUDO apt-get update -qq
