@@ -108,6 +108,7 @@ public:
             s_.gl = mapping::sceneStateWithoutExtension();
         }
         if (sceneIndex >= 0) walk(m_.scenes[size_t(sceneIndex)].nodes);
+        else s_.warnings.push_back(f_ + ": the file has no scenes; nothing to draw");
         placeLights();
         bounds();
         return std::move(s_);
