@@ -3,6 +3,8 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,13 +36,13 @@ Image gradient(int w, int h) {
     return img;
 }
 
-struct Run {
+struct CliRun {
     int status = -1;
     std::string out;
 };
 
-Run runLampa(const std::string& args) {
-    Run r;
+CliRun runLampa(const std::string& args) {
+    CliRun r;
     FILE* p = ::popen((std::string(LAMPA_BINARY) + " " + args + " 2>&1").c_str(), "r");
     if (!p) return r;
     char buf[4096];
@@ -173,7 +175,7 @@ TEST_F(CompareCli, OnePixelDifferenceExitsOneAndNamesThePixel) {
     b.pixel(5, 11)[3] = 250;
     writePng(path("a.png"), a);
     writePng(path("b.png"), b);
-    const Run r = runLampa("compare " + path("a.png") + " " + path("b.png") + " --json " + path("r.json") +
+    const CliRun r = runLampa("compare " + path("a.png") + " " + path("b.png") + " --json " + path("r.json") +
                            " --diff " + path("d.png"));
     EXPECT_EQ(r.status, 1) << r.out;
     EXPECT_NE(r.out.find("1 of 512 pixels differ"), std::string::npos) << r.out;
@@ -202,7 +204,7 @@ TEST_F(CompareCli, OnePixelDifferenceExitsOneAndNamesThePixel) {
 TEST_F(CompareCli, IdenticalExitsZero) {
     writePng(path("a.png"), gradient(16, 16));
     writePng(path("b.png"), gradient(16, 16));
-    const Run r = runLampa("compare " + path("a.png") + " " + path("b.png") + " --json " + path("r.json"));
+    const CliRun r = runLampa("compare " + path("a.png") + " " + path("b.png") + " --json " + path("r.json"));
     EXPECT_EQ(r.status, 0) << r.out;
     EXPECT_NE(r.out.find("identical"), std::string::npos) << r.out;
     std::ifstream in(path("r.json"));
@@ -215,7 +217,7 @@ TEST_F(CompareCli, BadInputExitsTwo) {
     writePng(path("a.png"), gradient(16, 16));
     writePng(path("b.png"), gradient(16, 17));
     { std::ofstream(path("c.png")) << "not a png at all"; }
-    Run r = runLampa("compare " + path("a.png") + " " + path("b.png"));
+    CliRun r = runLampa("compare " + path("a.png") + " " + path("b.png"));
     EXPECT_EQ(r.status, 2) << r.out;
     EXPECT_NE(r.out.find("sizes differ"), std::string::npos) << r.out;
     r = runLampa("compare " + path("a.png") + " " + path("missing.png"));

@@ -84,6 +84,7 @@ public:
         format_ = format;
     }
     GlBackend backend() const override { return GlBackend::Egl; }
+    bool framebufferObject() const override { return true; }
 
 private:
     void makeCurrent() {

@@ -25,6 +25,8 @@ public:
     // recreating the target only when size or format change. Throws DeviceError.
     virtual void bindTarget(int width, int height, TargetFormat format) = 0;
     virtual GlBackend backend() const = 0;
+    // True when the target is a framebuffer object (see FrameSettings::framebufferObject).
+    virtual bool framebufferObject() const = 0;
 
     const GlApi& api() const { return api_; }
 

@@ -151,7 +151,8 @@ void drawScene(const GlApi& gl, const Scene& scene, const ViewSetup& view, const
     gl.Viewport(0, 0, settings.width, settings.height);
     // ARB_clip_control: an upper-left origin flips window y, and Mesa's state tracker then flips its edge
     // tie rule (st_atom_rasterizer.c); with the projection's y negated the picture lands where GL's would.
-    gl.ClipControl(vulkan ? GL_UPPER_LEFT : GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    const bool upperLeft = vulkan != settings.framebufferObject;
+    gl.ClipControl(upperLeft ? GL_UPPER_LEFT : GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     gl.ClearColor(settings.background.r, settings.background.g, settings.background.b, settings.background.a);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     setFrameState(gl, scene.gl, view, conventionProjection(view.projection, settings.convention));

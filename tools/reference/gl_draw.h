@@ -24,6 +24,12 @@ struct FrameSettings {
     int width = 0, height = 0;
     glm::vec4 background{0, 0, 0, 1};
     ClipConvention convention = ClipConvention::Gl;
+    // The target is a framebuffer object (EGL backend). Mesa orients FBOs opposite to window-system buffers
+    // such as OSMesa's, so the window coordinates llvmpipe rasterizes and interpolates in would differ by a
+    // y flip (and pixels at float rounding boundaries by 1/255). Drawing into an FBO with the clip origin
+    // flipped gives exactly OSMesa's viewport transform, edge rule and facing; the FBO's rows then hold the
+    // picture top row first, so the readback is not flipped (docs/reference.md, "Backends").
+    bool framebufferObject = false;
 };
 
 // The projection loaded as GL_PROJECTION for `convention` (row 1 negated for Vulkan).

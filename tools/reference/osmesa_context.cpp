@@ -65,6 +65,7 @@ public:
         OSMesaPixelStore(OSMESA_Y_UP, 1);
     }
     GlBackend backend() const override { return GlBackend::OSMesa; }
+    bool framebufferObject() const override { return false; }
 
 private:
     OSMesaContext context_ = nullptr;

@@ -8,14 +8,16 @@
 namespace lampa::reference {
 namespace {
 
-// glReadPixels of the bound target, rows reordered from GL's bottom-first to top-first.
+// glReadPixels of the bound target, top row first: GL returns the bottom row first, except that an FBO drawn
+// with the flipped clip origin (FrameSettings::framebufferObject) already holds the picture top row first.
 template <typename T>
-std::vector<T> readTopFirst(const GlApi& gl, int width, int height, GLenum type) {
+std::vector<T> readTopFirst(const GlApi& gl, int width, int height, GLenum type, bool alreadyTopFirst) {
     const size_t row = size_t(width) * 4;
     std::vector<T> bottomFirst(row * size_t(height));
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl.ReadPixels(0, 0, width, height, GL_RGBA, type, bottomFirst.data());
     checkGl(gl, "glReadPixels");
+    if (alreadyTopFirst) return bottomFirst;
     std::vector<T> topFirst(bottomFirst.size());
     for (int y = 0; y < height; ++y)
         std::memcpy(topFirst.data() + size_t(y) * row, bottomFirst.data() + size_t(height - 1 - y) * row,
@@ -29,8 +31,12 @@ void checkSize(const ReferenceSettings& s) {
                          " is out of range (1..16384)");
 }
 
-FrameSettings frameSettings(const ReferenceSettings& s) {
-    return FrameSettings{.width = s.width, .height = s.height, .background = s.background, .convention = s.convention};
+FrameSettings frameSettings(const ReferenceSettings& s, const GlContext& context) {
+    return FrameSettings{.width = s.width,
+                         .height = s.height,
+                         .background = s.background,
+                         .convention = s.convention,
+                         .framebufferObject = context.framebufferObject()};
 }
 
 std::string glString(const GlApi& gl, GLenum name) {
@@ -50,22 +56,24 @@ ReferenceRenderer::~ReferenceRenderer() = default;
 Image ReferenceRenderer::render(const Scene& scene, const ViewSetup& view, const ReferenceSettings& settings) {
     checkSize(settings);
     context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba8);
-    drawScene(context_->api(), scene, view, frameSettings(settings));
+    drawScene(context_->api(), scene, view, frameSettings(settings, *context_));
     Image image;
     image.width = settings.width;
     image.height = settings.height;
-    image.rgba = readTopFirst<uint8_t>(context_->api(), settings.width, settings.height, GL_UNSIGNED_BYTE);
+    image.rgba = readTopFirst<uint8_t>(context_->api(), settings.width, settings.height, GL_UNSIGNED_BYTE,
+                                       context_->framebufferObject());
     return image;
 }
 
 ImageF ReferenceRenderer::renderFloat(const Scene& scene, const ViewSetup& view, const ReferenceSettings& settings) {
     checkSize(settings);
     context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba32F);
-    drawScene(context_->api(), scene, view, frameSettings(settings));
+    drawScene(context_->api(), scene, view, frameSettings(settings, *context_));
     ImageF image;
     image.width = settings.width;
     image.height = settings.height;
-    image.rgba = readTopFirst<float>(context_->api(), settings.width, settings.height, GL_FLOAT);
+    image.rgba = readTopFirst<float>(context_->api(), settings.width, settings.height, GL_FLOAT,
+                                     context_->framebufferObject());
     return image;
 }
 

@@ -1,0 +1,170 @@
+// Exactness as a measured property: every scene in scenes/ and every corpus model, at each of its cameras,
+// rendered by lampa (Vulkan, lavapipe) and by the GL reference (OSMesa, llvmpipe) in both clip conventions.
+// Required: RGBA8 bit-identical to the vulkan-convention reference, only tie-rule pixels against the gl
+// convention, RGBA32F bit-identical, zero validation messages -- or, where a residual is measured and
+// explained (docs/exactness.md), no worse than the pinned residual below.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/camera.h"
+#include "core/error.h"
+#include "core/gltf_loader.h"
+#include "core/image_compare.h"
+#include "reference/reference_renderer.h"
+#include "test_support.h"
+#include "vk/headless_renderer.h"
+
+namespace lampa {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kWidth = 256, kHeight = 192;
+
+// A measured residual: the most a case may differ. Cases not listed must agree exactly.
+struct Pin {
+    const char* scene;   // file stem
+    const char* camera;  // camera name ("auto" for the auto-fit camera)
+    size_t vsVulkanPixels;
+    int vsVulkanMaxDelta;
+    size_t lightingPixels;       // differing from both references
+    double floatPercentIdentical;
+    const char* why;             // docs/exactness.md section
+};
+// Measured with: build-ref/lampa_tests --gtest_filter='*Agreement*' (table printed per case).
+const Pin kPins[] = {
+    {"", "", 0, 0, 0, 100.0, ""},  // sentinel, matches nothing
+};
+
+Pin pinFor(const std::string& scene, const std::string& camera) {
+    for (const Pin& p : kPins)
+        if (scene == p.scene && camera == p.camera) return p;
+    return {"", "", 0, 0, 0, 100.0, "exact"};
+}
+
+std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
+
+void saveFailure(const std::string& scene, const std::string& camera, const Image& lampaImg, const Image& ref) {
+    const fs::path dir = fs::path("agreement-failures") / stem(scene) / camera;
+    fs::create_directories(dir);
+    writePng((dir / "actual-lampa.png").string(), lampaImg);
+    writePng((dir / "expected-reference-vulkan.png").string(), ref);
+    writePng((dir / "diff.png").string(), diffHeatmap(ref, lampaImg));
+    std::printf("    images: %s/{actual-lampa,expected-reference-vulkan,diff}.png\n", fs::absolute(dir).c_str());
+}
+
+void checkScene(const std::string& path, const Scene& scene) {
+    std::vector<Camera> cameras = scene.cameras;
+    if (cameras.empty()) cameras.push_back(autoFitCamera(scene));
+    vk::HeadlessRenderer lampaRenderer(scene);
+    reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
+    vk::RenderSettings vs;
+    vs.width = kWidth;
+    vs.height = kHeight;
+    reference::ReferenceSettings rs{.width = kWidth, .height = kHeight};
+    for (const Camera& cam : cameras) {
+        SCOPED_TRACE(path + " camera " + cam.name);
+        const ViewSetup view = viewSetup(cam, kWidth, kHeight);
+        const Image lampaImg = lampaRenderer.render(view, vs);
+        rs.convention = reference::ClipConvention::Gl;
+        const Image refGl = ref.render(scene, view, rs);
+        rs.convention = reference::ClipConvention::Vulkan;
+        const Image refVk = ref.render(scene, view, rs);
+        const FloatDiff f = compareFloatImages(ref.renderFloat(scene, view, rs), lampaRenderer.renderFloat(view, vs));
+        const ImageDiff vsVk = compareImages(refVk, lampaImg), vsGl = compareImages(refGl, lampaImg);
+        const TieRuleCounts tie = classifyTieRule(lampaImg, refGl, refVk);
+        std::printf("| %-34s | %-14s | %6zu | %5zu (%zu tie, %zu lighting) | %5zu | %3d | %8.4f%% |\n",
+                    stem(path).c_str(), cam.name.c_str(), vsVk.pixels, vsGl.differing, tie.tieRule, tie.lighting,
+                    vsVk.differing, std::max(vsVk.any.delta, vsGl.any.delta), f.percentIdentical());
+        const Pin pin = pinFor(stem(path), cam.name);
+        EXPECT_LE(vsVk.differing, pin.vsVulkanPixels) << "vs vulkan convention: first at (" << vsVk.any.x << ","
+                                                      << vsVk.any.y << ") max " << vsVk.any.delta;
+        EXPECT_LE(vsVk.any.delta, pin.vsVulkanMaxDelta);
+        EXPECT_LE(tie.lighting, pin.lightingPixels) << "pixels differing from both references";
+        EXPECT_GE(f.percentIdentical() + 1e-9, pin.floatPercentIdentical) << "RGBA32F, max " << f.maxUlp << " ULP";
+        if (vsVk.differing > pin.vsVulkanPixels || tie.lighting > pin.lightingPixels) saveFailure(path, cam.name, lampaImg, refVk);
+        if (vsVk.differing < pin.vsVulkanPixels || f.percentIdentical() > pin.floatPercentIdentical + 1e-6)
+            std::printf("    better than pinned (%zu px, %.4f%%): tighten the pin in test_agreement.cpp\n",
+                        pin.vsVulkanPixels, pin.floatPercentIdentical);
+    }
+    EXPECT_EQ(lampaRenderer.validationMessageCount(), 0) << "Vulkan validation messages";
+}
+
+std::vector<std::string> projectScenes() {
+    std::vector<std::string> out;
+    const fs::path dir = fs::path(LAMPA_SOURCE_DIR) / "scenes";
+    if (fs::is_directory(dir))
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".gltf") out.push_back(e.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// The `main` column of corpus/valid/MANIFEST.tsv, as paths.
+std::vector<std::string> corpusModels() {
+    std::vector<std::string> out;
+    std::ifstream in(test::corpusDir() + "/valid/MANIFEST.tsv");
+    std::string line;
+    int mainColumn = -1;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cols;
+        std::stringstream ss(line);
+        std::string c;
+        while (std::getline(ss, c, '\t')) cols.push_back(c);
+        if (mainColumn < 0) {
+            for (size_t i = 0; i < cols.size(); ++i)
+                if (cols[i] == "main") mainColumn = int(i);
+            if (mainColumn < 0) break;
+            continue;
+        }
+        if (size_t(mainColumn) < cols.size() && !cols[size_t(mainColumn)].empty())
+            out.push_back(test::corpusDir() + "/" + cols[size_t(mainColumn)]);
+    }
+    return out;
+}
+
+std::string testName(const ::testing::TestParamInfo<std::string>& info) {
+    std::string s = stem(info.param);
+    for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return s + "_" + std::to_string(info.index);
+}
+
+class SceneAgreement : public ::testing::TestWithParam<std::string> {};
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SceneAgreement);
+
+TEST(SceneAgreementSet, ProjectHasScenes) { EXPECT_FALSE(projectScenes().empty()) << "no scenes/*.gltf"; }
+
+TEST_P(SceneAgreement, MatchesTheReference) {
+    const Scene scene = loadScene(GetParam());
+    EXPECT_GE(scene.cameras.size(), 1u) << "project scenes bring their own cameras";
+    checkScene(GetParam(), scene);
+}
+INSTANTIATE_TEST_SUITE_P(Scenes, SceneAgreement, ::testing::ValuesIn(projectScenes()), testName);
+
+class CorpusAgreement : public ::testing::TestWithParam<std::string> {};
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CorpusAgreement);
+
+TEST(CorpusAgreementSet, CorpusPresent) {
+    if (!test::haveCorpus()) GTEST_SKIP() << "skipped: corpus not found (" << test::corpusDir() << ")";
+    EXPECT_FALSE(corpusModels().empty()) << "MANIFEST.tsv lists no models";
+}
+
+TEST_P(CorpusAgreement, MatchesTheReference) {
+    std::optional<Scene> scene;
+    try {
+        scene = loadScene(GetParam());
+    } catch (const InputError& e) {
+        GTEST_SKIP() << "refused by the loader: " << e.what();
+    }
+    checkScene(GetParam(), *scene);
+}
+INSTANTIATE_TEST_SUITE_P(Corpus, CorpusAgreement, ::testing::ValuesIn(corpusModels()), testName);
+
+}  // namespace
+}  // namespace lampa
