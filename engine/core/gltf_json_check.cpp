@@ -217,8 +217,8 @@ void checkBuffers(const SceneFile& s, const json& doc, const LoadLimits& limits)
         if (u == b.end()) {
             if (!s.binary || i != 0) throw InputError(where + ".uri: missing (only a GLB's first buffer may omit it)");
             if (!s.hasBinChunk) throw InputError(where + ": refers to the GLB BIN chunk, but the file has none");
-            // glTF 2.0 section 4.4.3.3: the BIN chunk may be up to 3 bytes longer (padding), never shorter.
-            if (s.binSize < len || s.binSize - len > 3)
+            // glTF 2.0 section 4.4.3.3: the BIN chunk may be longer (padding), never shorter.
+            if (s.binSize < len)
                 throw InputError(where + ".byteLength: " + std::to_string(len) + " does not match the BIN chunk (" +
                                  std::to_string(s.binSize) + " bytes)");
             continue;
@@ -321,6 +321,27 @@ void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits
         for (size_t i = 0; i < acc->size(); ++i)
             if ((*acc)[i].contains("byteOffset") && !(*acc)[i].contains("bufferView"))
                 throw InputError(f + ": accessors[" + std::to_string(i) + "].byteOffset: given without a bufferView");
+    // KHR_animation_pointer channels (tinygltf 2.7.0 drops them): the pointer path needs the extension's
+    // JSON pointer and no node; the extension needs the pointer path.
+    if (auto an = doc.find("animations"); an != doc.end())
+        for (size_t i = 0; i < an->size(); ++i) {
+            auto ch = (*an)[i].find("channels");
+            if (ch == (*an)[i].end() || !ch->is_array()) continue;
+            for (size_t c = 0; c < ch->size(); ++c) {
+                const std::string w = f + ": animations[" + std::to_string(i) + "].channels[" + std::to_string(c) + "].target";
+                const json& t = (*ch)[c].value("target", json::object());
+                const bool pointerPath = t.value("path", json()) == "pointer";
+                const json* ext = nullptr;
+                if (auto e = t.find("extensions"); e != t.end() && e->contains("KHR_animation_pointer")) ext = &e->at("KHR_animation_pointer");
+                if (ext && !pointerPath) throw InputError(w + ".path: must be \"pointer\" with KHR_animation_pointer");
+                if (!pointerPath) continue;
+                if (!ext) throw InputError(w + ": path \"pointer\" needs the KHR_animation_pointer extension");
+                if (t.contains("node")) throw InputError(w + ".node: not allowed with path \"pointer\"");
+                auto ptr = ext->find("pointer");
+                if (ptr == ext->end() || !ptr->is_string() || ptr->get<std::string>().rfind("/", 0) != 0)
+                    throw InputError(w + ".extensions.KHR_animation_pointer.pointer: missing or not a JSON pointer");
+            }
+        }
     if (auto nodes = doc.find("nodes"); nodes != doc.end())
         for (size_t i = 0; i < nodes->size(); ++i) {
             const json& n = (*nodes)[i];

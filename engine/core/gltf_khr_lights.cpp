@@ -69,9 +69,7 @@ std::vector<KhrLight> parseKhrLights(const std::string& f, const json& doc) {
                 throw InputError(where + ".spot.innerConeAngle: must be in [0, outerConeAngle)");
             k.innerConeAngle = float(inner);
             k.outerConeAngle = float(outer);
-        } else if (hasSpot) {
-            throw InputError(where + ".spot: only spot lights have one");
-        }
+        }  // a spot object on another type is ignored (the extension's schema does not forbid it)
         out.push_back(k);
     }
     return out;

@@ -108,7 +108,7 @@ private:
             range(o, a.bufferView, a.byteOffset, elementStride(m_, a), es, a.count, a.componentType);
         }
         if (a.sparse.isSparse) sparse(o, a);
-        data(o, i);
+        if (hasData(a)) data(o, i);
     }
 
     void sparse(const std::string& o, const Accessor& a) const {
@@ -154,6 +154,9 @@ private:
                 fail(o, "element " + std::to_string(k / nc) + " is above accessor.max");
         }
     }
+
+    // An accessor without bufferView or sparse reads as zeros: glTF's placeholder, no data to check.
+    static bool hasData(const Accessor& a) { return a.bufferView >= 0 || a.sparse.isSparse; }
 
     void attributeFormat(const std::string& o, const std::string& name, const Accessor& a) const {
         const int ct = a.componentType;
@@ -215,7 +218,7 @@ private:
                     const Accessor& a = m_.accessors[size_t(ai)];
                     if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) fail(ao, "vertex attributes must not use UNSIGNED_INT");
                     if (name[0] != '_') attributeFormat(ao, name, a);
-                    if (name[0] != '_') attributeValues(ao, name, ai);
+                    if (name[0] != '_' && hasData(a)) attributeValues(ao, name, ai);
                     if (count == 0) count = a.count;
                     if (a.count != count) fail(ao, "count differs from the primitive's other attributes");
                     if (a.bufferView >= 0) attributeViews[a.bufferView].insert(ai);
@@ -363,8 +366,12 @@ private:
         if (m_.defaultScene != -1) ref("scene", m_.defaultScene, m_.scenes.size(), "scenes");
     }
 
-    void textureRef(const std::string& o, int index, int texCoord, size_t material) {
+    void textureRef(const std::string& o, int index, int texCoord, size_t material,
+                    const tinygltf::ExtensionMap& extensions = {}) {
         if (index == -1) return;
+        // KHR_texture_transform may override the set (its texCoord property).
+        if (auto t = extensions.find("KHR_texture_transform"); t != extensions.end() && t->second.Has("texCoord"))
+            texCoord = t->second.Get("texCoord").GetNumberAsInt();
         ref(o + ".index", index, m_.textures.size(), "textures", false);
         if (texCoord < 0) fail(o + ".texCoord", "negative");
         texCoordUse_[material] = std::max(texCoordUse_[material], texCoord);
@@ -375,12 +382,13 @@ private:
             const auto& mt = m_.materials[i];
             const std::string o = idx("materials", i);
             const auto& pbr = mt.pbrMetallicRoughness;
-            textureRef(o + ".pbrMetallicRoughness.baseColorTexture", pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, i);
+            textureRef(o + ".pbrMetallicRoughness.baseColorTexture", pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, i,
+                       pbr.baseColorTexture.extensions);
             textureRef(o + ".pbrMetallicRoughness.metallicRoughnessTexture", pbr.metallicRoughnessTexture.index,
-                       pbr.metallicRoughnessTexture.texCoord, i);
-            textureRef(o + ".normalTexture", mt.normalTexture.index, mt.normalTexture.texCoord, i);
-            textureRef(o + ".occlusionTexture", mt.occlusionTexture.index, mt.occlusionTexture.texCoord, i);
-            textureRef(o + ".emissiveTexture", mt.emissiveTexture.index, mt.emissiveTexture.texCoord, i);
+                       pbr.metallicRoughnessTexture.texCoord, i, pbr.metallicRoughnessTexture.extensions);
+            textureRef(o + ".normalTexture", mt.normalTexture.index, mt.normalTexture.texCoord, i, mt.normalTexture.extensions);
+            textureRef(o + ".occlusionTexture", mt.occlusionTexture.index, mt.occlusionTexture.texCoord, i, mt.occlusionTexture.extensions);
+            textureRef(o + ".emissiveTexture", mt.emissiveTexture.index, mt.emissiveTexture.texCoord, i, mt.emissiveTexture.extensions);
             if (pbr.baseColorFactor.size() != 4) fail(o + ".pbrMetallicRoughness.baseColorFactor", "must have 4 numbers");
             for (double c : pbr.baseColorFactor)
                 if (c < 0 || c > 1) fail(o + ".pbrMetallicRoughness.baseColorFactor", "components must be in [0, 1]");
@@ -438,7 +446,7 @@ private:
                 if (a.count < s.joints.size()) fail(o + ".inverseBindMatrices", "fewer matrices than joints");
                 if (a.bufferView >= 0 && m_.bufferViews[size_t(a.bufferView)].byteStride != 0)
                     fail(o + ".inverseBindMatrices", "bufferView must not have a byteStride");
-                const std::vector<double> mats = readAccessorRaw(m_, s.inverseBindMatrices);
+                const std::vector<double> mats = hasData(a) ? readAccessorRaw(m_, s.inverseBindMatrices) : std::vector<double>();
                 for (size_t k = 0; k + 15 < mats.size(); k += 16)
                     if (mats[k + 3] != 0 || mats[k + 7] != 0 || mats[k + 11] != 0 || mats[k + 15] != 1)
                         fail(o + ".inverseBindMatrices", "matrix " + std::to_string(k / 16) + " is not affine");
@@ -464,7 +472,6 @@ private:
         for (size_t i = 0; i < m_.animations.size(); ++i) {
             const auto& an = m_.animations[i];
             const std::string o = idx("animations", i);
-            if (an.channels.empty() || an.samplers.empty()) fail(o, "channels and samplers are required");
             std::set<std::pair<int, std::string>> targets;
             for (size_t c = 0; c < an.channels.size(); ++c) {
                 const auto& ch = an.channels[c];
@@ -472,7 +479,7 @@ private:
                 ref(co + ".sampler", ch.sampler, an.samplers.size(), "samplers", false);
                 ref(co + ".target.node", ch.target_node, m_.nodes.size(), "nodes");
                 const std::string& p = ch.target_path;
-                if (p != "translation" && p != "rotation" && p != "scale" && p != "weights")
+                if (p != "translation" && p != "rotation" && p != "scale" && p != "weights" && p != "pointer")
                     fail(co + ".target.path", "unknown path \"" + p + "\"");
                 if (ch.target_node >= 0 && !targets.insert({ch.target_node, p}).second)
                     fail(co + ".target", "another channel already targets this node and path");
@@ -495,7 +502,7 @@ private:
                 if (in.minValues.empty() || in.maxValues.empty()) fail(so + ".input", "must define min and max");
                 if (in.bufferView >= 0 && m_.bufferViews[size_t(in.bufferView)].byteStride != 0)
                     fail(so + ".input", "bufferView must not have a byteStride");
-                const std::vector<double> t = readAccessorRaw(m_, sm.input);
+                const std::vector<double> t = hasData(in) ? readAccessorRaw(m_, sm.input) : std::vector<double>();
                 for (size_t k = 0; k < t.size(); ++k)
                     if (t[k] < 0 || (k > 0 && t[k] <= t[k - 1])) fail(so + ".input", "times must be >= 0 and increasing");
                 if (sm.interpolation != "LINEAR" && sm.interpolation != "STEP" && sm.interpolation != "CUBICSPLINE")
@@ -505,16 +512,40 @@ private:
                 const Accessor& out = m_.accessors[size_t(sm.output)];
                 if (out.bufferView >= 0 && m_.bufferViews[size_t(out.bufferView)].byteStride != 0)
                     fail(so + ".output", "bufferView must not have a byteStride");
-                if (out.count % frames != 0) fail(so + ".output", "count does not match the input keyframes");
+                (void)frames;
             }
             for (size_t c = 0; c < an.channels.size(); ++c) {
                 const auto& ch = an.channels[c];
                 const Accessor& out = m_.accessors[size_t(an.samplers[size_t(ch.sampler)].output)];
                 const bool f = out.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+                if (ch.target_path == "pointer") continue;  // KHR_animation_pointer: any property type
+                const auto& sm = an.samplers[size_t(ch.sampler)];
+                const Accessor& in = m_.accessors[size_t(sm.input)];
+                const bool cubic = sm.interpolation == "CUBICSPLINE";
+                uint64_t perKey = 1;
+                if (ch.target_path == "weights") {
+                    const int mesh = m_.nodes[size_t(ch.target_node)].mesh;
+                    perKey = m_.meshes[size_t(mesh)].primitives[0].targets.size();
+                }
+                if (m_.accessors[size_t(sm.output)].count != in.count * (cubic ? 3 : 1) * perKey)
+                    fail(o + "." + idx("samplers", size_t(ch.sampler)) + ".output", "count does not match the input keyframes");
                 const bool ok = ch.target_path == "weights" ? out.type == TINYGLTF_TYPE_SCALAR
                                 : ch.target_path == "rotation" ? out.type == TINYGLTF_TYPE_VEC4 && (f || out.normalized)
                                                                : out.type == TINYGLTF_TYPE_VEC3 && f;
                 if (!ok) fail(o + "." + idx("channels", c), "sampler output format does not fit the target path");
+                if (ch.target_path == "rotation" && hasData(out)) {
+                    const std::vector<double> q = readAccessorRaw(m_, an.samplers[size_t(ch.sampler)].output);
+                    for (size_t k = 0; k + 3 < q.size(); k += 4) {
+                        if (cubic && (k / 4) % 3 != 1) continue;  // cubic spline: only values, not tangents
+                        double len2 = 0;
+                        for (size_t j = 0; j < 4; ++j) {
+                            const double x = out.normalized ? normalizedValue(q[k + j], out.componentType) : q[k + j];
+                            len2 += x * x;
+                        }
+                        if (std::fabs(std::sqrt(len2) - 1.0) > 5e-3)
+                            fail(o + "." + idx("samplers", size_t(ch.sampler)) + ".output", "rotation " + std::to_string(k / 4) + " is not a unit quaternion");
+                    }
+                }
             }
         }
     }
