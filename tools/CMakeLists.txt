@@ -17,4 +17,18 @@ add_executable(lampa ${LAMPA_CLI_SOURCES})
 target_include_directories(lampa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa PRIVATE lampa_vk lampa_reference lampa_compare CLI11::CLI11)
 target_compile_definitions(lampa PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
+
+# The viewer (tools/viewer, `lampa view`): GLFW window + Dear ImGui. Debian's libimgui-dev has no CMake
+# config and its .pc link order fails, so the static library (which carries the GLFW and Vulkan
+# backends) is wrapped here; stb provides the font rasteriser it calls.
+find_package(glfw3 REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_library(LAMPA_IMGUI_LIBRARY NAMES libimgui.a imgui REQUIRED)
+find_path(LAMPA_IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+add_library(lampa_imgui STATIC IMPORTED)
+set_target_properties(lampa_imgui PROPERTIES
+  IMPORTED_LOCATION ${LAMPA_IMGUI_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES "${LAMPA_IMGUI_INCLUDE_DIR};${LAMPA_IMGUI_INCLUDE_DIR}/backends"
+  INTERFACE_LINK_LIBRARIES "glfw;Vulkan::Vulkan;PkgConfig::STB")
+target_link_libraries(lampa PRIVATE lampa_imgui glfw)
 set_target_properties(lampa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

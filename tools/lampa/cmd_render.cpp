@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/gltf_loader.h"
 #include "core/image.h"
+#include "core/state_json.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "vk/headless_renderer.h"
@@ -41,7 +42,7 @@ int render(int argc, char** argv) {
     PhaseTimer timer;
     CLI::App app{"Render a glTF 2.0 scene headless with GL fixed-function lighting on Vulkan (lavapipe).",
                  "lampa render"};
-    std::string scenePath, out, size = "1280x720", camera, background = "0,0,0,1";
+    std::string scenePath, out, size = "1280x720", camera, background = "0,0,0,1", statePath;
     int sceneIndex = -1;
     bool quiet = false;
     app.add_option("scene", scenePath, "glTF scene (.gltf or .glb)")->required();
@@ -50,6 +51,7 @@ int render(int argc, char** argv) {
     app.add_option("--camera", camera, "camera index or name (camera or node name), or 'auto'; default: the first camera, else auto-fit");
     app.add_option("--scene", sceneIndex, "scene index in the file (default: the file's default scene)");
     app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
+    app.add_option("--state", statePath, "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
     app.add_flag("-q,--quiet", quiet, "no summary line");
     app.footer("Exit codes: 0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable.\n"
                "A failed run leaves no file at the output path.");
@@ -76,7 +78,12 @@ int render(int argc, char** argv) {
     Scene scene = loadScene(scenePath, lo);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
     timer.mark("load");
-    const Camera cam = selectCamera(scene, camera);
+    Camera cam = selectCamera(scene, camera);
+    if (!statePath.empty()) {  // docs/viewer.md: reproduces the viewer's screenshot bit for bit
+        const nlohmann::json state = readStateFile(statePath);
+        applyState(scene, cam, state, statePath);
+        if (app.count("--size") == 0) stateSize(state, settings.width, settings.height, statePath);
+    }
     const ViewSetup view = viewSetup(cam, settings.width, settings.height);
 
     vk::HeadlessRenderer renderer(scene);

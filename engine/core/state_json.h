@@ -1,0 +1,36 @@
+// The viewer's reproducible state as JSON: the camera, the image size, every GL parameter of the scene
+// (GlState and the cull / two-side overrides) and every material. A state saved by `lampa view` and
+// applied with `lampa render --state` reproduces the viewer's screenshot bit for bit (docs/viewer.md).
+//
+// Floats are written as JSON numbers with enough digits to round-trip (float -> double is exact and
+// nlohmann::json prints the shortest decimal that reads back as the same double), so nothing drifts.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scene.h"
+
+namespace lampa {
+
+inline constexpr int kStateVersion = 1;  // the "lampa_state" field
+
+// Everything that decides the image except the geometry (which comes from the scene file).
+nlohmann::json saveState(const Scene& scene, const Camera& camera, int width, int height);
+
+// Validates the whole document first and changes nothing when it is invalid; then replaces the scene's
+// GL state, overrides and materials and the camera. Throws InputError "<source>: <field>: <problem>",
+// e.g. "shot.json: gl.lights[2].spotCutoff: 120 is outside [0,90] and not 180".
+// The materials must match the scene's by count and name (a state belongs to one scene).
+void applyState(Scene& scene, Camera& camera, const nlohmann::json& state, const std::string& source = "state");
+
+// The image size stored in a state (validated as in applyState).
+void stateSize(const nlohmann::json& state, int& width, int& height, const std::string& source = "state");
+
+// Reads and parses a state file. Throws InputError naming the file.
+nlohmann::json readStateFile(const std::string& path);
+// Writes atomically (temporary file + rename). Throws OutputError.
+void writeStateFile(const std::string& path, const nlohmann::json& state);
+
+}  // namespace lampa

@@ -1,0 +1,227 @@
+#include "viewer/panels.h"
+
+#include <cstdio>
+#include <initializer_list>
+
+#include <imgui.h>
+
+#include "core/draw_rules.h"
+#include "viewer/toggles.h"
+
+namespace lampa::viewer {
+namespace {
+
+constexpr ImGuiColorEditFlags kColorFlags = ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR;
+constexpr float kPanelWidth = 380.0f;
+
+template <typename E>
+bool enumCombo(const char* label, E& value, std::initializer_list<E> values) {
+    bool changed = false;
+    if (ImGui::BeginCombo(label, toString(value))) {
+        for (E e : values) {
+            if (ImGui::Selectable(toString(e), e == value)) {
+                value = e;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+// A Scene override: "glTF (per material)" (absent) or one value; mirrors the value into `mirror`.
+template <typename T>
+void overrideCombo(const char* label, std::optional<T>& value, T& mirror, std::initializer_list<T> values,
+                   const char* (*name)(T)) {
+    const char* kGltf = "glTF (per material)";
+    if (ImGui::BeginCombo(label, value ? name(*value) : kGltf)) {
+        if (ImGui::Selectable(kGltf, !value)) value.reset();
+        for (T v : values)
+            if (ImGui::Selectable(name(v), value && *value == v)) value = mirror = v;
+        ImGui::EndCombo();
+    }
+}
+
+const char* boolName(bool b) { return b ? "on" : "off"; }
+const char* cullName(CullMode m) { return toString(m); }
+
+void switchesSection(Scene& s) {
+    GlState& gl = s.gl;
+    ImGui::Checkbox("lighting (L)", &gl.lighting);
+    ImGui::SameLine(190);
+    ImGui::Checkbox("normalize (N)", &gl.normalize);
+    ImGui::Checkbox("rescale normal (R)", &gl.rescaleNormal);
+    enumCombo("shade model (F)", gl.shadeModel, {ShadeModel::Smooth, ShadeModel::Flat});
+    enumCombo("front face (O)", gl.frontFace, {FrontFace::CCW, FrontFace::CW});
+    overrideCombo("cull face (C)", s.cullFace, gl.cullFace,
+                  {CullMode::None, CullMode::Front, CullMode::Back, CullMode::FrontAndBack}, &cullName);
+    overrideCombo("two-side (T)", s.twoSide, gl.lightModel.twoSide, {true, false}, &boolName);
+}
+
+void lightModelSection(GlLightModel& lm) {
+    ImGui::ColorEdit4("ambient##lm", &lm.ambient[0], kColorFlags);
+    ImGui::Checkbox("local viewer (V)", &lm.localViewer);
+    enumCombo("color control (K)", lm.colorControl, {ColorControl::SingleColor, ColorControl::SeparateSpecular});
+    ImGui::TextDisabled("two-side: see the override above (T)");
+}
+
+void lightSection(GlLight& l) {
+    ImGui::Checkbox("enabled", &l.enabled);
+    ImGui::ColorEdit4("ambient", &l.ambient[0], kColorFlags);
+    ImGui::ColorEdit4("diffuse", &l.diffuse[0], kColorFlags);
+    ImGui::ColorEdit4("specular", &l.specular[0], kColorFlags);
+    ImGui::DragFloat4("position (w)", &l.position[0], 0.02f);
+    ImGui::TextDisabled("world space; w = 0: directional");
+    ImGui::DragFloat3("spot direction", &l.spotDirection[0], 0.01f);
+    bool spot = l.spotCutoff != 180.0f;
+    if (ImGui::Checkbox("spot light", &spot)) l.spotCutoff = spot ? 45.0f : 180.0f;
+    if (spot) ImGui::SliderFloat("spot cutoff", &l.spotCutoff, 0.0f, 90.0f, "%.2f deg", ImGuiSliderFlags_AlwaysClamp);
+    ImGui::SliderFloat("spot exponent", &l.spotExponent, 0.0f, 128.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    ImGui::DragFloat("constant att.", &l.constantAttenuation, 0.01f, 0.0f, 1e6f, "%.4f", ImGuiSliderFlags_AlwaysClamp);
+    ImGui::DragFloat("linear att.", &l.linearAttenuation, 0.005f, 0.0f, 1e6f, "%.4f", ImGuiSliderFlags_AlwaysClamp);
+    ImGui::DragFloat("quadratic att.", &l.quadraticAttenuation, 0.002f, 0.0f, 1e6f, "%.4f", ImGuiSliderFlags_AlwaysClamp);
+}
+
+void faceSection(GlMaterialFace& f) {
+    ImGui::ColorEdit4("ambient", &f.ambient[0], kColorFlags);
+    ImGui::ColorEdit4("diffuse", &f.diffuse[0], kColorFlags);
+    ImGui::ColorEdit4("specular", &f.specular[0], kColorFlags);
+    ImGui::ColorEdit4("emission", &f.emission[0], kColorFlags);
+    ImGui::SliderFloat("shininess", &f.shininess, 0.0f, 128.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+}
+
+void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req) {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
+    ImGui::Begin("GL state");
+    ImGui::Text("%.2f ms/frame (%.0f fps)  %dx%d", ui.frameMs, ui.frameMs > 0 ? 1000.0f / ui.frameMs : 0.0f,
+                info.width, info.height);
+    ImGui::TextDisabled("%s", info.deviceName.c_str());
+    const char* camName = ui.camera == kAutoCamera ? "auto" : s.cameras[size_t(ui.camera)].name.c_str();
+    if (ImGui::BeginCombo("camera", camName)) {
+        if (ImGui::Selectable("auto (0)", ui.camera == kAutoCamera)) req.selectCamera = true, req.camera = kAutoCamera;
+        for (size_t i = 0; i < s.cameras.size(); ++i) {
+            char label[160];
+            std::snprintf(label, sizeof label, "%s (%zu)##cam%zu", s.cameras[i].name.c_str(), i + 1, i);
+            if (ImGui::Selectable(label, ui.camera == int(i))) req.selectCamera = true, req.camera = int(i);
+        }
+        ImGui::EndCombo();
+    }
+    if (ImGui::Button("screenshot + state (F12)")) req.screenshot = true;
+    ImGui::SameLine();
+    if (ImGui::Button("help (H)")) ui.showHelp = !ui.showHelp;
+    if (!info.lastScreenshot.empty()) ImGui::TextWrapped("saved %s", info.lastScreenshot.c_str());
+
+    if (ImGui::CollapsingHeader("Switches", ImGuiTreeNodeFlags_DefaultOpen)) switchesSection(s);
+    if (ImGui::CollapsingHeader("Light model", ImGuiTreeNodeFlags_DefaultOpen)) lightModelSection(s.gl.lightModel);
+    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (int i = 0; i < kMaxLights; ++i) {
+            GlLight& l = s.gl.lights[size_t(i)];
+            const char* name = size_t(i) < s.lightNames.size() ? s.lightNames[size_t(i)].c_str() : "";
+            char label[160];
+            std::snprintf(label, sizeof label, "GL_LIGHT%d %s%s###light%d", i, name, l.enabled ? "" : " (off)", i);
+            ImGui::PushID(i);
+            if (ImGui::TreeNode(label)) {
+                lightSection(l);
+                ImGui::TreePop();
+            }
+            ImGui::PopID();
+        }
+    }
+    ImGui::End();
+}
+
+void materialPanel(Scene& s, UiState& ui, const FrameInfo& info) {
+    ImGui::SetNextWindowPos(ImVec2(float(info.width) - kPanelWidth - 10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Object / material");
+    if (s.draws.empty()) {
+        ImGui::TextDisabled("the scene has no draws");
+        ImGui::End();
+        return;
+    }
+    if (ui.selectedDraw < 0 || size_t(ui.selectedDraw) >= s.draws.size()) ui.selectedDraw = 0;
+    ImGui::BeginChild("draws", ImVec2(0, 160), true);
+    for (size_t i = 0; i < s.draws.size(); ++i) {
+        const DrawItem& d = s.draws[i];
+        const Primitive& p = s.primitives[size_t(d.primitive)];
+        char label[200];
+        std::snprintf(label, sizeof label, "%zu %s  [%s]##draw%zu", i, d.nodeName.empty() ? "(unnamed)" : d.nodeName.c_str(),
+                      materialOf(s, p).name.c_str(), i);
+        if (ImGui::Selectable(label, ui.selectedDraw == int(i))) ui.selectedDraw = int(i);
+    }
+    ImGui::EndChild();
+
+    const DrawItem& d = s.draws[size_t(ui.selectedDraw)];
+    const Primitive& prim = s.primitives[size_t(d.primitive)];
+    const ResolvedDraw rd = resolveDraw(s, d);
+    ImGui::Text("node \"%s\", %zu triangles%s", d.nodeName.c_str(), prim.indices.size() / 3, d.mirrored ? ", mirrored" : "");
+    ImGui::Text("resolved: cull %s, front %s, two-side %s", toString(rd.cull), toString(rd.frontFace),
+                rd.twoSide ? "on" : "off");
+    if (prim.material < 0 || size_t(prim.material) >= s.materials.size()) {
+        ImGui::TextWrapped("glTF default material (no material in the file): read-only");
+        ImGui::End();
+        return;
+    }
+    Material& m = s.materials[size_t(prim.material)];
+    ImGui::Text("material %d \"%s\"", prim.material, m.name.c_str());
+    ImGui::Checkbox("doubleSided (glTF)", &m.doubleSided);
+    enumCombo("color material face", m.gl.colorMaterialFace, {Face::Front, Face::Back, Face::FrontAndBack});
+    enumCombo("color material mode", m.gl.colorMaterialMode,
+              {ColorMaterialMode::None, ColorMaterialMode::Emission, ColorMaterialMode::Ambient, ColorMaterialMode::Diffuse,
+               ColorMaterialMode::Specular, ColorMaterialMode::AmbientAndDiffuse});
+    if (!prim.hasColors && m.gl.colorMaterialMode != ColorMaterialMode::None)
+        ImGui::TextDisabled("(no COLOR_0: tracks the default colour 1,1,1,1)");
+    ImGui::PushID("front");
+    if (ImGui::CollapsingHeader("Front", ImGuiTreeNodeFlags_DefaultOpen)) faceSection(m.gl.front);
+    ImGui::PopID();
+    ImGui::PushID("back");
+    if (ImGui::CollapsingHeader("Back", ImGuiTreeNodeFlags_DefaultOpen)) faceSection(m.gl.back);
+    ImGui::PopID();
+    if (ImGui::Button("back = front")) m.gl.back = m.gl.front;
+    ImGui::End();
+}
+
+void helpOverlay(const Scene& s, UiState& ui, const FrameInfo& info) {
+    ImGui::SetNextWindowPos(ImVec2(float(info.width) * 0.5f, float(info.height) * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    ImGui::Begin("Help (H / F1)", &ui.showHelp, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::TextUnformatted("left drag: orbit   right / middle drag: pan   wheel: zoom");
+    ImGui::TextUnformatted("W A S D: fly   Q / E: down / up   Home: back to the selected camera");
+    ImGui::TextUnformatted("1..9: file cameras   0: auto camera   F12 or P: screenshot + state");
+    ImGui::TextUnformatted("Tab: hide panels   H / F1: this help   Esc: quit");
+    ImGui::Separator();
+    if (ImGui::BeginTable("keys", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        for (const ToggleKey& t : toggleKeys()) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(t.keyName);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(t.label);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(toggleValue(s, t).c_str());
+        }
+        ImGui::EndTable();
+    }
+    ImGui::End();
+}
+
+}  // namespace
+
+PanelRequests drawPanels(Scene& scene, UiState& ui, const FrameInfo& info) {
+    PanelRequests req;
+    if (ui.showPanels) {
+        statePanel(scene, ui, info, req);
+        materialPanel(scene, ui, info);
+    } else {
+        ImGui::SetNextWindowPos(ImVec2(10, 10));
+        ImGui::SetNextWindowBgAlpha(0.5f);
+        ImGui::Begin("##fps", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs);
+        ImGui::Text("%.2f ms  %s  (Tab: panels, H: help)", ui.frameMs, info.cameraName.c_str());
+        ImGui::End();
+    }
+    if (ui.showHelp) helpOverlay(scene, ui, info);
+    return req;
+}
+
+}  // namespace lampa::viewer

@@ -1,0 +1,320 @@
+#include "viewer/viewer_app.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include <imgui.h>
+
+#include "core/camera.h"
+#include "core/gltf_loader.h"
+#include "core/state_json.h"
+#include "viewer/toggles.h"
+#include "vk/check.h"
+
+namespace lampa::viewer {
+namespace {
+
+// The clear colour of `lampa render`'s default --background, so screenshots compare.
+const glm::vec4 kBackground{0, 0, 0, 1};
+constexpr int kStateCamera = -2;
+
+std::string windowTitle(const Scene& s) {
+    return "lampa view - " + std::filesystem::path(s.sourcePath).filename().string();
+}
+
+vk::ContextCreateInfo contextInfo(const GlfwLibrary& glfw) {
+    return vk::ContextCreateInfo{.instanceExtensions = glfw.requiredInstanceExtensions(), .swapchain = true};
+}
+
+}  // namespace
+
+ViewerApp::ViewerApp(const GlfwLibrary& glfw, Scene& scene, const Camera& camera, int cameraChoice,
+                     const ViewerOptions& o)
+    : scene_(scene),
+      options_(o),
+      window_(glfw, o.width, o.height, windowTitle(scene), *this),
+      ctx_(contextInfo(glfw)),
+      surface_(ctx_.instance(), window_.createSurface(ctx_.instance())),
+      swapchain_(ctx_, surface_.get()),
+      renderer_(ctx_, scene),
+      depthFormat_(vk::pickDepthFormat(ctx_)),
+      imgui_(ctx_, window_, swapchain_),
+      capture_(ctx_),
+      controller_(scene, camera),
+      selectedCamera_(camera) {
+    ui_.camera = cameraChoice;
+    VkDevice dev = ctx_.device();
+    VkCommandPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+                                .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
+                                .queueFamilyIndex = ctx_.queueFamily()};
+    VkCommandPool p = VK_NULL_HANDLE;
+    vk::check(vkCreateCommandPool(dev, &pci, nullptr, &p), "vkCreateCommandPool (viewer)");
+    pool_ = vk::UniqueCommandPool(dev, p);
+    VkCommandBufferAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                   .commandPool = p,
+                                   .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                   .commandBufferCount = 1};
+    vk::check(vkAllocateCommandBuffers(dev, &ai, &cmd_), "vkAllocateCommandBuffers (viewer)");
+    VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO, .flags = VK_FENCE_CREATE_SIGNALED_BIT};
+    VkFence f = VK_NULL_HANDLE;
+    vk::check(vkCreateFence(dev, &fci, nullptr, &f), "vkCreateFence (viewer)");
+    frameDone_ = vk::UniqueFence(dev, f);
+    VkSemaphoreCreateInfo sci{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore s = VK_NULL_HANDLE;
+    vk::check(vkCreateSemaphore(dev, &sci, nullptr, &s), "vkCreateSemaphore (viewer)");
+    acquired_ = vk::UniqueSemaphore(dev, s);
+    if (o.selfTest) selfTest_.emplace(o.width, o.height, int(scene.cameras.size()), cameraChoice);
+    lastFrame_ = std::chrono::steady_clock::now();
+}
+
+ViewerApp::~ViewerApp() { vkDeviceWaitIdle(ctx_.device()); }
+
+void ViewerApp::waitFrame() {
+    VkFence f = frameDone_;
+    vk::check(vkWaitForFences(ctx_.device(), 1, &f, VK_TRUE, UINT64_MAX), "vkWaitForFences (frame)");
+}
+
+// A minimised window (0x0 framebuffer) has no swapchain: wait for events until it has a size again.
+bool ViewerApp::prepareSwapchain() {
+    const VkExtent2D fb = window_.framebufferSize();
+    if (fb.width == 0 || fb.height == 0) {
+        if (swapchain_.valid()) {
+            waitFrame();
+            swapchain_.recreate(fb);
+        }
+        glfwWaitEvents();
+        return false;
+    }
+    const VkExtent2D cur = swapchain_.extent();
+    if (!swapchain_.valid() || swapchain_.needsRecreate() || cur.width != fb.width || cur.height != fb.height) {
+        waitFrame();
+        if (!swapchain_.recreate(fb)) return false;
+    }
+    if (depthGeneration_ != swapchain_.generation()) {
+        depth_ = vk::createImage(ctx_, swapchain_.extent(), depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                 VK_IMAGE_ASPECT_DEPTH_BIT);
+        depthGeneration_ = swapchain_.generation();
+    }
+    return true;
+}
+
+FrameInfo ViewerApp::frameInfo() const {
+    FrameInfo fi;
+    fi.width = int(swapchain_.extent().width);
+    fi.height = int(swapchain_.extent().height);
+    fi.cameraName = controller_.camera().name;
+    fi.deviceName = ctx_.info().deviceName;
+    fi.lastScreenshot = lastScreenshot_;
+    fi.eye = glm::vec3(controller_.camera().world[3]);
+    fi.target = controller_.target();
+    return fi;
+}
+
+void ViewerApp::drawFrame() {
+    const auto now = std::chrono::steady_clock::now();
+    const float seconds = std::chrono::duration<float>(now - lastFrame_).count();
+    lastFrame_ = now;
+    ui_.frameMs = ui_.frameMs == 0 ? seconds * 1000.0f : 0.9f * ui_.frameMs + 0.1f * seconds * 1000.0f;
+    flyFromKeys(std::min(seconds, 0.1f));
+
+    imgui_.newFrame();
+    const PanelRequests req = drawPanels(scene_, ui_, frameInfo());
+    ImGui::Render();
+    if (req.selectCamera) selectCamera(req.camera);
+    if (req.screenshot) screenshotRequested_ = true;
+
+    waitFrame();  // one frame in flight: the Renderer's constants buffer is free again
+    if (screenshotRequested_) {
+        screenshotRequested_ = false;
+        saveScreenshot(nextScreenshotPath(options_.screenshotDir, scene_.sourcePath));
+    }
+    const std::optional<uint32_t> index = swapchain_.acquire(acquired_);
+    if (!index) return;  // out of date: recreated on the next frame
+
+    const VkExtent2D e = swapchain_.extent();
+    const ViewSetup view = viewSetup(controller_.camera(), int(e.width), int(e.height));
+    vk::check(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer (frame)");
+    VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+    vk::check(vkBeginCommandBuffer(cmd_, &bi), "vkBeginCommandBuffer (frame)");
+    const vk::RenderTarget target{swapchain_.image(*index), swapchain_.view(*index), swapchain_.format(), depth_.image,
+                                  depth_.view, depth_.format, e, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    renderer_.record(cmd_, target, view, kBackground);
+    imgui_.record(cmd_, *index);
+    vk::check(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer (frame)");
+
+    // ALL_COMMANDS: the Renderer's first barrier (from TOP_OF_PIPE) must wait for the acquire too.
+    const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
+    VkSemaphore wait = acquired_, signal = swapchain_.renderFinished(*index);
+    VkSubmitInfo si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
+                    .waitSemaphoreCount = 1,
+                    .pWaitSemaphores = &wait,
+                    .pWaitDstStageMask = &waitStage,
+                    .commandBufferCount = 1,
+                    .pCommandBuffers = &cmd_,
+                    .signalSemaphoreCount = 1,
+                    .pSignalSemaphores = &signal};
+    VkFence f = frameDone_;
+    vk::check(vkResetFences(ctx_.device(), 1, &f), "vkResetFences (frame)");
+    vk::check(vkQueueSubmit(ctx_.queue(), 1, &si, f), "vkQueueSubmit (frame)");
+    swapchain_.present(*index);
+    ++framesDrawn_;
+}
+
+int ViewerApp::run() {
+    while (!window_.shouldClose()) {
+        glfwPollEvents();
+        if (!prepareSwapchain()) continue;
+        drawFrame();
+        const bool scripted = selfTest_ && selfTest_->step(*this);
+        if (options_.frames > 0 && framesDrawn_ >= options_.frames && !scripted) break;
+    }
+    waitFrame();
+    if (!options_.screenshotPath.empty()) {
+        if (!swapchain_.valid()) throw OutputError(options_.screenshotPath + ": the window has no size (minimised)");
+        saveScreenshot(options_.screenshotPath);
+    }
+    if (ctx_.validationMessages() > 0)
+        throw DeviceError("view: " + std::to_string(ctx_.validationMessages()) + " Vulkan validation message(s)");
+    return 0;
+}
+
+nlohmann::json ViewerApp::state() const {
+    const VkExtent2D e = drawnExtent();
+    return saveState(scene_, controller_.camera(), int(e.width), int(e.height));
+}
+
+void ViewerApp::saveScreenshot(const std::string& pngPath) {
+    const VkExtent2D e = swapchain_.extent();
+    const Camera& cam = controller_.camera();
+    const Image image = capture_.capture(renderer_, viewSetup(cam, int(e.width), int(e.height)), e, kBackground);
+    const std::string statePath = statePathFor(pngPath);
+    writeStateFile(statePath, saveState(scene_, cam, int(e.width), int(e.height)));
+    writePng(pngPath, image,
+             {{"Software", std::string("lampa ") + LAMPA_VERSION},
+              {"Renderer", "lampa view (Vulkan)"},
+              {"Device", ctx_.info().deviceName},
+              {"Driver", ctx_.info().driverName + " " + ctx_.info().driverInfo},
+              {"Source", scene_.sourcePath},
+              {"Camera", cam.name},
+              {"State", statePath}});
+    lastScreenshot_ = pngPath;
+    std::printf("lampa: wrote %s and %s (%ux%u)\n", pngPath.c_str(), statePath.c_str(), e.width, e.height);
+    std::fflush(stdout);
+}
+
+void ViewerApp::selectCamera(int choice) {
+    if (choice != kAutoCamera && (choice < 0 || size_t(choice) >= scene_.cameras.size())) return;
+    selectedCamera_ = choice == kAutoCamera ? autoFitCamera(scene_) : scene_.cameras[size_t(choice)];
+    ui_.camera = choice;
+    controller_.reset(selectedCamera_);
+}
+
+void ViewerApp::pressKey(int key, int mods) {
+    const bool modifier = (mods & (GLFW_MOD_SHIFT | GLFW_MOD_CONTROL)) != 0;
+    if (const ToggleKey* t = findToggle(key, modifier)) {
+        applyToggle(scene_, *t);
+        return;
+    }
+    if (modifier) return;
+    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) selectCamera(key - GLFW_KEY_1);
+    else if (key == GLFW_KEY_0) selectCamera(kAutoCamera);
+    else if (key == GLFW_KEY_HOME) controller_.reset(selectedCamera_);
+    else if (key == GLFW_KEY_H || key == GLFW_KEY_F1) ui_.showHelp = !ui_.showHelp;
+    else if (key == GLFW_KEY_TAB) ui_.showPanels = !ui_.showPanels;
+    else if (key == GLFW_KEY_F12 || key == GLFW_KEY_P) screenshotRequested_ = true;
+    else if (key == GLFW_KEY_ESCAPE) window_.requestClose();
+}
+
+void ViewerApp::flyFromKeys(float seconds) {
+    if (imgui_.wantsKeyboard()) return;
+    GLFWwindow* w = window_.handle();
+    auto held = [w](int key) { return glfwGetKey(w, key) == GLFW_PRESS ? 1.0f : 0.0f; };
+    if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS) return;
+    controller_.fly(held(GLFW_KEY_D) - held(GLFW_KEY_A), held(GLFW_KEY_E) - held(GLFW_KEY_Q),
+                    held(GLFW_KEY_S) - held(GLFW_KEY_W), seconds);
+}
+
+void ViewerApp::pointerPress(int button, double x, double y) {
+    dragButton_ = button;
+    lastX_ = x;
+    lastY_ = y;
+}
+
+void ViewerApp::pointerMove(double x, double y) {
+    const float dx = float(x - lastX_), dy = float(y - lastY_);
+    lastX_ = x;
+    lastY_ = y;
+    if (dragButton_ == GLFW_MOUSE_BUTTON_LEFT) controller_.orbit(dx, dy);
+    else if (dragButton_ == GLFW_MOUSE_BUTTON_RIGHT || dragButton_ == GLFW_MOUSE_BUTTON_MIDDLE) controller_.pan(dx, dy);
+}
+
+void ViewerApp::pointerRelease(int button) {
+    if (button == dragButton_) dragButton_ = -1;
+}
+
+void ViewerApp::onKey(int key, int scancode, int action, int mods) {
+    imgui_.onKey(key, scancode, action, mods);
+    if (action != GLFW_PRESS) return;
+    if (imgui_.wantsKeyboard() && key != GLFW_KEY_F12 && key != GLFW_KEY_ESCAPE) return;
+    pressKey(key, mods);
+}
+
+void ViewerApp::onChar(unsigned c) { imgui_.onChar(c); }
+
+void ViewerApp::onMouseButton(int button, int action, int mods) {
+    imgui_.onMouseButton(button, action, mods);
+    if (action == GLFW_RELEASE) {
+        pointerRelease(button);
+        return;
+    }
+    if (imgui_.wantsMouse()) return;
+    double x = 0, y = 0;
+    glfwGetCursorPos(window_.handle(), &x, &y);
+    pointerPress(button, x, y);
+}
+
+void ViewerApp::onCursor(double x, double y) { pointerMove(x, y); }
+
+void ViewerApp::onScroll(double dx, double dy) {
+    imgui_.onScroll(dx, dy);
+    if (!imgui_.wantsMouse()) controller_.zoom(float(dy));
+}
+
+void ViewerApp::onFocus(bool focused) { imgui_.onFocus(focused); }
+void ViewerApp::onCursorEnter(bool entered) { imgui_.onCursorEnter(entered); }
+
+int runViewer(const ViewCommand& c) {
+    ViewerOptions o = c.viewer;
+    LoadOptions lo;
+    lo.sceneIndex = c.sceneIndex;
+    Scene scene = loadScene(o.scenePath, lo);
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
+    Camera camera = lampa::selectCamera(scene, c.camera);
+    int choice = kAutoCamera;
+    if (c.camera.empty()) choice = scene.cameras.empty() ? kAutoCamera : 0;
+    else if (c.camera != "auto")
+        for (size_t i = 0; i < scene.cameras.size(); ++i)
+            if (scene.cameras[i].name == camera.name && scene.cameras[i].world == camera.world) {
+                choice = int(i);
+                break;
+            }
+    if (!c.statePath.empty()) {
+        const nlohmann::json state = readStateFile(c.statePath);
+        applyState(scene, camera, state, c.statePath);
+        if (!c.sizeGiven) stateSize(state, o.width, o.height, c.statePath);
+        choice = kStateCamera;
+    }
+    if (!o.screenshotPath.empty()) {
+        removeStale(o.screenshotPath);
+        const std::filesystem::path dir = std::filesystem::path(o.screenshotPath).parent_path();
+        if (!dir.empty() && !std::filesystem::is_directory(dir))
+            throw OutputError(o.screenshotPath + ": directory " + dir.string() + " does not exist");
+    }
+    GlfwLibrary glfw;  // throws UsageError without a display
+    ViewerApp app(glfw, scene, camera, choice, o);
+    return app.run();
+}
+
+}  // namespace lampa::viewer

@@ -1,0 +1,112 @@
+// `lampa view`: a GLFW window whose swapchain images the same vk::Renderer as `lampa render` draws into,
+// with Dear ImGui panels over it. One frame in flight: the Renderer writes its per-draw constants into
+// one host-visible buffer at record time, so the previous frame must be finished first.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "core/scene.h"
+#include "viewer/camera_controller.h"
+#include "viewer/glfw_window.h"
+#include "viewer/imgui_layer.h"
+#include "viewer/panels.h"
+#include "viewer/screenshot.h"
+#include "viewer/self_test.h"
+#include "vk/buffer.h"
+#include "vk/context.h"
+#include "vk/renderer.h"
+#include "vk/swapchain.h"
+
+namespace lampa::viewer {
+
+struct ViewerOptions {
+    std::string scenePath;
+    int width = 1280, height = 720;
+    int frames = 0;              // > 0: draw this many frames, then exit (automation)
+    std::string screenshotPath;  // saved (with its .json state) when the viewer exits
+    std::string screenshotDir = ".";  // where F12 / P screenshots go
+    bool selfTest = false;       // scripted resizes and every toggle (tests/viewer)
+};
+
+class ViewerApp : private WindowEvents {
+public:
+    // `camera` is the start camera; `cameraChoice` its index in scene.cameras, kAutoCamera, or -2 (a state file's).
+    ViewerApp(const GlfwLibrary& glfw, Scene& scene, const Camera& camera, int cameraChoice, const ViewerOptions& options);
+    ~ViewerApp() override;
+
+    // Runs until the window closes (or --frames are drawn). Returns the exit code; throws DeviceError when
+    // validation is on and any validation message appeared.
+    int run();
+
+    // The paths keys and the self-test share.
+    void pressKey(int key, int mods);
+    void pointerPress(int button, double x, double y);
+    void pointerMove(double x, double y);
+    void pointerRelease(int button);
+    void requestSize(int width, int height) { window_.setSize(width, height); }
+    const Scene& scene() const { return scene_; }
+    // The full state as a state file stores it (engine/core/state_json.h), at the drawn size.
+    nlohmann::json state() const;
+    VkExtent2D drawnExtent() const { return swapchain_.valid() ? swapchain_.extent() : VkExtent2D{}; }
+
+private:
+    // WindowEvents (GLFW callbacks through the window's user pointer).
+    void onKey(int key, int scancode, int action, int mods) override;
+    void onChar(unsigned codepoint) override;
+    void onMouseButton(int button, int action, int mods) override;
+    void onCursor(double x, double y) override;
+    void onScroll(double dx, double dy) override;
+    void onFramebufferSize(int, int) override {}
+    void onFocus(bool focused) override;
+    void onCursorEnter(bool entered) override;
+
+    bool prepareSwapchain();
+    void drawFrame();
+    void waitFrame();
+    void selectCamera(int choice);
+    void flyFromKeys(float seconds);
+    void saveScreenshot(const std::string& pngPath);
+    FrameInfo frameInfo() const;
+
+    Scene& scene_;
+    ViewerOptions options_;
+    Window window_;
+    vk::Context ctx_;
+    vk::Surface surface_;
+    vk::Swapchain swapchain_;
+    vk::Renderer renderer_;
+    VkFormat depthFormat_;
+    vk::Image2D depth_;
+    uint64_t depthGeneration_ = 0;
+    vk::UniqueCommandPool pool_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+    vk::UniqueFence frameDone_;
+    vk::UniqueSemaphore acquired_;
+    ImGuiLayer imgui_;
+    OffscreenCapture capture_;
+    CameraController controller_;
+    Camera selectedCamera_;  // Home returns here
+    UiState ui_;
+    std::optional<SelfTest> selfTest_;
+    std::string lastScreenshot_;
+    bool screenshotRequested_ = false;
+    int dragButton_ = -1;
+    double lastX_ = 0, lastY_ = 0;
+    int framesDrawn_ = 0;
+    std::chrono::steady_clock::time_point lastFrame_;
+};
+
+// Loads the scene, applies --camera / --state, opens the window and runs. Throws UsageError (exit 2)
+// when there is no display.
+struct ViewCommand {
+    ViewerOptions viewer;
+    std::string camera;
+    int sceneIndex = -1;
+    std::string statePath;
+    bool sizeGiven = false;
+};
+int runViewer(const ViewCommand& command);
+
+}  // namespace lampa::viewer
