@@ -152,14 +152,27 @@ TEST(Reference, OsMesaAndEglAgreeBitForBit) {
     scene.gl.lights[0].linearAttenuation = 0.2f;
     scene.cameras[0].world = glm::rotate(glm::mat4(1), 0.25f, glm::vec3(1, 0, 0)) * scene.cameras[0].world;
     const ViewSetup view = viewSetup(scene.cameras[0], 80, 64);
-    ReferenceRenderer osmesa(GlBackend::OSMesa), egl(GlBackend::Egl);
     for (ClipConvention c : {ClipConvention::Gl, ClipConvention::Vulkan}) {
-        const ImageDiff d = compareImages(osmesa.render(scene, view, settings(80, 64, c)),
-                                          egl.render(scene, view, settings(80, 64, c)));
-        EXPECT_EQ(d.differing, 0u) << reference::toString(c);
-        const FloatDiff f = compareFloatImages(osmesa.renderFloat(scene, view, settings(80, 64, c)),
-                                               egl.renderFloat(scene, view, settings(80, 64, c)));
+        // Fresh contexts: the first float frame of each backend is bit-identical.
+        ReferenceRenderer osmesa(GlBackend::OSMesa), egl(GlBackend::Egl);
+        const ImageF fo = osmesa.renderFloat(scene, view, settings(80, 64, c));
+        const ImageF fe = egl.renderFloat(scene, view, settings(80, 64, c));
+        const FloatDiff f = compareFloatImages(fo, fe);
         EXPECT_EQ(f.identical, f.pixels) << reference::toString(c) << " max ULP " << f.maxUlp;
+        // RGBA8 agrees on every frame.
+        for (int frame = 0; frame < 2; ++frame)
+            EXPECT_EQ(compareImages(osmesa.render(scene, view, settings(80, 64, c)),
+                                    egl.render(scene, view, settings(80, 64, c)))
+                          .differing,
+                      0u)
+                << reference::toString(c) << " frame " << frame;
+        // EGL is frame-stable in float; OSMesa's later frames drift by a few ULP on this spot-lit quad
+        // (measured 2778 of 5120 pixels identical, max 5 ULP; docs/exactness.md, "Backends"). Pinned.
+        const FloatDiff eglAgain = compareFloatImages(fe, egl.renderFloat(scene, view, settings(80, 64, c)));
+        EXPECT_EQ(eglAgain.identical, eglAgain.pixels);
+        const FloatDiff osAgain = compareFloatImages(fo, osmesa.renderFloat(scene, view, settings(80, 64, c)));
+        EXPECT_GE(osAgain.identical, 2700u);
+        EXPECT_LE(osAgain.maxUlp, 8u);
     }
 }
 

@@ -56,6 +56,7 @@ public:
         const size_t bytes = size_t(width) * size_t(height) * bytesPerPixel;
         if (buffer_.size() != bytes) buffer_.assign(bytes, 0);
         const GLenum type = format == TargetFormat::Rgba8 ? GL_UNSIGNED_BYTE : GL_FLOAT;
+        if (OSMesaGetCurrentContext() == context_ && bound_ == Binding{buffer_.data(), type, width, height}) return;
         // operator new aligns the buffer for floats as well.
         if (!OSMesaMakeCurrent(context_, buffer_.data(), type, width, height))
             throw DeviceError("osmesa: OSMesaMakeCurrent failed for a " + std::to_string(width) + "x" +
@@ -63,13 +64,21 @@ public:
                               " buffer");
         // Row 0 of the client buffer is the bottom row, as glReadPixels reports it (OSMesa's default).
         OSMesaPixelStore(OSMESA_Y_UP, 1);
+        bound_ = {buffer_.data(), type, width, height};
     }
     GlBackend backend() const override { return GlBackend::OSMesa; }
     bool framebufferObject() const override { return false; }
 
 private:
+    struct Binding {
+        void* buffer = nullptr;
+        GLenum type = 0;
+        int width = 0, height = 0;
+        bool operator==(const Binding&) const = default;
+    };
     OSMesaContext context_ = nullptr;
     std::vector<uint8_t> buffer_;
+    Binding bound_;  // what the context was last made current with
 };
 
 }  // namespace
