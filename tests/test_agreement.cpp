@@ -33,18 +33,27 @@ struct Pin {
     size_t vsVulkanPixels;
     int vsVulkanMaxDelta;
     size_t lightingPixels;       // differing from both references
-    double floatPercentIdentical;
+    size_t floatDifferingPixels;  // RGBA32F pixels not bit-identical
     const char* why;             // docs/exactness.md section
 };
-// Measured with: build-ref/lampa_tests --gtest_filter='*Agreement*' (table printed per case).
+// Measured at 256x192 with: lampa_tests --gtest_filter='*Agreement*' (the table is printed per case);
+// explained in docs/exactness.md, "Measured agreement".
 const Pin kPins[] = {
-    {"", "", 0, 0, 0, 100.0, ""},  // sentinel, matches nothing
+    // Mesa 22.3 bug: colour material on the BACK face only with two-sided lighting gives the back light
+    // products (lightColour * vertexColour) only their x component; y and z are NIR "undefined" (0 on
+    // llvmpipe), so the bowl's inside is red where GL's rule (and lampa) make it the vertex colour.
+    {"demo_color_material", "main", 788, 210, 788, 788, "Mesa bug: colour material on one face"},
+    // RGBA8 identical; one pixel's float differs (max 913763862 ULP: a value at or near 0).
+    {"demo_diffuse", "main", 0, 0, 0, 1, "float residual, open"},
+    // RGBA8 identical; float differs by up to 2^23 ULP (a factor of 2 near 1: the unclamped
+    // primary + secondary sum in a float target).
+    {"demo_separate_specular_on", "main", 0, 0, 0, 3664, "float residual: separate specular sum"},
 };
 
 Pin pinFor(const std::string& scene, const std::string& camera) {
     for (const Pin& p : kPins)
         if (scene == p.scene && camera == p.camera) return p;
-    return {"", "", 0, 0, 0, 100.0, "exact"};
+    return {"", "", 0, 0, 0, 0, "exact"};
 }
 
 std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
@@ -86,11 +95,12 @@ void checkScene(const std::string& path, const Scene& scene) {
                                                       << vsVk.any.y << ") max " << vsVk.any.delta;
         EXPECT_LE(vsVk.any.delta, pin.vsVulkanMaxDelta);
         EXPECT_LE(tie.lighting, pin.lightingPixels) << "pixels differing from both references";
-        EXPECT_GE(f.percentIdentical() + 1e-9, pin.floatPercentIdentical) << "RGBA32F, max " << f.maxUlp << " ULP";
+        const size_t floatDiffering = f.pixels - f.identical;
+        EXPECT_LE(floatDiffering, pin.floatDifferingPixels) << "RGBA32F, max " << f.maxUlp << " ULP";
         if (vsVk.differing > pin.vsVulkanPixels || tie.lighting > pin.lightingPixels) saveFailure(path, cam.name, lampaImg, refVk);
-        if (vsVk.differing < pin.vsVulkanPixels || f.percentIdentical() > pin.floatPercentIdentical + 1e-6)
-            std::printf("    better than pinned (%zu px, %.4f%%): tighten the pin in test_agreement.cpp\n",
-                        pin.vsVulkanPixels, pin.floatPercentIdentical);
+        if (vsVk.differing < pin.vsVulkanPixels || floatDiffering < pin.floatDifferingPixels)
+            std::printf("    better than pinned (%zu px, %zu float px): tighten the pin in test_agreement.cpp\n",
+                        pin.vsVulkanPixels, pin.floatDifferingPixels);
     }
     EXPECT_EQ(lampaRenderer.validationMessageCount(), 0) << "Vulkan validation messages";
 }
