@@ -1,7 +1,8 @@
 #version 450
 // GL fixed-function fragment stage without textures: the interpolated colour of the face GL picks by
 // window-space winding (gl_FrontFacing), plus the secondary colour (GL_SEPARATE_SPECULAR_COLOR) added
-// after interpolation, unclamped: the RGBA8 target clamps on store.
+// after interpolation and then clamped to [0,1] (GL 2.1 section 3.9, colour sum; for RGBA8 targets the
+// store clamps the same way, for float targets this clamp is what OSMesa's GL_FLOAT buffer shows).
 #ifdef LAMPA_FLAT
 #define SHADE flat
 #else
@@ -20,7 +21,7 @@ void main() {
     vec4 p = gl_FrontFacing ? frontPrimary : backPrimary;
     if (pc.separateSpecular != 0) {
         vec4 s = gl_FrontFacing ? frontSecondary : backSecondary;
-        p = vec4(p.rgb + s.rgb, p.a);
+        p = vec4(clamp(p.rgb + s.rgb, 0.0, 1.0), p.a);
     }
     outColor = p;
 }

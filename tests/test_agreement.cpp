@@ -45,9 +45,6 @@ const Pin kPins[] = {
     {"demo_color_material", "main", 788, 210, 788, 788, "Mesa bug: colour material on one face"},
     // RGBA8 identical; one pixel's float differs (max 913763862 ULP: a value at or near 0).
     {"demo_diffuse", "main", 0, 0, 0, 1, "float residual, open"},
-    // RGBA8 identical; float differs by up to 2^23 ULP (a factor of 2 near 1: the unclamped
-    // primary + secondary sum in a float target).
-    {"demo_separate_specular_on", "main", 0, 0, 0, 3664, "float residual: separate specular sum"},
 };
 
 Pin pinFor(const std::string& scene, const std::string& camera) {

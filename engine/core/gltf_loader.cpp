@@ -135,6 +135,10 @@ private:
             const json& j = doc_.at("materials").at(i);
             if (const json* ext = gltf::lampaExtension(j)) {
                 mat.gl = gltf::parseMaterialExtension(f_, "materials[" + std::to_string(i) + "].extensions.LAMPA_fixed_function", *ext);
+                // Exact GL values: COLOR_0 is glColor as stored; without COLOR_0, glColor is the base colour
+                // (what lighting-off and colour material show), as the extension spec says.
+                const auto& p = src.pbrMetallicRoughness;
+                baseColor_.push_back(glm::vec4(p.baseColorFactor[0], p.baseColorFactor[1], p.baseColorFactor[2], p.baseColorFactor[3]));
                 colorFactor_.push_back(glm::vec4(1));
                 fromExtension_.push_back(true);
             } else {
@@ -147,6 +151,7 @@ private:
                 pbr.emissiveStrength = emissiveStrength(i, j);
                 mat.gl = mapping::materialFromPbr(pbr);
                 colorFactor_.push_back(pbr.baseColorFactor);
+                baseColor_.push_back(pbr.baseColorFactor);
                 fromExtension_.push_back(false);
             }
             s_.materials.push_back(mat);
@@ -192,6 +197,8 @@ private:
             if (!prim) continue;
             prim->material = p.material;
             if (prim->hasColors && !ext) prim->material = colorMaterialFor(p.material);
+            if (!prim->hasColors && ext)
+                for (Vertex& v : prim->vertices) v.color = baseColor_[size_t(p.material)];
             s_.primitives.push_back(std::move(*prim));
             out.primitives.push_back(int(s_.primitives.size() - 1));
         }
@@ -229,6 +236,7 @@ private:
         const tinygltf::Camera& src = m_.cameras[size_t(n.camera)];
         Camera c;
         c.name = !src.name.empty() ? src.name : n.name;
+        if (c.name.empty()) c.name = "cameras[" + std::to_string(n.camera) + "]";  // unnamed: say which one
         c.world = world;
         if (src.type == "perspective") {
             c.type = Camera::Type::Perspective;
@@ -310,6 +318,7 @@ private:
     std::vector<KhrLight> khrLights_;
     std::vector<LightNode> lightNodes_;
     std::vector<glm::vec4> colorFactor_;
+    std::vector<glm::vec4> baseColor_;    // per material: glColor when a primitive has no COLOR_0
     std::vector<bool> fromExtension_;
     std::map<int, int> colorVariant_;
     std::map<int, int> meshMap_;
