@@ -12,7 +12,7 @@ namespace lampa::viewer {
 namespace {
 
 constexpr ImGuiColorEditFlags kColorFlags = ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR;
-constexpr float kPanelWidth = 380.0f;
+constexpr float kPanelWidth = 410.0f;
 
 template <typename E>
 bool enumCombo(const char* label, E& value, std::initializer_list<E> values) {
@@ -94,6 +94,7 @@ void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
     ImGui::Begin("GL state");
+    ImGui::PushItemWidth(ImGui::GetFontSize() * -10.0f);  // leave room for the labels
     ImGui::Text("%.2f ms/frame (%.0f fps)  %dx%d", ui.frameMs, ui.frameMs > 0 ? 1000.0f / ui.frameMs : 0.0f,
                 info.width, info.height);
     ImGui::TextDisabled("%s", info.deviceName.c_str());
@@ -121,13 +122,14 @@ void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req
             char label[160];
             std::snprintf(label, sizeof label, "GL_LIGHT%d %s%s###light%d", i, name, l.enabled ? "" : " (off)", i);
             ImGui::PushID(i);
-            if (ImGui::TreeNode(label)) {
+            if (ImGui::TreeNodeEx(label, i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
                 lightSection(l);
                 ImGui::TreePop();
             }
             ImGui::PopID();
         }
     }
+    ImGui::PopItemWidth();
     ImGui::End();
 }
 
@@ -135,8 +137,10 @@ void materialPanel(Scene& s, UiState& ui, const FrameInfo& info) {
     ImGui::SetNextWindowPos(ImVec2(float(info.width) - kPanelWidth - 10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
     ImGui::Begin("Object / material");
+    ImGui::PushItemWidth(ImGui::GetFontSize() * -10.0f);
     if (s.draws.empty()) {
         ImGui::TextDisabled("the scene has no draws");
+        ImGui::PopItemWidth();
         ImGui::End();
         return;
     }
@@ -160,6 +164,7 @@ void materialPanel(Scene& s, UiState& ui, const FrameInfo& info) {
                 rd.twoSide ? "on" : "off");
     if (prim.material < 0 || size_t(prim.material) >= s.materials.size()) {
         ImGui::TextWrapped("glTF default material (no material in the file): read-only");
+        ImGui::PopItemWidth();
         ImGui::End();
         return;
     }
@@ -179,6 +184,7 @@ void materialPanel(Scene& s, UiState& ui, const FrameInfo& info) {
     if (ImGui::CollapsingHeader("Back", ImGuiTreeNodeFlags_DefaultOpen)) faceSection(m.gl.back);
     ImGui::PopID();
     if (ImGui::Button("back = front")) m.gl.back = m.gl.front;
+    ImGui::PopItemWidth();
     ImGui::End();
 }
 

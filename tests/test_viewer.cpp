@@ -1,0 +1,144 @@
+// `lampa view` as the tests drive it: under xvfb-run (skipped when it is not installed), its screenshot
+// equals `lampa render` of the same scene, camera and size byte for byte; a scripted session that resizes
+// the window and presses every switch produces no Vulkan validation message; without a display it exits 2.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "core/image.h"
+#include "core/state_json.h"
+
+namespace lampa {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+    int status = -1;
+    std::string output;  // stdout + stderr
+};
+
+CliResult run(const std::string& cmd) {
+    CliResult r;
+    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+    if (!p) return r;
+    std::array<char, 4096> buf{};
+    size_t n = 0;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+    const int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return r;
+}
+
+bool haveXvfbRun() { return run("command -v xvfb-run").status == 0; }
+
+std::string lampa() { return LAMPA_BINARY; }
+std::string room() { return std::string(LAMPA_SOURCE_DIR) + "/scenes/room.gltf"; }
+
+// Under a private X server. xvfb-run -a can lose a race for a display number when tests run in
+// parallel: retry that case.
+CliResult runViewer(const std::string& args, const std::string& env = "") {
+    CliResult r;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        r = run(env + " xvfb-run -a -s '-screen 0 1280x1024x24' " + lampa() + " view " + args);
+        if (r.output.find("Xvfb failed to start") == std::string::npos) break;
+    }
+    return r;
+}
+
+class ViewerCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("lampa-view-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir_);
+    }
+    void TearDown() override {
+        if (!HasFailure()) fs::remove_all(dir_);
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+    // Both images exist, have the same size and the same bytes.
+    void expectSamePixels(const std::string& a, const std::string& b) {
+        const Image ia = readPng(a), ib = readPng(b);
+        EXPECT_EQ(ia.width, ib.width);
+        EXPECT_EQ(ia.height, ib.height);
+        EXPECT_TRUE(ia.rgba == ib.rgba) << a << " and " << b << " differ (kept in " << dir_ << ")";
+    }
+    fs::path dir_;
+};
+
+TEST_F(ViewerCli, WithoutADisplayExitsWithUsageCode) {
+    const CliResult r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + lampa() + " view " + room() + " --frames 1");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("DISPLAY"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("xvfb-run"), std::string::npos) << "the message says what to do: " << r.output;
+}
+
+TEST_F(ViewerCli, ScreenshotEqualsRender) {
+    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    const CliResult v = runViewer(room() + " --camera door --size 320x180 --frames 3 --screenshot " + path("view.png"));
+    ASSERT_EQ(v.status, 0) << v.output;
+    const CliResult r = run(lampa() + " render " + room() + " --camera door --size 320x180 -q -o " + path("render.png"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    expectSamePixels(path("view.png"), path("render.png"));
+    EXPECT_EQ(readPng(path("view.png")).width, 320);
+
+    // The state saved beside the screenshot reproduces it through lampa render --state (size included).
+    ASSERT_TRUE(fs::exists(path("view.json")));
+    const CliResult s = run(lampa() + " render " + room() + " --state " + path("view.json") + " -q -o " + path("state.png"));
+    ASSERT_EQ(s.status, 0) << s.output;
+    expectSamePixels(path("view.png"), path("state.png"));
+}
+
+TEST_F(ViewerCli, EditedStateStartsTheViewerAndReproducesThroughRender) {
+    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    const CliResult base = runViewer(room() + " --size 160x90 --frames 1 --screenshot " + path("base.png"));
+    ASSERT_EQ(base.status, 0) << base.output;
+    // Edits as a user makes them in the panels: a light's colour, flat shading, the cull override, the size.
+    nlohmann::json state = readStateFile(path("base.json"));
+    state["gl"]["lights"][0]["diffuse"] = {0.2, 0.9, 0.4, 1.0};
+    state["gl"]["shadeModel"] = "FLAT";
+    state["overrides"]["cullFace"] = "NONE";
+    state["size"] = {200, 150};
+    writeStateFile(path("edited.json"), state);
+    const CliResult v = runViewer(room() + " --state " + path("edited.json") + " --frames 2 --screenshot " + path("view.png"));
+    ASSERT_EQ(v.status, 0) << v.output;
+    const CliResult r = run(lampa() + " render " + room() + " --state " + path("edited.json") + " -q -o " + path("render.png"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    expectSamePixels(path("view.png"), path("render.png"));
+    EXPECT_EQ(readPng(path("view.png")).width, 200);
+    // The viewer saved the state it drew: the edited one.
+    const nlohmann::json saved = readStateFile(path("view.json"));
+    EXPECT_EQ(saved["gl"], state["gl"]);
+    EXPECT_EQ(saved["overrides"], state["overrides"]);
+}
+
+TEST_F(ViewerCli, BadStateFileIsAnInputError) {
+    const CliResult r = run("echo '{\"lampa_state\": 9}' > " + path("bad.json") + " && " + lampa() + " view " + room() +
+                            " --state " + path("bad.json") + " --frames 1");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("bad.json: lampa_state"), std::string::npos) << r.output;
+}
+
+TEST_F(ViewerCli, SelfTestHasNoValidationMessagesAndEndsWhereItStarted) {
+    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    const CliResult v = runViewer(room() + " --size 320x180 --frames 3 --self-test --screenshot " + path("self.png"),
+                                  "LAMPA_VALIDATION=1");
+    ASSERT_EQ(v.status, 0) << v.output;
+    EXPECT_EQ(v.output.find("validation"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("view self-test:"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("333x277"), std::string::npos) << "the window was resized: " << v.output;
+    const CliResult r = run(lampa() + " render " + room() + " --size 320x180 -q -o " + path("render.png"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    expectSamePixels(path("self.png"), path("render.png"));
+}
+
+}  // namespace
+}  // namespace lampa
