@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/gltf_loader.h"
 #include "core/image_compare.h"
+#include "core/state_json.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "reference/reference_options.h"
@@ -20,7 +21,7 @@ int reference(int argc, char** argv) {
     CLI::App app{"Render a glTF scene through legacy OpenGL fixed-function lighting (the reference).",
                  "lampa reference"};
     std::string scenePath, out, size = "1280x720", camera, backend = "osmesa", convention = "gl",
-                background = "0,0,0,1", floatOut, vertexOut;
+                background = "0,0,0,1", floatOut, vertexOut, statePath;
     int sceneIndex = -1;
     app.add_option("scene", scenePath, "glTF scene (.gltf / .glb)")->required();
     app.add_option("-o,--output", out, "output PNG (RGBA8, top row first, provenance in tEXt chunks)")->required();
@@ -36,6 +37,7 @@ int reference(int argc, char** argv) {
     app.add_option("--float", floatOut, "also write the RGBA32F render (LAMPAF32 raw float image)");
     app.add_option("--vertex-dump", vertexOut,
                    "also write every vertex's lit front colour (TSV, GL_POINTS into a float target)");
+    app.add_option("--state", statePath, "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -54,9 +56,14 @@ int reference(int argc, char** argv) {
     if (!floatOut.empty()) removeStale(floatOut);
     if (!vertexOut.empty()) removeStale(vertexOut);
 
-    const Scene scene = loadScene(scenePath, LoadOptions{.sceneIndex = sceneIndex});
+    Scene scene = loadScene(scenePath, LoadOptions{.sceneIndex = sceneIndex});
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
-    const Camera cam = selectCamera(scene, camera);
+    Camera cam = selectCamera(scene, camera);
+    if (!statePath.empty()) {  // docs/viewer.md: the viewer's state, drawn by the reference
+        const nlohmann::json state = readStateFile(statePath);
+        applyState(scene, cam, state, statePath);
+        if (app.count("--size") == 0) stateSize(state, settings.width, settings.height, statePath);
+    }
     const ViewSetup view = viewSetup(cam, settings.width, settings.height);
 
     reference::ReferenceRenderer renderer(glBackend);
