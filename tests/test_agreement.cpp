@@ -39,10 +39,6 @@ struct Pin {
 // Measured at 256x192 with: lampa_tests --gtest_filter='*Agreement*' (the table is printed per case);
 // explained in docs/exactness.md, "Measured agreement".
 const Pin kPins[] = {
-    // Mesa 22.3 bug: colour material on the BACK face only with two-sided lighting gives the back light
-    // products (lightColour * vertexColour) only their x component; y and z are NIR "undefined" (0 on
-    // llvmpipe), so the bowl's inside is red where GL's rule (and lampa) make it the vertex colour.
-    {"demo_color_material", "main", 788, 210, 788, 788, "Mesa bug: colour material on one face"},
     // RGBA8 identical; one pixel's float differs (max 913763862 ULP: a value at or near 0).
     {"demo_diffuse", "main", 0, 0, 0, 1, "float residual, open"},
 };
