@@ -188,7 +188,7 @@ nlohmann::json ViewerApp::state() const {
 void ViewerApp::saveScreenshot(const std::string& pngPath) {
     const VkExtent2D e = swapchain_.extent();
     const Camera& cam = controller_.camera();
-    const Image image = capture_.capture(renderer_, viewSetup(cam, int(e.width), int(e.height)), e, kBackground);
+    const Image image = capture_.render(renderer_, viewSetup(cam, int(e.width), int(e.height)), int(e.width), int(e.height), kBackground);
     const std::string statePath = statePathFor(pngPath);
     writeStateFile(statePath, saveState(scene_, cam, int(e.width), int(e.height)));
     writePng(pngPath, image,

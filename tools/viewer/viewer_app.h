@@ -13,6 +13,7 @@
 #include "viewer/imgui_layer.h"
 #include "viewer/panels.h"
 #include "viewer/screenshot.h"
+#include "vk/offscreen.h"
 #include "viewer/self_test.h"
 #include "vk/buffer.h"
 #include "vk/context.h"
@@ -85,7 +86,7 @@ private:
     vk::UniqueFence frameDone_;
     vk::UniqueSemaphore acquired_;
     ImGuiLayer imgui_;
-    OffscreenCapture capture_;
+    vk::Offscreen capture_;  // screenshots: drawn exactly as `lampa render` draws
     CameraController controller_;
     Camera selectedCamera_;  // Home returns here
     UiState ui_;

@@ -1,0 +1,41 @@
+// Draws a Renderer's scene into an offscreen colour + depth target and reads the pixels back: one submit
+// and wait, no frames in flight. Used by `lampa render` (HeadlessRenderer) and by the viewer's screenshots,
+// so both produce the same pixels (same formats, same depth, same constants).
+#pragma once
+
+#include <optional>
+
+#include "core/camera.h"
+#include "core/image.h"
+#include "vk/buffer.h"
+#include "vk/renderer.h"
+
+namespace lampa::vk {
+
+class Offscreen {
+public:
+    explicit Offscreen(const Context& ctx);
+
+    // RGBA8 (what PNGs hold) and RGBA32F (the float drift detector). Throws UsageError for a bad size.
+    Image render(Renderer& renderer, const ViewSetup& view, int width, int height, const glm::vec4& background);
+    ImageF renderFloat(Renderer& renderer, const ViewSetup& view, int width, int height, const glm::vec4& background);
+
+private:
+    struct Target {
+        Image2D color, depth;
+        Buffer readback;
+    };
+    Target& targetFor(int width, int height, VkFormat format);
+    // Records the draw and the copy to the readback buffer, submits, waits; returns the mapped pixels.
+    const void* draw(Renderer& renderer, const ViewSetup& view, int width, int height, const glm::vec4& background,
+                     VkFormat format);
+
+    const Context& ctx_;
+    VkFormat depthFormat_;
+    UniqueCommandPool pool_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+    UniqueFence fence_;
+    std::optional<Target> target_;
+};
+
+}  // namespace lampa::vk
