@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/image_compare.h"
+#include "test_support.h"
 
 namespace lampa {
 namespace {
@@ -36,22 +37,8 @@ Image gradient(int w, int h) {
     return img;
 }
 
-struct CliRun {
-    int status = -1;
-    std::string out;
-};
-
-CliRun runLampa(const std::string& args) {
-    CliRun r;
-    FILE* p = ::popen((std::string(LAMPA_BINARY) + " " + args + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    const int st = ::pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+using test::runLampa;
+using CliRun = test::CommandResult;
 
 class CompareCli : public ::testing::Test {
 protected:
@@ -177,10 +164,10 @@ TEST_F(CompareCli, OnePixelDifferenceExitsOneAndNamesThePixel) {
     writePng(path("b.png"), b);
     const CliRun r = runLampa("compare " + path("a.png") + " " + path("b.png") + " --json " + path("r.json") +
                            " --diff " + path("d.png"));
-    EXPECT_EQ(r.status, 1) << r.out;
-    EXPECT_NE(r.out.find("1 of 512 pixels differ"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("(5,11)"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("+4,+0,+0,-5"), std::string::npos) << r.out;
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("1 of 512 pixels differ"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(5,11)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("+4,+0,+0,-5"), std::string::npos) << r.output;
     std::ifstream in(path("r.json"));
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_EQ(j["differing"], 1);
@@ -205,8 +192,8 @@ TEST_F(CompareCli, IdenticalExitsZero) {
     writePng(path("a.png"), gradient(16, 16));
     writePng(path("b.png"), gradient(16, 16));
     const CliRun r = runLampa("compare " + path("a.png") + " " + path("b.png") + " --json " + path("r.json"));
-    EXPECT_EQ(r.status, 0) << r.out;
-    EXPECT_NE(r.out.find("identical"), std::string::npos) << r.out;
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("identical"), std::string::npos) << r.output;
     std::ifstream in(path("r.json"));
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_TRUE(j["psnr"].is_null());
@@ -218,14 +205,14 @@ TEST_F(CompareCli, BadInputExitsTwo) {
     writePng(path("b.png"), gradient(16, 17));
     { std::ofstream(path("c.png")) << "not a png at all"; }
     CliRun r = runLampa("compare " + path("a.png") + " " + path("b.png"));
-    EXPECT_EQ(r.status, 2) << r.out;
-    EXPECT_NE(r.out.find("sizes differ"), std::string::npos) << r.out;
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("sizes differ"), std::string::npos) << r.output;
     r = runLampa("compare " + path("a.png") + " " + path("missing.png"));
-    EXPECT_EQ(r.status, 2) << r.out;
-    EXPECT_NE(r.out.find("missing.png"), std::string::npos) << r.out;
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("missing.png"), std::string::npos) << r.output;
     r = runLampa("compare " + path("a.png") + " " + path("c.png") + " --json " + path("r.json"));
-    EXPECT_EQ(r.status, 2) << r.out;
-    EXPECT_NE(r.out.find("not a PNG"), std::string::npos) << r.out;
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("not a PNG"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(path("r.json")));
     EXPECT_EQ(runLampa("compare " + path("a.png")).status, 2);
 }

@@ -3,10 +3,6 @@
 // partial output file.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -43,17 +39,11 @@ TEST(CorpusCli, InvalidFilesAreRefusedOrRenderedNeverCrash) {
         std::getline(ss, expected, '\t');
         const std::string path = test::corpusDir() + "/invalid/" + file;
         if (!fs::exists(path)) continue;
-        const std::string cmd = std::string(LAMPA_BINARY) + " render " + shellQuote(path) + " -o " +
-                                shellQuote(out.string()) + " --size 16x16 -q 2>&1";
-        FILE* p = popen(cmd.c_str(), "r");
-        ASSERT_NE(p, nullptr);
-        std::string text;
-        std::array<char, 4096> buf{};
-        size_t n = 0;
-        while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) text.append(buf.data(), n);
-        const int st = pclose(p);
-        ASSERT_TRUE(WIFEXITED(st)) << file << ": killed by a signal\n" << text;
-        const int code = WEXITSTATUS(st);
+        const test::CommandResult r =
+            test::runLampa("render " + shellQuote(path) + " -o " + shellQuote(out.string()) + " --size 16x16 -q");
+        ASSERT_GE(r.status, 0) << file << ": killed by a signal\n" << r.output;
+        const int code = r.status;
+        const std::string& text = r.output;
         if (code == 2) {
             ++refused;
             EXPECT_NE(text.find(fs::path(path).filename().string()), std::string::npos)

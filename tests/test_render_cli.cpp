@@ -1,38 +1,20 @@
 // The `lampa render` command as a user runs it: exit codes, messages, no stale output, provenance chunks.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "core/image.h"
+#include "test_support.h"
 
 namespace lampa {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-    int status = -1;
-    std::string output;  // stdout + stderr
-};
-
-CliResult runLampa(const std::string& args) {
-    const std::string cmd = std::string(LAMPA_BINARY) + " " + args + " 2>&1";
-    CliResult r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf{};
-    size_t n = 0;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-    const int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+using test::runLampa;
+using CliResult = test::CommandResult;
 
 class RenderCli : public ::testing::Test {
 protected:

@@ -1,7 +1,10 @@
 // Helpers for tests: scenes built in code, pixel access, corpus location.
 #pragma once
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -73,6 +76,25 @@ inline int toByte(float c) {
     const float scaled = std::fmin(std::fmax(c, 0.0f), 1.0f) * 255.0f;
     return int(std::nearbyint(scaled));
 }
+
+// Runs a shell command; returns its exit status (-1 if it did not exit normally) and stdout + stderr.
+struct CommandResult {
+    int status = -1;
+    std::string output;
+};
+inline CommandResult runCommand(const std::string& command) {
+    CommandResult r;
+    FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+    if (!p) return r;
+    char buf[4096];
+    size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+    const int st = ::pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return r;
+}
+// `build/lampa ARGS` (the binary under test).
+inline CommandResult runLampa(const std::string& args) { return runCommand(std::string(LAMPA_BINARY) + " " + args); }
 
 inline std::string corpusDir() { return LAMPA_CORPUS_DIR; }
 inline bool haveCorpus() { return std::filesystem::is_directory(corpusDir()); }

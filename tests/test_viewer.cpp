@@ -13,28 +13,15 @@
 
 #include "core/image.h"
 #include "core/state_json.h"
+#include "test_support.h"
 
 namespace lampa {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-    int status = -1;
-    std::string output;  // stdout + stderr
-};
-
-CliResult run(const std::string& cmd) {
-    CliResult r;
-    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf{};
-    size_t n = 0;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-    const int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+using CliResult = test::CommandResult;
+CliResult run(const std::string& cmd) { return test::runCommand(cmd); }
 
 bool haveXvfbRun() { return run("command -v xvfb-run").status == 0; }
 
