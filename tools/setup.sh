@@ -12,7 +12,7 @@ PACKAGES=(
   glslang-tools glslang-dev spirv-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libpng-dev libstb-dev libcli11-dev
   libglfw3-dev libimgui-dev
-  libosmesa6-dev libgl-dev libegl-dev libegl-mesa0
+  libosmesa6-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libgtest-dev libbenchmark-dev
   xvfb xauth
 )
