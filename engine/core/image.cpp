@@ -20,12 +20,59 @@ struct FileCloser {
 };
 using FilePtr = std::unique_ptr<FILE, FileCloser>;
 
+// libpng reports errors by longjmp. The functions that call setjmp below hold no C++ objects of their own
+// and modify no locals after setjmp, so the jump skips no destructor and clobbers nothing.
 void pngError(png_structp png, png_const_charp msg) {
     auto* what = static_cast<std::string*>(png_get_error_ptr(png));
     *what = msg;
     png_longjmp(png, 1);
 }
 void pngWarning(png_structp, png_const_charp) {}
+
+bool encode(png_structp png, png_infop info, FILE* f, const Image& image, png_text* chunks, int chunkCount) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_init_io(png, f);
+    // Cheap encoding: zlib level 1, run-length strategy, one filter (measured on the room at 1280x720:
+    // 20 ms / 325 KB against 25 ms / 414 KB for plain level 1); lossless either way.
+    png_set_compression_level(png, 1);
+    png_set_compression_strategy(png, 3 /* Z_RLE */);
+    png_set_filter(png, 0, PNG_FILTER_SUB);
+    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGBA,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (chunkCount > 0) png_set_text(png, info, chunks, chunkCount);
+    png_write_info(png, info);
+    for (int y = 0; y < image.height; ++y) png_write_row(png, image.rgba.data() + size_t(y) * size_t(image.width) * 4);
+    png_write_end(png, info);
+    return true;
+}
+
+// Reads the header and sets up the conversion to 8-bit RGBA.
+bool decodeHeader(png_structp png, png_infop info, FILE* f, png_uint_32* width, png_uint_32* height) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_init_io(png, f);
+    png_set_sig_bytes(png, 8);
+    png_set_user_limits(png, 32768, 32768);
+    png_read_info(png, info);
+    int depth = 0, type = 0;
+    png_get_IHDR(png, info, width, height, &depth, &type, nullptr, nullptr, nullptr);
+    if (depth == 16) png_set_strip_16(png);
+    if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+    if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+    if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+    if (!(type & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS))
+        png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    return true;
+}
+
+bool decodePixels(png_structp png, png_infop info, png_bytepp rows) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_read_image(png, rows);
+    png_read_end(png, info);
+    return true;
+}
 
 }  // namespace
 
@@ -50,36 +97,19 @@ void writePng(const std::string& path, const Image& image, const TextChunks& tex
             throw OutputError(path + ": out of memory");
         }
         std::vector<png_text> chunks(text.size());
-        bool failed = false;
-        if (setjmp(png_jmpbuf(png))) {
-            failed = true;
-        } else {
-            png_init_io(png, f.get());
-            // Cheap encoding: zlib level 1, run-length strategy, one filter (measured on the room at 1280x720:
-            // 20 ms / 325 KB against 25 ms / 414 KB for plain level 1); lossless either way.
-            png_set_compression_level(png, 1);
-            png_set_compression_strategy(png, 3 /* Z_RLE */);
-            png_set_filter(png, 0, PNG_FILTER_SUB);
-            png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-                         PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-            for (size_t i = 0; i < text.size(); ++i) {
-                chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
-                chunks[i].key = const_cast<char*>(text[i].first.c_str());
-                chunks[i].text = const_cast<char*>(text[i].second.c_str());
-                chunks[i].text_length = text[i].second.size();
-            }
-            if (!chunks.empty()) png_set_text(png, info, chunks.data(), int(chunks.size()));
-            png_write_info(png, info);
-            for (int y = 0; y < image.height; ++y)
-                png_write_row(png, image.rgba.data() + size_t(y) * image.width * 4);
-            png_write_end(png, info);
+        for (size_t i = 0; i < text.size(); ++i) {
+            chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
+            chunks[i].key = const_cast<char*>(text[i].first.c_str());
+            chunks[i].text = const_cast<char*>(text[i].second.c_str());
+            chunks[i].text_length = text[i].second.size();
         }
+        bool ok = encode(png, info, f.get(), image, chunks.data(), int(chunks.size()));
         png_destroy_write_struct(&png, &info);
-        if (!failed && std::fflush(f.get()) != 0) {
-            failed = true;
+        if (ok && std::fflush(f.get()) != 0) {
+            ok = false;
             what = std::strerror(errno);
         }
-        if (failed) {
+        if (!ok) {
             f.reset();
             std::remove(tmp.c_str());
             throw OutputError(path + ": cannot write PNG: " + what);
@@ -106,41 +136,23 @@ Image readPng(const std::string& path, TextChunks* text) {
         throw InputError(path + ": out of memory");
     }
     Image img;
-    bool failed = false;
-    if (setjmp(png_jmpbuf(png))) {
-        failed = true;
-    } else {
-        png_init_io(png, f.get());
-        png_set_sig_bytes(png, 8);
-        png_set_user_limits(png, 32768, 32768);
-        png_read_info(png, info);
-        png_uint_32 w = 0, h = 0;
-        int depth = 0, type = 0;
-        png_get_IHDR(png, info, &w, &h, &depth, &type, nullptr, nullptr, nullptr);
-        if (depth == 16) png_set_strip_16(png);
-        if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
-        if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
-        if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
-        if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
-        if (!(type & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS))
-            png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
-        png_set_interlace_handling(png);
-        png_read_update_info(png, info);
+    png_uint_32 w = 0, h = 0;
+    bool ok = decodeHeader(png, info, f.get(), &w, &h);
+    if (ok) {
         img.width = int(w);
         img.height = int(h);
         img.rgba.resize(size_t(w) * h * 4);
         std::vector<png_bytep> rows(h);
         for (png_uint_32 y = 0; y < h; ++y) rows[y] = img.rgba.data() + size_t(y) * w * 4;
-        png_read_image(png, rows.data());
-        png_read_end(png, info);
-        if (text) {
-            png_textp t = nullptr;
-            int n = png_get_text(png, info, &t, nullptr);
-            for (int i = 0; i < n; ++i) text->emplace_back(t[i].key, std::string(t[i].text, t[i].text_length));
-        }
+        ok = decodePixels(png, info, rows.data());
+    }
+    if (ok && text) {
+        png_textp t = nullptr;
+        const int n = png_get_text(png, info, &t, nullptr);
+        for (int i = 0; i < n; ++i) text->emplace_back(t[i].key, std::string(t[i].text, t[i].text_length));
     }
     png_destroy_read_struct(&png, &info, nullptr);
-    if (failed) throw InputError(path + ": bad PNG: " + what);
+    if (!ok) throw InputError(path + ": bad PNG: " + what);
     return img;
 }
 
