@@ -1,8 +1,8 @@
 #version 450
 // GL fixed-function fragment stage without textures: the interpolated colour of the face GL picks by
 // window-space winding (gl_FrontFacing), plus the secondary colour (GL_SEPARATE_SPECULAR_COLOR) added
-// after interpolation and then clamped to [0,1] (GL 2.1 section 3.9, colour sum; for RGBA8 targets the
-// store clamps the same way, for float targets this clamp is what OSMesa's GL_FLOAT buffer shows).
+// after interpolation, then clamped to [0,1]. RGBA8 targets clamp on store the same way; for float
+// targets the clamp is what OSMesa's GL_FLOAT buffer shows (measured, docs/exactness.md).
 #ifdef LAMPA_FLAT
 #define SHADE flat
 #else
@@ -21,7 +21,10 @@ void main() {
     vec4 p = gl_FrontFacing ? frontPrimary : backPrimary;
     if (pc.separateSpecular != 0) {
         vec4 s = gl_FrontFacing ? frontSecondary : backSecondary;
-        p = vec4(clamp(p.rgb + s.rgb, 0.0, 1.0), p.a);
+        p = vec4(p.rgb + s.rgb, p.a);
     }
-    outColor = p;
+    // The fragment colour is clamped to [0,1] (GL 2.1 section 3.9; Mesa clamps fixed-function fragment
+    // colours for OSMesa's float buffer too): interpolated clamped vertex colours can still come out a few
+    // ULP below 0 at triangle edges, and the separate-specular sum can exceed 1.
+    outColor = clamp(p, 0.0, 1.0);
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/camera.h"
 #include "core/error.h"
@@ -38,10 +39,9 @@ struct Pin {
 };
 // Measured at 256x192 with: lampa_tests --gtest_filter='*Agreement*' (the table is printed per case);
 // explained in docs/exactness.md, "Measured agreement".
-const Pin kPins[] = {
-    // RGBA8 identical; one pixel's float differs (max 913763862 ULP: a value at or near 0).
-    {"demo_diffuse", "main", 0, 0, 0, 1, "float residual, open"},
-};
+// None at present: every case is exact (RGBA8 against the vulkan convention, RGBA32F bit for bit). The last
+// one, a float pixel of demo_diffuse a few ULP below 0, went with the fragment clamp (docs/exactness.md).
+const std::vector<Pin> kPins = {};
 
 Pin pinFor(const std::string& scene, const std::string& camera) {
     for (const Pin& p : kPins)
