@@ -12,6 +12,8 @@
 #include <sstream>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/camera.h"
 #include "core/error.h"
 #include "core/gltf_loader.h"
@@ -143,10 +145,24 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SceneAgreement);
 
 TEST(SceneAgreementSet, ProjectHasScenes) { EXPECT_FALSE(projectScenes().empty()) << "no scenes/*.gltf"; }
 
+// How many glTF scenes a .gltf file holds (demo_cull keeps one per cull mode): each is compared.
+int gltfSceneCount(const std::string& path) {
+    std::ifstream in(path);
+    const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+    if (doc.is_discarded() || !doc.contains("scenes") || !doc["scenes"].is_array()) return 1;
+    return std::max<int>(1, int(doc["scenes"].size()));
+}
+
 TEST_P(SceneAgreement, MatchesTheReference) {
-    const Scene scene = loadScene(GetParam());
-    EXPECT_GE(scene.cameras.size(), 1u) << "project scenes bring their own cameras";
-    checkScene(GetParam(), scene);
+    const int count = gltfSceneCount(GetParam());
+    for (int i = 0; i < count; ++i) {
+        SCOPED_TRACE("glTF scene " + std::to_string(i));
+        LoadOptions options;
+        options.sceneIndex = i;
+        const Scene scene = loadScene(GetParam(), options);
+        EXPECT_GE(scene.cameras.size(), 1u) << "project scenes bring their own cameras";
+        checkScene(count > 1 ? GetParam() + "#" + std::to_string(i) : GetParam(), scene);
+    }
 }
 INSTANTIATE_TEST_SUITE_P(Scenes, SceneAgreement, ::testing::ValuesIn(projectScenes()), testName);
 
