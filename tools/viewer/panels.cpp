@@ -98,7 +98,10 @@ void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req
     ImGui::Text("%.2f ms/frame (%.0f fps)  %dx%d", ui.frameMs, ui.frameMs > 0 ? 1000.0f / ui.frameMs : 0.0f,
                 info.width, info.height);
     ImGui::TextDisabled("%s", info.deviceName.c_str());
-    const char* camName = ui.camera == kAutoCamera ? "auto" : s.cameras[size_t(ui.camera)].name.c_str();
+    // ui.camera is kAutoCamera, a scene camera, or (any other value, e.g. the camera of a --state file)
+    // a camera that is not in the scene's list: never index the list with it.
+    const bool listed = ui.camera >= 0 && size_t(ui.camera) < s.cameras.size();
+    const char* camName = ui.camera == kAutoCamera ? "auto" : listed ? s.cameras[size_t(ui.camera)].name.c_str() : "state file";
     if (ImGui::BeginCombo("camera", camName)) {
         if (ImGui::Selectable("auto (0)", ui.camera == kAutoCamera)) req.selectCamera = true, req.camera = kAutoCamera;
         for (size_t i = 0; i < s.cameras.size(); ++i) {
