@@ -1,5 +1,5 @@
 #version 450
-// GL fixed-function fragment stage without textures: the interpolated colour of the face GL picks by
+// GL fixed-function fragment stage with one GL_MODULATE texture unit: the interpolated colour of the face GL picks by
 // window-space winding (gl_FrontFacing), plus the secondary colour (GL_SEPARATE_SPECULAR_COLOR) added
 // after interpolation, then clamped to [0,1]. RGBA8 targets clamp on store the same way; for float
 // targets the clamp is what OSMesa's GL_FLOAT buffer shows (measured, docs/exactness.md).
@@ -13,12 +13,19 @@ layout(location = 1) SHADE in vec4 frontSecondary;
 layout(location = 2) SHADE in vec4 backPrimary;
 layout(location = 3) SHADE in vec4 backSecondary;
 
+layout(location = 4) in vec4 texCoord;
+// GL_MODULATE texture (untextured draws bind a 1x1 white texture: x * 1.0 is exact).
+layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
+
 layout(push_constant) uniform FragmentPush { int separateSpecular; } pc;
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
     vec4 p = gl_FrontFacing ? frontPrimary : backPrimary;
+    // GL_MODULATE (GL 2.1 section 3.8.13, table 3.22): Cf = Cprimary * Ct, before the colour sum. The
+    // lookup is projective (s/q, t/q) as Mesa's fixed-function fragment program does it (q interpolates 1).
+    p = p * textureProj(baseColorTexture, texCoord);
     if (pc.separateSpecular != 0) {
         vec4 s = gl_FrontFacing ? frontSecondary : backSecondary;
         p = vec4(p.rgb + s.rgb, p.a);

@@ -10,6 +10,7 @@ layout(std140, set = 0, binding = 0) uniform DrawBlock { GpuDraw d; };
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec4 inColor;
+layout(location = 3) in vec2 inUV;
 
 #ifdef LAMPA_FLAT
 #define SHADE flat
@@ -20,6 +21,9 @@ layout(location = 0) SHADE out vec4 frontPrimary;
 layout(location = 1) SHADE out vec4 frontSecondary;
 layout(location = 2) SHADE out vec4 backPrimary;
 layout(location = 3) SHADE out vec4 backSecondary;
+// TEXCOORD_0 as GL's (s, t, 0, 1), passed through: Mesa MOVes the texcoord with an identity texture matrix.
+// Always smooth: glShadeModel(GL_FLAT) flattens colours only.
+layout(location = 4) out vec4 texCoord;
 
 bool has(int bits, int bit) { return (bits & bit) != 0; }
 
@@ -116,6 +120,7 @@ void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
 void main() {
     const vec4 pos = vec4(inPosition, 1.0);
     gl_Position = transform4(d.mvp, pos);
+    texCoord = vec4(inUV, 0.0, 1.0);
     const int f = d.flags.x;
     if (!has(f, LAMPA_LIGHTING)) {
         // Lighting off: the vertex colour as is (clamped, as the pipeline clamps vertex colours).

@@ -14,6 +14,8 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw) {
     r.material = &materialOf(scene, scene.primitives.at(size_t(draw.primitive)));
     r.cull = scene.cullFace ? *scene.cullFace : (r.material->doubleSided ? CullMode::None : CullMode::Back);
     r.twoSide = scene.twoSide ? *scene.twoSide : r.material->doubleSided;
+    const int t = r.material->texture;
+    r.texture = scene.texturing && t >= 0 && size_t(t) < scene.textures.size() ? t : -1;
     FrontFace ff = scene.gl.frontFace;
     if (draw.mirrored) ff = (ff == FrontFace::CCW) ? FrontFace::CW : FrontFace::CCW;
     r.frontFace = ff;

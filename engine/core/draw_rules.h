@@ -11,6 +11,7 @@ struct ResolvedDraw {
     FrontFace frontFace = FrontFace::CCW;  // in object winding terms, already flipped for mirrored nodes
     bool twoSide = false;
     const Material* material = nullptr;
+    int texture = -1;  // Scene::textures index to modulate with (GL_MODULATE), -1: untextured
 };
 
 // Rules (docs/LAMPA_fixed_function.md):
@@ -18,6 +19,7 @@ struct ResolvedDraw {
 // - twoSide: the scene extension's lightModel.twoSide when present; otherwise glTF's doubleSided.
 // - frontFace: the scene's glFrontFace, reversed when the node's world matrix has a negative determinant
 //   (glTF 2.0, "the winding order is flipped").
+// - texture: the material's base colour texture when Scene::texturing is on and the index is valid.
 ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw);
 
 // The material a primitive uses (the default material when it has none).

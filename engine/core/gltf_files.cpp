@@ -181,6 +181,15 @@ std::string resolveContained(const SceneFile& scene, std::string_view rawUri, co
     return real;
 }
 
+std::vector<unsigned char> readContainedFile(const SceneFile& scene, std::string_view uri, const std::string& where,
+                                             uint64_t maxBytes) {
+    const std::string real = resolveContained(scene, uri, where, maxBytes);
+    std::vector<unsigned char> out;
+    const std::string why = readRegular(real, maxBytes, out);
+    if (!why.empty()) throw InputError(where + ": " + why);
+    return out;
+}
+
 void ContainedFs::install(tinygltf::FsCallbacks& fs) {
     fs.FileExists = &ContainedFs::fileExists;
     fs.ExpandFilePath = &ContainedFs::expandFilePath;

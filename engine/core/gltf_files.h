@@ -41,6 +41,10 @@ std::string percentDecode(std::string_view uri, const std::string& where);
 std::string resolveContained(const SceneFile& scene, std::string_view uri, const std::string& where,
                              uint64_t maxBytes, uint64_t* sizeOut = nullptr);
 
+// resolveContained, then reads the whole file (a regular file of at most maxBytes). Throws InputError(where...).
+std::vector<unsigned char> readContainedFile(const SceneFile& scene, std::string_view uri, const std::string& where,
+                                             uint64_t maxBytes);
+
 // FsCallbacks handed to tinygltf. ExpandFilePath is the identity; FileExists and ReadWholeFile accept only
 // paths under rootDir (so tinygltf's fallback to the current directory never finds anything) that pass
 // resolveContained; WriteWholeFile always fails. The object must outlive the tinygltf load.

@@ -1,5 +1,5 @@
 // loadScene: read (gltf_files) -> check the JSON (gltf_json_check) -> parse (tinygltf, contained file
-// access, no image decoding) -> validate the model (gltf_validate) -> convert to lampa::Scene.
+// access; images decoded by gltf_textures after validation) -> validate the model (gltf_validate) -> convert to lampa::Scene.
 // Nothing of the file is used before both validation stages have passed.
 #include "core/gltf_loader.h"
 
@@ -16,6 +16,7 @@
 #include "core/gltf_files.h"
 #include "core/gltf_json_check.h"
 #include "core/gltf_primitive.h"
+#include "core/gltf_textures.h"
 #include "core/gltf_validate.h"
 
 namespace lampa {
@@ -25,16 +26,19 @@ using nlohmann::json;
 
 struct ImageCheck {
     uint64_t maxPixels;
+    std::map<int, std::vector<unsigned char>>* dataImages;  // data-uri image bytes, decoded later (gltf_textures)
 };
 
-// tinygltf's image callback. Images are never decoded. Data-uri images get their header checked here;
-// bufferView images are not touched (their view is not validated yet: gltf_validate.cpp checks them).
+// tinygltf's image callback. Images are not decoded here. Data-uri images get their header checked and
+// their bytes kept for gltf_textures; bufferView images are not touched (their view is not validated yet:
+// gltf_validate.cpp checks them).
 bool checkImageCallback(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                         const unsigned char* bytes, int size, void* user) {
     if (image->bufferView != -1) return true;
     const std::string why = gltf::checkImageHeader(bytes, size > 0 ? uint64_t(size) : 0,
                                                    static_cast<const ImageCheck*>(user)->maxPixels);
     if (!why.empty() && err) *err += "images[" + std::to_string(index) + "]: " + why;
+    if (why.empty()) (*static_cast<const ImageCheck*>(user)->dataImages)[index].assign(bytes, bytes + size);
     return why.empty();
 }
 
@@ -43,13 +47,14 @@ std::string firstLine(const std::string& s) {
     return nl == std::string::npos ? s : s.substr(0, nl);
 }
 
-tinygltf::Model parseModel(const gltf::SceneFile& file, const LoadLimits& limits) {
+tinygltf::Model parseModel(const gltf::SceneFile& file, const LoadLimits& limits,
+                           std::map<int, std::vector<unsigned char>>& dataImages) {
     tinygltf::TinyGLTF loader;
     gltf::ContainedFs fs(file, limits.maxFileBytes);
     tinygltf::FsCallbacks callbacks{};
     fs.install(callbacks);
     loader.SetFsCallbacks(callbacks);
-    ImageCheck imageCheck{limits.maxImagePixels};
+    ImageCheck imageCheck{limits.maxImagePixels, &dataImages};
     loader.SetImageLoader(&checkImageCallback, &imageCheck);
     loader.SetStoreOriginalJSONForExtrasAndExtensions(false);
     tinygltf::Model model;
@@ -82,9 +87,10 @@ glm::dmat4 localMatrix(const tinygltf::Node& n) {
 
 class Converter {
 public:
-    Converter(const gltf::SceneFile& file, const json& doc, const tinygltf::Model& model, const LoadOptions& options)
+    Converter(const gltf::SceneFile& file, const json& doc, const tinygltf::Model& model, const LoadOptions& options,
+              const std::map<int, std::vector<unsigned char>>& dataImages)
         : f_(file.path), doc_(doc), m_(model), o_(options),
-          budget_{options.limits.maxVertices, options.limits.maxIndices} {}
+          budget_{options.limits.maxVertices, options.limits.maxIndices}, textures_(file, model, dataImages, options.limits) {}
 
     Scene run() {
         s_.sourcePath = f_;
@@ -132,6 +138,7 @@ private:
             Material mat;
             mat.name = src.name;
             mat.doubleSided = src.doubleSided;
+            mat.texture = textures_.baseColorTexture(i, s_.textures, s_.warnings);
             const json& j = doc_.at("materials").at(i);
             if (const json* ext = gltf::lampaExtension(j)) {
                 mat.gl = gltf::parseMaterialExtension(f_, "materials[" + std::to_string(i) + "].extensions.LAMPA_fixed_function", *ext);
@@ -322,6 +329,7 @@ private:
     std::vector<bool> fromExtension_;
     std::map<int, int> colorVariant_;
     std::map<int, int> meshMap_;
+    gltf::TextureDecoder textures_;
 };
 
 }  // namespace
@@ -343,9 +351,10 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
             if (e == "KHR_mesh_quantization") return true;
         return false;
     }();
-    const tinygltf::Model model = parseModel(file, options.limits);
+    std::map<int, std::vector<unsigned char>> dataImages;
+    const tinygltf::Model model = parseModel(file, options.limits, dataImages);
     gltf::validateModel(model, doc, gltf::ValidateOptions{path, quantization, options.limits});
-    return Converter(file, doc, model, options).run();
+    return Converter(file, doc, model, options, dataImages).run();
 }
 
 }  // namespace lampa

@@ -18,6 +18,7 @@ struct LoadLimits {
     uint64_t maxVertices = 32u << 20;             // all output vertices together
     uint64_t maxIndices = 96u << 20;              // all output indices together
     uint64_t maxImagePixels = 16384ull * 16384;   // width * height read from an image header
+    uint64_t maxTextureBytes = 1024ull << 20;     // all decoded textures together, RGBA8 with every mip level
 };
 
 struct LoadOptions {

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "core/gl_state.h"
+#include "core/texture.h"
 
 namespace lampa {
 
@@ -40,6 +41,7 @@ struct Material {
     std::string name;
     GlMaterial gl;
     bool doubleSided = false;
+    int texture = -1;  // index into Scene::textures (baseColorTexture, TEXCOORD_0, GL_MODULATE); -1: none
 };
 
 // One thing to draw: a primitive under a world matrix.
@@ -68,6 +70,8 @@ struct Scene {
     std::vector<Primitive> primitives;
     std::vector<Mesh> meshes;
     std::vector<Material> materials;
+    std::vector<Texture> textures;  // RGBA8, every mip level already built (core/texture.h)
+    bool texturing = true;          // GL_TEXTURE_2D for textured materials (off: every draw untextured)
     std::vector<DrawItem> draws;
     std::vector<Camera> cameras;
     std::vector<std::string> lightNames;  // node/light name of each GL light in use (for messages and UIs)

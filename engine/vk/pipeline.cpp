@@ -31,10 +31,21 @@ FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDescriptorSetLayout dsl = VK_NULL_HANDLE;
     check(vkCreateDescriptorSetLayout(dev, &dci, nullptr, &dsl), "vkCreateDescriptorSetLayout");
     setLayout_ = UniqueDescriptorSetLayout(dev, dsl);
+    VkDescriptorSetLayoutBinding texBinding{.binding = 0,
+                                            .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                            .descriptorCount = 1,
+                                            .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT};
+    VkDescriptorSetLayoutCreateInfo tci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                        .bindingCount = 1,
+                                        .pBindings = &texBinding};
+    VkDescriptorSetLayout tsl = VK_NULL_HANDLE;
+    check(vkCreateDescriptorSetLayout(dev, &tci, nullptr, &tsl), "vkCreateDescriptorSetLayout (texture)");
+    textureSetLayout_ = UniqueDescriptorSetLayout(dev, tsl);
+    const VkDescriptorSetLayout sets[2] = {dsl, tsl};
     VkPushConstantRange push{.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT, .offset = 0, .size = sizeof(FragmentPush)};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                   .setLayoutCount = 1,
-                                   .pSetLayouts = &dsl,
+                                   .setLayoutCount = 2,
+                                   .pSetLayouts = sets,
                                    .pushConstantRangeCount = 1,
                                    .pPushConstantRanges = &push};
     VkPipelineLayout pl = VK_NULL_HANDLE;
@@ -56,14 +67,15 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
          .module = frag, .pName = "main"}};
     VkVertexInputBindingDescription vb{.binding = 0, .stride = sizeof(Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
-    VkVertexInputAttributeDescription attrs[3] = {
+    VkVertexInputAttributeDescription attrs[4] = {
         {.location = 0, .binding = 0, .format = VK_FORMAT_R32G32B32_SFLOAT, .offset = offsetof(Vertex, position)},
         {.location = 1, .binding = 0, .format = VK_FORMAT_R32G32B32_SFLOAT, .offset = offsetof(Vertex, normal)},
-        {.location = 2, .binding = 0, .format = VK_FORMAT_R32G32B32A32_SFLOAT, .offset = offsetof(Vertex, color)}};
+        {.location = 2, .binding = 0, .format = VK_FORMAT_R32G32B32A32_SFLOAT, .offset = offsetof(Vertex, color)},
+        {.location = 3, .binding = 0, .format = VK_FORMAT_R32G32_SFLOAT, .offset = offsetof(Vertex, uv)}};
     VkPipelineVertexInputStateCreateInfo vi{.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
                                             .vertexBindingDescriptionCount = 1,
                                             .pVertexBindingDescriptions = &vb,
-                                            .vertexAttributeDescriptionCount = 3,
+                                            .vertexAttributeDescriptionCount = 4,
                                             .pVertexAttributeDescriptions = attrs};
     VkPipelineInputAssemblyStateCreateInfo ia{.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
                                               .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};

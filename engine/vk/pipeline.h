@@ -22,12 +22,14 @@ public:
     explicit FixedFunctionPipeline(const Context& ctx);
     VkPipelineLayout layout() const { return layout_; }
     VkDescriptorSetLayout setLayout() const { return setLayout_; }
+    VkDescriptorSetLayout textureSetLayout() const { return textureSetLayout_; }  // set 1: the texture
     // Created on first use; cull mode, front face, viewport and scissor are dynamic state.
     VkPipeline get(const PipelineKey& key);
 
 private:
     const Context& ctx_;
     UniqueDescriptorSetLayout setLayout_;
+    UniqueDescriptorSetLayout textureSetLayout_;
     UniquePipelineLayout layout_;
     struct Entry {
         PipelineKey key;

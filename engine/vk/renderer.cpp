@@ -46,7 +46,8 @@ void barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkIm
 
 }  // namespace
 
-Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(scene), pipeline_(ctx) {
+Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(scene), pipeline_(ctx),
+      textures_(ctx, scene.textures, pipeline_.textureSetLayout()) {
     // Geometry: all primitives in one vertex and one index buffer, uploaded once.
     size_t vcount = 0, icount = 0;
     for (const Primitive& p : scene.primitives) {
@@ -154,6 +155,9 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetu
             vkCmdSetFrontFace(cmd, toVk(rd.frontFace));
             const uint32_t offset = uint32_t(i * drawStride_);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set_, 1, &offset);
+            // GL_MODULATE with the material's base colour texture; untextured draws get the 1x1 white one.
+            const VkDescriptorSet tex = textures_.set(rd.texture);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 1, 1, &tex, 0, nullptr);
             vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
         }
     }

@@ -8,6 +8,7 @@
 #include "core/scene.h"
 #include "vk/buffer.h"
 #include "vk/pipeline.h"
+#include "vk/textures.h"
 
 namespace lampa::vk {
 
@@ -39,6 +40,7 @@ private:
     const Context& ctx_;
     const Scene& scene_;
     FixedFunctionPipeline pipeline_;
+    TextureSet textures_;
     Buffer vertices_, indices_, uniforms_;
     std::vector<PrimitiveRange> ranges_;
     VkDeviceSize drawStride_ = 0;

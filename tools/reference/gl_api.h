@@ -16,6 +16,8 @@ namespace lampa::reference {
     X(LightModelfv) X(LightModeli) X(Materialfv) X(Materialf) X(ColorMaterial) X(FrontFace)           \
     X(CullFace) X(ShadeModel) X(PointSize) X(EnableClientState) X(DisableClientState)                 \
     X(VertexPointer) X(NormalPointer) X(ColorPointer) X(DrawElements) X(DrawArrays)                   \
+    X(TexCoordPointer) X(GenTextures) X(DeleteTextures) X(BindTexture) X(TexImage2D) X(TexParameteri) \
+    X(TexEnvi)                                                                                        \
     E(ClipControl, PFNGLCLIPCONTROLPROC) /* GL 4.5 */                                                 \
     E(GenFramebuffers, PFNGLGENFRAMEBUFFERSPROC) E(DeleteFramebuffers, PFNGLDELETEFRAMEBUFFERSPROC)   \
     E(BindFramebuffer, PFNGLBINDFRAMEBUFFERPROC) E(CheckFramebufferStatus, PFNGLCHECKFRAMEBUFFERSTATUSPROC) \

@@ -6,6 +6,7 @@
 
 #include "core/draw_rules.h"
 #include "core/error.h"
+#include "reference/gl_textures.h"
 
 namespace lampa::reference {
 namespace {
@@ -126,6 +127,7 @@ void bindVertexArrays(const GlApi& gl, const Primitive& p) {
     gl.VertexPointer(3, GL_FLOAT, stride, &v->position);
     gl.NormalPointer(GL_FLOAT, stride, &v->normal);
     gl.ColorPointer(4, GL_FLOAT, stride, &v->color);  // COLOR_0, (1,1,1,1) when absent
+    gl.TexCoordPointer(2, GL_FLOAT, stride, &v->uv);  // TEXCOORD_0 (offset 40); read only while texturing
 }
 
 const Primitive& primitiveOf(const Scene& scene, const DrawItem& draw) {
@@ -157,13 +159,16 @@ void drawScene(const GlApi& gl, const Scene& scene, const ViewSetup& view, const
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     setFrameState(gl, scene.gl, view, conventionProjection(view.projection, settings.convention));
     checkGl(gl, "setting the frame's lighting state");
+    const GlTextures textures(gl, scene.textures);
     for (const DrawItem& draw : scene.draws) {
         const Primitive& p = primitiveOf(scene, draw);
         if (p.indices.empty()) continue;
         setDrawState(gl, scene, draw, view, vulkan);
+        textures.use(resolveDraw(scene, draw).texture);  // GL_TEXTURE_2D only for textured draws
         bindVertexArrays(gl, p);
         gl.DrawElements(GL_TRIANGLES, GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
     }
+    textures.use(-1);
     gl.Finish();
     checkGl(gl, "drawing the scene");
 }

@@ -1,0 +1,86 @@
+#include "core/gltf_textures.h"
+
+#include <climits>
+#include <cstdlib>
+#include <memory>
+
+#include <stb/stb_image.h>
+
+#include "core/error.h"
+
+namespace lampa::gltf {
+
+int TextureDecoder::baseColorTexture(size_t material, std::vector<Texture>& textures,
+                                     std::vector<std::string>& warnings) {
+    const tinygltf::TextureInfo& info = m_.materials[material].pbrMetallicRoughness.baseColorTexture;
+    if (info.index < 0) return -1;
+    const std::string where = file_.path + ": materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorTexture";
+    if (info.extensions.count("KHR_texture_transform"))
+        warnings.push_back(where + ": KHR_texture_transform is ignored (the texture is sampled untransformed)");
+    if (info.texCoord != 0) {
+        warnings.push_back(where + ": texCoord " + std::to_string(info.texCoord) +
+                           " is not used (lampa textures from TEXCOORD_0 only); drawn untextured");
+        return -1;
+    }
+    if (auto it = done_.find(info.index); it != done_.end()) return it->second;
+    textures.push_back(decode(info.index));
+    return done_[info.index] = int(textures.size() - 1);
+}
+
+std::vector<unsigned char> TextureDecoder::imageBytes(int imageIndex, const std::string& where) const {
+    const tinygltf::Image& im = m_.images[size_t(imageIndex)];
+    if (im.bufferView >= 0) {
+        // gltf_validate has checked the view lies inside its buffer.
+        const tinygltf::BufferView& v = m_.bufferViews[size_t(im.bufferView)];
+        const std::vector<unsigned char>& b = m_.buffers[size_t(v.buffer)].data;
+        if (v.byteOffset > b.size() || v.byteLength > b.size() - v.byteOffset)
+            throw InputError(where + ": bufferView " + std::to_string(im.bufferView) + " lies outside its buffer");
+        return std::vector<unsigned char>(b.begin() + ptrdiff_t(v.byteOffset),
+                                          b.begin() + ptrdiff_t(v.byteOffset + v.byteLength));
+    }
+    if (auto it = data_.find(imageIndex); it != data_.end()) return it->second;
+    if (im.uri.empty()) throw InputError(where + ": no image data");
+    return readContainedFile(file_, im.uri, where, limits_.maxFileBytes);
+}
+
+Texture TextureDecoder::decode(int textureIndex) {
+    const tinygltf::Texture& t = m_.textures[size_t(textureIndex)];
+    if (t.source < 0)
+        throw InputError(file_.path + ": textures[" + std::to_string(textureIndex) + "]: no source image");
+    const std::string where = file_.path + ": images[" + std::to_string(t.source) + "]";
+    Texture out;
+    out.name = "textures[" + std::to_string(textureIndex) + "] (images[" + std::to_string(t.source) + "])";
+    if (t.sampler >= 0) {
+        const tinygltf::Sampler& s = m_.samplers[size_t(t.sampler)];
+        if (!samplerFromGl(s.magFilter < 0 ? 0 : s.magFilter, s.minFilter < 0 ? 0 : s.minFilter, s.wrapS, s.wrapT,
+                           out.sampler))
+            throw InputError(file_.path + ": samplers[" + std::to_string(t.sampler) + "]: a filter or wrap value glTF does not allow");
+    }
+    const std::vector<unsigned char> bytes = imageBytes(t.source, where);
+    if (bytes.empty() || bytes.size() > size_t(INT_MAX)) throw InputError(where + ": image data is empty or too large");
+    int w = 0, h = 0, comp = 0;
+    if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp))
+        throw InputError(where + ": not a decodable PNG or JPEG (" + std::string(stbi_failure_reason()) + ")");
+    if (w <= 0 || h <= 0 || uint64_t(w) > limits_.maxImagePixels / uint64_t(h))
+        throw InputError(where + ": image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the pixel limit");
+    // RGBA8 with a full mip chain is below 4/3 of the base level; checked before decoding.
+    const uint64_t need = uint64_t(w) * uint64_t(h) * 4 * (out.sampler.mipmapped ? 4 : 3) / 3;
+    if (need > limits_.maxTextureBytes - std::min(bytes_, limits_.maxTextureBytes))
+        throw InputError(where + ": decoded textures would exceed the limit of " + std::to_string(limits_.maxTextureBytes) + " bytes");
+    int dw = 0, dh = 0;
+    std::unique_ptr<stbi_uc, decltype(&stbi_image_free)> px(
+        stbi_load_from_memory(bytes.data(), int(bytes.size()), &dw, &dh, &comp, 4), &stbi_image_free);
+    if (!px) throw InputError(where + ": cannot decode the image (" + std::string(stbi_failure_reason()) + ")");
+    if (dw != w || dh != h) throw InputError(where + ": decoded size differs from the header's");
+    TexLevel base;
+    base.width = uint32_t(w);
+    base.height = uint32_t(h);
+    base.pixels.assign(px.get(), px.get() + size_t(w) * size_t(h) * 4);
+    px.reset();
+    if (out.sampler.mipmapped) out.levels = buildMipLevels(std::move(base));
+    else out.levels.push_back(std::move(base));
+    bytes_ += need;
+    return out;
+}
+
+}  // namespace lampa::gltf

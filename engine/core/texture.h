@@ -1,0 +1,44 @@
+// A texture as both renderers receive it: RGBA8 texels (never sRGB: fixed-function GL does no sRGB
+// decoding), every mip level already built on the CPU (buildMipLevels), and GL's sampler state.
+// Neither GL nor Vulkan ever generates mip levels, so both sample the very same texels.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lampa {
+
+enum class TexWrap { Repeat, ClampToEdge, MirroredRepeat };
+enum class TexFilter { Nearest, Linear };
+
+struct TexSampler {
+    TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
+    TexFilter mag = TexFilter::Linear;
+    TexFilter min = TexFilter::Linear;  // the filter within one level
+    bool mipmapped = true;              // a *_MIPMAP_* minification filter
+    TexFilter mip = TexFilter::Linear;  // between levels (mipmapped only)
+};
+
+struct TexLevel {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> pixels;  // RGBA8, rows top (glTF's v = 0) first, tightly packed
+};
+
+struct Texture {
+    std::string name;              // "textures[N] (images[M])" for messages
+    std::vector<TexLevel> levels;  // levels[0] is the image; more only when sampler.mipmapped
+    TexSampler sampler;
+};
+
+// glTF sampler values (GL enums) -> TexSampler; absent filters (0) mean LINEAR / LINEAR_MIPMAP_LINEAR.
+// Returns false for a value glTF does not allow.
+bool samplerFromGl(int magFilter, int minFilter, int wrapS, int wrapT, TexSampler& out);
+
+// The full chain of levels below `base` down to 1x1, as GL numbers them (level i is max(1, floor(w/2^i)) x
+// max(1, floor(h/2^i))). Each texel of level i+1 is the rounded mean of the 2x2 block of level i at
+// (2x, 2y)..(2x+1, 2y+1), indices clamped to the level (an odd last row/column is repeated, a 1-wide
+// dimension averages a texel with itself): (a + b + c + d + 2) / 4 per channel, in integers.
+std::vector<TexLevel> buildMipLevels(TexLevel base);
+
+}  // namespace lampa

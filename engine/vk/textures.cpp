@@ -1,0 +1,197 @@
+#include "vk/textures.h"
+
+#include <cstring>
+
+#include "vk/check.h"
+
+namespace lampa::vk {
+namespace {
+
+VkSamplerAddressMode toVk(TexWrap w) {
+    switch (w) {
+        case TexWrap::Repeat: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+        case TexWrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        case TexWrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    }
+    return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+}
+
+VkFilter toVk(TexFilter f) { return f == TexFilter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+
+Texture whiteTexture() {
+    Texture t;
+    t.name = "white";
+    t.sampler.mipmapped = false;
+    t.sampler.min = t.sampler.mag = TexFilter::Nearest;
+    t.levels.push_back(TexLevel{1, 1, {255, 255, 255, 255}});
+    return t;
+}
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, uint32_t levels, VkImageLayout from, VkImageLayout to,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess) {
+    VkImageMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                            .srcStageMask = srcStage,
+                            .srcAccessMask = srcAccess,
+                            .dstStageMask = dstStage,
+                            .dstAccessMask = dstAccess,
+                            .oldLayout = from,
+                            .newLayout = to,
+                            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                            .image = image,
+                            .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1}};
+    VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1,
+                         .pImageMemoryBarriers = &b};
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+}  // namespace
+
+TextureSet::TextureSet(const Context& ctx, const std::vector<Texture>& textures, VkDescriptorSetLayout layout)
+    : ctx_(ctx) {
+    VkDevice dev = ctx.device();
+    VkCommandPoolCreateInfo cpi{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+                                .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
+                                .queueFamilyIndex = ctx.queueFamily()};
+    VkCommandPool cp = VK_NULL_HANDLE;
+    check(vkCreateCommandPool(dev, &cpi, nullptr, &cp), "vkCreateCommandPool (textures)");
+    commandPool_ = UniqueCommandPool(dev, cp);
+
+    textures_.push_back(upload(whiteTexture()));
+    for (const Texture& t : textures) textures_.push_back(upload(t));
+
+    const uint32_t n = uint32_t(textures_.size());
+    VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = n};
+    VkDescriptorPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                   .maxSets = n,
+                                   .poolSizeCount = 1,
+                                   .pPoolSizes = &size};
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    check(vkCreateDescriptorPool(dev, &pci, nullptr, &pool), "vkCreateDescriptorPool (textures)");
+    pool_ = UniqueDescriptorPool(dev, pool);
+    std::vector<VkDescriptorSetLayout> layouts(n, layout);
+    sets_.resize(n);
+    VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                   .descriptorPool = pool,
+                                   .descriptorSetCount = n,
+                                   .pSetLayouts = layouts.data()};
+    check(vkAllocateDescriptorSets(dev, &ai, sets_.data()), "vkAllocateDescriptorSets (textures)");
+    for (uint32_t i = 0; i < n; ++i) {
+        VkDescriptorImageInfo ii{.sampler = textures_[i].sampler,
+                                 .imageView = textures_[i].view,
+                                 .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                               .dstSet = sets_[i],
+                               .dstBinding = 0,
+                               .descriptorCount = 1,
+                               .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                               .pImageInfo = &ii};
+        vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+    }
+}
+
+TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
+    VkDevice dev = ctx_.device();
+    const uint32_t levels = uint32_t(t.levels.size());
+    if (levels == 0) throw DeviceError("texture " + t.name + " has no levels");
+    GpuTexture g;
+    VkImageCreateInfo ici{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
+                          .imageType = VK_IMAGE_TYPE_2D,
+                          .format = VK_FORMAT_R8G8B8A8_UNORM,
+                          .extent = {t.levels[0].width, t.levels[0].height, 1},
+                          .mipLevels = levels,
+                          .arrayLayers = 1,
+                          .samples = VK_SAMPLE_COUNT_1_BIT,
+                          .tiling = VK_IMAGE_TILING_OPTIMAL,
+                          .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                          .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
+                          .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
+    VkImage img = VK_NULL_HANDLE;
+    check(vkCreateImage(dev, &ici, nullptr, &img), "vkCreateImage (texture)");
+    g.image = UniqueImage(dev, img);
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(dev, img, &req);
+    VkMemoryAllocateInfo mai{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+                             .allocationSize = req.size,
+                             .memoryTypeIndex = ctx_.memoryType(req.memoryTypeBits, 0)};
+    VkDeviceMemory mem = VK_NULL_HANDLE;
+    check(vkAllocateMemory(dev, &mai, nullptr, &mem), "vkAllocateMemory (texture)");
+    g.memory = UniqueMemory(dev, mem);
+    check(vkBindImageMemory(dev, img, mem, 0), "vkBindImageMemory (texture)");
+
+    // Staging: every level, tightly packed, one after the other.
+    VkDeviceSize total = 0;
+    for (const TexLevel& l : t.levels) total += l.pixels.size();
+    Buffer staging = createBuffer(ctx_, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    std::vector<VkBufferImageCopy> copies;
+    VkDeviceSize offset = 0;
+    for (uint32_t i = 0; i < levels; ++i) {
+        const TexLevel& l = t.levels[i];
+        std::memcpy(static_cast<uint8_t*>(staging.mapped) + offset, l.pixels.data(), l.pixels.size());
+        copies.push_back(VkBufferImageCopy{.bufferOffset = offset,
+                                           .imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, i, 0, 1},
+                                           .imageExtent = {l.width, l.height, 1}});
+        offset += l.pixels.size();
+    }
+    VkCommandBufferAllocateInfo cai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                    .commandPool = commandPool_,
+                                    .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                    .commandBufferCount = 1};
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    check(vkAllocateCommandBuffers(dev, &cai, &cmd), "vkAllocateCommandBuffers (texture)");
+    VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+    check(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer (texture)");
+    imageBarrier(cmd, img, levels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vkCmdCopyBufferToImage(cmd, staging.buffer, img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(copies.size()),
+                           copies.data());
+    imageBarrier(cmd, img, levels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer (texture)");
+    VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    check(vkCreateFence(dev, &fci, nullptr, &fence), "vkCreateFence (texture)");
+    UniqueFence fenceOwner(dev, fence);
+    VkSubmitInfo si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO, .commandBufferCount = 1, .pCommandBuffers = &cmd};
+    check(vkQueueSubmit(ctx_.queue(), 1, &si, fence), "vkQueueSubmit (texture)");
+    check(vkWaitForFences(dev, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences (texture)");
+    vkFreeCommandBuffers(dev, commandPool_, 1, &cmd);
+
+    VkImageViewCreateInfo vci{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+                              .image = img,
+                              .viewType = VK_IMAGE_VIEW_TYPE_2D,
+                              .format = VK_FORMAT_R8G8B8A8_UNORM,
+                              .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1}};
+    VkImageView view = VK_NULL_HANDLE;
+    check(vkCreateImageView(dev, &vci, nullptr, &view), "vkCreateImageView (texture)");
+    g.view = UniqueImageView(dev, view);
+
+    const TexSampler& s = t.sampler;
+    VkSamplerCreateInfo sci{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+                            .magFilter = toVk(s.mag),
+                            .minFilter = toVk(s.min),
+                            .mipmapMode = s.mipmapped && s.mip == TexFilter::Linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR
+                                                                                    : VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                            .addressModeU = toVk(s.wrapS),
+                            .addressModeV = toVk(s.wrapT),
+                            .addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT,
+                            .mipLodBias = 0.0f,
+                            .anisotropyEnable = VK_FALSE,
+                            .maxAnisotropy = 1.0f,
+                            .compareEnable = VK_FALSE,
+                            .minLod = 0.0f,
+                            // Not 0 for a single level: Vulkan picks mag or min from the clamped lod, so
+                            // maxLod 0 would always magnify; GL decides from the unclamped lod (measured:
+                            // non-mipmapped textures with min != mag differed until this was levels).
+                            .maxLod = float(levels),
+                            .unnormalizedCoordinates = VK_FALSE};
+    VkSampler sampler = VK_NULL_HANDLE;
+    check(vkCreateSampler(dev, &sci, nullptr, &sampler), "vkCreateSampler");
+    g.sampler = UniqueSampler(dev, sampler);
+    return g;
+}
+
+}  // namespace lampa::vk

@@ -1,0 +1,38 @@
+// The scene's textures on the GPU: one VkImage (R8G8B8A8_UNORM, never sRGB) per Scene::texture with every
+// CPU-built mip level uploaded, one VkSampler per texture's sampler state, one descriptor set (set 1,
+// binding 0, combined image sampler) each, plus a 1x1 white texture for untextured draws (the fragment
+// shader multiplies by it: x * 1.0 is exact, so one shader path serves both).
+#pragma once
+
+#include <vector>
+
+#include "core/scene.h"
+#include "vk/buffer.h"
+
+namespace lampa::vk {
+
+using UniqueSampler = Unique<VkSampler, vkDestroySampler>;
+
+class TextureSet {
+public:
+    TextureSet(const Context& ctx, const std::vector<Texture>& textures, VkDescriptorSetLayout layout);
+    // The set for Scene::textures[index]; index -1 gives the white texture.
+    VkDescriptorSet set(int index) const { return sets_[size_t(index + 1)]; }
+
+private:
+    struct GpuTexture {
+        UniqueImage image;
+        UniqueMemory memory;
+        UniqueImageView view;
+        UniqueSampler sampler;
+    };
+    GpuTexture upload(const Texture& t);
+
+    const Context& ctx_;
+    UniqueCommandPool commandPool_;
+    std::vector<GpuTexture> textures_;  // [0] white, then the scene's
+    UniqueDescriptorPool pool_;
+    std::vector<VkDescriptorSet> sets_;
+};
+
+}  // namespace lampa::vk

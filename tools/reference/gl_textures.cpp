@@ -1,0 +1,66 @@
+#include "reference/gl_textures.h"
+
+namespace lampa::reference {
+namespace {
+
+GLint glWrap(TexWrap w) {
+    switch (w) {
+        case TexWrap::Repeat: return GL_REPEAT;
+        case TexWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+        case TexWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+    }
+    return GL_REPEAT;
+}
+
+GLint glMinFilter(const TexSampler& s) {
+    const bool linear = s.min == TexFilter::Linear;
+    if (!s.mipmapped) return linear ? GL_LINEAR : GL_NEAREST;
+    if (s.mip == TexFilter::Linear) return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+    return linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+}
+
+}  // namespace
+
+GlTextures::GlTextures(const GlApi& gl, const std::vector<Texture>& textures) : gl_(gl) {
+    if (textures.empty()) return;
+    names_.assign(textures.size(), 0);
+    gl.GenTextures(GLsizei(names_.size()), names_.data());
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (size_t i = 0; i < textures.size(); ++i) {
+        const Texture& t = textures[i];
+        gl.BindTexture(GL_TEXTURE_2D, names_[i]);
+        for (size_t level = 0; level < t.levels.size(); ++level) {
+            const TexLevel& l = t.levels[level];
+            gl.TexImage2D(GL_TEXTURE_2D, GLint(level), GL_RGBA8, GLsizei(l.width), GLsizei(l.height), 0, GL_RGBA,
+                          GL_UNSIGNED_BYTE, l.pixels.data());
+        }
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(t.levels.size()) - 1);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, t.sampler.mag == TexFilter::Linear ? GL_LINEAR : GL_NEAREST);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glMinFilter(t.sampler));
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(t.sampler.wrapS));
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(t.sampler.wrapT));
+    }
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    checkGl(gl, "creating the textures");
+}
+
+GlTextures::~GlTextures() {
+    if (!names_.empty()) gl_.DeleteTextures(GLsizei(names_.size()), names_.data());
+}
+
+void GlTextures::use(int index) const {
+    if (index < 0 || size_t(index) >= names_.size()) {
+        gl_.Disable(GL_TEXTURE_2D);
+        gl_.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+        gl_.BindTexture(GL_TEXTURE_2D, 0);
+        return;
+    }
+    gl_.BindTexture(GL_TEXTURE_2D, names_[size_t(index)]);
+    gl_.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    gl_.Enable(GL_TEXTURE_2D);
+    gl_.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+}
+
+}  // namespace lampa::reference
