@@ -267,6 +267,14 @@ void checkImages(const SceneFile& s, const json& doc, const LoadLimits& limits) 
         } else if (hasView) {
             throw InputError(where + ".mimeType: required when the image is in a bufferView");
         }
+        if (hasView) {
+            const json& v = im["bufferView"];
+            const auto views = doc.find("bufferViews");
+            const size_t count = views != doc.end() && views->is_array() ? views->size() : 0;
+            if (!v.is_number_integer() || v.get<int64_t>() < 0 || uint64_t(v.get<int64_t>()) >= count)
+                throw InputError(where + ".bufferView: " + v.dump() + " is not a bufferView of the file (it has " +
+                                 std::to_string(count) + ")");
+        }
         if (!hasUri) continue;
         if (!im["uri"].is_string()) throw InputError(where + ".uri: not a string");
         const std::string uri = im["uri"].get<std::string>();

@@ -1,0 +1,150 @@
+// loadScene: baseColorTexture images decoded to RGBA8 (external uri, bufferView, data uri), glTF sampler
+// mapping and defaults, CPU mip levels; hostile images refused with InputError naming images[N].
+#include <fstream>
+#include <iterator>
+
+#include "core/image.h"
+#include "loader_test_support.h"
+
+using namespace lampa;
+using namespace lampa::test;
+
+namespace {
+
+// 2x2 RGBA, top row first: red, green / blue, (200, 100, 50, 128).
+const std::vector<uint8_t> kTexels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 200, 100, 50, 128};
+
+std::vector<unsigned char> pngBytes(const TempDir& dir) {
+    Image img;
+    img.width = img.height = 2;
+    img.rgba = kTexels;
+    writePng(dir.file("tex.png"), img);
+    std::ifstream f(dir.file("tex.png"), std::ios::binary);
+    return std::vector<unsigned char>(std::istreambuf_iterator<char>(f), {});
+}
+
+// A textured triangle (TEXCOORD_0) whose material's baseColorTexture is texture 0 of image 0.
+GltfBuilder texturedTriangle(json image, json sampler = nullptr) {
+    GltfBuilder b;
+    const std::vector<glm::vec2> uv = {{0, 0}, {1, 0}, {0, 1}};
+    const int uvView = b.view(uv.data(), uv.size() * sizeof(glm::vec2), 34962);
+    const int uvAcc = b.accessor({{"bufferView", uvView}, {"componentType", kF32}, {"count", 3}, {"type", "VEC2"}});
+    json prim = {{"attributes", {{"TEXCOORD_0", uvAcc}}}, {"material", 0}};
+    const int mesh = b.triangleMesh(prim);
+    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    json tex = {{"source", 0}};
+    if (!sampler.is_null()) {
+        b.doc["samplers"] = {sampler};
+        tex["sampler"] = 0;
+    }
+    b.doc["textures"] = {tex};
+    b.doc["images"] = {image};
+    b.scene({b.node({{"mesh", mesh}})});
+    return b;
+}
+
+}  // namespace
+
+TEST(LoaderTextures, ExternalPngDecodesWithItsSampler) {
+    TempDir dir;
+    pngBytes(dir);
+    GltfBuilder b = texturedTriangle({{"uri", "tex.png"}},
+                                     {{"magFilter", 9728}, {"minFilter", 9986}, {"wrapS", 33071}, {"wrapT", 33648}});
+    const Scene s = loadScene(b.writeGltf(dir, "ext"));
+    ASSERT_EQ(s.textures.size(), 1u);
+    ASSERT_EQ(s.materials.size(), 1u);
+    EXPECT_EQ(s.materials[0].texture, 0);
+    const Texture& t = s.textures[0];
+    ASSERT_EQ(t.levels.size(), 2u);  // 2x2 and 1x1: NEAREST_MIPMAP_LINEAR needs the chain
+    EXPECT_EQ(t.levels[0].width, 2u);
+    EXPECT_EQ(t.levels[0].pixels, kTexels);
+    EXPECT_EQ(t.levels[1].width, 1u);
+    EXPECT_EQ(t.levels[1].pixels, (std::vector<uint8_t>{114, 89, 76, 223}));  // (sum + 2) / 4 per channel
+    EXPECT_EQ(t.sampler.mag, TexFilter::Nearest);
+    EXPECT_EQ(t.sampler.min, TexFilter::Nearest);
+    EXPECT_TRUE(t.sampler.mipmapped);
+    EXPECT_EQ(t.sampler.mip, TexFilter::Linear);
+    EXPECT_EQ(t.sampler.wrapS, TexWrap::ClampToEdge);
+    EXPECT_EQ(t.sampler.wrapT, TexWrap::MirroredRepeat);
+}
+
+TEST(LoaderTextures, BufferViewAndDataUriImagesWithDefaultSampler) {
+    TempDir dir;
+    const std::vector<unsigned char> png = pngBytes(dir);
+    {
+        GltfBuilder b = texturedTriangle(json::object());
+        const int v = b.view(png.data(), png.size());
+        b.doc["images"][0] = {{"bufferView", v}, {"mimeType", "image/png"}};
+        const Scene s = loadScene(b.writeGlb(dir, "view"));
+        ASSERT_EQ(s.textures.size(), 1u);
+        EXPECT_EQ(s.textures[0].levels[0].pixels, kTexels);
+        // glTF's undefined filters: LINEAR / LINEAR_MIPMAP_LINEAR; wraps REPEAT.
+        const TexSampler& sm = s.textures[0].sampler;
+        EXPECT_EQ(sm.mag, TexFilter::Linear);
+        EXPECT_EQ(sm.min, TexFilter::Linear);
+        EXPECT_TRUE(sm.mipmapped);
+        EXPECT_EQ(sm.mip, TexFilter::Linear);
+        EXPECT_EQ(sm.wrapS, TexWrap::Repeat);
+        EXPECT_EQ(s.textures[0].levels.size(), 2u);
+    }
+    {
+        GltfBuilder b = texturedTriangle({{"uri", "data:image/png;base64," + base64(png)}}, {{"minFilter", 9729}});
+        const Scene s = loadScene(b.writeEmbedded(dir, "data"));
+        ASSERT_EQ(s.textures.size(), 1u);
+        EXPECT_EQ(s.textures[0].levels.size(), 1u);  // LINEAR: no mip levels built
+        EXPECT_EQ(s.textures[0].levels[0].pixels, kTexels);
+    }
+}
+
+TEST(LoaderTextures, OtherTexCoordSetsAndTextureTransformWarn) {
+    TempDir dir;
+    pngBytes(dir);
+    GltfBuilder b = texturedTriangle({{"uri", "tex.png"}});
+    b.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+        {"KHR_texture_transform", {{"offset", {0.5, 0}}}}};
+    b.use("KHR_texture_transform");
+    const Scene s = loadScene(b.writeGltf(dir, "xf"));
+    EXPECT_EQ(s.materials[0].texture, 0);
+    bool warned = false;
+    for (const std::string& w : s.warnings) warned |= w.find("KHR_texture_transform is ignored") != std::string::npos;
+    EXPECT_TRUE(warned);
+}
+
+TEST(LoaderTextures, HostileImagesAreRefusedNamingTheImage) {
+    TempDir dir;
+    const std::vector<unsigned char> png = pngBytes(dir);
+    {   // bufferView index outside the file's bufferViews
+        GltfBuilder b = texturedTriangle({{"bufferView", 9}, {"mimeType", "image/png"}});
+        expectRefused(b.writeGlb(dir, "noview"), "images[0].bufferView");
+    }
+    {   // a bufferView reaching past the end of its buffer
+        GltfBuilder b = texturedTriangle(json::object());
+        const int v = b.view(png.data(), png.size());
+        b.doc["bufferViews"][size_t(v)]["byteLength"] = png.size() + 4096;
+        b.doc["images"][0] = {{"bufferView", v}, {"mimeType", "image/png"}};
+        expectRefused(b.writeGlb(dir, "pastend"), "bufferViews[" + std::to_string(v) + "]");
+    }
+    {   // a header declaring 100000 x 100000 (refused from the header, nothing decoded)
+        std::vector<unsigned char> huge = png;
+        for (int off : {16, 20}) huge[size_t(off)] = 0, huge[size_t(off) + 1] = 0x01, huge[size_t(off) + 2] = 0x86,
+                                 huge[size_t(off) + 3] = 0xA0;
+        GltfBuilder b = texturedTriangle(json::object());
+        const int v = b.view(huge.data(), huge.size());
+        b.doc["images"][0] = {{"bufferView", v}, {"mimeType", "image/png"}};
+        expectRefused(b.writeGlb(dir, "huge"), "images[0]");
+    }
+    {   // a valid header over a corrupt body: stb_image fails, the error names the image
+        std::vector<unsigned char> bad(png.begin(), png.begin() + 33);
+        for (int i = 0; i < 64; ++i) bad.push_back(uint8_t(i * 37));
+        GltfBuilder b = texturedTriangle(json::object());
+        const int v = b.view(bad.data(), bad.size());
+        b.doc["images"][0] = {{"bufferView", v}, {"mimeType", "image/png"}};
+        expectRefused(b.writeGlb(dir, "corrupt"), "images[0]");
+    }
+    {   // the decoded-texture budget is checked before decoding
+        GltfBuilder b = texturedTriangle({{"uri", "tex.png"}});
+        LoadOptions o;
+        o.limits.maxTextureBytes = 8;
+        expectRefused(b.writeGltf(dir, "budget"), "images[0]: decoded textures would exceed", o);
+    }
+}
