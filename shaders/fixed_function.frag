@@ -17,17 +17,23 @@ layout(location = 4) in vec4 texCoord;
 // GL_MODULATE texture (untextured draws bind a 1x1 white texture: x * 1.0 is exact).
 layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
 
-layout(push_constant) uniform FragmentPush { int separateSpecular; } pc;
+// Per-scene specialisation (engine/vk/pipeline.h, PipelineKey): a one-sided scene reads only the front
+// colours, an untextured one samples nothing (p * 1.0 is exact, so skipping it changes no bit), and the
+// secondary colour is read only under GL_SEPARATE_SPECULAR_COLOR. Fewer varyings and no texture fetch
+// make lavapipe's fragment stage cheaper; the arithmetic that remains is the same.
+layout(constant_id = 0) const bool TWO_SIDED = true;
+layout(constant_id = 1) const bool TEXTURED = true;
+layout(constant_id = 2) const bool SEPARATE_SPECULAR = true;
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    vec4 p = gl_FrontFacing ? frontPrimary : backPrimary;
+    vec4 p = TWO_SIDED && !gl_FrontFacing ? backPrimary : frontPrimary;
     // GL_MODULATE (GL 2.1 section 3.8.13, table 3.22): Cf = Cprimary * Ct, before the colour sum. The
     // lookup is projective (s/q, t/q) as Mesa's fixed-function fragment program does it (q interpolates 1).
-    p = p * textureProj(baseColorTexture, texCoord);
-    if (pc.separateSpecular != 0) {
-        vec4 s = gl_FrontFacing ? frontSecondary : backSecondary;
+    if (TEXTURED) p = p * textureProj(baseColorTexture, texCoord);
+    if (SEPARATE_SPECULAR) {
+        vec4 s = TWO_SIDED && !gl_FrontFacing ? backSecondary : frontSecondary;
         p = vec4(p.rgb + s.rgb, p.a);
     }
     // The fragment colour is clamped to [0,1] (GL 2.1 section 3.9; Mesa clamps fixed-function fragment

@@ -25,6 +25,11 @@ layout(location = 3) SHADE out vec4 backSecondary;
 // Always smooth: glShadeModel(GL_FLAT) flattens colours only.
 layout(location = 4) out vec4 texCoord;
 
+// Same ids as the fragment stage: a one-sided scene never computes or writes the back colours (no draw
+// has LAMPA_TWO_SIDE then, so this only removes dead code); an untextured one writes no texture coordinate.
+layout(constant_id = 0) const bool TWO_SIDED = true;
+layout(constant_id = 1) const bool TEXTURED = true;
+
 bool has(int bits, int bit) { return (bits & bit) != 0; }
 
 // The material colour for one face, or the vertex colour when glColorMaterial tracks it.
@@ -120,14 +125,16 @@ void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
 void main() {
     const vec4 pos = vec4(inPosition, 1.0);
     gl_Position = transform4(d.mvp, pos);
-    texCoord = vec4(inUV, 0.0, 1.0);
+    if (TEXTURED) texCoord = vec4(inUV, 0.0, 1.0);
     const int f = d.flags.x;
     if (!has(f, LAMPA_LIGHTING)) {
         // Lighting off: the vertex colour as is (clamped, as the pipeline clamps vertex colours).
         frontPrimary = clamp(inColor, 0.0, 1.0);
         frontSecondary = vec4(0.0, 0.0, 0.0, 1.0);
-        backPrimary = frontPrimary;
-        backSecondary = frontSecondary;
+        if (TWO_SIDED) {
+            backPrimary = frontPrimary;
+            backSecondary = frontSecondary;
+        }
         return;
     }
     vec3 n;
@@ -148,6 +155,7 @@ void main() {
         n = has(f, LAMPA_NORMALIZE) ? normalize3(inNormal) : inNormal;
     }
     lightFace(0, 1.0, n, eyePos, eyeHat, frontPrimary, frontSecondary);
+    if (!TWO_SIDED) return;
     if (has(f, LAMPA_TWO_SIDE)) {
         lightFace(1, -1.0, n, eyePos, eyeHat, backPrimary, backSecondary);
     } else {

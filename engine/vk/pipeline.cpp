@@ -42,12 +42,9 @@ FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     check(vkCreateDescriptorSetLayout(dev, &tci, nullptr, &tsl), "vkCreateDescriptorSetLayout (texture)");
     textureSetLayout_ = UniqueDescriptorSetLayout(dev, tsl);
     const VkDescriptorSetLayout sets[2] = {dsl, tsl};
-    VkPushConstantRange push{.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT, .offset = 0, .size = sizeof(FragmentPush)};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                    .setLayoutCount = 2,
-                                   .pSetLayouts = sets,
-                                   .pushConstantRangeCount = 1,
-                                   .pPushConstantRanges = &push};
+                                   .pSetLayouts = sets};
     VkPipelineLayout pl = VK_NULL_HANDLE;
     check(vkCreatePipelineLayout(dev, &lci, nullptr, &pl), "vkCreatePipelineLayout");
     layout_ = UniquePipelineLayout(dev, pl);
@@ -61,11 +58,17 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                        : makeModule(dev, spirv_fixed_function_vert, sizeof spirv_fixed_function_vert);
     UniqueShaderModule frag = key.flat ? makeModule(dev, spirv_fixed_function_flat_frag, sizeof spirv_fixed_function_flat_frag)
                                        : makeModule(dev, spirv_fixed_function_frag, sizeof spirv_fixed_function_frag);
+    // VkBool32 specialisation constants, shared by both stages (the vertex stage uses ids 0 and 1).
+    const VkBool32 spec[3] = {key.twoSided, key.textured, key.separateSpecular};
+    const VkSpecializationMapEntry entries[3] = {{0, 0, sizeof(VkBool32)},
+                                                 {1, sizeof(VkBool32), sizeof(VkBool32)},
+                                                 {2, 2 * sizeof(VkBool32), sizeof(VkBool32)}};
+    const VkSpecializationInfo si{.mapEntryCount = 3, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
     VkPipelineShaderStageCreateInfo stages[2] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT,
-         .module = vert, .pName = "main"},
+         .module = vert, .pName = "main", .pSpecializationInfo = &si},
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-         .module = frag, .pName = "main"}};
+         .module = frag, .pName = "main", .pSpecializationInfo = &si}};
     VkVertexInputBindingDescription vb{.binding = 0, .stride = sizeof(Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
     VkVertexInputAttributeDescription attrs[4] = {
         {.location = 0, .binding = 0, .format = VK_FORMAT_R32G32B32_SFLOAT, .offset = offsetof(Vertex, position)},

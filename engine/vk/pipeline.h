@@ -10,11 +10,12 @@ struct PipelineKey {
     bool flat = false;
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    // Per-scene shader specialisation (constant ids 0..2 in shaders/fixed_function.*): whether any draw is
+    // two-sided, any draw is textured, and GL_SEPARATE_SPECULAR_COLOR applies. All true is always correct.
+    bool twoSided = true;
+    bool textured = true;
+    bool separateSpecular = true;
     bool operator==(const PipelineKey&) const = default;
-};
-
-struct FragmentPush {
-    int32_t separateSpecular;
 };
 
 class FixedFunctionPipeline {

@@ -98,6 +98,24 @@ Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(s
     vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
 }
 
+PipelineKey Renderer::pipelineKey(const RenderTarget& t) const {
+    // Evaluated per frame: the viewer edits GL state and materials between frames.
+    PipelineKey key{.flat = scene_.gl.shadeModel == ShadeModel::Flat,
+                    .colorFormat = t.colorFormat,
+                    .depthFormat = t.depthFormat,
+                    .twoSided = false,
+                    .textured = false,
+                    .separateSpecular = scene_.gl.lighting &&
+                                        scene_.gl.lightModel.colorControl == ColorControl::SeparateSpecular};
+    for (const DrawItem& d : scene_.draws) {
+        if (ranges_[size_t(d.primitive)].indexCount == 0) continue;
+        const ResolvedDraw rd = resolveDraw(scene_, d);
+        key.twoSided = key.twoSided || rd.twoSide;
+        key.textured = key.textured || rd.texture >= 0;
+    }
+    return key;
+}
+
 void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetup& view, const glm::vec4& bg) {
     // Per-draw constants, exactly as Mesa computes its program's state (engine/core/fixed_function_constants).
     const FrameConstants frame = prepareFrame(scene_.gl, view);
@@ -133,7 +151,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetu
                        .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &ri);
     if (!scene_.draws.empty()) {
-        VkPipeline p = pipeline_.get({scene_.gl.shadeModel == ShadeModel::Flat, t.colorFormat, t.depthFormat});
+        VkPipeline p = pipeline_.get(pipelineKey(t));
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
         // GL's window has y up: a negative viewport height keeps GL's clip convention and winding.
         VkViewport vp{0.0f, float(t.extent.height), float(t.extent.width), -float(t.extent.height), 0.0f, 1.0f};
@@ -144,8 +162,6 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetu
         VkBuffer vb = vertices_.buffer;
         vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
         vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
-        const FragmentPush push{scene_.gl.lighting && scene_.gl.lightModel.colorControl == ColorControl::SeparateSpecular};
-        vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
         for (size_t i = 0; i < scene_.draws.size(); ++i) {
             const DrawItem& d = scene_.draws[i];
             const PrimitiveRange& r = ranges_[size_t(d.primitive)];

@@ -37,6 +37,9 @@ private:
         uint32_t firstIndex = 0, indexCount = 0;
         int32_t vertexOffset = 0;
     };
+    // The shader variant this frame needs (one-sided / untextured scenes get a cheaper one).
+    PipelineKey pipelineKey(const RenderTarget& target) const;
+
     const Context& ctx_;
     const Scene& scene_;
     FixedFunctionPipeline pipeline_;
