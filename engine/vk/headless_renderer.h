@@ -33,9 +33,15 @@ class HeadlessRenderer {
 public:
     // Creates the instance, device and pipelines; uploads the scene's geometry once.
     HeadlessRenderer(const Scene& scene, const ContextOptions& options = {});
+    // Creates only the instance and device, so that a caller can load its scene meanwhile (on another
+    // thread) and hand it over with setScene before the first render.
+    explicit HeadlessRenderer(const ContextOptions& options);
     ~HeadlessRenderer();
     HeadlessRenderer(const HeadlessRenderer&) = delete;
     HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
+
+    // Uploads `scene` (kept by reference, as by the first constructor); once, before render.
+    void setScene(const Scene& scene);
 
     // Draws the scene (its current GL state and materials) from `view` into an RGBA8 target.
     Image render(const ViewSetup& view, const RenderSettings& settings);

@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <future>
+#include <optional>
 
 #include "core/camera.h"
 #include "core/error.h"
@@ -75,9 +78,21 @@ int render(int argc, char** argv) {
 
     LoadOptions lo;
     lo.sceneIndex = sceneIndex;
-    Scene scene = loadScene(scenePath, lo);
+    // Two cores: the scene loads (JSON, buffers, textures) while the Vulkan instance and device start.
+    std::future<Scene> loading = std::async(std::launch::async, [&] { return loadScene(scenePath, lo); });
+    Scene scene;  // declared before the renderer, which refers to it, so that it outlives the renderer
+    std::optional<vk::HeadlessRenderer> renderer;
+    std::exception_ptr deviceFailure;
+    try {
+        renderer.emplace(vk::ContextOptions{});
+    } catch (...) {
+        deviceFailure = std::current_exception();
+    }
+    // A bad scene is reported before a missing device, as when the two ran one after the other.
+    scene = loading.get();
+    if (deviceFailure) std::rethrow_exception(deviceFailure);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
-    timer.mark("load");
+    timer.mark("load+device");
     Camera cam = selectCamera(scene, camera);
     if (!statePath.empty()) {  // docs/viewer.md: reproduces the viewer's screenshot bit for bit
         const nlohmann::json state = readStateFile(statePath);
@@ -86,13 +101,13 @@ int render(int argc, char** argv) {
     }
     const ViewSetup view = viewSetup(cam, settings.width, settings.height);
 
-    vk::HeadlessRenderer renderer(scene);
-    timer.mark("device");
-    const Image image = renderer.render(view, settings);
+    renderer->setScene(scene);
+    timer.mark("upload");
+    const Image image = renderer->render(view, settings);
     timer.mark("render");
-    const vk::DeviceInfo dev = renderer.deviceInfo();
-    if (renderer.validationMessageCount() > 0)
-        throw DeviceError(std::to_string(renderer.validationMessageCount()) + " Vulkan validation message(s)");
+    const vk::DeviceInfo dev = renderer->deviceInfo();
+    if (renderer->validationMessageCount() > 0)
+        throw DeviceError(std::to_string(renderer->validationMessageCount()) + " Vulkan validation message(s)");
     writePng(out, image,
              {{"Software", std::string("lampa ") + LAMPA_VERSION},
               {"Renderer", "lampa render (Vulkan)"},
