@@ -2,7 +2,7 @@
 file(GLOB LAMPA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(lampa_core STATIC ${LAMPA_CORE_SOURCES})
 target_include_directories(lampa_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa_core PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG lampa_shaders)
+target_link_libraries(lampa_core PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB Threads::Threads lampa_shaders)
 
 # engine/vk: the Vulkan renderer.
 file(GLOB LAMPA_VK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vk/*.cpp)

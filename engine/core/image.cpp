@@ -9,8 +9,10 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
 #include "core/error.h"
+#include "core/png_encode.h"
 
 namespace lampa {
 namespace {
@@ -28,23 +30,6 @@ void pngError(png_structp png, png_const_charp msg) {
     png_longjmp(png, 1);
 }
 void pngWarning(png_structp, png_const_charp) {}
-
-bool encode(png_structp png, png_infop info, FILE* f, const Image& image, png_text* chunks, int chunkCount) {
-    if (setjmp(png_jmpbuf(png))) return false;
-    png_init_io(png, f);
-    // Cheap encoding: zlib level 1, run-length strategy, one filter (measured on the room at 1280x720:
-    // 20 ms / 325 KB against 25 ms / 414 KB for plain level 1); lossless either way.
-    png_set_compression_level(png, 1);
-    png_set_compression_strategy(png, 3 /* Z_RLE */);
-    png_set_filter(png, 0, PNG_FILTER_SUB);
-    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGBA,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    if (chunkCount > 0) png_set_text(png, info, chunks, chunkCount);
-    png_write_info(png, info);
-    for (int y = 0; y < image.height; ++y) png_write_row(png, image.rgba.data() + size_t(y) * size_t(image.width) * 4);
-    png_write_end(png, info);
-    return true;
-}
 
 // Reads the header and sets up the conversion to 8-bit RGBA.
 bool decodeHeader(png_structp png, png_infop info, FILE* f, png_uint_32* width, png_uint_32* height) {
@@ -85,34 +70,22 @@ void writePng(const std::string& path, const Image& image, const TextChunks& tex
     if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
         throw OutputError(path + ": internal: image has no pixels");
     const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    std::string what;
+    // Encoded before the file is opened, so that a failed encoding leaves nothing behind. All cores: at
+    // 1280x720 the encoding was a fifth of `lampa render`'s time (engine/core/png_encode).
+    std::vector<uint8_t> bytes;
+    try {
+        bytes = encodePng(image, text, int(std::max(1u, std::thread::hardware_concurrency())));
+    } catch (const OutputError& e) {
+        throw OutputError(path + ": " + e.what());
+    }
     {
         FilePtr f(std::fopen(tmp.c_str(), "wb"));
         if (!f) throw OutputError(path + ": cannot write: " + std::strerror(errno));
-        png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &what, pngError, pngWarning);
-        png_infop info = png ? png_create_info_struct(png) : nullptr;
-        if (!info) {
-            png_destroy_write_struct(&png, nullptr);
-            std::remove(tmp.c_str());
-            throw OutputError(path + ": out of memory");
-        }
-        std::vector<png_text> chunks(text.size());
-        for (size_t i = 0; i < text.size(); ++i) {
-            chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
-            chunks[i].key = const_cast<char*>(text[i].first.c_str());
-            chunks[i].text = const_cast<char*>(text[i].second.c_str());
-            chunks[i].text_length = text[i].second.size();
-        }
-        bool ok = encode(png, info, f.get(), image, chunks.data(), int(chunks.size()));
-        png_destroy_write_struct(&png, &info);
-        if (ok && std::fflush(f.get()) != 0) {
-            ok = false;
-            what = std::strerror(errno);
-        }
-        if (!ok) {
+        if (std::fwrite(bytes.data(), 1, bytes.size(), f.get()) != bytes.size() || std::fflush(f.get()) != 0) {
+            const std::string err = std::strerror(errno);
             f.reset();
             std::remove(tmp.c_str());
-            throw OutputError(path + ": cannot write PNG: " + what);
+            throw OutputError(path + ": cannot write PNG: " + err);
         }
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {

@@ -1,0 +1,55 @@
+// The banded PNG encoder (engine/core/png_encode): any band count decodes (libpng) to the same pixels and
+// text chunks, including band cuts that fall on odd rows and images too small to split.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "core/image.h"
+#include "core/png_encode.h"
+#include "loader_test_support.h"
+
+namespace lampa {
+namespace {
+
+Image noise(int w, int h, unsigned seed) {
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.rgba.resize(size_t(w) * h * 4);
+    std::mt19937 rng(seed);
+    // Runs and noise: both the RLE matches and the literals of the deflate stream are exercised.
+    for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = (i / 997) % 3 == 0 ? uint8_t(rng()) : uint8_t(i / 4096);
+    return img;
+}
+
+TEST(PngEncode, BandsDecodeToTheSamePixelsAndText) {
+    const test::TempDir dir;
+    const TextChunks text = {{"Software", "lampa test"}, {"Source", "a/b.gltf"}};
+    for (const auto& [w, h] : {std::pair{1, 1}, {3, 63}, {1280, 720}, {7, 201}, {64, 1000}}) {
+        const Image img = noise(w, h, unsigned(w * 31 + h));
+        for (int bands : {1, 2, 3, 8}) {
+            const std::vector<uint8_t> bytes = encodePng(img, text, bands);
+            const std::string f = dir.file("p.png");
+            std::ofstream(f, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+            TextChunks back;
+            const Image got = readPng(f, &back);
+            EXPECT_EQ(got.width, w);
+            EXPECT_EQ(got.height, h);
+            EXPECT_TRUE(got.rgba == img.rgba) << w << "x" << h << ", " << bands << " bands";
+            EXPECT_EQ(back, text);
+        }
+    }
+}
+
+TEST(PngEncode, WritePngRoundTrips) {
+    const test::TempDir dir;
+    const Image img = noise(320, 240, 7);
+    writePng(dir.file("w.png"), img, {{"Camera", "door"}});
+    TextChunks back;
+    EXPECT_TRUE(readPng(dir.file("w.png"), &back).rgba == img.rgba);
+    EXPECT_EQ(back, (TextChunks{{"Camera", "door"}}));
+}
+
+}  // namespace
+}  // namespace lampa
