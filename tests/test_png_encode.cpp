@@ -29,7 +29,7 @@ TEST(PngEncode, BandsDecodeToTheSamePixelsAndText) {
     for (const auto& [w, h] : {std::pair{1, 1}, {3, 63}, {1280, 720}, {7, 201}, {64, 1000}}) {
         const Image img = noise(w, h, unsigned(w * 31 + h));
         for (int bands : {1, 2, 3, 8}) {
-            const std::vector<uint8_t> bytes = encodePng(img, text, bands);
+            const std::vector<uint8_t> bytes = encodePng(ImageView{img.width, img.height, img.rgba.data()}, text, bands);
             const std::string f = dir.file("p.png");
             std::ofstream(f, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
             TextChunks back;

@@ -69,6 +69,11 @@ void removeStale(const std::string& path) {
 void writePng(const std::string& path, const Image& image, const TextChunks& text) {
     if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
         throw OutputError(path + ": internal: image has no pixels");
+    writePng(path, ImageView{image.width, image.height, image.rgba.data()}, text);
+}
+
+void writePng(const std::string& path, const ImageView& image, const TextChunks& text) {
+    if (image.width <= 0 || image.height <= 0 || !image.rgba) throw OutputError(path + ": internal: image has no pixels");
     const std::string tmp = path + ".tmp" + std::to_string(::getpid());
     // Encoded before the file is opened, so that a failed encoding leaves nothing behind. All cores: at
     // 1280x720 the encoding was a fifth of `lampa render`'s time (engine/core/png_encode).

@@ -20,7 +20,7 @@ struct Band {
     size_t filtered = 0; // filtered byte count (adler32_combine needs it)
 };
 
-Band deflateBand(const Image& image, int firstRow, int endRow, bool last) {
+Band deflateBand(const ImageView& image, int firstRow, int endRow, bool last) {
     // Same settings as before (measured on the room at 1280x720): zlib level 1, run-length strategy, the
     // SUB filter on every row; lossless either way.
     z_stream z{};
@@ -32,7 +32,7 @@ Band deflateBand(const Image& image, int firstRow, int endRow, bool last) {
     z.next_out = b.deflated.data();
     z.avail_out = uInt(b.deflated.size());
     for (int y = firstRow; y < endRow; ++y) {
-        const uint8_t* src = image.rgba.data() + size_t(y) * rowBytes;
+        const uint8_t* src = image.rgba + size_t(y) * rowBytes;
         row[0] = 1;  // PNG filter type 1 (Sub): each byte minus the same channel of the pixel to its left
         std::memcpy(row.data() + 1, src, std::min<size_t>(4, rowBytes));
         for (size_t i = 4; i < rowBytes; ++i) row[i + 1] = uint8_t(src[i] - src[i - 4]);
@@ -77,7 +77,7 @@ void chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* a, size_t
 
 }  // namespace
 
-std::vector<uint8_t> encodePng(const Image& image, const TextChunks& text, int bands) {
+std::vector<uint8_t> encodePng(const ImageView& image, const TextChunks& text, int bands) {
     // Bands of at least 64 rows: below that a thread costs more than it saves.
     bands = std::clamp(std::min(bands, image.height / 64), 1, 8);
     std::vector<std::future<Band>> others;

@@ -11,6 +11,6 @@ namespace lampa {
 
 // The whole PNG file (signature, IHDR, tEXt chunks, IDAT, IEND) for an 8-bit RGBA image. `bands` is the
 // number of threads to use (1: no thread). Throws OutputError when zlib fails.
-std::vector<uint8_t> encodePng(const Image& image, const TextChunks& text, int bands);
+std::vector<uint8_t> encodePng(const ImageView& image, const TextChunks& text, int bands);
 
 }  // namespace lampa

@@ -39,6 +39,10 @@ Image HeadlessRenderer::render(const ViewSetup& view, const RenderSettings& s) {
     return impl_->offscreen.render(impl_->scene(), view, s.width, s.height, s.background);
 }
 
+ImageView HeadlessRenderer::renderInPlace(const ViewSetup& view, const RenderSettings& s) {
+    return impl_->offscreen.renderInPlace(impl_->scene(), view, s.width, s.height, s.background);
+}
+
 ImageF HeadlessRenderer::renderFloat(const ViewSetup& view, const RenderSettings& s) {
     return impl_->offscreen.renderFloat(impl_->scene(), view, s.width, s.height, s.background);
 }

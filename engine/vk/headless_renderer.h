@@ -45,6 +45,9 @@ public:
 
     // Draws the scene (its current GL state and materials) from `view` into an RGBA8 target.
     Image render(const ViewSetup& view, const RenderSettings& settings);
+    // Same, the pixels left in the mapped readback buffer (no copy): valid until the next render call or
+    // the renderer's end. `lampa render` encodes its PNG straight from there.
+    ImageView renderInPlace(const ViewSetup& view, const RenderSettings& settings);
     // Same into an RGBA32F target (the sensitive detector for float drift).
     ImageF renderFloat(const ViewSetup& view, const RenderSettings& settings);
 

@@ -79,6 +79,10 @@ const void* Offscreen::draw(Renderer& renderer, const ViewSetup& view, int w, in
     return t.readback.mapped;
 }
 
+ImageView Offscreen::renderInPlace(Renderer& renderer, const ViewSetup& view, int w, int h, const glm::vec4& bg) {
+    return {w, h, static_cast<const uint8_t*>(draw(renderer, view, w, h, bg, VK_FORMAT_R8G8B8A8_UNORM))};
+}
+
 Image Offscreen::render(Renderer& renderer, const ViewSetup& view, int w, int h, const glm::vec4& bg) {
     const void* px = draw(renderer, view, w, h, bg, VK_FORMAT_R8G8B8A8_UNORM);
     Image img;

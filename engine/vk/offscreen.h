@@ -18,6 +18,9 @@ public:
 
     // RGBA8 (what PNGs hold) and RGBA32F (the float drift detector). Throws UsageError for a bad size.
     Image render(Renderer& renderer, const ViewSetup& view, int width, int height, const glm::vec4& background);
+    // RGBA8 pixels left in the mapped readback buffer: valid until the next render or the Offscreen's end.
+    ImageView renderInPlace(Renderer& renderer, const ViewSetup& view, int width, int height,
+                            const glm::vec4& background);
     ImageF renderFloat(Renderer& renderer, const ViewSetup& view, int width, int height, const glm::vec4& background);
 
 private:

@@ -103,7 +103,7 @@ int render(int argc, char** argv) {
 
     renderer->setScene(scene);
     timer.mark("upload");
-    const Image image = renderer->render(view, settings);
+    const ImageView image = renderer->renderInPlace(view, settings);  // read before the renderer goes
     timer.mark("render");
     const vk::DeviceInfo dev = renderer->deviceInfo();
     if (renderer->validationMessageCount() > 0)
