@@ -46,7 +46,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFla
 
 Context::Context(const ContextCreateInfo& ci) {
     const char* env = std::getenv("LAMPA_VALIDATION");
-    bool validation = ci.validation || (env && std::strcmp(env, "1") == 0);
+    const bool validation = ci.validation || (env && std::strcmp(env, "1") == 0);
+    validating_ = validation;
     const char* kLayer = "VK_LAYER_KHRONOS_validation";
     if (validation && !layerAvailable(kLayer))
         throw DeviceError("Vulkan validation requested but VK_LAYER_KHRONOS_validation is not installed "

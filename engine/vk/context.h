@@ -39,6 +39,8 @@ public:
 
     // Validation messages seen (warnings and errors; each is also printed to stderr).
     int validationMessages() const { return messages_.load(); }
+    // Whether the validation layer is on (ContextCreateInfo::validation or LAMPA_VALIDATION=1).
+    bool validating() const { return validating_; }
 
 private:
     static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT,
@@ -57,6 +59,7 @@ private:
     bool provokingLast_ = false;
     bool depthClipControl_ = false;
     std::atomic<int> messages_{0};
+    bool validating_ = false;
 };
 
 }  // namespace lampa::vk

@@ -51,4 +51,6 @@ DeviceInfo HeadlessRenderer::deviceInfo() const { return impl_->ctx.info(); }
 
 int HeadlessRenderer::validationMessageCount() const { return impl_->ctx.validationMessages(); }
 
+bool HeadlessRenderer::validating() const { return impl_->ctx.validating(); }
+
 }  // namespace lampa::vk

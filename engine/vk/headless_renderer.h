@@ -54,6 +54,8 @@ public:
     DeviceInfo deviceInfo() const;
     // Validation messages seen so far (only counted when validation is on).
     int validationMessageCount() const;
+    // Whether the Khronos validation layer is on.
+    bool validating() const;
 
 private:
     struct Impl;
