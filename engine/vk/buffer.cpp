@@ -30,7 +30,7 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
 }
 
 Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkImageAspectFlags aspect) {
+                    VkImageAspectFlags aspect, uint32_t mipLevels) {
     VkDevice dev = ctx.device();
     Image2D img;
     img.format = format;
@@ -39,7 +39,7 @@ Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
                           .imageType = VK_IMAGE_TYPE_2D,
                           .format = format,
                           .extent = {extent.width, extent.height, 1},
-                          .mipLevels = 1,
+                          .mipLevels = mipLevels,
                           .arrayLayers = 1,
                           .samples = VK_SAMPLE_COUNT_1_BIT,
                           .tiling = VK_IMAGE_TILING_OPTIMAL,
@@ -62,7 +62,7 @@ Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
                               .image = raw,
                               .viewType = VK_IMAGE_VIEW_TYPE_2D,
                               .format = format,
-                              .subresourceRange = {aspect, 0, 1, 0, 1}};
+                              .subresourceRange = {aspect, 0, mipLevels, 0, 1}};
     VkImageView view = VK_NULL_HANDLE;
     check(vkCreateImageView(dev, &vci, nullptr, &view), "vkCreateImageView");
     img.view = UniqueImageView(dev, view);

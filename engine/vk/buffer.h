@@ -25,8 +25,9 @@ struct Image2D {
     VkExtent2D extent{};
 };
 
+// A device-local 2D image with `mipLevels` levels and a view of all of them.
 Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkImageAspectFlags aspect);
+                    VkImageAspectFlags aspect, uint32_t mipLevels = 1);
 
 // The depth format closest to OSMesa's 24-bit depth buffer that the device supports.
 VkFormat pickDepthFormat(const Context& ctx);

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "vk/barrier.h"
 #include "vk/check.h"
 
 namespace lampa::vk {
@@ -27,24 +28,6 @@ Texture whiteTexture() {
     return t;
 }
 
-void imageBarrier(VkCommandBuffer cmd, VkImage image, uint32_t levels, VkImageLayout from, VkImageLayout to,
-                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
-                  VkAccessFlags2 dstAccess) {
-    VkImageMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
-                            .srcStageMask = srcStage,
-                            .srcAccessMask = srcAccess,
-                            .dstStageMask = dstStage,
-                            .dstAccessMask = dstAccess,
-                            .oldLayout = from,
-                            .newLayout = to,
-                            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                            .image = image,
-                            .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1}};
-    VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1,
-                         .pImageMemoryBarriers = &b};
-    vkCmdPipelineBarrier2(cmd, &dep);
-}
 
 }  // namespace
 
@@ -79,7 +62,7 @@ TextureSet::TextureSet(const Context& ctx, const std::vector<Texture>& textures,
     check(vkAllocateDescriptorSets(dev, &ai, sets_.data()), "vkAllocateDescriptorSets (textures)");
     for (uint32_t i = 0; i < n; ++i) {
         VkDescriptorImageInfo ii{.sampler = textures_[i].sampler,
-                                 .imageView = textures_[i].view,
+                                 .imageView = textures_[i].image.view,
                                  .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                                .dstSet = sets_[i],
@@ -96,29 +79,9 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
     const uint32_t levels = uint32_t(t.levels.size());
     if (levels == 0) throw DeviceError("texture " + t.name + " has no levels");
     GpuTexture g;
-    VkImageCreateInfo ici{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
-                          .imageType = VK_IMAGE_TYPE_2D,
-                          .format = VK_FORMAT_R8G8B8A8_UNORM,
-                          .extent = {t.levels[0].width, t.levels[0].height, 1},
-                          .mipLevels = levels,
-                          .arrayLayers = 1,
-                          .samples = VK_SAMPLE_COUNT_1_BIT,
-                          .tiling = VK_IMAGE_TILING_OPTIMAL,
-                          .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                          .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
-                          .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
-    VkImage img = VK_NULL_HANDLE;
-    check(vkCreateImage(dev, &ici, nullptr, &img), "vkCreateImage (texture)");
-    g.image = UniqueImage(dev, img);
-    VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(dev, img, &req);
-    VkMemoryAllocateInfo mai{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-                             .allocationSize = req.size,
-                             .memoryTypeIndex = ctx_.memoryType(req.memoryTypeBits, 0)};
-    VkDeviceMemory mem = VK_NULL_HANDLE;
-    check(vkAllocateMemory(dev, &mai, nullptr, &mem), "vkAllocateMemory (texture)");
-    g.memory = UniqueMemory(dev, mem);
-    check(vkBindImageMemory(dev, img, mem, 0), "vkBindImageMemory (texture)");
+    g.image = createImage(ctx_, {t.levels[0].width, t.levels[0].height}, VK_FORMAT_R8G8B8A8_UNORM,
+                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT, levels);
+    VkImage img = g.image.image;
 
     // Staging: every level, tightly packed, one after the other.
     VkDeviceSize total = 0;
@@ -143,11 +106,11 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
     VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
                                 .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
     check(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer (texture)");
-    imageBarrier(cmd, img, levels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+    imageBarrier(cmd, img, VK_IMAGE_ASPECT_COLOR_BIT, levels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                  VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     vkCmdCopyBufferToImage(cmd, staging.buffer, img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(copies.size()),
                            copies.data());
-    imageBarrier(cmd, img, levels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+    imageBarrier(cmd, img, VK_IMAGE_ASPECT_COLOR_BIT, levels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer (texture)");
@@ -160,14 +123,6 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
     check(vkWaitForFences(dev, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences (texture)");
     vkFreeCommandBuffers(dev, commandPool_, 1, &cmd);
 
-    VkImageViewCreateInfo vci{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-                              .image = img,
-                              .viewType = VK_IMAGE_VIEW_TYPE_2D,
-                              .format = VK_FORMAT_R8G8B8A8_UNORM,
-                              .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1}};
-    VkImageView view = VK_NULL_HANDLE;
-    check(vkCreateImageView(dev, &vci, nullptr, &view), "vkCreateImageView (texture)");
-    g.view = UniqueImageView(dev, view);
 
     const TexSampler& s = t.sampler;
     VkSamplerCreateInfo sci{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,

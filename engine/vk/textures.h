@@ -21,9 +21,7 @@ public:
 
 private:
     struct GpuTexture {
-        UniqueImage image;
-        UniqueMemory memory;
-        UniqueImageView view;
+        Image2D image;  // every mip level, viewed whole
         UniqueSampler sampler;
     };
     GpuTexture upload(const Texture& t);
