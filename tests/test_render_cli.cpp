@@ -48,13 +48,16 @@ TEST_F(RenderCli, RendersTheRoomWithProvenance) {
     EXPECT_GT(lit, 160 * 90 / 2);
 }
 
-TEST_F(RenderCli, MissingSceneIsExitTwoNamingTheFileAndLeavesNoStaleOutput) {
-    const std::string out = path("stale.png");
+TEST_F(RenderCli, MissingSceneIsExitTwoNamingTheFileAndLeavesTheOutputAsItWas) {
+    const std::string out = path("earlier.png");
     std::ofstream(out) << "old";
     const CliResult r = runLampa("render " + path("nope.gltf") + " -o " + out);
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("nope.gltf"), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(out)) << "a failed run must not leave a stale file";
+    std::ifstream in(out);
+    std::string content;
+    in >> content;
+    EXPECT_EQ(content, "old") << "a failed run must leave the output path as it was";
 }
 
 TEST_F(RenderCli, BadInputNamesTheObject) {

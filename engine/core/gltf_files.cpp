@@ -17,13 +17,6 @@
 namespace lampa::gltf {
 namespace {
 
-struct Fd {
-    int fd = -1;
-    ~Fd() {
-        if (fd >= 0) ::close(fd);
-    }
-};
-
 std::string canonical(const std::string& path) {
     std::unique_ptr<char, decltype(&std::free)> r(::realpath(path.c_str(), nullptr), &std::free);
     return r ? std::string(r.get()) : std::string();
@@ -34,26 +27,13 @@ bool isInside(const std::string& root, const std::string& path) {
     return path.size() > root.size() + 1 && path.compare(0, root.size(), root) == 0 && path[root.size()] == '/';
 }
 
-// Reads a whole regular file, refusing anything else and anything larger than maxBytes before allocating.
-// Returns an empty string on success, else the reason.
-std::string readRegular(const std::string& path, uint64_t maxBytes, std::vector<unsigned char>& out) {
-    Fd f;
-    f.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);  // O_NONBLOCK: a FIFO must not hang us
-    if (f.fd < 0) return std::string("cannot open: ") + std::strerror(errno);
-    struct stat st {};
-    if (::fstat(f.fd, &st) != 0) return std::string("cannot stat: ") + std::strerror(errno);
-    if (!S_ISREG(st.st_mode)) return "not a regular file";
-    if (st.st_size < 0 || uint64_t(st.st_size) > maxBytes)
-        return "file is " + std::to_string(st.st_size) + " bytes, over the limit of " + std::to_string(maxBytes);
-    out.assign(size_t(st.st_size), 0);
-    size_t done = 0;
-    while (done < out.size()) {
-        const ssize_t n = ::read(f.fd, out.data() + done, out.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return "short read";
-        done += size_t(n);
-    }
-    return {};
+// Every file a scene names is read through core/file_access (regular files only, size checked first).
+std::string readRegular(const SceneFile& scene, const std::string& path, uint64_t maxBytes,
+                        std::vector<unsigned char>& out) {
+    FileId id;
+    std::string why = tryReadFile(path, maxBytes, out, &id);
+    if (why.empty()) scene.inputs.push_back(id);
+    return why;
 }
 
 uint32_t le32(const unsigned char* p) {
@@ -122,7 +102,7 @@ SceneFile readSceneFile(const std::string& path, const LoadLimits& limits) {
     if (real.empty()) throw InputError(path + ": cannot open: " + std::strerror(errno));
     const size_t slash = real.find_last_of('/');
     s.rootDir = slash == 0 ? "/" : real.substr(0, slash);
-    const std::string why = readRegular(real, std::min<uint64_t>(limits.maxFileBytes, 0xFFFFFFFFull), s.bytes);
+    const std::string why = readRegular(s, real, std::min<uint64_t>(limits.maxFileBytes, 0xFFFFFFFFull), s.bytes);
     if (!why.empty()) throw InputError(path + ": " + why);
     const bool glbName = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
     s.binary = (s.bytes.size() >= 4 && le32(s.bytes.data()) == kGlbMagic) || glbName;
@@ -185,7 +165,7 @@ std::vector<unsigned char> readContainedFile(const SceneFile& scene, std::string
                                              uint64_t maxBytes) {
     const std::string real = resolveContained(scene, uri, where, maxBytes);
     std::vector<unsigned char> out;
-    const std::string why = readRegular(real, maxBytes, out);
+    const std::string why = readRegular(scene, real, maxBytes, out);
     if (!why.empty()) throw InputError(where + ": " + why);
     return out;
 }
@@ -232,7 +212,7 @@ bool ContainedFs::readWholeFile(std::vector<unsigned char>* out, std::string* er
         if (err) *err += "refused: " + fs->refusal_;
         return false;
     }
-    const std::string why = readRegular(resolved, fs->maxFileBytes_, *out);
+    const std::string why = readRegular(fs->scene_, resolved, fs->maxFileBytes_, *out);
     if (!why.empty()) {
         if (err) *err += why;
         if (fs->refusal_.empty()) fs->refusal_ = why;

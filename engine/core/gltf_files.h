@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/file_access.h"
 #include "core/gltf_loader.h"
 
 namespace tinygltf {
@@ -27,6 +28,8 @@ struct SceneFile {
     const unsigned char* bin = nullptr;
     uint64_t binSize = 0;
     bool hasBinChunk = false;
+    // Every file read for this scene so far (this one, then its buffers and images), for the output check.
+    mutable std::vector<FileId> inputs;
 };
 
 // Reads and, for GLB, validates the container (header, chunk order, lengths, alignment).

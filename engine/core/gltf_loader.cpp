@@ -354,7 +354,9 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
     std::map<int, std::vector<unsigned char>> dataImages;
     const tinygltf::Model model = parseModel(file, options.limits, dataImages);
     gltf::validateModel(model, doc, gltf::ValidateOptions{path, quantization, options.limits});
-    return Converter(file, doc, model, options, dataImages).run();
+    Scene scene = Converter(file, doc, model, options, dataImages).run();
+    scene.inputFiles = file.inputs;
+    return scene;
 }
 
 }  // namespace lampa

@@ -12,15 +12,12 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/file_access.h"
+#include "core/output_files.h"
 #include "core/png_encode.h"
 
 namespace lampa {
 namespace {
-
-struct FileCloser {
-    void operator()(FILE* f) const { std::fclose(f); }
-};
-using FilePtr = std::unique_ptr<FILE, FileCloser>;
 
 // libpng reports errors by longjmp. The functions that call setjmp below hold no C++ objects of their own
 // and modify no locals after setjmp, so the jump skips no destructor and clobbers nothing.
@@ -31,13 +28,29 @@ void pngError(png_structp png, png_const_charp msg) {
 }
 void pngWarning(png_structp, png_const_charp) {}
 
+// The PNG file in memory, handed to libpng piece by piece.
+struct MemoryReader {
+    const unsigned char* data;
+    size_t size, pos;
+};
+
+void readFromMemory(png_structp png, png_bytep out, png_size_t n) {
+    auto* r = static_cast<MemoryReader*>(png_get_io_ptr(png));
+    if (n > r->size - r->pos) png_error(png, "file is truncated");
+    std::memcpy(out, r->data + r->pos, n);
+    r->pos += n;
+}
+
 // Reads the header and sets up the conversion to 8-bit RGBA.
-bool decodeHeader(png_structp png, png_infop info, FILE* f, png_uint_32* width, png_uint_32* height) {
+// `rawBytes` receives the size of the filtered image data the header promises (before any transform).
+bool decodeHeader(png_structp png, png_infop info, MemoryReader* source, png_uint_32* width, png_uint_32* height,
+                  uint64_t* rawBytes) {
     if (setjmp(png_jmpbuf(png))) return false;
-    png_init_io(png, f);
+    png_set_read_fn(png, source, readFromMemory);
     png_set_sig_bytes(png, 8);
     png_set_user_limits(png, 32768, 32768);
     png_read_info(png, info);
+    *rawBytes = (uint64_t(png_get_rowbytes(png, info)) + 1) * png_get_image_height(png, info);
     int depth = 0, type = 0;
     png_get_IHDR(png, info, width, height, &depth, &type, nullptr, nullptr, nullptr);
     if (depth == 16) png_set_strip_16(png);
@@ -61,51 +74,47 @@ bool decodePixels(png_structp png, png_infop info, png_bytepp rows) {
 
 }  // namespace
 
-void removeStale(const std::string& path) {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
+std::vector<uint8_t> pngBytes(const ImageView& image, const TextChunks& text) {
+    if (image.width <= 0 || image.height <= 0 || !image.rgba) throw OutputError("internal: image has no pixels");
+    // All cores: at 1280x720 the encoding was a fifth of `lampa render`'s time (engine/core/png_encode).
+    return encodePng(image, text, int(std::max(1u, std::thread::hardware_concurrency())));
+}
+
+std::vector<uint8_t> pngBytes(const Image& image, const TextChunks& text) {
+    if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
+        throw OutputError("internal: image has no pixels");
+    return pngBytes(ImageView{image.width, image.height, image.rgba.data()}, text);
 }
 
 void writePng(const std::string& path, const Image& image, const TextChunks& text) {
-    if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
-        throw OutputError(path + ": internal: image has no pixels");
-    writePng(path, ImageView{image.width, image.height, image.rgba.data()}, text);
+    try {
+        writeOutputFile(path, pngBytes(image, text));
+    } catch (const OutputError& e) {
+        if (std::string_view(e.what()).starts_with(path)) throw;
+        throw OutputError(path + ": " + e.what());
+    }
 }
 
 void writePng(const std::string& path, const ImageView& image, const TextChunks& text) {
-    if (image.width <= 0 || image.height <= 0 || !image.rgba) throw OutputError(path + ": internal: image has no pixels");
-    const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    // Encoded before the file is opened, so that a failed encoding leaves nothing behind. All cores: at
-    // 1280x720 the encoding was a fifth of `lampa render`'s time (engine/core/png_encode).
-    std::vector<uint8_t> bytes;
     try {
-        bytes = encodePng(image, text, int(std::max(1u, std::thread::hardware_concurrency())));
+        writeOutputFile(path, pngBytes(image, text));
     } catch (const OutputError& e) {
+        if (std::string_view(e.what()).starts_with(path)) throw;
         throw OutputError(path + ": " + e.what());
-    }
-    {
-        FilePtr f(std::fopen(tmp.c_str(), "wb"));
-        if (!f) throw OutputError(path + ": cannot write: " + std::strerror(errno));
-        if (std::fwrite(bytes.data(), 1, bytes.size(), f.get()) != bytes.size() || std::fflush(f.get()) != 0) {
-            const std::string err = std::strerror(errno);
-            f.reset();
-            std::remove(tmp.c_str());
-            throw OutputError(path + ": cannot write PNG: " + err);
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string err = std::strerror(errno);
-        std::remove(tmp.c_str());
-        throw OutputError(path + ": cannot write: " + err);
     }
 }
 
-Image readPng(const std::string& path, TextChunks* text) {
-    FilePtr f(std::fopen(path.c_str(), "rb"));
-    if (!f) throw InputError(path + ": cannot open: " + std::strerror(errno));
-    unsigned char sig[8];
-    if (std::fread(sig, 1, 8, f.get()) != 8 || png_sig_cmp(sig, 0, 8) != 0)
-        throw InputError(path + ": not a PNG file");
+Image readPng(const std::string& path, TextChunks* text, const PngReadLimits& limits) {
+    return decodePng(readFile(path, limits.maxFileBytes), path, text, limits);
+}
+
+Image decodePng(const std::vector<unsigned char>& file, const std::string& path, TextChunks* text,
+                const PngReadLimits& limits) {
+    if (file.size() > limits.maxFileBytes)
+        throw InputError(path + ": file is " + std::to_string(file.size()) + " bytes, over the limit of " +
+                         std::to_string(limits.maxFileBytes) + " bytes");
+    if (file.size() < 8 || png_sig_cmp(file.data(), 0, 8) != 0) throw InputError(path + ": not a PNG file");
+    MemoryReader source{file.data(), file.size(), 8};
     std::string what;
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &what, pngError, pngWarning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -115,8 +124,19 @@ Image readPng(const std::string& path, TextChunks* text) {
     }
     Image img;
     png_uint_32 w = 0, h = 0;
-    bool ok = decodeHeader(png, info, f.get(), &w, &h);
-    if (ok) {
+    uint64_t rawBytes = 0;
+    bool ok = decodeHeader(png, info, &source, &w, &h, &rawBytes);
+    std::string refusal;
+    // Checked before the pixels are allocated: the header alone must not make us allocate gigabytes.
+    // Deflate expands at most 1032:1 (RFC 1951: a 258-byte match costs at least 2 bits), so a file of N
+    // bytes holds at most ~1032 N bytes of filtered image data.
+    if (ok && uint64_t(w) * h > limits.maxPixels)
+        refusal = std::to_string(w) + "x" + std::to_string(h) + " is over the limit of " +
+                  std::to_string(limits.maxPixels) + " pixels (LAMPA_MAX_IMAGE_PIXELS raises it)";
+    else if (ok && rawBytes > 1032 * uint64_t(file.size()) + 4096)
+        refusal = "header claims " + std::to_string(w) + "x" + std::to_string(h) + " but the file's " +
+                  std::to_string(file.size()) + " bytes cannot hold that much image data";
+    if (ok && refusal.empty()) {
         img.width = int(w);
         img.height = int(h);
         img.rgba.resize(size_t(w) * h * 4);
@@ -124,12 +144,16 @@ Image readPng(const std::string& path, TextChunks* text) {
         for (png_uint_32 y = 0; y < h; ++y) rows[y] = img.rgba.data() + size_t(y) * w * 4;
         ok = decodePixels(png, info, rows.data());
     }
-    if (ok && text) {
+    if (ok && refusal.empty() && text) {
         png_textp t = nullptr;
         const int n = png_get_text(png, info, &t, nullptr);
-        for (int i = 0; i < n; ++i) text->emplace_back(t[i].key, std::string(t[i].text, t[i].text_length));
+        for (int i = 0; i < n; ++i) {
+            const size_t len = t[i].compression >= PNG_ITXT_COMPRESSION_NONE ? t[i].itxt_length : t[i].text_length;
+            text->emplace_back(t[i].key, std::string(t[i].text, len));
+        }
     }
     png_destroy_read_struct(&png, &info, nullptr);
+    if (!refusal.empty()) throw InputError(path + ": " + refusal);
     if (!ok) throw InputError(path + ": bad PNG: " + what);
     return img;
 }

@@ -29,14 +29,25 @@ struct ImageView {
 
 using TextChunks = std::vector<std::pair<std::string, std::string>>;
 
-// Writes atomically: to a temporary file beside `path`, renamed over it only when complete, so a failed
-// run never leaves a partial or stale file. Throws OutputError.
+// The bytes of a PNG file of the image (8-bit RGBA, text in tEXt, or iTXt when not plain ASCII), encoded
+// on every core. Throws OutputError.
+std::vector<uint8_t> pngBytes(const ImageView& image, const TextChunks& text = {});
+std::vector<uint8_t> pngBytes(const Image& image, const TextChunks& text = {});
+
+// One PNG file written all or nothing (core/output_files.h). Throws OutputError.
 void writePng(const std::string& path, const Image& image, const TextChunks& text = {});
 void writePng(const std::string& path, const ImageView& image, const TextChunks& text = {});
-// Throws InputError (names the file) when the file is missing or not a PNG.
-Image readPng(const std::string& path, TextChunks* text = nullptr);
 
-// Removes a stale file at `path` (before a run that will write it); ignores a missing file.
-void removeStale(const std::string& path);
+// What readPng accepts before it allocates pixels (docs/reliability.md, "Limits").
+struct PngReadLimits {
+    uint64_t maxFileBytes = 1ull << 30;          // the PNG file itself
+    uint64_t maxPixels = 16384ull * 16384;       // width * height from the header
+};
+// Throws InputError (names the file) when the file is missing, not a regular file, not a PNG, over a
+// limit, or claims more pixels than its compressed data can hold.
+Image readPng(const std::string& path, TextChunks* text = nullptr, const PngReadLimits& limits = {});
+// The same from the file's bytes (messages start with `name`).
+Image decodePng(const std::vector<unsigned char>& file, const std::string& name, TextChunks* text = nullptr,
+                const PngReadLimits& limits = {});
 
 }  // namespace lampa

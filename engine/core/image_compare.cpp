@@ -11,6 +11,8 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/file_access.h"
+#include "core/output_files.h"
 
 namespace lampa {
 namespace {
@@ -30,10 +32,6 @@ int64_t orderedBits(float f) {
     return i < 0 ? -int64_t(i & 0x7fffffff) : int64_t(i);
 }
 
-struct FileCloser {
-    void operator()(FILE* f) const { std::fclose(f); }
-};
-using FilePtr = std::unique_ptr<FILE, FileCloser>;
 constexpr char kFloatMagic[8] = {'L', 'A', 'M', 'P', 'A', 'F', '3', '2'};
 
 }  // namespace
@@ -162,42 +160,35 @@ FloatDiff compareFloatImages(const ImageF& a, const ImageF& b, const std::string
     return d;
 }
 
-void writeFloatImage(const std::string& path, const ImageF& image) {
+std::vector<uint8_t> floatImageBytes(const ImageF& image) {
     if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
-        throw OutputError(path + ": internal: float image has no pixels");
-    const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    bool ok;
-    {
-        FilePtr f(std::fopen(tmp.c_str(), "wb"));
-        if (!f) throw OutputError(path + ": cannot write: " + std::strerror(errno));
-        const uint32_t size[2] = {uint32_t(image.width), uint32_t(image.height)};
-        ok = std::fwrite(kFloatMagic, 1, 8, f.get()) == 8 && std::fwrite(size, 4, 2, f.get()) == 2 &&
-             std::fwrite(image.rgba.data(), 4, image.rgba.size(), f.get()) == image.rgba.size() &&
-             std::fflush(f.get()) == 0;
-    }
-    if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string err = std::strerror(errno);
-        std::remove(tmp.c_str());
-        throw OutputError(path + ": cannot write: " + err);
-    }
+        throw OutputError("internal: float image has no pixels");
+    std::vector<uint8_t> out(16 + image.rgba.size() * 4);
+    const uint32_t size[2] = {uint32_t(image.width), uint32_t(image.height)};
+    std::memcpy(out.data(), kFloatMagic, 8);
+    std::memcpy(out.data() + 8, size, 8);
+    std::memcpy(out.data() + 16, image.rgba.data(), image.rgba.size() * 4);
+    return out;
 }
 
+void writeFloatImage(const std::string& path, const ImageF& image) { writeOutputFile(path, floatImageBytes(image)); }
+
 ImageF readFloatImage(const std::string& path) {
-    FilePtr f(std::fopen(path.c_str(), "rb"));
-    if (!f) throw InputError(path + ": cannot open: " + std::strerror(errno));
-    char magic[8];
-    uint32_t size[2];
-    if (std::fread(magic, 1, 8, f.get()) != 8 || std::memcmp(magic, kFloatMagic, 8) != 0 ||
-        std::fread(size, 4, 2, f.get()) != 2)
+    // Header (16 bytes) + at most 32768x32768 RGBA floats.
+    const std::vector<unsigned char> file = readFile(path, 16 + 32768ull * 32768 * 16);
+    uint32_t size[2] = {0, 0};
+    if (file.size() < 16 || std::memcmp(file.data(), kFloatMagic, 8) != 0)
         throw InputError(path + ": not a lampa float image (LAMPAF32)");
+    std::memcpy(size, file.data() + 8, 8);
     if (size[0] == 0 || size[1] == 0 || size[0] > 32768 || size[1] > 32768)
         throw InputError(path + ": bad float image size");
+    const uint64_t floats = uint64_t(size[0]) * size[1] * 4;
+    if (file.size() != 16 + floats * 4) throw InputError(path + ": float image is truncated or too long");
     ImageF img;
     img.width = int(size[0]);
     img.height = int(size[1]);
-    img.rgba.resize(size_t(size[0]) * size[1] * 4);
-    if (std::fread(img.rgba.data(), 4, img.rgba.size(), f.get()) != img.rgba.size())
-        throw InputError(path + ": float image is truncated");
+    img.rgba.resize(size_t(floats));
+    std::memcpy(img.rgba.data(), file.data() + 16, size_t(floats) * 4);
     return img;
 }
 

@@ -69,7 +69,8 @@ FloatDiff compareFloatImages(const ImageF& a, const ImageF& b, const std::string
 
 // Float images on disk ("LAMPAF32", uint32 width, uint32 height, little endian, then RGBA32F top row first).
 // Written atomically like writePng (OutputError); read with InputError naming the file.
-void writeFloatImage(const std::string& path, const ImageF& image);
+std::vector<uint8_t> floatImageBytes(const ImageF& image);  // the LAMPAF32 file
+void writeFloatImage(const std::string& path, const ImageF& image);  // all or nothing (core/output_files.h)
 ImageF readFloatImage(const std::string& path);
 
 }  // namespace lampa

@@ -75,6 +75,44 @@ void chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* a, size_t
     put32(out, uint32_t(crc));
 }
 
+// PNG text (ISO/IEC 15948 §11.3.4): a tEXt value is Latin-1 without NUL, an iTXt value UTF-8. Values
+// that are plain printable ASCII go in tEXt, as every reader shows them; anything else (a camera name in
+// UTF-8 from a glTF file, a NUL in a name) goes in iTXt as valid UTF-8, each invalid sequence or control
+// character replaced by U+FFFD, so that no name can make the file invalid.
+bool plainAscii(const std::string& v) {
+    for (unsigned char c : v)
+        if ((c < 0x20 && c != '\n') || c > 0x7e) return false;
+    return true;
+}
+
+std::string cleanUtf8(const std::string& v) {
+    static const char kReplacement[] = "\xEF\xBF\xBD";
+    std::string out;
+    for (size_t i = 0; i < v.size();) {
+        const unsigned char c = static_cast<unsigned char>(v[i]);
+        size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+        uint32_t cp = len == 1 ? c : len == 2 ? (c & 0x1f) : len == 3 ? (c & 0x0f) : (c & 0x07);
+        bool ok = len != 0 && i + len <= v.size();
+        for (size_t k = 1; ok && k < len; ++k) {
+            const unsigned char cc = static_cast<unsigned char>(v[i + k]);
+            ok = (cc >> 6) == 0x2;
+            cp = (cp << 6) | (cc & 0x3f);
+        }
+        // Overlong forms, surrogates, values past U+10FFFF and control characters are not text.
+        static const uint32_t kMin[5] = {0, 0, 0x80, 0x800, 0x10000};
+        ok = ok && cp >= kMin[len] && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff) &&
+             (cp >= 0x20 || cp == '\n') && cp != 0x7f;
+        if (ok) {
+            out.append(v, i, len);
+            i += len;
+        } else {
+            out += kReplacement;
+            i += len == 0 || i + len > v.size() ? 1 : len;
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 std::vector<uint8_t> encodePng(const ImageView& image, const TextChunks& text, int bands) {
@@ -100,11 +138,21 @@ std::vector<uint8_t> encodePng(const ImageView& image, const TextChunks& text, i
                               uint8_t(h >> 24), uint8_t(h >> 16), uint8_t(h >> 8), uint8_t(h), 8, 6, 0, 0, 0};
     chunk(out, "IHDR", ihdr, sizeof ihdr);
     for (const auto& [key, value] : text) {
-        if (key.empty() || key.size() > 79) throw OutputError("PNG: bad text keyword '" + key + "'");
+        if (key.empty() || key.size() > 79 || !plainAscii(key) || key.find('\n') != std::string::npos)
+            throw OutputError("PNG: bad text keyword '" + key + "'");
         std::vector<uint8_t> t(key.begin(), key.end());
         t.push_back(0);
-        t.insert(t.end(), value.begin(), value.end());
-        chunk(out, "tEXt", t.data(), t.size());
+        if (plainAscii(value)) {
+            t.insert(t.end(), value.begin(), value.end());
+            chunk(out, "tEXt", t.data(), t.size());
+        } else {
+            // iTXt: keyword NUL, compression flag 0, method 0, empty language tag NUL, empty translated keyword NUL.
+            const uint8_t header[4] = {0, 0, 0, 0};
+            t.insert(t.end(), header, header + 4);
+            const std::string utf8 = cleanUtf8(value);
+            t.insert(t.end(), utf8.begin(), utf8.end());
+            chunk(out, "iTXt", t.data(), t.size());
+        }
     }
     // zlib stream: header (deflate, 32K window, fastest level), the bands, the Adler-32 of all filtered bytes.
     static constexpr uint8_t kZlibHeader[2] = {0x78, 0x01};

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/file_access.h"
+
 #include <glm/glm.hpp>
 
 #include "core/gl_state.h"
@@ -82,6 +84,9 @@ struct Scene {
     std::optional<bool> twoSide;
     glm::vec3 boundsMin{0}, boundsMax{0};  // world-space bounds of all draws (auto-fit camera)
     std::vector<std::string> warnings;
+    // Every file the loader read (the scene file, its buffers and images): no output may replace one of
+    // them (core/output_files.h).
+    std::vector<FileId> inputFiles;
 };
 
 // The default material (glTF's default material, mapped: docs/LAMPA_fixed_function.md).

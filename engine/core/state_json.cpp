@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file_access.h"
+#include "core/output_files.h"
 
 namespace lampa {
 namespace {
@@ -348,34 +350,31 @@ void applyState(Scene& scene, Camera& camera, const nlohmann::json& state, const
 }
 
 nlohmann::json readStateFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open state file");
+    // docs/reliability.md, "Limits": a state file is a few kilobytes; 16 MiB and 64 levels of nesting are
+    // far beyond any the viewer writes.
+    constexpr uint64_t kMaxStateBytes = 16ull << 20;
+    return parseStateText(readFile(path, kMaxStateBytes), path);
+}
+
+nlohmann::json parseStateText(const std::vector<unsigned char>& bytes, const std::string& path) {
+    constexpr int kMaxDepth = 64;
     try {
-        return json::parse(in);
+        return json::parse(bytes.begin(), bytes.end(), [&](int depth, json::parse_event_t, json&) {
+            if (depth > kMaxDepth)
+                throw InputError(path + ": JSON nests deeper than " + std::to_string(kMaxDepth) + " levels");
+            return true;
+        });
     } catch (const json::parse_error& e) {
         throw InputError(path + ": not valid JSON: " + e.what());
     }
 }
 
+std::string stateFileText(const nlohmann::json& state) { return state.dump(2) + "\n"; }
+
 void writeStateFile(const std::string& path, const nlohmann::json& state) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw OutputError(path + ": cannot write");
-        out << state.dump(2) << '\n';
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw OutputError(path + ": write failed");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw OutputError(path + ": cannot rename the temporary file: " + ec.message());
-    }
+    OutputFiles out;
+    out.write(path, stateFileText(state));
+    out.commit();
 }
 
 }  // namespace lampa

@@ -28,9 +28,13 @@ void applyState(Scene& scene, Camera& camera, const nlohmann::json& state, const
 // The image size stored in a state (validated as in applyState).
 void stateSize(const nlohmann::json& state, int& width, int& height, const std::string& source = "state");
 
-// Reads and parses a state file. Throws InputError naming the file.
+// Reads and parses a state file (a regular file, bounded size and nesting). Throws InputError naming the file.
 nlohmann::json readStateFile(const std::string& path);
-// Writes atomically (temporary file + rename). Throws OutputError.
+// The same from the file's bytes (messages start with `path`).
+nlohmann::json parseStateText(const std::vector<unsigned char>& bytes, const std::string& path);
+// The text of a state file (what writeStateFile writes).
+std::string stateFileText(const nlohmann::json& state);
+// One state file written all or nothing (core/output_files.h). Throws OutputError.
 void writeStateFile(const std::string& path, const nlohmann::json& state);
 
 }  // namespace lampa

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/output_files.h"
 
 namespace lampa::compare {
 namespace {
@@ -106,19 +107,9 @@ std::vector<const CaseResult*> worstFirst(const std::vector<CaseResult>& cases) 
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    bool ok;
-    {
-        FILE* f = std::fopen(tmp.c_str(), "wb");
-        if (!f) throw OutputError(path + ": cannot write: " + std::strerror(errno));
-        ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-        ok = (std::fclose(f) == 0) && ok;
-    }
-    if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string err = std::strerror(errno);
-        std::remove(tmp.c_str());
-        throw OutputError(path + ": cannot write: " + err);
-    }
+    OutputFiles out;
+    out.write(path, text);
+    out.commit();
 }
 
 }  // namespace lampa::compare

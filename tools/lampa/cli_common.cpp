@@ -2,7 +2,10 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
+#include <charconv>
+#include <cctype>
+#include <cmath>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -15,14 +18,74 @@ void endProcess(int code) {
     std::_Exit(code);
 }
 
+namespace {
+
+// A whole decimal number and nothing else: no sign, no spaces, no hex (std::from_chars, not sscanf/strtof,
+// which skip blanks and accept "+", "0x..", "nan"). Returns false when the text is not one.
+bool wholeUnsigned(std::string_view t, uint64_t& v) {
+    if (t.empty() || t.size() > 19) return false;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+bool wholeFloat(std::string_view t, double& v) {
+    if (t.empty() || t[0] == '+' || t[0] == '-' || std::isspace(static_cast<unsigned char>(t[0]))) return false;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v, std::chars_format::fixed);
+    return r.ec == std::errc() && r.ptr == t.data() + t.size() && std::isfinite(v);
+}
+
+int hexDigit(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+}  // namespace
+
 void parseSize(const std::string& text, int& width, int& height) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 1 ||
-        h < 1 || w > 16384 || h > 16384)
-        throw UsageError("--size " + text + ": expected WxH with 1 <= W,H <= 16384, e.g. 1280x720");
-    width = w;
-    height = h;
+    const size_t x = text.find_first_of("xX");
+    uint64_t w = 0, h = 0;
+    if (x == std::string::npos || !wholeUnsigned(std::string_view(text).substr(0, x), w) ||
+        !wholeUnsigned(std::string_view(text).substr(x + 1), h) || w < 1 || h < 1 || w > kMaxImageSide ||
+        h > kMaxImageSide)
+        throw UsageError("--size " + text + ": expected WxH with 1 <= W,H <= " + std::to_string(kMaxImageSide) +
+                         ", e.g. 1280x720");
+    width = int(w);
+    height = int(h);
+}
+
+void checkImageBudget(int width, int height, uint64_t bytesPerPixel, uint64_t budgetBytes, const char* what) {
+    const uint64_t need = uint64_t(width) * uint64_t(height) * bytesPerPixel;
+    if (need > budgetBytes)
+        throw UsageError(std::string(what) + " " + std::to_string(width) + "x" + std::to_string(height) + " needs about " +
+                         std::to_string(need >> 20) + " MiB of image buffers (" + std::to_string(bytesPerPixel) +
+                         " bytes per pixel), over the budget of " + std::to_string(budgetBytes >> 20) +
+                         " MiB (LAMPA_MAX_IMAGE_MEMORY=BYTES raises it)");
+}
+
+CliLimits limitsFromEnvironment() {
+    CliLimits l;
+    const auto read = [](const char* name, uint64_t& value) {
+        const char* v = std::getenv(name);
+        if (!v) return;
+        uint64_t n = 0;
+        if (!wholeUnsigned(v, n) || n == 0)
+            throw UsageError(std::string(name) + "=" + v + ": expected a positive whole number");
+        value = n;
+    };
+    read("LAMPA_MAX_IMAGE_MEMORY", l.imageMemoryBytes);
+    read("LAMPA_MAX_IMAGE_PIXELS", l.imagePixels);
+    return l;
+}
+
+double parseFraction(const std::string& option, const std::string& text) {
+    const bool percent = !text.empty() && text.back() == '%';
+    double v = 0;
+    if (!wholeFloat(percent ? std::string_view(text).substr(0, text.size() - 1) : std::string_view(text), v) ||
+        v > (percent ? 100.0 : 1.0))
+        throw UsageError(option + " " + text + ": expected a fraction from 0 to 1 (0.001) or a percentage (0.1%)");
+    return percent ? v / 100.0 : v;
 }
 
 glm::vec4 parseColor(const std::string& text) {
@@ -34,22 +97,20 @@ glm::vec4 parseColor(const std::string& text) {
         const std::string hex = text.substr(1);
         if (hex.size() != 6 && hex.size() != 8) throw bad();
         for (size_t i = 0; i < hex.size(); i += 2) {
-            char* end = nullptr;
-            const std::string byte = hex.substr(i, 2);
-            const long v = std::strtol(byte.c_str(), &end, 16);
-            if (*end) throw bad();
-            c[int(i / 2)] = float(v) / 255.0f;
+            const int hi = hexDigit(hex[i]), lo = hexDigit(hex[i + 1]);
+            if (hi < 0 || lo < 0) throw bad();
+            c[int(i / 2)] = float(hi * 16 + lo) / 255.0f;
         }
         return c;
     }
     std::vector<float> parts;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        char* end = nullptr;
-        const float v = std::strtof(item.c_str(), &end);
-        if (item.empty() || *end || !(v >= 0.0f && v <= 1.0f)) throw bad();
-        parts.push_back(v);
+    size_t start = 0;
+    while (start <= text.size()) {
+        const size_t comma = std::min(text.find(',', start), text.size());
+        double v = 0;
+        if (!wholeFloat(std::string_view(text).substr(start, comma - start), v) || v > 1.0) throw bad();
+        parts.push_back(float(v));
+        start = comma + 1;
     }
     if (parts.size() != 3 && parts.size() != 4) throw bad();
     for (size_t i = 0; i < parts.size(); ++i) c[int(i)] = parts[i];

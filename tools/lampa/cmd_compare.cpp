@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/gltf_loader.h"
 #include "core/image_compare.h"
+#include "core/output_files.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "reference/reference_options.h"
@@ -53,10 +54,15 @@ void printDiff(const char* label, const ImageDiff& d) {
 
 int compareImagesCommand(const std::string& pathA, const std::string& pathB, const std::string& jsonOut,
                          const std::string& diffOut, int tolerance, double maxFraction) {
-    if (!jsonOut.empty()) removeStale(jsonOut);
-    if (!diffOut.empty()) removeStale(diffOut);
-    const Image a = readPng(pathA);
-    const Image b = readPng(pathB);
+    // Outputs checked first, written together at the end or not at all (core/output_files.h).
+    OutputFiles outputs;
+    outputs.addInput(pathA);
+    outputs.addInput(pathB);
+    if (!diffOut.empty()) outputs.declare(diffOut);
+    if (!jsonOut.empty()) outputs.declare(jsonOut);
+    const PngReadLimits pngLimits{.maxPixels = limitsFromEnvironment().imagePixels};
+    const Image a = readPng(pathA, nullptr, pngLimits);
+    const Image b = readPng(pathB, nullptr, pngLimits);
     const ImageDiff d = compareImages(a, b, tolerance, pathA + " vs " + pathB);
     const bool pass = d.within(maxFraction);
     std::printf("%s vs %s: ", pathA.c_str(), pathB.c_str());
@@ -69,7 +75,7 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
                     p.delta[2], p.delta[3]);
     if (d.differing > first.size()) std::printf("  ... and %zu more\n", d.differing - first.size());
     std::printf("result: %s\n", d.differing == 0 ? "identical" : pass ? "within tolerance" : "DIFFERENT");
-    if (!diffOut.empty()) writePng(diffOut, diffHeatmap(a, b), {{"renderer", "lampa compare (diff)"}});
+    if (!diffOut.empty()) outputs.write(diffOut, pngBytes(diffHeatmap(a, b), {{"renderer", "lampa compare (diff)"}}));
     if (!jsonOut.empty()) {
         nlohmann::json j = compare::toJson(d);
         j["a"] = pathA;
@@ -80,8 +86,9 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
         for (const PixelDelta& p : first)
             list.push_back({{"x", p.x}, {"y", p.y}, {"delta", {p.delta[0], p.delta[1], p.delta[2], p.delta[3]}}});
         j["firstDiffering"] = list;
-        compare::writeTextFile(jsonOut, j.dump(2) + "\n");
+        outputs.write(jsonOut, j.dump(2) + "\n");
     }
+    outputs.commit();
     return pass ? exit_code::kOk : exit_code::kDifferent;
 }
 
@@ -146,7 +153,8 @@ std::vector<std::pair<int, Camera>> casesOf(const Scene& scene, const std::strin
 }
 
 void runCase(CaseResult& r, const Scene& scene, const Camera& cam, vk::HeadlessRenderer& lampaRenderer,
-             reference::ReferenceRenderer& ref, const SceneOptions& o, const fs::path& caseDir, const fs::path& out) {
+             reference::ReferenceRenderer& ref, const SceneOptions& o, const fs::path& caseDir, const fs::path& out,
+             OutputFiles& outputs) {
     const ViewSetup view = viewSetup(cam, o.size.x, o.size.y);
     vk::RenderSettings vs;
     vs.width = o.size.x;
@@ -157,7 +165,7 @@ void runCase(CaseResult& r, const Scene& scene, const Camera& cam, vk::HeadlessR
     fs::create_directories(caseDir);
     const auto rel = [&](const char* name) { return (caseDir / name).lexically_relative(out).generic_string(); };
     const auto save = [&](const char* name, const Image& img, const TextChunks& text, std::string& field) {
-        writePng((caseDir / name).string(), img, text);
+        outputs.write((caseDir / name).string(), pngBytes(img, text));
         field = rel(name);
     };
 
@@ -206,8 +214,12 @@ int compareScenesCommand(const std::vector<std::string>& scenes, const SceneOpti
     fs::create_directories(out, ec);
     if (ec) throw OutputError(o.outDir + ": cannot create: " + ec.message());
     const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();
-    removeStale(resultsPath);
-    removeStale(reportPath);
+    // Every file of the run (images, results.json, report.html) is written at the end, together, or none
+    // is (core/output_files.h); no scene may be replaced by one.
+    OutputFiles outputs;
+    for (const std::string& path : scenes) outputs.addInput(path);
+    outputs.declare(resultsPath);
+    outputs.declare(reportPath);
 
     // Load every scene first, so the progress line knows the number of cases.
     struct Loaded {
@@ -222,6 +234,7 @@ int compareScenesCommand(const std::vector<std::string>& scenes, const SceneOpti
         Loaded l{path, std::nullopt, {}, {}};
         try {
             l.scene = loadScene(path);
+            outputs.addInputs(l.scene->inputFiles);
             l.cameras = casesOf(*l.scene, o.camera);
         } catch (const std::exception& e) {
             l.error = e.what();
@@ -274,7 +287,7 @@ int compareScenesCommand(const std::vector<std::string>& scenes, const SceneOpti
                 r.height = o.size.y;
                 try {
                     runCase(r, *l.scene, cam, *lampaRenderer, ref, o,
-                            sceneDir / (std::to_string(index) + "-" + safeName(cam.name)), out);
+                            sceneDir / (std::to_string(index) + "-" + safeName(cam.name)), out, outputs);
                 } catch (const std::exception& e) {
                     r.status = "error";
                     r.message = e.what();
@@ -285,8 +298,9 @@ int compareScenesCommand(const std::vector<std::string>& scenes, const SceneOpti
         }
     }
 
-    compare::writeTextFile(resultsPath, compare::resultsJson(run, results).dump(2) + "\n");
-    compare::writeTextFile(reportPath, compare::reportHtml(run, results));
+    outputs.write(resultsPath, compare::resultsJson(run, results).dump(2) + "\n");
+    outputs.write(reportPath, compare::reportHtml(run, results));
+    outputs.commit();
     size_t bad = 0;
     for (const CaseResult* r : compare::worstFirst(results)) {
         const ImageDiff* d = r->vsVulkan ? &*r->vsVulkan : r->vsGl ? &*r->vsGl : nullptr;
@@ -317,8 +331,8 @@ int compare(int argc, char** argv) {
     app.add_option("--tolerance", o.tolerance, "per-channel delta (1/255) a pixel may have and still match")
         ->check(CLI::Range(0, 255))
         ->capture_default_str();
-    app.add_option("--max-fraction", o.maxFraction, "fraction of pixels allowed over the tolerance")
-        ->check(CLI::Range(0.0, 1.0))
+    std::string maxFraction = "0";
+    app.add_option("--max-fraction", maxFraction, "fraction of pixels allowed over the tolerance: 0.001 or 0.1%")
         ->capture_default_str();
     app.add_option("--size", size, "scene mode: image size WxH")->capture_default_str();
     app.add_option("--camera", o.camera, "scene mode: camera index or name, or all")->capture_default_str();
@@ -337,6 +351,7 @@ int compare(int argc, char** argv) {
         if (e.get_exit_code() == 0) return app.exit(e);
         throw UsageError(std::string("compare: ") + e.what() + " (see lampa compare --help)");
     }
+    o.maxFraction = parseFraction("--max-fraction", maxFraction);
     size_t sceneCount = 0;
     for (const std::string& in : inputs) sceneCount += isScenePath(in);
     if (sceneCount == 0) {
@@ -347,6 +362,8 @@ int compare(int argc, char** argv) {
     if (!jsonOut.empty() || !diffOut.empty())
         throw UsageError("compare: --json / --diff are for two PNGs; scene mode writes DIR/results.json");
     parseSize(size, o.size.x, o.size.y);
+    checkImageBudget(o.size.x, o.size.y, o.floatTarget ? kFloatRenderBytesPerPixel : kRenderBytesPerPixel,
+                     limitsFromEnvironment().imageMemoryBytes, "--size");
     o.backend = reference::parseBackend(backend);
     o.background = parseColor(background);
     return compareScenesCommand(inputs, o);

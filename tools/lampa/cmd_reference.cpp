@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/gltf_loader.h"
 #include "core/image_compare.h"
+#include "core/output_files.h"
 #include "core/state_json.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
@@ -51,10 +52,14 @@ int reference(int argc, char** argv) {
     settings.convention = reference::parseConvention(convention);
     const reference::GlBackend glBackend = reference::parseBackend(backend);
 
-    // A failed run never leaves an earlier run's output behind.
-    removeStale(out);
-    if (!floatOut.empty()) removeStale(floatOut);
-    if (!vertexOut.empty()) removeStale(vertexOut);
+    // Every output is checked before any work and all are written together at the end, or none
+    // (core/output_files.h).
+    OutputFiles outputs;
+    outputs.addInput(scenePath);
+    if (!statePath.empty()) outputs.addInput(statePath);
+    outputs.declare(out);
+    if (!floatOut.empty()) outputs.declare(floatOut);
+    if (!vertexOut.empty()) outputs.declare(vertexOut);
 
     Scene scene = loadScene(scenePath, LoadOptions{.sceneIndex = sceneIndex});
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
@@ -64,22 +69,26 @@ int reference(int argc, char** argv) {
         applyState(scene, cam, state, statePath);
         if (app.count("--size") == 0) stateSize(state, settings.width, settings.height, statePath);
     }
+    checkImageBudget(settings.width, settings.height, floatOut.empty() ? kRenderBytesPerPixel : kFloatRenderBytesPerPixel,
+                     limitsFromEnvironment().imageMemoryBytes, "--size");
     const ViewSetup view = viewSetup(cam, settings.width, settings.height);
 
     reference::ReferenceRenderer renderer(glBackend);
     const Image image = renderer.render(scene, view, settings);
-    writePng(out, image, reference::provenanceText(renderer, settings.convention, scenePath, cam.name));
-    std::printf("%s: %dx%d, %s, camera \"%s\"\n", out.c_str(), settings.width, settings.height,
-                renderer.rendererText(settings.convention).c_str(), cam.name.c_str());
-    if (!floatOut.empty()) {
-        writeFloatImage(floatOut, renderer.renderFloat(scene, view, settings));
-        std::printf("%s: RGBA32F\n", floatOut.c_str());
-    }
+    outputs.addInputs(scene.inputFiles);
+    outputs.write(out, pngBytes(image, reference::provenanceText(renderer, settings.convention, scenePath, cam.name)));
+    size_t vertexCount = 0;
+    if (!floatOut.empty()) outputs.write(floatOut, floatImageBytes(renderer.renderFloat(scene, view, settings)));
     if (!vertexOut.empty()) {
         const auto colors = renderer.vertexColors(scene, view);
-        reference::writeVertexDump(vertexOut, scene, colors);
-        std::printf("%s: %zu vertices\n", vertexOut.c_str(), colors.size());
+        outputs.write(vertexOut, reference::vertexDumpText(scene, colors));
+        vertexCount = colors.size();
     }
+    outputs.commit();
+    std::printf("%s: %dx%d, %s, camera \"%s\"\n", out.c_str(), settings.width, settings.height,
+                renderer.rendererText(settings.convention).c_str(), cam.name.c_str());
+    if (!floatOut.empty()) std::printf("%s: RGBA32F\n", floatOut.c_str());
+    if (!vertexOut.empty()) std::printf("%s: %zu vertices\n", vertexOut.c_str(), vertexCount);
     return exit_code::kOk;
 }
 

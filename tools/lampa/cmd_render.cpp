@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/gltf_loader.h"
 #include "core/image.h"
+#include "core/output_files.h"
 #include "core/state_json.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
@@ -57,7 +58,7 @@ int render(int argc, char** argv) {
     app.add_option("--state", statePath, "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
     app.add_flag("-q,--quiet", quiet, "no summary line");
     app.footer("Exit codes: 0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable.\n"
-               "A failed run leaves no file at the output path.");
+               "The output must be a regular file or a new path and no input; a failed run leaves it as it was.");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -66,15 +67,17 @@ int render(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         throw UsageError(std::string("render: ") + e.what() + " (see lampa render --help)");
     }
-    // Nothing stale may survive a failed run at the output path.
-    removeStale(out);
-    const std::filesystem::path outDir = std::filesystem::path(out).parent_path();
-    if (!outDir.empty() && !std::filesystem::is_directory(outDir))
-        throw OutputError(out + ": directory " + outDir.string() + " does not exist");
-
     vk::RenderSettings settings;
     parseSize(size, settings.width, settings.height);
     settings.background = parseColor(background);
+    const CliLimits limits = limitsFromEnvironment();
+    if (statePath.empty() || app.count("--size"))
+        checkImageBudget(settings.width, settings.height, kRenderBytesPerPixel, limits.imageMemoryBytes, "--size");
+    // The output is checked before any work and written only at the end (core/output_files.h).
+    OutputFiles outputs;
+    outputs.addInput(scenePath);
+    if (!statePath.empty()) outputs.addInput(statePath);
+    outputs.declare(out);
 
     LoadOptions lo;
     lo.sceneIndex = sceneIndex;
@@ -99,6 +102,7 @@ int render(int argc, char** argv) {
         applyState(scene, cam, state, statePath);
         if (app.count("--size") == 0) stateSize(state, settings.width, settings.height, statePath);
     }
+    checkImageBudget(settings.width, settings.height, kRenderBytesPerPixel, limits.imageMemoryBytes, "--size");
     const ViewSetup view = viewSetup(cam, settings.width, settings.height);
 
     renderer->setScene(scene);
@@ -108,13 +112,14 @@ int render(int argc, char** argv) {
     const vk::DeviceInfo dev = renderer->deviceInfo();
     if (renderer->validationMessageCount() > 0)
         throw DeviceError(std::to_string(renderer->validationMessageCount()) + " Vulkan validation message(s)");
-    writePng(out, image,
-             {{"Software", std::string("lampa ") + LAMPA_VERSION},
-              {"Renderer", "lampa render (Vulkan)"},
-              {"Device", dev.deviceName},
-              {"Driver", dev.driverName + " " + dev.driverInfo},
-              {"Source", scenePath},
-              {"Camera", cam.name}});
+    outputs.addInputs(scene.inputFiles);
+    outputs.write(out, pngBytes(image, {{"Software", std::string("lampa ") + LAMPA_VERSION},
+                                        {"Renderer", "lampa render (Vulkan)"},
+                                        {"Device", dev.deviceName},
+                                        {"Driver", dev.driverName + " " + dev.driverInfo},
+                                        {"Source", scenePath},
+                                        {"Camera", cam.name}}));
+    outputs.commit();
     timer.mark("png");
     if (!quiet)
         std::printf("lampa: wrote %s (%dx%d, camera \"%s\", %s, %s)\n", out.c_str(), settings.width,

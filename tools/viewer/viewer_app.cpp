@@ -8,6 +8,7 @@
 
 #include "core/camera.h"
 #include "core/gltf_loader.h"
+#include "core/output_files.h"
 #include "core/state_json.h"
 #include "viewer/toggles.h"
 #include "vk/check.h"
@@ -190,15 +191,21 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     const Camera& cam = controller_.camera();
     const Image image = capture_.render(renderer_, viewSetup(cam, int(e.width), int(e.height)), int(e.width), int(e.height), kBackground);
     const std::string statePath = statePathFor(pngPath);
-    writeStateFile(statePath, saveState(scene_, cam, int(e.width), int(e.height)));
-    writePng(pngPath, image,
+    // The PNG and its state file together or neither; neither may replace a file the viewer read.
+    OutputFiles out;
+    out.addInputs(scene_.inputFiles);
+    out.declare(pngPath);
+    out.declare(statePath);
+    out.write(statePath, stateFileText(saveState(scene_, cam, int(e.width), int(e.height))));
+    out.write(pngPath, pngBytes(image,
              {{"Software", std::string("lampa ") + LAMPA_VERSION},
               {"Renderer", "lampa view (Vulkan)"},
               {"Device", ctx_.info().deviceName},
               {"Driver", ctx_.info().driverName + " " + ctx_.info().driverInfo},
               {"Source", scene_.sourcePath},
               {"Camera", cam.name},
-              {"State", statePath}});
+              {"State", statePath}}));
+    out.commit();
     lastScreenshot_ = pngPath;
     std::printf("lampa: wrote %s and %s (%ux%u)\n", pngPath.c_str(), statePath.c_str(), e.width, e.height);
     std::fflush(stdout);
@@ -305,12 +312,14 @@ int runViewer(const ViewCommand& c) {
         applyState(scene, camera, state, c.statePath);
         if (!c.sizeGiven) stateSize(state, o.width, o.height, c.statePath);
         choice = kStateCamera;
+        FileId id;
+        if (fileIdOf(c.statePath, id)) scene.inputFiles.push_back(id);
     }
-    if (!o.screenshotPath.empty()) {
-        removeStale(o.screenshotPath);
-        const std::filesystem::path dir = std::filesystem::path(o.screenshotPath).parent_path();
-        if (!dir.empty() && !std::filesystem::is_directory(dir))
-            throw OutputError(o.screenshotPath + ": directory " + dir.string() + " does not exist");
+    if (!o.screenshotPath.empty()) {  // checked before the window opens (core/output_files.h)
+        OutputFiles check;
+        check.addInputs(scene.inputFiles);
+        check.declare(o.screenshotPath);
+        check.declare(statePathFor(o.screenshotPath));
     }
     GlfwLibrary glfw;  // throws UsageError without a display
     ViewerApp app(glfw, scene, camera, choice, o);

@@ -1,0 +1,187 @@
+// Outputs are never destructive (docs/reliability.md): every example of issue 11's "data loss and
+// clobbering" list, through the CLI as a user runs it. Each test checks that the refused or failed run
+// left every file exactly as it was, and no temporary behind.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/image.h"
+#include "core/output_files.h"
+#include "test_support.h"
+
+namespace lampa {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runLampa;
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+class NoDataLoss : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("lampa-no-data-loss-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        // The room with its buffer, so the loader reads two files.
+        for (const char* f : {"room.gltf", "room.bin"})
+            fs::copy_file(fs::path(LAMPA_SOURCE_DIR) / "scenes" / f, dir_ / f);
+        scene_ = path("room.gltf");
+        sceneBytes_ = slurp(scene_);
+        binBytes_ = slurp(path("room.bin"));
+    }
+    void TearDown() override {
+        // No temporary of a refused or failed run may be left in the folder.
+        for (const auto& e : fs::recursive_directory_iterator(dir_))
+            EXPECT_EQ(e.path().filename().string().find(".lampa-"), std::string::npos) << e.path();
+        EXPECT_EQ(slurp(scene_), sceneBytes_) << "the scene was changed";
+        EXPECT_EQ(slurp(path("room.bin")), binBytes_) << "the scene's buffer was changed";
+        fs::remove_all(dir_);
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    // A small PNG rendered once, for compare.
+    std::string png(const std::string& name) {
+        const auto r = runLampa("render " + scene_ + " -o " + path(name) + " --size 16x16 -q");
+        EXPECT_EQ(r.status, 0) << r.output;
+        return path(name);
+    }
+    fs::path dir_;
+    std::string scene_, sceneBytes_, binBytes_;
+};
+
+TEST_F(NoDataLoss, RenderRefusesToWriteOverItsScene) {
+    const auto r = runLampa("render " + scene_ + " -o " + scene_ + " --size 16x16");
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_NE(r.output.find("is also an input"), std::string::npos) << r.output;
+}
+
+TEST_F(NoDataLoss, RenderRefusesToWriteOverAFileTheSceneNames) {
+    // room.bin is read by the loader, not named on the command line.
+    const auto r = runLampa("render " + scene_ + " -o " + path("room.bin") + " --size 16x16");
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_NE(r.output.find("room.bin"), std::string::npos) << r.output;
+}
+
+TEST_F(NoDataLoss, HardLinkAndSymlinkToTheInputAreTheInput) {
+    fs::create_hard_link(scene_, path("hard.png"));
+    fs::create_symlink("room.gltf", path("soft.png"));
+    for (const char* out : {"hard.png", "soft.png"}) {
+        const auto r = runLampa("render " + scene_ + " -o " + path(out) + " --size 16x16");
+        EXPECT_EQ(r.status, 4) << out << ": " << r.output;
+    }
+    EXPECT_TRUE(fs::is_symlink(path("soft.png")));
+}
+
+TEST_F(NoDataLoss, ReferenceRefusesToWriteOverItsScene) {
+    for (const std::string opt : {"-o ", "-o x.png --float ", "-o y.png --vertex-dump "}) {
+        const auto r = runLampa("reference " + scene_ + " --size 16x16 " + opt + scene_);
+        EXPECT_EQ(r.status, 4) << opt << r.output;
+    }
+    EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+TEST_F(NoDataLoss, CompareRefusesToWriteOverItsImages) {
+    const std::string a = png("a.png"), b = png("b.png");
+    const std::string aBytes = slurp(a), bBytes = slurp(b);
+    EXPECT_EQ(runLampa("compare " + a + " " + b + " --diff " + a).status, 4);
+    EXPECT_EQ(runLampa("compare " + a + " " + b + " --json " + b).status, 4);
+    EXPECT_EQ(slurp(a), aBytes);
+    EXPECT_EQ(slurp(b), bBytes);
+}
+
+TEST_F(NoDataLoss, DirectoriesAndSpecialFilesAreRefused) {
+    fs::create_directories(path("empty-dir"));
+    std::vector<std::string> outs = {path("empty-dir"), "/dev/null"};
+    if (::geteuid() == 0) {  // what /dev/full is: a character device (1, 7)
+        ASSERT_EQ(::mknod(path("full").c_str(), S_IFCHR | 0666, makedev(1, 7)), 0);
+        outs.push_back(path("full"));
+    }
+    ::mkfifo(path("fifo").c_str(), 0666);
+    outs.push_back(path("fifo"));
+    for (const std::string& out : outs) {
+        const auto r = runLampa("render " + scene_ + " -o " + out + " --size 16x16");
+        EXPECT_EQ(r.status, 4) << out << ": " << r.output;
+        EXPECT_NE(r.output.find(out), std::string::npos) << r.output;
+    }
+    EXPECT_TRUE(fs::is_directory(path("empty-dir")));
+    EXPECT_TRUE(fs::is_empty(path("empty-dir")));
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+    if (::geteuid() == 0) {
+        EXPECT_TRUE(fs::is_character_file(path("full")));
+    }
+    EXPECT_TRUE(fs::is_fifo(path("fifo")));
+}
+
+TEST_F(NoDataLoss, AFailedRunLeavesEveryOutputAsItWas) {
+    // reference: the PNG would succeed, the float output cannot: neither is written, the old PNG stays.
+    std::ofstream(path("r.png")) << "old";
+    auto r = runLampa("reference " + scene_ + " --size 16x16 -o " + path("r.png") + " --float " +
+                      path("missing/f.bin"));
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_EQ(slurp(path("r.png")), "old");
+    r = runLampa("reference " + scene_ + " --size 16x16 -o " + path("r2.png") + " --vertex-dump " +
+                 path("missing/v.tsv"));
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_FALSE(fs::exists(path("r2.png")));
+    // compare: the diff would succeed, the JSON cannot.
+    const std::string a = png("a.png");
+    r = runLampa("compare " + a + " " + a + " --diff " + path("d.png") + " --json " + path("missing/x.json"));
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_FALSE(fs::exists(path("d.png")));
+    // render with a bad scene: the earlier output is not removed.
+    std::ofstream(path("keep.png")) << "old";
+    r = runLampa("render " + path("nope.gltf") + " -o " + path("keep.png"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_EQ(slurp(path("keep.png")), "old");
+}
+
+TEST_F(NoDataLoss, TwoOutputsNamingOneFileAreRefused) {
+    const std::string a = png("a.png");
+    const auto r = runLampa("compare " + a + " " + a + " --diff " + path("same") + " --json " + path("same"));
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_FALSE(fs::exists(path("same")));
+}
+
+TEST_F(NoDataLoss, ASymlinkedOutputIsWrittenThroughAndStaysALink) {
+    std::ofstream(path("target.png")) << "old";
+    fs::create_symlink("target.png", path("link.png"));
+    const auto r = runLampa("render " + scene_ + " -o " + path("link.png") + " --size 16x16 -q");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::is_symlink(path("link.png")));
+    EXPECT_EQ(readPng(path("target.png")).width, 16);
+}
+
+// The library contract itself: nothing reaches a path before commit(), and a destroyed OutputFiles
+// removes its temporaries.
+TEST_F(NoDataLoss, OutputFilesWritesNothingBeforeCommit) {
+    {
+        OutputFiles out;
+        out.write(path("one.txt"), std::string_view("1"));
+        out.write(path("two.txt"), std::string_view("2"));
+        EXPECT_FALSE(fs::exists(path("one.txt")));
+    }
+    EXPECT_FALSE(fs::exists(path("one.txt")));
+    EXPECT_FALSE(fs::exists(path("two.txt")));
+    OutputFiles out;
+    out.write(path("one.txt"), std::string_view("1"));
+    out.write(path("two.txt"), std::string_view("2"));
+    out.commit();
+    EXPECT_EQ(slurp(path("one.txt")), "1");
+    EXPECT_EQ(slurp(path("two.txt")), "2");
+}
+
+}  // namespace
+}  // namespace lampa
