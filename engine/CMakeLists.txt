@@ -8,3 +8,10 @@ target_link_libraries(lampa_core PUBLIC glm::glm nlohmann_json::nlohmann_json PN
 file(GLOB LAMPA_VK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vk/*.cpp)
 add_library(lampa_vk STATIC ${LAMPA_VK_SOURCES})
 target_link_libraries(lampa_vk PUBLIC lampa_core Vulkan::Vulkan lampa_shaders)
+
+# engine/trace: apitrace's binary trace format (snappy chunks), read call by call. No Vulkan, no GL.
+pkg_check_modules(SNAPPY REQUIRED IMPORTED_TARGET snappy)
+file(GLOB LAMPA_TRACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/trace/*.cpp)
+add_library(lampa_trace STATIC ${LAMPA_TRACE_SOURCES})
+target_include_directories(lampa_trace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lampa_trace PUBLIC PkgConfig::SNAPPY)

@@ -15,6 +15,7 @@ PACKAGES=(
   libosmesa6-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libgtest-dev libbenchmark-dev
   xvfb xauth
+  apitrace apitrace-tracers mesa-utils libsnappy-dev libx11-dev
 )
 
 if [ "${LAMPA_SKIP_APT:-0}" != "1" ]; then
