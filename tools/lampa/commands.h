@@ -8,5 +8,6 @@ int render(int argc, char** argv);     // cmd_render.cpp
 int reference(int argc, char** argv);  // cmd_reference.cpp
 int compare(int argc, char** argv);    // cmd_compare.cpp
 int view(int argc, char** argv);       // cmd_view.cpp
+int traceInfo(int argc, char** argv);  // cmd_trace_info.cpp
 
 }  // namespace lampa::cli

@@ -19,6 +19,7 @@ const char* kUsage =
     "  reference SCENE -o OUT.png  render the same scene through legacy OpenGL (OSMesa / EGL)\n"
     "  compare A.png B.png         compare two images; or: compare SCENE... --out DIR\n"
     "  view SCENE                  open the interactive viewer\n"
+    "  trace-info TRACE            frames and calls of an apitrace trace (--dump: exact values)\n"
     "\n"
     "  lampa <command> --help      options of a command\n"
     "  lampa --version             version\n"
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
         if (cmd == "reference") return cli::reference(argc - 1, argv + 1);
         if (cmd == "compare") return cli::compare(argc - 1, argv + 1);
         if (cmd == "view") return cli::view(argc - 1, argv + 1);
+        if (cmd == "trace-info") return cli::traceInfo(argc - 1, argv + 1);
         std::fprintf(stderr, "lampa: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return exit_code::kBadInput;
     } catch (const UsageError& e) {
