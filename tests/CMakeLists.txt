@@ -25,3 +25,16 @@ gtest_discover_tests(lampa_tests
 
 # Scene generator consistency, generator unit checks, Khronos glTF-Validator over scenes/.
 add_subdirectory(scenes)
+
+# GL 1.x programs that the trace tests capture with apitrace at test time (tests/trace_programs/).
+find_package(OpenGL COMPONENTS OpenGL GLX)
+find_package(X11)
+if(OpenGL_GLX_FOUND AND X11_FOUND)
+  add_executable(trace_values trace_programs/trace_values.c)
+  target_link_libraries(trace_values PRIVATE OpenGL::GL OpenGL::GLX X11::X11)
+  add_dependencies(lampa_tests trace_values)
+  target_compile_definitions(lampa_tests PRIVATE LAMPA_TRACE_VALUES_PROGRAM="$<TARGET_FILE:trace_values>")
+else()
+  message(STATUS "trace tests: libGL/GLX or X11 development files missing; the capture tests will skip")
+endif()
+target_link_libraries(lampa_tests PRIVATE lampa_trace)

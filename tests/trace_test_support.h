@@ -1,0 +1,95 @@
+// Helpers for the trace-reader tests: a tiny encoder of apitrace's binary format (FORMAT.markdown) to build
+// synthetic and hostile traces in memory, the snappy container around it, and capture of a program with apitrace.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <snappy.h>
+
+#include "test_support.h"
+
+namespace lampa::test {
+
+// The uncompressed stream of a trace.
+struct TraceBytes {
+    std::string s;
+    TraceBytes& byte(int b) { s += char(uint8_t(b)); return *this; }
+    TraceBytes& uint(uint64_t v) {  // 7 bits a byte, low first, high bit = more
+        do {
+            uint8_t b = v & 0x7f;
+            v >>= 7;
+            if (v) b |= 0x80;
+            s += char(b);
+        } while (v);
+        return *this;
+    }
+    TraceBytes& str(const std::string& t) { uint(t.size()); s += t; return *this; }
+    TraceBytes& f32(float f) {
+        const uint32_t b = std::bit_cast<uint32_t>(f);
+        for (int i = 0; i < 4; ++i) byte(int(b >> (8 * i)) & 0xff);
+        return *this;
+    }
+    TraceBytes& f64(double d) {
+        const uint64_t b = std::bit_cast<uint64_t>(d);
+        for (int i = 0; i < 8; ++i) byte(int(b >> (8 * i)) & 0xff);
+        return *this;
+    }
+    // Version 6 header with one property.
+    TraceBytes& header6() { return uint(6).uint(6).str("process.name").str("synthetic").str(""); }
+    // An enter event (version >= 4) of a function seen for the first time, args follow, then byte(0).
+    TraceBytes& enterNew(uint64_t thread, uint64_t sigId, const std::string& name, std::vector<std::string> args) {
+        byte(0).uint(thread).uint(sigId).str(name).uint(args.size());
+        for (auto& a : args) str(a);
+        return *this;
+    }
+    TraceBytes& enterKnown(uint64_t thread, uint64_t sigId) { return byte(0).uint(thread).uint(sigId); }
+    TraceBytes& leave(uint64_t callNo) { return byte(1).uint(callNo); }
+};
+
+// The container: 'a' 't', then chunks of at most chunkSize uncompressed bytes, each its 4-byte LE length
+// and snappy data.
+inline std::string snappyContainer(const std::string& raw, size_t chunkSize = 1 << 20,
+                                   std::vector<size_t>* boundaries = nullptr) {
+    std::string out = "at";
+    for (size_t pos = 0; pos < raw.size(); pos += chunkSize) {
+        std::string c;
+        snappy::Compress(raw.data() + pos, std::min(chunkSize, raw.size() - pos), &c);
+        const uint32_t n = uint32_t(c.size());
+        for (int i = 0; i < 4; ++i) out += char(uint8_t(n >> (8 * i)));
+        out += c;
+        if (boundaries) boundaries->push_back(out.size());
+    }
+    return out;
+}
+
+inline std::vector<uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
+
+// apitrace and xvfb-run present? Without them the capture tests skip, except under CI=true, where they fail.
+inline bool captureToolsPresent(std::string* why) {
+    for (const char* tool : {"apitrace", "xvfb-run"}) {
+        if (runCommand(std::string("command -v ") + tool + " >/dev/null").status != 0) {
+            *why = std::string(tool) + " not installed (Debian: apt-get install apitrace apitrace-tracers xvfb)";
+            return false;
+        }
+    }
+    return true;
+}
+inline bool underCi() {
+    const char* ci = std::getenv("CI");
+    return ci && std::string(ci) == "true";
+}
+#define LAMPA_REQUIRE_CAPTURE_TOOLS()                                            \
+    do {                                                                         \
+        std::string why_;                                                        \
+        if (!::lampa::test::captureToolsPresent(&why_)) {                        \
+            if (::lampa::test::underCi()) FAIL() << why_ << " (CI=true)";        \
+            GTEST_SKIP() << "skipped: " << why_;                                 \
+        }                                                                        \
+    } while (0)
+
+}  // namespace lampa::test
