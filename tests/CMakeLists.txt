@@ -38,3 +38,11 @@ else()
   message(STATUS "trace tests: libGL/GLX or X11 development files missing; the capture tests will skip")
 endif()
 target_link_libraries(lampa_tests PRIVATE lampa_trace)
+
+# libFuzzer target (tests/fuzz): clang only, opt-in.
+option(LAMPA_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(LAMPA_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(fuzz)
+elseif(LAMPA_FUZZ)
+  message(STATUS "LAMPA_FUZZ needs clang (-fsanitize=fuzzer); fuzz targets not built")
+endif()
