@@ -10,10 +10,19 @@ endif()
 
 option(LAMPA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LAMPA_BUILD_TESTS "Build the tests" ON)
+option(LAMPA_FUZZ "Build the libFuzzer targets (clang only; tools/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 # GL exactness: never let the C++ compiler fuse multiply-adds in the GL-rule code.
 add_compile_options(-ffp-contract=off)
+if(LAMPA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LAMPA_FUZZ needs clang (-fsanitize=fuzzer): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  # Coverage feedback and sanitizers in everything the fuzzers reach.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(LAMPA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -39,10 +39,11 @@ else()
 endif()
 target_link_libraries(lampa_tests PRIVATE lampa_trace)
 
-# libFuzzer target (tests/fuzz): clang only, opt-in.
-option(LAMPA_FUZZ "Build the libFuzzer targets (clang)" OFF)
-if(LAMPA_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+# The fuzz targets' entry functions, built into the test binary too: tests/test_fuzz_regressions.cpp replays
+# every kept fuzz input (tests/fuzz/regressions/) through them.
+target_sources(lampa_tests PRIVATE fuzz/fuzz_targets.cpp)
+
+# libFuzzer executables (tests/fuzz): clang only, opt-in (top CMakeLists.txt, LAMPA_FUZZ).
+if(LAMPA_FUZZ)
   add_subdirectory(fuzz)
-elseif(LAMPA_FUZZ)
-  message(STATUS "LAMPA_FUZZ needs clang (-fsanitize=fuzzer); fuzz targets not built")
 endif()

@@ -66,7 +66,9 @@ TEST(TraceHostile, TruncatedAtEveryOffset) {
         if (!chunkBoundary) {
             EXPECT_NE(msg, "") << "cut at " << cut << " read cleanly";
         }
-        if (!msg.empty()) EXPECT_EQ(msg.rfind("hostile.trace: ", 0), 0u) << msg;
+        if (!msg.empty()) {
+            EXPECT_EQ(msg.rfind("hostile.trace: ", 0), 0u) << msg;
+        }
     }
     // A cut at a chunk boundary inside an event names the truncation and where it happened.
     const std::string msg = errorOf(full.substr(0, boundaries[1]));
@@ -165,7 +167,7 @@ TEST(TraceHostile, SignatureCountsAndEvents) {
     lim.maxSignatures = 100;
     TraceBytes t;
     t.header6();
-    for (uint64_t i = 0; i < 200; ++i) t.enterNew(0, i, "f" + std::to_string(i), {}).byte(0).leave(i).byte(0);
+    for (uint64_t i = 0; i < 200; ++i) t.enterNew(0, i, std::string(1, 'f').append(std::to_string(i)), {}).byte(0).leave(i).byte(0);
     EXPECT_NE(errorOf(snappyContainer(t.s), lim).find("more than 100 function signatures"), std::string::npos);
 
     TraceBytes leaveUnknown;
@@ -224,7 +226,7 @@ TEST(TraceHostile, FilesThatAreNotTraces) {
         trace::TraceReader::openFile((dir / "big.trace").string(), lim);
         ADD_FAILURE() << "a file over maxFileBytes was opened";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("exceeds the limit"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos) << e.what();
     }
     EXPECT_EQ(openError((dir / "big.trace").string()), "");
     fs::remove_all(dir);

@@ -1,9 +1,6 @@
 // Bounded file input and the snappy chunk container (trace_source.h).
 #include "trace/trace_source.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -11,35 +8,29 @@
 #include <snappy.h>
 
 #include "core/error.h"
+#include "core/file_access.h"
 
 namespace lampa::trace {
 
 namespace {
 
+// Reads through core/file_access's InputFile (the one way lampa reads a user's file: regular files only,
+// no blocking on a FIFO, size checked at open).
 class FileInput final : public RawInput {
 public:
-    FileInput(int fd, uint64_t size, std::string path) : fd_(fd), size_(size), path_(std::move(path)) {}
-    ~FileInput() override { ::close(fd_); }
+    FileInput(const std::string& path, uint64_t maxBytes) : file_(path, maxBytes) {}
     size_t read(uint8_t* out, size_t n) override {
-        // Never read past the size fstat() gave at open: a file that grows while being read stays bounded.
-        if (n > size_ - done_) n = size_t(size_ - done_);
-        size_t got = 0;
-        while (got < n) {
-            const ssize_t r = ::read(fd_, out + got, n - got);
-            if (r < 0 && errno == EINTR) continue;
-            if (r < 0) throw InputError(path_ + ": read failed: " + std::strerror(errno));
-            if (r == 0) break;  // shrank while open: treated as the end
-            got += size_t(r);
-        }
+        // Never read past the size at open: a file that grows while being read stays bounded.
+        if (n > file_.size() - done_) n = size_t(file_.size() - done_);
+        const size_t got = file_.read(out, n);  // short when it shrank while open: treated as the end
         done_ += got;
         return got;
     }
-    uint64_t size() const override { return size_; }
+    uint64_t size() const override { return file_.size(); }
 
 private:
-    int fd_;
-    uint64_t size_, done_ = 0;
-    std::string path_;
+    InputFile file_;
+    uint64_t done_ = 0;
 };
 
 class MemoryInput final : public RawInput {
@@ -61,27 +52,7 @@ private:
 }  // namespace
 
 std::unique_ptr<RawInput> openTraceFile(const std::string& path, uint64_t maxBytes) {
-    // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer. It is refused below anyway.
-    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-    if (fd < 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
-    struct stat st {};
-    if (::fstat(fd, &st) != 0) {
-        const int e = errno;
-        ::close(fd);
-        throw InputError(path + ": cannot stat: " + std::strerror(e));
-    }
-    if (!S_ISREG(st.st_mode)) {
-        ::close(fd);
-        throw InputError(path + ": not a regular file" + (S_ISDIR(st.st_mode) ? " (a directory)" : ""));
-    }
-    if (uint64_t(st.st_size) > maxBytes) {
-        ::close(fd);
-        throw InputError(path + ": " + std::to_string(st.st_size) + " bytes exceeds the limit of " +
-                         std::to_string(maxBytes) + " bytes for a trace");
-    }
-    const int fl = ::fcntl(fd, F_GETFL);
-    if (fl >= 0) ::fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
-    return std::make_unique<FileInput>(fd, uint64_t(st.st_size), path);
+    return std::make_unique<FileInput>(path, maxBytes);
 }
 
 std::unique_ptr<RawInput> memoryInput(std::span<const uint8_t> bytes) { return std::make_unique<MemoryInput>(bytes); }
