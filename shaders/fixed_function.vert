@@ -5,7 +5,12 @@
 #include "shared/gpu_state.h"
 #include "lighting.glsl"
 
-layout(std140, set = 0, binding = 0) uniform DrawBlock { GpuDraw d; };
+// A read-only storage buffer, not a uniform block: Mesa 22.3's lavapipe "inlines" uniform-block values
+// that decide branches (update_inline_shader_state in lvp_execute.c) and, with no variant cache, compiles
+// and keeps a new vertex shader on every vkCmdBindDescriptorSets that touches a UBO: ~0.3 MiB and ~6 ms
+// per draw per frame (issue 11, docs/viewer.md). It never inlines storage-buffer loads. GpuDraw has only
+// vec4-aligned members, so std430 gives it the same layout as std140 (tests/test_gpu_layout.cpp).
+layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw d; };
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;

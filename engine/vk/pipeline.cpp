@@ -22,7 +22,8 @@ UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) 
 FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDevice dev = ctx.device();
     VkDescriptorSetLayoutBinding binding{.binding = 0,
-                                         .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                                         // A storage buffer, not a UBO: see shaders/fixed_function.vert.
+                                         .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC,
                                          .descriptorCount = 1,
                                          .stageFlags = VK_SHADER_STAGE_VERTEX_BIT};
     VkDescriptorSetLayoutCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,

@@ -50,14 +50,15 @@ Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(s
         io += p.indices.size();
     }
 
-    // One GpuDraw per draw item, at the device's dynamic-offset alignment.
-    const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minUniformBufferOffsetAlignment, 16);
+    // One GpuDraw per draw item, at the device's dynamic-offset alignment, in a read-only storage buffer
+    // (not a UBO: lavapipe 22.3 compiles a shader per UBO bind, see shaders/fixed_function.vert).
+    const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minStorageBufferOffsetAlignment, 16);
     drawStride_ = (sizeof(gpu::GpuDraw) + align - 1) / align * align;
-    uniforms_ = createBuffer(ctx, drawStride_ * std::max<size_t>(scene.draws.size(), 1),
-                             VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    drawData_ = createBuffer(ctx, drawStride_ * std::max<size_t>(scene.draws.size(), 1),
+                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
     VkDevice dev = ctx.device();
-    VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, .descriptorCount = 1};
+    VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, .descriptorCount = 1};
     VkDescriptorPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                    .maxSets = 1,
                                    .poolSizeCount = 1,
@@ -71,12 +72,12 @@ Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(s
                                    .descriptorSetCount = 1,
                                    .pSetLayouts = &dsl};
     check(vkAllocateDescriptorSets(dev, &ai, &set_), "vkAllocateDescriptorSets");
-    VkDescriptorBufferInfo bi{.buffer = uniforms_.buffer, .offset = 0, .range = sizeof(gpu::GpuDraw)};
+    VkDescriptorBufferInfo bi{.buffer = drawData_.buffer, .offset = 0, .range = sizeof(gpu::GpuDraw)};
     VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                            .dstSet = set_,
                            .dstBinding = 0,
                            .descriptorCount = 1,
-                           .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                           .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC,
                            .pBufferInfo = &bi};
     vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
 }
@@ -102,7 +103,7 @@ PipelineKey Renderer::pipelineKey(const RenderTarget& t) const {
 void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetup& view, const glm::vec4& bg) {
     // Per-draw constants, exactly as Mesa computes its program's state (engine/core/fixed_function_constants).
     const FrameConstants frame = prepareFrame(scene_.gl, view);
-    auto* base = static_cast<uint8_t*>(uniforms_.mapped);
+    auto* base = static_cast<uint8_t*>(drawData_.mapped);
     for (size_t i = 0; i < scene_.draws.size(); ++i)
         fillDraw(*reinterpret_cast<gpu::GpuDraw*>(base + i * drawStride_), scene_, scene_.draws[i], frame);
 

@@ -1,5 +1,6 @@
 // Draws a Scene into any RenderTarget (an offscreen image or a swapchain image); it does not know
-// whether a window exists. Geometry is uploaded once; per-draw constants go to one dynamic UBO.
+// whether a window exists. Geometry is uploaded once; per-draw constants go to one dynamic, read-only
+// storage buffer (not a UBO: shaders/fixed_function.vert says why).
 #pragma once
 
 #include <vector>
@@ -44,7 +45,7 @@ private:
     const Scene& scene_;
     FixedFunctionPipeline pipeline_;
     TextureSet textures_;
-    Buffer vertices_, indices_, uniforms_;
+    Buffer vertices_, indices_, drawData_;  // drawData_: one GpuDraw per draw (storage buffer)
     std::vector<PrimitiveRange> ranges_;
     VkDeviceSize drawStride_ = 0;
     UniqueDescriptorPool pool_;
