@@ -68,6 +68,16 @@ TEST_F(ViewerCli, WithoutADisplayExitsWithUsageCode) {
     EXPECT_NE(r.output.find("xvfb-run"), std::string::npos) << "the message says what to do: " << r.output;
 }
 
+// --frames 0 used to mean "no limit" and ran forever; 0 and negatives are usage errors, refused before any
+// window opens (so no display is needed to check it).
+TEST_F(ViewerCli, FramesMustBePositive) {
+    for (const char* n : {"0", "-3"}) {
+        const CliResult r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + lampa() + " view " + room() + " --frames " + n);
+        EXPECT_EQ(r.status, 2) << n << ": " << r.output;
+        EXPECT_NE(r.output.find("--frames must be positive"), std::string::npos) << n << ": " << r.output;
+    }
+}
+
 TEST_F(ViewerCli, ScreenshotEqualsRender) {
     if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
     const CliResult v = runViewer(room() + " --camera door --size 320x180 --frames 3 --screenshot " + path("view.png"));

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <string>
 
 #include "core/error.h"
 #include "lampa/cli_common.h"
@@ -21,7 +22,7 @@ int view(int argc, char** argv) {
     app.add_option("--camera", c.camera, "camera index or name, or 'auto'; default: the first camera, else auto-fit");
     app.add_option("--scene", c.sceneIndex, "scene index in the file (default: the file's default scene)");
     app.add_option("--state", c.statePath, "start from a saved state (camera, GL state, materials, size)");
-    app.add_option("--frames", c.viewer.frames, "draw this many frames, then exit (automation)");
+    CLI::Option* frames = app.add_option("--frames", c.viewer.frames, "draw this many frames, then exit (automation)");
     app.add_option("--screenshot", c.viewer.screenshotPath,
                    "on exit, save the last frame without the UI as PNG, and its state beside it as .json");
     app.add_option("--screenshot-dir", c.viewer.screenshotDir, "folder for F12 / P screenshots")->capture_default_str();
@@ -40,7 +41,10 @@ int view(int argc, char** argv) {
         parseSize(size, c.viewer.width, c.viewer.height);
         c.sizeGiven = true;
     }
-    if (c.viewer.frames < 0) throw UsageError("view: --frames must be positive");
+    // Usage error (exit 2): an explicit --frames 0 would mean "no limit" to ViewerOptions (its unset value),
+    // so it is refused like a negative count rather than running forever.
+    if (frames->count() > 0 && c.viewer.frames <= 0)
+        throw UsageError("view: --frames must be positive (got " + std::to_string(c.viewer.frames) + ")");
     return viewer::runViewer(c);
 }
 
