@@ -1,0 +1,162 @@
+// `lampa view` memory soak (issue 11): 2,000 frames of the room under xvfb-run with the validation layer on,
+// the viewer's VmRSS sampled from /proc while it runs. After warm-up the resident size must stay flat: Mesa
+// 22.3's lavapipe used to compile and keep a vertex shader per uniform-buffer bind, ~4.6 MiB per frame here.
+// Skipped when xvfb-run is missing, like tests/test_viewer.cpp.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "test_support.h"
+
+namespace lampa {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kFrames = 2000;
+constexpr double kWarmUpFraction = 0.1;   // the first 10% of the run (up to about frame 200) is warm-up
+constexpr long kMaxGrowthKiB = 4 * 1024;  // after warm-up
+constexpr long kRunawayKiB = 1024 * 1024; // a leaking viewer is stopped here rather than filling the machine
+
+struct Sample {
+    double seconds;  // since the viewer process was first seen
+    long rssKiB;
+};
+
+struct SoakRun {
+    int status = -1;  // the exit status of xvfb-run (the viewer's), -1 if killed or not started
+    std::string output;
+    std::vector<Sample> samples;
+    bool runaway = false;
+};
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The pid of the lampa process whose command line is exactly LAMPA_BINARY ... and contains `marker` as
+// one argument (this test's private --screenshot-dir), so parallel tests' viewers are never picked.
+std::optional<pid_t> findViewer(const std::string& marker) {
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator("/proc", ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+        const std::string cmdline = readFile(e.path() / "cmdline");
+        std::vector<std::string> args;
+        for (size_t start = 0; start < cmdline.size();) {
+            const size_t end = cmdline.find('\0', start);
+            args.push_back(cmdline.substr(start, end == std::string::npos ? std::string::npos : end - start));
+            if (end == std::string::npos) break;
+            start = end + 1;
+        }
+        if (args.empty() || args[0] != LAMPA_BINARY) continue;
+        if (std::find(args.begin(), args.end(), marker) != args.end()) return pid_t(std::stol(name));
+    }
+    return std::nullopt;
+}
+
+// VmRSS of `pid` in KiB, or nothing once the process is gone.
+std::optional<long> residentKiB(pid_t pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+    return std::nullopt;
+}
+
+// Runs `command` through /bin/sh (output to `log`), sampling the viewer's RSS every 100 ms until it exits.
+SoakRun soak(const std::string& command, const fs::path& log, const std::string& marker) {
+    SoakRun run;
+    const std::string full = command + " > '" + log.string() + "' 2>&1";
+    const pid_t shell = ::fork();
+    if (shell < 0) return run;
+    if (shell == 0) {
+        ::setpgid(0, 0);  // its own process group: a runaway is stopped with xvfb-run and Xvfb
+        ::execl("/bin/sh", "sh", "-c", full.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    ::setpgid(shell, shell);
+    std::optional<pid_t> viewer;
+    Clock::time_point seen;
+    int st = 0;
+    for (;;) {
+        if (::waitpid(shell, &st, WNOHANG) == shell) break;
+        if (!viewer && (viewer = findViewer(marker))) seen = Clock::now();
+        if (viewer)
+            if (const std::optional<long> kib = residentKiB(*viewer)) {
+                run.samples.push_back({std::chrono::duration<double>(Clock::now() - seen).count(), *kib});
+                if (*kib > kRunawayKiB && !run.runaway) {
+                    run.runaway = true;
+                    ::kill(-shell, SIGKILL);
+                }
+            }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    run.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    run.output = readFile(log);
+    return run;
+}
+
+TEST(ViewerSoak, RoomRssStaysFlatOver2000Frames) {
+    if (test::runCommand("command -v xvfb-run").status != 0)
+        GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    const fs::path dir = fs::temp_directory_path() / ("lampa-soak-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string marker = dir.string();
+    const std::string command = "LAMPA_VALIDATION=1 xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(LAMPA_BINARY) +
+                                " view " + LAMPA_SOURCE_DIR + "/scenes/room.gltf --size 320x240 --frames " +
+                                std::to_string(kFrames) + " --screenshot-dir " + marker;
+    SoakRun run;
+    const Clock::time_point start = Clock::now();
+    for (int attempt = 0; attempt < 3; ++attempt) {  // xvfb-run -a can lose a race for a display number
+        run = soak(command, dir / "view.log", marker);
+        if (run.output.find("Xvfb failed to start") == std::string::npos) break;
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+
+    ASSERT_FALSE(run.runaway) << "the viewer passed " << kRunawayKiB / 1024 << " MiB after "
+                              << run.samples.back().seconds << " s and was stopped";
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_EQ(run.output.find("validation"), std::string::npos) << run.output;
+    ASSERT_GE(run.samples.size(), 20u) << "too few RSS samples: the run took " << wall << " s";
+
+    // The frame rate is steady, so fractions of the viewer's lifetime stand for frame numbers. VmRSS swings by
+    // some 8 MiB within every frame (llvmpipe's per-frame buffers come and go), so windows are compared by
+    // their maxima: the baseline is the peak over frames ~200..400, the growth is the peak after it minus that.
+    const double end = run.samples.back().seconds;
+    auto peakBetween = [&](double from, double to) {
+        long peak = -1;
+        for (const Sample& s : run.samples)
+            if (s.seconds >= from * end && s.seconds < to * end) peak = std::max(peak, s.rssKiB);
+        return peak;
+    };
+    const long base = peakBetween(kWarmUpFraction, 2 * kWarmUpFraction);
+    const long after = peakBetween(2 * kWarmUpFraction, 1.01);
+    ASSERT_GT(base, 0);
+    ASSERT_GT(after, 0);
+    std::printf("soak: %d frames in %.1f s (%zu samples); peak VmRSS %ld KiB over frames ~%d..%d, %ld KiB after\n",
+                kFrames, wall, run.samples.size(), base, int(kWarmUpFraction * kFrames), int(2 * kWarmUpFraction * kFrames),
+                after);
+    EXPECT_LT(after - base, kMaxGrowthKiB) << "VmRSS grew " << (after - base) << " KiB after warm-up";
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lampa
