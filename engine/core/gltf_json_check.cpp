@@ -3,11 +3,13 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <regex>
 #include <set>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -146,13 +148,12 @@ void checkKnownExtensionValues(const std::string& where, const std::string& ext,
 }
 
 // Every array of the glTF schema has minItems 1; every "extensions" value is an object of objects whose
-// names are declared in extensionsUsed. "extras" is application data and is not looked into.
-void walk(const std::string& f, const json& v, const std::string& where, const std::set<std::string>& used,
-          int depth) {
-    if (depth > 64) throw InputError(f + ": " + where + ": nested too deeply");
+// names are declared in extensionsUsed. "extras" is application data and is not looked into. The
+// recursion is bounded by checkJsonDepth, which ran over the bytes before they were parsed.
+void walk(const std::string& f, const json& v, const std::string& where, const std::set<std::string>& used) {
     if (v.is_array()) {
         if (v.empty()) throw InputError(f + ": " + where + ": empty array (glTF requires at least one element)");
-        for (size_t i = 0; i < v.size(); ++i) walk(f, v[i], where + "[" + std::to_string(i) + "]", used, depth + 1);
+        for (size_t i = 0; i < v.size(); ++i) walk(f, v[i], where + "[" + std::to_string(i) + "]", used);
         return;
     }
     if (v.is_number_float() && !std::isfinite(v.get<double>()))
@@ -174,11 +175,11 @@ void walk(const std::string& f, const json& v, const std::string& where, const s
                 if (!extensionAllowedOn(e.key(), objectKind(where)))
                     throw InputError(f + ": " + child + "." + e.key() + ": this extension does not belong on this object");
                 checkKnownExtensionValues(f + ": " + child + "." + e.key(), e.key(), *e);
-                walk(f, *e, child + "." + e.key(), used, depth + 1);
+                walk(f, *e, child + "." + e.key(), used);
             }
             continue;
         }
-        walk(f, *it, child, used, depth + 1);
+        walk(f, *it, child, used);
     }
 }
 
@@ -322,7 +323,7 @@ void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits
     }
     if (used.count("KHR_mesh_quantization") && !required.count("KHR_mesh_quantization"))
         throw InputError(f + ": extensionsUsed: KHR_mesh_quantization must also be in extensionsRequired (its spec says so)");
-    walk(f, doc, "", used, 0);
+    walk(f, doc, "", used);
     if (auto sc = doc.find("scene"); sc != doc.end() && !sc->is_number_integer())
         throw InputError(f + ": scene: not an integer");
     if (auto acc = doc.find("accessors"); acc != doc.end())
@@ -358,6 +359,72 @@ void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits
         }
     checkBuffers(s, doc, limits);
     checkImages(s, doc, limits);
+}
+
+void checkJsonDepth(const std::string& f, std::string_view text, const LoadLimits& limits) {
+    // One pass over the bytes, O(size): brackets outside strings open and close a level; inside a string
+    // a backslash escapes the next byte, so "\"[" opens nothing. The syntax itself is left to the parser;
+    // this only guarantees that no parser recursion (nlohmann, tinygltf's Value, walk()) goes deeper
+    // than maxJsonDepth. The path of the first levels is tracked to name the object in the message.
+    const uint64_t limit = std::min<uint64_t>(limits.maxJsonDepth, kJsonDepthCeiling);
+    struct Level {
+        bool array;
+        uint64_t index;   // arrays: the element being read
+        std::string key;  // objects: the member being read
+    };
+    constexpr size_t kNamedLevels = 4;  // the message names this many levels of the path
+    std::vector<Level> named;
+    uint64_t depth = 0;
+    bool inString = false, escaped = false, keyPending = false;
+    size_t stringStart = 0;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') {
+                inString = false;
+                // In an object, a string followed by ':' is the member name (kept for the first levels).
+                if (keyPending && depth > 0 && depth == named.size() && !named.back().array)
+                    named.back().key.assign(text.substr(stringStart, std::min<size_t>(i - stringStart, 64)));
+                keyPending = false;
+            }
+            continue;
+        }
+        switch (c) {
+        case '"':
+            inString = true;
+            stringStart = i + 1;
+            break;
+        case '[':
+        case '{':
+            if (++depth > limit) {
+                std::string where;
+                for (const Level& l : named)
+                    where += l.array ? "[" + std::to_string(l.index) + "]" : (where.empty() ? "" : ".") + l.key;
+                if (depth - 1 > named.size()) where += "...";
+                throw InputError(f + ": " + (where.empty() ? std::string("JSON") : where) + ": " +
+                                 overLimit(&LoadLimits::maxJsonDepth, depth, limits));
+            }
+            if (named.size() < kNamedLevels && depth == named.size() + 1) named.push_back({c == '[', 0, {}});
+            keyPending = c == '{';
+            break;
+        case ']':
+        case '}':
+            if (depth == named.size() && depth > 0) named.pop_back();
+            if (depth > 0) --depth;
+            keyPending = false;
+            break;
+        case ',':
+            if (depth == named.size() && depth > 0) {
+                if (named.back().array) ++named.back().index;
+                else keyPending = true;
+            }
+            break;
+        default:
+            break;
+        }
+    }
 }
 
 std::string checkImageHeader(const unsigned char* d, uint64_t n, uint64_t maxPixels) {

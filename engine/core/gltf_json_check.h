@@ -3,6 +3,8 @@
 // while parsing, so uris, sizes and the totals are checked here, before any of that is allocated.
 #pragma once
 
+#include <string_view>
+
 #include <nlohmann/json.hpp>
 
 #include "core/gltf_files.h"
@@ -12,6 +14,11 @@ namespace lampa::gltf {
 
 // Extensions lampa implements (it may appear in extensionsRequired).
 bool isImplementedExtension(const std::string& name);
+
+// Before any JSON parser sees the text (nlohmann and tinygltf recurse once per nesting level, so a deep
+// document overflows the stack): arrays and objects nest at most limits.maxJsonDepth levels anywhere,
+// extras and extensions included. One linear pass over the bytes; strings and escapes honoured.
+void checkJsonDepth(const std::string& file, std::string_view text, const LoadLimits& limits);
 
 // Throws InputError naming the file and the object. Checks: document shape (root object, every top-level
 // collection a non-empty array of objects within maxObjects, every array non-empty), asset.version 2.x and

@@ -121,12 +121,15 @@ public:
     }
 
 private:
+    // LoadOptions::sceneIndex: unset means the file's default scene, else scene 0; a given index must be
+    // one of the file's scenes (negative ones included: they are never read as "the default").
     int chooseScene() const {
-        if (o_.sceneIndex >= 0) {
-            if (size_t(o_.sceneIndex) >= m_.scenes.size())
-                throw InputError(f_ + ": scenes[" + std::to_string(o_.sceneIndex) + "]: no such scene (the file has " +
-                                 std::to_string(m_.scenes.size()) + ")");
-            return o_.sceneIndex;
+        if (o_.sceneIndex) {
+            const int i = *o_.sceneIndex;
+            if (i < 0 || size_t(i) >= m_.scenes.size())
+                throw InputError(f_ + ": scenes[" + std::to_string(i) + "]: no such scene (the file has " +
+                                 std::to_string(m_.scenes.size()) + ", numbered from 0)");
+            return i;
         }
         if (m_.defaultScene >= 0) return m_.defaultScene;
         return m_.scenes.empty() ? -1 : 0;
@@ -338,6 +341,7 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
     const gltf::SceneFile file = gltf::readSceneFile(path, options.limits);
     if (file.json.size() >= 3 && uint8_t(file.json[0]) == 0xEF && uint8_t(file.json[1]) == 0xBB && uint8_t(file.json[2]) == 0xBF)
         throw InputError(path + ": JSON starts with a byte order mark (glTF forbids it)");
+    gltf::checkJsonDepth(path, file.json, options.limits);  // before any parser recurses (.gltf and GLB JSON chunk)
     json doc;
     try {
         doc = json::parse(file.json.begin(), file.json.end());

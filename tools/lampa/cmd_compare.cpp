@@ -20,6 +20,7 @@
 #include "core/image_compare.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
+#include "lampa/load_limits_env.h"
 #include "reference/reference_options.h"
 #include "reference/reference_renderer.h"
 #include "vk/headless_renderer.h"
@@ -218,10 +219,11 @@ int compareScenesCommand(const std::vector<std::string>& scenes, const SceneOpti
     };
     std::vector<Loaded> loaded;
     size_t total = 0;
+    const LoadOptions options{.limits = loadLimitsFromEnvironment()};
     for (const std::string& path : scenes) {
         Loaded l{path, std::nullopt, {}, {}};
         try {
-            l.scene = loadScene(path);
+            l.scene = loadScene(path, options);
             l.cameras = casesOf(*l.scene, o.camera);
         } catch (const std::exception& e) {
             l.error = e.what();

@@ -11,6 +11,7 @@
 #include "core/state_json.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
+#include "lampa/load_limits_env.h"
 #include "reference/reference_options.h"
 #include "reference/reference_renderer.h"
 #include "reference/vertex_dump.h"
@@ -56,7 +57,10 @@ int reference(int argc, char** argv) {
     if (!floatOut.empty()) removeStale(floatOut);
     if (!vertexOut.empty()) removeStale(vertexOut);
 
-    Scene scene = loadScene(scenePath, LoadOptions{.sceneIndex = sceneIndex});
+    LoadOptions lo;
+    if (app.count("--scene")) lo.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
+    lo.limits = loadLimitsFromEnvironment();
+    Scene scene = loadScene(scenePath, lo);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
     Camera cam = selectCamera(scene, camera);
     if (!statePath.empty()) {  // docs/viewer.md: the viewer's state, drawn by the reference

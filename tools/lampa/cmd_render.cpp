@@ -16,6 +16,7 @@
 #include "core/state_json.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
+#include "lampa/load_limits_env.h"
 #include "vk/headless_renderer.h"
 
 namespace lampa::cli {
@@ -77,7 +78,8 @@ int render(int argc, char** argv) {
     settings.background = parseColor(background);
 
     LoadOptions lo;
-    lo.sceneIndex = sceneIndex;
+    if (app.count("--scene")) lo.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
+    lo.limits = loadLimitsFromEnvironment();
     // Two cores: the scene loads (JSON, buffers, textures) while the Vulkan instance and device start.
     std::future<Scene> loading = std::async(std::launch::async, [&] { return loadScene(scenePath, lo); });
     Scene scene;  // declared before the renderer, which refers to it, so that it outlives the renderer

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
+#include "lampa/load_limits_env.h"
 #include "viewer/viewer_app.h"
 
 namespace lampa::cli {
@@ -19,7 +20,8 @@ int view(int argc, char** argv) {
     app.add_option("scene", c.viewer.scenePath, "glTF scene (.gltf or .glb)")->required();
     app.add_option("--size", size, "window size WxH (default 1280x720, or the state file's)");
     app.add_option("--camera", c.camera, "camera index or name, or 'auto'; default: the first camera, else auto-fit");
-    app.add_option("--scene", c.sceneIndex, "scene index in the file (default: the file's default scene)");
+    int sceneIndex = 0;
+    app.add_option("--scene", sceneIndex, "scene index in the file (default: the file's default scene)");
     app.add_option("--state", c.statePath, "start from a saved state (camera, GL state, materials, size)");
     app.add_option("--frames", c.viewer.frames, "draw this many frames, then exit (automation)");
     app.add_option("--screenshot", c.viewer.screenshotPath,
@@ -36,11 +38,13 @@ int view(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         throw UsageError(std::string("view: ") + e.what() + " (see lampa view --help)");
     }
+    if (app.count("--scene")) c.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
     if (!size.empty()) {
         parseSize(size, c.viewer.width, c.viewer.height);
         c.sizeGiven = true;
     }
     if (c.viewer.frames < 0) throw UsageError("view: --frames must be positive");
+    c.limits = loadLimitsFromEnvironment();
     return viewer::runViewer(c);
 }
 

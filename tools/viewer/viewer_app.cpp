@@ -289,6 +289,7 @@ int runViewer(const ViewCommand& c) {
     ViewerOptions o = c.viewer;
     LoadOptions lo;
     lo.sceneIndex = c.sceneIndex;
+    lo.limits = c.limits;
     Scene scene = loadScene(o.scenePath, lo);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
     Camera camera = lampa::selectCamera(scene, c.camera);

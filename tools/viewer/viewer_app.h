@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/gltf_loader.h"
 #include "core/scene.h"
 #include "viewer/camera_controller.h"
 #include "viewer/glfw_window.h"
@@ -104,7 +105,8 @@ private:
 struct ViewCommand {
     ViewerOptions viewer;
     std::string camera;
-    int sceneIndex = -1;
+    std::optional<int> sceneIndex;  // unset: the file's default scene
+    LoadLimits limits;
     std::string statePath;
     bool sizeGiven = false;
 };
