@@ -44,7 +44,8 @@ std::string readRegular(const std::string& path, uint64_t maxBytes, std::vector<
     if (::fstat(f.fd, &st) != 0) return std::string("cannot stat: ") + std::strerror(errno);
     if (!S_ISREG(st.st_mode)) return "not a regular file";
     if (st.st_size < 0 || uint64_t(st.st_size) > maxBytes)
-        return "file is " + std::to_string(st.st_size) + " bytes, over the limit of " + std::to_string(maxBytes);
+        return "file is " + std::to_string(st.st_size) + " bytes, over the limit of " + std::to_string(maxBytes) + " " +
+               limitHint(&LoadLimits::maxFileBytes);
     out.assign(size_t(st.st_size), 0);
     size_t done = 0;
     while (done < out.size()) {
@@ -176,7 +177,7 @@ std::string resolveContained(const SceneFile& scene, std::string_view rawUri, co
     if (!S_ISREG(st.st_mode)) throw InputError(where + ": uri \"" + uri + "\" is not a regular file");
     if (uint64_t(st.st_size) > maxBytes)
         throw InputError(where + ": uri \"" + uri + "\" is " + std::to_string(st.st_size) +
-                         " bytes, over the limit of " + std::to_string(maxBytes));
+                         " bytes, over the limit of " + std::to_string(maxBytes) + " " + limitHint(&LoadLimits::maxFileBytes));
     if (sizeOut) *sizeOut = uint64_t(st.st_size);
     return real;
 }

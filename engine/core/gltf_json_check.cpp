@@ -212,7 +212,7 @@ void checkBuffers(const SceneFile& s, const json& doc, const LoadLimits& limits)
         const std::string where = s.path + ": buffers[" + std::to_string(i) + "]";
         const uint64_t len = uint64_t(requiredPositiveInt(where, b, "byteLength"));
         if (len > limits.maxBufferBytes || total + len > limits.maxBufferBytes)
-            throw InputError(where + ": buffers total more than the limit of " + std::to_string(limits.maxBufferBytes) + " bytes");
+            throw InputError(where + ": buffers total " + overLimit(&LoadLimits::maxBufferBytes, total + len, limits));
         total += len;
         auto u = b.find("uri");
         if (u == b.end()) {
@@ -293,6 +293,142 @@ void checkImages(const SceneFile& s, const json& doc, const LoadLimits& limits) 
     }
 }
 
+// Index fields (glTF 2.0 section 3.2, schema glTFid: an integer >= 0): checked on the JSON as written, because
+// tinygltf turns a wrong-typed or negative index into -1, "absent" (so "mesh": -1, 0.5 or "0" drew nothing),
+// and narrows 1e300 to an int. Each must be a JSON integer, >= 0 and an index of its target array.
+class IndexCheck {
+public:
+    IndexCheck(const std::string& f, const json& doc) : f_(f), doc_(doc) {}
+
+    void run() {
+        field("", doc_, "scene", "scenes");
+        each("scenes", [&](const std::string& o, const json& s) { list(o, s, "nodes", "nodes"); });
+        each("nodes", [&](const std::string& o, const json& n) {
+            field(o, n, "mesh", "meshes");
+            field(o, n, "camera", "cameras");
+            field(o, n, "skin", "skins");
+            list(o, n, "children", "nodes");
+            if (const json* k = member(member(n, "extensions"), "KHR_lights_punctual"))
+                field(o + ".extensions.KHR_lights_punctual", *k, "light", "extensions.KHR_lights_punctual.lights", khrLights());
+        });
+        each("meshes", [&](const std::string& o, const json& m) {
+            const json* prims = member(m, "primitives");
+            if (!prims || !prims->is_array()) return;
+            for (size_t p = 0; p < prims->size(); ++p) {
+                const json& pr = (*prims)[p];
+                const std::string po = o + ".primitives[" + std::to_string(p) + "]";
+                field(po, pr, "indices", "accessors");
+                field(po, pr, "material", "materials");
+                if (const json* a = member(pr, "attributes"); a && a->is_object())
+                    for (auto it = a->begin(); it != a->end(); ++it) index(po + ".attributes." + it.key(), *it, "accessors");
+                if (const json* t = member(pr, "targets"); t && t->is_array())
+                    for (size_t k = 0; k < t->size(); ++k)
+                        if ((*t)[k].is_object())
+                            for (auto it = (*t)[k].begin(); it != (*t)[k].end(); ++it)
+                                index(po + ".targets[" + std::to_string(k) + "]." + it.key(), *it, "accessors");
+            }
+        });
+        each("accessors", [&](const std::string& o, const json& a) {
+            field(o, a, "bufferView", "bufferViews");
+            if (const json* s = member(a, "sparse")) {
+                if (const json* i = member(*s, "indices")) field(o + ".sparse.indices", *i, "bufferView", "bufferViews");
+                if (const json* v = member(*s, "values")) field(o + ".sparse.values", *v, "bufferView", "bufferViews");
+            }
+        });
+        each("bufferViews", [&](const std::string& o, const json& v) { field(o, v, "buffer", "buffers"); });
+        each("images", [&](const std::string& o, const json& im) { field(o, im, "bufferView", "bufferViews"); });
+        each("textures", [&](const std::string& o, const json& t) {
+            field(o, t, "source", "images");
+            field(o, t, "sampler", "samplers");
+        });
+        // Texture references: every "...Texture" object of a material (core and KHR_materials_* alike).
+        each("materials", [&](const std::string& o, const json& m) { textureInfos(o, m, 0); });
+        each("skins", [&](const std::string& o, const json& s) {
+            field(o, s, "skeleton", "nodes");
+            field(o, s, "inverseBindMatrices", "accessors");
+            list(o, s, "joints", "nodes");
+        });
+        each("animations", [&](const std::string& o, const json& an) {
+            const json* samplers = member(an, "samplers");
+            const size_t samplerCount = samplers && samplers->is_array() ? samplers->size() : 0;
+            if (samplers && samplers->is_array())
+                for (size_t s = 0; s < samplers->size(); ++s) {
+                    const std::string so = o + ".samplers[" + std::to_string(s) + "]";
+                    field(so, (*samplers)[s], "input", "accessors");
+                    field(so, (*samplers)[s], "output", "accessors");
+                }
+            if (const json* ch = member(an, "channels"); ch && ch->is_array())
+                for (size_t c = 0; c < ch->size(); ++c) {
+                    const std::string co = o + ".channels[" + std::to_string(c) + "]";
+                    field(co, (*ch)[c], "sampler", o + ".samplers", samplerCount);
+                    if (const json* t = member((*ch)[c], "target")) field(co + ".target", *t, "node", "nodes");
+                }
+        });
+    }
+
+private:
+    static const json* member(const json* o, const char* key) { return o ? member(*o, key) : nullptr; }
+    static const json* member(const json& o, const char* key) {
+        if (!o.is_object()) return nullptr;
+        auto it = o.find(key);
+        return it == o.end() ? nullptr : &*it;
+    }
+    size_t count(const char* key) const {
+        const json* a = member(doc_, key);
+        return a && a->is_array() ? a->size() : 0;
+    }
+    size_t khrLights() const {
+        const json* l = member(member(member(doc_, "extensions"), "KHR_lights_punctual"), "lights");
+        return l && l->is_array() ? l->size() : 0;
+    }
+    template <typename F>
+    void each(const char* key, F&& f) {
+        const json* a = member(doc_, key);
+        if (!a || !a->is_array()) return;
+        for (size_t i = 0; i < a->size(); ++i) f(std::string(key) + "[" + std::to_string(i) + "]", (*a)[i]);
+    }
+    void index(const std::string& where, const json& v, const std::string& target, size_t size) const {
+        if (!v.is_number_integer() || (v.is_number_integer() && !v.is_number_unsigned() && v.get<int64_t>() < 0))
+            throw InputError(f_ + ": " + where + ": must be a non-negative integer index (got " + v.dump() + ")");
+        const uint64_t i = v.is_number_unsigned() ? v.get<uint64_t>() : uint64_t(v.get<int64_t>());
+        if (i >= size)
+            throw InputError(f_ + ": " + where + ": refers to " + target + "[" + std::to_string(i) +
+                             "], which does not exist (the file has " + std::to_string(size) + ")");
+    }
+    void index(const std::string& where, const json& v, const char* target) const { index(where, v, target, count(target)); }
+    void field(const std::string& o, const json& obj, const char* key, const std::string& target, size_t size) const {
+        if (const json* v = member(obj, key)) index((o.empty() ? "" : o + ".") + key, *v, target, size);
+    }
+    void field(const std::string& o, const json& obj, const char* key, const char* target) const {
+        field(o, obj, key, target, count(target));
+    }
+    void list(const std::string& o, const json& obj, const char* key, const char* target) const {
+        const json* a = member(obj, key);
+        if (!a) return;
+        if (!a->is_array()) throw InputError(f_ + ": " + o + "." + key + ": not an array");
+        for (size_t i = 0; i < a->size(); ++i) index(o + "." + key + "[" + std::to_string(i) + "]", (*a)[i], target);
+    }
+    // "index" of every texture reference (an object member named "*Texture") under a material, at most a
+    // few levels down (pbrMetallicRoughness, extensions.KHR_materials_*); texCoord must be an integer >= 0.
+    void textureInfos(const std::string& o, const json& v, int level) {
+        if (!v.is_object() || level > 3) return;
+        for (auto it = v.begin(); it != v.end(); ++it) {
+            const std::string& k = it.key();
+            const std::string w = o + "." + k;
+            if (k.size() > 7 && k.compare(k.size() - 7, 7, "Texture") == 0 && it->is_object()) {
+                field(w, *it, "index", "textures");
+                if (const json* tc = member(*it, "texCoord"); tc && (!tc->is_number_integer() || (!tc->is_number_unsigned() && tc->get<int64_t>() < 0)))
+                    throw InputError(f_ + ": " + w + ".texCoord: must be a non-negative integer (got " + tc->dump() + ")");
+            } else if (k != "extras") {
+                textureInfos(w, *it, level + 1);
+            }
+        }
+    }
+
+    const std::string& f_;
+    const json& doc_;
+};
+
 }  // namespace
 
 bool isImplementedExtension(const std::string& name) {
@@ -309,8 +445,7 @@ void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits
         if (!it->is_array()) throw InputError(f + ": " + key + ": not an array");
         if (it->empty()) throw InputError(f + ": " + key + ": empty array (omit it instead)");
         if (it->size() > limits.maxObjects)
-            throw InputError(f + ": " + key + ": " + std::to_string(it->size()) + " entries, over the limit of " +
-                             std::to_string(limits.maxObjects));
+            throw InputError(f + ": " + key + ": " + overLimit(&LoadLimits::maxObjects, it->size(), limits));
         for (size_t i = 0; i < it->size(); ++i)
             if (!(*it)[i].is_object()) throw InputError(f + ": " + key + "[" + std::to_string(i) + "]: not an object");
     }
@@ -324,8 +459,17 @@ void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits
     if (used.count("KHR_mesh_quantization") && !required.count("KHR_mesh_quantization"))
         throw InputError(f + ": extensionsUsed: KHR_mesh_quantization must also be in extensionsRequired (its spec says so)");
     walk(f, doc, "", used);
-    if (auto sc = doc.find("scene"); sc != doc.end() && !sc->is_number_integer())
-        throw InputError(f + ": scene: not an integer");
+    IndexCheck(f, doc).run();
+    // Limits on what the rest of the load works through, before tinygltf parses it (each count is linear).
+    if (auto nodes = doc.find("nodes"); nodes != doc.end() && nodes->size() > limits.maxNodes)
+        throw InputError(f + ": " + overLimit(&LoadLimits::maxNodes, nodes->size(), limits));
+    if (auto meshes = doc.find("meshes"); meshes != doc.end()) {
+        uint64_t primitives = 0;
+        for (const json& m : *meshes)
+            if (auto p = m.find("primitives"); p != m.end() && p->is_array()) primitives += p->size();
+        if (primitives > limits.maxPrimitives)
+            throw InputError(f + ": meshes: " + overLimit(&LoadLimits::maxPrimitives, primitives, limits));
+    }
     if (auto acc = doc.find("accessors"); acc != doc.end())
         for (size_t i = 0; i < acc->size(); ++i)
             if ((*acc)[i].contains("byteOffset") && !(*acc)[i].contains("bufferView"))
@@ -433,7 +577,8 @@ std::string checkImageHeader(const unsigned char* d, uint64_t n, uint64_t maxPix
     };
     auto sizeOk = [&](uint64_t w, uint64_t h) -> std::string {
         if (w == 0 || h == 0) return "image has zero width or height";
-        if (w > maxPixels / h) return "image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the pixel limit";
+        if (w > maxPixels / h) return "image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the pixel limit of " + std::to_string(maxPixels) + " " +
+                                       limitHint(&LoadLimits::maxImagePixels);
         return {};
     };
     static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};

@@ -18,12 +18,19 @@ const std::vector<LimitInfo>& loadLimitTable() {
         {"LAMPA_MAX_PRIMITIVES", &LoadLimits::maxPrimitives, "mesh primitives", UINT64_MAX},
         {"LAMPA_MAX_DRAWS", &LoadLimits::maxDraws, "drawn primitives after instancing", UINT64_MAX},
         {"LAMPA_MAX_TRIANGLES", &LoadLimits::maxTriangles, "triangles after instancing", UINT64_MAX},
+        {"LAMPA_MAX_INSTANCED_VERTICES", &LoadLimits::maxInstancedVertices, "vertices after instancing", UINT64_MAX},
         {"LAMPA_MAX_VERTICES", &LoadLimits::maxVertices, "output vertices", UINT64_MAX},
         {"LAMPA_MAX_INDICES", &LoadLimits::maxIndices, "output indices", UINT64_MAX},
         {"LAMPA_MAX_IMAGE_PIXELS", &LoadLimits::maxImagePixels, "pixels in one image", UINT64_MAX},
         {"LAMPA_MAX_TEXTURE_BYTES", &LoadLimits::maxTextureBytes, "bytes of decoded textures", UINT64_MAX},
     };
     return table;
+}
+
+std::string limitHint(uint64_t LoadLimits::*field) {
+    for (const LimitInfo& l : loadLimitTable())
+        if (l.field == field) return std::string("(") + l.env + "=N raises it)";
+    return {};
 }
 
 std::string overLimit(uint64_t LoadLimits::*field, uint64_t value, const LoadLimits& limits) {

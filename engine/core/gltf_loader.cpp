@@ -113,6 +113,7 @@ public:
         } else {
             s_.gl = mapping::sceneStateWithoutExtension();
         }
+        if (sceneIndex >= 0) checkDrawBudget(sceneIndex);
         if (sceneIndex >= 0) walk(m_.scenes[size_t(sceneIndex)].nodes);
         else s_.warnings.push_back(f_ + ": the file has no scenes; nothing to draw");
         placeLights();
@@ -215,6 +216,51 @@ private:
         s_.meshes.push_back(out);
         meshMap_[mesh] = int(s_.meshes.size() - 1);
         return s_.meshes.back().primitives;
+    }
+
+    // What drawing the scene costs, from the validated accessor counts, before any geometry is converted:
+    // instancing (many nodes naming one mesh) multiplies a few bytes of file into unbounded work, so the
+    // sums over the drawn nodes of their mesh's primitives (draw calls), triangles and vertices are
+    // limited (maxDraws, maxTriangles, maxInstancedVertices: bounds() and the vertex stage touch every vertex
+    // of every draw). O(nodes + primitives).
+    void checkDrawBudget(int sceneIndex) const {
+        const std::vector<int>& roots = m_.scenes[size_t(sceneIndex)].nodes;
+        const std::string where = f_ + ": scenes[" + std::to_string(sceneIndex) + "]: ";
+        std::vector<uint64_t> instances(m_.meshes.size(), 0);
+        std::vector<int> stack(roots.rbegin(), roots.rend());
+        while (!stack.empty()) {
+            const tinygltf::Node& n = m_.nodes[size_t(stack.back())];
+            stack.pop_back();
+            if (n.mesh >= 0) ++instances[size_t(n.mesh)];
+            stack.insert(stack.end(), n.children.begin(), n.children.end());
+        }
+        uint64_t draws = 0, triangles = 0, vertices = 0;
+        for (size_t mi = 0; mi < m_.meshes.size(); ++mi) {
+            if (instances[mi] == 0) continue;
+            uint64_t meshTriangles = 0, meshVertices = 0;
+            for (const tinygltf::Primitive& p : m_.meshes[mi].primitives) {
+                auto pos = p.attributes.find("POSITION");
+                if (pos == p.attributes.end()) continue;  // skipped when converted
+                const uint64_t count = m_.accessors[size_t(p.indices >= 0 ? p.indices : pos->second)].count;
+                uint64_t t = 0;
+                if (p.mode == TINYGLTF_MODE_TRIANGLES) t = count / 3;
+                else if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP || p.mode == TINYGLTF_MODE_TRIANGLE_FAN) t = count >= 3 ? count - 2 : 0;
+                else continue;  // points and lines are skipped when converted
+                meshTriangles += t;
+                // Output vertices: the shared ones, or three per triangle when flat normals un-share them.
+                meshVertices += p.attributes.count("NORMAL") ? m_.accessors[size_t(pos->second)].count : 3 * t;
+            }
+            // No overflow: instances <= nodes < 2^31, primitives and counts < 2^32 (JSON check).
+            draws += instances[mi] * m_.meshes[mi].primitives.size();
+            triangles += instances[mi] * meshTriangles;
+            vertices += instances[mi] * meshVertices;
+        }
+        if (draws > o_.limits.maxDraws)
+            throw InputError(where + overLimit(&LoadLimits::maxDraws, draws, o_.limits));
+        if (triangles > o_.limits.maxTriangles)
+            throw InputError(where + overLimit(&LoadLimits::maxTriangles, triangles, o_.limits));
+        if (vertices > o_.limits.maxInstancedVertices)
+            throw InputError(where + overLimit(&LoadLimits::maxInstancedVertices, vertices, o_.limits));
     }
 
     // Depth-first over the scene's node trees with an explicit stack (validation proved it a forest).

@@ -23,8 +23,9 @@ struct LoadLimits {
     uint64_t maxNodes = 100000;                   // entries of "nodes"
     uint64_t maxNodeDepth = 1024;                 // nodes on one root-to-leaf path of the node hierarchy
     uint64_t maxPrimitives = 100000;              // primitives of all meshes of the file together
-    uint64_t maxDraws = 100000;                   // drawn primitives after instancing (one draw call each)
+    uint64_t maxDraws = 4096;                     // drawn primitives after instancing (one draw call each)
     uint64_t maxTriangles = 16u << 20;            // triangles after instancing (sum over drawn nodes of their mesh's)
+    uint64_t maxInstancedVertices = 48u << 20;    // vertices after instancing (sum over drawn nodes of their mesh's)
     uint64_t maxVertices = 32u << 20;             // all output vertices together
     uint64_t maxIndices = 96u << 20;              // all output indices together
     uint64_t maxImagePixels = 16384ull * 16384;   // width * height read from an image header
@@ -47,6 +48,9 @@ const std::vector<LimitInfo>& loadLimitTable();
 
 // "<value> <what> exceed the limit of <limit> (<ENV>=N raises it)", for the InputError of a hit limit.
 std::string overLimit(uint64_t LoadLimits::*field, uint64_t value, const LoadLimits& limits);
+
+// "(<ENV>=N raises it)".
+std::string limitHint(uint64_t LoadLimits::*field);
 
 struct LoadOptions {
     // Unset: the file's default scene ("scene"), else scene 0. A set value must be an index of the file's

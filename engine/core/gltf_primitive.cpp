@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/gltf_accessor.h"
+#include "core/gltf_loader.h"
 
 namespace lampa::gltf {
 namespace {
@@ -86,7 +87,7 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
     }
     const uint64_t vertexCount = model.accessors[size_t(pos)].count;
     if (vertexCount > budget.verticesLeft)
-        throw InputError(where + ": " + std::to_string(vertexCount) + " vertices: over the scene's vertex limit");
+        throw InputError(where + ": " + std::to_string(vertexCount) + " vertices: over the scene's vertex limit " + limitHint(&LoadLimits::maxVertices));
 
     Primitive p;
     p.vertices.resize(vertexCount);
@@ -125,7 +126,7 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
     if (sequence.size() > 0xFFFFFFFFull) throw InputError(where + ": too many indices");
     const std::vector<uint32_t> order = triangulate(src.mode, uint32_t(sequence.size()));
     if (order.size() > budget.indicesLeft)
-        throw InputError(where + ": " + std::to_string(order.size()) + " indices: over the scene's index limit");
+        throw InputError(where + ": " + std::to_string(order.size()) + " indices: over the scene's index limit " + limitHint(&LoadLimits::maxIndices));
     const uint64_t expected = src.mode == TINYGLTF_MODE_TRIANGLES ? sequence.size() / 3 * 3 : order.size();
     if (src.mode == TINYGLTF_MODE_TRIANGLES && expected != sequence.size())
         warnings.push_back(where + ": " + std::to_string(sequence.size()) + " TRIANGLES indices is not a multiple of 3; the rest is dropped");
@@ -134,7 +135,7 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
 
     if (nrm < 0) {
         if (p.indices.size() > budget.verticesLeft)
-            throw InputError(where + ": flat normals need " + std::to_string(p.indices.size()) + " vertices: over the scene's vertex limit");
+            throw InputError(where + ": flat normals need " + std::to_string(p.indices.size()) + " vertices: over the scene's vertex limit " + limitHint(&LoadLimits::maxVertices));
         makeFlatNormals(p);
     }
     budget.verticesLeft -= p.vertices.size();

@@ -62,11 +62,12 @@ Texture TextureDecoder::decode(int textureIndex) {
     if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp))
         throw InputError(where + ": not a decodable PNG or JPEG (" + std::string(stbi_failure_reason()) + ")");
     if (w <= 0 || h <= 0 || uint64_t(w) > limits_.maxImagePixels / uint64_t(h))
-        throw InputError(where + ": image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the pixel limit");
+        throw InputError(where + ": image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the pixel limit of " + std::to_string(limits_.maxImagePixels) + " " +
+                         limitHint(&LoadLimits::maxImagePixels));
     // RGBA8 with a full mip chain is below 4/3 of the base level; checked before decoding.
     const uint64_t need = uint64_t(w) * uint64_t(h) * 4 * (out.sampler.mipmapped ? 4 : 3) / 3;
     if (need > limits_.maxTextureBytes - std::min(bytes_, limits_.maxTextureBytes))
-        throw InputError(where + ": decoded textures would exceed the limit of " + std::to_string(limits_.maxTextureBytes) + " bytes");
+        throw InputError(where + ": decoded textures would exceed the limit of " + std::to_string(limits_.maxTextureBytes) + " bytes " + limitHint(&LoadLimits::maxTextureBytes));
     int dw = 0, dh = 0;
     std::unique_ptr<stbi_uc, decltype(&stbi_image_free)> px(
         stbi_load_from_memory(bytes.data(), int(bytes.size()), &dw, &dh, &comp, 4), &stbi_image_free);

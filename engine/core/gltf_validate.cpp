@@ -218,7 +218,8 @@ private:
                     const Accessor& a = m_.accessors[size_t(ai)];
                     if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) fail(ao, "vertex attributes must not use UNSIGNED_INT");
                     if (name[0] != '_') attributeFormat(ao, name, a);
-                    if (name[0] != '_' && hasData(a)) attributeValues(ao, name, ai);
+                    // An accessor shared by many primitives is read once per semantic: linear in the data.
+                    if (name[0] != '_' && hasData(a) && valuesChecked_.insert({ai, name}).second) attributeValues(ao, name, ai);
                     if (count == 0) count = a.count;
                     if (a.count != count) fail(ao, "count differs from the primitive's other attributes");
                     if (a.bufferView >= 0) attributeViews[a.bufferView].insert(ai);
@@ -230,7 +231,7 @@ private:
                 for (int k = 0; k < 8; ++k)
                     if (p.attributes.count("JOINTS_" + std::to_string(k)) != p.attributes.count("WEIGHTS_" + std::to_string(k)))
                         fail(po + ".attributes", "JOINTS_" + std::to_string(k) + " and WEIGHTS_" + std::to_string(k) + " must come together");
-                if (p.indices != -1) indices(po + ".indices", p.indices, count);
+                if (p.indices != -1 && indicesChecked_.insert({p.indices, count}).second) indices(po + ".indices", p.indices, count);
                 for (size_t ti = 0; ti < p.targets.size(); ++ti)
                     for (const auto& [name, ai] : p.targets[ti]) {
                         const std::string to = po + "." + idx("targets", ti) + "." + name;
@@ -344,13 +345,56 @@ private:
                 parent[size_t(c)] = int(i);
             }
         }
-        // With single parents, a cycle is a parent chain that never reaches a root.
-        for (size_t i = 0; i < m_.nodes.size(); ++i) {
-            size_t steps = 0;
-            for (int p = parent[i]; p != -1; p = parent[size_t(p)])
-                if (++steps > m_.nodes.size()) fail(idx("nodes", i), "is part of a cycle in the node hierarchy");
+        // With single parents the hierarchy is a forest plus, possibly, cycles (a cycle has no root). One
+        // iterative depth-first pass from the roots, O(nodes + children): it numbers each node (entry and exit
+        // times, for ancestor tests), gives its root and depth; a node it never reaches lies on or under a cycle.
+        const size_t n = m_.nodes.size();
+        enter_.assign(n, 0);
+        exit_.assign(n, 0);
+        root_.assign(n, -1);
+        std::vector<uint64_t> depth(n, 0);
+        uint64_t clock = 0, deepest = 0;
+        size_t deepestNode = 0;
+        std::vector<std::pair<int, size_t>> stack;  // node, next child to visit
+        for (size_t r = 0; r < n; ++r) {
+            if (parent[r] != -1) continue;
+            stack.push_back({int(r), 0});
+            root_[r] = int(r);
+            depth[r] = 1;
+            enter_[r] = ++clock;
+            while (!stack.empty()) {
+                auto& [node, next] = stack.back();
+                const auto& children = m_.nodes[size_t(node)].children;
+                if (next == children.size()) {
+                    exit_[size_t(node)] = ++clock;
+                    stack.pop_back();
+                    continue;
+                }
+                const size_t c = size_t(children[next++]);
+                root_[c] = int(r);
+                depth[c] = depth[size_t(node)] + 1;
+                if (depth[c] > deepest) deepest = depth[c], deepestNode = c;
+                enter_[c] = ++clock;
+                stack.push_back({int(c), 0});
+            }
+            if (depth[r] > deepest) deepest = depth[r], deepestNode = r;
         }
+        for (size_t i = 0; i < n; ++i) {
+            if (root_[i] != -1) continue;
+            // Unreached: follow the parents (at most n steps) to a node seen twice, which is on the cycle.
+            std::vector<bool> seen(n, false);
+            size_t p = i;
+            while (!seen[p]) seen[p] = true, p = size_t(parent[p]);
+            fail(idx("nodes", p), "is part of a cycle in the node hierarchy");
+        }
+        if (deepest > o_.limits.maxNodeDepth)
+            fail(idx("nodes", deepestNode), overLimit(&LoadLimits::maxNodeDepth, deepest, o_.limits) + " (its depth below its root)");
         parent_ = parent;
+    }
+
+    // a is an ancestor of (or is) b in the forest numbered by nodes().
+    bool isAncestor(int a, int b) const {
+        return enter_[size_t(a)] <= enter_[size_t(b)] && exit_[size_t(b)] <= exit_[size_t(a)];
     }
 
     void scenes() {
@@ -451,18 +495,10 @@ private:
                     if (mats[k + 3] != 0 || mats[k + 7] != 0 || mats[k + 11] != 0 || mats[k + 15] != 1)
                         fail(o + ".inverseBindMatrices", "matrix " + std::to_string(k / 16) + " is not affine");
             }
-            // All joints in one tree, and the skeleton (when given) an ancestor of every joint.
-            auto isAncestor = [&](int anc, int n) {
-                for (int p = n; p != -1; p = parent_[size_t(p)])
-                    if (p == anc) return true;
-                return false;
-            };
-            auto root = [&](int n) {
-                while (parent_[size_t(n)] != -1) n = parent_[size_t(n)];
-                return n;
-            };
+            // All joints in one tree, and the skeleton (when given) an ancestor of every joint: O(1) per joint
+            // from the numbering of nodes().
             for (int j : s.joints) {
-                if (root(j) != root(s.joints[0])) fail(o + ".joints", "joints do not have a common root");
+                if (root_[size_t(j)] != root_[size_t(s.joints[0])]) fail(o + ".joints", "joints do not have a common root");
                 if (s.skeleton != -1 && !isAncestor(s.skeleton, j)) fail(o + ".skeleton", "not an ancestor of every joint");
             }
         }
@@ -592,6 +628,10 @@ private:
     const nlohmann::json& doc_;
     const ValidateOptions& o_;
     std::vector<int> parent_;
+    std::vector<uint64_t> enter_, exit_;  // depth-first entry / exit times (nodes())
+    std::vector<int> root_;               // each node's root
+    std::set<std::pair<int, std::string>> valuesChecked_;  // (accessor, semantic) already value-checked
+    std::set<std::pair<int, uint64_t>> indicesChecked_;     // (accessor, vertex count) already checked
     std::map<size_t, int> texCoordUse_;
 };
 
