@@ -81,7 +81,7 @@ TEST(LoaderHostile, FileSizeCapIsCheckedBeforeReading) {
     expectRefused(path, "over the limit of 16", o);
     LoadOptions o2;
     o2.limits.maxBufferBytes = 8;
-    expectRefused(path, "buffers[0]: buffers total more than the limit", o2);
+    expectRefused(path, "buffers[0]: 36 bytes of all buffers exceed the limit of 8 (LAMPA_MAX_BUFFER_BYTES=N raises it)", o2);
     LoadOptions o3;
     o3.limits.maxVertices = 2;
     expectRefused(path, "meshes[0].primitives[0]: 3 vertices: over the scene's vertex limit", o3);
@@ -102,7 +102,7 @@ TEST(LoaderHostile, IndexFieldsOutOfRangeAreRefused) {
     {
         GltfBuilder b = triangleScene();
         b.doc["scenes"][0]["nodes"] = {4};
-        expectRefused(b.writeGltf(dir, "scene"), "scenes[0].nodes: refers to nodes[4]");
+        expectRefused(b.writeGltf(dir, "scene"), "scenes[0].nodes[0]: refers to nodes[4], which does not exist");
     }
     {
         // tinygltf narrows integers to int; 2^32 would wrap to 0 and silently pass.
@@ -246,5 +246,5 @@ TEST(LoaderHostile, BadKhrLightValuesAreRefused) {
     b.use("KHR_lights_punctual");
     b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}}};
     b.doc["nodes"][0]["extensions"]["KHR_lights_punctual"]["light"] = 3;
-    expectRefused(b.writeGltf(dir, "lref"), "nodes[0].extensions.KHR_lights_punctual.light: refers to light 3");
+    expectRefused(b.writeGltf(dir, "lref"), "nodes[0].extensions.KHR_lights_punctual.light: refers to extensions.KHR_lights_punctual.lights[3], which does not exist");
 }

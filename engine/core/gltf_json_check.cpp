@@ -212,7 +212,7 @@ void checkBuffers(const SceneFile& s, const json& doc, const LoadLimits& limits)
         const std::string where = s.path + ": buffers[" + std::to_string(i) + "]";
         const uint64_t len = uint64_t(requiredPositiveInt(where, b, "byteLength"));
         if (len > limits.maxBufferBytes || total + len > limits.maxBufferBytes)
-            throw InputError(where + ": buffers total " + overLimit(&LoadLimits::maxBufferBytes, total + len, limits));
+            throw InputError(where + ": " + overLimit(&LoadLimits::maxBufferBytes, total + len, limits));
         total += len;
         auto u = b.find("uri");
         if (u == b.end()) {
