@@ -33,6 +33,7 @@ std::string readRegular(const SceneFile& scene, const std::string& path, uint64_
     FileId id;
     std::string why = tryReadFile(path, maxBytes, out, &id);
     if (why.empty()) scene.inputs.push_back(id);
+    else if (why.find("over the limit") != std::string::npos) why += " " + limitHint(&LoadLimits::maxFileBytes);
     return why;
 }
 
@@ -156,7 +157,7 @@ std::string resolveContained(const SceneFile& scene, std::string_view rawUri, co
     if (!S_ISREG(st.st_mode)) throw InputError(where + ": uri \"" + uri + "\" is not a regular file");
     if (uint64_t(st.st_size) > maxBytes)
         throw InputError(where + ": uri \"" + uri + "\" is " + std::to_string(st.st_size) +
-                         " bytes, over the limit of " + std::to_string(maxBytes));
+                         " bytes, over the limit of " + std::to_string(maxBytes) + " " + limitHint(&LoadLimits::maxFileBytes));
     if (sizeOut) *sizeOut = uint64_t(st.st_size);
     return real;
 }

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
+#include "lampa/load_limits_env.h"
 #include "viewer/viewer_app.h"
 
 namespace lampa::cli {
@@ -20,7 +21,8 @@ int view(int argc, char** argv) {
     app.add_option("scene", c.viewer.scenePath, "glTF scene (.gltf or .glb)")->required();
     app.add_option("--size", size, "window size WxH (default 1280x720, or the state file's)");
     app.add_option("--camera", c.camera, "camera index or name, or 'auto'; default: the first camera, else auto-fit");
-    app.add_option("--scene", c.sceneIndex, "scene index in the file (default: the file's default scene)");
+    int sceneIndex = 0;
+    app.add_option("--scene", sceneIndex, "scene index in the file (default: the file's default scene)");
     app.add_option("--state", c.statePath, "start from a saved state (camera, GL state, materials, size)");
     CLI::Option* frames = app.add_option("--frames", c.viewer.frames, "draw this many frames, then exit (automation)");
     app.add_option("--screenshot", c.viewer.screenshotPath,
@@ -37,6 +39,7 @@ int view(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         throw UsageError(std::string("view: ") + e.what() + " (see lampa view --help)");
     }
+    if (app.count("--scene")) c.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
     if (!size.empty()) {
         parseSize(size, c.viewer.width, c.viewer.height);
         c.sizeGiven = true;
@@ -45,6 +48,7 @@ int view(int argc, char** argv) {
     // so it is refused like a negative count rather than running forever.
     if (frames->count() > 0 && c.viewer.frames <= 0)
         throw UsageError("view: --frames must be positive (got " + std::to_string(c.viewer.frames) + ")");
+    c.limits = loadLimitsFromEnvironment();
     return viewer::runViewer(c);
 }
 
