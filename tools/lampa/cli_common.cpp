@@ -64,21 +64,6 @@ void checkImageBudget(int width, int height, uint64_t bytesPerPixel, uint64_t bu
                          " MiB (LAMPA_MAX_IMAGE_MEMORY=BYTES raises it)");
 }
 
-CliLimits limitsFromEnvironment() {
-    CliLimits l;
-    const auto read = [](const char* name, uint64_t& value) {
-        const char* v = std::getenv(name);
-        if (!v) return;
-        uint64_t n = 0;
-        if (!wholeUnsigned(v, n) || n == 0)
-            throw UsageError(std::string(name) + "=" + v + ": expected a positive whole number");
-        value = n;
-    };
-    read("LAMPA_MAX_IMAGE_MEMORY", l.imageMemoryBytes);
-    read("LAMPA_MAX_IMAGE_PIXELS", l.imagePixels);
-    return l;
-}
-
 double parseFraction(const std::string& option, const std::string& text) {
     const bool percent = !text.empty() && text.back() == '%';
     double v = 0;

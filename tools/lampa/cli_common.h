@@ -25,8 +25,7 @@ struct CliLimits {
     uint64_t imageMemoryBytes = 2ull << 30;  // LAMPA_MAX_IMAGE_MEMORY: framebuffers + readback of one render
     uint64_t imagePixels = 16384ull * 16384; // LAMPA_MAX_IMAGE_PIXELS: width * height of a PNG read
 };
-// Throws UsageError when a variable is set to anything but a positive decimal integer.
-CliLimits limitsFromEnvironment();
+// Read by limitsFromEnvironment() (lampa/load_limits_env.h).
 // Estimated image-buffer bytes per pixel of one render (measured peak RSS growth with the size on the
 // room: lampa render 16.4, lampa reference 19.8 bytes per pixel; RGBA32F adds 32).
 inline constexpr uint64_t kRenderBytesPerPixel = 20;

@@ -1,5 +1,6 @@
-// The loader's limits as the lampa CLI sets them: the defaults of LoadLimits, raised (or lowered) by
-// LAMPA_MAX_* environment variables (docs/loader.md, "Limits").
+// The limits as the lampa CLI sets them: the defaults of LoadLimits and CliLimits, raised (or lowered) by
+// LAMPA_MAX_* environment variables (docs/loader.md and docs/reliability.md, "Limits"). The only place the
+// environment is read for limits.
 #pragma once
 
 #include "core/gltf_loader.h"
@@ -9,5 +10,8 @@ namespace lampa::cli {
 // The one place the environment is read for the loader: every row of loadLimitTable() whose variable is
 // set replaces that default. A value that is not a whole number in [1, ceiling] is a UsageError (exit 2).
 LoadLimits loadLimitsFromEnvironment();
+// LAMPA_MAX_IMAGE_MEMORY and LAMPA_MAX_IMAGE_PIXELS, parsed the same way.
+struct CliLimits;
+CliLimits limitsFromEnvironment();
 
 }  // namespace lampa::cli
