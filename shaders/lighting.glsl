@@ -38,8 +38,3 @@ vec2 lit(float nDotL, float nDotH, float shininess) {
 vec2 degenerateLit(float nDotL) {
     return vec2(max(0.0, nDotL), (0.0 < nDotL) ? 1.0 : 0.0);
 }
-
-struct LitColours {
-    vec3 primary;    // emission + ambient + diffuse (+ specular unless separate)
-    vec3 secondary;  // specular under GL_SEPARATE_SPECULAR_COLOR
-};

@@ -13,11 +13,25 @@ target_compile_definitions(lampa_tests PRIVATE
 add_dependencies(lampa_tests lampa)
 
 # Tests run on lavapipe with the Khronos validation layer on; any validation message fails a test
-# (engine/vk/context.cpp counts them; tests/test_support.h checks the count).
-set(LAMPA_TEST_ENV
-  "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
-  "LAMPA_VALIDATION=1"
-  "GALLIUM_DRIVER=llvmpipe")
+# (engine/vk/context.cpp counts them; tests/test_support.h checks the count). lavapipe's manifest is the one
+# for this machine's architecture (lvp_icd.<uname -m>.json), else the only lvp_icd.*.json installed, as
+# tools/lampa/main.cpp (lavapipeManifest) picks it.
+set(LAMPA_LVP_ICD "/usr/share/vulkan/icd.d/lvp_icd.${CMAKE_HOST_SYSTEM_PROCESSOR}.json")
+if(NOT EXISTS "${LAMPA_LVP_ICD}")
+  file(GLOB LAMPA_LVP_ICDS /usr/share/vulkan/icd.d/lvp_icd.*.json)
+  list(LENGTH LAMPA_LVP_ICDS LAMPA_LVP_ICD_COUNT)
+  if(LAMPA_LVP_ICD_COUNT EQUAL 1)
+    set(LAMPA_LVP_ICD "${LAMPA_LVP_ICDS}")
+  else()
+    message(WARNING "tests: no single lavapipe ICD manifest in /usr/share/vulkan/icd.d (found: ${LAMPA_LVP_ICDS}); "
+                    "the tests run on the Vulkan loader's default driver")
+    set(LAMPA_LVP_ICD "")
+  endif()
+endif()
+set(LAMPA_TEST_ENV "LAMPA_VALIDATION=1" "GALLIUM_DRIVER=llvmpipe")
+if(LAMPA_LVP_ICD)
+  list(APPEND LAMPA_TEST_ENV "VK_ICD_FILENAMES=${LAMPA_LVP_ICD}")
+endif()
 gtest_discover_tests(lampa_tests
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}"

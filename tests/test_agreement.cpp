@@ -67,19 +67,16 @@ void checkScene(const std::string& path, const Scene& scene) {
     if (cameras.empty()) cameras.push_back(autoFitCamera(scene));
     vk::HeadlessRenderer lampaRenderer(scene);
     reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
-    vk::RenderSettings vs;
-    vs.width = kWidth;
-    vs.height = kHeight;
-    reference::ReferenceSettings rs{.width = kWidth, .height = kHeight};
+    const FrameSettings frame{.width = kWidth, .height = kHeight};
+    constexpr auto kGl = reference::ClipConvention::Gl, kVulkan = reference::ClipConvention::Vulkan;
     for (const Camera& cam : cameras) {
         SCOPED_TRACE(path + " camera " + cam.name);
         const ViewSetup view = viewSetup(cam, kWidth, kHeight);
-        const Image lampaImg = lampaRenderer.render(view, vs);
-        rs.convention = reference::ClipConvention::Gl;
-        const Image refGl = ref.render(scene, view, rs);
-        rs.convention = reference::ClipConvention::Vulkan;
-        const Image refVk = ref.render(scene, view, rs);
-        const FloatDiff f = compareFloatImages(ref.renderFloat(scene, view, rs), lampaRenderer.renderFloat(view, vs));
+        const Image lampaImg = lampaRenderer.render(view, frame);
+        const Image refGl = ref.render(scene, view, frame, kGl);
+        const Image refVk = ref.render(scene, view, frame, kVulkan);
+        const FloatDiff f =
+            compareFloatImages(ref.renderFloat(scene, view, frame, kVulkan), lampaRenderer.renderFloat(view, frame));
         const ImageDiff vsVk = compareImages(refVk, lampaImg), vsGl = compareImages(refGl, lampaImg);
         const TieRuleCounts tie = classifyTieRule(lampaImg, refGl, refVk);
         std::printf("| %-34s | %-14s | %6zu | %5zu (%zu tie, %zu lighting) | %5zu | %3d | %8.4f%% |\n",

@@ -33,9 +33,7 @@ TEST(MesaQuirks, BackOnlyColourMaterialKeepsGlsRuleNotMesasUndefinedChannels) {
     EXPECT_EQ(lampa.validationMessageCount(), 0);
 
     reference::ReferenceRenderer gl;
-    reference::ReferenceSettings rs;
-    rs.width = rs.height = 32;
-    const glm::ivec4 mesa = test::centre(gl.render(s, view, rs));
+    const glm::ivec4 mesa = test::centre(gl.render(s, view, {.width = 32, .height = 32}));
     EXPECT_EQ(mesa.x, ours.x) << "x is a real product in Mesa too";
     EXPECT_NE(mesa.y, ours.y) << "Mesa 22.3 leaves y undefined; if this fails, Mesa got fixed: drop this quirk";
 }

@@ -16,11 +16,8 @@ namespace {
 using reference::ClipConvention;
 using reference::GlBackend;
 using reference::ReferenceRenderer;
-using reference::ReferenceSettings;
 
-ReferenceSettings settings(int w, int h, ClipConvention c = ClipConvention::Gl) {
-    return ReferenceSettings{.width = w, .height = h, .background = {0, 0, 0, 1}, .convention = c};
-}
+FrameSettings settings(int w, int h) { return FrameSettings{.width = w, .height = h, .background = {0, 0, 0, 1}}; }
 
 // Bounding box of pixels whose red channel is set, top row first.
 struct Box {
@@ -73,7 +70,7 @@ TEST(Reference, BothConventionsComeBackTopRowFirstInTheSameOrientation) {
     for (GlBackend backend : {GlBackend::OSMesa, GlBackend::Egl}) {
         ReferenceRenderer r(backend);
         for (ClipConvention c : {ClipConvention::Gl, ClipConvention::Vulkan}) {
-            const Image img = r.render(scene, view, settings(64, 48, c));
+            const Image img = r.render(scene, view, settings(64, 48), c);
             EXPECT_EQ(img.pixel(10, 8)[0], 255) << r.rendererText(c);  // upper-left: red
             EXPECT_EQ(img.pixel(10, 8)[1], 0) << r.rendererText(c);
             EXPECT_EQ(img.pixel(54, 40)[1], 255) << r.rendererText(c);  // lower-right: green
@@ -93,8 +90,8 @@ TEST(Reference, ConventionsDifferOnlyInEdgeTies) {
     const ViewSetup view = viewSetup(scene.cameras[0], 64, 64);
     for (GlBackend backend : {GlBackend::OSMesa, GlBackend::Egl}) {
         ReferenceRenderer r(backend);
-        const Image gl = r.render(scene, view, settings(64, 64, ClipConvention::Gl));
-        const Image vk = r.render(scene, view, settings(64, 64, ClipConvention::Vulkan));
+        const Image gl = r.render(scene, view, settings(64, 64), ClipConvention::Gl);
+        const Image vk = r.render(scene, view, settings(64, 64), ClipConvention::Vulkan);
         const Box bg = redBox(gl), bv = redBox(vk);
         EXPECT_EQ(bg.x0, 15);
         EXPECT_EQ(bg.x1, 47);
@@ -128,8 +125,8 @@ TEST(Reference, ConventionsAgreeAwayFromEdgesOnALitScene) {
     scene.cameras[0].world = glm::rotate(glm::mat4(1), 0.3f, glm::vec3(0, 1, 0)) * scene.cameras[0].world;
     const ViewSetup view = viewSetup(scene.cameras[0], 96, 80);
     ReferenceRenderer r(GlBackend::OSMesa);
-    const Image gl = r.render(scene, view, settings(96, 80, ClipConvention::Gl));
-    const Image vk = r.render(scene, view, settings(96, 80, ClipConvention::Vulkan));
+    const Image gl = r.render(scene, view, settings(96, 80), ClipConvention::Gl);
+    const Image vk = r.render(scene, view, settings(96, 80), ClipConvention::Vulkan);
     size_t interiorDiffs = 0, lit = 0;
     for (int y = 0; y < gl.height; ++y)
         for (int x = 0; x < gl.width; ++x) {
@@ -155,22 +152,22 @@ TEST(Reference, OsMesaAndEglAgreeBitForBit) {
     for (ClipConvention c : {ClipConvention::Gl, ClipConvention::Vulkan}) {
         // Fresh contexts: the first float frame of each backend is bit-identical.
         ReferenceRenderer osmesa(GlBackend::OSMesa), egl(GlBackend::Egl);
-        const ImageF fo = osmesa.renderFloat(scene, view, settings(80, 64, c));
-        const ImageF fe = egl.renderFloat(scene, view, settings(80, 64, c));
+        const ImageF fo = osmesa.renderFloat(scene, view, settings(80, 64), c);
+        const ImageF fe = egl.renderFloat(scene, view, settings(80, 64), c);
         const FloatDiff f = compareFloatImages(fo, fe);
         EXPECT_EQ(f.identical, f.pixels) << reference::toString(c) << " max ULP " << f.maxUlp;
         // RGBA8 agrees on every frame.
         for (int frame = 0; frame < 2; ++frame)
-            EXPECT_EQ(compareImages(osmesa.render(scene, view, settings(80, 64, c)),
-                                    egl.render(scene, view, settings(80, 64, c)))
+            EXPECT_EQ(compareImages(osmesa.render(scene, view, settings(80, 64), c),
+                                    egl.render(scene, view, settings(80, 64), c))
                           .differing,
                       0u)
                 << reference::toString(c) << " frame " << frame;
         // EGL is frame-stable in float; OSMesa's later frames drift by a few ULP on this spot-lit quad
         // (measured 2778 of 5120 pixels identical, max 5 ULP; docs/exactness.md, "Backends"). Pinned.
-        const FloatDiff eglAgain = compareFloatImages(fe, egl.renderFloat(scene, view, settings(80, 64, c)));
+        const FloatDiff eglAgain = compareFloatImages(fe, egl.renderFloat(scene, view, settings(80, 64), c));
         EXPECT_EQ(eglAgain.identical, eglAgain.pixels);
-        const FloatDiff osAgain = compareFloatImages(fo, osmesa.renderFloat(scene, view, settings(80, 64, c)));
+        const FloatDiff osAgain = compareFloatImages(fo, osmesa.renderFloat(scene, view, settings(80, 64), c));
         EXPECT_GE(osAgain.identical, 2700u);
         EXPECT_LE(osAgain.maxUlp, 8u);
     }

@@ -233,7 +233,7 @@ TEST(StateJson, AppliedStateRendersTheSamePixels) {
     Camera freshCam;
     applyState(fresh, freshCam, state, "room-state.json");
 
-    const vk::RenderSettings settings{.width = 96, .height = 54};
+    const FrameSettings settings{.width = 96, .height = 54};
     vk::HeadlessRenderer a(edited);
     const Image expected = a.render(viewSetup(cam, 96, 54), settings);
     vk::HeadlessRenderer b(fresh);

@@ -85,7 +85,7 @@ void checkProbe(const Scene& s, glm::vec4 fragmentColour) {
     const Image lampaImg = vk.render(view, {.width = w, .height = h, .background = {0, 0, 0, 1}});
     EXPECT_EQ(vk.validationMessageCount(), 0);
     reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
-    const Image refImg = ref.render(s, view, {.width = w, .height = h, .convention = reference::ClipConvention::Vulkan});
+    const Image refImg = ref.render(s, view, {.width = w, .height = h}, reference::ClipConvention::Vulkan);
     const int at[4][2] = {{16, 16}, {48, 16}, {16, 48}, {48, 48}};  // the texel quadrants, top row first
     for (int i = 0; i < 4; ++i) {
         SCOPED_TRACE("texel " + std::to_string(i));
@@ -163,15 +163,12 @@ TEST(TextureAgreement, EverySamplerStateMatchesTheReference) {
                              std::to_string(minMode) + (npot ? " npot" : ""));
                 const ViewSetup view = viewSetup(s.cameras[0], w, h);
                 vk::HeadlessRenderer vk(s, {.validation = true});
-                vk::RenderSettings vs;
-                vs.width = w;
-                vs.height = h;
-                const reference::ReferenceSettings rs{.width = w, .height = h,
-                                                      .convention = reference::ClipConvention::Vulkan};
-                const Image a = vk.render(view, vs), b = ref.render(s, view, rs);
+                const FrameSettings frame{.width = w, .height = h};
+                constexpr auto kVulkan = reference::ClipConvention::Vulkan;
+                const Image a = vk.render(view, frame), b = ref.render(s, view, frame, kVulkan);
                 const ImageDiff d = compareImages(b, a);
                 EXPECT_EQ(d.differing, 0u) << "first at (" << d.any.x << "," << d.any.y << ") max " << d.any.delta;
-                const FloatDiff f = compareFloatImages(ref.renderFloat(s, view, rs), vk.renderFloat(view, vs));
+                const FloatDiff f = compareFloatImages(ref.renderFloat(s, view, frame, kVulkan), vk.renderFloat(view, frame));
                 EXPECT_EQ(f.percentIdentical(), 100.0);
                 EXPECT_EQ(vk.validationMessageCount(), 0);
                 ++cases;

@@ -4,18 +4,25 @@ add_library(lampa_reference STATIC ${LAMPA_REFERENCE_SOURCES})
 target_include_directories(lampa_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_reference PUBLIC lampa_core PkgConfig::OSMESA PkgConfig::EGL)
 
-# Image and scene comparison.
+# The job layer (tools/job): scene + camera + state + size -> what a renderer draws. Core only, no Vulkan,
+# no GL: render, reference, view and the compare suite share it.
+file(GLOB LAMPA_JOB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/job/*.cpp)
+add_library(lampa_job STATIC ${LAMPA_JOB_SOURCES})
+target_include_directories(lampa_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lampa_job PUBLIC lampa_core)
+
+# Image and scene comparison; the scene suite (compare/scene_suite.h) drives both renderers.
 file(GLOB LAMPA_COMPARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp)
 add_library(lampa_compare STATIC ${LAMPA_COMPARE_SOURCES})
 target_include_directories(lampa_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa_compare PUBLIC lampa_core)
+target_link_libraries(lampa_compare PUBLIC lampa_core lampa_job lampa_vk lampa_reference)
 
-# The one executable: lampa render | reference | compare | view.
+# The one executable: lampa render | reference | compare | view | trace-info.
 file(GLOB LAMPA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lampa/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
 add_executable(lampa ${LAMPA_CLI_SOURCES})
 target_include_directories(lampa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa PRIVATE lampa_vk lampa_reference lampa_compare lampa_trace CLI11::CLI11)
+target_link_libraries(lampa PRIVATE lampa_vk lampa_reference lampa_compare lampa_job lampa_trace CLI11::CLI11)
 target_compile_definitions(lampa PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
 # The viewer (tools/viewer, `lampa view`): GLFW window + Dear ImGui. Debian's libimgui-dev has no CMake

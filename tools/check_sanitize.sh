@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 dir=${1:-build-asan}
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLAMPA_SANITIZE=ON
 ninja -C "$dir" -j "${JOBS:-2}" lampa lampa_tests
-export VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json GALLIUM_DRIVER=llvmpipe
+export VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.$(uname -m).json GALLIUM_DRIVER=llvmpipe
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
   "$dir/tests/lampa_tests" --gtest_filter='Loader*:CorpusLoader*:CorpusValid*:CorpusInvalid*'

@@ -68,20 +68,25 @@ Camera autoFitCamera(const Scene& scene) {
     return c;
 }
 
-Camera selectCamera(const Scene& scene, const std::string& sel) {
-    if (sel.empty()) return scene.cameras.empty() ? autoFitCamera(scene) : scene.cameras.front();
-    if (sel == "auto") return autoFitCamera(scene);
+int selectCameraIndex(const Scene& scene, const std::string& sel) {
+    if (sel.empty()) return scene.cameras.empty() ? kAutoFitCamera : 0;
+    if (sel == "auto") return kAutoFitCamera;
     if (std::all_of(sel.begin(), sel.end(), [](char ch) { return ch >= '0' && ch <= '9'; }) && sel.size() < 9) {
         const size_t i = std::stoul(sel);
-        if (i < scene.cameras.size()) return scene.cameras[i];
+        if (i < scene.cameras.size()) return int(i);
     }
-    for (const Camera& c : scene.cameras)
-        if (c.name == sel) return c;
+    for (size_t i = 0; i < scene.cameras.size(); ++i)
+        if (scene.cameras[i].name == sel) return int(i);
     std::string names;
     for (size_t i = 0; i < scene.cameras.size(); ++i)
         names += (i ? ", " : "") + std::to_string(i) + " \"" + scene.cameras[i].name + "\"";
     throw UsageError("--camera " + sel + ": no such camera in " + scene.sourcePath + " (cameras: " +
                      (names.empty() ? "none" : names) + ", or \"auto\")");
+}
+
+Camera selectCamera(const Scene& scene, const std::string& sel) {
+    const int i = selectCameraIndex(scene, sel);
+    return i == kAutoFitCamera ? autoFitCamera(scene) : scene.cameras[size_t(i)];
 }
 
 ViewSetup viewSetup(const Camera& camera, int width, int height) {

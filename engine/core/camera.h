@@ -30,6 +30,10 @@ Camera autoFitCamera(const Scene& scene);
 // Selects a camera by index ("0") or by camera / node name; empty selects the first camera,
 // or an auto-fit camera when the scene has none. Throws UsageError naming the choices.
 Camera selectCamera(const Scene& scene, const std::string& nameOrIndex);
+// The same choice as an index into scene.cameras, or kAutoFitCamera for the auto-fit camera (the first
+// camera of that name when several share it).
+inline constexpr int kAutoFitCamera = -1;
+int selectCameraIndex(const Scene& scene, const std::string& nameOrIndex);
 
 ViewSetup viewSetup(const Camera& camera, int width, int height);
 

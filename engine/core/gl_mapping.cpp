@@ -20,9 +20,10 @@ float degrees(float radians) { return radians * 180.0f / 3.14159265358979f; }
 
 GlMaterial materialFromPbr(const PbrMaterialInput& pbr) {
     GlMaterialFace f;
-    // M1: diffuse = baseColorFactor, alpha included (GL's alpha is the diffuse alpha). Textures are not
-    // sampled (lampa does not texture). Metalness does not darken the diffuse term: GL has no environment
-    // light, and a black metal would show nothing but highlights.
+    // M1: diffuse = baseColorFactor, alpha included (GL's alpha is the diffuse alpha). The base-colour
+    // texture is not part of the material: it is texture unit 0 with GL_MODULATE (rule T1, applied per
+    // fragment by both renderers), so factor x texture is glTF's base colour. Metalness does not darken the
+    // diffuse term: GL has no environment light, and a black metal would show nothing but highlights.
     f.diffuse = pbr.baseColorFactor;
     // M2: ambient = diffuse, so GL_LIGHT_MODEL_AMBIENT (0.2 by default) gives a dim fill of the same colour.
     f.ambient = pbr.baseColorFactor;

@@ -1,5 +1,5 @@
 // glTF 2.0 (.gltf / .glb) -> Scene, for untrusted files: every reference and range is validated before
-// use (docs/gltf-input-safety in ../shared/docs, summarised in docs/loader.md).
+// use (docs/loader.md).
 #pragma once
 
 #include <cstdint>

@@ -664,17 +664,6 @@ LightDerived deriveLight(const LightSource& l, const Matrix& modelview, const Sp
   return d;
 }
 
-void lightProduct(float out[4], const float lightColor[4], const float materialColor[4]) {
-  for (int i = 0; i < 3; i++) out[i] = lightColor[i] * materialColor[i];
-  out[3] = materialColor[3];
-}
-
-void sceneColor(float out[4], const float modelAmbient[4], const float matAmbient[4], const float matEmission[4],
-                const float matDiffuse[4]) {
-  for (int i = 0; i < 3; i++) out[i] = modelAmbient[i] * matAmbient[i] + matEmission[i];
-  out[3] = matDiffuse[3];
-}
-
 Matrix modelProject(Matrix& projection, Matrix& modelview) {
   validate(modelview);
   validate(projection);

@@ -170,11 +170,6 @@ struct LightDerived {
 };
 LightDerived deriveLight(const LightSource& l, const Matrix& modelview, const Space& space, bool localViewer);
 
-// STATE_LIGHTPROD: light[i] * material[i] for i < 3, w = material alpha.
-void lightProduct(float out[4], const float lightColor[4], const float materialColor[4]);
-// STATE_LIGHTMODEL_SCENECOLOR: modelAmbient[i] * matAmbient[i] + matEmission[i], w = matDiffuse alpha.
-void sceneColor(float out[4], const float modelAmbient[4], const float matAmbient[4],
-                const float matEmission[4], const float matDiffuse[4]);
 // _ModelProjectMatrix as _mesa_update_modelview_project() computes it: both inputs validated first,
 // then _math_matrix_mul_matrix(P, MV). STATE_MVP_MATRIX reads its .m (rows via matrixRows).
 Matrix modelProject(Matrix& projection, Matrix& modelview);

@@ -35,15 +35,15 @@ void HeadlessRenderer::setScene(const Scene& scene) {
 
 HeadlessRenderer::~HeadlessRenderer() = default;
 
-Image HeadlessRenderer::render(const ViewSetup& view, const RenderSettings& s) {
+Image HeadlessRenderer::render(const ViewSetup& view, const FrameSettings& s) {
     return impl_->offscreen.render(impl_->scene(), view, s.width, s.height, s.background);
 }
 
-ImageView HeadlessRenderer::renderInPlace(const ViewSetup& view, const RenderSettings& s) {
+ImageView HeadlessRenderer::renderInPlace(const ViewSetup& view, const FrameSettings& s) {
     return impl_->offscreen.renderInPlace(impl_->scene(), view, s.width, s.height, s.background);
 }
 
-ImageF HeadlessRenderer::renderFloat(const ViewSetup& view, const RenderSettings& s) {
+ImageF HeadlessRenderer::renderFloat(const ViewSetup& view, const FrameSettings& s) {
     return impl_->offscreen.renderFloat(impl_->scene(), view, s.width, s.height, s.background);
 }
 

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "core/camera.h"
+#include "core/frame_settings.h"
 #include "core/image.h"
 #include "core/scene.h"
 
@@ -24,11 +25,6 @@ struct DeviceInfo {
     std::string apiVersion;  // e.g. "1.3.230"
 };
 
-struct RenderSettings {
-    int width = 1280, height = 720;
-    glm::vec4 background{0, 0, 0, 1};
-};
-
 class HeadlessRenderer {
 public:
     // Creates the instance, device and pipelines; uploads the scene's geometry once.
@@ -44,12 +40,12 @@ public:
     void setScene(const Scene& scene);
 
     // Draws the scene (its current GL state and materials) from `view` into an RGBA8 target.
-    Image render(const ViewSetup& view, const RenderSettings& settings);
+    Image render(const ViewSetup& view, const FrameSettings& settings);
     // Same, the pixels left in the mapped readback buffer (no copy): valid until the next render call or
     // the renderer's end. `lampa render` encodes its PNG straight from there.
-    ImageView renderInPlace(const ViewSetup& view, const RenderSettings& settings);
+    ImageView renderInPlace(const ViewSetup& view, const FrameSettings& settings);
     // Same into an RGBA32F target (the sensitive detector for float drift).
-    ImageF renderFloat(const ViewSetup& view, const RenderSettings& settings);
+    ImageF renderFloat(const ViewSetup& view, const FrameSettings& settings);
 
     DeviceInfo deviceInfo() const;
     // Validation messages seen so far (only counted when validation is on).

@@ -1,4 +1,5 @@
-// The fixed-function graphics pipeline: one layout, one pipeline per (shade model, target formats).
+// The fixed-function graphics pipeline: one layout, one pipeline per PipelineKey (shade model, target
+// formats and the per-scene specialisation constants below).
 #pragma once
 
 #include "vk/context.h"

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "core/error.h"
 
 namespace lampa::cli {
@@ -55,13 +57,22 @@ void parseSize(const std::string& text, int& width, int& height) {
     height = int(h);
 }
 
-void checkImageBudget(int width, int height, uint64_t bytesPerPixel, uint64_t budgetBytes, const char* what) {
-    const uint64_t need = uint64_t(width) * uint64_t(height) * bytesPerPixel;
-    if (need > budgetBytes)
-        throw UsageError(std::string(what) + " " + std::to_string(width) + "x" + std::to_string(height) + " needs about " +
-                         std::to_string(need >> 20) + " MiB of image buffers (" + std::to_string(bytesPerPixel) +
-                         " bytes per pixel), over the budget of " + std::to_string(budgetBytes >> 20) +
-                         " MiB (LAMPA_MAX_IMAGE_MEMORY=BYTES raises it)");
+bool parseArguments(CLI::App& app, const std::string& command, int argc, char** argv) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // --help (CallForHelp), --help-all (CallForAllHelp): CLI11 reports them as "errors" with exit code 0.
+        if (e.get_exit_code() == 0) {
+            std::fputs(app.help().c_str(), stdout);
+            return false;
+        }
+        throw UsageError(command + ": " + e.what() + " (see lampa " + command + " --help)");
+    }
+    return true;
+}
+
+void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes) {
+    app.footer("Exit codes: " + exitCodes + "." + (notes.empty() ? "" : "\n" + notes));
 }
 
 CliLimits limitsFromEnvironment() {

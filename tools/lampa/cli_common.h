@@ -6,7 +6,21 @@
 
 #include <glm/glm.hpp>
 
+#include "job/render_job.h"
+
+namespace CLI {
+class App;
+}
+
 namespace lampa::cli {
+
+// Every subcommand parses its arguments with this, so that `lampa <command> --help` behaves the same
+// everywhere: the help (ending with the command's footer of exit codes) goes to stdout and the command
+// exits 0 (parseArguments returns false); a parse error is a UsageError "<command>: <what> (see lampa
+// <command> --help)", exit 2. `command` is the subcommand's name, e.g. "render".
+[[nodiscard]] bool parseArguments(CLI::App& app, const std::string& command, int argc, char** argv);
+// Sets the --help footer: "Exit codes: <exitCodes>." and then `notes`, when given, on the next lines.
+void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes = "");
 
 // Flushes stdout and stderr and ends the process without running destructors or atexit handlers, for a
 // command whose work is complete (its output files closed). Reports nothing and does not return.
@@ -16,9 +30,6 @@ namespace lampa::cli {
 inline constexpr int kMaxImageSide = 16384;
 // "1280x720" -> (1280, 720): decimal digits only, 1..kMaxImageSide each. Throws UsageError.
 void parseSize(const std::string& text, int& width, int& height);
-// Refuses (UsageError, naming the budget and how to raise it) a size whose image buffers, estimated as
-// width * height * bytesPerPixel, exceed budgetBytes (docs/reliability.md, "Limits").
-void checkImageBudget(int width, int height, uint64_t bytesPerPixel, uint64_t budgetBytes, const char* what);
 // Limits of a command that the environment may raise (docs/reliability.md, "Limits"): read here, once,
 // and handed to the library as values (no global state below the command line).
 struct CliLimits {
@@ -31,6 +42,10 @@ CliLimits limitsFromEnvironment();
 // room: lampa render 16.4, lampa reference 19.8 bytes per pixel; RGBA32F adds 32).
 inline constexpr uint64_t kRenderBytesPerPixel = 20;
 inline constexpr uint64_t kFloatRenderBytesPerPixel = 52;
+// The budget of one render from the environment's limits (job::checkImageBudget refuses sizes over it).
+inline job::ImageBudget imageBudget(const CliLimits& limits, uint64_t bytesPerPixel) {
+    return job::ImageBudget{.bytesPerPixel = bytesPerPixel, .bytes = limits.imageMemoryBytes};
+}
 
 // "0.25" or "25%" -> 0.25, finite, in [0, 1]. Throws UsageError naming the option.
 double parseFraction(const std::string& option, const std::string& text);

@@ -1,35 +1,26 @@
 // lampa compare: two PNGs (metrics, heatmap, JSON), or scenes rendered by lampa (Vulkan) and by the GL
-// reference in both clip conventions, with results.json and report.html.
-#include <unistd.h>
-
-#include <chrono>
+// reference in both clip conventions, with results.json and report.html (the suite: compare/scene_suite.h).
 #include <cmath>
 #include <cstdio>
-#include <cctype>
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "compare/compare_results.h"
-#include "core/camera.h"
+#include "compare/scene_suite.h"
 #include "core/error.h"
-#include "core/gltf_loader.h"
 #include "core/image_compare.h"
 #include "core/output_files.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "reference/reference_options.h"
-#include "reference/reference_renderer.h"
-#include "vk/headless_renderer.h"
 
 namespace lampa::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using compare::CaseResult;
 
 bool isScenePath(const std::string& p) {
     const std::string ext = fs::path(p).extension().string();
@@ -92,231 +83,6 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
     return pass ? exit_code::kOk : exit_code::kDifferent;
 }
 
-// ---- Scenes ---------------------------------------------------------------------------------------------
-
-struct SceneOptions {
-    std::string outDir = "compare-out";
-    glm::ivec2 size{512, 512};
-    std::string camera = "all";
-    std::string convention = "both";  // which references to draw; both: judged against vulkan
-    reference::GlBackend backend = reference::GlBackend::OSMesa;
-    glm::vec4 background{0, 0, 0, 1};
-    int tolerance = 0;
-    double maxFraction = 0;
-    bool floatTarget = false;
-};
-
-std::string safeName(const std::string& s) {
-    std::string out;
-    for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.') ? c : '_';
-    return out.empty() ? "unnamed" : out.substr(0, 60);
-}
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-class Progress {
-public:
-    explicit Progress(size_t total) : total_(total), tty_(::isatty(::fileno(stderr)) != 0) {}
-    void step(const std::string& scene, const std::string& camera) {
-        ++done_;
-        const std::string line = "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] " + scene + " " + camera;
-        if (tty_)
-            std::fprintf(stderr, "\r\033[K%s ...", line.c_str());
-        else
-            std::fprintf(stderr, "%s\n", line.c_str());
-    }
-    ~Progress() {
-        if (tty_ && done_) std::fputc('\n', stderr);
-    }
-
-private:
-    size_t total_, done_ = 0;
-    bool tty_;
-};
-
-// Cameras to compare for one scene: every camera (an auto-fit one when it has none), or the one selected.
-std::vector<std::pair<int, Camera>> casesOf(const Scene& scene, const std::string& sel) {
-    std::vector<std::pair<int, Camera>> out;
-    if (sel == "all") {
-        for (size_t i = 0; i < scene.cameras.size(); ++i) out.emplace_back(int(i), scene.cameras[i]);
-        if (out.empty()) out.emplace_back(-1, autoFitCamera(scene));
-    } else {
-        const Camera c = selectCamera(scene, sel);
-        int index = -1;
-        for (size_t i = 0; i < scene.cameras.size(); ++i)
-            if (scene.cameras[i].name == c.name) index = int(i);
-        out.emplace_back(index, c);
-    }
-    return out;
-}
-
-void runCase(CaseResult& r, const Scene& scene, const Camera& cam, vk::HeadlessRenderer& lampaRenderer,
-             reference::ReferenceRenderer& ref, const SceneOptions& o, const fs::path& caseDir, const fs::path& out,
-             OutputFiles& outputs) {
-    const ViewSetup view = viewSetup(cam, o.size.x, o.size.y);
-    vk::RenderSettings vs;
-    vs.width = o.size.x;
-    vs.height = o.size.y;
-    vs.background = o.background;
-    reference::ReferenceSettings rs{.width = o.size.x, .height = o.size.y, .background = o.background};
-    const bool wantGl = o.convention != "vulkan", wantVk = o.convention != "gl";
-    fs::create_directories(caseDir);
-    const auto rel = [&](const char* name) { return (caseDir / name).lexically_relative(out).generic_string(); };
-    const auto save = [&](const char* name, const Image& img, const TextChunks& text, std::string& field) {
-        outputs.write((caseDir / name).string(), pngBytes(img, text));
-        field = rel(name);
-    };
-
-    auto t0 = std::chrono::steady_clock::now();
-    const Image lampaImage = lampaRenderer.render(view, vs);
-    r.lampaMs = msSince(t0);
-    save("lampa.png", lampaImage, {{"renderer", "lampa (vulkan)"}, {"scene", r.scene}, {"camera", r.camera}}, r.lampaPng);
-    Image refGl, refVk;
-    if (wantGl) {
-        t0 = std::chrono::steady_clock::now();
-        rs.convention = reference::ClipConvention::Gl;
-        refGl = ref.render(scene, view, rs);
-        r.referenceGlMs = msSince(t0);
-        save("reference-gl.png", refGl, reference::provenanceText(ref, rs.convention, r.scene, r.camera), r.referenceGlPng);
-        r.vsGl = compareImages(refGl, lampaImage, o.tolerance);
-        save("diff-gl.png", diffHeatmap(refGl, lampaImage), {}, r.diffGlPng);
-    }
-    if (wantVk) {
-        t0 = std::chrono::steady_clock::now();
-        rs.convention = reference::ClipConvention::Vulkan;
-        refVk = ref.render(scene, view, rs);
-        r.referenceVulkanMs = msSince(t0);
-        save("reference-vulkan.png", refVk, reference::provenanceText(ref, rs.convention, r.scene, r.camera),
-             r.referenceVulkanPng);
-        r.vsVulkan = compareImages(refVk, lampaImage, o.tolerance);
-        save("diff-vulkan.png", diffHeatmap(refVk, lampaImage), {}, r.diffVulkanPng);
-    }
-    if (wantGl && wantVk) {
-        r.references = compareImages(refGl, refVk, 0);
-        r.tieRule = classifyTieRule(lampaImage, refGl, refVk);
-    }
-    if (o.floatTarget) {
-        rs.convention = wantVk ? reference::ClipConvention::Vulkan : reference::ClipConvention::Gl;
-        r.floatVsReference = compareFloatImages(ref.renderFloat(scene, view, rs), lampaRenderer.renderFloat(view, vs));
-    }
-    const ImageDiff& judged = wantVk ? *r.vsVulkan : *r.vsGl;
-    r.status = judged.within(o.maxFraction) ? "pass" : "fail";
-    if (r.status == "fail")
-        r.message = std::to_string(judged.overTolerance) + " pixels over tolerance " + std::to_string(o.tolerance) +
-                    " against the " + (wantVk ? "vulkan" : "gl") + "-convention reference";
-}
-
-int compareScenesCommand(const std::vector<std::string>& scenes, const SceneOptions& o) {
-    const fs::path out(o.outDir);
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw OutputError(o.outDir + ": cannot create: " + ec.message());
-    const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();
-    // Every file of the run (images, results.json, report.html) is written at the end, together, or none
-    // is (core/output_files.h); no scene may be replaced by one.
-    OutputFiles outputs;
-    for (const std::string& path : scenes) outputs.addInput(path);
-    outputs.declare(resultsPath);
-    outputs.declare(reportPath);
-
-    // Load every scene first, so the progress line knows the number of cases.
-    struct Loaded {
-        std::string path;
-        std::optional<Scene> scene;
-        std::vector<std::pair<int, Camera>> cameras;
-        std::string error;
-    };
-    std::vector<Loaded> loaded;
-    size_t total = 0;
-    for (const std::string& path : scenes) {
-        Loaded l{path, std::nullopt, {}, {}};
-        try {
-            l.scene = loadScene(path);
-            outputs.addInputs(l.scene->inputFiles);
-            l.cameras = casesOf(*l.scene, o.camera);
-        } catch (const std::exception& e) {
-            l.error = e.what();
-        }
-        total += l.error.empty() ? l.cameras.size() : 1;
-        loaded.push_back(std::move(l));
-    }
-
-    reference::ReferenceRenderer ref(o.backend);
-    compare::RunInfo run;
-    run.referenceRenderer = std::string("lampa reference (") + reference::toString(o.backend) + ")";
-    run.glRenderer = ref.info().glRenderer;
-    run.glVersion = ref.info().glVersion;
-    run.convention = o.convention;
-    run.tolerance = o.tolerance;
-    run.maxFraction = o.maxFraction;
-
-    std::vector<CaseResult> results;
-    {
-        Progress progress(total);
-        for (size_t si = 0; si < loaded.size(); ++si) {
-            Loaded& l = loaded[si];
-            const fs::path sceneDir = out / (std::to_string(si) + "-" + safeName(fs::path(l.path).stem().string()));
-            std::optional<vk::HeadlessRenderer> lampaRenderer;
-            if (l.error.empty()) {
-                try {
-                    lampaRenderer.emplace(*l.scene);  // one renderer per scene, reused for every camera
-                    const vk::DeviceInfo dev = lampaRenderer->deviceInfo();
-                    run.vulkanDevice = dev.deviceName;
-                    run.vulkanDriver = dev.driverName + " " + dev.driverInfo;
-                } catch (const std::exception& e) {
-                    l.error = e.what();
-                }
-            }
-            if (!l.error.empty()) {
-                progress.step(l.path, "(error)");
-                CaseResult r;
-                r.scene = l.path;
-                r.message = l.error;
-                results.push_back(r);
-                continue;
-            }
-            for (const auto& [index, cam] : l.cameras) {
-                progress.step(l.path, cam.name);
-                CaseResult r;
-                r.scene = l.path;
-                r.camera = cam.name;
-                r.cameraIndex = index;
-                r.width = o.size.x;
-                r.height = o.size.y;
-                try {
-                    runCase(r, *l.scene, cam, *lampaRenderer, ref, o,
-                            sceneDir / (std::to_string(index) + "-" + safeName(cam.name)), out, outputs);
-                } catch (const std::exception& e) {
-                    r.status = "error";
-                    r.message = e.what();
-                }
-                r.validationMessages = lampaRenderer->validationMessageCount();
-                results.push_back(std::move(r));
-            }
-        }
-    }
-
-    outputs.write(resultsPath, compare::resultsJson(run, results).dump(2) + "\n");
-    outputs.write(reportPath, compare::reportHtml(run, results));
-    outputs.commit();
-    size_t bad = 0;
-    for (const CaseResult* r : compare::worstFirst(results)) {
-        const ImageDiff* d = r->vsVulkan ? &*r->vsVulkan : r->vsGl ? &*r->vsGl : nullptr;
-        std::printf("%-5s %s [%s]", r->status.c_str(), r->scene.c_str(), r->camera.c_str());
-        if (d) std::printf(" differing %zu, max %d", d->differing, d->any.delta);
-        if (r->tieRule) std::printf(", vs gl: %zu tie-rule + %zu lighting", r->tieRule->tieRule, r->tieRule->lighting);
-        if (r->floatVsReference) std::printf(", float %.3f%% identical", r->floatVsReference->percentIdentical());
-        if (!r->message.empty() && r->status == "error") std::printf(": %s", r->message.c_str());
-        std::printf("\n");
-        bad += r->status != "pass";
-    }
-    std::printf("%zu of %zu cases pass; %s, %s\n", results.size() - bad, results.size(), resultsPath.c_str(),
-                reportPath.c_str());
-    return bad ? exit_code::kDifferent : exit_code::kOk;
-}
-
 }  // namespace
 
 int compare(int argc, char** argv) {
@@ -324,7 +90,7 @@ int compare(int argc, char** argv) {
                  "lampa compare"};
     std::vector<std::string> inputs;
     std::string jsonOut, diffOut, size = "512x512", backend = "osmesa", background = "0,0,0,1";
-    SceneOptions o;
+    compare::SuiteOptions o;
     app.add_option("inputs", inputs, "A.png B.png, or one or more scenes (.gltf / .glb)")->required();
     app.add_option("--json", jsonOut, "PNG mode: write the metrics as JSON");
     app.add_option("--diff", diffOut, "PNG mode: write a heatmap PNG (dimmed A, differing pixels coloured)");
@@ -345,12 +111,10 @@ int compare(int argc, char** argv) {
     app.add_option("--backend", backend, "scene mode: reference backend osmesa | egl")->capture_default_str();
     app.add_option("--background", background, "scene mode: clear colour R,G,B[,A] or #rrggbb[aa]")->capture_default_str();
     app.add_flag("--float", o.floatTarget, "scene mode: also compare RGBA32F renders bit for bit");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        if (e.get_exit_code() == 0) return app.exit(e);
-        throw UsageError(std::string("compare: ") + e.what() + " (see lampa compare --help)");
-    }
+    setFooter(app, "0 identical or within tolerance, 1 different (or a scene case failed), 2 bad usage or bad input,\n"
+                   "3 device failure, 4 output not writable",
+              "Every output must be a regular file or a new path and no input; a failed run leaves all as they were.");
+    if (!parseArguments(app, "compare", argc, argv)) return exit_code::kOk;
     o.maxFraction = parseFraction("--max-fraction", maxFraction);
     size_t sceneCount = 0;
     for (const std::string& in : inputs) sceneCount += isScenePath(in);
@@ -361,12 +125,13 @@ int compare(int argc, char** argv) {
     if (sceneCount != inputs.size()) throw UsageError("compare: do not mix PNG files and scene files");
     if (!jsonOut.empty() || !diffOut.empty())
         throw UsageError("compare: --json / --diff are for two PNGs; scene mode writes DIR/results.json");
-    parseSize(size, o.size.x, o.size.y);
-    checkImageBudget(o.size.x, o.size.y, o.floatTarget ? kFloatRenderBytesPerPixel : kRenderBytesPerPixel,
-                     limitsFromEnvironment().imageMemoryBytes, "--size");
+    parseSize(size, o.frame.width, o.frame.height);
+    job::checkImageBudget(o.frame.width, o.frame.height,
+                          imageBudget(limitsFromEnvironment(),
+                                      o.floatTarget ? kFloatRenderBytesPerPixel : kRenderBytesPerPixel));
     o.backend = reference::parseBackend(backend);
-    o.background = parseColor(background);
-    return compareScenesCommand(inputs, o);
+    o.frame.background = parseColor(background);
+    return compare::runSceneSuite(inputs, o) == 0 ? exit_code::kOk : exit_code::kDifferent;
 }
 
 }  // namespace lampa::cli

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
+#include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "trace/trace_frames.h"
 #include "trace/trace_print.h"
@@ -22,15 +23,8 @@ int traceInfo(int argc, char** argv) {
     app.add_option("trace", path, "apitrace trace file (.trace)")->required();
     app.add_flag("--dump", dump, "print every call (floats with 9, doubles with 17 significant digits)");
     app.add_flag("--frames", frames, "print each frame's first and last call numbers");
-    app.footer("Exit codes: 0 ok, 2 bad usage or a malformed trace (the message names the file and the call).");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::fputs(app.help().c_str(), stdout);
-        return 0;
-    } catch (const CLI::ParseError& e) {
-        throw UsageError(std::string("trace-info: ") + e.what() + " (see lampa trace-info --help)");
-    }
+    setFooter(app, "0 ok, 2 bad usage or a malformed trace (the message names the file and the call)");
+    if (!parseArguments(app, "trace-info", argc, argv)) return exit_code::kOk;
     const auto t0 = std::chrono::steady_clock::now();
     auto reader = trace::TraceReader::openFile(path);
     trace::FrameIndex idx;

@@ -17,29 +17,24 @@ int view(int argc, char** argv) {
                  "lampa view"};
     viewer::ViewCommand c;
     std::string size;
-    app.add_option("scene", c.viewer.scenePath, "glTF scene (.gltf or .glb)")->required();
+    app.add_option("scene", c.job.scenePath, "glTF scene (.gltf or .glb)")->required();
     app.add_option("--size", size, "window size WxH (default 1280x720, or the state file's)");
-    app.add_option("--camera", c.camera, "camera index or name, or 'auto'; default: the first camera, else auto-fit");
-    app.add_option("--scene", c.sceneIndex, "scene index in the file (default: the file's default scene)");
-    app.add_option("--state", c.statePath, "start from a saved state (camera, GL state, materials, size)");
+    app.add_option("--camera", c.job.camera, "camera index or name, or 'auto'; default: the first camera, else auto-fit");
+    app.add_option("--scene", c.job.sceneIndex, "scene index in the file (default: the file's default scene)");
+    app.add_option("--state", c.job.statePath, "start from a saved state (camera, GL state, materials, size)");
     CLI::Option* frames = app.add_option("--frames", c.viewer.frames, "draw this many frames, then exit (automation)");
     app.add_option("--screenshot", c.viewer.screenshotPath,
                    "on exit, save the last frame without the UI as PNG, and its state beside it as .json");
     app.add_option("--screenshot-dir", c.viewer.screenshotDir, "folder for F12 / P screenshots")->capture_default_str();
     app.add_flag("--self-test", c.viewer.selfTest, "scripted resizes and every toggle (for tests)")->group("");
-    app.footer("Exit codes: 0 ok, 2 bad usage or bad input or no display, 3 device failure (or any Vulkan validation\n"
-               "message when LAMPA_VALIDATION=1), 4 output not writable. Controls: docs/viewer.md, or H in the window.");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::fputs(app.help().c_str(), stdout);
-        return 0;
-    } catch (const CLI::ParseError& e) {
-        throw UsageError(std::string("view: ") + e.what() + " (see lampa view --help)");
-    }
+    setFooter(app,
+              "0 ok, 2 bad usage or bad input or no display, 3 device failure (or any Vulkan validation\n"
+              "message when LAMPA_VALIDATION=1), 4 output not writable",
+              "Controls: docs/viewer.md, or H in the window.");
+    if (!parseArguments(app, "view", argc, argv)) return exit_code::kOk;
     if (!size.empty()) {
-        parseSize(size, c.viewer.width, c.viewer.height);
-        c.sizeGiven = true;
+        parseSize(size, c.job.frame.width, c.job.frame.height);
+        c.job.size = glm::ivec2(c.job.frame.width, c.job.frame.height);
     }
     // Usage error (exit 2): an explicit --frames 0 would mean "no limit" to ViewerOptions (its unset value),
     // so it is refused like a negative count rather than running forever.

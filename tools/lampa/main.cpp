@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <exception>
 #include <string>
+#include <vector>
+
+#include <sys/utsname.h>
 
 #include "core/error.h"
 #include "lampa/commands.h"
@@ -27,15 +30,34 @@ const char* kUsage =
     "exit codes: 0 ok, 1 images differ (compare), 2 bad usage or bad input,\n"
     "            3 device/driver/display failure, 4 output not writable, 70 internal error\n";
 
+// lavapipe's ICD manifest for this machine's architecture: Mesa installs one per architecture,
+// /usr/share/vulkan/icd.d/lvp_icd.<uname -m>.json (x86_64, aarch64, i686, ...). When that name is absent and
+// exactly one lvp_icd.*.json is installed, that one. Empty when there is none.
+std::string lavapipeManifest() {
+    namespace fs = std::filesystem;
+    const fs::path dir = "/usr/share/vulkan/icd.d";
+    std::error_code ec;
+    struct utsname u {};
+    if (::uname(&u) == 0) {
+        const fs::path own = dir / (std::string("lvp_icd.") + u.machine + ".json");
+        if (fs::is_regular_file(own, ec)) return own.string();
+    }
+    std::vector<std::string> found;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.starts_with("lvp_icd.") && name.ends_with(".json") && it->is_regular_file(ec)) found.push_back(it->path());
+    }
+    return found.size() == 1 ? found.front() : std::string();
+}
+
 // lampa's exactness is measured on lavapipe, so it is the default device when installed. Pinning it also
 // spares the Vulkan loader from loading every other installed driver (about 40 ms per run here).
 // A user who names drivers (VK_ICD_FILENAMES / VK_DRIVER_FILES) keeps that choice.
 void preferLavapipe() {
     for (const char* v : {"VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_ADD_DRIVER_FILES", "VK_LOADER_DRIVERS_SELECT"})
         if (std::getenv(v)) return;
-    const char* lvp = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(lvp, ec)) setenv("VK_DRIVER_FILES", lvp, 0);
+    const std::string lvp = lavapipeManifest();
+    if (!lvp.empty()) setenv("VK_DRIVER_FILES", lvp.c_str(), 0);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ public:
     // recreating the target only when size or format change. Throws DeviceError.
     virtual void bindTarget(int width, int height, TargetFormat format) = 0;
     virtual GlBackend backend() const = 0;
-    // True when the target is a framebuffer object (see FrameSettings::framebufferObject).
+    // True when the target is a framebuffer object (see GlDrawSettings::framebufferObject).
     virtual bool framebufferObject() const = 0;
 
     const GlApi& api() const { return api_; }

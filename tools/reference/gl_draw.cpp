@@ -148,7 +148,7 @@ glm::mat4 conventionProjection(const glm::mat4& projection, ClipConvention conve
     return p;
 }
 
-void drawScene(const GlApi& gl, const Scene& scene, const ViewSetup& view, const FrameSettings& settings) {
+void drawScene(const GlApi& gl, const Scene& scene, const ViewSetup& view, const GlDrawSettings& settings) {
     const bool vulkan = settings.convention == ClipConvention::Vulkan;
     gl.Viewport(0, 0, settings.width, settings.height);
     // ARB_clip_control: an upper-left origin flips window y, and Mesa's state tracker then flips its edge

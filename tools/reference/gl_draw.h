@@ -20,7 +20,7 @@ namespace lampa::reference {
 enum class ClipConvention { Gl, Vulkan };
 const char* toString(ClipConvention convention);  // "gl" / "vulkan"
 
-struct FrameSettings {
+struct GlDrawSettings {
     int width = 0, height = 0;
     glm::vec4 background{0, 0, 0, 1};
     ClipConvention convention = ClipConvention::Gl;
@@ -37,7 +37,7 @@ glm::mat4 conventionProjection(const glm::mat4& projection, ClipConvention conve
 
 // Clears the bound target and draws every DrawItem of `scene` seen through `view`.
 // Throws DeviceError on a GL error (e.g. a scene value GL refuses, such as shininess > 128).
-void drawScene(const GlApi& gl, const Scene& scene, const ViewSetup& view, const FrameSettings& settings);
+void drawScene(const GlApi& gl, const Scene& scene, const ViewSetup& view, const GlDrawSettings& settings);
 
 // Per-vertex dump: every vertex of every draw (draw order, then vertex order) is drawn as one flat 1-pixel
 // GL_POINT with the draw's full lighting state, at pixel k = y * width + x of a width-wide target (GL window

@@ -9,7 +9,7 @@ namespace lampa::reference {
 namespace {
 
 // glReadPixels of the bound target, top row first: GL returns the bottom row first, except that an FBO drawn
-// with the flipped clip origin (FrameSettings::framebufferObject) already holds the picture top row first.
+// with the flipped clip origin (GlDrawSettings::framebufferObject) already holds the picture top row first.
 template <typename T>
 std::vector<T> readTopFirst(const GlApi& gl, int width, int height, GLenum type, bool alreadyTopFirst) {
     const size_t row = size_t(width) * 4;
@@ -25,18 +25,18 @@ std::vector<T> readTopFirst(const GlApi& gl, int width, int height, GLenum type,
     return topFirst;
 }
 
-void checkSize(const ReferenceSettings& s) {
+void checkSize(const FrameSettings& s) {
     if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
         throw UsageError("reference: image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                          " is out of range (1..16384)");
 }
 
-FrameSettings frameSettings(const ReferenceSettings& s, const GlContext& context) {
-    return FrameSettings{.width = s.width,
-                         .height = s.height,
-                         .background = s.background,
-                         .convention = s.convention,
-                         .framebufferObject = context.framebufferObject()};
+GlDrawSettings drawSettings(const FrameSettings& s, ClipConvention convention, const GlContext& context) {
+    return GlDrawSettings{.width = s.width,
+                          .height = s.height,
+                          .background = s.background,
+                          .convention = convention,
+                          .framebufferObject = context.framebufferObject()};
 }
 
 std::string glString(const GlApi& gl, GLenum name) {
@@ -53,10 +53,11 @@ ReferenceRenderer::ReferenceRenderer(GlBackend backend) : context_(createGlConte
 }
 ReferenceRenderer::~ReferenceRenderer() = default;
 
-Image ReferenceRenderer::render(const Scene& scene, const ViewSetup& view, const ReferenceSettings& settings) {
+Image ReferenceRenderer::render(const Scene& scene, const ViewSetup& view, const FrameSettings& settings,
+                                ClipConvention convention) {
     checkSize(settings);
     context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba8);
-    drawScene(context_->api(), scene, view, frameSettings(settings, *context_));
+    drawScene(context_->api(), scene, view, drawSettings(settings, convention, *context_));
     Image image;
     image.width = settings.width;
     image.height = settings.height;
@@ -65,10 +66,11 @@ Image ReferenceRenderer::render(const Scene& scene, const ViewSetup& view, const
     return image;
 }
 
-ImageF ReferenceRenderer::renderFloat(const Scene& scene, const ViewSetup& view, const ReferenceSettings& settings) {
+ImageF ReferenceRenderer::renderFloat(const Scene& scene, const ViewSetup& view, const FrameSettings& settings,
+                                      ClipConvention convention) {
     checkSize(settings);
     context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba32F);
-    drawScene(context_->api(), scene, view, frameSettings(settings, *context_));
+    drawScene(context_->api(), scene, view, drawSettings(settings, convention, *context_));
     ImageF image;
     image.width = settings.width;
     image.height = settings.height;

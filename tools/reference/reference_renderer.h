@@ -9,18 +9,13 @@
 #include <glm/glm.hpp>
 
 #include "core/camera.h"
+#include "core/frame_settings.h"
 #include "core/image.h"
 #include "core/scene.h"
 #include "reference/gl_context.h"
 #include "reference/gl_draw.h"
 
 namespace lampa::reference {
-
-struct ReferenceSettings {
-    int width = 1280, height = 720;
-    glm::vec4 background{0, 0, 0, 1};
-    ClipConvention convention = ClipConvention::Gl;
-};
 
 struct ReferenceInfo {
     std::string backend;     // "osmesa" / "egl"
@@ -42,10 +37,12 @@ public:
     ReferenceRenderer(const ReferenceRenderer&) = delete;
     ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
 
-    // RGBA8 target (what PNGs hold).
-    Image render(const Scene& scene, const ViewSetup& view, const ReferenceSettings& settings);
+    // RGBA8 target (what PNGs hold), in clip `convention` (reference/gl_draw.h).
+    Image render(const Scene& scene, const ViewSetup& view, const FrameSettings& settings,
+                 ClipConvention convention = ClipConvention::Gl);
     // RGBA32F target (OSMesa GL_FLOAT buffer / RGBA32F renderbuffer): the sensitive drift detector.
-    ImageF renderFloat(const Scene& scene, const ViewSetup& view, const ReferenceSettings& settings);
+    ImageF renderFloat(const Scene& scene, const ViewSetup& view, const FrameSettings& settings,
+                       ClipConvention convention = ClipConvention::Gl);
     // Per-vertex front colours (see drawVertexPoints in gl_draw.h), read from an RGBA32F target.
     std::vector<VertexColor> vertexColors(const Scene& scene, const ViewSetup& view);
 

@@ -7,7 +7,6 @@
 #include <imgui.h>
 
 #include "core/camera.h"
-#include "core/gltf_loader.h"
 #include "core/output_files.h"
 #include "core/state_json.h"
 #include "viewer/toggles.h"
@@ -18,7 +17,6 @@ namespace {
 
 // The clear colour of `lampa render`'s default --background, so screenshots compare.
 const glm::vec4 kBackground{0, 0, 0, 1};
-constexpr int kStateCamera = -2;
 
 std::string windowTitle(const Scene& s) {
     return "lampa view - " + std::filesystem::path(s.sourcePath).filename().string();
@@ -193,7 +191,7 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     const std::string statePath = statePathFor(pngPath);
     // The PNG and its state file together or neither; neither may replace a file the viewer read.
     OutputFiles out;
-    out.addInputs(scene_.inputFiles);
+    out.addInputs(options_.inputFiles);
     out.declare(pngPath);
     out.declare(statePath);
     out.write(statePath, stateFileText(saveState(scene_, cam, int(e.width), int(e.height))));
@@ -293,36 +291,22 @@ void ViewerApp::onFocus(bool focused) { imgui_.onFocus(focused); }
 void ViewerApp::onCursorEnter(bool entered) { imgui_.onCursorEnter(entered); }
 
 int runViewer(const ViewCommand& c) {
+    job::Job job = job::prepareJob(c.job);
     ViewerOptions o = c.viewer;
-    LoadOptions lo;
-    lo.sceneIndex = c.sceneIndex;
-    Scene scene = loadScene(o.scenePath, lo);
-    for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
-    Camera camera = lampa::selectCamera(scene, c.camera);
-    int choice = kAutoCamera;
-    if (c.camera.empty()) choice = scene.cameras.empty() ? kAutoCamera : 0;
-    else if (c.camera != "auto")
-        for (size_t i = 0; i < scene.cameras.size(); ++i)
-            if (scene.cameras[i].name == camera.name && scene.cameras[i].world == camera.world) {
-                choice = int(i);
-                break;
-            }
-    if (!c.statePath.empty()) {
-        const nlohmann::json state = readStateFile(c.statePath);
-        applyState(scene, camera, state, c.statePath);
-        if (!c.sizeGiven) stateSize(state, o.width, o.height, c.statePath);
-        choice = kStateCamera;
-        FileId id;
-        if (fileIdOf(c.statePath, id)) scene.inputFiles.push_back(id);
-    }
+    o.width = job.frame.width;
+    o.height = job.frame.height;
+    o.inputFiles = job.inputFiles;
+    // The panel's camera choice is the job's: a scene camera, the auto-fit one, or the state file's.
+    static_assert(kAutoCamera == kAutoFitCamera);
+    const int choice = job.cameraIndex;
     if (!o.screenshotPath.empty()) {  // checked before the window opens (core/output_files.h)
         OutputFiles check;
-        check.addInputs(scene.inputFiles);
+        check.addInputs(o.inputFiles);
         check.declare(o.screenshotPath);
         check.declare(statePathFor(o.screenshotPath));
     }
     GlfwLibrary glfw;  // throws UsageError without a display
-    ViewerApp app(glfw, scene, camera, choice, o);
+    ViewerApp app(glfw, job.scene, job.camera, choice, o);
     return app.run();
 }
 

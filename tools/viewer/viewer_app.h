@@ -6,8 +6,11 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "core/file_access.h"
 #include "core/scene.h"
+#include "job/render_job.h"
 #include "viewer/camera_controller.h"
 #include "viewer/glfw_window.h"
 #include "viewer/imgui_layer.h"
@@ -23,8 +26,8 @@
 namespace lampa::viewer {
 
 struct ViewerOptions {
-    std::string scenePath;
-    int width = 1280, height = 720;
+    int width = 1280, height = 720;  // the window's first size
+    std::vector<FileId> inputFiles;  // every file the viewer read: no screenshot may replace one
     int frames = 0;              // > 0: draw this many frames, then exit (automation)
     std::string screenshotPath;  // saved (with its .json state) when the viewer exits
     std::string screenshotDir = ".";  // where F12 / P screenshots go
@@ -99,14 +102,11 @@ private:
     std::chrono::steady_clock::time_point lastFrame_;
 };
 
-// Loads the scene, applies --camera / --state, opens the window and runs. Throws UsageError (exit 2)
-// when there is no display.
+// Prepares the job (job/render_job.h: scene, --camera, --state, size), opens the window and runs. Throws
+// UsageError (exit 2) when there is no display. The job's frame size is the window's first size.
 struct ViewCommand {
-    ViewerOptions viewer;
-    std::string camera;
-    int sceneIndex = -1;
-    std::string statePath;
-    bool sizeGiven = false;
+    ViewerOptions viewer;  // width, height and inputFiles come from the job
+    job::JobRequest job;
 };
 int runViewer(const ViewCommand& command);
 

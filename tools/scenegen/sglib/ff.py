@@ -1,4 +1,4 @@
-"""Helpers that emit LAMPA_fixed_function (docs: ../shared/docs/gltf-extension-draft.md) next to the core glTF
+"""Helpers that emit LAMPA_fixed_function (docs/LAMPA_fixed_function.md) next to the core glTF
 and KHR_lights_punctual objects, plus camera and light nodes."""
 import math
 

@@ -1,0 +1,85 @@
+#include "job/render_job.h"
+
+#include <cstdio>
+#include <exception>
+#include <future>
+
+#include "core/error.h"
+#include "core/gltf_loader.h"
+#include "core/state_json.h"
+
+namespace lampa::job {
+
+namespace {
+
+// The size the job draws at before the state file is read: --size, else the default.
+glm::ivec2 requestedSize(const JobRequest& r) {
+    return r.size ? *r.size : glm::ivec2(r.frame.width, r.frame.height);
+}
+
+}  // namespace
+
+void checkImageBudget(int width, int height, const ImageBudget& budget, const char* what) {
+    const uint64_t need = uint64_t(width) * uint64_t(height) * budget.bytesPerPixel;
+    if (need > budget.bytes)
+        throw UsageError(std::string(what) + " " + std::to_string(width) + "x" + std::to_string(height) +
+                         " needs about " + std::to_string(need >> 20) + " MiB of image buffers (" +
+                         std::to_string(budget.bytesPerPixel) + " bytes per pixel), over the budget of " +
+                         std::to_string(budget.bytes >> 20) + " MiB (LAMPA_MAX_IMAGE_MEMORY=BYTES raises it)");
+}
+
+void printWarnings(const Scene& scene) {
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
+}
+
+void declareInputs(const JobRequest& r, OutputFiles& outputs) {
+    // The final size is known now unless a state file may still supply it.
+    if (r.budget && (r.statePath.empty() || r.size)) {
+        const glm::ivec2 s = requestedSize(r);
+        checkImageBudget(s.x, s.y, *r.budget);
+    }
+    outputs.addInput(r.scenePath);
+    if (!r.statePath.empty()) outputs.addInput(r.statePath);
+}
+
+Job prepareJob(const JobRequest& r, const std::function<void()>& meanwhile) {
+    const LoadOptions lo{.sceneIndex = r.sceneIndex};
+    Job job;
+    if (meanwhile) {
+        // Two cores: the scene loads (JSON, buffers, textures) while `meanwhile` runs here.
+        std::future<Scene> loading = std::async(std::launch::async, [&] { return loadScene(r.scenePath, lo); });
+        std::exception_ptr failure;
+        try {
+            meanwhile();
+        } catch (...) {
+            failure = std::current_exception();
+        }
+        job.scene = loading.get();  // a bad scene first
+        if (failure) std::rethrow_exception(failure);
+    } else {
+        job.scene = loadScene(r.scenePath, lo);
+    }
+    printWarnings(job.scene);
+
+    job.cameraIndex = selectCameraIndex(job.scene, r.camera);
+    job.camera = job.cameraIndex == kAutoFitCamera ? autoFitCamera(job.scene)
+                                                   : job.scene.cameras[size_t(job.cameraIndex)];
+    job.frame = r.frame;
+    const glm::ivec2 size = requestedSize(r);
+    job.frame.width = size.x;
+    job.frame.height = size.y;
+    job.inputFiles = job.scene.inputFiles;
+    if (!r.statePath.empty()) {  // docs/viewer.md: a state saved by the viewer reproduces its screenshot
+        const nlohmann::json state = readStateFile(r.statePath);
+        applyState(job.scene, job.camera, state, r.statePath);
+        if (!r.size) stateSize(state, job.frame.width, job.frame.height, r.statePath);
+        job.cameraIndex = kStateCamera;
+        FileId id;
+        if (fileIdOf(r.statePath, id)) job.inputFiles.push_back(id);
+    }
+    if (r.budget) checkImageBudget(job.frame.width, job.frame.height, *r.budget);
+    job.view = viewSetup(job.camera, job.frame.width, job.frame.height);
+    return job;
+}
+
+}  // namespace lampa::job
