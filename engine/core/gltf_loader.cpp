@@ -89,59 +89,59 @@ class Converter {
 public:
     Converter(const gltf::SceneFile& file, const json& doc, const tinygltf::Model& model, const LoadOptions& options,
               const std::map<int, std::vector<unsigned char>>& dataImages)
-        : f_(file.path), doc_(doc), m_(model), o_(options),
+        : path_(file.path), doc_(doc), model_(model), options_(options),
           budget_{options.limits.maxVertices, options.limits.maxIndices}, textures_(file, model, dataImages, options.limits) {}
 
     Scene run() {
-        s_.sourcePath = f_;
-        for (const std::string& e : m_.extensionsUsed)
-            if (!gltf::isImplementedExtension(e)) s_.warnings.push_back(f_ + ": extension " + e + " is used but ignored");
+        scene_.sourcePath = path_;
+        for (const std::string& e : model_.extensionsUsed)
+            if (!gltf::isImplementedExtension(e)) scene_.warnings.push_back(path_ + ": extension " + e + " is used but ignored");
         materials();
-        khrLights_ = gltf::parseKhrLights(f_, doc_);
-        for (size_t n = 0; n < m_.nodes.size(); ++n) gltf::nodeLight(f_, doc_, n, khrLights_.size());  // all, not just drawn ones
+        khrLights_ = gltf::parseKhrLights(path_, doc_);
+        for (size_t n = 0; n < model_.nodes.size(); ++n) gltf::nodeLight(path_, doc_, n, khrLights_.size());  // all, not just drawn ones
         const int sceneIndex = chooseScene();
         const json* sceneExt = nullptr;
         if (sceneIndex >= 0) {
-            s_.name = m_.scenes[size_t(sceneIndex)].name;
+            scene_.name = model_.scenes[size_t(sceneIndex)].name;
             sceneExt = gltf::lampaExtension(doc_.at("scenes").at(size_t(sceneIndex)));
         }
         if (sceneExt) {
-            s_.gl = GlState{};
-            for (GlLight& l : s_.gl.lights) l.enabled = false;
-            gltf::applySceneExtension(f_, "scenes[" + std::to_string(sceneIndex) + "].extensions.LAMPA_fixed_function",
-                                      *sceneExt, s_);
+            scene_.gl = GlState{};
+            for (GlLight& l : scene_.gl.lights) l.enabled = false;
+            gltf::applySceneExtension(path_, "scenes[" + std::to_string(sceneIndex) + "].extensions.LAMPA_fixed_function",
+                                      *sceneExt, scene_);
         } else {
-            s_.gl = mapping::sceneStateWithoutExtension();
+            scene_.gl = mapping::sceneStateWithoutExtension();
         }
-        if (sceneIndex >= 0) walk(m_.scenes[size_t(sceneIndex)].nodes);
-        else s_.warnings.push_back(f_ + ": the file has no scenes; nothing to draw");
+        if (sceneIndex >= 0) walk(model_.scenes[size_t(sceneIndex)].nodes);
+        else scene_.warnings.push_back(path_ + ": the file has no scenes; nothing to draw");
         placeLights();
         bounds();
-        return std::move(s_);
+        return std::move(scene_);
     }
 
 private:
     int chooseScene() const {
-        if (o_.sceneIndex >= 0) {
-            if (size_t(o_.sceneIndex) >= m_.scenes.size())
-                throw InputError(f_ + ": scenes[" + std::to_string(o_.sceneIndex) + "]: no such scene (the file has " +
-                                 std::to_string(m_.scenes.size()) + ")");
-            return o_.sceneIndex;
+        if (options_.sceneIndex >= 0) {
+            if (size_t(options_.sceneIndex) >= model_.scenes.size())
+                throw InputError(path_ + ": scenes[" + std::to_string(options_.sceneIndex) + "]: no such scene (the file has " +
+                                 std::to_string(model_.scenes.size()) + ")");
+            return options_.sceneIndex;
         }
-        if (m_.defaultScene >= 0) return m_.defaultScene;
-        return m_.scenes.empty() ? -1 : 0;
+        if (model_.defaultScene >= 0) return model_.defaultScene;
+        return model_.scenes.empty() ? -1 : 0;
     }
 
     void materials() {
-        for (size_t i = 0; i < m_.materials.size(); ++i) {
-            const tinygltf::Material& src = m_.materials[i];
+        for (size_t i = 0; i < model_.materials.size(); ++i) {
+            const tinygltf::Material& src = model_.materials[i];
             Material mat;
             mat.name = src.name;
             mat.doubleSided = src.doubleSided;
-            mat.texture = textures_.baseColorTexture(i, s_.textures, s_.warnings);
+            mat.texture = textures_.baseColorTexture(i, scene_.textures, scene_.warnings);
             const json& j = doc_.at("materials").at(i);
             if (const json* ext = gltf::lampaExtension(j)) {
-                mat.gl = gltf::parseMaterialExtension(f_, "materials[" + std::to_string(i) + "].extensions.LAMPA_fixed_function", *ext);
+                mat.gl = gltf::parseMaterialExtension(path_, "materials[" + std::to_string(i) + "].extensions.LAMPA_fixed_function", *ext);
                 // Exact GL values: COLOR_0 is glColor as stored; without COLOR_0, glColor is the base colour
                 // (what lighting-off and colour material show), as the extension spec says.
                 const auto& p = src.pbrMetallicRoughness;
@@ -161,7 +161,7 @@ private:
                 baseColor_.push_back(pbr.baseColorFactor);
                 fromExtension_.push_back(false);
             }
-            s_.materials.push_back(mat);
+            scene_.materials.push_back(mat);
         }
     }
 
@@ -172,7 +172,7 @@ private:
         if (!k.contains("emissiveStrength")) return 1;
         const json& v = k.at("emissiveStrength");
         if (!v.is_number() || !(v.get<double>() >= 0))
-            throw InputError(f_ + ": materials[" + std::to_string(i) + "].extensions.KHR_materials_emissive_strength.emissiveStrength: must be >= 0");
+            throw InputError(path_ + ": materials[" + std::to_string(i) + "].extensions.KHR_materials_emissive_strength.emissiveStrength: must be >= 0");
         return v.get<float>();
     }
 
@@ -181,37 +181,37 @@ private:
     int colorMaterialFor(int material) {
         auto it = colorVariant_.find(material);
         if (it != colorVariant_.end()) return it->second;
-        Material mat = material >= 0 ? s_.materials[size_t(material)] : defaultMaterial();
+        Material mat = material >= 0 ? scene_.materials[size_t(material)] : defaultMaterial();
         mat.name += " (COLOR_0)";
         mat.gl.colorMaterialFace = Face::FrontAndBack;
         mat.gl.colorMaterialMode = ColorMaterialMode::AmbientAndDiffuse;
-        s_.materials.push_back(mat);
-        return colorVariant_[material] = int(s_.materials.size() - 1);
+        scene_.materials.push_back(mat);
+        return colorVariant_[material] = int(scene_.materials.size() - 1);
     }
 
     const std::vector<int>& meshPrimitives(int mesh) {
         auto it = meshMap_.find(mesh);
-        if (it != meshMap_.end()) return s_.meshes[size_t(it->second)].primitives;
-        const tinygltf::Mesh& src = m_.meshes[size_t(mesh)];
+        if (it != meshMap_.end()) return scene_.meshes[size_t(it->second)].primitives;
+        const tinygltf::Mesh& src = model_.meshes[size_t(mesh)];
         Mesh out;
         out.name = src.name;
         for (size_t pi = 0; pi < src.primitives.size(); ++pi) {
             const tinygltf::Primitive& p = src.primitives[pi];
             const bool ext = p.material >= 0 && fromExtension_[size_t(p.material)];
             const glm::vec4 factor = p.material >= 0 ? colorFactor_[size_t(p.material)] : glm::vec4(1);
-            const std::string where = f_ + ": meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(pi) + "]";
-            std::optional<Primitive> prim = gltf::convertPrimitive(m_, p, where, factor, budget_, s_.warnings);
+            const std::string where = path_ + ": meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(pi) + "]";
+            std::optional<Primitive> prim = gltf::convertPrimitive(model_, p, where, factor, budget_, scene_.warnings);
             if (!prim) continue;
             prim->material = p.material;
             if (prim->hasColors && !ext) prim->material = colorMaterialFor(p.material);
             if (!prim->hasColors && ext)
                 for (Vertex& v : prim->vertices) v.color = baseColor_[size_t(p.material)];
-            s_.primitives.push_back(std::move(*prim));
-            out.primitives.push_back(int(s_.primitives.size() - 1));
+            scene_.primitives.push_back(std::move(*prim));
+            out.primitives.push_back(int(scene_.primitives.size() - 1));
         }
-        s_.meshes.push_back(out);
-        meshMap_[mesh] = int(s_.meshes.size() - 1);
-        return s_.meshes.back().primitives;
+        scene_.meshes.push_back(out);
+        meshMap_[mesh] = int(scene_.meshes.size() - 1);
+        return scene_.meshes.back().primitives;
     }
 
     // Depth-first over the scene's node trees with an explicit stack (validation proved it a forest).
@@ -221,7 +221,7 @@ private:
         while (!stack.empty()) {
             const auto [index, parent] = stack.back();
             stack.pop_back();
-            const tinygltf::Node& n = m_.nodes[size_t(index)];
+            const tinygltf::Node& n = model_.nodes[size_t(index)];
             const glm::dmat4 world = parent * localMatrix(n);
             visit(index, n, world);
             for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, world});
@@ -232,15 +232,15 @@ private:
         const glm::mat4 wf(world);
         if (n.mesh >= 0) {
             const bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
-            for (int prim : meshPrimitives(n.mesh)) s_.draws.push_back(DrawItem{prim, wf, mirrored, n.name});
+            for (int prim : meshPrimitives(n.mesh)) scene_.draws.push_back(DrawItem{prim, wf, mirrored, n.name});
         }
         if (n.camera >= 0) camera(n, wf);
-        const int light = gltf::nodeLight(f_, doc_, size_t(index), khrLights_.size());
+        const int light = gltf::nodeLight(path_, doc_, size_t(index), khrLights_.size());
         if (light >= 0) lightNodes_.push_back({light, index, world});
     }
 
     void camera(const tinygltf::Node& n, const glm::mat4& world) {
-        const tinygltf::Camera& src = m_.cameras[size_t(n.camera)];
+        const tinygltf::Camera& src = model_.cameras[size_t(n.camera)];
         Camera c;
         c.name = !src.name.empty() ? src.name : n.name;
         if (c.name.empty()) c.name = "cameras[" + std::to_string(n.camera) + "]";  // unnamed: say which one
@@ -258,7 +258,7 @@ private:
             c.znear = float(src.orthographic.znear);
             c.zfar = float(src.orthographic.zfar);
         }
-        s_.cameras.push_back(c);
+        scene_.cameras.push_back(c);
     }
 
     // Lights in world space: point/spot at the node's origin (w = 1); directional w = 0 with position
@@ -271,7 +271,7 @@ private:
             glm::vec3 dir(0, 0, -1);
             const json& lightJson = doc_.at("extensions").at("KHR_lights_punctual").at("lights").at(size_t(ln.light));
             if (const json* ext = gltf::lampaExtension(lightJson))
-                gltf::applyLightExtension(f_, "extensions.KHR_lights_punctual.lights[" + std::to_string(ln.light) +
+                gltf::applyLightExtension(path_, "extensions.KHR_lights_punctual.lights[" + std::to_string(ln.light) +
                                                   "].extensions.LAMPA_fixed_function", *ext, l, dir);
             const glm::dmat3 r(ln.world);
             l.spotDirection = glm::vec3(r * glm::dvec3(dir));
@@ -279,35 +279,35 @@ private:
                 l.position = glm::vec4(-glm::vec3(r * glm::dvec3(0, 0, -1)), 0.0f);
             else
                 l.position = glm::vec4(glm::vec3(ln.world[3]), 1.0f);
-            const std::string& nodeName = m_.nodes[size_t(ln.node)].name;
+            const std::string& nodeName = model_.nodes[size_t(ln.node)].name;
             if (lights.size() == size_t(kMaxLights)) {
-                s_.warnings.push_back(f_ + ": nodes[" + std::to_string(ln.node) + "]: more than " + std::to_string(kMaxLights) +
+                scene_.warnings.push_back(path_ + ": nodes[" + std::to_string(ln.node) + "]: more than " + std::to_string(kMaxLights) +
                                       " lights; this one is dropped (GL has " + std::to_string(kMaxLights) + ")");
                 continue;
             }
             lights.push_back(l);
-            s_.lightNames.push_back(!k.name.empty() ? k.name : !nodeName.empty() ? nodeName
+            scene_.lightNames.push_back(!k.name.empty() ? k.name : !nodeName.empty() ? nodeName
                                                           : "lights[" + std::to_string(ln.light) + "]");
         }
         if (lights.empty()) {
             lights.push_back(mapping::defaultSceneLight());
-            s_.lightNames.push_back("default light");
+            scene_.lightNames.push_back("default light");
         }
-        for (size_t i = 0; i < lights.size(); ++i) s_.gl.lights[i] = lights[i];
+        for (size_t i = 0; i < lights.size(); ++i) scene_.gl.lights[i] = lights[i];
     }
 
     void bounds() {
         bool any = false;
         glm::vec3 lo(0), hi(0);
-        for (const DrawItem& d : s_.draws)
-            for (const Vertex& v : s_.primitives[size_t(d.primitive)].vertices) {
+        for (const DrawItem& d : scene_.draws)
+            for (const Vertex& v : scene_.primitives[size_t(d.primitive)].vertices) {
                 const glm::vec3 p = glm::vec3(d.world * glm::vec4(v.position, 1.0f));
                 lo = any ? glm::min(lo, p) : p;
                 hi = any ? glm::max(hi, p) : p;
                 any = true;
             }
-        s_.boundsMin = lo;
-        s_.boundsMax = hi;
+        scene_.boundsMin = lo;
+        scene_.boundsMax = hi;
     }
 
     struct LightNode {
@@ -316,12 +316,12 @@ private:
         glm::dmat4 world;
     };
 
-    const std::string& f_;
+    const std::string& path_;
     const json& doc_;
-    const tinygltf::Model& m_;
-    const LoadOptions& o_;
+    const tinygltf::Model& model_;
+    const LoadOptions& options_;
     gltf::PrimitiveBudget budget_;
-    Scene s_;
+    Scene scene_;
     std::vector<KhrLight> khrLights_;
     std::vector<LightNode> lightNodes_;
     std::vector<glm::vec4> colorFactor_;
