@@ -111,8 +111,8 @@ int compare(int argc, char** argv) {
     app.add_option("--backend", backend, "scene mode: reference backend osmesa | egl")->capture_default_str();
     app.add_option("--background", background, "scene mode: clear colour R,G,B[,A] or #rrggbb[aa]")->capture_default_str();
     app.add_flag("--float", o.floatTarget, "scene mode: also compare RGBA32F renders bit for bit");
-    setFooter(app, "0 identical or within tolerance, 1 different (or a scene case failed), 2 bad usage or bad input,\n"
-                   "3 device failure, 4 output not writable",
+    setFooter(app, "0 ok (identical, or within the tolerance), 1 different (or a scene case failed), 2 bad usage or\n"
+                   "bad input, 3 device failure, 4 output not writable",
               "Every output must be a regular file or a new path and no input; a failed run leaves all as they were.");
     if (!parseArguments(app, "compare", argc, argv)) return exit_code::kOk;
     o.maxFraction = parseFraction("--max-fraction", maxFraction);
