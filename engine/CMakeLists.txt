@@ -15,3 +15,9 @@ file(GLOB LAMPA_TRACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/trac
 add_library(lampa_trace STATIC ${LAMPA_TRACE_SOURCES})
 target_include_directories(lampa_trace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_trace PUBLIC lampa_core PkgConfig::SNAPPY)
+
+# engine/gl_import: a GL 1.x state machine over apitrace calls; an imported frame as glTF. No Vulkan, no GL.
+file(GLOB LAMPA_GL_IMPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl_import/*.cpp)
+add_library(lampa_gl_import STATIC ${LAMPA_GL_IMPORT_SOURCES})
+target_include_directories(lampa_gl_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lampa_gl_import PUBLIC lampa_trace lampa_core)

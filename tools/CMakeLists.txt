@@ -15,7 +15,7 @@ file(GLOB LAMPA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lampa/
      ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
 add_executable(lampa ${LAMPA_CLI_SOURCES})
 target_include_directories(lampa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa PRIVATE lampa_vk lampa_reference lampa_compare lampa_trace CLI11::CLI11)
+target_link_libraries(lampa PRIVATE lampa_vk lampa_reference lampa_compare lampa_trace lampa_gl_import CLI11::CLI11)
 target_compile_definitions(lampa PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
 # The viewer (tools/viewer, `lampa view`): GLFW window + Dear ImGui. Debian's libimgui-dev has no CMake

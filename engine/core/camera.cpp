@@ -8,6 +8,7 @@
 namespace lampa {
 
 glm::mat4 projectionMatrix(const Camera& c, float targetAspect) {
+    if (c.projection) return *c.projection;  // LAMPA_fixed_function 1.1: the program's own matrix, exact
     glm::mat4 p(0.0f);
     if (c.type == Camera::Type::Perspective) {
         const float aspect = c.aspect.value_or(targetAspect);

@@ -19,6 +19,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw) {
     FrontFace ff = scene.gl.frontFace;
     if (draw.mirrored) ff = (ff == FrontFace::CCW) ? FrontFace::CW : FrontFace::CCW;
     r.frontFace = ff;
+    r.shadeModel = r.material->shadeModel.value_or(scene.gl.shadeModel);
     return r;
 }
 

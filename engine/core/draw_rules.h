@@ -12,6 +12,7 @@ struct ResolvedDraw {
     bool twoSide = false;
     const Material* material = nullptr;
     int texture = -1;  // Scene::textures index to modulate with (GL_MODULATE), -1: untextured
+    ShadeModel shadeModel = ShadeModel::Smooth;
 };
 
 // Rules (docs/LAMPA_fixed_function.md):
@@ -19,6 +20,7 @@ struct ResolvedDraw {
 // - twoSide: the scene extension's lightModel.twoSide when present; otherwise glTF's doubleSided.
 // - frontFace: the scene's glFrontFace, reversed when the node's world matrix has a negative determinant
 //   (glTF 2.0, "the winding order is flipped").
+// - shadeModel: the material's (LAMPA_fixed_function 1.1) when present, else the scene's glShadeModel.
 // - texture: the material's base colour texture when Scene::texturing is on and the index is valid.
 ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw);
 

@@ -38,6 +38,10 @@ void applyLightExtension(const std::string& file, const std::string& where, cons
 
 // materials[i].extensions.LAMPA_fixed_function as a complete GlMaterial (absent fields: glMaterial defaults;
 // absent back: same as front; absent colorMaterial: off).
+// 1.1: materials[i].extensions.LAMPA_fixed_function.shadeModel (overrides the scene's), or nullopt.
+std::optional<ShadeModel> parseMaterialShadeModel(const std::string& file, const std::string& where, const nlohmann::json& ext);
+// 1.1: cameras[i].extensions.LAMPA_fixed_function (projectionMatrix: 16 numbers, column-major) onto the camera.
+void applyCameraExtension(const std::string& file, const std::string& where, const nlohmann::json& ext, Camera& camera);
 GlMaterial parseMaterialExtension(const std::string& file, const std::string& where, const nlohmann::json& ext);
 
 }  // namespace lampa::gltf

@@ -141,7 +141,9 @@ private:
             mat.texture = textures_.baseColorTexture(i, s_.textures, s_.warnings);
             const json& j = doc_.at("materials").at(i);
             if (const json* ext = gltf::lampaExtension(j)) {
-                mat.gl = gltf::parseMaterialExtension(f_, "materials[" + std::to_string(i) + "].extensions.LAMPA_fixed_function", *ext);
+                const std::string where = "materials[" + std::to_string(i) + "].extensions.LAMPA_fixed_function";
+                mat.gl = gltf::parseMaterialExtension(f_, where, *ext);
+                mat.shadeModel = gltf::parseMaterialShadeModel(f_, where, *ext);
                 // Exact GL values: COLOR_0 is glColor as stored; without COLOR_0, glColor is the base colour
                 // (what lighting-off and colour material show), as the extension spec says.
                 const auto& p = src.pbrMetallicRoughness;
@@ -258,6 +260,8 @@ private:
             c.znear = float(src.orthographic.znear);
             c.zfar = float(src.orthographic.zfar);
         }
+        if (const json* ext = gltf::lampaExtension(doc_.at("cameras").at(size_t(n.camera))))
+            gltf::applyCameraExtension(f_, "cameras[" + std::to_string(n.camera) + "].extensions.LAMPA_fixed_function", *ext, c);
         s_.cameras.push_back(c);
     }
 

@@ -92,7 +92,10 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
     p.vertices.resize(vertexCount);
     const std::vector<float> positions = readFloats(model, pos);
     for (size_t i = 0; i < vertexCount; ++i) p.vertices[i].position = {positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]};
-    const int nrm = attr("NORMAL");
+    // LAMPA_fixed_function 1.1: _LAMPA_NORMAL carries GL's normals exactly, of any length (glNormal does not
+    // normalise; GL_NORMALIZE does it in eye space), where NORMAL must be unit; it replaces NORMAL.
+    const int exactNormal = attr("_LAMPA_NORMAL");
+    const int nrm = exactNormal >= 0 ? exactNormal : attr("NORMAL");
     if (nrm >= 0) {
         const std::vector<float> n = readFloats(model, nrm);
         for (size_t i = 0; i < vertexCount; ++i) p.vertices[i].normal = {n[3 * i], n[3 * i + 1], n[3 * i + 2]};

@@ -1,4 +1,4 @@
-// LAMPA_fixed_function 1.0 (docs/LAMPA_fixed_function.md): exact GL 1.x lighting parameters in glTF.
+// LAMPA_fixed_function 1.1 (docs/LAMPA_fixed_function.md): exact GL 1.x lighting parameters in glTF.
 // Every field is optional; present fields are type- and range-checked with GL's own limits, unknown
 // property names are refused (a misspelt field would otherwise silently render something else).
 #include <cmath>
@@ -80,7 +80,8 @@ const json* lampaExtension(const json& obj) {
 
 void applySceneExtension(const std::string& file, const std::string& w, const json& v, Scene& scene) {
     const Ctx c{file};
-    c.object(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace"});
+    c.object(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
+                    "viewport", "clearColor"});
     GlState& gl = scene.gl;
     // With the extension present, absent fields take GL's defaults, except lighting (default on).
     gl.normalize = false;
@@ -115,6 +116,40 @@ void applySceneExtension(const std::string& file, const std::string& w, const js
                                                {"NONE", CullMode::None}});
         scene.cullFace = gl.cullFace;
     }
+    // 1.1: the framebuffer an imported program drew into, and its glClearColor.
+    if (v.contains("viewport")) {
+        const glm::vec2 size = c.vec<2>(w + ".viewport", v["viewport"]);
+        for (int i = 0; i < 2; ++i)
+            if (size[i] < 1 || size[i] > 16384 || size[i] != std::floor(size[i]))
+                c.fail(w + ".viewport[" + std::to_string(i) + "]", "must be a whole number in [1, 16384]");
+        scene.viewport = glm::ivec2(size);
+    }
+    if (v.contains("clearColor")) {
+        const glm::vec4 cc = c.color(w + ".clearColor", v["clearColor"]);
+        for (int i = 0; i < 4; ++i)
+            if (cc[i] < 0 || cc[i] > 1) c.fail(w + ".clearColor[" + std::to_string(i) + "]", "must be in [0, 1] (glClearColor clamps)");
+        scene.clearColor = cc;
+    }
+}
+
+void applyCameraExtension(const std::string& file, const std::string& w, const json& v, Camera& camera) {
+    const Ctx c{file};
+    c.object(w, v, {"projectionMatrix"});
+    if (v.contains("projectionMatrix")) {
+        const json& m = v["projectionMatrix"];
+        if (!m.is_array() || m.size() != 16) c.fail(w + ".projectionMatrix", "must be an array of 16 numbers");
+        glm::mat4 p;
+        for (int i = 0; i < 16; ++i)
+            p[i / 4][i % 4] = c.number(w + ".projectionMatrix[" + std::to_string(i) + "]", m[size_t(i)], -HUGE_VAL, HUGE_VAL);
+        camera.projection = p;
+    }
+}
+
+std::optional<ShadeModel> parseMaterialShadeModel(const std::string& file, const std::string& w, const json& v) {
+    const Ctx c{file};
+    if (!v.is_object() || !v.contains("shadeModel")) return std::nullopt;
+    return c.enumeration<ShadeModel>(w + ".shadeModel", v["shadeModel"],
+                                     {{"SMOOTH", ShadeModel::Smooth}, {"FLAT", ShadeModel::Flat}});
 }
 
 void applyLightExtension(const std::string& file, const std::string& w, const json& v, GlLight& l,
@@ -148,7 +183,7 @@ void applyLightExtension(const std::string& file, const std::string& w, const js
 
 GlMaterial parseMaterialExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
-    c.object(w, v, {"front", "back", "colorMaterial"});
+    c.object(w, v, {"front", "back", "colorMaterial", "shadeModel"});
     GlMaterial m;
     if (v.contains("front")) m.front = parseFace(c, w + ".front", v["front"]);
     m.back = v.contains("back") ? parseFace(c, w + ".back", v["back"]) : m.front;

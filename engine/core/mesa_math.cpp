@@ -436,6 +436,21 @@ void glMultMatrixf(Matrix& mat, const float m[16]) {
   mulFloats(mat, m);
 }
 
+void multf(Matrix& mat, const float m[16], unsigned flags) {
+  mat.flags |= flags | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE;
+  if (testMatFlags(mat.flags, MAT_FLAGS_3D))
+    matmul34(mat.m, mat.m, m);
+  else
+    matmul4(mat.m, mat.m, m);
+}
+
+void setIdentity(Matrix& mat) {
+  std::memcpy(mat.m, kIdentity, sizeof kIdentity);
+  std::memcpy(mat.inv, kIdentity, sizeof kIdentity);
+  mat.type = MATRIX_IDENTITY;
+  mat.flags &= ~(MAT_DIRTY_FLAGS | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE);
+}
+
 void mulMatrix(Matrix& dest, const Matrix& a, const Matrix& b) {
   const unsigned flags = a.flags | b.flags | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE;
   if (testMatFlags(flags, MAT_FLAGS_3D))

@@ -69,6 +69,11 @@ void loadf(Matrix& mat, const float m[16]);
 void mulFloats(Matrix& mat, const float m[16]);
 // _mesa_MultMatrixf's wrapper (matrix_mult in main/matrix.c): an exact identity is skipped, else mulFloats.
 void glMultMatrixf(Matrix& mat, const float m[16]);
+// matrix_multf() (m_matrix.c): mat.flags |= flags | DIRTY_TYPE | DIRTY_INVERSE, then mat.m = mat.m * m with
+// matmul34 when the flags stay within MAT_FLAGS_3D, else matmul4. What glRotate/glFrustum/glOrtho end in.
+void multf(Matrix& mat, const float m[16], unsigned flags);
+// _math_matrix_set_identity() (glLoadIdentity): m and inv identity, type IDENTITY, dirty bits cleared.
+void setIdentity(Matrix& mat);
 // _math_matrix_mul_matrix(): dest = a * b; flags = a|b|DIRTY_TYPE|DIRTY_INVERSE; matmul34 when both
 // flag sets are within MAT_FLAGS_3D, else matmul4. dest may alias a.
 void mulMatrix(Matrix& dest, const Matrix& a, const Matrix& b);

@@ -44,6 +44,8 @@ struct Material {
     GlMaterial gl;
     bool doubleSided = false;
     int texture = -1;  // index into Scene::textures (baseColorTexture, TEXCOORD_0, GL_MODULATE); -1: none
+    // LAMPA_fixed_function 1.1: glShadeModel for the primitives using this material; absent: the scene's.
+    std::optional<ShadeModel> shadeModel;
 };
 
 // One thing to draw: a primitive under a world matrix.
@@ -64,6 +66,9 @@ struct Camera {
     std::optional<float> zfar;       // absent: infinite projection
     float xmag = 1, ymag = 1;        // orthographic half extents
     glm::mat4 world{1.0f};           // camera-to-world (the node's world matrix, no scale expected)
+    // LAMPA_fixed_function 1.1: the exact GL projection matrix (column-major, GL clip convention); when
+    // present it replaces the glTF projection (an imported program's glFrustum/glOrtho/glLoadMatrix).
+    std::optional<glm::mat4> projection;
 };
 
 struct Scene {
@@ -82,6 +87,10 @@ struct Scene {
     // Scene extension fields that, when absent, glTF decides per material (doubleSided):
     std::optional<CullMode> cullFace;
     std::optional<bool> twoSide;
+    // LAMPA_fixed_function 1.1 scene fields: the program's framebuffer size (glViewport at (0,0)) and its
+    // glClearColor. Commands use them when --size / --background are not given.
+    std::optional<glm::ivec2> viewport;
+    std::optional<glm::vec4> clearColor;
     glm::vec3 boundsMin{0}, boundsMax{0};  // world-space bounds of all draws (auto-fit camera)
     std::vector<std::string> warnings;
     // Every file the loader read (the scene file, its buffers and images): no output may replace one of

@@ -135,8 +135,11 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetu
                        .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &ri);
     if (!scene_.draws.empty()) {
-        VkPipeline p = pipeline_.get(pipelineKey(t));
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
+        // glShadeModel may differ per draw (a material's LAMPA_fixed_function 1.1 shadeModel): the pipeline
+        // is bound again only when a draw's flat/smooth differs from the one bound.
+        PipelineKey key = pipelineKey(t);
+        VkPipeline bound = pipeline_.get(key);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
         // GL's window has y up: a negative viewport height keeps GL's clip convention and winding.
         VkViewport vp{0.0f, float(t.extent.height), float(t.extent.width), -float(t.extent.height), 0.0f, 1.0f};
         VkRect2D scissor{{0, 0}, t.extent};
@@ -151,6 +154,11 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetu
             const PrimitiveRange& r = ranges_[size_t(d.primitive)];
             if (r.indexCount == 0) continue;
             const ResolvedDraw rd = resolveDraw(scene_, d);
+            key.flat = rd.shadeModel == ShadeModel::Flat;
+            if (VkPipeline p = pipeline_.get(key); p != bound) {
+                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
+                bound = p;
+            }
             vkCmdSetCullMode(cmd, toVk(rd.cull));
             vkCmdSetFrontFace(cmd, toVk(rd.frontFace));
             const uint32_t offset = uint32_t(i * drawStride_);

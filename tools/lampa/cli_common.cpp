@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/scene.h"
 
 namespace lampa::cli {
 
@@ -115,6 +116,15 @@ glm::vec4 parseColor(const std::string& text) {
     if (parts.size() != 3 && parts.size() != 4) throw bad();
     for (size_t i = 0; i < parts.size(); ++i) c[int(i)] = parts[i];
     return c;
+}
+
+void sceneFrameDefaults(const Scene& scene, bool sizeGiven, bool backgroundGiven, int& width, int& height,
+                        glm::vec4& background) {
+    if (!sizeGiven && scene.viewport) {
+        width = scene.viewport->x;
+        height = scene.viewport->y;
+    }
+    if (!backgroundGiven && scene.clearColor) background = *scene.clearColor;
 }
 
 }  // namespace lampa::cli

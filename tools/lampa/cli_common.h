@@ -6,7 +6,16 @@
 
 #include <glm/glm.hpp>
 
+namespace lampa {
+struct Scene;
+}
+
 namespace lampa::cli {
+
+// LAMPA_fixed_function 1.1: a scene that names its framebuffer size (viewport) and glClearColor (an
+// imported program's) gives them to a command whose --size / --background were not given.
+void sceneFrameDefaults(const Scene& scene, bool sizeGiven, bool backgroundGiven, int& width, int& height,
+                        glm::vec4& background);
 
 // Flushes stdout and stderr and ends the process without running destructors or atexit handlers, for a
 // command whose work is complete (its output files closed). Reports nothing and does not return.

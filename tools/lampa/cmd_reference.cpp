@@ -64,6 +64,7 @@ int reference(int argc, char** argv) {
     Scene scene = loadScene(scenePath, LoadOptions{.sceneIndex = sceneIndex});
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
     Camera cam = selectCamera(scene, camera);
+    sceneFrameDefaults(scene, app.count("--size") > 0, app.count("--background") > 0, settings.width, settings.height, settings.background);
     if (!statePath.empty()) {  // docs/viewer.md: the viewer's state, drawn by the reference
         const nlohmann::json state = readStateFile(statePath);
         applyState(scene, cam, state, statePath);

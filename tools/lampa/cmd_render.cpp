@@ -97,6 +97,7 @@ int render(int argc, char** argv) {
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "lampa: warning: %s\n", w.c_str());
     timer.mark("load+device");
     Camera cam = selectCamera(scene, camera);
+    sceneFrameDefaults(scene, app.count("--size") > 0, app.count("--background") > 0, settings.width, settings.height, settings.background);
     if (!statePath.empty()) {  // docs/viewer.md: reproduces the viewer's screenshot bit for bit
         const nlohmann::json state = readStateFile(statePath);
         applyState(scene, cam, state, statePath);

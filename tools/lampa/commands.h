@@ -9,5 +9,6 @@ int reference(int argc, char** argv);  // cmd_reference.cpp
 int compare(int argc, char** argv);    // cmd_compare.cpp
 int view(int argc, char** argv);       // cmd_view.cpp
 int traceInfo(int argc, char** argv);  // cmd_trace_info.cpp
+int importTrace(int argc, char** argv);  // cmd_import_trace.cpp
 
 }  // namespace lampa::cli

@@ -20,6 +20,7 @@ const char* kUsage =
     "  compare A.png B.png         compare two images; or: compare SCENE... --out DIR\n"
     "  view SCENE                  open the interactive viewer\n"
     "  trace-info TRACE            frames and calls of an apitrace trace (--dump: exact values)\n"
+    "  import-trace TRACE -o S.gltf  a GL 1.x program's frame (apitrace capture) as a glTF scene\n"
     "\n"
     "  lampa <command> --help      options of a command\n"
     "  lampa --version             version\n"
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
         if (cmd == "compare") return cli::compare(argc - 1, argv + 1);
         if (cmd == "view") return cli::view(argc - 1, argv + 1);
         if (cmd == "trace-info") return cli::traceInfo(argc - 1, argv + 1);
+        if (cmd == "import-trace") return cli::importTrace(argc - 1, argv + 1);
         std::fprintf(stderr, "lampa: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return exit_code::kBadInput;
     } catch (const UsageError& e) {

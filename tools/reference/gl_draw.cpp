@@ -104,6 +104,7 @@ void setDrawState(const GlApi& gl, const Scene& scene, const DrawItem& draw, con
     const bool ccw = (r.frontFace == FrontFace::CCW) != reverseFrontFace;
     gl.FrontFace(ccw ? GL_CCW : GL_CW);
     gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, r.twoSide ? GL_TRUE : GL_FALSE);
+    gl.ShadeModel(r.shadeModel == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);  // the draw's (material 1.1, else scene)
 
     // glMaterial ignores the components colour material tracks while GL_COLOR_MATERIAL is on, so set the
     // material with it off; enabling it afterwards makes the tracked components follow the colour array.

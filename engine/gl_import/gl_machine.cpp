@@ -1,0 +1,219 @@
+// GL 1.x calls as Mesa 22.3 executes them, for the state lampa reproduces. Enum values: GL 2.1's gl.h.
+#include "gl_import/gl_machine.h"
+
+#include <GL/gl.h>
+
+#include <cstring>
+
+#include "core/error.h"
+#include "core/mesa_matrix_ops.h"
+
+namespace lampa::gl_import {
+namespace {
+
+constexpr int kMaxListNesting = 64;  // GL_MAX_LIST_NESTING (Mesa MAX_LIST_NESTING)
+
+bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+double num(const trace::Call& c, size_t i) {
+    if (i >= c.args.size()) throw std::bad_variant_access();
+    return c.args[i].toDouble();
+}
+uint64_t uint(const trace::Call& c, size_t i) {
+    if (i >= c.args.size()) throw std::bad_variant_access();
+    return c.args[i].toUInt();
+}
+// Calls GL executes immediately even while a display list is being defined (GL 2.1 section 5.4).
+bool notCompiled(const std::string& n) {
+    return startsWith(n, "glGet") || startsWith(n, "glIs") || startsWith(n, "glX") || startsWith(n, "egl") ||
+           n == "glGenLists" || n == "glNewList" || n == "glEndList" || n == "glDeleteLists" || n == "glFinish" ||
+           n == "glFlush" || n == "glPixelStorei" || n == "glPixelStoref" || n == "glReadPixels" ||
+           n == "glRenderMode" || n == "glSelectBuffer" || n == "glFeedbackBuffer" || n == "glEnableClientState" ||
+           n == "glDisableClientState" || n.find("Pointer") != std::string::npos || n == "glGenTextures" ||
+           n == "glDeleteTextures";
+}
+
+// Calls that change no pixel of a double-buffered RGBA frame lampa reproduces.
+bool noEffect(const std::string& n) {
+    return startsWith(n, "glGet") || startsWith(n, "glIs") || n == "glFinish" || n == "glFlush" || n == "glHint" ||
+           n == "glPixelStorei" || n == "glPixelStoref" || n == "glGenLists" || n == "glScissor";
+}
+
+}  // namespace
+
+GlMachine::GlMachine(std::string traceName)
+    : trace_(std::move(traceName)),
+      modelview_{mesa::identityMatrix()},
+      projection_{mesa::identityMatrix()},
+      texture_{mesa::identityMatrix()} {}
+
+void GlMachine::fail(const trace::Call& call, const std::string& what) const {
+    throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what);
+}
+
+void GlMachine::execute(const trace::Call& call) {
+    const std::string& name = call.name();
+    try {
+        if (defining_ && !notCompiled(name)) {
+            if (lists_[*defining_].size() >= (size_t(1) << 24)) fail(call, "display list too long");
+            lists_[*defining_].push_back(call);
+            if (compileAndExecute_) run(call, call.no, 0);
+            return;
+        }
+        run(call, call.no, 0);
+    } catch (const std::bad_variant_access&) {
+        fail(call, "argument missing or of the wrong type");
+    }
+}
+
+void GlMachine::endFrame() {
+    frame_ = ImportedFrame{};
+    frameState_.reset();
+    cleared_ = false;
+}
+
+ImportedFrame GlMachine::takeFrame() {
+    ImportedFrame f = std::move(frame_);
+    endFrame();
+    return f;
+}
+
+mesa::Matrix& GlMachine::top() {
+    if (matrixMode_ == GL_PROJECTION) return projection_.back();
+    if (matrixMode_ == GL_TEXTURE) return texture_.back();
+    return modelview_.back();
+}
+
+void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth) {
+    const std::string& n = call.name();
+    if (startsWith(n, "glX") || startsWith(n, "egl")) {
+        // Window-system calls: only context creation matters (a trace without it replays nothing).
+        if (n.find("CreateContext") != std::string::npos || n.find("CreateNewContext") != std::string::npos)
+            hasContext_ = true;
+        return;
+    }
+    if (!hasContext_)
+        fail(call, "no context-creation call before it: glretrace would replay nothing (no current context)");
+    if (begun_) {
+        // GL 2.1 section 2.6.3: only vertex attributes, glMaterial, glCallList(s) and glEnd inside glBegin.
+        const bool allowed = startsWith(n, "glVertex") || startsWith(n, "glNormal") || startsWith(n, "glColor") ||
+                             startsWith(n, "glTexCoord") || startsWith(n, "glMaterial") || n == "glCallList" ||
+                             n == "glEnd" || noEffect(n);
+        if (!allowed) fail(call, "inside glBegin/glEnd (GL_INVALID_OPERATION); glBegin was call " + std::to_string(beginCall_));
+    }
+    if (noEffect(n)) return;
+
+    if (startsWith(n, "glVertex") || startsWith(n, "glNormal") || startsWith(n, "glColor") ||
+        startsWith(n, "glTexCoord")) return vertexAttribute(call, n);
+    if (n == "glBegin") {
+        if (begun_) fail(call, "glBegin inside glBegin (call " + std::to_string(beginCall_) + ")");
+        const auto mode = primitiveMode(uint(call, 0));
+        if (!mode) fail(call, "not a primitive mode (GL_INVALID_ENUM)");
+        if (!isSupported(*mode)) fail(call, std::string(modeName(*mode)) + ": not supported");
+        begun_ = *mode;
+        beginCall_ = call.no;
+        vertices_.clear();
+        return;
+    }
+    if (n == "glEnd") return end(call);
+    if (startsWith(n, "glMaterial")) return material(call, n);
+    if (n == "glMatrixMode" || n == "glLoadIdentity" || n == "glPushMatrix" || n == "glPopMatrix" ||
+        startsWith(n, "glLoadMatrix") || startsWith(n, "glMultMatrix") || startsWith(n, "glTranslate") ||
+        startsWith(n, "glRotate") || startsWith(n, "glScale") || n == "glFrustum" || n == "glOrtho")
+        return matrixCall(call, n);
+    if (n == "glEnable" || n == "glDisable") return enable(call, uint(call, 0), n == "glEnable");
+    if (startsWith(n, "glLightModel")) return lightModel(call, n);
+    if (startsWith(n, "glLight")) return light(call, n);
+
+    if (n == "glShadeModel") {
+        const uint64_t m = uint(call, 0);
+        if (m != GL_FLAT && m != GL_SMOOTH) fail(call, "not GL_FLAT or GL_SMOOTH (GL_INVALID_ENUM)");
+        gl_.shadeModel = m == GL_FLAT ? ShadeModel::Flat : ShadeModel::Smooth;
+    } else if (n == "glFrontFace") {
+        const uint64_t m = uint(call, 0);
+        if (m != GL_CW && m != GL_CCW) fail(call, "not GL_CW or GL_CCW (GL_INVALID_ENUM)");
+        gl_.frontFace = m == GL_CW ? FrontFace::CW : FrontFace::CCW;
+    } else if (n == "glCullFace") {
+        const uint64_t m = uint(call, 0);
+        if (m == GL_FRONT) cullMode_ = CullMode::Front;
+        else if (m == GL_BACK) cullMode_ = CullMode::Back;
+        else if (m == GL_FRONT_AND_BACK) cullMode_ = CullMode::FrontAndBack;
+        else fail(call, "not GL_FRONT, GL_BACK or GL_FRONT_AND_BACK (GL_INVALID_ENUM)");
+    } else if (n == "glColorMaterial") {
+        const uint64_t face = uint(call, 0), mode = uint(call, 1);
+        colorMaterialFace_ = face == GL_FRONT ? Face::Front : face == GL_BACK ? Face::Back : Face::FrontAndBack;
+        switch (mode) {
+            case GL_EMISSION: colorMaterialMode_ = ColorMaterialMode::Emission; break;
+            case GL_AMBIENT: colorMaterialMode_ = ColorMaterialMode::Ambient; break;
+            case GL_DIFFUSE: colorMaterialMode_ = ColorMaterialMode::Diffuse; break;
+            case GL_SPECULAR: colorMaterialMode_ = ColorMaterialMode::Specular; break;
+            case GL_AMBIENT_AND_DIFFUSE: colorMaterialMode_ = ColorMaterialMode::AmbientAndDiffuse; break;
+            default: fail(call, "not a colour material mode (GL_INVALID_ENUM)");
+        }
+        colorMaterialTrack();
+    } else if (n == "glDepthFunc") {
+        depthFunc_ = uint(call, 0);
+    } else if (n == "glDepthMask") {
+        depthMask_ = uint(call, 0) != 0;
+    } else if (n == "glViewport") {
+        viewport_ = glm::ivec4(int(call.args.at(0).toSInt()), int(call.args.at(1).toSInt()),
+                               int(call.args.at(2).toSInt()), int(call.args.at(3).toSInt()));
+    } else if (n == "glClearColor") {
+        // Clamped to [0, 1] for the fixed-point colour buffer (GL 2.1 section 4.2.3).
+        for (int i = 0; i < 4; ++i) clearColor_[i] = std::min(std::max(float(num(call, size_t(i))), 0.0f), 1.0f);
+    } else if (n == "glClearDepth") {
+        if (num(call, 0) != 1.0) fail(call, "a clear depth other than 1: not supported");
+    } else if (n == "glClear") {
+        const uint64_t mask = uint(call, 0);
+        if (!frame_.draws.empty()) fail(call, "a clear after the frame's first draw: not supported");
+        if (scissorTest_) fail(call, "a clear with GL_SCISSOR_TEST on: not supported");
+        if ((mask & GL_COLOR_BUFFER_BIT) && (mask & GL_DEPTH_BUFFER_BIT)) {
+            cleared_ = true;
+            frame_.clearColor = clearColor_;
+        } else if (mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)) {
+            fail(call, "clearing colour without depth or depth without colour: not supported");
+        }
+    } else if (n == "glDrawBuffer" || n == "glReadBuffer") {
+        if (uint(call, 0) != GL_BACK) fail(call, "a buffer other than GL_BACK: not supported");
+    } else if (n == "glNewList") {
+        if (defining_) fail(call, "glNewList while list " + std::to_string(*defining_) + " is being defined (GL_INVALID_OPERATION)");
+        const uint64_t list = uint(call, 0), mode = uint(call, 1);
+        if (list == 0) fail(call, "list 0 (GL_INVALID_VALUE)");
+        if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) fail(call, "not GL_COMPILE or GL_COMPILE_AND_EXECUTE (GL_INVALID_ENUM)");
+        defining_ = list;
+        compileAndExecute_ = mode == GL_COMPILE_AND_EXECUTE;
+        lists_[list].clear();
+    } else if (n == "glEndList") {
+        if (!defining_) fail(call, "glEndList without glNewList (GL_INVALID_OPERATION)");
+        defining_.reset();
+    } else if (n == "glCallList") {
+        callList(call, uint(call, 0), listDepth);
+    } else if (n == "glDeleteLists") {
+        const uint64_t first = uint(call, 0), range = uint(call, 1);
+        for (uint64_t i = 0; i < range && i < (uint64_t(1) << 24); ++i) lists_.erase(first + i);
+    } else {
+        fail(call, "not supported");
+    }
+}
+
+void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) {
+    const auto it = lists_.find(list);
+    if (it == lists_.end()) fail(call, "list " + std::to_string(list) + " is not defined");
+    for (uint64_t l : executingLists_)
+        if (l == list) fail(call, "list " + std::to_string(list) + " calls itself (recursion)");
+    if (listDepth + 1 > kMaxListNesting) fail(call, "display lists nested deeper than GL_MAX_LIST_NESTING (64)");
+    executingLists_.push_back(list);
+    const std::vector<trace::Call>& calls = it->second;  // a list cannot change while it runs (no glNewList inside)
+    for (const trace::Call& c : calls) {
+        try {
+            run(c, call.no, listDepth + 1);
+        } catch (const InputError& e) {
+            executingLists_.clear();
+            throw InputError(std::string(e.what()) + " (in list " + std::to_string(list) + ", called by call " +
+                             std::to_string(call.no) + ")");
+        }
+    }
+    executingLists_.pop_back();
+}
+
+}  // namespace lampa::gl_import

@@ -1,0 +1,114 @@
+// A GL 1.x state machine over apitrace calls: it executes the fixed-function calls lampa reproduces (matrix
+// stacks with Mesa's float operations, lights stored as Mesa stores them, materials, switches, display lists,
+// glBegin/glEnd) and collects each frame's draws in eye space. Queries change nothing. A call that changes
+// pixels and is not reproduced, or malformed input (unbalanced glBegin/glEnd, stack under/overflow, an
+// undefined or recursive display list), throws InputError naming the call. No global state.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/gl_state.h"
+#include "core/mesa_math.h"
+#include "gl_import/primitive_assembly.h"
+#include "trace/trace_value.h"
+
+namespace lampa::gl_import {
+
+struct ImportVertex {
+    glm::vec3 position{0};  // object space, as glVertex gave it (w = 1)
+    glm::vec3 normal{0, 0, 1};
+    glm::vec4 color{1, 1, 1, 1};
+};
+
+// One glBegin/glEnd, as a triangle list whose last vertex per triangle is GL's provoking vertex.
+struct ImportedDraw {
+    uint64_t call = 0;  // the glEnd
+    PrimitiveMode mode = PrimitiveMode::Triangles;
+    std::vector<ImportVertex> vertices;
+    std::vector<uint32_t> indices;
+    mesa::Matrix modelview{};  // the modelview at the draw, as Mesa computed it
+    GlMaterial material;
+    ShadeModel shadeModel = ShadeModel::Smooth;
+    bool colorsMatter = false;  // lighting off or colour material on: COLOR_0 shows
+};
+
+// What a frame drew, and the state it drew it with.
+struct ImportedFrame {
+    GlState gl;  // lights in eye space (as glLight stored them), switches; shadeModel is per draw
+    mesa::Matrix projection{};
+    glm::ivec2 viewport{0, 0};
+    glm::vec4 clearColor{0, 0, 0, 0};
+    std::vector<ImportedDraw> draws;
+};
+
+class GlMachine {
+public:
+    explicit GlMachine(std::string traceName);
+
+    // Executes one call (compiling it instead while a display list is being defined).
+    void execute(const trace::Call& call);
+    // A swap call ends the frame: the draws collected so far are the frame's.
+    void endFrame();
+    // The frame collected since the last endFrame (or the start).
+    const ImportedFrame& frame() const { return frame_; }
+    ImportedFrame takeFrame();
+    bool hasContext() const { return hasContext_; }
+
+private:
+    using Args = std::vector<trace::Value>;
+    [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
+    void run(const trace::Call& call, uint64_t callNo, int listDepth);
+    bool compiledIntoList(const std::string& name) const;
+    void callList(const trace::Call& call, uint64_t list, int listDepth);
+
+    mesa::Matrix& top();
+    void matrixCall(const trace::Call& call, const std::string& name);
+    void enable(const trace::Call& call, uint64_t cap, bool on);
+    void light(const trace::Call& call, const std::string& name);
+    void lightModel(const trace::Call& call, const std::string& name);
+    void material(const trace::Call& call, const std::string& name);
+    void vertexAttribute(const trace::Call& call, const std::string& name);
+    void end(const trace::Call& call);
+    void colorMaterialTrack();
+
+    std::string trace_;
+    bool hasContext_ = false;
+    // Matrix stacks (Mesa: MAX_MODELVIEW_STACK_DEPTH 32, MAX_PROJECTION_STACK_DEPTH 32, texture 10).
+    std::vector<mesa::Matrix> modelview_, projection_, texture_;
+    uint64_t matrixMode_ = 0x1700;  // GL_MODELVIEW
+    GlState gl_;
+    GlMaterial material_;
+    bool colorMaterialOn_ = false;
+    Face colorMaterialFace_ = Face::FrontAndBack;
+    ColorMaterialMode colorMaterialMode_ = ColorMaterialMode::AmbientAndDiffuse;
+    bool depthTest_ = false;
+    uint64_t depthFunc_ = 0x0201;  // GL_LESS
+    bool depthMask_ = true;
+    bool cullEnabled_ = false;
+    CullMode cullMode_ = CullMode::Back;  // glCullFace's default
+    bool scissorTest_ = false;
+    glm::ivec4 viewport_{0, 0, 0, 0};
+    glm::vec4 clearColor_{0, 0, 0, 0};
+    bool cleared_ = false;  // colour and depth cleared in this frame before its first draw
+    ImportVertex current_;
+    // glBegin in progress.
+    std::optional<PrimitiveMode> begun_;
+    uint64_t beginCall_ = 0;
+    std::vector<ImportVertex> vertices_;
+    // Display lists: their calls, compiled; the one being defined.
+    std::map<uint64_t, std::vector<trace::Call>> lists_;
+    std::optional<uint64_t> defining_;
+    bool compileAndExecute_ = false;
+    std::vector<uint64_t> executingLists_;
+    // The frame.
+    ImportedFrame frame_;
+    std::optional<GlState> frameState_;  // the global state of the frame's first draw
+};
+
+}  // namespace lampa::gl_import

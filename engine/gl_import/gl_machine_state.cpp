@@ -1,0 +1,340 @@
+// The state-setting calls of GlMachine: matrices, switches, lights, light model, materials, vertex attributes,
+// and glEnd, which turns the glBegin vertices into a draw. Each block names the GL (or Mesa) rule it follows.
+#include <GL/gl.h>
+
+#include <cstring>
+
+#include "core/error.h"
+#include "core/mesa_matrix_ops.h"
+#include "gl_import/gl_machine.h"
+
+namespace lampa::gl_import {
+namespace {
+
+constexpr size_t kMaxMatrixDepth = 32;         // Mesa MAX_MODELVIEW/PROJECTION_STACK_DEPTH
+constexpr size_t kMaxTextureMatrixDepth = 10;  // Mesa MAX_TEXTURE_STACK_DEPTH
+constexpr size_t kMaxFrameVertices = size_t(1) << 24;  // bounded memory: 16M vertices in one frame
+
+bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+bool endsWith(const std::string& s, const char* p) {
+    const size_t n = std::strlen(p);
+    return s.size() >= n && s.compare(s.size() - n, n, p) == 0;
+}
+
+std::vector<double> values(const trace::Call& c, size_t i, size_t n, bool array) {
+    std::vector<double> out;
+    if (array) {
+        if (i >= c.args.size()) throw std::bad_variant_access();
+        for (const trace::Value& v : c.args[i].asArray()) out.push_back(v.toDouble());
+    } else {
+        for (size_t k = 0; k < n && i + k < c.args.size(); ++k) out.push_back(c.args[i + k].toDouble());
+    }
+    if (out.size() < n) throw std::bad_variant_access();
+    return out;
+}
+
+glm::vec4 vec4Of(const std::vector<double>& v) { return glm::vec4(float(v[0]), float(v[1]), float(v[2]), float(v[3])); }
+
+std::string capName(uint64_t cap) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "0x%04llx", static_cast<unsigned long long>(cap));
+    return buf;
+}
+
+}  // namespace
+
+void GlMachine::matrixCall(const trace::Call& call, const std::string& n) {
+    std::vector<mesa::Matrix>& stack =
+        matrixMode_ == GL_PROJECTION ? projection_ : matrixMode_ == GL_TEXTURE ? texture_ : modelview_;
+    const size_t maxDepth = matrixMode_ == GL_TEXTURE ? kMaxTextureMatrixDepth : kMaxMatrixDepth;
+    if (n == "glMatrixMode") {
+        const uint64_t m = call.args.at(0).toUInt();
+        if (m != GL_MODELVIEW && m != GL_PROJECTION && m != GL_TEXTURE) fail(call, "not a matrix mode lampa models");
+        matrixMode_ = m;
+    } else if (n == "glPushMatrix") {
+        if (stack.size() >= maxDepth)
+            fail(call, "matrix stack overflow (depth " + std::to_string(maxDepth) + ", GL_STACK_OVERFLOW)");
+        stack.push_back(stack.back());
+    } else if (n == "glPopMatrix") {
+        if (stack.size() <= 1) fail(call, "matrix stack underflow (GL_STACK_UNDERFLOW)");
+        stack.pop_back();
+    } else if (n == "glLoadIdentity") {
+        mesa::setIdentity(top());
+    } else if (startsWith(n, "glLoadMatrix") || startsWith(n, "glMultMatrix")) {
+        // The d forms convert each element to float first (_mesa_LoadMatrixd / _mesa_MultMatrixd).
+        const std::vector<double> v = values(call, 0, 16, true);
+        float m[16];
+        for (int i = 0; i < 16; ++i) m[i] = float(v[size_t(i)]);
+        if (startsWith(n, "glLoadMatrix")) mesa::loadf(top(), m);
+        else mesa::glMultMatrixf(top(), m);
+    } else if (startsWith(n, "glTranslate") || startsWith(n, "glScale")) {
+        const std::vector<double> v = values(call, 0, 3, false);
+        if (startsWith(n, "glTranslate")) mesa::translate(top(), float(v[0]), float(v[1]), float(v[2]));
+        else mesa::scale(top(), float(v[0]), float(v[1]), float(v[2]));
+    } else if (startsWith(n, "glRotate")) {
+        const std::vector<double> v = values(call, 0, 4, false);
+        mesa::rotate(top(), float(v[0]), float(v[1]), float(v[2]), float(v[3]));
+    } else {  // glFrustum, glOrtho: GLdouble arguments, cast to float by _mesa_Frustum / _mesa_Ortho
+        const std::vector<double> v = values(call, 0, 6, false);
+        const bool persp = n == "glFrustum";
+        // _mesa_Frustum / _mesa_Ortho refuse these with GL_INVALID_VALUE (and change nothing).
+        if (v[0] == v[1] || v[2] == v[3] || v[4] == v[5] || (persp && (v[4] <= 0 || v[5] <= 0)))
+            fail(call, "invalid planes (GL_INVALID_VALUE)");
+        const float f[6] = {float(v[0]), float(v[1]), float(v[2]), float(v[3]), float(v[4]), float(v[5])};
+        if (persp) mesa::frustum(top(), f[0], f[1], f[2], f[3], f[4], f[5]);
+        else mesa::ortho(top(), f[0], f[1], f[2], f[3], f[4], f[5]);
+    }
+}
+
+void GlMachine::enable(const trace::Call& call, uint64_t cap, bool on) {
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) {
+        gl_.lights[size_t(cap - GL_LIGHT0)].enabled = on;
+        return;
+    }
+    switch (cap) {
+        case GL_LIGHTING: gl_.lighting = on; return;
+        case GL_NORMALIZE: gl_.normalize = on; return;
+        case GL_RESCALE_NORMAL: gl_.rescaleNormal = on; return;
+        case GL_CULL_FACE: cullEnabled_ = on; return;
+        case GL_DEPTH_TEST: depthTest_ = on; return;
+        case GL_SCISSOR_TEST: scissorTest_ = on; return;
+        case GL_COLOR_MATERIAL:
+            colorMaterialOn_ = on;
+            colorMaterialTrack();  // glEnable(GL_COLOR_MATERIAL) copies the current colour at once (Mesa)
+            return;
+        // No effect on these frames: llvmpipe does not dither; the GLX visuals traced have no multisampling.
+        case GL_DITHER:
+        case GL_MULTISAMPLE: return;
+        default: break;
+    }
+    // Every other capability is off by default and refused when enabled, so disabling it changes nothing.
+    if (!on) return;
+    std::string name;
+    if (call.args.at(0).kind() == trace::ValueKind::Enum) name = std::string(call.args[0].asEnum().sig->nameOf(int64_t(cap)));
+    fail(call, (name.empty() ? capName(cap) : name) + ": not supported");
+}
+
+void GlMachine::light(const trace::Call& call, const std::string& n) {
+    const uint64_t id = call.args.at(0).toUInt();
+    if (id < GL_LIGHT0 || id >= GL_LIGHT0 + kMaxLights) fail(call, "not GL_LIGHT0..7 (GL_INVALID_ENUM)");
+    GlLight& l = gl_.lights[size_t(id - GL_LIGHT0)];
+    const uint64_t pname = call.args.at(1).toUInt();
+    const bool vec = endsWith(n, "v");
+    if (endsWith(n, "i") || endsWith(n, "iv")) {
+        if (pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR)
+            fail(call, "integer light colours: not supported");
+    }
+    auto scalar = [&] { return float(values(call, 2, 1, vec)[0]); };
+    switch (pname) {
+        case GL_AMBIENT: l.ambient = vec4Of(values(call, 2, 4, true)); return;
+        case GL_DIFFUSE: l.diffuse = vec4Of(values(call, 2, 4, true)); return;
+        case GL_SPECULAR: l.specular = vec4Of(values(call, 2, 4, true)); return;
+        case GL_POSITION: {
+            // _mesa_Lightfv: TRANSFORM_POINT by the current modelview; Mesa stores the eye-space position.
+            const glm::vec4 p = vec4Of(values(call, 2, 4, true));
+            float q[4];
+            mesa::transformPoint(q, modelview_.back().m, &p[0]);
+            l.position = glm::vec4(q[0], q[1], q[2], q[3]);
+            return;
+        }
+        case GL_SPOT_DIRECTION: {
+            // TRANSFORM_DIRECTION by the modelview's upper 3x3, stored unnormalised (Mesa normalises later).
+            const std::vector<double> d = values(call, 2, 3, true);
+            const float in[3] = {float(d[0]), float(d[1]), float(d[2])};
+            float out[3];
+            mesa::transformDirection(out, in, modelview_.back().m);
+            l.spotDirection = glm::vec3(out[0], out[1], out[2]);
+            return;
+        }
+        case GL_SPOT_EXPONENT: {
+            const float e = scalar();
+            if (!(e >= 0 && e <= 128)) fail(call, "spot exponent outside [0, 128] (GL_INVALID_VALUE)");
+            l.spotExponent = e;
+            return;
+        }
+        case GL_SPOT_CUTOFF: {
+            const float c = scalar();
+            if (!((c >= 0 && c <= 90) || c == 180)) fail(call, "spot cutoff outside [0, 90] and not 180 (GL_INVALID_VALUE)");
+            l.spotCutoff = c;
+            return;
+        }
+        case GL_CONSTANT_ATTENUATION:
+        case GL_LINEAR_ATTENUATION:
+        case GL_QUADRATIC_ATTENUATION: {
+            const float a = scalar();
+            if (!(a >= 0)) fail(call, "negative attenuation (GL_INVALID_VALUE)");
+            (pname == GL_CONSTANT_ATTENUATION ? l.constantAttenuation
+             : pname == GL_LINEAR_ATTENUATION ? l.linearAttenuation
+                                              : l.quadraticAttenuation) = a;
+            return;
+        }
+        default: fail(call, "not a light parameter (GL_INVALID_ENUM)");
+    }
+}
+
+void GlMachine::lightModel(const trace::Call& call, const std::string& n) {
+    const uint64_t pname = call.args.at(0).toUInt();
+    const bool vec = endsWith(n, "v");
+    switch (pname) {
+        case GL_LIGHT_MODEL_AMBIENT:
+            if (!endsWith(n, "fv")) fail(call, "integer light-model ambient: not supported");
+            gl_.lightModel.ambient = vec4Of(values(call, 1, 4, true));
+            return;
+        case GL_LIGHT_MODEL_LOCAL_VIEWER: gl_.lightModel.localViewer = values(call, 1, 1, vec)[0] != 0; return;
+        case GL_LIGHT_MODEL_TWO_SIDE: gl_.lightModel.twoSide = values(call, 1, 1, vec)[0] != 0; return;
+        case GL_LIGHT_MODEL_COLOR_CONTROL: {
+            const double v = values(call, 1, 1, vec)[0];
+            if (v == GL_SEPARATE_SPECULAR_COLOR) gl_.lightModel.colorControl = ColorControl::SeparateSpecular;
+            else if (v == GL_SINGLE_COLOR) gl_.lightModel.colorControl = ColorControl::SingleColor;
+            else fail(call, "not a colour control (GL_INVALID_ENUM)");
+            return;
+        }
+        default: fail(call, "not a light-model parameter (GL_INVALID_ENUM)");
+    }
+}
+
+void GlMachine::material(const trace::Call& call, const std::string& n) {
+    if (begun_) fail(call, "glMaterial inside glBegin/glEnd: not supported yet");
+    const uint64_t face = call.args.at(0).toUInt(), pname = call.args.at(1).toUInt();
+    if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) fail(call, "not a face (GL_INVALID_ENUM)");
+    if ((endsWith(n, "i") || endsWith(n, "iv")) && pname != GL_SHININESS) fail(call, "integer material colours: not supported");
+    const bool vec = endsWith(n, "v");
+    // _mesa_Materialfv: while GL_COLOR_MATERIAL is on, the components it tracks are not set by glMaterial.
+    auto tracked = [&](ColorMaterialMode m, Face f) {
+        if (!colorMaterialOn_) return false;
+        const bool faceTracked = colorMaterialFace_ == Face::FrontAndBack || colorMaterialFace_ == f;
+        const ColorMaterialMode cm = colorMaterialMode_;
+        const bool modeTracked = cm == m || (cm == ColorMaterialMode::AmbientAndDiffuse &&
+                                             (m == ColorMaterialMode::Ambient || m == ColorMaterialMode::Diffuse));
+        return faceTracked && modeTracked;
+    };
+    for (Face f : {Face::Front, Face::Back}) {
+        if ((f == Face::Front && face == GL_BACK) || (f == Face::Back && face == GL_FRONT)) continue;
+        GlMaterialFace& m = f == Face::Front ? material_.front : material_.back;
+        switch (pname) {
+            case GL_AMBIENT:
+                if (!tracked(ColorMaterialMode::Ambient, f)) m.ambient = vec4Of(values(call, 2, 4, true));
+                break;
+            case GL_DIFFUSE:
+                if (!tracked(ColorMaterialMode::Diffuse, f)) m.diffuse = vec4Of(values(call, 2, 4, true));
+                break;
+            case GL_AMBIENT_AND_DIFFUSE:
+                if (!tracked(ColorMaterialMode::Ambient, f)) m.ambient = vec4Of(values(call, 2, 4, true));
+                if (!tracked(ColorMaterialMode::Diffuse, f)) m.diffuse = vec4Of(values(call, 2, 4, true));
+                break;
+            case GL_SPECULAR:
+                if (!tracked(ColorMaterialMode::Specular, f)) m.specular = vec4Of(values(call, 2, 4, true));
+                break;
+            case GL_EMISSION:
+                if (!tracked(ColorMaterialMode::Emission, f)) m.emission = vec4Of(values(call, 2, 4, true));
+                break;
+            case GL_SHININESS: {
+                const float s = float(values(call, 2, 1, vec)[0]);
+                if (!(s >= 0 && s <= 128)) fail(call, "shininess outside [0, 128] (GL_INVALID_VALUE)");
+                m.shininess = s;
+                break;
+            }
+            default: fail(call, "not a material parameter lampa models");
+        }
+    }
+}
+
+void GlMachine::colorMaterialTrack() {
+    // GL 2.1 section 2.14.3: while GL_COLOR_MATERIAL is on, the tracked material components follow the
+    // current colour, and keep the last one when it is turned off.
+    if (!colorMaterialOn_) return;
+    for (Face f : {Face::Front, Face::Back}) {
+        if (colorMaterialFace_ != Face::FrontAndBack && colorMaterialFace_ != f) continue;
+        GlMaterialFace& m = f == Face::Front ? material_.front : material_.back;
+        switch (colorMaterialMode_) {
+            case ColorMaterialMode::Emission: m.emission = current_.color; break;
+            case ColorMaterialMode::Ambient: m.ambient = current_.color; break;
+            case ColorMaterialMode::Diffuse: m.diffuse = current_.color; break;
+            case ColorMaterialMode::Specular: m.specular = current_.color; break;
+            case ColorMaterialMode::AmbientAndDiffuse: m.ambient = m.diffuse = current_.color; break;
+            case ColorMaterialMode::None: break;
+        }
+    }
+}
+
+void GlMachine::vertexAttribute(const trace::Call& call, const std::string& n) {
+    // glVertex{2,3,4}{s,i,f,d}[v], glNormal3{f,d}[v], glColor{3,4}{f,d,ub}[v]; the digit is the component count.
+    const size_t base = startsWith(n, "glVertex") ? 8 : startsWith(n, "glNormal") ? 8 : startsWith(n, "glColor") ? 7 : 10;
+    if (startsWith(n, "glTexCoord")) fail(call, "texture coordinates: not supported yet");
+    if (n.size() < base + 2 || n[base] < '2' || n[base] > '4') fail(call, "not supported");
+    const size_t count = size_t(n[base] - '0');
+    const bool vec = endsWith(n, "v");
+    const std::string type = n.substr(base + 1, n.size() - base - 1 - (vec ? 1 : 0));
+    const std::vector<double> v = values(call, 0, count, vec);
+    if (startsWith(n, "glVertex")) {
+        if (type != "f" && type != "d" && type != "i" && type != "s") fail(call, "not supported");
+        if (count == 4 && v[3] != 1.0) fail(call, "a vertex w other than 1: not supported");
+        if (!begun_) return;  // outside glBegin/glEnd a glVertex draws nothing (undefined; Mesa ignores it)
+        if (vertices_.size() >= kMaxFrameVertices) fail(call, "more than 16M vertices in one glBegin");
+        current_.position = glm::vec3(float(v[0]), float(v[1]), count >= 3 ? float(v[2]) : 0.0f);
+        vertices_.push_back(current_);
+    } else if (startsWith(n, "glNormal")) {
+        if (count != 3 || (type != "f" && type != "d")) fail(call, "not supported");
+        current_.normal = glm::vec3(float(v[0]), float(v[1]), float(v[2]));
+    } else {
+        if (count < 3) fail(call, "not supported");
+        glm::vec4 c(1.0f);
+        for (size_t i = 0; i < count; ++i) {
+            if (type == "f" || type == "d") c[int(i)] = float(v[i]);
+            else if (type == "ub") c[int(i)] = float(v[i]) / 255.0f;  // Mesa UBYTE_TO_FLOAT
+            else fail(call, "not supported");
+        }
+        current_.color = c;
+        colorMaterialTrack();
+    }
+}
+
+void GlMachine::end(const trace::Call& call) {
+    if (!begun_) fail(call, "glEnd without glBegin (GL_INVALID_OPERATION)");
+    const PrimitiveMode mode = *begun_;
+    begun_.reset();
+    ImportedDraw d;
+    d.indices = triangleIndices(mode, uint32_t(vertices_.size()));
+    if (d.indices.empty()) return;  // nothing drawn
+    if (!depthTest_) fail(call, "drawing with GL_DEPTH_TEST off: not supported");
+    if (depthFunc_ != GL_LESS) fail(call, "a depth function other than GL_LESS: not supported");
+    if (!depthMask_) fail(call, "drawing with glDepthMask(GL_FALSE): not supported");
+    if (!cleared_) fail(call, "drawing before the frame cleared its colour and depth buffers: not supported");
+    if (viewport_.x != 0 || viewport_.y != 0 || viewport_.z < 1 || viewport_.w < 1)
+        fail(call, "a viewport not at (0, 0): not supported");
+    if (scissorTest_) fail(call, "drawing with GL_SCISSOR_TEST on: not supported");
+    size_t total = vertices_.size();
+    for (const ImportedDraw& e : frame_.draws) total += e.vertices.size();
+    if (total > kMaxFrameVertices) fail(call, "more than 16M vertices in one frame");
+
+    // The frame-wide state lampa's scene holds once: it must not change between draws (not yet).
+    GlState s = gl_;
+    s.cullFace = cullEnabled_ ? cullMode_ : CullMode::None;
+    s.shadeModel = ShadeModel::Smooth;  // per draw (the draw's material)
+    if (!frameState_) {
+        frameState_ = s;
+        frame_.gl = s;
+        frame_.projection = projection_.back();
+        frame_.viewport = glm::ivec2(viewport_.z, viewport_.w);
+    } else {
+        if (!(s == *frameState_))
+            fail(call, "lights, light model or switches changed between draws of one frame: not supported yet");
+        if (std::memcmp(frame_.projection.m, projection_.back().m, sizeof frame_.projection.m) != 0)
+            fail(call, "the projection changed between draws of one frame: not supported yet");
+        if (frame_.viewport != glm::ivec2(viewport_.z, viewport_.w))
+            fail(call, "the viewport changed between draws of one frame: not supported yet");
+    }
+    d.call = call.no;
+    d.mode = mode;
+    d.vertices = std::move(vertices_);
+    vertices_.clear();
+    d.modelview = modelview_.back();
+    d.material = material_;
+    d.material.colorMaterialMode = colorMaterialOn_ ? colorMaterialMode_ : ColorMaterialMode::None;
+    d.material.colorMaterialFace = colorMaterialFace_;
+    d.shadeModel = gl_.shadeModel;
+    d.colorsMatter = !gl_.lighting || colorMaterialOn_;
+    frame_.draws.push_back(std::move(d));
+}
+
+}  // namespace lampa::gl_import

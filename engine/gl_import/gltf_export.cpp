@@ -1,0 +1,235 @@
+#include "gl_import/gltf_export.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+
+namespace lampa::gl_import {
+namespace {
+
+using nlohmann::json;
+
+json arr(const float* v, int n) {
+    json a = json::array();
+    for (int i = 0; i < n; ++i) a.push_back(double(v[i]));  // a float's double: printed round-trip, read back exact
+    return a;
+}
+json vec4(const glm::vec4& v) { return arr(&v[0], 4); }
+
+json face(const GlMaterialFace& f) {
+    return {{"ambient", vec4(f.ambient)}, {"diffuse", vec4(f.diffuse)}, {"specular", vec4(f.specular)},
+            {"emission", vec4(f.emission)}, {"shininess", double(f.shininess)}};
+}
+
+const char* cullName(CullMode c) {
+    switch (c) {
+        case CullMode::None: return "NONE";
+        case CullMode::Front: return "FRONT";
+        case CullMode::Back: return "BACK";
+        case CullMode::FrontAndBack: return "FRONT_AND_BACK";
+    }
+    return "NONE";
+}
+
+const char* cmModeName(ColorMaterialMode m) {
+    switch (m) {
+        case ColorMaterialMode::Emission: return "EMISSION";
+        case ColorMaterialMode::Ambient: return "AMBIENT";
+        case ColorMaterialMode::Diffuse: return "DIFFUSE";
+        case ColorMaterialMode::Specular: return "SPECULAR";
+        default: return "AMBIENT_AND_DIFFUSE";
+    }
+}
+
+struct Writer {
+    std::vector<uint8_t> bin;
+    json bufferViews = json::array(), accessors = json::array();
+
+    void align() { while (bin.size() % 4) bin.push_back(0); }
+    int view(const void* data, size_t bytes, int target) {
+        align();
+        const size_t offset = bin.size();
+        bin.resize(offset + bytes);
+        std::memcpy(bin.data() + offset, data, bytes);
+        bufferViews.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}, {"target", target}});
+        return int(bufferViews.size()) - 1;
+    }
+    template <int N>
+    int floats(const std::vector<glm::vec<N, float>>& v, const char* type, bool minMax) {
+        json a = {{"bufferView", view(v.data(), v.size() * sizeof v[0], 34962)},
+                  {"componentType", 5126}, {"count", v.size()}, {"type", type}};
+        if (minMax) {
+            glm::vec<N, float> lo = v[0], hi = v[0];
+            for (const auto& x : v) lo = glm::min(lo, x), hi = glm::max(hi, x);
+            a["min"] = arr(&lo[0], N);
+            a["max"] = arr(&hi[0], N);
+        }
+        accessors.push_back(a);
+        return int(accessors.size()) - 1;
+    }
+    int indices(const std::vector<uint32_t>& i) {
+        accessors.push_back({{"bufferView", view(i.data(), i.size() * 4, 34963)},
+                             {"componentType", 5125}, {"count", i.size()}, {"type", "SCALAR"}});
+        return int(accessors.size()) - 1;
+    }
+};
+
+// A rotation whose +Z column is exactly d (a directional light's GL position: the loader reads the
+// light's position as the node's +Z axis, docs/LAMPA_fixed_function.md), columns orthogonal so glTF can
+// decompose it (TRS with scale |d| on z).
+json directionalLightMatrix(const glm::vec3& d) {
+    const glm::vec3 z = glm::normalize(d);
+    const glm::vec3 helper = std::abs(z.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    const glm::vec3 x = glm::normalize(glm::cross(helper, z));
+    const glm::vec3 y = glm::cross(z, x);
+    const float m[16] = {x.x, x.y, x.z, 0, y.x, y.y, y.z, 0, d.x, d.y, d.z, 0, 0, 0, 0, 1};
+    return arr(m, 16);
+}
+
+}  // namespace
+
+GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& binName) {
+    Writer w;
+    json nodes = json::array(), meshes = json::array(), materials = json::array(), lights = json::array();
+    json sceneNodes = json::array();
+    std::vector<std::pair<GlMaterial, ShadeModel>> materialKeys;
+
+    for (const ImportedDraw& d : frame.draws) {
+        const float* m = d.modelview.m;
+        const float det = glm::determinant(glm::mat3(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]));
+        if (det < 0)
+            throw InputError(info.tracePath + ": call " + std::to_string(d.call) +
+                             " glEnd: a mirrored modelview (negative determinant): not supported yet");
+        if (m[3] != 0 || m[7] != 0 || m[11] != 0 || m[15] != 1)
+            throw InputError(info.tracePath + ": call " + std::to_string(d.call) +
+                             " glEnd: a projective modelview: not supported");
+        // Material: one per distinct (glMaterial state, colour material, shade model).
+        int mat = -1;
+        for (size_t i = 0; i < materialKeys.size(); ++i)
+            if (materialKeys[i].first == d.material && materialKeys[i].second == d.shadeModel) mat = int(i);
+        if (mat < 0) {
+            json ext = {{"front", face(d.material.front)}, {"back", face(d.material.back)},
+                        {"shadeModel", d.shadeModel == ShadeModel::Flat ? "FLAT" : "SMOOTH"}};
+            if (d.material.colorMaterialMode != ColorMaterialMode::None)
+                ext["colorMaterial"] = {{"face", d.material.colorMaterialFace == Face::Front  ? "FRONT"
+                                                 : d.material.colorMaterialFace == Face::Back ? "BACK"
+                                                                                              : "FRONT_AND_BACK"},
+                                        {"mode", cmModeName(d.material.colorMaterialMode)}};
+            materials.push_back({{"name", "material" + std::to_string(materials.size())},
+                                 {"extensions", {{"LAMPA_fixed_function", ext}}}});
+            materialKeys.push_back({d.material, d.shadeModel});
+            mat = int(materials.size()) - 1;
+        }
+        std::vector<glm::vec3> pos, nrm, unit;
+        std::vector<glm::vec4> col;
+        bool exactDiffers = false;
+        for (const ImportVertex& v : d.vertices) {
+            pos.push_back(v.position);
+            nrm.push_back(v.normal);
+            const float len = glm::length(v.normal);
+            unit.push_back(len > 0 && std::isfinite(len) ? v.normal / len : glm::vec3(0, 0, 1));
+            exactDiffers = exactDiffers || unit.back() != v.normal;
+            col.push_back(v.color);
+        }
+        // NORMAL must be unit (glTF 2.0 3.7.2.1); GL's own normals, any length, go in _LAMPA_NORMAL (1.1).
+        json attributes = {{"POSITION", w.floats<3>(pos, "VEC3", true)}, {"NORMAL", w.floats<3>(unit, "VEC3", false)}};
+        if (exactDiffers) attributes["_LAMPA_NORMAL"] = w.floats<3>(nrm, "VEC3", false);
+        if (d.colorsMatter) attributes["COLOR_0"] = w.floats<4>(col, "VEC4", false);
+        json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)}, {"mode", 4}, {"material", mat}};
+        meshes.push_back({{"name", "call " + std::to_string(d.call)}, {"primitives", json::array({prim})}});
+        sceneNodes.push_back(nodes.size());
+        nodes.push_back({{"name", "call " + std::to_string(d.call) + " " + modeName(d.mode)},
+                         {"mesh", meshes.size() - 1}, {"matrix", arr(m, 16)}});
+    }
+
+    // Lights: GL lights in index order (lampa numbers the file's lights in node order), eye space.
+    for (int i = 0; i < kMaxLights; ++i) {
+        const GlLight& l = frame.gl.lights[size_t(i)];
+        if (!l.enabled) continue;
+        const bool directional = l.position.w == 0;
+        if (!directional && l.position.w != 1)
+            throw InputError(info.tracePath + ": GL_LIGHT" + std::to_string(i) + ": a position w other than 0 or 1: not supported yet");
+        if (directional && l.spotCutoff != 180)
+            throw InputError(info.tracePath + ": GL_LIGHT" + std::to_string(i) + ": a spotlight at infinity: not supported yet");
+        json ext = {{"ambient", vec4(l.ambient)}, {"diffuse", vec4(l.diffuse)}, {"specular", vec4(l.specular)},
+                    {"spotCutoff", double(l.spotCutoff)}, {"spotExponent", double(l.spotExponent)},
+                    {"attenuation", {double(l.constantAttenuation), double(l.linearAttenuation), double(l.quadraticAttenuation)}}};
+        json node = {{"name", "GL_LIGHT" + std::to_string(i)},
+                     {"extensions", {{"KHR_lights_punctual", {{"light", lights.size()}}}}}};
+        if (directional) {
+            node["matrix"] = directionalLightMatrix(glm::vec3(l.position));
+        } else {
+            if (l.spotDirection == glm::vec3(0))
+                throw InputError(info.tracePath + ": GL_LIGHT" + std::to_string(i) + ": a zero spot direction: not supported");
+            ext["spotDirection"] = arr(&l.spotDirection[0], 3);  // node without rotation: taken as is
+            node["translation"] = arr(&l.position[0], 3);
+        }
+        lights.push_back({{"name", "GL_LIGHT" + std::to_string(i)}, {"type", directional ? "directional" : "point"},
+                          {"color", {1.0, 1.0, 1.0}}, {"intensity", 1.0},
+                          {"extensions", {{"LAMPA_fixed_function", ext}}}});
+        sceneNodes.push_back(nodes.size());
+        nodes.push_back(node);
+    }
+
+    if (lights.empty() && frame.gl.lighting && !frame.draws.empty())
+        throw InputError(info.tracePath + ": lighting on with no light enabled: not supported yet");
+
+    // The camera: at the identity (eye space), the program's projection exactly; the glTF projection
+    // beside it is only an approximation for viewers that do not read the extension.
+    const float* p = frame.projection.m;
+    json camera = {{"name", "program projection"}};
+    if (p[15] == 1 && p[11] == 0) {
+        const float n = (p[14] + 1) / p[10], f = (p[14] - 1) / p[10];
+        camera["type"] = "orthographic";
+        camera["orthographic"] = {{"xmag", std::abs(1.0 / p[0])}, {"ymag", std::abs(1.0 / p[5])},
+                                  {"znear", std::max(0.0, double(std::min(n, f)))}, {"zfar", std::max(double(std::max(n, f)), 1e-3)}};
+    } else {
+        const double yfov = 2 * std::atan(1.0 / std::abs(double(p[5])));
+        double zn = double(p[14]) / (double(p[10]) - 1), zf = double(p[14]) / (double(p[10]) + 1);
+        if (!(zn > 0) || !std::isfinite(zn)) zn = 0.1;
+        if (!(zf > zn) || !std::isfinite(zf)) zf = zn * 1000;
+        camera["type"] = "perspective";
+        camera["perspective"] = {{"yfov", yfov > 0 && yfov < 3.14 ? yfov : 1.0},
+                                 {"aspectRatio", std::abs(double(p[5]) / double(p[0]))}, {"znear", zn}, {"zfar", zf}};
+    }
+    camera["extensions"] = {{"LAMPA_fixed_function", {{"projectionMatrix", arr(p, 16)}}}};
+    sceneNodes.push_back(nodes.size());
+    nodes.push_back({{"name", "camera"}, {"camera", 0}});
+
+    const GlState& gl = frame.gl;
+    json sceneExt = {
+        {"lighting", gl.lighting},
+        {"lightModel", {{"ambient", vec4(gl.lightModel.ambient)}, {"localViewer", gl.lightModel.localViewer},
+                        {"twoSide", gl.lightModel.twoSide},
+                        {"colorControl", gl.lightModel.colorControl == ColorControl::SeparateSpecular ? "SEPARATE_SPECULAR_COLOR" : "SINGLE_COLOR"}}},
+        {"normalize", gl.normalize}, {"rescaleNormal", gl.rescaleNormal},
+        {"frontFace", gl.frontFace == FrontFace::CW ? "CW" : "CCW"}, {"cullFace", cullName(gl.cullFace)},
+        {"viewport", {frame.viewport.x, frame.viewport.y}}, {"clearColor", vec4(frame.clearColor)}};
+
+    json doc = {
+        {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},
+                   {"extras", {{"trace", info.tracePath}, {"frame", info.frame}, {"lastCall", info.lastCall}}}}},
+        {"extensionsUsed", lights.empty() ? json{"LAMPA_fixed_function"} : json{"LAMPA_fixed_function", "KHR_lights_punctual"}},
+        {"extensionsRequired", {"LAMPA_fixed_function"}},
+        {"scene", 0},
+        {"scenes", {{{"name", "frame " + std::to_string(info.frame)}, {"nodes", sceneNodes},
+                     {"extensions", {{"LAMPA_fixed_function", sceneExt}}}}}},
+        {"nodes", nodes},
+        {"cameras", {camera}},
+    };
+    if (!meshes.empty()) doc["meshes"] = meshes;
+    if (!materials.empty()) doc["materials"] = materials;
+    if (!lights.empty()) doc["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};
+    if (!w.bin.empty()) {
+        w.align();
+        doc["buffers"] = {{{"uri", binName}, {"byteLength", w.bin.size()}}};
+        doc["bufferViews"] = w.bufferViews;
+        doc["accessors"] = w.accessors;
+    }
+    return GltfFiles{doc.dump(1) + "\n", std::move(w.bin)};
+}
+
+}  // namespace lampa::gl_import

@@ -1,0 +1,71 @@
+#include "gl_import/primitive_assembly.h"
+
+#include "core/gltf_primitive.h"
+
+namespace lampa::gl_import {
+
+std::optional<PrimitiveMode> primitiveMode(uint64_t v) {
+    if (v > uint64_t(PrimitiveMode::Polygon)) return std::nullopt;
+    return PrimitiveMode(uint32_t(v));
+}
+
+const char* modeName(PrimitiveMode mode) {
+    switch (mode) {
+        case PrimitiveMode::Points: return "GL_POINTS";
+        case PrimitiveMode::Lines: return "GL_LINES";
+        case PrimitiveMode::LineLoop: return "GL_LINE_LOOP";
+        case PrimitiveMode::LineStrip: return "GL_LINE_STRIP";
+        case PrimitiveMode::Triangles: return "GL_TRIANGLES";
+        case PrimitiveMode::TriangleStrip: return "GL_TRIANGLE_STRIP";
+        case PrimitiveMode::TriangleFan: return "GL_TRIANGLE_FAN";
+        case PrimitiveMode::Quads: return "GL_QUADS";
+        case PrimitiveMode::QuadStrip: return "GL_QUAD_STRIP";
+        case PrimitiveMode::Polygon: return "GL_POLYGON";
+    }
+    return "?";
+}
+
+bool isSupported(PrimitiveMode mode) {
+    switch (mode) {
+        case PrimitiveMode::Triangles:
+        case PrimitiveMode::TriangleStrip:
+        case PrimitiveMode::TriangleFan:
+        case PrimitiveMode::Quads:
+        case PrimitiveMode::QuadStrip: return true;
+        default: return false;
+    }
+}
+
+namespace {
+
+// One quad (a, b, c, d) in GL's vertex order, d its provoking vertex (GL 2.1 table 2.12): Mesa splits it
+// into (a, b, d), (b, c, d). Measured on glxgears' flat-shaded quads (../shared/docs/trace-notes.md):
+// (a, b, c), (a, c, d) is off in 2,698 pixels, (a, b, d), (c, d, b) in 2,082; this split in 0.
+void quad(std::vector<uint32_t>& out, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+    out.insert(out.end(), {a, b, d, b, c, d});
+}
+
+}  // namespace
+
+std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count) {
+    std::vector<uint32_t> out;
+    switch (mode) {
+        // Triangles, strips and fans: the same rules as glTF's modes of the same numbers (core/gltf_primitive).
+        case PrimitiveMode::Triangles:
+        case PrimitiveMode::TriangleStrip:
+        case PrimitiveMode::TriangleFan: return gltf::triangulate(int(mode), count);
+        case PrimitiveMode::Quads:
+            out.reserve(size_t(count / 4) * 6);
+            for (uint32_t i = 0; i + 3 < count; i += 4) quad(out, i, i + 1, i + 2, i + 3);
+            return out;
+        case PrimitiveMode::QuadStrip:
+            // Quad i of a strip is, in GL's order, (v[2i+2], v[2i], v[2i+1], v[2i+3]), provoking v[2i+3]
+            // (trace-notes: this is the order Mesa's split sees; measured exact on glxgears).
+            if (count >= 4) out.reserve(size_t((count - 2) / 2) * 6);
+            for (uint32_t i = 0; 2 * i + 3 < count; ++i) quad(out, 2 * i + 2, 2 * i, 2 * i + 1, 2 * i + 3);
+            return out;
+        default: return out;
+    }
+}
+
+}  // namespace lampa::gl_import

@@ -1,0 +1,44 @@
+#include "gl_import/trace_import.h"
+
+#include "core/error.h"
+#include "trace/trace_frames.h"
+#include "trace/trace_reader.h"
+
+namespace lampa::gl_import {
+
+ImportResult importTrace(const ImportRequest& req) {
+    auto reader = trace::TraceReader::openFile(req.tracePath);
+    GlMachine machine(req.tracePath);
+    const uint64_t targetFrame = req.frame.value_or(0);
+    ImportResult r;
+    uint64_t frameNo = 0, calls = 0;
+    while (auto call = reader.next()) {
+        ++calls;
+        if (call->flags & trace::call_flag::kIncomplete) break;  // the trace ended inside it: never returned
+        const bool swap = trace::endsFrame(call->name());
+        if (!swap) machine.execute(*call);
+        const bool done = req.call ? call->no == *req.call : (swap && frameNo == targetFrame);
+        if (done) {
+            if (!machine.hasContext())
+                throw InputError(req.tracePath + ": no context-creation call before call " + std::to_string(call->no) +
+                                 ": glretrace would replay nothing (no current context)");
+            r.frame = machine.takeFrame();
+            r.frameNo = frameNo;
+            r.lastCall = call->no;
+            r.callsRead = calls;
+            return r;
+        }
+        if (swap) {
+            machine.endFrame();
+            ++frameNo;
+        }
+    }
+    if (req.call)
+        throw InputError(req.tracePath + ": --call " + std::to_string(*req.call) + ": the trace has " +
+                         std::to_string(calls) + " calls (0.." + std::to_string(calls ? calls - 1 : 0) + ")");
+    throw InputError(req.tracePath + ": --frame " + std::to_string(targetFrame) + ": the trace has " +
+                     std::to_string(frameNo) + " frames" +
+                     (frameNo ? " (0.." + std::to_string(frameNo - 1) + ")" : std::string()));
+}
+
+}  // namespace lampa::gl_import

@@ -1,0 +1,66 @@
+// lampa import-trace TRACE -o SCENE.gltf [--frame N | --call N]: a GL 1.x program's frame, captured by
+// apitrace, as a glTF scene (+ .bin) with LAMPA_fixed_function 1.1 (docs/trace-import.md).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/error.h"
+#include "core/output_files.h"
+#include "gl_import/gltf_export.h"
+#include "gl_import/trace_import.h"
+#include "lampa/commands.h"
+
+namespace lampa::cli {
+
+int importTrace(int argc, char** argv) {
+    CLI::App app{"Import a frame of an apitrace capture of a GL 1.x program as a glTF scene with LAMPA_fixed_function.",
+                 "lampa import-trace"};
+    std::string tracePath, out;
+    uint64_t frame = 0, call = 0;
+    bool quiet = false;
+    app.add_option("trace", tracePath, "apitrace trace file (.trace)")->required();
+    app.add_option("-o,--output", out, "output .gltf path (its buffer is written beside it as NAME.bin)")->required();
+    auto* frameOpt = app.add_option("--frame", frame, "frame to import, from 0 (frame N ends with the (N+1)-th swap); default 0");
+    auto* callOpt = app.add_option("--call", call, "import up to and including this call number");
+    frameOpt->excludes(callOpt);
+    app.add_flag("-q,--quiet", quiet, "no summary line");
+    app.footer("Exit codes: 0 ok, 2 bad usage, a malformed trace or a call lampa cannot reproduce (named),\n"
+               "4 output not writable. The .gltf and its .bin are written together, or neither.");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::fputs(app.help().c_str(), stdout);
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        throw UsageError(std::string("import-trace: ") + e.what() + " (see lampa import-trace --help)");
+    }
+    const std::filesystem::path outPath(out);
+    if (outPath.extension() != ".gltf") throw UsageError("import-trace: -o " + out + ": the output must end in .gltf");
+    const std::filesystem::path binPath = std::filesystem::path(outPath).replace_extension(".bin");
+    OutputFiles outputs;  // both outputs checked before any work, written together at the end
+    outputs.addInput(tracePath);
+    outputs.declare(out);
+    outputs.declare(binPath.string());
+
+    const auto t0 = std::chrono::steady_clock::now();
+    gl_import::ImportRequest req{tracePath, std::nullopt, std::nullopt};
+    if (callOpt->count()) req.call = call;
+    else req.frame = frame;
+    const gl_import::ImportResult r = gl_import::importTrace(req);
+    const gl_import::GltfFiles files =
+        gl_import::exportGltf(r.frame, {tracePath, r.frameNo, r.lastCall}, binPath.filename().string());
+    outputs.write(out, files.json);
+    outputs.write(binPath.string(), std::span<const unsigned char>(files.buffer.data(), files.buffer.size()));
+    outputs.commit();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!quiet)
+        std::printf("lampa: wrote %s (frame %llu, calls up to %llu, %zu draws, %dx%d) in %.1f ms\n", out.c_str(),
+                    static_cast<unsigned long long>(r.frameNo), static_cast<unsigned long long>(r.lastCall),
+                    r.frame.draws.size(), r.frame.viewport.x, r.frame.viewport.y, ms);
+    return 0;
+}
+
+}  // namespace lampa::cli
