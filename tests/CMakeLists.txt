@@ -37,7 +37,7 @@ if(OpenGL_GLX_FOUND AND X11_FOUND)
 else()
   message(STATUS "trace tests: libGL/GLX or X11 development files missing; the capture tests will skip")
 endif()
-target_link_libraries(lampa_tests PRIVATE lampa_trace)
+target_link_libraries(lampa_tests PRIVATE lampa_trace lampa_gl_import)
 
 # The fuzz targets' entry functions, built into the test binary too: tests/test_fuzz_regressions.cpp replays
 # every kept fuzz input (tests/fuzz/regressions/) through them.
