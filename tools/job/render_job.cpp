@@ -68,6 +68,13 @@ Job prepareJob(const JobRequest& r, const std::function<void()>& meanwhile) {
     const glm::ivec2 size = requestedSize(r);
     job.frame.width = size.x;
     job.frame.height = size.y;
+    // LAMPA_fixed_function 1.1: a scene that names its framebuffer size (viewport) and glClearColor (an
+    // imported program's) gives them to a request whose size / background were not given.
+    if (!r.size && job.scene.viewport) {
+        job.frame.width = job.scene.viewport->x;
+        job.frame.height = job.scene.viewport->y;
+    }
+    if (!r.backgroundGiven && job.scene.clearColor) job.frame.background = *job.scene.clearColor;
     job.inputFiles = job.scene.inputFiles;
     if (!r.statePath.empty()) {  // docs/viewer.md: a state saved by the viewer reproduces its screenshot
         const nlohmann::json state = readStateFile(r.statePath);

@@ -37,6 +37,7 @@ struct JobRequest {
     std::string statePath;              // --state (a state saved by lampa view); "": none
     std::optional<glm::ivec2> size;     // --size when given: it wins over the state file's size
     FrameSettings frame;                // the size without --size or state, and the background
+    bool backgroundGiven = false;       // --background given: it wins over the scene's clearColor (1.1)
     std::optional<ImageBudget> budget;  // refused with UsageError "--size ..." when over it
     LoadLimits limits;                  // the loader's limits (the CLI reads LAMPA_MAX_* into them)
 };

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
+#include "core/scene.h"
 
 namespace lampa::cli {
 

@@ -48,6 +48,7 @@ int reference(int argc, char** argv) {
     parseSize(size, request.frame.width, request.frame.height);
     if (app.count("--size")) request.size = glm::ivec2(request.frame.width, request.frame.height);
     request.frame.background = parseColor(background);
+    request.backgroundGiven = app.count("--background") > 0;
     const reference::ClipConvention clip = reference::parseConvention(convention);
     const reference::GlBackend glBackend = reference::parseBackend(backend);
     request.budget =

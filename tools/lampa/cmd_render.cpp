@@ -62,6 +62,7 @@ int render(int argc, char** argv) {
     parseSize(size, request.frame.width, request.frame.height);
     if (app.count("--size")) request.size = glm::ivec2(request.frame.width, request.frame.height);
     request.frame.background = parseColor(background);
+    request.backgroundGiven = app.count("--background") > 0;
     request.budget = imageBudget(limitsFromEnvironment(), kRenderBytesPerPixel);
     // The output is checked before any work and written only at the end (core/output_files.h).
     OutputFiles outputs;
