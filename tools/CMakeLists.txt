@@ -10,17 +10,10 @@ add_library(lampa_compare STATIC ${LAMPA_COMPARE_SOURCES})
 target_include_directories(lampa_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_compare PUBLIC lampa_core)
 
-# The one executable: lampa render | reference | compare | view.
-file(GLOB LAMPA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lampa/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
-add_executable(lampa ${LAMPA_CLI_SOURCES})
-target_include_directories(lampa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa PRIVATE lampa_vk lampa_reference lampa_compare lampa_trace CLI11::CLI11)
-target_compile_definitions(lampa PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
-
-# The viewer (tools/viewer, `lampa view`): GLFW window + Dear ImGui. Debian's libimgui-dev has no CMake
-# config and its .pc link order fails, so the static library (which carries the GLFW and Vulkan
-# backends) is wrapped here; stb provides the font rasteriser it calls.
+# The viewer (tools/viewer, `lampa view`) as a library the CLI and the tests link: GLFW window + Dear
+# ImGui over vk::WindowTarget. Debian's libimgui-dev has no CMake config and its .pc link order fails, so
+# the static library (which carries the GLFW and Vulkan backends) is wrapped here; stb provides the font
+# rasteriser it calls.
 find_package(glfw3 REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_library(LAMPA_IMGUI_LIBRARY NAMES libimgui.a imgui REQUIRED)
@@ -30,5 +23,16 @@ set_target_properties(lampa_imgui PROPERTIES
   IMPORTED_LOCATION ${LAMPA_IMGUI_LIBRARY}
   INTERFACE_INCLUDE_DIRECTORIES "${LAMPA_IMGUI_INCLUDE_DIR};${LAMPA_IMGUI_INCLUDE_DIR}/backends"
   INTERFACE_LINK_LIBRARIES "glfw;Vulkan::Vulkan;PkgConfig::STB")
-target_link_libraries(lampa PRIVATE lampa_imgui glfw)
+file(GLOB LAMPA_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+add_library(lampa_viewer STATIC ${LAMPA_VIEWER_SOURCES})
+target_include_directories(lampa_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lampa_viewer PUBLIC lampa_vk lampa_imgui glfw)
+target_compile_definitions(lampa_viewer PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
+
+# The one executable: lampa render | reference | compare | view.
+file(GLOB LAMPA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lampa/*.cpp)
+add_executable(lampa ${LAMPA_CLI_SOURCES})
+target_include_directories(lampa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lampa PRIVATE lampa_viewer lampa_vk lampa_reference lampa_compare lampa_trace CLI11::CLI11)
+target_compile_definitions(lampa PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 set_target_properties(lampa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

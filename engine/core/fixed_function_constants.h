@@ -1,14 +1,15 @@
 // The values the fixed-function vertex shader reads (shaders/shared/gpu_state.h), computed on the CPU
 // exactly as Mesa 22.3 computes its program constants (engine/core/mesa_math.h), so lampa and the
-// OSMesa reference light every vertex with the same float inputs.
+// OSMesa reference light every vertex with the same float inputs. Called by the frame plan
+// (engine/core/frame_plan.h), once per draw per frame.
 #pragma once
 
 #include <array>
 
 #include "core/camera.h"
-#include "core/draw_rules.h"
 #include "core/mesa_math.h"
 #include "core/scene.h"
+#include "core/state_key.h"
 #include "gpu_state.h"  // shaders/shared: the GPU struct
 
 namespace lampa {
@@ -19,14 +20,16 @@ struct FrameConstants {
     std::array<mesa::LightSource, kMaxLights> lights{};
     mesa::Matrix view{};
     mesa::Matrix projection{};
-    mesa::LightingKey key{};
-    int lightLoopCount = 0;  // 1 + the highest enabled light index
 };
 
 FrameConstants prepareFrame(const GlState& gl, const ViewSetup& view);
 
-// Fills one draw's block: matrices (Mesa's matmul4, analysis and inverse), the state-key bits, the
+// glPushMatrix(); glMultMatrixf(world): Mesa's matmul4 onto the view, analysed and inverted as at draw time.
+mesa::Matrix drawModelview(const FrameConstants& frame, const glm::mat4& world);
+
+// Fills one draw's block: matrices (Mesa's matmul4, analysis and inverse), the state key's bits, the
 // material and the lights as Mesa's state variables hold them for this modelview.
-void fillDraw(gpu::GpuDraw& out, const Scene& scene, const DrawItem& draw, const FrameConstants& frame);
+void fillDraw(gpu::GpuDraw& out, const GlState& gl, const GlMaterial& material, const mesa::Matrix& modelview,
+              const FrameConstants& frame, const StateKey& key);
 
 }  // namespace lampa

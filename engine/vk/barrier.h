@@ -1,27 +1,50 @@
-// One image layout transition (synchronization2), the only barrier shape lampa needs.
+// Pipeline barriers (synchronization2), in one place: an image layout transition and a buffer's writes
+// made visible to a later stage (the host's read of a readback buffer). The only shapes lampa needs.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 namespace lampa::vk {
 
+inline void pipelineBarrier(VkCommandBuffer cmd, const VkImageMemoryBarrier2* image, const VkBufferMemoryBarrier2* buffer) {
+    VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+                         .bufferMemoryBarrierCount = buffer ? 1u : 0u,
+                         .pBufferMemoryBarriers = buffer,
+                         .imageMemoryBarrierCount = image ? 1u : 0u,
+                         .pImageMemoryBarriers = image};
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
 inline void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, uint32_t levels,
                          VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 srcStage,
                          VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    VkImageMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
-                            .srcStageMask = srcStage,
-                            .srcAccessMask = srcAccess,
-                            .dstStageMask = dstStage,
-                            .dstAccessMask = dstAccess,
-                            .oldLayout = from,
-                            .newLayout = to,
-                            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                            .image = image,
-                            .subresourceRange = {aspect, 0, levels, 0, 1}};
-    VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1,
-                         .pImageMemoryBarriers = &b};
-    vkCmdPipelineBarrier2(cmd, &dep);
+    const VkImageMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                                  .srcStageMask = srcStage,
+                                  .srcAccessMask = srcAccess,
+                                  .dstStageMask = dstStage,
+                                  .dstAccessMask = dstAccess,
+                                  .oldLayout = from,
+                                  .newLayout = to,
+                                  .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .image = image,
+                                  .subresourceRange = {aspect, 0, levels, 0, 1}};
+    pipelineBarrier(cmd, &b, nullptr);
+}
+
+// The whole of `buffer`.
+inline void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                          VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    const VkBufferMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
+                                   .srcStageMask = srcStage,
+                                   .srcAccessMask = srcAccess,
+                                   .dstStageMask = dstStage,
+                                   .dstAccessMask = dstAccess,
+                                   .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                   .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                   .buffer = buffer,
+                                   .size = VK_WHOLE_SIZE};
+    pipelineBarrier(cmd, nullptr, &b);
 }
 
 }  // namespace lampa::vk

@@ -12,9 +12,8 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
                            .size = size,
                            .usage = usage,
                            .sharingMode = VK_SHARING_MODE_EXCLUSIVE};
-    VkBuffer raw = VK_NULL_HANDLE;
-    check(vkCreateBuffer(dev, &bci, nullptr, &raw), "vkCreateBuffer");
-    b.buffer = UniqueBuffer(dev, raw);
+    b.buffer = createUnique<UniqueBuffer>(dev, vkCreateBuffer, bci, "vkCreateBuffer");
+    VkBuffer raw = b.buffer;
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(dev, raw, &req);
     VkMemoryAllocateInfo mai{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
@@ -46,9 +45,8 @@ Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
                           .usage = usage,
                           .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
                           .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
-    VkImage raw = VK_NULL_HANDLE;
-    check(vkCreateImage(dev, &ici, nullptr, &raw), "vkCreateImage");
-    img.image = UniqueImage(dev, raw);
+    img.image = createUnique<UniqueImage>(dev, vkCreateImage, ici, "vkCreateImage");
+    VkImage raw = img.image;
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(dev, raw, &req);
     VkMemoryAllocateInfo mai{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
@@ -63,9 +61,7 @@ Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
                               .viewType = VK_IMAGE_VIEW_TYPE_2D,
                               .format = format,
                               .subresourceRange = {aspect, 0, mipLevels, 0, 1}};
-    VkImageView view = VK_NULL_HANDLE;
-    check(vkCreateImageView(dev, &vci, nullptr, &view), "vkCreateImageView");
-    img.view = UniqueImageView(dev, view);
+    img.view = createUnique<UniqueImageView>(dev, vkCreateImageView, vci, "vkCreateImageView");
     return img;
 }
 

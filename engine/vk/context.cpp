@@ -44,6 +44,15 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFla
     return VK_FALSE;
 }
 
+namespace {
+
+// ContextCreateInfo::failAfter: the failure a test injects after `done`.
+void failAfter(const ContextCreateInfo& ci, ContextStep done) {
+    if (ci.failAfter == done) throw DeviceError("injected failure (ContextCreateInfo::failAfter)");
+}
+
+}  // namespace
+
 Context::Context(const ContextCreateInfo& ci) {
     const char* env = std::getenv("LAMPA_VALIDATION");
     const bool validation = ci.validation || (env && std::strcmp(env, "1") == 0);
@@ -75,132 +84,133 @@ Context::Context(const ContextCreateInfo& ci) {
                              .ppEnabledLayerNames = &kLayer,
                              .enabledExtensionCount = uint32_t(exts.size()),
                              .ppEnabledExtensionNames = exts.data()};
-    VkResult r = vkCreateInstance(&ici, nullptr, &instance_);
+    VkInstance instance = VK_NULL_HANDLE;
+    const VkResult r = vkCreateInstance(&ici, ci.allocator, &instance);
     if (r != VK_SUCCESS)
         throw DeviceError(std::string("no Vulkan 1.3 driver (vkCreateInstance: ") + resultName(r) +
                           "); install mesa-vulkan-drivers for lavapipe");
-    try {
-        if (validation) {
-            auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-                vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-            if (create) check(create(instance_, &dbg, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT");
+    // From here on every handle has its owner: a throw below destroys them in reverse order.
+    instance_ = UniqueInstance(instance, ci.allocator);
+    failAfter(ci, ContextStep::Instance);
+    if (validation) {
+        auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+        if (create) {
+            VkDebugUtilsMessengerEXT m = VK_NULL_HANDLE;
+            check(create(instance, &dbg, ci.allocator, &m), "vkCreateDebugUtilsMessengerEXT");
+            messenger_ = UniqueMessenger(instance, m, ci.allocator);
         }
-
-        uint32_t n = 0;
-        vkEnumeratePhysicalDevices(instance_, &n, nullptr);
-        std::vector<VkPhysicalDevice> devices(n);
-        vkEnumeratePhysicalDevices(instance_, &n, devices.data());
-        for (VkPhysicalDevice d : devices) {
-            VkPhysicalDeviceProperties p;
-            vkGetPhysicalDeviceProperties(d, &p);
-            if (p.apiVersion < VK_API_VERSION_1_3) continue;
-            uint32_t qn = 0;
-            vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, nullptr);
-            std::vector<VkQueueFamilyProperties> qs(qn);
-            vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, qs.data());
-            for (uint32_t q = 0; q < qn; ++q) {
-                if (qs[q].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
-                    physical_ = d;
-                    queueFamily_ = q;
-                    break;
-                }
-            }
-            if (physical_) break;
-        }
-        if (!physical_) throw DeviceError("no Vulkan 1.3 device with a graphics queue (lavapipe: mesa-vulkan-drivers)");
-
-        VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
-        VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &driver};
-        vkGetPhysicalDeviceProperties2(physical_, &props);
-        limits_ = props.properties.limits;
-        info_.deviceName = props.properties.deviceName;
-        info_.driverName = driver.driverName;
-        info_.driverInfo = driver.driverInfo;
-        info_.apiVersion = versionString(props.properties.apiVersion);
-        vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
-
-        uint32_t en = 0;
-        vkEnumerateDeviceExtensionProperties(physical_, nullptr, &en, nullptr);
-        std::vector<VkExtensionProperties> available(en);
-        vkEnumerateDeviceExtensionProperties(physical_, nullptr, &en, available.data());
-
-        std::vector<const char*> deviceExts;
-        VkPhysicalDeviceProvokingVertexFeaturesEXT provoking{
-            .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
-        VkPhysicalDeviceDepthClipControlFeaturesEXT clip{
-            .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
-        VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-        void* chain = nullptr;
-        // GL's provoking vertex is the last vertex (flat shading, and the clipper's vertex order).
-        if (hasExtension(available, VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME)) {
-            VkPhysicalDeviceProvokingVertexFeaturesEXT q{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
-            VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &q};
-            vkGetPhysicalDeviceFeatures2(physical_, &f2);
-            if (q.provokingVertexLast) {
-                deviceExts.push_back(VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME);
-                provoking.provokingVertexLast = VK_TRUE;
-                provoking.pNext = chain;
-                chain = &provoking;
-                provokingLast_ = true;
-            }
-        }
-        // GL's depth range: z in [-1,1] mapped by the viewport, as OSMesa does.
-        if (hasExtension(available, VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME)) {
-            VkPhysicalDeviceDepthClipControlFeaturesEXT q{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
-            VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &q};
-            vkGetPhysicalDeviceFeatures2(physical_, &f2);
-            if (q.depthClipControl) {
-                deviceExts.push_back(VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME);
-                clip.depthClipControl = VK_TRUE;
-                clip.pNext = chain;
-                chain = &clip;
-                depthClipControl_ = true;
-            }
-        }
-        if (ci.swapchain) {
-            if (!hasExtension(available, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
-                throw DeviceError(info_.deviceName + " cannot present (no VK_KHR_swapchain)");
-            deviceExts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-        }
-        f13.dynamicRendering = VK_TRUE;
-        f13.synchronization2 = VK_TRUE;
-        f13.pNext = chain;
-
-        const float priority = 1.0f;
-        VkDeviceQueueCreateInfo qci{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
-                                    .queueFamilyIndex = queueFamily_,
-                                    .queueCount = 1,
-                                    .pQueuePriorities = &priority};
-        VkDeviceCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
-                               .pNext = &f13,
-                               .queueCreateInfoCount = 1,
-                               .pQueueCreateInfos = &qci,
-                               .enabledExtensionCount = uint32_t(deviceExts.size()),
-                               .ppEnabledExtensionNames = deviceExts.data()};
-        check(vkCreateDevice(physical_, &dci, nullptr, &device_), "vkCreateDevice");
-        vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
-    } catch (...) {
-        if (messenger_) {
-            auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-                vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-            if (destroy) destroy(instance_, messenger_, nullptr);
-        }
-        vkDestroyInstance(instance_, nullptr);
-        throw;
     }
+    failAfter(ci, ContextStep::Messenger);
+    pickPhysicalDevice();
+    failAfter(ci, ContextStep::PhysicalDevice);
+    createDevice(ci);
+    failAfter(ci, ContextStep::Device);
+}
+
+void Context::pickPhysicalDevice() {
+    uint32_t n = 0;
+    vkEnumeratePhysicalDevices(instance_.get(), &n, nullptr);
+    std::vector<VkPhysicalDevice> devices(n);
+    vkEnumeratePhysicalDevices(instance_.get(), &n, devices.data());
+    for (VkPhysicalDevice d : devices) {
+        VkPhysicalDeviceProperties p;
+        vkGetPhysicalDeviceProperties(d, &p);
+        if (p.apiVersion < VK_API_VERSION_1_3) continue;
+        uint32_t qn = 0;
+        vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, nullptr);
+        std::vector<VkQueueFamilyProperties> qs(qn);
+        vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, qs.data());
+        for (uint32_t q = 0; q < qn; ++q) {
+            if (qs[q].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
+                physical_ = d;
+                queueFamily_ = q;
+                break;
+            }
+        }
+        if (physical_) break;
+    }
+    if (!physical_) throw DeviceError("no Vulkan 1.3 device with a graphics queue (lavapipe: mesa-vulkan-drivers)");
+
+    VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &driver};
+    vkGetPhysicalDeviceProperties2(physical_, &props);
+    limits_ = props.properties.limits;
+    info_.deviceName = props.properties.deviceName;
+    info_.driverName = driver.driverName;
+    info_.driverInfo = driver.driverInfo;
+    info_.apiVersion = versionString(props.properties.apiVersion);
+    vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+
+}
+
+void Context::createDevice(const ContextCreateInfo& ci) {
+    uint32_t en = 0;
+    vkEnumerateDeviceExtensionProperties(physical_, nullptr, &en, nullptr);
+    std::vector<VkExtensionProperties> available(en);
+    vkEnumerateDeviceExtensionProperties(physical_, nullptr, &en, available.data());
+
+    std::vector<const char*> deviceExts;
+    VkPhysicalDeviceProvokingVertexFeaturesEXT provoking{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
+    VkPhysicalDeviceDepthClipControlFeaturesEXT clip{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
+    VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    void* chain = nullptr;
+    // GL's provoking vertex is the last vertex (flat shading, and the clipper's vertex order).
+    if (hasExtension(available, VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME)) {
+        VkPhysicalDeviceProvokingVertexFeaturesEXT q{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
+        VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &q};
+        vkGetPhysicalDeviceFeatures2(physical_, &f2);
+        if (q.provokingVertexLast) {
+            deviceExts.push_back(VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME);
+            provoking.provokingVertexLast = VK_TRUE;
+            provoking.pNext = chain;
+            chain = &provoking;
+            provokingLast_ = true;
+        }
+    }
+    // GL's depth range: z in [-1,1] mapped by the viewport, as OSMesa does.
+    if (hasExtension(available, VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME)) {
+        VkPhysicalDeviceDepthClipControlFeaturesEXT q{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
+        VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &q};
+        vkGetPhysicalDeviceFeatures2(physical_, &f2);
+        if (q.depthClipControl) {
+            deviceExts.push_back(VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME);
+            clip.depthClipControl = VK_TRUE;
+            clip.pNext = chain;
+            chain = &clip;
+            depthClipControl_ = true;
+        }
+    }
+    if (ci.swapchain) {
+        if (!hasExtension(available, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+            throw DeviceError(info_.deviceName + " cannot present (no VK_KHR_swapchain)");
+        deviceExts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    }
+    f13.dynamicRendering = VK_TRUE;
+    f13.synchronization2 = VK_TRUE;
+    f13.pNext = chain;
+
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo qci{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
+                                .queueFamilyIndex = queueFamily_,
+                                .queueCount = 1,
+                                .pQueuePriorities = &priority};
+    VkDeviceCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
+                           .pNext = &f13,
+                           .queueCreateInfoCount = 1,
+                           .pQueueCreateInfos = &qci,
+                           .enabledExtensionCount = uint32_t(deviceExts.size()),
+                           .ppEnabledExtensionNames = deviceExts.data()};
+    VkDevice device = VK_NULL_HANDLE;
+    check(vkCreateDevice(physical_, &dci, ci.allocator, &device), "vkCreateDevice");
+    device_ = UniqueDevice(device, ci.allocator);
+    vkGetDeviceQueue(device, queueFamily_, 0, &queue_);
 }
 
 Context::~Context() {
-    if (device_) {
-        vkDeviceWaitIdle(device_);
-        vkDestroyDevice(device_, nullptr);
-    }
-    if (messenger_) {
-        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-        if (destroy) destroy(instance_, messenger_, nullptr);
-    }
-    if (instance_) vkDestroyInstance(instance_, nullptr);
+    if (device_.get()) vkDeviceWaitIdle(device_.get());  // then the members go: device, messenger, instance
 }
 
 uint32_t Context::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {

@@ -1,4 +1,6 @@
-// Instance, physical device, device and graphics queue. The only owner of VkInstance and VkDevice.
+// Instance, physical device, device and graphics queue. The only owner of VkInstance and VkDevice, held
+// (with the debug messenger) by move-only members, so a constructor that throws part way destroys what it
+// had created, in reverse order, and leaks nothing (tests/test_context_ownership.cpp proves it).
 #pragma once
 
 #include <atomic>
@@ -8,13 +10,21 @@
 #include <vulkan/vulkan.h>
 
 #include "vk/headless_renderer.h"
+#include "vk/unique.h"
 
 namespace lampa::vk {
+
+// The steps of Context's constructor, in order (ContextCreateInfo::failAfter).
+enum class ContextStep { None, Instance, Messenger, PhysicalDevice, Device };
 
 struct ContextCreateInfo {
     bool validation = false;                     // also forced on by LAMPA_VALIDATION=1
     std::vector<const char*> instanceExtensions; // e.g. from glfwGetRequiredInstanceExtensions
     bool swapchain = false;                      // enable VK_KHR_swapchain on the device
+    // For tests: host allocation callbacks for the instance, messenger and device (a leak counter), and a
+    // step after which the constructor throws DeviceError as if the next step had failed.
+    const VkAllocationCallbacks* allocator = nullptr;
+    ContextStep failAfter = ContextStep::None;
 };
 
 class Context {
@@ -24,9 +34,9 @@ public:
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
 
-    VkInstance instance() const { return instance_; }
+    VkInstance instance() const { return instance_.get(); }
     VkPhysicalDevice physicalDevice() const { return physical_; }
-    VkDevice device() const { return device_; }
+    VkDevice device() const { return device_.get(); }
     VkQueue queue() const { return queue_; }
     uint32_t queueFamily() const { return queueFamily_; }
     const DeviceInfo& info() const { return info_; }
@@ -47,10 +57,14 @@ private:
                                                     VkDebugUtilsMessageTypeFlagsEXT,
                                                     const VkDebugUtilsMessengerCallbackDataEXT*, void*);
 
-    VkInstance instance_ = VK_NULL_HANDLE;
-    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    void pickPhysicalDevice();
+    void createDevice(const ContextCreateInfo& info);
+
+    // Destroyed in reverse: the device, then the messenger, then the instance.
+    UniqueInstance instance_;
+    UniqueMessenger messenger_;
     VkPhysicalDevice physical_ = VK_NULL_HANDLE;
-    VkDevice device_ = VK_NULL_HANDLE;
+    UniqueDevice device_;
     VkQueue queue_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
     VkPhysicalDeviceMemoryProperties memory_{};

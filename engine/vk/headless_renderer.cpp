@@ -3,21 +3,35 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/frame_plan.h"
+#include "core/frame_timing.h"
 #include "vk/context.h"
 #include "vk/offscreen.h"
 #include "vk/renderer.h"
 
 namespace lampa::vk {
 
+// One frame: the plan is built first (engine/core), then drawn (engine/vk); nothing flows back.
 struct HeadlessRenderer::Impl {
     Context ctx;
     std::optional<Renderer> renderer;  // after ctx, so that it is destroyed before the device
     Offscreen offscreen;
+    const Scene* scene = nullptr;
+    FramePlan plan;
+    FrameTiming timing{"render", FrameTiming::Report::EachFrame};
 
     explicit Impl(const ContextOptions& o) : ctx(ContextCreateInfo{.validation = o.validation}), offscreen(ctx) {}
-    Renderer& scene() {
+
+    // Plans the frame, lets `draw(renderer, plan)` record and submit it, and counts its CPU time.
+    template <typename Draw>
+    auto frame(const ViewSetup& view, Draw&& draw) {
         if (!renderer) throw DeviceError("internal: HeadlessRenderer::render before setScene");
-        return *renderer;
+        const Stopwatch clock;
+        planFrame(plan, *scene, view);
+        const double planUs = clock.elapsedUs();
+        auto result = draw(*renderer, plan);
+        timing.add(planUs, renderer->lastRecordUs());
+        return result;
     }
 };
 
@@ -31,20 +45,27 @@ HeadlessRenderer::HeadlessRenderer(const ContextOptions& options) : impl_(std::m
 void HeadlessRenderer::setScene(const Scene& scene) {
     if (impl_->renderer) throw DeviceError("internal: HeadlessRenderer::setScene called twice");
     impl_->renderer.emplace(impl_->ctx, scene);
+    impl_->scene = &scene;
 }
 
 HeadlessRenderer::~HeadlessRenderer() = default;
 
 Image HeadlessRenderer::render(const ViewSetup& view, const RenderSettings& s) {
-    return impl_->offscreen.render(impl_->scene(), view, s.width, s.height, s.background);
+    return impl_->frame(view, [&](Renderer& r, const FramePlan& p) {
+        return impl_->offscreen.render(r, p, s.width, s.height, s.background);
+    });
 }
 
 ImageView HeadlessRenderer::renderInPlace(const ViewSetup& view, const RenderSettings& s) {
-    return impl_->offscreen.renderInPlace(impl_->scene(), view, s.width, s.height, s.background);
+    return impl_->frame(view, [&](Renderer& r, const FramePlan& p) {
+        return impl_->offscreen.renderInPlace(r, p, s.width, s.height, s.background);
+    });
 }
 
 ImageF HeadlessRenderer::renderFloat(const ViewSetup& view, const RenderSettings& s) {
-    return impl_->offscreen.renderFloat(impl_->scene(), view, s.width, s.height, s.background);
+    return impl_->frame(view, [&](Renderer& r, const FramePlan& p) {
+        return impl_->offscreen.renderFloat(r, p, s.width, s.height, s.background);
+    });
 }
 
 DeviceInfo HeadlessRenderer::deviceInfo() const { return impl_->ctx.info(); }

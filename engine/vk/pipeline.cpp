@@ -12,9 +12,7 @@ namespace {
 
 UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) {
     VkShaderModuleCreateInfo ci{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = bytes, .pCode = code};
-    VkShaderModule m = VK_NULL_HANDLE;
-    check(vkCreateShaderModule(dev, &ci, nullptr, &m), "vkCreateShaderModule");
-    return UniqueShaderModule(dev, m);
+    return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule");
 }
 
 }  // namespace
@@ -29,9 +27,8 @@ FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDescriptorSetLayoutCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
                                         .bindingCount = 1,
                                         .pBindings = &binding};
-    VkDescriptorSetLayout dsl = VK_NULL_HANDLE;
-    check(vkCreateDescriptorSetLayout(dev, &dci, nullptr, &dsl), "vkCreateDescriptorSetLayout");
-    setLayout_ = UniqueDescriptorSetLayout(dev, dsl);
+    setLayout_ = createUnique<UniqueDescriptorSetLayout>(dev, vkCreateDescriptorSetLayout, dci,
+                                                         "vkCreateDescriptorSetLayout");
     VkDescriptorSetLayoutBinding texBinding{.binding = 0,
                                             .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                             .descriptorCount = 1,
@@ -39,28 +36,25 @@ FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDescriptorSetLayoutCreateInfo tci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
                                         .bindingCount = 1,
                                         .pBindings = &texBinding};
-    VkDescriptorSetLayout tsl = VK_NULL_HANDLE;
-    check(vkCreateDescriptorSetLayout(dev, &tci, nullptr, &tsl), "vkCreateDescriptorSetLayout (texture)");
-    textureSetLayout_ = UniqueDescriptorSetLayout(dev, tsl);
-    const VkDescriptorSetLayout sets[2] = {dsl, tsl};
+    textureSetLayout_ = createUnique<UniqueDescriptorSetLayout>(dev, vkCreateDescriptorSetLayout, tci,
+                                                                "vkCreateDescriptorSetLayout (texture)");
+    const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                    .setLayoutCount = 2,
                                    .pSetLayouts = sets};
-    VkPipelineLayout pl = VK_NULL_HANDLE;
-    check(vkCreatePipelineLayout(dev, &lci, nullptr, &pl), "vkCreatePipelineLayout");
-    layout_ = UniquePipelineLayout(dev, pl);
+    layout_ = createUnique<UniquePipelineLayout>(dev, vkCreatePipelineLayout, lci, "vkCreatePipelineLayout");
 }
 
 VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     for (const Entry& e : pipelines_)
         if (e.key == key) return e.pipeline;
     VkDevice dev = ctx_.device();
-    UniqueShaderModule vert = key.flat ? makeModule(dev, spirv_fixed_function_flat_vert, sizeof spirv_fixed_function_flat_vert)
+    UniqueShaderModule vert = key.shader.flat ? makeModule(dev, spirv_fixed_function_flat_vert, sizeof spirv_fixed_function_flat_vert)
                                        : makeModule(dev, spirv_fixed_function_vert, sizeof spirv_fixed_function_vert);
-    UniqueShaderModule frag = key.flat ? makeModule(dev, spirv_fixed_function_flat_frag, sizeof spirv_fixed_function_flat_frag)
+    UniqueShaderModule frag = key.shader.flat ? makeModule(dev, spirv_fixed_function_flat_frag, sizeof spirv_fixed_function_flat_frag)
                                        : makeModule(dev, spirv_fixed_function_frag, sizeof spirv_fixed_function_frag);
     // VkBool32 specialisation constants, shared by both stages (the vertex stage uses ids 0 and 1).
-    const VkBool32 spec[3] = {key.twoSided, key.textured, key.separateSpecular};
+    const VkBool32 spec[3] = {key.shader.twoSided, key.shader.textured, key.shader.separateSpecular};
     const VkSpecializationMapEntry entries[3] = {{0, 0, sizeof(VkBool32)},
                                                  {1, sizeof(VkBool32), sizeof(VkBool32)},
                                                  {2, 2 * sizeof(VkBool32), sizeof(VkBool32)}};

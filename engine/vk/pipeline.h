@@ -1,20 +1,18 @@
-// The fixed-function graphics pipeline: one layout, one pipeline per (shade model, target formats).
+// The fixed-function graphics pipeline: one layout, one pipeline per (shader variant, target formats).
 #pragma once
 
+#include "core/state_key.h"
 #include "vk/context.h"
 #include "vk/unique.h"
 
 namespace lampa::vk {
 
+// The frame plan's shader variant (core/state_key.h: flat pair, specialisation constants 0..2) and the
+// formats of the target it draws into.
 struct PipelineKey {
-    bool flat = false;
+    ShaderVariant shader;
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
-    // Per-scene shader specialisation (constant ids 0..2 in shaders/fixed_function.*): whether any draw is
-    // two-sided, any draw is textured, and GL_SEPARATE_SPECULAR_COLOR applies. All true is always correct.
-    bool twoSided = true;
-    bool textured = true;
-    bool separateSpecular = true;
     bool operator==(const PipelineKey&) const = default;
 };
 

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "core/draw_rules.h"
-#include "core/fixed_function_constants.h"
+#include "core/frame_timing.h"
 #include "vk/barrier.h"
 #include "vk/check.h"
 
@@ -29,7 +28,7 @@ VkFrontFace toVk(FrontFace f) {
 
 }  // namespace
 
-Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(scene), pipeline_(ctx),
+Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), pipeline_(ctx),
       textures_(ctx, scene.textures, pipeline_.textureSetLayout()) {
     // Geometry: all primitives in one vertex and one index buffer, uploaded once.
     size_t vcount = 0, icount = 0;
@@ -54,8 +53,8 @@ Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(s
     // (not a UBO: lavapipe 22.3 compiles a shader per UBO bind, see shaders/fixed_function.vert).
     const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minStorageBufferOffsetAlignment, 16);
     drawStride_ = (sizeof(gpu::GpuDraw) + align - 1) / align * align;
-    drawData_ = createBuffer(ctx, drawStride_ * std::max<size_t>(scene.draws.size(), 1),
-                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    drawCapacity_ = scene.draws.size();
+    drawData_ = createBuffer(ctx, drawStride_ * std::max<size_t>(drawCapacity_, 1), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
     VkDevice dev = ctx.device();
     VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, .descriptorCount = 1};
@@ -63,12 +62,10 @@ Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(s
                                    .maxSets = 1,
                                    .poolSizeCount = 1,
                                    .pPoolSizes = &size};
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    check(vkCreateDescriptorPool(dev, &pci, nullptr, &pool), "vkCreateDescriptorPool");
-    pool_ = UniqueDescriptorPool(dev, pool);
+    pool_ = createUnique<UniqueDescriptorPool>(dev, vkCreateDescriptorPool, pci, "vkCreateDescriptorPool");
     VkDescriptorSetLayout dsl = pipeline_.setLayout();
     VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                   .descriptorPool = pool,
+                                   .descriptorPool = pool_,
                                    .descriptorSetCount = 1,
                                    .pSetLayouts = &dsl};
     check(vkAllocateDescriptorSets(dev, &ai, &set_), "vkAllocateDescriptorSets");
@@ -82,30 +79,15 @@ Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), scene_(s
     vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
 }
 
-PipelineKey Renderer::pipelineKey(const RenderTarget& t) const {
-    // Evaluated per frame: the viewer edits GL state and materials between frames.
-    PipelineKey key{.flat = scene_.gl.shadeModel == ShadeModel::Flat,
-                    .colorFormat = t.colorFormat,
-                    .depthFormat = t.depthFormat,
-                    .twoSided = false,
-                    .textured = false,
-                    .separateSpecular = scene_.gl.lighting &&
-                                        scene_.gl.lightModel.colorControl == ColorControl::SeparateSpecular};
-    for (const DrawItem& d : scene_.draws) {
-        if (ranges_[size_t(d.primitive)].indexCount == 0) continue;
-        const ResolvedDraw rd = resolveDraw(scene_, d);
-        key.twoSided = key.twoSided || rd.twoSide;
-        key.textured = key.textured || rd.texture >= 0;
-    }
-    return key;
-}
-
-void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetup& view, const glm::vec4& bg) {
-    // Per-draw constants, exactly as Mesa computes its program's state (engine/core/fixed_function_constants).
-    const FrameConstants frame = prepareFrame(scene_.gl, view);
+void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePlan& plan, const glm::vec4& bg) {
+    const Stopwatch clock;
+    double pipelineUs = 0;
+    if (plan.draws.size() > drawCapacity_ || plan.constants.size() != plan.draws.size())
+        throw DeviceError("internal: Renderer::record got a plan of another scene");
+    // Upload: the plan's constants, one block per draw at the dynamic-offset stride.
     auto* base = static_cast<uint8_t*>(drawData_.mapped);
-    for (size_t i = 0; i < scene_.draws.size(); ++i)
-        fillDraw(*reinterpret_cast<gpu::GpuDraw*>(base + i * drawStride_), scene_, scene_.draws[i], frame);
+    for (size_t i = 0; i < plan.constants.size(); ++i)
+        std::memcpy(base + i * drawStride_, &plan.constants[i], sizeof(gpu::GpuDraw));
 
     imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
             VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -134,8 +116,11 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetu
                        .pColorAttachments = &color,
                        .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &ri);
-    if (!scene_.draws.empty()) {
-        VkPipeline p = pipeline_.get(pipelineKey(t));
+    if (!plan.draws.empty()) {
+        const Stopwatch creation;  // a new variant compiles its shaders: not part of a frame's CPU cost
+        VkPipeline p = pipeline_.get(PipelineKey{.shader = plan.shader, .colorFormat = t.colorFormat,
+                                                 .depthFormat = t.depthFormat});
+        pipelineUs = creation.elapsedUs();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
         // GL's window has y up: a negative viewport height keeps GL's clip convention and winding.
         VkViewport vp{0.0f, float(t.extent.height), float(t.extent.width), -float(t.extent.height), 0.0f, 1.0f};
@@ -146,17 +131,15 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetu
         VkBuffer vb = vertices_.buffer;
         vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
         vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
-        for (size_t i = 0; i < scene_.draws.size(); ++i) {
-            const DrawItem& d = scene_.draws[i];
-            const PrimitiveRange& r = ranges_[size_t(d.primitive)];
-            if (r.indexCount == 0) continue;
-            const ResolvedDraw rd = resolveDraw(scene_, d);
-            vkCmdSetCullMode(cmd, toVk(rd.cull));
-            vkCmdSetFrontFace(cmd, toVk(rd.frontFace));
+        for (size_t i = 0; i < plan.draws.size(); ++i) {
+            const PlannedDraw& d = plan.draws[i];
+            const PrimitiveRange& r = ranges_.at(size_t(d.primitive));
+            vkCmdSetCullMode(cmd, toVk(d.cull));
+            vkCmdSetFrontFace(cmd, toVk(d.frontFace));
             const uint32_t offset = uint32_t(i * drawStride_);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set_, 1, &offset);
             // GL_MODULATE with the material's base colour texture; untextured draws get the 1x1 white one.
-            const VkDescriptorSet tex = textures_.set(rd.texture);
+            const VkDescriptorSet tex = textures_.set(d.texture);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 1, 1, &tex, 0, nullptr);
             vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
         }
@@ -170,6 +153,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const ViewSetu
                 transfer ? VK_PIPELINE_STAGE_2_COPY_BIT : VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT,
                 transfer ? VK_ACCESS_2_TRANSFER_READ_BIT : 0);
     }
+    lastRecordUs_ = clock.elapsedUs() - pipelineUs;
 }
 
 }  // namespace lampa::vk

@@ -1,11 +1,13 @@
 // Draws a Scene into any RenderTarget (an offscreen image or a swapchain image); it does not know
-// whether a window exists. Geometry is uploaded once; per-draw constants go to one dynamic, read-only
-// storage buffer (not a UBO: shaders/fixed_function.vert says why).
+// whether a window exists. Geometry and textures are uploaded once; each frame, the frame plan's
+// per-draw constants (core/frame_plan.h, built before and outside this class) are copied into one
+// dynamic, read-only storage buffer (not a UBO: shaders/fixed_function.vert says why) and its draws
+// recorded. It resolves no GL rule itself.
 #pragma once
 
 #include <vector>
 
-#include "core/camera.h"
+#include "core/frame_plan.h"
 #include "core/scene.h"
 #include "vk/buffer.h"
 #include "vk/pipeline.h"
@@ -29,25 +31,25 @@ class Renderer {
 public:
     Renderer(const Context& ctx, const Scene& scene);
 
-    // Writes the per-draw constants for `view` (from the scene's current GL state and materials) and
-    // records the draw of the whole scene. The caller submits and waits before calling again.
-    void record(VkCommandBuffer cmd, const RenderTarget& target, const ViewSetup& view, const glm::vec4& background);
+    // Uploads `plan`'s constants (a plan of this renderer's scene) and records its draws. The caller
+    // submits and waits before calling again.
+    void record(VkCommandBuffer cmd, const RenderTarget& target, const FramePlan& plan, const glm::vec4& background);
+    // The CPU time of the last record in microseconds, pipeline creation left out (core/frame_timing.h).
+    double lastRecordUs() const { return lastRecordUs_; }
 
 private:
     struct PrimitiveRange {
         uint32_t firstIndex = 0, indexCount = 0;
         int32_t vertexOffset = 0;
     };
-    // The shader variant this frame needs (one-sided / untextured scenes get a cheaper one).
-    PipelineKey pipelineKey(const RenderTarget& target) const;
-
     const Context& ctx_;
-    const Scene& scene_;
     FixedFunctionPipeline pipeline_;
     TextureSet textures_;
     Buffer vertices_, indices_, drawData_;  // drawData_: one GpuDraw per draw (storage buffer)
     std::vector<PrimitiveRange> ranges_;
+    size_t drawCapacity_ = 0;  // GpuDraw blocks drawData_ holds (one per scene draw)
     VkDeviceSize drawStride_ = 0;
+    double lastRecordUs_ = 0;
     UniqueDescriptorPool pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

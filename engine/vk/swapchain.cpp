@@ -107,13 +107,10 @@ bool Swapchain::recreate(VkExtent2D size) {
                                   .viewType = VK_IMAGE_VIEW_TYPE_2D,
                                   .format = format_.format,
                                   .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
-        VkImageView view = VK_NULL_HANDLE;
-        check(vkCreateImageView(dev, &vci, nullptr, &view), "vkCreateImageView (swapchain)");
-        views_.emplace_back(dev, view);
-        VkSemaphoreCreateInfo sem{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore s = VK_NULL_HANDLE;
-        check(vkCreateSemaphore(dev, &sem, nullptr, &s), "vkCreateSemaphore");
-        renderFinished_.emplace_back(dev, s);
+        views_.push_back(createUnique<UniqueImageView>(dev, vkCreateImageView, vci, "vkCreateImageView (swapchain)"));
+        renderFinished_.push_back(createUnique<UniqueSemaphore>(
+            dev, vkCreateSemaphore, VkSemaphoreCreateInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO},
+            "vkCreateSemaphore (render finished)"));
     }
     return true;
 }

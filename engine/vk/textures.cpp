@@ -32,15 +32,8 @@ Texture whiteTexture() {
 }  // namespace
 
 TextureSet::TextureSet(const Context& ctx, const std::vector<Texture>& textures, VkDescriptorSetLayout layout)
-    : ctx_(ctx) {
+    : ctx_(ctx), commands_(ctx, "textures") {
     VkDevice dev = ctx.device();
-    VkCommandPoolCreateInfo cpi{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
-                                .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
-                                .queueFamilyIndex = ctx.queueFamily()};
-    VkCommandPool cp = VK_NULL_HANDLE;
-    check(vkCreateCommandPool(dev, &cpi, nullptr, &cp), "vkCreateCommandPool (textures)");
-    commandPool_ = UniqueCommandPool(dev, cp);
-
     textures_.push_back(upload(whiteTexture()));
     for (const Texture& t : textures) textures_.push_back(upload(t));
 
@@ -50,13 +43,11 @@ TextureSet::TextureSet(const Context& ctx, const std::vector<Texture>& textures,
                                    .maxSets = n,
                                    .poolSizeCount = 1,
                                    .pPoolSizes = &size};
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    check(vkCreateDescriptorPool(dev, &pci, nullptr, &pool), "vkCreateDescriptorPool (textures)");
-    pool_ = UniqueDescriptorPool(dev, pool);
+    pool_ = createUnique<UniqueDescriptorPool>(dev, vkCreateDescriptorPool, pci, "vkCreateDescriptorPool (textures)");
     std::vector<VkDescriptorSetLayout> layouts(n, layout);
     sets_.resize(n);
     VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                   .descriptorPool = pool,
+                                   .descriptorPool = pool_,
                                    .descriptorSetCount = n,
                                    .pSetLayouts = layouts.data()};
     check(vkAllocateDescriptorSets(dev, &ai, sets_.data()), "vkAllocateDescriptorSets (textures)");
@@ -97,32 +88,17 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
                                            .imageExtent = {l.width, l.height, 1}});
         offset += l.pixels.size();
     }
-    VkCommandBufferAllocateInfo cai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-                                    .commandPool = commandPool_,
-                                    .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-                                    .commandBufferCount = 1};
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    check(vkAllocateCommandBuffers(dev, &cai, &cmd), "vkAllocateCommandBuffers (texture)");
-    VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                                .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-    check(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer (texture)");
-    imageBarrier(cmd, img, VK_IMAGE_ASPECT_COLOR_BIT, levels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    vkCmdCopyBufferToImage(cmd, staging.buffer, img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(copies.size()),
-                           copies.data());
-    imageBarrier(cmd, img, VK_IMAGE_ASPECT_COLOR_BIT, levels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer (texture)");
-    VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence = VK_NULL_HANDLE;
-    check(vkCreateFence(dev, &fci, nullptr, &fence), "vkCreateFence (texture)");
-    UniqueFence fenceOwner(dev, fence);
-    VkSubmitInfo si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO, .commandBufferCount = 1, .pCommandBuffers = &cmd};
-    check(vkQueueSubmit(ctx_.queue(), 1, &si, fence), "vkQueueSubmit (texture)");
-    check(vkWaitForFences(dev, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences (texture)");
-    vkFreeCommandBuffers(dev, commandPool_, 1, &cmd);
-
+    commands_.runOnce([&](VkCommandBuffer cmd) {
+        imageBarrier(cmd, img, VK_IMAGE_ASPECT_COLOR_BIT, levels, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        vkCmdCopyBufferToImage(cmd, staging.buffer, img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(copies.size()),
+                               copies.data());
+        imageBarrier(cmd, img, VK_IMAGE_ASPECT_COLOR_BIT, levels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
 
     const TexSampler& s = t.sampler;
     VkSamplerCreateInfo sci{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
@@ -143,9 +119,7 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
                             // non-mipmapped textures with min != mag differed until this was levels).
                             .maxLod = float(levels),
                             .unnormalizedCoordinates = VK_FALSE};
-    VkSampler sampler = VK_NULL_HANDLE;
-    check(vkCreateSampler(dev, &sci, nullptr, &sampler), "vkCreateSampler");
-    g.sampler = UniqueSampler(dev, sampler);
+    g.sampler = createUnique<UniqueSampler>(dev, vkCreateSampler, sci, "vkCreateSampler");
     return g;
 }
 

@@ -8,10 +8,9 @@
 
 #include "core/scene.h"
 #include "vk/buffer.h"
+#include "vk/commands.h"
 
 namespace lampa::vk {
-
-using UniqueSampler = Unique<VkSampler, vkDestroySampler>;
 
 class TextureSet {
 public:
@@ -27,7 +26,7 @@ private:
     GpuTexture upload(const Texture& t);
 
     const Context& ctx_;
-    UniqueCommandPool commandPool_;
+    Commands commands_;  // the uploads: one submit and wait each
     std::vector<GpuTexture> textures_;  // [0] white, then the scene's
     UniqueDescriptorPool pool_;
     std::vector<VkDescriptorSet> sets_;

@@ -7,6 +7,7 @@
 #include <imgui_impl_vulkan.h>
 
 #include "vk/check.h"
+#include "vk/commands.h"
 
 namespace lampa::viewer {
 namespace {
@@ -27,9 +28,7 @@ ImGuiLayer::ImGuiLayer(const vk::Context& ctx, const Window& window, const vk::S
                                     .maxSets = 4,
                                     .poolSizeCount = 1,
                                     .pPoolSizes = &size};
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    vk::check(vkCreateDescriptorPool(dev, &dpci, nullptr, &pool), "vkCreateDescriptorPool (ImGui)");
-    pool_ = vk::UniqueDescriptorPool(dev, pool);
+    pool_ = vk::createUnique<vk::UniqueDescriptorPool>(dev, vkCreateDescriptorPool, dpci, "vkCreateDescriptorPool (ImGui)");
 
     // Drawn over the scene: keep its pixels, hand the image to the presentation engine.
     VkAttachmentDescription color{.format = swapchain.format(),
@@ -58,9 +57,7 @@ ImGuiLayer::ImGuiLayer(const vk::Context& ctx, const Window& window, const vk::S
                                 .pSubpasses = &subpass,
                                 .dependencyCount = 1,
                                 .pDependencies = &dep};
-    VkRenderPass rp = VK_NULL_HANDLE;
-    vk::check(vkCreateRenderPass(dev, &rpci, nullptr, &rp), "vkCreateRenderPass (ImGui)");
-    renderPass_ = vk::UniqueRenderPass(dev, rp);
+    renderPass_ = vk::createUnique<vk::UniqueRenderPass>(dev, vkCreateRenderPass, rpci, "vkCreateRenderPass (ImGui)");
 
     try {
         init(window, swapchain);
@@ -113,27 +110,10 @@ void ImGuiLayer::shutdown() {
 }
 
 void ImGuiLayer::uploadFonts() {
-    VkDevice dev = ctx_.device();
-    VkCommandPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
-                                .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
-                                .queueFamilyIndex = ctx_.queueFamily()};
-    VkCommandPool p = VK_NULL_HANDLE;
-    vk::check(vkCreateCommandPool(dev, &pci, nullptr, &p), "vkCreateCommandPool (fonts)");
-    vk::UniqueCommandPool pool(dev, p);
-    VkCommandBufferAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-                                   .commandPool = p,
-                                   .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-                                   .commandBufferCount = 1};
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    vk::check(vkAllocateCommandBuffers(dev, &ai, &cmd), "vkAllocateCommandBuffers (fonts)");
-    VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                                .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-    vk::check(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer (fonts)");
-    if (!ImGui_ImplVulkan_CreateFontsTexture(cmd)) throw DeviceError("view: ImGui font upload failed");
-    vk::check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer (fonts)");
-    VkSubmitInfo si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO, .commandBufferCount = 1, .pCommandBuffers = &cmd};
-    vk::check(vkQueueSubmit(ctx_.queue(), 1, &si, VK_NULL_HANDLE), "vkQueueSubmit (fonts)");
-    vk::check(vkQueueWaitIdle(ctx_.queue()), "vkQueueWaitIdle (fonts)");
+    vk::Commands once(ctx_, "ImGui fonts");
+    once.runOnce([](VkCommandBuffer cmd) {
+        if (!ImGui_ImplVulkan_CreateFontsTexture(cmd)) throw DeviceError("view: ImGui font upload failed");
+    });
     ImGui_ImplVulkan_DestroyFontUploadObjects();
 }
 
@@ -150,9 +130,8 @@ void ImGuiLayer::rebuildFramebuffers() {
                                     .width = e.width,
                                     .height = e.height,
                                     .layers = 1};
-        VkFramebuffer fb = VK_NULL_HANDLE;
-        vk::check(vkCreateFramebuffer(dev, &fci, nullptr, &fb), "vkCreateFramebuffer (ImGui)");
-        framebuffers_.emplace_back(dev, fb);
+        framebuffers_.push_back(
+            vk::createUnique<vk::UniqueFramebuffer>(dev, vkCreateFramebuffer, fci, "vkCreateFramebuffer (ImGui)"));
     }
     generation_ = swapchain_.generation();
 }

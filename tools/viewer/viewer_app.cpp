@@ -36,74 +36,31 @@ ViewerApp::ViewerApp(const GlfwLibrary& glfw, Scene& scene, const Camera& camera
       options_(o),
       window_(glfw, o.width, o.height, windowTitle(scene), *this),
       ctx_(contextInfo(glfw)),
-      surface_(ctx_.instance(), window_.createSurface(ctx_.instance())),
-      swapchain_(ctx_, surface_.get()),
+      target_(ctx_, window_.createSurface(ctx_.instance())),
       renderer_(ctx_, scene),
-      depthFormat_(vk::pickDepthFormat(ctx_)),
-      imgui_(ctx_, window_, swapchain_),
+      imgui_(ctx_, window_, target_.swapchain()),
       capture_(ctx_),
       controller_(scene, camera),
       selectedCamera_(camera) {
     ui_.camera = cameraChoice;
-    VkDevice dev = ctx_.device();
-    VkCommandPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
-                                .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
-                                .queueFamilyIndex = ctx_.queueFamily()};
-    VkCommandPool p = VK_NULL_HANDLE;
-    vk::check(vkCreateCommandPool(dev, &pci, nullptr, &p), "vkCreateCommandPool (viewer)");
-    pool_ = vk::UniqueCommandPool(dev, p);
-    VkCommandBufferAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-                                   .commandPool = p,
-                                   .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-                                   .commandBufferCount = 1};
-    vk::check(vkAllocateCommandBuffers(dev, &ai, &cmd_), "vkAllocateCommandBuffers (viewer)");
-    VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO, .flags = VK_FENCE_CREATE_SIGNALED_BIT};
-    VkFence f = VK_NULL_HANDLE;
-    vk::check(vkCreateFence(dev, &fci, nullptr, &f), "vkCreateFence (viewer)");
-    frameDone_ = vk::UniqueFence(dev, f);
-    VkSemaphoreCreateInfo sci{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    VkSemaphore s = VK_NULL_HANDLE;
-    vk::check(vkCreateSemaphore(dev, &sci, nullptr, &s), "vkCreateSemaphore (viewer)");
-    acquired_ = vk::UniqueSemaphore(dev, s);
     if (o.selfTest) selfTest_.emplace(o.width, o.height, int(scene.cameras.size()), cameraChoice);
     lastFrame_ = std::chrono::steady_clock::now();
 }
 
 ViewerApp::~ViewerApp() { vkDeviceWaitIdle(ctx_.device()); }
 
-void ViewerApp::waitFrame() {
-    VkFence f = frameDone_;
-    vk::check(vkWaitForFences(ctx_.device(), 1, &f, VK_TRUE, UINT64_MAX), "vkWaitForFences (frame)");
-}
-
 // A minimised window (0x0 framebuffer) has no swapchain: wait for events until it has a size again.
 bool ViewerApp::prepareSwapchain() {
     const VkExtent2D fb = window_.framebufferSize();
-    if (fb.width == 0 || fb.height == 0) {
-        if (swapchain_.valid()) {
-            waitFrame();
-            swapchain_.recreate(fb);
-        }
-        glfwWaitEvents();
-        return false;
-    }
-    const VkExtent2D cur = swapchain_.extent();
-    if (!swapchain_.valid() || swapchain_.needsRecreate() || cur.width != fb.width || cur.height != fb.height) {
-        waitFrame();
-        if (!swapchain_.recreate(fb)) return false;
-    }
-    if (depthGeneration_ != swapchain_.generation()) {
-        depth_ = vk::createImage(ctx_, swapchain_.extent(), depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                 VK_IMAGE_ASPECT_DEPTH_BIT);
-        depthGeneration_ = swapchain_.generation();
-    }
-    return true;
+    if (target_.prepare(fb)) return true;
+    if (fb.width == 0 || fb.height == 0) glfwWaitEvents();
+    return false;
 }
 
 FrameInfo ViewerApp::frameInfo() const {
     FrameInfo fi;
-    fi.width = int(swapchain_.extent().width);
-    fi.height = int(swapchain_.extent().height);
+    fi.width = int(target_.extent().width);
+    fi.height = int(target_.extent().height);
     fi.cameraName = controller_.camera().name;
     fi.deviceName = ctx_.info().deviceName;
     fi.lastScreenshot = lastScreenshot_;
@@ -125,41 +82,22 @@ void ViewerApp::drawFrame() {
     if (req.selectCamera) selectCamera(req.camera);
     if (req.screenshot) screenshotRequested_ = true;
 
-    waitFrame();  // one frame in flight: the Renderer's constants buffer is free again
+    target_.wait();  // one frame in flight: the Renderer's constants buffer is free again
     if (screenshotRequested_) {
         screenshotRequested_ = false;
         saveScreenshot(nextScreenshotPath(options_.screenshotDir, scene_.sourcePath));
     }
-    const std::optional<uint32_t> index = swapchain_.acquire(acquired_);
-    if (!index) return;  // out of date: recreated on the next frame
+    const std::optional<vk::WindowTarget::Frame> frame = target_.begin();
+    if (!frame) return;  // out of date: recreated on the next frame
 
-    const VkExtent2D e = swapchain_.extent();
-    const ViewSetup view = viewSetup(controller_.camera(), int(e.width), int(e.height));
-    vk::check(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer (frame)");
-    VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                                .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-    vk::check(vkBeginCommandBuffer(cmd_, &bi), "vkBeginCommandBuffer (frame)");
-    const vk::RenderTarget target{swapchain_.image(*index), swapchain_.view(*index), swapchain_.format(), depth_.image,
-                                  depth_.view, depth_.format, e, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    renderer_.record(cmd_, target, view, kBackground);
-    imgui_.record(cmd_, *index);
-    vk::check(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer (frame)");
-
-    // ALL_COMMANDS: the Renderer's first barrier (from TOP_OF_PIPE) must wait for the acquire too.
-    const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
-    VkSemaphore wait = acquired_, signal = swapchain_.renderFinished(*index);
-    VkSubmitInfo si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
-                    .waitSemaphoreCount = 1,
-                    .pWaitSemaphores = &wait,
-                    .pWaitDstStageMask = &waitStage,
-                    .commandBufferCount = 1,
-                    .pCommandBuffers = &cmd_,
-                    .signalSemaphoreCount = 1,
-                    .pSignalSemaphores = &signal};
-    VkFence f = frameDone_;
-    vk::check(vkResetFences(ctx_.device(), 1, &f), "vkResetFences (frame)");
-    vk::check(vkQueueSubmit(ctx_.queue(), 1, &si, f), "vkQueueSubmit (frame)");
-    swapchain_.present(*index);
+    const VkExtent2D e = target_.extent();
+    const Stopwatch clock;
+    planFrame(plan_, scene_, viewSetup(controller_.camera(), int(e.width), int(e.height)));
+    const double planUs = clock.elapsedUs();
+    renderer_.record(frame->cmd, frame->target, plan_, kBackground);
+    timing_.add(planUs, renderer_.lastRecordUs());
+    imgui_.record(frame->cmd, frame->image);
+    target_.present(*frame);
     ++framesDrawn_;
 }
 
@@ -171,9 +109,9 @@ int ViewerApp::run() {
         const bool scripted = selfTest_ && selfTest_->step(*this);
         if (options_.frames > 0 && framesDrawn_ >= options_.frames && !scripted) break;
     }
-    waitFrame();
+    target_.wait();
     if (!options_.screenshotPath.empty()) {
-        if (!swapchain_.valid()) throw OutputError(options_.screenshotPath + ": the window has no size (minimised)");
+        if (!target_.valid()) throw OutputError(options_.screenshotPath + ": the window has no size (minimised)");
         saveScreenshot(options_.screenshotPath);
     }
     if (ctx_.validationMessages() > 0)
@@ -187,9 +125,10 @@ nlohmann::json ViewerApp::state() const {
 }
 
 void ViewerApp::saveScreenshot(const std::string& pngPath) {
-    const VkExtent2D e = swapchain_.extent();
+    const VkExtent2D e = target_.extent();
     const Camera& cam = controller_.camera();
-    const Image image = capture_.render(renderer_, viewSetup(cam, int(e.width), int(e.height)), int(e.width), int(e.height), kBackground);
+    planFrame(plan_, scene_, viewSetup(cam, int(e.width), int(e.height)));
+    const Image image = capture_.render(renderer_, plan_, int(e.width), int(e.height), kBackground);
     const std::string statePath = statePathFor(pngPath);
     // The PNG and its state file together or neither; neither may replace a file the viewer read.
     OutputFiles out;

@@ -1,6 +1,6 @@
-// `lampa view`: a GLFW window whose swapchain images the same vk::Renderer as `lampa render` draws into,
-// with Dear ImGui panels over it. One frame in flight: the Renderer writes its per-draw constants into
-// one host-visible buffer at record time, so the previous frame must be finished first.
+// `lampa view`: a GLFW window whose swapchain images (vk::WindowTarget) the same vk::Renderer as `lampa
+// render` draws into, from the same frame plan (core/frame_plan.h), with Dear ImGui panels over it. The
+// viewer keeps the UI and the input; the engine owns the swapchain, the depth image and the submits.
 #pragma once
 
 #include <chrono>
@@ -13,12 +13,13 @@
 #include "viewer/imgui_layer.h"
 #include "viewer/panels.h"
 #include "viewer/screenshot.h"
-#include "vk/offscreen.h"
 #include "viewer/self_test.h"
-#include "vk/buffer.h"
+#include "core/frame_plan.h"
+#include "core/frame_timing.h"
 #include "vk/context.h"
+#include "vk/offscreen.h"
 #include "vk/renderer.h"
-#include "vk/swapchain.h"
+#include "vk/window_target.h"
 
 namespace lampa::viewer {
 
@@ -50,7 +51,7 @@ public:
     const Scene& scene() const { return scene_; }
     // The full state as a state file stores it (engine/core/state_json.h), at the drawn size.
     nlohmann::json state() const;
-    VkExtent2D drawnExtent() const { return swapchain_.valid() ? swapchain_.extent() : VkExtent2D{}; }
+    VkExtent2D drawnExtent() const { return target_.valid() ? target_.extent() : VkExtent2D{}; }
 
 private:
     // WindowEvents (GLFW callbacks through the window's user pointer).
@@ -65,7 +66,6 @@ private:
 
     bool prepareSwapchain();
     void drawFrame();
-    void waitFrame();
     void selectCamera(int choice);
     void flyFromKeys(float seconds);
     void saveScreenshot(const std::string& pngPath);
@@ -75,18 +75,12 @@ private:
     ViewerOptions options_;
     Window window_;
     vk::Context ctx_;
-    vk::Surface surface_;
-    vk::Swapchain swapchain_;
+    vk::WindowTarget target_;
     vk::Renderer renderer_;
-    VkFormat depthFormat_;
-    vk::Image2D depth_;
-    uint64_t depthGeneration_ = 0;
-    vk::UniqueCommandPool pool_;
-    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-    vk::UniqueFence frameDone_;
-    vk::UniqueSemaphore acquired_;
     ImGuiLayer imgui_;
     vk::Offscreen capture_;  // screenshots: drawn exactly as `lampa render` draws
+    FramePlan plan_;  // rebuilt every frame (and for each screenshot) from the scene as the UI left it
+    FrameTiming timing_{"view", FrameTiming::Report::Summary};
     CameraController controller_;
     Camera selectedCamera_;  // Home returns here
     UiState ui_;

@@ -1,0 +1,35 @@
+// The frame plan: everything one frame draws, built ONCE per frame in engine/core from the scene, its
+// current GL state and the view, as Mesa builds its fixed-function state key once (ffvertex_prog.c,
+// make_state_key). Each draw is resolved (core/draw_rules), keyed (core/state_key) and given its GPU
+// constants (core/fixed_function_constants) here and nowhere else; a renderer (engine/vk/renderer.h) only
+// uploads the constants and records the draws, so a frame flows core -> vk -> output with no way back.
+#pragma once
+
+#include <vector>
+
+#include "core/camera.h"
+#include "core/scene.h"
+#include "core/state_key.h"
+#include "gpu_state.h"  // shaders/shared: the GPU struct
+
+namespace lampa {
+
+// One draw as the rasteriser needs it, besides its constants.
+struct PlannedDraw {
+    int primitive = 0;                     // Scene::primitives index (primitives without indices are left out)
+    CullMode cull = CullMode::None;
+    FrontFace frontFace = FrontFace::CCW;  // in object winding terms, already flipped for mirrored nodes
+    int texture = -1;                      // Scene::textures index to modulate with, -1: untextured
+};
+
+struct FramePlan {
+    std::vector<PlannedDraw> draws;
+    std::vector<gpu::GpuDraw> constants;  // constants[i] is draws[i]'s block
+    ShaderVariant shader;                 // the one pipeline variant every draw of the frame uses
+};
+
+// Builds the plan for `view` from the scene's GL state and materials as they are now (the viewer edits
+// them between frames), in scene draw order. `plan`'s storage is reused from one frame to the next.
+void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view);
+
+}  // namespace lampa

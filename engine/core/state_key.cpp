@@ -1,0 +1,91 @@
+#include "core/state_key.h"
+
+#include "gpu_state.h"  // shaders/shared: the LAMPA_* bits
+
+namespace lampa {
+namespace {
+
+// glColorMaterial(face, mode) -> Mesa's _ColorMaterialBitmask, one nibble per face.
+int colorMaterialMask(const GlMaterial& m) {
+    int bits = 0;
+    switch (m.colorMaterialMode) {
+        case ColorMaterialMode::None: return 0;
+        case ColorMaterialMode::Emission: bits = LAMPA_CM_EMISSION; break;
+        case ColorMaterialMode::Ambient: bits = LAMPA_CM_AMBIENT; break;
+        case ColorMaterialMode::Diffuse: bits = LAMPA_CM_DIFFUSE; break;
+        case ColorMaterialMode::Specular: bits = LAMPA_CM_SPECULAR; break;
+        case ColorMaterialMode::AmbientAndDiffuse: bits = LAMPA_CM_AMBIENT | LAMPA_CM_DIFFUSE; break;
+    }
+    int mask = 0;
+    if (m.colorMaterialFace != Face::Back) mask |= bits;
+    if (m.colorMaterialFace != Face::Front) mask |= bits << 4;
+    return mask;
+}
+
+// Mesa's light_attenuated key bit: any attenuation other than GL's default (1, 0, 0).
+bool attenuated(const GlLight& l) {
+    return l.constantAttenuation != 1.0f || l.linearAttenuation != 0.0f || l.quadraticAttenuation != 0.0f;
+}
+
+}  // namespace
+
+StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMaxLights>& lights,
+                      const ResolvedDraw& draw, const mesa::Matrix& modelview) {
+    StateKey k;
+    k.lighting.lightingEnabled = gl.lighting;
+    k.lighting.separateSpecular = gl.lightModel.colorControl == ColorControl::SeparateSpecular;
+    k.lighting.localViewer = gl.lightModel.localViewer;
+    for (int i = 0; i < kMaxLights; ++i) {
+        const GlLight& l = gl.lights[size_t(i)];
+        if (!l.enabled) continue;
+        const mesa::LightSource& s = lights[size_t(i)];
+        k.lighting.anyPositional |= s.positional();
+        k.lighting.anySpot |= s.spot();
+        k.lightCount = i + 1;
+        int bits = LAMPA_LIGHT_ENABLED;
+        if (s.positional()) {
+            bits |= LAMPA_LIGHT_POSITIONAL;
+            if (attenuated(l)) bits |= LAMPA_LIGHT_ATTENUATED;  // only positional lights attenuate
+        }
+        if (s.spot()) bits |= LAMPA_LIGHT_SPOT;
+        k.light[size_t(i)] = bits;
+    }
+    k.needEyeCoords = mesa::needEyeCoords(k.lighting, modelview);
+    k.normalize = gl.normalize;
+    k.rescaleNormal = gl.rescaleNormal;
+    k.flat = gl.shadeModel == ShadeModel::Flat;
+    k.twoSide = draw.twoSide;
+    const GlMaterial& mat = draw.material->gl;
+    // material_shininess_is_zero: front shininess 0 and, when two-sided, back shininess 0 too.
+    k.shininessZero = mat.front.shininess == 0.0f && (!draw.twoSide || mat.back.shininess == 0.0f);
+    k.textured = draw.texture >= 0;
+    k.colorMaterial = colorMaterialMask(mat);
+    return k;
+}
+
+glm::ivec4 StateKey::drawFlags() const {
+    int flags = 0;
+    if (lighting.lightingEnabled) flags |= LAMPA_LIGHTING;
+    if (needEyeCoords) flags |= LAMPA_EYE_SPACE;
+    if (normalize) flags |= LAMPA_NORMALIZE;
+    if (rescaleNormal) flags |= LAMPA_RESCALE;  // the shader acts on it in eye space only, as ffvertex does
+    if (twoSide) flags |= LAMPA_TWO_SIDE;
+    if (lighting.separateSpecular) flags |= LAMPA_SEPARATE_SPECULAR;
+    if (lighting.localViewer) flags |= LAMPA_LOCAL_VIEWER;
+    if (shininessZero) flags |= LAMPA_SHININESS_ZERO;
+    return glm::ivec4(flags, colorMaterial, lighting.lightingEnabled ? lightCount : 0, 0);
+}
+
+ShaderVariant emptyVariant(const GlState& gl) {
+    return ShaderVariant{.flat = gl.shadeModel == ShadeModel::Flat,
+                         .twoSided = false,
+                         .textured = false,
+                         .separateSpecular = gl.lighting && gl.lightModel.colorControl == ColorControl::SeparateSpecular};
+}
+
+void StateKey::addTo(ShaderVariant& v) const {
+    v.twoSided = v.twoSided || twoSide;
+    v.textured = v.textured || textured;
+}
+
+}  // namespace lampa

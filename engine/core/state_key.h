@@ -1,0 +1,54 @@
+// Mesa's fixed-function vertex state key (src/mesa/main/ffvertex_prog.c: struct state_key, make_state_key),
+// the parts lampa reproduces: ONE type, built by ONE function, once per draw per frame (engine/core/
+// frame_plan.cpp). The GpuDraw flag bits (shaders/shared/gpu_state.h) and the pipeline's shader variant
+// are encodings of this key, never separate decisions.
+#pragma once
+
+#include <array>
+
+#include <glm/glm.hpp>
+
+#include "core/draw_rules.h"
+#include "core/mesa_math.h"
+
+namespace lampa {
+
+// The specialisation of shaders/fixed_function.* (constant ids 0..2, plus the flat pair) one frame needs.
+// All true except `flat` is always correct; fewer lets one-sided, untextured scenes use a cheaper shader.
+struct ShaderVariant {
+    bool flat = false;              // glShadeModel(GL_FLAT): the flat vertex/fragment pair
+    bool twoSided = true;           // some draw lights both faces
+    bool textured = true;           // some draw modulates a texture
+    bool separateSpecular = true;   // GL_SEPARATE_SPECULAR_COLOR with GL_LIGHTING on
+    bool operator==(const ShaderVariant&) const = default;
+};
+
+struct StateKey {
+    // Inputs of _mesa_update_lighting() / _mesa_update_tnl_spaces() (GL state, the same for every draw).
+    mesa::LightingKey lighting;
+    bool needEyeCoords = false;  // ctx->_NeedEyeCoords for this draw's modelview (key->need_eye_coords)
+    bool normalize = false;      // GL_NORMALIZE (key->normalize)
+    bool rescaleNormal = false;  // GL_RESCALE_NORMAL (key->rescale_normals; acted on in eye space only)
+    bool flat = false;           // glShadeModel(GL_FLAT)
+    bool twoSide = false;        // GL_LIGHT_MODEL_TWO_SIDE as it applies to this draw (core/draw_rules.h)
+    bool shininessZero = false;  // key->material_shininess_is_zero
+    bool textured = false;       // key->unit[0].texunit_really_enabled (GL_MODULATE with the base colour)
+    int colorMaterial = 0;       // key->light_color_material_mask: LAMPA_CM_* bits, front 0-3, back 4-7
+    int lightCount = 0;          // 1 + the highest enabled light: the shader's loop bound
+    std::array<int, kMaxLights> light{};  // key->unit / light[i]: LAMPA_LIGHT_* bits, 0 when disabled
+
+    // GpuDraw.flags: x the LAMPA_* bits, y the colour-material mask, z the lights to loop over.
+    glm::ivec4 drawFlags() const;
+    // The frame's shader variant folds its draws' keys with this.
+    void addTo(ShaderVariant& variant) const;
+};
+
+// make_state_key: the GL state, the lights as glLightfv stored them (under the view matrix), the draw as
+// core/draw_rules resolved it, and its validated modelview (Mesa's _NeedEyeCoords depends on it).
+StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMaxLights>& lights,
+                      const ResolvedDraw& draw, const mesa::Matrix& modelview);
+
+// The variant before any draw is folded in: the frame-wide bits set, the per-draw ones cleared.
+ShaderVariant emptyVariant(const GlState& gl);
+
+}  // namespace lampa

@@ -1,0 +1,59 @@
+// The window's render target, next to the offscreen one (vk/offscreen.h): a swapchain on the caller's
+// surface (vk/swapchain.h), a depth image the size of its images, the acquire semaphore and the frame's
+// commands (vk/commands.h). One frame in flight: the Renderer writes its per-draw constants into one
+// host-visible buffer at record time, so the previous frame must be finished first. The viewer keeps
+// only its UI and input; the window itself (GLFW) stays outside the engine.
+#pragma once
+
+#include <optional>
+
+#include "vk/buffer.h"
+#include "vk/commands.h"
+#include "vk/renderer.h"
+#include "vk/swapchain.h"
+
+namespace lampa::vk {
+
+class WindowTarget {
+public:
+    // Takes ownership of `surface` (created by the window system on ctx's instance).
+    WindowTarget(const Context& ctx, VkSurfaceKHR surface);
+    ~WindowTarget();
+    WindowTarget(const WindowTarget&) = delete;
+    WindowTarget& operator=(const WindowTarget&) = delete;
+
+    // (Re)creates the swapchain and the depth image when the framebuffer size changed or the swapchain
+    // went stale. False: nothing to draw this time (a zero size, i.e. a minimised window, or a failed
+    // recreate); the caller waits for events and tries again.
+    bool prepare(VkExtent2D framebufferSize);
+
+    struct Frame {
+        VkCommandBuffer cmd = VK_NULL_HANDLE;  // recording; the scene, then any overlay
+        uint32_t image = 0;                    // the swapchain image index
+        RenderTarget target;                   // left COLOR_ATTACHMENT_OPTIMAL for an overlay pass
+    };
+    // Waits for the previous frame, acquires the next image and begins the commands. nullopt: the
+    // swapchain is out of date (prepare recreates it next time).
+    std::optional<Frame> begin();
+    // Submits the frame (after the acquire; signals the image's render-finished semaphore) and presents.
+    // The overlay must have left the image PRESENT_SRC_KHR.
+    void present(const Frame& frame);
+    // Waits until the last frame has finished.
+    void wait();
+
+    const Swapchain& swapchain() const { return swapchain_; }
+    bool valid() const { return swapchain_.valid(); }
+    VkExtent2D extent() const { return swapchain_.extent(); }
+
+private:
+    const Context& ctx_;
+    Surface surface_;
+    Swapchain swapchain_;
+    VkFormat depthFormat_;
+    Image2D depth_;
+    uint64_t depthGeneration_ = 0;
+    UniqueSemaphore acquired_;
+    Commands commands_;  // last: its destructor waits for the frame before anything above goes
+};
+
+}  // namespace lampa::vk
