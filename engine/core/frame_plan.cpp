@@ -7,7 +7,9 @@ namespace lampa {
 
 void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view) {
     plan.draws.clear();
-    plan.constants.clear();
+    // Sized up front and cut to the draws made afterwards: fillDraw writes every byte of a block, so the
+    // blocks of earlier frames are reused without zeroing them again.
+    if (plan.constants.size() < scene.draws.size()) plan.constants.resize(scene.draws.size());
     plan.shader = emptyVariant(scene.gl);
     const FrameConstants frame = prepareFrame(scene.gl, view);
     for (const DrawItem& d : scene.draws) {
@@ -17,8 +19,9 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view) {
         const StateKey key = makeStateKey(scene.gl, frame.lights, rd, mv);
         key.addTo(plan.shader);
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture});
-        fillDraw(plan.constants.emplace_back(), scene.gl, rd.material->gl, mv, frame, key);
+        fillDraw(plan.constants[plan.draws.size() - 1], scene.gl, rd.material->gl, mv, frame, key);
     }
+    plan.constants.resize(plan.draws.size());
 }
 
 }  // namespace lampa
