@@ -15,35 +15,40 @@ inline void pipelineBarrier(VkCommandBuffer cmd, const VkImageMemoryBarrier2* im
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+// The part every barrier shares: stages, accesses, no queue family transfer.
+template <typename Barrier>
+Barrier barrierOf(VkStructureType type, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    Barrier b{};
+    b.sType = type;
+    b.srcStageMask = srcStage;
+    b.srcAccessMask = srcAccess;
+    b.dstStageMask = dstStage;
+    b.dstAccessMask = dstAccess;
+    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    return b;
+}
+
 inline void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, uint32_t levels,
                          VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 srcStage,
                          VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    const VkImageMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
-                                  .srcStageMask = srcStage,
-                                  .srcAccessMask = srcAccess,
-                                  .dstStageMask = dstStage,
-                                  .dstAccessMask = dstAccess,
-                                  .oldLayout = from,
-                                  .newLayout = to,
-                                  .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                  .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                  .image = image,
-                                  .subresourceRange = {aspect, 0, levels, 0, 1}};
+    auto b = barrierOf<VkImageMemoryBarrier2>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2, srcStage, srcAccess, dstStage,
+                                              dstAccess);
+    b.oldLayout = from;
+    b.newLayout = to;
+    b.image = image;
+    b.subresourceRange = {aspect, 0, levels, 0, 1};
     pipelineBarrier(cmd, &b, nullptr);
 }
 
 // The whole of `buffer`.
 inline void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                           VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    const VkBufferMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
-                                   .srcStageMask = srcStage,
-                                   .srcAccessMask = srcAccess,
-                                   .dstStageMask = dstStage,
-                                   .dstAccessMask = dstAccess,
-                                   .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                   .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                   .buffer = buffer,
-                                   .size = VK_WHOLE_SIZE};
+    auto b = barrierOf<VkBufferMemoryBarrier2>(VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2, srcStage, srcAccess, dstStage,
+                                               dstAccess);
+    b.buffer = buffer;
+    b.size = VK_WHOLE_SIZE;
     pipelineBarrier(cmd, nullptr, &b);
 }
 

@@ -1,8 +1,31 @@
 #include "vk/buffer.h"
 
+#include <string>
+
 #include "vk/check.h"
 
 namespace lampa::vk {
+namespace {
+
+// A buffer's or an image's own memory: its requirements, one allocation with `properties`, bound at 0.
+template <typename Handle>
+UniqueMemory memoryFor(const Context& ctx, Handle handle, VkMemoryPropertyFlags properties,
+                       void (*requirements)(VkDevice, Handle, VkMemoryRequirements*),
+                       VkResult (*bind)(VkDevice, Handle, VkDeviceMemory, VkDeviceSize), const char* what) {
+    VkDevice dev = ctx.device();
+    VkMemoryRequirements req;
+    requirements(dev, handle, &req);
+    const VkMemoryAllocateInfo mai{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+                                   .allocationSize = req.size,
+                                   .memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, properties)};
+    VkDeviceMemory mem = VK_NULL_HANDLE;
+    check(vkAllocateMemory(dev, &mai, nullptr, &mem), (std::string("vkAllocateMemory (") + what + ")").c_str());
+    UniqueMemory memory(dev, mem);
+    check(bind(dev, handle, mem, 0), (std::string("vkBind memory (") + what + ")").c_str());
+    return memory;
+}
+
+}  // namespace
 
 Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage) {
     VkDevice dev = ctx.device();
@@ -13,18 +36,9 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
                            .usage = usage,
                            .sharingMode = VK_SHARING_MODE_EXCLUSIVE};
     b.buffer = createUnique<UniqueBuffer>(dev, vkCreateBuffer, bci, "vkCreateBuffer");
-    VkBuffer raw = b.buffer;
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(dev, raw, &req);
-    VkMemoryAllocateInfo mai{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-                             .allocationSize = req.size,
-                             .memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                                                                                       VK_MEMORY_PROPERTY_HOST_COHERENT_BIT)};
-    VkDeviceMemory mem = VK_NULL_HANDLE;
-    check(vkAllocateMemory(dev, &mai, nullptr, &mem), "vkAllocateMemory (buffer)");
-    b.memory = UniqueMemory(dev, mem);
-    check(vkBindBufferMemory(dev, raw, mem, 0), "vkBindBufferMemory");
-    check(vkMapMemory(dev, mem, 0, VK_WHOLE_SIZE, 0, &b.mapped), "vkMapMemory");
+    b.memory = memoryFor(ctx, b.buffer.get(), VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                         vkGetBufferMemoryRequirements, vkBindBufferMemory, "buffer");
+    check(vkMapMemory(dev, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped), "vkMapMemory");
     return b;
 }
 
@@ -46,18 +60,9 @@ Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
                           .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
                           .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
     img.image = createUnique<UniqueImage>(dev, vkCreateImage, ici, "vkCreateImage");
-    VkImage raw = img.image;
-    VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(dev, raw, &req);
-    VkMemoryAllocateInfo mai{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-                             .allocationSize = req.size,
-                             .memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, 0)};
-    VkDeviceMemory mem = VK_NULL_HANDLE;
-    check(vkAllocateMemory(dev, &mai, nullptr, &mem), "vkAllocateMemory (image)");
-    img.memory = UniqueMemory(dev, mem);
-    check(vkBindImageMemory(dev, raw, mem, 0), "vkBindImageMemory");
+    img.memory = memoryFor(ctx, img.image.get(), 0, vkGetImageMemoryRequirements, vkBindImageMemory, "image");
     VkImageViewCreateInfo vci{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-                              .image = raw,
+                              .image = img.image,
                               .viewType = VK_IMAGE_VIEW_TYPE_2D,
                               .format = format,
                               .subresourceRange = {aspect, 0, mipLevels, 0, 1}};

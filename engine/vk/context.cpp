@@ -25,6 +25,23 @@ bool layerAvailable(const char* name) {
     return false;
 }
 
+// An optional device feature behind an extension: when the device has both, the extension is enabled and
+// `features` (with `member` set) is chained for vkCreateDevice.
+template <typename Features>
+bool enableFeature(VkPhysicalDevice physical, const std::vector<VkExtensionProperties>& available, const char* extension,
+                   Features& features, VkBool32 Features::*member, std::vector<const char*>& extensions, void*& chain) {
+    if (!hasExtension(available, extension)) return false;
+    Features query{.sType = features.sType};
+    VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &query};
+    vkGetPhysicalDeviceFeatures2(physical, &f2);
+    if (!(query.*member)) return false;
+    extensions.push_back(extension);
+    features.*member = VK_TRUE;
+    features.pNext = chain;
+    chain = &features;
+    return true;
+}
+
 std::string versionString(uint32_t v) {
     return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
            std::to_string(VK_API_VERSION_PATCH(v));
@@ -158,31 +175,11 @@ void Context::createDevice(const ContextCreateInfo& ci) {
     VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     void* chain = nullptr;
     // GL's provoking vertex is the last vertex (flat shading, and the clipper's vertex order).
-    if (hasExtension(available, VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME)) {
-        VkPhysicalDeviceProvokingVertexFeaturesEXT q{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
-        VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &q};
-        vkGetPhysicalDeviceFeatures2(physical_, &f2);
-        if (q.provokingVertexLast) {
-            deviceExts.push_back(VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME);
-            provoking.provokingVertexLast = VK_TRUE;
-            provoking.pNext = chain;
-            chain = &provoking;
-            provokingLast_ = true;
-        }
-    }
+    provokingLast_ = enableFeature(physical_, available, VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME, provoking,
+                                   &VkPhysicalDeviceProvokingVertexFeaturesEXT::provokingVertexLast, deviceExts, chain);
     // GL's depth range: z in [-1,1] mapped by the viewport, as OSMesa does.
-    if (hasExtension(available, VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME)) {
-        VkPhysicalDeviceDepthClipControlFeaturesEXT q{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
-        VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &q};
-        vkGetPhysicalDeviceFeatures2(physical_, &f2);
-        if (q.depthClipControl) {
-            deviceExts.push_back(VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME);
-            clip.depthClipControl = VK_TRUE;
-            clip.pNext = chain;
-            chain = &clip;
-            depthClipControl_ = true;
-        }
-    }
+    depthClipControl_ = enableFeature(physical_, available, VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME, clip,
+                                      &VkPhysicalDeviceDepthClipControlFeaturesEXT::depthClipControl, deviceExts, chain);
     if (ci.swapchain) {
         if (!hasExtension(available, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
             throw DeviceError(info_.deviceName + " cannot present (no VK_KHR_swapchain)");

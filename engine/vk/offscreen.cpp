@@ -7,6 +7,20 @@
 #include "vk/check.h"
 
 namespace lampa::vk {
+namespace {
+
+// The mapped readback pixels as an owned image; row 0 is the top row (negative viewport height).
+template <typename ImageT>
+ImageT copied(const void* pixels, int w, int h) {
+    ImageT img;
+    img.width = w;
+    img.height = h;
+    img.rgba.resize(size_t(w) * h * 4);
+    std::memcpy(img.rgba.data(), pixels, img.rgba.size() * sizeof(img.rgba[0]));
+    return img;
+}
+
+}  // namespace
 
 Offscreen::Offscreen(const Context& ctx) : ctx_(ctx), depthFormat_(pickDepthFormat(ctx)), commands_(ctx, "offscreen") {}
 
@@ -52,23 +66,11 @@ ImageView Offscreen::renderInPlace(Renderer& renderer, const FramePlan& plan, in
 }
 
 Image Offscreen::render(Renderer& renderer, const FramePlan& plan, int w, int h, const glm::vec4& bg) {
-    const void* px = draw(renderer, plan, w, h, bg, VK_FORMAT_R8G8B8A8_UNORM);
-    Image img;
-    img.width = w;
-    img.height = h;
-    img.rgba.resize(size_t(w) * h * 4);
-    std::memcpy(img.rgba.data(), px, img.rgba.size());  // row 0 is the top row (negative viewport height)
-    return img;
+    return copied<Image>(draw(renderer, plan, w, h, bg, VK_FORMAT_R8G8B8A8_UNORM), w, h);
 }
 
 ImageF Offscreen::renderFloat(Renderer& renderer, const FramePlan& plan, int w, int h, const glm::vec4& bg) {
-    const void* px = draw(renderer, plan, w, h, bg, VK_FORMAT_R32G32B32A32_SFLOAT);
-    ImageF img;
-    img.width = w;
-    img.height = h;
-    img.rgba.resize(size_t(w) * h * 4);
-    std::memcpy(img.rgba.data(), px, img.rgba.size() * sizeof(float));
-    return img;
+    return copied<ImageF>(draw(renderer, plan, w, h, bg, VK_FORMAT_R32G32B32A32_SFLOAT), w, h);
 }
 
 }  // namespace lampa::vk

@@ -15,29 +15,25 @@ UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) 
     return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule");
 }
 
+// A set layout with one descriptor at binding 0.
+UniqueDescriptorSetLayout oneBindingLayout(VkDevice dev, VkDescriptorType type, VkShaderStageFlags stages, const char* what) {
+    const VkDescriptorSetLayoutBinding binding{.binding = 0, .descriptorType = type, .descriptorCount = 1, .stageFlags = stages};
+    const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                               .bindingCount = 1,
+                                               .pBindings = &binding};
+    return createUnique<UniqueDescriptorSetLayout>(dev, vkCreateDescriptorSetLayout, info, what);
+}
+
 }  // namespace
 
 FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDevice dev = ctx.device();
-    VkDescriptorSetLayoutBinding binding{.binding = 0,
-                                         // A storage buffer, not a UBO: see shaders/fixed_function.vert.
-                                         .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC,
-                                         .descriptorCount = 1,
-                                         .stageFlags = VK_SHADER_STAGE_VERTEX_BIT};
-    VkDescriptorSetLayoutCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                        .bindingCount = 1,
-                                        .pBindings = &binding};
-    setLayout_ = createUnique<UniqueDescriptorSetLayout>(dev, vkCreateDescriptorSetLayout, dci,
-                                                         "vkCreateDescriptorSetLayout");
-    VkDescriptorSetLayoutBinding texBinding{.binding = 0,
-                                            .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                            .descriptorCount = 1,
-                                            .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT};
-    VkDescriptorSetLayoutCreateInfo tci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                        .bindingCount = 1,
-                                        .pBindings = &texBinding};
-    textureSetLayout_ = createUnique<UniqueDescriptorSetLayout>(dev, vkCreateDescriptorSetLayout, tci,
-                                                                "vkCreateDescriptorSetLayout (texture)");
+    // Set 0: the per-draw constants, a storage buffer, not a UBO (see shaders/fixed_function.vert).
+    setLayout_ = oneBindingLayout(dev, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, VK_SHADER_STAGE_VERTEX_BIT,
+                                  "vkCreateDescriptorSetLayout");
+    // Set 1: the texture.
+    textureSetLayout_ = oneBindingLayout(dev, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                         "vkCreateDescriptorSetLayout (texture)");
     const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                    .setLayoutCount = 2,
