@@ -1,15 +1,22 @@
 #include "core/frame_plan.h"
 
 #include "core/draw_rules.h"
+#include "core/error.h"
 #include "core/fixed_function_constants.h"
 
 namespace lampa {
 
-void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view) {
+void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination) {
     plan.draws.clear();
-    // Sized up front and cut to the draws made afterwards: fillDraw writes every byte of a block, so the
-    // blocks of earlier frames are reused without zeroing them again.
-    if (plan.constants.size() < scene.draws.size()) plan.constants.resize(scene.draws.size());
+    if (!destination.base) {
+        // fillDraw writes every byte of a block, so the blocks of earlier frames are reused as they are.
+        if (plan.storage.size() < scene.draws.size()) plan.storage.resize(scene.draws.size());
+        destination = ConstantBlocks{plan.storage.data(), sizeof(gpu::GpuDraw), plan.storage.size()};
+    }
+    if (destination.capacity < scene.draws.size())
+        throw DeviceError("internal: planFrame's destination holds fewer blocks than the scene has draws");
+    plan.constants = destination;
+    plan.constants.count = 0;
     plan.shader = emptyVariant(scene.gl);
     const FrameConstants frame = prepareFrame(scene.gl, view);
     for (const DrawItem& d : scene.draws) {
@@ -19,9 +26,8 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view) {
         const StateKey key = makeStateKey(scene.gl, frame.lights, rd, mv);
         key.addTo(plan.shader);
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture});
-        fillDraw(plan.constants[plan.draws.size() - 1], scene.gl, rd.material->gl, mv, frame, key);
+        fillDraw(plan.constants[plan.constants.count++], scene.gl, rd.material->gl, mv, frame, key);
     }
-    plan.constants.resize(plan.draws.size());
 }
 
 }  // namespace lampa

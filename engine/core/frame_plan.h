@@ -22,14 +22,31 @@ struct PlannedDraw {
     int texture = -1;                      // Scene::textures index to modulate with, -1: untextured
 };
 
+// Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given
+// a renderer's mapped per-draw buffer (vk::Renderer::constantBlocks) the plan writes straight there, so
+// the blocks are written once and never copied (measured: the copy cost ~10 us a frame in the viewer).
+struct ConstantBlocks {
+    void* base = nullptr;
+    size_t stride = sizeof(gpu::GpuDraw);
+    size_t capacity = 0;  // blocks that fit
+    size_t count = 0;     // blocks written: one per planned draw
+    size_t size() const { return count; }
+    gpu::GpuDraw& operator[](size_t i) const {
+        return *reinterpret_cast<gpu::GpuDraw*>(static_cast<unsigned char*>(base) + i * stride);
+    }
+};
+
 struct FramePlan {
     std::vector<PlannedDraw> draws;
-    std::vector<gpu::GpuDraw> constants;  // constants[i] is draws[i]'s block
-    ShaderVariant shader;                 // the one pipeline variant every draw of the frame uses
+    ConstantBlocks constants;  // constants[i] is draws[i]'s block
+    ShaderVariant shader;      // the one pipeline variant every draw of the frame uses
+    std::vector<gpu::GpuDraw> storage;  // the blocks when planFrame is given no destination
 };
 
 // Builds the plan for `view` from the scene's GL state and materials as they are now (the viewer edits
-// them between frames), in scene draw order. `plan`'s storage is reused from one frame to the next.
-void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view);
+// them between frames), in scene draw order, writing the constants to `destination` (nothing: the plan's
+// own storage). A renderer's buffer must not be in use by the device meanwhile (one frame in flight: the
+// callers plan after the previous frame's fence). `plan`'s storage is reused from one frame to the next.
+void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination = {});
 
 }  // namespace lampa

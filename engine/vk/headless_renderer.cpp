@@ -27,7 +27,7 @@ struct HeadlessRenderer::Impl {
     auto frame(const ViewSetup& view, Draw&& draw) {
         if (!renderer) throw DeviceError("internal: HeadlessRenderer::render before setScene");
         const Stopwatch clock;
-        planFrame(plan, *scene, view);
+        planFrame(plan, *scene, view, renderer->constantBlocks());  // the previous render has been waited for
         const double planUs = clock.elapsedUs();
         auto result = draw(*renderer, plan);
         timing.add(planUs, renderer->lastRecordUs());

@@ -84,13 +84,14 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
     double pipelineUs = 0;
     if (plan.draws.size() > drawCapacity_ || plan.constants.size() != plan.draws.size())
         throw DeviceError("internal: Renderer::record got a plan of another scene");
-    // Upload: the plan's constants, one block per draw at the dynamic-offset stride.
-    auto* base = static_cast<uint8_t*>(drawData_.mapped);
-    if (drawStride_ == sizeof(gpu::GpuDraw))  // lavapipe: the blocks are already at the alignment
-        std::memcpy(base, plan.constants.data(), plan.constants.size() * sizeof(gpu::GpuDraw));
-    else
+    // Upload: nothing when the plan wrote into this renderer's buffer; else its blocks, copied.
+    if (plan.constants.base != drawData_.mapped) {
+        auto* base = static_cast<uint8_t*>(drawData_.mapped);
         for (size_t i = 0; i < plan.constants.size(); ++i)
             std::memcpy(base + i * drawStride_, &plan.constants[i], sizeof(gpu::GpuDraw));
+    } else if (plan.constants.stride != drawStride_) {
+        throw DeviceError("internal: a plan written into the per-draw buffer at another stride");
+    }
 
     imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
             VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,

@@ -31,9 +31,12 @@ class Renderer {
 public:
     Renderer(const Context& ctx, const Scene& scene);
 
-    // Uploads `plan`'s constants (a plan of this renderer's scene) and records its draws. The caller
-    // submits and waits before calling again.
+    // Uploads `plan`'s constants (a plan of this renderer's scene; nothing to copy when it was planned
+    // into constantBlocks()) and records its draws. The caller submits and waits before calling again.
     void record(VkCommandBuffer cmd, const RenderTarget& target, const FramePlan& plan, const glm::vec4& background);
+    // This renderer's per-draw buffer, for planFrame to write the constants into (then record copies
+    // nothing). Free once the previous submit that used it has finished.
+    ConstantBlocks constantBlocks() const { return {drawData_.mapped, size_t(drawStride_), drawCapacity_, 0}; }
     // The CPU time of the last record in microseconds, pipeline creation left out (core/frame_timing.h).
     double lastRecordUs() const { return lastRecordUs_; }
 

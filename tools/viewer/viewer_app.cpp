@@ -92,7 +92,7 @@ void ViewerApp::drawFrame() {
 
     const VkExtent2D e = target_.extent();
     const Stopwatch clock;
-    planFrame(plan_, scene_, viewSetup(controller_.camera(), int(e.width), int(e.height)));
+    planFrame(plan_, scene_, viewSetup(controller_.camera(), int(e.width), int(e.height)), renderer_.constantBlocks());
     const double planUs = clock.elapsedUs();
     renderer_.record(frame->cmd, frame->target, plan_, kBackground);
     timing_.add(planUs, renderer_.lastRecordUs());
@@ -127,7 +127,7 @@ nlohmann::json ViewerApp::state() const {
 void ViewerApp::saveScreenshot(const std::string& pngPath) {
     const VkExtent2D e = target_.extent();
     const Camera& cam = controller_.camera();
-    planFrame(plan_, scene_, viewSetup(cam, int(e.width), int(e.height)));
+    planFrame(plan_, scene_, viewSetup(cam, int(e.width), int(e.height)), renderer_.constantBlocks());
     const Image image = capture_.render(renderer_, plan_, int(e.width), int(e.height), kBackground);
     const std::string statePath = statePathFor(pngPath);
     // The PNG and its state file together or neither; neither may replace a file the viewer read.
