@@ -8,6 +8,7 @@ namespace lampa {
 
 void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination) {
     plan.draws.clear();
+    plan.draws.reserve(scene.draws.size());  // one allocation on the first frame, none after
     if (!destination.base) {
         // fillDraw writes every byte of a block, so the blocks of earlier frames are reused as they are.
         if (plan.storage.size() < scene.draws.size()) plan.storage.resize(scene.draws.size());
