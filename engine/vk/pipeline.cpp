@@ -12,55 +12,45 @@ namespace {
 
 UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) {
     VkShaderModuleCreateInfo ci{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = bytes, .pCode = code};
-    VkShaderModule m = VK_NULL_HANDLE;
-    check(vkCreateShaderModule(dev, &ci, nullptr, &m), "vkCreateShaderModule");
-    return UniqueShaderModule(dev, m);
+    return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule");
+}
+
+// A set layout with one descriptor at binding 0.
+UniqueDescriptorSetLayout oneBindingLayout(VkDevice dev, VkDescriptorType type, VkShaderStageFlags stages, const char* what) {
+    const VkDescriptorSetLayoutBinding binding{.binding = 0, .descriptorType = type, .descriptorCount = 1, .stageFlags = stages};
+    const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                               .bindingCount = 1,
+                                               .pBindings = &binding};
+    return createUnique<UniqueDescriptorSetLayout>(dev, vkCreateDescriptorSetLayout, info, what);
 }
 
 }  // namespace
 
 FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDevice dev = ctx.device();
-    VkDescriptorSetLayoutBinding binding{.binding = 0,
-                                         // A storage buffer, not a UBO: see shaders/fixed_function.vert.
-                                         .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC,
-                                         .descriptorCount = 1,
-                                         .stageFlags = VK_SHADER_STAGE_VERTEX_BIT};
-    VkDescriptorSetLayoutCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                        .bindingCount = 1,
-                                        .pBindings = &binding};
-    VkDescriptorSetLayout dsl = VK_NULL_HANDLE;
-    check(vkCreateDescriptorSetLayout(dev, &dci, nullptr, &dsl), "vkCreateDescriptorSetLayout");
-    setLayout_ = UniqueDescriptorSetLayout(dev, dsl);
-    VkDescriptorSetLayoutBinding texBinding{.binding = 0,
-                                            .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                            .descriptorCount = 1,
-                                            .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT};
-    VkDescriptorSetLayoutCreateInfo tci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                        .bindingCount = 1,
-                                        .pBindings = &texBinding};
-    VkDescriptorSetLayout tsl = VK_NULL_HANDLE;
-    check(vkCreateDescriptorSetLayout(dev, &tci, nullptr, &tsl), "vkCreateDescriptorSetLayout (texture)");
-    textureSetLayout_ = UniqueDescriptorSetLayout(dev, tsl);
-    const VkDescriptorSetLayout sets[2] = {dsl, tsl};
+    // Set 0: the per-draw constants, a storage buffer, not a UBO (see shaders/fixed_function.vert).
+    setLayout_ = oneBindingLayout(dev, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, VK_SHADER_STAGE_VERTEX_BIT,
+                                  "vkCreateDescriptorSetLayout");
+    // Set 1: the texture.
+    textureSetLayout_ = oneBindingLayout(dev, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                         "vkCreateDescriptorSetLayout (texture)");
+    const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                    .setLayoutCount = 2,
                                    .pSetLayouts = sets};
-    VkPipelineLayout pl = VK_NULL_HANDLE;
-    check(vkCreatePipelineLayout(dev, &lci, nullptr, &pl), "vkCreatePipelineLayout");
-    layout_ = UniquePipelineLayout(dev, pl);
+    layout_ = createUnique<UniquePipelineLayout>(dev, vkCreatePipelineLayout, lci, "vkCreatePipelineLayout");
 }
 
 VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     for (const Entry& e : pipelines_)
         if (e.key == key) return e.pipeline;
     VkDevice dev = ctx_.device();
-    UniqueShaderModule vert = key.flat ? makeModule(dev, spirv_fixed_function_flat_vert, sizeof spirv_fixed_function_flat_vert)
+    UniqueShaderModule vert = key.shader.flat ? makeModule(dev, spirv_fixed_function_flat_vert, sizeof spirv_fixed_function_flat_vert)
                                        : makeModule(dev, spirv_fixed_function_vert, sizeof spirv_fixed_function_vert);
-    UniqueShaderModule frag = key.flat ? makeModule(dev, spirv_fixed_function_flat_frag, sizeof spirv_fixed_function_flat_frag)
+    UniqueShaderModule frag = key.shader.flat ? makeModule(dev, spirv_fixed_function_flat_frag, sizeof spirv_fixed_function_flat_frag)
                                        : makeModule(dev, spirv_fixed_function_frag, sizeof spirv_fixed_function_frag);
     // VkBool32 specialisation constants, shared by both stages (the vertex stage uses ids 0 and 1).
-    const VkBool32 spec[3] = {key.twoSided, key.textured, key.separateSpecular};
+    const VkBool32 spec[3] = {key.shader.twoSided, key.shader.textured, key.shader.separateSpecular};
     const VkSpecializationMapEntry entries[3] = {{0, 0, sizeof(VkBool32)},
                                                  {1, sizeof(VkBool32), sizeof(VkBool32)},
                                                  {2, 2 * sizeof(VkBool32), sizeof(VkBool32)}};

@@ -1,0 +1,34 @@
+#include "core/frame_plan.h"
+
+#include "core/draw_rules.h"
+#include "core/error.h"
+#include "core/fixed_function_constants.h"
+
+namespace lampa {
+
+void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination) {
+    plan.draws.clear();
+    plan.draws.reserve(scene.draws.size());  // one allocation on the first frame, none after
+    if (!destination.base) {
+        // fillDraw writes every byte of a block, so the blocks of earlier frames are reused as they are.
+        if (plan.storage.size() < scene.draws.size()) plan.storage.resize(scene.draws.size());
+        destination = ConstantBlocks{plan.storage.data(), sizeof(gpu::GpuDraw), plan.storage.size()};
+    }
+    if (destination.capacity < scene.draws.size())
+        throw DeviceError("internal: planFrame's destination holds fewer blocks than the scene has draws");
+    plan.constants = destination;
+    plan.constants.count = 0;
+    plan.shader = emptyVariant(scene.gl);
+    const FrameConstants frame = prepareFrame(scene.gl, view);
+    for (const DrawItem& d : scene.draws) {
+        if (scene.primitives.at(size_t(d.primitive)).indices.empty()) continue;  // nothing to rasterise
+        const ResolvedDraw rd = resolveDraw(scene, d);
+        const mesa::Matrix mv = drawModelview(frame, d.world);
+        const StateKey key = makeStateKey(scene.gl, frame.lights, rd, mv);
+        key.addTo(plan.shader);
+        plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat});
+        fillDraw(plan.constants[plan.constants.count++], scene.gl, rd.material->gl, mv, frame, key);
+    }
+}
+
+}  // namespace lampa

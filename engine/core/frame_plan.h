@@ -1,0 +1,53 @@
+// The frame plan: everything one frame draws, built ONCE per frame in engine/core from the scene, its
+// current GL state and the view, as Mesa builds its fixed-function state key once (ffvertex_prog.c,
+// make_state_key). Each draw is resolved (core/draw_rules), keyed (core/state_key) and given its GPU
+// constants (core/fixed_function_constants) here and nowhere else; a renderer (engine/vk/renderer.h) only
+// uploads the constants and records the draws, so a frame flows core -> vk -> output with no way back.
+#pragma once
+
+#include <vector>
+
+#include "core/camera.h"
+#include "core/scene.h"
+#include "core/state_key.h"
+#include "gpu_state.h"  // shaders/shared: the GPU struct
+
+namespace lampa {
+
+// One draw as the rasteriser needs it, besides its constants.
+struct PlannedDraw {
+    int primitive = 0;                     // Scene::primitives index (primitives without indices are left out)
+    CullMode cull = CullMode::None;
+    FrontFace frontFace = FrontFace::CCW;  // in object winding terms, already flipped for mirrored nodes
+    int texture = -1;                      // Scene::textures index to modulate with, -1: untextured
+    bool flat = false;                     // glShadeModel(GL_FLAT) for this draw (a material's 1.1 shadeModel)
+};
+
+// Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given
+// a renderer's mapped per-draw buffer (vk::Renderer::constantBlocks) the plan writes straight there, so
+// the blocks are written once and never copied (measured: the copy cost ~10 us a frame in the viewer).
+struct ConstantBlocks {
+    void* base = nullptr;
+    size_t stride = sizeof(gpu::GpuDraw);
+    size_t capacity = 0;  // blocks that fit
+    size_t count = 0;     // blocks written: one per planned draw
+    size_t size() const { return count; }
+    gpu::GpuDraw& operator[](size_t i) const {
+        return *reinterpret_cast<gpu::GpuDraw*>(static_cast<unsigned char*>(base) + i * stride);
+    }
+};
+
+struct FramePlan {
+    std::vector<PlannedDraw> draws;
+    ConstantBlocks constants;  // constants[i] is draws[i]'s block
+    ShaderVariant shader;      // the one pipeline variant every draw of the frame uses
+    std::vector<gpu::GpuDraw> storage;  // the blocks when planFrame is given no destination
+};
+
+// Builds the plan for `view` from the scene's GL state and materials as they are now (the viewer edits
+// them between frames), in scene draw order, writing the constants to `destination` (nothing: the plan's
+// own storage). A renderer's buffer must not be in use by the device meanwhile (one frame in flight: the
+// callers plan after the previous frame's fence). `plan`'s storage is reused from one frame to the next.
+void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination = {});
+
+}  // namespace lampa
