@@ -16,6 +16,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   xvfb xauth
   apitrace apitrace-tracers mesa-utils libsnappy-dev libx11-dev
+  clang libclang-rt-14-dev
 )
 
 if [ "${LAMPA_SKIP_APT:-0}" != "1" ]; then
