@@ -12,8 +12,10 @@ const Material& materialOf(const Scene& scene, const Primitive& primitive) {
 ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw) {
     ResolvedDraw r;
     r.material = &materialOf(scene, scene.primitives.at(size_t(draw.primitive)));
-    r.cull = scene.cullFace ? *scene.cullFace : (r.material->doubleSided ? CullMode::None : CullMode::Back);
-    r.twoSide = scene.twoSide ? *scene.twoSide : r.material->doubleSided;
+    // glTF 2.0 "doubleSided": false culls back faces and lights one side; true culls nothing and lights
+    // both. A set GlState value (scene extension, state file, viewer, imported program) wins.
+    r.cull = scene.gl.cullFace.value_or(r.material->doubleSided ? CullMode::None : CullMode::Back);
+    r.twoSide = scene.gl.lightModel.twoSide.value_or(r.material->doubleSided);
     const int t = r.material->texture;
     r.texture = scene.texturing && t >= 0 && size_t(t) < scene.textures.size() ? t : -1;
     FrontFace ff = scene.gl.frontFace;

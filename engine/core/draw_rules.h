@@ -16,8 +16,8 @@ struct ResolvedDraw {
 };
 
 // Rules (docs/LAMPA_fixed_function.md):
-// - cullFace: the scene extension's value when present; otherwise glTF's: doubleSided ? NONE : BACK.
-// - twoSide: the scene extension's lightModel.twoSide when present; otherwise glTF's doubleSided.
+// - cullFace: scene.gl.cullFace when set; unset, glTF's: doubleSided ? NONE : BACK.
+// - twoSide: scene.gl.lightModel.twoSide when set; unset, glTF's doubleSided.
 // - frontFace: the scene's glFrontFace, reversed when the node's world matrix has a negative determinant
 //   (glTF 2.0, "the winding order is flipped").
 // - shadeModel: the material's (LAMPA_fixed_function 1.1) when present, else the scene's glShadeModel.

@@ -3,14 +3,16 @@
 // docs/LAMPA_fixed_function.md ("Mapping when the extension is absent") it implements.
 #include "core/gl_mapping.h"
 
+#include "core/gl_limits.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace lampa::mapping {
 namespace {
 
-constexpr float kMaxShininess = 128;   // GL_SHININESS range is [0, 128]
-constexpr float kMaxSpotExponent = 128;  // GL_SPOT_EXPONENT range is [0, 128]
+constexpr float kMaxShininess = gl_limits::kMaxShininess;        // GL_SHININESS range (core/gl_limits.h)
+constexpr float kMaxSpotExponent = gl_limits::kMaxSpotExponent;  // GL_SPOT_EXPONENT range
 constexpr float kDielectricF0 = 0.04f;   // glTF 2.0 Appendix B: specular reflectance of dielectrics
 constexpr float kRangeFloor = 1.0f / 256.0f;  // below one 8-bit step: "the light has reached zero"
 
@@ -83,7 +85,7 @@ GlLight lightFromKhr(const KhrLight& k) {
     l.specular = l.diffuse;  // L1: specular = diffuse
     if (k.type == KhrLight::Type::Spot) {
         // L5/L6: cutoff = outerConeAngle in degrees (KHR keeps it in (0, pi/2], GL's [0, 90]).
-        l.spotCutoff = std::min(degrees(k.outerConeAngle), 90.0f);
+        l.spotCutoff = std::min(degrees(k.outerConeAngle), gl_limits::kMaxSpotCutoff);
         l.spotExponent = spotExponentFromCones(k.innerConeAngle, k.outerConeAngle);
     }
     return l;
@@ -98,13 +100,17 @@ GlLight defaultSceneLight() {
     return l;
 }
 
-GlState sceneStateWithoutExtension() {
-    // S1: lighting on (a scene file wants light; GL's own default is off); GL_NORMALIZE on, because glTF
-    // nodes may scale and GL would then light with non-unit normals; everything else is GL's default,
-    // including GL_LIGHT_MODEL_AMBIENT (0.2, 0.2, 0.2, 1). Lights are filled in by the loader.
+GlState sceneStartState(bool withExtension) {
+    // S1: the ONE starting GL state of a scene, before the scene's LAMPA_fixed_function fields (if any) and
+    // its lights are applied. Lighting on (a scene file wants light; GL's own default is off). Without the
+    // extension GL_NORMALIZE is on, because glTF nodes may scale and GL would then light with non-unit
+    // normals; with it, GL's default (off) unless the file says. Cull face and two-side stay unset: glTF's
+    // per-material doubleSided rule (core/draw_rules.cpp) until the extension or the user sets them.
+    // Everything else is GL's default (gl_state.h), including GL_LIGHT_MODEL_AMBIENT (0.2, 0.2, 0.2, 1).
+    // All lights start disabled: the loader enables those the file places.
     GlState s;
     s.lighting = true;
-    s.normalize = true;
+    s.normalize = !withExtension;
     for (GlLight& l : s.lights) l.enabled = false;
     return s;
 }

@@ -42,8 +42,9 @@ GlMaterial materialFromPbr(const PbrMaterialInput& pbr);
 GlLight lightFromKhr(const KhrLight& light);
 // Rule D1: GL_LIGHT0-like white directional light from the upper front right, in world space.
 GlLight defaultSceneLight();
-// Rule S1: the GL state of a scene without the scene extension.
-GlState sceneStateWithoutExtension();
+// Rule S1: a scene's starting GL state (the one place it is made); the scene extension's fields, when the
+// scene has it, are applied on top (gltf::applySceneExtension).
+GlState sceneStartState(bool withExtension);
 // Rule L5 (used also by tests): the spot exponent that makes cos(angle)^e == 0.5 halfway between the cones.
 float spotExponentFromCones(float innerConeAngle, float outerConeAngle);
 }  // namespace mapping

@@ -4,19 +4,14 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <glm/glm.hpp>
+
+#include "core/gl_enums.h"
 
 namespace lampa {
 
 inline constexpr int kMaxLights = 8;  // GL_MAX_LIGHTS is at least 8; lampa has exactly 8.
-
-enum class Face : uint8_t { Front, Back, FrontAndBack };
-enum class CullMode : uint8_t { None, Front, Back, FrontAndBack };
-enum class FrontFace : uint8_t { CCW, CW };
-enum class ShadeModel : uint8_t { Smooth, Flat };
-enum class ColorControl : uint8_t { SingleColor, SeparateSpecular };
-// glColorMaterial modes. None means GL_COLOR_MATERIAL is disabled.
-enum class ColorMaterialMode : uint8_t { None, Emission, Ambient, Diffuse, Specular, AmbientAndDiffuse };
 
 // glLight*. Position and spot direction are given in the light's own space (for lampa: world space);
 // GL transforms them by the modelview current at glLight time, which the renderers set to the view matrix.
@@ -27,8 +22,8 @@ struct GlLight {
     glm::vec4 specular{0, 0, 0, 1};  // GL_LIGHT0: (1,1,1,1)
     glm::vec4 position{0, 0, 1, 0};  // w == 0: directional
     glm::vec3 spotDirection{0, 0, -1};
-    float spotExponent = 0;          // [0,128]
-    float spotCutoff = 180;          // [0,90] or 180
+    float spotExponent = 0;          // ranges: core/gl_limits.h
+    float spotCutoff = 180;
     float constantAttenuation = 1;
     float linearAttenuation = 0;     // the lecture notes say 1: erratum, GL says 0
     float quadraticAttenuation = 0;  // the lecture notes say 1: erratum, GL says 0
@@ -42,7 +37,7 @@ struct GlMaterialFace {
     glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1};
     glm::vec4 specular{0, 0, 0, 1};
     glm::vec4 emission{0, 0, 0, 1};
-    float shininess = 0;  // [0,128]
+    float shininess = 0;  // range: core/gl_limits.h
 
     bool operator==(const GlMaterialFace&) const = default;
 };
@@ -61,7 +56,10 @@ struct GlMaterial {
 struct GlLightModel {
     glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1};
     bool localViewer = false;
-    bool twoSide = false;
+    // GL_LIGHT_MODEL_TWO_SIDE. Unset: glTF's rule, per material (doubleSided; core/draw_rules.cpp). Set
+    // (by the scene extension, a state file, the viewer or an imported program): every draw. GL's own
+    // default when set is false.
+    std::optional<bool> twoSide;
     ColorControl colorControl = ColorControl::SingleColor;
 
     bool operator==(const GlLightModel&) const = default;
@@ -75,7 +73,9 @@ struct GlState {
     bool normalize = false;      // GL_NORMALIZE
     bool rescaleNormal = false;  // GL_RESCALE_NORMAL
     FrontFace frontFace = FrontFace::CCW;
-    CullMode cullFace = CullMode::None;  // glEnable(GL_CULL_FACE) off; glCullFace default GL_BACK when on
+    // glEnable(GL_CULL_FACE) + glCullFace, None meaning disabled. Unset: glTF's rule, per material
+    // (doubleSided ? NONE : BACK; core/draw_rules.cpp). GL's own default is None (and glCullFace GL_BACK).
+    std::optional<CullMode> cullFace;
     ShadeModel shadeModel = ShadeModel::Smooth;
 
     bool operator==(const GlState&) const = default;
@@ -95,12 +95,5 @@ struct GlState {
         return ls;
     }
 };
-
-const char* toString(CullMode);
-const char* toString(FrontFace);
-const char* toString(ShadeModel);
-const char* toString(ColorControl);
-const char* toString(ColorMaterialMode);
-const char* toString(Face);
 
 }  // namespace lampa

@@ -105,14 +105,10 @@ public:
             scene_.name = model_.scenes[size_t(sceneIndex)].name;
             sceneExt = gltf::lampaExtension(doc_.at("scenes").at(size_t(sceneIndex)));
         }
-        if (sceneExt) {
-            scene_.gl = GlState{};
-            for (GlLight& l : scene_.gl.lights) l.enabled = false;
+        scene_.gl = mapping::sceneStartState(sceneExt != nullptr);
+        if (sceneExt)
             gltf::applySceneExtension(path_, "scenes[" + std::to_string(sceneIndex) + "].extensions.LAMPA_fixed_function",
                                       *sceneExt, scene_);
-        } else {
-            scene_.gl = mapping::sceneStateWithoutExtension();
-        }
         if (sceneIndex >= 0) checkDrawBudget(sceneIndex);
         if (sceneIndex >= 0) walk(model_.scenes[size_t(sceneIndex)].nodes);
         else scene_.warnings.push_back(path_ + ": the file has no scenes; nothing to draw");

@@ -6,19 +6,19 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/gl_limits.h"
 #include "core/gltf_extensions.h"
+#include "core/json_read.h"
 
 namespace lampa::gltf {
 namespace {
 
 using nlohmann::json;
 
-struct Ctx {
-    const std::string& file;
-    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-        throw InputError(file + ": " + where + ": " + what);
-    }
-    void object(const std::string& where, const json& v, std::initializer_list<const char*> allowed) const {
+// Extension objects may carry glTF's own "extensions" and "extras" besides their fields.
+struct Ctx : JsonReader {
+    explicit Ctx(const std::string& file) : JsonReader(file) {}
+    void fields(const std::string& where, const json& v, std::initializer_list<const char*> allowed) const {
         if (!v.is_object()) fail(where, "not an object");
         for (auto it = v.begin(); it != v.end(); ++it) {
             bool ok = it.key() == "extensions" || it.key() == "extras";
@@ -26,45 +26,21 @@ struct Ctx {
             if (!ok) fail(where + "." + it.key(), "unknown property");
         }
     }
-    bool boolean(const std::string& where, const json& v) const {
-        if (!v.is_boolean()) fail(where, "not a boolean");
-        return v.get<bool>();
-    }
-    float number(const std::string& where, const json& v, double lo, double hi) const {
-        if (!v.is_number()) fail(where, "not a number");
-        const double d = v.get<double>();
-        if (!std::isfinite(d)) fail(where, "not finite");
-        if (d < lo || d > hi) fail(where, std::to_string(d) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-        return float(d);
-    }
-    template <int N>
-    glm::vec<N, float> vec(const std::string& where, const json& v) const {
-        if (!v.is_array() || v.size() != size_t(N)) fail(where, "must be an array of " + std::to_string(N) + " numbers");
-        glm::vec<N, float> out;
-        for (int i = 0; i < N; ++i) out[i] = number(where + "[" + std::to_string(i) + "]", v[size_t(i)], -HUGE_VAL, HUGE_VAL);
-        return out;
-    }
     // GL accepts colours above 1 and below 0 (they are not clamped until the lighting result is).
-    glm::vec4 color(const std::string& where, const json& v) const { return vec<4>(where, v); }
-    template <typename E>
-    E enumeration(const std::string& where, const json& v, std::initializer_list<std::pair<const char*, E>> names) const {
-        if (!v.is_string()) fail(where, "not a string");
-        for (const auto& [n, e] : names)
-            if (v == n) return e;
-        std::string list;
-        for (const auto& [n, e] : names) list += std::string(list.empty() ? "" : ", ") + n;
-        fail(where, "\"" + v.get<std::string>() + "\" is not one of " + list);
-    }
+    glm::vec4 color(const std::string& where, const json& v) const { return vec<4>(v, where); }
 };
 
 GlMaterialFace parseFace(const Ctx& c, const std::string& where, const json& v) {
-    c.object(where, v, {"ambient", "diffuse", "specular", "emission", "shininess"});
+    c.fields(where, v, {"ambient", "diffuse", "specular", "emission", "shininess"});
     GlMaterialFace f;  // glMaterial's defaults
     if (v.contains("ambient")) f.ambient = c.color(where + ".ambient", v["ambient"]);
     if (v.contains("diffuse")) f.diffuse = c.color(where + ".diffuse", v["diffuse"]);
     if (v.contains("specular")) f.specular = c.color(where + ".specular", v["specular"]);
     if (v.contains("emission")) f.emission = c.color(where + ".emission", v["emission"]);
-    if (v.contains("shininess")) f.shininess = c.number(where + ".shininess", v["shininess"], 0, 128);
+    if (v.contains("shininess")) {
+        f.shininess = c.number(v["shininess"], where + ".shininess");
+        c.check(shininessProblem(f.shininess), where + ".shininess");
+    }
     return f;
 }
 
@@ -80,45 +56,31 @@ const json* lampaExtension(const json& obj) {
 
 void applySceneExtension(const std::string& file, const std::string& w, const json& v, Scene& scene) {
     const Ctx c{file};
-    c.object(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
+    c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
                     "viewport", "clearColor"});
+    // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
-    // With the extension present, absent fields take GL's defaults, except lighting (default on).
-    gl.normalize = false;
-    gl.lighting = v.contains("lighting") ? c.boolean(w + ".lighting", v["lighting"]) : true;
+    if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
     if (v.contains("lightModel")) {
         const std::string lw = w + ".lightModel";
         const json& lm = v["lightModel"];
-        c.object(lw, lm, {"ambient", "localViewer", "twoSide", "colorControl"});
+        c.fields(lw, lm, {"ambient", "localViewer", "twoSide", "colorControl"});
         if (lm.contains("ambient")) gl.lightModel.ambient = c.color(lw + ".ambient", lm["ambient"]);
-        if (lm.contains("localViewer")) gl.lightModel.localViewer = c.boolean(lw + ".localViewer", lm["localViewer"]);
-        if (lm.contains("twoSide")) {
-            gl.lightModel.twoSide = c.boolean(lw + ".twoSide", lm["twoSide"]);
-            scene.twoSide = gl.lightModel.twoSide;
-        }
+        if (lm.contains("localViewer")) gl.lightModel.localViewer = c.boolean(lm["localViewer"], lw + ".localViewer");
+        if (lm.contains("twoSide")) gl.lightModel.twoSide = c.boolean(lm["twoSide"], lw + ".twoSide");
         if (lm.contains("colorControl"))
-            gl.lightModel.colorControl = c.enumeration<ColorControl>(
-                lw + ".colorControl", lm["colorControl"],
-                {{"SINGLE_COLOR", ColorControl::SingleColor}, {"SEPARATE_SPECULAR_COLOR", ColorControl::SeparateSpecular}});
+            gl.lightModel.colorControl = c.enumeration<ColorControl>(lm["colorControl"], lw + ".colorControl");
     }
-    if (v.contains("normalize")) gl.normalize = c.boolean(w + ".normalize", v["normalize"]);
-    if (v.contains("rescaleNormal")) gl.rescaleNormal = c.boolean(w + ".rescaleNormal", v["rescaleNormal"]);
+    if (v.contains("normalize")) gl.normalize = c.boolean(v["normalize"], w + ".normalize");
+    if (v.contains("rescaleNormal")) gl.rescaleNormal = c.boolean(v["rescaleNormal"], w + ".rescaleNormal");
     if (v.contains("shadeModel"))
-        gl.shadeModel = c.enumeration<ShadeModel>(w + ".shadeModel", v["shadeModel"],
-                                                  {{"SMOOTH", ShadeModel::Smooth}, {"FLAT", ShadeModel::Flat}});
+        gl.shadeModel = c.enumeration<ShadeModel>(v["shadeModel"], w + ".shadeModel");
     if (v.contains("frontFace"))
-        gl.frontFace = c.enumeration<FrontFace>(w + ".frontFace", v["frontFace"], {{"CCW", FrontFace::CCW}, {"CW", FrontFace::CW}});
-    if (v.contains("cullFace")) {
-        gl.cullFace = c.enumeration<CullMode>(w + ".cullFace", v["cullFace"],
-                                              {{"BACK", CullMode::Back},
-                                               {"FRONT", CullMode::Front},
-                                               {"FRONT_AND_BACK", CullMode::FrontAndBack},
-                                               {"NONE", CullMode::None}});
-        scene.cullFace = gl.cullFace;
-    }
+        gl.frontFace = c.enumeration<FrontFace>(v["frontFace"], w + ".frontFace");
+    if (v.contains("cullFace")) gl.cullFace = c.enumeration<CullMode>(v["cullFace"], w + ".cullFace");
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
-        const glm::vec2 size = c.vec<2>(w + ".viewport", v["viewport"]);
+        const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
         for (int i = 0; i < 2; ++i)
             if (size[i] < 1 || size[i] > 16384 || size[i] != std::floor(size[i]))
                 c.fail(w + ".viewport[" + std::to_string(i) + "]", "must be a whole number in [1, 16384]");
@@ -134,13 +96,13 @@ void applySceneExtension(const std::string& file, const std::string& w, const js
 
 void applyCameraExtension(const std::string& file, const std::string& w, const json& v, Camera& camera) {
     const Ctx c{file};
-    c.object(w, v, {"projectionMatrix"});
+    c.fields(w, v, {"projectionMatrix"});
     if (v.contains("projectionMatrix")) {
         const json& m = v["projectionMatrix"];
         if (!m.is_array() || m.size() != 16) c.fail(w + ".projectionMatrix", "must be an array of 16 numbers");
         glm::mat4 p;
         for (int i = 0; i < 16; ++i)
-            p[i / 4][i % 4] = c.number(w + ".projectionMatrix[" + std::to_string(i) + "]", m[size_t(i)], -HUGE_VAL, HUGE_VAL);
+            p[i / 4][i % 4] = c.number(m[size_t(i)], w + ".projectionMatrix[" + std::to_string(i) + "]");
         camera.projection = p;
     }
 }
@@ -148,14 +110,13 @@ void applyCameraExtension(const std::string& file, const std::string& w, const j
 std::optional<ShadeModel> parseMaterialShadeModel(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     if (!v.is_object() || !v.contains("shadeModel")) return std::nullopt;
-    return c.enumeration<ShadeModel>(w + ".shadeModel", v["shadeModel"],
-                                     {{"SMOOTH", ShadeModel::Smooth}, {"FLAT", ShadeModel::Flat}});
+    return c.enumeration<ShadeModel>(v["shadeModel"], w + ".shadeModel");
 }
 
 void applyLightExtension(const std::string& file, const std::string& w, const json& v, GlLight& l,
                          glm::vec3& spotDirection) {
     const Ctx c{file};
-    c.object(w, v, {"ambient", "diffuse", "specular", "spotCutoff", "spotExponent", "spotDirection", "attenuation"});
+    c.fields(w, v, {"ambient", "diffuse", "specular", "spotCutoff", "spotExponent", "spotDirection", "attenuation"});
     if (v.contains("ambient")) l.ambient = c.color(w + ".ambient", v["ambient"]);
     if (v.contains("diffuse")) {
         l.diffuse = c.color(w + ".diffuse", v["diffuse"]);
@@ -163,18 +124,21 @@ void applyLightExtension(const std::string& file, const std::string& w, const js
     }
     if (v.contains("specular")) l.specular = c.color(w + ".specular", v["specular"]);
     if (v.contains("spotCutoff")) {
-        l.spotCutoff = c.number(w + ".spotCutoff", v["spotCutoff"], 0, 180);
-        if (l.spotCutoff > 90 && l.spotCutoff != 180) c.fail(w + ".spotCutoff", "must be in [0, 90] or 180");
+        l.spotCutoff = c.number(v["spotCutoff"], w + ".spotCutoff");
+        c.check(spotCutoffProblem(l.spotCutoff), w + ".spotCutoff");
     }
-    if (v.contains("spotExponent")) l.spotExponent = c.number(w + ".spotExponent", v["spotExponent"], 0, 128);
+    if (v.contains("spotExponent")) {
+        l.spotExponent = c.number(v["spotExponent"], w + ".spotExponent");
+        c.check(spotExponentProblem(l.spotExponent), w + ".spotExponent");
+    }
     if (v.contains("spotDirection")) {
-        spotDirection = c.vec<3>(w + ".spotDirection", v["spotDirection"]);
-        if (spotDirection == glm::vec3(0)) c.fail(w + ".spotDirection", "must not be zero");
+        spotDirection = c.vec<3>(v["spotDirection"], w + ".spotDirection");
+        c.check(spotDirectionProblem(spotDirection), w + ".spotDirection");
     }
     if (v.contains("attenuation")) {
-        const glm::vec3 a = c.vec<3>(w + ".attenuation", v["attenuation"]);
-        if (a.x < 0 || a.y < 0 || a.z < 0) c.fail(w + ".attenuation", "factors must be >= 0");
-        if (a == glm::vec3(0)) c.fail(w + ".attenuation", "factors must not all be zero");
+        const glm::vec3 a = c.vec<3>(v["attenuation"], w + ".attenuation");
+        for (int i = 0; i < 3; ++i) c.check(attenuationProblem(a[i]), w + ".attenuation[" + std::to_string(i) + "]");
+        c.check(attenuationSumProblem(a.x, a.y, a.z), w + ".attenuation");
         l.constantAttenuation = a.x;
         l.linearAttenuation = a.y;
         l.quadraticAttenuation = a.z;
@@ -183,26 +147,19 @@ void applyLightExtension(const std::string& file, const std::string& w, const js
 
 GlMaterial parseMaterialExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
-    c.object(w, v, {"front", "back", "colorMaterial", "shadeModel"});
+    c.fields(w, v, {"front", "back", "colorMaterial", "shadeModel"});
     GlMaterial m;
     if (v.contains("front")) m.front = parseFace(c, w + ".front", v["front"]);
     m.back = v.contains("back") ? parseFace(c, w + ".back", v["back"]) : m.front;
     if (v.contains("colorMaterial")) {
         const std::string cw = w + ".colorMaterial";
         const json& cm = v["colorMaterial"];
-        c.object(cw, cm, {"face", "mode"});
+        c.fields(cw, cm, {"face", "mode"});
         m.colorMaterialFace = Face::FrontAndBack;
         m.colorMaterialMode = ColorMaterialMode::AmbientAndDiffuse;
-        if (cm.contains("face"))
-            m.colorMaterialFace = c.enumeration<Face>(
-                cw + ".face", cm["face"], {{"FRONT", Face::Front}, {"BACK", Face::Back}, {"FRONT_AND_BACK", Face::FrontAndBack}});
-        if (cm.contains("mode"))
-            m.colorMaterialMode = c.enumeration<ColorMaterialMode>(cw + ".mode", cm["mode"],
-                                                                   {{"EMISSION", ColorMaterialMode::Emission},
-                                                                    {"AMBIENT", ColorMaterialMode::Ambient},
-                                                                    {"DIFFUSE", ColorMaterialMode::Diffuse},
-                                                                    {"SPECULAR", ColorMaterialMode::Specular},
-                                                                    {"AMBIENT_AND_DIFFUSE", ColorMaterialMode::AmbientAndDiffuse}});
+        if (cm.contains("face")) m.colorMaterialFace = c.enumeration<Face>(cm["face"], cw + ".face");
+        // NONE is not a mode: leaving colorMaterial out is how a file says GL_COLOR_MATERIAL is off.
+        if (cm.contains("mode")) m.colorMaterialMode = c.enumeration<ColorMaterialMode>(cm["mode"], cw + ".mode", false);
     }
     return m;
 }

@@ -82,11 +82,9 @@ struct Scene {
     std::vector<DrawItem> draws;
     std::vector<Camera> cameras;
     std::vector<std::string> lightNames;  // node/light name of each GL light in use (for messages and UIs)
-    // GL state of the scene. Light positions and spot directions are in world space.
+    // GL state of the scene. Light positions and spot directions are in world space. gl.cullFace and
+    // gl.lightModel.twoSide unset: glTF decides per material (doubleSided).
     GlState gl;
-    // Scene extension fields that, when absent, glTF decides per material (doubleSided):
-    std::optional<CullMode> cullFace;
-    std::optional<bool> twoSide;
     // LAMPA_fixed_function 1.1 scene fields: the program's framebuffer size (glViewport at (0,0)) and its
     // glClearColor. Commands use them when --size / --background are not given.
     std::optional<glm::ivec2> viewport;

@@ -1,5 +1,5 @@
 // The viewer's reproducible state as JSON: the camera, the image size, every GL parameter of the scene
-// (GlState and the cull / two-side overrides) and every material. A state saved by `lampa view` and
+// (GlState, cull face and two-side included) and every material. A state saved by `lampa view` and
 // applied with `lampa render --state` reproduces the viewer's screenshot bit for bit (docs/viewer.md).
 //
 // Floats are written as JSON numbers with enough digits to round-trip (float -> double is exact and
@@ -14,14 +14,16 @@
 
 namespace lampa {
 
-inline constexpr int kStateVersion = 1;  // the "lampa_state" field
+// The "lampa_state" field. 2: cull face and two-side in "gl" (null: glTF's per-material rule); 1 (still
+// read): the same in "overrides".
+inline constexpr int kStateVersion = 2;
 
 // Everything that decides the image except the geometry (which comes from the scene file).
 nlohmann::json saveState(const Scene& scene, const Camera& camera, int width, int height);
 
 // Validates the whole document first and changes nothing when it is invalid; then replaces the scene's
-// GL state, overrides and materials and the camera. Throws InputError "<source>: <field>: <problem>",
-// e.g. "shot.json: gl.lights[2].spotCutoff: 120 is outside [0,90] and not 180".
+// GL state and materials and the camera. Throws InputError "<source>: <field>: <problem>",
+// e.g. "shot.json: gl.lights[2].spotCutoff: 120 is outside [0, 90] and not 180".
 // The materials must match the scene's by count and name (a state belongs to one scene).
 void applyState(Scene& scene, Camera& camera, const nlohmann::json& state, const std::string& source = "state");
 

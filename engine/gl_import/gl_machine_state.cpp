@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/gl_limits.h"
 #include "core/mesa_matrix_ops.h"
 #include "gl_import/gl_machine.h"
 
@@ -148,13 +149,13 @@ void GlMachine::light(const trace::Call& call, const std::string& n) {
         }
         case GL_SPOT_EXPONENT: {
             const float e = scalar();
-            if (!(e >= 0 && e <= 128)) fail(call, "spot exponent outside [0, 128] (GL_INVALID_VALUE)");
+            if (auto p = spotExponentProblem(e)) fail(call, "spot exponent " + *p + " (GL_INVALID_VALUE)");
             l.spotExponent = e;
             return;
         }
         case GL_SPOT_CUTOFF: {
             const float c = scalar();
-            if (!((c >= 0 && c <= 90) || c == 180)) fail(call, "spot cutoff outside [0, 90] and not 180 (GL_INVALID_VALUE)");
+            if (auto p = spotCutoffProblem(c)) fail(call, "spot cutoff " + *p + " (GL_INVALID_VALUE)");
             l.spotCutoff = c;
             return;
         }
@@ -162,7 +163,7 @@ void GlMachine::light(const trace::Call& call, const std::string& n) {
         case GL_LINEAR_ATTENUATION:
         case GL_QUADRATIC_ATTENUATION: {
             const float a = scalar();
-            if (!(a >= 0)) fail(call, "negative attenuation (GL_INVALID_VALUE)");
+            if (auto p = attenuationProblem(a)) fail(call, "attenuation " + *p + " (GL_INVALID_VALUE)");
             (pname == GL_CONSTANT_ATTENUATION ? l.constantAttenuation
              : pname == GL_LINEAR_ATTENUATION ? l.linearAttenuation
                                               : l.quadraticAttenuation) = a;
@@ -230,7 +231,7 @@ void GlMachine::material(const trace::Call& call, const std::string& n) {
                 break;
             case GL_SHININESS: {
                 const float s = float(values(call, 2, 1, vec)[0]);
-                if (!(s >= 0 && s <= 128)) fail(call, "shininess outside [0, 128] (GL_INVALID_VALUE)");
+                if (auto p = shininessProblem(s)) fail(call, "shininess " + *p + " (GL_INVALID_VALUE)");
                 m.shininess = s;
                 break;
             }
@@ -311,6 +312,11 @@ void GlMachine::end(const trace::Call& call) {
     GlState s = gl_;
     s.cullFace = cullEnabled_ ? cullMode_ : CullMode::None;
     s.shadeModel = ShadeModel::Smooth;  // per draw (the draw's material)
+    // lampa's rules over GL's (core/gl_limits.h: attenuation (0, 0, 0), zero spot direction), checked when
+    // a draw uses the lights: GL sets the factors one call at a time.
+    for (size_t i = 0; i < s.lights.size(); ++i)
+        if (auto p = firstProblem(s.lights[i]))
+            fail(call, "GL_LIGHT" + std::to_string(i) + " " + p->field + " " + p->problem + ": not supported");
     if (!frameState_) {
         frameState_ = s;
         frame_.gl = s;

@@ -24,25 +24,6 @@ json face(const GlMaterialFace& f) {
             {"emission", vec4(f.emission)}, {"shininess", double(f.shininess)}};
 }
 
-const char* cullName(CullMode c) {
-    switch (c) {
-        case CullMode::None: return "NONE";
-        case CullMode::Front: return "FRONT";
-        case CullMode::Back: return "BACK";
-        case CullMode::FrontAndBack: return "FRONT_AND_BACK";
-    }
-    return "NONE";
-}
-
-const char* cmModeName(ColorMaterialMode m) {
-    switch (m) {
-        case ColorMaterialMode::Emission: return "EMISSION";
-        case ColorMaterialMode::Ambient: return "AMBIENT";
-        case ColorMaterialMode::Diffuse: return "DIFFUSE";
-        case ColorMaterialMode::Specular: return "SPECULAR";
-        default: return "AMBIENT_AND_DIFFUSE";
-    }
-}
 
 struct Writer {
     std::vector<uint8_t> bin;
@@ -114,10 +95,8 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
             json ext = {{"front", face(d.material.front)}, {"back", face(d.material.back)},
                         {"shadeModel", d.shadeModel == ShadeModel::Flat ? "FLAT" : "SMOOTH"}};
             if (d.material.colorMaterialMode != ColorMaterialMode::None)
-                ext["colorMaterial"] = {{"face", d.material.colorMaterialFace == Face::Front  ? "FRONT"
-                                                 : d.material.colorMaterialFace == Face::Back ? "BACK"
-                                                                                              : "FRONT_AND_BACK"},
-                                        {"mode", cmModeName(d.material.colorMaterialMode)}};
+                ext["colorMaterial"] = {{"face", toString(d.material.colorMaterialFace)},
+                                        {"mode", toString(d.material.colorMaterialMode)}};
             materials.push_back({{"name", "material" + std::to_string(materials.size())},
                                  {"extensions", {{"LAMPA_fixed_function", ext}}}});
             materialKeys.push_back({d.material, d.shadeModel});
@@ -203,10 +182,10 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     json sceneExt = {
         {"lighting", gl.lighting},
         {"lightModel", {{"ambient", vec4(gl.lightModel.ambient)}, {"localViewer", gl.lightModel.localViewer},
-                        {"twoSide", gl.lightModel.twoSide},
-                        {"colorControl", gl.lightModel.colorControl == ColorControl::SeparateSpecular ? "SEPARATE_SPECULAR_COLOR" : "SINGLE_COLOR"}}},
+                        {"twoSide", gl.lightModel.twoSide.value_or(false)},
+                        {"colorControl", toString(gl.lightModel.colorControl)}}},
         {"normalize", gl.normalize}, {"rescaleNormal", gl.rescaleNormal},
-        {"frontFace", gl.frontFace == FrontFace::CW ? "CW" : "CCW"}, {"cullFace", cullName(gl.cullFace)},
+        {"frontFace", toString(gl.frontFace)}, {"cullFace", toString(gl.cullFace.value_or(CullMode::None))},
         {"viewport", {frame.viewport.x, frame.viewport.y}}, {"clearColor", vec4(frame.clearColor)}};
 
     json doc = {

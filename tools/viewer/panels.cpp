@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "core/draw_rules.h"
+#include "core/gl_limits.h"
 #include "viewer/toggles.h"
 
 namespace lampa::viewer {
@@ -29,21 +30,28 @@ bool enumCombo(const char* label, E& value, std::initializer_list<E> values) {
     return changed;
 }
 
-// A Scene override: "glTF (per material)" (absent) or one value; mirrors the value into `mirror`.
+// A switch that may be unset: "glTF (per material)" (absent) or one value.
 template <typename T>
-void overrideCombo(const char* label, std::optional<T>& value, T& mirror, std::initializer_list<T> values,
-                   const char* (*name)(T)) {
+void overrideCombo(const char* label, std::optional<T>& value, std::initializer_list<T> values, const char* (*name)(T)) {
     const char* kGltf = "glTF (per material)";
     if (ImGui::BeginCombo(label, value ? name(*value) : kGltf)) {
         if (ImGui::Selectable(kGltf, !value)) value.reset();
         for (T v : values)
-            if (ImGui::Selectable(name(v), value && *value == v)) value = mirror = v;
+            if (ImGui::Selectable(name(v), value && *value == v)) value = v;
         ImGui::EndCombo();
     }
 }
 
 const char* boolName(bool b) { return b ? "on" : "off"; }
 const char* cullName(CullMode m) { return toString(m); }
+
+// A drag or slider over one GL parameter: an edit core/gl_limits.h refuses (the attenuation (0, 0, 0),
+// a zero spot direction) is undone, so the viewer never holds a state the state file would refuse.
+template <typename Widget>
+void guardedLightEdit(GlLight& l, Widget widget) {
+    const GlLight before = l;
+    if (widget() && firstProblem(l)) l = before;
+}
 
 void switchesSection(Scene& s) {
     GlState& gl = s.gl;
@@ -53,9 +61,9 @@ void switchesSection(Scene& s) {
     ImGui::Checkbox("rescale normal (R)", &gl.rescaleNormal);
     enumCombo("shade model (F)", gl.shadeModel, {ShadeModel::Smooth, ShadeModel::Flat});
     enumCombo("front face (O)", gl.frontFace, {FrontFace::CCW, FrontFace::CW});
-    overrideCombo("cull face (C)", s.cullFace, gl.cullFace,
-                  {CullMode::None, CullMode::Front, CullMode::Back, CullMode::FrontAndBack}, &cullName);
-    overrideCombo("two-side (T)", s.twoSide, gl.lightModel.twoSide, {true, false}, &boolName);
+    overrideCombo("cull face (C)", gl.cullFace, {CullMode::None, CullMode::Front, CullMode::Back, CullMode::FrontAndBack},
+                  &cullName);
+    overrideCombo("two-side (T)", gl.lightModel.twoSide, {true, false}, &boolName);
 }
 
 void lightModelSection(GlLightModel& lm) {
@@ -72,14 +80,18 @@ void lightSection(GlLight& l) {
     ImGui::ColorEdit4("specular", &l.specular[0], kColorFlags);
     ImGui::DragFloat4("position (w)", &l.position[0], 0.02f);
     ImGui::TextDisabled("world space; w = 0: directional");
-    ImGui::DragFloat3("spot direction", &l.spotDirection[0], 0.01f);
+    guardedLightEdit(l, [&] { return ImGui::DragFloat3("spot direction", &l.spotDirection[0], 0.01f); });
     bool spot = l.spotCutoff != 180.0f;
     if (ImGui::Checkbox("spot light", &spot)) l.spotCutoff = spot ? 45.0f : 180.0f;
-    if (spot) ImGui::SliderFloat("spot cutoff", &l.spotCutoff, 0.0f, 90.0f, "%.2f deg", ImGuiSliderFlags_AlwaysClamp);
-    ImGui::SliderFloat("spot exponent", &l.spotExponent, 0.0f, 128.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-    ImGui::DragFloat("constant att.", &l.constantAttenuation, 0.01f, 0.0f, 1e6f, "%.4f", ImGuiSliderFlags_AlwaysClamp);
-    ImGui::DragFloat("linear att.", &l.linearAttenuation, 0.005f, 0.0f, 1e6f, "%.4f", ImGuiSliderFlags_AlwaysClamp);
-    ImGui::DragFloat("quadratic att.", &l.quadraticAttenuation, 0.002f, 0.0f, 1e6f, "%.4f", ImGuiSliderFlags_AlwaysClamp);
+    // Ranges: core/gl_limits.h (GL 2.1 2.14.1).
+    if (spot)
+        ImGui::SliderFloat("spot cutoff", &l.spotCutoff, 0.0f, gl_limits::kMaxSpotCutoff, "%.2f deg", ImGuiSliderFlags_AlwaysClamp);
+    ImGui::SliderFloat("spot exponent", &l.spotExponent, 0.0f, gl_limits::kMaxSpotExponent, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;
+    guardedLightEdit(l, [&] { return ImGui::DragFloat("constant att.", &l.constantAttenuation, 0.01f, 0.0f, 1e6f, "%.4f", kClamp); });
+    guardedLightEdit(l, [&] { return ImGui::DragFloat("linear att.", &l.linearAttenuation, 0.005f, 0.0f, 1e6f, "%.4f", kClamp); });
+    guardedLightEdit(l, [&] { return ImGui::DragFloat("quadratic att.", &l.quadraticAttenuation, 0.002f, 0.0f, 1e6f, "%.4f", kClamp); });
+    ImGui::TextDisabled("attenuation (0, 0, 0) is refused (1/0)");
 }
 
 void faceSection(GlMaterialFace& f) {
@@ -87,7 +99,7 @@ void faceSection(GlMaterialFace& f) {
     ImGui::ColorEdit4("diffuse", &f.diffuse[0], kColorFlags);
     ImGui::ColorEdit4("specular", &f.specular[0], kColorFlags);
     ImGui::ColorEdit4("emission", &f.emission[0], kColorFlags);
-    ImGui::SliderFloat("shininess", &f.shininess, 0.0f, 128.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    ImGui::SliderFloat("shininess", &f.shininess, 0.0f, gl_limits::kMaxShininess, "%.2f", ImGuiSliderFlags_AlwaysClamp);
 }
 
 void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req) {

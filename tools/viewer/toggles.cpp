@@ -52,18 +52,17 @@ void applyToggle(Scene& s, const ToggleKey& t) {
             gl.shadeModel = gl.shadeModel == ShadeModel::Smooth ? ShadeModel::Flat : ShadeModel::Smooth;
             break;
         case Toggle::CullFace:
-            if (!s.cullFace) s.cullFace = CullMode::None;
-            else if (*s.cullFace == CullMode::None) s.cullFace = CullMode::Back;
-            else if (*s.cullFace == CullMode::Back) s.cullFace = CullMode::Front;
-            else if (*s.cullFace == CullMode::Front) s.cullFace = CullMode::FrontAndBack;
-            else s.cullFace.reset();
-            if (s.cullFace) gl.cullFace = *s.cullFace;
+            // unset (glTF per material) -> NONE -> BACK -> FRONT -> FRONT_AND_BACK -> unset
+            if (!gl.cullFace) gl.cullFace = CullMode::None;
+            else if (*gl.cullFace == CullMode::None) gl.cullFace = CullMode::Back;
+            else if (*gl.cullFace == CullMode::Back) gl.cullFace = CullMode::Front;
+            else if (*gl.cullFace == CullMode::Front) gl.cullFace = CullMode::FrontAndBack;
+            else gl.cullFace.reset();
             break;
         case Toggle::TwoSide:
-            if (!s.twoSide) s.twoSide = true;
-            else if (*s.twoSide) s.twoSide = false;
-            else s.twoSide.reset();
-            if (s.twoSide) gl.lightModel.twoSide = *s.twoSide;
+            if (!gl.lightModel.twoSide) gl.lightModel.twoSide = true;
+            else if (*gl.lightModel.twoSide) gl.lightModel.twoSide = false;
+            else gl.lightModel.twoSide.reset();
             break;
         case Toggle::LocalViewer: gl.lightModel.localViewer = !gl.lightModel.localViewer; break;
         case Toggle::ColorControl:
@@ -83,8 +82,8 @@ std::string toggleValue(const Scene& s, const ToggleKey& t) {
         case Toggle::Normalize: return onOff(gl.normalize);
         case Toggle::RescaleNormal: return onOff(gl.rescaleNormal);
         case Toggle::ShadeModel: return toString(gl.shadeModel);
-        case Toggle::CullFace: return s.cullFace ? toString(*s.cullFace) : "glTF (per material)";
-        case Toggle::TwoSide: return s.twoSide ? onOff(*s.twoSide) : "glTF (per material)";
+        case Toggle::CullFace: return gl.cullFace ? toString(*gl.cullFace) : "glTF (per material)";
+        case Toggle::TwoSide: return gl.lightModel.twoSide ? onOff(*gl.lightModel.twoSide) : "glTF (per material)";
         case Toggle::LocalViewer: return onOff(gl.lightModel.localViewer);
         case Toggle::ColorControl: return toString(gl.lightModel.colorControl);
         case Toggle::FrontFace: return toString(gl.frontFace);

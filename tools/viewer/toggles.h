@@ -38,7 +38,7 @@ const std::vector<ToggleKey>& toggleKeys();
 // The switch bound to (key, modifier held), or nullptr.
 const ToggleKey* findToggle(int key, bool modifier);
 
-// Applies one press. Overrides also update the mirrored GlState fields (gl.cullFace, lightModel.twoSide).
+// Applies one press (cull face and two-side cycle through "unset": glTF per material).
 void applyToggle(Scene& scene, const ToggleKey& t);
 
 // The current value as text ("on", "FLAT", "glTF (per material)", ...).
