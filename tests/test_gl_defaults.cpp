@@ -42,13 +42,13 @@ TEST(GlDefaults, MaterialLightModelAndSwitches) {
     const GlState s;
     EXPECT_EQ(s.lightModel.ambient, glm::vec4(0.2f, 0.2f, 0.2f, 1));
     EXPECT_FALSE(s.lightModel.localViewer);
-    EXPECT_FALSE(s.lightModel.twoSide);
+    EXPECT_FALSE(s.lightModel.twoSide.has_value());  // unset: glTF per material; GL's own default is false
     EXPECT_EQ(s.lightModel.colorControl, ColorControl::SingleColor);
     EXPECT_FALSE(s.lighting);
     EXPECT_FALSE(s.normalize);
     EXPECT_FALSE(s.rescaleNormal);
     EXPECT_EQ(s.frontFace, FrontFace::CCW);
-    EXPECT_EQ(s.cullFace, CullMode::None);
+    EXPECT_FALSE(s.cullFace.has_value());  // unset: glTF per material; GL's own default is disabled
     EXPECT_EQ(s.shadeModel, ShadeModel::Smooth);
 }
 

@@ -40,16 +40,14 @@ TEST(LoaderExtension, EverySceneFieldIsParsed) {
     EXPECT_FALSE(s.gl.lighting);
     EXPECT_EQ(s.gl.lightModel.ambient, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f));
     EXPECT_TRUE(s.gl.lightModel.localViewer);
-    EXPECT_TRUE(s.gl.lightModel.twoSide);
+    EXPECT_EQ(s.gl.lightModel.twoSide, true);
     EXPECT_EQ(s.gl.lightModel.colorControl, ColorControl::SeparateSpecular);
     EXPECT_TRUE(s.gl.normalize);
     EXPECT_TRUE(s.gl.rescaleNormal);
     EXPECT_EQ(s.gl.shadeModel, ShadeModel::Flat);
     EXPECT_EQ(s.gl.frontFace, FrontFace::CW);
     EXPECT_EQ(s.gl.cullFace, CullMode::FrontAndBack);
-    ASSERT_TRUE(s.cullFace && s.twoSide);
-    EXPECT_EQ(*s.cullFace, CullMode::FrontAndBack);
-    EXPECT_TRUE(*s.twoSide);
+    EXPECT_EQ(s.gl.lightModel.twoSide, true);
 }
 
 TEST(LoaderExtension, AbsentSceneFieldsTakeGlDefaultsButLightingIsOn) {
@@ -58,9 +56,8 @@ TEST(LoaderExtension, AbsentSceneFieldsTakeGlDefaultsButLightingIsOn) {
     EXPECT_TRUE(s.gl.lighting);
     EXPECT_FALSE(s.gl.normalize);  // GL's default once the extension speaks
     EXPECT_EQ(s.gl.lightModel, GlLightModel{});
-    EXPECT_EQ(s.gl.cullFace, CullMode::None);
-    EXPECT_FALSE(s.cullFace.has_value());  // absent: glTF's doubleSided rule per material
-    EXPECT_FALSE(s.twoSide.has_value());
+    EXPECT_FALSE(s.gl.cullFace.has_value());  // absent: glTF's doubleSided rule per material
+    EXPECT_FALSE(s.gl.lightModel.twoSide.has_value());
     const Scene none = loadScene(extensionScene(nullptr, nullptr, nullptr).writeGltf(dir, "none"));
     EXPECT_TRUE(none.gl.normalize);  // rule S1 without the extension
 }
@@ -129,10 +126,12 @@ TEST(LoaderExtension, BadValuesAreRefusedByName) {
         {nullptr, nullptr, {{"colorMaterial", {{"face", "SIDE"}}}}, m + ".colorMaterial.face"},
         {nullptr, nullptr, {{"frnt", json::object()}}, m + ".frnt: unknown property"},
         {nullptr, {{"spotExponent", 200}}, nullptr, l + ".spotExponent"},
-        {nullptr, {{"spotCutoff", 95}}, nullptr, l + ".spotCutoff: must be in [0, 90] or 180"},
+        {nullptr, {{"spotCutoff", 95}}, nullptr, l + ".spotCutoff: 95 is outside [0, 90] and not 180"},
         {nullptr, {{"spotCutoff", -1}}, nullptr, l + ".spotCutoff"},
-        {nullptr, {{"attenuation", {0, 0, 0}}}, nullptr, l + ".attenuation: factors must not all be zero"},
-        {nullptr, {{"attenuation", {1, -1, 0}}}, nullptr, l + ".attenuation: factors must be >= 0"},
+        {nullptr, {{"attenuation", {0, 0, 0}}}, nullptr, l + ".attenuation: (0, 0, 0): the attenuation factors must not all be 0"},
+        {nullptr, {{"attenuation", {1, -1, 0}}}, nullptr, l + ".attenuation[1]: -1 is negative"},
+        {nullptr, nullptr, {{"front", {{"shininess", 129}}}}, m + ".front.shininess: 129 is outside [0, 128]"},
+        {nullptr, nullptr, {{"colorMaterial", {{"mode", "NONE"}}}}, m + ".colorMaterial.mode: \"NONE\" is not one of EMISSION"},
         {nullptr, {{"spotDirection", {0, 0, 0}}}, nullptr, l + ".spotDirection"},
         {{{"shadeModel", "PHONG"}}, nullptr, nullptr, sc + ".shadeModel"},
         {{{"frontFace", "LEFT"}}, nullptr, nullptr, sc + ".frontFace"},

@@ -44,8 +44,8 @@ Scene editedScene() {
     s.gl.shadeModel = ShadeModel::Flat;
     s.gl.frontFace = FrontFace::CW;
     s.gl.normalize = true;
-    s.cullFace = CullMode::FrontAndBack;
-    s.twoSide = std::nullopt;
+    s.gl.cullFace = CullMode::FrontAndBack;
+    s.gl.lightModel.twoSide = std::nullopt;
     s.materials[0].gl.front.shininess = 24.7f;
     s.materials[0].gl.back.emission = {0.01f, 0.02f, 0.03f, 1};
     s.materials[0].gl.colorMaterialMode = ColorMaterialMode::AmbientAndDiffuse;
@@ -90,8 +90,8 @@ TEST(StateJson, RoundTripIsExact) {
         EXPECT_TRUE(fresh.materials[i].gl == edited.materials[i].gl) << i;
         EXPECT_EQ(fresh.materials[i].doubleSided, edited.materials[i].doubleSided) << i;
     }
-    EXPECT_EQ(fresh.cullFace, edited.cullFace);
-    EXPECT_EQ(fresh.twoSide, edited.twoSide);
+    EXPECT_EQ(fresh.gl.cullFace, edited.gl.cullFace);
+    EXPECT_EQ(fresh.gl.lightModel.twoSide, edited.gl.lightModel.twoSide);
     EXPECT_EQ(freshCam.name, cam.name);
     EXPECT_EQ(freshCam.yfov, cam.yfov);
     EXPECT_EQ(freshCam.znear, cam.znear);
@@ -168,8 +168,18 @@ TEST(StateJson, ValidationNamesTheField) {
     j["gl"]["fog"] = true;
     expectRejected(j, "gl.fog");
     j = good;
-    j["overrides"]["cullFace"] = "SIDEWAYS";
-    expectRejected(j, "overrides.cullFace");
+    j["gl"]["cullFace"] = "SIDEWAYS";
+    expectRejected(j, "gl.cullFace");
+    j = good;
+    // Issue 8: the extension refused attenuation (0, 0, 0) and the state file accepted it; lampa then drew
+    // 1877 of 3072 pixels black where OSMesa drew them white. One rule now (core/gl_limits.h).
+    j["gl"]["lights"][0]["constantAttenuation"] = 0;
+    j["gl"]["lights"][0]["linearAttenuation"] = 0;
+    j["gl"]["lights"][0]["quadraticAttenuation"] = 0;
+    expectRejected(j, "gl.lights[0].attenuation: (0, 0, 0): the attenuation factors must not all be 0");
+    j = good;
+    j["gl"]["lights"][3]["spotDirection"] = {0, 0, 0};
+    expectRejected(j, "gl.lights[3].spotDirection: must not be zero");
     j = good;
     j["materials"][0]["front"]["shininess"] = 129;
     expectRejected(j, "materials[0].front.shininess");
@@ -222,8 +232,7 @@ TEST(StateJson, AppliedStateRendersTheSamePixels) {
     edited.gl.lights[0].diffuse = {0.3f, 0.9f, 1.0f / 3.0f, 1};
     edited.gl.lights[1].enabled = false;
     edited.gl.lightModel.twoSide = true;
-    edited.twoSide = true;
-    edited.cullFace = CullMode::None;
+    edited.gl.cullFace = CullMode::None;
     ASSERT_FALSE(edited.materials.empty());
     edited.materials[0].gl.front.diffuse = {0.9f, 0.1f, 0.2f, 1};
     cam.world[3] += glm::vec4(0.123f, -0.05f, 0.01f, 0);

@@ -102,7 +102,7 @@ TEST_F(ViewerCli, EditedStateStartsTheViewerAndReproducesThroughRender) {
     nlohmann::json state = readStateFile(path("base.json"));
     state["gl"]["lights"][0]["diffuse"] = {0.2, 0.9, 0.4, 1.0};
     state["gl"]["shadeModel"] = "FLAT";
-    state["overrides"]["cullFace"] = "NONE";
+    state["gl"]["cullFace"] = "NONE";
     state["size"] = {200, 150};
     writeStateFile(path("edited.json"), state);
     const CliResult v = runViewer(room() + " --state " + path("edited.json") + " --frames 2 --screenshot " + path("view.png"));

@@ -185,7 +185,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
                         {"twoSide", gl.lightModel.twoSide.value_or(false)},
                         {"colorControl", toString(gl.lightModel.colorControl)}}},
         {"normalize", gl.normalize}, {"rescaleNormal", gl.rescaleNormal},
-        {"frontFace", toString(gl.frontFace)}, {"cullFace", toString(gl.cullFace.value_or(CullMode::None))},
+        {"frontFace", toString(gl.frontFace)}, {"cullFace", toString<CullMode>(gl.cullFace.value_or(CullMode::None))},
         {"viewport", {frame.viewport.x, frame.viewport.y}}, {"clearColor", vec4(frame.clearColor)}};
 
     json doc = {
