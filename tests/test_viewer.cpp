@@ -102,7 +102,7 @@ TEST_F(ViewerCli, EditedStateStartsTheViewerAndReproducesThroughRender) {
     nlohmann::json state = readStateFile(path("base.json"));
     state["gl"]["lights"][0]["diffuse"] = {0.2, 0.9, 0.4, 1.0};
     state["gl"]["shadeModel"] = "FLAT";
-    state["overrides"]["cullFace"] = "NONE";
+    state["gl"]["cullFace"] = "NONE";
     state["size"] = {200, 150};
     writeStateFile(path("edited.json"), state);
     const CliResult v = runViewer(room() + " --state " + path("edited.json") + " --frames 2 --screenshot " + path("view.png"));
@@ -114,7 +114,7 @@ TEST_F(ViewerCli, EditedStateStartsTheViewerAndReproducesThroughRender) {
     // The viewer saved the state it drew: the edited one.
     const nlohmann::json saved = readStateFile(path("view.json"));
     EXPECT_EQ(saved["gl"], state["gl"]);
-    EXPECT_EQ(saved["overrides"], state["overrides"]);
+    EXPECT_FALSE(saved.contains("overrides")) << "state version 2 keeps cull face and two-side in gl";
 }
 
 TEST_F(ViewerCli, BadStateFileIsAnInputError) {

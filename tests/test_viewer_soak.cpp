@@ -122,7 +122,7 @@ TEST(ViewerSoak, RoomRssStaysFlatOver2000Frames) {
     const std::string marker = dir.string();
     const std::string command = "LAMPA_VALIDATION=1 xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(LAMPA_BINARY) +
                                 " view " + LAMPA_SOURCE_DIR + "/scenes/room.gltf --size 320x240 --frames " +
-                                std::to_string(kFrames) + " --screenshot-dir " + marker;
+                                std::to_string(kFrames) + " --rss-every 50 --screenshot-dir " + marker;
     SoakRun run;
     const Clock::time_point start = Clock::now();
     for (int attempt = 0; attempt < 3; ++attempt) {  // xvfb-run -a can lose a race for a display number
@@ -137,23 +137,25 @@ TEST(ViewerSoak, RoomRssStaysFlatOver2000Frames) {
     EXPECT_EQ(run.output.find("validation"), std::string::npos) << run.output;
     ASSERT_GE(run.samples.size(), 20u) << "too few RSS samples: the run took " << wall << " s";
 
-    // The frame rate is steady, so fractions of the viewer's lifetime stand for frame numbers. VmRSS swings by
-    // some 8 MiB within every frame (llvmpipe's per-frame buffers come and go), so windows are compared by
-    // their maxima: the baseline is the peak over frames ~200..400, the growth is the peak after it minus that.
-    const double end = run.samples.back().seconds;
-    auto peakBetween = [&](double from, double to) {
-        long peak = -1;
-        for (const Sample& s : run.samples)
-            if (s.seconds >= from * end && s.seconds < to * end) peak = std::max(peak, s.rssKiB);
-        return peak;
-    };
-    const long base = peakBetween(kWarmUpFraction, 2 * kWarmUpFraction);
-    const long after = peakBetween(2 * kWarmUpFraction, 1.01);
-    ASSERT_GT(base, 0);
-    ASSERT_GT(after, 0);
-    std::printf("soak: %d frames in %.1f s (%zu samples); peak VmRSS %ld KiB over frames ~%d..%d, %ld KiB after\n",
-                kFrames, wall, run.samples.size(), base, int(kWarmUpFraction * kFrames), int(2 * kWarmUpFraction * kFrames),
-                after);
+    // The viewer reports its VmRSS every 50 frames, each time after the device finished the frame, so the
+    // samples are comparable: baseline the peak over frames 200..400, growth the peak after it minus that.
+    std::vector<std::pair<int, long>> reported;
+    for (size_t at = run.output.find("lampa: view: frame "); at != std::string::npos;
+         at = run.output.find("lampa: view: frame ", at + 1)) {
+        int frame = 0;
+        long kib = 0;
+        if (std::sscanf(run.output.c_str() + at, "lampa: view: frame %d VmRSS %ld KiB", &frame, &kib) == 2)
+            reported.emplace_back(frame, kib);
+    }
+    ASSERT_EQ(reported.size(), size_t(kFrames / 50)) << run.output.substr(0, 2000);
+    long base = -1, after = -1;
+    for (const auto& [frame, kib] : reported) {
+        if (frame >= 200 && frame <= 400) base = std::max(base, kib);
+        if (frame > 400) after = std::max(after, kib);
+    }
+    std::printf("soak: %d frames in %.1f s; VmRSS reported by the viewer: first %ld KiB (frame %d), peak %ld KiB over "
+                "frames 200..400, %ld KiB after, last %ld KiB\n",
+                kFrames, wall, reported.front().second, reported.front().first, base, after, reported.back().second);
     EXPECT_LT(after - base, kMaxGrowthKiB) << "VmRSS grew " << (after - base) << " KiB after warm-up";
     if (!HasFailure()) fs::remove_all(dir);
 }

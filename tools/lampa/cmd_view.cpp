@@ -25,6 +25,8 @@ int view(int argc, char** argv) {
     app.add_option("--scene", sceneIndex, "scene index in the file (default: the file's default scene)");
     app.add_option("--state", c.job.statePath, "start from a saved state (camera, GL state, materials, size)");
     CLI::Option* frames = app.add_option("--frames", c.viewer.frames, "draw this many frames, then exit (automation)");
+    app.add_option("--rss-every", c.viewer.rssEvery, "print the resident size to stderr every N frames (soak tests)")
+        ->check(CLI::PositiveNumber);
     app.add_option("--screenshot", c.viewer.screenshotPath,
                    "on exit, save the last frame without the UI as PNG, and its state beside it as .json");
     app.add_option("--screenshot-dir", c.viewer.screenshotDir, "folder for F12 / P screenshots")->capture_default_str();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include <imgui.h>
 
@@ -99,12 +100,26 @@ void ViewerApp::drawFrame() {
     ++framesDrawn_;
 }
 
+// Soak tests read the resident size at the same point of every reported frame (after the device finished
+// it), which a sampler outside the process cannot: RSS swings by megabytes within a frame.
+void ViewerApp::reportResidentSize() {
+    target_.wait();
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmRSS:", 0) == 0) {
+            std::fprintf(stderr, "lampa: view: frame %d VmRSS %ld KiB\n", framesDrawn_, std::stol(line.substr(6)));
+            break;
+        }
+}
+
 int ViewerApp::run() {
     while (!window_.shouldClose()) {
         glfwPollEvents();
         if (!prepareSwapchain()) continue;
         drawFrame();
         const bool scripted = selfTest_ && selfTest_->step(*this);
+        if (options_.rssEvery > 0 && framesDrawn_ % options_.rssEvery == 0) reportResidentSize();
         if (options_.frames > 0 && framesDrawn_ >= options_.frames && !scripted) break;
     }
     target_.wait();

@@ -33,6 +33,7 @@ struct ViewerOptions {
     std::string screenshotPath;  // saved (with its .json state) when the viewer exits
     std::string screenshotDir = ".";  // where F12 / P screenshots go
     bool selfTest = false;       // scripted resizes and every toggle (tests/viewer)
+    int rssEvery = 0;            // > 0: every N frames, once the frame is done, print VmRSS to stderr (soak tests)
 };
 
 class ViewerApp : private WindowEvents {
@@ -71,6 +72,7 @@ private:
     void drawFrame();
     void selectCamera(int choice);
     void flyFromKeys(float seconds);
+    void reportResidentSize();
     void saveScreenshot(const std::string& pngPath);
     FrameInfo frameInfo() const;
 
