@@ -18,6 +18,13 @@ struct InputError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// Two images that must be the same size are not (compare: A and B, a render and its golden). An input
+// error with its own exit code, 5, so that a script can tell "wrong size" from "different pixels" (1)
+// and from an unreadable file (2).
+struct SizeMismatchError : InputError {
+    using InputError::InputError;
+};
+
 // No usable device / driver / display, or a Vulkan or GL call failed. Exit code 3.
 struct DeviceError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -34,6 +41,7 @@ inline constexpr int kDifferent = 1;  // compare: over tolerance
 inline constexpr int kBadInput = 2;   // usage or input error
 inline constexpr int kDevice = 3;     // device, driver or display failure
 inline constexpr int kOutput = 4;     // output could not be written
+inline constexpr int kSizeMismatch = 5;  // compare: the two images (or a render and its golden) differ in size
 inline constexpr int kInternal = 70;  // unexpected internal error (a bug)
 }  // namespace exit_code
 

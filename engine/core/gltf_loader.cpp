@@ -100,6 +100,8 @@ public:
         khrLights_ = gltf::parseKhrLights(path_, doc_);
         for (size_t n = 0; n < model_.nodes.size(); ++n) gltf::nodeLight(path_, doc_, n, khrLights_.size());  // all, not just drawn ones
         const int sceneIndex = chooseScene();
+        scene_.sceneIndex = sceneIndex;
+        scene_.fileSceneCount = model_.scenes.size();
         const json* sceneExt = nullptr;
         if (sceneIndex >= 0) {
             scene_.name = model_.scenes[size_t(sceneIndex)].name;

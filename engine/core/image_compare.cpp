@@ -19,7 +19,7 @@ namespace {
 
 void checkSameSize(int aw, int ah, int bw, int bh, const std::string& what) {
     if (aw != bw || ah != bh)
-        throw InputError(what + ": sizes differ (" + std::to_string(aw) + "x" + std::to_string(ah) + " vs " +
+        throw SizeMismatchError(what + ": sizes differ (" + std::to_string(aw) + "x" + std::to_string(ah) + " vs " +
                          std::to_string(bw) + "x" + std::to_string(bh) + ")");
 }
 

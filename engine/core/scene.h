@@ -74,6 +74,8 @@ struct Camera {
 struct Scene {
     std::string name;
     std::string sourcePath;
+    int sceneIndex = -1;       // index of the drawn scene in the file's "scenes"; -1: the file has none
+    size_t fileSceneCount = 0; // how many scenes the file has (compare --scene all draws each)
     std::vector<Primitive> primitives;
     std::vector<Mesh> meshes;
     std::vector<Material> materials;

@@ -91,6 +91,9 @@ int main(int argc, char** argv) {
     } catch (const UsageError& e) {
         std::fprintf(stderr, "lampa: %s\n", e.what());
         return exit_code::kBadInput;
+    } catch (const SizeMismatchError& e) {
+        std::fprintf(stderr, "lampa: %s\n", e.what());
+        return exit_code::kSizeMismatch;
     } catch (const InputError& e) {
         std::fprintf(stderr, "lampa: %s\n", e.what());
         return exit_code::kBadInput;
