@@ -10,12 +10,14 @@ file(GLOB LAMPA_JOB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/job/*.
 add_library(lampa_job STATIC ${LAMPA_JOB_SOURCES})
 target_include_directories(lampa_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_job PUBLIC lampa_core)
+target_compile_definitions(lampa_job PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
 # Image and scene comparison; the scene suite (compare/scene_suite.h) drives both renderers.
 file(GLOB LAMPA_COMPARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp)
 add_library(lampa_compare STATIC ${LAMPA_COMPARE_SOURCES})
 target_include_directories(lampa_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_compare PUBLIC lampa_core lampa_job lampa_vk lampa_reference)
+target_compile_definitions(lampa_compare PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
 # The viewer (tools/viewer, `lampa view`) as a library the CLI and the tests link: GLFW window + Dear
 # ImGui over vk::WindowTarget. Debian's libimgui-dev has no CMake config and its .pc link order fails, so

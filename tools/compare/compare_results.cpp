@@ -1,29 +1,47 @@
 #include "compare/compare_results.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-
-#include "core/error.h"
-#include "core/output_files.h"
 
 namespace lampa::compare {
 namespace {
 
-nlohmann::json maxJson(const MaxDelta& m) { return {{"delta", m.delta}, {"x", m.x}, {"y", m.y}}; }
+nlohmann::json maxJson(const MaxDelta& m) {
+    // No pixel differs: there is no "where" (null, not -1).
+    if (m.delta == 0) return {{"delta", 0}, {"x", nullptr}, {"y", nullptr}};
+    return {{"delta", m.delta}, {"x", m.x}, {"y", m.y}};
+}
+
+template <class T>
+nlohmann::json orNull(const std::optional<T>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+template <class T>
+nlohmann::json diffOrNull(const std::optional<T>& v) {
+    return v ? toJson(*v) : nlohmann::json(nullptr);
+}
+nlohmann::json textOrNull(const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); }
 
 }  // namespace
 
+const char* lampaVersion() { return LAMPA_VERSION; }
+
+const ImageDiff* CaseResult::judged() const {
+    if (vsGolden) return &*vsGolden;
+    if (vsVulkan) return &*vsVulkan;
+    if (vsGl) return &*vsGl;
+    return nullptr;
+}
+
 size_t CaseResult::badness() const {
     if (status == "error") return SIZE_MAX;
-    const ImageDiff* judged = vsVulkan ? &*vsVulkan : vsGl ? &*vsGl : nullptr;
-    size_t n = judged ? judged->overTolerance : 0;
+    const ImageDiff* d = judged();
+    size_t n = d ? d->overTolerance : 0;
     if (tieRule) n += tieRule->lighting;
-    return status == "fail" ? SIZE_MAX / 2 + std::min(n, SIZE_MAX / 4) : n;
+    n = std::min(n, SIZE_MAX / 8);
+    if (status == "fail") return SIZE_MAX / 2 + n;
+    if (status == "warn") return SIZE_MAX / 4 + n;
+    return n;
 }
 
 nlohmann::json toJson(const ImageDiff& d) {
@@ -50,51 +68,69 @@ nlohmann::json toJson(const TieRuleCounts& t) {
 }
 
 nlohmann::json toJson(const FloatDiff& d) {
-    return {{"pixels", d.pixels},          {"bitIdentical", d.identical}, {"percentBitIdentical", d.percentIdentical()},
-            {"maxAbs", d.maxAbs},          {"maxUlp", d.maxUlp},          {"maxUlpAt", {{"x", d.x}, {"y", d.y}}}};
+    nlohmann::json at = d.maxUlp ? nlohmann::json{{"x", d.x}, {"y", d.y}} : nlohmann::json(nullptr);
+    return {{"pixels", d.pixels}, {"bitIdentical", d.identical}, {"percentBitIdentical", d.percentIdentical()},
+            {"maxAbs", d.maxAbs}, {"maxUlp", d.maxUlp},          {"maxUlpAt", at}};
 }
 
 nlohmann::json toJson(const CaseResult& c) {
-    nlohmann::json j{{"scene", c.scene},   {"camera", c.camera}, {"cameraIndex", c.cameraIndex},
-                     {"status", c.status}, {"width", c.width},   {"height", c.height}};
-    if (!c.message.empty()) j["message"] = c.message;
-    if (c.vsVulkan) j["vsVulkan"] = toJson(*c.vsVulkan);
-    if (c.vsGl) j["vsGl"] = toJson(*c.vsGl);
-    if (c.references) j["glVsVulkanReference"] = toJson(*c.references);
-    if (c.tieRule) j["tieRule"] = toJson(*c.tieRule);
-    if (c.floatVsReference) j["float"] = toJson(*c.floatVsReference);
-    j["timingsMs"] = {{"lampa", c.lampaMs}, {"referenceGl", c.referenceGlMs}, {"referenceVulkan", c.referenceVulkanMs}};
+    // Every key is present for every status; what does not apply is null (docs/ci.md).
+    const bool rendered = c.width > 0;
+    nlohmann::json j{{"name", c.name},
+                     {"scene", c.key.scene},
+                     {"sceneIndex", orNull(c.key.sceneIndex)},
+                     {"camera", textOrNull(c.key.camera)},
+                     {"cameraIndex", orNull(c.key.cameraIndex)},
+                     {"frame", orNull(c.key.frame)},
+                     {"status", c.status},
+                     {"message", textOrNull(c.message)},
+                     {"sizeMismatch", c.sizeMismatch},
+                     {"width", rendered ? nlohmann::json(c.width) : nlohmann::json(nullptr)},
+                     {"height", rendered ? nlohmann::json(c.height) : nlohmann::json(nullptr)},
+                     {"vsVulkan", diffOrNull(c.vsVulkan)},
+                     {"vsGl", diffOrNull(c.vsGl)},
+                     {"glVsVulkanReference", diffOrNull(c.references)},
+                     {"tieRule", diffOrNull(c.tieRule)},
+                     {"float", diffOrNull(c.floatVsReference)},
+                     {"vsGolden", diffOrNull(c.vsGolden)},
+                     {"golden", textOrNull(c.goldenPath)},
+                     {"goldenUpdate", textOrNull(c.goldenUpdate)}};
+    j["timingsMs"] = {{"lampa", orNull(c.lampaMs)},
+                      {"referenceGl", orNull(c.referenceGlMs)},
+                      {"referenceVulkan", orNull(c.referenceVulkanMs)}};
     j["validationMessages"] = c.validationMessages;
-    nlohmann::json images = nlohmann::json::object();
-    const std::pair<const char*, const std::string*> files[] = {{"lampa", &c.lampaPng},
-                                                                {"referenceGl", &c.referenceGlPng},
-                                                                {"referenceVulkan", &c.referenceVulkanPng},
-                                                                {"diffGl", &c.diffGlPng},
-                                                                {"diffVulkan", &c.diffVulkanPng}};
-    for (const auto& [key, path] : files)
-        if (!path->empty()) images[key] = *path;
-    j["images"] = images;
+    j["images"] = {{"lampa", textOrNull(c.lampaPng)},          {"referenceGl", textOrNull(c.referenceGlPng)},
+                   {"referenceVulkan", textOrNull(c.referenceVulkanPng)}, {"diffGl", textOrNull(c.diffGlPng)},
+                   {"diffVulkan", textOrNull(c.diffVulkanPng)},          {"diffGolden", textOrNull(c.diffGoldenPng)}};
     return j;
 }
 
 nlohmann::json resultsJson(const RunInfo& run, const std::vector<CaseResult>& cases) {
-    size_t pass = 0, fail = 0, error = 0;
+    size_t pass = 0, warn = 0, fail = 0, error = 0;
     nlohmann::json list = nlohmann::json::array();
     for (const CaseResult* c : worstFirst(cases)) {
         list.push_back(toJson(*c));
-        (c->status == "pass" ? pass : c->status == "fail" ? fail : error)++;
+        (c->status == "pass" ? pass : c->status == "warn" ? warn : c->status == "fail" ? fail : error)++;
     }
-    return {{"tool", "lampa compare"},
+    const bool golden = run.mode == "golden";
+    return {{"schemaVersion", kResultsSchemaVersion},
+            {"tool", "lampa compare"},
+            {"lampaVersion", lampaVersion()},
+            {"mode", run.mode},
             {"device",
-             {{"vulkan", run.vulkanDevice},
-              {"vulkanDriver", run.vulkanDriver},
-              {"reference", run.referenceRenderer},
-              {"GL_RENDERER", run.glRenderer},
-              {"GL_VERSION", run.glVersion}}},
-            {"convention", run.convention},
+             {{"vulkan", textOrNull(run.vulkanDevice)},
+              {"vulkanDriver", textOrNull(run.vulkanDriver)},
+              {"reference", textOrNull(run.referenceRenderer)},
+              {"GL_RENDERER", textOrNull(run.glRenderer)},
+              {"GL_VERSION", textOrNull(run.glVersion)}}},
+            {"convention", golden ? nlohmann::json(nullptr) : nlohmann::json(run.convention)},
+            {"goldenDir", textOrNull(run.goldenDir)},
             {"tolerance", run.tolerance},
             {"maxFraction", run.maxFraction},
-            {"summary", {{"cases", cases.size()}, {"pass", pass}, {"fail", fail}, {"error", error}}},
+            {"warnTolerance", run.warnTolerance},
+            {"warnFraction", run.warnFraction},
+            {"shard", {{"index", run.shard.index + 1}, {"count", run.shard.count}, {"totalCases", run.totalCases}}},
+            {"summary", {{"cases", cases.size()}, {"pass", pass}, {"warn", warn}, {"fail", fail}, {"error", error}}},
             {"cases", list}};
 }
 
@@ -104,12 +140,6 @@ std::vector<const CaseResult*> worstFirst(const std::vector<CaseResult>& cases) 
     std::stable_sort(out.begin(), out.end(),
                      [](const CaseResult* a, const CaseResult* b) { return a->badness() > b->badness(); });
     return out;
-}
-
-void writeTextFile(const std::string& path, const std::string& text) {
-    OutputFiles out;
-    out.write(path, text);
-    out.commit();
 }
 
 }  // namespace lampa::compare

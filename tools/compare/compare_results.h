@@ -1,5 +1,6 @@
-// Results of comparing lampa (Vulkan) with the reference: one CaseResult per scene x camera, written as
-// results.json (machines) and report.html (people).
+// Results of a scene suite: one CaseResult per scene x camera, written as results.json (machines, the
+// contract of docs/ci.md and docs/schema/compare-results.schema.json), report.html (people) and, when asked,
+// JUnit XML (compare/junit_xml.h).
 #pragma once
 
 #include <optional>
@@ -8,40 +9,53 @@
 
 #include <nlohmann/json.hpp>
 
+#include "compare/case_list.h"
 #include "core/image_compare.h"
 
 namespace lampa::compare {
 
+// results.json and the two-PNG JSON: bumped when a key changes meaning or goes away (adding keys does not).
+inline constexpr int kResultsSchemaVersion = 2;
+
 struct CaseResult {
-    std::string scene;   // the scene file as given
-    std::string camera;  // camera name
-    int cameraIndex = -1;
-    std::string status = "error";  // "pass" | "fail" | "error"
-    std::string message;           // error text, or why it failed
-    int width = 0, height = 0;
+    std::string name;  // stable case name (compare/case_list.h)
+    CaseKey key;
+    std::string status = "error";  // "pass" | "warn" | "fail" | "error"; warn passes (exit 0)
+    std::string message;           // why it failed, warned or is an error ("" when it passed)
+    bool sizeMismatch = false;     // failed because the judged image (a golden) is another size
+    int width = 0, height = 0;     // 0: nothing rendered
 
     std::optional<ImageDiff> vsGl;        // reference (gl convention) -> lampa
     std::optional<ImageDiff> vsVulkan;    // reference (vulkan convention) -> lampa
     std::optional<ImageDiff> references;  // reference gl -> reference vulkan: the tie pixels themselves
     std::optional<TieRuleCounts> tieRule; // only when both conventions were drawn
     std::optional<FloatDiff> floatVsReference;  // RGBA32F, against the judged convention
+    std::optional<ImageDiff> vsGolden;    // golden -> lampa (golden mode)
+    std::string goldenPath;               // golden mode: DIR/<name>.png, as it would be read
+    std::string goldenUpdate;             // --update-golden: "new" | "changed" | "unchanged"
 
-    double lampaMs = 0, referenceGlMs = 0, referenceVulkanMs = 0;
+    std::optional<double> lampaMs, referenceGlMs, referenceVulkanMs;
     int validationMessages = 0;
 
     // Images, relative to the output folder (empty when not written).
-    std::string lampaPng, referenceGlPng, referenceVulkanPng, diffGlPng, diffVulkanPng;
+    std::string lampaPng, referenceGlPng, referenceVulkanPng, diffGlPng, diffVulkanPng, diffGoldenPng;
 
-    // Sort key: errors, then failures, then by differing pixels against the judged reference.
+    // The diff the status was judged on: golden, else vulkan-convention, else gl-convention; null for errors.
+    const ImageDiff* judged() const;
+    // Sort key: errors, then failures, then warnings, then by differing pixels against the judged image.
     size_t badness() const;
 };
 
 struct RunInfo {
-    std::string vulkanDevice, vulkanDriver;     // HeadlessRenderer::deviceInfo()
-    std::string referenceRenderer, glRenderer, glVersion;
-    std::string convention;  // judged convention: "vulkan", "gl" or "both" (judged against vulkan)
-    int tolerance = 0;
-    double maxFraction = 0;
+    std::string mode = "reference";              // "reference" (lampa vs GL) | "golden"
+    std::string vulkanDevice, vulkanDriver;      // HeadlessRenderer::deviceInfo()
+    std::string referenceRenderer, glRenderer, glVersion;  // empty in golden mode
+    std::string convention;  // judged convention: "vulkan", "gl" or "both" (judged against vulkan); "" golden
+    std::string goldenDir;   // golden mode
+    int tolerance = 0, warnTolerance = 0;
+    double maxFraction = 0, warnFraction = 0;
+    Shard shard;
+    size_t totalCases = 0;   // cases of the whole run (every shard)
 };
 
 nlohmann::json toJson(const ImageDiff& d);
@@ -49,14 +63,13 @@ nlohmann::json toJson(const TieRuleCounts& t);
 nlohmann::json toJson(const FloatDiff& d);
 nlohmann::json toJson(const CaseResult& c);
 nlohmann::json resultsJson(const RunInfo& run, const std::vector<CaseResult>& cases);
+const char* lampaVersion();
 
 // Worst first; stable for equal badness.
 std::vector<const CaseResult*> worstFirst(const std::vector<CaseResult>& cases);
 
-// A self-contained HTML page (relative image paths, no scripts from anywhere: opens from file://).
+// A self-contained HTML page (relative image paths, one small inline script, nothing from anywhere else:
+// opens from file://).
 std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases);
-
-// Writes text atomically (temporary file renamed over `path`). Throws OutputError.
-void writeTextFile(const std::string& path, const std::string& text);
 
 }  // namespace lampa::compare

@@ -40,24 +40,112 @@ std::string figure(const std::string& path, const std::string& caption) {
 
 }  // namespace
 
+namespace {
+
+// The worst pixel magnified: 8x crops (CSS background of the full image, nothing extra written) of each image
+// around the judged diff's worst pixel.
+std::string worstCrop(const CaseResult& c) {
+    const ImageDiff* d = c.judged();
+    if (!d || d->any.delta == 0) return "";
+    char pos[160];
+    const int zoom = 8, box = 128;
+    std::snprintf(pos, sizeof pos, "background-size:%dpx %dpx;background-position:%dpx %dpx", d->width * zoom,
+                  d->height * zoom, box / 2 - d->any.x * zoom - zoom / 2, box / 2 - d->any.y * zoom - zoom / 2);
+    std::string h = "<div class=\"crops\">worst pixel (" + std::to_string(d->any.x) + "," + std::to_string(d->any.y) +
+                    "), delta " + std::to_string(d->any.delta) + ", 8&times;:<br>";
+    const std::string ref = !c.referenceVulkanPng.empty() ? c.referenceVulkanPng : c.referenceGlPng;
+    const std::string diff = !c.diffGoldenPng.empty() ? c.diffGoldenPng
+                             : !c.diffVulkanPng.empty() ? c.diffVulkanPng : c.diffGlPng;
+    const std::pair<std::string, const char*> imgs[] = {
+        {ref, "reference"}, {c.lampaPng, "lampa"}, {diff, "diff"}};
+    for (const auto& [path, label] : imgs) {
+        if (path.empty()) continue;
+        h += std::string("<figure><div class=\"crop\" style=\"background-image:url('") + escape(path) + "');" + pos +
+             "\"></div><figcaption>" + label + "</figcaption></figure>";
+    }
+    return h + "</div>\n";
+}
+
+std::string num(double v, const char* fmt) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return buf;
+}
+
+std::string summaryTable(const std::vector<const CaseResult*>& cases) {
+    std::string h = "<table id=\"summary\"><thead><tr><th data-k=\"0\">case</th><th data-k=\"1\">status</th>"
+                    "<th data-k=\"2\">differing pixels</th><th data-k=\"3\">max delta</th><th data-k=\"4\">PSNR dB</th>"
+                    "</tr></thead><tbody>\n";
+    for (const CaseResult* c : cases) {
+        const ImageDiff* d = c->judged();
+        h += "<tr class=\"" + escape(c->status) + "\"><td><a href=\"#" + escape(c->name) + "\">" + escape(c->name) +
+             "</a></td><td>" + escape(c->status) + "</td>";
+        if (d)
+            h += "<td>" + std::to_string(d->differing) + "</td><td>" + std::to_string(d->any.delta) + "</td><td>" +
+                 (std::isinf(d->psnr) ? std::string("&infin;") : num(d->psnr, "%.1f")) + "</td>";
+        else
+            h += "<td></td><td></td><td></td>";
+        h += "</tr>\n";
+    }
+    return h + "</tbody></table>\n";
+}
+
+// Filter by status and sort by column; one file, no external script.
+const char* const kScript = R"(<script>
+function show(s){document.querySelectorAll('.case,#summary tbody tr').forEach(function(e){
+ e.style.display=(s=='all'||e.classList.contains(s)||(s=='bad'&&!e.classList.contains('pass')))?'':'none';});}
+document.querySelectorAll('#summary th').forEach(function(th){th.onclick=function(){
+ var k=+th.dataset.k,b=th.parentNode.parentNode.nextSibling,rows=[].slice.call(document.querySelectorAll('#summary tbody tr'));
+ var dir=th.dataset.d=th.dataset.d=='1'?'-1':'1';
+ rows.sort(function(x,y){var a=x.cells[k].textContent,c=y.cells[k].textContent,na=parseFloat(a),nc=parseFloat(c);
+  var r=(isNaN(na)||isNaN(nc))?a.localeCompare(c):na-nc;return r*dir;});
+ var tb=document.querySelector('#summary tbody');rows.forEach(function(r){tb.appendChild(r);});};});
+function flip(id){var e=document.getElementById(id);var a=e.dataset.a,b=e.dataset.b;e.src=(e.getAttribute('src')==a)?b:a;}
+</script>
+)";
+
+}  // namespace
+
 std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases) {
-    size_t pass = 0;
-    for (const CaseResult& c : cases) pass += c.status == "pass";
+    size_t pass = 0, warn = 0, fail = 0, error = 0;
+    for (const CaseResult& c : cases)
+        (c.status == "pass" ? pass : c.status == "warn" ? warn : c.status == "fail" ? fail : error)++;
+    const bool golden = run.mode == "golden";
     std::string h =
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>lampa compare</title><style>\n"
         "body{font:14px sans-serif;margin:1em;background:#fafafa}"
         ".case{border:1px solid #ccc;background:#fff;margin:0 0 1em;padding:.5em}"
-        ".pass h2{color:#176117}.fail h2{color:#a11}.error h2{color:#a11;font-style:italic}"
+        ".pass h2{color:#176117}.warn h2{color:#8a5d00}.fail h2{color:#a11}.error h2{color:#a11;font-style:italic}"
         "h2{font-size:15px;margin:.2em 0}figure{display:inline-block;margin:0 .5em 0 0;text-align:center}"
         "img{width:256px;image-rendering:pixelated;border:1px solid #999;background:#888}"
+        ".crop{width:128px;height:128px;image-rendering:pixelated;border:1px solid #999;background-repeat:no-repeat;"
+        "background-color:#888}.crops{font-size:12px;margin:.3em 0}"
         "figcaption{font-size:12px}.nums{font:12px monospace;white-space:pre-wrap}"
+        "#summary{border-collapse:collapse;margin:.5em 0 1em}#summary td,#summary th{border:1px solid #ccc;"
+        "padding:2px 6px;font:12px monospace}#summary th{cursor:pointer;background:#eee}"
+        "tr.fail td:nth-child(2),tr.error td:nth-child(2){color:#a11;font-weight:bold}tr.warn td:nth-child(2){color:#8a5d00}"
         ".legend span{display:inline-block;padding:0 .5em;margin-right:.2em;font:12px monospace}"
         "</style></head><body>\n<h1>lampa compare</h1>\n<p>";
-    h += std::to_string(pass) + " of " + std::to_string(cases.size()) + " cases pass. Judged against the " +
-         escape(run.convention == "gl" ? "gl" : "vulkan") + "-convention reference, tolerance " +
-         std::to_string(run.tolerance) + ", max fraction " + std::to_string(run.maxFraction) + ".<br>Vulkan: " +
-         escape(run.vulkanDevice) + " (" + escape(run.vulkanDriver) + ")<br>Reference: " + escape(run.referenceRenderer) +
-         ", " + escape(run.glRenderer) + ", " + escape(run.glVersion) + "</p>\n";
+    h += std::to_string(pass) + " pass, " + std::to_string(warn) + " warn, " + std::to_string(fail) + " fail, " +
+         std::to_string(error) + " error of " + std::to_string(cases.size()) + " cases";
+    if (run.shard.count > 1)
+        h += " (shard " + std::to_string(run.shard.index + 1) + "/" + std::to_string(run.shard.count) + " of " +
+             std::to_string(run.totalCases) + ")";
+    h += ". Judged against " +
+         (golden ? "the goldens in " + escape(run.goldenDir)
+                 : "the " + escape(run.convention == "gl" ? "gl" : "vulkan") + "-convention reference") +
+         ", tolerance " + std::to_string(run.tolerance) + ", max fraction " + num(run.maxFraction, "%g") +
+         " (warn: " + std::to_string(run.warnTolerance) + ", " + num(run.warnFraction, "%g") + ").<br>Vulkan: " +
+         escape(run.vulkanDevice) + " (" + escape(run.vulkanDriver) + ")";
+    if (!golden)
+        h += "<br>Reference: " + escape(run.referenceRenderer) + ", " + escape(run.glRenderer) + ", " +
+             escape(run.glVersion);
+    h += "</p>\n<p>show: <button onclick=\"show('all')\">all</button> <button onclick=\"show('bad')\">failures only"
+         "</button> <button onclick=\"show('pass')\">pass</button> <button onclick=\"show('warn')\">warn</button> "
+         "<button onclick=\"show('fail')\">fail</button> <button onclick=\"show('error')\">error</button> "
+         "(click a column to sort)</p>\n";
+    const std::vector<const CaseResult*> sorted = worstFirst(cases);
+    h += summaryTable(sorted);
     h += "<p class=\"legend\">diff colours (largest channel delta, 1/255): ";
     const std::pair<int, const char*> stops[] = {{1, "1"}, {2, "2-3"}, {4, "4-7"}, {8, "8-15"}, {16, "16-63"}, {64, "64+"}};
     for (const auto& [d, label] : stops) {
@@ -66,13 +154,20 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases)
         std::snprintf(css, sizeof css, "background:rgb(%d,%d,%d)", c[0], c[1], c[2]);
         h += std::string("<span style=\"") + css + "\">" + label + "</span>";
     }
-    h += " identical pixels: dimmed grey of the reference. Click an image for full size.</p>\n";
+    h += " identical pixels: dimmed grey of the reference. Click an image for full size; the A/B image flips "
+         "between lampa and the reference when clicked.</p>\n";
 
-    for (const CaseResult* c : worstFirst(cases)) {
-        h += "<div class=\"case " + escape(c->status) + "\"><h2>" + escape(c->status) + ": " + escape(c->scene) +
-             " &mdash; camera " + std::to_string(c->cameraIndex) + " \"" + escape(c->camera) + "\"</h2>\n";
-        std::string nums;
+    size_t n = 0;
+    for (const CaseResult* c : sorted) {
+        ++n;
+        h += "<div class=\"case " + escape(c->status) + "\" id=\"" + escape(c->name) + "\"><h2>" + escape(c->status) +
+             ": " + escape(c->name) + "</h2>\n";
+        std::string nums = "scene " + escape(c->key.scene);
+        if (c->key.sceneIndex) nums += " [" + std::to_string(*c->key.sceneIndex) + "]";
+        if (!c->key.camera.empty()) nums += ", camera \"" + escape(c->key.camera) + "\"";
+        nums += "\n";
         if (!c->message.empty()) nums += escape(c->message) + "\n";
+        if (c->vsGolden) nums += diffSummary("vs golden                      ", *c->vsGolden) + "\n";
         if (c->vsVulkan) nums += diffSummary("vs vulkan-convention reference", *c->vsVulkan) + "\n";
         if (c->vsGl) nums += diffSummary("vs gl-convention reference    ", *c->vsGl) + "\n";
         if (c->tieRule)
@@ -85,16 +180,26 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases)
                           c->floatVsReference->percentIdentical(), (unsigned long long)c->floatVsReference->maxUlp);
             nums += buf;
         }
-        char t[128];
-        std::snprintf(t, sizeof t, "timings: lampa %.1f ms, reference gl %.1f ms, vulkan %.1f ms", c->lampaMs,
-                      c->referenceGlMs, c->referenceVulkanMs);
-        nums += t;
+        if (c->lampaMs) {
+            nums += "timings: lampa " + num(*c->lampaMs, "%.1f") + " ms";
+            if (c->referenceGlMs) nums += ", reference gl " + num(*c->referenceGlMs, "%.1f") + " ms";
+            if (c->referenceVulkanMs) nums += ", reference vulkan " + num(*c->referenceVulkanMs, "%.1f") + " ms";
+        }
         h += "<div class=\"nums\">" + nums + "</div>\n";
+        h += worstCrop(*c);
+        const std::string ref = !c->referenceVulkanPng.empty() ? c->referenceVulkanPng : c->referenceGlPng;
+        if (!ref.empty() && !c->lampaPng.empty()) {
+            const std::string id = "ab" + std::to_string(n);
+            h += "<figure><img id=\"" + id + "\" src=\"" + escape(c->lampaPng) + "\" data-a=\"" + escape(c->lampaPng) +
+                 "\" data-b=\"" + escape(ref) + "\" onclick=\"flip('" + id + "')\" alt=\"A/B\"><figcaption>A/B: click "
+                 "to flip lampa / reference</figcaption></figure>";
+        }
         h += figure(c->referenceVulkanPng, "reference (vulkan convention)") + figure(c->lampaPng, "lampa") +
              figure(c->diffVulkanPng, "diff vs vulkan convention") + figure(c->referenceGlPng, "reference (gl convention)") +
-             figure(c->diffGlPng, "diff vs gl convention");
+             figure(c->diffGlPng, "diff vs gl convention") + figure(c->diffGoldenPng, "diff vs golden");
         h += "</div>\n";
     }
+    h += kScript;
     h += "</body></html>\n";
     return h;
 }

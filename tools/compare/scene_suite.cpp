@@ -2,18 +2,25 @@
 
 #include <unistd.h>
 
-#include <cctype>
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <numeric>
 #include <optional>
 #include <utility>
 
 #include "compare/compare_results.h"
+#include "compare/golden.h"
+#include "compare/junit_xml.h"
 #include "core/camera.h"
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "core/output_files.h"
+#include "job/provenance.h"
 #include "job/render_job.h"
 #include "reference/reference_options.h"
 #include "reference/reference_renderer.h"
@@ -24,23 +31,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string safeName(const std::string& s) {
-    std::string out;
-    for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.') ? c : '_';
-    return out.empty() ? "unnamed" : out.substr(0, 60);
-}
-
 double msSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// "[3/12] scene camera" on stderr: rewritten in place on a terminal, one line each otherwise.
+// "[3/12] case" on stderr: rewritten in place on a terminal, one line each otherwise.
 class Progress {
 public:
     explicit Progress(size_t total) : total_(total), tty_(::isatty(::fileno(stderr)) != 0) {}
-    void step(const std::string& scene, const std::string& camera) {
+    void step(const std::string& name) {
         ++done_;
-        const std::string line = "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] " + scene + " " + camera;
+        const std::string line = "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] " + name;
         if (tty_)
             std::fprintf(stderr, "\r\033[K%s ...", line.c_str());
         else
@@ -57,54 +58,144 @@ private:
     bool tty_;
 };
 
-// Cameras to compare for one scene: every camera (an auto-fit one when it has none), or the job's.
-std::vector<std::pair<int, Camera>> casesOf(const job::Job& job, const std::string& selection) {
-    std::vector<std::pair<int, Camera>> out;
-    if (selection == "all") {
-        for (size_t i = 0; i < job.scene.cameras.size(); ++i) out.emplace_back(int(i), job.scene.cameras[i]);
-        if (out.empty()) out.emplace_back(kAutoFitCamera, autoFitCamera(job.scene));
-    } else {
-        out.emplace_back(job.cameraIndex, job.camera);
+// One scene of one file, loaded (or not).
+struct Loaded {
+    std::string path;
+    std::optional<int> requestedIndex;
+    std::optional<job::Job> job;
+    std::string error;
+};
+
+std::optional<int> parseSceneIndex(const std::string& text) {
+    if (text.empty() || text == "all") return std::nullopt;
+    int v = -1;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < 0)
+        throw UsageError("--scene " + text + ": expected a scene index (0, 1, ...) or all");
+    return v;
+}
+
+Loaded load(const std::string& path, std::optional<int> index, const SuiteOptions& o, OutputFiles& outputs) {
+    Loaded l{path, index, std::nullopt, {}};
+    try {
+        job::JobRequest request{.scenePath = path, .sceneIndex = index,
+                                .camera = o.camera == "all" ? "" : o.camera, .frame = o.frame, .limits = o.limits};
+        l.job = job::prepareJob(request);
+        outputs.addInputs(l.job->inputFiles);
+    } catch (const UsageError& e) {
+        l.error = e.what();  // a camera the scene does not have: this scene's error, not the run's
+    } catch (const InputError& e) {
+        l.error = e.what();
+    }
+    return l;
+}
+
+// Every scene to draw: the default one of each file, the one --scene names, or each of them (--scene all).
+std::vector<Loaded> loadAll(const std::vector<std::string>& scenes, const SuiteOptions& o, OutputFiles& outputs) {
+    std::vector<Loaded> out;
+    const std::optional<int> index = parseSceneIndex(o.scene);
+    for (const std::string& path : scenes) {
+        Loaded first = load(path, index, o, outputs);
+        if (o.scene != "all" || !first.job) {
+            out.push_back(std::move(first));
+            continue;
+        }
+        const int count = int(first.job->scene.fileSceneCount), drawn = first.job->scene.sceneIndex;
+        for (int i = 0; i < count; ++i) {
+            if (i == drawn) out.push_back(std::move(first));
+            else out.push_back(load(path, i, o, outputs));
+        }
+        if (count == 0) out.push_back(std::move(first));
     }
     return out;
 }
 
-void runCase(CaseResult& r, const Scene& scene, const Camera& cam, vk::HeadlessRenderer& lampaRenderer,
-             reference::ReferenceRenderer& ref, const SuiteOptions& o, const fs::path& caseDir, const fs::path& out,
-             OutputFiles& outputs) {
+struct PlannedCase {
+    CaseKey key;
+    size_t loaded;      // index into the loaded scenes
+    Camera camera;
+};
+
+std::vector<PlannedCase> planCases(const std::vector<Loaded>& loaded, const std::string& selection) {
+    std::vector<PlannedCase> out;
+    for (size_t li = 0; li < loaded.size(); ++li) {
+        const Loaded& l = loaded[li];
+        if (!l.job) {
+            out.push_back({CaseKey{.scene = l.path, .sceneIndex = l.requestedIndex}, li, Camera{}});
+            continue;
+        }
+        const Scene& s = l.job->scene;
+        const std::optional<int> si = s.sceneIndex >= 0 ? std::optional<int>(s.sceneIndex) : std::nullopt;
+        const auto add = [&](int index, const Camera& cam) {
+            out.push_back({CaseKey{.scene = l.path, .sceneIndex = si.value_or(0),
+                                   .cameraIndex = index >= 0 ? std::optional<int>(index) : std::nullopt,
+                                   .camera = cam.name.empty() && index < 0 ? "auto" : cam.name},
+                           li, cam});
+        };
+        if (selection == "all") {
+            for (size_t i = 0; i < s.cameras.size(); ++i) add(int(i), s.cameras[i]);
+            if (s.cameras.empty()) add(kAutoFitCamera, autoFitCamera(s));
+        } else {
+            add(l.job->cameraIndex, l.job->camera);
+        }
+    }
+    return out;
+}
+
+TextChunks lampaProvenance(const vk::DeviceInfo& dev, const Scene& scene, const std::string& path,
+                           const std::string& camera, const FrameSettings& frame) {
+    job::Provenance p;
+    p.renderer = "lampa (Vulkan)";
+    p.device = dev.deviceName;
+    p.driver = dev.driverName + " " + dev.driverInfo;
+    p.source = path;
+    p.sceneIndex = scene.sceneIndex >= 0 ? std::optional<int>(scene.sceneIndex) : std::nullopt;
+    p.camera = camera;
+    p.width = frame.width;
+    p.height = frame.height;
+    p.background = frame.background;
+    return job::provenanceText(p);
+}
+
+void runReference(CaseResult& r, const Scene& scene, const ViewSetup& view, const Image& lampaImage,
+                  vk::HeadlessRenderer& lampaRenderer, reference::ReferenceRenderer& ref, const SuiteOptions& o,
+                  const fs::path& caseDir, const fs::path& out, OutputFiles& outputs) {
     using reference::ClipConvention;
     const FrameSettings& frame = o.frame;
-    const ViewSetup view = viewSetup(cam, frame.width, frame.height);
     const bool wantGl = o.convention != "vulkan", wantVk = o.convention != "gl";
-    fs::create_directories(caseDir);
-    const auto rel = [&](const char* name) { return (caseDir / name).lexically_relative(out).generic_string(); };
     const auto save = [&](const char* name, const Image& img, const TextChunks& text, std::string& field) {
         outputs.write((caseDir / name).string(), pngBytes(img, text));
-        field = rel(name);
+        field = (caseDir / name).lexically_relative(out).generic_string();
     };
-
-    auto t0 = std::chrono::steady_clock::now();
-    const Image lampaImage = lampaRenderer.render(view, frame);
-    r.lampaMs = msSince(t0);
-    save("lampa.png", lampaImage, {{"renderer", "lampa (vulkan)"}, {"scene", r.scene}, {"camera", r.camera}}, r.lampaPng);
+    const auto refText = [&](ClipConvention c) {
+        job::Provenance p;
+        p.renderer = ref.rendererText(c);
+        p.glRenderer = ref.info().glRenderer;
+        p.glVersion = ref.info().glVersion;
+        p.source = r.key.scene;
+        p.sceneIndex = scene.sceneIndex >= 0 ? std::optional<int>(scene.sceneIndex) : std::nullopt;
+        p.camera = r.key.camera;
+        p.width = frame.width;
+        p.height = frame.height;
+        p.background = frame.background;
+        return job::provenanceText(p);
+    };
     Image refGl, refVk;
     if (wantGl) {
-        t0 = std::chrono::steady_clock::now();
+        auto t0 = std::chrono::steady_clock::now();
         refGl = ref.render(scene, view, frame, ClipConvention::Gl);
         r.referenceGlMs = msSince(t0);
-        save("reference-gl.png", refGl, reference::provenanceText(ref, ClipConvention::Gl, r.scene, r.camera),
-             r.referenceGlPng);
-        r.vsGl = compareImages(refGl, lampaImage, o.tolerance);
-        save("diff-gl.png", diffHeatmap(refGl, lampaImage), {}, r.diffGlPng);
+        save("reference-gl.png", refGl, refText(ClipConvention::Gl), r.referenceGlPng);
+        r.vsGl = compareImages(refGl, lampaImage, o.levels.tolerance);
+        save("diff-gl.png", diffHeatmap(refGl, lampaImage), refText(ClipConvention::Gl), r.diffGlPng);
     }
     if (wantVk) {
-        t0 = std::chrono::steady_clock::now();
+        auto t0 = std::chrono::steady_clock::now();
         refVk = ref.render(scene, view, frame, ClipConvention::Vulkan);
         r.referenceVulkanMs = msSince(t0);
-        save("reference-vulkan.png", refVk, reference::provenanceText(ref, ClipConvention::Vulkan, r.scene, r.camera),
-             r.referenceVulkanPng);
-        r.vsVulkan = compareImages(refVk, lampaImage, o.tolerance);
-        save("diff-vulkan.png", diffHeatmap(refVk, lampaImage), {}, r.diffVulkanPng);
+        save("reference-vulkan.png", refVk, refText(ClipConvention::Vulkan), r.referenceVulkanPng);
+        r.vsVulkan = compareImages(refVk, lampaImage, o.levels.tolerance);
+        save("diff-vulkan.png", diffHeatmap(refVk, lampaImage), refText(ClipConvention::Vulkan), r.diffVulkanPng);
     }
     if (wantGl && wantVk) {
         r.references = compareImages(refGl, refVk, 0);
@@ -115,129 +206,181 @@ void runCase(CaseResult& r, const Scene& scene, const Camera& cam, vk::HeadlessR
         r.floatVsReference =
             compareFloatImages(ref.renderFloat(scene, view, frame, judged), lampaRenderer.renderFloat(view, frame));
     }
-    const ImageDiff& judged = wantVk ? *r.vsVulkan : *r.vsGl;
-    r.status = judged.within(o.maxFraction) ? "pass" : "fail";
-    if (r.status == "fail")
-        r.message = std::to_string(judged.overTolerance) + " pixels over tolerance " + std::to_string(o.tolerance) +
-                    " against the " + (wantVk ? "vulkan" : "gl") + "-convention reference";
+    r.status = judgeLevels(wantVk ? *r.vsVulkan : *r.vsGl, wantVk ? refVk : refGl, lampaImage, o.levels,
+                           std::string("the ") + (wantVk ? "vulkan" : "gl") + "-convention reference", r.message);
 }
 
-void printSummary(const std::vector<CaseResult>& results, size_t bad, const std::string& resultsPath,
+void printSummary(const std::vector<CaseResult>& results, const SuiteOutcome& s, const std::string& resultsPath,
                   const std::string& reportPath) {
     for (const CaseResult* r : worstFirst(results)) {
-        const ImageDiff* d = r->vsVulkan ? &*r->vsVulkan : r->vsGl ? &*r->vsGl : nullptr;
-        std::printf("%-5s %s [%s]", r->status.c_str(), r->scene.c_str(), r->camera.c_str());
-        if (d) std::printf(" differing %zu, max %d", d->differing, d->any.delta);
+        std::printf("%-5s %s", r->status.c_str(), r->name.c_str());
+        if (const ImageDiff* d = r->judged())
+            std::printf(": differing %zu, max %d", d->differing, d->any.delta);
         if (r->tieRule) std::printf(", vs gl: %zu tie-rule + %zu lighting", r->tieRule->tieRule, r->tieRule->lighting);
         if (r->floatVsReference) std::printf(", float %.3f%% identical", r->floatVsReference->percentIdentical());
-        if (!r->message.empty() && r->status == "error") std::printf(": %s", r->message.c_str());
+        if (!r->goldenUpdate.empty()) std::printf(" [golden %s]", r->goldenUpdate.c_str());
+        if (!r->message.empty()) std::printf(" (%s)", r->message.c_str());
         std::printf("\n");
     }
-    std::printf("%zu of %zu cases pass; %s, %s\n", results.size() - bad, results.size(), resultsPath.c_str(),
-                reportPath.c_str());
+    std::printf("%zu cases: %zu pass, %zu warn, %zu fail, %zu error; %s, %s\n", s.cases, s.pass, s.warn, s.fail,
+                s.error, resultsPath.c_str(), reportPath.c_str());
+    if (s.error) {
+        std::printf("error cases (exit 2):\n");
+        for (const CaseResult& r : results)
+            if (r.status == "error") std::printf("  %s: %s\n", r.name.c_str(), r.message.c_str());
+    }
 }
 
 }  // namespace
 
-size_t runSceneSuite(const std::vector<std::string>& scenes, const SuiteOptions& o) {
+int SuiteOutcome::exitCode() const {
+    if (error) return exit_code::kBadInput;
+    if (sizeMismatch) return exit_code::kSizeMismatch;
+    if (fail) return exit_code::kDifferent;
+    return exit_code::kOk;
+}
+
+std::string judgeLevels(const ImageDiff& d, const Image& a, const Image& b, const Levels& levels,
+                        const std::string& against, std::string& why) {
+    if (!d.within(levels.maxFraction)) {
+        why = std::to_string(d.overTolerance) + " pixels over tolerance " + std::to_string(levels.tolerance) +
+              " against " + against + "; worst delta " + std::to_string(d.any.delta) + " at (" +
+              std::to_string(d.any.x) + "," + std::to_string(d.any.y) + ")";
+        return "fail";
+    }
+    const ImageDiff w = levels.warnTolerance == levels.tolerance ? d : compareImages(a, b, levels.warnTolerance);
+    if (!w.within(levels.warnFraction)) {
+        why = std::to_string(w.overTolerance) + " pixels over the warn tolerance " +
+              std::to_string(levels.warnTolerance) + " against " + against + "; worst delta " +
+              std::to_string(w.any.delta) + " at (" + std::to_string(w.any.x) + "," + std::to_string(w.any.y) + ")";
+        return "warn";
+    }
+    return "pass";
+}
+
+SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOptions& o) {
     const fs::path out(o.outDir);
+    const bool golden = !o.goldenDir.empty();
+    if (golden) {
+        std::error_code dirEc;
+        if (o.updateGolden) fs::create_directories(o.goldenDir, dirEc);
+        if (!fs::is_directory(o.goldenDir)) throw UsageError("--golden " + o.goldenDir + ": not a folder");
+    }
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec) throw OutputError(o.outDir + ": cannot create: " + ec.message());
     const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();
-    // Every file of the run (images, results.json, report.html) is written at the end, together, or none
-    // is (core/output_files.h); no scene may be replaced by one.
+    // Every file of the run (images, goldens, results.json, report.html, JUnit) is written at the end,
+    // together, or none is (core/output_files.h); no scene may be replaced by one.
     OutputFiles outputs;
     for (const std::string& path : scenes) outputs.addInput(path);
     outputs.declare(resultsPath);
     outputs.declare(reportPath);
+    if (!o.junitPath.empty()) outputs.declare(o.junitPath);
 
-    // Prepare every scene's job first, so the progress line knows the number of cases.
-    struct Loaded {
-        std::string path;
-        std::optional<job::Job> job;
-        std::vector<std::pair<int, Camera>> cameras;
-        std::string error;
-    };
-    std::vector<Loaded> loaded;
-    size_t total = 0;
-    for (const std::string& path : scenes) {
-        Loaded l{path, std::nullopt, {}, {}};
-        try {
-            job::JobRequest request{.scenePath = path, .camera = o.camera == "all" ? "" : o.camera,
-                                     .frame = o.frame, .limits = o.limits};
-            l.job = job::prepareJob(request);
-            outputs.addInputs(l.job->inputFiles);
-            l.cameras = casesOf(*l.job, o.camera);
-        } catch (const std::exception& e) {
-            l.error = e.what();
-        }
-        total += l.error.empty() ? l.cameras.size() : 1;
-        loaded.push_back(std::move(l));
+    // Every scene of every shard is loaded, so that every shard sees the same sorted case list.
+    const std::vector<Loaded> loaded = loadAll(scenes, o, outputs);
+    std::vector<PlannedCase> planned = planCases(loaded, o.camera);
+    std::vector<CaseKey> keys;
+    for (const PlannedCase& p : planned) keys.push_back(p.key);
+    const std::vector<std::string> names = stableCaseNames(keys);
+    std::vector<size_t> order(planned.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return names[a] < names[b]; });
+
+    RunInfo run;
+    run.mode = golden ? "golden" : "reference";
+    run.goldenDir = o.goldenDir;
+    run.convention = o.convention;
+    run.tolerance = o.levels.tolerance;
+    run.maxFraction = o.levels.maxFraction;
+    run.warnTolerance = o.levels.warnTolerance;
+    run.warnFraction = o.levels.warnFraction;
+    run.shard = o.shard;
+    run.totalCases = planned.size();
+    std::unique_ptr<reference::ReferenceRenderer> ref;
+    if (!golden) {
+        ref = std::make_unique<reference::ReferenceRenderer>(o.backend);
+        run.referenceRenderer = std::string("lampa reference (") + reference::toString(o.backend) + ")";
+        run.glRenderer = ref->info().glRenderer;
+        run.glVersion = ref->info().glVersion;
     }
 
-    reference::ReferenceRenderer ref(o.backend);
-    RunInfo run;
-    run.referenceRenderer = std::string("lampa reference (") + reference::toString(o.backend) + ")";
-    run.glRenderer = ref.info().glRenderer;
-    run.glVersion = ref.info().glVersion;
-    run.convention = o.convention;
-    run.tolerance = o.tolerance;
-    run.maxFraction = o.maxFraction;
-
+    size_t mine = 0;
+    for (size_t i = 0; i < order.size(); ++i) mine += o.shard.contains(i);
     std::vector<CaseResult> results;
     {
-        Progress progress(total);
-        for (size_t si = 0; si < loaded.size(); ++si) {
-            Loaded& l = loaded[si];
-            const fs::path sceneDir = out / (std::to_string(si) + "-" + safeName(fs::path(l.path).stem().string()));
-            std::optional<vk::HeadlessRenderer> lampaRenderer;
-            if (l.error.empty()) {
-                try {
-                    lampaRenderer.emplace(l.job->scene);  // one renderer per scene, reused for every camera
-                    const vk::DeviceInfo dev = lampaRenderer->deviceInfo();
-                    run.vulkanDevice = dev.deviceName;
-                    run.vulkanDriver = dev.driverName + " " + dev.driverInfo;
-                } catch (const std::exception& e) {
-                    l.error = e.what();
-                }
-            }
-            if (!l.error.empty()) {
-                progress.step(l.path, "(error)");
-                CaseResult r;
-                r.scene = l.path;
+        Progress progress(mine);
+        std::optional<vk::HeadlessRenderer> renderer;  // one per scene, reused for its cameras
+        size_t rendererScene = SIZE_MAX;
+        for (size_t i = 0; i < order.size(); ++i) {
+            if (!o.shard.contains(i)) continue;
+            const PlannedCase& pc = planned[order[i]];
+            const Loaded& l = loaded[pc.loaded];
+            CaseResult r;
+            r.name = names[order[i]];
+            r.key = pc.key;
+            if (golden) r.goldenPath = goldenPathOf(o.goldenDir, r.name);
+            progress.step(r.name);
+            if (!l.job) {
                 r.message = l.error;
-                results.push_back(r);
+                results.push_back(std::move(r));
                 continue;
             }
-            for (const auto& [index, cam] : l.cameras) {
-                progress.step(l.path, cam.name);
-                CaseResult r;
-                r.scene = l.path;
-                r.camera = cam.name;
-                r.cameraIndex = index;
-                r.width = o.frame.width;
-                r.height = o.frame.height;
-                try {
-                    runCase(r, l.job->scene, cam, *lampaRenderer, ref, o,
-                            sceneDir / (std::to_string(index) + "-" + safeName(cam.name)), out, outputs);
-                } catch (const std::exception& e) {
-                    r.status = "error";
-                    r.message = e.what();
+            const fs::path caseDir = out / r.name;
+            try {
+                if (rendererScene != pc.loaded) {
+                    renderer.reset();
+                    rendererScene = SIZE_MAX;
+                    renderer.emplace(l.job->scene);
+                    rendererScene = pc.loaded;
+                    const vk::DeviceInfo dev = renderer->deviceInfo();
+                    run.vulkanDevice = dev.deviceName;
+                    run.vulkanDriver = dev.driverName + " " + dev.driverInfo;
                 }
-                r.validationMessages = lampaRenderer->validationMessageCount();
-                results.push_back(std::move(r));
+                fs::create_directories(caseDir);
+                const ViewSetup view = viewSetup(pc.camera, o.frame.width, o.frame.height);
+                const auto t0 = std::chrono::steady_clock::now();
+                const Image lampaImage = renderer->render(view, o.frame);
+                r.lampaMs = msSince(t0);
+                r.width = lampaImage.width;
+                r.height = lampaImage.height;
+                const TextChunks text =
+                    lampaProvenance(renderer->deviceInfo(), l.job->scene, r.key.scene, r.key.camera, o.frame);
+                outputs.write((caseDir / "lampa.png").string(), pngBytes(lampaImage, text));
+                r.lampaPng = (caseDir / "lampa.png").lexically_relative(out).generic_string();
+                if (golden)
+                    judgeGolden(r, lampaImage, text, o, caseDir.string(), out.string(), outputs);
+                else
+                    runReference(r, l.job->scene, view, lampaImage, *renderer, *ref, o, caseDir, out, outputs);
+                r.validationMessages = renderer->validationMessageCount();
+            } catch (const OutputError&) {
+                throw;
+            } catch (const std::exception& e) {
+                r.status = "error";
+                r.message = e.what();
             }
+            results.push_back(std::move(r));
         }
     }
 
+    SuiteOutcome s;
+    s.cases = results.size();
+    for (const CaseResult& r : results) {
+        (r.status == "pass" ? s.pass : r.status == "warn" ? s.warn : r.status == "fail" ? s.fail : s.error)++;
+        s.sizeMismatch += r.sizeMismatch;
+    }
     outputs.write(resultsPath, resultsJson(run, results).dump(2) + "\n");
     outputs.write(reportPath, reportHtml(run, results));
+    if (!o.junitPath.empty()) outputs.write(o.junitPath, junitXml(run, results));
     outputs.commit();
-    size_t bad = 0;
-    for (const CaseResult& r : results) bad += r.status != "pass";
-    printSummary(results, bad, resultsPath, reportPath);
-    return bad;
+    printSummary(results, s, resultsPath, reportPath);
+    if (golden) {
+        std::vector<std::string> allNames(names);
+        for (const std::string& orphan : orphanedGoldens(o.goldenDir, allNames))
+            std::printf("orphaned golden (no case names it; not removed): %s\n", orphan.c_str());
+    }
+    return s;
 }
 
 }  // namespace lampa::compare

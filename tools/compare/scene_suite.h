@@ -1,6 +1,8 @@
-// `lampa compare SCENE... --out DIR`: every scene and camera drawn by lampa (Vulkan) and by the GL reference
-// in one or both clip conventions, compared, and written as DIR/results.json, DIR/report.html and the
-// images of each case (compare_results.h). All of the run's files are written together at the end, or none.
+// `lampa compare SCENE... --out DIR`: every scene (or each of its scenes, --scene all) and camera drawn by
+// lampa (Vulkan) and judged against the GL reference in one or both clip conventions, or against golden
+// images (--golden DIR); written as DIR/results.json, DIR/report.html, the images of each case and, when
+// asked, JUnit XML. All of the run's files are written together at the end, or none. The contract a CI
+// script relies on (keys, exit codes, case names, shards) is docs/ci.md.
 #pragma once
 
 #include <string>
@@ -8,27 +10,51 @@
 
 #include <glm/glm.hpp>
 
+#include "compare/case_list.h"
 #include "core/frame_settings.h"
 #include "core/gltf_loader.h"
+#include "core/image_compare.h"
 #include "reference/gl_context.h"
 
 namespace lampa::compare {
+
+// Fail and warn levels: a case fails when more than maxFraction of its pixels are over `tolerance`, and
+// warns (still passing) when it does not fail but more than warnFraction are over warnTolerance.
+struct Levels {
+    int tolerance = 0, warnTolerance = 0;
+    double maxFraction = 0, warnFraction = 0;
+};
+// "pass" | "warn" | "fail" for `d` (compared at levels.tolerance) of images a and b; `why` gets the reason.
+std::string judgeLevels(const ImageDiff& d, const Image& a, const Image& b, const Levels& levels,
+                        const std::string& against, std::string& why);
 
 struct SuiteOptions {
     std::string outDir = "compare-out";
     FrameSettings frame{.width = 512, .height = 512};
     std::string camera = "all";       // every camera (an auto-fit one when a scene has none), or --camera's choice
+    std::string scene;                // --scene: "" the file's default scene, "all", or an index
     std::string convention = "both";  // which references to draw; both: judged against vulkan
     reference::GlBackend backend = reference::GlBackend::OSMesa;
-    int tolerance = 0;
-    double maxFraction = 0;
+    Levels levels;
     bool floatTarget = false;  // also compare RGBA32F renders bit for bit
     LoadLimits limits;         // the loader's limits for every scene
+    std::string goldenDir;     // golden mode: judge against goldenDir/<case name>.png instead of the reference
+    bool updateGolden = false; // golden mode: write or refresh the goldens instead of judging
+    std::string junitPath;     // "" none
+    Shard shard;
 };
 
-// Runs every case, writes the run's files, prints one line per case (worst first) and a summary to stdout
-// and progress to stderr. A scene that does not load, or a case that throws, is an "error" case, not an
-// exception. Returns the number of cases that did not pass. Throws OutputError when the files cannot be written.
-size_t runSceneSuite(const std::vector<std::string>& scenes, const SuiteOptions& options);
+struct SuiteOutcome {
+    size_t cases = 0, pass = 0, warn = 0, fail = 0, error = 0, sizeMismatch = 0;
+    // The documented exit code: 2 when any case is an error, else 5 when a golden's size differs, else 1
+    // when any case failed, else 0.
+    int exitCode() const;
+};
+
+// Runs this shard's cases, writes the run's files, prints one line per case (worst first) and a summary to
+// stdout and progress to stderr. A scene that does not load, or a case that throws, is an "error" case, not
+// an exception. Throws UsageError for a bad --scene or clashing case names, OutputError when the files
+// cannot be written.
+SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOptions& options);
 
 }  // namespace lampa::compare

@@ -16,6 +16,7 @@
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
+#include "job/provenance.h"
 #include "reference/reference_options.h"
 
 namespace lampa::cli {
@@ -34,8 +35,8 @@ std::string psnrText(double psnr) {
     return buf;
 }
 
-void printDiff(const char* label, const ImageDiff& d) {
-    std::printf("%s%dx%d, %zu of %zu pixels differ (%.6f%%), %zu over tolerance %d; max delta R %d G %d B %d A %d, "
+void printDiff(FILE* out, const char* label, const ImageDiff& d) {
+    std::fprintf(out, "%s%dx%d, %zu of %zu pixels differ (%.6f%%), %zu over tolerance %d; max delta R %d G %d B %d A %d, "
                 "largest %d at (%d,%d); PSNR %s\n",
                 label, d.width, d.height, d.differing, d.pixels, 100.0 * d.fractionDiffering(), d.overTolerance,
                 d.tolerance, d.channel[0].delta, d.channel[1].delta, d.channel[2].delta, d.channel[3].delta,
@@ -45,43 +46,65 @@ void printDiff(const char* label, const ImageDiff& d) {
 // ---- Two PNGs -------------------------------------------------------------------------------------------
 
 int compareImagesCommand(const std::string& pathA, const std::string& pathB, const std::string& jsonOut,
-                         const std::string& diffOut, int tolerance, double maxFraction) {
-    // Outputs checked first, written together at the end or not at all (core/output_files.h).
+                         const std::string& diffOut, const compare::Levels& levels) {
+    // Outputs checked first, written together at the end or not at all (core/output_files.h); "-" (stdout)
+    // is written last, once every file is in place.
+    const bool jsonToStdout = jsonOut == "-";
     OutputFiles outputs;
     outputs.addInput(pathA);
     outputs.addInput(pathB);
     if (!diffOut.empty()) outputs.declare(diffOut);
-    if (!jsonOut.empty()) outputs.declare(jsonOut);
+    if (!jsonOut.empty() && !jsonToStdout) outputs.declare(jsonOut);
     const PngReadLimits pngLimits{.maxPixels = limitsFromEnvironment().imagePixels};
     const Image a = readPng(pathA, nullptr, pngLimits);
     const Image b = readPng(pathB, nullptr, pngLimits);
-    const ImageDiff d = compareImages(a, b, tolerance, pathA + " vs " + pathB);
-    const bool pass = d.within(maxFraction);
-    std::printf("%s vs %s: ", pathA.c_str(), pathB.c_str());
-    printDiff("", d);
+    const ImageDiff d = compareImages(a, b, levels.tolerance, pathA + " vs " + pathB);
+    std::string why;
+    const std::string status = compare::judgeLevels(d, a, b, levels, pathA, why);
+    FILE* text = jsonToStdout ? stderr : stdout;  // the JSON owns stdout when it goes there
+    std::fprintf(text, "%s vs %s: ", pathA.c_str(), pathB.c_str());
+    printDiff(text, "", d);
     const auto first = differingPixels(a, b, 10);
     for (const PixelDelta& p : first)
-        std::printf("  (%d,%d): A %d,%d,%d,%d B %d,%d,%d,%d delta %+d,%+d,%+d,%+d\n", p.x, p.y, a.pixel(p.x, p.y)[0],
-                    a.pixel(p.x, p.y)[1], a.pixel(p.x, p.y)[2], a.pixel(p.x, p.y)[3], b.pixel(p.x, p.y)[0],
-                    b.pixel(p.x, p.y)[1], b.pixel(p.x, p.y)[2], b.pixel(p.x, p.y)[3], p.delta[0], p.delta[1],
-                    p.delta[2], p.delta[3]);
-    if (d.differing > first.size()) std::printf("  ... and %zu more\n", d.differing - first.size());
-    std::printf("result: %s\n", d.differing == 0 ? "identical" : pass ? "within tolerance" : "DIFFERENT");
-    if (!diffOut.empty()) outputs.write(diffOut, pngBytes(diffHeatmap(a, b), {{"renderer", "lampa compare (diff)"}}));
+        std::fprintf(text, "  (%d,%d): A %d,%d,%d,%d B %d,%d,%d,%d delta %+d,%+d,%+d,%+d\n", p.x, p.y,
+                     a.pixel(p.x, p.y)[0], a.pixel(p.x, p.y)[1], a.pixel(p.x, p.y)[2], a.pixel(p.x, p.y)[3],
+                     b.pixel(p.x, p.y)[0], b.pixel(p.x, p.y)[1], b.pixel(p.x, p.y)[2], b.pixel(p.x, p.y)[3],
+                     p.delta[0], p.delta[1], p.delta[2], p.delta[3]);
+    if (d.differing > first.size()) std::fprintf(text, "  ... and %zu more\n", d.differing - first.size());
+    std::fprintf(text, "result: %s%s%s\n",
+                 d.differing == 0 ? "identical" : status == "fail" ? "DIFFERENT" : "within tolerance",
+                 status == "warn" ? ", WARNING: " : "", status == "warn" ? why.c_str() : "");
+    if (!diffOut.empty()) {
+        job::Provenance p;
+        p.renderer = "lampa compare (diff)";
+        p.source = pathA + " vs " + pathB;
+        p.width = a.width;
+        p.height = a.height;
+        outputs.write(diffOut, pngBytes(diffHeatmap(a, b), job::provenanceText(p)));
+    }
+    std::string json;
     if (!jsonOut.empty()) {
-        nlohmann::json j = compare::toJson(d);
+        nlohmann::json j{{"schemaVersion", compare::kResultsSchemaVersion}, {"tool", "lampa compare"},
+                         {"lampaVersion", compare::lampaVersion()}};
+        j.update(compare::toJson(d));
         j["a"] = pathA;
         j["b"] = pathB;
-        j["maxFraction"] = maxFraction;
-        j["pass"] = pass;
+        j["maxFraction"] = levels.maxFraction;
+        j["warnTolerance"] = levels.warnTolerance;
+        j["warnFraction"] = levels.warnFraction;
+        j["status"] = status;
+        j["pass"] = status != "fail";
+        j["message"] = why.empty() ? nlohmann::json(nullptr) : nlohmann::json(why);
         nlohmann::json list = nlohmann::json::array();
         for (const PixelDelta& p : first)
             list.push_back({{"x", p.x}, {"y", p.y}, {"delta", {p.delta[0], p.delta[1], p.delta[2], p.delta[3]}}});
         j["firstDiffering"] = list;
-        outputs.write(jsonOut, j.dump(2) + "\n");
+        json = j.dump(2) + "\n";
+        if (!jsonToStdout) outputs.write(jsonOut, json);
     }
     outputs.commit();
-    return pass ? exit_code::kOk : exit_code::kDifferent;
+    if (jsonToStdout) std::fputs(json.c_str(), stdout);
+    return status == "fail" ? exit_code::kDifferent : exit_code::kOk;
 }
 
 }  // namespace
@@ -93,14 +116,25 @@ int compare(int argc, char** argv) {
     std::string jsonOut, diffOut, size = "512x512", backend = "osmesa", background = "0,0,0,1";
     compare::SuiteOptions o;
     app.add_option("inputs", inputs, "A.png B.png, or one or more scenes (.gltf / .glb)")->required();
-    app.add_option("--json", jsonOut, "PNG mode: write the metrics as JSON");
+    app.add_option("--json", jsonOut, "PNG mode: write the metrics as JSON (- for stdout)");
     app.add_option("--diff", diffOut, "PNG mode: write a heatmap PNG (dimmed A, differing pixels coloured)");
-    app.add_option("--tolerance", o.tolerance, "per-channel delta (1/255) a pixel may have and still match")
+    app.add_option("--tolerance", o.levels.tolerance, "per-channel delta (1/255) a pixel may have and still match")
         ->check(CLI::Range(0, 255))
         ->capture_default_str();
     std::string maxFraction = "0";
     app.add_option("--max-fraction", maxFraction, "fraction of pixels allowed over the tolerance: 0.001 or 0.1%")
         ->capture_default_str();
+    int warnTolerance = -1;
+    std::string warnFraction;
+    app.add_option("--warn-tolerance", warnTolerance, "warn (still pass) when pixels are over this delta (default: --tolerance)")
+        ->check(CLI::Range(0, 255));
+    app.add_option("--warn-fraction", warnFraction, "fraction over --warn-tolerance that warns (default: --max-fraction)");
+    app.add_option("--scene", o.scene, "scene mode: scene index in each file, or all (default: the file's default scene)");
+    app.add_option("--golden", o.goldenDir, "scene mode: judge lampa against DIR/<case name>.png instead of the GL reference");
+    app.add_flag("--update-golden", o.updateGolden, "with --golden: write new and changed goldens (prints what changed)");
+    app.add_option("--junit", o.junitPath, "scene mode: also write JUnit XML (one test case per case)");
+    std::string shard;
+    app.add_option("--shard", shard, "scene mode: run share K of N (K/N) of the sorted case list (docs/ci.md)");
     app.add_option("--size", size, "scene mode: image size WxH")->capture_default_str();
     app.add_option("--camera", o.camera, "scene mode: camera index or name, or all")->capture_default_str();
     app.add_option("--out", o.outDir, "scene mode: output folder (results.json, report.html, images)")
@@ -112,20 +146,30 @@ int compare(int argc, char** argv) {
     app.add_option("--backend", backend, "scene mode: reference backend osmesa | egl")->capture_default_str();
     app.add_option("--background", background, "scene mode: clear colour R,G,B[,A] or #rrggbb[aa]")->capture_default_str();
     app.add_flag("--float", o.floatTarget, "scene mode: also compare RGBA32F renders bit for bit");
-    setFooter(app, "0 ok (identical, or within the tolerance), 1 different (or a scene case failed), 2 bad usage or\n"
-                   "bad input, 3 device failure, 4 output not writable",
+    setFooter(app, "0 ok (identical, within the tolerance, or only warnings), 1 different (scene mode: a case failed),\n"
+                   "2 bad usage or bad input (scene mode: a case could not be loaded or rendered), 3 device failure,\n"
+                   "4 output not writable, 5 sizes differ (scene mode: a golden of another size); docs/ci.md",
               "Every output must be a regular file or a new path and no input; a failed run leaves all as they were.");
     if (!parseArguments(app, "compare", argc, argv)) return exit_code::kOk;
-    o.maxFraction = parseFraction("--max-fraction", maxFraction);
+    o.levels.maxFraction = parseFraction("--max-fraction", maxFraction);
+    o.levels.warnTolerance = warnTolerance < 0 ? o.levels.tolerance : warnTolerance;
+    o.levels.warnFraction = warnFraction.empty() ? o.levels.maxFraction : parseFraction("--warn-fraction", warnFraction);
+    if (o.levels.warnTolerance > o.levels.tolerance || o.levels.warnFraction > o.levels.maxFraction)
+        throw UsageError("compare: the warn levels (--warn-tolerance, --warn-fraction) must not be looser than the "
+                         "fail levels (--tolerance, --max-fraction)");
     size_t sceneCount = 0;
     for (const std::string& in : inputs) sceneCount += isScenePath(in);
     if (sceneCount == 0) {
         if (inputs.size() != 2) throw UsageError("compare: expected two PNG files (A.png B.png) or scene files");
-        return compareImagesCommand(inputs[0], inputs[1], jsonOut, diffOut, o.tolerance, o.maxFraction);
+        for (const char* opt : {"--scene", "--golden", "--update-golden", "--junit", "--shard"})
+            if (app.count(opt)) throw UsageError(std::string("compare: ") + opt + " is for scene mode (scene files)");
+        return compareImagesCommand(inputs[0], inputs[1], jsonOut, diffOut, o.levels);
     }
     if (sceneCount != inputs.size()) throw UsageError("compare: do not mix PNG files and scene files");
     if (!jsonOut.empty() || !diffOut.empty())
         throw UsageError("compare: --json / --diff are for two PNGs; scene mode writes DIR/results.json");
+    if (o.updateGolden && o.goldenDir.empty()) throw UsageError("compare: --update-golden needs --golden DIR");
+    if (!shard.empty()) o.shard = compare::parseShard(shard);
     parseSize(size, o.frame.width, o.frame.height);
     job::checkImageBudget(o.frame.width, o.frame.height,
                           imageBudget(limitsFromEnvironment(),
@@ -133,7 +177,7 @@ int compare(int argc, char** argv) {
     o.backend = reference::parseBackend(backend);
     o.frame.background = parseColor(background);
     o.limits = loadLimitsFromEnvironment();
-    return compare::runSceneSuite(inputs, o) == 0 ? exit_code::kOk : exit_code::kDifferent;
+    return compare::runSceneSuite(inputs, o).exitCode();
 }
 
 }  // namespace lampa::cli

@@ -1,0 +1,67 @@
+#include "compare/case_list.h"
+
+#include <cctype>
+#include <charconv>
+#include <filesystem>
+#include <map>
+
+#include "core/error.h"
+
+namespace lampa::compare {
+
+std::string sanitizeName(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '_';
+        out += keep ? c : '_';
+    }
+    if (out.empty()) return "unnamed";
+    return out.substr(0, 64);
+}
+
+std::string stableCaseName(const CaseKey& key) {
+    std::string name = sanitizeName(std::filesystem::path(key.scene).stem().string());
+    name += "-s" + (key.sceneIndex ? std::to_string(*key.sceneIndex) : std::string("x"));
+    if (!key.sceneIndex && key.camera.empty())
+        name += "-load";
+    else if (key.camera.empty())
+        name += "-camera" + (key.cameraIndex ? std::to_string(*key.cameraIndex) : std::string("auto"));
+    else
+        name += "-" + sanitizeName(key.camera);
+    if (key.frame) name += "-f" + std::to_string(*key.frame);
+    return name;
+}
+
+std::vector<std::string> stableCaseNames(const std::vector<CaseKey>& keys) {
+    std::vector<std::string> names;
+    for (const CaseKey& k : keys) names.push_back(stableCaseName(k));
+    // Same name within one scene file: cameras that share a name. Disambiguated by camera index.
+    std::map<std::string, std::vector<size_t>> byName;
+    for (size_t i = 0; i < keys.size(); ++i) byName[names[i]].push_back(i);
+    for (auto& [name, list] : byName) {
+        if (list.size() < 2) continue;
+        for (size_t i : list) {
+            if (keys[i].scene != keys[list[0]].scene)
+                throw UsageError("compare: " + keys[i].scene + " and " + keys[list[0]].scene + " give the same case name " +
+                                 name + " (rename one: case names come from the file name, docs/ci.md)");
+            names[i] += "-c" + (keys[i].cameraIndex ? std::to_string(*keys[i].cameraIndex) : std::string("auto"));
+        }
+    }
+    return names;
+}
+
+Shard parseShard(const std::string& text) {
+    const auto bad = [&] { return UsageError("--shard " + text + ": expected K/N with 1 <= K <= N, e.g. 2/3"); };
+    const size_t slash = text.find('/');
+    if (slash == std::string::npos) throw bad();
+    size_t k = 0, n = 0;
+    const char* b = text.data();
+    auto r1 = std::from_chars(b, b + slash, k);
+    auto r2 = std::from_chars(b + slash + 1, b + text.size(), n);
+    if (r1.ec != std::errc() || r1.ptr != b + slash || r2.ec != std::errc() || r2.ptr != b + text.size() || k < 1 ||
+        n < 1 || k > n || n > 100000)
+        throw bad();
+    return Shard{.index = k - 1, .count = n};
+}
+
+}  // namespace lampa::compare

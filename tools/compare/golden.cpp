@@ -1,0 +1,87 @@
+#include "compare/golden.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <set>
+
+#include "core/error.h"
+#include "core/image_compare.h"
+
+namespace lampa::compare {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool samePixels(const Image& a, const Image& b) {
+    return a.width == b.width && a.height == b.height && a.rgba == b.rgba;
+}
+
+std::string sizeText(const Image& i) { return std::to_string(i.width) + "x" + std::to_string(i.height); }
+
+}  // namespace
+
+std::string goldenPathOf(const std::string& goldenDir, const std::string& caseName) {
+    return (fs::path(goldenDir) / (caseName + ".png")).string();
+}
+
+void judgeGolden(CaseResult& r, const Image& lampaImage, const TextChunks& provenance, const SuiteOptions& o,
+                 const std::string& caseDir, const std::string& outDir, OutputFiles& outputs) {
+    const bool exists = fs::exists(fs::symlink_status(r.goldenPath));
+    if (o.updateGolden) {
+        r.status = "pass";
+        if (!exists) {
+            r.goldenUpdate = "new";
+        } else {
+            const Image old = readPng(r.goldenPath);
+            if (samePixels(old, lampaImage)) {
+                r.goldenUpdate = "unchanged";  // not rewritten: its file (and text chunks) stay as they are
+                return;
+            }
+            r.goldenUpdate = "changed";
+            if (old.width != lampaImage.width || old.height != lampaImage.height) {
+                r.message = "size " + sizeText(old) + " -> " + sizeText(lampaImage);
+            } else {
+                r.vsGolden = compareImages(old, lampaImage, o.levels.tolerance, r.goldenPath);
+                r.message = std::to_string(r.vsGolden->differing) + " pixels changed, max delta " +
+                            std::to_string(r.vsGolden->any.delta);
+            }
+        }
+        outputs.write(r.goldenPath, pngBytes(lampaImage, provenance));
+        return;
+    }
+    if (!exists) {
+        r.status = "fail";
+        r.message = "golden " + r.goldenPath + " is missing (lampa compare --golden " + o.goldenDir +
+                    " --update-golden writes it)";
+        return;
+    }
+    outputs.addInput(r.goldenPath);
+    const Image golden = readPng(r.goldenPath);
+    if (golden.width != lampaImage.width || golden.height != lampaImage.height) {
+        r.status = "fail";
+        r.sizeMismatch = true;
+        r.message = "golden " + r.goldenPath + " is " + sizeText(golden) + ", the render " + sizeText(lampaImage);
+        return;
+    }
+    r.vsGolden = compareImages(golden, lampaImage, o.levels.tolerance, r.goldenPath);
+    const fs::path diff = fs::path(caseDir) / "diff-golden.png";
+    outputs.write(diff.string(), pngBytes(diffHeatmap(golden, lampaImage), provenance));
+    r.diffGoldenPng = diff.lexically_relative(outDir).generic_string();
+    r.status = judgeLevels(*r.vsGolden, golden, lampaImage, o.levels, "the golden " + r.goldenPath, r.message);
+}
+
+std::vector<std::string> orphanedGoldens(const std::string& goldenDir, const std::vector<std::string>& caseNames) {
+    std::vector<std::string> out;
+    std::error_code ec;
+    if (!fs::is_directory(goldenDir, ec)) return out;
+    const std::set<std::string> names(caseNames.begin(), caseNames.end());
+    for (const fs::directory_entry& e : fs::directory_iterator(goldenDir, ec)) {
+        if (e.path().extension() != ".png") continue;
+        if (!names.count(e.path().stem().string())) out.push_back(e.path().string());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace lampa::compare

@@ -1,0 +1,42 @@
+#include "job/provenance.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace lampa::job {
+
+std::string portablePath(const std::string& path) {
+    namespace fs = std::filesystem;
+    const fs::path p(path);
+    if (!p.is_absolute()) return path;
+    std::error_code ec;
+    const fs::path cwd = fs::current_path(ec);
+    if (ec) return p.filename().string();
+    return p.lexically_normal().lexically_relative(cwd).generic_string();
+}
+
+TextChunks provenanceText(const Provenance& p) {
+    TextChunks t{{"Software", std::string("lampa ") + LAMPA_VERSION}};
+    const auto add = [&](const char* key, const std::string& value) {
+        if (!value.empty()) t.emplace_back(key, value);
+    };
+    add("Renderer", p.renderer);
+    add("Device", p.device);
+    add("Driver", p.driver);
+    add("GL_RENDERER", p.glRenderer);
+    add("GL_VERSION", p.glVersion);
+    add("Source", p.source.empty() ? "" : portablePath(p.source));
+    if (p.sceneIndex) add("Scene index", std::to_string(*p.sceneIndex));
+    add("Camera", p.camera);
+    if (p.width > 0) add("Size", std::to_string(p.width) + "x" + std::to_string(p.height));
+    if (p.background) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%.6g,%.6g,%.6g,%.6g", p.background->r, p.background->g, p.background->b,
+                      p.background->a);
+        add("Background", buf);
+    }
+    add("State file", p.stateFile.empty() ? "" : portablePath(p.stateFile));
+    return t;
+}
+
+}  // namespace lampa::job

@@ -1,0 +1,34 @@
+// The one set of PNG text chunks (provenance) that every PNG lampa writes carries: render, reference,
+// compare's images and goldens (docs/ci.md, "PNG provenance"). Keys with nothing to say are left out.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "core/image.h"
+
+namespace lampa::job {
+
+struct Provenance {
+    std::string renderer;              // "lampa (Vulkan)", the reference's rendererText(), "lampa compare (diff)"
+    std::string device, driver;        // Vulkan device and driver (lampa renders)
+    std::string glRenderer, glVersion; // GL_RENDERER, GL_VERSION (reference renders)
+    std::string source;                // the scene path as given; an absolute one is made relative to the
+                                       // working folder, so that no machine's paths end up in a PNG
+    std::optional<int> sceneIndex;     // index in the file's "scenes"
+    std::string camera;
+    int width = 0, height = 0;
+    std::optional<glm::vec4> background;
+    std::string stateFile;             // --state, as given (relative like source)
+};
+
+// Software (lampa <version>), Renderer, Device, Driver, GL_RENDERER, GL_VERSION, Source, Scene index,
+// Camera, Size, Background, State file: in that order, each only when known.
+TextChunks provenanceText(const Provenance& p);
+
+// `path` as given when relative; an absolute path relative to the working folder (lexically).
+std::string portablePath(const std::string& path);
+
+}  // namespace lampa::job
