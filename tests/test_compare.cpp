@@ -205,7 +205,7 @@ TEST_F(CompareCli, BadInputExitsTwo) {
     writePng(path("b.png"), gradient(16, 17));
     { std::ofstream(path("c.png")) << "not a png at all"; }
     CliRun r = runLampa("compare " + path("a.png") + " " + path("b.png"));
-    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_EQ(r.status, 5) << r.output;  // size mismatch has its own code (docs/ci.md)
     EXPECT_NE(r.output.find("sizes differ"), std::string::npos) << r.output;
     r = runLampa("compare " + path("a.png") + " " + path("missing.png"));
     EXPECT_EQ(r.status, 2) << r.output;
