@@ -44,7 +44,7 @@ TEST(TraceImport, QuadSplitsAreMesas) {
     EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::QuadStrip, 7), (std::vector<uint32_t>{2, 0, 3, 0, 1, 3, 4, 2, 5, 2, 3, 5}));
     EXPECT_TRUE(gl_import::triangleIndices(PrimitiveMode::QuadStrip, 3).empty());
     EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::TriangleStrip, 4), (std::vector<uint32_t>{0, 1, 2, 2, 1, 3}));
-    EXPECT_FALSE(gl_import::isSupported(PrimitiveMode::Polygon));  // refused until its split is measured
+    EXPECT_FALSE(gl_import::isSupported(PrimitiveMode::Lines));  // lampa draws no lines
 }
 
 // glxgears frames 1, 2 and 10 (frame 0: glretrace's snapshot of the first frame on Xvfb is mostly black,

@@ -97,7 +97,7 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
     if (begun_) {
         // GL 2.1 section 2.6.3: only vertex attributes, glMaterial, glCallList(s) and glEnd inside glBegin.
         const bool allowed = startsWith(n, "glVertex") || startsWith(n, "glNormal") || startsWith(n, "glColor") ||
-                             startsWith(n, "glTexCoord") || startsWith(n, "glMaterial") || n == "glCallList" ||
+                             startsWith(n, "glTexCoord") || startsWith(n, "glMaterial") || n == "glCallList" || n == "glCallLists" ||
                              n == "glEnd" || noEffect(n);
         if (!allowed) fail(call, "inside glBegin/glEnd (GL_INVALID_OPERATION); glBegin was call " + std::to_string(beginCall_));
     }
@@ -113,6 +113,8 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         begun_ = *mode;
         beginCall_ = call.no;
         vertices_.clear();
+        vertexMaterial_.clear();
+        beginMaterials_.assign(1, material_);
         return;
     }
     if (n == "glEnd") return end(call);
@@ -188,6 +190,10 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         defining_.reset();
     } else if (n == "glCallList") {
         callList(call, uint(call, 0), listDepth);
+    } else if (n == "glListBase") {
+        listBase_ = uint(call, 0);
+    } else if (n == "glCallLists") {
+        callLists(call, listDepth);
     } else if (n == "glDeleteLists") {
         const uint64_t first = uint(call, 0), range = uint(call, 1);
         for (uint64_t i = 0; i < range && i < (uint64_t(1) << 24); ++i) lists_.erase(first + i);
@@ -214,6 +220,46 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
         }
     }
     executingLists_.pop_back();
+}
+
+void GlMachine::callLists(const trace::Call& call, int listDepth) {
+    // glCallLists(n, type, lists): list i is glListBase + lists[i], read as `type` (GL 2.1 section 5.4).
+    const uint64_t count = uint(call, 0), type = uint(call, 1);
+    if (count > (uint64_t(1) << 24)) fail(call, "more than 16M lists");
+    if (call.args.size() < 3) throw std::bad_variant_access();
+    std::vector<uint64_t> ids;
+    const trace::Value& a = call.args[2];
+    if (a.kind() == trace::ValueKind::Array) {
+        for (const trace::Value& v : a.asArray()) ids.push_back(uint64_t(int64_t(v.toDouble())));
+    } else {
+        const std::vector<uint8_t>& b = a.asBlob();
+        const size_t size = type == GL_BYTE || type == GL_UNSIGNED_BYTE ? 1
+                            : type == GL_SHORT || type == GL_UNSIGNED_SHORT || type == GL_2_BYTES ? 2
+                            : type == GL_3_BYTES ? 3 : 4;
+        if (type < GL_BYTE || type > GL_4_BYTES) fail(call, "not a list type (GL_INVALID_ENUM)");
+        if (b.size() < count * size) fail(call, "the lists blob is shorter than n elements");
+        for (uint64_t i = 0; i < count; ++i) {
+            const uint8_t* p = b.data() + i * size;
+            uint32_t u = 0;
+            for (size_t k = 0; k < size; ++k) u |= uint32_t(p[k]) << (8 * k);  // little-endian host values
+            switch (type) {
+                case GL_BYTE: ids.push_back(uint64_t(int64_t(int8_t(p[0])))); break;
+                case GL_SHORT: ids.push_back(uint64_t(int64_t(int16_t(u)))); break;
+                case GL_INT: ids.push_back(uint64_t(int64_t(int32_t(u)))); break;
+                case GL_FLOAT: {
+                    float f;
+                    std::memcpy(&f, p, 4);
+                    ids.push_back(uint64_t(int64_t(f)));
+                    break;
+                }
+                case GL_2_BYTES: ids.push_back(uint64_t(p[0]) * 256 + p[1]); break;  // big-endian pairs (GL 2.1 table 5.7)
+                case GL_3_BYTES: ids.push_back((uint64_t(p[0]) * 256 + p[1]) * 256 + p[2]); break;
+                case GL_4_BYTES: ids.push_back(((uint64_t(p[0]) * 256 + p[1]) * 256 + p[2]) * 256 + p[3]); break;
+                default: ids.push_back(u); break;  // unsigned byte, short, int
+            }
+        }
+    }
+    for (uint64_t id : ids) callList(call, uint32_t(listBase_ + id), listDepth);
 }
 
 }  // namespace lampa::gl_import

@@ -66,6 +66,7 @@ private:
     void run(const trace::Call& call, uint64_t callNo, int listDepth);
     bool compiledIntoList(const std::string& name) const;
     void callList(const trace::Call& call, uint64_t list, int listDepth);
+    void callLists(const trace::Call& call, int listDepth);
 
     mesa::Matrix& top();
     void matrixCall(const trace::Call& call, const std::string& name);
@@ -101,6 +102,9 @@ private:
     std::optional<PrimitiveMode> begun_;
     uint64_t beginCall_ = 0;
     std::vector<ImportVertex> vertices_;
+    std::vector<GlMaterial> beginMaterials_;  // [0]: at glBegin; one more per glMaterial inside it
+    std::vector<uint32_t> vertexMaterial_;     // per vertex: its index in beginMaterials_
+    uint64_t listBase_ = 0;                    // glListBase
     // Display lists: their calls, compiled; the one being defined.
     std::map<uint64_t, std::vector<trace::Call>> lists_;
     std::optional<uint64_t> defining_;

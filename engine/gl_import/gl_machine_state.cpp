@@ -194,7 +194,6 @@ void GlMachine::lightModel(const trace::Call& call, const std::string& n) {
 }
 
 void GlMachine::material(const trace::Call& call, const std::string& n) {
-    if (begun_) fail(call, "glMaterial inside glBegin/glEnd: not supported yet");
     const uint64_t face = call.args.at(0).toUInt(), pname = call.args.at(1).toUInt();
     if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) fail(call, "not a face (GL_INVALID_ENUM)");
     if ((endsWith(n, "i") || endsWith(n, "iv")) && pname != GL_SHININESS) fail(call, "integer material colours: not supported");
@@ -237,6 +236,12 @@ void GlMachine::material(const trace::Call& call, const std::string& n) {
             default: fail(call, "not a material parameter lampa models");
         }
     }
+    // Inside glBegin/glEnd glMaterial is a per-vertex attribute (GL 2.1 section 2.14.2; Mesa's vbo keeps it
+    // per vertex): the vertices after it carry the new state.
+    if (begun_) {
+        if (beginMaterials_.size() >= kMaxFrameVertices) fail(call, "more than 16M glMaterial calls in one glBegin");
+        beginMaterials_.push_back(material_);
+    }
 }
 
 void GlMachine::colorMaterialTrack() {
@@ -257,33 +262,49 @@ void GlMachine::colorMaterialTrack() {
     }
 }
 
+// Mesa 22.3 main/macros.h: the integer-to-float conversions vbo_attrib_tmp.h applies to glColor and
+// glNormal arguments (float arithmetic, as C evaluates it on x86-64).
+static float convertComponent(const std::string& type, double v) {
+    if (type == "f" || type == "d") return float(v);
+    if (type == "b") return (2.0f * float(v) + 1.0f) * (1.0f / 255.0f);         // BYTE_TO_FLOAT
+    if (type == "s") return (2.0f * float(v) + 1.0f) * (1.0f / 65535.0f);       // SHORT_TO_FLOAT
+    if (type == "i") return float((2.0f * float(v) + 1.0f) * (1.0f / 4294967294.0f));  // INT_TO_FLOAT
+    if (type == "ub") return float(v) / 255.0f;                                  // UBYTE_TO_FLOAT's table
+    if (type == "us") return float(v) * (1.0f / 65535.0f);                      // USHORT_TO_FLOAT
+    return float(v * (1.0f / 4294967295.0));                                     // UINT_TO_FLOAT ("ui")
+}
+
 void GlMachine::vertexAttribute(const trace::Call& call, const std::string& n) {
-    // glVertex{2,3,4}{s,i,f,d}[v], glNormal3{f,d}[v], glColor{3,4}{f,d,ub}[v]; the digit is the component count.
-    const size_t base = startsWith(n, "glVertex") ? 8 : startsWith(n, "glNormal") ? 8 : startsWith(n, "glColor") ? 7 : 10;
+    // glVertex{2,3,4}{s,i,f,d}[v], glNormal3{b,s,i,f,d}[v], glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]; the digit
+    // is the component count.
     if (startsWith(n, "glTexCoord")) fail(call, "texture coordinates: not supported yet");
+    const size_t base = startsWith(n, "glVertex") ? 8 : startsWith(n, "glNormal") ? 8 : 7;
     if (n.size() < base + 2 || n[base] < '2' || n[base] > '4') fail(call, "not supported");
     const size_t count = size_t(n[base] - '0');
     const bool vec = endsWith(n, "v");
     const std::string type = n.substr(base + 1, n.size() - base - 1 - (vec ? 1 : 0));
     const std::vector<double> v = values(call, 0, count, vec);
     if (startsWith(n, "glVertex")) {
+        // Vertex coordinates are not normalised: each is converted to float as is (GL 2.1 section 2.7).
         if (type != "f" && type != "d" && type != "i" && type != "s") fail(call, "not supported");
-        if (count == 4 && v[3] != 1.0) fail(call, "a vertex w other than 1: not supported");
+        if (count == 4 && float(v[3]) != 1.0f) fail(call, "a vertex w other than 1: not supported");
         if (!begun_) return;  // outside glBegin/glEnd a glVertex draws nothing (undefined; Mesa ignores it)
         if (vertices_.size() >= kMaxFrameVertices) fail(call, "more than 16M vertices in one glBegin");
         current_.position = glm::vec3(float(v[0]), float(v[1]), count >= 3 ? float(v[2]) : 0.0f);
         vertices_.push_back(current_);
-    } else if (startsWith(n, "glNormal")) {
-        if (count != 3 || (type != "f" && type != "d")) fail(call, "not supported");
-        current_.normal = glm::vec3(float(v[0]), float(v[1]), float(v[2]));
+        vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));
+        return;
+    }
+    const bool known = type == "f" || type == "d" || type == "b" || type == "s" || type == "i" ||
+                       (startsWith(n, "glColor") && (type == "ub" || type == "us" || type == "ui"));
+    if (!known) fail(call, "not supported");
+    if (startsWith(n, "glNormal")) {
+        if (count != 3) fail(call, "not supported");
+        current_.normal = glm::vec3(convertComponent(type, v[0]), convertComponent(type, v[1]), convertComponent(type, v[2]));
     } else {
         if (count < 3) fail(call, "not supported");
-        glm::vec4 c(1.0f);
-        for (size_t i = 0; i < count; ++i) {
-            if (type == "f" || type == "d") c[int(i)] = float(v[i]);
-            else if (type == "ub") c[int(i)] = float(v[i]) / 255.0f;  // Mesa UBYTE_TO_FLOAT
-            else fail(call, "not supported");
-        }
+        glm::vec4 c(1.0f);  // glColor3*: alpha 1
+        for (size_t i = 0; i < count; ++i) c[int(i)] = convertComponent(type, v[i]);
         current_.color = c;
         colorMaterialTrack();
     }
@@ -293,6 +314,7 @@ void GlMachine::end(const trace::Call& call) {
     if (!begun_) fail(call, "glEnd without glBegin (GL_INVALID_OPERATION)");
     const PrimitiveMode mode = *begun_;
     begun_.reset();
+    if (beginMaterials_.size() > 1) material_ = beginMaterials_.back();
     ImportedDraw d;
     d.indices = triangleIndices(mode, uint32_t(vertices_.size()));
     if (d.indices.empty()) return;  // nothing drawn
@@ -334,7 +356,29 @@ void GlMachine::end(const trace::Call& call) {
     d.material.colorMaterialFace = colorMaterialFace_;
     d.shadeModel = gl_.shadeModel;
     d.colorsMatter = !gl_.lighting || colorMaterialOn_;
-    frame_.draws.push_back(std::move(d));
+    if (beginMaterials_.size() == 1) {
+        frame_.draws.push_back(std::move(d));
+        return;
+    }
+    // glMaterial inside glBegin: each triangle's three vertices must carry one material state (a change at a
+    // primitive boundary); runs of triangles with the same state become one draw each, in GL's order, which
+    // is what GL rasterises (triangles are independent once assembled).
+    const std::vector<uint32_t> all = std::move(d.indices);
+    for (size_t t = 0; t < all.size(); t += 3) {
+        const uint32_t version = vertexMaterial_[all[t]];
+        if (vertexMaterial_[all[t + 1]] != version || vertexMaterial_[all[t + 2]] != version)
+            fail(call, "glMaterial between the vertices of one primitive: not supported (glBegin was call " +
+                           std::to_string(beginCall_) + ")");
+        if (t == 0 || vertexMaterial_[all[t - 3]] != version) {
+            ImportedDraw part = d;
+            part.indices.clear();
+            const GlMaterial& m = beginMaterials_[version];
+            part.material.front = m.front;
+            part.material.back = m.back;
+            frame_.draws.push_back(std::move(part));
+        }
+        frame_.draws.back().indices.insert(frame_.draws.back().indices.end(), all.begin() + long(t), all.begin() + long(t) + 3);
+    }
 }
 
 }  // namespace lampa::gl_import

@@ -31,7 +31,8 @@ bool isSupported(PrimitiveMode mode) {
         case PrimitiveMode::TriangleStrip:
         case PrimitiveMode::TriangleFan:
         case PrimitiveMode::Quads:
-        case PrimitiveMode::QuadStrip: return true;
+        case PrimitiveMode::QuadStrip:
+        case PrimitiveMode::Polygon: return true;
         default: return false;
     }
 }
@@ -63,6 +64,13 @@ std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count) {
             // (trace-notes: this is the order Mesa's split sees; measured exact on glxgears).
             if (count >= 4) out.reserve(size_t((count - 2) / 2) * 6);
             for (uint32_t i = 0; 2 * i + 3 < count; ++i) quad(out, 2 * i + 2, 2 * i, 2 * i + 1, 2 * i + 3);
+            return out;
+        case PrimitiveMode::Polygon:
+            // Polygon (v0 .. vn-1), provoking vertex v0 (GL 2.1 table 2.12): triangle i is (v[i+1], v[i+2], v0),
+            // v0 last. Measured (tests/trace_programs/trace_primitives.c, smooth and flat, immediate and in a
+            // display list): exact; the fan order (v0, v[i+1], v[i+2]) is off (docs/trace-import.md).
+            if (count >= 3) out.reserve(size_t(count - 2) * 3);
+            for (uint32_t i = 0; i + 2 < count; ++i) out.insert(out.end(), {i + 1, i + 2, 0u});
             return out;
         default: return out;
     }

@@ -20,8 +20,8 @@ enum class PrimitiveMode : uint32_t {
 std::optional<PrimitiveMode> primitiveMode(uint64_t glEnum);
 const char* modeName(PrimitiveMode mode);
 
-// True for the modes lampa reproduces (triangles, strips, fans, quads, quad strips); points, lines and
-// polygons are refused until their rules are measured.
+// True for the modes lampa reproduces (triangles, strips, fans, quads, quad strips, polygons); points and
+// lines are refused: lampa's loader and renderers draw no point or line primitive.
 bool isSupported(PrimitiveMode mode);
 
 // Indices into the glBegin vertex sequence (count vertices), three per triangle, provoking vertex last.

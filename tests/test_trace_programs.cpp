@@ -1,0 +1,124 @@
+// lampa import-trace against small GL 1.x programs of our own (tests/trace_programs/, one per group of calls):
+// each captured by apitrace under Xvfb at test time, its frame 2 snapshotted by glretrace (the program's own
+// pixels on Mesa) and imported; `reference --convention gl` must equal the snapshot (0 pixels) and `render`
+// must equal `reference --convention vulkan` (0 pixels). Also the polygon split rule.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/image.h"
+#include "gl_import/primitive_assembly.h"
+#include "trace_test_support.h"
+
+namespace lampa::test {
+namespace {
+
+namespace fs = std::filesystem;
+using gl_import::PrimitiveMode;
+
+size_t rgbDiffCount(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height) return size_t(-1);
+    size_t n = 0;
+    for (size_t i = 0; i < size_t(a.width) * size_t(a.height); ++i)
+        for (int c = 0; c < 3; ++c)
+            if (a.rgba[4 * i + size_t(c)] != b.rgba[4 * i + size_t(c)]) {
+                ++n;
+                break;
+            }
+    return n;
+}
+
+#ifdef LAMPA_TRACE_PROGRAM_DIR
+struct Captured {
+    fs::path dir;
+    std::string trace;
+};
+
+// Captures PROGRAM ARGS (it draws 3 frames and exits); empty trace when the tools are missing.
+Captured capture(const std::string& program, const std::string& args = "") {
+    Captured c;
+    c.dir = fs::temp_directory_path() / ("lampa-program-" + program + "-" + std::to_string(::getpid()));
+    fs::create_directories(c.dir);
+    c.trace = (c.dir / (program + ".trace")).string();
+    const auto r = runCommand("xvfb-run -a -s '-screen 0 800x600x24' apitrace trace -o '" + c.trace + "' '" +
+                              LAMPA_TRACE_PROGRAM_DIR "/" + program + "' " + args);
+    EXPECT_TRUE(fs::exists(c.trace)) << r.output;
+    return c;
+}
+
+// Frame 2 of the program: the differing pixels of reference (gl) vs snapshot and of render vs reference (vulkan).
+void expectExact(const std::string& program) {
+    SCOPED_TRACE(program);
+    const Captured c = capture(program);
+    ASSERT_TRUE(fs::exists(c.trace));
+    const std::string scene = (c.dir / "f2.gltf").string();
+    const auto imp = runLampa("import-trace '" + c.trace + "' -o '" + scene + "' --frame 2");
+    ASSERT_EQ(imp.status, 0) << imp.output;
+    const size_t at = imp.output.find("calls up to ");
+    ASSERT_NE(at, std::string::npos) << imp.output;
+    const std::string swap = std::to_string(std::stoull(imp.output.substr(at + 12)));
+    const fs::path snapDir = c.dir / "snap";
+    fs::create_directories(snapDir);
+    const auto snap = runCommand("xvfb-run -a -s '-screen 0 800x600x24' glretrace -s '" + snapDir.string() +
+                                 "/' -S " + swap + " '" + c.trace + "'");
+    const fs::path png = snapDir / (std::string(10 - swap.size(), '0') + swap + ".png");
+    ASSERT_TRUE(fs::exists(png)) << snap.output;
+    const std::string gl = (c.dir / "gl.png").string(), glvk = (c.dir / "glvk.png").string(),
+                      vk = (c.dir / "vk.png").string();
+    const auto rg = runLampa("reference '" + scene + "' -o '" + gl + "' --convention gl");
+    ASSERT_EQ(rg.status, 0) << rg.output;
+    ASSERT_EQ(runLampa("reference '" + scene + "' -o '" + glvk + "' --convention vulkan").status, 0);
+    const auto r = runLampa("render '" + scene + "' -o '" + vk + "'");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const Image snapshot = readPng(png.string()), ref = readPng(gl), refVk = readPng(glvk), lampa = readPng(vk);
+    ASSERT_EQ(snapshot.width, 320);
+    ASSERT_EQ(snapshot.height, 240);
+    EXPECT_EQ(rgbDiffCount(snapshot, ref), 0u) << "reference (gl) vs the program's snapshot " << png << " " << gl;
+    EXPECT_EQ(lampa.rgba, refVk.rgba) << "render vs reference (vulkan): " << vk << " " << glvk;
+    if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
+}
+
+#define LAMPA_REQUIRE_RETRACE()                                                                  \
+    LAMPA_REQUIRE_CAPTURE_TOOLS();                                                               \
+    if (runCommand("command -v glretrace >/dev/null").status != 0) {                             \
+        if (underCi()) FAIL() << "glretrace (apitrace) not installed (CI=true)";                 \
+        GTEST_SKIP() << "skipped: glretrace (apitrace) not installed";                           \
+    }
+
+// Triangles, strips, fans, quads, quad strips, polygons; smooth and flat; immediate and in display lists.
+TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_primitives"); }
+TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lists"); }
+TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices"); }
+TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials"); }
+TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms"); }
+
+// Points and lines: lampa's loader and renderers draw no point or line primitive, so they are refused by name.
+TEST(TracePrograms, PointsAndLinesAreRefusedByName) {
+    LAMPA_REQUIRE_CAPTURE_TOOLS();
+    for (const char* variant : {"lines", "points"}) {
+        const Captured c = capture("trace_primitives", variant);
+        ASSERT_TRUE(fs::exists(c.trace));
+        const std::string out = (c.dir / "x.gltf").string();
+        const auto r = runLampa("import-trace '" + c.trace + "' -o '" + out + "' --frame 1");
+        EXPECT_EQ(r.status, 2) << r.output;
+        const std::string want = std::string("glBegin: ") + (variant[0] == 'l' ? "GL_LINE_LOOP" : "GL_POINTS") + ": not supported";
+        EXPECT_NE(r.output.find(want), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(out));
+        fs::remove_all(c.dir);
+    }
+}
+#endif
+
+TEST(TracePrograms, PolygonSplitIsMesas) {
+    // Polygon (v0..v4): triangles (v1, v2, v0), (v2, v3, v0), (v3, v4, v0); v0, GL's provoking vertex, last.
+    EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::Polygon, 5), (std::vector<uint32_t>{1, 2, 0, 2, 3, 0, 3, 4, 0}));
+    EXPECT_TRUE(gl_import::triangleIndices(PrimitiveMode::Polygon, 2).empty());
+    EXPECT_TRUE(gl_import::isSupported(PrimitiveMode::Polygon));
+    EXPECT_FALSE(gl_import::isSupported(PrimitiveMode::LineLoop));
+    EXPECT_FALSE(gl_import::isSupported(PrimitiveMode::Points));
+}
+
+}  // namespace
+}  // namespace lampa::test

@@ -1,0 +1,60 @@
+/* A GLX window for lampa's small GL 1.x trace programs: 320x240, RGBA, double-buffered, 16-bit depth.
+ * Each program draws kTraceFrames frames with its draw function; the test captures it with apitrace under
+ * Xvfb and compares a frame from 1 on (frame 0 can be snapshotted before the window is shown). */
+#ifndef LAMPA_TRACE_GLX_H
+#define LAMPA_TRACE_GLX_H
+
+#include <stdio.h>
+
+#include <GL/gl.h>
+#include <GL/glx.h>
+#include <X11/Xlib.h>
+
+enum { kTraceWidth = 320, kTraceHeight = 240, kTraceFrames = 3 };
+
+static int trace_glx_run(const char* name, void (*draw)(int frame, int argc, char** argv), int argc, char** argv) {
+    Display* dpy = XOpenDisplay(NULL);
+    if (!dpy) {
+        fprintf(stderr, "%s: no X display\n", name);
+        return 1;
+    }
+    int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
+                     GLX_DEPTH_SIZE, 16, None};
+    XVisualInfo* vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
+    if (!vi) {
+        fprintf(stderr, "%s: no visual\n", name);
+        return 1;
+    }
+    XSetWindowAttributes swa = {0};
+    swa.colormap = XCreateColormap(dpy, RootWindow(dpy, vi->screen), vi->visual, AllocNone);
+    Window win = XCreateWindow(dpy, RootWindow(dpy, vi->screen), 0, 0, kTraceWidth, kTraceHeight, 0, vi->depth,
+                               InputOutput, vi->visual, CWColormap, &swa);
+    XMapWindow(dpy, win);
+    XSync(dpy, False);
+    GLXContext ctx = glXCreateContext(dpy, vi, NULL, True);
+    glXMakeCurrent(dpy, win, ctx);
+    glViewport(0, 0, kTraceWidth, kTraceHeight);
+    for (int frame = 0; frame < kTraceFrames; ++frame) {
+        draw(frame, argc, argv);
+        glXSwapBuffers(dpy, win);
+    }
+    glXMakeCurrent(dpy, None, NULL);
+    glXDestroyContext(dpy, ctx);
+    XDestroyWindow(dpy, win);
+    XCloseDisplay(dpy);
+    return 0;
+}
+
+/* The common start of a frame: clear colour and depth, depth test, an orthographic 320x240 pixel space. */
+static void trace_frame_start(void) {
+    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, kTraceWidth, 0.0, kTraceHeight, -10.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+#endif
