@@ -116,6 +116,9 @@ TEST(TracePrograms, PolygonSplitIsMesas) {
     EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::Polygon, 5), (std::vector<uint32_t>{1, 2, 0, 2, 3, 0, 3, 4, 0}));
     EXPECT_TRUE(gl_import::triangleIndices(PrimitiveMode::Polygon, 2).empty());
     EXPECT_TRUE(gl_import::isSupported(PrimitiveMode::Polygon));
+    // Quads drawn immediately under GL_SMOOTH: (a, b, c), (a, c, d); in lists or flat: (a, b, d), (b, c, d).
+    EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::Quads, 4, true), (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
+    EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::Quads, 4, false), (std::vector<uint32_t>{0, 1, 3, 1, 2, 3}));
     EXPECT_FALSE(gl_import::isSupported(PrimitiveMode::LineLoop));
     EXPECT_FALSE(gl_import::isSupported(PrimitiveMode::Points));
 }

@@ -15,6 +15,14 @@ constexpr int kMaxListNesting = 64;  // GL_MAX_LIST_NESTING (Mesa MAX_LIST_NESTI
 
 bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
 
+// glVertex*, glNormal*, glColor* (not glColorMaterial, glColorMask, glColorPointer), glTexCoord*.
+bool isVertexAttribute(const std::string& n) {
+    if (startsWith(n, "glColor")) return n.size() > 7 && n[7] >= '0' && n[7] <= '9';
+    return (startsWith(n, "glVertex") && n.find("Pointer") == std::string::npos) ||
+           (startsWith(n, "glNormal") && n.find("Pointer") == std::string::npos) ||
+           (startsWith(n, "glTexCoord") && n.find("Pointer") == std::string::npos);
+}
+
 double num(const trace::Call& c, size_t i) {
     if (i >= c.args.size()) throw std::bad_variant_access();
     return c.args[i].toDouble();
@@ -96,15 +104,13 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         fail(call, "no context-creation call before it: glretrace would replay nothing (no current context)");
     if (begun_) {
         // GL 2.1 section 2.6.3: only vertex attributes, glMaterial, glCallList(s) and glEnd inside glBegin.
-        const bool allowed = startsWith(n, "glVertex") || startsWith(n, "glNormal") || startsWith(n, "glColor") ||
-                             startsWith(n, "glTexCoord") || startsWith(n, "glMaterial") || n == "glCallList" || n == "glCallLists" ||
+        const bool allowed = isVertexAttribute(n) || startsWith(n, "glMaterial") || n == "glCallList" || n == "glCallLists" ||
                              n == "glEnd" || noEffect(n);
         if (!allowed) fail(call, "inside glBegin/glEnd (GL_INVALID_OPERATION); glBegin was call " + std::to_string(beginCall_));
     }
     if (noEffect(n)) return;
 
-    if (startsWith(n, "glVertex") || startsWith(n, "glNormal") || startsWith(n, "glColor") ||
-        startsWith(n, "glTexCoord")) return vertexAttribute(call, n);
+    if (isVertexAttribute(n)) return vertexAttribute(call, n);
     if (n == "glBegin") {
         if (begun_) fail(call, "glBegin inside glBegin (call " + std::to_string(beginCall_) + ")");
         const auto mode = primitiveMode(uint(call, 0));

@@ -305,6 +305,9 @@ void GlMachine::vertexAttribute(const trace::Call& call, const std::string& n) {
         if (count < 3) fail(call, "not supported");
         glm::vec4 c(1.0f);  // glColor3*: alpha 1
         for (size_t i = 0; i < count; ++i) c[int(i)] = convertComponent(type, v[i]);
+        // lampa's COLOR_0 is [0, 1] (the loader refuses others); GL keeps the unclamped current colour.
+        for (int i = 0; i < 4; ++i)
+            if (!(c[i] >= 0.0f && c[i] <= 1.0f)) fail(call, "a colour component outside [0, 1]: not supported");
         current_.color = c;
         colorMaterialTrack();
     }
@@ -316,7 +319,10 @@ void GlMachine::end(const trace::Call& call) {
     begun_.reset();
     if (beginMaterials_.size() > 1) material_ = beginMaterials_.back();
     ImportedDraw d;
-    d.indices = triangleIndices(mode, uint32_t(vertices_.size()));
+    // Immediate: neither run from a display list nor compiled into one (GL_COMPILE_AND_EXECUTE's own draws
+    // count as list draws: not measured apart).
+    const bool immediate = executingLists_.empty() && !defining_;
+    d.indices = triangleIndices(mode, uint32_t(vertices_.size()), immediate && gl_.shadeModel == ShadeModel::Smooth);
     if (d.indices.empty()) return;  // nothing drawn
     if (!depthTest_) fail(call, "drawing with GL_DEPTH_TEST off: not supported");
     if (depthFunc_ != GL_LESS) fail(call, "a depth function other than GL_LESS: not supported");

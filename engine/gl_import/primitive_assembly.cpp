@@ -48,7 +48,7 @@ void quad(std::vector<uint32_t>& out, uint32_t a, uint32_t b, uint32_t c, uint32
 
 }  // namespace
 
-std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count) {
+std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth) {
     std::vector<uint32_t> out;
     switch (mode) {
         // Triangles, strips and fans: the same rules as glTF's modes of the same numbers (core/gltf_primitive).
@@ -57,7 +57,14 @@ std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count) {
         case PrimitiveMode::TriangleFan: return gltf::triangulate(int(mode), count);
         case PrimitiveMode::Quads:
             out.reserve(size_t(count / 4) * 6);
-            for (uint32_t i = 0; i + 3 < count; i += 4) quad(out, i, i + 1, i + 2, i + 3);
+            // Executed immediately under GL_SMOOTH, Mesa splits (a, b, c, d) into (a, b, c), (a, c, d) instead
+            // (measured, trace_primitives.c row 2: (a, b, d), (b, c, d) is off in 1,475 pixels, (a, b, c),
+            // (c, d, a) in 1); in display lists (Mesa compiles quads to triangles) and under GL_FLAT the split
+            // above is exact.
+            for (uint32_t i = 0; i + 3 < count; i += 4) {
+                if (immediateSmooth) out.insert(out.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
+                else quad(out, i, i + 1, i + 2, i + 3);
+            }
             return out;
         case PrimitiveMode::QuadStrip:
             // Quad i of a strip is, in GL's order, (v[2i+2], v[2i], v[2i+1], v[2i+3]), provoking v[2i+3]

@@ -79,8 +79,8 @@ static void draw(int frame, int argc, char** argv) {
     }
     /* Colour forms (normal fixed). */
     glNormal3f(0.1f, 0.2f, 0.95f);
-    origin(&x, &y); glColor3b(100, 50, 20); glVertex2f(x, y); glColor3b(-10, 127, 60); glVertex2f(x + 22, y + 3); glColor3b(30, 90, 126); glVertex2f(x + 5, y + 24);
-    origin(&x, &y); glColor3s(30000, 10000, 2000); glVertex2f(x, y); glColor3s(-1, 32767, 16000); glVertex2f(x + 22, y + 3); glColor3s(5000, 20000, 32000); glVertex2f(x + 5, y + 24);
+    origin(&x, &y); glColor3b(100, 50, 20); glVertex2f(x, y); glColor3b(10, 127, 60); glVertex2f(x + 22, y + 3); glColor3b(30, 90, 126); glVertex2f(x + 5, y + 24);
+    origin(&x, &y); glColor3s(30000, 10000, 2000); glVertex2f(x, y); glColor3s(1, 32767, 16000); glVertex2f(x + 22, y + 3); glColor3s(5000, 20000, 32000); glVertex2f(x + 5, y + 24);
     origin(&x, &y); glColor3i(2000000000, 700000000, 100000000); glVertex2f(x, y); glColor3i(5, 2147483647, 1000000000); glVertex2f(x + 22, y + 3); glColor3i(300000000, 900000000, 2100000000); glVertex2f(x + 5, y + 24);
     origin(&x, &y); glColor3d(0.1, 0.5, 0.9); glVertex2f(x, y); glColor3ub(200, 100, 7); glVertex2f(x + 22, y + 3); glColor3us(60000, 1000, 33333); glVertex2f(x + 5, y + 24);
     origin(&x, &y); glColor3ui(4000000000u, 100u, 2000000000u); glVertex2f(x, y); glColor4b(20, 40, 60, 127); glVertex2f(x + 22, y + 3); glColor4s(9000, 18000, 27000, 32767); glVertex2f(x + 5, y + 24);
