@@ -105,7 +105,7 @@ TEST_F(TraceRefusals, UnbalancedBeginEnd) {
     b.start().call("glBegin", {kTriangles});
     const uint64_t again = b.next();
     b.call("glBegin", {kTriangles});
-    expectRefused(b, "call " + std::to_string(again) + " glBegin: glBegin inside glBegin (call " + std::to_string(again - 1) + ")");
+    expectRefused(b, "call " + std::to_string(again) + " glBegin: inside glBegin/glEnd (GL_INVALID_OPERATION); glBegin was call " + std::to_string(again - 1));
     SyntheticTrace c;  // a matrix call between glBegin and glEnd
     c.start().call("glBegin", {kTriangles});
     const uint64_t inside = c.next();
