@@ -20,12 +20,14 @@ enum class PrimitiveMode : uint32_t {
 std::optional<PrimitiveMode> primitiveMode(uint64_t glEnum);
 const char* modeName(PrimitiveMode mode);
 
-// True for the modes lampa reproduces (triangles, strips, fans, quads, quad strips); points, lines and
-// polygons are refused until their rules are measured.
+// True for the modes lampa reproduces (triangles, strips, fans, quads, quad strips, polygons); points and
+// lines are refused: lampa's loader and renderers draw no point or line primitive.
 bool isSupported(PrimitiveMode mode);
 
 // Indices into the glBegin vertex sequence (count vertices), three per triangle, provoking vertex last.
 // Incomplete trailing primitives are dropped, as GL drops them.
-std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count);
+// immediateSmooth: a GL_QUADS glBegin/glEnd executed outside display lists under GL_SMOOTH, which Mesa splits
+// differently from quads in lists or under GL_FLAT.
+std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth = false);
 
 }  // namespace lampa::gl_import
