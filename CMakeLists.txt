@@ -13,6 +13,11 @@ option(LAMPA_BUILD_TESTS "Build the tests" ON)
 option(LAMPA_FUZZ "Build the libFuzzer targets (clang only; tools/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# GCC 12 warns -Wrestrict inside libstdc++ for `"literal" + std::string` (GCC bug 105329, a false positive
+# fixed in GCC 13); it fires in our string concatenations, never on a real overlap.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 # GL exactness: never let the C++ compiler fuse multiply-adds in the GL-rule code.
 add_compile_options(-ffp-contract=off)
 if(LAMPA_FUZZ)
