@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -117,6 +118,8 @@ SoakRun soak(const std::string& command, const fs::path& log, const std::string&
 TEST(ViewerSoak, RoomRssStaysFlatOver2000Frames) {
     if (test::runCommand("command -v xvfb-run").status != 0)
         GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    if (std::getenv("LAMPA_SANITIZED"))  // tools/check_sanitize.sh: ASan's quarantine keeps freed memory resident
+        GTEST_SKIP() << "the resident size is not lampa's under AddressSanitizer";
     const fs::path dir = fs::temp_directory_path() / ("lampa-soak-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string marker = dir.string();
