@@ -87,12 +87,9 @@ std::vector<uint8_t> pngBytes(const Image& image, const TextChunks& text) {
 }
 
 void writePng(const std::string& path, const Image& image, const TextChunks& text) {
-    try {
-        writeOutputFile(path, pngBytes(image, text));
-    } catch (const OutputError& e) {
-        if (std::string_view(e.what()).starts_with(path)) throw;
-        throw OutputError(path + ": " + e.what());
-    }
+    if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
+        throw OutputError(path + ": internal: image has no pixels");
+    writePng(path, ImageView{image.width, image.height, image.rgba.data()}, text);
 }
 
 void writePng(const std::string& path, const ImageView& image, const TextChunks& text) {

@@ -1,5 +1,7 @@
 #include "lampa/cli_common.h"
 
+#include "lampa/load_limits_env.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <charconv>
@@ -12,6 +14,7 @@
 
 #include "core/error.h"
 #include "core/scene.h"
+#include "lampa/load_limits_env.h"
 
 namespace lampa::cli {
 
@@ -112,6 +115,16 @@ glm::vec4 parseColor(const std::string& text) {
     if (parts.size() != 3 && parts.size() != 4) throw bad();
     for (size_t i = 0; i < parts.size(); ++i) c[int(i)] = parts[i];
     return c;
+}
+
+void fillJobRequest(const CLI::App& app, int sceneIndex, const std::string& size, const std::string& background,
+                    job::JobRequest& request) {
+    if (app.count("--scene")) request.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
+    request.limits = loadLimitsFromEnvironment();
+    parseSize(size, request.frame.width, request.frame.height);
+    if (app.count("--size")) request.size = glm::ivec2(request.frame.width, request.frame.height);
+    request.frame.background = parseColor(background);
+    request.backgroundGiven = app.count("--background") > 0;
 }
 
 }  // namespace lampa::cli

@@ -19,6 +19,10 @@ namespace lampa::cli {
 // exits 0 (parseArguments returns false); a parse error is a UsageError "<command>: <what> (see lampa
 // <command> --help)", exit 2. `command` is the subcommand's name, e.g. "render".
 [[nodiscard]] bool parseArguments(CLI::App& app, const std::string& command, int argc, char** argv);
+// The options render and reference share (--scene, --size, --background, and the LAMPA_MAX_* limits), after
+// parseArguments, into the job request (job/render_job.h). Throws UsageError.
+void fillJobRequest(const CLI::App& app, int sceneIndex, const std::string& size, const std::string& background,
+                    job::JobRequest& request);
 // Sets the --help footer: "Exit codes: <exitCodes>." and then `notes`, when given, on the next lines.
 void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes = "");
 

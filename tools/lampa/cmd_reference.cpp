@@ -42,13 +42,7 @@ int reference(int argc, char** argv) {
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 no GL context or a GL call failed, 4 output not writable",
               "Every output must be a regular file or a new path and no input; a failed run leaves all as they were.");
     if (!parseArguments(app, "reference", argc, argv)) return exit_code::kOk;
-    if (app.count("--scene")) request.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
-    request.limits = loadLimitsFromEnvironment();
-
-    parseSize(size, request.frame.width, request.frame.height);
-    if (app.count("--size")) request.size = glm::ivec2(request.frame.width, request.frame.height);
-    request.frame.background = parseColor(background);
-    request.backgroundGiven = app.count("--background") > 0;
+    fillJobRequest(app, sceneIndex, size, background, request);
     const reference::ClipConvention clip = reference::parseConvention(convention);
     const reference::GlBackend glBackend = reference::parseBackend(backend);
     request.budget =

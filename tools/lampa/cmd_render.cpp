@@ -57,12 +57,7 @@ int render(int argc, char** argv) {
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable",
               "The output must be a regular file or a new path and no input; a failed run leaves it as it was.");
     if (!parseArguments(app, "render", argc, argv)) return exit_code::kOk;
-    if (app.count("--scene")) request.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
-    request.limits = loadLimitsFromEnvironment();
-    parseSize(size, request.frame.width, request.frame.height);
-    if (app.count("--size")) request.size = glm::ivec2(request.frame.width, request.frame.height);
-    request.frame.background = parseColor(background);
-    request.backgroundGiven = app.count("--background") > 0;
+    fillJobRequest(app, sceneIndex, size, background, request);
     request.budget = imageBudget(limitsFromEnvironment(), kRenderBytesPerPixel);
     // The output is checked before any work and written only at the end (core/output_files.h).
     OutputFiles outputs;
