@@ -7,6 +7,7 @@
 #include <zlib.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -132,7 +133,9 @@ TEST_F(CliEdges, APngWhoseHeaderClaimsMoreThanItsDataIsRefusedBeforeAllocating) 
     chunk(f, "IDAT", {0x78, 0x01, 0x01, 0x00, 0x00, 0xff, 0xff});
     chunk(f, "IEND", {});
     std::ofstream(path("huge.png"), std::ios::binary).write(reinterpret_cast<const char*>(f.data()), f.size());
-    const auto r = runCommand("ulimit -v 1000000; " + std::string(LAMPA_BINARY) + " compare " + path("huge.png") +
+    // ASan reserves terabytes of address space for its shadow: no address limit under tools/check_sanitize.sh.
+    const std::string limit = std::getenv("LAMPA_SANITIZED") ? "" : "ulimit -v 1000000; ";
+    const auto r = runCommand(limit + std::string(LAMPA_BINARY) + " compare " + path("huge.png") +
                               " " + path("huge.png"));
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("cannot hold"), std::string::npos) << r.output;

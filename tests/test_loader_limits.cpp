@@ -4,6 +4,7 @@
 // refused quickly with a message naming the file, the object and the limit (and how to raise it), or, when
 // within the limits, load correctly in time linear in its size.
 #include <chrono>
+#include <cstdlib>
 #include <functional>
 
 #include "loader_test_support.h"
@@ -15,7 +16,9 @@ using namespace lampa::test;
 namespace {
 
 // Generous: the linear checks take well under a second for these sizes; the quadratic ones took minutes.
-constexpr double kQuickSeconds = 10.0;
+// Generous for a 2-core machine; 10x under tools/check_sanitize.sh (ASan + UBSan at -O0 run the loader
+// about 5x slower: ChainOf100000Nodes took 12.7 s there).
+const double kQuickSeconds = std::getenv("LAMPA_SANITIZED") ? 100.0 : 10.0;
 
 double secondsOf(const std::function<void()>& f) {
     const auto t0 = std::chrono::steady_clock::now();
