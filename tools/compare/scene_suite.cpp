@@ -180,23 +180,24 @@ void runReference(CaseResult& r, const Scene& scene, const ViewSetup& view, cons
         p.background = frame.background;
         return job::provenanceText(p);
     };
+    // One reference render in convention `c`: timed, saved, compared with lampa's image, its heat map saved.
+    const auto drawReference = [&](ClipConvention c, const char* name, const char* diffName, Image& image,
+                                   std::optional<double>& ms, std::string& pngField, std::optional<ImageDiff>& diff,
+                                   std::string& diffField) {
+        const auto t0 = std::chrono::steady_clock::now();
+        image = ref.render(scene, view, frame, c);
+        ms = msSince(t0);
+        save(name, image, refText(c), pngField);
+        diff = compareImages(image, lampaImage, o.levels.tolerance);
+        save(diffName, diffHeatmap(image, lampaImage), refText(c), diffField);
+    };
     Image refGl, refVk;
-    if (wantGl) {
-        auto t0 = std::chrono::steady_clock::now();
-        refGl = ref.render(scene, view, frame, ClipConvention::Gl);
-        r.referenceGlMs = msSince(t0);
-        save("reference-gl.png", refGl, refText(ClipConvention::Gl), r.referenceGlPng);
-        r.vsGl = compareImages(refGl, lampaImage, o.levels.tolerance);
-        save("diff-gl.png", diffHeatmap(refGl, lampaImage), refText(ClipConvention::Gl), r.diffGlPng);
-    }
-    if (wantVk) {
-        auto t0 = std::chrono::steady_clock::now();
-        refVk = ref.render(scene, view, frame, ClipConvention::Vulkan);
-        r.referenceVulkanMs = msSince(t0);
-        save("reference-vulkan.png", refVk, refText(ClipConvention::Vulkan), r.referenceVulkanPng);
-        r.vsVulkan = compareImages(refVk, lampaImage, o.levels.tolerance);
-        save("diff-vulkan.png", diffHeatmap(refVk, lampaImage), refText(ClipConvention::Vulkan), r.diffVulkanPng);
-    }
+    if (wantGl)
+        drawReference(ClipConvention::Gl, "reference-gl.png", "diff-gl.png", refGl, r.referenceGlMs, r.referenceGlPng,
+                      r.vsGl, r.diffGlPng);
+    if (wantVk)
+        drawReference(ClipConvention::Vulkan, "reference-vulkan.png", "diff-vulkan.png", refVk, r.referenceVulkanMs,
+                      r.referenceVulkanPng, r.vsVulkan, r.diffVulkanPng);
     if (wantGl && wantVk) {
         r.references = compareImages(refGl, refVk, 0);
         r.tieRule = classifyTieRule(lampaImage, refGl, refVk);
