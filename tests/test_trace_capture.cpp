@@ -141,8 +141,7 @@ TEST(TraceCapture, GlxgearsMatchesApitraceDump) {
     }
     const fs::path dir = scratchDir("gears");
     const std::string t = (dir / "gears.trace").string();
-    runCommand("xvfb-run -a -s '-screen 0 800x600x24' timeout -s INT 2 apitrace trace -o '" + t +
-               "' glxgears -geometry 320x240");
+    captureGlxgears(t, 2);
     ASSERT_TRUE(fs::exists(t));
     // apitrace's own view: one line per call (`--verbose` keeps glGetError and the like), frame count from info.
     const auto dump = runCommand("apitrace dump --verbose --color=never '" + t + "' 2>/dev/null | grep -E '^[0-9]+ ' "

@@ -57,8 +57,7 @@ TEST(TraceImport, GlxgearsFramesMatchTheProgramsPixels) {
     }
     const fs::path dir = scratch("gears");
     const std::string t = (dir / "gears.trace").string();
-    runCommand("xvfb-run -a -s '-screen 0 800x600x24' timeout -s INT 3 apitrace trace -o '" + t +
-               "' glxgears -geometry 320x240");
+    captureGlxgears(t, 3);
     ASSERT_TRUE(fs::exists(t));
 
     for (int frame : {1, 2, 10}) {

@@ -92,4 +92,11 @@ inline bool underCi() {
         }                                                                        \
     } while (0)
 
+// Captures glxgears (320x240, stopped with SIGINT after `seconds`, so the trace ends on whole calls) into
+// `tracePath` under Xvfb, as docs/trace-import.md says a user captures a GLX program.
+inline void captureGlxgears(const std::string& tracePath, int seconds) {
+    runCommand("xvfb-run -a -s '-screen 0 800x600x24' timeout -s INT " + std::to_string(seconds) +
+               " apitrace trace -o '" + tracePath + "' glxgears -geometry 320x240");
+}
+
 }  // namespace lampa::test
