@@ -97,7 +97,10 @@ protected:
                 generate(node[k], c);
             }
         } else if (node.is_array()) {
-            for (json& e : node) generate(e, c);
+            // The first two and the last element: the rest of a long array (a node list, a matrix's 16
+            // numbers) takes the same paths, and each mutation is a file write and a load.
+            for (size_t i = 0; i < node.size(); ++i)
+                if (i < 2 || i + 1 == node.size()) generate(node[i], c);
         } else {
             const json saved = node;
             const std::vector<json> edges = node.is_number() ? numberEdges() : node.is_string() ? stringEdges() : boolEdges();

@@ -3,11 +3,14 @@
 #include <bit>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <snappy.h>
 
 #include "trace/trace_frames.h"
 #include "trace/trace_reader.h"
@@ -133,6 +136,27 @@ TEST(TraceCapture, ValuesProgramExactBitsNamesAndFrames) {
 }
 
 // glxgears: as many calls, with the same names, and as many frames as apitrace itself counts.
+// "NUMBER NAME" per call, as apitrace dump prints them (`--verbose` keeps glGetError and the like).
+std::string apitraceCallNames(const std::string& trace) {
+    const auto dump = runCommand("apitrace dump --verbose --color=never '" + trace + "' 2>/dev/null | grep -E '^[0-9]+ ' "
+                                 "| sed -E 's/^([0-9]+) ([A-Za-z0-9_]+).*/\\1 \\2/'");
+    EXPECT_EQ(dump.status, 0);
+    return dump.output;
+}
+
+// The same from lampa's reader; `swaps` counts frames, `cut` says whether the file ended inside an event.
+std::string lampaCallNames(const std::string& trace, uint64_t* swaps, bool* cut) {
+    std::string ours;
+    auto r = trace::TraceReader::openFile(trace);
+    *swaps = 0;
+    while (auto c = r.next()) {
+        ours += std::to_string(c->no) + " " + c->name() + "\n";
+        *swaps += trace::endsFrame(c->name());
+    }
+    *cut = r.truncatedTail().has_value();
+    return ours;
+}
+
 TEST(TraceCapture, GlxgearsMatchesApitraceDump) {
     LAMPA_REQUIRE_CAPTURE_TOOLS();
     if (runCommand("command -v glxgears >/dev/null").status != 0) {
@@ -143,21 +167,31 @@ TEST(TraceCapture, GlxgearsMatchesApitraceDump) {
     const std::string t = (dir / "gears.trace").string();
     captureGlxgears(t, 2);
     ASSERT_TRUE(fs::exists(t));
-    // apitrace's own view: one line per call (`--verbose` keeps glGetError and the like), frame count from info.
-    const auto dump = runCommand("apitrace dump --verbose --color=never '" + t + "' 2>/dev/null | grep -E '^[0-9]+ ' "
-                                 "| sed -E 's/^([0-9]+) ([A-Za-z0-9_]+).*/\\1 \\2/'");
-    ASSERT_EQ(dump.status, 0);
-    std::string ours;
-    auto r = trace::TraceReader::openFile(t);
     uint64_t swaps = 0;
-    while (auto c = r.next()) {
-        ours += std::to_string(c->no) + " " + c->name() + "\n";
-        swaps += trace::endsFrame(c->name());
-    }
-    EXPECT_EQ(ours, dump.output);
+    bool cut = false;
+    EXPECT_EQ(lampaCallNames(t, &swaps, &cut), apitraceCallNames(t));
     const auto info = runCommand("apitrace info '" + t + "' 2>/dev/null | grep FramesCount");
     EXPECT_NE(info.output.find("\"FramesCount\": " + std::to_string(swaps) + ","), std::string::npos) << info.output;
     EXPECT_GT(swaps, 3u);
+
+    // The same file cut after its first chunk, as a program killed before apitrace's next flush leaves it
+    // (a CI capture once ended so: a float across the 1 MiB boundary). Both readers keep the calls before the
+    // cut; lampa says where it was cut.
+    std::ifstream in(t, std::ios::binary);
+    const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    ASSERT_GT(bytes.size(), 6u);
+    const size_t first = 6 + (size_t(bytes[2]) | size_t(bytes[3]) << 8 | size_t(bytes[4]) << 16 | size_t(bytes[5]) << 24);
+    if (first < bytes.size()) {
+        const std::string tc = (dir / "cut.trace").string();
+        std::ofstream(tc, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(first));
+        EXPECT_EQ(lampaCallNames(tc, &swaps, &cut), apitraceCallNames(tc));
+        size_t firstChunkBytes = 0;  // a full chunk (1 MiB) ends inside an event; a flushed one may not
+        ASSERT_TRUE(snappy::GetUncompressedLength(reinterpret_cast<const char*>(bytes.data()) + 6, first - 6,
+                                                  &firstChunkBytes));
+        if (firstChunkBytes == size_t(1) << 20) {
+            EXPECT_TRUE(cut);
+        }
+    }
     fs::remove_all(dir);
 }
 

@@ -39,6 +39,15 @@ std::string errorOf(const std::string& container, const trace::ReadLimits& limit
     return "";
 }
 
+// The truncatedTail() message of reading `container` (which must read without an error), or "".
+std::string tailOf(const std::string& container) {
+    const std::vector<uint8_t> bytes = bytesOf(container);
+    auto r = trace::TraceReader::fromMemory(bytes, "hostile.trace");
+    while (r.next()) {
+    }
+    return r.truncatedTail().value_or("");
+}
+
 // A small valid trace of several calls with every common value kind.
 TraceBytes sampleStream() {
     TraceBytes t;
@@ -70,10 +79,28 @@ TEST(TraceHostile, TruncatedAtEveryOffset) {
             EXPECT_EQ(msg.rfind("hostile.trace: ", 0), 0u) << msg;
         }
     }
-    // A cut at a chunk boundary inside an event names the truncation and where it happened.
-    const std::string msg = errorOf(full.substr(0, boundaries[1]));
-    EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("uncompressed offset"), std::string::npos) << msg;
+    // A cut at a chunk boundary is how a program killed before apitrace's last flush ends (the writer writes
+    // whole chunks): it reads cleanly up to the cut, the call cut inside its events is dropped or comes out
+    // incomplete, and truncatedTail() names the truncation and where it happened. The CI capture of glxgears
+    // ended this way (a float across the 1 MiB boundary).
+    size_t tails = 0;
+    for (size_t i = 1; i < boundaries.size(); ++i) {
+        const std::vector<uint8_t> bytes = bytesOf(full.substr(0, boundaries[i]));
+        if (!errorOf(full.substr(0, boundaries[i])).empty()) continue;  // cut inside the header: an error
+        auto r = trace::TraceReader::fromMemory(bytes, "hostile.trace");
+        size_t complete = 0, incomplete = 0;
+        while (auto c = r.next()) (c->flags & trace::call_flag::kIncomplete ? incomplete : complete)++;
+        EXPECT_LE(complete, 4u);
+        if (r.truncatedTail()) {
+            ++tails;
+            const std::string& msg = *r.truncatedTail();
+            EXPECT_EQ(msg.rfind("hostile.trace: ", 0), 0u) << msg;
+            EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
+            EXPECT_NE(msg.find("uncompressed offset"), std::string::npos) << msg;
+            EXPECT_LT(complete, 4u) << "a cut inside an event lost no call";
+        }
+    }
+    EXPECT_GT(tails, boundaries.size() / 2) << "16-byte chunks cut most events";
 }
 
 TEST(TraceHostile, FlippedBytesNeverCrash) {
@@ -129,9 +156,11 @@ TEST(TraceHostile, AbsurdLengthsAndCounts) {
     std::string msg = errorOf(callWith([](TraceBytes& t) { t.byte(0x0b).uint(uint64_t(1) << 60); }));
     EXPECT_NE(msg.find("array length 1152921504606846976 exceeds the limit"), std::string::npos) << msg;
     EXPECT_NE(msg.find("call 0 glFoo"), std::string::npos) << msg;
-    // Under the cap but with no data: read element by element, so it stops at the end, fast.
-    msg = errorOf(callWith([](TraceBytes& t) { t.byte(0x0b).uint(1u << 20); }));
+    // Under the cap but with no data: read element by element, so it stops at the end (a whole last chunk:
+    // a cut tail, not an error), fast.
+    msg = tailOf(callWith([](TraceBytes& t) { t.byte(0x0b).uint(1u << 20); }));
     EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("call 0 glFoo"), std::string::npos) << msg;
     msg = errorOf(callWith([](TraceBytes& t) { t.byte(0x08).uint(uint64_t(1) << 40); }));
     EXPECT_NE(msg.find("blob length"), std::string::npos) << msg;
     msg = errorOf(callWith([](TraceBytes& t) { t.byte(0x07).uint(uint64_t(1) << 40); }));

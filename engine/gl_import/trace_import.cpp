@@ -33,12 +33,14 @@ ImportResult importTrace(const ImportRequest& req) {
             ++frameNo;
         }
     }
+    // A trace cut inside an event (the program was killed before apitrace flushed) is read up to the cut.
+    const std::string cut = reader.truncatedTail() ? "; it ends cut inside an event: " + *reader.truncatedTail() : "";
     if (req.call)
         throw InputError(req.tracePath + ": --call " + std::to_string(*req.call) + ": the trace has " +
-                         std::to_string(calls) + " calls (0.." + std::to_string(calls ? calls - 1 : 0) + ")");
+                         std::to_string(calls) + " calls (0.." + std::to_string(calls ? calls - 1 : 0) + ")" + cut);
     throw InputError(req.tracePath + ": --frame " + std::to_string(targetFrame) + ": the trace has " +
                      std::to_string(frameNo) + " frames" +
-                     (frameNo ? " (0.." + std::to_string(frameNo - 1) + ")" : std::string()));
+                     (frameNo ? " (0.." + std::to_string(frameNo - 1) + ")" : std::string()) + cut);
 }
 
 }  // namespace lampa::gl_import

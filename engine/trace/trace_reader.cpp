@@ -48,6 +48,11 @@ struct TraceReader::Parse {
         return c;
     }
 
+    // Exactly n bytes (a float, double, string or blob body); the end of the stream names the call.
+    void bytes(uint8_t* out, size_t n, const char* what) {
+        if (!s.read(out, n)) fail(std::string("truncated ") + what);
+    }
+
     // uint: 7 bits per byte, least significant first, high bit set on every byte but the last.
     uint64_t uint(const char* what) {
         uint64_t v = 0;
@@ -90,7 +95,7 @@ struct TraceReader::Parse {
     std::string string(const char* what, uint64_t max) {
         const uint64_t n = bounded(what, max);
         std::string out(size_t(n), '\0');
-        if (n) s.read(reinterpret_cast<uint8_t*>(out.data()), size_t(n), what);
+        if (n) bytes(reinterpret_cast<uint8_t*>(out.data()), size_t(n), what);
         return out;
     }
     std::string sigString(const char* what) {
@@ -166,7 +171,7 @@ struct TraceReader::Parse {
     template <class T>
     T fixed(const char* what) {
         uint8_t b[sizeof(T)];
-        s.read(b, sizeof b, what);
+        bytes(b, sizeof b, what);
         // float and double are stored little endian (the tracer writes host memory; apitrace runs on LE hosts).
         std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t> bits = 0;
         for (size_t i = sizeof(T); i-- > 0;) bits = (bits << 8) | b[i];
@@ -198,7 +203,7 @@ struct TraceReader::Parse {
                 charge(n);
                 BlobValue b;
                 b.bytes.resize(size_t(n));
-                if (n) s.read(b.bytes.data(), size_t(n), "blob");
+                if (n) bytes(b.bytes.data(), size_t(n), "blob");
                 v.data = std::move(b);
                 break;
             }
@@ -346,7 +351,16 @@ struct TraceReader::Parse {
         r.pending_.erase(it);
         r.pendingBytes_ -= c.memoryCost;
         call = &c;
-        details(c);
+        try {
+            details(c);
+        } catch (const InputError&) {
+            // Cut inside the leave event (see next()): the call stays entered and comes out incomplete.
+            if (s.endedAtChunkBoundary()) {
+                r.pendingBytes_ += c.memoryCost;
+                r.pending_.emplace(c.no, std::move(c));
+            }
+            throw;
+        }
         call = nullptr;
         return c;
     }
@@ -403,12 +417,22 @@ std::optional<Call> TraceReader::next() {
             atEnd_ = true;  // the end of the file at an event boundary: a complete trace
             break;
         }
-        if (ev == kEventEnter) {
-            p.enter();
-        } else if (ev == kEventLeave) {
-            return p.leave();
-        } else {
-            p.fail("unknown event tag " + std::to_string(ev));
+        try {
+            if (ev == kEventEnter) {
+                p.enter();
+            } else if (ev == kEventLeave) {
+                return p.leave();
+            } else {
+                p.fail("unknown event tag " + std::to_string(ev));
+            }
+        } catch (const InputError& e) {
+            // The file ends at a chunk boundary inside an event: the program was stopped (killed, crashed)
+            // after apitrace wrote a full chunk and before its next flush. Like apitrace's parser, keep what
+            // came before: the event is dropped, the calls still open come out incomplete, and
+            // truncatedTail() says where. A cut anywhere else (inside a chunk) stays an error.
+            if (!stream_->endedAtChunkBoundary()) throw;
+            truncatedTail_ = e.what();
+            atEnd_ = true;
         }
     }
     if (pending_.empty()) return std::nullopt;

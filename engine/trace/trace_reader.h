@@ -5,8 +5,9 @@
 //
 // Calls come out when their leave event is read, as apitrace's parser returns them (one thread: call order);
 // at the end of the file, calls entered but never left come out in call-number order with
-// call_flag::kIncomplete. Anything malformed — bad tags, truncation inside an event, lengths or counts over
-// ReadLimits, an unknown signature id — throws InputError naming the file, the call (number and function,
+// call_flag::kIncomplete; a file cut at a chunk boundary inside an event (a program killed before apitrace's
+// last flush) ends there, with truncatedTail() saying so. Anything malformed — bad tags, truncation inside a
+// chunk, lengths or counts over ReadLimits, an unknown signature id — throws InputError naming the file, the call (number and function,
 // when inside one) and the uncompressed offset; memory stays bounded by ReadLimits.
 #pragma once
 
@@ -66,6 +67,10 @@ public:
     // The next complete (or, at the end, incomplete) call; nullopt when the trace is exhausted.
     std::optional<Call> next();
 
+    // Set when the file ended at a chunk boundary inside an event (a program stopped before apitrace's last
+    // flush): the message names the event's offset. Calls before it were read whole; the rest are dropped.
+    const std::optional<std::string>& truncatedTail() const { return truncatedTail_; }
+
     uint64_t callsEntered() const { return nextCallNo_; }
     StreamPosition position() const { return stream_->position(); }
     uint64_t chunkCount() const { return stream_->chunkCount(); }
@@ -83,6 +88,7 @@ private:
     std::map<uint64_t, Call> pending_;  // entered, not yet left, by call number
     uint64_t pendingBytes_ = 0;
     bool atEnd_ = false;
+    std::optional<std::string> truncatedTail_;
     // Signature caches by id (FORMAT: first occurrence in full, follow-on occurrences by id).
     std::unordered_map<uint64_t, std::shared_ptr<const FunctionSig>> functions_;
     std::unordered_map<uint64_t, std::shared_ptr<const EnumSig>> enums_;

@@ -125,11 +125,11 @@ int SnappyStream::refillAndGet() {
     return chunk_[pos_++];
 }
 
-void SnappyStream::read(uint8_t* out, size_t n, const char* what) {
+bool SnappyStream::read(uint8_t* out, size_t n) {
     while (n > 0) {
         if (pos_ == chunk_.size() && (ended_ || !nextChunk())) {
             ended_ = true;
-            fail(std::string("truncated ") + what);
+            return false;
         }
         const size_t take = std::min(n, chunk_.size() - pos_);
         std::memcpy(out, chunk_.data() + pos_, take);
@@ -137,6 +137,7 @@ void SnappyStream::read(uint8_t* out, size_t n, const char* what) {
         out += take;
         n -= take;
     }
+    return true;
 }
 
 }  // namespace lampa::trace

@@ -44,14 +44,17 @@ public:
         if (pos_ < chunk_.size()) return chunk_[pos_++];
         return refillAndGet();
     }
-    // Exactly n bytes into out, or throws InputError ("truncated") naming `what`.
-    void read(uint8_t* out, size_t n, const char* what);
+    // Exactly n bytes into out and true, or false at the end of the stream (what was there is consumed).
+    bool read(uint8_t* out, size_t n);
 
     StreamPosition position() const { return {consumedBefore_ + pos_, chunkOffset_}; }
     const std::string& name() const { return name_; }
     uint64_t chunkCount() const { return chunks_; }
     uint64_t compressedSize() const { return input_->size(); }
     [[noreturn]] void fail(const std::string& what) const;
+    // True once a read ran past the last whole chunk: the file ended at a chunk boundary. apitrace writes whole
+    // chunks, so this is how a trace of a program stopped before its final flush ends (inside an event).
+    bool endedAtChunkBoundary() const { return ended_ && pos_ == chunk_.size(); }
 
 private:
     int refillAndGet();

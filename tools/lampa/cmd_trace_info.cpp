@@ -56,6 +56,9 @@ int traceInfo(int argc, char** argv) {
                  static_cast<unsigned long long>(reader.chunkCount()),
                  static_cast<unsigned long long>(reader.compressedSize()),
                  static_cast<unsigned long long>(reader.position().offset), ms);
+    if (reader.truncatedTail())
+        std::fprintf(out, "cut: the file ends inside an event (the program stopped before apitrace's last flush): %s\n",
+                     reader.truncatedTail()->c_str());
     if (frames)
         for (size_t i = 0; i < idx.frames.size(); ++i)
             std::fprintf(out, "frame %zu: calls %llu..%llu (%llu calls)\n", i,
