@@ -171,7 +171,8 @@ TEST(HostileCli, EveryOptionAtItsEdges) {
     size_t runs = 0;
     for (const Option& opt : options)
         for (const std::string& v : edges) {
-            const auto r = test::runCommand("timeout 60 " + std::string(LAMPA_BINARY) + " " + opt.prefix + " " + opt.option +
+            // In the scratch folder: an edge value taken as a file name (--json 0x10) is written there.
+            const auto r = test::runCommand("cd '" + dir.string() + "' && timeout 60 " + std::string(LAMPA_BINARY) + " " + opt.prefix + " " + opt.option +
                                             " " + v);
             ++runs;
             EXPECT_TRUE(r.status == 0 || r.status == 1 || r.status == 2 || r.status == 4)
