@@ -16,7 +16,7 @@ target_compile_definitions(lampa_job PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 file(GLOB LAMPA_COMPARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp)
 add_library(lampa_compare STATIC ${LAMPA_COMPARE_SOURCES})
 target_include_directories(lampa_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa_compare PUBLIC lampa_core lampa_job lampa_vk lampa_reference)
+target_link_libraries(lampa_compare PUBLIC lampa_core lampa_job lampa_vk lampa_reference lampa_gl_import)
 target_compile_definitions(lampa_compare PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
 # The viewer (tools/viewer, `lampa view`) as a library the CLI and the tests link: GLFW window + Dear

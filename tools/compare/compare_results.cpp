@@ -27,6 +27,7 @@ nlohmann::json textOrNull(const std::string& s) { return s.empty() ? nlohmann::j
 const char* lampaVersion() { return LAMPA_VERSION; }
 
 const ImageDiff* CaseResult::judged() const {
+    if (vsSnapshot) return &*vsSnapshot;
     if (vsGolden) return &*vsGolden;
     if (vsVulkan) return &*vsVulkan;
     if (vsGl) return &*vsGl;
@@ -37,7 +38,8 @@ size_t CaseResult::badness() const {
     if (status == "error") return SIZE_MAX;
     const ImageDiff* d = judged();
     size_t n = d ? d->overTolerance : 0;
-    if (tieRule) n += tieRule->lighting;
+    if (snapshotTies) n = snapshotTies->lighting;
+    else if (tieRule) n += tieRule->lighting;
     n = std::min(n, SIZE_MAX / 8);
     if (status == "fail") return SIZE_MAX / 2 + n;
     if (status == "warn") return SIZE_MAX / 4 + n;
@@ -94,14 +96,28 @@ nlohmann::json toJson(const CaseResult& c) {
                      {"float", diffOrNull(c.floatVsReference)},
                      {"vsGolden", diffOrNull(c.vsGolden)},
                      {"golden", textOrNull(c.goldenPath)},
-                     {"goldenUpdate", textOrNull(c.goldenUpdate)}};
+                     {"goldenUpdate", textOrNull(c.goldenUpdate)},
+                     {"traceCall", orNull(c.traceCall)},
+                     {"importedScene", textOrNull(c.importedScene)},
+                     {"vsSnapshot", diffOrNull(c.vsSnapshot)},
+                     {"glVsSnapshot", diffOrNull(c.glVsSnapshot)},
+                     {"snapshotTieRule", diffOrNull(c.snapshotTies)}};
+    if (c.vsSnapshot) {
+        nlohmann::json ties = nlohmann::json::array();
+        for (const PixelDelta& p : c.tiePixels)
+            ties.push_back({{"x", p.x}, {"y", p.y}, {"delta", {p.delta[0], p.delta[1], p.delta[2], p.delta[3]}}});
+        j["tieRulePixels"] = ties;
+    } else {
+        j["tieRulePixels"] = nullptr;
+    }
     j["timingsMs"] = {{"lampa", orNull(c.lampaMs)},
                       {"referenceGl", orNull(c.referenceGlMs)},
                       {"referenceVulkan", orNull(c.referenceVulkanMs)}};
     j["validationMessages"] = c.validationMessages;
     j["images"] = {{"lampa", textOrNull(c.lampaPng)},          {"referenceGl", textOrNull(c.referenceGlPng)},
                    {"referenceVulkan", textOrNull(c.referenceVulkanPng)}, {"diffGl", textOrNull(c.diffGlPng)},
-                   {"diffVulkan", textOrNull(c.diffVulkanPng)},          {"diffGolden", textOrNull(c.diffGoldenPng)}};
+                   {"diffVulkan", textOrNull(c.diffVulkanPng)},          {"diffGolden", textOrNull(c.diffGoldenPng)},
+                   {"snapshot", textOrNull(c.snapshotPng)},              {"diffSnapshot", textOrNull(c.diffSnapshotPng)}};
     return j;
 }
 
@@ -125,6 +141,8 @@ nlohmann::json resultsJson(const RunInfo& run, const std::vector<CaseResult>& ca
               {"GL_VERSION", textOrNull(run.glVersion)}}},
             {"convention", golden ? nlohmann::json(nullptr) : nlohmann::json(run.convention)},
             {"goldenDir", textOrNull(run.goldenDir)},
+            {"trace", textOrNull(run.trace)},
+            {"snapshotter", textOrNull(run.snapshotter)},
             {"tolerance", run.tolerance},
             {"maxFraction", run.maxFraction},
             {"warnTolerance", run.warnTolerance},

@@ -16,6 +16,8 @@ namespace lampa::compare {
 
 // results.json and the two-PNG JSON: bumped when a key changes meaning or goes away (adding keys does not).
 inline constexpr int kResultsSchemaVersion = 2;
+// Pixels named one by one in a case's JSON (tie-rule pixels of trace mode).
+inline constexpr size_t kNamedPixels = 1000;
 
 struct CaseResult {
     std::string name;  // stable case name (compare/case_list.h)
@@ -33,25 +35,36 @@ struct CaseResult {
     std::optional<ImageDiff> vsGolden;    // golden -> lampa (golden mode)
     std::string goldenPath;               // golden mode: DIR/<name>.png, as it would be read
     std::string goldenUpdate;             // --update-golden: "new" | "changed" | "unchanged"
+    // Trace mode (`lampa compare TRACE --frames`): the program's own pixels, glretrace's snapshot of the frame.
+    // RGB only (a snapshot has no alpha): alpha is not compared in these three.
+    std::optional<ImageDiff> vsSnapshot;       // snapshot -> lampa (judged, tie-rule pixels aside)
+    std::optional<ImageDiff> glVsSnapshot;     // snapshot -> reference (gl convention): the import itself
+    std::optional<TieRuleCounts> snapshotTies; // lampa's differences from the snapshot, classified
+    std::vector<PixelDelta> tiePixels;         // the tie-rule pixels, each named (at most kNamedPixels)
+    std::optional<uint64_t> traceCall;         // the frame's last call (its swap)
 
     std::optional<double> lampaMs, referenceGlMs, referenceVulkanMs;
     int validationMessages = 0;
 
     // Images, relative to the output folder (empty when not written).
     std::string lampaPng, referenceGlPng, referenceVulkanPng, diffGlPng, diffVulkanPng, diffGoldenPng;
+    std::string snapshotPng, diffSnapshotPng, importedScene;  // trace mode; importedScene: the imported .gltf
 
-    // The diff the status was judged on: golden, else vulkan-convention, else gl-convention; null for errors.
+    // The diff the status was judged on: snapshot, else golden, else vulkan-convention, else gl-convention;
+    // null for errors.
     const ImageDiff* judged() const;
     // Sort key: errors, then failures, then warnings, then by differing pixels against the judged image.
     size_t badness() const;
 };
 
 struct RunInfo {
-    std::string mode = "reference";              // "reference" (lampa vs GL) | "golden"
+    std::string mode = "reference";              // "reference" (lampa vs GL) | "golden" | "trace"
     std::string vulkanDevice, vulkanDriver;      // HeadlessRenderer::deviceInfo()
     std::string referenceRenderer, glRenderer, glVersion;  // empty in golden mode
     std::string convention;  // judged convention: "vulkan", "gl" or "both" (judged against vulkan); "" golden
     std::string goldenDir;   // golden mode
+    std::string trace;       // trace mode: the apitrace file
+    std::string snapshotter; // trace mode: how the snapshots were taken (the glretrace command)
     int tolerance = 0, warnTolerance = 0;
     double maxFraction = 0, warnFraction = 0;
     Shard shard;

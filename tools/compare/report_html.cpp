@@ -53,11 +53,14 @@ std::string worstCrop(const CaseResult& c) {
                   d->height * zoom, box / 2 - d->any.x * zoom - zoom / 2, box / 2 - d->any.y * zoom - zoom / 2);
     std::string h = "<div class=\"crops\">worst pixel (" + std::to_string(d->any.x) + "," + std::to_string(d->any.y) +
                     "), delta " + std::to_string(d->any.delta) + ", 8&times;:<br>";
-    const std::string ref = !c.referenceVulkanPng.empty() ? c.referenceVulkanPng : c.referenceGlPng;
-    const std::string diff = !c.diffGoldenPng.empty() ? c.diffGoldenPng
+    const std::string ref = !c.snapshotPng.empty()          ? c.snapshotPng
+                            : !c.referenceVulkanPng.empty() ? c.referenceVulkanPng
+                                                            : c.referenceGlPng;
+    const std::string diff = !c.diffSnapshotPng.empty() ? c.diffSnapshotPng
+                             : !c.diffGoldenPng.empty() ? c.diffGoldenPng
                              : !c.diffVulkanPng.empty() ? c.diffVulkanPng : c.diffGlPng;
     const std::pair<std::string, const char*> imgs[] = {
-        {ref, "reference"}, {c.lampaPng, "lampa"}, {diff, "diff"}};
+        {ref, c.snapshotPng.empty() ? "reference" : "snapshot"}, {c.lampaPng, "lampa"}, {diff, "diff"}};
     for (const auto& [path, label] : imgs) {
         if (path.empty()) continue;
         h += std::string("<figure><div class=\"crop\" style=\"background-image:url('") + escape(path) + "');" + pos +
@@ -131,8 +134,11 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases)
     if (run.shard.count > 1)
         h += " (shard " + std::to_string(run.shard.index + 1) + "/" + std::to_string(run.shard.count) + " of " +
              std::to_string(run.totalCases) + ")";
+    const bool trace = run.mode == "trace";
     h += ". Judged against " +
-         (golden ? "the goldens in " + escape(run.goldenDir)
+         (trace ? "the program's own pixels (" + escape(run.snapshotter) + " of " + escape(run.trace) +
+                      "), tie-rule pixels aside"
+          : golden ? "the goldens in " + escape(run.goldenDir)
                  : "the " + escape(run.convention == "gl" ? "gl" : "vulkan") + "-convention reference") +
          ", tolerance " + std::to_string(run.tolerance) + ", max fraction " + num(run.maxFraction, "%g") +
          " (warn: " + std::to_string(run.warnTolerance) + ", " + num(run.warnFraction, "%g") + ").<br>Vulkan: " +
@@ -167,6 +173,20 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases)
         if (!c->key.camera.empty()) nums += ", camera \"" + escape(c->key.camera) + "\"";
         nums += "\n";
         if (!c->message.empty()) nums += escape(c->message) + "\n";
+        if (c->traceCall) nums += "frame " + std::to_string(c->key.frame.value_or(0)) + ", up to call " +
+                                  std::to_string(*c->traceCall) + (c->importedScene.empty() ? "" : ", imported as " +
+                                  escape(c->importedScene)) + "\n";
+        if (c->vsSnapshot) nums += diffSummary("lampa vs snapshot (RGB)        ", *c->vsSnapshot) + "\n";
+        if (c->glVsSnapshot) nums += diffSummary("reference gl vs snapshot (RGB) ", *c->glVsSnapshot) + "\n";
+        if (c->snapshotTies) {
+            nums += "vs snapshot: tie-rule pixels " + std::to_string(c->snapshotTies->tieRule) + ", other " +
+                    std::to_string(c->snapshotTies->lighting);
+            for (size_t i = 0; i < c->tiePixels.size() && i < 8; ++i)
+                nums += std::string(i ? " " : ": ") + "(" + std::to_string(c->tiePixels[i].x) + "," +
+                        std::to_string(c->tiePixels[i].y) + ")";
+            if (c->tiePixels.size() > 8) nums += " ... (all in results.json)";
+            nums += "\n";
+        }
         if (c->vsGolden) nums += diffSummary("vs golden                      ", *c->vsGolden) + "\n";
         if (c->vsVulkan) nums += diffSummary("vs vulkan-convention reference", *c->vsVulkan) + "\n";
         if (c->vsGl) nums += diffSummary("vs gl-convention reference    ", *c->vsGl) + "\n";
@@ -187,14 +207,21 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases)
         }
         h += "<div class=\"nums\">" + nums + "</div>\n";
         h += worstCrop(*c);
-        const std::string ref = !c->referenceVulkanPng.empty() ? c->referenceVulkanPng : c->referenceGlPng;
+        const std::string ref = !c->snapshotPng.empty()          ? c->snapshotPng
+                                : !c->referenceVulkanPng.empty() ? c->referenceVulkanPng
+                                                                 : c->referenceGlPng;
         if (!ref.empty() && !c->lampaPng.empty()) {
             const std::string id = "ab" + std::to_string(n);
             h += "<figure><img id=\"" + id + "\" src=\"" + escape(c->lampaPng) + "\" data-a=\"" + escape(c->lampaPng) +
                  "\" data-b=\"" + escape(ref) + "\" onclick=\"flip('" + id + "')\" alt=\"A/B\"><figcaption>A/B: click "
-                 "to flip lampa / reference</figcaption></figure>";
+                 "to flip lampa / " + std::string(c->snapshotPng.empty() ? "reference" : "snapshot") +
+                 "</figcaption></figure>";
         }
-        h += figure(c->referenceVulkanPng, "reference (vulkan convention)") + figure(c->lampaPng, "lampa") +
+        if (!c->snapshotPng.empty())  // trace mode: snapshot | lampa | heat map first
+            h += figure(c->snapshotPng, "snapshot (the program, glretrace)") + figure(c->lampaPng, "lampa") +
+                 figure(c->diffSnapshotPng, "diff vs snapshot");
+        h += figure(c->referenceVulkanPng, "reference (vulkan convention)") +
+             (c->snapshotPng.empty() ? figure(c->lampaPng, "lampa") : std::string()) +
              figure(c->diffVulkanPng, "diff vs vulkan convention") + figure(c->referenceGlPng, "reference (gl convention)") +
              figure(c->diffGlPng, "diff vs gl convention") + figure(c->diffGoldenPng, "diff vs golden");
         h += "</div>\n";

@@ -18,6 +18,7 @@
 #include "compare/junit_xml.h"
 #include "core/camera.h"
 #include "core/error.h"
+#include "core/file_access.h"
 #include "core/image_compare.h"
 #include "core/output_files.h"
 #include "job/provenance.h"
@@ -77,9 +78,16 @@ std::optional<int> parseSceneIndex(const std::string& text) {
 
 Loaded load(const std::string& path, std::optional<int> index, const SuiteOptions& o, OutputFiles& outputs) {
     Loaded l{path, index, std::nullopt, {}};
+    if (const auto tf = o.traceFrames.find(path); tf != o.traceFrames.end() && !tf->second.importError.empty()) {
+        l.error = tf->second.importError;  // the frame could not be imported: nothing to load
+        return l;
+    }
     try {
         job::JobRequest request{.scenePath = path, .sceneIndex = index,
-                                .camera = o.camera == "all" ? "" : o.camera, .frame = o.frame, .limits = o.limits};
+                                .camera = o.camera == "all" ? "" : o.camera,
+                                .size = o.sizeGiven ? std::optional(glm::ivec2(o.frame.width, o.frame.height))
+                                                    : std::nullopt,
+                                .frame = o.frame, .backgroundGiven = o.backgroundGiven, .limits = o.limits};
         l.job = job::prepareJob(request);
         outputs.addInputs(l.job->inputFiles);
     } catch (const UsageError& e) {
@@ -116,10 +124,18 @@ struct PlannedCase {
     Camera camera;
 };
 
-std::vector<PlannedCase> planCases(const std::vector<Loaded>& loaded, const std::string& selection) {
+std::vector<PlannedCase> planCases(const std::vector<Loaded>& loaded, const SuiteOptions& o) {
+    const std::string& selection = o.camera;
     std::vector<PlannedCase> out;
     for (size_t li = 0; li < loaded.size(); ++li) {
         const Loaded& l = loaded[li];
+        // Trace mode: one case per frame, named after the trace and the frame, whatever the imported file is.
+        if (const auto tf = o.traceFrames.find(l.path); tf != o.traceFrames.end()) {
+            CaseKey key{.scene = tf->second.tracePath, .sceneIndex = 0, .camera = "program",
+                        .frame = int(tf->second.frame)};
+            out.push_back({key, li, l.job ? l.job->camera : Camera{}});
+            continue;
+        }
         if (!l.job) {
             out.push_back({CaseKey{.scene = l.path, .sceneIndex = l.requestedIndex}, li, Camera{}});
             continue;
@@ -157,11 +173,81 @@ TextChunks lampaProvenance(const vk::DeviceInfo& dev, const Scene& scene, const 
     return job::provenanceText(p);
 }
 
-void runReference(CaseResult& r, const Scene& scene, const ViewSetup& view, const Image& lampaImage,
+// The image with every alpha 255: a glretrace snapshot is RGB, so trace mode compares RGB.
+Image opaque(Image img) {
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    return img;
+}
+
+// Trace mode: lampa's image judged against the program's own pixels. A pixel where lampa differs from the
+// snapshot is a tie-rule pixel when the gl-convention reference has the snapshot's colour there and the
+// vulkan-convention one has lampa's (the two conventions split an edge tie differently: exactness-notes);
+// those are named and allowed, every other difference counts against the levels. The gl-convention
+// reference must itself match the snapshot within the levels: that is the import being exact.
+void judgeSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& lampaImage, const Image& refGl,
+                   const Image& refVk, const SuiteOptions& o, const fs::path& caseDir, const fs::path& out,
+                   OutputFiles& outputs) {
+    r.traceCall = tf.lastCall;
+    for (const auto& [name, from] : tf.sceneFiles) {
+        outputs.write((caseDir / name).string(), readFile(from, uint64_t(1) << 32));
+        if (fs::path(name).extension() == ".gltf") r.importedScene = (caseDir / name).lexically_relative(out).generic_string();
+    }
+    if (tf.snapshotPath.empty()) {
+        r.status = "error";
+        r.message = tf.tracePath + ": frame " + std::to_string(tf.frame) + ": glretrace wrote no snapshot of call " +
+                    std::to_string(tf.lastCall);
+        return;
+    }
+    const Image snap = opaque(readPng(tf.snapshotPath));
+    if (snap.width != lampaImage.width || snap.height != lampaImage.height) {
+        r.status = "fail";
+        r.sizeMismatch = true;
+        r.message = "the snapshot is " + std::to_string(snap.width) + "x" + std::to_string(snap.height) +
+                    ", lampa drew " + std::to_string(lampaImage.width) + "x" + std::to_string(lampaImage.height);
+        return;
+    }
+    const Image lampa = opaque(lampaImage), gl = opaque(refGl), vk = opaque(refVk);
+    outputs.write((caseDir / "snapshot.png").string(), pngBytes(snap, {{"Software", "glretrace (the program's calls on Mesa)"}}));
+    r.snapshotPng = (caseDir / "snapshot.png").lexically_relative(out).generic_string();
+    outputs.write((caseDir / "diff-snapshot.png").string(), pngBytes(diffHeatmap(snap, lampa), {}));
+    r.diffSnapshotPng = (caseDir / "diff-snapshot.png").lexically_relative(out).generic_string();
+    r.vsSnapshot = compareImages(snap, lampa, o.levels.tolerance);
+    r.glVsSnapshot = compareImages(snap, gl, o.levels.tolerance);
+    TieRuleCounts ties;
+    Image masked = lampa;  // lampa with its tie-rule pixels given the snapshot's colour
+    const auto same = [](const Image& a, const Image& b, size_t p) {
+        return std::equal(a.rgba.begin() + 4 * p, a.rgba.begin() + 4 * p + 4, b.rgba.begin() + 4 * p);
+    };
+    for (size_t p = 0; p < size_t(snap.width) * size_t(snap.height); ++p) {
+        if (same(snap, lampa, p)) continue;
+        if (same(gl, snap, p) && same(vk, lampa, p) && !same(gl, vk, p)) {
+            ++ties.tieRule;
+            std::copy(snap.rgba.begin() + 4 * p, snap.rgba.begin() + 4 * p + 4, masked.rgba.begin() + 4 * p);
+            if (r.tiePixels.size() < kNamedPixels) {
+                PixelDelta d{int(p % size_t(snap.width)), int(p / size_t(snap.width)), {}};
+                for (int c = 0; c < 4; ++c) d.delta[c] = int(lampa.rgba[4 * p + c]) - int(snap.rgba[4 * p + c]);
+                r.tiePixels.push_back(d);
+            }
+        } else {
+            ++ties.lighting;
+        }
+    }
+    r.snapshotTies = ties;
+    std::string why;
+    if (judgeLevels(*r.glVsSnapshot, snap, gl, o.levels, "the program's snapshot", why) != "pass") {
+        r.status = "fail";
+        r.message = "the import does not reproduce the program: the gl-convention reference has " + why;
+        return;
+    }
+    r.status = judgeLevels(compareImages(snap, masked, o.levels.tolerance), snap, masked, o.levels,
+                           "the program's snapshot (tie-rule pixels aside)", r.message);
+}
+
+void runReference(CaseResult& r, const std::string& scenePath, const Scene& scene, const ViewSetup& view,
+                  const Image& lampaImage, const FrameSettings& frame,
                   vk::HeadlessRenderer& lampaRenderer, reference::ReferenceRenderer& ref, const SuiteOptions& o,
                   const fs::path& caseDir, const fs::path& out, OutputFiles& outputs) {
     using reference::ClipConvention;
-    const FrameSettings& frame = o.frame;
     const bool wantGl = o.convention != "vulkan", wantVk = o.convention != "gl";
     const auto save = [&](const char* name, const Image& img, const TextChunks& text, std::string& field) {
         outputs.write((caseDir / name).string(), pngBytes(img, text));
@@ -202,6 +288,9 @@ void runReference(CaseResult& r, const Scene& scene, const ViewSetup& view, cons
         r.references = compareImages(refGl, refVk, 0);
         r.tieRule = classifyTieRule(lampaImage, refGl, refVk);
     }
+    if (const auto tf = o.traceFrames.find(scenePath); tf != o.traceFrames.end())
+        judgeSnapshot(r, tf->second, lampaImage, refGl, refVk, o, caseDir, out, outputs);
+    if (r.vsSnapshot) return;
     if (o.floatTarget) {
         const ClipConvention judged = wantVk ? ClipConvention::Vulkan : ClipConvention::Gl;
         r.floatVsReference =
@@ -217,7 +306,14 @@ void printSummary(const std::vector<CaseResult>& results, const SuiteOutcome& s,
         std::printf("%-5s %s", r->status.c_str(), r->name.c_str());
         if (const ImageDiff* d = r->judged())
             std::printf(": differing %zu, max %d", d->differing, d->any.delta);
-        if (r->tieRule) std::printf(", vs gl: %zu tie-rule + %zu lighting", r->tieRule->tieRule, r->tieRule->lighting);
+        if (r->snapshotTies) {
+            std::printf(", vs the program: %zu tie-rule + %zu other", r->snapshotTies->tieRule, r->snapshotTies->lighting);
+            for (size_t i = 0; i < r->tiePixels.size() && i < 4; ++i)
+                std::printf("%s(%d,%d)", i ? " " : " at ", r->tiePixels[i].x, r->tiePixels[i].y);
+            if (r->tiePixels.size() > 4) std::printf(" ...");
+        } else if (r->tieRule) {
+            std::printf(", vs gl: %zu tie-rule + %zu lighting", r->tieRule->tieRule, r->tieRule->lighting);
+        }
         if (r->floatVsReference) std::printf(", float %.3f%% identical", r->floatVsReference->percentIdentical());
         if (!r->goldenUpdate.empty()) std::printf(" [golden %s]", r->goldenUpdate.c_str());
         if (!r->message.empty()) std::printf(" (%s)", r->message.c_str());
@@ -281,7 +377,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
 
     // Every scene of every shard is loaded, so that every shard sees the same sorted case list.
     const std::vector<Loaded> loaded = loadAll(scenes, o, outputs);
-    std::vector<PlannedCase> planned = planCases(loaded, o.camera);
+    std::vector<PlannedCase> planned = planCases(loaded, o);
     std::vector<CaseKey> keys;
     for (const PlannedCase& p : planned) keys.push_back(p.key);
     const std::vector<std::string> names = stableCaseNames(keys);
@@ -290,7 +386,9 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return names[a] < names[b]; });
 
     RunInfo run;
-    run.mode = golden ? "golden" : "reference";
+    run.mode = !o.traceFrames.empty() ? "trace" : golden ? "golden" : "reference";
+    run.snapshotter = o.snapshotter;
+    if (!o.traceFrames.empty()) run.trace = o.traceFrames.begin()->second.tracePath;
     run.goldenDir = o.goldenDir;
     run.convention = o.convention;
     run.tolerance = o.levels.tolerance;
@@ -340,20 +438,22 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
                     run.vulkanDriver = dev.driverName + " " + dev.driverInfo;
                 }
                 fs::create_directories(caseDir);
-                const ViewSetup view = viewSetup(pc.camera, o.frame.width, o.frame.height);
+                // The job's frame: --size and --background, else a 1.1 scene's own viewport and clear colour.
+                const FrameSettings& frame = l.job->frame;
+                const ViewSetup view = viewSetup(pc.camera, frame.width, frame.height);
                 const auto t0 = std::chrono::steady_clock::now();
-                const Image lampaImage = renderer->render(view, o.frame);
+                const Image lampaImage = renderer->render(view, frame);
                 r.lampaMs = msSince(t0);
                 r.width = lampaImage.width;
                 r.height = lampaImage.height;
                 const TextChunks text =
-                    lampaProvenance(renderer->deviceInfo(), l.job->scene, r.key.scene, r.key.camera, o.frame);
+                    lampaProvenance(renderer->deviceInfo(), l.job->scene, r.key.scene, r.key.camera, frame);
                 outputs.write((caseDir / "lampa.png").string(), pngBytes(lampaImage, text));
                 r.lampaPng = (caseDir / "lampa.png").lexically_relative(out).generic_string();
                 if (golden)
                     judgeGolden(r, lampaImage, text, o, caseDir.string(), out.string(), outputs);
                 else
-                    runReference(r, l.job->scene, view, lampaImage, *renderer, *ref, o, caseDir, out, outputs);
+                    runReference(r, l.path, l.job->scene, view, lampaImage, frame, *renderer, *ref, o, caseDir, out, outputs);
                 r.validationMessages = renderer->validationMessageCount();
             } catch (const OutputError&) {
                 throw;

@@ -5,7 +5,9 @@
 // script relies on (keys, exit codes, case names, shards) is docs/ci.md.
 #pragma once
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -28,9 +30,20 @@ struct Levels {
 std::string judgeLevels(const ImageDiff& d, const Image& a, const Image& b, const Levels& levels,
                         const std::string& against, std::string& why);
 
+// Trace mode: a scene imported from a frame of an apitrace capture, with the program's own pixels.
+struct TraceFrameCase {
+    std::string tracePath;
+    uint64_t frame = 0, lastCall = 0;
+    std::string importError;   // the import was refused: the case is an error with this message
+    std::string snapshotPath;  // glretrace's PNG of the frame ("" when it has none: the case is an error)
+    // The imported files, copied into the case's folder: {name in the case folder, path now}.
+    std::vector<std::pair<std::string, std::string>> sceneFiles;
+};
+
 struct SuiteOptions {
     std::string outDir = "compare-out";
     FrameSettings frame{.width = 512, .height = 512};
+    bool sizeGiven = false, backgroundGiven = false;  // --size / --background given: they win over a 1.1 scene's
     std::string camera = "all";       // every camera (an auto-fit one when a scene has none), or --camera's choice
     std::string scene;                // --scene: "" the file's default scene, "all", or an index
     std::string convention = "both";  // which references to draw; both: judged against vulkan
@@ -42,6 +55,11 @@ struct SuiteOptions {
     bool updateGolden = false; // golden mode: write or refresh the goldens instead of judging
     std::string junitPath;     // "" none
     Shard shard;
+    // Trace mode, by imported scene path: the case is named after the trace and frame, judged against the
+    // snapshot (RGB; tie-rule pixels, where the two reference conventions differ, named and allowed), and
+    // the gl-convention reference must match the snapshot within the levels too (the import is exact).
+    std::map<std::string, TraceFrameCase> traceFrames;
+    std::string snapshotter;  // how the snapshots were taken, for results.json
 };
 
 struct SuiteOutcome {

@@ -10,6 +10,7 @@
 
 #include "compare/compare_results.h"
 #include "compare/scene_suite.h"
+#include "compare/trace_suite.h"
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "core/output_files.h"
@@ -23,6 +24,8 @@ namespace lampa::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+bool isTracePath(const std::string& p) { return fs::path(p).extension() == ".trace"; }
 
 bool isScenePath(const std::string& p) {
     const std::string ext = fs::path(p).extension().string();
@@ -115,7 +118,10 @@ int compare(int argc, char** argv) {
     std::vector<std::string> inputs;
     std::string jsonOut, diffOut, size = "512x512", backend = "osmesa", background = "0,0,0,1";
     compare::SuiteOptions o;
-    app.add_option("inputs", inputs, "A.png B.png, or one or more scenes (.gltf / .glb)")->required();
+    app.add_option("inputs", inputs, "A.png B.png, one or more scenes (.gltf / .glb), or one apitrace capture (.trace)")
+        ->required();
+    std::string frames;
+    app.add_option("--frames", frames, "trace mode: frames to snapshot, import and compare, from 0 (0,10,20); default 0");
     app.add_option("--json", jsonOut, "PNG mode: write the metrics as JSON (- for stdout)");
     app.add_option("--diff", diffOut, "PNG mode: write a heatmap PNG (dimmed A, differing pixels coloured)");
     app.add_option("--tolerance", o.levels.tolerance, "per-channel delta (1/255) a pixel may have and still match")
@@ -157,15 +163,21 @@ int compare(int argc, char** argv) {
     if (o.levels.warnTolerance > o.levels.tolerance || o.levels.warnFraction > o.levels.maxFraction)
         throw UsageError("compare: the warn levels (--warn-tolerance, --warn-fraction) must not be looser than the "
                          "fail levels (--tolerance, --max-fraction)");
-    size_t sceneCount = 0;
-    for (const std::string& in : inputs) sceneCount += isScenePath(in);
-    if (sceneCount == 0) {
+    size_t sceneCount = 0, traceCount = 0;
+    for (const std::string& in : inputs) sceneCount += isScenePath(in), traceCount += isTracePath(in);
+    if (traceCount == 0 && app.count("--frames")) throw UsageError("compare: --frames is for trace mode (one .trace file)");
+    if (traceCount && (traceCount != 1 || inputs.size() != 1))
+        throw UsageError("compare: trace mode takes one apitrace capture (.trace) and nothing else");
+    if (sceneCount == 0 && traceCount == 0) {
         if (inputs.size() != 2) throw UsageError("compare: expected two PNG files (A.png B.png) or scene files");
         for (const char* opt : {"--scene", "--golden", "--update-golden", "--junit", "--shard"})
             if (app.count(opt)) throw UsageError(std::string("compare: ") + opt + " is for scene mode (scene files)");
         return compareImagesCommand(inputs[0], inputs[1], jsonOut, diffOut, o.levels);
     }
-    if (sceneCount != inputs.size()) throw UsageError("compare: do not mix PNG files and scene files");
+    if (sceneCount + traceCount != inputs.size()) throw UsageError("compare: do not mix PNG files and scene files");
+    if (traceCount)
+        for (const char* opt : {"--scene", "--golden", "--update-golden", "--camera", "--convention"})
+            if (app.count(opt)) throw UsageError(std::string("compare: ") + opt + " is not for trace mode");
     if (!jsonOut.empty() || !diffOut.empty())
         throw UsageError("compare: --json / --diff are for two PNGs; scene mode writes DIR/results.json");
     if (o.updateGolden && o.goldenDir.empty()) throw UsageError("compare: --update-golden needs --golden DIR");
@@ -177,6 +189,10 @@ int compare(int argc, char** argv) {
     o.backend = reference::parseBackend(backend);
     o.frame.background = parseColor(background);
     o.limits = loadLimitsFromEnvironment();
+    o.sizeGiven = app.count("--size") > 0;
+    o.backgroundGiven = app.count("--background") > 0;
+    if (traceCount)
+        return compare::runTraceSuite(inputs[0], compare::parseFrameList(frames.empty() ? "0" : frames), o).exitCode();
     return compare::runSceneSuite(inputs, o).exitCode();
 }
 

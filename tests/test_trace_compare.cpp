@@ -1,0 +1,85 @@
+// `lampa compare TRACE --frames ... --out DIR` (tools/compare/trace_suite.h): glxgears captured at test time;
+// each frame snapshotted by glretrace, imported and drawn by both lampa renderers, judged against the
+// program's own pixels, written as the scene suite's results.json and report.html.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/image.h"
+#include "trace_test_support.h"
+
+namespace lampa::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
+    LAMPA_REQUIRE_CAPTURE_TOOLS();
+    if (runCommand("command -v glxgears >/dev/null && command -v glretrace >/dev/null").status != 0) {
+        if (underCi()) FAIL() << "glxgears (mesa-utils) or glretrace (apitrace) not installed (CI=true)";
+        GTEST_SKIP() << "skipped: glxgears (mesa-utils) or glretrace (apitrace) not installed";
+    }
+    const fs::path dir = fs::temp_directory_path() / ("lampa-trace-compare-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string t = (dir / "gears.trace").string();
+    captureGlxgears(t, 2);
+    ASSERT_TRUE(fs::exists(t));
+
+    // No DISPLAY: the command starts its own virtual X server for glretrace.
+    const fs::path out = dir / "out";
+    const auto run = runCommand("env -u DISPLAY " + std::string(LAMPA_BINARY) + " compare '" + t +
+                                "' --frames 1,2 --out '" + out.string() + "'");
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("2 cases: 2 pass"), std::string::npos) << run.output;
+    std::ifstream in(out / "results.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["mode"], "trace");
+    EXPECT_EQ(j["trace"], t);
+    ASSERT_EQ(j["cases"].size(), 2u);
+    for (const nlohmann::json& c : j["cases"]) {
+        SCOPED_TRACE(c["name"].get<std::string>());
+        EXPECT_EQ(c["status"], "pass");
+        EXPECT_EQ(c["name"].get<std::string>().rfind("gears-s0-program-f", 0), 0u);
+        // The import is exact: the gl-convention reference is the program's pixels.
+        EXPECT_EQ(c["glVsSnapshot"]["differing"], 0);
+        // lampa (Vulkan) differs from the program only where the two conventions split a tie, each named.
+        EXPECT_EQ(c["snapshotTieRule"]["lightingPixels"], 0);
+        EXPECT_EQ(c["tieRulePixels"].size(), c["snapshotTieRule"]["tieRulePixels"].get<size_t>());
+        EXPECT_EQ(c["vsSnapshot"]["differing"], c["snapshotTieRule"]["tieRulePixels"]);
+        for (const char* img : {"snapshot", "lampa", "diffSnapshot", "referenceGl", "referenceVulkan"})
+            EXPECT_TRUE(fs::is_regular_file(out / c["images"][img].get<std::string>())) << img;
+        const std::string scene = (out / c["importedScene"].get<std::string>()).string();
+        EXPECT_TRUE(fs::is_regular_file(scene));
+        // The imported scene in the case folder renders as `lampa render` would (its .bin beside it).
+        EXPECT_EQ(runLampa("render '" + scene + "' -o '" + (dir / "again.png").string() + "' -q").status, 0);
+        EXPECT_EQ(readPng((dir / "again.png").string()).rgba, readPng((out / c["images"]["lampa"].get<std::string>()).string()).rgba);
+        const Image snap = readPng((out / c["images"]["snapshot"].get<std::string>()).string());
+        EXPECT_EQ(snap.width, 320);
+        EXPECT_EQ(snap.height, 240);
+    }
+    std::ifstream report(out / "report.html");
+    const std::string html{std::istreambuf_iterator<char>(report), std::istreambuf_iterator<char>()};
+    EXPECT_NE(html.find("snapshot (the program, glretrace)"), std::string::npos);
+    EXPECT_NE(html.find("the program's own pixels"), std::string::npos);
+
+    // A size other than the program's cannot match its pixels: exit 5 (sizes differ), said per case.
+    const auto sized = runLampa("compare '" + t + "' --frames 1 --size 64x48 --out '" + (dir / "sized").string() + "'");
+    EXPECT_EQ(sized.status, 5) << sized.output;
+    EXPECT_NE(sized.output.find("the snapshot is 320x240, lampa drew 64x48"), std::string::npos) << sized.output;
+
+    // A frame past the end says how many frames there are; nothing is written.
+    const auto past = runLampa("compare '" + t + "' --frames 1,100000 --out '" + (dir / "past").string() + "'");
+    EXPECT_EQ(past.status, 2) << past.output;
+    EXPECT_NE(past.output.find("--frames 100000: the trace has "), std::string::npos) << past.output;
+    EXPECT_FALSE(fs::exists(dir / "past" / "results.json"));
+    EXPECT_EQ(runLampa("compare '" + t + "' --frames 1,,2 --out '" + (dir / "bad").string() + "'").status, 2);
+    EXPECT_EQ(runLampa("compare '" + t + "' --frames 1 --golden '" + dir.string() + "'").status, 2);
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lampa::test

@@ -1,0 +1,178 @@
+#include "compare/trace_suite.h"
+
+#include <stdlib.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+#include "compare/run_program.h"
+#include "core/error.h"
+#include "core/output_files.h"
+#include "gl_import/gltf_export.h"
+#include "gl_import/trace_import.h"
+#include "trace/trace_frames.h"
+#include "trace/trace_reader.h"
+
+namespace lampa::compare {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A private folder under the system temporary folder for the run's intermediate files (glretrace's
+// snapshots, the imported scenes before the suite copies them into DIR); removed however the run ends.
+class WorkFolder {
+public:
+    WorkFolder() {
+        std::string templ = (fs::temp_directory_path() / "lampa-trace-XXXXXX").string();
+        if (!::mkdtemp(templ.data())) throw OutputError(templ + ": cannot create a temporary folder");
+        path_ = templ;
+    }
+    ~WorkFolder() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    WorkFolder(const WorkFolder&) = delete;
+    WorkFolder& operator=(const WorkFolder&) = delete;
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+// The window-system API of the capture: the first glX* or egl* call says which retracer replays it.
+bool capturedOnEgl(const std::string& tracePath) {
+    auto reader = trace::TraceReader::openFile(tracePath);
+    for (int i = 0; i < 100000; ++i) {
+        const auto call = reader.next();
+        if (!call) break;
+        const std::string& n = call->name();
+        if (n.rfind("egl", 0) == 0) return true;
+        if (n.rfind("glX", 0) == 0) return false;
+    }
+    return false;
+}
+
+std::string joined(const std::vector<std::string>& argv) {
+    std::string s;
+    for (const std::string& a : argv) s += (s.empty() ? "" : " ") + (a.find(' ') == std::string::npos ? a : "'" + a + "'");
+    return s;
+}
+
+}  // namespace
+
+std::vector<uint64_t> parseFrameList(const std::string& text) {
+    std::vector<uint64_t> out;
+    std::set<uint64_t> seen;
+    size_t start = 0;
+    for (;;) {
+        const size_t end = std::min(text.find(',', start), text.size());
+        uint64_t v = 0;
+        const char* b = text.data() + start;
+        const char* e = text.data() + end;
+        const auto r = std::from_chars(b, e, v);
+        if (b == e || r.ec != std::errc() || r.ptr != e)
+            throw UsageError("--frames " + text + ": expected frame numbers from 0, separated by commas (0,10,20)");
+        if (!seen.insert(v).second) throw UsageError("--frames " + text + ": frame " + std::to_string(v) + " twice");
+        out.push_back(v);
+        if (end == text.size()) break;
+        start = end + 1;
+    }
+    return out;
+}
+
+SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint64_t>& frames, SuiteOptions o) {
+    // The run's outputs are checked before any work (the suite declares them again when it writes them).
+    {
+        std::error_code ec;
+        fs::create_directories(o.outDir, ec);
+        if (ec) throw OutputError(o.outDir + ": cannot create: " + ec.message());
+        OutputFiles check;
+        check.addInput(tracePath);
+        check.declare((fs::path(o.outDir) / "results.json").string());
+        check.declare((fs::path(o.outDir) / "report.html").string());
+    }
+    std::fprintf(stderr, "lampa compare: indexing the frames of %s\n", tracePath.c_str());
+    trace::FrameIndex index;
+    {
+        auto reader = trace::TraceReader::openFile(tracePath);
+        index = trace::indexFrames(reader);
+    }
+    const size_t count = index.frames.size();
+    for (uint64_t f : frames)
+        if (f >= count)
+            throw InputError(tracePath + ": --frames " + std::to_string(f) + ": the trace has " + std::to_string(count) +
+                             " frames" + (count ? " (0.." + std::to_string(count - 1) + ")" : std::string()));
+
+    WorkFolder work;
+    int widest = 800, tallest = 600;
+    const std::string stem = fs::path(tracePath).stem().string();
+    for (uint64_t f : frames) {
+        std::fprintf(stderr, "lampa compare: importing frame %llu\n", static_cast<unsigned long long>(f));
+        const fs::path dir = work.path() / ("f" + std::to_string(f));
+        fs::create_directories(dir);
+        const std::string name = stem + "-f" + std::to_string(f);
+        const fs::path gltf = dir / (name + ".gltf"), bin = dir / (name + ".bin");
+        TraceFrameCase c{.tracePath = tracePath, .frame = f, .lastCall = index.frames[f].lastCall};
+        try {
+            const gl_import::ImportResult r = gl_import::importTrace({tracePath, f, std::nullopt});
+            const gl_import::GltfFiles files =
+                gl_import::exportGltf(r.frame, {tracePath, r.frameNo, r.lastCall}, bin.filename().string());
+            writeOutputFile(gltf.string(), std::span(reinterpret_cast<const unsigned char*>(files.json.data()),
+                                                     files.json.size()));
+            writeOutputFile(bin.string(), std::span<const unsigned char>(files.buffer.data(), files.buffer.size()));
+            c.sceneFiles = {{gltf.filename().string(), gltf.string()}, {bin.filename().string(), bin.string()}};
+            widest = std::max(widest, r.frame.viewport.x);
+            tallest = std::max(tallest, r.frame.viewport.y);
+        } catch (const InputError& e) {
+            c.importError = e.what();
+        }
+        o.traceFrames[gltf.string()] = std::move(c);
+    }
+
+    // The program's own pixels: one glretrace run snapshots every frame's swap call, on Mesa's software
+    // rasteriser (the one OSMesa, the reference, uses), under a virtual X server when there is no display.
+    const bool egl = capturedOnEgl(tracePath);
+    std::string calls;
+    for (uint64_t f : frames) calls += (calls.empty() ? "" : ",") + std::to_string(index.frames[f].lastCall);
+    const fs::path snapDir = work.path() / "snapshots";
+    fs::create_directories(snapDir);
+    std::vector<std::string> argv = {egl ? "eglretrace" : "glretrace", "-s", snapDir.string() + "/", "-S", calls,
+                                     tracePath};
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display) {
+        if (!programInPath("xvfb-run"))
+            throw DeviceError("lampa compare: no DISPLAY and no xvfb-run to replay " + tracePath +
+                              " (install xvfb, or run under a display)");
+        argv.insert(argv.begin(), {"xvfb-run", "-a", "-s",
+                                   "-screen 0 " + std::to_string(widest) + "x" + std::to_string(tallest) + "x24"});
+    }
+    if (!programInPath(egl ? "eglretrace" : "glretrace"))
+        throw DeviceError(std::string("lampa compare: ") + (egl ? "eglretrace" : "glretrace") +
+                          " not found (Debian package apitrace)");
+    const std::vector<std::string> env = {"LIBGL_ALWAYS_SOFTWARE=1", "GALLIUM_DRIVER=llvmpipe"};
+    o.snapshotter = "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe " + joined(argv);
+    std::fprintf(stderr, "lampa compare: snapshotting %zu frames: %s\n", frames.size(), o.snapshotter.c_str());
+    const ProgramResult replay = runProgram(argv, env);
+    for (auto& [path, c] : o.traceFrames) {
+        std::string call = std::to_string(c.lastCall);
+        const fs::path png = snapDir / (std::string(call.size() < 10 ? 10 - call.size() : 0, '0') + call + ".png");
+        if (fs::is_regular_file(png)) c.snapshotPath = png.string();
+        else if (c.importError.empty())
+            c.importError = tracePath + ": frame " + std::to_string(c.frame) + ": glretrace wrote no snapshot of call " +
+                            call + " (exit " + std::to_string(replay.exitCode) + "): " +
+                            replay.output.substr(replay.output.size() > 2000 ? replay.output.size() - 2000 : 0);
+    }
+
+    std::vector<std::string> scenes;
+    for (const auto& [path, c] : o.traceFrames) scenes.push_back(path);
+    o.convention = "both";  // the tie-rule pixels need both references
+    o.camera = "all";
+    o.scene.clear();
+    return runSceneSuite(scenes, o);
+}
+
+}  // namespace lampa::compare
