@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <cstdlib>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -94,6 +95,12 @@ inline CommandResult runCommand(const std::string& command) {
     return r;
 }
 // `build/lampa ARGS` (the binary under test).
+// CI=true: a tool a test needs must be there (missing is a failure, not a skip).
+inline bool underCi() {
+    const char* ci = std::getenv("CI");
+    return ci && std::string(ci) == "true";
+}
+
 inline CommandResult runLampa(const std::string& args) { return runCommand(std::string(LAMPA_BINARY) + " " + args); }
 
 inline std::string corpusDir() { return LAMPA_CORPUS_DIR; }

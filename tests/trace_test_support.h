@@ -79,10 +79,6 @@ inline bool captureToolsPresent(std::string* why) {
     }
     return true;
 }
-inline bool underCi() {
-    const char* ci = std::getenv("CI");
-    return ci && std::string(ci) == "true";
-}
 #define LAMPA_REQUIRE_CAPTURE_TOOLS()                                            \
     do {                                                                         \
         std::string why_;                                                        \
