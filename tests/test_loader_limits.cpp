@@ -5,6 +5,7 @@
 // within the limits, load correctly in time linear in its size.
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 
 #include "loader_test_support.h"
@@ -20,10 +21,14 @@ namespace {
 // about 5x slower: ChainOf100000Nodes took 12.7 s there).
 const double kQuickSeconds = std::getenv("LAMPA_SANITIZED") ? 100.0 : 10.0;
 
+// CPU seconds of this process (not wall time): these are guards against quadratic work and hangs, and a
+// busy machine (ctest -j2 beside other builds: a 10 s wall-time bound was missed at 12.9 s) must not fail them.
 double secondsOf(const std::function<void()>& f) {
-    const auto t0 = std::chrono::steady_clock::now();
+    timespec t0{}, t1{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
     f();
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
+    return double(t1.tv_sec - t0.tv_sec) + 1e-9 * double(t1.tv_nsec - t0.tv_nsec);
 }
 
 GltfBuilder triangleScene() {

@@ -12,6 +12,8 @@
 #include <snappy.h>
 
 #include "test_support.h"
+#include "trace/trace_frames.h"
+#include "trace/trace_reader.h"
 
 namespace lampa::test {
 
@@ -90,9 +92,21 @@ inline bool captureToolsPresent(std::string* why) {
 
 // Captures glxgears (320x240, stopped with SIGINT after `seconds`, so the trace ends on whole calls) into
 // `tracePath` under Xvfb, as docs/trace-import.md says a user captures a GLX program.
-inline void captureGlxgears(const std::string& tracePath, int seconds) {
-    runCommand("xvfb-run -a -s '-screen 0 800x600x24' timeout -s INT " + std::to_string(seconds) +
-               " apitrace trace -o '" + tracePath + "' glxgears -geometry 320x240");
+// A busy machine (ctest -j2 beside builds) can start glxgears so slowly that `seconds` end before apitrace
+// wrote its first chunk (a trace of its header alone was seen in CI): the capture is retried with twice the
+// time, up to three times, until the trace holds at least `minFrames` frames.
+inline void captureGlxgears(const std::string& tracePath, int seconds, uint64_t minFrames = 12) {
+    for (int attempt = 0; attempt < 3; ++attempt, seconds *= 2) {
+        runCommand("xvfb-run -a -s '-screen 0 800x600x24' timeout -s INT " + std::to_string(seconds) +
+                   " apitrace trace -o '" + tracePath + "' glxgears -geometry 320x240");
+        uint64_t frames = 0;
+        try {
+            auto reader = ::lampa::trace::TraceReader::openFile(tracePath);
+            frames = ::lampa::trace::indexFrames(reader).frames.size();
+        } catch (const std::exception&) {
+        }
+        if (frames >= minFrames) return;
+    }
 }
 
 }  // namespace lampa::test
