@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <vector>
+#include <iterator>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -135,6 +138,117 @@ TEST_F(CompareCi, ShardsSplitTheSortedCaseListDisjointly) {
     for (const auto& c : unsharded["cases"]) all.insert(c["name"].get<std::string>());
     EXPECT_EQ(seen, all);
     EXPECT_EQ(runLampa(suite("--golden " + path("g") + " --shard 4/3 --out " + path("x"))).status, 2);
+}
+
+std::string fileText(const std::string& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// results.json without timings (the only thing a merge may not reproduce), as JSON.
+nlohmann::json withoutTimings(nlohmann::json j) {
+    for (auto& c : j["cases"]) c["timingsMs"] = nullptr;
+    return j;
+}
+
+// `text` with every span from `start` up to (not including) the first of `stops` removed (std::regex is far
+// too slow on a report).
+std::string withoutSpans(const std::string& text, const std::string& start, const std::string& stops) {
+    std::string out;
+    size_t at = 0;
+    for (size_t s; (s = text.find(start, at)) != std::string::npos;) {
+        out.append(text, at, s - at);
+        const size_t e = text.find_first_of(stops, s + start.size());
+        at = e == std::string::npos ? text.size() : e;
+    }
+    return out + text.substr(at);
+}
+
+std::set<std::string> filesUnder(const fs::path& dir) {
+    std::set<std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file()) out.insert(e.path().lexically_relative(dir).generic_string());
+    return out;
+}
+
+TEST_F(CompareCi, MergedShardsEqualAnUnshardedRun) {
+    // A missing scene too: its error case must survive the merge.
+    const std::string cases = suite(path("missing.gltf") + " ");
+    ASSERT_EQ(runLampa(cases + "--out " + path("all") + " --junit " + path("all.xml")).status, 2);
+    for (int k = 0; k < 3; ++k) {  // separate processes, as on three runners; K from a Kubernetes index
+        const auto r = test::runCommand("JOB_COMPLETION_INDEX=" + std::to_string(k) + " " + std::string(LAMPA_BINARY) +
+                                        " " + cases + "--shard-count 3 --out " + path("s" + std::to_string(k + 1)));
+        EXPECT_TRUE(r.status == 0 || r.status == 2) << r.output;
+        EXPECT_EQ(results("s" + std::to_string(k + 1))["shard"]["index"], k + 1);
+    }
+    const auto m = runLampa("compare --merge " + path("s1") + " " + path("s2") + " " + path("s3") + " --out " +
+                            path("merged") + " --junit " + path("merged.xml"));
+    EXPECT_EQ(m.status, 2) << m.output;  // the run's exit code: an error case
+    EXPECT_EQ(withoutTimings(results("merged")), withoutTimings(results("all")));
+    // time="..." attributes: the closing quote is the first '"' after the opening one.
+    EXPECT_EQ(withoutSpans(fileText(path("merged.xml")), "time=\"", "\""),
+              withoutSpans(fileText(path("all.xml")), "time=\"", "\""));
+    EXPECT_EQ(withoutSpans(fileText(path("merged/report.html")), "timings:", "\n<"),
+              withoutSpans(fileText(path("all/report.html")), "timings:", "\n<"));
+    EXPECT_EQ(filesUnder(path("merged")), filesUnder(path("all")));
+    EXPECT_EQ(fileText(path("merged/demo_cull-s2-main/lampa.png")), fileText(path("all/demo_cull-s2-main/lampa.png")));
+
+    // Refused, naming what is wrong; nothing written.
+    const auto missing = runLampa("compare --merge " + path("s1") + " " + path("s3") + " --out " + path("m2"));
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.output.find("shard 2/3 is missing"), std::string::npos) << missing.output;
+    const auto twice = runLampa("compare --merge " + path("s1") + " " + path("s1") + " --out " + path("m3"));
+    EXPECT_EQ(twice.status, 2);
+    EXPECT_NE(twice.output.find("is also"), std::string::npos) << twice.output;
+    const int t2 = runLampa(cases + "--tolerance 3 --shard 2/3 --out " + path("t2")).status;
+    ASSERT_TRUE(t2 == 0 || t2 == 2) << t2;
+    const auto other = runLampa("compare --merge " + path("s1") + " " + path("t2") + " " + path("s3") + " --out " + path("m4"));
+    EXPECT_EQ(other.status, 2);
+    EXPECT_NE(other.output.find("another run"), std::string::npos) << other.output;
+    for (const char* m : {"m2", "m3", "m4"}) EXPECT_FALSE(fs::exists(path(m) + "/results.json")) << m;
+    EXPECT_EQ(runLampa(cases + "--shard-count 3 --out " + path("x")).status, 2);  // no JOB_COMPLETION_INDEX
+}
+
+// docs/ci.md's GitHub Actions matrix and Kubernetes Indexed Job: valid YAML, and their lampa commands run as
+// written (build/lampa is this build; the scene glob is two demo scenes; goldens made first).
+TEST_F(CompareCi, DocumentedCiJobs) {
+    if (test::runCommand("python3 -c 'import yaml'").status != 0) {
+        if (test::underCi()) FAIL() << "python3-yaml not installed (CI=true)";
+        GTEST_SKIP() << "skipped: python3-yaml not installed";
+    }
+    const auto list = test::runCommand("python3 " + std::string(LAMPA_SOURCE_DIR) + "/tools/ci_contract/doc_commands.py " +
+                                       std::string(LAMPA_SOURCE_DIR) + "/docs/ci.md");
+    ASSERT_EQ(list.status, 0) << list.output;
+    std::vector<std::string> commands;
+    std::istringstream lines(list.output);
+    for (std::string line; std::getline(lines, line);) commands.push_back(line.substr(line.find('\t') + 1));
+    ASSERT_EQ(commands.size(), 3u) << list.output;
+    const auto substitute = [&](std::string c, const std::string& from, const std::string& to) {
+        for (size_t at = 0; (at = c.find(from, at)) != std::string::npos; at += to.size()) c.replace(at, from.size(), to);
+        return c;
+    };
+    const auto local = [&](std::string c) {
+        c = substitute(c, "build/lampa", LAMPA_BINARY);
+        c = substitute(c, "scenes/*.gltf", scene("demo_cull.gltf") + " " + scene("demo_diffuse.gltf"));
+        return substitute(c, "/results/", path("k8s") + "/");
+    };
+    const std::string cd = "cd " + dir_.string() + " && ";
+    ASSERT_EQ(test::runCommand(cd + local(substitute(commands[0], "--shard ${{ matrix.shard }}/3 --out out-${{ matrix.shard }}",
+                                                     "--update-golden --out gold"))).status, 0);
+    for (int k = 1; k <= 3; ++k) {
+        const auto r = test::runCommand(cd + local(substitute(commands[0], "${{ matrix.shard }}", std::to_string(k))));
+        EXPECT_EQ(r.status, 0) << r.output;
+    }
+    const auto merged = test::runCommand(cd + "mkdir -p merged && " + local(commands[1]));
+    EXPECT_EQ(merged.status, 0) << merged.output;
+    EXPECT_EQ(results("merged")["summary"]["pass"], 5);
+    EXPECT_TRUE(fs::is_regular_file(path("merged/junit.xml")));
+    fs::create_directories(path("k8s"));
+    for (int k = 0; k < 3; ++k) {
+        const auto r = test::runCommand(cd + "JOB_COMPLETION_INDEX=" + std::to_string(k) + " sh -c '" + local(commands[2]) + "'");
+        EXPECT_EQ(r.status, 0) << r.output;
+        EXPECT_TRUE(fs::is_regular_file(path("k8s/out-" + std::to_string(k) + "/results.json")));
+    }
 }
 
 TEST_F(CompareCi, JunitValidatesAgainstTheJenkinsSchema) {

@@ -1,6 +1,6 @@
 // The JSON contract of `lampa compare` (docs/ci.md): every results.json and two-PNG JSON that the modes write
 // validates against docs/schema/compare-*.schema.json (all keys required, none extra), and the schema files
-// are the ones tools/schema/make_compare_schemas.py writes. python3-jsonschema does the validating.
+// are the ones tools/ci_contract/make_compare_schemas.py writes. python3-jsonschema does the validating.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 const std::string kSource = LAMPA_SOURCE_DIR;
 
 CommandResult validate(const std::string& schema, const std::string& file) {
-    return runCommand("python3 '" + kSource + "/tools/schema/validate_json.py' '" + kSource + "/docs/schema/" + schema +
+    return runCommand("python3 '" + kSource + "/tools/ci_contract/validate_json.py' '" + kSource + "/docs/schema/" + schema +
                       "' '" + file + "'");
 }
 
@@ -34,8 +34,8 @@ TEST(CompareSchema, EveryModeWritesWhatTheSchemaSays) {
         if (underCi()) FAIL() << why << " (CI=true)";
         GTEST_SKIP() << "skipped: " << why;
     }
-    ASSERT_EQ(runCommand("python3 '" + kSource + "/tools/schema/make_compare_schemas.py' --check").status, 0)
-        << "docs/schema/compare-*.schema.json are stale: run tools/schema/make_compare_schemas.py";
+    ASSERT_EQ(runCommand("python3 '" + kSource + "/tools/ci_contract/make_compare_schemas.py' --check").status, 0)
+        << "docs/schema/compare-*.schema.json are stale: run tools/ci_contract/make_compare_schemas.py";
     const fs::path dir = fs::temp_directory_path() / ("lampa-schema-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);

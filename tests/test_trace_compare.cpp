@@ -39,7 +39,7 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_EQ(j["mode"], "trace");
     if (runCommand("python3 -c 'import jsonschema'").status == 0 || underCi()) {
-        const auto v = runCommand("python3 '" + std::string(LAMPA_SOURCE_DIR) + "/tools/schema/validate_json.py' '" +
+        const auto v = runCommand("python3 '" + std::string(LAMPA_SOURCE_DIR) + "/tools/ci_contract/validate_json.py' '" +
                                   std::string(LAMPA_SOURCE_DIR) + "/docs/schema/compare-results.schema.json' '" +
                                   (out / "results.json").string() + "'");
         EXPECT_EQ(v.status, 0) << v.output;

@@ -1,6 +1,8 @@
 // lampa compare: two PNGs (metrics, heatmap, JSON), or scenes rendered by lampa (Vulkan) and by the GL
 // reference in both clip conventions, with results.json and report.html (the suite: compare/scene_suite.h).
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -9,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "compare/compare_results.h"
+#include "compare/merge_results.h"
 #include "compare/scene_suite.h"
 #include "compare/trace_suite.h"
 #include "core/error.h"
@@ -141,6 +144,12 @@ int compare(int argc, char** argv) {
     app.add_option("--junit", o.junitPath, "scene mode: also write JUnit XML (one test case per case)");
     std::string shard;
     app.add_option("--shard", shard, "scene mode: run share K of N (K/N) of the sorted case list (docs/ci.md)");
+    size_t shardCount = 0;
+    app.add_option("--shard-count", shardCount,
+                   "scene mode: N shards, this one K = JOB_COMPLETION_INDEX + 1 (a Kubernetes Indexed Job)")
+        ->check(CLI::Range(size_t(1), size_t(1) << 20));
+    bool merge = false;
+    app.add_flag("--merge", merge, "join the --out folders of a sharded run (the inputs) into one --out folder");
     app.add_option("--size", size, "scene mode: image size WxH")->capture_default_str();
     app.add_option("--camera", o.camera, "scene mode: camera index or name, or all")->capture_default_str();
     app.add_option("--out", o.outDir, "scene mode: output folder (results.json, report.html, images)")
@@ -163,6 +172,25 @@ int compare(int argc, char** argv) {
     if (o.levels.warnTolerance > o.levels.tolerance || o.levels.warnFraction > o.levels.maxFraction)
         throw UsageError("compare: the warn levels (--warn-tolerance, --warn-fraction) must not be looser than the "
                          "fail levels (--tolerance, --max-fraction)");
+    if (merge) {
+        for (const char* opt : {"--scene", "--golden", "--update-golden", "--shard", "--shard-count", "--json", "--diff",
+                                "--frames", "--size", "--camera", "--float"})
+            if (app.count(opt)) throw UsageError(std::string("compare --merge: ") + opt + " is for the shard runs");
+        if (!app.count("--out")) throw UsageError("compare --merge: --out DIR is needed (the merged folder)");
+        return compare::mergeShardResults(inputs, o.outDir, o.junitPath).exitCode();
+    }
+    if (shardCount) {
+        if (!shard.empty()) throw UsageError("compare: --shard and --shard-count exclude each other");
+        const char* index = std::getenv("JOB_COMPLETION_INDEX");
+        if (!index || !*index)
+            throw UsageError("compare: --shard-count needs JOB_COMPLETION_INDEX (0..N-1) in the environment");
+        size_t k = 0;
+        const std::string text(index);
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), k);
+        if (r.ec != std::errc() || r.ptr != text.data() + text.size() || k >= shardCount)
+            throw UsageError("compare: JOB_COMPLETION_INDEX=" + text + ": expected 0.." + std::to_string(shardCount - 1));
+        shard = std::to_string(k + 1) + "/" + std::to_string(shardCount);
+    }
     size_t sceneCount = 0, traceCount = 0;
     for (const std::string& in : inputs) sceneCount += isScenePath(in), traceCount += isTracePath(in);
     if (traceCount == 0 && app.count("--frames")) throw UsageError("compare: --frames is for trace mode (one .trace file)");

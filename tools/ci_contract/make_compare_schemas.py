@@ -108,6 +108,6 @@ for name, schema in [("compare-results.schema.json", results), ("compare-image.s
     path = os.path.join(out, name)
     if "--check" in sys.argv:
         if open(path).read() != text:
-            sys.exit(f"{path} is not what tools/schema/make_compare_schemas.py writes: run it")
+            sys.exit(f"{path} is not what tools/ci_contract/make_compare_schemas.py writes: run it")
     else:
         open(path, "w").write(text)

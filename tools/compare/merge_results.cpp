@@ -1,0 +1,307 @@
+#include "compare/merge_results.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "compare/junit_xml.h"
+#include "core/error.h"
+#include "core/file_access.h"
+#include "core/output_files.h"
+
+namespace lampa::compare {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr uint64_t kMaxResultsBytes = uint64_t(512) << 20;
+constexpr uint64_t kMaxImageBytes = uint64_t(1) << 31;
+
+// Key access that names the file and the key when the document is not what lampa writes.
+class Reader {
+public:
+    Reader(const json& j, std::string where) : j_(j), where_(std::move(where)) {}
+    const json& at(const char* key) const {
+        if (!j_.is_object() || !j_.contains(key)) throw InputError(where_ + ": no \"" + key + "\"");
+        return j_.at(key);
+    }
+    bool isNull(const char* key) const { return at(key).is_null(); }
+    std::string str(const char* key) const { return at(key).is_null() ? std::string() : typed<std::string>(key); }
+    template <class T>
+    T typed(const char* key) const {
+        try {
+            return at(key).get<T>();
+        } catch (const json::exception&) {
+            throw InputError(where_ + ": \"" + key + "\" is not " + what<T>());
+        }
+    }
+    template <class T>
+    std::optional<T> optional(const char* key) const {
+        if (isNull(key)) return std::nullopt;
+        return typed<T>(key);
+    }
+    Reader sub(const char* key) const { return Reader(at(key), where_ + "." + key); }
+    const std::string& where() const { return where_; }
+
+private:
+    template <class T>
+    static const char* what() {
+        if constexpr (std::is_same_v<T, std::string>) return "a string";
+        else if constexpr (std::is_same_v<T, bool>) return "a boolean";
+        else return "a number";
+    }
+    const json& j_;
+    std::string where_;
+};
+
+MaxDelta maxDeltaFrom(const Reader& r) {
+    MaxDelta m;
+    m.delta = r.typed<int>("delta");
+    m.x = r.isNull("x") ? -1 : r.typed<int>("x");
+    m.y = r.isNull("y") ? -1 : r.typed<int>("y");
+    return m;
+}
+
+ImageDiff diffFrom(const Reader& r) {
+    ImageDiff d;
+    d.width = r.typed<int>("width");
+    d.height = r.typed<int>("height");
+    d.pixels = r.typed<size_t>("pixels");
+    d.differing = r.typed<size_t>("differing");
+    d.overTolerance = r.typed<size_t>("overTolerance");
+    d.tolerance = r.typed<int>("tolerance");
+    const Reader m = r.sub("maxDelta");
+    const char* names[] = {"r", "g", "b", "a"};
+    for (int c = 0; c < 4; ++c) d.channel[size_t(c)] = maxDeltaFrom(m.sub(names[c]));
+    d.any = maxDeltaFrom(m.sub("any"));
+    d.psnr = r.isNull("psnr") ? std::numeric_limits<double>::infinity() : r.typed<double>("psnr");
+    return d;
+}
+
+std::optional<ImageDiff> optionalDiff(const Reader& r, const char* key) {
+    if (r.isNull(key)) return std::nullopt;
+    return diffFrom(r.sub(key));
+}
+
+std::optional<TieRuleCounts> optionalTies(const Reader& r, const char* key) {
+    if (r.isNull(key)) return std::nullopt;
+    const Reader t = r.sub(key);
+    return TieRuleCounts{t.typed<size_t>("tieRulePixels"), t.typed<size_t>("lightingPixels"),
+                         t.typed<size_t>("glOnlyMatchPixels")};
+}
+
+PixelDelta pixelFrom(const json& p, const std::string& where) {
+    const Reader r(p, where);
+    PixelDelta d{r.typed<int>("x"), r.typed<int>("y"), {}};
+    const auto v = r.typed<std::vector<int>>("delta");
+    if (v.size() != 4) throw InputError(where + ": \"delta\" is not 4 numbers");
+    std::copy(v.begin(), v.end(), d.delta.begin());
+    return d;
+}
+
+// The images a case names, relative to its output folder.
+std::vector<std::string> imagesOf(const CaseResult& c) {
+    std::vector<std::string> out;
+    for (const std::string* p : {&c.lampaPng, &c.referenceGlPng, &c.referenceVulkanPng, &c.diffGlPng, &c.diffVulkanPng,
+                                 &c.diffGoldenPng, &c.snapshotPng, &c.diffSnapshotPng, &c.importedScene})
+        if (!p->empty()) out.push_back(*p);
+    return out;
+}
+
+// A case's relative path must stay inside its folder (a results.json is input, not trusted).
+void checkRelative(const std::string& rel, const std::string& where) {
+    const fs::path p(rel);
+    if (p.is_absolute() || rel.empty()) throw InputError(where + ": image path " + rel + " is not relative");
+    for (const auto& part : p)
+        if (part == "..") throw InputError(where + ": image path " + rel + " leaves the shard's folder");
+}
+
+}  // namespace
+
+CaseResult caseFromJson(const json& j, const std::string& where) {
+    const Reader r(j, where);
+    CaseResult c;
+    c.name = r.typed<std::string>("name");
+    c.key.scene = r.typed<std::string>("scene");
+    c.key.sceneIndex = r.optional<int>("sceneIndex");
+    c.key.camera = r.str("camera");
+    c.key.cameraIndex = r.optional<int>("cameraIndex");
+    c.key.frame = r.optional<int>("frame");
+    c.status = r.typed<std::string>("status");
+    if (c.status != "pass" && c.status != "warn" && c.status != "fail" && c.status != "error")
+        throw InputError(where + ": status \"" + c.status + "\" is not pass, warn, fail or error");
+    c.message = r.str("message");
+    c.sizeMismatch = r.typed<bool>("sizeMismatch");
+    c.width = r.optional<int>("width").value_or(0);
+    c.height = r.optional<int>("height").value_or(0);
+    c.vsVulkan = optionalDiff(r, "vsVulkan");
+    c.vsGl = optionalDiff(r, "vsGl");
+    c.references = optionalDiff(r, "glVsVulkanReference");
+    c.tieRule = optionalTies(r, "tieRule");
+    if (!r.isNull("float")) {
+        const Reader f = r.sub("float");
+        FloatDiff d;
+        d.pixels = f.typed<size_t>("pixels");
+        d.identical = f.typed<size_t>("bitIdentical");
+        d.maxAbs = f.typed<double>("maxAbs");
+        d.maxUlp = f.typed<uint64_t>("maxUlp");
+        if (!f.isNull("maxUlpAt")) {
+            d.x = f.sub("maxUlpAt").typed<int>("x");
+            d.y = f.sub("maxUlpAt").typed<int>("y");
+        }
+        c.floatVsReference = d;
+    }
+    c.vsGolden = optionalDiff(r, "vsGolden");
+    c.goldenPath = r.str("golden");
+    c.goldenUpdate = r.str("goldenUpdate");
+    c.traceCall = r.optional<uint64_t>("traceCall");
+    c.importedScene = r.str("importedScene");
+    c.vsSnapshot = optionalDiff(r, "vsSnapshot");
+    c.glVsSnapshot = optionalDiff(r, "glVsSnapshot");
+    c.snapshotTies = optionalTies(r, "snapshotTieRule");
+    if (!r.isNull("tieRulePixels"))
+        for (const json& p : r.at("tieRulePixels")) c.tiePixels.push_back(pixelFrom(p, where + ".tieRulePixels"));
+    const Reader t = r.sub("timingsMs");
+    c.lampaMs = t.optional<double>("lampa");
+    c.referenceGlMs = t.optional<double>("referenceGl");
+    c.referenceVulkanMs = t.optional<double>("referenceVulkan");
+    c.validationMessages = r.typed<int>("validationMessages");
+    const Reader im = r.sub("images");
+    c.lampaPng = im.str("lampa");
+    c.referenceGlPng = im.str("referenceGl");
+    c.referenceVulkanPng = im.str("referenceVulkan");
+    c.diffGlPng = im.str("diffGl");
+    c.diffVulkanPng = im.str("diffVulkan");
+    c.diffGoldenPng = im.str("diffGolden");
+    c.snapshotPng = im.str("snapshot");
+    c.diffSnapshotPng = im.str("diffSnapshot");
+    for (const std::string& rel : imagesOf(c)) checkRelative(rel, where);
+    return c;
+}
+
+RunInfo runInfoFromJson(const json& j, const std::string& where) {
+    const Reader r(j, where);
+    if (r.typed<int>("schemaVersion") != kResultsSchemaVersion)
+        throw InputError(where + ": schemaVersion " + std::to_string(r.typed<int>("schemaVersion")) +
+                         ", this lampa reads " + std::to_string(kResultsSchemaVersion));
+    RunInfo run;
+    run.mode = r.typed<std::string>("mode");
+    const Reader d = r.sub("device");
+    run.vulkanDevice = d.str("vulkan");
+    run.vulkanDriver = d.str("vulkanDriver");
+    run.referenceRenderer = d.str("reference");
+    run.glRenderer = d.str("GL_RENDERER");
+    run.glVersion = d.str("GL_VERSION");
+    run.convention = r.str("convention");
+    run.goldenDir = r.str("goldenDir");
+    run.trace = r.str("trace");
+    run.snapshotter = r.str("snapshotter");
+    run.tolerance = r.typed<int>("tolerance");
+    run.maxFraction = r.typed<double>("maxFraction");
+    run.warnTolerance = r.typed<int>("warnTolerance");
+    run.warnFraction = r.typed<double>("warnFraction");
+    const Reader s = r.sub("shard");
+    const size_t index = s.typed<size_t>("index"), count = s.typed<size_t>("count");
+    if (count < 1 || index < 1 || index > count) throw InputError(where + ": shard " + std::to_string(index) + "/" +
+                                                                  std::to_string(count) + " is not K/N with 1 <= K <= N");
+    run.shard = {index - 1, count};
+    run.totalCases = s.typed<size_t>("totalCases");
+    return run;
+}
+
+SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const std::string& outDir,
+                               const std::string& junitPath) {
+    if (shardDirs.empty()) throw UsageError("compare --merge: no shard folders given");
+    const fs::path out(outDir);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw OutputError(outDir + ": cannot create: " + ec.message());
+    OutputFiles outputs;
+    const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();
+
+    std::optional<RunInfo> run;
+    std::map<size_t, std::string> shardsSeen;  // shard index -> folder
+    std::vector<CaseResult> cases;
+    std::vector<std::pair<std::string, std::string>> copies;  // (from, to relative)
+    for (const std::string& dir : shardDirs) {
+        const std::string path = (fs::path(dir) / "results.json").string();
+        outputs.addInput(path);
+        const std::vector<unsigned char> bytes = readFile(path, kMaxResultsBytes);
+        json j;
+        try {
+            j = json::parse(bytes.begin(), bytes.end());
+        } catch (const json::exception& e) {
+            throw InputError(path + ": not JSON: " + e.what());
+        }
+        const RunInfo info = runInfoFromJson(j, path);
+        if (!run) run = info;
+        const auto differs = [&](const char* what, bool same) {
+            if (!same) throw InputError(path + ": another run than " + shardsSeen.begin()->second +
+                                        "/results.json (its " + what + " differs)");
+        };
+        if (!shardsSeen.empty()) {
+            differs("mode", info.mode == run->mode);
+            differs("convention", info.convention == run->convention);
+            differs("golden folder", info.goldenDir == run->goldenDir);
+            differs("trace", info.trace == run->trace);
+            differs("levels", info.tolerance == run->tolerance && info.maxFraction == run->maxFraction &&
+                                  info.warnTolerance == run->warnTolerance && info.warnFraction == run->warnFraction);
+            differs("shard count", info.shard.count == run->shard.count);
+            differs("case count", info.totalCases == run->totalCases);
+        }
+        if (!shardsSeen.emplace(info.shard.index, dir).second)
+            throw InputError(path + ": shard " + std::to_string(info.shard.index + 1) + "/" +
+                             std::to_string(info.shard.count) + " is also " + shardsSeen[info.shard.index]);
+        const Reader r(j, path);
+        if (!r.at("cases").is_array()) throw InputError(path + ": \"cases\" is not an array");
+        size_t i = 0;
+        for (const json& cj : r.at("cases")) {
+            CaseResult c = caseFromJson(cj, path + ": cases[" + std::to_string(i++) + "]");
+            for (const std::string& rel : imagesOf(c)) {
+                copies.emplace_back((fs::path(dir) / rel).string(), rel);
+                outputs.addInput(copies.back().first);
+            }
+            cases.push_back(std::move(c));
+        }
+    }
+    for (size_t k = 0; k < run->shard.count; ++k)
+        if (!shardsSeen.count(k))
+            throw InputError("compare --merge: shard " + std::to_string(k + 1) + "/" + std::to_string(run->shard.count) +
+                             " is missing (given: " + std::to_string(shardsSeen.size()) + " shard folders)");
+    std::set<std::string> names;
+    for (const CaseResult& c : cases)
+        if (!names.insert(c.name).second) throw InputError("compare --merge: case " + c.name + " is in two shards");
+    if (cases.size() != run->totalCases)
+        throw InputError("compare --merge: the shards hold " + std::to_string(cases.size()) + " cases, the run had " +
+                         std::to_string(run->totalCases));
+
+    // As an unsharded run: cases in name order (then worst first where they are listed), shard 1/1.
+    std::sort(cases.begin(), cases.end(), [](const CaseResult& a, const CaseResult& b) { return a.name < b.name; });
+    run->shard = {};
+    outputs.declare(resultsPath);
+    outputs.declare(reportPath);
+    if (!junitPath.empty()) outputs.declare(junitPath);
+    for (const auto& [from, rel] : copies) {
+        fs::create_directories((out / rel).parent_path(), ec);
+        outputs.write((out / rel).string(), readFile(from, kMaxImageBytes));
+    }
+    SuiteOutcome s;
+    s.cases = cases.size();
+    for (const CaseResult& c : cases) {
+        (c.status == "pass" ? s.pass : c.status == "warn" ? s.warn : c.status == "fail" ? s.fail : s.error)++;
+        s.sizeMismatch += c.sizeMismatch;
+    }
+    outputs.write(resultsPath, resultsJson(*run, cases).dump(2) + "\n");
+    outputs.write(reportPath, reportHtml(*run, cases));
+    if (!junitPath.empty()) outputs.write(junitPath, junitXml(*run, cases));
+    outputs.commit();
+    std::printf("merged %zu shards: %zu cases: %zu pass, %zu warn, %zu fail, %zu error; %s, %s\n", shardDirs.size(),
+                s.cases, s.pass, s.warn, s.fail, s.error, resultsPath.c_str(), reportPath.c_str());
+    return s;
+}
+
+}  // namespace lampa::compare

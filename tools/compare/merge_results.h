@@ -1,0 +1,27 @@
+// `lampa compare --merge DIR... --out DIR`: the outputs of the shards of one run (--shard K/N, each on its own
+// runner) joined into one results.json, report.html and (--junit) JUnit file, with every case's images copied
+// in — the same files an unsharded run writes, timings apart. docs/ci.md, "Shards".
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "compare/compare_results.h"
+#include "compare/scene_suite.h"
+
+namespace lampa::compare {
+
+// The inverse of toJson(CaseResult) / resultsJson(RunInfo, ...) for what the report and JUnit need.
+// Throws InputError naming `where` (the file) and the key for anything not as docs/ci.md says.
+CaseResult caseFromJson(const nlohmann::json& j, const std::string& where);
+RunInfo runInfoFromJson(const nlohmann::json& j, const std::string& where);
+
+// Reads DIR/results.json of every shard: one run (same mode, levels, convention, shard count and case count),
+// each shard exactly once, all present; refused (InputError, exit 2) naming the folder otherwise. Writes the
+// merged files together (core/output_files.h) and prints the suite's summary. Returns the merged outcome.
+SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const std::string& outDir,
+                               const std::string& junitPath);
+
+}  // namespace lampa::compare
