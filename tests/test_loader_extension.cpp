@@ -1,6 +1,8 @@
 // LAMPA_fixed_function (docs/LAMPA_fixed_function.md): every field parsed, bad values refused by name.
 #include "loader_test_support.h"
 
+#include "core/draw_rules.h"
+
 using namespace lampa;
 using namespace lampa::test;
 
@@ -147,9 +149,100 @@ TEST(LoaderExtension, BadValuesAreRefusedByName) {
 TEST(LoaderExtension, MisplacedOrUndeclaredExtensionIsRefused) {
     TempDir dir;
     GltfBuilder b = extensionScene(nullptr, nullptr, nullptr);
-    b.doc["nodes"][0]["extensions"]["LAMPA_fixed_function"] = json::object();
-    expectRefused(b.writeGltf(dir, "node"), "nodes[0].extensions.LAMPA_fixed_function: this extension does not belong on this object");
+    b.doc["meshes"][0]["extensions"]["LAMPA_fixed_function"] = json::object();
+    expectRefused(b.writeGltf(dir, "mesh"), "meshes[0].extensions.LAMPA_fixed_function: this extension does not belong on this object");
     GltfBuilder c = extensionScene(nullptr, nullptr, {{"front", json::object()}});
     c.doc["extensionsUsed"] = {"KHR_lights_punctual"};
     expectRefused(c.writeGltf(dir, "undeclared"), "not declared in extensionsUsed");
+}
+
+namespace {
+
+// extensionScene with a second light (directional, placed by its own node) and `block` on the mesh node.
+GltfBuilder nodeBlockScene(json block, json sceneExt = nullptr) {
+    GltfBuilder b = extensionScene(sceneExt, nullptr, nullptr);
+    b.doc["extensions"]["KHR_lights_punctual"]["lights"].push_back({{"type", "directional"}});
+    const int second = b.node({{"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
+    b.doc["scenes"][0]["nodes"].push_back(second);
+    for (json& n : b.doc["nodes"])
+        if (n.contains("mesh") && !block.is_null()) n["extensions"]["LAMPA_fixed_function"] = block;
+    return b;
+}
+
+std::string meshNodePath(const GltfBuilder& b) {
+    for (size_t i = 0; i < b.doc["nodes"].size(); ++i)
+        if (b.doc["nodes"][i].contains("mesh")) return "nodes[" + std::to_string(i) + "].extensions.LAMPA_fixed_function";
+    return "?";
+}
+
+}  // namespace
+
+TEST(LoaderExtension, EveryNodeBlockFieldIsParsedAndApplied) {
+    TempDir dir;
+    const json block = {{"lights", {1}}, {"lighting", false},
+                        {"lightModel", {{"ambient", {0.1, 0.2, 0.3, 0.4}}, {"localViewer", true}, {"twoSide", true},
+                                        {"colorControl", "SEPARATE_SPECULAR_COLOR"}}},
+                        {"normalize", true}, {"rescaleNormal", true}, {"frontFace", "CW"}, {"cullFace", "FRONT"},
+                        {"projectionMatrix", {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, -1, 0, 0, 0, -0.5, 1}}};
+    const Scene s = loadScene(nodeBlockScene(block).writeGltf(dir, "node"));
+    ASSERT_EQ(s.draws.size(), 1u);
+    ASSERT_EQ(s.draws[0].state, 0);
+    ASSERT_EQ(s.lightPool.size(), 2u);
+    EXPECT_TRUE(s.gl.lights[0].enabled && s.gl.lights[1].enabled);  // the scene: every placed light
+    const GlState gl = drawGlState(s, s.draws[0]);
+    EXPECT_EQ(gl.lights[0], s.lightPool[1]);  // the listed light becomes GL_LIGHT0
+    EXPECT_EQ(gl.lights[0].position.w, 0.0f);
+    EXPECT_FALSE(gl.lights[1].enabled);
+    EXPECT_FALSE(gl.lighting);
+    EXPECT_EQ(gl.lightModel.ambient, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f));
+    EXPECT_TRUE(gl.lightModel.localViewer);
+    EXPECT_EQ(gl.lightModel.twoSide, true);
+    EXPECT_EQ(gl.lightModel.colorControl, ColorControl::SeparateSpecular);
+    EXPECT_TRUE(gl.normalize && gl.rescaleNormal);
+    EXPECT_EQ(gl.frontFace, FrontFace::CW);
+    EXPECT_EQ(gl.cullFace, CullMode::Front);
+    const glm::mat4* p = drawProjection(s, s.draws[0]);
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ((*p)[1][1], 3.0f);
+    EXPECT_EQ((*p)[3][2], -0.5f);
+    const ResolvedDraw rd = resolveDraw(s, s.draws[0]);
+    EXPECT_EQ(rd.cull, CullMode::Front);  // the block's, over the material's doubleSided
+    EXPECT_EQ(rd.frontFace, FrontFace::CW);
+}
+
+TEST(LoaderExtension, SceneLightsPickTheScenesSetInOrder) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene(json::object(), {{"lights", {1}}}).writeGltf(dir, "scene_lights"));
+    ASSERT_EQ(s.lightPool.size(), 2u);
+    EXPECT_EQ(s.gl.lights[0], s.lightPool[1]);
+    EXPECT_FALSE(s.gl.lights[1].enabled);
+    EXPECT_EQ(drawGlState(s, s.draws[0]), s.gl);  // an empty block changes nothing
+}
+
+TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
+    TempDir dir;
+    const std::string w = meshNodePath(nodeBlockScene(nullptr));
+    struct Case { json block; std::string needle; };
+    const std::vector<Case> cases = {
+        {{{"lightning", false}}, w + ".lightning: unknown property"},
+        {{{"shadeModel", "FLAT"}}, w + ".shadeModel: unknown property"},
+        {{{"lightModel", {{"twoSided", true}}}}, w + ".lightModel.twoSided: unknown property"},
+        {{{"lights", 0}}, w + ".lights: must be an array of light indices"},
+        {{{"lights", {0, 0}}}, w + ".lights[1]: light 0 is listed twice"},
+        {{{"lights", {-1}}}, w + ".lights[0]: -1 is outside"},
+        {{{"lights", {0, 1, 0, 1, 0, 1, 0, 1, 0}}}, w + ".lights: lists 9 lights; GL enables at most 8"},
+        {{{"lights", {2}}}, w + ".lights[0]: light 2 does not exist"},
+        {{{"cullFace", "BOTH"}}, w + ".cullFace"},
+        {{{"lighting", 1}}, w + ".lighting: not a boolean"},
+        {{{"projectionMatrix", {1, 0, 0}}}, w + ".projectionMatrix: must be an array of 16 numbers"},
+    };
+    int n = 0;
+    for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);
+    // A light placed by two nodes is two GL lights: a block cannot name it.
+    GltfBuilder twice = nodeBlockScene({{"lights", {1}}});
+    const int again = twice.node({{"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
+    twice.doc["scenes"][0]["nodes"].push_back(again);
+    expectRefused(twice.writeGltf(dir, "twice"), w + ".lights[0]: light 1 is placed by 2 nodes of the scene");
+    GltfBuilder scene = nodeBlockScene(nullptr, {{"lights", {3}}});
+    expectRefused(scene.writeGltf(dir, "scene"), "scenes[0].extensions.LAMPA_fixed_function.lights[0]: light 3 does not exist");
 }

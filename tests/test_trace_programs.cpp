@@ -3,8 +3,12 @@
 // pixels on Mesa) and imported; `reference --convention gl` must equal the snapshot (0 pixels) and `render`
 // must equal `reference --convention vulkan` (0 pixels). Also the polygon split rule.
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -48,8 +52,11 @@ Captured capture(const std::string& program, const std::string& args = "") {
     return c;
 }
 
+// Called after the exactness checks with the capture folder, the imported scene and the snapshot.
+using AfterExact = std::function<void(const fs::path& dir, const std::string& scene, const Image& snapshot)>;
+
 // Frame 2 of the program: the differing pixels of reference (gl) vs snapshot and of render vs reference (vulkan).
-void expectExact(const std::string& program) {
+void expectExact(const std::string& program, const AfterExact& after = {}) {
     SCOPED_TRACE(program);
     const Captured c = capture(program);
     ASSERT_TRUE(fs::exists(c.trace));
@@ -77,6 +84,7 @@ void expectExact(const std::string& program) {
     ASSERT_EQ(snapshot.height, 240);
     EXPECT_EQ(rgbDiffCount(snapshot, ref), 0u) << "reference (gl) vs the program's snapshot " << png << " " << gl;
     EXPECT_EQ(lampa.rgba, refVk.rgba) << "render vs reference (vulkan): " << vk << " " << glvk;
+    if (after) after(c.dir, scene, snapshot);
     if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
 }
 
@@ -93,6 +101,30 @@ TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("
 TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices"); }
 TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials"); }
 TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms"); }
+
+// GL state changed between draws (LAMPA_fixed_function 1.1 node blocks): a moved light, a light off, lighting off,
+// glCullFace, two-side and a second projection in one frame. The blocks must matter: the same scene with them
+// dropped differs from the program's pixels.
+TEST(TracePrograms, StateChangedBetweenDraws) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_lights_between", [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        nlohmann::json doc;
+        std::ifstream(scene) >> doc;
+        size_t blocks = 0;
+        for (nlohmann::json& n : doc["nodes"])
+            if (n.contains("extensions") && n["extensions"].contains("LAMPA_fixed_function")) {
+                EXPECT_FALSE(n.contains("camera") || n["extensions"].contains("KHR_lights_punctual"));
+                n["extensions"].erase("LAMPA_fixed_function");
+                ++blocks;
+            }
+        EXPECT_GE(blocks, 6u) << "one block per changed draw: " << scene;  // 6 objects x 6 strips, 5 changed
+        const std::string stripped = (dir / "no_blocks.gltf").string(), png = (dir / "no_blocks.png").string();
+        std::ofstream(stripped) << doc.dump(1);
+        const auto r = runLampa("reference '" + stripped + "' -o '" + png + "' --convention gl");
+        ASSERT_EQ(r.status, 0) << r.output;
+        EXPECT_GT(rgbDiffCount(snapshot, readPng(png)), 1000u) << "the node blocks made no difference";
+    });
+}
 
 // Points and lines: lampa's loader and renderers draw no point or line primitive, so they are refused by name.
 TEST(TracePrograms, PointsAndLinesAreRefusedByName) {

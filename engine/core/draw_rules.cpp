@@ -9,19 +9,53 @@ const Material& materialOf(const Scene& scene, const Primitive& primitive) {
     return kDefault;
 }
 
+GlState drawGlState(const Scene& scene, const NodeState& b) {
+    GlState gl = scene.gl;
+    if (b.lights) {
+        for (int i = 0; i < kMaxLights; ++i) gl.lights[size_t(i)] = GlState::defaultLight(i);  // disabled
+        for (size_t k = 0; k < b.lights->size() && k < size_t(kMaxLights); ++k)
+            gl.lights[k] = scene.lightPool.at(size_t((*b.lights)[k]));  // the loader checked the indices
+    }
+    if (b.lighting) gl.lighting = *b.lighting;
+    if (b.lightModelAmbient) gl.lightModel.ambient = *b.lightModelAmbient;
+    if (b.localViewer) gl.lightModel.localViewer = *b.localViewer;
+    if (b.twoSide) gl.lightModel.twoSide = *b.twoSide;
+    if (b.colorControl) gl.lightModel.colorControl = *b.colorControl;
+    if (b.normalize) gl.normalize = *b.normalize;
+    if (b.rescaleNormal) gl.rescaleNormal = *b.rescaleNormal;
+    if (b.frontFace) gl.frontFace = *b.frontFace;
+    if (b.cullFace) gl.cullFace = *b.cullFace;
+    return gl;
+}
+
+GlState drawGlState(const Scene& scene, const DrawItem& draw) {
+    if (draw.state < 0) return scene.gl;
+    return drawGlState(scene, scene.nodeStates.at(size_t(draw.state)));
+}
+
+const glm::mat4* drawProjection(const Scene& scene, const DrawItem& draw) {
+    if (draw.state < 0) return nullptr;
+    const NodeState& b = scene.nodeStates.at(size_t(draw.state));
+    return b.projection ? &*b.projection : nullptr;
+}
+
 ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw) {
+    return resolveDraw(scene, draw, drawGlState(scene, draw));
+}
+
+ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState& gl) {
     ResolvedDraw r;
     r.material = &materialOf(scene, scene.primitives.at(size_t(draw.primitive)));
     // glTF 2.0 "doubleSided": false culls back faces and lights one side; true culls nothing and lights
     // both. A set GlState value (scene extension, state file, viewer, imported program) wins.
-    r.cull = scene.gl.cullFace.value_or(r.material->doubleSided ? CullMode::None : CullMode::Back);
-    r.twoSide = scene.gl.lightModel.twoSide.value_or(r.material->doubleSided);
+    r.cull = gl.cullFace.value_or(r.material->doubleSided ? CullMode::None : CullMode::Back);
+    r.twoSide = gl.lightModel.twoSide.value_or(r.material->doubleSided);
     const int t = r.material->texture;
     r.texture = scene.texturing && t >= 0 && size_t(t) < scene.textures.size() ? t : -1;
-    FrontFace ff = scene.gl.frontFace;
+    FrontFace ff = gl.frontFace;
     if (draw.mirrored) ff = (ff == FrontFace::CCW) ? FrontFace::CW : FrontFace::CCW;
     r.frontFace = ff;
-    r.shadeModel = r.material->shadeModel.value_or(scene.gl.shadeModel);
+    r.shadeModel = r.material->shadeModel.value_or(gl.shadeModel);
     return r;
 }
 

@@ -10,9 +10,13 @@ glm::vec4 v4(const float* p) { return glm::vec4(p[0], p[1], p[2], p[3]); }
 }  // namespace
 
 FrameConstants prepareFrame(const GlState& gl, const ViewSetup& view) {
+    return prepareFrame(gl, view, view.projection);
+}
+
+FrameConstants prepareFrame(const GlState& gl, const ViewSetup& view, const glm::mat4& projection) {
     FrameConstants f;
     // glMatrixMode(GL_PROJECTION); glLoadMatrixf(P); glMatrixMode(GL_MODELVIEW); glLoadMatrixf(V);
-    f.projection = mesa::analyse(&view.projection[0][0]);
+    f.projection = mesa::analyse(&projection[0][0]);
     f.view = mesa::analyse(&view.view[0][0]);
     for (int i = 0; i < kMaxLights; ++i) {
         const GlLight& l = gl.lights[size_t(i)];

@@ -23,6 +23,8 @@ struct FrameConstants {
 };
 
 FrameConstants prepareFrame(const GlState& gl, const ViewSetup& view);
+// The same with another projection (a LAMPA_fixed_function 1.1 node block's projectionMatrix).
+FrameConstants prepareFrame(const GlState& gl, const ViewSetup& view, const glm::mat4& projection);
 
 // glPushMatrix(); glMultMatrixf(world): Mesa's matmul4 onto the view, analysed and inverted as at draw time.
 mesa::Matrix drawModelview(const FrameConstants& frame, const glm::mat4& world);

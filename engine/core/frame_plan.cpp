@@ -19,15 +19,27 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
     plan.constants = destination;
     plan.constants.count = 0;
     plan.shader = emptyVariant(scene.gl);
-    const FrameConstants frame = prepareFrame(scene.gl, view);
+    const FrameConstants sceneFrame = prepareFrame(scene.gl, view);
+    // Node state blocks: each one's GL state, lights and projection, as glLight / glLoadMatrix would store
+    // them when a program changes its state between draws (the view is the modelview at glLight time).
+    plan.nodeGl.resize(scene.nodeStates.size());
+    plan.nodeFrames.resize(scene.nodeStates.size());
+    for (size_t i = 0; i < scene.nodeStates.size(); ++i) {
+        const NodeState& b = scene.nodeStates[i];
+        plan.nodeGl[i] = drawGlState(scene, b);
+        plan.nodeFrames[i] = prepareFrame(plan.nodeGl[i], view, b.projection ? *b.projection : view.projection);
+    }
     for (const DrawItem& d : scene.draws) {
         if (scene.primitives.at(size_t(d.primitive)).indices.empty()) continue;  // nothing to rasterise
-        const ResolvedDraw rd = resolveDraw(scene, d);
+        const bool own = d.state >= 0;
+        const GlState& gl = own ? plan.nodeGl.at(size_t(d.state)) : scene.gl;
+        const FrameConstants& frame = own ? plan.nodeFrames.at(size_t(d.state)) : sceneFrame;
+        const ResolvedDraw rd = resolveDraw(scene, d, gl);
         const mesa::Matrix mv = drawModelview(frame, d.world);
-        const StateKey key = makeStateKey(scene.gl, frame.lights, rd, mv);
+        const StateKey key = makeStateKey(gl, frame.lights, rd, mv);
         key.addTo(plan.shader);
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat});
-        fillDraw(plan.constants[plan.constants.count++], scene.gl, rd.material->gl, mv, frame, key);
+        fillDraw(plan.constants[plan.constants.count++], gl, rd.material->gl, mv, frame, key);
     }
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/camera.h"
+#include "core/fixed_function_constants.h"
 #include "core/scene.h"
 #include "core/state_key.h"
 #include "gpu_state.h"  // shaders/shared: the GPU struct
@@ -42,10 +43,15 @@ struct FramePlan {
     ConstantBlocks constants;  // constants[i] is draws[i]'s block
     ShaderVariant shader;      // the one pipeline variant every draw of the frame uses
     std::vector<gpu::GpuDraw> storage;  // the blocks when planFrame is given no destination
+    // Per Scene::nodeStates entry: the draw's GL state (core/draw_rules.h drawGlState) and what glLight and
+    // the projection stored for it, built once per frame and reused between frames.
+    std::vector<GlState> nodeGl;
+    std::vector<FrameConstants> nodeFrames;
 };
 
 // Builds the plan for `view` from the scene's GL state and materials as they are now (the viewer edits
-// them between frames), in scene draw order, writing the constants to `destination` (nothing: the plan's
+// them between frames), in scene draw order (the depth-first node order: depth ties depend on it), each draw
+// with its node's LAMPA_fixed_function 1.1 state block applied, writing the constants to `destination` (nothing: the plan's
 // own storage). A renderer's buffer must not be in use by the device meanwhile (one frame in flight: the
 // callers plan after the previous frame's fence). `plan`'s storage is reused from one frame to the next.
 void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination = {});

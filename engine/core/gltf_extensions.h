@@ -29,7 +29,13 @@ const nlohmann::json* lampaExtension(const nlohmann::json& obj);
 // scenes[i].extensions.LAMPA_fixed_function onto the scene: gl (lighting, lightModel, normalize,
 // rescaleNormal, shadeModel, frontFace, cullFace) and, when present, Scene::cullFace / Scene::twoSide.
 // `where` names the object, e.g. "scenes[0].extensions.LAMPA_fixed_function".
-void applySceneExtension(const std::string& file, const std::string& where, const nlohmann::json& ext, Scene& scene);
+// 1.1: returns the scene's `lights` (KHR_lights_punctual indices, checked for form only), when given.
+std::optional<std::vector<int>> applySceneExtension(const std::string& file, const std::string& where,
+                                                   const nlohmann::json& ext, Scene& scene);
+
+// 1.1: nodes[i].extensions.LAMPA_fixed_function, the node's state block. Its `lights` are still
+// KHR_lights_punctual indices (the loader maps them to Scene::lightPool once the lights are placed).
+NodeState parseNodeExtension(const std::string& file, const std::string& where, const nlohmann::json& ext);
 
 // A light's extension onto the GL light mapped from KHR. spotDirection (node space) is returned through
 // nodeSpotDirection when given, so the loader can move it to world space.

@@ -97,7 +97,8 @@ std::string objectKind(const std::string& path) {
 // Where the extensions lampa knows of may appear (their specifications); others may appear anywhere.
 bool extensionAllowedOn(const std::string& ext, const std::string& kind) {
     if (ext == "KHR_lights_punctual") return kind == "root" || kind == "node";
-    if (ext == "LAMPA_fixed_function") return kind == "scene" || kind == "material" || kind == "khrLight" || kind == "camera";
+    if (ext == "LAMPA_fixed_function")
+        return kind == "scene" || kind == "material" || kind == "khrLight" || kind == "camera" || kind == "node";
     if (ext == "KHR_mesh_quantization") return false;  // declares formats only; it has no extension objects
     if (ext == "KHR_texture_transform") return kind == "textureInfo";
     if (ext == "KHR_materials_variants") return kind == "root" || kind == "primitive";

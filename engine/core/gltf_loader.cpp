@@ -98,7 +98,11 @@ public:
             if (!gltf::isImplementedExtension(e)) scene_.warnings.push_back(path_ + ": extension " + e + " is used but ignored");
         materials();
         khrLights_ = gltf::parseKhrLights(path_, doc_);
-        for (size_t n = 0; n < model_.nodes.size(); ++n) gltf::nodeLight(path_, doc_, n, khrLights_.size());  // all, not just drawn ones
+        for (size_t n = 0; n < model_.nodes.size(); ++n) {  // all, not just drawn ones
+            gltf::nodeLight(path_, doc_, n, khrLights_.size());
+            if (const json* ext = gltf::lampaExtension(doc_.at("nodes").at(n)))
+                gltf::parseNodeExtension(path_, "nodes[" + std::to_string(n) + "].extensions.LAMPA_fixed_function", *ext);
+        }
         const int sceneIndex = chooseScene();
         scene_.sceneIndex = sceneIndex;
         scene_.fileSceneCount = model_.scenes.size();
@@ -109,8 +113,8 @@ public:
         }
         scene_.gl = mapping::sceneStartState(sceneExt != nullptr);
         if (sceneExt)
-            gltf::applySceneExtension(path_, "scenes[" + std::to_string(sceneIndex) + "].extensions.LAMPA_fixed_function",
-                                      *sceneExt, scene_);
+            sceneLights_ = gltf::applySceneExtension(
+                path_, "scenes[" + std::to_string(sceneIndex) + "].extensions.LAMPA_fixed_function", *sceneExt, scene_);
         if (sceneIndex >= 0) checkDrawBudget(sceneIndex);
         if (sceneIndex >= 0) walk(model_.scenes[size_t(sceneIndex)].nodes);
         else scene_.warnings.push_back(path_ + ": the file has no scenes; nothing to draw");
@@ -279,9 +283,17 @@ private:
 
     void visit(int index, const tinygltf::Node& n, const glm::dmat4& world) {
         const glm::mat4 wf(world);
+        // 1.1 node state block: for this node's own mesh draws (not inherited by its children).
+        int state = -1;
+        if (const json* ext = gltf::lampaExtension(doc_.at("nodes").at(size_t(index)))) {
+            const std::string where = "nodes[" + std::to_string(index) + "].extensions.LAMPA_fixed_function";
+            scene_.nodeStates.push_back(gltf::parseNodeExtension(path_, where, *ext));
+            nodeStateWhere_.push_back(where);
+            state = int(scene_.nodeStates.size()) - 1;
+        }
         if (n.mesh >= 0) {
             const bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
-            for (int prim : meshPrimitives(n.mesh)) scene_.draws.push_back(DrawItem{prim, wf, mirrored, n.name});
+            for (int prim : meshPrimitives(n.mesh)) scene_.draws.push_back(DrawItem{prim, wf, mirrored, n.name, state});
         }
         if (n.camera >= 0) camera(n, wf);
         const int light = gltf::nodeLight(path_, doc_, size_t(index), khrLights_.size());
@@ -315,7 +327,8 @@ private:
     // Lights in world space: point/spot at the node's origin (w = 1); directional w = 0 with position
     // -(world3x3 * (0,0,-1)); spot direction = world3x3 * node-space direction. Not normalized: GL does.
     void placeLights() {
-        std::vector<GlLight> lights;
+        std::vector<int> instances(khrLights_.size(), 0), poolOf(khrLights_.size(), -1);
+        std::vector<int> poolNode;  // the node of each pool light
         for (const LightNode& ln : lightNodes_) {
             const KhrLight& k = khrLights_[size_t(ln.light)];
             GlLight l = mapping::lightFromKhr(k);
@@ -330,17 +343,60 @@ private:
                 l.position = glm::vec4(-glm::vec3(r * glm::dvec3(0, 0, -1)), 0.0f);
             else
                 l.position = glm::vec4(glm::vec3(ln.world[3]), 1.0f);
-            const std::string& nodeName = model_.nodes[size_t(ln.node)].name;
-            if (lights.size() == size_t(kMaxLights)) {
-                scene_.warnings.push_back(path_ + ": nodes[" + std::to_string(ln.node) + "]: more than " + std::to_string(kMaxLights) +
-                                      " lights; this one is dropped (GL has " + std::to_string(kMaxLights) + ")");
-                continue;
-            }
-            lights.push_back(l);
-            scene_.lightNames.push_back(!k.name.empty() ? k.name : !nodeName.empty() ? nodeName
-                                                          : "lights[" + std::to_string(ln.light) + "]");
+            ++instances[size_t(ln.light)];
+            poolOf[size_t(ln.light)] = int(scene_.lightPool.size());
+            scene_.lightPool.push_back(l);
+            poolNode.push_back(ln.node);
         }
-        if (lights.empty()) {
+        // 1.1 `lights` (scene and node blocks) name KHR lights; each must be placed by exactly one node of the
+        // drawn scene, so that it is one GL light at one position.
+        const auto toPool = [&](std::vector<int>& list, const std::string& where) {
+            for (size_t i = 0; i < list.size(); ++i) {
+                const int k = list[i];
+                const std::string w = where + ".lights[" + std::to_string(i) + "]";
+                if (size_t(k) >= khrLights_.size())
+                    throw InputError(path_ + ": " + w + ": light " + std::to_string(k) + " does not exist (the file has " +
+                                     std::to_string(khrLights_.size()) + " KHR_lights_punctual lights)");
+                if (instances[size_t(k)] != 1)
+                    throw InputError(path_ + ": " + w + ": light " + std::to_string(k) + " is placed by " +
+                                     std::to_string(instances[size_t(k)]) +
+                                     " nodes of the scene; a light listed here must be placed by exactly one");
+                list[i] = poolOf[size_t(k)];
+            }
+        };
+        std::vector<bool> referenced(scene_.lightPool.size(), false);
+        for (size_t s = 0; s < scene_.nodeStates.size(); ++s)
+            if (auto& list = scene_.nodeStates[s].lights) {
+                toPool(*list, nodeStateWhere_[s]);
+                for (int p : *list) referenced[size_t(p)] = true;
+            }
+        // The scene's own set: its `lights` in the order listed, else every placed light in node order.
+        std::vector<int> set;
+        if (sceneLights_) {
+            toPool(*sceneLights_, "scenes[" + std::to_string(scene_.sceneIndex) + "].extensions.LAMPA_fixed_function");
+            set = *sceneLights_;
+        } else {
+            for (size_t p = 0; p < scene_.lightPool.size(); ++p) {
+                if (set.size() == size_t(kMaxLights)) {
+                    if (!referenced[p])
+                        scene_.warnings.push_back(path_ + ": nodes[" + std::to_string(poolNode[p]) + "]: more than " +
+                                                  std::to_string(kMaxLights) + " lights; this one is dropped (GL has " +
+                                                  std::to_string(kMaxLights) + ")");
+                    continue;
+                }
+                set.push_back(int(p));
+            }
+        }
+        std::vector<GlLight> lights;
+        for (int p : set) {
+            lights.push_back(scene_.lightPool[size_t(p)]);
+            const KhrLight& k = khrLights_[size_t(lightNodes_[size_t(p)].light)];
+            const std::string& nodeName = model_.nodes[size_t(poolNode[size_t(p)])].name;
+            scene_.lightNames.push_back(!k.name.empty() ? k.name : !nodeName.empty() ? nodeName
+                                                          : "lights[" + std::to_string(lightNodes_[size_t(p)].light) + "]");
+        }
+        // D1: no light placed at all (a scene `lights: []` is a choice, not an absence).
+        if (lights.empty() && scene_.lightPool.empty()) {
             lights.push_back(mapping::defaultSceneLight());
             scene_.lightNames.push_back("default light");
         }
@@ -375,6 +431,8 @@ private:
     Scene scene_;
     std::vector<KhrLight> khrLights_;
     std::vector<LightNode> lightNodes_;
+    std::optional<std::vector<int>> sceneLights_;  // 1.1 scene `lights` (KHR indices until placeLights)
+    std::vector<std::string> nodeStateWhere_;      // per Scene::nodeStates entry: its JSON path, for messages
     std::vector<glm::vec4> colorFactor_;
     std::vector<glm::vec4> baseColor_;    // per material: glColor when a primitive has no COLOR_0
     std::vector<bool> fromExtension_;

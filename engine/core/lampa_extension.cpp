@@ -4,6 +4,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/gl_limits.h"
@@ -44,6 +45,29 @@ GlMaterialFace parseFace(const Ctx& c, const std::string& where, const json& v) 
     return f;
 }
 
+// 1.1 `lights`: KHR_lights_punctual light indices, at most GL_MAX_LIGHTS, each once (the loader checks that
+// each names a light the scene instantiates exactly once).
+std::vector<int> parseLights(const Ctx& c, const std::string& where, const json& v) {
+    if (!v.is_array()) c.fail(where, "must be an array of light indices");
+    if (v.size() > size_t(kMaxLights))
+        c.fail(where, "lists " + std::to_string(v.size()) + " lights; GL enables at most " + std::to_string(kMaxLights));
+    std::vector<int> out;
+    for (size_t i = 0; i < v.size(); ++i) {
+        const int l = c.integer(v[i], JsonReader::index(where, i), 0, 0x7fffffff);
+        for (int seen : out)
+            if (seen == l) c.fail(JsonReader::index(where, i), "light " + std::to_string(l) + " is listed twice");
+        out.push_back(l);
+    }
+    return out;
+}
+
+glm::mat4 parseMatrix(const Ctx& c, const std::string& where, const json& m) {
+    if (!m.is_array() || m.size() != 16) c.fail(where, "must be an array of 16 numbers");
+    glm::mat4 p;
+    for (int i = 0; i < 16; ++i) p[i / 4][i % 4] = c.number(m[size_t(i)], where + "[" + std::to_string(i) + "]");
+    return p;
+}
+
 }  // namespace
 
 const json* lampaExtension(const json& obj) {
@@ -54,10 +78,11 @@ const json* lampaExtension(const json& obj) {
     return l == e->end() ? nullptr : &*l;
 }
 
-void applySceneExtension(const std::string& file, const std::string& w, const json& v, Scene& scene) {
+std::optional<std::vector<int>> applySceneExtension(const std::string& file, const std::string& w, const json& v,
+                                                   Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor"});
+                    "viewport", "clearColor", "lights"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -92,19 +117,39 @@ void applySceneExtension(const std::string& file, const std::string& w, const js
             if (cc[i] < 0 || cc[i] > 1) c.fail(w + ".clearColor[" + std::to_string(i) + "]", "must be in [0, 1] (glClearColor clamps)");
         scene.clearColor = cc;
     }
+    if (v.contains("lights")) return parseLights(c, w + ".lights", v["lights"]);
+    return std::nullopt;
+}
+
+NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
+    const Ctx c{file};
+    c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
+                    "projectionMatrix"});
+    NodeState b;
+    if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
+    if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
+    if (v.contains("lightModel")) {
+        const std::string lw = w + ".lightModel";
+        const json& lm = v["lightModel"];
+        c.fields(lw, lm, {"ambient", "localViewer", "twoSide", "colorControl"});
+        if (lm.contains("ambient")) b.lightModelAmbient = c.color(lw + ".ambient", lm["ambient"]);
+        if (lm.contains("localViewer")) b.localViewer = c.boolean(lm["localViewer"], lw + ".localViewer");
+        if (lm.contains("twoSide")) b.twoSide = c.boolean(lm["twoSide"], lw + ".twoSide");
+        if (lm.contains("colorControl"))
+            b.colorControl = c.enumeration<ColorControl>(lm["colorControl"], lw + ".colorControl");
+    }
+    if (v.contains("normalize")) b.normalize = c.boolean(v["normalize"], w + ".normalize");
+    if (v.contains("rescaleNormal")) b.rescaleNormal = c.boolean(v["rescaleNormal"], w + ".rescaleNormal");
+    if (v.contains("frontFace")) b.frontFace = c.enumeration<FrontFace>(v["frontFace"], w + ".frontFace");
+    if (v.contains("cullFace")) b.cullFace = c.enumeration<CullMode>(v["cullFace"], w + ".cullFace");
+    if (v.contains("projectionMatrix")) b.projection = parseMatrix(c, w + ".projectionMatrix", v["projectionMatrix"]);
+    return b;
 }
 
 void applyCameraExtension(const std::string& file, const std::string& w, const json& v, Camera& camera) {
     const Ctx c{file};
     c.fields(w, v, {"projectionMatrix"});
-    if (v.contains("projectionMatrix")) {
-        const json& m = v["projectionMatrix"];
-        if (!m.is_array() || m.size() != 16) c.fail(w + ".projectionMatrix", "must be an array of 16 numbers");
-        glm::mat4 p;
-        for (int i = 0; i < 16; ++i)
-            p[i / 4][i % 4] = c.number(m[size_t(i)], w + ".projectionMatrix[" + std::to_string(i) + "]");
-        camera.projection = p;
-    }
+    if (v.contains("projectionMatrix")) camera.projection = parseMatrix(c, w + ".projectionMatrix", v["projectionMatrix"]);
 }
 
 std::optional<ShadeModel> parseMaterialShadeModel(const std::string& file, const std::string& w, const json& v) {

@@ -54,6 +54,24 @@ struct DrawItem {
     glm::mat4 world{1.0f};
     bool mirrored = false;  // det(world) < 0: glTF flips the winding, so the front face is reversed
     std::string nodeName;
+    int state = -1;  // Scene::nodeStates index: the node's LAMPA_fixed_function 1.1 state block; -1: none
+};
+
+// LAMPA_fixed_function 1.1 node state block (nodes[i].extensions.LAMPA_fixed_function): GL state for the
+// node's own mesh draws that replaces the scene's. Absent fields: the scene's value (Scene::gl, as the
+// state file and the viewer leave it). Applied by drawGlState (core/draw_rules.h), the only place.
+struct NodeState {
+    std::optional<std::vector<int>> lights;  // Scene::lightPool indices, in GL light order (GL_LIGHT0 first)
+    std::optional<bool> lighting;
+    std::optional<glm::vec4> lightModelAmbient;
+    std::optional<bool> localViewer;
+    std::optional<bool> twoSide;
+    std::optional<ColorControl> colorControl;
+    std::optional<bool> normalize;
+    std::optional<bool> rescaleNormal;
+    std::optional<FrontFace> frontFace;
+    std::optional<CullMode> cullFace;
+    std::optional<glm::mat4> projection;  // replaces the camera's (column-major, GL clip convention)
 };
 
 struct Camera {
@@ -87,6 +105,10 @@ struct Scene {
     // GL state of the scene. Light positions and spot directions are in world space. gl.cullFace and
     // gl.lightModel.twoSide unset: glTF decides per material (doubleSided).
     GlState gl;
+    // Every light the drawn scene instantiates, in node order, world space, enabled (LAMPA_fixed_function
+    // 1.1: node blocks pick from these; gl.lights holds the scene's own set).
+    std::vector<GlLight> lightPool;
+    std::vector<NodeState> nodeStates;  // DrawItem::state indexes this
     // LAMPA_fixed_function 1.1 scene fields: the program's framebuffer size (glViewport at (0,0)) and its
     // glClearColor. Commands use them when --size / --background are not given.
     std::optional<glm::ivec2> viewport;

@@ -86,6 +86,8 @@ ShaderVariant emptyVariant(const GlState& gl) {
 void StateKey::addTo(ShaderVariant& v) const {
     v.twoSided = v.twoSided || twoSide;
     v.textured = v.textured || textured;
+    // A node block may turn separate specular on for its draws only (the scene's is in emptyVariant).
+    v.separateSpecular = v.separateSpecular || (lighting.lightingEnabled && lighting.separateSpecular);
 }
 
 }  // namespace lampa

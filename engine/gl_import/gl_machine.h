@@ -36,12 +36,14 @@ struct ImportedDraw {
     GlMaterial material;
     ShadeModel shadeModel = ShadeModel::Smooth;
     bool colorsMatter = false;  // lighting off or colour material on: COLOR_0 shows
+    GlState gl;                 // the draw's lights (eye space), light model and switches; shadeModel unused
+    mesa::Matrix projection{};  // the projection at the draw
 };
 
 // What a frame drew, and the state it drew it with.
 struct ImportedFrame {
-    GlState gl;  // lights in eye space (as glLight stored them), switches; shadeModel is per draw
-    mesa::Matrix projection{};
+    GlState gl;  // the first draw's state: lights in eye space (as glLight stored them), switches
+    mesa::Matrix projection{};  // the first draw's projection
     glm::ivec2 viewport{0, 0};
     glm::vec4 clearColor{0, 0, 0, 0};
     std::vector<ImportedDraw> draws;
@@ -112,7 +114,7 @@ private:
     std::vector<uint64_t> executingLists_;
     // The frame.
     ImportedFrame frame_;
-    std::optional<GlState> frameState_;  // the global state of the frame's first draw
+    std::optional<GlState> frameState_;  // the state of the frame's first draw (set: the frame has one)
 };
 
 }  // namespace lampa::gl_import

@@ -336,9 +336,11 @@ void GlMachine::end(const trace::Call& call) {
     for (const ImportedDraw& e : frame_.draws) total += e.vertices.size();
     if (total > kMaxFrameVertices) fail(call, "more than 16M vertices in one frame");
 
-    // The frame-wide state lampa's scene holds once: it must not change between draws (not yet).
+    // The state of this draw (lights as glLight stored them, switches, light model); the exporter writes the
+    // first draw's as the scene's and a node block where a later draw's differs (LAMPA_fixed_function 1.1).
     GlState s = gl_;
     s.cullFace = cullEnabled_ ? cullMode_ : CullMode::None;
+    s.lightModel.twoSide = gl_.lightModel.twoSide.value_or(false);  // GL's default when never set
     s.shadeModel = ShadeModel::Smooth;  // per draw (the draw's material)
     // lampa's rules over GL's (core/gl_limits.h: attenuation (0, 0, 0), zero spot direction), checked when
     // a draw uses the lights: GL sets the factors one call at a time.
@@ -350,14 +352,11 @@ void GlMachine::end(const trace::Call& call) {
         frame_.gl = s;
         frame_.projection = projection_.back();
         frame_.viewport = glm::ivec2(viewport_.z, viewport_.w);
-    } else {
-        if (!(s == *frameState_))
-            fail(call, "lights, light model or switches changed between draws of one frame: not supported yet");
-        if (std::memcmp(frame_.projection.m, projection_.back().m, sizeof frame_.projection.m) != 0)
-            fail(call, "the projection changed between draws of one frame: not supported yet");
-        if (frame_.viewport != glm::ivec2(viewport_.z, viewport_.w))
-            fail(call, "the viewport changed between draws of one frame: not supported yet");
+    } else if (frame_.viewport != glm::ivec2(viewport_.z, viewport_.w)) {
+        fail(call, "the viewport changed between draws of one frame: not supported yet");
     }
+    d.gl = s;
+    d.projection = projection_.back();
     d.call = call.no;
     d.mode = mode;
     d.vertices = std::move(vertices_);

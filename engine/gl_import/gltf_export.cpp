@@ -70,6 +70,59 @@ json directionalLightMatrix(const glm::vec3& d) {
     return arr(m, 16);
 }
 
+// Every distinct GL light the frame's draws use (as glLight stored it, eye space), in order of first use;
+// a light moved or changed between draws is a second entry. Index = the KHR_lights_punctual light index.
+struct LightPool {
+    std::vector<GlLight> lights;
+    std::vector<int> slots;  // the GL_LIGHTi each entry was first used as (its name)
+    // The draw's enabled lights in GL index order (GL sums them in that order): indices into `lights`.
+    std::vector<int> use(const GlState& gl) {
+        std::vector<int> list;
+        for (int i = 0; i < kMaxLights; ++i) {
+            const GlLight& l = gl.lights[size_t(i)];
+            if (!l.enabled) continue;
+            int k = -1;
+            for (size_t j = 0; j < lights.size() && k < 0; ++j)
+                if (lights[j] == l) k = int(j);
+            if (k < 0) {
+                k = int(lights.size());
+                lights.push_back(l);
+                slots.push_back(i);
+            }
+            list.push_back(k);
+        }
+        return list;
+    }
+};
+
+json lightModelJson(const GlLightModel& m) {
+    return {{"ambient", vec4(m.ambient)}, {"localViewer", m.localViewer}, {"twoSide", m.twoSide.value_or(false)},
+            {"colorControl", toString(m.colorControl)}};
+}
+
+// The node block of a draw whose state differs from the scene's (the first draw's): only the fields that
+// differ, so a frame without changes has no blocks. Empty: none needed.
+json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vector<int>& lights,
+               const std::vector<int>& sceneLights) {
+    const GlState& a = d.gl;
+    const GlState& s = frame.gl;
+    json b = json::object();
+    if (lights != sceneLights) b["lights"] = lights;
+    if (a.lighting != s.lighting) b["lighting"] = a.lighting;
+    json lm = json::object();
+    const json mine = lightModelJson(a.lightModel), scene = lightModelJson(s.lightModel);
+    for (const char* k : {"ambient", "localViewer", "twoSide", "colorControl"})
+        if (mine[k] != scene[k]) lm[k] = mine[k];
+    if (!lm.empty()) b["lightModel"] = lm;
+    if (a.normalize != s.normalize) b["normalize"] = a.normalize;
+    if (a.rescaleNormal != s.rescaleNormal) b["rescaleNormal"] = a.rescaleNormal;
+    if (a.frontFace != s.frontFace) b["frontFace"] = toString(a.frontFace);
+    if (a.cullFace != s.cullFace) b["cullFace"] = toString<CullMode>(a.cullFace.value_or(CullMode::None));
+    if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
+        b["projectionMatrix"] = arr(d.projection.m, 16);
+    return b;
+}
+
 }  // namespace
 
 GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& binName) {
@@ -77,6 +130,9 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     json nodes = json::array(), meshes = json::array(), materials = json::array(), lights = json::array();
     json sceneNodes = json::array();
     std::vector<std::pair<GlMaterial, ShadeModel>> materialKeys;
+    LightPool pool;
+    const std::vector<int> sceneLights = pool.use(frame.gl);  // the first draw's: pool entries 0..n-1
+    bool anyLit = false;
 
     for (const ImportedDraw& d : frame.draws) {
         const float* m = d.modelview.m;
@@ -119,15 +175,21 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         if (d.colorsMatter) attributes["COLOR_0"] = w.floats<4>(col, "VEC4", false);
         json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)}, {"mode", 4}, {"material", mat}};
         meshes.push_back({{"name", "call " + std::to_string(d.call)}, {"primitives", json::array({prim})}});
+        json node = {{"name", "call " + std::to_string(d.call) + " " + modeName(d.mode)},
+                     {"mesh", meshes.size() - 1}, {"matrix", arr(m, 16)}};
+        const std::vector<int> drawLights = pool.use(d.gl);
+        anyLit = anyLit || d.gl.lighting;
+        const json block = nodeBlock(d, frame, drawLights, sceneLights);
+        if (!block.empty()) node["extensions"] = {{"LAMPA_fixed_function", block}};
         sceneNodes.push_back(nodes.size());
-        nodes.push_back({{"name", "call " + std::to_string(d.call) + " " + modeName(d.mode)},
-                         {"mesh", meshes.size() - 1}, {"matrix", arr(m, 16)}});
+        nodes.push_back(node);
     }
 
-    // Lights: GL lights in index order (lampa numbers the file's lights in node order), eye space.
-    for (int i = 0; i < kMaxLights; ++i) {
-        const GlLight& l = frame.gl.lights[size_t(i)];
-        if (!l.enabled) continue;
+    // Lights: the pool in order (lampa numbers the file's lights in node order; the first draw's come first,
+    // in GL index order), eye space.
+    for (size_t k = 0; k < pool.lights.size(); ++k) {
+        const GlLight& l = pool.lights[k];
+        const int i = pool.slots[k];
         const bool directional = l.position.w == 0;
         if (!directional && l.position.w != 1)
             throw InputError(info.tracePath + ": GL_LIGHT" + std::to_string(i) + ": a position w other than 0 or 1: not supported yet");
@@ -136,7 +198,9 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         json ext = {{"ambient", vec4(l.ambient)}, {"diffuse", vec4(l.diffuse)}, {"specular", vec4(l.specular)},
                     {"spotCutoff", double(l.spotCutoff)}, {"spotExponent", double(l.spotExponent)},
                     {"attenuation", {double(l.constantAttenuation), double(l.linearAttenuation), double(l.quadraticAttenuation)}}};
-        json node = {{"name", "GL_LIGHT" + std::to_string(i)},
+        // A light moved or changed between draws is another entry: named after its GL light and its entry.
+        const std::string name = "GL_LIGHT" + std::to_string(i) + (k < sceneLights.size() ? "" : " #" + std::to_string(k));
+        json node = {{"name", name},
                      {"extensions", {{"KHR_lights_punctual", {{"light", lights.size()}}}}}};
         if (directional) {
             node["matrix"] = directionalLightMatrix(glm::vec3(l.position));
@@ -146,14 +210,14 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
             ext["spotDirection"] = arr(&l.spotDirection[0], 3);  // node without rotation: taken as is
             node["translation"] = arr(&l.position[0], 3);
         }
-        lights.push_back({{"name", "GL_LIGHT" + std::to_string(i)}, {"type", directional ? "directional" : "point"},
+        lights.push_back({{"name", name}, {"type", directional ? "directional" : "point"},
                           {"color", {1.0, 1.0, 1.0}}, {"intensity", 1.0},
                           {"extensions", {{"LAMPA_fixed_function", ext}}}});
         sceneNodes.push_back(nodes.size());
         nodes.push_back(node);
     }
 
-    if (lights.empty() && frame.gl.lighting && !frame.draws.empty())
+    if (lights.empty() && anyLit)
         throw InputError(info.tracePath + ": lighting on with no light enabled: not supported yet");
 
     // The camera: at the identity (eye space), the program's projection exactly; the glTF projection
@@ -181,12 +245,12 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     const GlState& gl = frame.gl;
     json sceneExt = {
         {"lighting", gl.lighting},
-        {"lightModel", {{"ambient", vec4(gl.lightModel.ambient)}, {"localViewer", gl.lightModel.localViewer},
-                        {"twoSide", gl.lightModel.twoSide.value_or(false)},
-                        {"colorControl", toString(gl.lightModel.colorControl)}}},
+        {"lightModel", lightModelJson(gl.lightModel)},
         {"normalize", gl.normalize}, {"rescaleNormal", gl.rescaleNormal},
         {"frontFace", toString(gl.frontFace)}, {"cullFace", toString<CullMode>(gl.cullFace.value_or(CullMode::None))},
         {"viewport", {frame.viewport.x, frame.viewport.y}}, {"clearColor", vec4(frame.clearColor)}};
+    // The scene's own light set, when later draws added lights to the file (else: every light, node order).
+    if (pool.lights.size() != sceneLights.size()) sceneExt["lights"] = sceneLights;
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

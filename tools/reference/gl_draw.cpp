@@ -3,6 +3,7 @@
 #include "reference/gl_draw.h"
 
 #include <cstddef>
+#include <optional>
 
 #include "core/draw_rules.h"
 #include "core/error.h"
@@ -34,8 +35,8 @@ GLenum glColorMaterialMode(ColorMaterialMode mode) {
 
 void setEnabled(const GlApi& gl, GLenum cap, bool on) { on ? gl.Enable(cap) : gl.Disable(cap); }
 
-// State that holds for the whole frame: fixed-function pipeline switches, projection, lights, light model.
-void setFrameState(const GlApi& gl, const GlState& state, const ViewSetup& view, const glm::mat4& projection) {
+// State that holds for the whole frame: comparison settings and the vertex arrays.
+void setFrameState(const GlApi& gl) {
     // Comparison runs: no dithering, no multisampling, depth test GL_LESS (GL's default function).
     gl.Disable(GL_DITHER);
     gl.Disable(GL_MULTISAMPLE);
@@ -43,7 +44,15 @@ void setFrameState(const GlApi& gl, const GlState& state, const ViewSetup& view,
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
+    gl.EnableClientState(GL_VERTEX_ARRAY);
+    gl.EnableClientState(GL_NORMAL_ARRAY);
+    gl.EnableClientState(GL_COLOR_ARRAY);
+}
 
+// The lighting state: projection, lights, light model, switches. Set once for the scene's state, and again
+// before a draw whose state differs (a LAMPA_fixed_function 1.1 node block), as a GL program changes its
+// state between draws; GL keeps each value until it is set again.
+void setLightingState(const GlApi& gl, const GlState& state, const ViewSetup& view, const glm::mat4& projection) {
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadMatrixf(&projection[0][0]);
 
@@ -77,10 +86,18 @@ void setFrameState(const GlApi& gl, const GlState& state, const ViewSetup& view,
     setEnabled(gl, GL_RESCALE_NORMAL, state.rescaleNormal);
     gl.ShadeModel(state.shadeModel == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);
     // Provoking vertex: GL's default, the last vertex of a triangle (glProvokingVertex is left alone).
+}
 
-    gl.EnableClientState(GL_VERTEX_ARRAY);
-    gl.EnableClientState(GL_NORMAL_ARRAY);
-    gl.EnableClientState(GL_COLOR_ARRAY);
+// Sets the draw's lighting state when it differs from the one GL holds (`current`, updated).
+struct LightingState {
+    GlState gl;
+    glm::mat4 projection{1.0f};
+};
+void useLightingState(const GlApi& gl, std::optional<LightingState>& current, const GlState& state,
+                      const ViewSetup& view, const glm::mat4& projection) {
+    if (current && current->gl == state && current->projection == projection) return;
+    setLightingState(gl, state, view, projection);
+    current = LightingState{state, projection};
 }
 
 void setMaterialFace(const GlApi& gl, GLenum face, const GlMaterialFace& m) {
@@ -92,9 +109,8 @@ void setMaterialFace(const GlApi& gl, GLenum face, const GlMaterialFace& m) {
 }
 
 // Per-draw state, resolved by the rules both renderers share (core/draw_rules.h).
-void setDrawState(const GlApi& gl, const Scene& scene, const DrawItem& draw, const ViewSetup& view,
+void setDrawState(const GlApi& gl, const ResolvedDraw& r, const DrawItem& draw, const ViewSetup& view,
                   bool reverseFrontFace) {
-    const ResolvedDraw r = resolveDraw(scene, draw);
     if (r.cull == CullMode::None) {
         gl.Disable(GL_CULL_FACE);
     } else {
@@ -158,14 +174,22 @@ void drawScene(const GlApi& gl, const Scene& scene, const ViewSetup& view, const
     gl.ClipControl(upperLeft ? GL_UPPER_LEFT : GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     gl.ClearColor(settings.background.r, settings.background.g, settings.background.b, settings.background.a);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    setFrameState(gl, scene.gl, view, conventionProjection(view.projection, settings.convention));
+    setFrameState(gl);
+    std::optional<LightingState> current;
+    const glm::mat4 sceneProjection = conventionProjection(view.projection, settings.convention);
+    useLightingState(gl, current, scene.gl, view, sceneProjection);
     checkGl(gl, "setting the frame's lighting state");
     const GlTextures textures(gl, scene.textures);
+    // Draws in scene order: the depth-first node order (depth ties depend on it), as the Vulkan plan.
     for (const DrawItem& draw : scene.draws) {
         const Primitive& p = primitiveOf(scene, draw);
         if (p.indices.empty()) continue;
-        setDrawState(gl, scene, draw, view, vulkan);
-        textures.use(resolveDraw(scene, draw).texture);  // GL_TEXTURE_2D only for textured draws
+        const GlState state = drawGlState(scene, draw);  // the node block's state (core/draw_rules.h)
+        const glm::mat4* own = drawProjection(scene, draw);
+        useLightingState(gl, current, state, view, own ? conventionProjection(*own, settings.convention) : sceneProjection);
+        const ResolvedDraw r = resolveDraw(scene, draw, state);
+        setDrawState(gl, r, draw, view, vulkan);
+        textures.use(r.texture);  // GL_TEXTURE_2D only for textured draws
         bindVertexArrays(gl, p);
         gl.DrawElements(GL_TRIANGLES, GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
     }
@@ -188,7 +212,9 @@ size_t drawVertexPoints(const GlApi& gl, const Scene& scene, const ViewSetup& vi
     gl.ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     gl.ClearColor(0, 0, 0, 0);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    setFrameState(gl, scene.gl, view, view.projection);
+    setFrameState(gl);
+    std::optional<LightingState> current;
+    useLightingState(gl, current, scene.gl, view, view.projection);
     gl.Disable(GL_DEPTH_TEST);
     gl.PointSize(1.0f);
     checkGl(gl, "setting the frame's lighting state");
@@ -196,7 +222,9 @@ size_t drawVertexPoints(const GlApi& gl, const Scene& scene, const ViewSetup& vi
     for (const DrawItem& draw : scene.draws) {
         const Primitive& p = primitiveOf(scene, draw);
         if (p.vertices.empty()) continue;
-        setDrawState(gl, scene, draw, view, false);
+        const GlState state = drawGlState(scene, draw);  // the points' own projection replaces any other
+        useLightingState(gl, current, state, view, view.projection);
+        setDrawState(gl, resolveDraw(scene, draw, state), draw, view, false);
         bindVertexArrays(gl, p);
         for (size_t i = 0; i < p.vertices.size(); ++i, ++k) {
             // clip = P * eye with P's linear part zero and column 3 = the pixel centre in NDC: every point

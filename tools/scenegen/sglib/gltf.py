@@ -138,7 +138,8 @@ class Document:
         return len(self.meshes) - 1
 
     def node(self, name, mesh=None, translation=None, rotation=None, scale=None, camera=None, light=None,
-             children=None, extras=None):
+             children=None, extras=None, fixed_function=None):
+        """fixed_function: the node's LAMPA_fixed_function 1.1 state block (its own mesh draws)."""
         n = {"name": name}
         if mesh is not None:
             n["mesh"] = mesh
@@ -146,6 +147,9 @@ class Document:
             n["camera"] = camera
         if light is not None:
             n["extensions"] = {"KHR_lights_punctual": {"light": light}}
+        if fixed_function is not None:
+            n.setdefault("extensions", {})["LAMPA_fixed_function"] = fixed_function
+            self.extensions_used.add("LAMPA_fixed_function")
         if translation is not None and tuple(translation) != (0, 0, 0):
             n["translation"] = list(translation)
         if rotation is not None and tuple(rotation) != (0, 0, 0, 1):
