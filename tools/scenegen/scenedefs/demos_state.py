@@ -28,7 +28,7 @@ def state_blocks(doc, spec):
     nodes.append(ff.light_node(doc, fill, "fill", None, (0.4, -0.7, -0.6)))
     nodes.append(ff.light_node(doc, moved, "key_moved", (2.5, 1.0, 1.5)))
     sphere = mesh.sphere(0.45, 32, 20)
-    xs = common.row_x(5, 1.25)
+    xs = common.row_x(5, 1.1)
     nodes.append(doc.node("both_lights", doc.mesh("both_lights", [(sphere, lit)]), translation=(xs[0], 0.46, 0)))
     nodes.append(doc.node("fill_switched_off", doc.mesh("fill_switched_off", [(sphere, lit)]),
                           translation=(xs[1], 0.46, 0), fixed_function={"lights": [key]}))
@@ -42,11 +42,11 @@ def state_blocks(doc, spec):
     nodes.append(doc.node("tube_two_side", doc.mesh("tube_two_side", [(tube, two)]), translation=(xs[4], 0.6, 0),
                           rotation=ff.quat(vec.mat3_to_quat(vec.axis_angle((1, 0, 0), 35))),
                           fixed_function={"cullFace": "NONE", "lightModel": {"twoSide": True}}))
-    cam = common.front_camera(doc, target=(0, 0.4, 0), distance=5.5, height=2.4, yfov=40)
+    cam = common.front_camera(doc, target=(0, 0.4, 0), distance=6.5, height=2.6, yfov=45)
     # An overlay in the camera's own space (a child of the camera node), drawn last with a glOrtho projection.
     overlay = doc.node("overlay_ortho", doc.mesh("overlay_ortho", [(mesh.sphere(0.3, 24, 16), lit)]),
-                       translation=(1.6, 1.05, -3.0),
-                       fixed_function={"projectionMatrix": ortho(-2.0, 2.0, -1.5, 1.5, 0.5, 10.0),
+                       translation=(1.3, 1.3, -3.0),
+                       fixed_function={"projectionMatrix": ortho(-2.0, 2.0, -2.0, 2.0, 0.5, 10.0),
                                        "lights": [fill]})
     doc.nodes[cam]["children"] = [overlay]
     nodes.append(cam)
