@@ -11,7 +11,7 @@ static void patch(int coloured) {
         for (int i = 0; i <= 6; ++i) {
             for (int k = 1; k >= 0; --k) {
                 const float x = -0.5f + (float)i / 6.0f, y = -0.5f + (float)(j + k) / 6.0f;
-                if (coloured) glColor3f(0.5f + x, 0.5f + y, 0.8f - x * y);
+                if (coloured) glColor3f(0.5f + x, 0.5f + y, 0.7f - x * y);
                 glNormal3f(0.9f * x, 0.9f * y, 1.0f);
                 glVertex3f(x, y, 0.0f);
             }
@@ -32,9 +32,7 @@ static void draw(int frame, int argc, char** argv) {
     (void)frame;
     (void)argc;
     (void)argv;
-    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
+    trace_frame_start(); /* clear, depth test; the projection is replaced before the first draw */
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     glFrustum(-1.0, 1.0, -0.75, 0.75, 2.0, 20.0);
