@@ -1,6 +1,8 @@
 // The frame plan (engine/core/frame_plan.h) is the one place a frame's draws are resolved and keyed: what
 // it says is what the renderer records. These tests read the plan directly (no device), and drive it
 // through the viewer's toggles (the lampa_viewer library), as the viewer does between frames.
+#include <cstring>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
@@ -73,6 +75,43 @@ TEST(FramePlan, StateKeyBitsFollowGlState) {
     EXPECT_FALSE(plan.shader.separateSpecular);
     EXPECT_EQ(plan.constants[0].flags.x & LAMPA_LIGHTING, 0);
     EXPECT_EQ(plan.constants[0].flags.z, 0);  // no lights looped over with lighting off
+}
+
+// A LAMPA_fixed_function 1.1 node block reaches only its own draw: lights, switches, culling, projection.
+TEST(FramePlan, NodeBlockAppliesToItsOwnDrawOnly) {
+    Scene s = twoDrawScene();
+    s.lightPool = {s.gl.lights[0]};
+    s.gl.lights[0].enabled = true;
+    s.lightPool[0].enabled = true;
+    NodeState b;
+    b.lights = std::vector<int>{};  // no light
+    b.lighting = false;
+    b.cullFace = CullMode::Front;
+    b.twoSide = true;
+    b.colorControl = ColorControl::SeparateSpecular;
+    b.projection = glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, 0.5f, 10.0f);
+    s.nodeStates.push_back(b);
+    s.draws[1].state = 0;
+    FramePlan plan;
+    planFrame(plan, s, frontView(s));
+    ASSERT_EQ(plan.draws.size(), 2u);
+    EXPECT_EQ(plan.constants[0].flags.x & LAMPA_LIGHTING, LAMPA_LIGHTING);
+    EXPECT_EQ(plan.constants[1].flags.x & LAMPA_LIGHTING, 0);
+    EXPECT_EQ(plan.constants[1].flags.z, 0);  // no light to loop over
+    EXPECT_EQ(plan.draws[0].cull, CullMode::Back);
+    EXPECT_EQ(plan.draws[1].cull, CullMode::Front);
+    EXPECT_EQ(plan.constants[1].flags.x & LAMPA_TWO_SIDE, LAMPA_TWO_SIDE);
+    EXPECT_TRUE(plan.shader.twoSided);
+    EXPECT_FALSE(plan.shader.separateSpecular);  // the block's draw is unlit: no secondary colour
+    // The block's projection: clip x of the origin-free ortho differs from the camera's perspective.
+    EXPECT_NE(plan.constants[0].mvp[0][0], plan.constants[1].mvp[0][0]);
+    EXPECT_EQ(plan.constants[1].mvp[3][3], 1.0f);  // orthographic: w = 1
+    // The scene's own draw is as without the block.
+    Scene plain = twoDrawScene();
+    plain.gl = s.gl;
+    FramePlan ref;
+    planFrame(ref, plain, frontView(plain));
+    EXPECT_EQ(std::memcmp(&ref.constants[0], &plan.constants[0], sizeof(gpu::GpuDraw)), 0);
 }
 
 }  // namespace
