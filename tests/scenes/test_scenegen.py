@@ -17,7 +17,9 @@ sys.path.insert(0, os.path.join(ROOT, "tools", "scenegen"))
 from sglib import mesh, vec  # noqa: E402
 import generate  # noqa: E402
 
-SCENE_KEYS = {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace"}
+SCENE_KEYS = {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace", "lights"}
+NODE_KEYS = {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
+             "projectionMatrix"}  # LAMPA_fixed_function 1.1 node blocks
 LIGHT_MODEL_KEYS = {"ambient", "localViewer", "twoSide", "colorControl"}
 LIGHT_KEYS = {"ambient", "diffuse", "specular", "spotCutoff", "spotExponent", "spotDirection", "attenuation"}
 FACE_KEYS = {"ambient", "diffuse", "specular", "emission", "shininess"}
@@ -124,6 +126,17 @@ class CommittedScenes(unittest.TestCase):
                         self.assertIn(value, allowed, f"{name}: {key}")
             lights = doc.get("extensions", {}).get("KHR_lights_punctual", {}).get("lights", [])
             self.assertLessEqual(len(lights), 8, name)
+            for n in doc["nodes"]:
+                block = n.get("extensions", {}).get("LAMPA_fixed_function")
+                if block is None:
+                    continue
+                self.assertIn("mesh", n, name)  # a block applies to the node's own draws only
+                self.assertLessEqual(set(block), NODE_KEYS, name)
+                self.assertLessEqual(set(block.get("lightModel", {})), LIGHT_MODEL_KEYS, name)
+                for i in block.get("lights", []):
+                    self.assertLess(i, len(lights), name)
+                if "projectionMatrix" in block:
+                    self.assertEqual(len(block["projectionMatrix"]), 16, name)
             if lights:
                 self.assertIn("KHR_lights_punctual", doc["extensionsUsed"], name)
             for light in lights:
