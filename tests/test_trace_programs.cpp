@@ -88,6 +88,23 @@ void expectExact(const std::string& program, const AfterExact& after = {}) {
     if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
 }
 
+// Node state blocks in an imported scene (LAMPA_fixed_function 1.1), counted.
+size_t nodeBlocks(const nlohmann::json& doc) {
+    size_t n = 0;
+    for (const nlohmann::json& node : doc["nodes"])
+        if (node.contains("extensions") && node["extensions"].contains("LAMPA_fixed_function")) ++n;
+    return n;
+}
+
+// A frame whose state never changes between draws is written as before node blocks existed: no block, and no
+// scene `lights` (every light is the scene's).
+void expectNoBlocks(const fs::path&, const std::string& scene, const Image&) {
+    nlohmann::json doc;
+    std::ifstream(scene) >> doc;
+    EXPECT_EQ(nodeBlocks(doc), 0u) << scene;
+    EXPECT_FALSE(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"].contains("lights")) << scene;
+}
+
 #define LAMPA_REQUIRE_RETRACE()                                                                  \
     LAMPA_REQUIRE_CAPTURE_TOOLS();                                                               \
     if (runCommand("command -v glretrace >/dev/null").status != 0) {                             \
@@ -96,11 +113,11 @@ void expectExact(const std::string& program, const AfterExact& after = {}) {
     }
 
 // Triangles, strips, fans, quads, quad strips, polygons; smooth and flat; immediate and in display lists.
-TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_primitives"); }
-TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lists"); }
-TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices"); }
-TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials"); }
-TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms"); }
+TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_primitives", expectNoBlocks); }
+TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lists", expectNoBlocks); }
+TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", expectNoBlocks); }
+TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials", expectNoBlocks); }
+TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", expectNoBlocks); }
 
 // GL state changed between draws (LAMPA_fixed_function 1.1 node blocks): a moved light, a light off, lighting off,
 // glCullFace, two-side and a second projection in one frame. The blocks must matter: the same scene with them
@@ -110,14 +127,12 @@ TEST(TracePrograms, StateChangedBetweenDraws) {
     expectExact("trace_lights_between", [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
         nlohmann::json doc;
         std::ifstream(scene) >> doc;
-        size_t blocks = 0;
+        // 7 patches of 6 strips: 5 drawn with another state than the first, the overlay with another projection.
+        EXPECT_EQ(nodeBlocks(doc), 36u) << scene;
+        EXPECT_EQ(doc["extensions"]["KHR_lights_punctual"]["lights"].size(), 3u) << "GL_LIGHT0 twice, GL_LIGHT1";
+        EXPECT_EQ(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"]["lights"], nlohmann::json({0, 1}));
         for (nlohmann::json& n : doc["nodes"])
-            if (n.contains("extensions") && n["extensions"].contains("LAMPA_fixed_function")) {
-                EXPECT_FALSE(n.contains("camera") || n["extensions"].contains("KHR_lights_punctual"));
-                n["extensions"].erase("LAMPA_fixed_function");
-                ++blocks;
-            }
-        EXPECT_GE(blocks, 6u) << "one block per changed draw: " << scene;  // 6 objects x 6 strips, 5 changed
+            if (n.contains("extensions")) n["extensions"].erase("LAMPA_fixed_function");
         const std::string stripped = (dir / "no_blocks.gltf").string(), png = (dir / "no_blocks.png").string();
         std::ofstream(stripped) << doc.dump(1);
         const auto r = runLampa("reference '" + stripped + "' -o '" + png + "' --convention gl");
