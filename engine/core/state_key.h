@@ -20,12 +20,14 @@ struct ShaderVariant {
                                     // PlannedDraw::flat says it per draw)
     bool twoSided = true;           // some draw lights both faces
     bool textured = true;           // some draw modulates a texture
-    bool separateSpecular = true;   // GL_SEPARATE_SPECULAR_COLOR with GL_LIGHTING on
+    bool separateSpecular = true;   // some draw has GL_SEPARATE_SPECULAR_COLOR with GL_LIGHTING on (the
+                                    // scene, or a node block)
     bool operator==(const ShaderVariant&) const = default;
 };
 
 struct StateKey {
-    // Inputs of _mesa_update_lighting() / _mesa_update_tnl_spaces() (GL state, the same for every draw).
+    // Inputs of _mesa_update_lighting() / _mesa_update_tnl_spaces() (the draw's GL state: the scene's, or its
+    // node block's, core/draw_rules.h drawGlState).
     mesa::LightingKey lighting;
     bool needEyeCoords = false;  // ctx->_NeedEyeCoords for this draw's modelview (key->need_eye_coords)
     bool normalize = false;      // GL_NORMALIZE (key->normalize)
@@ -49,7 +51,8 @@ struct StateKey {
 StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMaxLights>& lights,
                       const ResolvedDraw& draw, const mesa::Matrix& modelview);
 
-// The variant before any draw is folded in: the frame-wide bits set, the per-draw ones cleared.
+// The variant before any draw is folded in: the scene's bits set (node blocks fold theirs in per draw),
+// the per-draw ones cleared.
 ShaderVariant emptyVariant(const GlState& gl);
 
 }  // namespace lampa
