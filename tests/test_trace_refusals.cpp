@@ -1,4 +1,4 @@
-// import-trace refusals, each from a synthetic trace (apitrace's binary format, trace_test_support.h): exit 2,
+// import-trace refusals (and the node blocks that replaced the per-draw state refusal), each from a synthetic trace (apitrace's binary format, trace_test_support.h): exit 2,
 // the message naming the trace, the call number and the function, no output file left behind.
 #include <filesystem>
 #include <fstream>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "trace_test_support.h"
 
@@ -166,6 +167,51 @@ TEST_F(TraceRefusals, GlCallsWithoutContextCreation) {
     SyntheticTrace t;
     t.call("glClear", {0x4100ull}).call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(t, "call 0 glClear: no context-creation call before it: glretrace would replay nothing (no current context)");
+}
+
+// One lit triangle, as glBegin(GL_TRIANGLES) ... glEnd.
+SyntheticTrace& triangle(SyntheticTrace& t) {
+    t.call("glBegin", {kTriangles}).call("glNormal3f", {0.0, 0.0, 1.0});
+    t.call("glVertex3f", {-0.5, -0.5, -2.0}).call("glVertex3f", {0.5, -0.5, -2.0}).call("glVertex3f", {0.0, 0.5, -2.0});
+    return t.call("glEnd");
+}
+
+// State changed between draws is written as node blocks (LAMPA_fixed_function 1.1), only where it differs from
+// the first draw's; a moved light is a second light; the viewport changing is still refused.
+TEST_F(TraceRefusals, StateChangedBetweenDrawsBecomesNodeBlocks) {
+    constexpr uint64_t kLighting = 0x0B50, kLight0 = 0x4000, kPosition = 0x1203, kProjection = 0x1701, kModelview = 0x1700;
+    SyntheticTrace t;
+    t.start().call("glEnable", {kLighting}).call("glEnable", {kLight0});
+    triangle(t).call("glLightfv", {kLight0, kPosition, std::vector<float>{1, 2, 3, 1}});
+    triangle(t).call("glDisable", {kLighting});
+    triangle(t).call("glMatrixMode", {kProjection}).call("glOrtho", {-1.0, 1.0, -1.0, 1.0, 1.0, 3.0});
+    t.call("glMatrixMode", {kModelview});
+    triangle(t).call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+    ASSERT_EQ(r.status, 0) << r.output;
+    nlohmann::json doc;
+    std::ifstream(out) >> doc;
+    const nlohmann::json& nodes = doc["nodes"];
+    ASSERT_GE(nodes.size(), 4u);
+    EXPECT_FALSE(nodes[0].contains("extensions"));  // the first draw's state is the scene's
+    const auto block = [&](size_t i) { return nodes[i]["extensions"]["LAMPA_fixed_function"]; };
+    EXPECT_EQ(block(1), nlohmann::json({{"lights", {1}}}));
+    EXPECT_EQ(block(2), nlohmann::json({{"lights", {1}}, {"lighting", false}}));
+    EXPECT_EQ(block(3)["projectionMatrix"].size(), 16u);
+    EXPECT_EQ(block(3)["projectionMatrix"][0], 1.0);
+    EXPECT_EQ(doc["extensions"]["KHR_lights_punctual"]["lights"].size(), 2u);  // GL_LIGHT0 before and after
+    EXPECT_EQ(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"]["lights"], nlohmann::json({0}));
+    EXPECT_EQ(runLampa("render '" + out + "' -o '" + (dir_ / "t.png").string() + "'").status, 0);
+    fs::remove(out);
+    fs::remove(dir_ / "t.bin");
+
+    SyntheticTrace v;
+    v.start();
+    triangle(v).call("glViewport", {0ull, 0ull, 32ull, 24ull});
+    const uint64_t end = v.next() + 5;  // the second triangle's glEnd
+    triangle(v).call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(v, "call " + std::to_string(end) + " glEnd: the viewport changed between draws of one frame: not supported yet");
 }
 
 }  // namespace
