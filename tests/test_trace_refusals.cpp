@@ -1,5 +1,6 @@
-// import-trace refusals (and the node blocks that replaced the per-draw state refusal), each from a synthetic trace (apitrace's binary format, trace_test_support.h): exit 2,
-// the message naming the trace, the call number and the function, no output file left behind.
+// import-trace refusals, each from a synthetic trace (apitrace's binary format, trace_test_support.h): exit 2,
+// the message naming the trace, the call number and the function, no output file left behind. Also the node
+// blocks that replaced the refusal of state changed between draws.
 #include <filesystem>
 #include <fstream>
 #include <map>
