@@ -9,6 +9,8 @@ const Material& materialOf(const Scene& scene, const Primitive& primitive) {
     return kDefault;
 }
 
+// LAMPA_fixed_function 1.1 "Extending nodes": a GL program's glEnable / glLight / glLightModel / glCullFace /
+// glFrontFace between draws. The block's fields replace the scene's; its lights take GL_LIGHT0.. in order.
 GlState drawGlState(const Scene& scene, const NodeState& b) {
     GlState gl = scene.gl;
     if (b.lights) {
