@@ -3,8 +3,12 @@
 // pixels on Mesa) and imported; `reference --convention gl` must equal the snapshot (0 pixels) and `render`
 // must equal `reference --convention vulkan` (0 pixels). Also the polygon split rule.
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -48,8 +52,11 @@ Captured capture(const std::string& program, const std::string& args = "") {
     return c;
 }
 
+// Called after the exactness checks with the capture folder, the imported scene and the snapshot.
+using AfterExact = std::function<void(const fs::path& dir, const std::string& scene, const Image& snapshot)>;
+
 // Frame 2 of the program: the differing pixels of reference (gl) vs snapshot and of render vs reference (vulkan).
-void expectExact(const std::string& program) {
+void expectExact(const std::string& program, const AfterExact& after = {}) {
     SCOPED_TRACE(program);
     const Captured c = capture(program);
     ASSERT_TRUE(fs::exists(c.trace));
@@ -77,7 +84,25 @@ void expectExact(const std::string& program) {
     ASSERT_EQ(snapshot.height, 240);
     EXPECT_EQ(rgbDiffCount(snapshot, ref), 0u) << "reference (gl) vs the program's snapshot " << png << " " << gl;
     EXPECT_EQ(lampa.rgba, refVk.rgba) << "render vs reference (vulkan): " << vk << " " << glvk;
+    if (after) after(c.dir, scene, snapshot);
     if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
+}
+
+// Node state blocks in an imported scene (LAMPA_fixed_function 1.1), counted.
+size_t nodeBlocks(const nlohmann::json& doc) {
+    size_t n = 0;
+    for (const nlohmann::json& node : doc["nodes"])
+        if (node.contains("extensions") && node["extensions"].contains("LAMPA_fixed_function")) ++n;
+    return n;
+}
+
+// A frame whose state never changes between draws is written as before node blocks existed: no block, and no
+// scene `lights` (every light is the scene's).
+void expectNoBlocks(const fs::path&, const std::string& scene, const Image&) {
+    nlohmann::json doc;
+    std::ifstream(scene) >> doc;
+    EXPECT_EQ(nodeBlocks(doc), 0u) << scene;
+    EXPECT_FALSE(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"].contains("lights")) << scene;
 }
 
 #define LAMPA_REQUIRE_RETRACE()                                                                  \
@@ -88,11 +113,33 @@ void expectExact(const std::string& program) {
     }
 
 // Triangles, strips, fans, quads, quad strips, polygons; smooth and flat; immediate and in display lists.
-TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_primitives"); }
-TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lists"); }
-TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices"); }
-TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials"); }
-TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms"); }
+TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_primitives", expectNoBlocks); }
+TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lists", expectNoBlocks); }
+TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", expectNoBlocks); }
+TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials", expectNoBlocks); }
+TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", expectNoBlocks); }
+
+// GL state changed between draws (LAMPA_fixed_function 1.1 node blocks): a moved light, a light off, lighting off,
+// glCullFace, two-side and a second projection in one frame. The blocks must matter: the same scene with them
+// dropped differs from the program's pixels.
+TEST(TracePrograms, StateChangedBetweenDraws) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_lights_between", [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        nlohmann::json doc;
+        std::ifstream(scene) >> doc;
+        // 7 patches of 6 strips: 5 drawn with another state than the first, the overlay with another projection.
+        EXPECT_EQ(nodeBlocks(doc), 36u) << scene;
+        EXPECT_EQ(doc["extensions"]["KHR_lights_punctual"]["lights"].size(), 3u) << "GL_LIGHT0 twice, GL_LIGHT1";
+        EXPECT_EQ(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"]["lights"], nlohmann::json({0, 1}));
+        for (nlohmann::json& n : doc["nodes"])
+            if (n.contains("extensions")) n["extensions"].erase("LAMPA_fixed_function");
+        const std::string stripped = (dir / "no_blocks.gltf").string(), png = (dir / "no_blocks.png").string();
+        std::ofstream(stripped) << doc.dump(1);
+        const auto r = runLampa("reference '" + stripped + "' -o '" + png + "' --convention gl");
+        ASSERT_EQ(r.status, 0) << r.output;
+        EXPECT_GT(rgbDiffCount(snapshot, readPng(png)), 1000u) << "the node blocks made no difference";
+    });
+}
 
 // Points and lines: lampa's loader and renderers draw no point or line primitive, so they are refused by name.
 TEST(TracePrograms, PointsAndLinesAreRefusedByName) {
