@@ -48,14 +48,24 @@ Captured capture(const std::string& program, const std::string& args = "") {
     return c;
 }
 
+// The Khronos glTF-Validator (tools/scenegen/validate.sh, as the scenes_gltf_validator test runs it) finds no
+// error in an imported scene; skipped when the validator cannot be installed (outside CI).
+void expectValidGltf(const std::string& scene) {
+    const auto v = runCommand("bash '" LAMPA_SOURCE_DIR "/tools/scenegen/validate.sh' '" + scene + "'");
+    if (v.status == 77 && !underCi()) return;
+    EXPECT_EQ(v.status, 0) << v.output;
+    EXPECT_NE(v.output.find("ok "), std::string::npos) << v.output;
+}
+
 // Frame 2 of the program: the differing pixels of reference (gl) vs snapshot and of render vs reference (vulkan).
-void expectExact(const std::string& program) {
-    SCOPED_TRACE(program);
-    const Captured c = capture(program);
+void expectExact(const std::string& program, const std::string& args = "", bool validate = false) {
+    SCOPED_TRACE(program + " " + args);
+    const Captured c = capture(program, args);
     ASSERT_TRUE(fs::exists(c.trace));
     const std::string scene = (c.dir / "f2.gltf").string();
     const auto imp = runLampa("import-trace '" + c.trace + "' -o '" + scene + "' --frame 2");
     ASSERT_EQ(imp.status, 0) << imp.output;
+    if (validate) expectValidGltf(scene);
     const size_t at = imp.output.find("calls up to ");
     ASSERT_NE(at, std::string::npos) << imp.output;
     const std::string swap = std::to_string(std::stoull(imp.output.substr(at + 12)));
@@ -93,6 +103,15 @@ TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("
 TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices"); }
 TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials"); }
 TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms"); }
+
+#ifdef LAMPA_TRACE_TEXTURES_PROGRAM
+// GL_MODULATE textures: RGB, RGBA, luminance, luminance-alpha and alpha images with unpack alignment, row length
+// and skips; nearest and linear filters; repeat, clamp, clamp-to-edge, mirrored repeat; gluBuild2DMipmaps
+// minified; an image compiled into a display list; a deleted name bound again; every glTexCoord form. Unlit
+// (vertex colours modulated) and lit; the imported scene passes the glTF validator.
+TEST(TracePrograms, TexturesUnlit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "", true); }
+TEST(TracePrograms, TexturesLit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "lit"); }
+#endif
 
 // Points and lines: lampa's loader and renderers draw no point or line primitive, so they are refused by name.
 TEST(TracePrograms, PointsAndLinesAreRefusedByName) {

@@ -168,5 +168,95 @@ TEST_F(TraceRefusals, GlCallsWithoutContextCreation) {
     expectRefused(t, "call 0 glClear: no context-creation call before it: glretrace would replay nothing (no current context)");
 }
 
+// Textures (docs/trace-import.md "Textures"): a draw with GL_TEXTURE_2D on and a complete 2x2 RGBA texture.
+constexpr uint64_t kTexture2D = 0x0DE1, kRgba = 0x1908, kUbyte = 0x1401, kMinFilter = 0x2801, kNearest = 0x2600;
+SyntheticTrace& texImage(SyntheticTrace& t, uint64_t level, uint64_t size, const std::string& texels,
+                         uint64_t internal = kRgba, uint64_t type = kUbyte) {
+    return t.call("glTexImage2D", {kTexture2D, level, internal, size, size, 0ull, kRgba, type, Blob{texels}});
+}
+SyntheticTrace& texturedTriangle(SyntheticTrace& t) {
+    return t.call("glEnable", {kTexture2D})
+        .call("glBegin", {kTriangles})
+        .call("glTexCoord2f", {0.0, 0.0}).call("glVertex2f", {0.0, 0.0})
+        .call("glTexCoord2f", {1.0, 0.0}).call("glVertex2f", {0.5, 0.0})
+        .call("glTexCoord2f", {0.0, 1.0}).call("glVertex2f", {0.0, 0.5});
+}
+const std::string kTexels2x2(16, '\x40');
+
+TEST_F(TraceRefusals, TextureEnvironmentOtherThanModulate) {
+    for (const auto& [mode, name] : std::vector<std::pair<uint64_t, std::string>>{
+             {0x2101, "GL_DECAL"}, {0x1E01, "GL_REPLACE"}, {0x0BE2, "GL_BLEND"}, {0x0104, "GL_ADD"}}) {
+        SyntheticTrace t;
+        t.start();
+        const uint64_t env = t.next();
+        t.call("glTexEnvi", {0x2300ull, 0x2200ull, mode});
+        expectRefused(t, "call " + std::to_string(env) + " glTexEnvi: " + name + ": not supported");
+    }
+}
+
+TEST_F(TraceRefusals, TextureMatrixOtherThanIdentity) {
+    SyntheticTrace t;
+    t.start().call("glMatrixMode", {0x1702ull}).call("glScalef", {2.0, 1.0, 1.0}).call("glMatrixMode", {0x1700ull});
+    texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+    texturedTriangle(t);
+    const uint64_t end = t.next();
+    t.call("glEnd");
+    expectRefused(t, "call " + std::to_string(end) + " glEnd: a texture matrix other than the identity: not supported");
+}
+
+TEST_F(TraceRefusals, ClampWithLinearFilter) {
+    SyntheticTrace t;
+    t.start();
+    texImage(t, 0, 2, kTexels2x2)
+        .call("glTexParameteri", {kTexture2D, kMinFilter, kNearest})
+        .call("glTexParameteri", {kTexture2D, 0x2802ull, 0x2900ull});  // GL_TEXTURE_WRAP_S GL_CLAMP; mag GL_LINEAR
+    texturedTriangle(t);
+    const uint64_t end = t.next();
+    t.call("glEnd");
+    expectRefused(t, "call " + std::to_string(end) +
+                         " glEnd: texture 0: GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
+}
+
+TEST_F(TraceRefusals, MipLevelsOtherThanTheBoxFilter) {
+    SyntheticTrace t;
+    t.start();
+    texImage(t, 0, 2, kTexels2x2);
+    texImage(t, 1, 1, std::string(4, '\x41'))  // the box filter of four 0x40 is 0x40
+        .call("glTexParameteri", {kTexture2D, kMinFilter, 0x2700ull});  // GL_NEAREST_MIPMAP_NEAREST
+    texturedTriangle(t);
+    const uint64_t end = t.next();
+    t.call("glEnd");
+    expectRefused(t, "call " + std::to_string(end) +
+                         " glEnd: texture 0 level 1 differs from lampa's 2x2 box filter of level 0: explicit mip levels: not supported");
+}
+
+TEST_F(TraceRefusals, TextureImagesAndCoordinatesLampaDoesNotCarry) {
+    struct Case { std::string want; uint64_t internal = kRgba, type = kUbyte; std::string texels = kTexels2x2; };
+    for (const Case& c : {Case{"type GL_UNSIGNED_SHORT: not supported", kRgba, 0x1403},
+                          Case{"internal format GL_RGBA4: not supported", 0x8056},
+                          Case{"the pixels blob holds 15 bytes, the unpack state reads 16", kRgba, kUbyte, std::string(15, 'x')}}) {
+        SyntheticTrace t;
+        t.start();
+        const uint64_t image = t.next();
+        texImage(t, 0, 2, c.texels, c.internal, c.type);
+        expectRefused(t, "call " + std::to_string(image) + " glTexImage2D: " + c.want);
+    }
+    SyntheticTrace q;
+    q.start();
+    const uint64_t coord = q.next();
+    q.call("glTexCoord4f", {0.0, 0.0, 0.0, 2.0});
+    expectRefused(q, "call " + std::to_string(coord) + " glTexCoord4f: a texture coordinate q other than 1: not supported");
+    SyntheticTrace one;
+    one.start();
+    const uint64_t bind = one.next();
+    one.call("glBindTexture", {0x0DE0ull, 1ull});
+    expectRefused(one, "call " + std::to_string(bind) + " glBindTexture: GL_TEXTURE_1D: not supported");
+    SyntheticTrace border;
+    border.start();
+    const uint64_t wrap = border.next();
+    border.call("glTexParameteri", {kTexture2D, 0x2803ull, 0x812Dull});
+    expectRefused(border, "call " + std::to_string(wrap) + " glTexParameteri: GL_CLAMP_TO_BORDER: not supported");
+}
+
 }  // namespace
 }  // namespace lampa::test

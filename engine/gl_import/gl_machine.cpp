@@ -38,13 +38,13 @@ bool notCompiled(const std::string& n) {
            n == "glFlush" || n == "glPixelStorei" || n == "glPixelStoref" || n == "glReadPixels" ||
            n == "glRenderMode" || n == "glSelectBuffer" || n == "glFeedbackBuffer" || n == "glEnableClientState" ||
            n == "glDisableClientState" || n.find("Pointer") != std::string::npos || n == "glGenTextures" ||
-           n == "glDeleteTextures";
+           n == "glDeleteTextures" || n == "glAreTexturesResident";
 }
 
 // Calls that change no pixel of a double-buffered RGBA frame lampa reproduces.
 bool noEffect(const std::string& n) {
     return startsWith(n, "glGet") || startsWith(n, "glIs") || n == "glFinish" || n == "glFlush" || n == "glHint" ||
-           n == "glPixelStorei" || n == "glPixelStoref" || n == "glGenLists" || n == "glScissor";
+           n == "glGenLists" || n == "glScissor";
 }
 
 }  // namespace
@@ -53,7 +53,8 @@ GlMachine::GlMachine(std::string traceName)
     : trace_(std::move(traceName)),
       modelview_{mesa::identityMatrix()},
       projection_{mesa::identityMatrix()},
-      texture_{mesa::identityMatrix()} {}
+      texture_{mesa::identityMatrix()},
+      textures_(trace_) {}
 
 void GlMachine::fail(const trace::Call& call, const std::string& what) const {
     throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what);
@@ -64,6 +65,7 @@ void GlMachine::execute(const trace::Call& call) {
     try {
         if (defining_ && !notCompiled(name)) {
             if (lists_[*defining_].size() >= (size_t(1) << 24)) fail(call, "display list too long");
+            if (name == "glTexImage2D") textures_.compile(call);  // unpacked now (GL 2.1 section 5.4)
             lists_[*defining_].push_back(call);
             if (compileAndExecute_) run(call, call.no, 0);
             return;
@@ -124,6 +126,7 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         return;
     }
     if (n == "glEnd") return end(call);
+    if (GlTextures::handles(n)) return textures_.execute(call);
     if (startsWith(n, "glMaterial")) return material(call, n);
     if (n == "glMatrixMode" || n == "glLoadIdentity" || n == "glPushMatrix" || n == "glPopMatrix" ||
         startsWith(n, "glLoadMatrix") || startsWith(n, "glMultMatrix") || startsWith(n, "glTranslate") ||
@@ -190,6 +193,7 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) fail(call, "not GL_COMPILE or GL_COMPILE_AND_EXECUTE (GL_INVALID_ENUM)");
         defining_ = list;
         compileAndExecute_ = mode == GL_COMPILE_AND_EXECUTE;
+        textures_.forget(lists_[list]);
         lists_[list].clear();
     } else if (n == "glEndList") {
         if (!defining_) fail(call, "glEndList without glNewList (GL_INVALID_OPERATION)");
@@ -202,7 +206,10 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         callLists(call, listDepth);
     } else if (n == "glDeleteLists") {
         const uint64_t first = uint(call, 0), range = uint(call, 1);
-        for (uint64_t i = 0; i < range && i < (uint64_t(1) << 24); ++i) lists_.erase(first + i);
+        for (uint64_t i = 0; i < range && i < (uint64_t(1) << 24); ++i) {
+            if (const auto it = lists_.find(first + i); it != lists_.end()) textures_.forget(it->second);
+            lists_.erase(first + i);
+        }
     } else {
         fail(call, "not supported");
     }

@@ -16,6 +16,7 @@
 #include "core/gl_state.h"
 #include "core/mesa_math.h"
 #include "gl_import/primitive_assembly.h"
+#include "gl_import/textures.h"
 #include "trace/trace_value.h"
 
 namespace lampa::gl_import {
@@ -24,6 +25,7 @@ struct ImportVertex {
     glm::vec3 position{0};  // object space, as glVertex gave it (w = 1)
     glm::vec3 normal{0, 0, 1};
     glm::vec4 color{1, 1, 1, 1};
+    glm::vec2 texCoord{0, 0};  // glTexCoord's s, t (r ignored by 2D textures, q = 1)
 };
 
 // One glBegin/glEnd, as a triangle list whose last vertex per triangle is GL's provoking vertex.
@@ -36,6 +38,7 @@ struct ImportedDraw {
     GlMaterial material;
     ShadeModel shadeModel = ShadeModel::Smooth;
     bool colorsMatter = false;  // lighting off or colour material on: COLOR_0 shows
+    std::shared_ptr<const Texture> texture;  // what the draw samples (GL_MODULATE); null: untextured
 };
 
 // What a frame drew, and the state it drew it with.
@@ -75,6 +78,7 @@ private:
     void lightModel(const trace::Call& call, const std::string& name);
     void material(const trace::Call& call, const std::string& name);
     void vertexAttribute(const trace::Call& call, const std::string& name);
+    void texCoord(const trace::Call& call, const std::string& name);
     void end(const trace::Call& call);
     void colorMaterialTrack();
 
@@ -84,6 +88,7 @@ private:
     std::vector<mesa::Matrix> modelview_, projection_, texture_;
     uint64_t matrixMode_ = 0x1700;  // GL_MODELVIEW
     GlState gl_;
+    GlTextures textures_;
     GlMaterial material_;
     bool colorMaterialOn_ = false;
     Face colorMaterialFace_ = Face::FrontAndBack;

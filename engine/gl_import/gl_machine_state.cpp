@@ -99,6 +99,7 @@ void GlMachine::enable(const trace::Call& call, uint64_t cap, bool on) {
         case GL_CULL_FACE: cullEnabled_ = on; return;
         case GL_DEPTH_TEST: depthTest_ = on; return;
         case GL_SCISSOR_TEST: scissorTest_ = on; return;
+        case GL_TEXTURE_2D: textures_.enable(on); return;
         case GL_COLOR_MATERIAL:
             colorMaterialOn_ = on;
             colorMaterialTrack();  // glEnable(GL_COLOR_MATERIAL) copies the current colour at once (Mesa)
@@ -278,7 +279,7 @@ static float convertComponent(const std::string& type, double v) {
 void GlMachine::vertexAttribute(const trace::Call& call, const std::string& n) {
     // glVertex{2,3,4}{s,i,f,d}[v], glNormal3{b,s,i,f,d}[v], glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]; the digit
     // is the component count.
-    if (startsWith(n, "glTexCoord")) fail(call, "texture coordinates: not supported yet");
+    if (startsWith(n, "glTexCoord")) return texCoord(call, n);
     const size_t base = startsWith(n, "glVertex") ? 8 : startsWith(n, "glNormal") ? 8 : 7;
     if (n.size() < base + 2 || n[base] < '2' || n[base] > '4') fail(call, "not supported");
     const size_t count = size_t(n[base] - '0');
@@ -312,6 +313,21 @@ void GlMachine::vertexAttribute(const trace::Call& call, const std::string& n) {
         current_.color = c;
         colorMaterialTrack();
     }
+}
+
+void GlMachine::texCoord(const trace::Call& call, const std::string& n) {
+    // glTexCoord{1,2,3,4}{s,i,f,d}[v]: the current (s, t, r, q), missing t and r 0 and q 1; integers are not
+    // normalised, each value is converted to float as is (GL 2.1 section 2.7). A 2D texture with the identity
+    // texture matrix reads s/q and t/q; r is unused. lampa's TEXCOORD_0 has q = 1.
+    const size_t base = 10;
+    if (n.size() < base + 2 || n[base] < '1' || n[base] > '4') fail(call, "not supported");
+    const size_t count = size_t(n[base] - '0');
+    const bool vec = endsWith(n, "v");
+    const std::string type = n.substr(base + 1, n.size() - base - 1 - (vec ? 1 : 0));
+    if (type != "f" && type != "d" && type != "i" && type != "s") fail(call, "not supported");
+    const std::vector<double> v = values(call, 0, count, vec);
+    if (count == 4 && float(v[3]) != 1.0f) fail(call, "a texture coordinate q other than 1: not supported");
+    current_.texCoord = glm::vec2(float(v[0]), count >= 2 ? float(v[1]) : 0.0f);
 }
 
 void GlMachine::end(const trace::Call& call) {
@@ -368,6 +384,7 @@ void GlMachine::end(const trace::Call& call) {
     d.material.colorMaterialFace = colorMaterialFace_;
     d.shadeModel = gl_.shadeModel;
     d.colorsMatter = !gl_.lighting || colorMaterialOn_;
+    d.texture = textures_.forDraw(call, texture_.back());
     if (beginMaterials_.size() == 1) {
         frame_.draws.push_back(std::move(d));
         return;

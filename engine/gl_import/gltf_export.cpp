@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/image.h"
 
 namespace lampa::gl_import {
 namespace {
@@ -30,12 +33,13 @@ struct Writer {
     json bufferViews = json::array(), accessors = json::array();
 
     void align() { while (bin.size() % 4) bin.push_back(0); }
-    int view(const void* data, size_t bytes, int target) {
+    int view(const void* data, size_t bytes, int target) {  // target 0: none (an image's view)
         align();
         const size_t offset = bin.size();
         bin.resize(offset + bytes);
         std::memcpy(bin.data() + offset, data, bytes);
-        bufferViews.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}, {"target", target}});
+        bufferViews.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
+        if (target) bufferViews.back()["target"] = target;
         return int(bufferViews.size()) - 1;
     }
     template <int N>
@@ -70,13 +74,50 @@ json directionalLightMatrix(const glm::vec3& d) {
     return arr(m, 16);
 }
 
+// The frame's textures as glTF images (PNG in the buffer: lossless, the loader decodes the very bytes),
+// samplers and textures; one per distinct texture (same texels and sampler).
+struct TextureWriter {
+    std::vector<std::shared_ptr<const Texture>> done;
+    json images = json::array(), samplers = json::array(), textures = json::array();
+
+    static int wrap(TexWrap w) { return w == TexWrap::Repeat ? 10497 : w == TexWrap::MirroredRepeat ? 33648 : 33071; }
+    static int minFilter(const TexSampler& s) {
+        const bool linear = s.min == TexFilter::Linear;
+        if (!s.mipmapped) return linear ? 9729 : 9728;
+        if (s.mip == TexFilter::Linear) return linear ? 9987 : 9986;
+        return linear ? 9985 : 9984;
+    }
+    static bool sameSampler(const TexSampler& a, const TexSampler& b) {
+        return a.wrapS == b.wrapS && a.wrapT == b.wrapT && a.mag == b.mag && a.min == b.min &&
+               a.mipmapped == b.mipmapped && a.mip == b.mip;
+    }
+    int index(const std::shared_ptr<const Texture>& t, Writer& w) {
+        for (size_t i = 0; i < done.size(); ++i) {
+            const Texture& d = *done[i];
+            if (done[i] == t || (d.levels[0].pixels == t->levels[0].pixels && d.levels[0].width == t->levels[0].width &&
+                                 sameSampler(d.sampler, t->sampler)))
+                return int(i);
+        }
+        const TexLevel& l = t->levels[0];  // the other levels are lampa's box filter of it (gl_import/textures.cpp)
+        const std::vector<uint8_t> png = pngBytes(ImageView{int(l.width), int(l.height), l.pixels.data()});
+        images.push_back({{"name", t->name}, {"bufferView", w.view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
+        const TexSampler& s = t->sampler;
+        samplers.push_back({{"magFilter", s.mag == TexFilter::Linear ? 9729 : 9728}, {"minFilter", minFilter(s)},
+                            {"wrapS", wrap(s.wrapS)}, {"wrapT", wrap(s.wrapT)}});
+        textures.push_back({{"name", t->name}, {"source", images.size() - 1}, {"sampler", samplers.size() - 1}});
+        done.push_back(t);
+        return int(done.size()) - 1;
+    }
+};
+
 }  // namespace
 
 GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& binName) {
     Writer w;
     json nodes = json::array(), meshes = json::array(), materials = json::array(), lights = json::array();
     json sceneNodes = json::array();
-    std::vector<std::pair<GlMaterial, ShadeModel>> materialKeys;
+    std::vector<std::tuple<GlMaterial, ShadeModel, int>> materialKeys;
+    TextureWriter tw;
 
     for (const ImportedDraw& d : frame.draws) {
         const float* m = d.modelview.m;
@@ -87,10 +128,13 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         if (m[3] != 0 || m[7] != 0 || m[11] != 0 || m[15] != 1)
             throw InputError(info.tracePath + ": call " + std::to_string(d.call) +
                              " glEnd: a projective modelview: not supported");
-        // Material: one per distinct (glMaterial state, colour material, shade model).
+        // Material: one per distinct (glMaterial state, colour material, shade model, texture).
+        const int tex = d.texture ? tw.index(d.texture, w) : -1;
         int mat = -1;
         for (size_t i = 0; i < materialKeys.size(); ++i)
-            if (materialKeys[i].first == d.material && materialKeys[i].second == d.shadeModel) mat = int(i);
+            if (std::get<0>(materialKeys[i]) == d.material && std::get<1>(materialKeys[i]) == d.shadeModel &&
+                std::get<2>(materialKeys[i]) == tex)
+                mat = int(i);
         if (mat < 0) {
             json ext = {{"front", face(d.material.front)}, {"back", face(d.material.back)},
                         {"shadeModel", d.shadeModel == ShadeModel::Flat ? "FLAT" : "SMOOTH"}};
@@ -99,11 +143,14 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
                                         {"mode", toString(d.material.colorMaterialMode)}};
             materials.push_back({{"name", "material" + std::to_string(materials.size())},
                                  {"extensions", {{"LAMPA_fixed_function", ext}}}});
-            materialKeys.push_back({d.material, d.shadeModel});
+            // GL_MODULATE with the bound texture: baseColorTexture (rule T1), TEXCOORD_0.
+            if (tex >= 0) materials.back()["pbrMetallicRoughness"] = {{"baseColorTexture", {{"index", tex}}}};
+            materialKeys.push_back({d.material, d.shadeModel, tex});
             mat = int(materials.size()) - 1;
         }
         std::vector<glm::vec3> pos, nrm, unit;
         std::vector<glm::vec4> col;
+        std::vector<glm::vec2> uv;
         bool exactDiffers = false;
         for (const ImportVertex& v : d.vertices) {
             pos.push_back(v.position);
@@ -112,11 +159,13 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
             unit.push_back(len > 0 && std::isfinite(len) ? v.normal / len : glm::vec3(0, 0, 1));
             exactDiffers = exactDiffers || unit.back() != v.normal;
             col.push_back(v.color);
+            uv.push_back(v.texCoord);
         }
         // NORMAL must be unit (glTF 2.0 3.7.2.1); GL's own normals, any length, go in _LAMPA_NORMAL (1.1).
         json attributes = {{"POSITION", w.floats<3>(pos, "VEC3", true)}, {"NORMAL", w.floats<3>(unit, "VEC3", false)}};
         if (exactDiffers) attributes["_LAMPA_NORMAL"] = w.floats<3>(nrm, "VEC3", false);
         if (d.colorsMatter) attributes["COLOR_0"] = w.floats<4>(col, "VEC4", false);
+        if (tex >= 0) attributes["TEXCOORD_0"] = w.floats<2>(uv, "VEC2", false);
         json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)}, {"mode", 4}, {"material", mat}};
         meshes.push_back({{"name", "call " + std::to_string(d.call)}, {"primitives", json::array({prim})}});
         sceneNodes.push_back(nodes.size());
@@ -202,6 +251,11 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (!meshes.empty()) doc["meshes"] = meshes;
     if (!materials.empty()) doc["materials"] = materials;
     if (!lights.empty()) doc["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};
+    if (!tw.textures.empty()) {
+        doc["images"] = tw.images;
+        doc["samplers"] = tw.samplers;
+        doc["textures"] = tw.textures;
+    }
     if (!w.bin.empty()) {
         w.align();
         doc["buffers"] = {{{"uri", binName}, {"byteLength", w.bin.size()}}};

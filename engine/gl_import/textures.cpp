@@ -1,0 +1,349 @@
+// Texture calls as GL 2.1 (Mesa 22.3) executes them, for unsigned-byte 2D textures sampled with GL_MODULATE.
+#include "gl_import/textures.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstring>
+
+#include "core/error.h"
+#include "core/mesa_matrix_ops.h"
+
+namespace lampa::gl_import {
+namespace {
+
+constexpr int64_t kMaxTextureSize = 16384;  // llvmpipe's GL_MAX_TEXTURE_SIZE (Mesa: GL_INVALID_VALUE above it)
+constexpr int kMaxLevel = 14;               // log2(16384)
+
+bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+bool endsWith(const std::string& s, const char* p) {
+    const size_t n = std::strlen(p);
+    return s.size() >= n && s.compare(s.size() - n, n, p) == 0;
+}
+
+// GL names of the enums this file refuses or reports, for messages (the trace's own name when it has one).
+std::string enumName(const trace::Value& v, uint64_t value) {
+    if (v.kind() == trace::ValueKind::Enum) {
+        const std::string_view n = v.asEnum().sig->nameOf(int64_t(value));
+        if (!n.empty()) return std::string(n);
+    }
+    static const std::pair<uint64_t, const char*> kNames[] = {
+        {GL_DECAL, "GL_DECAL"}, {GL_REPLACE, "GL_REPLACE"}, {GL_BLEND, "GL_BLEND"}, {GL_ADD, "GL_ADD"},
+        {GL_COMBINE, "GL_COMBINE"}, {GL_MODULATE, "GL_MODULATE"}, {GL_TEXTURE_1D, "GL_TEXTURE_1D"},
+        {GL_TEXTURE_3D, "GL_TEXTURE_3D"}, {GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"},
+        {GL_CLAMP_TO_BORDER, "GL_CLAMP_TO_BORDER"}, {GL_UNSIGNED_SHORT, "GL_UNSIGNED_SHORT"}, {GL_FLOAT, "GL_FLOAT"},
+        {GL_RED, "GL_RED"}, {GL_GREEN, "GL_GREEN"}, {GL_BLUE, "GL_BLUE"}, {GL_RGB5, "GL_RGB5"},
+        {GL_RGBA4, "GL_RGBA4"}, {GL_R3_G3_B2, "GL_R3_G3_B2"}, {GL_RGB5_A1, "GL_RGB5_A1"},
+    };
+    for (const auto& [value0, name] : kNames)
+        if (value0 == value) return name;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "0x%04llx", static_cast<unsigned long long>(value));
+    return buf;
+}
+
+// A scalar or the first element of an array argument (the v forms).
+double scalarArg(const trace::Call& c, size_t i) {
+    if (i >= c.args.size()) throw std::bad_variant_access();
+    const trace::Value& v = c.args[i];
+    if (v.kind() == trace::ValueKind::Array) {
+        if (v.asArray().empty()) throw std::bad_variant_access();
+        return v.asArray()[0].toDouble();
+    }
+    return v.toDouble();
+}
+uint64_t uintArg(const trace::Call& c, size_t i) {
+    if (i >= c.args.size()) throw std::bad_variant_access();
+    return c.args[i].toUInt();
+}
+
+// GL 2.1 table 3.16 / 3.15: the base internal format of an unsigned-byte glTexImage2D internalformat; 0 for
+// those lampa refuses (fewer than 8 bits per component, compressed, depth, sRGB: Mesa may store other values).
+uint32_t baseInternalFormat(uint64_t internal) {
+    switch (internal) {
+        case 1: case GL_LUMINANCE: case GL_LUMINANCE8: return GL_LUMINANCE;
+        case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE8_ALPHA8: return GL_LUMINANCE_ALPHA;
+        case 3: case GL_RGB: case GL_RGB8: return GL_RGB;
+        case 4: case GL_RGBA: case GL_RGBA8: return GL_RGBA;
+        case GL_ALPHA: case GL_ALPHA8: return GL_ALPHA;
+        case GL_INTENSITY: case GL_INTENSITY8: return GL_INTENSITY;
+        default: return 0;
+    }
+}
+
+// Components per pixel of an unpack format (GL 2.1 table 3.6); 0 for formats lampa refuses.
+int formatComponents(uint64_t format) {
+    switch (format) {
+        case GL_ALPHA: case GL_LUMINANCE: return 1;
+        case GL_LUMINANCE_ALPHA: return 2;
+        case GL_RGB: case GL_BGR: return 3;
+        case GL_RGBA: case GL_BGRA: return 4;
+        default: return 0;
+    }
+}
+
+bool isMipmapFilter(uint32_t f) { return f != GL_NEAREST && f != GL_LINEAR; }
+
+}  // namespace
+
+bool GlTextures::handles(const std::string& n) {
+    return n == "glGenTextures" || n == "glDeleteTextures" || n == "glBindTexture" || n == "glTexImage2D" ||
+           startsWith(n, "glTexParameter") || startsWith(n, "glTexEnv") || startsWith(n, "glPixelStore") ||
+           n == "glAreTexturesResident" || n == "glPrioritizeTextures";
+}
+
+void GlTextures::fail(const trace::Call& call, const std::string& what) const {
+    throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what);
+}
+
+void GlTextures::execute(const trace::Call& call) {
+    const std::string& n = call.name();
+    if (n == "glGenTextures" || n == "glAreTexturesResident" || n == "glPrioritizeTextures") return;  // no state
+    if (n == "glTexImage2D") return texImage(call);
+    if (startsWith(n, "glTexParameter")) return texParameter(call);
+    if (startsWith(n, "glTexEnv")) return texEnv(call);
+    if (startsWith(n, "glPixelStore")) return pixelStore(call);
+    if (n == "glBindTexture") {
+        // GL 2.1 section 3.8.12: binding an unused name creates a texture object with the default state.
+        const uint64_t target = uintArg(call, 0);
+        if (target != GL_TEXTURE_2D) fail(call, enumName(call.args[0], target) + ": not supported");
+        bound_ = uintArg(call, 1);
+        objects_[bound_];
+        return;
+    }
+    // glDeleteTextures(n, names): the objects go (0 is ignored); a bound one reverts the binding to 0.
+    if (call.args.size() < 2) throw std::bad_variant_access();
+    if (call.args[1].kind() != trace::ValueKind::Array) return;  // NULL names: nothing deleted
+    for (const trace::Value& v : call.args[1].asArray()) {
+        const uint64_t name = v.toUInt();
+        if (name == 0) continue;
+        objects_.erase(name);
+        if (bound_ == name) bound_ = 0;
+    }
+}
+
+void GlTextures::pixelStore(const trace::Call& call) {
+    // GL 2.1 section 3.6.1, table 3.1: only the unpack state that reads a 2D image matters; the pack state,
+    // byte swapping (unsigned bytes have no byte order), LSB-first (bitmaps) and 3D image state change nothing.
+    const uint64_t pname = uintArg(call, 0);
+    const double v = scalarArg(call, 1);
+    if (!(v >= 0)) fail(call, "a negative value (GL_INVALID_VALUE)");
+    const int64_t i = endsWith(call.name(), "f") ? int64_t(v + 0.5) : int64_t(v);  // glPixelStoref rounds
+    switch (pname) {
+        case GL_UNPACK_ALIGNMENT:
+            if (i != 1 && i != 2 && i != 4 && i != 8) fail(call, "an alignment other than 1, 2, 4 or 8 (GL_INVALID_VALUE)");
+            unpack_.alignment = i;
+            return;
+        case GL_UNPACK_ROW_LENGTH: unpack_.rowLength = i; return;
+        case GL_UNPACK_SKIP_ROWS: unpack_.skipRows = i; return;
+        case GL_UNPACK_SKIP_PIXELS: unpack_.skipPixels = i; return;
+        default: return;
+    }
+}
+
+TexImage GlTextures::unpack(const trace::Call& call) const {
+    // glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels).
+    const uint64_t internal = uintArg(call, 2), format = uintArg(call, 6), type = uintArg(call, 7);
+    const int64_t w = call.args.at(3).toSInt(), h = call.args.at(4).toSInt(), border = call.args.at(5).toSInt();
+    if (w < 0 || h < 0 || w > kMaxTextureSize || h > kMaxTextureSize)
+        fail(call, "a size outside [0, 16384] (GL_INVALID_VALUE)");
+    if (border != 0) fail(call, "a texture border: not supported");
+    TexImage img;
+    img.baseFormat = baseInternalFormat(internal);
+    if (!img.baseFormat) fail(call, "internal format " + enumName(call.args[2], internal) + ": not supported");
+    const int n = formatComponents(format);
+    if (!n) fail(call, "format " + enumName(call.args[6], format) + ": not supported");
+    if (type != GL_UNSIGNED_BYTE) fail(call, "type " + enumName(call.args[7], type) + ": not supported");
+    if (call.args.size() < 9 || call.args[8].kind() != trace::ValueKind::Blob)
+        fail(call, "no pixels (undefined texels): not supported");
+    const std::vector<uint8_t>& blob = call.args[8].asBlob();
+    img.width = uint32_t(w);
+    img.height = uint32_t(h);
+    img.rgba.resize(size_t(w) * size_t(h) * 4);
+    if (w == 0 || h == 0) return img;
+    // GL 2.1 section 3.6.4 "Unpacking": a row holds rowLength (or width) groups of n unsigned bytes, padded to
+    // a multiple of the alignment; the image starts skipRows rows and skipPixels groups into the memory.
+    const uint64_t rowGroups = uint64_t(unpack_.rowLength > 0 ? unpack_.rowLength : w);
+    const uint64_t a = uint64_t(unpack_.alignment);
+    const uint64_t stride = (rowGroups * uint64_t(n) + a - 1) / a * a;
+    const uint64_t start = uint64_t(unpack_.skipRows) * stride + uint64_t(unpack_.skipPixels) * uint64_t(n);
+    const uint64_t end = start + uint64_t(h - 1) * stride + uint64_t(w) * uint64_t(n);
+    if (unpack_.skipRows > kMaxTextureSize * 64 || unpack_.skipPixels > kMaxTextureSize * 64 ||
+        unpack_.rowLength > kMaxTextureSize * 64 || end > blob.size())
+        fail(call, "the pixels blob holds " + std::to_string(blob.size()) + " bytes, the unpack state reads " +
+                       std::to_string(end));
+    for (uint64_t y = 0; y < uint64_t(h); ++y) {
+        for (uint64_t x = 0; x < uint64_t(w); ++x) {
+            const uint8_t* p = blob.data() + start + y * stride + x * uint64_t(n);
+            // "Conversion to RGB" and the group's RGBA (GL 2.1 sections 3.6.4-3.6.5, table 3.6): missing
+            // colour components are 0 and a missing alpha 1; luminance L gives R = G = B = L.
+            uint8_t r = 0, g = 0, b = 0, al = 255;
+            switch (format) {
+                case GL_ALPHA: al = p[0]; break;
+                case GL_LUMINANCE: r = g = b = p[0]; break;
+                case GL_LUMINANCE_ALPHA: r = g = b = p[0]; al = p[1]; break;
+                case GL_RGB: r = p[0]; g = p[1]; b = p[2]; break;
+                case GL_BGR: r = p[2]; g = p[1]; b = p[0]; break;
+                case GL_RGBA: r = p[0]; g = p[1]; b = p[2]; al = p[3]; break;
+                default: r = p[2]; g = p[1]; b = p[0]; al = p[3]; break;  // GL_BGRA
+            }
+            // The base internal format keeps some of them (table 3.15: L and I from R); GL_MODULATE (table 3.22)
+            // then multiplies by the kept ones only. lampa modulates by RGBA, so a component the format lacks
+            // is 255 (x * 1.0 is exact): ALPHA (1, 1, 1, A), LUMINANCE (L, L, L, 1), LUMINANCE_ALPHA (L, L, L,
+            // A), INTENSITY (I, I, I, I), RGB (R, G, B, 1).
+            uint8_t* o = img.rgba.data() + (y * uint64_t(w) + x) * 4;
+            switch (img.baseFormat) {
+                case GL_ALPHA: o[0] = o[1] = o[2] = 255; o[3] = al; break;
+                case GL_LUMINANCE: o[0] = o[1] = o[2] = r; o[3] = 255; break;
+                case GL_LUMINANCE_ALPHA: o[0] = o[1] = o[2] = r; o[3] = al; break;
+                case GL_INTENSITY: o[0] = o[1] = o[2] = o[3] = r; break;
+                case GL_RGB: o[0] = r; o[1] = g; o[2] = b; o[3] = 255; break;
+                default: o[0] = r; o[1] = g; o[2] = b; o[3] = al; break;
+            }
+        }
+    }
+    return img;
+}
+
+void GlTextures::compile(const trace::Call& call) {
+    const uint64_t target = uintArg(call, 0);
+    if (target == GL_PROXY_TEXTURE_2D) return;  // Mesa executes proxy uploads at once (they only query)
+    compiled_[call.no] = unpack(call);
+}
+
+void GlTextures::forget(const std::vector<trace::Call>& calls) {
+    for (const trace::Call& c : calls)
+        if (c.name() == "glTexImage2D") compiled_.erase(c.no);
+}
+
+void GlTextures::texImage(const trace::Call& call) {
+    const uint64_t target = uintArg(call, 0);
+    // GL 2.1 section 3.8.1: a proxy target only checks whether the image would fit; no texture changes.
+    if (target == GL_PROXY_TEXTURE_2D) return;
+    if (target != GL_TEXTURE_2D) fail(call, enumName(call.args[0], target) + ": not supported");
+    const int64_t level = call.args.at(1).toSInt();
+    if (level < 0 || level > kMaxLevel) fail(call, "a level outside [0, 14] (GL_INVALID_VALUE)");
+    const auto it = compiled_.find(call.no);
+    TexImage img = it != compiled_.end() ? it->second : unpack(call);
+    Object& o = bound();
+    o.levels[int(level)] = std::move(img);
+    o.built.reset();
+}
+
+void GlTextures::texParameter(const trace::Call& call) {
+    const uint64_t target = uintArg(call, 0), pname = uintArg(call, 1);
+    if (target != GL_TEXTURE_2D) fail(call, enumName(call.args[0], target) + ": not supported");
+    const double v = scalarArg(call, 2);
+    const uint32_t e = uint32_t(v);
+    Object& o = bound();
+    o.built.reset();
+    switch (pname) {
+        case GL_TEXTURE_MIN_FILTER:
+            if (e != GL_NEAREST && e != GL_LINEAR && e != GL_NEAREST_MIPMAP_NEAREST && e != GL_LINEAR_MIPMAP_NEAREST &&
+                e != GL_NEAREST_MIPMAP_LINEAR && e != GL_LINEAR_MIPMAP_LINEAR)
+                fail(call, "not a minification filter (GL_INVALID_ENUM)");
+            o.minFilter = e;
+            return;
+        case GL_TEXTURE_MAG_FILTER:
+            if (e != GL_NEAREST && e != GL_LINEAR) fail(call, "not a magnification filter (GL_INVALID_ENUM)");
+            o.magFilter = e;
+            return;
+        case GL_TEXTURE_WRAP_S:
+        case GL_TEXTURE_WRAP_T:
+            if (e == GL_CLAMP_TO_BORDER) fail(call, "GL_CLAMP_TO_BORDER: not supported");
+            if (e != GL_REPEAT && e != GL_CLAMP && e != GL_CLAMP_TO_EDGE && e != GL_MIRRORED_REPEAT)
+                fail(call, "not a wrap mode (GL_INVALID_ENUM)");
+            (pname == GL_TEXTURE_WRAP_S ? o.wrapS : o.wrapT) = e;
+            return;
+        // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
+        // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
+        case GL_TEXTURE_BORDER_COLOR:
+        case GL_TEXTURE_PRIORITY: return;
+        case GL_GENERATE_MIPMAP:
+            if (v != 0) fail(call, "GL_GENERATE_MIPMAP: not supported");
+            return;
+        default: fail(call, enumName(call.args[1], pname) + ": not supported");
+    }
+}
+
+void GlTextures::texEnv(const trace::Call& call) {
+    const uint64_t target = uintArg(call, 0), pname = uintArg(call, 1);
+    if (target != GL_TEXTURE_ENV || (pname != GL_TEXTURE_ENV_MODE && pname != GL_TEXTURE_ENV_COLOR))
+        fail(call, enumName(call.args[0], target) + " " + enumName(call.args[1], pname) + ": not supported");
+    if (pname == GL_TEXTURE_ENV_COLOR) return;  // used by GL_BLEND only (table 3.22)
+    // lampa's renderers implement GL_MODULATE (docs/LAMPA_fixed_function.md rule T1); GL's default.
+    const uint64_t mode = uint64_t(scalarArg(call, 2));
+    if (mode != GL_MODULATE) {
+        const trace::Value& a = call.args[2];
+        fail(call, enumName(a.kind() == trace::ValueKind::Array && !a.asArray().empty() ? a.asArray()[0] : a, mode) +
+                       ": not supported");
+    }
+}
+
+std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, const mesa::Matrix& textureMatrix) {
+    if (!enabled_) return nullptr;
+    const auto found = objects_.find(bound_);
+    if (found == objects_.end()) return nullptr;
+    Object& o = found->second;
+    const uint64_t name = bound_;
+    const std::string which = "texture " + std::to_string(name);
+    // GL 2.1 section 3.8.10 "Texture Completeness": level 0 has texels; with a mipmap filter every level down
+    // to 1x1 exists with halved sizes and the same format. An incomplete texture disables texturing (3.8.16).
+    const auto base = o.levels.find(0);
+    if (base == o.levels.end() || base->second.width == 0 || base->second.height == 0) return nullptr;
+    const TexImage& b = base->second;
+    const bool mipmapped = isMipmapFilter(o.minFilter);
+    if (mipmapped) {
+        uint32_t w = b.width, h = b.height;
+        for (int level = 1; w > 1 || h > 1; ++level) {
+            w = std::max(1u, w / 2);
+            h = std::max(1u, h / 2);
+            const auto l = o.levels.find(level);
+            if (l == o.levels.end() || l->second.width != w || l->second.height != h ||
+                l->second.baseFormat != b.baseFormat)
+                return nullptr;
+        }
+    }
+    // The texture matrix transforms (s, t, r, q) (GL 2.1 section 2.11.2); lampa samples TEXCOORD_0 as is
+    // (KHR_texture_transform is ignored, rule T1), so only the identity is reproduced.
+    static const mesa::Matrix identity = mesa::identityMatrix();
+    if (std::memcmp(textureMatrix.m, identity.m, sizeof identity.m) != 0)
+        fail(call, "a texture matrix other than the identity: not supported");
+    // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
+    // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
+    const bool linear = o.magFilter == GL_LINEAR || o.minFilter == GL_LINEAR || o.minFilter == GL_LINEAR_MIPMAP_NEAREST ||
+                        o.minFilter == GL_LINEAR_MIPMAP_LINEAR;
+    if (linear && (o.wrapS == GL_CLAMP || o.wrapT == GL_CLAMP))
+        fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
+    if (o.built) return o.built;
+
+    auto t = std::make_shared<Texture>();
+    t->name = which;
+    const auto wrap = [](uint32_t w) {
+        return w == GL_REPEAT ? TexWrap::Repeat : w == GL_MIRRORED_REPEAT ? TexWrap::MirroredRepeat : TexWrap::ClampToEdge;
+    };
+    t->sampler.wrapS = wrap(o.wrapS);
+    t->sampler.wrapT = wrap(o.wrapT);
+    t->sampler.mag = o.magFilter == GL_LINEAR ? TexFilter::Linear : TexFilter::Nearest;
+    t->sampler.min = o.minFilter == GL_LINEAR || o.minFilter == GL_LINEAR_MIPMAP_NEAREST || o.minFilter == GL_LINEAR_MIPMAP_LINEAR
+                         ? TexFilter::Linear : TexFilter::Nearest;
+    t->sampler.mipmapped = mipmapped;
+    t->sampler.mip = o.minFilter == GL_NEAREST_MIPMAP_LINEAR || o.minFilter == GL_LINEAR_MIPMAP_LINEAR ? TexFilter::Linear
+                                                                                                        : TexFilter::Nearest;
+    TexLevel level0{b.width, b.height, b.rgba};
+    if (!mipmapped) {
+        t->levels.push_back(std::move(level0));
+    } else {
+        // lampa's renderers take level 0 and build the others with a 2x2 box filter (engine/core/texture.h);
+        // the program's own levels are reproduced only where they are exactly those.
+        t->levels = buildMipLevels(std::move(level0));
+        for (size_t i = 1; i < t->levels.size(); ++i)
+            if (t->levels[i].pixels != o.levels[int(i)].rgba)
+                fail(call, which + " level " + std::to_string(i) +
+                               " differs from lampa's 2x2 box filter of level 0: explicit mip levels: not supported");
+    }
+    o.built = t;
+    return t;
+}
+
+}  // namespace lampa::gl_import

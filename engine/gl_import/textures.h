@@ -1,0 +1,79 @@
+// GL 1.x texturing for lampa import-trace: texture objects (glGenTextures, glBindTexture, glDeleteTextures),
+// glTexImage2D of unsigned-byte images read with the glPixelStore unpack state, glTexParameter, glTexEnv
+// (GL_MODULATE only), glEnable(GL_TEXTURE_2D), and what a draw samples: a lampa Texture (RGBA8 levels + the
+// sampler) equal, under GL_MODULATE, to the program's texture, or none. Each block names the GL rule it follows
+// (OpenGL 2.1 sections 3.6 and 3.8). No global state.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/mesa_math.h"
+#include "core/texture.h"
+#include "trace/trace_value.h"
+
+namespace lampa::gl_import {
+
+// GL's pixel unpack state (glPixelStorei GL_UNPACK_*; GL 2.1 table 3.1).
+struct PixelUnpack {
+    int64_t alignment = 4, rowLength = 0, skipRows = 0, skipPixels = 0;
+};
+
+// One glTexImage2D level as the texture holds it: width x height texels converted to RGBA8 such that
+// GL_MODULATE with them equals GL_MODULATE with the program's base internal format (see convertImage), rows in
+// GL's order (row 0 is t = 0, which is glTF's v = 0: the first row of the PNG).
+struct TexImage {
+    uint32_t width = 0, height = 0;
+    uint32_t baseFormat = 0;  // GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB or GL_RGBA
+    std::vector<uint8_t> rgba;
+};
+
+class GlTextures {
+public:
+    explicit GlTextures(std::string traceName) : trace_(std::move(traceName)) {}
+
+    // True for the calls this class executes (texture objects, images, parameters, environment, pixel store).
+    static bool handles(const std::string& name);
+    // Executes one of them. Throws InputError naming the call for what is refused.
+    void execute(const trace::Call& call);
+    // glTexImage2D compiled into a display list: GL unpacks the image when the list is compiled (GL 2.1
+    // section 5.4), with the unpack state of that moment; the list's later executions use this image.
+    void compile(const trace::Call& call);
+    // The list holding these calls is deleted or defined again: their compiled images go.
+    void forget(const std::vector<trace::Call>& calls);
+    // glEnable/glDisable(GL_TEXTURE_2D).
+    void enable(bool on) { enabled_ = on; }
+
+    // What a draw at `call` samples: null when GL_TEXTURE_2D is off or the bound texture is not complete (GL
+    // 2.1 section 3.8.16: then texturing is as if disabled). Refuses (naming `call`) what lampa cannot
+    // reproduce: a texture matrix other than the identity, GL_CLAMP with a linear filter, mip levels other
+    // than lampa's box filter of level 0.
+    std::shared_ptr<const Texture> forDraw(const trace::Call& call, const mesa::Matrix& textureMatrix);
+
+private:
+    struct Object {
+        std::map<int, TexImage> levels;
+        uint32_t minFilter = 0x2702, magFilter = 0x2601;  // GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR (table 6.20)
+        uint32_t wrapS = 0x2901, wrapT = 0x2901;           // GL_REPEAT
+        std::shared_ptr<const Texture> built;              // forDraw's result until the object changes
+    };
+    [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
+    void texImage(const trace::Call& call);
+    TexImage unpack(const trace::Call& call) const;
+    void texParameter(const trace::Call& call);
+    void texEnv(const trace::Call& call);
+    void pixelStore(const trace::Call& call);
+    Object& bound() { return objects_[bound_]; }
+
+    std::string trace_;
+    bool enabled_ = false;
+    uint64_t bound_ = 0;                      // GL_TEXTURE_BINDING_2D; 0 is the default texture
+    std::map<uint64_t, Object> objects_;      // by name, 0 included
+    PixelUnpack unpack_;
+    std::map<uint64_t, TexImage> compiled_;  // glTexImage2D in display lists, by call number
+};
+
+}  // namespace lampa::gl_import

@@ -1,0 +1,182 @@
+/* Textures with GL_MODULATE: texture objects (glGenTextures, glBindTexture, glDeleteTextures), glTexImage2D of
+ * GL_RGB, GL_RGBA, GL_LUMINANCE, GL_LUMINANCE_ALPHA and GL_ALPHA unsigned bytes read with glPixelStorei unpack
+ * alignment 4 and 1, row length and skips; nearest and linear filters, GL_REPEAT, GL_CLAMP (nearest),
+ * GL_CLAMP_TO_EDGE and GL_MIRRORED_REPEAT; a gluBuild2DMipmaps texture drawn minified; a glTexImage2D compiled
+ * into a display list; a deleted name bound again (no image: GL draws untextured); every glTexCoord form.
+ * Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state). */
+#include <string.h>
+
+#include <GL/glu.h>
+
+#include "trace_glx.h"
+
+enum { kTextures = 7 };
+static GLuint tex[kTextures];
+static GLuint list;
+static int lit;
+
+static unsigned char texel(int x, int y, int c, int seed) { return (unsigned char)((x * 67 + y * 29 + c * 101 + seed * 13 + ((x ^ y) & 1) * 120) & 255); }
+
+/* w x h texels of n components, rows padded to `align`, starting `skipRows` rows and `skipPixels` pixels into
+ * an image `rowLength` texels wide (0: w). */
+static void fill(unsigned char* out, int w, int h, int n, int align, int rowLength, int skipPixels, int skipRows, int seed) {
+    const int rl = rowLength ? rowLength : w;
+    const int stride = (rl * n + align - 1) / align * align;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < n; ++c) out[(skipRows + y) * stride + (skipPixels + x) * n + c] = texel(x, y, c, seed);
+}
+
+static void params(GLint minFilter, GLint magFilter, GLint wrapS, GLint wrapT) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, minFilter);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, (GLfloat)magFilter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrapS);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrapT);
+}
+
+static void define(void) {
+    static unsigned char buf[64 * 64 * 4];
+    glGenTextures(kTextures, tex);
+    /* 0: RGB 6x5, default unpack alignment 4 (rows of 18 bytes padded to 20), nearest, repeat. */
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    memset(buf, 0, sizeof buf);
+    fill(buf, 6, 5, 3, 4, 0, 0, 0, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 6, 5, 0, GL_RGB, GL_UNSIGNED_BYTE, buf);
+    params(GL_NEAREST, GL_NEAREST, GL_REPEAT, GL_REPEAT);
+    /* 1: RGBA 8x8 from a 10-wide image, skipping 1 pixel and 2 rows, alignment 1; linear, clamp to edge. */
+    glBindTexture(GL_TEXTURE_2D, tex[1]);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 10);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 2);
+    memset(buf, 0, sizeof buf);
+    fill(buf, 8, 8, 4, 1, 10, 1, 2, 2);
+    glTexImage2D(GL_TEXTURE_2D, 0, 4, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    params(GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    /* 2: RGB 32x32 mipmapped by GLU (its levels arrive as glTexImage2D per level), trilinear. */
+    glBindTexture(GL_TEXTURE_2D, tex[2]);
+    fill(buf, 32, 32, 3, 1, 0, 0, 0, 3);
+    gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 32, 32, GL_RGB, GL_UNSIGNED_BYTE, buf);
+    params(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
+    /* 3: LUMINANCE 4x4, GL_CLAMP with nearest filters (GL_CLAMP samples the border only when filtering linearly). */
+    glBindTexture(GL_TEXTURE_2D, tex[3]);
+    fill(buf, 4, 4, 1, 1, 0, 0, 0, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 4, 4, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, buf);
+    params(GL_NEAREST, GL_NEAREST, GL_CLAMP, GL_CLAMP);
+    /* 5: ALPHA 4x4 (GL_MODULATE keeps the colour, scales alpha), mirrored repeat, mag linear, min nearest. */
+    glBindTexture(GL_TEXTURE_2D, tex[5]);
+    fill(buf, 4, 4, 1, 1, 0, 0, 0, 5);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, 4, 4, 0, GL_ALPHA, GL_UNSIGNED_BYTE, buf);
+    params(GL_NEAREST, GL_LINEAR, GL_MIRRORED_REPEAT, GL_MIRRORED_REPEAT);
+    /* 6: uploaded, deleted, bound again below: a new object without images (GL draws the quad untextured). */
+    glBindTexture(GL_TEXTURE_2D, tex[6]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 6, 5, 0, GL_RGB, GL_UNSIGNED_BYTE, buf);
+    glDeleteTextures(1, &tex[6]);
+    /* 4: a LUMINANCE_ALPHA 4x2 image and its filters compiled into a display list (the image is unpacked at
+     * compile time: alignment 1 here, 4 when the list runs). */
+    glBindTexture(GL_TEXTURE_2D, tex[4]);
+    fill(buf, 4, 2, 2, 1, 0, 0, 0, 6);
+    list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 4, 2, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, buf);
+    params(GL_NEAREST, GL_NEAREST, GL_REPEAT, GL_REPEAT);
+    glEndList();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+/* A quad at (x, y) of size w x h with texture coordinates s0..s1, t0..t1 (glTexCoord2f), a colour per corner. */
+static void quad(float x, float y, float w, float h, float s0, float t0, float s1, float t1) {
+    glBegin(GL_QUADS);
+    glNormal3f(0, 0, 1);
+    glColor3f(1.0f, 0.9f, 0.8f); glTexCoord2f(s0, t0); glVertex2f(x, y);
+    glColor3f(0.7f, 1.0f, 0.9f); glTexCoord2f(s1, t0); glVertex2f(x + w, y);
+    glColor3f(0.9f, 0.8f, 1.0f); glTexCoord2f(s1, t1); glVertex2f(x + w, y + h);
+    glColor3f(1.0f, 1.0f, 1.0f); glTexCoord2f(s0, t1); glVertex2f(x, y + h);
+    glEnd();
+}
+
+/* Every glTexCoord form, one small quad each, textured with texture 0 (1-component forms: t = 0). */
+static void forms(void) {
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    const float s = 16;
+    int i = 0;
+#define Q(a, b, c, d)                                                                              \
+    do {                                                                                           \
+        float x0 = (float)(10 + (i % 16) * 19), y0 = (float)(10 + (i / 16) * 19);                  \
+        glBegin(GL_TRIANGLE_FAN);                                                                  \
+        a; glVertex2f(x0, y0); b; glVertex2f(x0 + s, y0); c; glVertex2f(x0 + s, y0 + s); d; glVertex2f(x0, y0 + s); \
+        glEnd();                                                                                   \
+        ++i;                                                                                       \
+    } while (0)
+    static const GLfloat f1[] = {1.7f}, f2[] = {1.7f, 0.3f}, f3[] = {0.2f, 1.4f, 9.0f}, f4[] = {1.1f, 0.6f, 5.0f, 1.0f};
+    static const GLdouble d1[] = {0.3}, d2[] = {0.25, 1.75}, d3[] = {1.5, 0.5, -3.0}, d4[] = {0.9, 1.9, 0.0, 1.0};
+    static const GLint i1[] = {2}, i2[] = {1, 2}, i3[] = {-1, 3, 7}, i4[] = {2, -2, 1, 1};
+    static const GLshort s1[] = {-1}, s2[] = {3, 1}, s3[] = {1, -3, 2}, s4[] = {-2, 2, 4, 1};
+    Q(glTexCoord1f(0.1f), glTexCoord1f(0.9f), glTexCoord1fv(f1), glTexCoord1f(1.2f));
+    Q(glTexCoord1d(0.1), glTexCoord1dv(d1), glTexCoord1d(1.3), glTexCoord1d(-0.4));
+    Q(glTexCoord1i(0), glTexCoord1i(1), glTexCoord1iv(i1), glTexCoord1i(-1));
+    Q(glTexCoord1s(0), glTexCoord1sv(s1), glTexCoord1s(2), glTexCoord1s(1));
+    Q(glTexCoord2f(0, 0), glTexCoord2f(1, 0), glTexCoord2fv(f2), glTexCoord2f(0, 1));
+    Q(glTexCoord2d(0, 0), glTexCoord2d(1, 0.2), glTexCoord2dv(d2), glTexCoord2d(-0.1, 1));
+    Q(glTexCoord2i(0, 0), glTexCoord2i(1, 0), glTexCoord2iv(i2), glTexCoord2i(0, 1));
+    Q(glTexCoord2s(0, 0), glTexCoord2s(2, 0), glTexCoord2sv(s2), glTexCoord2s(0, 2));
+    Q(glTexCoord3f(0, 0, 4), glTexCoord3f(1, 0, -2), glTexCoord3fv(f3), glTexCoord3f(0, 1, 0));
+    Q(glTexCoord3d(0, 0, 1), glTexCoord3d(1.5, 0, 2), glTexCoord3dv(d3), glTexCoord3d(0, 1, 3));
+    Q(glTexCoord3i(0, 0, 5), glTexCoord3i(1, 0, 0), glTexCoord3iv(i3), glTexCoord3i(0, 1, -5));
+    Q(glTexCoord3s(0, 0, 1), glTexCoord3s(1, 0, 1), glTexCoord3sv(s3), glTexCoord3s(0, 1, 1));
+    Q(glTexCoord4f(0, 0, 0, 1), glTexCoord4f(1, 0, 3, 1), glTexCoord4fv(f4), glTexCoord4f(0, 1, 0, 1));
+    Q(glTexCoord4d(0, 0, 0, 1), glTexCoord4d(1, 0, 0, 1), glTexCoord4dv(d4), glTexCoord4d(0, 1, 0, 1));
+    Q(glTexCoord4i(0, 0, 0, 1), glTexCoord4i(1, 0, 0, 1), glTexCoord4iv(i4), glTexCoord4i(0, 1, 0, 1));
+    Q(glTexCoord4s(0, 0, 0, 1), glTexCoord4s(1, 0, 0, 1), glTexCoord4sv(s4), glTexCoord4s(0, 1, 0, 1));
+#undef Q
+}
+
+static void draw(int frame, int argc, char** argv) {
+    lit = argc > 1 && strcmp(argv[1], "lit") == 0;
+    trace_frame_start();
+    if (frame == 0) define();
+    if (lit) {
+        static const GLfloat pos[4] = {0.3f, 0.5f, 1.0f, 0.0f}, diffuse[4] = {0.9f, 0.85f, 0.7f, 1.0f};
+        static const GLfloat mat[4] = {0.8f, 0.9f, 1.0f, 1.0f};
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glLightfv(GL_LIGHT0, GL_POSITION, pos);
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, mat);
+    }
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    quad(300, 220, 10, 10, 0, 0, 1, 1); /* texturing off: plain colours */
+    glEnable(GL_TEXTURE_2D);
+    forms();
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    quad(10, 60, 60, 50, 0, 0, 2, 2);
+    glBindTexture(GL_TEXTURE_2D, tex[1]);
+    quad(80, 60, 70, 70, -0.25f, -0.25f, 1.25f, 1.25f);
+    glBindTexture(GL_TEXTURE_2D, tex[2]);
+    quad(160, 60, 24, 24, 0, 0, 4, 4);
+    glPushMatrix();
+    glTranslatef(250, 90, 0);
+    glRotatef(35, 0, 0, 1);
+    glScalef(1.0f, 0.4f, 1.0f);
+    quad(-30, -30, 60, 60, 0, 0, 7, 7); /* minified more along t */
+    glPopMatrix();
+    glBindTexture(GL_TEXTURE_2D, tex[3]);
+    quad(10, 140, 50, 50, -0.5f, -0.5f, 1.5f, 1.5f);
+    glBindTexture(GL_TEXTURE_2D, tex[4]);
+    glCallList(list);
+    quad(70, 140, 50, 50, 0, 0, 1.5f, 2);
+    glBindTexture(GL_TEXTURE_2D, tex[5]);
+    quad(130, 140, 50, 50, -0.2f, 0, 3, 3);
+    glBindTexture(GL_TEXTURE_2D, tex[6]); /* deleted: a new object without images */
+    quad(190, 140, 30, 30, 0, 0, 1, 1);
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    quad(230, 140, 40, 40, 0, 0, 1, 1);
+    glDisable(GL_TEXTURE_2D);
+    quad(280, 140, 30, 30, 0, 0, 1, 1);
+}
+
+int main(int argc, char** argv) { return trace_glx_run("trace_textures", draw, argc, argv); }
