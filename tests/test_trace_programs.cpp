@@ -111,6 +111,20 @@ TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); e
 // (vertex colours modulated) and lit; the imported scene passes the glTF validator.
 TEST(TracePrograms, TexturesUnlit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "", true); }
 TEST(TracePrograms, TexturesLit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "lit"); }
+
+// GL_CLAMP magnified with GL_LINEAR blends the border colour in; carried as GL_CLAMP_TO_EDGE it was 2,347 pixels
+// off (max 111; docs/trace-import.md), so it is refused by name.
+TEST(TracePrograms, TextureClampWithLinearFilterIsRefusedByName) {
+    LAMPA_REQUIRE_CAPTURE_TOOLS();
+    const Captured c = capture("trace_textures", "clamp-linear");
+    ASSERT_TRUE(fs::exists(c.trace));
+    const std::string out = (c.dir / "x.gltf").string();
+    const auto r = runLampa("import-trace '" + c.trace + "' -o '" + out + "' --frame 2");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("glEnd: texture 4: GL_CLAMP with a linear filter: not supported"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove_all(c.dir);
+}
 #endif
 
 // Points and lines: lampa's loader and renderers draw no point or line primitive, so they are refused by name.

@@ -3,7 +3,8 @@
  * alignment 4 and 1, row length and skips; nearest and linear filters, GL_REPEAT, GL_CLAMP (nearest),
  * GL_CLAMP_TO_EDGE and GL_MIRRORED_REPEAT; a gluBuild2DMipmaps texture drawn minified; a glTexImage2D compiled
  * into a display list; a deleted name bound again (no image: GL draws untextured); every glTexCoord form.
- * Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state). */
+ * Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
+ * GL_CLAMP texture magnified with GL_LINEAR (blends the border colour in: refused). */
 #include <string.h>
 
 #include <GL/glu.h>
@@ -13,7 +14,7 @@
 enum { kTextures = 7 };
 static GLuint tex[kTextures];
 static GLuint list;
-static int lit;
+static int lit, clampLinear;
 
 static unsigned char texel(int x, int y, int c, int seed) { return (unsigned char)((x * 67 + y * 29 + c * 101 + seed * 13 + ((x ^ y) & 1) * 120) & 255); }
 
@@ -65,7 +66,7 @@ static void define(void) {
     glBindTexture(GL_TEXTURE_2D, tex[3]);
     fill(buf, 4, 4, 1, 1, 0, 0, 0, 4);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 4, 4, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, buf);
-    params(GL_NEAREST, GL_NEAREST, GL_CLAMP, GL_CLAMP);
+    params(GL_NEAREST, clampLinear ? GL_LINEAR : GL_NEAREST, GL_CLAMP, GL_CLAMP);
     /* 5: ALPHA 4x4 (GL_MODULATE keeps the colour, scales alpha), mirrored repeat, mag linear, min nearest. */
     glBindTexture(GL_TEXTURE_2D, tex[5]);
     fill(buf, 4, 4, 1, 1, 0, 0, 0, 5);
@@ -75,13 +76,13 @@ static void define(void) {
     glBindTexture(GL_TEXTURE_2D, tex[6]);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 6, 5, 0, GL_RGB, GL_UNSIGNED_BYTE, buf);
     glDeleteTextures(1, &tex[6]);
-    /* 4: a LUMINANCE_ALPHA 4x2 image and its filters compiled into a display list (the image is unpacked at
-     * compile time: alignment 1 here, 4 when the list runs). */
+    /* 4: a LUMINANCE_ALPHA 3x2 image and its filters compiled into a display list (the image is unpacked at
+     * compile time: alignment 1 here, rows of 6 bytes; 4 when the list runs). */
     glBindTexture(GL_TEXTURE_2D, tex[4]);
-    fill(buf, 4, 2, 2, 1, 0, 0, 0, 6);
+    fill(buf, 3, 2, 2, 1, 0, 0, 0, 6);
     list = glGenLists(1);
     glNewList(list, GL_COMPILE);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 4, 2, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, buf);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 3, 2, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, buf);
     params(GL_NEAREST, GL_NEAREST, GL_REPEAT, GL_REPEAT);
     glEndList();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -137,6 +138,7 @@ static void forms(void) {
 
 static void draw(int frame, int argc, char** argv) {
     lit = argc > 1 && strcmp(argv[1], "lit") == 0;
+    clampLinear = argc > 1 && strcmp(argv[1], "clamp-linear") == 0;
     trace_frame_start();
     if (frame == 0) define();
     if (lit) {
