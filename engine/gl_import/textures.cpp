@@ -14,6 +14,7 @@ namespace {
 
 constexpr int64_t kMaxTextureSize = 16384;  // llvmpipe's GL_MAX_TEXTURE_SIZE (Mesa: GL_INVALID_VALUE above it)
 constexpr int kMaxLevel = 14;               // log2(16384)
+constexpr uint64_t kMaxHeldBytes = uint64_t(1) << 30;  // bounded memory: 1 GiB of RGBA8 texels held at once
 
 bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
 bool endsWith(const std::string& s, const char* p) {
@@ -117,6 +118,8 @@ void GlTextures::execute(const trace::Call& call) {
     for (const trace::Value& v : call.args[1].asArray()) {
         const uint64_t name = v.toUInt();
         if (name == 0) continue;
+        if (const auto it = objects_.find(name); it != objects_.end())
+            for (const auto& [level, img] : it->second.levels) heldBytes_ -= img.rgba.size();
         objects_.erase(name);
         if (bound_ == name) bound_ = 0;
     }
@@ -141,7 +144,7 @@ void GlTextures::pixelStore(const trace::Call& call) {
     }
 }
 
-TexImage GlTextures::unpack(const trace::Call& call) const {
+TexImage GlTextures::unpack(const trace::Call& call) {
     // glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels).
     const uint64_t internal = uintArg(call, 2), format = uintArg(call, 6), type = uintArg(call, 7);
     const int64_t w = call.args.at(3).toSInt(), h = call.args.at(4).toSInt(), border = call.args.at(5).toSInt();
@@ -159,6 +162,8 @@ TexImage GlTextures::unpack(const trace::Call& call) const {
     const std::vector<uint8_t>& blob = call.args[8].asBlob();
     img.width = uint32_t(w);
     img.height = uint32_t(h);
+    if (uint64_t(w) * uint64_t(h) * 4 > kMaxHeldBytes - std::min(heldBytes_, kMaxHeldBytes))
+        fail(call, "more than 1 GiB of texels held at once: not supported");
     img.rgba.resize(size_t(w) * size_t(h) * 4);
     if (w == 0 || h == 0) return img;
     // GL 2.1 section 3.6.4 "Unpacking": a row holds rowLength (or width) groups of n unsigned bytes, padded to
@@ -208,12 +213,17 @@ TexImage GlTextures::unpack(const trace::Call& call) const {
 void GlTextures::compile(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0);
     if (target == GL_PROXY_TEXTURE_2D) return;  // Mesa executes proxy uploads at once (they only query)
-    compiled_[call.no] = unpack(call);
+    TexImage img = unpack(call);
+    heldBytes_ += img.rgba.size();
+    compiled_[call.no] = std::move(img);
 }
 
 void GlTextures::forget(const std::vector<trace::Call>& calls) {
     for (const trace::Call& c : calls)
-        if (c.name() == "glTexImage2D") compiled_.erase(c.no);
+        if (const auto it = compiled_.find(c.no); it != compiled_.end()) {
+            heldBytes_ -= it->second.rgba.size();
+            compiled_.erase(it);
+        }
 }
 
 void GlTextures::texImage(const trace::Call& call) {
@@ -226,7 +236,10 @@ void GlTextures::texImage(const trace::Call& call) {
     const auto it = compiled_.find(call.no);
     TexImage img = it != compiled_.end() ? it->second : unpack(call);
     Object& o = bound();
-    o.levels[int(level)] = std::move(img);
+    TexImage& slot = o.levels[int(level)];
+    heldBytes_ += img.rgba.size();
+    heldBytes_ -= slot.rgba.size();
+    slot = std::move(img);
     o.built.reset();
 }
 

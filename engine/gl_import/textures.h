@@ -62,7 +62,7 @@ private:
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
     void texImage(const trace::Call& call);
-    TexImage unpack(const trace::Call& call) const;
+    TexImage unpack(const trace::Call& call);
     void texParameter(const trace::Call& call);
     void texEnv(const trace::Call& call);
     void pixelStore(const trace::Call& call);
@@ -74,6 +74,7 @@ private:
     std::map<uint64_t, Object> objects_;      // by name, 0 included
     PixelUnpack unpack_;
     std::map<uint64_t, TexImage> compiled_;  // glTexImage2D in display lists, by call number
+    uint64_t heldBytes_ = 0;                 // texels held in objects_ and compiled_ (bounded memory)
 };
 
 }  // namespace lampa::gl_import
