@@ -8,6 +8,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/image.h"
 
 #include "trace_test_support.h"
 
@@ -256,6 +259,51 @@ TEST_F(TraceRefusals, TextureImagesAndCoordinatesLampaDoesNotCarry) {
     const uint64_t wrap = border.next();
     border.call("glTexParameteri", {kTexture2D, 0x2803ull, 0x812Dull});
     expectRefused(border, "call " + std::to_string(wrap) + " glTexParameteri: GL_CLAMP_TO_BORDER: not supported");
+}
+
+// Not a refusal: what a textured draw imports as. RGB rows padded to the default unpack alignment 4, GL's row 0
+// first; GL_CLAMP under nearest filters as CLAMP_TO_EDGE; a 1x1 GL_ALPHA texture, complete under the default
+// mipmap filter, as (1, 1, 1, A); a 2x2 texture with only level 0 under that filter is incomplete: untextured.
+TEST_F(TraceRefusals, TexturedDrawsImportTheUnpackedTexels) {
+    SyntheticTrace t;
+    t.start().call("glBindTexture", {kTexture2D, 3ull});
+    const std::string rows("\x01\x02\x03\x04\x05\x06\x00\x00\x07\x08\x09\x0a\x0b\x0c", 14);
+    t.call("glTexImage2D", {kTexture2D, 0ull, 0x1907ull, 2ull, 2ull, 0ull, 0x1907ull, kUbyte, Blob{rows}})
+        .call("glTexParameteri", {kTexture2D, kMinFilter, kNearest})
+        .call("glTexParameteri", {kTexture2D, 0x2800ull, kNearest})    // GL_TEXTURE_MAG_FILTER
+        .call("glTexParameteri", {kTexture2D, 0x2802ull, 0x2900ull});  // GL_TEXTURE_WRAP_S GL_CLAMP
+    texturedTriangle(t).call("glEnd");
+    t.call("glBindTexture", {kTexture2D, 4ull})
+        .call("glTexImage2D", {kTexture2D, 0ull, 0x1906ull, 1ull, 1ull, 0ull, 0x1906ull, kUbyte, Blob{"\x80"}});
+    texturedTriangle(t).call("glEnd");
+    t.call("glBindTexture", {kTexture2D, 5ull});
+    texImage(t, 0, 2, kTexels2x2);
+    texturedTriangle(t).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream in(out), binIn(dir_ / "t.bin", std::ios::binary);
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    const std::vector<unsigned char> bin((std::istreambuf_iterator<char>(binIn)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(doc["images"].size(), 2u);
+    auto texels = [&](int image) {
+        const nlohmann::json& v = doc["bufferViews"][doc["images"][image]["bufferView"].get<size_t>()];
+        const size_t at = v["byteOffset"], n = v["byteLength"];
+        const Image img = decodePng(std::vector<unsigned char>(bin.begin() + long(at), bin.begin() + long(at + n)), "png");
+        return img.rgba;
+    };
+    EXPECT_EQ(texels(0), (std::vector<uint8_t>{1, 2, 3, 255, 4, 5, 6, 255, 7, 8, 9, 255, 10, 11, 12, 255}));
+    EXPECT_EQ(texels(1), (std::vector<uint8_t>{255, 255, 255, 0x80}));
+    EXPECT_EQ(doc["samplers"][0], (nlohmann::json{{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 33071}, {"wrapT", 10497}}));
+    EXPECT_EQ(doc["samplers"][1], (nlohmann::json{{"magFilter", 9729}, {"minFilter", 9986}, {"wrapS", 10497}, {"wrapT", 10497}}));
+    ASSERT_EQ(doc["meshes"].size(), 3u);
+    for (int m = 0; m < 3; ++m) {
+        const nlohmann::json& prim = doc["meshes"][m]["primitives"][0];
+        EXPECT_EQ(prim["attributes"].contains("TEXCOORD_0"), m < 2) << m;
+        const nlohmann::json& mat = doc["materials"][prim["material"].get<size_t>()];
+        EXPECT_EQ(mat.contains("pbrMetallicRoughness"), m < 2) << m;
+        if (m < 2) EXPECT_EQ(mat["pbrMetallicRoughness"]["baseColorTexture"]["index"], m);
+    }
 }
 
 }  // namespace
