@@ -7,7 +7,6 @@
 #include <cstring>
 
 #include "core/error.h"
-#include "core/mesa_matrix_ops.h"
 
 namespace lampa::gl_import {
 namespace {
@@ -84,6 +83,13 @@ int formatComponents(uint64_t format) {
 }
 
 bool isMipmapFilter(uint32_t f) { return f != GL_NEAREST && f != GL_LINEAR; }
+// Linear within a level: GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR.
+bool isLinearWithinLevel(uint32_t f) { return f == GL_LINEAR || f == GL_LINEAR_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_LINEAR; }
+// Linear between levels: GL_*_MIPMAP_LINEAR.
+bool isLinearBetweenLevels(uint32_t f) { return f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR; }
+TexWrap wrapOf(uint32_t w) {  // GL_CLAMP only reaches here under nearest filters: the edge texel, as CLAMP_TO_EDGE
+    return w == GL_REPEAT ? TexWrap::Repeat : w == GL_MIRRORED_REPEAT ? TexWrap::MirroredRepeat : TexWrap::ClampToEdge;
+}
 
 }  // namespace
 
@@ -319,30 +325,24 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
     }
     // The texture matrix transforms (s, t, r, q) (GL 2.1 section 2.11.2); lampa samples TEXCOORD_0 as is
     // (KHR_texture_transform is ignored, rule T1), so only the identity is reproduced.
-    static const mesa::Matrix identity = mesa::identityMatrix();
+    const mesa::Matrix identity = mesa::identityMatrix();
     if (std::memcmp(textureMatrix.m, identity.m, sizeof identity.m) != 0)
         fail(call, "a texture matrix other than the identity: not supported");
     // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
     // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
-    const bool linear = o.magFilter == GL_LINEAR || o.minFilter == GL_LINEAR || o.minFilter == GL_LINEAR_MIPMAP_NEAREST ||
-                        o.minFilter == GL_LINEAR_MIPMAP_LINEAR;
+    const bool linear = o.magFilter == GL_LINEAR || isLinearWithinLevel(o.minFilter);
     if (linear && (o.wrapS == GL_CLAMP || o.wrapT == GL_CLAMP))
         fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
     if (o.built) return o.built;
 
     auto t = std::make_shared<Texture>();
     t->name = which;
-    const auto wrap = [](uint32_t w) {
-        return w == GL_REPEAT ? TexWrap::Repeat : w == GL_MIRRORED_REPEAT ? TexWrap::MirroredRepeat : TexWrap::ClampToEdge;
-    };
-    t->sampler.wrapS = wrap(o.wrapS);
-    t->sampler.wrapT = wrap(o.wrapT);
+    t->sampler.wrapS = wrapOf(o.wrapS);
+    t->sampler.wrapT = wrapOf(o.wrapT);
     t->sampler.mag = o.magFilter == GL_LINEAR ? TexFilter::Linear : TexFilter::Nearest;
-    t->sampler.min = o.minFilter == GL_LINEAR || o.minFilter == GL_LINEAR_MIPMAP_NEAREST || o.minFilter == GL_LINEAR_MIPMAP_LINEAR
-                         ? TexFilter::Linear : TexFilter::Nearest;
+    t->sampler.min = isLinearWithinLevel(o.minFilter) ? TexFilter::Linear : TexFilter::Nearest;
     t->sampler.mipmapped = mipmapped;
-    t->sampler.mip = o.minFilter == GL_NEAREST_MIPMAP_LINEAR || o.minFilter == GL_LINEAR_MIPMAP_LINEAR ? TexFilter::Linear
-                                                                                                        : TexFilter::Nearest;
+    t->sampler.mip = isLinearBetweenLevels(o.minFilter) ? TexFilter::Linear : TexFilter::Nearest;
     TexLevel level0{b.width, b.height, b.rgba};
     if (!mipmapped) {
         t->levels.push_back(std::move(level0));
