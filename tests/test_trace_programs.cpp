@@ -55,14 +55,26 @@ Captured capture(const std::string& program, const std::string& args = "") {
 // Called after the exactness checks with the capture folder, the imported scene and the snapshot.
 using AfterExact = std::function<void(const fs::path& dir, const std::string& scene, const Image& snapshot)>;
 
-// Frame 2 of the program: the differing pixels of reference (gl) vs snapshot and of render vs reference (vulkan).
-void expectExact(const std::string& program, const AfterExact& after = {}) {
-    SCOPED_TRACE(program);
-    const Captured c = capture(program);
+// The Khronos glTF-Validator (tools/scenegen/validate.sh, as the scenes_gltf_validator test runs it) finds no
+// error in an imported scene; skipped when the validator cannot be installed (outside CI).
+void expectValidGltf(const std::string& scene) {
+    const auto v = runCommand("bash '" LAMPA_SOURCE_DIR "/tools/scenegen/validate.sh' '" + scene + "'");
+    if (v.status == 77 && !underCi()) return;
+    EXPECT_EQ(v.status, 0) << v.output;
+    EXPECT_NE(v.output.find("ok "), std::string::npos) << v.output;
+}
+
+// Frame 2 of the program (run with `args`): the differing pixels of reference (gl) vs snapshot and of render
+// vs reference (vulkan); `validate`: the imported scene passes the glTF-Validator.
+void expectExact(const std::string& program, const std::string& args = "", bool validate = false,
+                 const AfterExact& after = {}) {
+    SCOPED_TRACE(program + " " + args);
+    const Captured c = capture(program, args);
     ASSERT_TRUE(fs::exists(c.trace));
     const std::string scene = (c.dir / "f2.gltf").string();
     const auto imp = runLampa("import-trace '" + c.trace + "' -o '" + scene + "' --frame 2");
     ASSERT_EQ(imp.status, 0) << imp.output;
+    if (validate) expectValidGltf(scene);
     const size_t at = imp.output.find("calls up to ");
     ASSERT_NE(at, std::string::npos) << imp.output;
     const std::string swap = std::to_string(std::stoull(imp.output.substr(at + 12)));
@@ -113,18 +125,18 @@ void expectNoBlocks(const fs::path&, const std::string& scene, const Image&) {
     }
 
 // Triangles, strips, fans, quads, quad strips, polygons; smooth and flat; immediate and in display lists.
-TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_primitives", expectNoBlocks); }
-TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lists", expectNoBlocks); }
-TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", expectNoBlocks); }
-TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials", expectNoBlocks); }
-TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", expectNoBlocks); }
+TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_primitives", "", false, expectNoBlocks); }
+TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lists", "", false, expectNoBlocks); }
+TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", "", false, expectNoBlocks); }
+TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials", "", false, expectNoBlocks); }
+TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", "", false, expectNoBlocks); }
 
 // GL state changed between draws (LAMPA_fixed_function 1.1 node blocks): a moved light, a light off, lighting off,
 // glCullFace, two-side and a second projection in one frame. The blocks must matter: the same scene with them
 // dropped differs from the program's pixels.
 TEST(TracePrograms, StateChangedBetweenDraws) {
     LAMPA_REQUIRE_RETRACE();
-    expectExact("trace_lights_between", [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+    expectExact("trace_lights_between", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
         nlohmann::json doc;
         std::ifstream(scene) >> doc;
         // 7 patches of 6 strips: 5 drawn with another state than the first, the overlay with another projection.
@@ -140,6 +152,29 @@ TEST(TracePrograms, StateChangedBetweenDraws) {
         EXPECT_GT(rgbDiffCount(snapshot, readPng(png)), 1000u) << "the node blocks made no difference";
     });
 }
+
+#ifdef LAMPA_TRACE_TEXTURES_PROGRAM
+// GL_MODULATE textures: RGB, RGBA, luminance, luminance-alpha and alpha images with unpack alignment, row length
+// and skips; nearest and linear filters; repeat, clamp, clamp-to-edge, mirrored repeat; gluBuild2DMipmaps
+// minified; an image compiled into a display list; a deleted name bound again; every glTexCoord form. Unlit
+// (vertex colours modulated) and lit; the imported scene passes the glTF validator.
+TEST(TracePrograms, TexturesUnlit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "", true); }
+TEST(TracePrograms, TexturesLit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "lit"); }
+
+// GL_CLAMP magnified with GL_LINEAR blends the border colour in; carried as GL_CLAMP_TO_EDGE it was 2,347 pixels
+// off (max 111; docs/trace-import.md), so it is refused by name.
+TEST(TracePrograms, TextureClampWithLinearFilterIsRefusedByName) {
+    LAMPA_REQUIRE_CAPTURE_TOOLS();
+    const Captured c = capture("trace_textures", "clamp-linear");
+    ASSERT_TRUE(fs::exists(c.trace));
+    const std::string out = (c.dir / "x.gltf").string();
+    const auto r = runLampa("import-trace '" + c.trace + "' -o '" + out + "' --frame 2");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("glEnd: texture 4: GL_CLAMP with a linear filter: not supported"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove_all(c.dir);
+}
+#endif
 
 // Points and lines: lampa's loader and renderers draw no point or line primitive, so they are refused by name.
 TEST(TracePrograms, PointsAndLinesAreRefusedByName) {

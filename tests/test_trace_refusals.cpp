@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/image.h"
+
 #include "trace_test_support.h"
 
 namespace lampa::test {
@@ -213,6 +215,141 @@ TEST_F(TraceRefusals, StateChangedBetweenDrawsBecomesNodeBlocks) {
     const uint64_t end = v.next() + 5;  // the second triangle's glEnd
     triangle(v).call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(v, "call " + std::to_string(end) + " glEnd: the viewport changed between draws of one frame: not supported yet");
+}
+
+// Textures (docs/trace-import.md "Textures"): a draw with GL_TEXTURE_2D on and a complete 2x2 RGBA texture.
+constexpr uint64_t kTexture2D = 0x0DE1, kRgba = 0x1908, kUbyte = 0x1401, kMinFilter = 0x2801, kNearest = 0x2600;
+SyntheticTrace& texImage(SyntheticTrace& t, uint64_t level, uint64_t size, const std::string& texels,
+                         uint64_t internal = kRgba, uint64_t type = kUbyte) {
+    return t.call("glTexImage2D", {kTexture2D, level, internal, size, size, 0ull, kRgba, type, Blob{texels}});
+}
+SyntheticTrace& texturedTriangle(SyntheticTrace& t) {
+    return t.call("glEnable", {kTexture2D})
+        .call("glBegin", {kTriangles})
+        .call("glTexCoord2f", {0.0, 0.0}).call("glVertex2f", {0.0, 0.0})
+        .call("glTexCoord2f", {1.0, 0.0}).call("glVertex2f", {0.5, 0.0})
+        .call("glTexCoord2f", {0.0, 1.0}).call("glVertex2f", {0.0, 0.5});
+}
+const std::string kTexels2x2(16, '\x40');
+
+TEST_F(TraceRefusals, TextureEnvironmentOtherThanModulate) {
+    for (const auto& [mode, name] : std::vector<std::pair<uint64_t, std::string>>{
+             {0x2101, "GL_DECAL"}, {0x1E01, "GL_REPLACE"}, {0x0BE2, "GL_BLEND"}, {0x0104, "GL_ADD"}}) {
+        SyntheticTrace t;
+        t.start();
+        const uint64_t env = t.next();
+        t.call("glTexEnvi", {0x2300ull, 0x2200ull, mode});
+        expectRefused(t, "call " + std::to_string(env) + " glTexEnvi: " + name + ": not supported");
+    }
+}
+
+TEST_F(TraceRefusals, TextureMatrixOtherThanIdentity) {
+    SyntheticTrace t;
+    t.start().call("glMatrixMode", {0x1702ull}).call("glScalef", {2.0, 1.0, 1.0}).call("glMatrixMode", {0x1700ull});
+    texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+    texturedTriangle(t);
+    const uint64_t end = t.next();
+    t.call("glEnd");
+    expectRefused(t, "call " + std::to_string(end) + " glEnd: a texture matrix other than the identity: not supported");
+}
+
+TEST_F(TraceRefusals, ClampWithLinearFilter) {
+    SyntheticTrace t;
+    t.start();
+    texImage(t, 0, 2, kTexels2x2)
+        .call("glTexParameteri", {kTexture2D, kMinFilter, kNearest})
+        .call("glTexParameteri", {kTexture2D, 0x2802ull, 0x2900ull});  // GL_TEXTURE_WRAP_S GL_CLAMP; mag GL_LINEAR
+    texturedTriangle(t);
+    const uint64_t end = t.next();
+    t.call("glEnd");
+    expectRefused(t, "call " + std::to_string(end) +
+                         " glEnd: texture 0: GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
+}
+
+TEST_F(TraceRefusals, MipLevelsOtherThanTheBoxFilter) {
+    SyntheticTrace t;
+    t.start();
+    texImage(t, 0, 2, kTexels2x2);
+    texImage(t, 1, 1, std::string(4, '\x41'))  // the box filter of four 0x40 is 0x40
+        .call("glTexParameteri", {kTexture2D, kMinFilter, 0x2700ull});  // GL_NEAREST_MIPMAP_NEAREST
+    texturedTriangle(t);
+    const uint64_t end = t.next();
+    t.call("glEnd");
+    expectRefused(t, "call " + std::to_string(end) +
+                         " glEnd: texture 0 level 1 differs from lampa's 2x2 box filter of level 0: explicit mip levels: not supported");
+}
+
+TEST_F(TraceRefusals, TextureImagesAndCoordinatesLampaDoesNotCarry) {
+    struct Case { std::string want; uint64_t internal = kRgba, type = kUbyte; std::string texels = kTexels2x2; };
+    for (const Case& c : {Case{"type GL_UNSIGNED_SHORT: not supported", kRgba, 0x1403},
+                          Case{"internal format GL_RGBA4: not supported", 0x8056},
+                          Case{"the pixels blob holds 15 bytes, the unpack state reads 16", kRgba, kUbyte, std::string(15, 'x')}}) {
+        SyntheticTrace t;
+        t.start();
+        const uint64_t image = t.next();
+        texImage(t, 0, 2, c.texels, c.internal, c.type);
+        expectRefused(t, "call " + std::to_string(image) + " glTexImage2D: " + c.want);
+    }
+    SyntheticTrace q;
+    q.start();
+    const uint64_t coord = q.next();
+    q.call("glTexCoord4f", {0.0, 0.0, 0.0, 2.0});
+    expectRefused(q, "call " + std::to_string(coord) + " glTexCoord4f: a texture coordinate q other than 1: not supported");
+    SyntheticTrace one;
+    one.start();
+    const uint64_t bind = one.next();
+    one.call("glBindTexture", {0x0DE0ull, 1ull});
+    expectRefused(one, "call " + std::to_string(bind) + " glBindTexture: GL_TEXTURE_1D: not supported");
+    SyntheticTrace border;
+    border.start();
+    const uint64_t wrap = border.next();
+    border.call("glTexParameteri", {kTexture2D, 0x2803ull, 0x812Dull});
+    expectRefused(border, "call " + std::to_string(wrap) + " glTexParameteri: GL_CLAMP_TO_BORDER: not supported");
+}
+
+// Not a refusal: what a textured draw imports as. RGB rows padded to the default unpack alignment 4, GL's row 0
+// first; GL_CLAMP under nearest filters as CLAMP_TO_EDGE; a 1x1 GL_ALPHA texture, complete under the default
+// mipmap filter, as (1, 1, 1, A); a 2x2 texture with only level 0 under that filter is incomplete: untextured.
+TEST_F(TraceRefusals, TexturedDrawsImportTheUnpackedTexels) {
+    SyntheticTrace t;
+    t.start().call("glBindTexture", {kTexture2D, 3ull});
+    const std::string rows("\x01\x02\x03\x04\x05\x06\x00\x00\x07\x08\x09\x0a\x0b\x0c", 14);
+    t.call("glTexImage2D", {kTexture2D, 0ull, 0x1907ull, 2ull, 2ull, 0ull, 0x1907ull, kUbyte, Blob{rows}})
+        .call("glTexParameteri", {kTexture2D, kMinFilter, kNearest})
+        .call("glTexParameteri", {kTexture2D, 0x2800ull, kNearest})    // GL_TEXTURE_MAG_FILTER
+        .call("glTexParameteri", {kTexture2D, 0x2802ull, 0x2900ull});  // GL_TEXTURE_WRAP_S GL_CLAMP
+    texturedTriangle(t).call("glEnd");
+    t.call("glBindTexture", {kTexture2D, 4ull})
+        .call("glTexImage2D", {kTexture2D, 0ull, 0x1906ull, 1ull, 1ull, 0ull, 0x1906ull, kUbyte, Blob{"\x80"}});
+    texturedTriangle(t).call("glEnd");
+    t.call("glBindTexture", {kTexture2D, 5ull});
+    texImage(t, 0, 2, kTexels2x2);
+    texturedTriangle(t).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream in(out), binIn(dir_ / "t.bin", std::ios::binary);
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    const std::vector<unsigned char> bin((std::istreambuf_iterator<char>(binIn)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(doc["images"].size(), 2u);
+    auto texels = [&](int image) {
+        const nlohmann::json& v = doc["bufferViews"][doc["images"][image]["bufferView"].get<size_t>()];
+        const size_t at = v["byteOffset"], n = v["byteLength"];
+        const Image img = decodePng(std::vector<unsigned char>(bin.begin() + long(at), bin.begin() + long(at + n)), "png");
+        return img.rgba;
+    };
+    EXPECT_EQ(texels(0), (std::vector<uint8_t>{1, 2, 3, 255, 4, 5, 6, 255, 7, 8, 9, 255, 10, 11, 12, 255}));
+    EXPECT_EQ(texels(1), (std::vector<uint8_t>{255, 255, 255, 0x80}));
+    EXPECT_EQ(doc["samplers"][0], (nlohmann::json{{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 33071}, {"wrapT", 10497}}));
+    EXPECT_EQ(doc["samplers"][1], (nlohmann::json{{"magFilter", 9729}, {"minFilter", 9986}, {"wrapS", 10497}, {"wrapT", 10497}}));
+    ASSERT_EQ(doc["meshes"].size(), 3u);
+    for (int m = 0; m < 3; ++m) {
+        const nlohmann::json& prim = doc["meshes"][m]["primitives"][0];
+        EXPECT_EQ(prim["attributes"].contains("TEXCOORD_0"), m < 2) << m;
+        const nlohmann::json& mat = doc["materials"][prim["material"].get<size_t>()];
+        EXPECT_EQ(mat.contains("pbrMetallicRoughness"), m < 2) << m;
+        if (m < 2) EXPECT_EQ(mat["pbrMetallicRoughness"]["baseColorTexture"]["index"], m);
+    }
 }
 
 }  // namespace
