@@ -38,7 +38,9 @@ bool notCompiled(const std::string& n) {
            n == "glFlush" || n == "glPixelStorei" || n == "glPixelStoref" || n == "glReadPixels" ||
            n == "glRenderMode" || n == "glSelectBuffer" || n == "glFeedbackBuffer" || n == "glEnableClientState" ||
            n == "glDisableClientState" || n.find("Pointer") != std::string::npos || n == "glGenTextures" ||
-           n == "glDeleteTextures";
+           n == "glDeleteTextures" || n == "glPushClientAttrib" || n == "glPopClientAttrib" ||
+           n == "glInterleavedArrays" || n.rfind("glClientActiveTexture", 0) == 0 || n.rfind("glBindBuffer", 0) == 0 ||
+           n.rfind("glGenBuffers", 0) == 0 || n.rfind("glDeleteBuffers", 0) == 0;
 }
 
 // Calls that change no pixel of a double-buffered RGBA frame lampa reproduces.
@@ -49,26 +51,65 @@ bool noEffect(const std::string& n) {
 
 }  // namespace
 
-GlMachine::GlMachine(std::string traceName)
+GlMachine::GlMachine(std::string traceName, bool skipUnsupported)
     : trace_(std::move(traceName)),
+      skipUnsupported_(skipUnsupported),
       modelview_{mesa::identityMatrix()},
       projection_{mesa::identityMatrix()},
       texture_{mesa::identityMatrix()} {}
 
 void GlMachine::fail(const trace::Call& call, const std::string& what) const {
-    throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what);
+    const std::string message = trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what;
+    // The one rule of what --skip-unsupported may skip: a refusal whose reason ends in "not supported" or
+    // "not supported yet" (something lampa does not reproduce). Malformed input (GL errors, unbalanced
+    // glBegin/glEnd, stack overflow, bad lists) never is; GL 1.5+/2.0 programs throw InputError directly
+    // (client_arrays.cpp).
+    const auto endsWith = [&](const char* p) {
+        const size_t k = std::strlen(p);
+        return what.size() >= k && what.compare(what.size() - k, k, p) == 0;
+    };
+    if (endsWith("not supported") || endsWith("not supported yet")) throw UnsupportedCall(message);
+    throw InputError(message);
+}
+
+void GlMachine::runOrSkip(const trace::Call& call, uint64_t callNo, int listDepth, const std::function<void()>& body) {
+    if (skippedBegin_ && call.name() == "glEnd") {  // the end of a glBegin that was skipped
+        const uint64_t begin = *skippedBegin_;
+        skippedBegin_.reset();
+        skip(call, callNo, listDepth, "call " + std::to_string(call.no) + " glEnd: the end of skipped glBegin call " +
+                                          std::to_string(begin));
+        return;
+    }
+    try {
+        body();
+    } catch (const UnsupportedCall& e) {
+        if (!skipUnsupported_) throw;
+        if (call.name() == "glBegin") skippedBegin_ = call.no;
+        std::string what = e.what();
+        if (what.rfind(trace_ + ": ", 0) == 0) what.erase(0, trace_.size() + 2);
+        skip(call, callNo, listDepth, what);
+    }
+}
+
+void GlMachine::skip(const trace::Call& call, uint64_t callNo, int listDepth, std::string what) {
+    if (listDepth > 0) what += " (in a display list called by call " + std::to_string(callNo) + ")";
+    ++skippedCount_;
+    if (skipped_.size() < kMaxSkippedListed) skipped_.push_back({call.no, std::move(what)});
 }
 
 void GlMachine::execute(const trace::Call& call) {
     const std::string& name = call.name();
     try {
         if (defining_ && !notCompiled(name)) {
-            if (lists_[*defining_].size() >= (size_t(1) << 24)) fail(call, "display list too long");
-            lists_[*defining_].push_back(call);
-            if (compileAndExecute_) run(call, call.no, 0);
+            runOrSkip(call, call.no, 0, [&] {
+                if (isClientArrayDraw(name)) fail(call, "client-array draws in a display list: not supported yet");
+                if (lists_[*defining_].size() >= (size_t(1) << 24)) fail(call, "display list too long");
+                lists_[*defining_].push_back(call);
+                if (compileAndExecute_) run(call, call.no, 0);
+            });
             return;
         }
-        run(call, call.no, 0);
+        runOrSkip(call, call.no, 0, [&] { run(call, call.no, 0); });
     } catch (const std::bad_variant_access&) {
         fail(call, "argument missing or of the wrong type");
     }
@@ -105,10 +146,11 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
     if (begun_) {
         // GL 2.1 section 2.6.3: only vertex attributes, glMaterial, glCallList(s) and glEnd inside glBegin.
         const bool allowed = isVertexAttribute(n) || startsWith(n, "glMaterial") || n == "glCallList" || n == "glCallLists" ||
-                             n == "glEnd" || noEffect(n);
+                             n == "glEnd" || noEffect(n) || startsWith(n, "glArrayElement");
         if (!allowed) fail(call, "inside glBegin/glEnd (GL_INVALID_OPERATION); glBegin was call " + std::to_string(beginCall_));
     }
     if (noEffect(n)) return;
+    if (clientArrayCall(call, n) || attribCall(call, n)) return;
 
     if (isVertexAttribute(n)) return vertexAttribute(call, n);
     if (n == "glBegin") {
@@ -218,7 +260,7 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
     const std::vector<trace::Call>& calls = it->second;  // a list cannot change while it runs (no glNewList inside)
     for (const trace::Call& c : calls) {
         try {
-            run(c, call.no, listDepth + 1);
+            runOrSkip(c, call.no, listDepth + 1, [&] { run(c, call.no, listDepth + 1); });
         } catch (const InputError& e) {
             executingLists_.clear();
             throw InputError(std::string(e.what()) + " (in list " + std::to_string(list) + ", called by call " +

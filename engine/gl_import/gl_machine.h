@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -13,8 +14,10 @@
 
 #include <glm/glm.hpp>
 
+#include "core/error.h"
 #include "core/gl_state.h"
 #include "core/mesa_math.h"
+#include "gl_import/client_arrays.h"
 #include "gl_import/primitive_assembly.h"
 #include "trace/trace_value.h"
 
@@ -47,9 +50,22 @@ struct ImportedFrame {
     std::vector<ImportedDraw> draws;
 };
 
+// A refusal of something lampa does not reproduce yet (its reason ends in "not supported" or "not supported
+// yet"), as opposed to malformed input: the kind `import-trace --skip-unsupported` may skip.
+struct UnsupportedCall : InputError {
+    using InputError::InputError;
+};
+
+// A call skipped under --skip-unsupported: its number and the refusal it would have been.
+struct SkippedCall {
+    uint64_t call = 0;
+    std::string message;  // "call 1842 glFogfv: not supported"
+};
+
 class GlMachine {
 public:
-    explicit GlMachine(std::string traceName);
+    // skipUnsupported: a call refused as UnsupportedCall is skipped (and listed in skipped()) instead.
+    explicit GlMachine(std::string traceName, bool skipUnsupported = false);
 
     // Executes one call (compiling it instead while a display list is being defined).
     void execute(const trace::Call& call);
@@ -59,6 +75,10 @@ public:
     const ImportedFrame& frame() const { return frame_; }
     ImportedFrame takeFrame();
     bool hasContext() const { return hasContext_; }
+    // The skipped calls (the first kMaxSkippedListed of them) and how many there were.
+    const std::vector<SkippedCall>& skipped() const { return skipped_; }
+    uint64_t skippedCount() const { return skippedCount_; }
+    static constexpr size_t kMaxSkippedListed = 10000;  // bounded memory
 
 private:
     using Args = std::vector<trace::Value>;
@@ -77,8 +97,21 @@ private:
     void vertexAttribute(const trace::Call& call, const std::string& name);
     void end(const trace::Call& call);
     void colorMaterialTrack();
+    // Runs one call, skipping it when it is refused as unsupported and skipping is on.
+    void runOrSkip(const trace::Call& call, uint64_t callNo, int listDepth, const std::function<void()>& body);
+    void skip(const trace::Call& call, uint64_t callNo, int listDepth, std::string what);
+    // Client arrays and array draws (client_arrays.cpp); each returns false for a call that is not its own.
+    bool clientArrayCall(const trace::Call& call, const std::string& name);
+    void arrayPointer(const trace::Call& call, ClientArray& array, int size, uint64_t type, int64_t stride, size_t pointerArg);
+    void arrayVertex(const trace::Call& call, uint64_t element);
+    void arrayDraw(const trace::Call& call, uint64_t mode, const std::vector<uint64_t>& elements);
+    // glPushAttrib/glPopAttrib, glPushClientAttrib/glPopClientAttrib (attrib_stack.cpp).
+    bool attribCall(const trace::Call& call, const std::string& name);
 
     std::string trace_;
+    bool skipUnsupported_ = false;
+    std::vector<SkippedCall> skipped_;
+    uint64_t skippedCount_ = 0;
     bool hasContext_ = false;
     // Matrix stacks (Mesa: MAX_MODELVIEW_STACK_DEPTH 32, MAX_PROJECTION_STACK_DEPTH 32, texture 10).
     std::vector<mesa::Matrix> modelview_, projection_, texture_;
@@ -110,6 +143,11 @@ private:
     std::optional<uint64_t> defining_;
     bool compileAndExecute_ = false;
     std::vector<uint64_t> executingLists_;
+    // Client arrays and the attribute stacks (Mesa MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH: 16).
+    ClientArrays arrays_;
+    std::optional<uint64_t> skippedBegin_;  // a glBegin skipped under --skip-unsupported: its glEnd is skipped too
+    std::vector<ServerAttribs> attribStack_;
+    std::vector<ClientAttribs> clientAttribStack_;
     // The frame.
     ImportedFrame frame_;
     std::optional<GlState> frameState_;  // the global state of the frame's first draw

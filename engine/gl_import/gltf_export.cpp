@@ -12,6 +12,8 @@ namespace {
 
 using nlohmann::json;
 
+constexpr size_t kMaxSkippedInGltf = 100;
+
 json arr(const float* v, int n) {
     json a = json::array();
     for (int i = 0; i < n; ++i) a.push_back(double(v[i]));  // a float's double: printed round-trip, read back exact
@@ -199,6 +201,12 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         {"nodes", nodes},
         {"cameras", {camera}},
     };
+    if (info.skippedCount > 0) {
+        // import-trace --skip-unsupported skipped calls: the scene is approximate; the first 100 are listed.
+        json list = json::array();
+        for (size_t i = 0; i < info.skipped.size() && i < kMaxSkippedInGltf; ++i) list.push_back(info.skipped[i].message);
+        doc["asset"]["extras"]["lampa"] = {{"approximate", true}, {"skippedCount", info.skippedCount}, {"skipped", list}};
+    }
     if (!meshes.empty()) doc["meshes"] = meshes;
     if (!materials.empty()) doc["materials"] = materials;
     if (!lights.empty()) doc["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};

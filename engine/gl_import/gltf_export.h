@@ -16,6 +16,9 @@ struct ExportInfo {
     std::string tracePath;
     uint64_t frame = 0;     // apitrace's frame number
     uint64_t lastCall = 0;  // the last call executed
+    // Calls skipped by --skip-unsupported: the frame is approximate (asset.extras.lampa.approximate).
+    std::vector<SkippedCall> skipped;
+    uint64_t skippedCount = 0;
 };
 
 struct GltfFiles {

@@ -8,7 +8,7 @@ namespace lampa::gl_import {
 
 ImportResult importTrace(const ImportRequest& req) {
     auto reader = trace::TraceReader::openFile(req.tracePath);
-    GlMachine machine(req.tracePath);
+    GlMachine machine(req.tracePath, req.skipUnsupported);
     const uint64_t targetFrame = req.frame.value_or(0);
     ImportResult r;
     uint64_t frameNo = 0, calls = 0;
@@ -26,6 +26,8 @@ ImportResult importTrace(const ImportRequest& req) {
             r.frameNo = frameNo;
             r.lastCall = call->no;
             r.callsRead = calls;
+            r.skipped = machine.skipped();
+            r.skippedCount = machine.skippedCount();
             return r;
         }
         if (swap) {

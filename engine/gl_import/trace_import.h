@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gl_import/gl_machine.h"
 
@@ -15,6 +16,7 @@ struct ImportRequest {
     std::string tracePath;
     std::optional<uint64_t> frame;  // default: frame 0
     std::optional<uint64_t> call;   // instead of frame: up to and including this call
+    bool skipUnsupported = false;   // skip calls refused as unsupported (GlMachine), listing them
 };
 
 struct ImportResult {
@@ -22,6 +24,8 @@ struct ImportResult {
     uint64_t frameNo = 0;   // the frame the last call belongs to
     uint64_t lastCall = 0;  // the last call executed (the frame's swap call with --frame)
     uint64_t callsRead = 0;
+    std::vector<SkippedCall> skipped;  // with skipUnsupported: the first GlMachine::kMaxSkippedListed skipped calls
+    uint64_t skippedCount = 0;         // all of them
 };
 
 // Throws InputError: a malformed trace (the reader's message), a refused call, a frame or call past the end

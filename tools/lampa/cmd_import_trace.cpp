@@ -20,13 +20,16 @@ int importTrace(int argc, char** argv) {
                  "lampa import-trace"};
     std::string tracePath, out;
     uint64_t frame = 0, call = 0;
-    bool quiet = false;
+    bool quiet = false, skipUnsupported = false;
     app.add_option("trace", tracePath, "apitrace trace file (.trace)")->required();
     app.add_option("-o,--output", out, "output .gltf path (its buffer is written beside it as NAME.bin)")->required();
     auto* frameOpt = app.add_option("--frame", frame, "frame to import, from 0 (frame N ends with the (N+1)-th swap); default 0");
     auto* callOpt = app.add_option("--call", call, "import up to and including this call number");
     frameOpt->excludes(callOpt);
     app.add_flag("-q,--quiet", quiet, "no summary line");
+    app.add_flag("--skip-unsupported", skipUnsupported,
+                 "skip calls lampa does not reproduce (each listed on stderr) instead of refusing the trace; the "
+                 "scene is marked approximate. Malformed input and GL 1.5+/2.0 programs are still refused");
     app.footer("Exit codes: 0 ok, 2 bad usage, a malformed trace or a call lampa cannot reproduce (named),\n"
                "4 output not writable. The .gltf and its .bin are written together, or neither.");
     try {
@@ -46,12 +49,16 @@ int importTrace(int argc, char** argv) {
     outputs.declare(binPath.string());
 
     const auto t0 = std::chrono::steady_clock::now();
-    gl_import::ImportRequest req{tracePath, std::nullopt, std::nullopt};
+    gl_import::ImportRequest req{tracePath, std::nullopt, std::nullopt, skipUnsupported};
     if (callOpt->count()) req.call = call;
     else req.frame = frame;
     const gl_import::ImportResult r = gl_import::importTrace(req);
-    const gl_import::GltfFiles files =
-        gl_import::exportGltf(r.frame, {tracePath, r.frameNo, r.lastCall}, binPath.filename().string());
+    for (const gl_import::SkippedCall& s : r.skipped) std::fprintf(stderr, "skipped: %s\n", s.message.c_str());
+    if (r.skippedCount > r.skipped.size())
+        std::fprintf(stderr, "skipped: %llu more calls not listed\n",
+                     static_cast<unsigned long long>(r.skippedCount - r.skipped.size()));
+    const gl_import::GltfFiles files = gl_import::exportGltf(
+        r.frame, {tracePath, r.frameNo, r.lastCall, r.skipped, r.skippedCount}, binPath.filename().string());
     outputs.write(out, files.json);
     outputs.write(binPath.string(), std::span<const unsigned char>(files.buffer.data(), files.buffer.size()));
     outputs.commit();
@@ -60,6 +67,9 @@ int importTrace(int argc, char** argv) {
         std::printf("lampa: wrote %s (frame %llu, calls up to %llu, %zu draws, %dx%d) in %.1f ms\n", out.c_str(),
                     static_cast<unsigned long long>(r.frameNo), static_cast<unsigned long long>(r.lastCall),
                     r.frame.draws.size(), r.frame.viewport.x, r.frame.viewport.y, ms);
+    if (!quiet && r.skippedCount > 0)
+        std::printf("lampa: approximate: %llu unsupported calls skipped (--skip-unsupported)\n",
+                    static_cast<unsigned long long>(r.skippedCount));
     return 0;
 }
 

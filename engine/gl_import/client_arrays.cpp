@@ -1,0 +1,319 @@
+// Client vertex arrays (GL 2.1 section 2.8) as apitrace records them (client_arrays.h): gl*Pointer,
+// glEnableClientState / glDisableClientState, glDrawArrays, glDrawElements, glDrawRangeElements,
+// glArrayElement, glClientActiveTexture(GL_TEXTURE0); glBindBuffer of buffer 0; and the refusal of GL 1.5+
+// buffer objects and GL 2.0 shaders, which --skip-unsupported never skips (the rest of the frame would not
+// mean what the program drew). An array draw becomes the glBegin/glEnd it is equivalent to (GL 2.1 section
+// 2.8: DrawArrays is ArrayElement of first..first+count-1 between Begin and End), so it is assembled and
+// checked by GlMachine::end like any other draw.
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <array>
+#include <cstring>
+#include <limits>
+
+#include "core/error.h"
+#include "gl_import/gl_machine.h"
+
+namespace lampa::gl_import {
+namespace {
+
+constexpr uint64_t kMaxArrayDrawVertices = uint64_t(1) << 24;  // the frame's vertex limit (16M), per draw
+
+bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+// Bytes of one component of a GL data type; 0 for a type that is none of them.
+size_t typeBytes(uint64_t type) {
+    switch (type) {
+        case GL_BYTE:
+        case GL_UNSIGNED_BYTE: return 1;
+        case GL_SHORT:
+        case GL_UNSIGNED_SHORT: return 2;
+        case GL_INT:
+        case GL_UNSIGNED_INT:
+        case GL_FLOAT: return 4;
+        case GL_DOUBLE: return 8;
+        default: return 0;
+    }
+}
+
+const char* typeName(uint64_t type) {
+    switch (type) {
+        case GL_BYTE: return "GL_BYTE";
+        case GL_UNSIGNED_BYTE: return "GL_UNSIGNED_BYTE";
+        case GL_SHORT: return "GL_SHORT";
+        case GL_UNSIGNED_SHORT: return "GL_UNSIGNED_SHORT";
+        case GL_INT: return "GL_INT";
+        case GL_UNSIGNED_INT: return "GL_UNSIGNED_INT";
+        case GL_FLOAT: return "GL_FLOAT";
+        case GL_DOUBLE: return "GL_DOUBLE";
+        default: return "?";
+    }
+}
+
+// One component as stored (little-endian host memory, as the tracer copied it), as a double.
+double component(const uint8_t* p, uint64_t type) {
+    switch (type) {
+        case GL_BYTE: return double(int8_t(p[0]));
+        case GL_UNSIGNED_BYTE: return double(p[0]);
+        case GL_SHORT: { int16_t v; std::memcpy(&v, p, 2); return double(v); }
+        case GL_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return double(v); }
+        case GL_INT: { int32_t v; std::memcpy(&v, p, 4); return double(v); }
+        case GL_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return double(v); }
+        case GL_FLOAT: { float v; std::memcpy(&v, p, 4); return double(v); }
+        default: { double v; std::memcpy(&v, p, 8); return v; }  // GL_DOUBLE
+    }
+}
+
+// GL 2.1 table 2.9: colour and normal arrays of integer types are normalised, vertex arrays are not. Mesa
+// 22.3 hands arrays to gallium as UNORM / SNORM vertex formats, which llvmpipe fetches as c / (2^n - 1)
+// (unsigned) and max(c / (2^(n-1) - 1), -1) (signed) -- not the (2c + 1) / (2^n - 1) of glColor / glNormal
+// with integer arguments (gl_machine_state.cpp convertComponent). Measured: tests/trace_programs/trace_arrays.c
+// (GL_BYTE normals, GL_UNSIGNED_BYTE and GL_SHORT colours).
+float normalised(double c, uint64_t type) {
+    switch (type) {
+        case GL_UNSIGNED_BYTE: return float(c) / 255.0f;
+        case GL_UNSIGNED_SHORT: return float(c) / 65535.0f;
+        case GL_UNSIGNED_INT: return float(c / 4294967295.0);
+        case GL_BYTE: return std::max(float(c) / 127.0f, -1.0f);
+        case GL_SHORT: return std::max(float(c) / 32767.0f, -1.0f);
+        case GL_INT: return std::max(float(c / 2147483647.0), -1.0f);
+        default: return float(c);  // GL_FLOAT, GL_DOUBLE: converted to float as they are
+    }
+}
+
+// The switch of glEnableClientState's argument; nullptr for an array that is not one (GL_INVALID_ENUM).
+bool* clientSwitch(ClientArrays& a, uint64_t array) {
+    switch (array) {
+        case GL_VERTEX_ARRAY: return &a.vertex.enabled;
+        case GL_NORMAL_ARRAY: return &a.normal.enabled;
+        case GL_COLOR_ARRAY: return &a.color.enabled;
+        case GL_TEXTURE_COORD_ARRAY: return &a.texCoord.enabled;
+        case GL_SECONDARY_COLOR_ARRAY: return &a.otherEnabled[0];
+        case GL_FOG_COORD_ARRAY: return &a.otherEnabled[1];
+        case GL_EDGE_FLAG_ARRAY: return &a.otherEnabled[2];
+        case GL_INDEX_ARRAY: return &a.otherEnabled[3];
+        default: return nullptr;
+    }
+}
+constexpr const char* kOtherArrayNames[4] = {"GL_SECONDARY_COLOR_ARRAY", "GL_FOG_COORD_ARRAY", "GL_EDGE_FLAG_ARRAY",
+                                             "GL_INDEX_ARRAY"};
+
+// GL 1.5+ buffer objects and GL 2.0 shaders (and their ARB forms): a program built on them is not a GL 1.x
+// fixed-function program; the name of the feature, or nullptr.
+const char* gl2Feature(const std::string& n) {
+    if (startsWith(n, "glBufferData") || startsWith(n, "glBufferSubData") || startsWith(n, "glMapBuffer"))
+        return "vertex buffer objects (GL 1.5+)";
+    if (startsWith(n, "glCreateShader") || startsWith(n, "glShaderSource") || startsWith(n, "glCompileShader") ||
+        startsWith(n, "glCreateProgram") || startsWith(n, "glLinkProgram") || startsWith(n, "glAttachShader") ||
+        startsWith(n, "glAttachObject") || startsWith(n, "glVertexAttribPointer") ||
+        startsWith(n, "glEnableVertexAttribArray") || n == "glProgramStringARB" || n == "glBindProgramARB")
+        return "shaders (GL 2.0)";
+    if (startsWith(n, "glBindVertexArray")) return "vertex array objects (GL 3.0)";
+    return nullptr;
+}
+
+// Element i of array `a` as doubles; fails naming the call when the trace does not hold it.
+template <class Fail>
+std::array<double, 4> fetch(const ClientArray& a, uint64_t i, const char* what, Fail&& fail) {
+    const size_t size = typeBytes(a.type);
+    const uint64_t stride = a.stride ? uint64_t(a.stride) : size * uint64_t(a.size);  // 0: tightly packed
+    const uint64_t offset = i * stride, bytes = a.bytes ? a.bytes->size() : 0;
+    if (!a.bytes || offset + size * uint64_t(a.size) > bytes)
+        fail(std::string(what) + " element " + std::to_string(i) + " (bytes " + std::to_string(offset) + ".." +
+             std::to_string(offset + size * uint64_t(a.size)) + ") is past the " + std::to_string(bytes) +
+             " bytes the trace holds for it" + (a.bytes ? " (pointer call " + std::to_string(a.pointerCall) + ")" : ""));
+    std::array<double, 4> v{0, 0, 0, 1};
+    for (int k = 0; k < a.size; ++k) v[size_t(k)] = component(a.bytes->data() + offset + size_t(k) * size, a.type);
+    return v;
+}
+
+}  // namespace
+
+bool isClientArrayDraw(const std::string& n) {
+    return n == "glDrawArrays" || n == "glDrawElements" || n == "glDrawRangeElements" || n == "glArrayElement" ||
+           n == "glDrawArraysEXT" || n == "glDrawRangeElementsEXT" || n == "glArrayElementEXT";
+}
+
+bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
+    if (const char* feature = gl2Feature(n))
+        throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + n + ": " + feature + ": not supported");
+    if (startsWith(n, "glUseProgram")) {
+        if (call.args.at(0).toUInt() != 0)
+            throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + n + ": shaders (GL 2.0): not supported");
+        return true;
+    }
+    if (startsWith(n, "glBindBuffer")) {
+        // Buffer 0 unbinds: client memory again (GL 2.1 section 2.9).
+        const uint64_t target = call.args.at(0).toUInt(), buffer = call.args.at(1).toUInt();
+        if (buffer != 0)
+            throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + n + ": vertex buffer objects (GL 1.5+): not supported");
+        if (target == GL_ARRAY_BUFFER) arrays_.arrayBuffer = 0;
+        if (target == GL_ELEMENT_ARRAY_BUFFER) arrays_.elementArrayBuffer = 0;
+        return true;
+    }
+    if (startsWith(n, "glGenBuffers") || startsWith(n, "glDeleteBuffers")) return true;  // names only: no pixel
+    if (n == "glEnableClientState" || n == "glDisableClientState") {
+        bool* s = clientSwitch(arrays_, call.args.at(0).toUInt());
+        if (!s) fail(call, "not a client array (GL_INVALID_ENUM)");
+        *s = n == "glEnableClientState";
+        return true;
+    }
+    if (n == "glClientActiveTexture" || n == "glClientActiveTextureARB") {
+        if (call.args.at(0).toUInt() != GL_TEXTURE0) fail(call, "texture units other than GL_TEXTURE0: not supported");
+        return true;
+    }
+    const auto arg = [&](size_t i) -> const trace::Value& { return call.args.at(i); };
+    if (n == "glVertexPointer") {
+        arrayPointer(call, arrays_.vertex, int(arg(0).toSInt()), arg(1).toUInt(), arg(2).toSInt(), 3);
+        return true;
+    }
+    if (n == "glNormalPointer") {
+        arrayPointer(call, arrays_.normal, 3, arg(0).toUInt(), arg(1).toSInt(), 2);
+        return true;
+    }
+    if (n == "glColorPointer") {
+        arrayPointer(call, arrays_.color, int(arg(0).toSInt()), arg(1).toUInt(), arg(2).toSInt(), 3);
+        return true;
+    }
+    if (n == "glTexCoordPointer") {
+        arrayPointer(call, arrays_.texCoord, int(arg(0).toSInt()), arg(1).toUInt(), arg(2).toSInt(), 3);
+        return true;
+    }
+    if (n == "glArrayElement" || n == "glArrayElementEXT") {
+        const int64_t i = arg(0).toSInt();
+        if (i < 0) fail(call, "a negative element (GL_INVALID_VALUE)");
+        arrayVertex(call, uint64_t(i));
+        return true;
+    }
+    if (n == "glDrawArrays" || n == "glDrawArraysEXT") {
+        const int64_t first = arg(1).toSInt(), count = arg(2).toSInt();
+        if (first < 0 || count < 0) fail(call, "a negative first or count (GL_INVALID_VALUE)");
+        if (uint64_t(count) > kMaxArrayDrawVertices) fail(call, "more than 16M vertices in one draw");
+        // The last element first: a draw past the bytes the trace holds fails before anything is built.
+        const auto failHere = [&](const std::string& w) { fail(call, w); };
+        if (count > 0 && arrays_.vertex.enabled) {
+            const uint64_t last = uint64_t(first + count - 1);
+            fetch(arrays_.vertex, last, "vertex", failHere);
+            if (arrays_.normal.enabled) fetch(arrays_.normal, last, "normal", failHere);
+            if (arrays_.color.enabled) fetch(arrays_.color, last, "colour", failHere);
+        }
+        std::vector<uint64_t> elements(static_cast<size_t>(count));
+        for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(first) + k;
+        arrayDraw(call, arg(0).toUInt(), elements);
+        return true;
+    }
+    if (n == "glDrawElements" || n == "glDrawRangeElements" || n == "glDrawRangeElementsEXT") {
+        // glDrawElements(mode, count, type, indices); glDrawRangeElements(mode, start, end, count, type, indices).
+        const size_t at = n == "glDrawElements" ? 1 : 3;
+        if (at == 3 && arg(2).toUInt() < arg(1).toUInt()) fail(call, "end < start (GL_INVALID_VALUE)");
+        const int64_t count = arg(at).toSInt();
+        const uint64_t type = arg(at + 1).toUInt();
+        if (count < 0) fail(call, "a negative count (GL_INVALID_VALUE)");
+        if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
+            fail(call, "indices not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT (GL_INVALID_ENUM)");
+        if (uint64_t(count) > kMaxArrayDrawVertices) fail(call, "more than 16M vertices in one draw");
+        const trace::Value& v = arg(at + 2);
+        if (v.kind() != trace::ValueKind::Blob)
+            fail(call, "the indices are not in the trace (no blob; an element buffer offset?)");
+        const std::vector<uint8_t>& b = v.asBlob();
+        const size_t size = typeBytes(type);
+        if (b.size() / size < uint64_t(count))
+            fail(call, "reads " + std::to_string(count) + " indices (" + std::to_string(uint64_t(count) * size) +
+                           " bytes) but the trace holds " + std::to_string(b.size()) + " bytes of them");
+        std::vector<uint64_t> elements(static_cast<size_t>(count));
+        for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(component(b.data() + k * size, type));
+        arrayDraw(call, arg(0).toUInt(), elements);
+        return true;
+    }
+    return false;
+}
+
+void GlMachine::arrayPointer(const trace::Call& call, ClientArray& a, int size, uint64_t type, int64_t stride,
+                             size_t pointerArg) {
+    // GL 2.1 section 2.8 (table 2.4) and Mesa's validate_array: sizes and types per array; a bad one is a GL
+    // error that changes nothing.
+    const std::string& n = call.name();
+    bool typeOk = false;
+    if (n == "glVertexPointer") typeOk = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
+    else if (n == "glNormalPointer") typeOk = type == GL_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
+    else if (n == "glColorPointer") typeOk = typeBytes(type) != 0;
+    else typeOk = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;  // glTexCoordPointer
+    if (!typeOk) fail(call, std::string("type ") + typeName(type) + " (GL_INVALID_ENUM)");
+    const int minSize = n == "glTexCoordPointer" ? 1 : n == "glColorPointer" || n == "glNormalPointer" ? 3 : 2;
+    if (size < minSize || size > 4) fail(call, "size " + std::to_string(size) + " (GL_INVALID_VALUE)");
+    if (stride < 0 || stride > std::numeric_limits<int32_t>::max()) fail(call, "a negative stride (GL_INVALID_VALUE)");
+    const trace::Value& p = call.args.at(pointerArg);
+    a.size = size;
+    a.type = type;
+    a.stride = stride;
+    a.pointerCall = call.no;
+    // The fake calls apitrace writes before a draw carry the array's bytes; any other pointer (one the program
+    // set that no draw read, NULL) holds none.
+    if (p.kind() == trace::ValueKind::Blob) a.bytes = std::make_shared<const std::vector<uint8_t>>(p.asBlob());
+    else a.bytes.reset();
+}
+
+
+void GlMachine::arrayVertex(const trace::Call& call, uint64_t i) {
+    // GL 2.1 section 2.8, ArrayElement: each enabled array's element as if by glNormal / glColor, then glVertex
+    // when the vertex array is enabled. Like those calls it sets the current normal and colour.
+    const auto failHere = [&](const std::string& w) { fail(call, w); };
+    if (arrays_.texCoord.enabled) fail(call, "texture coordinates: not supported yet");
+    for (size_t k = 0; k < 4; ++k)
+        if (arrays_.otherEnabled[k]) fail(call, std::string(kOtherArrayNames[k]) + ": not supported");
+    if (arrays_.normal.enabled) {
+        const auto v = fetch(arrays_.normal, i, "normal", failHere);
+        current_.normal = glm::vec3(normalised(v[0], arrays_.normal.type), normalised(v[1], arrays_.normal.type),
+                                    normalised(v[2], arrays_.normal.type));
+    }
+    if (arrays_.color.enabled) {
+        const auto v = fetch(arrays_.color, i, "colour", failHere);
+        glm::vec4 c(1.0f);  // size 3: alpha 1
+        for (int k = 0; k < arrays_.color.size; ++k) c[k] = normalised(v[size_t(k)], arrays_.color.type);
+        // lampa's COLOR_0 is [0, 1] (the loader refuses others), as for glColor.
+        for (int k = 0; k < 4; ++k)
+            if (!(c[k] >= 0.0f && c[k] <= 1.0f)) fail(call, "a colour component outside [0, 1]: not supported");
+        current_.color = c;
+        colorMaterialTrack();
+    }
+    if (!arrays_.vertex.enabled) return;
+    const auto v = fetch(arrays_.vertex, i, "vertex", failHere);
+    // Vertex coordinates are not normalised (table 2.9); w must be 1 as for glVertex4.
+    if (arrays_.vertex.size == 4 && float(v[3]) != 1.0f) fail(call, "a vertex w other than 1: not supported");
+    if (!begun_) return;  // glArrayElement outside glBegin/glEnd: its glVertex draws nothing (as glVertex)
+    if (vertices_.size() >= kMaxArrayDrawVertices) fail(call, "more than 16M vertices in one glBegin");
+    current_.position = glm::vec3(float(v[0]), float(v[1]), float(v[2]));
+    vertices_.push_back(current_);
+    vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));
+}
+
+void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::vector<uint64_t>& elements) {
+    const auto mode = primitiveMode(glMode);
+    if (!mode) fail(call, "not a primitive mode (GL_INVALID_ENUM)");
+    if (!isSupported(*mode)) fail(call, std::string(modeName(*mode)) + ": not supported");
+    // Mesa 22.3 (compatibility profile): without the vertex array enabled a draw draws nothing.
+    if (!arrays_.vertex.enabled || elements.empty()) return;
+    // GL 2.1 section 2.8: DrawArrays / DrawElements draw as Begin(mode), ArrayElement(each), End -- except that
+    // the current normal and colour are left as they were (Mesa leaves them; GL says they are undefined).
+    const ImportVertex saved = current_;
+    const GlMaterial savedMaterial = material_;  // colour material follows the array colours only per vertex
+    begun_ = *mode;
+    beginCall_ = call.no;
+    vertices_.clear();
+    vertexMaterial_.clear();
+    beginMaterials_.assign(1, material_);
+    try {
+        for (uint64_t e : elements) arrayVertex(call, e);
+    } catch (...) {
+        begun_.reset();
+        current_ = saved;
+        material_ = savedMaterial;
+        throw;
+    }
+    current_ = saved;
+    material_ = savedMaterial;
+    end(call);
+}
+
+}  // namespace lampa::gl_import

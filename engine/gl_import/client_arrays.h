@@ -1,0 +1,73 @@
+// GlMachine's client vertex arrays and attribute stacks (client_arrays.cpp, attrib_stack.cpp): the state
+// types, kept apart from gl_machine.h so that they can grow without touching the machine's other state.
+//
+// How apitrace records client arrays (measured, apitrace 11.1; docs/trace-import.md "Client arrays"): a
+// gl*Pointer call that points at user memory is not recorded when the program makes it. Before each draw
+// that reads user memory (glDrawArrays, glDrawElements, glDrawRangeElements) the tracer writes one *fake*
+// gl*Pointer call per enabled array, whose pointer is a blob holding that array's bytes from the pointer up
+// to the last element the draw reads; glretrace keeps each blob alive, so a later glArrayElement reads the
+// last blob given. glInterleavedArrays with user memory is recorded as the fake glEnableClientState /
+// glDisableClientState calls it implies (and the fake pointer calls at the next draw).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/gl_state.h"
+
+namespace lampa::gl_import {
+
+// One array (GL 2.1 section 2.8, table 6.7-6.9): its switch, its format, and the bytes the trace holds.
+struct ClientArray {
+    bool enabled = false;
+    int size = 4;              // components (normals: 3)
+    uint64_t type = 0x1406;    // GL_FLOAT
+    int64_t stride = 0;        // as given; 0: tightly packed
+    std::shared_ptr<const std::vector<uint8_t>> bytes;  // the last pointer call's blob; null: none given
+    uint64_t pointerCall = 0;  // that call's number (for messages)
+};
+
+struct ClientArrays {
+    ClientArray vertex, normal, color, texCoord;
+    // Arrays lampa does not draw (secondary colour, fog coordinate, edge flag, colour index): their switch.
+    bool otherEnabled[4] = {false, false, false, false};
+    uint64_t arrayBuffer = 0, elementArrayBuffer = 0;  // glBindBuffer bindings (only 0 is drawn)
+};
+
+// What one glPushAttrib saved: the state of the groups in `mask` that the machine models (GL 2.1 table 6.*,
+// "attribute" column). Everything is copied; glPopAttrib restores only the groups of `mask`.
+struct ServerAttribs {
+    uint64_t mask = 0;
+    GlState gl;
+    GlMaterial material;
+    bool colorMaterialOn = false;
+    Face colorMaterialFace = Face::FrontAndBack;
+    ColorMaterialMode colorMaterialMode = ColorMaterialMode::AmbientAndDiffuse;
+    bool depthTest = false;
+    uint64_t depthFunc = 0;
+    bool depthMask = true;
+    bool cullEnabled = false;
+    CullMode cullMode = CullMode::Back;
+    bool scissorTest = false;
+    glm::ivec4 viewport{0};
+    glm::vec4 clearColor{0};
+    glm::vec3 currentNormal{0, 0, 1};
+    glm::vec4 currentColor{1};
+    uint64_t matrixMode = 0;
+};
+
+// glDrawArrays, glDrawElements, glDrawRangeElements, glArrayElement (and EXT forms): the calls that read the
+// arrays. GL 2.1 section 5.4: compiled into a display list they read the arrays at compile time; lampa keeps a
+// list as its calls, so it refuses them there ("not supported yet").
+bool isClientArrayDraw(const std::string& name);
+
+struct ClientAttribs {
+    uint64_t mask = 0;
+    ClientArrays arrays;
+};
+
+}  // namespace lampa::gl_import
