@@ -93,6 +93,9 @@ TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("
 TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices"); }
 TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials"); }
 TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms"); }
+// Client arrays (glDrawArrays, glDrawElements, glDrawRangeElements, glArrayElement; every position, colour and
+// normal type; packed, strided, interleaved, glInterleavedArrays) and glPushAttrib/glPopAttrib.
+TEST(TracePrograms, ClientArraysAndAttributeStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays"); }
 
 // Points and lines: lampa's loader and renderers draw no point or line primitive, so they are refused by name.
 TEST(TracePrograms, PointsAndLinesAreRefusedByName) {

@@ -66,13 +66,14 @@ double component(const uint8_t* p, uint64_t type) {
 }
 
 // GL 2.1 table 2.9: colour and normal arrays of integer types are normalised, vertex arrays are not. Mesa
-// 22.3 hands arrays to gallium as UNORM / SNORM vertex formats, which llvmpipe fetches as c / (2^n - 1)
+// 22.3 hands arrays to gallium as UNORM / SNORM vertex formats, which llvmpipe fetches as c * (1 / (2^n - 1))
 // (unsigned) and max(c / (2^(n-1) - 1), -1) (signed) -- not the (2c + 1) / (2^n - 1) of glColor / glNormal
-// with integer arguments (gl_machine_state.cpp convertComponent). Measured: tests/trace_programs/trace_arrays.c
-// (GL_BYTE normals, GL_UNSIGNED_BYTE and GL_SHORT colours).
+// with integer arguments, nor glColor4ub's c / 255 (gl_machine_state.cpp convertComponent). Measured:
+// tests/trace_programs/trace_arrays.c (GL_BYTE and GL_SHORT normals; GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT and
+// GL_SHORT colours): GL_UNSIGNED_BYTE as c / 255.0f is off in 3 pixels (one channel by 1), c * (1 / 255.0f) in 0.
 float normalised(double c, uint64_t type) {
     switch (type) {
-        case GL_UNSIGNED_BYTE: return float(c) / 255.0f;
+        case GL_UNSIGNED_BYTE: return float(c) * (1.0f / 255.0f);
         case GL_UNSIGNED_SHORT: return float(c) / 65535.0f;
         case GL_UNSIGNED_INT: return float(c / 4294967295.0);
         case GL_BYTE: return std::max(float(c) / 127.0f, -1.0f);
@@ -200,7 +201,7 @@ bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
         }
         std::vector<uint64_t> elements(static_cast<size_t>(count));
         for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(first) + k;
-        arrayDraw(call, arg(0).toUInt(), elements);
+        arrayDraw(call, arg(0).toUInt(), elements, false);
         return true;
     }
     if (n == "glDrawElements" || n == "glDrawRangeElements" || n == "glDrawRangeElementsEXT") {
@@ -223,7 +224,7 @@ bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
                            " bytes) but the trace holds " + std::to_string(b.size()) + " bytes of them");
         std::vector<uint64_t> elements(static_cast<size_t>(count));
         for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(component(b.data() + k * size, type));
-        arrayDraw(call, arg(0).toUInt(), elements);
+        arrayDraw(call, arg(0).toUInt(), elements, true);
         return true;
     }
     return false;
@@ -288,7 +289,7 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i) {
     vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));
 }
 
-void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::vector<uint64_t>& elements) {
+void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::vector<uint64_t>& elements, bool indexed) {
     const auto mode = primitiveMode(glMode);
     if (!mode) fail(call, "not a primitive mode (GL_INVALID_ENUM)");
     if (!isSupported(*mode)) fail(call, std::string(modeName(*mode)) + ": not supported");
@@ -313,7 +314,7 @@ void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::v
     }
     current_ = saved;
     material_ = savedMaterial;
-    end(call);
+    end(call, indexed);
 }
 
 }  // namespace lampa::gl_import

@@ -95,7 +95,8 @@ private:
     void lightModel(const trace::Call& call, const std::string& name);
     void material(const trace::Call& call, const std::string& name);
     void vertexAttribute(const trace::Call& call, const std::string& name);
-    void end(const trace::Call& call);
+    // indexed: a glDrawElements / glDrawRangeElements (Mesa splits its quads as in display lists).
+    void end(const trace::Call& call, bool indexed = false);
     void colorMaterialTrack();
     // Runs one call, skipping it when it is refused as unsupported and skipping is on.
     void runOrSkip(const trace::Call& call, uint64_t callNo, int listDepth, const std::function<void()>& body);
@@ -104,7 +105,7 @@ private:
     bool clientArrayCall(const trace::Call& call, const std::string& name);
     void arrayPointer(const trace::Call& call, ClientArray& array, int size, uint64_t type, int64_t stride, size_t pointerArg);
     void arrayVertex(const trace::Call& call, uint64_t element);
-    void arrayDraw(const trace::Call& call, uint64_t mode, const std::vector<uint64_t>& elements);
+    void arrayDraw(const trace::Call& call, uint64_t mode, const std::vector<uint64_t>& elements, bool indexed);
     // glPushAttrib/glPopAttrib, glPushClientAttrib/glPopClientAttrib (attrib_stack.cpp).
     bool attribCall(const trace::Call& call, const std::string& name);
 

@@ -314,7 +314,7 @@ void GlMachine::vertexAttribute(const trace::Call& call, const std::string& n) {
     }
 }
 
-void GlMachine::end(const trace::Call& call) {
+void GlMachine::end(const trace::Call& call, bool indexed) {
     if (!begun_) fail(call, "glEnd without glBegin (GL_INVALID_OPERATION)");
     const PrimitiveMode mode = *begun_;
     begun_.reset();
@@ -323,7 +323,8 @@ void GlMachine::end(const trace::Call& call) {
     // Immediate: neither run from a display list nor compiled into one (GL_COMPILE_AND_EXECUTE's own draws
     // count as list draws: not measured apart).
     const bool immediate = executingLists_.empty() && !defining_;
-    d.indices = triangleIndices(mode, uint32_t(vertices_.size()), immediate && gl_.shadeModel == ShadeModel::Smooth);
+    d.indices = triangleIndices(mode, uint32_t(vertices_.size()),
+                                immediate && !indexed && gl_.shadeModel == ShadeModel::Smooth);
     if (d.indices.empty()) return;  // nothing drawn
     if (!depthTest_) fail(call, "drawing with GL_DEPTH_TEST off: not supported");
     if (depthFunc_ != GL_LESS) fail(call, "a depth function other than GL_LESS: not supported");

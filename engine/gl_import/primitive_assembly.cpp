@@ -59,8 +59,9 @@ std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool i
             out.reserve(size_t(count / 4) * 6);
             // Executed immediately under GL_SMOOTH, Mesa splits (a, b, c, d) into (a, b, c), (a, c, d) instead
             // (measured, trace_primitives.c row 2: (a, b, d), (b, c, d) is off in 1,475 pixels, (a, b, c),
-            // (c, d, a) in 1); in display lists (Mesa compiles quads to triangles) and under GL_FLAT the split
-            // above is exact.
+            // (c, d, a) in 1); glDrawArrays the same (trace_arrays.c rows 0 and 3); in display lists (Mesa
+            // compiles quads to triangles), in glDrawElements (trace_arrays.c row 2: (a, b, c), (a, c, d) is off
+            // in 1,279 pixels) and under GL_FLAT the split above is exact.
             for (uint32_t i = 0; i + 3 < count; i += 4) {
                 if (immediateSmooth) out.insert(out.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
                 else quad(out, i, i + 1, i + 2, i + 3);

@@ -26,8 +26,8 @@ bool isSupported(PrimitiveMode mode);
 
 // Indices into the glBegin vertex sequence (count vertices), three per triangle, provoking vertex last.
 // Incomplete trailing primitives are dropped, as GL drops them.
-// immediateSmooth: a GL_QUADS glBegin/glEnd executed outside display lists under GL_SMOOTH, which Mesa splits
-// differently from quads in lists or under GL_FLAT.
+// immediateSmooth: a GL_QUADS glBegin/glEnd or glDrawArrays executed outside display lists under GL_SMOOTH,
+// which Mesa splits differently from quads in lists, quads of glDrawElements, or quads under GL_FLAT.
 std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth = false);
 
 }  // namespace lampa::gl_import

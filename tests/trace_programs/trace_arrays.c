@@ -1,0 +1,265 @@
+/* Client vertex arrays and the attribute stacks: glDrawArrays, glDrawElements and glDrawRangeElements over
+ * triangles, strips, fans, quads (smooth and flat), quad strips and polygons, with GLfloat, GLdouble, GLint and
+ * GLshort positions, GLubyte / GLushort / GLshort colours, GLbyte / GLshort / GLfloat normals, tightly packed
+ * and interleaved (struct) strides, glInterleavedArrays, glArrayElement inside glBegin; and glPushAttrib /
+ * glPopAttrib (and glPushClientAttrib) around state changes that would break the frame if they were not
+ * undone. Lighting on (GL_LIGHT0, colour material), so that colours and normals from the arrays both show.
+ * The frame's lights and switches are the same at every draw (per-draw state is not imported yet). */
+#include "trace_glx.h"
+
+/* An irregular convex outline and a zig-zag (strips), in pixels, integers so every type can hold them. */
+static const int kRing[8][2] = {{2, 3}, {37, 1}, {39, 20}, {33, 52}, {20, 55}, {4, 47}, {1, 30}, {2, 12}};
+static const int kZig[8][2] = {{1, 2}, {38, 5}, {3, 17}, {36, 21}, {2, 33}, {39, 38}, {5, 52}, {37, 55}};
+
+static const int* outline(GLenum mode, int i) {
+    return (mode == GL_TRIANGLE_STRIP || mode == GL_QUAD_STRIP || mode == GL_TRIANGLES) ? kZig[i] : kRing[i];
+}
+
+/* Colours with no simple relation between vertices, as bytes. */
+static GLubyte channel(int i, int c) { return (GLubyte)((i * (53 + 44 * c) + 40 * c + 17) % 256); }
+
+/* Byte normals tilted differently per vertex (normalised by GL as c / 127 for arrays). */
+static GLbyte tilt(int i, int c) {
+    static const GLbyte n[8][3] = {{10, -20, 120}, {-40, 5, 100}, {60, 30, 90}, {0, 0, 127},
+                                   {-70, -10, 80}, {25, 60, 95}, {-5, 45, 110}, {80, -60, 70}};
+    return n[i % 8][c];
+}
+
+static void cellFloat(GLenum mode, float x, float y) {
+    /* GLfloat positions (size 3), GLubyte colours (size 4), GLfloat normals, stride 0. */
+    GLfloat v[8][3], n[8][3];
+    GLubyte c[8][4];
+    for (int i = 0; i < 8; ++i) {
+        v[i][0] = x + (float)outline(mode, i)[0] + 0.25f;
+        v[i][1] = y + (float)outline(mode, i)[1] + 0.5f;
+        v[i][2] = 0.0f;
+        for (int k = 0; k < 3; ++k) n[i][k] = (float)tilt(i, k) / 127.0f;
+        for (int k = 0; k < 4; ++k) c[i][k] = channel(i + (int)mode * 8, k);
+    }
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, v);
+    glNormalPointer(GL_FLOAT, 0, n);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, c);
+    glDrawArrays(mode, 0, 8);
+    glDisableClientState(GL_NORMAL_ARRAY);
+}
+
+static void cellDouble(GLenum mode, float x, float y) {
+    /* GLdouble positions (size 2), GLubyte colours (size 3), GLbyte normals. */
+    GLdouble v[8][2];
+    GLubyte c[8][3];
+    GLbyte n[8][3];
+    for (int i = 0; i < 8; ++i) {
+        v[i][0] = x + outline(mode, i)[0] + 0.1;
+        v[i][1] = y + outline(mode, i)[1] + 0.3;
+        for (int k = 0; k < 3; ++k) {
+            c[i][k] = channel(i * 3 + (int)mode, k);
+            n[i][k] = tilt(i, k);
+        }
+    }
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(2, GL_DOUBLE, 0, v);
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, c);
+    glNormalPointer(GL_BYTE, 0, n);
+    glDrawArrays(mode, 0, 8);
+    glDisableClientState(GL_NORMAL_ARRAY);
+}
+
+static void cellInt(GLenum mode, int x, int y) {
+    /* GLint positions (size 3), drawn from element 2 on (first = 2); GLubyte colours; the current normal. */
+    GLint v[10][3];
+    GLubyte c[10][4];
+    for (int i = 0; i < 10; ++i) {
+        const int* p = outline(mode, i < 2 ? 0 : i - 2);
+        v[i][0] = x + p[0] + (i < 2 ? 100 : 0);
+        v[i][1] = y + p[1];
+        v[i][2] = 0;
+        for (int k = 0; k < 4; ++k) c[i][k] = channel(i * 5 + (int)mode, k);
+    }
+    glVertexPointer(3, GL_INT, 0, v);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, c);
+    glDrawArrays(mode, 2, 8);
+}
+
+static void cellShortElements(GLenum mode, short x, short y, GLenum indexType) {
+    /* GLshort positions (size 2, stride 8: two shorts of padding), GLushort colours, drawn by glDrawElements
+     * through an index list that visits the vertices out of order. */
+    GLshort v[8][4];
+    GLushort c[8][4];
+    for (int i = 0; i < 8; ++i) {
+        const int* p = outline(mode, i);
+        v[7 - i][0] = (GLshort)(x + p[0]);
+        v[7 - i][1] = (GLshort)(y + p[1]);
+        v[7 - i][2] = v[7 - i][3] = 12345; /* padding the stride skips */
+        for (int k = 0; k < 4; ++k) c[7 - i][k] = (GLushort)(channel(i * 7 + (int)mode, k) * 257 + 128);
+    }
+    static const GLubyte ub[8] = {7, 6, 5, 4, 3, 2, 1, 0};
+    static const GLushort us[8] = {7, 6, 5, 4, 3, 2, 1, 0};
+    static const GLuint ui[8] = {7, 6, 5, 4, 3, 2, 1, 0};
+    glVertexPointer(2, GL_SHORT, 8, v);
+    glColorPointer(4, GL_UNSIGNED_SHORT, 0, c);
+    if (indexType == GL_UNSIGNED_BYTE) glDrawElements(mode, 8, GL_UNSIGNED_BYTE, ub);
+    else if (indexType == GL_UNSIGNED_SHORT) glDrawElements(mode, 8, GL_UNSIGNED_SHORT, us);
+    else glDrawRangeElements(mode, 0, 7, 8, GL_UNSIGNED_INT, ui);
+}
+
+/* An interleaved vertex: position, normal (GLshort, normalised by GL), colour (GLshort, normalised). */
+struct Vertex {
+    GLfloat position[3];
+    GLshort normal[3];
+    GLshort color[3];
+};
+
+static void cellInterleaved(GLenum mode, float x, float y) {
+    struct Vertex v[8];
+    for (int i = 0; i < 8; ++i) {
+        v[i].position[0] = x + (float)outline(mode, i)[0];
+        v[i].position[1] = y + (float)outline(mode, i)[1] + 0.75f;
+        v[i].position[2] = 0.0f;
+        for (int k = 0; k < 3; ++k) {
+            v[i].normal[k] = (GLshort)(tilt(i + 3, k) * 258);
+            v[i].color[k] = (GLshort)(channel(i * 11 + (int)mode, k) * 128 + 64);
+        }
+    }
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, sizeof(struct Vertex), v[0].position);
+    glNormalPointer(GL_SHORT, sizeof(struct Vertex), v[0].normal);
+    glColorPointer(3, GL_SHORT, sizeof(struct Vertex), v[0].color);
+    glDrawArrays(mode, 0, 8);
+    glDisableClientState(GL_NORMAL_ARRAY);
+}
+
+static void cellInterleavedArrays(GLenum mode, float x, float y) {
+    /* glInterleavedArrays(GL_C4UB_V3F): apitrace records the client-state calls it implies. */
+    struct {
+        GLubyte c[4];
+        GLfloat v[3];
+    } data[8];
+    for (int i = 0; i < 8; ++i) {
+        for (int k = 0; k < 4; ++k) data[i].c[k] = channel(i * 13 + (int)mode, k);
+        data[i].v[0] = x + (float)outline(mode, i)[0] + 0.5f;
+        data[i].v[1] = y + (float)outline(mode, i)[1];
+        data[i].v[2] = 0.0f;
+    }
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glInterleavedArrays(GL_C4UB_V3F, 0, data);
+    glDrawArrays(mode, 0, 8);
+    glPopClientAttrib();
+}
+
+static void cellArrayElement(GLenum mode, float x, float y) {
+    /* glArrayElement inside glBegin reads the arrays as they were at the last array draw (apitrace records the
+     * bytes only at draws), so the same arrays are drawn once with glDrawArrays first, in the cell's other half. */
+    GLfloat v[8][2];
+    GLubyte c[8][4];
+    for (int i = 0; i < 8; ++i) {
+        v[i][0] = x + (float)outline(mode, i)[0] * 0.5f;
+        v[i][1] = y + (float)outline(mode, i)[1];
+        for (int k = 0; k < 4; ++k) c[i][k] = channel(i * 17 + (int)mode, k);
+    }
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, c);
+    glDrawArrays(GL_TRIANGLES, 0, 8); /* two triangles; the last two elements are in the bytes recorded */
+    glPushMatrix();
+    glTranslatef(20.0f, 0.0f, 0.0f);
+    glBegin(mode);
+    for (int i = 7; i >= 0; --i) glArrayElement(i);
+    glEnd();
+    glPopMatrix();
+}
+
+static const GLenum kModes[6] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON};
+
+static void draw(int frame, int argc, char** argv) {
+    (void)frame;
+    (void)argc;
+    (void)argv;
+    (void)trace_frame_start; /* not used: this frame's clear colour goes through glPushAttrib */
+    /* GL_COLOR_BUFFER_BIT restores the clear colour: the frame clears to (0.1, 0.2, 0.3). */
+    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    glPushAttrib(GL_COLOR_BUFFER_BIT);
+    glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+    glPopAttrib();
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, kTraceWidth, 0.0, kTraceHeight, -10.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+
+    /* Row 0: glDrawArrays, GLfloat positions and normals, smooth. */
+    for (int m = 0; m < 6; ++m) cellFloat(kModes[m], 10.0f + 50.0f * (float)m, 0.0f);
+
+    /* Row 1: GLdouble (even cells) and GLint from first = 2 (odd cells; the last: glDrawElements); flat inside a GL_LIGHTING_BIT push
+     * that also moves the light and changes the material: the pop puts the light and shade model back. */
+    glPushAttrib(GL_LIGHTING_BIT);
+    glShadeModel(GL_FLAT);
+    for (int m = 0; m < 6; ++m) {
+        if (m % 2 == 0) cellDouble(kModes[m], 10.0f + 50.0f * (float)m, 60.0f);
+        else if (m < 5) cellInt(kModes[m], 10 + 50 * m, 60);
+        else cellShortElements(GL_QUADS, 10 + 50 * 5, 60, GL_UNSIGNED_SHORT); /* flat quads by glDrawElements */
+    }
+    {
+        const GLfloat elsewhere[4] = {1.0f, 0.0f, 0.2f, 0.0f}, red[4] = {1.0f, 0.0f, 0.0f, 1.0f};
+        glLightfv(GL_LIGHT0, GL_POSITION, elsewhere);
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, red);
+        glDisable(GL_COLOR_MATERIAL);
+    }
+    glPopAttrib();
+
+    /* State pushed and popped before any further draw: each would break the frame if it stayed. */
+    glPushAttrib(GL_ENABLE_BIT | GL_TRANSFORM_BIT | GL_POLYGON_BIT | GL_DEPTH_BUFFER_BIT | GL_VIEWPORT_BIT);
+    glDisable(GL_LIGHTING);
+    glEnable(GL_NORMALIZE);
+    glEnable(GL_CULL_FACE);
+    glFrontFace(GL_CW);
+    glDepthFunc(GL_ALWAYS);
+    glDepthMask(GL_FALSE);
+    glViewport(10, 10, 100, 100);
+    glMatrixMode(GL_PROJECTION);
+    glPopAttrib();
+    glTranslatef(0.0f, 120.0f, 0.0f); /* the modelview again: GL_TRANSFORM_BIT restored the matrix mode */
+
+    /* Row 2 (y 120): glDrawElements / glDrawRangeElements with every index type, GLshort positions. */
+    for (int m = 0; m < 6; ++m) {
+        const GLenum types[3] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT};
+        cellShortElements(kModes[m], (short)(10 + 50 * m), 0, types[m % 3]);
+    }
+
+    /* Row 3 (y 180): interleaved structs, glInterleavedArrays, glArrayElement; GL_CURRENT_BIT restores the
+     * current colour and normal, GL_ALL_ATTRIB_BITS everything. */
+    glPushAttrib(GL_CURRENT_BIT);
+    glColor3f(1.0f, 0.0f, 0.0f);
+    glNormal3f(1.0f, 0.0f, 0.0f);
+    glPopAttrib();
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glShadeModel(GL_FLAT);
+    glDisable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
+    glPopAttrib();
+    cellInterleaved(GL_TRIANGLE_STRIP, 10.0f, 60.0f);
+    cellInterleaved(GL_QUADS, 60.0f, 60.0f);
+    cellInterleavedArrays(GL_TRIANGLE_FAN, 110.0f, 60.0f);
+    cellInterleavedArrays(GL_QUAD_STRIP, 160.0f, 60.0f);
+    cellArrayElement(GL_QUADS, 210.0f, 60.0f);
+    cellArrayElement(GL_POLYGON, 260.0f, 60.0f);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    /* A glBegin with the current colour and normal (restored by GL_CURRENT_BIT above). */
+    glBegin(GL_TRIANGLES);
+    glVertex2f(300.0f, 2.0f);
+    glVertex2f(318.0f, 2.0f);
+    glVertex2f(310.0f, 20.0f);
+    glEnd();
+}
+
+int main(int argc, char** argv) { return trace_glx_run("trace_arrays", draw, argc, argv); }
