@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "trace_test_support.h"
 
@@ -166,6 +167,138 @@ TEST_F(TraceRefusals, GlCallsWithoutContextCreation) {
     SyntheticTrace t;
     t.call("glClear", {0x4100ull}).call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(t, "call 0 glClear: no context-creation call before it: glretrace would replay nothing (no current context)");
+}
+
+// Client arrays: the bytes a draw reads must be in the trace (apitrace's fake gl*Pointer blobs).
+constexpr uint64_t kVertexArray = 0x8074, kFloat = 0x1406, kUnsignedShort = 0x1403;
+
+Blob floats(std::vector<float> v) { return Blob{std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float))}; }
+Blob ushorts(std::vector<uint16_t> v) { return Blob{std::string(reinterpret_cast<const char*>(v.data()), v.size() * 2)}; }
+const Blob kTriangle = floats({-1, -1, 0, 1, -1, 0, 0, 1, 0});  // 3 vertices, 36 bytes
+
+// A frame that draws kTriangle's 3 vertices with `draw` after glVertexPointer(3, GL_FLOAT, stride, kTriangle).
+SyntheticTrace arrayFrame(uint64_t stride, const std::string& draw, const std::vector<Arg>& args, uint64_t* pointer,
+                          uint64_t* drawCall) {
+    SyntheticTrace t;
+    t.start().call("glEnableClientState", {kVertexArray});
+    *pointer = t.next();
+    t.call("glVertexPointer", {3ull, kFloat, stride, kTriangle});
+    *drawCall = t.next();
+    t.call(draw, args).call("glXSwapBuffers", {0ull, 0ull});
+    return t;
+}
+
+TEST_F(TraceRefusals, ArrayDrawsReadingPastTheTraceData) {
+    uint64_t ptr = 0, draw = 0;
+    // The control: the same draw within the data imports.
+    const SyntheticTrace ok = arrayFrame(0, "glDrawArrays", {kTriangles, 0ull, 3ull}, &ptr, &draw);
+    const std::string okTrace = ok.write(dir_ / "ok.trace");
+    const auto r = runLampa("import-trace '" + okTrace + "' -o '" + (dir_ / "ok.gltf").string() + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
+    const std::string past = [&] { return "(pointer call " + std::to_string(ptr) + ")"; }();
+    expectRefused(arrayFrame(0, "glDrawArrays", {kTriangles, 0ull, 4ull}, &ptr, &draw),
+                  "call " + std::to_string(draw) + " glDrawArrays: vertex element 3 (bytes 36..48) is past the 36 bytes "
+                  "the trace holds for it " + past);
+    // A stride that does not match the data: element 2 at 32..44.
+    expectRefused(arrayFrame(16, "glDrawArrays", {kTriangles, 0ull, 3ull}, &ptr, &draw),
+                  "call " + std::to_string(draw) + " glDrawArrays: vertex element 2 (bytes 32..44) is past the 36 bytes");
+    expectRefused(arrayFrame(0, "glDrawElements", {kTriangles, 3ull, kUnsignedShort, ushorts({0, 1, 5})}, &ptr, &draw),
+                  "call " + std::to_string(draw) + " glDrawElements: vertex element 5 (bytes 60..72) is past the 36 bytes");
+    expectRefused(arrayFrame(0, "glDrawElements", {kTriangles, 6ull, kUnsignedShort, ushorts({0, 1, 2})}, &ptr, &draw),
+                  "call " + std::to_string(draw) + " glDrawElements: reads 6 indices (12 bytes) but the trace holds 6 bytes of them");
+    expectRefused(arrayFrame(0, "glDrawArrays", {kTriangles, 0ull, uint64_t(1) << 40}, &ptr, &draw),
+                  "call " + std::to_string(draw) + " glDrawArrays: more than 16M vertices in one draw");
+    // Compiled into a display list, a draw would read the arrays at compile time: refused.
+    SyntheticTrace list;
+    list.start().call("glEnableClientState", {kVertexArray}).call("glVertexPointer", {3ull, kFloat, 0ull, kTriangle});
+    list.call("glNewList", {1ull, kCompile});
+    const uint64_t inList = list.next();
+    list.call("glDrawArrays", {kTriangles, 0ull, 3ull});
+    expectRefused(list, "call " + std::to_string(inList) + " glDrawArrays: client-array draws in a display list: not supported yet");
+}
+
+TEST_F(TraceRefusals, BufferObjectsAndShadersEvenWithSkipUnsupported) {
+    for (const char* flag : {"--frame 0", "--frame 0 --skip-unsupported"}) {
+        SyntheticTrace vbo;
+        vbo.start();
+        const uint64_t bind = vbo.next();
+        vbo.call("glBindBuffer", {0x8892ull, 1ull}).call("glVertexPointer", {3ull, kFloat, 0ull, 0ull});
+        expectRefused(vbo, "call " + std::to_string(bind) + " glBindBuffer: vertex buffer objects (GL 1.5+): not supported", flag);
+        SyntheticTrace shader;
+        shader.start();
+        const uint64_t use = shader.next();
+        shader.call("glUseProgram", {3ull});
+        expectRefused(shader, "call " + std::to_string(use) + " glUseProgram: shaders (GL 2.0): not supported", flag);
+    }
+}
+
+TEST_F(TraceRefusals, AttributeStackOverflowAndUnderflow) {
+    SyntheticTrace over;
+    over.start();
+    for (int i = 0; i < 16; ++i) over.call("glPushAttrib", {0x2000ull});  // depth 16: full
+    const uint64_t push = over.next();
+    over.call("glPushAttrib", {0x2000ull});
+    expectRefused(over, "call " + std::to_string(push) + " glPushAttrib: attribute stack overflow (depth 16, GL_STACK_OVERFLOW)");
+    expectRefused(over, "call " + std::to_string(push) + " glPushAttrib: attribute stack overflow", "--frame 0 --skip-unsupported");
+    SyntheticTrace under;
+    under.start();
+    const uint64_t pop = under.next();
+    under.call("glPopClientAttrib");
+    expectRefused(under, "call " + std::to_string(pop) + " glPopClientAttrib: client attribute stack underflow (GL_STACK_UNDERFLOW)");
+}
+
+// --skip-unsupported: every skipped call listed on stderr and in the glTF, which says it is approximate, and so
+// does the provenance of its render; malformed input is still refused.
+TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
+    SyntheticTrace t;
+    t.start().call("glPushAttrib", {0x2000ull}).call("glDisable", {0x0B71ull}).call("glPopAttrib");  // depth test back on
+    const uint64_t fog = t.next();
+    t.call("glFogfv", {0x0B66ull, std::vector<float>{1, 0, 0, 1}});
+    const uint64_t lines = t.next();
+    t.call("glBegin", {1ull}).call("glVertex3f", {0.0, 0.0, 0.0}).call("glVertex3f", {1.0, 1.0, 0.0});
+    const uint64_t linesEnd = t.next();
+    t.call("glEnd").call("glBegin", {kTriangles});
+    for (double x : {-1.0, 1.0, 0.0}) t.call("glVertex3f", {x, x == 0.0 ? 1.0 : -1.0, 0.0});
+    t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "call " + std::to_string(fog) + " glFogfv: not supported");
+    const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --skip-unsupported");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string fogLine = "call " + std::to_string(fog) + " glFogfv: not supported";
+    const std::string linesLine = "call " + std::to_string(lines) + " glBegin: GL_LINES: not supported";
+    const std::string endLine = "call " + std::to_string(linesEnd) + " glEnd: the end of skipped glBegin call " + std::to_string(lines);
+    for (const std::string& l : {fogLine, linesLine, endLine})
+        EXPECT_NE(r.output.find("skipped: " + l + "\n"), std::string::npos) << l << "\n" << r.output;
+    EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("approximate: 3 unsupported calls skipped"), std::string::npos) << r.output;
+    std::ifstream in(out);
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    const nlohmann::json& lampa = doc.at("asset").at("extras").at("lampa");
+    EXPECT_EQ(lampa.at("approximate"), true);
+    EXPECT_EQ(lampa.at("skippedCount"), 3);
+    EXPECT_EQ(lampa.at("skipped"), (nlohmann::json{fogLine, linesLine, endLine}));
+    // The PNG provenance of a render of the scene says it is approximate (tEXt chunks are stored uncompressed).
+    const std::string png = (dir_ / "t.png").string();
+    const auto rr = runLampa("render '" + out + "' -o '" + png + "'");
+    ASSERT_EQ(rr.status, 0) << rr.output;
+    std::ifstream pin(png, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(pin)), std::istreambuf_iterator<char>());
+    EXPECT_NE(bytes.find(std::string("Approximate") + '\0' + "yes: lampa import-trace --skip-unsupported skipped 3 calls"),
+              std::string::npos);
+    // A scene imported without skipping says nothing of the kind.
+    const auto plain = runLampa("import-trace '" + trace + "' -o '" + out + "' --call " + std::to_string(fog - 1));
+    ASSERT_EQ(plain.status, 0) << plain.output;
+    std::ifstream in2(out);
+    EXPECT_FALSE(nlohmann::json::parse(in2).at("asset").at("extras").contains("lampa"));
+    // Malformed input is never skipped.
+    fs::remove(out);
+    fs::remove(dir_ / "t.bin");
+    SyntheticTrace bad;
+    bad.start();
+    const uint64_t end = bad.next();
+    bad.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(bad, "call " + std::to_string(end) + " glEnd: glEnd without glBegin", "--frame 0 --skip-unsupported");
 }
 
 }  // namespace

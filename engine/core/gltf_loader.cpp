@@ -94,6 +94,7 @@ public:
 
     Scene run() {
         scene_.sourcePath = path_;
+        approximate();
         for (const std::string& e : model_.extensionsUsed)
             if (!gltf::isImplementedExtension(e)) scene_.warnings.push_back(path_ + ": extension " + e + " is used but ignored");
         materials();
@@ -120,6 +121,19 @@ public:
     }
 
 private:
+    // asset.extras.lampa.approximate (written by lampa import-trace --skip-unsupported). extras is application
+    // data: anything else there is ignored, never an error.
+    void approximate() {
+        const json* lampa = nullptr;
+        if (auto a = doc_.find("asset"); a != doc_.end() && a->is_object())
+            if (auto e = a->find("extras"); e != a->end() && e->is_object())
+                if (auto l = e->find("lampa"); l != e->end() && l->is_object()) lampa = &*l;
+        if (!lampa || lampa->value("approximate", json(false)) != json(true)) return;
+        scene_.approximate = "yes: lampa import-trace --skip-unsupported skipped calls";
+        if (auto c = lampa->find("skippedCount"); c != lampa->end() && c->is_number_unsigned())
+            scene_.approximate = "yes: lampa import-trace --skip-unsupported skipped " + std::to_string(c->get<uint64_t>()) + " calls";
+    }
+
     // LoadOptions::sceneIndex: unset means the file's default scene, else scene 0; a given index must be
     // one of the file's scenes (negative ones included: they are never read as "the default").
     int chooseScene() const {

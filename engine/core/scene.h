@@ -93,6 +93,9 @@ struct Scene {
     std::optional<glm::vec4> clearColor;
     glm::vec3 boundsMin{0}, boundsMax{0};  // world-space bounds of all draws (auto-fit camera)
     std::vector<std::string> warnings;
+    // Set when the file says it is approximate (asset.extras.lampa.approximate: lampa import-trace
+    // --skip-unsupported skipped calls): what the PNG provenance of its renders says ("Approximate" chunk).
+    std::string approximate;
     // Every file the loader read (the scene file, its buffers and images): no output may replace one of
     // them (core/output_files.h).
     std::vector<FileId> inputFiles;

@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 
 #include <cstring>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/mesa_matrix_ops.h"
@@ -111,6 +112,8 @@ void GlMachine::execute(const trace::Call& call) {
         }
         runOrSkip(call, call.no, 0, [&] { run(call, call.no, 0); });
     } catch (const std::bad_variant_access&) {
+        fail(call, "argument missing or of the wrong type");
+    } catch (const std::out_of_range&) {  // call.args.at: fewer arguments than the function takes
         fail(call, "argument missing or of the wrong type");
     }
 }

@@ -154,6 +154,7 @@ TextChunks lampaProvenance(const vk::DeviceInfo& dev, const Scene& scene, const 
     p.width = frame.width;
     p.height = frame.height;
     p.background = frame.background;
+    p.approximate = scene.approximate;
     return job::provenanceText(p);
 }
 
@@ -178,6 +179,7 @@ void runReference(CaseResult& r, const Scene& scene, const ViewSetup& view, cons
         p.width = frame.width;
         p.height = frame.height;
         p.background = frame.background;
+        p.approximate = scene.approximate;
         return job::provenanceText(p);
     };
     // One reference render in convention `c`: timed, saved, compared with lampa's image, its heat map saved.

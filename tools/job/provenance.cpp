@@ -36,6 +36,7 @@ TextChunks provenanceText(const Provenance& p) {
         add("Background", buf);
     }
     add("State file", p.stateFile.empty() ? "" : portablePath(p.stateFile));
+    add("Approximate", p.approximate);
     return t;
 }
 

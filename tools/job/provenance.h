@@ -22,10 +22,11 @@ struct Provenance {
     int width = 0, height = 0;
     std::optional<glm::vec4> background;
     std::string stateFile;             // --state, as given (relative like source)
+    std::string approximate;           // Scene::approximate (an import-trace --skip-unsupported scene)
 };
 
 // Software (lampa <version>), Renderer, Device, Driver, GL_RENDERER, GL_VERSION, Source, Scene index,
-// Camera, Size, Background, State file: in that order, each only when known.
+// Camera, Size, Background, State file, Approximate: in that order, each only when known.
 TextChunks provenanceText(const Provenance& p);
 
 // `path` as given when relative; an absolute path relative to the working folder (lexically).

@@ -61,7 +61,9 @@ int reference(int argc, char** argv) {
     reference::ReferenceRenderer renderer(glBackend);
     const Image image = renderer.render(scene, job.view, job.frame, clip);
     outputs.addInputs(job.inputFiles);
-    outputs.write(out, pngBytes(image, reference::provenanceText(renderer, clip, request.scenePath, job.camera.name)));
+    TextChunks text = reference::provenanceText(renderer, clip, request.scenePath, job.camera.name);
+    if (!scene.approximate.empty()) text.emplace_back("Approximate", scene.approximate);
+    outputs.write(out, pngBytes(image, text));
     size_t vertexCount = 0;
     if (!floatOut.empty()) outputs.write(floatOut, floatImageBytes(renderer.renderFloat(scene, job.view, job.frame, clip)));
     if (!vertexOut.empty()) {

@@ -79,12 +79,14 @@ int render(int argc, char** argv) {
     if (renderer->validationMessageCount() > 0)
         throw DeviceError(std::to_string(renderer->validationMessageCount()) + " Vulkan validation message(s)");
     outputs.addInputs(job.inputFiles);
-    outputs.write(out, pngBytes(image, {{"Software", std::string("lampa ") + LAMPA_VERSION},
-                                        {"Renderer", "lampa render (Vulkan)"},
-                                        {"Device", dev.deviceName},
-                                        {"Driver", dev.driverName + " " + dev.driverInfo},
-                                        {"Source", request.scenePath},
-                                        {"Camera", cam.name}}));
+    TextChunks text{{"Software", std::string("lampa ") + LAMPA_VERSION},
+                    {"Renderer", "lampa render (Vulkan)"},
+                    {"Device", dev.deviceName},
+                    {"Driver", dev.driverName + " " + dev.driverInfo},
+                    {"Source", request.scenePath},
+                    {"Camera", cam.name}};
+    if (!job.scene.approximate.empty()) text.emplace_back("Approximate", job.scene.approximate);
+    outputs.write(out, pngBytes(image, text));
     outputs.commit();
     timer.mark("png");
     if (!quiet)
