@@ -241,6 +241,15 @@ TEST_F(TraceRefusals, AttributeStackOverflowAndUnderflow) {
     over.call("glPushAttrib", {0x2000ull});
     expectRefused(over, "call " + std::to_string(push) + " glPushAttrib: attribute stack overflow (depth 16, GL_STACK_OVERFLOW)");
     expectRefused(over, "call " + std::to_string(push) + " glPushAttrib: attribute stack overflow", "--frame 0 --skip-unsupported");
+    // Mesa 22.3 does not always restore the current colour and normal: a pop that would is refused; one that
+    // changes nothing is not.
+    SyntheticTrace current;
+    current.start().call("glPushAttrib", {0x1ull}).call("glColor3f", {1.0, 0.0, 0.0}).call("glColor3f", {1.0, 1.0, 1.0});
+    current.call("glPopAttrib").call("glPushAttrib", {0x1ull}).call("glNormal3f", {1.0, 0.0, 0.0});
+    const uint64_t popCurrent = current.next();
+    current.call("glPopAttrib");
+    expectRefused(current, "call " + std::to_string(popCurrent) + " glPopAttrib: GL_CURRENT_BIT with the current colour or "
+                           "normal changed since glPushAttrib (Mesa 22.3 does not always restore them): not supported");
     SyntheticTrace under;
     under.start();
     const uint64_t pop = under.next();

@@ -49,6 +49,13 @@ bool GlMachine::attribCall(const trace::Call& call, const std::string& n) {
         const ServerAttribs a = attribStack_.back();
         attribStack_.pop_back();
         const uint64_t m = a.mask;
+        // Mesa 22.3 quirk (measured, docs/trace-import.md "Attribute stacks"): a colour or normal set since
+        // glPushAttrib(GL_CURRENT_BIT) survives the pop when the last draw before it was an array draw, and with
+        // GL_COLOR_MATERIAL on in some orders of calls (the current colour, or only the tracked material, keeps
+        // the value). Not characterised further: a pop that changes the current colour or normal is refused,
+        // after the pop (so --skip-unsupported goes on with GL's restored state).
+        const bool mesaKeepsCurrent =
+            (m & GL_CURRENT_BIT) && (current_.color != a.currentColor || current_.normal != a.currentNormal);
         if (m & GL_CURRENT_BIT) {  // current colour, normal (texture coordinates: with textures)
             current_.normal = a.currentNormal;
             current_.color = a.currentColor;
@@ -94,6 +101,9 @@ bool GlMachine::attribCall(const trace::Call& call, const std::string& n) {
         }
         if (m & GL_COLOR_BUFFER_BIT) clearColor_ = a.clearColor;  // clear colour (blend, logic op: refused)
         if (m & GL_SCISSOR_BIT) scissorTest_ = a.scissorTest;
+        if (mesaKeepsCurrent)
+            fail(call, "GL_CURRENT_BIT with the current colour or normal changed since glPushAttrib (Mesa 22.3 "
+                       "does not always restore them): not supported");
         return true;
     }
     if (n == "glPushClientAttrib") {
