@@ -119,7 +119,8 @@ template <class Fail>
 std::array<double, 4> fetch(const ClientArray& a, uint64_t i, const char* what, Fail&& fail) {
     const size_t size = typeBytes(a.type);
     const uint64_t stride = a.stride ? uint64_t(a.stride) : size * uint64_t(a.size);  // 0: tightly packed
-    const uint64_t offset = i * stride, bytes = a.bytes ? a.bytes->size() : 0;
+    if (i > std::numeric_limits<uint32_t>::max()) fail(std::string(what) + " element " + std::to_string(i) + " is past 2^32 - 1");
+    const uint64_t offset = i * stride, bytes = a.bytes ? a.bytes->size() : 0;  // < 2^32 * 2^31: no overflow
     if (!a.bytes || offset + size * uint64_t(a.size) > bytes)
         fail(std::string(what) + " element " + std::to_string(i) + " (bytes " + std::to_string(offset) + ".." +
              std::to_string(offset + size * uint64_t(a.size)) + ") is past the " + std::to_string(bytes) +
@@ -190,6 +191,7 @@ bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
     if (n == "glDrawArrays" || n == "glDrawArraysEXT") {
         const int64_t first = arg(1).toSInt(), count = arg(2).toSInt();
         if (first < 0 || count < 0) fail(call, "a negative first or count (GL_INVALID_VALUE)");
+        if (first > std::numeric_limits<int32_t>::max()) fail(call, "first past the GLint range");
         if (uint64_t(count) > kMaxArrayDrawVertices) fail(call, "more than 16M vertices in one draw");
         // The last element first: a draw past the bytes the trace holds fails before anything is built.
         const auto failHere = [&](const std::string& w) { fail(call, w); };

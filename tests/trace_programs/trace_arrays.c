@@ -129,20 +129,27 @@ static void cellInterleaved(GLenum mode, float x, float y) {
     glDisableClientState(GL_NORMAL_ARRAY);
 }
 
-static void cellInterleavedArrays(GLenum mode, float x, float y) {
-    /* glInterleavedArrays(GL_C4UB_V3F): apitrace records the client-state calls it implies. */
+static void cellInterleavedArrays(GLenum mode, float x, float y, GLenum format) {
+    /* glInterleavedArrays(GL_C4UB_V3F or GL_N3F_V3F): apitrace records the client-state calls it implies.
+     * GL_N3F_V3F turns the colour array off; glPopClientAttrib turns it on again for the cells after. */
     struct {
         GLubyte c[4];
         GLfloat v[3];
-    } data[8];
+    } cv[8];
+    struct {
+        GLfloat n[3];
+        GLfloat v[3];
+    } nv[8];
     for (int i = 0; i < 8; ++i) {
-        for (int k = 0; k < 4; ++k) data[i].c[k] = channel(i * 13 + (int)mode, k);
-        data[i].v[0] = x + (float)outline(mode, i)[0] + 0.5f;
-        data[i].v[1] = y + (float)outline(mode, i)[1];
-        data[i].v[2] = 0.0f;
+        for (int k = 0; k < 4; ++k) cv[i].c[k] = channel(i * 13 + (int)mode, k);
+        for (int k = 0; k < 3; ++k) nv[i].n[k] = (float)tilt(i + 5, k) / 127.0f;
+        cv[i].v[0] = nv[i].v[0] = x + (float)outline(mode, i)[0] + 0.5f;
+        cv[i].v[1] = nv[i].v[1] = y + (float)outline(mode, i)[1];
+        cv[i].v[2] = nv[i].v[2] = 0.0f;
     }
     glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
-    glInterleavedArrays(GL_C4UB_V3F, 0, data);
+    if (format == GL_C4UB_V3F) glInterleavedArrays(GL_C4UB_V3F, 0, cv);
+    else glInterleavedArrays(GL_N3F_V3F, 0, nv);
     glDrawArrays(mode, 0, 8);
     glPopClientAttrib();
 }
@@ -254,8 +261,8 @@ static void draw(int frame, int argc, char** argv) {
     glPopAttrib();
     cellInterleaved(GL_TRIANGLE_STRIP, 10.0f, 60.0f);
     cellInterleaved(GL_QUADS, 60.0f, 60.0f);
-    cellInterleavedArrays(GL_TRIANGLE_FAN, 110.0f, 60.0f);
-    cellInterleavedArrays(GL_QUAD_STRIP, 160.0f, 60.0f);
+    cellInterleavedArrays(GL_TRIANGLE_FAN, 110.0f, 60.0f, GL_C4UB_V3F);
+    cellInterleavedArrays(GL_QUAD_STRIP, 160.0f, 60.0f, GL_N3F_V3F);
     cellArrayElement(GL_QUADS, 210.0f, 60.0f);
     cellArrayElement(GL_POLYGON, 260.0f, 60.0f);
     glDisableClientState(GL_COLOR_ARRAY);
