@@ -97,6 +97,21 @@ TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); e
 // normal type; packed, strided, interleaved, glInterleavedArrays) and glPushAttrib/glPopAttrib.
 TEST(TracePrograms, ClientArraysAndAttributeStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays"); }
 
+// A vertex buffer object (GL 1.5): refused naming the glBindBuffer, with and without --skip-unsupported.
+TEST(TracePrograms, VertexBufferObjectsAreRefusedByName) {
+    LAMPA_REQUIRE_CAPTURE_TOOLS();
+    const Captured c = capture("trace_arrays", "vbo");
+    ASSERT_TRUE(fs::exists(c.trace));
+    const std::string out = (c.dir / "x.gltf").string();
+    for (const char* flag : {"", " --skip-unsupported"}) {
+        const auto r = runLampa("import-trace '" + c.trace + "' -o '" + out + "' --frame 1" + flag);
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find(" glBindBuffer: vertex buffer objects (GL 1.5+): not supported"), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(out));
+    }
+    if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
+}
+
 // Points and lines: lampa's loader and renderers draw no point or line primitive, so they are refused by name.
 TEST(TracePrograms, PointsAndLinesAreRefusedByName) {
     LAMPA_REQUIRE_CAPTURE_TOOLS();

@@ -4,7 +4,11 @@
  * and interleaved (struct) strides, glInterleavedArrays, glArrayElement inside glBegin; and glPushAttrib /
  * glPopAttrib (and glPushClientAttrib) around state changes that would break the frame if they were not
  * undone. Lighting on (GL_LIGHT0, colour material), so that colours and normals from the arrays both show.
- * The frame's lights and switches are the same at every draw (per-draw state is not imported yet). */
+ * The frame's lights and switches are the same at every draw (per-draw state is not imported yet).
+ * `trace_arrays vbo` draws one triangle from a vertex buffer object instead (lampa refuses GL 1.5 buffers). */
+#define GL_GLEXT_PROTOTYPES 1
+#include <string.h>
+
 #include "trace_glx.h"
 
 /* An irregular convex outline and a zig-zag (strips), in pixels, integers so every type can hold them. */
@@ -177,10 +181,29 @@ static void cellArrayElement(GLenum mode, float x, float y) {
 
 static const GLenum kModes[6] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON};
 
+static void drawFromBuffer(void) {
+    static const GLfloat v[] = {10, 10, 0, 100, 10, 0, 50, 90, 0};
+    static GLuint buffer = 0;
+    trace_frame_start();
+    if (!buffer) {
+        glGenBuffers(1, &buffer);
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        glBufferData(GL_ARRAY_BUFFER, sizeof v, v, GL_STATIC_DRAW);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, (const void*)0);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
 static void draw(int frame, int argc, char** argv) {
     (void)frame;
-    (void)argc;
-    (void)argv;
+    if (argc > 1 && strcmp(argv[1], "vbo") == 0) {
+        drawFromBuffer();
+        return;
+    }
     (void)trace_frame_start; /* not used: this frame's clear colour goes through glPushAttrib */
     /* GL_COLOR_BUFFER_BIT restores the clear colour: the frame clears to (0.1, 0.2, 0.3). */
     glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
