@@ -300,6 +300,10 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     ASSERT_EQ(plain.status, 0) << plain.output;
     std::ifstream in2(out);
     EXPECT_FALSE(nlohmann::json::parse(in2).at("asset").at("extras").contains("lampa"));
+    // That frame drew nothing; its scene still renders (the state at its last call: the program's size).
+    const auto empty = runLampa("render '" + out + "' -o '" + png + "'");
+    EXPECT_EQ(empty.status, 0) << empty.output;
+    EXPECT_NE(empty.output.find("64x48"), std::string::npos) << empty.output;
     // Malformed input is never skipped.
     fs::remove(out);
     fs::remove(dir_ / "t.bin");

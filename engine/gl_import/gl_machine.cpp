@@ -125,6 +125,14 @@ void GlMachine::endFrame() {
 }
 
 ImportedFrame GlMachine::takeFrame() {
+    if (frame_.draws.empty()) {
+        // A frame that drew nothing (every draw skipped by --skip-unsupported, or --call before the first
+        // draw) carries the state at its last call, so that its scene still has a camera and a size.
+        frame_.gl = gl_;
+        frame_.gl.cullFace = cullEnabled_ ? cullMode_ : CullMode::None;
+        frame_.projection = projection_.back();
+        frame_.viewport = glm::ivec2(viewport_.z, viewport_.w);
+    }
     ImportedFrame f = std::move(frame_);
     endFrame();
     return f;
