@@ -359,4 +359,33 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
     return t;
 }
 
+GlTextures::Saved GlTextures::save() const {
+    Saved s;
+    s.enabled = enabled_;
+    s.bound = bound_;
+    s.unpack = unpack_;
+    if (const auto it = objects_.find(bound_); it != objects_.end()) {
+        s.minFilter = it->second.minFilter;
+        s.magFilter = it->second.magFilter;
+        s.wrapS = it->second.wrapS;
+        s.wrapT = it->second.wrapT;
+    }
+    return s;
+}
+
+void GlTextures::restoreTextureBit(const Saved& s) {
+    // GL 2.1 section 6.1.14: the texture group restores the binding and the parameters of the texture bound at
+    // the push (to that object, which is bound again), and GL_TEXTURE_2D.
+    enabled_ = s.enabled;
+    bound_ = s.bound;
+    Object& o = bound();
+    if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT) {
+        o.minFilter = s.minFilter;
+        o.magFilter = s.magFilter;
+        o.wrapS = s.wrapS;
+        o.wrapT = s.wrapT;
+        o.built.reset();
+    }
+}
+
 }  // namespace lampa::gl_import

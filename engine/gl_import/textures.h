@@ -53,6 +53,20 @@ public:
     // than lampa's box filter of level 0.
     std::shared_ptr<const Texture> forDraw(const trace::Call& call, const mesa::Matrix& textureMatrix);
 
+    // What the attribute stacks save of texturing (GL 2.1 tables 6.20-6.22, 6.17): the GL_TEXTURE_2D switch
+    // (groups enable and texture), the binding and the bound object's parameters (texture; the environment is
+    // always GL_MODULATE here), the unpack state (glPushClientAttrib's pixel-store group).
+    struct Saved {
+        bool enabled = false;
+        uint64_t bound = 0;
+        uint32_t minFilter = 0x2702, magFilter = 0x2601, wrapS = 0x2901, wrapT = 0x2901;
+        PixelUnpack unpack;
+    };
+    Saved save() const;
+    void restoreEnable(const Saved& s) { enabled_ = s.enabled; }  // GL_ENABLE_BIT
+    void restoreTextureBit(const Saved& s);                        // GL_TEXTURE_BIT
+    void restoreUnpack(const Saved& s) { unpack_ = s.unpack; }     // GL_CLIENT_PIXEL_STORE_BIT
+
 private:
     struct Object {
         std::map<int, TexImage> levels;

@@ -170,6 +170,7 @@ TextChunks lampaProvenance(const vk::DeviceInfo& dev, const Scene& scene, const 
     p.width = frame.width;
     p.height = frame.height;
     p.background = frame.background;
+    p.approximate = scene.approximate;
     return job::provenanceText(p);
 }
 
@@ -264,6 +265,7 @@ void runReference(CaseResult& r, const std::string& scenePath, const Scene& scen
         p.width = frame.width;
         p.height = frame.height;
         p.background = frame.background;
+        p.approximate = scene.approximate;
         return job::provenanceText(p);
     };
     // One reference render in convention `c`: timed, saved, compared with lampa's image, its heat map saved.
