@@ -352,6 +352,43 @@ TEST_F(TraceRefusals, TexturedDrawsImportTheUnpackedTexels) {
     }
 }
 
+// glPushAttrib/glPopAttrib around texture state (attrib_stack.cpp): GL_ENABLE_BIT brings GL_TEXTURE_2D back,
+// GL_TEXTURE_BIT the binding and the bound object's parameters.
+TEST_F(TraceRefusals, AttributeStacksRestoreTextureState) {
+    constexpr uint64_t kEnableBit = 0x2000, kTextureBit = 0x40000, kMagFilter = 0x2800, kLinear = 0x2601;
+    SyntheticTrace t;
+    t.start().call("glBindTexture", {kTexture2D, 3ull});
+    texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+    t.call("glPushAttrib", {kEnableBit});
+    texturedTriangle(t).call("glEnd");  // textured (the enable inside texturedTriangle)
+    t.call("glPopAttrib");
+    t.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+    t.call("glVertex2f", {0.0, 0.5}).call("glEnd");  // GL_TEXTURE_2D off again: untextured
+    t.call("glPushAttrib", {kTextureBit}).call("glBindTexture", {kTexture2D, 4ull});
+    texImage(t, 0, 2, std::string(16, '\x10')).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+    t.call("glBindTexture", {kTexture2D, 3ull}).call("glTexParameteri", {kTexture2D, kMagFilter, kNearest});
+    t.call("glPopAttrib");  // texture 3 bound, its GL_LINEAR magnification back, GL_TEXTURE_2D off
+    t.call("glEnable", {kTexture2D}).call("glBegin", {kTriangles});
+    t.call("glTexCoord2f", {0.0, 0.0}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+    t.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream in(out);
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    ASSERT_EQ(doc["meshes"].size(), 3u);
+    const auto textureOf = [&](int m) -> nlohmann::json {
+        const nlohmann::json& mat = doc["materials"][doc["meshes"][m]["primitives"][0]["material"].get<size_t>()];
+        if (!mat.contains("pbrMetallicRoughness")) return nullptr;
+        return doc["textures"][mat["pbrMetallicRoughness"]["baseColorTexture"]["index"].get<size_t>()];
+    };
+    EXPECT_FALSE(textureOf(0).is_null());
+    EXPECT_TRUE(textureOf(1).is_null()) << "GL_ENABLE_BIT did not restore GL_TEXTURE_2D";
+    ASSERT_FALSE(textureOf(2).is_null());
+    EXPECT_EQ(textureOf(2)["source"], textureOf(0)["source"]) << "GL_TEXTURE_BIT did not restore the binding";
+    EXPECT_EQ(doc["samplers"][textureOf(2)["sampler"].get<size_t>()]["magFilter"], kLinear);
+}
+
 // Client arrays: the bytes a draw reads must be in the trace (apitrace's fake gl*Pointer blobs).
 constexpr uint64_t kVertexArray = 0x8074, kFloat = 0x1406, kUnsignedShort = 0x1403;
 
