@@ -11,6 +11,13 @@
 #     -f FRAMES   frames to compare, comma-separated, from 0 (default 1,2,5; frame 0's snapshot is unreliable
 #                 under Xvfb)
 #     -t SECONDS  how long each program runs under apitrace before SIGINT (default 3)
+#     -n N        refusal chain: after a refusal of a top-level state call (not glBegin/glEnd, a vertex
+#                 attribute or a call inside a display list), drop every call of that name (of glClear, glEnable,
+#                 glDisable: with those arguments) with `apitrace trim`
+#                 and compare the trimmed trace again, up to N times (default 0). The trimmed trace is
+#                 snapshotted itself, so each comparison is self-consistent; it answers "what would refuse
+#                 next". Its lines are named PROGRAM~K (K names dropped) and their message starts with the
+#                 dropped names and how many calls of each ("dropped glClear(1) glLineWidth(2); ...").
 #     PROGRAM     an xscreensaver hack (/usr/libexec/xscreensaver/NAME) or a program on PATH (glxgears);
 #                 default: the list below
 # Output, one line per program and frame (stdout; progress and tool output go to OUTDIR/*.log):
@@ -28,12 +35,14 @@ set -u
 out=trace-programs-out
 frames=1,2,5
 secs=3
-while getopts "o:f:t:h" opt; do
+chain=0
+while getopts "o:f:t:n:h" opt; do
     case $opt in
         o) out=$OPTARG ;;
         f) frames=$OPTARG ;;
         t) secs=$OPTARG ;;
-        *) sed -n '2,25p' "$0"; exit 2 ;;
+        n) chain=$OPTARG ;;
+        *) sed -n '2,30p' "$0"; exit 2 ;;
     esac
 done
 shift $((OPTIND - 1))
@@ -54,6 +63,28 @@ mkdir -p "$out"
 IFS=, read -r -a frame_list <<< "$frames"
 
 line() { printf '%s %s %s %s %s %s\n' "$@"; }
+
+# compare_trace LABEL DIRNAME TRACE PREFIX: lampa compare into $out/DIRNAME, one line per frame.
+compare_trace() {
+    local label=$1 dir=$out/$2 trace=$3 prefix=$4 rc msg f
+    rm -rf "$dir"
+    "$lampa" compare "$trace" --frames "$frames" --out "$dir" > "$dir.compare.log" 2>&1
+    rc=$?
+    if [ ! -f "$dir/results.json" ]; then
+        # Refused before any case ran (a frame past the end, an unreadable trace): lampa's last line says why.
+        msg=$(grep -v '^\s*$' "$dir.compare.log" | tail -n 1)
+        for f in "${frame_list[@]}"; do line "$label" "$f" error - - "${prefix}rc $rc: $msg"; done
+        return
+    fi
+    for f in "${frame_list[@]}"; do
+        jq -r --arg p "$label" --argjson f "$f" --arg pre "$prefix" '
+            [.cases[] | select(.frame == $f)] | if length == 0 then "\($p) \($f) error - - \($pre)no case in results.json"
+            else .[0] | "\($p) \($f) \(.status) \(.vsSnapshot.differing // "-") \(.snapshotTieRule.tieRulePixels // "-") " + $pre
+                + (if .status == "fail" and .glVsSnapshot != null then "glVsSnapshot \(.glVsSnapshot.differing); " else "" end)
+                + ((.message // "") | gsub("\n"; " "))
+            end' "$dir/results.json"
+    done
+}
 
 for p in "${programs[@]}"; do
     bin=/usr/libexec/xscreensaver/$p
@@ -77,23 +108,33 @@ for p in "${programs[@]}"; do
         continue
     fi
     "$lampa" trace-info --frames "$trace" > "$out/$p.trace-info.txt" 2>&1
-    rm -rf "${out:?}/$p"
-    "$lampa" compare "$trace" --frames "$frames" --out "$out/$p" > "$out/$p.compare.log" 2>&1
-    rc=$?
-    results=$out/$p/results.json
-    if [ ! -f "$results" ]; then
-        # Refused before any case ran (a frame past the end, an unreadable trace): lampa's last line says why.
-        msg=$(grep -v '^\s*$' "$out/$p.compare.log" | tail -n 1)
-        for f in "${frame_list[@]}"; do line "$p" "$f" error - - "rc $rc: $msg"; done
-        continue
-    fi
-    for f in "${frame_list[@]}"; do
-        jq -r --arg p "$p" --argjson f "$f" '
-            [.cases[] | select(.frame == $f)] | if length == 0 then "\($p) \($f) error - - no case in results.json"
-            else .[0] | "\($p) \($f) \(.status) \(.vsSnapshot.differing // "-") \(.snapshotTieRule.tieRulePixels // "-") "
-                + (if .status == "fail" and .glVsSnapshot != null then "glVsSnapshot \(.glVsSnapshot.differing); " else "" end)
-                + ((.message // "") | gsub("\n"; " "))
-            end' "$results"
+    compare_trace "$p" "$p" "$trace" ""
+    dropped="" last=$out/$p
+    for ((k = 1; k <= chain; k++)); do
+        # The first error case's refusal: "TRACE: call N NAME: ..." (not one inside a list or a draw).
+        msg=$(jq -r '[.cases[] | select(.status == "error") | .message // ""][0] // ""' "$last/results.json" 2> /dev/null)
+        [[ $msg =~ :\ call\ ([0-9]+)\ (gl[A-Za-z0-9]+): ]] || break
+        no=${BASH_REMATCH[1]} name=${BASH_REMATCH[2]}
+        [[ $msg == *"(in list "* ]] && break
+        [[ $name =~ ^gl(Begin|End|Vertex|Normal|Color|TexCoord|Material|CallList|EvalCoord|ArrayElement|Draw) ]] && break
+        next=$out/$p~$k.trace
+        rm -f "$next"
+        # Every call of that name, or for glClear/glEnable/glDisable every call with the same arguments
+        # ("N name(args)" starts a dump line).
+        key="$name("
+        if [[ $name =~ ^gl(Clear|Enable|Disable)$ ]]; then
+            key=$(apitrace dump --calls="$no" "$trace" 2> /dev/null | awk -v n="$no" '$1 == n { sub(/^[0-9]+ /, ""); print; exit }')
+        fi
+        [ -n "$key" ] || break
+        calls=$(apitrace dump "$trace" 2> /dev/null | awk -v k="$key" '{ t = $0; sub(/^[0-9]+ /, "", t) } index(t, k) == 1 { print $1 }')
+        [ -n "$calls" ] || break
+        set=$(awk 'BEGIN { s = 0 } { if ($1 > s) out = out (out ? "," : "") s "-" ($1 - 1); s = $1 + 1 }
+                   END { print out (out ? "," : "") s "-4294967294" }' <<< "$calls")
+        apitrace trim --calls="$set" -o "$next" "$trace" > "$out/$p~$k.trim.log" 2>&1 || break
+        [ -s "$next" ] || break
+        dropped="$dropped$name($(wc -l <<< "$calls")) "
+        trace=$next last=$out/$p~$k
+        compare_trace "$p~$k" "$p~$k" "$trace" "dropped ${dropped% }; "
     done
 done
 exit 0
