@@ -16,8 +16,9 @@
 #                 glDisable: with those arguments) with `apitrace trim`
 #                 and compare the trimmed trace again, up to N times (default 0). The trimmed trace is
 #                 snapshotted itself, so each comparison is self-consistent; it answers "what would refuse
-#                 next". Its lines are named PROGRAM~K (K names dropped) and their message starts with the
-#                 dropped names and how many calls of each ("dropped glClear(1) glLineWidth(2); ...").
+#                 next". A draw refused for its depth function or depth mask drops glDepthFunc / glDepthMask.
+#                 Its lines are named PROGRAM~K (K names dropped) and their message starts with the dropped
+#                 names and how many calls of each ("dropped glClear(GL_COLOR_BUFFER_BIT)*1 glLineWidth*2; ...").
 #     PROGRAM     an xscreensaver hack (/usr/libexec/xscreensaver/NAME) or a program on PATH (glxgears);
 #                 default: the list below
 # Output, one line per program and frame (stdout; progress and tool output go to OUTDIR/*.log):
@@ -115,8 +116,13 @@ for p in "${programs[@]}"; do
         msg=$(jq -r '[.cases[] | select(.status == "error") | .message // ""][0] // ""' "$last/results.json" 2> /dev/null)
         [[ $msg =~ :\ call\ ([0-9]+)\ (gl[A-Za-z0-9]+): ]] || break
         no=${BASH_REMATCH[1]} name=${BASH_REMATCH[2]}
-        [[ $msg == *"(in list "* ]] && break
-        [[ $name =~ ^gl(Begin|End|Vertex|Normal|Color|TexCoord|Material|CallList|EvalCoord|ArrayElement|Draw) ]] && break
+        # A draw refused for a state the draw has: drop the call that set it.
+        case $msg in
+            *": a depth function other than GL_LESS"*) name=glDepthFunc ;;
+            *": drawing with glDepthMask(GL_FALSE)"*) name=glDepthMask ;;
+            *"(in list "*) break ;;
+        esac
+        [[ $name =~ ^gl(Begin|End|Vertex|Normal|Color[34]|TexCoord|Material|CallList|EvalCoord|ArrayElement|Draw) ]] && break
         next=$out/$p~$k.trace
         rm -f "$next"
         # Every call of that name, or for glClear/glEnable/glDisable every call with the same arguments
@@ -126,13 +132,14 @@ for p in "${programs[@]}"; do
             key=$(apitrace dump --calls="$no" "$trace" 2> /dev/null | awk -v n="$no" '$1 == n { sub(/^[0-9]+ /, ""); print; exit }')
         fi
         [ -n "$key" ] || break
+        label=$(sed -E 's/\(([a-z]+ = )?/(/; s/, [a-z]+ = /, /g' <<< "$key")
         calls=$(apitrace dump "$trace" 2> /dev/null | awk -v k="$key" '{ t = $0; sub(/^[0-9]+ /, "", t) } index(t, k) == 1 { print $1 }')
         [ -n "$calls" ] || break
         set=$(awk 'BEGIN { s = 0 } { if ($1 > s) out = out (out ? "," : "") s "-" ($1 - 1); s = $1 + 1 }
                    END { print out (out ? "," : "") s "-4294967294" }' <<< "$calls")
         apitrace trim --calls="$set" -o "$next" "$trace" > "$out/$p~$k.trim.log" 2>&1 || break
         [ -s "$next" ] || break
-        dropped="$dropped$name($(wc -l <<< "$calls")) "
+        dropped="$dropped${label%(}*$(wc -l <<< "$calls") "
         trace=$next last=$out/$p~$k
         compare_trace "$p~$k" "$p~$k" "$trace" "dropped ${dropped% }; "
     done
