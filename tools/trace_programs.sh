@@ -121,6 +121,7 @@ for p in "${programs[@]}"; do
             *": a depth function other than GL_LESS"*) name=glDepthFunc ;;
             *": drawing with glDepthMask(GL_FALSE)"*) name=glDepthMask ;;
             *"(in list "*) break ;;
+            *" glClear: "*) [[ $msg == *"clearing colour without depth or depth without colour"* ]] || break ;;
         esac
         [[ $name =~ ^gl(Begin|End|Vertex|Normal|Color[34]|TexCoord|Material|CallList|EvalCoord|ArrayElement|Draw) ]] && break
         next=$out/$p~$k.trace
