@@ -6,7 +6,7 @@
 # jq (results.json), and build/lampa built (cmake -S . -B build -G Ninja && ninja -C build).
 #
 # Usage, from the repository root:
-#   tools/trace_programs.sh [-o OUTDIR] [-f FRAMES] [-t SECONDS] [PROGRAM ...]
+#   tools/trace_programs.sh [-o OUTDIR] [-f FRAMES] [-t SECONDS] [-n N] [PROGRAM ...]
 #     -o OUTDIR   where traces and compare folders go (default trace-programs-out)
 #     -f FRAMES   frames to compare, comma-separated, from 0 (default 1,2,5; frame 0's snapshot is unreliable
 #                 under Xvfb)
@@ -43,7 +43,7 @@ while getopts "o:f:t:n:h" opt; do
         f) frames=$OPTARG ;;
         t) secs=$OPTARG ;;
         n) chain=$OPTARG ;;
-        *) sed -n '2,30p' "$0"; exit 2 ;;
+        *) sed -n '2,/^set -u/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 2 ;;
     esac
 done
 shift $((OPTIND - 1))
