@@ -12,7 +12,7 @@
 #                 under Xvfb)
 #     -t SECONDS  how long each program runs under apitrace before SIGINT (default 3)
 #     -n N        refusal chain: after a refusal of a top-level state call (not glBegin/glEnd, a vertex
-#                 attribute or a call inside a display list), drop every call of that name (of glClear, glEnable,
+#                 attribute, a GL 2+ call or a call inside a display list), drop every call of that name (of glClear, glEnable,
 #                 glDisable: with those arguments) with `apitrace trim`
 #                 and compare the trimmed trace again, up to N times (default 0). The trimmed trace is
 #                 snapshotted itself, so each comparison is self-consistent; it answers "what would refuse
@@ -124,6 +124,8 @@ for p in "${programs[@]}"; do
             *" glClear: "*) [[ $msg == *"clearing colour without depth or depth without colour"* ]] || break ;;
         esac
         [[ $name =~ ^gl(Begin|End|Vertex|Normal|Color[34]|TexCoord|Material|CallList|EvalCoord|ArrayElement|Draw) ]] && break
+        # GL 2+ (a program that takes its shader path): not a GL 1.x program's refusal to follow.
+        [[ $name =~ (Shader|Program|Uniform|AttribLocation|GenBuffers|BindBuffer|BufferData) ]] && break
         next=$out/$p~$k.trace
         rm -f "$next"
         # Every call of that name, or for glClear/glEnable/glDisable every call with the same arguments
