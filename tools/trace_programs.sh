@@ -102,8 +102,10 @@ for p in "${programs[@]}"; do
     esac
     trace=$out/$p.trace
     rm -f "$trace"
-    xvfb-run -a -s "-screen 0 800x600x24" timeout -s INT "$secs" \
-        apitrace trace "${api[@]}" -o "$trace" "$bin" "${args[@]}" > "$out/$p.capture.log" 2>&1
+    # Run in OUTDIR: a hack's forked child (gflux's, gleidescope's screen grabber) writes a trace of its own
+    # into the working directory.
+    (cd "$out" && xvfb-run -a -s "-screen 0 800x600x24" timeout -s INT "$secs" \
+        apitrace trace "${api[@]}" -o "$p.trace" "$bin" "${args[@]}" > "$p.capture.log" 2>&1)
     if [ ! -s "$trace" ]; then
         for f in "${frame_list[@]}"; do line "$p" "$f" error - - "capture wrote no trace (see $out/$p.capture.log)"; done
         continue
