@@ -352,6 +352,29 @@ TEST_F(TraceRefusals, TexturedDrawsImportTheUnpackedTexels) {
     }
 }
 
+// An earlier frame's clears and draws cannot change the imported frame (it clears colour and depth itself
+// before drawing), so what lampa refuses in them does not stop a later frame; in their own frame they are
+// still refused. (xscreensaver's hacks clear colour alone once at start: 11 of 24 programs stopped there.)
+TEST_F(TraceRefusals, AnEarlierFramesClearsAndDrawsDoNotBlockALaterFrame) {
+    constexpr uint64_t kDepthTest = 0x0B71, kColorBit = 0x4000;
+    SyntheticTrace t;
+    t.start();
+    const uint64_t colourOnly = t.next();
+    t.call("glClear", {kColorBit}).call("glDisable", {kDepthTest});
+    t.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+    t.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glEnable", {kDepthTest});
+    t.call("glXSwapBuffers", {0ull, 0ull}).call("glClear", {0x4100ull});
+    t.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+    t.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 1");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
+    fs::remove(out);
+    fs::remove(dir_ / "t.bin");
+    expectRefused(t, "call " + std::to_string(colourOnly) + " glClear: clearing colour without depth or depth without colour: not supported");
+}
+
 // glPushAttrib/glPopAttrib around texture state (attrib_stack.cpp): GL_ENABLE_BIT brings GL_TEXTURE_2D back,
 // GL_TEXTURE_BIT the binding and the bound object's parameters.
 TEST_F(TraceRefusals, AttributeStacksRestoreTextureState) {

@@ -229,6 +229,7 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         if (num(call, 0) != 1.0) fail(call, "a clear depth other than 1: not supported");
     } else if (n == "glClear") {
         const uint64_t mask = uint(call, 0);
+        if (!collecting_) return;  // an earlier frame's pixels (collect())
         if (!frame_.draws.empty()) fail(call, "a clear after the frame's first draw: not supported");
         if (scissorTest_) fail(call, "a clear with GL_SCISSOR_TEST on: not supported");
         if ((mask & GL_COLOR_BUFFER_BIT) && (mask & GL_DEPTH_BUFFER_BIT)) {

@@ -80,6 +80,10 @@ public:
     const ImportedFrame& frame() const { return frame_; }
     ImportedFrame takeFrame();
     bool hasContext() const { return hasContext_; }
+    // Off for the frames before the one imported: a frame's pixels are its own clear and draws (a draw needs
+    // the frame's own colour-and-depth clear first), so an earlier frame's clears and draws cannot change the
+    // imported frame and what lampa would refuse in them does not apply; the state they set still does.
+    void collect(bool on) { collecting_ = on; }
     // The skipped calls (the first kMaxSkippedListed of them) and how many there were.
     const std::vector<SkippedCall>& skipped() const { return skipped_; }
     uint64_t skippedCount() const { return skippedCount_; }
@@ -137,6 +141,7 @@ private:
     bool scissorTest_ = false;
     glm::ivec4 viewport_{0, 0, 0, 0};
     glm::vec4 clearColor_{0, 0, 0, 0};
+    bool collecting_ = true;
     bool cleared_ = false;  // colour and depth cleared in this frame before its first draw
     ImportVertex current_;
     // glBegin in progress.

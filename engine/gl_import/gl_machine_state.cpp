@@ -342,6 +342,10 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.indices = triangleIndices(mode, uint32_t(vertices_.size()),
                                 immediate && !indexed && gl_.shadeModel == ShadeModel::Smooth);
     if (d.indices.empty()) return;  // nothing drawn
+    if (!collecting_) {  // a draw of an earlier frame (collect()): its pixels are not the imported frame's
+        vertices_.clear();
+        return;
+    }
     if (!depthTest_) fail(call, "drawing with GL_DEPTH_TEST off: not supported");
     if (depthFunc_ != GL_LESS) fail(call, "a depth function other than GL_LESS: not supported");
     if (!depthMask_) fail(call, "drawing with glDepthMask(GL_FALSE): not supported");

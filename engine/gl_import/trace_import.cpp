@@ -12,6 +12,7 @@ ImportResult importTrace(const ImportRequest& req) {
     const uint64_t targetFrame = req.frame.value_or(0);
     ImportResult r;
     uint64_t frameNo = 0, calls = 0;
+    machine.collect(req.call.has_value() || frameNo == targetFrame);
     while (auto call = reader.next()) {
         ++calls;
         if (call->flags & trace::call_flag::kIncomplete) break;  // the trace ended inside it: never returned
@@ -33,6 +34,7 @@ ImportResult importTrace(const ImportRequest& req) {
         if (swap) {
             machine.endFrame();
             ++frameNo;
+            machine.collect(req.call.has_value() || frameNo == targetFrame);
         }
     }
     // A trace cut inside an event (the program was killed before apitrace flushed) is read up to the cut.
