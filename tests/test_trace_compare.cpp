@@ -83,7 +83,16 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
     EXPECT_NE(past.output.find("--frames 100000: the trace has "), std::string::npos) << past.output;
     EXPECT_FALSE(fs::exists(dir / "past" / "results.json"));
     EXPECT_EQ(runLampa("compare '" + t + "' --frames 1,,2 --out '" + (dir / "bad").string() + "'").status, 2);
-    EXPECT_EQ(runLampa("compare '" + t + "' --frames 1 --golden '" + dir.string() + "'").status, 2);
+    // Goldens work for trace frames as for scenes (no snapshot taken): written, judged, a missing one fails.
+    const std::string g = (dir / "goldens").string();
+    EXPECT_EQ(runLampa("compare '" + t + "' --frames 1 --golden '" + g + "' --update-golden --out '" + (dir / "g1").string() + "'")
+                  .status, 0);
+    EXPECT_TRUE(fs::is_regular_file(dir / "goldens" / "gears-s0-program-f1.png"));
+    const auto judged = runLampa("compare '" + t + "' --frames 1,2 --golden '" + g + "' --out '" + (dir / "g2").string() + "'");
+    EXPECT_EQ(judged.status, 1) << judged.output;
+    EXPECT_NE(judged.output.find("pass  gears-s0-program-f1"), std::string::npos) << judged.output;
+    EXPECT_NE(judged.output.find("gears-s0-program-f2.png is missing"), std::string::npos) << judged.output;
+    EXPECT_EQ(runLampa("compare '" + t + "' --frames 1 --camera 0 --out '" + (dir / "c").string() + "'").status, 2);
     fs::remove_all(dir);
 }
 

@@ -388,7 +388,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return names[a] < names[b]; });
 
     RunInfo run;
-    run.mode = !o.traceFrames.empty() ? "trace" : golden ? "golden" : "reference";
+    run.mode = golden ? "golden" : !o.traceFrames.empty() ? "trace" : "reference";
     run.snapshotter = o.snapshotter;
     if (!o.traceFrames.empty()) run.trace = o.traceFrames.begin()->second.tracePath;
     run.goldenDir = o.goldenDir;

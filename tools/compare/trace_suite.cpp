@@ -133,6 +133,16 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
         o.traceFrames[gltf.string()] = std::move(c);
     }
 
+    std::vector<std::string> scenes;
+    for (const auto& [path, c] : o.traceFrames) scenes.push_back(path);
+    o.camera = "all";
+    o.scene.clear();
+    if (!o.goldenDir.empty()) {
+        // Golden mode (docs/ci.md): each imported frame judged against GDIR/<case name>.png like any scene; no
+        // snapshot, no glretrace, no GL.
+        return runSceneSuite(scenes, o);
+    }
+
     // The program's own pixels: one glretrace run snapshots every frame's swap call, on Mesa's software
     // rasteriser (the one OSMesa, the reference, uses), under a virtual X server when there is no display.
     const bool egl = capturedOnEgl(tracePath);
@@ -167,11 +177,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
                             replay.output.substr(replay.output.size() > 2000 ? replay.output.size() - 2000 : 0);
     }
 
-    std::vector<std::string> scenes;
-    for (const auto& [path, c] : o.traceFrames) scenes.push_back(path);
     o.convention = "both";  // the tie-rule pixels need both references
-    o.camera = "all";
-    o.scene.clear();
     return runSceneSuite(scenes, o);
 }
 

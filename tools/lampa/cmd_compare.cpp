@@ -204,7 +204,7 @@ int compare(int argc, char** argv) {
     }
     if (sceneCount + traceCount != inputs.size()) throw UsageError("compare: do not mix PNG files and scene files");
     if (traceCount)
-        for (const char* opt : {"--scene", "--golden", "--update-golden", "--camera", "--convention"})
+        for (const char* opt : {"--scene", "--camera", "--convention"})
             if (app.count(opt)) throw UsageError(std::string("compare: ") + opt + " is not for trace mode");
     if (!jsonOut.empty() || !diffOut.empty())
         throw UsageError("compare: --json / --diff are for two PNGs; scene mode writes DIR/results.json");
