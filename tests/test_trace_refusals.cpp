@@ -375,6 +375,27 @@ TEST_F(TraceRefusals, AnEarlierFramesClearsAndDrawsDoNotBlockALaterFrame) {
     expectRefused(t, "call " + std::to_string(colourOnly) + " glClear: clearing colour without depth or depth without colour: not supported");
 }
 
+// Line and point state changes no pixel of the triangles lampa draws (every line and point draw is refused by
+// name), and glPolygonMode(GL_FILL) is the default; GL_LINE polygons are refused.
+TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
+    constexpr uint64_t kFrontAndBack = 0x0408, kFill = 0x1B02, kLine = 0x1B01, kLineSmooth = 0x0B20;
+    SyntheticTrace t;
+    t.start().call("glLineWidth", {2.0}).call("glPointSize", {3.0}).call("glEnable", {kLineSmooth});
+    t.call("glPolygonMode", {kFrontAndBack, kFill});
+    t.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+    t.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+    ASSERT_EQ(r.status, 0) << r.output;
+    fs::remove(out);
+    fs::remove(dir_ / "t.bin");
+    SyntheticTrace lines;
+    lines.start();
+    const uint64_t mode = lines.next();
+    lines.call("glPolygonMode", {kFrontAndBack, kLine});
+    expectRefused(lines, "call " + std::to_string(mode) + " glPolygonMode: GL_LINE polygons: not supported");
+}
+
 // glPushAttrib/glPopAttrib around texture state (attrib_stack.cpp): GL_ENABLE_BIT brings GL_TEXTURE_2D back,
 // GL_TEXTURE_BIT the binding and the bound object's parameters.
 TEST_F(TraceRefusals, AttributeStacksRestoreTextureState) {

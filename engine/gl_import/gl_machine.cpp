@@ -47,7 +47,10 @@ bool notCompiled(const std::string& n) {
 // Calls that change no pixel of a double-buffered RGBA frame lampa reproduces.
 bool noEffect(const std::string& n) {
     return startsWith(n, "glGet") || startsWith(n, "glIs") || n == "glFinish" || n == "glFlush" || n == "glHint" ||
-           n == "glGenLists" || n == "glScissor";
+           n == "glGenLists" || n == "glScissor" ||
+           // Line and point state (GL 2.1 sections 3.3, 3.4): only points and lines use it, and lampa refuses
+           // every point and line draw (and GL_LINE / GL_POINT polygon modes), naming it.
+           n == "glLineWidth" || n == "glPointSize" || n == "glLineStipple";
 }
 
 }  // namespace
@@ -227,6 +230,11 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         for (int i = 0; i < 4; ++i) clearColor_[i] = std::min(std::max(float(num(call, size_t(i))), 0.0f), 1.0f);
     } else if (n == "glClearDepth") {
         if (num(call, 0) != 1.0) fail(call, "a clear depth other than 1: not supported");
+    } else if (n == "glPolygonMode") {
+        // GL_FILL, the default, for either face changes nothing; GL_LINE and GL_POINT draw polygons as lines or
+        // points, which lampa does not draw.
+        if (uint(call, 1) != GL_FILL) fail(call, std::string(uint(call, 1) == GL_LINE ? "GL_LINE" : "GL_POINT") +
+                                                 " polygons: not supported");
     } else if (n == "glClear") {
         const uint64_t mask = uint(call, 0);
         if (!collecting_) return;  // an earlier frame's pixels (collect())

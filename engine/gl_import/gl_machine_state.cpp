@@ -107,6 +107,11 @@ void GlMachine::enable(const trace::Call& call, uint64_t cap, bool on) {
         // No effect on these frames: llvmpipe does not dither; the GLX visuals traced have no multisampling.
         case GL_DITHER:
         case GL_MULTISAMPLE: return;
+        // Switches of line and point rasterisation only (GL 2.1 sections 3.3, 3.4): every point and line draw
+        // is refused (glEnd / the array draw names it), so on or off they change no pixel lampa draws.
+        case GL_POINT_SMOOTH:
+        case GL_LINE_SMOOTH:
+        case GL_LINE_STIPPLE: return;
         default: break;
     }
     // Every other capability is off by default and refused when enabled, so disabling it changes nothing.
