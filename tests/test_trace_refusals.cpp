@@ -389,11 +389,13 @@ TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
     ASSERT_EQ(r.status, 0) << r.output;
     fs::remove(out);
     fs::remove(dir_ / "t.bin");
-    SyntheticTrace lines;
-    lines.start();
-    const uint64_t mode = lines.next();
-    lines.call("glPolygonMode", {kFrontAndBack, kLine});
-    expectRefused(lines, "call " + std::to_string(mode) + " glPolygonMode: GL_LINE polygons: not supported");
+    SyntheticTrace lines;  // GL_LINE set and set back before a draw: fine; a draw while it is GL_LINE: refused
+    lines.start().call("glPolygonMode", {kFrontAndBack, kLine}).call("glPolygonMode", {kFrontAndBack, kFill});
+    lines.call("glPolygonMode", {0x0405ull, kLine});  // GL_BACK
+    const uint64_t end = lines.next() + 4;
+    lines.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+    lines.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(lines, "call " + std::to_string(end) + " glEnd: drawing with glPolygonMode back GL_LINE: not supported");
 }
 
 // glPushAttrib/glPopAttrib around texture state (attrib_stack.cpp): GL_ENABLE_BIT brings GL_TEXTURE_2D back,

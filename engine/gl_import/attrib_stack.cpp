@@ -41,6 +41,8 @@ bool GlMachine::attribCall(const trace::Call& call, const std::string& n) {
         a.currentNormal = current_.normal;
         a.currentColor = current_.color;
         a.currentTexCoord = current_.texCoord;
+        a.polygonMode[0] = polygonMode_[0];
+        a.polygonMode[1] = polygonMode_[1];
         a.matrixMode = matrixMode_;
         a.textures = textures_.save();
         attribStack_.push_back(a);
@@ -63,7 +65,9 @@ bool GlMachine::attribCall(const trace::Call& call, const std::string& n) {
             current_.color = a.currentColor;
             current_.texCoord = a.currentTexCoord;
         }
-        if (m & GL_POLYGON_BIT) {  // cull face switch and mode, front face
+        if (m & GL_POLYGON_BIT) {  // cull face switch and mode, front face, polygon modes
+            polygonMode_[0] = a.polygonMode[0];
+            polygonMode_[1] = a.polygonMode[1];
             cullEnabled_ = a.cullEnabled;
             cullMode_ = a.cullMode;
             gl_.frontFace = a.gl.frontFace;

@@ -59,6 +59,7 @@ struct ServerAttribs {
     glm::vec3 currentNormal{0, 0, 1};
     glm::vec4 currentColor{1};
     glm::vec2 currentTexCoord{0};
+    uint64_t polygonMode[2] = {0, 0};
     uint64_t matrixMode = 0;
     GlTextures::Saved textures;  // GL_ENABLE_BIT / GL_TEXTURE_BIT (textures.h)
 };

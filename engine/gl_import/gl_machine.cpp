@@ -231,10 +231,13 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
     } else if (n == "glClearDepth") {
         if (num(call, 0) != 1.0) fail(call, "a clear depth other than 1: not supported");
     } else if (n == "glPolygonMode") {
-        // GL_FILL, the default, for either face changes nothing; GL_LINE and GL_POINT draw polygons as lines or
-        // points, which lampa does not draw.
-        if (uint(call, 1) != GL_FILL) fail(call, std::string(uint(call, 1) == GL_LINE ? "GL_LINE" : "GL_POINT") +
-                                                 " polygons: not supported");
+        // GL_FILL is the default; GL_LINE and GL_POINT draw polygons as lines or points, which lampa does not
+        // draw: refused at a draw made while either face's mode is not GL_FILL (end()).
+        const uint64_t face = uint(call, 0), mode = uint(call, 1);
+        if (mode != GL_FILL && mode != GL_LINE && mode != GL_POINT) fail(call, "not a polygon mode (GL_INVALID_ENUM)");
+        if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) fail(call, "not a face (GL_INVALID_ENUM)");
+        if (face != GL_BACK) polygonMode_[0] = mode;
+        if (face != GL_FRONT) polygonMode_[1] = mode;
     } else if (n == "glClear") {
         const uint64_t mask = uint(call, 0);
         if (!collecting_) return;  // an earlier frame's pixels (collect())

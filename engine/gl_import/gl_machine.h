@@ -141,6 +141,7 @@ private:
     bool scissorTest_ = false;
     glm::ivec4 viewport_{0, 0, 0, 0};
     glm::vec4 clearColor_{0, 0, 0, 0};
+    uint64_t polygonMode_[2] = {0x1B02, 0x1B02};  // glPolygonMode front, back (GL_FILL)
     bool collecting_ = true;
     bool cleared_ = false;  // colour and depth cleared in this frame before its first draw
     ImportVertex current_;

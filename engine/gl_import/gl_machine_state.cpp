@@ -358,6 +358,10 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if (viewport_.x != 0 || viewport_.y != 0 || viewport_.z < 1 || viewport_.w < 1)
         fail(call, "a viewport not at (0, 0): not supported");
     if (scissorTest_) fail(call, "drawing with GL_SCISSOR_TEST on: not supported");
+    if (polygonMode_[0] != GL_FILL || polygonMode_[1] != GL_FILL)
+        fail(call, std::string("drawing with glPolygonMode ") + (polygonMode_[0] != GL_FILL ? "front " : "back ") +
+                       ((polygonMode_[0] != GL_FILL ? polygonMode_[0] : polygonMode_[1]) == GL_LINE ? "GL_LINE" : "GL_POINT") +
+                       ": not supported");
     size_t total = vertices_.size();
     for (const ImportedDraw& e : frame_.draws) total += e.vertices.size();
     if (total > kMaxFrameVertices) fail(call, "more than 16M vertices in one frame");
