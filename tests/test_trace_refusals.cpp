@@ -8,6 +8,8 @@
 #include <variant>
 #include <vector>
 
+#include <cstring>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -482,6 +484,40 @@ TEST_F(TraceRefusals, ArrayDrawsReadingPastTheTraceData) {
     const uint64_t inList = list.next();
     list.call("glDrawArrays", {kTriangles, 0ull, 3ull});
     expectRefused(list, "call " + std::to_string(inList) + " glDrawArrays: client-array draws in a display list: not supported yet");
+}
+
+// Texture-coordinate arrays feed TEXCOORD_0 as glTexCoord would (not normalised); past its data: refused.
+TEST_F(TraceRefusals, TextureCoordinateArraysFeedTexcoord0) {
+    constexpr uint64_t kTexCoordArray = 0x8078, kShort = 0x1402;
+    const auto frame = [&](const Blob& coords, uint64_t* draw) {
+        SyntheticTrace t;
+        t.start().call("glBindTexture", {kTexture2D, 3ull});
+        texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+        t.call("glEnable", {kTexture2D}).call("glEnableClientState", {kVertexArray});
+        t.call("glEnableClientState", {kTexCoordArray});
+        t.call("glVertexPointer", {3ull, kFloat, 0ull, kTriangle}).call("glTexCoordPointer", {2ull, kShort, 0ull, coords});
+        *draw = t.next();
+        t.call("glDrawArrays", {kTriangles, 0ull, 3ull}).call("glXSwapBuffers", {0ull, 0ull});
+        return t;
+    };
+    const std::vector<int16_t> st = {0, 0, 2, 0, 0, 3};
+    uint64_t draw = 0;
+    const SyntheticTrace ok = frame(Blob{std::string(reinterpret_cast<const char*>(st.data()), 12)}, &draw);
+    const std::string trace = ok.write(dir_ / "ok.trace"), out = (dir_ / "ok.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "'");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream in(out), binIn(dir_ / "ok.bin", std::ios::binary);
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    const std::vector<unsigned char> bin((std::istreambuf_iterator<char>(binIn)), std::istreambuf_iterator<char>());
+    const nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
+    ASSERT_TRUE(prim["attributes"].contains("TEXCOORD_0"));
+    const nlohmann::json& acc = doc["accessors"][prim["attributes"]["TEXCOORD_0"].get<size_t>()];
+    const nlohmann::json& view = doc["bufferViews"][acc["bufferView"].get<size_t>()];
+    std::vector<float> uv(6);
+    std::memcpy(uv.data(), bin.data() + view.value("byteOffset", 0) + acc.value("byteOffset", 0), 24);
+    EXPECT_EQ(uv, (std::vector<float>{0, 0, 2, 0, 0, 3}));  // shorts as they are, not normalised
+    expectRefused(frame(Blob{std::string(reinterpret_cast<const char*>(st.data()), 8)}, &draw),
+                  "call " + std::to_string(draw) + " glDrawArrays: texture coordinate element 2");
 }
 
 TEST_F(TraceRefusals, BufferObjectsAndShadersEvenWithSkipUnsupported) {

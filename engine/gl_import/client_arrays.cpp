@@ -200,6 +200,7 @@ bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
             fetch(arrays_.vertex, last, "vertex", failHere);
             if (arrays_.normal.enabled) fetch(arrays_.normal, last, "normal", failHere);
             if (arrays_.color.enabled) fetch(arrays_.color, last, "colour", failHere);
+            if (arrays_.texCoord.enabled) fetch(arrays_.texCoord, last, "texture coordinate", failHere);
         }
         std::vector<uint64_t> elements(static_cast<size_t>(count));
         for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(first) + k;
@@ -262,7 +263,6 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i) {
     // GL 2.1 section 2.8, ArrayElement: each enabled array's element as if by glNormal / glColor, then glVertex
     // when the vertex array is enabled. Like those calls it sets the current normal and colour.
     const auto failHere = [&](const std::string& w) { fail(call, w); };
-    if (arrays_.texCoord.enabled) fail(call, "texture coordinates: not supported yet");
     for (size_t k = 0; k < 4; ++k)
         if (arrays_.otherEnabled[k]) fail(call, std::string(kOtherArrayNames[k]) + ": not supported");
     if (arrays_.normal.enabled) {
@@ -279,6 +279,13 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i) {
             if (!(c[k] >= 0.0f && c[k] <= 1.0f)) fail(call, "a colour component outside [0, 1]: not supported");
         current_.color = c;
         colorMaterialTrack();
+    }
+    if (arrays_.texCoord.enabled) {
+        // As glTexCoord (table 2.9: texture coordinates are not normalised): missing t is 0, q must be 1.
+        const auto t = fetch(arrays_.texCoord, i, "texture coordinate", failHere);
+        const int n = arrays_.texCoord.size;
+        if (n == 4 && float(t[3]) != 1.0f) fail(call, "a texture coordinate q other than 1: not supported");
+        current_.texCoord = glm::vec2(float(t[0]), n >= 2 ? float(t[1]) : 0.0f);
     }
     if (!arrays_.vertex.enabled) return;
     const auto v = fetch(arrays_.vertex, i, "vertex", failHere);
