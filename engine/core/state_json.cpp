@@ -274,7 +274,7 @@ nlohmann::json parseStateText(const std::vector<unsigned char>& bytes, const std
                 throw InputError(path + ": JSON nests deeper than " + std::to_string(kMaxDepth) + " levels");
             return true;
         });
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number past double (1e400)
         throw InputError(path + ": not valid JSON: " + e.what());
     }
 }
