@@ -53,6 +53,13 @@ public:
         t_.byte(0).leave(no_++).byte(0);
         return *this;
     }
+    // The last call entered and never left (the program was stopped inside it): its enter event alone.
+    SyntheticTrace& enteredOnly(const std::string& name) {
+        call(name);
+        const std::string leave = TraceBytes().leave(no_ - 1).byte(0).s;  // the enter's own end (0) stays
+        t_.s.resize(t_.s.size() - leave.size());
+        return *this;
+    }
     // Context creation and a cleared, depth-tested frame start, as a GLX program begins.
     SyntheticTrace& start() {
         return call("glXCreateContext", {0ull, 0ull, 0ull, 1ull})
@@ -398,6 +405,22 @@ TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
     lines.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
     lines.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(lines, "call " + std::to_string(end) + " glEnd: drawing with glPolygonMode back GL_LINE: not supported");
+}
+
+// A trace stopped inside its last swap (entered, never left): that swap still ends its frame, as apitrace and
+// trace-info count frames; any other unfinished call ends the import before it.
+TEST_F(TraceRefusals, AnUnfinishedLastSwapEndsItsFrame) {
+    SyntheticTrace t;
+    t.start();
+    t.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+    t.call("glVertex2f", {0.0, 0.5}).call("glEnd").enteredOnly("glXSwapBuffers");
+    const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
+    const auto info = runLampa("trace-info '" + trace + "'");
+    EXPECT_NE(info.output.find("(1 incomplete)"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find("frames: 1 "), std::string::npos) << info.output;
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
 }
 
 // glPushAttrib/glPopAttrib around texture state (attrib_stack.cpp): GL_ENABLE_BIT brings GL_TEXTURE_2D back,

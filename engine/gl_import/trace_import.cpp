@@ -15,8 +15,10 @@ ImportResult importTrace(const ImportRequest& req) {
     machine.collect(req.call.has_value() || frameNo == targetFrame);
     while (auto call = reader.next()) {
         ++calls;
-        if (call->flags & trace::call_flag::kIncomplete) break;  // the trace ended inside it: never returned
         const bool swap = trace::endsFrame(call->name());
+        // The trace ended inside this call (entered, never returned): its arguments are whole, but what it
+        // did is unknown -- except for a swap, which ends its frame as apitrace and `trace-info` count it.
+        if ((call->flags & trace::call_flag::kIncomplete) && !swap) break;
         if (!swap) machine.execute(*call);
         const bool done = req.call ? call->no == *req.call : (swap && frameNo == targetFrame);
         if (done) {
