@@ -48,6 +48,29 @@ TEST_F(RenderCli, RendersTheRoomWithProvenance) {
     EXPECT_GT(lit, 160 * 90 / 2);
 }
 
+// Small things a user meets: a misspelt option is answered with the right one; a non-PNG name is warned about
+// (the file is a PNG); a README given as a scene says it is no glTF; --state and --camera says which wins.
+TEST_F(RenderCli, HelpfulMessagesForCommonSlips) {
+    const CliResult misspelt = runLampa("render " + room() + " -o " + path("a.png") + " --sise 8x8");
+    EXPECT_EQ(misspelt.status, 2);
+    EXPECT_NE(misspelt.output.find("(did you mean --size?)"), std::string::npos) << misspelt.output;
+    const CliResult jpg = runLampa("render " + room() + " -o " + path("a.jpg") + " --size 8x8");
+    EXPECT_EQ(jpg.status, 0) << jpg.output;
+    EXPECT_NE(jpg.output.find("warning: -o " + path("a.jpg") + ": lampa writes PNG"), std::string::npos) << jpg.output;
+    EXPECT_NO_THROW(readPng(path("a.jpg")));
+    const CliResult png = runLampa("reference " + room() + " -o " + path("b.PNG") + " --size 8x8");
+    EXPECT_EQ(png.output.find("warning"), std::string::npos) << png.output;
+    const std::string readme = std::string(LAMPA_SOURCE_DIR) + "/README.md";
+    const CliResult notGltf = runLampa("render " + readme + " -o " + path("c.png"));
+    EXPECT_EQ(notGltf.status, 2);
+    EXPECT_NE(notGltf.output.find(readme + ": not a glTF file"), std::string::npos) << notGltf.output;
+    const std::string state = std::string(LAMPA_SOURCE_DIR) + "/docs/example-state.json";
+    const CliResult both = runLampa("render " + room() + " -o " + path("d.png") + " --state " + state + " --camera door");
+    EXPECT_EQ(both.status, 0) << both.output;
+    EXPECT_NE(both.output.find("warning: --state and --camera: the state file's camera is used"), std::string::npos)
+        << both.output;
+}
+
 TEST_F(RenderCli, MissingSceneIsExitTwoNamingTheFileAndLeavesTheOutputAsItWas) {
     const std::string out = path("earlier.png");
     std::ofstream(out) << "old";

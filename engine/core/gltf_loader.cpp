@@ -466,7 +466,8 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
     try {
         doc = json::parse(file.json.begin(), file.json.end());
     } catch (const std::exception& e) {
-        throw InputError(path + ": invalid JSON: " + e.what());
+        // A file that is no glTF at all (a README, a PNG renamed) says so before the parser's detail.
+        throw InputError(path + ": not a glTF file (a .gltf is JSON, a .glb starts with \"glTF\"): invalid JSON: " + e.what());
     }
     gltf::checkDocument(file, doc, options.limits);
     gltf::parseKhrLights(path, doc);  // validated here too: tinygltf's own light parsing names no object

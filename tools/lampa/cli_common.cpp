@@ -1,12 +1,12 @@
 #include "lampa/cli_common.h"
 
-#include "lampa/load_limits_env.h"
-
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <charconv>
-#include <cctype>
-#include <cmath>
+#include <filesystem>
 #include <string_view>
 #include <vector>
 
@@ -61,6 +61,48 @@ void parseSize(const std::string& text, int& width, int& height) {
     height = int(h);
 }
 
+namespace {
+
+// Levenshtein distance, for suggesting an option name.
+size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// " (did you mean --size?)" for the first argument that looks like a misspelt long option of `app`.
+std::string suggestion(const CLI::App& app, int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (arg.rfind("--", 0) != 0 || arg.size() < 4) continue;
+        arg = arg.substr(0, arg.find('='));
+        std::string best;
+        size_t bestDistance = 3;  // at most two edits away
+        bool known = false;
+        for (const CLI::Option* o : app.get_options()) {
+            for (const std::string& name : o->get_lnames()) {
+                const std::string full = "--" + name;
+                if (full == arg) known = true;
+                const size_t d = editDistance(arg, full);
+                if (d < bestDistance) bestDistance = d, best = full;
+            }
+        }
+        if (!known && !best.empty()) return " (did you mean " + best + "?)";
+    }
+    return "";
+}
+
+}  // namespace
+
 bool parseArguments(CLI::App& app, const std::string& command, int argc, char** argv) {
     try {
         app.parse(argc, argv);
@@ -70,9 +112,17 @@ bool parseArguments(CLI::App& app, const std::string& command, int argc, char** 
             std::fputs(app.help().c_str(), stdout);
             return false;
         }
-        throw UsageError(command + ": " + e.what() + " (see lampa " + command + " --help)");
+        throw UsageError(command + ": " + e.what() + suggestion(app, argc, argv) + " (see lampa " + command + " --help)");
     }
     return true;
+}
+
+void warnIfNotPng(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".png")
+        std::fprintf(stderr, "lampa: warning: -o %s: lampa writes PNG whatever the name says (expected a .png name)\n",
+                     path.c_str());
 }
 
 void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes) {
@@ -125,6 +175,8 @@ void fillJobRequest(const CLI::App& app, int sceneIndex, const std::string& size
     if (app.count("--size")) request.size = glm::ivec2(request.frame.width, request.frame.height);
     request.frame.background = parseColor(background);
     request.backgroundGiven = app.count("--background") > 0;
+    if (app.count("--state") && app.count("--camera"))
+        std::fprintf(stderr, "lampa: warning: --state and --camera: the state file's camera is used (--camera is ignored)\n");
 }
 
 }  // namespace lampa::cli

@@ -24,6 +24,9 @@ namespace lampa::cli {
 void fillJobRequest(const CLI::App& app, int sceneIndex, const std::string& size, const std::string& background,
                     job::JobRequest& request);
 // Sets the --help footer: "Exit codes: <exitCodes>." and then `notes`, when given, on the next lines.
+// A warning on stderr when an output PNG's name does not end in .png (the file is a PNG all the same).
+void warnIfNotPng(const std::string& path);
+
 void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes = "");
 
 // Flushes stdout and stderr and ends the process without running destructors or atexit handlers, for a

@@ -53,6 +53,7 @@ int reference(int argc, char** argv) {
     OutputFiles outputs;
     job::declareInputs(request, outputs);
     outputs.declare(out);
+    warnIfNotPng(out);
     if (!floatOut.empty()) outputs.declare(floatOut);
     if (!vertexOut.empty()) outputs.declare(vertexOut);
 

@@ -63,6 +63,7 @@ int render(int argc, char** argv) {
     OutputFiles outputs;
     job::declareInputs(request, outputs);
     outputs.declare(out);
+    warnIfNotPng(out);
 
     // The scene loads while the Vulkan instance and device start (job/render_job.h).
     job::Job job;  // declared before the renderer, which refers to its scene, so that it outlives the renderer
