@@ -75,7 +75,8 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
     // A size other than the program's cannot match its pixels: exit 5 (sizes differ), said per case.
     const auto sized = runLampa("compare '" + t + "' --frames 1 --size 64x48 --out '" + (dir / "sized").string() + "'");
     EXPECT_EQ(sized.status, 5) << sized.output;
-    EXPECT_NE(sized.output.find("the snapshot is 320x240, lampa drew 64x48"), std::string::npos) << sized.output;
+    EXPECT_NE(sized.output.find("fail  gears-s0-program-f1:"), std::string::npos) << sized.output;  // not "pass"
+    EXPECT_NE(sized.output.find("(the snapshot is 320x240, lampa drew 64x48)"), std::string::npos) << sized.output;
 
     // A frame past the end says how many frames there are; nothing is written.
     const auto past = runLampa("compare '" + t + "' --frames 1,100000 --out '" + (dir / "past").string() + "'");

@@ -290,13 +290,15 @@ void runReference(CaseResult& r, const std::string& scenePath, const Scene& scen
         r.references = compareImages(refGl, refVk, 0);
         r.tieRule = classifyTieRule(lampaImage, refGl, refVk);
     }
-    if (const auto tf = o.traceFrames.find(scenePath); tf != o.traceFrames.end())
-        judgeSnapshot(r, tf->second, lampaImage, refGl, refVk, o, caseDir, out, outputs);
-    if (r.vsSnapshot) return;
     if (o.floatTarget) {
         const ClipConvention judged = wantVk ? ClipConvention::Vulkan : ClipConvention::Gl;
         r.floatVsReference =
             compareFloatImages(ref.renderFloat(scene, view, frame, judged), lampaRenderer.renderFloat(view, frame));
+    }
+    // Trace mode: the program's snapshot judges the case (its status, also when the snapshot cannot be used).
+    if (const auto tf = o.traceFrames.find(scenePath); tf != o.traceFrames.end()) {
+        judgeSnapshot(r, tf->second, lampaImage, refGl, refVk, o, caseDir, out, outputs);
+        return;
     }
     r.status = judgeLevels(wantVk ? *r.vsVulkan : *r.vsGl, wantVk ? refVk : refGl, lampaImage, o.levels,
                            std::string("the ") + (wantVk ? "vulkan" : "gl") + "-convention reference", r.message);
