@@ -63,7 +63,11 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
         // The imported scene in the case folder renders as `lampa render` would (its .bin beside it).
         EXPECT_EQ(runLampa("render '" + scene + "' -o '" + (dir / "again.png").string() + "' -q").status, 0);
         EXPECT_EQ(readPng((dir / "again.png").string()).rgba, readPng((out / c["images"]["lampa"].get<std::string>()).string()).rgba);
-        const Image snap = readPng((out / c["images"]["snapshot"].get<std::string>()).string());
+        TextChunks text;
+        const Image snap = readPng((out / c["images"]["snapshot"].get<std::string>()).string(), &text);
+        bool glretrace = false;
+        for (const auto& [k, v] : text) glretrace = glretrace || (k == "Renderer" && v.rfind("glretrace", 0) == 0);
+        EXPECT_TRUE(glretrace) << "the snapshot's provenance names glretrace";
         EXPECT_EQ(snap.width, 320);
         EXPECT_EQ(snap.height, 240);
     }

@@ -208,9 +208,17 @@ void judgeSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& lampaIm
         return;
     }
     const Image lampa = opaque(lampaImage), gl = opaque(refGl), vk = opaque(refVk);
-    outputs.write((caseDir / "snapshot.png").string(), pngBytes(snap, {{"Software", "glretrace (the program's calls on Mesa)"}}));
+    // The one provenance set (job/provenance.h), as on every other PNG the suite writes.
+    job::Provenance p;
+    p.source = tf.tracePath;
+    p.camera = "frame " + std::to_string(tf.frame) + ", call " + std::to_string(tf.lastCall);
+    p.width = snap.width;
+    p.height = snap.height;
+    p.renderer = "glretrace (the program's own calls, Mesa llvmpipe)";
+    outputs.write((caseDir / "snapshot.png").string(), pngBytes(snap, job::provenanceText(p)));
     r.snapshotPng = (caseDir / "snapshot.png").lexically_relative(out).generic_string();
-    outputs.write((caseDir / "diff-snapshot.png").string(), pngBytes(diffHeatmap(snap, lampa), {}));
+    p.renderer = "lampa compare (diff vs the program's snapshot)";
+    outputs.write((caseDir / "diff-snapshot.png").string(), pngBytes(diffHeatmap(snap, lampa), job::provenanceText(p)));
     r.diffSnapshotPng = (caseDir / "diff-snapshot.png").lexically_relative(out).generic_string();
     r.vsSnapshot = compareImages(snap, lampa, o.levels.tolerance);
     r.glVsSnapshot = compareImages(snap, gl, o.levels.tolerance);
