@@ -13,6 +13,7 @@
 #include "core/gl_limits.h"
 #include "core/json_read.h"
 #include "core/output_files.h"
+#include "core/sha256.h"
 
 namespace lampa {
 namespace {
@@ -259,11 +260,13 @@ void applyState(Scene& scene, Camera& camera, const nlohmann::json& state, const
     scene.materials = std::move(materials);
 }
 
-nlohmann::json readStateFile(const std::string& path) {
+nlohmann::json readStateFile(const std::string& path, std::string* sha256) {
     // docs/reliability.md, "Limits": a state file is a few kilobytes; 16 MiB and 64 levels of nesting are
     // far beyond any the viewer writes.
     constexpr uint64_t kMaxStateBytes = 16ull << 20;
-    return parseStateText(readFile(path, kMaxStateBytes), path);
+    const std::vector<unsigned char> bytes = readFile(path, kMaxStateBytes);
+    if (sha256) *sha256 = sha256Hex(bytes);  // of the bytes parsed, read once
+    return parseStateText(bytes, path);
 }
 
 nlohmann::json parseStateText(const std::vector<unsigned char>& bytes, const std::string& path) {

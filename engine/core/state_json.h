@@ -31,7 +31,8 @@ void applyState(Scene& scene, Camera& camera, const nlohmann::json& state, const
 void stateSize(const nlohmann::json& state, int& width, int& height, const std::string& source = "state");
 
 // Reads and parses a state file (a regular file, bounded size and nesting). Throws InputError naming the file.
-nlohmann::json readStateFile(const std::string& path);
+// `sha256`, when given, receives the SHA-256 (hex) of the bytes that were parsed.
+nlohmann::json readStateFile(const std::string& path, std::string* sha256 = nullptr);
 // The same from the file's bytes (messages start with `path`).
 nlohmann::json parseStateText(const std::vector<unsigned char>& bytes, const std::string& path);
 // The text of a state file (what writeStateFile writes).

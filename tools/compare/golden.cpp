@@ -66,7 +66,10 @@ void judgeGolden(CaseResult& r, const Image& lampaImage, const TextChunks& prove
     }
     r.vsGolden = compareImages(golden, lampaImage, o.levels.tolerance, r.goldenPath);
     const fs::path diff = fs::path(caseDir) / "diff-golden.png";
-    outputs.write(diff.string(), pngBytes(diffHeatmap(golden, lampaImage), provenance));
+    TextChunks diffText = provenance;  // the case's set; the image is compare's heat map, not lampa's render
+    for (auto& [key, value] : diffText)
+        if (key == "Renderer") value = "lampa compare (diff: lampa vs the golden)";
+    outputs.write(diff.string(), pngBytes(diffHeatmap(golden, lampaImage), diffText));
     r.diffGoldenPng = diff.lexically_relative(outDir).generic_string();
     r.status = judgeLevels(*r.vsGolden, golden, lampaImage, o.levels, "the golden " + r.goldenPath, r.message);
 }

@@ -262,9 +262,10 @@ void runReference(CaseResult& r, const std::string& scenePath, const Scene& scen
         outputs.write((caseDir / name).string(), pngBytes(img, text));
         field = (caseDir / name).lexically_relative(out).generic_string();
     };
-    const auto refText = [&](ClipConvention c) {
+    // The reference's image names the reference; its heat map names compare, and what it is the diff of.
+    const auto refText = [&](ClipConvention c, bool diff = false) {
         job::Provenance p;
-        p.renderer = ref.rendererText(c);
+        p.renderer = diff ? "lampa compare (diff: lampa vs " + ref.rendererText(c) + ")" : ref.rendererText(c);
         p.glRenderer = ref.info().glRenderer;
         p.glVersion = ref.info().glVersion;
         p.source = r.key.scene;
@@ -285,7 +286,7 @@ void runReference(CaseResult& r, const std::string& scenePath, const Scene& scen
         ms = msSince(t0);
         save(name, image, refText(c), pngField);
         diff = compareImages(image, lampaImage, o.levels.tolerance);
-        save(diffName, diffHeatmap(image, lampaImage), refText(c), diffField);
+        save(diffName, diffHeatmap(image, lampaImage), refText(c, true), diffField);
     };
     Image refGl, refVk;
     if (wantGl)

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "job/render_job.h"
+
 namespace lampa::job {
 
 std::string portablePath(const std::string& path) {
@@ -15,6 +17,20 @@ std::string portablePath(const std::string& path) {
     return p.lexically_normal().lexically_relative(cwd).generic_string();
 }
 
+Provenance provenanceOf(const JobRequest& request, const Job& job) {
+    Provenance p;
+    p.source = request.scenePath;
+    if (job.scene.sceneIndex >= 0) p.sceneIndex = job.scene.sceneIndex;
+    p.camera = job.camera.name;
+    p.width = job.frame.width;
+    p.height = job.frame.height;
+    p.background = job.frame.background;
+    p.stateFile = request.statePath;
+    p.stateSha256 = job.stateSha256;
+    p.approximate = job.scene.approximate;
+    return p;
+}
+
 TextChunks provenanceText(const Provenance& p) {
     TextChunks t{{"Software", std::string("lampa ") + LAMPA_VERSION}};
     const auto add = [&](const char* key, const std::string& value) {
@@ -25,7 +41,8 @@ TextChunks provenanceText(const Provenance& p) {
     add("Driver", p.driver);
     add("GL_RENDERER", p.glRenderer);
     add("GL_VERSION", p.glVersion);
-    add("Source", p.source.empty() ? "" : portablePath(p.source));
+    if (!p.source.empty())
+        add("Source", portablePath(p.source) + (p.comparedWith.empty() ? "" : " vs " + portablePath(p.comparedWith)));
     if (p.sceneIndex) add("Scene index", std::to_string(*p.sceneIndex));
     add("Camera", p.camera);
     if (p.width > 0) add("Size", std::to_string(p.width) + "x" + std::to_string(p.height));
@@ -36,6 +53,7 @@ TextChunks provenanceText(const Provenance& p) {
         add("Background", buf);
     }
     add("State file", p.stateFile.empty() ? "" : portablePath(p.stateFile));
+    add("State SHA-256", p.stateSha256);
     add("Approximate", p.approximate);
     return t;
 }

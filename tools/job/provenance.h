@@ -17,17 +17,25 @@ struct Provenance {
     std::string glRenderer, glVersion; // GL_RENDERER, GL_VERSION (reference renders)
     std::string source;                // the scene path as given; an absolute one is made relative to the
                                        // working folder, so that no machine's paths end up in a PNG
+    std::string comparedWith;          // an image compare's second image (Source: "A vs B")
     std::optional<int> sceneIndex;     // index in the file's "scenes"
     std::string camera;
     int width = 0, height = 0;
     std::optional<glm::vec4> background;
     std::string stateFile;             // --state, as given (relative like source)
+    std::string stateSha256;           // SHA-256 (hex) of the state file's bytes
     std::string approximate;           // Scene::approximate (an import-trace --skip-unsupported scene)
 };
 
 // Software (lampa <version>), Renderer, Device, Driver, GL_RENDERER, GL_VERSION, Source, Scene index,
-// Camera, Size, Background, State file, Approximate: in that order, each only when known.
+// Camera, Size, Background, State file, State SHA-256, Approximate: in that order, each only when known.
 TextChunks provenanceText(const Provenance& p);
+
+struct Job;
+struct JobRequest;
+// The job's part of the set (source, scene index, camera, size, background, state file and digest,
+// approximate); the caller adds the renderer, device and driver or GL strings.
+Provenance provenanceOf(const JobRequest& request, const Job& job);
 
 // `path` as given when relative; an absolute path relative to the working folder (lexically).
 std::string portablePath(const std::string& path);

@@ -77,7 +77,7 @@ Job prepareJob(const JobRequest& r, const std::function<void()>& meanwhile) {
     if (!r.backgroundGiven && job.scene.clearColor) job.frame.background = *job.scene.clearColor;
     job.inputFiles = job.scene.inputFiles;
     if (!r.statePath.empty()) {  // docs/viewer.md: a state saved by the viewer reproduces its screenshot
-        const nlohmann::json state = readStateFile(r.statePath);
+        const nlohmann::json state = readStateFile(r.statePath, &job.stateSha256);
         applyState(job.scene, job.camera, state, r.statePath);
         if (!r.size) stateSize(state, job.frame.width, job.frame.height, r.statePath);
         job.cameraIndex = kStateCamera;

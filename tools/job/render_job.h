@@ -52,6 +52,7 @@ struct Job {
     ViewSetup view;       // camera seen at frame's size
     // Every file the job read (the scene, its buffers and images, the state file): no output may be one.
     std::vector<FileId> inputFiles;
+    std::string stateSha256;  // SHA-256 (hex) of the state file's bytes, when the request had one
 };
 inline constexpr int kStateCamera = -2;
 

@@ -83,7 +83,8 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
     if (!diffOut.empty()) {
         job::Provenance p;
         p.renderer = "lampa compare (diff)";
-        p.source = pathA + " vs " + pathB;
+        p.source = pathA;
+        p.comparedWith = pathB;
         p.width = a.width;
         p.height = a.height;
         outputs.write(diffOut, pngBytes(diffHeatmap(a, b), job::provenanceText(p)));

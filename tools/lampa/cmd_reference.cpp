@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "core/output_files.h"
+#include "job/provenance.h"
 #include "job/render_job.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
@@ -62,9 +63,11 @@ int reference(int argc, char** argv) {
     reference::ReferenceRenderer renderer(glBackend);
     const Image image = renderer.render(scene, job.view, job.frame, clip);
     outputs.addInputs(job.inputFiles);
-    TextChunks text = reference::provenanceText(renderer, clip, request.scenePath, job.camera.name);
-    if (!scene.approximate.empty()) text.emplace_back("Approximate", scene.approximate);
-    outputs.write(out, pngBytes(image, text));
+    job::Provenance prov = job::provenanceOf(request, job);  // the one provenance set (docs/ci.md)
+    prov.renderer = renderer.rendererText(clip);
+    prov.glRenderer = renderer.info().glRenderer;
+    prov.glVersion = renderer.info().glVersion;
+    outputs.write(out, pngBytes(image, job::provenanceText(prov)));
     size_t vertexCount = 0;
     if (!floatOut.empty()) outputs.write(floatOut, floatImageBytes(renderer.renderFloat(scene, job.view, job.frame, clip)));
     if (!vertexOut.empty()) {

@@ -12,6 +12,7 @@
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
+#include "job/provenance.h"
 #include "job/render_job.h"
 #include "vk/headless_renderer.h"
 
@@ -80,14 +81,11 @@ int render(int argc, char** argv) {
     if (renderer->validationMessageCount() > 0)
         throw DeviceError(std::to_string(renderer->validationMessageCount()) + " Vulkan validation message(s)");
     outputs.addInputs(job.inputFiles);
-    TextChunks text{{"Software", std::string("lampa ") + LAMPA_VERSION},
-                    {"Renderer", "lampa render (Vulkan)"},
-                    {"Device", dev.deviceName},
-                    {"Driver", dev.driverName + " " + dev.driverInfo},
-                    {"Source", request.scenePath},
-                    {"Camera", cam.name}};
-    if (!job.scene.approximate.empty()) text.emplace_back("Approximate", job.scene.approximate);
-    outputs.write(out, pngBytes(image, text));
+    job::Provenance prov = job::provenanceOf(request, job);  // the one provenance set (docs/ci.md)
+    prov.renderer = "lampa render (Vulkan)";
+    prov.device = dev.deviceName;
+    prov.driver = dev.driverName + " " + dev.driverInfo;
+    outputs.write(out, pngBytes(image, job::provenanceText(prov)));
     outputs.commit();
     timer.mark("png");
     if (!quiet)

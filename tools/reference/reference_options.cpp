@@ -16,14 +16,4 @@ ClipConvention parseConvention(const std::string& text) {
     throw UsageError("--convention " + text + ": expected gl or vulkan");
 }
 
-TextChunks provenanceText(const ReferenceRenderer& renderer, ClipConvention convention, const std::string& scene,
-                          const std::string& camera) {
-    const ReferenceInfo info = renderer.info();
-    return {{"renderer", renderer.rendererText(convention)},
-            {"GL_RENDERER", info.glRenderer},
-            {"GL_VERSION", info.glVersion},
-            {"scene", scene},
-            {"camera", camera}};
-}
-
 }  // namespace lampa::reference

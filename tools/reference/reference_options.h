@@ -14,8 +14,4 @@ namespace lampa::reference {
 GlBackend parseBackend(const std::string& text);           // osmesa | egl
 ClipConvention parseConvention(const std::string& text);   // gl | vulkan
 
-// renderer, GL_RENDERER, GL_VERSION, scene, camera (PNG tEXt chunks).
-TextChunks provenanceText(const ReferenceRenderer& renderer, ClipConvention convention, const std::string& scene,
-                          const std::string& camera);
-
 }  // namespace lampa::reference

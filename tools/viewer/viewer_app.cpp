@@ -9,7 +9,9 @@
 
 #include "core/camera.h"
 #include "core/output_files.h"
+#include "core/sha256.h"
 #include "core/state_json.h"
+#include "job/provenance.h"
 #include "viewer/toggles.h"
 #include "vk/check.h"
 
@@ -148,15 +150,23 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     out.addInputs(options_.inputFiles);
     out.declare(pngPath);
     out.declare(statePath);
-    out.write(statePath, stateFileText(saveState(scene_, cam, int(e.width), int(e.height))));
-    out.write(pngPath, pngBytes(image,
-             {{"Software", std::string("lampa ") + LAMPA_VERSION},
-              {"Renderer", "lampa view (Vulkan)"},
-              {"Device", ctx_.info().deviceName},
-              {"Driver", ctx_.info().driverName + " " + ctx_.info().driverInfo},
-              {"Source", scene_.sourcePath},
-              {"Camera", cam.name},
-              {"State", statePath}}));
+    const std::string stateText = stateFileText(saveState(scene_, cam, int(e.width), int(e.height)));
+    out.write(statePath, stateText);
+    // The one provenance set (docs/ci.md); the state file is the one written beside the screenshot.
+    job::Provenance p;
+    p.renderer = "lampa view (Vulkan)";
+    p.device = ctx_.info().deviceName;
+    p.driver = ctx_.info().driverName + " " + ctx_.info().driverInfo;
+    p.source = scene_.sourcePath;
+    if (scene_.sceneIndex >= 0) p.sceneIndex = scene_.sceneIndex;
+    p.camera = cam.name;
+    p.width = int(e.width);
+    p.height = int(e.height);
+    p.background = kBackground;
+    p.stateFile = statePath;
+    p.stateSha256 = sha256Hex(stateText);
+    p.approximate = scene_.approximate;
+    out.write(pngPath, pngBytes(image, job::provenanceText(p)));
     out.commit();
     lastScreenshot_ = pngPath;
     std::printf("lampa: wrote %s and %s (%ux%u)\n", pngPath.c_str(), statePath.c_str(), e.width, e.height);
