@@ -82,7 +82,7 @@ const char* lampaVersion();
 std::vector<const CaseResult*> worstFirst(const std::vector<CaseResult>& cases);
 
 // A self-contained HTML page (relative image paths, one small inline script, nothing from anywhere else:
-// opens from file://).
-std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases);
+// opens from file://). `reportDir` is where it is written: golden images are linked relative to it.
+std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases, const std::string& reportDir);
 
 }  // namespace lampa::compare

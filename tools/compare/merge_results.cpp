@@ -296,7 +296,7 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
         s.sizeMismatch += c.sizeMismatch;
     }
     outputs.write(resultsPath, resultsJson(*run, cases).dump(2) + "\n");
-    outputs.write(reportPath, reportHtml(*run, cases));
+    outputs.write(reportPath, reportHtml(*run, cases, std::filesystem::path(reportPath).parent_path().string()));
     if (!junitPath.empty()) outputs.write(junitPath, junitXml(*run, cases));
     outputs.commit();
     std::printf("merged %zu shards: %zu cases: %zu pass, %zu warn, %zu fail, %zu error; %s, %s\n", shardDirs.size(),

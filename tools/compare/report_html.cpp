@@ -1,6 +1,7 @@
 // report.html: reference, lampa and diff side by side, worst case first. Plain HTML + CSS, relative paths.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "compare/compare_results.h"
@@ -26,8 +27,11 @@ std::string diffSummary(const char* label, const ImageDiff& d) {
     char psnr[32] = "&infin;";
     if (!std::isinf(d.psnr)) std::snprintf(psnr, sizeof psnr, "%.1f dB", d.psnr);
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%s: %zu of %zu pixels differ, max %d at (%d,%d), PSNR %s", label, d.differing,
-                  d.pixels, d.any.delta, d.any.x, d.any.y, psnr);
+    if (d.any.delta == 0)  // no worst pixel to name: no sentinel position
+        std::snprintf(buf, sizeof buf, "%s: identical, %zu pixels", label, d.pixels);
+    else
+        std::snprintf(buf, sizeof buf, "%s: %zu of %zu pixels differ, max %d at (%d,%d), PSNR %s", label, d.differing,
+                      d.pixels, d.any.delta, d.any.x, d.any.y, psnr);
     return buf;
 }
 
@@ -44,7 +48,7 @@ namespace {
 
 // The worst pixel magnified: 8x crops (CSS background of the full image, nothing extra written) of each image
 // around the judged diff's worst pixel.
-std::string worstCrop(const CaseResult& c) {
+std::string worstCrop(const CaseResult& c, const std::string& goldenPng) {
     const ImageDiff* d = c.judged();
     if (!d || d->any.delta == 0) return "";
     char pos[160];
@@ -55,12 +59,14 @@ std::string worstCrop(const CaseResult& c) {
                     "), delta " + std::to_string(d->any.delta) + ", 8&times;:<br>";
     const std::string ref = !c.snapshotPng.empty()          ? c.snapshotPng
                             : !c.referenceVulkanPng.empty() ? c.referenceVulkanPng
-                                                            : c.referenceGlPng;
+                            : !c.referenceGlPng.empty()     ? c.referenceGlPng
+                                                            : goldenPng;
+    const char* refLabel = !c.snapshotPng.empty() ? "snapshot" : ref == goldenPng ? "golden" : "reference";
     const std::string diff = !c.diffSnapshotPng.empty() ? c.diffSnapshotPng
                              : !c.diffGoldenPng.empty() ? c.diffGoldenPng
                              : !c.diffVulkanPng.empty() ? c.diffVulkanPng : c.diffGlPng;
     const std::pair<std::string, const char*> imgs[] = {
-        {ref, c.snapshotPng.empty() ? "reference" : "snapshot"}, {c.lampaPng, "lampa"}, {diff, "diff"}};
+        {ref, refLabel}, {c.lampaPng, "lampa"}, {diff, "diff"}};
     for (const auto& [path, label] : imgs) {
         if (path.empty()) continue;
         h += std::string("<figure><div class=\"crop\" style=\"background-image:url('") + escape(path) + "');" + pos +
@@ -107,9 +113,19 @@ function flip(id){var e=document.getElementById(id);var a=e.dataset.a,b=e.datase
 </script>
 )";
 
+// The golden a case was judged against (or written), as a link from the report's folder; "" when none was.
+std::string goldenLink(const CaseResult& c, const std::string& reportDir) {
+    if (c.goldenPath.empty() || (!c.vsGolden && c.goldenUpdate.empty())) return "";
+    std::error_code ec;
+    const std::filesystem::path golden = std::filesystem::absolute(c.goldenPath, ec);
+    const std::filesystem::path dir = std::filesystem::absolute(reportDir.empty() ? "." : reportDir, ec);
+    if (ec) return "";
+    return golden.lexically_normal().lexically_relative(dir.lexically_normal()).generic_string();
+}
+
 }  // namespace
 
-std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases) {
+std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases, const std::string& reportDir) {
     size_t pass = 0, warn = 0, fail = 0, error = 0;
     for (const CaseResult& c : cases)
         (c.status == "pass" ? pass : c.status == "warn" ? warn : c.status == "fail" ? fail : error)++;
@@ -160,8 +176,9 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases)
         std::snprintf(css, sizeof css, "background:rgb(%d,%d,%d)", c[0], c[1], c[2]);
         h += std::string("<span style=\"") + css + "\">" + label + "</span>";
     }
-    h += " identical pixels: dimmed grey of the reference. Click an image for full size; the A/B image flips "
-         "between lampa and the reference when clicked.</p>\n";
+    const std::string against = run.mode == "golden" ? "golden" : run.mode == "trace" ? "snapshot" : "reference";
+    h += " identical pixels: dimmed grey of the " + against + ". Click an image for full size; the A/B image flips "
+         "between lampa and the " + against + " when clicked.</p>\n";
 
     size_t n = 0;
     for (const CaseResult* c : sorted) {
@@ -206,15 +223,20 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases)
             if (c->referenceVulkanMs) nums += ", reference vulkan " + num(*c->referenceVulkanMs, "%.1f") + " ms";
         }
         h += "<div class=\"nums\">" + nums + "</div>\n";
-        h += worstCrop(*c);
+        const std::string goldenPng = goldenLink(*c, reportDir);
+        h += worstCrop(*c, goldenPng);
         const std::string ref = !c->snapshotPng.empty()          ? c->snapshotPng
                                 : !c->referenceVulkanPng.empty() ? c->referenceVulkanPng
-                                                                 : c->referenceGlPng;
+                                : !c->referenceGlPng.empty()     ? c->referenceGlPng
+                                                                 : goldenPng;
+        const char* other = !c->snapshotPng.empty() ? "snapshot"
+                            : c->referenceVulkanPng.empty() && c->referenceGlPng.empty() ? "golden"
+                                                                                           : "reference";
         if (!ref.empty() && !c->lampaPng.empty()) {
             const std::string id = "ab" + std::to_string(n);
             h += "<figure><img id=\"" + id + "\" src=\"" + escape(c->lampaPng) + "\" data-a=\"" + escape(c->lampaPng) +
                  "\" data-b=\"" + escape(ref) + "\" onclick=\"flip('" + id + "')\" alt=\"A/B\"><figcaption>A/B: click "
-                 "to flip lampa / " + std::string(c->snapshotPng.empty() ? "reference" : "snapshot") +
+                 "to flip lampa / " + std::string(other) +
                  "</figcaption></figure>";
         }
         if (!c->snapshotPng.empty())  // trace mode: snapshot | lampa | heat map first
@@ -223,7 +245,8 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases)
         h += figure(c->referenceVulkanPng, "reference (vulkan convention)") +
              (c->snapshotPng.empty() ? figure(c->lampaPng, "lampa") : std::string()) +
              figure(c->diffVulkanPng, "diff vs vulkan convention") + figure(c->referenceGlPng, "reference (gl convention)") +
-             figure(c->diffGlPng, "diff vs gl convention") + figure(c->diffGoldenPng, "diff vs golden");
+             figure(c->diffGlPng, "diff vs gl convention") + figure(goldenPng, "golden") +
+             figure(c->diffGoldenPng, "diff vs golden");
         h += "</div>\n";
     }
     h += kScript;

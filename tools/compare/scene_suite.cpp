@@ -485,7 +485,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
         s.sizeMismatch += r.sizeMismatch;
     }
     outputs.write(resultsPath, resultsJson(run, results).dump(2) + "\n");
-    outputs.write(reportPath, reportHtml(run, results));
+    outputs.write(reportPath, reportHtml(run, results, fs::path(reportPath).parent_path().string()));
     if (!o.junitPath.empty()) outputs.write(o.junitPath, junitXml(run, results));
     outputs.commit();
     printSummary(results, s, resultsPath, reportPath);
