@@ -24,6 +24,21 @@ layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
 layout(constant_id = 0) const bool TWO_SIDED = true;
 layout(constant_id = 1) const bool TEXTURED = true;
 layout(constant_id = 2) const bool SEPARATE_SPECULAR = true;
+// glTF MASK (rule A2): glEnable(GL_ALPHA_TEST), glAlphaFunc(GL_GEQUAL, alphaRef). Vulkan has no alpha test,
+// so the fragment is discarded here. OSMesa's llvmpipe compares in the colour buffer's precision: for an
+// RGBA8 buffer both the alpha and the reference are first converted to 8 bits (lp_build_alpha_test,
+// lp_bld_alpha.c; both clamped to [0, 1] first), for a float buffer it compares floats, the reference
+// unclamped (st_atom_depth.c hands over Color.AlphaRefUnclamped). ALPHA_TEST_UNORM8 follows the target's format.
+layout(constant_id = 3) const bool ALPHA_TEST = true;
+layout(constant_id = 4) const bool ALPHA_TEST_UNORM8 = true;
+layout(location = 5) flat in float alphaRef;
+
+// llvmpipe's float -> 8-bit conversion of a value in [0, 1] (lp_build_clamped_float_to_unsigned_norm):
+// x * (255/256) + 2^15 rounds x * 255 to nearest in the float's last 8 mantissa bits.
+uint unorm8(float x) {
+    precise float y = clamp(x, 0.0, 1.0) * (255.0 / 256.0) + 32768.0;
+    return floatBitsToUint(y) & 255u;
+}
 
 layout(location = 0) out vec4 outColor;
 
@@ -40,4 +55,9 @@ void main() {
     // colours for OSMesa's float buffer too): interpolated clamped vertex colours can still come out a few
     // ULP below 0 at triangle edges, and the separate-specular sum can exceed 1.
     outColor = clamp(p, 0.0, 1.0);
+    // The alpha test (GL 2.1 section 4.1.4) runs on the final fragment colour, after the colour sum.
+    if (ALPHA_TEST && alphaRef >= 0.0) {
+        const bool pass = ALPHA_TEST_UNORM8 ? unorm8(outColor.a) >= unorm8(alphaRef) : outColor.a >= alphaRef;
+        if (!pass) discard;
+    }
 }

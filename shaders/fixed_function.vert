@@ -26,14 +26,18 @@ layout(location = 0) SHADE out vec4 frontPrimary;
 layout(location = 1) SHADE out vec4 frontSecondary;
 layout(location = 2) SHADE out vec4 backPrimary;
 layout(location = 3) SHADE out vec4 backSecondary;
-// TEXCOORD_0 as GL's (s, t, 0, 1), passed through: Mesa MOVes the texcoord with an identity texture matrix.
-// Always smooth: glShadeModel(GL_FLAT) flattens colours only.
+// The material's TEXCOORD_n as GL's (s, t, 0, 1): passed through (Mesa MOVes it) with an identity texture
+// matrix, else through GpuDraw.textureMatrix (KHR_texture_transform). Always smooth: glShadeModel(GL_FLAT)
+// flattens colours only.
 layout(location = 4) out vec4 texCoord;
+// glAlphaFunc(GL_GEQUAL, ref)'s reference for the fragment stage (glTF MASK's alphaCutoff; < 0: no test).
+layout(location = 5) flat out float alphaRef;
 
 // Same ids as the fragment stage: a one-sided scene never computes or writes the back colours (no draw
 // has LAMPA_TWO_SIDE then, so this only removes dead code); an untextured one writes no texture coordinate.
 layout(constant_id = 0) const bool TWO_SIDED = true;
 layout(constant_id = 1) const bool TEXTURED = true;
+layout(constant_id = 3) const bool ALPHA_TEST = true;  // some draw of the frame alpha-tests (glTF MASK)
 
 bool has(int bits, int bit) { return (bits & bit) != 0; }
 
@@ -130,7 +134,13 @@ void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
 void main() {
     const vec4 pos = vec4(inPosition, 1.0);
     gl_Position = transform4(d.mvp, pos);
-    if (TEXTURED) texCoord = vec4(inUV, 0.0, 1.0);
+    if (TEXTURED) {
+        texCoord = vec4(inUV, 0.0, 1.0);
+        // Mesa's texmat_enabled (build_texture_transform, ffvertex_prog.c): the texture matrix's columns
+        // times (s, t, 0, 1), MUL then three MADs, the same chain as the position (transform4).
+        if (has(d.flags.x, LAMPA_TEXTURE_MATRIX)) texCoord = transform4(d.textureMatrix, texCoord);
+    }
+    if (ALPHA_TEST) alphaRef = d.params.w;
     const int f = d.flags.x;
     if (!has(f, LAMPA_LIGHTING)) {
         // Lighting off: the vertex colour as is (clamped, as the pipeline clamps vertex colours).

@@ -31,7 +31,8 @@ TEST(GpuLayout, DrawIsStd140) {
     EXPECT_EQ(offsetof(GpuDraw, params), 336u);
     EXPECT_EQ(offsetof(GpuDraw, flags), 352u);
     EXPECT_EQ(offsetof(GpuDraw, lights), 368u);
-    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u);
+    EXPECT_EQ(offsetof(GpuDraw, textureMatrix), 368u + LAMPA_MAX_LIGHTS * 128u);
+    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 64u);
 }
 
 }  // namespace lampa::gpu

@@ -190,11 +190,15 @@ TEST(LoaderHostile, UnsupportedRequiredExtensionIsRefused) {
     b.use("KHR_draco_mesh_compression", true);
     expectRefused(b.writeGltf(dir, "draco"), "extensionsRequired: \"KHR_draco_mesh_compression\" is not implemented by lampa");
     GltfBuilder c = triangleScene();
-    c.use("KHR_texture_transform", true);
-    expectRefused(c.writeGltf(dir, "tt"), "\"KHR_texture_transform\" is not implemented");
+    c.use("KHR_materials_sheen", true);
+    expectRefused(c.writeGltf(dir, "sheen"), "\"KHR_materials_sheen\" is not implemented");
     GltfBuilder d = triangleScene();
-    d.use("KHR_texture_transform");  // used, not required: ignored with a warning
-    EXPECT_FALSE(loadScene(d.writeGltf(dir, "tt2")).warnings.empty());
+    d.use("KHR_materials_sheen");  // used, not required: ignored with a warning
+    EXPECT_FALSE(loadScene(d.writeGltf(dir, "sheen2")).warnings.empty());
+    GltfBuilder e = triangleScene();  // implemented since issue 10: accepted when required
+    e.use("KHR_texture_transform", true);
+    e.use("KHR_materials_unlit", true);
+    EXPECT_NO_THROW(loadScene(e.writeGltf(dir, "tt")));
 }
 
 TEST(LoaderHostile, VersionsAreChecked) {

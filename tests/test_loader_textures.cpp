@@ -96,7 +96,7 @@ TEST(LoaderTextures, BufferViewAndDataUriImagesWithDefaultSampler) {
     }
 }
 
-TEST(LoaderTextures, OtherTexCoordSetsAndTextureTransformWarn) {
+TEST(LoaderTextures, TextureTransformGivesTheTextureMatrix) {
     TempDir dir;
     pngBytes(dir);
     GltfBuilder b = texturedTriangle({{"uri", "tex.png"}});
@@ -105,9 +105,9 @@ TEST(LoaderTextures, OtherTexCoordSetsAndTextureTransformWarn) {
     b.use("KHR_texture_transform");
     const Scene s = loadScene(b.writeGltf(dir, "xf"));
     EXPECT_EQ(s.materials[0].texture, 0);
-    bool warned = false;
-    for (const std::string& w : s.warnings) warned |= w.find("KHR_texture_transform is ignored") != std::string::npos;
-    EXPECT_TRUE(warned);
+    ASSERT_TRUE(s.materials[0].textureMatrix.has_value());  // rule T2 (tests/test_gltf_features.cpp)
+    EXPECT_EQ((*s.materials[0].textureMatrix)[3], glm::vec4(0.5f, 0, 0, 1));
+    for (const std::string& w : s.warnings) EXPECT_EQ(w.find("KHR_texture_transform"), std::string::npos) << w;
 }
 
 TEST(LoaderTextures, HostileImagesAreRefusedNamingTheImage) {

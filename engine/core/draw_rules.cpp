@@ -1,5 +1,7 @@
 #include "core/draw_rules.h"
 
+#include <algorithm>
+
 namespace lampa {
 
 const Material& materialOf(const Scene& scene, const Primitive& primitive) {
@@ -58,7 +60,44 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     if (draw.mirrored) ff = (ff == FrontFace::CCW) ? FrontFace::CW : FrontFace::CCW;
     r.frontFace = ff;
     r.shadeModel = r.material->shadeModel.value_or(gl.shadeModel);
+    // U1: KHR_materials_unlit is GL_LIGHTING off for the draw, as a GL program would glDisable(GL_LIGHTING)
+    // around an unlit object (the same lighting-off path as a node block's `lighting: false`).
+    r.lighting = gl.lighting && !r.material->unlit;
+    r.alphaMode = r.material->alphaMode;
+    r.alphaCutoff = r.material->alphaCutoff;
+    if (r.texture >= 0 && r.material->textureMatrix) r.textureMatrix = &*r.material->textureMatrix;
     return r;
+}
+
+std::vector<size_t> drawOrder(const Scene& scene, const glm::mat4& view) {
+    std::vector<size_t> order;
+    order.reserve(scene.draws.size());
+    struct Blended {
+        double z;
+        size_t index;
+    };
+    std::vector<Blended> blended;
+    for (size_t i = 0; i < scene.draws.size(); ++i) {
+        const DrawItem& d = scene.draws[i];
+        const Primitive& p = scene.primitives.at(size_t(d.primitive));
+        if (p.indices.empty()) continue;  // nothing to rasterise
+        if (materialOf(scene, p).alphaMode != AlphaMode::Blend) {
+            order.push_back(i);
+            continue;
+        }
+        // A3: the key is the eye-space z of the centre of the object-space bounding box.
+        glm::dvec3 lo(p.vertices.front().position), hi = lo;
+        for (const Vertex& v : p.vertices) {
+            lo = glm::min(lo, glm::dvec3(v.position));
+            hi = glm::max(hi, glm::dvec3(v.position));
+        }
+        const glm::dvec4 eye = glm::dmat4(view) * glm::dmat4(d.world) * glm::dvec4(0.5 * (lo + hi), 1.0);
+        blended.push_back({eye.z, i});
+    }
+    // Back to front: eye space looks down -z, so the most negative z is the farthest; ties in scene order.
+    std::stable_sort(blended.begin(), blended.end(), [](const Blended& a, const Blended& b) { return a.z < b.z; });
+    for (const Blended& b : blended) order.push_back(b.index);
+    return order;
 }
 
 }  // namespace lampa

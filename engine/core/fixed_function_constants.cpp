@@ -40,9 +40,10 @@ mesa::Matrix drawModelview(const FrameConstants& frame, const glm::mat4& world) 
     return mv;
 }
 
-void fillDraw(gpu::GpuDraw& out, const GlState& gl, const GlMaterial& mat, const mesa::Matrix& modelview,
+void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, const mesa::Matrix& modelview,
               const FrameConstants& frame, const StateKey& key) {
     std::memset(&out, 0, sizeof out);
+    const GlMaterial& mat = draw.material->gl;
     mesa::Matrix mv = modelview;
     mesa::Matrix projection = frame.projection;
     const mesa::Matrix mvp = mesa::modelProject(projection, mv);
@@ -63,7 +64,13 @@ void fillDraw(gpu::GpuDraw& out, const GlState& gl, const GlMaterial& mat, const
         out.materialEmission[s] = faces[s]->emission;
     }
     out.lightModelAmbient = gl.lightModel.ambient;
-    out.params = glm::vec4(mat.front.shininess, mat.back.shininess, space.normalScaleEyespace, 0);
+    // glAlphaFunc(GL_GEQUAL, alphaCutoff) for MASK (rule A2), unclamped: Mesa's state tracker hands
+    // llvmpipe Color.AlphaRefUnclamped (st_atom_depth.c), which clamps it only on the 8-bit path
+    // (lp_build_alpha_test), as fixed_function.frag does. -1 (glTF's cutoff is >= 0): no alpha test.
+    const float alphaRef = key.alphaTest ? draw.alphaCutoff : -1.0f;
+    out.params = glm::vec4(mat.front.shininess, mat.back.shininess, space.normalScaleEyespace, alphaRef);
+    // glMatrixMode(GL_TEXTURE); glLoadMatrixf(M) (rule T2): the columns, as STATE_TEXTURE_MATRIX holds them.
+    out.textureMatrix = key.textureMatrix ? *draw.textureMatrix : glm::mat4(1.0f);
     out.flags = key.drawFlags();
 
     for (int i = 0; i < key.lightCount; ++i) {

@@ -30,8 +30,9 @@ FrameConstants prepareFrame(const GlState& gl, const ViewSetup& view, const glm:
 mesa::Matrix drawModelview(const FrameConstants& frame, const glm::mat4& world);
 
 // Fills one draw's block: matrices (Mesa's matmul4, analysis and inverse), the state key's bits, the
-// material and the lights as Mesa's state variables hold them for this modelview.
-void fillDraw(gpu::GpuDraw& out, const GlState& gl, const GlMaterial& material, const mesa::Matrix& modelview,
+// draw's material and the lights as Mesa's state variables hold them for this modelview, the texture
+// matrix and the alpha-test reference.
+void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, const mesa::Matrix& modelview,
               const FrameConstants& frame, const StateKey& key);
 
 }  // namespace lampa

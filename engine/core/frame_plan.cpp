@@ -29,8 +29,8 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         plan.nodeGl[i] = drawGlState(scene, b);
         plan.nodeFrames[i] = prepareFrame(plan.nodeGl[i], view, b.projection ? *b.projection : view.projection);
     }
-    for (const DrawItem& d : scene.draws) {
-        if (scene.primitives.at(size_t(d.primitive)).indices.empty()) continue;  // nothing to rasterise
+    for (const size_t index : drawOrder(scene, view.view)) {  // primitives without indices are left out
+        const DrawItem& d = scene.draws[index];
         const bool own = d.state >= 0;
         const GlState& gl = own ? plan.nodeGl.at(size_t(d.state)) : scene.gl;
         const FrameConstants& frame = own ? plan.nodeFrames.at(size_t(d.state)) : sceneFrame;
@@ -38,8 +38,9 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         const mesa::Matrix mv = drawModelview(frame, d.world);
         const StateKey key = makeStateKey(gl, frame.lights, rd, mv);
         key.addTo(plan.shader);
-        plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat});
-        fillDraw(plan.constants[plan.constants.count++], gl, rd.material->gl, mv, frame, key);
+        plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat,
+                                         rd.alphaMode == AlphaMode::Blend});
+        fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }
 }
 

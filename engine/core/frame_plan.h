@@ -22,6 +22,9 @@ struct PlannedDraw {
     FrontFace frontFace = FrontFace::CCW;  // in object winding terms, already flipped for mirrored nodes
     int texture = -1;                      // Scene::textures index to modulate with, -1: untextured
     bool flat = false;                     // glShadeModel(GL_FLAT) for this draw (a material's 1.1 shadeModel)
+    // glTF BLEND (rule A3): glEnable(GL_BLEND), glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
+    // glDepthMask(GL_FALSE). The plan puts these draws last, back to front (core/draw_rules.h drawOrder).
+    bool blend = false;
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given
@@ -50,7 +53,8 @@ struct FramePlan {
 };
 
 // Builds the plan for `view` from the scene's GL state and materials as they are now (the viewer edits
-// them between frames), in scene draw order (the depth-first node order: depth ties depend on it), each draw
+// them between frames), in the frame's draw order (core/draw_rules.h drawOrder: the depth-first node order,
+// BLEND draws last, back to front), each draw
 // with its node's LAMPA_fixed_function 1.1 state block applied, writing the constants to `destination` (nothing: the plan's
 // own storage). A renderer's buffer must not be in use by the device meanwhile (one frame in flight: the
 // callers plan after the previous frame's fence). `plan`'s storage is reused from one frame to the next.

@@ -1,5 +1,6 @@
 // The glTF extensions lampa reads, parsed from the JSON document (where "absent" and "0" differ) and
-// validated: KHR_lights_punctual (gltf_khr_lights.cpp) and the project's own LAMPA_fixed_function
+// validated: KHR_lights_punctual (gltf_khr_lights.cpp), KHR_materials_unlit and KHR_texture_transform
+// (gltf_khr_materials.cpp) and the project's own LAMPA_fixed_function
 // (lampa_extension.cpp, specified in docs/LAMPA_fixed_function.md). Messages name the file and the object.
 #pragma once
 
@@ -49,5 +50,13 @@ std::optional<ShadeModel> parseMaterialShadeModel(const std::string& file, const
 // 1.1: cameras[i].extensions.LAMPA_fixed_function (projectionMatrix: 16 numbers, column-major) onto the camera.
 void applyCameraExtension(const std::string& file, const std::string& where, const nlohmann::json& ext, Camera& camera);
 GlMaterial parseMaterialExtension(const std::string& file, const std::string& where, const nlohmann::json& ext);
+
+// KHR_materials_unlit on materials[i] (its JSON): the material is drawn with GL_LIGHTING off (rule U1).
+bool materialUnlit(const nlohmann::json& material);
+
+// KHR_texture_transform on a textureInfo (`ext`, named by `where`): the GL_TEXTURE matrix glTF's T * R * S
+// gives (rule T2), or nullopt when it is the identity; its texCoord, when given, replaces `texCoord`.
+std::optional<glm::mat4> textureTransformMatrix(const std::string& file, const std::string& where,
+                                                const nlohmann::json& ext, int& texCoord);
 
 }  // namespace lampa::gltf

@@ -434,7 +434,8 @@ private:
 }  // namespace
 
 bool isImplementedExtension(const std::string& name) {
-    return name == "KHR_lights_punctual" || name == "LAMPA_fixed_function" || name == "KHR_mesh_quantization";
+    return name == "KHR_lights_punctual" || name == "LAMPA_fixed_function" || name == "KHR_mesh_quantization" ||
+           name == "KHR_materials_unlit" || name == "KHR_texture_transform";
 }
 
 void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits) {

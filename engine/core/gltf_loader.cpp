@@ -158,8 +158,16 @@ private:
             Material mat;
             mat.name = src.name;
             mat.doubleSided = src.doubleSided;
-            mat.texture = textures_.baseColorTexture(i, scene_.textures, scene_.warnings);
             const json& j = doc_.at("materials").at(i);
+            const gltf::TextureDecoder::BaseColor base = textures_.baseColorTexture(i, j, scene_.textures);
+            mat.texture = base.texture;
+            mat.textureMatrix = base.matrix;
+            texCoordSet_.push_back(base.texCoord);
+            // U1: KHR_materials_unlit turns GL_LIGHTING off for the material's draws (core/draw_rules.cpp).
+            mat.unlit = gltf::materialUnlit(j);
+            // A1-A3: glTF's alphaMode (validated: OPAQUE, MASK or BLEND; alphaCutoff >= 0).
+            mat.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+            mat.alphaCutoff = float(src.alphaCutoff);
             if (const json* ext = gltf::lampaExtension(j)) {
                 const std::string where = "materials[" + std::to_string(i) + "].extensions.LAMPA_fixed_function";
                 mat.gl = gltf::parseMaterialExtension(path_, where, *ext);
@@ -222,7 +230,8 @@ private:
             const bool ext = p.material >= 0 && fromExtension_[size_t(p.material)];
             const glm::vec4 factor = p.material >= 0 ? colorFactor_[size_t(p.material)] : glm::vec4(1);
             const std::string where = path_ + ": meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(pi) + "]";
-            std::optional<Primitive> prim = gltf::convertPrimitive(model_, p, where, factor, budget_, scene_.warnings);
+            const int uvSet = p.material >= 0 ? texCoordSet_[size_t(p.material)] : 0;
+            std::optional<Primitive> prim = gltf::convertPrimitive(model_, p, where, factor, uvSet, budget_, scene_.warnings);
             if (!prim) continue;
             prim->material = p.material;
             if (prim->hasColors && !ext) prim->material = colorMaterialFor(p.material);
@@ -450,6 +459,7 @@ private:
     std::vector<glm::vec4> colorFactor_;
     std::vector<glm::vec4> baseColor_;    // per material: glColor when a primitive has no COLOR_0
     std::vector<bool> fromExtension_;
+    std::vector<int> texCoordSet_;        // per material: the TEXCOORD_n its base colour texture reads
     std::map<int, int> colorVariant_;
     std::map<int, int> meshMap_;
     gltf::TextureDecoder textures_;

@@ -70,7 +70,7 @@ void makeFlatNormals(Primitive& p) {
 
 std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& src,
                                           const std::string& where, const glm::vec4& colorFactor,
-                                          PrimitiveBudget& budget, std::vector<std::string>& warnings) {
+                                          int texCoordSet, PrimitiveBudget& budget, std::vector<std::string>& warnings) {
     if (src.mode != TINYGLTF_MODE_TRIANGLES && src.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
         src.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
         warnings.push_back(where + ": mode " + modeName(src.mode) + " is not drawn (lampa draws triangles only)");
@@ -110,7 +110,9 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
             p.vertices[i].color = glm::vec4(c[nc * i], c[nc * i + 1], c[nc * i + 2], nc == 4 ? c[nc * i + 3] : 1.0f);
     }
     for (Vertex& v : p.vertices) v.color *= colorFactor;
-    const int uv = attr("TEXCOORD_0");
+    // The set the material's base colour texture reads (its texCoord, or KHR_texture_transform's); other
+    // sets (TEXCOORD_1 for a light map, ...) are not used and not read.
+    const int uv = attr(("TEXCOORD_" + std::to_string(texCoordSet)).c_str());
     if (uv >= 0) {
         const std::vector<float> t = readFloats(model, uv);
         for (size_t i = 0; i < vertexCount; ++i) p.vertices[i].uv = {t[2 * i], t[2 * i + 1]};

@@ -35,6 +35,6 @@ struct PrimitiveBudget {
 // absent): glTF's baseColorFactor for mapped materials, 1 when LAMPA_fixed_function gives the material.
 std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
                                           const std::string& where, const glm::vec4& vertexColorFactor,
-                                          PrimitiveBudget& budget, std::vector<std::string>& warnings);
+                                          int texCoordSet, PrimitiveBudget& budget, std::vector<std::string>& warnings);
 
 }  // namespace lampa::gltf

@@ -7,24 +7,30 @@
 #include <stb/stb_image.h>
 
 #include "core/error.h"
+#include "core/gltf_extensions.h"
 
 namespace lampa::gltf {
 
-int TextureDecoder::baseColorTexture(size_t material, std::vector<Texture>& textures,
-                                     std::vector<std::string>& warnings) {
+TextureDecoder::BaseColor TextureDecoder::baseColorTexture(size_t material, const nlohmann::json& materialJson,
+                                                           std::vector<Texture>& textures) {
     const tinygltf::TextureInfo& info = m_.materials[material].pbrMetallicRoughness.baseColorTexture;
-    if (info.index < 0) return -1;
-    const std::string where = file_.path + ": materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorTexture";
-    if (info.extensions.count("KHR_texture_transform"))
-        warnings.push_back(where + ": KHR_texture_transform is ignored (the texture is sampled untransformed)");
-    if (info.texCoord != 0) {
-        warnings.push_back(where + ": texCoord " + std::to_string(info.texCoord) +
-                           " is not used (lampa textures from TEXCOORD_0 only); drawn untextured");
-        return -1;
+    BaseColor out;
+    if (info.index < 0) return out;
+    out.texCoord = info.texCoord;
+    // KHR_texture_transform (rule T2): the GL texture matrix, and possibly another TEXCOORD_n set.
+    const nlohmann::json& ti = materialJson.at("pbrMetallicRoughness").at("baseColorTexture");
+    if (auto e = ti.find("extensions"); e != ti.end())
+        if (auto t = e->find("KHR_texture_transform"); t != e->end())
+            out.matrix = textureTransformMatrix(file_.path, "materials[" + std::to_string(material) +
+                                                "].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform",
+                                                *t, out.texCoord);
+    if (auto it = done_.find(info.index); it != done_.end()) {
+        out.texture = it->second;
+        return out;
     }
-    if (auto it = done_.find(info.index); it != done_.end()) return it->second;
     textures.push_back(decode(info.index));
-    return done_[info.index] = int(textures.size() - 1);
+    out.texture = done_[info.index] = int(textures.size() - 1);
+    return out;
 }
 
 std::vector<unsigned char> TextureDecoder::imageBytes(int imageIndex, const std::string& where) const {

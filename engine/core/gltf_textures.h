@@ -5,8 +5,12 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/gltf_files.h"
 #include "core/scene.h"
@@ -21,9 +25,16 @@ public:
                    const std::map<int, std::vector<unsigned char>>& dataImages, const LoadLimits& limits)
         : file_(file), m_(model), data_(dataImages), limits_(limits) {}
 
-    // The Scene::textures index for material `material`'s baseColorTexture, or -1 (none, or a texCoord
-    // set other than 0: warned). Throws InputError naming images[N] when an image cannot be decoded.
-    int baseColorTexture(size_t material, std::vector<Texture>& textures, std::vector<std::string>& warnings);
+    // Material `material`'s baseColorTexture: its Scene::textures index (-1: none), the TEXCOORD_n set it
+    // reads (its texCoord, or KHR_texture_transform's texCoord) and KHR_texture_transform's GL_TEXTURE
+    // matrix (rule T2, gltf::textureTransformMatrix). Throws InputError naming images[N] when an image
+    // cannot be decoded, or naming the property when the transform is malformed.
+    struct BaseColor {
+        int texture = -1;
+        int texCoord = 0;
+        std::optional<glm::mat4> matrix;
+    };
+    BaseColor baseColorTexture(size_t material, const nlohmann::json& materialJson, std::vector<Texture>& textures);
 
 private:
     Texture decode(int textureIndex);

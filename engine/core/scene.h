@@ -21,7 +21,7 @@ struct Vertex {
     glm::vec3 position{0};
     glm::vec3 normal{0, 0, 1};
     glm::vec4 color{1, 1, 1, 1};  // COLOR_0 (glColor), else (1,1,1,1)
-    glm::vec2 uv{0};
+    glm::vec2 uv{0};  // the TEXCOORD_n set the material's base colour texture reads (TEXCOORD_0 by default)
 };
 static_assert(sizeof(Vertex) == 48);
 
@@ -37,13 +37,25 @@ struct Mesh {
     std::vector<int> primitives;  // indices into Scene::primitives
 };
 
+// glTF's alphaMode (docs/LAMPA_fixed_function.md, rules A1-A3): OPAQUE ignores alpha for coverage; MASK is
+// GL's alpha test glAlphaFunc(GL_GEQUAL, alphaCutoff); BLEND is glBlendFunc(GL_SRC_ALPHA,
+// GL_ONE_MINUS_SRC_ALPHA) with glDepthMask(GL_FALSE), drawn after the other draws, back to front.
+enum class AlphaMode { Opaque, Mask, Blend };
+
 // A material as GL sees it, plus the glTF facts that decide culling / two-sidedness when the scene
 // extension does not say (docs/LAMPA_fixed_function.md).
 struct Material {
     std::string name;
     GlMaterial gl;
     bool doubleSided = false;
-    int texture = -1;  // index into Scene::textures (baseColorTexture, TEXCOORD_0, GL_MODULATE); -1: none
+    int texture = -1;  // index into Scene::textures (baseColorTexture, GL_MODULATE); -1: none
+    // KHR_texture_transform on the base colour texture: the GL_TEXTURE matrix (column-major 4x4, glTF's
+    // T * R * S in its upper-left 2x2 and column 3; rule T2). Absent: identity (no texture matrix).
+    std::optional<glm::mat4> textureMatrix;
+    // KHR_materials_unlit: GL_LIGHTING off for this material's draws (rule U1; core/draw_rules.cpp).
+    bool unlit = false;
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;  // glTF's default; used by MASK only
     // LAMPA_fixed_function 1.1: glShadeModel for the primitives using this material; absent: the scene's.
     std::optional<ShadeModel> shadeModel;
 };

@@ -32,7 +32,7 @@ bool attenuated(const GlLight& l) {
 StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMaxLights>& lights,
                       const ResolvedDraw& draw, const mesa::Matrix& modelview) {
     StateKey k;
-    k.lighting.lightingEnabled = gl.lighting;
+    k.lighting.lightingEnabled = draw.lighting;  // the draw's (core/draw_rules.h: off for unlit materials)
     k.lighting.separateSpecular = gl.lightModel.colorControl == ColorControl::SeparateSpecular;
     k.lighting.localViewer = gl.lightModel.localViewer;
     for (int i = 0; i < kMaxLights; ++i) {
@@ -59,6 +59,8 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
     // material_shininess_is_zero: front shininess 0 and, when two-sided, back shininess 0 too.
     k.shininessZero = mat.front.shininess == 0.0f && (!draw.twoSide || mat.back.shininess == 0.0f);
     k.textured = draw.texture >= 0;
+    k.textureMatrix = k.textured && draw.textureMatrix != nullptr;
+    k.alphaTest = draw.alphaMode == AlphaMode::Mask;
     k.colorMaterial = colorMaterialMask(mat);
     return k;
 }
@@ -73,6 +75,7 @@ glm::ivec4 StateKey::drawFlags() const {
     if (lighting.separateSpecular) flags |= LAMPA_SEPARATE_SPECULAR;
     if (lighting.localViewer) flags |= LAMPA_LOCAL_VIEWER;
     if (shininessZero) flags |= LAMPA_SHININESS_ZERO;
+    if (textureMatrix) flags |= LAMPA_TEXTURE_MATRIX;
     return glm::ivec4(flags, colorMaterial, lighting.lightingEnabled ? lightCount : 0, 0);
 }
 
@@ -80,12 +83,14 @@ ShaderVariant emptyVariant(const GlState& gl) {
     return ShaderVariant{.flat = gl.shadeModel == ShadeModel::Flat,
                          .twoSided = false,
                          .textured = false,
-                         .separateSpecular = gl.lighting && gl.lightModel.colorControl == ColorControl::SeparateSpecular};
+                         .separateSpecular = gl.lighting && gl.lightModel.colorControl == ColorControl::SeparateSpecular,
+                         .alphaTest = false};
 }
 
 void StateKey::addTo(ShaderVariant& v) const {
     v.twoSided = v.twoSided || twoSide;
     v.textured = v.textured || textured;
+    v.alphaTest = v.alphaTest || alphaTest;
     // A node block may turn separate specular on for its draws only (the scene's is in emptyVariant).
     v.separateSpecular = v.separateSpecular || (lighting.lightingEnabled && lighting.separateSpecular);
 }

@@ -13,7 +13,7 @@
 
 namespace lampa {
 
-// The specialisation of shaders/fixed_function.* (constant ids 0..2, plus the flat pair) one frame needs.
+// The specialisation of shaders/fixed_function.* (constant ids 0..3, plus the flat pair) one frame needs.
 // All true except `flat` is always correct; fewer lets one-sided, untextured scenes use a cheaper shader.
 struct ShaderVariant {
     bool flat = false;              // glShadeModel(GL_FLAT): the flat vertex/fragment pair (the scene's;
@@ -22,6 +22,7 @@ struct ShaderVariant {
     bool textured = true;           // some draw modulates a texture
     bool separateSpecular = true;   // some draw has GL_SEPARATE_SPECULAR_COLOR with GL_LIGHTING on (the
                                     // scene, or a node block)
+    bool alphaTest = true;          // some draw has GL_ALPHA_TEST (glTF MASK): constant id 3, the discard
     bool operator==(const ShaderVariant&) const = default;
 };
 
@@ -36,6 +37,8 @@ struct StateKey {
     bool twoSide = false;        // GL_LIGHT_MODEL_TWO_SIDE as it applies to this draw (core/draw_rules.h)
     bool shininessZero = false;  // key->material_shininess_is_zero
     bool textured = false;       // key->unit[0].texunit_really_enabled (GL_MODULATE with the base colour)
+    bool textureMatrix = false;  // key->unit[0].texmat_enabled (a non-identity GL_TEXTURE matrix)
+    bool alphaTest = false;      // GL_ALPHA_TEST (a fragment-stage state, not ffvertex's: here for the variant)
     int colorMaterial = 0;       // key->light_color_material_mask: LAMPA_CM_* bits, front 0-3, back 4-7
     int lightCount = 0;          // 1 + the highest enabled light: the shader's loop bound
     std::array<int, kMaxLights> light{};  // key->unit / light[i]: LAMPA_LIGHT_* bits, 0 when disabled

@@ -49,12 +49,14 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                        : makeModule(dev, spirv_fixed_function_vert, sizeof spirv_fixed_function_vert);
     UniqueShaderModule frag = key.shader.flat ? makeModule(dev, spirv_fixed_function_flat_frag, sizeof spirv_fixed_function_flat_frag)
                                        : makeModule(dev, spirv_fixed_function_frag, sizeof spirv_fixed_function_frag);
-    // VkBool32 specialisation constants, shared by both stages (the vertex stage uses ids 0 and 1).
-    const VkBool32 spec[3] = {key.shader.twoSided, key.shader.textured, key.shader.separateSpecular};
-    const VkSpecializationMapEntry entries[3] = {{0, 0, sizeof(VkBool32)},
-                                                 {1, sizeof(VkBool32), sizeof(VkBool32)},
-                                                 {2, 2 * sizeof(VkBool32), sizeof(VkBool32)}};
-    const VkSpecializationInfo si{.mapEntryCount = 3, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
+    // VkBool32 specialisation constants, shared by both stages (the vertex stage uses ids 0, 1 and 3).
+    // Id 4: the alpha test compares in 8 bits, as llvmpipe does for an RGBA8 colour buffer (fixed_function.frag).
+    const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
+    const VkBool32 spec[5] = {key.shader.twoSided, key.shader.textured, key.shader.separateSpecular,
+                              key.shader.alphaTest, unorm8};
+    VkSpecializationMapEntry entries[5];
+    for (uint32_t i = 0; i < 5; ++i) entries[i] = {i, i * uint32_t(sizeof(VkBool32)), sizeof(VkBool32)};
+    const VkSpecializationInfo si{.mapEntryCount = 5, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
     VkPipelineShaderStageCreateInfo stages[2] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT,
          .module = vert, .pName = "main", .pSpecializationInfo = &si},
@@ -94,9 +96,17 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                             .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
     VkPipelineDepthStencilStateCreateInfo ds{.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
                                              .depthTestEnable = VK_TRUE,
-                                             .depthWriteEnable = VK_TRUE,
+                                             .depthWriteEnable = key.blend ? VK_FALSE : VK_TRUE,  // glDepthMask
                                              .depthCompareOp = VK_COMPARE_OP_LESS};  // GL_LESS
-    VkPipelineColorBlendAttachmentState blend{.blendEnable = VK_FALSE,
+    // glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), GL_FUNC_ADD, for colour and alpha alike. lavapipe
+    // blends with llvmpipe's blend code, the one OSMesa's glBlendFunc reaches (same formats, same factors).
+    VkPipelineColorBlendAttachmentState blend{.blendEnable = key.blend ? VK_TRUE : VK_FALSE,
+                                              .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+                                              .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+                                              .colorBlendOp = VK_BLEND_OP_ADD,
+                                              .srcAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+                                              .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+                                              .alphaBlendOp = VK_BLEND_OP_ADD,
                                               .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                                                 VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
     VkPipelineColorBlendStateCreateInfo cb{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,

@@ -7,10 +7,13 @@
 
 namespace lampa::vk {
 
-// The frame plan's shader variant (core/state_key.h: flat pair, specialisation constants 0..2) and the
-// formats of the target it draws into.
+// The frame plan's shader variant (core/state_key.h: flat pair, specialisation constants 0..3; 4 follows
+// the colour format) and the formats of the target it draws into.
 struct PipelineKey {
     ShaderVariant shader;
+    // glTF BLEND draws (rule A3): blending SRC_ALPHA / ONE_MINUS_SRC_ALPHA (colour and alpha, as glBlendFunc
+    // sets both) and no depth writes; the renderer binds this variant for those draws only.
+    bool blend = false;
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;

@@ -121,11 +121,12 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                        .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &ri);
     if (!plan.draws.empty()) {
-        // glShadeModel may differ per draw (a material's LAMPA_fixed_function 1.1 shadeModel): the pipeline
-        // is bound again only when a draw's flat/smooth differs from the one bound.
+        // glShadeModel may differ per draw (a material's LAMPA_fixed_function 1.1 shadeModel), and glTF BLEND
+        // draws blend: the pipeline is bound again only when a draw's flat/smooth or blend differs.
         const Stopwatch creation;  // a new variant compiles its shaders: not part of a frame's CPU cost
         PipelineKey key{.shader = plan.shader, .colorFormat = t.colorFormat, .depthFormat = t.depthFormat};
         key.shader.flat = plan.draws.front().flat;
+        key.blend = plan.draws.front().blend;
         VkPipeline bound = pipeline_.get(key);
         pipelineUs = creation.elapsedUs();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
@@ -141,8 +142,9 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         for (size_t i = 0; i < plan.draws.size(); ++i) {
             const PlannedDraw& d = plan.draws[i];
             const PrimitiveRange& r = ranges_.at(size_t(d.primitive));
-            if (d.flat != key.shader.flat) {
+            if (d.flat != key.shader.flat || d.blend != key.blend) {  // BLEND draws come last (drawOrder)
                 key.shader.flat = d.flat;
+                key.blend = d.blend;
                 const Stopwatch more;
                 bound = pipeline_.get(key);
                 pipelineUs += more.elapsedUs();

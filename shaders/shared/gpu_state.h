@@ -18,6 +18,8 @@
 #define LAMPA_SEPARATE_SPECULAR 32  // GL_SEPARATE_SPECULAR_COLOR
 #define LAMPA_LOCAL_VIEWER 64       // GL_LIGHT_MODEL_LOCAL_VIEWER
 #define LAMPA_SHININESS_ZERO 128    // Mesa's material_shininess_is_zero (degenerate LIT)
+#define LAMPA_TEXTURE_MATRIX 256    // Mesa's texmat_enabled: TEXCOORD through GpuDraw.textureMatrix
+                                    // (KHR_texture_transform, rule T2); else passed through (MOV)
 // GpuDraw.flags.y: colour-material mask, 4 bits per face (front: bits 0-3, back: bits 4-7).
 #define LAMPA_CM_EMISSION 1
 #define LAMPA_CM_AMBIENT 2
@@ -61,14 +63,17 @@ LAMPA_STRUCT(GpuDraw) {
     vec4 materialSpecular[2];
     vec4 materialEmission[2];
     vec4 lightModelAmbient;    // GL_LIGHT_MODEL_AMBIENT
-    vec4 params;               // x: front shininess, y: back shininess, z: STATE_NORMAL_SCALE (eye space)
+    vec4 params;               // x: front shininess, y: back shininess, z: STATE_NORMAL_SCALE (eye space),
+                               // w: the alpha-test reference (glAlphaFunc(GL_GEQUAL, ref), glTF MASK's
+                               // alphaCutoff), < 0 for a draw without the alpha test
     ivec4 flags;               // x: LAMPA_* bits, y: colour-material mask, z: number of lights to loop over
     GpuLight lights[LAMPA_MAX_LIGHTS];
+    mat4 textureMatrix;        // STATE_TEXTURE_MATRIX of unit 0 (columns), read under LAMPA_TEXTURE_MATRIX
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 8 * 16);
-static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128);
+static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64);
 }  // namespace lampa::gpu
 #endif
 

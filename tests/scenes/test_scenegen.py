@@ -27,6 +27,7 @@ ENUMS = {"colorControl": {"SINGLE_COLOR", "SEPARATE_SPECULAR_COLOR"}, "shadeMode
          "frontFace": {"CCW", "CW"}, "cullFace": {"FRONT", "BACK", "FRONT_AND_BACK", "NONE"}}
 CM_FACES = {"FRONT", "BACK", "FRONT_AND_BACK"}
 CM_MODES = {"EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "AMBIENT_AND_DIFFUSE"}
+GLTF_FEATURE_SCENES = {"demo_unlit.gltf", "demo_alpha.gltf", "demo_texture_transform.gltf"}  # plain glTF materials
 
 
 def closed_shapes():
@@ -150,8 +151,11 @@ class CommittedScenes(unittest.TestCase):
                     self.assertAlmostEqual(math.degrees(outer), cutoff, places=3, msg=name)
                     self.assertLessEqual(outer, math.pi / 2 + 1e-9, name)
             for m in doc["materials"]:
-                ext = m["extensions"]["LAMPA_fixed_function"]
                 self.assertIn("pbrMetallicRoughness", m, name)
+                ext = m.get("extensions", {}).get("LAMPA_fixed_function")
+                if ext is None:  # a plain glTF material, mapped (the glTF-feature demos: demos_gltf.py)
+                    self.assertTrue(name in GLTF_FEATURE_SCENES, name)
+                    continue
                 for face in ("front", "back"):
                     if face in ext:
                         self.assertLessEqual(set(ext[face]), FACE_KEYS, name)
@@ -159,6 +163,17 @@ class CommittedScenes(unittest.TestCase):
                 if "colorMaterial" in ext:
                     self.assertIn(ext["colorMaterial"]["face"], CM_FACES, name)
                     self.assertIn(ext["colorMaterial"]["mode"], CM_MODES, name)
+
+    def test_gltf_feature_demos(self):
+        unlit = load("demo_unlit.gltf")
+        self.assertIn("KHR_materials_unlit", unlit["extensionsUsed"])  # not required: others fall back to PBR
+        self.assertTrue(any("KHR_materials_unlit" in m.get("extensions", {}) for m in unlit["materials"]))
+        modes = {m.get("alphaMode", "OPAQUE") for m in load("demo_alpha.gltf")["materials"]}
+        self.assertEqual(modes, {"OPAQUE", "MASK", "BLEND"})
+        xf = load("demo_texture_transform.gltf")
+        transforms = [m["pbrMetallicRoughness"]["baseColorTexture"].get("extensions", {}).get("KHR_texture_transform")
+                      for m in xf["materials"] if "baseColorTexture" in m["pbrMetallicRoughness"]]
+        self.assertEqual(sum(t is not None for t in transforms), 4)
 
     def test_room(self):
         doc = load("room.gltf")

@@ -132,6 +132,26 @@ void setDrawState(const GlApi& gl, const ResolvedDraw& r, const DrawItem& draw, 
         gl.Enable(GL_COLOR_MATERIAL);
     }
 
+    // U1: KHR_materials_unlit is glDisable(GL_LIGHTING) for the draw (useLightingState set the block's value;
+    // this sets it again every draw, so GL never keeps an unlit draw's state for the next).
+    setEnabled(gl, GL_LIGHTING, r.lighting);
+    // A2: glTF MASK is the alpha test; GL clamps the reference to [0, 1] itself.
+    if (r.alphaMode == AlphaMode::Mask) {
+        gl.Enable(GL_ALPHA_TEST);
+        gl.AlphaFunc(GL_GEQUAL, r.alphaCutoff);
+    } else {
+        gl.Disable(GL_ALPHA_TEST);
+    }
+    // A3: glTF BLEND is source-alpha blending without depth writes (the depth test stays GL_LESS).
+    const bool blend = r.alphaMode == AlphaMode::Blend;
+    setEnabled(gl, GL_BLEND, blend);
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl.DepthMask(blend ? GL_FALSE : GL_TRUE);
+    // T2: KHR_texture_transform is the GL_TEXTURE matrix of unit 0 (identity when absent or untextured).
+    gl.MatrixMode(GL_TEXTURE);
+    if (r.textureMatrix) gl.LoadMatrixf(&(*r.textureMatrix)[0][0]);
+    else gl.LoadIdentity();
+
     // Modelview = view * world, multiplied by Mesa itself (its matmul4), as the Vulkan side replicates.
     gl.MatrixMode(GL_MODELVIEW);
     gl.LoadMatrixf(&view.view[0][0]);
@@ -180,10 +200,11 @@ void drawScene(const GlApi& gl, const Scene& scene, const ViewSetup& view, const
     useLightingState(gl, current, scene.gl, view, sceneProjection);
     checkGl(gl, "setting the frame's lighting state");
     const GlTextures textures(gl, scene.textures);
-    // Draws in scene order: the depth-first node order (depth ties depend on it), as the Vulkan plan.
-    for (const DrawItem& draw : scene.draws) {
+    // Draws in the frame's order (core/draw_rules.h drawOrder: the depth-first node order, depth ties
+    // depend on it; glTF BLEND draws last, back to front), as the Vulkan plan.
+    for (const size_t index : drawOrder(scene, view.view)) {
+        const DrawItem& draw = scene.draws[index];
         const Primitive& p = primitiveOf(scene, draw);
-        if (p.indices.empty()) continue;
         const GlState state = drawGlState(scene, draw);  // the node block's state (core/draw_rules.h)
         const glm::mat4* own = drawProjection(scene, draw);
         useLightingState(gl, current, state, view, own ? conventionProjection(*own, settings.convention) : sceneProjection);
@@ -194,6 +215,9 @@ void drawScene(const GlApi& gl, const Scene& scene, const ViewSetup& view, const
         gl.DrawElements(GL_TRIANGLES, GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
     }
     textures.use(-1);
+    gl.Disable(GL_BLEND);
+    gl.Disable(GL_ALPHA_TEST);
+    gl.DepthMask(GL_TRUE);
     gl.Finish();
     checkGl(gl, "drawing the scene");
 }
@@ -225,6 +249,9 @@ size_t drawVertexPoints(const GlApi& gl, const Scene& scene, const ViewSetup& vi
         const GlState state = drawGlState(scene, draw);  // the points' own projection replaces any other
         useLightingState(gl, current, state, view, view.projection);
         setDrawState(gl, resolveDraw(scene, draw, state), draw, view, false);
+        // The dump reads vertex colours: no alpha test or blending may hide or mix them.
+        gl.Disable(GL_ALPHA_TEST);
+        gl.Disable(GL_BLEND);
         bindVertexArrays(gl, p);
         for (size_t i = 0; i < p.vertices.size(); ++i, ++k) {
             // clip = P * eye with P's linear part zero and column 3 = the pixel centre in NDC: every point

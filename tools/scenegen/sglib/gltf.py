@@ -76,6 +76,7 @@ class Document:
         self.buffer_views, self.accessors = [], []
         self.meshes, self.materials, self.nodes, self.cameras, self.scenes = [], [], [], [], []
         self.lights = []
+        self.images, self.samplers, self.textures = [], [], []
         self.extensions_used = set()
         self._geometry_cache = {}
 
@@ -117,6 +118,8 @@ class Document:
                      "NORMAL": self._float_accessor(g.normals, "VEC3")}
             if g.colors is not None:
                 attrs["COLOR_0"] = self._float_accessor(g.colors, "VEC4")
+            if getattr(g, "uvs", None) is not None:
+                attrs["TEXCOORD_0"] = self._float_accessor(g.uvs, "VEC2")
             self._geometry_cache[key] = (g, attrs, self._index_accessor(g.indices, g.vertex_count()))
         _, attrs, idx = self._geometry_cache[key]
         return dict(attrs), idx
@@ -127,6 +130,19 @@ class Document:
         if "LAMPA_fixed_function" in material.get("extensions", {}):
             self.extensions_used.add("LAMPA_fixed_function")
         return len(self.materials) - 1
+
+    def texture(self, name, png, mag_filter=9728, min_filter=9728, wrap=10497):
+        """A texture whose PNG bytes live in the buffer (bufferView image); the sampler defaults to NEAREST
+        filters (9728) with REPEAT wrapping (10497). Returns the texture index."""
+        while len(self.bin) % 4:
+            self.bin.append(0)
+        view = {"buffer": 0, "byteOffset": len(self.bin), "byteLength": len(png)}
+        self.bin += png
+        self.buffer_views.append(view)
+        self.images.append({"name": name, "bufferView": len(self.buffer_views) - 1, "mimeType": "image/png"})
+        self.samplers.append({"magFilter": mag_filter, "minFilter": min_filter, "wrapS": wrap, "wrapT": wrap})
+        self.textures.append({"name": name, "source": len(self.images) - 1, "sampler": len(self.samplers) - 1})
+        return len(self.textures) - 1
 
     def mesh(self, name, parts):
         """parts: [(Geometry, material index)]."""
@@ -196,6 +212,7 @@ class Document:
         doc["scenes"] = self.scenes
         doc["nodes"] = self.nodes
         for key, items in (("cameras", self.cameras), ("meshes", self.meshes), ("materials", self.materials),
+                           ("textures", self.textures), ("images", self.images), ("samplers", self.samplers),
                            ("accessors", self.accessors), ("bufferViews", self.buffer_views)):
             if items:
                 doc[key] = items

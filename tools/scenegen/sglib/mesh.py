@@ -7,11 +7,12 @@ from . import vec
 
 
 class Geometry:
-    def __init__(self, positions=None, normals=None, indices=None, colors=None):
+    def __init__(self, positions=None, normals=None, indices=None, colors=None, uvs=None):
         self.positions = positions or []  # [(x, y, z)]
         self.normals = normals or []      # [(x, y, z)], unit length
         self.indices = indices or []      # flat triangle list
         self.colors = colors              # None or [(r, g, b, a)] (COLOR_0)
+        self.uvs = uvs                    # None or [(u, v)] (TEXCOORD_0)
 
     def vertex_count(self):
         return len(self.positions)
@@ -39,7 +40,8 @@ def transform(g, rotation=vec.IDENTITY3, translation=(0.0, 0.0, 0.0), uniform_sc
     """A copy moved by p' = R (s p) + t; normals are rotated (a uniform scale keeps them)."""
     pos = [vec.add(vec.mat3_mul_vec(rotation, vec.scale(p, uniform_scale)), translation) for p in g.positions]
     nrm = [vec.normalize(vec.mat3_mul_vec(rotation, n)) for n in g.normals]
-    return Geometry(pos, nrm, list(g.indices), None if g.colors is None else list(g.colors))
+    return Geometry(pos, nrm, list(g.indices), None if g.colors is None else list(g.colors),
+                    None if g.uvs is None else list(g.uvs))
 
 
 def translate(g, t):
@@ -64,7 +66,7 @@ def turn_inside_out(g):
 
 def with_colors(g, fn):
     """A copy with COLOR_0 = fn(position, normal) -> (r, g, b, a)."""
-    out = Geometry(list(g.positions), list(g.normals), list(g.indices))
+    out = Geometry(list(g.positions), list(g.normals), list(g.indices), uvs=None if g.uvs is None else list(g.uvs))
     out.colors = [tuple(fn(p, n)) for p, n in zip(g.positions, g.normals)]
     return out
 
@@ -88,14 +90,18 @@ def check(g, name="geometry"):
 
 # --- flat patches ------------------------------------------------------------------------------------------
 
-def patch(origin, u, v, nu, nv):
-    """A flat parallelogram origin + s*u + t*v (s, t in [0, 1]) split into nu x nv quads; it faces u x v."""
+def patch(origin, u, v, nu, nv, uvs=False):
+    """A flat parallelogram origin + s*u + t*v (s, t in [0, 1]) split into nu x nv quads; it faces u x v.
+    uvs: TEXCOORD_0 = (s, 1 - t), so an image appears upright when v points up (glTF's uv origin is the
+    image's top-left corner)."""
     n = vec.normalize(vec.cross(u, v))
-    g = Geometry()
+    g = Geometry(uvs=[] if uvs else None)
     for j in range(nv + 1):
         for i in range(nu + 1):
             g.positions.append(vec.add(origin, vec.add(vec.scale(u, i / nu), vec.scale(v, j / nv))))
             g.normals.append(n)
+            if uvs:
+                g.uvs.append((i / nu, 1.0 - j / nv))
     row = nu + 1
     for j in range(nv):
         for i in range(nu):
