@@ -35,7 +35,9 @@ GltfBuilder featureTriangle(json material) {
                                {"count", 3}, {"type", "VEC2"}});
     const int t1 = b.accessor({{"bufferView", b.view(uv1.data(), uv1.size() * 8, 34962)}, {"componentType", kF32},
                                {"count", 3}, {"type", "VEC2"}});
-    const int mesh = b.triangleMesh({{"attributes", {{"COLOR_0", c}, {"TEXCOORD_0", t0}, {"TEXCOORD_1", t1}}}, {"material", 0}});
+    const int pos = b.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    const int mesh = b.mesh({{"attributes", {{"POSITION", pos}, {"COLOR_0", c}, {"TEXCOORD_0", t0}, {"TEXCOORD_1", t1}}},
+                             {"material", 0}});
     json m = {{"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.6, 0.4, 1.0}}}}};
     m.update(material, true);
     b.doc["materials"] = {m};
@@ -265,7 +267,7 @@ TEST(GltfFeatures, BlendIsSourceAlphaOverTheOpaqueDraw) {
     const glm::ivec4 l = test::centre(r.lampa), g = test::centre(r.reference);
     EXPECT_EQ(glm::ivec3(l), glm::ivec3(102, 0, 153));
     EXPECT_EQ(l, g);
-    EXPECT_EQ(test::pixelAt(r.lampa, 1, 16), glm::ivec4(0, 0, 255, 255));  // outside it: the opaque square
+    EXPECT_EQ(test::pixelAt(r.lampa, 5, 16), glm::ivec4(0, 0, 255, 255));  // outside it: the opaque square
 }
 
 }  // namespace
