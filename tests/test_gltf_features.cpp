@@ -248,6 +248,27 @@ TEST(GltfFeatures, MaskKeepsAlphaAtOrAboveTheCutoff) {
     EXPECT_EQ(maskProbe(0.499f, 0.4995f, true), glm::ivec4(255, 128, 0, 127));
 }
 
+// A cutoff above 1 (glTF allows any cutoff >= 0): Mesa hands llvmpipe the unclamped reference
+// (st_atom_depth.c, Color.AlphaRefUnclamped). In 8 bits both sides are clamped (255 >= 255: kept); in a float
+// buffer 1.0 >= 1.5 fails: discarded. lampa's two paths do the same.
+TEST(GltfFeatures, MaskCutoffAboveOneIsClampedIn8BitsOnly) {
+    Material m = unlitMaterial();
+    m.alphaMode = AlphaMode::Mask;
+    m.alphaCutoff = 1.5f;
+    Scene s = test::singleSurfaceScene(test::squareGrid(1, 1.0f, {1, 0.5f, 0, 1}), m);
+    EXPECT_EQ(test::centre(renderBoth(s).lampa), glm::ivec4(255, 128, 0, 255));
+    vk::HeadlessRenderer r(s, {.validation = true});
+    const ViewSetup view = viewSetup(s.cameras.at(0), 32, 32);
+    const FrameSettings frame{.width = 32, .height = 32, .background = {0, 0, 0, 1}};
+    const ImageF lampaF = r.renderFloat(view, frame);
+    reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
+    const ImageF refF = ref.renderFloat(s, view, frame, reference::ClipConvention::Vulkan);
+    const size_t c = (size_t(16) * 32 + 16) * 4;
+    EXPECT_EQ(refF.rgba.at(c), 0.0f) << "the reference kept the fragment";
+    EXPECT_EQ(lampaF.rgba.at(c), refF.rgba.at(c));
+    EXPECT_EQ(r.validationMessageCount(), 0);
+}
+
 // A3: glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) over an opaque draw: C = Cs*As + Cd*(1 - As). With
 // As = 0.4 = 102/255, red over blue: R = 255*102/255 = 102, B = 255*153/255 = 153 exactly in 8 bits.
 TEST(GltfFeatures, BlendIsSourceAlphaOverTheOpaqueDraw) {
