@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "core/frame_timing.h"
 #include "vk/check.h"
 
 namespace lampa::vk {
@@ -71,6 +72,7 @@ void failAfter(const ContextCreateInfo& ci, ContextStep done) {
 }  // namespace
 
 Context::Context(const ContextCreateInfo& ci) {
+    const Stopwatch clock;
     const char* env = std::getenv("LAMPA_VALIDATION");
     const bool validation = ci.validation || (env && std::strcmp(env, "1") == 0);
     validating_ = validation;
@@ -108,6 +110,7 @@ Context::Context(const ContextCreateInfo& ci) {
                           "); install mesa-vulkan-drivers for lavapipe");
     // From here on every handle has its owner: a throw below destroys them in reverse order.
     instance_ = UniqueInstance(instance, ci.allocator);
+    startup_.instanceUs = clock.elapsedUs();
     failAfter(ci, ContextStep::Instance);
     if (validation) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -122,6 +125,7 @@ Context::Context(const ContextCreateInfo& ci) {
     pickPhysicalDevice();
     failAfter(ci, ContextStep::PhysicalDevice);
     createDevice(ci);
+    startup_.deviceUs = clock.elapsedUs() - startup_.instanceUs;
     failAfter(ci, ContextStep::Device);
 }
 

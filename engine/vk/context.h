@@ -51,6 +51,12 @@ public:
     int validationMessages() const { return messages_.load(); }
     // Whether the validation layer is on (ContextCreateInfo::validation or LAMPA_VALIDATION=1).
     bool validating() const { return validating_; }
+    // How long the constructor took: the instance (with the loader and the ICD), then the physical
+    // device pick and the device (lampa bench's start-up breakdown).
+    struct StartupTimes {
+        double instanceUs = 0, deviceUs = 0;
+    };
+    const StartupTimes& startupTimes() const { return startup_; }
 
 private:
     static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT,
@@ -74,6 +80,7 @@ private:
     bool depthClipControl_ = false;
     std::atomic<int> messages_{0};
     bool validating_ = false;
+    StartupTimes startup_;
 };
 
 }  // namespace lampa::vk

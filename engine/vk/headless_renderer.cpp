@@ -14,13 +14,17 @@ namespace lampa::vk {
 // One frame: the plan is built first (engine/core), then drawn (engine/vk); nothing flows back.
 struct HeadlessRenderer::Impl {
     Context ctx;
+    FixedFunctionPipeline pipelines;   // one set for every scene this renderer draws (batches)
     std::optional<Renderer> renderer;  // after ctx, so that it is destroyed before the device
     Offscreen offscreen;
     const Scene* scene = nullptr;
     FramePlan plan;
     FrameTiming timing{"render", FrameTiming::Report::EachFrame};
+    double uploadUs = 0;
+    FrameTimes last;
 
-    explicit Impl(const ContextOptions& o) : ctx(ContextCreateInfo{.validation = o.validation}), offscreen(ctx) {}
+    explicit Impl(const ContextOptions& o)
+        : ctx(ContextCreateInfo{.validation = o.validation}), pipelines(ctx), offscreen(ctx) {}
 
     // Plans the frame, lets `draw(renderer, plan)` record and submit it, and counts its CPU time.
     template <typename Draw>
@@ -30,6 +34,7 @@ struct HeadlessRenderer::Impl {
         planFrame(plan, *scene, view, renderer->constantBlocks());  // the previous render has been waited for
         const double planUs = clock.elapsedUs();
         auto result = draw(*renderer, plan);
+        last = {planUs, renderer->lastRecordUs(), renderer->lastPipelineUs(), offscreen.lastSubmitWaitUs()};
         timing.add(planUs, renderer->lastRecordUs());
         return result;
     }
@@ -43,9 +48,14 @@ HeadlessRenderer::HeadlessRenderer(const Scene& scene, const ContextOptions& opt
 HeadlessRenderer::HeadlessRenderer(const ContextOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 
 void HeadlessRenderer::setScene(const Scene& scene) {
-    if (impl_->renderer) throw DeviceError("internal: HeadlessRenderer::setScene called twice");
-    impl_->renderer.emplace(impl_->ctx, scene);
+    const Stopwatch clock;
+    if (impl_->renderer) {
+        impl_->offscreen.wait();  // the previous scene's buffers may still be read by the device
+        impl_->renderer.reset();  // its memory goes before the next scene's is allocated
+    }
+    impl_->renderer.emplace(impl_->ctx, impl_->pipelines, scene);
     impl_->scene = &scene;
+    impl_->uploadUs = clock.elapsedUs();
 }
 
 HeadlessRenderer::~HeadlessRenderer() = default;
@@ -67,6 +77,15 @@ ImageF HeadlessRenderer::renderFloat(const ViewSetup& view, const FrameSettings&
         return impl_->offscreen.renderFloat(r, p, s.width, s.height, s.background);
     });
 }
+
+StartupTimes HeadlessRenderer::startupTimes() const {
+    const Context::StartupTimes& c = impl_->ctx.startupTimes();
+    return {c.instanceUs, c.deviceUs, impl_->uploadUs};
+}
+
+FrameTimes HeadlessRenderer::lastFrameTimes() const { return impl_->last; }
+
+double HeadlessRenderer::timeReadbackUs() { return impl_->offscreen.timeReadbackUs(); }
 
 DeviceInfo HeadlessRenderer::deviceInfo() const { return impl_->ctx.info(); }
 

@@ -25,6 +25,19 @@ struct DeviceInfo {
     std::string apiVersion;  // e.g. "1.3.230"
 };
 
+// Where the time of start-up and of the last frame went, in microseconds (lampa bench).
+struct StartupTimes {
+    double instanceUs = 0;  // vkCreateInstance (loader, ICD)
+    double deviceUs = 0;    // physical device pick and vkCreateDevice
+    double uploadUs = 0;    // setScene: geometry, textures, pipeline layout (pipelines come at first use)
+};
+struct FrameTimes {
+    double planUs = 0;        // core/frame_plan: the per-draw constants
+    double recordUs = 0;      // command recording, pipeline creation left out
+    double pipelineUs = 0;    // pipeline creation (the first frame of each shader variant; 0 after)
+    double submitWaitUs = 0;  // submit to fence: the device's draw and the readback copy
+};
+
 class HeadlessRenderer {
 public:
     // Creates the instance, device and pipelines; uploads the scene's geometry once.
@@ -36,7 +49,8 @@ public:
     HeadlessRenderer(const HeadlessRenderer&) = delete;
     HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
 
-    // Uploads `scene` (kept by reference, as by the first constructor); once, before render.
+    // Uploads `scene` (kept by reference, as by the first constructor) before render. Called again, it
+    // replaces the scene: the device and the pipelines stay (batch rendering, lampa render --views).
     void setScene(const Scene& scene);
 
     // Draws the scene (its current GL state and materials) from `view` into an RGBA8 target.
@@ -46,6 +60,11 @@ public:
     ImageView renderInPlace(const ViewSetup& view, const FrameSettings& settings);
     // Same into an RGBA32F target (the sensitive detector for float drift).
     ImageF renderFloat(const ViewSetup& view, const FrameSettings& settings);
+
+    StartupTimes startupTimes() const;
+    FrameTimes lastFrameTimes() const;
+    // The last render's image copied to the readback buffer again, alone, timed (microseconds).
+    double timeReadbackUs();
 
     DeviceInfo deviceInfo() const;
     // Validation messages seen so far (only counted when validation is on).

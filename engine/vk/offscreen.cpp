@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string>
 
+#include "core/frame_timing.h"
 #include "vk/barrier.h"
 #include "vk/check.h"
 
@@ -56,9 +57,25 @@ const void* Offscreen::draw(Renderer& renderer, const FramePlan& plan, int w, in
     // The copy's writes become visible to the host's reads of the mapped buffer.
     bufferBarrier(cmd, t.readback.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    const Stopwatch device;
     commands_.submit();
     commands_.wait();
+    lastSubmitWaitUs_ = device.elapsedUs();
     return t.readback.mapped;
+}
+
+double Offscreen::timeReadbackUs() {
+    if (!target_) throw DeviceError("internal: Offscreen::timeReadbackUs before a render");
+    Target& t = *target_;
+    const Stopwatch clock;
+    commands_.runOnce([&](VkCommandBuffer cmd) {
+        VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                                 .imageExtent = {t.color.extent.width, t.color.extent.height, 1}};
+        vkCmdCopyImageToBuffer(cmd, t.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.readback.buffer, 1, &region);
+        bufferBarrier(cmd, t.readback.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    });
+    return clock.elapsedUs();
 }
 
 ImageView Offscreen::renderInPlace(Renderer& renderer, const FramePlan& plan, int w, int h, const glm::vec4& bg) {

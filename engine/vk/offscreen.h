@@ -25,6 +25,15 @@ public:
                             const glm::vec4& background);
     ImageF renderFloat(Renderer& renderer, const FramePlan& plan, int width, int height, const glm::vec4& background);
 
+    // The last render's submit-to-fence time in microseconds: the device's draw and copy (lavapipe runs
+    // them on its queue and rasterizer threads while this thread waits).
+    double lastSubmitWaitUs() const { return lastSubmitWaitUs_; }
+    // Copies the last render's image to the readback buffer again, alone in one submit, and returns how
+    // long that took in microseconds (lampa bench's "readback"). The pixels stay the same.
+    double timeReadbackUs();
+    // Waits until the last render's submit has finished (before what it read is replaced).
+    void wait() { commands_.wait(); }
+
 private:
     struct Target {
         Image2D color, depth;
@@ -38,6 +47,7 @@ private:
     const Context& ctx_;
     VkFormat depthFormat_;
     std::optional<Target> target_;
+    double lastSubmitWaitUs_ = 0;
     Commands commands_;  // after the target: its destructor waits for a submit that may still use it
 };
 

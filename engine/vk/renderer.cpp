@@ -28,8 +28,14 @@ VkFrontFace toVk(FrontFace f) {
 
 }  // namespace
 
-Renderer::Renderer(const Context& ctx, const Scene& scene) : ctx_(ctx), pipeline_(ctx),
-      textures_(ctx, scene.textures, pipeline_.textureSetLayout()) {
+Renderer::Renderer(const Context& ctx, const Scene& scene) : Renderer(ctx, nullptr, scene) {}
+
+Renderer::Renderer(const Context& ctx, FixedFunctionPipeline& pipelines, const Scene& scene)
+    : Renderer(ctx, &pipelines, scene) {}
+
+Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scene& scene)
+    : ctx_(ctx), ownPipeline_(shared ? nullptr : std::make_unique<FixedFunctionPipeline>(ctx)),
+      pipeline_(shared ? *shared : *ownPipeline_), textures_(ctx, scene.textures, pipeline_.textureSetLayout()) {
     // Geometry: all primitives in one vertex and one index buffer, uploaded once.
     size_t vcount = 0, icount = 0;
     for (const Primitive& p : scene.primitives) {
@@ -168,6 +174,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 transfer ? VK_ACCESS_2_TRANSFER_READ_BIT : 0);
     }
     lastRecordUs_ = clock.elapsedUs() - pipelineUs;
+    lastPipelineUs_ = pipelineUs;
 }
 
 }  // namespace lampa::vk

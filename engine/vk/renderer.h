@@ -5,6 +5,7 @@
 // recorded. It resolves no GL rule itself.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/frame_plan.h"
@@ -30,6 +31,9 @@ struct RenderTarget {
 class Renderer {
 public:
     Renderer(const Context& ctx, const Scene& scene);
+    // The same drawing with `pipelines` shared (batch rendering: one pipeline set for every scene of a
+    // list); `pipelines` must outlive the renderer.
+    Renderer(const Context& ctx, FixedFunctionPipeline& pipelines, const Scene& scene);
 
     // Uploads `plan`'s constants (a plan of this renderer's scene; nothing to copy when it was planned
     // into constantBlocks()) and records its draws. The caller submits and waits before calling again.
@@ -39,20 +43,24 @@ public:
     ConstantBlocks constantBlocks() const { return {drawData_.mapped, size_t(drawStride_), drawCapacity_, 0}; }
     // The CPU time of the last record in microseconds, pipeline creation left out (core/frame_timing.h).
     double lastRecordUs() const { return lastRecordUs_; }
+    // The pipeline creation of the last record in microseconds (0 once every variant it needs exists).
+    double lastPipelineUs() const { return lastPipelineUs_; }
 
 private:
     struct PrimitiveRange {
         uint32_t firstIndex = 0, indexCount = 0;
         int32_t vertexOffset = 0;
     };
+    Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scene& scene);
     const Context& ctx_;
-    FixedFunctionPipeline pipeline_;
+    std::unique_ptr<FixedFunctionPipeline> ownPipeline_;  // null when shared
+    FixedFunctionPipeline& pipeline_;
     TextureSet textures_;
     Buffer vertices_, indices_, drawData_;  // drawData_: one GpuDraw per draw (storage buffer)
     std::vector<PrimitiveRange> ranges_;
     size_t drawCapacity_ = 0;  // GpuDraw blocks drawData_ holds (one per scene draw)
     VkDeviceSize drawStride_ = 0;
-    double lastRecordUs_ = 0;
+    double lastRecordUs_ = 0, lastPipelineUs_ = 0;
     UniqueDescriptorPool pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

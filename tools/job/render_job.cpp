@@ -60,7 +60,11 @@ Job prepareJob(const JobRequest& r, const std::function<void()>& meanwhile) {
         job.scene = loadScene(r.scenePath, lo);
     }
     printWarnings(job.scene);
+    completeJob(job, r);
+    return job;
+}
 
+void completeJob(Job& job, const JobRequest& r) {
     job.cameraIndex = selectCameraIndex(job.scene, r.camera);
     job.camera = job.cameraIndex == kAutoFitCamera ? autoFitCamera(job.scene)
                                                    : job.scene.cameras[size_t(job.cameraIndex)];
@@ -86,7 +90,6 @@ Job prepareJob(const JobRequest& r, const std::function<void()>& meanwhile) {
     }
     if (r.budget) checkImageBudget(job.frame.width, job.frame.height, *r.budget);
     job.view = viewSetup(job.camera, job.frame.width, job.frame.height);
-    return job;
 }
 
 }  // namespace lampa::job

@@ -64,6 +64,11 @@ void declareInputs(const JobRequest& request, OutputFiles& outputs);
 // as when the two ran one after the other. Throws InputError / UsageError as the core functions do.
 Job prepareJob(const JobRequest& request, const std::function<void()>& meanwhile = {});
 
+// The part of prepareJob after the load, on job.scene as loaded (batch rendering: one load, many views):
+// the camera, the size, the state file (applied to job.scene: the caller restores the scene's GL state and
+// materials between views), the view and the input files.
+void completeJob(Job& job, const JobRequest& request);
+
 // Throws UsageError naming the size, the need and the budget (and how to raise it, LAMPA_MAX_IMAGE_MEMORY)
 // when width * height * bytesPerPixel is over the budget.
 void checkImageBudget(int width, int height, const ImageBudget& budget, const char* what = "--size");

@@ -12,6 +12,8 @@
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
+#include "lampa/render_batch.h"
+#include "lampa/views_file.h"
 #include "job/render_job.h"
 #include "vk/headless_renderer.h"
 
@@ -45,20 +47,41 @@ int render(int argc, char** argv) {
     std::string out, size = "1280x720", background = "0,0,0,1";
     job::JobRequest request;
     bool quiet = false;
-    app.add_option("scene", request.scenePath, "glTF scene (.gltf or .glb)")->required();
-    app.add_option("-o,--output", out, "output PNG path")->required();
+    std::string viewsPath;
+    app.add_option("scene", request.scenePath, "glTF scene (.gltf or .glb); not with --views");
+    app.add_option("-o,--output", out, "output PNG path (with --camera all: a pattern, {camera} and {index} replaced)");
+    app.add_option("--views", viewsPath, "render every view of a JSON list ({scene, camera or state, size, output}) with one device");
     app.add_option("--size", size, "image size WxH")->capture_default_str();
-    app.add_option("--camera", request.camera, "camera index or name (camera or node name), or 'auto'; default: the first camera, else auto-fit");
+    app.add_option("--camera", request.camera, "camera index or name (camera or node name), 'auto', or 'all' (one image per camera); default: the first camera, else auto-fit");
     int sceneIndex = -1;
     app.add_option("--scene", sceneIndex, "scene index in the file (default: the file's default scene)");
     app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
     app.add_option("--state", request.statePath, "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
-    app.add_flag("-q,--quiet", quiet, "no summary line");
+    app.add_flag("-q,--quiet", quiet, "no summary line, no progress line");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable",
               "The output must be a regular file or a new path and no input; a failed run leaves it as it was.");
     if (!parseArguments(app, "render", argc, argv)) return exit_code::kOk;
     fillJobRequest(app, sceneIndex, size, background, request);
     request.budget = imageBudget(limitsFromEnvironment(), kRenderBytesPerPixel);
+    if (!viewsPath.empty()) {
+        if (!request.scenePath.empty() || !out.empty() || app.count("--camera") || app.count("--state") || app.count("--scene"))
+            throw UsageError("render: --views takes no SCENE, -o, --camera, --state or --scene: each view names its own "
+                             "(--size and --background are the views' defaults)");
+        renderViews(readViewsFile(viewsPath, request), quiet);
+        endProcess(exit_code::kOk);
+    }
+    if (request.scenePath.empty()) throw UsageError("render: SCENE is required (or --views VIEWS.json)");
+    if (out.empty()) throw UsageError("render: -o OUT.png is required");
+    if (request.camera == "all") {
+        if (!request.statePath.empty()) throw UsageError("render: --camera all with --state: a state holds one camera");
+        OutputFiles inputsOnly;
+        job::declareInputs(request, inputsOnly);  // the budget, before the load
+        job::JobRequest first = request;
+        first.camera = "";
+        job::Job job = job::prepareJob(first);
+        renderViews(cameraViews(job.scene, request, out), quiet, &job);
+        endProcess(exit_code::kOk);
+    }
     // The output is checked before any work and written only at the end (core/output_files.h).
     OutputFiles outputs;
     job::declareInputs(request, outputs);
@@ -80,14 +103,7 @@ int render(int argc, char** argv) {
     if (renderer->validationMessageCount() > 0)
         throw DeviceError(std::to_string(renderer->validationMessageCount()) + " Vulkan validation message(s)");
     outputs.addInputs(job.inputFiles);
-    TextChunks text{{"Software", std::string("lampa ") + LAMPA_VERSION},
-                    {"Renderer", "lampa render (Vulkan)"},
-                    {"Device", dev.deviceName},
-                    {"Driver", dev.driverName + " " + dev.driverInfo},
-                    {"Source", request.scenePath},
-                    {"Camera", cam.name}};
-    if (!job.scene.approximate.empty()) text.emplace_back("Approximate", job.scene.approximate);
-    outputs.write(out, pngBytes(image, text));
+    outputs.write(out, pngBytes(image, renderProvenance(dev, request.scenePath, job)));
     outputs.commit();
     timer.mark("png");
     if (!quiet)

@@ -1,0 +1,152 @@
+#include "lampa/render_batch.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "core/error.h"
+#include "core/output_files.h"
+#include "lampa/progress_line.h"
+
+namespace lampa::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A camera name as a file-name part: letters, digits, '-', '_' and '.' kept, anything else '_'.
+std::string fileSafe(const std::string& name) {
+    std::string out;
+    for (char c : name) {
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                        c == '_' || c == '.';
+        out += ok ? c : '_';
+    }
+    return out;
+}
+
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+    for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+    return s;
+}
+
+// The scene a view draws: its path and scene index (views sharing both share one load).
+using SceneKey = std::pair<std::string, int>;
+SceneKey sceneKey(const job::JobRequest& r) { return {r.scenePath, r.sceneIndex.value_or(-1)}; }
+
+}  // namespace
+
+TextChunks renderProvenance(const vk::DeviceInfo& dev, const std::string& scenePath, const job::Job& job) {
+    TextChunks text{{"Software", std::string("lampa ") + LAMPA_VERSION},
+                    {"Renderer", "lampa render (Vulkan)"},
+                    {"Device", dev.deviceName},
+                    {"Driver", dev.driverName + " " + dev.driverInfo},
+                    {"Source", scenePath},
+                    {"Camera", job.camera.name}};
+    if (!job.scene.approximate.empty()) text.emplace_back("Approximate", job.scene.approximate);
+    return text;
+}
+
+std::vector<ViewRequest> cameraViews(const Scene& scene, const job::JobRequest& request, const std::string& pattern) {
+    const bool placeholder = pattern.find("{camera}") != std::string::npos || pattern.find("{index}") != std::string::npos;
+    std::string pat = pattern;
+    if (!placeholder) {
+        const fs::path p(pattern);
+        pat = (p.parent_path() / (p.stem().string() + "-{camera}" + p.extension().string())).string();
+    }
+    const size_t n = std::max<size_t>(scene.cameras.size(), 1);
+    std::vector<ViewRequest> views;
+    std::set<std::string> names;
+    for (size_t i = 0; i < n; ++i) {
+        ViewRequest v;
+        v.request = request;
+        v.request.camera = scene.cameras.empty() ? "auto" : std::to_string(i);
+        std::string name = scene.cameras.empty() ? "auto" : fileSafe(scene.cameras[i].name);
+        if (name.empty() || !names.insert(name).second) name = "camera" + std::to_string(i);  // unnamed or a repeat
+        names.insert(name);
+        v.output = replaceAll(replaceAll(pat, "{camera}", name), "{index}", std::to_string(i));
+        v.entry = "--camera all: camera " + std::to_string(i);
+        views.push_back(std::move(v));
+    }
+    return views;
+}
+
+size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* preloaded) {
+    // Every input first, then every output checked, before any drawing (core/output_files.h).
+    OutputFiles outputs;
+    for (const ViewRequest& v : views) job::declareInputs(v.request, outputs);
+    for (const ViewRequest& v : views) {
+        try {
+            outputs.declare(v.output);
+        } catch (const OutputError& e) {
+            throw OutputError(v.entry + ": " + e.what());
+        }
+    }
+    // Views grouped by scene, in the order each scene first appears: one load and one upload each.
+    std::vector<SceneKey> order;
+    std::map<SceneKey, std::vector<size_t>> byScene;
+    for (size_t i = 0; i < views.size(); ++i) {
+        auto [it, fresh] = byScene.try_emplace(sceneKey(views[i].request));
+        if (fresh) order.push_back(it->first);
+        it->second.push_back(i);
+    }
+
+    std::optional<job::Job> loaded;  // the scene being drawn: declared first, so that it outlives the renderer
+    std::optional<vk::HeadlessRenderer> renderer;
+    ProgressLine progress(views.size(), quiet);
+    size_t written = 0;
+    for (const SceneKey& key : order) {
+        const std::vector<size_t>& mine = byScene[key];
+        const job::JobRequest& first = views[mine.front()].request;
+        std::optional<job::Job> next;
+        try {
+            if (preloaded && key == sceneKey(views.front().request)) {
+                next = std::move(*preloaded);
+                preloaded = nullptr;
+                if (!renderer) renderer.emplace(vk::ContextOptions{});
+            } else if (!renderer) {
+                // The first scene loads while the device starts (job/render_job.h).
+                next = job::prepareJob(first, [&] { renderer.emplace(vk::ContextOptions{}); });
+            } else {
+                next = job::prepareJob(first);
+            }
+        } catch (const InputError& e) {
+            throw InputError(views[mine.front()].entry + ": " + e.what());
+        } catch (const UsageError& e) {
+            throw UsageError(views[mine.front()].entry + ": " + e.what());
+        }
+        // The renderer keeps the scene by reference: it takes the scene in its final place. (The previous
+        // scene went just before; the previous renderer draws nothing more and is replaced now.)
+        loaded = std::move(next);
+        renderer->setScene(loaded->scene);
+        // What a state file replaces, restored before each view (views of one scene are independent).
+        const GlState gl0 = loaded->scene.gl;
+        const std::vector<Material> materials0 = loaded->scene.materials;
+        for (size_t i : mine) {
+            const ViewRequest& v = views[i];
+            progress.step(v.output);
+            loaded->scene.gl = gl0;
+            loaded->scene.materials = materials0;
+            try {
+                job::completeJob(*loaded, v.request);
+            } catch (const InputError& e) {
+                throw InputError(v.entry + ": " + e.what());
+            } catch (const UsageError& e) {
+                throw UsageError(v.entry + ": " + e.what());
+            }
+            const ImageView image = renderer->renderInPlace(loaded->view, loaded->frame);
+            outputs.addInputs(loaded->inputFiles);
+            outputs.write(v.output, pngBytes(image, renderProvenance(renderer->deviceInfo(), v.request.scenePath, *loaded)));
+            ++written;
+        }
+    }
+    progress.finish();
+    if (renderer && renderer->validationMessageCount() > 0)
+        throw DeviceError(std::to_string(renderer->validationMessageCount()) + " Vulkan validation message(s)");
+    outputs.commit();
+    if (!quiet) std::printf("lampa: wrote %zu image(s) from %zu scene(s) with one device\n", written, order.size());
+    return written;
+}
+
+}  // namespace lampa::cli
