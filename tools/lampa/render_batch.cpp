@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <optional>
 #include <set>
@@ -96,6 +97,13 @@ size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* 
     std::optional<vk::HeadlessRenderer> renderer;
     ProgressLine progress(views.size(), quiet);
     size_t written = 0;
+    std::future<std::vector<uint8_t>> pending;  // the previous view's PNG, being encoded
+    std::string pendingPath;
+    const auto finishPending = [&] {
+        if (!pending.valid()) return;
+        outputs.write(pendingPath, pending.get());
+        ++written;
+    };
     for (const SceneKey& key : order) {
         const std::vector<size_t>& mine = byScene[key];
         const job::JobRequest& first = views[mine.front()].request;
@@ -135,12 +143,19 @@ size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* 
             } catch (const UsageError& e) {
                 throw UsageError(v.entry + ": " + e.what());
             }
-            const ImageView image = renderer->renderInPlace(loaded->view, loaded->frame);
+            // The PNG of this view is encoded on a second thread while the next view draws; files are
+            // still written on this thread, in order.
+            Image image = renderer->render(loaded->view, loaded->frame);
+            TextChunks text = renderProvenance(renderer->deviceInfo(), v.request.scenePath, *loaded);
             outputs.addInputs(loaded->inputFiles);
-            outputs.write(v.output, pngBytes(image, renderProvenance(renderer->deviceInfo(), v.request.scenePath, *loaded)));
-            ++written;
+            finishPending();
+            pending = std::async(std::launch::async, [image = std::move(image), text = std::move(text)] {
+                return pngBytes(image, text);
+            });
+            pendingPath = v.output;
         }
     }
+    finishPending();
     progress.finish();
     if (renderer && renderer->validationMessageCount() > 0)
         throw DeviceError(std::to_string(renderer->validationMessageCount()) + " Vulkan validation message(s)");
