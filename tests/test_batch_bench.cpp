@@ -164,7 +164,7 @@ TEST_F(BatchCli, BenchPrintsRatiosFirstAndWritesItsJson) {
     size_t roomCases = 0;
     for (const auto& c : j["cases"]) {
         roomCases += c["scene"].get<std::string>().ends_with("room.gltf");
-        for (const char* k : {"lampa_over_reference", "lit_over_unlit"}) EXPECT_GT(c[k].get<double>(), 0) << k;
+        for (const char* k : {"lampa_over_reference", "lit_over_unlit", "min_over_min_reference"}) EXPECT_GT(c[k].get<double>(), 0) << k;
         for (const char* k : {"lampa", "reference", "lampa_unlit"}) {
             EXPECT_GT(c[k]["median_ms"].get<double>(), 0) << k;
             EXPECT_LE(c[k]["min_ms"].get<double>(), c[k]["median_ms"].get<double>()) << k;

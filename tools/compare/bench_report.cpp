@@ -22,11 +22,11 @@ std::string benchTable(const BenchResult& r) {
     const BenchOptions& o = r.options;
     std::string out = format("lampa bench: %dx%d, %d frame(s) of each after %d warm-up, interleaved; medians\n",
                              o.width, o.height, o.frames, o.warmup);
-    out += "ratios (< 1: lampa faster; lit/unlit 1.10 = lighting costs 10%)\n";
-    out += format("%-22s %-12s %11s %10s\n", "scene", "camera", "lampa/ref", "lit/unlit");
+    out += "ratios, medians of back-to-back pairs (< 1: lampa faster; lit/unlit 1.10 = lighting costs 10%)\n";
+    out += format("%-22s %-12s %11s %10s %12s\n", "scene", "camera", "lampa/ref", "lit/unlit", "min/min ref");
     for (const CaseResult& c : r.cases)
-        out += format("%-22s %-12s %10.2fx %9.2fx\n", shortName(c.scene).c_str(), c.camera.c_str(),
-                      c.lampaOverReference, c.litOverUnlit);
+        out += format("%-22s %-12s %10.2fx %9.2fx %11.2fx\n", shortName(c.scene).c_str(), c.camera.c_str(),
+                      c.lampaOverReference, c.litOverUnlit, c.minOverMin);
     out += "\nper frame, ms (median / min): draw + readback into an owned image\n";
     out += format("%-22s %-12s %6s %9s %15s %15s %15s %22s\n", "scene", "camera", "draws", "triangles", "lampa",
                   "reference", "lampa unlit", "lampa plan/record/wait");
@@ -62,6 +62,7 @@ nlohmann::json benchJson(const BenchResult& r) {
                               {"triangles", c.triangles},
                               {"lampa_over_reference", c.lampaOverReference},
                               {"lit_over_unlit", c.litOverUnlit},
+                              {"min_over_min_reference", c.minOverMin},
                               {"lampa", statJson(c.lampa)},
                               {"reference", statJson(c.reference)},
                               {"lampa_unlit", statJson(c.unlit)},

@@ -157,8 +157,16 @@ BenchResult runBench(const std::vector<std::string>& scenes, const BenchOptions&
             c.planMs = median(plan);
             c.recordMs = median(record);
             c.waitMs = median(wait);
-            c.lampaOverReference = c.reference.medianMs > 0 ? c.lampa.medianMs / c.reference.medianMs : 0;
-            c.litOverUnlit = c.unlit.medianMs > 0 ? c.lampa.medianMs / c.unlit.medianMs : 0;
+            // The ratio of each iteration's own pair (drawn within milliseconds of each other), then the
+            // median of those: steadier than a ratio of medians while the machine's load drifts.
+            std::vector<double> overRef, overUnlit;
+            for (size_t i = 0; i < lit.size(); ++i) {
+                if (gl[i] > 0) overRef.push_back(lit[i] / gl[i]);
+                if (unlit[i] > 0) overUnlit.push_back(lit[i] / unlit[i]);
+            }
+            c.lampaOverReference = median(overRef);
+            c.litOverUnlit = median(overUnlit);
+            c.minOverMin = c.reference.minMs > 0 ? c.lampa.minMs / c.reference.minMs : 0;
             result.cases.push_back(c);
         }
         if (lampa.validationMessageCount() > 0)

@@ -32,8 +32,11 @@ struct CaseResult {
     Stat lampa, reference, unlit;
     // lampa's frame split (medians, ms): planning, recording, the submit-to-fence wait (device work).
     double planMs = 0, recordMs = 0, waitMs = 0;
-    double lampaOverReference = 0;  // < 1: lampa is faster (median over median)
-    double litOverUnlit = 0;        // the cost of lighting: 1.10 = 10% over unlit
+    // Medians of each iteration's ratio (lampa's frame over the reference's / over lampa unlit, drawn
+    // back to back): < 1 lampa is faster; lit/unlit 1.10 = lighting costs 10%.
+    double lampaOverReference = 0;
+    double litOverUnlit = 0;
+    double minOverMin = 0;  // lampa's fastest frame over the reference's fastest (the least loaded moments)
 };
 
 // One scene's start-up, in milliseconds, in the order a `lampa render` goes through it.
