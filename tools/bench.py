@@ -4,7 +4,8 @@
 Usage: python3 tools/bench.py [--lampa build/lampa] [--runs 10] [--size 1280x720] [--json FILE]
 For each case: process start to PNG written, median and min wall time over --runs runs, and peak RSS
 (ru_maxrss of each child), for both renderers, and the ratio reference / lampa (> 1: lampa is faster).
-A report, not a gate: nothing here fails on a number.
+A report, not a gate: nothing here fails on a number. Per-frame ratios, measured interleaved in one process,
+are `lampa bench SCENE...` (docs/performance.md); this script stays for process-level numbers.
 """
 import argparse
 import json
