@@ -4,6 +4,12 @@ add_library(lampa_reference STATIC ${LAMPA_REFERENCE_SOURCES})
 target_include_directories(lampa_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_reference PUBLIC lampa_core PkgConfig::OSMESA PkgConfig::EGL)
 
+# lampa export-gl (tools/export_gl): a scene as a C program making the reference's GL calls (as text; no GL).
+file(GLOB LAMPA_EXPORT_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export_gl/*.cpp)
+add_library(lampa_export_gl STATIC ${LAMPA_EXPORT_GL_SOURCES})
+target_include_directories(lampa_export_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lampa_export_gl PUBLIC lampa_core lampa_reference)
+
 # The job layer (tools/job): scene + camera + state + size -> what a renderer draws. Core only, no Vulkan,
 # no GL: render, reference, view and the compare suite share it.
 file(GLOB LAMPA_JOB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/job/*.cpp)
@@ -38,10 +44,10 @@ target_include_directories(lampa_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_viewer PUBLIC lampa_vk lampa_job lampa_imgui glfw)
 target_compile_definitions(lampa_viewer PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
-# The one executable: lampa render | reference | compare | view | trace-info | import-trace.
+# The one executable: lampa render | reference | compare | view | trace-info | import-trace | export-gl.
 file(GLOB LAMPA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lampa/*.cpp)
 add_executable(lampa ${LAMPA_CLI_SOURCES})
 target_include_directories(lampa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa PRIVATE lampa_viewer lampa_vk lampa_reference lampa_compare lampa_job lampa_trace lampa_gl_import CLI11::CLI11)
+target_link_libraries(lampa PRIVATE lampa_viewer lampa_vk lampa_reference lampa_export_gl lampa_compare lampa_job lampa_trace lampa_gl_import CLI11::CLI11)
 target_compile_definitions(lampa PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 set_target_properties(lampa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

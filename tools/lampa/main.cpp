@@ -24,6 +24,7 @@ const char* kUsage =
     "  view SCENE                  open the interactive viewer\n"
     "  trace-info TRACE            frames and calls of an apitrace trace (--dump: exact values)\n"
     "  import-trace TRACE -o S.gltf  a GL 1.x program's frame (apitrace capture) as a glTF scene\n"
+    "  export-gl SCENE -o S.c      the scene as a standalone GL 1.x C program (OSMesa) drawing the reference\n"
     "\n"
     "  lampa <command> --help      options of a command\n"
     "  lampa --version             version\n"
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
         if (cmd == "view") return cli::view(argc - 1, argv + 1);
         if (cmd == "trace-info") return cli::traceInfo(argc - 1, argv + 1);
         if (cmd == "import-trace") return cli::importTrace(argc - 1, argv + 1);
+        if (cmd == "export-gl") return cli::exportGl(argc - 1, argv + 1);
         std::fprintf(stderr, "lampa: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return exit_code::kBadInput;
     } catch (const UsageError& e) {

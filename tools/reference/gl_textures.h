@@ -1,28 +1,96 @@
 // The scene's textures as GL texture objects (GL 1.1): every CPU-built level given with glTexImage2D
 // (GL never generates mip levels here), GL_TEXTURE_MAX_LEVEL = levels - 1, the glTF sampler's filters and
 // wraps, GL_MODULATE. Deleted with the object. Textures are RGBA8 (GL_RGBA8), never sRGB.
+//
+// A template over the GL entry points (`Gl`): GlApi draws, export_gl's CProgramWriter writes the same calls
+// as C text (docs/export-gl.md), so the exported program and the reference make one sequence of calls.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/scene.h"
 #include "reference/gl_api.h"
+#include "reference/gl_marks.h"
 
 namespace lampa::reference {
+namespace texture_detail {
 
-class GlTextures {
+inline GLint glWrap(TexWrap w) {
+    switch (w) {
+        case TexWrap::Repeat: return GL_REPEAT;
+        case TexWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+        case TexWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+    }
+    return GL_REPEAT;
+}
+
+inline GLint glMinFilter(const TexSampler& s) {
+    const bool linear = s.min == TexFilter::Linear;
+    if (!s.mipmapped) return linear ? GL_LINEAR : GL_NEAREST;
+    if (s.mip == TexFilter::Linear) return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+    return linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+}
+
+}  // namespace texture_detail
+
+template <class Gl>
+class GlTextureSet {
 public:
-    GlTextures(const GlApi& gl, const std::vector<Texture>& textures);
-    ~GlTextures();
-    GlTextures(const GlTextures&) = delete;
-    GlTextures& operator=(const GlTextures&) = delete;
+    GlTextureSet(Gl& gl, const std::vector<Texture>& textures) : gl_(gl) {
+        if (textures.empty()) return;
+        beginBlock(gl, Block::Textures, -1, std::string());
+        names_.assign(textures.size(), 0);
+        gl.GenTextures(GLsizei(names_.size()), names_.data());
+        gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        for (size_t i = 0; i < textures.size(); ++i) {
+            const Texture& t = textures[i];
+            beginBlock(gl, Block::Texture, int(i), t.name);
+            gl.BindTexture(GL_TEXTURE_2D, names_[i]);
+            for (size_t level = 0; level < t.levels.size(); ++level) {
+                const TexLevel& l = t.levels[level];
+                gl.TexImage2D(GL_TEXTURE_2D, GLint(level), GL_RGBA8, GLsizei(l.width), GLsizei(l.height), 0,
+                              GL_RGBA, GL_UNSIGNED_BYTE, l.pixels.data());
+            }
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(t.levels.size()) - 1);
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
+                             t.sampler.mag == TexFilter::Linear ? GL_LINEAR : GL_NEAREST);
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, texture_detail::glMinFilter(t.sampler));
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, texture_detail::glWrap(t.sampler.wrapS));
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, texture_detail::glWrap(t.sampler.wrapT));
+            endBlock(gl);
+        }
+        gl.BindTexture(GL_TEXTURE_2D, 0);
+        gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        checkGl(gl, "creating the textures");
+        endBlock(gl);
+    }
+    ~GlTextureSet() {
+        if (!names_.empty()) gl_.DeleteTextures(GLsizei(names_.size()), names_.data());
+    }
+    GlTextureSet(const GlTextureSet&) = delete;
+    GlTextureSet& operator=(const GlTextureSet&) = delete;
 
     // Binds Scene::textures[index] and enables GL_TEXTURE_2D with the TEXCOORD_0 array; -1 disables both.
-    void use(int index) const;
+    void use(int index) const {
+        if (index < 0 || size_t(index) >= names_.size()) {
+            gl_.Disable(GL_TEXTURE_2D);
+            gl_.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+            gl_.BindTexture(GL_TEXTURE_2D, 0);
+            return;
+        }
+        gl_.BindTexture(GL_TEXTURE_2D, names_[size_t(index)]);
+        gl_.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        gl_.Enable(GL_TEXTURE_2D);
+        gl_.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+    }
 
 private:
-    const GlApi& gl_;
+    Gl& gl_;
     std::vector<GLuint> names_;
 };
+
+using GlTextures = GlTextureSet<const GlApi>;
 
 }  // namespace lampa::reference

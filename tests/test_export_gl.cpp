@@ -1,0 +1,132 @@
+// lampa export-gl: every scene in scenes/, at each of its cameras (the auto-fit camera when it has none),
+// exported at 256x192, compiled with the system C compiler (cc -std=c99 -Wall -Wextra -Werror, linked with
+// -lOSMesa -lpng -lm) and run. Its PNG must equal `lampa reference --convention gl` (0 differing pixels, RGBA)
+// and `lampa render` apart from tie-rule pixels (lampa differs from gl, equals the vulkan-convention
+// reference, and the two references differ there: docs/exactness.md). The job is prepared as the CLI does
+// (tools/job), so camera, size and background are the exporter's. Also: a bad scene is exit 2 naming it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "core/image.h"
+#include "core/image_compare.h"
+#include "job/render_job.h"
+#include "reference/reference_renderer.h"
+#include "test_support.h"
+#include "vk/headless_renderer.h"
+
+namespace lampa {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runCommand;
+using test::runLampa;
+
+constexpr const char* kSize = "256x192";
+
+std::vector<std::string> projectScenes() {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(fs::path(LAMPA_SOURCE_DIR) / "scenes"))
+        if (e.path().extension() == ".gltf") out.push_back(e.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::string testName(const ::testing::TestParamInfo<std::string>& info) {
+    std::string s = fs::path(info.param).stem().string();
+    for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return s;
+}
+
+fs::path workDir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("lampa-export-gl-" + std::to_string(::getpid())) / name;
+    fs::create_directories(dir);
+    return dir;
+}
+
+size_t rgbaDiffering(const Image& a, const Image& b) {
+    size_t n = 0;
+    for (size_t p = 0; p < size_t(a.width) * size_t(a.height); ++p)
+        if (!std::equal(a.rgba.begin() + 4 * p, a.rgba.begin() + 4 * p + 4, b.rgba.begin() + 4 * p)) ++n;
+    return n;
+}
+
+// Exports SCENE at camera `camera` ("" = lampa's default), compiles and runs the program; its PNG.
+Image exportedImage(const std::string& scene, const std::string& camera, const fs::path& dir) {
+    const std::string c = (dir / "scene.c").string(), exe = (dir / "scene").string(), png = (dir / "scene.png").string();
+    const auto exp = runLampa("export-gl '" + scene + "' -o '" + c + "' --size " + kSize +
+                              (camera.empty() ? "" : " --camera '" + camera + "'"));
+    EXPECT_EQ(exp.status, 0) << exp.output;
+    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O1 '" + c + "' -o '" + exe + "' -lOSMesa -lpng -lm");
+    EXPECT_EQ(cc.status, 0) << "the exported program does not compile cleanly:\n" << cc.output;
+    const auto run = runCommand("'" + exe + "' '" + png + "'");
+    EXPECT_EQ(run.status, 0) << run.output;
+    if (!fs::exists(png)) return {};
+    return readPng(png);
+}
+
+class ExportGl : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ExportGl, ProgramDrawsTheReferenceImage) {
+    const std::string path = GetParam();
+    job::JobRequest probe;
+    probe.scenePath = path;
+    probe.size = glm::ivec2(256, 192);
+    const size_t cameras = std::max<size_t>(1, job::prepareJob(probe).scene.cameras.size());
+    reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
+    for (size_t i = 0; i < cameras; ++i) {
+        job::JobRequest request = probe;
+        request.camera = std::to_string(i);
+        const job::Job job = job::prepareJob(request);
+        SCOPED_TRACE(path + " camera " + job.camera.name);
+        const Image exported = exportedImage(path, request.camera, workDir(testName({path, 0}) + "-" + request.camera));
+        ASSERT_EQ(exported.width, 256);
+        ASSERT_EQ(exported.height, 192);
+        const Image refGl = ref.render(job.scene, job.view, job.frame, reference::ClipConvention::Gl);
+        const Image refVk = ref.render(job.scene, job.view, job.frame, reference::ClipConvention::Vulkan);
+        vk::HeadlessRenderer lampaRenderer(job.scene);
+        const Image lampaImg = lampaRenderer.render(job.view, job.frame);
+        // The program is the reference's calls: bit for bit the gl-convention reference.
+        const ImageDiff vsRef = compareImages(refGl, exported);
+        EXPECT_EQ(rgbaDiffering(exported, refGl), 0u)
+            << "vs lampa reference --convention gl: first at (" << vsRef.any.x << "," << vsRef.any.y << ") max "
+            << vsRef.any.delta;
+        // lampa render: only edge ties, which GL and Vulkan break differently.
+        const TieRuleCounts tie = classifyTieRule(lampaImg, exported, refVk);
+        EXPECT_EQ(tie.lighting, 0u) << "pixels where lampa render differs from the program and from the vulkan reference";
+        EXPECT_EQ(rgbaDiffering(lampaImg, exported), tie.tieRule) << "every other difference is a tie-rule pixel";
+        std::printf("| %-34s | %-10s | vs reference gl %zu | vs render %zu (%zu tie-rule) |\n",
+                    fs::path(path).stem().c_str(), job.camera.name.c_str(), rgbaDiffering(exported, refGl),
+                    rgbaDiffering(lampaImg, exported), tie.tieRule);
+        EXPECT_EQ(lampaRenderer.validationMessageCount(), 0);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ExportGl, ::testing::ValuesIn(projectScenes()), testName);
+
+TEST(ExportGlCli, ABadSceneIsExitTwoNamingIt) {
+    const fs::path dir = workDir("bad");
+    const std::string bad = (dir / "bad.gltf").string();
+    std::ofstream(bad) << R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":7}]})";
+    const std::string out = (dir / "bad.c").string();
+    const auto r = runLampa("export-gl '" + bad + "' -o '" + out + "'");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("bad.gltf"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << "no output for a refused scene";
+}
+
+TEST(ExportGlCli, AnOutputThatIsTheSceneIsRefused) {
+    const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_diffuse.gltf";
+    const auto r = runLampa("export-gl '" + scene + "' -o '" + scene + "'");
+    EXPECT_EQ(r.status, 4) << r.output;
+}
+
+}  // namespace
+}  // namespace lampa

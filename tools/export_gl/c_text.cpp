@@ -1,0 +1,73 @@
+#include "export_gl/c_text.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/error.h"
+
+namespace lampa::export_gl {
+
+std::string floatLiteral(float v, std::string_view what) {
+    if (!std::isfinite(v)) throw InputError(std::string(what) + ": a value is not finite (" + std::to_string(v) + ")");
+    char buf[48];
+    for (int digits = 6; digits <= 9; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+        // 9 significant digits always identify a float; fewer when they already read back as `v`.
+        if (std::strtof(buf, nullptr) == v && std::signbit(std::strtof(buf, nullptr)) == std::signbit(v)) break;
+    }
+    std::string s = buf;
+    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    return s + "f";
+}
+
+std::string commentText(std::string_view text, size_t limit) {
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+        if (out.size() >= limit) return out + "...";
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c == '*' && i + 1 < text.size() && text[i + 1] == '/') {
+            out += "* ";
+            continue;
+        }
+        if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
+            out += "/ ";
+            continue;
+        }
+        out += (c >= 0x20 && c < 0x7f) ? char(c) : '?';
+    }
+    return out;
+}
+
+std::string identifierPart(std::string_view text, size_t limit) {
+    std::string out;
+    for (const char ch : text) {
+        if (out.size() >= limit) break;
+        const unsigned char c = static_cast<unsigned char>(ch);
+        const bool alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+        if (alnum) out += char(c);
+        else if (!out.empty() && out.back() != '_') out += '_';
+    }
+    while (!out.empty() && out.back() == '_') out.pop_back();
+    return out;
+}
+
+std::string stringLiteralText(std::string_view text) {
+    std::string out;
+    for (const char ch : text) {
+        const unsigned char c = static_cast<unsigned char>(ch);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += char(c);
+        } else if (c >= 0x20 && c < 0x7f && c != '?') {  // '?' escaped: no trigraphs
+            out += char(c);
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\%03o", c);
+            out += buf;
+        }
+    }
+    return out;
+}
+
+}  // namespace lampa::export_gl

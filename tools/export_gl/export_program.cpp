@@ -1,0 +1,207 @@
+#include "export_gl/export_program.h"
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "export_gl/c_text.h"
+#include "export_gl/call_writer.h"
+#include "reference/gl_draw_sequence.h"
+
+namespace lampa::export_gl {
+namespace {
+
+// The parts of the program that do not depend on the scene: the OSMesa context (as the reference's
+// osmesa_context.cpp makes it), the error check, the readback and the PNG writer.
+const char* kSupport = R"(/* ---- Support: GL errors, the OSMesa context, the readback, the PNG file. ---- */
+
+static void check_gl(const char *what)
+{
+    GLenum error = glGetError();
+    if (error != GL_NO_ERROR) {
+        fprintf(stderr, "GL error 0x%04X while %s\n", (unsigned)error, what);
+        exit(3);
+    }
+}
+
+/* A compatibility-profile context on llvmpipe with a 24-bit depth buffer, no stencil, no accumulation
+   buffer: the reference renderer's OSMesa context (tools/reference/osmesa_context.cpp). */
+static OSMesaContext create_context(void)
+{
+    static const int attribs[] = {
+        OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
+        OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5,
+        0};
+    OSMesaContext context;
+    setenv("GALLIUM_DRIVER", "llvmpipe", 0); /* softpipe would draw other pixels; a user's choice wins */
+    context = OSMesaCreateContextAttribs(attribs, NULL);
+    if (!context) {
+        fprintf(stderr, "cannot create an OSMesa GL 4.5 compatibility-profile context\n");
+        exit(3);
+    }
+    return context;
+}
+
+/* glReadPixels gives the bottom row first; PNG wants the top row first. */
+static void read_pixels_top_first(GLubyte *top_first)
+{
+    static GLubyte bottom_first[WIDTH * HEIGHT * 4];
+    int y;
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, bottom_first);
+    check_gl("reading the pixels");
+    for (y = 0; y < HEIGHT; ++y)
+        memcpy(top_first + (size_t)y * WIDTH * 4, bottom_first + (size_t)(HEIGHT - 1 - y) * WIDTH * 4, WIDTH * 4);
+}
+
+/* An 8-bit RGBA PNG, rows top first. Returns 0 on success. */
+static int write_png(const char *path, const GLubyte *rgba)
+{
+    FILE *file = fopen(path, "wb");
+    png_structp png;
+    png_infop info;
+    int y;
+    if (!file) {
+        perror(path);
+        return 1;
+    }
+    png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    info = png ? png_create_info_struct(png) : NULL;
+    if (!png || !info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        fclose(file);
+        fprintf(stderr, "%s: cannot write the PNG\n", path);
+        return 1;
+    }
+    png_init_io(png, file);
+    png_set_IHDR(png, info, WIDTH, HEIGHT, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    for (y = 0; y < HEIGHT; ++y) png_write_row(png, rgba + (size_t)y * WIDTH * 4);
+    png_write_end(png, NULL);
+    png_destroy_write_struct(&png, &info);
+    return fclose(file) == 0 ? 0 : 1;
+}
+)";
+
+std::string vertexData(const Scene& scene, int k) {
+    const Primitive& p = scene.primitives[size_t(k)];
+    const std::string what = scene.sourcePath + ": primitive " + std::to_string(k) + " (vertex data)";
+    std::string s = "/* Primitive " + std::to_string(k) + ": " + std::to_string(p.vertices.size()) + " vertices, " +
+                    std::to_string(p.indices.size() / 3) + " triangles. */\n";
+    s += "static const struct vertex primitive" + std::to_string(k) + "_vertices[" +
+         std::to_string(p.vertices.size()) + "] = {\n";
+    const auto vec = [&](const float* v, int n) {
+        std::string t = "{";
+        for (int i = 0; i < n; ++i) t += (i ? ", " : "") + floatLiteral(v[i], what);
+        return t + "}";
+    };
+    for (const Vertex& v : p.vertices)
+        s += "    {" + vec(&v.position[0], 3) + ", " + vec(&v.normal[0], 3) + ", " + vec(&v.color[0], 4) + ", " +
+             vec(&v.uv[0], 2) + "},\n";
+    s += "};\n";
+    s += "static const GLuint primitive" + std::to_string(k) + "_indices[" + std::to_string(p.indices.size()) +
+         "] = {";
+    for (size_t i = 0; i < p.indices.size(); ++i) {
+        if (i % 3 == 0) s += (i % 24 == 0) ? "\n    " : "  ";
+        s += std::to_string(p.indices[i]) + ",";
+        if (i % 3 != 2) s += " ";
+    }
+    return s + "\n};\n\n";
+}
+
+std::string texelData(const Scene& scene, int t, int level) {
+    const TexLevel& l = scene.textures[size_t(t)].levels[size_t(level)];
+    std::string s = "/* Texture " + std::to_string(t) + " level " + std::to_string(level) + ": " +
+                    std::to_string(l.width) + "x" + std::to_string(l.height) +
+                    " RGBA8, rows from v = 0 (the image's top row) on. */\n";
+    s += "static const GLubyte texture" + std::to_string(t) + "_level" + std::to_string(level) + "[" +
+         std::to_string(l.pixels.size()) + "] = {";
+    char buf[8];
+    for (size_t i = 0; i < l.pixels.size(); ++i) {
+        if (i % 16 == 0) s += "\n    ";
+        std::snprintf(buf, sizeof buf, "0x%02x,", l.pixels[i]);
+        s += buf;
+    }
+    return s + "\n};\n\n";
+}
+
+std::string matrixData(const CallWriter::NamedMatrix& m) {
+    std::string s = "/* " + m.comment + ": column-major (GL's order), one column per line. */\n";
+    s += "static const GLfloat " + m.name + "[16] = {\n";
+    for (int c = 0; c < 4; ++c) {
+        s += "    ";
+        for (int r = 0; r < 4; ++r) s += floatLiteral(m.values[c * 4 + r], m.comment) + (c * 4 + r < 15 ? ", " : "");
+        s += "\n";
+    }
+    return s + "};\n\n";
+}
+
+std::string functionText(const CFunction& f) {
+    std::string s = "/* ";
+    for (char c : f.comment) s += c == '\n' ? std::string("\n   ") : std::string(1, c);
+    s += " */\nstatic void " + f.name + "(void)\n{\n" + f.body + "}\n\n";
+    return s;
+}
+
+}  // namespace
+
+std::string exportProgram(const Scene& scene, const ViewSetup& view, const FrameSettings& frame,
+                          const ExportInfo& info) {
+    if (frame.width <= 0 || frame.height <= 0 || frame.width > 16384 || frame.height > 16384)
+        throw UsageError("export-gl: image size " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                         " is out of range (1..16384)");
+    CallWriter writer(scene, view, frame.width, frame.height);
+    const reference::GlDrawSettings settings{.width = frame.width,
+                                             .height = frame.height,
+                                             .background = frame.background,
+                                             .convention = reference::ClipConvention::Gl,
+                                             .framebufferObject = false};
+    reference::sequence::drawSceneCalls(writer, scene, view, settings);
+
+    const std::string w = std::to_string(frame.width), h = std::to_string(frame.height);
+    std::string s;
+    s += "/* " + commentText(info.source, 200) + " as a GL 1.x program: written by lampa export-gl " +
+         commentText(info.version) + ",\n   camera \"" + commentText(info.camera) + "\", " + w + "x" + h + ".\n\n";
+    s += "   It makes the calls `lampa reference --convention gl` makes for this scene, in the same order, and\n"
+         "   writes the image it draws (OSMesa, llvmpipe) as a PNG: the same pixels, bit for bit.\n"
+         "   Build and run (Debian: libosmesa6-dev, libpng-dev):\n"
+         "       cc -std=c99 -Wall -Wextra -O2 scene.c -o scene -lOSMesa -lpng -lm\n"
+         "       ./scene out.png\n"
+         "   Every float below reads back as exactly the value lampa used. */\n";
+    s += "#define _POSIX_C_SOURCE 200112L /* setenv */\n"
+         "#include <GL/osmesa.h>\n#include <GL/gl.h>\n#include <png.h>\n"
+         "#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n\n";
+    s += "#define WIDTH " + w + "\n#define HEIGHT " + h + "\n\n";
+    s += "/* One vertex as lampa holds it (48 bytes, interleaved): the arrays below are GL client arrays with this\n"
+         "   stride. color is COLOR_0, (1, 1, 1, 1) when the glTF primitive has none; uv is TEXCOORD_0. */\n"
+         "struct vertex {\n    GLfloat position[3];\n    GLfloat normal[3];\n    GLfloat color[4];\n"
+         "    GLfloat uv[2];\n};\n\n";
+    s += "/* ---- Data: matrices, geometry, texels. ---- */\n\n";
+    for (const auto& m : writer.matricesUsed()) s += matrixData(m);
+    for (int k : writer.primitivesUsed()) s += vertexData(scene, k);
+    for (const auto& [t, l] : writer.textureLevelsUsed()) s += texelData(scene, t, l);
+    if (writer.textureNameCount() > 0)
+        s += "static GLuint texture_names[" + std::to_string(writer.textureNameCount()) + "];\n\n";
+    s += kSupport;
+    s += "\n/* ---- The GL calls, in the reference renderer's order (tools/reference/gl_draw_sequence.h). ---- */\n\n";
+    for (const CFunction& f : writer.functions()) s += functionText(f);
+    s += "int main(int argc, char **argv)\n{\n"
+         "    static GLubyte buffer[WIDTH * HEIGHT * 4]; /* OSMesa draws here, bottom row first */\n"
+         "    static GLubyte image[WIDTH * HEIGHT * 4];\n"
+         "    const char *out = argc > 1 ? argv[1] : \"scene.png\";\n"
+         "    OSMesaContext context = create_context();\n"
+         "    if (!OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, WIDTH, HEIGHT)) {\n"
+         "        fprintf(stderr, \"OSMesaMakeCurrent failed\\n\");\n"
+         "        return 3;\n"
+         "    }\n"
+         "    OSMesaPixelStore(OSMESA_Y_UP, 1);\n\n";
+    s += writer.mainBody();
+    s += "\n    read_pixels_top_first(image);\n"
+         "    OSMesaDestroyContext(context);\n"
+         "    if (write_png(out, image) != 0) return 4;\n"
+         "    printf(\"%s: %dx%d\\n\", out, WIDTH, HEIGHT);\n"
+         "    return 0;\n}\n";
+    return s;
+}
+
+}  // namespace lampa::export_gl

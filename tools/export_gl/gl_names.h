@@ -1,0 +1,18 @@
+// GL enum values -> their names in <GL/gl.h>, for the calls `lampa export-gl` writes. Only the enums the
+// reference's sequence of calls passes (tools/reference/gl_draw_sequence.h, gl_textures.h). No GL calls.
+#pragma once
+
+#include <string>
+
+#include "reference/gl_api.h"
+
+namespace lampa::export_gl {
+
+// "GL_LIGHTING", "GL_LIGHT3", ...; an enum outside the table as "0x%04X" (the value, still valid C).
+std::string enumName(GLenum value);
+// "GL_TRUE" / "GL_FALSE" (glDepthMask, GL_LIGHT_MODEL_LOCAL_VIEWER / TWO_SIDE).
+std::string booleanName(GLint value);
+// glClear's mask: "GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT".
+std::string clearMaskText(GLbitfield mask);
+
+}  // namespace lampa::export_gl

@@ -1,0 +1,54 @@
+// lampa export-gl SCENE -o scene.c: the scene as a standalone GL 1.x C program (OSMesa + libpng) that makes
+// the reference renderer's calls and writes the same image (docs/export-gl.md).
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/error.h"
+#include "core/output_files.h"
+#include "export_gl/export_program.h"
+#include "job/render_job.h"
+#include "lampa/cli_common.h"
+#include "lampa/commands.h"
+
+namespace lampa::cli {
+
+int exportGl(int argc, char** argv) {
+    CLI::App app{"Write a glTF scene as a standalone C program of legacy GL 1.x calls (OSMesa, libpng) that draws "
+                 "the image of lampa reference --convention gl.",
+                 "lampa export-gl"};
+    std::string out, size = "1280x720", background = "0,0,0,1";
+    job::JobRequest request;
+    app.add_option("scene", request.scenePath, "glTF scene (.gltf / .glb)")->required();
+    app.add_option("-o,--output", out, "output C source (build: cc -std=c99 scene.c -lOSMesa -lpng -lm)")->required();
+    app.add_option("--size", size, "image size WxH of the program's PNG")->capture_default_str();
+    app.add_option("--camera", request.camera, "camera index or name, or \"auto\" (default: the first camera)");
+    int sceneIndex = -1;
+    app.add_option("--scene", sceneIndex, "glTF scene index (default: the file's default scene)");
+    app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
+    app.add_option("--state", request.statePath,
+                   "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
+    setFooter(app, "0 ok, 2 bad usage or bad input, 4 output not writable",
+              "The program makes the reference's GL calls in its order (gl clip convention, OSMesa): its PNG equals\n"
+              "lampa reference --convention gl bit for bit. The output must be a regular file or a new path and no "
+              "input.");
+    if (!parseArguments(app, "export-gl", argc, argv)) return exit_code::kOk;
+    fillJobRequest(app, sceneIndex, size, background, request);
+
+    OutputFiles outputs;
+    job::declareInputs(request, outputs);
+    outputs.declare(out);
+    const job::Job job = job::prepareJob(request);
+    outputs.addInputs(job.inputFiles);
+    const std::string program = export_gl::exportProgram(
+        job.scene, job.view, job.frame,
+        export_gl::ExportInfo{.source = request.scenePath, .camera = job.camera.name, .version = LAMPA_VERSION});
+    outputs.write(out, program);
+    outputs.commit();
+    std::printf("%s: %dx%d, camera \"%s\", %zu bytes of C\n", out.c_str(), job.frame.width, job.frame.height,
+                job.camera.name.c_str(), program.size());
+    return exit_code::kOk;
+}
+
+}  // namespace lampa::cli

@@ -1,0 +1,235 @@
+// The reference's sequence of GL calls for a lampa::Scene, as a template over the GL entry points (`Gl`):
+// drawn through GlApi by gl_draw.cpp (drawScene, drawVertexPoints), written as C text by export_gl's
+// CProgramWriter (`lampa export-gl`, docs/export-gl.md). One sequence, so the exported program makes exactly
+// the reference's calls in the reference's order. Each block names the GL rule it follows; the values are
+// the scene's own (GlState, GlMaterial), never re-derived here, so Mesa computes every derived constant itself.
+// The marks (gl_marks.h) call no GL.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "core/camera.h"
+#include "core/draw_rules.h"
+#include "core/error.h"
+#include "core/scene.h"
+#include "reference/gl_api.h"
+#include "reference/gl_draw.h"
+#include "reference/gl_marks.h"
+#include "reference/gl_textures.h"
+
+namespace lampa::reference::sequence {
+
+inline GLenum glFace(Face face) {
+    switch (face) {
+        case Face::Front: return GL_FRONT;
+        case Face::Back: return GL_BACK;
+        case Face::FrontAndBack: return GL_FRONT_AND_BACK;
+    }
+    return GL_FRONT_AND_BACK;
+}
+
+inline GLenum glColorMaterialMode(ColorMaterialMode mode) {
+    switch (mode) {
+        case ColorMaterialMode::Emission: return GL_EMISSION;
+        case ColorMaterialMode::Ambient: return GL_AMBIENT;
+        case ColorMaterialMode::Diffuse: return GL_DIFFUSE;
+        case ColorMaterialMode::Specular: return GL_SPECULAR;
+        case ColorMaterialMode::AmbientAndDiffuse:
+        case ColorMaterialMode::None: break;
+    }
+    return GL_AMBIENT_AND_DIFFUSE;
+}
+
+template <class Gl>
+void setEnabled(Gl& gl, GLenum cap, bool on) {
+    on ? gl.Enable(cap) : gl.Disable(cap);
+}
+
+// State that holds for the whole frame: comparison settings and the vertex arrays.
+template <class Gl>
+void setFrameState(Gl& gl) {
+    // Comparison runs: no dithering, no multisampling, depth test GL_LESS (GL's default function).
+    gl.Disable(GL_DITHER);
+    gl.Disable(GL_MULTISAMPLE);
+    gl.Disable(GL_BLEND);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.EnableClientState(GL_VERTEX_ARRAY);
+    gl.EnableClientState(GL_NORMAL_ARRAY);
+    gl.EnableClientState(GL_COLOR_ARRAY);
+}
+
+// The lighting state: projection, lights, light model, switches. Set once for the scene's state, and again
+// before a draw whose state differs (a LAMPA_fixed_function 1.1 node block), as a GL program changes its
+// state between draws; GL keeps each value until it is set again. `stateIndex`: for the marks only (-1: the
+// scene's state, else the Scene::nodeStates block).
+template <class Gl>
+void setLightingState(Gl& gl, const GlState& state, const ViewSetup& view, const glm::mat4& projection,
+                      int stateIndex) {
+    beginBlock(gl, Block::LightingState, stateIndex, std::string());
+    gl.MatrixMode(GL_PROJECTION);
+    gl.LoadMatrixf(&projection[0][0]);
+
+    // glLight(GL_POSITION / GL_SPOT_DIRECTION) transforms by the modelview current at call time. lampa's light
+    // values are in world space, so that modelview is the view matrix: Mesa stores eye-space values.
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.LoadMatrixf(&view.view[0][0]);
+    for (int i = 0; i < kMaxLights; ++i) {
+        const GlLight& l = state.lights[size_t(i)];
+        const GLenum id = GLenum(GL_LIGHT0 + i);
+        beginBlock(gl, Block::Light, i, std::string());
+        gl.Lightfv(id, GL_AMBIENT, &l.ambient[0]);
+        gl.Lightfv(id, GL_DIFFUSE, &l.diffuse[0]);
+        gl.Lightfv(id, GL_SPECULAR, &l.specular[0]);
+        gl.Lightfv(id, GL_POSITION, &l.position[0]);
+        gl.Lightfv(id, GL_SPOT_DIRECTION, &l.spotDirection[0]);
+        gl.Lightf(id, GL_SPOT_EXPONENT, l.spotExponent);
+        gl.Lightf(id, GL_SPOT_CUTOFF, l.spotCutoff);
+        gl.Lightf(id, GL_CONSTANT_ATTENUATION, l.constantAttenuation);
+        gl.Lightf(id, GL_LINEAR_ATTENUATION, l.linearAttenuation);
+        gl.Lightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation);
+        setEnabled(gl, id, l.enabled);
+        endBlock(gl);
+    }
+
+    gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, &state.lightModel.ambient[0]);
+    gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, state.lightModel.localViewer ? GL_TRUE : GL_FALSE);
+    gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, state.lightModel.colorControl == ColorControl::SeparateSpecular
+                                                     ? GL_SEPARATE_SPECULAR_COLOR
+                                                     : GL_SINGLE_COLOR);
+    setEnabled(gl, GL_LIGHTING, state.lighting);
+    setEnabled(gl, GL_NORMALIZE, state.normalize);
+    setEnabled(gl, GL_RESCALE_NORMAL, state.rescaleNormal);
+    gl.ShadeModel(state.shadeModel == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);
+    // Provoking vertex: GL's default, the last vertex of a triangle (glProvokingVertex is left alone).
+    endBlock(gl);
+}
+
+// Sets the draw's lighting state when it differs from the one GL holds (`current`, updated).
+struct LightingState {
+    GlState gl;
+    glm::mat4 projection{1.0f};
+};
+template <class Gl>
+void useLightingState(Gl& gl, std::optional<LightingState>& current, const GlState& state, const ViewSetup& view,
+                      const glm::mat4& projection, int stateIndex) {
+    if (current && current->gl == state && current->projection == projection) return;
+    setLightingState(gl, state, view, projection, stateIndex);
+    current = LightingState{state, projection};
+}
+
+template <class Gl>
+void setMaterialFace(Gl& gl, GLenum face, const GlMaterialFace& m) {
+    gl.Materialfv(face, GL_AMBIENT, &m.ambient[0]);
+    gl.Materialfv(face, GL_DIFFUSE, &m.diffuse[0]);
+    gl.Materialfv(face, GL_SPECULAR, &m.specular[0]);
+    gl.Materialfv(face, GL_EMISSION, &m.emission[0]);
+    gl.Materialf(face, GL_SHININESS, m.shininess);
+}
+
+// Scene::materials index of `m`, -1 for the default material (for the marks only).
+inline int materialIndex(const Scene& scene, const Material* m) {
+    for (size_t i = 0; i < scene.materials.size(); ++i)
+        if (&scene.materials[i] == m) return int(i);
+    return -1;
+}
+
+// Per-draw state, resolved by the rules both renderers share (core/draw_rules.h).
+template <class Gl>
+void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawItem& draw, const ViewSetup& view,
+                  bool reverseFrontFace) {
+    if (r.cull == CullMode::None) {
+        gl.Disable(GL_CULL_FACE);
+    } else {
+        gl.Enable(GL_CULL_FACE);
+        gl.CullFace(r.cull == CullMode::Front ? GL_FRONT : r.cull == CullMode::Back ? GL_BACK : GL_FRONT_AND_BACK);
+    }
+    const bool ccw = (r.frontFace == FrontFace::CCW) != reverseFrontFace;
+    gl.FrontFace(ccw ? GL_CCW : GL_CW);
+    gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, r.twoSide ? GL_TRUE : GL_FALSE);
+    gl.ShadeModel(r.shadeModel == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);  // the draw's (material 1.1, else scene)
+
+    // glMaterial ignores the components colour material tracks while GL_COLOR_MATERIAL is on, so set the
+    // material with it off; enabling it afterwards makes the tracked components follow the colour array.
+    beginBlock(gl, Block::Material, materialIndex(scene, r.material), r.material->name);
+    gl.Disable(GL_COLOR_MATERIAL);
+    setMaterialFace(gl, GL_FRONT, r.material->gl.front);
+    setMaterialFace(gl, GL_BACK, r.material->gl.back);
+    if (r.material->gl.colorMaterialMode != ColorMaterialMode::None) {
+        gl.ColorMaterial(glFace(r.material->gl.colorMaterialFace), glColorMaterialMode(r.material->gl.colorMaterialMode));
+        gl.Enable(GL_COLOR_MATERIAL);
+    }
+    endBlock(gl);
+
+    // Modelview = view * world, multiplied by Mesa itself (its matmul4), as the Vulkan side replicates.
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.LoadMatrixf(&view.view[0][0]);
+    gl.MultMatrixf(&draw.world[0][0]);
+}
+
+template <class Gl>
+void bindVertexArrays(Gl& gl, const Primitive& p) {
+    constexpr GLsizei stride = sizeof(Vertex);
+    const Vertex* v = p.vertices.data();
+    gl.VertexPointer(3, GL_FLOAT, stride, &v->position);
+    gl.NormalPointer(GL_FLOAT, stride, &v->normal);
+    gl.ColorPointer(4, GL_FLOAT, stride, &v->color);  // COLOR_0, (1,1,1,1) when absent
+    gl.TexCoordPointer(2, GL_FLOAT, stride, &v->uv);  // TEXCOORD_0 (offset 40); read only while texturing
+}
+
+inline const Primitive& primitiveOf(const Scene& scene, const DrawItem& draw) {
+    if (draw.primitive < 0 || size_t(draw.primitive) >= scene.primitives.size())
+        throw InputError(scene.sourcePath + ": draw of node \"" + draw.nodeName + "\" names primitive " +
+                         std::to_string(draw.primitive) + " of " + std::to_string(scene.primitives.size()));
+    return scene.primitives[size_t(draw.primitive)];
+}
+
+// drawScene (gl_draw.h): clears the bound target and draws every DrawItem of `scene` seen through `view`.
+template <class Gl>
+void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlDrawSettings& settings) {
+    const bool vulkan = settings.convention == ClipConvention::Vulkan;
+    beginBlock(gl, Block::Frame, -1, std::string());
+    gl.Viewport(0, 0, settings.width, settings.height);
+    // ARB_clip_control: an upper-left origin flips window y, and Mesa's state tracker then flips its edge
+    // tie rule (st_atom_rasterizer.c); with the projection's y negated the picture lands where GL's would.
+    const bool upperLeft = vulkan != settings.framebufferObject;
+    gl.ClipControl(upperLeft ? GL_UPPER_LEFT : GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    gl.ClearColor(settings.background.r, settings.background.g, settings.background.b, settings.background.a);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    setFrameState(gl);
+    endBlock(gl);
+    std::optional<LightingState> current;
+    const glm::mat4 sceneProjection = conventionProjection(view.projection, settings.convention);
+    useLightingState(gl, current, scene.gl, view, sceneProjection, -1);
+    checkGl(gl, "setting the frame's lighting state");
+    const GlTextureSet<Gl> textures(gl, scene.textures);
+    // Draws in scene order: the depth-first node order (depth ties depend on it), as the Vulkan plan.
+    for (size_t d = 0; d < scene.draws.size(); ++d) {
+        const DrawItem& draw = scene.draws[d];
+        const Primitive& p = primitiveOf(scene, draw);
+        if (p.indices.empty()) continue;
+        const GlState state = drawGlState(scene, draw);  // the node block's state (core/draw_rules.h)
+        const glm::mat4* own = drawProjection(scene, draw);
+        useLightingState(gl, current, state, view, own ? conventionProjection(*own, settings.convention) : sceneProjection,
+                         draw.state);
+        const ResolvedDraw r = resolveDraw(scene, draw, state);
+        beginBlock(gl, Block::Draw, int(d), draw.nodeName);
+        setDrawState(gl, scene, r, draw, view, vulkan);
+        textures.use(r.texture);  // GL_TEXTURE_2D only for textured draws
+        bindVertexArrays(gl, p);
+        gl.DrawElements(GL_TRIANGLES, GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
+        endBlock(gl);
+    }
+    beginBlock(gl, Block::Finish, -1, std::string());
+    textures.use(-1);
+    gl.Finish();
+    checkGl(gl, "drawing the scene");
+    endBlock(gl);
+}
+
+}  // namespace lampa::reference::sequence
