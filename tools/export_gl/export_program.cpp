@@ -130,8 +130,8 @@ std::string matrixData(const CallWriter::NamedMatrix& m) {
     s += "static const GLfloat " + m.name + "[16] = {\n";
     for (int c = 0; c < 4; ++c) {
         s += "    ";
-        for (int r = 0; r < 4; ++r) s += floatLiteral(m.values[c * 4 + r], m.comment) + (c * 4 + r < 15 ? ", " : "");
-        s += "\n";
+        for (int r = 0; r < 4; ++r) s += floatLiteral(m.values[c * 4 + r], m.comment) + (r < 3 ? ", " : "");
+        s += c < 3 ? ",\n" : "\n";
     }
     return s + "};\n\n";
 }
