@@ -64,7 +64,7 @@ Image exportedImage(const std::string& scene, const std::string& camera, const f
     const auto exp = runLampa("export-gl '" + scene + "' -o '" + c + "' --size " + kSize +
                               (camera.empty() ? "" : " --camera '" + camera + "'"));
     EXPECT_EQ(exp.status, 0) << exp.output;
-    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O1 '" + c + "' -o '" + exe + "' -lOSMesa -lpng -lm");
+    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 '" + c + "' -o '" + exe + "' -lOSMesa -lpng -lm");
     EXPECT_EQ(cc.status, 0) << "the exported program does not compile cleanly:\n" << cc.output;
     const auto run = runCommand("'" + exe + "' '" + png + "'");
     EXPECT_EQ(run.status, 0) << run.output;

@@ -23,6 +23,7 @@ static void check_gl(const char *what)
     }
 }
 
+#ifndef LAMPA_EXPORT_GLX
 /* A compatibility-profile context on llvmpipe with a 24-bit depth buffer, no stencil, no accumulation
    buffer: the reference renderer's OSMesa context (tools/reference/osmesa_context.cpp). */
 static OSMesaContext create_context(void)
@@ -40,6 +41,41 @@ static OSMesaContext create_context(void)
     }
     return context;
 }
+#endif
+
+#ifdef LAMPA_EXPORT_GLX
+/* Alternative target, for capturing the program with apitrace (which traces GLX, not OSMesa): a
+   WIDTH x HEIGHT double-buffered GLX window with a 24-bit depth buffer. Build with -DLAMPA_EXPORT_GLX and
+   -lGL -lX11 instead of -lOSMesa; frames 0-2 are drawn, each ended by glXSwapBuffers, then once more
+   for the PNG (so no glReadPixels is part of a captured frame). */
+struct glx_window {
+    Display *display;
+    Window window;
+    GLXContext context;
+};
+
+static int open_glx_window(struct glx_window *w)
+{
+    int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
+                     GLX_DEPTH_SIZE, 24, None};
+    XVisualInfo *visual;
+    XSetWindowAttributes window_attribs;
+    w->display = XOpenDisplay(NULL);
+    if (!w->display) return 0;
+    visual = glXChooseVisual(w->display, DefaultScreen(w->display), attribs);
+    if (!visual) return 0;
+    memset(&window_attribs, 0, sizeof window_attribs);
+    window_attribs.colormap = XCreateColormap(w->display, RootWindow(w->display, visual->screen), visual->visual,
+                                              AllocNone);
+    w->window = XCreateWindow(w->display, RootWindow(w->display, visual->screen), 0, 0, WIDTH, HEIGHT, 0,
+                              visual->depth, InputOutput, visual->visual, CWColormap, &window_attribs);
+    XMapWindow(w->display, w->window);
+    XSync(w->display, False);
+    w->context = glXCreateContext(w->display, visual, NULL, True);
+    XFree(visual);
+    return w->context && glXMakeCurrent(w->display, w->window, w->context);
+}
+#endif
 
 /* glReadPixels gives the bottom row first; PNG wants the top row first. */
 static void read_pixels_top_first(GLubyte *top_first)
@@ -167,9 +203,11 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "   Build and run (Debian: libosmesa6-dev, libpng-dev):\n"
          "       cc -std=c99 -Wall -Wextra -O2 scene.c -o scene -lOSMesa -lpng -lm\n"
          "       ./scene out.png\n"
+         "   For apitrace (it traces GLX): cc ... -DLAMPA_EXPORT_GLX scene.c -lGL -lX11 -lpng -lm, run under X.\n"
          "   Every float below reads back as exactly the value lampa used. */\n";
     s += "#define _POSIX_C_SOURCE 200112L /* setenv */\n"
-         "#include <GL/osmesa.h>\n#include <GL/gl.h>\n#include <png.h>\n"
+         "#ifdef LAMPA_EXPORT_GLX\n#include <GL/glx.h>\n#include <X11/Xlib.h>\n#else\n#include <GL/osmesa.h>\n#endif\n"
+         "#include <GL/gl.h>\n#include <png.h>\n"
          "#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n\n";
     s += "#define WIDTH " + w + "\n#define HEIGHT " + h + "\n\n";
     s += "/* One vertex as lampa holds it (48 bytes, interleaved): the arrays below are GL client arrays with this\n"
@@ -185,19 +223,40 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
     s += kSupport;
     s += "\n/* ---- The GL calls, in the reference renderer's order (tools/reference/gl_draw_sequence.h). ---- */\n\n";
     for (const CFunction& f : writer.functions()) s += functionText(f);
+    s += "/* The whole frame: every call of `lampa reference --convention gl`, in its order. */\n"
+         "static void draw_frame(void)\n{\n" + writer.mainBody() + "}\n\n";
     s += "int main(int argc, char **argv)\n{\n"
-         "    static GLubyte buffer[WIDTH * HEIGHT * 4]; /* OSMesa draws here, bottom row first */\n"
          "    static GLubyte image[WIDTH * HEIGHT * 4];\n"
          "    const char *out = argc > 1 ? argv[1] : \"scene.png\";\n"
+         "#ifdef LAMPA_EXPORT_GLX\n"
+         "    struct glx_window w;\n"
+         "    int frame;\n"
+         "    if (!open_glx_window(&w)) {\n"
+         "        fprintf(stderr, \"no GLX window (is DISPLAY set?)\\n\");\n"
+         "        return 3;\n"
+         "    }\n"
+         "    for (frame = 0; frame < 3; ++frame) { /* frames 0-2 for the trace, each ended by a swap */\n"
+         "        draw_frame();\n"
+         "        glXSwapBuffers(w.display, w.window);\n"
+         "    }\n"
+         "    draw_frame(); /* once more for the PNG, read from the back buffer (after frame 2) */\n"
+         "    read_pixels_top_first(image);\n"
+         "    glXMakeCurrent(w.display, None, NULL);\n"
+         "    glXDestroyContext(w.display, w.context);\n"
+         "    XDestroyWindow(w.display, w.window);\n"
+         "    XCloseDisplay(w.display);\n"
+         "#else\n"
+         "    static GLubyte buffer[WIDTH * HEIGHT * 4]; /* OSMesa draws here, bottom row first */\n"
          "    OSMesaContext context = create_context();\n"
          "    if (!OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, WIDTH, HEIGHT)) {\n"
          "        fprintf(stderr, \"OSMesaMakeCurrent failed\\n\");\n"
          "        return 3;\n"
          "    }\n"
-         "    OSMesaPixelStore(OSMESA_Y_UP, 1);\n\n";
-    s += writer.mainBody();
-    s += "\n    read_pixels_top_first(image);\n"
+         "    OSMesaPixelStore(OSMESA_Y_UP, 1);\n"
+         "    draw_frame();\n"
+         "    read_pixels_top_first(image);\n"
          "    OSMesaDestroyContext(context);\n"
+         "#endif\n"
          "    if (write_png(out, image) != 0) return 4;\n"
          "    printf(\"%s: %dx%d\\n\", out, WIDTH, HEIGHT);\n"
          "    return 0;\n}\n";
