@@ -4,6 +4,9 @@
 // and `lampa render` apart from tie-rule pixels (lampa differs from gl, equals the vulkan-convention
 // reference, and the two references differ there: docs/exactness.md). The job is prepared as the CLI does
 // (tools/job), so camera, size and background are the exporter's. Also: a bad scene is exit 2 naming it.
+// And the loop with the trace importer: the program built for GLX (-DLAMPA_EXPORT_GLX), captured with apitrace
+// under Xvfb and imported (frame 2) gives back the scene: its gl reference equals the program's OSMesa image
+// and its lampa render equals the original's, both 0 differing pixels (RGB: a GLX window has no alpha).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +22,7 @@
 #include "job/render_job.h"
 #include "reference/reference_renderer.h"
 #include "test_support.h"
+#include "trace_test_support.h"
 #include "vk/headless_renderer.h"
 
 namespace lampa {
@@ -86,7 +90,8 @@ TEST_P(ExportGl, ProgramDrawsTheReferenceImage) {
         request.camera = std::to_string(i);
         const job::Job job = job::prepareJob(request);
         SCOPED_TRACE(path + " camera " + job.camera.name);
-        const Image exported = exportedImage(path, request.camera, workDir(testName({path, 0}) + "-" + request.camera));
+        const fs::path dir = workDir(testName({path, 0}) + "-" + request.camera);
+        const Image exported = exportedImage(path, request.camera, dir);
         ASSERT_EQ(exported.width, 256);
         ASSERT_EQ(exported.height, 192);
         const Image refGl = ref.render(job.scene, job.view, job.frame, reference::ClipConvention::Gl);
@@ -106,10 +111,61 @@ TEST_P(ExportGl, ProgramDrawsTheReferenceImage) {
                     fs::path(path).stem().c_str(), job.camera.name.c_str(), rgbaDiffering(exported, refGl),
                     rgbaDiffering(lampaImg, exported), tie.tieRule);
         EXPECT_EQ(lampaRenderer.validationMessageCount(), 0);
+        if (!::testing::Test::HasFailure()) fs::remove_all(dir);
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ExportGl, ::testing::ValuesIn(projectScenes()), testName);
+
+size_t rgbDiffering(const Image& a, const Image& b) {
+    size_t n = 0;
+    for (size_t p = 0; p < size_t(a.width) * size_t(a.height); ++p)
+        if (!std::equal(a.rgba.begin() + 4 * p, a.rgba.begin() + 4 * p + 3, b.rgba.begin() + 4 * p)) ++n;
+    return n;
+}
+
+// Scenes for the loop (each capture costs a few seconds): node state blocks, textures and mip levels (the
+// room, its first camera), colour material, two-sided lighting, flat shading, lighting off, eight lights, a
+// spotlight. Measured on all of scenes/ (docs/export-gl.md): 26 of 28 close the loop at 0 pixels; the importer
+// refuses demo_front_face_cw (a mirrored modelview) and demo_spot_directional (a spotlight at infinity).
+const std::vector<std::string> kLoopScenes = {"demo_state_blocks", "room",           "demo_color_material",
+                                              "demo_two_side_on",  "demo_shade_flat", "demo_lighting_off",
+                                              "demo_eight_lights", "demo_spot_exponent"};
+
+class ExportGlTraceLoop : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ExportGlTraceLoop, ImportedCaptureIsTheSameScene) {
+    LAMPA_REQUIRE_CAPTURE_TOOLS();
+    const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/" + GetParam() + ".gltf";
+    const fs::path dir = workDir("loop-" + GetParam());
+    const Image program = exportedImage(scene, "", dir);  // also writes dir/scene.c
+    ASSERT_EQ(program.width, 256);
+    const std::string exe = (dir / "scene-glx").string(), trace = (dir / "scene.trace").string(),
+                      imported = (dir / "f2.gltf").string();
+    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 -DLAMPA_EXPORT_GLX '" + (dir / "scene.c").string() +
+                               "' -o '" + exe + "' -lGL -lX11 -lpng -lm");
+    ASSERT_EQ(cc.status, 0) << cc.output;
+    const auto cap = runCommand("xvfb-run -a -s '-screen 0 800x600x24' apitrace trace -o '" + trace + "' '" + exe +
+                                "' '" + (dir / "glx.png").string() + "'");
+    ASSERT_TRUE(fs::exists(trace)) << cap.output;
+    EXPECT_EQ(rgbDiffering(readPng((dir / "glx.png").string()), program), 0u) << "GLX window vs OSMesa buffer";
+    const auto imp = runLampa("import-trace '" + trace + "' -o '" + imported + "' --frame 2");
+    ASSERT_EQ(imp.status, 0) << imp.output;
+    const std::string refPng = (dir / "f2-reference.png").string(), renderPng = (dir / "f2-render.png").string(),
+                      originalPng = (dir / "render.png").string();
+    ASSERT_EQ(runLampa("reference '" + imported + "' -o '" + refPng + "' --convention gl").status, 0);
+    ASSERT_EQ(runLampa("render '" + imported + "' -o '" + renderPng + "'").status, 0);
+    ASSERT_EQ(runLampa("render '" + scene + "' -o '" + originalPng + "' --size " + kSize).status, 0);
+    const Image ref = readPng(refPng), render = readPng(renderPng), original = readPng(originalPng);
+    ASSERT_EQ(ref.width, 256) << "the imported scene's size is the program's viewport";
+    ASSERT_EQ(ref.height, 192);
+    EXPECT_EQ(rgbDiffering(ref, program), 0u) << "reference (gl) of the imported scene vs the exported program";
+    EXPECT_EQ(rgbDiffering(render, original), 0u) << "render of the imported scene vs render of the scene";
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ExportGlTraceLoop, ::testing::ValuesIn(kLoopScenes),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 TEST(ExportGlCli, ABadSceneIsExitTwoNamingIt) {
     const fs::path dir = workDir("bad");
