@@ -178,6 +178,38 @@ TEST(ExportGlCli, ABadSceneIsExitTwoNamingIt) {
     EXPECT_FALSE(fs::exists(out)) << "no output for a refused scene";
 }
 
+// Names are untrusted: a node and a material named to end the comment and inject code stay inside comments
+// and identifiers (c_text.h), the program still compiles with -Werror and draws the reference's image.
+TEST(ExportGlCli, HostileNamesStayInComments) {
+    const fs::path dir = workDir("names");
+    const std::string scene = (dir / "names.gltf").string();
+    std::ofstream(scene) << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+ "nodes":[{"mesh":0,"name":"a */ #error injected\n/* \"q\" ??= \u00e9"}],
+ "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],
+ "materials":[{"name":"*/}; int x = 1; /*"}],
+ "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]}],
+ "bufferViews":[{"buffer":0,"byteLength":36}],
+ "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAAAAAAAAgD8AAAAA"}]})";
+    const Image exported = exportedImage(scene, "", dir);
+    ASSERT_EQ(exported.width, 256);
+    // It compiled with -Werror, so no #error escaped; the injected declaration is on comment lines only.
+    std::ifstream in(dir / "scene.c");
+    size_t names = 0;
+    for (std::string line; std::getline(in, line);) {
+        if (line.find("#error") != std::string::npos || line.find("int x = 1;") != std::string::npos) {
+            ++names;
+            EXPECT_EQ(line.rfind("/* ", 0), 0u) << line;
+            EXPECT_EQ(line.find("*/", 3), line.size() > 2 && line.ends_with("*/") ? line.size() - 2 : std::string::npos) << line;
+        }
+        EXPECT_EQ(line.find("??"), std::string::npos) << "a trigraph: " << line;
+    }
+    EXPECT_GE(names, 2u);
+    const std::string ref = (dir / "ref.png").string();
+    ASSERT_EQ(runLampa("reference '" + scene + "' -o '" + ref + "' --size " + kSize).status, 0);
+    EXPECT_EQ(rgbaDiffering(exported, readPng(ref)), 0u);
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
 TEST(ExportGlCli, AnOutputThatIsTheSceneIsRefused) {
     const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_diffuse.gltf";
     const auto r = runLampa("export-gl '" + scene + "' -o '" + scene + "'");

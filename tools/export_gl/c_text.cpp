@@ -34,7 +34,11 @@ std::string commentText(std::string_view text, size_t limit) {
             out += "/ ";
             continue;
         }
-        out += (c >= 0x20 && c < 0x7f) ? char(c) : '?';
+        if (c == '?' && !out.empty() && out.back() == '?') {  // no trigraphs (??= ??/ ...), even in a comment
+            out += ' ';
+            continue;
+        }
+        out += (c >= 0x20 && c < 0x7f) ? char(c) : '~';
     }
     return out;
 }

@@ -11,7 +11,7 @@ namespace lampa::export_gl {
 // 0.5f, 1.0f, -2.5e-07f. Throws InputError naming `what` for a NaN or an infinity.
 std::string floatLiteral(float v, std::string_view what);
 
-// `text` safe inside a /* */ comment: printable ASCII kept, "*/" broken, anything else as '?', at most
+// `text` safe inside a /* */ comment: printable ASCII kept, "*/", "/*" and "??" broken, anything else as '~', at most
 // `limit` characters (then "...").
 std::string commentText(std::string_view text, size_t limit = 80);
 
