@@ -10,13 +10,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include <unistd.h>
 
+#include "core/error.h"
 #include "core/image.h"
 #include "core/image_compare.h"
 #include "job/render_job.h"
@@ -116,6 +119,82 @@ TEST_P(ExportGl, ProgramDrawsTheReferenceImage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ExportGl, ::testing::ValuesIn(projectScenes()), testName);
+
+// No scene in scenes/ has a texture: the corpus models with images (MANIFEST `images` > 0, `main` column) check
+// the texture calls (every mip level as glTexImage2D, filters, wraps), at their default camera. A program over
+// 16 MB of C (large textures: each texel byte is written as "0xNN,") is not compiled, to keep the test modest.
+std::vector<std::string> texturedCorpusModels() {
+    std::vector<std::string> out;
+    std::ifstream in(test::corpusDir() + "/valid/MANIFEST.tsv");
+    std::string line;
+    int mainColumn = -1, imagesColumn = -1;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cols;
+        for (size_t a = 0, b; a <= line.size(); a = b + 1) {
+            b = std::min(line.find('\t', a), line.size());
+            cols.push_back(line.substr(a, b - a));
+        }
+        if (mainColumn < 0) {
+            for (size_t i = 0; i < cols.size(); ++i) {
+                if (cols[i] == "main") mainColumn = int(i);
+                if (cols[i] == "images") imagesColumn = int(i);
+            }
+            if (mainColumn < 0 || imagesColumn < 0) break;
+            continue;
+        }
+        if (size_t(std::max(mainColumn, imagesColumn)) < cols.size() && cols[size_t(imagesColumn)] != "0" &&
+            !cols[size_t(imagesColumn)].empty())
+            out.push_back(test::corpusDir() + "/" + cols[size_t(mainColumn)]);
+    }
+    return out;
+}
+
+class ExportGlCorpus : public ::testing::TestWithParam<std::string> {};
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ExportGlCorpus);
+
+TEST(ExportGlCorpusSet, CorpusPresent) {
+    if (!test::haveCorpus()) GTEST_SKIP() << "skipped: corpus not found (" << test::corpusDir() << ")";
+    EXPECT_FALSE(texturedCorpusModels().empty());
+}
+
+TEST_P(ExportGlCorpus, TexturedProgramDrawsTheReferenceImage) {
+    const std::string path = GetParam();
+    job::JobRequest request;
+    request.scenePath = path;
+    request.size = glm::ivec2(256, 192);
+    std::optional<job::Job> job;
+    try {
+        job = job::prepareJob(request);
+    } catch (const InputError& e) {
+        GTEST_SKIP() << "refused by the loader: " << e.what();
+    }
+    const fs::path dir = workDir("corpus-" + testName({path, 0}));
+    const std::string c = (dir / "scene.c").string();
+    const auto exp = runLampa("export-gl '" + path + "' -o '" + c + "' --size " + kSize);
+    ASSERT_EQ(exp.status, 0) << exp.output;
+    if (fs::file_size(c) > (16u << 20)) {
+        std::printf("    %s: %ju bytes of C, not compiled\n", path.c_str(), uintmax_t(fs::file_size(c)));
+        fs::remove_all(dir);
+        GTEST_SKIP() << "program over 16 MB";
+    }
+    const Image exported = exportedImage(path, "", dir);
+    ASSERT_EQ(exported.width, 256);
+    reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
+    const Image refGl = ref.render(job->scene, job->view, job->frame, reference::ClipConvention::Gl);
+    const Image refVk = ref.render(job->scene, job->view, job->frame, reference::ClipConvention::Vulkan);
+    vk::HeadlessRenderer lampaRenderer(job->scene);
+    const Image lampaImg = lampaRenderer.render(job->view, job->frame);
+    EXPECT_EQ(rgbaDiffering(exported, refGl), 0u) << "vs lampa reference --convention gl";
+    const TieRuleCounts tie = classifyTieRule(lampaImg, exported, refVk);
+    EXPECT_EQ(tie.lighting, 0u);
+    EXPECT_EQ(rgbaDiffering(lampaImg, exported), tie.tieRule);
+    std::printf("| %-34s | %zu textures | vs reference gl %zu | vs render %zu (%zu tie-rule) |\n",
+                fs::path(path).stem().c_str(), job->scene.textures.size(), rgbaDiffering(exported, refGl),
+                rgbaDiffering(lampaImg, exported), tie.tieRule);
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, ExportGlCorpus, ::testing::ValuesIn(texturedCorpusModels()), testName);
 
 size_t rgbDiffering(const Image& a, const Image& b) {
     size_t n = 0;
