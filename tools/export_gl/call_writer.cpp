@@ -1,5 +1,6 @@
 #include "export_gl/call_writer.h"
 
+#include <cstddef>
 #include <cstring>
 #include <stdexcept>
 
