@@ -50,7 +50,10 @@ bool noEffect(const std::string& n) {
            n == "glGenLists" || n == "glScissor" ||
            // Line and point state (GL 2.1 sections 3.3, 3.4): only points and lines use it, and lampa refuses
            // every point and line draw (and GL_LINE / GL_POINT polygon modes), naming it.
-           n == "glLineWidth" || n == "glPointSize" || n == "glLineStipple";
+           n == "glLineWidth" || n == "glPointSize" || n == "glLineStipple" ||
+           // Blend and alpha-test functions (GL 2.1 sections 4.1.8, 4.1.4) act only while GL_BLEND /
+           // GL_ALPHA_TEST is on, and enabling either is refused by name (enable()), like glScissor above.
+           n == "glBlendFunc" || n == "glAlphaFunc";
 }
 
 }  // namespace

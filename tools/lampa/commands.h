@@ -11,5 +11,6 @@ int view(int argc, char** argv);       // cmd_view.cpp
 int traceInfo(int argc, char** argv);  // cmd_trace_info.cpp
 int importTrace(int argc, char** argv);  // cmd_import_trace.cpp
 int bench(int argc, char** argv);        // cmd_bench.cpp
+int exportGl(int argc, char** argv);     // cmd_export_gl.cpp
 
 }  // namespace lampa::cli
