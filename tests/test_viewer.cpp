@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/image.h"
 #include "core/state_json.h"
@@ -135,6 +136,46 @@ TEST_F(ViewerCli, SelfTestHasNoValidationMessagesAndEndsWhereItStarted) {
     const CliResult r = run(lampa() + " render " + room() + " --size 320x180 -q -o " + path("render.png"));
     ASSERT_EQ(r.status, 0) << r.output;
     expectSamePixels(path("self.png"), path("render.png"));
+}
+
+// The explain panel (tools/viewer/explain_panel.h): the self-test picks the centre pixel, then turns lighting
+// off and on again; the panel explains the pixel at each state, and each written value is the pixel `lampa
+// render` writes for that state (the start state; the saved state with lighting off).
+TEST_F(ViewerCli, ExplainPanelFollowsTheStateAndEqualsRender) {
+    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_specular_shininess.gltf";
+    const CliResult v = runViewer(scene + " --size 320x180 --frames 3 --self-test --screenshot " + path("self.png"),
+                                  "LAMPA_VALIDATION=1");
+    ASSERT_EQ(v.status, 0) << v.output;
+    std::vector<std::array<int, 4>> written;
+    for (size_t at = v.output.find("lampa: view: explain "); at != std::string::npos;
+         at = v.output.find("lampa: view: explain ", at + 1)) {
+        int x = 0, y = 0, w = 0, h = 0;
+        std::array<int, 4> c{};
+        ASSERT_EQ(std::sscanf(v.output.c_str() + at, "lampa: view: explain %d,%d (%dx%d): written %d,%d,%d,%d", &x, &y,
+                              &w, &h, &c[0], &c[1], &c[2], &c[3]),
+                  8)
+            << v.output;
+        EXPECT_EQ(x, 160);
+        EXPECT_EQ(y, 90);
+        written.push_back(c);
+    }
+    ASSERT_EQ(written.size(), 3u) << "start, lighting off, start again:\n" << v.output;
+    const CliResult r = run(lampa() + " render " + scene + " --size 320x180 -q -o " + path("render.png"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const Image start = readPng(path("render.png"));
+    const uint8_t* p = start.pixel(160, 90);
+    EXPECT_EQ(written[0], (std::array<int, 4>{p[0], p[1], p[2], p[3]}));
+    EXPECT_EQ(written[2], written[0]);
+    nlohmann::json state = readStateFile(path("self.json"));
+    state["gl"]["lighting"] = false;
+    writeStateFile(path("off.json"), state);
+    const CliResult o = run(lampa() + " render " + scene + " --state " + path("off.json") + " -q -o " + path("off.png"));
+    ASSERT_EQ(o.status, 0) << o.output;
+    const Image off = readPng(path("off.png"));
+    const uint8_t* q = off.pixel(160, 90);
+    EXPECT_EQ(written[1], (std::array<int, 4>{q[0], q[1], q[2], q[3]}));
+    EXPECT_NE(written[1], written[0]) << "the centre pixel should change with lighting off";
 }
 
 }  // namespace

@@ -19,6 +19,13 @@ target_include_directories(lampa_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_compare PUBLIC lampa_core lampa_job lampa_vk lampa_reference lampa_gl_import)
 target_compile_definitions(lampa_compare PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
+# Explaining a pixel (tools/explain, `lampa explain`, the viewer's explain panel): derived renders on the
+# Vulkan renderer plus the CPU's lighting breakdown (engine/core/lighting_breakdown.h).
+file(GLOB LAMPA_EXPLAIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/explain/*.cpp)
+add_library(lampa_explain STATIC ${LAMPA_EXPLAIN_SOURCES})
+target_include_directories(lampa_explain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lampa_explain PUBLIC lampa_core lampa_vk)
+
 # The viewer (tools/viewer, `lampa view`) as a library the CLI and the tests link: GLFW window + Dear
 # ImGui over vk::WindowTarget. Debian's libimgui-dev has no CMake config and its .pc link order fails, so
 # the static library (which carries the GLFW and Vulkan backends) is wrapped here; stb provides the font
@@ -35,13 +42,13 @@ set_target_properties(lampa_imgui PROPERTIES
 file(GLOB LAMPA_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
 add_library(lampa_viewer STATIC ${LAMPA_VIEWER_SOURCES})
 target_include_directories(lampa_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa_viewer PUBLIC lampa_vk lampa_job lampa_imgui glfw)
+target_link_libraries(lampa_viewer PUBLIC lampa_vk lampa_job lampa_explain lampa_imgui glfw)
 target_compile_definitions(lampa_viewer PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
 # The one executable: lampa render | reference | compare | view | trace-info | import-trace.
 file(GLOB LAMPA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lampa/*.cpp)
 add_executable(lampa ${LAMPA_CLI_SOURCES})
 target_include_directories(lampa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa PRIVATE lampa_viewer lampa_vk lampa_reference lampa_compare lampa_job lampa_trace lampa_gl_import CLI11::CLI11)
+target_link_libraries(lampa PRIVATE lampa_viewer lampa_explain lampa_vk lampa_reference lampa_compare lampa_job lampa_trace lampa_gl_import CLI11::CLI11)
 target_compile_definitions(lampa PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 set_target_properties(lampa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

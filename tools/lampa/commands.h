@@ -10,5 +10,6 @@ int compare(int argc, char** argv);    // cmd_compare.cpp
 int view(int argc, char** argv);       // cmd_view.cpp
 int traceInfo(int argc, char** argv);  // cmd_trace_info.cpp
 int importTrace(int argc, char** argv);  // cmd_import_trace.cpp
+int explainPixel(int argc, char** argv);  // cmd_explain.cpp
 
 }  // namespace lampa::cli

@@ -22,6 +22,7 @@ const char* kUsage =
     "  reference SCENE -o OUT.png  render the same scene through legacy OpenGL (OSMesa / EGL)\n"
     "  compare A.png B.png         compare two images; or: compare SCENE... --out DIR\n"
     "  view SCENE                  open the interactive viewer\n"
+    "  explain SCENE --pixel X,Y   why a pixel of `render` has its colour: the lighting sum term by term\n"
     "  trace-info TRACE            frames and calls of an apitrace trace (--dump: exact values)\n"
     "  import-trace TRACE -o S.gltf  a GL 1.x program's frame (apitrace capture) as a glTF scene\n"
     "\n"
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
         if (cmd == "reference") return cli::reference(argc - 1, argv + 1);
         if (cmd == "compare") return cli::compare(argc - 1, argv + 1);
         if (cmd == "view") return cli::view(argc - 1, argv + 1);
+        if (cmd == "explain") return cli::explainPixel(argc - 1, argv + 1);
         if (cmd == "trace-info") return cli::traceInfo(argc - 1, argv + 1);
         if (cmd == "import-trace") return cli::importTrace(argc - 1, argv + 1);
         std::fprintf(stderr, "lampa: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);

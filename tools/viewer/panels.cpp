@@ -211,6 +211,7 @@ void helpOverlay(const Scene& s, UiState& ui, const FrameInfo& info) {
     ImGui::TextUnformatted("W A S D: fly   Q / E: down / up   Home: back to the selected camera");
     ImGui::TextUnformatted("1..9: file cameras   0: auto camera   F12 or P: screenshot + state");
     ImGui::TextUnformatted("Tab: hide panels   H / F1: this help   Esc: quit");
+    ImGui::TextUnformatted("X or Ctrl+click: explain the pixel under the cursor (docs/explain.md)");
     ImGui::Separator();
     if (ImGui::BeginTable("keys", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
         for (const ToggleKey& t : toggleKeys()) {

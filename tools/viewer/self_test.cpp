@@ -47,6 +47,13 @@ SelfTest::SelfTest(int width, int height, int cameraCount, int startCamera) {
     actions_.push_back({K::Release, GLFW_MOUSE_BUTTON_RIGHT, 0});
     actions_.push_back({K::Key, GLFW_KEY_HOME, 0});
     resize(width, height);
+    // The explain panel on the centre pixel, kept up to date while the state changes (lighting off and on).
+    actions_.push_back({K::Explain, width / 2, height / 2});
+    actions_.push_back({K::Frame, 0, 0});
+    actions_.push_back({K::Key, GLFW_KEY_L, 0});
+    actions_.push_back({K::Frame, 0, 0});
+    actions_.push_back({K::Key, GLFW_KEY_L, 0});
+    actions_.push_back({K::Frame, 0, 0});
 }
 
 bool SelfTest::step(ViewerApp& app) {
@@ -80,6 +87,8 @@ bool SelfTest::step(ViewerApp& app) {
         case Action::Kind::Press: app.pointerPress(a.a, 200, 200); break;
         case Action::Kind::Move: app.pointerMove(200 + a.a, 200 + a.b); break;
         case Action::Kind::Release: app.pointerRelease(a.a); break;
+        case Action::Kind::Explain: app.explainAt(a.a, a.b); break;
+        case Action::Kind::Frame: break;  // one more frame drawn (the explain panel updates in it)
     }
     ++next_;
     if (done()) finish(app);
@@ -90,6 +99,8 @@ void SelfTest::finish(const ViewerApp& app) const {
     if (app.state() != startState_)
         throw std::logic_error("view --self-test: the GL state, materials or camera did not return to the start:\n" +
                                nlohmann::json::diff(startState_, app.state()).dump());
+    if (!app.explainPanel().last())
+        throw std::logic_error("view --self-test: the explain panel explained nothing");
     std::fprintf(stderr, "lampa: view self-test: %zu actions, %d switch presses checked, drew %s\n", actions_.size(),
                  togglesChecked_, sizesSeen_.c_str());
 }

@@ -29,8 +29,8 @@ public:
 private:
     void finish(const ViewerApp& app) const;
     struct Action {
-        enum class Kind { Key, Resize, WaitSize, Press, Move, Release } kind;
-        int a = 0, b = 0;  // key + mods, width + height, button, x + y
+        enum class Kind { Key, Resize, WaitSize, Press, Move, Release, Explain, Frame } kind;
+        int a = 0, b = 0;  // key + mods, width + height, button, x + y (Press, Move, Explain)
     };
     std::vector<Action> actions_;
     size_t next_ = 0;

@@ -37,6 +37,7 @@ ViewerApp::ViewerApp(const GlfwLibrary& glfw, Scene& scene, const Camera& camera
       ctx_(contextInfo(glfw)),
       target_(ctx_, window_.createSurface(ctx_.instance())),
       renderer_(ctx_, scene),
+      explain_(ctx_, scene),
       imgui_(ctx_, window_, target_.swapchain()),
       capture_(ctx_),
       controller_(scene, camera),
@@ -77,6 +78,12 @@ void ViewerApp::drawFrame() {
 
     imgui_.newFrame();
     const PanelRequests req = drawPanels(scene_, ui_, frameInfo());
+    {
+        int ww = 0, wh = 0;
+        glfwGetWindowSize(window_.handle(), &ww, &wh);
+        const VkExtent2D fb = target_.extent();
+        explain_.draw(ww > 0 ? float(fb.width) / float(ww) : 1.0f, wh > 0 ? float(fb.height) / float(wh) : 1.0f);
+    }
     ImGui::Render();
     if (req.selectCamera) selectCamera(req.camera);
     if (req.screenshot) screenshotRequested_ = true;
@@ -85,6 +92,12 @@ void ViewerApp::drawFrame() {
     if (screenshotRequested_) {
         screenshotRequested_ = false;
         saveScreenshot(nextScreenshotPath(options_.screenshotDir, scene_.sourcePath));
+    }
+    if (explain_.active()) {  // the device is idle here, as for a screenshot
+        const VkExtent2D x = target_.extent();
+        explain_.update(renderer_, viewSetup(controller_.camera(), int(x.width), int(x.height)),
+                        FrameSettings{.width = int(x.width), .height = int(x.height), .background = kBackground},
+                        state().dump());
     }
     const std::optional<vk::WindowTarget::Frame> frame = target_.begin();
     if (!frame) return;  // out of date: recreated on the next frame
@@ -183,7 +196,21 @@ void ViewerApp::pressKey(int key, int mods) {
     else if (key == GLFW_KEY_H || key == GLFW_KEY_F1) ui_.showHelp = !ui_.showHelp;
     else if (key == GLFW_KEY_TAB) ui_.showPanels = !ui_.showPanels;
     else if (key == GLFW_KEY_F12 || key == GLFW_KEY_P) screenshotRequested_ = true;
+    else if (key == GLFW_KEY_X) {
+        double x = 0, y = 0;
+        glfwGetCursorPos(window_.handle(), &x, &y);
+        explainAt(x, y);
+    }
     else if (key == GLFW_KEY_ESCAPE) window_.requestClose();
+}
+
+void ViewerApp::explainAt(double x, double y) {
+    int ww = 0, wh = 0;
+    glfwGetWindowSize(window_.handle(), &ww, &wh);
+    const VkExtent2D fb = window_.framebufferSize();
+    const double sx = ww > 0 ? double(fb.width) / ww : 1.0, sy = wh > 0 ? double(fb.height) / wh : 1.0;
+    const int px = int(x * sx), py = int(y * sy);
+    if (px >= 0 && py >= 0 && px < int(fb.width) && py < int(fb.height)) explain_.pick(px, py);
 }
 
 void ViewerApp::flyFromKeys(float seconds) {
@@ -231,6 +258,10 @@ void ViewerApp::onMouseButton(int button, int action, int mods) {
     if (imgui_.wantsMouse()) return;
     double x = 0, y = 0;
     glfwGetCursorPos(window_.handle(), &x, &y);
+    if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_CONTROL)) {
+        explainAt(x, y);  // Ctrl+click: explain, no orbit
+        return;
+    }
     pointerPress(button, x, y);
 }
 

@@ -12,6 +12,7 @@
 #include "core/scene.h"
 #include "job/render_job.h"
 #include "viewer/camera_controller.h"
+#include "viewer/explain_panel.h"
 #include "viewer/glfw_window.h"
 #include "viewer/imgui_layer.h"
 #include "viewer/panels.h"
@@ -52,6 +53,9 @@ public:
     void pointerMove(double x, double y);
     void pointerRelease(int button);
     void requestSize(int width, int height) { window_.setSize(width, height); }
+    // The explain panel (viewer/explain_panel.h) on the pixel under window position (x, y): X and Ctrl+click.
+    void explainAt(double x, double y);
+    const ExplainPanel& explainPanel() const { return explain_; }
     const Scene& scene() const { return scene_; }
     // The full state as a state file stores it (engine/core/state_json.h), at the drawn size.
     nlohmann::json state() const;
@@ -82,6 +86,7 @@ private:
     vk::Context ctx_;
     vk::WindowTarget target_;
     vk::Renderer renderer_;
+    ExplainPanel explain_;
     ImGuiLayer imgui_;
     vk::Offscreen capture_;  // screenshots: drawn exactly as `lampa render` draws
     FramePlan plan_;  // rebuilt every frame (and for each screenshot) from the scene as the UI left it

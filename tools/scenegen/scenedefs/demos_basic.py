@@ -92,6 +92,19 @@ def eight_lights(doc, spec):
     doc.scene("eight_lights", nodes, ff.scene_state(ambient=(0.05, 0.05, 0.05)), spec.DESCRIPTION)
 
 
+def lecture_example(doc, spec):
+    """The lecture's worked example (tests/test_probes.cpp LectureWorkedExample): a square facing the camera under a
+    directional light along the view axis, so N.L = N.H = 1 at every vertex."""
+    mat = ff.material(doc, "lecture_material", ff.face((0.2, 1.0, 0.15), ambient=(0.5, 0.4, 1.0), specular=(1, 1, 1),
+                                                       shininess=10))
+    square = mesh.patch((-1.0, -1.0, 0.0), (2.0, 0.0, 0.0), (0.0, 2.0, 0.0), 1, 1)
+    nodes = [doc.node("square", doc.mesh("square", [(square, mat)]))]
+    nodes.append(ff.directional_light(doc, "lecture_light", (0.0, 0.0, -1.0), (100 / 255, 0.0, 200 / 255),
+                                      specular=(20 / 255, 30 / 255, 50 / 255), ambient=(0.0, 0.0, 30 / 255)))
+    nodes.append(ff.camera_node(doc, "front", (0.0, 0.0, 3.0), target=(0.0, 0.0, 0.0), yfov_deg=45.0))
+    doc.scene("lecture_example", nodes, ff.scene_state(ambient=(0, 0, 0)), spec.DESCRIPTION)
+
+
 SCENES = [
     Spec("demo_diffuse", "Diffuse term only: five coloured spheres under one white point light with every ambient "
          "(global, light, material) at 0 and no specular, so unlit sides are black.",
@@ -112,4 +125,8 @@ SCENES = [
     Spec("demo_eight_lights", "Eight lights at once: eight coloured point lights (quadratic attenuation) in a ring "
          "around a white glossy sphere, each making its own pool on the floor.",
          "GL_LIGHT0..GL_LIGHT7 all enabled", eight_lights),
+    Spec("demo_lecture_example", "The lecture's worked example: light diffuse (100,0,200), specular (20,30,50), "
+         "ambient (0,0,30) /255 on material diffuse (0.2,1,0.15), specular 1, ambient (0.5,0.4,1), no global ambient; "
+         "the square facing the light is (20,0,30) + (20,30,50) + (0,0,30) = (40,30,110) (lampa explain shows it).",
+         "The lighting sum term by term (docs/explain.md)", lecture_example),
 ]

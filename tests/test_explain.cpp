@@ -1,0 +1,176 @@
+// `lampa explain` (tools/explain, docs/explain.md): the value it explains is the pixel `lampa render` writes,
+// bit for bit, on random pixels of every demo scene; the lecture's worked example prints its sum term by
+// term; the GPU's per-vertex colours (flat captures) equal the CPU's lighting sum (core/lighting_breakdown.h).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "core/explain_scenes.h"
+#include "core/image.h"
+#include "explain/explain_report.h"
+#include "explain/pixel_explainer.h"
+#include "job/render_job.h"
+#include "test_support.h"
+#include "vk/context.h"
+#include "vk/headless_renderer.h"
+#include "vk/renderer.h"
+
+namespace lampa {
+namespace {
+
+namespace fs = std::filesystem;
+
+Material plain(glm::vec4 ambient, glm::vec4 diffuse, glm::vec4 specular, float shininess) {
+    Material m;
+    m.name = "probe";
+    m.gl.front.ambient = m.gl.back.ambient = ambient;
+    m.gl.front.diffuse = m.gl.back.diffuse = diffuse;
+    m.gl.front.specular = m.gl.back.specular = specular;
+    m.gl.front.shininess = m.gl.back.shininess = shininess;
+    return m;
+}
+
+// tests/test_probes.cpp's LectureWorkedExample scene.
+Scene lectureScene() {
+    Material m = plain({0.5f, 0.4f, 1.0f, 1}, {0.2f, 1.0f, 0.15f, 1}, {1, 1, 1, 1}, 10.0f);
+    Scene s = test::singleSurfaceScene(test::squareGrid(1, 1.0f), m);
+    s.gl.lightModel.ambient = {0, 0, 0, 1};
+    GlLight& l = s.gl.lights[0];
+    l.enabled = true;
+    l.position = {0, 0, 1, 0};
+    l.diffuse = glm::vec4(100, 0, 200, 255) / 255.0f;
+    l.specular = glm::vec4(20, 30, 50, 255) / 255.0f;
+    l.ambient = glm::vec4(0, 0, 30, 255) / 255.0f;
+    return s;
+}
+
+std::vector<std::string> demoScenes() {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(std::string(LAMPA_SOURCE_DIR) + "/scenes"))
+        if (e.path().extension() == ".gltf") out.push_back(e.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+TEST(Explain, LectureWorkedExamplePrintsTheSum) {
+    const Scene s = lectureScene();
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, s);
+    explain::PixelExplainer ex(ctx, s);
+    const ViewSetup view = viewSetup(selectCamera(s, ""), 64, 64);
+    const FrameSettings frame{.width = 64, .height = 64, .background = {0, 0, 0, 1}};
+    const explain::PixelExplanation e = ex.explain(renderer, view, frame, 32, 32);
+    EXPECT_EQ(e.written, glm::u8vec4(40, 30, 110, 255));
+    ASSERT_TRUE(e.covered());
+    const std::string text = explain::explainText(e, s);
+    EXPECT_NE(text.find("(20,0,30) + (20,30,50) + (0,0,30) = (40,30,110)"), std::string::npos) << text;
+    for (const explain::CornerExplanation& c : e.corners) {
+        EXPECT_EQ(explain::lectureSum(c.lighting), "(20,0,30) + (20,30,50) + (0,0,30) = (40,30,110)");
+        ASSERT_EQ(c.lighting.lights.size(), 1u);
+        EXPECT_EQ(c.lighting.lights[0].nDotL, 1.0f);
+        EXPECT_EQ(c.lighting.lights[0].specularFactor, 1.0f);  // N.H = 1: 1^10
+        EXPECT_TRUE(c.agrees()) << "GPU vertex colour differs from the CPU's";
+    }
+    EXPECT_EQ(e.cpuWritten, e.written) << text;
+    EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
+// A pixel no triangle covers is the background, and says so.
+TEST(Explain, BackgroundPixel) {
+    const Scene s = lectureScene();
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, s);
+    explain::PixelExplainer ex(ctx, s);
+    const FrameSettings frame{.width = 64, .height = 64, .background = {0.25f, 0.5f, 0.75f, 1}};
+    const explain::PixelExplanation e = ex.explain(renderer, viewSetup(selectCamera(s, ""), 64, 64), frame, 0, 0);
+    EXPECT_FALSE(e.covered());
+    EXPECT_EQ(e.written, glm::u8vec4(64, 128, 191, 255));
+    EXPECT_EQ(e.cpuWritten, e.written);
+    EXPECT_NE(explain::explainText(e, s).find("no triangle covers it"), std::string::npos);
+}
+
+// The acceptance check: on random pixels of every scene in scenes/, the written value explain reports is
+// the pixel lampa render's own path (HeadlessRenderer, the same job preparation) writes, and every covering
+// vertex's CPU lighting sum equals the colour the GPU computed for it. Prints how often the CPU's own
+// interpolation reproduces the 8-bit value too (docs/explain.md says why it need not).
+TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
+    const int w = 96, h = 54, perScene = 5;
+    std::mt19937 rng(20261216);
+    int pixels = 0, covered = 0, cpuEqual = 0, cpuOffByOne = 0, cornersEqual = 0, corners = 0;
+    for (const std::string& path : demoScenes()) {
+        SCOPED_TRACE(path);
+        job::JobRequest req;
+        req.scenePath = path;
+        req.size = glm::ivec2(w, h);
+        req.frame.width = w;
+        req.frame.height = h;
+        job::Job job = job::prepareJob(req);
+        vk::HeadlessRenderer render(job.scene, {.validation = true});
+        const Image rendered = render.render(job.view, job.frame);
+        const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+        vk::Renderer renderer(ctx, job.scene);
+        explain::PixelExplainer ex(ctx, job.scene);
+        for (int i = 0; i < perScene; ++i) {
+            const int x = int(rng() % unsigned(w)), y = int(rng() % unsigned(h));
+            const explain::PixelExplanation e = ex.explain(renderer, job.view, job.frame, x, y);
+            const uint8_t* p = rendered.pixel(x, y);
+            ASSERT_EQ(e.written, glm::u8vec4(p[0], p[1], p[2], p[3])) << "pixel " << x << "," << y;
+            ++pixels;
+            if (!e.covered()) continue;
+            ++covered;
+            for (const explain::CornerExplanation& c : e.corners) {
+                ++corners;
+                ASSERT_TRUE(c.gpuColour) << "capture missed pixel " << x << "," << y;
+                if (c.agrees()) ++cornersEqual;
+                else ADD_FAILURE() << "pixel " << x << "," << y << " vertex " << c.index << ": CPU "
+                                   << c.cpuColour.x << "," << c.cpuColour.y << "," << c.cpuColour.z << " GPU "
+                                   << c.gpuColour->x << "," << c.gpuColour->y << "," << c.gpuColour->z;
+            }
+            const glm::ivec4 d = glm::abs(glm::ivec4(e.cpuWritten) - glm::ivec4(e.written));
+            const int worst = std::max(std::max(d.x, d.y), std::max(d.z, d.w));
+            if (worst == 0) ++cpuEqual;
+            else if (worst == 1) ++cpuOffByOne;
+            else ADD_FAILURE() << "pixel " << x << "," << y << ": CPU recomputation off by " << worst << "\n"
+                               << explain::explainText(e, job.scene);
+        }
+        EXPECT_EQ(ctx.validationMessages(), 0);
+        EXPECT_EQ(render.validationMessageCount(), 0);
+    }
+    std::printf("explain: %d pixels, %d covered; GPU vertex colour == CPU sum for %d/%d vertices; CPU 8-bit value "
+                "== written for %d, off by one for %d\n",
+                pixels, covered, cornersEqual, corners, cpuEqual, cpuOffByOne);
+    EXPECT_GT(covered, pixels / 2);
+}
+
+// The command line: `lampa explain --json -` reports the pixel `lampa render` wrote to its PNG.
+TEST(Explain, CommandLineMatchesLampaRender) {
+    const fs::path dir = fs::temp_directory_path() / ("lampa-explain-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_specular_shininess.gltf";
+    const std::string png = (dir / "r.png").string();
+    const test::CommandResult rr = test::runLampa("render " + scene + " -q --size 160x90 -o " + png);
+    ASSERT_EQ(rr.status, 0) << rr.output;
+    const Image img = readPng(png);
+    for (const glm::ivec2 xy : {glm::ivec2(80, 45), glm::ivec2(30, 60), glm::ivec2(1, 1)}) {
+        const test::CommandResult e = test::runCommand(std::string(LAMPA_BINARY) + " explain " + scene +
+                                                       " --size 160x90 --pixel " + std::to_string(xy.x) + "," +
+                                                       std::to_string(xy.y) + " --json - 2>/dev/null");
+        ASSERT_EQ(e.status, 0) << e.output;
+        const nlohmann::json j = nlohmann::json::parse(e.output);
+        const uint8_t* p = img.pixel(xy.x, xy.y);
+        EXPECT_EQ(j.at("written"), nlohmann::json({p[0], p[1], p[2], p[3]})) << xy.x << "," << xy.y;
+    }
+    const test::CommandResult bad = test::runLampa("explain " + scene + " --size 160x90 --pixel 160,10");
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    EXPECT_NE(bad.output.find("outside"), std::string::npos) << bad.output;
+    const test::CommandResult bad2 = test::runLampa("explain " + scene + " --pixel 3");
+    EXPECT_EQ(bad2.status, 2) << bad2.output;
+    fs::remove_all(dir);
+}
+
+}  // namespace lampa

@@ -1,0 +1,192 @@
+#include "explain/pixel_explainer.h"
+
+#include <cmath>
+
+#include "core/draw_rules.h"
+#include "core/error.h"
+#include "core/frame_plan.h"
+#include "vk/offscreen.h"
+
+namespace lampa::explain {
+namespace {
+
+// A clear colour no clamped fragment colour can have: a capture pixel still holding it was not covered.
+const glm::vec4 kMissed{2.0f, 2.0f, 2.0f, 2.0f};
+
+bool has(int bits, int bit) { return (bits & bit) != 0; }
+
+// The planned draw (and its GpuDraw block) of a Scene::draws entry: planFrame leaves out draws without indices.
+size_t plannedIndex(const Scene& scene, int draw) {
+    size_t k = 0;
+    for (int d = 0; d < draw; ++d)
+        if (!scene.primitives.at(size_t(scene.draws[size_t(d)].primitive)).indices.empty()) ++k;
+    return k;
+}
+
+glm::vec4 floatPixel(const ImageF& img, int x, int y) {
+    const float* p = img.rgba.data() + (size_t(y) * size_t(img.width) + size_t(x)) * 4;
+    return {p[0], p[1], p[2], p[3]};
+}
+
+// Conversion of a [0,1] colour to an 8-bit fixed-point value: round to nearest (GL 2.1 section 2.19.9,
+// "Final Conversion"; Vulkan's UNORM rule is the same).
+uint8_t toByte(float c) { return uint8_t(std::floor(double(c) * 255.0 + 0.5)); }
+
+}  // namespace
+
+struct PixelExplainer::Impl {
+    const vk::Context& ctx;
+    const Scene& scene;
+    IdScene ids;
+    vk::Renderer idRenderer;
+    vk::Offscreen bytes, floats;  // one target format each, so neither reallocates between passes
+    // The last triangle's capture scenes (stable addresses: their renderers refer to them).
+    TriangleRef captured;
+    std::array<std::unique_ptr<Scene>, 4> captureScenes;  // corners 0..2, then the texel capture
+    std::array<std::unique_ptr<vk::Renderer>, 4> captureRenderers;
+    FramePlan plan;       // the derived scenes' frames
+    FramePlan scenePlan;  // the explained scene's frame: its GpuDraw blocks are the ones explained
+
+    Impl(const vk::Context& c, const Scene& s)
+        : ctx(c), scene(s), ids(makeIdScene(s)), idRenderer(c, ids.scene), bytes(c), floats(c) {}
+
+    // Builds (once per triangle) and re-syncs the capture scene `slot`, draws it, reads the pixel.
+    std::optional<glm::vec4> capture(size_t slot, TriangleRef t, const ViewSetup& view, const FrameSettings& frame,
+                                     int x, int y) {
+        const CaptureKind kind = slot == 3 ? CaptureKind::Texel : CaptureKind::Vertex;
+        if (!captureScenes[slot]) {
+            captureScenes[slot] = std::make_unique<Scene>(makeCaptureScene(scene, t, kind, int(slot)));
+            captureRenderers[slot] = std::make_unique<vk::Renderer>(ctx, *captureScenes[slot]);
+        } else {
+            syncCaptureScene(*captureScenes[slot], scene, t, kind);
+        }
+        planFrame(plan, *captureScenes[slot], view);
+        const ImageF img = floats.renderFloat(*captureRenderers[slot], plan, frame.width, frame.height, kMissed);
+        const glm::vec4 v = floatPixel(img, x, y);
+        if (v == kMissed) return std::nullopt;
+        return v;
+    }
+};
+
+PixelExplainer::PixelExplainer(const vk::Context& ctx, const Scene& scene)
+    : impl_(std::make_unique<Impl>(ctx, scene)) {}
+
+PixelExplainer::~PixelExplainer() = default;
+
+PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const ViewSetup& view,
+                                         const FrameSettings& frame, int x, int y) {
+    Impl& m = *impl_;
+    const Scene& scene = m.scene;
+    if (x < 0 || y < 0 || x >= frame.width || y >= frame.height)
+        throw UsageError("--pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                         std::to_string(frame.width) + "x" + std::to_string(frame.height) + " frame");
+    PixelExplanation e;
+    e.x = x;
+    e.y = y;
+    e.width = frame.width;
+    e.height = frame.height;
+    e.background = frame.background;
+
+    // 1. The render itself: what `lampa render` writes, and the same pixel before the 8-bit conversion.
+    planFrame(m.scenePlan, scene, view);
+    const Image image = m.bytes.render(sceneRenderer, m.scenePlan, frame.width, frame.height, frame.background);
+    const uint8_t* px = image.pixel(x, y);
+    e.written = glm::u8vec4(px[0], px[1], px[2], px[3]);
+    {
+        const ImageF f = m.floats.renderFloat(sceneRenderer, m.scenePlan, frame.width, frame.height, frame.background);
+        e.writtenFloat = floatPixel(f, x, y);
+    }
+
+    // 2. Which triangle: the ID render (same rasterisation, culling and depth test).
+    syncIdScene(m.ids, scene);
+    planFrame(m.plan, m.ids.scene, view);
+    const Image idImage = m.bytes.render(m.idRenderer, m.plan, frame.width, frame.height, glm::vec4(0.0f));
+    e.triangle = decodeId(m.ids, idImage.pixel(x, y));
+    if (!e.covered()) {
+        e.clamped = e.sum = e.background;
+        e.cpuWritten = glm::u8vec4(toByte(e.background.r), toByte(e.background.g), toByte(e.background.b),
+                                   toByte(e.background.a));
+        return e;
+    }
+    const TriangleRef t = e.triangle;
+    const DrawItem& item = scene.draws.at(size_t(t.draw));
+    const GlState gl = drawGlState(scene, item);
+    const ResolvedDraw rd = resolveDraw(scene, item, gl);
+    const gpu::GpuDraw& d = m.scenePlan.constants[plannedIndex(scene, t.draw)];
+    e.nodeName = item.nodeName;
+    e.primitive = item.primitive;
+    e.material = scene.primitives.at(size_t(item.primitive)).material;
+    e.materialName = rd.material->name;
+    e.lighting = has(d.flags.x, LAMPA_LIGHTING);
+    e.twoSide = has(d.flags.x, LAMPA_TWO_SIDE);
+    e.separateSpecular = e.lighting && has(d.flags.x, LAMPA_SEPARATE_SPECULAR);
+    e.flat = rd.shadeModel == ShadeModel::Flat;
+    e.cull = rd.cull;
+    e.frontFace = rd.frontFace;
+    e.texture = rd.texture;
+
+    // 3. The corners: window positions, facing (GL 2.1 3.5.1: the sign of the window-space area).
+    const Primitive& prim = scene.primitives.at(size_t(item.primitive));
+    const std::array<Vertex, 3> v = triangleVertices(scene, t);
+    double area = 0;
+    for (int k = 0; k < 3; ++k) {
+        CornerExplanation& c = e.corners[size_t(k)];
+        c.index = prim.indices.at(3 * size_t(t.triangle) + size_t(k));
+        c.vertex = v[size_t(k)];
+        c.clip = clipPosition(d, c.vertex);
+        const double w = c.clip.w;
+        c.window = glm::dvec2((double(c.clip.x) / w + 1.0) * 0.5 * frame.width,
+                              frame.height - (double(c.clip.y) / w + 1.0) * 0.5 * frame.height);
+    }
+    for (int k = 0; k < 3; ++k) {
+        const glm::dvec2 a = e.corners[size_t(k)].window, b = e.corners[size_t((k + 1) % 3)].window;
+        area += a.x * (frame.height - b.y) - b.x * (frame.height - a.y);  // in GL's y-up window
+    }
+    e.frontFacing = (area > 0) == (rd.frontFace == FrontFace::CCW);
+    const int face = (!e.frontFacing && e.twoSide) ? 1 : 0;
+    for (int k = 0; k < 3; ++k) {
+        CornerExplanation& c = e.corners[size_t(k)];
+        c.lighting = lightVertex(d, c.vertex, face);
+        const glm::vec4 p = c.lighting.primary, s = c.lighting.secondary;
+        c.cpuColour = glm::clamp(e.separateSpecular ? glm::vec4(glm::vec3(p) + glm::vec3(s), p.a) : p, 0.0f, 1.0f);
+    }
+    // 4. The GPU's corner colours and texel (captures of the same triangle).
+    if (!(m.captured.draw == t.draw && m.captured.triangle == t.triangle)) {
+        for (auto& s : m.captureRenderers) s.reset();
+        for (auto& s : m.captureScenes) s.reset();
+        m.captured = t;
+    }
+    for (size_t k = 0; k < 3; ++k) e.corners[k].gpuColour = m.capture(k, t, view, frame, x, y);
+    if (e.texture >= 0) e.texel = m.capture(3, t, view, frame, x, y);
+
+    // 5. Interpolation at the pixel centre: window-space weights, then perspective-correct (GL 2.1 eq. 3.6).
+    const glm::dvec2 p(x + 0.5, y + 0.5);
+    auto edge = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 q) { return (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x); };
+    const glm::dvec2 w0 = e.corners[0].window, w1 = e.corners[1].window, w2 = e.corners[2].window;
+    const double full = edge(w0, w1, w2);
+    e.screenWeights = glm::dvec3(edge(w1, w2, p), edge(w2, w0, p), edge(w0, w1, p)) / full;
+    glm::dvec3 pw(e.screenWeights.x / e.corners[0].clip.w, e.screenWeights.y / e.corners[1].clip.w,
+                  e.screenWeights.z / e.corners[2].clip.w);
+    pw /= (pw.x + pw.y + pw.z);
+    e.weights = e.flat ? glm::vec3(0, 0, 1) : glm::vec3(pw);
+    e.uv = glm::vec2(pw.x) * v[0].uv + glm::vec2(pw.y) * v[1].uv + glm::vec2(pw.z) * v[2].uv;
+    glm::vec4 pc[3], sc[3];
+    for (int k = 0; k < 3; ++k) {
+        const CornerExplanation& c = e.corners[size_t(k)];
+        // The GPU's colour when it is the primary alone; with a separate secondary colour the capture shows
+        // their sum, so the CPU's two are interpolated.
+        pc[k] = (!e.separateSpecular && c.gpuColour) ? *c.gpuColour : c.lighting.primary;
+        sc[k] = c.lighting.secondary;
+    }
+    const glm::vec3 wt = e.weights;
+    e.primary = pc[0] * wt.x + pc[1] * wt.y + pc[2] * wt.z;
+    e.secondary = sc[0] * wt.x + sc[1] * wt.y + sc[2] * wt.z;
+    // GL_MODULATE (GL 2.1 3.8.13, table 3.22), then the colour sum (3.9) and the clamp.
+    e.modulated = e.texel ? e.primary * *e.texel : e.primary;
+    e.sum = e.separateSpecular ? glm::vec4(glm::vec3(e.modulated) + glm::vec3(e.secondary), e.modulated.a) : e.modulated;
+    e.clamped = glm::clamp(e.sum, 0.0f, 1.0f);
+    e.cpuWritten = glm::u8vec4(toByte(e.clamped.r), toByte(e.clamped.g), toByte(e.clamped.b), toByte(e.clamped.a));
+    return e;
+}
+
+}  // namespace lampa::explain

@@ -1,0 +1,92 @@
+// `lampa explain` and the viewer's explain panel: why one pixel of a render has its colour.
+//
+// The GPU says what happened, the CPU says why (docs/explain.md):
+//  - the written value is the pixel of the render itself (the same Renderer and Offscreen as `lampa
+//    render` and the viewer's screenshots), so it equals `lampa render` bit for bit by construction;
+//  - which draw and triangle cover it comes from an ID render of the same geometry (core/explain_scenes.h):
+//    GL's rasterisation, culling, front face and GL_LESS depth test as lavapipe applied them;
+//  - each corner's colour as the vertex shader computed it comes from a flat-shaded capture render;
+//  - the term-by-term sum (core/lighting_breakdown.h) is the CPU's, from the same GpuDraw constants, and
+//    the barycentric interpolation, texture modulation, colour sum, clamp and 8-bit conversion are redone on
+//    the CPU from the GPU's vertex colours and texel, and reported beside the written value with whether
+//    they agree (they need not be bit-identical: lavapipe's interpolation and pow are its own code).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "core/camera.h"
+#include "core/explain_scenes.h"
+#include "core/frame_settings.h"
+#include "core/lighting_breakdown.h"
+#include "core/scene.h"
+#include "vk/context.h"
+#include "vk/renderer.h"
+
+namespace lampa::explain {
+
+struct CornerExplanation {
+    uint32_t index = 0;           // index into the primitive's vertices
+    Vertex vertex;
+    glm::vec4 clip{0};            // clip-space position (the shader's MVP chain)
+    glm::dvec2 window{0};         // framebuffer position, y down like the image rows
+    VertexLighting lighting;      // the CPU's sum for the face the pixel sees
+    glm::vec4 cpuColour{0};       // clamp(primary + secondary), what the capture shows
+    std::optional<glm::vec4> gpuColour;  // the GPU's (flat capture); empty when the capture missed the pixel
+    bool agrees() const { return gpuColour && *gpuColour == cpuColour; }
+};
+
+struct PixelExplanation {
+    int x = 0, y = 0, width = 0, height = 0;
+    glm::u8vec4 written{0};       // the render's RGBA8 pixel: what `lampa render` writes
+    glm::vec4 writtenFloat{0};    // the same pixel of the RGBA32F render (before the 8-bit conversion)
+    glm::vec4 background{0};
+    TriangleRef triangle;         // invalid: the background
+    // The draw (valid triangle only).
+    std::string nodeName;
+    int primitive = -1, material = -1;
+    std::string materialName;
+    bool lighting = true, twoSide = false, flat = false, separateSpecular = false;
+    CullMode cull = CullMode::None;
+    FrontFace frontFace = FrontFace::CCW;
+    bool frontFacing = true;      // the window-space winding against glFrontFace (GL 2.1 3.5.1)
+    int texture = -1;             // Scene::textures index modulated with (GL_MODULATE), -1: none
+    std::optional<glm::vec4> texel;  // the GPU's filtered texel (texel capture)
+    glm::vec2 uv{0};              // the interpolated TEXCOORD_0 (CPU)
+    std::array<CornerExplanation, 3> corners;
+    glm::dvec3 screenWeights{0};  // barycentric weights in window space (what depth uses)
+    glm::vec3 weights{0};         // perspective-correct weights (GL 2.1 eq. 3.6), what colours use; flat: (0,0,1)
+    glm::vec4 primary{0}, secondary{0};  // interpolated from the GPU's corner colours (CPU arithmetic)
+    glm::vec4 modulated{0};       // primary x texel
+    glm::vec4 sum{0};             // + secondary (GL 2.1 3.9), before the clamp
+    glm::vec4 clamped{0};
+    glm::u8vec4 cpuWritten{0};    // round(clamped x 255)
+    bool covered() const { return triangle.valid(); }
+    bool cpuAgrees() const { return cpuWritten == written; }
+};
+
+// Renders the derived scenes on `ctx`. Keeps the ID scene (built once) and the last triangle's capture
+// scenes, so that explaining the same pixel again after a state change (the viewer's sliders) compiles
+// nothing new. `scene` must outlive it and keep its geometry; its GL state and materials may change.
+class PixelExplainer {
+public:
+    PixelExplainer(const vk::Context& ctx, const Scene& scene);
+    ~PixelExplainer();
+    PixelExplainer(const PixelExplainer&) = delete;
+    PixelExplainer& operator=(const PixelExplainer&) = delete;
+
+    // `sceneRenderer` draws `scene` (the caller's: lampa explain's own, the viewer's); it must be idle.
+    // Throws UsageError when (x, y) is outside the frame.
+    PixelExplanation explain(vk::Renderer& sceneRenderer, const ViewSetup& view, const FrameSettings& frame, int x,
+                             int y);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lampa::explain

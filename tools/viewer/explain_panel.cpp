@@ -1,0 +1,71 @@
+#include "viewer/explain_panel.h"
+
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "core/error.h"
+#include "explain/explain_report.h"
+
+namespace lampa::viewer {
+
+void ExplainPanel::pick(int x, int y) {
+    pixel_ = glm::ivec2(x, y);
+    fingerprint_.clear();  // explain at the next update
+    open_ = true;
+}
+
+bool ExplainPanel::update(vk::Renderer& sceneRenderer, const ViewSetup& view, const FrameSettings& frame,
+                          const std::string& fingerprint) {
+    if (!pixel_ || !open_ || fingerprint == fingerprint_) return false;
+    fingerprint_ = fingerprint;
+    if (pixel_->x >= frame.width || pixel_->y >= frame.height) {
+        error_ = "the picked pixel is outside the window now";
+        last_.reset();
+        return false;
+    }
+    if (!explainer_) explainer_ = std::make_unique<explain::PixelExplainer>(ctx_, scene_);
+    last_ = explainer_->explain(sceneRenderer, view, frame, pixel_->x, pixel_->y);
+    text_ = explain::explainText(*last_, scene_);
+    error_.clear();
+    ++updates_;
+    // One line per explanation on stderr: what tests/test_viewer.cpp checks against `lampa render`.
+    const explain::PixelExplanation& e = *last_;
+    std::fprintf(stderr, "lampa: view: explain %d,%d (%dx%d): written %d,%d,%d,%d cpu %d,%d,%d,%d draw %d triangle %d\n",
+                 e.x, e.y, e.width, e.height, e.written.r, e.written.g, e.written.b, e.written.a, e.cpuWritten.r,
+                 e.cpuWritten.g, e.cpuWritten.b, e.cpuWritten.a, e.triangle.draw, e.triangle.triangle);
+    return true;
+}
+
+void ExplainPanel::draw(float sx, float sy) {
+    if (!pixel_ || !open_) return;
+    // The marker: a ring around the pixel (window coordinates = framebuffer / scale).
+    const ImVec2 c((float(pixel_->x) + 0.5f) / sx, (float(pixel_->y) + 0.5f) / sy);
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    dl->AddCircle(c, 7.0f, IM_COL32(0, 0, 0, 255), 16, 3.0f);
+    dl->AddCircle(c, 7.0f, IM_COL32(255, 255, 0, 255), 16, 1.5f);
+    ImGui::SetNextWindowPos(ImVec2(430, 40), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(640, 520), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.92f);
+    if (ImGui::Begin("Explain pixel (X / Ctrl+click)", &open_)) {
+        if (!error_.empty()) {
+            ImGui::TextUnformatted(error_.c_str());
+        } else if (last_) {
+            const explain::PixelExplanation& e = *last_;
+            ImGui::ColorButton("##written", ImVec4(e.written.r / 255.0f, e.written.g / 255.0f, e.written.b / 255.0f, 1.0f),
+                               ImGuiColorEditFlags_NoTooltip, ImVec2(40, 20));
+            ImGui::SameLine();
+            ImGui::Text("pixel %d,%d written (%d,%d,%d,%d) %s", e.x, e.y, e.written.r, e.written.g, e.written.b,
+                        e.written.a, e.cpuAgrees() ? "= the CPU's sum" : "(CPU differs, see below)");
+            ImGui::Separator();
+            ImGui::BeginChild("##breakdown", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
+            ImGui::TextUnformatted(text_.c_str());
+            ImGui::EndChild();
+        } else {
+            ImGui::TextUnformatted("explaining at the next frame...");
+        }
+    }
+    ImGui::End();
+}
+
+}  // namespace lampa::viewer
