@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/explain_scenes.h"
+#include "core/frame_plan.h"
+#include "core/lighting_breakdown.h"
 #include "core/image.h"
 #include "explain/explain_report.h"
 #include "explain/pixel_explainer.h"
@@ -101,7 +103,7 @@ TEST(Explain, BackgroundPixel) {
 TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
     const int w = 96, h = 54, perScene = 5;
     std::mt19937 rng(20261216);
-    int pixels = 0, covered = 0, cpuEqual = 0, cpuOffByOne = 0, cornersEqual = 0, corners = 0;
+    int pixels = 0, covered = 0, cpuEqual = 0, cpuOffByOne = 0, cornersEqual = 0, cornersPow = 0, corners = 0;
     for (const std::string& path : demoScenes()) {
         SCOPED_TRACE(path);
         job::JobRequest req;
@@ -115,8 +117,26 @@ TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
         const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
         vk::Renderer renderer(ctx, job.scene);
         explain::PixelExplainer ex(ctx, job.scene);
-        for (int i = 0; i < perScene; ++i) {
-            const int x = int(rng() % unsigned(w)), y = int(rng() % unsigned(h));
+        // Random pixels, and the pixel under the middle triangle of each of (up to 8) draws, so that every
+        // material of a demo is explained, not only those the random pixels hit.
+        std::vector<glm::ivec2> picks;
+        for (int i = 0; i < perScene; ++i) picks.emplace_back(int(rng() % unsigned(w)), int(rng() % unsigned(h)));
+        FramePlan plan;
+        planFrame(plan, job.scene, job.view);
+        for (size_t d = 0, k = 0; d < job.scene.draws.size() && picks.size() < size_t(perScene) + 8; ++d) {
+            const Primitive& prim = job.scene.primitives[size_t(job.scene.draws[d].primitive)];
+            if (prim.indices.empty()) continue;
+            const gpu::GpuDraw& block = plan.constants[k++];
+            glm::dvec2 c(0);
+            const size_t t = prim.indices.size() / 6;
+            for (int j = 0; j < 3; ++j) {
+                const glm::vec4 clip = clipPosition(block, prim.vertices[prim.indices[3 * t + size_t(j)]]);
+                c += glm::dvec2((clip.x / clip.w + 1) * 0.5 * w, h - (clip.y / clip.w + 1) * 0.5 * h) / 3.0;
+            }
+            if (c.x >= 0 && c.y >= 0 && c.x < w && c.y < h) picks.emplace_back(int(c.x), int(c.y));
+        }
+        for (const glm::ivec2 pick : picks) {
+            const int x = pick.x, y = pick.y;
             const explain::PixelExplanation e = ex.explain(renderer, job.view, job.frame, x, y);
             const uint8_t* p = rendered.pixel(x, y);
             ASSERT_EQ(e.written, glm::u8vec4(p[0], p[1], p[2], p[3])) << "pixel " << x << "," << y;
@@ -126,10 +146,19 @@ TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
             for (const explain::CornerExplanation& c : e.corners) {
                 ++corners;
                 ASSERT_TRUE(c.gpuColour) << "capture missed pixel " << x << "," << y;
+                bool inexact = false;
+                for (const LightTerm& t : c.lighting.lights) inexact = inexact || t.inexactPow;
+                const glm::vec4 diff = glm::abs(*c.gpuColour - c.cpuColour);
+                const float worst = std::max(std::max(diff.x, diff.y), std::max(diff.z, diff.w));
                 if (c.agrees()) ++cornersEqual;
-                else ADD_FAILURE() << "pixel " << x << "," << y << " vertex " << c.index << ": CPU "
-                                   << c.cpuColour.x << "," << c.cpuColour.y << "," << c.cpuColour.z << " GPU "
-                                   << c.gpuColour->x << "," << c.gpuColour->y << "," << c.gpuColour->z;
+                else if (inexact) ++cornersPow;
+                // Bit-identical unless a pow of llvmpipe's own was taken; then within its approximation.
+                if (!inexact || worst > 1e-5f) {
+                    EXPECT_TRUE(c.agrees()) << "pixel " << x << "," << y << " vertex " << c.index << ": CPU "
+                                            << c.cpuColour.x << "," << c.cpuColour.y << "," << c.cpuColour.z << " GPU "
+                                            << c.gpuColour->x << "," << c.gpuColour->y << "," << c.gpuColour->z
+                                            << (inexact ? " (inexact pow, over 1e-5)" : "");
+                }
             }
             const glm::ivec4 d = glm::abs(glm::ivec4(e.cpuWritten) - glm::ivec4(e.written));
             const int worst = std::max(std::max(d.x, d.y), std::max(d.z, d.w));
@@ -141,9 +170,9 @@ TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
         EXPECT_EQ(ctx.validationMessages(), 0);
         EXPECT_EQ(render.validationMessageCount(), 0);
     }
-    std::printf("explain: %d pixels, %d covered; GPU vertex colour == CPU sum for %d/%d vertices; CPU 8-bit value "
-                "== written for %d, off by one for %d\n",
-                pixels, covered, cornersEqual, corners, cpuEqual, cpuOffByOne);
+    std::printf("explain: %d pixels, %d covered; GPU vertex colour == CPU sum for %d/%d vertices (%d within 1e-5 "
+                "after an inexact pow); CPU 8-bit value == written for %d, off by one for %d\n",
+                pixels, covered, cornersEqual, corners, cornersPow, cpuEqual, cpuOffByOne);
     EXPECT_GT(covered, pixels / 2);
 }
 
@@ -157,9 +186,9 @@ TEST(Explain, CommandLineMatchesLampaRender) {
     ASSERT_EQ(rr.status, 0) << rr.output;
     const Image img = readPng(png);
     for (const glm::ivec2 xy : {glm::ivec2(80, 45), glm::ivec2(30, 60), glm::ivec2(1, 1)}) {
-        const test::CommandResult e = test::runCommand(std::string(LAMPA_BINARY) + " explain " + scene +
+        const test::CommandResult e = test::runCommand("{ " + std::string(LAMPA_BINARY) + " explain " + scene +
                                                        " --size 160x90 --pixel " + std::to_string(xy.x) + "," +
-                                                       std::to_string(xy.y) + " --json - 2>/dev/null");
+                                                       std::to_string(xy.y) + " --json - 2>/dev/null; }");
         ASSERT_EQ(e.status, 0) << e.output;
         const nlohmann::json j = nlohmann::json::parse(e.output);
         const uint8_t* p = img.pixel(xy.x, xy.y);

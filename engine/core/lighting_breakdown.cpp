@@ -34,6 +34,11 @@ glm::vec2 lit(float nDotL, float nDotH, float shininess) {
 // Mesa's degenerate LIT for material_shininess_is_zero without attenuation (`degenerateLit`).
 glm::vec2 degenerateLit(float nDotL) { return {std::max(0.0f, nDotL), (0.0f < nDotL) ? 1.0f : 0.0f}; }
 
+// pow(b, e) is exact everywhere (IEEE and llvmpipe alike) for b in {0, 1} or e in {0, 1}.
+bool inexactPow(float base, float exponent) {
+    return !(base == 0.0f || base == 1.0f || exponent == 0.0f || exponent == 1.0f);
+}
+
 glm::vec4 clamp01(glm::vec4 v) { return glm::clamp(v, glm::vec4(0.0f), glm::vec4(1.0f)); }
 
 }  // namespace
@@ -142,6 +147,7 @@ VertexLighting lightVertex(const gpu::GpuDraw& d, const Vertex& vx, int face) {
             sc = sc + -(vp.x * l.spotDirection.x);
             const float inside = (l.spotDirection.w < sc) ? 1.0f : 0.0f;
             const float spot = inside * std::pow(std::fabs(sc), l.attenuation.w);
+            t.inexactPow = inside != 0.0f && inexactPow(std::fabs(sc), l.attenuation.w);
             t.spotCos = sc;
             t.spotCosCutoff = l.spotDirection.w;
             t.spotFactor = spot;
@@ -155,10 +161,14 @@ VertexLighting lightVertex(const gpu::GpuDraw& d, const Vertex& vx, int face) {
         if (shin0) {
             // Mesa: every dot is N.L; LIT only for attenuated lights, else the degenerate form.
             factors = attenuated ? lit(nDotL, nDotL, nDotL) : degenerateLit(nDotL);
+            if (attenuated && nDotL > 0.0f && inexactPow(nDotL, std::max(std::min(nDotL, 128.0f), -128.0f)))
+                t.inexactPow = true;
             t.nDotH = nDotL;
         } else {
             t.nDotH = side * dp3(n, halfVec);
             factors = lit(nDotL, t.nDotH, shininess);
+            if (nDotL > 0.0f && inexactPow(std::max(t.nDotH, 0.0f), std::max(std::min(shininess, 128.0f), -128.0f)))
+                t.inexactPow = true;
         }
         t.nDotL = nDotL;
         t.diffuseFactor = factors.x;

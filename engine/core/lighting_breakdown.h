@@ -39,6 +39,10 @@ struct LightTerm {
     // The light's terms as they are added (attenuation applied): light colour x material colour x factor.
     glm::vec3 ambient{0}, diffuse{0}, specular{0};
     bool specularSeparate = false;  // GL_SEPARATE_SPECULAR_COLOR: specular goes to the secondary colour
+    // A pow whose result is not exact on every implementation (base not 0 or 1, exponent not 0 or 1) was
+    // taken for the specular or spot factor: llvmpipe's pow is its own exp2/log2 approximation, so the CPU's
+    // term may differ from the GPU's in the last bits (measured up to ~3e-6, docs/explain.md).
+    bool inexactPow = false;
 };
 
 // One vertex lit for one face, as the shader lights it.

@@ -47,9 +47,15 @@ std::string cmNames(int mask) {
     return s.empty() ? "off" : s;
 }
 
+bool inexactPow(const VertexLighting& v) {
+    for (const LightTerm& t : v.lights)
+        if (t.inexactPow) return true;
+    return false;
+}
+
 void vertexText(std::string& out, const CornerExplanation& c, int k) {
     const VertexLighting& v = c.lighting;
-    out += fmt("\nvertex %d (index %u): position %s, normal %s, colour %s\n", k, c.index, f3(c.vertex.position).c_str(),
+    out += fmt("\nvertex %d (index %u): position %s, normal %s, COLOR_0 %s\n", k, c.index, f3(c.vertex.position).c_str(),
                f3(c.vertex.normal).c_str(), f4(c.vertex.color).c_str());
     if (!v.lighting) {
         out += "  lighting off (GL 2.1 2.14.6): the vertex colour, clamped: " + f4(v.primary) + "\n";
@@ -84,7 +90,10 @@ void vertexText(std::string& out, const CornerExplanation& c, int k) {
     }
     if (c.gpuColour)
         out += "  the GPU's colour for this vertex: " + f4(*c.gpuColour) +
-               (c.agrees() ? " (equal to the CPU's)\n" : "  (CPU: " + f4(c.cpuColour) + ", not bit-identical)\n");
+               (c.agrees() ? " (equal to the CPU's)\n"
+                           : "  (CPU: " + f4(c.cpuColour) + ", not bit-identical" +
+                                 (inexactPow(v) ? ": a pow was taken, and llvmpipe's pow is its own approximation" : "") +
+                                 ")\n");
     else
         out += "  the GPU's colour for this vertex: not captured (the capture missed the pixel)\n";
 }
@@ -215,7 +224,8 @@ nlohmann::json explainJson(const PixelExplanation& e, const Scene& scene) {
                                   {"ambient", j3(t.ambient)},
                                   {"diffuse", j3(t.diffuse)},
                                   {"specular", j3(t.specular)},
-                                  {"specular_in_secondary", t.specularSeparate}});
+                                  {"specular_in_secondary", t.specularSeparate},
+                                  {"inexact_pow", t.inexactPow}});
             cj["lights"] = lights;
             cj["lecture_sum"] = lectureSum(v);
         }
