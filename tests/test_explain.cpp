@@ -82,6 +82,47 @@ TEST(Explain, LectureWorkedExamplePrintsTheSum) {
     EXPECT_EQ(ctx.validationMessages(), 0);
 }
 
+// GL_MODULATE: a 2x2 NEAREST texture on the lit lecture square; the texel explain shows (the GPU's, from a
+// texel capture) is the texture's texel at the pixel, and primary x texel gives the written value.
+TEST(Explain, TextureModulation) {
+    Scene s = lectureScene();
+    const uint8_t texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 200, 100, 50, 128};
+    Texture t;
+    t.name = "probe";
+    t.sampler.mag = t.sampler.min = TexFilter::Nearest;
+    t.levels.push_back(TexLevel{2, 2, std::vector<uint8_t>(texels, texels + 16)});
+    s.textures.push_back(t);
+    s.materials[0].texture = 0;
+    for (Vertex& v : s.primitives[0].vertices) v.uv = {(v.position.x + 1) / 2, (1 - v.position.y) / 2};
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, s);
+    explain::PixelExplainer ex(ctx, s);
+    const ViewSetup view = viewSetup(selectCamera(s, ""), 64, 64);
+    const FrameSettings frame{.width = 64, .height = 64, .background = {0, 0, 0, 1}};
+    vk::HeadlessRenderer render(s, {.validation = true});
+    const Image img = render.render(view, frame);
+    // The square spans about pixels 9..54: one pixel inside each quarter (texel) of it.
+    const glm::ivec2 picks[4] = {{20, 20}, {44, 20}, {20, 44}, {44, 44}};
+    for (int i = 0; i < 4; ++i) {
+        const explain::PixelExplanation e = ex.explain(renderer, view, frame, picks[i].x, picks[i].y);
+        SCOPED_TRACE(explain::explainText(e, s));
+        ASSERT_TRUE(e.covered());
+        ASSERT_EQ(e.texture, 0);
+        ASSERT_TRUE(e.texel.has_value());
+        // The texel as the sampler returns it: the UNORM value k as a float (llvmpipe's k/255 may be 1 ULP
+        // from the correctly rounded one), 8-bit k exactly.
+        for (int c = 0; c < 4; ++c) {
+            EXPECT_NEAR((*e.texel)[c], texels[4 * i + c] / 255.0f, 1e-6f);
+            EXPECT_EQ(test::toByte((*e.texel)[c]), texels[4 * i + c]);
+        }
+        const uint8_t* p = img.pixel(picks[i].x, picks[i].y);
+        EXPECT_EQ(e.written, glm::u8vec4(p[0], p[1], p[2], p[3]));
+        EXPECT_EQ(e.cpuWritten, e.written);
+        EXPECT_NE(explain::explainText(e, s).find("GL_MODULATE"), std::string::npos);
+    }
+    EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
 // A pixel no triangle covers is the background, and says so.
 TEST(Explain, BackgroundPixel) {
     const Scene s = lectureScene();

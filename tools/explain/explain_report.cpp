@@ -88,7 +88,13 @@ void vertexText(std::string& out, const CornerExplanation& c, int k) {
             out += "  secondary before clamp " + f3(v.secondarySum) + ", after " + f3(v.secondary) + "\n";
         out += "  as the lecture adds it (x255, rounded, zero terms left out): " + lectureSum(v) + "\n";
     }
-    if (c.gpuColour)
+    if (c.gpuColour && !c.agrees())  // the last bits: 9 significant digits tell two floats apart
+        out += fmt("  the GPU's colour for this vertex: (%.9g, %.9g, %.9g, %.9g)  (CPU: (%.9g, %.9g, %.9g, %.9g), not "
+                   "bit-identical%s)\n",
+                   c.gpuColour->x, c.gpuColour->y, c.gpuColour->z, c.gpuColour->w, c.cpuColour.x, c.cpuColour.y,
+                   c.cpuColour.z, c.cpuColour.w,
+                   inexactPow(v) ? ": a pow was taken, and llvmpipe's pow is its own approximation" : "");
+    else if (c.gpuColour)
         out += "  the GPU's colour for this vertex: " + f4(*c.gpuColour) +
                (c.agrees() ? " (equal to the CPU's)\n"
                            : "  (CPU: " + f4(c.cpuColour) + ", not bit-identical" +

@@ -1,5 +1,6 @@
 #include "viewer/explain_panel.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <imgui.h>
@@ -13,6 +14,7 @@ void ExplainPanel::pick(int x, int y) {
     pixel_ = glm::ivec2(x, y);
     fingerprint_.clear();  // explain at the next update
     open_ = true;
+    place_ = true;
 }
 
 bool ExplainPanel::update(vk::Renderer& sceneRenderer, const ViewSetup& view, const FrameSettings& frame,
@@ -44,8 +46,15 @@ void ExplainPanel::draw(float sx, float sy) {
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     dl->AddCircle(c, 7.0f, IM_COL32(0, 0, 0, 255), 16, 3.0f);
     dl->AddCircle(c, 7.0f, IM_COL32(255, 255, 0, 255), 16, 1.5f);
-    ImGui::SetNextWindowPos(ImVec2(430, 40), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(640, 520), ImGuiCond_FirstUseEver);
+    // Beside the pixel, not over it: to its right when the window fits there, else to its left.
+    const ImVec2 size(640, 520), display = ImGui::GetIO().DisplaySize;
+    if (place_) {
+        float x = c.x + 24.0f;
+        if (x + size.x > display.x) x = std::max(0.0f, c.x - 24.0f - size.x);
+        ImGui::SetNextWindowPos(ImVec2(x, std::max(0.0f, std::min(c.y - 60.0f, display.y - size.y))));
+        place_ = false;
+    }
+    ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.92f);
     if (ImGui::Begin("Explain pixel (X / Ctrl+click)", &open_)) {
         if (!error_.empty()) {

@@ -40,6 +40,7 @@ private:
     std::optional<explain::PixelExplanation> last_;
     std::string text_, fingerprint_, error_;
     bool open_ = true;
+    bool place_ = true;  // move the window beside the newly picked pixel
     int updates_ = 0;
 };
 
