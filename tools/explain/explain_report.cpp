@@ -55,7 +55,7 @@ bool inexactPow(const VertexLighting& v) {
 
 void vertexText(std::string& out, const CornerExplanation& c, int k) {
     const VertexLighting& v = c.lighting;
-    out += fmt("\nvertex %d (index %u): position %s, normal %s, COLOR_0 %s\n", k, c.index, f3(c.vertex.position).c_str(),
+    out += fmt("\nvertex %d (index %u): position %s, normal %s, glColor %s\n", k, c.index, f3(c.vertex.position).c_str(),
                f3(c.vertex.normal).c_str(), f4(c.vertex.color).c_str());
     if (!v.lighting) {
         out += "  lighting off (GL 2.1 2.14.6): the vertex colour, clamped: " + f4(v.primary) + "\n";
