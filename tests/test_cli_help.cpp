@@ -12,7 +12,7 @@ namespace {
 
 using test::runCommand;
 
-const char* const kCommands[] = {"render", "reference", "compare", "view", "trace-info"};
+const char* const kCommands[] = {"render", "reference", "compare", "view", "trace-info", "explain"};
 
 // stdout only / stderr only of `lampa ARGS` (runCommand merges the other stream into its output).
 test::CommandResult stdoutOf(const std::string& args) {
