@@ -12,5 +12,6 @@ int traceInfo(int argc, char** argv);  // cmd_trace_info.cpp
 int importTrace(int argc, char** argv);  // cmd_import_trace.cpp
 int bench(int argc, char** argv);        // cmd_bench.cpp
 int exportGl(int argc, char** argv);     // cmd_export_gl.cpp
+int explainPixel(int argc, char** argv);  // cmd_explain.cpp
 
 }  // namespace lampa::cli

@@ -1,0 +1,249 @@
+// `lampa explain` (tools/explain, docs/explain.md): the value it explains is the pixel `lampa render` writes,
+// bit for bit, on random pixels of every demo scene; the lecture's worked example prints its sum term by
+// term; the GPU's per-vertex colours (flat captures) equal the CPU's lighting sum (core/lighting_breakdown.h).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "core/explain_scenes.h"
+#include "core/frame_plan.h"
+#include "core/lighting_breakdown.h"
+#include "core/image.h"
+#include "explain/explain_report.h"
+#include "explain/pixel_explainer.h"
+#include "job/render_job.h"
+#include "test_support.h"
+#include "vk/context.h"
+#include "vk/headless_renderer.h"
+#include "vk/renderer.h"
+
+namespace lampa {
+namespace {
+
+namespace fs = std::filesystem;
+
+Material plain(glm::vec4 ambient, glm::vec4 diffuse, glm::vec4 specular, float shininess) {
+    Material m;
+    m.name = "probe";
+    m.gl.front.ambient = m.gl.back.ambient = ambient;
+    m.gl.front.diffuse = m.gl.back.diffuse = diffuse;
+    m.gl.front.specular = m.gl.back.specular = specular;
+    m.gl.front.shininess = m.gl.back.shininess = shininess;
+    return m;
+}
+
+// tests/test_probes.cpp's LectureWorkedExample scene.
+Scene lectureScene() {
+    Material m = plain({0.5f, 0.4f, 1.0f, 1}, {0.2f, 1.0f, 0.15f, 1}, {1, 1, 1, 1}, 10.0f);
+    Scene s = test::singleSurfaceScene(test::squareGrid(1, 1.0f), m);
+    s.gl.lightModel.ambient = {0, 0, 0, 1};
+    GlLight& l = s.gl.lights[0];
+    l.enabled = true;
+    l.position = {0, 0, 1, 0};
+    l.diffuse = glm::vec4(100, 0, 200, 255) / 255.0f;
+    l.specular = glm::vec4(20, 30, 50, 255) / 255.0f;
+    l.ambient = glm::vec4(0, 0, 30, 255) / 255.0f;
+    return s;
+}
+
+std::vector<std::string> demoScenes() {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(std::string(LAMPA_SOURCE_DIR) + "/scenes"))
+        if (e.path().extension() == ".gltf") out.push_back(e.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+TEST(Explain, LectureWorkedExamplePrintsTheSum) {
+    const Scene s = lectureScene();
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, s);
+    explain::PixelExplainer ex(ctx, s);
+    const ViewSetup view = viewSetup(selectCamera(s, ""), 64, 64);
+    const FrameSettings frame{.width = 64, .height = 64, .background = {0, 0, 0, 1}};
+    const explain::PixelExplanation e = ex.explain(renderer, view, frame, 32, 32);
+    EXPECT_EQ(e.written, glm::u8vec4(40, 30, 110, 255));
+    ASSERT_TRUE(e.covered());
+    const std::string text = explain::explainText(e, s);
+    EXPECT_NE(text.find("(20,0,30) + (20,30,50) + (0,0,30) = (40,30,110)"), std::string::npos) << text;
+    for (const explain::CornerExplanation& c : e.corners) {
+        EXPECT_EQ(explain::lectureSum(c.lighting), "(20,0,30) + (20,30,50) + (0,0,30) = (40,30,110)");
+        ASSERT_EQ(c.lighting.lights.size(), 1u);
+        EXPECT_EQ(c.lighting.lights[0].nDotL, 1.0f);
+        EXPECT_EQ(c.lighting.lights[0].specularFactor, 1.0f);  // N.H = 1: 1^10
+        EXPECT_TRUE(c.agrees()) << "GPU vertex colour differs from the CPU's";
+    }
+    EXPECT_EQ(e.cpuWritten, e.written) << text;
+    EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
+// GL_MODULATE: a 2x2 NEAREST texture on the lit lecture square; the texel explain shows (the GPU's, from a
+// texel capture) is the texture's texel at the pixel, and primary x texel gives the written value.
+TEST(Explain, TextureModulation) {
+    Scene s = lectureScene();
+    const uint8_t texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 200, 100, 50, 128};
+    Texture t;
+    t.name = "probe";
+    t.sampler.mag = t.sampler.min = TexFilter::Nearest;
+    t.levels.push_back(TexLevel{2, 2, std::vector<uint8_t>(texels, texels + 16)});
+    s.textures.push_back(t);
+    s.materials[0].texture = 0;
+    for (Vertex& v : s.primitives[0].vertices) v.uv = {(v.position.x + 1) / 2, (1 - v.position.y) / 2};
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, s);
+    explain::PixelExplainer ex(ctx, s);
+    const ViewSetup view = viewSetup(selectCamera(s, ""), 64, 64);
+    const FrameSettings frame{.width = 64, .height = 64, .background = {0, 0, 0, 1}};
+    vk::HeadlessRenderer render(s, {.validation = true});
+    const Image img = render.render(view, frame);
+    // The square spans about pixels 9..54: one pixel inside each quarter (texel) of it.
+    const glm::ivec2 picks[4] = {{20, 20}, {44, 20}, {20, 44}, {44, 44}};
+    for (int i = 0; i < 4; ++i) {
+        const explain::PixelExplanation e = ex.explain(renderer, view, frame, picks[i].x, picks[i].y);
+        SCOPED_TRACE(explain::explainText(e, s));
+        ASSERT_TRUE(e.covered());
+        ASSERT_EQ(e.texture, 0);
+        ASSERT_TRUE(e.texel.has_value());
+        // The texel as the sampler returns it: the UNORM value k as a float (llvmpipe's k/255 may be 1 ULP
+        // from the correctly rounded one), 8-bit k exactly.
+        for (int c = 0; c < 4; ++c) {
+            EXPECT_NEAR((*e.texel)[c], texels[4 * i + c] / 255.0f, 1e-6f);
+            EXPECT_EQ(test::toByte((*e.texel)[c]), texels[4 * i + c]);
+        }
+        const uint8_t* p = img.pixel(picks[i].x, picks[i].y);
+        EXPECT_EQ(e.written, glm::u8vec4(p[0], p[1], p[2], p[3]));
+        EXPECT_EQ(e.cpuWritten, e.written);
+        EXPECT_NE(explain::explainText(e, s).find("GL_MODULATE"), std::string::npos);
+    }
+    EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
+// A pixel no triangle covers is the background, and says so.
+TEST(Explain, BackgroundPixel) {
+    const Scene s = lectureScene();
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, s);
+    explain::PixelExplainer ex(ctx, s);
+    const FrameSettings frame{.width = 64, .height = 64, .background = {0.25f, 0.5f, 0.75f, 1}};
+    const explain::PixelExplanation e = ex.explain(renderer, viewSetup(selectCamera(s, ""), 64, 64), frame, 0, 0);
+    EXPECT_FALSE(e.covered());
+    EXPECT_EQ(e.written, glm::u8vec4(64, 128, 191, 255));
+    EXPECT_EQ(e.cpuWritten, e.written);
+    EXPECT_NE(explain::explainText(e, s).find("no triangle covers it"), std::string::npos);
+}
+
+// The acceptance check: on random pixels of every scene in scenes/, the written value explain reports is
+// the pixel lampa render's own path (HeadlessRenderer, the same job preparation) writes, and every covering
+// vertex's CPU lighting sum equals the colour the GPU computed for it. Prints how often the CPU's own
+// interpolation reproduces the 8-bit value too (docs/explain.md says why it need not).
+TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
+    const int w = 96, h = 54, perScene = 5;
+    std::mt19937 rng(20261216);
+    int pixels = 0, covered = 0, cpuEqual = 0, cpuOffByOne = 0, alphaNoted = 0, cornersEqual = 0, cornersPow = 0, corners = 0;
+    for (const std::string& path : demoScenes()) {
+        SCOPED_TRACE(path);
+        job::JobRequest req;
+        req.scenePath = path;
+        req.size = glm::ivec2(w, h);
+        req.frame.width = w;
+        req.frame.height = h;
+        job::Job job = job::prepareJob(req);
+        vk::HeadlessRenderer render(job.scene, {.validation = true});
+        const Image rendered = render.render(job.view, job.frame);
+        const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+        vk::Renderer renderer(ctx, job.scene);
+        explain::PixelExplainer ex(ctx, job.scene);
+        // Random pixels, and the pixel under the middle triangle of each of (up to 8) draws, so that every
+        // material of a demo is explained, not only those the random pixels hit.
+        std::vector<glm::ivec2> picks;
+        for (int i = 0; i < perScene; ++i) picks.emplace_back(int(rng() % unsigned(w)), int(rng() % unsigned(h)));
+        FramePlan plan;
+        planFrame(plan, job.scene, job.view);
+        for (size_t d = 0, k = 0; d < job.scene.draws.size() && picks.size() < size_t(perScene) + 8; ++d) {
+            const Primitive& prim = job.scene.primitives[size_t(job.scene.draws[d].primitive)];
+            if (prim.indices.empty()) continue;
+            const gpu::GpuDraw& block = plan.constants[k++];
+            glm::dvec2 c(0);
+            const size_t t = prim.indices.size() / 6;
+            for (int j = 0; j < 3; ++j) {
+                const glm::vec4 clip = clipPosition(block, prim.vertices[prim.indices[3 * t + size_t(j)]]);
+                c += glm::dvec2((clip.x / clip.w + 1) * 0.5 * w, h - (clip.y / clip.w + 1) * 0.5 * h) / 3.0;
+            }
+            if (c.x >= 0 && c.y >= 0 && c.x < w && c.y < h) picks.emplace_back(int(c.x), int(c.y));
+        }
+        for (const glm::ivec2 pick : picks) {
+            const int x = pick.x, y = pick.y;
+            const explain::PixelExplanation e = ex.explain(renderer, job.view, job.frame, x, y);
+            const uint8_t* p = rendered.pixel(x, y);
+            ASSERT_EQ(e.written, glm::u8vec4(p[0], p[1], p[2], p[3])) << "pixel " << x << "," << y;
+            ++pixels;
+            if (!e.covered()) continue;
+            ++covered;
+            for (const explain::CornerExplanation& c : e.corners) {
+                ++corners;
+                ASSERT_TRUE(c.gpuColour) << "capture missed pixel " << x << "," << y;
+                bool inexact = false;
+                for (const LightTerm& t : c.lighting.lights) inexact = inexact || t.inexactPow;
+                const glm::vec4 diff = glm::abs(*c.gpuColour - c.cpuColour);
+                const float worst = std::max(std::max(diff.x, diff.y), std::max(diff.z, diff.w));
+                if (c.agrees()) ++cornersEqual;
+                else if (inexact) ++cornersPow;
+                // Bit-identical unless a pow of llvmpipe's own was taken; then within its approximation.
+                if (!inexact || worst > 1e-5f) {
+                    EXPECT_TRUE(c.agrees()) << "pixel " << x << "," << y << " vertex " << c.index << ": CPU "
+                                            << c.cpuColour.x << "," << c.cpuColour.y << "," << c.cpuColour.z << " GPU "
+                                            << c.gpuColour->x << "," << c.gpuColour->y << "," << c.gpuColour->z
+                                            << (inexact ? " (inexact pow, over 1e-5)" : "");
+                }
+            }
+            const glm::ivec4 d = glm::abs(glm::ivec4(e.cpuWritten) - glm::ivec4(e.written));
+            const int worst = std::max(std::max(d.x, d.y), std::max(d.z, d.w));
+            if (worst == 0) ++cpuEqual;
+            else if (worst == 1) ++cpuOffByOne;
+            else if (!e.alphaNote.empty()) ++alphaNoted;  // MASK / BLEND: not modelled, and said so
+            else ADD_FAILURE() << "pixel " << x << "," << y << ": CPU recomputation off by " << worst << "\n"
+                               << explain::explainText(e, job.scene);
+        }
+        EXPECT_EQ(ctx.validationMessages(), 0);
+        EXPECT_EQ(render.validationMessageCount(), 0);
+    }
+    std::printf("explain: %d pixels, %d covered; GPU vertex colour == CPU sum for %d/%d vertices (%d within 1e-5 "
+                "after an inexact pow); CPU 8-bit value == written for %d, off by one for %d, differing under a "
+                "MASK/BLEND note for %d\n",
+                pixels, covered, cornersEqual, corners, cornersPow, cpuEqual, cpuOffByOne, alphaNoted);
+    EXPECT_LT(alphaNoted, covered / 10) << "only the alpha demo's pixels may be noted";
+    EXPECT_GT(covered, pixels / 2);
+}
+
+// The command line: `lampa explain --json -` reports the pixel `lampa render` wrote to its PNG.
+TEST(Explain, CommandLineMatchesLampaRender) {
+    const fs::path dir = fs::temp_directory_path() / ("lampa-explain-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_specular_shininess.gltf";
+    const std::string png = (dir / "r.png").string();
+    const test::CommandResult rr = test::runLampa("render " + scene + " -q --size 160x90 -o " + png);
+    ASSERT_EQ(rr.status, 0) << rr.output;
+    const Image img = readPng(png);
+    for (const glm::ivec2 xy : {glm::ivec2(80, 45), glm::ivec2(30, 60), glm::ivec2(1, 1)}) {
+        const test::CommandResult e = test::runCommand("{ " + std::string(LAMPA_BINARY) + " explain " + scene +
+                                                       " --size 160x90 --pixel " + std::to_string(xy.x) + "," +
+                                                       std::to_string(xy.y) + " --json - 2>/dev/null; }");
+        ASSERT_EQ(e.status, 0) << e.output;
+        const nlohmann::json j = nlohmann::json::parse(e.output);
+        const uint8_t* p = img.pixel(xy.x, xy.y);
+        EXPECT_EQ(j.at("written"), nlohmann::json({p[0], p[1], p[2], p[3]})) << xy.x << "," << xy.y;
+    }
+    const test::CommandResult bad = test::runLampa("explain " + scene + " --size 160x90 --pixel 160,10");
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    EXPECT_NE(bad.output.find("outside"), std::string::npos) << bad.output;
+    const test::CommandResult bad2 = test::runLampa("explain " + scene + " --pixel 3");
+    EXPECT_EQ(bad2.status, 2) << bad2.output;
+    fs::remove_all(dir);
+}
+
+}  // namespace lampa
