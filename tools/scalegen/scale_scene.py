@@ -2,7 +2,7 @@
 """Scenes for the scale measurements (docs/performance.md): a lit, gently waving grid of about TRIANGLES
 triangles, split into DRAWS primitives (one mesh node each), a point light and a camera that sees all of it.
 
-Usage: python3 tools/scalegen/scale_scene.py --triangles 1000000 [--draws 1] -o /tmp/scale_1m.gltf
+Usage: python3 tools/scalegen/scale_scene.py --triangles 1000000 [--draws 1] [--unshared] -o /tmp/scale_1m.gltf
 Writes OUT.gltf and OUT.bin (generated data: never committed). Deterministic: the same arguments give the
 same bytes. Only the standard library (array, json, math).
 """
@@ -18,6 +18,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--triangles", type=int, required=True)
     ap.add_argument("--draws", type=int, default=1)
+    ap.add_argument("--unshared", action="store_true",
+                    help="every triangle its own three vertices (indices 0, 1, 2, ...): no vertex is reused, so a "
+                         "renderer's vertex cache cannot matter (docs/performance.md)")
     ap.add_argument("-o", "--output", required=True, help="OUT.gltf (OUT.bin is written beside it)")
     a = ap.parse_args()
     n = max(1, round(math.sqrt(a.triangles / 2.0)))  # columns; 2 n^2 triangles in all
@@ -43,6 +46,12 @@ def main():
             for i in range(n):
                 k = j * (n + 1) + i
                 idx.extend((k, k + 1, k + n + 2, k, k + n + 2, k + n + 1))
+        if a.unshared:  # the same triangles, unwelded
+            welded = verts
+            verts = array.array("f")
+            for k in idx:
+                verts.extend(welded[6 * k:6 * k + 6])
+            idx = array.array("I", range(len(idx)))
         total += len(idx) // 3
         vcount = len(verts) // 6
         pos_min = [min(verts[c::6]) for c in range(3)]
