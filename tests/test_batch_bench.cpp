@@ -170,6 +170,8 @@ TEST_F(BatchCli, BenchPrintsRatiosFirstAndWritesItsJson) {
             EXPECT_LE(c[k]["min_ms"].get<double>(), c[k]["median_ms"].get<double>()) << k;
         }
         EXPECT_GT(c["triangles"].get<int>(), 0);
+        EXPECT_GT(c["vertices"].get<int>(), 0);
+        EXPECT_TRUE(c["vertex_invocations"].is_null()) << "counted only with --vertex-count";
     }
     EXPECT_EQ(roomCases, 3u);             // door, table, eye_level
     EXPECT_EQ(j["cases"].size(), 4u);     // + the demo's one camera
@@ -182,6 +184,26 @@ TEST_F(BatchCli, BenchPrintsRatiosFirstAndWritesItsJson) {
     EXPECT_EQ(bad.status, 2) << bad.output;
     const CliResult none = runLampa("bench " + path("nope.gltf") + " --size 8x8 --frames 1");
     EXPECT_EQ(none.status, 2) << none.output;
+}
+
+// --vertex-count: one frame's vertex-shader invocations on both renderers, from the drivers' own counters
+// (pipeline-statistics queries). Both draw the same indexed triangles through Mesa's draw module, so the
+// counts agree; a renderer shades each vertex at least once and each triangle corner at most once.
+TEST_F(BatchCli, BenchCountsVertexShaderInvocations) {
+    const CliResult r = runLampa("bench " + scene("room.gltf") + " --camera door --size 32x24 --frames 1 --warmup 0 "
+                                 "--vertex-count --json " + path("count.json"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("vertex-shader invocations per frame"), std::string::npos) << r.output;
+    std::ifstream in(path("count.json"));
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_EQ(j["cases"].size(), 1u);
+    const nlohmann::json& c = j["cases"][0];
+    ASSERT_TRUE(c["vertex_invocations"].is_object()) << c.dump();
+    const uint64_t lampa = c["vertex_invocations"]["lampa"].get<uint64_t>();
+    const uint64_t gl = c["vertex_invocations"]["reference"].get<uint64_t>();
+    EXPECT_EQ(lampa, gl);
+    EXPECT_GE(lampa, c["vertices"].get<uint64_t>());
+    EXPECT_LE(lampa, 3 * c["triangles"].get<uint64_t>());
 }
 
 }  // namespace

@@ -193,6 +193,13 @@ void Context::createDevice(const ContextCreateInfo& ci) {
     f13.synchronization2 = VK_TRUE;
     f13.pNext = chain;
 
+    VkPhysicalDeviceFeatures core{};
+    if (ci.pipelineStatistics) {  // only lampa bench asks: counting vertex-shader invocations
+        VkPhysicalDeviceFeatures supported{};
+        vkGetPhysicalDeviceFeatures(physical_, &supported);
+        pipelineStatistics_ = core.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
+    }
+
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo qci{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
                                 .queueFamilyIndex = queueFamily_,
@@ -203,7 +210,8 @@ void Context::createDevice(const ContextCreateInfo& ci) {
                            .queueCreateInfoCount = 1,
                            .pQueueCreateInfos = &qci,
                            .enabledExtensionCount = uint32_t(deviceExts.size()),
-                           .ppEnabledExtensionNames = deviceExts.data()};
+                           .ppEnabledExtensionNames = deviceExts.data(),
+                           .pEnabledFeatures = &core};
     VkDevice device = VK_NULL_HANDLE;
     check(vkCreateDevice(physical_, &dci, ci.allocator, &device), "vkCreateDevice");
     device_ = UniqueDevice(device, ci.allocator);

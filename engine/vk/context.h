@@ -21,6 +21,7 @@ struct ContextCreateInfo {
     bool validation = false;                     // also forced on by LAMPA_VALIDATION=1
     std::vector<const char*> instanceExtensions; // e.g. from glfwGetRequiredInstanceExtensions
     bool swapchain = false;                      // enable VK_KHR_swapchain on the device
+    bool pipelineStatistics = false;             // enable pipelineStatisticsQuery (lampa bench --vertex-count)
     // For tests: host allocation callbacks for the instance, messenger and device (a leak counter), and a
     // step after which the constructor throws DeviceError as if the next step had failed.
     const VkAllocationCallbacks* allocator = nullptr;
@@ -42,6 +43,8 @@ public:
     const DeviceInfo& info() const { return info_; }
     const VkPhysicalDeviceLimits& limits() const { return limits_; }
     bool provokingVertexLast() const { return provokingLast_; }
+    // Whether pipeline-statistics queries were asked for and the device has them.
+    bool pipelineStatistics() const { return pipelineStatistics_; }
     bool depthClipNegativeOneToOne() const { return depthClipControl_; }
 
     // Finds a memory type with `required` properties among `typeBits`. Throws DeviceError.
@@ -77,6 +80,7 @@ private:
     VkPhysicalDeviceLimits limits_{};
     DeviceInfo info_;
     bool provokingLast_ = false;
+    bool pipelineStatistics_ = false;
     bool depthClipControl_ = false;
     std::atomic<int> messages_{0};
     bool validating_ = false;

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/frame_plan.h"
 #include "core/frame_timing.h"
+#include "vk/check.h"
 #include "vk/context.h"
 #include "vk/offscreen.h"
 #include "vk/renderer.h"
@@ -24,7 +25,8 @@ struct HeadlessRenderer::Impl {
     FrameTimes last;
 
     explicit Impl(const ContextOptions& o)
-        : ctx(ContextCreateInfo{.validation = o.validation}), pipelines(ctx), offscreen(ctx) {}
+        : ctx(ContextCreateInfo{.validation = o.validation, .pipelineStatistics = o.pipelineStatistics}),
+          pipelines(ctx), offscreen(ctx) {}
 
     // Plans the frame, lets `draw(renderer, plan)` record and submit it, and counts its CPU time.
     template <typename Draw>
@@ -76,6 +78,29 @@ ImageF HeadlessRenderer::renderFloat(const ViewSetup& view, const FrameSettings&
     return impl_->frame(view, [&](Renderer& r, const FramePlan& p) {
         return impl_->offscreen.renderFloat(r, p, s.width, s.height, s.background);
     });
+}
+
+std::optional<uint64_t> HeadlessRenderer::vertexInvocations(const ViewSetup& view, const FrameSettings& s) {
+    if (!impl_->ctx.pipelineStatistics() || !impl_->renderer) return std::nullopt;
+    const VkQueryPoolCreateInfo qi{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+                                   .queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS,
+                                   .queryCount = 1,
+                                   .pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT};
+    const UniqueQueryPool pool =
+        createUnique<UniqueQueryPool>(impl_->ctx.device(), vkCreateQueryPool, qi, "vkCreateQueryPool");
+    impl_->renderer->setStatisticsQuery(pool);
+    try {
+        (void)render(view, s);  // submitted and waited for
+    } catch (...) {
+        impl_->renderer->setStatisticsQuery(VK_NULL_HANDLE);
+        throw;
+    }
+    impl_->renderer->setStatisticsQuery(VK_NULL_HANDLE);
+    uint64_t count = 0;
+    check(vkGetQueryPoolResults(impl_->ctx.device(), pool, 0, 1, sizeof count, &count, sizeof count,
+                                VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+          "vkGetQueryPoolResults");
+    return count;
 }
 
 StartupTimes HeadlessRenderer::startupTimes() const {

@@ -1,6 +1,9 @@
 // Headless rendering of a Scene on a Vulkan device (lavapipe): one submit and wait, readback to memory.
 #pragma once
 
+#include <cstdint>
+#include <optional>
+
 #include <memory>
 #include <string>
 
@@ -16,6 +19,7 @@ namespace lampa::vk {
 struct ContextOptions {
     bool validation = false;  // Khronos validation layer + debug messenger; also on when LAMPA_VALIDATION=1
     bool needSurface = false; // instance extensions for a GLFW window (viewer)
+    bool pipelineStatistics = false;  // allow vertexInvocations (lampa bench --vertex-count)
 };
 
 struct DeviceInfo {
@@ -60,6 +64,10 @@ public:
     ImageView renderInPlace(const ViewSetup& view, const FrameSettings& settings);
     // Same into an RGBA32F target (the sensitive detector for float drift).
     ImageF renderFloat(const ViewSetup& view, const FrameSettings& settings);
+
+    // One more frame, counting the vertex-shader invocations it ran (a pipeline-statistics query); null
+    // when the options did not ask for pipelineStatistics or the device has no such queries.
+    std::optional<uint64_t> vertexInvocations(const ViewSetup& view, const FrameSettings& settings);
 
     StartupTimes startupTimes() const;
     FrameTimes lastFrameTimes() const;

@@ -125,6 +125,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                        .colorAttachmentCount = 1,
                        .pColorAttachments = &color,
                        .pDepthAttachment = &depth};
+    if (statistics_ != VK_NULL_HANDLE) {
+        vkCmdResetQueryPool(cmd, statistics_, 0, 1);
+        vkCmdBeginQuery(cmd, statistics_, 0, 0);
+    }
     vkCmdBeginRendering(cmd, &ri);
     if (!plan.draws.empty()) {
         // glShadeModel may differ per draw (a material's LAMPA_fixed_function 1.1 shadeModel), and glTF BLEND
@@ -167,6 +171,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         }
     }
     vkCmdEndRendering(cmd);
+    if (statistics_ != VK_NULL_HANDLE) vkCmdEndQuery(cmd, statistics_, 0);
 
     if (t.finalLayout != VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL) {
         const bool transfer = t.finalLayout == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;

@@ -45,6 +45,9 @@ public:
     double lastRecordUs() const { return lastRecordUs_; }
     // The pipeline creation of the last record in microseconds (0 once every variant it needs exists).
     double lastPipelineUs() const { return lastPipelineUs_; }
+    // A pipeline-statistics query pool (one query) that the next records begin before the draws and end
+    // after them; VK_NULL_HANDLE: none (the default). lampa bench counts vertex-shader invocations with it.
+    void setStatisticsQuery(VkQueryPool pool) { statistics_ = pool; }
 
 private:
     struct PrimitiveRange {
@@ -61,6 +64,7 @@ private:
     size_t drawCapacity_ = 0;  // GpuDraw blocks drawData_ holds (one per scene draw)
     VkDeviceSize drawStride_ = 0;
     double lastRecordUs_ = 0, lastPipelineUs_ = 0;
+    VkQueryPool statistics_ = VK_NULL_HANDLE;
     UniqueDescriptorPool pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

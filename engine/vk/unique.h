@@ -127,6 +127,7 @@ using UniqueSemaphore = Unique<VkSemaphore, vkDestroySemaphore>;
 using UniqueRenderPass = Unique<VkRenderPass, vkDestroyRenderPass>;
 using UniqueFramebuffer = Unique<VkFramebuffer, vkDestroyFramebuffer>;
 using UniqueSampler = Unique<VkSampler, vkDestroySampler>;
+using UniqueQueryPool = Unique<VkQueryPool, vkDestroyQueryPool>;
 
 // The create-then-wrap pattern: createUnique<UniqueFence>(dev, vkCreateFence, info, "vkCreateFence (frame)").
 // Throws DeviceError naming `what` when the call fails; nothing is owned then.

@@ -35,6 +35,20 @@ std::string benchTable(const BenchResult& r) {
                       shortName(c.scene).c_str(), c.camera.c_str(), c.draws, c.triangles, c.lampa.medianMs,
                       c.lampa.minMs, c.reference.medianMs, c.reference.minMs, c.unlit.medianMs, c.unlit.minMs,
                       c.planMs, c.recordMs, c.waitMs);
+    bool counted = false;
+    for (const CaseResult& c : r.cases) counted = counted || c.lampaVertexInvocations || c.referenceVertexInvocations;
+    if (counted) {
+        out += "\nvertex-shader invocations per frame (--vertex-count; each vertex once = the vertices column)\n";
+        out += format("%-22s %-12s %9s %12s %12s %10s %10s\n", "scene", "camera", "vertices", "lampa", "reference",
+                      "lampa/vtx", "ref/vtx");
+        for (const CaseResult& c : r.cases) {
+            const double v = c.vertices ? double(c.vertices) : 1.0;
+            const auto n = [](const std::optional<uint64_t>& x) { return x ? double(*x) : -1.0; };
+            out += format("%-22s %-12s %9zu %12.0f %12.0f %9.2fx %9.2fx\n", shortName(c.scene).c_str(),
+                          c.camera.c_str(), c.vertices, n(c.lampaVertexInvocations), n(c.referenceVertexInvocations),
+                          n(c.lampaVertexInvocations) / v, n(c.referenceVertexInvocations) / v);
+        }
+    }
     out += "\nstart-up, ms: load, instance, device, upload, pipeline, first frame, readback, encode | reference: context, first frame\n";
     for (const Startup& s : r.startup)
         out += format("%-22s %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f | %6.1f %6.1f\n",
@@ -60,6 +74,12 @@ nlohmann::json benchJson(const BenchResult& r) {
                               {"camera", c.camera},
                               {"draws", c.draws},
                               {"triangles", c.triangles},
+                              {"vertices", c.vertices},
+                              {"vertex_invocations",
+                               c.lampaVertexInvocations || c.referenceVertexInvocations
+                                   ? nlohmann::json{{"lampa", c.lampaVertexInvocations ? nlohmann::json(*c.lampaVertexInvocations) : nlohmann::json()},
+                                                    {"reference", c.referenceVertexInvocations ? nlohmann::json(*c.referenceVertexInvocations) : nlohmann::json()}}
+                                   : nlohmann::json()},
                               {"lampa_over_reference", c.lampaOverReference},
                               {"lit_over_unlit", c.litOverUnlit},
                               {"min_over_min_reference", c.minOverMin},

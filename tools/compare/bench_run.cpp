@@ -97,7 +97,7 @@ BenchResult runBench(const std::vector<std::string>& scenes, const BenchOptions&
         st.loadMs = timedMs([&] { job = job::prepareJob(request); });
         FrameSettings frame = job.frame;
 
-        vk::HeadlessRenderer lampa{vk::ContextOptions{}};
+        vk::HeadlessRenderer lampa{vk::ContextOptions{.pipelineStatistics = o.vertexCount}};
         lampa.setScene(job.scene);
         const vk::StartupTimes s = lampa.startupTimes();
         st.instanceMs = s.instanceUs * kMs;
@@ -167,6 +167,14 @@ BenchResult runBench(const std::vector<std::string>& scenes, const BenchOptions&
             c.lampaOverReference = median(overRef);
             c.litOverUnlit = median(overUnlit);
             c.minOverMin = c.reference.minMs > 0 ? c.lampa.minMs / c.reference.minMs : 0;
+            for (const DrawItem& d : job.scene.draws) {
+                const Primitive& p = job.scene.primitives.at(size_t(d.primitive));
+                if (!p.indices.empty()) c.vertices += p.vertices.size();
+            }
+            if (o.vertexCount) {  // after the timed frames: the queries change nothing they measured
+                c.lampaVertexInvocations = lampa.vertexInvocations(view, frame);
+                c.referenceVertexInvocations = ref->vertexInvocations(job.scene, view, frame);
+            }
             result.cases.push_back(c);
         }
         if (lampa.validationMessageCount() > 0)

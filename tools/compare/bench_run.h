@@ -6,6 +6,8 @@
 // tests: the tests check the format and that the measurement runs, not a speed.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@ struct BenchOptions {
     int frames = 20;     // measured frames of each renderer per case (the medians' samples)
     int warmup = 3;      // frames of each drawn first and not counted (JIT, pipeline variants, caches)
     std::string camera;  // "": every camera of each scene (the auto-fit one when it has none)
+    bool vertexCount = false;  // also count each case's vertex-shader invocations (pipeline-statistics queries)
     LoadLimits limits;
 };
 
@@ -29,6 +32,10 @@ struct Stat {
 struct CaseResult {
     std::string scene, camera;
     size_t draws = 0, triangles = 0;
+    size_t vertices = 0;  // the drawn primitives' vertices (each shaded once by a perfect vertex cache)
+    // --vertex-count: vertex-shader invocations of one frame (Vulkan pipeline-statistics query; the
+    // reference's GL_VERTEX_SHADER_INVOCATIONS_ARB); unset otherwise or when the device cannot count.
+    std::optional<uint64_t> lampaVertexInvocations, referenceVertexInvocations;
     Stat lampa, reference, unlit;
     // lampa's frame split (medians, ms): planning, recording, the submit-to-fence wait (device work).
     double planMs = 0, recordMs = 0, waitMs = 0;

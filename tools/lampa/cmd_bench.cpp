@@ -26,6 +26,8 @@ int bench(int argc, char** argv) {
     app.add_option("--size", size, "image size WxH")->capture_default_str();
     app.add_option("--frames", o.frames, "measured frames of each renderer per scene and camera")->capture_default_str();
     app.add_option("--warmup", o.warmup, "frames of each drawn first, not counted")->capture_default_str();
+    app.add_flag("--vertex-count", o.vertexCount,
+                 "also count one frame's vertex-shader invocations on both renderers (pipeline-statistics queries)");
     app.add_option("--camera", o.camera, "one camera (index or name) instead of every camera of each scene");
     app.add_option("--json", jsonOut, "also write the results as JSON (schema lampa-bench/1)");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable",

@@ -23,7 +23,9 @@ namespace lampa::reference {
     E(BindFramebuffer, PFNGLBINDFRAMEBUFFERPROC) E(CheckFramebufferStatus, PFNGLCHECKFRAMEBUFFERSTATUSPROC) \
     E(FramebufferRenderbuffer, PFNGLFRAMEBUFFERRENDERBUFFERPROC)                                      \
     E(GenRenderbuffers, PFNGLGENRENDERBUFFERSPROC) E(DeleteRenderbuffers, PFNGLDELETERENDERBUFFERSPROC) \
-    E(BindRenderbuffer, PFNGLBINDRENDERBUFFERPROC) E(RenderbufferStorage, PFNGLRENDERBUFFERSTORAGEPROC) /* GL 3.0 */
+    E(BindRenderbuffer, PFNGLBINDRENDERBUFFERPROC) E(RenderbufferStorage, PFNGLRENDERBUFFERSTORAGEPROC) /* GL 3.0 */ \
+    E(GenQueries, PFNGLGENQUERIESPROC) E(DeleteQueries, PFNGLDELETEQUERIESPROC) E(BeginQuery, PFNGLBEGINQUERYPROC) \
+    E(EndQuery, PFNGLENDQUERYPROC) E(GetQueryObjectui64v, PFNGLGETQUERYOBJECTUI64VPROC) /* GL 1.5, 3.3 */
 
 struct GlApi {
 #define LAMPA_GL_MEMBER(name) decltype(&::gl##name) name = nullptr;

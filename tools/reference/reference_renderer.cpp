@@ -66,6 +66,23 @@ Image ReferenceRenderer::render(const Scene& scene, const ViewSetup& view, const
     return image;
 }
 
+uint64_t ReferenceRenderer::vertexInvocations(const Scene& scene, const ViewSetup& view, const FrameSettings& settings) {
+    constexpr GLenum kVertexShaderInvocations = 0x82F0;  // GL_VERTEX_SHADER_INVOCATIONS_ARB
+    checkSize(settings);
+    context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba8);
+    const GlApi& gl = context_->api();
+    GLuint query = 0;
+    gl.GenQueries(1, &query);
+    gl.BeginQuery(kVertexShaderInvocations, query);
+    drawScene(gl, scene, view, drawSettings(settings, ClipConvention::Gl, *context_));
+    gl.EndQuery(kVertexShaderInvocations);
+    GLuint64 count = 0;
+    gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &count);
+    gl.DeleteQueries(1, &query);
+    checkGl(gl, "GL_VERTEX_SHADER_INVOCATIONS_ARB query");
+    return uint64_t(count);
+}
+
 ImageF ReferenceRenderer::renderFloat(const Scene& scene, const ViewSetup& view, const FrameSettings& settings,
                                       ClipConvention convention) {
     checkSize(settings);

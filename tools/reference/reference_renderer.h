@@ -40,6 +40,9 @@ public:
     // RGBA8 target (what PNGs hold), in clip `convention` (reference/gl_draw.h).
     Image render(const Scene& scene, const ViewSetup& view, const FrameSettings& settings,
                  ClipConvention convention = ClipConvention::Gl);
+    // The vertex-shader invocations one frame of `render` runs (GL_ARB_pipeline_statistics_query, core in
+    // GL 4.6; llvmpipe counts its fixed-function vertex program): lampa bench --vertex-count.
+    uint64_t vertexInvocations(const Scene& scene, const ViewSetup& view, const FrameSettings& settings);
     // RGBA32F target (OSMesa GL_FLOAT buffer / RGBA32F renderbuffer): the sensitive drift detector.
     ImageF renderFloat(const Scene& scene, const ViewSetup& view, const FrameSettings& settings,
                        ClipConvention convention = ClipConvention::Gl);
