@@ -15,6 +15,7 @@
 #include "explain/explain_report.h"
 #include "explain/pixel_explainer.h"
 #include "job/render_job.h"
+#include "test_reference_support.h"
 #include "test_support.h"
 #include "vk/context.h"
 #include "vk/headless_renderer.h"
@@ -24,30 +25,6 @@ namespace lampa {
 namespace {
 
 namespace fs = std::filesystem;
-
-Material plain(glm::vec4 ambient, glm::vec4 diffuse, glm::vec4 specular, float shininess) {
-    Material m;
-    m.name = "probe";
-    m.gl.front.ambient = m.gl.back.ambient = ambient;
-    m.gl.front.diffuse = m.gl.back.diffuse = diffuse;
-    m.gl.front.specular = m.gl.back.specular = specular;
-    m.gl.front.shininess = m.gl.back.shininess = shininess;
-    return m;
-}
-
-// tests/test_probes.cpp's LectureWorkedExample scene.
-Scene lectureScene() {
-    Material m = plain({0.5f, 0.4f, 1.0f, 1}, {0.2f, 1.0f, 0.15f, 1}, {1, 1, 1, 1}, 10.0f);
-    Scene s = test::singleSurfaceScene(test::squareGrid(1, 1.0f), m);
-    s.gl.lightModel.ambient = {0, 0, 0, 1};
-    GlLight& l = s.gl.lights[0];
-    l.enabled = true;
-    l.position = {0, 0, 1, 0};
-    l.diffuse = glm::vec4(100, 0, 200, 255) / 255.0f;
-    l.specular = glm::vec4(20, 30, 50, 255) / 255.0f;
-    l.ambient = glm::vec4(0, 0, 30, 255) / 255.0f;
-    return s;
-}
 
 std::vector<std::string> demoScenes() {
     std::vector<std::string> out;
@@ -60,7 +37,7 @@ std::vector<std::string> demoScenes() {
 }  // namespace
 
 TEST(Explain, LectureWorkedExamplePrintsTheSum) {
-    const Scene s = lectureScene();
+    const Scene s = test::workedExampleScene();
     const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
     vk::Renderer renderer(ctx, s);
     explain::PixelExplainer ex(ctx, s);
@@ -85,7 +62,7 @@ TEST(Explain, LectureWorkedExamplePrintsTheSum) {
 // GL_MODULATE: a 2x2 NEAREST texture on the lit lecture square; the texel explain shows (the GPU's, from a
 // texel capture) is the texture's texel at the pixel, and primary x texel gives the written value.
 TEST(Explain, TextureModulation) {
-    Scene s = lectureScene();
+    Scene s = test::workedExampleScene();
     const uint8_t texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 200, 100, 50, 128};
     Texture t;
     t.name = "probe";
@@ -125,7 +102,7 @@ TEST(Explain, TextureModulation) {
 
 // A pixel no triangle covers is the background, and says so.
 TEST(Explain, BackgroundPixel) {
-    const Scene s = lectureScene();
+    const Scene s = test::workedExampleScene();
     const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
     vk::Renderer renderer(ctx, s);
     explain::PixelExplainer ex(ctx, s);
