@@ -5,12 +5,14 @@
 #include "shared/gpu_state.h"
 #include "lighting.glsl"
 
-// A read-only storage buffer, not a uniform block: Mesa 22.3's lavapipe "inlines" uniform-block values
-// that decide branches (update_inline_shader_state in lvp_execute.c) and, with no variant cache, compiles
-// and keeps a new vertex shader on every vkCmdBindDescriptorSets that touches a UBO: ~0.3 MiB and ~6 ms
-// per draw per frame (issue 11, docs/viewer.md). It never inlines storage-buffer loads. GpuDraw has only
-// vec4-aligned members, so std430 gives it the same layout as std140 (tests/test_gpu_layout.cpp).
-layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw d; };
+// The per-draw block: a uniform block read for values only. Every branch is decided by the specialisation
+// constants below (the draw's vertex key, engine/core/state_key.h VertexKey), so after specialisation the
+// shader is straight-line code for one key, as Mesa generates one program per key (ffvertex_prog.c), and
+// every load has a constant offset (llvmpipe loads it once for all lanes; a storage-buffer load runs a loop
+// over the lanes). Mesa 22.3's lavapipe "inlines" uniform-block values that decide branches and compiles a
+// new shader per vkCmdBindDescriptorSets (update_inline_shader_state, lvp_execute.c; issue 11): nothing
+// here may branch on `d`. GpuDraw has only vec4-aligned members (std140, tests/test_gpu_layout.cpp).
+layout(std140, set = 0, binding = 0) uniform DrawBlock { GpuDraw d; };
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -39,17 +41,45 @@ layout(constant_id = 0) const bool TWO_SIDED = true;
 layout(constant_id = 1) const bool TEXTURED = true;
 layout(constant_id = 3) const bool ALPHA_TEST = true;  // some draw of the frame alpha-tests (glTF MASK)
 
+// The draw's vertex key (VertexKey): GpuDraw.flags x, y and z and each light's GpuLight.flags.x, the same
+// bits (the block keeps them for the CPU's mirror, core/lighting_breakdown). The light loop's bound is a
+// constant, so the loop unrolls and lightFlags(i) folds to each light's bits.
+layout(constant_id = 5) const int DRAW_FLAGS = 0;
+layout(constant_id = 6) const int COLOR_MATERIAL = 0;
+layout(constant_id = 7) const int LIGHT_COUNT = 0;
+layout(constant_id = 8) const int LIGHT0 = 0;
+layout(constant_id = 9) const int LIGHT1 = 0;
+layout(constant_id = 10) const int LIGHT2 = 0;
+layout(constant_id = 11) const int LIGHT3 = 0;
+layout(constant_id = 12) const int LIGHT4 = 0;
+layout(constant_id = 13) const int LIGHT5 = 0;
+layout(constant_id = 14) const int LIGHT6 = 0;
+layout(constant_id = 15) const int LIGHT7 = 0;
+
+int lightFlags(int i) {
+    switch (i) {
+        case 0: return LIGHT0;
+        case 1: return LIGHT1;
+        case 2: return LIGHT2;
+        case 3: return LIGHT3;
+        case 4: return LIGHT4;
+        case 5: return LIGHT5;
+        case 6: return LIGHT6;
+        default: return LIGHT7;
+    }
+}
+
 bool has(int bits, int bit) { return (bits & bit) != 0; }
 
 // The material colour for one face, or the vertex colour when glColorMaterial tracks it.
 vec4 materialColour(vec4 value, int face, int bit) {
-    return has(d.flags.y >> (4 * face), bit) ? inColor : value;
+    return has(COLOR_MATERIAL >> (4 * face), bit) ? inColor : value;
 }
 
 // Lights one face. `side` is +1 for the front and -1 for the back (Mesa negates N.L and N.H for the back).
 void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
                out vec4 primary, out vec4 secondary) {
-    const int f = d.flags.x;
+    const int f = DRAW_FLAGS;
     const bool separate = has(f, LAMPA_SEPARATE_SPECULAR);
     const bool shin0 = has(f, LAMPA_SHININESS_ZERO);
     vec4 ambientMat = materialColour(d.materialAmbient[face], face, LAMPA_CM_AMBIENT);
@@ -62,9 +92,9 @@ void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
     precise vec3 c0 = d.lightModelAmbient.xyz * ambientMat.xyz + emissionMat.xyz;
     precise vec3 c1 = vec3(0.0);
 
-    for (int i = 0; i < d.flags.z; ++i) {
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
         const GpuLight l = d.lights[i];
-        const int lf = l.flags.x;
+        const int lf = lightFlags(i);
         if (!has(lf, LAMPA_LIGHT_ENABLED)) continue;
         vec3 vp;           // direction to the light (unit)
         vec3 halfVec = vec3(0.0);
@@ -138,10 +168,10 @@ void main() {
         texCoord = vec4(inUV, 0.0, 1.0);
         // Mesa's texmat_enabled (build_texture_transform, ffvertex_prog.c): the texture matrix's columns
         // times (s, t, 0, 1), MUL then three MADs, the same chain as the position (transform4).
-        if (has(d.flags.x, LAMPA_TEXTURE_MATRIX)) texCoord = transform4(d.textureMatrix, texCoord);
+        if (has(DRAW_FLAGS, LAMPA_TEXTURE_MATRIX)) texCoord = transform4(d.textureMatrix, texCoord);
     }
     if (ALPHA_TEST) alphaRef = d.params.w;
-    const int f = d.flags.x;
+    const int f = DRAW_FLAGS;
     if (!has(f, LAMPA_LIGHTING)) {
         // Lighting off: the vertex colour as is (clamped, as the pipeline clamps vertex colours).
         frontPrimary = clamp(inColor, 0.0, 1.0);

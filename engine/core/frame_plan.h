@@ -25,6 +25,7 @@ struct PlannedDraw {
     // glTF BLEND (rule A3): glEnable(GL_BLEND), glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
     // glDepthMask(GL_FALSE). The plan puts these draws last, back to front (core/draw_rules.h drawOrder).
     bool blend = false;
+    VertexKey vertex;  // the vertex stage's specialisation (core/state_key.h): the pipeline this draw binds
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

@@ -79,6 +79,14 @@ glm::ivec4 StateKey::drawFlags() const {
     return glm::ivec4(flags, colorMaterial, lighting.lightingEnabled ? lightCount : 0, 0);
 }
 
+VertexKey StateKey::vertexKey() const {
+    const glm::ivec4 f = drawFlags();
+    if (!lighting.lightingEnabled) return VertexKey{.flags = f.x & LAMPA_TEXTURE_MATRIX};
+    VertexKey k{.flags = f.x, .colorMaterial = f.y, .lightCount = f.z};
+    for (int i = 0; i < f.z; ++i) k.light[size_t(i)] = light[size_t(i)];
+    return k;
+}
+
 ShaderVariant emptyVariant(const GlState& gl) {
     return ShaderVariant{.flat = gl.shadeModel == ShadeModel::Flat,
                          .twoSided = false,

@@ -26,6 +26,20 @@ struct ShaderVariant {
     bool operator==(const ShaderVariant&) const = default;
 };
 
+// The vertex stage's specialisation constants 5..15 (shaders/fixed_function.vert): the per-draw part of the
+// key, so that every branch of the vertex shader is decided when its pipeline is created, as Mesa generates
+// one straight-line program per key (ffvertex_prog.c). Nothing the shader branches on comes from its
+// uniform block: lavapipe 22.3 would otherwise "inline" those values and compile a shader per bind (issue
+// 11), and an uber-shader deciding per vertex costs ~10x Mesa's program per invocation (docs/performance.md).
+// An encoding of StateKey (StateKey::vertexKey), never a separate decision.
+struct VertexKey {
+    int flags = 0;          // GpuDraw.flags.x: the LAMPA_* bits
+    int colorMaterial = 0;  // GpuDraw.flags.y
+    int lightCount = 0;     // GpuDraw.flags.z: the lights to loop over
+    std::array<int, kMaxLights> light{};  // GpuLight.flags.x: the LAMPA_LIGHT_* bits, 0 when disabled
+    bool operator==(const VertexKey&) const = default;
+};
+
 struct StateKey {
     // Inputs of _mesa_update_lighting() / _mesa_update_tnl_spaces() (the draw's GL state: the scene's, or its
     // node block's, core/draw_rules.h drawGlState).
@@ -45,6 +59,9 @@ struct StateKey {
 
     // GpuDraw.flags: x the LAMPA_* bits, y the colour-material mask, z the lights to loop over.
     glm::ivec4 drawFlags() const;
+    // The vertex stage's specialisation: drawFlags and the lights' bits. With GL_LIGHTING off only the
+    // texture matrix bit is read, so all unlit draws share one variant.
+    VertexKey vertexKey() const;
     // The frame's shader variant folds its draws' keys with this.
     void addTo(ShaderVariant& variant) const;
 };

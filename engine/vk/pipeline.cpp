@@ -28,8 +28,9 @@ UniqueDescriptorSetLayout oneBindingLayout(VkDevice dev, VkDescriptorType type, 
 
 FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDevice dev = ctx.device();
-    // Set 0: the per-draw constants, a storage buffer, not a UBO (see shaders/fixed_function.vert).
-    setLayout_ = oneBindingLayout(dev, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, VK_SHADER_STAGE_VERTEX_BIT,
+    // Set 0: the per-draw constants, a uniform block read only for values, never for branches (see
+    // shaders/fixed_function.vert).
+    setLayout_ = oneBindingLayout(dev, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, VK_SHADER_STAGE_VERTEX_BIT,
                                   "vkCreateDescriptorSetLayout");
     // Set 1: the texture.
     textureSetLayout_ = oneBindingLayout(dev, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT,
@@ -49,14 +50,18 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                        : makeModule(dev, spirv_fixed_function_vert, sizeof spirv_fixed_function_vert);
     UniqueShaderModule frag = key.shader.flat ? makeModule(dev, spirv_fixed_function_flat_frag, sizeof spirv_fixed_function_flat_frag)
                                        : makeModule(dev, spirv_fixed_function_frag, sizeof spirv_fixed_function_frag);
-    // VkBool32 specialisation constants, shared by both stages (the vertex stage uses ids 0, 1 and 3).
-    // Id 4: the alpha test compares in 8 bits, as llvmpipe does for an RGBA8 colour buffer (fixed_function.frag).
+    // Specialisation constants, 4 bytes each. Ids 0..4 (VkBool32) are shared by both stages (the vertex stage
+    // uses 0, 1 and 3); id 4: the alpha test compares in 8 bits, as llvmpipe does for an RGBA8 colour buffer
+    // (fixed_function.frag). Ids 5..15 (int): the vertex key, read by the vertex stage only.
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    const VkBool32 spec[5] = {key.shader.twoSided, key.shader.textured, key.shader.separateSpecular,
-                              key.shader.alphaTest, unorm8};
-    VkSpecializationMapEntry entries[5];
-    for (uint32_t i = 0; i < 5; ++i) entries[i] = {i, i * uint32_t(sizeof(VkBool32)), sizeof(VkBool32)};
-    const VkSpecializationInfo si{.mapEntryCount = 5, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
+    constexpr uint32_t kSpecCount = 8 + kMaxLights;
+    uint32_t spec[kSpecCount] = {key.shader.twoSided, key.shader.textured, key.shader.separateSpecular,
+                                 key.shader.alphaTest, unorm8, uint32_t(key.vertex.flags),
+                                 uint32_t(key.vertex.colorMaterial), uint32_t(key.vertex.lightCount)};
+    for (int i = 0; i < kMaxLights; ++i) spec[8 + i] = uint32_t(key.vertex.light[size_t(i)]);
+    VkSpecializationMapEntry entries[kSpecCount];
+    for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
+    const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
     VkPipelineShaderStageCreateInfo stages[2] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT,
          .module = vert, .pName = "main", .pSpecializationInfo = &si},

@@ -8,9 +8,10 @@
 namespace lampa::vk {
 
 // The frame plan's shader variant (core/state_key.h: flat pair, specialisation constants 0..3; 4 follows
-// the colour format) and the formats of the target it draws into.
+// the colour format), the draw's vertex key (5..15) and the formats of the target it draws into.
 struct PipelineKey {
     ShaderVariant shader;
+    VertexKey vertex;  // the draw's vertex-stage specialisation (constant ids 5..15)
     // glTF BLEND draws (rule A3): blending SRC_ALPHA / ONE_MINUS_SRC_ALPHA (colour and alpha, as glBlendFunc
     // sets both) and no depth writes; the renderer binds this variant for those draws only.
     bool blend = false;

@@ -55,15 +55,17 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scen
         io += p.indices.size();
     }
 
-    // One GpuDraw per draw item, at the device's dynamic-offset alignment, in a read-only storage buffer
-    // (not a UBO: lavapipe 22.3 compiles a shader per UBO bind, see shaders/fixed_function.vert).
-    const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minStorageBufferOffsetAlignment, 16);
+    // One GpuDraw per draw item, at the device's dynamic-offset alignment, in a uniform buffer (its values
+    // decide no branch: shaders/fixed_function.vert).
+    if (sizeof(gpu::GpuDraw) > ctx.limits().maxUniformBufferRange)
+        throw DeviceError("the device's uniform blocks are smaller than one draw's constants");
+    const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minUniformBufferOffsetAlignment, 16);
     drawStride_ = (sizeof(gpu::GpuDraw) + align - 1) / align * align;
     drawCapacity_ = scene.draws.size();
-    drawData_ = createBuffer(ctx, drawStride_ * std::max<size_t>(drawCapacity_, 1), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    drawData_ = createBuffer(ctx, drawStride_ * std::max<size_t>(drawCapacity_, 1), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
 
     VkDevice dev = ctx.device();
-    VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, .descriptorCount = 1};
+    VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, .descriptorCount = 1};
     VkDescriptorPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                    .maxSets = 1,
                                    .poolSizeCount = 1,
@@ -80,7 +82,7 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scen
                            .dstSet = set_,
                            .dstBinding = 0,
                            .descriptorCount = 1,
-                           .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC,
+                           .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
                            .pBufferInfo = &bi};
     vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
 }
@@ -131,12 +133,14 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
     }
     vkCmdBeginRendering(cmd, &ri);
     if (!plan.draws.empty()) {
-        // glShadeModel may differ per draw (a material's LAMPA_fixed_function 1.1 shadeModel), and glTF BLEND
-        // draws blend: the pipeline is bound again only when a draw's flat/smooth or blend differs.
+        // glShadeModel may differ per draw (a material's LAMPA_fixed_function 1.1 shadeModel), glTF BLEND
+        // draws blend, and each draw's vertex key specialises the vertex stage: the pipeline is bound again
+        // only when one of these differs from the previous draw's (the draw order stays the plan's).
         const Stopwatch creation;  // a new variant compiles its shaders: not part of a frame's CPU cost
         PipelineKey key{.shader = plan.shader, .colorFormat = t.colorFormat, .depthFormat = t.depthFormat};
         key.shader.flat = plan.draws.front().flat;
         key.blend = plan.draws.front().blend;
+        key.vertex = plan.draws.front().vertex;
         VkPipeline bound = pipeline_.get(key);
         pipelineUs = creation.elapsedUs();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
@@ -152,9 +156,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         for (size_t i = 0; i < plan.draws.size(); ++i) {
             const PlannedDraw& d = plan.draws[i];
             const PrimitiveRange& r = ranges_.at(size_t(d.primitive));
-            if (d.flat != key.shader.flat || d.blend != key.blend) {  // BLEND draws come last (drawOrder)
+            if (d.flat != key.shader.flat || d.blend != key.blend || !(d.vertex == key.vertex)) {
                 key.shader.flat = d.flat;
                 key.blend = d.blend;
+                key.vertex = d.vertex;
                 const Stopwatch more;
                 bound = pipeline_.get(key);
                 pipelineUs += more.elapsedUs();
