@@ -2,11 +2,14 @@
 // it says is what the renderer records. These tests read the plan directly (no device), and drive it
 // through the viewer's toggles (the lampa_viewer library), as the viewer does between frames.
 #include <cstring>
+#include <filesystem>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "core/frame_plan.h"
+#include "core/gltf_loader.h"
 #include "test_support.h"
 #include "viewer/toggles.h"
 
@@ -112,6 +115,41 @@ TEST(FramePlan, NodeBlockAppliesToItsOwnDrawOnly) {
     FramePlan ref;
     planFrame(ref, plain, frontView(plain));
     EXPECT_EQ(std::memcmp(&ref.constants[0], &plan.constants[0], sizeof(gpu::GpuDraw)), 0);
+}
+
+// The vertex stage branches on the draw's vertex key (specialisation constants), the CPU's mirror of the
+// lighting (core/lighting_breakdown, lampa explain) on the block's flags: both must be the same bits, or
+// `lampa explain` would describe another shader than the one that drew. Every draw of every scene in
+// scenes/, lit and unlit; unlit draws all share one key (only the texture-matrix bit is read).
+TEST(FramePlan, VertexKeyIsTheBlocksFlags) {
+    int lit = 0, unlit = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(LAMPA_SOURCE_DIR) / "scenes")) {
+        if (entry.path().extension() != ".gltf") continue;
+        Scene s = loadScene(entry.path().string());
+        for (const bool lighting : {true, false}) {
+            s.gl.lighting = lighting;
+            FramePlan plan;
+            planFrame(plan, s, viewSetup(s.cameras.at(0), 64, 64));
+            for (size_t i = 0; i < plan.draws.size(); ++i) {
+                SCOPED_TRACE(entry.path().filename().string() + " draw " + std::to_string(i));
+                const VertexKey& k = plan.draws[i].vertex;
+                const gpu::GpuDraw& d = plan.constants[i];
+                if (!(d.flags.x & LAMPA_LIGHTING)) {
+                    EXPECT_EQ(k, VertexKey{.flags = d.flags.x & LAMPA_TEXTURE_MATRIX});
+                    ++unlit;
+                    continue;
+                }
+                ++lit;
+                EXPECT_EQ(k.flags, d.flags.x);
+                EXPECT_EQ(k.colorMaterial, d.flags.y);
+                EXPECT_EQ(k.lightCount, d.flags.z);
+                for (int l = 0; l < kMaxLights; ++l)
+                    EXPECT_EQ(k.light[size_t(l)], l < d.flags.z ? d.lights[l].flags.x : 0) << "light " << l;
+            }
+        }
+    }
+    EXPECT_GT(lit, 40);  // the scenes' lit draws (node blocks may keep lighting on when the scene's is off)
+    EXPECT_GT(unlit, 40);
 }
 
 }  // namespace
