@@ -1,8 +1,8 @@
 // Draws a Scene into any RenderTarget (an offscreen image or a swapchain image); it does not know
 // whether a window exists. Geometry and textures are uploaded once; each frame, the frame plan's
-// per-draw constants (core/frame_plan.h, built before and outside this class) are copied into one
-// dynamic, read-only storage buffer (not a UBO: shaders/fixed_function.vert says why) and its draws
-// recorded. It resolves no GL rule itself.
+// per-draw constants (core/frame_plan.h, built before and outside this class) are written into one
+// dynamic uniform buffer (read for values only: shaders/fixed_function.vert says why) and its draws
+// recorded, each with the pipeline of its vertex key. It resolves no GL rule itself.
 #pragma once
 
 #include <memory>
@@ -59,7 +59,7 @@ private:
     std::unique_ptr<FixedFunctionPipeline> ownPipeline_;  // null when shared
     FixedFunctionPipeline& pipeline_;
     TextureSet textures_;
-    Buffer vertices_, indices_, drawData_;  // drawData_: one GpuDraw per draw (storage buffer)
+    Buffer vertices_, indices_, drawData_;  // drawData_: one GpuDraw per draw (uniform buffer)
     std::vector<PrimitiveRange> ranges_;
     size_t drawCapacity_ = 0;  // GpuDraw blocks drawData_ holds (one per scene draw)
     VkDeviceSize drawStride_ = 0;
