@@ -8,30 +8,41 @@
 #else
 #define SHADE
 #endif
+// The fragment variant (engine/core/state_key.h ShaderVariant) is fixed at build time: shaders/CMakeLists.txt
+// compiles all 16 (x smooth/flat), LAMPA_VARIANT_TWO_SIDED, LAMPA_VARIANT_TEXTURED, LAMPA_VARIANT_SEPARATE_SPECULAR and
+// LAMPA_VARIANT_ALPHA_TEST each 0 or 1. A variant DECLARES only the inputs it reads: llvmpipe sets up the
+// interpolation of every declared input on every triangle, read or not (measured: on a million triangles
+// that was a third of lampa's frame, docs/performance.md), and lavapipe then drops the vertex outputs
+// nobody declares. A one-sided scene reads only the front colours, an untextured one samples nothing
+// (p * 1.0 is exact, so skipping it changes no bit), and the secondary colour is read only under
+// GL_SEPARATE_SPECULAR_COLOR; the arithmetic that remains is the same.
 layout(location = 0) SHADE in vec4 frontPrimary;
+#if LAMPA_VARIANT_SEPARATE_SPECULAR
 layout(location = 1) SHADE in vec4 frontSecondary;
+#endif
+#if LAMPA_VARIANT_TWO_SIDED
 layout(location = 2) SHADE in vec4 backPrimary;
+#if LAMPA_VARIANT_SEPARATE_SPECULAR
 layout(location = 3) SHADE in vec4 backSecondary;
+#endif
+#endif
 
+#if LAMPA_VARIANT_TEXTURED
 layout(location = 4) in vec4 texCoord;
 // GL_MODULATE texture (untextured draws bind a 1x1 white texture: x * 1.0 is exact).
 layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
+#endif
 
-// Per-scene specialisation (engine/vk/pipeline.h, PipelineKey): a one-sided scene reads only the front
-// colours, an untextured one samples nothing (p * 1.0 is exact, so skipping it changes no bit), and the
-// secondary colour is read only under GL_SEPARATE_SPECULAR_COLOR. Fewer varyings and no texture fetch
-// make lavapipe's fragment stage cheaper; the arithmetic that remains is the same.
-layout(constant_id = 0) const bool TWO_SIDED = true;
-layout(constant_id = 1) const bool TEXTURED = true;
-layout(constant_id = 2) const bool SEPARATE_SPECULAR = true;
 // glTF MASK (rule A2): glEnable(GL_ALPHA_TEST), glAlphaFunc(GL_GEQUAL, alphaRef). Vulkan has no alpha test,
 // so the fragment is discarded here. OSMesa's llvmpipe compares in the colour buffer's precision: for an
 // RGBA8 buffer both the alpha and the reference are first converted to 8 bits (lp_build_alpha_test,
 // lp_bld_alpha.c; both clamped to [0, 1] first), for a float buffer it compares floats, the reference
-// unclamped (st_atom_depth.c hands over Color.AlphaRefUnclamped). ALPHA_TEST_UNORM8 follows the target's format.
-layout(constant_id = 3) const bool ALPHA_TEST = true;
+// unclamped (st_atom_depth.c hands over Color.AlphaRefUnclamped). ALPHA_TEST_UNORM8 (specialisation
+// constant 4) follows the target's format.
 layout(constant_id = 4) const bool ALPHA_TEST_UNORM8 = true;
+#if LAMPA_VARIANT_ALPHA_TEST
 layout(location = 5) flat in float alphaRef;
+#endif
 
 // llvmpipe's float -> 8-bit conversion of a value in [0, 1] (lp_build_clamped_float_to_unsigned_norm):
 // x * (255/256) + 2^15 rounds x * 255 to nearest in the float's last 8 mantissa bits.
@@ -43,21 +54,33 @@ uint unorm8(float x) {
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    vec4 p = TWO_SIDED && !gl_FrontFacing ? backPrimary : frontPrimary;
+#if LAMPA_VARIANT_TWO_SIDED
+    vec4 p = !gl_FrontFacing ? backPrimary : frontPrimary;
+#else
+    vec4 p = frontPrimary;
+#endif
+#if LAMPA_VARIANT_TEXTURED
     // GL_MODULATE (GL 2.1 section 3.8.13, table 3.22): Cf = Cprimary * Ct, before the colour sum. The
     // lookup is projective (s/q, t/q) as Mesa's fixed-function fragment program does it (q interpolates 1).
-    if (TEXTURED) p = p * textureProj(baseColorTexture, texCoord);
-    if (SEPARATE_SPECULAR) {
-        vec4 s = TWO_SIDED && !gl_FrontFacing ? backSecondary : frontSecondary;
-        p = vec4(p.rgb + s.rgb, p.a);
-    }
+    p = p * textureProj(baseColorTexture, texCoord);
+#endif
+#if LAMPA_VARIANT_SEPARATE_SPECULAR
+#if LAMPA_VARIANT_TWO_SIDED
+    const vec4 s = !gl_FrontFacing ? backSecondary : frontSecondary;
+#else
+    const vec4 s = frontSecondary;
+#endif
+    p = vec4(p.rgb + s.rgb, p.a);
+#endif
     // The fragment colour is clamped to [0,1] (GL 2.1 section 3.9; Mesa clamps fixed-function fragment
     // colours for OSMesa's float buffer too): interpolated clamped vertex colours can still come out a few
     // ULP below 0 at triangle edges, and the separate-specular sum can exceed 1.
     outColor = clamp(p, 0.0, 1.0);
+#if LAMPA_VARIANT_ALPHA_TEST
     // The alpha test (GL 2.1 section 4.1.4) runs on the final fragment colour, after the colour sum.
-    if (ALPHA_TEST && alphaRef >= 0.0) {
+    if (alphaRef >= 0.0) {
         const bool pass = ALPHA_TEST_UNORM8 ? unorm8(outColor.a) >= unorm8(alphaRef) : outColor.a >= alphaRef;
         if (!pass) discard;
     }
+#endif
 }

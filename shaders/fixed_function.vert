@@ -24,22 +24,44 @@ layout(location = 3) in vec2 inUV;
 #else
 #define SHADE
 #endif
+// The frame's variant is compiled in (shaders/CMakeLists.txt: LAMPA_VARIANT_TWO_SIDED, LAMPA_VARIANT_TEXTURED,
+// LAMPA_VARIANT_SEPARATE_SPECULAR, LAMPA_VARIANT_ALPHA_TEST, as for the fragment stage): this stage declares as outputs
+// exactly the inputs the variant's fragment stage declares (fixed_function.frag says why). What a variant
+// does not pass on is a private variable here: written, never read, removed by the compiler.
+const bool TWO_SIDED = LAMPA_VARIANT_TWO_SIDED != 0;  // a one-sided frame never computes the back colours
+const bool TEXTURED = LAMPA_VARIANT_TEXTURED != 0;    // an untextured one writes no texture coordinate
+const bool ALPHA_TEST = LAMPA_VARIANT_ALPHA_TEST != 0;  // some draw of the frame alpha-tests (glTF MASK)
+
 layout(location = 0) SHADE out vec4 frontPrimary;
+#if LAMPA_VARIANT_SEPARATE_SPECULAR
 layout(location = 1) SHADE out vec4 frontSecondary;
+#else
+vec4 frontSecondary;
+#endif
+#if LAMPA_VARIANT_TWO_SIDED
 layout(location = 2) SHADE out vec4 backPrimary;
+#else
+vec4 backPrimary;
+#endif
+#if LAMPA_VARIANT_TWO_SIDED && LAMPA_VARIANT_SEPARATE_SPECULAR
 layout(location = 3) SHADE out vec4 backSecondary;
+#else
+vec4 backSecondary;
+#endif
 // The material's TEXCOORD_n as GL's (s, t, 0, 1): passed through (Mesa MOVes it) with an identity texture
 // matrix, else through GpuDraw.textureMatrix (KHR_texture_transform). Always smooth: glShadeModel(GL_FLAT)
 // flattens colours only.
+#if LAMPA_VARIANT_TEXTURED
 layout(location = 4) out vec4 texCoord;
+#else
+vec4 texCoord;
+#endif
 // glAlphaFunc(GL_GEQUAL, ref)'s reference for the fragment stage (glTF MASK's alphaCutoff; < 0: no test).
+#if LAMPA_VARIANT_ALPHA_TEST
 layout(location = 5) flat out float alphaRef;
-
-// Same ids as the fragment stage: a one-sided scene never computes or writes the back colours (no draw
-// has LAMPA_TWO_SIDE then, so this only removes dead code); an untextured one writes no texture coordinate.
-layout(constant_id = 0) const bool TWO_SIDED = true;
-layout(constant_id = 1) const bool TEXTURED = true;
-layout(constant_id = 3) const bool ALPHA_TEST = true;  // some draw of the frame alpha-tests (glTF MASK)
+#else
+float alphaRef;
+#endif
 
 // The draw's vertex key (VertexKey): GpuDraw.flags x, y and z and each light's GpuLight.flags.x, the same
 // bits (the block keeps them for the CPU's mirror, core/lighting_breakdown). The light loop's bound is a

@@ -1,10 +1,7 @@
 #include "vk/pipeline.h"
 
 #include "core/scene.h"
-#include "fixed_function_frag.h"
-#include "fixed_function_flat_frag.h"
-#include "fixed_function_flat_vert.h"
-#include "fixed_function_vert.h"
+#include "shader_variants.h"
 #include "vk/check.h"
 
 namespace lampa::vk {
@@ -46,21 +43,23 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     for (const Entry& e : pipelines_)
         if (e.key == key) return e.pipeline;
     VkDevice dev = ctx_.device();
-    UniqueShaderModule vert = key.shader.flat ? makeModule(dev, spirv_fixed_function_flat_vert, sizeof spirv_fixed_function_flat_vert)
-                                       : makeModule(dev, spirv_fixed_function_vert, sizeof spirv_fixed_function_vert);
-    UniqueShaderModule frag = key.shader.flat ? makeModule(dev, spirv_fixed_function_flat_frag, sizeof spirv_fixed_function_flat_frag)
-                                       : makeModule(dev, spirv_fixed_function_frag, sizeof spirv_fixed_function_frag);
-    // Specialisation constants, 4 bytes each. Ids 0..4 (VkBool32) are shared by both stages (the vertex stage
-    // uses 0, 1 and 3); id 4: the alpha test compares in 8 bits, as llvmpipe does for an RGBA8 colour buffer
-    // (fixed_function.frag). Ids 5..15 (int): the vertex key, read by the vertex stage only.
+    // The modules of the frame's variant, both stages compiled per variant (shaders/CMakeLists.txt), so that
+    // they pass on and declare only the varyings the variant reads (shaders/fixed_function.frag).
+    const unsigned bits = (key.shader.twoSided ? 1u : 0u) | (key.shader.textured ? 2u : 0u) |
+                          (key.shader.separateSpecular ? 4u : 0u) | (key.shader.alphaTest ? 8u : 0u);
+    const ShaderModules& sm = kShaderVariants[key.shader.flat ? 1 : 0][bits];
+    UniqueShaderModule vert = makeModule(dev, sm.vertex.code, sm.vertex.bytes);
+    UniqueShaderModule frag = makeModule(dev, sm.fragment.code, sm.fragment.bytes);
+    // Specialisation constants, 4 bytes each: id 4 (VkBool32), fragment stage: the alpha test compares in 8
+    // bits, as llvmpipe does for an RGBA8 colour buffer (fixed_function.frag); ids 5..15 (int), vertex stage:
+    // the draw's vertex key.
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kSpecCount = 8 + kMaxLights;
-    uint32_t spec[kSpecCount] = {key.shader.twoSided, key.shader.textured, key.shader.separateSpecular,
-                                 key.shader.alphaTest, unorm8, uint32_t(key.vertex.flags),
-                                 uint32_t(key.vertex.colorMaterial), uint32_t(key.vertex.lightCount)};
-    for (int i = 0; i < kMaxLights; ++i) spec[8 + i] = uint32_t(key.vertex.light[size_t(i)]);
+    constexpr uint32_t kFirstId = 4, kSpecCount = 4 + kMaxLights;
+    uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
+                                 uint32_t(key.vertex.lightCount)};
+    for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
     VkSpecializationMapEntry entries[kSpecCount];
-    for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
+    for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
     VkPipelineShaderStageCreateInfo stages[2] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT,
