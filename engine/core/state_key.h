@@ -13,7 +13,8 @@
 
 namespace lampa {
 
-// The specialisation of shaders/fixed_function.* (constant ids 0..3, plus the flat pair) one frame needs.
+// The variant of shaders/fixed_function.* one frame needs: which of the 2 x 16 module pairs compiled by
+// shaders/CMakeLists.txt (LAMPA_FLAT, LAMPA_VARIANT_*) its pipelines use.
 // All true except `flat` is always correct; fewer lets one-sided, untextured scenes use a cheaper shader.
 struct ShaderVariant {
     bool flat = false;              // glShadeModel(GL_FLAT): the flat vertex/fragment pair (the scene's;
@@ -22,7 +23,7 @@ struct ShaderVariant {
     bool textured = true;           // some draw modulates a texture
     bool separateSpecular = true;   // some draw has GL_SEPARATE_SPECULAR_COLOR with GL_LIGHTING on (the
                                     // scene, or a node block)
-    bool alphaTest = true;          // some draw has GL_ALPHA_TEST (glTF MASK): constant id 3, the discard
+    bool alphaTest = true;          // some draw has GL_ALPHA_TEST (glTF MASK): LAMPA_VARIANT_ALPHA_TEST, the discard
     bool operator==(const ShaderVariant&) const = default;
 };
 

@@ -7,8 +7,8 @@
 
 namespace lampa::vk {
 
-// The frame plan's shader variant (core/state_key.h: flat pair, specialisation constants 0..3; 4 follows
-// the colour format), the draw's vertex key (5..15) and the formats of the target it draws into.
+// The frame plan's shader variant (core/state_key.h: one of the 2 x 16 compiled module pairs; specialisation
+// constant 4 follows the colour format), the draw's vertex key (5..15) and the formats of the target it draws into.
 struct PipelineKey {
     ShaderVariant shader;
     VertexKey vertex;  // the draw's vertex-stage specialisation (constant ids 5..15)
