@@ -78,7 +78,20 @@ layout(constant_id = 13) const int LIGHT5 = 0;
 layout(constant_id = 14) const int LIGHT6 = 0;
 layout(constant_id = 15) const int LIGHT7 = 0;
 
+// The generic pipeline (GENERIC_KEY, constant id 16) runs the same code with the key decided per vertex, for
+// the draws beyond the renderer's budget of specialised keys (vk::kMaxVertexKeys: every key is a pipeline, and
+// a file can name thousands): it reads the key's bits from the block's flags through a storage-buffer view of
+// the same memory (binding 1). lavapipe never inlines storage-buffer loads (issue 11); the values still come
+// from the uniform block. Slower per vertex, the same arithmetic, so the same pixels.
+layout(constant_id = 16) const bool GENERIC_KEY = false;
+layout(std430, set = 0, binding = 1) readonly buffer DrawKeyBlock { GpuDraw dk; };
+
+int drawFlags() { return GENERIC_KEY ? dk.flags.x : DRAW_FLAGS; }
+int colorMaterial() { return GENERIC_KEY ? dk.flags.y : COLOR_MATERIAL; }
+int lightCount() { return GENERIC_KEY ? dk.flags.z : LIGHT_COUNT; }
+
 int lightFlags(int i) {
+    if (GENERIC_KEY) return dk.lights[i].flags.x;
     switch (i) {
         case 0: return LIGHT0;
         case 1: return LIGHT1;
@@ -95,13 +108,13 @@ bool has(int bits, int bit) { return (bits & bit) != 0; }
 
 // The material colour for one face, or the vertex colour when glColorMaterial tracks it.
 vec4 materialColour(vec4 value, int face, int bit) {
-    return has(COLOR_MATERIAL >> (4 * face), bit) ? inColor : value;
+    return has(colorMaterial() >> (4 * face), bit) ? inColor : value;
 }
 
 // Lights one face. `side` is +1 for the front and -1 for the back (Mesa negates N.L and N.H for the back).
 void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
                out vec4 primary, out vec4 secondary) {
-    const int f = DRAW_FLAGS;
+    const int f = drawFlags();
     const bool separate = has(f, LAMPA_SEPARATE_SPECULAR);
     const bool shin0 = has(f, LAMPA_SHININESS_ZERO);
     vec4 ambientMat = materialColour(d.materialAmbient[face], face, LAMPA_CM_AMBIENT);
@@ -114,7 +127,7 @@ void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
     precise vec3 c0 = d.lightModelAmbient.xyz * ambientMat.xyz + emissionMat.xyz;
     precise vec3 c1 = vec3(0.0);
 
-    for (int i = 0; i < LIGHT_COUNT; ++i) {
+    for (int i = 0; i < lightCount(); ++i) {
         const GpuLight l = d.lights[i];
         const int lf = lightFlags(i);
         if (!has(lf, LAMPA_LIGHT_ENABLED)) continue;
@@ -190,10 +203,10 @@ void main() {
         texCoord = vec4(inUV, 0.0, 1.0);
         // Mesa's texmat_enabled (build_texture_transform, ffvertex_prog.c): the texture matrix's columns
         // times (s, t, 0, 1), MUL then three MADs, the same chain as the position (transform4).
-        if (has(DRAW_FLAGS, LAMPA_TEXTURE_MATRIX)) texCoord = transform4(d.textureMatrix, texCoord);
+        if (has(drawFlags(), LAMPA_TEXTURE_MATRIX)) texCoord = transform4(d.textureMatrix, texCoord);
     }
     if (ALPHA_TEST) alphaRef = d.params.w;
-    const int f = DRAW_FLAGS;
+    const int f = drawFlags();
     if (!has(f, LAMPA_LIGHTING)) {
         // Lighting off: the vertex colour as is (clamped, as the pipeline clamps vertex colours).
         frontPrimary = clamp(inColor, 0.0, 1.0);

@@ -14,13 +14,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include <set>
+
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "core/camera.h"
+#include "core/frame_plan.h"
 #include "core/error.h"
 #include "core/gltf_loader.h"
 #include "core/image_compare.h"
 #include "reference/reference_renderer.h"
 #include "test_support.h"
 #include "vk/headless_renderer.h"
+#include "vk/pipeline.h"
 
 namespace lampa {
 namespace {
@@ -162,6 +168,43 @@ TEST_P(SceneAgreement, MatchesTheReference) {
     }
 }
 INSTANTIATE_TEST_SUITE_P(Scenes, SceneAgreement, ::testing::ValuesIn(projectScenes()), testName);
+
+// Past the renderer's budget of specialised vertex keys (vk::kMaxVertexKeys) draws use the generic pipeline,
+// which decides the key per vertex: the same pixels. 96 small spheres, each with a node state block of its
+// own (1..8 lights, local viewer, GL_NORMALIZE, two-sided lighting, GL_RESCALE_NORMAL), over the eight-light
+// demo: 96 distinct keys, so the later ones are drawn by the generic pipeline.
+TEST(SceneAgreementSet, DrawsPastTheVertexKeyBudgetMatchTheReference) {
+    Scene scene = loadScene((fs::path(LAMPA_SOURCE_DIR) / "scenes" / "demo_eight_lights.gltf").string());
+    const auto sphere = std::find_if(scene.draws.begin(), scene.draws.end(), [](const DrawItem& d) { return d.nodeName == "sphere"; });
+    ASSERT_NE(sphere, scene.draws.end());
+    const DrawItem base = *sphere;
+    for (int k = 0; k < 96; ++k) {
+        NodeState b;
+        b.lights = std::vector<int>();
+        for (int l = 0; l <= k % 8; ++l) b.lights->push_back(l);
+        b.localViewer = ((k >> 3) & 1) != 0;
+        b.normalize = ((k >> 4) & 1) != 0;
+        b.twoSide = ((k >> 5) & 1) != 0;
+        b.rescaleNormal = k >= 64;
+        scene.nodeStates.push_back(b);
+        DrawItem d = base;
+        d.nodeName = "sphere_" + std::to_string(k);
+        d.world = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(-1.8f + 0.4f * float(k % 10), 0.15f, -1.8f + 0.4f * float(k / 10))),
+                             glm::vec3(0.12f));
+        d.state = int(scene.nodeStates.size()) - 1;
+        scene.draws.push_back(d);
+    }
+    FramePlan plan;
+    planFrame(plan, scene, viewSetup(scene.cameras.at(0), kWidth, kHeight));
+    std::set<std::vector<int>> keys;
+    for (const PlannedDraw& d : plan.draws) {
+        std::vector<int> k{d.vertex.flags, d.vertex.colorMaterial, d.vertex.lightCount};
+        k.insert(k.end(), d.vertex.light.begin(), d.vertex.light.end());
+        keys.insert(k);
+    }
+    EXPECT_GT(keys.size(), vk::kMaxVertexKeys) << "the scene must reach past the budget";
+    checkScene("many_vertex_keys", scene);
+}
 
 class CorpusAgreement : public ::testing::TestWithParam<std::string> {};
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CorpusAgreement);

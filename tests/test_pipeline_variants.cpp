@@ -1,7 +1,7 @@
 // Every compiled shader variant links (engine/vk/pipeline.cpp, shaders/CMakeLists.txt): each of the 2 x 16
 // module pairs declares its own varyings, and only the validation layer, at pipeline creation, checks that
 // a vertex stage writes exactly what its fragment stage reads. The scenes reach only some variants; this
-// creates all of them, blended and not, with a lit and an unlit vertex key, under validation.
+// creates all of them, blended and not, with a lit, an unlit and the generic vertex key, under validation.
 #include <gtest/gtest.h>
 
 #include "gpu_state.h"
@@ -29,7 +29,7 @@ TEST(PipelineVariants, EveryVariantLinksWithoutValidationMessages) {
     for (const bool flat : {false, true})
         for (unsigned bits = 0; bits < 16; ++bits)
             for (const bool blend : {false, true})
-                for (const VertexKey& vertex : {litKey(), VertexKey{}}) {
+                for (const VertexKey& vertex : {litKey(), VertexKey{}, VertexKey{.generic = true}}) {
                     PipelineKey key{.shader = {.flat = flat,
                                                .twoSided = (bits & 1u) != 0,
                                                .textured = (bits & 2u) != 0,
@@ -43,8 +43,21 @@ TEST(PipelineVariants, EveryVariantLinksWithoutValidationMessages) {
                     EXPECT_EQ(pipelines.get(key), p) << "an equal key gets the pipeline already made";
                     ++created;
                 }
-    EXPECT_EQ(created, 2 * 16 * 2 * 2);
+    EXPECT_EQ(created, 2 * 16 * 2 * 3);
     EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
+// The budget: the first kMaxVertexKeys distinct keys keep their own pipelines (asked again, still theirs),
+// every later one gets the generic key.
+TEST(PipelineVariants, KeysPastTheBudgetAreGeneric) {
+    const Context ctx(ContextCreateInfo{});
+    FixedFunctionPipeline pipelines(ctx);
+    auto nth = [](size_t i) { return VertexKey{.flags = LAMPA_LIGHTING, .lightCount = 1, .light = {int(i) + 1}}; };
+    for (size_t i = 0; i < kMaxVertexKeys; ++i) EXPECT_EQ(pipelines.vertexKeyFor(nth(i)), nth(i));
+    EXPECT_EQ(pipelines.vertexKeyFor(nth(kMaxVertexKeys)), VertexKey{.generic = true});
+    EXPECT_EQ(pipelines.vertexKeyFor(nth(0)), nth(0));
+    EXPECT_EQ(pipelines.vertexKeyFor(nth(kMaxVertexKeys - 1)), nth(kMaxVertexKeys - 1));
+    EXPECT_EQ(pipelines.vertexKeyFor(nth(kMaxVertexKeys + 5)), VertexKey{.generic = true});
 }
 
 }  // namespace

@@ -38,6 +38,9 @@ struct VertexKey {
     int colorMaterial = 0;  // GpuDraw.flags.y
     int lightCount = 0;     // GpuDraw.flags.z: the lights to loop over
     std::array<int, kMaxLights> light{};  // GpuLight.flags.x: the LAMPA_LIGHT_* bits, 0 when disabled
+    // The renderer's fallback past its budget of specialised keys (vk::kMaxVertexKeys): the shader reads the
+    // bits above from the block at run time; the other fields are then zero. Never made by vertexKey.
+    bool generic = false;
     bool operator==(const VertexKey&) const = default;
 };
 

@@ -1,5 +1,8 @@
 #include "vk/pipeline.h"
 
+#include <initializer_list>
+#include <vector>
+
 #include "core/scene.h"
 #include "shader_variants.h"
 #include "vk/check.h"
@@ -12,12 +15,15 @@ UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) 
     return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule");
 }
 
-// A set layout with one descriptor at binding 0.
-UniqueDescriptorSetLayout oneBindingLayout(VkDevice dev, VkDescriptorType type, VkShaderStageFlags stages, const char* what) {
-    const VkDescriptorSetLayoutBinding binding{.binding = 0, .descriptorType = type, .descriptorCount = 1, .stageFlags = stages};
+// A set layout with one descriptor per type, at bindings 0, 1, ...
+UniqueDescriptorSetLayout layoutOf(VkDevice dev, std::initializer_list<VkDescriptorType> types, VkShaderStageFlags stages,
+                                   const char* what) {
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (const VkDescriptorType t : types)
+        bindings.push_back({.binding = uint32_t(bindings.size()), .descriptorType = t, .descriptorCount = 1, .stageFlags = stages});
     const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                               .bindingCount = 1,
-                                               .pBindings = &binding};
+                                               .bindingCount = uint32_t(bindings.size()),
+                                               .pBindings = bindings.data()};
     return createUnique<UniqueDescriptorSetLayout>(dev, vkCreateDescriptorSetLayout, info, what);
 }
 
@@ -25,18 +31,26 @@ UniqueDescriptorSetLayout oneBindingLayout(VkDevice dev, VkDescriptorType type, 
 
 FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDevice dev = ctx.device();
-    // Set 0: the per-draw constants, a uniform block read only for values, never for branches (see
-    // shaders/fixed_function.vert).
-    setLayout_ = oneBindingLayout(dev, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, VK_SHADER_STAGE_VERTEX_BIT,
-                                  "vkCreateDescriptorSetLayout");
+    // Set 0: the per-draw constants, binding 0 a uniform block read only for values, never for branches;
+    // binding 1 the same memory as a storage buffer, for the generic pipeline's key (shaders/fixed_function.vert).
+    setLayout_ = layoutOf(dev, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC},
+                           VK_SHADER_STAGE_VERTEX_BIT, "vkCreateDescriptorSetLayout");
     // Set 1: the texture.
-    textureSetLayout_ = oneBindingLayout(dev, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT,
-                                         "vkCreateDescriptorSetLayout (texture)");
+    textureSetLayout_ = layoutOf(dev, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                  "vkCreateDescriptorSetLayout (texture)");
     const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                    .setLayoutCount = 2,
                                    .pSetLayouts = sets};
     layout_ = createUnique<UniquePipelineLayout>(dev, vkCreatePipelineLayout, lci, "vkCreatePipelineLayout");
+}
+
+VertexKey FixedFunctionPipeline::vertexKeyFor(const VertexKey& planned) {
+    for (const VertexKey& k : specialised_)
+        if (k == planned) return planned;
+    if (specialised_.size() >= kMaxVertexKeys) return VertexKey{.generic = true};
+    specialised_.push_back(planned);
+    return planned;
 }
 
 VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
@@ -50,14 +64,15 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     const ShaderModules& sm = kShaderVariants[key.shader.flat ? 1 : 0][bits];
     UniqueShaderModule vert = makeModule(dev, sm.vertex.code, sm.vertex.bytes);
     UniqueShaderModule frag = makeModule(dev, sm.fragment.code, sm.fragment.bytes);
-    // Specialisation constants, 4 bytes each: id 4 (VkBool32), fragment stage: the alpha test compares in 8
-    // bits, as llvmpipe does for an RGBA8 colour buffer (fixed_function.frag); ids 5..15 (int), vertex stage:
-    // the draw's vertex key.
+    // Specialisation constants, 4 bytes each, ids 4..16: id 4 (VkBool32), fragment stage: the alpha test
+    // compares in 8 bits, as llvmpipe does for an RGBA8 colour buffer (fixed_function.frag); ids 5..15 (int),
+    // vertex stage: the draw's vertex key; id 16 (VkBool32): the generic pipeline (VertexKey::generic).
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kFirstId = 4, kSpecCount = 4 + kMaxLights;
+    constexpr uint32_t kFirstId = 4, kSpecCount = 5 + kMaxLights;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
                                  uint32_t(key.vertex.lightCount)};
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
+    spec[4 + kMaxLights] = key.vertex.generic ? VK_TRUE : VK_FALSE;
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};

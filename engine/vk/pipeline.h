@@ -20,6 +20,11 @@ struct PipelineKey {
     bool operator==(const PipelineKey&) const = default;
 };
 
+// Distinct specialised vertex keys one FixedFunctionPipeline compiles at most; draws with further keys use
+// the generic pipeline (VertexKey::generic). Each key is a pipeline (~2 MiB of lavapipe's and LLVM's memory,
+// ~10-15 ms to create, measured), and a file's node blocks and materials can name a key per draw.
+inline constexpr size_t kMaxVertexKeys = 64;
+
 class FixedFunctionPipeline {
 public:
     explicit FixedFunctionPipeline(const Context& ctx);
@@ -28,6 +33,9 @@ public:
     VkDescriptorSetLayout textureSetLayout() const { return textureSetLayout_; }  // set 1: the texture
     // Created on first use; cull mode, front face, viewport and scissor are dynamic state.
     VkPipeline get(const PipelineKey& key);
+    // The vertex key a draw's pipeline uses: its own while fewer than kMaxVertexKeys distinct keys have been
+    // asked for (first come, first kept), else the generic one.
+    VertexKey vertexKeyFor(const VertexKey& planned);
 
 private:
     const Context& ctx_;
@@ -39,6 +47,7 @@ private:
         UniquePipeline pipeline;
     };
     std::vector<Entry> pipelines_;
+    std::vector<VertexKey> specialised_;  // the keys given their own pipelines, at most kMaxVertexKeys
 };
 
 }  // namespace lampa::vk

@@ -55,21 +55,24 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scen
         io += p.indices.size();
     }
 
-    // One GpuDraw per draw item, at the device's dynamic-offset alignment, in a uniform buffer (its values
-    // decide no branch: shaders/fixed_function.vert).
+    // One GpuDraw per draw item, at the device's dynamic-offset alignment, in one buffer seen twice: a uniform
+    // block (its values decide no branch) and, for the generic pipeline's key, a storage buffer
+    // (shaders/fixed_function.vert).
     if (sizeof(gpu::GpuDraw) > ctx.limits().maxUniformBufferRange)
         throw DeviceError("the device's uniform blocks are smaller than one draw's constants");
-    const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minUniformBufferOffsetAlignment, 16);
+    const VkDeviceSize align = std::max<VkDeviceSize>(
+        {ctx.limits().minUniformBufferOffsetAlignment, ctx.limits().minStorageBufferOffsetAlignment, 16});
     drawStride_ = (sizeof(gpu::GpuDraw) + align - 1) / align * align;
     drawCapacity_ = scene.draws.size();
-    drawData_ = createBuffer(ctx, drawStride_ * std::max<size_t>(drawCapacity_, 1), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    drawData_ = createBuffer(ctx, drawStride_ * std::max<size_t>(drawCapacity_, 1), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
     VkDevice dev = ctx.device();
-    VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, .descriptorCount = 1};
+    const VkDescriptorPoolSize sizes[2] = {{.type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, .descriptorCount = 1},
+                                           {.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, .descriptorCount = 1}};
     VkDescriptorPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                    .maxSets = 1,
-                                   .poolSizeCount = 1,
-                                   .pPoolSizes = &size};
+                                   .poolSizeCount = 2,
+                                   .pPoolSizes = sizes};
     pool_ = createUnique<UniqueDescriptorPool>(dev, vkCreateDescriptorPool, pci, "vkCreateDescriptorPool");
     VkDescriptorSetLayout dsl = pipeline_.setLayout();
     VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
@@ -78,13 +81,19 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scen
                                    .pSetLayouts = &dsl};
     check(vkAllocateDescriptorSets(dev, &ai, &set_), "vkAllocateDescriptorSets");
     VkDescriptorBufferInfo bi{.buffer = drawData_.buffer, .offset = 0, .range = sizeof(gpu::GpuDraw)};
-    VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                           .dstSet = set_,
-                           .dstBinding = 0,
-                           .descriptorCount = 1,
-                           .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
-                           .pBufferInfo = &bi};
-    vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+    const VkWriteDescriptorSet w[2] = {{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                        .dstSet = set_,
+                                        .dstBinding = 0,
+                                        .descriptorCount = 1,
+                                        .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                                        .pBufferInfo = &bi},
+                                       {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                        .dstSet = set_,
+                                        .dstBinding = 1,
+                                        .descriptorCount = 1,
+                                        .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC,
+                                        .pBufferInfo = &bi}};
+    vkUpdateDescriptorSets(dev, 2, w, 0, nullptr);
 }
 
 void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePlan& plan, const glm::vec4& bg) {
@@ -140,7 +149,8 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         PipelineKey key{.shader = plan.shader, .colorFormat = t.colorFormat, .depthFormat = t.depthFormat};
         key.shader.flat = plan.draws.front().flat;
         key.blend = plan.draws.front().blend;
-        key.vertex = plan.draws.front().vertex;
+        VertexKey planned = plan.draws.front().vertex;  // the last draw's key as planned, before the budget
+        key.vertex = pipeline_.vertexKeyFor(planned);
         VkPipeline bound = pipeline_.get(key);
         pipelineUs = creation.elapsedUs();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
@@ -156,10 +166,18 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         for (size_t i = 0; i < plan.draws.size(); ++i) {
             const PlannedDraw& d = plan.draws[i];
             const PrimitiveRange& r = ranges_.at(size_t(d.primitive));
-            if (d.flat != key.shader.flat || d.blend != key.blend || !(d.vertex == key.vertex)) {
+            bool rebind = false;
+            if (!(d.vertex == planned)) {
+                planned = d.vertex;
+                const VertexKey v = pipeline_.vertexKeyFor(planned);
+                if (!(v == key.vertex)) {
+                    key.vertex = v;
+                    rebind = true;
+                }
+            }
+            if (d.flat != key.shader.flat || d.blend != key.blend || rebind) {
                 key.shader.flat = d.flat;
                 key.blend = d.blend;
-                key.vertex = d.vertex;
                 const Stopwatch more;
                 bound = pipeline_.get(key);
                 pipelineUs += more.elapsedUs();
@@ -168,7 +186,8 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             vkCmdSetCullMode(cmd, toVk(d.cull));
             vkCmdSetFrontFace(cmd, toVk(d.frontFace));
             const uint32_t offset = uint32_t(i * drawStride_);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set_, 1, &offset);
+            const uint32_t offsets[2] = {offset, offset};  // the uniform and the storage view of block i
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set_, 2, offsets);
             // GL_MODULATE with the material's base colour texture; untextured draws get the 1x1 white one.
             const VkDescriptorSet tex = textures_.set(d.texture);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 1, 1, &tex, 0, nullptr);
