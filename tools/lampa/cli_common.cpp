@@ -167,13 +167,24 @@ glm::vec4 parseColor(const std::string& text) {
     return c;
 }
 
-void fillJobRequest(const CLI::App& app, int sceneIndex, const std::string& size, const std::string& background,
-                    job::JobRequest& request) {
-    if (app.count("--scene")) request.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
+void addJobOptions(CLI::App& app, JobOptions& o, const std::string& cameraExtra) {
+    app.add_option("--size", o.size, "image size WxH")->capture_default_str();
+    app.add_option("--camera", o.request.camera,
+                   "camera index or name (camera or node name), 'auto'" + cameraExtra +
+                       "; default: the first camera, else auto-fit");
+    app.add_option("--scene", o.sceneIndex, "scene index in the file (default: the file's default scene)");
+    app.add_option("--background", o.background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
+    app.add_option("--state", o.request.statePath,
+                   "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
+}
+
+void fillJobRequest(const CLI::App& app, JobOptions& o) {
+    job::JobRequest& request = o.request;
+    if (app.count("--scene")) request.sceneIndex = o.sceneIndex;  // absent: the default scene; a negative one is refused
     request.limits = loadLimitsFromEnvironment();
-    parseSize(size, request.frame.width, request.frame.height);
+    parseSize(o.size, request.frame.width, request.frame.height);
     if (app.count("--size")) request.size = glm::ivec2(request.frame.width, request.frame.height);
-    request.frame.background = parseColor(background);
+    request.frame.background = parseColor(o.background);
     request.backgroundGiven = app.count("--background") > 0;
     if (app.count("--state") && app.count("--camera"))
         std::fprintf(stderr, "lampa: warning: --state and --camera: the state file's camera is used (--camera is ignored)\n");

@@ -19,10 +19,20 @@ namespace lampa::cli {
 // exits 0 (parseArguments returns false); a parse error is a UsageError "<command>: <what> (see lampa
 // <command> --help)", exit 2. `command` is the subcommand's name, e.g. "render".
 [[nodiscard]] bool parseArguments(CLI::App& app, const std::string& command, int argc, char** argv);
-// The options render and reference share (--scene, --size, --background, and the LAMPA_MAX_* limits), after
-// parseArguments, into the job request (job/render_job.h). Throws UsageError.
-void fillJobRequest(const CLI::App& app, int sceneIndex, const std::string& size, const std::string& background,
-                    job::JobRequest& request);
+// The view options render, reference, explain and export-gl share, declared once by addJobOptions: --size,
+// --camera, --scene, --background, --state. The raw strings stay here until fillJobRequest parses them.
+struct JobOptions {
+    job::JobRequest request;
+    std::string size = "1280x720";
+    std::string background = "0,0,0,1";
+    int sceneIndex = -1;
+};
+// Declares the five options (in that order) on `app`. `cameraExtra`: what this command's --camera takes
+// besides an index, a name and 'auto' (render: ", or 'all' (one image per camera)").
+void addJobOptions(CLI::App& app, JobOptions& o, const std::string& cameraExtra = "");
+// After parseArguments: the options and the LAMPA_MAX_* limits into o.request (job/render_job.h). Throws
+// UsageError.
+void fillJobRequest(const CLI::App& app, JobOptions& o);
 // Sets the --help footer: "Exit codes: <exitCodes>." and then `notes`, when given, on the next lines.
 // A warning on stderr when an output PNG's name does not end in .png (the file is a PNG all the same).
 void warnIfNotPng(const std::string& path);

@@ -38,22 +38,18 @@ int explainPixel(int argc, char** argv) {
     CLI::App app{"Explain one pixel of `lampa render`: the draw, triangle and vertices that cover it, each vertex's "
                  "lighting sum term by term, the interpolation, texture and the 8-bit value written.",
                  "lampa explain"};
-    std::string pixel, size = "1280x720", background = "0,0,0,1", jsonOut;
-    job::JobRequest request;
+    std::string pixel, jsonOut;
+    JobOptions options;
+    job::JobRequest& request = options.request;
     app.add_option("scene", request.scenePath, "glTF scene (.gltf or .glb)")->required();
     app.add_option("--pixel", pixel, "X,Y: column and row from the top-left, as in the PNG")->required();
-    app.add_option("--size", size, "image size WxH (as lampa render)")->capture_default_str();
-    app.add_option("--camera", request.camera, "camera index or name, or 'auto' (as lampa render)");
-    int sceneIndex = -1;
-    app.add_option("--scene", sceneIndex, "scene index in the file (default: the file's default scene)");
-    app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
-    app.add_option("--state", request.statePath, "apply a state saved by lampa view (as lampa render)");
+    addJobOptions(app, options);  // as lampa render's
     app.add_option("--json", jsonOut, "write the breakdown as JSON to this file (- for stdout; the text then goes to stderr)");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable",
               "The value written is the pixel of `lampa render` with the same options, bit for bit (docs/explain.md).");
     if (!parseArguments(app, "explain", argc, argv)) return exit_code::kOk;
     const glm::ivec2 xy = parsePixel(pixel);
-    fillJobRequest(app, sceneIndex, size, background, request);
+    fillJobRequest(app, options);
     // The scene's render in RGBA8 and RGBA32F, plus the ID and capture renders at the same size.
     request.budget = imageBudget(limitsFromEnvironment(), kRenderBytesPerPixel + 2 * kFloatRenderBytesPerPixel);
     const bool jsonToStdout = jsonOut == "-";

@@ -18,23 +18,18 @@ int exportGl(int argc, char** argv) {
     CLI::App app{"Write a glTF scene as a standalone C program of legacy GL 1.x calls (OSMesa, libpng) that draws "
                  "the image of lampa reference --convention gl.",
                  "lampa export-gl"};
-    std::string out, size = "1280x720", background = "0,0,0,1";
-    job::JobRequest request;
+    std::string out;
+    JobOptions options;
+    job::JobRequest& request = options.request;
     app.add_option("scene", request.scenePath, "glTF scene (.gltf / .glb)")->required();
     app.add_option("-o,--output", out, "output C source (build: cc -std=c99 scene.c -lOSMesa -lpng -lm)")->required();
-    app.add_option("--size", size, "image size WxH of the program's PNG")->capture_default_str();
-    app.add_option("--camera", request.camera, "camera index or name, or \"auto\" (default: the first camera)");
-    int sceneIndex = -1;
-    app.add_option("--scene", sceneIndex, "glTF scene index (default: the file's default scene)");
-    app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
-    app.add_option("--state", request.statePath,
-                   "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
+    addJobOptions(app, options);  // --size: the program's PNG
     setFooter(app, "0 ok, 2 bad usage or bad input, 4 output not writable",
               "The program makes the reference's GL calls in its order (gl clip convention, OSMesa): its PNG equals\n"
               "lampa reference --convention gl bit for bit. The output must be a regular file or a new path and no "
               "input.");
     if (!parseArguments(app, "export-gl", argc, argv)) return exit_code::kOk;
-    fillJobRequest(app, sceneIndex, size, background, request);
+    fillJobRequest(app, options);
 
     OutputFiles outputs;
     job::declareInputs(request, outputs);

@@ -21,29 +21,25 @@ namespace lampa::cli {
 int reference(int argc, char** argv) {
     CLI::App app{"Render a glTF scene through legacy OpenGL fixed-function lighting (the reference).",
                  "lampa reference"};
-    std::string out, size = "1280x720", backend = "osmesa", convention = "gl", background = "0,0,0,1";
+    std::string out, backend = "osmesa", convention = "gl";
     std::string floatOut, vertexOut;
-    job::JobRequest request;
+    JobOptions options;
+    job::JobRequest& request = options.request;
     app.add_option("scene", request.scenePath, "glTF scene (.gltf / .glb)")->required();
     app.add_option("-o,--output", out, "output PNG (RGBA8, top row first, provenance in tEXt chunks)")->required();
-    app.add_option("--size", size, "image size WxH")->capture_default_str();
-    app.add_option("--camera", request.camera, "camera index or name, or \"auto\" (default: the first camera)");
-    int sceneIndex = -1;
-    app.add_option("--scene", sceneIndex, "glTF scene index (default: the file's default scene)");
+    addJobOptions(app, options);
     app.add_option("--backend", backend, "osmesa | egl (EGL surfaceless + framebuffer object)")
         ->capture_default_str();
     app.add_option("--convention", convention,
                    "gl | vulkan (glClipControl upper-left: edge ties fall as Vulkan's top-left rule)")
         ->capture_default_str();
-    app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
     app.add_option("--float", floatOut, "also write the RGBA32F render (LAMPAF32 raw float image)");
     app.add_option("--vertex-dump", vertexOut,
                    "also write every vertex's lit front colour (TSV, GL_POINTS into a float target)");
-    app.add_option("--state", request.statePath, "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 no GL context or a GL call failed, 4 output not writable",
               "Every output must be a regular file or a new path and no input; a failed run leaves all as they were.");
     if (!parseArguments(app, "reference", argc, argv)) return exit_code::kOk;
-    fillJobRequest(app, sceneIndex, size, background, request);
+    fillJobRequest(app, options);
     const reference::ClipConvention clip = reference::parseConvention(convention);
     const reference::GlBackend glBackend = reference::parseBackend(backend);
     request.budget =

@@ -44,24 +44,20 @@ int render(int argc, char** argv) {
     PhaseTimer timer;
     CLI::App app{"Render a glTF 2.0 scene headless with GL fixed-function lighting on Vulkan (lavapipe).",
                  "lampa render"};
-    std::string out, size = "1280x720", background = "0,0,0,1";
-    job::JobRequest request;
+    std::string out;
+    JobOptions options;
+    job::JobRequest& request = options.request;
     bool quiet = false;
     std::string viewsPath;
     app.add_option("scene", request.scenePath, "glTF scene (.gltf or .glb); not with --views");
     app.add_option("-o,--output", out, "output PNG path (with --camera all: a pattern, {camera} and {index} replaced)");
     app.add_option("--views", viewsPath, "render every view of a JSON list ({scene, camera or state, size, output}) with one device");
-    app.add_option("--size", size, "image size WxH")->capture_default_str();
-    app.add_option("--camera", request.camera, "camera index or name (camera or node name), 'auto', or 'all' (one image per camera); default: the first camera, else auto-fit");
-    int sceneIndex = -1;
-    app.add_option("--scene", sceneIndex, "scene index in the file (default: the file's default scene)");
-    app.add_option("--background", background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
-    app.add_option("--state", request.statePath, "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
+    addJobOptions(app, options, ", or 'all' (one image per camera)");
     app.add_flag("-q,--quiet", quiet, "no summary line, no progress line");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable",
               "The output must be a regular file or a new path and no input; a failed run leaves it as it was.");
     if (!parseArguments(app, "render", argc, argv)) return exit_code::kOk;
-    fillJobRequest(app, sceneIndex, size, background, request);
+    fillJobRequest(app, options);
     request.budget = imageBudget(limitsFromEnvironment(), kRenderBytesPerPixel);
     if (!viewsPath.empty()) {
         if (!request.scenePath.empty() || !out.empty() || app.count("--camera") || app.count("--state") || app.count("--scene"))
