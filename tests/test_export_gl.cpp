@@ -292,7 +292,8 @@ TEST(ExportGlCli, HostileNamesStayInComments) {
 TEST(ExportGlCli, AnOutputThatIsTheSceneIsRefused) {
     const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_diffuse.gltf";
     const auto r = runLampa("export-gl '" + scene + "' -o '" + scene + "'");
-    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_EQ(r.status, 2) << r.output;  // a clash of roles (docs/reliability.md): exit 2 naming both
+    EXPECT_NE(r.output.find("the scene"), std::string::npos) << r.output;
 }
 
 }  // namespace

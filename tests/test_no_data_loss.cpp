@@ -64,14 +64,14 @@ protected:
 
 TEST_F(NoDataLoss, RenderRefusesToWriteOverItsScene) {
     const auto r = runLampa("render " + scene_ + " -o " + scene_ + " --size 16x16");
-    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_EQ(r.status, 2) << r.output;  // a clash of two roles is exit 2 (issue 22)
     EXPECT_NE(r.output.find("is also an input"), std::string::npos) << r.output;
 }
 
 TEST_F(NoDataLoss, RenderRefusesToWriteOverAFileTheSceneNames) {
     // room.bin is read by the loader, not named on the command line.
     const auto r = runLampa("render " + scene_ + " -o " + path("room.bin") + " --size 16x16");
-    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("room.bin"), std::string::npos) << r.output;
 }
 
@@ -80,7 +80,7 @@ TEST_F(NoDataLoss, HardLinkAndSymlinkToTheInputAreTheInput) {
     fs::create_symlink("room.gltf", path("soft.png"));
     for (const char* out : {"hard.png", "soft.png"}) {
         const auto r = runLampa("render " + scene_ + " -o " + path(out) + " --size 16x16");
-        EXPECT_EQ(r.status, 4) << out << ": " << r.output;
+        EXPECT_EQ(r.status, 2) << out << ": " << r.output;
     }
     EXPECT_TRUE(fs::is_symlink(path("soft.png")));
 }
@@ -88,7 +88,7 @@ TEST_F(NoDataLoss, HardLinkAndSymlinkToTheInputAreTheInput) {
 TEST_F(NoDataLoss, ReferenceRefusesToWriteOverItsScene) {
     for (const std::string opt : {"-o ", "-o x.png --float ", "-o y.png --vertex-dump "}) {
         const auto r = runLampa("reference " + scene_ + " --size 16x16 " + opt + scene_);
-        EXPECT_EQ(r.status, 4) << opt << r.output;
+        EXPECT_EQ(r.status, 2) << opt << r.output;
     }
     EXPECT_FALSE(fs::exists(path("x.png")));
 }
@@ -96,8 +96,8 @@ TEST_F(NoDataLoss, ReferenceRefusesToWriteOverItsScene) {
 TEST_F(NoDataLoss, CompareRefusesToWriteOverItsImages) {
     const std::string a = png("a.png"), b = png("b.png");
     const std::string aBytes = slurp(a), bBytes = slurp(b);
-    EXPECT_EQ(runLampa("compare " + a + " " + b + " --diff " + a).status, 4);
-    EXPECT_EQ(runLampa("compare " + a + " " + b + " --json " + b).status, 4);
+    EXPECT_EQ(runLampa("compare " + a + " " + b + " --diff " + a).status, 2);
+    EXPECT_EQ(runLampa("compare " + a + " " + b + " --json " + b).status, 2);
     EXPECT_EQ(slurp(a), aBytes);
     EXPECT_EQ(slurp(b), bBytes);
 }
@@ -151,7 +151,9 @@ TEST_F(NoDataLoss, AFailedRunLeavesEveryOutputAsItWas) {
 TEST_F(NoDataLoss, TwoOutputsNamingOneFileAreRefused) {
     const std::string a = png("a.png");
     const auto r = runLampa("compare " + a + " " + a + " --diff " + path("same") + " --json " + path("same"));
-    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--diff"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--json"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(path("same")));
 }
 

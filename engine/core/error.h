@@ -12,6 +12,13 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// Two roles of one run name the same file (device and inode: the same path, a hard link or a symlink): an
+// output that is also an input, or two outputs. A usage error, exit code 2; the message names both roles
+// (docs/reliability.md, "Outputs checked by identity").
+struct OutputClash : UsageError {
+    using UsageError::UsageError;
+};
+
 // Bad input file (scene, PNG, state JSON). The message names the file and the object, e.g.
 // "scene.gltf: accessors[3]: byteOffset + size exceeds bufferViews[1]". Exit code 2.
 struct InputError : std::runtime_error {

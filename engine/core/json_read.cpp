@@ -34,6 +34,14 @@ std::string JsonReader::string(const json& v, const std::string& path) const {
     return v.get<std::string>();
 }
 
+std::string JsonReader::filePath(const json& v, const std::string& path) const {
+    std::string s = string(v, path);
+    if (s.empty()) fail(path, "is empty; it must name a file");
+    if (s.find('\0') != std::string::npos)
+        fail(path, "holds a NUL byte (\\u0000 at byte " + std::to_string(s.find('\0')) + "); a file path cannot");
+    return s;
+}
+
 float JsonReader::number(const json& v, const std::string& path) const {
     if (!v.is_number()) fail(path, std::string("not a number (found ") + v.type_name() + ")");
     const double d = v.get<double>();

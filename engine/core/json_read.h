@@ -32,6 +32,9 @@ public:
                 std::initializer_list<const char*> optional = {}) const;
     bool boolean(const json& v, const std::string& path) const;
     std::string string(const json& v, const std::string& path) const;
+    // A string that names a file: not empty and without a NUL (which would silently cut the path short
+    // at the system call).
+    std::string filePath(const json& v, const std::string& path) const;
     // A JSON number that is a finite 32-bit float.
     float number(const json& v, const std::string& path) const;
     // A JSON integer in [lo, hi].

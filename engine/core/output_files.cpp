@@ -45,6 +45,13 @@ std::string createTemporary(const std::string& target, int& fd) {
     return {};
 }
 
+// "the views file v.json", "-o out.png", or just the path when there is no role.
+std::string named(const std::string& role, const std::string& path) {
+    if (role.empty()) return path;
+    if (path.empty()) return role;
+    return role + " " + path;
+}
+
 }  // namespace
 
 OutputFiles::~OutputFiles() {
@@ -59,12 +66,26 @@ void OutputFiles::discard() {
         }
 }
 
-void OutputFiles::addInput(const std::string& path) {
+void OutputFiles::addInput(const std::string& path, const std::string& role) {
     FileId id;
-    if (fileIdOf(path, id)) inputs_.push_back(id);
+    if (fileIdOf(path, id)) addInput(id, Input{path, role});
 }
 
-void OutputFiles::addInputs(const std::vector<FileId>& ids) { inputs_.insert(inputs_.end(), ids.begin(), ids.end()); }
+void OutputFiles::addInputs(const std::vector<FileId>& ids, const std::string& role) {
+    for (const FileId& id : ids) addInput(id, Input{"", role});
+}
+
+// An input met after the outputs were declared is checked against them at once (declare() checks the
+// other way round), so the order in which a command names its files does not matter.
+void OutputFiles::addInput(const FileId& id, Input in) {
+    const IdKey key{id.device, id.inode};
+    if (const auto out = byId_.find(key); out != byId_.end()) {
+        const Entry& e = entries_[out->second];
+        throw OutputClash(named(e.role, e.path) + ": is also an input of this command, " + named(in.role, in.path) +
+                          " (the same file); refusing to overwrite it");
+    }
+    inputs_.try_emplace(key, std::move(in));
+}
 
 // The output rules (header comment): the path itself or what its symlink names must be a regular file or
 // missing, in an existing folder, and no input.
@@ -81,32 +102,46 @@ void OutputFiles::check(const Entry& e) const {
     if (!S_ISREG(st.st_mode))
         throw OutputError(e.path + ": is " + describeFileType(st.st_mode) +
                           "; an output must be a regular file or a new path");
-    const FileId id{uint64_t(st.st_dev), uint64_t(st.st_ino)};
-    for (const FileId& in : inputs_)
-        if (in == id) throw OutputError(e.path + ": is also an input of this command; refusing to overwrite it");
+    const auto in = inputs_.find(IdKey{uint64_t(st.st_dev), uint64_t(st.st_ino)});
+    if (in != inputs_.end())
+        throw OutputClash(named(e.role, e.path) + ": is also an input of this command, " +
+                          named(in->second.role, in->second.path) + " (the same file); refusing to overwrite it");
 }
 
 OutputFiles::Entry& OutputFiles::entry(const std::string& path) {
-    for (Entry& e : entries_)
-        if (e.path == path) return e;
+    const auto it = byPath_.find(path);
+    if (it != byPath_.end()) return entries_[it->second];
     declare(path);
     return entries_.back();
 }
 
-void OutputFiles::declare(const std::string& path) {
-    if (path.empty()) throw OutputError("an output path is empty");
-    Entry e{path, path, {}};
+void OutputFiles::declare(const std::string& path, const std::string& role) {
+    if (path.empty()) throw OutputError((role.empty() ? std::string("an output") : role) + ": the output path is empty");
+    Entry e{path, role, path, {}};
     struct stat ls {};
     if (::lstat(path.c_str(), &ls) == 0 && S_ISLNK(ls.st_mode)) {
         e.target = realPath(path);
         if (e.target.empty()) throw OutputError(path + ": is a symbolic link to a missing file");
     }
     check(e);
-    // Two outputs naming one file: the second would silently replace the first.
-    const std::string mine = fs::weakly_canonical(fs::absolute(e.target)).string();
-    for (const Entry& other : entries_)
-        if (fs::weakly_canonical(fs::absolute(other.target)).string() == mine)
-            throw OutputError(path + ": named as two outputs of this command (also " + other.path + ")");
+    // Two outputs naming one file, the second would silently replace the first: the same canonical path,
+    // or (for files that exist) the same device and inode, so hard links count.
+    const auto clash = [&](size_t other) {
+        const Entry& o = entries_[other];
+        return OutputClash(named(role, path) + ": is the same file as " + named(o.role, o.path) +
+                           " (two outputs of this command)");
+    };
+    const std::string canonical = fs::weakly_canonical(fs::absolute(e.target)).string();
+    if (const auto it = byCanonical_.find(canonical); it != byCanonical_.end()) throw clash(it->second);
+    struct stat st {};
+    const bool exists = ::stat(e.target.c_str(), &st) == 0;
+    const IdKey id{uint64_t(st.st_dev), uint64_t(st.st_ino)};
+    if (exists)
+        if (const auto it = byId_.find(id); it != byId_.end()) throw clash(it->second);
+    const size_t index = entries_.size();
+    byPath_.try_emplace(path, index);
+    byCanonical_.emplace(canonical, index);
+    if (exists) byId_.emplace(id, index);
     entries_.push_back(std::move(e));
 }
 

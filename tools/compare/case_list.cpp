@@ -6,18 +6,11 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/file_names.h"
 
 namespace lampa::compare {
 
-std::string sanitizeName(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '_';
-        out += keep ? c : '_';
-    }
-    if (out.empty()) return "unnamed";
-    return out.substr(0, 64);
-}
+std::string sanitizeName(const std::string& text) { return fileNameComponent(text); }
 
 std::string stableCaseName(const CaseKey& key) {
     std::string name = sanitizeName(std::filesystem::path(key.scene).stem().string());
@@ -32,20 +25,37 @@ std::string stableCaseName(const CaseKey& key) {
     return name;
 }
 
-std::vector<std::string> stableCaseNames(const std::vector<CaseKey>& keys) {
+std::vector<std::string> stableCaseNames(const std::vector<CaseKey>& keys, std::vector<std::string>* notes) {
     std::vector<std::string> names;
     for (const CaseKey& k : keys) names.push_back(stableCaseName(k));
-    // Same name within one scene file: cameras that share a name. Disambiguated by camera index.
+    // Same name within one scene file: cameras that share a name, disambiguated by camera index.
     std::map<std::string, std::vector<size_t>> byName;
     for (size_t i = 0; i < keys.size(); ++i) byName[names[i]].push_back(i);
+    std::vector<bool> shared(keys.size(), false);
     for (auto& [name, list] : byName) {
         if (list.size() < 2) continue;
         for (size_t i : list) {
             if (keys[i].scene != keys[list[0]].scene)
                 throw UsageError("compare: " + keys[i].scene + " and " + keys[list[0]].scene + " give the same case name " +
                                  name + " (rename one: case names come from the file name, docs/ci.md)");
-            names[i] += "-c" + (keys[i].cameraIndex ? std::to_string(*keys[i].cameraIndex) : std::string("auto"));
+            shared[i] = true;
         }
+    }
+    // Unique after every suffix, by construction: the names no other case shares are taken first, then each
+    // shared one takes "<name>-c<index>", or, when that is some camera's own name ("x", "x", "x-c1"), the
+    // next free "-2", "-3", ... after it (reported in `notes`).
+    UniqueNames unique;
+    for (size_t i = 0; i < keys.size(); ++i)
+        if (!shared[i]) unique.reserve(names[i]);
+    for (size_t i = 0; i < keys.size(); ++i) {
+        if (!shared[i]) continue;
+        const std::string suffix = "-c" + (keys[i].cameraIndex ? std::to_string(*keys[i].cameraIndex) : std::string("auto"));
+        const UniqueNames::Taken t = unique.take(names[i] + suffix, "");
+        if (t.renamed && notes)
+            notes->push_back("case " + names[i] + suffix + " is another camera's name; " + keys[i].scene + " camera " +
+                             (keys[i].cameraIndex ? std::to_string(*keys[i].cameraIndex) : std::string("auto")) +
+                             " is case " + t.name);
+        names[i] = t.name;
     }
     return names;
 }

@@ -18,16 +18,19 @@ struct CaseKey {
     std::optional<int> frame;        // trace frame (a trace as a case source); unset for glTF scenes
 };
 
-// Letters, digits, '.', '-' and '_' kept, every other byte '_', at most 64 bytes; "unnamed" when empty.
+// A name from a file as a file-name part (core/file_names.h, fileNameComponent): letters, digits, '.', '-'
+// and '_' kept, every other byte '_', no leading '.', at most 64 bytes; "unnamed" when empty.
 std::string sanitizeName(const std::string& text);
 
 // "<file stem>-s<scene index>-<camera>[-f<frame>]", each part sanitised; the scene index is "x" when not
 // known (a file that did not load) and the camera "load" then; a camera with no name is "camera<index>".
 std::string stableCaseName(const CaseKey& key);
 
-// Gives every key its name; cameras of one scene that share a name get "-c<index>" appended. Throws
-// UsageError when two different scene files give the same name (same stem in two folders).
-std::vector<std::string> stableCaseNames(const std::vector<CaseKey>& keys);
+// Gives every key its name, unique by construction; cameras of one scene that share a name get "-c<index>"
+// appended, and "-2", "-3", ... after that when "<name>-c<index>" is itself a case's name (each such rename
+// is a line in `notes`). Throws UsageError when two different scene files give the same name (same stem
+// in two folders).
+std::vector<std::string> stableCaseNames(const std::vector<CaseKey>& keys, std::vector<std::string>* notes = nullptr);
 
 // --shard K/N: "2/3" -> {1, 3} (zero-based index, count); 1 <= K <= N. Throws UsageError.
 struct Shard {

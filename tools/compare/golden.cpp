@@ -56,7 +56,7 @@ void judgeGolden(CaseResult& r, const Image& lampaImage, const TextChunks& prove
                     " --update-golden writes it)";
         return;
     }
-    outputs.addInput(r.goldenPath);
+    outputs.addInput(r.goldenPath, "the golden of case " + r.name);
     const Image golden = readPng(r.goldenPath);
     if (golden.width != lampaImage.width || golden.height != lampaImage.height) {
         r.status = "fail";

@@ -383,20 +383,33 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     // Every file of the run (images, goldens, results.json, report.html, JUnit) is written at the end,
     // together, or none is (core/output_files.h); no scene may be replaced by one.
     OutputFiles outputs;
-    for (const std::string& path : scenes) outputs.addInput(path);
-    outputs.declare(resultsPath);
-    outputs.declare(reportPath);
-    if (!o.junitPath.empty()) outputs.declare(o.junitPath);
+    for (const std::string& path : scenes) outputs.addInput(path, "the scene");
+    outputs.declare(resultsPath, "the results (--out)");
+    outputs.declare(reportPath, "the report (--out)");
+    if (!o.junitPath.empty()) outputs.declare(o.junitPath, "--junit");
 
     // Every scene of every shard is loaded, so that every shard sees the same sorted case list.
     const std::vector<Loaded> loaded = loadAll(scenes, o, outputs);
     std::vector<PlannedCase> planned = planCases(loaded, o);
     std::vector<CaseKey> keys;
     for (const PlannedCase& p : planned) keys.push_back(p.key);
-    const std::vector<std::string> names = stableCaseNames(keys);
+    std::vector<std::string> renames;
+    const std::vector<std::string> names = stableCaseNames(keys, &renames);
+    for (const std::string& note : renames) std::fprintf(stderr, "lampa: note: %s\n", note.c_str());
     std::vector<size_t> order(planned.size());
     std::iota(order.begin(), order.end(), size_t(0));
     std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return names[a] < names[b]; });
+    // The goldens of this shard's cases, before anything is drawn: inputs when judged (no output may be
+    // one), outputs with --update-golden (no other output may name one, nor two cases one file).
+    if (golden)
+        for (size_t i = 0; i < order.size(); ++i) {
+            if (!o.shard.contains(i)) continue;
+            const std::string name = names[order[i]], path = goldenPathOf(o.goldenDir, name);
+            if (o.updateGolden)
+                outputs.declare(path, "the golden of case " + name + " (--update-golden)");
+            else
+                outputs.addInput(path, "the golden of case " + name);
+        }
 
     RunInfo run;
     run.mode = golden ? "golden" : !o.traceFrames.empty() ? "trace" : "reference";
@@ -470,6 +483,8 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
                 r.validationMessages = renderer->validationMessageCount();
             } catch (const OutputError&) {
                 throw;
+            } catch (const OutputClash&) {
+                throw;  // the run's files, not this case: nothing is written
             } catch (const std::exception& e) {
                 r.status = "error";
                 r.message = e.what();

@@ -91,7 +91,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
         fs::create_directories(o.outDir, ec);
         if (ec) throw OutputError(o.outDir + ": cannot create: " + ec.message());
         OutputFiles check;
-        check.addInput(tracePath);
+        check.addInput(tracePath, "the trace");
         check.declare((fs::path(o.outDir) / "results.json").string());
         check.declare((fs::path(o.outDir) / "report.html").string());
     }

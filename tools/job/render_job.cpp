@@ -38,8 +38,8 @@ void declareInputs(const JobRequest& r, OutputFiles& outputs) {
         const glm::ivec2 s = requestedSize(r);
         checkImageBudget(s.x, s.y, *r.budget);
     }
-    outputs.addInput(r.scenePath);
-    if (!r.statePath.empty()) outputs.addInput(r.statePath);
+    outputs.addInput(r.scenePath, "the scene");
+    if (!r.statePath.empty()) outputs.addInput(r.statePath, "the state file");
 }
 
 Job prepareJob(const JobRequest& r, const std::function<void()>& meanwhile) {

@@ -39,8 +39,8 @@ int bench(int argc, char** argv) {
     o.limits = loadLimitsFromEnvironment();
     job::checkImageBudget(o.width, o.height, imageBudget(limitsFromEnvironment(), kRenderBytesPerPixel));
     OutputFiles outputs;
-    for (const std::string& s : scenes) outputs.addInput(s);
-    if (!jsonOut.empty()) outputs.declare(jsonOut);
+    for (const std::string& s : scenes) outputs.addInput(s, "the scene");
+    if (!jsonOut.empty()) outputs.declare(jsonOut, "--json");
 
     const bench::BenchResult result = bench::runBench(scenes, o);
     std::fputs(bench::benchTable(result).c_str(), stdout);

@@ -57,10 +57,10 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
     // is written last, once every file is in place.
     const bool jsonToStdout = jsonOut == "-";
     OutputFiles outputs;
-    outputs.addInput(pathA);
-    outputs.addInput(pathB);
-    if (!diffOut.empty()) outputs.declare(diffOut);
-    if (!jsonOut.empty() && !jsonToStdout) outputs.declare(jsonOut);
+    outputs.addInput(pathA, "image A");
+    outputs.addInput(pathB, "image B");
+    if (!diffOut.empty()) outputs.declare(diffOut, "--diff");
+    if (!jsonOut.empty() && !jsonToStdout) outputs.declare(jsonOut, "--json");
     const PngReadLimits pngLimits{.maxPixels = limitsFromEnvironment().imagePixels};
     const Image a = readPng(pathA, nullptr, pngLimits);
     const Image b = readPng(pathB, nullptr, pngLimits);

@@ -55,7 +55,7 @@ int explainPixel(int argc, char** argv) {
     const bool jsonToStdout = jsonOut == "-";
     OutputFiles outputs;
     job::declareInputs(request, outputs);
-    if (!jsonOut.empty() && !jsonToStdout) outputs.declare(jsonOut);
+    if (!jsonOut.empty() && !jsonToStdout) outputs.declare(jsonOut, "--json");
 
     job::Job job = job::prepareJob(request);
     if (xy.x >= job.frame.width || xy.y >= job.frame.height)

@@ -33,7 +33,7 @@ int exportGl(int argc, char** argv) {
 
     OutputFiles outputs;
     job::declareInputs(request, outputs);
-    outputs.declare(out);
+    outputs.declare(out, "-o");
     const job::Job job = job::prepareJob(request);
     outputs.addInputs(job.inputFiles);
     const std::string program = export_gl::exportProgram(

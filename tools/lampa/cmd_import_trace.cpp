@@ -44,9 +44,9 @@ int importTrace(int argc, char** argv) {
     if (outPath.extension() != ".gltf") throw UsageError("import-trace: -o " + out + ": the output must end in .gltf");
     const std::filesystem::path binPath = std::filesystem::path(outPath).replace_extension(".bin");
     OutputFiles outputs;  // both outputs checked before any work, written together at the end
-    outputs.addInput(tracePath);
-    outputs.declare(out);
-    outputs.declare(binPath.string());
+    outputs.addInput(tracePath, "the trace");
+    outputs.declare(out, "-o");
+    outputs.declare(binPath.string(), "the buffer beside -o");
 
     const auto t0 = std::chrono::steady_clock::now();
     gl_import::ImportRequest req{tracePath, std::nullopt, std::nullopt, skipUnsupported};

@@ -49,10 +49,10 @@ int reference(int argc, char** argv) {
     // (core/output_files.h).
     OutputFiles outputs;
     job::declareInputs(request, outputs);
-    outputs.declare(out);
+    outputs.declare(out, "-o");
     warnIfNotPng(out);
-    if (!floatOut.empty()) outputs.declare(floatOut);
-    if (!vertexOut.empty()) outputs.declare(vertexOut);
+    if (!floatOut.empty()) outputs.declare(floatOut, "--float");
+    if (!vertexOut.empty()) outputs.declare(vertexOut, "--vertex-dump");
 
     const job::Job job = job::prepareJob(request);
     const Scene& scene = job.scene;

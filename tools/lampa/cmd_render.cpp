@@ -63,7 +63,7 @@ int render(int argc, char** argv) {
         if (!request.scenePath.empty() || !out.empty() || app.count("--camera") || app.count("--state") || app.count("--scene"))
             throw UsageError("render: --views takes no SCENE, -o, --camera, --state or --scene: each view names its own "
                              "(--size and --background are the views' defaults)");
-        renderViews(readViewsFile(viewsPath, request), quiet);
+        renderViews(readViewsFile(viewsPath, request), quiet, nullptr, viewsPath);
         endProcess(exit_code::kOk);
     }
     if (request.scenePath.empty()) throw UsageError("render: SCENE is required (or --views VIEWS.json)");
@@ -81,7 +81,7 @@ int render(int argc, char** argv) {
     // The output is checked before any work and written only at the end (core/output_files.h).
     OutputFiles outputs;
     job::declareInputs(request, outputs);
-    outputs.declare(out);
+    outputs.declare(out, "-o");
     warnIfNotPng(out);
 
     // The scene loads while the Vulkan instance and device start (job/render_job.h).

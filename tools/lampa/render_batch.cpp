@@ -10,6 +10,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/file_names.h"
 #include "core/output_files.h"
 #include "job/provenance.h"
 #include "lampa/progress_line.h"
@@ -18,17 +19,6 @@ namespace lampa::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A camera name as a file-name part: letters, digits, '-', '_' and '.' kept, anything else '_'.
-std::string fileSafe(const std::string& name) {
-    std::string out;
-    for (char c : name) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                        c == '_' || c == '.';
-        out += ok ? c : '_';
-    }
-    return out;
-}
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
     for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
@@ -58,28 +48,52 @@ std::vector<ViewRequest> cameraViews(const Scene& scene, const job::JobRequest& 
     }
     const size_t n = std::max<size_t>(scene.cameras.size(), 1);
     std::vector<ViewRequest> views;
-    std::set<std::string> names;
+    // A camera's name is data (core/file_names.h): it becomes one file-name component, never "..", never a
+    // separator, so "{camera}" stays in the pattern's folder. Unnamed cameras are "camera<index>"; a name
+    // taken by an earlier camera (after sanitising) gets "-c<index>", then "-2", ... (said on stderr).
+    UniqueNames names;
     for (size_t i = 0; i < n; ++i) {
         ViewRequest v;
         v.request = request;
         v.request.camera = scene.cameras.empty() ? "auto" : std::to_string(i);
-        std::string name = scene.cameras.empty() ? "auto" : fileSafe(scene.cameras[i].name);
-        if (name.empty() || !names.insert(name).second) name = "camera" + std::to_string(i);  // unnamed or a repeat
-        names.insert(name);
-        v.output = replaceAll(replaceAll(pat, "{camera}", name), "{index}", std::to_string(i));
-        v.entry = "--camera all: camera " + std::to_string(i);
+        const std::string index = std::to_string(i);
+        const std::string wanted = scene.cameras.empty()            ? std::string("auto")
+                                   : scene.cameras[i].name.empty() ? "camera" + index
+                                                                   : fileNameComponent(scene.cameras[i].name);
+        const UniqueNames::Taken name = names.take(wanted, "-c" + index);
+        if (name.renamed)
+            std::fprintf(stderr, "lampa: note: camera %s's file name %s is taken by an earlier camera; it is %s\n",
+                         index.c_str(), wanted.c_str(), name.name.c_str());
+        v.output = replaceAll(replaceAll(pat, "{camera}", name.name), "{index}", index);
+        v.entry = "--camera all: camera " + index;
         views.push_back(std::move(v));
     }
     return views;
 }
 
-size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* preloaded) {
-    // Every input first, then every output checked, before any drawing (core/output_files.h).
+size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* preloaded, const std::string& viewsFile) {
+    // Every input first, then every output checked, before any drawing (core/output_files.h): each a
+    // lookup in OutputFiles' index, so n views cost O(n log n).
     OutputFiles outputs;
-    for (const ViewRequest& v : views) job::declareInputs(v.request, outputs);
+    if (!viewsFile.empty()) outputs.addInput(viewsFile, "the views file");
+    std::vector<std::string> missing;  // every missing scene, reported together before anything is drawn
+    std::set<std::string> seen;
+    for (const ViewRequest& v : views) {
+        job::declareInputs(v.request, outputs);
+        std::error_code ec;
+        if (seen.insert(v.request.scenePath).second && !std::filesystem::exists(v.request.scenePath, ec))
+            missing.push_back(v.entry + ".scene: " + v.request.scenePath + ": no such file");
+    }
+    if (!missing.empty()) {
+        std::string text = std::to_string(missing.size()) + " view(s) name a scene that does not exist:";
+        for (const std::string& m : missing) text += "\n  " + m;
+        throw InputError(text);
+    }
     for (const ViewRequest& v : views) {
         try {
-            outputs.declare(v.output);
+            outputs.declare(v.output, v.entry + " output");
+        } catch (const OutputClash&) {
+            throw;  // names both roles already
         } catch (const OutputError& e) {
             throw OutputError(v.entry + ": " + e.what());
         }

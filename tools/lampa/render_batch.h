@@ -19,8 +19,10 @@ TextChunks renderProvenance(const vk::DeviceInfo& device, const job::JobRequest&
 // Renders every view (outputs declared and inputs registered first, then drawn scene by scene, committed
 // together). `quiet`: no progress line, no summary. `preloaded`, when given, is a job of the first view's
 // scene already loaded (--camera all loads it to list the cameras): it is used instead of loading it again.
-// Returns the number of images written.
-size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* preloaded = nullptr);
+// `viewsFile`: the views file the list came from (an input: no view may write it). Every scene is checked
+// to exist first, and all the missing ones are reported together. Returns the number of images written.
+size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* preloaded = nullptr,
+                   const std::string& viewsFile = {});
 
 // The views of --camera all: one per camera of `scene` (the auto-fit camera when it has none), output
 // `pattern` with "{camera}" (the camera's name, made file-safe) and "{index}" replaced; a pattern with

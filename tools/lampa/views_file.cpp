@@ -53,8 +53,8 @@ std::vector<ViewRequest> readViewsFile(const std::string& file, const job::JobRe
         view.entry = source + ": " + at;
         job::JobRequest& q = view.request;
         q = base;
-        q.scenePath = resolve(folder, r.string(v["scene"], JsonReader::join(at, "scene")));
-        view.output = resolve(folder, r.string(v["output"], JsonReader::join(at, "output")));
+        q.scenePath = resolve(folder, r.filePath(v["scene"], JsonReader::join(at, "scene")));
+        view.output = resolve(folder, r.filePath(v["output"], JsonReader::join(at, "output")));
         if (view.output.empty() || fs::path(view.output).filename().empty())
             r.fail(JsonReader::join(at, "output"), "must name a file");
         if (v.contains("camera") && v.contains("state"))
@@ -64,7 +64,7 @@ std::vector<ViewRequest> readViewsFile(const std::string& file, const job::JobRe
             const std::string cp = JsonReader::join(at, "camera");
             q.camera = c.is_number_integer() ? std::to_string(r.integer(c, cp, 0, 1 << 30)) : r.string(c, cp);
         }
-        if (v.contains("state")) q.statePath = resolve(folder, r.string(v["state"], JsonReader::join(at, "state")));
+        if (v.contains("state")) q.statePath = resolve(folder, r.filePath(v["state"], JsonReader::join(at, "state")));
         if (v.contains("size")) {
             const nlohmann::json& s = v["size"];
             const std::string sp = JsonReader::join(at, "size");

@@ -161,8 +161,8 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     // The PNG and its state file together or neither; neither may replace a file the viewer read.
     OutputFiles out;
     out.addInputs(options_.inputFiles);
-    out.declare(pngPath);
-    out.declare(statePath);
+    out.declare(pngPath, "the screenshot");
+    out.declare(statePath, "its state file");
     const std::string stateText = stateFileText(saveState(scene_, cam, int(e.width), int(e.height)));
     out.write(statePath, stateText);
     // The one provenance set (docs/ci.md); the state file is the one written beside the screenshot.
@@ -297,8 +297,8 @@ int runViewer(const ViewCommand& c) {
     if (!o.screenshotPath.empty()) {  // checked before the window opens (core/output_files.h)
         OutputFiles check;
         check.addInputs(o.inputFiles);
-        check.declare(o.screenshotPath);
-        check.declare(statePathFor(o.screenshotPath));
+        check.declare(o.screenshotPath, "--screenshot");
+        check.declare(statePathFor(o.screenshotPath), "its state file");
     }
     GlfwLibrary glfw;  // throws UsageError without a display
     ViewerApp app(glfw, job.scene, job.camera, choice, o);
