@@ -112,7 +112,7 @@ TEST_F(BatchCli, BadViewsFileIsExitTwoNamingTheFileAndTheEntry) {
          "[1]: gives both \"camera\" and \"state\""},
         {"[" + ok + ", {\"scene\": \"" + room + "\", \"output\": \"x.png\", \"zoom\": 2}]", "[1].zoom: unknown property"},
         {"[" + ok + ", " + ok + "]", "[1].output: \"" + path("ok.png") + "\" is also the output of [0]"},
-        {"[" + ok + ", {\"scene\": \"" + path("nope.gltf") + "\", \"output\": \"x.png\"}]", "[1]: "},
+        {"[" + ok + ", {\"scene\": \"" + path("nope.gltf") + "\", \"output\": \"x.png\"}]", "[1].scene: "},
         {"[" + ok + ", {\"scene\": \"" + room + "\", \"output\": \"x.png\", \"camera\": \"attic\"}]", "[1]: "},
         {"[" + ok + ", {\"scene\": 7, \"output\": \"x.png\"}]", "[1].scene"},
         {"[1, 2", "not valid JSON"},
