@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/file_access.h"
-#include "core/gltf_loader.h"
+#include "core/gltf_limits.h"
 
 namespace tinygltf {
 struct FsCallbacks;

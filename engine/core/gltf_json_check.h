@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/gltf_files.h"
-#include "core/gltf_loader.h"
+#include "core/gltf_limits.h"
 
 namespace lampa::gltf {
 

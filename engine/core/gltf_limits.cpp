@@ -1,5 +1,5 @@
-// The loader's limits: their names, environment variables and messages (gltf_loader.h, LoadLimits).
-#include "core/gltf_loader.h"
+// The loader's limits: their names, environment variables and messages (gltf_limits.h, LoadLimits).
+#include "core/gltf_limits.h"
 
 #include "core/error.h"
 

@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "core/gltf_accessor.h"
-#include "core/gltf_loader.h"
+#include "core/gltf_limits.h"
 
 namespace lampa::gltf {
 namespace {
