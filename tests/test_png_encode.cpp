@@ -51,5 +51,21 @@ TEST(PngEncode, WritePngRoundTrips) {
     EXPECT_EQ(back, (TextChunks{{"Camera", "door"}}));
 }
 
+// PNG text takes any bytes (docs/reliability.md, "PNG text"): a value that is not UTF-8 (a path on Linux)
+// goes in iTXt as valid UTF-8, each ill-formed subpart and each control character one U+FFFD, and no valid
+// character after a bad byte is lost (a truncated sequence before "AB" once took the AB with it).
+TEST(PngEncode, TextThatIsNotUtf8ReadsBackAsValidUtf8) {
+    const test::TempDir dir;
+    const std::string r = "\xEF\xBF\xBD";
+    const TextChunks text = {{"Source", "dir/\xFF" "a\xE2" "AB\xED\xA0\x80" "z\x01" "K\xC3\xBC" "che.gltf"}};
+    const Image img = noise(2, 2, 1);
+    const std::vector<uint8_t> bytes = encodePng(ImageView{img.width, img.height, img.rgba.data()}, text, 1);
+    const std::string f = dir.file("t.png");
+    std::ofstream(f, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    TextChunks back;
+    ASSERT_NO_THROW(readPng(f, &back));
+    EXPECT_EQ(back, (TextChunks{{"Source", "dir/" + r + "a" + r + "AB" + r + r + r + "z" + r + "K\xC3\xBC" "che.gltf"}}));
+}
+
 }  // namespace
 }  // namespace lampa

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/utf8_text.h"
 
 namespace lampa {
 namespace {
@@ -85,33 +86,8 @@ bool plainAscii(const std::string& v) {
     return true;
 }
 
-std::string cleanUtf8(const std::string& v) {
-    static const char kReplacement[] = "\xEF\xBF\xBD";
-    std::string out;
-    for (size_t i = 0; i < v.size();) {
-        const unsigned char c = static_cast<unsigned char>(v[i]);
-        size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
-        uint32_t cp = len == 1 ? c : len == 2 ? (c & 0x1f) : len == 3 ? (c & 0x0f) : (c & 0x07);
-        bool ok = len != 0 && i + len <= v.size();
-        for (size_t k = 1; ok && k < len; ++k) {
-            const unsigned char cc = static_cast<unsigned char>(v[i + k]);
-            ok = (cc >> 6) == 0x2;
-            cp = (cp << 6) | (cc & 0x3f);
-        }
-        // Overlong forms, surrogates, values past U+10FFFF and control characters are not text.
-        static const uint32_t kMin[5] = {0, 0, 0x80, 0x800, 0x10000};
-        ok = ok && cp >= kMin[len] && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff) &&
-             (cp >= 0x20 || cp == '\n') && cp != 0x7f;
-        if (ok) {
-            out.append(v, i, len);
-            i += len;
-        } else {
-            out += kReplacement;
-            i += len == 0 || i + len > v.size() ? 1 : len;
-        }
-    }
-    return out;
-}
+// iTXt text: a control character (but LF) or DEL is not text (§11.3.4.2); the rest of Unicode is.
+bool pngTextChar(char32_t c) { return (c >= 0x20 || c == '\n') && c != 0x7f; }
 
 }  // namespace
 
@@ -149,7 +125,7 @@ std::vector<uint8_t> encodePng(const ImageView& image, const TextChunks& text, i
             // iTXt: keyword NUL, compression flag 0, method 0, empty language tag NUL, empty translated keyword NUL.
             const uint8_t header[4] = {0, 0, 0, 0};
             t.insert(t.end(), header, header + 4);
-            const std::string utf8 = cleanUtf8(value);
+            const std::string utf8 = toValidUtf8(value, pngTextChar);
             t.insert(t.end(), utf8.begin(), utf8.end());
             chunk(out, "iTXt", t.data(), t.size());
         }
