@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "compare/compare_results.h"
+#include "compare/junit_xml.h"
 #include "core/image.h"
 #include "test_support.h"
 
@@ -261,6 +263,39 @@ TEST_F(CompareCi, JunitValidatesAgainstTheJenkinsSchema) {
     const auto v = test::runCommand("xmllint --noout --schema " + std::string(LAMPA_SOURCE_DIR) + "/tests/junit.xsd " +
                                     path("j.xml"));
     EXPECT_EQ(v.status, 0) << v.output;
+}
+
+// Names and messages hold whatever bytes a path holds; the JUnit file is still well-formed XML 1.0 that the
+// schema accepts: U+FFFF, U+FFFE, U+0001, a lone surrogate (CESU-8) and a byte that is not UTF-8 become
+// U+FFFD, in attributes and in text; what XML allows (é, a tab, a line break) is kept.
+TEST_F(CompareCi, JunitHoldsOnlyWhatXmlAllows) {
+    if (std::system("command -v xmllint >/dev/null 2>&1") != 0) {
+        if (test::underCi()) FAIL() << "xmllint missing under CI=true";
+        GTEST_SKIP() << "xmllint missing (apt-get install libxml2-utils)";
+    }
+    const std::string hostile = "a\xEF\xBF\xBF" "b\x01" "c\xEF\xBF\xBE" "d\xED\xA0\x80" "e\xFF" "f";
+    compare::RunInfo run;
+    run.mode = "golden";
+    std::vector<compare::CaseResult> cases(2);
+    cases[0].name = "case-" + hostile;
+    cases[0].key.scene = "dir/scene-" + hostile + ".gltf";
+    cases[0].status = "fail";
+    cases[0].message = "caf\xC3\xA9\tline\nmessage-" + hostile;
+    cases[1].name = "error-" + hostile;
+    cases[1].status = "error";
+    cases[1].message = "<&'\">";
+    const std::string xml = compare::junitXml(run, cases);
+    std::ofstream(path("j.xml"), std::ios::binary) << xml;
+    const auto v = test::runCommand("xmllint --noout --schema " + std::string(LAMPA_SOURCE_DIR) + "/tests/junit.xsd " +
+                                    path("j.xml"));
+    EXPECT_EQ(v.status, 0) << v.output << xml;
+    // Each forbidden character one U+FFFD; the surrogate is three ill-formed bytes, so three.
+    const std::string r = "\xEF\xBF\xBD";
+    const std::string clean = "a" + r + "b" + r + "c" + r + "d" + r + r + r + "e" + r + "f";
+    EXPECT_NE(xml.find("name=\"case-" + clean + "\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("classname=\"scene-" + clean + "\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("caf\xC3\xA9&#9;line&#10;message-" + clean + "</failure>"), std::string::npos) << xml;
+    EXPECT_NE(xml.find("message=\"&lt;&amp;&apos;&quot;&gt;\""), std::string::npos) << xml;
 }
 
 TEST_F(CompareCi, JsonToStdoutAndPercentages) {

@@ -4,19 +4,36 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/utf8_text.h"
+
 namespace lampa::compare {
+
+namespace {
+
+// XML 1.0 §2.2, production [2] Char: #x9 | #xA | #xD | [#x20-#xD7FF] | [#xE000-#xFFFD] | [#x10000-#x10FFFF].
+// Anything else (the other C0 controls, U+FFFE, U+FFFF; surrogates are not UTF-8 at all) makes the document
+// not well-formed, in text and in attributes alike, even as a character reference.
+bool xmlChar(char32_t c) {
+    return c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) || (c >= 0xE000 && c <= 0xFFFD) ||
+           c >= 0x10000;
+}
+
+}  // namespace
 
 std::string xmlEscape(const std::string& text) {
     std::string out;
-    for (char ch : text) {
-        const unsigned char c = static_cast<unsigned char>(ch);
+    for (char ch : toValidUtf8(text, xmlChar)) {
         switch (ch) {
             case '&': out += "&amp;"; break;
             case '<': out += "&lt;"; break;
             case '>': out += "&gt;"; break;
             case '"': out += "&quot;"; break;
             case '\'': out += "&apos;"; break;
-            default: out += (c < 0x20 && c != '\t' && c != '\n' && c != '\r') ? '?' : ch;
+            // Character references: an attribute value keeps its line breaks and tabs (§3.3.3 would make them blanks).
+            case '\t': out += "&#9;"; break;
+            case '\n': out += "&#10;"; break;
+            case '\r': out += "&#13;"; break;
+            default: out += ch;
         }
     }
     return out;

@@ -13,7 +13,8 @@ namespace lampa::compare {
 
 std::string junitXml(const RunInfo& run, const std::vector<CaseResult>& cases);
 
-// &, <, >, " and ' escaped, and bytes XML 1.0 cannot carry (control characters) as '?'.
+// &, <, >, " and ' escaped; every character XML 1.0 forbids (C0 controls but tab, LF and CR; U+FFFE, U+FFFF)
+// and every byte that is not UTF-8 replaced by U+FFFD: well-formed in text and in attributes, whatever the name.
 std::string xmlEscape(const std::string& text);
 
 }  // namespace lampa::compare
