@@ -12,8 +12,13 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/image.h"
+#include "core/json_text.h"
 #include "core/output_files.h"
+#include "core/state_json.h"
+#include "core/utf8_text.h"
 #include "test_support.h"
 
 namespace lampa {
@@ -162,6 +167,72 @@ TEST_F(NoDataLoss, ASymlinkedOutputIsWrittenThroughAndStaysALink) {
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::is_symlink(path("link.png")));
     EXPECT_EQ(readPng(path("target.png")).width, 16);
+}
+
+// Ill-formed UTF-8 as lampa's writers replace it: one U+FFFD per maximal subpart (Unicode §3.9), so the
+// character after a bad byte is never lost, and the same as nlohmann's error_handler_t::replace, so JSON,
+// XML and PNG text agree (core/utf8_text.h).
+TEST_F(NoDataLoss, IllFormedUtf8IsReplacedByMaximalSubparts) {
+    const std::string r = "\xEF\xBF\xBD";
+    const std::pair<std::string, std::string> cases[] = {
+        {"plain K\xC3\xBC" "che \xF0\x9F\x92\xA1", "plain K\xC3\xBC" "che \xF0\x9F\x92\xA1"},  // kept
+        {"\xFF" "a", r + "a"},                     // not a lead byte
+        {"\xE2\x82" "A", r + "A"},                 // truncated: one subpart, the A kept
+        {"\xE2" "AB", r + "AB"},
+        {"\xC0\xAF", r + r},                       // overlong '/': C0 never starts a sequence
+        {"\xE0\x80\xAF", r + r + r},               // overlong: E0 needs A0..BF next
+        {"\xED\xA0\x80" "x", r + r + r + "x"},     // a lone surrogate (CESU-8)
+        {"\xF4\x90\x80\x80", r + r + r + r},       // past U+10FFFF
+        {"\xF0\x9F\x92", r},                       // truncated at the end
+        {"\x80\x80", r + r},                       // lone continuations
+    };
+    for (const auto& [in, expected] : cases) {
+        EXPECT_EQ(toValidUtf8(in), expected) << in;
+        EXPECT_EQ(isValidUtf8(in), in == expected) << in;
+        // nlohmann's replacement, read back, is the same string.
+        const JsonText t = jsonText(nlohmann::json{{"k", in}}, -1);
+        EXPECT_EQ(nlohmann::json::parse(t.text)["k"], expected) << in;
+        EXPECT_EQ(t.replacedStrings, in == expected ? 0u : 1u) << in;
+    }
+    // Keys count too, at any depth; valid documents are exactly dump().
+    const nlohmann::json doc = {{"a\xFF", {1, {{"b", "\xC3"}}, "ok"}}, {"fine", "\xE2\x82\xAC"}};
+    EXPECT_EQ(jsonText(doc, 2).replacedStrings, 2u);
+    const nlohmann::json valid = {{"fine", "\xE2\x82\xAC"}, {"n", {1, 2.5, nullptr}}};
+    EXPECT_EQ(jsonText(valid, 2).text, valid.dump(2));
+    EXPECT_EQ(jsonText(valid, 2).replacedStrings, 0u);
+}
+
+// A path that is not UTF-8 (a Linux file name may hold any bytes) reaches JSON outputs: the run still writes
+// every file, each ill-formed sequence as U+FFFD, and says so on stderr (core/json_text.h). Before, dump()
+// threw type_error.316 after all the work: exit 70, no results.json, no report.
+TEST_F(NoDataLoss, PathsThatAreNotUtf8StillGiveEveryOutput) {
+    Image img;
+    img.width = img.height = 2;
+    img.rgba.assign(16, 255);
+    const std::string a = path("\xFF" "a.png"), b = path("b.png"), shown = path("\xEF\xBF\xBD" "a.png");
+    writePng(a, img);
+    writePng(b, img);
+    auto r = runLampa("compare '" + a + "' " + b + " --json " + path("c.json"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(nlohmann::json::parse(slurp(path("c.json")))["a"], shown);
+    EXPECT_NE(r.output.find("lampa: note: " + path("c.json") + ": 1 string(s) held invalid UTF-8, replaced by U+FFFD"),
+              std::string::npos) << r.output;
+    // Scene mode: a scene that is not there (an error case, nothing drawn) under a name that is not UTF-8.
+    r = runLampa("compare '" + path("\xFF" "x.gltf") + "' --golden " + path("g") + " --update-golden --out " +
+                 path("out") + " --junit " + path("j.xml"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    const nlohmann::json results = nlohmann::json::parse(slurp(path("out/results.json")));
+    EXPECT_EQ(results["cases"][0]["scene"], path("\xEF\xBF\xBD" "x.gltf"));
+    EXPECT_NE(r.output.find("lampa: note: " + path("out/results.json") + ": 2 string(s) held invalid UTF-8"),
+              std::string::npos) << r.output;
+    EXPECT_TRUE(fs::is_regular_file(path("out/report.html")));
+    EXPECT_NE(slurp(path("j.xml")).find(path("\xEF\xBF\xBD" "x.gltf")), std::string::npos);
+    // A state file (the viewer's screenshot writes the scene path in it) the same way.
+    ::testing::internal::CaptureStderr();
+    writeStateFile(path("s.json"), nlohmann::json{{"info", {{"scene", "\xFF.gltf"}}}});
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(nlohmann::json::parse(slurp(path("s.json")))["info"]["scene"], "\xEF\xBF\xBD.gltf");
+    EXPECT_NE(err.find(path("s.json") + ": 1 string(s) held invalid UTF-8"), std::string::npos) << err;
 }
 
 // The library contract itself: nothing reaches a path before commit(), and a destroyed OutputFiles

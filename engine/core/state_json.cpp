@@ -12,6 +12,7 @@
 #include "core/file_access.h"
 #include "core/gl_limits.h"
 #include "core/json_read.h"
+#include "core/json_text.h"
 #include "core/output_files.h"
 #include "core/sha256.h"
 
@@ -282,11 +283,11 @@ nlohmann::json parseStateText(const std::vector<unsigned char>& bytes, const std
     }
 }
 
-std::string stateFileText(const nlohmann::json& state) { return state.dump(2) + "\n"; }
+std::string stateFileText(const nlohmann::json& state, const std::string& path) { return jsonFileText(state, 2, path); }
 
 void writeStateFile(const std::string& path, const nlohmann::json& state) {
     OutputFiles out;
-    out.write(path, stateFileText(state));
+    out.write(path, stateFileText(state, path));
     out.commit();
 }
 

@@ -35,8 +35,9 @@ void stateSize(const nlohmann::json& state, int& width, int& height, const std::
 nlohmann::json readStateFile(const std::string& path, std::string* sha256 = nullptr);
 // The same from the file's bytes (messages start with `path`).
 nlohmann::json parseStateText(const std::vector<unsigned char>& bytes, const std::string& path);
-// The text of a state file (what writeStateFile writes).
-std::string stateFileText(const nlohmann::json& state);
+// The text of the state file `path` (what writeStateFile writes; core/json_text.h: never throws on a name
+// that is not UTF-8, and says so).
+std::string stateFileText(const nlohmann::json& state, const std::string& path);
 // One state file written all or nothing (core/output_files.h). Throws OutputError.
 void writeStateFile(const std::string& path, const nlohmann::json& state);
 

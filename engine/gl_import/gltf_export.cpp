@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/json_text.h"
 
 namespace lampa::gl_import {
 namespace {
@@ -167,7 +168,8 @@ struct TextureWriter {
 
 }  // namespace
 
-GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& binName) {
+GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& gltfPath,
+                     const std::string& binName) {
     Writer w;
     json nodes = json::array(), meshes = json::array(), materials = json::array(), lights = json::array();
     json sceneNodes = json::array();
@@ -334,7 +336,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         doc["bufferViews"] = w.bufferViews;
         doc["accessors"] = w.accessors;
     }
-    return GltfFiles{doc.dump(1) + "\n", std::move(w.bin)};
+    return GltfFiles{jsonFileText(doc, 1, gltfPath), std::move(w.bin)};
 }
 
 }  // namespace lampa::gl_import

@@ -26,8 +26,10 @@ struct GltfFiles {
     std::vector<uint8_t> buffer;  // the .bin
 };
 
-// binName: the buffer's URI (its file name beside the .gltf). Throws InputError (naming the draw's call)
-// for what glTF + LAMPA_fixed_function 1.1 cannot carry yet.
-GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& binName);
+// gltfPath: where the .gltf will be written (for the note of core/json_text.h when a string, such as the
+// trace's path, is not UTF-8). binName: the buffer's URI (its file name beside the .gltf). Throws
+// InputError (naming the draw's call) for what glTF + LAMPA_fixed_function 1.1 cannot carry yet.
+GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& gltfPath,
+                     const std::string& binName);
 
 }  // namespace lampa::gl_import

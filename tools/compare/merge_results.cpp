@@ -10,6 +10,7 @@
 #include "compare/junit_xml.h"
 #include "core/error.h"
 #include "core/file_access.h"
+#include "core/json_text.h"
 #include "core/output_files.h"
 
 namespace lampa::compare {
@@ -295,7 +296,7 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
         (c.status == "pass" ? s.pass : c.status == "warn" ? s.warn : c.status == "fail" ? s.fail : s.error)++;
         s.sizeMismatch += c.sizeMismatch;
     }
-    outputs.write(resultsPath, resultsJson(*run, cases).dump(2) + "\n");
+    outputs.write(resultsPath, jsonFileText(resultsJson(*run, cases), 2, resultsPath));
     outputs.write(reportPath, reportHtml(*run, cases, std::filesystem::path(reportPath).parent_path().string()));
     if (!junitPath.empty()) outputs.write(junitPath, junitXml(*run, cases));
     outputs.commit();

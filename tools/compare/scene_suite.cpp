@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "core/file_access.h"
 #include "core/image_compare.h"
+#include "core/json_text.h"
 #include "core/output_files.h"
 #include "job/provenance.h"
 #include "job/render_job.h"
@@ -484,7 +485,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
         (r.status == "pass" ? s.pass : r.status == "warn" ? s.warn : r.status == "fail" ? s.fail : s.error)++;
         s.sizeMismatch += r.sizeMismatch;
     }
-    outputs.write(resultsPath, resultsJson(run, results).dump(2) + "\n");
+    outputs.write(resultsPath, jsonFileText(resultsJson(run, results), 2, resultsPath));
     outputs.write(reportPath, reportHtml(run, results, fs::path(reportPath).parent_path().string()));
     if (!o.junitPath.empty()) outputs.write(o.junitPath, junitXml(run, results));
     outputs.commit();

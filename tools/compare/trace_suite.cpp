@@ -120,7 +120,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
         try {
             const gl_import::ImportResult r = gl_import::importTrace({tracePath, f, std::nullopt});
             const gl_import::GltfFiles files =
-                gl_import::exportGltf(r.frame, {tracePath, r.frameNo, r.lastCall}, bin.filename().string());
+                gl_import::exportGltf(r.frame, {tracePath, r.frameNo, r.lastCall}, gltf.string(), bin.filename().string());
             writeOutputFile(gltf.string(), std::span(reinterpret_cast<const unsigned char*>(files.json.data()),
                                                      files.json.size()));
             writeOutputFile(bin.string(), std::span<const unsigned char>(files.buffer.data(), files.buffer.size()));

@@ -9,6 +9,7 @@
 #include "compare/bench_report.h"
 #include "compare/bench_run.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/output_files.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
@@ -45,7 +46,7 @@ int bench(int argc, char** argv) {
     const bench::BenchResult result = bench::runBench(scenes, o);
     std::fputs(bench::benchTable(result).c_str(), stdout);
     if (!jsonOut.empty()) {
-        outputs.write(jsonOut, bench::benchJson(result).dump(2) + "\n");
+        outputs.write(jsonOut, jsonFileText(bench::benchJson(result), 2, jsonOut));
         outputs.commit();
     }
     return exit_code::kOk;

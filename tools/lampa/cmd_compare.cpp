@@ -15,6 +15,7 @@
 #include "compare/scene_suite.h"
 #include "compare/trace_suite.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/image_compare.h"
 #include "core/output_files.h"
 #include "lampa/cli_common.h"
@@ -106,7 +107,7 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
         for (const PixelDelta& p : first)
             list.push_back({{"x", p.x}, {"y", p.y}, {"delta", {p.delta[0], p.delta[1], p.delta[2], p.delta[3]}}});
         j["firstDiffering"] = list;
-        json = j.dump(2) + "\n";
+        json = jsonFileText(j, 2, jsonToStdout ? "--json -" : jsonOut);
         if (!jsonToStdout) outputs.write(jsonOut, json);
     }
     outputs.commit();

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/output_files.h"
 #include "explain/explain_report.h"
 #include "explain/pixel_explainer.h"
@@ -74,7 +75,7 @@ int explainPixel(int argc, char** argv) {
     if (!jsonOut.empty()) {
         nlohmann::json j{{"tool", "lampa explain"}, {"scene", request.scenePath}, {"camera", job.camera.name}};
         j.update(explain::explainJson(e, job.scene));
-        const std::string s = j.dump(2) + "\n";
+        const std::string s = jsonFileText(j, 2, jsonToStdout ? "--json -" : jsonOut);
         if (jsonToStdout) {
             std::fputs(s.c_str(), stdout);
         } else {

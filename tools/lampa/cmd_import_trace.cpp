@@ -58,7 +58,7 @@ int importTrace(int argc, char** argv) {
         std::fprintf(stderr, "skipped: %llu more calls not listed\n",
                      static_cast<unsigned long long>(r.skippedCount - r.skipped.size()));
     const gl_import::GltfFiles files = gl_import::exportGltf(
-        r.frame, {tracePath, r.frameNo, r.lastCall, r.skipped, r.skippedCount}, binPath.filename().string());
+        r.frame, {tracePath, r.frameNo, r.lastCall, r.skipped, r.skippedCount}, out, binPath.filename().string());
     outputs.write(out, files.json);
     outputs.write(binPath.string(), std::span<const unsigned char>(files.buffer.data(), files.buffer.size()));
     outputs.commit();

@@ -8,6 +8,7 @@
 #include <GLFW/glfw3.h>
 
 #include "core/error.h"
+#include "core/json_text.h"
 #include "viewer/toggles.h"
 #include "viewer/viewer_app.h"
 
@@ -98,7 +99,7 @@ bool SelfTest::step(ViewerApp& app) {
 void SelfTest::finish(const ViewerApp& app) const {
     if (app.state() != startState_)
         throw std::logic_error("view --self-test: the GL state, materials or camera did not return to the start:\n" +
-                               nlohmann::json::diff(startState_, app.state()).dump());
+                               jsonText(nlohmann::json::diff(startState_, app.state()), -1).text);
     if (!app.explainPanel().last())
         throw std::logic_error("view --self-test: the explain panel explained nothing");
     std::fprintf(stderr, "lampa: view self-test: %zu actions, %d switch presses checked, drew %s\n", actions_.size(),

@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "core/camera.h"
+#include "core/json_text.h"
 #include "core/output_files.h"
 #include "core/sha256.h"
 #include "core/state_json.h"
@@ -99,7 +100,7 @@ void ViewerApp::drawFrame() {
         const VkExtent2D x = target_.extent();
         explain_.update(renderer_, viewSetup(controller_.camera(), int(x.width), int(x.height)),
                         FrameSettings{.width = int(x.width), .height = int(x.height), .background = kBackground},
-                        state().dump());
+                        jsonText(state(), -1).text);  // the key of what was explained: any scene path
     }
     const std::optional<vk::WindowTarget::Frame> frame = target_.begin();
     if (!frame) return;  // out of date: recreated on the next frame
@@ -163,7 +164,7 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     out.addInputs(options_.inputFiles);
     out.declare(pngPath);
     out.declare(statePath);
-    const std::string stateText = stateFileText(saveState(scene_, cam, int(e.width), int(e.height)));
+    const std::string stateText = stateFileText(saveState(scene_, cam, int(e.width), int(e.height)), statePath);
     out.write(statePath, stateText);
     // The one provenance set (docs/ci.md); the state file is the one written beside the screenshot.
     job::Provenance p;
