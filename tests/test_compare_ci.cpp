@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <vector>
 #include <iterator>
+#include <regex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -296,6 +298,110 @@ TEST_F(CompareCi, JunitHoldsOnlyWhatXmlAllows) {
     EXPECT_NE(xml.find("classname=\"scene-" + clean + "\""), std::string::npos) << xml;
     EXPECT_NE(xml.find("caf\xC3\xA9&#9;line&#10;message-" + clean + "</failure>"), std::string::npos) << xml;
     EXPECT_NE(xml.find("message=\"&lt;&amp;&apos;&quot;&gt;\""), std::string::npos) << xml;
+}
+
+// One small HTML tokenizer's view of the report: every tag with its attributes, as a browser would split
+// them (HTML 13.2.5: double-, single- and unquoted values).
+struct Tag {
+    std::string name;
+    std::vector<std::pair<std::string, std::string>> attributes;
+};
+std::vector<Tag> tagsOf(const std::string& html) {
+    std::vector<Tag> out;
+    for (size_t at = html.find('<'); at != std::string::npos; at = html.find('<', at)) {
+        size_t i = at + 1;
+        Tag t;
+        while (i < html.size() && !std::isspace(static_cast<unsigned char>(html[i])) && html[i] != '>') t.name += html[i++];
+        for (;;) {
+            while (i < html.size() && (std::isspace(static_cast<unsigned char>(html[i])) || html[i] == '/')) ++i;
+            if (i >= html.size() || html[i] == '>') break;
+            std::string name, value;
+            while (i < html.size() && !std::isspace(static_cast<unsigned char>(html[i])) && html[i] != '=' &&
+                   html[i] != '>')
+                name += html[i++];
+            if (i < html.size() && html[i] == '=') {
+                ++i;
+                if (html[i] == '"' || html[i] == '\'') {
+                    const size_t end = html.find(html[i], i + 1);
+                    value = html.substr(i + 1, end - i - 1);
+                    i = end + 1;
+                } else {
+                    while (i < html.size() && !std::isspace(static_cast<unsigned char>(html[i])) && html[i] != '>')
+                        value += html[i++];
+                }
+            }
+            t.attributes.emplace_back(name, value);
+        }
+        out.push_back(t);
+        at = i;
+    }
+    return out;
+}
+
+// Case and folder names are data, never markup or a scheme: a name such as javascript:alert(1), a quote
+// of either kind or <script> in a name or an image path gives escaped text, and every href, src, data-a/-b
+// and CSS url('...') is a relative file URL (percent-encoded per segment, "./" before a segment with ':').
+TEST_F(CompareCi, ReportNamesAreTextAndLinksAreRelativeFiles) {
+    compare::RunInfo run;
+    run.mode = "golden";
+    const std::vector<std::string> names = {"javascript:alert(1)", "it's", "say \"hi\"", "<script>alert(2)</script>",
+                                            "x' onerror='alert(3)"};
+    std::vector<compare::CaseResult> cases;
+    for (const std::string& n : names) {
+        compare::CaseResult c;
+        c.name = n;
+        c.key.scene = n + ".gltf";
+        c.status = "fail";
+        c.message = n;
+        c.width = c.height = 4;
+        c.vsGolden = ImageDiff{};
+        c.vsGolden->width = c.vsGolden->height = 4;
+        c.vsGolden->any = {9, 1, 2};  // a worst pixel: the CSS url('...') crops are drawn
+        c.lampaPng = n + "/lampa.png";
+        c.diffGoldenPng = n + "/diff-golden.png";
+        c.goldenPath = path(n + "/golden.png");
+        cases.push_back(c);
+    }
+    const std::string html = compare::reportHtml(run, cases, dir_.string());
+    EXPECT_EQ(html.find("<script", html.find("<script") + 1), std::string::npos) << "a second <script>";
+    const std::set<std::string> tags = {"html", "head", "meta", "title", "/title", "style", "h1", "/h1", "/style", "/head", "body",
+        "p", "/p", "br", "button", "/button", "table", "thead", "tr", "th", "/th", "/tr", "/thead", "tbody",
+        "td", "/td", "a", "/a", "/tbody", "/table", "span", "/span", "div", "h2", "/h2", "/div", "figure", "img",
+        "figcaption", "/figcaption", "/figure", "script", "/script", "/body", "/html"};
+    const std::set<std::string> attributes = {"charset", "class", "id", "href", "src", "alt", "style", "data-a",
+                                              "data-b", "data-k", "onclick"};
+    const std::regex url(R"(^(\./)?(\.\./)*[A-Za-z0-9%._~-]+(/[A-Za-z0-9%._~-]+)*$)");
+    size_t links = 0, crops = 0;
+    const std::string script = html.substr(html.find("<script>"));
+    for (const Tag& t : tagsOf(html.substr(0, html.find("<script>")))) {
+        if (t.name == "!DOCTYPE") continue;
+        EXPECT_TRUE(tags.count(t.name)) << "tag " << t.name;
+        for (const auto& [name, value] : t.attributes) {
+            EXPECT_TRUE(attributes.count(name)) << "attribute " << name << "=" << value << " of <" << t.name << ">";
+            if (name == "href" && value.starts_with("#")) continue;  // a card of this page
+            if (name == "href" || name == "src" || name == "data-a" || name == "data-b") {
+                ++links;
+                EXPECT_TRUE(std::regex_match(value, url)) << name << "=" << value;
+            }
+            if (name == "onclick") {
+                EXPECT_TRUE(std::regex_match(value, std::regex(R"(^(show|flip)\('[a-z0-9]+'\)$)"))) << value;
+            }
+            if (name == "style" && value.find("url(") != std::string::npos) {
+                ++crops;
+                const size_t open = value.find("url('") + 5, close = value.find("')", open);
+                ASSERT_NE(close, std::string::npos) << value;
+                EXPECT_TRUE(std::regex_match(value.substr(open, close - open), url)) << value;
+            }
+        }
+    }
+    EXPECT_GE(links, names.size() * 4);
+    EXPECT_EQ(crops, names.size() * 3);  // golden, lampa, diff
+    EXPECT_NE(html.find("href=\"./javascript%3Aalert%281%29/lampa.png\""), std::string::npos);
+    EXPECT_NE(html.find("href=\"#javascript%3Aalert%281%29\""), std::string::npos);
+    EXPECT_NE(html.find("fail: &lt;script&gt;alert(2)&lt;/script&gt;</h2>"), std::string::npos);
+    EXPECT_NE(html.find("fail: x&#39; onerror=&#39;alert(3)</h2>"), std::string::npos);
+    EXPECT_NE(html.find("say &quot;hi&quot;"), std::string::npos);
+    EXPECT_EQ(html.find("it's"), std::string::npos);
 }
 
 TEST_F(CompareCi, JsonToStdoutAndPercentages) {

@@ -509,6 +509,28 @@ TEST_F(TraceRefusals, ArrayDrawsReadingPastTheTraceData) {
     expectRefused(list, "call " + std::to_string(inList) + " glDrawArrays: client-array draws in a display list: not supported yet");
 }
 
+// A trace and an output whose names are not UTF-8 nor URI-safe (any bytes are a Linux file name): the
+// .gltf is still written (the trace's path in asset.extras with U+FFFD, said on stderr, core/json_text.h),
+// its buffer URI is the .bin's name percent-encoded (core/uri_text.h), and lampa reads the scene back with
+// that .bin.
+TEST_F(TraceRefusals, NamesThatAreNotUtf8ImportAndReadBack) {
+    uint64_t ptr = 0, draw = 0;
+    const std::string trace = arrayFrame(0, "glDrawArrays", {kTriangles, 0ull, 3ull}, &ptr, &draw)
+                                  .write(dir_ / "\xFF t.trace");
+    const std::string out = (dir_ / "\xFF o#1.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "'");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("lampa: note: " + out + ": 1 string(s) held invalid UTF-8, replaced by U+FFFD"),
+              std::string::npos) << r.output;
+    std::ifstream in(out);
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    EXPECT_EQ(doc["buffers"][0]["uri"], "%FF%20o%231.bin");
+    EXPECT_EQ(doc["asset"]["extras"]["trace"], (dir_ / "\xEF\xBF\xBD t.trace").string());
+    ASSERT_TRUE(fs::is_regular_file(dir_ / "\xFF o#1.bin"));
+    const auto back = runLampa("render '" + out + "' -o '" + (dir_ / "back.png").string() + "' --size 8x8 -q");
+    EXPECT_EQ(back.status, 0) << back.output;
+}
+
 // Texture-coordinate arrays feed TEXCOORD_0 as glTexCoord would (not normalised); past its data: refused.
 TEST_F(TraceRefusals, TextureCoordinateArraysFeedTexcoord0) {
     constexpr uint64_t kTexCoordArray = 0x8078, kShort = 0x1402;

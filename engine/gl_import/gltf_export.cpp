@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/json_text.h"
+#include "core/uri_text.h"
 
 namespace lampa::gl_import {
 namespace {
@@ -332,7 +333,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     }
     if (!w.bin.empty()) {
         w.align();
-        doc["buffers"] = {{{"uri", binName}, {"byteLength", w.bin.size()}}};
+        doc["buffers"] = {{{"uri", uriPathSegment(binName)}, {"byteLength", w.bin.size()}}};
         doc["bufferViews"] = w.bufferViews;
         doc["accessors"] = w.accessors;
     }

@@ -27,8 +27,9 @@ struct GltfFiles {
 };
 
 // gltfPath: where the .gltf will be written (for the note of core/json_text.h when a string, such as the
-// trace's path, is not UTF-8). binName: the buffer's URI (its file name beside the .gltf). Throws
-// InputError (naming the draw's call) for what glTF + LAMPA_fixed_function 1.1 cannot carry yet.
+// trace's path, is not UTF-8). binName: the .bin's file name beside the .gltf, written as its URI
+// (percent-encoded, core/uri_text.h: any bytes name that file). Throws InputError (naming the draw's call)
+// for what glTF + LAMPA_fixed_function 1.1 cannot carry yet.
 GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& gltfPath,
                      const std::string& binName);
 

@@ -5,23 +5,38 @@
 #include <string>
 
 #include "compare/compare_results.h"
+#include "core/uri_text.h"
+#include "core/utf8_text.h"
 
 namespace lampa::compare {
 namespace {
 
+// Text and attribute values (HTML 13.1.2.3, 13.2.5.36-38): &, <, > and both quote kinds as references, so a
+// value can close neither a double- nor a single-quoted attribute; bytes that are not UTF-8 (a file name on
+// Linux) as U+FFFD, as the page declares UTF-8 (core/utf8_text.h).
 std::string escape(const std::string& s) {
     std::string out;
-    for (char c : s) {
+    for (char c : toValidUtf8(s)) {
         switch (c) {
             case '&': out += "&amp;"; break;
             case '<': out += "&lt;"; break;
             case '>': out += "&gt;"; break;
             case '"': out += "&quot;"; break;
+            case '\'': out += "&#39;"; break;
             default: out += c;
         }
     }
     return out;
 }
+
+// A file of the report (relative to its folder) as the value of href, src, data-a/-b or CSS url('...'): a
+// relative URI that names exactly that file and can never be a scheme ("javascript:"), a query or a
+// fragment (core/uri_text.h), then escaped for the attribute. Percent-encoding leaves no quote, parenthesis,
+// backslash or blank to end a CSS url('...') either.
+std::string fileUrl(const std::string& path) { return escape(relativePathUri(path)); }
+
+// "#<id>" for a case's card: the fragment percent-encoded (the browser decodes it to find the id).
+std::string fragmentUrl(const std::string& id) { return "#" + escape(uriPathSegment(toValidUtf8(id))); }
 
 std::string diffSummary(const char* label, const ImageDiff& d) {
     char psnr[32] = "&infin;";
@@ -37,7 +52,7 @@ std::string diffSummary(const char* label, const ImageDiff& d) {
 
 std::string figure(const std::string& path, const std::string& caption) {
     if (path.empty()) return "";
-    const std::string p = escape(path);
+    const std::string p = fileUrl(path);
     return "<figure><a href=\"" + p + "\"><img src=\"" + p + "\" alt=\"" + escape(caption) + "\"></a><figcaption>" +
            escape(caption) + "</figcaption></figure>";
 }
@@ -69,7 +84,7 @@ std::string worstCrop(const CaseResult& c, const std::string& goldenPng) {
         {ref, refLabel}, {c.lampaPng, "lampa"}, {diff, "diff"}};
     for (const auto& [path, label] : imgs) {
         if (path.empty()) continue;
-        h += std::string("<figure><div class=\"crop\" style=\"background-image:url('") + escape(path) + "');" + pos +
+        h += std::string("<figure><div class=\"crop\" style=\"background-image:url('") + fileUrl(path) + "');" + pos +
              "\"></div><figcaption>" + label + "</figcaption></figure>";
     }
     return h + "</div>\n";
@@ -87,7 +102,7 @@ std::string summaryTable(const std::vector<const CaseResult*>& cases) {
                     "</tr></thead><tbody>\n";
     for (const CaseResult* c : cases) {
         const ImageDiff* d = c->judged();
-        h += "<tr class=\"" + escape(c->status) + "\"><td><a href=\"#" + escape(c->name) + "\">" + escape(c->name) +
+        h += "<tr class=\"" + escape(c->status) + "\"><td><a href=\"" + fragmentUrl(c->name) + "\">" + escape(c->name) +
              "</a></td><td>" + escape(c->status) + "</td>";
         if (d)
             h += "<td>" + std::to_string(d->differing) + "</td><td>" + std::to_string(d->any.delta) + "</td><td>" +
@@ -234,8 +249,8 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases,
                                                                                            : "reference";
         if (!ref.empty() && !c->lampaPng.empty()) {
             const std::string id = "ab" + std::to_string(n);
-            h += "<figure><img id=\"" + id + "\" src=\"" + escape(c->lampaPng) + "\" data-a=\"" + escape(c->lampaPng) +
-                 "\" data-b=\"" + escape(ref) + "\" onclick=\"flip('" + id + "')\" alt=\"A/B\"><figcaption>A/B: click "
+            h += "<figure><img id=\"" + id + "\" src=\"" + fileUrl(c->lampaPng) + "\" data-a=\"" + fileUrl(c->lampaPng) +
+                 "\" data-b=\"" + fileUrl(ref) + "\" onclick=\"flip('" + id + "')\" alt=\"A/B\"><figcaption>A/B: click "
                  "to flip lampa / " + std::string(other) +
                  "</figcaption></figure>";
         }
