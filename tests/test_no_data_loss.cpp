@@ -153,6 +153,24 @@ TEST_F(NoDataLoss, AFailedRunLeavesEveryOutputAsItWas) {
     EXPECT_EQ(slurp(path("keep.png")), "old");
 }
 
+// A suite whose outputs fail leaves no folder it made: --out (and its parents) go again, in scene and trace
+// mode; a folder that was there stays (core/created_folders.h).
+TEST_F(NoDataLoss, AFailedSuiteLeavesNoFolderItMade) {
+    fs::create_directories(path("g"));
+    auto r = runLampa("compare " + path("nope.gltf") + " --golden " + path("g") + " --out " + path("new/out") +
+                      " --junit " + path("missing/j.xml"));
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_FALSE(fs::exists(path("new"))) << r.output;
+    r = runLampa("compare " + path("nope.trace") + " --frames 0 --out " + path("new/out"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_FALSE(fs::exists(path("new"))) << r.output;
+    fs::create_directories(path("was"));
+    r = runLampa("compare " + path("nope.gltf") + " --golden " + path("g") + " --out " + path("was") + " --junit " +
+                 path("missing/j.xml"));
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_TRUE(fs::is_directory(path("was")));
+}
+
 TEST_F(NoDataLoss, TwoOutputsNamingOneFileAreRefused) {
     const std::string a = png("a.png");
     const auto r = runLampa("compare " + a + " " + a + " --diff " + path("same") + " --json " + path("same"));

@@ -17,6 +17,7 @@
 #include "compare/golden.h"
 #include "compare/junit_xml.h"
 #include "core/camera.h"
+#include "core/created_folders.h"
 #include "core/error.h"
 #include "core/file_access.h"
 #include "core/image_compare.h"
@@ -377,9 +378,10 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
         if (o.updateGolden) fs::create_directories(o.goldenDir, dirEc);
         if (!fs::is_directory(o.goldenDir)) throw UsageError("--golden " + o.goldenDir + ": not a folder");
     }
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw OutputError(o.outDir + ": cannot create: " + ec.message());
+    // The folders the run makes (--out, each case's) go again when it fails (core/created_folders.h);
+    // declared first, so that the temporaries are removed before them.
+    CreatedFolders folders;
+    folders.create(o.outDir);
     const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();
     // Every file of the run (images, goldens, results.json, report.html, JUnit) is written at the end,
     // together, or none is (core/output_files.h); no scene may be replaced by one.
@@ -451,7 +453,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
                     run.vulkanDevice = dev.deviceName;
                     run.vulkanDriver = dev.driverName + " " + dev.driverInfo;
                 }
-                fs::create_directories(caseDir);
+                folders.create(caseDir.string());
                 // The job's frame: --size and --background, else a 1.1 scene's own viewport and clear colour.
                 const FrameSettings& frame = l.job->frame;
                 const ViewSetup view = viewSetup(pc.camera, frame.width, frame.height);
@@ -489,6 +491,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     outputs.write(reportPath, reportHtml(run, results, fs::path(reportPath).parent_path().string()));
     if (!o.junitPath.empty()) outputs.write(o.junitPath, junitXml(run, results));
     outputs.commit();
+    folders.keep();
     printSummary(results, s, resultsPath, reportPath);
     if (golden) {
         std::vector<std::string> allNames(names);

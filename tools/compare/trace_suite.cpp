@@ -10,6 +10,7 @@
 #include <set>
 
 #include "compare/run_program.h"
+#include "core/created_folders.h"
 #include "core/error.h"
 #include "core/output_files.h"
 #include "gl_import/gltf_export.h"
@@ -85,11 +86,11 @@ std::vector<uint64_t> parseFrameList(const std::string& text) {
 }
 
 SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint64_t>& frames, SuiteOptions o) {
-    // The run's outputs are checked before any work (the suite declares them again when it writes them).
+    // The run's outputs are checked before any work (the suite declares them again when it writes them);
+    // --out goes again if the run fails (core/created_folders.h).
+    CreatedFolders outFolder;
+    outFolder.create(o.outDir);
     {
-        std::error_code ec;
-        fs::create_directories(o.outDir, ec);
-        if (ec) throw OutputError(o.outDir + ": cannot create: " + ec.message());
         OutputFiles check;
         check.addInput(tracePath);
         check.declare((fs::path(o.outDir) / "results.json").string());
@@ -140,7 +141,9 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
     if (!o.goldenDir.empty()) {
         // Golden mode (docs/ci.md): each imported frame judged against GDIR/<case name>.png like any scene; no
         // snapshot, no glretrace, no GL.
-        return runSceneSuite(scenes, o);
+        const SuiteOutcome s = runSceneSuite(scenes, o);
+        outFolder.keep();
+        return s;
     }
 
     // The program's own pixels: one glretrace run snapshots every frame's swap call, on Mesa's software
@@ -178,7 +181,9 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
     }
 
     o.convention = "both";  // the tie-rule pixels need both references
-    return runSceneSuite(scenes, o);
+    const SuiteOutcome s = runSceneSuite(scenes, o);
+    outFolder.keep();
+    return s;
 }
 
 }  // namespace lampa::compare
