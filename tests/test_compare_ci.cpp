@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <vector>
 #include <iterator>
@@ -33,6 +34,62 @@ Image blank(int w, int h) {
     return i;
 }
 
+// A shell word for any bytes (quotes, blanks, bytes that are not UTF-8).
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// Fake shards for the merge's checks: a hand-written results.json as lampa writes it (golden mode, every key)
+// and tiny PNGs, no render. One case drawing `image` (relative to its shard folder), of w x h pixels.
+nlohmann::json fakeCase(const std::string& name, const std::string& image, int w = 2, int h = 2) {
+    nlohmann::json c = nlohmann::json::object();
+    for (const char* k : {"camera", "cameraIndex", "float", "frame", "glVsSnapshot", "glVsVulkanReference", "golden",
+                          "goldenUpdate", "importedScene", "message", "snapshotTieRule", "tieRule", "tieRulePixels",
+                          "traceCall", "vsGl", "vsGolden", "vsSnapshot", "vsVulkan"})
+        c[k] = nullptr;
+    c["name"] = name;
+    c["scene"] = name + ".gltf";
+    c["sceneIndex"] = 0;
+    c["status"] = "pass";
+    c["sizeMismatch"] = false;
+    c["width"] = w;
+    c["height"] = h;
+    c["validationMessages"] = 0;
+    c["timingsMs"] = {{"lampa", nullptr}, {"referenceGl", nullptr}, {"referenceVulkan", nullptr}};
+    c["images"] = nlohmann::json::object();
+    for (const char* k : {"lampa", "referenceGl", "referenceVulkan", "diffGl", "diffVulkan", "diffGolden", "snapshot",
+                          "diffSnapshot"})
+        c["images"][k] = nullptr;
+    c["images"]["lampa"] = image;
+    return c;
+}
+
+// Shard K/N of a run of `total` cases, at --size 2x2.
+nlohmann::json fakeShard(size_t k, size_t n, size_t total, const std::vector<nlohmann::json>& cases) {
+    return {{"schemaVersion", 2},
+            {"tool", "lampa compare"},
+            {"lampaVersion", "0.1.0"},
+            {"mode", "golden"},
+            {"device", {{"vulkan", "v"}, {"vulkanDriver", "d"}, {"reference", nullptr}, {"GL_RENDERER", nullptr},
+                        {"GL_VERSION", nullptr}}},
+            {"convention", nullptr},
+            {"goldenDir", "goldens"},
+            {"trace", nullptr},
+            {"snapshotter", nullptr},
+            {"tolerance", 0},
+            {"maxFraction", 0.0},
+            {"warnTolerance", 0},
+            {"warnFraction", 0.0},
+            {"size", {{"width", 2}, {"height", 2}}},
+            {"background", nullptr},
+            {"float", false},
+            {"shard", {{"index", k}, {"count", n}, {"totalCases", total}}},
+            {"summary", {{"cases", cases.size()}, {"pass", cases.size()}, {"warn", 0}, {"fail", 0}, {"error", 0}}},
+            {"cases", cases}};
+}
+
 class CompareCi : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -50,6 +107,25 @@ protected:
     std::string suite(const std::string& extra) const {
         return "compare " + scene("demo_cull.gltf") + " " + scene("demo_diffuse.gltf") + " --scene all --size 48x32 " +
                extra;
+    }
+    // A shard folder: its results.json, and a PNG of each case's size at each image path it names.
+    void writeShard(const std::string& name, const nlohmann::json& doc) const {
+        fs::create_directories(path(name));
+        std::ofstream(path(name) + "/results.json") << doc.dump(1);
+        for (const auto& c : doc["cases"])
+            for (const auto& [k, v] : c["images"].items()) {
+                if (v.is_null()) continue;
+                const fs::path f = fs::path(path(name)) / v.get<std::string>();
+                fs::create_directories(f.parent_path());
+                if (!fs::exists(fs::symlink_status(f))) writePng(f.string(), blank(c["width"], c["height"]));
+            }
+    }
+    // `lampa compare --merge` of the named shard folders into `out`.
+    test::CommandResult merge(const std::vector<std::string>& shards, const std::string& out,
+                              const std::string& extra = "") const {
+        std::string args;
+        for (const std::string& s : shards) args += " " + quoted(path(s));
+        return runLampa("compare --merge" + args + " --out " + quoted(path(out)) + " " + extra);
     }
     fs::path dir_;
 };
@@ -211,6 +287,130 @@ TEST_F(CompareCi, MergedShardsEqualAnUnshardedRun) {
     EXPECT_NE(other.output.find("another run"), std::string::npos) << other.output;
     for (const char* m : {"m2", "m3", "m4"}) EXPECT_FALSE(fs::exists(path(m) + "/results.json")) << m;
     EXPECT_EQ(runLampa(cases + "--shard-count 3 --out " + path("x")).status, 2);  // no JOB_COMPLETION_INDEX
+}
+
+// The fake shards merge (the control for the refusals below): two cases, their images copied, --out made.
+TEST_F(CompareCi, FakeShardsMerge) {
+    writeShard("s1", fakeShard(1, 2, 2, {fakeCase("a", "a/lampa.png")}));
+    writeShard("s2", fakeShard(2, 2, 2, {fakeCase("b", "b/lampa.png")}));
+    const auto m = merge({"s1", "s2"}, "out", "--junit " + quoted(path("out/junit.xml")));
+    ASSERT_EQ(m.status, 0) << m.output;
+    EXPECT_EQ(filesUnder(path("out")),
+              (std::set<std::string>{"a/lampa.png", "b/lampa.png", "junit.xml", "report.html", "results.json"}));
+    EXPECT_EQ(results("out")["size"], (nlohmann::json{{"width", 2}, {"height", 2}}));
+}
+
+// An image is a plain file inside its shard folder: not a symbolic link (to a file inside or out), not
+// reached through a linked folder, not a folder. Refused naming the shard's results.json, the case and the key.
+TEST_F(CompareCi, MergeCopiesOnlyPlainFilesInsideTheShard) {
+    writeShard("s2", fakeShard(2, 2, 2, {fakeCase("b", "b/lampa.png")}));
+    std::ofstream(path("secret")) << "not for the report";
+    const auto refused = [&](const std::function<void(const std::string&)>& make, const std::string& expected) {
+        fs::remove_all(path("s1"));
+        writeShard("s1", fakeShard(1, 2, 2, {fakeCase("a", "a/lampa.png")}));
+        make(path("s1"));
+        const auto m = merge({"s1", "s2"}, "out");
+        EXPECT_EQ(m.status, 2) << m.output;
+        EXPECT_NE(m.output.find(path("s1") + "/results.json: cases[0] (a): images.lampa: a/lampa.png" + expected),
+                  std::string::npos) << m.output;
+        EXPECT_FALSE(fs::exists(path("out"))) << expected;
+    };
+    refused([&](const std::string& s1) {
+        fs::remove(s1 + "/a/lampa.png");
+        fs::create_symlink(path("secret"), s1 + "/a/lampa.png");
+    }, " is a symbolic link, not a plain file");
+    refused([&](const std::string& s1) {  // a link inside the folder is still a link
+        fs::rename(s1 + "/a/lampa.png", s1 + "/a/real.png");
+        fs::create_symlink("real.png", s1 + "/a/lampa.png");
+    }, " is a symbolic link, not a plain file");
+    fs::create_directories(path("elsewhere"));
+    refused([&](const std::string& s1) {
+        fs::rename(s1 + "/a/lampa.png", path("elsewhere/lampa.png"));
+        fs::remove(s1 + "/a");
+        fs::create_directory_symlink(path("elsewhere"), s1 + "/a");
+    }, " is " + fs::canonical(path("elsewhere")).string() + "/lampa.png, outside the shard's folder");
+    refused([&](const std::string& s1) {
+        fs::remove(s1 + "/a/lampa.png");
+        fs::create_directory(s1 + "/a/lampa.png");
+    }, " is a directory, not a plain file");
+    refused([&](const std::string& s1) { fs::remove(s1 + "/a/lampa.png"); }, ": not in " + path("s1"));  // missing
+}
+
+// Shards of one run have one run's settings: a shard at another --size, tolerance or --float is another run,
+// named with both files and the key; so is a case not drawn at the run's --size.
+TEST_F(CompareCi, MergeRefusesShardsOfAnotherRunsSettings) {
+    writeShard("s1", fakeShard(1, 2, 2, {fakeCase("a", "a/lampa.png")}));
+    const auto refused = [&](nlohmann::json s2, const std::string& expected) {
+        fs::remove_all(path("s2"));
+        writeShard("s2", s2);
+        const auto m = merge({"s1", "s2"}, "out");
+        EXPECT_EQ(m.status, 2) << m.output;
+        EXPECT_NE(m.output.find(expected), std::string::npos) << m.output;
+        EXPECT_FALSE(fs::exists(path("out"))) << expected;
+    };
+    const std::string other = path("s2") + "/results.json: another run than " + path("s1") + "/results.json: ";
+    nlohmann::json s2 = fakeShard(2, 2, 2, {fakeCase("b", "b/lampa.png", 4, 4)});
+    s2["size"] = {{"width", 4}, {"height", 4}};
+    refused(s2, other + "its \"size\" is {\"height\":4,\"width\":4}, there {\"height\":2,\"width\":2}");
+    s2["size"] = nullptr;  // each scene's own size: still not the first shard's 2x2
+    refused(s2, other + "its \"size\" is null");
+    s2 = fakeShard(2, 2, 2, {fakeCase("b", "b/lampa.png")});
+    s2["tolerance"] = 3;
+    refused(s2, other + "its \"tolerance\" is 3, there 0");
+    s2["tolerance"] = 0;
+    s2["float"] = true;
+    refused(s2, other + "its \"float\" is true, there false");
+    s2["float"] = false;
+    s2["background"] = {1, 0, 0, 1};
+    refused(s2, other + "its \"background\" is [1,0,0,1], there null");
+    refused(fakeShard(2, 2, 2, {fakeCase("b", "b/lampa.png", 4, 4)}),
+            path("s2") + "/results.json: cases[0] (b): drawn at 4x4, the run's --size is 2x2");
+}
+
+// Every path of the merged run is one file: no image at results.json, report.html or the --junit file, none
+// at another case's image, none where another needs a folder.
+TEST_F(CompareCi, MergeRefusesImagePathsThatClash) {
+    writeShard("s1", fakeShard(1, 2, 2, {fakeCase("a", "a/lampa.png")}));
+    const auto refused = [&](const std::string& image, const std::string& expected, const std::string& extra = "") {
+        fs::remove_all(path("s2"));
+        writeShard("s2", fakeShard(2, 2, 2, {fakeCase("b", image)}));
+        const auto m = merge({"s1", "s2"}, "out", extra);
+        EXPECT_EQ(m.status, 2) << image << ": " << m.output;
+        EXPECT_NE(m.output.find(path("s2") + "/results.json: cases[0] (b): images.lampa: " + expected),
+                  std::string::npos) << m.output;
+        EXPECT_FALSE(fs::exists(path("out"))) << image;
+    };
+    refused("results.json", "results.json is also the merged results.json");
+    refused("report.html", "report.html is also the merged report.html");
+    refused("./report.html", "./report.html is also the merged report.html");
+    refused("ci/junit.xml", "ci/junit.xml is also the --junit file", "--junit " + quoted(path("out/ci/junit.xml")));
+    refused("a/lampa.png", "a/lampa.png is also " + path("s1") + "/results.json: cases[0] (a): images.lampa");
+    refused("a/lampa.png/x.png", "a/lampa.png/x.png needs a folder a/lampa.png, which is " + path("s1") +
+                                     "/results.json: cases[0] (a): images.lampa");
+}
+
+// A merge that fails leaves nothing it made: no --out (nor its parents) after a refused input or a failed
+// output, and a folder that was there before stays, with what it held.
+TEST_F(CompareCi, AFailedMergeLeavesNothingBehind) {
+    writeShard("s1", fakeShard(1, 2, 2, {fakeCase("a", "a/lampa.png")}));
+    writeShard("s2", fakeShard(2, 2, 2, {fakeCase("b", "b/lampa.png")}));
+    // Inputs fine, an output that cannot be written (its folder is missing): exit 4 after --out was made.
+    auto m = merge({"s1", "s2"}, "new/deep/out", "--junit " + quoted(path("missing/junit.xml")));
+    EXPECT_EQ(m.status, 4) << m.output;
+    EXPECT_FALSE(fs::exists(path("new"))) << m.output;
+    m = merge({"s1"}, "new/deep/out");  // refused: shard 2/2 is missing
+    EXPECT_EQ(m.status, 2) << m.output;
+    EXPECT_FALSE(fs::exists(path("new"))) << m.output;
+    // An --out that was there: case a's folder is made and its image written, then b's image path is a
+    // folder (exit 4): a's folder goes again; the folder, its file and the empty folders that were there stay.
+    fs::create_directories(path("kept/b/lampa.png"));
+    std::ofstream(path("kept/note.txt")) << "mine";
+    m = merge({"s1", "s2"}, "kept");
+    EXPECT_EQ(m.status, 4) << m.output;
+    EXPECT_NE(m.output.find("kept/b/lampa.png"), std::string::npos) << m.output;
+    EXPECT_EQ(filesUnder(path("kept")), std::set<std::string>{"note.txt"});
+    EXPECT_FALSE(fs::exists(path("kept/a")));
+    EXPECT_TRUE(fs::is_directory(path("kept/b/lampa.png")));
 }
 
 // docs/ci.md's GitHub Actions matrix and Kubernetes Indexed Job: valid YAML, and their lampa commands run as

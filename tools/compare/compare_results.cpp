@@ -147,6 +147,10 @@ nlohmann::json resultsJson(const RunInfo& run, const std::vector<CaseResult>& ca
             {"maxFraction", run.maxFraction},
             {"warnTolerance", run.warnTolerance},
             {"warnFraction", run.warnFraction},
+            {"size", run.size ? nlohmann::json{{"width", (*run.size)[0]}, {"height", (*run.size)[1]}}
+                              : nlohmann::json(nullptr)},
+            {"background", orNull(run.background)},
+            {"float", run.floatCompared},
             {"shard", {{"index", run.shard.index + 1}, {"count", run.shard.count}, {"totalCases", run.totalCases}}},
             {"summary", {{"cases", cases.size()}, {"pass", pass}, {"warn", warn}, {"fail", fail}, {"error", error}}},
             {"cases", list}};

@@ -3,6 +3,7 @@
 // JUnit XML (compare/junit_xml.h).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,6 +68,11 @@ struct RunInfo {
     std::string snapshotter; // trace mode: how the snapshots were taken (the glretrace command)
     int tolerance = 0, warnTolerance = 0;
     double maxFraction = 0, warnFraction = 0;
+    // The frame every case was drawn with, when the command line fixed it: --size, --background (unset:
+    // each scene's own, else the defaults); --float: RGBA32F compared too. Shards of one run agree on these.
+    std::optional<std::array<int, 2>> size;
+    std::optional<std::array<float, 4>> background;
+    bool floatCompared = false;
     Shard shard;
     size_t totalCases = 0;   // cases of the whole run (every shard)
 };

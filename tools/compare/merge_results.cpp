@@ -1,13 +1,19 @@
 #include "compare/merge_results.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <array>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
 
 #include "compare/junit_xml.h"
+#include "core/created_folders.h"
 #include "core/error.h"
 #include "core/file_access.h"
 #include "core/json_text.h"
@@ -104,12 +110,17 @@ PixelDelta pixelFrom(const json& p, const std::string& where) {
     return d;
 }
 
-// The images a case names, relative to its output folder.
-std::vector<std::string> imagesOf(const CaseResult& c) {
-    std::vector<std::string> out;
-    for (const std::string* p : {&c.lampaPng, &c.referenceGlPng, &c.referenceVulkanPng, &c.diffGlPng, &c.diffVulkanPng,
-                                 &c.diffGoldenPng, &c.snapshotPng, &c.diffSnapshotPng, &c.importedScene})
-        if (!p->empty()) out.push_back(*p);
+// The files a case names, relative to its output folder, with the key that names each.
+std::vector<std::pair<const char*, std::string>> imagesOf(const CaseResult& c) {
+    std::vector<std::pair<const char*, std::string>> out;
+    const std::pair<const char*, const std::string*> all[] = {
+        {"images.lampa", &c.lampaPng},           {"images.referenceGl", &c.referenceGlPng},
+        {"images.referenceVulkan", &c.referenceVulkanPng}, {"images.diffGl", &c.diffGlPng},
+        {"images.diffVulkan", &c.diffVulkanPng}, {"images.diffGolden", &c.diffGoldenPng},
+        {"images.snapshot", &c.snapshotPng},     {"images.diffSnapshot", &c.diffSnapshotPng},
+        {"importedScene", &c.importedScene}};
+    for (const auto& [key, p] : all)
+        if (!p->empty()) out.emplace_back(key, *p);
     return out;
 }
 
@@ -119,6 +130,49 @@ void checkRelative(const std::string& rel, const std::string& where) {
     if (p.is_absolute() || rel.empty()) throw InputError(where + ": image path " + rel + " is not relative");
     for (const auto& part : p)
         if (part == "..") throw InputError(where + ": image path " + rel + " leaves the shard's folder");
+}
+
+// The image `rel` of a shard folder, as the merge copies it: a plain file -- not a symbolic link (lstat), not
+// a folder, FIFO or device -- whose real path is inside the folder (no folder on the way is a link out of
+// it). Returns its id, to check that the file read is the one checked. Throws InputError naming `where`.
+FileId checkImageFile(const fs::path& shardDir, const std::string& rel, const std::string& where) {
+    const fs::path full = shardDir / rel;
+    struct stat st {};
+    if (::lstat(full.c_str(), &st) != 0)
+        throw InputError(where + ": " + rel + ": not in " + shardDir.string() + ": " + std::strerror(errno));
+    if (S_ISLNK(st.st_mode)) throw InputError(where + ": " + rel + " is a symbolic link, not a plain file");
+    if (!S_ISREG(st.st_mode))
+        throw InputError(where + ": " + rel + " is " + describeFileType(st.st_mode) + ", not a plain file");
+    std::error_code ecReal, ecRoot;
+    const fs::path real = fs::canonical(full, ecReal), root = fs::canonical(shardDir, ecRoot);
+    if (ecReal || ecRoot) throw InputError(where + ": " + rel + ": " + (ecReal ? ecReal : ecRoot).message());
+    const fs::path inside = real.lexically_relative(root);
+    if (inside.empty() || *inside.begin() == "..")
+        throw InputError(where + ": " + rel + " is " + real.string() + ", outside the shard's folder " +
+                         root.string() + " (a folder on the way is a symbolic link)");
+    return FileId{uint64_t(st.st_dev), uint64_t(st.st_ino)};
+}
+
+// The settings of a run, as results.json records them (docs/ci.md, "Shards"): every shard of one run has
+// the same. Not the Vulkan device and driver (they name each runner's CPU, "llvmpipe (..., 256 bits)", and
+// are null in a shard that drew nothing), GL_RENDERER (the CPU too) nor the snapshotter (it names each
+// shard's temporary folder); the reference renderer and its GL_VERSION are settings.
+constexpr const char* kRunSettings[] = {"/lampaVersion", "/mode", "/convention", "/goldenDir", "/trace",
+                                        "/tolerance", "/maxFraction", "/warnTolerance", "/warnFraction",
+                                        "/size", "/background", "/float", "/device/reference",
+                                        "/device/GL_VERSION", "/shard/count", "/shard/totalCases"};
+
+// The value at `pointer`, null when absent (a results.json of an older lampa has no "size").
+json settingOf(const json& doc, const char* pointer) {
+    const json::json_pointer p(pointer);
+    return doc.contains(p) ? doc.at(p) : json(nullptr);
+}
+
+// "/shard/count" -> "shard.count", as docs/ci.md names keys.
+std::string keyName(const char* pointer) {
+    std::string s(pointer + 1);
+    std::replace(s.begin(), s.end(), '/', '.');
+    return s;
 }
 
 }  // namespace
@@ -180,7 +234,7 @@ CaseResult caseFromJson(const json& j, const std::string& where) {
     c.diffGoldenPng = im.str("diffGolden");
     c.snapshotPng = im.str("snapshot");
     c.diffSnapshotPng = im.str("diffSnapshot");
-    for (const std::string& rel : imagesOf(c)) checkRelative(rel, where);
+    for (const auto& [key, rel] : imagesOf(c)) checkRelative(rel, where + ": " + key);
     return c;
 }
 
@@ -205,6 +259,15 @@ RunInfo runInfoFromJson(const json& j, const std::string& where) {
     run.maxFraction = r.typed<double>("maxFraction");
     run.warnTolerance = r.typed<int>("warnTolerance");
     run.warnFraction = r.typed<double>("warnFraction");
+    // Added in schema 2 without a bump: absent in an older results.json, as when not given.
+    if (j.contains("size") && !r.isNull("size"))
+        run.size = std::array{r.sub("size").typed<int>("width"), r.sub("size").typed<int>("height")};
+    if (j.contains("background") && !r.isNull("background")) {
+        const auto b = r.typed<std::vector<float>>("background");
+        if (b.size() != 4) throw InputError(where + ": \"background\" is not 4 numbers");
+        run.background = std::array{b[0], b[1], b[2], b[3]};
+    }
+    run.floatCompared = j.contains("float") && r.typed<bool>("float");
     const Reader s = r.sub("shard");
     const size_t index = s.typed<size_t>("index"), count = s.typed<size_t>("count");
     if (count < 1 || index < 1 || index > count) throw InputError(where + ": shard " + std::to_string(index) + "/" +
@@ -218,16 +281,33 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
                                const std::string& junitPath) {
     if (shardDirs.empty()) throw UsageError("compare --merge: no shard folders given");
     const fs::path out(outDir);
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw OutputError(outDir + ": cannot create: " + ec.message());
+    // Folders first: removed again, after the temporaries, when anything fails (core/created_folders.h).
+    CreatedFolders folders;
     OutputFiles outputs;
     const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();
 
+    // Every path the merged run holds, relative to --out, and who names it: its own files first, so that no
+    // image replaces them (docs/ci.md, "Shards").
+    std::map<std::string, std::string> owners;
+    owners["results.json"] = "the merged results.json";
+    owners["report.html"] = "the merged report.html";
+    if (!junitPath.empty()) {
+        std::error_code ec;
+        const fs::path rel = fs::absolute(junitPath, ec).lexically_normal().lexically_relative(
+            fs::absolute(out, ec).lexically_normal());
+        if (!ec && !rel.empty() && *rel.begin() != "..") owners[rel.generic_string()] = "the --junit file";
+    }
+
     std::optional<RunInfo> run;
+    std::vector<json> firstSettings;  // kRunSettings of the first shard
+    std::string firstPath;
     std::map<size_t, std::string> shardsSeen;  // shard index -> folder
     std::vector<CaseResult> cases;
-    std::vector<std::pair<std::string, std::string>> copies;  // (from, to relative)
+    struct Copy {
+        std::string from, to;  // to: relative to --out, normalised
+        FileId id;             // the file that was checked
+    };
+    std::vector<Copy> copies;
     for (const std::string& dir : shardDirs) {
         const std::string path = (fs::path(dir) / "results.json").string();
         outputs.addInput(path);
@@ -239,20 +319,22 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
             throw InputError(path + ": not JSON: " + e.what());
         }
         const RunInfo info = runInfoFromJson(j, path);
-        if (!run) run = info;
-        const auto differs = [&](const char* what, bool same) {
-            if (!same) throw InputError(path + ": another run than " + shardsSeen.begin()->second +
-                                        "/results.json (its " + what + " differs)");
-        };
-        if (!shardsSeen.empty()) {
-            differs("mode", info.mode == run->mode);
-            differs("convention", info.convention == run->convention);
-            differs("golden folder", info.goldenDir == run->goldenDir);
-            differs("trace", info.trace == run->trace);
-            differs("levels", info.tolerance == run->tolerance && info.maxFraction == run->maxFraction &&
-                                  info.warnTolerance == run->warnTolerance && info.warnFraction == run->warnFraction);
-            differs("shard count", info.shard.count == run->shard.count);
-            differs("case count", info.totalCases == run->totalCases);
+        if (!run) {
+            run = info;
+            for (const char* key : kRunSettings) firstSettings.push_back(settingOf(j, key));
+            firstPath = path;
+        }
+        // A shard whose cases all failed to load drew nothing and names no Vulkan device: another may.
+        if (run->vulkanDevice.empty()) {
+            run->vulkanDevice = info.vulkanDevice;
+            run->vulkanDriver = info.vulkanDriver;
+        }
+        for (size_t k = 0; k < std::size(kRunSettings); ++k) {
+            const char* key = kRunSettings[k];
+            const json here = settingOf(j, key), &there = firstSettings[k];
+            if (here != there)
+                throw InputError(path + ": another run than " + firstPath + ": its \"" + keyName(key) + "\" is " +
+                                 jsonText(here, -1).text + ", there " + jsonText(there, -1).text);
         }
         if (!shardsSeen.emplace(info.shard.index, dir).second)
             throw InputError(path + ": shard " + std::to_string(info.shard.index + 1) + "/" +
@@ -261,14 +343,31 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
         if (!r.at("cases").is_array()) throw InputError(path + ": \"cases\" is not an array");
         size_t i = 0;
         for (const json& cj : r.at("cases")) {
-            CaseResult c = caseFromJson(cj, path + ": cases[" + std::to_string(i++) + "]");
-            for (const std::string& rel : imagesOf(c)) {
-                copies.emplace_back((fs::path(dir) / rel).string(), rel);
-                outputs.addInput(copies.back().first);
+            const std::string where = path + ": cases[" + std::to_string(i++) + "]";
+            CaseResult c = caseFromJson(cj, where);
+            const std::string named = where + " (" + c.name + ")";
+            // --size fixed every case's frame: a case of another size was drawn by another run.
+            if (run->size && c.width > 0 && (c.width != (*run->size)[0] || c.height != (*run->size)[1]))
+                throw InputError(named + ": drawn at " + std::to_string(c.width) + "x" + std::to_string(c.height) +
+                                 ", the run's --size is " + std::to_string((*run->size)[0]) + "x" +
+                                 std::to_string((*run->size)[1]));
+            for (const auto& [key, rel] : imagesOf(c)) {
+                const std::string at = named + ": " + key;
+                const FileId id = checkImageFile(fs::path(dir), rel, at);
+                const std::string to = fs::path(rel).lexically_normal().generic_string();
+                if (const auto [it, fresh] = owners.emplace(to, at); !fresh)
+                    throw InputError(at + ": " + rel + " is also " + it->second);
+                copies.push_back({(fs::path(dir) / rel).string(), to, id});
+                outputs.addInput(copies.back().from);
             }
             cases.push_back(std::move(c));
         }
     }
+    // A file where another needs a folder ("a" and "a/lampa.png"): one of them could not be written.
+    for (const auto& [rel, who] : owners)
+        for (fs::path p = fs::path(rel).parent_path(); !p.empty(); p = p.parent_path())
+            if (const auto it = owners.find(p.generic_string()); it != owners.end())
+                throw InputError(who + ": " + rel + " needs a folder " + it->first + ", which is " + it->second);
     for (size_t k = 0; k < run->shard.count; ++k)
         if (!shardsSeen.count(k))
             throw InputError("compare --merge: shard " + std::to_string(k + 1) + "/" + std::to_string(run->shard.count) +
@@ -280,15 +379,20 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
         throw InputError("compare --merge: the shards hold " + std::to_string(cases.size()) + " cases, the run had " +
                          std::to_string(run->totalCases));
 
+    // Every input checked: only now is anything created.
     // As an unsharded run: cases in name order (then worst first where they are listed), shard 1/1.
     std::sort(cases.begin(), cases.end(), [](const CaseResult& a, const CaseResult& b) { return a.name < b.name; });
     run->shard = {};
+    folders.create(outDir);
     outputs.declare(resultsPath);
     outputs.declare(reportPath);
     if (!junitPath.empty()) outputs.declare(junitPath);
-    for (const auto& [from, rel] : copies) {
-        fs::create_directories((out / rel).parent_path(), ec);
-        outputs.write((out / rel).string(), readFile(from, kMaxImageBytes));
+    for (const Copy& c : copies) {
+        folders.create((out / c.to).parent_path().string());
+        FileId read;
+        std::vector<unsigned char> bytes = readFile(c.from, kMaxImageBytes, &read);
+        if (!(read == c.id)) throw InputError(c.from + ": changed while the merge read it (another file now)");
+        outputs.write((out / c.to).string(), bytes);
     }
     SuiteOutcome s;
     s.cases = cases.size();
@@ -300,6 +404,7 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
     outputs.write(reportPath, reportHtml(*run, cases, std::filesystem::path(reportPath).parent_path().string()));
     if (!junitPath.empty()) outputs.write(junitPath, junitXml(*run, cases));
     outputs.commit();
+    folders.keep();
     std::printf("merged %zu shards: %zu cases: %zu pass, %zu warn, %zu fail, %zu error; %s, %s\n", shardDirs.size(),
                 s.cases, s.pass, s.warn, s.fail, s.error, resultsPath.c_str(), reportPath.c_str());
     return s;

@@ -18,9 +18,13 @@ namespace lampa::compare {
 CaseResult caseFromJson(const nlohmann::json& j, const std::string& where);
 RunInfo runInfoFromJson(const nlohmann::json& j, const std::string& where);
 
-// Reads DIR/results.json of every shard: one run (same mode, levels, convention, shard count and case count),
-// each shard exactly once, all present; refused (InputError, exit 2) naming the folder otherwise. Writes the
-// merged files together (core/output_files.h) and prints the suite's summary. Returns the merged outcome.
+// Reads DIR/results.json of every shard and checks everything before it creates anything: one run (the same
+// settings: mode, levels, convention, --size, --background, --float, reference, shard and case count; each
+// case of the run's --size), each shard exactly once, all present; every image a plain file inside its shard
+// folder (not a symbolic link, not through one), no two images at one path and none at results.json,
+// report.html or the --junit file. Refused (InputError, exit 2) naming the shard's results.json and the case
+// or key. Then writes the merged files together (core/output_files.h) and prints the suite's summary; a
+// failure leaves nothing behind (core/created_folders.h). Returns the merged outcome.
 SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const std::string& outDir,
                                const std::string& junitPath);
 

@@ -411,6 +411,11 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     run.maxFraction = o.levels.maxFraction;
     run.warnTolerance = o.levels.warnTolerance;
     run.warnFraction = o.levels.warnFraction;
+    if (o.sizeGiven) run.size = std::array{o.frame.width, o.frame.height};
+    if (o.backgroundGiven)
+        run.background = std::array{o.frame.background.r, o.frame.background.g, o.frame.background.b,
+                                    o.frame.background.a};
+    run.floatCompared = o.floatTarget;
     run.shard = o.shard;
     run.totalCases = planned.size();
     std::unique_ptr<reference::ReferenceRenderer> ref;
