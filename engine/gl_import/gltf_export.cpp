@@ -9,6 +9,8 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/json_text.h"
+#include "core/uri_text.h"
 
 namespace lampa::gl_import {
 namespace {
@@ -167,7 +169,8 @@ struct TextureWriter {
 
 }  // namespace
 
-GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& binName) {
+GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& gltfPath,
+                     const std::string& binName) {
     Writer w;
     json nodes = json::array(), meshes = json::array(), materials = json::array(), lights = json::array();
     json sceneNodes = json::array();
@@ -330,11 +333,11 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     }
     if (!w.bin.empty()) {
         w.align();
-        doc["buffers"] = {{{"uri", binName}, {"byteLength", w.bin.size()}}};
+        doc["buffers"] = {{{"uri", uriPathSegment(binName)}, {"byteLength", w.bin.size()}}};
         doc["bufferViews"] = w.bufferViews;
         doc["accessors"] = w.accessors;
     }
-    return GltfFiles{doc.dump(1) + "\n", std::move(w.bin)};
+    return GltfFiles{jsonFileText(doc, 1, gltfPath), std::move(w.bin)};
 }
 
 }  // namespace lampa::gl_import

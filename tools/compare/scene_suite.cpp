@@ -17,9 +17,11 @@
 #include "compare/golden.h"
 #include "compare/junit_xml.h"
 #include "core/camera.h"
+#include "core/created_folders.h"
 #include "core/error.h"
 #include "core/file_access.h"
 #include "core/image_compare.h"
+#include "core/json_text.h"
 #include "core/output_files.h"
 #include "job/provenance.h"
 #include "job/render_job.h"
@@ -376,9 +378,10 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
         if (o.updateGolden) fs::create_directories(o.goldenDir, dirEc);
         if (!fs::is_directory(o.goldenDir)) throw UsageError("--golden " + o.goldenDir + ": not a folder");
     }
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw OutputError(o.outDir + ": cannot create: " + ec.message());
+    // The folders the run makes (--out, each case's) go again when it fails (core/created_folders.h);
+    // declared first, so that the temporaries are removed before them.
+    CreatedFolders folders;
+    folders.create(o.outDir);
     const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();
     // Every file of the run (images, goldens, results.json, report.html, JUnit) is written at the end,
     // together, or none is (core/output_files.h); no scene may be replaced by one.
@@ -421,6 +424,11 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     run.maxFraction = o.levels.maxFraction;
     run.warnTolerance = o.levels.warnTolerance;
     run.warnFraction = o.levels.warnFraction;
+    if (o.sizeGiven) run.size = std::array{o.frame.width, o.frame.height};
+    if (o.backgroundGiven)
+        run.background = std::array{o.frame.background.r, o.frame.background.g, o.frame.background.b,
+                                    o.frame.background.a};
+    run.floatCompared = o.floatTarget;
     run.shard = o.shard;
     run.totalCases = planned.size();
     std::unique_ptr<reference::ReferenceRenderer> ref;
@@ -463,7 +471,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
                     run.vulkanDevice = dev.deviceName;
                     run.vulkanDriver = dev.driverName + " " + dev.driverInfo;
                 }
-                fs::create_directories(caseDir);
+                folders.create(caseDir.string());
                 // The job's frame: --size and --background, else a 1.1 scene's own viewport and clear colour.
                 const FrameSettings& frame = l.job->frame;
                 const ViewSetup view = viewSetup(pc.camera, frame.width, frame.height);
@@ -499,10 +507,11 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
         (r.status == "pass" ? s.pass : r.status == "warn" ? s.warn : r.status == "fail" ? s.fail : s.error)++;
         s.sizeMismatch += r.sizeMismatch;
     }
-    outputs.write(resultsPath, resultsJson(run, results).dump(2) + "\n");
+    outputs.write(resultsPath, jsonFileText(resultsJson(run, results), 2, resultsPath));
     outputs.write(reportPath, reportHtml(run, results, fs::path(reportPath).parent_path().string()));
     if (!o.junitPath.empty()) outputs.write(o.junitPath, junitXml(run, results));
     outputs.commit();
+    folders.keep();
     printSummary(results, s, resultsPath, reportPath);
     if (golden) {
         std::vector<std::string> allNames(names);
