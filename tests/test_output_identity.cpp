@@ -116,6 +116,17 @@ TEST_F(OutputIdentity, AGoldenNamedAsTheJunitFileIsRefused) {
     }
 }
 
+// Trace mode: the trace is an input of the whole run, the --junit file one of its outputs.
+TEST_F(OutputIdentity, TheTraceCannotBeTheJunitFile) {
+    fs::copy_file(fs::path(LAMPA_SOURCE_DIR) / "tests/fuzz/seeds/trace/values.trace", path("p.trace"));
+    const std::string bytes = slurp(path("p.trace"));
+    const auto r = runLampa("compare " + path("p.trace") + " --out " + path("out") + " --junit " + path("p.trace"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--junit"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the trace"), std::string::npos) << r.output;
+    EXPECT_EQ(slurp(path("p.trace")), bytes);
+}
+
 TEST_F(OutputIdentity, OutputFilesChecksInputsAddedAfterTheOutputs) {
     write("in.txt", "keep");
     fs::create_hard_link(path("in.txt"), path("link.txt"));

@@ -310,7 +310,7 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
     std::vector<Copy> copies;
     for (const std::string& dir : shardDirs) {
         const std::string path = (fs::path(dir) / "results.json").string();
-        outputs.addInput(path);
+        outputs.addInput(path, "a shard's results");
         const std::vector<unsigned char> bytes = readFile(path, kMaxResultsBytes);
         json j;
         try {
@@ -358,7 +358,7 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
                 if (const auto [it, fresh] = owners.emplace(to, at); !fresh)
                     throw InputError(at + ": " + rel + " is also " + it->second);
                 copies.push_back({(fs::path(dir) / rel).string(), to, id});
-                outputs.addInput(copies.back().from);
+                outputs.addInput(copies.back().from, "a shard's image");
             }
             cases.push_back(std::move(c));
         }
@@ -384,9 +384,9 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
     std::sort(cases.begin(), cases.end(), [](const CaseResult& a, const CaseResult& b) { return a.name < b.name; });
     run->shard = {};
     folders.create(outDir);
-    outputs.declare(resultsPath);
-    outputs.declare(reportPath);
-    if (!junitPath.empty()) outputs.declare(junitPath);
+    outputs.declare(resultsPath, "the merged results (--out)");
+    outputs.declare(reportPath, "the merged report (--out)");
+    if (!junitPath.empty()) outputs.declare(junitPath, "--junit");
     for (const Copy& c : copies) {
         folders.create((out / c.to).parent_path().string());
         FileId read;

@@ -387,6 +387,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     // together, or none is (core/output_files.h); no scene may be replaced by one.
     OutputFiles outputs;
     for (const std::string& path : scenes) outputs.addInput(path, "the scene");
+    for (const auto& [scene, frame] : o.traceFrames) outputs.addInput(frame.tracePath, "the trace");
     outputs.declare(resultsPath, "the results (--out)");
     outputs.declare(reportPath, "the report (--out)");
     if (!o.junitPath.empty()) outputs.declare(o.junitPath, "--junit");

@@ -93,8 +93,9 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
     {
         OutputFiles check;
         check.addInput(tracePath, "the trace");
-        check.declare((fs::path(o.outDir) / "results.json").string());
-        check.declare((fs::path(o.outDir) / "report.html").string());
+        check.declare((fs::path(o.outDir) / "results.json").string(), "the results (--out)");
+        check.declare((fs::path(o.outDir) / "report.html").string(), "the report (--out)");
+        if (!o.junitPath.empty()) check.declare(o.junitPath, "--junit");
     }
     std::fprintf(stderr, "lampa compare: indexing the frames of %s\n", tracePath.c_str());
     trace::FrameIndex index;
