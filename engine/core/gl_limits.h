@@ -25,7 +25,7 @@ namespace lampa {
 namespace gl_limits {
 inline constexpr float kMaxSpotExponent = 128;
 inline constexpr float kMaxSpotCutoff = 90;
-inline constexpr float kSpotCutoffOff = 180;  // GL_SPOT_CUTOFF's default: no cone
+inline constexpr float kSpotCutoffOff = lampa::kSpotCutoffOff;  // GL_SPOT_CUTOFF's default: no cone (gl_state.h)
 inline constexpr float kMaxShininess = 128;
 }  // namespace gl_limits
 

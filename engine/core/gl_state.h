@@ -13,6 +13,12 @@ namespace lampa {
 
 inline constexpr int kMaxLights = 8;  // GL_MAX_LIGHTS is at least 8; lampa has exactly 8.
 
+// GL 2.1 §2.14.1: GL_SPOT_CUTOFF is in [0, 90] or the special 180, its default, which means "no cone" (Mesa
+// sets LIGHT_SPOT exactly when the cutoff is not 180). The one home of that rule: every "is a spotlight" asks
+// isSpotlight().
+inline constexpr float kSpotCutoffOff = 180;
+inline constexpr bool isSpotlight(float spotCutoff) { return spotCutoff != kSpotCutoffOff; }
+
 // glLight*. Position and spot direction are given in the light's own space (for lampa: world space);
 // GL transforms them by the modelview current at glLight time, which the renderers set to the view matrix.
 struct GlLight {
@@ -23,7 +29,7 @@ struct GlLight {
     glm::vec4 position{0, 0, 1, 0};  // w == 0: directional
     glm::vec3 spotDirection{0, 0, -1};
     float spotExponent = 0;          // ranges: core/gl_limits.h
-    float spotCutoff = 180;
+    float spotCutoff = kSpotCutoffOff;
     float constantAttenuation = 1;
     float linearAttenuation = 0;     // the lecture notes say 1: erratum, GL says 0
     float quadraticAttenuation = 0;  // the lecture notes say 1: erratum, GL says 0

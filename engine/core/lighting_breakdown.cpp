@@ -25,9 +25,13 @@ glm::vec4 transform4(const glm::mat4& m, glm::vec4 v) {
     return r;
 }
 
-// GL's LIT (`lit` in lighting.glsl): (max(N.L,0), N.L > 0 ? max(N.H,0)^s : 0), s clamped to [-128,128].
+// ARB_vertex_program's LIT clamps its exponent to [-128, 128] (Mesa's ffvertex_prog emits LIT for the
+// specular term); the one place that clamp is written.
+float litExponent(float e) { return std::max(std::min(e, 128.0f), -128.0f); }
+
+// GL's LIT (`lit` in lighting.glsl): (max(N.L,0), N.L > 0 ? max(N.H,0)^s : 0), s clamped by litExponent.
 glm::vec2 lit(float nDotL, float nDotH, float shininess) {
-    const float s = std::max(std::min(shininess, 128.0f), -128.0f);
+    const float s = litExponent(shininess);
     const float spec = std::pow(std::max(nDotH, 0.0f), s);
     return {std::max(nDotL, 0.0f), (0.0f >= nDotL) ? 0.0f : spec};
 }
@@ -161,13 +165,13 @@ VertexLighting lightVertex(const gpu::GpuDraw& d, const Vertex& vx, int face) {
         if (shin0) {
             // Mesa: every dot is N.L; LIT only for attenuated lights, else the degenerate form.
             factors = attenuated ? lit(nDotL, nDotL, nDotL) : degenerateLit(nDotL);
-            if (attenuated && nDotL > 0.0f && inexactPow(nDotL, std::max(std::min(nDotL, 128.0f), -128.0f)))
+            if (attenuated && nDotL > 0.0f && inexactPow(nDotL, litExponent(nDotL)))
                 t.inexactPow = true;
             t.nDotH = nDotL;
         } else {
             t.nDotH = side * dp3(n, halfVec);
             factors = lit(nDotL, t.nDotH, shininess);
-            if (nDotL > 0.0f && inexactPow(std::max(t.nDotH, 0.0f), std::max(std::min(shininess, 128.0f), -128.0f)))
+            if (nDotL > 0.0f && inexactPow(std::max(t.nDotH, 0.0f), litExponent(shininess)))
                 t.inexactPow = true;
         }
         t.nDotL = nDotL;

@@ -555,7 +555,7 @@ LightSource defaultLight() {
   LightSource l{};
   l.eyePosition[0] = 0, l.eyePosition[1] = 0, l.eyePosition[2] = 1, l.eyePosition[3] = 0;
   l.spotDirection[0] = 0, l.spotDirection[1] = 0, l.spotDirection[2] = -1;
-  l.spotCutoff = 180.0f;
+  l.spotCutoff = kSpotCutoffOff;
   l.cosCutoff = 0.0f;
   l.spotExponent = 0.0f;
   // _HalfVector is only computed by glLight(GL_POSITION); fill it as that would for the default.

@@ -12,6 +12,8 @@
 
 #include <cstdint>
 
+#include "core/gl_state.h"  // isSpotlight, kSpotCutoffOff: the one "is a spotlight" rule
+
 namespace lampa::mesa {
 
 // GLmatrixtype (m_matrix.h), in Mesa's order: it indexes the inverse dispatch table.
@@ -126,12 +128,12 @@ float cosCutoff(float degrees);
 struct LightSource {
   float eyePosition[4];       // GL_POSITION: TRANSFORM_POINT(modelview.m, p) (glGetLightfv returns it)
   float spotDirection[3];     // GL_SPOT_DIRECTION: TRANSFORM_DIRECTION(dir, modelview.m) (eye space)
-  float spotCutoff = 180.0f;  // degrees, as given
+  float spotCutoff = kSpotCutoffOff;  // degrees, as given
   float cosCutoff = 0.0f;     // _CosCutoff
   float spotExponent = 0.0f;
   float glslHalfVector[4];    // _HalfVector (GLSL gl_LightSource[].halfVector): normalize(normalize(EyePos)+(0,0,1))
   bool positional() const { return eyePosition[3] != 0.0f; }  // LIGHT_POSITIONAL
-  bool spot() const { return spotCutoff != 180.0f; }          // LIGHT_SPOT
+  bool spot() const { return isSpotlight(spotCutoff); }        // LIGHT_SPOT
 };
 // Mesa's defaults (init_light): position (0,0,1,0), direction (0,0,-1), cutoff 180.
 LightSource defaultLight();

@@ -247,7 +247,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         const bool directional = l.position.w == 0;
         if (!directional && l.position.w != 1)
             throw InputError(info.tracePath + ": GL_LIGHT" + std::to_string(i) + ": a position w other than 0 or 1: not supported yet");
-        if (directional && l.spotCutoff != 180)
+        if (directional && isSpotlight(l.spotCutoff))
             throw InputError(info.tracePath + ": GL_LIGHT" + std::to_string(i) + ": a spotlight at infinity: not supported yet");
         json ext = {{"ambient", vec4(l.ambient)}, {"diffuse", vec4(l.diffuse)}, {"specular", vec4(l.specular)},
                     {"spotCutoff", double(l.spotCutoff)}, {"spotExponent", double(l.spotExponent)},

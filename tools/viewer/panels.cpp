@@ -81,8 +81,8 @@ void lightSection(GlLight& l) {
     ImGui::DragFloat4("position (w)", &l.position[0], 0.02f);
     ImGui::TextDisabled("world space; w = 0: directional");
     guardedLightEdit(l, [&] { return ImGui::DragFloat3("spot direction", &l.spotDirection[0], 0.01f); });
-    bool spot = l.spotCutoff != 180.0f;
-    if (ImGui::Checkbox("spot light", &spot)) l.spotCutoff = spot ? 45.0f : 180.0f;
+    bool spot = isSpotlight(l.spotCutoff);
+    if (ImGui::Checkbox("spot light", &spot)) l.spotCutoff = spot ? 45.0f : kSpotCutoffOff;
     // Ranges: core/gl_limits.h (GL 2.1 2.14.1).
     if (spot)
         ImGui::SliderFloat("spot cutoff", &l.spotCutoff, 0.0f, gl_limits::kMaxSpotCutoff, "%.2f deg", ImGuiSliderFlags_AlwaysClamp);
