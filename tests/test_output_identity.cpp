@@ -176,6 +176,11 @@ TEST(CaseNames, CollisionsAfterDeduplicationAreResolved) {
     EXPECT_NE(notes[0].find("room-s0-x-c1-2"), std::string::npos) << notes[0];
     // Deterministic: the same list gives the same names.
     EXPECT_EQ(compare::stableCaseNames(keys), names);
+    // The longest name any key can give is still one file-name component (docs/schema: at most 255).
+    const std::string huge(1000, 'n');
+    std::vector<compare::CaseKey> longKeys(2, compare::CaseKey{huge + ".gltf", 1 << 30, 1 << 30, huge, 1 << 30});
+    longKeys[1].cameraIndex = (1 << 30) - 1;
+    for (const std::string& n : compare::stableCaseNames(longKeys)) EXPECT_LE(n.size(), 255u) << n;
     // A camera called ".." is a name, not a folder.
     const compare::CaseKey dots{"room.gltf", 0, 0, "..", std::nullopt};
     EXPECT_EQ(compare::stableCaseName(dots).find('/'), std::string::npos);

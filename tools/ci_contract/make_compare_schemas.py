@@ -51,7 +51,7 @@ defs = {
 ref = lambda name: {"$ref": "#/$defs/" + name}
 diff_or_null = nullable(ref("imageDiff"))
 case = obj({
-    "name": {"type": "string", "pattern": "^[A-Za-z0-9._-]{1,80}$"},
+    "name": {"type": "string", "pattern": "^[A-Za-z0-9._-]{1,255}$"},
     "scene": STR, "sceneIndex": nullable(NAT), "camera": nullable(STR), "cameraIndex": nullable(NAT),
     "frame": nullable(NAT), "status": STATUS, "message": nullable(STR), "sizeMismatch": BOOL,
     "width": nullable(NAT), "height": nullable(NAT),
