@@ -1,11 +1,16 @@
-// Helpers for the trace-reader tests: a tiny encoder of apitrace's binary format (FORMAT.markdown) to build
-// synthetic and hostile traces in memory, the snappy container around it, and capture of a program with apitrace.
+// Helpers for the trace tests: a tiny encoder of apitrace's binary format (FORMAT.markdown) to build
+// synthetic and hostile traces in memory, the snappy container around it, GL call sequences written as
+// apitrace writes them (SyntheticTrace), and capture of a program with apitrace.
 #pragma once
 
 #include <bit>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -70,6 +75,64 @@ inline std::string snappyContainer(const std::string& raw, size_t chunkSize = 1 
 }
 
 inline std::vector<uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
+
+// A call argument of a synthetic trace: an unsigned integer (also enums), a double, a float array, a blob.
+struct Blob { std::string bytes; };
+using Arg = std::variant<uint64_t, double, std::vector<float>, Blob>;
+
+// A GL call sequence as apitrace writes it: one thread, each function's signature sent the first time.
+class SyntheticTrace {
+public:
+    SyntheticTrace() { t_.header6(); }
+    SyntheticTrace& call(const std::string& name, const std::vector<Arg>& args = {}) {
+        const auto it = sigs_.find(name);
+        if (it == sigs_.end()) {
+            std::vector<std::string> names;
+            for (size_t i = 0; i < args.size(); ++i) names.push_back("a" + std::to_string(i));
+            sigs_[name] = sigs_.size();
+            t_.enterNew(0, sigs_[name], name, names);
+        } else {
+            t_.enterKnown(0, it->second);
+        }
+        for (size_t i = 0; i < args.size(); ++i) {
+            t_.byte(1).uint(i);
+            if (auto* u = std::get_if<uint64_t>(&args[i])) t_.byte(0x04).uint(*u);
+            else if (auto* d = std::get_if<double>(&args[i])) t_.byte(0x06).f64(*d);
+            else if (auto* b = std::get_if<Blob>(&args[i])) t_.byte(0x08).str(b->bytes);
+            else {
+                const auto& v = std::get<std::vector<float>>(args[i]);
+                t_.byte(0x0b).uint(v.size());
+                for (float f : v) t_.byte(0x05).f32(f);
+            }
+        }
+        t_.byte(0).leave(no_++).byte(0);
+        return *this;
+    }
+    // The last call entered and never left (the program was stopped inside it): its enter event alone.
+    SyntheticTrace& enteredOnly(const std::string& name) {
+        call(name);
+        const std::string leave = TraceBytes().leave(no_ - 1).byte(0).s;  // the enter's own end (0) stays
+        t_.s.resize(t_.s.size() - leave.size());
+        return *this;
+    }
+    // Context creation and a cleared, depth-tested frame start, as a GLX program begins.
+    SyntheticTrace& start() {
+        return call("glXCreateContext", {0ull, 0ull, 0ull, 1ull})
+            .call("glEnable", {0x0B71ull})       // GL_DEPTH_TEST
+            .call("glViewport", {0ull, 0ull, 64ull, 48ull})
+            .call("glClear", {0x4100ull});        // colour + depth
+    }
+    uint64_t next() const { return no_; }
+    std::string write(const std::filesystem::path& p) const {
+        std::ofstream(p, std::ios::binary) << snappyContainer(t_.s);
+        return p.string();
+    }
+
+private:
+    TraceBytes t_;
+    std::map<std::string, uint64_t> sigs_;
+    uint64_t no_ = 0;
+};
 
 // apitrace and xvfb-run present? Without them the capture tests skip, except under CI=true, where they fail.
 inline bool captureToolsPresent(std::string* why) {
