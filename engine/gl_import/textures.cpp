@@ -168,12 +168,11 @@ TexImage GlTextures::unpack(const trace::Call& call) {
     const std::vector<uint8_t>& blob = call.args[8].asBlob();
     img.width = uint32_t(w);
     img.height = uint32_t(h);
-    if (uint64_t(w) * uint64_t(h) * 4 > kMaxHeldBytes - std::min(heldBytes_, kMaxHeldBytes))
-        fail(call, "more than 1 GiB of texels held at once: not supported");
-    img.rgba.resize(size_t(w) * size_t(h) * 4);
     if (w == 0 || h == 0) return img;
     // GL 2.1 section 3.6.4 "Unpacking": a row holds rowLength (or width) groups of n unsigned bytes, padded to
-    // a multiple of the alignment; the image starts skipRows rows and skipPixels groups into the memory.
+    // a multiple of the alignment; the image starts skipRows rows and skipPixels groups into the memory. The
+    // bytes the declared size reads are checked against the blob before anything is allocated: a 16384x16384
+    // image with a 16-byte blob is refused here, not after 1 GiB of texels.
     const uint64_t rowGroups = uint64_t(unpack_.rowLength > 0 ? unpack_.rowLength : w);
     const uint64_t a = uint64_t(unpack_.alignment);
     const uint64_t stride = (rowGroups * uint64_t(n) + a - 1) / a * a;
@@ -183,6 +182,9 @@ TexImage GlTextures::unpack(const trace::Call& call) {
         unpack_.rowLength > kMaxTextureSize * 64 || end > blob.size())
         fail(call, "the pixels blob holds " + std::to_string(blob.size()) + " bytes, the unpack state reads " +
                        std::to_string(end));
+    if (uint64_t(w) * uint64_t(h) * 4 > kMaxHeldBytes - std::min(heldBytes_, kMaxHeldBytes))
+        fail(call, "more than 1 GiB of texels held at once: not supported");
+    img.rgba.resize(size_t(w) * size_t(h) * 4);
     for (uint64_t y = 0; y < uint64_t(h); ++y) {
         for (uint64_t x = 0; x < uint64_t(w); ++x) {
             const uint8_t* p = blob.data() + start + y * stride + x * uint64_t(n);
