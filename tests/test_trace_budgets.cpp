@@ -76,6 +76,29 @@ protected:
     fs::path dir_;
 };
 
+// the lists that exist in the range are visited, and they still go (and the others stay).
+TEST_F(TraceBudgets, DeletingAHugeRangeOfListsIsLinear) {
+    SyntheticTrace t;
+    t.start();
+    for (uint64_t list : {3ull, 7ull}) {
+        t.call("glNewList", {list, kCompile}).call("glTranslatef", {0.0, 0.0, 0.0}).call("glEndList");
+    }
+    t.call("glDeleteLists", {2ull, 3ull});  // 2, 3, 4
+    for (int i = 0; i < 200; ++i) t.call("glDeleteLists", {8ull, uint64_t(1) << 24});
+    t.call("glCallList", {7ull});
+    SyntheticTrace kept = t;
+    kept.call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = kept.write(dir_ / "t.trace");
+    const Timed r = runTimed("", "import-trace '" + trace + "' -o '" + out() + "'");
+    EXPECT_EQ(r.result.status, 0) << r.result.output;  // list 7 is outside 2..4 and 8..
+    EXPECT_LT(r.cpuSeconds, kQuickSeconds);
+    fs::remove(out());
+    fs::remove(dir_ / "t.bin");
+    const uint64_t call = t.next();
+    t.call("glCallList", {3ull}).call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "call " + std::to_string(call) + " glCallList: list 3 is not defined");
+}
+
 // the unpack alignment, is checked against the blob first -- also for an image compiled into a list.
 TEST_F(TraceBudgets, ATextureLargerThanItsBlobIsRefusedBeforeAllocating) {
     const Arg huge = Blob{std::string(16, 'x')};

@@ -273,10 +273,12 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
     } else if (n == "glCallLists") {
         callLists(call, listDepth);
     } else if (n == "glDeleteLists") {
+        // GL 2.1 section 5.4: the lists named first .. first + range - 1 go; names without a list are ignored.
+        // Only the lists that exist in the range are visited (not every name): linear in the lists deleted.
         const uint64_t first = uint(call, 0), range = uint(call, 1);
-        for (uint64_t i = 0; i < range && i < (uint64_t(1) << 24); ++i) {
-            if (const auto it = lists_.find(first + i); it != lists_.end()) textures_.forget(it->second);
-            lists_.erase(first + i);
+        for (auto it = lists_.lower_bound(first); it != lists_.end() && it->first - first < range;) {
+            textures_.forget(it->second);
+            it = lists_.erase(it);
         }
     } else {
         fail(call, "not supported");
