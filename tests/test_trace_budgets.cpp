@@ -99,6 +99,24 @@ TEST_F(TraceBudgets, DeletingAHugeRangeOfListsIsLinear) {
     expectRefused(t, "call " + std::to_string(call) + " glCallList: list 3 is not defined");
 }
 
+// trace). Each draw now holds the vertices its triangles use.
+TEST_F(TraceBudgets, MaterialChangesInsideOneBeginHoldEachDrawsOwnVertices) {
+    SyntheticTrace t;
+    t.start().call("glBegin", {kQuads});
+    for (int q = 0; q < 4000; ++q) {
+        t.call("glMaterialfv", {kFrontAndBack, kDiffuse, std::vector<float>{float(q % 2), 0.5f, 0.5f, 1}});
+        for (int k = 0; k < 4; ++k) t.call("glVertex3f", {double(k & 1), double(k >> 1), -1.0 - q * 1e-4});
+    }
+    t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = t.write(dir_ / "t.trace");
+    const Timed r = runTimed("", "import-trace '" + trace + "' -o '" + out() + "'");
+    ASSERT_EQ(r.result.status, 0) << r.result.output;
+    EXPECT_NE(r.result.output.find("4000 draws"), std::string::npos) << r.result.output;
+    EXPECT_LT(r.cpuSeconds, kQuickSeconds);
+    // 4 vertices and 6 indices a draw: positions, normals, indices well under 1 MB (2.5 GB before).
+    EXPECT_LT(fs::file_size(dir_ / "t.bin"), uintmax_t(1) << 20);
+}
+
 // the unpack alignment, is checked against the blob first -- also for an image compiled into a list.
 TEST_F(TraceBudgets, ATextureLargerThanItsBlobIsRefusedBeforeAllocating) {
     const Arg huge = Blob{std::string(16, 'x')};

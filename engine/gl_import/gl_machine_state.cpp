@@ -244,10 +244,14 @@ void GlMachine::material(const trace::Call& call, const std::string& n) {
         }
     }
     // Inside glBegin/glEnd glMaterial is a per-vertex attribute (GL 2.1 section 2.14.2; Mesa's vbo keeps it
-    // per vertex): the vertices after it carry the new state.
+    // per vertex): the vertices after it carry the new state. A later state that no vertex took yet is
+    // replaced (no triangle can use it), so that the states held are at most the vertices + 2 (bounded by the
+    // vertex limit); [0], the state at glBegin, stays.
     if (begun_) {
-        if (beginMaterials_.size() >= kMaxFrameVertices) fail(call, "more than 16M glMaterial calls in one glBegin");
-        beginMaterials_.push_back(material_);
+        const bool lastTaken = beginMaterials_.size() == 1 ||
+                               (!vertexMaterial_.empty() && vertexMaterial_.back() + 1 == beginMaterials_.size());
+        if (lastTaken) beginMaterials_.push_back(material_);
+        else beginMaterials_.back() = material_;
     }
 }
 
@@ -404,22 +408,37 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     }
     // glMaterial inside glBegin: each triangle's three vertices must carry one material state (a change at a
     // primitive boundary); runs of triangles with the same state become one draw each, in GL's order, which
-    // is what GL rasterises (triangles are independent once assembled).
+    // is what GL rasterises (triangles are independent once assembled). Each draw holds the vertices its
+    // triangles use, in order of first use (a triangle keeps its vertex order, so its provoking vertex).
     const std::vector<uint32_t> all = std::move(d.indices);
+    const std::vector<ImportVertex> vertices = std::move(d.vertices);
+    d.indices.clear();
+    d.vertices.clear();
+    std::vector<uint32_t> owner(vertices.size(), UINT32_MAX), local(vertices.size(), 0);  // per vertex: its draw
+    uint32_t part = UINT32_MAX;
     for (size_t t = 0; t < all.size(); t += 3) {
         const uint32_t version = vertexMaterial_[all[t]];
         if (vertexMaterial_[all[t + 1]] != version || vertexMaterial_[all[t + 2]] != version)
             fail(call, "glMaterial between the vertices of one primitive: not supported (glBegin was call " +
                            std::to_string(beginCall_) + ")");
         if (t == 0 || vertexMaterial_[all[t - 3]] != version) {
-            ImportedDraw part = d;
-            part.indices.clear();
+            ImportedDraw next = d;
             const GlMaterial& m = beginMaterials_[version];
-            part.material.front = m.front;
-            part.material.back = m.back;
-            frame_.draws.push_back(std::move(part));
+            next.material.front = m.front;
+            next.material.back = m.back;
+            frame_.draws.push_back(std::move(next));
+            ++part;
         }
-        frame_.draws.back().indices.insert(frame_.draws.back().indices.end(), all.begin() + long(t), all.begin() + long(t) + 3);
+        ImportedDraw& draw = frame_.draws.back();
+        for (size_t k = 0; k < 3; ++k) {
+            const uint32_t i = all[t + k];
+            if (owner[i] != part) {
+                owner[i] = part;
+                local[i] = uint32_t(draw.vertices.size());
+                draw.vertices.push_back(vertices[i]);
+            }
+            draw.indices.push_back(local[i]);
+        }
     }
 }
 
