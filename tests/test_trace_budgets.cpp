@@ -51,6 +51,15 @@ Timed runTimed(const std::string& env, const std::string& args) {
     return t;
 }
 
+// One triangle in a glBegin/glEnd.
+SyntheticTrace& triangle(SyntheticTrace& t) {
+    return t.call("glBegin", {kTriangles})
+        .call("glVertex3f", {0.0, 0.0, -1.0})
+        .call("glVertex3f", {0.5, 0.0, -1.0})
+        .call("glVertex3f", {0.0, 0.5, -1.0})
+        .call("glEnd");
+}
+
 class TraceBudgets : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -65,7 +74,8 @@ protected:
     void expectRefused(const SyntheticTrace& t, const std::string& want, const std::string& env = "",
                        uint64_t frame = 0) {
         const std::string trace = t.write(dir_ / "t.trace");
-        const Timed r = runTimed(env, "import-trace '" + trace + "' -o '" + out() + "' --frame " + std::to_string(frame));
+        const Timed r =
+            runTimed(env, "import-trace '" + trace + "' -o '" + out() + "' --frame " + std::to_string(frame));
         EXPECT_EQ(r.result.status, 2) << r.result.output;
         EXPECT_NE(r.result.output.find("lampa: " + trace + ": call "), std::string::npos) << r.result.output;
         EXPECT_NE(r.result.output.find(want.rfind("call ", 0) == 0 ? trace + ": " + want : want), std::string::npos)
@@ -76,6 +86,73 @@ protected:
     fs::path dir_;
 };
 
+// The review's trace: a frame that calls a one-triangle list 10^6 times (one glCallLists, a 1 MB trace) ran
+// past 150 s and 450 MB and climbing. It is refused at the glCallLists, before any list of it runs.
+TEST_F(TraceBudgets, AMillionListCallsInOneFrameAreRefusedAtOnce) {
+    SyntheticTrace t;
+    t.start().call("glNewList", {1ull, kCompile});
+    triangle(t).call("glEndList").call("glCallList", {1ull});
+    const uint64_t lists = t.next();
+    t.call("glCallLists", {1000000ull, kUbyte, Blob{std::string(1000000, '\1')}}).call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "call " + std::to_string(lists) + " glCallLists: frame 0 expands 1000001 list calls, over the "
+                     "budget of 65536 (LAMPA_MAX_TRACE_FRAME_LIST_CALLS=N raises it)");
+    // Raised, the same trace goes on to the next budget: the frame's draws (one a list run).
+    expectRefused(t, "glEnd: frame 0 has 1001 draws, over the budget of 1000 (LAMPA_MAX_TRACE_FRAME_DRAWS=N raises "
+                     "it) (in list 1, called by call " + std::to_string(lists) + ")",
+                  "LAMPA_MAX_TRACE_FRAME_LIST_CALLS=2000000 LAMPA_MAX_TRACE_FRAME_DRAWS=1000");
+}
+
+// Lists that call lists: ten calls of the next list at each of 8 levels is 10^7 list runs from one glCallList
+// (10 s before). Counted as they expand, the nesting is refused at the call that crosses the budget, named with
+// the lists it is in.
+TEST_F(TraceBudgets, NestedListsAreCountedAsTheyExpand) {
+    SyntheticTrace t;
+    t.start();
+    for (uint64_t k = 1; k <= 8; ++k) {
+        t.call("glNewList", {k, kCompile});
+        if (k < 8) t.call("glCallLists", {10ull, kUbyte, Blob{std::string(10, char(k + 1))}});
+        else t.call("glTranslatef", {0.0, 0.0, 0.0});
+        t.call("glEndList");
+    }
+    const uint64_t top = t.next();
+    t.call("glCallList", {1ull}).call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "list calls, over the budget of 65536 (LAMPA_MAX_TRACE_FRAME_LIST_CALLS=N raises it)");
+    expectRefused(t, "(in list 1, called by call " + std::to_string(top) + ")");
+    // The calls a frame runs, lists expanded: list 1 runs list 2, ten translations, ten times.
+    SyntheticTrace c;
+    c.start().call("glNewList", {2ull, kCompile});
+    for (int i = 0; i < 10; ++i) c.call("glTranslatef", {0.0, 0.0, 0.0});
+    c.call("glEndList").call("glNewList", {1ull, kCompile});
+    const uint64_t inner = c.next();
+    c.call("glCallLists", {10ull, kUbyte, Blob{std::string(10, '\2')}}).call("glEndList");
+    const uint64_t call = c.next();
+    c.call("glCallList", {1ull}).call("glXSwapBuffers", {0ull, 0ull});
+    // 20 calls up to the glCallList (the swap is not run), 21 with list 1's one call, 31, 41, 51, 61 with the
+    // runs of list 2: the fourth is refused at the glCallLists that makes it.
+    ASSERT_EQ(call, 19u);
+    expectRefused(c, "call " + std::to_string(inner) + " glCallLists: frame 0 runs 61 calls (display lists expanded), "
+                     "over the budget of 60 (LAMPA_MAX_TRACE_FRAME_CALLS=N raises it) (in list 1, called by call " +
+                     std::to_string(call) + ")", "LAMPA_MAX_TRACE_FRAME_CALLS=60");
+}
+
+// A list of 20,000 calls run once in each of 3,000 frames: each frame is small, the import is 6 x 10^7 calls
+// (54 s). The budget of calls run from display lists over the whole import stops it (lowered here).
+TEST_F(TraceBudgets, ListExpansionIsCountedOverTheWholeImport) {
+    SyntheticTrace t;
+    t.start().call("glNewList", {1ull, kCompile});
+    for (int i = 0; i < 20000; ++i) t.call("glTranslatef", {0.0, 0.0, 0.0});
+    t.call("glEndList");
+    uint64_t call50 = 0;
+    for (int f = 0; f < 3000; ++f) {
+        if (f == 50) call50 = t.next();
+        t.call("glCallList", {1ull}).call("glXSwapBuffers", {0ull, 0ull});
+    }
+    expectRefused(t, "call " + std::to_string(call50) + " glCallList: display lists run 1020000 calls in frames 0..50, "
+                     "over the budget of 1000000 (LAMPA_MAX_TRACE_LIST_EXPANSION=N raises it)",
+                  "LAMPA_MAX_TRACE_LIST_EXPANSION=1000000", 2999);
+}
+
+// glDeleteLists(1, 2^24) 200 times: every name of the range was looked up, 39 s for a 1 KB trace. Now only
 // the lists that exist in the range are visited, and they still go (and the others stay).
 TEST_F(TraceBudgets, DeletingAHugeRangeOfListsIsLinear) {
     SyntheticTrace t;
@@ -99,6 +176,68 @@ TEST_F(TraceBudgets, DeletingAHugeRangeOfListsIsLinear) {
     expectRefused(t, "call " + std::to_string(call) + " glCallList: list 3 is not defined");
 }
 
+// The calls compiled into display lists, all lists together (held until a list is deleted or defined again).
+TEST_F(TraceBudgets, CallsHeldInDisplayLists) {
+    SyntheticTrace t;
+    t.start();
+    uint64_t eleventh = 0;
+    for (uint64_t list = 1; list <= 3; ++list) {
+        t.call("glNewList", {list, kCompile});
+        for (int i = 0; i < 4; ++i) {
+            if (list == 3 && i == 2) eleventh = t.next();
+            t.call("glTranslatef", {0.0, 0.0, 0.0});
+        }
+        t.call("glEndList");
+    }
+    t.call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "call " + std::to_string(eleventh) + " glTranslatef: display lists hold 11 calls, over the "
+                     "budget of 10 (LAMPA_MAX_TRACE_LISTED_CALLS=N raises it)", "LAMPA_MAX_TRACE_LISTED_CALLS=10");
+    // A list defined again or deleted gives its calls back.
+    SyntheticTrace again;
+    again.start();
+    for (int k = 0; k < 3; ++k) {
+        again.call("glNewList", {1ull, kCompile});
+        for (int i = 0; i < 4; ++i) again.call("glTranslatef", {0.0, 0.0, 0.0});
+        again.call("glEndList").call("glNewList", {2ull, kCompile});
+        for (int i = 0; i < 4; ++i) again.call("glTranslatef", {0.0, 0.0, 0.0});
+        again.call("glEndList").call("glDeleteLists", {2ull, 1ull});
+    }
+    again.call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = again.write(dir_ / "t.trace");
+    const auto r = runCommand("LAMPA_MAX_TRACE_LISTED_CALLS=8 " + std::string(LAMPA_BINARY) + " import-trace '" + trace +
+                              "' -o '" + out() + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+}
+
+// Draws and vertices of the imported frame, and vertices of one glBegin in an earlier frame (not collected,
+// still held until its glEnd).
+TEST_F(TraceBudgets, DrawsAndVerticesOfAFrame) {
+    SyntheticTrace t;
+    t.start();
+    for (int i = 0; i < 3; ++i) triangle(t);
+    const uint64_t third = t.next() - 1;
+    t.call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "call " + std::to_string(third) + " glEnd: frame 0 has 3 draws, over the budget of 2 "
+                     "(LAMPA_MAX_TRACE_FRAME_DRAWS=N raises it)", "LAMPA_MAX_TRACE_FRAME_DRAWS=2");
+    expectRefused(t, "call " + std::to_string(third) + " glEnd: frame 0 has 9 vertices, over the budget of 8 "
+                     "(LAMPA_MAX_TRACE_FRAME_VERTICES=N raises it)", "LAMPA_MAX_TRACE_FRAME_VERTICES=8");
+    // Frame 0 is not the imported one: its vertices are not collected, but one glBegin still holds them.
+    SyntheticTrace b;
+    b.start();
+    const uint64_t begin = b.next();
+    b.call("glBegin", {kTriangles});
+    for (int i = 0; i < 3; ++i) b.call("glVertex3f", {0.0, 0.0, -1.0});
+    const uint64_t fourth = b.next();
+    b.call("glVertex3f", {0.0, 0.0, -1.0}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    b.call("glClear", {0x4100ull});
+    triangle(b).call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(b, "call " + std::to_string(fourth) + " glVertex3f: 4 vertices in one glBegin (call " +
+                         std::to_string(begin) + "), over the budget of 3 (LAMPA_MAX_TRACE_FRAME_VERTICES=N raises it)",
+                  "LAMPA_MAX_TRACE_FRAME_VERTICES=3", 1);
+}
+
+// glMaterial at every quad boundary of one glBegin(GL_QUADS) of 4,000 quads: each run of one material is its
+// own draw, and each draw held a copy of all 16,000 vertices (5.6 GB, 42 s, a 2.5 GB .bin from a 230 KB
 // trace). Each draw now holds the vertices its triangles use.
 TEST_F(TraceBudgets, MaterialChangesInsideOneBeginHoldEachDrawsOwnVertices) {
     SyntheticTrace t;
@@ -112,11 +251,14 @@ TEST_F(TraceBudgets, MaterialChangesInsideOneBeginHoldEachDrawsOwnVertices) {
     const Timed r = runTimed("", "import-trace '" + trace + "' -o '" + out() + "'");
     ASSERT_EQ(r.result.status, 0) << r.result.output;
     EXPECT_NE(r.result.output.find("4000 draws"), std::string::npos) << r.result.output;
+    EXPECT_NE(r.result.output.find(" 16000 vertices"), std::string::npos) << r.result.output;
     EXPECT_LT(r.cpuSeconds, kQuickSeconds);
     // 4 vertices and 6 indices a draw: positions, normals, indices well under 1 MB (2.5 GB before).
     EXPECT_LT(fs::file_size(dir_ / "t.bin"), uintmax_t(1) << 20);
 }
 
+// The review's texture: 16384x16384 RGBA with a 16-byte blob was refused only after 1 GiB of texels was
+// allocated (1.1 GB RSS; under the 1 GB address limit, "out of memory", exit 70). The declared size, with
 // the unpack alignment, is checked against the blob first -- also for an image compiled into a list.
 TEST_F(TraceBudgets, ATextureLargerThanItsBlobIsRefusedBeforeAllocating) {
     const Arg huge = Blob{std::string(16, 'x')};
@@ -141,6 +283,69 @@ TEST_F(TraceBudgets, ATextureLargerThanItsBlobIsRefusedBeforeAllocating) {
     a.call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(a, "call " + std::to_string(rgb) + " glTexImage2D: the pixels blob holds 20 bytes, the unpack state "
                      "reads 21");
+}
+
+// The texel budget: images held by texture objects, and the textures built for the imported frame's draws
+// (a parameter changed before each draw builds one for each, and each draw keeps its own).
+TEST_F(TraceBudgets, TexelsHeld) {
+    const std::string texels(16 * 16 * 4, '\x40');
+    SyntheticTrace t;
+    t.start();
+    const uint64_t second = t.next() + 1;
+    t.call("glTexImage2D", {kTexture2D, 0ull, kRgba, 16ull, 16ull, 0ull, kRgba, kUbyte, Blob{texels}});
+    t.call("glTexImage2D", {kTexture2D, 1ull, kRgba, 16ull, 16ull, 0ull, kRgba, kUbyte, Blob{texels}});
+    t.call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "call " + std::to_string(second) + " glTexImage2D: 2048 bytes of texels held, over the budget of "
+                     "2000 (LAMPA_MAX_TRACE_TEXEL_BYTES=N raises it)", "LAMPA_MAX_TRACE_TEXEL_BYTES=2000");
+    SyntheticTrace d;
+    d.start().call("glTexParameteri", {kTexture2D, kMinFilter, kNearest}).call("glEnable", {kTexture2D});
+    d.call("glTexImage2D", {kTexture2D, 0ull, kRgba, 16ull, 16ull, 0ull, kRgba, kUbyte, Blob{texels}});
+    // Held: the image (1024), then the texture each draw holds (1024 each): 2048, 3072, 4096.
+    for (int i = 0; i < 3; ++i) {
+        d.call("glTexParameteri", {kTexture2D, kMagFilter, i % 2 ? kNearest : kLinear});
+        triangle(d);
+    }
+    const uint64_t third = d.next() - 1;
+    d.call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(d, "call " + std::to_string(third) + " glEnd: 4096 bytes of texels held, over the budget of 4000 "
+                     "(LAMPA_MAX_TRACE_TEXEL_BYTES=N raises it)", "LAMPA_MAX_TRACE_TEXEL_BYTES=4000");
+    EXPECT_EQ(runCommand("LAMPA_MAX_TRACE_TEXEL_BYTES=4096 " + std::string(LAMPA_BINARY) + " import-trace '" +
+                         d.write(dir_ / "t.trace") + "' -o '" + out() + "'").status, 0);
+}
+
+// A budget hit is not "not supported": --skip-unsupported does not skip it. A variable that is not a whole
+// number is a usage error naming it. compare TRACE reads the same variables (its frame is an error case).
+TEST_F(TraceBudgets, BudgetsAreNeverSkippedAndTheirVariablesAreChecked) {
+    SyntheticTrace t;
+    t.start();
+    for (int i = 0; i < 3; ++i) triangle(t);
+    t.call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = t.write(dir_ / "t.trace");
+    auto r = runCommand("LAMPA_MAX_TRACE_FRAME_DRAWS=2 " + std::string(LAMPA_BINARY) + " import-trace '" + trace +
+                        "' -o '" + out() + "' --skip-unsupported");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("frame 0 has 3 draws, over the budget of 2"), std::string::npos) << r.output;
+    for (const char* bad : {"abc", "-1", "0", "1e6", ""}) {
+        r = runCommand(std::string("LAMPA_MAX_TRACE_FRAME_DRAWS='") + bad + "' " + LAMPA_BINARY + " import-trace '" +
+                       trace + "' -o '" + out() + "'");
+        EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+        EXPECT_NE(r.output.find("LAMPA_MAX_TRACE_FRAME_DRAWS=" + std::string(bad) + ": expected a whole number"),
+                  std::string::npos) << r.output;
+    }
+    r = runCommand("LAMPA_MAX_TRACE_FRAME_DRAWS=3 " + std::string(LAMPA_BINARY) + " import-trace '" + trace + "' -o '" +
+                   out() + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("budgets used: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(" 3 draws, 9 vertices"), std::string::npos) << r.output;
+    // compare in golden mode (no glretrace): the frame is an error case naming the budget, exit 2.
+    const std::string golden = (dir_ / "golden").string(), cmp = (dir_ / "cmp").string();
+    fs::create_directories(golden);
+    r = runCommand("LAMPA_MAX_TRACE_FRAME_DRAWS=2 " + std::string(LAMPA_BINARY) + " compare '" + trace +
+                   "' --frames 0 --out '" + cmp + "' --golden '" + golden + "'");
+    EXPECT_EQ(r.status, 2) << r.output;
+    std::ifstream results(dir_ / "cmp" / "results.json");
+    const std::string json((std::istreambuf_iterator<char>(results)), std::istreambuf_iterator<char>());
+    EXPECT_NE(json.find("LAMPA_MAX_TRACE_FRAME_DRAWS"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -442,7 +442,8 @@ TEST_F(TraceRefusals, ArrayDrawsReadingPastTheTraceData) {
     expectRefused(arrayFrame(0, "glDrawElements", {kTriangles, 6ull, kUnsignedShort, ushorts({0, 1, 2})}, &ptr, &draw),
                   "call " + std::to_string(draw) + " glDrawElements: reads 6 indices (12 bytes) but the trace holds 6 bytes of them");
     expectRefused(arrayFrame(0, "glDrawArrays", {kTriangles, 0ull, uint64_t(1) << 40}, &ptr, &draw),
-                  "call " + std::to_string(draw) + " glDrawArrays: more than 16M vertices in one draw");
+                  "call " + std::to_string(draw) + " glDrawArrays: 1099511627776 vertices in one draw, over the budget of "
+                  "16777216 (LAMPA_MAX_TRACE_FRAME_VERTICES=N raises it)");
     // Compiled into a display list, a draw would read the arrays at compile time: refused.
     SyntheticTrace list;
     list.start().call("glEnableClientState", {kVertexArray}).call("glVertexPointer", {3ull, kFloat, 0ull, kTriangle});

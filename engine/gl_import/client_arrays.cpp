@@ -18,8 +18,6 @@
 namespace lampa::gl_import {
 namespace {
 
-constexpr uint64_t kMaxArrayDrawVertices = uint64_t(1) << 24;  // the frame's vertex limit (16M), per draw
-
 bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
 
 // Bytes of one component of a GL data type; 0 for a type that is none of them.
@@ -192,7 +190,8 @@ bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
         const int64_t first = arg(1).toSInt(), count = arg(2).toSInt();
         if (first < 0 || count < 0) fail(call, "a negative first or count (GL_INVALID_VALUE)");
         if (first > std::numeric_limits<int32_t>::max()) fail(call, "first past the GLint range");
-        if (uint64_t(count) > kMaxArrayDrawVertices) fail(call, "more than 16M vertices in one draw");
+        if (uint64_t(count) > limits_.maxFrameVertices)  // before the elements are listed
+            overBudget(call, std::to_string(count) + " vertices in one draw", &ImportLimits::maxFrameVertices);
         // The last element first: a draw past the bytes the trace holds fails before anything is built.
         const auto failHere = [&](const std::string& w) { fail(call, w); };
         if (count > 0 && arrays_.vertex.enabled) {
@@ -216,7 +215,8 @@ bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
         if (count < 0) fail(call, "a negative count (GL_INVALID_VALUE)");
         if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
             fail(call, "indices not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT (GL_INVALID_ENUM)");
-        if (uint64_t(count) > kMaxArrayDrawVertices) fail(call, "more than 16M vertices in one draw");
+        if (uint64_t(count) > limits_.maxFrameVertices)  // before the elements are listed
+            overBudget(call, std::to_string(count) + " vertices in one draw", &ImportLimits::maxFrameVertices);
         const trace::Value& v = arg(at + 2);
         if (v.kind() != trace::ValueKind::Blob)
             fail(call, "the indices are not in the trace (no blob; an element buffer offset?)");
@@ -292,7 +292,9 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i) {
     // Vertex coordinates are not normalised (table 2.9); w must be 1 as for glVertex4.
     if (arrays_.vertex.size == 4 && float(v[3]) != 1.0f) fail(call, "a vertex w other than 1: not supported");
     if (!begun_) return;  // glArrayElement outside glBegin/glEnd: its glVertex draws nothing (as glVertex)
-    if (vertices_.size() >= kMaxArrayDrawVertices) fail(call, "more than 16M vertices in one glBegin");
+    if (vertices_.size() >= limits_.maxFrameVertices)
+        overBudget(call, std::to_string(vertices_.size() + 1) + " vertices in one glBegin (call " +
+                             std::to_string(beginCall_) + ")", &ImportLimits::maxFrameVertices);
     current_.position = glm::vec3(float(v[0]), float(v[1]), float(v[2]));
     vertices_.push_back(current_);
     vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));

@@ -58,13 +58,65 @@ bool noEffect(const std::string& n) {
 
 }  // namespace
 
-GlMachine::GlMachine(std::string traceName, bool skipUnsupported)
+GlMachine::GlMachine(std::string traceName, bool skipUnsupported, const ImportLimits& limits)
     : trace_(std::move(traceName)),
       skipUnsupported_(skipUnsupported),
+      limits_(limits),
       modelview_{mesa::identityMatrix()},
       projection_{mesa::identityMatrix()},
       texture_{mesa::identityMatrix()},
-      textures_(trace_) {}
+      textures_(trace_, limits.maxTexelBytes, gl_import::overBudget(&ImportLimits::maxTexelBytes, limits)) {}
+
+ImportUsage GlMachine::usage() const {
+    ImportUsage u = usage_;
+    u.texelBytes = textures_.peakBytes();
+    return u;
+}
+
+void GlMachine::overBudget(const trace::Call& call, const std::string& what, uint64_t ImportLimits::*field) const {
+    // Never "not supported": a budget hit is not skipped by --skip-unsupported (fail()).
+    fail(call, what + ", " + gl_import::overBudget(field, limits_));
+}
+
+void GlMachine::countFrameCalls(const trace::Call& call, uint64_t calls) {
+    frameCalls_ += calls;
+    usage_.frameCalls = std::max(usage_.frameCalls, frameCalls_);
+    if (frameCalls_ > limits_.maxFrameCalls)
+        overBudget(call, "frame " + std::to_string(frameNo_) + " runs " + std::to_string(frameCalls_) +
+                             " calls (display lists expanded)", &ImportLimits::maxFrameCalls);
+}
+
+void GlMachine::countListCall(const trace::Call& call, uint64_t runs) {
+    // Checked before the list runs: a list whose calls would go over a budget is refused at its glCallList,
+    // however deeply the lists nest.
+    ++frameListCalls_;
+    usage_.frameListCalls = std::max(usage_.frameListCalls, frameListCalls_);
+    if (frameListCalls_ > limits_.maxFrameListCalls)
+        overBudget(call, "frame " + std::to_string(frameNo_) + " expands " + std::to_string(frameListCalls_) +
+                             " list calls", &ImportLimits::maxFrameListCalls);
+    listExpansion_ += runs;
+    usage_.listExpansion = listExpansion_;
+    if (listExpansion_ > limits_.maxListExpansion)
+        overBudget(call, "display lists run " + std::to_string(listExpansion_) + " calls in frames 0.." +
+                             std::to_string(frameNo_), &ImportLimits::maxListExpansion);
+    countFrameCalls(call, runs);
+}
+
+void GlMachine::countDraw(const trace::Call& call) {
+    const uint64_t draws = frame_.draws.size() + 1;
+    if (draws > limits_.maxFrameDraws)
+        overBudget(call, "frame " + std::to_string(frameNo_) + " has " + std::to_string(draws) + " draws",
+                   &ImportLimits::maxFrameDraws);
+    usage_.frameDraws = std::max(usage_.frameDraws, draws);
+}
+
+void GlMachine::countVertices(const trace::Call& call, uint64_t vertices) {
+    if (frameVertices_ + vertices > limits_.maxFrameVertices)
+        overBudget(call, "frame " + std::to_string(frameNo_) + " has " + std::to_string(frameVertices_ + vertices) +
+                             " vertices", &ImportLimits::maxFrameVertices);
+    frameVertices_ += vertices;
+    usage_.frameVertices = std::max(usage_.frameVertices, frameVertices_);
+}
 
 void GlMachine::fail(const trace::Call& call, const std::string& what) const {
     const std::string message = trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what;
@@ -107,13 +159,17 @@ void GlMachine::skip(const trace::Call& call, uint64_t callNo, int listDepth, st
 
 void GlMachine::execute(const trace::Call& call) {
     const std::string& name = call.name();
+    countFrameCalls(call, 1);
     try {
         if (defining_ && !notCompiled(name)) {
             runOrSkip(call, call.no, 0, [&] {
                 if (isClientArrayDraw(name)) fail(call, "client-array draws in a display list: not supported yet");
-                if (lists_[*defining_].size() >= (size_t(1) << 24)) fail(call, "display list too long");
+                if (listedCalls_ + 1 > limits_.maxListedCalls)
+                    overBudget(call, "display lists hold " + std::to_string(listedCalls_ + 1) + " calls",
+                               &ImportLimits::maxListedCalls);
                 if (name == "glTexImage2D") textures_.compile(call);  // unpacked now (GL 2.1 section 5.4)
                 lists_[*defining_].push_back(call);
+                usage_.listedCalls = std::max(usage_.listedCalls, ++listedCalls_);
                 if (compileAndExecute_) run(call, call.no, 0);
             });
             return;
@@ -130,6 +186,8 @@ void GlMachine::endFrame() {
     frame_ = ImportedFrame{};
     frameState_.reset();
     cleared_ = false;
+    ++frameNo_;
+    frameCalls_ = frameListCalls_ = frameVertices_ = 0;
 }
 
 ImportedFrame GlMachine::takeFrame() {
@@ -262,6 +320,7 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         defining_ = list;
         compileAndExecute_ = mode == GL_COMPILE_AND_EXECUTE;
         textures_.forget(lists_[list]);
+        listedCalls_ -= lists_[list].size();
         lists_[list].clear();
     } else if (n == "glEndList") {
         if (!defining_) fail(call, "glEndList without glNewList (GL_INVALID_OPERATION)");
@@ -278,6 +337,7 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         const uint64_t first = uint(call, 0), range = uint(call, 1);
         for (auto it = lists_.lower_bound(first); it != lists_.end() && it->first - first < range;) {
             textures_.forget(it->second);
+            listedCalls_ -= it->second.size();
             it = lists_.erase(it);
         }
     } else {
@@ -291,8 +351,9 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
     for (uint64_t l : executingLists_)
         if (l == list) fail(call, "list " + std::to_string(list) + " calls itself (recursion)");
     if (listDepth + 1 > kMaxListNesting) fail(call, "display lists nested deeper than GL_MAX_LIST_NESTING (64)");
-    executingLists_.push_back(list);
     const std::vector<trace::Call>& calls = it->second;  // a list cannot change while it runs (no glNewList inside)
+    countListCall(call, calls.size());
+    executingLists_.push_back(list);
     for (const trace::Call& c : calls) {
         try {
             runOrSkip(c, call.no, listDepth + 1, [&] { run(c, call.no, listDepth + 1); });
@@ -308,12 +369,17 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
 void GlMachine::callLists(const trace::Call& call, int listDepth) {
     // glCallLists(n, type, lists): list i is glListBase + lists[i], read as `type` (GL 2.1 section 5.4).
     const uint64_t count = uint(call, 0), type = uint(call, 1);
-    if (count > (uint64_t(1) << 24)) fail(call, "more than 16M lists");
+    // The whole call against the list-call budget first, before anything is read or run.
+    if (count > limits_.maxFrameListCalls - std::min(frameListCalls_, limits_.maxFrameListCalls)) {
+        const uint64_t total = count > UINT64_MAX - frameListCalls_ ? UINT64_MAX : frameListCalls_ + count;
+        overBudget(call, "frame " + std::to_string(frameNo_) + " expands " + std::to_string(total) + " list calls",
+                   &ImportLimits::maxFrameListCalls);
+    }
     if (call.args.size() < 3) throw std::bad_variant_access();
-    std::vector<uint64_t> ids;
+    const auto run = [&](uint64_t id) { callList(call, uint32_t(listBase_ + id), listDepth); };
     const trace::Value& a = call.args[2];
     if (a.kind() == trace::ValueKind::Array) {
-        for (const trace::Value& v : a.asArray()) ids.push_back(uint64_t(int64_t(v.toDouble())));
+        for (const trace::Value& v : a.asArray()) run(uint64_t(int64_t(v.toDouble())));
     } else {
         const std::vector<uint8_t>& b = a.asBlob();
         const size_t size = type == GL_BYTE || type == GL_UNSIGNED_BYTE ? 1
@@ -326,23 +392,22 @@ void GlMachine::callLists(const trace::Call& call, int listDepth) {
             uint32_t u = 0;
             for (size_t k = 0; k < size; ++k) u |= uint32_t(p[k]) << (8 * k);  // little-endian host values
             switch (type) {
-                case GL_BYTE: ids.push_back(uint64_t(int64_t(int8_t(p[0])))); break;
-                case GL_SHORT: ids.push_back(uint64_t(int64_t(int16_t(u)))); break;
-                case GL_INT: ids.push_back(uint64_t(int64_t(int32_t(u)))); break;
+                case GL_BYTE: run(uint64_t(int64_t(int8_t(p[0])))); break;
+                case GL_SHORT: run(uint64_t(int64_t(int16_t(u)))); break;
+                case GL_INT: run(uint64_t(int64_t(int32_t(u)))); break;
                 case GL_FLOAT: {
                     float f;
                     std::memcpy(&f, p, 4);
-                    ids.push_back(uint64_t(int64_t(f)));
+                    run(uint64_t(int64_t(f)));
                     break;
                 }
-                case GL_2_BYTES: ids.push_back(uint64_t(p[0]) * 256 + p[1]); break;  // big-endian pairs (GL 2.1 table 5.7)
-                case GL_3_BYTES: ids.push_back((uint64_t(p[0]) * 256 + p[1]) * 256 + p[2]); break;
-                case GL_4_BYTES: ids.push_back(((uint64_t(p[0]) * 256 + p[1]) * 256 + p[2]) * 256 + p[3]); break;
-                default: ids.push_back(u); break;  // unsigned byte, short, int
+                case GL_2_BYTES: run(uint64_t(p[0]) * 256 + p[1]); break;  // big-endian pairs (GL 2.1 table 5.7)
+                case GL_3_BYTES: run((uint64_t(p[0]) * 256 + p[1]) * 256 + p[2]); break;
+                case GL_4_BYTES: run(((uint64_t(p[0]) * 256 + p[1]) * 256 + p[2]) * 256 + p[3]); break;
+                default: run(u); break;  // unsigned byte, short, int
             }
         }
     }
-    for (uint64_t id : ids) callList(call, uint32_t(listBase_ + id), listDepth);
 }
 
 }  // namespace lampa::gl_import

@@ -18,6 +18,7 @@
 #include "core/gl_state.h"
 #include "core/mesa_math.h"
 #include "gl_import/client_arrays.h"
+#include "gl_import/import_limits.h"
 #include "gl_import/primitive_assembly.h"
 #include "gl_import/textures.h"
 #include "trace/trace_value.h"
@@ -70,7 +71,8 @@ struct SkippedCall {
 class GlMachine {
 public:
     // skipUnsupported: a call refused as UnsupportedCall is skipped (and listed in skipped()) instead.
-    explicit GlMachine(std::string traceName, bool skipUnsupported = false);
+    // limits: the budgets checked as the calls run (import_limits.h).
+    explicit GlMachine(std::string traceName, bool skipUnsupported = false, const ImportLimits& limits = {});
 
     // Executes one call (compiling it instead while a display list is being defined).
     void execute(const trace::Call& call);
@@ -88,6 +90,8 @@ public:
     const std::vector<SkippedCall>& skipped() const { return skipped_; }
     uint64_t skippedCount() const { return skippedCount_; }
     static constexpr size_t kMaxSkippedListed = 10000;  // bounded memory
+    // The most of each budget used so far.
+    ImportUsage usage() const;
 
 private:
     using Args = std::vector<trace::Value>;
@@ -96,6 +100,12 @@ private:
     bool compiledIntoList(const std::string& name) const;
     void callList(const trace::Call& call, uint64_t list, int listDepth);
     void callLists(const trace::Call& call, int listDepth);
+    // The budgets (import_limits.h), counted as the calls run and refused at the call that goes over them.
+    void countFrameCalls(const trace::Call& call, uint64_t calls);  // calls run in this frame
+    void countListCall(const trace::Call& call, uint64_t runs);     // a display list run: its calls
+    void countDraw(const trace::Call& call);                        // a draw of the imported frame
+    void countVertices(const trace::Call& call, uint64_t vertices); // its vertices
+    [[noreturn]] void overBudget(const trace::Call& call, const std::string& what, uint64_t ImportLimits::*field) const;
 
     mesa::Matrix& top();
     void matrixCall(const trace::Call& call, const std::string& name);
@@ -121,6 +131,11 @@ private:
 
     std::string trace_;
     bool skipUnsupported_ = false;
+    ImportLimits limits_;
+    // What the budgets count: this frame (from 0, as apitrace numbers them) and the import so far.
+    uint64_t frameNo_ = 0, frameCalls_ = 0, frameListCalls_ = 0, frameVertices_ = 0;
+    uint64_t listExpansion_ = 0, listedCalls_ = 0;
+    ImportUsage usage_;
     std::vector<SkippedCall> skipped_;
     uint64_t skippedCount_ = 0;
     bool hasContext_ = false;

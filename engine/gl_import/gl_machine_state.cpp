@@ -14,7 +14,6 @@ namespace {
 
 constexpr size_t kMaxMatrixDepth = 32;         // Mesa MAX_MODELVIEW/PROJECTION_STACK_DEPTH
 constexpr size_t kMaxTextureMatrixDepth = 10;  // Mesa MAX_TEXTURE_STACK_DEPTH
-constexpr size_t kMaxFrameVertices = size_t(1) << 24;  // bounded memory: 16M vertices in one frame
 
 bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
 bool endsWith(const std::string& s, const char* p) {
@@ -246,7 +245,7 @@ void GlMachine::material(const trace::Call& call, const std::string& n) {
     // Inside glBegin/glEnd glMaterial is a per-vertex attribute (GL 2.1 section 2.14.2; Mesa's vbo keeps it
     // per vertex): the vertices after it carry the new state. A later state that no vertex took yet is
     // replaced (no triangle can use it), so that the states held are at most the vertices + 2 (bounded by the
-    // vertex limit); [0], the state at glBegin, stays.
+    // vertex budget); [0], the state at glBegin, stays.
     if (begun_) {
         const bool lastTaken = beginMaterials_.size() == 1 ||
                                (!vertexMaterial_.empty() && vertexMaterial_.back() + 1 == beginMaterials_.size());
@@ -300,7 +299,9 @@ void GlMachine::vertexAttribute(const trace::Call& call, const std::string& n) {
         if (type != "f" && type != "d" && type != "i" && type != "s") fail(call, "not supported");
         if (count == 4 && float(v[3]) != 1.0f) fail(call, "a vertex w other than 1: not supported");
         if (!begun_) return;  // outside glBegin/glEnd a glVertex draws nothing (undefined; Mesa ignores it)
-        if (vertices_.size() >= kMaxFrameVertices) fail(call, "more than 16M vertices in one glBegin");
+        if (vertices_.size() >= limits_.maxFrameVertices)
+            overBudget(call, std::to_string(vertices_.size() + 1) + " vertices in one glBegin (call " +
+                                 std::to_string(beginCall_) + ")", &ImportLimits::maxFrameVertices);
         current_.position = glm::vec3(float(v[0]), float(v[1]), count >= 3 ? float(v[2]) : 0.0f);
         vertices_.push_back(current_);
         vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));
@@ -366,9 +367,6 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         fail(call, std::string("drawing with glPolygonMode ") + (polygonMode_[0] != GL_FILL ? "front " : "back ") +
                        ((polygonMode_[0] != GL_FILL ? polygonMode_[0] : polygonMode_[1]) == GL_LINE ? "GL_LINE" : "GL_POINT") +
                        ": not supported");
-    size_t total = vertices_.size();
-    for (const ImportedDraw& e : frame_.draws) total += e.vertices.size();
-    if (total > kMaxFrameVertices) fail(call, "more than 16M vertices in one frame");
 
     // The state of this draw (lights as glLight stored them, switches, light model); the exporter writes the
     // first draw's as the scene's and a node block where a later draw's differs (LAMPA_fixed_function 1.1).
@@ -401,8 +399,10 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.material.colorMaterialFace = colorMaterialFace_;
     d.shadeModel = gl_.shadeModel;
     d.colorsMatter = !gl_.lighting || colorMaterialOn_;
-    d.texture = textures_.forDraw(call, texture_.back());
     if (beginMaterials_.size() == 1) {
+        countDraw(call);
+        countVertices(call, d.vertices.size());
+        d.texture = textures_.forDraw(call, texture_.back());
         frame_.draws.push_back(std::move(d));
         return;
     }
@@ -410,6 +410,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // primitive boundary); runs of triangles with the same state become one draw each, in GL's order, which
     // is what GL rasterises (triangles are independent once assembled). Each draw holds the vertices its
     // triangles use, in order of first use (a triangle keeps its vertex order, so its provoking vertex).
+    d.texture = textures_.forDraw(call, texture_.back());
     const std::vector<uint32_t> all = std::move(d.indices);
     const std::vector<ImportVertex> vertices = std::move(d.vertices);
     d.indices.clear();
@@ -422,6 +423,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
             fail(call, "glMaterial between the vertices of one primitive: not supported (glBegin was call " +
                            std::to_string(beginCall_) + ")");
         if (t == 0 || vertexMaterial_[all[t - 3]] != version) {
+            countDraw(call);
             ImportedDraw next = d;
             const GlMaterial& m = beginMaterials_[version];
             next.material.front = m.front;
@@ -433,6 +435,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         for (size_t k = 0; k < 3; ++k) {
             const uint32_t i = all[t + k];
             if (owner[i] != part) {
+                countVertices(call, 1);
                 owner[i] = part;
                 local[i] = uint32_t(draw.vertices.size());
                 draw.vertices.push_back(vertices[i]);

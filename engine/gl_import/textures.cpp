@@ -13,7 +13,6 @@ namespace {
 
 constexpr int64_t kMaxTextureSize = 16384;  // llvmpipe's GL_MAX_TEXTURE_SIZE (Mesa: GL_INVALID_VALUE above it)
 constexpr int kMaxLevel = 14;               // log2(16384)
-constexpr uint64_t kMaxHeldBytes = uint64_t(1) << 30;  // bounded memory: 1 GiB of RGBA8 texels held at once
 
 bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
 bool endsWith(const std::string& s, const char* p) {
@@ -103,6 +102,11 @@ void GlTextures::fail(const trace::Call& call, const std::string& what) const {
     throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what);
 }
 
+void GlTextures::charge(const trace::Call& call, uint64_t bytes) {
+    if (bytes > maxHeldBytes_ - std::min(heldBytes_, maxHeldBytes_))
+        fail(call, std::to_string(heldBytes_ + bytes) + " bytes of texels held, " + overBudget_);
+}
+
 void GlTextures::execute(const trace::Call& call) {
     const std::string& n = call.name();
     if (n == "glGenTextures" || n == "glAreTexturesResident" || n == "glPrioritizeTextures") return;  // no state
@@ -182,8 +186,7 @@ TexImage GlTextures::unpack(const trace::Call& call) {
         unpack_.rowLength > kMaxTextureSize * 64 || end > blob.size())
         fail(call, "the pixels blob holds " + std::to_string(blob.size()) + " bytes, the unpack state reads " +
                        std::to_string(end));
-    if (uint64_t(w) * uint64_t(h) * 4 > kMaxHeldBytes - std::min(heldBytes_, kMaxHeldBytes))
-        fail(call, "more than 1 GiB of texels held at once: not supported");
+    charge(call, uint64_t(w) * uint64_t(h) * 4);  // RGBA8
     img.rgba.resize(size_t(w) * size_t(h) * 4);
     for (uint64_t y = 0; y < uint64_t(h); ++y) {
         for (uint64_t x = 0; x < uint64_t(w); ++x) {
@@ -223,6 +226,7 @@ void GlTextures::compile(const trace::Call& call) {
     if (target == GL_PROXY_TEXTURE_2D) return;  // Mesa executes proxy uploads at once (they only query)
     TexImage img = unpack(call);
     heldBytes_ += img.rgba.size();
+    peakBytes_ = std::max(peakBytes_, heldBytes_);
     compiled_[call.no] = std::move(img);
 }
 
@@ -242,10 +246,12 @@ void GlTextures::texImage(const trace::Call& call) {
     const int64_t level = call.args.at(1).toSInt();
     if (level < 0 || level > kMaxLevel) fail(call, "a level outside [0, 14] (GL_INVALID_VALUE)");
     const auto it = compiled_.find(call.no);
+    if (it != compiled_.end()) charge(call, it->second.rgba.size());  // a copy of the list's image
     TexImage img = it != compiled_.end() ? it->second : unpack(call);
     Object& o = bound();
     TexImage& slot = o.levels[int(level)];
     heldBytes_ += img.rgba.size();
+    peakBytes_ = std::max(peakBytes_, heldBytes_);
     heldBytes_ -= slot.rgba.size();
     slot = std::move(img);
     o.built.reset();
@@ -336,6 +342,17 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
     if (linear && (o.wrapS == GL_CLAMP || o.wrapT == GL_CLAMP))
         fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
     if (o.built) return o.built;
+
+    // The texture the draw holds (level 0 and, mipmapped, the levels lampa builds from it): counted as held
+    // for as long as the import runs (the frame's draws keep it).
+    uint64_t bytes = 0;
+    for (uint32_t w = b.width, h = b.height;; w = std::max(1u, w / 2), h = std::max(1u, h / 2)) {
+        bytes += uint64_t(w) * h * 4;
+        if (!mipmapped || (w == 1 && h == 1)) break;
+    }
+    charge(call, bytes);
+    heldBytes_ += bytes;
+    peakBytes_ = std::max(peakBytes_, heldBytes_);
 
     auto t = std::make_shared<Texture>();
     t->name = which;

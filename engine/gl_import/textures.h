@@ -33,7 +33,9 @@ struct TexImage {
 
 class GlTextures {
 public:
-    explicit GlTextures(std::string traceName) : trace_(std::move(traceName)) {}
+    // maxHeldBytes: the texel budget (ImportLimits::maxTexelBytes); overBudget ends the message of a hit one.
+    GlTextures(std::string traceName, uint64_t maxHeldBytes, std::string overBudget)
+        : trace_(std::move(traceName)), maxHeldBytes_(maxHeldBytes), overBudget_(std::move(overBudget)) {}
 
     // True for the calls this class executes (texture objects, images, parameters, environment, pixel store).
     static bool handles(const std::string& name);
@@ -67,6 +69,9 @@ public:
     void restoreTextureBit(const Saved& s);                        // GL_TEXTURE_BIT
     void restoreUnpack(const Saved& s) { unpack_ = s.unpack; }     // GL_CLIENT_PIXEL_STORE_BIT
 
+    // The most texel bytes held at once so far (ImportUsage::texelBytes).
+    uint64_t peakBytes() const { return peakBytes_; }
+
 private:
     struct Object {
         std::map<int, TexImage> levels;
@@ -77,6 +82,8 @@ private:
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
     void texImage(const trace::Call& call);
     TexImage unpack(const trace::Call& call);
+    // `bytes` more texels are about to be held: refused over the budget, before they are allocated.
+    void charge(const trace::Call& call, uint64_t bytes);
     void texParameter(const trace::Call& call);
     void texEnv(const trace::Call& call);
     void pixelStore(const trace::Call& call);
@@ -88,7 +95,11 @@ private:
     std::map<uint64_t, Object> objects_;      // by name, 0 included
     PixelUnpack unpack_;
     std::map<uint64_t, TexImage> compiled_;  // glTexImage2D in display lists, by call number
-    uint64_t heldBytes_ = 0;                 // texels held in objects_ and compiled_ (bounded memory)
+    uint64_t maxHeldBytes_;
+    std::string overBudget_;
+    // Texels held in objects_ and compiled_, plus every texture built for a draw (forDraw: only the imported
+    // frame's draws build them, and they live as long as the frame), RGBA8.
+    uint64_t heldBytes_ = 0, peakBytes_ = 0;
 };
 
 }  // namespace lampa::gl_import

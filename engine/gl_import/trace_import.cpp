@@ -8,7 +8,7 @@ namespace lampa::gl_import {
 
 ImportResult importTrace(const ImportRequest& req) {
     auto reader = trace::TraceReader::openFile(req.tracePath);
-    GlMachine machine(req.tracePath, req.skipUnsupported);
+    GlMachine machine(req.tracePath, req.skipUnsupported, req.limits);
     const uint64_t targetFrame = req.frame.value_or(0);
     ImportResult r;
     uint64_t frameNo = 0, calls = 0;
@@ -31,6 +31,7 @@ ImportResult importTrace(const ImportRequest& req) {
             r.callsRead = calls;
             r.skipped = machine.skipped();
             r.skippedCount = machine.skippedCount();
+            r.usage = machine.usage();
             return r;
         }
         if (swap) {

@@ -17,6 +17,7 @@ struct ImportRequest {
     std::optional<uint64_t> frame;  // default: frame 0
     std::optional<uint64_t> call;   // instead of frame: up to and including this call
     bool skipUnsupported = false;   // skip calls refused as unsupported (GlMachine), listing them
+    ImportLimits limits;            // the budgets, checked as the calls run (import_limits.h)
 };
 
 struct ImportResult {
@@ -26,10 +27,11 @@ struct ImportResult {
     uint64_t callsRead = 0;
     std::vector<SkippedCall> skipped;  // with skipUnsupported: the first GlMachine::kMaxSkippedListed skipped calls
     uint64_t skippedCount = 0;         // all of them
+    ImportUsage usage;                 // the most of each budget the import used
 };
 
-// Throws InputError: a malformed trace (the reader's message), a refused call, a frame or call past the end
-// (saying how many frames / calls the trace has).
+// Throws InputError: a malformed trace (the reader's message), a refused call, a budget hit (naming the call
+// and the budget's variable), a frame or call past the end (saying how many frames / calls the trace has).
 ImportResult importTrace(const ImportRequest& request);
 
 }  // namespace lampa::gl_import

@@ -16,6 +16,7 @@
 #include "core/frame_settings.h"
 #include "core/gltf_loader.h"
 #include "core/image_compare.h"
+#include "gl_import/import_limits.h"
 #include "reference/gl_context.h"
 
 namespace lampa::compare {
@@ -51,6 +52,7 @@ struct SuiteOptions {
     Levels levels;
     bool floatTarget = false;  // also compare RGBA32F renders bit for bit
     LoadLimits limits;         // the loader's limits for every scene
+    gl_import::ImportLimits importLimits;  // trace mode: the importer's budgets for every frame
     std::string goldenDir;     // golden mode: judge against goldenDir/<case name>.png instead of the reference
     bool updateGolden = false; // golden mode: write or refresh the goldens instead of judging
     std::string junitPath;     // "" none

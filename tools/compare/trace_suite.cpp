@@ -118,7 +118,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
         const fs::path gltf = dir / (name + ".gltf"), bin = dir / (name + ".bin");
         TraceFrameCase c{.tracePath = tracePath, .frame = f, .lastCall = index.frames[f].lastCall};
         try {
-            const gl_import::ImportResult r = gl_import::importTrace({tracePath, f, std::nullopt});
+            const gl_import::ImportResult r = gl_import::importTrace({tracePath, f, std::nullopt, false, o.importLimits});
             const gl_import::GltfFiles files =
                 gl_import::exportGltf(r.frame, {tracePath, r.frameNo, r.lastCall}, bin.filename().string());
             writeOutputFile(gltf.string(), std::span(reinterpret_cast<const unsigned char*>(files.json.data()),

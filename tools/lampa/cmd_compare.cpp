@@ -218,6 +218,7 @@ int compare(int argc, char** argv) {
     o.backend = reference::parseBackend(backend);
     o.frame.background = parseColor(background);
     o.limits = loadLimitsFromEnvironment();
+    o.importLimits = importLimitsFromEnvironment();
     o.sizeGiven = app.count("--size") > 0;
     o.backgroundGiven = app.count("--background") > 0;
     if (traceCount)

@@ -12,6 +12,7 @@
 #include "gl_import/gltf_export.h"
 #include "gl_import/trace_import.h"
 #include "lampa/commands.h"
+#include "lampa/load_limits_env.h"
 
 namespace lampa::cli {
 
@@ -49,10 +50,22 @@ int importTrace(int argc, char** argv) {
     outputs.declare(binPath.string());
 
     const auto t0 = std::chrono::steady_clock::now();
-    gl_import::ImportRequest req{tracePath, std::nullopt, std::nullopt, skipUnsupported};
+    gl_import::ImportRequest req{tracePath, std::nullopt, std::nullopt, skipUnsupported,
+                                 importLimitsFromEnvironment()};
     if (callOpt->count()) req.call = call;
     else req.frame = frame;
     const gl_import::ImportResult r = gl_import::importTrace(req);
+    if (!quiet) {
+        // What the import used of each budget (docs/reliability.md, "Limits": the defaults come from these
+        // numbers), before the export, which may still refuse the frame.
+        const gl_import::ImportUsage& u = r.usage;
+        std::printf("lampa: budgets used: %llu calls and %llu list calls in one frame at most, %llu calls run from "
+                    "display lists, %llu calls held in lists, %llu draws, %llu vertices, %llu texel bytes\n",
+                    static_cast<unsigned long long>(u.frameCalls), static_cast<unsigned long long>(u.frameListCalls),
+                    static_cast<unsigned long long>(u.listExpansion), static_cast<unsigned long long>(u.listedCalls),
+                    static_cast<unsigned long long>(u.frameDraws), static_cast<unsigned long long>(u.frameVertices),
+                    static_cast<unsigned long long>(u.texelBytes));
+    }
     for (const gl_import::SkippedCall& s : r.skipped) std::fprintf(stderr, "skipped: %s\n", s.message.c_str());
     if (r.skippedCount > r.skipped.size())
         std::fprintf(stderr, "skipped: %llu more calls not listed\n",

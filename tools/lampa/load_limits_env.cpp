@@ -33,6 +33,13 @@ LoadLimits loadLimitsFromEnvironment() {
     return limits;
 }
 
+gl_import::ImportLimits importLimitsFromEnvironment() {
+    gl_import::ImportLimits limits;
+    for (const gl_import::ImportLimitInfo& l : gl_import::importLimitTable())
+        readLimit(l.env, l.ceiling, l.what, limits.*l.field);
+    return limits;
+}
+
 CliLimits limitsFromEnvironment() {
     CliLimits l;
     readLimit("LAMPA_MAX_IMAGE_MEMORY", 1ull << 40, "image buffer bytes of one render", l.imageMemoryBytes);

@@ -1,9 +1,10 @@
-// The limits as the lampa CLI sets them: the defaults of LoadLimits and CliLimits, raised (or lowered) by
-// LAMPA_MAX_* environment variables (docs/loader.md and docs/reliability.md, "Limits"). The only place the
-// environment is read for limits.
+// The limits as the lampa CLI sets them: the defaults of LoadLimits, CliLimits and the trace importer's
+// ImportLimits, raised (or lowered) by LAMPA_MAX_* environment variables (docs/loader.md and
+// docs/reliability.md, "Limits"). The only place the environment is read for limits.
 #pragma once
 
 #include "core/gltf_loader.h"
+#include "gl_import/import_limits.h"
 
 namespace lampa::cli {
 
@@ -13,5 +14,8 @@ LoadLimits loadLimitsFromEnvironment();
 // LAMPA_MAX_IMAGE_MEMORY and LAMPA_MAX_IMAGE_PIXELS, parsed the same way.
 struct CliLimits;
 CliLimits limitsFromEnvironment();
+// The trace importer's budgets (import-trace, compare TRACE): every row of importLimitTable() whose variable
+// is set replaces that default, parsed the same way.
+gl_import::ImportLimits importLimitsFromEnvironment();
 
 }  // namespace lampa::cli
