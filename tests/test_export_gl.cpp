@@ -289,6 +289,26 @@ TEST(ExportGlCli, HostileNamesStayInComments) {
     if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
+// At the largest --size, 16384x16384, the program still links: its image buffers (1 GiB each) are allocated
+// at run time; three static arrays of WIDTH * HEIGHT * 4 bytes did not link (x86-64's default code model
+// reaches 2 GiB of data). No array of the program is sized by --size. Built, not run (it would draw 2^28
+// pixels).
+TEST(ExportGlCli, TheLargestSizeWritesAProgramThatLinks) {
+    const fs::path dir = workDir("largest");
+    const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_lecture_example.gltf";
+    const std::string c = (dir / "scene.c").string(), exe = (dir / "scene").string();
+    const auto exp = runLampa("export-gl '" + scene + "' -o '" + c + "' --size 16384x16384");
+    ASSERT_EQ(exp.status, 0) << exp.output;
+    std::ifstream in(c);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("#define WIDTH 16384\n#define HEIGHT 16384\n"), std::string::npos);
+    for (const char* sized : {"[WIDTH", "[HEIGHT", "WIDTH * HEIGHT * 4]", "16384 * 4", "16384]"})
+        EXPECT_EQ(text.find(sized), std::string::npos) << "an array sized by --size: " << sized;
+    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 '" + c + "' -o '" + exe + "' -lOSMesa -lpng -lm");
+    EXPECT_EQ(cc.status, 0) << "the program does not build:\n" << cc.output;
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
 TEST(ExportGlCli, AnOutputThatIsTheSceneIsRefused) {
     const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_diffuse.gltf";
     const auto r = runLampa("export-gl '" + scene + "' -o '" + scene + "'");

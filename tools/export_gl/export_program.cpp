@@ -77,16 +77,37 @@ static int open_glx_window(struct glx_window *w)
 }
 #endif
 
-/* glReadPixels gives the bottom row first; PNG wants the top row first. */
-static void read_pixels_top_first(GLubyte *top_first)
+/* WIDTH x HEIGHT RGBA8 bytes, or NULL after a message. Image buffers are allocated at run time, never
+   static: static arrays of WIDTH * HEIGHT * 4 bytes do not link past 2 GiB of data (x86-64's default code
+   model), which two of them reach at 16384x16384. */
+static GLubyte *allocate_image(const char *what)
 {
-    static GLubyte bottom_first[WIDTH * HEIGHT * 4];
+    GLubyte *pixels = malloc((size_t)WIDTH * HEIGHT * 4);
+    if (!pixels) fprintf(stderr, "cannot allocate %lu bytes for %s\n", (unsigned long)WIDTH * HEIGHT * 4, what);
+    return pixels;
+}
+
+/* glReadPixels gives the bottom row first; PNG wants the top row first: the rows are swapped in place.
+   Returns 0 on success. */
+static int read_pixels_top_first(GLubyte *pixels)
+{
+    GLubyte *row = malloc((size_t)WIDTH * 4);
     int y;
+    if (!row) {
+        fprintf(stderr, "cannot allocate a row of %d pixels\n", WIDTH);
+        return 1;
+    }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, bottom_first);
+    glReadPixels(0, 0, WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
     check_gl("reading the pixels");
-    for (y = 0; y < HEIGHT; ++y)
-        memcpy(top_first + (size_t)y * WIDTH * 4, bottom_first + (size_t)(HEIGHT - 1 - y) * WIDTH * 4, WIDTH * 4);
+    for (y = 0; y < HEIGHT / 2; ++y) {
+        GLubyte *top = pixels + (size_t)y * WIDTH * 4, *bottom = pixels + (size_t)(HEIGHT - 1 - y) * WIDTH * 4;
+        memcpy(row, top, (size_t)WIDTH * 4);
+        memcpy(top, bottom, (size_t)WIDTH * 4);
+        memcpy(bottom, row, (size_t)WIDTH * 4);
+    }
+    free(row);
+    return 0;
 }
 
 /* An 8-bit RGBA PNG, rows top first. Returns 0 on success. */
@@ -226,11 +247,13 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
     s += "/* The whole frame: every call of `lampa reference --convention gl`, in its order. */\n"
          "static void draw_frame(void)\n{\n" + writer.mainBody() + "}\n\n";
     s += "int main(int argc, char **argv)\n{\n"
-         "    static GLubyte image[WIDTH * HEIGHT * 4];\n"
          "    const char *out = argc > 1 ? argv[1] : \"scene.png\";\n"
+         "    GLubyte *image = allocate_image(\"the image\"); /* the PNG's pixels, top row first */\n"
+         "    int status;\n"
          "#ifdef LAMPA_EXPORT_GLX\n"
          "    struct glx_window w;\n"
          "    int frame;\n"
+         "    if (!image) return 3;\n"
          "    if (!open_glx_window(&w)) {\n"
          "        fprintf(stderr, \"no GLX window (is DISPLAY set?)\\n\");\n"
          "        return 3;\n"
@@ -240,24 +263,29 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "        glXSwapBuffers(w.display, w.window);\n"
          "    }\n"
          "    draw_frame(); /* once more for the PNG, read from the back buffer (after frame 2) */\n"
-         "    read_pixels_top_first(image);\n"
+         "    if (read_pixels_top_first(image) != 0) return 3;\n"
          "    glXMakeCurrent(w.display, None, NULL);\n"
          "    glXDestroyContext(w.display, w.context);\n"
          "    XDestroyWindow(w.display, w.window);\n"
          "    XCloseDisplay(w.display);\n"
          "#else\n"
-         "    static GLubyte buffer[WIDTH * HEIGHT * 4]; /* OSMesa draws here, bottom row first */\n"
-         "    OSMesaContext context = create_context();\n"
+         "    GLubyte *buffer = allocate_image(\"the OSMesa buffer\"); /* OSMesa draws here, bottom row first */\n"
+         "    OSMesaContext context;\n"
+         "    if (!image || !buffer) return 3;\n"
+         "    context = create_context();\n"
          "    if (!OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, WIDTH, HEIGHT)) {\n"
          "        fprintf(stderr, \"OSMesaMakeCurrent failed\\n\");\n"
          "        return 3;\n"
          "    }\n"
          "    OSMesaPixelStore(OSMESA_Y_UP, 1);\n"
          "    draw_frame();\n"
-         "    read_pixels_top_first(image);\n"
+         "    if (read_pixels_top_first(image) != 0) return 3;\n"
          "    OSMesaDestroyContext(context);\n"
+         "    free(buffer);\n"
          "#endif\n"
-         "    if (write_png(out, image) != 0) return 4;\n"
+         "    status = write_png(out, image);\n"
+         "    free(image);\n"
+         "    if (status != 0) return 4;\n"
          "    printf(\"%s: %dx%d\\n\", out, WIDTH, HEIGHT);\n"
          "    return 0;\n}\n";
     return s;
