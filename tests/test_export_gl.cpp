@@ -309,6 +309,40 @@ TEST(ExportGlCli, TheLargestSizeWritesAProgramThatLinks) {
     if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
+// The size budget: estimated from the scene (an upper bound of the program's text) before anything is written;
+// over it, exit 2 naming the scene, the estimate and the budget, and no output. A budget one byte under the
+// program's actual size refuses it (the estimate is never below the text).
+TEST(ExportGlCli, AProgramOverTheSizeBudgetIsRefused) {
+    const fs::path dir = workDir("budget");
+    const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_cull.gltf";
+    const std::string c = (dir / "scene.c").string();
+    const auto ok = runLampa("export-gl '" + scene + "' -o '" + c + "' --size 64x48");
+    ASSERT_EQ(ok.status, 0) << ok.output;
+    const uint64_t actual = fs::file_size(c);
+    fs::remove(c);
+    const auto r = runCommand("LAMPA_MAX_EXPORT_BYTES=" + std::to_string(actual - 1) + " " + LAMPA_BINARY +
+                              " export-gl '" + scene + "' -o '" + c + "' --size 64x48");
+    EXPECT_EQ(r.status, 2) << r.output;
+    const std::string want = "lampa: " + scene + ": export-gl: the program would be up to ";
+    const size_t at = r.output.find(want);
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const uint64_t estimate = std::stoull(r.output.substr(at + want.size()));
+    EXPECT_GE(estimate, actual);
+    EXPECT_LE(estimate, 3 * actual) << "an estimate far over the text";
+    EXPECT_NE(r.output.find(" bytes of C (1818 vertices, 9936 indices, 0 texel bytes), over the budget of " +
+                            std::to_string(actual - 1) + " bytes (LAMPA_MAX_EXPORT_BYTES=BYTES raises it)"),
+              std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(c)) << "nothing written";
+    for (const char* bad : {"0", "1e9", "1073741825", "x"}) {
+        const auto u = runCommand(std::string("LAMPA_MAX_EXPORT_BYTES=") + bad + " " + LAMPA_BINARY + " export-gl '" +
+                                  scene + "' -o '" + c + "'");
+        EXPECT_EQ(u.status, 2) << u.output;
+        EXPECT_NE(u.output.find(std::string("LAMPA_MAX_EXPORT_BYTES=") + bad + ": expected a whole number from 1 to "
+                                "1073741824"), std::string::npos) << u.output;
+    }
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
 TEST(ExportGlCli, AnOutputThatIsTheSceneIsRefused) {
     const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_diffuse.gltf";
     const auto r = runLampa("export-gl '" + scene + "' -o '" + scene + "'");

@@ -1,6 +1,7 @@
 #include "export_gl/export_program.h"
 
 #include <cstdio>
+#include <cstring>
 
 #include "core/error.h"
 #include "export_gl/c_text.h"
@@ -193,6 +194,51 @@ std::string matrixData(const CallWriter::NamedMatrix& m) {
     return s + "};\n\n";
 }
 
+// The size budget: an upper bound of the text the functions above write, from the scene's counts alone (no
+// float is formatted), so that an oversized program is refused at once and the text is reserved in one piece.
+// Floats at their longest ("-1.17549435e-38f": 9 significant digits, a sign, an exponent, the suffix); index and
+// texel text exactly; headers and comments generously.
+constexpr uint64_t kMaxFloatLiteralBytes = 16;
+// "    {{x, y, z}, {x, y, z}, {r, g, b, a}, {u, v}},\n" (vertexData).
+constexpr uint64_t kVertexLineBytes = 5 + (3 * kMaxFloatLiteralBytes + 6) + 2 + (3 * kMaxFloatLiteralBytes + 6) + 2 +
+                                      (4 * kMaxFloatLiteralBytes + 8) + 2 + (2 * kMaxFloatLiteralBytes + 4) + 3;
+constexpr uint64_t kHeaderBytes = 512;  // a comment and a declaration (per primitive, texture level, matrix)
+
+struct ProgramEstimate {
+    uint64_t bytes = 0, vertices = 0, indices = 0, texelBytes = 0;
+};
+
+uint64_t indexTextBytes(const std::vector<uint32_t>& indices) {  // vertexData's index lines, exactly
+    uint64_t n = 0;
+    for (size_t i = 0; i < indices.size(); ++i) {
+        if (i % 3 == 0) n += (i % 24 == 0) ? 5 : 2;
+        uint64_t digits = 1;
+        for (uint32_t v = indices[i]; v >= 10; v /= 10) ++digits;
+        n += digits + 1 + (i % 3 != 2 ? 1 : 0);
+    }
+    return n;
+}
+
+ProgramEstimate estimateProgram(const Scene& scene, const CallWriter& writer, const ExportInfo& info) {
+    ProgramEstimate e;
+    e.bytes = std::strlen(kSupport) + writer.mainBody().size() + 8 * kHeaderBytes + info.source.size() +
+              info.camera.size() + info.version.size();
+    for (const CFunction& f : writer.functions()) e.bytes += f.name.size() + f.comment.size() * 4 + f.body.size() + 64;
+    e.bytes += writer.matricesUsed().size() * (kHeaderBytes + 16 * (kMaxFloatLiteralBytes + 2));
+    for (int k : writer.primitivesUsed()) {
+        const Primitive& p = scene.primitives[size_t(k)];
+        e.vertices += p.vertices.size();
+        e.indices += p.indices.size();
+        e.bytes += kHeaderBytes + p.vertices.size() * kVertexLineBytes + indexTextBytes(p.indices);
+    }
+    for (const auto& [t, l] : writer.textureLevelsUsed()) {
+        const uint64_t n = scene.textures[size_t(t)].levels[size_t(l)].pixels.size();
+        e.texelBytes += n;
+        e.bytes += kHeaderBytes + 5 * n + 5 * ((n + 15) / 16);  // "0xNN," each, "\n    " every 16
+    }
+    return e;
+}
+
 std::string functionText(const CFunction& f) {
     std::string s = "/* ";
     for (char c : f.comment) s += c == '\n' ? std::string("\n   ") : std::string(1, c);
@@ -203,7 +249,7 @@ std::string functionText(const CFunction& f) {
 }  // namespace
 
 std::string exportProgram(const Scene& scene, const ViewSetup& view, const FrameSettings& frame,
-                          const ExportInfo& info) {
+                          const ExportInfo& info, const ExportLimits& limits) {
     if (frame.width <= 0 || frame.height <= 0 || frame.width > 16384 || frame.height > 16384)
         throw UsageError("export-gl: image size " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                          " is out of range (1..16384)");
@@ -214,9 +260,17 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
                                              .convention = reference::ClipConvention::Gl,
                                              .framebufferObject = false};
     reference::sequence::drawSceneCalls(writer, scene, view, settings);
+    const ProgramEstimate estimate = estimateProgram(scene, writer, info);
+    if (estimate.bytes > limits.maxProgramBytes)
+        throw InputError(info.source + ": export-gl: the program would be up to " + std::to_string(estimate.bytes) +
+                         " bytes of C (" + std::to_string(estimate.vertices) + " vertices, " +
+                         std::to_string(estimate.indices) + " indices, " + std::to_string(estimate.texelBytes) +
+                         " texel bytes), over the budget of " + std::to_string(limits.maxProgramBytes) +
+                         " bytes (LAMPA_MAX_EXPORT_BYTES=BYTES raises it)");
 
     const std::string w = std::to_string(frame.width), h = std::to_string(frame.height);
     std::string s;
+    s.reserve(estimate.bytes);  // one allocation (the estimate is an upper bound): no copies as the text grows
     s += "/* " + commentText(info.source, 200) + " as a GL 1.x program: written by lampa export-gl " +
          commentText(info.version) + ",\n   camera \"" + commentText(info.camera) + "\", " + w + "x" + h + ".\n\n";
     s += "   It makes the calls `lampa reference --convention gl` makes for this scene, in the same order, and\n"

@@ -11,6 +11,7 @@
 #include "job/render_job.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
+#include "lampa/load_limits_env.h"
 
 namespace lampa::cli {
 
@@ -24,12 +25,15 @@ int exportGl(int argc, char** argv) {
     app.add_option("scene", request.scenePath, "glTF scene (.gltf / .glb)")->required();
     app.add_option("-o,--output", out, "output C source (build: cc -std=c99 scene.c -lOSMesa -lpng -lm)")->required();
     addJobOptions(app, options);  // --size: the program's PNG
-    setFooter(app, "0 ok, 2 bad usage or bad input, 4 output not writable",
+    setFooter(app,
+              "0 ok, 2 bad usage or bad input (also a program over the size budget: LAMPA_MAX_EXPORT_BYTES, default "
+              "256 MiB), 4 output not writable",
               "The program makes the reference's GL calls in its order (gl clip convention, OSMesa): its PNG equals\n"
               "lampa reference --convention gl bit for bit. The output must be a regular file or a new path and no "
               "input.");
     if (!parseArguments(app, "export-gl", argc, argv)) return exit_code::kOk;
     fillJobRequest(app, options);
+    const export_gl::ExportLimits limits = exportLimitsFromEnvironment();  // before any work
 
     OutputFiles outputs;
     job::declareInputs(request, outputs);
@@ -38,7 +42,8 @@ int exportGl(int argc, char** argv) {
     outputs.addInputs(job.inputFiles);
     const std::string program = export_gl::exportProgram(
         job.scene, job.view, job.frame,
-        export_gl::ExportInfo{.source = request.scenePath, .camera = job.camera.name, .version = LAMPA_VERSION});
+        export_gl::ExportInfo{.source = request.scenePath, .camera = job.camera.name, .version = LAMPA_VERSION},
+        limits);
     outputs.write(out, program);
     outputs.commit();
     std::printf("%s: %dx%d, camera \"%s\", %zu bytes of C\n", out.c_str(), job.frame.width, job.frame.height,

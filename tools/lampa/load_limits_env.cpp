@@ -40,6 +40,13 @@ gl_import::ImportLimits importLimitsFromEnvironment() {
     return limits;
 }
 
+export_gl::ExportLimits exportLimitsFromEnvironment() {
+    export_gl::ExportLimits limits;
+    readLimit("LAMPA_MAX_EXPORT_BYTES", export_gl::kMaxProgramBytesCeiling, "bytes of C export-gl writes",
+              limits.maxProgramBytes);
+    return limits;
+}
+
 CliLimits limitsFromEnvironment() {
     CliLimits l;
     readLimit("LAMPA_MAX_IMAGE_MEMORY", 1ull << 40, "image buffer bytes of one render", l.imageMemoryBytes);

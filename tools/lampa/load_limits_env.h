@@ -1,9 +1,10 @@
-// The limits as the lampa CLI sets them: the defaults of LoadLimits, CliLimits and the trace importer's
-// ImportLimits, raised (or lowered) by LAMPA_MAX_* environment variables (docs/loader.md and
-// docs/reliability.md, "Limits"). The only place the environment is read for limits.
+// The limits as the lampa CLI sets them: the defaults of LoadLimits, CliLimits, the trace importer's
+// ImportLimits and export-gl's ExportLimits, raised (or lowered) by LAMPA_MAX_* environment variables
+// (docs/loader.md and docs/reliability.md, "Limits"). The only place the environment is read for limits.
 #pragma once
 
 #include "core/gltf_loader.h"
+#include "export_gl/export_program.h"
 #include "gl_import/import_limits.h"
 
 namespace lampa::cli {
@@ -17,5 +18,7 @@ CliLimits limitsFromEnvironment();
 // The trace importer's budgets (import-trace, compare TRACE): every row of importLimitTable() whose variable
 // is set replaces that default, parsed the same way.
 gl_import::ImportLimits importLimitsFromEnvironment();
+// export-gl's size budget: LAMPA_MAX_EXPORT_BYTES, parsed the same way.
+export_gl::ExportLimits exportLimitsFromEnvironment();
 
 }  // namespace lampa::cli
