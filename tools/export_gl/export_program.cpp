@@ -141,11 +141,12 @@ static int write_png(const char *path, const GLubyte *rgba)
 }
 )";
 
-std::string vertexData(const Scene& scene, int k) {
+// The data functions append to the program's text (one copy of the largest array's text, not two).
+void appendVertexData(std::string& s, const Scene& scene, int k) {
     const Primitive& p = scene.primitives[size_t(k)];
     const std::string what = scene.sourcePath + ": primitive " + std::to_string(k) + " (vertex data)";
-    std::string s = "/* Primitive " + std::to_string(k) + ": " + std::to_string(p.vertices.size()) + " vertices, " +
-                    std::to_string(p.indices.size() / 3) + " triangles. */\n";
+    s += "/* Primitive " + std::to_string(k) + ": " + std::to_string(p.vertices.size()) + " vertices, " +
+         std::to_string(p.indices.size() / 3) + " triangles. */\n";
     s += "static const struct vertex primitive" + std::to_string(k) + "_vertices[" +
          std::to_string(p.vertices.size()) + "] = {\n";
     const auto vec = [&](const float* v, int n) {
@@ -164,14 +165,13 @@ std::string vertexData(const Scene& scene, int k) {
         s += std::to_string(p.indices[i]) + ",";
         if (i % 3 != 2) s += " ";
     }
-    return s + "\n};\n\n";
+    s += "\n};\n\n";
 }
 
-std::string texelData(const Scene& scene, int t, int level) {
+void appendTexelData(std::string& s, const Scene& scene, int t, int level) {
     const TexLevel& l = scene.textures[size_t(t)].levels[size_t(level)];
-    std::string s = "/* Texture " + std::to_string(t) + " level " + std::to_string(level) + ": " +
-                    std::to_string(l.width) + "x" + std::to_string(l.height) +
-                    " RGBA8, rows from v = 0 (the image's top row) on. */\n";
+    s += "/* Texture " + std::to_string(t) + " level " + std::to_string(level) + ": " + std::to_string(l.width) +
+         "x" + std::to_string(l.height) + " RGBA8, rows from v = 0 (the image's top row) on. */\n";
     s += "static const GLubyte texture" + std::to_string(t) + "_level" + std::to_string(level) + "[" +
          std::to_string(l.pixels.size()) + "] = {";
     char buf[8];
@@ -180,7 +180,7 @@ std::string texelData(const Scene& scene, int t, int level) {
         std::snprintf(buf, sizeof buf, "0x%02x,", l.pixels[i]);
         s += buf;
     }
-    return s + "\n};\n\n";
+    s += "\n};\n\n";
 }
 
 std::string matrixData(const CallWriter::NamedMatrix& m) {
@@ -199,7 +199,7 @@ std::string matrixData(const CallWriter::NamedMatrix& m) {
 // Floats at their longest ("-1.17549435e-38f": 9 significant digits, a sign, an exponent, the suffix); index and
 // texel text exactly; headers and comments generously.
 constexpr uint64_t kMaxFloatLiteralBytes = 16;
-// "    {{x, y, z}, {x, y, z}, {r, g, b, a}, {u, v}},\n" (vertexData).
+// "    {{x, y, z}, {x, y, z}, {r, g, b, a}, {u, v}},\n" (appendVertexData).
 constexpr uint64_t kVertexLineBytes = 5 + (3 * kMaxFloatLiteralBytes + 6) + 2 + (3 * kMaxFloatLiteralBytes + 6) + 2 +
                                       (4 * kMaxFloatLiteralBytes + 8) + 2 + (2 * kMaxFloatLiteralBytes + 4) + 3;
 constexpr uint64_t kHeaderBytes = 512;  // a comment and a declaration (per primitive, texture level, matrix)
@@ -208,7 +208,7 @@ struct ProgramEstimate {
     uint64_t bytes = 0, vertices = 0, indices = 0, texelBytes = 0;
 };
 
-uint64_t indexTextBytes(const std::vector<uint32_t>& indices) {  // vertexData's index lines, exactly
+uint64_t indexTextBytes(const std::vector<uint32_t>& indices) {  // appendVertexData's index lines, exactly
     uint64_t n = 0;
     for (size_t i = 0; i < indices.size(); ++i) {
         if (i % 3 == 0) n += (i % 24 == 0) ? 5 : 2;
@@ -291,8 +291,8 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "    GLfloat uv[2];\n};\n\n";
     s += "/* ---- Data: matrices, geometry, texels. ---- */\n\n";
     for (const auto& m : writer.matricesUsed()) s += matrixData(m);
-    for (int k : writer.primitivesUsed()) s += vertexData(scene, k);
-    for (const auto& [t, l] : writer.textureLevelsUsed()) s += texelData(scene, t, l);
+    for (int k : writer.primitivesUsed()) appendVertexData(s, scene, k);
+    for (const auto& [t, l] : writer.textureLevelsUsed()) appendTexelData(s, scene, t, l);
     if (writer.textureNameCount() > 0)
         s += "static GLuint texture_names[" + std::to_string(writer.textureNameCount()) + "];\n\n";
     s += kSupport;
