@@ -148,3 +148,29 @@ TEST(LoaderTextures, HostileImagesAreRefusedNamingTheImage) {
         expectRefused(b.writeGltf(dir, "budget"), "images[0]: decoded textures would exceed", o);
     }
 }
+
+// A header claiming more pixels than its file can encode is refused before stb_image decodes it: its JPEG
+// decoder allocated and filled buffers for the declared size first (a 23-byte JPEG claiming 16384x16384
+// reached 2.1 GB RSS and 3 s before "outofmem"). Linear filters, so the decoded-texture budget (1 GiB) passes.
+TEST(LoaderTextures, AHeaderClaimingMoreThanItsDataIsRefusedBeforeDecoding) {
+    TempDir dir;
+    const json linear = {{"minFilter", 9729}, {"magFilter", 9729}};
+    {   // baseline JPEG: SOI, a frame header of 16384x16384 with 3 components, EOI; no scan data
+        const std::vector<unsigned char> jpg = {0xFF, 0xD8, 0xFF, 0xC0, 0x00, 0x11, 0x08, 0x40, 0x00, 0x40, 0x00, 0x03,
+                                                0x01, 0x11, 0x00, 0x02, 0x11, 0x00, 0x03, 0x11, 0x00, 0xFF, 0xD9};
+        GltfBuilder b = texturedTriangle(json::object(), linear);
+        const int v = b.view(jpg.data(), jpg.size());
+        b.doc["images"][0] = {{"bufferView", v}, {"mimeType", "image/jpeg"}};
+        expectRefused(b.writeGlb(dir, "jpeg"), "images[0]: the header claims 16384x16384: 4194304 blocks of 8x8 pixels, "
+                                               "more than the 23 bytes of the JPEG can hold (at least one bit a block)");
+    }
+    {   // PNG: the 2x2 image's header rewritten to 16384x16384 (its 16 bytes of pixels stay)
+        std::vector<unsigned char> png = pngBytes(dir);
+        for (int off : {16, 20}) png[size_t(off)] = 0, png[size_t(off) + 1] = 0, png[size_t(off) + 2] = 0x40, png[size_t(off) + 3] = 0;
+        GltfBuilder b = texturedTriangle(json::object(), linear);
+        const int v = b.view(png.data(), png.size());
+        b.doc["images"][0] = {{"bufferView", v}, {"mimeType", "image/png"}};
+        expectRefused(b.writeGlb(dir, "png"), "images[0]: the header claims 16384x16384: 1073741824 bytes of pixels, "
+                                              "more than the " + std::to_string(png.size()) + " bytes of the PNG can hold");
+    }
+}

@@ -1,8 +1,10 @@
 #include "core/gltf_textures.h"
 
+#include <algorithm>
 #include <climits>
 #include <cstdlib>
 #include <memory>
+#include <string>
 
 #include <stb/stb_image.h>
 
@@ -10,6 +12,40 @@
 #include "core/gltf_extensions.h"
 
 namespace lampa::gltf {
+namespace {
+
+// The least data an image of w x h can be encoded in, for the formats stb_image decodes here, so that a
+// header claiming more than its file can hold is refused before stb_image allocates for it (its JPEG decoder
+// allocates and fills buffers for the declared size first: a 30-byte JPEG claiming 16384x16384 reached 2.1 GB):
+// - PNG: deflate expands at most 1032:1 (RFC 1951: a 258-byte match costs at least 2 bits; the rule
+//   compare's PNG reader applies, image.cpp), and the filtered rows hold at least w * h * channels * depth / 8
+//   bytes (IHDR bit depth and colour type, PNG 1.2 section 4.1.1);
+// - JPEG (baseline and progressive Huffman; stb_image decodes no arithmetic coding): the full-resolution
+//   component has ceil(w / 8) * ceil(h / 8) blocks, and each costs at least one bit (its DC code: Huffman
+//   codes are 1 to 16 bits, ITU T.81 annex C), so N bytes hold at most 8 N blocks.
+// Returns "" when the data can hold the image, else why not.
+std::string dataTooSmall(const std::vector<unsigned char>& d, int w, int h) {
+    const uint64_t n = d.size(), pixels = uint64_t(w) * uint64_t(h);
+    static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (n >= 26 && std::equal(kPng, kPng + 8, d.data())) {
+        const uint64_t depth = d[24], type = d[25];
+        const uint64_t channels = type == 2 ? 3 : type == 4 ? 2 : type == 6 ? 4 : 1;  // grey, palette: 1
+        const uint64_t bytes = (pixels * channels * depth + 7) / 8;
+        if (bytes > 1032 * n + 4096)
+            return std::to_string(bytes) + " bytes of pixels, more than the " + std::to_string(n) +
+                   " bytes of the PNG can hold (deflate expands at most 1032:1)";
+        return {};
+    }
+    if (n >= 2 && d[0] == 0xFF && d[1] == 0xD8) {
+        const uint64_t blocks = (uint64_t(w) + 7) / 8 * ((uint64_t(h) + 7) / 8);
+        if (blocks > 8 * n)
+            return std::to_string(blocks) + " blocks of 8x8 pixels, more than the " + std::to_string(n) +
+                   " bytes of the JPEG can hold (at least one bit a block)";
+    }
+    return {};
+}
+
+}  // namespace
 
 TextureDecoder::BaseColor TextureDecoder::baseColorTexture(size_t material, const nlohmann::json& materialJson,
                                                            std::vector<Texture>& textures) {
@@ -70,6 +106,8 @@ Texture TextureDecoder::decode(int textureIndex) {
     if (w <= 0 || h <= 0 || uint64_t(w) > limits_.maxImagePixels / uint64_t(h))
         throw InputError(where + ": image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the pixel limit of " + std::to_string(limits_.maxImagePixels) + " " +
                          limitHint(&LoadLimits::maxImagePixels));
+    if (const std::string why = dataTooSmall(bytes, w, h); !why.empty())
+        throw InputError(where + ": the header claims " + std::to_string(w) + "x" + std::to_string(h) + ": " + why);
     // RGBA8 with a full mip chain is below 4/3 of the base level; checked before decoding.
     const uint64_t need = uint64_t(w) * uint64_t(h) * 4 * (out.sampler.mipmapped ? 4 : 3) / 3;
     if (need > limits_.maxTextureBytes - std::min(bytes_, limits_.maxTextureBytes))
