@@ -183,6 +183,23 @@ TEST(TraceHostile, AbsurdLengthsAndCounts) {
     EXPECT_NE(msg.find("maxCallBytes"), std::string::npos) << msg;
 }
 
+// A blob declaring the most ReadLimits allows (512 MiB) in a trace that ends right after the length: the
+// reader allocated all of it before finding the end (567 MB RSS for 500 MiB); it now reads a blob in pieces as
+// its bytes arrive. `lampa trace-info` under an address-space limit of 600 MB (it starts at under 250 MB):
+// out of memory (exit 70) before, the cut reported now.
+TEST(TraceHostile, ABlobLongerThanTheFileIsNotAllocatedAhead) {
+    TraceBytes t;
+    t.header6().enterNew(0, 1, "glTexImage2D", {"pixels"}).byte(1).uint(0).byte(0x08).uint(uint64_t(512) << 20);
+    const fs::path path = fs::temp_directory_path() / ("lampa-blob-" + std::to_string(::getpid()) + ".trace");
+    std::ofstream(path, std::ios::binary) << snappyContainer(t.s);
+    // ASan reserves terabytes of address space for its shadow: no address limit under tools/check_sanitize.sh.
+    const std::string limit = std::getenv("LAMPA_SANITIZED") ? "" : "ulimit -v 600000; ";
+    const CommandResult r = runCommand(limit + std::string(LAMPA_BINARY) + " trace-info '" + path.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("call 0 glTexImage2D: truncated blob"), std::string::npos) << r.output;
+    fs::remove(path);
+}
+
 TEST(TraceHostile, DeepNesting) {
     TraceBytes t;
     t.header6().enterNew(0, 1, "glFoo", {"a"}).byte(1).uint(0);

@@ -2,6 +2,7 @@
 // length, count, id and depth checked against ReadLimits before it is used.
 #include "trace/trace_reader.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -202,8 +203,15 @@ struct TraceReader::Parse {
                 const uint64_t n = bounded("blob length", lim.maxBlobBytes);
                 charge(n);
                 BlobValue b;
-                b.bytes.resize(size_t(n));
-                if (n) bytes(b.bytes.data(), size_t(n), "blob");
+                // Read in pieces of at most one chunk, the vector growing as the bytes arrive: a length the
+                // file does not hold costs only what is there (a 500 MiB blob declared in a 60-byte trace
+                // was allocated, 567 MB RSS, before the end of the file was found).
+                for (uint64_t done = 0; done < n;) {
+                    const size_t piece = size_t(std::min<uint64_t>(n - done, uint64_t(1) << 20));
+                    b.bytes.resize(size_t(done) + piece);
+                    bytes(b.bytes.data() + done, piece, "blob");
+                    done += piece;
+                }
                 v.data = std::move(b);
                 break;
             }
