@@ -1,6 +1,7 @@
 #include "export_gl/export_program.h"
 
 #include <cstdio>
+#include <cstring>
 
 #include "core/error.h"
 #include "export_gl/c_text.h"
@@ -77,16 +78,37 @@ static int open_glx_window(struct glx_window *w)
 }
 #endif
 
-/* glReadPixels gives the bottom row first; PNG wants the top row first. */
-static void read_pixels_top_first(GLubyte *top_first)
+/* WIDTH x HEIGHT RGBA8 bytes, or NULL after a message. Image buffers are allocated at run time, never
+   static: static arrays of WIDTH * HEIGHT * 4 bytes do not link past 2 GiB of data (x86-64's default code
+   model), which two of them reach at 16384x16384. */
+static GLubyte *allocate_image(const char *what)
 {
-    static GLubyte bottom_first[WIDTH * HEIGHT * 4];
+    GLubyte *pixels = malloc((size_t)WIDTH * HEIGHT * 4);
+    if (!pixels) fprintf(stderr, "cannot allocate %lu bytes for %s\n", (unsigned long)WIDTH * HEIGHT * 4, what);
+    return pixels;
+}
+
+/* glReadPixels gives the bottom row first; PNG wants the top row first: the rows are swapped in place.
+   Returns 0 on success. */
+static int read_pixels_top_first(GLubyte *pixels)
+{
+    GLubyte *row = malloc((size_t)WIDTH * 4);
     int y;
+    if (!row) {
+        fprintf(stderr, "cannot allocate a row of %d pixels\n", WIDTH);
+        return 1;
+    }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, bottom_first);
+    glReadPixels(0, 0, WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
     check_gl("reading the pixels");
-    for (y = 0; y < HEIGHT; ++y)
-        memcpy(top_first + (size_t)y * WIDTH * 4, bottom_first + (size_t)(HEIGHT - 1 - y) * WIDTH * 4, WIDTH * 4);
+    for (y = 0; y < HEIGHT / 2; ++y) {
+        GLubyte *top = pixels + (size_t)y * WIDTH * 4, *bottom = pixels + (size_t)(HEIGHT - 1 - y) * WIDTH * 4;
+        memcpy(row, top, (size_t)WIDTH * 4);
+        memcpy(top, bottom, (size_t)WIDTH * 4);
+        memcpy(bottom, row, (size_t)WIDTH * 4);
+    }
+    free(row);
+    return 0;
 }
 
 /* An 8-bit RGBA PNG, rows top first. Returns 0 on success. */
@@ -119,11 +141,12 @@ static int write_png(const char *path, const GLubyte *rgba)
 }
 )";
 
-std::string vertexData(const Scene& scene, int k) {
+// The data functions append to the program's text (one copy of the largest array's text, not two).
+void appendVertexData(std::string& s, const Scene& scene, int k) {
     const Primitive& p = scene.primitives[size_t(k)];
     const std::string what = scene.sourcePath + ": primitive " + std::to_string(k) + " (vertex data)";
-    std::string s = "/* Primitive " + std::to_string(k) + ": " + std::to_string(p.vertices.size()) + " vertices, " +
-                    std::to_string(p.indices.size() / 3) + " triangles. */\n";
+    s += "/* Primitive " + std::to_string(k) + ": " + std::to_string(p.vertices.size()) + " vertices, " +
+         std::to_string(p.indices.size() / 3) + " triangles. */\n";
     s += "static const struct vertex primitive" + std::to_string(k) + "_vertices[" +
          std::to_string(p.vertices.size()) + "] = {\n";
     const auto vec = [&](const float* v, int n) {
@@ -142,14 +165,13 @@ std::string vertexData(const Scene& scene, int k) {
         s += std::to_string(p.indices[i]) + ",";
         if (i % 3 != 2) s += " ";
     }
-    return s + "\n};\n\n";
+    s += "\n};\n\n";
 }
 
-std::string texelData(const Scene& scene, int t, int level) {
+void appendTexelData(std::string& s, const Scene& scene, int t, int level) {
     const TexLevel& l = scene.textures[size_t(t)].levels[size_t(level)];
-    std::string s = "/* Texture " + std::to_string(t) + " level " + std::to_string(level) + ": " +
-                    std::to_string(l.width) + "x" + std::to_string(l.height) +
-                    " RGBA8, rows from v = 0 (the image's top row) on. */\n";
+    s += "/* Texture " + std::to_string(t) + " level " + std::to_string(level) + ": " + std::to_string(l.width) +
+         "x" + std::to_string(l.height) + " RGBA8, rows from v = 0 (the image's top row) on. */\n";
     s += "static const GLubyte texture" + std::to_string(t) + "_level" + std::to_string(level) + "[" +
          std::to_string(l.pixels.size()) + "] = {";
     char buf[8];
@@ -158,7 +180,7 @@ std::string texelData(const Scene& scene, int t, int level) {
         std::snprintf(buf, sizeof buf, "0x%02x,", l.pixels[i]);
         s += buf;
     }
-    return s + "\n};\n\n";
+    s += "\n};\n\n";
 }
 
 std::string matrixData(const CallWriter::NamedMatrix& m) {
@@ -172,6 +194,51 @@ std::string matrixData(const CallWriter::NamedMatrix& m) {
     return s + "};\n\n";
 }
 
+// The size budget: an upper bound of the text the functions above write, from the scene's counts alone (no
+// float is formatted), so that an oversized program is refused at once and the text is reserved in one piece.
+// Floats at their longest ("-1.17549435e-38f": 9 significant digits, a sign, an exponent, the suffix); index and
+// texel text exactly; headers and comments generously.
+constexpr uint64_t kMaxFloatLiteralBytes = 16;
+// "    {{x, y, z}, {x, y, z}, {r, g, b, a}, {u, v}},\n" (appendVertexData).
+constexpr uint64_t kVertexLineBytes = 5 + (3 * kMaxFloatLiteralBytes + 6) + 2 + (3 * kMaxFloatLiteralBytes + 6) + 2 +
+                                      (4 * kMaxFloatLiteralBytes + 8) + 2 + (2 * kMaxFloatLiteralBytes + 4) + 3;
+constexpr uint64_t kHeaderBytes = 512;  // a comment and a declaration (per primitive, texture level, matrix)
+
+struct ProgramEstimate {
+    uint64_t bytes = 0, vertices = 0, indices = 0, texelBytes = 0;
+};
+
+uint64_t indexTextBytes(const std::vector<uint32_t>& indices) {  // appendVertexData's index lines, exactly
+    uint64_t n = 0;
+    for (size_t i = 0; i < indices.size(); ++i) {
+        if (i % 3 == 0) n += (i % 24 == 0) ? 5 : 2;
+        uint64_t digits = 1;
+        for (uint32_t v = indices[i]; v >= 10; v /= 10) ++digits;
+        n += digits + 1 + (i % 3 != 2 ? 1 : 0);
+    }
+    return n;
+}
+
+ProgramEstimate estimateProgram(const Scene& scene, const CallWriter& writer, const ExportInfo& info) {
+    ProgramEstimate e;
+    e.bytes = std::strlen(kSupport) + writer.mainBody().size() + 8 * kHeaderBytes + info.source.size() +
+              info.camera.size() + info.version.size();
+    for (const CFunction& f : writer.functions()) e.bytes += f.name.size() + f.comment.size() * 4 + f.body.size() + 64;
+    e.bytes += writer.matricesUsed().size() * (kHeaderBytes + 16 * (kMaxFloatLiteralBytes + 2));
+    for (int k : writer.primitivesUsed()) {
+        const Primitive& p = scene.primitives[size_t(k)];
+        e.vertices += p.vertices.size();
+        e.indices += p.indices.size();
+        e.bytes += kHeaderBytes + p.vertices.size() * kVertexLineBytes + indexTextBytes(p.indices);
+    }
+    for (const auto& [t, l] : writer.textureLevelsUsed()) {
+        const uint64_t n = scene.textures[size_t(t)].levels[size_t(l)].pixels.size();
+        e.texelBytes += n;
+        e.bytes += kHeaderBytes + 5 * n + 5 * ((n + 15) / 16);  // "0xNN," each, "\n    " every 16
+    }
+    return e;
+}
+
 std::string functionText(const CFunction& f) {
     std::string s = "/* ";
     for (char c : f.comment) s += c == '\n' ? std::string("\n   ") : std::string(1, c);
@@ -182,7 +249,7 @@ std::string functionText(const CFunction& f) {
 }  // namespace
 
 std::string exportProgram(const Scene& scene, const ViewSetup& view, const FrameSettings& frame,
-                          const ExportInfo& info) {
+                          const ExportInfo& info, const ExportLimits& limits) {
     if (frame.width <= 0 || frame.height <= 0 || frame.width > 16384 || frame.height > 16384)
         throw UsageError("export-gl: image size " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                          " is out of range (1..16384)");
@@ -193,9 +260,17 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
                                              .convention = reference::ClipConvention::Gl,
                                              .framebufferObject = false};
     reference::sequence::drawSceneCalls(writer, scene, view, settings);
+    const ProgramEstimate estimate = estimateProgram(scene, writer, info);
+    if (estimate.bytes > limits.maxProgramBytes)
+        throw InputError(info.source + ": export-gl: the program would be up to " + std::to_string(estimate.bytes) +
+                         " bytes of C (" + std::to_string(estimate.vertices) + " vertices, " +
+                         std::to_string(estimate.indices) + " indices, " + std::to_string(estimate.texelBytes) +
+                         " texel bytes), over the budget of " + std::to_string(limits.maxProgramBytes) +
+                         " bytes (LAMPA_MAX_EXPORT_BYTES=BYTES raises it)");
 
     const std::string w = std::to_string(frame.width), h = std::to_string(frame.height);
     std::string s;
+    s.reserve(estimate.bytes);  // one allocation (the estimate is an upper bound): no copies as the text grows
     s += "/* " + commentText(info.source, 200) + " as a GL 1.x program: written by lampa export-gl " +
          commentText(info.version) + ",\n   camera \"" + commentText(info.camera) + "\", " + w + "x" + h + ".\n\n";
     s += "   It makes the calls `lampa reference --convention gl` makes for this scene, in the same order, and\n"
@@ -216,8 +291,8 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "    GLfloat uv[2];\n};\n\n";
     s += "/* ---- Data: matrices, geometry, texels. ---- */\n\n";
     for (const auto& m : writer.matricesUsed()) s += matrixData(m);
-    for (int k : writer.primitivesUsed()) s += vertexData(scene, k);
-    for (const auto& [t, l] : writer.textureLevelsUsed()) s += texelData(scene, t, l);
+    for (int k : writer.primitivesUsed()) appendVertexData(s, scene, k);
+    for (const auto& [t, l] : writer.textureLevelsUsed()) appendTexelData(s, scene, t, l);
     if (writer.textureNameCount() > 0)
         s += "static GLuint texture_names[" + std::to_string(writer.textureNameCount()) + "];\n\n";
     s += kSupport;
@@ -226,11 +301,13 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
     s += "/* The whole frame: every call of `lampa reference --convention gl`, in its order. */\n"
          "static void draw_frame(void)\n{\n" + writer.mainBody() + "}\n\n";
     s += "int main(int argc, char **argv)\n{\n"
-         "    static GLubyte image[WIDTH * HEIGHT * 4];\n"
          "    const char *out = argc > 1 ? argv[1] : \"scene.png\";\n"
+         "    GLubyte *image = allocate_image(\"the image\"); /* the PNG's pixels, top row first */\n"
+         "    int status;\n"
          "#ifdef LAMPA_EXPORT_GLX\n"
          "    struct glx_window w;\n"
          "    int frame;\n"
+         "    if (!image) return 3;\n"
          "    if (!open_glx_window(&w)) {\n"
          "        fprintf(stderr, \"no GLX window (is DISPLAY set?)\\n\");\n"
          "        return 3;\n"
@@ -240,24 +317,29 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "        glXSwapBuffers(w.display, w.window);\n"
          "    }\n"
          "    draw_frame(); /* once more for the PNG, read from the back buffer (after frame 2) */\n"
-         "    read_pixels_top_first(image);\n"
+         "    if (read_pixels_top_first(image) != 0) return 3;\n"
          "    glXMakeCurrent(w.display, None, NULL);\n"
          "    glXDestroyContext(w.display, w.context);\n"
          "    XDestroyWindow(w.display, w.window);\n"
          "    XCloseDisplay(w.display);\n"
          "#else\n"
-         "    static GLubyte buffer[WIDTH * HEIGHT * 4]; /* OSMesa draws here, bottom row first */\n"
-         "    OSMesaContext context = create_context();\n"
+         "    GLubyte *buffer = allocate_image(\"the OSMesa buffer\"); /* OSMesa draws here, bottom row first */\n"
+         "    OSMesaContext context;\n"
+         "    if (!image || !buffer) return 3;\n"
+         "    context = create_context();\n"
          "    if (!OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, WIDTH, HEIGHT)) {\n"
          "        fprintf(stderr, \"OSMesaMakeCurrent failed\\n\");\n"
          "        return 3;\n"
          "    }\n"
          "    OSMesaPixelStore(OSMESA_Y_UP, 1);\n"
          "    draw_frame();\n"
-         "    read_pixels_top_first(image);\n"
+         "    if (read_pixels_top_first(image) != 0) return 3;\n"
          "    OSMesaDestroyContext(context);\n"
+         "    free(buffer);\n"
          "#endif\n"
-         "    if (write_png(out, image) != 0) return 4;\n"
+         "    status = write_png(out, image);\n"
+         "    free(image);\n"
+         "    if (status != 0) return 4;\n"
          "    printf(\"%s: %dx%d\\n\", out, WIDTH, HEIGHT);\n"
          "    return 0;\n}\n";
     return s;

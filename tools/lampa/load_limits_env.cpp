@@ -33,6 +33,20 @@ LoadLimits loadLimitsFromEnvironment() {
     return limits;
 }
 
+gl_import::ImportLimits importLimitsFromEnvironment() {
+    gl_import::ImportLimits limits;
+    for (const gl_import::ImportLimitInfo& l : gl_import::importLimitTable())
+        readLimit(l.env, l.ceiling, l.what, limits.*l.field);
+    return limits;
+}
+
+export_gl::ExportLimits exportLimitsFromEnvironment() {
+    export_gl::ExportLimits limits;
+    readLimit("LAMPA_MAX_EXPORT_BYTES", export_gl::kMaxProgramBytesCeiling, "bytes of C export-gl writes",
+              limits.maxProgramBytes);
+    return limits;
+}
+
 CliLimits limitsFromEnvironment() {
     CliLimits l;
     readLimit("LAMPA_MAX_IMAGE_MEMORY", 1ull << 40, "image buffer bytes of one render", l.imageMemoryBytes);
