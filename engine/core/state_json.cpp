@@ -269,14 +269,53 @@ nlohmann::json readStateFile(const std::string& path, std::string* sha256) {
     return parseStateText(bytes, path);
 }
 
+namespace {
+
+// nlohmann's DOM builder with the nesting limit checked as each array or object opens (docs/reliability.md,
+// "Limits": 64 levels), so that no recursion over the document goes deeper. Not json::parse with a
+// callback: nlohmann 3.11's callback parser scans the whole parent container at the end of every object,
+// O(n^2) in a long array of objects (a 3 MB views file of 100 001 views took 19 s to parse; 0.2 s this way).
+class DepthLimitedDom {
+public:
+    static constexpr int kMaxDepth = 64;
+    DepthLimitedDom(json& root, const std::string& path) : dom_(root), path_(path) {}
+
+    bool null() { return dom_.null(); }
+    bool boolean(bool v) { return dom_.boolean(v); }
+    bool number_integer(json::number_integer_t v) { return dom_.number_integer(v); }
+    bool number_unsigned(json::number_unsigned_t v) { return dom_.number_unsigned(v); }
+    bool number_float(json::number_float_t v, const json::string_t& text) { return dom_.number_float(v, text); }
+    bool string(json::string_t& v) { return dom_.string(v); }
+    bool binary(json::binary_t& v) { return dom_.binary(v); }
+    bool key(json::string_t& v) { return dom_.key(v); }
+    bool start_object(std::size_t n) { return open() && dom_.start_object(n); }
+    bool start_array(std::size_t n) { return open() && dom_.start_array(n); }
+    bool end_object() { return --depth_, dom_.end_object(); }
+    bool end_array() { return --depth_, dom_.end_array(); }
+    template <class Exception>
+    bool parse_error(std::size_t at, const std::string& token, const Exception& e) {
+        return dom_.parse_error(at, token, e);  // throws e (a json::exception)
+    }
+
+private:
+    bool open() {
+        if (++depth_ > kMaxDepth)
+            throw InputError(path_ + ": JSON nests deeper than " + std::to_string(kMaxDepth) + " levels");
+        return true;
+    }
+    nlohmann::detail::json_sax_dom_parser<json> dom_;
+    const std::string& path_;
+    int depth_ = 0;
+};
+
+}  // namespace
+
 nlohmann::json parseStateText(const std::vector<unsigned char>& bytes, const std::string& path) {
-    constexpr int kMaxDepth = 64;
     try {
-        return json::parse(bytes.begin(), bytes.end(), [&](int depth, json::parse_event_t, json&) {
-            if (depth > kMaxDepth)
-                throw InputError(path + ": JSON nests deeper than " + std::to_string(kMaxDepth) + " levels");
-            return true;
-        });
+        json doc;
+        DepthLimitedDom dom(doc, path);
+        json::sax_parse(bytes.begin(), bytes.end(), &dom);
+        return doc;
     } catch (const json::exception& e) {  // parse_error, and out_of_range for a number past double (1e400)
         throw InputError(path + ": not valid JSON: " + e.what());
     }
