@@ -19,15 +19,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A camera name as a file-name part: letters, digits, '-', '_' and '.' kept, anything else '_'.
+// A camera name as a file-name part: letters, digits, '-', '_' and '.' kept, anything else '_', at most
+// kMaxNameBytes of it (a name is the scene's, untrusted: 300 bytes would pass NAME_MAX with the pattern
+// around it). "" for "." and "..": as a part of the pattern's path ("{camera}/x.png") they would name the
+// folder itself or its parent; the caller numbers such a camera, as an unnamed one.
+constexpr size_t kMaxNameBytes = 64;
 std::string fileSafe(const std::string& name) {
     std::string out;
-    for (char c : name) {
+    for (char c : name.substr(0, kMaxNameBytes)) {
         const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
                         c == '_' || c == '.';
         out += ok ? c : '_';
     }
-    return out;
+    return out == "." || out == ".." ? std::string() : out;
 }
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {

@@ -23,8 +23,9 @@ TextChunks renderProvenance(const vk::DeviceInfo& device, const job::JobRequest&
 size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* preloaded = nullptr);
 
 // The views of --camera all: one per camera of `scene` (the auto-fit camera when it has none), output
-// `pattern` with "{camera}" (the camera's name, made file-safe) and "{index}" replaced; a pattern with
-// neither gets "-{camera}" before its extension ("shot.png" -> "shot-door.png").
+// `pattern` with "{camera}" (the camera's name, made file-safe: at most 64 bytes, never "." or "..") and
+// "{index}" replaced; a pattern with neither gets "-{camera}" before its extension ("shot.png" ->
+// "shot-door.png"). An unnamed camera, or one whose name repeats, is "camera<index>".
 std::vector<ViewRequest> cameraViews(const Scene& scene, const job::JobRequest& request, const std::string& pattern);
 
 }  // namespace lampa::cli
