@@ -80,7 +80,12 @@ std::vector<ViewRequest> cameraViews(const Scene& scene, const job::JobRequest& 
 size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* preloaded) {
     // Every input first, then every output checked, before any drawing (core/output_files.h).
     OutputFiles outputs;
-    for (const ViewRequest& v : views) job::declareInputs(v.request, outputs);
+    std::set<std::string> viewsFiles;
+    for (const ViewRequest& v : views) {
+        job::declareInputs(v.request, outputs);
+        // The views file is read too: a view whose output is it, or a link to it, would overwrite the list.
+        if (!v.viewsFile.empty() && viewsFiles.insert(v.viewsFile).second) outputs.addInput(v.viewsFile);
+    }
     for (const ViewRequest& v : views) {
         try {
             outputs.declare(v.output);

@@ -51,6 +51,7 @@ std::vector<ViewRequest> readViewsFile(const std::string& file, const job::JobRe
         r.object(v, at, {"scene", "output"}, {"camera", "state", "size", "background"});
         ViewRequest view;
         view.entry = source + ": " + at;
+        view.viewsFile = file;
         job::JobRequest& q = view.request;
         q = base;
         q.scenePath = resolve(folder, r.string(v["scene"], JsonReader::join(at, "scene")));

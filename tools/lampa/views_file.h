@@ -17,6 +17,7 @@ struct ViewRequest {
     job::JobRequest request;  // scene, camera, state, size, background (defaults: `base`'s)
     std::string output;
     std::string entry;        // "views.json: [3]" for messages
+    std::string viewsFile;    // the views file it came from: an input, so no output may be it (or a link to it)
 };
 
 // Reads and checks the whole file before anything is rendered. `base` carries what the command line
