@@ -80,6 +80,7 @@ target_link_libraries(lampa_tests PRIVATE lampa_trace lampa_gl_import)
 # The fuzz targets' entry functions, built into the test binary too: tests/test_fuzz_regressions.cpp replays
 # every kept fuzz input (tests/fuzz/regressions/) through them.
 target_sources(lampa_tests PRIVATE fuzz/fuzz_targets.cpp)
+target_link_libraries(lampa_tests PRIVATE lampa_cli_common)
 
 # libFuzzer executables (tests/fuzz): clang only, opt-in (top CMakeLists.txt, LAMPA_FUZZ).
 if(LAMPA_FUZZ)

@@ -40,10 +40,29 @@ TEST(FuzzRegressions, EveryKeptInputReturnsNormally) {
     std::printf("replayed %zu kept fuzz inputs\n", replayed);
 }
 
+// The committed seeds (tests/fuzz/seeds/<target>/: views files, shard results.json files, the captures of
+// tests/trace_programs) through their targets, as the first inputs of every fuzzing run.
+TEST(FuzzRegressions, EveryCommittedSeedReturnsNormally) {
+    const fs::path root = fs::path(LAMPA_SOURCE_DIR) / "tests" / "fuzz" / "seeds";
+    size_t seeds = 0;
+    for (const char* name : {"views", "shard", "trace", "state"}) {
+        const fuzz::Target* t = fuzz::findTarget(name);
+        ASSERT_TRUE(t) << name;
+        for (const auto& e : fs::directory_iterator(root / name)) {
+            const std::vector<uint8_t> b = bytesOf(e.path());
+            SCOPED_TRACE(e.path().string());
+            EXPECT_NO_THROW(t->run(b.data(), b.size()));
+            ++seeds;
+        }
+    }
+    EXPECT_GE(seeds, 20u);
+}
+
 TEST(FuzzRegressions, TargetsTakeTheProjectsOwnScenesAndEmptyInput) {
     const fuzz::Target* gltf = fuzz::findTarget("gltf");
     const fuzz::Target* extension = fuzz::findTarget("extension");
-    ASSERT_TRUE(gltf && extension && fuzz::findTarget("png") && fuzz::findTarget("state") && fuzz::findTarget("trace"));
+    ASSERT_TRUE(gltf && extension && fuzz::findTarget("png") && fuzz::findTarget("state") && fuzz::findTarget("trace") &&
+                fuzz::findTarget("views") && fuzz::findTarget("shard"));
     for (const fuzz::Target& t : fuzz::targets()) EXPECT_NO_THROW(t.run(nullptr, 0)) << t.name;
     for (const auto& e : fs::directory_iterator(fs::path(LAMPA_SOURCE_DIR) / "scenes")) {
         if (e.path().extension() != ".gltf") continue;

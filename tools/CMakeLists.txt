@@ -51,10 +51,19 @@ target_include_directories(lampa_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_viewer PUBLIC lampa_vk lampa_job lampa_explain lampa_imgui glfw)
 target_compile_definitions(lampa_viewer PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
+# The CLI's argument helpers, LAMPA_MAX_* limits and views-file reader (tools/lampa): no device, no GL. A
+# library of its own so that the views fuzz target and the tests (tests/fuzz) link the same code as lampa.
+set(LAMPA_CLI_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lampa/cli_common.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lampa/load_limits_env.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lampa/views_file.cpp)
+add_library(lampa_cli_common STATIC ${LAMPA_CLI_COMMON_SOURCES})
+target_include_directories(lampa_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lampa_cli_common PUBLIC lampa_job lampa_core CLI11::CLI11)
+
 # The one executable: lampa render | reference | compare | view | trace-info | import-trace | export-gl | explain | bench.
 file(GLOB LAMPA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lampa/*.cpp)
+list(REMOVE_ITEM LAMPA_CLI_SOURCES ${LAMPA_CLI_COMMON_SOURCES})
 add_executable(lampa ${LAMPA_CLI_SOURCES})
 target_include_directories(lampa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa PRIVATE lampa_viewer lampa_explain lampa_vk lampa_reference lampa_export_gl lampa_compare lampa_job lampa_trace lampa_gl_import CLI11::CLI11)
+target_link_libraries(lampa PRIVATE lampa_viewer lampa_explain lampa_vk lampa_reference lampa_export_gl lampa_compare lampa_job lampa_cli_common lampa_trace lampa_gl_import CLI11::CLI11)
 target_compile_definitions(lampa PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 set_target_properties(lampa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes lampa's input readers with libFuzzer (clang, ASan + UBSan): the glTF loader (JSON and GLB), the
-# PNG reader, the state file, the LAMPA_fixed_function reader and the apitrace reader
-# (tests/fuzz/fuzz_targets.h). docs/reliability.md, "Fuzzing".
+# PNG reader, the state file, the LAMPA_fixed_function reader, the apitrace reader, the views file and a
+# shard's results.json through the merge (tests/fuzz/fuzz_targets.h). docs/reliability.md, "Fuzzing".
 #   tools/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     (default: 30 s each, every target)
 # Seeds: the project's scenes and seeds (tests/fuzz/seeds), the kept regressions, and ../shared/corpus
 # when present. Each target's growing corpus lives in build-fuzz/corpus/<target> (kept between runs: a
@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(gltf png state extension trace)
+[ ${#targets[@]} -gt 0 ] || targets=(gltf png state extension trace views shard)
 dir=build-fuzz
 corpus_root=../shared/corpus
 
@@ -22,8 +22,10 @@ if ! command -v clang++ >/dev/null; then
   exit 2
 fi
 echo "fuzz: building ${targets[*]} with clang in $dir/"
+launcher=()  # ccache when present: a rebuild after a small change is quick
+command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DLAMPA_FUZZ=ON >/dev/null
+  -DCMAKE_CXX_COMPILER=clang++ -DLAMPA_FUZZ=ON "${launcher[@]}" >/dev/null
 ninja -C "$dir" -j "${JOBS:-2}" $(printf 'fuzz_%s ' "${targets[@]}") >/dev/null
 
 seed() {  # seed TARGET FILE...: copies files into the target's corpus under content names
@@ -70,9 +72,10 @@ PY
   log="$dir/fuzz-$t.log"
   echo "fuzz: $t for ${seconds}s ($(ls "$dir/corpus/$t" | wc -l) inputs to start)"
   set +e
+  # -close_fd_mask=1: the targets' own stdout (the merge's summary line) is not the log's business.
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     "$dir/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=1048576 \
-    -artifact_prefix="$dir/artifacts/$t/" -print_final_stats=1 "$dir/corpus/$t" >"$log" 2>&1
+    -close_fd_mask=1 -artifact_prefix="$dir/artifacts/$t/" -print_final_stats=1 "$dir/corpus/$t" >"$log" 2>&1
   rc=$?
   set -e
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)

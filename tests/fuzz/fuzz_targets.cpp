@@ -7,11 +7,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "compare/merge_results.h"
 #include "core/camera.h"
 #include "core/error.h"
 #include "core/gltf_loader.h"
 #include "core/image.h"
 #include "core/state_json.h"
+#include "lampa/views_file.h"
 #include "trace/trace_frames.h"
 #include "trace/trace_print.h"
 #include "trace/trace_reader.h"
@@ -140,11 +142,86 @@ void trace(const uint8_t* data, size_t size) {
     }
 }
 
+// A views file (`lampa render --views`): read and checked whole, as before any render. It names scenes,
+// states and outputs only; none is opened here.
+void views(const uint8_t* data, size_t size) {
+    try {
+        job::JobRequest base;
+        base.frame.width = 64;
+        base.frame.height = 48;
+        (void)cli::readViewsFile(writeInput("views.json", data, size), base);
+    } catch (const InputError&) {
+    } catch (const UsageError&) {
+    }
+}
+
+// A 1x1 PNG, what a shard folder's images are (their pixels do not matter to the merge, which copies them).
+const std::vector<uint8_t>& tinyPng() {
+    static const std::vector<uint8_t> png = [] {
+        const uint8_t px[4] = {255, 0, 0, 255};
+        return pngBytes(ImageView{1, 1, px});
+    }();
+    return png;
+}
+
+// The images a real shard folder holds beside its results.json: every image the document names, when the
+// name is one lampa itself writes (a plain relative path, no "..", short), so that the merge can reach its
+// copying and writing. Other names are left missing: the merge must refuse them itself.
+void writeNamedImages(const fs::path& shard, const uint8_t* data, size_t size) {
+    const nlohmann::json doc = nlohmann::json::parse(data, data + size, nullptr, /*allow_exceptions=*/false);
+    if (!doc.is_object() || !doc.contains("cases") || !doc["cases"].is_array()) return;
+    size_t written = 0;
+    for (const nlohmann::json& c : doc["cases"]) {
+        if (!c.is_object()) continue;
+        std::vector<const nlohmann::json*> names;
+        if (c.contains("images") && c["images"].is_object())
+            for (const auto& [key, v] : c["images"].items()) names.push_back(&v);
+        if (c.contains("importedScene")) names.push_back(&c["importedScene"]);
+        for (const nlohmann::json* n : names) {
+            if (!n->is_string() || written >= 32) continue;
+            const std::string rel = n->get<std::string>();
+            const fs::path p(rel);
+            if (rel.empty() || rel.size() > 200 || rel.find('\0') != std::string::npos || p.is_absolute()) continue;
+            bool plain = std::distance(p.begin(), p.end()) <= 3;
+            for (const auto& part : p) plain = plain && part != ".." && part != "." && !part.empty();
+            if (!plain) continue;
+            std::error_code ec;
+            fs::create_directories((shard / p).parent_path(), ec);
+            std::ofstream(shard / p, std::ios::binary).write(reinterpret_cast<const char*>(tinyPng().data()),
+                                                            std::streamsize(tinyPng().size()));
+            ++written;
+        }
+    }
+}
+
+// A shard folder's results.json (`lampa compare --merge SHARD --out DIR --junit J`): the folder holds the
+// document and the images it names (above); the merge goes into a fresh folder. Documented refusals:
+// InputError (a results.json that is not what lampa writes: exit 2), OutputError (an output refused by
+// core/output_files.h, e.g. two outputs naming one file: exit 4), UsageError. Anything else is a finding.
+void shard(const uint8_t* data, size_t size) {
+    const fs::path root = workDir() / "shard";
+    std::error_code ec;
+    fs::remove_all(root, ec);
+    fs::create_directories(root / "s1", ec);
+    std::ofstream(root / "s1" / "results.json", std::ios::binary)
+        .write(reinterpret_cast<const char*>(data), std::streamsize(size));
+    writeNamedImages(root / "s1", data, size);
+    try {
+        (void)compare::mergeShardResults({(root / "s1").string()}, (root / "out").string(),
+                                         (root / "out" / "junit.xml").string());
+    } catch (const InputError&) {
+    } catch (const OutputError&) {
+    } catch (const UsageError&) {
+    }
+    fs::remove_all(root, ec);
+}
+
 }  // namespace
 
 const std::vector<Target>& targets() {
     static const std::vector<Target> all = {
-        {"gltf", gltf}, {"png", png}, {"state", state}, {"extension", extension}, {"trace", trace}};
+        {"gltf", gltf},   {"png", png},     {"state", state}, {"extension", extension},
+        {"trace", trace}, {"views", views}, {"shard", shard}};
     return all;
 }
 

@@ -1,7 +1,8 @@
 // The entry points the fuzzers drive (docs/reliability.md, "Fuzzing"). Each takes any bytes and returns
-// normally: lampa's documented refusals (InputError, UsageError) are caught here; a crash, a hang, a
-// sanitizer report or any other exception escaping is a finding. The same functions replay every kept
-// regression input in ctest (tests/test_fuzz_regressions.cpp), built without libFuzzer.
+// normally: lampa's documented refusals (InputError, UsageError; for shard OutputError too) are caught
+// here; a crash, a hang, a sanitizer report or any other exception escaping is a finding. The same
+// functions replay every kept regression input in ctest (tests/test_fuzz_regressions.cpp), built without
+// libFuzzer.
 #pragma once
 
 #include <cstddef>
@@ -20,6 +21,9 @@ struct Target {
 // png: the PNG reader (compare's inputs). state: a viewer state file parsed and applied to the room.
 // extension: {"scene": ..., "light": ..., "material": ...} placed as LAMPA_fixed_function objects of a
 // fixed valid scene, so every input reaches the extension reader. trace: the apitrace reader from memory.
+// views: a `render --views` file read and checked.
+// shard: a shard folder's results.json (with the images it names) merged by `compare --merge` into a fresh
+// folder; OutputError is a documented refusal there too (an output refused, exit 4).
 const std::vector<Target>& targets();
 const Target* findTarget(const std::string& name);
 
