@@ -78,8 +78,9 @@ endif()
 target_link_libraries(lampa_tests PRIVATE lampa_trace lampa_gl_import)
 
 # The fuzz targets' entry functions, built into the test binary too: tests/test_fuzz_regressions.cpp replays
-# every kept fuzz input (tests/fuzz/regressions/) through them.
-target_sources(lampa_tests PRIVATE fuzz/fuzz_targets.cpp)
+# every kept fuzz input (tests/fuzz/regressions/) through them; the trace mutator's model is tested there too
+# (tests/test_trace_mutator.cpp).
+target_sources(lampa_tests PRIVATE fuzz/fuzz_targets.cpp fuzz/trace_model.cpp fuzz/trace_mutator.cpp)
 target_link_libraries(lampa_tests PRIVATE lampa_cli_common)
 
 # libFuzzer executables (tests/fuzz): clang only, opt-in (top CMakeLists.txt, LAMPA_FUZZ).

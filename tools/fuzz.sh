@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes lampa's input readers with libFuzzer (clang, ASan + UBSan): the glTF loader (JSON and GLB), the
-# PNG reader, the state file, the LAMPA_fixed_function reader, the apitrace reader, the views file and a
-# shard's results.json through the merge (tests/fuzz/fuzz_targets.h). docs/reliability.md, "Fuzzing".
+# PNG reader, the state file, the LAMPA_fixed_function reader, the apitrace reader and importer (with a
+# structure-aware mutator), the views file and a shard's results.json through the merge
+# (tests/fuzz/fuzz_targets.h). docs/reliability.md, "Fuzzing".
 #   tools/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     (default: 30 s each, every target)
 # Seeds: the project's scenes and seeds (tests/fuzz/seeds), the kept regressions, and ../shared/corpus
 # when present. Each target's growing corpus lives in build-fuzz/corpus/<target> (kept between runs: a

@@ -13,6 +13,9 @@
 #include "core/gltf_loader.h"
 #include "core/image.h"
 #include "core/state_json.h"
+#include "fuzz/trace_model.h"
+#include "gl_import/gl_machine.h"
+#include "gl_import/gltf_export.h"
 #include "lampa/views_file.h"
 #include "trace/trace_frames.h"
 #include "trace/trace_print.h"
@@ -122,21 +125,41 @@ void extension(const uint8_t* data, size_t size) {
     loadOrRefuse(writeInput("extension.gltf", reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
-// The trace reader from memory: a clean read or InputError. Limits small enough that a fuzzing run never
-// hits its own memory cap.
+// The trace reader from memory, and every call it yields through the GL machine as `lampa import-trace
+// --skip-unsupported` runs it (engine/gl_import/trace_import.cpp): each frame, at its swap, exported as glTF.
+// Refusals are InputError (a malformed trace, a refused call, an export glTF cannot carry); the first ends
+// the import, as it ends the command. Limits small enough that a run never nears its own memory cap.
 void trace(const uint8_t* data, size_t size) {
-    trace::ReadLimits limits;
-    limits.maxChunkBytes = 4 << 20;
-    limits.maxBlobBytes = 16 << 20;
-    limits.maxCallBytes = 64 << 20;
-    limits.maxPendingBytes = 64 << 20;
-    limits.maxSignatureBytes = 16 << 20;
     try {
-        auto reader = trace::TraceReader::fromMemory(std::span<const uint8_t>(data, size), "fuzz", limits);
+        auto reader = trace::TraceReader::fromMemory(std::span<const uint8_t>(data, size), "fuzz", fuzzReadLimits());
+        gl_import::GlMachine machine("fuzz", /*skipUnsupported=*/true);
+        uint64_t frameNo = 0;
+        bool importing = true;
         while (auto call = reader.next()) {
             // Touch what a consumer touches: the name, every value's text, frame ends.
-            (void)trace::endsFrame(call->name());
+            const bool swap = trace::endsFrame(call->name());
             (void)trace::formatCall(*call);
+            if (!importing) continue;
+            try {
+                // The trace ended inside this call: what it did is unknown (trace_import.cpp), the import stops.
+                if ((call->flags & trace::call_flag::kIncomplete) && !swap) {
+                    importing = false;
+                    continue;
+                }
+                if (!swap) {
+                    machine.execute(*call);
+                    continue;
+                }
+                if (machine.hasContext()) {
+                    const gl_import::ImportedFrame frame = machine.takeFrame();
+                    (void)gl_import::exportGltf(frame, {"fuzz", frameNo, call->no, machine.skipped(), machine.skippedCount()},
+                                                "fuzz.bin");
+                }
+                machine.endFrame();
+                ++frameNo;
+            } catch (const InputError&) {
+                importing = false;  // refused: the rest of the trace is still read
+            }
         }
     } catch (const InputError&) {
     }
