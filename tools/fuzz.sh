@@ -5,7 +5,7 @@
 # (tests/fuzz/fuzz_targets.h). docs/reliability.md, "Fuzzing".
 #   tools/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     (default: 30 s each, every target)
 # Seeds: the project's scenes and seeds (tests/fuzz/seeds), the kept regressions, and ../shared/corpus
-# when present. Each target's growing corpus lives in build-fuzz/corpus/<target> (kept between runs: a
+# when present; dictionaries for the JSON targets in tests/fuzz/dicts. Each target's growing corpus lives in build-fuzz/corpus/<target> (kept between runs: a
 # long run continues where the last stopped). A crash, leak, timeout or out-of-memory input is copied to
 # tests/fuzz/regressions/<target>/ (ctest replays it: FuzzRegressions.*) and the script exits 1.
 # Prints one machine-readable line per target: "fuzz: <target> runs=N cov=C ft=F corpus=K crashes=0".
@@ -70,13 +70,15 @@ for p in sys.argv[2:]:
 PY
       ;;
   esac
+  dict=()  # keys and edge values of a JSON input (tests/fuzz/dicts/<target>.dict), when there is one
+  [ -f tests/fuzz/dicts/"$t".dict ] && dict=(-dict=tests/fuzz/dicts/"$t".dict)
   log="$dir/fuzz-$t.log"
   echo "fuzz: $t for ${seconds}s ($(ls "$dir/corpus/$t" | wc -l) inputs to start)"
   set +e
   # -close_fd_mask=1: the targets' own stdout (the merge's summary line) is not the log's business.
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     "$dir/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=1048576 \
-    -close_fd_mask=1 -artifact_prefix="$dir/artifacts/$t/" -print_final_stats=1 "$dir/corpus/$t" >"$log" 2>&1
+    -close_fd_mask=1 "${dict[@]}" -artifact_prefix="$dir/artifacts/$t/" -print_final_stats=1 "$dir/corpus/$t" >"$log" 2>&1
   rc=$?
   set -e
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
