@@ -40,6 +40,20 @@ TEST(FuzzRegressions, EveryKeptInputReturnsNormally) {
     std::printf("replayed %zu kept fuzz inputs\n", replayed);
 }
 
+// Inputs whose fix is being made on another branch (tests/fuzz/pending/README.md says which): this test
+// fails until it is merged; then the files move into tests/fuzz/regressions/.
+TEST(FuzzRegressions, PendingInputsReturnNormally) {
+    const fs::path root = fs::path(LAMPA_SOURCE_DIR) / "tests" / "fuzz" / "pending";
+    for (const fuzz::Target& t : fuzz::targets()) {
+        if (!fs::is_directory(root / t.name)) continue;
+        for (const auto& e : fs::directory_iterator(root / t.name)) {
+            const std::vector<uint8_t> b = bytesOf(e.path());
+            SCOPED_TRACE(e.path().string());
+            EXPECT_NO_THROW(t.run(b.data(), b.size()));
+        }
+    }
+}
+
 // The committed seeds (tests/fuzz/seeds/<target>/: views files, shard results.json files, the captures of
 // tests/trace_programs) through their targets, as the first inputs of every fuzzing run.
 TEST(FuzzRegressions, EveryCommittedSeedReturnsNormally) {
