@@ -28,6 +28,21 @@ void pngError(png_structp png, png_const_charp msg) {
 }
 void pngWarning(png_structp, png_const_charp) {}
 
+// Every chunk's declared length fits in the file (PNG spec 5.3: length, type, data, CRC). libpng allocates
+// an ancillary chunk's declared length before reading its data, and its own cap (8 MB) is a "benign" error,
+// a warning on read: a 319-byte file whose tEXt declared 2 GB made png_read_end allocate 2 GB.
+void checkChunkLengths(const std::vector<unsigned char>& file, const std::string& path) {
+    for (size_t at = 8; at + 8 <= file.size();) {
+        const uint64_t length = uint64_t(file[at]) << 24 | uint64_t(file[at + 1]) << 16 | uint64_t(file[at + 2]) << 8 | file[at + 3];
+        const std::string type(reinterpret_cast<const char*>(&file[at + 4]), 4);
+        if (length + 12 > file.size() - at)
+            throw InputError(path + ": bad PNG: chunk " + type + " at byte " + std::to_string(at) + " declares " +
+                             std::to_string(length) + " bytes, past the end of the file");
+        if (type == "IEND") return;
+        at += 12 + size_t(length);
+    }
+}
+
 // The PNG file in memory, handed to libpng piece by piece.
 struct MemoryReader {
     const unsigned char* data;
@@ -111,6 +126,7 @@ Image decodePng(const std::vector<unsigned char>& file, const std::string& path,
         throw InputError(path + ": file is " + std::to_string(file.size()) + " bytes, over the limit of " +
                          std::to_string(limits.maxFileBytes) + " bytes");
     if (file.size() < 8 || png_sig_cmp(file.data(), 0, 8) != 0) throw InputError(path + ": not a PNG file");
+    checkChunkLengths(file, path);
     MemoryReader source{file.data(), file.size(), 8};
     std::string what;
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &what, pngError, pngWarning);
