@@ -40,8 +40,19 @@ public:
     std::string str(const char* key) const { return at(key).is_null() ? std::string() : typed<std::string>(key); }
     template <class T>
     T typed(const char* key) const {
+        const json& v = at(key);
+        // An integer field takes a JSON integer that fits T: nlohmann's get<int>() of 1e30 or of 2^40 is a
+        // C++ conversion out of range (undefined behaviour), not an exception.
+        if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+            const bool fits = v.is_number_unsigned()  ? v.get<uint64_t>() <= uint64_t(std::numeric_limits<T>::max())
+                              : v.is_number_integer() ? v.get<int64_t>() >= int64_t(std::numeric_limits<T>::min()) &&
+                                                            (v.get<int64_t>() < 0 ||
+                                                             uint64_t(v.get<int64_t>()) <= uint64_t(std::numeric_limits<T>::max()))
+                                                      : false;
+            if (!fits) throw InputError(where_ + ": \"" + key + "\" is not " + what<T>());
+        }
         try {
-            return at(key).get<T>();
+            return v.get<T>();
         } catch (const json::exception&) {
             throw InputError(where_ + ": \"" + key + "\" is not " + what<T>());
         }
@@ -59,6 +70,7 @@ private:
     static const char* what() {
         if constexpr (std::is_same_v<T, std::string>) return "a string";
         else if constexpr (std::is_same_v<T, bool>) return "a boolean";
+        else if constexpr (std::is_integral_v<T>) return "an integer in range";
         else return "a number";
     }
     const json& j_;
