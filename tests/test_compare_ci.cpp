@@ -300,6 +300,26 @@ TEST_F(CompareCi, FakeShardsMerge) {
     EXPECT_EQ(results("out")["size"], (nlohmann::json{{"width", 2}, {"height", 2}}));
 }
 
+// Trace mode: a case's imported frame is a .gltf and the .bin it names beside it; the merge copies both, so
+// the merged scene loads (it copied the .gltf alone).
+TEST_F(CompareCi, MergeCopiesAnImportedScenesBuffer) {
+    nlohmann::json a = fakeCase("a", "a/lampa.png");
+    a["importedScene"] = "a/p-f0.gltf";
+    writeShard("s1", fakeShard(1, 1, 1, {a}));
+    std::ofstream(path("s1/a/p-f0.gltf")) << "{}";
+    std::ofstream(path("s1/a/p-f0.bin")) << "buffer";
+    const auto m = merge({"s1"}, "out");
+    ASSERT_EQ(m.status, 0) << m.output;
+    EXPECT_EQ(filesUnder(path("out")), (std::set<std::string>{"a/lampa.png", "a/p-f0.gltf", "a/p-f0.bin", "report.html",
+                                                              "results.json"}));
+    // The buffer is checked as every file of a case: a symbolic link is refused.
+    fs::remove(path("s1/a/p-f0.bin"));
+    fs::create_symlink("/etc/hostname", path("s1/a/p-f0.bin"));
+    const auto bad = merge({"s1"}, "out2");
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    EXPECT_NE(bad.output.find("symbolic link"), std::string::npos) << bad.output;
+}
+
 // An image is a plain file inside its shard folder: not a symbolic link (to a file inside or out), not
 // reached through a linked folder, not a folder. Refused naming the shard's results.json, the case and the key.
 TEST_F(CompareCi, MergeCopiesOnlyPlainFilesInsideTheShard) {

@@ -363,7 +363,16 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
                 throw InputError(named + ": drawn at " + std::to_string(c.width) + "x" + std::to_string(c.height) +
                                  ", the run's --size is " + std::to_string((*run->size)[0]) + "x" +
                                  std::to_string((*run->size)[1]));
-            for (const auto& [key, rel] : imagesOf(c)) {
+            std::vector<std::pair<std::string, std::string>> files;
+            for (const auto& [key, rel] : imagesOf(c)) files.emplace_back(key, rel);
+            // An imported frame's .gltf names its buffer beside it (trace mode writes <frame>.bin, its URI):
+            // copied with the scene, so the merged .gltf loads. Checked as every other file of the case.
+            if (!c.importedScene.empty()) {
+                const std::string bin = fs::path(c.importedScene).replace_extension(".bin").generic_string();
+                struct stat bs {};
+                if (::lstat((fs::path(dir) / bin).c_str(), &bs) == 0) files.emplace_back("importedScene's .bin", bin);
+            }
+            for (const auto& [key, rel] : files) {
                 const std::string at = named + ": " + key;
                 const FileId id = checkImageFile(fs::path(dir), rel, at);
                 const std::string to = fs::path(rel).lexically_normal().generic_string();
