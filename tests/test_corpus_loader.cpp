@@ -46,8 +46,6 @@ std::vector<std::map<std::string, std::string>> readManifest(const fs::path& pat
     if (!fs::is_directory(kCorpus / "valid") || !fs::is_directory(kCorpus / "invalid")) \
     GTEST_SKIP() << "skipped: corpus not found"
 
-bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
-
 // Files the validator rejects only for data lampa never reads (docs/loader.md, "What is not validated"):
 // KHR_materials_variants, EXT_texture_webp and the tangent-space needs of KHR_materials_anisotropy /
 // clearcoat (extensions lampa ignores when they are not required), and skins outside the scene (lampa
@@ -129,9 +127,9 @@ TEST(CorpusInvalid, ErrorsAreRefusedAndAcceptsAreSafe) {
         const std::string expected = row.at("expected");
         const fs::path file = kCorpus / "invalid" / row.at("file");
         SCOPED_TRACE(file.string() + " (" + row.at("what_is_wrong") + ")");
-        const bool mustFail = startsWith(expected, "error") && expected.find("accept") == std::string::npos &&
+        const bool mustFail = expected.starts_with("error") && expected.find("accept") == std::string::npos &&
                               !ignoredDataError(row.at("file"));
-        errors += startsWith(expected, "error") && expected.find("accept") == std::string::npos;
+        errors += expected.starts_with("error") && expected.find("accept") == std::string::npos;
         try {
             lampa::loadScene(file.string());
             if (mustFail) ADD_FAILURE() << "loaded, but the manifest says: " << expected;

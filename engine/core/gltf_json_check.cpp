@@ -185,8 +185,6 @@ void walk(const std::string& f, const json& v, const std::string& where, const s
     }
 }
 
-bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
-
 // "data:[<mediatype>][;base64],<data>": returns the media type, or throws when it is not a data uri we read.
 std::string dataUriMime(const std::string& uri, const std::string& where) {
     const size_t comma = uri.find(',');
@@ -228,7 +226,7 @@ void checkBuffers(const SceneFile& s, const json& doc, const LoadLimits& limits)
         }
         if (!u->is_string()) throw InputError(where + ".uri: not a string");
         const std::string uri = u->get<std::string>();
-        if (startsWith(uri, "data:")) {
+        if (uri.starts_with("data:")) {
             const std::string mime = dataUriMime(uri, where + ".uri");
             if (mime != "application/octet-stream" && mime != "application/gltf-buffer")
                 throw InputError(where + ".uri: data uri media type \"" + mime + "\" is not a buffer type");
@@ -281,7 +279,7 @@ void checkImages(const SceneFile& s, const json& doc, const LoadLimits& limits) 
         if (!hasUri) continue;
         if (!im["uri"].is_string()) throw InputError(where + ".uri: not a string");
         const std::string uri = im["uri"].get<std::string>();
-        if (startsWith(uri, "data:")) {
+        if (uri.starts_with("data:")) {
             const std::string mime = dataUriMime(uri, where + ".uri");
             if (mime != "image/png" && mime != "image/jpeg")
                 throw InputError(where + ".uri: data uri media type \"" + mime + "\" is not image/png or image/jpeg");

@@ -18,8 +18,6 @@
 namespace lampa::gl_import {
 namespace {
 
-bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
-
 // Bytes of one component of a GL data type; 0 for a type that is none of them.
 size_t typeBytes(uint64_t type) {
     switch (type) {
@@ -101,14 +99,14 @@ constexpr const char* kOtherArrayNames[4] = {"GL_SECONDARY_COLOR_ARRAY", "GL_FOG
 // GL 1.5+ buffer objects and GL 2.0 shaders (and their ARB forms): a program built on them is not a GL 1.x
 // fixed-function program; the name of the feature, or nullptr.
 const char* gl2Feature(const std::string& n) {
-    if (startsWith(n, "glBufferData") || startsWith(n, "glBufferSubData") || startsWith(n, "glMapBuffer"))
+    if (n.starts_with("glBufferData") || n.starts_with("glBufferSubData") || n.starts_with("glMapBuffer"))
         return "vertex buffer objects (GL 1.5+)";
-    if (startsWith(n, "glCreateShader") || startsWith(n, "glShaderSource") || startsWith(n, "glCompileShader") ||
-        startsWith(n, "glCreateProgram") || startsWith(n, "glLinkProgram") || startsWith(n, "glAttachShader") ||
-        startsWith(n, "glAttachObject") || startsWith(n, "glVertexAttribPointer") ||
-        startsWith(n, "glEnableVertexAttribArray") || n == "glProgramStringARB" || n == "glBindProgramARB")
+    if (n.starts_with("glCreateShader") || n.starts_with("glShaderSource") || n.starts_with("glCompileShader") ||
+        n.starts_with("glCreateProgram") || n.starts_with("glLinkProgram") || n.starts_with("glAttachShader") ||
+        n.starts_with("glAttachObject") || n.starts_with("glVertexAttribPointer") ||
+        n.starts_with("glEnableVertexAttribArray") || n == "glProgramStringARB" || n == "glBindProgramARB")
         return "shaders (GL 2.0)";
-    if (startsWith(n, "glBindVertexArray")) return "vertex array objects (GL 3.0)";
+    if (n.starts_with("glBindVertexArray")) return "vertex array objects (GL 3.0)";
     return nullptr;
 }
 
@@ -138,12 +136,12 @@ bool isClientArrayDraw(const std::string& n) {
 bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
     if (const char* feature = gl2Feature(n))
         throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + n + ": " + feature + ": not supported");
-    if (startsWith(n, "glUseProgram")) {
+    if (n.starts_with("glUseProgram")) {
         if (call.args.at(0).toUInt() != 0)
             throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + n + ": shaders (GL 2.0): not supported");
         return true;
     }
-    if (startsWith(n, "glBindBuffer")) {
+    if (n.starts_with("glBindBuffer")) {
         // Buffer 0 unbinds: client memory again (GL 2.1 section 2.9).
         const uint64_t target = call.args.at(0).toUInt(), buffer = call.args.at(1).toUInt();
         if (buffer != 0)
@@ -152,7 +150,7 @@ bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
         if (target == GL_ELEMENT_ARRAY_BUFFER) arrays_.elementArrayBuffer = 0;
         return true;
     }
-    if (startsWith(n, "glGenBuffers") || startsWith(n, "glDeleteBuffers")) return true;  // names only: no pixel
+    if (n.starts_with("glGenBuffers") || n.starts_with("glDeleteBuffers")) return true;  // names only: no pixel
     if (n == "glEnableClientState" || n == "glDisableClientState") {
         bool* s = clientSwitch(arrays_, call.args.at(0).toUInt());
         if (!s) fail(call, "not a client array (GL_INVALID_ENUM)");

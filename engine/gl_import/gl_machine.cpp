@@ -14,14 +14,12 @@ namespace {
 
 constexpr int kMaxListNesting = 64;  // GL_MAX_LIST_NESTING (Mesa MAX_LIST_NESTING)
 
-bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
-
 // glVertex*, glNormal*, glColor* (not glColorMaterial, glColorMask, glColorPointer), glTexCoord*.
 bool isVertexAttribute(const std::string& n) {
-    if (startsWith(n, "glColor")) return n.size() > 7 && n[7] >= '0' && n[7] <= '9';
-    return (startsWith(n, "glVertex") && n.find("Pointer") == std::string::npos) ||
-           (startsWith(n, "glNormal") && n.find("Pointer") == std::string::npos) ||
-           (startsWith(n, "glTexCoord") && n.find("Pointer") == std::string::npos);
+    if (n.starts_with("glColor")) return n.size() > 7 && n[7] >= '0' && n[7] <= '9';
+    return (n.starts_with("glVertex") && n.find("Pointer") == std::string::npos) ||
+           (n.starts_with("glNormal") && n.find("Pointer") == std::string::npos) ||
+           (n.starts_with("glTexCoord") && n.find("Pointer") == std::string::npos);
 }
 
 double num(const trace::Call& c, size_t i) {
@@ -34,7 +32,7 @@ uint64_t uint(const trace::Call& c, size_t i) {
 }
 // Calls GL executes immediately even while a display list is being defined (GL 2.1 section 5.4).
 bool notCompiled(const std::string& n) {
-    return startsWith(n, "glGet") || startsWith(n, "glIs") || startsWith(n, "glX") || startsWith(n, "egl") ||
+    return n.starts_with("glGet") || n.starts_with("glIs") || n.starts_with("glX") || n.starts_with("egl") ||
            n == "glGenLists" || n == "glNewList" || n == "glEndList" || n == "glDeleteLists" || n == "glFinish" ||
            n == "glFlush" || n == "glPixelStorei" || n == "glPixelStoref" || n == "glReadPixels" ||
            n == "glRenderMode" || n == "glSelectBuffer" || n == "glFeedbackBuffer" || n == "glEnableClientState" ||
@@ -46,7 +44,7 @@ bool notCompiled(const std::string& n) {
 
 // Calls that change no pixel of a double-buffered RGBA frame lampa reproduces.
 bool noEffect(const std::string& n) {
-    return startsWith(n, "glGet") || startsWith(n, "glIs") || n == "glFinish" || n == "glFlush" || n == "glHint" ||
+    return n.starts_with("glGet") || n.starts_with("glIs") || n == "glFinish" || n == "glFlush" || n == "glHint" ||
            n == "glGenLists" || n == "glScissor" ||
            // Line and point state (GL 2.1 sections 3.3, 3.4): only points and lines use it, and lampa refuses
            // every point and line draw (and GL_LINE / GL_POINT polygon modes), naming it.
@@ -212,7 +210,7 @@ mesa::Matrix& GlMachine::top() {
 
 void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth) {
     const std::string& n = call.name();
-    if (startsWith(n, "glX") || startsWith(n, "egl")) {
+    if (n.starts_with("glX") || n.starts_with("egl")) {
         // Window-system calls: only context creation matters (a trace without it replays nothing).
         if (n.find("CreateContext") != std::string::npos || n.find("CreateNewContext") != std::string::npos)
             hasContext_ = true;
@@ -222,8 +220,8 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
         fail(call, "no context-creation call before it: glretrace would replay nothing (no current context)");
     if (begun_) {
         // GL 2.1 section 2.6.3: only vertex attributes, glMaterial, glCallList(s) and glEnd inside glBegin.
-        const bool allowed = isVertexAttribute(n) || startsWith(n, "glMaterial") || n == "glCallList" || n == "glCallLists" ||
-                             n == "glEnd" || noEffect(n) || startsWith(n, "glArrayElement");
+        const bool allowed = isVertexAttribute(n) || n.starts_with("glMaterial") || n == "glCallList" || n == "glCallLists" ||
+                             n == "glEnd" || noEffect(n) || n.starts_with("glArrayElement");
         if (!allowed) fail(call, "inside glBegin/glEnd (GL_INVALID_OPERATION); glBegin was call " + std::to_string(beginCall_));
     }
     if (noEffect(n)) return;
@@ -244,14 +242,14 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
     }
     if (n == "glEnd") return end(call);
     if (GlTextures::handles(n)) return textures_.execute(call);
-    if (startsWith(n, "glMaterial")) return material(call, n);
+    if (n.starts_with("glMaterial")) return material(call, n);
     if (n == "glMatrixMode" || n == "glLoadIdentity" || n == "glPushMatrix" || n == "glPopMatrix" ||
-        startsWith(n, "glLoadMatrix") || startsWith(n, "glMultMatrix") || startsWith(n, "glTranslate") ||
-        startsWith(n, "glRotate") || startsWith(n, "glScale") || n == "glFrustum" || n == "glOrtho")
+        n.starts_with("glLoadMatrix") || n.starts_with("glMultMatrix") || n.starts_with("glTranslate") ||
+        n.starts_with("glRotate") || n.starts_with("glScale") || n == "glFrustum" || n == "glOrtho")
         return matrixCall(call, n);
     if (n == "glEnable" || n == "glDisable") return enable(call, uint(call, 0), n == "glEnable");
-    if (startsWith(n, "glLightModel")) return lightModel(call, n);
-    if (startsWith(n, "glLight")) return light(call, n);
+    if (n.starts_with("glLightModel")) return lightModel(call, n);
+    if (n.starts_with("glLight")) return light(call, n);
 
     if (n == "glShadeModel") {
         const uint64_t m = uint(call, 0);

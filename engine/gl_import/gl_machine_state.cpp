@@ -2,8 +2,6 @@
 // and glEnd, which turns the glBegin vertices into a draw. Each block names the GL (or Mesa) rule it follows.
 #include <GL/gl.h>
 
-#include <cstring>
-
 #include "core/error.h"
 #include "core/gl_limits.h"
 #include "core/mesa_matrix_ops.h"
@@ -14,12 +12,6 @@ namespace {
 
 constexpr size_t kMaxMatrixDepth = 32;         // Mesa MAX_MODELVIEW/PROJECTION_STACK_DEPTH
 constexpr size_t kMaxTextureMatrixDepth = 10;  // Mesa MAX_TEXTURE_STACK_DEPTH
-
-bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
-bool endsWith(const std::string& s, const char* p) {
-    const size_t n = std::strlen(p);
-    return s.size() >= n && s.compare(s.size() - n, n, p) == 0;
-}
 
 std::vector<double> values(const trace::Call& c, size_t i, size_t n, bool array) {
     std::vector<double> out;
@@ -60,18 +52,18 @@ void GlMachine::matrixCall(const trace::Call& call, const std::string& n) {
         stack.pop_back();
     } else if (n == "glLoadIdentity") {
         mesa::setIdentity(top());
-    } else if (startsWith(n, "glLoadMatrix") || startsWith(n, "glMultMatrix")) {
+    } else if (n.starts_with("glLoadMatrix") || n.starts_with("glMultMatrix")) {
         // The d forms convert each element to float first (_mesa_LoadMatrixd / _mesa_MultMatrixd).
         const std::vector<double> v = values(call, 0, 16, true);
         float m[16];
         for (int i = 0; i < 16; ++i) m[i] = float(v[size_t(i)]);
-        if (startsWith(n, "glLoadMatrix")) mesa::loadf(top(), m);
+        if (n.starts_with("glLoadMatrix")) mesa::loadf(top(), m);
         else mesa::glMultMatrixf(top(), m);
-    } else if (startsWith(n, "glTranslate") || startsWith(n, "glScale")) {
+    } else if (n.starts_with("glTranslate") || n.starts_with("glScale")) {
         const std::vector<double> v = values(call, 0, 3, false);
-        if (startsWith(n, "glTranslate")) mesa::translate(top(), float(v[0]), float(v[1]), float(v[2]));
+        if (n.starts_with("glTranslate")) mesa::translate(top(), float(v[0]), float(v[1]), float(v[2]));
         else mesa::scale(top(), float(v[0]), float(v[1]), float(v[2]));
-    } else if (startsWith(n, "glRotate")) {
+    } else if (n.starts_with("glRotate")) {
         const std::vector<double> v = values(call, 0, 4, false);
         mesa::rotate(top(), float(v[0]), float(v[1]), float(v[2]), float(v[3]));
     } else {  // glFrustum, glOrtho: GLdouble arguments, cast to float by _mesa_Frustum / _mesa_Ortho
@@ -125,8 +117,8 @@ void GlMachine::light(const trace::Call& call, const std::string& n) {
     if (id < GL_LIGHT0 || id >= GL_LIGHT0 + kMaxLights) fail(call, "not GL_LIGHT0..7 (GL_INVALID_ENUM)");
     GlLight& l = gl_.lights[size_t(id - GL_LIGHT0)];
     const uint64_t pname = call.args.at(1).toUInt();
-    const bool vec = endsWith(n, "v");
-    if (endsWith(n, "i") || endsWith(n, "iv")) {
+    const bool vec = n.ends_with("v");
+    if (n.ends_with("i") || n.ends_with("iv")) {
         if (pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR)
             fail(call, "integer light colours: not supported");
     }
@@ -180,10 +172,10 @@ void GlMachine::light(const trace::Call& call, const std::string& n) {
 
 void GlMachine::lightModel(const trace::Call& call, const std::string& n) {
     const uint64_t pname = call.args.at(0).toUInt();
-    const bool vec = endsWith(n, "v");
+    const bool vec = n.ends_with("v");
     switch (pname) {
         case GL_LIGHT_MODEL_AMBIENT:
-            if (!endsWith(n, "fv")) fail(call, "integer light-model ambient: not supported");
+            if (!n.ends_with("fv")) fail(call, "integer light-model ambient: not supported");
             gl_.lightModel.ambient = vec4Of(values(call, 1, 4, true));
             return;
         case GL_LIGHT_MODEL_LOCAL_VIEWER: gl_.lightModel.localViewer = values(call, 1, 1, vec)[0] != 0; return;
@@ -202,8 +194,8 @@ void GlMachine::lightModel(const trace::Call& call, const std::string& n) {
 void GlMachine::material(const trace::Call& call, const std::string& n) {
     const uint64_t face = call.args.at(0).toUInt(), pname = call.args.at(1).toUInt();
     if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) fail(call, "not a face (GL_INVALID_ENUM)");
-    if ((endsWith(n, "i") || endsWith(n, "iv")) && pname != GL_SHININESS) fail(call, "integer material colours: not supported");
-    const bool vec = endsWith(n, "v");
+    if ((n.ends_with("i") || n.ends_with("iv")) && pname != GL_SHININESS) fail(call, "integer material colours: not supported");
+    const bool vec = n.ends_with("v");
     // _mesa_Materialfv: while GL_COLOR_MATERIAL is on, the components it tracks are not set by glMaterial.
     auto tracked = [&](ColorMaterialMode m, Face f) {
         if (!colorMaterialOn_) return false;
@@ -287,14 +279,14 @@ static float convertComponent(const std::string& type, double v) {
 void GlMachine::vertexAttribute(const trace::Call& call, const std::string& n) {
     // glVertex{2,3,4}{s,i,f,d}[v], glNormal3{b,s,i,f,d}[v], glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]; the digit
     // is the component count.
-    if (startsWith(n, "glTexCoord")) return texCoord(call, n);
-    const size_t base = startsWith(n, "glVertex") ? 8 : startsWith(n, "glNormal") ? 8 : 7;
+    if (n.starts_with("glTexCoord")) return texCoord(call, n);
+    const size_t base = n.starts_with("glVertex") ? 8 : n.starts_with("glNormal") ? 8 : 7;
     if (n.size() < base + 2 || n[base] < '2' || n[base] > '4') fail(call, "not supported");
     const size_t count = size_t(n[base] - '0');
-    const bool vec = endsWith(n, "v");
+    const bool vec = n.ends_with("v");
     const std::string type = n.substr(base + 1, n.size() - base - 1 - (vec ? 1 : 0));
     const std::vector<double> v = values(call, 0, count, vec);
-    if (startsWith(n, "glVertex")) {
+    if (n.starts_with("glVertex")) {
         // Vertex coordinates are not normalised: each is converted to float as is (GL 2.1 section 2.7).
         if (type != "f" && type != "d" && type != "i" && type != "s") fail(call, "not supported");
         if (count == 4 && float(v[3]) != 1.0f) fail(call, "a vertex w other than 1: not supported");
@@ -308,9 +300,9 @@ void GlMachine::vertexAttribute(const trace::Call& call, const std::string& n) {
         return;
     }
     const bool known = type == "f" || type == "d" || type == "b" || type == "s" || type == "i" ||
-                       (startsWith(n, "glColor") && (type == "ub" || type == "us" || type == "ui"));
+                       (n.starts_with("glColor") && (type == "ub" || type == "us" || type == "ui"));
     if (!known) fail(call, "not supported");
-    if (startsWith(n, "glNormal")) {
+    if (n.starts_with("glNormal")) {
         if (count != 3) fail(call, "not supported");
         current_.normal = glm::vec3(convertComponent(type, v[0]), convertComponent(type, v[1]), convertComponent(type, v[2]));
     } else {
@@ -332,7 +324,7 @@ void GlMachine::texCoord(const trace::Call& call, const std::string& n) {
     const size_t base = 10;
     if (n.size() < base + 2 || n[base] < '1' || n[base] > '4') fail(call, "not supported");
     const size_t count = size_t(n[base] - '0');
-    const bool vec = endsWith(n, "v");
+    const bool vec = n.ends_with("v");
     const std::string type = n.substr(base + 1, n.size() - base - 1 - (vec ? 1 : 0));
     if (type != "f" && type != "d" && type != "i" && type != "s") fail(call, "not supported");
     const std::vector<double> v = values(call, 0, count, vec);

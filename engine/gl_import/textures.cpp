@@ -14,12 +14,6 @@ namespace {
 constexpr int64_t kMaxTextureSize = 16384;  // llvmpipe's GL_MAX_TEXTURE_SIZE (Mesa: GL_INVALID_VALUE above it)
 constexpr int kMaxLevel = 14;               // log2(16384)
 
-bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
-bool endsWith(const std::string& s, const char* p) {
-    const size_t n = std::strlen(p);
-    return s.size() >= n && s.compare(s.size() - n, n, p) == 0;
-}
-
 // GL names of the enums this file refuses or reports, for messages (the trace's own name when it has one).
 std::string enumName(const trace::Value& v, uint64_t value) {
     if (v.kind() == trace::ValueKind::Enum) {
@@ -94,7 +88,7 @@ TexWrap wrapOf(uint32_t w) {  // GL_CLAMP only reaches here under nearest filter
 
 bool GlTextures::handles(const std::string& n) {
     return n == "glGenTextures" || n == "glDeleteTextures" || n == "glBindTexture" || n == "glTexImage2D" ||
-           startsWith(n, "glTexParameter") || startsWith(n, "glTexEnv") || startsWith(n, "glPixelStore") ||
+           n.starts_with("glTexParameter") || n.starts_with("glTexEnv") || n.starts_with("glPixelStore") ||
            n == "glAreTexturesResident" || n == "glPrioritizeTextures";
 }
 
@@ -111,9 +105,9 @@ void GlTextures::execute(const trace::Call& call) {
     const std::string& n = call.name();
     if (n == "glGenTextures" || n == "glAreTexturesResident" || n == "glPrioritizeTextures") return;  // no state
     if (n == "glTexImage2D") return texImage(call);
-    if (startsWith(n, "glTexParameter")) return texParameter(call);
-    if (startsWith(n, "glTexEnv")) return texEnv(call);
-    if (startsWith(n, "glPixelStore")) return pixelStore(call);
+    if (n.starts_with("glTexParameter")) return texParameter(call);
+    if (n.starts_with("glTexEnv")) return texEnv(call);
+    if (n.starts_with("glPixelStore")) return pixelStore(call);
     if (n == "glBindTexture") {
         // GL 2.1 section 3.8.12: binding an unused name creates a texture object with the default state.
         const uint64_t target = uintArg(call, 0);
@@ -141,7 +135,7 @@ void GlTextures::pixelStore(const trace::Call& call) {
     const uint64_t pname = uintArg(call, 0);
     const double v = scalarArg(call, 1);
     if (!(v >= 0)) fail(call, "a negative value (GL_INVALID_VALUE)");
-    const int64_t i = endsWith(call.name(), "f") ? int64_t(v + 0.5) : int64_t(v);  // glPixelStoref rounds
+    const int64_t i = call.name().ends_with("f") ? int64_t(v + 0.5) : int64_t(v);  // glPixelStoref rounds
     switch (pname) {
         case GL_UNPACK_ALIGNMENT:
             if (i != 1 && i != 2 && i != 4 && i != 8) fail(call, "an alignment other than 1, 2, 4 or 8 (GL_INVALID_VALUE)");
