@@ -48,6 +48,19 @@ struct GlMaterialFace {
     bool operator==(const GlMaterialFace&) const = default;
 };
 
+// GL 2.1 §2.14.3 (ColorMaterial): while GL_COLOR_MATERIAL is on, glColorMaterial(face, mode) makes the
+// material channel(s) `mode` names of face `face` follow the current colour: GL_AMBIENT_AND_DIFFUSE names two,
+// the others one; GL_FRONT_AND_BACK both faces. Whether `channel` (Emission, Ambient, Diffuse or Specular) of
+// face `of` (Front or Back) is tracked; None (disabled) tracks nothing. The one home of that rule: the state
+// key's mask (core/state_key.cpp) and the trace importer's glMaterial/glColor (gl_import) ask it.
+inline constexpr bool colorMaterialTracks(ColorMaterialMode mode, Face face, Face of, ColorMaterialMode channel) {
+    const bool faceTracked = face == Face::FrontAndBack || face == of;
+    const bool channelTracked =
+        mode == channel || (mode == ColorMaterialMode::AmbientAndDiffuse &&
+                            (channel == ColorMaterialMode::Ambient || channel == ColorMaterialMode::Diffuse));
+    return mode != ColorMaterialMode::None && faceTracked && channelTracked;
+}
+
 // Both faces plus glColorMaterial (which tracks the vertex colour, COLOR_0).
 struct GlMaterial {
     GlMaterialFace front;

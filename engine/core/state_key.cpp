@@ -7,18 +7,18 @@ namespace {
 
 // glColorMaterial(face, mode) -> Mesa's _ColorMaterialBitmask, one nibble per face.
 int colorMaterialMask(const GlMaterial& m) {
-    int bits = 0;
-    switch (m.colorMaterialMode) {
-        case ColorMaterialMode::None: return 0;
-        case ColorMaterialMode::Emission: bits = LAMPA_CM_EMISSION; break;
-        case ColorMaterialMode::Ambient: bits = LAMPA_CM_AMBIENT; break;
-        case ColorMaterialMode::Diffuse: bits = LAMPA_CM_DIFFUSE; break;
-        case ColorMaterialMode::Specular: bits = LAMPA_CM_SPECULAR; break;
-        case ColorMaterialMode::AmbientAndDiffuse: bits = LAMPA_CM_AMBIENT | LAMPA_CM_DIFFUSE; break;
-    }
+    constexpr struct {
+        ColorMaterialMode channel;
+        int bit;
+    } kBits[] = {{ColorMaterialMode::Emission, LAMPA_CM_EMISSION},
+                 {ColorMaterialMode::Ambient, LAMPA_CM_AMBIENT},
+                 {ColorMaterialMode::Diffuse, LAMPA_CM_DIFFUSE},
+                 {ColorMaterialMode::Specular, LAMPA_CM_SPECULAR}};
     int mask = 0;
-    if (m.colorMaterialFace != Face::Back) mask |= bits;
-    if (m.colorMaterialFace != Face::Front) mask |= bits << 4;
+    for (const auto& [channel, bit] : kBits) {
+        if (colorMaterialTracks(m.colorMaterialMode, m.colorMaterialFace, Face::Front, channel)) mask |= bit;
+        if (colorMaterialTracks(m.colorMaterialMode, m.colorMaterialFace, Face::Back, channel)) mask |= bit << 4;
+    }
     return mask;
 }
 

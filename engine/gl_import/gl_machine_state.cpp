@@ -197,13 +197,8 @@ void GlMachine::material(const trace::Call& call, const std::string& n) {
     if ((n.ends_with("i") || n.ends_with("iv")) && pname != GL_SHININESS) fail(call, "integer material colours: not supported");
     const bool vec = n.ends_with("v");
     // _mesa_Materialfv: while GL_COLOR_MATERIAL is on, the components it tracks are not set by glMaterial.
-    auto tracked = [&](ColorMaterialMode m, Face f) {
-        if (!colorMaterialOn_) return false;
-        const bool faceTracked = colorMaterialFace_ == Face::FrontAndBack || colorMaterialFace_ == f;
-        const ColorMaterialMode cm = colorMaterialMode_;
-        const bool modeTracked = cm == m || (cm == ColorMaterialMode::AmbientAndDiffuse &&
-                                             (m == ColorMaterialMode::Ambient || m == ColorMaterialMode::Diffuse));
-        return faceTracked && modeTracked;
+    auto tracked = [&](ColorMaterialMode channel, Face f) {
+        return colorMaterialOn_ && colorMaterialTracks(colorMaterialMode_, colorMaterialFace_, f, channel);
     };
     for (Face f : {Face::Front, Face::Back}) {
         if ((f == Face::Front && face == GL_BACK) || (f == Face::Back && face == GL_FRONT)) continue;
@@ -251,16 +246,14 @@ void GlMachine::colorMaterialTrack() {
     // current colour, and keep the last one when it is turned off.
     if (!colorMaterialOn_) return;
     for (Face f : {Face::Front, Face::Back}) {
-        if (colorMaterialFace_ != Face::FrontAndBack && colorMaterialFace_ != f) continue;
         GlMaterialFace& m = f == Face::Front ? material_.front : material_.back;
-        switch (colorMaterialMode_) {
-            case ColorMaterialMode::Emission: m.emission = current_.color; break;
-            case ColorMaterialMode::Ambient: m.ambient = current_.color; break;
-            case ColorMaterialMode::Diffuse: m.diffuse = current_.color; break;
-            case ColorMaterialMode::Specular: m.specular = current_.color; break;
-            case ColorMaterialMode::AmbientAndDiffuse: m.ambient = m.diffuse = current_.color; break;
-            case ColorMaterialMode::None: break;
-        }
+        auto follow = [&](ColorMaterialMode channel, glm::vec4& value) {
+            if (colorMaterialTracks(colorMaterialMode_, colorMaterialFace_, f, channel)) value = current_.color;
+        };
+        follow(ColorMaterialMode::Emission, m.emission);
+        follow(ColorMaterialMode::Ambient, m.ambient);
+        follow(ColorMaterialMode::Diffuse, m.diffuse);
+        follow(ColorMaterialMode::Specular, m.specular);
     }
 }
 
