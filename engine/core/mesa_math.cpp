@@ -552,14 +552,16 @@ float cosCutoff(float degrees) {
 }
 
 LightSource defaultLight() {
+  // init_light sets GL's defaults (core/gl_state.h's GlLight, the one home of them) as glLight would
+  // under the identity modelview: the position and direction as they are, _CosCutoff from the cutoff.
+  const GlLight gl;
   LightSource l{};
-  l.eyePosition[0] = 0, l.eyePosition[1] = 0, l.eyePosition[2] = 1, l.eyePosition[3] = 0;
-  l.spotDirection[0] = 0, l.spotDirection[1] = 0, l.spotDirection[2] = -1;
-  l.spotCutoff = kSpotCutoffOff;
-  l.cosCutoff = 0.0f;
-  l.spotExponent = 0.0f;
+  for (int i = 0; i < 4; ++i) l.eyePosition[i] = gl.position[i];
+  for (int i = 0; i < 3; ++i) l.spotDirection[i] = gl.spotDirection[i];
+  setSpotCutoff(l, gl.spotCutoff);
+  l.spotExponent = gl.spotExponent;
   // _HalfVector is only computed by glLight(GL_POSITION); fill it as that would for the default.
-  float p[3] = {0, 0, 1};
+  float p[3] = {l.eyePosition[0], l.eyePosition[1], l.eyePosition[2]};
   normalize3(p);
   p[2] += 1;
   normalize3(p);

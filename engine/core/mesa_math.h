@@ -135,7 +135,7 @@ struct LightSource {
   bool positional() const { return eyePosition[3] != 0.0f; }  // LIGHT_POSITIONAL
   bool spot() const { return isSpotlight(spotCutoff); }        // LIGHT_SPOT
 };
-// Mesa's defaults (init_light): position (0,0,1,0), direction (0,0,-1), cutoff 180.
+// Mesa's defaults (init_light): GlLight's position (0,0,1,0), direction (0,0,-1), cutoff 180, exponent 0.
 LightSource defaultLight();
 // glLightfv(GL_POSITION, p) with the given modelview (only .m is used).
 void setPosition(LightSource& l, const Matrix& modelview, const float p[4]);
