@@ -217,10 +217,10 @@ void judgeSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& lampaIm
     p.width = snap.width;
     p.height = snap.height;
     p.renderer = "glretrace (the program's own calls, Mesa llvmpipe)";
-    outputs.write((caseDir / "snapshot.png").string(), pngBytes(snap, job::provenanceText(p)));
+    outputs.write((caseDir / "snapshot.png").string(), job::provenancePng(snap, p));
     r.snapshotPng = (caseDir / "snapshot.png").lexically_relative(out).generic_string();
     p.renderer = "lampa compare (diff vs the program's snapshot)";
-    outputs.write((caseDir / "diff-snapshot.png").string(), pngBytes(diffHeatmap(snap, lampa), job::provenanceText(p)));
+    outputs.write((caseDir / "diff-snapshot.png").string(), job::provenancePng(diffHeatmap(snap, lampa), p));
     r.diffSnapshotPng = (caseDir / "diff-snapshot.png").lexically_relative(out).generic_string();
     r.vsSnapshot = compareImages(snap, lampa, o.levels.tolerance);
     r.glVsSnapshot = compareImages(snap, gl, o.levels.tolerance);

@@ -2,8 +2,10 @@
 // compare's images and goldens (docs/ci.md, "PNG provenance"). Keys with nothing to say are left out.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -30,6 +32,15 @@ struct Provenance {
 // Software (lampa <version>), Renderer, Device, Driver, GL_RENDERER, GL_VERSION, Source, Scene index,
 // Camera, Size, Background, State file, State SHA-256, Approximate: in that order, each only when known.
 TextChunks provenanceText(const Provenance& p);
+
+// The bytes of a PNG lampa writes: the image with the set `p` in its text chunks (render, batches,
+// reference, compare, the viewer's F12). Throws OutputError.
+inline std::vector<uint8_t> provenancePng(const ImageView& image, const Provenance& p) {
+    return pngBytes(image, provenanceText(p));
+}
+inline std::vector<uint8_t> provenancePng(const Image& image, const Provenance& p) {
+    return pngBytes(image, provenanceText(p));
+}
 
 struct Job;
 struct JobRequest;

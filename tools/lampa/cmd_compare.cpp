@@ -88,7 +88,7 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
         p.comparedWith = pathB;
         p.width = a.width;
         p.height = a.height;
-        outputs.write(diffOut, pngBytes(diffHeatmap(a, b), job::provenanceText(p)));
+        outputs.write(diffOut, job::provenancePng(diffHeatmap(a, b), p));
     }
     std::string json;
     if (!jsonOut.empty()) {

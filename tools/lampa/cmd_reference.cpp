@@ -63,7 +63,7 @@ int reference(int argc, char** argv) {
     prov.renderer = renderer.rendererText(clip);
     prov.glRenderer = renderer.info().glRenderer;
     prov.glVersion = renderer.info().glVersion;
-    outputs.write(out, pngBytes(image, job::provenanceText(prov)));
+    outputs.write(out, job::provenancePng(image, prov));
     size_t vertexCount = 0;
     if (!floatOut.empty()) outputs.write(floatOut, floatImageBytes(renderer.renderFloat(scene, job.view, job.frame, clip)));
     if (!vertexOut.empty()) {

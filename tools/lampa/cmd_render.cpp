@@ -99,7 +99,7 @@ int render(int argc, char** argv) {
     if (renderer->validationMessageCount() > 0)
         throw DeviceError(std::to_string(renderer->validationMessageCount()) + " Vulkan validation message(s)");
     outputs.addInputs(job.inputFiles);
-    outputs.write(out, pngBytes(image, renderProvenance(dev, request, job)));
+    outputs.write(out, job::provenancePng(image, renderProvenance(dev, request, job)));
     outputs.commit();
     timer.mark("png");
     if (!quiet)

@@ -31,12 +31,12 @@ SceneKey sceneKey(const job::JobRequest& r) { return {r.scenePath, r.sceneIndex.
 
 }  // namespace
 
-TextChunks renderProvenance(const vk::DeviceInfo& dev, const job::JobRequest& request, const job::Job& job) {
+job::Provenance renderProvenance(const vk::DeviceInfo& dev, const job::JobRequest& request, const job::Job& job) {
     job::Provenance p = job::provenanceOf(request, job);  // the one provenance set (docs/ci.md)
     p.renderer = "lampa render (Vulkan)";
     p.device = dev.deviceName;
     p.driver = dev.driverName + " " + dev.driverInfo;
-    return job::provenanceText(p);
+    return p;
 }
 
 std::vector<ViewRequest> cameraViews(const Scene& scene, const job::JobRequest& request, const std::string& pattern) {
@@ -160,11 +160,11 @@ size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* 
             // The PNG of this view is encoded on a second thread while the next view draws; files are
             // still written on this thread, in order.
             Image image = renderer->render(loaded->view, loaded->frame);
-            TextChunks text = renderProvenance(renderer->deviceInfo(), v.request, *loaded);
+            job::Provenance prov = renderProvenance(renderer->deviceInfo(), v.request, *loaded);
             outputs.addInputs(loaded->inputFiles);
             finishPending();
-            pending = std::async(std::launch::async, [image = std::move(image), text = std::move(text)] {
-                return pngBytes(image, text);
+            pending = std::async(std::launch::async, [image = std::move(image), prov = std::move(prov)] {
+                return job::provenancePng(image, prov);
             });
             pendingPath = v.output;
         }

@@ -7,14 +7,15 @@
 #include <vector>
 
 #include "core/image.h"
+#include "job/provenance.h"
 #include "job/render_job.h"
 #include "lampa/views_file.h"
 #include "vk/headless_renderer.h"
 
 namespace lampa::cli {
 
-// The PNG provenance of a lampa render (render and batches write the same chunks).
-TextChunks renderProvenance(const vk::DeviceInfo& device, const job::JobRequest& request, const job::Job& job);
+// The PNG provenance of a lampa render (render and batches write the same set; job::provenancePng).
+job::Provenance renderProvenance(const vk::DeviceInfo& device, const job::JobRequest& request, const job::Job& job);
 
 // Renders every view (outputs declared and inputs registered first, then drawn scene by scene, committed
 // together). `quiet`: no progress line, no summary. `preloaded`, when given, is a job of the first view's

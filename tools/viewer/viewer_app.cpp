@@ -180,7 +180,7 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     p.stateFile = statePath;
     p.stateSha256 = sha256Hex(stateText);
     p.approximate = scene_.approximate;
-    out.write(pngPath, pngBytes(image, job::provenanceText(p)));
+    out.write(pngPath, job::provenancePng(image, p));
     out.commit();
     lastScreenshot_ = pngPath;
     std::printf("lampa: wrote %s and %s (%ux%u)\n", pngPath.c_str(), statePath.c_str(), e.width, e.height);
