@@ -1,12 +1,12 @@
 // lampa render SCENE -o OUT.png: headless Vulkan render of a glTF scene to PNG.
 #include <CLI/CLI.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
 
 #include "core/error.h"
+#include "core/frame_timing.h"
 #include "core/image.h"
 #include "core/output_files.h"
 #include "lampa/cli_common.h"
@@ -21,21 +21,20 @@ namespace lampa::cli {
 
 namespace {
 
-// LAMPA_TIMING=1 prints how long each phase took (stderr), for benchmarks and profiling.
+// LAMPA_TIMING=1 prints how long each phase took (stderr), for benchmarks and profiling; the clock is
+// core/frame_timing.h's Stopwatch, the one timer of LAMPA_TIMING.
 class PhaseTimer {
 public:
-    PhaseTimer() : on_(std::getenv("LAMPA_TIMING") != nullptr), last_(std::chrono::steady_clock::now()) {}
+    PhaseTimer() : on_(std::getenv("LAMPA_TIMING") != nullptr) {}
     void mark(const char* phase) {
         if (!on_) return;
-        const auto now = std::chrono::steady_clock::now();
-        std::fprintf(stderr, "lampa: timing: %-10s %7.2f ms\n", phase,
-                     std::chrono::duration<double, std::milli>(now - last_).count());
-        last_ = now;
+        std::fprintf(stderr, "lampa: timing: %-10s %7.2f ms\n", phase, lap_.elapsedUs() / 1000.0);
+        lap_ = Stopwatch();
     }
 
 private:
     bool on_;
-    std::chrono::steady_clock::time_point last_;
+    Stopwatch lap_;
 };
 
 }  // namespace
