@@ -7,8 +7,10 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -85,6 +87,21 @@ protected:
     }
     fs::path dir_;
 };
+
+// glCallLists with GL_FLOAT names: NaN, an infinity or 1e30 names no list. Converting it to an integer was
+// undefined behaviour (the fuzzer's trace target reaches this call); it is refused naming the call.
+TEST_F(TraceBudgets, AListNameThatIsNotANumberGLCanConvertIsRefused) {
+    for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 1e30f}) {
+        SyntheticTrace t;
+        t.start().call("glNewList", {1ull, kCompile});
+        triangle(t).call("glEndList");
+        const uint64_t lists = t.next();
+        std::string blob(4, '\0');
+        std::memcpy(blob.data(), &bad, 4);
+        t.call("glCallLists", {1ull, 0x1406ull /* GL_FLOAT */, Blob{blob}}).call("glXSwapBuffers", {0ull, 0ull});
+        expectRefused(t, "call " + std::to_string(lists) + " glCallLists: a list name of ");
+    }
+}
 
 // The review's trace: a frame that calls a one-triangle list 10^6 times (one glCallLists, a 1 MB trace) ran
 // past 150 s and 450 MB and climbing. It is refused at the glCallLists, before any list of it runs.

@@ -30,6 +30,14 @@ uint64_t uint(const trace::Call& c, size_t i) {
     if (i >= c.args.size()) throw std::bad_variant_access();
     return c.args[i].toUInt();
 }
+// A list name given as a number (glCallLists' GL_FLOAT lists, an array of any values): GL converts it to an
+// integer. NaN, the infinities and values past int64 name no list; converting them would be undefined
+// behaviour, so they are refused (nullopt).
+std::optional<uint64_t> listNameOf(double v) {
+    if (!(v > -9.2e18 && v < 9.2e18)) return std::nullopt;
+    return uint64_t(int64_t(v));
+}
+
 // Calls GL executes immediately even while a display list is being defined (GL 2.1 section 5.4).
 bool notCompiled(const std::string& n) {
     return n.starts_with("glGet") || n.starts_with("glIs") || n.starts_with("glX") || n.starts_with("egl") ||
@@ -375,9 +383,14 @@ void GlMachine::callLists(const trace::Call& call, int listDepth) {
     }
     if (call.args.size() < 3) throw std::bad_variant_access();
     const auto run = [&](uint64_t id) { callList(call, uint32_t(listBase_ + id), listDepth); };
+    const auto runNumber = [&](double v) {
+        const std::optional<uint64_t> id = listNameOf(v);
+        if (!id) fail(call, "a list name of " + std::to_string(v) + " names no list (GL_INVALID_VALUE)");
+        run(*id);
+    };
     const trace::Value& a = call.args[2];
     if (a.kind() == trace::ValueKind::Array) {
-        for (const trace::Value& v : a.asArray()) run(uint64_t(int64_t(v.toDouble())));
+        for (const trace::Value& v : a.asArray()) runNumber(v.toDouble());
     } else {
         const std::vector<uint8_t>& b = a.asBlob();
         const size_t size = type == GL_BYTE || type == GL_UNSIGNED_BYTE ? 1
@@ -396,7 +409,7 @@ void GlMachine::callLists(const trace::Call& call, int listDepth) {
                 case GL_FLOAT: {
                     float f;
                     std::memcpy(&f, p, 4);
-                    run(uint64_t(int64_t(f)));
+                    runNumber(f);
                     break;
                 }
                 case GL_2_BYTES: run(uint64_t(p[0]) * 256 + p[1]); break;  // big-endian pairs (GL 2.1 table 5.7)
