@@ -220,10 +220,7 @@ TEST_F(CompareCi, ShardsSplitTheSortedCaseListDisjointly) {
     EXPECT_EQ(runLampa(suite("--golden " + path("g") + " --shard 4/3 --out " + path("x"))).status, 2);
 }
 
-std::string fileText(const std::string& path) {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::fileText;
 
 // results.json without timings (the only thing a merge may not reproduce), as JSON.
 nlohmann::json withoutTimings(nlohmann::json j) {

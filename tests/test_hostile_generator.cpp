@@ -191,10 +191,7 @@ TEST(HostileCli, EveryOptionAtItsEdges) {
 
 // ---- Issue 22's classes: names, encodings, links, budgets, merge tampering ----
 
-std::string fileText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::fileText;
 
 void writeBytes(const fs::path& p, const std::string& bytes) {
     std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;

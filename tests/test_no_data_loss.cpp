@@ -27,12 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::runLampa;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::fileText;
 
 class NoDataLoss : public ::testing::Test {
 protected:
@@ -45,15 +40,15 @@ protected:
         for (const char* f : {"room.gltf", "room.bin"})
             fs::copy_file(fs::path(LAMPA_SOURCE_DIR) / "scenes" / f, dir_ / f);
         scene_ = path("room.gltf");
-        sceneBytes_ = slurp(scene_);
-        binBytes_ = slurp(path("room.bin"));
+        sceneBytes_ = fileText(scene_);
+        binBytes_ = fileText(path("room.bin"));
     }
     void TearDown() override {
         // No temporary of a refused or failed run may be left in the folder.
         for (const auto& e : fs::recursive_directory_iterator(dir_))
             EXPECT_EQ(e.path().filename().string().find(".lampa-"), std::string::npos) << e.path();
-        EXPECT_EQ(slurp(scene_), sceneBytes_) << "the scene was changed";
-        EXPECT_EQ(slurp(path("room.bin")), binBytes_) << "the scene's buffer was changed";
+        EXPECT_EQ(fileText(scene_), sceneBytes_) << "the scene was changed";
+        EXPECT_EQ(fileText(path("room.bin")), binBytes_) << "the scene's buffer was changed";
         fs::remove_all(dir_);
     }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
@@ -100,11 +95,11 @@ TEST_F(NoDataLoss, ReferenceRefusesToWriteOverItsScene) {
 
 TEST_F(NoDataLoss, CompareRefusesToWriteOverItsImages) {
     const std::string a = png("a.png"), b = png("b.png");
-    const std::string aBytes = slurp(a), bBytes = slurp(b);
+    const std::string aBytes = fileText(a), bBytes = fileText(b);
     EXPECT_EQ(runLampa("compare " + a + " " + b + " --diff " + a).status, 2);
     EXPECT_EQ(runLampa("compare " + a + " " + b + " --json " + b).status, 2);
-    EXPECT_EQ(slurp(a), aBytes);
-    EXPECT_EQ(slurp(b), bBytes);
+    EXPECT_EQ(fileText(a), aBytes);
+    EXPECT_EQ(fileText(b), bBytes);
 }
 
 TEST_F(NoDataLoss, DirectoriesAndSpecialFilesAreRefused) {
@@ -136,7 +131,7 @@ TEST_F(NoDataLoss, AFailedRunLeavesEveryOutputAsItWas) {
     auto r = runLampa("reference " + scene_ + " --size 16x16 -o " + path("r.png") + " --float " +
                       path("missing/f.bin"));
     EXPECT_EQ(r.status, 4) << r.output;
-    EXPECT_EQ(slurp(path("r.png")), "old");
+    EXPECT_EQ(fileText(path("r.png")), "old");
     r = runLampa("reference " + scene_ + " --size 16x16 -o " + path("r2.png") + " --vertex-dump " +
                  path("missing/v.tsv"));
     EXPECT_EQ(r.status, 4) << r.output;
@@ -150,7 +145,7 @@ TEST_F(NoDataLoss, AFailedRunLeavesEveryOutputAsItWas) {
     std::ofstream(path("keep.png")) << "old";
     r = runLampa("render " + path("nope.gltf") + " -o " + path("keep.png"));
     EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_EQ(slurp(path("keep.png")), "old");
+    EXPECT_EQ(fileText(path("keep.png")), "old");
 }
 
 // A suite whose outputs fail leaves no folder it made: --out (and its parents) go again, in scene and trace
@@ -234,24 +229,24 @@ TEST_F(NoDataLoss, PathsThatAreNotUtf8StillGiveEveryOutput) {
     writePng(b, img);
     auto r = runLampa("compare '" + a + "' " + b + " --json " + path("c.json"));
     ASSERT_EQ(r.status, 0) << r.output;
-    EXPECT_EQ(nlohmann::json::parse(slurp(path("c.json")))["a"], shown);
+    EXPECT_EQ(nlohmann::json::parse(fileText(path("c.json")))["a"], shown);
     EXPECT_NE(r.output.find("lampa: note: " + path("c.json") + ": 1 string(s) held invalid UTF-8, replaced by U+FFFD"),
               std::string::npos) << r.output;
     // Scene mode: a scene that is not there (an error case, nothing drawn) under a name that is not UTF-8.
     r = runLampa("compare '" + path("\xFF" "x.gltf") + "' --golden " + path("g") + " --update-golden --out " +
                  path("out") + " --junit " + path("j.xml"));
     EXPECT_EQ(r.status, 2) << r.output;
-    const nlohmann::json results = nlohmann::json::parse(slurp(path("out/results.json")));
+    const nlohmann::json results = nlohmann::json::parse(fileText(path("out/results.json")));
     EXPECT_EQ(results["cases"][0]["scene"], path("\xEF\xBF\xBD" "x.gltf"));
     EXPECT_NE(r.output.find("lampa: note: " + path("out/results.json") + ": 2 string(s) held invalid UTF-8"),
               std::string::npos) << r.output;
     EXPECT_TRUE(fs::is_regular_file(path("out/report.html")));
-    EXPECT_NE(slurp(path("j.xml")).find(path("\xEF\xBF\xBD" "x.gltf")), std::string::npos);
+    EXPECT_NE(fileText(path("j.xml")).find(path("\xEF\xBF\xBD" "x.gltf")), std::string::npos);
     // A state file (the viewer's screenshot writes the scene path in it) the same way.
     ::testing::internal::CaptureStderr();
     writeStateFile(path("s.json"), nlohmann::json{{"info", {{"scene", "\xFF.gltf"}}}});
     const std::string err = ::testing::internal::GetCapturedStderr();
-    EXPECT_EQ(nlohmann::json::parse(slurp(path("s.json")))["info"]["scene"], "\xEF\xBF\xBD.gltf");
+    EXPECT_EQ(nlohmann::json::parse(fileText(path("s.json")))["info"]["scene"], "\xEF\xBF\xBD.gltf");
     EXPECT_NE(err.find(path("s.json") + ": 1 string(s) held invalid UTF-8"), std::string::npos) << err;
 }
 
@@ -270,8 +265,8 @@ TEST_F(NoDataLoss, OutputFilesWritesNothingBeforeCommit) {
     out.write(path("one.txt"), std::string_view("1"));
     out.write(path("two.txt"), std::string_view("2"));
     out.commit();
-    EXPECT_EQ(slurp(path("one.txt")), "1");
-    EXPECT_EQ(slurp(path("two.txt")), "2");
+    EXPECT_EQ(fileText(path("one.txt")), "1");
+    EXPECT_EQ(fileText(path("two.txt")), "2");
 }
 
 }  // namespace

@@ -25,12 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::runLampa;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::fileText;
 
 class OutputIdentity : public ::testing::Test {
 protected:
@@ -51,7 +46,7 @@ protected:
     void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
     // The room with its three cameras (and their nodes) renamed: room-named.gltf beside room.bin.
     std::string roomWithCameras(const std::vector<std::string>& names) const {
-        nlohmann::json doc = nlohmann::json::parse(slurp(path("room.gltf")));
+        nlohmann::json doc = nlohmann::json::parse(fileText(path("room.gltf")));
         for (auto& n : doc["nodes"])
             if (n.contains("camera")) n["name"] = names.at(n["camera"].get<size_t>());
         for (size_t i = 0; i < doc["cameras"].size(); ++i) doc["cameras"][i]["name"] = names.at(i);
@@ -71,7 +66,7 @@ TEST_F(OutputIdentity, AViewsFileCannotNameItselfAsAnOutput) {
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("[1] output"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("the views file"), std::string::npos) << r.output;
-    EXPECT_EQ(slurp(path("views.json")), views);
+    EXPECT_EQ(fileText(path("views.json")), views);
     EXPECT_FALSE(fs::exists(path("a.png")));
 }
 
@@ -84,7 +79,7 @@ TEST_F(OutputIdentity, TwoViewsWritingHardLinksOfOneFileAreRefused) {
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("two.png"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("one.png"), std::string::npos) << r.output;
-    EXPECT_EQ(slurp(path("one.png")), "old");
+    EXPECT_EQ(fileText(path("one.png")), "old");
     EXPECT_EQ(fs::hard_link_count(path("one.png")), 2u);
 }
 
@@ -103,7 +98,7 @@ TEST_F(OutputIdentity, AGoldenNamedAsTheJunitFileIsRefused) {
                       " --update-golden --out " + path("out1"));
     ASSERT_EQ(r.status, 0) << r.output;
     const std::string golden = path("goldens/room-s0-door.png");
-    const std::string bytes = slurp(golden);
+    const std::string bytes = fileText(golden);
     ASSERT_FALSE(bytes.empty());
     for (const char* update : {"", " --update-golden"}) {
         r = runLampa("compare " + path("room.gltf") + " --camera door --size 8x8 --golden " + path("goldens") + update +
@@ -111,7 +106,7 @@ TEST_F(OutputIdentity, AGoldenNamedAsTheJunitFileIsRefused) {
         EXPECT_EQ(r.status, 2) << update << ": " << r.output;
         EXPECT_NE(r.output.find("--junit"), std::string::npos) << r.output;
         EXPECT_NE(r.output.find("golden of case room-s0-door"), std::string::npos) << r.output;
-        EXPECT_EQ(slurp(golden), bytes) << update;
+        EXPECT_EQ(fileText(golden), bytes) << update;
         EXPECT_FALSE(fs::exists(path("out2/room-s0-door/lampa.png"))) << "drawn before the check";
     }
 }
@@ -119,12 +114,12 @@ TEST_F(OutputIdentity, AGoldenNamedAsTheJunitFileIsRefused) {
 // Trace mode: the trace is an input of the whole run, the --junit file one of its outputs.
 TEST_F(OutputIdentity, TheTraceCannotBeTheJunitFile) {
     fs::copy_file(fs::path(LAMPA_SOURCE_DIR) / "tests/fuzz/seeds/trace/values.trace", path("p.trace"));
-    const std::string bytes = slurp(path("p.trace"));
+    const std::string bytes = fileText(path("p.trace"));
     const auto r = runLampa("compare " + path("p.trace") + " --out " + path("out") + " --junit " + path("p.trace"));
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("--junit"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("the trace"), std::string::npos) << r.output;
-    EXPECT_EQ(slurp(path("p.trace")), bytes);
+    EXPECT_EQ(fileText(path("p.trace")), bytes);
 }
 
 TEST_F(OutputIdentity, OutputFilesChecksInputsAddedAfterTheOutputs) {
@@ -133,7 +128,7 @@ TEST_F(OutputIdentity, OutputFilesChecksInputsAddedAfterTheOutputs) {
     OutputFiles out;
     out.declare(path("link.txt"), "--json");
     EXPECT_THROW(out.addInput(path("in.txt"), "the scene"), OutputClash);
-    EXPECT_EQ(slurp(path("in.txt")), "keep");
+    EXPECT_EQ(fileText(path("in.txt")), "keep");
 }
 
 // ---- 2. Names from inputs are data, never paths ----------------------------------------------------------
@@ -207,7 +202,7 @@ TEST_F(OutputIdentity, CamerasWhoseNamesCollideAfterDeduplicationGetTheirOwnGold
     for (const auto& e : fs::directory_iterator(path("g"))) goldens.insert(e.path().filename().string());
     EXPECT_EQ(goldens, (std::set<std::string>{"room-named-s0-x-c0.png", "room-named-s0-x-c1.png",
                                               "room-named-s0-x-c1-2.png"}));
-    const nlohmann::json results = nlohmann::json::parse(slurp(path("out/results.json")));
+    const nlohmann::json results = nlohmann::json::parse(fileText(path("out/results.json")));
     EXPECT_EQ(results["cases"].size(), 3u);
 }
 

@@ -24,10 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using test::fileText;
 
 // What the appended probe script found, as JSON it writes into <pre id="probe">.
 const char* const kProbe = R"(<script>
@@ -81,7 +78,7 @@ TEST_F(ReportBrowser, ChromiumShowsEveryCaseFiltersSortsAndFlips) {
     const test::CommandResult run = test::runLampa("compare " + suite + " --out " + (dir_ / "out").string());
     ASSERT_EQ(run.status, 2) << run.output;  // the error case decides the exit code
 
-    const nlohmann::json results = nlohmann::json::parse(slurp(dir_ / "out" / "results.json"));
+    const nlohmann::json results = nlohmann::json::parse(fileText(dir_ / "out" / "results.json"));
     std::set<std::string> all, bad_;
     for (const auto& c : results.at("cases")) {
         all.insert(c.at("name").get<std::string>());
@@ -91,7 +88,7 @@ TEST_F(ReportBrowser, ChromiumShowsEveryCaseFiltersSortsAndFlips) {
     ASSERT_EQ(bad_.size(), 2u);
 
     // The report as written, with the probe after its own script.
-    std::string html = slurp(dir_ / "out" / "report.html");
+    std::string html = fileText(dir_ / "out" / "report.html");
     const size_t end = html.rfind("</body>");
     ASSERT_NE(end, std::string::npos);
     html.insert(end, kProbe);

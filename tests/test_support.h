@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -102,6 +104,12 @@ inline bool underCi() {
 }
 
 inline CommandResult runLampa(const std::string& args) { return runCommand(std::string(LAMPA_BINARY) + " " + args); }
+
+// A whole file's bytes ("" when it cannot be read): for tests that check a file was left as it was.
+inline std::string fileText(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 inline std::string corpusDir() { return LAMPA_CORPUS_DIR; }
 inline bool haveCorpus() { return std::filesystem::is_directory(corpusDir()); }
