@@ -1,5 +1,10 @@
-# engine/core: GL state, scene, loader, images. No Vulkan.
-file(GLOB LAMPA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+# The layers below Vulkan, each a folder that includes only the folders before it (tools/check_layers.sh,
+# run by ctest): io (files, JSON, text) <- image (images, PNG, textures) <- gl (the GL model, its enums and
+# limits, Mesa's maths) <- scene (lampa's scene, the frame plan, the state key) <- gltf (the loader and
+# validator). One library, lampa_core.
+file(GLOB LAMPA_CORE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*.cpp)
 add_library(lampa_core STATIC ${LAMPA_CORE_SOURCES})
 target_include_directories(lampa_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa_core PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB Threads::Threads lampa_shaders)

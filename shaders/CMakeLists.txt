@@ -2,7 +2,7 @@
 set(LAMPA_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${LAMPA_SHADER_OUT})
 
-# Both stages are built once per shader variant (engine/core/state_key.h ShaderVariant): smooth and flat
+# Both stages are built once per shader variant (engine/scene/state_key.h ShaderVariant): smooth and flat
 # (LAMPA_FLAT: `flat` varyings, GL_FLAT shade model) times the variant bits 0..3 (LAMPA_VARIANT_TWO_SIDED,
 # LAMPA_VARIANT_TEXTURED, LAMPA_VARIANT_SEPARATE_SPECULAR, LAMPA_VARIANT_ALPHA_TEST; fixed_function.frag says why): 2 x 2 x 16
 # modules, listed in shader_variants.h for engine/vk/pipeline.cpp.

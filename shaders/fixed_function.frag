@@ -8,7 +8,7 @@
 #else
 #define SHADE
 #endif
-// The fragment variant (engine/core/state_key.h ShaderVariant) is fixed at build time: shaders/CMakeLists.txt
+// The fragment variant (engine/scene/state_key.h ShaderVariant) is fixed at build time: shaders/CMakeLists.txt
 // compiles all 16 (x smooth/flat), LAMPA_VARIANT_TWO_SIDED, LAMPA_VARIANT_TEXTURED, LAMPA_VARIANT_SEPARATE_SPECULAR and
 // LAMPA_VARIANT_ALPHA_TEST each 0 or 1. A variant DECLARES only the inputs it reads: llvmpipe sets up the
 // interpolation of every declared input on every triangle, read or not (measured: on a million triangles

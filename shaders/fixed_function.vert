@@ -6,7 +6,7 @@
 #include "lighting.glsl"
 
 // The per-draw block: a uniform block read for values only. Every branch is decided by the specialisation
-// constants below (the draw's vertex key, engine/core/state_key.h VertexKey), so after specialisation the
+// constants below (the draw's vertex key, engine/scene/state_key.h VertexKey), so after specialisation the
 // shader is straight-line code for one key, as Mesa generates one program per key (ffvertex_prog.c), and
 // every load has a constant offset (llvmpipe loads it once for all lanes; a storage-buffer load runs a loop
 // over the lanes). Mesa 22.3's lavapipe "inlines" uniform-block values that decide branches and compiles a
@@ -64,7 +64,7 @@ float alphaRef;
 #endif
 
 // The draw's vertex key (VertexKey): GpuDraw.flags x, y and z and each light's GpuLight.flags.x, the same
-// bits (the block keeps them for the CPU's mirror, core/lighting_breakdown). The light loop's bound is a
+// bits (the block keeps them for the CPU's mirror, scene/lighting_breakdown). The light loop's bound is a
 // constant, so the loop unrolls and lightFlags(i) folds to each light's bits.
 layout(constant_id = 5) const int DRAW_FLAGS = 0;
 layout(constant_id = 6) const int COLOR_MATERIAL = 0;

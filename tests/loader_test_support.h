@@ -14,8 +14,8 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/error.h"
-#include "core/gltf_loader.h"
+#include "io/error.h"
+#include "gltf/gltf_loader.h"
 
 namespace lampa::test {
 

@@ -18,11 +18,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/camera.h"
-#include "core/frame_plan.h"
-#include "core/error.h"
-#include "core/gltf_loader.h"
-#include "core/image_compare.h"
+#include "scene/camera.h"
+#include "scene/frame_plan.h"
+#include "io/error.h"
+#include "gltf/gltf_loader.h"
+#include "image/image_compare.h"
 #include "reference/reference_renderer.h"
 #include "test_support.h"
 #include "vk/headless_renderer.h"

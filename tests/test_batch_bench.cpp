@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/image.h"
+#include "image/image.h"
 #include "test_support.h"
 
 namespace lampa {

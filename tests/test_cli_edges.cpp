@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/image.h"
+#include "image/image.h"
 #include "test_support.h"
 
 namespace lampa {

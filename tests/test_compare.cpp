@@ -10,8 +10,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/error.h"
-#include "core/image_compare.h"
+#include "io/error.h"
+#include "image/image_compare.h"
 #include "test_support.h"
 
 namespace lampa {

@@ -17,7 +17,7 @@
 
 #include "compare/compare_results.h"
 #include "compare/junit_xml.h"
-#include "core/image.h"
+#include "image/image.h"
 #include "test_support.h"
 
 namespace lampa {

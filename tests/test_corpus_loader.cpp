@@ -9,8 +9,8 @@
 #include <map>
 #include <sstream>
 
-#include "core/error.h"
-#include "core/gltf_loader.h"
+#include "io/error.h"
+#include "gltf/gltf_loader.h"
 
 namespace fs = std::filesystem;
 

@@ -1,6 +1,6 @@
 // `lampa explain` (tools/explain, docs/explain.md): the value it explains is the pixel `lampa render` writes,
 // bit for bit, on random pixels of every demo scene; the lecture's worked example prints its sum term by
-// term; the GPU's per-vertex colours (flat captures) equal the CPU's lighting sum (core/lighting_breakdown.h).
+// term; the GPU's per-vertex colours (flat captures) equal the CPU's lighting sum (scene/lighting_breakdown.h).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/explain_scenes.h"
-#include "core/frame_plan.h"
-#include "core/lighting_breakdown.h"
-#include "core/image.h"
+#include "scene/explain_scenes.h"
+#include "scene/frame_plan.h"
+#include "scene/lighting_breakdown.h"
+#include "image/image.h"
 #include "explain/explain_report.h"
 #include "explain/pixel_explainer.h"
 #include "job/render_job.h"

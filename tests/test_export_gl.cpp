@@ -19,9 +19,9 @@
 
 #include <unistd.h>
 
-#include "core/error.h"
-#include "core/image.h"
-#include "core/image_compare.h"
+#include "io/error.h"
+#include "image/image.h"
+#include "image/image_compare.h"
 #include "job/render_job.h"
 #include "reference/reference_renderer.h"
 #include "test_support.h"

@@ -1,4 +1,4 @@
-// The frame plan (engine/core/frame_plan.h) is the one place a frame's draws are resolved and keyed: what
+// The frame plan (engine/scene/frame_plan.h) is the one place a frame's draws are resolved and keyed: what
 // it says is what the renderer records. These tests read the plan directly (no device), and drive it
 // through the viewer's toggles (the lampa_viewer library), as the viewer does between frames.
 #include <cstring>
@@ -8,8 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "core/frame_plan.h"
-#include "core/gltf_loader.h"
+#include "scene/frame_plan.h"
+#include "gltf/gltf_loader.h"
 #include "test_support.h"
 #include "viewer/toggles.h"
 
@@ -118,7 +118,7 @@ TEST(FramePlan, NodeBlockAppliesToItsOwnDrawOnly) {
 }
 
 // The vertex stage branches on the draw's vertex key (specialisation constants), the CPU's mirror of the
-// lighting (core/lighting_breakdown, lampa explain) on the block's flags: both must be the same bits, or
+// lighting (scene/lighting_breakdown, lampa explain) on the block's flags: both must be the same bits, or
 // `lampa explain` would describe another shader than the one that drew. Every draw of every scene in
 // scenes/, lit and unlit; unlit draws all share one key (only the texture-matrix bit is read).
 TEST(FramePlan, VertexKeyIsTheBlocksFlags) {

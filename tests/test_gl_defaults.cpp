@@ -1,7 +1,7 @@
 // GL's initial state (glGet tables, GL 2.1 section 6.2), including the lecture-note errata.
 #include <gtest/gtest.h>
 
-#include "core/gl_state.h"
+#include "gl/gl_state.h"
 
 namespace lampa {
 

@@ -8,7 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/draw_rules.h"
+#include "scene/draw_rules.h"
 #include "loader_test_support.h"
 #include "reference/reference_renderer.h"
 #include "test_support.h"

@@ -26,8 +26,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.h"
-#include "core/gltf_loader.h"
+#include "io/error.h"
+#include "gltf/gltf_loader.h"
 #include "test_support.h"
 
 namespace lampa {
@@ -299,7 +299,7 @@ TEST_F(HostileNames, CameraAllKeepsEveryImageInsideItsFolder) {
 // {camera} as a folder of the pattern: a camera called ".." or "." must not climb out of (or collapse) it.
 TEST_F(HostileNames, DotCameraNamesDoNotLeaveAPatternsFolder) {
     const std::string scene = sceneWithCameras("dots.gltf", {"..", "."});
-    // fileNameComponent (core/file_names.h): a leading '.' becomes '_', so ".." is "_." and "." is "_".
+    // fileNameComponent (io/file_names.h): a leading '.' becomes '_', so ".." is "_." and "." is "_".
     for (const char* d : {"out/main", "out/_.", "out/_"}) fs::create_directories(dir_ / d);
     const auto r = test::runLampa("render '" + scene + "' --camera all --size 8x8 -q -o '" + path("out/{camera}/x.png") + "'");
     EXPECT_EQ(r.status, 0) << r.output;

@@ -1,8 +1,8 @@
 // loadScene: conversion of valid files (geometry, hierarchy, cameras, lights, materials).
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/gl_mapping.h"
-#include "core/gltf_primitive.h"
+#include "gl/gl_mapping.h"
+#include "gltf/gltf_primitive.h"
 #include "loader_test_support.h"
 
 using namespace lampa;

@@ -1,7 +1,7 @@
 // LAMPA_fixed_function (docs/LAMPA_fixed_function.md): every field parsed, bad values refused by name.
 #include "loader_test_support.h"
 
-#include "core/draw_rules.h"
+#include "scene/draw_rules.h"
 
 using namespace lampa;
 using namespace lampa::test;

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "core/image.h"
+#include "image/image.h"
 #include "loader_test_support.h"
 
 using namespace lampa;

@@ -1,4 +1,4 @@
-// Bit-exact checks of engine/core/mesa_math against the real OSMesa (Mesa 22.3, llvmpipe).
+// Bit-exact checks of engine/gl/mesa_math against the real OSMesa (Mesa 22.3, llvmpipe).
 // GL returns some of Mesa's CPU-side values directly (glGetFloatv / glGetLightfv); the others
 // (inverse, MVP, cos cutoff, normal scale, STATE_LIGHT_HALF_VECTOR, the normalised spot direction)
 // are read back exactly by shaders that copy the uniform into an RGBA32F OSMesa buffer.
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "core/mesa_math.h"
+#include "gl/mesa_math.h"
 
 namespace mesa = lampa::mesa;
 

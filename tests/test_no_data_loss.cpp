@@ -14,11 +14,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/image.h"
-#include "core/json_text.h"
-#include "core/output_files.h"
-#include "core/state_json.h"
-#include "core/utf8_text.h"
+#include "image/image.h"
+#include "io/json_text.h"
+#include "io/output_files.h"
+#include "scene/state_json.h"
+#include "io/utf8_text.h"
 #include "test_support.h"
 
 namespace lampa {
@@ -149,7 +149,7 @@ TEST_F(NoDataLoss, AFailedRunLeavesEveryOutputAsItWas) {
 }
 
 // A suite whose outputs fail leaves no folder it made: --out (and its parents) go again, in scene and trace
-// mode; a folder that was there stays (core/created_folders.h).
+// mode; a folder that was there stays (io/created_folders.h).
 TEST_F(NoDataLoss, AFailedSuiteLeavesNoFolderItMade) {
     fs::create_directories(path("g"));
     auto r = runLampa("compare " + path("nope.gltf") + " --golden " + path("g") + " --out " + path("new/out") +
@@ -186,7 +186,7 @@ TEST_F(NoDataLoss, ASymlinkedOutputIsWrittenThroughAndStaysALink) {
 
 // Ill-formed UTF-8 as lampa's writers replace it: one U+FFFD per maximal subpart (Unicode §3.9), so the
 // character after a bad byte is never lost, and the same as nlohmann's error_handler_t::replace, so JSON,
-// XML and PNG text agree (core/utf8_text.h).
+// XML and PNG text agree (io/utf8_text.h).
 TEST_F(NoDataLoss, IllFormedUtf8IsReplacedByMaximalSubparts) {
     const std::string r = "\xEF\xBF\xBD";
     const std::pair<std::string, std::string> cases[] = {
@@ -218,7 +218,7 @@ TEST_F(NoDataLoss, IllFormedUtf8IsReplacedByMaximalSubparts) {
 }
 
 // A path that is not UTF-8 (a Linux file name may hold any bytes) reaches JSON outputs: the run still writes
-// every file, each ill-formed sequence as U+FFFD, and says so on stderr (core/json_text.h). Before, dump()
+// every file, each ill-formed sequence as U+FFFD, and says so on stderr (io/json_text.h). Before, dump()
 // threw type_error.316 after all the work: exit 70, no results.json, no report.
 TEST_F(NoDataLoss, PathsThatAreNotUtf8StillGiveEveryOutput) {
     Image img;

@@ -14,9 +14,9 @@
 #include <string>
 
 #include "compare/case_list.h"
-#include "core/error.h"
-#include "core/file_names.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "io/file_names.h"
+#include "io/output_files.h"
 #include "test_support.h"
 
 namespace lampa {

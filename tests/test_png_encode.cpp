@@ -1,12 +1,12 @@
-// The banded PNG encoder (engine/core/png_encode): any band count decodes (libpng) to the same pixels and
+// The banded PNG encoder (engine/image/png_encode): any band count decodes (libpng) to the same pixels and
 // text chunks, including band cuts that fall on odd rows and images too small to split.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <random>
 
-#include "core/image.h"
-#include "core/png_encode.h"
+#include "image/image.h"
+#include "image/png_encode.h"
 #include "loader_test_support.h"
 
 namespace lampa {

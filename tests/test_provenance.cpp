@@ -12,8 +12,8 @@
 #include <map>
 #include <string>
 
-#include "core/image.h"
-#include "core/sha256.h"
+#include "image/image.h"
+#include "io/sha256.h"
 #include "test_support.h"
 
 namespace lampa {

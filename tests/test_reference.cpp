@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "core/image_compare.h"
+#include "image/image_compare.h"
 #include "reference/reference_renderer.h"
 #include "test_reference_support.h"
 #include "test_support.h"

@@ -3,8 +3,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/camera.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "scene/scene.h"
 
 namespace lampa::test {
 

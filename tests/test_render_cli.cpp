@@ -5,7 +5,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/image.h"
+#include "image/image.h"
 #include "test_support.h"
 
 namespace lampa {

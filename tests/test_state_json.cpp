@@ -1,4 +1,4 @@
-// The viewer's state files (engine/core/state_json.h): exact round trips, validation that names the file
+// The viewer's state files (engine/scene/state_json.h): exact round trips, validation that names the file
 // and the field, and a state applied to a freshly loaded scene rendering the same pixels.
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <fstream>
 #include <limits>
 
-#include "core/camera.h"
-#include "core/error.h"
-#include "core/gltf_loader.h"
-#include "core/state_json.h"
+#include "scene/camera.h"
+#include "io/error.h"
+#include "gltf/gltf_loader.h"
+#include "scene/state_json.h"
 #include "test_support.h"
 #include "vk/headless_renderer.h"
 
@@ -172,7 +172,7 @@ TEST(StateJson, ValidationNamesTheField) {
     expectRejected(j, "gl.cullFace");
     j = good;
     // Issue 8: the extension refused attenuation (0, 0, 0) and the state file accepted it; lampa then drew
-    // 1877 of 3072 pixels black where OSMesa drew them white. One rule now (core/gl_limits.h).
+    // 1877 of 3072 pixels black where OSMesa drew them white. One rule now (gl/gl_limits.h).
     j["gl"]["lights"][0]["constantAttenuation"] = 0;
     j["gl"]["lights"][0]["linearAttenuation"] = 0;
     j["gl"]["lights"][0]["quadraticAttenuation"] = 0;

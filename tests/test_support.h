@@ -13,9 +13,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/camera.h"
-#include "core/image.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace lampa::test {
 

@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/image_compare.h"
+#include "image/image_compare.h"
 #include "reference/reference_renderer.h"
 #include "test_reference_support.h"
 #include "test_support.h"

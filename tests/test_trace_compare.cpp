@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/image.h"
+#include "image/image.h"
 #include "trace_test_support.h"
 
 namespace lampa::test {

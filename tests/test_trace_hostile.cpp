@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "trace/trace_reader.h"
 #include "trace_test_support.h"
 

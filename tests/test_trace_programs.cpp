@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/image.h"
+#include "image/image.h"
 #include "gl_import/primitive_assembly.h"
 #include "trace_test_support.h"
 

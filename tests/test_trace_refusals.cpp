@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/image.h"
+#include "image/image.h"
 
 #include "trace_test_support.h"
 
@@ -454,8 +454,8 @@ TEST_F(TraceRefusals, ArrayDrawsReadingPastTheTraceData) {
 }
 
 // A trace and an output whose names are not UTF-8 nor URI-safe (any bytes are a Linux file name): the
-// .gltf is still written (the trace's path in asset.extras with U+FFFD, said on stderr, core/json_text.h),
-// its buffer URI is the .bin's name percent-encoded (core/uri_text.h), and lampa reads the scene back with
+// .gltf is still written (the trace's path in asset.extras with U+FFFD, said on stderr, io/json_text.h),
+// its buffer URI is the .bin's name percent-encoded (io/uri_text.h), and lampa reads the scene back with
 // that .bin.
 TEST_F(TraceRefusals, NamesThatAreNotUtf8ImportAndReadBack) {
     uint64_t ptr = 0, draw = 0;

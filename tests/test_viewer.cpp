@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/image.h"
-#include "core/state_json.h"
+#include "image/image.h"
+#include "scene/state_json.h"
 #include "test_support.h"
 
 namespace lampa {

@@ -26,7 +26,7 @@ target_link_libraries(lampa_compare PUBLIC lampa_core lampa_job lampa_vk lampa_r
 target_compile_definitions(lampa_compare PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 
 # Explaining a pixel (tools/explain, `lampa explain`, the viewer's explain panel): derived renders on the
-# Vulkan renderer plus the CPU's lighting breakdown (engine/core/lighting_breakdown.h).
+# Vulkan renderer plus the CPU's lighting breakdown (engine/scene/lighting_breakdown.h).
 file(GLOB LAMPA_EXPLAIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/explain/*.cpp)
 add_library(lampa_explain STATIC ${LAMPA_EXPLAIN_SOURCES})
 target_include_directories(lampa_explain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,7 +12,7 @@
 #include <cstring>
 #include <limits>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "gl_import/gl_machine.h"
 
 namespace lampa::gl_import {

@@ -17,7 +17,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/gl_state.h"
+#include "gl/gl_state.h"
 #include "gl_import/textures.h"
 
 namespace lampa::gl_import {

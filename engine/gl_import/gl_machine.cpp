@@ -6,8 +6,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "core/error.h"
-#include "core/mesa_matrix_ops.h"
+#include "io/error.h"
+#include "gl/mesa_matrix_ops.h"
 
 namespace lampa::gl_import {
 namespace {

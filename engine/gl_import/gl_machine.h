@@ -14,9 +14,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/error.h"
-#include "core/gl_state.h"
-#include "core/mesa_math.h"
+#include "io/error.h"
+#include "gl/gl_state.h"
+#include "gl/mesa_math.h"
 #include "gl_import/client_arrays.h"
 #include "gl_import/import_limits.h"
 #include "gl_import/primitive_assembly.h"

@@ -2,9 +2,9 @@
 // and glEnd, which turns the glBegin vertices into a draw. Each block names the GL (or Mesa) rule it follows.
 #include <GL/gl.h>
 
-#include "core/error.h"
-#include "core/gl_limits.h"
-#include "core/mesa_matrix_ops.h"
+#include "io/error.h"
+#include "gl/gl_limits.h"
+#include "gl/mesa_matrix_ops.h"
 #include "gl_import/gl_machine.h"
 
 namespace lampa::gl_import {
@@ -359,7 +359,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     s.cullFace = cullEnabled_ ? cullMode_ : CullMode::None;
     s.lightModel.twoSide = gl_.lightModel.twoSide.value_or(false);  // GL's default when never set
     s.shadeModel = ShadeModel::Smooth;  // per draw (the draw's material)
-    // lampa's rules over GL's (core/gl_limits.h: attenuation (0, 0, 0), zero spot direction), checked when
+    // lampa's rules over GL's (gl/gl_limits.h: attenuation (0, 0, 0), zero spot direction), checked when
     // a draw uses the lights: GL sets the factors one call at a time.
     for (size_t i = 0; i < s.lights.size(); ++i)
         if (auto p = firstProblem(s.lights[i]))

@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.h"
-#include "core/image.h"
-#include "core/json_text.h"
-#include "core/uri_text.h"
+#include "io/error.h"
+#include "image/image.h"
+#include "io/json_text.h"
+#include "io/uri_text.h"
 
 namespace lampa::gl_import {
 namespace {

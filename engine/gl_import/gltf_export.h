@@ -26,9 +26,9 @@ struct GltfFiles {
     std::vector<uint8_t> buffer;  // the .bin
 };
 
-// gltfPath: where the .gltf will be written (for the note of core/json_text.h when a string, such as the
+// gltfPath: where the .gltf will be written (for the note of io/json_text.h when a string, such as the
 // trace's path, is not UTF-8). binName: the .bin's file name beside the .gltf, written as its URI
-// (percent-encoded, core/uri_text.h: any bytes name that file). Throws InputError (naming the draw's call)
+// (percent-encoded, io/uri_text.h: any bytes name that file). Throws InputError (naming the draw's call)
 // for what glTF + LAMPA_fixed_function 1.1 cannot carry yet.
 GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& gltfPath,
                      const std::string& binName);

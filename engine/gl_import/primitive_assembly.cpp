@@ -1,6 +1,6 @@
 #include "gl_import/primitive_assembly.h"
 
-#include "core/gltf_primitive.h"
+#include "gltf/gltf_primitive.h"
 
 namespace lampa::gl_import {
 
@@ -51,7 +51,7 @@ void quad(std::vector<uint32_t>& out, uint32_t a, uint32_t b, uint32_t c, uint32
 std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth) {
     std::vector<uint32_t> out;
     switch (mode) {
-        // Triangles, strips and fans: the same rules as glTF's modes of the same numbers (core/gltf_primitive).
+        // Triangles, strips and fans: the same rules as glTF's modes of the same numbers (gltf/gltf_primitive).
         case PrimitiveMode::Triangles:
         case PrimitiveMode::TriangleStrip:
         case PrimitiveMode::TriangleFan: return gltf::triangulate(int(mode), count);

@@ -1,5 +1,5 @@
 // glBegin/glEnd primitives as triangle lists, decomposed the way Mesa 22.3 (llvmpipe) decomposes them, with
-// GL's provoking vertex last in every triangle (lampa's flat-shading convention, core/scene.h).
+// GL's provoking vertex last in every triangle (lampa's flat-shading convention, scene/scene.h).
 // The one place of these rules; each names how it was established.
 #pragma once
 

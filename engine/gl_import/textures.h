@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/mesa_math.h"
-#include "core/texture.h"
+#include "gl/mesa_math.h"
+#include "image/texture.h"
 #include "trace/trace_value.h"
 
 namespace lampa::gl_import {

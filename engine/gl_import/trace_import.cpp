@@ -1,6 +1,6 @@
 #include "gl_import/trace_import.h"
 
-#include "core/error.h"
+#include "io/error.h"
 #include "trace/trace_frames.h"
 #include "trace/trace_reader.h"
 

@@ -6,7 +6,7 @@
 #include <bit>
 #include <cstring>
 
-#include "core/error.h"
+#include "io/error.h"
 
 namespace lampa::trace {
 

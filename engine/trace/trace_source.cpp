@@ -7,14 +7,14 @@
 
 #include <snappy.h>
 
-#include "core/error.h"
-#include "core/file_access.h"
+#include "io/error.h"
+#include "io/file_access.h"
 
 namespace lampa::trace {
 
 namespace {
 
-// Reads through core/file_access's InputFile (the one way lampa reads a user's file: regular files only,
+// Reads through io/file_access's InputFile (the one way lampa reads a user's file: regular files only,
 // no blocking on a FIFO, size checked at open).
 class FileInput final : public RawInput {
 public:

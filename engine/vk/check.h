@@ -5,7 +5,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "core/error.h"
+#include "io/error.h"
 
 namespace lampa::vk {
 

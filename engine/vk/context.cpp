@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "core/frame_timing.h"
+#include "scene/frame_timing.h"
 #include "vk/check.h"
 
 namespace lampa::vk {

@@ -2,9 +2,9 @@
 
 #include <optional>
 
-#include "core/error.h"
-#include "core/frame_plan.h"
-#include "core/frame_timing.h"
+#include "io/error.h"
+#include "scene/frame_plan.h"
+#include "scene/frame_timing.h"
 #include "vk/check.h"
 #include "vk/context.h"
 #include "vk/offscreen.h"
@@ -12,7 +12,7 @@
 
 namespace lampa::vk {
 
-// One frame: the plan is built first (engine/core), then drawn (engine/vk); nothing flows back.
+// One frame: the plan is built first (engine/scene), then drawn (engine/vk); nothing flows back.
 struct HeadlessRenderer::Impl {
     Context ctx;
     FixedFunctionPipeline pipelines;   // one set for every scene this renderer draws (batches)

@@ -9,10 +9,10 @@
 
 #include <glm/glm.hpp>
 
-#include "core/camera.h"
-#include "core/frame_settings.h"
-#include "core/image.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "scene/frame_settings.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace lampa::vk {
 
@@ -36,7 +36,7 @@ struct StartupTimes {
     double uploadUs = 0;    // setScene: geometry, textures, pipeline layout (pipelines come at first use)
 };
 struct FrameTimes {
-    double planUs = 0;        // core/frame_plan: the per-draw constants
+    double planUs = 0;        // scene/frame_plan: the per-draw constants
     double recordUs = 0;      // command recording, pipeline creation left out
     double pipelineUs = 0;    // pipeline creation (the first frame of each shader variant; 0 after)
     double submitWaitUs = 0;  // submit to fence: the device's draw and the readback copy

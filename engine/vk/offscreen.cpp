@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "core/frame_timing.h"
+#include "scene/frame_timing.h"
 #include "vk/barrier.h"
 #include "vk/check.h"
 

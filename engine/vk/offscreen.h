@@ -6,8 +6,8 @@
 
 #include <optional>
 
-#include "core/frame_plan.h"
-#include "core/image.h"
+#include "scene/frame_plan.h"
+#include "image/image.h"
 #include "vk/buffer.h"
 #include "vk/commands.h"
 #include "vk/renderer.h"

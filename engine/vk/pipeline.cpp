@@ -3,7 +3,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "core/scene.h"
+#include "scene/scene.h"
 #include "shader_variants.h"
 #include "vk/check.h"
 

@@ -1,13 +1,13 @@
 // The fixed-function graphics pipeline: one layout, one pipeline per (shader variant, target formats).
 #pragma once
 
-#include "core/state_key.h"
+#include "scene/state_key.h"
 #include "vk/context.h"
 #include "vk/unique.h"
 
 namespace lampa::vk {
 
-// The frame plan's shader variant (core/state_key.h: one of the 2 x 16 compiled module pairs; specialisation
+// The frame plan's shader variant (scene/state_key.h: one of the 2 x 16 compiled module pairs; specialisation
 // constant 4 follows the colour format), the draw's vertex key (5..15) and the formats of the target it draws into.
 struct PipelineKey {
     ShaderVariant shader;

@@ -1,6 +1,6 @@
 // Draws a Scene into any RenderTarget (an offscreen image or a swapchain image); it does not know
 // whether a window exists. Geometry and textures are uploaded once; each frame, the frame plan's
-// per-draw constants (core/frame_plan.h, built before and outside this class) are written into one
+// per-draw constants (scene/frame_plan.h, built before and outside this class) are written into one
 // dynamic uniform buffer (read for values only: shaders/fixed_function.vert says why) and its draws
 // recorded, each with the pipeline of its vertex key. It resolves no GL rule itself.
 #pragma once
@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/frame_plan.h"
-#include "core/scene.h"
+#include "scene/frame_plan.h"
+#include "scene/scene.h"
 #include "vk/buffer.h"
 #include "vk/pipeline.h"
 #include "vk/textures.h"
@@ -41,7 +41,7 @@ public:
     // This renderer's per-draw buffer, for planFrame to write the constants into (then record copies
     // nothing). Free once the previous submit that used it has finished.
     ConstantBlocks constantBlocks() const { return {drawData_.mapped, size_t(drawStride_), drawCapacity_, 0}; }
-    // The CPU time of the last record in microseconds, pipeline creation left out (core/frame_timing.h).
+    // The CPU time of the last record in microseconds, pipeline creation left out (scene/frame_timing.h).
     double lastRecordUs() const { return lastRecordUs_; }
     // The pipeline creation of the last record in microseconds (0 once every variant it needs exists).
     double lastPipelineUs() const { return lastPipelineUs_; }

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/scene.h"
+#include "scene/scene.h"
 #include "vk/buffer.h"
 #include "vk/commands.h"
 

@@ -1,15 +1,15 @@
 // The GPU block the fixed-function vertex shader reads: ONE definition, compiled by GLSL (std140 uniform
 // block) and by C++ (static_asserts in engine/vk/gpu_layout.cpp check every offset).
 // Members are vec4 / ivec4 / mat4 only, so std140 adds no hidden padding.
-// The values are filled by engine/core/fixed_function_constants.cpp exactly as Mesa computes them, once per
-// draw per frame, by the frame plan (engine/core/frame_plan.cpp).
+// The values are filled by engine/scene/fixed_function_constants.cpp exactly as Mesa computes them, once per
+// draw per frame, by the frame plan (engine/scene/frame_plan.cpp).
 #ifndef LAMPA_GPU_STATE_H
 #define LAMPA_GPU_STATE_H
 
 #define LAMPA_MAX_LIGHTS 8
 
 // GpuDraw.flags.x bits: the parts of Mesa's fixed-function state key that do not vary per light, encoded
-// from the one key type (engine/core/state_key.h, StateKey::drawFlags).
+// from the one key type (engine/scene/state_key.h, StateKey::drawFlags).
 #define LAMPA_LIGHTING 1            // GL_LIGHTING
 #define LAMPA_EYE_SPACE 2           // Mesa's need_eye_coords: light in eye space (else object space)
 #define LAMPA_NORMALIZE 4           // GL_NORMALIZE

@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/merge_results.h"
-#include "core/camera.h"
-#include "core/error.h"
-#include "core/gltf_loader.h"
-#include "core/image.h"
-#include "core/state_json.h"
+#include "scene/camera.h"
+#include "io/error.h"
+#include "gltf/gltf_loader.h"
+#include "image/image.h"
+#include "scene/state_json.h"
 #include "fuzz/trace_model.h"
 #include "gl_import/gl_machine.h"
 #include "gl_import/gltf_export.h"
@@ -220,7 +220,7 @@ void writeNamedImages(const fs::path& shard, const uint8_t* data, size_t size) {
 // A shard folder's results.json (`lampa compare --merge SHARD --out DIR --junit J`): the folder holds the
 // document and the images it names (above); the merge goes into a fresh folder. Documented refusals:
 // InputError (a results.json that is not what lampa writes: exit 2), OutputError (an output refused by
-// core/output_files.h, e.g. two outputs naming one file: exit 4), UsageError. Anything else is a finding.
+// io/output_files.h, e.g. two outputs naming one file: exit 4), UsageError. Anything else is a finding.
 void shard(const uint8_t* data, size_t size) {
     const fs::path root = workDir() / "shard";
     std::error_code ec;

@@ -7,7 +7,7 @@
 
 #include <snappy.h>
 
-#include "core/error.h"
+#include "io/error.h"
 
 namespace lampa::fuzz {
 namespace {

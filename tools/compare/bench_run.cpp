@@ -7,10 +7,10 @@
 #include <optional>
 #include <string>
 
-#include "core/camera.h"
-#include "core/error.h"
-#include "core/frame_timing.h"
-#include "core/image.h"
+#include "scene/camera.h"
+#include "io/error.h"
+#include "scene/frame_timing.h"
+#include "image/image.h"
 #include "job/render_job.h"
 #include "reference/reference_renderer.h"
 #include "vk/headless_renderer.h"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 
 namespace lampa::bench {
 
@@ -49,7 +49,7 @@ struct CaseResult {
 // One scene's start-up, in milliseconds, in the order a `lampa render` goes through it.
 struct Startup {
     std::string scene;
-    double loadMs = 0;        // the glTF loaded and checked (core/gltf_loader.h)
+    double loadMs = 0;        // the glTF loaded and checked (gltf/gltf_loader.h)
     double instanceMs = 0;    // vkCreateInstance
     double deviceMs = 0;      // physical device and vkCreateDevice
     double uploadMs = 0;      // geometry and textures

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <map>
 
-#include "core/error.h"
-#include "core/file_names.h"
+#include "io/error.h"
+#include "io/file_names.h"
 
 namespace lampa::compare {
 

@@ -18,7 +18,7 @@ struct CaseKey {
     std::optional<int> frame;        // trace frame (a trace as a case source); unset for glTF scenes
 };
 
-// A name from a file as a file-name part (core/file_names.h, fileNameComponent): letters, digits, '.', '-'
+// A name from a file as a file-name part (io/file_names.h, fileNameComponent): letters, digits, '.', '-'
 // and '_' kept, every other byte '_', no leading '.', at most 64 bytes; "unnamed" when empty.
 std::string sanitizeName(const std::string& text);
 

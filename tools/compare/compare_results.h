@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/case_list.h"
-#include "core/image_compare.h"
+#include "image/image_compare.h"
 
 namespace lampa::compare {
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <set>
 
-#include "core/error.h"
-#include "core/image_compare.h"
+#include "io/error.h"
+#include "image/image_compare.h"
 
 namespace lampa::compare {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "compare/compare_results.h"
 #include "compare/scene_suite.h"
-#include "core/image.h"
-#include "core/output_files.h"
+#include "image/image.h"
+#include "io/output_files.h"
 
 namespace lampa::compare {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/utf8_text.h"
+#include "io/utf8_text.h"
 
 namespace lampa::compare {
 

@@ -13,11 +13,11 @@
 #include <set>
 
 #include "compare/junit_xml.h"
-#include "core/created_folders.h"
-#include "core/error.h"
-#include "core/file_access.h"
-#include "core/json_text.h"
-#include "core/output_files.h"
+#include "io/created_folders.h"
+#include "io/error.h"
+#include "io/file_access.h"
+#include "io/json_text.h"
+#include "io/output_files.h"
 
 namespace lampa::compare {
 namespace {
@@ -293,7 +293,7 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
                                const std::string& junitPath) {
     if (shardDirs.empty()) throw UsageError("compare --merge: no shard folders given");
     const fs::path out(outDir);
-    // Folders first: removed again, after the temporaries, when anything fails (core/created_folders.h).
+    // Folders first: removed again, after the temporaries, when anything fails (io/created_folders.h).
     CreatedFolders folders;
     OutputFiles outputs;
     const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();

@@ -23,8 +23,8 @@ RunInfo runInfoFromJson(const nlohmann::json& j, const std::string& where);
 // case of the run's --size), each shard exactly once, all present; every image a plain file inside its shard
 // folder (not a symbolic link, not through one), no two images at one path and none at results.json,
 // report.html or the --junit file. Refused (InputError, exit 2) naming the shard's results.json and the case
-// or key. Then writes the merged files together (core/output_files.h) and prints the suite's summary; a
-// failure leaves nothing behind (core/created_folders.h). Returns the merged outcome.
+// or key. Then writes the merged files together (io/output_files.h) and prints the suite's summary; a
+// failure leaves nothing behind (io/created_folders.h). Returns the merged outcome.
 SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const std::string& outDir,
                                const std::string& junitPath);
 

@@ -5,15 +5,15 @@
 #include <string>
 
 #include "compare/compare_results.h"
-#include "core/uri_text.h"
-#include "core/utf8_text.h"
+#include "io/uri_text.h"
+#include "io/utf8_text.h"
 
 namespace lampa::compare {
 namespace {
 
 // Text and attribute values (HTML 13.1.2.3, 13.2.5.36-38): &, <, > and both quote kinds as references, so a
 // value can close neither a double- nor a single-quoted attribute; bytes that are not UTF-8 (a file name on
-// Linux) as U+FFFD, as the page declares UTF-8 (core/utf8_text.h).
+// Linux) as U+FFFD, as the page declares UTF-8 (io/utf8_text.h).
 std::string escape(const std::string& s) {
     std::string out;
     for (char c : toValidUtf8(s)) {
@@ -31,7 +31,7 @@ std::string escape(const std::string& s) {
 
 // A file of the report (relative to its folder) as the value of href, src, data-a/-b or CSS url('...'): a
 // relative URI that names exactly that file and can never be a scheme ("javascript:"), a query or a
-// fragment (core/uri_text.h), then escaped for the attribute. Percent-encoding leaves no quote, parenthesis,
+// fragment (io/uri_text.h), then escaped for the attribute. Percent-encoding leaves no quote, parenthesis,
 // backslash or blank to end a CSS url('...') either.
 std::string fileUrl(const std::string& path) { return escape(relativePathUri(path)); }
 

@@ -16,13 +16,13 @@
 #include "compare/compare_results.h"
 #include "compare/golden.h"
 #include "compare/junit_xml.h"
-#include "core/camera.h"
-#include "core/created_folders.h"
-#include "core/error.h"
-#include "core/file_access.h"
-#include "core/image_compare.h"
-#include "core/json_text.h"
-#include "core/output_files.h"
+#include "scene/camera.h"
+#include "io/created_folders.h"
+#include "io/error.h"
+#include "io/file_access.h"
+#include "image/image_compare.h"
+#include "io/json_text.h"
+#include "io/output_files.h"
 #include "job/provenance.h"
 #include "job/render_job.h"
 #include "reference/reference_options.h"
@@ -378,13 +378,13 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
         if (o.updateGolden) fs::create_directories(o.goldenDir, dirEc);
         if (!fs::is_directory(o.goldenDir)) throw UsageError("--golden " + o.goldenDir + ": not a folder");
     }
-    // The folders the run makes (--out, each case's) go again when it fails (core/created_folders.h);
+    // The folders the run makes (--out, each case's) go again when it fails (io/created_folders.h);
     // declared first, so that the temporaries are removed before them.
     CreatedFolders folders;
     folders.create(o.outDir);
     const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();
     // Every file of the run (images, goldens, results.json, report.html, JUnit) is written at the end,
-    // together, or none is (core/output_files.h); no scene may be replaced by one.
+    // together, or none is (io/output_files.h); no scene may be replaced by one.
     OutputFiles outputs;
     for (const std::string& path : scenes) outputs.addInput(path, "the scene");
     for (const auto& [scene, frame] : o.traceFrames) outputs.addInput(frame.tracePath, "the trace");

@@ -13,9 +13,9 @@
 #include <glm/glm.hpp>
 
 #include "compare/case_list.h"
-#include "core/frame_settings.h"
-#include "core/gltf_loader.h"
-#include "core/image_compare.h"
+#include "scene/frame_settings.h"
+#include "gltf/gltf_loader.h"
+#include "image/image_compare.h"
 #include "gl_import/import_limits.h"
 #include "reference/gl_context.h"
 

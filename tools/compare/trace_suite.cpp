@@ -10,9 +10,9 @@
 #include <set>
 
 #include "compare/run_program.h"
-#include "core/created_folders.h"
-#include "core/error.h"
-#include "core/output_files.h"
+#include "io/created_folders.h"
+#include "io/error.h"
+#include "io/output_files.h"
 #include "gl_import/gltf_export.h"
 #include "gl_import/trace_import.h"
 #include "trace/trace_frames.h"
@@ -87,7 +87,7 @@ std::vector<uint64_t> parseFrameList(const std::string& text) {
 
 SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint64_t>& frames, SuiteOptions o) {
     // The run's outputs are checked before any work (the suite declares them again when it writes them);
-    // --out goes again if the run fails (core/created_folders.h).
+    // --out goes again if the run fails (io/created_folders.h).
     CreatedFolders outFolder;
     outFolder.create(o.outDir);
     {

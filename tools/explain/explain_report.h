@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/scene.h"
+#include "scene/scene.h"
 #include "explain/pixel_explainer.h"
 
 namespace lampa::explain {

@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/draw_rules.h"
-#include "core/error.h"
-#include "core/frame_plan.h"
+#include "scene/draw_rules.h"
+#include "io/error.h"
+#include "scene/frame_plan.h"
 #include "vk/offscreen.h"
 
 namespace lampa::explain {
@@ -18,7 +18,7 @@ const glm::vec4 kMissed{2.0f, 2.0f, 2.0f, 2.0f};
 bool has(int bits, int bit) { return (bits & bit) != 0; }
 
 // The planned draw (and its GpuDraw block) of a Scene::draws entry: planFrame leaves out draws without indices.
-// Where the plan put `draw`'s constants: its place in the frame's draw order (core/draw_rules.h drawOrder,
+// Where the plan put `draw`'s constants: its place in the frame's draw order (scene/draw_rules.h drawOrder,
 // which leaves out draws without indices and puts glTF BLEND draws last, back to front).
 size_t plannedIndex(const Scene& scene, const ViewSetup& view, int draw) {
     const std::vector<size_t> order = drawOrder(scene, view.view);

@@ -3,10 +3,10 @@
 // The GPU says what happened, the CPU says why (docs/explain.md):
 //  - the written value is the pixel of the render itself (the same Renderer and Offscreen as `lampa
 //    render` and the viewer's screenshots), so it equals `lampa render` bit for bit by construction;
-//  - which draw and triangle cover it comes from an ID render of the same geometry (core/explain_scenes.h):
+//  - which draw and triangle cover it comes from an ID render of the same geometry (scene/explain_scenes.h):
 //    GL's rasterisation, culling, front face and GL_LESS depth test as lavapipe applied them;
 //  - each corner's colour as the vertex shader computed it comes from a flat-shaded capture render;
-//  - the term-by-term sum (core/lighting_breakdown.h) is the CPU's, from the same GpuDraw constants, and
+//  - the term-by-term sum (scene/lighting_breakdown.h) is the CPU's, from the same GpuDraw constants, and
 //    the barycentric interpolation, texture modulation, colour sum, clamp and 8-bit conversion are redone on
 //    the CPU from the GPU's vertex colours and texel, and reported beside the written value with whether
 //    they agree (they need not be bit-identical: lavapipe's interpolation and pow are its own code).
@@ -19,11 +19,11 @@
 
 #include <glm/glm.hpp>
 
-#include "core/camera.h"
-#include "core/explain_scenes.h"
-#include "core/frame_settings.h"
-#include "core/lighting_breakdown.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "scene/explain_scenes.h"
+#include "scene/frame_settings.h"
+#include "scene/lighting_breakdown.h"
+#include "scene/scene.h"
 #include "vk/context.h"
 #include "vk/renderer.h"
 

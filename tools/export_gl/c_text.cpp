@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/error.h"
+#include "io/error.h"
 
 namespace lampa::export_gl {
 

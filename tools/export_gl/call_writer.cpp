@@ -4,7 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "export_gl/c_text.h"
 #include "export_gl/gl_names.h"
 

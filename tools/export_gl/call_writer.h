@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/camera.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "scene/scene.h"
 #include "reference/gl_api.h"
 #include "reference/gl_marks.h"
 

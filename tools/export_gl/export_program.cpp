@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "export_gl/c_text.h"
 #include "export_gl/call_writer.h"
 #include "reference/gl_draw_sequence.h"

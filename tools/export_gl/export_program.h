@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "core/camera.h"
-#include "core/frame_settings.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "scene/frame_settings.h"
+#include "scene/scene.h"
 
 namespace lampa::export_gl {
 

@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/image.h"
+#include "image/image.h"
 
 namespace lampa::job {
 

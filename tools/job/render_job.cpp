@@ -4,9 +4,9 @@
 #include <exception>
 #include <future>
 
-#include "core/error.h"
-#include "core/gltf_loader.h"
-#include "core/state_json.h"
+#include "io/error.h"
+#include "gltf/gltf_loader.h"
+#include "scene/state_json.h"
 
 namespace lampa::job {
 

@@ -1,7 +1,7 @@
 // The job layer: what `lampa render`, `lampa reference`, `lampa view` and `lampa compare SCENE...` share
 // before they draw. One request (scene path, scene index, camera choice, state file, size given or not)
 // becomes one Job: the loaded Scene (its warnings printed), the selected Camera, the state file applied,
-// the final frame size, the ViewSetup, and the files read, for OutputFiles (core/output_files.h).
+// the final frame size, the ViewSetup, and the files read, for OutputFiles (io/output_files.h).
 // Every rule of that preparation is here, once: which camera "" / "auto" / "2" / "door" means, that a
 // state file's size applies unless --size was given, that a bad scene is reported before a missing device,
 // and the image-memory budget (docs/reliability.md, "Limits").
@@ -15,12 +15,12 @@
 
 #include <glm/glm.hpp>
 
-#include "core/camera.h"
-#include "core/file_access.h"
-#include "core/frame_settings.h"
-#include "core/gltf_loader.h"
-#include "core/output_files.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "io/file_access.h"
+#include "scene/frame_settings.h"
+#include "gltf/gltf_loader.h"
+#include "io/output_files.h"
+#include "scene/scene.h"
 
 namespace lampa::job {
 

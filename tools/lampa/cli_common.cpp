@@ -12,8 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/error.h"
-#include "core/scene.h"
+#include "io/error.h"
+#include "scene/scene.h"
 #include "lampa/load_limits_env.h"
 
 namespace lampa::cli {

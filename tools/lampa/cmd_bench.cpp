@@ -8,9 +8,9 @@
 
 #include "compare/bench_report.h"
 #include "compare/bench_run.h"
-#include "core/error.h"
-#include "core/json_text.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "io/json_text.h"
+#include "io/output_files.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"

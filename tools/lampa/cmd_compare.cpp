@@ -14,10 +14,10 @@
 #include "compare/merge_results.h"
 #include "compare/scene_suite.h"
 #include "compare/trace_suite.h"
-#include "core/error.h"
-#include "core/json_text.h"
-#include "core/image_compare.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "io/json_text.h"
+#include "image/image_compare.h"
+#include "io/output_files.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
@@ -54,7 +54,7 @@ void printDiff(FILE* out, const char* label, const ImageDiff& d) {
 
 int compareImagesCommand(const std::string& pathA, const std::string& pathB, const std::string& jsonOut,
                          const std::string& diffOut, const compare::Levels& levels) {
-    // Outputs checked first, written together at the end or not at all (core/output_files.h); "-" (stdout)
+    // Outputs checked first, written together at the end or not at all (io/output_files.h); "-" (stdout)
     // is written last, once every file is in place.
     const bool jsonToStdout = jsonOut == "-";
     OutputFiles outputs;

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <optional>
 
-#include "core/error.h"
-#include "core/json_text.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "io/json_text.h"
+#include "io/output_files.h"
 #include "explain/explain_report.h"
 #include "explain/pixel_explainer.h"
 #include "job/render_job.h"

@@ -5,8 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/error.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "io/output_files.h"
 #include "export_gl/export_program.h"
 #include "job/render_job.h"
 #include "lampa/cli_common.h"

@@ -7,8 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/error.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "io/output_files.h"
 #include "gl_import/gltf_export.h"
 #include "gl_import/trace_import.h"
 #include "lampa/commands.h"

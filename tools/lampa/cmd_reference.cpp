@@ -4,9 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/error.h"
-#include "core/image_compare.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "image/image_compare.h"
+#include "io/output_files.h"
 #include "job/provenance.h"
 #include "job/render_job.h"
 #include "lampa/cli_common.h"
@@ -46,7 +46,7 @@ int reference(int argc, char** argv) {
         imageBudget(limitsFromEnvironment(), floatOut.empty() ? kRenderBytesPerPixel : kFloatRenderBytesPerPixel);
 
     // Every output is checked before any work and all are written together at the end, or none
-    // (core/output_files.h).
+    // (io/output_files.h).
     OutputFiles outputs;
     job::declareInputs(request, outputs);
     outputs.declare(out, "-o");

@@ -5,10 +5,10 @@
 #include <cstdlib>
 #include <optional>
 
-#include "core/error.h"
-#include "core/frame_timing.h"
-#include "core/image.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "scene/frame_timing.h"
+#include "image/image.h"
+#include "io/output_files.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
@@ -22,7 +22,7 @@ namespace lampa::cli {
 namespace {
 
 // LAMPA_TIMING=1 prints how long each phase took (stderr), for benchmarks and profiling; the clock is
-// core/frame_timing.h's Stopwatch, the one timer of LAMPA_TIMING.
+// scene/frame_timing.h's Stopwatch, the one timer of LAMPA_TIMING.
 class PhaseTimer {
 public:
     PhaseTimer() : on_(std::getenv("LAMPA_TIMING") != nullptr) {}
@@ -77,7 +77,7 @@ int render(int argc, char** argv) {
         renderViews(cameraViews(job.scene, request, out), quiet, &job);
         endProcess(exit_code::kOk);
     }
-    // The output is checked before any work and written only at the end (core/output_files.h).
+    // The output is checked before any work and written only at the end (io/output_files.h).
     OutputFiles outputs;
     job::declareInputs(request, outputs);
     outputs.declare(out, "-o");

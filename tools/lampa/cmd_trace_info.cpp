@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "trace/trace_frames.h"

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"

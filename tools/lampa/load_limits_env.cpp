@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "lampa/cli_common.h"
 
 namespace lampa::cli {

@@ -3,7 +3,7 @@
 // (docs/loader.md and docs/reliability.md, "Limits"). The only place the environment is read for limits.
 #pragma once
 
-#include "core/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 #include "export_gl/export_program.h"
 #include "gl_import/import_limits.h"
 

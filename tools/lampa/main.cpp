@@ -9,7 +9,7 @@
 
 #include <sys/utsname.h>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "lampa/commands.h"
 
 namespace {

@@ -9,9 +9,9 @@
 #include <optional>
 #include <set>
 
-#include "core/error.h"
-#include "core/file_names.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "io/file_names.h"
+#include "io/output_files.h"
 #include "job/provenance.h"
 #include "lampa/progress_line.h"
 
@@ -48,7 +48,7 @@ std::vector<ViewRequest> cameraViews(const Scene& scene, const job::JobRequest& 
     }
     const size_t n = std::max<size_t>(scene.cameras.size(), 1);
     std::vector<ViewRequest> views;
-    // A camera's name is data (core/file_names.h): it becomes one file-name component, never "..", never a
+    // A camera's name is data (io/file_names.h): it becomes one file-name component, never "..", never a
     // separator, so "{camera}" stays in the pattern's folder. Unnamed cameras are "camera<index>"; a name
     // taken by an earlier camera (after sanitising) gets "-c<index>", then "-2", ... (said on stderr).
     UniqueNames names;
@@ -72,7 +72,7 @@ std::vector<ViewRequest> cameraViews(const Scene& scene, const job::JobRequest& 
 }
 
 size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* preloaded, const std::string& viewsFile) {
-    // Every input first, then every output checked, before any drawing (core/output_files.h): each a
+    // Every input first, then every output checked, before any drawing (io/output_files.h): each a
     // lookup in OutputFiles' index, so n views cost O(n log n).
     OutputFiles outputs;
     if (!viewsFile.empty()) outputs.addInput(viewsFile, "the views file");

@@ -1,12 +1,12 @@
 // `lampa render --views VIEWS.json` and `lampa render SCENE --camera all`: many views drawn by one Vulkan
 // device with one pipeline set; each scene is loaded and uploaded once however many views name it. Every
-// output goes through one OutputFiles (core/output_files.h): all the PNGs are written, or none is.
+// output goes through one OutputFiles (io/output_files.h): all the PNGs are written, or none is.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "core/image.h"
+#include "image/image.h"
 #include "job/provenance.h"
 #include "job/render_job.h"
 #include "lampa/views_file.h"

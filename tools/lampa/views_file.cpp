@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <map>
 
-#include "core/error.h"
-#include "core/json_read.h"
-#include "core/state_json.h"
+#include "io/error.h"
+#include "io/json_read.h"
+#include "scene/state_json.h"
 #include "lampa/cli_common.h"
 
 namespace lampa::cli {
@@ -36,7 +36,7 @@ void asInput(const JsonReader& r, const std::string& path, F&& f) {
 }  // namespace
 
 std::vector<ViewRequest> readViewsFile(const std::string& file, const job::JobRequest& base) {
-    const nlohmann::json doc = readStateFile(file);  // a bounded, depth-limited JSON read (core/state_json.h)
+    const nlohmann::json doc = readStateFile(file);  // a bounded, depth-limited JSON read (scene/state_json.h)
     const std::string& source = file;
     const JsonReader r(source);
     if (!doc.is_array()) r.fail("", "must be a JSON array of views ({\"scene\": ..., \"output\": ...})");

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "reference/gl_context.h"
 
 namespace lampa::reference {

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/error.h"
+#include "io/error.h"
 
 namespace lampa::reference {
 

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <optional>
 
-#include "core/draw_rules.h"
-#include "core/error.h"
+#include "scene/draw_rules.h"
+#include "io/error.h"
 #include "reference/gl_draw_sequence.h"
 
 namespace lampa::reference {

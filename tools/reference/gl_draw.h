@@ -8,8 +8,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/camera.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "scene/scene.h"
 #include "reference/gl_api.h"
 
 namespace lampa::reference {

@@ -12,10 +12,10 @@
 
 #include <glm/glm.hpp>
 
-#include "core/camera.h"
-#include "core/draw_rules.h"
-#include "core/error.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "scene/draw_rules.h"
+#include "io/error.h"
+#include "scene/scene.h"
 #include "reference/gl_api.h"
 #include "reference/gl_draw.h"
 #include "reference/gl_marks.h"
@@ -139,7 +139,7 @@ inline int materialIndex(const Scene& scene, const Material* m) {
     return -1;
 }
 
-// Per-draw state, resolved by the rules both renderers share (core/draw_rules.h).
+// Per-draw state, resolved by the rules both renderers share (scene/draw_rules.h).
 template <class Gl>
 void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawItem& draw, const ViewSetup& view,
                   bool reverseFrontFace) {
@@ -230,12 +230,12 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     useLightingState(gl, current, scene.gl, view, sceneProjection, -1);
     checkGl(gl, "setting the frame's lighting state");
     const GlTextureSet<Gl> textures(gl, scene.textures);
-    // Draws in the frame's order (core/draw_rules.h drawOrder: the depth-first node order, depth ties
+    // Draws in the frame's order (scene/draw_rules.h drawOrder: the depth-first node order, depth ties
     // depend on it; glTF BLEND draws last, back to front), as the Vulkan plan.
     for (const size_t d : drawOrder(scene, view.view)) {
         const DrawItem& draw = scene.draws[d];
         const Primitive& p = primitiveOf(scene, draw);
-        const GlState state = drawGlState(scene, draw);  // the node block's state (core/draw_rules.h)
+        const GlState state = drawGlState(scene, draw);  // the node block's state (scene/draw_rules.h)
         const glm::mat4* own = drawProjection(scene, draw);
         useLightingState(gl, current, state, view, own ? conventionProjection(*own, settings.convention) : sceneProjection,
                          draw.state);

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.h"
+#include "scene/scene.h"
 #include "reference/gl_api.h"
 #include "reference/gl_marks.h"
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "reference/gl_context.h"
 
 namespace lampa::reference {

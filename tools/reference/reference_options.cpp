@@ -1,6 +1,6 @@
 #include "reference/reference_options.h"
 
-#include "core/error.h"
+#include "io/error.h"
 
 namespace lampa::reference {
 

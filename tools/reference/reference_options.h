@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/image.h"
+#include "image/image.h"
 #include "reference/gl_context.h"
 #include "reference/gl_draw.h"
 #include "reference/reference_renderer.h"

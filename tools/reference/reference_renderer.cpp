@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "core/error.h"
+#include "io/error.h"
 
 namespace lampa::reference {
 namespace {

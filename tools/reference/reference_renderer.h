@@ -8,10 +8,10 @@
 
 #include <glm/glm.hpp>
 
-#include "core/camera.h"
-#include "core/frame_settings.h"
-#include "core/image.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "scene/frame_settings.h"
+#include "image/image.h"
+#include "scene/scene.h"
 #include "reference/gl_context.h"
 #include "reference/gl_draw.h"
 

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <memory>
 
-#include "core/error.h"
-#include "core/output_files.h"
+#include "io/error.h"
+#include "io/output_files.h"
 
 namespace lampa::reference {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.h"
+#include "scene/scene.h"
 #include "reference/reference_renderer.h"
 
 namespace lampa::reference {

@@ -3,7 +3,7 @@
 // its world matrix from (target, yaw, pitch, distance) with +y up.
 #pragma once
 
-#include "core/scene.h"
+#include "scene/scene.h"
 
 namespace lampa::viewer {
 

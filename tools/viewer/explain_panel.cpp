@@ -5,7 +5,7 @@
 
 #include <imgui.h>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "explain/explain_report.h"
 
 namespace lampa::viewer {

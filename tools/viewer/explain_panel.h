@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
-#include "core/camera.h"
-#include "core/frame_settings.h"
-#include "core/scene.h"
+#include "scene/camera.h"
+#include "scene/frame_settings.h"
+#include "scene/scene.h"
 #include "explain/pixel_explainer.h"
 #include "vk/context.h"
 #include "vk/renderer.h"

@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "core/error.h"
+#include "io/error.h"
 #include "vk/check.h"
 
 namespace lampa::viewer {

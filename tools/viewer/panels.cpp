@@ -5,8 +5,8 @@
 
 #include <imgui.h>
 
-#include "core/draw_rules.h"
-#include "core/gl_limits.h"
+#include "scene/draw_rules.h"
+#include "gl/gl_limits.h"
 #include "viewer/toggles.h"
 
 namespace lampa::viewer {
@@ -45,7 +45,7 @@ void overrideCombo(const char* label, std::optional<T>& value, std::initializer_
 const char* boolName(bool b) { return b ? "on" : "off"; }
 const char* cullName(CullMode m) { return toString(m); }
 
-// A drag or slider over one GL parameter: an edit core/gl_limits.h refuses (the attenuation (0, 0, 0),
+// A drag or slider over one GL parameter: an edit gl/gl_limits.h refuses (the attenuation (0, 0, 0),
 // a zero spot direction) is undone, so the viewer never holds a state the state file would refuse.
 template <typename Widget>
 void guardedLightEdit(GlLight& l, Widget widget) {
@@ -83,7 +83,7 @@ void lightSection(GlLight& l) {
     guardedLightEdit(l, [&] { return ImGui::DragFloat3("spot direction", &l.spotDirection[0], 0.01f); });
     bool spot = isSpotlight(l.spotCutoff);
     if (ImGui::Checkbox("spot light", &spot)) l.spotCutoff = spot ? 45.0f : kSpotCutoffOff;
-    // Ranges: core/gl_limits.h (GL 2.1 2.14.1).
+    // Ranges: gl/gl_limits.h (GL 2.1 2.14.1).
     if (spot)
         ImGui::SliderFloat("spot cutoff", &l.spotCutoff, 0.0f, gl_limits::kMaxSpotCutoff, "%.2f deg", ImGuiSliderFlags_AlwaysClamp);
     ImGui::SliderFloat("spot exponent", &l.spotExponent, 0.0f, gl_limits::kMaxSpotExponent, "%.2f", ImGuiSliderFlags_AlwaysClamp);

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/scene.h"
+#include "scene/scene.h"
 
 namespace lampa::viewer {
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/error.h"
+#include "io/error.h"
 
 namespace lampa::viewer {
 

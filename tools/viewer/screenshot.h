@@ -1,11 +1,11 @@
 // Screenshot file names. The pixels come from engine/vk/offscreen.h (exactly as `lampa render` draws them)
-// and are saved as PNG beside the full state as JSON (engine/core/state_json.h), so `lampa render --state`
+// and are saved as PNG beside the full state as JSON (engine/scene/state_json.h), so `lampa render --state`
 // reproduces them.
 #pragma once
 
 #include <string>
 
-#include "core/image.h"
+#include "image/image.h"
 
 namespace lampa::viewer {
 

@@ -7,8 +7,8 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "core/error.h"
-#include "core/json_text.h"
+#include "io/error.h"
+#include "io/json_text.h"
 #include "viewer/toggles.h"
 #include "viewer/viewer_app.h"
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.h"
+#include "scene/scene.h"
 
 namespace lampa::viewer {
 

@@ -7,11 +7,11 @@
 
 #include <imgui.h>
 
-#include "core/camera.h"
-#include "core/json_text.h"
-#include "core/output_files.h"
-#include "core/sha256.h"
-#include "core/state_json.h"
+#include "scene/camera.h"
+#include "io/json_text.h"
+#include "io/output_files.h"
+#include "io/sha256.h"
+#include "scene/state_json.h"
 #include "job/provenance.h"
 #include "viewer/toggles.h"
 #include "vk/check.h"
@@ -295,7 +295,7 @@ int runViewer(const ViewCommand& c) {
     // The panel's camera choice is the job's: a scene camera, the auto-fit one, or the state file's.
     static_assert(kAutoCamera == kAutoFitCamera);
     const int choice = job.cameraIndex;
-    if (!o.screenshotPath.empty()) {  // checked before the window opens (core/output_files.h)
+    if (!o.screenshotPath.empty()) {  // checked before the window opens (io/output_files.h)
         OutputFiles check;
         check.addInputs(o.inputFiles);
         check.declare(o.screenshotPath, "--screenshot");

@@ -1,5 +1,5 @@
 // `lampa view`: a GLFW window whose swapchain images (vk::WindowTarget) the same vk::Renderer as `lampa
-// render` draws into, from the same frame plan (core/frame_plan.h), with Dear ImGui panels over it. The
+// render` draws into, from the same frame plan (scene/frame_plan.h), with Dear ImGui panels over it. The
 // viewer keeps the UI and the input; the engine owns the swapchain, the depth image and the submits.
 #pragma once
 
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/file_access.h"
-#include "core/scene.h"
+#include "io/file_access.h"
+#include "scene/scene.h"
 #include "job/render_job.h"
 #include "viewer/camera_controller.h"
 #include "viewer/explain_panel.h"
@@ -18,8 +18,8 @@
 #include "viewer/panels.h"
 #include "viewer/screenshot.h"
 #include "viewer/self_test.h"
-#include "core/frame_plan.h"
-#include "core/frame_timing.h"
+#include "scene/frame_plan.h"
+#include "scene/frame_timing.h"
 #include "vk/context.h"
 #include "vk/offscreen.h"
 #include "vk/renderer.h"
@@ -57,7 +57,7 @@ public:
     void explainAt(double x, double y);
     const ExplainPanel& explainPanel() const { return explain_; }
     const Scene& scene() const { return scene_; }
-    // The full state as a state file stores it (engine/core/state_json.h), at the drawn size.
+    // The full state as a state file stores it (engine/scene/state_json.h), at the drawn size.
     nlohmann::json state() const;
     VkExtent2D drawnExtent() const { return target_.valid() ? target_.extent() : VkExtent2D{}; }
 

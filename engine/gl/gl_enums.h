@@ -1,0 +1,113 @@
+// Every GL enum lampa models, with its GL name and value: ONE table per enum, read in both directions
+// (enum -> name for files and UIs, name -> enum for the extension and the state file, GL value -> enum for
+// the trace importer). Names are GL's without the "GL_" prefix ("FRONT_AND_BACK"), as
+// docs/LAMPA_fixed_function.md and the state file spell them.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace lampa {
+
+enum class Face : uint8_t { Front, Back, FrontAndBack };
+// glCullFace; None means GL_CULL_FACE is disabled.
+enum class CullMode : uint8_t { None, Front, Back, FrontAndBack };
+enum class FrontFace : uint8_t { CCW, CW };
+enum class ShadeModel : uint8_t { Smooth, Flat };
+enum class ColorControl : uint8_t { SingleColor, SeparateSpecular };
+// glColorMaterial modes. None means GL_COLOR_MATERIAL is disabled.
+enum class ColorMaterialMode : uint8_t { None, Emission, Ambient, Diffuse, Specular, AmbientAndDiffuse };
+// glMatrixMode.
+enum class MatrixMode : uint8_t { Modelview, Projection, Texture };
+// glPolygonMode, per face.
+enum class PolygonMode : uint8_t { Point, Line, Fill };
+// glDepthFunc, glAlphaFunc, glStencilFunc (GL 2.1 sections 4.1.4-4.1.6).
+enum class CompareFunc : uint8_t { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
+// glStencilOp (GL 2.1 section 4.1.5).
+enum class StencilOp : uint8_t { Keep, Zero, Replace, Incr, Decr, Invert, IncrWrap, DecrWrap };
+// glBlendFunc(Separate) factors (GL 2.1 table 4.2); SrcAlphaSaturate is a source factor only.
+enum class BlendFactor : uint8_t {
+    Zero, One, SrcColor, OneMinusSrcColor, DstColor, OneMinusDstColor, SrcAlpha, OneMinusSrcAlpha, DstAlpha,
+    OneMinusDstAlpha, ConstantColor, OneMinusConstantColor, ConstantAlpha, OneMinusConstantAlpha, SrcAlphaSaturate
+};
+// glBlendEquation(Separate) (GL 2.1 section 4.1.8).
+enum class BlendEquation : uint8_t { Add, Subtract, ReverseSubtract, Min, Max };
+// glLogicOp (GL 2.1 table 4.3).
+enum class LogicOp : uint8_t {
+    Clear, And, AndReverse, Copy, AndInverted, Noop, Xor, Or, Nor, Equiv, Invert, OrReverse, CopyInverted,
+    OrInverted, Nand, Set
+};
+// glFog(GL_FOG_MODE) (GL 2.1 section 3.10).
+enum class FogMode : uint8_t { Linear, Exp, Exp2 };
+
+// kGlOff: the entry is lampa's "switched off" (glDisable), which has no GL enum of its own (a value no GL enum
+// has: GL_ZERO and GL_POINTS are 0).
+inline constexpr uint32_t kGlOff = 0xFFFFFFFFu;
+
+template <typename E>
+struct GlEnumEntry {
+    E value;
+    const char* name;  // without "GL_"
+    uint32_t gl;       // the GL enum value (GL/gl.h), or kGlOff
+};
+
+// The table of one enum type, in declaration order.
+template <typename E>
+std::span<const GlEnumEntry<E>> glEnumTable();
+
+template <> std::span<const GlEnumEntry<Face>> glEnumTable<Face>();
+template <> std::span<const GlEnumEntry<CullMode>> glEnumTable<CullMode>();
+template <> std::span<const GlEnumEntry<FrontFace>> glEnumTable<FrontFace>();
+template <> std::span<const GlEnumEntry<ShadeModel>> glEnumTable<ShadeModel>();
+template <> std::span<const GlEnumEntry<ColorControl>> glEnumTable<ColorControl>();
+template <> std::span<const GlEnumEntry<ColorMaterialMode>> glEnumTable<ColorMaterialMode>();
+template <> std::span<const GlEnumEntry<MatrixMode>> glEnumTable<MatrixMode>();
+template <> std::span<const GlEnumEntry<PolygonMode>> glEnumTable<PolygonMode>();
+template <> std::span<const GlEnumEntry<CompareFunc>> glEnumTable<CompareFunc>();
+template <> std::span<const GlEnumEntry<StencilOp>> glEnumTable<StencilOp>();
+template <> std::span<const GlEnumEntry<BlendFactor>> glEnumTable<BlendFactor>();
+template <> std::span<const GlEnumEntry<BlendEquation>> glEnumTable<BlendEquation>();
+template <> std::span<const GlEnumEntry<LogicOp>> glEnumTable<LogicOp>();
+template <> std::span<const GlEnumEntry<FogMode>> glEnumTable<FogMode>();
+
+// Enum -> name ("FRONT_AND_BACK").
+template <typename E>
+const char* toString(E value) {
+    for (const GlEnumEntry<E>& e : glEnumTable<E>())
+        if (e.value == value) return e.name;
+    return "?";
+}
+// Name -> enum; `withOff` false refuses the "NONE" entry (where a file says "off" by leaving a field out).
+template <typename E>
+std::optional<E> enumFromName(std::string_view name, bool withOff = true) {
+    for (const GlEnumEntry<E>& e : glEnumTable<E>())
+        if (name == e.name && (withOff || e.gl != kGlOff)) return e.value;
+    return std::nullopt;
+}
+// GL value -> enum (never the "off" entry: GL has no enum for it).
+template <typename E>
+std::optional<E> enumFromGl(uint64_t gl) {
+    for (const GlEnumEntry<E>& e : glEnumTable<E>())
+        if (e.gl != kGlOff && e.gl == gl) return e.value;
+    return std::nullopt;
+}
+// Enum -> GL value (kGlOff for the "off" entry).
+template <typename E>
+uint32_t toGl(E value) {
+    for (const GlEnumEntry<E>& e : glEnumTable<E>())
+        if (e.value == value) return e.gl;
+    return kGlOff;
+}
+// "A, B, C": the accepted names, for messages.
+template <typename E>
+std::string enumNames(bool withOff = true) {
+    std::string out;
+    for (const GlEnumEntry<E>& e : glEnumTable<E>())
+        if (withOff || e.gl != kGlOff) out += std::string(out.empty() ? "" : ", ") + e.name;
+    return out;
+}
+
+}  // namespace lampa

@@ -1,0 +1,223 @@
+// GL 1.x server state in the groups glPushAttrib names (GL 2.1 section 6.1.14 and the "attribute" column of
+// tables 6.5-6.43; Mesa 22.3 main/mtypes.h keeps the same groups: gl_current_attrib, gl_light_attrib,
+// gl_polygon_attrib, ...). Each struct holds one group with GL's initial values, written here and only here;
+// glPushAttrib copies whole groups and glPopAttrib puts back the groups of its mask (gl_import/attrib_stack.cpp).
+// GL_ENABLE_BIT is not a struct of its own: it is the switches of the other groups, listed once in
+// capabilities() below, which glEnable, glDisable and glPopAttrib(GL_ENABLE_BIT) all read.
+//
+// New GL state joins the group GL puts it in; nothing else needs to know the list of fields.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "gl/gl_enums.h"
+#include "gl/gl_state.h"
+
+namespace lampa {
+
+inline constexpr int kMaxClipPlanes = 6;  // GL_MAX_CLIP_PLANES (Mesa MAX_CLIP_PLANES)
+
+// GL_CURRENT_BIT (table 6.5): the current vertex attributes.
+struct CurrentGroup {
+    glm::vec4 color{1, 1, 1, 1};
+    glm::vec3 normal{0, 0, 1};
+    glm::vec4 texCoord{0, 0, 0, 1};  // s, t, r, q
+
+    bool operator==(const CurrentGroup&) const = default;
+};
+
+// glColorMaterial's face and mode, and the GL_COLOR_MATERIAL switch (GL keeps the face and mode while it is
+// off).
+struct ColorMaterialState {
+    bool enabled = false;
+    Face face = Face::FrontAndBack;
+    ColorMaterialMode mode = ColorMaterialMode::AmbientAndDiffuse;
+
+    bool operator==(const ColorMaterialState&) const = default;
+};
+
+// GL_LIGHTING_BIT (tables 6.11-6.13): lighting switch, lights, light model, materials, colour material,
+// shade model.
+struct LightingGroup {
+    bool enabled = false;  // GL_LIGHTING
+    std::array<GlLight, kMaxLights> lights = GlState::defaultLights();
+    GlLightModel model;  // twoSide unset reads as GL's false
+    ShadeModel shadeModel = ShadeModel::Smooth;
+    std::array<GlMaterialFace, 2> material;  // [0] front, [1] back
+    ColorMaterialState colorMaterial;
+
+    bool operator==(const LightingGroup&) const = default;
+};
+
+// GL_POLYGON_BIT (table 6.15).
+struct PolygonGroup {
+    bool cullEnabled = false;  // GL_CULL_FACE
+    Face cullFace = Face::Back;
+    FrontFace frontFace = FrontFace::CCW;
+    std::array<PolygonMode, 2> mode{PolygonMode::Fill, PolygonMode::Fill};  // [0] front, [1] back
+    bool smooth = false, stipple = false;  // GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE
+    bool offsetFill = false, offsetLine = false, offsetPoint = false;  // GL_POLYGON_OFFSET_*
+    float offsetFactor = 0, offsetUnits = 0;
+
+    bool operator==(const PolygonGroup&) const = default;
+};
+
+// GL_TRANSFORM_BIT (table 6.4): matrix mode, normal rescaling, user clip planes (eye space, as glClipPlane
+// stored them).
+struct TransformGroup {
+    MatrixMode matrixMode = MatrixMode::Modelview;
+    bool normalize = false, rescaleNormal = false;  // GL_NORMALIZE, GL_RESCALE_NORMAL
+    std::array<bool, kMaxClipPlanes> clipPlaneEnabled{};
+    std::array<glm::dvec4, kMaxClipPlanes> clipPlanes{};
+
+    bool operator==(const TransformGroup&) const = default;
+};
+
+// GL_VIEWPORT_BIT (table 6.3).
+struct ViewportGroup {
+    glm::ivec4 box{0, 0, 0, 0};  // x, y, width, height; GL's initial box is the window's (set by the first glViewport here)
+    double nearDepth = 0, farDepth = 1;  // glDepthRange
+
+    bool operator==(const ViewportGroup&) const = default;
+};
+
+// GL_DEPTH_BUFFER_BIT (table 6.19 and 6.21).
+struct DepthGroup {
+    bool test = false;  // GL_DEPTH_TEST
+    CompareFunc func = CompareFunc::Less;
+    bool mask = true;   // glDepthMask
+    double clear = 1;   // glClearDepth, clamped to [0, 1]
+
+    bool operator==(const DepthGroup&) const = default;
+};
+
+// GL_STENCIL_BUFFER_BIT (tables 6.19, 6.21); one set of state for both faces (GL 1.x).
+struct StencilGroup {
+    bool test = false;  // GL_STENCIL_TEST
+    CompareFunc func = CompareFunc::Always;
+    int32_t ref = 0;
+    uint32_t valueMask = ~0u, writeMask = ~0u;
+    StencilOp fail = StencilOp::Keep, depthFail = StencilOp::Keep, depthPass = StencilOp::Keep;
+    int32_t clear = 0;
+
+    bool operator==(const StencilGroup&) const = default;
+};
+
+// GL_COLOR_BUFFER_BIT (tables 6.19-6.21): alpha test, blending, logic op, dithering, masks, clear colour.
+struct ColorBufferGroup {
+    glm::vec4 clearColor{0, 0, 0, 0};  // clamped to [0, 1] (GL 2.1 section 4.2.3)
+    bool alphaTest = false;
+    CompareFunc alphaFunc = CompareFunc::Always;
+    float alphaRef = 0;  // clamped to [0, 1]
+    bool blend = false;
+    BlendFactor srcRGB = BlendFactor::One, dstRGB = BlendFactor::Zero;
+    BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
+    BlendEquation equationRGB = BlendEquation::Add, equationAlpha = BlendEquation::Add;
+    glm::vec4 blendColor{0, 0, 0, 0};
+    bool logicOpEnabled = false;  // GL_COLOR_LOGIC_OP
+    LogicOp logicOp = LogicOp::Copy;
+    std::array<bool, 4> colorMask{true, true, true, true};
+    bool dither = true;  // GL_DITHER: on by default
+
+    bool operator==(const ColorBufferGroup&) const = default;
+};
+
+// GL_SCISSOR_BIT (table 6.19).
+struct ScissorGroup {
+    bool test = false;  // GL_SCISSOR_TEST
+    glm::ivec4 box{0, 0, 0, 0};
+
+    bool operator==(const ScissorGroup&) const = default;
+};
+
+// GL_FOG_BIT (table 6.10).
+struct FogGroup {
+    bool enabled = false;  // GL_FOG
+    FogMode mode = FogMode::Exp;
+    float density = 1, start = 0, end = 1;
+    glm::vec4 color{0, 0, 0, 0};
+
+    bool operator==(const FogGroup&) const = default;
+};
+
+// GL_LINE_BIT (table 6.14).
+struct LineGroup {
+    float width = 1;
+    bool smooth = false, stipple = false;  // GL_LINE_SMOOTH, GL_LINE_STIPPLE
+    int32_t stippleFactor = 1;
+    uint16_t stipplePattern = 0xFFFF;
+
+    bool operator==(const LineGroup&) const = default;
+};
+
+// GL_POINT_BIT (table 6.14).
+struct PointGroup {
+    float size = 1;
+    bool smooth = false;  // GL_POINT_SMOOTH
+
+    bool operator==(const PointGroup&) const = default;
+};
+
+// GL_MULTISAMPLE_BIT (table 6.16): the switch only (the traced visuals have no multisample buffers).
+struct MultisampleGroup {
+    bool enabled = true;  // GL_MULTISAMPLE: on by default
+
+    bool operator==(const MultisampleGroup&) const = default;
+};
+
+// GL_LIST_BIT (table 6.46).
+struct ListGroup {
+    uint32_t base = 0;  // glListBase
+
+    bool operator==(const ListGroup&) const = default;
+};
+
+// The server state lampa's GL machine keeps, group by group. (Texturing, GL_TEXTURE_BIT, is the importer's
+// texture objects: gl_import/textures.h.)
+struct GlGroups {
+    CurrentGroup current;
+    LightingGroup lighting;
+    PolygonGroup polygon;
+    TransformGroup transform;
+    ViewportGroup viewport;
+    DepthGroup depth;
+    StencilGroup stencil;
+    ColorBufferGroup color;
+    ScissorGroup scissor;
+    FogGroup fog;
+    LineGroup line;
+    PointGroup point;
+    MultisampleGroup multisample;
+    ListGroup list;
+
+    bool operator==(const GlGroups&) const = default;
+};
+
+// One glEnable capability (GL 2.1 table 6.* "Get value"): its GL value (the first of `count` consecutive ones:
+// GL_LIGHT0..7, GL_CLIP_PLANE0..5), its GL name, the switch it sets (index i of the `count`), and how lampa
+// treats it:
+//   Drawn     lampa reproduces the state the switch turns on;
+//   NoEffect  the switch changes no pixel of what lampa draws (llvmpipe does not dither; the traced visuals
+//             have no multisample buffers; line and point switches act only on lines and points, which
+//             lampa refuses at the draw);
+//   Refused   turning it on is refused ("GL_BLEND: not supported"), so it is off at every draw lampa makes.
+struct Capability {
+    enum class Use : uint8_t { Drawn, NoEffect, Refused };
+    uint32_t gl;
+    uint32_t count;
+    const char* name;  // without "GL_"
+    Use use;
+    bool& (*field)(GlGroups& g, size_t i);
+};
+
+// Every capability the machine keeps a switch for, by GL value. GL_TEXTURE_2D is not here: it lives with the
+// texture objects (gl_import/textures.h).
+std::span<const Capability> capabilities();
+// The entry of GL value `cap` and its index in it; nullptr for a capability lampa keeps no switch for.
+const Capability* findCapability(uint64_t cap, size_t* index);
+
+}  // namespace lampa

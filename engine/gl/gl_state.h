@@ -1,0 +1,118 @@
+// The OpenGL 1.x fixed-function lighting state, as plain values. No Vulkan, no GL calls.
+// GL's defaults live here and only here (the glGet tables of the GL 2.1 spec, section 6.2).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <glm/glm.hpp>
+
+#include "gl/gl_enums.h"
+
+namespace lampa {
+
+inline constexpr int kMaxLights = 8;  // GL_MAX_LIGHTS is at least 8; lampa has exactly 8.
+
+// GL 2.1 §2.14.1: GL_SPOT_CUTOFF is in [0, 90] or the special 180, its default, which means "no cone" (Mesa
+// sets LIGHT_SPOT exactly when the cutoff is not 180). The one home of that rule: every "is a spotlight" asks
+// isSpotlight().
+inline constexpr float kSpotCutoffOff = 180;
+inline constexpr bool isSpotlight(float spotCutoff) { return spotCutoff != kSpotCutoffOff; }
+
+// glLight*. Position and spot direction are given in the light's own space (for lampa: world space);
+// GL transforms them by the modelview current at glLight time, which the renderers set to the view matrix.
+struct GlLight {
+    bool enabled = false;
+    glm::vec4 ambient{0, 0, 0, 1};
+    glm::vec4 diffuse{0, 0, 0, 1};   // GL_LIGHT0: (1,1,1,1), see defaultLight()
+    glm::vec4 specular{0, 0, 0, 1};  // GL_LIGHT0: (1,1,1,1)
+    glm::vec4 position{0, 0, 1, 0};  // w == 0: directional
+    glm::vec3 spotDirection{0, 0, -1};
+    float spotExponent = 0;          // ranges: gl/gl_limits.h
+    float spotCutoff = kSpotCutoffOff;
+    float constantAttenuation = 1;
+    float linearAttenuation = 0;     // the lecture notes say 1: erratum, GL says 0
+    float quadraticAttenuation = 0;  // the lecture notes say 1: erratum, GL says 0
+
+    bool operator==(const GlLight&) const = default;
+};
+
+// glMaterial* for one face.
+struct GlMaterialFace {
+    glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+    glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1};
+    glm::vec4 specular{0, 0, 0, 1};
+    glm::vec4 emission{0, 0, 0, 1};
+    float shininess = 0;  // range: gl/gl_limits.h
+
+    bool operator==(const GlMaterialFace&) const = default;
+};
+
+// GL 2.1 §2.14.3 (ColorMaterial): while GL_COLOR_MATERIAL is on, glColorMaterial(face, mode) makes the
+// material channel(s) `mode` names of face `face` follow the current colour: GL_AMBIENT_AND_DIFFUSE names two,
+// the others one; GL_FRONT_AND_BACK both faces. Whether `channel` (Emission, Ambient, Diffuse or Specular) of
+// face `of` (Front or Back) is tracked; None (disabled) tracks nothing. The one home of that rule: the state
+// key's mask (scene/state_key.cpp) and the trace importer's glMaterial/glColor (gl_import) ask it.
+inline constexpr bool colorMaterialTracks(ColorMaterialMode mode, Face face, Face of, ColorMaterialMode channel) {
+    const bool faceTracked = face == Face::FrontAndBack || face == of;
+    const bool channelTracked =
+        mode == channel || (mode == ColorMaterialMode::AmbientAndDiffuse &&
+                            (channel == ColorMaterialMode::Ambient || channel == ColorMaterialMode::Diffuse));
+    return mode != ColorMaterialMode::None && faceTracked && channelTracked;
+}
+
+// Both faces plus glColorMaterial (which tracks the vertex colour, COLOR_0).
+struct GlMaterial {
+    GlMaterialFace front;
+    GlMaterialFace back;
+    Face colorMaterialFace = Face::FrontAndBack;                    // GL default when enabled
+    ColorMaterialMode colorMaterialMode = ColorMaterialMode::None;  // None: GL_COLOR_MATERIAL disabled
+
+    bool operator==(const GlMaterial&) const = default;
+};
+
+// glLightModel*.
+struct GlLightModel {
+    glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+    bool localViewer = false;
+    // GL_LIGHT_MODEL_TWO_SIDE. Unset: glTF's rule, per material (doubleSided; scene/draw_rules.cpp). Set
+    // (by the scene extension, a state file, the viewer or an imported program): every draw. GL's own
+    // default when set is false.
+    std::optional<bool> twoSide;
+    ColorControl colorControl = ColorControl::SingleColor;
+
+    bool operator==(const GlLightModel&) const = default;
+};
+
+// Everything glEnable/glLight/glLightModel/... sets that lampa reproduces, except the per-object material.
+struct GlState {
+    bool lighting = false;  // glEnable(GL_LIGHTING); scene files default it to on (docs/LAMPA_fixed_function.md)
+    std::array<GlLight, kMaxLights> lights = defaultLights();
+    GlLightModel lightModel;
+    bool normalize = false;      // GL_NORMALIZE
+    bool rescaleNormal = false;  // GL_RESCALE_NORMAL
+    FrontFace frontFace = FrontFace::CCW;
+    // glEnable(GL_CULL_FACE) + glCullFace, None meaning disabled. Unset: glTF's rule, per material
+    // (doubleSided ? NONE : BACK; scene/draw_rules.cpp). GL's own default is None (and glCullFace GL_BACK).
+    std::optional<CullMode> cullFace;
+    ShadeModel shadeModel = ShadeModel::Smooth;
+
+    bool operator==(const GlState&) const = default;
+
+    // GL_LIGHT0 differs from lights 1..7: its diffuse and specular default to white.
+    static GlLight defaultLight(int index) {
+        GlLight l;
+        if (index == 0) {
+            l.diffuse = {1, 1, 1, 1};
+            l.specular = {1, 1, 1, 1};
+        }
+        return l;
+    }
+    static std::array<GlLight, kMaxLights> defaultLights() {
+        std::array<GlLight, kMaxLights> ls;
+        for (int i = 0; i < kMaxLights; ++i) ls[i] = defaultLight(i);
+        return ls;
+    }
+};
+
+}  // namespace lampa

@@ -1,0 +1,51 @@
+// baseColorTexture -> lampa::Texture: decodes the image (PNG/JPEG, stb_image) of each texture a material
+// uses for its base colour, once per glTF texture, and builds its mip levels when the sampler needs them.
+// Runs after gltf_validate (every index, bufferView and uri has been checked); sizes are checked from the
+// image header (stbi_info_from_memory) against LoadLimits before anything is decoded.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "gltf/gltf_files.h"
+#include "scene/scene.h"
+#include "gltf/tinygltf_config.h"
+
+namespace lampa::gltf {
+
+class TextureDecoder {
+public:
+    // dataImages: the bytes of data-uri images (index -> bytes), captured by the loader's image callback.
+    TextureDecoder(const SceneFile& file, const tinygltf::Model& model,
+                   const std::map<int, std::vector<unsigned char>>& dataImages, const LoadLimits& limits)
+        : file_(file), m_(model), data_(dataImages), limits_(limits) {}
+
+    // Material `material`'s baseColorTexture: its Scene::textures index (-1: none), the TEXCOORD_n set it
+    // reads (its texCoord, or KHR_texture_transform's texCoord) and KHR_texture_transform's GL_TEXTURE
+    // matrix (rule T2, gltf::textureTransformMatrix). Throws InputError naming images[N] when an image
+    // cannot be decoded, or naming the property when the transform is malformed.
+    struct BaseColor {
+        int texture = -1;
+        int texCoord = 0;
+        std::optional<glm::mat4> matrix;
+    };
+    BaseColor baseColorTexture(size_t material, const nlohmann::json& materialJson, std::vector<Texture>& textures);
+
+private:
+    Texture decode(int textureIndex);
+    std::vector<unsigned char> imageBytes(int imageIndex, const std::string& where) const;
+
+    const SceneFile& file_;
+    const tinygltf::Model& m_;
+    const std::map<int, std::vector<unsigned char>>& data_;
+    const LoadLimits& limits_;
+    std::map<int, int> done_;  // glTF texture -> Scene::textures
+    uint64_t bytes_ = 0;       // decoded so far, all levels
+};
+
+}  // namespace lampa::gltf

@@ -1,0 +1,213 @@
+// LAMPA_fixed_function 1.1 (docs/LAMPA_fixed_function.md): exact GL 1.x lighting parameters in glTF.
+// Every field is optional; present fields are type- and range-checked with GL's own limits, unknown
+// property names are refused (a misspelt field would otherwise silently render something else).
+#include <cmath>
+#include <initializer_list>
+#include <utility>
+#include <vector>
+
+#include "io/error.h"
+#include "gl/gl_limits.h"
+#include "gltf/gltf_extensions.h"
+#include "gl/gl_enums_json.h"
+#include "io/json_read.h"
+
+namespace lampa::gltf {
+namespace {
+
+using nlohmann::json;
+
+// Extension objects may carry glTF's own "extensions" and "extras" besides their fields.
+struct Ctx : JsonReader {
+    explicit Ctx(const std::string& file) : JsonReader(file) {}
+    void fields(const std::string& where, const json& v, std::initializer_list<const char*> allowed) const {
+        if (!v.is_object()) fail(where, "not an object");
+        for (auto it = v.begin(); it != v.end(); ++it) {
+            bool ok = it.key() == "extensions" || it.key() == "extras";
+            for (const char* a : allowed) ok = ok || it.key() == a;
+            if (!ok) fail(where + "." + it.key(), "unknown property");
+        }
+    }
+    // GL accepts colours above 1 and below 0 (they are not clamped until the lighting result is).
+    glm::vec4 color(const std::string& where, const json& v) const { return vec<4>(v, where); }
+};
+
+GlMaterialFace parseFace(const Ctx& c, const std::string& where, const json& v) {
+    c.fields(where, v, {"ambient", "diffuse", "specular", "emission", "shininess"});
+    GlMaterialFace f;  // glMaterial's defaults
+    if (v.contains("ambient")) f.ambient = c.color(where + ".ambient", v["ambient"]);
+    if (v.contains("diffuse")) f.diffuse = c.color(where + ".diffuse", v["diffuse"]);
+    if (v.contains("specular")) f.specular = c.color(where + ".specular", v["specular"]);
+    if (v.contains("emission")) f.emission = c.color(where + ".emission", v["emission"]);
+    if (v.contains("shininess")) {
+        f.shininess = c.number(v["shininess"], where + ".shininess");
+        c.check(shininessProblem(f.shininess), where + ".shininess");
+    }
+    return f;
+}
+
+// 1.1 `lights`: KHR_lights_punctual light indices, at most GL_MAX_LIGHTS, each once (the loader checks that
+// each names a light the scene instantiates exactly once).
+std::vector<int> parseLights(const Ctx& c, const std::string& where, const json& v) {
+    if (!v.is_array()) c.fail(where, "must be an array of light indices");
+    if (v.size() > size_t(kMaxLights))
+        c.fail(where, "lists " + std::to_string(v.size()) + " lights; GL enables at most " + std::to_string(kMaxLights));
+    std::vector<int> out;
+    for (size_t i = 0; i < v.size(); ++i) {
+        const int l = c.integer(v[i], JsonReader::index(where, i), 0, 0x7fffffff);
+        for (int seen : out)
+            if (seen == l) c.fail(JsonReader::index(where, i), "light " + std::to_string(l) + " is listed twice");
+        out.push_back(l);
+    }
+    return out;
+}
+
+glm::mat4 parseMatrix(const Ctx& c, const std::string& where, const json& m) {
+    if (!m.is_array() || m.size() != 16) c.fail(where, "must be an array of 16 numbers");
+    glm::mat4 p;
+    for (int i = 0; i < 16; ++i) p[i / 4][i % 4] = c.number(m[size_t(i)], where + "[" + std::to_string(i) + "]");
+    return p;
+}
+
+}  // namespace
+
+const json* lampaExtension(const json& obj) {
+    if (!obj.is_object()) return nullptr;
+    auto e = obj.find("extensions");
+    if (e == obj.end() || !e->is_object()) return nullptr;
+    auto l = e->find(kLampaExtension);
+    return l == e->end() ? nullptr : &*l;
+}
+
+std::optional<std::vector<int>> applySceneExtension(const std::string& file, const std::string& w, const json& v,
+                                                   Scene& scene) {
+    const Ctx c{file};
+    c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
+                    "viewport", "clearColor", "lights"});
+    // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
+    GlState& gl = scene.gl;
+    if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
+    if (v.contains("lightModel")) {
+        const std::string lw = w + ".lightModel";
+        const json& lm = v["lightModel"];
+        c.fields(lw, lm, {"ambient", "localViewer", "twoSide", "colorControl"});
+        if (lm.contains("ambient")) gl.lightModel.ambient = c.color(lw + ".ambient", lm["ambient"]);
+        if (lm.contains("localViewer")) gl.lightModel.localViewer = c.boolean(lm["localViewer"], lw + ".localViewer");
+        if (lm.contains("twoSide")) gl.lightModel.twoSide = c.boolean(lm["twoSide"], lw + ".twoSide");
+        if (lm.contains("colorControl"))
+            gl.lightModel.colorControl = readGlEnum<ColorControl>(c, lm["colorControl"], lw + ".colorControl");
+    }
+    if (v.contains("normalize")) gl.normalize = c.boolean(v["normalize"], w + ".normalize");
+    if (v.contains("rescaleNormal")) gl.rescaleNormal = c.boolean(v["rescaleNormal"], w + ".rescaleNormal");
+    if (v.contains("shadeModel"))
+        gl.shadeModel = readGlEnum<ShadeModel>(c, v["shadeModel"], w + ".shadeModel");
+    if (v.contains("frontFace"))
+        gl.frontFace = readGlEnum<FrontFace>(c, v["frontFace"], w + ".frontFace");
+    if (v.contains("cullFace")) gl.cullFace = readGlEnum<CullMode>(c, v["cullFace"], w + ".cullFace");
+    // 1.1: the framebuffer an imported program drew into, and its glClearColor.
+    if (v.contains("viewport")) {
+        const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
+        for (int i = 0; i < 2; ++i)
+            if (size[i] < 1 || size[i] > 16384 || size[i] != std::floor(size[i]))
+                c.fail(w + ".viewport[" + std::to_string(i) + "]", "must be a whole number in [1, 16384]");
+        scene.viewport = glm::ivec2(size);
+    }
+    if (v.contains("clearColor")) {
+        const glm::vec4 cc = c.color(w + ".clearColor", v["clearColor"]);
+        for (int i = 0; i < 4; ++i)
+            if (cc[i] < 0 || cc[i] > 1) c.fail(w + ".clearColor[" + std::to_string(i) + "]", "must be in [0, 1] (glClearColor clamps)");
+        scene.clearColor = cc;
+    }
+    if (v.contains("lights")) return parseLights(c, w + ".lights", v["lights"]);
+    return std::nullopt;
+}
+
+NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
+    const Ctx c{file};
+    c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
+                    "projectionMatrix"});
+    NodeState b;
+    if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
+    if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
+    if (v.contains("lightModel")) {
+        const std::string lw = w + ".lightModel";
+        const json& lm = v["lightModel"];
+        c.fields(lw, lm, {"ambient", "localViewer", "twoSide", "colorControl"});
+        if (lm.contains("ambient")) b.lightModelAmbient = c.color(lw + ".ambient", lm["ambient"]);
+        if (lm.contains("localViewer")) b.localViewer = c.boolean(lm["localViewer"], lw + ".localViewer");
+        if (lm.contains("twoSide")) b.twoSide = c.boolean(lm["twoSide"], lw + ".twoSide");
+        if (lm.contains("colorControl"))
+            b.colorControl = readGlEnum<ColorControl>(c, lm["colorControl"], lw + ".colorControl");
+    }
+    if (v.contains("normalize")) b.normalize = c.boolean(v["normalize"], w + ".normalize");
+    if (v.contains("rescaleNormal")) b.rescaleNormal = c.boolean(v["rescaleNormal"], w + ".rescaleNormal");
+    if (v.contains("frontFace")) b.frontFace = readGlEnum<FrontFace>(c, v["frontFace"], w + ".frontFace");
+    if (v.contains("cullFace")) b.cullFace = readGlEnum<CullMode>(c, v["cullFace"], w + ".cullFace");
+    if (v.contains("projectionMatrix")) b.projection = parseMatrix(c, w + ".projectionMatrix", v["projectionMatrix"]);
+    return b;
+}
+
+void applyCameraExtension(const std::string& file, const std::string& w, const json& v, Camera& camera) {
+    const Ctx c{file};
+    c.fields(w, v, {"projectionMatrix"});
+    if (v.contains("projectionMatrix")) camera.projection = parseMatrix(c, w + ".projectionMatrix", v["projectionMatrix"]);
+}
+
+std::optional<ShadeModel> parseMaterialShadeModel(const std::string& file, const std::string& w, const json& v) {
+    const Ctx c{file};
+    if (!v.is_object() || !v.contains("shadeModel")) return std::nullopt;
+    return readGlEnum<ShadeModel>(c, v["shadeModel"], w + ".shadeModel");
+}
+
+void applyLightExtension(const std::string& file, const std::string& w, const json& v, GlLight& l,
+                         glm::vec3& spotDirection) {
+    const Ctx c{file};
+    c.fields(w, v, {"ambient", "diffuse", "specular", "spotCutoff", "spotExponent", "spotDirection", "attenuation"});
+    if (v.contains("ambient")) l.ambient = c.color(w + ".ambient", v["ambient"]);
+    if (v.contains("diffuse")) {
+        l.diffuse = c.color(w + ".diffuse", v["diffuse"]);
+        if (!v.contains("specular")) l.specular = l.diffuse;  // absent specular: as diffuse
+    }
+    if (v.contains("specular")) l.specular = c.color(w + ".specular", v["specular"]);
+    if (v.contains("spotCutoff")) {
+        l.spotCutoff = c.number(v["spotCutoff"], w + ".spotCutoff");
+        c.check(spotCutoffProblem(l.spotCutoff), w + ".spotCutoff");
+    }
+    if (v.contains("spotExponent")) {
+        l.spotExponent = c.number(v["spotExponent"], w + ".spotExponent");
+        c.check(spotExponentProblem(l.spotExponent), w + ".spotExponent");
+    }
+    if (v.contains("spotDirection")) {
+        spotDirection = c.vec<3>(v["spotDirection"], w + ".spotDirection");
+        c.check(spotDirectionProblem(spotDirection), w + ".spotDirection");
+    }
+    if (v.contains("attenuation")) {
+        const glm::vec3 a = c.vec<3>(v["attenuation"], w + ".attenuation");
+        for (int i = 0; i < 3; ++i) c.check(attenuationProblem(a[i]), w + ".attenuation[" + std::to_string(i) + "]");
+        c.check(attenuationSumProblem(a.x, a.y, a.z), w + ".attenuation");
+        l.constantAttenuation = a.x;
+        l.linearAttenuation = a.y;
+        l.quadraticAttenuation = a.z;
+    }
+}
+
+GlMaterial parseMaterialExtension(const std::string& file, const std::string& w, const json& v) {
+    const Ctx c{file};
+    c.fields(w, v, {"front", "back", "colorMaterial", "shadeModel"});
+    GlMaterial m;
+    if (v.contains("front")) m.front = parseFace(c, w + ".front", v["front"]);
+    m.back = v.contains("back") ? parseFace(c, w + ".back", v["back"]) : m.front;
+    if (v.contains("colorMaterial")) {
+        const std::string cw = w + ".colorMaterial";
+        const json& cm = v["colorMaterial"];
+        c.fields(cw, cm, {"face", "mode"});
+        m.colorMaterialFace = Face::FrontAndBack;
+        m.colorMaterialMode = ColorMaterialMode::AmbientAndDiffuse;
+        if (cm.contains("face")) m.colorMaterialFace = readGlEnum<Face>(c, cm["face"], cw + ".face");
+        // NONE is not a mode: leaving colorMaterial out is how a file says GL_COLOR_MATERIAL is off.
+        if (cm.contains("mode")) m.colorMaterialMode = readGlEnum<ColorMaterialMode>(c, cm["mode"], cw + ".mode", false);
+    }
+    return m;
+}
+
+}  // namespace lampa::gltf

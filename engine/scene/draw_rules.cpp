@@ -1,0 +1,103 @@
+#include "scene/draw_rules.h"
+
+#include <algorithm>
+
+namespace lampa {
+
+const Material& materialOf(const Scene& scene, const Primitive& primitive) {
+    static const Material kDefault = defaultMaterial();  // immutable constant, not state
+    if (primitive.material >= 0 && size_t(primitive.material) < scene.materials.size())
+        return scene.materials[size_t(primitive.material)];
+    return kDefault;
+}
+
+// LAMPA_fixed_function 1.1 "Extending nodes": a GL program's glEnable / glLight / glLightModel / glCullFace /
+// glFrontFace between draws. The block's fields replace the scene's; its lights take GL_LIGHT0.. in order.
+GlState drawGlState(const Scene& scene, const NodeState& b) {
+    GlState gl = scene.gl;
+    if (b.lights) {
+        for (int i = 0; i < kMaxLights; ++i) gl.lights[size_t(i)] = GlState::defaultLight(i);  // disabled
+        for (size_t k = 0; k < b.lights->size() && k < size_t(kMaxLights); ++k)
+            gl.lights[k] = scene.lightPool.at(size_t((*b.lights)[k]));  // the loader checked the indices
+    }
+    if (b.lighting) gl.lighting = *b.lighting;
+    if (b.lightModelAmbient) gl.lightModel.ambient = *b.lightModelAmbient;
+    if (b.localViewer) gl.lightModel.localViewer = *b.localViewer;
+    if (b.twoSide) gl.lightModel.twoSide = *b.twoSide;
+    if (b.colorControl) gl.lightModel.colorControl = *b.colorControl;
+    if (b.normalize) gl.normalize = *b.normalize;
+    if (b.rescaleNormal) gl.rescaleNormal = *b.rescaleNormal;
+    if (b.frontFace) gl.frontFace = *b.frontFace;
+    if (b.cullFace) gl.cullFace = *b.cullFace;
+    return gl;
+}
+
+GlState drawGlState(const Scene& scene, const DrawItem& draw) {
+    if (draw.state < 0) return scene.gl;
+    return drawGlState(scene, scene.nodeStates.at(size_t(draw.state)));
+}
+
+const glm::mat4* drawProjection(const Scene& scene, const DrawItem& draw) {
+    if (draw.state < 0) return nullptr;
+    const NodeState& b = scene.nodeStates.at(size_t(draw.state));
+    return b.projection ? &*b.projection : nullptr;
+}
+
+ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw) {
+    return resolveDraw(scene, draw, drawGlState(scene, draw));
+}
+
+ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState& gl) {
+    ResolvedDraw r;
+    r.material = &materialOf(scene, scene.primitives.at(size_t(draw.primitive)));
+    // glTF 2.0 "doubleSided": false culls back faces and lights one side; true culls nothing and lights
+    // both. A set GlState value (scene extension, state file, viewer, imported program) wins.
+    r.cull = gl.cullFace.value_or(r.material->doubleSided ? CullMode::None : CullMode::Back);
+    r.twoSide = gl.lightModel.twoSide.value_or(r.material->doubleSided);
+    const int t = r.material->texture;
+    r.texture = scene.texturing && t >= 0 && size_t(t) < scene.textures.size() ? t : -1;
+    FrontFace ff = gl.frontFace;
+    if (draw.mirrored) ff = (ff == FrontFace::CCW) ? FrontFace::CW : FrontFace::CCW;
+    r.frontFace = ff;
+    r.shadeModel = r.material->shadeModel.value_or(gl.shadeModel);
+    // U1: KHR_materials_unlit is GL_LIGHTING off for the draw, as a GL program would glDisable(GL_LIGHTING)
+    // around an unlit object (the same lighting-off path as a node block's `lighting: false`).
+    r.lighting = gl.lighting && !r.material->unlit;
+    r.alphaMode = r.material->alphaMode;
+    r.alphaCutoff = r.material->alphaCutoff;
+    if (r.texture >= 0 && r.material->textureMatrix) r.textureMatrix = &*r.material->textureMatrix;
+    return r;
+}
+
+std::vector<size_t> drawOrder(const Scene& scene, const glm::mat4& view) {
+    std::vector<size_t> order;
+    order.reserve(scene.draws.size());
+    struct Blended {
+        double z;
+        size_t index;
+    };
+    std::vector<Blended> blended;
+    for (size_t i = 0; i < scene.draws.size(); ++i) {
+        const DrawItem& d = scene.draws[i];
+        const Primitive& p = scene.primitives.at(size_t(d.primitive));
+        if (p.indices.empty()) continue;  // nothing to rasterise
+        if (materialOf(scene, p).alphaMode != AlphaMode::Blend) {
+            order.push_back(i);
+            continue;
+        }
+        // A3: the key is the eye-space z of the centre of the object-space bounding box.
+        glm::dvec3 lo(p.vertices.front().position), hi = lo;
+        for (const Vertex& v : p.vertices) {
+            lo = glm::min(lo, glm::dvec3(v.position));
+            hi = glm::max(hi, glm::dvec3(v.position));
+        }
+        const glm::dvec4 eye = glm::dmat4(view) * glm::dmat4(d.world) * glm::dvec4(0.5 * (lo + hi), 1.0);
+        blended.push_back({eye.z, i});
+    }
+    // Back to front: eye space looks down -z, so the most negative z is the farthest; ties in scene order.
+    std::stable_sort(blended.begin(), blended.end(), [](const Blended& a, const Blended& b) { return a.z < b.z; });
+    for (const Blended& b : blended) order.push_back(b.index);
+    return order;
+}
+
+}  // namespace lampa

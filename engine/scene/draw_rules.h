@@ -1,0 +1,58 @@
+// Per-draw GL state, resolved from the scene's global switches and the glTF material, the same way for
+// both renderers (so they can disagree only in how they draw, never in what they draw).
+#pragma once
+
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace lampa {
+
+struct ResolvedDraw {
+    CullMode cull = CullMode::None;
+    FrontFace frontFace = FrontFace::CCW;  // in object winding terms, already flipped for mirrored nodes
+    bool twoSide = false;
+    const Material* material = nullptr;
+    int texture = -1;  // Scene::textures index to modulate with (GL_MODULATE), -1: untextured
+    ShadeModel shadeModel = ShadeModel::Smooth;
+    bool lighting = true;  // GL_LIGHTING for this draw: the draw's GL state's, off for KHR_materials_unlit
+    AlphaMode alphaMode = AlphaMode::Opaque;  // MASK: glAlphaFunc(GL_GEQUAL, alphaCutoff); BLEND: blended
+    float alphaCutoff = 0.5f;
+    const glm::mat4* textureMatrix = nullptr;  // GL_TEXTURE matrix (KHR_texture_transform); nullptr: identity
+};
+
+// Rules (docs/LAMPA_fixed_function.md):
+// - cullFace: the draw's GL state's cullFace (the node block's, else the scene's) when set; unset, glTF's: doubleSided ? NONE : BACK.
+// - twoSide: the draw's lightModel.twoSide (node block, else scene) when set; unset, glTF's doubleSided.
+// - frontFace: the draw's glFrontFace (node block, else scene), reversed when the node's world matrix has a negative determinant
+//   (glTF 2.0, "the winding order is flipped").
+// - shadeModel: the material's (LAMPA_fixed_function 1.1) when present, else the scene's glShadeModel.
+// - texture: the material's base colour texture when Scene::texturing is on and the index is valid; its
+//   texture matrix (KHR_texture_transform, rule T2) only for a textured draw.
+// - lighting: the draw's GL state's GL_LIGHTING, turned off when the material is KHR_materials_unlit (rule U1:
+//   the vertex colour, COLOR_0 x baseColorFactor, times the texture, as glTF's unlit model says).
+// - alphaMode, alphaCutoff: the material's glTF alphaMode (rules A1-A3).
+// `gl` is the draw's GL state (drawGlState); the two-argument form computes it.
+ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState& gl);
+ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw);
+
+// The GL state a draw is drawn with (LAMPA_fixed_function 1.1 node block, docs/LAMPA_fixed_function.md
+// "Extending nodes"): the scene's, with each field the node's block gives replacing it; the block's
+// `lights` replace the scene's whole set, the k-th listed light becoming GL_LIGHTk (GL sums lights in index
+// order, so the order is part of the state). The only place this rule lives.
+GlState drawGlState(const Scene& scene, const NodeState& block);
+GlState drawGlState(const Scene& scene, const DrawItem& draw);
+// The node block's projection, or nullptr: the camera's applies.
+const glm::mat4* drawProjection(const Scene& scene, const DrawItem& draw);
+
+// The order the frame's draws are drawn in (rule A3, docs/LAMPA_fixed_function.md "Draw order"): indices
+// into scene.draws. First every OPAQUE and MASK draw in scene order (the depth-first node order); then the
+// BLEND draws back to front: by the eye-space z of the centre of the draw's object-space bounding box
+// (view x world applied, in double), the most negative (farthest) first, ties in scene order. Draws whose
+// primitive has no indices are left out. Both renderers draw in this order.
+std::vector<size_t> drawOrder(const Scene& scene, const glm::mat4& view);
+
+// The material a primitive uses (the default material when it has none).
+const Material& materialOf(const Scene& scene, const Primitive& primitive);
+
+}  // namespace lampa

@@ -1,0 +1,97 @@
+#include "scene/fixed_function_constants.h"
+
+#include <cstring>
+
+namespace lampa {
+namespace {
+
+glm::vec4 v4(const float* p) { return glm::vec4(p[0], p[1], p[2], p[3]); }
+
+}  // namespace
+
+FrameConstants prepareFrame(const GlState& gl, const ViewSetup& view) {
+    return prepareFrame(gl, view, view.projection);
+}
+
+FrameConstants prepareFrame(const GlState& gl, const ViewSetup& view, const glm::mat4& projection) {
+    FrameConstants f;
+    // glMatrixMode(GL_PROJECTION); glLoadMatrixf(P); glMatrixMode(GL_MODELVIEW); glLoadMatrixf(V);
+    f.projection = mesa::analyse(&projection[0][0]);
+    f.view = mesa::analyse(&view.view[0][0]);
+    for (int i = 0; i < kMaxLights; ++i) {
+        const GlLight& l = gl.lights[size_t(i)];
+        mesa::LightSource s = mesa::defaultLight();
+        if (l.enabled) {
+            // glLightfv(GL_LIGHTi, GL_POSITION / GL_SPOT_DIRECTION / GL_SPOT_CUTOFF) under the view matrix.
+            mesa::setPosition(s, f.view, &l.position[0]);
+            mesa::setSpotDirection(s, f.view, &l.spotDirection[0]);
+            mesa::setSpotCutoff(s, l.spotCutoff);
+            s.spotExponent = l.spotExponent;
+        }
+        f.lights[size_t(i)] = s;
+    }
+    return f;
+}
+
+mesa::Matrix drawModelview(const FrameConstants& frame, const glm::mat4& world) {
+    mesa::Matrix mv = frame.view;
+    mesa::glMultMatrixf(mv, &world[0][0]);
+    mesa::validate(mv);
+    return mv;
+}
+
+void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, const mesa::Matrix& modelview,
+              const FrameConstants& frame, const StateKey& key) {
+    std::memset(&out, 0, sizeof out);
+    const GlMaterial& mat = draw.material->gl;
+    mesa::Matrix mv = modelview;
+    mesa::Matrix projection = frame.projection;
+    const mesa::Matrix mvp = mesa::modelProject(projection, mv);
+    std::memcpy(&out.mvp[0][0], mvp.m, sizeof mvp.m);        // columns: the program's MUL/MAD chain
+    std::memcpy(&out.modelview[0][0], mv.m, sizeof mv.m);
+    float invTransRows[16];
+    mesa::matrixRowsTransposed(invTransRows, mv.inv);       // STATE_MODELVIEW_MATRIX_INVTRANS
+    for (int r = 0; r < 3; ++r)
+        out.normalRows[r] = glm::vec4(invTransRows[4 * r], invTransRows[4 * r + 1], invTransRows[4 * r + 2], 0);
+
+    // The same pure function makeStateKey asked for key.needEyeCoords, so the two agree.
+    const mesa::Space space = mesa::computeSpace(key.lighting, mv);
+    const GlMaterialFace* faces[2] = {&mat.front, &mat.back};
+    for (int s = 0; s < 2; ++s) {
+        out.materialAmbient[s] = faces[s]->ambient;
+        out.materialDiffuse[s] = faces[s]->diffuse;
+        out.materialSpecular[s] = faces[s]->specular;
+        out.materialEmission[s] = faces[s]->emission;
+    }
+    out.lightModelAmbient = gl.lightModel.ambient;
+    // glAlphaFunc(GL_GEQUAL, alphaCutoff) for MASK (rule A2), unclamped: Mesa's state tracker hands
+    // llvmpipe Color.AlphaRefUnclamped (st_atom_depth.c), which clamps it only on the 8-bit path
+    // (lp_build_alpha_test), as fixed_function.frag does. -1 (glTF's cutoff is >= 0): no alpha test.
+    const float alphaRef = key.alphaTest ? draw.alphaCutoff : -1.0f;
+    out.params = glm::vec4(mat.front.shininess, mat.back.shininess, space.normalScaleEyespace, alphaRef);
+    // glMatrixMode(GL_TEXTURE); glLoadMatrixf(M) (rule T2): the columns, as STATE_TEXTURE_MATRIX holds them.
+    out.textureMatrix = key.textureMatrix ? *draw.textureMatrix : glm::mat4(1.0f);
+    out.flags = key.drawFlags();
+
+    for (int i = 0; i < key.lightCount; ++i) {
+        if (key.light[size_t(i)] == 0) continue;  // disabled
+        const GlLight& l = gl.lights[size_t(i)];
+        gpu::GpuLight& g = out.lights[i];
+        const mesa::LightSource& src = frame.lights[size_t(i)];
+        const mesa::LightDerived dl = mesa::deriveLight(src, mv, space, key.lighting.localViewer);
+        if (src.positional()) {
+            g.position = v4(dl.position);
+        } else {
+            g.position = v4(dl.positionNormalized);
+            g.halfVector = v4(dl.halfVector);
+        }
+        g.spotDirection = v4(dl.spotDirNormalized);
+        g.attenuation = glm::vec4(l.constantAttenuation, l.linearAttenuation, l.quadraticAttenuation, l.spotExponent);
+        g.ambient = l.ambient;
+        g.diffuse = l.diffuse;
+        g.specular = l.specular;
+        g.flags = glm::ivec4(key.light[size_t(i)], 0, 0, 0);
+    }
+}
+
+}  // namespace lampa

@@ -1,0 +1,47 @@
+#include "scene/frame_plan.h"
+
+#include "scene/draw_rules.h"
+#include "io/error.h"
+#include "scene/fixed_function_constants.h"
+
+namespace lampa {
+
+void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination) {
+    plan.draws.clear();
+    plan.draws.reserve(scene.draws.size());  // one allocation on the first frame, none after
+    if (!destination.base) {
+        // fillDraw writes every byte of a block, so the blocks of earlier frames are reused as they are.
+        if (plan.storage.size() < scene.draws.size()) plan.storage.resize(scene.draws.size());
+        destination = ConstantBlocks{plan.storage.data(), sizeof(gpu::GpuDraw), plan.storage.size()};
+    }
+    if (destination.capacity < scene.draws.size())
+        throw DeviceError("internal: planFrame's destination holds fewer blocks than the scene has draws");
+    plan.constants = destination;
+    plan.constants.count = 0;
+    plan.shader = emptyVariant(scene.gl);
+    const FrameConstants sceneFrame = prepareFrame(scene.gl, view);
+    // Node state blocks: each one's GL state, lights and projection, as glLight / glLoadMatrix would store
+    // them when a program changes its state between draws (the view is the modelview at glLight time).
+    plan.nodeGl.resize(scene.nodeStates.size());
+    plan.nodeFrames.resize(scene.nodeStates.size());
+    for (size_t i = 0; i < scene.nodeStates.size(); ++i) {
+        const NodeState& b = scene.nodeStates[i];
+        plan.nodeGl[i] = drawGlState(scene, b);
+        plan.nodeFrames[i] = prepareFrame(plan.nodeGl[i], view, b.projection ? *b.projection : view.projection);
+    }
+    for (const size_t index : drawOrder(scene, view.view)) {  // primitives without indices are left out
+        const DrawItem& d = scene.draws[index];
+        const bool own = d.state >= 0;
+        const GlState& gl = own ? plan.nodeGl.at(size_t(d.state)) : scene.gl;
+        const FrameConstants& frame = own ? plan.nodeFrames.at(size_t(d.state)) : sceneFrame;
+        const ResolvedDraw rd = resolveDraw(scene, d, gl);
+        const mesa::Matrix mv = drawModelview(frame, d.world);
+        const StateKey key = makeStateKey(gl, frame.lights, rd, mv);
+        key.addTo(plan.shader);
+        plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat,
+                                         rd.alphaMode == AlphaMode::Blend, key.vertexKey()});
+        fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
+    }
+}
+
+}  // namespace lampa

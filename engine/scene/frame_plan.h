@@ -1,0 +1,64 @@
+// The frame plan: everything one frame draws, built ONCE per frame in engine/scene from the scene, its
+// current GL state and the view, as Mesa builds its fixed-function state key once (ffvertex_prog.c,
+// make_state_key). Each draw is resolved (scene/draw_rules), keyed (scene/state_key) and given its GPU
+// constants (scene/fixed_function_constants) here and nowhere else; a renderer (engine/vk/renderer.h) only
+// uploads the constants and records the draws, so a frame flows core -> vk -> output with no way back.
+#pragma once
+
+#include <vector>
+
+#include "scene/camera.h"
+#include "scene/fixed_function_constants.h"
+#include "scene/scene.h"
+#include "scene/state_key.h"
+#include "gpu_state.h"  // shaders/shared: the GPU struct
+
+namespace lampa {
+
+// One draw as the rasteriser needs it, besides its constants.
+struct PlannedDraw {
+    int primitive = 0;                     // Scene::primitives index (primitives without indices are left out)
+    CullMode cull = CullMode::None;
+    FrontFace frontFace = FrontFace::CCW;  // in object winding terms, already flipped for mirrored nodes
+    int texture = -1;                      // Scene::textures index to modulate with, -1: untextured
+    bool flat = false;                     // glShadeModel(GL_FLAT) for this draw (a material's 1.1 shadeModel)
+    // glTF BLEND (rule A3): glEnable(GL_BLEND), glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
+    // glDepthMask(GL_FALSE). The plan puts these draws last, back to front (scene/draw_rules.h drawOrder).
+    bool blend = false;
+    VertexKey vertex;  // the vertex stage's specialisation (scene/state_key.h): the pipeline this draw binds
+};
+
+// Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given
+// a renderer's mapped per-draw buffer (vk::Renderer::constantBlocks) the plan writes straight there, so
+// the blocks are written once and never copied (measured: the copy cost ~10 us a frame in the viewer).
+struct ConstantBlocks {
+    void* base = nullptr;
+    size_t stride = sizeof(gpu::GpuDraw);
+    size_t capacity = 0;  // blocks that fit
+    size_t count = 0;     // blocks written: one per planned draw
+    size_t size() const { return count; }
+    gpu::GpuDraw& operator[](size_t i) const {
+        return *reinterpret_cast<gpu::GpuDraw*>(static_cast<unsigned char*>(base) + i * stride);
+    }
+};
+
+struct FramePlan {
+    std::vector<PlannedDraw> draws;
+    ConstantBlocks constants;  // constants[i] is draws[i]'s block
+    ShaderVariant shader;      // the one pipeline variant every draw of the frame uses
+    std::vector<gpu::GpuDraw> storage;  // the blocks when planFrame is given no destination
+    // Per Scene::nodeStates entry: the draw's GL state (scene/draw_rules.h drawGlState) and what glLight and
+    // the projection stored for it, built once per frame and reused between frames.
+    std::vector<GlState> nodeGl;
+    std::vector<FrameConstants> nodeFrames;
+};
+
+// Builds the plan for `view` from the scene's GL state and materials as they are now (the viewer edits
+// them between frames), in the frame's draw order (scene/draw_rules.h drawOrder: the depth-first node order,
+// BLEND draws last, back to front), each draw
+// with its node's LAMPA_fixed_function 1.1 state block applied, writing the constants to `destination` (nothing: the plan's
+// own storage). A renderer's buffer must not be in use by the device meanwhile (one frame in flight: the
+// callers plan after the previous frame's fence). `plan`'s storage is reused from one frame to the next.
+void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination = {});
+
+}  // namespace lampa

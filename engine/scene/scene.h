@@ -1,0 +1,141 @@
+// A loaded scene as plain values: what both renderers (Vulkan and the GL reference) draw.
+// Geometry is already triangle lists (strips and fans converted with GL's vertex order, so the provoking
+// vertex -- GL's last -- is the last index of every triangle), in the primitive's own space.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/file_access.h"
+
+#include <glm/glm.hpp>
+
+#include "gl/gl_state.h"
+#include "image/texture.h"
+
+namespace lampa {
+
+// One vertex as the GPU reads it (tightly packed, 48 bytes).
+struct Vertex {
+    glm::vec3 position{0};
+    glm::vec3 normal{0, 0, 1};
+    glm::vec4 color{1, 1, 1, 1};  // COLOR_0 (glColor), else (1,1,1,1)
+    glm::vec2 uv{0};  // the TEXCOORD_n set the material's base colour texture reads (TEXCOORD_0 by default)
+};
+static_assert(sizeof(Vertex) == 48);
+
+struct Primitive {
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices;  // triangle list, always indexed (non-indexed glTF gets 0..n-1)
+    int material = -1;              // index into Scene::materials; -1: the default material
+    bool hasColors = false;         // COLOR_0 present
+};
+
+struct Mesh {
+    std::string name;
+    std::vector<int> primitives;  // indices into Scene::primitives
+};
+
+// glTF's alphaMode (docs/LAMPA_fixed_function.md, rules A1-A3): OPAQUE ignores alpha for coverage; MASK is
+// GL's alpha test glAlphaFunc(GL_GEQUAL, alphaCutoff); BLEND is glBlendFunc(GL_SRC_ALPHA,
+// GL_ONE_MINUS_SRC_ALPHA) with glDepthMask(GL_FALSE), drawn after the other draws, back to front.
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// A material as GL sees it, plus the glTF facts that decide culling / two-sidedness when the scene
+// extension does not say (docs/LAMPA_fixed_function.md).
+struct Material {
+    std::string name;
+    GlMaterial gl;
+    bool doubleSided = false;
+    int texture = -1;  // index into Scene::textures (baseColorTexture, GL_MODULATE); -1: none
+    // KHR_texture_transform on the base colour texture: the GL_TEXTURE matrix (column-major 4x4, glTF's
+    // T * R * S in its upper-left 2x2 and column 3; rule T2). Absent: identity (no texture matrix).
+    std::optional<glm::mat4> textureMatrix;
+    // KHR_materials_unlit: GL_LIGHTING off for this material's draws (rule U1; scene/draw_rules.cpp).
+    bool unlit = false;
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;  // glTF's default; used by MASK only
+    // LAMPA_fixed_function 1.1: glShadeModel for the primitives using this material; absent: the scene's.
+    std::optional<ShadeModel> shadeModel;
+};
+
+// One thing to draw: a primitive under a world matrix.
+struct DrawItem {
+    int primitive = 0;
+    glm::mat4 world{1.0f};
+    bool mirrored = false;  // det(world) < 0: glTF flips the winding, so the front face is reversed
+    std::string nodeName;
+    int state = -1;  // Scene::nodeStates index: the node's LAMPA_fixed_function 1.1 state block; -1: none
+};
+
+// LAMPA_fixed_function 1.1 node state block (nodes[i].extensions.LAMPA_fixed_function): GL state for the
+// node's own mesh draws that replaces the scene's. Absent fields: the scene's value (Scene::gl, as the
+// state file and the viewer leave it). Applied by drawGlState (scene/draw_rules.h), the only place.
+struct NodeState {
+    std::optional<std::vector<int>> lights;  // Scene::lightPool indices, in GL light order (GL_LIGHT0 first)
+    std::optional<bool> lighting;
+    std::optional<glm::vec4> lightModelAmbient;
+    std::optional<bool> localViewer;
+    std::optional<bool> twoSide;
+    std::optional<ColorControl> colorControl;
+    std::optional<bool> normalize;
+    std::optional<bool> rescaleNormal;
+    std::optional<FrontFace> frontFace;
+    std::optional<CullMode> cullFace;
+    std::optional<glm::mat4> projection;  // replaces the camera's (column-major, GL clip convention)
+};
+
+struct Camera {
+    enum class Type { Perspective, Orthographic };
+    std::string name;
+    Type type = Type::Perspective;
+    float yfov = 0.8f;               // radians
+    std::optional<float> aspect;     // absent: the target's aspect
+    float znear = 0.1f;
+    std::optional<float> zfar;       // absent: infinite projection
+    float xmag = 1, ymag = 1;        // orthographic half extents
+    glm::mat4 world{1.0f};           // camera-to-world (the node's world matrix, no scale expected)
+    // LAMPA_fixed_function 1.1: the exact GL projection matrix (column-major, GL clip convention); when
+    // present it replaces the glTF projection (an imported program's glFrustum/glOrtho/glLoadMatrix).
+    std::optional<glm::mat4> projection;
+};
+
+struct Scene {
+    std::string name;
+    std::string sourcePath;
+    int sceneIndex = -1;       // index of the drawn scene in the file's "scenes"; -1: the file has none
+    size_t fileSceneCount = 0; // how many scenes the file has (compare --scene all draws each)
+    std::vector<Primitive> primitives;
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;  // RGBA8, every mip level already built (image/texture.h)
+    bool texturing = true;          // GL_TEXTURE_2D for textured materials (off: every draw untextured)
+    std::vector<DrawItem> draws;
+    std::vector<Camera> cameras;
+    std::vector<std::string> lightNames;  // node/light name of each GL light in use (for messages and UIs)
+    // GL state of the scene. Light positions and spot directions are in world space. gl.cullFace and
+    // gl.lightModel.twoSide unset: glTF decides per material (doubleSided).
+    GlState gl;
+    // Every light the drawn scene instantiates, in node order, world space, enabled (LAMPA_fixed_function
+    // 1.1: node blocks pick from these; gl.lights holds the scene's own set).
+    std::vector<GlLight> lightPool;
+    std::vector<NodeState> nodeStates;  // DrawItem::state indexes this
+    // LAMPA_fixed_function 1.1 scene fields: the program's framebuffer size (glViewport at (0,0)) and its
+    // glClearColor. Commands use them when --size / --background are not given.
+    std::optional<glm::ivec2> viewport;
+    std::optional<glm::vec4> clearColor;
+    glm::vec3 boundsMin{0}, boundsMax{0};  // world-space bounds of all draws (auto-fit camera)
+    std::vector<std::string> warnings;
+    // Set when the file says it is approximate (asset.extras.lampa.approximate: lampa import-trace
+    // --skip-unsupported skipped calls): what the PNG provenance of its renders says ("Approximate" chunk).
+    std::string approximate;
+    // Every file the loader read (the scene file, its buffers and images): no output may replace one of
+    // them (io/output_files.h).
+    std::vector<FileId> inputFiles;
+};
+
+// The default material (glTF's default material, mapped: docs/LAMPA_fixed_function.md).
+Material defaultMaterial();
+
+}  // namespace lampa

@@ -1,0 +1,106 @@
+#include "scene/state_key.h"
+
+#include "gpu_state.h"  // shaders/shared: the LAMPA_* bits
+
+namespace lampa {
+namespace {
+
+// glColorMaterial(face, mode) -> Mesa's _ColorMaterialBitmask, one nibble per face.
+int colorMaterialMask(const GlMaterial& m) {
+    constexpr struct {
+        ColorMaterialMode channel;
+        int bit;
+    } kBits[] = {{ColorMaterialMode::Emission, LAMPA_CM_EMISSION},
+                 {ColorMaterialMode::Ambient, LAMPA_CM_AMBIENT},
+                 {ColorMaterialMode::Diffuse, LAMPA_CM_DIFFUSE},
+                 {ColorMaterialMode::Specular, LAMPA_CM_SPECULAR}};
+    int mask = 0;
+    for (const auto& [channel, bit] : kBits) {
+        if (colorMaterialTracks(m.colorMaterialMode, m.colorMaterialFace, Face::Front, channel)) mask |= bit;
+        if (colorMaterialTracks(m.colorMaterialMode, m.colorMaterialFace, Face::Back, channel)) mask |= bit << 4;
+    }
+    return mask;
+}
+
+// Mesa's light_attenuated key bit: any attenuation other than GL's default (1, 0, 0).
+bool attenuated(const GlLight& l) {
+    return l.constantAttenuation != 1.0f || l.linearAttenuation != 0.0f || l.quadraticAttenuation != 0.0f;
+}
+
+}  // namespace
+
+StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMaxLights>& lights,
+                      const ResolvedDraw& draw, const mesa::Matrix& modelview) {
+    StateKey k;
+    k.lighting.lightingEnabled = draw.lighting;  // the draw's (scene/draw_rules.h: off for unlit materials)
+    k.lighting.separateSpecular = gl.lightModel.colorControl == ColorControl::SeparateSpecular;
+    k.lighting.localViewer = gl.lightModel.localViewer;
+    for (int i = 0; i < kMaxLights; ++i) {
+        const GlLight& l = gl.lights[size_t(i)];
+        if (!l.enabled) continue;
+        const mesa::LightSource& s = lights[size_t(i)];
+        k.lighting.anyPositional |= s.positional();
+        k.lighting.anySpot |= s.spot();
+        k.lightCount = i + 1;
+        int bits = LAMPA_LIGHT_ENABLED;
+        if (s.positional()) {
+            bits |= LAMPA_LIGHT_POSITIONAL;
+            if (attenuated(l)) bits |= LAMPA_LIGHT_ATTENUATED;  // only positional lights attenuate
+        }
+        if (s.spot()) bits |= LAMPA_LIGHT_SPOT;
+        k.light[size_t(i)] = bits;
+    }
+    k.needEyeCoords = mesa::needEyeCoords(k.lighting, modelview);
+    k.normalize = gl.normalize;
+    k.rescaleNormal = gl.rescaleNormal;
+    k.flat = draw.shadeModel == ShadeModel::Flat;  // the draw's: its material's 1.1 shadeModel, else the scene's
+    k.twoSide = draw.twoSide;
+    const GlMaterial& mat = draw.material->gl;
+    // material_shininess_is_zero: front shininess 0 and, when two-sided, back shininess 0 too.
+    k.shininessZero = mat.front.shininess == 0.0f && (!draw.twoSide || mat.back.shininess == 0.0f);
+    k.textured = draw.texture >= 0;
+    k.textureMatrix = k.textured && draw.textureMatrix != nullptr;
+    k.alphaTest = draw.alphaMode == AlphaMode::Mask;
+    k.colorMaterial = colorMaterialMask(mat);
+    return k;
+}
+
+glm::ivec4 StateKey::drawFlags() const {
+    int flags = 0;
+    if (lighting.lightingEnabled) flags |= LAMPA_LIGHTING;
+    if (needEyeCoords) flags |= LAMPA_EYE_SPACE;
+    if (normalize) flags |= LAMPA_NORMALIZE;
+    if (rescaleNormal) flags |= LAMPA_RESCALE;  // the shader acts on it in eye space only, as ffvertex does
+    if (twoSide) flags |= LAMPA_TWO_SIDE;
+    if (lighting.separateSpecular) flags |= LAMPA_SEPARATE_SPECULAR;
+    if (lighting.localViewer) flags |= LAMPA_LOCAL_VIEWER;
+    if (shininessZero) flags |= LAMPA_SHININESS_ZERO;
+    if (textureMatrix) flags |= LAMPA_TEXTURE_MATRIX;
+    return glm::ivec4(flags, colorMaterial, lighting.lightingEnabled ? lightCount : 0, 0);
+}
+
+VertexKey StateKey::vertexKey() const {
+    const glm::ivec4 f = drawFlags();
+    if (!lighting.lightingEnabled) return VertexKey{.flags = f.x & LAMPA_TEXTURE_MATRIX};
+    VertexKey k{.flags = f.x, .colorMaterial = f.y, .lightCount = f.z};
+    for (int i = 0; i < f.z; ++i) k.light[size_t(i)] = light[size_t(i)];
+    return k;
+}
+
+ShaderVariant emptyVariant(const GlState& gl) {
+    return ShaderVariant{.flat = gl.shadeModel == ShadeModel::Flat,
+                         .twoSided = false,
+                         .textured = false,
+                         .separateSpecular = gl.lighting && gl.lightModel.colorControl == ColorControl::SeparateSpecular,
+                         .alphaTest = false};
+}
+
+void StateKey::addTo(ShaderVariant& v) const {
+    v.twoSided = v.twoSided || twoSide;
+    v.textured = v.textured || textured;
+    v.alphaTest = v.alphaTest || alphaTest;
+    // A node block may turn separate specular on for its draws only (the scene's is in emptyVariant).
+    v.separateSpecular = v.separateSpecular || (lighting.lightingEnabled && lighting.separateSpecular);
+}
+
+}  // namespace lampa
