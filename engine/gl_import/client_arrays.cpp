@@ -96,20 +96,6 @@ bool* clientSwitch(ClientArrays& a, uint64_t array) {
 constexpr const char* kOtherArrayNames[4] = {"GL_SECONDARY_COLOR_ARRAY", "GL_FOG_COORD_ARRAY", "GL_EDGE_FLAG_ARRAY",
                                              "GL_INDEX_ARRAY"};
 
-// GL 1.5+ buffer objects and GL 2.0 shaders (and their ARB forms): a program built on them is not a GL 1.x
-// fixed-function program; the name of the feature, or nullptr.
-const char* gl2Feature(const std::string& n) {
-    if (n.starts_with("glBufferData") || n.starts_with("glBufferSubData") || n.starts_with("glMapBuffer"))
-        return "vertex buffer objects (GL 1.5+)";
-    if (n.starts_with("glCreateShader") || n.starts_with("glShaderSource") || n.starts_with("glCompileShader") ||
-        n.starts_with("glCreateProgram") || n.starts_with("glLinkProgram") || n.starts_with("glAttachShader") ||
-        n.starts_with("glAttachObject") || n.starts_with("glVertexAttribPointer") ||
-        n.starts_with("glEnableVertexAttribArray") || n == "glProgramStringARB" || n == "glBindProgramARB")
-        return "shaders (GL 2.0)";
-    if (n.starts_with("glBindVertexArray")) return "vertex array objects (GL 3.0)";
-    return nullptr;
-}
-
 // Element i of array `a` as doubles; fails naming the call when the trace does not hold it.
 template <class Fail>
 std::array<double, 4> fetch(const ClientArray& a, uint64_t i, const char* what, Fail&& fail) {
@@ -128,107 +114,101 @@ std::array<double, 4> fetch(const ClientArray& a, uint64_t i, const char* what, 
 
 }  // namespace
 
-bool isClientArrayDraw(const std::string& n) {
-    return n == "glDrawArrays" || n == "glDrawElements" || n == "glDrawRangeElements" || n == "glArrayElement" ||
-           n == "glDrawArraysEXT" || n == "glDrawRangeElementsEXT" || n == "glArrayElementEXT";
+void GlMachine::onUseProgram(const Context& c) {
+    if (c.call.args.at(0).toUInt() != 0)  // never skipped: the frame would not mean what the program drew
+        throw InputError(trace_ + ": call " + std::to_string(c.call.no) + " " + c.call.name() + ": shaders (GL 2.0): not supported");
 }
 
-bool GlMachine::clientArrayCall(const trace::Call& call, const std::string& n) {
-    if (const char* feature = gl2Feature(n))
-        throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + n + ": " + feature + ": not supported");
-    if (n.starts_with("glUseProgram")) {
-        if (call.args.at(0).toUInt() != 0)
-            throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + n + ": shaders (GL 2.0): not supported");
-        return true;
-    }
-    if (n.starts_with("glBindBuffer")) {
-        // Buffer 0 unbinds: client memory again (GL 2.1 section 2.9).
-        const uint64_t target = call.args.at(0).toUInt(), buffer = call.args.at(1).toUInt();
-        if (buffer != 0)
-            throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + n + ": vertex buffer objects (GL 1.5+): not supported");
-        if (target == GL_ARRAY_BUFFER) arrays_.arrayBuffer = 0;
-        if (target == GL_ELEMENT_ARRAY_BUFFER) arrays_.elementArrayBuffer = 0;
-        return true;
-    }
-    if (n.starts_with("glGenBuffers") || n.starts_with("glDeleteBuffers")) return true;  // names only: no pixel
-    if (n == "glEnableClientState" || n == "glDisableClientState") {
-        bool* s = clientSwitch(arrays_, call.args.at(0).toUInt());
-        if (!s) fail(call, "not a client array (GL_INVALID_ENUM)");
-        *s = n == "glEnableClientState";
-        return true;
-    }
-    if (n == "glClientActiveTexture" || n == "glClientActiveTextureARB") {
-        if (call.args.at(0).toUInt() != GL_TEXTURE0) fail(call, "texture units other than GL_TEXTURE0: not supported");
-        return true;
-    }
+void GlMachine::onBindBuffer(const Context& c) {
+    // Buffer 0 unbinds: client memory again (GL 2.1 section 2.9).
+    const uint64_t target = c.call.args.at(0).toUInt(), buffer = c.call.args.at(1).toUInt();
+    if (buffer != 0)
+        throw InputError(trace_ + ": call " + std::to_string(c.call.no) + " " + c.call.name() +
+                         ": vertex buffer objects (GL 1.5+): not supported");
+    if (target == GL_ARRAY_BUFFER) arrays_.arrayBuffer = 0;
+    if (target == GL_ELEMENT_ARRAY_BUFFER) arrays_.elementArrayBuffer = 0;
+}
+
+void GlMachine::onClientState(const Context& c) {
+    bool* s = clientSwitch(arrays_, c.call.args.at(0).toUInt());
+    if (!s) fail(c.call, "not a client array (GL_INVALID_ENUM)");
+    *s = c.call.name() == "glEnableClientState";
+}
+
+void GlMachine::onClientActiveTexture(const Context& c) {
+    if (c.call.args.at(0).toUInt() != GL_TEXTURE0) fail(c.call, "texture units other than GL_TEXTURE0: not supported");
+}
+
+// gl*Pointer(size, type, stride, pointer); glNormalPointer has no size (3).
+void GlMachine::onVertexPointer(const Context& c) {
+    const auto& a = c.call.args;
+    arrayPointer(c.call, arrays_.vertex, int(a.at(0).toSInt()), a.at(1).toUInt(), a.at(2).toSInt(), 3);
+}
+void GlMachine::onNormalPointer(const Context& c) {
+    const auto& a = c.call.args;
+    arrayPointer(c.call, arrays_.normal, 3, a.at(0).toUInt(), a.at(1).toSInt(), 2);
+}
+void GlMachine::onColorPointer(const Context& c) {
+    const auto& a = c.call.args;
+    arrayPointer(c.call, arrays_.color, int(a.at(0).toSInt()), a.at(1).toUInt(), a.at(2).toSInt(), 3);
+}
+void GlMachine::onTexCoordPointer(const Context& c) {
+    const auto& a = c.call.args;
+    arrayPointer(c.call, arrays_.texCoord, int(a.at(0).toSInt()), a.at(1).toUInt(), a.at(2).toSInt(), 3);
+}
+
+void GlMachine::onArrayElement(const Context& c) {
+    const int64_t i = c.call.args.at(0).toSInt();
+    if (i < 0) fail(c.call, "a negative element (GL_INVALID_VALUE)");
+    arrayVertex(c.call, uint64_t(i));
+}
+
+void GlMachine::onDrawArrays(const Context& c) {
+    const trace::Call& call = c.call;
     const auto arg = [&](size_t i) -> const trace::Value& { return call.args.at(i); };
-    if (n == "glVertexPointer") {
-        arrayPointer(call, arrays_.vertex, int(arg(0).toSInt()), arg(1).toUInt(), arg(2).toSInt(), 3);
-        return true;
+    const int64_t first = arg(1).toSInt(), count = arg(2).toSInt();
+    if (first < 0 || count < 0) fail(call, "a negative first or count (GL_INVALID_VALUE)");
+    if (first > std::numeric_limits<int32_t>::max()) fail(call, "first past the GLint range");
+    if (uint64_t(count) > limits_.maxFrameVertices)  // before the elements are listed
+        overBudget(call, std::to_string(count) + " vertices in one draw", &ImportLimits::maxFrameVertices);
+    // The last element first: a draw past the bytes the trace holds fails before anything is built.
+    const auto failHere = [&](const std::string& w) { fail(call, w); };
+    if (count > 0 && arrays_.vertex.enabled) {
+        const uint64_t last = uint64_t(first + count - 1);
+        fetch(arrays_.vertex, last, "vertex", failHere);
+        if (arrays_.normal.enabled) fetch(arrays_.normal, last, "normal", failHere);
+        if (arrays_.color.enabled) fetch(arrays_.color, last, "colour", failHere);
+        if (arrays_.texCoord.enabled) fetch(arrays_.texCoord, last, "texture coordinate", failHere);
     }
-    if (n == "glNormalPointer") {
-        arrayPointer(call, arrays_.normal, 3, arg(0).toUInt(), arg(1).toSInt(), 2);
-        return true;
-    }
-    if (n == "glColorPointer") {
-        arrayPointer(call, arrays_.color, int(arg(0).toSInt()), arg(1).toUInt(), arg(2).toSInt(), 3);
-        return true;
-    }
-    if (n == "glTexCoordPointer") {
-        arrayPointer(call, arrays_.texCoord, int(arg(0).toSInt()), arg(1).toUInt(), arg(2).toSInt(), 3);
-        return true;
-    }
-    if (n == "glArrayElement" || n == "glArrayElementEXT") {
-        const int64_t i = arg(0).toSInt();
-        if (i < 0) fail(call, "a negative element (GL_INVALID_VALUE)");
-        arrayVertex(call, uint64_t(i));
-        return true;
-    }
-    if (n == "glDrawArrays" || n == "glDrawArraysEXT") {
-        const int64_t first = arg(1).toSInt(), count = arg(2).toSInt();
-        if (first < 0 || count < 0) fail(call, "a negative first or count (GL_INVALID_VALUE)");
-        if (first > std::numeric_limits<int32_t>::max()) fail(call, "first past the GLint range");
-        if (uint64_t(count) > limits_.maxFrameVertices)  // before the elements are listed
-            overBudget(call, std::to_string(count) + " vertices in one draw", &ImportLimits::maxFrameVertices);
-        // The last element first: a draw past the bytes the trace holds fails before anything is built.
-        const auto failHere = [&](const std::string& w) { fail(call, w); };
-        if (count > 0 && arrays_.vertex.enabled) {
-            const uint64_t last = uint64_t(first + count - 1);
-            fetch(arrays_.vertex, last, "vertex", failHere);
-            if (arrays_.normal.enabled) fetch(arrays_.normal, last, "normal", failHere);
-            if (arrays_.color.enabled) fetch(arrays_.color, last, "colour", failHere);
-            if (arrays_.texCoord.enabled) fetch(arrays_.texCoord, last, "texture coordinate", failHere);
-        }
-        std::vector<uint64_t> elements(static_cast<size_t>(count));
-        for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(first) + k;
-        arrayDraw(call, arg(0).toUInt(), elements, false);
-        return true;
-    }
-    if (n == "glDrawElements" || n == "glDrawRangeElements" || n == "glDrawRangeElementsEXT") {
-        // glDrawElements(mode, count, type, indices); glDrawRangeElements(mode, start, end, count, type, indices).
-        const size_t at = n == "glDrawElements" ? 1 : 3;
-        if (at == 3 && arg(2).toUInt() < arg(1).toUInt()) fail(call, "end < start (GL_INVALID_VALUE)");
-        const int64_t count = arg(at).toSInt();
-        const uint64_t type = arg(at + 1).toUInt();
-        if (count < 0) fail(call, "a negative count (GL_INVALID_VALUE)");
-        if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
-            fail(call, "indices not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT (GL_INVALID_ENUM)");
-        if (uint64_t(count) > limits_.maxFrameVertices)  // before the elements are listed
-            overBudget(call, std::to_string(count) + " vertices in one draw", &ImportLimits::maxFrameVertices);
-        const trace::Value& v = arg(at + 2);
-        if (v.kind() != trace::ValueKind::Blob)
-            fail(call, "the indices are not in the trace (no blob; an element buffer offset?)");
-        const std::vector<uint8_t>& b = v.asBlob();
-        const size_t size = typeBytes(type);
-        if (b.size() / size < uint64_t(count))
-            fail(call, "reads " + std::to_string(count) + " indices (" + std::to_string(uint64_t(count) * size) +
-                           " bytes) but the trace holds " + std::to_string(b.size()) + " bytes of them");
-        std::vector<uint64_t> elements(static_cast<size_t>(count));
-        for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(component(b.data() + k * size, type));
-        arrayDraw(call, arg(0).toUInt(), elements, true);
-        return true;
-    }
-    return false;
+    std::vector<uint64_t> elements(static_cast<size_t>(count));
+    for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(first) + k;
+    arrayDraw(call, arg(0).toUInt(), elements, false);
+}
+
+void GlMachine::onDrawElements(const Context& c) {
+    // glDrawElements(mode, count, type, indices); glDrawRangeElements(mode, start, end, count, type, indices).
+    const trace::Call& call = c.call;
+    const auto arg = [&](size_t i) -> const trace::Value& { return call.args.at(i); };
+    const size_t at = call.name() == "glDrawElements" ? 1 : 3;
+    if (at == 3 && arg(2).toUInt() < arg(1).toUInt()) fail(call, "end < start (GL_INVALID_VALUE)");
+    const int64_t count = arg(at).toSInt();
+    const uint64_t type = arg(at + 1).toUInt();
+    if (count < 0) fail(call, "a negative count (GL_INVALID_VALUE)");
+    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
+        fail(call, "indices not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT (GL_INVALID_ENUM)");
+    if (uint64_t(count) > limits_.maxFrameVertices)  // before the elements are listed
+        overBudget(call, std::to_string(count) + " vertices in one draw", &ImportLimits::maxFrameVertices);
+    const trace::Value& v = arg(at + 2);
+    if (v.kind() != trace::ValueKind::Blob)
+        fail(call, "the indices are not in the trace (no blob; an element buffer offset?)");
+    const std::vector<uint8_t>& b = v.asBlob();
+    const size_t size = typeBytes(type);
+    if (b.size() / size < uint64_t(count))
+        fail(call, "reads " + std::to_string(count) + " indices (" + std::to_string(uint64_t(count) * size) +
+                       " bytes) but the trace holds " + std::to_string(b.size()) + " bytes of them");
+    std::vector<uint64_t> elements(static_cast<size_t>(count));
+    for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(component(b.data() + k * size, type));
+    arrayDraw(call, arg(0).toUInt(), elements, true);
 }
 
 void GlMachine::arrayPointer(const trace::Call& call, ClientArray& a, int size, uint64_t type, int64_t stride,
@@ -265,8 +245,8 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i) {
         if (arrays_.otherEnabled[k]) fail(call, std::string(kOtherArrayNames[k]) + ": not supported");
     if (arrays_.normal.enabled) {
         const auto v = fetch(arrays_.normal, i, "normal", failHere);
-        current_.normal = glm::vec3(normalised(v[0], arrays_.normal.type), normalised(v[1], arrays_.normal.type),
-                                    normalised(v[2], arrays_.normal.type));
+        state_.current.normal = glm::vec3(normalised(v[0], arrays_.normal.type), normalised(v[1], arrays_.normal.type),
+                                          normalised(v[2], arrays_.normal.type));
     }
     if (arrays_.color.enabled) {
         const auto v = fetch(arrays_.color, i, "colour", failHere);
@@ -275,7 +255,7 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i) {
         // lampa's COLOR_0 is [0, 1] (the loader refuses others), as for glColor.
         for (int k = 0; k < 4; ++k)
             if (!(c[k] >= 0.0f && c[k] <= 1.0f)) fail(call, "a colour component outside [0, 1]: not supported");
-        current_.color = c;
+        state_.current.color = c;
         colorMaterialTrack();
     }
     if (arrays_.texCoord.enabled) {
@@ -283,19 +263,16 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i) {
         const auto t = fetch(arrays_.texCoord, i, "texture coordinate", failHere);
         const int n = arrays_.texCoord.size;
         if (n == 4 && float(t[3]) != 1.0f) fail(call, "a texture coordinate q other than 1: not supported");
-        current_.texCoord = glm::vec2(float(t[0]), n >= 2 ? float(t[1]) : 0.0f);
+        glm::vec4 tc(0, 0, 0, 1);
+        for (int k = 0; k < n; ++k) tc[k] = float(t[size_t(k)]);
+        state_.current.texCoord = tc;
     }
     if (!arrays_.vertex.enabled) return;
     const auto v = fetch(arrays_.vertex, i, "vertex", failHere);
     // Vertex coordinates are not normalised (table 2.9); w must be 1 as for glVertex4.
     if (arrays_.vertex.size == 4 && float(v[3]) != 1.0f) fail(call, "a vertex w other than 1: not supported");
-    if (!begun_) return;  // glArrayElement outside glBegin/glEnd: its glVertex draws nothing (as glVertex)
-    if (vertices_.size() >= limits_.maxFrameVertices)
-        overBudget(call, std::to_string(vertices_.size() + 1) + " vertices in one glBegin (call " +
-                             std::to_string(beginCall_) + ")", &ImportLimits::maxFrameVertices);
-    current_.position = glm::vec3(float(v[0]), float(v[1]), float(v[2]));
-    vertices_.push_back(current_);
-    vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));
+    // Outside glBegin/glEnd its glVertex draws nothing (emitVertex, as glVertex).
+    emitVertex(call, glm::vec3(float(v[0]), float(v[1]), float(v[2])));
 }
 
 void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::vector<uint64_t>& elements, bool indexed) {
@@ -306,23 +283,23 @@ void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::v
     if (!arrays_.vertex.enabled || elements.empty()) return;
     // GL 2.1 section 2.8: DrawArrays / DrawElements draw as Begin(mode), ArrayElement(each), End -- except that
     // the current normal and colour are left as they were (Mesa leaves them; GL says they are undefined).
-    const ImportVertex saved = current_;
-    const GlMaterial savedMaterial = material_;  // colour material follows the array colours only per vertex
+    const CurrentGroup saved = state_.current;
+    const MaterialFaces savedMaterial = state_.lighting.material;  // colour material follows the array colours only per vertex
     begun_ = *mode;
     beginCall_ = call.no;
     vertices_.clear();
     vertexMaterial_.clear();
-    beginMaterials_.assign(1, material_);
+    beginMaterials_.assign(1, state_.lighting.material);
     try {
         for (uint64_t e : elements) arrayVertex(call, e);
     } catch (...) {
         begun_.reset();
-        current_ = saved;
-        material_ = savedMaterial;
+        state_.current = saved;
+        state_.lighting.material = savedMaterial;
         throw;
     }
-    current_ = saved;
-    material_ = savedMaterial;
+    state_.current = saved;
+    state_.lighting.material = savedMaterial;
     end(call, indexed);
 }
 

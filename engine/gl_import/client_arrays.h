@@ -17,7 +17,7 @@
 
 #include <glm/glm.hpp>
 
-#include "gl/gl_state.h"
+#include "gl/gl_groups.h"
 #include "gl_import/textures.h"
 
 namespace lampa::gl_import {
@@ -39,35 +39,13 @@ struct ClientArrays {
     uint64_t arrayBuffer = 0, elementArrayBuffer = 0;  // glBindBuffer bindings (only 0 is drawn)
 };
 
-// What one glPushAttrib saved: the state of the groups in `mask` that the machine models (GL 2.1 table 6.*,
-// "attribute" column). Everything is copied; glPopAttrib restores only the groups of `mask`.
+// What one glPushAttrib saved: every group (gl/gl_groups.h) and the texture state; glPopAttrib puts back
+// the groups of `mask` (attrib_stack.cpp).
 struct ServerAttribs {
     uint64_t mask = 0;
-    GlState gl;
-    GlMaterial material;
-    bool colorMaterialOn = false;
-    Face colorMaterialFace = Face::FrontAndBack;
-    ColorMaterialMode colorMaterialMode = ColorMaterialMode::AmbientAndDiffuse;
-    bool depthTest = false;
-    uint64_t depthFunc = 0;
-    bool depthMask = true;
-    bool cullEnabled = false;
-    CullMode cullMode = CullMode::Back;
-    bool scissorTest = false;
-    glm::ivec4 viewport{0};
-    glm::vec4 clearColor{0};
-    glm::vec3 currentNormal{0, 0, 1};
-    glm::vec4 currentColor{1};
-    glm::vec2 currentTexCoord{0};
-    uint64_t polygonMode[2] = {0, 0};
-    uint64_t matrixMode = 0;
+    GlGroups groups;
     GlTextures::Saved textures;  // GL_ENABLE_BIT / GL_TEXTURE_BIT (textures.h)
 };
-
-// glDrawArrays, glDrawElements, glDrawRangeElements, glArrayElement (and EXT forms): the calls that read the
-// arrays. GL 2.1 section 5.4: compiled into a display list they read the arrays at compile time; lampa keeps a
-// list as its calls, so it refuses them there ("not supported yet").
-bool isClientArrayDraw(const std::string& name);
 
 struct ClientAttribs {
     uint64_t mask = 0;

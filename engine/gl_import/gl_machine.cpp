@@ -1,4 +1,5 @@
 // GL 1.x calls as Mesa 22.3 executes them, for the state lampa reproduces. Enum values: GL 2.1's gl.h.
+#include "gl_import/call_args.h"
 #include "gl_import/gl_machine.h"
 
 #include <GL/gl.h>
@@ -14,22 +15,6 @@ namespace {
 
 constexpr int kMaxListNesting = 64;  // GL_MAX_LIST_NESTING (Mesa MAX_LIST_NESTING)
 
-// glVertex*, glNormal*, glColor* (not glColorMaterial, glColorMask, glColorPointer), glTexCoord*.
-bool isVertexAttribute(const std::string& n) {
-    if (n.starts_with("glColor")) return n.size() > 7 && n[7] >= '0' && n[7] <= '9';
-    return (n.starts_with("glVertex") && n.find("Pointer") == std::string::npos) ||
-           (n.starts_with("glNormal") && n.find("Pointer") == std::string::npos) ||
-           (n.starts_with("glTexCoord") && n.find("Pointer") == std::string::npos);
-}
-
-double num(const trace::Call& c, size_t i) {
-    if (i >= c.args.size()) throw std::bad_variant_access();
-    return c.args[i].toDouble();
-}
-uint64_t uint(const trace::Call& c, size_t i) {
-    if (i >= c.args.size()) throw std::bad_variant_access();
-    return c.args[i].toUInt();
-}
 // A list name given as a number (glCallLists' GL_FLOAT lists, an array of any values): GL converts it to an
 // integer. NaN, the infinities and values past int64 name no list; converting them would be undefined
 // behaviour, so they are refused (nullopt).
@@ -38,28 +23,23 @@ std::optional<uint64_t> listNameOf(double v) {
     return uint64_t(int64_t(v));
 }
 
-// Calls GL executes immediately even while a display list is being defined (GL 2.1 section 5.4).
-bool notCompiled(const std::string& n) {
-    return n.starts_with("glGet") || n.starts_with("glIs") || n.starts_with("glX") || n.starts_with("egl") ||
-           n == "glGenLists" || n == "glNewList" || n == "glEndList" || n == "glDeleteLists" || n == "glFinish" ||
-           n == "glFlush" || n == "glPixelStorei" || n == "glPixelStoref" || n == "glReadPixels" ||
-           n == "glRenderMode" || n == "glSelectBuffer" || n == "glFeedbackBuffer" || n == "glEnableClientState" ||
-           n == "glDisableClientState" || n.find("Pointer") != std::string::npos || n == "glGenTextures" ||
-           n == "glDeleteTextures" || n == "glAreTexturesResident" || n == "glPushClientAttrib" ||
-           n == "glPopClientAttrib" || n == "glInterleavedArrays" || n.rfind("glClientActiveTexture", 0) == 0 ||
-           n.rfind("glBindBuffer", 0) == 0 || n.rfind("glGenBuffers", 0) == 0 || n.rfind("glDeleteBuffers", 0) == 0;
-}
+// Window-system calls (glX*, egl*) and queries (glGet*, glIs*): not in the call table, by prefix. GL executes
+// them at once even while a list is being defined (GL 2.1 section 5.4).
+bool isWindowSystem(const std::string& n) { return n.starts_with("glX") || n.starts_with("egl"); }
+bool isQuery(const std::string& n) { return n.starts_with("glGet") || n.starts_with("glIs"); }
 
-// Calls that change no pixel of a double-buffered RGBA frame lampa reproduces.
-bool noEffect(const std::string& n) {
-    return n.starts_with("glGet") || n.starts_with("glIs") || n == "glFinish" || n == "glFlush" || n == "glHint" ||
-           n == "glGenLists" || n == "glScissor" ||
-           // Line and point state (GL 2.1 sections 3.3, 3.4): only points and lines use it, and lampa refuses
-           // every point and line draw (and GL_LINE / GL_POINT polygon modes), naming it.
-           n == "glLineWidth" || n == "glPointSize" || n == "glLineStipple" ||
-           // Blend and alpha-test functions (GL 2.1 sections 4.1.8, 4.1.4) act only while GL_BLEND /
-           // GL_ALPHA_TEST is on, and enabling either is refused by name (enable()), like glScissor above.
-           n == "glBlendFunc" || n == "glAlphaFunc";
+// GL 1.5+ buffer objects and GL 2.0 shaders (and their ARB forms): a program built on them is not a GL 1.x
+// fixed-function program; the name of the feature, or nullptr.
+const char* gl2Feature(const std::string& n) {
+    if (n.starts_with("glBufferData") || n.starts_with("glBufferSubData") || n.starts_with("glMapBuffer"))
+        return "vertex buffer objects (GL 1.5+)";
+    if (n.starts_with("glCreateShader") || n.starts_with("glShaderSource") || n.starts_with("glCompileShader") ||
+        n.starts_with("glCreateProgram") || n.starts_with("glLinkProgram") || n.starts_with("glAttachShader") ||
+        n.starts_with("glAttachObject") || n.starts_with("glVertexAttribPointer") ||
+        n.starts_with("glEnableVertexAttribArray") || n == "glProgramStringARB" || n == "glBindProgramARB")
+        return "shaders (GL 2.0)";
+    if (n.starts_with("glBindVertexArray")) return "vertex array objects (GL 3.0)";
+    return nullptr;
 }
 
 }  // namespace
@@ -167,9 +147,12 @@ void GlMachine::execute(const trace::Call& call) {
     const std::string& name = call.name();
     countFrameCalls(call, 1);
     try {
-        if (defining_ && !notCompiled(name)) {
+        const CallEntry* entry = findCall(name);
+        const bool immediate = entry ? (entry->flags & CallEntry::kImmediate) != 0 : isWindowSystem(name) || isQuery(name);
+        if (defining_ && !immediate) {
             runOrSkip(call, call.no, 0, [&] {
-                if (isClientArrayDraw(name)) fail(call, "client-array draws in a display list: not supported yet");
+                if (entry && (entry->flags & CallEntry::kArrayDraw))
+                    fail(call, "client-array draws in a display list: not supported yet");
                 if (listedCalls_ + 1 > limits_.maxListedCalls)
                     overBudget(call, "display lists hold " + std::to_string(listedCalls_ + 1) + " calls",
                                &ImportLimits::maxListedCalls);
@@ -200,25 +183,24 @@ ImportedFrame GlMachine::takeFrame() {
     if (frame_.draws.empty()) {
         // A frame that drew nothing (every draw skipped by --skip-unsupported, or --call before the first
         // draw) carries the state at its last call, so that its scene still has a camera and a size.
-        frame_.gl = gl_;
-        frame_.gl.cullFace = cullEnabled_ ? cullMode_ : CullMode::None;
+        frame_.gl = drawState();
         frame_.projection = projection_.back();
-        frame_.viewport = glm::ivec2(viewport_.z, viewport_.w);
+        frame_.viewport = glm::ivec2(state_.viewport.box.z, state_.viewport.box.w);
     }
     ImportedFrame f = std::move(frame_);
     endFrame();
     return f;
 }
 
-mesa::Matrix& GlMachine::top() {
-    if (matrixMode_ == GL_PROJECTION) return projection_.back();
-    if (matrixMode_ == GL_TEXTURE) return texture_.back();
-    return modelview_.back();
+void GlMachine::refuseUnknown(const trace::Call& call) const {
+    if (const char* feature = gl2Feature(call.name()))  // never skipped: the frame would not mean what it drew
+        throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + feature + ": not supported");
+    fail(call, "not supported");
 }
 
-void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth) {
+void GlMachine::run(const trace::Call& call, uint64_t callNo, int listDepth) {
     const std::string& n = call.name();
-    if (n.starts_with("glX") || n.starts_with("egl")) {
+    if (isWindowSystem(n)) {
         // Window-system calls: only context creation matters (a trace without it replays nothing).
         if (n.find("CreateContext") != std::string::npos || n.find("CreateNewContext") != std::string::npos)
             hasContext_ = true;
@@ -226,128 +208,102 @@ void GlMachine::run(const trace::Call& call, uint64_t /*callNo*/, int listDepth)
     }
     if (!hasContext_)
         fail(call, "no context-creation call before it: glretrace would replay nothing (no current context)");
+    const CallEntry* entry = findCall(n);
+    const bool query = !entry && isQuery(n);
     if (begun_) {
-        // GL 2.1 section 2.6.3: only vertex attributes, glMaterial, glCallList(s) and glEnd inside glBegin.
-        const bool allowed = isVertexAttribute(n) || n.starts_with("glMaterial") || n == "glCallList" || n == "glCallLists" ||
-                             n == "glEnd" || noEffect(n) || n.starts_with("glArrayElement");
-        if (!allowed) fail(call, "inside glBegin/glEnd (GL_INVALID_OPERATION); glBegin was call " + std::to_string(beginCall_));
+        // GL 2.1 section 2.6.3: only vertex attributes, glMaterial, glCallList(s), glArrayElement and glEnd
+        // inside glBegin; Mesa ignores the calls flagged kIgnoredInsideBegin (and queries) there.
+        if (query || (entry && (entry->flags & CallEntry::kIgnoredInsideBegin))) return;
+        if (!entry || !(entry->flags & CallEntry::kInsideBegin))
+            fail(call, "inside glBegin/glEnd (GL_INVALID_OPERATION); glBegin was call " + std::to_string(beginCall_));
     }
-    if (noEffect(n)) return;
-    if (clientArrayCall(call, n) || attribCall(call, n)) return;
+    if (query) return;  // queries change nothing
+    if (!entry) refuseUnknown(call);
+    (this->*entry->handler)(Context{call, *entry, callNo, listDepth});
+}
 
-    if (isVertexAttribute(n)) return vertexAttribute(call, n);
-    if (n == "glBegin") {
-        if (begun_) fail(call, "glBegin inside glBegin (call " + std::to_string(beginCall_) + ")");
-        const auto mode = primitiveMode(uint(call, 0));
-        if (!mode) fail(call, "not a primitive mode (GL_INVALID_ENUM)");
-        if (!isSupported(*mode)) fail(call, std::string(modeName(*mode)) + ": not supported");
-        begun_ = *mode;
-        beginCall_ = call.no;
-        vertices_.clear();
-        vertexMaterial_.clear();
-        beginMaterials_.assign(1, material_);
-        return;
+void GlMachine::onRefused(const Context& c) { fail(c.call, "not supported"); }
+
+void GlMachine::onTexture(const Context& c) { textures_.execute(c.call); }
+
+void GlMachine::onBegin(const Context& c) {
+    const trace::Call& call = c.call;
+    if (begun_) fail(call, "glBegin inside glBegin (call " + std::to_string(beginCall_) + ")");
+    const auto mode = primitiveMode(argUInt(call, 0));
+    if (!mode) fail(call, "not a primitive mode (GL_INVALID_ENUM)");
+    if (!isSupported(*mode)) fail(call, std::string(modeName(*mode)) + ": not supported");
+    begun_ = *mode;
+    beginCall_ = call.no;
+    vertices_.clear();
+    vertexMaterial_.clear();
+    beginMaterials_.assign(1, state_.lighting.material);
+}
+
+void GlMachine::onEnd(const Context& c) { end(c.call); }
+
+void GlMachine::onClearColor(const Context& c) {
+    // Clamped to [0, 1] for the fixed-point colour buffer (GL 2.1 section 4.2.3).
+    for (int i = 0; i < 4; ++i)
+        state_.color.clearColor[i] = std::min(std::max(float(argNum(c.call, size_t(i))), 0.0f), 1.0f);
+}
+
+void GlMachine::onClearDepth(const Context& c) {
+    if (argNum(c.call, 0) != 1.0) fail(c.call, "a clear depth other than 1: not supported");
+}
+
+void GlMachine::onClear(const Context& c) {
+    const trace::Call& call = c.call;
+    const uint64_t mask = argUInt(call, 0);
+    if (!collecting_) return;  // an earlier frame's pixels (collect())
+    if (!frame_.draws.empty()) fail(call, "a clear after the frame's first draw: not supported");
+    if (state_.scissor.test) fail(call, "a clear with GL_SCISSOR_TEST on: not supported");
+    if ((mask & GL_COLOR_BUFFER_BIT) && (mask & GL_DEPTH_BUFFER_BIT)) {
+        cleared_ = true;
+        frame_.clearColor = state_.color.clearColor;
+    } else if (mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)) {
+        fail(call, "clearing colour without depth or depth without colour: not supported");
     }
-    if (n == "glEnd") return end(call);
-    if (GlTextures::handles(n)) return textures_.execute(call);
-    if (n.starts_with("glMaterial")) return material(call, n);
-    if (n == "glMatrixMode" || n == "glLoadIdentity" || n == "glPushMatrix" || n == "glPopMatrix" ||
-        n.starts_with("glLoadMatrix") || n.starts_with("glMultMatrix") || n.starts_with("glTranslate") ||
-        n.starts_with("glRotate") || n.starts_with("glScale") || n == "glFrustum" || n == "glOrtho")
-        return matrixCall(call, n);
-    if (n == "glEnable" || n == "glDisable") return enable(call, uint(call, 0), n == "glEnable");
-    if (n.starts_with("glLightModel")) return lightModel(call, n);
-    if (n.starts_with("glLight")) return light(call, n);
+}
 
-    if (n == "glShadeModel") {
-        const uint64_t m = uint(call, 0);
-        if (m != GL_FLAT && m != GL_SMOOTH) fail(call, "not GL_FLAT or GL_SMOOTH (GL_INVALID_ENUM)");
-        gl_.shadeModel = m == GL_FLAT ? ShadeModel::Flat : ShadeModel::Smooth;
-    } else if (n == "glFrontFace") {
-        const uint64_t m = uint(call, 0);
-        if (m != GL_CW && m != GL_CCW) fail(call, "not GL_CW or GL_CCW (GL_INVALID_ENUM)");
-        gl_.frontFace = m == GL_CW ? FrontFace::CW : FrontFace::CCW;
-    } else if (n == "glCullFace") {
-        const uint64_t m = uint(call, 0);
-        if (m == GL_FRONT) cullMode_ = CullMode::Front;
-        else if (m == GL_BACK) cullMode_ = CullMode::Back;
-        else if (m == GL_FRONT_AND_BACK) cullMode_ = CullMode::FrontAndBack;
-        else fail(call, "not GL_FRONT, GL_BACK or GL_FRONT_AND_BACK (GL_INVALID_ENUM)");
-    } else if (n == "glColorMaterial") {
-        const uint64_t face = uint(call, 0), mode = uint(call, 1);
-        colorMaterialFace_ = face == GL_FRONT ? Face::Front : face == GL_BACK ? Face::Back : Face::FrontAndBack;
-        switch (mode) {
-            case GL_EMISSION: colorMaterialMode_ = ColorMaterialMode::Emission; break;
-            case GL_AMBIENT: colorMaterialMode_ = ColorMaterialMode::Ambient; break;
-            case GL_DIFFUSE: colorMaterialMode_ = ColorMaterialMode::Diffuse; break;
-            case GL_SPECULAR: colorMaterialMode_ = ColorMaterialMode::Specular; break;
-            case GL_AMBIENT_AND_DIFFUSE: colorMaterialMode_ = ColorMaterialMode::AmbientAndDiffuse; break;
-            default: fail(call, "not a colour material mode (GL_INVALID_ENUM)");
-        }
-        colorMaterialTrack();
-    } else if (n == "glDepthFunc") {
-        depthFunc_ = uint(call, 0);
-    } else if (n == "glDepthMask") {
-        depthMask_ = uint(call, 0) != 0;
-    } else if (n == "glViewport") {
-        viewport_ = glm::ivec4(int(call.args.at(0).toSInt()), int(call.args.at(1).toSInt()),
-                               int(call.args.at(2).toSInt()), int(call.args.at(3).toSInt()));
-    } else if (n == "glClearColor") {
-        // Clamped to [0, 1] for the fixed-point colour buffer (GL 2.1 section 4.2.3).
-        for (int i = 0; i < 4; ++i) clearColor_[i] = std::min(std::max(float(num(call, size_t(i))), 0.0f), 1.0f);
-    } else if (n == "glClearDepth") {
-        if (num(call, 0) != 1.0) fail(call, "a clear depth other than 1: not supported");
-    } else if (n == "glPolygonMode") {
-        // GL_FILL is the default; GL_LINE and GL_POINT draw polygons as lines or points, which lampa does not
-        // draw: refused at a draw made while either face's mode is not GL_FILL (end()).
-        const uint64_t face = uint(call, 0), mode = uint(call, 1);
-        if (mode != GL_FILL && mode != GL_LINE && mode != GL_POINT) fail(call, "not a polygon mode (GL_INVALID_ENUM)");
-        if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) fail(call, "not a face (GL_INVALID_ENUM)");
-        if (face != GL_BACK) polygonMode_[0] = mode;
-        if (face != GL_FRONT) polygonMode_[1] = mode;
-    } else if (n == "glClear") {
-        const uint64_t mask = uint(call, 0);
-        if (!collecting_) return;  // an earlier frame's pixels (collect())
-        if (!frame_.draws.empty()) fail(call, "a clear after the frame's first draw: not supported");
-        if (scissorTest_) fail(call, "a clear with GL_SCISSOR_TEST on: not supported");
-        if ((mask & GL_COLOR_BUFFER_BIT) && (mask & GL_DEPTH_BUFFER_BIT)) {
-            cleared_ = true;
-            frame_.clearColor = clearColor_;
-        } else if (mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)) {
-            fail(call, "clearing colour without depth or depth without colour: not supported");
-        }
-    } else if (n == "glDrawBuffer" || n == "glReadBuffer") {
-        if (uint(call, 0) != GL_BACK) fail(call, "a buffer other than GL_BACK: not supported");
-    } else if (n == "glNewList") {
-        if (defining_) fail(call, "glNewList while list " + std::to_string(*defining_) + " is being defined (GL_INVALID_OPERATION)");
-        const uint64_t list = uint(call, 0), mode = uint(call, 1);
-        if (list == 0) fail(call, "list 0 (GL_INVALID_VALUE)");
-        if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) fail(call, "not GL_COMPILE or GL_COMPILE_AND_EXECUTE (GL_INVALID_ENUM)");
-        defining_ = list;
-        compileAndExecute_ = mode == GL_COMPILE_AND_EXECUTE;
-        textures_.forget(lists_[list]);
-        listedCalls_ -= lists_[list].size();
-        lists_[list].clear();
-    } else if (n == "glEndList") {
-        if (!defining_) fail(call, "glEndList without glNewList (GL_INVALID_OPERATION)");
-        defining_.reset();
-    } else if (n == "glCallList") {
-        callList(call, uint(call, 0), listDepth);
-    } else if (n == "glListBase") {
-        listBase_ = uint(call, 0);
-    } else if (n == "glCallLists") {
-        callLists(call, listDepth);
-    } else if (n == "glDeleteLists") {
-        // GL 2.1 section 5.4: the lists named first .. first + range - 1 go; names without a list are ignored.
-        // Only the lists that exist in the range are visited (not every name): linear in the lists deleted.
-        const uint64_t first = uint(call, 0), range = uint(call, 1);
-        for (auto it = lists_.lower_bound(first); it != lists_.end() && it->first - first < range;) {
-            textures_.forget(it->second);
-            listedCalls_ -= it->second.size();
-            it = lists_.erase(it);
-        }
-    } else {
-        fail(call, "not supported");
+void GlMachine::onDrawBuffer(const Context& c) {
+    if (argUInt(c.call, 0) != GL_BACK) fail(c.call, "a buffer other than GL_BACK: not supported");
+}
+
+void GlMachine::onViewport(const Context& c) {
+    const auto i = [&](size_t k) { return int(c.call.args.at(k).toSInt()); };
+    state_.viewport.box = glm::ivec4(i(0), i(1), i(2), i(3));
+}
+
+void GlMachine::onNewList(const Context& c) {
+    const trace::Call& call = c.call;
+    if (defining_) fail(call, "glNewList while list " + std::to_string(*defining_) + " is being defined (GL_INVALID_OPERATION)");
+    const uint64_t list = argUInt(call, 0), mode = argUInt(call, 1);
+    if (list == 0) fail(call, "list 0 (GL_INVALID_VALUE)");
+    if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) fail(call, "not GL_COMPILE or GL_COMPILE_AND_EXECUTE (GL_INVALID_ENUM)");
+    defining_ = list;
+    compileAndExecute_ = mode == GL_COMPILE_AND_EXECUTE;
+    textures_.forget(lists_[list]);
+    listedCalls_ -= lists_[list].size();
+    lists_[list].clear();
+}
+
+void GlMachine::onEndList(const Context& c) {
+    if (!defining_) fail(c.call, "glEndList without glNewList (GL_INVALID_OPERATION)");
+    defining_.reset();
+}
+
+void GlMachine::onCallList(const Context& c) { callList(c.call, argUInt(c.call, 0), c.listDepth); }
+
+void GlMachine::onListBase(const Context& c) { state_.list.base = uint32_t(argUInt(c.call, 0)); }
+
+void GlMachine::onDeleteLists(const Context& c) {
+    // GL 2.1 section 5.4: the lists named first .. first + range - 1 go; names without a list are ignored.
+    // Only the lists that exist in the range are visited (not every name): linear in the lists deleted.
+    const uint64_t first = argUInt(c.call, 0), range = argUInt(c.call, 1);
+    for (auto it = lists_.lower_bound(first); it != lists_.end() && it->first - first < range;) {
+        textures_.forget(it->second);
+        listedCalls_ -= it->second.size();
+        it = lists_.erase(it);
     }
 }
 
@@ -372,9 +328,11 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
     executingLists_.pop_back();
 }
 
-void GlMachine::callLists(const trace::Call& call, int listDepth) {
+void GlMachine::onCallLists(const Context& c) {
+    const trace::Call& call = c.call;
+    const int listDepth = c.listDepth;
     // glCallLists(n, type, lists): list i is glListBase + lists[i], read as `type` (GL 2.1 section 5.4).
-    const uint64_t count = uint(call, 0), type = uint(call, 1);
+    const uint64_t count = argUInt(call, 0), type = argUInt(call, 1);
     // The whole call against the list-call budget first, before anything is read or run.
     if (count > limits_.maxFrameListCalls - std::min(frameListCalls_, limits_.maxFrameListCalls)) {
         const uint64_t total = count > UINT64_MAX - frameListCalls_ ? UINT64_MAX : frameListCalls_ + count;
@@ -382,7 +340,7 @@ void GlMachine::callLists(const trace::Call& call, int listDepth) {
                    &ImportLimits::maxFrameListCalls);
     }
     if (call.args.size() < 3) throw std::bad_variant_access();
-    const auto run = [&](uint64_t id) { callList(call, uint32_t(listBase_ + id), listDepth); };
+    const auto run = [&](uint64_t id) { callList(call, uint32_t(state_.list.base + id), listDepth); };
     const auto runNumber = [&](double v) {
         const std::optional<uint64_t> id = listNameOf(v);
         if (!id) fail(call, "a list name of " + std::to_string(v) + " names no list (GL_INVALID_VALUE)");

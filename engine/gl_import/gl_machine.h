@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -15,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "io/error.h"
+#include "gl/gl_groups.h"
 #include "gl/gl_state.h"
 #include "gl/mesa_math.h"
 #include "gl_import/client_arrays.h"
@@ -68,6 +70,42 @@ struct SkippedCall {
     std::string message;  // "call 1842 glFogfv: not supported"
 };
 
+// The typed form of an entry point's arguments (the suffix of its name: glColor4ub is 4 unsigned bytes given
+// one by one), decoded once, when the call table is built (gl_calls.cpp), not by each handler.
+enum class ArgType : uint8_t { None, Byte, UByte, Short, UShort, Int, UInt, Float, Double };
+struct CallForm {
+    uint8_t count = 0;  // components (glVertex3f: 3); 0: not a typed family
+    ArgType type = ArgType::None;
+    bool vector = false;  // the v form: one array argument
+};
+
+class GlMachine;
+// One entry of the call table: an entry point the machine knows, how GL treats it and what runs it.
+struct CallEntry {
+    // GL 2.1 section 5.4: executed at once even while a display list is being defined (never compiled).
+    static constexpr uint8_t kImmediate = 1;
+    // GL 2.1 section 2.6.3: allowed between glBegin and glEnd.
+    static constexpr uint8_t kInsideBegin = 2;
+    // Between glBegin and glEnd GL_INVALID_OPERATION, which Mesa answers by ignoring the call: so does lampa.
+    // (Calls without either flag are refused there, naming the glBegin.)
+    static constexpr uint8_t kIgnoredInsideBegin = 4;
+    // A draw from the client arrays (GL 2.1 section 2.8): refused inside a display list ("not supported yet").
+    static constexpr uint8_t kArrayDraw = 8;
+
+    struct Context {
+        const trace::Call& call;
+        const CallEntry& entry;
+        uint64_t callNo;  // the call that ran it: itself, or the glCallList that runs its list
+        int listDepth;
+    };
+    using Handler = void (GlMachine::*)(const Context&);
+
+    std::string name;
+    Handler handler = nullptr;
+    CallForm form;
+    uint8_t flags = 0;
+};
+
 class GlMachine {
 public:
     // skipUnsupported: a call refused as UnsupportedCall is skipped (and listed in skipped()) instead.
@@ -92,42 +130,118 @@ public:
     static constexpr size_t kMaxSkippedListed = 10000;  // bounded memory
     // The most of each budget used so far.
     ImportUsage usage() const;
+    // The GL state now, group by group (gl/gl_groups.h).
+    const GlGroups& state() const { return state_; }
+
+    // Every entry point of the call table, by name (gl_calls.cpp). Names not in it: the window-system calls
+    // (glX*, egl*: only context creation matters), the queries (glGet*, glIs*: no state changes) and the rest,
+    // which are refused ("not supported"; GL 1.5+ buffers and GL 2.0 shaders name the feature).
+    static const std::vector<const CallEntry*>& callTable();
+    static const CallEntry* findCall(const std::string& name);
 
 private:
     using Args = std::vector<trace::Value>;
+    using Context = CallEntry::Context;
+    friend struct CallTableBuilder;
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
     void run(const trace::Call& call, uint64_t callNo, int listDepth);
-    bool compiledIntoList(const std::string& name) const;
     void callList(const trace::Call& call, uint64_t list, int listDepth);
-    void callLists(const trace::Call& call, int listDepth);
     // The budgets (import_limits.h), counted as the calls run and refused at the call that goes over them.
     void countFrameCalls(const trace::Call& call, uint64_t calls);  // calls run in this frame
     void countListCall(const trace::Call& call, uint64_t runs);     // a display list run: its calls
     void countDraw(const trace::Call& call);                        // a draw of the imported frame
     void countVertices(const trace::Call& call, uint64_t vertices); // its vertices
     [[noreturn]] void overBudget(const trace::Call& call, const std::string& what, uint64_t ImportLimits::*field) const;
-
-    mesa::Matrix& top();
-    void matrixCall(const trace::Call& call, const std::string& name);
-    void enable(const trace::Call& call, uint64_t cap, bool on);
-    void light(const trace::Call& call, const std::string& name);
-    void lightModel(const trace::Call& call, const std::string& name);
-    void material(const trace::Call& call, const std::string& name);
-    void vertexAttribute(const trace::Call& call, const std::string& name);
-    void texCoord(const trace::Call& call, const std::string& name);
-    // indexed: a glDrawElements / glDrawRangeElements (Mesa splits its quads as in display lists).
-    void end(const trace::Call& call, bool indexed = false);
-    void colorMaterialTrack();
     // Runs one call, skipping it when it is refused as unsupported and skipping is on.
     void runOrSkip(const trace::Call& call, uint64_t callNo, int listDepth, const std::function<void()>& body);
     void skip(const trace::Call& call, uint64_t callNo, int listDepth, std::string what);
-    // Client arrays and array draws (client_arrays.cpp); each returns false for a call that is not its own.
-    bool clientArrayCall(const trace::Call& call, const std::string& name);
+    // A call the table does not know: the one refusal of every such call.
+    [[noreturn]] void refuseUnknown(const trace::Call& call) const;
+
+    // The handlers of the call table, one per entry point or typed family. gl_machine.cpp: lists, clears,
+    // framebuffer, glBegin; gl_machine_state.cpp: matrices, switches, lights, materials, polygon, depth,
+    // per-fragment state, vertex attributes, glEnd; client_arrays.cpp: arrays and array draws;
+    // attrib_stack.cpp: the attribute stacks.
+    void onNothing(const Context&) {}
+    void onRefused(const Context& c);
+    void onTexture(const Context& c);
+    void onBegin(const Context& c);
+    void onEnd(const Context& c);
+    void onNewList(const Context& c);
+    void onEndList(const Context& c);
+    void onCallList(const Context& c);
+    void onCallLists(const Context& c);
+    void onListBase(const Context& c);
+    void onDeleteLists(const Context& c);
+    void onClear(const Context& c);
+    void onClearColor(const Context& c);
+    void onClearDepth(const Context& c);
+    void onDrawBuffer(const Context& c);
+    void onViewport(const Context& c);
+    void onMatrixMode(const Context& c);
+    void onPushMatrix(const Context& c);
+    void onPopMatrix(const Context& c);
+    void onLoadIdentity(const Context& c);
+    void onLoadMatrix(const Context& c);
+    void onMultMatrix(const Context& c);
+    void onTranslate(const Context& c);
+    void onScale(const Context& c);
+    void onRotate(const Context& c);
+    void onFrustum(const Context& c);
+    void onOrtho(const Context& c);
+    void onEnable(const Context& c);
+    void onDisable(const Context& c);
+    void onLight(const Context& c);
+    void onLightModel(const Context& c);
+    void onMaterial(const Context& c);
+    void onColorMaterial(const Context& c);
+    void onShadeModel(const Context& c);
+    void onFrontFace(const Context& c);
+    void onCullFace(const Context& c);
+    void onPolygonMode(const Context& c);
+    void onDepthFunc(const Context& c);
+    void onDepthMask(const Context& c);
+    void onScissor(const Context& c);
+    void onLineWidth(const Context& c);
+    void onLineStipple(const Context& c);
+    void onPointSize(const Context& c);
+    void onBlendFunc(const Context& c);
+    void onAlphaFunc(const Context& c);
+    void onVertex(const Context& c);
+    void onNormal(const Context& c);
+    void onColor(const Context& c);
+    void onTexCoord(const Context& c);
+    void onPushAttrib(const Context& c);
+    void onPopAttrib(const Context& c);
+    void onPushClientAttrib(const Context& c);
+    void onPopClientAttrib(const Context& c);
+    void onUseProgram(const Context& c);
+    void onBindBuffer(const Context& c);
+    void onClientState(const Context& c);
+    void onClientActiveTexture(const Context& c);
+    void onVertexPointer(const Context& c);
+    void onNormalPointer(const Context& c);
+    void onColorPointer(const Context& c);
+    void onTexCoordPointer(const Context& c);
+    void onArrayElement(const Context& c);
+    void onDrawArrays(const Context& c);
+    void onDrawElements(const Context& c);
+
+    std::vector<mesa::Matrix>& stack();  // the stack glMatrixMode selects
+    mesa::Matrix& top() { return stack().back(); }
+    void setSwitch(const trace::Call& call, uint64_t cap, bool on);
+    // indexed: a glDrawElements / glDrawRangeElements (Mesa splits its quads as in display lists).
+    void end(const trace::Call& call, bool indexed = false);
+    void colorMaterialTrack();
+    // The draw's state as the renderers take it: GlState (lights, light model, switches) and the material.
+    GlState drawState() const;
+    GlMaterial drawMaterial() const;
+    // Client arrays and array draws (client_arrays.cpp).
     void arrayPointer(const trace::Call& call, ClientArray& array, int size, uint64_t type, int64_t stride, size_t pointerArg);
     void arrayVertex(const trace::Call& call, uint64_t element);
     void arrayDraw(const trace::Call& call, uint64_t mode, const std::vector<uint64_t>& elements, bool indexed);
-    // glPushAttrib/glPopAttrib, glPushClientAttrib/glPopClientAttrib (attrib_stack.cpp).
-    bool attribCall(const trace::Call& call, const std::string& name);
+    // A vertex of the glBegin in progress at object position p, with the current attributes.
+    void emitVertex(const trace::Call& call, const glm::vec3& p);
 
     std::string trace_;
     bool skipUnsupported_ = false;
@@ -139,34 +253,20 @@ private:
     std::vector<SkippedCall> skipped_;
     uint64_t skippedCount_ = 0;
     bool hasContext_ = false;
+    // The server state, in glPushAttrib's groups (gl/gl_groups.h), and the texture objects (GL_TEXTURE_BIT).
+    GlGroups state_;
+    GlTextures textures_;
     // Matrix stacks (Mesa: MAX_MODELVIEW_STACK_DEPTH 32, MAX_PROJECTION_STACK_DEPTH 32, texture 10).
     std::vector<mesa::Matrix> modelview_, projection_, texture_;
-    uint64_t matrixMode_ = 0x1700;  // GL_MODELVIEW
-    GlState gl_;
-    GlTextures textures_;
-    GlMaterial material_;
-    bool colorMaterialOn_ = false;
-    Face colorMaterialFace_ = Face::FrontAndBack;
-    ColorMaterialMode colorMaterialMode_ = ColorMaterialMode::AmbientAndDiffuse;
-    bool depthTest_ = false;
-    uint64_t depthFunc_ = 0x0201;  // GL_LESS
-    bool depthMask_ = true;
-    bool cullEnabled_ = false;
-    CullMode cullMode_ = CullMode::Back;  // glCullFace's default
-    bool scissorTest_ = false;
-    glm::ivec4 viewport_{0, 0, 0, 0};
-    glm::vec4 clearColor_{0, 0, 0, 0};
-    uint64_t polygonMode_[2] = {0x1B02, 0x1B02};  // glPolygonMode front, back (GL_FILL)
     bool collecting_ = true;
     bool cleared_ = false;  // colour and depth cleared in this frame before its first draw
-    ImportVertex current_;
     // glBegin in progress.
     std::optional<PrimitiveMode> begun_;
     uint64_t beginCall_ = 0;
     std::vector<ImportVertex> vertices_;
-    std::vector<GlMaterial> beginMaterials_;  // [0]: at glBegin; one more per glMaterial inside it
-    std::vector<uint32_t> vertexMaterial_;     // per vertex: its index in beginMaterials_
-    uint64_t listBase_ = 0;                    // glListBase
+    using MaterialFaces = std::array<GlMaterialFace, 2>;
+    std::vector<MaterialFaces> beginMaterials_;  // [0]: at glBegin; one more per glMaterial inside it
+    std::vector<uint32_t> vertexMaterial_;       // per vertex: its index in beginMaterials_
     // Display lists: their calls, compiled; the one being defined.
     std::map<uint64_t, std::vector<trace::Call>> lists_;
     std::optional<uint64_t> defining_;

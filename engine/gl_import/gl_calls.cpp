@@ -1,0 +1,175 @@
+// The call table of GlMachine: every GL entry point the importer knows, as apitrace's retracer keeps one
+// (retrace/retrace.hpp: a name -> callback table, filled per function by glretrace_gl.cpp). Typed families
+// (glColor4ub, glVertex3fv, ...) get one entry per member with its argument form decoded here, once; the
+// handler reads the form, not the name. A name not in the table is refused in one place
+// (GlMachine::refuseUnknown). The test CallTable.ListsEveryEntry lists every entry with its flags.
+#include <unordered_map>
+
+#include "gl_import/gl_machine.h"
+
+namespace lampa::gl_import {
+
+using M = GlMachine;
+
+struct CallTableBuilder {
+    std::vector<CallEntry> entries;
+
+    void add(std::string name, CallEntry::Handler h, uint8_t flags = 0, CallForm form = {}) {
+        entries.push_back({std::move(name), h, form, flags});
+    }
+    // name + count + type suffix + optional "v": one entry per member of the family.
+    void family(const std::string& base, std::initializer_list<int> counts,
+                std::initializer_list<std::pair<const char*, ArgType>> types, CallEntry::Handler h, uint8_t flags) {
+        for (int n : counts)
+            for (const auto& [suffix, type] : types) {
+                const std::string name = base + (n ? std::to_string(n) : "") + suffix;
+                add(name, h, flags, {uint8_t(n), type, false});
+                add(name + "v", h, flags, {uint8_t(n), type, true});
+            }
+    }
+
+    CallTableBuilder() {
+        using E = CallEntry;
+        constexpr uint8_t kImm = E::kImmediate, kIn = E::kInsideBegin, kIgn = E::kIgnoredInsideBegin;
+        const std::initializer_list<std::pair<const char*, ArgType>> sifd = {
+            {"s", ArgType::Short}, {"i", ArgType::Int}, {"f", ArgType::Float}, {"d", ArgType::Double}};
+        const std::initializer_list<std::pair<const char*, ArgType>> bsifd = {
+            {"b", ArgType::Byte}, {"s", ArgType::Short}, {"i", ArgType::Int}, {"f", ArgType::Float}, {"d", ArgType::Double}};
+        const std::initializer_list<std::pair<const char*, ArgType>> colour = {
+            {"b", ArgType::Byte}, {"s", ArgType::Short}, {"i", ArgType::Int}, {"f", ArgType::Float},
+            {"d", ArgType::Double}, {"ub", ArgType::UByte}, {"us", ArgType::UShort}, {"ui", ArgType::UInt}};
+        const std::initializer_list<std::pair<const char*, ArgType>> fi = {{"f", ArgType::Float}, {"i", ArgType::Int}};
+        const std::initializer_list<std::pair<const char*, ArgType>> fd = {{"f", ArgType::Float}, {"d", ArgType::Double}};
+
+        // Vertex attributes (GL 2.1 section 2.7).
+        family("glVertex", {2, 3, 4}, sifd, &M::onVertex, kIn);
+        family("glNormal", {3}, bsifd, &M::onNormal, kIn);
+        family("glColor", {3, 4}, colour, &M::onColor, kIn);
+        family("glTexCoord", {1, 2, 3, 4}, sifd, &M::onTexCoord, kIn);
+        // Lighting (section 2.14).
+        family("glMaterial", {0}, fi, &M::onMaterial, kIn);
+        family("glLight", {0}, fi, &M::onLight, 0);
+        family("glLightModel", {0}, fi, &M::onLightModel, 0);
+        add("glColorMaterial", &M::onColorMaterial);
+        add("glShadeModel", &M::onShadeModel);
+        // Matrices (section 2.11).
+        add("glMatrixMode", &M::onMatrixMode);
+        add("glPushMatrix", &M::onPushMatrix);
+        add("glPopMatrix", &M::onPopMatrix);
+        add("glLoadIdentity", &M::onLoadIdentity);
+        for (const auto& [suffix, type] : fd) {
+            add(std::string("glLoadMatrix") + suffix, &M::onLoadMatrix, 0, {16, type, true});  // a pointer, no "v"
+            add(std::string("glMultMatrix") + suffix, &M::onMultMatrix, 0, {16, type, true});
+            add(std::string("glTranslate") + suffix, &M::onTranslate, 0, {3, type, false});
+            add(std::string("glScale") + suffix, &M::onScale, 0, {3, type, false});
+            add(std::string("glRotate") + suffix, &M::onRotate, 0, {4, type, false});
+        }
+        add("glFrustum", &M::onFrustum);
+        add("glOrtho", &M::onOrtho);
+        add("glViewport", &M::onViewport);
+        // Switches and rasterisation state (sections 2.15, 3.3-3.5, 4.1).
+        add("glEnable", &M::onEnable);
+        add("glDisable", &M::onDisable);
+        add("glFrontFace", &M::onFrontFace);
+        add("glCullFace", &M::onCullFace);
+        add("glPolygonMode", &M::onPolygonMode);
+        add("glDepthFunc", &M::onDepthFunc);
+        add("glDepthMask", &M::onDepthMask);
+        add("glScissor", &M::onScissor, kIgn);
+        add("glLineWidth", &M::onLineWidth, kIgn);
+        add("glLineStipple", &M::onLineStipple, kIgn);
+        add("glPointSize", &M::onPointSize, kIgn);
+        add("glBlendFunc", &M::onBlendFunc, kIgn);
+        add("glAlphaFunc", &M::onAlphaFunc, kIgn);
+        add("glHint", &M::onNothing, kIgn);  // llvmpipe takes no hint
+        // Framebuffer (section 4.2).
+        add("glClear", &M::onClear);
+        add("glClearColor", &M::onClearColor);
+        add("glClearDepth", &M::onClearDepth);
+        add("glDrawBuffer", &M::onDrawBuffer);
+        add("glReadBuffer", &M::onDrawBuffer);
+        add("glFinish", &M::onNothing, kImm | kIgn);
+        add("glFlush", &M::onNothing, kImm | kIgn);
+        // Primitives.
+        add("glBegin", &M::onBegin);
+        add("glEnd", &M::onEnd, kIn);
+        // Display lists (section 5.4).
+        add("glNewList", &M::onNewList, kImm);
+        add("glEndList", &M::onEndList, kImm);
+        add("glGenLists", &M::onNothing, kImm | kIgn);
+        add("glDeleteLists", &M::onDeleteLists, kImm);
+        add("glCallList", &M::onCallList, kIn);
+        add("glCallLists", &M::onCallLists, kIn);
+        add("glListBase", &M::onListBase);
+        // Attribute stacks (section 6.1.14).
+        add("glPushAttrib", &M::onPushAttrib);
+        add("glPopAttrib", &M::onPopAttrib);
+        add("glPushClientAttrib", &M::onPushClientAttrib, kImm);
+        add("glPopClientAttrib", &M::onPopClientAttrib, kImm);
+        // Textures (sections 3.6, 3.8; textures.h).
+        add("glGenTextures", &M::onTexture, kImm);
+        add("glDeleteTextures", &M::onTexture, kImm);
+        add("glAreTexturesResident", &M::onTexture, kImm);
+        add("glPrioritizeTextures", &M::onTexture);
+        add("glBindTexture", &M::onTexture);
+        add("glTexImage2D", &M::onTexture);
+        family("glTexParameter", {0}, fi, &M::onTexture, 0);
+        family("glTexEnv", {0}, fi, &M::onTexture, 0);
+        add("glPixelStorei", &M::onTexture, kImm);
+        add("glPixelStoref", &M::onTexture, kImm);
+        // Client arrays (section 2.8; client_arrays.cpp).
+        add("glEnableClientState", &M::onClientState, kImm);
+        add("glDisableClientState", &M::onClientState, kImm);
+        add("glVertexPointer", &M::onVertexPointer, kImm);
+        add("glNormalPointer", &M::onNormalPointer, kImm);
+        add("glColorPointer", &M::onColorPointer, kImm);
+        add("glTexCoordPointer", &M::onTexCoordPointer, kImm);
+        for (const char* n : {"glArrayElement", "glArrayElementEXT"}) add(n, &M::onArrayElement, kIn | E::kArrayDraw);
+        for (const char* n : {"glDrawArrays", "glDrawArraysEXT"}) add(n, &M::onDrawArrays, E::kArrayDraw);
+        for (const char* n : {"glDrawElements", "glDrawRangeElements", "glDrawRangeElementsEXT"})
+            add(n, &M::onDrawElements, E::kArrayDraw);
+        for (const char* n : {"glClientActiveTexture", "glClientActiveTextureARB"}) add(n, &M::onClientActiveTexture, kImm);
+        for (const char* n : {"glBindBuffer", "glBindBufferARB"}) add(n, &M::onBindBuffer, kImm);
+        for (const char* n : {"glGenBuffers", "glGenBuffersARB", "glDeleteBuffers", "glDeleteBuffersARB"})
+            add(n, &M::onNothing, kImm);  // names only: no pixel
+        for (const char* n : {"glUseProgram", "glUseProgramObjectARB"}) add(n, &M::onUseProgram);
+        // Known and refused: they change pixels or the frame's meaning in ways lampa does not reproduce. They
+        // are immediate (GL 2.1 section 5.4), so a list being defined does not hide them.
+        for (const char* n : {"glReadPixels", "glRenderMode", "glSelectBuffer", "glFeedbackBuffer", "glInterleavedArrays"})
+            add(n, &M::onRefused, kImm);
+    }
+};
+
+namespace {
+
+struct CallTable {
+    std::vector<CallEntry> entries;
+    std::vector<const CallEntry*> sorted;
+    std::unordered_map<std::string, const CallEntry*> byName;
+
+    CallTable() : entries(CallTableBuilder().entries) {
+        for (const CallEntry& e : entries) {
+            byName.emplace(e.name, &e);
+            sorted.push_back(&e);
+        }
+        std::sort(sorted.begin(), sorted.end(), [](const CallEntry* a, const CallEntry* b) { return a->name < b->name; });
+    }
+};
+
+// Built once, then only read: constant data, not state.
+const CallTable& table() {
+    static const CallTable t;
+    return t;
+}
+
+}  // namespace
+
+const std::vector<const CallEntry*>& GlMachine::callTable() { return table().sorted; }
+
+const CallEntry* GlMachine::findCall(const std::string& name) {
+    const auto& m = table().byName;
+    const auto it = m.find(name);
+    return it == m.end() ? nullptr : it->second;
+}
+
+}  // namespace lampa::gl_import

@@ -1,0 +1,211 @@
+// The importer's GL machine from the inside: its call table (every entry point it knows, listed), its state
+// in glPushAttrib's groups (gl/gl_groups.h) and what push/pop copy. Calls are built in memory, as the trace
+// reader would give them.
+#include <gtest/gtest.h>
+
+#include <GL/gl.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "gl/gl_groups.h"
+#include "gl_import/gl_machine.h"
+
+namespace lampa::test {
+namespace {
+
+using gl_import::CallEntry;
+using gl_import::GlMachine;
+
+trace::Value u(uint64_t v) { return trace::Value{v}; }
+trace::Value f(double v) { return trace::Value{v}; }
+
+struct Machine {
+    GlMachine m{"t.trace"};
+    uint64_t no = 0;
+    std::map<std::string, std::shared_ptr<trace::FunctionSig>> sigs;
+
+    Machine() { call("glXCreateContext", {}); }
+    void call(const std::string& name, std::vector<trace::Value> args) {
+        auto& sig = sigs[name];
+        if (!sig) sig = std::make_shared<trace::FunctionSig>(trace::FunctionSig{sigs.size(), name, {}});
+        trace::Call c;
+        c.no = no++;
+        c.sig = sig;
+        c.args = std::move(args);
+        m.execute(c);
+    }
+    std::string refusal(const std::string& name, std::vector<trace::Value> args) {
+        try {
+            call(name, std::move(args));
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "";
+    }
+};
+
+std::string flagsText(uint8_t flags) {
+    std::string s;
+    if (flags & CallEntry::kImmediate) s += " immediate";
+    if (flags & CallEntry::kInsideBegin) s += " inside-begin";
+    if (flags & CallEntry::kIgnoredInsideBegin) s += " ignored-inside-begin";
+    if (flags & CallEntry::kArrayDraw) s += " array-draw";
+    return s;
+}
+
+const char* typeText(gl_import::ArgType t) {
+    static const char* const kNames[] = {"-", "byte", "ubyte", "short", "ushort", "int", "uint", "float", "double"};
+    return kNames[size_t(t)];
+}
+
+// The table as text, one line per entry point: "name count type [v] flags".
+std::string tableText() {
+    std::ostringstream out;
+    for (const CallEntry* e : GlMachine::callTable()) {
+        out << e->name;
+        if (e->form.type != gl_import::ArgType::None)
+            out << " " << int(e->form.count) << " " << typeText(e->form.type) << (e->form.vector ? " v" : "");
+        out << flagsText(e->flags) << "\n";
+    }
+    return out.str();
+}
+
+// The checked-in list (tests/gl_call_table.txt): an entry point joins or leaves the importer on purpose.
+// LAMPA_UPDATE_CALL_TABLE=1 rewrites it after such a change.
+TEST(CallTable, ListsEveryEntry) {
+    const std::string path = std::string(LAMPA_SOURCE_DIR) + "/tests/gl_call_table.txt";
+    const std::string now = tableText();
+    if (std::getenv("LAMPA_UPDATE_CALL_TABLE")) std::ofstream(path, std::ios::binary) << now;
+    std::ifstream in(path, std::ios::binary);
+    ASSERT_TRUE(in) << path;
+    const std::string listed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(now, listed) << "the call table changed; if on purpose: LAMPA_UPDATE_CALL_TABLE=1 lampa_tests "
+                              "--gtest_filter=CallTable.ListsEveryEntry";
+    EXPECT_GT(GlMachine::callTable().size(), 200u);
+}
+
+TEST(CallTable, EveryEntryIsUniqueHandledAndTypedByItsName) {
+    std::set<std::string> names;
+    for (const CallEntry* e : GlMachine::callTable()) {
+        EXPECT_TRUE(names.insert(e->name).second) << e->name << " twice";
+        EXPECT_NE(e->handler, nullptr) << e->name;
+        EXPECT_EQ(GlMachine::findCall(e->name), e) << e->name;
+        // A typed family member carries its count in its name (glColor4ub: 4), when the name has one.
+        const size_t digit = e->name.find_first_of("1234");
+        if (e->form.count > 0 && e->form.count <= 4 && digit != std::string::npos && e->name != "glCallLists")
+            EXPECT_EQ(e->name[digit] - '0', e->form.count) << e->name;
+        if (e->form.vector && e->form.count <= 4) EXPECT_EQ(e->name.back(), 'v') << e->name;
+    }
+    EXPECT_EQ(GlMachine::findCall("glColor4ub")->form.type, gl_import::ArgType::UByte);
+    EXPECT_TRUE(GlMachine::findCall("glNormal3sv")->form.vector);
+    EXPECT_EQ(GlMachine::findCall("glFogf"), nullptr);  // not known: refused in one place
+}
+
+TEST(CallTable, UnknownCallsAreRefusedInOnePlace) {
+    Machine t;
+    EXPECT_EQ(t.refusal("glFogf", {u(GL_FOG_DENSITY), f(0.5)}), "t.trace: call 1 glFogf: not supported");
+    // GL 1.5+ buffers and GL 2.0 shaders name the feature (and are never skipped).
+    EXPECT_EQ(t.refusal("glBufferDataARB", {}), "t.trace: call 2 glBufferDataARB: vertex buffer objects (GL 1.5+): not supported");
+    // Queries change nothing, inside glBegin/glEnd too.
+    EXPECT_EQ(t.refusal("glGetFloatv", {u(GL_MODELVIEW_MATRIX)}), "");
+}
+
+TEST(GlGroups, CapabilitiesAreDistinctAndNamed) {
+    std::set<uint64_t> values;
+    GlGroups defaults;
+    for (const Capability& c : capabilities()) {
+        EXPECT_NE(std::string(c.name), "") << c.gl;
+        for (uint32_t i = 0; i < c.count; ++i) {
+            EXPECT_TRUE(values.insert(c.gl + i).second) << c.name << " overlaps another entry";
+            size_t index = 99;
+            EXPECT_EQ(findCapability(c.gl + i, &index), &c);
+            EXPECT_EQ(index, i);
+            // GL 2.1 table 6.*: every switch is off at start except GL_DITHER and GL_MULTISAMPLE.
+            const bool on = c.field(defaults, i);
+            EXPECT_EQ(on, c.gl == GL_DITHER || c.gl == GL_MULTISAMPLE) << c.name;
+        }
+    }
+    EXPECT_EQ(findCapability(GL_LIGHT0 + 7, nullptr)->name, std::string("LIGHT0"));
+    EXPECT_EQ(findCapability(GL_TEXTURE_2D, nullptr), nullptr);  // lives with the texture objects
+}
+
+TEST(GlGroups, EnableRefusalsNameTheCapability) {
+    Machine t;
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_BLEND)}), "t.trace: call 1 glEnable: GL_BLEND: not supported");
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_CLIP_PLANE0 + 3)}), "t.trace: call 2 glEnable: GL_CLIP_PLANE3: not supported");
+    EXPECT_EQ(t.refusal("glEnable", {u(0x1234)}), "t.trace: call 3 glEnable: 0x1234: not supported");
+    EXPECT_EQ(t.refusal("glDisable", {u(GL_BLEND)}), "");  // off already: nothing changes
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_LINE_SMOOTH)}), "");  // no effect on what lampa draws
+    EXPECT_TRUE(t.m.state().line.smooth);
+}
+
+TEST(GlGroups, PopAttribRestoresTheGroupsOfItsMaskOnly) {
+    Machine t;
+    t.call("glPushAttrib", {u(GL_LINE_BIT | GL_COLOR_BUFFER_BIT)});
+    t.call("glLineWidth", {f(3)});
+    t.call("glBlendFunc", {u(GL_SRC_ALPHA), u(GL_ONE_MINUS_SRC_ALPHA)});
+    t.call("glPointSize", {f(5)});
+    t.call("glDepthFunc", {u(GL_LEQUAL)});
+    EXPECT_EQ(t.m.state().line.width, 3.0f);
+    EXPECT_EQ(t.m.state().color.dstRGB, BlendFactor::OneMinusSrcAlpha);
+    t.call("glPopAttrib", {});
+    EXPECT_EQ(t.m.state().line.width, 1.0f);                         // GL_LINE_BIT
+    EXPECT_EQ(t.m.state().color.srcRGB, BlendFactor::One);           // GL_COLOR_BUFFER_BIT
+    EXPECT_EQ(t.m.state().point.size, 5.0f);                         // GL_POINT_BIT: not in the mask
+    EXPECT_EQ(t.m.state().depth.func, CompareFunc::LessEqual);       // GL_DEPTH_BUFFER_BIT: not in the mask
+}
+
+TEST(GlGroups, EnableBitRestoresTheSwitchesAndNotTheirGroups) {
+    Machine t;
+    t.call("glPushAttrib", {u(GL_ENABLE_BIT)});
+    t.call("glEnable", {u(GL_LIGHTING)});
+    t.call("glEnable", {u(GL_LIGHT0 + 5)});
+    t.call("glEnable", {u(GL_CULL_FACE)});
+    t.call("glCullFace", {u(GL_FRONT)});
+    t.call("glShadeModel", {u(GL_FLAT)});
+    t.call("glPopAttrib", {});
+    const GlGroups& s = t.m.state();
+    EXPECT_FALSE(s.lighting.enabled);
+    EXPECT_FALSE(s.lighting.lights[5].enabled);
+    EXPECT_FALSE(s.polygon.cullEnabled);
+    EXPECT_EQ(s.polygon.cullFace, Face::Front);            // glCullFace is GL_POLYGON_BIT's
+    EXPECT_EQ(s.lighting.shadeModel, ShadeModel::Flat);    // glShadeModel is GL_LIGHTING_BIT's
+}
+
+TEST(GlGroups, LightingBitRestoresLightsMaterialAndColorMaterial) {
+    Machine t;
+    t.call("glPushAttrib", {u(GL_LIGHTING_BIT)});
+    t.call("glEnable", {u(GL_COLOR_MATERIAL)});
+    t.call("glColorMaterial", {u(GL_FRONT), u(GL_EMISSION)});
+    t.call("glMaterialf", {u(GL_BACK), u(GL_SHININESS), f(40)});
+    t.call("glLightf", {u(GL_LIGHT2), u(GL_SPOT_CUTOFF), f(30)});
+    t.call("glPopAttrib", {});
+    const GlGroups& s = t.m.state();
+    EXPECT_EQ(s.lighting, LightingGroup{});
+}
+
+TEST(GlGroups, InvalidEnumsAreRefusedByTheTable) {
+    Machine t;
+    // GL 2.1 section 2.14.3: glColorMaterial's face is FRONT, BACK or FRONT_AND_BACK (lampa used to take any
+    // other value as FRONT_AND_BACK).
+    EXPECT_EQ(t.refusal("glColorMaterial", {u(GL_LEFT), u(GL_DIFFUSE)}),
+              "t.trace: call 1 glColorMaterial: not a face (GL_INVALID_ENUM)");
+    EXPECT_EQ(t.refusal("glDepthFunc", {u(GL_ONE)}), "t.trace: call 2 glDepthFunc: not a depth function (GL_INVALID_ENUM)");
+    EXPECT_EQ(t.refusal("glBlendFunc", {u(GL_ONE), u(GL_SRC_ALPHA_SATURATE)}),
+              "t.trace: call 3 glBlendFunc: not a blend factor (GL_INVALID_ENUM)");
+    EXPECT_EQ(t.m.state().depth.func, CompareFunc::Less);
+}
+
+TEST(GlGroups, CallsMesaIgnoresInsideBeginChangeNothing) {
+    Machine t;
+    t.call("glBegin", {u(GL_TRIANGLES)});
+    t.call("glLineWidth", {f(4)});  // GL_INVALID_OPERATION: Mesa ignores it
+    EXPECT_NE(t.refusal("glShadeModel", {u(GL_FLAT)}), "");  // refused, naming the glBegin
+    t.call("glEnd", {});
+    EXPECT_EQ(t.m.state().line.width, 1.0f);
+}
+
+}  // namespace
+}  // namespace lampa::test
