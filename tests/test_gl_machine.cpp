@@ -186,16 +186,21 @@ TEST(GlGroups, LightingBitRestoresLightsMaterialAndColorMaterial) {
     EXPECT_EQ(s.lighting, LightingGroup{});
 }
 
-TEST(GlGroups, InvalidEnumsAreRefusedByTheTable) {
+TEST(GlGroups, InvalidEnumsGoThroughTheTable) {
     Machine t;
     // GL 2.1 section 2.14.3: glColorMaterial's face is FRONT, BACK or FRONT_AND_BACK (lampa used to take any
-    // other value as FRONT_AND_BACK).
+    // other value as FRONT_AND_BACK); refused as its mode is.
     EXPECT_EQ(t.refusal("glColorMaterial", {u(GL_LEFT), u(GL_DIFFUSE)}),
               "t.trace: call 1 glColorMaterial: not a face (GL_INVALID_ENUM)");
-    EXPECT_EQ(t.refusal("glDepthFunc", {u(GL_ONE)}), "t.trace: call 2 glDepthFunc: not a depth function (GL_INVALID_ENUM)");
-    EXPECT_EQ(t.refusal("glBlendFunc", {u(GL_ONE), u(GL_SRC_ALPHA_SATURATE)}),
-              "t.trace: call 3 glBlendFunc: not a blend factor (GL_INVALID_ENUM)");
+    // The per-fragment and line state: a value GL rejects has no effect, as in GL.
+    t.call("glDepthFunc", {u(GL_ONE)});
+    t.call("glBlendFunc", {u(GL_ONE), u(GL_SRC_ALPHA_SATURATE)});
+    t.call("glLineWidth", {f(-2)});
     EXPECT_EQ(t.m.state().depth.func, CompareFunc::Less);
+    EXPECT_EQ(t.m.state().color.dstRGB, BlendFactor::Zero);
+    EXPECT_EQ(t.m.state().line.width, 1.0f);
+    t.call("glDepthFunc", {u(GL_GEQUAL)});
+    EXPECT_EQ(t.m.state().depth.func, CompareFunc::GreaterEqual);
 }
 
 TEST(GlGroups, CallsMesaIgnoresInsideBeginChangeNothing) {

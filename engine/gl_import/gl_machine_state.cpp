@@ -378,25 +378,23 @@ void GlMachine::onPolygonMode(const Context& c) {
 }
 
 void GlMachine::onDepthFunc(const Context& c) {
-    const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0));
-    if (!f) fail(c.call, "not a depth function (GL_INVALID_ENUM)");
-    state_.depth.func = *f;
+    // GL_INVALID_ENUM: no effect, as in GL (the draw then refuses a function other than GL_LESS).
+    if (const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0))) state_.depth.func = *f;
 }
 
 void GlMachine::onDepthMask(const Context& c) { state_.depth.mask = argUInt(c.call, 0) != 0; }
 
 // The state below is kept (it is pushed, popped and recorded) but used by nothing lampa draws yet: the
-// switches that turn it on are refused (gl/gl_groups.cpp), or lines and points are.
+// switches that turn it on are refused (gl/gl_groups.cpp), or lines and points are. A value GL rejects
+// (GL_INVALID_ENUM, GL_INVALID_VALUE) leaves the state as it was, as in GL.
 void GlMachine::onScissor(const Context& c) {
     const auto i = [&](size_t k) { return int(c.call.args.at(k).toSInt()); };
-    if (i(2) < 0 || i(3) < 0) fail(c.call, "a negative scissor size (GL_INVALID_VALUE)");
-    state_.scissor.box = glm::ivec4(i(0), i(1), i(2), i(3));
+    if (i(2) >= 0 && i(3) >= 0) state_.scissor.box = glm::ivec4(i(0), i(1), i(2), i(3));
 }
 
 void GlMachine::onLineWidth(const Context& c) {
     const double w = argNum(c.call, 0);
-    if (!(w > 0)) fail(c.call, "a line width not above 0 (GL_INVALID_VALUE)");
-    state_.line.width = float(w);
+    if (w > 0) state_.line.width = float(w);
 }
 
 void GlMachine::onLineStipple(const Context& c) {
@@ -407,21 +405,20 @@ void GlMachine::onLineStipple(const Context& c) {
 
 void GlMachine::onPointSize(const Context& c) {
     const double s = argNum(c.call, 0);
-    if (!(s > 0)) fail(c.call, "a point size not above 0 (GL_INVALID_VALUE)");
-    state_.point.size = float(s);
+    if (s > 0) state_.point.size = float(s);
 }
 
 void GlMachine::onBlendFunc(const Context& c) {
     // GL 2.1 table 4.2; GL_SRC_ALPHA_SATURATE is a source factor only.
     const auto src = enumFromGl<BlendFactor>(argUInt(c.call, 0)), dst = enumFromGl<BlendFactor>(argUInt(c.call, 1));
-    if (!src || !dst || *dst == BlendFactor::SrcAlphaSaturate) fail(c.call, "not a blend factor (GL_INVALID_ENUM)");
+    if (!src || !dst || *dst == BlendFactor::SrcAlphaSaturate) return;
     state_.color.srcRGB = state_.color.srcAlpha = *src;
     state_.color.dstRGB = state_.color.dstAlpha = *dst;
 }
 
 void GlMachine::onAlphaFunc(const Context& c) {
     const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0));
-    if (!f) fail(c.call, "not an alpha function (GL_INVALID_ENUM)");
+    if (!f) return;
     state_.color.alphaFunc = *f;
     state_.color.alphaRef = std::clamp(float(argNum(c.call, 1)), 0.0f, 1.0f);  // GL 2.1 section 4.1.4
 }
