@@ -131,16 +131,19 @@ void GlMachine::runOrSkip(const trace::Call& call, uint64_t callNo, int listDept
     } catch (const UnsupportedCall& e) {
         if (!skipUnsupported_) throw;
         if (call.name() == "glBegin") skippedBegin_ = call.no;
-        std::string what = e.what();
-        if (what.rfind(trace_ + ": ", 0) == 0) what.erase(0, trace_.size() + 2);
-        skip(call, callNo, listDepth, what);
+        skip(call, callNo, listDepth, withoutTraceName(e.what()));
     }
+}
+
+std::string GlMachine::withoutTraceName(std::string message) const {
+    if (message.rfind(trace_ + ": ", 0) == 0) message.erase(0, trace_.size() + 2);
+    return message;
 }
 
 void GlMachine::skip(const trace::Call& call, uint64_t callNo, int listDepth, std::string what) {
     if (listDepth > 0) what += " (in a display list called by call " + std::to_string(callNo) + ")";
     ++skippedCount_;
-    if (skipped_.size() < kMaxSkippedListed) skipped_.push_back({call.no, std::move(what)});
+    if (skipped_.size() < kMaxSkippedListed) skipped_.push_back({call.no, std::move(what), callNo});
 }
 
 void GlMachine::execute(const trace::Call& call) {
@@ -150,17 +153,23 @@ void GlMachine::execute(const trace::Call& call) {
         const CallEntry* entry = findCall(name);
         const bool immediate = entry ? (entry->flags & CallEntry::kImmediate) != 0 : isWindowSystem(name) || isQuery(name);
         if (defining_ && !immediate) {
-            runOrSkip(call, call.no, 0, [&] {
+            // Compiled first, then (GL_COMPILE_AND_EXECUTE) run: a call skipped when it runs is still in the list
+            // (its glEnd too, whose glBegin was skipped), so the list's later runs see every call.
+            try {
                 if (entry && (entry->flags & CallEntry::kArrayDraw))
                     fail(call, "client-array draws in a display list: not supported yet");
                 if (listedCalls_ + 1 > limits_.maxListedCalls)
                     overBudget(call, "display lists hold " + std::to_string(listedCalls_ + 1) + " calls",
                                &ImportLimits::maxListedCalls);
                 if (name == "glTexImage2D") textures_.compile(call);  // unpacked now (GL 2.1 section 5.4)
-                lists_[*defining_].push_back(call);
-                usage_.listedCalls = std::max(usage_.listedCalls, ++listedCalls_);
-                if (compileAndExecute_) run(call, call.no, 0);
-            });
+            } catch (const UnsupportedCall& e) {
+                if (!skipUnsupported_) throw;
+                skip(call, call.no, 0, withoutTraceName(e.what()));  // neither compiled nor run
+                return;
+            }
+            lists_[*defining_].push_back(call);
+            usage_.listedCalls = std::max(usage_.listedCalls, ++listedCalls_);
+            if (compileAndExecute_) runOrSkip(call, call.no, 0, [&] { run(call, call.no, 0); });
             return;
         }
         runOrSkip(call, call.no, 0, [&] { run(call, call.no, 0); });

@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -68,6 +69,7 @@ struct UnsupportedCall : InputError {
 struct SkippedCall {
     uint64_t call = 0;
     std::string message;  // "call 1842 glFogfv: not supported"
+    uint64_t ranBy = 0;   // the trace's call that ran it: itself, or the glCallList whose list holds it
 };
 
 // The typed form of an entry point's arguments (the suffix of its name: glColor4ub is 4 unsigned bytes given
@@ -127,11 +129,25 @@ public:
     // The skipped calls (the first kMaxSkippedListed of them) and how many there were.
     const std::vector<SkippedCall>& skipped() const { return skipped_; }
     uint64_t skippedCount() const { return skippedCount_; }
+    // The skipped calls listed since the last takeSkipped (trace-info --coverage groups them per frame).
+    std::vector<SkippedCall> takeSkipped() { return std::exchange(skipped_, {}); }
     static constexpr size_t kMaxSkippedListed = 10000;  // bounded memory
     // The most of each budget used so far.
     ImportUsage usage() const;
     // The GL state now, group by group (gl/gl_groups.h).
     const GlGroups& state() const { return state_; }
+    // The tops of the matrix stacks and their depths (Mesa keeps them beside the groups, GL_TRANSFORM_BIT
+    // holds only the mode).
+    struct Matrices {
+        mesa::Matrix modelview, projection, texture;
+        size_t modelviewDepth, projectionDepth, textureDepth;
+    };
+    Matrices matrices() const {
+        return {modelview_.back(), projection_.back(), texture_.back(), modelview_.size(), projection_.size(), texture_.size()};
+    }
+    // The texture state the attribute stacks save (binding, the bound object's parameters, unpack).
+    GlTextures::Saved textureState() const { return textures_.save(); }
+    size_t displayLists() const { return lists_.size(); }
 
     // Every entry point of the call table, by name (gl_calls.cpp). Names not in it: the window-system calls
     // (glX*, egl*: only context creation matters), the queries (glGet*, glIs*: no state changes) and the rest,
@@ -155,6 +171,7 @@ private:
     // Runs one call, skipping it when it is refused as unsupported and skipping is on.
     void runOrSkip(const trace::Call& call, uint64_t callNo, int listDepth, const std::function<void()>& body);
     void skip(const trace::Call& call, uint64_t callNo, int listDepth, std::string what);
+    std::string withoutTraceName(std::string message) const;  // "call 12 glFoo: ..." from "TRACE: call 12 ..."
     // A call the table does not know: the one refusal of every such call.
     [[noreturn]] void refuseUnknown(const trace::Call& call) const;
 

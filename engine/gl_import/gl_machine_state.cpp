@@ -488,6 +488,21 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     for (size_t i = 0; i < s.lights.size(); ++i)
         if (auto p = firstProblem(s.lights[i]))
             fail(call, "GL_LIGHT" + std::to_string(i) + " " + p->field + " " + p->problem + ": not supported");
+    // What LAMPA_fixed_function cannot carry yet (the exporter writes a draw's modelview as its node's matrix
+    // and each light as a KHR_lights_punctual node): checked here, at the draw, so that the refusal names the
+    // call and --skip-unsupported skips the draw.
+    const float* mv = modelview_.back().m;
+    if (mv[3] != 0 || mv[7] != 0 || mv[11] != 0 || mv[15] != 1) fail(call, "a projective modelview: not supported");
+    if (glm::determinant(glm::mat3(mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10])) < 0)
+        fail(call, "a mirrored modelview (negative determinant): not supported yet");
+    for (size_t i = 0; i < s.lights.size(); ++i) {
+        const GlLight& l = s.lights[i];
+        if (!l.enabled) continue;
+        if (l.position.w != 0 && l.position.w != 1)
+            fail(call, "GL_LIGHT" + std::to_string(i) + ": a position w other than 0 or 1: not supported yet");
+        if (l.position.w == 0 && isSpotlight(l.spotCutoff))
+            fail(call, "GL_LIGHT" + std::to_string(i) + ": a spotlight at infinity: not supported yet");
+    }
     if (!frameState_) {
         frameState_ = s;
         frame_.gl = s;

@@ -181,14 +181,8 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     bool anyLit = false;
 
     for (const ImportedDraw& d : frame.draws) {
-        const float* m = d.modelview.m;
-        const float det = glm::determinant(glm::mat3(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]));
-        if (det < 0)
-            throw InputError(info.tracePath + ": call " + std::to_string(d.call) +
-                             " glEnd: a mirrored modelview (negative determinant): not supported yet");
-        if (m[3] != 0 || m[7] != 0 || m[11] != 0 || m[15] != 1)
-            throw InputError(info.tracePath + ": call " + std::to_string(d.call) +
-                             " glEnd: a projective modelview: not supported");
+        // GlMachine::end refused the modelviews and lights this file cannot carry (mirrored, projective; a light
+        // w other than 0 or 1, a spotlight at infinity), naming the draw.
         // Material: one per distinct (glMaterial state, colour material, shade model, texture).
         const int tex = d.texture ? tw.index(d.texture, w) : -1;
         int mat = -1;
@@ -230,7 +224,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)}, {"mode", 4}, {"material", mat}};
         meshes.push_back({{"name", "call " + std::to_string(d.call)}, {"primitives", json::array({prim})}});
         json node = {{"name", "call " + std::to_string(d.call) + " " + modeName(d.mode)},
-                     {"mesh", meshes.size() - 1}, {"matrix", arr(m, 16)}};
+                     {"mesh", meshes.size() - 1}, {"matrix", arr(d.modelview.m, 16)}};
         const std::vector<int> drawLights = pool.use(d.gl);
         anyLit = anyLit || d.gl.lighting;
         const json block = nodeBlock(d, frame, drawLights, sceneLights);
@@ -245,10 +239,6 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         const GlLight& l = pool.lights[k];
         const int i = pool.slots[k];
         const bool directional = l.position.w == 0;
-        if (!directional && l.position.w != 1)
-            throw InputError(info.tracePath + ": GL_LIGHT" + std::to_string(i) + ": a position w other than 0 or 1: not supported yet");
-        if (directional && isSpotlight(l.spotCutoff))
-            throw InputError(info.tracePath + ": GL_LIGHT" + std::to_string(i) + ": a spotlight at infinity: not supported yet");
         json ext = {{"ambient", vec4(l.ambient)}, {"diffuse", vec4(l.diffuse)}, {"specular", vec4(l.specular)},
                     {"spotCutoff", double(l.spotCutoff)}, {"spotExponent", double(l.spotExponent)},
                     {"attenuation", {double(l.constantAttenuation), double(l.linearAttenuation), double(l.quadraticAttenuation)}}};

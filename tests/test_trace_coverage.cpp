@@ -1,0 +1,153 @@
+// lampa trace-info TRACE --coverage and --state-at CALL (issue 21 items 1-2): the porting user's first
+// question answered before any work, and the GL state at a call, from synthetic traces (trace_test_support.h).
+#include <gtest/gtest.h>
+
+#include <GL/gl.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "gl_import/trace_coverage.h"
+#include "trace_test_support.h"
+
+namespace lampa::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TraceCoverage : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("lampa-coverage-" + std::to_string(::getpid()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    static SyntheticTrace& triangle(SyntheticTrace& t, uint64_t mode = GL_TRIANGLES) {
+        return t.call("glBegin", {mode})
+            .call("glVertex3f", {0.0, 0.0, -1.0})
+            .call("glVertex3f", {0.5, 0.0, -1.0})
+            .call("glVertex3f", {0.0, 0.5, -1.0})
+            .call("glEnd");
+    }
+    static SyntheticTrace& swap(SyntheticTrace& t) { return t.call("glXSwapBuffers", {0ull, 0ull}); }
+    // Frame 0 clean (one triangle); frame 1 blends twice (two glEnable calls) and draws lines from a list.
+    SyntheticTrace program() {
+        SyntheticTrace t;
+        t.start();
+        triangle(t);
+        swap(t);
+        t.call("glClear", {0x4100ull}).call("glEnable", {uint64_t(GL_BLEND)});
+        blendCall_ = t.next() - 1;
+        triangle(t).call("glDisable", {uint64_t(GL_BLEND)}).call("glEnable", {uint64_t(GL_BLEND)});
+        t.call("glNewList", {1ull, uint64_t(GL_COMPILE_AND_EXECUTE)});
+        linesCall_ = t.next();
+        triangle(t, GL_LINES).call("glEndList").call("glCallList", {1ull});
+        listCall_ = t.next() - 1;
+        triangle(t);  // drawn: the glEnd of the list's skipped glBegin does not take this one's glEnd
+        swap(t);
+        return t;
+    }
+    fs::path dir_;
+    uint64_t blendCall_ = 0, linesCall_ = 0, listCall_ = 0;
+};
+
+TEST_F(TraceCoverage, GroupsEachFramesRefusalsByFunctionAndReason) {
+    const std::string trace = program().write(dir_ / "t.trace");
+    const gl_import::Coverage c = gl_import::traceCoverage(trace);
+    ASSERT_EQ(c.frames.size(), 2u);
+    EXPECT_TRUE(c.frames[0].refusals.empty());
+    EXPECT_EQ(c.frames[0].draws, 1u);
+    const auto& r = c.frames[1].refusals;
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_EQ(r[0].function, "glEnable");
+    EXPECT_EQ(r[0].reason, "GL_BLEND: not supported");
+    EXPECT_EQ(r[0].count, 2u);
+    EXPECT_EQ(r[0].firstCall, blendCall_);
+    // The glBegin of GL_LINES, met while the list is compiled and executed and again when it is called: the
+    // second counted at the glCallList that ran it.
+    EXPECT_EQ(r[1].function, "glBegin");
+    EXPECT_EQ(r[1].reason, "GL_LINES: not supported");
+    EXPECT_EQ(r[1].firstCall, linesCall_);
+    EXPECT_EQ(r[1].count, 2u);
+    // The blended triangle (drawn opaque: its glEnable was skipped) and the last one.
+    EXPECT_EQ(c.frames[1].draws, 2u);
+    const std::string s = gl_import::coverageSummary(c);
+    EXPECT_NE(s.find("frames 0-1: "), std::string::npos) << s;
+    EXPECT_NE(s.find("glEnable: GL_BLEND: not supported \u00d72 first at " + std::to_string(blendCall_)), std::string::npos) << s;
+    EXPECT_FALSE(c.stop);
+}
+
+TEST_F(TraceCoverage, ARefusalThatCannotBeSkippedStopsTheRunAndIsTheStop) {
+    SyntheticTrace t;
+    t.start();
+    triangle(t);
+    swap(t);
+    t.call("glUseProgram", {3ull});
+    const uint64_t shader = t.next() - 1;
+    triangle(t);
+    swap(t);
+    const gl_import::Coverage c = gl_import::traceCoverage(t.write(dir_ / "t.trace"));
+    ASSERT_EQ(c.frames.size(), 2u);
+    ASSERT_TRUE(c.stop);
+    EXPECT_EQ(*c.stopFrame, 1u);
+    EXPECT_NE(c.stop->find("call " + std::to_string(shader) + " glUseProgram: shaders (GL 2.0): not supported"), std::string::npos);
+    EXPECT_NE(gl_import::coverageSummary(c).find("frames 0-1: 0 refusals; stopped in frame 1, not skippable: "),
+              std::string::npos);
+}
+
+TEST_F(TraceCoverage, TheCommandPrintsFramesAndTheSummaryAndJson) {
+    const std::string trace = program().write(dir_ / "t.trace");
+    const CommandResult text = runCommand(std::string(LAMPA_BINARY) + " trace-info '" + trace + "' --coverage");
+    EXPECT_EQ(text.status, 0) << text.output;
+    EXPECT_NE(text.output.find("frame 0: "), std::string::npos) << text.output;
+    EXPECT_NE(text.output.find("0 refusals"), std::string::npos) << text.output;
+    EXPECT_NE(text.output.find("  glEnable: GL_BLEND: not supported \u00d72, first at call " + std::to_string(blendCall_)),
+              std::string::npos) << text.output;
+    EXPECT_NE(text.output.find("coverage: frames 0-1: 2 kinds of call refused in 1 frame ("), std::string::npos) << text.output;
+    const CommandResult json = runCommand(std::string(LAMPA_BINARY) + " trace-info '" + trace + "' --coverage --json 2>/dev/null");
+    ASSERT_EQ(json.status, 0) << json.output;
+    const nlohmann::json j = nlohmann::json::parse(json.output);
+    EXPECT_EQ(j["frames"].size(), 2u);
+    EXPECT_EQ(j["frames"][1]["refusals"][0]["reason"], "GL_BLEND: not supported");
+    EXPECT_EQ(j["frames"][1]["refusals"][0]["count"], 2);
+    EXPECT_TRUE(j["stop"].is_null());
+}
+
+TEST_F(TraceCoverage, StateAtACallShowsEveryGroupAsGlHoldsIt) {
+    SyntheticTrace t;
+    t.start()
+        .call("glPushAttrib", {uint64_t(GL_LINE_BIT)})
+        .call("glLineWidth", {3.0})
+        .call("glShadeModel", {uint64_t(GL_FLAT)})
+        .call("glEnable", {uint64_t(GL_BLEND)});  // refused, skipped: the state shows it off
+    const uint64_t at = t.next() - 1;
+    t.call("glPopAttrib");
+    const uint64_t popped = t.next() - 1;
+    const std::string trace = t.write(dir_ / "t.trace");
+    const auto state = [&](uint64_t call) {
+        const CommandResult r = runCommand(std::string(LAMPA_BINARY) + " trace-info '" + trace + "' --state-at " +
+                                           std::to_string(call) + " 2>/dev/null");
+        EXPECT_EQ(r.status, 0) << r.output;
+        return nlohmann::json::parse(r.output);
+    };
+    const nlohmann::json a = state(at);
+    EXPECT_EQ(a["function"], "glEnable");
+    EXPECT_EQ(a["skippedCalls"], 1);
+    EXPECT_EQ(a["groups"]["GL_LINE_BIT"]["lineWidth"], 3.0);
+    EXPECT_EQ(a["groups"]["GL_LIGHTING_BIT"]["shadeModel"], "GL_FLAT");
+    EXPECT_EQ(a["groups"]["GL_COLOR_BUFFER_BIT"]["blend"], false);
+    EXPECT_EQ(a["groups"]["GL_DEPTH_BUFFER_BIT"]["depthTest"], true);
+    EXPECT_EQ(a["groups"]["GL_VIEWPORT_BIT"]["viewport"], nlohmann::json({0, 0, 64, 48}));
+    EXPECT_EQ(a["matrices"]["modelview"]["depth"], 1);
+    const nlohmann::json b = state(popped);
+    EXPECT_EQ(b["groups"]["GL_LINE_BIT"]["lineWidth"], 1.0);          // GL_LINE_BIT popped
+    EXPECT_EQ(b["groups"]["GL_LIGHTING_BIT"]["shadeModel"], "GL_FLAT");  // not in the mask
+    const CommandResult past = runCommand(std::string(LAMPA_BINARY) + " trace-info '" + trace + "' --state-at 999");
+    EXPECT_EQ(past.status, 2) << past.output;
+    EXPECT_NE(past.output.find("--state-at 999: the trace has "), std::string::npos) << past.output;
+}
+
+}  // namespace
+}  // namespace lampa::test
