@@ -532,6 +532,14 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // primitive boundary); runs of triangles with the same state become one draw each, in GL's order, which
     // is what GL rasterises (triangles are independent once assembled). Each draw holds the vertices its
     // triangles use, in order of first use (a triangle keeps its vertex order, so its provoking vertex).
+    // Checked over every triangle before any part is recorded, so that a refusal (skipped under
+    // --skip-unsupported) leaves no part of the draw behind.
+    for (size_t t = 0; t < d.indices.size(); t += 3) {
+        const uint32_t version = vertexMaterial_[d.indices[t]];
+        if (vertexMaterial_[d.indices[t + 1]] != version || vertexMaterial_[d.indices[t + 2]] != version)
+            fail(call, "glMaterial between the vertices of one primitive (glBegin was call " + std::to_string(beginCall_) +
+                           "): not supported");
+    }
     d.texture = textures_.forDraw(call, texture_.back());
     const std::vector<uint32_t> all = std::move(d.indices);
     const std::vector<ImportVertex> vertices = std::move(d.vertices);
@@ -541,9 +549,6 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     uint32_t part = UINT32_MAX;
     for (size_t t = 0; t < all.size(); t += 3) {
         const uint32_t version = vertexMaterial_[all[t]];
-        if (vertexMaterial_[all[t + 1]] != version || vertexMaterial_[all[t + 2]] != version)
-            fail(call, "glMaterial between the vertices of one primitive: not supported (glBegin was call " +
-                           std::to_string(beginCall_) + ")");
         if (t == 0 || vertexMaterial_[all[t - 3]] != version) {
             countDraw(call);
             ImportedDraw next = d;
