@@ -9,12 +9,9 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
-#include <thread>
 
 #include "io/error.h"
 #include "io/file_access.h"
-#include "io/output_files.h"
-#include "image/png_encode.h"
 
 namespace lampa {
 namespace {
@@ -88,33 +85,6 @@ bool decodePixels(png_structp png, png_infop info, png_bytepp rows) {
 }
 
 }  // namespace
-
-std::vector<uint8_t> pngBytes(const ImageView& image, const TextChunks& text) {
-    if (image.width <= 0 || image.height <= 0 || !image.rgba) throw OutputError("internal: image has no pixels");
-    // All cores: at 1280x720 the encoding was a fifth of `lampa render`'s time (engine/image/png_encode).
-    return encodePng(image, text, int(std::max(1u, std::thread::hardware_concurrency())));
-}
-
-std::vector<uint8_t> pngBytes(const Image& image, const TextChunks& text) {
-    if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
-        throw OutputError("internal: image has no pixels");
-    return pngBytes(ImageView{image.width, image.height, image.rgba.data()}, text);
-}
-
-void writePng(const std::string& path, const Image& image, const TextChunks& text) {
-    if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
-        throw OutputError(path + ": internal: image has no pixels");
-    writePng(path, ImageView{image.width, image.height, image.rgba.data()}, text);
-}
-
-void writePng(const std::string& path, const ImageView& image, const TextChunks& text) {
-    try {
-        writeOutputFile(path, pngBytes(image, text));
-    } catch (const OutputError& e) {
-        if (std::string_view(e.what()).starts_with(path)) throw;
-        throw OutputError(path + ": " + e.what());
-    }
-}
 
 Image readPng(const std::string& path, TextChunks* text, const PngReadLimits& limits) {
     return decodePng(readFile(path, limits.maxFileBytes), path, text, limits);

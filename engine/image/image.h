@@ -30,7 +30,8 @@ struct ImageView {
 using TextChunks = std::vector<std::pair<std::string, std::string>>;
 
 // The bytes of a PNG file of the image (8-bit RGBA, text in tEXt, or iTXt when not plain ASCII), encoded
-// on every core. Throws OutputError.
+// on every core. Throws OutputError. Defined in png_encode.cpp with writePng (png_encode.h includes this
+// header, never the other way round).
 std::vector<uint8_t> pngBytes(const ImageView& image, const TextChunks& text = {});
 std::vector<uint8_t> pngBytes(const Image& image, const TextChunks& text = {});
 

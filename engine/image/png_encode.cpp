@@ -6,8 +6,11 @@
 #include <cstring>
 #include <future>
 #include <string>
+#include <string_view>
+#include <thread>
 
 #include "io/error.h"
+#include "io/output_files.h"
 #include "io/utf8_text.h"
 
 namespace lampa {
@@ -144,6 +147,35 @@ std::vector<uint8_t> encodePng(const ImageView& image, const TextChunks& text, i
     }
     chunk(out, "IEND", nullptr, 0);
     return out;
+}
+
+// image.h's PNG writers live here, beside the encoder, so that image.cpp (reading) does not include
+// png_encode.h: the dependency is one-way, png_encode -> image.
+std::vector<uint8_t> pngBytes(const ImageView& image, const TextChunks& text) {
+    if (image.width <= 0 || image.height <= 0 || !image.rgba) throw OutputError("internal: image has no pixels");
+    // All cores: at 1280x720 the encoding was a fifth of `lampa render`'s time (engine/image/png_encode).
+    return encodePng(image, text, int(std::max(1u, std::thread::hardware_concurrency())));
+}
+
+std::vector<uint8_t> pngBytes(const Image& image, const TextChunks& text) {
+    if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
+        throw OutputError("internal: image has no pixels");
+    return pngBytes(ImageView{image.width, image.height, image.rgba.data()}, text);
+}
+
+void writePng(const std::string& path, const Image& image, const TextChunks& text) {
+    if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
+        throw OutputError(path + ": internal: image has no pixels");
+    writePng(path, ImageView{image.width, image.height, image.rgba.data()}, text);
+}
+
+void writePng(const std::string& path, const ImageView& image, const TextChunks& text) {
+    try {
+        writeOutputFile(path, pngBytes(image, text));
+    } catch (const OutputError& e) {
+        if (std::string_view(e.what()).starts_with(path)) throw;
+        throw OutputError(path + ": " + e.what());
+    }
 }
 
 }  // namespace lampa
