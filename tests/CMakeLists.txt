@@ -13,7 +13,9 @@ target_compile_definitions(lampa_tests PRIVATE
 add_dependencies(lampa_tests lampa)
 
 # Tests run on lavapipe with the Khronos validation layer on; any validation message fails a test
-# (engine/vk/context.cpp counts them; tests/test_support.h checks the count). lavapipe's manifest is the one
+# (engine/vk/context.cpp counts them, the tests check the count, and lampa exits 3 on one). The library
+# reads no environment: tests/test_vulkan.h reads LAMPA_VALIDATION for the tests' in-process contexts,
+# tools/lampa/env_switches.cpp for the CLI's (tests/test_env_switches.cpp). lavapipe's manifest is the one
 # for this machine's architecture (lvp_icd.<uname -m>.json), else the only lvp_icd.*.json installed, as
 # tools/lampa/main.cpp (lavapipeManifest) picks it.
 set(LAMPA_LVP_ICD "/usr/share/vulkan/icd.d/lvp_icd.${CMAKE_HOST_SYSTEM_PROCESSOR}.json")

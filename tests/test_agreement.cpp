@@ -18,6 +18,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "test_vulkan.h"
 #include "scene/camera.h"
 #include "scene/frame_plan.h"
 #include "io/error.h"
@@ -71,7 +72,7 @@ void saveFailure(const std::string& scene, const std::string& camera, const Imag
 void checkScene(const std::string& path, const Scene& scene) {
     std::vector<Camera> cameras = scene.cameras;
     if (cameras.empty()) cameras.push_back(autoFitCamera(scene));
-    vk::HeadlessRenderer lampaRenderer(scene);
+    vk::HeadlessRenderer lampaRenderer(scene, test::contextOptions());
     reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
     const FrameSettings frame{.width = kWidth, .height = kHeight};
     constexpr auto kGl = reference::ClipConvention::Gl, kVulkan = reference::ClipConvention::Vulkan;

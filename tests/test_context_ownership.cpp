@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "test_vulkan.h"
 #include "vk/context.h"
 
 namespace lampa::vk {
@@ -69,7 +70,7 @@ private:
 TEST(ContextOwnership, CountsWhatAWholeContextAllocatesAndFreesIt) {
     CountingAllocator counter;
     {
-        Context ctx(ContextCreateInfo{.allocator = counter.callbacks()});
+        Context ctx(ContextCreateInfo{.validation = test::validationFromEnvironment(), .allocator = counter.callbacks()});
         EXPECT_NE(ctx.device(), VK_NULL_HANDLE);
         EXPECT_GT(counter.live(), 0) << "the allocator saw nothing: the leak checks below would prove nothing";
     }
@@ -103,7 +104,8 @@ TEST(ContextOwnership, FailureAfterEachStepLeaksNothing) {
 TEST(ContextOwnership, ImpossibleInstanceExtensionFailsCleanly) {
     CountingAllocator counter;
     try {
-        Context ctx(ContextCreateInfo{.instanceExtensions = {"VK_LAMPA_no_such_extension"},
+        Context ctx(ContextCreateInfo{.validation = test::validationFromEnvironment(),
+                                      .instanceExtensions = {"VK_LAMPA_no_such_extension"},
                                       .allocator = counter.callbacks()});
         FAIL() << "an instance with an unknown extension was created";
     } catch (const DeviceError& e) {

@@ -19,6 +19,7 @@
 
 #include <unistd.h>
 
+#include "test_vulkan.h"
 #include "io/error.h"
 #include "image/image.h"
 #include "image/image_compare.h"
@@ -99,7 +100,7 @@ TEST_P(ExportGl, ProgramDrawsTheReferenceImage) {
         ASSERT_EQ(exported.height, 192);
         const Image refGl = ref.render(job.scene, job.view, job.frame, reference::ClipConvention::Gl);
         const Image refVk = ref.render(job.scene, job.view, job.frame, reference::ClipConvention::Vulkan);
-        vk::HeadlessRenderer lampaRenderer(job.scene);
+        vk::HeadlessRenderer lampaRenderer(job.scene, test::contextOptions());
         const Image lampaImg = lampaRenderer.render(job.view, job.frame);
         // The program is the reference's calls: bit for bit the gl-convention reference.
         const ImageDiff vsRef = compareImages(refGl, exported);
@@ -182,7 +183,7 @@ TEST_P(ExportGlCorpus, TexturedProgramDrawsTheReferenceImage) {
     reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
     const Image refGl = ref.render(job->scene, job->view, job->frame, reference::ClipConvention::Gl);
     const Image refVk = ref.render(job->scene, job->view, job->frame, reference::ClipConvention::Vulkan);
-    vk::HeadlessRenderer lampaRenderer(job->scene);
+    vk::HeadlessRenderer lampaRenderer(job->scene, test::contextOptions());
     const Image lampaImg = lampaRenderer.render(job->view, job->frame);
     EXPECT_EQ(rgbaDiffering(exported, refGl), 0u) << "vs lampa reference --convention gl";
     const TieRuleCounts tie = classifyTieRule(lampaImg, exported, refVk);

@@ -4,6 +4,7 @@
 // creates all of them, blended and not, with a lit, an unlit and the generic vertex key, under validation.
 #include <gtest/gtest.h>
 
+#include "test_vulkan.h"
 #include "gpu_state.h"
 #include "vk/context.h"
 #include "vk/pipeline.h"
@@ -50,7 +51,7 @@ TEST(PipelineVariants, EveryVariantLinksWithoutValidationMessages) {
 // The budget: the first kMaxVertexKeys distinct keys keep their own pipelines (asked again, still theirs),
 // every later one gets the generic key.
 TEST(PipelineVariants, KeysPastTheBudgetAreGeneric) {
-    const Context ctx(ContextCreateInfo{});
+    const Context ctx(ContextCreateInfo{.validation = test::validationFromEnvironment()});
     FixedFunctionPipeline pipelines(ctx);
     auto nth = [](size_t i) { return VertexKey{.flags = LAMPA_LIGHTING, .lightCount = 1, .light = {int(i) + 1}}; };
     for (size_t i = 0; i < kMaxVertexKeys; ++i) EXPECT_EQ(pipelines.vertexKeyFor(nth(i)), nth(i));

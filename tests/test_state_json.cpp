@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 
+#include "test_vulkan.h"
 #include "scene/camera.h"
 #include "io/error.h"
 #include "gltf/gltf_loader.h"
@@ -243,15 +244,15 @@ TEST(StateJson, AppliedStateRendersTheSamePixels) {
     applyState(fresh, freshCam, state, "room-state.json");
 
     const FrameSettings settings{.width = 96, .height = 54};
-    vk::HeadlessRenderer a(edited);
+    vk::HeadlessRenderer a(edited, test::contextOptions());
     const Image expected = a.render(viewSetup(cam, 96, 54), settings);
-    vk::HeadlessRenderer b(fresh);
+    vk::HeadlessRenderer b(fresh, test::contextOptions());
     const Image actual = b.render(viewSetup(freshCam, 96, 54), settings);
     EXPECT_EQ(a.validationMessageCount() + b.validationMessageCount(), 0);
     ASSERT_EQ(actual.rgba.size(), expected.rgba.size());
     EXPECT_TRUE(actual.rgba == expected.rgba);
     Scene unedited = loadScene(room);
-    vk::HeadlessRenderer c(unedited);
+    vk::HeadlessRenderer c(unedited, test::contextOptions());
     EXPECT_FALSE(c.render(viewSetup(selectCamera(unedited, ""), 96, 54), settings).rgba == expected.rgba)
         << "the edits must show, or the test proves nothing";
 }

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 
 namespace lampa {
 
-FrameTiming::FrameTiming(std::string who, Report report)
-    : who_(std::move(who)), report_(report), on_(std::getenv("LAMPA_TIMING") != nullptr) {}
+FrameTiming::FrameTiming(std::string who, Report report, bool on)
+    : who_(std::move(who)), report_(report), on_(on) {}
 
 FrameTiming::~FrameTiming() {
     if (!on_ || frames_ == 0 || report_ != Report::Summary) return;

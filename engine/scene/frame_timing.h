@@ -1,4 +1,4 @@
-// LAMPA_TIMING=1: the CPU time each frame spends building its plan (scene/frame_plan.h) and recording it
+// LAMPA_TIMING=1 (read by tools/lampa, passed down as `on`): the CPU time each frame spends building its plan (scene/frame_plan.h) and recording it
 // (engine/vk/renderer.h), printed to stderr: per frame (headless renders: `lampa render` ends with _Exit,
 // so no destructor would print) or summed over a run when the owner ends (the viewer). Pipeline creation
 // (a one-off shader compile on lavapipe) is not counted.
@@ -24,7 +24,7 @@ private:
 class FrameTiming {
 public:
     enum class Report { EachFrame, Summary };
-    FrameTiming(std::string who, Report report);  // on when the environment has LAMPA_TIMING
+    FrameTiming(std::string who, Report report, bool on);  // on: the CLI saw LAMPA_TIMING (tools/lampa/env_switches.h)
     ~FrameTiming();                               // Summary: prints it (when on and a frame was counted)
     FrameTiming(const FrameTiming&) = delete;
     FrameTiming& operator=(const FrameTiming&) = delete;

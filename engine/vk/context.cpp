@@ -1,7 +1,6 @@
 #include "vk/context.h"
 
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 
 #include "scene/frame_timing.h"
@@ -73,8 +72,7 @@ void failAfter(const ContextCreateInfo& ci, ContextStep done) {
 
 Context::Context(const ContextCreateInfo& ci) {
     const Stopwatch clock;
-    const char* env = std::getenv("LAMPA_VALIDATION");
-    const bool validation = ci.validation || (env && std::strcmp(env, "1") == 0);
+    const bool validation = ci.validation;  // the library reads no environment: callers decide
     validating_ = validation;
     const char* kLayer = "VK_LAYER_KHRONOS_validation";
     if (validation && !layerAvailable(kLayer))

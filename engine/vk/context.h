@@ -18,7 +18,7 @@ namespace lampa::vk {
 enum class ContextStep { None, Instance, Messenger, PhysicalDevice, Device };
 
 struct ContextCreateInfo {
-    bool validation = false;                     // also forced on by LAMPA_VALIDATION=1
+    bool validation = false;                     // the Khronos layer (the CLI and the tests: LAMPA_VALIDATION=1)
     std::vector<const char*> instanceExtensions; // e.g. from glfwGetRequiredInstanceExtensions
     bool swapchain = false;                      // enable VK_KHR_swapchain on the device
     bool pipelineStatistics = false;             // enable pipelineStatisticsQuery (lampa bench --vertex-count)
@@ -52,7 +52,7 @@ public:
 
     // Validation messages seen (warnings and errors; each is also printed to stderr).
     int validationMessages() const { return messages_.load(); }
-    // Whether the validation layer is on (ContextCreateInfo::validation or LAMPA_VALIDATION=1).
+    // Whether the validation layer is on (ContextCreateInfo::validation).
     bool validating() const { return validating_; }
     // How long the constructor took: the instance (with the loader and the ICD), then the physical
     // device pick and the device (lampa bench's start-up breakdown).

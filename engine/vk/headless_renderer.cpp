@@ -20,13 +20,14 @@ struct HeadlessRenderer::Impl {
     Offscreen offscreen;
     const Scene* scene = nullptr;
     FramePlan plan;
-    FrameTiming timing{"render", FrameTiming::Report::EachFrame};
+    FrameTiming timing;
     double uploadUs = 0;
     FrameTimes last;
 
     explicit Impl(const ContextOptions& o)
         : ctx(ContextCreateInfo{.validation = o.validation, .pipelineStatistics = o.pipelineStatistics}),
-          pipelines(ctx), offscreen(ctx) {}
+          pipelines(ctx), offscreen(ctx),
+          timing("render", FrameTiming::Report::EachFrame, o.timing) {}
 
     // Plans the frame, lets `draw(renderer, plan)` record and submit it, and counts its CPU time.
     template <typename Draw>

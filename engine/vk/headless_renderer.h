@@ -17,9 +17,10 @@
 namespace lampa::vk {
 
 struct ContextOptions {
-    bool validation = false;  // Khronos validation layer + debug messenger; also on when LAMPA_VALIDATION=1
+    bool validation = false;  // Khronos validation layer + debug messenger (the CLI: LAMPA_VALIDATION=1)
     bool needSurface = false; // instance extensions for a GLFW window (viewer)
     bool pipelineStatistics = false;  // allow vertexInvocations (lampa bench --vertex-count)
+    bool timing = false;      // each frame's plan+record time on stderr (scene/frame_timing.h; the CLI: LAMPA_TIMING)
 };
 
 struct DeviceInfo {

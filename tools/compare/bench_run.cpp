@@ -97,7 +97,9 @@ BenchResult runBench(const std::vector<std::string>& scenes, const BenchOptions&
         st.loadMs = timedMs([&] { job = job::prepareJob(request); });
         FrameSettings frame = job.frame;
 
-        vk::HeadlessRenderer lampa{vk::ContextOptions{.pipelineStatistics = o.vertexCount}};
+        vk::ContextOptions vulkan = o.vulkan;
+        vulkan.pipelineStatistics = o.vertexCount;
+        vk::HeadlessRenderer lampa{vulkan};
         lampa.setScene(job.scene);
         const vk::StartupTimes s = lampa.startupTimes();
         st.instanceMs = s.instanceUs * kMs;

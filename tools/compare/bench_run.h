@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gltf/gltf_loader.h"
+#include "vk/headless_renderer.h"
 
 namespace lampa::bench {
 
@@ -21,6 +22,7 @@ struct BenchOptions {
     int warmup = 3;      // frames of each drawn first and not counted (JIT, pipeline variants, caches)
     std::string camera;  // "": every camera of each scene (the auto-fit one when it has none)
     bool vertexCount = false;  // also count each case's vertex-shader invocations (pipeline-statistics queries)
+    vk::ContextOptions vulkan;  // validation and timing (the CLI: LAMPA_VALIDATION, LAMPA_TIMING)
     LoadLimits limits;
 };
 

@@ -466,7 +466,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
                 if (rendererScene != pc.loaded) {
                     renderer.reset();
                     rendererScene = SIZE_MAX;
-                    renderer.emplace(l.job->scene);
+                    renderer.emplace(l.job->scene, o.vulkan);
                     rendererScene = pc.loaded;
                     const vk::DeviceInfo dev = renderer->deviceInfo();
                     run.vulkanDevice = dev.deviceName;

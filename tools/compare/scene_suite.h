@@ -18,6 +18,7 @@
 #include "image/image_compare.h"
 #include "gl_import/import_limits.h"
 #include "reference/gl_context.h"
+#include "vk/headless_renderer.h"
 
 namespace lampa::compare {
 
@@ -52,6 +53,7 @@ struct SuiteOptions {
     Levels levels;
     bool floatTarget = false;  // also compare RGBA32F renders bit for bit
     LoadLimits limits;         // the loader's limits for every scene
+    vk::ContextOptions vulkan; // validation and timing (the CLI: LAMPA_VALIDATION, LAMPA_TIMING)
     gl_import::ImportLimits importLimits;  // trace mode: the importer's budgets for every frame
     std::string goldenDir;     // golden mode: judge against goldenDir/<case name>.png instead of the reference
     bool updateGolden = false; // golden mode: write or refresh the goldens instead of judging
@@ -62,6 +64,7 @@ struct SuiteOptions {
     // the gl-convention reference must match the snapshot within the levels too (the import is exact).
     std::map<std::string, TraceFrameCase> traceFrames;
     std::string snapshotter;  // how the snapshots were taken, for results.json
+    bool display = false;     // trace mode: an X display is named (the CLI: DISPLAY); else glretrace runs under xvfb-run
 };
 
 struct SuiteOutcome {

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <set>
 
@@ -156,8 +155,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
     fs::create_directories(snapDir);
     std::vector<std::string> argv = {egl ? "eglretrace" : "glretrace", "-s", snapDir.string() + "/", "-S", calls,
                                      tracePath};
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) {
+    if (!o.display) {
         if (!programInPath("xvfb-run"))
             throw DeviceError("lampa compare: no DISPLAY and no xvfb-run to replay " + tracePath +
                               " (install xvfb, or run under a display)");

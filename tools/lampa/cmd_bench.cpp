@@ -14,6 +14,7 @@
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
+#include "lampa/env_switches.h"
 
 namespace lampa::cli {
 
@@ -38,6 +39,7 @@ int bench(int argc, char** argv) {
     if (o.frames < 1) throw UsageError("bench: --frames must be at least 1 (got " + std::to_string(o.frames) + ")");
     if (o.warmup < 0) throw UsageError("bench: --warmup must be 0 or more (got " + std::to_string(o.warmup) + ")");
     o.limits = loadLimitsFromEnvironment();
+    o.vulkan = contextOptionsFromEnvironment();
     job::checkImageBudget(o.width, o.height, imageBudget(limitsFromEnvironment(), kRenderBytesPerPixel));
     OutputFiles outputs;
     for (const std::string& s : scenes) outputs.addInput(s, "the scene");

@@ -21,6 +21,7 @@
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
+#include "lampa/env_switches.h"
 #include "job/provenance.h"
 #include "reference/reference_options.h"
 
@@ -217,6 +218,8 @@ int compare(int argc, char** argv) {
                           imageBudget(limitsFromEnvironment(),
                                       o.floatTarget ? kFloatRenderBytesPerPixel : kRenderBytesPerPixel));
     o.backend = reference::parseBackend(backend);
+    o.vulkan = contextOptionsFromEnvironment();
+    o.display = x11DisplayFromEnvironment();
     o.frame.background = parseColor(background);
     o.limits = loadLimitsFromEnvironment();
     o.importLimits = importLimitsFromEnvironment();

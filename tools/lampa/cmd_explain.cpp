@@ -14,6 +14,7 @@
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
+#include "lampa/env_switches.h"
 #include "vk/context.h"
 #include "vk/renderer.h"
 
@@ -62,7 +63,7 @@ int explainPixel(int argc, char** argv) {
     if (xy.x >= job.frame.width || xy.y >= job.frame.height)
         throw UsageError("--pixel " + pixel + " is outside the " + std::to_string(job.frame.width) + "x" +
                          std::to_string(job.frame.height) + " frame");
-    const vk::Context ctx(vk::ContextCreateInfo{});
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = validationFromEnvironment()});
     vk::Renderer renderer(ctx, job.scene);
     std::optional<explain::PixelExplainer> explainer;
     explainer.emplace(ctx, job.scene);

@@ -14,6 +14,7 @@
 #include "lampa/load_limits_env.h"
 #include "lampa/render_batch.h"
 #include "lampa/views_file.h"
+#include "lampa/env_switches.h"
 #include "job/render_job.h"
 #include "vk/headless_renderer.h"
 
@@ -25,7 +26,7 @@ namespace {
 // scene/frame_timing.h's Stopwatch, the one timer of LAMPA_TIMING.
 class PhaseTimer {
 public:
-    PhaseTimer() : on_(std::getenv("LAMPA_TIMING") != nullptr) {}
+    PhaseTimer() : on_(timingFromEnvironment()) {}
     void mark(const char* phase) {
         if (!on_) return;
         std::fprintf(stderr, "lampa: timing: %-10s %7.2f ms\n", phase, lap_.elapsedUs() / 1000.0);
@@ -86,7 +87,7 @@ int render(int argc, char** argv) {
     // The scene loads while the Vulkan instance and device start (job/render_job.h).
     job::Job job;  // declared before the renderer, which refers to its scene, so that it outlives the renderer
     std::optional<vk::HeadlessRenderer> renderer;
-    job = job::prepareJob(request, [&] { renderer.emplace(vk::ContextOptions{}); });
+    job = job::prepareJob(request, [&] { renderer.emplace(contextOptionsFromEnvironment()); });
     timer.mark("load+device");
     const Camera& cam = job.camera;
 

@@ -8,6 +8,7 @@
 #include "lampa/cli_common.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
+#include "lampa/env_switches.h"
 #include "viewer/viewer_app.h"
 
 namespace lampa::cli {
@@ -38,6 +39,9 @@ int view(int argc, char** argv) {
     if (!parseArguments(app, "view", argc, argv)) return exit_code::kOk;
     if (app.count("--scene")) c.job.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
     c.job.limits = loadLimitsFromEnvironment();
+    c.viewer.validation = validationFromEnvironment();
+    c.viewer.timing = timingFromEnvironment();
+    c.viewer.displayNamed = anyDisplayFromEnvironment();
     if (!size.empty()) {
         parseSize(size, c.job.frame.width, c.job.frame.height);
         c.job.size = glm::ivec2(c.job.frame.width, c.job.frame.height);

@@ -14,6 +14,7 @@
 #include "io/output_files.h"
 #include "job/provenance.h"
 #include "lampa/progress_line.h"
+#include "lampa/env_switches.h"
 
 namespace lampa::cli {
 namespace {
@@ -126,10 +127,10 @@ size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* 
             if (preloaded && key == sceneKey(views.front().request)) {
                 next = std::move(*preloaded);
                 preloaded = nullptr;
-                if (!renderer) renderer.emplace(vk::ContextOptions{});
+                if (!renderer) renderer.emplace(contextOptionsFromEnvironment());
             } else if (!renderer) {
                 // The first scene loads while the device starts (job/render_job.h).
-                next = job::prepareJob(first, [&] { renderer.emplace(vk::ContextOptions{}); });
+                next = job::prepareJob(first, [&] { renderer.emplace(contextOptionsFromEnvironment()); });
             } else {
                 next = job::prepareJob(first);
             }

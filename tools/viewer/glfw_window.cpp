@@ -1,6 +1,5 @@
 #include "viewer/glfw_window.h"
 
-#include <cstdlib>
 
 #include "io/error.h"
 #include "vk/check.h"
@@ -19,13 +18,11 @@ std::string glfwErrorText() {
     return text ? text : "GLFW error " + std::to_string(code);
 }
 
-GlfwLibrary::GlfwLibrary() {
+GlfwLibrary::GlfwLibrary(bool displayNamed) {
     if (glfwInit() != GLFW_TRUE) {
-        const char* display = std::getenv("DISPLAY");
-        const char* wayland = std::getenv("WAYLAND_DISPLAY");
         std::string why = glfwErrorText();
         throw UsageError("view: cannot open a window (" + (why.empty() ? std::string("glfwInit failed") : why) +
-                         (display || wayland ? "" : "; DISPLAY is not set") +
+                         (displayNamed ? "" : "; DISPLAY is not set") +
                          "). Run it on a desktop, or headless under xvfb-run -a; use lampa render without a display");
     }
     if (glfwVulkanSupported() != GLFW_TRUE) {

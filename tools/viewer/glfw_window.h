@@ -25,10 +25,11 @@ public:
     virtual void onCursorEnter(bool entered) = 0;
 };
 
-// glfwInit. Throws UsageError (exit code 2) when there is no display, naming the reason GLFW gives.
+// glfwInit. Throws UsageError (exit code 2) when there is no display, naming the reason GLFW gives (and
+// that DISPLAY is not set, when `displayNamed` says the environment names none: the CLI reads it).
 class GlfwLibrary {
 public:
-    GlfwLibrary();
+    explicit GlfwLibrary(bool displayNamed);
     ~GlfwLibrary();
     GlfwLibrary(const GlfwLibrary&) = delete;
     GlfwLibrary& operator=(const GlfwLibrary&) = delete;

@@ -26,8 +26,9 @@ std::string windowTitle(const Scene& s) {
     return "lampa view - " + std::filesystem::path(s.sourcePath).filename().string();
 }
 
-vk::ContextCreateInfo contextInfo(const GlfwLibrary& glfw) {
-    return vk::ContextCreateInfo{.instanceExtensions = glfw.requiredInstanceExtensions(), .swapchain = true};
+vk::ContextCreateInfo contextInfo(const GlfwLibrary& glfw, const ViewerOptions& o) {
+    return vk::ContextCreateInfo{
+        .validation = o.validation, .instanceExtensions = glfw.requiredInstanceExtensions(), .swapchain = true};
 }
 
 }  // namespace
@@ -37,7 +38,7 @@ ViewerApp::ViewerApp(const GlfwLibrary& glfw, Scene& scene, const Camera& camera
     : scene_(scene),
       options_(o),
       window_(glfw, o.width, o.height, windowTitle(scene), *this),
-      ctx_(contextInfo(glfw)),
+      ctx_(contextInfo(glfw, o)),
       target_(ctx_, window_.createSurface(ctx_.instance())),
       renderer_(ctx_, scene),
       explain_(ctx_, scene),
@@ -301,7 +302,7 @@ int runViewer(const ViewCommand& c) {
         check.declare(o.screenshotPath, "--screenshot");
         check.declare(statePathFor(o.screenshotPath), "its state file");
     }
-    GlfwLibrary glfw;  // throws UsageError without a display
+    GlfwLibrary glfw(o.displayNamed);  // throws UsageError without a display
     ViewerApp app(glfw, job.scene, job.camera, choice, o);
     return app.run();
 }

@@ -35,6 +35,9 @@ struct ViewerOptions {
     std::string screenshotDir = ".";  // where F12 / P screenshots go
     bool selfTest = false;       // scripted resizes and every toggle (tests/viewer)
     int rssEvery = 0;            // > 0: every N frames, once the frame is done, print VmRSS to stderr (soak tests)
+    bool validation = false;     // the Khronos validation layer; any message makes the run fail (the CLI: LAMPA_VALIDATION=1)
+    bool timing = false;         // the mean plan+record time on stderr at the end (the CLI: LAMPA_TIMING)
+    bool displayNamed = true;    // DISPLAY or WAYLAND_DISPLAY set (the CLI reads them): no hint when no window opens
 };
 
 class ViewerApp : private WindowEvents {
@@ -90,7 +93,7 @@ private:
     ImGuiLayer imgui_;
     vk::Offscreen capture_;  // screenshots: drawn exactly as `lampa render` draws
     FramePlan plan_;  // rebuilt every frame (and for each screenshot) from the scene as the UI left it
-    FrameTiming timing_{"view", FrameTiming::Report::Summary};
+    FrameTiming timing_{"view", FrameTiming::Report::Summary, options_.timing};
     CameraController controller_;
     Camera selectedCamera_;  // Home returns here
     UiState ui_;
