@@ -171,11 +171,11 @@ private:
         if (name == "POSITION") ok = a.type == TINYGLTF_TYPE_VEC3 && (f || (q && anyInt));
         else if (name == "NORMAL") ok = a.type == TINYGLTF_TYPE_VEC3 && (f || (q && sn));
         else if (name == "TANGENT") ok = a.type == TINYGLTF_TYPE_VEC4 && (f || (q && sn));
-        else if (name.rfind("TEXCOORD_", 0) == 0) ok = a.type == TINYGLTF_TYPE_VEC2 && (f || un8 || un16 || (q && anyInt));
-        else if (name.rfind("COLOR_", 0) == 0) ok = (a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4) && (f || un8 || un16);
-        else if (name.rfind("JOINTS_", 0) == 0) ok = a.type == TINYGLTF_TYPE_VEC4 && !a.normalized &&
+        else if (name.starts_with("TEXCOORD_")) ok = a.type == TINYGLTF_TYPE_VEC2 && (f || un8 || un16 || (q && anyInt));
+        else if (name.starts_with("COLOR_")) ok = (a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4) && (f || un8 || un16);
+        else if (name.starts_with("JOINTS_")) ok = a.type == TINYGLTF_TYPE_VEC4 && !a.normalized &&
                  (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-        else if (name.rfind("WEIGHTS_", 0) == 0) ok = a.type == TINYGLTF_TYPE_VEC4 && (f || un8 || un16);
+        else if (name.starts_with("WEIGHTS_")) ok = a.type == TINYGLTF_TYPE_VEC4 && (f || un8 || un16);
         if (!ok) fail(o, "accessor format not allowed for " + name + (q ? "" : " (without KHR_mesh_quantization)"));
         if (name == "POSITION" && (a.minValues.empty() || a.maxValues.empty())) fail(o, "POSITION accessors must define min and max");
         if (a.bufferView >= 0) {
@@ -190,7 +190,7 @@ private:
         if (n == "POSITION" || n == "NORMAL" || n == "TANGENT" || (!n.empty() && n[0] == '_')) return true;
         for (const char* p : {"TEXCOORD_", "COLOR_", "JOINTS_", "WEIGHTS_"}) {
             const std::string s(p);
-            if (n.size() > s.size() && n.compare(0, s.size(), s) == 0) {
+            if (n.size() > s.size() && n.starts_with(s)) {
                 const std::string d = n.substr(s.size());
                 if (d.find_first_not_of("0123456789") == std::string::npos && (d == "0" || d[0] != '0')) return true;
             }
@@ -269,10 +269,10 @@ private:
                 if (name == "TANGENT" && std::fabs(std::fabs(value(b + 3)) - 1.0) > 1e-3)
                     fail(o, "element " + std::to_string(e) + ": tangent w must be 1 or -1");
             }
-            if (name.rfind("COLOR_", 0) == 0 && isFloat)
+            if (name.starts_with("COLOR_") && isFloat)
                 for (size_t c = 0; c < nc; ++c)
                     if (v[b + c] < 0 || v[b + c] > 1) fail(o, "element " + std::to_string(e) + ": colour outside [0, 1]");
-            if (name.rfind("WEIGHTS_", 0) == 0)
+            if (name.starts_with("WEIGHTS_"))
                 for (size_t c = 0; c < nc; ++c)
                     if (value(b + c) < 0) fail(o, "element " + std::to_string(e) + ": negative weight");
         }
