@@ -162,17 +162,10 @@ std::vector<PlannedCase> planCases(const std::vector<Loaded>& loaded, const Suit
 
 TextChunks lampaProvenance(const vk::DeviceInfo& dev, const Scene& scene, const std::string& path,
                            const std::string& camera, const FrameSettings& frame) {
-    job::Provenance p;
+    job::Provenance p = job::sceneProvenance(scene, path, camera, frame);
     p.renderer = "lampa (Vulkan)";
     p.device = dev.deviceName;
     p.driver = dev.driverName + " " + dev.driverInfo;
-    p.source = path;
-    p.sceneIndex = scene.sceneIndex >= 0 ? std::optional<int>(scene.sceneIndex) : std::nullopt;
-    p.camera = camera;
-    p.width = frame.width;
-    p.height = frame.height;
-    p.background = frame.background;
-    p.approximate = scene.approximate;
     return job::provenanceText(p);
 }
 
@@ -266,17 +259,10 @@ void runReference(CaseResult& r, const std::string& scenePath, const Scene& scen
     };
     // The reference's image names the reference; its heat map names compare, and what it is the diff of.
     const auto refText = [&](ClipConvention c, bool diff = false) {
-        job::Provenance p;
+        job::Provenance p = job::sceneProvenance(scene, r.key.scene, r.key.camera, frame);
         p.renderer = diff ? "lampa compare (diff: lampa vs " + ref.rendererText(c) + ")" : ref.rendererText(c);
         p.glRenderer = ref.info().glRenderer;
         p.glVersion = ref.info().glVersion;
-        p.source = r.key.scene;
-        p.sceneIndex = scene.sceneIndex >= 0 ? std::optional<int>(scene.sceneIndex) : std::nullopt;
-        p.camera = r.key.camera;
-        p.width = frame.width;
-        p.height = frame.height;
-        p.background = frame.background;
-        p.approximate = scene.approximate;
         return job::provenanceText(p);
     };
     // One reference render in convention `c`: timed, saved, compared with lampa's image, its heat map saved.

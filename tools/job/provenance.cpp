@@ -17,17 +17,23 @@ std::string portablePath(const std::string& path) {
     return p.lexically_normal().lexically_relative(cwd).generic_string();
 }
 
-Provenance provenanceOf(const JobRequest& request, const Job& job) {
+Provenance sceneProvenance(const Scene& scene, const std::string& source, const std::string& camera,
+                           const FrameSettings& frame) {
     Provenance p;
-    p.source = request.scenePath;
-    if (job.scene.sceneIndex >= 0) p.sceneIndex = job.scene.sceneIndex;
-    p.camera = job.camera.name;
-    p.width = job.frame.width;
-    p.height = job.frame.height;
-    p.background = job.frame.background;
+    p.source = source;
+    if (scene.sceneIndex >= 0) p.sceneIndex = scene.sceneIndex;
+    p.camera = camera;
+    p.width = frame.width;
+    p.height = frame.height;
+    p.background = frame.background;
+    p.approximate = scene.approximate;
+    return p;
+}
+
+Provenance provenanceOf(const JobRequest& request, const Job& job) {
+    Provenance p = sceneProvenance(job.scene, request.scenePath, job.camera.name, job.frame);
     p.stateFile = request.statePath;
     p.stateSha256 = job.stateSha256;
-    p.approximate = job.scene.approximate;
     return p;
 }
 

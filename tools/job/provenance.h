@@ -10,6 +10,8 @@
 #include <glm/glm.hpp>
 
 #include "image/image.h"
+#include "scene/frame_settings.h"
+#include "scene/scene.h"
 
 namespace lampa::job {
 
@@ -44,8 +46,13 @@ inline std::vector<uint8_t> provenancePng(const Image& image, const Provenance& 
 
 struct Job;
 struct JobRequest;
-// The job's part of the set (source, scene index, camera, size, background, state file and digest,
-// approximate); the caller adds the renderer, device and driver or GL strings.
+// The scene's part of the set, shared by every image drawn of a scene: source (`source`, as the caller
+// names the scene), scene index, camera, size, background, approximate. The caller adds the renderer,
+// device and driver or GL strings, and a state file when there is one.
+Provenance sceneProvenance(const Scene& scene, const std::string& source, const std::string& camera,
+                           const FrameSettings& frame);
+// The job's part: sceneProvenance of the job's scene, camera and frame (source: the request's path),
+// with the state file and its digest.
 Provenance provenanceOf(const JobRequest& request, const Job& job);
 
 // `path` as given when relative; an absolute path relative to the working folder (lexically).

@@ -168,19 +168,13 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     const std::string stateText = stateFileText(saveState(scene_, cam, int(e.width), int(e.height)), statePath);
     out.write(statePath, stateText);
     // The one provenance set (docs/ci.md); the state file is the one written beside the screenshot.
-    job::Provenance p;
+    const FrameSettings shot{.width = int(e.width), .height = int(e.height), .background = kBackground};
+    job::Provenance p = job::sceneProvenance(scene_, scene_.sourcePath, cam.name, shot);
     p.renderer = "lampa view (Vulkan)";
     p.device = ctx_.info().deviceName;
     p.driver = ctx_.info().driverName + " " + ctx_.info().driverInfo;
-    p.source = scene_.sourcePath;
-    if (scene_.sceneIndex >= 0) p.sceneIndex = scene_.sceneIndex;
-    p.camera = cam.name;
-    p.width = int(e.width);
-    p.height = int(e.height);
-    p.background = kBackground;
     p.stateFile = statePath;
     p.stateSha256 = sha256Hex(stateText);
-    p.approximate = scene_.approximate;
     out.write(pngPath, job::provenancePng(image, p));
     out.commit();
     lastScreenshot_ = pngPath;
