@@ -26,8 +26,9 @@ std::string windowTitle(const Scene& s) {
     return "lampa view - " + std::filesystem::path(s.sourcePath).filename().string();
 }
 
-vk::ContextCreateInfo contextInfo(const GlfwLibrary& glfw) {
-    return vk::ContextCreateInfo{.instanceExtensions = glfw.requiredInstanceExtensions(), .swapchain = true};
+vk::ContextCreateInfo contextInfo(const GlfwLibrary& glfw, const ViewerOptions& o) {
+    return vk::ContextCreateInfo{
+        .validation = o.validation, .instanceExtensions = glfw.requiredInstanceExtensions(), .swapchain = true};
 }
 
 }  // namespace
@@ -37,7 +38,7 @@ ViewerApp::ViewerApp(const GlfwLibrary& glfw, Scene& scene, const Camera& camera
     : scene_(scene),
       options_(o),
       window_(glfw, o.width, o.height, windowTitle(scene), *this),
-      ctx_(contextInfo(glfw)),
+      ctx_(contextInfo(glfw, o)),
       target_(ctx_, window_.createSurface(ctx_.instance())),
       renderer_(ctx_, scene),
       explain_(ctx_, scene),
@@ -167,19 +168,13 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     const std::string stateText = stateFileText(saveState(scene_, cam, int(e.width), int(e.height)), statePath);
     out.write(statePath, stateText);
     // The one provenance set (docs/ci.md); the state file is the one written beside the screenshot.
-    job::Provenance p;
+    const FrameSettings shot{.width = int(e.width), .height = int(e.height), .background = kBackground};
+    job::Provenance p = job::sceneProvenance(scene_, scene_.sourcePath, cam.name, shot);
     p.renderer = "lampa view (Vulkan)";
     p.device = ctx_.info().deviceName;
     p.driver = ctx_.info().driverName + " " + ctx_.info().driverInfo;
-    p.source = scene_.sourcePath;
-    if (scene_.sceneIndex >= 0) p.sceneIndex = scene_.sceneIndex;
-    p.camera = cam.name;
-    p.width = int(e.width);
-    p.height = int(e.height);
-    p.background = kBackground;
     p.stateFile = statePath;
     p.stateSha256 = sha256Hex(stateText);
-    p.approximate = scene_.approximate;
     out.write(pngPath, job::provenancePng(image, p));
     out.commit();
     lastScreenshot_ = pngPath;
@@ -301,7 +296,7 @@ int runViewer(const ViewCommand& c) {
         check.declare(o.screenshotPath, "--screenshot");
         check.declare(statePathFor(o.screenshotPath), "its state file");
     }
-    GlfwLibrary glfw;  // throws UsageError without a display
+    GlfwLibrary glfw(o.displayNamed);  // throws UsageError without a display
     ViewerApp app(glfw, job.scene, job.camera, choice, o);
     return app.run();
 }
