@@ -1,5 +1,5 @@
 # The layers below Vulkan, each a folder that includes only the folders before it (tools/check_layers.sh,
-# run by ctest): io (files, JSON, text) <- image (images, PNG, textures) <- gl (the GL model, its enums and
+# run by ctest): io (files, JSON, text) <- image (images, PNG) <- gl (the GL model, its enums, textures and
 # limits, Mesa's maths) <- scene (lampa's scene, the frame plan, the state key) <- gltf (the loader and
 # validator). One library, lampa_core.
 file(GLOB LAMPA_CORE_SOURCES CONFIGURE_DEPENDS

@@ -68,6 +68,80 @@ constexpr GlEnumEntry<LogicOp> kLogicOps[] = {
 constexpr GlEnumEntry<FogMode> kFogModes[] = {
     {FogMode::Linear, "LINEAR", 0x2601}, {FogMode::Exp, "EXP", 0x0800}, {FogMode::Exp2, "EXP2", 0x0801}};
 
+// Texturing (GL 2.1 section 3.8). GL_CLAMP_TO_EDGE: GL 1.2; GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT: GL 1.3, 1.4.
+constexpr GlEnumEntry<TexWrap> kTexWraps[] = {
+    {TexWrap::Repeat, "REPEAT", 0x2901}, {TexWrap::ClampToEdge, "CLAMP_TO_EDGE", 0x812F},
+    {TexWrap::MirroredRepeat, "MIRRORED_REPEAT", 0x8370}, {TexWrap::Clamp, "CLAMP", 0x2900},
+    {TexWrap::ClampToBorder, "CLAMP_TO_BORDER", 0x812D}};
+constexpr GlEnumEntry<TexFilter> kTexFilters[] = {{TexFilter::Nearest, "NEAREST", 0x2600}, {TexFilter::Linear, "LINEAR", 0x2601}};
+constexpr GlEnumEntry<TexMinFilter> kTexMinFilters[] = {
+    {TexMinFilter::Nearest, "NEAREST", 0x2600}, {TexMinFilter::Linear, "LINEAR", 0x2601},
+    {TexMinFilter::NearestMipmapNearest, "NEAREST_MIPMAP_NEAREST", 0x2700},
+    {TexMinFilter::LinearMipmapNearest, "LINEAR_MIPMAP_NEAREST", 0x2701},
+    {TexMinFilter::NearestMipmapLinear, "NEAREST_MIPMAP_LINEAR", 0x2702},
+    {TexMinFilter::LinearMipmapLinear, "LINEAR_MIPMAP_LINEAR", 0x2703}};
+constexpr GlEnumEntry<TexTarget> kTexTargets[] = {
+    {TexTarget::Texture1D, "TEXTURE_1D", 0x0DE0}, {TexTarget::Texture2D, "TEXTURE_2D", 0x0DE1},
+    {TexTarget::Texture3D, "TEXTURE_3D", 0x806F}, {TexTarget::CubeMap, "TEXTURE_CUBE_MAP", 0x8513},
+    {TexTarget::Proxy2D, "PROXY_TEXTURE_2D", 0x8064}};
+constexpr GlEnumEntry<TexEnvMode> kTexEnvModes[] = {
+    {TexEnvMode::Modulate, "MODULATE", 0x2100}, {TexEnvMode::Decal, "DECAL", 0x2101},
+    {TexEnvMode::Blend, "BLEND", 0x0BE2},       {TexEnvMode::Replace, "REPLACE", 0x1E01},
+    {TexEnvMode::Add, "ADD", 0x0104},           {TexEnvMode::Combine, "COMBINE", 0x8570}};
+constexpr GlEnumEntry<PixelFormat> kPixelFormats[] = {
+    {PixelFormat::Red, "RED", 0x1903}, {PixelFormat::Green, "GREEN", 0x1904}, {PixelFormat::Blue, "BLUE", 0x1905},
+    {PixelFormat::Alpha, "ALPHA", 0x1906}, {PixelFormat::Rgb, "RGB", 0x1907}, {PixelFormat::Rgba, "RGBA", 0x1908},
+    {PixelFormat::Bgr, "BGR", 0x80E0}, {PixelFormat::Bgra, "BGRA", 0x80E1},
+    {PixelFormat::Luminance, "LUMINANCE", 0x1909}, {PixelFormat::LuminanceAlpha, "LUMINANCE_ALPHA", 0x190A}};
+constexpr GlEnumEntry<InternalFormat> kInternalFormats[] = {
+    {InternalFormat::Alpha, "ALPHA", 0x1906}, {InternalFormat::Luminance, "LUMINANCE", 0x1909},
+    {InternalFormat::LuminanceAlpha, "LUMINANCE_ALPHA", 0x190A}, {InternalFormat::Intensity, "INTENSITY", 0x8049},
+    {InternalFormat::Rgb, "RGB", 0x1907}, {InternalFormat::Rgba, "RGBA", 0x1908},
+    {InternalFormat::Alpha8, "ALPHA8", 0x803C}, {InternalFormat::Luminance8, "LUMINANCE8", 0x8040},
+    {InternalFormat::Luminance8Alpha8, "LUMINANCE8_ALPHA8", 0x8045}, {InternalFormat::Intensity8, "INTENSITY8", 0x804B},
+    {InternalFormat::Rgb8, "RGB8", 0x8051}, {InternalFormat::Rgba8, "RGBA8", 0x8058},
+    {InternalFormat::R3G3B2, "R3_G3_B2", 0x2A10}, {InternalFormat::Rgb5, "RGB5", 0x8050},
+    {InternalFormat::Rgba4, "RGBA4", 0x8056}, {InternalFormat::Rgb5A1, "RGB5_A1", 0x8057}};
+constexpr GlEnumEntry<DataType> kDataTypes[] = {
+    {DataType::Byte, "BYTE", 0x1400}, {DataType::UnsignedByte, "UNSIGNED_BYTE", 0x1401},
+    {DataType::Short, "SHORT", 0x1402}, {DataType::UnsignedShort, "UNSIGNED_SHORT", 0x1403},
+    {DataType::Int, "INT", 0x1404}, {DataType::UnsignedInt, "UNSIGNED_INT", 0x1405}, {DataType::Float, "FLOAT", 0x1406}};
+constexpr GlEnumEntry<PrimitiveMode> kPrimitiveModes[] = {
+    {PrimitiveMode::Points, "POINTS", 0}, {PrimitiveMode::Lines, "LINES", 1}, {PrimitiveMode::LineLoop, "LINE_LOOP", 2},
+    {PrimitiveMode::LineStrip, "LINE_STRIP", 3}, {PrimitiveMode::Triangles, "TRIANGLES", 4},
+    {PrimitiveMode::TriangleStrip, "TRIANGLE_STRIP", 5}, {PrimitiveMode::TriangleFan, "TRIANGLE_FAN", 6},
+    {PrimitiveMode::Quads, "QUADS", 7}, {PrimitiveMode::QuadStrip, "QUAD_STRIP", 8}, {PrimitiveMode::Polygon, "POLYGON", 9}};
+
+// GL values lampa passes or names that no lampa enum holds, for glName (GL 2.1 tables 6.x name them).
+struct GlName {
+    uint32_t gl;
+    const char* name;
+};
+constexpr GlName kOtherNames[] = {
+    // glEnable / glDisable capabilities (GL_BLEND, GL_TEXTURE_2D: in TexEnvMode, TexTarget) and
+    // glEnableClientState's arrays (GL 2.1 sections 2.8, 6.1.1)
+    {0x0BD0, "DITHER"}, {0x809D, "MULTISAMPLE"}, {0x0B71, "DEPTH_TEST"}, {0x0B50, "LIGHTING"},
+    {0x0BA1, "NORMALIZE"}, {0x803A, "RESCALE_NORMAL"}, {0x0B44, "CULL_FACE"}, {0x0B57, "COLOR_MATERIAL"},
+    {0x0BC0, "ALPHA_TEST"}, {0x4000, "LIGHT0"}, {0x4001, "LIGHT1"}, {0x4002, "LIGHT2"}, {0x4003, "LIGHT3"},
+    {0x4004, "LIGHT4"}, {0x4005, "LIGHT5"}, {0x4006, "LIGHT6"}, {0x4007, "LIGHT7"}, {0x8074, "VERTEX_ARRAY"},
+    {0x8075, "NORMAL_ARRAY"}, {0x8076, "COLOR_ARRAY"}, {0x8078, "TEXTURE_COORD_ARRAY"},
+    // glLight, glLightModel, glMaterial pnames (GL 2.1 section 2.14.1, table 2.10)
+    {0x1203, "POSITION"}, {0x1204, "SPOT_DIRECTION"}, {0x1205, "SPOT_EXPONENT"}, {0x1206, "SPOT_CUTOFF"},
+    {0x1207, "CONSTANT_ATTENUATION"}, {0x1208, "LINEAR_ATTENUATION"}, {0x1209, "QUADRATIC_ATTENUATION"},
+    {0x0B53, "LIGHT_MODEL_AMBIENT"}, {0x0B51, "LIGHT_MODEL_LOCAL_VIEWER"}, {0x0B52, "LIGHT_MODEL_TWO_SIDE"},
+    {0x81F8, "LIGHT_MODEL_COLOR_CONTROL"}, {0x1601, "SHININESS"},
+    // glPixelStore, glTexParameter, glTexEnv pnames and targets (GL 2.1 sections 3.6.1, 3.8.4, 3.8.13)
+    {0x0CF5, "UNPACK_ALIGNMENT"}, {0x0D05, "PACK_ALIGNMENT"}, {0x813C, "TEXTURE_BASE_LEVEL"},
+    {0x813D, "TEXTURE_MAX_LEVEL"}, {0x2800, "TEXTURE_MAG_FILTER"}, {0x2801, "TEXTURE_MIN_FILTER"},
+    {0x2802, "TEXTURE_WRAP_S"}, {0x2803, "TEXTURE_WRAP_T"}, {0x2300, "TEXTURE_ENV"}, {0x2200, "TEXTURE_ENV_MODE"}};
+
+template <typename E>
+const char* nameIn(uint32_t gl) {
+    for (const GlEnumEntry<E>& e : glEnumTable<E>())
+        if (e.gl == gl) return e.name;
+    return nullptr;
+}
+
 }  // namespace
 
 template <> std::span<const GlEnumEntry<Face>> glEnumTable<Face>() { return kFaces; }
@@ -84,5 +158,29 @@ template <> std::span<const GlEnumEntry<BlendFactor>> glEnumTable<BlendFactor>()
 template <> std::span<const GlEnumEntry<BlendEquation>> glEnumTable<BlendEquation>() { return kBlendEquations; }
 template <> std::span<const GlEnumEntry<LogicOp>> glEnumTable<LogicOp>() { return kLogicOps; }
 template <> std::span<const GlEnumEntry<FogMode>> glEnumTable<FogMode>() { return kFogModes; }
+template <> std::span<const GlEnumEntry<TexWrap>> glEnumTable<TexWrap>() { return kTexWraps; }
+template <> std::span<const GlEnumEntry<TexFilter>> glEnumTable<TexFilter>() { return kTexFilters; }
+template <> std::span<const GlEnumEntry<TexMinFilter>> glEnumTable<TexMinFilter>() { return kTexMinFilters; }
+template <> std::span<const GlEnumEntry<TexTarget>> glEnumTable<TexTarget>() { return kTexTargets; }
+template <> std::span<const GlEnumEntry<TexEnvMode>> glEnumTable<TexEnvMode>() { return kTexEnvModes; }
+template <> std::span<const GlEnumEntry<PixelFormat>> glEnumTable<PixelFormat>() { return kPixelFormats; }
+template <> std::span<const GlEnumEntry<InternalFormat>> glEnumTable<InternalFormat>() { return kInternalFormats; }
+template <> std::span<const GlEnumEntry<DataType>> glEnumTable<DataType>() { return kDataTypes; }
+template <> std::span<const GlEnumEntry<PrimitiveMode>> glEnumTable<PrimitiveMode>() { return kPrimitiveModes; }
+
+const char* glName(uint32_t gl) {
+    if (gl == kGlOff) return nullptr;
+    // The typed tables first (the order settles shared values: 0 and 1 are ZERO and ONE), then the others.
+    for (const auto find : {nameIn<Face>, nameIn<FrontFace>, nameIn<ShadeModel>, nameIn<ColorControl>,
+                            nameIn<ColorMaterialMode>, nameIn<MatrixMode>, nameIn<PolygonMode>, nameIn<CompareFunc>,
+                            nameIn<StencilOp>, nameIn<BlendFactor>, nameIn<BlendEquation>, nameIn<LogicOp>,
+                            nameIn<FogMode>, nameIn<TexWrap>, nameIn<TexMinFilter>, nameIn<TexTarget>,
+                            nameIn<TexEnvMode>, nameIn<PixelFormat>, nameIn<InternalFormat>, nameIn<DataType>,
+                            nameIn<PrimitiveMode>})
+        if (const char* n = find(gl)) return n;
+    for (const GlName& n : kOtherNames)
+        if (n.gl == gl) return n.name;
+    return nullptr;
+}
 
 }  // namespace lampa

@@ -43,6 +43,35 @@ enum class LogicOp : uint8_t {
 // glFog(GL_FOG_MODE) (GL 2.1 section 3.10).
 enum class FogMode : uint8_t { Linear, Exp, Exp2 };
 
+// Texturing (GL 2.1 section 3.8). glTexParameter(GL_TEXTURE_WRAP_S / _T) (section 3.8.7): a lampa Texture
+// samples the first three; GL_CLAMP and GL_CLAMP_TO_BORDER are for the trace importer to resolve or refuse
+// (glTF's samplers allow only the first three).
+enum class TexWrap : uint8_t { Repeat, ClampToEdge, MirroredRepeat, Clamp, ClampToBorder };
+// GL_TEXTURE_MAG_FILTER (section 3.8.9), and the filter within one level of a minification filter.
+enum class TexFilter : uint8_t { Nearest, Linear };
+// GL_TEXTURE_MIN_FILTER (section 3.8.8, table 3.20): within a level, then between levels (*_MIPMAP_*).
+enum class TexMinFilter : uint8_t {
+    Nearest, Linear, NearestMipmapNearest, LinearMipmapNearest, NearestMipmapLinear, LinearMipmapLinear
+};
+// glBindTexture / glTexImage / glTexParameter targets the importer names (sections 3.8.1, 3.8.11).
+enum class TexTarget : uint8_t { Texture1D, Texture2D, Texture3D, CubeMap, Proxy2D };
+// glTexEnv(GL_TEXTURE_ENV_MODE) (section 3.8.13, table 3.22; ADD and COMBINE: GL 1.3).
+enum class TexEnvMode : uint8_t { Modulate, Decal, Blend, Replace, Add, Combine };
+// glTexImage's format (section 3.6.4, table 3.6; BGR and BGRA: GL 1.2).
+enum class PixelFormat : uint8_t { Red, Green, Blue, Alpha, Rgb, Rgba, Bgr, Bgra, Luminance, LuminanceAlpha };
+// glTexImage's internalformat (section 3.8.1, tables 3.15-3.16): the base formats and the sized formats
+// the importer accepts (8 bits per component) or names in a refusal.
+enum class InternalFormat : uint8_t {
+    Alpha, Luminance, LuminanceAlpha, Intensity, Rgb, Rgba, Alpha8, Luminance8, Luminance8Alpha8, Intensity8, Rgb8,
+    Rgba8, R3G3B2, Rgb5, Rgba4, Rgb5A1
+};
+// The data types of pixels (table 3.5) and of vertex arrays and indices (sections 2.8, table 2.2).
+enum class DataType : uint8_t { Byte, UnsignedByte, Short, UnsignedShort, Int, UnsignedInt, Float };
+// glBegin / glDrawElements modes (GL 2.1 section 2.6.1).
+enum class PrimitiveMode : uint8_t {
+    Points, Lines, LineLoop, LineStrip, Triangles, TriangleStrip, TriangleFan, Quads, QuadStrip, Polygon
+};
+
 // kGlOff: the entry is lampa's "switched off" (glDisable), which has no GL enum of its own (a value no GL enum
 // has: GL_ZERO and GL_POINTS are 0).
 inline constexpr uint32_t kGlOff = 0xFFFFFFFFu;
@@ -72,6 +101,15 @@ template <> std::span<const GlEnumEntry<BlendFactor>> glEnumTable<BlendFactor>()
 template <> std::span<const GlEnumEntry<BlendEquation>> glEnumTable<BlendEquation>();
 template <> std::span<const GlEnumEntry<LogicOp>> glEnumTable<LogicOp>();
 template <> std::span<const GlEnumEntry<FogMode>> glEnumTable<FogMode>();
+template <> std::span<const GlEnumEntry<TexWrap>> glEnumTable<TexWrap>();
+template <> std::span<const GlEnumEntry<TexFilter>> glEnumTable<TexFilter>();
+template <> std::span<const GlEnumEntry<TexMinFilter>> glEnumTable<TexMinFilter>();
+template <> std::span<const GlEnumEntry<TexTarget>> glEnumTable<TexTarget>();
+template <> std::span<const GlEnumEntry<TexEnvMode>> glEnumTable<TexEnvMode>();
+template <> std::span<const GlEnumEntry<PixelFormat>> glEnumTable<PixelFormat>();
+template <> std::span<const GlEnumEntry<InternalFormat>> glEnumTable<InternalFormat>();
+template <> std::span<const GlEnumEntry<DataType>> glEnumTable<DataType>();
+template <> std::span<const GlEnumEntry<PrimitiveMode>> glEnumTable<PrimitiveMode>();
 
 // Enum -> name ("FRONT_AND_BACK").
 template <typename E>
@@ -109,5 +147,11 @@ std::string enumNames(bool withOff = true) {
         if (withOff || e.gl != kGlOff) out += std::string(out.empty() ? "" : ", ") + e.name;
     return out;
 }
+
+// The name (without "GL_") of a GL value lampa passes or names, whatever its parameter: the tables above,
+// then the capabilities and parameter names no lampa enum holds (glEnable's caps, glLight's, glTexParameter's
+// and glPixelStore's pnames, ...). For text where only the value is known (export-gl's C); nullptr for a
+// value none names. Where GL gives one value several names the first table wins (0: ZERO, not POINTS).
+const char* glName(uint32_t gl);
 
 }  // namespace lampa

@@ -137,13 +137,6 @@ struct TextureWriter {
     std::vector<std::shared_ptr<const Texture>> done;
     json images = json::array(), samplers = json::array(), textures = json::array();
 
-    static int wrap(TexWrap w) { return w == TexWrap::Repeat ? 10497 : w == TexWrap::MirroredRepeat ? 33648 : 33071; }
-    static int minFilter(const TexSampler& s) {
-        const bool linear = s.min == TexFilter::Linear;
-        if (!s.mipmapped) return linear ? 9729 : 9728;
-        if (s.mip == TexFilter::Linear) return linear ? 9987 : 9986;
-        return linear ? 9985 : 9984;
-    }
     static bool sameSampler(const TexSampler& a, const TexSampler& b) {
         return a.wrapS == b.wrapS && a.wrapT == b.wrapT && a.mag == b.mag && a.min == b.min &&
                a.mipmapped == b.mipmapped && a.mip == b.mip;
@@ -159,8 +152,9 @@ struct TextureWriter {
         const std::vector<uint8_t> png = pngBytes(ImageView{int(l.width), int(l.height), l.pixels.data()});
         images.push_back({{"name", t->name}, {"bufferView", w.view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
         const TexSampler& s = t->sampler;
-        samplers.push_back({{"magFilter", s.mag == TexFilter::Linear ? 9729 : 9728}, {"minFilter", minFilter(s)},
-                            {"wrapS", wrap(s.wrapS)}, {"wrapT", wrap(s.wrapT)}});
+        // glTF's sampler values are GL's enums (glTF 2.0 section 5.26).
+        samplers.push_back({{"magFilter", toGl(s.mag)}, {"minFilter", toGl(minFilterOf(s))},
+                            {"wrapS", toGl(s.wrapS)}, {"wrapT", toGl(s.wrapT)}});
         textures.push_back({{"name", t->name}, {"source", images.size() - 1}, {"sampler", samplers.size() - 1}});
         done.push_back(t);
         return int(done.size()) - 1;

@@ -360,7 +360,7 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
     if (!mipmapped) {
         t->levels.push_back(std::move(level0));
     } else {
-        // lampa's renderers take level 0 and build the others with a 2x2 box filter (engine/image/texture.h);
+        // lampa's renderers take level 0 and build the others with a 2x2 box filter (engine/gl/texture.h);
         // the program's own levels are reproduced only where they are exactly those.
         t->levels = buildMipLevels(std::move(level0));
         for (size_t i = 1; i < t->levels.size(); ++i)

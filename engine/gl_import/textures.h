@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "gl/mesa_math.h"
-#include "image/texture.h"
+#include "gl/texture.h"
 #include "trace/trace_value.h"
 
 namespace lampa::gl_import {

@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "gl/gl_state.h"
-#include "image/texture.h"
+#include "gl/texture.h"
 
 namespace lampa {
 
@@ -109,7 +109,7 @@ struct Scene {
     std::vector<Primitive> primitives;
     std::vector<Mesh> meshes;
     std::vector<Material> materials;
-    std::vector<Texture> textures;  // RGBA8, every mip level already built (image/texture.h)
+    std::vector<Texture> textures;  // RGBA8, every mip level already built (gl/texture.h)
     bool texturing = true;          // GL_TEXTURE_2D for textured materials (off: every draw untextured)
     std::vector<DrawItem> draws;
     std::vector<Camera> cameras;

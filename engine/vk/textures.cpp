@@ -13,6 +13,10 @@ VkSamplerAddressMode toVk(TexWrap w) {
         case TexWrap::Repeat: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
         case TexWrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
         case TexWrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+        // Never in a Texture (gl/texture.h): the importer turns GL_CLAMP under nearest filters into
+        // ClampToEdge and refuses the rest; glTF has neither.
+        case TexWrap::Clamp:
+        case TexWrap::ClampToBorder: break;
     }
     return VK_SAMPLER_ADDRESS_MODE_REPEAT;
 }

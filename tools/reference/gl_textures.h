@@ -14,25 +14,6 @@
 #include "reference/gl_marks.h"
 
 namespace lampa::reference {
-namespace texture_detail {
-
-inline GLint glWrap(TexWrap w) {
-    switch (w) {
-        case TexWrap::Repeat: return GL_REPEAT;
-        case TexWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
-        case TexWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
-    }
-    return GL_REPEAT;
-}
-
-inline GLint glMinFilter(const TexSampler& s) {
-    const bool linear = s.min == TexFilter::Linear;
-    if (!s.mipmapped) return linear ? GL_LINEAR : GL_NEAREST;
-    if (s.mip == TexFilter::Linear) return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
-    return linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
-}
-
-}  // namespace texture_detail
 
 template <class Gl>
 class GlTextureSet {
@@ -54,11 +35,11 @@ public:
             }
             gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
             gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(t.levels.size()) - 1);
-            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
-                             t.sampler.mag == TexFilter::Linear ? GL_LINEAR : GL_NEAREST);
-            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, texture_detail::glMinFilter(t.sampler));
-            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, texture_detail::glWrap(t.sampler.wrapS));
-            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, texture_detail::glWrap(t.sampler.wrapT));
+            // The sampler's GL values from gl_enums' tables (GL 2.1 section 3.8.4).
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(toGl(t.sampler.mag)));
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(toGl(minFilterOf(t.sampler))));
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(toGl(t.sampler.wrapS)));
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(toGl(t.sampler.wrapT)));
             endBlock(gl);
         }
         gl.BindTexture(GL_TEXTURE_2D, 0);

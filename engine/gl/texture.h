@@ -7,11 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "gl/gl_enums.h"
+
 namespace lampa {
 
-enum class TexWrap { Repeat, ClampToEdge, MirroredRepeat };
-enum class TexFilter { Nearest, Linear };
-
+// GL's sampler state of a texture object (GL 2.1 section 3.8.4; the enums and their GL values: gl_enums.h).
+// Wraps are Repeat, ClampToEdge or MirroredRepeat (the ones glTF allows); the minification filter is kept as
+// its two halves (minFilterOf / setMinFilter give GL's one value).
 struct TexSampler {
     TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
     TexFilter mag = TexFilter::Linear;
@@ -31,8 +33,12 @@ struct Texture {
     TexSampler sampler;
 };
 
-// glTF sampler values (GL enums) -> TexSampler; absent filters (0) mean LINEAR / LINEAR_MIPMAP_LINEAR.
-// Returns false for a value glTF does not allow.
+// GL_TEXTURE_MIN_FILTER's value for the sampler's min, mipmapped and mip (GL 2.1 table 3.20), and back.
+TexMinFilter minFilterOf(const TexSampler& s);
+void setMinFilter(TexSampler& s, TexMinFilter f);
+
+// glTF sampler values (GL enums) -> TexSampler; absent filters (0) mean LINEAR / LINEAR_MIPMAP_LINEAR, an
+// absent wrap (0) REPEAT. Returns false for a value glTF does not allow.
 bool samplerFromGl(int magFilter, int minFilter, int wrapS, int wrapT, TexSampler& out);
 
 // The full chain of levels below `base` down to 1x1, as GL numbers them (level i is max(1, floor(w/2^i)) x
