@@ -4,7 +4,9 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include "io/error.h"
 
@@ -14,26 +16,32 @@ namespace {
 constexpr int64_t kMaxTextureSize = 16384;  // llvmpipe's GL_MAX_TEXTURE_SIZE (Mesa: GL_INVALID_VALUE above it)
 constexpr int kMaxLevel = 14;               // log2(16384)
 
-// GL names of the enums this file refuses or reports, for messages (the trace's own name when it has one).
-std::string enumName(const trace::Value& v, uint64_t value) {
-    if (v.kind() == trace::ValueKind::Enum) {
-        const std::string_view n = v.asEnum().sig->nameOf(int64_t(value));
-        if (!n.empty()) return std::string(n);
-    }
-    static const std::pair<uint64_t, const char*> kNames[] = {
-        {GL_DECAL, "GL_DECAL"}, {GL_REPLACE, "GL_REPLACE"}, {GL_BLEND, "GL_BLEND"}, {GL_ADD, "GL_ADD"},
-        {GL_COMBINE, "GL_COMBINE"}, {GL_MODULATE, "GL_MODULATE"}, {GL_TEXTURE_1D, "GL_TEXTURE_1D"},
-        {GL_TEXTURE_3D, "GL_TEXTURE_3D"}, {GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"},
-        {GL_CLAMP_TO_BORDER, "GL_CLAMP_TO_BORDER"}, {GL_UNSIGNED_SHORT, "GL_UNSIGNED_SHORT"}, {GL_FLOAT, "GL_FLOAT"},
-        {GL_RED, "GL_RED"}, {GL_GREEN, "GL_GREEN"}, {GL_BLUE, "GL_BLUE"}, {GL_RGB5, "GL_RGB5"},
-        {GL_RGBA4, "GL_RGBA4"}, {GL_R3_G3_B2, "GL_R3_G3_B2"}, {GL_RGB5_A1, "GL_RGB5_A1"},
-    };
-    for (const auto& [value0, name] : kNames)
-        if (value0 == value) return name;
+// Names of arguments for messages: the trace's own name when it has one (its signature's), else gl_enums'.
+std::string hexName(uint64_t value) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "0x%04llx", static_cast<unsigned long long>(value));
     return buf;
 }
+std::string traceName(const trace::Value& v, uint64_t value) {
+    if (v.kind() == trace::ValueKind::Enum) {
+        const std::string_view n = v.asEnum().sig->nameOf(int64_t(value));
+        if (!n.empty()) return std::string(n);
+    }
+    return std::string();
+}
+// A value of gl_enums' table E: "GL_" + its name there, else the value in hex.
+template <typename E>
+std::string enumName(const trace::Value& v, uint64_t value) {
+    if (std::string n = traceName(v, value); !n.empty()) return n;
+    if (const std::optional<E> e = enumFromGl<E>(value)) return std::string("GL_") + toString(*e);
+    return hexName(value);
+}
+// A pname or target no lampa enum holds: the trace's name or hex.
+std::string argName(const trace::Value& v, uint64_t value) {
+    std::string n = traceName(v, value);
+    return n.empty() ? hexName(value) : n;
+}
+bool isTarget(uint64_t value, TexTarget t) { return enumFromGl<TexTarget>(value) == t; }
 
 // A scalar or the first element of an array argument (the v forms).
 double scalarArg(const trace::Call& c, size_t i) {
@@ -50,38 +58,42 @@ uint64_t uintArg(const trace::Call& c, size_t i) {
     return c.args[i].toUInt();
 }
 
-// GL 2.1 table 3.16 / 3.15: the base internal format of an unsigned-byte glTexImage2D internalformat; 0 for
-// those lampa refuses (fewer than 8 bits per component, compressed, depth, sRGB: Mesa may store other values).
-uint32_t baseInternalFormat(uint64_t internal) {
+// GL 2.1 tables 3.15-3.16: the base internal format of an unsigned-byte glTexImage2D internalformat (1-4: GL
+// 1.0's component counts); nullopt for those lampa refuses (fewer than 8 bits per component, compressed,
+// depth, sRGB: Mesa may store other values).
+std::optional<InternalFormat> baseInternalFormat(uint64_t internal) {
+    using F = InternalFormat;
     switch (internal) {
-        case 1: case GL_LUMINANCE: case GL_LUMINANCE8: return GL_LUMINANCE;
-        case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE8_ALPHA8: return GL_LUMINANCE_ALPHA;
-        case 3: case GL_RGB: case GL_RGB8: return GL_RGB;
-        case 4: case GL_RGBA: case GL_RGBA8: return GL_RGBA;
-        case GL_ALPHA: case GL_ALPHA8: return GL_ALPHA;
-        case GL_INTENSITY: case GL_INTENSITY8: return GL_INTENSITY;
-        default: return 0;
+        case 1: return F::Luminance;
+        case 2: return F::LuminanceAlpha;
+        case 3: return F::Rgb;
+        case 4: return F::Rgba;
+        default: break;
     }
+    const std::optional<F> f = enumFromGl<F>(internal);
+    if (!f) return std::nullopt;
+    switch (*f) {
+        case F::Luminance: case F::Luminance8: return F::Luminance;
+        case F::LuminanceAlpha: case F::Luminance8Alpha8: return F::LuminanceAlpha;
+        case F::Rgb: case F::Rgb8: return F::Rgb;
+        case F::Rgba: case F::Rgba8: return F::Rgba;
+        case F::Alpha: case F::Alpha8: return F::Alpha;
+        case F::Intensity: case F::Intensity8: return F::Intensity;
+        case F::R3G3B2: case F::Rgb5: case F::Rgba4: case F::Rgb5A1: break;
+    }
+    return std::nullopt;
 }
 
-// Components per pixel of an unpack format (GL 2.1 table 3.6); 0 for formats lampa refuses.
-int formatComponents(uint64_t format) {
+// Components per pixel of an unpack format (GL 2.1 table 3.6); 0 for formats lampa refuses (RED, GREEN, BLUE).
+int formatComponents(PixelFormat format) {
     switch (format) {
-        case GL_ALPHA: case GL_LUMINANCE: return 1;
-        case GL_LUMINANCE_ALPHA: return 2;
-        case GL_RGB: case GL_BGR: return 3;
-        case GL_RGBA: case GL_BGRA: return 4;
-        default: return 0;
+        case PixelFormat::Alpha: case PixelFormat::Luminance: return 1;
+        case PixelFormat::LuminanceAlpha: return 2;
+        case PixelFormat::Rgb: case PixelFormat::Bgr: return 3;
+        case PixelFormat::Rgba: case PixelFormat::Bgra: return 4;
+        case PixelFormat::Red: case PixelFormat::Green: case PixelFormat::Blue: break;
     }
-}
-
-bool isMipmapFilter(uint32_t f) { return f != GL_NEAREST && f != GL_LINEAR; }
-// Linear within a level: GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR.
-bool isLinearWithinLevel(uint32_t f) { return f == GL_LINEAR || f == GL_LINEAR_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_LINEAR; }
-// Linear between levels: GL_*_MIPMAP_LINEAR.
-bool isLinearBetweenLevels(uint32_t f) { return f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR; }
-TexWrap wrapOf(uint32_t w) {  // GL_CLAMP only reaches here under nearest filters: the edge texel, as CLAMP_TO_EDGE
-    return w == GL_REPEAT ? TexWrap::Repeat : w == GL_MIRRORED_REPEAT ? TexWrap::MirroredRepeat : TexWrap::ClampToEdge;
+    return 0;
 }
 
 }  // namespace
@@ -111,7 +123,7 @@ void GlTextures::execute(const trace::Call& call) {
     if (n == "glBindTexture") {
         // GL 2.1 section 3.8.12: binding an unused name creates a texture object with the default state.
         const uint64_t target = uintArg(call, 0);
-        if (target != GL_TEXTURE_2D) fail(call, enumName(call.args[0], target) + ": not supported");
+        if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
         bound_ = uintArg(call, 1);
         objects_[bound_];
         return;
@@ -156,11 +168,14 @@ TexImage GlTextures::unpack(const trace::Call& call) {
         fail(call, "a size outside [0, 16384] (GL_INVALID_VALUE)");
     if (border != 0) fail(call, "a texture border: not supported");
     TexImage img;
-    img.baseFormat = baseInternalFormat(internal);
-    if (!img.baseFormat) fail(call, "internal format " + enumName(call.args[2], internal) + ": not supported");
-    const int n = formatComponents(format);
-    if (!n) fail(call, "format " + enumName(call.args[6], format) + ": not supported");
-    if (type != GL_UNSIGNED_BYTE) fail(call, "type " + enumName(call.args[7], type) + ": not supported");
+    const std::optional<InternalFormat> base = baseInternalFormat(internal);
+    if (!base) fail(call, "internal format " + enumName<InternalFormat>(call.args[2], internal) + ": not supported");
+    img.baseFormat = *base;
+    const std::optional<PixelFormat> pf = enumFromGl<PixelFormat>(format);
+    const int n = pf ? formatComponents(*pf) : 0;
+    if (!n) fail(call, "format " + enumName<PixelFormat>(call.args[6], format) + ": not supported");
+    if (enumFromGl<DataType>(type) != DataType::UnsignedByte)
+        fail(call, "type " + enumName<DataType>(call.args[7], type) + ": not supported");
     if (call.args.size() < 9 || call.args[8].kind() != trace::ValueKind::Blob)
         fail(call, "no pixels (undefined texels): not supported");
     const std::vector<uint8_t>& blob = call.args[8].asBlob();
@@ -188,13 +203,13 @@ TexImage GlTextures::unpack(const trace::Call& call) {
             // "Conversion to RGB" and the group's RGBA (GL 2.1 sections 3.6.4-3.6.5, table 3.6): missing
             // colour components are 0 and a missing alpha 1; luminance L gives R = G = B = L.
             uint8_t r = 0, g = 0, b = 0, al = 255;
-            switch (format) {
-                case GL_ALPHA: al = p[0]; break;
-                case GL_LUMINANCE: r = g = b = p[0]; break;
-                case GL_LUMINANCE_ALPHA: r = g = b = p[0]; al = p[1]; break;
-                case GL_RGB: r = p[0]; g = p[1]; b = p[2]; break;
-                case GL_BGR: r = p[2]; g = p[1]; b = p[0]; break;
-                case GL_RGBA: r = p[0]; g = p[1]; b = p[2]; al = p[3]; break;
+            switch (*pf) {
+                case PixelFormat::Alpha: al = p[0]; break;
+                case PixelFormat::Luminance: r = g = b = p[0]; break;
+                case PixelFormat::LuminanceAlpha: r = g = b = p[0]; al = p[1]; break;
+                case PixelFormat::Rgb: r = p[0]; g = p[1]; b = p[2]; break;
+                case PixelFormat::Bgr: r = p[2]; g = p[1]; b = p[0]; break;
+                case PixelFormat::Rgba: r = p[0]; g = p[1]; b = p[2]; al = p[3]; break;
                 default: r = p[2]; g = p[1]; b = p[0]; al = p[3]; break;  // GL_BGRA
             }
             // The base internal format keeps some of them (table 3.15: L and I from R); GL_MODULATE (table 3.22)
@@ -203,12 +218,12 @@ TexImage GlTextures::unpack(const trace::Call& call) {
             // A), INTENSITY (I, I, I, I), RGB (R, G, B, 1).
             uint8_t* o = img.rgba.data() + (y * uint64_t(w) + x) * 4;
             switch (img.baseFormat) {
-                case GL_ALPHA: o[0] = o[1] = o[2] = 255; o[3] = al; break;
-                case GL_LUMINANCE: o[0] = o[1] = o[2] = r; o[3] = 255; break;
-                case GL_LUMINANCE_ALPHA: o[0] = o[1] = o[2] = r; o[3] = al; break;
-                case GL_INTENSITY: o[0] = o[1] = o[2] = o[3] = r; break;
-                case GL_RGB: o[0] = r; o[1] = g; o[2] = b; o[3] = 255; break;
-                default: o[0] = r; o[1] = g; o[2] = b; o[3] = al; break;
+                case InternalFormat::Alpha: o[0] = o[1] = o[2] = 255; o[3] = al; break;
+                case InternalFormat::Luminance: o[0] = o[1] = o[2] = r; o[3] = 255; break;
+                case InternalFormat::LuminanceAlpha: o[0] = o[1] = o[2] = r; o[3] = al; break;
+                case InternalFormat::Intensity: o[0] = o[1] = o[2] = o[3] = r; break;
+                case InternalFormat::Rgb: o[0] = r; o[1] = g; o[2] = b; o[3] = 255; break;
+                default: o[0] = r; o[1] = g; o[2] = b; o[3] = al; break;  // RGBA
             }
         }
     }
@@ -217,7 +232,7 @@ TexImage GlTextures::unpack(const trace::Call& call) {
 
 void GlTextures::compile(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0);
-    if (target == GL_PROXY_TEXTURE_2D) return;  // Mesa executes proxy uploads at once (they only query)
+    if (isTarget(target, TexTarget::Proxy2D)) return;  // Mesa executes proxy uploads at once (they only query)
     TexImage img = unpack(call);
     heldBytes_ += img.rgba.size();
     peakBytes_ = std::max(peakBytes_, heldBytes_);
@@ -235,8 +250,8 @@ void GlTextures::forget(const std::vector<trace::Call>& calls) {
 void GlTextures::texImage(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0);
     // GL 2.1 section 3.8.1: a proxy target only checks whether the image would fit; no texture changes.
-    if (target == GL_PROXY_TEXTURE_2D) return;
-    if (target != GL_TEXTURE_2D) fail(call, enumName(call.args[0], target) + ": not supported");
+    if (isTarget(target, TexTarget::Proxy2D)) return;
+    if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
     const int64_t level = call.args.at(1).toSInt();
     if (level < 0 || level > kMaxLevel) fail(call, "a level outside [0, 14] (GL_INVALID_VALUE)");
     const auto it = compiled_.find(call.no);
@@ -253,29 +268,33 @@ void GlTextures::texImage(const trace::Call& call) {
 
 void GlTextures::texParameter(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0), pname = uintArg(call, 1);
-    if (target != GL_TEXTURE_2D) fail(call, enumName(call.args[0], target) + ": not supported");
+    if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
     const double v = scalarArg(call, 2);
     const uint32_t e = uint32_t(v);
     Object& o = bound();
     o.built.reset();
     switch (pname) {
-        case GL_TEXTURE_MIN_FILTER:
-            if (e != GL_NEAREST && e != GL_LINEAR && e != GL_NEAREST_MIPMAP_NEAREST && e != GL_LINEAR_MIPMAP_NEAREST &&
-                e != GL_NEAREST_MIPMAP_LINEAR && e != GL_LINEAR_MIPMAP_LINEAR)
-                fail(call, "not a minification filter (GL_INVALID_ENUM)");
-            o.minFilter = e;
+        // GL 2.1 section 3.8.4: a value outside the parameter's table is GL_INVALID_ENUM.
+        case GL_TEXTURE_MIN_FILTER: {
+            const std::optional<TexMinFilter> f = enumFromGl<TexMinFilter>(e);
+            if (!f) fail(call, "not a minification filter (GL_INVALID_ENUM)");
+            o.minFilter = *f;
             return;
-        case GL_TEXTURE_MAG_FILTER:
-            if (e != GL_NEAREST && e != GL_LINEAR) fail(call, "not a magnification filter (GL_INVALID_ENUM)");
-            o.magFilter = e;
+        }
+        case GL_TEXTURE_MAG_FILTER: {
+            const std::optional<TexFilter> f = enumFromGl<TexFilter>(e);
+            if (!f) fail(call, "not a magnification filter (GL_INVALID_ENUM)");
+            o.magFilter = *f;
             return;
+        }
         case GL_TEXTURE_WRAP_S:
-        case GL_TEXTURE_WRAP_T:
-            if (e == GL_CLAMP_TO_BORDER) fail(call, "GL_CLAMP_TO_BORDER: not supported");
-            if (e != GL_REPEAT && e != GL_CLAMP && e != GL_CLAMP_TO_EDGE && e != GL_MIRRORED_REPEAT)
-                fail(call, "not a wrap mode (GL_INVALID_ENUM)");
-            (pname == GL_TEXTURE_WRAP_S ? o.wrapS : o.wrapT) = e;
+        case GL_TEXTURE_WRAP_T: {
+            const std::optional<TexWrap> w = enumFromGl<TexWrap>(e);
+            if (w == TexWrap::ClampToBorder) fail(call, "GL_CLAMP_TO_BORDER: not supported");
+            if (!w) fail(call, "not a wrap mode (GL_INVALID_ENUM)");
+            (pname == GL_TEXTURE_WRAP_S ? o.wrapS : o.wrapT) = *w;
             return;
+        }
         // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
         // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
         case GL_TEXTURE_BORDER_COLOR:
@@ -283,20 +302,20 @@ void GlTextures::texParameter(const trace::Call& call) {
         case GL_GENERATE_MIPMAP:
             if (v != 0) fail(call, "GL_GENERATE_MIPMAP: not supported");
             return;
-        default: fail(call, enumName(call.args[1], pname) + ": not supported");
+        default: fail(call, argName(call.args[1], pname) + ": not supported");
     }
 }
 
 void GlTextures::texEnv(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0), pname = uintArg(call, 1);
     if (target != GL_TEXTURE_ENV || (pname != GL_TEXTURE_ENV_MODE && pname != GL_TEXTURE_ENV_COLOR))
-        fail(call, enumName(call.args[0], target) + " " + enumName(call.args[1], pname) + ": not supported");
+        fail(call, argName(call.args[0], target) + " " + argName(call.args[1], pname) + ": not supported");
     if (pname == GL_TEXTURE_ENV_COLOR) return;  // used by GL_BLEND only (table 3.22)
     // lampa's renderers implement GL_MODULATE (docs/LAMPA_fixed_function.md rule T1); GL's default.
     const uint64_t mode = uint64_t(scalarArg(call, 2));
-    if (mode != GL_MODULATE) {
+    if (enumFromGl<TexEnvMode>(mode) != TexEnvMode::Modulate) {
         const trace::Value& a = call.args[2];
-        fail(call, enumName(a.kind() == trace::ValueKind::Array && !a.asArray().empty() ? a.asArray()[0] : a, mode) +
+        fail(call, enumName<TexEnvMode>(a.kind() == trace::ValueKind::Array && !a.asArray().empty() ? a.asArray()[0] : a, mode) +
                        ": not supported");
     }
 }
@@ -313,7 +332,11 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
     const auto base = o.levels.find(0);
     if (base == o.levels.end() || base->second.width == 0 || base->second.height == 0) return nullptr;
     const TexImage& b = base->second;
-    const bool mipmapped = isMipmapFilter(o.minFilter);
+    // The sampler the draw gets: GL's filters (table 3.20 splits the minification filter), the wraps below.
+    TexSampler sampler;
+    sampler.mag = o.magFilter;
+    setMinFilter(sampler, o.minFilter);
+    const bool mipmapped = sampler.mipmapped;
     if (mipmapped) {
         uint32_t w = b.width, h = b.height;
         for (int level = 1; w > 1 || h > 1; ++level) {
@@ -332,8 +355,8 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
         fail(call, "a texture matrix other than the identity: not supported");
     // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
     // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
-    const bool linear = o.magFilter == GL_LINEAR || isLinearWithinLevel(o.minFilter);
-    if (linear && (o.wrapS == GL_CLAMP || o.wrapT == GL_CLAMP))
+    const bool linear = sampler.mag == TexFilter::Linear || sampler.min == TexFilter::Linear;
+    if (linear && (o.wrapS == TexWrap::Clamp || o.wrapT == TexWrap::Clamp))
         fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
     if (o.built) return o.built;
 
@@ -350,12 +373,10 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
 
     auto t = std::make_shared<Texture>();
     t->name = which;
-    t->sampler.wrapS = wrapOf(o.wrapS);
-    t->sampler.wrapT = wrapOf(o.wrapT);
-    t->sampler.mag = o.magFilter == GL_LINEAR ? TexFilter::Linear : TexFilter::Nearest;
-    t->sampler.min = isLinearWithinLevel(o.minFilter) ? TexFilter::Linear : TexFilter::Nearest;
-    t->sampler.mipmapped = mipmapped;
-    t->sampler.mip = isLinearBetweenLevels(o.minFilter) ? TexFilter::Linear : TexFilter::Nearest;
+    // GL_CLAMP reaches here only under nearest filters: the edge texel, as GL_CLAMP_TO_EDGE.
+    sampler.wrapS = o.wrapS == TexWrap::Clamp ? TexWrap::ClampToEdge : o.wrapS;
+    sampler.wrapT = o.wrapT == TexWrap::Clamp ? TexWrap::ClampToEdge : o.wrapT;
+    t->sampler = sampler;
     TexLevel level0{b.width, b.height, b.rgba};
     if (!mipmapped) {
         t->levels.push_back(std::move(level0));

@@ -27,7 +27,7 @@ struct PixelUnpack {
 // GL's order (row 0 is t = 0, which is glTF's v = 0: the first row of the PNG).
 struct TexImage {
     uint32_t width = 0, height = 0;
-    uint32_t baseFormat = 0;  // GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB or GL_RGBA
+    InternalFormat baseFormat = InternalFormat::Rgba;  // a base format: Alpha, Luminance, LuminanceAlpha, Intensity, Rgb, Rgba
     std::vector<uint8_t> rgba;
 };
 
@@ -61,7 +61,9 @@ public:
     struct Saved {
         bool enabled = false;
         uint64_t bound = 0;
-        uint32_t minFilter = 0x2702, magFilter = 0x2601, wrapS = 0x2901, wrapT = 0x2901;
+        TexMinFilter minFilter = TexMinFilter::NearestMipmapLinear;
+        TexFilter magFilter = TexFilter::Linear;
+        TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
         PixelUnpack unpack;
     };
     Saved save() const;
@@ -75,9 +77,11 @@ public:
 private:
     struct Object {
         std::map<int, TexImage> levels;
-        uint32_t minFilter = 0x2702, magFilter = 0x2601;  // GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR (table 6.20)
-        uint32_t wrapS = 0x2901, wrapT = 0x2901;           // GL_REPEAT
-        std::shared_ptr<const Texture> built;              // forDraw's result until the object changes
+        // GL's defaults (table 6.20); GL_CLAMP is kept as set (forDraw resolves it or refuses).
+        TexMinFilter minFilter = TexMinFilter::NearestMipmapLinear;
+        TexFilter magFilter = TexFilter::Linear;
+        TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
+        std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
     void texImage(const trace::Call& call);
