@@ -23,25 +23,10 @@
 
 namespace lampa::reference::sequence {
 
-inline GLenum glFace(Face face) {
-    switch (face) {
-        case Face::Front: return GL_FRONT;
-        case Face::Back: return GL_BACK;
-        case Face::FrontAndBack: return GL_FRONT_AND_BACK;
-    }
-    return GL_FRONT_AND_BACK;
-}
-
-inline GLenum glColorMaterialMode(ColorMaterialMode mode) {
-    switch (mode) {
-        case ColorMaterialMode::Emission: return GL_EMISSION;
-        case ColorMaterialMode::Ambient: return GL_AMBIENT;
-        case ColorMaterialMode::Diffuse: return GL_DIFFUSE;
-        case ColorMaterialMode::Specular: return GL_SPECULAR;
-        case ColorMaterialMode::AmbientAndDiffuse:
-        case ColorMaterialMode::None: break;
-    }
-    return GL_AMBIENT_AND_DIFFUSE;
+// A lampa enum as the GL value GL's call takes: gl_enums' table (toGl), the one translation.
+template <typename E>
+GLenum glEnum(E value) {
+    return GLenum(toGl(value));
 }
 
 template <class Gl>
@@ -99,13 +84,11 @@ void setLightingState(Gl& gl, const GlState& state, const ViewSetup& view, const
 
     gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, &state.lightModel.ambient[0]);
     gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, state.lightModel.localViewer ? GL_TRUE : GL_FALSE);
-    gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, state.lightModel.colorControl == ColorControl::SeparateSpecular
-                                                     ? GL_SEPARATE_SPECULAR_COLOR
-                                                     : GL_SINGLE_COLOR);
+    gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GLint(glEnum(state.lightModel.colorControl)));
     setEnabled(gl, GL_LIGHTING, state.lighting);
     setEnabled(gl, GL_NORMALIZE, state.normalize);
     setEnabled(gl, GL_RESCALE_NORMAL, state.rescaleNormal);
-    gl.ShadeModel(state.shadeModel == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);
+    gl.ShadeModel(glEnum(state.shadeModel));
     // Provoking vertex: GL's default, the last vertex of a triangle (glProvokingVertex is left alone).
     endBlock(gl);
 }
@@ -147,12 +130,12 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
         gl.Disable(GL_CULL_FACE);
     } else {
         gl.Enable(GL_CULL_FACE);
-        gl.CullFace(r.cull == CullMode::Front ? GL_FRONT : r.cull == CullMode::Back ? GL_BACK : GL_FRONT_AND_BACK);
+        gl.CullFace(glEnum(r.cull));
     }
     const bool ccw = (r.frontFace == FrontFace::CCW) != reverseFrontFace;
-    gl.FrontFace(ccw ? GL_CCW : GL_CW);
+    gl.FrontFace(glEnum(ccw ? FrontFace::CCW : FrontFace::CW));
     gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, r.twoSide ? GL_TRUE : GL_FALSE);
-    gl.ShadeModel(r.shadeModel == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);  // the draw's (material 1.1, else scene)
+    gl.ShadeModel(glEnum(r.shadeModel));  // the draw's (material 1.1, else scene)
 
     // glMaterial ignores the components colour material tracks while GL_COLOR_MATERIAL is on, so set the
     // material with it off; enabling it afterwards makes the tracked components follow the colour array.
@@ -161,7 +144,7 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
     setMaterialFace(gl, GL_FRONT, r.material->gl.front);
     setMaterialFace(gl, GL_BACK, r.material->gl.back);
     if (r.material->gl.colorMaterialMode != ColorMaterialMode::None) {
-        gl.ColorMaterial(glFace(r.material->gl.colorMaterialFace), glColorMaterialMode(r.material->gl.colorMaterialMode));
+        gl.ColorMaterial(glEnum(r.material->gl.colorMaterialFace), glEnum(r.material->gl.colorMaterialMode));
         gl.Enable(GL_COLOR_MATERIAL);
     }
     endBlock(gl);
