@@ -1,5 +1,5 @@
-// GL enum values -> their names in <GL/gl.h>, for the calls `lampa export-gl` writes. Only the enums the
-// reference's sequence of calls passes (tools/reference/gl_draw_sequence.h, gl_textures.h). No GL calls.
+// GL enum values -> their names in <GL/gl.h>, for the calls `lampa export-gl` writes: gl_enums' table
+// (engine/gl/gl_enums.h glName) with "GL_" in front. No GL calls.
 #pragma once
 
 #include <string>
