@@ -4,26 +4,9 @@
 
 namespace lampa::gl_import {
 
-std::optional<PrimitiveMode> primitiveMode(uint64_t v) {
-    if (v > uint64_t(PrimitiveMode::Polygon)) return std::nullopt;
-    return PrimitiveMode(uint32_t(v));
-}
+std::optional<PrimitiveMode> primitiveMode(uint64_t v) { return enumFromGl<PrimitiveMode>(v); }
 
-const char* modeName(PrimitiveMode mode) {
-    switch (mode) {
-        case PrimitiveMode::Points: return "GL_POINTS";
-        case PrimitiveMode::Lines: return "GL_LINES";
-        case PrimitiveMode::LineLoop: return "GL_LINE_LOOP";
-        case PrimitiveMode::LineStrip: return "GL_LINE_STRIP";
-        case PrimitiveMode::Triangles: return "GL_TRIANGLES";
-        case PrimitiveMode::TriangleStrip: return "GL_TRIANGLE_STRIP";
-        case PrimitiveMode::TriangleFan: return "GL_TRIANGLE_FAN";
-        case PrimitiveMode::Quads: return "GL_QUADS";
-        case PrimitiveMode::QuadStrip: return "GL_QUAD_STRIP";
-        case PrimitiveMode::Polygon: return "GL_POLYGON";
-    }
-    return "?";
-}
+std::string modeName(PrimitiveMode mode) { return std::string("GL_") + toString(mode); }
 
 bool isSupported(PrimitiveMode mode) {
     switch (mode) {
@@ -54,7 +37,7 @@ std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool i
         // Triangles, strips and fans: the same rules as glTF's modes of the same numbers (gltf/gltf_primitive).
         case PrimitiveMode::Triangles:
         case PrimitiveMode::TriangleStrip:
-        case PrimitiveMode::TriangleFan: return gltf::triangulate(int(mode), count);
+        case PrimitiveMode::TriangleFan: return gltf::triangulate(int(toGl(mode)), count);
         case PrimitiveMode::Quads:
             out.reserve(size_t(count / 4) * 6);
             // Executed immediately under GL_SMOOTH, Mesa splits (a, b, c, d) into (a, b, c), (a, c, d) instead

@@ -8,17 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "gl/gl_enums.h"
+
 namespace lampa::gl_import {
 
-// The glBegin modes (GL 2.1 section 2.6.1), by their GL enum values.
-enum class PrimitiveMode : uint32_t {
-    Points = 0x0000, Lines = 0x0001, LineLoop = 0x0002, LineStrip = 0x0003, Triangles = 0x0004,
-    TriangleStrip = 0x0005, TriangleFan = 0x0006, Quads = 0x0007, QuadStrip = 0x0008, Polygon = 0x0009,
-};
+// The glBegin modes (GL 2.1 section 2.6.1) are gl_enums' PrimitiveMode (gl_import::PrimitiveMode as before).
+using lampa::PrimitiveMode;
 
 // The mode for a glBegin argument; nullopt for a value that is no primitive (GL_INVALID_ENUM).
 std::optional<PrimitiveMode> primitiveMode(uint64_t glEnum);
-const char* modeName(PrimitiveMode mode);
+// "GL_TRIANGLES", for messages and node names.
+std::string modeName(PrimitiveMode mode);
 
 // True for the modes lampa reproduces (triangles, strips, fans, quads, quad strips, polygons); points and
 // lines are refused: lampa's loader and renderers draw no point or line primitive.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "gl/gl_enums.h"
 #include "io/error.h"
 #include "gltf/gltf_accessor.h"
 #include "gltf/gltf_limits.h"
@@ -19,14 +20,10 @@ std::vector<float> readFloats(const tinygltf::Model& model, int accessor) {
     return out;
 }
 
+// glTF's primitive modes are GL's (glTF 2.0 section 3.7.2.1): their names are gl_enums'.
 const char* modeName(int mode) {
-    switch (mode) {
-        case TINYGLTF_MODE_POINTS: return "POINTS";
-        case TINYGLTF_MODE_LINE: return "LINES";
-        case TINYGLTF_MODE_LINE_LOOP: return "LINE_LOOP";
-        case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
-        default: return "?";
-    }
+    const std::optional<PrimitiveMode> m = mode < 0 ? std::nullopt : enumFromGl<PrimitiveMode>(uint32_t(mode));
+    return m ? toString(*m) : "?";
 }
 
 }  // namespace
