@@ -117,18 +117,20 @@ TEST(GlGroups, CapabilitiesAreDistinctAndNamed) {
     GlGroups defaults;
     for (const Capability& c : capabilities()) {
         EXPECT_NE(std::string(c.name), "") << c.gl;
-        for (uint32_t i = 0; i < c.count; ++i) {
-            EXPECT_TRUE(values.insert(c.gl + i).second) << c.name << " overlaps another entry";
-            size_t index = 99;
-            EXPECT_EQ(findCapability(c.gl + i, &index), &c);
-            EXPECT_EQ(index, i);
-            // GL 2.1 table 6.*: every switch is off at start except GL_DITHER and GL_MULTISAMPLE.
-            const bool on = c.field(defaults, i);
-            EXPECT_EQ(on, c.gl == GL_DITHER || c.gl == GL_MULTISAMPLE) << c.name;
-        }
+        EXPECT_TRUE(values.insert(c.gl).second) << c.name << " twice";
+        EXPECT_EQ(findCapability(c.gl), &c);
+        EXPECT_EQ(glName(c.gl), std::string(c.name));  // the one name table of capabilities
+        // GL 2.1 table 6.*: every switch is off at start except GL_DITHER and GL_MULTISAMPLE.
+        const bool on = c.field(defaults);
+        EXPECT_EQ(on, c.gl == GL_DITHER || c.gl == GL_MULTISAMPLE) << c.name;
+        // Each switch is its own field: setting it changes that one switch only.
+        GlGroups g;
+        c.field(g) = !on;
+        for (const Capability& other : capabilities())
+            if (&other != &c) EXPECT_EQ(other.field(g), other.field(defaults)) << c.name << " moves " << other.name;
     }
-    EXPECT_EQ(findCapability(GL_LIGHT0 + 7, nullptr)->name, std::string("LIGHT0"));
-    EXPECT_EQ(findCapability(GL_TEXTURE_2D, nullptr), nullptr);  // lives with the texture objects
+    EXPECT_EQ(findCapability(GL_LIGHT0 + 7)->name, std::string("LIGHT7"));
+    EXPECT_EQ(findCapability(GL_TEXTURE_2D), nullptr);  // lives with the texture objects
 }
 
 TEST(GlGroups, EnableRefusalsNameTheCapability) {

@@ -2,6 +2,8 @@
 // written out here so that engine/gl needs no GL header.
 #include "gl/gl_enums.h"
 
+#include "gl/gl_groups.h"
+
 namespace lampa {
 namespace {
 
@@ -118,12 +120,9 @@ struct GlName {
     const char* name;
 };
 constexpr GlName kOtherNames[] = {
-    // glEnable / glDisable capabilities (GL_BLEND, GL_TEXTURE_2D: in TexEnvMode, TexTarget) and
-    // glEnableClientState's arrays (GL 2.1 sections 2.8, 6.1.1)
-    {0x0BD0, "DITHER"}, {0x809D, "MULTISAMPLE"}, {0x0B71, "DEPTH_TEST"}, {0x0B50, "LIGHTING"},
-    {0x0BA1, "NORMALIZE"}, {0x803A, "RESCALE_NORMAL"}, {0x0B44, "CULL_FACE"}, {0x0B57, "COLOR_MATERIAL"},
-    {0x0BC0, "ALPHA_TEST"}, {0x4000, "LIGHT0"}, {0x4001, "LIGHT1"}, {0x4002, "LIGHT2"}, {0x4003, "LIGHT3"},
-    {0x4004, "LIGHT4"}, {0x4005, "LIGHT5"}, {0x4006, "LIGHT6"}, {0x4007, "LIGHT7"}, {0x8074, "VERTEX_ARRAY"},
+    // glEnableClientState's arrays and the one array type no DataType holds (GL 2.1 section 2.8); glEnable's
+    // capabilities are gl_groups.cpp's table
+    {0x140A, "DOUBLE"}, {0x8074, "VERTEX_ARRAY"},
     {0x8075, "NORMAL_ARRAY"}, {0x8076, "COLOR_ARRAY"}, {0x8078, "TEXTURE_COORD_ARRAY"},
     // glLight, glLightModel, glMaterial pnames (GL 2.1 section 2.14.1, table 2.10)
     {0x1203, "POSITION"}, {0x1204, "SPOT_DIRECTION"}, {0x1205, "SPOT_EXPONENT"}, {0x1206, "SPOT_CUTOFF"},
@@ -178,6 +177,7 @@ const char* glName(uint32_t gl) {
                             nameIn<TexEnvMode>, nameIn<PixelFormat>, nameIn<InternalFormat>, nameIn<DataType>,
                             nameIn<PrimitiveMode>})
         if (const char* n = find(gl)) return n;
+    if (const Capability* c = findCapability(gl)) return c->name;
     for (const GlName& n : kOtherNames)
         if (n.gl == gl) return n.name;
     return nullptr;

@@ -197,9 +197,8 @@ struct GlGroups {
     bool operator==(const GlGroups&) const = default;
 };
 
-// One glEnable capability (GL 2.1 table 6.* "Get value"): its GL value (the first of `count` consecutive ones:
-// GL_LIGHT0..7, GL_CLIP_PLANE0..5), its GL name, the switch it sets (index i of the `count`), and how lampa
-// treats it:
+// One glEnable capability (GL 2.1 table 6.* "Get value"): its GL value, its GL name (the one table of
+// capability names: glName and the importer's messages read it), the switch it sets, and how lampa treats it:
 //   Drawn     lampa reproduces the state the switch turns on;
 //   NoEffect  the switch changes no pixel of what lampa draws (llvmpipe does not dither; the traced visuals
 //             have no multisample buffers; line and point switches act only on lines and points, which
@@ -208,16 +207,15 @@ struct GlGroups {
 struct Capability {
     enum class Use : uint8_t { Drawn, NoEffect, Refused };
     uint32_t gl;
-    uint32_t count;
     const char* name;  // without "GL_"
     Use use;
-    bool& (*field)(GlGroups& g, size_t i);
+    bool& (*field)(GlGroups& g);
 };
 
 // Every capability the machine keeps a switch for, by GL value. GL_TEXTURE_2D is not here: it lives with the
 // texture objects (gl_import/textures.h).
 std::span<const Capability> capabilities();
-// The entry of GL value `cap` and its index in it; nullptr for a capability lampa keeps no switch for.
-const Capability* findCapability(uint64_t cap, size_t* index);
+// The entry of GL value `cap`; nullptr for a capability lampa keeps no switch for.
+const Capability* findCapability(uint64_t cap);
 
 }  // namespace lampa

@@ -55,8 +55,7 @@ void GlMachine::onPopAttrib(const Context& c) {
     if (m & GL_LIST_BIT) state_.list = saved.list;
     if (m & GL_ENABLE_BIT) {
         // Every glEnable switch, from gl/gl_groups.cpp's one list of them.
-        for (const Capability& cap : capabilities())
-            for (size_t i = 0; i < cap.count; ++i) cap.field(state_, i) = cap.field(saved, i);
+        for (const Capability& cap : capabilities()) cap.field(state_) = cap.field(saved);
         textures_.restoreEnable(a.textures);  // GL_TEXTURE_2D
     }
     if (m & GL_TEXTURE_BIT) textures_.restoreTextureBit(a.textures);

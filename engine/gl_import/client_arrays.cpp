@@ -33,18 +33,10 @@ size_t typeBytes(uint64_t type) {
     }
 }
 
-const char* typeName(uint64_t type) {
-    switch (type) {
-        case GL_BYTE: return "GL_BYTE";
-        case GL_UNSIGNED_BYTE: return "GL_UNSIGNED_BYTE";
-        case GL_SHORT: return "GL_SHORT";
-        case GL_UNSIGNED_SHORT: return "GL_UNSIGNED_SHORT";
-        case GL_INT: return "GL_INT";
-        case GL_UNSIGNED_INT: return "GL_UNSIGNED_INT";
-        case GL_FLOAT: return "GL_FLOAT";
-        case GL_DOUBLE: return "GL_DOUBLE";
-        default: return "?";
-    }
+// "GL_FLOAT", for messages (gl/gl_enums.h glName); "?" for a value GL does not name as a type.
+std::string typeName(uint64_t type) {
+    const char* n = type <= UINT32_MAX ? glName(uint32_t(type)) : nullptr;
+    return n && typeBytes(type) ? std::string("GL_") + n : "?";
 }
 
 // One component as stored (little-endian host memory, as the tracer copied it), as a double.
@@ -221,7 +213,7 @@ void GlMachine::arrayPointer(const trace::Call& call, ClientArray& a, int size, 
     else if (n == "glNormalPointer") typeOk = type == GL_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
     else if (n == "glColorPointer") typeOk = typeBytes(type) != 0;
     else typeOk = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;  // glTexCoordPointer
-    if (!typeOk) fail(call, std::string("type ") + typeName(type) + " (GL_INVALID_ENUM)");
+    if (!typeOk) fail(call, "type " + typeName(type) + " (GL_INVALID_ENUM)");
     const int minSize = n == "glTexCoordPointer" ? 1 : n == "glColorPointer" || n == "glNormalPointer" ? 3 : 2;
     if (size < minSize || size > 4) fail(call, "size " + std::to_string(size) + " (GL_INVALID_VALUE)");
     if (stride < 0 || stride > std::numeric_limits<int32_t>::max()) fail(call, "a negative stride (GL_INVALID_VALUE)");

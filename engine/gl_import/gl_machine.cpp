@@ -105,17 +105,7 @@ void GlMachine::countVertices(const trace::Call& call, uint64_t vertices) {
 }
 
 void GlMachine::fail(const trace::Call& call, const std::string& what) const {
-    const std::string message = trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what;
-    // The one rule of what --skip-unsupported may skip: a refusal whose reason ends in "not supported" or
-    // "not supported yet" (something lampa does not reproduce). Malformed input (GL errors, unbalanced
-    // glBegin/glEnd, stack overflow, bad lists) never is; GL 1.5+/2.0 programs throw InputError directly
-    // (client_arrays.cpp).
-    const auto endsWith = [&](const char* p) {
-        const size_t k = std::strlen(p);
-        return what.size() >= k && what.compare(what.size() - k, k, p) == 0;
-    };
-    if (endsWith("not supported") || endsWith("not supported yet")) throw UnsupportedCall(message);
-    throw InputError(message);
+    refuse(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what, what);
 }
 
 void GlMachine::runOrSkip(const trace::Call& call, uint64_t callNo, int listDepth, const std::function<void()>& body) {

@@ -23,6 +23,7 @@
 #include "gl_import/client_arrays.h"
 #include "gl_import/import_limits.h"
 #include "gl_import/primitive_assembly.h"
+#include "gl_import/refusal.h"
 #include "gl_import/textures.h"
 #include "trace/trace_value.h"
 
@@ -57,12 +58,6 @@ struct ImportedFrame {
     glm::ivec2 viewport{0, 0};
     glm::vec4 clearColor{0, 0, 0, 0};
     std::vector<ImportedDraw> draws;
-};
-
-// A refusal of something lampa does not reproduce yet (its reason ends in "not supported" or "not supported
-// yet"), as opposed to malformed input: the kind `import-trace --skip-unsupported` may skip.
-struct UnsupportedCall : InputError {
-    using InputError::InputError;
 };
 
 // A call skipped under --skip-unsupported: its number and the refusal it would have been.

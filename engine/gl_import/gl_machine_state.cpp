@@ -21,7 +21,7 @@ constexpr size_t kMaxTextureMatrixDepth = 10;  // Mesa MAX_TEXTURE_STACK_DEPTH
 
 glm::vec4 vec4Of(const std::vector<double>& v) { return glm::vec4(float(v[0]), float(v[1]), float(v[2]), float(v[3])); }
 
-std::string capName(uint64_t cap) {
+std::string hexName(uint64_t cap) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "0x%04llx", static_cast<unsigned long long>(cap));
     return buf;
@@ -102,20 +102,18 @@ void GlMachine::onDisable(const Context& c) { setSwitch(c.call, c.call.args.at(0
 
 void GlMachine::setSwitch(const trace::Call& call, uint64_t cap, bool on) {
     if (cap == GL_TEXTURE_2D) return textures_.enable(on);  // with the texture objects (textures.h)
-    size_t index = 0;
-    const Capability* entry = findCapability(cap, &index);
+    const Capability* entry = findCapability(cap);
     // A capability the machine keeps no switch for, or one whose use lampa refuses, is off by default and
     // refused when enabled, so disabling it changes nothing.
     if (on && (!entry || entry->use == Capability::Use::Refused)) {
         std::string name;
-        if (entry) name = "GL_" + std::string(entry->name).substr(0, std::string(entry->name).size() - (entry->count > 1));
-        if (entry && entry->count > 1) name += std::to_string(index);
-        if (name.empty() && call.args.at(0).kind() == trace::ValueKind::Enum)
-            name = std::string(call.args[0].asEnum().sig->nameOf(int64_t(cap)));
-        fail(call, (name.empty() ? capName(cap) : name) + ": not supported");
+        if (entry) name = std::string("GL_") + entry->name;
+        else if (call.args.at(0).kind() == trace::ValueKind::Enum) name = std::string(call.args[0].asEnum().sig->nameOf(int64_t(cap)));
+        if (name.empty() && cap <= UINT32_MAX && glName(uint32_t(cap))) name = std::string("GL_") + glName(uint32_t(cap));
+        fail(call, (name.empty() ? hexName(cap) : name) + ": not supported");
     }
     if (!entry) return;
-    entry->field(state_, index) = on;
+    entry->field(state_) = on;
     // glEnable(GL_COLOR_MATERIAL) copies the current colour at once (Mesa).
     if (cap == GL_COLOR_MATERIAL) colorMaterialTrack();
 }

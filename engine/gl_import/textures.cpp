@@ -1,6 +1,8 @@
 // Texture calls as GL 2.1 (Mesa 22.3) executes them, for unsigned-byte 2D textures sampled with GL_MODULATE.
 #include "gl_import/textures.h"
 
+#include "gl_import/refusal.h"
+
 #include <GL/gl.h>
 #include <GL/glext.h>
 
@@ -105,7 +107,8 @@ bool GlTextures::handles(const std::string& n) {
 }
 
 void GlTextures::fail(const trace::Call& call, const std::string& what) const {
-    throw InputError(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what);
+    // The importer's one rule (refusal.h): "not supported" may be skipped, malformed input never.
+    refuse(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what, what);
 }
 
 void GlTextures::charge(const trace::Call& call, uint64_t bytes) {
