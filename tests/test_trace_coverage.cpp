@@ -117,6 +117,22 @@ TEST_F(TraceCoverage, AMaterialChangeInsideATriangleIsSkippableAndSkipsTheWholeD
     EXPECT_EQ(c.frames[0].draws, 0u);
 }
 
+// Texture refusals follow the importer's one skip rule (gl_import/refusal.h): "not supported" is counted and
+// skipped, a GL error is the stop.
+TEST_F(TraceCoverage, TextureRefusalsAreSkippableLikeTheOthers) {
+    SyntheticTrace t;
+    t.start().call("glBindTexture", {uint64_t(GL_TEXTURE_2D), 1ull});
+    t.call("glTexParameteri", {uint64_t(GL_TEXTURE_2D), uint64_t(GL_TEXTURE_WRAP_S), uint64_t(GL_CLAMP_TO_BORDER)});
+    triangle(t);
+    swap(t);
+    const gl_import::Coverage c = gl_import::traceCoverage(t.write(dir_ / "t.trace"));
+    ASSERT_FALSE(c.stop) << *c.stop;
+    ASSERT_EQ(c.frames[0].refusals.size(), 1u);
+    EXPECT_EQ(c.frames[0].refusals[0].function, "glTexParameteri");
+    EXPECT_EQ(c.frames[0].refusals[0].reason, "GL_CLAMP_TO_BORDER: not supported");
+    EXPECT_EQ(c.frames[0].draws, 1u);
+}
+
 TEST_F(TraceCoverage, TheCommandPrintsFramesAndTheSummaryAndJson) {
     const std::string trace = program().write(dir_ / "t.trace");
     const CommandResult text = runCommand(std::string(LAMPA_BINARY) + " trace-info '" + trace + "' --coverage");
