@@ -150,6 +150,9 @@ void GlTextures::pixelStore(const trace::Call& call) {
     const uint64_t pname = uintArg(call, 0);
     const double v = scalarArg(call, 1);
     if (!(v >= 0)) fail(call, "a negative value (GL_INVALID_VALUE)");
+    // The parameter is a GLint (glPixelStoref's is converted to one): a larger value names no unpack state, and
+    // converting it would be undefined behaviour (found by the trace fuzzer).
+    if (v > 2147483647.0) fail(call, "a value past GLint's range (GL_INVALID_VALUE)");
     const int64_t i = call.name().ends_with("f") ? int64_t(v + 0.5) : int64_t(v);  // glPixelStoref rounds
     switch (pname) {
         case GL_UNPACK_ALIGNMENT:
