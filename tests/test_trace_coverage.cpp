@@ -151,6 +151,37 @@ TEST_F(TraceCoverage, TheCommandPrintsFramesAndTheSummaryAndJson) {
     EXPECT_TRUE(j["stop"].is_null());
 }
 
+// import-trace says what to try next at a refusal, groups what --skip-unsupported skipped, and names the
+// skipped calls when a refusal it cannot skip stops the run (issue 21 item 3).
+TEST_F(TraceCoverage, ImportTraceSaysWhatToTryNextAndGroupsWhatItSkipped) {
+    const std::string trace = program().write(dir_ / "t.trace");
+    const std::string out = (dir_ / "s.gltf").string();
+    const std::string cmd = std::string(LAMPA_BINARY) + " import-trace '" + trace + "' -o '" + out + "' --frame 1";
+    const CommandResult refused = runCommand(cmd);
+    EXPECT_EQ(refused.status, 2) << refused.output;
+    EXPECT_NE(refused.output.find("glEnable: GL_BLEND: not supported (lampa import-trace --skip-unsupported skips such "
+                                  "calls, the scene marked approximate; lampa trace-info TRACE --coverage lists"),
+              std::string::npos) << refused.output;
+    const CommandResult skipped = runCommand(cmd + " --skip-unsupported");
+    EXPECT_EQ(skipped.status, 0) << skipped.output;
+    EXPECT_NE(skipped.output.find("skipped, by kind: glEnable: GL_BLEND: not supported \u00d72, first at call " +
+                                  std::to_string(blendCall_)), std::string::npos) << skipped.output;
+    EXPECT_NE(skipped.output.find("skipped, by kind: glBegin: GL_LINES: not supported \u00d72"), std::string::npos)
+        << skipped.output;
+
+    SyntheticTrace t;
+    t.start().call("glEnable", {uint64_t(GL_BLEND)});
+    const uint64_t blend = t.next() - 1;
+    t.call("glUseProgram", {3ull});
+    const std::string stopTrace = t.write(dir_ / "stop.trace");
+    const CommandResult stopped = runCommand(std::string(LAMPA_BINARY) + " import-trace '" + stopTrace + "' -o '" + out +
+                                             "' --skip-unsupported");
+    EXPECT_EQ(stopped.status, 2) << stopped.output;
+    EXPECT_NE(stopped.output.find("shaders (GL 2.0): not supported; before it 1 calls were skipped: glEnable: GL_BLEND: "
+                                  "not supported \u00d71 first at " + std::to_string(blend)),
+              std::string::npos) << stopped.output;
+}
+
 TEST_F(TraceCoverage, StateAtACallShowsEveryGroupAsGlHoldsIt) {
     SyntheticTrace t;
     t.start()

@@ -44,6 +44,20 @@ struct FrameGrouper {
 
 }  // namespace
 
+std::vector<RefusalKind> groupSkipped(const std::vector<SkippedCall>& skipped) {
+    FrameGrouper g;
+    for (const SkippedCall& s : skipped) g.add(s);
+    return std::move(g.frame.refusals);
+}
+
+std::string kindsText(const std::vector<RefusalKind>& kinds) {
+    std::string s;
+    for (size_t i = 0; i < kinds.size(); ++i)
+        s += (i ? ", " : "") + kinds[i].function + ": " + kinds[i].reason + " \u00d7" + std::to_string(kinds[i].count) +
+             " first at " + std::to_string(kinds[i].firstCall);
+    return s;
+}
+
 Coverage traceCoverage(const std::string& tracePath, const ImportLimits& limits) {
     auto reader = trace::TraceReader::openFile(tracePath);
     GlMachine machine(tracePath, /*skipUnsupported=*/true, limits);
@@ -115,14 +129,11 @@ std::string coverageSummary(const Coverage& c) {
     if (kinds.empty()) {
         s = range + ": 0 refusals";
     } else {
+        std::vector<RefusalKind> ordered;
+        for (const std::string& key : order) ordered.push_back(kinds[key]);
         s = range + ": " + std::to_string(kinds.size()) + (kinds.size() == 1 ? " kind" : " kinds") +
-            " of call refused in " + std::to_string(framesRefused) + (framesRefused == 1 ? " frame (" : " frames (");
-        for (size_t i = 0; i < order.size(); ++i) {
-            const RefusalKind& k = kinds[order[i]];
-            s += (i ? ", " : "") + k.function + ": " + k.reason + " \u00d7" + std::to_string(k.count) + " first at " +
-                 std::to_string(k.firstCall);
-        }
-        s += ")";
+            " of call refused in " + std::to_string(framesRefused) + (framesRefused == 1 ? " frame (" : " frames (") +
+            kindsText(ordered) + ")";
     }
     if (c.stop) s += "; stopped in frame " + std::to_string(*c.stopFrame) + ", not skippable: " + *c.stop;
     return s;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gl_import/gl_machine.h"
 #include "gl_import/import_limits.h"
 
 namespace lampa::gl_import {
@@ -38,6 +39,11 @@ struct Coverage {
     std::optional<uint64_t> stopFrame;
     bool cut = false;  // the trace ends inside an event (read up to the cut)
 };
+
+// The skipped calls grouped by function and reason, in order of first call (the coverage's grouping).
+std::vector<RefusalKind> groupSkipped(const std::vector<SkippedCall>& skipped);
+// "glEnable: GL_BLEND: not supported ×12 first at 43, glBegin: GL_LINES: not supported ×2 first at 50".
+std::string kindsText(const std::vector<RefusalKind>& kinds);
 
 // Throws InputError only for a trace the reader cannot read; what GlMachine refuses is in the result.
 Coverage traceCoverage(const std::string& tracePath, const ImportLimits& limits = {});

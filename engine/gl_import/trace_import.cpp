@@ -1,10 +1,19 @@
 #include "gl_import/trace_import.h"
 
+#include "gl_import/trace_coverage.h"
 #include "io/error.h"
 #include "trace/trace_frames.h"
 #include "trace/trace_reader.h"
 
 namespace lampa::gl_import {
+namespace {
+
+// What a porting user can do about a call lampa does not reproduce (issue 21: a refusal says what to try next).
+constexpr const char* kNextSteps =
+    " (lampa import-trace --skip-unsupported skips such calls, the scene marked approximate; lampa trace-info "
+    "TRACE --coverage lists every call lampa would refuse, frame by frame)";
+
+}  // namespace
 
 ImportResult importTrace(const ImportRequest& req) {
     auto reader = trace::TraceReader::openFile(req.tracePath);
@@ -19,7 +28,18 @@ ImportResult importTrace(const ImportRequest& req) {
         // The trace ended inside this call (entered, never returned): its arguments are whole, but what it
         // did is unknown -- except for a swap, which ends its frame as apitrace and `trace-info` count it.
         if ((call->flags & trace::call_flag::kIncomplete) && !swap) break;
-        if (!swap) machine.execute(*call);
+        if (!swap) {
+            try {
+                machine.execute(*call);
+            } catch (const UnsupportedCall& e) {  // only without skipping: say what to try next
+                throw InputError(std::string(e.what()) + kNextSteps);
+            } catch (const InputError& e) {
+                // A refusal --skip-unsupported cannot skip, after some that it did: the ones skipped so far, grouped.
+                if (machine.skippedCount() == 0) throw;
+                throw InputError(std::string(e.what()) + "; before it " + std::to_string(machine.skippedCount()) +
+                                 " calls were skipped: " + kindsText(groupSkipped(machine.skipped())));
+            }
+        }
         const bool done = req.call ? call->no == *req.call : (swap && frameNo == targetFrame);
         if (done) {
             if (!machine.hasContext())

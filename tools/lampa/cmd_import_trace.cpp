@@ -10,6 +10,7 @@
 #include "io/error.h"
 #include "io/output_files.h"
 #include "gl_import/gltf_export.h"
+#include "gl_import/trace_coverage.h"
 #include "gl_import/trace_import.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
@@ -70,6 +71,11 @@ int importTrace(int argc, char** argv) {
     if (r.skippedCount > r.skipped.size())
         std::fprintf(stderr, "skipped: %llu more calls not listed\n",
                      static_cast<unsigned long long>(r.skippedCount - r.skipped.size()));
+    // The same calls grouped (trace-info --coverage's grouping): what the approximation left out, at a glance.
+    for (const gl_import::RefusalKind& k : gl_import::groupSkipped(r.skipped))
+        std::fprintf(stderr, "skipped, by kind: %s: %s \u00d7%llu, first at call %llu\n", k.function.c_str(),
+                     k.reason.c_str(), static_cast<unsigned long long>(k.count),
+                     static_cast<unsigned long long>(k.firstCall));
     const gl_import::GltfFiles files = gl_import::exportGltf(
         r.frame, {tracePath, r.frameNo, r.lastCall, r.skipped, r.skippedCount}, out, binPath.filename().string());
     outputs.write(out, files.json);
