@@ -135,10 +135,10 @@ TEST(GlGroups, CapabilitiesAreDistinctAndNamed) {
 
 TEST(GlGroups, EnableRefusalsNameTheCapability) {
     Machine t;
-    EXPECT_EQ(t.refusal("glEnable", {u(GL_BLEND)}), "t.trace: call 1 glEnable: GL_BLEND: not supported");
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_FOG)}), "t.trace: call 1 glEnable: GL_FOG: not supported");
     EXPECT_EQ(t.refusal("glEnable", {u(GL_CLIP_PLANE0 + 3)}), "t.trace: call 2 glEnable: GL_CLIP_PLANE3: not supported");
     EXPECT_EQ(t.refusal("glEnable", {u(0x1234)}), "t.trace: call 3 glEnable: 0x1234: not supported");
-    EXPECT_EQ(t.refusal("glDisable", {u(GL_BLEND)}), "");  // off already: nothing changes
+    EXPECT_EQ(t.refusal("glDisable", {u(GL_FOG)}), "");  // off already: nothing changes
     EXPECT_EQ(t.refusal("glEnable", {u(GL_LINE_SMOOTH)}), "");  // no effect on what lampa draws
     EXPECT_TRUE(t.m.state().line.smooth);
 }
@@ -151,10 +151,10 @@ TEST(GlGroups, PopAttribRestoresTheGroupsOfItsMaskOnly) {
     t.call("glPointSize", {f(5)});
     t.call("glDepthFunc", {u(GL_LEQUAL)});
     EXPECT_EQ(t.m.state().line.width, 3.0f);
-    EXPECT_EQ(t.m.state().color.dstRGB, BlendFactor::OneMinusSrcAlpha);
+    EXPECT_EQ(t.m.state().color.blend.dstRGB, BlendFactor::OneMinusSrcAlpha);
     t.call("glPopAttrib", {});
     EXPECT_EQ(t.m.state().line.width, 1.0f);                         // GL_LINE_BIT
-    EXPECT_EQ(t.m.state().color.srcRGB, BlendFactor::One);           // GL_COLOR_BUFFER_BIT
+    EXPECT_EQ(t.m.state().color.blend.srcRGB, BlendFactor::One);     // GL_COLOR_BUFFER_BIT
     EXPECT_EQ(t.m.state().point.size, 5.0f);                         // GL_POINT_BIT: not in the mask
     EXPECT_EQ(t.m.state().depth.func, CompareFunc::LessEqual);       // GL_DEPTH_BUFFER_BIT: not in the mask
 }
@@ -199,7 +199,7 @@ TEST(GlGroups, InvalidEnumsGoThroughTheTable) {
     t.call("glBlendFunc", {u(GL_ONE), u(GL_SRC_ALPHA_SATURATE)});
     t.call("glLineWidth", {f(-2)});
     EXPECT_EQ(t.m.state().depth.func, CompareFunc::Less);
-    EXPECT_EQ(t.m.state().color.dstRGB, BlendFactor::Zero);
+    EXPECT_EQ(t.m.state().color.blend.dstRGB, BlendFactor::Zero);
     EXPECT_EQ(t.m.state().line.width, 1.0f);
     t.call("glDepthFunc", {u(GL_GEQUAL)});
     EXPECT_EQ(t.m.state().depth.func, CompareFunc::GreaterEqual);

@@ -37,7 +37,8 @@ TEST(PipelineVariants, EveryVariantLinksWithoutValidationMessages) {
                                                .separateSpecular = (bits & 4u) != 0,
                                                .alphaTest = (bits & 8u) != 0},
                                     .vertex = vertex,
-                                    .blend = blend};
+                                    .depth = sceneDepth(blend),
+                                    .blend = sceneBlend(blend)};
                     SCOPED_TRACE("flat " + std::to_string(flat) + " bits " + std::to_string(bits));
                     const VkPipeline p = pipelines.get(key);
                     EXPECT_NE(p, VK_NULL_HANDLE);

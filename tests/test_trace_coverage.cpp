@@ -38,9 +38,9 @@ protected:
         t.start();
         triangle(t);
         swap(t);
-        t.call("glClear", {0x4100ull}).call("glEnable", {uint64_t(GL_BLEND)});
-        blendCall_ = t.next() - 1;
-        triangle(t).call("glDisable", {uint64_t(GL_BLEND)}).call("glEnable", {uint64_t(GL_BLEND)});
+        t.call("glClear", {0x4100ull}).call("glEnable", {uint64_t(GL_FOG)});
+        fogCall_ = t.next() - 1;
+        triangle(t).call("glDisable", {uint64_t(GL_FOG)}).call("glEnable", {uint64_t(GL_FOG)});
         t.call("glNewList", {1ull, uint64_t(GL_COMPILE_AND_EXECUTE)});
         linesCall_ = t.next();
         triangle(t, GL_LINES).call("glEndList").call("glCallList", {1ull});
@@ -50,7 +50,7 @@ protected:
         return t;
     }
     fs::path dir_;
-    uint64_t blendCall_ = 0, linesCall_ = 0, listCall_ = 0;
+    uint64_t fogCall_ = 0, linesCall_ = 0, listCall_ = 0;
 };
 
 TEST_F(TraceCoverage, GroupsEachFramesRefusalsByFunctionAndReason) {
@@ -62,9 +62,9 @@ TEST_F(TraceCoverage, GroupsEachFramesRefusalsByFunctionAndReason) {
     const auto& r = c.frames[1].refusals;
     ASSERT_EQ(r.size(), 2u);
     EXPECT_EQ(r[0].function, "glEnable");
-    EXPECT_EQ(r[0].reason, "GL_BLEND: not supported");
+    EXPECT_EQ(r[0].reason, "GL_FOG: not supported");
     EXPECT_EQ(r[0].count, 2u);
-    EXPECT_EQ(r[0].firstCall, blendCall_);
+    EXPECT_EQ(r[0].firstCall, fogCall_);
     // The glBegin of GL_LINES, met while the list is compiled and executed and again when it is called: the
     // second counted at the glCallList that ran it.
     EXPECT_EQ(r[1].function, "glBegin");
@@ -75,7 +75,7 @@ TEST_F(TraceCoverage, GroupsEachFramesRefusalsByFunctionAndReason) {
     EXPECT_EQ(c.frames[1].draws, 2u);
     const std::string s = gl_import::coverageSummary(c);
     EXPECT_NE(s.find("frames 0-1: "), std::string::npos) << s;
-    EXPECT_NE(s.find("glEnable: GL_BLEND: not supported \u00d72 first at " + std::to_string(blendCall_)), std::string::npos) << s;
+    EXPECT_NE(s.find("glEnable: GL_FOG: not supported \u00d72 first at " + std::to_string(fogCall_)), std::string::npos) << s;
     EXPECT_FALSE(c.stop);
 }
 
@@ -139,14 +139,14 @@ TEST_F(TraceCoverage, TheCommandPrintsFramesAndTheSummaryAndJson) {
     EXPECT_EQ(text.status, 0) << text.output;
     EXPECT_NE(text.output.find("frame 0: "), std::string::npos) << text.output;
     EXPECT_NE(text.output.find("0 refusals"), std::string::npos) << text.output;
-    EXPECT_NE(text.output.find("  glEnable: GL_BLEND: not supported \u00d72, first at call " + std::to_string(blendCall_)),
+    EXPECT_NE(text.output.find("  glEnable: GL_FOG: not supported \u00d72, first at call " + std::to_string(fogCall_)),
               std::string::npos) << text.output;
     EXPECT_NE(text.output.find("coverage: frames 0-1: 2 kinds of call refused in 1 frame ("), std::string::npos) << text.output;
     const CommandResult json = runCommand(std::string(LAMPA_BINARY) + " trace-info '" + trace + "' --coverage --json 2>/dev/null");
     ASSERT_EQ(json.status, 0) << json.output;
     const nlohmann::json j = nlohmann::json::parse(json.output);
     EXPECT_EQ(j["frames"].size(), 2u);
-    EXPECT_EQ(j["frames"][1]["refusals"][0]["reason"], "GL_BLEND: not supported");
+    EXPECT_EQ(j["frames"][1]["refusals"][0]["reason"], "GL_FOG: not supported");
     EXPECT_EQ(j["frames"][1]["refusals"][0]["count"], 2);
     EXPECT_TRUE(j["stop"].is_null());
 }
@@ -159,25 +159,25 @@ TEST_F(TraceCoverage, ImportTraceSaysWhatToTryNextAndGroupsWhatItSkipped) {
     const std::string cmd = std::string(LAMPA_BINARY) + " import-trace '" + trace + "' -o '" + out + "' --frame 1";
     const CommandResult refused = runCommand(cmd);
     EXPECT_EQ(refused.status, 2) << refused.output;
-    EXPECT_NE(refused.output.find("glEnable: GL_BLEND: not supported (lampa import-trace --skip-unsupported skips such "
+    EXPECT_NE(refused.output.find("glEnable: GL_FOG: not supported (lampa import-trace --skip-unsupported skips such "
                                   "calls, the scene marked approximate; lampa trace-info TRACE --coverage lists"),
               std::string::npos) << refused.output;
     const CommandResult skipped = runCommand(cmd + " --skip-unsupported");
     EXPECT_EQ(skipped.status, 0) << skipped.output;
-    EXPECT_NE(skipped.output.find("skipped, by kind: glEnable: GL_BLEND: not supported \u00d72, first at call " +
-                                  std::to_string(blendCall_)), std::string::npos) << skipped.output;
+    EXPECT_NE(skipped.output.find("skipped, by kind: glEnable: GL_FOG: not supported \u00d72, first at call " +
+                                  std::to_string(fogCall_)), std::string::npos) << skipped.output;
     EXPECT_NE(skipped.output.find("skipped, by kind: glBegin: GL_LINES: not supported \u00d72"), std::string::npos)
         << skipped.output;
 
     SyntheticTrace t;
-    t.start().call("glEnable", {uint64_t(GL_BLEND)});
+    t.start().call("glEnable", {uint64_t(GL_FOG)});
     const uint64_t blend = t.next() - 1;
     t.call("glUseProgram", {3ull});
     const std::string stopTrace = t.write(dir_ / "stop.trace");
     const CommandResult stopped = runCommand(std::string(LAMPA_BINARY) + " import-trace '" + stopTrace + "' -o '" + out +
                                              "' --skip-unsupported");
     EXPECT_EQ(stopped.status, 2) << stopped.output;
-    EXPECT_NE(stopped.output.find("shaders (GL 2.0): not supported; before it 1 calls were skipped: glEnable: GL_BLEND: "
+    EXPECT_NE(stopped.output.find("shaders (GL 2.0): not supported; before it 1 calls were skipped: glEnable: GL_FOG: "
                                   "not supported \u00d71 first at " + std::to_string(blend)),
               std::string::npos) << stopped.output;
 }
@@ -188,7 +188,7 @@ TEST_F(TraceCoverage, StateAtACallShowsEveryGroupAsGlHoldsIt) {
         .call("glPushAttrib", {uint64_t(GL_LINE_BIT)})
         .call("glLineWidth", {3.0})
         .call("glShadeModel", {uint64_t(GL_FLAT)})
-        .call("glEnable", {uint64_t(GL_BLEND)});  // refused, skipped: the state shows it off
+        .call("glEnable", {uint64_t(GL_FOG)});  // refused, skipped: the state shows it off
     const uint64_t at = t.next() - 1;
     t.call("glPopAttrib");
     const uint64_t popped = t.next() - 1;
@@ -204,7 +204,7 @@ TEST_F(TraceCoverage, StateAtACallShowsEveryGroupAsGlHoldsIt) {
     EXPECT_EQ(a["skippedCalls"], 1);
     EXPECT_EQ(a["groups"]["GL_LINE_BIT"]["lineWidth"], 3.0);
     EXPECT_EQ(a["groups"]["GL_LIGHTING_BIT"]["shadeModel"], "GL_FLAT");
-    EXPECT_EQ(a["groups"]["GL_COLOR_BUFFER_BIT"]["blend"], false);
+    EXPECT_EQ(a["groups"]["GL_FOG_BIT"]["fog"], false);
     EXPECT_EQ(a["groups"]["GL_DEPTH_BUFFER_BIT"]["depthTest"], true);
     EXPECT_EQ(a["groups"]["GL_VIEWPORT_BIT"]["viewport"], nlohmann::json({0, 0, 64, 48}));
     EXPECT_EQ(a["matrices"]["modelview"]["depth"], 1);

@@ -178,6 +178,18 @@ TEST(TracePrograms, TextureClampWithLinearFilterIsRefusedByName) {
 
 // Client arrays (glDrawArrays, glDrawElements, glDrawRangeElements, glArrayElement; every position, colour and
 // normal type; packed, strided, interleaved, glInterleavedArrays) and glPushAttrib/glPopAttrib.
+// Blending (every factor but the destination-alpha ones, separate factors, the five equations, the blend
+// colour) and depth state (test off, all eight functions, glDepthMask), per draw, as node blocks
+// (LAMPA_fixed_function 1.2).
+TEST(TracePrograms, BlendFactorsEquationsAndDepthFunctions) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_fragment", "", true, [](const fs::path&, const std::string& scene, const Image&) {
+        nlohmann::json doc;
+        std::ifstream(scene) >> doc;
+        EXPECT_GT(nodeBlocks(doc), 100u) << scene;  // the draws' blend and depth states differ
+    });
+}
+
 TEST(TracePrograms, ClientArraysAndAttributeStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays"); }
 
 // A vertex buffer object (GL 1.5): refused naming the glBindBuffer, with and without --skip-unsupported.

@@ -85,12 +85,9 @@ struct ViewportGroup {
     bool operator==(const ViewportGroup&) const = default;
 };
 
-// GL_DEPTH_BUFFER_BIT (table 6.19 and 6.21).
-struct DepthGroup {
-    bool test = false;  // GL_DEPTH_TEST
-    CompareFunc func = CompareFunc::Less;
-    bool mask = true;   // glDepthMask
-    double clear = 1;   // glClearDepth, clamped to [0, 1]
+// GL_DEPTH_BUFFER_BIT (table 6.19 and 6.21): the per-draw part (gl_state.h DepthState) and the clear value.
+struct DepthGroup : DepthState {
+    double clear = 1;  // glClearDepth, clamped to [0, 1]
 
     bool operator==(const DepthGroup&) const = default;
 };
@@ -113,11 +110,7 @@ struct ColorBufferGroup {
     bool alphaTest = false;
     CompareFunc alphaFunc = CompareFunc::Always;
     float alphaRef = 0;  // clamped to [0, 1]
-    bool blend = false;
-    BlendFactor srcRGB = BlendFactor::One, dstRGB = BlendFactor::Zero;
-    BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
-    BlendEquation equationRGB = BlendEquation::Add, equationAlpha = BlendEquation::Add;
-    glm::vec4 blendColor{0, 0, 0, 0};
+    BlendState blend;  // gl_state.h: the switch, factors, equations, colour
     bool logicOpEnabled = false;  // GL_COLOR_LOGIC_OP
     LogicOp logicOp = LogicOp::Copy;
     std::array<bool, 4> colorMask{true, true, true, true};

@@ -84,6 +84,37 @@ struct GlLightModel {
     bool operator==(const GlLightModel&) const = default;
 };
 
+// GL_DEPTH_BUFFER_BIT's per-draw part (GL 2.1 section 4.1.6): the test switch, its function, the write mask.
+// GL's initial values; the glPushAttrib group (gl_groups.h DepthGroup) adds the clear value.
+struct DepthState {
+    bool test = false;  // GL_DEPTH_TEST
+    CompareFunc func = CompareFunc::Less;
+    bool mask = true;  // glDepthMask
+
+    bool operator==(const DepthState&) const = default;
+};
+
+// GL_COLOR_BUFFER_BIT's blending (GL 2.1 section 4.1.8): the switch, glBlendFuncSeparate's factors,
+// glBlendEquationSeparate's equations, glBlendColor. GL's initial values; part of gl_groups.h ColorBufferGroup.
+struct BlendState {
+    bool enabled = false;  // GL_BLEND
+    BlendFactor srcRGB = BlendFactor::One, dstRGB = BlendFactor::Zero;
+    BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
+    BlendEquation equationRGB = BlendEquation::Add, equationAlpha = BlendEquation::Add;
+    glm::vec4 color{0, 0, 0, 0};  // clamped to [0, 1]
+
+    bool operator==(const BlendState&) const = default;
+};
+
+// lampa's scene rule where a file gives no depth or blend state (docs/LAMPA_fixed_function.md rules A1-A3):
+// the depth test on with GL_LESS, depth writes except for glTF BLEND materials, which blend SRC_ALPHA /
+// ONE_MINUS_SRC_ALPHA. The one home of these values (scene/draw_rules.cpp resolveDraw applies them).
+inline constexpr DepthState sceneDepth(bool gltfBlend) { return {true, CompareFunc::Less, !gltfBlend}; }
+inline constexpr BlendState sceneBlend(bool gltfBlend) {
+    return {gltfBlend, BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha, BlendFactor::SrcAlpha,
+            BlendFactor::OneMinusSrcAlpha, BlendEquation::Add, BlendEquation::Add, glm::vec4(0)};
+}
+
 // Everything glEnable/glLight/glLightModel/... sets that lampa reproduces, except the per-object material.
 struct GlState {
     bool lighting = false;  // glEnable(GL_LIGHTING); scene files default it to on (docs/LAMPA_fixed_function.md)
@@ -96,6 +127,10 @@ struct GlState {
     // (doubleSided ? NONE : BACK; scene/draw_rules.cpp). GL's own default is None (and glCullFace GL_BACK).
     std::optional<CullMode> cullFace;
     ShadeModel shadeModel = ShadeModel::Smooth;
+    // The per-fragment state (LAMPA_fixed_function 1.2 "depth", "blend"). Unset: lampa's scene rule per
+    // material (sceneDepth, sceneBlend above).
+    std::optional<DepthState> depth;
+    std::optional<BlendState> blend;
 
     bool operator==(const GlState&) const = default;
 

@@ -79,7 +79,10 @@ struct CallTableBuilder {
         add("glLineWidth", &M::onLineWidth, kIgn);
         add("glLineStipple", &M::onLineStipple, kIgn);
         add("glPointSize", &M::onPointSize, kIgn);
-        add("glBlendFunc", &M::onBlendFunc, kIgn);
+        for (const char* n : {"glBlendFunc", "glBlendFuncSeparate", "glBlendFuncSeparateEXT"}) add(n, &M::onBlendFunc, kIgn);
+        for (const char* n : {"glBlendEquation", "glBlendEquationEXT", "glBlendEquationSeparate", "glBlendEquationSeparateEXT"})
+            add(n, &M::onBlendEquation, kIgn);
+        for (const char* n : {"glBlendColor", "glBlendColorEXT"}) add(n, &M::onBlendColor, kIgn);
         add("glAlphaFunc", &M::onAlphaFunc, kIgn);
         add("glHint", &M::onNothing, kIgn);  // llvmpipe takes no hint
         // Framebuffer (section 4.2).

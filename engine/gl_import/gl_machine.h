@@ -218,6 +218,8 @@ private:
     void onLineStipple(const Context& c);
     void onPointSize(const Context& c);
     void onBlendFunc(const Context& c);
+    void onBlendEquation(const Context& c);
+    void onBlendColor(const Context& c);
     void onAlphaFunc(const Context& c);
     void onVertex(const Context& c);
     void onNormal(const Context& c);

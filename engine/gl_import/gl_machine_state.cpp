@@ -406,12 +406,35 @@ void GlMachine::onPointSize(const Context& c) {
     if (s > 0) state_.point.size = float(s);
 }
 
+// glBlendFunc(src, dst) and glBlendFuncSeparate(srcRGB, dstRGB, srcAlpha, dstAlpha) (GL 2.1 section 4.1.8,
+// table 4.2; GL_SRC_ALPHA_SATURATE is a source factor only). A factor GL rejects: no effect, as in GL.
 void GlMachine::onBlendFunc(const Context& c) {
-    // GL 2.1 table 4.2; GL_SRC_ALPHA_SATURATE is a source factor only.
-    const auto src = enumFromGl<BlendFactor>(argUInt(c.call, 0)), dst = enumFromGl<BlendFactor>(argUInt(c.call, 1));
-    if (!src || !dst || *dst == BlendFactor::SrcAlphaSaturate) return;
-    state_.color.srcRGB = state_.color.srcAlpha = *src;
-    state_.color.dstRGB = state_.color.dstAlpha = *dst;
+    const bool separate = c.call.name().starts_with("glBlendFuncSeparate");
+    std::array<BlendFactor, 4> f{};
+    for (size_t i = 0; i < (separate ? 4u : 2u); ++i) {
+        const auto e = enumFromGl<BlendFactor>(argUInt(c.call, i));
+        if (!e || ((i == 1 || i == 3) && *e == BlendFactor::SrcAlphaSaturate)) return;
+        f[i] = *e;
+    }
+    if (!separate) f[2] = f[0], f[3] = f[1];
+    BlendState& b = state_.color.blend;
+    b.srcRGB = f[0], b.dstRGB = f[1], b.srcAlpha = f[2], b.dstAlpha = f[3];
+}
+
+// glBlendEquation(mode), glBlendEquationSeparate(modeRGB, modeAlpha) (GL 2.1 section 4.1.8).
+void GlMachine::onBlendEquation(const Context& c) {
+    const bool separate = c.call.name().starts_with("glBlendEquationSeparate");
+    const auto rgb = enumFromGl<BlendEquation>(argUInt(c.call, 0));
+    const auto alpha = separate ? enumFromGl<BlendEquation>(argUInt(c.call, 1)) : rgb;
+    if (!rgb || !alpha) return;
+    state_.color.blend.equationRGB = *rgb;
+    state_.color.blend.equationAlpha = *alpha;
+}
+
+// glBlendColor, clamped to [0, 1] (GL 2.1 section 4.1.8, fixed-point colour buffer).
+void GlMachine::onBlendColor(const Context& c) {
+    for (int i = 0; i < 4; ++i)
+        state_.color.blend.color[i] = std::clamp(float(argNum(c.call, size_t(i))), 0.0f, 1.0f);
 }
 
 void GlMachine::onAlphaFunc(const Context& c) {
@@ -436,6 +459,11 @@ GlState GlMachine::drawState() const {
                  : state_.polygon.cullFace == Face::Back  ? CullMode::Back
                                                           : CullMode::FrontAndBack;
     s.shadeModel = ShadeModel::Smooth;  // per draw (the draw's material)
+    // The per-fragment state, where it differs from lampa's scene rule for an opaque material (gl_state.h): an
+    // ordinary program's frame keeps the scene's default and writes no "depth" or "blend".
+    const DepthState depth = state_.depth;
+    if (depth != sceneDepth(false)) s.depth = depth;
+    if (state_.color.blend.enabled) s.blend = state_.color.blend;
     return s;
 }
 
@@ -465,9 +493,12 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         vertices_.clear();
         return;
     }
-    if (!state_.depth.test) fail(call, "drawing with GL_DEPTH_TEST off: not supported");
-    if (state_.depth.func != CompareFunc::Less) fail(call, "a depth function other than GL_LESS: not supported");
-    if (!state_.depth.mask) fail(call, "drawing with glDepthMask(GL_FALSE): not supported");
+    // The program's framebuffer: its visual's alpha bits are not in the trace, so blending that reads the
+    // destination alpha (GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_SRC_ALPHA_SATURATE) cannot be reproduced yet.
+    if (const BlendState& b = state_.color.blend; b.enabled)
+        for (const BlendFactor f : {b.srcRGB, b.dstRGB, b.srcAlpha, b.dstAlpha})
+            if (f == BlendFactor::DstAlpha || f == BlendFactor::OneMinusDstAlpha || f == BlendFactor::SrcAlphaSaturate)
+                fail(call, "blending with GL_" + std::string(toString(f)) + " (the program's destination alpha): not supported yet");
     if (!cleared_) fail(call, "drawing before the frame cleared its colour and depth buffers: not supported");
     const glm::ivec4& viewport = state_.viewport.box;
     if (viewport.x != 0 || viewport.y != 0 || viewport.z < 1 || viewport.w < 1)

@@ -108,6 +108,14 @@ json lightModelJson(const GlLightModel& m) {
             {"colorControl", toString(m.colorControl)}};
 }
 
+// LAMPA_fixed_function 1.2 "depth" and "blend", every field written (the reader's defaults never matter).
+json depthJson(const DepthState& d) { return {{"test", d.test}, {"func", toString(d.func)}, {"mask", d.mask}}; }
+json blendJson(const BlendState& b) {
+    return {{"enabled", b.enabled}, {"src", toString(b.srcRGB)}, {"dst", toString(b.dstRGB)},
+            {"srcAlpha", toString(b.srcAlpha)}, {"dstAlpha", toString(b.dstAlpha)},
+            {"equation", toString(b.equationRGB)}, {"equationAlpha", toString(b.equationAlpha)}, {"color", vec4(b.color)}};
+}
+
 // The node block of a draw whose state differs from the scene's (the first draw's): only the fields that
 // differ, so a frame without changes has no blocks. Empty: none needed.
 json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vector<int>& lights,
@@ -126,6 +134,9 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.rescaleNormal != s.rescaleNormal) b["rescaleNormal"] = a.rescaleNormal;
     if (a.frontFace != s.frontFace) b["frontFace"] = toString(a.frontFace);
     if (a.cullFace != s.cullFace) b["cullFace"] = toString<CullMode>(a.cullFace.value_or(CullMode::None));
+    // Unset is lampa's rule for the imported (opaque) materials: depth GL_LESS with writes, no blending.
+    if (a.depth != s.depth) b["depth"] = depthJson(a.depth.value_or(sceneDepth(false)));
+    if (a.blend != s.blend) b["blend"] = blendJson(a.blend.value_or(BlendState{}));
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
         b["projectionMatrix"] = arr(d.projection.m, 16);
     return b;
@@ -289,6 +300,8 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         {"viewport", {frame.viewport.x, frame.viewport.y}}, {"clearColor", vec4(frame.clearColor)}};
     // The scene's own light set, when later draws added lights to the file (else: every light, node order).
     if (pool.lights.size() != sceneLights.size()) sceneExt["lights"] = sceneLights;
+    if (gl.depth) sceneExt["depth"] = depthJson(*gl.depth);  // 1.2: only where the program's differs from lampa's rule
+    if (gl.blend) sceneExt["blend"] = blendJson(*gl.blend);
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

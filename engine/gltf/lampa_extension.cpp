@@ -69,6 +69,42 @@ glm::mat4 parseMatrix(const Ctx& c, const std::string& where, const json& m) {
     return p;
 }
 
+// LAMPA_fixed_function 1.2 "depth": glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask. A field left out keeps
+// lampa's scene rule (gl_state.h sceneDepth: the test on, GL_LESS, writes on).
+DepthState parseDepth(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"test", "func", "mask"});
+    DepthState d = sceneDepth(false);
+    if (v.contains("test")) d.test = c.boolean(v["test"], w + ".test");
+    if (v.contains("func")) d.func = readGlEnum<CompareFunc>(c, v["func"], w + ".func");
+    if (v.contains("mask")) d.mask = c.boolean(v["mask"], w + ".mask");
+    return d;
+}
+
+// LAMPA_fixed_function 1.2 "blend": glEnable(GL_BLEND) (on unless "enabled" says false), glBlendFuncSeparate
+// (srcAlpha / dstAlpha default to src / dst, as glBlendFunc sets both; src / dst to GL's ONE / ZERO),
+// glBlendEquationSeparate (FUNC_ADD), glBlendColor ([0, 1], GL's (0, 0, 0, 0)).
+BlendState parseBlend(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"enabled", "src", "dst", "srcAlpha", "dstAlpha", "equation", "equationAlpha", "color"});
+    BlendState b;
+    b.enabled = v.contains("enabled") ? c.boolean(v["enabled"], w + ".enabled") : true;
+    if (v.contains("src")) b.srcRGB = readGlEnum<BlendFactor>(c, v["src"], w + ".src");
+    if (v.contains("dst")) b.dstRGB = readGlEnum<BlendFactor>(c, v["dst"], w + ".dst");
+    b.srcAlpha = v.contains("srcAlpha") ? readGlEnum<BlendFactor>(c, v["srcAlpha"], w + ".srcAlpha") : b.srcRGB;
+    b.dstAlpha = v.contains("dstAlpha") ? readGlEnum<BlendFactor>(c, v["dstAlpha"], w + ".dstAlpha") : b.dstRGB;
+    for (const auto& [f, key] : {std::pair{b.dstRGB, "dst"}, std::pair{b.dstAlpha, "dstAlpha"}})
+        if (f == BlendFactor::SrcAlphaSaturate)
+            c.fail(w + "." + key, "SRC_ALPHA_SATURATE is a source factor only (GL 2.1 table 4.2)");
+    if (v.contains("equation")) b.equationRGB = readGlEnum<BlendEquation>(c, v["equation"], w + ".equation");
+    b.equationAlpha = v.contains("equationAlpha") ? readGlEnum<BlendEquation>(c, v["equationAlpha"], w + ".equationAlpha")
+                                                  : b.equationRGB;
+    if (v.contains("color")) {
+        b.color = c.color(w + ".color", v["color"]);
+        for (int i = 0; i < 4; ++i)
+            if (b.color[i] < 0 || b.color[i] > 1) c.fail(w + ".color[" + std::to_string(i) + "]", "must be in [0, 1] (glBlendColor clamps)");
+    }
+    return b;
+}
+
 }  // namespace
 
 const json* lampaExtension(const json& obj) {
@@ -83,7 +119,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights"});
+                    "viewport", "clearColor", "lights", "depth", "blend"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -104,6 +140,8 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("frontFace"))
         gl.frontFace = readGlEnum<FrontFace>(c, v["frontFace"], w + ".frontFace");
     if (v.contains("cullFace")) gl.cullFace = readGlEnum<CullMode>(c, v["cullFace"], w + ".cullFace");
+    if (v.contains("depth")) gl.depth = parseDepth(c, w + ".depth", v["depth"]);  // 1.2
+    if (v.contains("blend")) gl.blend = parseBlend(c, w + ".blend", v["blend"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -125,7 +163,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix"});
+                    "projectionMatrix", "depth", "blend"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -144,6 +182,8 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("frontFace")) b.frontFace = readGlEnum<FrontFace>(c, v["frontFace"], w + ".frontFace");
     if (v.contains("cullFace")) b.cullFace = readGlEnum<CullMode>(c, v["cullFace"], w + ".cullFace");
     if (v.contains("projectionMatrix")) b.projection = parseMatrix(c, w + ".projectionMatrix", v["projectionMatrix"]);
+    if (v.contains("depth")) b.depth = parseDepth(c, w + ".depth", v["depth"]);  // 1.2
+    if (v.contains("blend")) b.blend = parseBlend(c, w + ".blend", v["blend"]);
     return b;
 }
 

@@ -29,6 +29,8 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.rescaleNormal) gl.rescaleNormal = *b.rescaleNormal;
     if (b.frontFace) gl.frontFace = *b.frontFace;
     if (b.cullFace) gl.cullFace = *b.cullFace;
+    if (b.depth) gl.depth = *b.depth;
+    if (b.blend) gl.blend = *b.blend;
     return gl;
 }
 
@@ -65,6 +67,11 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     r.lighting = gl.lighting && !r.material->unlit;
     r.alphaMode = r.material->alphaMode;
     r.alphaCutoff = r.material->alphaCutoff;
+    // A3 and LAMPA_fixed_function 1.2: the draw's depth and blend state when its GL state gives one, else
+    // lampa's scene rule for its material (glTF BLEND: source-alpha blending without depth writes).
+    const bool gltfBlend = r.alphaMode == AlphaMode::Blend;
+    r.depth = gl.depth.value_or(sceneDepth(gltfBlend));
+    r.blend = gl.blend.value_or(sceneBlend(gltfBlend));
     if (r.texture >= 0 && r.material->textureMatrix) r.textureMatrix = &*r.material->textureMatrix;
     return r;
 }

@@ -18,6 +18,8 @@ struct ResolvedDraw {
     bool lighting = true;  // GL_LIGHTING for this draw: the draw's GL state's, off for KHR_materials_unlit
     AlphaMode alphaMode = AlphaMode::Opaque;  // MASK: glAlphaFunc(GL_GEQUAL, alphaCutoff); BLEND: blended
     float alphaCutoff = 0.5f;
+    DepthState depth = sceneDepth(false);  // glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask
+    BlendState blend = sceneBlend(false);  // glEnable(GL_BLEND), glBlendFuncSeparate, glBlendEquationSeparate, glBlendColor
     const glm::mat4* textureMatrix = nullptr;  // GL_TEXTURE matrix (KHR_texture_transform); nullptr: identity
 };
 
@@ -32,6 +34,8 @@ struct ResolvedDraw {
 // - lighting: the draw's GL state's GL_LIGHTING, turned off when the material is KHR_materials_unlit (rule U1:
 //   the vertex colour, COLOR_0 x baseColorFactor, times the texture, as glTF's unlit model says).
 // - alphaMode, alphaCutoff: the material's glTF alphaMode (rules A1-A3).
+// - depth, blend: the draw's GL state's (LAMPA_fixed_function 1.2, node block or scene) when set; unset,
+//   lampa's rule (gl_state.h sceneDepth / sceneBlend): GL_LESS with writes, blending only for glTF BLEND.
 // `gl` is the draw's GL state (drawGlState); the two-argument form computes it.
 ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState& gl);
 ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw);

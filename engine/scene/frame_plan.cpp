@@ -38,8 +38,8 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         const mesa::Matrix mv = drawModelview(frame, d.world);
         const StateKey key = makeStateKey(gl, frame.lights, rd, mv);
         key.addTo(plan.shader);
-        plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat,
-                                         rd.alphaMode == AlphaMode::Blend, key.vertexKey()});
+        plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat, rd.depth, rd.blend,
+                                         key.vertexKey()});
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }
 }

@@ -22,9 +22,11 @@ struct PlannedDraw {
     FrontFace frontFace = FrontFace::CCW;  // in object winding terms, already flipped for mirrored nodes
     int texture = -1;                      // Scene::textures index to modulate with, -1: untextured
     bool flat = false;                     // glShadeModel(GL_FLAT) for this draw (a material's 1.1 shadeModel)
-    // glTF BLEND (rule A3): glEnable(GL_BLEND), glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
-    // glDepthMask(GL_FALSE). The plan puts these draws last, back to front (scene/draw_rules.h drawOrder).
-    bool blend = false;
+    // The per-fragment state (scene/draw_rules.h resolveDraw): glTF BLEND's rule A3 (source-alpha blending, no
+    // depth writes; the plan puts those draws last, back to front, drawOrder) or the draw's LAMPA_fixed_function
+    // 1.2 state.
+    DepthState depth = sceneDepth(false);
+    BlendState blend = sceneBlend(false);
     VertexKey vertex;  // the vertex stage's specialisation (scene/state_key.h): the pipeline this draw binds
 };
 

@@ -84,6 +84,8 @@ struct NodeState {
     std::optional<FrontFace> frontFace;
     std::optional<CullMode> cullFace;
     std::optional<glm::mat4> projection;  // replaces the camera's (column-major, GL clip convention)
+    std::optional<DepthState> depth;      // LAMPA_fixed_function 1.2
+    std::optional<BlendState> blend;
 };
 
 struct Camera {

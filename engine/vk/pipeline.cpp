@@ -10,6 +10,50 @@
 namespace lampa::vk {
 namespace {
 
+// GL's per-fragment enums as Vulkan's (the Vulkan spec's tables match GL 2.1 tables 4.1-4.2 one for one).
+VkCompareOp toVk(CompareFunc f) {
+    switch (f) {
+        case CompareFunc::Never: return VK_COMPARE_OP_NEVER;
+        case CompareFunc::Less: return VK_COMPARE_OP_LESS;
+        case CompareFunc::Equal: return VK_COMPARE_OP_EQUAL;
+        case CompareFunc::LessEqual: return VK_COMPARE_OP_LESS_OR_EQUAL;
+        case CompareFunc::Greater: return VK_COMPARE_OP_GREATER;
+        case CompareFunc::NotEqual: return VK_COMPARE_OP_NOT_EQUAL;
+        case CompareFunc::GreaterEqual: return VK_COMPARE_OP_GREATER_OR_EQUAL;
+        default: return VK_COMPARE_OP_ALWAYS;
+    }
+}
+
+VkBlendFactor toVk(BlendFactor f) {
+    switch (f) {
+        case BlendFactor::Zero: return VK_BLEND_FACTOR_ZERO;
+        case BlendFactor::One: return VK_BLEND_FACTOR_ONE;
+        case BlendFactor::SrcColor: return VK_BLEND_FACTOR_SRC_COLOR;
+        case BlendFactor::OneMinusSrcColor: return VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR;
+        case BlendFactor::DstColor: return VK_BLEND_FACTOR_DST_COLOR;
+        case BlendFactor::OneMinusDstColor: return VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR;
+        case BlendFactor::SrcAlpha: return VK_BLEND_FACTOR_SRC_ALPHA;
+        case BlendFactor::OneMinusSrcAlpha: return VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        case BlendFactor::DstAlpha: return VK_BLEND_FACTOR_DST_ALPHA;
+        case BlendFactor::OneMinusDstAlpha: return VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA;
+        case BlendFactor::ConstantColor: return VK_BLEND_FACTOR_CONSTANT_COLOR;
+        case BlendFactor::OneMinusConstantColor: return VK_BLEND_FACTOR_ONE_MINUS_CONSTANT_COLOR;
+        case BlendFactor::ConstantAlpha: return VK_BLEND_FACTOR_CONSTANT_ALPHA;
+        case BlendFactor::OneMinusConstantAlpha: return VK_BLEND_FACTOR_ONE_MINUS_CONSTANT_ALPHA;
+        default: return VK_BLEND_FACTOR_SRC_ALPHA_SATURATE;
+    }
+}
+
+VkBlendOp toVk(BlendEquation e) {
+    switch (e) {
+        case BlendEquation::Add: return VK_BLEND_OP_ADD;
+        case BlendEquation::Subtract: return VK_BLEND_OP_SUBTRACT;
+        case BlendEquation::ReverseSubtract: return VK_BLEND_OP_REVERSE_SUBTRACT;
+        case BlendEquation::Min: return VK_BLEND_OP_MIN;
+        default: return VK_BLEND_OP_MAX;
+    }
+}
+
 UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) {
     VkShaderModuleCreateInfo ci{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = bytes, .pCode = code};
     return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule");
@@ -113,24 +157,28 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                               .lineWidth = 1.0f};
     VkPipelineMultisampleStateCreateInfo ms{.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
                                             .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+    // GL 2.1 section 4.1.6: glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask (with the test off GL writes no
+    // depth either, as Vulkan).
     VkPipelineDepthStencilStateCreateInfo ds{.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
-                                             .depthTestEnable = VK_TRUE,
-                                             .depthWriteEnable = key.blend ? VK_FALSE : VK_TRUE,  // glDepthMask
-                                             .depthCompareOp = VK_COMPARE_OP_LESS};  // GL_LESS
-    // glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), GL_FUNC_ADD, for colour and alpha alike. lavapipe
-    // blends with llvmpipe's blend code, the one OSMesa's glBlendFunc reaches (same formats, same factors).
-    VkPipelineColorBlendAttachmentState blend{.blendEnable = key.blend ? VK_TRUE : VK_FALSE,
-                                              .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
-                                              .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
-                                              .colorBlendOp = VK_BLEND_OP_ADD,
-                                              .srcAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
-                                              .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
-                                              .alphaBlendOp = VK_BLEND_OP_ADD,
+                                             .depthTestEnable = key.depth.test ? VK_TRUE : VK_FALSE,
+                                             .depthWriteEnable = key.depth.mask ? VK_TRUE : VK_FALSE,
+                                             .depthCompareOp = toVk(key.depth.func)};
+    // GL 2.1 section 4.1.8: glBlendFuncSeparate, glBlendEquationSeparate, glBlendColor. lavapipe blends with
+    // llvmpipe's blend code, the one OSMesa's blending reaches (same formats, same factors).
+    const BlendState& b = key.blend;
+    VkPipelineColorBlendAttachmentState blend{.blendEnable = b.enabled ? VK_TRUE : VK_FALSE,
+                                              .srcColorBlendFactor = toVk(b.srcRGB),
+                                              .dstColorBlendFactor = toVk(b.dstRGB),
+                                              .colorBlendOp = toVk(b.equationRGB),
+                                              .srcAlphaBlendFactor = toVk(b.srcAlpha),
+                                              .dstAlphaBlendFactor = toVk(b.dstAlpha),
+                                              .alphaBlendOp = toVk(b.equationAlpha),
                                               .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                                                 VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
     VkPipelineColorBlendStateCreateInfo cb{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
                                            .attachmentCount = 1,
-                                           .pAttachments = &blend};
+                                           .pAttachments = &blend,
+                                           .blendConstants = {b.color.r, b.color.g, b.color.b, b.color.a}};
     VkDynamicState dyn[4] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
                              VK_DYNAMIC_STATE_FRONT_FACE};
     VkPipelineDynamicStateCreateInfo dy{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,

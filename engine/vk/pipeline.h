@@ -12,9 +12,10 @@ namespace lampa::vk {
 struct PipelineKey {
     ShaderVariant shader;
     VertexKey vertex;  // the draw's vertex-stage specialisation (constant ids 5..15)
-    // glTF BLEND draws (rule A3): blending SRC_ALPHA / ONE_MINUS_SRC_ALPHA (colour and alpha, as glBlendFunc
-    // sets both) and no depth writes; the renderer binds this variant for those draws only.
-    bool blend = false;
+    // The draw's per-fragment state (scene/frame_plan.h PlannedDraw): glTF BLEND's rule A3 or the draw's
+    // LAMPA_fixed_function 1.2 state; the renderer binds another pipeline where it changes.
+    DepthState depth = sceneDepth(false);
+    BlendState blend = sceneBlend(false);
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;

@@ -148,6 +148,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         const Stopwatch creation;  // a new variant compiles its shaders: not part of a frame's CPU cost
         PipelineKey key{.shader = plan.shader, .colorFormat = t.colorFormat, .depthFormat = t.depthFormat};
         key.shader.flat = plan.draws.front().flat;
+        key.depth = plan.draws.front().depth;
         key.blend = plan.draws.front().blend;
         VertexKey planned = plan.draws.front().vertex;  // the last draw's key as planned, before the budget
         key.vertex = pipeline_.vertexKeyFor(planned);
@@ -175,8 +176,9 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                     rebind = true;
                 }
             }
-            if (d.flat != key.shader.flat || d.blend != key.blend || rebind) {
+            if (d.flat != key.shader.flat || d.blend != key.blend || d.depth != key.depth || rebind) {
                 key.shader.flat = d.flat;
+                key.depth = d.depth;
                 key.blend = d.blend;
                 const Stopwatch more;
                 bound = pipeline_.get(key);

@@ -227,6 +227,15 @@ void CallWriter::AlphaFunc(GLenum func, GLclampf ref) {
 void CallWriter::BlendFunc(GLenum sfactor, GLenum dfactor) {
     line("glBlendFunc(" + enumName(sfactor) + ", " + enumName(dfactor) + ");");
 }
+void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
+    throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");
+}
+void CallWriter::BlendEquationSeparate(GLenum, GLenum) {
+    throw InputError("export-gl: a blend equation other than GL_FUNC_ADD (glBlendEquationSeparate, GL 2.0): not exported yet");
+}
+void CallWriter::BlendColor(GLfloat, GLfloat, GLfloat, GLfloat) {
+    throw InputError("export-gl: a blend colour (glBlendColor, GL 1.4): not exported yet");
+}
 void CallWriter::LoadIdentity() { line("glLoadIdentity();"); }
 void CallWriter::MatrixMode(GLenum mode) { line("glMatrixMode(" + enumName(mode) + ");"); }
 void CallWriter::LoadMatrixf(const GLfloat* m) { line("glLoadMatrixf(" + matrix(m) + ");"); }

@@ -43,6 +43,12 @@ public:
     void DepthMask(GLboolean flag);
     void AlphaFunc(GLenum func, GLclampf ref);
     void BlendFunc(GLenum sfactor, GLenum dfactor);
+    // GL 1.4/2.0 entry points a plain GL 1.x program cannot call without an extension loader: refused
+    // (InputError) until export-gl writes one (the reference calls them only for LAMPA_fixed_function 1.2
+    // blend states that need them).
+    void BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha);
+    void BlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha);
+    void BlendColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
     void LoadIdentity();
     void MatrixMode(GLenum mode);
     void LoadMatrixf(const GLfloat* m);

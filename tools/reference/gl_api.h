@@ -19,6 +19,8 @@ namespace lampa::reference {
     X(TexCoordPointer) X(GenTextures) X(DeleteTextures) X(BindTexture) X(TexImage2D) X(TexParameteri) \
     X(TexEnvi) X(AlphaFunc) X(BlendFunc)                                                              \
     E(ClipControl, PFNGLCLIPCONTROLPROC) /* GL 4.5 */                                                 \
+    E(BlendFuncSeparate, PFNGLBLENDFUNCSEPARATEPROC) E(BlendEquationSeparate, PFNGLBLENDEQUATIONSEPARATEPROC) \
+    E(BlendColor, PFNGLBLENDCOLORPROC) /* GL 1.4, 2.0, 1.4 */                                         \
     E(GenFramebuffers, PFNGLGENFRAMEBUFFERSPROC) E(DeleteFramebuffers, PFNGLDELETEFRAMEBUFFERSPROC)   \
     E(BindFramebuffer, PFNGLBINDFRAMEBUFFERPROC) E(CheckFramebufferStatus, PFNGLCHECKFRAMEBUFFERSTATUSPROC) \
     E(FramebufferRenderbuffer, PFNGLFRAMEBUFFERRENDERBUFFERPROC)                                      \

@@ -47,15 +47,17 @@ size_t drawVertexPoints(const GlApi& gl, const Scene& scene, const ViewSetup& vi
     gl.PointSize(1.0f);
     checkGl(gl, "setting the frame's lighting state");
     size_t k = 0;
+    sequence::FragmentCalls fragment;
     for (const DrawItem& draw : scene.draws) {
         const Primitive& p = primitiveOf(scene, draw);
         if (p.vertices.empty()) continue;
         const GlState state = drawGlState(scene, draw);  // the points' own projection replaces any other
         sequence::useLightingState(gl, current, state, view, view.projection, draw.state);
-        sequence::setDrawState(gl, scene, resolveDraw(scene, draw, state), draw, view, false);
-        // The dump reads vertex colours: no alpha test or blending may hide or mix them.
+        sequence::setDrawState(gl, scene, resolveDraw(scene, draw, state), draw, view, false, fragment);
+        // The dump reads vertex colours: no alpha test, blending or depth test may hide or mix them.
         gl.Disable(GL_ALPHA_TEST);
         gl.Disable(GL_BLEND);
+        gl.Disable(GL_DEPTH_TEST);
         sequence::bindVertexArrays(gl, p);
         for (size_t i = 0; i < p.vertices.size(); ++i, ++k) {
             // clip = P * eye with P's linear part zero and column 3 = the pixel centre in NDC: every point

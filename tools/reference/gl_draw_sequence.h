@@ -123,9 +123,37 @@ inline int materialIndex(const Scene& scene, const Material* m) {
 }
 
 // Per-draw state, resolved by the rules both renderers share (scene/draw_rules.h).
+// The per-fragment state the sequence last set (GL keeps it between draws). At the frame's start: what
+// setFrameState set, lampa's scene rule.
+struct FragmentCalls {
+    DepthState depth = sceneDepth(false);
+    BlendState blend = sceneBlend(false);
+};
+
+// The draw's depth and blend state (scene/draw_rules.h resolveDraw: glTF BLEND's rule A3, or the draw's
+// LAMPA_fixed_function 1.2 state). Every draw sets the blend switch, its factors and the depth mask (as A3
+// always did); the depth test, its function, the blend equations and colour only where they change, so a scene
+// without 1.2 state makes exactly the calls it always made.
+template <class Gl>
+void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
+    const BlendState& b = r.blend;
+    setEnabled(gl, GL_BLEND, b.enabled);
+    if (b.srcRGB == b.srcAlpha && b.dstRGB == b.dstAlpha)
+        gl.BlendFunc(glEnum(b.srcRGB), glEnum(b.dstRGB));
+    else
+        gl.BlendFuncSeparate(glEnum(b.srcRGB), glEnum(b.dstRGB), glEnum(b.srcAlpha), glEnum(b.dstAlpha));
+    if (b.equationRGB != last.blend.equationRGB || b.equationAlpha != last.blend.equationAlpha)
+        gl.BlendEquationSeparate(glEnum(b.equationRGB), glEnum(b.equationAlpha));
+    if (b.color != last.blend.color) gl.BlendColor(b.color.r, b.color.g, b.color.b, b.color.a);
+    gl.DepthMask(r.depth.mask ? GL_TRUE : GL_FALSE);
+    if (r.depth.test != last.depth.test) setEnabled(gl, GL_DEPTH_TEST, r.depth.test);
+    if (r.depth.func != last.depth.func) gl.DepthFunc(glEnum(r.depth.func));
+    last = {r.depth, r.blend};
+}
+
 template <class Gl>
 void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawItem& draw, const ViewSetup& view,
-                  bool reverseFrontFace) {
+                  bool reverseFrontFace, FragmentCalls& fragment) {
     if (r.cull == CullMode::None) {
         gl.Disable(GL_CULL_FACE);
     } else {
@@ -159,11 +187,7 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
     } else {
         gl.Disable(GL_ALPHA_TEST);
     }
-    // A3: glTF BLEND is source-alpha blending without depth writes (the depth test stays GL_LESS).
-    const bool blend = r.alphaMode == AlphaMode::Blend;
-    setEnabled(gl, GL_BLEND, blend);
-    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    gl.DepthMask(blend ? GL_FALSE : GL_TRUE);
+    setFragmentState(gl, r, fragment);
     // T2: KHR_texture_transform is the GL_TEXTURE matrix of unit 0 (identity when absent or untextured).
     gl.MatrixMode(GL_TEXTURE);
     if (r.textureMatrix)
@@ -213,6 +237,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     useLightingState(gl, current, scene.gl, view, sceneProjection, -1);
     checkGl(gl, "setting the frame's lighting state");
     const GlTextureSet<Gl> textures(gl, scene.textures);
+    FragmentCalls fragment;
     // Draws in the frame's order (scene/draw_rules.h drawOrder: the depth-first node order, depth ties
     // depend on it; glTF BLEND draws last, back to front), as the Vulkan plan.
     for (const size_t d : drawOrder(scene, view.view)) {
@@ -224,7 +249,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
                          draw.state);
         const ResolvedDraw r = resolveDraw(scene, draw, state);
         beginBlock(gl, Block::Draw, int(d), draw.nodeName);
-        setDrawState(gl, scene, r, draw, view, vulkan);
+        setDrawState(gl, scene, r, draw, view, vulkan, fragment);
         textures.use(r.texture);  // GL_TEXTURE_2D only for textured draws
         bindVertexArrays(gl, p);
         gl.DrawElements(GL_TRIANGLES, GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
@@ -235,6 +260,8 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     gl.Disable(GL_BLEND);
     gl.Disable(GL_ALPHA_TEST);
     gl.DepthMask(GL_TRUE);
+    if (!fragment.depth.test) gl.Enable(GL_DEPTH_TEST);  // the frame's start again (a further frame begins there)
+    if (fragment.depth.func != CompareFunc::Less) gl.DepthFunc(GL_LESS);
     gl.Finish();
     checkGl(gl, "drawing the scene");
     endBlock(gl);

@@ -1,0 +1,80 @@
+#define GL_GLEXT_PROTOTYPES 1
+/* Per-fragment state: blending with every GL 1.x factor that does not read the destination alpha (the
+ * traced visual has no alpha bits), glBlendFuncSeparate, glBlendEquation(Separate) and glBlendColor; the depth
+ * test off, every depth function, glDepthMask(GL_FALSE); translucent, overlapping, lit and unlit quads. */
+#include "trace_glx.h"
+
+#include <GL/glext.h>
+
+static void quad(float x, float y, float w, float h, float z, float r, float g, float b, float a) {
+    glColor4f(r, g, b, a);
+    glBegin(GL_QUADS);
+    glVertex3f(x, y, z); glVertex3f(x + w, y, z); glVertex3f(x + w, y + h, z); glVertex3f(x, y + h, z);
+    glEnd();
+}
+
+static const GLenum kSrc[] = {GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR,
+                              GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_CONSTANT_COLOR,
+                              GL_ONE_MINUS_CONSTANT_COLOR, GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA};
+static const GLenum kDepth[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+
+static void draw(int frame, int argc, char** argv) {
+    (void)argc;
+    (void)argv;
+    trace_frame_start();
+    /* A backdrop of four colours for the blends to read. */
+    quad(0, 0, 160, 120, -5, 0.9f, 0.2f, 0.1f, 1.0f);
+    quad(160, 0, 160, 120, -5, 0.1f, 0.8f, 0.3f, 1.0f);
+    quad(0, 120, 160, 120, -5, 0.2f, 0.3f, 0.9f, 1.0f);
+    quad(160, 120, 160, 120, -5, 0.7f, 0.7f, 0.2f, 1.0f);
+    /* Blend factors: a grid of 12 x 12 source / destination pairs, each an 11 x 7 pixel quad over the backdrop. */
+    glEnable(GL_BLEND);
+    glBlendColor(0.25f, 0.5f, 0.75f, 0.4f);
+    for (int i = 0; i < 12; ++i)
+        for (int j = 0; j < 12; ++j) {
+            glBlendFunc(kSrc[i], kSrc[j]);
+            quad(4 + 13.0f * i, 20 + 8.0f * j, 11, 7, 0, 0.3f + 0.05f * i, 0.6f, 0.9f - 0.06f * j, 0.35f + 0.04f * frame);
+        }
+    /* Separate factors and the five equations. */
+    static const GLenum kEquation[] = {GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT, GL_MIN, GL_MAX};
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE, GL_ONE, GL_ZERO);
+    for (int e = 0; e < 5; ++e) {
+        glBlendEquation(kEquation[e]);
+        quad(170 + 28.0f * e, 130, 24, 24, 1, 0.5f, 0.4f, 0.8f, 0.6f);
+    }
+    glBlendEquationSeparate(GL_FUNC_ADD, GL_MAX);
+    quad(170, 160, 60, 20, 1, 0.2f, 0.9f, 0.4f, 0.5f);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    /* Lit and blended: a translucent material. */
+    static const GLfloat diffuse[4] = {0.8f, 0.5f, 0.2f, 0.5f}, pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, diffuse);
+    glNormal3f(0, 0, 1);
+    quad(240, 20, 60, 40, 2, 1, 1, 1, 1);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_BLEND);
+    /* Depth: each function against a quad at z = 0 drawn first, the tested quad at z = 0 (equal), 1 (nearer)
+     * or -1 (farther); glDepthMask(GL_FALSE) and the test off. */
+    for (int f = 0; f < 8; ++f) {
+        for (int k = 0; k < 3; ++k) {
+            const float x = 170 + 18.0f * f, y = 190 + 16.0f * k;
+            glDepthFunc(GL_LESS);
+            quad(x, y, 16, 14, 0, 0.4f, 0.4f, 0.4f, 1);
+            glDepthFunc(kDepth[f]);
+            quad(x + 3, y + 3, 10, 8, (float)(k - 1), 0.9f, 0.9f, 0.1f, 1);
+        }
+    }
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_FALSE);
+    quad(10, 125, 60, 30, 3, 0.1f, 0.9f, 0.9f, 1);  /* drawn, writes no depth ... */
+    glDepthMask(GL_TRUE);
+    quad(30, 135, 60, 30, 2, 0.9f, 0.1f, 0.9f, 1);  /* ... so this farther quad covers it */
+    glDisable(GL_DEPTH_TEST);
+    quad(50, 145, 60, 30, -4, 0.9f, 0.9f, 0.9f, 1);  /* behind both, drawn over them */
+    glEnable(GL_DEPTH_TEST);
+}
+
+int main(int argc, char** argv) { return trace_glx_run("trace_fragment", draw, argc, argv); }
