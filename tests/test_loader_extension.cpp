@@ -210,6 +210,30 @@ TEST(LoaderExtension, EveryNodeBlockFieldIsParsedAndApplied) {
     EXPECT_EQ(rd.frontFace, FrontFace::CW);
 }
 
+// LAMPA_fixed_function 1.2: the per-fragment state, on the scene and on a node; left-out fields and the rule.
+TEST(LoaderExtension, DepthAndBlendAreParsedWithTheirDefaultsAndWinOverTheMaterialRule) {
+    TempDir dir;
+    const json block = {{"depth", {{"func", "LEQUAL"}, {"mask", false}}},
+                        {"blend", {{"src", "SRC_ALPHA"}, {"dst", "ONE"}, {"equationAlpha", "MAX"}, {"color", {0.1, 0.2, 0.3, 0.4}}}}};
+    const json scene = {{"depth", {{"test", false}}}, {"blend", {{"enabled", false}}}};
+    const Scene s = loadScene(nodeBlockScene(block, scene).writeGltf(dir, "fragment"));
+    ASSERT_TRUE(s.gl.depth && s.gl.blend);
+    EXPECT_EQ(*s.gl.depth, (DepthState{false, CompareFunc::Less, true}));  // given: the test off; left out: LESS, writes
+    EXPECT_FALSE(s.gl.blend->enabled);
+    const GlState gl = drawGlState(s, s.draws[0]);
+    EXPECT_EQ(*gl.depth, (DepthState{true, CompareFunc::LessEqual, false}));  // the block's, test left out: on
+    const BlendState want{true, BlendFactor::SrcAlpha, BlendFactor::One, BlendFactor::SrcAlpha, BlendFactor::One,
+                          BlendEquation::Add, BlendEquation::Max, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f)};
+    EXPECT_EQ(*gl.blend, want);  // srcAlpha/dstAlpha follow src/dst; enabled defaults to true
+    const ResolvedDraw rd = resolveDraw(s, s.draws[0]);
+    EXPECT_EQ(rd.depth, *gl.depth);
+    EXPECT_EQ(rd.blend, want);
+    // Without 1.2 state: lampa's rule for the material (opaque here).
+    const Scene plain = loadScene(nodeBlockScene(nullptr).writeGltf(dir, "plain"));
+    EXPECT_EQ(resolveDraw(plain, plain.draws[0]).depth, sceneDepth(false));
+    EXPECT_EQ(resolveDraw(plain, plain.draws[0]).blend, sceneBlend(false));
+}
+
 TEST(LoaderExtension, SceneLightsPickTheScenesSetInOrder) {
     TempDir dir;
     const Scene s = loadScene(nodeBlockScene(json::object(), {{"lights", {1}}}).writeGltf(dir, "scene_lights"));
@@ -235,6 +259,12 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"cullFace", "BOTH"}}, w + ".cullFace"},
         {{{"lighting", 1}}, w + ".lighting: not a boolean"},
         {{{"projectionMatrix", {1, 0, 0}}}, w + ".projectionMatrix: must be an array of 16 numbers"},
+        {{{"depth", {{"func", "LOWER"}}}}, w + ".depth.func: \"LOWER\" is not one of NEVER, LESS"},
+        {{{"depth", {{"clear", 1}}}}, w + ".depth.clear: unknown property"},
+        {{{"blend", {{"dst", "SRC_ALPHA_SATURATE"}}}}, w + ".blend.dst: SRC_ALPHA_SATURATE is a source factor only"},
+        {{{"blend", {{"equation", "ADD"}}}}, w + ".blend.equation: \"ADD\" is not one of FUNC_ADD"},
+        {{{"blend", {{"color", {0, 0, 2, 0}}}}}, w + ".blend.color[2]: must be in [0, 1]"},
+        {{{"blend", true}}, w + ".blend: not an object"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);
