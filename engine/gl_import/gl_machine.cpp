@@ -320,8 +320,11 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
             runOrSkip(c, call.no, listDepth + 1, [&] { run(c, call.no, listDepth + 1); });
         } catch (const InputError& e) {
             executingLists_.clear();
-            throw InputError(std::string(e.what()) + " (in list " + std::to_string(list) + ", called by call " +
-                             std::to_string(call.no) + ")");
+            const std::string where = std::string(e.what()) + " (in list " + std::to_string(list) + ", called by call " +
+                                      std::to_string(call.no) + ")";
+            // The refusal keeps its kind (refusal.h): "not supported" inside a list is still that.
+            if (dynamic_cast<const UnsupportedCall*>(&e)) throw UnsupportedCall(where);
+            throw InputError(where);
         }
     }
     executingLists_.pop_back();
