@@ -213,7 +213,7 @@ TEST(LoaderExtension, EveryNodeBlockFieldIsParsedAndApplied) {
 // LAMPA_fixed_function 1.2: the per-fragment state, on the scene and on a node; left-out fields and the rule.
 TEST(LoaderExtension, DepthAndBlendAreParsedWithTheirDefaultsAndWinOverTheMaterialRule) {
     TempDir dir;
-    const json block = {{"depth", {{"func", "LEQUAL"}, {"mask", false}}},
+    const json block = {{"depth", {{"func", "LEQUAL"}, {"mask", false}}}, {"colorMask", {true, false, true, false}},
                         {"blend", {{"src", "SRC_ALPHA"}, {"dst", "ONE"}, {"equationAlpha", "MAX"}, {"color", {0.1, 0.2, 0.3, 0.4}}}}};
     const json scene = {{"depth", {{"test", false}}}, {"blend", {{"enabled", false}}}};
     const Scene s = loadScene(nodeBlockScene(block, scene).writeGltf(dir, "fragment"));
@@ -228,6 +228,7 @@ TEST(LoaderExtension, DepthAndBlendAreParsedWithTheirDefaultsAndWinOverTheMateri
     const ResolvedDraw rd = resolveDraw(s, s.draws[0]);
     EXPECT_EQ(rd.depth, *gl.depth);
     EXPECT_EQ(rd.blend, want);
+    EXPECT_EQ(rd.colorMask, (ColorMask{true, false, true, false}));
     // Without 1.2 state: lampa's rule for the material (opaque here).
     const Scene plain = loadScene(nodeBlockScene(nullptr).writeGltf(dir, "plain"));
     EXPECT_EQ(resolveDraw(plain, plain.draws[0]).depth, sceneDepth(false));
@@ -265,6 +266,8 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"blend", {{"equation", "ADD"}}}}, w + ".blend.equation: \"ADD\" is not one of FUNC_ADD"},
         {{{"blend", {{"color", {0, 0, 2, 0}}}}}, w + ".blend.color[2]: must be in [0, 1]"},
         {{{"blend", true}}, w + ".blend: not an object"},
+        {{{"colorMask", {true, true, true}}}, w + ".colorMask: must be an array of 4 booleans"},
+        {{{"colorMask", {true, true, true, 1}}}, w + ".colorMask[3]: not a boolean"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

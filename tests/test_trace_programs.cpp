@@ -179,9 +179,9 @@ TEST(TracePrograms, TextureClampWithLinearFilterIsRefusedByName) {
 // Client arrays (glDrawArrays, glDrawElements, glDrawRangeElements, glArrayElement; every position, colour and
 // normal type; packed, strided, interleaved, glInterleavedArrays) and glPushAttrib/glPopAttrib.
 // Blending (every factor but the destination-alpha ones, separate factors, the five equations, the blend
-// colour) and depth state (test off, all eight functions, glDepthMask), per draw, as node blocks
+// colour), depth state (test off, all eight functions, glDepthMask) and glColorMask, per draw, as node blocks
 // (LAMPA_fixed_function 1.2).
-TEST(TracePrograms, BlendFactorsEquationsAndDepthFunctions) {
+TEST(TracePrograms, BlendFactorsEquationsDepthFunctionsAndColorMask) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_fragment", "", true, [](const fs::path&, const std::string& scene, const Image&) {
         nlohmann::json doc;

@@ -113,7 +113,7 @@ struct ColorBufferGroup {
     BlendState blend;  // gl_state.h: the switch, factors, equations, colour
     bool logicOpEnabled = false;  // GL_COLOR_LOGIC_OP
     LogicOp logicOp = LogicOp::Copy;
-    std::array<bool, 4> colorMask{true, true, true, true};
+    ColorMask colorMask = kAllChannels;
     bool dither = true;  // GL_DITHER: on by default
 
     bool operator==(const ColorBufferGroup&) const = default;

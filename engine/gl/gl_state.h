@@ -106,6 +106,10 @@ struct BlendState {
     bool operator==(const BlendState&) const = default;
 };
 
+// glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
+using ColorMask = std::array<bool, 4>;
+inline constexpr ColorMask kAllChannels{true, true, true, true};
+
 // lampa's scene rule where a file gives no depth or blend state (docs/LAMPA_fixed_function.md rules A1-A3):
 // the depth test on with GL_LESS, depth writes except for glTF BLEND materials, which blend SRC_ALPHA /
 // ONE_MINUS_SRC_ALPHA. The one home of these values (scene/draw_rules.cpp resolveDraw applies them).
@@ -131,6 +135,7 @@ struct GlState {
     // material (sceneDepth, sceneBlend above).
     std::optional<DepthState> depth;
     std::optional<BlendState> blend;
+    std::optional<ColorMask> colorMask;  // glColorMask; unset: every channel written
 
     bool operator==(const GlState&) const = default;
 

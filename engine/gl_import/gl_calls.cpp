@@ -83,6 +83,7 @@ struct CallTableBuilder {
         for (const char* n : {"glBlendEquation", "glBlendEquationEXT", "glBlendEquationSeparate", "glBlendEquationSeparateEXT"})
             add(n, &M::onBlendEquation, kIgn);
         for (const char* n : {"glBlendColor", "glBlendColorEXT"}) add(n, &M::onBlendColor, kIgn);
+        add("glColorMask", &M::onColorMask, kIgn);
         add("glAlphaFunc", &M::onAlphaFunc, kIgn);
         add("glHint", &M::onNothing, kIgn);  // llvmpipe takes no hint
         // Framebuffer (section 4.2).

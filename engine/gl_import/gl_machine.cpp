@@ -256,6 +256,10 @@ void GlMachine::onClear(const Context& c) {
     if (!collecting_) return;  // an earlier frame's pixels (collect())
     if (!frame_.draws.empty()) fail(call, "a clear after the frame's first draw: not supported");
     if (state_.scissor.test) fail(call, "a clear with GL_SCISSOR_TEST on: not supported");
+    // GL 2.1 section 4.2.3: the clear honours the colour and depth masks; lampa's clear writes every channel.
+    if ((mask & GL_COLOR_BUFFER_BIT) && state_.color.colorMask != kAllChannels)
+        fail(call, "a clear with glColorMask not all GL_TRUE: not supported");
+    if ((mask & GL_DEPTH_BUFFER_BIT) && !state_.depth.mask) fail(call, "a clear with glDepthMask(GL_FALSE): not supported");
     if ((mask & GL_COLOR_BUFFER_BIT) && (mask & GL_DEPTH_BUFFER_BIT)) {
         cleared_ = true;
         frame_.clearColor = state_.color.clearColor;

@@ -220,6 +220,7 @@ private:
     void onBlendFunc(const Context& c);
     void onBlendEquation(const Context& c);
     void onBlendColor(const Context& c);
+    void onColorMask(const Context& c);
     void onAlphaFunc(const Context& c);
     void onVertex(const Context& c);
     void onNormal(const Context& c);

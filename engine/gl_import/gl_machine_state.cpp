@@ -431,6 +431,11 @@ void GlMachine::onBlendEquation(const Context& c) {
     state_.color.blend.equationAlpha = *alpha;
 }
 
+// glColorMask (GL 2.1 section 4.2.2): per channel, written or not.
+void GlMachine::onColorMask(const Context& c) {
+    for (size_t i = 0; i < 4; ++i) state_.color.colorMask[i] = argUInt(c.call, i) != 0;
+}
+
 // glBlendColor, clamped to [0, 1] (GL 2.1 section 4.1.8, fixed-point colour buffer).
 void GlMachine::onBlendColor(const Context& c) {
     for (int i = 0; i < 4; ++i)
@@ -464,6 +469,7 @@ GlState GlMachine::drawState() const {
     const DepthState depth = state_.depth;
     if (depth != sceneDepth(false)) s.depth = depth;
     if (state_.color.blend.enabled) s.blend = state_.color.blend;
+    if (state_.color.colorMask != kAllChannels) s.colorMask = state_.color.colorMask;
     return s;
 }
 

@@ -137,6 +137,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     // Unset is lampa's rule for the imported (opaque) materials: depth GL_LESS with writes, no blending.
     if (a.depth != s.depth) b["depth"] = depthJson(a.depth.value_or(sceneDepth(false)));
     if (a.blend != s.blend) b["blend"] = blendJson(a.blend.value_or(BlendState{}));
+    if (a.colorMask != s.colorMask) b["colorMask"] = a.colorMask.value_or(kAllChannels);
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
         b["projectionMatrix"] = arr(d.projection.m, 16);
     return b;
@@ -302,6 +303,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (pool.lights.size() != sceneLights.size()) sceneExt["lights"] = sceneLights;
     if (gl.depth) sceneExt["depth"] = depthJson(*gl.depth);  // 1.2: only where the program's differs from lampa's rule
     if (gl.blend) sceneExt["blend"] = blendJson(*gl.blend);
+    if (gl.colorMask) sceneExt["colorMask"] = *gl.colorMask;
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

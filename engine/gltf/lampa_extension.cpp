@@ -105,6 +105,14 @@ BlendState parseBlend(const Ctx& c, const std::string& w, const json& v) {
     return b;
 }
 
+// LAMPA_fixed_function 1.2 "colorMask": glColorMask(red, green, blue, alpha).
+ColorMask parseColorMask(const Ctx& c, const std::string& w, const json& v) {
+    if (!v.is_array() || v.size() != 4) c.fail(w, "must be an array of 4 booleans (red, green, blue, alpha)");
+    ColorMask m;
+    for (size_t i = 0; i < 4; ++i) m[i] = c.boolean(v[i], w + "[" + std::to_string(i) + "]");
+    return m;
+}
+
 }  // namespace
 
 const json* lampaExtension(const json& obj) {
@@ -119,7 +127,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -142,6 +150,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("cullFace")) gl.cullFace = readGlEnum<CullMode>(c, v["cullFace"], w + ".cullFace");
     if (v.contains("depth")) gl.depth = parseDepth(c, w + ".depth", v["depth"]);  // 1.2
     if (v.contains("blend")) gl.blend = parseBlend(c, w + ".blend", v["blend"]);
+    if (v.contains("colorMask")) gl.colorMask = parseColorMask(c, w + ".colorMask", v["colorMask"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -163,7 +172,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend"});
+                    "projectionMatrix", "depth", "blend", "colorMask"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -184,6 +193,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("projectionMatrix")) b.projection = parseMatrix(c, w + ".projectionMatrix", v["projectionMatrix"]);
     if (v.contains("depth")) b.depth = parseDepth(c, w + ".depth", v["depth"]);  // 1.2
     if (v.contains("blend")) b.blend = parseBlend(c, w + ".blend", v["blend"]);
+    if (v.contains("colorMask")) b.colorMask = parseColorMask(c, w + ".colorMask", v["colorMask"]);
     return b;
 }
 

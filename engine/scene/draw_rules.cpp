@@ -31,6 +31,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.cullFace) gl.cullFace = *b.cullFace;
     if (b.depth) gl.depth = *b.depth;
     if (b.blend) gl.blend = *b.blend;
+    if (b.colorMask) gl.colorMask = *b.colorMask;
     return gl;
 }
 
@@ -72,6 +73,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     const bool gltfBlend = r.alphaMode == AlphaMode::Blend;
     r.depth = gl.depth.value_or(sceneDepth(gltfBlend));
     r.blend = gl.blend.value_or(sceneBlend(gltfBlend));
+    r.colorMask = gl.colorMask.value_or(kAllChannels);
     if (r.texture >= 0 && r.material->textureMatrix) r.textureMatrix = &*r.material->textureMatrix;
     return r;
 }

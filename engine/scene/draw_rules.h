@@ -20,6 +20,7 @@ struct ResolvedDraw {
     float alphaCutoff = 0.5f;
     DepthState depth = sceneDepth(false);  // glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask
     BlendState blend = sceneBlend(false);  // glEnable(GL_BLEND), glBlendFuncSeparate, glBlendEquationSeparate, glBlendColor
+    ColorMask colorMask = kAllChannels;    // glColorMask
     const glm::mat4* textureMatrix = nullptr;  // GL_TEXTURE matrix (KHR_texture_transform); nullptr: identity
 };
 

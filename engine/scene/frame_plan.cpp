@@ -39,7 +39,7 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         const StateKey key = makeStateKey(gl, frame.lights, rd, mv);
         key.addTo(plan.shader);
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat, rd.depth, rd.blend,
-                                         key.vertexKey()});
+                                         rd.colorMask, key.vertexKey()});
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }
 }

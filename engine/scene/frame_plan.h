@@ -27,6 +27,7 @@ struct PlannedDraw {
     // 1.2 state.
     DepthState depth = sceneDepth(false);
     BlendState blend = sceneBlend(false);
+    ColorMask colorMask = kAllChannels;
     VertexKey vertex;  // the vertex stage's specialisation (scene/state_key.h): the pipeline this draw binds
 };
 

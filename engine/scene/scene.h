@@ -86,6 +86,7 @@ struct NodeState {
     std::optional<glm::mat4> projection;  // replaces the camera's (column-major, GL clip convention)
     std::optional<DepthState> depth;      // LAMPA_fixed_function 1.2
     std::optional<BlendState> blend;
+    std::optional<ColorMask> colorMask;
 };
 
 struct Camera {

@@ -44,6 +44,12 @@ VkBlendFactor toVk(BlendFactor f) {
     }
 }
 
+// glColorMask (GL 2.1 section 4.2.2).
+VkColorComponentFlags colorWriteMask(const ColorMask& m) {
+    return (m[0] ? VK_COLOR_COMPONENT_R_BIT : 0u) | (m[1] ? VK_COLOR_COMPONENT_G_BIT : 0u) |
+           (m[2] ? VK_COLOR_COMPONENT_B_BIT : 0u) | (m[3] ? VK_COLOR_COMPONENT_A_BIT : 0u);
+}
+
 VkBlendOp toVk(BlendEquation e) {
     switch (e) {
         case BlendEquation::Add: return VK_BLEND_OP_ADD;
@@ -173,8 +179,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                               .srcAlphaBlendFactor = toVk(b.srcAlpha),
                                               .dstAlphaBlendFactor = toVk(b.dstAlpha),
                                               .alphaBlendOp = toVk(b.equationAlpha),
-                                              .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                                                VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+                                              .colorWriteMask = colorWriteMask(key.colorMask)};
     VkPipelineColorBlendStateCreateInfo cb{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
                                            .attachmentCount = 1,
                                            .pAttachments = &blend,

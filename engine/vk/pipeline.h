@@ -16,6 +16,7 @@ struct PipelineKey {
     // LAMPA_fixed_function 1.2 state; the renderer binds another pipeline where it changes.
     DepthState depth = sceneDepth(false);
     BlendState blend = sceneBlend(false);
+    ColorMask colorMask = kAllChannels;
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;

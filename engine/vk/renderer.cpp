@@ -150,6 +150,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         key.shader.flat = plan.draws.front().flat;
         key.depth = plan.draws.front().depth;
         key.blend = plan.draws.front().blend;
+        key.colorMask = plan.draws.front().colorMask;
         VertexKey planned = plan.draws.front().vertex;  // the last draw's key as planned, before the budget
         key.vertex = pipeline_.vertexKeyFor(planned);
         VkPipeline bound = pipeline_.get(key);
@@ -176,8 +177,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                     rebind = true;
                 }
             }
-            if (d.flat != key.shader.flat || d.blend != key.blend || d.depth != key.depth || rebind) {
+            if (d.flat != key.shader.flat || d.blend != key.blend || d.depth != key.depth ||
+                d.colorMask != key.colorMask || rebind) {
                 key.shader.flat = d.flat;
+                key.colorMask = d.colorMask;
                 key.depth = d.depth;
                 key.blend = d.blend;
                 const Stopwatch more;

@@ -1,7 +1,8 @@
 #define GL_GLEXT_PROTOTYPES 1
 /* Per-fragment state: blending with every GL 1.x factor that does not read the destination alpha (the
  * traced visual has no alpha bits), glBlendFuncSeparate, glBlendEquation(Separate) and glBlendColor; the depth
- * test off, every depth function, glDepthMask(GL_FALSE); translucent, overlapping, lit and unlit quads. */
+ * test off, every depth function, glDepthMask(GL_FALSE); glColorMask; translucent, overlapping, lit and unlit
+ * quads. */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -75,6 +76,13 @@ static void draw(int frame, int argc, char** argv) {
     glDisable(GL_DEPTH_TEST);
     quad(50, 145, 60, 30, -4, 0.9f, 0.9f, 0.9f, 1);  /* behind both, drawn over them */
     glEnable(GL_DEPTH_TEST);
+    /* glColorMask: green not written; then no channel written, depth still is. */
+    glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+    quad(120, 125, 30, 30, 3, 0.9f, 0.9f, 0.9f, 1);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    quad(120, 160, 30, 20, 4, 1, 1, 1, 1);           /* writes depth only ... */
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    quad(125, 165, 30, 20, 3, 0.1f, 0.1f, 0.1f, 1);  /* ... so this farther quad shows only outside it */
 }
 
 int main(int argc, char** argv) { return trace_glx_run("trace_fragment", draw, argc, argv); }

@@ -227,6 +227,9 @@ void CallWriter::AlphaFunc(GLenum func, GLclampf ref) {
 void CallWriter::BlendFunc(GLenum sfactor, GLenum dfactor) {
     line("glBlendFunc(" + enumName(sfactor) + ", " + enumName(dfactor) + ");");
 }
+void CallWriter::ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+    line("glColorMask(" + booleanName(r) + ", " + booleanName(g) + ", " + booleanName(b) + ", " + booleanName(a) + ");");
+}
 void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
     throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");
 }

@@ -128,6 +128,7 @@ inline int materialIndex(const Scene& scene, const Material* m) {
 struct FragmentCalls {
     DepthState depth = sceneDepth(false);
     BlendState blend = sceneBlend(false);
+    ColorMask colorMask = kAllChannels;
 };
 
 // The draw's depth and blend state (scene/draw_rules.h resolveDraw: glTF BLEND's rule A3, or the draw's
@@ -148,7 +149,9 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     gl.DepthMask(r.depth.mask ? GL_TRUE : GL_FALSE);
     if (r.depth.test != last.depth.test) setEnabled(gl, GL_DEPTH_TEST, r.depth.test);
     if (r.depth.func != last.depth.func) gl.DepthFunc(glEnum(r.depth.func));
-    last = {r.depth, r.blend};
+    const ColorMask& m = r.colorMask;
+    if (m != last.colorMask) gl.ColorMask(m[0], m[1], m[2], m[3]);
+    last = {r.depth, r.blend, r.colorMask};
 }
 
 template <class Gl>
@@ -262,6 +265,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     gl.DepthMask(GL_TRUE);
     if (!fragment.depth.test) gl.Enable(GL_DEPTH_TEST);  // the frame's start again (a further frame begins there)
     if (fragment.depth.func != CompareFunc::Less) gl.DepthFunc(GL_LESS);
+    if (fragment.colorMask != kAllChannels) gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.Finish();
     checkGl(gl, "drawing the scene");
     endBlock(gl);
