@@ -110,6 +110,26 @@ TEST(StateJson, RoundTripIsExact) {
     EXPECT_EQ(again, first);
 }
 
+// The state file does not carry LAMPA_fixed_function 1.2's per-fragment state: applying one keeps the scene's.
+TEST(StateJson, ApplyingAStateKeepsTheScenesDepthBlendAndColorMask) {
+    const Scene edited = editedScene();
+    const json state = throughText(saveState(edited, oddCamera(), 64, 64));
+    Material m = defaultMaterial();
+    m.name = "probe";
+    Scene fresh = test::singleSurfaceScene(test::squareGrid(2, 1.0f), m);
+    fresh.materials.push_back(defaultMaterial());
+    fresh.materials.back().name = "second";
+    fresh.gl.depth = DepthState{true, CompareFunc::LessEqual, false};
+    fresh.gl.blend = sceneBlend(true);
+    fresh.gl.colorMask = ColorMask{true, false, true, true};
+    Camera cam;
+    applyState(fresh, cam, state, "shot.json");
+    EXPECT_EQ(fresh.gl.depth, (DepthState{true, CompareFunc::LessEqual, false}));
+    EXPECT_EQ(fresh.gl.blend, sceneBlend(true));
+    EXPECT_EQ(fresh.gl.colorMask, (ColorMask{true, false, true, true}));
+    EXPECT_EQ(fresh.gl.lighting, edited.gl.lighting);  // the rest is the state file's
+}
+
 TEST(StateJson, WritesShortDecimals) {
     const json state = saveState(editedScene(), oddCamera(), 10, 10);
     const std::string text = state.dump();

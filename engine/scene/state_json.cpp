@@ -257,6 +257,10 @@ void applyState(Scene& scene, Camera& camera, const nlohmann::json& state, const
     GlState gl = readGl(r, state["gl"], overrides);
     std::vector<Material> materials = readMaterials(r, state["materials"], scene);
 
+    // The per-fragment state (LAMPA_fixed_function 1.2) is not in the state file yet: the scene's stays.
+    gl.depth = scene.gl.depth;
+    gl.blend = scene.gl.blend;
+    gl.colorMask = scene.gl.colorMask;
     camera = std::move(cam);
     scene.gl = gl;
     scene.materials = std::move(materials);
