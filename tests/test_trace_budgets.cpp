@@ -183,7 +183,7 @@ TEST_F(TraceBudgets, DeletingAHugeRangeOfListsIsLinear) {
     SyntheticTrace kept = t;
     kept.call("glXSwapBuffers", {0ull, 0ull});
     const std::string trace = kept.write(dir_ / "t.trace");
-    const Timed r = runTimed("", "import-trace '" + trace + "' -o '" + out() + "'");
+    const Timed r = runTimed("", "import-trace '" + trace + "' -o '" + out() + "' --allow-empty");  // lists, no draw
     EXPECT_EQ(r.result.status, 0) << r.result.output;  // list 7 is outside 2..4 and 8..
     EXPECT_LT(r.cpuSeconds, kQuickSeconds);
     fs::remove(out());
@@ -222,7 +222,7 @@ TEST_F(TraceBudgets, CallsHeldInDisplayLists) {
     again.call("glXSwapBuffers", {0ull, 0ull});
     const std::string trace = again.write(dir_ / "t.trace");
     const auto r = runCommand("LAMPA_MAX_TRACE_LISTED_CALLS=8 " + std::string(LAMPA_BINARY) + " import-trace '" + trace +
-                              "' -o '" + out() + "'");
+                              "' -o '" + out() + "' --allow-empty");  // lists, no draw
     EXPECT_EQ(r.status, 0) << r.output;
 }
 

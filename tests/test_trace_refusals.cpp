@@ -587,7 +587,11 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     EXPECT_NE(bytes.find(std::string("Approximate") + '\0' + "yes: lampa import-trace --skip-unsupported skipped 3 calls"),
               std::string::npos);
     // A scene imported without skipping says nothing of the kind.
-    const auto plain = runLampa("import-trace '" + trace + "' -o '" + out + "' --call " + std::to_string(fog - 1));
+    // A frame that draws nothing is refused unless asked for (--allow-empty), naming the frame.
+    const auto refused = runLampa("import-trace '" + trace + "' -o '" + out + "' --call " + std::to_string(fog - 1));
+    EXPECT_EQ(refused.status, 2) << refused.output;
+    EXPECT_NE(refused.output.find("draws nothing; --allow-empty writes it anyway"), std::string::npos) << refused.output;
+    const auto plain = runLampa("import-trace '" + trace + "' -o '" + out + "' --allow-empty --call " + std::to_string(fog - 1));
     ASSERT_EQ(plain.status, 0) << plain.output;
     std::ifstream in2(out);
     EXPECT_FALSE(nlohmann::json::parse(in2).at("asset").at("extras").contains("lampa"));

@@ -22,13 +22,16 @@ int importTrace(int argc, char** argv) {
                  "lampa import-trace"};
     std::string tracePath, out;
     uint64_t frame = 0, call = 0;
-    bool quiet = false, skipUnsupported = false;
+    bool quiet = false, skipUnsupported = false, allowEmpty = false;
     app.add_option("trace", tracePath, "apitrace trace file (.trace)")->required();
     app.add_option("-o,--output", out, "output .gltf path (its buffer is written beside it as NAME.bin)")->required();
     auto* frameOpt = app.add_option("--frame", frame, "frame to import, from 0 (frame N ends with the (N+1)-th swap); default 0");
     auto* callOpt = app.add_option("--call", call, "import up to and including this call number");
     frameOpt->excludes(callOpt);
     app.add_flag("-q,--quiet", quiet, "no summary line");
+    app.add_flag("--allow-empty", allowEmpty,
+                 "write a frame that draws nothing (every draw skipped, or --call before the first draw) as the "
+                 "program's clear colour at its size, instead of refusing it");
     app.add_flag("--skip-unsupported", skipUnsupported,
                  "skip calls lampa does not reproduce (each listed on stderr) instead of refusing the trace; the "
                  "scene is marked approximate. Malformed input and GL 1.5+/2.0 programs are still refused");
@@ -76,6 +79,14 @@ int importTrace(int argc, char** argv) {
         std::fprintf(stderr, "skipped, by kind: %s: %s \u00d7%llu, first at call %llu\n", k.function.c_str(),
                      k.reason.c_str(), static_cast<unsigned long long>(k.count),
                      static_cast<unsigned long long>(k.firstCall));
+    // A scene of no draw is almost never what the user meant (issue 21: "a frame with no draw is an error unless
+    // asked for"): refused, saying why and what asks for it.
+    if (r.frame.draws.empty() && !allowEmpty)
+        throw InputError(tracePath + ": frame " + std::to_string(r.frameNo) + " (calls up to " + std::to_string(r.lastCall) +
+                         ") draws nothing" +
+                         (r.skippedCount ? ": every draw was skipped (" + std::to_string(r.skippedCount) + " calls skipped)"
+                                         : std::string()) +
+                         "; --allow-empty writes it anyway (the clear colour at the program's size)");
     const gl_import::GltfFiles files = gl_import::exportGltf(
         r.frame, {tracePath, r.frameNo, r.lastCall, r.skipped, r.skippedCount}, out, binPath.filename().string());
     outputs.write(out, files.json);
