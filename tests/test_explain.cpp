@@ -114,6 +114,24 @@ TEST(Explain, BackgroundPixel) {
     EXPECT_NE(explain::explainText(e, s).find("no triangle covers it"), std::string::npos);
 }
 
+// LAMPA_fixed_function 1.2 blending and colour masks: the ID render stays opaque and writes every channel, so
+// explain still names the draw (here one that writes no colour at all) and says what it does not model.
+TEST(Explain, BlendedAndMaskedDrawsAreStillNamedAndNoted) {
+    Scene s = test::workedExampleScene();
+    s.gl.blend = BlendState{true, BlendFactor::One, BlendFactor::One, BlendFactor::One, BlendFactor::One,
+                            BlendEquation::Add, BlendEquation::Add, glm::vec4(0)};
+    s.gl.colorMask = ColorMask{false, false, false, false};
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, s);
+    explain::PixelExplainer ex(ctx, s);
+    const FrameSettings frame{.width = 64, .height = 64, .background = {0.25f, 0.5f, 0.75f, 1}};
+    const explain::PixelExplanation e = ex.explain(renderer, viewSetup(selectCamera(s, ""), 64, 64), frame, 32, 32);
+    EXPECT_TRUE(e.covered());
+    EXPECT_EQ(e.written, glm::u8vec4(64, 128, 191, 255));  // nothing written over the background
+    EXPECT_NE(e.alphaNote.find("blended or colour-masked"), std::string::npos) << e.alphaNote;
+    EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
 // The acceptance check: on random pixels of every scene in scenes/, the written value explain reports is
 // the pixel lampa render's own path (HeadlessRenderer, the same job preparation) writes, and every covering
 // vertex's CPU lighting sum equals the colour the GPU computed for it. Prints how often the CPU's own

@@ -128,9 +128,12 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
     e.cull = rd.cull;
     e.frontFace = rd.frontFace;
     e.texture = rd.texture;
-    if (rd.alphaMode == AlphaMode::Blend)
+    if (rd.alphaMode == AlphaMode::Blend && rd.blend == sceneBlend(true))
         e.alphaNote = "this draw is blended (alphaMode BLEND: glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), "
                       "rule A3) over what lies behind it; the breakdown is of its own colour, before blending";
+    else if (rd.blend.enabled || rd.colorMask != kAllChannels)
+        e.alphaNote = "this draw is blended or colour-masked (LAMPA_fixed_function 1.2 blend / colorMask) over what lies "
+                      "behind it; the breakdown is of its own colour, before blending and masking";
     else if (rd.alphaMode == AlphaMode::Mask)
         e.alphaNote = "this draw is alpha-tested (alphaMode MASK, rule A2); explain names it as covering even where "
                       "the alpha test discards it";
@@ -140,6 +143,9 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
         if (o.alphaMode == AlphaMode::Blend)
             e.alphaNote = "blended draws (alphaMode BLEND, rule A3) may lie in front of this one: explain does not "
                           "model blending, so the written value can differ from this breakdown";
+        else if (o.blend.enabled || o.colorMask != kAllChannels)
+            e.alphaNote = "blended or colour-masked draws (LAMPA_fixed_function 1.2) may lie in front of this one: "
+                          "explain models neither, so the written value can differ from this breakdown";
         else if (o.alphaMode == AlphaMode::Mask)
             e.alphaNote = "alpha-tested draws (alphaMode MASK, rule A2) may lie in front of this one: explain treats "
                           "them as opaque, so the written value can differ from this breakdown";
