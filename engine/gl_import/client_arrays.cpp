@@ -121,32 +121,44 @@ void GlMachine::onBindBuffer(const Context& c) {
     if (target == GL_ELEMENT_ARRAY_BUFFER) arrays_.elementArrayBuffer = 0;
 }
 
-void GlMachine::onClientState(const Context& c) {
-    bool* s = clientSwitch(arrays_, c.call.args.at(0).toUInt());
-    if (!s) fail(c.call, "not a client array (GL_INVALID_ENUM)");
-    *s = c.call.name() == "glEnableClientState";
+void GlMachine::onEnableClientState(const Context& c) { setClientState(c.call, true); }
+void GlMachine::onDisableClientState(const Context& c) { setClientState(c.call, false); }
+
+void GlMachine::setClientState(const trace::Call& call, bool on) {
+    bool* s = clientSwitch(arrays_, call.args.at(0).toUInt());
+    if (!s) fail(call, "not a client array (GL_INVALID_ENUM)");
+    *s = on;
 }
 
 void GlMachine::onClientActiveTexture(const Context& c) {
     if (c.call.args.at(0).toUInt() != GL_TEXTURE0) fail(c.call, "texture units other than GL_TEXTURE0: not supported");
 }
 
-// gl*Pointer(size, type, stride, pointer); glNormalPointer has no size (3).
+// gl*Pointer(size, type, stride, pointer); glNormalPointer has no size (3). GL 2.1 section 2.8, table 2.4, and
+// Mesa's validate_array: the sizes and types each array takes.
+namespace {
+bool shortIntFloatDouble(uint64_t t) { return t == GL_SHORT || t == GL_INT || t == GL_FLOAT || t == GL_DOUBLE; }
+}  // namespace
+
 void GlMachine::onVertexPointer(const Context& c) {
     const auto& a = c.call.args;
-    arrayPointer(c.call, arrays_.vertex, int(a.at(0).toSInt()), a.at(1).toUInt(), a.at(2).toSInt(), 3);
+    const uint64_t type = a.at(1).toUInt();
+    arrayPointer(c.call, arrays_.vertex, int(a.at(0).toSInt()), type, a.at(2).toSInt(), 3, shortIntFloatDouble(type), 2);
 }
 void GlMachine::onNormalPointer(const Context& c) {
     const auto& a = c.call.args;
-    arrayPointer(c.call, arrays_.normal, 3, a.at(0).toUInt(), a.at(1).toSInt(), 2);
+    const uint64_t type = a.at(0).toUInt();
+    arrayPointer(c.call, arrays_.normal, 3, type, a.at(1).toSInt(), 2, type == GL_BYTE || shortIntFloatDouble(type), 3);
 }
 void GlMachine::onColorPointer(const Context& c) {
     const auto& a = c.call.args;
-    arrayPointer(c.call, arrays_.color, int(a.at(0).toSInt()), a.at(1).toUInt(), a.at(2).toSInt(), 3);
+    const uint64_t type = a.at(1).toUInt();
+    arrayPointer(c.call, arrays_.color, int(a.at(0).toSInt()), type, a.at(2).toSInt(), 3, typeBytes(type) != 0, 3);
 }
 void GlMachine::onTexCoordPointer(const Context& c) {
     const auto& a = c.call.args;
-    arrayPointer(c.call, arrays_.texCoord, int(a.at(0).toSInt()), a.at(1).toUInt(), a.at(2).toSInt(), 3);
+    const uint64_t type = a.at(1).toUInt();
+    arrayPointer(c.call, arrays_.texCoord, int(a.at(0).toSInt()), type, a.at(2).toSInt(), 3, shortIntFloatDouble(type), 1);
 }
 
 void GlMachine::onArrayElement(const Context& c) {
@@ -177,11 +189,11 @@ void GlMachine::onDrawArrays(const Context& c) {
     arrayDraw(call, arg(0).toUInt(), elements, false);
 }
 
-void GlMachine::onDrawElements(const Context& c) {
-    // glDrawElements(mode, count, type, indices); glDrawRangeElements(mode, start, end, count, type, indices).
-    const trace::Call& call = c.call;
+void GlMachine::onDrawElements(const Context& c) { drawElements(c.call, 1); }
+void GlMachine::onDrawRangeElements(const Context& c) { drawElements(c.call, 3); }
+
+void GlMachine::drawElements(const trace::Call& call, size_t at) {
     const auto arg = [&](size_t i) -> const trace::Value& { return call.args.at(i); };
-    const size_t at = call.name() == "glDrawElements" ? 1 : 3;
     if (at == 3 && arg(2).toUInt() < arg(1).toUInt()) fail(call, "end < start (GL_INVALID_VALUE)");
     const int64_t count = arg(at).toSInt();
     const uint64_t type = arg(at + 1).toUInt();
@@ -204,17 +216,9 @@ void GlMachine::onDrawElements(const Context& c) {
 }
 
 void GlMachine::arrayPointer(const trace::Call& call, ClientArray& a, int size, uint64_t type, int64_t stride,
-                             size_t pointerArg) {
-    // GL 2.1 section 2.8 (table 2.4) and Mesa's validate_array: sizes and types per array; a bad one is a GL
-    // error that changes nothing.
-    const std::string& n = call.name();
-    bool typeOk = false;
-    if (n == "glVertexPointer") typeOk = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
-    else if (n == "glNormalPointer") typeOk = type == GL_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
-    else if (n == "glColorPointer") typeOk = typeBytes(type) != 0;
-    else typeOk = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;  // glTexCoordPointer
+                             size_t pointerArg, bool typeOk, int minSize) {
+    // A bad size or type is a GL error that changes nothing: refused as malformed input.
     if (!typeOk) fail(call, "type " + typeName(type) + " (GL_INVALID_ENUM)");
-    const int minSize = n == "glTexCoordPointer" ? 1 : n == "glColorPointer" || n == "glNormalPointer" ? 3 : 2;
     if (size < minSize || size > 4) fail(call, "size " + std::to_string(size) + " (GL_INVALID_VALUE)");
     if (stride < 0 || stride > std::numeric_limits<int32_t>::max()) fail(call, "a negative stride (GL_INVALID_VALUE)");
     const trace::Value& p = call.args.at(pointerArg);

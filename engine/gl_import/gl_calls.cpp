@@ -79,9 +79,11 @@ struct CallTableBuilder {
         add("glLineWidth", &M::onLineWidth, kIgn);
         add("glLineStipple", &M::onLineStipple, kIgn);
         add("glPointSize", &M::onPointSize, kIgn);
-        for (const char* n : {"glBlendFunc", "glBlendFuncSeparate", "glBlendFuncSeparateEXT"}) add(n, &M::onBlendFunc, kIgn);
-        for (const char* n : {"glBlendEquation", "glBlendEquationEXT", "glBlendEquationSeparate", "glBlendEquationSeparateEXT"})
-            add(n, &M::onBlendEquation, kIgn);
+        add("glBlendFunc", &M::onBlendFunc, kIgn);
+        for (const char* n : {"glBlendFuncSeparate", "glBlendFuncSeparateEXT"}) add(n, &M::onBlendFuncSeparate, kIgn);
+        for (const char* n : {"glBlendEquation", "glBlendEquationEXT"}) add(n, &M::onBlendEquation, kIgn);
+        for (const char* n : {"glBlendEquationSeparate", "glBlendEquationSeparateEXT"})
+            add(n, &M::onBlendEquationSeparate, kIgn);
         for (const char* n : {"glBlendColor", "glBlendColorEXT"}) add(n, &M::onBlendColor, kIgn);
         add("glColorMask", &M::onColorMask, kIgn);
         add("glAlphaFunc", &M::onAlphaFunc, kIgn);
@@ -111,27 +113,27 @@ struct CallTableBuilder {
         add("glPushClientAttrib", &M::onPushClientAttrib, kImm);
         add("glPopClientAttrib", &M::onPopClientAttrib, kImm);
         // Textures (sections 3.6, 3.8; textures.h).
-        add("glGenTextures", &M::onTexture, kImm);
-        add("glDeleteTextures", &M::onTexture, kImm);
-        add("glAreTexturesResident", &M::onTexture, kImm);
-        add("glPrioritizeTextures", &M::onTexture);
-        add("glBindTexture", &M::onTexture);
-        add("glTexImage2D", &M::onTexture);
-        family("glTexParameter", {0}, fi, &M::onTexture, 0);
-        family("glTexEnv", {0}, fi, &M::onTexture, 0);
-        add("glPixelStorei", &M::onTexture, kImm);
-        add("glPixelStoref", &M::onTexture, kImm);
+        add("glGenTextures", &M::onNothing, kImm);  // names only
+        add("glDeleteTextures", &M::onDeleteTextures, kImm);
+        add("glAreTexturesResident", &M::onNothing, kImm);  // a query
+        add("glPrioritizeTextures", &M::onNothing);         // no pixel
+        add("glBindTexture", &M::onBindTexture);
+        add("glTexImage2D", &M::onTexImage);
+        family("glTexParameter", {0}, fi, &M::onTexParameter, 0);
+        family("glTexEnv", {0}, fi, &M::onTexEnv, 0);
+        add("glPixelStorei", &M::onPixelStore, kImm, {1, ArgType::Int, false});
+        add("glPixelStoref", &M::onPixelStore, kImm, {1, ArgType::Float, false});
         // Client arrays (section 2.8; client_arrays.cpp).
-        add("glEnableClientState", &M::onClientState, kImm);
-        add("glDisableClientState", &M::onClientState, kImm);
+        add("glEnableClientState", &M::onEnableClientState, kImm);
+        add("glDisableClientState", &M::onDisableClientState, kImm);
         add("glVertexPointer", &M::onVertexPointer, kImm);
         add("glNormalPointer", &M::onNormalPointer, kImm);
         add("glColorPointer", &M::onColorPointer, kImm);
         add("glTexCoordPointer", &M::onTexCoordPointer, kImm);
         for (const char* n : {"glArrayElement", "glArrayElementEXT"}) add(n, &M::onArrayElement, kIn | E::kArrayDraw);
         for (const char* n : {"glDrawArrays", "glDrawArraysEXT"}) add(n, &M::onDrawArrays, E::kArrayDraw);
-        for (const char* n : {"glDrawElements", "glDrawRangeElements", "glDrawRangeElementsEXT"})
-            add(n, &M::onDrawElements, E::kArrayDraw);
+        add("glDrawElements", &M::onDrawElements, E::kArrayDraw);
+        for (const char* n : {"glDrawRangeElements", "glDrawRangeElementsEXT"}) add(n, &M::onDrawRangeElements, E::kArrayDraw);
         for (const char* n : {"glClientActiveTexture", "glClientActiveTextureARB"}) add(n, &M::onClientActiveTexture, kImm);
         for (const char* n : {"glBindBuffer", "glBindBufferARB"}) add(n, &M::onBindBuffer, kImm);
         for (const char* n : {"glGenBuffers", "glGenBuffersARB", "glDeleteBuffers", "glDeleteBuffersARB"})

@@ -159,10 +159,10 @@ void GlMachine::execute(const trace::Call& call) {
             }
             lists_[*defining_].push_back(call);
             usage_.listedCalls = std::max(usage_.listedCalls, ++listedCalls_);
-            if (compileAndExecute_) runOrSkip(call, call.no, 0, [&] { run(call, call.no, 0); });
+            if (compileAndExecute_) runOrSkip(call, call.no, 0, [&] { run(call, entry, call.no, 0); });
             return;
         }
-        runOrSkip(call, call.no, 0, [&] { run(call, call.no, 0); });
+        runOrSkip(call, call.no, 0, [&] { run(call, entry, call.no, 0); });
     } catch (const std::bad_variant_access&) {
         fail(call, "argument missing or of the wrong type");
     } catch (const std::out_of_range&) {  // call.args.at: fewer arguments than the function takes
@@ -197,7 +197,7 @@ void GlMachine::refuseUnknown(const trace::Call& call) const {
     fail(call, "not supported");
 }
 
-void GlMachine::run(const trace::Call& call, uint64_t callNo, int listDepth) {
+void GlMachine::run(const trace::Call& call, const CallEntry* entry, uint64_t callNo, int listDepth) {
     const std::string& n = call.name();
     if (isWindowSystem(n)) {
         // Window-system calls: only context creation matters (a trace without it replays nothing).
@@ -207,7 +207,6 @@ void GlMachine::run(const trace::Call& call, uint64_t callNo, int listDepth) {
     }
     if (!hasContext_)
         fail(call, "no context-creation call before it: glretrace would replay nothing (no current context)");
-    const CallEntry* entry = findCall(n);
     const bool query = !entry && isQuery(n);
     if (begun_) {
         // GL 2.1 section 2.6.3: only vertex attributes, glMaterial, glCallList(s), glArrayElement and glEnd
@@ -223,7 +222,12 @@ void GlMachine::run(const trace::Call& call, uint64_t callNo, int listDepth) {
 
 void GlMachine::onRefused(const Context& c) { fail(c.call, "not supported"); }
 
-void GlMachine::onTexture(const Context& c) { textures_.execute(c.call); }
+void GlMachine::onBindTexture(const Context& c) { textures_.bindTexture(c.call); }
+void GlMachine::onDeleteTextures(const Context& c) { textures_.deleteTextures(c.call); }
+void GlMachine::onTexImage(const Context& c) { textures_.texImage(c.call); }
+void GlMachine::onTexParameter(const Context& c) { textures_.texParameter(c.call); }
+void GlMachine::onTexEnv(const Context& c) { textures_.texEnv(c.call); }
+void GlMachine::onPixelStore(const Context& c) { textures_.pixelStore(c.call, c.entry.form.type == ArgType::Float); }
 
 void GlMachine::onBegin(const Context& c) {
     const trace::Call& call = c.call;
@@ -321,7 +325,7 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
     executingLists_.push_back(list);
     for (const trace::Call& c : calls) {
         try {
-            runOrSkip(c, call.no, listDepth + 1, [&] { run(c, call.no, listDepth + 1); });
+            runOrSkip(c, call.no, listDepth + 1, [&] { run(c, findCall(c.name()), call.no, listDepth + 1); });
         } catch (const InputError& e) {
             executingLists_.clear();
             const std::string where = std::string(e.what()) + " (in list " + std::to_string(list) + ", called by call " +

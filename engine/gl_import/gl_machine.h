@@ -155,7 +155,8 @@ private:
     using Context = CallEntry::Context;
     friend struct CallTableBuilder;
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
-    void run(const trace::Call& call, uint64_t callNo, int listDepth);
+    // entry: the call's table entry (findCall), looked up once by the caller; nullptr when it has none.
+    void run(const trace::Call& call, const CallEntry* entry, uint64_t callNo, int listDepth);
     void callList(const trace::Call& call, uint64_t list, int listDepth);
     // The budgets (import_limits.h), counted as the calls run and refused at the call that goes over them.
     void countFrameCalls(const trace::Call& call, uint64_t calls);  // calls run in this frame
@@ -176,7 +177,12 @@ private:
     // attrib_stack.cpp: the attribute stacks.
     void onNothing(const Context&) {}
     void onRefused(const Context& c);
-    void onTexture(const Context& c);
+    void onBindTexture(const Context& c);
+    void onDeleteTextures(const Context& c);
+    void onTexImage(const Context& c);
+    void onTexParameter(const Context& c);
+    void onTexEnv(const Context& c);
+    void onPixelStore(const Context& c);
     void onBegin(const Context& c);
     void onEnd(const Context& c);
     void onNewList(const Context& c);
@@ -218,7 +224,11 @@ private:
     void onLineStipple(const Context& c);
     void onPointSize(const Context& c);
     void onBlendFunc(const Context& c);
+    void onBlendFuncSeparate(const Context& c);
     void onBlendEquation(const Context& c);
+    void onBlendEquationSeparate(const Context& c);
+    void setBlendFactors(const trace::Call& call, size_t count);
+    void setBlendEquations(const trace::Call& call, size_t count);
     void onBlendColor(const Context& c);
     void onColorMask(const Context& c);
     void onAlphaFunc(const Context& c);
@@ -232,7 +242,9 @@ private:
     void onPopClientAttrib(const Context& c);
     void onUseProgram(const Context& c);
     void onBindBuffer(const Context& c);
-    void onClientState(const Context& c);
+    void onEnableClientState(const Context& c);
+    void onDisableClientState(const Context& c);
+    void setClientState(const trace::Call& call, bool on);
     void onClientActiveTexture(const Context& c);
     void onVertexPointer(const Context& c);
     void onNormalPointer(const Context& c);
@@ -240,7 +252,9 @@ private:
     void onTexCoordPointer(const Context& c);
     void onArrayElement(const Context& c);
     void onDrawArrays(const Context& c);
-    void onDrawElements(const Context& c);
+    void onDrawElements(const Context& c);       // glDrawElements(mode, count, type, indices)
+    void onDrawRangeElements(const Context& c);  // glDrawRangeElements(mode, start, end, count, type, indices)
+    void drawElements(const trace::Call& call, size_t countArg);
 
     std::vector<mesa::Matrix>& stack();  // the stack glMatrixMode selects
     mesa::Matrix& top() { return stack().back(); }
@@ -252,7 +266,9 @@ private:
     GlState drawState() const;
     GlMaterial drawMaterial() const;
     // Client arrays and array draws (client_arrays.cpp).
-    void arrayPointer(const trace::Call& call, ClientArray& array, int size, uint64_t type, int64_t stride, size_t pointerArg);
+    // typeOk: the array's types (GL 2.1 table 2.4); minSize: its fewest components.
+    void arrayPointer(const trace::Call& call, ClientArray& array, int size, uint64_t type, int64_t stride,
+                      size_t pointerArg, bool typeOk, int minSize);
     void arrayVertex(const trace::Call& call, uint64_t element);
     void arrayDraw(const trace::Call& call, uint64_t mode, const std::vector<uint64_t>& elements, bool indexed);
     // A vertex of the glBegin in progress at object position p, with the current attributes.

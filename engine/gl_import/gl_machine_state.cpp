@@ -376,15 +376,16 @@ void GlMachine::onPolygonMode(const Context& c) {
 }
 
 void GlMachine::onDepthFunc(const Context& c) {
-    // GL_INVALID_ENUM: no effect, as in GL (the draw then refuses a function other than GL_LESS).
+    // GL_INVALID_ENUM: no effect, as in GL.
     if (const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0))) state_.depth.func = *f;
 }
 
 void GlMachine::onDepthMask(const Context& c) { state_.depth.mask = argUInt(c.call, 0) != 0; }
 
-// The state below is kept (it is pushed, popped and recorded) but used by nothing lampa draws yet: the
-// switches that turn it on are refused (gl/gl_groups.cpp), or lines and points are. A value GL rejects
-// (GL_INVALID_ENUM, GL_INVALID_VALUE) leaves the state as it was, as in GL.
+// Scissor, line and point state: kept (pushed, popped, shown by --state-at) but used by nothing lampa draws
+// yet: the switches that turn it on are refused (gl/gl_groups.cpp), or lines and points are. Here and in the
+// blend, colour-mask and alpha-function handlers below, a value GL rejects (GL_INVALID_ENUM,
+// GL_INVALID_VALUE) leaves the state as it was, as in GL.
 void GlMachine::onScissor(const Context& c) {
     const auto i = [&](size_t k) { return int(c.call.args.at(k).toSInt()); };
     if (i(2) >= 0 && i(3) >= 0) state_.scissor.box = glm::ivec4(i(0), i(1), i(2), i(3));
@@ -408,24 +409,28 @@ void GlMachine::onPointSize(const Context& c) {
 
 // glBlendFunc(src, dst) and glBlendFuncSeparate(srcRGB, dstRGB, srcAlpha, dstAlpha) (GL 2.1 section 4.1.8,
 // table 4.2; GL_SRC_ALPHA_SATURATE is a source factor only). A factor GL rejects: no effect, as in GL.
-void GlMachine::onBlendFunc(const Context& c) {
-    const bool separate = c.call.name().starts_with("glBlendFuncSeparate");
+void GlMachine::onBlendFunc(const Context& c) { setBlendFactors(c.call, 2); }
+void GlMachine::onBlendFuncSeparate(const Context& c) { setBlendFactors(c.call, 4); }
+
+void GlMachine::setBlendFactors(const trace::Call& call, size_t count) {
     std::array<BlendFactor, 4> f{};
-    for (size_t i = 0; i < (separate ? 4u : 2u); ++i) {
-        const auto e = enumFromGl<BlendFactor>(argUInt(c.call, i));
+    for (size_t i = 0; i < count; ++i) {
+        const auto e = enumFromGl<BlendFactor>(argUInt(call, i));
         if (!e || ((i == 1 || i == 3) && *e == BlendFactor::SrcAlphaSaturate)) return;
         f[i] = *e;
     }
-    if (!separate) f[2] = f[0], f[3] = f[1];
+    if (count == 2) f[2] = f[0], f[3] = f[1];  // glBlendFunc sets the alpha factors too
     BlendState& b = state_.color.blend;
     b.srcRGB = f[0], b.dstRGB = f[1], b.srcAlpha = f[2], b.dstAlpha = f[3];
 }
 
 // glBlendEquation(mode), glBlendEquationSeparate(modeRGB, modeAlpha) (GL 2.1 section 4.1.8).
-void GlMachine::onBlendEquation(const Context& c) {
-    const bool separate = c.call.name().starts_with("glBlendEquationSeparate");
-    const auto rgb = enumFromGl<BlendEquation>(argUInt(c.call, 0));
-    const auto alpha = separate ? enumFromGl<BlendEquation>(argUInt(c.call, 1)) : rgb;
+void GlMachine::onBlendEquation(const Context& c) { setBlendEquations(c.call, 1); }
+void GlMachine::onBlendEquationSeparate(const Context& c) { setBlendEquations(c.call, 2); }
+
+void GlMachine::setBlendEquations(const trace::Call& call, size_t count) {
+    const auto rgb = enumFromGl<BlendEquation>(argUInt(call, 0));
+    const auto alpha = count == 2 ? enumFromGl<BlendEquation>(argUInt(call, 1)) : rgb;
     if (!rgb || !alpha) return;
     state_.color.blend.equationRGB = *rgb;
     state_.color.blend.equationAlpha = *alpha;

@@ -100,12 +100,6 @@ int formatComponents(PixelFormat format) {
 
 }  // namespace
 
-bool GlTextures::handles(const std::string& n) {
-    return n == "glGenTextures" || n == "glDeleteTextures" || n == "glBindTexture" || n == "glTexImage2D" ||
-           n.starts_with("glTexParameter") || n.starts_with("glTexEnv") || n.starts_with("glPixelStore") ||
-           n == "glAreTexturesResident" || n == "glPrioritizeTextures";
-}
-
 void GlTextures::fail(const trace::Call& call, const std::string& what) const {
     // The importer's one rule (refusal.h): "not supported" may be skipped, malformed input never.
     refuse(trace_ + ": call " + std::to_string(call.no) + " " + call.name() + ": " + what, what);
@@ -116,21 +110,15 @@ void GlTextures::charge(const trace::Call& call, uint64_t bytes) {
         fail(call, std::to_string(heldBytes_ + bytes) + " bytes of texels held, " + overBudget_);
 }
 
-void GlTextures::execute(const trace::Call& call) {
-    const std::string& n = call.name();
-    if (n == "glGenTextures" || n == "glAreTexturesResident" || n == "glPrioritizeTextures") return;  // no state
-    if (n == "glTexImage2D") return texImage(call);
-    if (n.starts_with("glTexParameter")) return texParameter(call);
-    if (n.starts_with("glTexEnv")) return texEnv(call);
-    if (n.starts_with("glPixelStore")) return pixelStore(call);
-    if (n == "glBindTexture") {
-        // GL 2.1 section 3.8.12: binding an unused name creates a texture object with the default state.
-        const uint64_t target = uintArg(call, 0);
-        if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
-        bound_ = uintArg(call, 1);
-        objects_[bound_];
-        return;
-    }
+void GlTextures::bindTexture(const trace::Call& call) {
+    // GL 2.1 section 3.8.12: binding an unused name creates a texture object with the default state.
+    const uint64_t target = uintArg(call, 0);
+    if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
+    bound_ = uintArg(call, 1);
+    objects_[bound_];
+}
+
+void GlTextures::deleteTextures(const trace::Call& call) {
     // glDeleteTextures(n, names): the objects go (0 is ignored); a bound one reverts the binding to 0.
     if (call.args.size() < 2) throw std::bad_variant_access();
     if (call.args[1].kind() != trace::ValueKind::Array) return;  // NULL names: nothing deleted
@@ -144,7 +132,7 @@ void GlTextures::execute(const trace::Call& call) {
     }
 }
 
-void GlTextures::pixelStore(const trace::Call& call) {
+void GlTextures::pixelStore(const trace::Call& call, bool floatForm) {
     // GL 2.1 section 3.6.1, table 3.1: only the unpack state that reads a 2D image matters; the pack state,
     // byte swapping (unsigned bytes have no byte order), LSB-first (bitmaps) and 3D image state change nothing.
     const uint64_t pname = uintArg(call, 0);
@@ -153,7 +141,7 @@ void GlTextures::pixelStore(const trace::Call& call) {
     // The parameter is a GLint (glPixelStoref's is converted to one): a larger value names no unpack state, and
     // converting it would be undefined behaviour (found by the trace fuzzer).
     if (v > 2147483647.0) fail(call, "a value past GLint's range (GL_INVALID_VALUE)");
-    const int64_t i = call.name().ends_with("f") ? int64_t(v + 0.5) : int64_t(v);  // glPixelStoref rounds
+    const int64_t i = floatForm ? int64_t(v + 0.5) : int64_t(v);  // glPixelStoref rounds
     switch (pname) {
         case GL_UNPACK_ALIGNMENT:
             if (i != 1 && i != 2 && i != 4 && i != 8) fail(call, "an alignment other than 1, 2, 4 or 8 (GL_INVALID_VALUE)");

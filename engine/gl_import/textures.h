@@ -37,10 +37,14 @@ public:
     GlTextures(std::string traceName, uint64_t maxHeldBytes, std::string overBudget)
         : trace_(std::move(traceName)), maxHeldBytes_(maxHeldBytes), overBudget_(std::move(overBudget)) {}
 
-    // True for the calls this class executes (texture objects, images, parameters, environment, pixel store).
-    static bool handles(const std::string& name);
-    // Executes one of them. Throws InputError naming the call for what is refused.
-    void execute(const trace::Call& call);
+    // The calls this class executes, each from its entry in GlMachine's call table (gl_calls.cpp). Each
+    // throws InputError (or UnsupportedCall, refusal.h) naming the call for what is refused.
+    void bindTexture(const trace::Call& call);     // glBindTexture
+    void deleteTextures(const trace::Call& call);  // glDeleteTextures
+    void texImage(const trace::Call& call);        // glTexImage2D
+    void texParameter(const trace::Call& call);    // glTexParameter{i,f}[v]
+    void texEnv(const trace::Call& call);          // glTexEnv{i,f}[v]
+    void pixelStore(const trace::Call& call, bool floatForm);  // glPixelStore{i,f}: the f form rounds
     // glTexImage2D compiled into a display list: GL unpacks the image when the list is compiled (GL 2.1
     // section 5.4), with the unpack state of that moment; the list's later executions use this image.
     void compile(const trace::Call& call);
@@ -84,13 +88,9 @@ private:
         std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
-    void texImage(const trace::Call& call);
     TexImage unpack(const trace::Call& call);
     // `bytes` more texels are about to be held: refused over the budget, before they are allocated.
     void charge(const trace::Call& call, uint64_t bytes);
-    void texParameter(const trace::Call& call);
-    void texEnv(const trace::Call& call);
-    void pixelStore(const trace::Call& call);
     Object& bound() { return objects_[bound_]; }
 
     std::string trace_;
