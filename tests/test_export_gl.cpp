@@ -225,7 +225,7 @@ TEST_P(ExportGlTraceLoop, ImportedCaptureIsTheSameScene) {
     const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 -DLAMPA_EXPORT_GLX '" + (dir / "scene.c").string() +
                                "' -o '" + exe + "' -lGL -lX11 -lpng -lm");
     ASSERT_EQ(cc.status, 0) << cc.output;
-    const auto cap = runCommand("xvfb-run -a -s '-screen 0 800x600x24' apitrace trace -o '" + trace + "' '" + exe +
+    const auto cap = runCommand(test::withXvfb("800x600x24") + "apitrace trace -o '" + trace + "' '" + exe +
                                 "' '" + (dir / "glx.png").string() + "'");
     ASSERT_TRUE(fs::exists(trace)) << cap.output;
     EXPECT_EQ(rgbDiffering(readPng((dir / "glx.png").string()), program), 0u) << "GLX window vs OSMesa buffer";

@@ -121,13 +121,13 @@ TEST_F(Provenance, StateFileAndItsDigest) {
 
 // The viewer's screenshot: the same set, with the state file written beside it and its digest.
 TEST_F(Provenance, ViewerScreenshot) {
-    if (test::runCommand("command -v xvfb-run").status != 0) {
-        if (test::underCi()) FAIL() << "xvfb-run is missing (tools/setup.sh installs it)";
-        GTEST_SKIP() << "skipped: xvfb-run not installed";
+    if (test::runCommand("command -v Xvfb").status != 0) {
+        if (test::underCi()) FAIL() << "Xvfb is missing (tools/setup.sh installs it)";
+        GTEST_SKIP() << "skipped: Xvfb not installed";
     }
     test::CommandResult v;
-    for (int attempt = 0; attempt < 3; ++attempt) {  // xvfb-run -a can lose a race for a display number
-        v = test::runCommand("cd " + std::string(LAMPA_SOURCE_DIR) + " && xvfb-run -a -s '-screen 0 640x480x24' " +
+    for (int attempt = 0; attempt < 3; ++attempt) {  // Xvfb can fail to start on a loaded machine
+        v = test::runCommand("cd " + std::string(LAMPA_SOURCE_DIR) + " && " + test::withXvfb("640x480x24") +
                              LAMPA_BINARY + " view scenes/demo_cull.gltf --scene 2 --size 48x32 --frames 2" +
                              " --screenshot " + out("v.png"));
         if (v.output.find("Xvfb failed to start") == std::string::npos) break;

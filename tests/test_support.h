@@ -96,6 +96,13 @@ inline CommandResult runCommand(const std::string& command) {
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     return r;
 }
+// The start of a shell command line that runs the rest under a private X server (tools/with_xvfb.sh): one
+// screen WxHxDEPTH, the command stopped after `seconds` (exit 124). Not `xvfb-run -a`: under -j2 it can race
+// another test for a display number, and Debian 12's can wait forever for a ready signal it already had.
+inline std::string withXvfb(const std::string& screen, int seconds = 300) {
+    return "bash '" LAMPA_SOURCE_DIR "/tools/with_xvfb.sh' -s " + screen + " -t " + std::to_string(seconds) + " ";
+}
+
 // `build/lampa ARGS` (the binary under test).
 // CI=true: a tool a test needs must be there (missing is a failure, not a skip).
 inline bool underCi() {

@@ -71,7 +71,7 @@ TEST(TraceImport, GlxgearsFramesMatchTheProgramsPixels) {
         const std::string swap = std::to_string(std::stoull(imp.output.substr(at + 12)));
         const fs::path snapDir = dir / ("snap" + f);
         fs::create_directories(snapDir);
-        const auto snap = runCommand("xvfb-run -a -s '-screen 0 800x600x24' glretrace -s '" + snapDir.string() +
+        const auto snap = runCommand(withXvfb("800x600x24") + "glretrace -s '" + snapDir.string() +
                                      "/' -S " + swap + " '" + t + "'");
         std::string png = std::string(10 - swap.size(), '0') + swap + ".png";
         ASSERT_TRUE(fs::exists(snapDir / png)) << snap.output;

@@ -46,7 +46,7 @@ Captured capture(const std::string& program, const std::string& args = "") {
     c.dir = fs::temp_directory_path() / ("lampa-program-" + program + "-" + std::to_string(::getpid()));
     fs::create_directories(c.dir);
     c.trace = (c.dir / (program + ".trace")).string();
-    const auto r = runCommand("xvfb-run -a -s '-screen 0 800x600x24' apitrace trace -o '" + c.trace + "' '" +
+    const auto r = runCommand(withXvfb("800x600x24") + "apitrace trace -o '" + c.trace + "' '" +
                               LAMPA_TRACE_PROGRAM_DIR "/" + program + "' " + args);
     EXPECT_TRUE(fs::exists(c.trace)) << r.output;
     return c;
@@ -80,7 +80,7 @@ void expectExact(const std::string& program, const std::string& args = "", bool 
     const std::string swap = std::to_string(std::stoull(imp.output.substr(at + 12)));
     const fs::path snapDir = c.dir / "snap";
     fs::create_directories(snapDir);
-    const auto snap = runCommand("xvfb-run -a -s '-screen 0 800x600x24' glretrace -s '" + snapDir.string() +
+    const auto snap = runCommand(withXvfb("800x600x24") + "glretrace -s '" + snapDir.string() +
                                  "/' -S " + swap + " '" + c.trace + "'");
     const fs::path png = snapDir / (std::string(10 - swap.size(), '0') + swap + ".png");
     ASSERT_TRUE(fs::exists(png)) << snap.output;

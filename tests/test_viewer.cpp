@@ -1,4 +1,4 @@
-// `lampa view` as the tests drive it: under xvfb-run (skipped when it is not installed), its screenshot
+// `lampa view` as the tests drive it: under a private Xvfb (tools/with_xvfb.sh; skipped when Xvfb is not installed), its screenshot
 // equals `lampa render` of the same scene, camera and size byte for byte; a scripted session that resizes
 // the window and presses every switch produces no Vulkan validation message; without a display it exits 2.
 #include <gtest/gtest.h>
@@ -24,17 +24,16 @@ namespace fs = std::filesystem;
 using CliResult = test::CommandResult;
 CliResult run(const std::string& cmd) { return test::runCommand(cmd); }
 
-bool haveXvfbRun() { return run("command -v xvfb-run").status == 0; }
+bool haveXvfb() { return run("command -v Xvfb").status == 0; }
 
 std::string lampa() { return LAMPA_BINARY; }
 std::string room() { return std::string(LAMPA_SOURCE_DIR) + "/scenes/room.gltf"; }
 
-// Under a private X server. xvfb-run -a can lose a race for a display number when tests run in
-// parallel: retry that case.
+// Under a private X server (tools/with_xvfb.sh). Xvfb can fail to start on a loaded machine: retry that case.
 CliResult runViewer(const std::string& args, const std::string& env = "") {
     CliResult r;
     for (int attempt = 0; attempt < 3; ++attempt) {
-        r = run(env + " xvfb-run -a -s '-screen 0 1280x1024x24' " + lampa() + " view " + args);
+        r = run(env + " " + test::withXvfb("1280x1024x24") + lampa() + " view " + args);
         if (r.output.find("Xvfb failed to start") == std::string::npos) break;
     }
     return r;
@@ -80,7 +79,7 @@ TEST_F(ViewerCli, FramesMustBePositive) {
 }
 
 TEST_F(ViewerCli, ScreenshotEqualsRender) {
-    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    if (!haveXvfb()) GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb)";
     const CliResult v = runViewer(room() + " --camera door --size 320x180 --frames 3 --screenshot " + path("view.png"));
     ASSERT_EQ(v.status, 0) << v.output;
     const CliResult r = run(lampa() + " render " + room() + " --camera door --size 320x180 -q -o " + path("render.png"));
@@ -96,7 +95,7 @@ TEST_F(ViewerCli, ScreenshotEqualsRender) {
 }
 
 TEST_F(ViewerCli, EditedStateStartsTheViewerAndReproducesThroughRender) {
-    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    if (!haveXvfb()) GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb)";
     const CliResult base = runViewer(room() + " --size 160x90 --frames 1 --screenshot " + path("base.png"));
     ASSERT_EQ(base.status, 0) << base.output;
     // Edits as a user makes them in the panels: a light's colour, flat shading, the cull override, the size.
@@ -126,7 +125,7 @@ TEST_F(ViewerCli, BadStateFileIsAnInputError) {
 }
 
 TEST_F(ViewerCli, SelfTestHasNoValidationMessagesAndEndsWhereItStarted) {
-    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    if (!haveXvfb()) GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb)";
     const CliResult v = runViewer(room() + " --size 320x180 --frames 3 --self-test --screenshot " + path("self.png"),
                                   "LAMPA_VALIDATION=1");
     ASSERT_EQ(v.status, 0) << v.output;
@@ -142,7 +141,7 @@ TEST_F(ViewerCli, SelfTestHasNoValidationMessagesAndEndsWhereItStarted) {
 // off and on again; the panel explains the pixel at each state, and each written value is the pixel `lampa
 // render` writes for that state (the start state; the saved state with lighting off).
 TEST_F(ViewerCli, ExplainPanelFollowsTheStateAndEqualsRender) {
-    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    if (!haveXvfb()) GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb)";
     const std::string scene = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_specular_shininess.gltf";
     const CliResult v = runViewer(scene + " --size 320x180 --frames 3 --self-test --screenshot " + path("self.png"),
                                   "LAMPA_VALIDATION=1");

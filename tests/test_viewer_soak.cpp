@@ -1,7 +1,8 @@
-// `lampa view` memory soak (issue 11): 2,000 frames of the room under xvfb-run with the validation layer on,
-// the viewer's VmRSS sampled from /proc while it runs. After warm-up the resident size must stay flat: Mesa
-// 22.3's lavapipe used to compile and keep a vertex shader per uniform-buffer bind, ~4.6 MiB per frame here.
-// Skipped when xvfb-run is missing, like tests/test_viewer.cpp.
+// `lampa view` memory soak (issue 11): 2,000 frames of the room under a private Xvfb (tools/with_xvfb.sh) with
+// the validation layer on, the viewer's VmRSS sampled from /proc while it runs. After warm-up the resident
+// size must stay flat: Mesa 22.3's lavapipe used to compile and keep a vertex shader per uniform-buffer bind,
+// ~4.6 MiB per frame here.
+// Skipped when Xvfb is missing, like tests/test_viewer.cpp.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -39,7 +40,7 @@ struct Sample {
 };
 
 struct SoakRun {
-    int status = -1;  // the exit status of xvfb-run (the viewer's), -1 if killed or not started
+    int status = -1;  // the exit status of tools/with_xvfb.sh (the viewer's), -1 if killed or not started
     std::string output;
     std::vector<Sample> samples;
     bool runaway = false;
@@ -89,7 +90,7 @@ SoakRun soak(const std::string& command, const fs::path& log, const std::string&
     const pid_t shell = ::fork();
     if (shell < 0) return run;
     if (shell == 0) {
-        ::setpgid(0, 0);  // its own process group: a runaway is stopped with xvfb-run and Xvfb
+        ::setpgid(0, 0);  // its own process group: a runaway is stopped with with_xvfb.sh and Xvfb
         ::execl("/bin/sh", "sh", "-c", full.c_str(), static_cast<char*>(nullptr));
         ::_exit(127);
     }
@@ -116,19 +117,19 @@ SoakRun soak(const std::string& command, const fs::path& log, const std::string&
 }
 
 TEST(ViewerSoak, RoomRssStaysFlatOver2000Frames) {
-    if (test::runCommand("command -v xvfb-run").status != 0)
-        GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+    if (test::runCommand("command -v Xvfb").status != 0)
+        GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb)";
     if (std::getenv("LAMPA_SANITIZED"))  // tools/check_sanitize.sh: ASan's quarantine keeps freed memory resident
         GTEST_SKIP() << "the resident size is not lampa's under AddressSanitizer";
     const fs::path dir = fs::temp_directory_path() / ("lampa-soak-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string marker = dir.string();
-    const std::string command = "LAMPA_VALIDATION=1 xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(LAMPA_BINARY) +
+    const std::string command = "LAMPA_VALIDATION=1 " + test::withXvfb("1280x1024x24", 600) + std::string(LAMPA_BINARY) +
                                 " view " + LAMPA_SOURCE_DIR + "/scenes/room.gltf --size 320x240 --frames " +
                                 std::to_string(kFrames) + " --rss-every 50 --screenshot-dir " + marker;
     SoakRun run;
     const Clock::time_point start = Clock::now();
-    for (int attempt = 0; attempt < 3; ++attempt) {  // xvfb-run -a can lose a race for a display number
+    for (int attempt = 0; attempt < 3; ++attempt) {  // Xvfb can fail to start on a loaded machine
         run = soak(command, dir / "view.log", marker);
         if (run.output.find("Xvfb failed to start") == std::string::npos) break;
     }

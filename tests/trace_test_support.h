@@ -134,9 +134,9 @@ private:
     uint64_t no_ = 0;
 };
 
-// apitrace and xvfb-run present? Without them the capture tests skip, except under CI=true, where they fail.
+// apitrace and Xvfb present? Without them the capture tests skip, except under CI=true, where they fail.
 inline bool captureToolsPresent(std::string* why) {
-    for (const char* tool : {"apitrace", "xvfb-run"}) {
+    for (const char* tool : {"apitrace", "Xvfb"}) {
         if (runCommand(std::string("command -v ") + tool + " >/dev/null").status != 0) {
             *why = std::string(tool) + " not installed (Debian: apt-get install apitrace apitrace-tracers xvfb)";
             return false;
@@ -160,7 +160,7 @@ inline bool captureToolsPresent(std::string* why) {
 // time, up to three times, until the trace holds at least `minFrames` frames.
 inline void captureGlxgears(const std::string& tracePath, int seconds, uint64_t minFrames = 12) {
     for (int attempt = 0; attempt < 3; ++attempt, seconds *= 2) {
-        runCommand("xvfb-run -a -s '-screen 0 800x600x24' timeout -s INT " + std::to_string(seconds) +
+        runCommand(withXvfb("800x600x24") + "timeout -s INT " + std::to_string(seconds) +
                    " apitrace trace -o '" + tracePath + "' glxgears -geometry 320x240");
         uint64_t frames = 0;
         try {

@@ -57,7 +57,8 @@ fi
 
 lampa=build/lampa
 [ -x "$lampa" ] || { echo "trace_programs.sh: $lampa not found (build first; run from the repository root)" >&2; exit 2; }
-for tool in apitrace xvfb-run jq; do
+with_xvfb=$PWD/tools/with_xvfb.sh
+for tool in apitrace Xvfb jq; do
     command -v "$tool" > /dev/null || { echo "trace_programs.sh: $tool not installed" >&2; exit 2; }
 done
 mkdir -p "$out"
@@ -104,7 +105,7 @@ for p in "${programs[@]}"; do
     rm -f "$trace"
     # Run in OUTDIR: a hack's forked child (gflux's, gleidescope's screen grabber) writes a trace of its own
     # into the working directory.
-    (cd "$out" && xvfb-run -a -s "-screen 0 800x600x24" timeout -s INT "$secs" \
+    (cd "$out" && "$with_xvfb" -s 800x600x24 -t $((secs + 60)) timeout -s INT "$secs" \
         apitrace trace "${api[@]}" -o "$p.trace" "$bin" "${args[@]}" > "$p.capture.log" 2>&1)
     if [ ! -s "$trace" ]; then
         for f in "${frame_list[@]}"; do line "$p" "$f" error - - "capture wrote no trace (see $out/$p.capture.log)"; done

@@ -6,9 +6,11 @@
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include "compare/run_program.h"
+#include "compare/virtual_display.h"
 #include "io/created_folders.h"
 #include "io/error.h"
 #include "io/output_files.h"
@@ -155,18 +157,19 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
     fs::create_directories(snapDir);
     std::vector<std::string> argv = {egl ? "eglretrace" : "glretrace", "-s", snapDir.string() + "/", "-S", calls,
                                      tracePath};
-    if (!o.display) {
-        if (!programInPath("xvfb-run"))
-            throw DeviceError("lampa compare: no DISPLAY and no xvfb-run to replay " + tracePath +
-                              " (install xvfb, or run under a display)");
-        argv.insert(argv.begin(), {"xvfb-run", "-a", "-s",
-                                   "-screen 0 " + std::to_string(widest) + "x" + std::to_string(tallest) + "x24"});
-    }
     if (!programInPath(egl ? "eglretrace" : "glretrace"))
         throw DeviceError(std::string("lampa compare: ") + (egl ? "eglretrace" : "glretrace") +
                           " not found (Debian package apitrace)");
-    const std::vector<std::string> env = {"LIBGL_ALWAYS_SOFTWARE=1", "GALLIUM_DRIVER=llvmpipe"};
-    o.snapshotter = "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe " + joined(argv);
+    std::vector<std::string> env = {"LIBGL_ALWAYS_SOFTWARE=1", "GALLIUM_DRIVER=llvmpipe"};
+    std::optional<VirtualDisplay> xvfb;  // a private X server when no display is named
+    if (!o.display) {
+        xvfb.emplace(widest, tallest);
+        env.push_back("DISPLAY=" + xvfb->name());
+    }
+    o.snapshotter = (xvfb ? "DISPLAY=" + xvfb->name() + " (Xvfb -screen 0 " + std::to_string(widest) + "x" +
+                                std::to_string(tallest) + "x24) "
+                          : std::string()) +
+                    "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe " + joined(argv);
     std::fprintf(stderr, "lampa compare: snapshotting %zu frames: %s\n", frames.size(), o.snapshotter.c_str());
     const ProgramResult replay = runProgram(argv, env);
     for (auto& [path, c] : o.traceFrames) {
