@@ -34,11 +34,11 @@ set(LAMPA_TEST_ENV "LAMPA_VALIDATION=1" "GALLIUM_DRIVER=llvmpipe")
 if(LAMPA_LVP_ICD)
   list(APPEND LAMPA_TEST_ENV "VK_ICD_FILENAMES=${LAMPA_LVP_ICD}")
 endif()
-# TIMEOUT: a test that hangs fails by name after 20 minutes (the slowest, under ASan, takes about 4) instead
+# TIMEOUT: a test that hangs fails by name after 10 minutes (the slowest, under ASan, takes about 4) instead
 # of holding the whole run until CI's limit.
 gtest_discover_tests(lampa_tests
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-  PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 1200
+  PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
 
 # Scene generator consistency, generator unit checks, Khronos glTF-Validator over scenes/.

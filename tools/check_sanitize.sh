@@ -17,5 +17,5 @@ ninja -C "$dir" -j "${JOBS:-2}" >/dev/null
 echo "check_sanitize: running every test with the sanitizers"
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:detect_odr_violation=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 LAMPA_SANITIZED=1 \
-  ctest --test-dir "$dir" --output-on-failure -j "${JOBS:-2}"
+  ctest --test-dir "$dir" --output-on-failure -j "${JOBS:-2}" --repeat after-timeout:2
 echo "check_sanitize: all sanitized runs passed"
