@@ -192,6 +192,12 @@ TEST(TracePrograms, BlendFactorsEquationsDepthFunctionsAndColorMask) {
 
 TEST(TracePrograms, ClientArraysAndAttributeStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays"); }
 
+// Array draws and glArrayElement compiled into display lists (GL_COMPILE in frame 0, called in frame 2 with the
+// pointers elsewhere; GL_COMPILE_AND_EXECUTE): 0 pixels. Before lampa modelled it the frame was refused; with
+// the arrays read as the vertex fetch reads them, the list split for compile-and-execute quads and the current
+// colour restored after them, it was off in 2,254 pixels.
+TEST(TracePrograms, ClientArrayDrawsInDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays", "lists"); }
+
 // A vertex buffer object (GL 1.5): refused naming the glBindBuffer, with and without --skip-unsupported.
 TEST(TracePrograms, VertexBufferObjectsAreRefusedByName) {
     LAMPA_REQUIRE_CAPTURE_TOOLS();

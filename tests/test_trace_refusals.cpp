@@ -444,13 +444,20 @@ TEST_F(TraceRefusals, ArrayDrawsReadingPastTheTraceData) {
     expectRefused(arrayFrame(0, "glDrawArrays", {kTriangles, 0ull, uint64_t(1) << 40}, &ptr, &draw),
                   "call " + std::to_string(draw) + " glDrawArrays: 1099511627776 vertices in one draw, over the budget of "
                   "16777216 (LAMPA_MAX_TRACE_FRAME_VERTICES=N raises it)");
-    // Compiled into a display list, a draw would read the arrays at compile time: refused.
+    // Compiled into a display list, a draw reads the arrays as they were then (GL 2.1 section 5.4): pointed at
+    // other bytes (too few for 3 vertices) before glCallList, the list still draws kTriangle.
     SyntheticTrace list;
     list.start().call("glEnableClientState", {kVertexArray}).call("glVertexPointer", {3ull, kFloat, 0ull, kTriangle});
-    list.call("glNewList", {1ull, kCompile});
-    const uint64_t inList = list.next();
-    list.call("glDrawArrays", {kTriangles, 0ull, 3ull});
-    expectRefused(list, "call " + std::to_string(inList) + " glDrawArrays: client-array draws in a display list: not supported yet");
+    list.call("glNewList", {1ull, kCompile}).call("glDrawArrays", {kTriangles, 0ull, 3ull}).call("glEndList");
+    list.call("glVertexPointer", {3ull, kFloat, 0ull, floats({5, 5, 0})}).call("glCallList", {1ull});
+    list.call("glXSwapBuffers", {0ull, 0ull});
+    const std::string listScene = (dir_ / "list.gltf").string();
+    const auto listed = runLampa("import-trace '" + list.write(dir_ / "list.trace") + "' -o '" + listScene + "'");
+    ASSERT_EQ(listed.status, 0) << listed.output;
+    EXPECT_NE(listed.output.find("1 draws"), std::string::npos) << listed.output;
+    const nlohmann::json doc = nlohmann::json::parse(std::ifstream(listScene));
+    const size_t position = doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<size_t>();
+    EXPECT_EQ(doc["accessors"][position]["max"], nlohmann::json::parse("[1.0, 1.0, 0.0]")) << doc["accessors"][position];
 }
 
 // A trace and an output whose names are not UTF-8 nor URI-safe (any bytes are a Linux file name): the

@@ -71,6 +71,23 @@ float normalised(double c, uint64_t type) {
     }
 }
 
+// The same component read element by element, as glArrayElement does and as Mesa 22.3 reads every array draw
+// compiled into a display list (vbo_save_api.c: _mesa_array_element per element): through the
+// glNormal3bv / glColor4ubv conversions (convertComponent), not the vertex fetch above. Measured:
+// tests/trace_programs/trace_arrays.c `lists` (GL_BYTE normals compiled into list 4: normalised() is off by one
+// in 404 pixels).
+float asCallComponent(double c, uint64_t type) {
+    switch (type) {
+        case GL_UNSIGNED_BYTE: return convertComponent(ArgType::UByte, c);
+        case GL_UNSIGNED_SHORT: return convertComponent(ArgType::UShort, c);
+        case GL_UNSIGNED_INT: return convertComponent(ArgType::UInt, c);
+        case GL_BYTE: return convertComponent(ArgType::Byte, c);
+        case GL_SHORT: return convertComponent(ArgType::Short, c);
+        case GL_INT: return convertComponent(ArgType::Int, c);
+        default: return float(c);
+    }
+}
+
 // The switch of glEnableClientState's argument; nullptr for an array that is not one (GL_INVALID_ENUM).
 bool* clientSwitch(ClientArrays& a, uint64_t array) {
     switch (array) {
@@ -164,7 +181,7 @@ void GlMachine::onTexCoordPointer(const Context& c) {
 void GlMachine::onArrayElement(const Context& c) {
     const int64_t i = c.call.args.at(0).toSInt();
     if (i < 0) fail(c.call, "a negative element (GL_INVALID_VALUE)");
-    arrayVertex(c.call, uint64_t(i));
+    arrayVertex(c.call, uint64_t(i), true);
 }
 
 void GlMachine::onDrawArrays(const Context& c) {
@@ -233,21 +250,25 @@ void GlMachine::arrayPointer(const trace::Call& call, ClientArray& a, int size, 
 }
 
 
-void GlMachine::arrayVertex(const trace::Call& call, uint64_t i) {
+void GlMachine::arrayVertex(const trace::Call& call, uint64_t i, bool asCalls) {
     // GL 2.1 section 2.8, ArrayElement: each enabled array's element as if by glNormal / glColor, then glVertex
-    // when the vertex array is enabled. Like those calls it sets the current normal and colour.
+    // when the vertex array is enabled. Like those calls it sets the current normal and colour. asCalls: the
+    // components converted as those calls convert them (asCallComponent), else as the vertex fetch does.
     const auto failHere = [&](const std::string& w) { fail(call, w); };
+    const auto component = [asCalls](double c, uint64_t type) {
+        return asCalls ? asCallComponent(c, type) : normalised(c, type);
+    };
     for (size_t k = 0; k < 4; ++k)
         if (arrays_.otherEnabled[k]) fail(call, std::string(kOtherArrayNames[k]) + ": not supported");
     if (arrays_.normal.enabled) {
         const auto v = fetch(arrays_.normal, i, "normal", failHere);
-        state_.current.normal = glm::vec3(normalised(v[0], arrays_.normal.type), normalised(v[1], arrays_.normal.type),
-                                          normalised(v[2], arrays_.normal.type));
+        state_.current.normal = glm::vec3(component(v[0], arrays_.normal.type), component(v[1], arrays_.normal.type),
+                                          component(v[2], arrays_.normal.type));
     }
     if (arrays_.color.enabled) {
         const auto v = fetch(arrays_.color, i, "colour", failHere);
         glm::vec4 c(1.0f);  // size 3: alpha 1
-        for (int k = 0; k < arrays_.color.size; ++k) c[k] = normalised(v[size_t(k)], arrays_.color.type);
+        for (int k = 0; k < arrays_.color.size; ++k) c[k] = component(v[size_t(k)], arrays_.color.type);
         // lampa's COLOR_0 is [0, 1] (the loader refuses others), as for glColor.
         for (int k = 0; k < 4; ++k)
             if (!(c[k] >= 0.0f && c[k] <= 1.0f)) fail(call, "a colour component outside [0, 1]: not supported");
@@ -278,7 +299,13 @@ void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::v
     // Mesa 22.3 (compatibility profile): without the vertex array enabled a draw draws nothing.
     if (!arrays_.vertex.enabled || elements.empty()) return;
     // GL 2.1 section 2.8: DrawArrays / DrawElements draw as Begin(mode), ArrayElement(each), End -- except that
-    // the current normal and colour are left as they were (Mesa leaves them; GL says they are undefined).
+    // the current normal and colour are left as they were (Mesa leaves them; GL says they are undefined), also
+    // when a list runs the draw (Mesa compiles it with no_current_update). Compiled into a list, Mesa reads the
+    // arrays element by element (asCallComponent); GL_COMPILE_AND_EXECUTE then runs the compiled vertices as
+    // immediate glColor / glNormal / glVertex calls, which do set the current values and the colour-material
+    // material (measured: trace_arrays lists, the triangle after list 4).
+    const bool listed = defining_.has_value() || !executingLists_.empty();
+    const bool keepsCurrent = defining_.has_value() && compileAndExecute_;
     const CurrentGroup saved = state_.current;
     const MaterialFaces savedMaterial = state_.lighting.material;  // colour material follows the array colours only per vertex
     begun_ = *mode;
@@ -287,15 +314,17 @@ void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::v
     vertexMaterial_.clear();
     beginMaterials_.assign(1, state_.lighting.material);
     try {
-        for (uint64_t e : elements) arrayVertex(call, e);
+        for (uint64_t e : elements) arrayVertex(call, e, listed);
     } catch (...) {
         begun_.reset();
         state_.current = saved;
         state_.lighting.material = savedMaterial;
         throw;
     }
-    state_.current = saved;
-    state_.lighting.material = savedMaterial;
+    if (!keepsCurrent) {
+        state_.current = saved;
+        state_.lighting.material = savedMaterial;
+    }
     end(call, indexed);
 }
 

@@ -146,8 +146,6 @@ void GlMachine::execute(const trace::Call& call) {
             // Compiled first, then (GL_COMPILE_AND_EXECUTE) run: a call skipped when it runs is still in the list
             // (its glEnd too, whose glBegin was skipped), so the list's later runs see every call.
             try {
-                if (entry && (entry->flags & CallEntry::kArrayDraw))
-                    fail(call, "client-array draws in a display list: not supported yet");
                 if (listedCalls_ + 1 > limits_.maxListedCalls)
                     overBudget(call, "display lists hold " + std::to_string(listedCalls_ + 1) + " calls",
                                &ImportLimits::maxListedCalls);
@@ -157,6 +155,8 @@ void GlMachine::execute(const trace::Call& call) {
                 skip(call, call.no, 0, withoutTraceName(e.what()));  // neither compiled nor run
                 return;
             }
+            if (entry && (entry->flags & CallEntry::kArrayDraw))
+                compiledArrays_[call.no] = std::make_shared<const ClientArrays>(arrays_);
             lists_[*defining_].push_back(call);
             usage_.listedCalls = std::max(usage_.listedCalls, ++listedCalls_);
             if (compileAndExecute_) runOrSkip(call, call.no, 0, [&] { run(call, entry, call.no, 0); });
@@ -289,8 +289,7 @@ void GlMachine::onNewList(const Context& c) {
     if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) fail(call, "not GL_COMPILE or GL_COMPILE_AND_EXECUTE (GL_INVALID_ENUM)");
     defining_ = list;
     compileAndExecute_ = mode == GL_COMPILE_AND_EXECUTE;
-    textures_.forget(lists_[list]);
-    listedCalls_ -= lists_[list].size();
+    forgetList(lists_[list]);
     lists_[list].clear();
 }
 
@@ -308,10 +307,28 @@ void GlMachine::onDeleteLists(const Context& c) {
     // Only the lists that exist in the range are visited (not every name): linear in the lists deleted.
     const uint64_t first = argUInt(c.call, 0), range = argUInt(c.call, 1);
     for (auto it = lists_.lower_bound(first); it != lists_.end() && it->first - first < range;) {
-        textures_.forget(it->second);
-        listedCalls_ -= it->second.size();
+        forgetList(it->second);
         it = lists_.erase(it);
     }
+}
+
+void GlMachine::forgetList(const std::vector<trace::Call>& calls) {
+    textures_.forget(calls);
+    for (const trace::Call& c : calls) compiledArrays_.erase(c.no);
+    listedCalls_ -= calls.size();
+}
+
+void GlMachine::runListed(const trace::Call& c, uint64_t callNo, int listDepth) {
+    const auto compiled = compiledArrays_.find(c.no);
+    if (compiled == compiledArrays_.end()) return run(c, findCall(c.name()), callNo, listDepth);
+    // An array draw reads the arrays as they were when it was compiled; the program's own come back after.
+    struct Restore {
+        ClientArrays& arrays;
+        ClientArrays saved;
+        ~Restore() { arrays = std::move(saved); }
+    } restore{arrays_, arrays_};
+    arrays_ = *compiled->second;
+    run(c, findCall(c.name()), callNo, listDepth);
 }
 
 void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) {
@@ -325,7 +342,7 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
     executingLists_.push_back(list);
     for (const trace::Call& c : calls) {
         try {
-            runOrSkip(c, call.no, listDepth + 1, [&] { run(c, findCall(c.name()), call.no, listDepth + 1); });
+            runOrSkip(c, call.no, listDepth + 1, [&] { runListed(c, call.no, listDepth + 1); });
         } catch (const InputError& e) {
             executingLists_.clear();
             const std::string where = std::string(e.what()) + " (in list " + std::to_string(list) + ", called by call " +

@@ -70,6 +70,9 @@ struct SkippedCall {
 // The typed form of an entry point's arguments (the suffix of its name: glColor4ub is 4 unsigned bytes given
 // one by one), decoded once, when the call table is built (gl_calls.cpp), not by each handler.
 enum class ArgType : uint8_t { None, Byte, UByte, Short, UShort, Int, UInt, Float, Double };
+// An integer argument of glColor / glNormal as a float, as Mesa 22.3 converts it (BYTE_TO_FLOAT and the
+// like; floats and doubles as they are): gl_machine_state.cpp.
+float convertComponent(ArgType type, double v);
 struct CallForm {
     uint8_t count = 0;  // components (glVertex3f: 3); 0: not a typed family
     ArgType type = ArgType::None;
@@ -158,6 +161,8 @@ private:
     // entry: the call's table entry (findCall), looked up once by the caller; nullptr when it has none.
     void run(const trace::Call& call, const CallEntry* entry, uint64_t callNo, int listDepth);
     void callList(const trace::Call& call, uint64_t list, int listDepth);
+    void runListed(const trace::Call& call, uint64_t callNo, int listDepth);  // a call of a list being run
+    void forgetList(const std::vector<trace::Call>& calls);                  // a list redefined or deleted
     // The budgets (import_limits.h), counted as the calls run and refused at the call that goes over them.
     void countFrameCalls(const trace::Call& call, uint64_t calls);  // calls run in this frame
     void countListCall(const trace::Call& call, uint64_t runs);     // a display list run: its calls
@@ -269,7 +274,7 @@ private:
     // typeOk: the array's types (GL 2.1 table 2.4); minSize: its fewest components.
     void arrayPointer(const trace::Call& call, ClientArray& array, int size, uint64_t type, int64_t stride,
                       size_t pointerArg, bool typeOk, int minSize);
-    void arrayVertex(const trace::Call& call, uint64_t element);
+    void arrayVertex(const trace::Call& call, uint64_t element, bool asCalls);
     void arrayDraw(const trace::Call& call, uint64_t mode, const std::vector<uint64_t>& elements, bool indexed);
     // A vertex of the glBegin in progress at object position p, with the current attributes.
     void emitVertex(const trace::Call& call, const glm::vec3& p);
@@ -300,6 +305,10 @@ private:
     std::vector<uint32_t> vertexMaterial_;       // per vertex: its index in beginMaterials_
     // Display lists: their calls, compiled; the one being defined.
     std::map<uint64_t, std::vector<trace::Call>> lists_;
+    // The client arrays each array draw compiled into a list read (by call number): GL 2.1 section 5.4
+    // dereferences vertex array pointers when the list is compiled, so a later run of the list draws these
+    // elements whatever the arrays are then. The bytes are the trace's own blobs, shared, not copied.
+    std::map<uint64_t, std::shared_ptr<const ClientArrays>> compiledArrays_;
     std::optional<uint64_t> defining_;
     bool compileAndExecute_ = false;
     std::vector<uint64_t> executingLists_;

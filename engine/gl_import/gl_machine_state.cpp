@@ -273,7 +273,7 @@ void GlMachine::colorMaterialTrack() {
 
 // Mesa 22.3 main/macros.h: the integer-to-float conversions vbo_attrib_tmp.h applies to glColor and
 // glNormal arguments (float arithmetic, as C evaluates it on x86-64).
-static float convertComponent(ArgType type, double v) {
+float convertComponent(ArgType type, double v) {
     switch (type) {
         case ArgType::Byte: return (2.0f * float(v) + 1.0f) * (1.0f / 255.0f);                 // BYTE_TO_FLOAT
         case ArgType::Short: return (2.0f * float(v) + 1.0f) * (1.0f / 65535.0f);              // SHORT_TO_FLOAT
@@ -494,9 +494,11 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     begun_.reset();
     if (beginMaterials_.size() > 1) state_.lighting.material = beginMaterials_.back();
     ImportedDraw d;
-    // Immediate: neither run from a display list nor compiled into one (GL_COMPILE_AND_EXECUTE's own draws
-    // count as list draws: not measured apart).
-    const bool immediate = executingLists_.empty() && !defining_;
+    // Immediate: not run from a display list. GL_COMPILE_AND_EXECUTE's own draws are immediate: Mesa 22.3
+    // compiles the vertices, then runs them through the immediate-mode calls (vbo_save_api.c
+    // compile_vertex_list, vbo_loopback_vertex_list). Measured: trace_arrays lists, list 4's quads (the list
+    // split there is off in 1,274 pixels).
+    const bool immediate = executingLists_.empty();
     d.indices = triangleIndices(mode, uint32_t(vertices_.size()),
                                 immediate && !indexed && state_.lighting.shadeModel == ShadeModel::Smooth);
     if (d.indices.empty()) return;  // nothing drawn

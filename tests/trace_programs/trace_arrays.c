@@ -5,7 +5,8 @@
  * glPopAttrib (and glPushClientAttrib) around state changes that would break the frame if they were not
  * undone. Lighting on (GL_LIGHT0, colour material), so that colours and normals from the arrays both show.
  * The frame's lights and switches are the same at every draw (per-draw state is not imported yet).
- * `trace_arrays vbo` draws one triangle from a vertex buffer object instead (lampa refuses GL 1.5 buffers). */
+ * `trace_arrays vbo` draws one triangle from a vertex buffer object instead (lampa refuses GL 1.5 buffers);
+ * `trace_arrays lists` draws arrays compiled into display lists (drawLists). */
 #define GL_GLEXT_PROTOTYPES 1
 #include <string.h>
 
@@ -198,10 +199,86 @@ static void drawFromBuffer(void) {
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
+/* `trace_arrays lists`: array draws compiled into display lists (GL 2.1 section 5.4: the arrays are read when
+ * the list is compiled). The lists are compiled in frame 0 from arrays on the stack that are gone (and the
+ * pointers set to other arrays) when frames 1 and 2 call them; list 3 is compiled and executed at once. After
+ * each list an immediate triangle without glColor shows the current colour: an array draw in a list leaves it
+ * (Mesa compiles it with no_current_update), a glArrayElement in a list sets it. */
+static void compileArrayLists(void) {
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glNewList(1, GL_COMPILE);
+    for (int m = 0; m < 6; ++m) cellFloat(kModes[m], 10.0f + 50.0f * (float)m, 0.0f);
+    glEndList();
+    glNewList(2, GL_COMPILE);
+    for (int m = 0; m < 6; ++m) {
+        const GLenum types[3] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT};
+        cellShortElements(kModes[m], (short)(10 + 50 * m), 0, types[m % 3]);
+    }
+    glEndList();
+    glNewList(3, GL_COMPILE);
+    cellArrayElement(GL_QUADS, 10.0f, 0.0f);
+    cellArrayElement(GL_POLYGON, 60.0f, 0.0f);
+    glEndList();
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+static void currentColourTriangle(float x, float y) {
+    glBegin(GL_TRIANGLES);
+    glVertex2f(x, y);
+    glVertex2f(x + 18.0f, y);
+    glVertex2f(x + 9.0f, y + 18.0f);
+    glEnd();
+}
+
+static void drawLists(int frame) {
+    trace_frame_start();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    if (frame == 0) compileArrayLists();
+    {
+        /* Other arrays behind the same pointers: a list must not read these. */
+        static GLfloat junk[64];
+        for (int i = 0; i < 64; ++i) junk[i] = 1000.0f;
+        glVertexPointer(3, GL_FLOAT, 0, junk);
+        glColorPointer(4, GL_FLOAT, 0, junk);
+    }
+    glColor3f(0.9f, 0.6f, 0.1f);
+    glCallList(1);
+    currentColourTriangle(300.0f, 2.0f);
+    glTranslatef(0.0f, 60.0f, 0.0f);
+    glCallList(2);
+    currentColourTriangle(300.0f, 2.0f);
+    glTranslatef(0.0f, 60.0f, 0.0f);
+    glCallList(3);
+    currentColourTriangle(300.0f, 2.0f);
+    glTranslatef(0.0f, 60.0f, 0.0f);
+    /* Compiled and executed at once, redefined each frame. */
+    glColor3f(0.2f, 0.8f, 0.5f);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glNewList(4, GL_COMPILE_AND_EXECUTE);
+    cellInterleaved(GL_QUADS, 10.0f, 0.0f);
+    cellDouble(GL_TRIANGLE_FAN, 60.0f, 0.0f);
+    glEndList();
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    currentColourTriangle(300.0f, 2.0f);
+    glTranslatef(150.0f, 0.0f, 0.0f);
+    glCallList(4);
+}
+
 static void draw(int frame, int argc, char** argv) {
-    (void)frame;
     if (argc > 1 && strcmp(argv[1], "vbo") == 0) {
         drawFromBuffer();
+        return;
+    }
+    if (argc > 1 && strcmp(argv[1], "lists") == 0) {
+        drawLists(frame);
         return;
     }
     (void)trace_frame_start; /* not used: this frame's clear colour goes through glPushAttrib */
