@@ -158,6 +158,9 @@ TEST(TracePrograms, StateChangedBetweenDraws) {
 // and skips; nearest and linear filters; repeat, clamp, clamp-to-edge, mirrored repeat; gluBuild2DMipmaps
 // minified; an image compiled into a display list; a deleted name bound again; every glTexCoord form. Unlit
 // (vertex colours modulated) and lit; the imported scene passes the glTF validator.
+// GL_LIGHT0 at positions with w = 0.1 and 2.5 (homogeneous: x/w, y/w, z/w), 0 pixels; refused before.
+TEST(TracePrograms, LightPositionsWithAnyW) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lights_between", "light-w"); }
+
 TEST(TracePrograms, TexturesUnlit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "", true); }
 TEST(TracePrograms, TexturesLit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "lit"); }
 

@@ -459,6 +459,12 @@ GlState GlMachine::drawState() const {
     GlState s;
     s.lighting = state_.lighting.enabled;
     s.lights = state_.lighting.lights;
+    // A positional light's position is homogeneous (GL 2.1 section 2.14.1: VPpli is the vector between the
+    // points the two homogeneous positions name): the eye-space (x, y, z, w != 0) glLight stored lights as
+    // (x/w, y/w, z/w, 1), which is what lampa's lights carry. Measured: tests/trace_programs/
+    // trace_lights_between.c `light-w` (w 0.1 and 2.5), 0 pixels; taking (x, y, z) as they are, 16,447.
+    for (GlLight& l : s.lights)
+        if (l.position.w != 0) l.position = glm::vec4(glm::vec3(l.position) / l.position.w, 1.0f);
     s.lightModel = state_.lighting.model;
     s.lightModel.twoSide = state_.lighting.model.twoSide.value_or(false);  // GL's default when never set
     s.normalize = state_.transform.normalize;
@@ -540,8 +546,6 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     for (size_t i = 0; i < s.lights.size(); ++i) {
         const GlLight& l = s.lights[i];
         if (!l.enabled) continue;
-        if (l.position.w != 0 && l.position.w != 1)
-            fail(call, "GL_LIGHT" + std::to_string(i) + ": a position w other than 0 or 1: not supported yet");
         if (l.position.w == 0 && isSpotlight(l.spotCutoff))
             fail(call, "GL_LIGHT" + std::to_string(i) + ": a spotlight at infinity: not supported yet");
     }

@@ -1,7 +1,8 @@
 /* GL state changed between the draws of one frame: GL_LIGHT0 moved between two objects, GL_LIGHT1 disabled for
  * one object, GL_LIGHTING off for one, glCullFace(GL_FRONT) for one, GL_CULL_FACE off with
  * GL_LIGHT_MODEL_TWO_SIDE on for one, and an overlay drawn last with a second projection (glOrtho), all under a
- * glFrustum camera. */
+ * glFrustum camera. `trace_lights_between light-w`: GL_LIGHT0's positions have w = 0.1 and 2.5 (their x, y, z
+ * divided by w are the positions of the default run). */
 #include "trace_glx.h"
 
 /* A 6x6 quad-strip patch over [-0.5, 0.5]^2 at z = 0, facing +z, with bulging normals (not unit). */
@@ -30,8 +31,7 @@ static void at(float x, float y, float turn) {
 
 static void draw(int frame, int argc, char** argv) {
     (void)frame;
-    (void)argc;
-    (void)argv;
+    const int lightW = argc > 1 && argv[1][0] == 'l';
     trace_frame_start(); /* clear, depth test; the projection is replaced before the first draw */
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
@@ -43,7 +43,8 @@ static void draw(int frame, int argc, char** argv) {
     static const GLfloat p1[4] = {0.3f, 0.5f, 1.0f, 0.0f}, d1[4] = {0.2f, 0.35f, 0.7f, 1.0f};
     static const GLfloat front[4] = {0.9f, 0.5f, 0.2f, 1.0f}, back[4] = {0.2f, 0.8f, 0.3f, 1.0f};
     static const GLfloat spec[4] = {0.6f, 0.6f, 0.6f, 1.0f};
-    glLightfv(GL_LIGHT0, GL_POSITION, p0);
+    static const GLfloat p0w[4] = {-0.2f, 0.2f, -0.2f, 0.1f}, p0movedW[4] = {7.5f, -2.5f, -7.5f, 2.5f};
+    glLightfv(GL_LIGHT0, GL_POSITION, lightW ? p0w : p0);
     glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.02f);
     glLightfv(GL_LIGHT1, GL_POSITION, p1);
     glLightfv(GL_LIGHT1, GL_DIFFUSE, d1);
@@ -61,7 +62,7 @@ static void draw(int frame, int argc, char** argv) {
     patch(0);
     glLoadIdentity();        /* GL_LIGHT0 moved: its position under another modelview */
     glTranslatef(0.5f, 0.0f, 0.0f);
-    glLightfv(GL_LIGHT0, GL_POSITION, p0moved);
+    glLightfv(GL_LIGHT0, GL_POSITION, lightW ? p0movedW : p0moved);
     at(0.0f, 0.7f, 0.0f);
     patch(0);
     glDisable(GL_LIGHT1);    /* one light off for one object */
