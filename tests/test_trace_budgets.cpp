@@ -190,7 +190,10 @@ TEST_F(TraceBudgets, DeletingAHugeRangeOfListsIsLinear) {
     fs::remove(dir_ / "t.bin");
     const uint64_t call = t.next();
     t.call("glCallList", {3ull}).call("glXSwapBuffers", {0ull, 0ull});
-    expectRefused(t, "call " + std::to_string(call) + " glCallList: list 3 is not defined");
+    const auto gone = runLampa("import-trace '" + t.write(dir_ / "gone.trace") + "' -o '" + out() + "' --allow-empty");
+    EXPECT_EQ(gone.status, 0) << gone.output;  // GL runs nothing for a deleted list
+    EXPECT_NE(gone.output.find("warning: call " + std::to_string(call) + " glCallList: list 3 is not defined"),
+              std::string::npos) << gone.output;
 }
 
 // The calls compiled into display lists, all lists together (held until a list is deleted or defined again).

@@ -84,21 +84,33 @@ TEST_F(TraceRefusals, MatrixStackOverflowAndUnderflow) {
 }
 
 TEST_F(TraceRefusals, UndefinedListAndRecursion) {
+    // GL 2.1 section 5.4: calling a list that is not defined does nothing (no error): the frame imports, with
+    // one warning line per kind (its first call and how many calls gave it).
+    const auto expectWarned = [&](SyntheticTrace t, const std::string& want) {
+        t.call("glBegin", {kTriangles}).call("glVertex3f", {0.0, 0.0, 0.0}).call("glVertex3f", {1.0, 0.0, 0.0});
+        t.call("glVertex3f", {0.0, 1.0, 0.0}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+        const std::string trace = t.write(dir_ / "w.trace"), out = (dir_ / "w.gltf").string();
+        const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+        EXPECT_EQ(r.status, 0) << r.output;
+        EXPECT_NE(r.output.find("warning: " + want), std::string::npos) << "wanted: " << want << "\ngot: " << r.output;
+        EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
+    };
     SyntheticTrace undefined;
     undefined.start();
     const uint64_t call = undefined.next();
-    undefined.call("glCallList", {7ull});
-    expectRefused(undefined, "call " + std::to_string(call) + " glCallList: list 7 is not defined");
+    undefined.call("glCallList", {7ull}).call("glCallList", {7ull});
+    expectWarned(undefined, "call " + std::to_string(call) +
+                                " glCallList: list 7 is not defined: GL runs nothing for it (GL 2.1 section 5.4) (2 calls)");
     SyntheticTrace lists;  // glCallLists with glListBase: base 10 + offset 2 = list 12, undefined
     lists.start().call("glListBase", {10ull});
     const uint64_t calls = lists.next();
     lists.call("glCallLists", {1ull, 0x1401ull, Blob{std::string("\x02", 1)}});
-    expectRefused(lists, "call " + std::to_string(calls) + " glCallLists: list 12 is not defined");
+    expectWarned(lists, "call " + std::to_string(calls) + " glCallLists: list 12 is not defined");
     SyntheticTrace deleted;  // defined, then deleted
     deleted.start().call("glNewList", {3ull, kCompile}).call("glEndList").call("glDeleteLists", {3ull, 1ull});
     const uint64_t del = deleted.next();
     deleted.call("glCallList", {3ull});
-    expectRefused(deleted, "call " + std::to_string(del) + " glCallList: list 3 is not defined");
+    expectWarned(deleted, "call " + std::to_string(del) + " glCallList: list 3 is not defined");
     SyntheticTrace rec;  // list 1 calls list 2, which calls list 1
     rec.start().call("glNewList", {1ull, kCompile});
     const uint64_t inner = rec.next();

@@ -331,9 +331,24 @@ void GlMachine::runListed(const trace::Call& c, uint64_t callNo, int listDepth) 
     run(c, findCall(c.name()), callNo, listDepth);
 }
 
+void GlMachine::warn(const trace::Call& call, const std::string& what) {
+    const std::string text = call.name() + ": " + what;
+    for (Warning& w : warnings_)
+        if (w.what == text) {
+            ++w.count;
+            return;
+        }
+    if (warnings_.size() < kMaxWarnings) warnings_.push_back({text, call.no, 1});
+}
+
 void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) {
     const auto it = lists_.find(list);
-    if (it == lists_.end()) fail(call, "list " + std::to_string(list) + " is not defined");
+    if (it == lists_.end()) {
+        // GL 2.1 section 5.4: "if the specified display list has not been defined, CallList has no effect"
+        // (no error); programs rely on it (xscreensaver sierpinski3d calls list 1 before defining it).
+        warn(call, "list " + std::to_string(list) + " is not defined: GL runs nothing for it (GL 2.1 section 5.4)");
+        return;
+    }
     for (uint64_t l : executingLists_)
         if (l == list) fail(call, "list " + std::to_string(list) + " calls itself (recursion)");
     if (listDepth + 1 > kMaxListNesting) fail(call, "display lists nested deeper than GL_MAX_LIST_NESTING (64)");

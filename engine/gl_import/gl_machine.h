@@ -130,6 +130,14 @@ public:
     // The skipped calls listed since the last takeSkipped (trace-info --coverage groups them per frame).
     std::vector<SkippedCall> takeSkipped() { return std::exchange(skipped_, {}); }
     static constexpr size_t kMaxSkippedListed = 10000;  // bounded memory
+    // What GL ignores without an error and lampa ignores too (glCallList of an undefined list): one line per
+    // kind of warning, its first call and how many calls gave it; at most kMaxWarnings kinds.
+    struct Warning {
+        std::string what;  // "glCallList: list 1 is not defined: GL runs nothing for it (GL 2.1 section 5.4)"
+        uint64_t firstCall = 0, count = 0;
+    };
+    const std::vector<Warning>& warnings() const { return warnings_; }
+    static constexpr size_t kMaxWarnings = 100;
     // The most of each budget used so far.
     ImportUsage usage() const;
     // The GL state now, group by group (gl/gl_groups.h).
@@ -288,6 +296,8 @@ private:
     ImportUsage usage_;
     std::vector<SkippedCall> skipped_;
     uint64_t skippedCount_ = 0;
+    std::vector<Warning> warnings_;
+    void warn(const trace::Call& call, const std::string& what);
     bool hasContext_ = false;
     // The server state, in glPushAttrib's groups (gl/gl_groups.h), and the texture objects (GL_TEXTURE_BIT).
     GlGroups state_;

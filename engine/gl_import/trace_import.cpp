@@ -52,6 +52,7 @@ ImportResult importTrace(const ImportRequest& req) {
             r.skipped = machine.skipped();
             r.skippedCount = machine.skippedCount();
             r.usage = machine.usage();
+            r.warnings = machine.warnings();
             return r;
         }
         if (swap) {

@@ -28,6 +28,7 @@ struct ImportResult {
     std::vector<SkippedCall> skipped;  // with skipUnsupported: the first GlMachine::kMaxSkippedListed skipped calls
     uint64_t skippedCount = 0;         // all of them
     ImportUsage usage;                 // the most of each budget the import used
+    std::vector<GlMachine::Warning> warnings;  // what GL (and the import) ignored without an error
 };
 
 // Throws InputError: a malformed trace (the reader's message), a refused call, a budget hit (naming the call

@@ -70,6 +70,9 @@ int importTrace(int argc, char** argv) {
                     static_cast<unsigned long long>(u.frameDraws), static_cast<unsigned long long>(u.frameVertices),
                     static_cast<unsigned long long>(u.texelBytes));
     }
+    for (const gl_import::GlMachine::Warning& w : r.warnings)
+        std::fprintf(stderr, "warning: call %llu %s%s\n", static_cast<unsigned long long>(w.firstCall), w.what.c_str(),
+                     w.count > 1 ? (" (" + std::to_string(w.count) + " calls)").c_str() : "");
     for (const gl_import::SkippedCall& s : r.skipped) std::fprintf(stderr, "skipped: %s\n", s.message.c_str());
     if (r.skippedCount > r.skipped.size())
         std::fprintf(stderr, "skipped: %llu more calls not listed\n",
