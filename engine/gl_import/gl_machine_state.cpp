@@ -461,10 +461,11 @@ GlState GlMachine::drawState() const {
     s.lights = state_.lighting.lights;
     // A positional light's position is homogeneous (GL 2.1 section 2.14.1: VPpli is the vector between the
     // points the two homogeneous positions name): the eye-space (x, y, z, w != 0) glLight stored lights as
-    // (x/w, y/w, z/w, 1), which is what lampa's lights carry. Measured: tests/trace_programs/
-    // trace_lights_between.c `light-w` (w 0.1 and 2.5), 0 pixels; taking (x, y, z) as they are, 16,447.
+    // (x, y, z) times 1/w, w 1 -- Mesa's light.c divides so ("divide by W", wInv = 1.0F / w) -- which is what
+    // lampa's lights carry. Measured: tests/trace_programs/trace_lights_between.c `light-w` (w 0.1 and 2.5),
+    // 0 pixels; taking (x, y, z) as they are, 16,447.
     for (GlLight& l : s.lights)
-        if (l.position.w != 0) l.position = glm::vec4(glm::vec3(l.position) / l.position.w, 1.0f);
+        if (l.position.w != 0) l.position = glm::vec4(glm::vec3(l.position) * (1.0f / l.position.w), 1.0f);
     s.lightModel = state_.lighting.model;
     s.lightModel.twoSide = state_.lighting.model.twoSide.value_or(false);  // GL's default when never set
     s.normalize = state_.transform.normalize;
