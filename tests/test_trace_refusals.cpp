@@ -230,6 +230,30 @@ TEST_F(TraceRefusals, ClampWithLinearFilter) {
                          " glEnd: texture 0: GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
 }
 
+// GL_TEXTURE_LOD_BIAS only moves lambda: under GL_NEAREST both ways with one level it changes no texel and the
+// draw imports; with the default mag filter (GL_LINEAR, so the filters differ) it is refused at the draw.
+TEST_F(TraceRefusals, LodBiasOnlyWhereItChangesNoTexel) {
+    constexpr uint64_t kMagFilter = 0x2800, kLodBias = 0x8501;
+    for (const bool sameFilters : {true, false}) {
+        SyntheticTrace t;
+        t.start();
+        texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+        if (sameFilters) t.call("glTexParameteri", {kTexture2D, kMagFilter, kNearest});
+        t.call("glTexParameterf", {kTexture2D, kLodBias, 0.25});
+        texturedTriangle(t);
+        const uint64_t end = t.next();
+        t.call("glEnd");
+        if (!sameFilters) {
+            expectRefused(t, "call " + std::to_string(end) + " glEnd: texture 0: GL_TEXTURE_LOD_BIAS 0.250000 with a "
+                             "mipmap filter or different minification and magnification filters: not supported yet");
+            continue;
+        }
+        t.call("glXSwapBuffers", {0ull, 0ull});
+        const auto r = runLampa("import-trace '" + t.write(dir_ / "bias.trace") + "' -o '" + (dir_ / "bias.gltf").string() + "'");
+        EXPECT_EQ(r.status, 0) << r.output;
+    }
+}
+
 TEST_F(TraceRefusals, MipLevelsOtherThanTheBoxFilter) {
     SyntheticTrace t;
     t.start();

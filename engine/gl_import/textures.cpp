@@ -291,6 +291,7 @@ void GlTextures::texParameter(const trace::Call& call) {
         }
         // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
         // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
+        case GL_TEXTURE_LOD_BIAS: o.lodBias = float(v); return;
         case GL_TEXTURE_BORDER_COLOR:
         case GL_TEXTURE_PRIORITY: return;
         case GL_GENERATE_MIPMAP:
@@ -349,6 +350,13 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
         fail(call, "a texture matrix other than the identity: not supported");
     // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
     // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
+    // GL_TEXTURE_LOD_BIAS shifts lambda (GL 2.1 section 3.8.8 with GL 1.4's bias), and lambda only picks the
+    // mipmap level and between the magnification and minification filters: with one level sampled and the
+    // same filter both ways a bias changes no texel (xscreensaver lament: 0.25 under GL_NEAREST / GL_NEAREST).
+    // lampa's samplers carry no bias, so any other case is refused.
+    if (o.lodBias != 0 && (mipmapped || sampler.min != sampler.mag))
+        fail(call, which + ": GL_TEXTURE_LOD_BIAS " + std::to_string(o.lodBias) +
+                       " with a mipmap filter or different minification and magnification filters: not supported yet");
     const bool linear = sampler.mag == TexFilter::Linear || sampler.min == TexFilter::Linear;
     if (linear && (o.wrapS == TexWrap::Clamp || o.wrapT == TexWrap::Clamp))
         fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
@@ -397,6 +405,7 @@ GlTextures::Saved GlTextures::save() const {
         s.magFilter = it->second.magFilter;
         s.wrapS = it->second.wrapS;
         s.wrapT = it->second.wrapT;
+        s.lodBias = it->second.lodBias;
     }
     return s;
 }
@@ -407,6 +416,7 @@ void GlTextures::restoreTextureBit(const Saved& s) {
     enabled_ = s.enabled;
     bound_ = s.bound;
     Object& o = bound();
+    o.lodBias = s.lodBias;
     if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT) {
         o.minFilter = s.minFilter;
         o.magFilter = s.magFilter;

@@ -68,6 +68,7 @@ public:
         TexMinFilter minFilter = TexMinFilter::NearestMipmapLinear;
         TexFilter magFilter = TexFilter::Linear;
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
+        float lodBias = 0;
         PixelUnpack unpack;
     };
     Saved save() const;
@@ -85,6 +86,7 @@ private:
         TexMinFilter minFilter = TexMinFilter::NearestMipmapLinear;
         TexFilter magFilter = TexFilter::Linear;
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
+        float lodBias = 0;  // GL 1.4 GL_TEXTURE_LOD_BIAS (forDraw: only where it cannot change a texel)
         std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
