@@ -102,16 +102,23 @@ for p in "${programs[@]}"; do
         *) args=(-window -geometry 320x240) ;;
     esac
     trace=$out/$p.trace
-    rm -f "$trace"
     # Run in OUTDIR: a hack's forked child (gflux's, gleidescope's screen grabber) writes a trace of its own
-    # into the working directory.
-    (cd "$out" && "$with_xvfb" -s 800x600x24 -t $((secs + 60)) timeout -s INT "$secs" \
-        apitrace trace "${api[@]}" -o "$p.trace" "$bin" "${args[@]}" > "$p.capture.log" 2>&1)
+    # into the working directory. A capture that lampa cannot read (apitrace itself then says "unknown event":
+    # the program was stopped while a forked child wrote to the same file) is made again, three tries in all.
+    readable=no
+    for attempt in 1 2 3; do
+        rm -f "$trace"
+        (cd "$out" && "$with_xvfb" -s 800x600x24 -t $((secs + 60)) timeout -s INT "$secs" \
+            apitrace trace "${api[@]}" -o "$p.trace" "$bin" "${args[@]}" > "$p.capture.log" 2>&1)
+        [ -s "$trace" ] || continue
+        if "$lampa" trace-info --frames "$trace" > "$out/$p.trace-info.txt" 2>&1; then readable=yes; break; fi
+        echo "trace_programs.sh: $p: capture $attempt unreadable ($(tail -n 1 "$out/$p.trace-info.txt")); capturing again" >&2
+    done
     if [ ! -s "$trace" ]; then
         for f in "${frame_list[@]}"; do line "$p" "$f" error - - "capture wrote no trace (see $out/$p.capture.log)"; done
         continue
     fi
-    "$lampa" trace-info --frames "$trace" > "$out/$p.trace-info.txt" 2>&1
+    [ $readable = yes ] || echo "trace_programs.sh: $p: every capture unreadable; comparing the last" >&2
     compare_trace "$p" "$p" "$trace" ""
     dropped="" last=$out/$p
     for ((k = 1; k <= chain; k++)); do
