@@ -207,7 +207,8 @@ size_t rgbDiffering(const Image& a, const Image& b) {
 // Scenes for the loop (each capture costs a few seconds): node state blocks, textures and mip levels (the
 // room, its first camera), colour material, two-sided lighting, flat shading, lighting off, eight lights, a
 // spotlight. Measured on all of scenes/ (docs/export-gl.md): 26 of 28 close the loop at 0 pixels; the importer
-// refuses demo_front_face_cw (a mirrored modelview) and demo_spot_directional (a spotlight at infinity).
+// refused demo_front_face_cw (a mirrored modelview; imported since, not measured in this loop) and
+// demo_spot_directional (a spotlight at infinity).
 const std::vector<std::string> kLoopScenes = {"demo_state_blocks", "room",           "demo_color_material",
                                               "demo_two_side_on",  "demo_shade_flat", "demo_lighting_off",
                                               "demo_eight_lights", "demo_spot_exponent"};

@@ -128,6 +128,9 @@ void expectNoBlocks(const fs::path&, const std::string& scene, const Image&) {
 TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_primitives", "", false, expectNoBlocks); }
 TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lists", "", false, expectNoBlocks); }
 TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", "", false, expectNoBlocks); }
+// Mirrored modelviews (negative determinant) with two-sided lighting and culling under either glFrontFace:
+// 0 pixels (refused before; written without reversing glFrontFace the culled row is wrong).
+TEST(TracePrograms, MirroredModelviews) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", "mirrored"); }
 TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials", "", false, expectNoBlocks); }
 TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", "", false, expectNoBlocks); }
 

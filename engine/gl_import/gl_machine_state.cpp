@@ -542,8 +542,6 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // call and --skip-unsupported skips the draw.
     const float* mv = modelview_.back().m;
     if (mv[3] != 0 || mv[7] != 0 || mv[11] != 0 || mv[15] != 1) fail(call, "a projective modelview: not supported");
-    if (glm::determinant(glm::mat3(mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10])) < 0)
-        fail(call, "a mirrored modelview (negative determinant): not supported yet");
     for (size_t i = 0; i < s.lights.size(); ++i) {
         const GlLight& l = s.lights[i];
         if (!l.enabled) continue;
@@ -559,6 +557,14 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         fail(call, "the viewport changed between draws of one frame: not supported yet");
     }
     d.gl = s;
+    // A mirrored modelview (negative determinant) reverses the winding the window sees, and GL judges facing
+    // there with glFrontFace as it is (GL 2.1 section 2.14.1). glTF reverses a mirrored node's winding itself
+    // (glTF 2.0 3.7.4; lampa's loader, draw_rules.h frontFace), and the draw's node matrix is this modelview:
+    // so the draw is written with glFrontFace reversed, and the loader's reversal gives GL's back.
+    // Measured: tests/trace_programs/trace_matrices.c `mirrored` (culling and two-sided lighting), 0 pixels;
+    // without the reversal, 5,457 pixels off.
+    if (glm::determinant(glm::mat3(mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10])) < 0)
+        d.gl.frontFace = d.gl.frontFace == FrontFace::CCW ? FrontFace::CW : FrontFace::CCW;
     d.projection = projection_.back();
     d.call = call.no;
     d.mode = mode;
