@@ -128,6 +128,10 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
                                                      files.json.size()));
             writeOutputFile(bin.string(), std::span<const unsigned char>(files.buffer.data(), files.buffer.size()));
             c.sceneFiles = {{gltf.filename().string(), gltf.string()}, {bin.filename().string(), bin.string()}};
+            // The scene came from lampa's own import, within its budgets (import_limits.h: up to 2^18 draws a
+            // frame): loaded with room for all its draws, whatever the loader's default for files (4096; found on
+            // xscreensaver discoball, 5,377 draws).
+            o.limits.maxDraws = std::max<uint64_t>(o.limits.maxDraws, r.frame.draws.size());
             widest = std::max(widest, r.frame.viewport.x);
             tallest = std::max(tallest, r.frame.viewport.y);
         } catch (const InputError& e) {

@@ -12,6 +12,7 @@
 #include "gl_import/gltf_export.h"
 #include "gl_import/trace_coverage.h"
 #include "gl_import/trace_import.h"
+#include "gltf/gltf_limits.h"
 #include "lampa/commands.h"
 #include "lampa/load_limits_env.h"
 
@@ -100,6 +101,11 @@ int importTrace(int argc, char** argv) {
         std::printf("lampa: wrote %s (frame %llu, calls up to %llu, %zu draws, %dx%d) in %.1f ms\n", out.c_str(),
                     static_cast<unsigned long long>(r.frameNo), static_cast<unsigned long long>(r.lastCall),
                     r.frame.draws.size(), r.frame.viewport.x, r.frame.viewport.y, ms);
+    if (r.frame.draws.size() > LoadLimits{}.maxDraws)  // say what opening the scene will need
+        std::fprintf(stderr, "lampa: note: %s has %zu draws, over the loader's default of %llu: open it with "
+                             "LAMPA_MAX_DRAWS=%zu (lampa compare TRACE does so itself)\n",
+                     out.c_str(), r.frame.draws.size(), static_cast<unsigned long long>(LoadLimits{}.maxDraws),
+                     r.frame.draws.size());
     if (!quiet && r.skippedCount > 0)
         std::printf("lampa: approximate: %llu unsupported calls skipped (--skip-unsupported)\n",
                     static_cast<unsigned long long>(r.skippedCount));
