@@ -40,8 +40,27 @@ layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
 // unclamped (st_atom_depth.c hands over Color.AlphaRefUnclamped). ALPHA_TEST_UNORM8 (specialisation
 // constant 4) follows the target's format.
 layout(constant_id = 4) const bool ALPHA_TEST_UNORM8 = true;
+// glAlphaFunc's function (specialisation constant 17): GL's value minus GL_NEVER, 0 NEVER .. 7 ALWAYS; glTF
+// MASK's GL_GEQUAL (6) by default.
+layout(constant_id = 17) const uint ALPHA_FUNC = 6u;
 #if LAMPA_VARIANT_ALPHA_TEST
 layout(location = 5) flat in float alphaRef;
+#endif
+
+#if LAMPA_VARIANT_ALPHA_TEST
+// GL 2.1 section 4.1.4: the fragment passes when (alpha FUNC ref) holds.
+bool alphaPasses(float a, float r) {
+    switch (ALPHA_FUNC) {
+        case 0u: return false;
+        case 1u: return a < r;
+        case 2u: return a == r;
+        case 3u: return a <= r;
+        case 4u: return a > r;
+        case 5u: return a != r;
+        case 6u: return a >= r;
+        default: return true;
+    }
+}
 #endif
 
 // llvmpipe's float -> 8-bit conversion of a value in [0, 1] (lp_build_clamped_float_to_unsigned_norm):
@@ -79,7 +98,8 @@ void main() {
 #if LAMPA_VARIANT_ALPHA_TEST
     // The alpha test (GL 2.1 section 4.1.4) runs on the final fragment colour, after the colour sum.
     if (alphaRef >= 0.0) {
-        const bool pass = ALPHA_TEST_UNORM8 ? unorm8(outColor.a) >= unorm8(alphaRef) : outColor.a >= alphaRef;
+        const bool pass = ALPHA_TEST_UNORM8 ? alphaPasses(float(unorm8(outColor.a)), float(unorm8(alphaRef)))
+                                            : alphaPasses(outColor.a, alphaRef);
         if (!pass) discard;
     }
 #endif

@@ -235,6 +235,29 @@ TEST(LoaderExtension, DepthAndBlendAreParsedWithTheirDefaultsAndWinOverTheMateri
     EXPECT_EQ(resolveDraw(plain, plain.draws[0]).blend, sceneBlend(false));
 }
 
+// LAMPA_fixed_function 1.2 "alphaTest": GL's defaults (ALWAYS, 0) for left-out fields, on unless "enabled"
+// says false, the node's over the scene's, and over glTF MASK's rule A2.
+TEST(LoaderExtension, AlphaTestIsParsedAndWinsOverTheMaskRule) {
+    TempDir dir;
+    const json block = {{"alphaTest", {{"func", "LESS"}, {"ref", 0.25}}}};
+    const json scene = {{"alphaTest", {{"func", "NOTEQUAL"}}}};
+    const Scene s = loadScene(nodeBlockScene(block, scene).writeGltf(dir, "alpha"));
+    ASSERT_TRUE(s.gl.alphaTest);
+    EXPECT_EQ(*s.gl.alphaTest, (AlphaTestState{true, CompareFunc::NotEqual, 0.0f}));
+    const ResolvedDraw rd = resolveDraw(s, s.draws[0]);
+    EXPECT_EQ(rd.alphaTest, (AlphaTestState{true, CompareFunc::Less, 0.25f}));
+    // Off by name on a MASK material: no test at all; unset: rule A2.
+    GltfBuilder mask = nodeBlockScene({{"alphaTest", {{"enabled", false}}}});
+    mask.doc["materials"][0]["alphaMode"] = "MASK";
+    mask.doc["materials"][0]["alphaCutoff"] = 0.3;
+    const Scene off = loadScene(mask.writeGltf(dir, "mask_off"));
+    EXPECT_FALSE(resolveDraw(off, off.draws[0]).alphaTest.enabled);
+    for (json& n : mask.doc["nodes"])
+        if (n.contains("mesh")) n.erase("extensions");
+    const Scene rule = loadScene(mask.writeGltf(dir, "mask_rule"));
+    EXPECT_EQ(resolveDraw(rule, rule.draws[0]).alphaTest, (AlphaTestState{true, CompareFunc::GreaterEqual, 0.3f}));
+}
+
 TEST(LoaderExtension, SceneLightsPickTheScenesSetInOrder) {
     TempDir dir;
     const Scene s = loadScene(nodeBlockScene(json::object(), {{"lights", {1}}}).writeGltf(dir, "scene_lights"));
@@ -268,6 +291,9 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"blend", true}}, w + ".blend: not an object"},
         {{{"colorMask", {true, true, true}}}, w + ".colorMask: must be an array of 4 booleans"},
         {{{"colorMask", {true, true, true, 1}}}, w + ".colorMask[3]: not a boolean"},
+        {{{"alphaTest", {{"ref", 1.5}}}}, w + ".alphaTest.ref: must be in [0, 1] (glAlphaFunc clamps)"},
+        {{{"alphaTest", {{"func", "GEQUALS"}}}}, w + ".alphaTest.func: \"GEQUALS\" is not one of NEVER"},
+        {{{"alphaTest", {{"cutoff", 0.5}}}}, w + ".alphaTest.cutoff: unknown property"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

@@ -196,6 +196,11 @@ TEST(TracePrograms, BlendFactorsEquationsDepthFunctionsAndColorMask) {
     });
 }
 
+// GL_ALPHA_TEST: the eight functions against five references (one a tie of the 8-bit rounding, one clamped),
+// lit and unlit: 0 pixels (render vs reference only at tie-rule edges). With every function taken as GL_GEQUAL
+// (glTF MASK's) the frame is off in 31,836 pixels.
+TEST(TracePrograms, AlphaTestEveryFunction) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "alpha"); }
+
 TEST(TracePrograms, ClientArraysAndAttributeStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays"); }
 
 // Array draws and glArrayElement compiled into display lists (GL_COMPILE in frame 0, called in frame 2 with the

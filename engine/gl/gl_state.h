@@ -106,6 +106,16 @@ struct BlendState {
     bool operator==(const BlendState&) const = default;
 };
 
+// GL_ALPHA_TEST and glAlphaFunc (GL 2.1 section 4.1.4): the switch, the function, the reference value as
+// glAlphaFunc clamps it to [0, 1]. GL's initial values; part of gl_groups.h ColorBufferGroup.
+struct AlphaTestState {
+    bool enabled = false;  // GL_ALPHA_TEST
+    CompareFunc func = CompareFunc::Always;
+    float ref = 0;
+
+    bool operator==(const AlphaTestState&) const = default;
+};
+
 // glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
 using ColorMask = std::array<bool, 4>;
 inline constexpr ColorMask kAllChannels{true, true, true, true};
@@ -136,6 +146,8 @@ struct GlState {
     std::optional<DepthState> depth;
     std::optional<BlendState> blend;
     std::optional<ColorMask> colorMask;  // glColorMask; unset: every channel written
+    // GL_ALPHA_TEST (LAMPA_fixed_function 1.2 "alphaTest"); unset: glTF's rule A2 (MASK: GL_GEQUAL alphaCutoff).
+    std::optional<AlphaTestState> alphaTest;
 
     bool operator==(const GlState&) const = default;
 

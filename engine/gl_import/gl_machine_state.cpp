@@ -482,6 +482,7 @@ GlState GlMachine::drawState() const {
     if (depth != sceneDepth(false)) s.depth = depth;
     if (state_.color.blend.enabled) s.blend = state_.color.blend;
     if (state_.color.colorMask != kAllChannels) s.colorMask = state_.color.colorMask;
+    if (state_.color.alphaTest) s.alphaTest = AlphaTestState{true, state_.color.alphaFunc, state_.color.alphaRef};
     return s;
 }
 

@@ -116,6 +116,10 @@ json blendJson(const BlendState& b) {
             {"equation", toString(b.equationRGB)}, {"equationAlpha", toString(b.equationAlpha)}, {"color", vec4(b.color)}};
 }
 
+json alphaTestJson(const AlphaTestState& a) {
+    return {{"enabled", a.enabled}, {"func", toString(a.func)}, {"ref", a.ref}};
+}
+
 // The node block of a draw whose state differs from the scene's (the first draw's): only the fields that
 // differ, so a frame without changes has no blocks. Empty: none needed.
 json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vector<int>& lights,
@@ -138,6 +142,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.depth != s.depth) b["depth"] = depthJson(a.depth.value_or(sceneDepth(false)));
     if (a.blend != s.blend) b["blend"] = blendJson(a.blend.value_or(BlendState{}));
     if (a.colorMask != s.colorMask) b["colorMask"] = a.colorMask.value_or(kAllChannels);
+    if (a.alphaTest != s.alphaTest) b["alphaTest"] = alphaTestJson(a.alphaTest.value_or(AlphaTestState{}));
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
         b["projectionMatrix"] = arr(d.projection.m, 16);
     return b;
@@ -304,6 +309,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.depth) sceneExt["depth"] = depthJson(*gl.depth);  // 1.2: only where the program's differs from lampa's rule
     if (gl.blend) sceneExt["blend"] = blendJson(*gl.blend);
     if (gl.colorMask) sceneExt["colorMask"] = *gl.colorMask;
+    if (gl.alphaTest) sceneExt["alphaTest"] = alphaTestJson(*gl.alphaTest);
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

@@ -113,6 +113,20 @@ ColorMask parseColorMask(const Ctx& c, const std::string& w, const json& v) {
     return m;
 }
 
+// LAMPA_fixed_function 1.2 "alphaTest": glEnable(GL_ALPHA_TEST) (on unless "enabled" says false) and
+// glAlphaFunc(func, ref): GL's ALWAYS and 0 when left out, ref in [0, 1] (glAlphaFunc clamps).
+AlphaTestState parseAlphaTest(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"enabled", "func", "ref"});
+    AlphaTestState a;
+    a.enabled = v.contains("enabled") ? c.boolean(v["enabled"], w + ".enabled") : true;
+    if (v.contains("func")) a.func = readGlEnum<CompareFunc>(c, v["func"], w + ".func");
+    if (v.contains("ref")) {
+        a.ref = float(c.number(v["ref"], w + ".ref"));
+        if (!(a.ref >= 0 && a.ref <= 1)) c.fail(w + ".ref", "must be in [0, 1] (glAlphaFunc clamps)");
+    }
+    return a;
+}
+
 }  // namespace
 
 const json* lampaExtension(const json& obj) {
@@ -127,7 +141,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -151,6 +165,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("depth")) gl.depth = parseDepth(c, w + ".depth", v["depth"]);  // 1.2
     if (v.contains("blend")) gl.blend = parseBlend(c, w + ".blend", v["blend"]);
     if (v.contains("colorMask")) gl.colorMask = parseColorMask(c, w + ".colorMask", v["colorMask"]);
+    if (v.contains("alphaTest")) gl.alphaTest = parseAlphaTest(c, w + ".alphaTest", v["alphaTest"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -172,7 +187,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -194,6 +209,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("depth")) b.depth = parseDepth(c, w + ".depth", v["depth"]);  // 1.2
     if (v.contains("blend")) b.blend = parseBlend(c, w + ".blend", v["blend"]);
     if (v.contains("colorMask")) b.colorMask = parseColorMask(c, w + ".colorMask", v["colorMask"]);
+    if (v.contains("alphaTest")) b.alphaTest = parseAlphaTest(c, w + ".alphaTest", v["alphaTest"]);
     return b;
 }
 

@@ -32,6 +32,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.depth) gl.depth = *b.depth;
     if (b.blend) gl.blend = *b.blend;
     if (b.colorMask) gl.colorMask = *b.colorMask;
+    if (b.alphaTest) gl.alphaTest = *b.alphaTest;
     return gl;
 }
 
@@ -74,6 +75,10 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     r.depth = gl.depth.value_or(sceneDepth(gltfBlend));
     r.blend = gl.blend.value_or(sceneBlend(gltfBlend));
     r.colorMask = gl.colorMask.value_or(kAllChannels);
+    // The alpha test: the draw's GL_ALPHA_TEST when its GL state gives one (LAMPA_fixed_function 1.2), else
+    // glTF's rule A2 (MASK: glAlphaFunc(GL_GEQUAL, alphaCutoff)).
+    if (gl.alphaTest) r.alphaTest = *gl.alphaTest;
+    else if (r.alphaMode == AlphaMode::Mask) r.alphaTest = {true, CompareFunc::GreaterEqual, r.alphaCutoff};
     if (r.texture >= 0 && r.material->textureMatrix) r.textureMatrix = &*r.material->textureMatrix;
     return r;
 }

@@ -21,6 +21,7 @@ struct ResolvedDraw {
     DepthState depth = sceneDepth(false);  // glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask
     BlendState blend = sceneBlend(false);  // glEnable(GL_BLEND), glBlendFuncSeparate, glBlendEquationSeparate, glBlendColor
     ColorMask colorMask = kAllChannels;    // glColorMask
+    AlphaTestState alphaTest;              // GL_ALPHA_TEST, glAlphaFunc (rule A2 for MASK)
     const glm::mat4* textureMatrix = nullptr;  // GL_TEXTURE matrix (KHR_texture_transform); nullptr: identity
 };
 
@@ -37,6 +38,8 @@ struct ResolvedDraw {
 // - alphaMode, alphaCutoff: the material's glTF alphaMode (rules A1-A3).
 // - depth, blend: the draw's GL state's (LAMPA_fixed_function 1.2, node block or scene) when set; unset,
 //   lampa's rule (gl_state.h sceneDepth / sceneBlend): GL_LESS with writes, blending only for glTF BLEND.
+// - alphaTest: the draw's GL state's (1.2) when set; unset, rule A2: glAlphaFunc(GL_GEQUAL, alphaCutoff) for
+//   MASK, off otherwise.
 // `gl` is the draw's GL state (drawGlState); the two-argument form computes it.
 ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState& gl);
 ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw);

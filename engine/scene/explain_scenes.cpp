@@ -19,19 +19,21 @@ void lightingOffFlat(Scene& s) {
 }
 
 // The fields of the explained scene the viewer edits between frames. Every derived scene is opaque (rule A1):
-// an ID or a captured colour must be written as drawn, never alpha-tested away (A2), blended (A3 or a
+// an ID or a captured colour must be written as drawn, never alpha-tested away (A2, a 1.2 alphaTest), blended (A3 or a
 // LAMPA_fixed_function 1.2 blend) or masked (a 1.2 colorMask); so the ID render names the nearest fragment of
 // any draw, a blended one included. The 1.2 depth state stays: it decides which fragment is nearest.
 void copyState(Scene& to, const Scene& from) {
     to.gl = from.gl;
     to.gl.blend.reset();
     to.gl.colorMask.reset();
+    to.gl.alphaTest.reset();
     to.materials = from.materials;
     for (Material& m : to.materials) m.alphaMode = AlphaMode::Opaque;
     to.nodeStates = from.nodeStates;
     for (NodeState& b : to.nodeStates) {
         b.blend.reset();
         b.colorMask.reset();
+        b.alphaTest.reset();
     }
     to.lightPool = from.lightPool;
 }

@@ -64,10 +64,11 @@ void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, co
         out.materialEmission[s] = faces[s]->emission;
     }
     out.lightModelAmbient = gl.lightModel.ambient;
-    // glAlphaFunc(GL_GEQUAL, alphaCutoff) for MASK (rule A2), unclamped: Mesa's state tracker hands
-    // llvmpipe Color.AlphaRefUnclamped (st_atom_depth.c), which clamps it only on the 8-bit path
-    // (lp_build_alpha_test), as fixed_function.frag does. -1 (glTF's cutoff is >= 0): no alpha test.
-    const float alphaRef = key.alphaTest ? draw.alphaCutoff : -1.0f;
+    // glAlphaFunc's reference (GL_GEQUAL alphaCutoff for MASK, rule A2; the function is the pipeline's,
+    // PipelineKey::alphaFunc), unclamped: Mesa's state tracker hands llvmpipe Color.AlphaRefUnclamped
+    // (st_atom_depth.c), which clamps it only on the 8-bit path (lp_build_alpha_test), as fixed_function.frag
+    // does. -1 (glTF's cutoff and a 1.2 ref are >= 0): no alpha test.
+    const float alphaRef = key.alphaTest ? draw.alphaTest.ref : -1.0f;
     out.params = glm::vec4(mat.front.shininess, mat.back.shininess, space.normalScaleEyespace, alphaRef);
     // glMatrixMode(GL_TEXTURE); glLoadMatrixf(M) (rule T2): the columns, as STATE_TEXTURE_MATRIX holds them.
     out.textureMatrix = key.textureMatrix ? *draw.textureMatrix : glm::mat4(1.0f);

@@ -38,8 +38,11 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         const mesa::Matrix mv = drawModelview(frame, d.world);
         const StateKey key = makeStateKey(gl, frame.lights, rd, mv);
         key.addTo(plan.shader);
+        // Without an alpha test the function stays GL_GEQUAL, the one glTF MASK uses: such draws do not rebind
+        // the pipeline (their reference, -1, turns the test off: fixed_function_constants.cpp).
+        const CompareFunc alphaFunc = rd.alphaTest.enabled ? rd.alphaTest.func : CompareFunc::GreaterEqual;
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat, rd.depth, rd.blend,
-                                         rd.colorMask, key.vertexKey()});
+                                         rd.colorMask, alphaFunc, key.vertexKey()});
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }
 }

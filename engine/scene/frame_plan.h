@@ -28,6 +28,7 @@ struct PlannedDraw {
     DepthState depth = sceneDepth(false);
     BlendState blend = sceneBlend(false);
     ColorMask colorMask = kAllChannels;
+    CompareFunc alphaFunc = CompareFunc::GreaterEqual;  // glAlphaFunc's function (the reference is per draw)
     VertexKey vertex;  // the vertex stage's specialisation (scene/state_key.h): the pipeline this draw binds
 };
 

@@ -87,6 +87,7 @@ struct NodeState {
     std::optional<DepthState> depth;      // LAMPA_fixed_function 1.2
     std::optional<BlendState> blend;
     std::optional<ColorMask> colorMask;
+    std::optional<AlphaTestState> alphaTest;
 };
 
 struct Camera {

@@ -261,6 +261,7 @@ void applyState(Scene& scene, Camera& camera, const nlohmann::json& state, const
     gl.depth = scene.gl.depth;
     gl.blend = scene.gl.blend;
     gl.colorMask = scene.gl.colorMask;
+    gl.alphaTest = scene.gl.alphaTest;
     camera = std::move(cam);
     scene.gl = gl;
     scene.materials = std::move(materials);

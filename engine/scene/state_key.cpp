@@ -60,7 +60,7 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
     k.shininessZero = mat.front.shininess == 0.0f && (!draw.twoSide || mat.back.shininess == 0.0f);
     k.textured = draw.texture >= 0;
     k.textureMatrix = k.textured && draw.textureMatrix != nullptr;
-    k.alphaTest = draw.alphaMode == AlphaMode::Mask;
+    k.alphaTest = draw.alphaTest.enabled;  // glTF MASK (rule A2) or the draw's 1.2 alphaTest
     k.colorMaterial = colorMaterialMask(mat);
     return k;
 }

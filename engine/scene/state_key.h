@@ -23,7 +23,7 @@ struct ShaderVariant {
     bool textured = true;           // some draw modulates a texture
     bool separateSpecular = true;   // some draw has GL_SEPARATE_SPECULAR_COLOR with GL_LIGHTING on (the
                                     // scene, or a node block)
-    bool alphaTest = true;          // some draw has GL_ALPHA_TEST (glTF MASK): LAMPA_VARIANT_ALPHA_TEST, the discard
+    bool alphaTest = true;          // some draw has GL_ALPHA_TEST (glTF MASK, a 1.2 alphaTest): LAMPA_VARIANT_ALPHA_TEST, the discard
     bool operator==(const ShaderVariant&) const = default;
 };
 

@@ -114,15 +114,17 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     const ShaderModules& sm = kShaderVariants[key.shader.flat ? 1 : 0][bits];
     UniqueShaderModule vert = makeModule(dev, sm.vertex.code, sm.vertex.bytes);
     UniqueShaderModule frag = makeModule(dev, sm.fragment.code, sm.fragment.bytes);
-    // Specialisation constants, 4 bytes each, ids 4..16: id 4 (VkBool32), fragment stage: the alpha test
+    // Specialisation constants, 4 bytes each, ids 4..17: id 4 (VkBool32), fragment stage: the alpha test
     // compares in 8 bits, as llvmpipe does for an RGBA8 colour buffer (fixed_function.frag); ids 5..15 (int),
-    // vertex stage: the draw's vertex key; id 16 (VkBool32): the generic pipeline (VertexKey::generic).
+    // vertex stage: the draw's vertex key; id 16 (VkBool32): the generic pipeline (VertexKey::generic); id 17
+    // (uint), fragment stage: glAlphaFunc's function, GL's value minus GL_NEVER.
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kFirstId = 4, kSpecCount = 5 + kMaxLights;
+    constexpr uint32_t kFirstId = 4, kSpecCount = 6 + kMaxLights;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
                                  uint32_t(key.vertex.lightCount)};
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
     spec[4 + kMaxLights] = key.vertex.generic ? VK_TRUE : VK_FALSE;
+    spec[5 + kMaxLights] = uint32_t(key.alphaFunc);  // CompareFunc is in GL's order, Never .. Always
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};

@@ -17,6 +17,7 @@ struct PipelineKey {
     DepthState depth = sceneDepth(false);
     BlendState blend = sceneBlend(false);
     ColorMask colorMask = kAllChannels;
+    CompareFunc alphaFunc = CompareFunc::GreaterEqual;  // glAlphaFunc (specialisation constant 17)
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;

@@ -151,6 +151,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         key.depth = plan.draws.front().depth;
         key.blend = plan.draws.front().blend;
         key.colorMask = plan.draws.front().colorMask;
+        key.alphaFunc = plan.draws.front().alphaFunc;
         VertexKey planned = plan.draws.front().vertex;  // the last draw's key as planned, before the budget
         key.vertex = pipeline_.vertexKeyFor(planned);
         VkPipeline bound = pipeline_.get(key);
@@ -178,9 +179,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 }
             }
             if (d.flat != key.shader.flat || d.blend != key.blend || d.depth != key.depth ||
-                d.colorMask != key.colorMask || rebind) {
+                d.colorMask != key.colorMask || d.alphaFunc != key.alphaFunc || rebind) {
                 key.shader.flat = d.flat;
                 key.colorMask = d.colorMask;
+                key.alphaFunc = d.alphaFunc;
                 key.depth = d.depth;
                 key.blend = d.blend;
                 const Stopwatch more;

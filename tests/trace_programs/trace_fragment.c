@@ -2,7 +2,9 @@
 /* Per-fragment state: blending with every GL 1.x factor that does not read the destination alpha (the
  * traced visual has no alpha bits), glBlendFuncSeparate, glBlendEquation(Separate) and glBlendColor; the depth
  * test off, every depth function, glDepthMask(GL_FALSE); glColorMask; translucent, overlapping, lit and unlit
- * quads. */
+ * quads. `trace_fragment alpha`: the alpha test, each of the eight functions against references 0, 0.25, 0.5
+ * (0.5 * 255 is a tie for the 8-bit rounding), 0.6 and 1.5 (glAlphaFunc clamps it to 1), over alpha
+ * gradients, lit and unlit, one function changed between draws of one frame. */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -19,9 +21,46 @@ static const GLenum kSrc[] = {GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_CO
                               GL_ONE_MINUS_CONSTANT_COLOR, GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA};
 static const GLenum kDepth[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
 
+/* A quad whose alpha runs from 0 (left) to 1 (right), the colour from (r, g, b). */
+static void gradient(float x, float y, float w, float h, float r, float g, float b) {
+    glBegin(GL_QUADS);
+    glColor4f(r, g, b, 0.0f); glVertex3f(x, y, 0);
+    glColor4f(g, b, r, 1.0f); glVertex3f(x + w, y, 0);
+    glColor4f(b, r, g, 1.0f); glVertex3f(x + w, y + h, 0);
+    glColor4f(r, b, g, 0.0f); glVertex3f(x, y + h, 0);
+    glEnd();
+}
+
+static void drawAlpha(int frame) {
+    static const GLfloat refs[5] = {0.0f, 0.25f, 0.5f, 0.6f, 1.5f};
+    static const GLfloat light[4] = {0.3f, 0.4f, 1.0f, 0.0f};
+    trace_frame_start();
+    glEnable(GL_ALPHA_TEST);
+    for (int f = 0; f < 8; ++f)
+        for (int r = 0; r < 5; ++r) {
+            if (r >= 3) { /* the last two columns lit: the alpha is the material diffuse's, tracked */
+                glEnable(GL_LIGHTING);
+                glEnable(GL_LIGHT0);
+                glLightfv(GL_LIGHT0, GL_POSITION, light);
+                glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+                glEnable(GL_COLOR_MATERIAL);
+                glNormal3f(0.0f, 0.0f, 1.0f);
+            }
+            glAlphaFunc(kDepth[f], refs[r] + 0.001f * (float)frame * (r == 3));
+            gradient(4.0f + 63.0f * (float)r, 2.0f + 29.5f * (float)f, 60.0f, 27.0f, 0.9f, 0.5f, 0.2f);
+            if (r >= 3) {
+                glDisable(GL_COLOR_MATERIAL);
+                glDisable(GL_LIGHTING);
+            }
+        }
+    glDisable(GL_ALPHA_TEST);
+}
+
 static void draw(int frame, int argc, char** argv) {
-    (void)argc;
-    (void)argv;
+    if (argc > 1 && argv[1][0] == 'a') {
+        drawAlpha(frame);
+        return;
+    }
     trace_frame_start();
     /* A backdrop of four colours for the blends to read. */
     quad(0, 0, 160, 120, -5, 0.9f, 0.2f, 0.1f, 1.0f);

@@ -134,9 +134,9 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
     else if (rd.blend.enabled || rd.colorMask != kAllChannels)
         e.alphaNote = "this draw is blended or colour-masked (LAMPA_fixed_function 1.2 blend / colorMask) over what lies "
                       "behind it; the breakdown is of its own colour, before blending and masking";
-    else if (rd.alphaMode == AlphaMode::Mask)
-        e.alphaNote = "this draw is alpha-tested (alphaMode MASK, rule A2); explain names it as covering even where "
-                      "the alpha test discards it";
+    else if (rd.alphaTest.enabled)
+        e.alphaNote = "this draw is alpha-tested (alphaMode MASK, rule A2, or LAMPA_fixed_function 1.2 alphaTest); "
+                      "explain names it as covering even where the alpha test discards it";
     for (const DrawItem& other : scene.draws) {
         if (!e.alphaNote.empty()) break;
         const ResolvedDraw o = resolveDraw(scene, other, drawGlState(scene, other));
@@ -146,9 +146,9 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
         else if (o.blend.enabled || o.colorMask != kAllChannels)
             e.alphaNote = "blended or colour-masked draws (LAMPA_fixed_function 1.2) may lie in front of this one: "
                           "explain models neither, so the written value can differ from this breakdown";
-        else if (o.alphaMode == AlphaMode::Mask)
-            e.alphaNote = "alpha-tested draws (alphaMode MASK, rule A2) may lie in front of this one: explain treats "
-                          "them as opaque, so the written value can differ from this breakdown";
+        else if (o.alphaTest.enabled)
+            e.alphaNote = "alpha-tested draws (alphaMode MASK, rule A2, or a 1.2 alphaTest) may lie in front of this "
+                          "one: explain treats them as opaque, so the written value can differ from this breakdown";
     }
 
     // 3. The corners: window positions, facing (GL 2.1 3.5.1: the sign of the window-space area).

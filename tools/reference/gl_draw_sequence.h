@@ -183,10 +183,11 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
     // U1: KHR_materials_unlit is glDisable(GL_LIGHTING) for the draw (useLightingState set the block's value;
     // this sets it again every draw, so GL never keeps an unlit draw's state for the next).
     setEnabled(gl, GL_LIGHTING, r.lighting);
-    // A2: glTF MASK is the alpha test; GL clamps the reference to [0, 1] itself.
-    if (r.alphaMode == AlphaMode::Mask) {
+    // The alpha test: glTF MASK's (A2, GL_GEQUAL alphaCutoff) or the draw's 1.2 alphaTest; GL clamps the
+    // reference to [0, 1] itself.
+    if (r.alphaTest.enabled) {
         gl.Enable(GL_ALPHA_TEST);
-        gl.AlphaFunc(GL_GEQUAL, r.alphaCutoff);
+        gl.AlphaFunc(glEnum(r.alphaTest.func), r.alphaTest.ref);
     } else {
         gl.Disable(GL_ALPHA_TEST);
     }
