@@ -341,8 +341,8 @@ TEST_F(TraceRefusals, TexturedDrawsImportTheUnpackedTexels) {
 }
 
 // An earlier frame's clears and draws cannot change the imported frame (it clears colour and depth itself
-// before drawing), so what lampa refuses in them does not stop a later frame; in their own frame they are
-// still refused. (xscreensaver's hacks clear colour alone once at start: 11 of 24 programs stopped there.)
+// before drawing), so what lampa refuses in them does not stop a later frame. A frame may clear its colour
+// buffer alone (xscreensaver's hacks do once at start) as long as no draw reads depth.
 TEST_F(TraceRefusals, AnEarlierFramesClearsAndDrawsDoNotBlockALaterFrame) {
     constexpr uint64_t kDepthTest = 0x0B71, kColorBit = 0x4000;
     SyntheticTrace t;
@@ -360,7 +360,40 @@ TEST_F(TraceRefusals, AnEarlierFramesClearsAndDrawsDoNotBlockALaterFrame) {
     EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
     fs::remove(out);
     fs::remove(dir_ / "t.bin");
-    expectRefused(t, "call " + std::to_string(colourOnly) + " glClear: clearing colour without depth or depth without colour: not supported");
+    // Frame 0 on its own: its colour-only clear is all a draw without the depth test needs.
+    const auto first = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+    EXPECT_EQ(first.status, 0) << first.output;
+    fs::remove(out);
+    fs::remove(dir_ / "t.bin");
+    (void)colourOnly;
+    // With the depth test on, a frame that did not clear its depth buffer is refused at the draw (the buffer
+    // holds the previous frame's depths); one that did not clear its colour buffer at any draw.
+    const auto begin = [](SyntheticTrace& t) {  // start() without its clear
+        t.call("glXCreateContext", {0ull, 0ull, 0ull, 1ull}).call("glViewport", {0ull, 0ull, 64ull, 48ull});
+    };
+    SyntheticTrace d;
+    begin(d);
+    d.call("glClear", {kColorBit}).call("glEnable", {kDepthTest});
+    d.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0}).call("glVertex2f", {0.0, 0.5});
+    const uint64_t end = d.next();
+    d.call("glEnd");
+    expectRefused(d, "call " + std::to_string(end) +
+                         " glEnd: the depth test on, and the depth buffer not cleared in this frame: not supported");
+    SyntheticTrace c;
+    begin(c);
+    c.call("glClear", {0x0100ull}).call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0});
+    c.call("glVertex2f", {0.5, 0.0}).call("glVertex2f", {0.0, 0.5});
+    const uint64_t endC = c.next();
+    c.call("glEnd");
+    expectRefused(c, "call " + std::to_string(endC) + " glEnd: drawing before the frame cleared its colour buffer: not supported");
+    SyntheticTrace m;  // under glDepthMask(GL_FALSE) glClear leaves the depth buffer as it was
+    begin(m);
+    m.call("glDepthMask", {0ull}).call("glClear", {0x4100ull}).call("glEnable", {kDepthTest});
+    m.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0}).call("glVertex2f", {0.0, 0.5});
+    const uint64_t endM = m.next();
+    m.call("glEnd");
+    expectRefused(m, "call " + std::to_string(endM) +
+                         " glEnd: the depth test on, and the depth buffer not cleared in this frame: not supported");
 }
 
 // Line and point state changes no pixel of the triangles lampa draws (every line and point draw is refused by

@@ -173,7 +173,7 @@ void GlMachine::execute(const trace::Call& call) {
 void GlMachine::endFrame() {
     frame_ = ImportedFrame{};
     frameState_.reset();
-    cleared_ = false;
+    colorCleared_ = depthCleared_ = false;
     ++frameNo_;
     frameCalls_ = frameListCalls_ = frameVertices_ = 0;
 }
@@ -263,13 +263,16 @@ void GlMachine::onClear(const Context& c) {
     // GL 2.1 section 4.2.3: the clear honours the colour and depth masks; lampa's clear writes every channel.
     if ((mask & GL_COLOR_BUFFER_BIT) && state_.color.colorMask != kAllChannels)
         fail(call, "a clear with glColorMask not all GL_TRUE: not supported");
-    if ((mask & GL_DEPTH_BUFFER_BIT) && !state_.depth.mask) fail(call, "a clear with glDepthMask(GL_FALSE): not supported");
-    if ((mask & GL_COLOR_BUFFER_BIT) && (mask & GL_DEPTH_BUFFER_BIT)) {
-        cleared_ = true;
+    // Each buffer on its own (GL 2.1 section 4.2.3: glClear clears the buffers its mask names). lampa's scene
+    // starts from the clear colour and a depth buffer of 1s; a frame that clears only its colour buffer is
+    // that scene as long as no draw reads depth (end() refuses one that does).
+    if (mask & GL_COLOR_BUFFER_BIT) {
+        colorCleared_ = true;
         frame_.clearColor = state_.color.clearColor;
-    } else if (mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)) {
-        fail(call, "clearing colour without depth or depth without colour: not supported");
     }
+    // Under glDepthMask(GL_FALSE) the depth buffer is not cleared (GL 2.1 section 4.2.3): as if the bit were
+    // not given (xscreensaver hypnowheel, polytopes: their draws do not read depth).
+    if ((mask & GL_DEPTH_BUFFER_BIT) && state_.depth.mask) depthCleared_ = true;
 }
 
 void GlMachine::onDrawBuffer(const Context& c) {

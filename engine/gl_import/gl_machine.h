@@ -305,7 +305,9 @@ private:
     // Matrix stacks (Mesa: MAX_MODELVIEW_STACK_DEPTH 32, MAX_PROJECTION_STACK_DEPTH 32, texture 10).
     std::vector<mesa::Matrix> modelview_, projection_, texture_;
     bool collecting_ = true;
-    bool cleared_ = false;  // colour and depth cleared in this frame before its first draw
+    // Which buffers this frame cleared before its first draw (a draw needs the colour buffer cleared, and the
+    // depth buffer too when it reads it: GlMachine::end).
+    bool colorCleared_ = false, depthCleared_ = false;
     // glBegin in progress.
     std::optional<PrimitiveMode> begun_;
     uint64_t beginCall_ = 0;

@@ -520,7 +520,11 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         for (const BlendFactor f : {b.srcRGB, b.dstRGB, b.srcAlpha, b.dstAlpha})
             if (f == BlendFactor::DstAlpha || f == BlendFactor::OneMinusDstAlpha || f == BlendFactor::SrcAlphaSaturate)
                 fail(call, "blending with GL_" + std::string(toString(f)) + " (the program's destination alpha): not supported yet");
-    if (!cleared_) fail(call, "drawing before the frame cleared its colour and depth buffers: not supported");
+    if (!colorCleared_) fail(call, "drawing before the frame cleared its colour buffer: not supported");
+    // The depth buffer is read by the depth test only (GL 2.1 section 4.1.6); not cleared in this frame it
+    // holds the previous frame's values, which the scene does not have.
+    if (state_.depth.test && !depthCleared_)
+        fail(call, "the depth test on, and the depth buffer not cleared in this frame: not supported");
     const glm::ivec4& viewport = state_.viewport.box;
     if (viewport.x != 0 || viewport.y != 0 || viewport.z < 1 || viewport.w < 1)
         fail(call, "a viewport not at (0, 0): not supported");
