@@ -133,6 +133,8 @@ TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_
 TEST(TracePrograms, MirroredModelviews) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", "mirrored"); }
 TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials", "", false, expectNoBlocks); }
 TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", "", false, expectNoBlocks); }
+// glRect in every form (Mesa: a GL_QUADS glBegin), reversed corners, lit, immediate and in a list: 0 pixels.
+TEST(TracePrograms, Rectangles) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", "rect"); }
 
 // GL state changed between draws (LAMPA_fixed_function 1.1 node blocks): a moved light, a light off, lighting off,
 // glCullFace, two-side and a second projection in one frame. The blocks must matter: the same scene with them

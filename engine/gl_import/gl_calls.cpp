@@ -46,6 +46,7 @@ struct CallTableBuilder {
         family("glNormal", {3}, bsifd, &M::onNormal, kIn);
         family("glColor", {3, 4}, colour, &M::onColor, kIn);
         family("glTexCoord", {1, 2, 3, 4}, sifd, &M::onTexCoord, kIn);
+        family("glRect", {0}, sifd, &M::onRect, 0);  // section 2.10
         // Lighting (section 2.14).
         family("glMaterial", {0}, fi, &M::onMaterial, kIn);
         family("glLight", {0}, fi, &M::onLight, 0);

@@ -244,6 +244,30 @@ void GlMachine::onBegin(const Context& c) {
 
 void GlMachine::onEnd(const Context& c) { end(c.call); }
 
+// glRect{s,i,f,d}[v](x1, y1, x2, y2) (GL 2.1 section 2.10.1): the rectangle (x1, y1) (x2, y1) (x2, y2) (x1, y2)
+// at z = 0. Mesa 22.3 draws it as Begin(GL_QUADS), those four Vertex2f, End (vbo _mesa_Rectf; the other forms
+// convert to float first), so it is that glBegin here: the current colour and normal, the quad split.
+void GlMachine::onRect(const Context& c) {
+    std::vector<double> v;
+    if (c.entry.form.vector) {  // glRect*v(v1, v2)
+        v = argValues(c.call, 0, 2, true);
+        const std::vector<double> w = argValues(c.call, 1, 2, true);
+        v.insert(v.end(), w.begin(), w.end());
+    } else {
+        v = argValues(c.call, 0, 4, false);
+    }
+    if (v.size() != 4) throw std::bad_variant_access();
+    const float x1 = float(v[0]), y1 = float(v[1]), x2 = float(v[2]), y2 = float(v[3]);
+    begun_ = PrimitiveMode::Quads;
+    beginCall_ = c.call.no;
+    vertices_.clear();
+    vertexMaterial_.clear();
+    beginMaterials_.assign(1, state_.lighting.material);
+    for (const glm::vec2 p : {glm::vec2(x1, y1), glm::vec2(x2, y1), glm::vec2(x2, y2), glm::vec2(x1, y2)})
+        emitVertex(c.call, glm::vec3(p, 0.0f));
+    end(c.call);
+}
+
 void GlMachine::onClearColor(const Context& c) {
     // Clamped to [0, 1] for the fixed-point colour buffer (GL 2.1 section 4.2.3).
     for (int i = 0; i < 4; ++i)

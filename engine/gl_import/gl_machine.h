@@ -197,6 +197,7 @@ private:
     void onTexEnv(const Context& c);
     void onPixelStore(const Context& c);
     void onBegin(const Context& c);
+    void onRect(const Context& c);
     void onEnd(const Context& c);
     void onNewList(const Context& c);
     void onEndList(const Context& c);

@@ -12,10 +12,43 @@ static void origin(float* x, float* y) {
     ++cellNo;
 }
 
+/* `trace_vertex_forms rect`: glRect in each argument form, reversed corners, lit by a positional light with a
+ * local viewer (so the quad's split shows), immediate and in a display list. */
+static void drawRects(int frame) {
+    static const GLfloat pos[4] = {120.0f, 90.0f, 60.0f, 1.0f};
+    trace_frame_start();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+    glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.01f);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glNormal3f(0.1f, 0.2f, 1.0f);
+    glColor3f(0.9f, 0.6f, 0.2f);
+    glRectf(10.5f, 10.25f, 90.0f, 70.0f);
+    glColor3f(0.2f, 0.7f, 0.9f);
+    glRecti(100, 10, 190, 75);
+    static const GLshort s1[2] = {200, 12}, s2[2] = {300, 80};
+    glRectsv(s1, s2);
+    static const GLdouble d1[2] = {95.5, 170.0}, d2[2] = {10.25, 100.5}; /* reversed: the back face */
+    glRectdv(d1, d2);
+    if (frame == 0) {
+        glNewList(1, GL_COMPILE);
+        glColor3f(0.8f, 0.3f, 0.7f);
+        glRectd(110.0, 100.0, 230.0, 200.0);
+        glEndList();
+    }
+    glCallList(1);
+    glRecti(310, 230, 240, 120); /* reversed both ways: the front face again */
+}
+
 static void draw(int frame, int argc, char** argv) {
-    (void)frame;
-    (void)argc;
-    (void)argv;
+    if (argc > 1 && argv[1][0] == 'r') {
+        drawRects(frame);
+        return;
+    }
     trace_frame_start();
     static const GLfloat pos[4] = {0.2f, 0.4f, 1.0f, 0.0f};
     glEnable(GL_LIGHTING);
