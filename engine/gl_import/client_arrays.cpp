@@ -308,11 +308,7 @@ void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::v
     const bool keepsCurrent = defining_.has_value() && compileAndExecute_;
     const CurrentGroup saved = state_.current;
     const MaterialFaces savedMaterial = state_.lighting.material;  // colour material follows the array colours only per vertex
-    begun_ = *mode;
-    beginCall_ = call.no;
-    vertices_.clear();
-    vertexMaterial_.clear();
-    beginMaterials_.assign(1, state_.lighting.material);
+    beginPrimitive(call, *mode);
     try {
         for (uint64_t e : elements) arrayVertex(call, e, listed);
     } catch (...) {

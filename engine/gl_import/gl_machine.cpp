@@ -235,7 +235,11 @@ void GlMachine::onBegin(const Context& c) {
     const auto mode = primitiveMode(argUInt(call, 0));
     if (!mode) fail(call, "not a primitive mode (GL_INVALID_ENUM)");
     if (!isSupported(*mode)) fail(call, std::string(modeName(*mode)) + ": not supported");
-    begun_ = *mode;
+    beginPrimitive(call, *mode);
+}
+
+void GlMachine::beginPrimitive(const trace::Call& call, PrimitiveMode mode) {
+    begun_ = mode;
     beginCall_ = call.no;
     vertices_.clear();
     vertexMaterial_.clear();
@@ -258,11 +262,7 @@ void GlMachine::onRect(const Context& c) {
     }
     if (v.size() != 4) throw std::bad_variant_access();
     const float x1 = float(v[0]), y1 = float(v[1]), x2 = float(v[2]), y2 = float(v[3]);
-    begun_ = PrimitiveMode::Quads;
-    beginCall_ = c.call.no;
-    vertices_.clear();
-    vertexMaterial_.clear();
-    beginMaterials_.assign(1, state_.lighting.material);
+    beginPrimitive(c.call, PrimitiveMode::Quads);
     for (const glm::vec2 p : {glm::vec2(x1, y1), glm::vec2(x2, y1), glm::vec2(x2, y2), glm::vec2(x1, y2)})
         emitVertex(c.call, glm::vec3(p, 0.0f));
     end(c.call);

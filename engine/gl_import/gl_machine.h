@@ -274,6 +274,8 @@ private:
     mesa::Matrix& top() { return stack().back(); }
     void setSwitch(const trace::Call& call, uint64_t cap, bool on);
     // indexed: a glDrawElements / glDrawRangeElements (Mesa splits its quads as in display lists).
+    // A primitive starts (glBegin, an array draw, glRect): no vertex yet, the material as it is now.
+    void beginPrimitive(const trace::Call& call, PrimitiveMode mode);
     void end(const trace::Call& call, bool indexed = false);
     void colorMaterialTrack();
     // The draw's state as the renderers take it: GlState (lights, light model, switches) and the material.
