@@ -84,6 +84,12 @@ layout(constant_id = 15) const int LIGHT7 = 0;
 // the same memory (binding 1). lavapipe never inlines storage-buffer loads (issue 11); the values still come
 // from the uniform block. Slower per vertex, the same arithmetic, so the same pixels.
 layout(constant_id = 16) const bool GENERIC_KEY = false;
+// A point draw (the pipeline's topology): GL 2.1 section 3.3.1's aliased points as llvmpipe rasterises them
+// (below, glPoint).
+layout(constant_id = 18) const bool POINTS = false;
+
+// The size of the window the viewport maps to, in pixels (the renderer pushes it per frame).
+layout(push_constant) uniform Raster { vec2 viewport; } raster;
 layout(std430, set = 0, binding = 1) readonly buffer DrawKeyBlock { GpuDraw dk; };
 
 int drawFlags() { return GENERIC_KEY ? dk.flags.x : DRAW_FLAGS; }
@@ -196,9 +202,36 @@ void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
     secondary = clamp(vec4(c1, 1.0), 0.0, 1.0);
 }
 
+// GL 2.1 section 3.3.1, aliased points, as Mesa 22.3's llvmpipe rasterises them for GL (lp_setup_point.c,
+// "legacy" points): the width is glPointSize rounded to a whole number (halves down, at least 1, the draw's
+// d.flags.w, scene/fixed_function_constants.cpp) and the square of that width sits on the pixel grid by the
+// position's 1/256-pixel framebuffer coordinate: odd widths around the pixel holding it, even widths around the
+// nearest pixel corner. lavapipe draws a point as a square around its exact position (quad rasterisation), so
+// this moves the position to the centre of GL's square; the square's edges then lie half-way between pixel
+// centres and cover exactly GL's pixels. Branch-free on `d` (see DrawBlock).
+void glPoint(int width) {
+    gl_PointSize = float(width);
+    const float invW = 1.0 / gl_Position.w;
+    // The viewport transform (y flipped: the negative viewport height, engine/vk/renderer.cpp).
+    const vec2 halfSize = 0.5 * raster.viewport;
+    const vec2 scale = vec2(halfSize.x, -halfSize.y);
+    const vec2 window = gl_Position.xy * invW * scale + halfSize;
+    // No 1/256 y adjustment: with lavapipe's fixed top-left triangle rule lampa breaks every edge tie as Mesa
+    // does for an upper-left origin (the vulkan-convention reference, docs/exactness.md); a GL window's
+    // bottom-left rule moves a point whose framebuffer y is a whole (even widths: half) pixel one row (a
+    // tie-rule pixel against the program, measured: docs/trace-import.md "Lines and points").
+    const ivec2 fixedPos = ivec2(roundEven(window * 256.0));
+    const int even = 1 - (width & 1);
+    const ivec2 first = ((fixedPos + 128 * even) >> 8) - (width - 1 + even) / 2;  // GL's lowest pixel
+    const vec2 centre = vec2(first) + 0.5 * float(width);
+    gl_Position.xy = (centre - halfSize) / scale * gl_Position.w;
+}
+
 void main() {
     const vec4 pos = vec4(inPosition, 1.0);
     gl_Position = transform4(d.mvp, pos);
+    gl_PointSize = 1.0;
+    if (POINTS) glPoint(d.flags.w);
     if (TEXTURED) {
         texCoord = vec4(inUV, 0.0, 1.0);
         // Mesa's texmat_enabled (build_texture_transform, ffvertex_prog.c): the texture matrix's columns

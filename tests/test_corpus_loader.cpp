@@ -81,15 +81,14 @@ TEST(CorpusValid, EveryMainFileLoads) {
         SCOPED_TRACE(file.string());
         try {
             const lampa::Scene s = lampa::loadScene(file.string());
-            // Points- or lines-only models have nothing lampa draws, and say so in the warnings.
-            const std::string modes = row.at("modes");
-            if (modes.find_first_of("456") != std::string::npos) EXPECT_FALSE(s.draws.empty()) << "nothing to draw";
-            else EXPECT_FALSE(s.warnings.empty());
+            // Points- and lines-only models are drawn too (issue 19).
+            EXPECT_FALSE(s.draws.empty()) << "nothing to draw";
             EXPECT_FALSE(s.lightNames.empty());
             for (const auto& d : s.draws) {
                 ASSERT_LT(size_t(d.primitive), s.primitives.size());
                 const auto& p = s.primitives[size_t(d.primitive)];
-                ASSERT_EQ(p.indices.size() % 3, 0u);
+                const size_t per = p.topology == lampa::Topology::Triangles ? 3 : p.topology == lampa::Topology::Lines ? 2 : 1;
+                ASSERT_EQ(p.indices.size() % per, 0u);
                 for (uint32_t i : p.indices) ASSERT_LT(i, p.vertices.size());
             }
             ++loaded;

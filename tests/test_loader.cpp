@@ -46,6 +46,22 @@ TEST(LoaderGeometry, TriangulateKeepsGlOrderWithProvokingVertexLast) {
     EXPECT_TRUE(gltf::triangulate(5, 2).empty());
 }
 
+// glTF's POINTS (0), LINES (1), LINE_LOOP (2), LINE_STRIP (3) as GL draws them (GL 2.1 section 2.6.1): each
+// point; segments in pairs, a trailing vertex dropped; one strip; a loop closed back to its first vertex (a strip
+// of LINE_LOOP keeps GL's stipple counter and closing-segment provoking vertex; split into a list it would not).
+TEST(LoaderGeometry, PointAndLineModesKeepGlsSequence) {
+    EXPECT_EQ(gltf::lineTopology(0), Topology::Points);
+    EXPECT_EQ(gltf::lineTopology(1), Topology::Lines);
+    EXPECT_EQ(gltf::lineTopology(2), Topology::LineStrip);
+    EXPECT_EQ(gltf::lineTopology(3), Topology::LineStrip);
+    EXPECT_EQ(gltf::lineOrder(0, 3), (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_EQ(gltf::lineOrder(1, 5), (std::vector<uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(gltf::lineOrder(2, 3), (std::vector<uint32_t>{0, 1, 2, 0}));
+    EXPECT_EQ(gltf::lineOrder(3, 3), (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_TRUE(gltf::lineOrder(2, 1).empty());
+    EXPECT_TRUE(gltf::lineOrder(3, 1).empty());
+}
+
 TEST(LoaderGeometry, StripAndFanFilesConvertThroughTheirIndices) {
     TempDir dir;
     for (int mode : {5, 6}) {
@@ -125,14 +141,20 @@ TEST(LoaderGeometry, SparseAccessorIsApplied) {
     expectNear(s.primitives.at(0).vertices[1].position, {1, 0, 0});
 }
 
-TEST(LoaderGeometry, PointsAndLinesAreSkippedWithAWarning) {
+// LINES (issue 19): drawn, the three positions as one segment and a dropped vertex, with a warning; the
+// triangle mesh beside it as before.
+TEST(LoaderGeometry, LinesAreDrawnAndAnOddVertexIsDroppedWithAWarning) {
     TempDir dir;
     GltfBuilder b;
     b.scene({b.node({{"mesh", b.triangleMesh({{"mode", 1}})}}), b.node({{"mesh", b.triangleMesh()}})});
     const Scene s = loadScene(b.writeGltf(dir, "lines"));
-    EXPECT_EQ(s.draws.size(), 1u);
+    ASSERT_EQ(s.draws.size(), 2u);
+    const Primitive& lines = s.primitives.at(size_t(s.draws[0].primitive));
+    EXPECT_EQ(lines.topology, Topology::Lines);
+    EXPECT_EQ(lines.indices, (std::vector<uint32_t>{0, 1}));
+    EXPECT_EQ(lines.vertices[0].normal, glm::vec3(0, 0, 1));  // no NORMAL: GL's initial normal, not a face's
     ASSERT_FALSE(s.warnings.empty());
-    EXPECT_NE(s.warnings[0].find("LINES"), std::string::npos) << s.warnings[0];
+    EXPECT_NE(s.warnings[0].find("LINES indices is not a multiple of 2"), std::string::npos) << s.warnings[0];
 }
 
 TEST(LoaderNodes, MatrixAndTrsGiveTheSameWorld) {

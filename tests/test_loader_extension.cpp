@@ -258,6 +258,20 @@ TEST(LoaderExtension, AlphaTestIsParsedAndWinsOverTheMaskRule) {
     EXPECT_EQ(resolveDraw(rule, rule.draws[0]).alphaTest, (AlphaTestState{true, CompareFunc::GreaterEqual, 0.3f}));
 }
 
+// LAMPA_fixed_function 1.2 "line" and "point": glLineWidth, glLineStipple, glPointSize; the node's win over the
+// scene's, and the draw gets them clamped to GL's range [1, 255] (gl/gl_limits.h).
+TEST(LoaderExtension, LineAndPointStateIsParsedAndClamped) {
+    TempDir dir;
+    const json block = {{"line", {{"width", 300}, {"stipple", {{"factor", 3}, {"pattern", 0xF0F0}}}}}, {"point", {{"size", 0.25}}}};
+    const json scene = {{"line", {{"width", 2.5}}}, {"point", {{"size", 4}}}};
+    const Scene s = loadScene(nodeBlockScene(block, scene).writeGltf(dir, "line"));
+    EXPECT_EQ(s.gl.line, (LineState{2.5f, false, 1, 0xFFFF}));
+    EXPECT_EQ(s.gl.point, (PointState{4.0f}));
+    const ResolvedDraw rd = resolveDraw(s, s.draws[0]);
+    EXPECT_EQ(rd.line, (LineState{255.0f, true, 3, 0xF0F0}));
+    EXPECT_EQ(rd.point, (PointState{1.0f}));
+}
+
 TEST(LoaderExtension, SceneLightsPickTheScenesSetInOrder) {
     TempDir dir;
     const Scene s = loadScene(nodeBlockScene(json::object(), {{"lights", {1}}}).writeGltf(dir, "scene_lights"));
@@ -294,6 +308,11 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"alphaTest", {{"ref", 1.5}}}}, w + ".alphaTest.ref: must be in [0, 1] (glAlphaFunc clamps)"},
         {{{"alphaTest", {{"func", "GEQUALS"}}}}, w + ".alphaTest.func: \"GEQUALS\" is not one of NEVER"},
         {{{"alphaTest", {{"cutoff", 0.5}}}}, w + ".alphaTest.cutoff: unknown property"},
+        {{{"line", {{"width", 0}}}}, w + ".line.width: must be positive (glLineWidth)"},
+        {{{"line", {{"stipple", {{"factor", 257}}}}}}, w + ".line.stipple.factor"},
+        {{{"line", {{"stipple", {{"pattern", 65536}}}}}}, w + ".line.stipple.pattern"},
+        {{{"line", {{"smooth", true}}}}, w + ".line.smooth: unknown property"},
+        {{{"point", {{"size", -1}}}}, w + ".point.size: must be positive (glPointSize)"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

@@ -44,7 +44,11 @@ TEST(TraceImport, QuadSplitsAreMesas) {
     EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::QuadStrip, 7), (std::vector<uint32_t>{2, 0, 3, 0, 1, 3, 4, 2, 5, 2, 3, 5}));
     EXPECT_TRUE(gl_import::triangleIndices(PrimitiveMode::QuadStrip, 3).empty());
     EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::TriangleStrip, 4), (std::vector<uint32_t>{0, 1, 2, 2, 1, 3}));
-    EXPECT_FALSE(gl_import::isSupported(PrimitiveMode::Lines));  // lampa draws no lines
+    // Line and point modes are not decomposed: the sequence as glTF's mode of the same number reads it.
+    EXPECT_EQ(gl_import::drawIndices(PrimitiveMode::Lines, 5), (std::vector<uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(gl_import::drawIndices(PrimitiveMode::LineLoop, 3), (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_TRUE(gl_import::drawIndices(PrimitiveMode::LineStrip, 1).empty());
+    EXPECT_EQ(gl_import::drawIndices(PrimitiveMode::Points, 1), (std::vector<uint32_t>{0}));
 }
 
 // glxgears frames 1, 2 and 10 (frame 0: glretrace's snapshot of the first frame on Xvfb is mostly black,

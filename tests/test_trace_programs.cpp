@@ -203,6 +203,16 @@ TEST(TracePrograms, BlendFactorsEquationsDepthFunctionsAndColorMask) {
 // (glTF MASK's) the frame is off in 31,836 pixels.
 TEST(TracePrograms, AlphaTestEveryFunction) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "alpha"); }
 
+// GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and
+// patterns, flat and lit lines, array draws, a display list, perspective lines through a depth-tested quad; the
+// imported scene passes the glTF-Validator. 0 pixels (docs/trace-import.md "Lines and points": with lavapipe's
+// rectangular lines instead of Bresenham, 5,937 pixels off; refused before).
+TEST(TracePrograms, LinesEveryModeWidthAndStipple) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lines", "", true); }
+
+// GL_POINTS of sizes 0.25 (clamped to 1) to 6, 4.5 rounded as llvmpipe rounds it, fractional positions, lit with
+// two-sided lighting, from an array: 0 pixels (without fixed_function.vert's move to GL's square, 1,276).
+TEST(TracePrograms, PointsEverySize) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lines", "points"); }
+
 TEST(TracePrograms, ClientArraysAndAttributeStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays"); }
 
 // Array draws and glArrayElement compiled into display lists (GL_COMPILE in frame 0, called in frame 2 with the
@@ -226,33 +236,15 @@ TEST(TracePrograms, VertexBufferObjectsAreRefusedByName) {
     if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
 }
 
-// Points and lines: lampa's loader and renderers draw no point or line primitive, so they are refused by name.
-TEST(TracePrograms, PointsAndLinesAreRefusedByName) {
-    LAMPA_REQUIRE_CAPTURE_TOOLS();
-    for (const char* variant : {"lines", "points"}) {
-        const Captured c = capture("trace_primitives", variant);
-        ASSERT_TRUE(fs::exists(c.trace));
-        const std::string out = (c.dir / "x.gltf").string();
-        const auto r = runLampa("import-trace '" + c.trace + "' -o '" + out + "' --frame 1");
-        EXPECT_EQ(r.status, 2) << r.output;
-        const std::string want = std::string("glBegin: ") + (variant[0] == 'l' ? "GL_LINE_LOOP" : "GL_POINTS") + ": not supported";
-        EXPECT_NE(r.output.find(want), std::string::npos) << r.output;
-        EXPECT_FALSE(fs::exists(out));
-        fs::remove_all(c.dir);
-    }
-}
 #endif
 
 TEST(TracePrograms, PolygonSplitIsMesas) {
     // Polygon (v0..v4): triangles (v1, v2, v0), (v2, v3, v0), (v3, v4, v0); v0, GL's provoking vertex, last.
     EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::Polygon, 5), (std::vector<uint32_t>{1, 2, 0, 2, 3, 0, 3, 4, 0}));
     EXPECT_TRUE(gl_import::triangleIndices(PrimitiveMode::Polygon, 2).empty());
-    EXPECT_TRUE(gl_import::isSupported(PrimitiveMode::Polygon));
     // Quads drawn immediately under GL_SMOOTH: (a, b, c), (a, c, d); in lists or flat: (a, b, d), (b, c, d).
     EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::Quads, 4, true), (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
     EXPECT_EQ(gl_import::triangleIndices(PrimitiveMode::Quads, 4, false), (std::vector<uint32_t>{0, 1, 3, 1, 2, 3}));
-    EXPECT_FALSE(gl_import::isSupported(PrimitiveMode::LineLoop));
-    EXPECT_FALSE(gl_import::isSupported(PrimitiveMode::Points));
 }
 
 }  // namespace

@@ -396,8 +396,8 @@ TEST_F(TraceRefusals, AnEarlierFramesClearsAndDrawsDoNotBlockALaterFrame) {
                          " glEnd: the depth test on, and the depth buffer not cleared in this frame: not supported");
 }
 
-// Line and point state changes no pixel of the triangles lampa draws (every line and point draw is refused by
-// name), and glPolygonMode(GL_FILL) is the default; GL_LINE polygons are refused.
+// Line and point state changes no pixel of the triangles lampa draws (it acts on line and point draws, and
+// GL_LINE_SMOOTH only refuses those), and glPolygonMode(GL_FILL) is the default; GL_LINE polygons are refused.
 TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
     constexpr uint64_t kFrontAndBack = 0x0408, kFill = 0x1B02, kLine = 0x1B01, kLineSmooth = 0x0B20;
     SyntheticTrace t;
@@ -631,10 +631,10 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     t.start().call("glPushAttrib", {0x2000ull}).call("glDisable", {0x0B71ull}).call("glPopAttrib");  // depth test back on
     const uint64_t fog = t.next();
     t.call("glFogfv", {0x0B66ull, std::vector<float>{1, 0, 0, 1}});
-    const uint64_t lines = t.next();
+    t.call("glEnable", {0x0B20ull});  // GL_LINE_SMOOTH: antialiased lines are refused at their draw
     t.call("glBegin", {1ull}).call("glVertex3f", {0.0, 0.0, 0.0}).call("glVertex3f", {1.0, 1.0, 0.0});
     const uint64_t linesEnd = t.next();
-    t.call("glEnd").call("glBegin", {kTriangles});
+    t.call("glEnd").call("glDisable", {0x0B20ull}).call("glBegin", {kTriangles});
     for (double x : {-1.0, 1.0, 0.0}) t.call("glVertex3f", {x, x == 0.0 ? 1.0 : -1.0, 0.0});
     t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(t, "call " + std::to_string(fog) + " glFogfv: not supported");
@@ -642,25 +642,24 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --skip-unsupported");
     ASSERT_EQ(r.status, 0) << r.output;
     const std::string fogLine = "call " + std::to_string(fog) + " glFogfv: not supported";
-    const std::string linesLine = "call " + std::to_string(lines) + " glBegin: GL_LINES: not supported";
-    const std::string endLine = "call " + std::to_string(linesEnd) + " glEnd: the end of skipped glBegin call " + std::to_string(lines);
-    for (const std::string& l : {fogLine, linesLine, endLine})
+    const std::string linesLine = "call " + std::to_string(linesEnd) + " glEnd: GL_LINE_SMOOTH: not supported";
+    for (const std::string& l : {fogLine, linesLine})
         EXPECT_NE(r.output.find("skipped: " + l + "\n"), std::string::npos) << l << "\n" << r.output;
     EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("approximate: 3 unsupported calls skipped"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("approximate: 2 unsupported calls skipped"), std::string::npos) << r.output;
     std::ifstream in(out);
     const nlohmann::json doc = nlohmann::json::parse(in);
     const nlohmann::json& lampa = doc.at("asset").at("extras").at("lampa");
     EXPECT_EQ(lampa.at("approximate"), true);
-    EXPECT_EQ(lampa.at("skippedCount"), 3);
-    EXPECT_EQ(lampa.at("skipped"), (nlohmann::json{fogLine, linesLine, endLine}));
+    EXPECT_EQ(lampa.at("skippedCount"), 2);
+    EXPECT_EQ(lampa.at("skipped"), (nlohmann::json{fogLine, linesLine}));
     // The PNG provenance of a render of the scene says it is approximate (tEXt chunks are stored uncompressed).
     const std::string png = (dir_ / "t.png").string();
     const auto rr = runLampa("render '" + out + "' -o '" + png + "'");
     ASSERT_EQ(rr.status, 0) << rr.output;
     std::ifstream pin(png, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(pin)), std::istreambuf_iterator<char>());
-    EXPECT_NE(bytes.find(std::string("Approximate") + '\0' + "yes: lampa import-trace --skip-unsupported skipped 3 calls"),
+    EXPECT_NE(bytes.find(std::string("Approximate") + '\0' + "yes: lampa import-trace --skip-unsupported skipped 2 calls"),
               std::string::npos);
     // A scene imported without skipping says nothing of the kind.
     // A frame that draws nothing is refused unless asked for (--allow-empty), naming the frame.

@@ -137,19 +137,15 @@ struct FogGroup {
     bool operator==(const FogGroup&) const = default;
 };
 
-// GL_LINE_BIT (table 6.14).
-struct LineGroup {
-    float width = 1;
-    bool smooth = false, stipple = false;  // GL_LINE_SMOOTH, GL_LINE_STIPPLE
-    int32_t stippleFactor = 1;
-    uint16_t stipplePattern = 0xFFFF;
+// GL_LINE_BIT (table 6.14): the per-draw part (gl_state.h LineState) and the smoothing switch.
+struct LineGroup : LineState {
+    bool smooth = false;  // GL_LINE_SMOOTH
 
     bool operator==(const LineGroup&) const = default;
 };
 
-// GL_POINT_BIT (table 6.14).
-struct PointGroup {
-    float size = 1;
+// GL_POINT_BIT (table 6.14): the per-draw part (gl_state.h PointState) and the smoothing switch.
+struct PointGroup : PointState {
     bool smooth = false;  // GL_POINT_SMOOTH
 
     bool operator==(const PointGroup&) const = default;
@@ -194,8 +190,8 @@ struct GlGroups {
 // capability names: glName and the importer's messages read it), the switch it sets, and how lampa treats it:
 //   Drawn     lampa reproduces the state the switch turns on;
 //   NoEffect  the switch changes no pixel of what lampa draws (llvmpipe does not dither; the traced visuals
-//             have no multisample buffers; line and point switches act only on lines and points, which
-//             lampa refuses at the draw);
+//             have no multisample buffers; GL_LINE_SMOOTH and GL_POINT_SMOOTH act only on lines and points,
+//             and a line or point draw with one on is refused at the draw);
 //   Refused   turning it on is refused ("GL_BLEND: not supported"), so it is off at every draw lampa makes.
 struct Capability {
     enum class Use : uint8_t { Drawn, NoEffect, Refused };

@@ -27,6 +27,12 @@ inline constexpr float kMaxSpotExponent = 128;
 inline constexpr float kMaxSpotCutoff = 90;
 inline constexpr float kSpotCutoffOff = lampa::kSpotCutoffOff;  // GL_SPOT_CUTOFF's default: no cone (gl_state.h)
 inline constexpr float kMaxShininess = 128;
+// GL 2.1 sections 3.3 and 3.4: the rasterised width of an aliased line and size of an aliased point is the
+// program's value clamped to the implementation's range; llvmpipe's (Mesa 22.3 lp_screen.c
+// PIPE_CAPF_MIN_LINE_WIDTH / MAX_LINE_WIDTH, MIN_POINT_SIZE / MAX_POINT_SIZE: 1 and 255 each), which
+// glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE) reports to the traced programs. Both renderers draw the clamped value.
+inline constexpr float kMinLineWidth = 1, kMaxLineWidth = 255;
+inline constexpr float kMinPointSize = 1, kMaxPointSize = 255;
 }  // namespace gl_limits
 
 // One refused value: the field (GlLight / GlMaterialFace member name, e.g. "spotCutoff",

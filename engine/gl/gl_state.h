@@ -116,6 +116,26 @@ struct AlphaTestState {
     bool operator==(const AlphaTestState&) const = default;
 };
 
+// The rasterisation of lines (GL 2.1 section 3.4): glLineWidth (a positive width; GL_INVALID_VALUE otherwise),
+// GL_LINE_STIPPLE with glLineStipple's factor (clamped to [1, 256]) and pattern (bit 0 first). GL's initial
+// values; gl_groups.h LineGroup adds GL_LINE_SMOOTH.
+struct LineState {
+    float width = 1;
+    bool stipple = false;  // GL_LINE_STIPPLE
+    int32_t stippleFactor = 1;
+    uint16_t stipplePattern = 0xFFFF;
+
+    bool operator==(const LineState&) const = default;
+};
+
+// The rasterisation of points (GL 2.1 section 3.3): glPointSize (positive). GL's initial value; gl_groups.h
+// PointGroup adds GL_POINT_SMOOTH.
+struct PointState {
+    float size = 1;
+
+    bool operator==(const PointState&) const = default;
+};
+
 // glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
 using ColorMask = std::array<bool, 4>;
 inline constexpr ColorMask kAllChannels{true, true, true, true};
@@ -148,6 +168,10 @@ struct GlState {
     std::optional<ColorMask> colorMask;  // glColorMask; unset: every channel written
     // GL_ALPHA_TEST (LAMPA_fixed_function 1.2 "alphaTest"); unset: glTF's rule A2 (MASK: GL_GEQUAL alphaCutoff).
     std::optional<AlphaTestState> alphaTest;
+    // glLineWidth / glLineStipple and glPointSize for line and point primitives (LAMPA_fixed_function 1.2
+    // "line", "point"); GL's defaults, which glTF's line and point meshes get.
+    LineState line;
+    PointState point;
 
     bool operator==(const GlState&) const = default;
 

@@ -295,7 +295,6 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i, bool asCalls) {
 void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::vector<uint64_t>& elements, bool indexed) {
     const auto mode = primitiveMode(glMode);
     if (!mode) fail(call, "not a primitive mode (GL_INVALID_ENUM)");
-    if (!isSupported(*mode)) fail(call, std::string(modeName(*mode)) + ": not supported");
     // Mesa 22.3 (compatibility profile): without the vertex array enabled a draw draws nothing.
     if (!arrays_.vertex.enabled || elements.empty()) return;
     // GL 2.1 section 2.8: DrawArrays / DrawElements draw as Begin(mode), ArrayElement(each), End -- except that

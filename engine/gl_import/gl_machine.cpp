@@ -234,7 +234,6 @@ void GlMachine::onBegin(const Context& c) {
     if (begun_) fail(call, "glBegin inside glBegin (call " + std::to_string(beginCall_) + ")");
     const auto mode = primitiveMode(argUInt(call, 0));
     if (!mode) fail(call, "not a primitive mode (GL_INVALID_ENUM)");
-    if (!isSupported(*mode)) fail(call, std::string(modeName(*mode)) + ": not supported");
     beginPrimitive(call, *mode);
 }
 

@@ -507,8 +507,8 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // compile_vertex_list, vbo_loopback_vertex_list). Measured: trace_arrays lists, list 4's quads (the list
     // split there is off in 1,274 pixels).
     const bool immediate = executingLists_.empty();
-    d.indices = triangleIndices(mode, uint32_t(vertices_.size()),
-                                immediate && !indexed && state_.lighting.shadeModel == ShadeModel::Smooth);
+    d.indices = drawIndices(mode, uint32_t(vertices_.size()),
+                            immediate && !indexed && state_.lighting.shadeModel == ShadeModel::Smooth);
     if (d.indices.empty()) return;  // nothing drawn
     if (!collecting_) {  // a draw of an earlier frame (collect()): its pixels are not the imported frame's
         vertices_.clear();
@@ -529,7 +529,13 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if (viewport.x != 0 || viewport.y != 0 || viewport.z < 1 || viewport.w < 1)
         fail(call, "a viewport not at (0, 0): not supported");
     if (state_.scissor.test) fail(call, "drawing with GL_SCISSOR_TEST on: not supported");
-    for (size_t f = 0; f < 2; ++f)
+    const bool linesOrPoints = isLineOrPoint(mode);
+    // Antialiased lines and points (coverage as alpha) are not drawn yet: llvmpipe's smooth-line rasteriser
+    // is not the one lavapipe's Bresenham mode reaches (docs/trace-import.md "Lines and points").
+    if (linesOrPoints && mode != PrimitiveMode::Points && state_.line.smooth)
+        fail(call, "GL_LINE_SMOOTH: not supported");
+    if (mode == PrimitiveMode::Points && state_.point.smooth) fail(call, "GL_POINT_SMOOTH: not supported");
+    for (size_t f = 0; f < 2 && !linesOrPoints; ++f)  // glPolygonMode acts on polygons only
         if (state_.polygon.mode[f] != PolygonMode::Fill)
             fail(call, std::string("drawing with glPolygonMode ") + (f == 0 ? "front" : "back") + " GL_" +
                            toString(state_.polygon.mode[f]) + ": not supported");
@@ -562,6 +568,10 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         fail(call, "the viewport changed between draws of one frame: not supported yet");
     }
     d.gl = s;
+    // glLineWidth / glLineStipple and glPointSize for the draws they act on (GL 2.1 sections 3.3, 3.4); other
+    // draws keep GL's initial values, so that they need no node block for them.
+    if (linesOrPoints && mode != PrimitiveMode::Points) d.gl.line = state_.line;
+    if (mode == PrimitiveMode::Points) d.gl.point = state_.point;
     // A mirrored modelview (negative determinant) reverses the winding the window sees, and GL judges facing
     // there with glFrontFace as it is (GL 2.1 section 2.14.1). glTF reverses a mirrored node's winding itself
     // (glTF 2.0 3.7.4; lampa's loader, draw_rules.h frontFace), and the draw's node matrix is this modelview:
@@ -579,6 +589,9 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.material = drawMaterial();
     d.shadeModel = state_.lighting.shadeModel;
     d.colorsMatter = !state_.lighting.enabled || state_.lighting.colorMaterial.enabled;
+    if (linesOrPoints && beginMaterials_.size() > 1)
+        fail(call, "glMaterial between the vertices of a " + modeName(mode) + " (glBegin was call " +
+                       std::to_string(beginCall_) + "): not supported");
     if (beginMaterials_.size() == 1) {
         countDraw(call);
         countVertices(call, d.vertices.size());

@@ -143,6 +143,12 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.blend != s.blend) b["blend"] = blendJson(a.blend.value_or(BlendState{}));
     if (a.colorMask != s.colorMask) b["colorMask"] = a.colorMask.value_or(kAllChannels);
     if (a.alphaTest != s.alphaTest) b["alphaTest"] = alphaTestJson(a.alphaTest.value_or(AlphaTestState{}));
+    if (a.line != s.line) {  // 1.2: a line draw's glLineWidth, glLineStipple
+        json l = {{"width", a.line.width}};
+        if (a.line.stipple) l["stipple"] = {{"factor", a.line.stippleFactor}, {"pattern", a.line.stipplePattern}};
+        b["line"] = l;
+    }
+    if (a.point != s.point) b["point"] = {{"size", a.point.size}};  // 1.2: glPointSize
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
         b["projectionMatrix"] = arr(d.projection.m, 16);
     return b;
@@ -232,7 +238,8 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         if (exactDiffers) attributes["_LAMPA_NORMAL"] = w.floats<3>(nrm, "VEC3", false);
         if (d.colorsMatter) attributes["COLOR_0"] = w.floats<4>(col, "VEC4", false);
         if (tex >= 0) attributes["TEXCOORD_0"] = w.floats<2>(uv, "VEC2", false);
-        json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)}, {"mode", 4}, {"material", mat}};
+        json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)},
+                     {"mode", isLineOrPoint(d.mode) ? int(toGl(d.mode)) : 4}, {"material", mat}};
         meshes.push_back({{"name", "call " + std::to_string(d.call)}, {"primitives", json::array({prim})}});
         json node = {{"name", "call " + std::to_string(d.call) + " " + modeName(d.mode)},
                      {"mesh", meshes.size() - 1}, {"matrix", arr(d.modelview.m, 16)}};

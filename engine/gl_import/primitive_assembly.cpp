@@ -8,16 +8,19 @@ std::optional<PrimitiveMode> primitiveMode(uint64_t v) { return enumFromGl<Primi
 
 std::string modeName(PrimitiveMode mode) { return std::string("GL_") + toString(mode); }
 
-bool isSupported(PrimitiveMode mode) {
-    switch (mode) {
-        case PrimitiveMode::Triangles:
-        case PrimitiveMode::TriangleStrip:
-        case PrimitiveMode::TriangleFan:
-        case PrimitiveMode::Quads:
-        case PrimitiveMode::QuadStrip:
-        case PrimitiveMode::Polygon: return true;
-        default: return false;
-    }
+bool isLineOrPoint(PrimitiveMode mode) {
+    return mode == PrimitiveMode::Points || mode == PrimitiveMode::Lines || mode == PrimitiveMode::LineStrip ||
+           mode == PrimitiveMode::LineLoop;
+}
+
+std::vector<uint32_t> drawIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth) {
+    if (!isLineOrPoint(mode)) return triangleIndices(mode, count, immediateSmooth);
+    uint32_t n = count;
+    if (mode == PrimitiveMode::Lines) n = count / 2 * 2;
+    else if (mode != PrimitiveMode::Points && count < 2) n = 0;
+    std::vector<uint32_t> out(n);
+    for (uint32_t i = 0; i < n; ++i) out[i] = i;
+    return out;
 }
 
 namespace {

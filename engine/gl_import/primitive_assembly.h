@@ -20,14 +20,18 @@ std::optional<PrimitiveMode> primitiveMode(uint64_t glEnum);
 // "GL_TRIANGLES", for messages and node names.
 std::string modeName(PrimitiveMode mode);
 
-// True for the modes lampa reproduces (triangles, strips, fans, quads, quad strips, polygons); points and
-// lines are refused: lampa's loader and renderers draw no point or line primitive.
-bool isSupported(PrimitiveMode mode);
+// GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP: drawn as they are (glTF has the same four modes), not
+// decomposed into triangles; glPolygonMode does not apply to them.
+bool isLineOrPoint(PrimitiveMode mode);
 
 // Indices into the glBegin vertex sequence (count vertices), three per triangle, provoking vertex last.
 // Incomplete trailing primitives are dropped, as GL drops them.
 // immediateSmooth: a GL_QUADS glBegin/glEnd or glDrawArrays executed outside display lists under GL_SMOOTH,
 // which Mesa splits differently from quads in lists, quads of glDrawElements, or quads under GL_FLAT.
 std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth = false);
+// The indices a draw of `count` vertices exports: a line or point mode's vertex sequence as glTF's mode of the
+// same number reads it (GL_LINES trimmed to pairs; a strip or loop of fewer than 2 vertices draws nothing), a
+// polygon mode's triangleIndices.
+std::vector<uint32_t> drawIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth = false);
 
 }  // namespace lampa::gl_import

@@ -46,6 +46,24 @@ std::vector<uint32_t> triangulate(int mode, uint32_t count) {
     return out;
 }
 
+Topology lineTopology(int mode) {
+    return mode == TINYGLTF_MODE_POINTS ? Topology::Points
+           : mode == TINYGLTF_MODE_LINE ? Topology::Lines : Topology::LineStrip;
+}
+
+std::vector<uint32_t> lineOrder(int mode, uint32_t count) {
+    std::vector<uint32_t> out;
+    if (mode == TINYGLTF_MODE_POINTS) {
+        for (uint32_t i = 0; i < count; ++i) out.push_back(i);
+    } else if (mode == TINYGLTF_MODE_LINE) {
+        for (uint32_t i = 0; i + 1 < count; i += 2) out.insert(out.end(), {i, i + 1});
+    } else if (count >= 2) {  // a strip; a loop adds its closing segment back to the first vertex
+        for (uint32_t i = 0; i < count; ++i) out.push_back(i);
+        if (mode == TINYGLTF_MODE_LINE_LOOP) out.push_back(0);
+    }
+    return out;
+}
+
 void makeFlatNormals(Primitive& p) {
     std::vector<Vertex> flat;
     flat.reserve(p.indices.size());
@@ -68,9 +86,8 @@ void makeFlatNormals(Primitive& p) {
 std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& src,
                                           const std::string& where, const glm::vec4& colorFactor,
                                           int texCoordSet, PrimitiveBudget& budget, std::vector<std::string>& warnings) {
-    if (src.mode != TINYGLTF_MODE_TRIANGLES && src.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-        src.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-        warnings.push_back(where + ": mode " + modeName(src.mode) + " is not drawn (lampa draws triangles only)");
+    if (src.mode < TINYGLTF_MODE_POINTS || src.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
+        warnings.push_back(where + ": mode " + modeName(src.mode) + " is not drawn (not a glTF primitive mode)");
         return std::nullopt;
     }
     auto attr = [&](const char* name) {
@@ -126,16 +143,21 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
         for (size_t i = 0; i < vertexCount; ++i) sequence[i] = uint32_t(i);
     }
     if (sequence.size() > 0xFFFFFFFFull) throw InputError(where + ": too many indices");
-    const std::vector<uint32_t> order = triangulate(src.mode, uint32_t(sequence.size()));
+    const bool triangles = src.mode >= TINYGLTF_MODE_TRIANGLES;
+    p.topology = triangles ? Topology::Triangles : lineTopology(src.mode);
+    const std::vector<uint32_t> order = triangles ? triangulate(src.mode, uint32_t(sequence.size()))
+                                                  : lineOrder(src.mode, uint32_t(sequence.size()));
     if (order.size() > budget.indicesLeft)
         throw InputError(where + ": " + std::to_string(order.size()) + " indices: over the scene's index limit " + limitHint(&LoadLimits::maxIndices));
-    const uint64_t expected = src.mode == TINYGLTF_MODE_TRIANGLES ? sequence.size() / 3 * 3 : order.size();
-    if (src.mode == TINYGLTF_MODE_TRIANGLES && expected != sequence.size())
+    if (src.mode == TINYGLTF_MODE_TRIANGLES && sequence.size() % 3 != 0)
         warnings.push_back(where + ": " + std::to_string(sequence.size()) + " TRIANGLES indices is not a multiple of 3; the rest is dropped");
+    if (src.mode == TINYGLTF_MODE_LINE && sequence.size() % 2 != 0)
+        warnings.push_back(where + ": " + std::to_string(sequence.size()) + " LINES indices is not a multiple of 2; the last is dropped");
     p.indices.resize(order.size());
     for (size_t i = 0; i < order.size(); ++i) p.indices[i] = sequence[order[i]];
 
-    if (nrm < 0) {
+    // Lines and points without NORMAL keep GL's initial normal (0, 0, 1): they have no face to be flat to.
+    if (nrm < 0 && triangles) {
         if (p.indices.size() > budget.verticesLeft)
             throw InputError(where + ": flat normals need " + std::to_string(p.indices.size()) + " vertices: over the scene's vertex limit " + limitHint(&LoadLimits::maxVertices));
         makeFlatNormals(p);

@@ -1,6 +1,6 @@
 // One validated glTF mesh primitive -> lampa::Primitive: vertex attributes read and normalized, every
 // triangle mode turned into a triangle list in GL's vertex order (the provoking vertex, GL's last, stays
-// last), missing normals replaced by flat face normals.
+// last), missing normals of triangles replaced by flat face normals; lines and points as GL draws them.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +21,13 @@ namespace lampa::gltf {
 // into the input sequence. A trailing incomplete triangle is dropped.
 std::vector<uint32_t> triangulate(int mode, uint32_t count);
 
+// The topology of a glTF POINTS, LINES, LINE_LOOP or LINE_STRIP primitive, and the positions into its
+// sequence of `count` vertices (or indices) that it draws: POINTS each; LINES (i, i+1) per two (a trailing
+// single vertex dropped); LINE_STRIP each, one strip (fewer than 2: nothing); LINE_LOOP the strip and the
+// first again, GL's closing segment (GL 2.1 section 2.6.1).
+Topology lineTopology(int mode);
+std::vector<uint32_t> lineOrder(int mode, uint32_t count);
+
 // Replaces shared vertices by three per triangle carrying the face normal (glTF 2.0 section 3.7.2.1:
 // "client implementations MUST calculate flat normals"). The vertex order of each triangle is kept.
 void makeFlatNormals(Primitive& primitive);
@@ -30,8 +37,8 @@ struct PrimitiveBudget {
     uint64_t indicesLeft;
 };
 
-// Reads a validated primitive. Returns nullopt (and adds a warning) for modes lampa does not draw
-// (points and lines) or a primitive without POSITION. vertexColorFactor multiplies COLOR_0 (or white when
+// Reads a validated primitive. Returns nullopt (and adds a warning) for a mode that is none of glTF's
+// seven or a primitive without POSITION. vertexColorFactor multiplies COLOR_0 (or white when
 // absent): glTF's baseColorFactor for mapped materials, 1 when LAMPA_fixed_function gives the material.
 std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
                                           const std::string& where, const glm::vec4& vertexColorFactor,

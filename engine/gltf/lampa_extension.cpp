@@ -127,6 +127,38 @@ AlphaTestState parseAlphaTest(const Ctx& c, const std::string& w, const json& v)
     return a;
 }
 
+// LAMPA_fixed_function 1.2 "line": glLineWidth(width) (positive; the renderers clamp it to GL's range,
+// gl/gl_limits.h) and, when "stipple" is given, glEnable(GL_LINE_STIPPLE) with glLineStipple(factor, pattern)
+// (factor in [1, 256], GL's clamp; pattern a 16-bit integer, bit 0 first).
+LineState parseLine(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"width", "stipple"});
+    LineState l;
+    if (v.contains("width")) {
+        l.width = c.number(v["width"], w + ".width");
+        if (!(l.width > 0)) c.fail(w + ".width", "must be positive (glLineWidth)");
+    }
+    if (v.contains("stipple")) {
+        const std::string sw = w + ".stipple";
+        const json& st = v["stipple"];
+        c.fields(sw, st, {"factor", "pattern"});
+        l.stipple = true;
+        if (st.contains("factor")) l.stippleFactor = c.integer(st["factor"], sw + ".factor", 1, 256);
+        if (st.contains("pattern")) l.stipplePattern = uint16_t(c.integer(st["pattern"], sw + ".pattern", 0, 0xFFFF));
+    }
+    return l;
+}
+
+// LAMPA_fixed_function 1.2 "point": glPointSize(size) (positive; clamped by the renderers as GL does).
+PointState parsePoint(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"size"});
+    PointState p;
+    if (v.contains("size")) {
+        p.size = c.number(v["size"], w + ".size");
+        if (!(p.size > 0)) c.fail(w + ".size", "must be positive (glPointSize)");
+    }
+    return p;
+}
+
 }  // namespace
 
 const json* lampaExtension(const json& obj) {
@@ -141,7 +173,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -166,6 +198,8 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("blend")) gl.blend = parseBlend(c, w + ".blend", v["blend"]);
     if (v.contains("colorMask")) gl.colorMask = parseColorMask(c, w + ".colorMask", v["colorMask"]);
     if (v.contains("alphaTest")) gl.alphaTest = parseAlphaTest(c, w + ".alphaTest", v["alphaTest"]);
+    if (v.contains("line")) gl.line = parseLine(c, w + ".line", v["line"]);
+    if (v.contains("point")) gl.point = parsePoint(c, w + ".point", v["point"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -187,7 +221,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -210,6 +244,8 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("blend")) b.blend = parseBlend(c, w + ".blend", v["blend"]);
     if (v.contains("colorMask")) b.colorMask = parseColorMask(c, w + ".colorMask", v["colorMask"]);
     if (v.contains("alphaTest")) b.alphaTest = parseAlphaTest(c, w + ".alphaTest", v["alphaTest"]);
+    if (v.contains("line")) b.line = parseLine(c, w + ".line", v["line"]);
+    if (v.contains("point")) b.point = parsePoint(c, w + ".point", v["point"]);
     return b;
 }
 

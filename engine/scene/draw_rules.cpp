@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "gl/gl_limits.h"
+
 namespace lampa {
 
 const Material& materialOf(const Scene& scene, const Primitive& primitive) {
@@ -33,6 +35,8 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.blend) gl.blend = *b.blend;
     if (b.colorMask) gl.colorMask = *b.colorMask;
     if (b.alphaTest) gl.alphaTest = *b.alphaTest;
+    if (b.line) gl.line = *b.line;
+    if (b.point) gl.point = *b.point;
     return gl;
 }
 
@@ -80,6 +84,13 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     if (gl.alphaTest) r.alphaTest = *gl.alphaTest;
     else if (r.alphaMode == AlphaMode::Mask) r.alphaTest = {true, CompareFunc::GreaterEqual, r.alphaCutoff};
     if (r.texture >= 0 && r.material->textureMatrix) r.textureMatrix = &*r.material->textureMatrix;
+    // GL 2.1 sections 3.3, 3.4: an aliased line's width and point's size are clamped to the implementation's
+    // range (llvmpipe's: gl/gl_limits.h), the value both renderers rasterise.
+    r.topology = scene.primitives.at(size_t(draw.primitive)).topology;
+    r.line = gl.line;
+    r.line.width = std::clamp(r.line.width, gl_limits::kMinLineWidth, gl_limits::kMaxLineWidth);
+    r.point = gl.point;
+    r.point.size = std::clamp(r.point.size, gl_limits::kMinPointSize, gl_limits::kMaxPointSize);
     return r;
 }
 

@@ -23,6 +23,9 @@ struct ResolvedDraw {
     ColorMask colorMask = kAllChannels;    // glColorMask
     AlphaTestState alphaTest;              // GL_ALPHA_TEST, glAlphaFunc (rule A2 for MASK)
     const glm::mat4* textureMatrix = nullptr;  // GL_TEXTURE matrix (KHR_texture_transform); nullptr: identity
+    Topology topology = Topology::Triangles;   // the primitive's: cull mode and two-sidedness act on triangles only
+    LineState line;    // glLineWidth (clamped to GL's range), glLineStipple
+    PointState point;  // glPointSize (clamped to GL's range)
 };
 
 // Rules (docs/LAMPA_fixed_function.md):
@@ -38,6 +41,8 @@ struct ResolvedDraw {
 // - alphaMode, alphaCutoff: the material's glTF alphaMode (rules A1-A3).
 // - depth, blend: the draw's GL state's (LAMPA_fixed_function 1.2, node block or scene) when set; unset,
 //   lampa's rule (gl_state.h sceneDepth / sceneBlend): GL_LESS with writes, blending only for glTF BLEND.
+// - line, point: the draw's GL state's (1.2; GL's defaults unless set), width and size clamped to llvmpipe's
+//   range (gl/gl_limits.h), as GL clamps them at rasterisation.
 // - alphaTest: the draw's GL state's (1.2) when set; unset, rule A2: glAlphaFunc(GL_GEQUAL, alphaCutoff) for
 //   MASK, off otherwise.
 // `gl` is the draw's GL state (drawGlState); the two-argument form computes it.

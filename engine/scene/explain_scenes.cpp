@@ -62,7 +62,8 @@ IdScene makeIdScene(const Scene& live) {
         const DrawItem& item = live.draws[d];
         const Primitive& src = live.primitives.at(size_t(item.primitive));
         ids.firstId.push_back(next);
-        const size_t triangles = src.indices.size() / 3;
+        // Line and point draws get no IDs (explain names the triangle a pixel shows; docs/explain.md).
+        const size_t triangles = src.topology == Topology::Triangles ? src.indices.size() / 3 : 0;
         if (uint64_t(next) + triangles >= (uint64_t(1) << 32))
             throw InputError(live.sourcePath + ": more than 2^32 triangles: explain cannot number them");
         Primitive p;

@@ -1,5 +1,7 @@
 #include "scene/fixed_function_constants.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace lampa {
@@ -73,6 +75,11 @@ void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, co
     // glMatrixMode(GL_TEXTURE); glLoadMatrixf(M) (rule T2): the columns, as STATE_TEXTURE_MATRIX holds them.
     out.textureMatrix = key.textureMatrix ? *draw.textureMatrix : glm::mat4(1.0f);
     out.flags = key.drawFlags();
+    // glPointSize, clamped (scene/draw_rules.cpp), as llvmpipe's aliased points round it (lp_setup_point.c:
+    // 1/256-pixel fixed point, then to a whole pixel with halves down, at least 1): the point draw's width
+    // (fixed_function.vert glPoint).
+    const int fixedSize = int(std::lrint(double(draw.point.size) * 256.0));
+    out.flags.w = std::max(1, (fixedSize + 127) >> 8);
 
     for (int i = 0; i < key.lightCount; ++i) {
         if (key.light[size_t(i)] == 0) continue;  // disabled

@@ -41,8 +41,11 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         // Without an alpha test the function stays GL_GEQUAL, the one glTF MASK uses: such draws do not rebind
         // the pipeline (their reference, -1, turns the test off: fixed_function_constants.cpp).
         const CompareFunc alphaFunc = rd.alphaTest.enabled ? rd.alphaTest.func : CompareFunc::GreaterEqual;
+        // Line state only for lines, so that triangle and point draws never differ in it.
+        const bool lines = rd.topology == Topology::Lines || rd.topology == Topology::LineStrip;
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat, rd.depth, rd.blend,
-                                         rd.colorMask, alphaFunc, key.vertexKey()});
+                                         rd.colorMask, alphaFunc, key.vertexKey(), rd.topology,
+                                         lines ? rd.line : LineState{}});
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }
 }

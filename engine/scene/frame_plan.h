@@ -30,6 +30,10 @@ struct PlannedDraw {
     ColorMask colorMask = kAllChannels;
     CompareFunc alphaFunc = CompareFunc::GreaterEqual;  // glAlphaFunc's function (the reference is per draw)
     VertexKey vertex;  // the vertex stage's specialisation (scene/state_key.h): the pipeline this draw binds
+    // The primitive's topology and, for lines, glLineWidth (clamped, scene/draw_rules.h) and glLineStipple:
+    // the pipeline's input assembly and line rasterisation. (glPointSize is in the draw's constants.)
+    Topology topology = Topology::Triangles;
+    LineState line;
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

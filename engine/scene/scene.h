@@ -1,6 +1,7 @@
 // A loaded scene as plain values: what both renderers (Vulkan and the GL reference) draw.
 // Geometry is already triangle lists (strips and fans converted with GL's vertex order, so the provoking
-// vertex -- GL's last -- is the last index of every triangle), in the primitive's own space.
+// vertex -- GL's last -- is the last index of every triangle), line lists, single line strips or point lists,
+// in the primitive's own space.
 #pragma once
 
 #include <optional>
@@ -25,9 +26,16 @@ struct Vertex {
 };
 static_assert(sizeof(Vertex) == 48);
 
+// What a primitive's indices list (GL 2.1 section 2.6.1, as both renderers draw it). A glTF LINE_LOOP is a
+// LineStrip whose last index is its first (GL's closing segment, with GL's provoking vertex and the stipple
+// counter carried on); GL_LINES and GL_LINE_STRIP reset the stipple counter where GL does (each segment, each
+// strip), so a strip is never split into a list.
+enum class Topology : uint8_t { Triangles, Lines, LineStrip, Points };
+
 struct Primitive {
     std::vector<Vertex> vertices;
-    std::vector<uint32_t> indices;  // triangle list, always indexed (non-indexed glTF gets 0..n-1)
+    std::vector<uint32_t> indices;  // always indexed (non-indexed glTF gets 0..n-1), in `topology`'s order
+    Topology topology = Topology::Triangles;
     int material = -1;              // index into Scene::materials; -1: the default material
     bool hasColors = false;         // COLOR_0 present
 };
@@ -88,6 +96,8 @@ struct NodeState {
     std::optional<BlendState> blend;
     std::optional<ColorMask> colorMask;
     std::optional<AlphaTestState> alphaTest;
+    std::optional<LineState> line;    // glLineWidth, glLineStipple (line primitives only)
+    std::optional<PointState> point;  // glPointSize (point primitives only)
 };
 
 struct Camera {

@@ -174,6 +174,8 @@ void Context::createDevice(const ContextCreateInfo& ci) {
         .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
     VkPhysicalDeviceDepthClipControlFeaturesEXT clip{
         .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
+    VkPhysicalDeviceLineRasterizationFeaturesEXT line{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT};
     VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     void* chain = nullptr;
     // GL's provoking vertex is the last vertex (flat shading, and the clipper's vertex order).
@@ -182,6 +184,15 @@ void Context::createDevice(const ContextCreateInfo& ci) {
     // GL's depth range: z in [-1,1] mapped by the viewport, as OSMesa does.
     depthClipControl_ = enableFeature(physical_, available, VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME, clip,
                                       &VkPhysicalDeviceDepthClipControlFeaturesEXT::depthClipControl, deviceExts, chain);
+    // GL's aliased lines, stippled or not (GL 2.1 section 3.4): Bresenham lines (engine/vk/pipeline.cpp).
+    bresenhamLines_ = enableFeature(physical_, available, VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME, line,
+                                    &VkPhysicalDeviceLineRasterizationFeaturesEXT::bresenhamLines, deviceExts, chain);
+    if (bresenhamLines_) {
+        VkPhysicalDeviceLineRasterizationFeaturesEXT query{.sType = line.sType};
+        VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &query};
+        vkGetPhysicalDeviceFeatures2(physical_, &f2);
+        line.stippledBresenhamLines = query.stippledBresenhamLines;
+    }
     if (ci.swapchain) {
         if (!hasExtension(available, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
             throw DeviceError(info_.deviceName + " cannot present (no VK_KHR_swapchain)");
@@ -192,6 +203,14 @@ void Context::createDevice(const ContextCreateInfo& ci) {
     f13.pNext = chain;
 
     VkPhysicalDeviceFeatures core{};
+    {
+        // glLineWidth and glPointSize beyond 1 (GL 2.1 sections 3.3, 3.4).
+        VkPhysicalDeviceFeatures supported{};
+        vkGetPhysicalDeviceFeatures(physical_, &supported);
+        core.wideLines = supported.wideLines;
+        core.largePoints = supported.largePoints;
+        wideLines_ = supported.wideLines;
+    }
     if (ci.pipelineStatistics) {  // only lampa bench asks: counting vertex-shader invocations
         VkPhysicalDeviceFeatures supported{};
         vkGetPhysicalDeviceFeatures(physical_, &supported);

@@ -46,6 +46,8 @@ public:
     // Whether pipeline-statistics queries were asked for and the device has them.
     bool pipelineStatistics() const { return pipelineStatistics_; }
     bool depthClipNegativeOneToOne() const { return depthClipControl_; }
+    bool bresenhamLines() const { return bresenhamLines_; }  // VK_EXT_line_rasterization's Bresenham mode
+    bool wideLines() const { return wideLines_; }
 
     // Finds a memory type with `required` properties among `typeBits`. Throws DeviceError.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -82,6 +84,8 @@ private:
     bool provokingLast_ = false;
     bool pipelineStatistics_ = false;
     bool depthClipControl_ = false;
+    bool bresenhamLines_ = false;
+    bool wideLines_ = false;
     std::atomic<int> messages_{0};
     bool validating_ = false;
     StartupTimes startup_;

@@ -60,6 +60,15 @@ VkBlendOp toVk(BlendEquation e) {
     }
 }
 
+VkPrimitiveTopology toVk(Topology t) {
+    switch (t) {
+        case Topology::Lines: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+        case Topology::LineStrip: return VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
+        case Topology::Points: return VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+        default: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    }
+}
+
 UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) {
     VkShaderModuleCreateInfo ci{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = bytes, .pCode = code};
     return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule");
@@ -89,9 +98,12 @@ FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     textureSetLayout_ = layoutOf(dev, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT,
                                   "vkCreateDescriptorSetLayout (texture)");
     const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
+    const VkPushConstantRange raster{.stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(float) * 2};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                    .setLayoutCount = 2,
-                                   .pSetLayouts = sets};
+                                   .pSetLayouts = sets,
+                                   .pushConstantRangeCount = 1,
+                                   .pPushConstantRanges = &raster};
     layout_ = createUnique<UniquePipelineLayout>(dev, vkCreatePipelineLayout, lci, "vkCreatePipelineLayout");
 }
 
@@ -117,14 +129,16 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // Specialisation constants, 4 bytes each, ids 4..17: id 4 (VkBool32), fragment stage: the alpha test
     // compares in 8 bits, as llvmpipe does for an RGBA8 colour buffer (fixed_function.frag); ids 5..15 (int),
     // vertex stage: the draw's vertex key; id 16 (VkBool32): the generic pipeline (VertexKey::generic); id 17
-    // (uint), fragment stage: glAlphaFunc's function, GL's value minus GL_NEVER.
+    // (uint), fragment stage: glAlphaFunc's function, GL's value minus GL_NEVER; id 18 (VkBool32), vertex
+    // stage: a point draw (GL's aliased point rules, fixed_function.vert glPoint).
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kFirstId = 4, kSpecCount = 6 + kMaxLights;
+    constexpr uint32_t kFirstId = 4, kSpecCount = 7 + kMaxLights;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
                                  uint32_t(key.vertex.lightCount)};
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
     spec[4 + kMaxLights] = key.vertex.generic ? VK_TRUE : VK_FALSE;
     spec[5 + kMaxLights] = uint32_t(key.alphaFunc);  // CompareFunc is in GL's order, Never .. Always
+    spec[6 + kMaxLights] = key.topology == Topology::Points ? VK_TRUE : VK_FALSE;
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
@@ -145,7 +159,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                             .vertexAttributeDescriptionCount = 4,
                                             .pVertexAttributeDescriptions = attrs};
     VkPipelineInputAssemblyStateCreateInfo ia{.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
-                                              .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
+                                              .topology = toVk(key.topology)};
     // GL clip z in [-1,1]: the viewport maps it as glDepthRange(0,1) does.
     VkPipelineViewportDepthClipControlCreateInfoEXT clip{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_DEPTH_CLIP_CONTROL_CREATE_INFO_EXT, .negativeOneToOne = VK_TRUE};
@@ -157,8 +171,22 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     VkPipelineRasterizationProvokingVertexStateCreateInfoEXT provoking{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT,
         .provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT};
+    // GL 2.1 section 3.4: aliased lines, each segment's pixels chosen by the diamond-exit rule, with
+    // glLineStipple's pattern. Bresenham mode is the one lavapipe hands llvmpipe as GL's aliased lines
+    // (line_rectangular off), so both rasterise with the same code (measured: docs/trace-import.md "Lines and
+    // points").
+    const bool lines = key.topology == Topology::Lines || key.topology == Topology::LineStrip;
+    VkPipelineRasterizationLineStateCreateInfoEXT lineState{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT,
+        .pNext = ctx_.provokingVertexLast() ? &provoking : nullptr,
+        .lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT,
+        .stippledLineEnable = key.line.stipple ? VK_TRUE : VK_FALSE,
+        .lineStippleFactor = uint32_t(key.line.stippleFactor),
+        .lineStipplePattern = key.line.stipplePattern};
+    const void* rsNext = ctx_.provokingVertexLast() ? &provoking : nullptr;
+    if (lines && ctx_.bresenhamLines()) rsNext = &lineState;
     VkPipelineRasterizationStateCreateInfo rs{.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-                                              .pNext = ctx_.provokingVertexLast() ? &provoking : nullptr,
+                                              .pNext = rsNext,
                                               .polygonMode = VK_POLYGON_MODE_FILL,
                                               .cullMode = VK_CULL_MODE_NONE,
                                               .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
@@ -186,10 +214,10 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                            .attachmentCount = 1,
                                            .pAttachments = &blend,
                                            .blendConstants = {b.color.r, b.color.g, b.color.b, b.color.a}};
-    VkDynamicState dyn[4] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
-                             VK_DYNAMIC_STATE_FRONT_FACE};
+    VkDynamicState dyn[5] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
+                             VK_DYNAMIC_STATE_FRONT_FACE, VK_DYNAMIC_STATE_LINE_WIDTH};
     VkPipelineDynamicStateCreateInfo dy{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-                                        .dynamicStateCount = 4,
+                                        .dynamicStateCount = 5,
                                         .pDynamicStates = dyn};
     VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
                                             .colorAttachmentCount = 1,

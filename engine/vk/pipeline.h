@@ -18,6 +18,10 @@ struct PipelineKey {
     BlendState blend = sceneBlend(false);
     ColorMask colorMask = kAllChannels;
     CompareFunc alphaFunc = CompareFunc::GreaterEqual;  // glAlphaFunc (specialisation constant 17)
+    // The input assembly, and for lines the stipple (GL_LINE_STIPPLE, glLineStipple); the width is dynamic
+    // state, so the key's is always 1.
+    Topology topology = Topology::Triangles;
+    LineState line;
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;
@@ -34,7 +38,7 @@ public:
     VkPipelineLayout layout() const { return layout_; }
     VkDescriptorSetLayout setLayout() const { return setLayout_; }
     VkDescriptorSetLayout textureSetLayout() const { return textureSetLayout_; }  // set 1: the texture
-    // Created on first use; cull mode, front face, viewport and scissor are dynamic state.
+    // Created on first use; cull mode, front face, line width, viewport and scissor are dynamic state.
     VkPipeline get(const PipelineKey& key);
     // The vertex key a draw's pipeline uses: its own while fewer than kMaxVertexKeys distinct keys have been
     // asked for (first come, first kept), else the generic one.

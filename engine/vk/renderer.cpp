@@ -25,6 +25,12 @@ VkFrontFace toVk(FrontFace f) {
     return f == FrontFace::CCW ? VK_FRONT_FACE_COUNTER_CLOCKWISE : VK_FRONT_FACE_CLOCKWISE;
 }
 
+// The part of a draw's line state its pipeline holds (the width is dynamic state).
+LineState stippleOnly(LineState l) {
+    l.width = 1;
+    return l;
+}
+
 
 }  // namespace
 
@@ -152,6 +158,8 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         key.blend = plan.draws.front().blend;
         key.colorMask = plan.draws.front().colorMask;
         key.alphaFunc = plan.draws.front().alphaFunc;
+        key.topology = plan.draws.front().topology;
+        key.line = stippleOnly(plan.draws.front().line);
         VertexKey planned = plan.draws.front().vertex;  // the last draw's key as planned, before the budget
         key.vertex = pipeline_.vertexKeyFor(planned);
         VkPipeline bound = pipeline_.get(key);
@@ -161,6 +169,8 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         VkViewport vp{0.0f, float(t.extent.height), float(t.extent.width), -float(t.extent.height), 0.0f, 1.0f};
         VkRect2D scissor{{0, 0}, t.extent};
         vkCmdSetViewport(cmd, 0, 1, &vp);
+        const float window[2] = {float(t.extent.width), float(t.extent.height)};  // fixed_function.vert Raster
+        vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof window, window);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         VkDeviceSize zero = 0;
         VkBuffer vb = vertices_.buffer;
@@ -179,7 +189,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 }
             }
             if (d.flat != key.shader.flat || d.blend != key.blend || d.depth != key.depth ||
-                d.colorMask != key.colorMask || d.alphaFunc != key.alphaFunc || rebind) {
+                d.colorMask != key.colorMask || d.alphaFunc != key.alphaFunc || d.topology != key.topology ||
+                stippleOnly(d.line) != key.line || rebind) {
+                key.topology = d.topology;
+                key.line = stippleOnly(d.line);
                 key.shader.flat = d.flat;
                 key.colorMask = d.colorMask;
                 key.alphaFunc = d.alphaFunc;
@@ -192,6 +205,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             }
             vkCmdSetCullMode(cmd, toVk(d.cull));
             vkCmdSetFrontFace(cmd, toVk(d.frontFace));
+            vkCmdSetLineWidth(cmd, ctx_.wideLines() ? d.line.width : 1.0f);  // glLineWidth, clamped (draw_rules.cpp)
             const uint32_t offset = uint32_t(i * drawStride_);
             const uint32_t offsets[2] = {offset, offset};  // the uniform and the storage view of block i
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set_, 2, offsets);

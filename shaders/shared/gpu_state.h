@@ -66,7 +66,8 @@ LAMPA_STRUCT(GpuDraw) {
     vec4 params;               // x: front shininess, y: back shininess, z: STATE_NORMAL_SCALE (eye space),
                                // w: the alpha-test reference (glAlphaFunc(GL_GEQUAL, ref), glTF MASK's
                                // alphaCutoff), < 0 for a draw without the alpha test
-    ivec4 flags;               // x: LAMPA_* bits, y: colour-material mask, z: number of lights to loop over
+    ivec4 flags;               // x: LAMPA_* bits, y: colour-material mask, z: number of lights to loop over,
+                               // w: a point draw's width in pixels (glPointSize as llvmpipe rounds it)
     GpuLight lights[LAMPA_MAX_LIGHTS];
     mat4 textureMatrix;        // STATE_TEXTURE_MATRIX of unit 0 (columns), read under LAMPA_TEXTURE_MATRIX
 };

@@ -1,9 +1,7 @@
 /* Every glBegin primitive that becomes triangles (triangles, strips, fans, quads, quad strips, polygons),
  * smooth and flat, drawn immediately and from a display list, each vertex its own colour, lighting off: the
- * interpolated colours and the flat (provoking-vertex) colours show how Mesa splits each primitive.
- * `trace_primitives lines` / `points` draws those instead (lampa refuses them by name). */
-#include <string.h>
-
+ * interpolated colours and the flat (provoking-vertex) colours show how Mesa splits each primitive. (Lines and
+ * points: trace_lines.c.) */
 #include "trace_glx.h"
 
 static void colour(int i) {
@@ -39,16 +37,9 @@ static const GLenum kModes[6] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FA
 
 static void draw(int frame, int argc, char** argv) {
     (void)frame;
+    (void)argc;
+    (void)argv;
     trace_frame_start();
-    if (argc > 1 && (strcmp(argv[1], "lines") == 0 || strcmp(argv[1], "points") == 0)) {
-        glBegin(strcmp(argv[1], "lines") == 0 ? GL_LINE_LOOP : GL_POINTS);
-        colour(1);
-        glVertex2f(10, 10);
-        glVertex2f(100, 20);
-        glVertex2f(50, 90);
-        glEnd();
-        return;
-    }
     static GLuint lists = 0;
     if (!lists) {
         lists = glGenLists(2);

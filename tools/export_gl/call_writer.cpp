@@ -1,12 +1,15 @@
 #include "export_gl/call_writer.h"
 
 #include <cstddef>
+#include <cstdio>
+#include <optional>
 #include <cstring>
 #include <stdexcept>
 
 #include "io/error.h"
 #include "export_gl/c_text.h"
 #include "export_gl/gl_names.h"
+#include "gl/gl_enums.h"
 
 namespace lampa::export_gl {
 
@@ -230,6 +233,13 @@ void CallWriter::BlendFunc(GLenum sfactor, GLenum dfactor) {
 void CallWriter::ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
     line("glColorMask(" + booleanName(r) + ", " + booleanName(g) + ", " + booleanName(b) + ", " + booleanName(a) + ");");
 }
+void CallWriter::LineWidth(GLfloat width) { line("glLineWidth(" + num(width) + ");"); }
+void CallWriter::LineStipple(GLint factor, GLushort pattern) {
+    char pat[8];
+    std::snprintf(pat, sizeof pat, "0x%04X", unsigned(pattern));
+    line("glLineStipple(" + std::to_string(factor) + ", " + pat + ");");
+}
+void CallWriter::PointSize(GLfloat size) { line("glPointSize(" + num(size) + ");"); }
 void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
     throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");
 }
@@ -289,7 +299,9 @@ void CallWriter::DrawElements(GLenum mode, GLsizei count, GLenum type, const voi
     for (size_t k = 0; k < scene_.primitives.size(); ++k)
         if (!scene_.primitives[k].indices.empty() && scene_.primitives[k].indices.data() == indices) {
             primitives_.insert(int(k));
-            line("glDrawElements(" + enumName(mode) + ", " + std::to_string(count) + ", " + enumName(type) +
+            // The mode by the primitive-mode table: GL_POINTS and GL_LINES share 0 and 1 with GL_ZERO, GL_ONE.
+            const std::optional<PrimitiveMode> m = enumFromGl<PrimitiveMode>(mode);
+            line("glDrawElements(" + (m ? std::string("GL_") + toString(*m) : enumName(mode)) + ", " + std::to_string(count) + ", " + enumName(type) +
                  ", primitive" + std::to_string(k) + "_indices);");
             return;
         }

@@ -44,6 +44,9 @@ public:
     void AlphaFunc(GLenum func, GLclampf ref);
     void BlendFunc(GLenum sfactor, GLenum dfactor);
     void ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a);
+    void LineWidth(GLfloat width);
+    void LineStipple(GLint factor, GLushort pattern);
+    void PointSize(GLfloat size);
     // GL 1.4/2.0 entry points a plain GL 1.x program cannot call without an extension loader: refused
     // (InputError) until export-gl writes one (the reference calls them only for LAMPA_fixed_function 1.2
     // blend states that need them).

@@ -58,6 +58,7 @@ size_t drawVertexPoints(const GlApi& gl, const Scene& scene, const ViewSetup& vi
         gl.Disable(GL_ALPHA_TEST);
         gl.Disable(GL_BLEND);
         gl.Disable(GL_DEPTH_TEST);
+        gl.PointSize(1.0f);  // one pixel per vertex, whatever the draw's own glPointSize
         sequence::bindVertexArrays(gl, p);
         for (size_t i = 0; i < p.vertices.size(); ++i, ++k) {
             // clip = P * eye with P's linear part zero and column 3 = the pixel centre in NDC: every point

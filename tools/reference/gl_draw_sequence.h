@@ -129,7 +129,38 @@ struct FragmentCalls {
     DepthState depth = sceneDepth(false);
     BlendState blend = sceneBlend(false);
     ColorMask colorMask = kAllChannels;
+    LineState line;    // GL's initial line and point state (gl_state.h)
+    PointState point;
 };
+
+// GL 2.1 sections 3.3, 3.4: glLineWidth, GL_LINE_STIPPLE with glLineStipple, glPointSize, for the draws that
+// rasterise them (resolveDraw clamped width and size as GL does), and only where they change, so a scene of
+// triangles makes exactly the calls it always made.
+template <class Gl>
+void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
+    if (r.topology == Topology::Lines || r.topology == Topology::LineStrip) {
+        const LineState& l = r.line;
+        if (l.width != last.line.width) gl.LineWidth(l.width);
+        if (l.stipple != last.line.stipple) setEnabled(gl, GL_LINE_STIPPLE, l.stipple);
+        if (l.stipple && (l.stippleFactor != last.line.stippleFactor || l.stipplePattern != last.line.stipplePattern))
+            gl.LineStipple(GLint(l.stippleFactor), GLushort(l.stipplePattern));
+        last.line = {l.width, l.stipple, l.stipple ? l.stippleFactor : last.line.stippleFactor,
+                     l.stipple ? l.stipplePattern : last.line.stipplePattern};
+    } else if (r.topology == Topology::Points && r.point.size != last.point.size) {
+        gl.PointSize(r.point.size);
+        last.point = r.point;
+    }
+}
+
+// GL's mode for a primitive's index list (scene/scene.h Topology).
+inline GLenum glMode(Topology t) {
+    switch (t) {
+        case Topology::Lines: return GL_LINES;
+        case Topology::LineStrip: return GL_LINE_STRIP;
+        case Topology::Points: return GL_POINTS;
+        default: return GL_TRIANGLES;
+    }
+}
 
 // The draw's depth and blend state (scene/draw_rules.h resolveDraw: glTF BLEND's rule A3, or the draw's
 // LAMPA_fixed_function 1.2 state). Every draw sets the blend switch, its factors and the depth mask (as A3
@@ -151,7 +182,9 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     if (r.depth.func != last.depth.func) gl.DepthFunc(glEnum(r.depth.func));
     const ColorMask& m = r.colorMask;
     if (m != last.colorMask) gl.ColorMask(m[0], m[1], m[2], m[3]);
-    last = {r.depth, r.blend, r.colorMask};
+    last.depth = r.depth;
+    last.blend = r.blend;
+    last.colorMask = r.colorMask;
 }
 
 template <class Gl>
@@ -192,6 +225,7 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
         gl.Disable(GL_ALPHA_TEST);
     }
     setFragmentState(gl, r, fragment);
+    setLineAndPointState(gl, r, fragment);
     // T2: KHR_texture_transform is the GL_TEXTURE matrix of unit 0 (identity when absent or untextured).
     gl.MatrixMode(GL_TEXTURE);
     if (r.textureMatrix)
@@ -256,7 +290,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
         setDrawState(gl, scene, r, draw, view, vulkan, fragment);
         textures.use(r.texture);  // GL_TEXTURE_2D only for textured draws
         bindVertexArrays(gl, p);
-        gl.DrawElements(GL_TRIANGLES, GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
+        gl.DrawElements(glMode(p.topology), GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
         endBlock(gl);
     }
     beginBlock(gl, Block::Finish, -1, std::string());
@@ -267,6 +301,9 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (!fragment.depth.test) gl.Enable(GL_DEPTH_TEST);  // the frame's start again (a further frame begins there)
     if (fragment.depth.func != CompareFunc::Less) gl.DepthFunc(GL_LESS);
     if (fragment.colorMask != kAllChannels) gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    if (fragment.line.width != 1) gl.LineWidth(1);
+    if (fragment.line.stipple) gl.Disable(GL_LINE_STIPPLE);
+    if (fragment.point.size != 1) gl.PointSize(1);
     gl.Finish();
     checkGl(gl, "drawing the scene");
     endBlock(gl);

@@ -1,0 +1,186 @@
+/* Lines and points, as a GL 1.x program draws them: GL_LINES, GL_LINE_STRIP and GL_LINE_LOOP at every
+ * angle with glLineWidth 1, 2, 3, 4.5 and 7 (and 0.5, which GL clamps to 1), glLineStipple with several
+ * factors and patterns (the counter reset per segment of GL_LINES and carried along a strip and a loop's
+ * closing segment), smooth and flat shading (the provoking vertex is each segment's last), lit lines (one
+ * normal per vertex), glDrawArrays and glDrawElements of lines, lines in a display list, lines under a
+ * perspective projection against a depth-tested quad. `trace_lines points`: GL_POINTS with glPointSize 1,
+ * 2, 3, 4.5 (rounded to 4), 6 and 0.25 (clamped to 1) at fractional positions, lit and unlit, from arrays. */
+#include "trace_glx.h"
+
+#include <math.h>
+
+static void fan(float cx, float cy, float radius, float width, int frame) {
+    glLineWidth(width);
+    glBegin(GL_LINES);
+    for (int k = 0; k < 16; ++k) {
+        const float a = 0.13f + 0.0123f * (float)frame + (float)k * 3.14159265f / 8.0f;
+        glColor3f(1.0f, 0.06f * (float)k, 0.2f);
+        glVertex2f(cx + 0.3f, cy + 0.7f);
+        glColor3f(0.1f, 0.5f, 1.0f - 0.05f * (float)k);
+        glVertex2f(cx + radius * cosf(a), cy + radius * sinf(a));
+    }
+    glEnd();
+}
+
+static void zigzag(GLenum mode, float x, float y, float step, float height, int count) {
+    glBegin(mode);
+    for (int i = 0; i < count; ++i) {
+        glColor3f(0.2f + 0.04f * (float)i, 1.0f - 0.04f * (float)i, 0.3f);
+        glVertex2f(x + step * (float)i + 0.25f, y + ((i & 1) ? height : 0.0f) + 0.4f);
+    }
+    glEnd();
+}
+
+static void drawLines(int frame) {
+    trace_frame_start();
+    /* Widths, every angle. */
+    static const float widths[6] = {1.0f, 2.0f, 3.0f, 4.5f, 7.0f, 0.5f};
+    for (int i = 0; i < 6; ++i) fan(28.0f + 52.0f * (float)i, 206.0f, 22.0f, widths[i], frame);
+    glLineWidth(1.0f);
+    /* Stipple: a strip, a loop and independent segments, each pattern restarting where GL restarts it. */
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(2, 0x0F0F);
+    zigzag(GL_LINE_STRIP, 8.0f, 150.0f, 19.0f, 14.0f, 16);
+    glLineStipple(1, 0x3333);
+    glLineWidth(3.0f);
+    zigzag(GL_LINE_STRIP, 8.0f, 124.0f, 19.0f, 10.0f, 16);
+    glLineStipple(3, 0xF0A5);
+    glLineWidth(1.0f);
+    zigzag(GL_LINES, 8.0f, 104.0f, 19.0f, 12.0f, 16);
+    glLineStipple(1, 0x00FF);
+    glBegin(GL_LINE_LOOP);
+    for (int k = 0; k < 7; ++k) {
+        const float a = (float)k * 2.0f * 3.14159265f / 7.0f;
+        glColor3f(1.0f, 0.5f, 0.1f * (float)k);
+        glVertex2f(280.0f + 28.0f * cosf(a), 130.0f + 22.0f * sinf(a));
+    }
+    glEnd();
+    glDisable(GL_LINE_STIPPLE);
+    /* Flat shading: each segment has its last vertex's colour. */
+    glShadeModel(GL_FLAT);
+    zigzag(GL_LINE_STRIP, 8.0f, 80.0f, 12.0f, 12.0f, 18);
+    glShadeModel(GL_SMOOTH);
+    /* Lit lines: a normal per vertex, GL_LIGHT0 and colour material. */
+    static const GLfloat light[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    glEnable(GL_COLOR_MATERIAL);
+    glLineWidth(2.0f);
+    glBegin(GL_LINE_STRIP);
+    for (int i = 0; i < 20; ++i) {
+        const float a = (float)i * 0.4f;
+        glNormal3f(cosf(a), sinf(a), 0.6f);
+        glColor3f(0.9f, 0.7f, 0.3f);
+        glVertex2f(230.0f + 4.0f * (float)i, 70.0f + 10.0f * sinf(a));
+    }
+    glEnd();
+    glDisable(GL_COLOR_MATERIAL);
+    glDisable(GL_LIGHTING);
+    /* Arrays: glDrawArrays(GL_LINES) and glDrawElements(GL_LINE_STRIP). */
+    static GLfloat pos[24];
+    static const GLubyte order[8] = {0, 2, 4, 6, 7, 5, 3, 1};
+    for (int i = 0; i < 8; ++i) {
+        pos[3 * i] = 12.0f + 13.0f * (float)i + 0.5f;
+        pos[3 * i + 1] = 20.0f + (float)((i * 7) % 5) * 6.0f + 0.2f * (float)frame;
+        pos[3 * i + 2] = 0.0f;
+    }
+    glColor3f(0.8f, 0.8f, 1.0f);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, pos);
+    glDrawArrays(GL_LINES, 0, 8);
+    glTranslatef(110.0f, 0.0f, 0.0f);
+    glColor3f(1.0f, 0.8f, 0.4f);
+    glDrawElements(GL_LINE_STRIP, 8, GL_UNSIGNED_BYTE, order);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glLoadIdentity();
+    /* A display list of lines. */
+    static GLuint list = 0;
+    if (!list) {
+        list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        glLineWidth(2.0f);
+        glColor3f(0.3f, 1.0f, 0.6f);
+        glBegin(GL_LINE_LOOP);
+        glVertex2f(0.0f, 0.0f); glVertex2f(30.0f, 4.0f); glVertex2f(26.0f, 30.0f); glVertex2f(3.0f, 24.0f);
+        glEnd();
+        glLineWidth(1.0f);
+        glEndList();
+    }
+    glTranslatef(240.0f, 8.0f, 0.0f);
+    glCallList(list);
+    glLoadIdentity();
+    /* Perspective lines through a depth-tested quad. */
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glTranslatef(0.55f, -0.1f, -3.0f);
+    glRotatef(30.0f + (float)frame, 0.3f, 1.0f, 0.0f);
+    glColor3f(0.4f, 0.4f, 0.45f);
+    glBegin(GL_QUADS);
+    glVertex3f(-0.3f, -0.3f, 0.0f); glVertex3f(0.3f, -0.3f, 0.0f); glVertex3f(0.3f, 0.3f, 0.0f); glVertex3f(-0.3f, 0.3f, 0.0f);
+    glEnd();
+    glLineWidth(2.0f);
+    glBegin(GL_LINES);
+    for (int k = 0; k < 9; ++k) {
+        glColor3f(1.0f, 1.0f - 0.1f * (float)k, 0.1f * (float)k);
+        glVertex3f(-0.5f, -0.4f + 0.1f * (float)k, -0.4f);
+        glVertex3f(0.5f, -0.4f + 0.1f * (float)k, 0.4f);
+    }
+    glEnd();
+    glLineWidth(1.0f);
+}
+
+static void drawPoints(int frame) {
+    trace_frame_start();
+    static const float sizes[6] = {1.0f, 2.0f, 3.0f, 4.5f, 6.0f, 0.25f};
+    for (int s = 0; s < 6; ++s) {
+        glPointSize(sizes[s]);
+        glBegin(GL_POINTS);
+        for (int k = 0; k < 12; ++k) {
+            glColor3f(1.0f, 0.08f * (float)k, 0.15f * (float)s);
+            /* Fractional positions, every 4th at x on a pixel centre; no y on a pixel edge or centre (a tie of
+             * odd or even widths, broken by the framebuffer convention: docs/trace-import.md "Lines and points"). */
+            const float fx = (k % 4 == 0) ? 0.5f : 0.37f * (float)k + 0.011f * (float)frame;
+            const float fy = (k % 4 == 0) ? 0.3f : 0.23f * (float)k + 0.05f;
+            glVertex2f(20.0f + 50.0f * (float)s + (float)(k % 4) * 10.0f + fx, 200.0f - (float)(k / 4) * 12.0f + fy);
+        }
+        glEnd();
+    }
+    /* Lit points, two-sided lighting on (points are front-facing). */
+    static const GLfloat light[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    glPointSize(5.0f);
+    glBegin(GL_POINTS);
+    for (int k = 0; k < 16; ++k) {
+        glNormal3f(cosf((float)k), sinf((float)k), 0.4f);
+        glVertex2f(20.0f + 18.0f * (float)k + 0.3f, 100.1f + 0.55f * (float)k);
+    }
+    glEnd();
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glDisable(GL_LIGHTING);
+    /* From an array, size 3. */
+    static GLfloat pos[40];
+    for (int i = 0; i < 20; ++i) {
+        pos[2 * i] = 15.0f + 14.5f * (float)i;
+        pos[2 * i + 1] = 50.3f + (float)((i * 3 + frame) % 7) * 2.0f;  /* never on a pixel edge */
+    }
+    glPointSize(3.0f);
+    glColor3f(0.6f, 1.0f, 0.9f);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, pos);
+    glDrawArrays(GL_POINTS, 0, 20);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glPointSize(1.0f);
+}
+
+static void draw(int frame, int argc, char** argv) {
+    if (argc > 1 && argv[1][0] == 'p') drawPoints(frame);
+    else drawLines(frame);
+}
+
+int main(int argc, char** argv) { return trace_glx_run("trace_lines", draw, argc, argv); }
