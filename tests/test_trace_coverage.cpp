@@ -97,13 +97,16 @@ TEST_F(TraceCoverage, ARefusalThatCannotBeSkippedStopsTheRunAndIsTheStop) {
               std::string::npos);
 }
 
-// glMaterial between the vertices of one triangle is "not supported" (skippable, counted), and a skipped draw
-// leaves no part of itself behind (its first triangle, before the change, is not drawn either).
+// glMaterial between the vertices of one lit triangle, changing more than one colour-material channel (here the
+// diffuse and the specular), is "not supported" (skippable, counted), and a skipped draw leaves no part of itself
+// behind (its first triangle, before the change, is not drawn either).
 TEST_F(TraceCoverage, AMaterialChangeInsideATriangleIsSkippableAndSkipsTheWholeDraw) {
     SyntheticTrace t;
-    t.start().call("glBegin", {uint64_t(GL_TRIANGLES)});
+    t.start().call("glEnable", {uint64_t(GL_LIGHTING)}).call("glEnable", {uint64_t(GL_LIGHT0)});
+    t.call("glBegin", {uint64_t(GL_TRIANGLES)});
     for (int i = 0; i < 4; ++i) t.call("glVertex3f", {0.1 * i, 0.0, -1.0});
     t.call("glMaterialfv", {uint64_t(GL_FRONT), uint64_t(GL_DIFFUSE), std::vector<float>{1, 0, 0, 1}});
+    t.call("glMaterialfv", {uint64_t(GL_FRONT), uint64_t(GL_SPECULAR), std::vector<float>{1, 0, 0, 1}});
     t.call("glVertex3f", {0.0, 0.5, -1.0}).call("glVertex3f", {0.5, 0.5, -1.0}).call("glEnd");
     const uint64_t end = t.next() - 1;
     swap(t);
@@ -112,7 +115,7 @@ TEST_F(TraceCoverage, AMaterialChangeInsideATriangleIsSkippableAndSkipsTheWholeD
     ASSERT_EQ(c.frames.size(), 1u);
     ASSERT_EQ(c.frames[0].refusals.size(), 1u);
     EXPECT_EQ(c.frames[0].refusals[0].reason, "glMaterial between the vertices of one primitive (glBegin was call " +
-                                                  std::to_string(end - 8) + "): not supported");
+                                                  std::to_string(end - 9) + "), other than one colour-material channel: not supported");
     EXPECT_EQ(c.frames[0].refusals[0].firstCall, end);
     EXPECT_EQ(c.frames[0].draws, 0u);
 }

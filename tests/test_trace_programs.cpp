@@ -132,6 +132,12 @@ TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_
 // 0 pixels (refused before; written without reversing glFrontFace the culled row is wrong).
 TEST(TracePrograms, MirroredModelviews) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", "mirrored"); }
 TEST(TracePrograms, ColourMaterialAndMaterialInsideBegin) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials", "", false, expectNoBlocks); }
+
+// glMaterial between the vertices of one primitive (a per-vertex material) as GL_COLOR_MATERIAL of the channel
+// that varies: each channel alone on the front, both faces seen from behind, smooth and flat, strips, a fan, a
+// line strip; lighting off. 0 pixels (refused before; xscreensaver's hextrail and chompytower exact since). With
+// every channel's colour taken from the diffuse, 5,759 pixels off.
+TEST(TracePrograms, PerVertexMaterialIsColourMaterial) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_materials", "per-vertex"); }
 TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", "", false, expectNoBlocks); }
 // glRect in every form (Mesa: a GL_QUADS glBegin), reversed corners, lit, immediate and in a list: 0 pixels.
 TEST(TracePrograms, Rectangles) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", "rect"); }

@@ -281,6 +281,9 @@ private:
     // The draw's state as the renderers take it: GlState (lights, light model, switches) and the material.
     GlState drawState() const;
     GlMaterial drawMaterial() const;
+    // glMaterial between the vertices of draw `d` as GL_COLOR_MATERIAL of the one channel that varies (its
+    // vertex colours replaced by their materials); false where more varies (gl_machine_state.cpp end()).
+    bool perVertexMaterial(ImportedDraw& d) const;
     // Client arrays and array draws (client_arrays.cpp).
     // typeOk: the array's types (GL 2.1 table 2.4); minSize: its fewest components.
     void arrayPointer(const trace::Call& call, ClientArray& array, int size, uint64_t type, int64_t stride,

@@ -486,6 +486,66 @@ GlState GlMachine::drawState() const {
     return s;
 }
 
+bool GlMachine::perVertexMaterial(ImportedDraw& d) const {
+    if (state_.lighting.colorMaterial.enabled) return false;  // glMaterial of tracked channels is ignored: not modelled
+    // The versions the vertices use, and which (face, channel) differs from the first one's.
+    const MaterialFaces& first = beginMaterials_.at(vertexMaterial_.at(d.indices.front()));
+    using Channel = glm::vec4 GlMaterialFace::*;
+    const Channel channels[4] = {&GlMaterialFace::ambient, &GlMaterialFace::diffuse, &GlMaterialFace::specular,
+                                 &GlMaterialFace::emission};
+    bool differs[2][4] = {};
+    for (const uint32_t i : d.indices) {
+        const MaterialFaces& m = beginMaterials_.at(vertexMaterial_.at(i));
+        for (int f = 0; f < 2; ++f) {
+            if (m[size_t(f)].shininess != first[size_t(f)].shininess) return false;
+            for (int c = 0; c < 4; ++c) differs[f][c] = differs[f][c] || m[size_t(f)].*channels[c] != first[size_t(f)].*channels[c];
+        }
+    }
+    const bool faces[2] = {differs[0][0] || differs[0][1] || differs[0][2] || differs[0][3],
+                           differs[1][0] || differs[1][1] || differs[1][2] || differs[1][3]};
+    bool which[4] = {};
+    for (int c = 0; c < 4; ++c) which[c] = differs[0][c] || differs[1][c];
+    ColorMaterialMode mode = ColorMaterialMode::None;
+    if (which[0] && which[1] && !which[2] && !which[3]) mode = ColorMaterialMode::AmbientAndDiffuse;
+    else if (which[0] + which[1] + which[2] + which[3] == 1)
+        mode = which[0] ? ColorMaterialMode::Ambient : which[1] ? ColorMaterialMode::Diffuse
+             : which[2] ? ColorMaterialMode::Specular : ColorMaterialMode::Emission;
+    if (mode == ColorMaterialMode::None) return false;
+    const Face face = faces[0] && faces[1] ? Face::FrontAndBack : faces[0] ? Face::Front : Face::Back;
+    // glColorMaterial(GL_BACK, ...) under two-sided lighting is not what a per-vertex back material gives in
+    // Mesa 22.3 (measured: trace_materials per-vertex, the back strip: the program's green and blue saturate
+    // under colour material, not under glMaterial(GL_BACK)), so a back-only material is refused.
+    if (face == Face::Back) return false;
+    const size_t from = faces[0] ? 0 : 1;
+    const Channel source = mode == ColorMaterialMode::Ambient ? channels[0] : mode == ColorMaterialMode::Diffuse ||
+                           mode == ColorMaterialMode::AmbientAndDiffuse ? channels[1]
+                           : mode == ColorMaterialMode::Specular ? channels[2] : channels[3];
+    // Each vertex's value of the tracked channel(s), the same on both faces where both are tracked, and inside
+    // [0, 1] as a colour (lampa's colours are; the importer refuses others).
+    std::vector<glm::vec4> colour(d.vertices.size());
+    std::vector<bool> seen(d.vertices.size(), false);
+    for (const uint32_t i : d.indices) {
+        const MaterialFaces& m = beginMaterials_.at(vertexMaterial_.at(i));
+        const glm::vec4 v = m[from].*source;
+        if (mode == ColorMaterialMode::AmbientAndDiffuse && m[from].ambient != m[from].diffuse) return false;
+        if (face == Face::FrontAndBack && (m[0].*source != m[1].*source ||
+                                           (mode == ColorMaterialMode::AmbientAndDiffuse && m[0].ambient != m[1].ambient)))
+            return false;
+        for (int k = 0; k < 4; ++k)
+            if (!(v[k] >= 0.0f && v[k] <= 1.0f)) return false;
+        colour[i] = v;
+        seen[i] = true;
+    }
+    for (size_t i = 0; i < d.vertices.size(); ++i)
+        if (seen[i]) d.vertices[i].color = colour[i];
+    d.material.front = first[0];
+    d.material.back = first[1];
+    d.material.colorMaterialMode = mode;
+    d.material.colorMaterialFace = face;
+    d.colorsMatter = true;
+    return true;
+}
+
 GlMaterial GlMachine::drawMaterial() const {
     const LightingGroup& l = state_.lighting;
     GlMaterial m;
@@ -589,9 +649,23 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.material = drawMaterial();
     d.shadeModel = state_.lighting.shadeModel;
     d.colorsMatter = !state_.lighting.enabled || state_.lighting.colorMaterial.enabled;
-    if (linesOrPoints && beginMaterials_.size() > 1)
-        fail(call, "glMaterial between the vertices of a " + modeName(mode) + " (glBegin was call " +
-                       std::to_string(beginCall_) + "): not supported");
+    bool mixed = linesOrPoints && beginMaterials_.size() > 1;  // no triangle boundaries to split at
+    for (size_t t = 0; !mixed && beginMaterials_.size() > 1 && t < d.indices.size(); t += 3) {
+        const uint32_t version = vertexMaterial_[d.indices[t]];
+        mixed = vertexMaterial_[d.indices[t + 1]] != version || vertexMaterial_[d.indices[t + 2]] != version;
+    }
+    if (mixed) {
+        // glMaterial between the vertices of one primitive: Mesa makes the material a per-vertex attribute
+        // (vbo's VBO_ATTRIB_MAT_*), and ffvertex_prog.c reads a varying material exactly as a colour-material
+        // one (get_material / get_lightprod: both are p->materials inputs, multiplied by the light in the
+        // program). So where one channel of one face set varies (xscreensaver's glColor + glMaterial
+        // GL_AMBIENT_AND_DIFFUSE per vertex), the draw is that channel under GL_COLOR_MATERIAL with each
+        // vertex's material as its colour; with lighting off the material is unused. Anything else is refused.
+        if (state_.lighting.enabled && !perVertexMaterial(d))
+            fail(call, "glMaterial between the vertices of one primitive (glBegin was call " + std::to_string(beginCall_) +
+                           "), other than one colour-material channel: not supported");
+        beginMaterials_.assign(1, state_.lighting.material);
+    }
     if (beginMaterials_.size() == 1) {
         countDraw(call);
         countVertices(call, d.vertices.size());
@@ -605,12 +679,6 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // triangles use, in order of first use (a triangle keeps its vertex order, so its provoking vertex).
     // Checked over every triangle before any part is recorded, so that a refusal (skipped under
     // --skip-unsupported) leaves no part of the draw behind.
-    for (size_t t = 0; t < d.indices.size(); t += 3) {
-        const uint32_t version = vertexMaterial_[d.indices[t]];
-        if (vertexMaterial_[d.indices[t + 1]] != version || vertexMaterial_[d.indices[t + 2]] != version)
-            fail(call, "glMaterial between the vertices of one primitive (glBegin was call " + std::to_string(beginCall_) +
-                           "): not supported");
-    }
     d.texture = textures_.forDraw(call, texture_.back());
     const std::vector<uint32_t> all = std::move(d.indices);
     const std::vector<ImportVertex> vertices = std::move(d.vertices);
