@@ -272,6 +272,20 @@ TEST(LoaderExtension, LineAndPointStateIsParsedAndClamped) {
     EXPECT_EQ(rd.point, (PointState{1.0f}));
 }
 
+// 1.2 node "clear": a glClear before the node's first draw, on that DrawItem only.
+TEST(LoaderExtension, NodeClearIsTheFirstDrawsClear) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene({{"clear", {{"color", {0.25, 0.5, 0.75, 1}}, {"depth", 0.5}}}}).writeGltf(dir, "clear"));
+    ASSERT_FALSE(s.draws.empty());
+    ASSERT_TRUE(s.draws[0].clear.has_value());
+    EXPECT_EQ(s.draws[0].clear->color, glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
+    EXPECT_EQ(s.draws[0].clear->depth, 0.5f);
+    for (size_t d = 1; d < s.draws.size(); ++d) EXPECT_FALSE(s.draws[d].clear.has_value()) << d;
+    const Scene none = loadScene(nodeBlockScene({{"clear", {{"depth", 0}}}}).writeGltf(dir, "depth"));
+    EXPECT_FALSE(none.draws[0].clear->color.has_value());
+    EXPECT_EQ(none.draws[0].clear->depth, 0.0f);
+}
+
 TEST(LoaderExtension, SceneLightsPickTheScenesSetInOrder) {
     TempDir dir;
     const Scene s = loadScene(nodeBlockScene(json::object(), {{"lights", {1}}}).writeGltf(dir, "scene_lights"));
@@ -313,6 +327,10 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"line", {{"stipple", {{"pattern", 65536}}}}}}, w + ".line.stipple.pattern"},
         {{{"line", {{"smooth", true}}}}, w + ".line.smooth: unknown property"},
         {{{"point", {{"size", -1}}}}, w + ".point.size: must be positive (glPointSize)"},
+        {{{"clear", json::object()}}, w + ".clear: clears nothing: give color, depth or both"},
+        {{{"clear", {{"depth", 1.5}}}}, w + ".clear.depth: must be in [0, 1] (glClearDepth clamps)"},
+        {{{"clear", {{"color", {0, 0, 0, -1}}}}}, w + ".clear.color[3]: must be in [0, 1] (glClearColor clamps)"},
+        {{{"clear", {{"stencil", 0}}}}, w + ".clear.stencil: unknown property"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

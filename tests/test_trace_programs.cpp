@@ -209,6 +209,38 @@ TEST(TracePrograms, BlendFactorsEquationsDepthFunctionsAndColorMask) {
 // (glTF MASK's) the frame is off in 31,836 pixels.
 TEST(TracePrograms, AlphaTestEveryFunction) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "alpha"); }
 
+// glClear between draws (LAMPA_fixed_function 1.2 node "clear"): colour and depth (the draws before are dropped),
+// depth only, colour only (the depths stay and hide part of the next draw), depth under glDepthMask(GL_FALSE)
+// (nothing), and a first depth clear to glClearDepth(0.45). Refused before; with the clears between draws
+// ignored, 76,800 pixels off. The scene has one node per draw
+// that survives the full clear, three with a clear.
+TEST(TracePrograms, ClearsBetweenDrawsAndAClearDepth) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_fragment", "clears", true, [](const fs::path&, const std::string& scene, const Image& snap) {
+        nlohmann::json doc;
+        std::ifstream(scene) >> doc;
+        std::vector<nlohmann::json> clears;
+        size_t meshNodes = 0;
+        for (const nlohmann::json& node : doc["nodes"]) {
+            if (!node.contains("mesh")) continue;
+            ++meshNodes;
+            const nlohmann::json* ext = node.contains("extensions") ? &node["extensions"] : nullptr;
+            if (ext && ext->contains("LAMPA_fixed_function") && (*ext)["LAMPA_fixed_function"].contains("clear"))
+                clears.push_back((*ext)["LAMPA_fixed_function"]["clear"]);
+        }
+        EXPECT_EQ(meshNodes, 5u) << scene;  // the white quad before the full clear is gone
+        ASSERT_EQ(clears.size(), 3u) << scene;
+        EXPECT_EQ(clears[0], nlohmann::json({{"depth", 0.44999998807907104}})) << scene;  // as a float
+        EXPECT_EQ(clears[1], nlohmann::json({{"depth", 1.0}})) << scene;
+        EXPECT_FALSE(clears[2].contains("depth")) << scene;
+        // The colour-only clear shows where the blue quad's depth hides the grey one (GL's pixels: the snapshot).
+        const auto red = [&](int x, int y) { return int(snap.pixel(x, snap.height - 1 - y)[0]); };  // GL's y up
+        EXPECT_NEAR(red(130, 130), 76.5, 1) << "the clear colour 0.3 under the blue quad";
+        EXPECT_EQ(red(300, 220), 204) << "the grey quad elsewhere";
+        EXPECT_EQ(red(230, 50), 204) << "the quad behind the grey one, after a clear under glDepthMask(GL_FALSE)";
+    });
+}
+
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and
 // patterns, flat and lit lines, array draws, a display list, perspective lines through a depth-tested quad; the
 // imported scene passes the glTF-Validator. 0 pixels (docs/trace-import.md "Lines and points": with lavapipe's

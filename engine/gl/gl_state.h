@@ -136,6 +136,15 @@ struct PointState {
     bool operator==(const PointState&) const = default;
 };
 
+// A glClear between the draws of a frame (GL 2.1 section 4.2.3), of the whole framebuffer with every channel
+// written: the colour buffer to `color` and/or the depth buffer to `depth` (glClearDepth, in [0, 1]).
+struct ClearState {
+    std::optional<glm::vec4> color;
+    std::optional<float> depth;
+
+    bool operator==(const ClearState&) const = default;
+};
+
 // glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
 using ColorMask = std::array<bool, 4>;
 inline constexpr ColorMask kAllChannels{true, true, true, true};

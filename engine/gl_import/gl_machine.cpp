@@ -48,10 +48,10 @@ GlMachine::GlMachine(std::string traceName, bool skipUnsupported, const ImportLi
     : trace_(std::move(traceName)),
       skipUnsupported_(skipUnsupported),
       limits_(limits),
+      textures_(trace_, limits.maxTexelBytes, gl_import::overBudget(&ImportLimits::maxTexelBytes, limits)),
       modelview_{mesa::identityMatrix()},
       projection_{mesa::identityMatrix()},
-      texture_{mesa::identityMatrix()},
-      textures_(trace_, limits.maxTexelBytes, gl_import::overBudget(&ImportLimits::maxTexelBytes, limits)) {}
+      texture_{mesa::identityMatrix()} {}
 
 ImportUsage GlMachine::usage() const {
     ImportUsage u = usage_;
@@ -174,11 +174,17 @@ void GlMachine::endFrame() {
     frame_ = ImportedFrame{};
     frameState_.reset();
     colorCleared_ = depthCleared_ = false;
+    pendingClear_.reset();
     ++frameNo_;
     frameCalls_ = frameListCalls_ = frameVertices_ = 0;
 }
 
 ImportedFrame GlMachine::takeFrame() {
+    if (pendingClear_ && pendingClear_->color) {
+        // A colour clear after the frame's last draw: what the frame shows is that colour alone.
+        frame_.draws.clear();
+        frame_.clearColor = *pendingClear_->color;
+    }
     if (frame_.draws.empty()) {
         // A frame that drew nothing (every draw skipped by --skip-unsupported, or --call before the first
         // draw) carries the state at its last call, so that its scene still has a camera and a size.
@@ -274,28 +280,54 @@ void GlMachine::onClearColor(const Context& c) {
 }
 
 void GlMachine::onClearDepth(const Context& c) {
-    if (argNum(c.call, 0) != 1.0) fail(c.call, "a clear depth other than 1: not supported");
+    // Clamped to [0, 1] (GL 2.1 section 4.2.3).
+    state_.depth.clear = std::min(std::max(argNum(c.call, 0), 0.0), 1.0);
 }
 
 void GlMachine::onClear(const Context& c) {
     const trace::Call& call = c.call;
     const uint64_t mask = argUInt(call, 0);
     if (!collecting_) return;  // an earlier frame's pixels (collect())
-    if (!frame_.draws.empty()) fail(call, "a clear after the frame's first draw: not supported");
+    // GL 2.1 section 4.2.3: glClear clears the buffers its mask names, honouring the masks: under
+    // glDepthMask(GL_FALSE) the depth buffer is not cleared, as if the bit were not given (xscreensaver
+    // hypnowheel, polytopes). lampa's clears write every channel of the whole framebuffer.
+    const bool color = mask & GL_COLOR_BUFFER_BIT;
+    const bool depth = (mask & GL_DEPTH_BUFFER_BIT) && state_.depth.mask;
+    if (!color && !depth) return;
     if (state_.scissor.test) fail(call, "a clear with GL_SCISSOR_TEST on: not supported");
-    // GL 2.1 section 4.2.3: the clear honours the colour and depth masks; lampa's clear writes every channel.
-    if ((mask & GL_COLOR_BUFFER_BIT) && state_.color.colorMask != kAllChannels)
+    if (color && state_.color.colorMask != kAllChannels)
         fail(call, "a clear with glColorMask not all GL_TRUE: not supported");
-    // Each buffer on its own (GL 2.1 section 4.2.3: glClear clears the buffers its mask names). lampa's scene
-    // starts from the clear colour and a depth buffer of 1s; a frame that clears only its colour buffer is
-    // that scene as long as no draw reads depth (end() refuses one that does).
-    if (mask & GL_COLOR_BUFFER_BIT) {
-        colorCleared_ = true;
-        frame_.clearColor = state_.color.clearColor;
+    const float depthValue = float(state_.depth.clear);  // Mesa stores the clear depth as a float
+    if (frame_.draws.empty() || (color && depth)) {
+        // Before the frame's first draw, or a clear of both buffers that leaves nothing of the draws before
+        // it (they are dropped): the scene starts from this clear. lampa's scene starts from the clear colour
+        // and a depth buffer of 1s; a frame that clears only its colour buffer is that scene as long as no
+        // draw reads depth (end() refuses one that does); a depth other than 1 is a clear before the first draw.
+        if (color && !frame_.draws.empty()) {
+            frame_.draws.clear();
+            frameState_.reset();
+            pendingClear_.reset();
+        }
+        if (color) {
+            colorCleared_ = true;
+            frame_.clearColor = state_.color.clearColor;
+        }
+        if (depth) {
+            depthCleared_ = true;
+            if (!pendingClear_) pendingClear_ = ClearState{};
+            pendingClear_->depth = depthValue;
+            if (depthValue == 1) pendingClear_->depth.reset();
+            if (!pendingClear_->color && !pendingClear_->depth) pendingClear_.reset();
+        }
+        return;
     }
-    // Under glDepthMask(GL_FALSE) the depth buffer is not cleared (GL 2.1 section 4.2.3): as if the bit were
-    // not given (xscreensaver hypnowheel, polytopes: their draws do not read depth).
-    if ((mask & GL_DEPTH_BUFFER_BIT) && state_.depth.mask) depthCleared_ = true;
+    // Between draws: the next draw runs this clear first (a later clear of the same buffer replaces it).
+    if (!pendingClear_) pendingClear_ = ClearState{};
+    if (color) pendingClear_->color = state_.color.clearColor;
+    if (depth) {
+        pendingClear_->depth = depthValue;
+        depthCleared_ = true;
+    }
 }
 
 void GlMachine::onDrawBuffer(const Context& c) {

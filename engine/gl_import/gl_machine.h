@@ -49,6 +49,9 @@ struct ImportedDraw {
     GlState gl;                 // the draw's lights (eye space), light model and switches; shadeModel unused
     mesa::Matrix projection{};  // the projection at the draw
     std::shared_ptr<const Texture> texture;  // what the draw samples (GL_MODULATE); null: untextured
+    // glClear calls right before this draw that the scene's own start (the clear colour, depth 1) is not: a
+    // clear between draws, or a first depth clear to a glClearDepth other than 1 (LAMPA_fixed_function 1.2).
+    std::optional<ClearState> clear;
 };
 
 // What a frame drew, and the state it drew it with.
@@ -311,9 +314,11 @@ private:
     // Matrix stacks (Mesa: MAX_MODELVIEW_STACK_DEPTH 32, MAX_PROJECTION_STACK_DEPTH 32, texture 10).
     std::vector<mesa::Matrix> modelview_, projection_, texture_;
     bool collecting_ = true;
-    // Which buffers this frame cleared before its first draw (a draw needs the colour buffer cleared, and the
+    // Which buffers this frame has cleared (a draw needs the colour buffer cleared, and the
     // depth buffer too when it reads it: GlMachine::end).
     bool colorCleared_ = false, depthCleared_ = false;
+    // The clears since the last recorded draw that the next one must run first (ImportedDraw::clear).
+    std::optional<ClearState> pendingClear_;
     // glBegin in progress.
     std::optional<PrimitiveMode> begun_;
     uint64_t beginCall_ = 0;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 
 #include "io/error.h"
 #include "gl/gl_limits.h"
@@ -670,6 +671,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         countDraw(call);
         countVertices(call, d.vertices.size());
         d.texture = textures_.forDraw(call, texture_.back());
+        d.clear = std::exchange(pendingClear_, std::nullopt);
         frame_.draws.push_back(std::move(d));
         return;
     }
@@ -694,6 +696,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
             const MaterialFaces& m = beginMaterials_[version];
             next.material.front = m[0];
             next.material.back = m[1];
+            next.clear = std::exchange(pendingClear_, std::nullopt);  // the first part runs the clears
             frame_.draws.push_back(std::move(next));
             ++part;
         }

@@ -149,6 +149,12 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
         b["line"] = l;
     }
     if (a.point != s.point) b["point"] = {{"size", a.point.size}};  // 1.2: glPointSize
+    if (d.clear) {  // 1.2: the glClear calls right before this draw
+        json c = json::object();
+        if (d.clear->color) c["color"] = vec4(*d.clear->color);
+        if (d.clear->depth) c["depth"] = double(*d.clear->depth);
+        b["clear"] = c;
+    }
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
         b["projectionMatrix"] = arr(d.projection.m, 16);
     return b;

@@ -316,7 +316,10 @@ private:
         }
         if (n.mesh >= 0) {
             const bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
+            const size_t first = scene_.draws.size();
             for (int prim : meshPrimitives(n.mesh)) scene_.draws.push_back(DrawItem{prim, wf, mirrored, n.name, state});
+            // 1.2 "clear": before the node's first draw only (a second would wipe the first's pixels).
+            if (state >= 0 && first < scene_.draws.size()) scene_.draws[first].clear = scene_.nodeStates[size_t(state)].clear;
         }
         if (n.camera >= 0) camera(n, wf);
         const int light = gltf::nodeLight(path_, doc_, size_t(index), khrLights_.size());

@@ -159,6 +159,26 @@ PointState parsePoint(const Ctx& c, const std::string& w, const json& v) {
     return p;
 }
 
+// LAMPA_fixed_function 1.2 node "clear": glClear before the node's draws, of the colour buffer to "color"
+// (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]); one at least.
+ClearState parseClear(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"color", "depth"});
+    ClearState k;
+    if (v.contains("color")) {
+        const glm::vec4 cc = c.color(w + ".color", v["color"]);
+        for (int i = 0; i < 4; ++i)
+            if (cc[i] < 0 || cc[i] > 1) c.fail(w + ".color[" + std::to_string(i) + "]", "must be in [0, 1] (glClearColor clamps)");
+        k.color = cc;
+    }
+    if (v.contains("depth")) {
+        const float d = c.number(v["depth"], w + ".depth");
+        if (!(d >= 0 && d <= 1)) c.fail(w + ".depth", "must be in [0, 1] (glClearDepth clamps)");
+        k.depth = d;
+    }
+    if (!k.color && !k.depth) c.fail(w, "clears nothing: give color, depth or both");
+    return k;
+}
+
 }  // namespace
 
 const json* lampaExtension(const json& obj) {
@@ -221,7 +241,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -246,6 +266,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("alphaTest")) b.alphaTest = parseAlphaTest(c, w + ".alphaTest", v["alphaTest"]);
     if (v.contains("line")) b.line = parseLine(c, w + ".line", v["line"]);
     if (v.contains("point")) b.point = parsePoint(c, w + ".point", v["point"]);
+    if (v.contains("clear")) b.clear = parseClear(c, w + ".clear", v["clear"]);
     return b;
 }
 

@@ -81,6 +81,7 @@ IdScene makeIdScene(const Scene& live) {
         }
         DrawItem di = item;
         di.primitive = int(s.primitives.size());
+        if (di.clear && di.clear->color) di.clear->color = glm::vec4(0);  // a clear between draws: background ID 0
         s.primitives.push_back(std::move(p));
         s.draws.push_back(std::move(di));
     }
@@ -133,6 +134,10 @@ Scene makeCaptureScene(const Scene& live, TriangleRef t, CaptureKind kind, int c
     s.primitives.push_back(std::move(p));
     DrawItem d = live.draws.at(size_t(t.draw));
     d.primitive = 0;
+    // Drawn alone: a colour clear before it changes nothing the capture reads; a depth clear is kept (the
+    // depth test it passed in the render).
+    if (d.clear) d.clear->color.reset();
+    if (d.clear && !d.clear->depth) d.clear.reset();
     s.draws.push_back(std::move(d));
     syncCaptureScene(s, live, t, kind);
     return s;

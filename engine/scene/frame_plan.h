@@ -34,6 +34,7 @@ struct PlannedDraw {
     // the pipeline's input assembly and line rasterisation. (glPointSize is in the draw's constants.)
     Topology topology = Topology::Triangles;
     LineState line;
+    std::optional<ClearState> clear;  // a glClear before this draw (LAMPA_fixed_function 1.2 node "clear")
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

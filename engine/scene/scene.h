@@ -75,6 +75,8 @@ struct DrawItem {
     bool mirrored = false;  // det(world) < 0: glTF flips the winding, so the front face is reversed
     std::string nodeName;
     int state = -1;  // Scene::nodeStates index: the node's LAMPA_fixed_function 1.1 state block; -1: none
+    // LAMPA_fixed_function 1.2 node "clear": a glClear right before this draw (the node's first draw only).
+    std::optional<ClearState> clear;
 };
 
 // LAMPA_fixed_function 1.1 node state block (nodes[i].extensions.LAMPA_fixed_function): GL state for the
@@ -98,6 +100,7 @@ struct NodeState {
     std::optional<AlphaTestState> alphaTest;
     std::optional<LineState> line;    // glLineWidth, glLineStipple (line primitives only)
     std::optional<PointState> point;  // glPointSize (point primitives only)
+    std::optional<ClearState> clear;  // a glClear before the node's first draw (the loader moves it to that DrawItem)
 };
 
 struct Camera {

@@ -203,6 +203,21 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 pipelineUs += more.elapsedUs();
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
             }
+            if (d.clear) {
+                // glClear between draws (GL 2.1 section 4.2.3: the whole framebuffer, every channel): lavapipe
+                // clears with the packing llvmpipe's glClear uses (util_pack_color), as the frame's first clear.
+                VkClearAttachment att[2];
+                uint32_t n = 0;
+                if (d.clear->color) {
+                    const glm::vec4& c = *d.clear->color;
+                    att[n++] = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .colorAttachment = 0,
+                                .clearValue = {.color = {{c.r, c.g, c.b, c.a}}}};
+                }
+                if (d.clear->depth)
+                    att[n++] = {.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT, .clearValue = {.depthStencil = {*d.clear->depth, 0}}};
+                const VkClearRect rect{.rect = {{0, 0}, t.extent}, .baseArrayLayer = 0, .layerCount = 1};
+                vkCmdClearAttachments(cmd, n, att, 1, &rect);
+            }
             vkCmdSetCullMode(cmd, toVk(d.cull));
             vkCmdSetFrontFace(cmd, toVk(d.frontFace));
             vkCmdSetLineWidth(cmd, ctx_.wideLines() ? d.line.width : 1.0f);  // glLineWidth, clamped (draw_rules.cpp)

@@ -4,7 +4,9 @@
  * test off, every depth function, glDepthMask(GL_FALSE); glColorMask; translucent, overlapping, lit and unlit
  * quads. `trace_fragment alpha`: the alpha test, each of the eight functions against references 0, 0.25, 0.5
  * (0.5 * 255 is a tie for the 8-bit rounding), 0.6 and 1.5 (glAlphaFunc clamps it to 1), over alpha
- * gradients, lit and unlit, one function changed between draws of one frame. */
+ * gradients, lit and unlit, one function changed between draws of one frame. `trace_fragment clears`: glClear
+ * between draws, of colour and depth (what was drawn is gone), of depth only, of colour only (the depths stay),
+ * of depth under glDepthMask(GL_FALSE) (nothing), and a glClearDepth other than 1. */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -56,9 +58,34 @@ static void drawAlpha(int frame) {
     glDisable(GL_ALPHA_TEST);
 }
 
+/* glOrtho(..., -10, 10) puts eye z at window depth 0.5 - z / 20: z = 3 at 0.35, -3 at 0.65, -4 at 0.7. */
+static void drawClears(int frame) {
+    trace_frame_start();
+    quad(0, 0, 320, 240, 0, 1, 1, 1, 1);  /* wiped by the next clear */
+    glClearColor(0.15f, 0.1f, 0.05f, 1.0f);
+    glClearDepth(0.45);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClearDepth(1.0);
+    quad(10, 10, 100, 100, 3, 0.9f, 0.2f, 0.1f, 1);   /* depth 0.35 < 0.45: drawn */
+    quad(60, 60, 100, 100, -3, 0.1f, 0.9f, 0.2f, 1);  /* 0.65: behind the cleared depth, not drawn */
+    glClear(GL_DEPTH_BUFFER_BIT);
+    quad(80, 80, 100, 100, -3, 0.2f, 0.3f, 0.9f, 1);  /* drawn over the first quad */
+    glClearColor(0.3f, 0.3f, 0.05f * (float)frame, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    quad(0, 0, 320, 240, -4, 0.8f, 0.8f, 0.8f, 1);    /* 0.7: everywhere but where the last quad's 0.65 is */
+    glDepthMask(GL_FALSE);
+    glClear(GL_DEPTH_BUFFER_BIT);                      /* clears nothing */
+    glDepthMask(GL_TRUE);
+    quad(200, 20, 60, 60, -4.5f, 0.9f, 0.1f, 0.9f, 1); /* 0.725 behind 0.7: not drawn */
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 'a') {
         drawAlpha(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 'c') {
+        drawClears(frame);
         return;
     }
     trace_frame_start();

@@ -218,6 +218,7 @@ void CallWriter::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
     line("glClearColor(" + num(r) + ", " + num(g) + ", " + num(b) + ", " + num(a) + ");");
 }
 void CallWriter::Clear(GLbitfield mask) { line("glClear(" + clearMaskText(mask) + ");"); }
+void CallWriter::ClearDepth(GLclampd depth) { line("glClearDepth(" + num(GLfloat(depth)) + ");"); }
 void CallWriter::Enable(GLenum cap) { line("glEnable(" + enumName(cap) + ");"); }
 void CallWriter::Disable(GLenum cap) { line("glDisable(" + enumName(cap) + ");"); }
 void CallWriter::EnableClientState(GLenum array) { line("glEnableClientState(" + enumName(array) + ");"); }

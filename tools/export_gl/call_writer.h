@@ -35,6 +35,7 @@ public:
     void ClipControl(GLenum origin, GLenum depth);
     void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
     void Clear(GLbitfield mask);
+    void ClearDepth(GLclampd depth);
     void Enable(GLenum cap);
     void Disable(GLenum cap);
     void EnableClientState(GLenum array);

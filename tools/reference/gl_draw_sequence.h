@@ -152,6 +152,25 @@ void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     }
 }
 
+// A glClear between draws (LAMPA_fixed_function 1.2 node "clear"): every channel written (glClear honours the
+// masks, GL 2.1 section 4.2.3, so they are opened first; the next draw sets its own again).
+template <class Gl>
+void clearBetweenDraws(Gl& gl, const ClearState& c, FragmentCalls& last) {
+    GLbitfield mask = 0;
+    if (c.color) {
+        if (last.colorMask != kAllChannels) gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        last.colorMask = kAllChannels;
+        gl.ClearColor(c.color->r, c.color->g, c.color->b, c.color->a);
+        mask |= GL_COLOR_BUFFER_BIT;
+    }
+    if (c.depth) {
+        gl.DepthMask(GL_TRUE);
+        gl.ClearDepth(*c.depth);
+        mask |= GL_DEPTH_BUFFER_BIT;
+    }
+    gl.Clear(mask);
+}
+
 // GL's mode for a primitive's index list (scene/scene.h Topology).
 inline GLenum glMode(Topology t) {
     switch (t) {
@@ -287,6 +306,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
                          draw.state);
         const ResolvedDraw r = resolveDraw(scene, draw, state);
         beginBlock(gl, Block::Draw, int(d), draw.nodeName);
+        if (draw.clear) clearBetweenDraws(gl, *draw.clear, fragment);
         setDrawState(gl, scene, r, draw, view, vulkan, fragment);
         textures.use(r.texture);  // GL_TEXTURE_2D only for textured draws
         bindVertexArrays(gl, p);
