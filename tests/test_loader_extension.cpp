@@ -281,9 +281,20 @@ TEST(LoaderExtension, NodeClearIsTheFirstDrawsClear) {
     EXPECT_EQ(s.draws[0].clear->color, glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
     EXPECT_EQ(s.draws[0].clear->depth, 0.5f);
     for (size_t d = 1; d < s.draws.size(); ++d) EXPECT_FALSE(s.draws[d].clear.has_value()) << d;
-    const Scene none = loadScene(nodeBlockScene({{"clear", {{"depth", 0}}}}).writeGltf(dir, "depth"));
+    EXPECT_FALSE(s.draws[0].clear->scissor.has_value());
+    const Scene none = loadScene(nodeBlockScene({{"clear", {{"depth", 0}, {"scissor", {-3, 2, 10, 0}}}}}).writeGltf(dir, "depth"));
     EXPECT_FALSE(none.draws[0].clear->color.has_value());
     EXPECT_EQ(none.draws[0].clear->depth, 0.0f);
+    EXPECT_EQ(none.draws[0].clear->scissor, glm::ivec4(-3, 2, 10, 0));
+}
+
+// 1.2 "scissor": scene and node; a node's replaces the scene's; off keeps no box.
+TEST(LoaderExtension, ScissorIsParsedForSceneAndNode) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene({{"scissor", {{"enabled", false}, {"box", {1, 2, 3, 4}}}}},
+                                             {{"scissor", {{"box", {-5, 10, 300, 20}}}}}).writeGltf(dir, "scissor"));
+    EXPECT_EQ(s.gl.scissor, (ScissorState{true, glm::ivec4(-5, 10, 300, 20)}));
+    EXPECT_EQ(resolveDraw(s, s.draws[0]).scissor, ScissorState{});
 }
 
 TEST(LoaderExtension, SceneLightsPickTheScenesSetInOrder) {
@@ -331,6 +342,11 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"clear", {{"depth", 1.5}}}}, w + ".clear.depth: must be in [0, 1] (glClearDepth clamps)"},
         {{{"clear", {{"color", {0, 0, 0, -1}}}}}, w + ".clear.color[3]: must be in [0, 1] (glClearColor clamps)"},
         {{{"clear", {{"stencil", 0}}}}, w + ".clear.stencil: unknown property"},
+        {{{"clear", {{"depth", 1}, {"scissor", {0, 0, 4}}}}}, w + ".clear.scissor: must be an array of 4 integers"},
+        {{{"scissor", {{"enabled", true}}}}, w + ".scissor.box: missing: GL_SCISSOR_TEST on needs the glScissor box"},
+        {{{"scissor", {{"box", {0, 0, -1, 4}}}}}, w + ".scissor.box[2]"},
+        {{{"scissor", {{"box", {0, 0.5, 1, 4}}}}}, w + ".scissor.box[1]"},
+        {{{"scissor", {{"test", true}}}}, w + ".scissor.test: unknown property"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

@@ -141,6 +141,13 @@ TEST(TracePrograms, PerVertexMaterialIsColourMaterial) { LAMPA_REQUIRE_RETRACE()
 TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", "", false, expectNoBlocks); }
 // glRect in every form (Mesa: a GL_QUADS glBegin), reversed corners, lit, immediate and in a list: 0 pixels.
 TEST(TracePrograms, Rectangles) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", "rect"); }
+// Colours outside [0, 1] (glColor and a client array; smooth, flat, a line, a point; lit without colour
+// material): each vertex clamped before interpolation as GL does. Refused before (xscreensaver crackberg,
+// cubetwist, surfaces, flurry).
+TEST(TracePrograms, ColoursOutsideTheUnitRangeAreClampedPerVertex) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_vertex_forms", "colours");
+}
 
 // GL state changed between draws (LAMPA_fixed_function 1.1 node blocks): a moved light, a light off, lighting off,
 // glCullFace, two-side and a second projection in one frame. The blocks must matter: the same scene with them
@@ -238,6 +245,30 @@ TEST(TracePrograms, ClearsBetweenDrawsAndAClearDepth) {
         EXPECT_NEAR(red(130, 130), 76.5, 1) << "the clear colour 0.3 under the blue quad";
         EXPECT_EQ(red(300, 220), 204) << "the grey quad elsewhere";
         EXPECT_EQ(red(230, 50), 204) << "the quad behind the grey one, after a clear under glDepthMask(GL_FALSE)";
+    });
+}
+
+// GL_SCISSOR_TEST per draw (LAMPA_fixed_function 1.2 "scissor"): boxes inside the window, across its edges, of
+// zero width and of one pixel, glScissor's GL_INVALID_VALUE ignored, lines and points in a box, clears within a
+// box between draws (node "clear" with "scissor"). Refused before; with the boxes ignored by the importer, or by
+// the renderer alone, 68,721 pixels off.
+TEST(TracePrograms, ScissorBoxesPerDrawAndClear) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_fragment", "scissor", true, [](const fs::path&, const std::string& scene, const Image& snap) {
+        nlohmann::json doc;
+        std::ifstream(scene) >> doc;
+        size_t boxes = 0, boxedClears = 0;
+        for (const nlohmann::json& node : doc["nodes"]) {
+            if (!node.contains("extensions") || !node["extensions"].contains("LAMPA_fixed_function")) continue;
+            const nlohmann::json& b = node["extensions"]["LAMPA_fixed_function"];
+            boxes += b.contains("scissor") && b["scissor"]["enabled"] == true;
+            boxedClears += b.contains("clear") && b["clear"].contains("scissor");
+        }
+        EXPECT_GE(boxes, 6u) << scene;
+        EXPECT_EQ(boxedClears, 2u) << scene;
+        const auto green = [&](int x, int y) { return int(snap.pixel(x, snap.height - 1 - y)[1]); };  // GL's y up
+        EXPECT_EQ(green(60, 60), 76) << "the red quad inside its box";
+        EXPECT_EQ(green(10, 10), 102) << "the backdrop outside it";
     });
 }
 

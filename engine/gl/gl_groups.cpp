@@ -30,7 +30,7 @@ constexpr Capability kCapabilities[] = {
     {0x0BD0, "DITHER", Use::NoEffect, [](GlGroups& g) -> bool& { return g.color.dither; }},
     {0x0BE2, "BLEND", Use::Drawn, [](GlGroups& g) -> bool& { return g.color.blend.enabled; }},
     {0x0BF2, "COLOR_LOGIC_OP", Use::Refused, [](GlGroups& g) -> bool& { return g.color.logicOpEnabled; }},
-    // Drawn: lampa draws with it on (a draw with the scissor test on is refused at the draw, gl_machine_state.cpp).
+    // Drawn: lampa draws with it on (LAMPA_fixed_function 1.2 "scissor").
     {0x0C11, "SCISSOR_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.scissor.test; }},
     {0x2A01, "POLYGON_OFFSET_POINT", Use::Refused, [](GlGroups& g) -> bool& { return g.polygon.offsetPoint; }},
     {0x2A02, "POLYGON_OFFSET_LINE", Use::Refused, [](GlGroups& g) -> bool& { return g.polygon.offsetLine; }},

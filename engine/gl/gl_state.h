@@ -136,11 +136,23 @@ struct PointState {
     bool operator==(const PointState&) const = default;
 };
 
-// A glClear between the draws of a frame (GL 2.1 section 4.2.3), of the whole framebuffer with every channel
-// written: the colour buffer to `color` and/or the depth buffer to `depth` (glClearDepth, in [0, 1]).
+// GL_SCISSOR_TEST with glScissor's box (GL 2.1 section 4.1.2): a fragment at window pixel (xw, yw) passes when
+// x <= xw < x + width and y <= yw < y + height, window pixels counted from the lower left as GL does; width
+// and height >= 0. GL's initial value: off (the box then matters not and is kept at 0).
+struct ScissorState {
+    bool enabled = false;
+    glm::ivec4 box{0, 0, 0, 0};  // x, y, width, height
+
+    bool operator==(const ScissorState&) const = default;
+};
+
+// A glClear between the draws of a frame (GL 2.1 section 4.2.3), every channel written: the colour buffer to
+// `color` and/or the depth buffer to `depth` (glClearDepth, in [0, 1]), within the scissor box `scissor`
+// (x, y, width, height as ScissorState's, GL_SCISSOR_TEST on) or the whole framebuffer.
 struct ClearState {
     std::optional<glm::vec4> color;
     std::optional<float> depth;
+    std::optional<glm::ivec4> scissor;
 
     bool operator==(const ClearState&) const = default;
 };
@@ -181,6 +193,7 @@ struct GlState {
     // "line", "point"); GL's defaults, which glTF's line and point meshes get.
     LineState line;
     PointState point;
+    ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (LAMPA_fixed_function 1.2 "scissor"); GL's default: off
 
     bool operator==(const GlState&) const = default;
 

@@ -269,10 +269,7 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i, bool asCalls) {
         const auto v = fetch(arrays_.color, i, "colour", failHere);
         glm::vec4 c(1.0f);  // size 3: alpha 1
         for (int k = 0; k < arrays_.color.size; ++k) c[k] = component(v[size_t(k)], arrays_.color.type);
-        // lampa's COLOR_0 is [0, 1] (the loader refuses others), as for glColor.
-        for (int k = 0; k < 4; ++k)
-            if (!(c[k] >= 0.0f && c[k] <= 1.0f)) fail(call, "a colour component outside [0, 1]: not supported");
-        state_.current.color = c;
+        state_.current.color = c;  // unclamped, as for glColor
         colorMaterialTrack();
     }
     if (arrays_.texCoord.enabled) {

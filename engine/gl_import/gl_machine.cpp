@@ -288,16 +288,31 @@ void GlMachine::onClear(const Context& c) {
     const trace::Call& call = c.call;
     const uint64_t mask = argUInt(call, 0);
     if (!collecting_) return;  // an earlier frame's pixels (collect())
-    // GL 2.1 section 4.2.3: glClear clears the buffers its mask names, honouring the masks: under
-    // glDepthMask(GL_FALSE) the depth buffer is not cleared, as if the bit were not given (xscreensaver
-    // hypnowheel, polytopes). lampa's clears write every channel of the whole framebuffer.
+    // GL 2.1 section 4.2.3: glClear clears the buffers its mask names, honouring the masks and the scissor
+    // box: under glDepthMask(GL_FALSE) the depth buffer is not cleared, as if the bit were not given
+    // (xscreensaver hypnowheel, polytopes). lampa's clears write every channel.
     const bool color = mask & GL_COLOR_BUFFER_BIT;
     const bool depth = (mask & GL_DEPTH_BUFFER_BIT) && state_.depth.mask;
     if (!color && !depth) return;
-    if (state_.scissor.test) fail(call, "a clear with GL_SCISSOR_TEST on: not supported");
     if (color && state_.color.colorMask != kAllChannels)
         fail(call, "a clear with glColorMask not all GL_TRUE: not supported");
     const float depthValue = float(state_.depth.clear);  // Mesa stores the clear depth as a float
+    ClearState next;
+    if (color) next.color = state_.color.clearColor;
+    if (depth) next.depth = depthValue;
+    // GL_SCISSOR_TEST limits the clear to the box, unless the box holds the whole window (the viewport at
+    // (0, 0), which is the scene's framebuffer) or was never set (GL's initial box is the window's).
+    if (state_.scissor.test && scissorBoxSet_) {
+        const glm::ivec4 b = state_.scissor.box, v = state_.viewport.box;
+        if (b.x > 0 || b.y > 0 || int64_t(b.x) + b.z < v.z || int64_t(b.y) + b.w < v.w) next.scissor = b;
+    }
+    if (next.scissor) {
+        // Outside the box the buffer keeps what it held: this frame's clear and draws, or the last frame's.
+        if ((color && !colorCleared_) || (depth && !depthCleared_))
+            fail(call, "a clear within the scissor box of a buffer this frame has not cleared whole: not supported");
+        pendClear(call, next);
+        return;
+    }
     if (frame_.draws.empty() || (color && depth)) {
         // Before the frame's first draw, or a clear of both buffers that leaves nothing of the draws before
         // it (they are dropped): the scene starts from this clear. lampa's scene starts from the clear colour
@@ -308,25 +323,42 @@ void GlMachine::onClear(const Context& c) {
             frameState_.reset();
             pendingClear_.reset();
         }
+        if (pendingClear_) {  // a pending clear (within a box) of the buffers this one clears whole is gone
+            if (color) pendingClear_->color.reset();
+            if (depth) pendingClear_->depth.reset();
+            if (!pendingClear_->color && !pendingClear_->depth) pendingClear_.reset();
+        }
         if (color) {
             colorCleared_ = true;
             frame_.clearColor = state_.color.clearColor;
         }
         if (depth) {
             depthCleared_ = true;
-            if (!pendingClear_) pendingClear_ = ClearState{};
-            pendingClear_->depth = depthValue;
-            if (depthValue == 1) pendingClear_->depth.reset();
-            if (!pendingClear_->color && !pendingClear_->depth) pendingClear_.reset();
+            if (depthValue != 1) pendClear(call, ClearState{.depth = depthValue});
         }
         return;
     }
-    // Between draws: the next draw runs this clear first (a later clear of the same buffer replaces it).
-    if (!pendingClear_) pendingClear_ = ClearState{};
-    if (color) pendingClear_->color = state_.color.clearColor;
-    if (depth) {
-        pendingClear_->depth = depthValue;
-        depthCleared_ = true;
+    // Between draws: the next draw runs this clear first.
+    if (depth) depthCleared_ = true;
+    pendClear(call, next);
+}
+
+// A clear the next recorded draw runs first (ImportedDraw::clear). A later clear with the same box replaces
+// the buffers it names; one of the whole framebuffer replaces an earlier one it covers; anything else (two
+// boxes with no draw between) is refused.
+void GlMachine::pendClear(const trace::Call& call, const ClearState& next) {
+    if (!pendingClear_) {
+        pendingClear_ = next;
+        return;
+    }
+    ClearState& p = *pendingClear_;
+    if (p.scissor == next.scissor) {
+        if (next.color) p.color = next.color;
+        if (next.depth) p.depth = next.depth;
+    } else if (!next.scissor && (next.color || !p.color) && (next.depth || !p.depth)) {
+        p = next;
+    } else {
+        fail(call, "clears within different scissor boxes with no draw between them: not supported");
     }
 }
 

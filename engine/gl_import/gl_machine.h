@@ -209,6 +209,7 @@ private:
     void onListBase(const Context& c);
     void onDeleteLists(const Context& c);
     void onClear(const Context& c);
+    void pendClear(const trace::Call& call, const ClearState& next);
     void onClearColor(const Context& c);
     void onClearDepth(const Context& c);
     void onDrawBuffer(const Context& c);
@@ -287,6 +288,7 @@ private:
     // glMaterial between the vertices of draw `d` as GL_COLOR_MATERIAL of the one channel that varies (its
     // vertex colours replaced by their materials); false where more varies (gl_machine_state.cpp end()).
     bool perVertexMaterial(ImportedDraw& d) const;
+    void clampVertexColours(const trace::Call& call, ImportedDraw& d) const;
     // Client arrays and array draws (client_arrays.cpp).
     // typeOk: the array's types (GL 2.1 table 2.4); minSize: its fewest components.
     void arrayPointer(const trace::Call& call, ClientArray& array, int size, uint64_t type, int64_t stride,
@@ -319,6 +321,7 @@ private:
     bool colorCleared_ = false, depthCleared_ = false;
     // The clears since the last recorded draw that the next one must run first (ImportedDraw::clear).
     std::optional<ClearState> pendingClear_;
+    bool scissorBoxSet_ = false;  // glScissor called: the box is the program's, not the window's (unknown)
     // glBegin in progress.
     std::optional<PrimitiveMode> begun_;
     uint64_t beginCall_ = 0;

@@ -318,10 +318,7 @@ void GlMachine::onColor(const Context& c) {
     const std::vector<double> v = argValues(c.call, 0, f.count, f.vector);
     glm::vec4 colour(1.0f);
     for (size_t i = 0; i < f.count; ++i) colour[int(i)] = convertComponent(f.type, v[i]);
-    // lampa's COLOR_0 is [0, 1] (the loader refuses others); GL keeps the unclamped current colour.
-    for (int i = 0; i < 4; ++i)
-        if (!(colour[i] >= 0.0f && colour[i] <= 1.0f)) fail(c.call, "a colour component outside [0, 1]: not supported");
-    state_.current.color = colour;
+    state_.current.color = colour;  // unclamped, as GL keeps it (end() clamps the drawn vertices)
     colorMaterialTrack();
 }
 
@@ -383,13 +380,15 @@ void GlMachine::onDepthFunc(const Context& c) {
 
 void GlMachine::onDepthMask(const Context& c) { state_.depth.mask = argUInt(c.call, 0) != 0; }
 
-// Scissor, line and point state: kept (pushed, popped, shown by --state-at) but used by nothing lampa draws
-// yet: the switches that turn it on are refused (gl/gl_groups.cpp), or lines and points are. Here and in the
-// blend, colour-mask and alpha-function handlers below, a value GL rejects (GL_INVALID_ENUM,
-// GL_INVALID_VALUE) leaves the state as it was, as in GL.
+// Scissor, line and point state. Here and in the blend, colour-mask and alpha-function handlers below, a value
+// GL rejects (GL_INVALID_ENUM, GL_INVALID_VALUE: glScissor's negative width or height) leaves the state as it
+// was, as in GL.
 void GlMachine::onScissor(const Context& c) {
     const auto i = [&](size_t k) { return int(c.call.args.at(k).toSInt()); };
-    if (i(2) >= 0 && i(3) >= 0) state_.scissor.box = glm::ivec4(i(0), i(1), i(2), i(3));
+    if (i(2) >= 0 && i(3) >= 0) {
+        state_.scissor.box = glm::ivec4(i(0), i(1), i(2), i(3));
+        scissorBoxSet_ = true;
+    }
 }
 
 void GlMachine::onLineWidth(const Context& c) {
@@ -484,7 +483,29 @@ GlState GlMachine::drawState() const {
     if (state_.color.blend.enabled) s.blend = state_.color.blend;
     if (state_.color.colorMask != kAllChannels) s.colorMask = state_.color.colorMask;
     if (state_.color.alphaTest) s.alphaTest = AlphaTestState{true, state_.color.alphaFunc, state_.color.alphaRef};
+    // GL_SCISSOR_TEST with the program's glScissor box; before any glScissor the box is the window's (GL's
+    // initial value, Mesa's at the first MakeCurrent), which the scene's framebuffer is: no limit.
+    if (state_.scissor.test && scissorBoxSet_) s.scissor = ScissorState{true, state_.scissor.box};
     return s;
+}
+
+// GL keeps the current colour unclamped; the vertex colour is clamped to [0, 1] per vertex, before
+// interpolation (GL 2.1 section 2.14.9 with GL_CLAMP_VERTEX_COLOR's default; llvmpipe: the draw module's
+// clamp_vertex_color). With lighting off the colour is that output: clamping it here is GL's pixels, and
+// lampa's COLOR_0 is [0, 1]. Lit without colour material it is unused. Under GL_COLOR_MATERIAL it is the
+// material, unclamped (ffvertex_prog.c reads the input as it is): refused.
+void GlMachine::clampVertexColours(const trace::Call& call, ImportedDraw& d) const {
+    const auto inside = [](const glm::vec4& c) {
+        return c.r >= 0 && c.r <= 1 && c.g >= 0 && c.g <= 1 && c.b >= 0 && c.b <= 1 && c.a >= 0 && c.a <= 1;
+    };
+    bool all = true;
+    for (const ImportVertex& v : d.vertices) all = all && inside(v.color);
+    if (all) return;
+    for (const ImportVertex& v : d.vertices)
+        if (glm::any(glm::isnan(v.color))) fail(call, "a colour component that is not a number: not supported");
+    if (state_.lighting.enabled && state_.lighting.colorMaterial.enabled)
+        fail(call, "a colour component outside [0, 1] under GL_COLOR_MATERIAL (the material, unclamped): not supported");
+    for (ImportVertex& v : d.vertices) v.color = glm::clamp(v.color, 0.0f, 1.0f);
 }
 
 bool GlMachine::perVertexMaterial(ImportedDraw& d) const {
@@ -589,7 +610,6 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     const glm::ivec4& viewport = state_.viewport.box;
     if (viewport.x != 0 || viewport.y != 0 || viewport.z < 1 || viewport.w < 1)
         fail(call, "a viewport not at (0, 0): not supported");
-    if (state_.scissor.test) fail(call, "drawing with GL_SCISSOR_TEST on: not supported");
     const bool linesOrPoints = isLineOrPoint(mode);
     // Antialiased lines and points (coverage as alpha) are not drawn yet: llvmpipe's smooth-line rasteriser
     // is not the one lavapipe's Bresenham mode reaches (docs/trace-import.md "Lines and points").
@@ -650,6 +670,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.material = drawMaterial();
     d.shadeModel = state_.lighting.shadeModel;
     d.colorsMatter = !state_.lighting.enabled || state_.lighting.colorMaterial.enabled;
+    clampVertexColours(call, d);
     bool mixed = linesOrPoints && beginMaterials_.size() > 1;  // no triangle boundaries to split at
     for (size_t t = 0; !mixed && beginMaterials_.size() > 1 && t < d.indices.size(); t += 3) {
         const uint32_t version = vertexMaterial_[d.indices[t]];

@@ -116,6 +116,13 @@ json blendJson(const BlendState& b) {
             {"equation", toString(b.equationRGB)}, {"equationAlpha", toString(b.equationAlpha)}, {"color", vec4(b.color)}};
 }
 
+// 1.2 "scissor": GL_SCISSOR_TEST and, when on, the glScissor box.
+json scissorJson(const ScissorState& s) {
+    json j = {{"enabled", s.enabled}};
+    if (s.enabled) j["box"] = {s.box.x, s.box.y, s.box.z, s.box.w};
+    return j;
+}
+
 json alphaTestJson(const AlphaTestState& a) {
     return {{"enabled", a.enabled}, {"func", toString(a.func)}, {"ref", a.ref}};
 }
@@ -149,10 +156,12 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
         b["line"] = l;
     }
     if (a.point != s.point) b["point"] = {{"size", a.point.size}};  // 1.2: glPointSize
+    if (a.scissor != s.scissor) b["scissor"] = scissorJson(a.scissor);
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
         if (d.clear->color) c["color"] = vec4(*d.clear->color);
         if (d.clear->depth) c["depth"] = double(*d.clear->depth);
+        if (d.clear->scissor) c["scissor"] = {d.clear->scissor->x, d.clear->scissor->y, d.clear->scissor->z, d.clear->scissor->w};
         b["clear"] = c;
     }
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
@@ -323,6 +332,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.blend) sceneExt["blend"] = blendJson(*gl.blend);
     if (gl.colorMask) sceneExt["colorMask"] = *gl.colorMask;
     if (gl.alphaTest) sceneExt["alphaTest"] = alphaTestJson(*gl.alphaTest);
+    if (gl.scissor.enabled) sceneExt["scissor"] = scissorJson(gl.scissor);
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

@@ -159,11 +159,36 @@ PointState parsePoint(const Ctx& c, const std::string& w, const json& v) {
     return p;
 }
 
+// A glScissor box: [x, y, width, height] in window pixels from the lower left, width and height >= 0
+// (glScissor's GL_INVALID_VALUE otherwise); the range keeps x + width within an int.
+glm::ivec4 parseScissorBox(const Ctx& c, const std::string& w, const json& v) {
+    if (!v.is_array() || v.size() != 4) c.fail(w, "must be an array of 4 integers [x, y, width, height]");
+    constexpr int kMax = 1 << 30;
+    glm::ivec4 b;
+    for (int i = 0; i < 4; ++i)
+        b[i] = c.integer(v[size_t(i)], w + "[" + std::to_string(i) + "]", i < 2 ? -kMax : 0, kMax);
+    return b;
+}
+
+// LAMPA_fixed_function 1.2 "scissor": glEnable(GL_SCISSOR_TEST) (on unless "enabled" says false) with
+// glScissor(box); a box is needed when it is on.
+ScissorState parseScissor(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"enabled", "box"});
+    ScissorState s;
+    s.enabled = v.contains("enabled") ? c.boolean(v["enabled"], w + ".enabled") : true;
+    if (v.contains("box")) s.box = parseScissorBox(c, w + ".box", v["box"]);
+    else if (s.enabled) c.fail(w + ".box", "missing: GL_SCISSOR_TEST on needs the glScissor box");
+    if (!s.enabled) s.box = glm::ivec4(0);  // off: the box matters not (gl_state.h ScissorState)
+    return s;
+}
+
 // LAMPA_fixed_function 1.2 node "clear": glClear before the node's draws, of the colour buffer to "color"
-// (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]); one at least.
+// (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]); one at least;
+// within the box "scissor" (GL_SCISSOR_TEST on) when given.
 ClearState parseClear(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"color", "depth"});
+    c.fields(w, v, {"color", "depth", "scissor"});
     ClearState k;
+    if (v.contains("scissor")) k.scissor = parseScissorBox(c, w + ".scissor", v["scissor"]);
     if (v.contains("color")) {
         const glm::vec4 cc = c.color(w + ".color", v["color"]);
         for (int i = 0; i < 4; ++i)
@@ -193,7 +218,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -220,6 +245,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("alphaTest")) gl.alphaTest = parseAlphaTest(c, w + ".alphaTest", v["alphaTest"]);
     if (v.contains("line")) gl.line = parseLine(c, w + ".line", v["line"]);
     if (v.contains("point")) gl.point = parsePoint(c, w + ".point", v["point"]);
+    if (v.contains("scissor")) gl.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -241,7 +267,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -267,6 +293,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("line")) b.line = parseLine(c, w + ".line", v["line"]);
     if (v.contains("point")) b.point = parsePoint(c, w + ".point", v["point"]);
     if (v.contains("clear")) b.clear = parseClear(c, w + ".clear", v["clear"]);
+    if (v.contains("scissor")) b.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
     return b;
 }
 

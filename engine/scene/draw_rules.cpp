@@ -37,6 +37,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.alphaTest) gl.alphaTest = *b.alphaTest;
     if (b.line) gl.line = *b.line;
     if (b.point) gl.point = *b.point;
+    if (b.scissor) gl.scissor = *b.scissor;
     return gl;
 }
 
@@ -91,6 +92,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     r.line.width = std::clamp(r.line.width, gl_limits::kMinLineWidth, gl_limits::kMaxLineWidth);
     r.point = gl.point;
     r.point.size = std::clamp(r.point.size, gl_limits::kMinPointSize, gl_limits::kMaxPointSize);
+    r.scissor = gl.scissor;
     return r;
 }
 

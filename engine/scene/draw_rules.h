@@ -26,6 +26,7 @@ struct ResolvedDraw {
     Topology topology = Topology::Triangles;   // the primitive's: cull mode and two-sidedness act on triangles only
     LineState line;    // glLineWidth (clamped to GL's range), glLineStipple
     PointState point;  // glPointSize (clamped to GL's range)
+    ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (1.2; GL's default: off)
 };
 
 // Rules (docs/LAMPA_fixed_function.md):
@@ -43,6 +44,7 @@ struct ResolvedDraw {
 //   lampa's rule (gl_state.h sceneDepth / sceneBlend): GL_LESS with writes, blending only for glTF BLEND.
 // - line, point: the draw's GL state's (1.2; GL's defaults unless set), width and size clamped to llvmpipe's
 //   range (gl/gl_limits.h), as GL clamps them at rasterisation.
+// - scissor: the draw's GL state's (1.2; off unless set).
 // - alphaTest: the draw's GL state's (1.2) when set; unset, rule A2: glAlphaFunc(GL_GEQUAL, alphaCutoff) for
 //   MASK, off otherwise.
 // `gl` is the draw's GL state (drawGlState); the two-argument form computes it.

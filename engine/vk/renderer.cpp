@@ -31,6 +31,16 @@ LineState stippleOnly(LineState l) {
     return l;
 }
 
+// A GL window box (x, y, width, height, y from the bottom row: glScissor's) as the framebuffer rectangle it
+// covers in Vulkan's top-down rows (the viewport flips y: GL row y is row H - 1 - y), clipped to the
+// framebuffer; an empty box is {0, 0, 0, 0}.
+VkRect2D windowRect(const glm::ivec4& b, VkExtent2D e) {
+    const int64_t W = e.width, H = e.height;
+    const int64_t x0 = std::clamp<int64_t>(b.x, 0, W), x1 = std::clamp<int64_t>(int64_t(b.x) + b.z, 0, W);
+    const int64_t y0 = std::clamp<int64_t>(b.y, 0, H), y1 = std::clamp<int64_t>(int64_t(b.y) + b.w, 0, H);
+    if (x1 <= x0 || y1 <= y0) return VkRect2D{{0, 0}, {0, 0}};
+    return VkRect2D{{int32_t(x0), int32_t(H - y1)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+}
 
 }  // namespace
 
@@ -203,9 +213,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 pipelineUs += more.elapsedUs();
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
             }
-            if (d.clear) {
-                // glClear between draws (GL 2.1 section 4.2.3: the whole framebuffer, every channel): lavapipe
-                // clears with the packing llvmpipe's glClear uses (util_pack_color), as the frame's first clear.
+            if (d.clear && !(d.clear->scissor && windowRect(*d.clear->scissor, t.extent).extent.width == 0)) {
+                // glClear between draws (GL 2.1 section 4.2.3: every channel, within the scissor box when the
+                // test is on; an empty box clears nothing): lavapipe clears with the packing llvmpipe's glClear
+                // uses (util_pack_color), as the frame's first clear.
                 VkClearAttachment att[2];
                 uint32_t n = 0;
                 if (d.clear->color) {
@@ -215,8 +226,15 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 }
                 if (d.clear->depth)
                     att[n++] = {.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT, .clearValue = {.depthStencil = {*d.clear->depth, 0}}};
-                const VkClearRect rect{.rect = {{0, 0}, t.extent}, .baseArrayLayer = 0, .layerCount = 1};
+                const VkRect2D box = d.clear->scissor ? windowRect(*d.clear->scissor, t.extent) : VkRect2D{{0, 0}, t.extent};
+                const VkClearRect rect{.rect = box, .baseArrayLayer = 0, .layerCount = 1};
                 vkCmdClearAttachments(cmd, n, att, 1, &rect);
+            }
+            // GL_SCISSOR_TEST (GL 2.1 section 4.1.2) as the dynamic scissor: the framebuffer without the test.
+            const VkRect2D box = d.scissor.enabled ? windowRect(d.scissor.box, t.extent) : VkRect2D{{0, 0}, t.extent};
+            if (std::memcmp(&box, &scissor, sizeof box) != 0) {
+                scissor = box;
+                vkCmdSetScissor(cmd, 0, 1, &scissor);
             }
             vkCmdSetCullMode(cmd, toVk(d.cull));
             vkCmdSetFrontFace(cmd, toVk(d.frontFace));

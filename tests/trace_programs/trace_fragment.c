@@ -6,7 +6,9 @@
  * (0.5 * 255 is a tie for the 8-bit rounding), 0.6 and 1.5 (glAlphaFunc clamps it to 1), over alpha
  * gradients, lit and unlit, one function changed between draws of one frame. `trace_fragment clears`: glClear
  * between draws, of colour and depth (what was drawn is gone), of depth only, of colour only (the depths stay),
- * of depth under glDepthMask(GL_FALSE) (nothing), and a glClearDepth other than 1. */
+ * of depth under glDepthMask(GL_FALSE) (nothing), and a glClearDepth other than 1. `trace_fragment scissor`:
+ * GL_SCISSOR_TEST per draw with boxes inside, across the window's edges, of zero width, one pixel, and
+ * glScissor's GL_INVALID_VALUE (ignored); lines and points in a box; clears within a box between draws. */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -79,9 +81,56 @@ static void drawClears(int frame) {
     quad(200, 20, 60, 60, -4.5f, 0.9f, 0.1f, 0.9f, 1); /* 0.725 behind 0.7: not drawn */
 }
 
+static void drawScissor(int frame) {
+    trace_frame_start();
+    quad(0, 0, 320, 240, -5, 0.2f, 0.4f, 0.3f, 1);        /* the backdrop, the test off */
+    glEnable(GL_SCISSOR_TEST);                              /* the box the last frame left */
+    quad(280, 200, 40, 40, -4, 0.9f, 0.9f, 0.2f, 1);
+    glScissor(20, 30, 100, 80);
+    quad(0, 0, 320, 240, 0, 0.9f, 0.3f, 0.2f, 1);          /* only the box */
+    glScissor(250 + frame, -20, 400, 100);                  /* across the right and bottom edges */
+    quad(0, 0, 320, 240, 1, 0.2f, 0.3f, 0.9f, 1);
+    glScissor(10, 150, 0, 50);                              /* zero width: nothing drawn */
+    quad(0, 0, 320, 240, 2, 1, 1, 1, 1);
+    glScissor(10, 150, -5, 50);                             /* GL_INVALID_VALUE: the box stays */
+    quad(0, 0, 320, 240, 2, 1, 1, 1, 1);
+    glScissor(160, 120, 1, 1);                              /* one pixel */
+    quad(0, 0, 320, 240, 2, 1, 0, 1, 1);
+    glScissor(130, 140, 90, 60);                            /* lines and points in a box */
+    glColor3f(1, 1, 1);
+    glLineWidth(3);
+    glBegin(GL_LINES);
+    for (int i = 0; i < 8; ++i) {
+        glVertex3f(100.0f + 17.0f * (float)i, 130, 3);
+        glVertex3f(140.0f + 11.0f * (float)i, 215, 3);
+    }
+    glEnd();
+    glLineWidth(1);
+    glPointSize(5);
+    glBegin(GL_POINTS);
+    for (int i = 0; i < 10; ++i) glVertex3f(120.0f + 11.3f * (float)i, 135.0f + 7.1f * (float)i, 3);
+    glEnd();
+    glPointSize(1);
+    /* Clears within a box between draws: colour and depth, then a farther quad drawn into it only. */
+    glScissor(40, 140, 70, 60);
+    glClearColor(0.6f, 0.1f, 0.5f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glScissor(0, 0, 320, 240);                              /* the whole window: no limit */
+    quad(30, 130, 100, 90, -6, 0.9f, 0.6f, 0.1f, 1);        /* behind the backdrop: inside the cleared box only */
+    glScissor(200, 30, 50, 50);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    quad(180, 10, 100, 90, -6, 0.1f, 0.9f, 0.9f, 1);        /* only where depth was cleared */
+    glScissor(290, 210, 30, 30);                            /* for the next frame's first scissored draw */
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 'a') {
         drawAlpha(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 's') {
+        drawScissor(frame);
         return;
     }
     if (argc > 1 && argv[1][0] == 'c') {

@@ -44,9 +44,57 @@ static void drawRects(int frame) {
     glRecti(310, 230, 240, 120); /* reversed both ways: the front face again */
 }
 
+/* `trace_vertex_forms colours`: colour components outside [0, 1] (GL keeps the current colour unclamped and
+ * clamps each vertex's colour before interpolation, GL 2.1 section 2.14.9), immediate and from a client array,
+ * smooth and flat, a line and a point; lit without colour material (the colour unused). */
+static void drawColours(int frame) {
+    trace_frame_start();
+    glBegin(GL_TRIANGLES);
+    glColor3f(2.0f, -1.0f, 0.5f); glVertex2f(10, 10);
+    glColor3f(-0.5f, 3.0f, 0.25f + 0.1f * (float)frame); glVertex2f(150, 10);
+    glColor4f(0.5f, 0.5f, 1.5f, -2.0f); glVertex2f(80, 110);
+    glEnd();
+    static const GLfloat verts[6] = {170, 10, 310, 10, 240, 110};
+    static const GLfloat cols[9] = {1.8f, 0.2f, -0.3f, 0.1f, -4.0f, 2.5f, 0.6f, 1.0001f, 0.4f};
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, verts);
+    glColorPointer(3, GL_FLOAT, 0, cols);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glShadeModel(GL_FLAT);
+    glColor3f(5.0f, 0.3f, -5.0f);
+    glRectf(10, 130, 100, 220);
+    glShadeModel(GL_SMOOTH);
+    glLineWidth(3);
+    glBegin(GL_LINES);
+    glColor3f(-1, 2, 2); glVertex2f(110, 130);
+    glColor3f(2, -1, 0.5f); glVertex2f(200, 220);
+    glEnd();
+    glLineWidth(1);
+    glPointSize(6);
+    glBegin(GL_POINTS);
+    glColor3f(1.5f, 1.5f, -0.5f); glVertex2f(150.5f, 200.5f);
+    glEnd();
+    glPointSize(1);
+    static const GLfloat pos[4] = {0.2f, 0.4f, 1.0f, 0.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glNormal3f(0, 0, 1);
+    glColor3f(4, 4, -4);
+    glRectf(220, 130, 310, 220);
+    glDisable(GL_LIGHTING);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 'r') {
         drawRects(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 'c') {
+        drawColours(frame);
         return;
     }
     trace_frame_start();

@@ -240,6 +240,10 @@ void CallWriter::LineStipple(GLint factor, GLushort pattern) {
     std::snprintf(pat, sizeof pat, "0x%04X", unsigned(pattern));
     line("glLineStipple(" + std::to_string(factor) + ", " + pat + ");");
 }
+void CallWriter::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+    line("glScissor(" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(width) + ", " +
+         std::to_string(height) + ");");
+}
 void CallWriter::PointSize(GLfloat size) { line("glPointSize(" + num(size) + ");"); }
 void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
     throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");

@@ -131,7 +131,18 @@ struct FragmentCalls {
     ColorMask colorMask = kAllChannels;
     LineState line;    // GL's initial line and point state (gl_state.h)
     PointState point;
+    ScissorState scissor;  // GL's initial: off
 };
+
+// GL_SCISSOR_TEST and glScissor (GL 2.1 section 4.1.2), only where they change (a scene without 1.2 scissor
+// state makes exactly the calls it always made). GL's window box in both conventions: the vulkan one flips y
+// twice, so the picture and the window's rows stay where GL's are.
+template <class Gl>
+void setScissor(Gl& gl, const ScissorState& s, FragmentCalls& last) {
+    if (s.enabled != last.scissor.enabled) setEnabled(gl, GL_SCISSOR_TEST, s.enabled);
+    if (s.enabled && s.box != last.scissor.box) gl.Scissor(s.box.x, s.box.y, s.box.z, s.box.w);
+    last.scissor = s;
+}
 
 // GL 2.1 sections 3.3, 3.4: glLineWidth, GL_LINE_STIPPLE with glLineStipple, glPointSize, for the draws that
 // rasterise them (resolveDraw clamped width and size as GL does), and only where they change, so a scene of
@@ -156,6 +167,7 @@ void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
 // masks, GL 2.1 section 4.2.3, so they are opened first; the next draw sets its own again).
 template <class Gl>
 void clearBetweenDraws(Gl& gl, const ClearState& c, FragmentCalls& last) {
+    setScissor(gl, c.scissor ? ScissorState{true, *c.scissor} : ScissorState{}, last);  // glClear honours it
     GLbitfield mask = 0;
     if (c.color) {
         if (last.colorMask != kAllChannels) gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -201,6 +213,7 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     if (r.depth.func != last.depth.func) gl.DepthFunc(glEnum(r.depth.func));
     const ColorMask& m = r.colorMask;
     if (m != last.colorMask) gl.ColorMask(m[0], m[1], m[2], m[3]);
+    setScissor(gl, r.scissor, last);
     last.depth = r.depth;
     last.blend = r.blend;
     last.colorMask = r.colorMask;
