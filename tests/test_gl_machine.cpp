@@ -139,8 +139,8 @@ TEST(GlGroups, EnableRefusalsNameTheCapability) {
     EXPECT_EQ(t.refusal("glEnable", {u(GL_CLIP_PLANE0 + 3)}), "t.trace: call 2 glEnable: GL_CLIP_PLANE3: not supported");
     EXPECT_EQ(t.refusal("glEnable", {u(0x1234)}), "t.trace: call 3 glEnable: 0x1234: not supported");
     EXPECT_EQ(t.refusal("glDisable", {u(GL_FOG)}), "");  // off already: nothing changes
-    EXPECT_EQ(t.refusal("glEnable", {u(GL_LINE_SMOOTH)}), "");  // no effect on what lampa draws
-    EXPECT_TRUE(t.m.state().line.smooth);
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_POINT_SMOOTH)}), "");  // refused at a point draw only
+    EXPECT_TRUE(t.m.state().point.smooth);
 }
 
 TEST(GlGroups, PopAttribRestoresTheGroupsOfItsMaskOnly) {

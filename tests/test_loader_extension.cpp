@@ -262,13 +262,14 @@ TEST(LoaderExtension, AlphaTestIsParsedAndWinsOverTheMaskRule) {
 // scene's, and the draw gets them clamped to GL's range [1, 255] (gl/gl_limits.h).
 TEST(LoaderExtension, LineAndPointStateIsParsedAndClamped) {
     TempDir dir;
-    const json block = {{"line", {{"width", 300}, {"stipple", {{"factor", 3}, {"pattern", 0xF0F0}}}}}, {"point", {{"size", 0.25}}}};
+    const json block = {{"line", {{"width", 300}, {"stipple", {{"factor", 3}, {"pattern", 0xF0F0}}}, {"smooth", true}}},
+                        {"point", {{"size", 0.25}}}};
     const json scene = {{"line", {{"width", 2.5}}}, {"point", {{"size", 4}}}};
     const Scene s = loadScene(nodeBlockScene(block, scene).writeGltf(dir, "line"));
     EXPECT_EQ(s.gl.line, (LineState{2.5f, false, 1, 0xFFFF}));
     EXPECT_EQ(s.gl.point, (PointState{4.0f}));
     const ResolvedDraw rd = resolveDraw(s, s.draws[0]);
-    EXPECT_EQ(rd.line, (LineState{255.0f, true, 3, 0xF0F0}));
+    EXPECT_EQ(rd.line, (LineState{255.0f, true, 3, 0xF0F0, true}));
     EXPECT_EQ(rd.point, (PointState{1.0f}));
 }
 
@@ -336,7 +337,7 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"line", {{"width", 0}}}}, w + ".line.width: must be positive (glLineWidth)"},
         {{{"line", {{"stipple", {{"factor", 257}}}}}}, w + ".line.stipple.factor"},
         {{{"line", {{"stipple", {{"pattern", 65536}}}}}}, w + ".line.stipple.pattern"},
-        {{{"line", {{"smooth", true}}}}, w + ".line.smooth: unknown property"},
+        {{{"line", {{"smooth", 1}}}}, w + ".line.smooth: not a boolean"},
         {{{"point", {{"size", -1}}}}, w + ".point.size: must be positive (glPointSize)"},
         {{{"clear", json::object()}}, w + ".clear: clears nothing: give color, depth or both"},
         {{{"clear", {{"depth", 1.5}}}}, w + ".clear.depth: must be in [0, 1] (glClearDepth clamps)"},

@@ -282,6 +282,22 @@ TEST(TracePrograms, LinesEveryModeWidthAndStipple) { LAMPA_REQUIRE_RETRACE(); ex
 // two-sided lighting, from an array: 0 pixels (without fixed_function.vert's move to GL's square, 1,276).
 TEST(TracePrograms, PointsEverySize) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lines", "points"); }
 
+// GL_LINE_SMOOTH with blending: widths 0.5 (clamped to 1) to 4 at every angle, strips stippled and lit, a line
+// depth-tested through a quad: 0 pixels with lavapipe's smooth lines (llvmpipe's antialiased GL lines); with
+// Bresenham lines instead, 10,507 pixels off. Refused before.
+TEST(TracePrograms, SmoothLinesAreLlvmpipesAntialiasedLines) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_lines", "smooth", false, [](const fs::path&, const std::string& scene, const Image&) {
+        nlohmann::json doc;
+        std::ifstream(scene) >> doc;
+        size_t smooth = 0;
+        for (const nlohmann::json& node : doc["nodes"])
+            if (node.contains("extensions") && node["extensions"]["LAMPA_fixed_function"].contains("line"))
+                smooth += node["extensions"]["LAMPA_fixed_function"]["line"].value("smooth", false);
+        EXPECT_GE(smooth, 8u) << scene;
+    });
+}
+
 TEST(TracePrograms, ClientArraysAndAttributeStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays"); }
 
 // Array draws and glArrayElement compiled into display lists (GL_COMPILE in frame 0, called in frame 2 with the

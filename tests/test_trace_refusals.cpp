@@ -397,11 +397,11 @@ TEST_F(TraceRefusals, AnEarlierFramesClearsAndDrawsDoNotBlockALaterFrame) {
 }
 
 // Line and point state changes no pixel of the triangles lampa draws (it acts on line and point draws, and
-// GL_LINE_SMOOTH only refuses those), and glPolygonMode(GL_FILL) is the default; GL_LINE polygons are refused.
+// GL_POINT_SMOOTH only refuses those), and glPolygonMode(GL_FILL) is the default; GL_LINE polygons are refused.
 TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
-    constexpr uint64_t kFrontAndBack = 0x0408, kFill = 0x1B02, kLine = 0x1B01, kLineSmooth = 0x0B20;
+    constexpr uint64_t kFrontAndBack = 0x0408, kFill = 0x1B02, kLine = 0x1B01, kPointSmooth = 0x0B10;
     SyntheticTrace t;
-    t.start().call("glLineWidth", {2.0}).call("glPointSize", {3.0}).call("glEnable", {kLineSmooth});
+    t.start().call("glLineWidth", {2.0}).call("glPointSize", {3.0}).call("glEnable", {kPointSmooth});
     t.call("glPolygonMode", {kFrontAndBack, kFill});
     t.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
     t.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
@@ -631,10 +631,10 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     t.start().call("glPushAttrib", {0x2000ull}).call("glDisable", {0x0B71ull}).call("glPopAttrib");  // depth test back on
     const uint64_t fog = t.next();
     t.call("glFogfv", {0x0B66ull, std::vector<float>{1, 0, 0, 1}});
-    t.call("glEnable", {0x0B20ull});  // GL_LINE_SMOOTH: antialiased lines are refused at their draw
-    t.call("glBegin", {1ull}).call("glVertex3f", {0.0, 0.0, 0.0}).call("glVertex3f", {1.0, 1.0, 0.0});
+    t.call("glEnable", {0x0B10ull});  // GL_POINT_SMOOTH: antialiased points are refused at their draw
+    t.call("glBegin", {0ull}).call("glVertex3f", {0.0, 0.0, 0.0}).call("glVertex3f", {1.0, 1.0, 0.0});
     const uint64_t linesEnd = t.next();
-    t.call("glEnd").call("glDisable", {0x0B20ull}).call("glBegin", {kTriangles});
+    t.call("glEnd").call("glDisable", {0x0B10ull}).call("glBegin", {kTriangles});
     for (double x : {-1.0, 1.0, 0.0}) t.call("glVertex3f", {x, x == 0.0 ? 1.0 : -1.0, 0.0});
     t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(t, "call " + std::to_string(fog) + " glFogfv: not supported");
@@ -642,7 +642,7 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --skip-unsupported");
     ASSERT_EQ(r.status, 0) << r.output;
     const std::string fogLine = "call " + std::to_string(fog) + " glFogfv: not supported";
-    const std::string linesLine = "call " + std::to_string(linesEnd) + " glEnd: GL_LINE_SMOOTH: not supported";
+    const std::string linesLine = "call " + std::to_string(linesEnd) + " glEnd: GL_POINT_SMOOTH: not supported";
     for (const std::string& l : {fogLine, linesLine})
         EXPECT_NE(r.output.find("skipped: " + l + "\n"), std::string::npos) << l << "\n" << r.output;
     EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;

@@ -137,10 +137,8 @@ struct FogGroup {
     bool operator==(const FogGroup&) const = default;
 };
 
-// GL_LINE_BIT (table 6.14): the per-draw part (gl_state.h LineState) and the smoothing switch.
+// GL_LINE_BIT (table 6.14): the per-draw part, all of it (gl_state.h LineState).
 struct LineGroup : LineState {
-    bool smooth = false;  // GL_LINE_SMOOTH
-
     bool operator==(const LineGroup&) const = default;
 };
 

@@ -117,13 +117,14 @@ struct AlphaTestState {
 };
 
 // The rasterisation of lines (GL 2.1 section 3.4): glLineWidth (a positive width; GL_INVALID_VALUE otherwise),
-// GL_LINE_STIPPLE with glLineStipple's factor (clamped to [1, 256]) and pattern (bit 0 first). GL's initial
-// values; gl_groups.h LineGroup adds GL_LINE_SMOOTH.
+// GL_LINE_STIPPLE with glLineStipple's factor (clamped to [1, 256]) and pattern (bit 0 first); GL_LINE_SMOOTH
+// (GL 2.1 section 3.4.2: antialiased, the coverage in the fragment's alpha). GL's initial values.
 struct LineState {
     float width = 1;
     bool stipple = false;  // GL_LINE_STIPPLE
     int32_t stippleFactor = 1;
     uint16_t stipplePattern = 0xFFFF;
+    bool smooth = false;  // GL_LINE_SMOOTH
 
     bool operator==(const LineState&) const = default;
 };

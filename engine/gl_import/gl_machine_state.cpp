@@ -611,10 +611,8 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if (viewport.x != 0 || viewport.y != 0 || viewport.z < 1 || viewport.w < 1)
         fail(call, "a viewport not at (0, 0): not supported");
     const bool linesOrPoints = isLineOrPoint(mode);
-    // Antialiased lines and points (coverage as alpha) are not drawn yet: llvmpipe's smooth-line rasteriser
-    // is not the one lavapipe's Bresenham mode reaches (docs/trace-import.md "Lines and points").
-    if (linesOrPoints && mode != PrimitiveMode::Points && state_.line.smooth)
-        fail(call, "GL_LINE_SMOOTH: not supported");
+    // Antialiased points (coverage as alpha) are not drawn yet: Vulkan has no smooth points (lines: lavapipe's
+    // smooth mode is llvmpipe's GL_LINE_SMOOTH, docs/trace-import.md "Lines and points").
     if (mode == PrimitiveMode::Points && state_.point.smooth) fail(call, "GL_POINT_SMOOTH: not supported");
     for (size_t f = 0; f < 2 && !linesOrPoints; ++f)  // glPolygonMode acts on polygons only
         if (state_.polygon.mode[f] != PolygonMode::Fill)

@@ -153,6 +153,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.line != s.line) {  // 1.2: a line draw's glLineWidth, glLineStipple
         json l = {{"width", a.line.width}};
         if (a.line.stipple) l["stipple"] = {{"factor", a.line.stippleFactor}, {"pattern", a.line.stipplePattern}};
+        if (a.line.smooth) l["smooth"] = true;
         b["line"] = l;
     }
     if (a.point != s.point) b["point"] = {{"size", a.point.size}};  // 1.2: glPointSize

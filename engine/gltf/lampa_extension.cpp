@@ -129,10 +129,11 @@ AlphaTestState parseAlphaTest(const Ctx& c, const std::string& w, const json& v)
 
 // LAMPA_fixed_function 1.2 "line": glLineWidth(width) (positive; the renderers clamp it to GL's range,
 // gl/gl_limits.h) and, when "stipple" is given, glEnable(GL_LINE_STIPPLE) with glLineStipple(factor, pattern)
-// (factor in [1, 256], GL's clamp; pattern a 16-bit integer, bit 0 first).
+// (factor in [1, 256], GL's clamp; pattern a 16-bit integer, bit 0 first); "smooth": glEnable(GL_LINE_SMOOTH).
 LineState parseLine(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"width", "stipple"});
+    c.fields(w, v, {"width", "stipple", "smooth"});
     LineState l;
+    if (v.contains("smooth")) l.smooth = c.boolean(v["smooth"], w + ".smooth");  // GL_LINE_SMOOTH
     if (v.contains("width")) {
         l.width = c.number(v["width"], w + ".width");
         if (!(l.width > 0)) c.fail(w + ".width", "must be positive (glLineWidth)");

@@ -192,6 +192,9 @@ void Context::createDevice(const ContextCreateInfo& ci) {
         VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &query};
         vkGetPhysicalDeviceFeatures2(physical_, &f2);
         line.stippledBresenhamLines = query.stippledBresenhamLines;
+        // GL_LINE_SMOOTH: lavapipe's smooth lines are llvmpipe's antialiased GL lines (pipeline.cpp).
+        smoothLines_ = query.smoothLines && query.stippledSmoothLines;
+        line.smoothLines = line.stippledSmoothLines = smoothLines_ ? VK_TRUE : VK_FALSE;
     }
     if (ci.swapchain) {
         if (!hasExtension(available, VK_KHR_SWAPCHAIN_EXTENSION_NAME))

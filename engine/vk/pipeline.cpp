@@ -173,13 +173,15 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
         .provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT};
     // GL 2.1 section 3.4: aliased lines, each segment's pixels chosen by the diamond-exit rule, with
     // glLineStipple's pattern. Bresenham mode is the one lavapipe hands llvmpipe as GL's aliased lines
-    // (line_rectangular off), so both rasterise with the same code (measured: docs/trace-import.md "Lines and
-    // points").
+    // (line_rectangular off), so both rasterise with the same code; GL_LINE_SMOOTH (section 3.4.2) is the
+    // smooth mode, which lavapipe hands llvmpipe as GL's antialiased lines (line_smooth) (measured:
+    // docs/trace-import.md "Lines and points").
     const bool lines = key.topology == Topology::Lines || key.topology == Topology::LineStrip;
     VkPipelineRasterizationLineStateCreateInfoEXT lineState{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT,
         .pNext = ctx_.provokingVertexLast() ? &provoking : nullptr,
-        .lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT,
+        .lineRasterizationMode = key.line.smooth && ctx_.smoothLines() ? VK_LINE_RASTERIZATION_MODE_RECTANGULAR_SMOOTH_EXT
+                                                 : VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT,
         .stippledLineEnable = key.line.stipple ? VK_TRUE : VK_FALSE,
         .lineStippleFactor = uint32_t(key.line.stippleFactor),
         .lineStipplePattern = key.line.stipplePattern};

@@ -178,8 +178,59 @@ static void drawPoints(int frame) {
     glPointSize(1.0f);
 }
 
+/* `trace_lines smooth`: GL_LINE_SMOOTH with source-alpha blending (GL 2.1 section 3.4.2: coverage as alpha),
+ * every angle at widths 0.5, 1, 1.5, 2.5 and 4 over two backdrops, smooth strips, stippled and lit, and a
+ * smooth line depth-tested against a quad. */
+static void drawSmooth(int frame) {
+    trace_frame_start();
+    glColor3f(0.3f, 0.3f, 0.5f);
+    glRectf(160, 0, 320, 240);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_LINE_SMOOTH);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    fan(55, 55, 45, 1, frame);
+    fan(170, 55, 45, 1.5f, frame);
+    fan(55, 180, 45, 2.5f, frame);
+    fan(170, 180, 45, 4, frame);
+    fan(115, 118, 20, 0.5f, frame);
+    glLineWidth(1);
+    zigzag(GL_LINE_STRIP, 235, 10, 11.3f, 50, 7);
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(2, 0x33FF);
+    glLineWidth(2);
+    zigzag(GL_LINE_STRIP, 235, 80, 9.7f, 60, 7);
+    glDisable(GL_LINE_STIPPLE);
+    static const GLfloat pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLineWidth(3);
+    glBegin(GL_LINE_LOOP);
+    for (int i = 0; i < 9; ++i) {
+        const float a = 0.3f + (float)i * 0.7f;
+        glNormal3f(cosf(a), sinf(a), 0.5f);
+        glVertex2f(280.0f + 30.0f * cosf(a), 190.0f + 30.0f * sinf(a));
+    }
+    glEnd();
+    glDisable(GL_LIGHTING);
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(0.8f, 0.8f, 0.8f);
+    glBegin(GL_QUADS);
+    glVertex3f(100, 200, 1); glVertex3f(150, 200, 1); glVertex3f(150, 235, 1); glVertex3f(100, 235, 1);
+    glEnd();
+    glColor3f(0.9f, 0.2f, 0.2f);
+    glBegin(GL_LINES);
+    glVertex3f(90, 205, 0); glVertex3f(160, 230, 2);  /* through the quad */
+    glEnd();
+    glLineWidth(1);
+    glDisable(GL_BLEND);
+    glDisable(GL_LINE_SMOOTH);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 'p') drawPoints(frame);
+    else if (argc > 1 && argv[1][0] == 's') drawSmooth(frame);
     else drawLines(frame);
 }
 

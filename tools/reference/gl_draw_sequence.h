@@ -153,10 +153,11 @@ void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
         const LineState& l = r.line;
         if (l.width != last.line.width) gl.LineWidth(l.width);
         if (l.stipple != last.line.stipple) setEnabled(gl, GL_LINE_STIPPLE, l.stipple);
+        if (l.smooth != last.line.smooth) setEnabled(gl, GL_LINE_SMOOTH, l.smooth);  // section 3.4.2
         if (l.stipple && (l.stippleFactor != last.line.stippleFactor || l.stipplePattern != last.line.stipplePattern))
             gl.LineStipple(GLint(l.stippleFactor), GLushort(l.stipplePattern));
         last.line = {l.width, l.stipple, l.stipple ? l.stippleFactor : last.line.stippleFactor,
-                     l.stipple ? l.stipplePattern : last.line.stipplePattern};
+                     l.stipple ? l.stipplePattern : last.line.stipplePattern, l.smooth};
     } else if (r.topology == Topology::Points && r.point.size != last.point.size) {
         gl.PointSize(r.point.size);
         last.point = r.point;
