@@ -298,6 +298,17 @@ TEST(LoaderExtension, ScissorIsParsedForSceneAndNode) {
     EXPECT_EQ(resolveDraw(s, s.draws[0]).scissor, ScissorState{});
 }
 
+// 1.2 "polygonOffset": on unless "enabled" is false; it acts on triangle draws.
+TEST(LoaderExtension, PolygonOffsetIsParsedAndActsOnTriangles) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene(json::object(), {{"polygonOffset", {{"factor", -1.5}, {"units", -2}}}})
+                                  .writeGltf(dir, "offset"));
+    EXPECT_EQ(s.gl.polygonOffset, (PolygonOffsetState{true, -1.5f, -2.0f}));
+    EXPECT_EQ(resolveDraw(s, s.draws[0]).polygonOffset, (PolygonOffsetState{true, -1.5f, -2.0f}));
+    const Scene off = loadScene(nodeBlockScene({{"polygonOffset", {{"enabled", false}, {"units", 3}}}}).writeGltf(dir, "off"));
+    EXPECT_EQ(resolveDraw(off, off.draws[0]).polygonOffset, PolygonOffsetState{});
+}
+
 TEST(LoaderExtension, SceneLightsPickTheScenesSetInOrder) {
     TempDir dir;
     const Scene s = loadScene(nodeBlockScene(json::object(), {{"lights", {1}}}).writeGltf(dir, "scene_lights"));
@@ -348,6 +359,8 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"scissor", {{"box", {0, 0, -1, 4}}}}}, w + ".scissor.box[2]"},
         {{{"scissor", {{"box", {0, 0.5, 1, 4}}}}}, w + ".scissor.box[1]"},
         {{{"scissor", {{"test", true}}}}, w + ".scissor.test: unknown property"},
+        {{{"polygonOffset", {{"factor", "1"}}}}, w + ".polygonOffset.factor"},
+        {{{"polygonOffset", {{"line", true}}}}, w + ".polygonOffset.line: unknown property"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

@@ -272,6 +272,12 @@ TEST(TracePrograms, ScissorBoxesPerDrawAndClear) {
     });
 }
 
+// GL_POLYGON_OFFSET_FILL with glPolygonOffset (LAMPA_fixed_function 1.2 "polygonOffset"): factors and units
+// pulling a quad set ~10 depth steps behind a tilted one (slopes 0 to 6) in front or not, z-fighting stripes,
+// a coplanar quad pushed back, a line not offset: 0 pixels (Vulkan's depth bias is llvmpipe's offset); with
+// the depth bias off, 20,306 pixels off. Refused before.
+TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
+
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and
 // patterns, flat and lit lines, array draws, a display list, perspective lines through a depth-tested quad; the
 // imported scene passes the glTF-Validator. 0 pixels (docs/trace-import.md "Lines and points": with lavapipe's

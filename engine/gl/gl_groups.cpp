@@ -32,8 +32,9 @@ constexpr Capability kCapabilities[] = {
     {0x0BF2, "COLOR_LOGIC_OP", Use::Refused, [](GlGroups& g) -> bool& { return g.color.logicOpEnabled; }},
     // Drawn: lampa draws with it on (LAMPA_fixed_function 1.2 "scissor").
     {0x0C11, "SCISSOR_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.scissor.test; }},
-    {0x2A01, "POLYGON_OFFSET_POINT", Use::Refused, [](GlGroups& g) -> bool& { return g.polygon.offsetPoint; }},
-    {0x2A02, "POLYGON_OFFSET_LINE", Use::Refused, [](GlGroups& g) -> bool& { return g.polygon.offsetLine; }},
+    // NoEffect: they act on polygons drawn as points or lines (glPolygonMode), which are refused at the draw.
+    {0x2A01, "POLYGON_OFFSET_POINT", Use::NoEffect, [](GlGroups& g) -> bool& { return g.polygon.offsetPoint; }},
+    {0x2A02, "POLYGON_OFFSET_LINE", Use::NoEffect, [](GlGroups& g) -> bool& { return g.polygon.offsetLine; }},
     {0x3000, "CLIP_PLANE0", Use::Refused, clipPlaneSwitch<0>},
     {0x3001, "CLIP_PLANE1", Use::Refused, clipPlaneSwitch<1>},
     {0x3002, "CLIP_PLANE2", Use::Refused, clipPlaneSwitch<2>},
@@ -48,7 +49,7 @@ constexpr Capability kCapabilities[] = {
     {0x4005, "LIGHT5", Use::Drawn, lightSwitch<5>},
     {0x4006, "LIGHT6", Use::Drawn, lightSwitch<6>},
     {0x4007, "LIGHT7", Use::Drawn, lightSwitch<7>},
-    {0x8037, "POLYGON_OFFSET_FILL", Use::Refused, [](GlGroups& g) -> bool& { return g.polygon.offsetFill; }},
+    {0x8037, "POLYGON_OFFSET_FILL", Use::Drawn, [](GlGroups& g) -> bool& { return g.polygon.offset.fill; }},
     {0x803A, "RESCALE_NORMAL", Use::Drawn, [](GlGroups& g) -> bool& { return g.transform.rescaleNormal; }},
     {0x809D, "MULTISAMPLE", Use::NoEffect, [](GlGroups& g) -> bool& { return g.multisample.enabled; }},
 };

@@ -147,6 +147,17 @@ struct ScissorState {
     bool operator==(const ScissorState&) const = default;
 };
 
+// GL_POLYGON_OFFSET_FILL with glPolygonOffset(factor, units) (GL 2.1 section 3.5.5): a filled polygon's
+// window z moved by factor x its maximum depth slope + units x the depth buffer's smallest resolvable
+// difference. GL's initial value: off, 0, 0. (GL_POLYGON_OFFSET_LINE / _POINT act on polygons drawn as lines
+// or points, which glPolygonMode other than GL_FILL makes: not drawn yet.)
+struct PolygonOffsetState {
+    bool fill = false;  // GL_POLYGON_OFFSET_FILL
+    float factor = 0, units = 0;
+
+    bool operator==(const PolygonOffsetState&) const = default;
+};
+
 // A glClear between the draws of a frame (GL 2.1 section 4.2.3), every channel written: the colour buffer to
 // `color` and/or the depth buffer to `depth` (glClearDepth, in [0, 1]), within the scissor box `scissor`
 // (x, y, width, height as ScissorState's, GL_SCISSOR_TEST on) or the whole framebuffer.
@@ -195,6 +206,7 @@ struct GlState {
     LineState line;
     PointState point;
     ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (LAMPA_fixed_function 1.2 "scissor"); GL's default: off
+    PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL, glPolygonOffset (1.2 "polygonOffset"); off
 
     bool operator==(const GlState&) const = default;
 

@@ -74,6 +74,7 @@ struct CallTableBuilder {
         add("glFrontFace", &M::onFrontFace);
         add("glCullFace", &M::onCullFace);
         add("glPolygonMode", &M::onPolygonMode);
+        add("glPolygonOffset", &M::onPolygonOffset, kIgn);
         add("glDepthFunc", &M::onDepthFunc);
         add("glDepthMask", &M::onDepthMask);
         add("glScissor", &M::onScissor, kIgn);

@@ -235,6 +235,7 @@ private:
     void onFrontFace(const Context& c);
     void onCullFace(const Context& c);
     void onPolygonMode(const Context& c);
+    void onPolygonOffset(const Context& c);
     void onDepthFunc(const Context& c);
     void onDepthMask(const Context& c);
     void onScissor(const Context& c);

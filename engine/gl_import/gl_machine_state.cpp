@@ -373,6 +373,12 @@ void GlMachine::onPolygonMode(const Context& c) {
     if (*face != Face::Front) state_.polygon.mode[1] = *mode;
 }
 
+// glPolygonOffset(factor, units) (GL 2.1 section 3.5.5): stored as floats, as Mesa does.
+void GlMachine::onPolygonOffset(const Context& c) {
+    state_.polygon.offset.factor = float(argNum(c.call, 0));
+    state_.polygon.offset.units = float(argNum(c.call, 1));
+}
+
 void GlMachine::onDepthFunc(const Context& c) {
     // GL_INVALID_ENUM: no effect, as in GL.
     if (const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0))) state_.depth.func = *f;
@@ -486,6 +492,7 @@ GlState GlMachine::drawState() const {
     // GL_SCISSOR_TEST with the program's glScissor box; before any glScissor the box is the window's (GL's
     // initial value, Mesa's at the first MakeCurrent), which the scene's framebuffer is: no limit.
     if (state_.scissor.test && scissorBoxSet_) s.scissor = ScissorState{true, state_.scissor.box};
+    if (state_.polygon.offset.fill) s.polygonOffset = state_.polygon.offset;  // filled polygons (the only mode drawn)
     return s;
 }
 

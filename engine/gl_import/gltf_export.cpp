@@ -123,6 +123,16 @@ json scissorJson(const ScissorState& s) {
     return j;
 }
 
+// 1.2 "polygonOffset": GL_POLYGON_OFFSET_FILL and, when on, glPolygonOffset's factor and units.
+json polygonOffsetJson(const PolygonOffsetState& o) {
+    json j = {{"enabled", o.fill}};
+    if (o.fill) {
+        j["factor"] = o.factor;
+        j["units"] = o.units;
+    }
+    return j;
+}
+
 json alphaTestJson(const AlphaTestState& a) {
     return {{"enabled", a.enabled}, {"func", toString(a.func)}, {"ref", a.ref}};
 }
@@ -158,6 +168,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     }
     if (a.point != s.point) b["point"] = {{"size", a.point.size}};  // 1.2: glPointSize
     if (a.scissor != s.scissor) b["scissor"] = scissorJson(a.scissor);
+    if (a.polygonOffset != s.polygonOffset) b["polygonOffset"] = polygonOffsetJson(a.polygonOffset);
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
         if (d.clear->color) c["color"] = vec4(*d.clear->color);
@@ -334,6 +345,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.colorMask) sceneExt["colorMask"] = *gl.colorMask;
     if (gl.alphaTest) sceneExt["alphaTest"] = alphaTestJson(*gl.alphaTest);
     if (gl.scissor.enabled) sceneExt["scissor"] = scissorJson(gl.scissor);
+    if (gl.polygonOffset.fill) sceneExt["polygonOffset"] = polygonOffsetJson(gl.polygonOffset);
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

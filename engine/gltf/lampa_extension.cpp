@@ -183,6 +183,18 @@ ScissorState parseScissor(const Ctx& c, const std::string& w, const json& v) {
     return s;
 }
 
+// LAMPA_fixed_function 1.2 "polygonOffset": glEnable(GL_POLYGON_OFFSET_FILL) (on unless "enabled" says false)
+// with glPolygonOffset(factor, units), any finite numbers.
+PolygonOffsetState parsePolygonOffset(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"enabled", "factor", "units"});
+    PolygonOffsetState o;
+    o.fill = v.contains("enabled") ? c.boolean(v["enabled"], w + ".enabled") : true;
+    if (v.contains("factor")) o.factor = float(c.number(v["factor"], w + ".factor"));
+    if (v.contains("units")) o.units = float(c.number(v["units"], w + ".units"));
+    if (!o.fill) o.factor = o.units = 0;  // off: the values matter not
+    return o;
+}
+
 // LAMPA_fixed_function 1.2 node "clear": glClear before the node's draws, of the colour buffer to "color"
 // (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]); one at least;
 // within the box "scissor" (GL_SCISSOR_TEST on) when given.
@@ -219,7 +231,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -247,6 +259,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("line")) gl.line = parseLine(c, w + ".line", v["line"]);
     if (v.contains("point")) gl.point = parsePoint(c, w + ".point", v["point"]);
     if (v.contains("scissor")) gl.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
+    if (v.contains("polygonOffset")) gl.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -268,7 +281,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -295,6 +308,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("point")) b.point = parsePoint(c, w + ".point", v["point"]);
     if (v.contains("clear")) b.clear = parseClear(c, w + ".clear", v["clear"]);
     if (v.contains("scissor")) b.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
+    if (v.contains("polygonOffset")) b.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);
     return b;
 }
 

@@ -38,6 +38,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.line) gl.line = *b.line;
     if (b.point) gl.point = *b.point;
     if (b.scissor) gl.scissor = *b.scissor;
+    if (b.polygonOffset) gl.polygonOffset = *b.polygonOffset;
     return gl;
 }
 
@@ -93,6 +94,9 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     r.point = gl.point;
     r.point.size = std::clamp(r.point.size, gl_limits::kMinPointSize, gl_limits::kMaxPointSize);
     r.scissor = gl.scissor;
+    // GL 2.1 section 3.5.5: the offset acts on polygons (filled: the only polygon mode drawn), not on lines
+    // and points.
+    if (r.topology == Topology::Triangles && gl.polygonOffset.fill) r.polygonOffset = gl.polygonOffset;
     return r;
 }
 

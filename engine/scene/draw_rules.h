@@ -27,6 +27,7 @@ struct ResolvedDraw {
     LineState line;    // glLineWidth (clamped to GL's range), glLineStipple
     PointState point;  // glPointSize (clamped to GL's range)
     ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (1.2; GL's default: off)
+    PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL for a triangle draw (1.2; off: all zero)
 };
 
 // Rules (docs/LAMPA_fixed_function.md):
@@ -45,6 +46,7 @@ struct ResolvedDraw {
 // - line, point: the draw's GL state's (1.2; GL's defaults unless set), width and size clamped to llvmpipe's
 //   range (gl/gl_limits.h), as GL clamps them at rasterisation.
 // - scissor: the draw's GL state's (1.2; off unless set).
+// - polygonOffset: the draw's GL state's (1.2) for triangles; lines and points are never offset.
 // - alphaTest: the draw's GL state's (1.2) when set; unset, rule A2: glAlphaFunc(GL_GEQUAL, alphaCutoff) for
 //   MASK, off otherwise.
 // `gl` is the draw's GL state (drawGlState); the two-argument form computes it.

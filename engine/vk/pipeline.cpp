@@ -216,10 +216,12 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                            .attachmentCount = 1,
                                            .pAttachments = &blend,
                                            .blendConstants = {b.color.r, b.color.g, b.color.b, b.color.a}};
-    VkDynamicState dyn[5] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
-                             VK_DYNAMIC_STATE_FRONT_FACE, VK_DYNAMIC_STATE_LINE_WIDTH};
+    // Depth bias: GL_POLYGON_OFFSET_FILL and glPolygonOffset per draw (renderer.cpp; Vulkan 1.3 core).
+    VkDynamicState dyn[7] = {VK_DYNAMIC_STATE_VIEWPORT,   VK_DYNAMIC_STATE_SCISSOR,    VK_DYNAMIC_STATE_CULL_MODE,
+                             VK_DYNAMIC_STATE_FRONT_FACE, VK_DYNAMIC_STATE_LINE_WIDTH, VK_DYNAMIC_STATE_DEPTH_BIAS,
+                             VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE};
     VkPipelineDynamicStateCreateInfo dy{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-                                        .dynamicStateCount = 5,
+                                        .dynamicStateCount = 7,
                                         .pDynamicStates = dyn};
     VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
                                             .colorAttachmentCount = 1,

@@ -239,6 +239,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             vkCmdSetCullMode(cmd, toVk(d.cull));
             vkCmdSetFrontFace(cmd, toVk(d.frontFace));
             vkCmdSetLineWidth(cmd, ctx_.wideLines() ? d.line.width : 1.0f);  // glLineWidth, clamped (draw_rules.cpp)
+            // GL 2.1 section 3.5.5, glPolygonOffset(factor, units): Vulkan's slope factor and constant factor,
+            // the same equation (lavapipe hands both to llvmpipe's offset code as GL's offset_scale/_units).
+            vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.fill ? VK_TRUE : VK_FALSE);
+            vkCmdSetDepthBias(cmd, d.polygonOffset.units, 0.0f, d.polygonOffset.factor);
             const uint32_t offset = uint32_t(i * drawStride_);
             const uint32_t offsets[2] = {offset, offset};  // the uniform and the storage view of block i
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set_, 2, offsets);

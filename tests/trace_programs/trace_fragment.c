@@ -8,7 +8,9 @@
  * between draws, of colour and depth (what was drawn is gone), of depth only, of colour only (the depths stay),
  * of depth under glDepthMask(GL_FALSE) (nothing), and a glClearDepth other than 1. `trace_fragment scissor`:
  * GL_SCISSOR_TEST per draw with boxes inside, across the window's edges, of zero width, one pixel, and
- * glScissor's GL_INVALID_VALUE (ignored); lines and points in a box; clears within a box between draws. */
+ * glScissor's GL_INVALID_VALUE (ignored); lines and points in a box; clears within a box between draws.
+ * `trace_fragment offset`: GL_POLYGON_OFFSET_FILL, glPolygonOffset factors and units pulling a quad set just
+ * behind a tilted one in front of it or not, pushing a coplanar one back; lines not offset. */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -124,6 +126,41 @@ static void drawScissor(int frame) {
     glScissor(290, 210, 30, 30);                            /* for the next frame's first scissored draw */
 }
 
+/* A quad from (x, y) of w x h whose z runs from z0 (left) to z1 (right). */
+static void tilted(float x, float y, float w, float h, float z0, float z1) {
+    glBegin(GL_QUADS);
+    glVertex3f(x, y, z0); glVertex3f(x + w, y, z1); glVertex3f(x + w, y + h, z1); glVertex3f(x, y + h, z0);
+    glEnd();
+}
+
+static void drawOffset(int frame) {
+    static const float factors[6] = {0, 0, -1, -2, -1, 1}, units[6] = {-4, -16, 0, 0, -1, 1};
+    static const float slopes[4] = {0, 0.5f, 2, 6};
+    trace_frame_start();
+    for (int s = 0; s < 4; ++s)
+        for (int k = 0; k < 6; ++k) {
+            const float x = 4.0f + 52.0f * (float)k, y = 4.0f + 58.0f * (float)s, z0 = -slopes[s], z1 = slopes[s];
+            glColor3f(0.3f, 0.3f + 0.1f * (float)s, 0.4f);
+            tilted(x, y, 48, 54, z0, z1);
+            /* just behind: 0.000012 eye units, about 10 steps of a 24-bit depth buffer (glOrtho -10..10) */
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(factors[k], units[k] - 0.5f * (float)frame);
+            glColor3f(0.9f, 0.5f, 0.1f + 0.15f * (float)k);
+            tilted(x + 6, y + 6, 36, 20, z0 - 0.000012f + (z1 - z0) * 6 / 48, z0 - 0.000012f + (z1 - z0) * 42 / 48);
+            glPolygonOffset(factors[k], units[k]);
+            glColor3f(0.2f, 0.8f, 0.9f);
+            tilted(x + 6, y + 30, 36, 18, z0 + (z1 - z0) * 6 / 48, z0 + (z1 - z0) * 42 / 48);  /* coplanar */
+            glDisable(GL_POLYGON_OFFSET_FILL);
+        }
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-4, -64);
+    glColor3f(1, 1, 1);
+    glBegin(GL_LINES);  /* not offset: hidden where it is behind */
+    glVertex3f(2, 120, -8); glVertex3f(318, 121, 8);
+    glEnd();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 'a') {
         drawAlpha(frame);
@@ -131,6 +168,10 @@ static void draw(int frame, int argc, char** argv) {
     }
     if (argc > 1 && argv[1][0] == 's') {
         drawScissor(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 'o') {
+        drawOffset(frame);
         return;
     }
     if (argc > 1 && argv[1][0] == 'c') {

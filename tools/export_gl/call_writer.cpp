@@ -244,6 +244,9 @@ void CallWriter::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
     line("glScissor(" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(width) + ", " +
          std::to_string(height) + ");");
 }
+void CallWriter::PolygonOffset(GLfloat factor, GLfloat units) {
+    line("glPolygonOffset(" + num(factor) + ", " + num(units) + ");");
+}
 void CallWriter::PointSize(GLfloat size) { line("glPointSize(" + num(size) + ");"); }
 void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
     throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");

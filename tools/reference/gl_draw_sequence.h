@@ -132,6 +132,7 @@ struct FragmentCalls {
     LineState line;    // GL's initial line and point state (gl_state.h)
     PointState point;
     ScissorState scissor;  // GL's initial: off
+    PolygonOffsetState polygonOffset;
 };
 
 // GL_SCISSOR_TEST and glScissor (GL 2.1 section 4.1.2), only where they change (a scene without 1.2 scissor
@@ -215,6 +216,13 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     const ColorMask& m = r.colorMask;
     if (m != last.colorMask) gl.ColorMask(m[0], m[1], m[2], m[3]);
     setScissor(gl, r.scissor, last);
+    // GL 2.1 section 3.5.5: GL_POLYGON_OFFSET_FILL with glPolygonOffset, only where they change.
+    const PolygonOffsetState& o = r.polygonOffset;
+    if (o.fill != last.polygonOffset.fill) setEnabled(gl, GL_POLYGON_OFFSET_FILL, o.fill);
+    if (o.fill && (o.factor != last.polygonOffset.factor || o.units != last.polygonOffset.units))
+        gl.PolygonOffset(o.factor, o.units);
+    if (o.fill) last.polygonOffset = o;
+    else last.polygonOffset.fill = false;
     last.depth = r.depth;
     last.blend = r.blend;
     last.colorMask = r.colorMask;
