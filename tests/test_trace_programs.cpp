@@ -276,6 +276,17 @@ TEST(TracePrograms, ScissorBoxesPerDrawAndClear) {
 // pulling a quad set ~10 depth steps behind a tilted one (slopes 0 to 6) in front or not, z-fighting stripes,
 // a coplanar quad pushed back, a line not offset: 0 pixels (Vulkan's depth bias is llvmpipe's offset); with
 // the depth bias off, 20,306 pixels off. Refused before.
+// GL_SELECT and GL_FEEDBACK passes before the frame's draws (name stack, glPassThrough, a glClear, a light turned
+// on): no pixel, no clear, the state kept; the scene holds the render-mode draws only. Refused before.
+TEST(TracePrograms, SelectionAndFeedbackDrawNothing) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_fragment", "picking", false, [](const fs::path&, const std::string& scene, const Image&) {
+        nlohmann::json doc;
+        std::ifstream(scene) >> doc;
+        EXPECT_EQ(doc["meshes"].size(), 3u) << scene;
+    });
+}
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

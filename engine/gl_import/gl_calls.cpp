@@ -143,8 +143,13 @@ struct CallTableBuilder {
         for (const char* n : {"glUseProgram", "glUseProgramObjectARB"}) add(n, &M::onUseProgram);
         // Known and refused: they change pixels or the frame's meaning in ways lampa does not reproduce. They
         // are immediate (GL 2.1 section 5.4), so a list being defined does not hide them.
-        for (const char* n : {"glReadPixels", "glRenderMode", "glSelectBuffer", "glFeedbackBuffer", "glInterleavedArrays"})
-            add(n, &M::onRefused, kImm);
+        for (const char* n : {"glReadPixels", "glInterleavedArrays"}) add(n, &M::onRefused, kImm);
+        // Selection and feedback (GL 2.1 sections 5.2, 5.3): glRenderMode and the buffers are immediate; the
+        // name stack and glPassThrough change no pixel (they fill the buffers lampa does not keep).
+        add("glRenderMode", &M::onRenderMode, kImm);
+        for (const char* n : {"glSelectBuffer", "glFeedbackBuffer"}) add(n, &M::onNothing, kImm);
+        for (const char* n : {"glInitNames", "glLoadName", "glPushName", "glPopName", "glPassThrough"})
+            add(n, &M::onNothing, kIgn);
     }
 };
 

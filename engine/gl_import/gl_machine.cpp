@@ -287,7 +287,7 @@ void GlMachine::onClearDepth(const Context& c) {
 void GlMachine::onClear(const Context& c) {
     const trace::Call& call = c.call;
     const uint64_t mask = argUInt(call, 0);
-    if (!collecting_) return;  // an earlier frame's pixels (collect())
+    if (!collecting_ || !rendering_) return;  // an earlier frame's pixels (collect()); selection or feedback
     // GL 2.1 section 4.2.3: glClear clears the buffers its mask names, honouring the masks and the scissor
     // box: under glDepthMask(GL_FALSE) the depth buffer is not cleared, as if the bit were not given
     // (xscreensaver hypnowheel, polytopes). lampa's clears write every channel.

@@ -236,6 +236,7 @@ private:
     void onCullFace(const Context& c);
     void onPolygonMode(const Context& c);
     void onPolygonOffset(const Context& c);
+    void onRenderMode(const Context& c);
     void onDepthFunc(const Context& c);
     void onDepthMask(const Context& c);
     void onScissor(const Context& c);
@@ -322,7 +323,10 @@ private:
     bool colorCleared_ = false, depthCleared_ = false;
     // The clears since the last recorded draw that the next one must run first (ImportedDraw::clear).
     std::optional<ClearState> pendingClear_;
-    bool scissorBoxSet_ = false;  // glScissor called: the box is the program's, not the window's (unknown)
+    bool scissorBoxSet_ = false;
+    // glRenderMode (GL 2.1 section 5.2): in GL_SELECT or GL_FEEDBACK no fragment reaches the framebuffer and
+    // glClear clears nothing (Mesa's _mesa_Clear); draws keep their state effects.
+    bool rendering_ = true;  // glScissor called: the box is the program's, not the window's (unknown)
     // glBegin in progress.
     std::optional<PrimitiveMode> begun_;
     uint64_t beginCall_ = 0;

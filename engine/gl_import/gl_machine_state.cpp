@@ -379,6 +379,11 @@ void GlMachine::onPolygonOffset(const Context& c) {
     state_.polygon.offset.units = float(argNum(c.call, 1));
 }
 
+void GlMachine::onRenderMode(const Context& c) {
+    const uint64_t mode = argUInt(c.call, 0);
+    if (mode == GL_RENDER || mode == GL_SELECT || mode == GL_FEEDBACK) rendering_ = mode == GL_RENDER;
+}
+
 void GlMachine::onDepthFunc(const Context& c) {
     // GL_INVALID_ENUM: no effect, as in GL.
     if (const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0))) state_.depth.func = *f;
@@ -599,7 +604,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.indices = drawIndices(mode, uint32_t(vertices_.size()),
                             immediate && !indexed && state_.lighting.shadeModel == ShadeModel::Smooth);
     if (d.indices.empty()) return;  // nothing drawn
-    if (!collecting_) {  // a draw of an earlier frame (collect()): its pixels are not the imported frame's
+    if (!collecting_ || !rendering_) {  // an earlier frame's draw (collect()), or one in GL_SELECT / GL_FEEDBACK: no pixel
         vertices_.clear();
         return;
     }

@@ -10,7 +10,9 @@
  * GL_SCISSOR_TEST per draw with boxes inside, across the window's edges, of zero width, one pixel, and
  * glScissor's GL_INVALID_VALUE (ignored); lines and points in a box; clears within a box between draws.
  * `trace_fragment offset`: GL_POLYGON_OFFSET_FILL, glPolygonOffset factors and units pulling a quad set just
- * behind a tilted one in front of it or not, pushing a coplanar one back; lines not offset. */
+ * behind a tilted one in front of it or not, pushing a coplanar one back; lines not offset. `trace_fragment
+ * picking`: a GL_SELECT pass (name stack, draws, a glClear, a colour and a light changed) and a GL_FEEDBACK
+ * pass before the frame's own draws: they draw and clear nothing, their state changes stay. */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -161,6 +163,35 @@ static void drawOffset(int frame) {
     glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
+static void drawPicking(int frame) {
+    static GLuint hits[64];
+    static GLfloat feedback[256];
+    trace_frame_start();
+    quad(0, 0, 320, 240, -5, 0.2f, 0.3f, 0.4f, 1);
+    glSelectBuffer(64, hits);
+    glRenderMode(GL_SELECT);
+    glInitNames();
+    glPushName(1);
+    quad(20, 20, 100, 100, 2, 1, 0, 0, 1);  /* no pixel */
+    glLoadName(2);
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  /* clears nothing */
+    glEnable(GL_LIGHTING);                                /* state changes stay */
+    glEnable(GL_LIGHT0);
+    glNormal3f(0, 0, 1);
+    quad(100, 100, 100, 100, 2, 0, 1, 0, 1);
+    glPopName();
+    glRenderMode(GL_RENDER);
+    glFeedbackBuffer(256, GL_3D_COLOR, feedback);
+    glRenderMode(GL_FEEDBACK);
+    glPassThrough(1.0f);
+    quad(150, 20, 100, 100, 2, 0, 0, 1, 1);  /* no pixel */
+    glRenderMode(GL_RENDER);
+    quad(40 + (float)frame, 60, 200, 120, 0, 0.9f, 0.8f, 0.2f, 1);  /* lit: the light from the select pass */
+    glDisable(GL_LIGHTING);
+    quad(60, 30, 80, 50, 1, 0.9f, 0.2f, 0.6f, 1);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 'a') {
         drawAlpha(frame);
@@ -172,6 +203,10 @@ static void draw(int frame, int argc, char** argv) {
     }
     if (argc > 1 && argv[1][0] == 'o') {
         drawOffset(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 'p') {
+        drawPicking(frame);
         return;
     }
     if (argc > 1 && argv[1][0] == 'c') {
