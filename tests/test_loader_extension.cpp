@@ -298,6 +298,21 @@ TEST(LoaderExtension, ScissorIsParsedForSceneAndNode) {
     EXPECT_EQ(resolveDraw(s, s.draws[0]).scissor, ScissorState{});
 }
 
+// 1.2 "stencil": GL's defaults where left out; a node's replaces the scene's.
+TEST(LoaderExtension, StencilIsParsedWithGlsDefaults) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene({{"stencil", {{"enabled", false}}}},
+                                             {{"stencil", {{"func", "EQUAL"}, {"ref", 3}, {"depthPass", "INCR_WRAP"}}}})
+                                  .writeGltf(dir, "stencil"));
+    StencilState want;
+    want.test = true;
+    want.func = CompareFunc::Equal;
+    want.ref = 3;
+    want.depthPass = StencilOp::IncrWrap;
+    EXPECT_EQ(s.gl.stencil, want);
+    EXPECT_EQ(resolveDraw(s, s.draws[0]).stencil, StencilState{});  // the node turns it off
+}
+
 // 1.2 "polygonOffset": on unless "enabled" is false; it acts on triangle draws.
 TEST(LoaderExtension, PolygonOffsetIsParsedAndActsOnTriangles) {
     TempDir dir;
@@ -350,10 +365,10 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"line", {{"stipple", {{"pattern", 65536}}}}}}, w + ".line.stipple.pattern"},
         {{{"line", {{"smooth", 1}}}}, w + ".line.smooth: not a boolean"},
         {{{"point", {{"size", -1}}}}, w + ".point.size: must be positive (glPointSize)"},
-        {{{"clear", json::object()}}, w + ".clear: clears nothing: give color, depth or both"},
+        {{{"clear", json::object()}}, w + ".clear: clears nothing: give color, depth or stencil"},
         {{{"clear", {{"depth", 1.5}}}}, w + ".clear.depth: must be in [0, 1] (glClearDepth clamps)"},
         {{{"clear", {{"color", {0, 0, 0, -1}}}}}, w + ".clear.color[3]: must be in [0, 1] (glClearColor clamps)"},
-        {{{"clear", {{"stencil", 0}}}}, w + ".clear.stencil: unknown property"},
+        {{{"clear", {{"accum", 0}}}}, w + ".clear.accum: unknown property"},
         {{{"clear", {{"depth", 1}, {"scissor", {0, 0, 4}}}}}, w + ".clear.scissor: must be an array of 4 integers"},
         {{{"scissor", {{"enabled", true}}}}, w + ".scissor.box: missing: GL_SCISSOR_TEST on needs the glScissor box"},
         {{{"scissor", {{"box", {0, 0, -1, 4}}}}}, w + ".scissor.box[2]"},
@@ -361,6 +376,9 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"scissor", {{"test", true}}}}, w + ".scissor.test: unknown property"},
         {{{"polygonOffset", {{"factor", "1"}}}}, w + ".polygonOffset.factor"},
         {{{"polygonOffset", {{"line", true}}}}, w + ".polygonOffset.line: unknown property"},
+        {{{"stencil", {{"ref", 256}}}}, w + ".stencil.ref"},
+        {{{"stencil", {{"fail", "INCREMENT"}}}}, w + ".stencil.fail: \"INCREMENT\" is not one of KEEP"},
+        {{{"clear", {{"stencil", -1}}}}, w + ".clear.stencil"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

@@ -287,6 +287,15 @@ TEST(TracePrograms, SelectionAndFeedbackDrawNothing) {
     });
 }
 
+// GL_STENCIL_TEST (LAMPA_fixed_function 1.2 "stencil", node clear "stencil"): every operation (wrapping and
+// clamping), every function, value and write masks, a ref GL clamps to 255, the depth-fail operation, a first
+// stencil clear to 3 and a clear within a scissor box between draws: 0 pixels against the program (lavapipe's
+// stencil test is llvmpipe's); with the test off in lampa's pipelines, 56,960 pixels off. Refused before.
+TEST(TracePrograms, StencilEveryFunctionOperationAndMask) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_fragment", "stencil", true);
+}
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

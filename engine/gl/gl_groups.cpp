@@ -24,7 +24,7 @@ constexpr Capability kCapabilities[] = {
      [](GlGroups& g) -> bool& { return g.lighting.colorMaterial.enabled; }},
     {0x0B60, "FOG", Use::Refused, [](GlGroups& g) -> bool& { return g.fog.enabled; }},
     {0x0B71, "DEPTH_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.depth.test; }},
-    {0x0B90, "STENCIL_TEST", Use::Refused, [](GlGroups& g) -> bool& { return g.stencil.test; }},
+    {0x0B90, "STENCIL_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.stencil.test; }},
     {0x0BA1, "NORMALIZE", Use::Drawn, [](GlGroups& g) -> bool& { return g.transform.normalize; }},
     {0x0BC0, "ALPHA_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.color.alphaTest; }},
     {0x0BD0, "DITHER", Use::NoEffect, [](GlGroups& g) -> bool& { return g.color.dither; }},

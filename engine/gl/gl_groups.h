@@ -93,13 +93,8 @@ struct DepthGroup : DepthState {
 };
 
 // GL_STENCIL_BUFFER_BIT (tables 6.19, 6.21); one set of state for both faces (GL 1.x).
-struct StencilGroup {
-    bool test = false;  // GL_STENCIL_TEST
-    CompareFunc func = CompareFunc::Always;
-    int32_t ref = 0;
-    uint32_t valueMask = ~0u, writeMask = ~0u;
-    StencilOp fail = StencilOp::Keep, depthFail = StencilOp::Keep, depthPass = StencilOp::Keep;
-    int32_t clear = 0;
+struct StencilGroup : StencilState {
+    int32_t clear = 0;  // glClearStencil
 
     bool operator==(const StencilGroup&) const = default;
 };

@@ -158,12 +158,26 @@ struct PolygonOffsetState {
     bool operator==(const PolygonOffsetState&) const = default;
 };
 
+// The stencil test (GL 2.1 section 4.1.5): GL_STENCIL_TEST, glStencilFunc(func, ref, valueMask),
+// glStencilOp(fail, depthFail, depthPass), glStencilMask(writeMask); one set for both faces (GL 1.x). The
+// stencil buffer has 8 bits: GL clamps ref to [0, 255] and uses the masks' low 8 bits. GL's initial values.
+struct StencilState {
+    bool test = false;
+    CompareFunc func = CompareFunc::Always;
+    int32_t ref = 0;
+    uint32_t valueMask = ~0u, writeMask = ~0u;
+    StencilOp fail = StencilOp::Keep, depthFail = StencilOp::Keep, depthPass = StencilOp::Keep;
+
+    bool operator==(const StencilState&) const = default;
+};
+
 // A glClear between the draws of a frame (GL 2.1 section 4.2.3), every channel written: the colour buffer to
-// `color` and/or the depth buffer to `depth` (glClearDepth, in [0, 1]), within the scissor box `scissor`
+// `color`, the depth buffer to `depth` (glClearDepth, in [0, 1]) and/or the stencil buffer to `stencil`, within the scissor box `scissor`
 // (x, y, width, height as ScissorState's, GL_SCISSOR_TEST on) or the whole framebuffer.
 struct ClearState {
     std::optional<glm::vec4> color;
     std::optional<float> depth;
+    std::optional<int32_t> stencil;  // the stencil buffer to this value (glClearStencil, 0..255)
     std::optional<glm::ivec4> scissor;
 
     bool operator==(const ClearState&) const = default;
@@ -207,6 +221,7 @@ struct GlState {
     PointState point;
     ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (LAMPA_fixed_function 1.2 "scissor"); GL's default: off
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL, glPolygonOffset (1.2 "polygonOffset"); off
+    StencilState stencil;  // GL_STENCIL_TEST and its functions (1.2 "stencil"); GL's default: off
 
     bool operator==(const GlState&) const = default;
 

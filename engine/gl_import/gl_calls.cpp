@@ -75,6 +75,10 @@ struct CallTableBuilder {
         add("glCullFace", &M::onCullFace);
         add("glPolygonMode", &M::onPolygonMode);
         add("glPolygonOffset", &M::onPolygonOffset, kIgn);
+        add("glStencilFunc", &M::onStencilFunc, kIgn);
+        add("glStencilOp", &M::onStencilOp, kIgn);
+        add("glStencilMask", &M::onStencilMask, kIgn);
+        add("glClearStencil", &M::onClearStencil, kIgn);
         add("glDepthFunc", &M::onDepthFunc);
         add("glDepthMask", &M::onDepthMask);
         add("glScissor", &M::onScissor, kIgn);

@@ -173,7 +173,7 @@ void GlMachine::execute(const trace::Call& call) {
 void GlMachine::endFrame() {
     frame_ = ImportedFrame{};
     frameState_.reset();
-    colorCleared_ = depthCleared_ = false;
+    colorCleared_ = depthCleared_ = stencilCleared_ = stencilDrawn_ = false;
     pendingClear_.reset();
     ++frameNo_;
     frameCalls_ = frameListCalls_ = frameVertices_ = 0;
@@ -293,13 +293,19 @@ void GlMachine::onClear(const Context& c) {
     // (xscreensaver hypnowheel, polytopes). lampa's clears write every channel.
     const bool color = mask & GL_COLOR_BUFFER_BIT;
     const bool depth = (mask & GL_DEPTH_BUFFER_BIT) && state_.depth.mask;
-    if (!color && !depth) return;
+    // The stencil buffer (8 bits) under glStencilMask: all its bits written, or none (as if not named).
+    const uint32_t stencilMask = state_.stencil.writeMask & 0xFFu;
+    const bool stencil = (mask & GL_STENCIL_BUFFER_BIT) && stencilMask != 0;
+    if (stencil && stencilMask != 0xFFu) fail(call, "a stencil clear under glStencilMask not all ones: not supported");
+    if (!color && !depth && !stencil) return;
     if (color && state_.color.colorMask != kAllChannels)
         fail(call, "a clear with glColorMask not all GL_TRUE: not supported");
     const float depthValue = float(state_.depth.clear);  // Mesa stores the clear depth as a float
     ClearState next;
     if (color) next.color = state_.color.clearColor;
     if (depth) next.depth = depthValue;
+    const int32_t stencilValue = state_.stencil.clear & 0xFF;  // GL masks it to the buffer's bits
+    if (stencil) next.stencil = stencilValue;
     // GL_SCISSOR_TEST limits the clear to the box, unless the box holds the whole window (the viewport at
     // (0, 0), which is the scene's framebuffer) or was never set (GL's initial box is the window's).
     if (state_.scissor.test && scissorBoxSet_) {
@@ -308,25 +314,29 @@ void GlMachine::onClear(const Context& c) {
     }
     if (next.scissor) {
         // Outside the box the buffer keeps what it held: this frame's clear and draws, or the last frame's.
-        if ((color && !colorCleared_) || (depth && !depthCleared_))
+        if ((color && !colorCleared_) || (depth && !depthCleared_) || (stencil && !stencilCleared_))
             fail(call, "a clear within the scissor box of a buffer this frame has not cleared whole: not supported");
         pendClear(call, next);
         return;
     }
-    if (frame_.draws.empty() || (color && depth)) {
+    // A clear of colour and depth leaves nothing of the draws before it unless they wrote stencil values it keeps.
+    const bool wipes = color && depth && (stencil || !stencilDrawn_);
+    if (frame_.draws.empty() || wipes) {
         // Before the frame's first draw, or a clear of both buffers that leaves nothing of the draws before
         // it (they are dropped): the scene starts from this clear. lampa's scene starts from the clear colour
         // and a depth buffer of 1s; a frame that clears only its colour buffer is that scene as long as no
         // draw reads depth (end() refuses one that does); a depth other than 1 is a clear before the first draw.
-        if (color && !frame_.draws.empty()) {
+        if (wipes && !frame_.draws.empty()) {
             frame_.draws.clear();
             frameState_.reset();
             pendingClear_.reset();
+            stencilDrawn_ = false;
         }
         if (pendingClear_) {  // a pending clear (within a box) of the buffers this one clears whole is gone
             if (color) pendingClear_->color.reset();
             if (depth) pendingClear_->depth.reset();
-            if (!pendingClear_->color && !pendingClear_->depth) pendingClear_.reset();
+            if (stencil) pendingClear_->stencil.reset();
+            if (!pendingClear_->color && !pendingClear_->depth && !pendingClear_->stencil) pendingClear_.reset();
         }
         if (color) {
             colorCleared_ = true;
@@ -336,10 +346,15 @@ void GlMachine::onClear(const Context& c) {
             depthCleared_ = true;
             if (depthValue != 1) pendClear(call, ClearState{.depth = depthValue});
         }
+        if (stencil) {  // the scene starts from a stencil buffer of 0s
+            stencilCleared_ = true;
+            if (stencilValue != 0) pendClear(call, ClearState{.stencil = stencilValue});
+        }
         return;
     }
     // Between draws: the next draw runs this clear first.
     if (depth) depthCleared_ = true;
+    if (stencil) stencilCleared_ = true;
     pendClear(call, next);
 }
 
@@ -355,7 +370,8 @@ void GlMachine::pendClear(const trace::Call& call, const ClearState& next) {
     if (p.scissor == next.scissor) {
         if (next.color) p.color = next.color;
         if (next.depth) p.depth = next.depth;
-    } else if (!next.scissor && (next.color || !p.color) && (next.depth || !p.depth)) {
+        if (next.stencil) p.stencil = next.stencil;
+    } else if (!next.scissor && (next.color || !p.color) && (next.depth || !p.depth) && (next.stencil || !p.stencil)) {
         p = next;
     } else {
         fail(call, "clears within different scissor boxes with no draw between them: not supported");

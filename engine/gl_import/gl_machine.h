@@ -237,6 +237,10 @@ private:
     void onPolygonMode(const Context& c);
     void onPolygonOffset(const Context& c);
     void onRenderMode(const Context& c);
+    void onStencilFunc(const Context& c);
+    void onStencilOp(const Context& c);
+    void onStencilMask(const Context& c);
+    void onClearStencil(const Context& c);
     void onDepthFunc(const Context& c);
     void onDepthMask(const Context& c);
     void onScissor(const Context& c);
@@ -320,7 +324,8 @@ private:
     bool collecting_ = true;
     // Which buffers this frame has cleared (a draw needs the colour buffer cleared, and the
     // depth buffer too when it reads it: GlMachine::end).
-    bool colorCleared_ = false, depthCleared_ = false;
+    bool colorCleared_ = false, depthCleared_ = false, stencilCleared_ = false;
+    bool stencilDrawn_ = false;  // a recorded draw of this frame has the stencil test on (its writes count)
     // The clears since the last recorded draw that the next one must run first (ImportedDraw::clear).
     std::optional<ClearState> pendingClear_;
     bool scissorBoxSet_ = false;

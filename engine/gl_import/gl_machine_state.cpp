@@ -379,6 +379,29 @@ void GlMachine::onPolygonOffset(const Context& c) {
     state_.polygon.offset.units = float(argNum(c.call, 1));
 }
 
+// glStencilFunc, glStencilOp, glStencilMask, glClearStencil (GL 2.1 sections 4.1.5, 4.2.2, 4.2.3): an
+// unknown function or operation (GL_INVALID_ENUM) leaves the state as it was.
+void GlMachine::onStencilFunc(const Context& c) {
+    const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0));
+    if (!f) return;
+    state_.stencil.func = *f;
+    state_.stencil.ref = int32_t(c.call.args.at(1).toSInt());
+    state_.stencil.valueMask = uint32_t(argUInt(c.call, 2));
+}
+
+void GlMachine::onStencilOp(const Context& c) {
+    const auto a = enumFromGl<StencilOp>(argUInt(c.call, 0)), b = enumFromGl<StencilOp>(argUInt(c.call, 1)),
+               z = enumFromGl<StencilOp>(argUInt(c.call, 2));
+    if (!a || !b || !z) return;
+    state_.stencil.fail = *a;
+    state_.stencil.depthFail = *b;
+    state_.stencil.depthPass = *z;
+}
+
+void GlMachine::onStencilMask(const Context& c) { state_.stencil.writeMask = uint32_t(argUInt(c.call, 0)); }
+
+void GlMachine::onClearStencil(const Context& c) { state_.stencil.clear = int32_t(c.call.args.at(0).toSInt()); }
+
 void GlMachine::onRenderMode(const Context& c) {
     const uint64_t mode = argUInt(c.call, 0);
     if (mode == GL_RENDER || mode == GL_SELECT || mode == GL_FEEDBACK) rendering_ = mode == GL_RENDER;
@@ -498,6 +521,7 @@ GlState GlMachine::drawState() const {
     // initial value, Mesa's at the first MakeCurrent), which the scene's framebuffer is: no limit.
     if (state_.scissor.test && scissorBoxSet_) s.scissor = ScissorState{true, state_.scissor.box};
     if (state_.polygon.offset.fill) s.polygonOffset = state_.polygon.offset;  // filled polygons (the only mode drawn)
+    if (state_.stencil.test) s.stencil = state_.stencil;  // the program's 8-bit stencil buffer (docs/trace-import.md)
     return s;
 }
 
@@ -619,6 +643,8 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // holds the previous frame's values, which the scene does not have.
     if (state_.depth.test && !depthCleared_)
         fail(call, "the depth test on, and the depth buffer not cleared in this frame: not supported");
+    if (state_.stencil.test && !stencilCleared_)
+        fail(call, "the stencil test on, and the stencil buffer not cleared in this frame: not supported");
     const glm::ivec4& viewport = state_.viewport.box;
     if (viewport.x != 0 || viewport.y != 0 || viewport.z < 1 || viewport.w < 1)
         fail(call, "a viewport not at (0, 0): not supported");
@@ -703,6 +729,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         countVertices(call, d.vertices.size());
         d.texture = textures_.forDraw(call, texture_.back());
         d.clear = std::exchange(pendingClear_, std::nullopt);
+        stencilDrawn_ = stencilDrawn_ || d.gl.stencil.test;
         frame_.draws.push_back(std::move(d));
         return;
     }
@@ -728,6 +755,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
             next.material.front = m[0];
             next.material.back = m[1];
             next.clear = std::exchange(pendingClear_, std::nullopt);  // the first part runs the clears
+            stencilDrawn_ = stencilDrawn_ || next.gl.stencil.test;
             frame_.draws.push_back(std::move(next));
             ++part;
         }

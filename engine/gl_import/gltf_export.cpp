@@ -133,6 +133,21 @@ json polygonOffsetJson(const PolygonOffsetState& o) {
     return j;
 }
 
+// 1.2 "stencil": GL_STENCIL_TEST and, when on, every function and operation, ref clamped and the masks cut
+// to the 8-bit buffer as GL uses them (the reader's range).
+json stencilJson(const StencilState& s) {
+    json j = {{"enabled", s.test}};
+    if (!s.test) return j;
+    j["func"] = toString(s.func);
+    j["ref"] = std::clamp(s.ref, 0, 255);
+    j["valueMask"] = s.valueMask & 0xFFu;
+    j["writeMask"] = s.writeMask & 0xFFu;
+    j["fail"] = toString(s.fail);
+    j["depthFail"] = toString(s.depthFail);
+    j["depthPass"] = toString(s.depthPass);
+    return j;
+}
+
 json alphaTestJson(const AlphaTestState& a) {
     return {{"enabled", a.enabled}, {"func", toString(a.func)}, {"ref", a.ref}};
 }
@@ -169,10 +184,12 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.point != s.point) b["point"] = {{"size", a.point.size}};  // 1.2: glPointSize
     if (a.scissor != s.scissor) b["scissor"] = scissorJson(a.scissor);
     if (a.polygonOffset != s.polygonOffset) b["polygonOffset"] = polygonOffsetJson(a.polygonOffset);
+    if (a.stencil != s.stencil) b["stencil"] = stencilJson(a.stencil);
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
         if (d.clear->color) c["color"] = vec4(*d.clear->color);
         if (d.clear->depth) c["depth"] = double(*d.clear->depth);
+        if (d.clear->stencil) c["stencil"] = *d.clear->stencil;
         if (d.clear->scissor) c["scissor"] = {d.clear->scissor->x, d.clear->scissor->y, d.clear->scissor->z, d.clear->scissor->w};
         b["clear"] = c;
     }
@@ -346,6 +363,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.alphaTest) sceneExt["alphaTest"] = alphaTestJson(*gl.alphaTest);
     if (gl.scissor.enabled) sceneExt["scissor"] = scissorJson(gl.scissor);
     if (gl.polygonOffset.fill) sceneExt["polygonOffset"] = polygonOffsetJson(gl.polygonOffset);
+    if (gl.stencil.test) sceneExt["stencil"] = stencilJson(gl.stencil);
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

@@ -195,12 +195,31 @@ PolygonOffsetState parsePolygonOffset(const Ctx& c, const std::string& w, const 
     return o;
 }
 
+// LAMPA_fixed_function 1.2 "stencil": glEnable(GL_STENCIL_TEST) (on unless "enabled" says false),
+// glStencilFunc(func, ref, valueMask), glStencilOp(fail, depthFail, depthPass), glStencilMask(writeMask);
+// GL's defaults (ALWAYS, 0, all ones, KEEP) where left out. ref and the masks are integers in [0, 255] (the
+// 8-bit stencil buffer's range: GL clamps ref and masks them).
+StencilState parseStencil(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"enabled", "func", "ref", "valueMask", "writeMask", "fail", "depthFail", "depthPass"});
+    StencilState s;
+    s.test = v.contains("enabled") ? c.boolean(v["enabled"], w + ".enabled") : true;
+    if (v.contains("func")) s.func = readGlEnum<CompareFunc>(c, v["func"], w + ".func");
+    if (v.contains("ref")) s.ref = c.integer(v["ref"], w + ".ref", 0, 255);
+    if (v.contains("valueMask")) s.valueMask = uint32_t(c.integer(v["valueMask"], w + ".valueMask", 0, 255));
+    if (v.contains("writeMask")) s.writeMask = uint32_t(c.integer(v["writeMask"], w + ".writeMask", 0, 255));
+    if (v.contains("fail")) s.fail = readGlEnum<StencilOp>(c, v["fail"], w + ".fail");
+    if (v.contains("depthFail")) s.depthFail = readGlEnum<StencilOp>(c, v["depthFail"], w + ".depthFail");
+    if (v.contains("depthPass")) s.depthPass = readGlEnum<StencilOp>(c, v["depthPass"], w + ".depthPass");
+    return s;
+}
+
 // LAMPA_fixed_function 1.2 node "clear": glClear before the node's draws, of the colour buffer to "color"
 // (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]); one at least;
 // within the box "scissor" (GL_SCISSOR_TEST on) when given.
 ClearState parseClear(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"color", "depth", "scissor"});
+    c.fields(w, v, {"color", "depth", "stencil", "scissor"});
     ClearState k;
+    if (v.contains("stencil")) k.stencil = c.integer(v["stencil"], w + ".stencil", 0, 255);
     if (v.contains("scissor")) k.scissor = parseScissorBox(c, w + ".scissor", v["scissor"]);
     if (v.contains("color")) {
         const glm::vec4 cc = c.color(w + ".color", v["color"]);
@@ -213,7 +232,7 @@ ClearState parseClear(const Ctx& c, const std::string& w, const json& v) {
         if (!(d >= 0 && d <= 1)) c.fail(w + ".depth", "must be in [0, 1] (glClearDepth clamps)");
         k.depth = d;
     }
-    if (!k.color && !k.depth) c.fail(w, "clears nothing: give color, depth or both");
+    if (!k.color && !k.depth && !k.stencil) c.fail(w, "clears nothing: give color, depth or stencil");
     return k;
 }
 
@@ -231,7 +250,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -260,6 +279,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("point")) gl.point = parsePoint(c, w + ".point", v["point"]);
     if (v.contains("scissor")) gl.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
     if (v.contains("polygonOffset")) gl.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);
+    if (v.contains("stencil")) gl.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -281,7 +301,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -309,6 +329,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("clear")) b.clear = parseClear(c, w + ".clear", v["clear"]);
     if (v.contains("scissor")) b.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
     if (v.contains("polygonOffset")) b.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);
+    if (v.contains("stencil")) b.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
     return b;
 }
 

@@ -39,6 +39,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.point) gl.point = *b.point;
     if (b.scissor) gl.scissor = *b.scissor;
     if (b.polygonOffset) gl.polygonOffset = *b.polygonOffset;
+    if (b.stencil) gl.stencil = *b.stencil;
     return gl;
 }
 
@@ -97,6 +98,15 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     // GL 2.1 section 3.5.5: the offset acts on polygons (filled: the only polygon mode drawn), not on lines
     // and points.
     if (r.topology == Topology::Triangles && gl.polygonOffset.fill) r.polygonOffset = gl.polygonOffset;
+    // GL 2.1 section 4.1.5 with an 8-bit stencil buffer: ref clamped to [0, 255], the masks' low 8 bits.
+    r.stencil = gl.stencil;
+    if (r.stencil.test) {
+        r.stencil.ref = std::clamp(r.stencil.ref, 0, 255);
+        r.stencil.valueMask &= 0xFFu;
+        r.stencil.writeMask &= 0xFFu;
+    } else {
+        r.stencil = StencilState{};  // off: nothing tested or written
+    }
     return r;
 }
 

@@ -28,6 +28,7 @@ struct ResolvedDraw {
     PointState point;  // glPointSize (clamped to GL's range)
     ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (1.2; GL's default: off)
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL for a triangle draw (1.2; off: all zero)
+    StencilState stencil;  // GL_STENCIL_TEST (1.2; ref clamped and masks cut to the 8-bit buffer; off: GL's defaults)
 };
 
 // Rules (docs/LAMPA_fixed_function.md):
@@ -47,6 +48,7 @@ struct ResolvedDraw {
 //   range (gl/gl_limits.h), as GL clamps them at rasterisation.
 // - scissor: the draw's GL state's (1.2; off unless set).
 // - polygonOffset: the draw's GL state's (1.2) for triangles; lines and points are never offset.
+// - stencil: the draw's GL state's (1.2), for lampa's 8-bit stencil buffer.
 // - alphaTest: the draw's GL state's (1.2) when set; unset, rule A2: glAlphaFunc(GL_GEQUAL, alphaCutoff) for
 //   MASK, off otherwise.
 // `gl` is the draw's GL state (drawGlState); the two-argument form computes it.

@@ -37,6 +37,7 @@ struct PlannedDraw {
     std::optional<ClearState> clear;  // a glClear before this draw (LAMPA_fixed_function 1.2 node "clear")
     ScissorState scissor;             // GL_SCISSOR_TEST, glScissor: the draw's dynamic scissor
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL: the draw's dynamic depth bias
+    StencilState stencil;              // GL_STENCIL_TEST: the pipeline's stencil state
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

@@ -70,8 +70,16 @@ Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
     return img;
 }
 
+bool hasStencil(VkFormat f) {
+    return f == VK_FORMAT_D24_UNORM_S8_UINT || f == VK_FORMAT_D32_SFLOAT_S8_UINT || f == VK_FORMAT_D16_UNORM_S8_UINT;
+}
+
+VkImageAspectFlags depthAspects(VkFormat f) {
+    return VK_IMAGE_ASPECT_DEPTH_BIT | (hasStencil(f) ? VK_IMAGE_ASPECT_STENCIL_BIT : 0u);
+}
+
 VkFormat pickDepthFormat(const Context& ctx) {
-    for (VkFormat f : {VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D32_SFLOAT}) {
+    for (VkFormat f : {VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D32_SFLOAT}) {
         VkFormatProperties p;
         vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), f, &p);
         if (p.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) return f;

@@ -34,7 +34,7 @@ Offscreen::Target& Offscreen::targetFor(int w, int h, VkFormat format) {
     const VkExtent2D e{uint32_t(w), uint32_t(h)};
     t.color = createImage(ctx_, e, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                           VK_IMAGE_ASPECT_COLOR_BIT);
-    t.depth = createImage(ctx_, e, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+    t.depth = createImage(ctx_, e, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, depthAspects(depthFormat_));
     const VkDeviceSize texel = format == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4;
     t.readback = createBuffer(ctx_, VkDeviceSize(w) * h * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     target_ = std::move(t);

@@ -5,6 +5,7 @@
 
 #include "scene/scene.h"
 #include "shader_variants.h"
+#include "vk/buffer.h"
 #include "vk/check.h"
 
 namespace lampa::vk {
@@ -22,6 +23,20 @@ VkCompareOp toVk(CompareFunc f) {
         case CompareFunc::GreaterEqual: return VK_COMPARE_OP_GREATER_OR_EQUAL;
         default: return VK_COMPARE_OP_ALWAYS;
     }
+}
+
+VkStencilOp toVk(StencilOp o) {
+    switch (o) {
+        case StencilOp::Keep: return VK_STENCIL_OP_KEEP;
+        case StencilOp::Zero: return VK_STENCIL_OP_ZERO;
+        case StencilOp::Replace: return VK_STENCIL_OP_REPLACE;
+        case StencilOp::Incr: return VK_STENCIL_OP_INCREMENT_AND_CLAMP;
+        case StencilOp::Decr: return VK_STENCIL_OP_DECREMENT_AND_CLAMP;
+        case StencilOp::Invert: return VK_STENCIL_OP_INVERT;
+        case StencilOp::IncrWrap: return VK_STENCIL_OP_INCREMENT_AND_WRAP;
+        case StencilOp::DecrWrap: return VK_STENCIL_OP_DECREMENT_AND_WRAP;
+    }
+    return VK_STENCIL_OP_KEEP;
 }
 
 VkBlendFactor toVk(BlendFactor f) {
@@ -197,10 +212,23 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                             .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
     // GL 2.1 section 4.1.6: glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask (with the test off GL writes no
     // depth either, as Vulkan).
+    // GL 2.1 section 4.1.5: the stencil test, one set of state for both faces (GL 1.x); lavapipe tests and
+    // updates with llvmpipe's depth-stencil code, the one GL's stencil test reaches.
+    const StencilState& st = key.stencil;
+    const VkStencilOpState face{.failOp = toVk(st.fail),
+                                .passOp = toVk(st.depthPass),
+                                .depthFailOp = toVk(st.depthFail),
+                                .compareOp = toVk(st.func),
+                                .compareMask = st.valueMask,
+                                .writeMask = st.writeMask,
+                                .reference = uint32_t(st.ref)};
     VkPipelineDepthStencilStateCreateInfo ds{.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
                                              .depthTestEnable = key.depth.test ? VK_TRUE : VK_FALSE,
                                              .depthWriteEnable = key.depth.mask ? VK_TRUE : VK_FALSE,
-                                             .depthCompareOp = toVk(key.depth.func)};
+                                             .depthCompareOp = toVk(key.depth.func),
+                                             .stencilTestEnable = st.test && hasStencil(key.depthFormat) ? VK_TRUE : VK_FALSE,
+                                             .front = face,
+                                             .back = face};
     // GL 2.1 section 4.1.8: glBlendFuncSeparate, glBlendEquationSeparate, glBlendColor. lavapipe blends with
     // llvmpipe's blend code, the one OSMesa's blending reaches (same formats, same factors).
     const BlendState& b = key.blend;
@@ -226,7 +254,9 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
                                             .colorAttachmentCount = 1,
                                             .pColorAttachmentFormats = &key.colorFormat,
-                                            .depthAttachmentFormat = key.depthFormat};
+                                            .depthAttachmentFormat = key.depthFormat,
+                                            .stencilAttachmentFormat =
+                                                hasStencil(key.depthFormat) ? key.depthFormat : VK_FORMAT_UNDEFINED};
     VkGraphicsPipelineCreateInfo gci{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
                                      .pNext = &rendering,
                                      .stageCount = 2,

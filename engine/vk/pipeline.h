@@ -22,6 +22,7 @@ struct PipelineKey {
     // state, so the key's is always 1.
     Topology topology = Topology::Triangles;
     LineState line;
+    StencilState stencil;  // GL_STENCIL_TEST and its functions (scene/draw_rules.h: 8-bit ref and masks)
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;

@@ -5,6 +5,7 @@
 
 #include "scene/frame_timing.h"
 #include "vk/barrier.h"
+#include "vk/buffer.h"
 #include "vk/check.h"
 
 namespace lampa::vk {
@@ -129,7 +130,12 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
     imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
             VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-    imageBarrier(cmd, t.depth, VK_IMAGE_ASPECT_DEPTH_BIT, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+    // The depth buffer and, where the format has one, the 8-bit stencil buffer (GL_STENCIL_TEST), both cleared
+    // at the frame's start (depth 1, stencil 0: the scene's start).
+    const bool stencil = hasStencil(t.depthFormat);
+    const VkImageLayout depthLayout =
+        stencil ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    imageBarrier(cmd, t.depth, depthAspects(t.depthFormat), 1, VK_IMAGE_LAYOUT_UNDEFINED, depthLayout,
             VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0,
             VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
@@ -142,7 +148,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                                     .clearValue = {.color = {{bg.r, bg.g, bg.b, bg.a}}}};
     VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = t.depthView,
-                                    .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                    .imageLayout = depthLayout,
                                     .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
                                     .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
                                     .clearValue = {.depthStencil = {1.0f, 0}}};
@@ -151,7 +157,8 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                        .layerCount = 1,
                        .colorAttachmentCount = 1,
                        .pColorAttachments = &color,
-                       .pDepthAttachment = &depth};
+                       .pDepthAttachment = &depth,
+                       .pStencilAttachment = stencil ? &depth : nullptr};
     if (statistics_ != VK_NULL_HANDLE) {
         vkCmdResetQueryPool(cmd, statistics_, 0, 1);
         vkCmdBeginQuery(cmd, statistics_, 0, 0);
@@ -200,6 +207,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             }
             if (d.flat != key.shader.flat || d.blend != key.blend || d.depth != key.depth ||
                 d.colorMask != key.colorMask || d.alphaFunc != key.alphaFunc || d.topology != key.topology ||
+                d.stencil != key.stencil ||
                 stippleOnly(d.line) != key.line || rebind) {
                 key.topology = d.topology;
                 key.line = stippleOnly(d.line);
@@ -208,6 +216,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 key.alphaFunc = d.alphaFunc;
                 key.depth = d.depth;
                 key.blend = d.blend;
+                key.stencil = d.stencil;
                 const Stopwatch more;
                 bound = pipeline_.get(key);
                 pipelineUs += more.elapsedUs();
@@ -224,11 +233,16 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                     att[n++] = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .colorAttachment = 0,
                                 .clearValue = {.color = {{c.r, c.g, c.b, c.a}}}};
                 }
-                if (d.clear->depth)
-                    att[n++] = {.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT, .clearValue = {.depthStencil = {*d.clear->depth, 0}}};
+                if (d.clear->depth || (d.clear->stencil && stencil)) {
+                    const VkImageAspectFlags aspects = (d.clear->depth ? VK_IMAGE_ASPECT_DEPTH_BIT : 0u) |
+                                                       (d.clear->stencil && stencil ? VK_IMAGE_ASPECT_STENCIL_BIT : 0u);
+                    att[n++] = {.aspectMask = aspects,
+                                .clearValue = {.depthStencil = {d.clear->depth.value_or(1.0f),
+                                                                uint32_t(d.clear->stencil.value_or(0))}}};
+                }
                 const VkRect2D box = d.clear->scissor ? windowRect(*d.clear->scissor, t.extent) : VkRect2D{{0, 0}, t.extent};
                 const VkClearRect rect{.rect = box, .baseArrayLayer = 0, .layerCount = 1};
-                vkCmdClearAttachments(cmd, n, att, 1, &rect);
+                if (n > 0) vkCmdClearAttachments(cmd, n, att, 1, &rect);
             }
             // GL_SCISSOR_TEST (GL 2.1 section 4.1.2) as the dynamic scissor: the framebuffer without the test.
             const VkRect2D box = d.scissor.enabled ? windowRect(d.scissor.box, t.extent) : VkRect2D{{0, 0}, t.extent};

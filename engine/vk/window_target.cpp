@@ -31,7 +31,7 @@ bool WindowTarget::prepare(VkExtent2D fb) {
     }
     if (depthGeneration_ != swapchain_.generation()) {
         depth_ = createImage(ctx_, swapchain_.extent(), depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                             VK_IMAGE_ASPECT_DEPTH_BIT);
+                             depthAspects(depthFormat_));
         depthGeneration_ = swapchain_.generation();
     }
     return true;

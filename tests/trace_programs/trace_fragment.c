@@ -12,7 +12,10 @@
  * `trace_fragment offset`: GL_POLYGON_OFFSET_FILL, glPolygonOffset factors and units pulling a quad set just
  * behind a tilted one in front of it or not, pushing a coplanar one back; lines not offset. `trace_fragment
  * picking`: a GL_SELECT pass (name stack, draws, a glClear, a colour and a light changed) and a GL_FEEDBACK
- * pass before the frame's own draws: they draw and clear nothing, their state changes stay. */
+ * pass before the frame's own draws: they draw and clear nothing, their state changes stay. `trace_fragment
+ * stencil`: the stencil test with every function and operation, masks, a ref GL clamps, the depth-fail
+ * operation, a first stencil clear to 3 and one within a scissor box between draws, the values shown by
+ * GL_EQUAL passes. */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -192,7 +195,65 @@ static void drawPicking(int frame) {
     quad(60, 30, 80, 50, 1, 0.9f, 0.2f, 0.6f, 1);
 }
 
+static void stencilPass(GLenum func, GLint ref, GLuint mask, GLenum fail, GLenum zfail, GLenum zpass) {
+    glStencilFunc(func, ref, mask);
+    glStencilOp(fail, zfail, zpass);
+}
+
+static void drawStencil(int frame) {
+    static const GLenum ops[6] = {GL_INCR, GL_DECR, GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP, GL_ZERO};
+    static const GLenum funcs[8] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+    trace_frame_start();  /* colour and depth; the stencil buffer next, to 3 */
+    glClearStencil(3);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_STENCIL_TEST);
+    /* Each operation twice over overlapping quads (the colour not written), values from 3. */
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    for (int k = 0; k < 6; ++k) {
+        stencilPass(GL_ALWAYS, 0, 0xFF, GL_KEEP, GL_KEEP, ops[k]);
+        quad(10.0f + 50.0f * (float)k, 10, 40, 40, 0, 1, 1, 1, 1);
+        quad(20.0f + 50.0f * (float)k, 20, 40, 40, 0, 1, 1, 1, 1);
+    }
+    /* Replace through a value mask and a write mask: 0x5A written as its low half. */
+    glStencilMask(0x0F);
+    stencilPass(GL_ALWAYS, 0x5A, 0xFF, GL_KEEP, GL_KEEP, GL_REPLACE);
+    quad(10, 70, 60, 40, 0, 1, 1, 1, 1);
+    glStencilMask(0xFF);
+    /* The depth-fail operation: a quad behind a depth-only quad. */
+    quad(80, 70, 40, 40, 2, 1, 1, 1, 1);                  /* depth only */
+    stencilPass(GL_ALWAYS, 0, 0xFF, GL_KEEP, GL_INCR, GL_DECR);
+    quad(90, 80, 40, 40, -2 + 0.001f * (float)frame, 1, 1, 1, 1);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    /* A clear of the stencil within a box, between draws. */
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(140, 70, 30, 30);
+    glClearStencil(7);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    /* Every function against ref 3 over the whole area, each in its own colour band: a value shows where the
+     * function passes; KEEP, so the next band reads the same values. */
+    for (int f = 0; f < 8; ++f) {
+        stencilPass(funcs[f], f == 7 ? 300 : 3, f == 2 ? 0x0F : 0xFF, GL_KEEP, GL_KEEP, GL_KEEP);  /* 300: ref 255 */
+        glDisable(GL_DEPTH_TEST);
+        quad(0, 120.0f + 15.0f * (float)f, 320, 15, 0, 0.1f + 0.1f * (float)f, 0.9f - 0.1f * (float)f, 0.5f, 1);
+        glEnable(GL_DEPTH_TEST);
+    }
+    /* The values themselves: GL_EQUAL passes for 0..8, 0x0A, 0x5A & 0x0F | 3 & 0xF0, 252..255 (wrap). */
+    static const int values[8] = {2, 3, 4, 5, 0, 10, 7, 255};
+    for (int v = 0; v < 8; ++v) {
+        stencilPass(GL_EQUAL, values[v], 0xFF, GL_KEEP, GL_KEEP, GL_KEEP);
+        glDisable(GL_DEPTH_TEST);
+        quad(0, 0, 320, 118, 0, 0.12f * (float)v, 0.3f + 0.08f * (float)v, 1.0f - 0.1f * (float)v, 1);
+        glEnable(GL_DEPTH_TEST);
+    }
+    glDisable(GL_STENCIL_TEST);
+}
+
 static void draw(int frame, int argc, char** argv) {
+    if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') {
+        drawStencil(frame);
+        return;
+    }
     if (argc > 1 && argv[1][0] == 'a') {
         drawAlpha(frame);
         return;

@@ -1,4 +1,5 @@
-/* A GLX window for lampa's small GL 1.x trace programs: 320x240, RGBA, double-buffered, 16-bit depth.
+/* A GLX window for lampa's small GL 1.x trace programs: 320x240, RGBA, double-buffered, 16-bit depth (at
+ * least), 8-bit stencil.
  * Each program draws kTraceFrames frames with its draw function; the test captures it with apitrace under
  * Xvfb and compares a frame from 1 on (frame 0 can be snapshotted before the window is shown). */
 #ifndef LAMPA_TRACE_GLX_H
@@ -19,7 +20,7 @@ static int trace_glx_run(const char* name, void (*draw)(int frame, int argc, cha
         return 1;
     }
     int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
-                     GLX_DEPTH_SIZE, 16, None};
+                     GLX_DEPTH_SIZE, 16, GLX_STENCIL_SIZE, 8, None};
     XVisualInfo* vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
     if (!vi) {
         fprintf(stderr, "%s: no visual\n", name);

@@ -247,6 +247,14 @@ void CallWriter::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
 void CallWriter::PolygonOffset(GLfloat factor, GLfloat units) {
     line("glPolygonOffset(" + num(factor) + ", " + num(units) + ");");
 }
+void CallWriter::StencilFunc(GLenum func, GLint ref, GLuint mask) {
+    line("glStencilFunc(" + enumName(func) + ", " + std::to_string(ref) + ", " + std::to_string(mask) + "u);");
+}
+void CallWriter::StencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
+    line("glStencilOp(" + enumName(fail) + ", " + enumName(zfail) + ", " + enumName(zpass) + ");");
+}
+void CallWriter::StencilMask(GLuint mask) { line("glStencilMask(" + std::to_string(mask) + "u);"); }
+void CallWriter::ClearStencil(GLint s) { line("glClearStencil(" + std::to_string(s) + ");"); }
 void CallWriter::PointSize(GLfloat size) { line("glPointSize(" + num(size) + ");"); }
 void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
     throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");

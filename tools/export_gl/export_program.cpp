@@ -25,12 +25,12 @@ static void check_gl(const char *what)
 }
 
 #ifndef LAMPA_EXPORT_GLX
-/* A compatibility-profile context on llvmpipe with a 24-bit depth buffer, no stencil, no accumulation
-   buffer: the reference renderer's OSMesa context (tools/reference/osmesa_context.cpp). */
+/* A compatibility-profile context on llvmpipe with a 24-bit depth buffer, an 8-bit stencil buffer, no
+   accumulation buffer: the reference renderer's OSMesa context (tools/reference/osmesa_context.cpp). */
 static OSMesaContext create_context(void)
 {
     static const int attribs[] = {
-        OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
+        OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8, OSMESA_ACCUM_BITS, 0,
         OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5,
         0};
     OSMesaContext context;
@@ -58,7 +58,7 @@ struct glx_window {
 static int open_glx_window(struct glx_window *w)
 {
     int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
-                     GLX_DEPTH_SIZE, 24, None};
+                     GLX_DEPTH_SIZE, 24, GLX_STENCIL_SIZE, 8, None};
     XVisualInfo *visual;
     XSetWindowAttributes window_attribs;
     w->display = XOpenDisplay(NULL);

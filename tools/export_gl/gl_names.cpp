@@ -26,6 +26,7 @@ std::string clearMaskText(GLbitfield mask) {
     };
     add(GL_COLOR_BUFFER_BIT, "GL_COLOR_BUFFER_BIT");
     add(GL_DEPTH_BUFFER_BIT, "GL_DEPTH_BUFFER_BIT");
+    add(GL_STENCIL_BUFFER_BIT, "GL_STENCIL_BUFFER_BIT");
     if (mask || out.empty()) {
         char buf[16];
         std::snprintf(buf, sizeof buf, "0x%X", unsigned(mask));

@@ -71,10 +71,10 @@ public:
         gl.RenderbufferStorage(GL_RENDERBUFFER, format == TargetFormat::Rgba8 ? GL_RGBA8 : GL_RGBA32F, width,
                                height);
         gl.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
-        gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+        gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);  // 8 stencil bits, as lampa's
         gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
         gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[0]);
-        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
         const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
         checkGl(gl, "creating the framebuffer object");
         if (status != GL_FRAMEBUFFER_COMPLETE)

@@ -133,7 +133,30 @@ struct FragmentCalls {
     PointState point;
     ScissorState scissor;  // GL's initial: off
     PolygonOffsetState polygonOffset;
+    StencilState stencil;
 };
+
+// GL 2.1 section 4.1.5: GL_STENCIL_TEST, glStencilFunc, glStencilOp, glStencilMask (resolveDraw cut ref and
+// masks to the 8-bit buffer), only where they change (a scene without 1.2 stencil state makes no call).
+template <class Gl>
+void setStencil(Gl& gl, const StencilState& s, FragmentCalls& last) {
+    StencilState& l = last.stencil;
+    if (s.test != l.test) setEnabled(gl, GL_STENCIL_TEST, s.test);
+    if (s.func != l.func || s.ref != l.ref || s.valueMask != l.valueMask)
+        gl.StencilFunc(glEnum(s.func), s.ref, s.valueMask);
+    if (s.fail != l.fail || s.depthFail != l.depthFail || s.depthPass != l.depthPass)
+        gl.StencilOp(glEnum(s.fail), glEnum(s.depthFail), glEnum(s.depthPass));
+    if (s.writeMask != l.writeMask) gl.StencilMask(s.writeMask);
+    l = s;
+}
+
+// Whether any draw of the scene uses the stencil buffer (its test, or a clear of it): the frame's first clear
+// then clears it too.
+inline bool usesStencil(const Scene& scene) {
+    for (const DrawItem& d : scene.draws)
+        if ((d.clear && d.clear->stencil) || drawGlState(scene, d).stencil.test) return true;
+    return false;
+}
 
 // GL_SCISSOR_TEST and glScissor (GL 2.1 section 4.1.2), only where they change (a scene without 1.2 scissor
 // state makes exactly the calls it always made). GL's window box in both conventions: the vulkan one flips y
@@ -182,6 +205,12 @@ void clearBetweenDraws(Gl& gl, const ClearState& c, FragmentCalls& last) {
         gl.ClearDepth(*c.depth);
         mask |= GL_DEPTH_BUFFER_BIT;
     }
+    if (c.stencil) {
+        if ((last.stencil.writeMask & 0xFFu) != 0xFFu) gl.StencilMask(0xFFu);
+        last.stencil.writeMask = 0xFFu;
+        gl.ClearStencil(*c.stencil);
+        mask |= GL_STENCIL_BUFFER_BIT;
+    }
     gl.Clear(mask);
 }
 
@@ -216,6 +245,7 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     const ColorMask& m = r.colorMask;
     if (m != last.colorMask) gl.ColorMask(m[0], m[1], m[2], m[3]);
     setScissor(gl, r.scissor, last);
+    setStencil(gl, r.stencil, last);
     // GL 2.1 section 3.5.5: GL_POLYGON_OFFSET_FILL with glPolygonOffset, only where they change.
     const PolygonOffsetState& o = r.polygonOffset;
     if (o.fill != last.polygonOffset.fill) setEnabled(gl, GL_POLYGON_OFFSET_FILL, o.fill);
@@ -308,7 +338,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     const bool upperLeft = vulkan != settings.framebufferObject;
     gl.ClipControl(upperLeft ? GL_UPPER_LEFT : GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     gl.ClearColor(settings.background.r, settings.background.g, settings.background.b, settings.background.a);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | (usesStencil(scene) ? GL_STENCIL_BUFFER_BIT : 0));
     setFrameState(gl);
     endBlock(gl);
     std::optional<LightingState> current;

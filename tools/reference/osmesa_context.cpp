@@ -22,7 +22,7 @@ public:
                                OSMESA_DEPTH_BITS,
                                24,
                                OSMESA_STENCIL_BITS,
-                               0,
+                               8,  // GL_STENCIL_TEST (LAMPA_fixed_function 1.2 "stencil"): 8 bits, as lampa's
                                OSMESA_ACCUM_BITS,
                                0,
                                OSMESA_PROFILE,
