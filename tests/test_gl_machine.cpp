@@ -20,6 +20,7 @@ using gl_import::GlMachine;
 
 trace::Value u(uint64_t v) { return trace::Value{v}; }
 trace::Value f(double v) { return trace::Value{v}; }
+trace::Value s(int64_t v) { return trace::Value{v}; }
 
 struct Machine {
     GlMachine m{"t.trace"};
@@ -203,6 +204,20 @@ TEST(GlGroups, InvalidEnumsGoThroughTheTable) {
     EXPECT_EQ(t.m.state().line.width, 1.0f);
     t.call("glDepthFunc", {u(GL_GEQUAL)});
     EXPECT_EQ(t.m.state().depth.func, CompareFunc::GreaterEqual);
+    t.call("glDepthFunc", {u(0)});
+    t.call("glStencilOp", {u(GL_KEEP), u(GL_ONE), u(GL_KEEP)});
+    t.call("glScissor", {s(0), s(0), s(-1), s(4)});
+    EXPECT_EQ(t.m.state().depth.func, CompareFunc::GreaterEqual);
+    EXPECT_EQ(t.m.state().stencil.depthFail, StencilOp::Keep);
+    // Each said once per message, counted (two glDepthFunc calls).
+    std::vector<std::string> said;
+    for (const auto& w : t.m.warnings()) said.push_back(w.what + " x" + std::to_string(w.count));
+    const std::string tail = ": the call has no effect, as in GL x";
+    EXPECT_EQ(said, (std::vector<std::string>{"glDepthFunc: GL_INVALID_ENUM" + tail + "2",
+                                              "glBlendFunc: GL_INVALID_ENUM" + tail + "1",
+                                              "glLineWidth: GL_INVALID_VALUE" + tail + "1",
+                                              "glStencilOp: GL_INVALID_ENUM" + tail + "1",
+                                              "glScissor: GL_INVALID_VALUE" + tail + "1"}));
 }
 
 TEST(GlGroups, CallsMesaIgnoresInsideBeginChangeNothing) {

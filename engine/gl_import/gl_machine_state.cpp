@@ -383,7 +383,7 @@ void GlMachine::onPolygonOffset(const Context& c) {
 // unknown function or operation (GL_INVALID_ENUM) leaves the state as it was.
 void GlMachine::onStencilFunc(const Context& c) {
     const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0));
-    if (!f) return;
+    if (!f) return rejected(c.call, "GL_INVALID_ENUM");
     state_.stencil.func = *f;
     state_.stencil.ref = int32_t(c.call.args.at(1).toSInt());
     state_.stencil.valueMask = uint32_t(argUInt(c.call, 2));
@@ -392,7 +392,7 @@ void GlMachine::onStencilFunc(const Context& c) {
 void GlMachine::onStencilOp(const Context& c) {
     const auto a = enumFromGl<StencilOp>(argUInt(c.call, 0)), b = enumFromGl<StencilOp>(argUInt(c.call, 1)),
                z = enumFromGl<StencilOp>(argUInt(c.call, 2));
-    if (!a || !b || !z) return;
+    if (!a || !b || !z) return rejected(c.call, "GL_INVALID_ENUM");
     state_.stencil.fail = *a;
     state_.stencil.depthFail = *b;
     state_.stencil.depthPass = *z;
@@ -405,29 +405,34 @@ void GlMachine::onClearStencil(const Context& c) { state_.stencil.clear = int32_
 void GlMachine::onRenderMode(const Context& c) {
     const uint64_t mode = argUInt(c.call, 0);
     if (mode == GL_RENDER || mode == GL_SELECT || mode == GL_FEEDBACK) rendering_ = mode == GL_RENDER;
+    else rejected(c.call, "GL_INVALID_ENUM");
 }
 
 void GlMachine::onDepthFunc(const Context& c) {
-    // GL_INVALID_ENUM: no effect, as in GL.
     if (const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0))) state_.depth.func = *f;
+    else rejected(c.call, "GL_INVALID_ENUM");
 }
 
 void GlMachine::onDepthMask(const Context& c) { state_.depth.mask = argUInt(c.call, 0) != 0; }
 
-// Scissor, line and point state. Here and in the blend, colour-mask and alpha-function handlers below, a value
-// GL rejects (GL_INVALID_ENUM, GL_INVALID_VALUE: glScissor's negative width or height) leaves the state as it
-// was, as in GL.
+// A value GL rejects in a per-fragment or rasterisation call (GL_INVALID_ENUM: glBlendFunc(GL_NEVER, ...),
+// glDepthFunc(0); GL_INVALID_VALUE: glScissor's negative width, glLineWidth(0)) leaves the state as it was, as
+// in GL; the import says so in its warnings, once per message with a count.
+void GlMachine::rejected(const trace::Call& call, const char* error) {
+    warn(call, std::string(error) + ": the call has no effect, as in GL");
+}
+
 void GlMachine::onScissor(const Context& c) {
     const auto i = [&](size_t k) { return int(c.call.args.at(k).toSInt()); };
-    if (i(2) >= 0 && i(3) >= 0) {
-        state_.scissor.box = glm::ivec4(i(0), i(1), i(2), i(3));
-        scissorBoxSet_ = true;
-    }
+    if (i(2) < 0 || i(3) < 0) return rejected(c.call, "GL_INVALID_VALUE");
+    state_.scissor.box = glm::ivec4(i(0), i(1), i(2), i(3));
+    scissorBoxSet_ = true;
 }
 
 void GlMachine::onLineWidth(const Context& c) {
     const double w = argNum(c.call, 0);
     if (w > 0) state_.line.width = float(w);
+    else rejected(c.call, "GL_INVALID_VALUE");
 }
 
 void GlMachine::onLineStipple(const Context& c) {
@@ -439,6 +444,7 @@ void GlMachine::onLineStipple(const Context& c) {
 void GlMachine::onPointSize(const Context& c) {
     const double s = argNum(c.call, 0);
     if (s > 0) state_.point.size = float(s);
+    else rejected(c.call, "GL_INVALID_VALUE");
 }
 
 // glBlendFunc(src, dst) and glBlendFuncSeparate(srcRGB, dstRGB, srcAlpha, dstAlpha) (GL 2.1 section 4.1.8,
@@ -450,7 +456,7 @@ void GlMachine::setBlendFactors(const trace::Call& call, size_t count) {
     std::array<BlendFactor, 4> f{};
     for (size_t i = 0; i < count; ++i) {
         const auto e = enumFromGl<BlendFactor>(argUInt(call, i));
-        if (!e || ((i == 1 || i == 3) && *e == BlendFactor::SrcAlphaSaturate)) return;
+        if (!e || ((i == 1 || i == 3) && *e == BlendFactor::SrcAlphaSaturate)) return rejected(call, "GL_INVALID_ENUM");
         f[i] = *e;
     }
     if (count == 2) f[2] = f[0], f[3] = f[1];  // glBlendFunc sets the alpha factors too
@@ -465,7 +471,7 @@ void GlMachine::onBlendEquationSeparate(const Context& c) { setBlendEquations(c.
 void GlMachine::setBlendEquations(const trace::Call& call, size_t count) {
     const auto rgb = enumFromGl<BlendEquation>(argUInt(call, 0));
     const auto alpha = count == 2 ? enumFromGl<BlendEquation>(argUInt(call, 1)) : rgb;
-    if (!rgb || !alpha) return;
+    if (!rgb || !alpha) return rejected(call, "GL_INVALID_ENUM");
     state_.color.blend.equationRGB = *rgb;
     state_.color.blend.equationAlpha = *alpha;
 }
@@ -483,7 +489,7 @@ void GlMachine::onBlendColor(const Context& c) {
 
 void GlMachine::onAlphaFunc(const Context& c) {
     const auto f = enumFromGl<CompareFunc>(argUInt(c.call, 0));
-    if (!f) return;
+    if (!f) return rejected(c.call, "GL_INVALID_ENUM");
     state_.color.alphaFunc = *f;
     state_.color.alphaRef = std::clamp(float(argNum(c.call, 1)), 0.0f, 1.0f);  // GL 2.1 section 4.1.4
 }
