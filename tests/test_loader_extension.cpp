@@ -313,6 +313,14 @@ TEST(LoaderExtension, StencilIsParsedWithGlsDefaults) {
     EXPECT_EQ(resolveDraw(s, s.draws[0]).stencil, StencilState{});  // the node turns it off
 }
 
+// 1.2 "depthRange": reversed ranges are GL's too.
+TEST(LoaderExtension, DepthRangeIsParsed) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene({{"depthRange", {1, 0.25}}}).writeGltf(dir, "range"));
+    EXPECT_EQ(s.gl.depthRange, DepthRange{});
+    EXPECT_EQ(resolveDraw(s, s.draws[0]).depthRange, (DepthRange{1.0f, 0.25f}));
+}
+
 // 1.2 "polygonOffset": on unless "enabled" is false; it acts on triangle draws.
 TEST(LoaderExtension, PolygonOffsetIsParsedAndActsOnTriangles) {
     TempDir dir;
@@ -379,6 +387,7 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"stencil", {{"ref", 256}}}}, w + ".stencil.ref"},
         {{{"stencil", {{"fail", "INCREMENT"}}}}, w + ".stencil.fail: \"INCREMENT\" is not one of KEEP"},
         {{{"clear", {{"stencil", -1}}}}, w + ".clear.stencil"},
+        {{{"depthRange", {0, 1.5}}}, w + ".depthRange[1]: must be in [0, 1] (glDepthRange clamps)"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

@@ -296,6 +296,11 @@ TEST(TracePrograms, StencilEveryFunctionOperationAndMask) {
     expectExact("trace_fragment", "stencil", true);
 }
 
+// glDepthRange (LAMPA_fixed_function 1.2 "depthRange"): halves, a reversed range with GL_GREATER, a range of one
+// value, tilted quads crossing, values GL clamps: 0 pixels (Vulkan's viewport depth range); with lampa's
+// renderer keeping [0, 1], 25,570 pixels off. Refused before.
+TEST(TracePrograms, DepthRanges) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "ranges"); }
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

@@ -80,7 +80,7 @@ struct TransformGroup {
 // GL_VIEWPORT_BIT (table 6.3).
 struct ViewportGroup {
     glm::ivec4 box{0, 0, 0, 0};  // x, y, width, height; GL's initial box is the window's (set by the first glViewport here)
-    double nearDepth = 0, farDepth = 1;  // glDepthRange
+    DepthRange depthRange;  // glDepthRange (gl_state.h)
 
     bool operator==(const ViewportGroup&) const = default;
 };

@@ -62,7 +62,7 @@ json groupsJson(const GlGroups& g) {
         {"GL_TRANSFORM_BIT", {{"matrixMode", gl(g.transform.matrixMode)}, {"normalize", g.transform.normalize},
                               {"rescaleNormal", g.transform.rescaleNormal}, {"clipPlanes", clipPlanes}}},
         {"GL_VIEWPORT_BIT", {{"viewport", vec(g.viewport.box)},
-                             {"depthRange", {g.viewport.nearDepth, g.viewport.farDepth}}}},
+                             {"depthRange", {g.viewport.depthRange.near, g.viewport.depthRange.far}}}},
         {"GL_DEPTH_BUFFER_BIT", {{"depthTest", g.depth.test}, {"depthFunc", gl(g.depth.func)},
                                  {"depthWritemask", g.depth.mask}, {"depthClearValue", g.depth.clear}}},
         {"GL_STENCIL_BUFFER_BIT",

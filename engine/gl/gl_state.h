@@ -171,6 +171,14 @@ struct StencilState {
     bool operator==(const StencilState&) const = default;
 };
 
+// glDepthRange(near, far) (GL 2.1 section 2.11.1): window z = (far - near) / 2 x z_ndc + (near + far) / 2, each
+// clamped to [0, 1] and stored as a float (Mesa's gl_viewport_attrib); near > far is allowed (reversed).
+struct DepthRange {
+    float near = 0, far = 1;
+
+    bool operator==(const DepthRange&) const = default;
+};
+
 // A glClear between the draws of a frame (GL 2.1 section 4.2.3), every channel written: the colour buffer to
 // `color`, the depth buffer to `depth` (glClearDepth, in [0, 1]) and/or the stencil buffer to `stencil`, within the scissor box `scissor`
 // (x, y, width, height as ScissorState's, GL_SCISSOR_TEST on) or the whole framebuffer.
@@ -222,6 +230,7 @@ struct GlState {
     ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (LAMPA_fixed_function 1.2 "scissor"); GL's default: off
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL, glPolygonOffset (1.2 "polygonOffset"); off
     StencilState stencil;  // GL_STENCIL_TEST and its functions (1.2 "stencil"); GL's default: off
+    DepthRange depthRange;  // glDepthRange (1.2 "depthRange"); GL's default [0, 1]
 
     bool operator==(const GlState&) const = default;
 

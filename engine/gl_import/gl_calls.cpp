@@ -76,6 +76,7 @@ struct CallTableBuilder {
         add("glPolygonMode", &M::onPolygonMode);
         add("glPolygonOffset", &M::onPolygonOffset, kIgn);
         add("glStencilFunc", &M::onStencilFunc, kIgn);
+        add("glDepthRange", &M::onDepthRange, kIgn);
         add("glStencilOp", &M::onStencilOp, kIgn);
         add("glStencilMask", &M::onStencilMask, kIgn);
         add("glClearStencil", &M::onClearStencil, kIgn);

@@ -237,6 +237,7 @@ private:
     void onPolygonMode(const Context& c);
     void onPolygonOffset(const Context& c);
     void onRenderMode(const Context& c);
+    void onDepthRange(const Context& c);
     void rejected(const trace::Call& call, const char* error);
     void onStencilFunc(const Context& c);
     void onStencilOp(const Context& c);

@@ -402,6 +402,11 @@ void GlMachine::onStencilMask(const Context& c) { state_.stencil.writeMask = uin
 
 void GlMachine::onClearStencil(const Context& c) { state_.stencil.clear = int32_t(c.call.args.at(0).toSInt()); }
 
+// glDepthRange(near, far): each clamped to [0, 1], stored as floats (Mesa's gl_viewport_attrib).
+void GlMachine::onDepthRange(const Context& c) {
+    state_.viewport.depthRange = {float(std::clamp(argNum(c.call, 0), 0.0, 1.0)), float(std::clamp(argNum(c.call, 1), 0.0, 1.0))};
+}
+
 void GlMachine::onRenderMode(const Context& c) {
     const uint64_t mode = argUInt(c.call, 0);
     if (mode == GL_RENDER || mode == GL_SELECT || mode == GL_FEEDBACK) rendering_ = mode == GL_RENDER;
@@ -528,6 +533,7 @@ GlState GlMachine::drawState() const {
     if (state_.scissor.test && scissorBoxSet_) s.scissor = ScissorState{true, state_.scissor.box};
     if (state_.polygon.offset.fill) s.polygonOffset = state_.polygon.offset;  // filled polygons (the only mode drawn)
     if (state_.stencil.test) s.stencil = state_.stencil;  // the program's 8-bit stencil buffer (docs/trace-import.md)
+    s.depthRange = state_.viewport.depthRange;
     return s;
 }
 

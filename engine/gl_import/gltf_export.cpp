@@ -185,6 +185,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.scissor != s.scissor) b["scissor"] = scissorJson(a.scissor);
     if (a.polygonOffset != s.polygonOffset) b["polygonOffset"] = polygonOffsetJson(a.polygonOffset);
     if (a.stencil != s.stencil) b["stencil"] = stencilJson(a.stencil);
+    if (a.depthRange != s.depthRange) b["depthRange"] = {a.depthRange.near, a.depthRange.far};
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
         if (d.clear->color) c["color"] = vec4(*d.clear->color);
@@ -364,6 +365,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.scissor.enabled) sceneExt["scissor"] = scissorJson(gl.scissor);
     if (gl.polygonOffset.fill) sceneExt["polygonOffset"] = polygonOffsetJson(gl.polygonOffset);
     if (gl.stencil.test) sceneExt["stencil"] = stencilJson(gl.stencil);
+    if (gl.depthRange != DepthRange{}) sceneExt["depthRange"] = {gl.depthRange.near, gl.depthRange.far};
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

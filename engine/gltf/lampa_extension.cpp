@@ -213,6 +213,14 @@ StencilState parseStencil(const Ctx& c, const std::string& w, const json& v) {
     return s;
 }
 
+// LAMPA_fixed_function 1.2 "depthRange": glDepthRange(near, far), each in [0, 1] (GL clamps; near > far allowed).
+DepthRange parseDepthRange(const Ctx& c, const std::string& w, const json& v) {
+    const glm::vec2 r = c.vec<2>(v, w);
+    for (int i = 0; i < 2; ++i)
+        if (!(r[i] >= 0 && r[i] <= 1)) c.fail(w + "[" + std::to_string(i) + "]", "must be in [0, 1] (glDepthRange clamps)");
+    return DepthRange{r[0], r[1]};
+}
+
 // LAMPA_fixed_function 1.2 node "clear": glClear before the node's draws, of the colour buffer to "color"
 // (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]); one at least;
 // within the box "scissor" (GL_SCISSOR_TEST on) when given.
@@ -250,7 +258,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -280,6 +288,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("scissor")) gl.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
     if (v.contains("polygonOffset")) gl.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);
     if (v.contains("stencil")) gl.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
+    if (v.contains("depthRange")) gl.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -301,7 +310,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -330,6 +339,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("scissor")) b.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
     if (v.contains("polygonOffset")) b.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);
     if (v.contains("stencil")) b.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
+    if (v.contains("depthRange")) b.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
     return b;
 }
 

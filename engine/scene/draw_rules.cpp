@@ -40,6 +40,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.scissor) gl.scissor = *b.scissor;
     if (b.polygonOffset) gl.polygonOffset = *b.polygonOffset;
     if (b.stencil) gl.stencil = *b.stencil;
+    if (b.depthRange) gl.depthRange = *b.depthRange;
     return gl;
 }
 
@@ -107,6 +108,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     } else {
         r.stencil = StencilState{};  // off: nothing tested or written
     }
+    r.depthRange = gl.depthRange;
     return r;
 }
 

@@ -29,6 +29,7 @@ struct ResolvedDraw {
     ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (1.2; GL's default: off)
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL for a triangle draw (1.2; off: all zero)
     StencilState stencil;  // GL_STENCIL_TEST (1.2; ref clamped and masks cut to the 8-bit buffer; off: GL's defaults)
+    DepthRange depthRange;  // glDepthRange (1.2; [0, 1] unless set)
 };
 
 // Rules (docs/LAMPA_fixed_function.md):

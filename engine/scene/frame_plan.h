@@ -38,6 +38,7 @@ struct PlannedDraw {
     ScissorState scissor;             // GL_SCISSOR_TEST, glScissor: the draw's dynamic scissor
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL: the draw's dynamic depth bias
     StencilState stencil;              // GL_STENCIL_TEST: the pipeline's stencil state
+    DepthRange depthRange;             // glDepthRange: the dynamic viewport's depth range
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

@@ -244,6 +244,13 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 const VkClearRect rect{.rect = box, .baseArrayLayer = 0, .layerCount = 1};
                 if (n > 0) vkCmdClearAttachments(cmd, n, att, 1, &rect);
             }
+            // glDepthRange (GL 2.1 section 2.11.1) as the dynamic viewport's depth range: with depth clip control's
+            // [-1, 1] lavapipe hands llvmpipe the same scale (f - n) / 2 and translate (n + f) / 2 GL's does.
+            if (d.depthRange.near != vp.minDepth || d.depthRange.far != vp.maxDepth) {
+                vp.minDepth = d.depthRange.near;
+                vp.maxDepth = d.depthRange.far;
+                vkCmdSetViewport(cmd, 0, 1, &vp);
+            }
             // GL_SCISSOR_TEST (GL 2.1 section 4.1.2) as the dynamic scissor: the framebuffer without the test.
             const VkRect2D box = d.scissor.enabled ? windowRect(d.scissor.box, t.extent) : VkRect2D{{0, 0}, t.extent};
             if (std::memcmp(&box, &scissor, sizeof box) != 0) {

@@ -15,7 +15,8 @@
  * pass before the frame's own draws: they draw and clear nothing, their state changes stay. `trace_fragment
  * stencil`: the stencil test with every function and operation, masks, a ref GL clamps, the depth-fail
  * operation, a first stencil clear to 3 and one within a scissor box between draws, the values shown by
- * GL_EQUAL passes. */
+ * GL_EQUAL passes. `trace_fragment ranges`: glDepthRange halves, a reversed range with GL_GREATER, a range
+ * of one value, tilted quads crossing, values GL clamps. */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -249,6 +250,31 @@ static void drawStencil(int frame) {
     glDisable(GL_STENCIL_TEST);
 }
 
+static void drawRanges(int frame) {
+    trace_frame_start();
+    glDepthRange(0.5, 1.0);                         /* the backdrop in the far half */
+    tilted(0, 0, 320, 240, -8, 8);
+    glDepthRange(0.0, 0.5);                         /* the near half: in front wherever it is */
+    glColor3f(0.9f, 0.3f, 0.2f);
+    tilted(20, 20, 120, 90, 9, -9);
+    glDepthRange(0.25 + 0.01 * frame, 0.75);
+    glColor3f(0.2f, 0.8f, 0.3f);
+    tilted(80, 60, 140, 100, -9.5f, 9.5f);          /* crosses the red one along a line */
+    glDepthRange(1.0, 0.0);                         /* reversed: near is far */
+    glDepthFunc(GL_GREATER);
+    glColor3f(0.2f, 0.4f, 0.9f);
+    tilted(170, 20, 130, 100, -6, 6);
+    glDepthFunc(GL_LESS);
+    glDepthRange(0.3, 0.3);                         /* one value */
+    glColor3f(0.9f, 0.9f, 0.2f);
+    tilted(30, 150, 120, 70, -9, 9);
+    glDepthRange(-2.0, 3.0);                        /* clamped to [0, 1] */
+    glColor3f(0.7f, 0.3f, 0.8f);
+    tilted(170, 140, 130, 80, -2, 3);
+    glDepthRange(0.0, 1.0);
+    glColor3f(1, 1, 1);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') {
         drawStencil(frame);
@@ -268,6 +294,10 @@ static void draw(int frame, int argc, char** argv) {
     }
     if (argc > 1 && argv[1][0] == 'p') {
         drawPicking(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 'r') {
+        drawRanges(frame);
         return;
     }
     if (argc > 1 && argv[1][0] == 'c') {

@@ -255,6 +255,9 @@ void CallWriter::StencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
 }
 void CallWriter::StencilMask(GLuint mask) { line("glStencilMask(" + std::to_string(mask) + "u);"); }
 void CallWriter::ClearStencil(GLint s) { line("glClearStencil(" + std::to_string(s) + ");"); }
+void CallWriter::DepthRange(GLclampd n, GLclampd f) {
+    line("glDepthRange(" + num(GLfloat(n)) + ", " + num(GLfloat(f)) + ");");
+}
 void CallWriter::PointSize(GLfloat size) { line("glPointSize(" + num(size) + ");"); }
 void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
     throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");

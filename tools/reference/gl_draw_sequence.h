@@ -134,6 +134,7 @@ struct FragmentCalls {
     ScissorState scissor;  // GL's initial: off
     PolygonOffsetState polygonOffset;
     StencilState stencil;
+    DepthRange depthRange;
 };
 
 // GL 2.1 section 4.1.5: GL_STENCIL_TEST, glStencilFunc, glStencilOp, glStencilMask (resolveDraw cut ref and
@@ -246,6 +247,8 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     if (m != last.colorMask) gl.ColorMask(m[0], m[1], m[2], m[3]);
     setScissor(gl, r.scissor, last);
     setStencil(gl, r.stencil, last);
+    if (r.depthRange != last.depthRange) gl.DepthRange(r.depthRange.near, r.depthRange.far);  // section 2.11.1
+    last.depthRange = r.depthRange;
     // GL 2.1 section 3.5.5: GL_POLYGON_OFFSET_FILL with glPolygonOffset, only where they change.
     const PolygonOffsetState& o = r.polygonOffset;
     if (o.fill != last.polygonOffset.fill) setEnabled(gl, GL_POLYGON_OFFSET_FILL, o.fill);
