@@ -44,6 +44,12 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     return gl;
 }
 
+bool usesStencil(const Scene& scene) {
+    for (const DrawItem& d : scene.draws)
+        if ((d.clear && d.clear->stencil) || drawGlState(scene, d).stencil.test) return true;
+    return false;
+}
+
 GlState drawGlState(const Scene& scene, const DrawItem& draw) {
     if (draw.state < 0) return scene.gl;
     return drawGlState(scene, scene.nodeStates.at(size_t(draw.state)));

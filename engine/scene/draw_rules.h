@@ -61,6 +61,10 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw);
 // `lights` replace the scene's whole set, the k-th listed light becoming GL_LIGHTk (GL sums lights in index
 // order, so the order is part of the state). The only place this rule lives.
 GlState drawGlState(const Scene& scene, const NodeState& block);
+// Whether any draw uses the stencil buffer (its test, or a clear of it): both renderers then draw with an 8-bit
+// stencil buffer, cleared at the frame's start; otherwise with a 24-bit depth buffer alone, as most programs'
+// (llvmpipe's depth test differs between the two formats: xscreensaver razzledazzle, 212 pixels).
+bool usesStencil(const Scene& scene);
 GlState drawGlState(const Scene& scene, const DrawItem& draw);
 // The node block's projection, or nullptr: the camera's applies.
 const glm::mat4* drawProjection(const Scene& scene, const DrawItem& draw);

@@ -8,6 +8,7 @@ namespace lampa {
 
 void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination) {
     plan.draws.clear();
+    plan.stencil = false;
     plan.draws.reserve(scene.draws.size());  // one allocation on the first frame, none after
     if (!destination.base) {
         // fillDraw writes every byte of a block, so the blocks of earlier frames are reused as they are.
@@ -46,6 +47,7 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat, rd.depth, rd.blend,
                                          rd.colorMask, alphaFunc, key.vertexKey(), rd.topology,
                                          lines ? rd.line : LineState{}, d.clear, rd.scissor, rd.polygonOffset, rd.stencil, rd.depthRange});
+        plan.stencil = plan.stencil || rd.stencil.test || (d.clear && d.clear->stencil);
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }
 }

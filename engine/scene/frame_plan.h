@@ -57,6 +57,8 @@ struct ConstantBlocks {
 
 struct FramePlan {
     std::vector<PlannedDraw> draws;
+    // Some draw uses the stencil buffer (scene/draw_rules.h usesStencil): the target's depth format has one.
+    bool stencil = false;
     ConstantBlocks constants;  // constants[i] is draws[i]'s block
     ShaderVariant shader;      // the one pipeline variant every draw of the frame uses
     std::vector<gpu::GpuDraw> storage;  // the blocks when planFrame is given no destination

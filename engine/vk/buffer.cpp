@@ -78,8 +78,10 @@ VkImageAspectFlags depthAspects(VkFormat f) {
     return VK_IMAGE_ASPECT_DEPTH_BIT | (hasStencil(f) ? VK_IMAGE_ASPECT_STENCIL_BIT : 0u);
 }
 
-VkFormat pickDepthFormat(const Context& ctx) {
-    for (VkFormat f : {VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D32_SFLOAT}) {
+VkFormat pickDepthFormat(const Context& ctx, bool stencil) {
+    const VkFormat first = stencil ? VK_FORMAT_D24_UNORM_S8_UINT : VK_FORMAT_X8_D24_UNORM_PACK32;
+    const VkFormat second = stencil ? VK_FORMAT_X8_D24_UNORM_PACK32 : VK_FORMAT_D24_UNORM_S8_UINT;
+    for (VkFormat f : {first, second, VK_FORMAT_D32_SFLOAT}) {
         VkFormatProperties p;
         vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), f, &p);
         if (p.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) return f;

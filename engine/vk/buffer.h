@@ -29,9 +29,9 @@ struct Image2D {
 Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                     VkImageAspectFlags aspect, uint32_t mipLevels = 1);
 
-// The depth format closest to OSMesa's 24-bit depth buffer with an 8-bit stencil buffer that the device
-// supports (a depth-only one where it has none: the stencil test then has no buffer).
-VkFormat pickDepthFormat(const Context& ctx);
+// The depth format closest to the reference's 24-bit depth buffer that the device supports; with `stencil`,
+// one with an 8-bit stencil buffer too where the device has one (else the stencil test has no buffer).
+VkFormat pickDepthFormat(const Context& ctx, bool stencil = false);
 // Whether a depth format has a stencil aspect, and the aspects an attachment of it covers.
 bool hasStencil(VkFormat depthFormat);
 VkImageAspectFlags depthAspects(VkFormat depthFormat);

@@ -23,18 +23,19 @@ ImageT copied(const void* pixels, int w, int h) {
 
 }  // namespace
 
-Offscreen::Offscreen(const Context& ctx) : ctx_(ctx), depthFormat_(pickDepthFormat(ctx)), commands_(ctx, "offscreen") {}
+Offscreen::Offscreen(const Context& ctx)
+    : ctx_(ctx), depthFormat_(pickDepthFormat(ctx)), stencilFormat_(pickDepthFormat(ctx, true)), commands_(ctx, "offscreen") {}
 
-Offscreen::Target& Offscreen::targetFor(int w, int h, VkFormat format) {
+Offscreen::Target& Offscreen::targetFor(int w, int h, VkFormat format, VkFormat depthFormat) {
     if (target_ && target_->color.extent.width == uint32_t(w) && target_->color.extent.height == uint32_t(h) &&
-        target_->color.format == format)
+        target_->color.format == format && target_->depth.format == depthFormat)
         return *target_;
     target_.reset();  // the previous target's memory goes before the new one is allocated
     Target t;
     const VkExtent2D e{uint32_t(w), uint32_t(h)};
     t.color = createImage(ctx_, e, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                           VK_IMAGE_ASPECT_COLOR_BIT);
-    t.depth = createImage(ctx_, e, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, depthAspects(depthFormat_));
+    t.depth = createImage(ctx_, e, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, depthAspects(depthFormat));
     const VkDeviceSize texel = format == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4;
     t.readback = createBuffer(ctx_, VkDeviceSize(w) * h * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     target_ = std::move(t);
@@ -46,7 +47,7 @@ const void* Offscreen::draw(Renderer& renderer, const FramePlan& plan, int w, in
     if (w <= 0 || h <= 0 || w > 16384 || h > 16384)
         throw UsageError("size " + std::to_string(w) + "x" + std::to_string(h) + ": width and height must be 1..16384");
     commands_.wait();  // a target about to be replaced may not be in use
-    Target& t = targetFor(w, h, format);
+    Target& t = targetFor(w, h, format, plan.stencil ? stencilFormat_ : depthFormat_);  // the scene's buffers
     const VkCommandBuffer cmd = commands_.begin();
     const RenderTarget rt{t.color.image, t.color.view, t.color.format, t.depth.image, t.depth.view, t.depth.format,
                           t.color.extent, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};

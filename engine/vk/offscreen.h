@@ -39,13 +39,13 @@ private:
         Image2D color, depth;
         Buffer readback;
     };
-    Target& targetFor(int width, int height, VkFormat format);
+    Target& targetFor(int width, int height, VkFormat format, VkFormat depthFormat);
     // Records the draw and the copy to the readback buffer, submits, waits; returns the mapped pixels.
     const void* draw(Renderer& renderer, const FramePlan& plan, int width, int height, const glm::vec4& background,
                      VkFormat format);
 
     const Context& ctx_;
-    VkFormat depthFormat_;
+    VkFormat depthFormat_, stencilFormat_;  // without and with a stencil buffer (FramePlan::stencil)
     std::optional<Target> target_;
     double lastSubmitWaitUs_ = 0;
     Commands commands_;  // after the target: its destructor waits for a submit that may still use it

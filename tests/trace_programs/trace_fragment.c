@@ -367,4 +367,7 @@ static void draw(int frame, int argc, char** argv) {
     quad(125, 165, 30, 20, 3, 0.1f, 0.1f, 0.1f, 1);  /* ... so this farther quad shows only outside it */
 }
 
-int main(int argc, char** argv) { return trace_glx_run("trace_fragment", draw, argc, argv); }
+int main(int argc, char** argv) {
+    if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') trace_glx_stencil_bits = 8;
+    return trace_glx_run("trace_fragment", draw, argc, argv);
+}

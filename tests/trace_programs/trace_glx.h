@@ -1,5 +1,6 @@
 /* A GLX window for lampa's small GL 1.x trace programs: 320x240, RGBA, double-buffered, 16-bit depth (at
- * least), 8-bit stencil.
+ * least), and an 8-bit stencil buffer where the program sets trace_glx_stencil_bits before trace_glx_run
+ * (lampa draws a scene that uses no stencil without one: a stencil buffer changes llvmpipe's depth test).
  * Each program draws kTraceFrames frames with its draw function; the test captures it with apitrace under
  * Xvfb and compares a frame from 1 on (frame 0 can be snapshotted before the window is shown). */
 #ifndef LAMPA_TRACE_GLX_H
@@ -12,6 +13,7 @@
 #include <X11/Xlib.h>
 
 enum { kTraceWidth = 320, kTraceHeight = 240, kTraceFrames = 3 };
+static int trace_glx_stencil_bits = 0;
 
 static int trace_glx_run(const char* name, void (*draw)(int frame, int argc, char** argv), int argc, char** argv) {
     Display* dpy = XOpenDisplay(NULL);
@@ -20,7 +22,7 @@ static int trace_glx_run(const char* name, void (*draw)(int frame, int argc, cha
         return 1;
     }
     int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
-                     GLX_DEPTH_SIZE, 16, GLX_STENCIL_SIZE, 8, None};
+                     GLX_DEPTH_SIZE, 16, GLX_STENCIL_SIZE, trace_glx_stencil_bits, None};
     XVisualInfo* vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
     if (!vi) {
         fprintf(stderr, "%s: no visual\n", name);

@@ -54,13 +54,13 @@ public:
     }
     ~EglContext() override { release(); }
 
-    void bindTarget(int width, int height, TargetFormat format) override {
+    void bindTarget(int width, int height, TargetFormat format, bool stencil) override {
         if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
             throw DeviceError("egl: unsupported target size " + std::to_string(width) + "x" +
                               std::to_string(height));
         makeCurrent();
         const GlApi& gl = api_;
-        if (fbo_ && width == width_ && height == height_ && format == format_) {
+        if (fbo_ && width == width_ && height == height_ && format == format_ && stencil == stencil_) {
             gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
             return;
         }
@@ -71,10 +71,11 @@ public:
         gl.RenderbufferStorage(GL_RENDERBUFFER, format == TargetFormat::Rgba8 ? GL_RGBA8 : GL_RGBA32F, width,
                                height);
         gl.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
-        gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);  // 8 stencil bits, as lampa's
+        gl.RenderbufferStorage(GL_RENDERBUFFER, stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24, width, height);
         gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
         gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[0]);
-        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                                   GL_RENDERBUFFER, renderbuffers_[1]);
         const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
         checkGl(gl, "creating the framebuffer object");
         if (status != GL_FRAMEBUFFER_COMPLETE)
@@ -82,6 +83,7 @@ public:
         width_ = width;
         height_ = height;
         format_ = format;
+        stencil_ = stencil;
     }
     GlBackend backend() const override { return GlBackend::Egl; }
     bool framebufferObject() const override { return true; }
@@ -115,6 +117,7 @@ private:
     GLuint renderbuffers_[2] = {0, 0};
     int width_ = 0, height_ = 0;
     TargetFormat format_ = TargetFormat::Rgba8;
+    bool stencil_ = false;
 };
 
 }  // namespace

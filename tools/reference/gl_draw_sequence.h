@@ -151,13 +151,6 @@ void setStencil(Gl& gl, const StencilState& s, FragmentCalls& last) {
     l = s;
 }
 
-// Whether any draw of the scene uses the stencil buffer (its test, or a clear of it): the frame's first clear
-// then clears it too.
-inline bool usesStencil(const Scene& scene) {
-    for (const DrawItem& d : scene.draws)
-        if ((d.clear && d.clear->stencil) || drawGlState(scene, d).stencil.test) return true;
-    return false;
-}
 
 // GL_SCISSOR_TEST and glScissor (GL 2.1 section 4.1.2), only where they change (a scene without 1.2 scissor
 // state makes exactly the calls it always made). GL's window box in both conventions: the vulkan one flips y

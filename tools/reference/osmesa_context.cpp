@@ -17,38 +17,22 @@ class OsMesaContext final : public GlContext {
 public:
     OsMesaContext() {
         pinGalliumDriver();
-        const int attribs[] = {OSMESA_FORMAT,
-                               OSMESA_RGBA,
-                               OSMESA_DEPTH_BITS,
-                               24,
-                               OSMESA_STENCIL_BITS,
-                               8,  // GL_STENCIL_TEST (LAMPA_fixed_function 1.2 "stencil"): 8 bits, as lampa's
-                               OSMESA_ACCUM_BITS,
-                               0,
-                               OSMESA_PROFILE,
-                               OSMESA_COMPAT_PROFILE,
-                               OSMESA_CONTEXT_MAJOR_VERSION,
-                               4,
-                               OSMESA_CONTEXT_MINOR_VERSION,
-                               5,
-                               0};
-        context_ = OSMesaCreateContextAttribs(attribs, nullptr);
-        if (!context_)
-            throw DeviceError("osmesa: cannot create a GL 4.5 compatibility-profile context (libosmesa6)");
+        contexts_[0] = create(0);
         try {
-            bindTarget(1, 1, TargetFormat::Rgba8);
+            bindTarget(1, 1, TargetFormat::Rgba8, false);
             api_.load(osmesaProc, "osmesa");
         } catch (...) {
-            OSMesaDestroyContext(context_);
+            OSMesaDestroyContext(contexts_[0]);
             throw;
         }
     }
     ~OsMesaContext() override {
-        if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-        OSMesaDestroyContext(context_);
+        OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+        for (OSMesaContext c : contexts_)
+            if (c) OSMesaDestroyContext(c);
     }
 
-    void bindTarget(int width, int height, TargetFormat format) override {
+    void bindTarget(int width, int height, TargetFormat format, bool stencil) override {
         if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
             throw DeviceError("osmesa: unsupported target size " + std::to_string(width) + "x" +
                               std::to_string(height));
@@ -56,9 +40,12 @@ public:
         const size_t bytes = size_t(width) * size_t(height) * bytesPerPixel;
         if (buffer_.size() != bytes) buffer_.assign(bytes, 0);
         const GLenum type = format == TargetFormat::Rgba8 ? GL_UNSIGNED_BYTE : GL_FLOAT;
-        if (OSMesaGetCurrentContext() == context_ && bound_ == Binding{buffer_.data(), type, width, height}) return;
+        // The stencil one made on first use (OSMesa's depth and stencil bits are the context's).
+        if (!contexts_[stencil]) contexts_[stencil] = create(8);
+        const OSMesaContext context = contexts_[stencil];
+        if (OSMesaGetCurrentContext() == context && bound_ == Binding{buffer_.data(), type, width, height}) return;
         // operator new aligns the buffer for floats as well.
-        if (!OSMesaMakeCurrent(context_, buffer_.data(), type, width, height))
+        if (!OSMesaMakeCurrent(context, buffer_.data(), type, width, height))
             throw DeviceError("osmesa: OSMesaMakeCurrent failed for a " + std::to_string(width) + "x" +
                               std::to_string(height) + (type == GL_FLOAT ? " GL_FLOAT" : " GL_UNSIGNED_BYTE") +
                               " buffer");
@@ -76,7 +63,16 @@ private:
         int width = 0, height = 0;
         bool operator==(const Binding&) const = default;
     };
-    OSMesaContext context_ = nullptr;
+    // A compatibility-profile 4.5 context with a 24-bit depth buffer and `stencilBits` of stencil.
+    static OSMesaContext create(int stencilBits) {
+        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, stencilBits,
+                               OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+        OSMesaContext c = OSMesaCreateContextAttribs(attribs, nullptr);
+        if (!c) throw DeviceError("osmesa: cannot create a GL 4.5 compatibility-profile context (libosmesa6)");
+        return c;
+    }
+    OSMesaContext contexts_[2] = {nullptr, nullptr};  // [0] no stencil, [1] 8 stencil bits
     std::vector<uint8_t> buffer_;
     Binding bound_;  // what the context was last made current with
 };

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "io/error.h"
+#include "scene/draw_rules.h"
 
 namespace lampa::reference {
 namespace {
@@ -56,7 +57,7 @@ ReferenceRenderer::~ReferenceRenderer() = default;
 Image ReferenceRenderer::render(const Scene& scene, const ViewSetup& view, const FrameSettings& settings,
                                 ClipConvention convention) {
     checkSize(settings);
-    context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba8);
+    context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba8, usesStencil(scene));
     drawScene(context_->api(), scene, view, drawSettings(settings, convention, *context_));
     Image image;
     image.width = settings.width;
@@ -69,7 +70,7 @@ Image ReferenceRenderer::render(const Scene& scene, const ViewSetup& view, const
 uint64_t ReferenceRenderer::vertexInvocations(const Scene& scene, const ViewSetup& view, const FrameSettings& settings) {
     constexpr GLenum kVertexShaderInvocations = 0x82F0;  // GL_VERTEX_SHADER_INVOCATIONS_ARB
     checkSize(settings);
-    context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba8);
+    context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba8, usesStencil(scene));
     const GlApi& gl = context_->api();
     GLuint query = 0;
     gl.GenQueries(1, &query);
@@ -86,7 +87,7 @@ uint64_t ReferenceRenderer::vertexInvocations(const Scene& scene, const ViewSetu
 ImageF ReferenceRenderer::renderFloat(const Scene& scene, const ViewSetup& view, const FrameSettings& settings,
                                       ClipConvention convention) {
     checkSize(settings);
-    context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba32F);
+    context_->bindTarget(settings.width, settings.height, TargetFormat::Rgba32F, usesStencil(scene));
     drawScene(context_->api(), scene, view, drawSettings(settings, convention, *context_));
     ImageF image;
     image.width = settings.width;
