@@ -62,8 +62,10 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw);
 // order, so the order is part of the state). The only place this rule lives.
 GlState drawGlState(const Scene& scene, const NodeState& block);
 // Whether any draw uses the stencil buffer (its test, or a clear of it): both renderers then draw with an 8-bit
-// stencil buffer, cleared at the frame's start; otherwise with a 24-bit depth buffer alone, as most programs'
-// (llvmpipe's depth test differs between the two formats: xscreensaver razzledazzle, 212 pixels).
+// stencil buffer, cleared at the frame's start; otherwise with a 24-bit depth buffer alone, the framebuffer
+// most programs ask for. (Measured: a stencil buffer on every scene changes no pixel of the agreement suite,
+// the goldens or the razzledazzle, hydrostat, voronoi and gears captures; the rule keeps each scene's
+// framebuffer what the program had, and costs no stencil memory where none is used.)
 bool usesStencil(const Scene& scene);
 GlState drawGlState(const Scene& scene, const DrawItem& draw);
 // The node block's projection, or nullptr: the camera's applies.

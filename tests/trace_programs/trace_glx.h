@@ -1,6 +1,6 @@
 /* A GLX window for lampa's small GL 1.x trace programs: 320x240, RGBA, double-buffered, 16-bit depth (at
  * least), and an 8-bit stencil buffer where the program sets trace_glx_stencil_bits before trace_glx_run
- * (lampa draws a scene that uses no stencil without one: a stencil buffer changes llvmpipe's depth test).
+ * (lampa draws a scene that uses no stencil without one, as the programs' framebuffers).
  * Each program draws kTraceFrames frames with its draw function; the test captures it with apitrace under
  * Xvfb and compares a frame from 1 on (frame 0 can be snapshotted before the window is shown). */
 #ifndef LAMPA_TRACE_GLX_H

@@ -23,9 +23,8 @@ public:
 
     // Makes the context current on this thread with a width x height target of `format` (24-bit depth),
     // recreating the target only when size or format change. Throws DeviceError.
-    // `stencil`: the depth buffer has an 8-bit stencil buffer (a scene that uses it, gl_draw_sequence.h
-    // usesStencil); without, a 24-bit depth buffer alone, as most programs' (llvmpipe's Z24S8 and Z24X8 depth
-    // tests are not the same: measured, xscreensaver razzledazzle 212 pixels).
+    // `stencil`: the depth buffer has an 8-bit stencil buffer (a scene that uses it, scene/draw_rules.h
+    // usesStencil); without, a 24-bit depth buffer alone, the framebuffer most programs ask for.
     virtual void bindTarget(int width, int height, TargetFormat format, bool stencil = false) = 0;
     virtual GlBackend backend() const = 0;
     // True when the target is a framebuffer object (see GlDrawSettings::framebufferObject).
