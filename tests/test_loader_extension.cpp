@@ -313,6 +313,15 @@ TEST(LoaderExtension, StencilIsParsedWithGlsDefaults) {
     EXPECT_EQ(resolveDraw(s, s.draws[0]).stencil, StencilState{});  // the node turns it off
 }
 
+// 1.2 "logicOp": on unless "enabled" is false, COPY by default; off resolves to GL's defaults.
+TEST(LoaderExtension, LogicOpIsParsed) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene({{"logicOp", {{"enabled", false}, {"op", "XOR"}}}}, {{"logicOp", {{"op", "XOR"}}}})
+                                  .writeGltf(dir, "logic"));
+    EXPECT_EQ(s.gl.logicOp, (LogicOpState{true, LogicOp::Xor}));
+    EXPECT_EQ(resolveDraw(s, s.draws[0]).logicOp, LogicOpState{});
+}
+
 // 1.2 "depthRange": reversed ranges are GL's too.
 TEST(LoaderExtension, DepthRangeIsParsed) {
     TempDir dir;
@@ -388,6 +397,7 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"stencil", {{"fail", "INCREMENT"}}}}, w + ".stencil.fail: \"INCREMENT\" is not one of KEEP"},
         {{{"clear", {{"stencil", -1}}}}, w + ".clear.stencil"},
         {{{"depthRange", {0, 1.5}}}, w + ".depthRange[1]: must be in [0, 1] (glDepthRange clamps)"},
+        {{{"logicOp", {{"op", "XNOR"}}}}, w + ".logicOp.op: \"XNOR\" is not one of CLEAR"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

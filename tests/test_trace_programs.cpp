@@ -301,6 +301,20 @@ TEST(TracePrograms, StencilEveryFunctionOperationAndMask) {
 // renderer keeping [0, 1], 25,570 pixels off. Refused before.
 TEST(TracePrograms, DepthRanges) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "ranges"); }
 
+// GL_COLOR_LOGIC_OP with the sixteen glLogicOp operations over colour bars, blending on for half of them (the
+// logic op wins): 0 pixels (Vulkan's logic op; lavapipe and llvmpipe share the code); with the logic op off in
+// lampa's pipelines, 54,720 pixels off. Refused before. `compare` of the capture draws the reference twice in
+// one context: the last draw's logic op must not reach the next frame's clear (it did: 62,208 pixels).
+TEST(TracePrograms, LogicOpEveryOperation) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_fragment", "logic", false, [](const fs::path& dir, const std::string&, const Image&) {
+        const auto r = runLampa("compare '" + (dir / "trace_fragment.trace").string() + "' --frames 2 --out '" +
+                                (dir / "cmp").string() + "'");
+        EXPECT_EQ(r.status, 0) << r.output;
+        EXPECT_NE(r.output.find("differing 0, max 0, vs the program: 0 tie-rule + 0 other"), std::string::npos) << r.output;
+    });
+}
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

@@ -29,7 +29,7 @@ constexpr Capability kCapabilities[] = {
     {0x0BC0, "ALPHA_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.color.alphaTest; }},
     {0x0BD0, "DITHER", Use::NoEffect, [](GlGroups& g) -> bool& { return g.color.dither; }},
     {0x0BE2, "BLEND", Use::Drawn, [](GlGroups& g) -> bool& { return g.color.blend.enabled; }},
-    {0x0BF2, "COLOR_LOGIC_OP", Use::Refused, [](GlGroups& g) -> bool& { return g.color.logicOpEnabled; }},
+    {0x0BF2, "COLOR_LOGIC_OP", Use::Drawn, [](GlGroups& g) -> bool& { return g.color.logic.enabled; }},
     // Drawn: lampa draws with it on (LAMPA_fixed_function 1.2 "scissor").
     {0x0C11, "SCISSOR_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.scissor.test; }},
     // NoEffect: they act on polygons drawn as points or lines (glPolygonMode), which are refused at the draw.

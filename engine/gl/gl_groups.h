@@ -106,8 +106,7 @@ struct ColorBufferGroup {
     CompareFunc alphaFunc = CompareFunc::Always;
     float alphaRef = 0;  // clamped to [0, 1]
     BlendState blend;  // gl_state.h: the switch, factors, equations, colour
-    bool logicOpEnabled = false;  // GL_COLOR_LOGIC_OP
-    LogicOp logicOp = LogicOp::Copy;
+    LogicOpState logic;  // GL_COLOR_LOGIC_OP, glLogicOp (gl_state.h)
     ColorMask colorMask = kAllChannels;
     bool dither = true;  // GL_DITHER: on by default
 

@@ -75,7 +75,7 @@ json groupsJson(const GlGroups& g) {
           {"alphaTestRef", c.alphaRef}, {"blend", c.blend.enabled}, {"blendSrcRGB", gl(c.blend.srcRGB)},
           {"blendDstRGB", gl(c.blend.dstRGB)}, {"blendSrcAlpha", gl(c.blend.srcAlpha)},
           {"blendDstAlpha", gl(c.blend.dstAlpha)}, {"blendEquationRGB", gl(c.blend.equationRGB)},
-          {"blendEquationAlpha", gl(c.blend.equationAlpha)}, {"blendColor", vec(c.blend.color)}, {"colorLogicOp", c.logicOpEnabled}, {"logicOpMode", gl(c.logicOp)},
+          {"blendEquationAlpha", gl(c.blend.equationAlpha)}, {"blendColor", vec(c.blend.color)}, {"colorLogicOp", c.logic.enabled}, {"logicOpMode", gl(c.logic.op)},
           {"colorWritemask", {c.colorMask[0], c.colorMask[1], c.colorMask[2], c.colorMask[3]}},
           {"dither", c.dither}}},
         {"GL_SCISSOR_BIT", {{"scissorTest", g.scissor.test}, {"scissorBox", vec(g.scissor.box)}}},

@@ -179,6 +179,15 @@ struct DepthRange {
     bool operator==(const DepthRange&) const = default;
 };
 
+// GL_COLOR_LOGIC_OP with glLogicOp (GL 2.1 section 4.1.10): the fragment's colour and the framebuffer's
+// combined bitwise, in place of blending (which it disables in RGBA mode). GL's initial value: off, COPY.
+struct LogicOpState {
+    bool enabled = false;
+    LogicOp op = LogicOp::Copy;
+
+    bool operator==(const LogicOpState&) const = default;
+};
+
 // A glClear between the draws of a frame (GL 2.1 section 4.2.3), every channel written: the colour buffer to
 // `color`, the depth buffer to `depth` (glClearDepth, in [0, 1]) and/or the stencil buffer to `stencil`, within the scissor box `scissor`
 // (x, y, width, height as ScissorState's, GL_SCISSOR_TEST on) or the whole framebuffer.
@@ -231,6 +240,7 @@ struct GlState {
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL, glPolygonOffset (1.2 "polygonOffset"); off
     StencilState stencil;  // GL_STENCIL_TEST and its functions (1.2 "stencil"); GL's default: off
     DepthRange depthRange;  // glDepthRange (1.2 "depthRange"); GL's default [0, 1]
+    LogicOpState logicOp;   // GL_COLOR_LOGIC_OP, glLogicOp (1.2 "logicOp"); GL's default: off
 
     bool operator==(const GlState&) const = default;
 

@@ -77,6 +77,7 @@ struct CallTableBuilder {
         add("glPolygonOffset", &M::onPolygonOffset, kIgn);
         add("glStencilFunc", &M::onStencilFunc, kIgn);
         add("glDepthRange", &M::onDepthRange, kIgn);
+        add("glLogicOp", &M::onLogicOp, kIgn);
         add("glStencilOp", &M::onStencilOp, kIgn);
         add("glStencilMask", &M::onStencilMask, kIgn);
         add("glClearStencil", &M::onClearStencil, kIgn);

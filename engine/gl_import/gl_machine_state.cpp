@@ -407,6 +407,11 @@ void GlMachine::onDepthRange(const Context& c) {
     state_.viewport.depthRange = {float(std::clamp(argNum(c.call, 0), 0.0, 1.0)), float(std::clamp(argNum(c.call, 1), 0.0, 1.0))};
 }
 
+void GlMachine::onLogicOp(const Context& c) {
+    if (const auto op = enumFromGl<LogicOp>(argUInt(c.call, 0))) state_.color.logic.op = *op;
+    else rejected(c.call, "GL_INVALID_ENUM");
+}
+
 void GlMachine::onRenderMode(const Context& c) {
     const uint64_t mode = argUInt(c.call, 0);
     if (mode == GL_RENDER || mode == GL_SELECT || mode == GL_FEEDBACK) rendering_ = mode == GL_RENDER;
@@ -534,6 +539,7 @@ GlState GlMachine::drawState() const {
     if (state_.polygon.offset.fill) s.polygonOffset = state_.polygon.offset;  // filled polygons (the only mode drawn)
     if (state_.stencil.test) s.stencil = state_.stencil;  // the program's 8-bit stencil buffer (docs/trace-import.md)
     s.depthRange = state_.viewport.depthRange;
+    if (state_.color.logic.enabled) s.logicOp = state_.color.logic;
     return s;
 }
 

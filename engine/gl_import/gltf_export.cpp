@@ -186,6 +186,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.polygonOffset != s.polygonOffset) b["polygonOffset"] = polygonOffsetJson(a.polygonOffset);
     if (a.stencil != s.stencil) b["stencil"] = stencilJson(a.stencil);
     if (a.depthRange != s.depthRange) b["depthRange"] = {a.depthRange.near, a.depthRange.far};
+    if (a.logicOp != s.logicOp) b["logicOp"] = {{"enabled", a.logicOp.enabled}, {"op", toString(a.logicOp.op)}};
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
         if (d.clear->color) c["color"] = vec4(*d.clear->color);
@@ -366,6 +367,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.polygonOffset.fill) sceneExt["polygonOffset"] = polygonOffsetJson(gl.polygonOffset);
     if (gl.stencil.test) sceneExt["stencil"] = stencilJson(gl.stencil);
     if (gl.depthRange != DepthRange{}) sceneExt["depthRange"] = {gl.depthRange.near, gl.depthRange.far};
+    if (gl.logicOp.enabled) sceneExt["logicOp"] = {{"enabled", true}, {"op", toString(gl.logicOp.op)}};
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

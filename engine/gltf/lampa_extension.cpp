@@ -221,6 +221,16 @@ DepthRange parseDepthRange(const Ctx& c, const std::string& w, const json& v) {
     return DepthRange{r[0], r[1]};
 }
 
+// LAMPA_fixed_function 1.2 "logicOp": glEnable(GL_COLOR_LOGIC_OP) (on unless "enabled" says false) with
+// glLogicOp(op) (COPY where left out).
+LogicOpState parseLogicOp(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"enabled", "op"});
+    LogicOpState l;
+    l.enabled = v.contains("enabled") ? c.boolean(v["enabled"], w + ".enabled") : true;
+    if (v.contains("op")) l.op = readGlEnum<LogicOp>(c, v["op"], w + ".op");
+    return l;
+}
+
 // LAMPA_fixed_function 1.2 node "clear": glClear before the node's draws, of the colour buffer to "color"
 // (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]); one at least;
 // within the box "scissor" (GL_SCISSOR_TEST on) when given.
@@ -258,7 +268,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -289,6 +299,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("polygonOffset")) gl.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);
     if (v.contains("stencil")) gl.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
     if (v.contains("depthRange")) gl.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
+    if (v.contains("logicOp")) gl.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -310,7 +321,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -340,6 +351,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("polygonOffset")) b.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);
     if (v.contains("stencil")) b.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
     if (v.contains("depthRange")) b.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
+    if (v.contains("logicOp")) b.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
     return b;
 }
 

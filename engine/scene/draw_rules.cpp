@@ -41,6 +41,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.polygonOffset) gl.polygonOffset = *b.polygonOffset;
     if (b.stencil) gl.stencil = *b.stencil;
     if (b.depthRange) gl.depthRange = *b.depthRange;
+    if (b.logicOp) gl.logicOp = *b.logicOp;
     return gl;
 }
 
@@ -115,6 +116,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
         r.stencil = StencilState{};  // off: nothing tested or written
     }
     r.depthRange = gl.depthRange;
+    r.logicOp = gl.logicOp.enabled ? gl.logicOp : LogicOpState{};
     return r;
 }
 

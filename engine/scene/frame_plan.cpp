@@ -46,7 +46,7 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         const bool lines = rd.topology == Topology::Lines || rd.topology == Topology::LineStrip;
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat, rd.depth, rd.blend,
                                          rd.colorMask, alphaFunc, key.vertexKey(), rd.topology,
-                                         lines ? rd.line : LineState{}, d.clear, rd.scissor, rd.polygonOffset, rd.stencil, rd.depthRange});
+                                         lines ? rd.line : LineState{}, d.clear, rd.scissor, rd.polygonOffset, rd.stencil, rd.depthRange, rd.logicOp});
         plan.stencil = plan.stencil || rd.stencil.test || (d.clear && d.clear->stencil);
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }

@@ -39,6 +39,7 @@ struct PlannedDraw {
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL: the draw's dynamic depth bias
     StencilState stencil;              // GL_STENCIL_TEST: the pipeline's stencil state
     DepthRange depthRange;             // glDepthRange: the dynamic viewport's depth range
+    LogicOpState logicOp;              // GL_COLOR_LOGIC_OP: the pipeline's logic op
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

@@ -104,6 +104,7 @@ struct NodeState {
     std::optional<PolygonOffsetState> polygonOffset;  // GL_POLYGON_OFFSET_FILL, glPolygonOffset
     std::optional<StencilState> stencil;  // GL_STENCIL_TEST, glStencilFunc, glStencilOp, glStencilMask
     std::optional<DepthRange> depthRange;  // glDepthRange
+    std::optional<LogicOpState> logicOp;   // GL_COLOR_LOGIC_OP, glLogicOp
     std::optional<ClearState> clear;  // a glClear before the node's first draw (the loader moves it to that DrawItem)
 };
 

@@ -213,6 +213,8 @@ void Context::createDevice(const ContextCreateInfo& ci) {
         core.wideLines = supported.wideLines;
         core.largePoints = supported.largePoints;
         wideLines_ = supported.wideLines;
+        core.logicOp = supported.logicOp;  // GL_COLOR_LOGIC_OP (pipeline.cpp)
+        logicOp_ = supported.logicOp;
     }
     if (ci.pipelineStatistics) {  // only lampa bench asks: counting vertex-shader invocations
         VkPhysicalDeviceFeatures supported{};

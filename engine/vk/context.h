@@ -48,7 +48,8 @@ public:
     bool depthClipNegativeOneToOne() const { return depthClipControl_; }
     bool bresenhamLines() const { return bresenhamLines_; }  // VK_EXT_line_rasterization's Bresenham mode
     bool wideLines() const { return wideLines_; }
-    bool smoothLines() const { return smoothLines_; }  // its smooth mode, stippled too (GL_LINE_SMOOTH)
+    bool smoothLines() const { return smoothLines_; }
+    bool logicOp() const { return logicOp_; }  // the logicOp feature (GL_COLOR_LOGIC_OP)  // its smooth mode, stippled too (GL_LINE_SMOOTH)
 
     // Finds a memory type with `required` properties among `typeBits`. Throws DeviceError.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -88,6 +89,7 @@ private:
     bool bresenhamLines_ = false;
     bool wideLines_ = false;
     bool smoothLines_ = false;
+    bool logicOp_ = false;
     std::atomic<int> messages_{0};
     bool validating_ = false;
     StartupTimes startup_;

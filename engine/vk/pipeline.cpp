@@ -39,6 +39,28 @@ VkStencilOp toVk(StencilOp o) {
     return VK_STENCIL_OP_KEEP;
 }
 
+VkLogicOp toVk(LogicOp o) {
+    switch (o) {
+        case LogicOp::Clear: return VK_LOGIC_OP_CLEAR;
+        case LogicOp::And: return VK_LOGIC_OP_AND;
+        case LogicOp::AndReverse: return VK_LOGIC_OP_AND_REVERSE;
+        case LogicOp::Copy: return VK_LOGIC_OP_COPY;
+        case LogicOp::AndInverted: return VK_LOGIC_OP_AND_INVERTED;
+        case LogicOp::Noop: return VK_LOGIC_OP_NO_OP;
+        case LogicOp::Xor: return VK_LOGIC_OP_XOR;
+        case LogicOp::Or: return VK_LOGIC_OP_OR;
+        case LogicOp::Nor: return VK_LOGIC_OP_NOR;
+        case LogicOp::Equiv: return VK_LOGIC_OP_EQUIVALENT;
+        case LogicOp::Invert: return VK_LOGIC_OP_INVERT;
+        case LogicOp::OrReverse: return VK_LOGIC_OP_OR_REVERSE;
+        case LogicOp::CopyInverted: return VK_LOGIC_OP_COPY_INVERTED;
+        case LogicOp::OrInverted: return VK_LOGIC_OP_OR_INVERTED;
+        case LogicOp::Nand: return VK_LOGIC_OP_NAND;
+        case LogicOp::Set: return VK_LOGIC_OP_SET;
+    }
+    return VK_LOGIC_OP_COPY;
+}
+
 VkBlendFactor toVk(BlendFactor f) {
     switch (f) {
         case BlendFactor::Zero: return VK_BLEND_FACTOR_ZERO;
@@ -240,7 +262,12 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                               .dstAlphaBlendFactor = toVk(b.dstAlpha),
                                               .alphaBlendOp = toVk(b.equationAlpha),
                                               .colorWriteMask = colorWriteMask(key.colorMask)};
+    // GL 2.1 section 4.1.10: GL_COLOR_LOGIC_OP in place of blending (Vulkan too ignores blending under a
+    // logic op); lavapipe combines with llvmpipe's logic-op code.
+    const bool logic = key.logicOp.enabled && ctx_.logicOp();
     VkPipelineColorBlendStateCreateInfo cb{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
+                                           .logicOpEnable = logic ? VK_TRUE : VK_FALSE,
+                                           .logicOp = toVk(key.logicOp.op),
                                            .attachmentCount = 1,
                                            .pAttachments = &blend,
                                            .blendConstants = {b.color.r, b.color.g, b.color.b, b.color.a}};

@@ -23,6 +23,7 @@ struct PipelineKey {
     Topology topology = Topology::Triangles;
     LineState line;
     StencilState stencil;  // GL_STENCIL_TEST and its functions (scene/draw_rules.h: 8-bit ref and masks)
+    LogicOpState logicOp;  // GL_COLOR_LOGIC_OP, glLogicOp
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;

@@ -16,7 +16,8 @@
  * stencil`: the stencil test with every function and operation, masks, a ref GL clamps, the depth-fail
  * operation, a first stencil clear to 3 and one within a scissor box between draws, the values shown by
  * GL_EQUAL passes. `trace_fragment ranges`: glDepthRange halves, a reversed range with GL_GREATER, a range
- * of one value, tilted quads crossing, values GL clamps. */
+ * of one value, tilted quads crossing, values GL clamps. `trace_fragment logic`: GL_COLOR_LOGIC_OP with each of
+ * the sixteen glLogicOp operations over colour bars, with blending on as well (the logic op wins). */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -275,6 +276,21 @@ static void drawRanges(int frame) {
     glColor3f(1, 1, 1);
 }
 
+static void drawLogic(int frame) {
+    trace_frame_start();
+    for (int b = 0; b < 8; ++b)  /* bars of colours whose bits differ */
+        quad(40.0f * (float)b, 0, 40, 240, -5, (b & 1) ? 0.8f : 0.15f, (b & 2) ? 0.7f : 0.3f, (b & 4) ? 0.9f : 0.05f, 1);
+    glEnable(GL_COLOR_LOGIC_OP);
+    for (int op = 0; op < 16; ++op) {
+        if (op >= 8) glEnable(GL_BLEND);  /* ignored while the logic op is on */
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glLogicOp(GL_CLEAR + (GLenum)op);
+        quad(8.25f, 4.25f + 14.5f * (float)op, 304, 12, 0, 0.35f + 0.02f * (float)frame, 0.6f, 0.25f + 0.04f * (float)op, 0.5f);
+        glDisable(GL_BLEND);
+    }
+    glDisable(GL_COLOR_LOGIC_OP);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') {
         drawStencil(frame);
@@ -298,6 +314,10 @@ static void draw(int frame, int argc, char** argv) {
     }
     if (argc > 1 && argv[1][0] == 'r') {
         drawRanges(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 'l') {
+        drawLogic(frame);
         return;
     }
     if (argc > 1 && argv[1][0] == 'c') {

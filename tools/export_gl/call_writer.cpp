@@ -258,6 +258,7 @@ void CallWriter::ClearStencil(GLint s) { line("glClearStencil(" + std::to_string
 void CallWriter::DepthRange(GLclampd n, GLclampd f) {
     line("glDepthRange(" + num(GLfloat(n)) + ", " + num(GLfloat(f)) + ");");
 }
+void CallWriter::LogicOp(GLenum op) { line("glLogicOp(" + enumName(op) + ");"); }
 void CallWriter::PointSize(GLfloat size) { line("glPointSize(" + num(size) + ");"); }
 void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
     throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");

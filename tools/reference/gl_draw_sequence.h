@@ -135,6 +135,7 @@ struct FragmentCalls {
     PolygonOffsetState polygonOffset;
     StencilState stencil;
     DepthRange depthRange;
+    LogicOpState logicOp;
 };
 
 // GL 2.1 section 4.1.5: GL_STENCIL_TEST, glStencilFunc, glStencilOp, glStencilMask (resolveDraw cut ref and
@@ -206,6 +207,9 @@ void clearBetweenDraws(Gl& gl, const ClearState& c, FragmentCalls& last) {
         mask |= GL_STENCIL_BUFFER_BIT;
     }
     gl.Clear(mask);
+    // The clear values back to the frame's (the next frame's first glClear uses them).
+    if (c.depth && *c.depth != 1) gl.ClearDepth(1);
+    if (c.stencil && *c.stencil != 0) gl.ClearStencil(0);
 }
 
 // GL's mode for a primitive's index list (scene/scene.h Topology).
@@ -242,6 +246,13 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     setStencil(gl, r.stencil, last);
     if (r.depthRange != last.depthRange) gl.DepthRange(r.depthRange.near, r.depthRange.far);  // section 2.11.1
     last.depthRange = r.depthRange;
+    // GL 2.1 section 4.1.10: GL_COLOR_LOGIC_OP and glLogicOp, only where they change.
+    if (r.logicOp.enabled != last.logicOp.enabled) setEnabled(gl, GL_COLOR_LOGIC_OP, r.logicOp.enabled);
+    if (r.logicOp.enabled && r.logicOp.op != last.logicOp.op) {
+        gl.LogicOp(glEnum(r.logicOp.op));
+        last.logicOp.op = r.logicOp.op;
+    }
+    last.logicOp.enabled = r.logicOp.enabled;
     // GL 2.1 section 3.5.5: GL_POLYGON_OFFSET_FILL with glPolygonOffset, only where they change.
     const PolygonOffsetState& o = r.polygonOffset;
     if (o.fill != last.polygonOffset.fill) setEnabled(gl, GL_POLYGON_OFFSET_FILL, o.fill);
@@ -372,6 +383,15 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (fragment.line.width != 1) gl.LineWidth(1);
     if (fragment.line.stipple) gl.Disable(GL_LINE_STIPPLE);
     if (fragment.point.size != 1) gl.PointSize(1);
+    // The 1.2 state back to GL's defaults where a draw changed it (the context draws further frames).
+    if (fragment.line.smooth) gl.Disable(GL_LINE_SMOOTH);
+    setScissor(gl, ScissorState{}, fragment);
+    setStencil(gl, StencilState{}, fragment);
+    if (fragment.polygonOffset.fill) gl.Disable(GL_POLYGON_OFFSET_FILL);
+    if (fragment.polygonOffset.factor != 0 || fragment.polygonOffset.units != 0) gl.PolygonOffset(0, 0);
+    if (fragment.depthRange != DepthRange{}) gl.DepthRange(0, 1);
+    if (fragment.logicOp.enabled) gl.Disable(GL_COLOR_LOGIC_OP);
+    if (fragment.logicOp.op != LogicOp::Copy) gl.LogicOp(GL_COPY);
     gl.Finish();
     checkGl(gl, "drawing the scene");
     endBlock(gl);
