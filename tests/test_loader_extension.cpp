@@ -398,6 +398,8 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"clear", {{"stencil", -1}}}}, w + ".clear.stencil"},
         {{{"depthRange", {0, 1.5}}}, w + ".depthRange[1]: must be in [0, 1] (glDepthRange clamps)"},
         {{{"logicOp", {{"op", "XNOR"}}}}, w + ".logicOp.op: \"XNOR\" is not one of CLEAR"},
+        {{{"polygonMode", "POINT"}}, w + ".polygonMode: POINT is not supported yet (FILL or LINE)"},
+        {{{"polygonMode", "WIRE"}}, w + ".polygonMode: \"WIRE\" is not one of POINT"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

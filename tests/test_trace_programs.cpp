@@ -315,6 +315,12 @@ TEST(TracePrograms, LogicOpEveryOperation) {
     });
 }
 
+// glPolygonMode GL_LINE (LAMPA_fixed_function 1.2 "polygonMode"): fans, strips and triangles as their edges,
+// widths 1 to 3, stippled, smooth and blended, lit and flat, front faces as lines with the back faces culled,
+// depth-tested behind a quad: 0 pixels (lavapipe's VK_POLYGON_MODE_LINE is llvmpipe's draw-module edges);
+// filled instead, 26,763 pixels off. Refused before.
+TEST(TracePrograms, PolygonModeLine) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "wire"); }
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

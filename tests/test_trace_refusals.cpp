@@ -397,7 +397,7 @@ TEST_F(TraceRefusals, AnEarlierFramesClearsAndDrawsDoNotBlockALaterFrame) {
 }
 
 // Line and point state changes no pixel of the triangles lampa draws (it acts on line and point draws, and
-// GL_POINT_SMOOTH only refuses those), and glPolygonMode(GL_FILL) is the default; GL_LINE polygons are refused.
+// GL_POINT_SMOOTH only refuses those), and glPolygonMode(GL_FILL) is the default; faces in different modes are refused.
 TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
     constexpr uint64_t kFrontAndBack = 0x0408, kFill = 0x1B02, kLine = 0x1B01, kPointSmooth = 0x0B10;
     SyntheticTrace t;
@@ -416,7 +416,8 @@ TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
     const uint64_t end = lines.next() + 4;
     lines.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
     lines.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
-    expectRefused(lines, "call " + std::to_string(end) + " glEnd: drawing with glPolygonMode back GL_LINE: not supported");
+    expectRefused(lines, "call " + std::to_string(end) +
+                             " glEnd: glPolygonMode GL_FILL for front faces and GL_LINE for back faces: not supported");
 }
 
 // A trace stopped inside its last swap (entered, never left): that swap still ends its frame, as apitrace and

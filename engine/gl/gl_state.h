@@ -241,6 +241,9 @@ struct GlState {
     StencilState stencil;  // GL_STENCIL_TEST and its functions (1.2 "stencil"); GL's default: off
     DepthRange depthRange;  // glDepthRange (1.2 "depthRange"); GL's default [0, 1]
     LogicOpState logicOp;   // GL_COLOR_LOGIC_OP, glLogicOp (1.2 "logicOp"); GL's default: off
+    // glPolygonMode of the faces drawn (1.2 "polygonMode"): FILL, or LINE (each triangle's edges drawn as
+    // lines with the line state; GL 2.1 section 3.5.4). GL's default FILL.
+    PolygonMode polygonMode = PolygonMode::Fill;
 
     bool operator==(const GlState&) const = default;
 

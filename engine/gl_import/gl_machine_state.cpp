@@ -562,6 +562,30 @@ void GlMachine::clampVertexColours(const trace::Call& call, ImportedDraw& d) con
     for (ImportVertex& v : d.vertices) v.color = glm::clamp(v.color, 0.0f, 1.0f);
 }
 
+// glPolygonMode of the faces a polygon draw shows (GL 2.1 section 3.5.4): culling leaves one face, else both
+// must agree (lampa's, as Vulkan's, is one mode for both). GL_LINE is the triangles' edges as lines (the line
+// state and llvmpipe's draw module on both sides); what it cannot carry yet is refused.
+PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const {
+    const std::array<PolygonMode, 2>& m = state_.polygon.mode;
+    const bool cull = state_.polygon.cullEnabled;
+    PolygonMode shown = m[0];
+    if (cull && state_.polygon.cullFace == Face::FrontAndBack) return PolygonMode::Fill;  // nothing drawn
+    if (cull && state_.polygon.cullFace == Face::Front) shown = m[1];
+    else if (!cull && m[0] != m[1])
+        fail(call, std::string("glPolygonMode GL_") + toString(m[0]) + " for front faces and GL_" + toString(m[1]) +
+                       " for back faces: not supported");
+    if (shown == PolygonMode::Fill) return shown;
+    const std::string what = std::string("drawing with glPolygonMode GL_") + toString(shown);
+    if (shown == PolygonMode::Point) fail(call, what + ": not supported");
+    // A quad or polygon's split edges are not GL's (Mesa's edge flags hide them).
+    if (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon)
+        fail(call, what + " of quads or polygons: not supported");
+    if (state_.polygon.offsetLine) fail(call, what + " and GL_POLYGON_OFFSET_LINE: not supported");
+    if (state_.lighting.enabled && state_.lighting.model.twoSide.value_or(false))
+        fail(call, what + " with two-sided lighting: not supported");
+    return shown;
+}
+
 bool GlMachine::perVertexMaterial(ImportedDraw& d) const {
     if (state_.lighting.colorMaterial.enabled) return false;  // glMaterial of tracked channels is ignored: not modelled
     // The versions the vertices use, and which (face, channel) differs from the first one's.
@@ -670,10 +694,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // Antialiased points (coverage as alpha) are not drawn yet: Vulkan has no smooth points (lines: lavapipe's
     // smooth mode is llvmpipe's GL_LINE_SMOOTH, docs/trace-import.md "Lines and points").
     if (mode == PrimitiveMode::Points && state_.point.smooth) fail(call, "GL_POINT_SMOOTH: not supported");
-    for (size_t f = 0; f < 2 && !linesOrPoints; ++f)  // glPolygonMode acts on polygons only
-        if (state_.polygon.mode[f] != PolygonMode::Fill)
-            fail(call, std::string("drawing with glPolygonMode ") + (f == 0 ? "front" : "back") + " GL_" +
-                           toString(state_.polygon.mode[f]) + ": not supported");
+    const PolygonMode polygonMode = linesOrPoints ? PolygonMode::Fill : drawnPolygonMode(call, mode);
 
     // The state of this draw (lights as glLight stored them, switches, light model); the exporter writes the
     // first draw's as the scene's and a node block where a later draw's differs (LAMPA_fixed_function 1.1).
@@ -705,7 +726,8 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.gl = s;
     // glLineWidth / glLineStipple and glPointSize for the draws they act on (GL 2.1 sections 3.3, 3.4); other
     // draws keep GL's initial values, so that they need no node block for them.
-    if (linesOrPoints && mode != PrimitiveMode::Points) d.gl.line = state_.line;
+    if ((linesOrPoints && mode != PrimitiveMode::Points) || polygonMode == PolygonMode::Line) d.gl.line = state_.line;
+    d.gl.polygonMode = polygonMode;
     if (mode == PrimitiveMode::Points) d.gl.point = state_.point;
     // A mirrored modelview (negative determinant) reverses the winding the window sees, and GL judges facing
     // there with glFrontFace as it is (GL 2.1 section 2.14.1). glTF reverses a mirrored node's winding itself

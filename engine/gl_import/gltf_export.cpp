@@ -187,6 +187,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.stencil != s.stencil) b["stencil"] = stencilJson(a.stencil);
     if (a.depthRange != s.depthRange) b["depthRange"] = {a.depthRange.near, a.depthRange.far};
     if (a.logicOp != s.logicOp) b["logicOp"] = {{"enabled", a.logicOp.enabled}, {"op", toString(a.logicOp.op)}};
+    if (a.polygonMode != s.polygonMode) b["polygonMode"] = toString(a.polygonMode);
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
         if (d.clear->color) c["color"] = vec4(*d.clear->color);

@@ -231,6 +231,13 @@ LogicOpState parseLogicOp(const Ctx& c, const std::string& w, const json& v) {
     return l;
 }
 
+// LAMPA_fixed_function 1.2 "polygonMode": glPolygonMode(GL_FRONT_AND_BACK, FILL or LINE); POINT is not drawn yet.
+PolygonMode parsePolygonMode(const Ctx& c, const std::string& w, const json& v) {
+    const PolygonMode m = readGlEnum<PolygonMode>(c, v, w);
+    if (m == PolygonMode::Point) c.fail(w, "POINT is not supported yet (FILL or LINE)");
+    return m;
+}
+
 // LAMPA_fixed_function 1.2 node "clear": glClear before the node's draws, of the colour buffer to "color"
 // (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]); one at least;
 // within the box "scissor" (GL_SCISSOR_TEST on) when given.
@@ -268,7 +275,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -300,6 +307,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("stencil")) gl.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
     if (v.contains("depthRange")) gl.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
     if (v.contains("logicOp")) gl.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
+    if (v.contains("polygonMode")) gl.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -321,7 +329,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -352,6 +360,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("stencil")) b.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
     if (v.contains("depthRange")) b.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
     if (v.contains("logicOp")) b.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
+    if (v.contains("polygonMode")) b.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
     return b;
 }
 

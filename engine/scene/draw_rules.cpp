@@ -42,6 +42,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.stencil) gl.stencil = *b.stencil;
     if (b.depthRange) gl.depthRange = *b.depthRange;
     if (b.logicOp) gl.logicOp = *b.logicOp;
+    if (b.polygonMode) gl.polygonMode = *b.polygonMode;
     return gl;
 }
 
@@ -117,6 +118,12 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     }
     r.depthRange = gl.depthRange;
     r.logicOp = gl.logicOp.enabled ? gl.logicOp : LogicOpState{};
+    // GL 2.1 section 3.5.4: a polygon in GL_LINE mode is its edges, rasterised as lines with the line state
+    // (so offset by GL_POLYGON_OFFSET_LINE, which lampa does not carry: no offset).
+    if (r.topology == Topology::Triangles && gl.polygonMode == PolygonMode::Line) {
+        r.polygonMode = PolygonMode::Line;
+        r.polygonOffset = PolygonOffsetState{};
+    }
     return r;
 }
 

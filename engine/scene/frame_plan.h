@@ -40,6 +40,7 @@ struct PlannedDraw {
     StencilState stencil;              // GL_STENCIL_TEST: the pipeline's stencil state
     DepthRange depthRange;             // glDepthRange: the dynamic viewport's depth range
     LogicOpState logicOp;              // GL_COLOR_LOGIC_OP: the pipeline's logic op
+    PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode: the pipeline's polygon mode
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

@@ -215,6 +215,8 @@ void Context::createDevice(const ContextCreateInfo& ci) {
         wideLines_ = supported.wideLines;
         core.logicOp = supported.logicOp;  // GL_COLOR_LOGIC_OP (pipeline.cpp)
         logicOp_ = supported.logicOp;
+        core.fillModeNonSolid = supported.fillModeNonSolid;  // glPolygonMode GL_LINE
+        fillModeNonSolid_ = supported.fillModeNonSolid;
     }
     if (ci.pipelineStatistics) {  // only lampa bench asks: counting vertex-shader invocations
         VkPhysicalDeviceFeatures supported{};

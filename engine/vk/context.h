@@ -49,7 +49,8 @@ public:
     bool bresenhamLines() const { return bresenhamLines_; }  // VK_EXT_line_rasterization's Bresenham mode
     bool wideLines() const { return wideLines_; }
     bool smoothLines() const { return smoothLines_; }
-    bool logicOp() const { return logicOp_; }  // the logicOp feature (GL_COLOR_LOGIC_OP)  // its smooth mode, stippled too (GL_LINE_SMOOTH)
+    bool logicOp() const { return logicOp_; }  // the logicOp feature (GL_COLOR_LOGIC_OP)
+    bool fillModeNonSolid() const { return fillModeNonSolid_; }  // glPolygonMode GL_LINE  // its smooth mode, stippled too (GL_LINE_SMOOTH)
 
     // Finds a memory type with `required` properties among `typeBits`. Throws DeviceError.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -90,6 +91,7 @@ private:
     bool wideLines_ = false;
     bool smoothLines_ = false;
     bool logicOp_ = false;
+    bool fillModeNonSolid_ = false;
     std::atomic<int> messages_{0};
     bool validating_ = false;
     StartupTimes startup_;

@@ -213,7 +213,10 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // (line_rectangular off), so both rasterise with the same code; GL_LINE_SMOOTH (section 3.4.2) is the
     // smooth mode, which lavapipe hands llvmpipe as GL's antialiased lines (line_smooth) (measured:
     // docs/trace-import.md "Lines and points").
-    const bool lines = key.topology == Topology::Lines || key.topology == Topology::LineStrip;
+    // A triangle draw in glPolygonMode GL_LINE is lines too (lavapipe hands llvmpipe the polygon mode, and its
+    // draw module makes each triangle's edges lines, as for GL).
+    const bool polygonLines = key.polygonMode == PolygonMode::Line && ctx_.fillModeNonSolid();
+    const bool lines = key.topology == Topology::Lines || key.topology == Topology::LineStrip || polygonLines;
     VkPipelineRasterizationLineStateCreateInfoEXT lineState{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT,
         .pNext = ctx_.provokingVertexLast() ? &provoking : nullptr,
@@ -226,7 +229,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     if (lines && ctx_.bresenhamLines()) rsNext = &lineState;
     VkPipelineRasterizationStateCreateInfo rs{.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
                                               .pNext = rsNext,
-                                              .polygonMode = VK_POLYGON_MODE_FILL,
+                                              .polygonMode = polygonLines ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL,
                                               .cullMode = VK_CULL_MODE_NONE,
                                               .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
                                               .lineWidth = 1.0f};

@@ -24,6 +24,7 @@ struct PipelineKey {
     LineState line;
     StencilState stencil;  // GL_STENCIL_TEST and its functions (scene/draw_rules.h: 8-bit ref and masks)
     LogicOpState logicOp;  // GL_COLOR_LOGIC_OP, glLogicOp
+    PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;

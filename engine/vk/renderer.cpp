@@ -207,7 +207,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             }
             if (d.flat != key.shader.flat || d.blend != key.blend || d.depth != key.depth ||
                 d.colorMask != key.colorMask || d.alphaFunc != key.alphaFunc || d.topology != key.topology ||
-                d.stencil != key.stencil || d.logicOp != key.logicOp ||
+                d.stencil != key.stencil || d.logicOp != key.logicOp || d.polygonMode != key.polygonMode ||
                 stippleOnly(d.line) != key.line || rebind) {
                 key.topology = d.topology;
                 key.line = stippleOnly(d.line);
@@ -218,6 +218,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 key.blend = d.blend;
                 key.stencil = d.stencil;
                 key.logicOp = d.logicOp;
+                key.polygonMode = d.polygonMode;
                 const Stopwatch more;
                 bound = pipeline_.get(key);
                 pipelineUs += more.elapsedUs();

@@ -17,8 +17,12 @@
  * operation, a first stencil clear to 3 and one within a scissor box between draws, the values shown by
  * GL_EQUAL passes. `trace_fragment ranges`: glDepthRange halves, a reversed range with GL_GREATER, a range
  * of one value, tilted quads crossing, values GL clamps. `trace_fragment logic`: GL_COLOR_LOGIC_OP with each of
- * the sixteen glLogicOp operations over colour bars, with blending on as well (the logic op wins). */
+ * the sixteen glLogicOp operations over colour bars, with blending on as well (the logic op wins).
+ * `trace_fragment wire`: glPolygonMode GL_LINE of triangles, strips and fans, widths 1 to 3, stippled, smooth,
+ * lit, flat, culled (front GL_LINE and back GL_FILL with the back faces culled), depth-tested against a quad. */
 #include "trace_glx.h"
+
+#include <math.h>
 
 #include <GL/glext.h>
 
@@ -291,6 +295,70 @@ static void drawLogic(int frame) {
     glDisable(GL_COLOR_LOGIC_OP);
 }
 
+static void fanAt(float cx, float cy, float r, int n, float z) {
+    glBegin(GL_TRIANGLE_FAN);
+    glColor3f(1, 1, 1);
+    glVertex3f(cx, cy, z);
+    for (int i = 0; i <= n; ++i) {
+        const float a = 0.2f + 6.2831853f * (float)i / (float)n;
+        glColor3f(0.5f + 0.5f * cosf(a), 0.5f + 0.5f * sinf(a), 0.4f);
+        glVertex3f(cx + r * cosf(a), cy + r * sinf(a), z);
+    }
+    glEnd();
+}
+
+static void drawWire(int frame) {
+    trace_frame_start();
+    glColor3f(0.3f, 0.3f, 0.35f);
+    glBegin(GL_QUADS);  /* a filled quad for the wires to pass through */
+    glVertex3f(100, 90, 0); glVertex3f(220, 90, 0); glVertex3f(220, 150, 0); glVertex3f(100, 150, 0);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    fanAt(50.3f, 50.2f + 0.1f * (float)frame, 40, 9, 1);
+    glLineWidth(3);
+    fanAt(160.3f, 105.4f, 40, 7, -1);  /* behind the quad where they cross */
+    glLineWidth(1);
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(2, 0x0F0F);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i < 10; ++i) {
+        glColor3f(0.2f + 0.08f * (float)i, 0.9f, 0.3f);
+        glVertex3f(230.25f + 9.0f * (float)i, (i & 1) ? 100.25f : 20.25f, (float)(i % 3) - 1);
+    }
+    glEnd();
+    glDisable(GL_LINE_STIPPLE);
+    glEnable(GL_LINE_SMOOTH);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glLineWidth(1.5f);
+    glBegin(GL_TRIANGLES);
+    glColor3f(0.9f, 0.6f, 0.2f);
+    glVertex3f(20, 130, 1); glVertex3f(90, 140, 1); glVertex3f(40, 220, 1);
+    glVertex3f(60, 125, -1); glVertex3f(110, 215, -1); glVertex3f(30, 230, -1);  /* clockwise: a back face */
+    glEnd();
+    glLineWidth(1);
+    glDisable(GL_BLEND);
+    glDisable(GL_LINE_SMOOTH);
+    /* Lit and flat; front faces as lines, back faces filled but culled. */
+    static const GLfloat pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glShadeModel(GL_FLAT);
+    glPolygonMode(GL_BACK, GL_FILL);
+    glEnable(GL_CULL_FACE);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i < 12; ++i) {
+        glNormal3f(0.3f * cosf((float)i), 0.3f * sinf((float)i), 1.0f);
+        glVertex3f(130.25f + 15.0f * (float)i, (i & 1) ? 165.25f : 230.25f, 1);  /* counter-clockwise: front */
+    }
+    glEnd();
+    glDisable(GL_CULL_FACE);
+    glShadeModel(GL_SMOOTH);
+    glDisable(GL_LIGHTING);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') {
         drawStencil(frame);
@@ -318,6 +386,10 @@ static void draw(int frame, int argc, char** argv) {
     }
     if (argc > 1 && argv[1][0] == 'l') {
         drawLogic(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 'w') {
+        drawWire(frame);
         return;
     }
     if (argc > 1 && argv[1][0] == 'c') {

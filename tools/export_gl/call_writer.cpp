@@ -259,6 +259,9 @@ void CallWriter::DepthRange(GLclampd n, GLclampd f) {
     line("glDepthRange(" + num(GLfloat(n)) + ", " + num(GLfloat(f)) + ");");
 }
 void CallWriter::LogicOp(GLenum op) { line("glLogicOp(" + enumName(op) + ");"); }
+void CallWriter::PolygonMode(GLenum face, GLenum mode) {
+    line("glPolygonMode(" + enumName(face) + ", " + enumName(mode) + ");");
+}
 void CallWriter::PointSize(GLfloat size) { line("glPointSize(" + num(size) + ");"); }
 void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
     throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");

@@ -55,6 +55,7 @@ public:
     void ClearStencil(GLint s);
     void DepthRange(GLclampd nearVal, GLclampd farVal);
     void LogicOp(GLenum op);
+    void PolygonMode(GLenum face, GLenum mode);
     void PointSize(GLfloat size);
     // GL 1.4/2.0 entry points a plain GL 1.x program cannot call without an extension loader: refused
     // (InputError) until export-gl writes one (the reference calls them only for LAMPA_fixed_function 1.2

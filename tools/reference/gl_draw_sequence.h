@@ -136,6 +136,7 @@ struct FragmentCalls {
     StencilState stencil;
     DepthRange depthRange;
     LogicOpState logicOp;
+    PolygonMode polygonMode = PolygonMode::Fill;
 };
 
 // GL 2.1 section 4.1.5: GL_STENCIL_TEST, glStencilFunc, glStencilOp, glStencilMask (resolveDraw cut ref and
@@ -168,7 +169,7 @@ void setScissor(Gl& gl, const ScissorState& s, FragmentCalls& last) {
 // triangles makes exactly the calls it always made.
 template <class Gl>
 void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
-    if (r.topology == Topology::Lines || r.topology == Topology::LineStrip) {
+    if (r.topology == Topology::Lines || r.topology == Topology::LineStrip || r.polygonMode == PolygonMode::Line) {
         const LineState& l = r.line;
         if (l.width != last.line.width) gl.LineWidth(l.width);
         if (l.stipple != last.line.stipple) setEnabled(gl, GL_LINE_STIPPLE, l.stipple);
@@ -253,6 +254,9 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
         last.logicOp.op = r.logicOp.op;
     }
     last.logicOp.enabled = r.logicOp.enabled;
+    // GL 2.1 section 3.5.4: both faces' polygon mode.
+    if (r.polygonMode != last.polygonMode) gl.PolygonMode(GL_FRONT_AND_BACK, glEnum(r.polygonMode));
+    last.polygonMode = r.polygonMode;
     // GL 2.1 section 3.5.5: GL_POLYGON_OFFSET_FILL with glPolygonOffset, only where they change.
     const PolygonOffsetState& o = r.polygonOffset;
     if (o.fill != last.polygonOffset.fill) setEnabled(gl, GL_POLYGON_OFFSET_FILL, o.fill);
@@ -392,6 +396,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (fragment.depthRange != DepthRange{}) gl.DepthRange(0, 1);
     if (fragment.logicOp.enabled) gl.Disable(GL_COLOR_LOGIC_OP);
     if (fragment.logicOp.op != LogicOp::Copy) gl.LogicOp(GL_COPY);
+    if (fragment.polygonMode != PolygonMode::Fill) gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     gl.Finish();
     checkGl(gl, "drawing the scene");
     endBlock(gl);
