@@ -20,13 +20,15 @@ void lightingOffFlat(Scene& s) {
 
 // The fields of the explained scene the viewer edits between frames. Every derived scene is opaque (rule A1):
 // an ID or a captured colour must be written as drawn, never alpha-tested away (A2, a 1.2 alphaTest), blended (A3 or a
-// LAMPA_fixed_function 1.2 blend) or masked (a 1.2 colorMask); so the ID render names the nearest fragment of
-// any draw, a blended one included. The 1.2 depth state stays: it decides which fragment is nearest.
+// LAMPA_fixed_function 1.2 blend), masked (a 1.2 colorMask) or combined bitwise (a 1.2 logicOp); so the ID render
+// names the nearest fragment of any draw, a blended one included. The 1.2 depth, stencil, scissor and polygon
+// mode state stays: it decides which fragment is nearest, and where there are fragments.
 void copyState(Scene& to, const Scene& from) {
     to.gl = from.gl;
     to.gl.blend.reset();
     to.gl.colorMask.reset();
     to.gl.alphaTest.reset();
+    to.gl.logicOp = LogicOpState{};
     to.materials = from.materials;
     for (Material& m : to.materials) m.alphaMode = AlphaMode::Opaque;
     to.nodeStates = from.nodeStates;
@@ -34,6 +36,7 @@ void copyState(Scene& to, const Scene& from) {
         b.blend.reset();
         b.colorMask.reset();
         b.alphaTest.reset();
+        b.logicOp.reset();
     }
     to.lightPool = from.lightPool;
 }
