@@ -25,12 +25,12 @@ static void check_gl(const char *what)
 }
 
 #ifndef LAMPA_EXPORT_GLX
-/* A compatibility-profile context on llvmpipe with a 24-bit depth buffer, an 8-bit stencil buffer, no
+/* A compatibility-profile context on llvmpipe with a 24-bit depth buffer, STENCIL_BITS of stencil, no
    accumulation buffer: the reference renderer's OSMesa context (tools/reference/osmesa_context.cpp). */
 static OSMesaContext create_context(void)
 {
     static const int attribs[] = {
-        OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8, OSMESA_ACCUM_BITS, 0,
+        OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, STENCIL_BITS, OSMESA_ACCUM_BITS, 0,
         OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5,
         0};
     OSMesaContext context;
@@ -58,7 +58,7 @@ struct glx_window {
 static int open_glx_window(struct glx_window *w)
 {
     int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
-                     GLX_DEPTH_SIZE, 24, GLX_STENCIL_SIZE, 8, None};
+                     GLX_DEPTH_SIZE, 24, GLX_STENCIL_SIZE, STENCIL_BITS, None};
     XVisualInfo *visual;
     XSetWindowAttributes window_attribs;
     w->display = XOpenDisplay(NULL);
@@ -284,7 +284,9 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "#ifdef LAMPA_EXPORT_GLX\n#include <GL/glx.h>\n#include <X11/Xlib.h>\n#else\n#include <GL/osmesa.h>\n#endif\n"
          "#include <GL/gl.h>\n#include <png.h>\n"
          "#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n\n";
-    s += "#define WIDTH " + w + "\n#define HEIGHT " + h + "\n\n";
+    s += "#define WIDTH " + w + "\n#define HEIGHT " + h + "\n";
+    // The reference's framebuffer: an 8-bit stencil buffer only for a scene that uses it (usesStencil).
+    s += std::string("#define STENCIL_BITS ") + (usesStencil(scene) ? "8" : "0") + "\n\n";
     s += "/* One vertex as lampa holds it (48 bytes, interleaved): the arrays below are GL client arrays with this\n"
          "   stride. color is COLOR_0, (1, 1, 1, 1) when the glTF primitive has none; uv is TEXCOORD_0. */\n"
          "struct vertex {\n    GLfloat position[3];\n    GLfloat normal[3];\n    GLfloat color[4];\n"
