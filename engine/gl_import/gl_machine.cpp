@@ -4,6 +4,7 @@
 
 #include <GL/gl.h>
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -280,8 +281,10 @@ void GlMachine::onClearColor(const Context& c) {
 }
 
 void GlMachine::onClearDepth(const Context& c) {
-    // Clamped to [0, 1] (GL 2.1 section 4.2.3).
-    state_.depth.clear = std::min(std::max(argNum(c.call, 0), 0.0), 1.0);
+    // Clamped to [0, 1] (GL 2.1 section 4.2.3); a NaN has no place in [0, 1] (GL leaves it undefined).
+    const double d = argNum(c.call, 0);
+    if (std::isnan(d)) fail(c.call, "a clear depth that is not a number: not supported");
+    state_.depth.clear = std::min(std::max(d, 0.0), 1.0);
 }
 
 void GlMachine::onClear(const Context& c) {

@@ -5,6 +5,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <utility>
 
@@ -375,8 +376,11 @@ void GlMachine::onPolygonMode(const Context& c) {
 
 // glPolygonOffset(factor, units) (GL 2.1 section 3.5.5): stored as floats, as Mesa does.
 void GlMachine::onPolygonOffset(const Context& c) {
-    state_.polygon.offset.factor = float(argNum(c.call, 0));
-    state_.polygon.offset.units = float(argNum(c.call, 1));
+    const double factor = argNum(c.call, 0), units = argNum(c.call, 1);
+    // Finite values only (an infinite or NaN offset is no depth lampa's scene can hold).
+    if (!(std::abs(factor) < 1e30 && std::abs(units) < 1e30)) fail(c.call, "a factor or units not a finite number: not supported");
+    state_.polygon.offset.factor = float(factor);
+    state_.polygon.offset.units = float(units);
 }
 
 // glStencilFunc, glStencilOp, glStencilMask, glClearStencil (GL 2.1 sections 4.1.5, 4.2.2, 4.2.3): an
@@ -404,7 +408,9 @@ void GlMachine::onClearStencil(const Context& c) { state_.stencil.clear = int32_
 
 // glDepthRange(near, far): each clamped to [0, 1], stored as floats (Mesa's gl_viewport_attrib).
 void GlMachine::onDepthRange(const Context& c) {
-    state_.viewport.depthRange = {float(std::clamp(argNum(c.call, 0), 0.0, 1.0)), float(std::clamp(argNum(c.call, 1), 0.0, 1.0))};
+    const double n = argNum(c.call, 0), f = argNum(c.call, 1);
+    if (std::isnan(n) || std::isnan(f)) fail(c.call, "a depth range that is not a number: not supported");
+    state_.viewport.depthRange = {float(std::clamp(n, 0.0, 1.0)), float(std::clamp(f, 0.0, 1.0))};
 }
 
 void GlMachine::onLogicOp(const Context& c) {

@@ -46,7 +46,9 @@ constexpr const char* kFunctions[] = {
     "glInterleavedArrays", "glDrawArrays", "glDrawElements", "glDrawRangeElements", "glArrayElement",
     "glClientActiveTexture", "glBindBuffer", "glGenBuffers", "glBufferData", "glPushAttrib", "glPopAttrib",
     "glPushClientAttrib", "glPopClientAttrib", "glBlendFunc", "glAlphaFunc", "glHint", "glScissor", "glFinish",
-    "glGetFloatv", "glLineWidth", "glUseProgram", "glFogfv"};
+    "glGetFloatv", "glLineWidth", "glUseProgram", "glFogfv", "glStencilFunc", "glStencilOp", "glStencilMask",
+    "glClearStencil", "glPolygonOffset", "glDepthRange", "glLogicOp", "glRenderMode", "glLineStipple",
+    "glPointSize", "glBlendFuncSeparate", "glBlendEquation", "glColorMask", "glRectf"};
 
 // GL 1.x enum values the machine checks (GL 2.1's gl.h): primitive modes, lights and their parameters, faces,
 // matrix modes, list modes, capabilities, types, texture and array state, attribute bits.
@@ -58,7 +60,10 @@ constexpr uint64_t kGlEnums[] = {
     0x0BC0, 0x0C11, 0x0C60, 0x1D00, 0x1D01, 0x0900, 0x0901, 0x0B53, 0x0B51, 0x0B52, 0x81F8, 0x81FA, 0x2801, 0x2800,
     0x2802, 0x2803, 0x2600, 0x2601, 0x2700, 0x2703, 0x2901, 0x2900, 0x812F, 0x2100, 0x2101, 0x1E01, 0x2200, 0x2300,
     0x0CF5, 0x0CF2, 0x1B00, 0x1B01, 0x1B02, 0x4000, 0x0100, 0x000FFFFF, 0xFFFFFFFF, 0x0040, 0x2000, 0x1000, 0x0001,
-    0x8892, 0x8893, 0x0201, 0x0203, 0x0207, 0x2A21, 0x2A23, 0x2A25, 0x2A2C, 0x84C0, 0x84C1, 0x0B54, 0x0B55};
+    0x8892, 0x8893, 0x0201, 0x0203, 0x0207, 0x2A21, 0x2A23, 0x2A25, 0x2A2C, 0x84C0, 0x84C1, 0x0B54, 0x0B55,
+    // 1.2 state: stencil test and operations, polygon offset, logic op, smooth lines, render modes.
+    0x0B90, 0x1E00, 0x1E02, 0x1E03, 0x150A, 0x8507, 0x8508, 0x8037, 0x2A02, 0x0BF2, 0x1506, 0x150F, 0x0B20,
+    0x1C00, 0x1C01, 0x1C02};
 
 constexpr uint64_t kIntEdges[] = {0,          1,           2,          3,          4,          7,
                                   8,          16,          255,        256,        65535,      65536,
