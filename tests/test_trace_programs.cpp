@@ -342,9 +342,11 @@ TEST(TracePrograms, SmoothLinesAreLlvmpipesAntialiasedLines) {
         nlohmann::json doc;
         std::ifstream(scene) >> doc;
         size_t smooth = 0;
-        for (const nlohmann::json& node : doc["nodes"])
-            if (node.contains("extensions") && node["extensions"]["LAMPA_fixed_function"].contains("line"))
-                smooth += node["extensions"]["LAMPA_fixed_function"]["line"].value("smooth", false);
+        for (const nlohmann::json& node : doc["nodes"]) {
+            if (!node.contains("extensions") || !node["extensions"].contains("LAMPA_fixed_function")) continue;
+            const nlohmann::json& block = node["extensions"]["LAMPA_fixed_function"];
+            if (block.contains("line")) smooth += block["line"].value("smooth", false);
+        }
         EXPECT_GE(smooth, 8u) << scene;
     });
 }
