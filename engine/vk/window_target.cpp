@@ -2,11 +2,11 @@
 
 namespace lampa::vk {
 
-WindowTarget::WindowTarget(const Context& ctx, VkSurfaceKHR surface)
+WindowTarget::WindowTarget(const Context& ctx, VkSurfaceKHR surface, bool stencil)
     : ctx_(ctx),
       surface_(ctx.instance(), surface),
       swapchain_(ctx, surface),
-      depthFormat_(pickDepthFormat(ctx)),
+      depthFormat_(pickDepthFormat(ctx, stencil)),  // a stencil buffer for a scene that uses one (usesStencil)
       acquired_(createUnique<UniqueSemaphore>(ctx.device(), vkCreateSemaphore,
                                               VkSemaphoreCreateInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO},
                                               "vkCreateSemaphore (acquire)")),

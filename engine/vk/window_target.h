@@ -16,8 +16,9 @@ namespace lampa::vk {
 
 class WindowTarget {
 public:
-    // Takes ownership of `surface` (created by the window system on ctx's instance).
-    WindowTarget(const Context& ctx, VkSurfaceKHR surface);
+    // Takes ownership of `surface` (created by the window system on ctx's instance). `stencil`: the depth image
+    // has an 8-bit stencil buffer (a scene that uses one, scene/draw_rules.h usesStencil).
+    WindowTarget(const Context& ctx, VkSurfaceKHR surface, bool stencil = false);
     ~WindowTarget();
     WindowTarget(const WindowTarget&) = delete;
     WindowTarget& operator=(const WindowTarget&) = delete;

@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "scene/camera.h"
+#include "scene/draw_rules.h"
 #include "io/json_text.h"
 #include "io/output_files.h"
 #include "io/sha256.h"
@@ -39,7 +40,7 @@ ViewerApp::ViewerApp(const GlfwLibrary& glfw, Scene& scene, const Camera& camera
       options_(o),
       window_(glfw, o.width, o.height, windowTitle(scene), *this),
       ctx_(contextInfo(glfw, o)),
-      target_(ctx_, window_.createSurface(ctx_.instance())),
+      target_(ctx_, window_.createSurface(ctx_.instance()), usesStencil(scene)),  // the scene's depth buffer
       renderer_(ctx_, scene),
       explain_(ctx_, scene),
       imgui_(ctx_, window_, target_.swapchain()),
