@@ -32,6 +32,22 @@ LineState stippleOnly(LineState l) {
     return l;
 }
 
+// The draw's per-fragment and rasterisation state in a pipeline key (the vertex key and formats stay `k`'s):
+// the one place a PlannedDraw's fields map to the pipeline, for the frame's first bind and every later one.
+PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d) {
+    k.shader.flat = d.flat;
+    k.depth = d.depth;
+    k.blend = d.blend;
+    k.colorMask = d.colorMask;
+    k.alphaFunc = d.alphaFunc;
+    k.topology = d.topology;
+    k.line = stippleOnly(d.line);
+    k.stencil = d.stencil;
+    k.logicOp = d.logicOp;
+    k.polygonMode = d.polygonMode;
+    return k;
+}
+
 // A GL window box (x, y, width, height, y from the bottom row: glScissor's) as the framebuffer rectangle it
 // covers in Vulkan's top-down rows (the viewport flips y: GL row y is row H - 1 - y), clipped to the
 // framebuffer; an empty box is {0, 0, 0, 0}.
@@ -169,14 +185,9 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         // draws blend, and each draw's vertex key specialises the vertex stage: the pipeline is bound again
         // only when one of these differs from the previous draw's (the draw order stays the plan's).
         const Stopwatch creation;  // a new variant compiles its shaders: not part of a frame's CPU cost
-        PipelineKey key{.shader = plan.shader, .colorFormat = t.colorFormat, .depthFormat = t.depthFormat};
-        key.shader.flat = plan.draws.front().flat;
-        key.depth = plan.draws.front().depth;
-        key.blend = plan.draws.front().blend;
-        key.colorMask = plan.draws.front().colorMask;
-        key.alphaFunc = plan.draws.front().alphaFunc;
-        key.topology = plan.draws.front().topology;
-        key.line = stippleOnly(plan.draws.front().line);
+        PipelineKey key = withDrawState(
+            PipelineKey{.shader = plan.shader, .colorFormat = t.colorFormat, .depthFormat = t.depthFormat},
+            plan.draws.front());
         VertexKey planned = plan.draws.front().vertex;  // the last draw's key as planned, before the budget
         key.vertex = pipeline_.vertexKeyFor(planned);
         VkPipeline bound = pipeline_.get(key);
@@ -205,26 +216,17 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                     rebind = true;
                 }
             }
-            if (d.flat != key.shader.flat || d.blend != key.blend || d.depth != key.depth ||
-                d.colorMask != key.colorMask || d.alphaFunc != key.alphaFunc || d.topology != key.topology ||
-                d.stencil != key.stencil || d.logicOp != key.logicOp || d.polygonMode != key.polygonMode ||
-                stippleOnly(d.line) != key.line || rebind) {
-                key.topology = d.topology;
-                key.line = stippleOnly(d.line);
-                key.shader.flat = d.flat;
-                key.colorMask = d.colorMask;
-                key.alphaFunc = d.alphaFunc;
-                key.depth = d.depth;
-                key.blend = d.blend;
-                key.stencil = d.stencil;
-                key.logicOp = d.logicOp;
-                key.polygonMode = d.polygonMode;
+            const PipelineKey want = withDrawState(key, d);
+            if (!(want == key) || rebind) {
+                key = want;
                 const Stopwatch more;
                 bound = pipeline_.get(key);
                 pipelineUs += more.elapsedUs();
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
             }
-            if (d.clear && !(d.clear->scissor && windowRect(*d.clear->scissor, t.extent).extent.width == 0)) {
+            const VkRect2D clearBox = d.clear && d.clear->scissor ? windowRect(*d.clear->scissor, t.extent)
+                                                                   : VkRect2D{{0, 0}, t.extent};
+            if (d.clear && clearBox.extent.width > 0) {
                 // glClear between draws (GL 2.1 section 4.2.3: every channel, within the scissor box when the
                 // test is on; an empty box clears nothing): lavapipe clears with the packing llvmpipe's glClear
                 // uses (util_pack_color), as the frame's first clear.
@@ -242,8 +244,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                                 .clearValue = {.depthStencil = {d.clear->depth.value_or(1.0f),
                                                                 uint32_t(d.clear->stencil.value_or(0))}}};
                 }
-                const VkRect2D box = d.clear->scissor ? windowRect(*d.clear->scissor, t.extent) : VkRect2D{{0, 0}, t.extent};
-                const VkClearRect rect{.rect = box, .baseArrayLayer = 0, .layerCount = 1};
+                const VkClearRect rect{.rect = clearBox, .baseArrayLayer = 0, .layerCount = 1};
                 if (n > 0) vkCmdClearAttachments(cmd, n, att, 1, &rect);
             }
             // glDepthRange (GL 2.1 section 2.11.1) as the dynamic viewport's depth range: with depth clip control's
@@ -264,8 +265,11 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             vkCmdSetLineWidth(cmd, ctx_.wideLines() ? d.line.width : 1.0f);  // glLineWidth, clamped (draw_rules.cpp)
             // GL 2.1 section 3.5.5, glPolygonOffset(factor, units): Vulkan's slope factor and constant factor,
             // the same equation (lavapipe hands both to llvmpipe's offset code as GL's offset_scale/_units).
-            vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.fill ? VK_TRUE : VK_FALSE);
-            vkCmdSetDepthBias(cmd, d.polygonOffset.units, 0.0f, d.polygonOffset.factor);
+            // Set where it changes (dynamic state must be set before the frame's first draw).
+            if (i == 0 || d.polygonOffset != plan.draws[i - 1].polygonOffset) {
+                vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.fill ? VK_TRUE : VK_FALSE);
+                vkCmdSetDepthBias(cmd, d.polygonOffset.units, 0.0f, d.polygonOffset.factor);
+            }
             const uint32_t offset = uint32_t(i * drawStride_);
             const uint32_t offsets[2] = {offset, offset};  // the uniform and the storage view of block i
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set_, 2, offsets);
