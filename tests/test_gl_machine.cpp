@@ -5,6 +5,7 @@
 
 #include <GL/gl.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -218,6 +219,18 @@ TEST(GlGroups, InvalidEnumsGoThroughTheTable) {
                                               "glLineWidth: GL_INVALID_VALUE" + tail + "1",
                                               "glStencilOp: GL_INVALID_ENUM" + tail + "1",
                                               "glScissor: GL_INVALID_VALUE" + tail + "1"}));
+}
+
+// Values no scene can hold are refused by name: a NaN depth range or clear depth, an infinite polygon offset.
+TEST(GlGroups, NonFiniteDepthValuesAreRefused) {
+    Machine t;
+    const double nan = std::nan(""), inf = HUGE_VAL;
+    EXPECT_EQ(t.refusal("glDepthRange", {f(nan), f(1)}), "t.trace: call 1 glDepthRange: a depth range that is not a number: not supported");
+    EXPECT_EQ(t.refusal("glClearDepth", {f(nan)}), "t.trace: call 2 glClearDepth: a clear depth that is not a number: not supported");
+    EXPECT_EQ(t.refusal("glPolygonOffset", {f(1), f(inf)}),
+              "t.trace: call 3 glPolygonOffset: a factor or units not a finite number: not supported");
+    t.call("glDepthRange", {f(-2), f(3)});  // clamped, as GL does
+    EXPECT_EQ(t.m.state().viewport.depthRange, (DepthRange{0.0f, 1.0f}));
 }
 
 TEST(GlGroups, CallsMesaIgnoresInsideBeginChangeNothing) {
