@@ -293,6 +293,18 @@ TEST_F(TraceRefusals, TextureImagesAndCoordinatesLampaDoesNotCarry) {
     const uint64_t wrap = border.next();
     border.call("glTexParameteri", {kTexture2D, 0x2803ull, 0x812Dull});
     expectRefused(border, "call " + std::to_string(wrap) + " glTexParameteri: GL_CLAMP_TO_BORDER: not supported");
+    // An enum given as a float past GLenum's range names no enum (the trace fuzzer found its conversion was
+    // undefined behaviour; the sanitized build checks it).
+    SyntheticTrace huge;
+    huge.start();
+    const uint64_t filter = huge.next();
+    huge.call("glTexParameterf", {kTexture2D, kMinFilter, 1e30});
+    expectRefused(huge, "call " + std::to_string(filter) + " glTexParameterf: not a minification filter (GL_INVALID_ENUM)");
+    SyntheticTrace negative;
+    negative.start();
+    const uint64_t env = negative.next();
+    negative.call("glTexEnvf", {0x2300ull, 0x2200ull, -1e30});  // GL_TEXTURE_ENV GL_TEXTURE_ENV_MODE
+    expectRefused(negative, "call " + std::to_string(env) + " glTexEnvf: not a texture environment mode (GL_INVALID_ENUM)");
 }
 
 // Not a refusal: what a textured draw imports as. RGB rows padded to the default unpack alignment 4, GL's row 0
@@ -336,7 +348,9 @@ TEST_F(TraceRefusals, TexturedDrawsImportTheUnpackedTexels) {
         EXPECT_EQ(prim["attributes"].contains("TEXCOORD_0"), m < 2) << m;
         const nlohmann::json& mat = doc["materials"][prim["material"].get<size_t>()];
         EXPECT_EQ(mat.contains("pbrMetallicRoughness"), m < 2) << m;
-        if (m < 2) EXPECT_EQ(mat["pbrMetallicRoughness"]["baseColorTexture"]["index"], m);
+        if (m < 2) {
+            EXPECT_EQ(mat["pbrMetallicRoughness"]["baseColorTexture"]["index"], m);
+        }
     }
 }
 

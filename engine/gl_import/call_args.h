@@ -20,6 +20,14 @@ inline uint64_t argUInt(const trace::Call& c, size_t i) {
     return c.args[i].toUInt();
 }
 
+// An enum given as a number (glTexParameterf, glTexEnvf and their v forms): GL converts the float to an integer.
+// NaN, the infinities and values outside GLenum's 32 bits name no enum; converting them would be undefined
+// behaviour (found by the trace fuzzer), so they become a value no GL enum has.
+inline uint64_t enumOfNumber(double v) {
+    if (!(v >= 0 && v < 4294967296.0)) return UINT64_MAX;
+    return uint64_t(v);
+}
+
 // n numbers from argument i: one array argument (array), or n arguments from i.
 inline std::vector<double> argValues(const trace::Call& c, size_t i, size_t n, bool array) {
     std::vector<double> out;

@@ -1,6 +1,7 @@
 // Texture calls as GL 2.1 (Mesa 22.3) executes them, for unsigned-byte 2D textures sampled with GL_MODULATE.
 #include "gl_import/textures.h"
 
+#include "gl_import/call_args.h"
 #include "gl_import/refusal.h"
 
 #include <GL/gl.h>
@@ -264,7 +265,7 @@ void GlTextures::texParameter(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0), pname = uintArg(call, 1);
     if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
     const double v = scalarArg(call, 2);
-    const uint32_t e = uint32_t(v);
+    const uint64_t e = enumOfNumber(v);
     Object& o = bound();
     o.built.reset();
     switch (pname) {
@@ -307,7 +308,8 @@ void GlTextures::texEnv(const trace::Call& call) {
         fail(call, argName(call.args[0], target) + " " + argName(call.args[1], pname) + ": not supported");
     if (pname == GL_TEXTURE_ENV_COLOR) return;  // used by GL_BLEND only (table 3.22)
     // lampa's renderers implement GL_MODULATE (docs/LAMPA_fixed_function.md rule T1); GL's default.
-    const uint64_t mode = uint64_t(scalarArg(call, 2));
+    const uint64_t mode = enumOfNumber(scalarArg(call, 2));
+    if (mode == UINT64_MAX) fail(call, "not a texture environment mode (GL_INVALID_ENUM)");
     if (enumFromGl<TexEnvMode>(mode) != TexEnvMode::Modulate) {
         const trace::Value& a = call.args[2];
         fail(call, enumName<TexEnvMode>(a.kind() == trace::ValueKind::Array && !a.asArray().empty() ? a.asArray()[0] : a, mode) +
