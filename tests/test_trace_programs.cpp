@@ -321,6 +321,80 @@ TEST(TracePrograms, LogicOpEveryOperation) {
 // filled instead, 26,763 pixels off. Refused before.
 TEST(TracePrograms, PolygonModeLine) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "wire"); }
 
+// A binary PPM as trace_glx_dump writes it (P6, 320x240, 255), as an opaque Image; empty when unreadable.
+Image readTracePpm(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string magic;
+    int w = 0, h = 0, max = 0;
+    in >> magic >> w >> h >> max;
+    in.get();
+    Image img;
+    if (!in || magic != "P6" || w != 320 || h != 240 || max != 255) return img;
+    std::vector<char> rgb(size_t(w) * size_t(h) * 3);
+    if (!in.read(rgb.data(), std::streamsize(rgb.size()))) return img;
+    img.width = w;
+    img.height = h;
+    img.rgba.resize(size_t(w) * size_t(h) * 4);
+    for (size_t p = 0; p < size_t(w) * size_t(h); ++p) {
+        for (int c = 0; c < 3; ++c) img.rgba[4 * p + size_t(c)] = uint8_t(rgb[3 * p + size_t(c)]);
+        img.rgba[4 * p + 3] = 255;
+    }
+    return img;
+}
+
+// A window without depth and stencil buffers (its glXChooseVisual asks for neither): both tests on pass every
+// fragment and write nothing, depth and stencil clears change nothing, a colour clear alone wipes what was
+// drawn (GL 2.1 sections 4.1.5, 4.1.6, 4.2.3). glretrace replays every trace with both buffers, so the proof is
+// against the program's own pixels, read back by the program. In such a window llvmpipe draws simple draws
+// with its 8-bit linear rasterizer, which rounds 0.9 to 229 where its other paths (and lavapipe) give 230: the
+// capture runs with it off (LP_PERF=no_rast_linear) and lampa's reference and render are 0 pixels from the
+// program; with it on every differing pixel is 1 off in a channel (33,000 here), and the import warns of it.
+// glretrace's snapshot differs by whole surfaces. With the framebuffer rule off (the tests kept as the program
+// set them), lampa is 25,200 pixels off the program.
+TEST(TracePrograms, NoDepthOrStencilBuffer) {
+    LAMPA_REQUIRE_RETRACE();
+    const std::string pid = std::to_string(::getpid());
+    const fs::path own = fs::temp_directory_path() / ("lampa-nodepth-" + pid + ".ppm"),
+                   linear = fs::temp_directory_path() / ("lampa-nodepth-linear-" + pid + ".ppm");
+    const Captured c = capture("trace_fragment", "nodepth '" + own.string() + "' no-linear");
+    ASSERT_TRUE(fs::exists(c.trace));
+    runCommand(withXvfb("800x600x24") + "'" LAMPA_TRACE_PROGRAM_DIR "/trace_fragment' nodepth '" + linear.string() + "'");
+    const Image program = readTracePpm(own), programLinear = readTracePpm(linear);
+    fs::remove(own);
+    fs::remove(linear);
+    ASSERT_EQ(program.width, 320) << "the program wrote no readable " << own;
+    ASSERT_EQ(programLinear.width, 320) << "the program wrote no readable " << linear;
+    const std::string scene = (c.dir / "f2.gltf").string(), gl = (c.dir / "gl.png").string(),
+                      glvk = (c.dir / "glvk.png").string(), vk = (c.dir / "vk.png").string();
+    const auto imp = runLampa("import-trace '" + c.trace + "' -o '" + scene + "' --frame 2");
+    ASSERT_EQ(imp.status, 0) << imp.output;
+    for (const char* warning : {"the depth test on in a context without a depth buffer (call 0 glXChooseVisual)",
+                                "the stencil test on in a context without a stencil buffer",
+                                "its 8-bit linear rasterizer"})
+        EXPECT_NE(imp.output.find(warning), std::string::npos) << warning << "\n" << imp.output;
+    ASSERT_EQ(runLampa("reference '" + scene + "' -o '" + gl + "' --convention gl").status, 0);
+    ASSERT_EQ(runLampa("reference '" + scene + "' -o '" + glvk + "' --convention vulkan").status, 0);
+    ASSERT_EQ(runLampa("render '" + scene + "' -o '" + vk + "'").status, 0);
+    const Image ref = readPng(gl);
+    EXPECT_EQ(rgbDiffCount(program, ref), 0u) << "reference (gl) vs the program's own pixels: " << gl;
+    EXPECT_EQ(readPng(vk).rgba, readPng(glvk).rgba) << "render vs reference (vulkan): " << vk << " " << glvk;
+    // The linear rasterizer's rounding: 1 off at most, in some pixels.
+    int worst = 0;
+    for (size_t i = 0; i < ref.rgba.size(); ++i) worst = std::max(worst, std::abs(int(ref.rgba[i]) - int(programLinear.rgba[i])));
+    EXPECT_EQ(worst, 1) << "reference vs the program with llvmpipe's linear rasterizer";
+    const fs::path snapDir = c.dir / "snap";
+    fs::create_directories(snapDir);
+    const size_t at = imp.output.find("calls up to ");
+    ASSERT_NE(at, std::string::npos) << imp.output;
+    const std::string swap = std::to_string(std::stoull(imp.output.substr(at + 12)));
+    const auto snap = runCommand(withXvfb("800x600x24") + "glretrace -s '" + snapDir.string() + "/' -S " + swap +
+                                 " '" + c.trace + "'");
+    const fs::path png = snapDir / (std::string(10 - swap.size(), '0') + swap + ".png");
+    ASSERT_TRUE(fs::exists(png)) << snap.output;
+    EXPECT_GT(rgbDiffCount(program, readPng(png.string())), 1000u) << "glretrace replayed without the buffers?";
+    if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
+}
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

@@ -149,7 +149,11 @@ struct CallTableBuilder {
         for (const char* n : {"glUseProgram", "glUseProgramObjectARB"}) add(n, &M::onUseProgram);
         // Known and refused: they change pixels or the frame's meaning in ways lampa does not reproduce. They
         // are immediate (GL 2.1 section 5.4), so a list being defined does not hide them.
-        for (const char* n : {"glReadPixels", "glInterleavedArrays"}) add(n, &M::onRefused, kImm);
+        add("glInterleavedArrays", &M::onRefused, kImm);
+        // glReadPixels (GL 2.1 section 4.3.2) copies pixels into the program's memory and changes none; what
+        // the program makes of them reaches the trace as the data of its later calls (lampa refuses pixel
+        // buffer objects, the one way a read could feed GL directly).
+        add("glReadPixels", &M::onNothing, kImm);
         // Selection and feedback (GL 2.1 sections 5.2, 5.3): glRenderMode and the buffers are immediate; the
         // name stack and glPassThrough change no pixel (they fill the buffers lampa does not keep).
         add("glRenderMode", &M::onRenderMode, kImm);

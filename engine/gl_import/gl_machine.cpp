@@ -207,9 +207,13 @@ void GlMachine::refuseUnknown(const trace::Call& call) const {
 void GlMachine::run(const trace::Call& call, const CallEntry* entry, uint64_t callNo, int listDepth) {
     const std::string& n = call.name();
     if (isWindowSystem(n)) {
-        // Window-system calls: only context creation matters (a trace without it replays nothing).
-        if (n.find("CreateContext") != std::string::npos || n.find("CreateNewContext") != std::string::npos)
+        // Window-system calls: only the framebuffer configuration chosen and context creation matter (a trace
+        // without a context replays nothing).
+        if (auto f = chosenConfig(call)) chosen_ = std::move(*f);
+        if (n.find("CreateContext") != std::string::npos || n.find("CreateNewContext") != std::string::npos) {
             hasContext_ = true;
+            framebuffer_ = chosen_;
+        }
         return;
     }
     if (!hasContext_)
@@ -295,10 +299,11 @@ void GlMachine::onClear(const Context& c) {
     // box: under glDepthMask(GL_FALSE) the depth buffer is not cleared, as if the bit were not given
     // (xscreensaver hypnowheel, polytopes). lampa's clears write every channel.
     const bool color = mask & GL_COLOR_BUFFER_BIT;
-    const bool depth = (mask & GL_DEPTH_BUFFER_BIT) && state_.depth.mask;
+    // A buffer the framebuffer does not have is not cleared (GlMachine::framebuffer_).
+    const bool depth = (mask & GL_DEPTH_BUFFER_BIT) && state_.depth.mask && framebuffer_.depth;
     // The stencil buffer (8 bits) under glStencilMask: all its bits written, or none (as if not named).
     const uint32_t stencilMask = state_.stencil.writeMask & 0xFFu;
-    const bool stencil = (mask & GL_STENCIL_BUFFER_BIT) && stencilMask != 0;
+    const bool stencil = (mask & GL_STENCIL_BUFFER_BIT) && stencilMask != 0 && framebuffer_.stencil;
     if (stencil && stencilMask != 0xFFu) fail(call, "a stencil clear under glStencilMask not all ones: not supported");
     if (!color && !depth && !stencil) return;
     if (color && state_.color.colorMask != kAllChannels)
@@ -322,8 +327,9 @@ void GlMachine::onClear(const Context& c) {
         pendClear(call, next);
         return;
     }
-    // A clear of colour and depth leaves nothing of the draws before it unless they wrote stencil values it keeps.
-    const bool wipes = color && depth && (stencil || !stencilDrawn_);
+    // A clear of colour and depth (or of colour alone, without a depth buffer) leaves nothing of the draws
+    // before it unless they wrote stencil values it keeps.
+    const bool wipes = color && (depth || !framebuffer_.depth) && (stencil || !stencilDrawn_);
     if (frame_.draws.empty() || wipes) {
         // Before the frame's first draw, or a clear of both buffers that leaves nothing of the draws before
         // it (they are dropped): the scene starts from this clear. lampa's scene starts from the clear colour

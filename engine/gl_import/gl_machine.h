@@ -21,6 +21,7 @@
 #include "gl/gl_state.h"
 #include "gl/mesa_math.h"
 #include "gl_import/client_arrays.h"
+#include "gl_import/framebuffer_config.h"
 #include "gl_import/import_limits.h"
 #include "gl_import/primitive_assembly.h"
 #include "gl_import/refusal.h"
@@ -123,6 +124,8 @@ public:
     const ImportedFrame& frame() const { return frame_; }
     ImportedFrame takeFrame();
     bool hasContext() const { return hasContext_; }
+    // The framebuffer of the program's context: whether it has depth and stencil buffers (framebuffer_config.h).
+    const FramebufferConfig& framebuffer() const { return framebuffer_; }
     // Off for the frames before the one imported: a frame's pixels are its own clear and draws (a draw needs
     // the frame's own colour-and-depth clear first), so an earlier frame's clears and draws cannot change the
     // imported frame and what lampa would refuse in them does not apply; the state they set still does.
@@ -320,6 +323,10 @@ private:
     std::vector<Warning> warnings_;
     void warn(const trace::Call& call, const std::string& what);
     bool hasContext_ = false;
+    // The configuration the last chooser call asked for, and the one the context was created with. Without a
+    // depth buffer the depth test passes every fragment and writes nothing (GL 2.1 section 4.1.6); without a
+    // stencil buffer the stencil test passes and nothing is written (4.1.5); glClear of either changes nothing.
+    FramebufferConfig chosen_, framebuffer_;
     // The server state, in glPushAttrib's groups (gl/gl_groups.h), and the texture objects (GL_TEXTURE_BIT).
     GlGroups state_;
     GlTextures textures_;

@@ -534,7 +534,10 @@ GlState GlMachine::drawState() const {
     s.shadeModel = ShadeModel::Smooth;  // per draw (the draw's material)
     // The per-fragment state, where it differs from lampa's scene rule for an opaque material (gl_state.h): an
     // ordinary program's frame keeps the scene's default and writes no "depth" or "blend".
-    const DepthState depth = state_.depth;
+    DepthState depth = state_.depth;
+    // No depth buffer: the test passes every fragment and nothing is written (GL 2.1 section 4.1.6), which
+    // is the test off.
+    if (!framebuffer_.depth) depth.test = depth.mask = false;
     if (depth != sceneDepth(false)) s.depth = depth;
     if (state_.color.blend.enabled) s.blend = state_.color.blend;
     if (state_.color.colorMask != kAllChannels) s.colorMask = state_.color.colorMask;
@@ -543,7 +546,9 @@ GlState GlMachine::drawState() const {
     // initial value, Mesa's at the first MakeCurrent), which the scene's framebuffer is: no limit.
     if (state_.scissor.test && scissorBoxSet_) s.scissor = ScissorState{true, state_.scissor.box};
     if (state_.polygon.offset.fill) s.polygonOffset = state_.polygon.offset;  // filled polygons (the only mode drawn)
-    if (state_.stencil.test) s.stencil = state_.stencil;  // the program's 8-bit stencil buffer (docs/trace-import.md)
+    // The program's 8-bit stencil buffer (docs/trace-import.md); without one the test passes and nothing is
+    // written (GL 2.1 section 4.1.5), which is the test off.
+    if (state_.stencil.test && framebuffer_.stencil) s.stencil = state_.stencil;
     s.depthRange = state_.viewport.depthRange;
     if (state_.color.logic.enabled) s.logicOp = state_.color.logic;
     return s;
@@ -689,10 +694,25 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if (!colorCleared_) fail(call, "drawing before the frame cleared its colour buffer: not supported");
     // The depth buffer is read by the depth test only (GL 2.1 section 4.1.6); not cleared in this frame it
     // holds the previous frame's values, which the scene does not have.
-    if (state_.depth.test && !depthCleared_)
+    if (state_.depth.test && framebuffer_.depth && !depthCleared_)
         fail(call, "the depth test on, and the depth buffer not cleared in this frame: not supported");
-    if (state_.stencil.test && !stencilCleared_)
+    if (state_.stencil.test && framebuffer_.stencil && !stencilCleared_)
         fail(call, "the stencil test on, and the stencil buffer not cleared in this frame: not supported");
+    // glretrace replays every trace into a window with depth and stencil buffers: where the program's has
+    // none and the test is on, its snapshot is not the program's pixels (docs/trace-import.md "Framebuffer").
+    if (!framebuffer_.depth)
+        warn(call, "a window without a depth buffer (" + framebuffer_.chosenBy +
+                       "): llvmpipe may draw simple draws into it with its 8-bit linear rasterizer, whose rounding "
+                       "lampa does not reproduce (a colour component 1 off where it rounds a half; "
+                       "LP_PERF=no_rast_linear turns it off, docs/trace-import.md \"Framebuffer\")");
+    if (state_.depth.test && !framebuffer_.depth)
+        warn(call, "the depth test on in a context without a depth buffer (" + framebuffer_.chosenBy +
+                       "): it passes every fragment (GL 2.1 section 4.1.6); glretrace replays with a depth "
+                       "buffer, so its snapshot differs from the program here");
+    if (state_.stencil.test && !framebuffer_.stencil)
+        warn(call, "the stencil test on in a context without a stencil buffer (" + framebuffer_.chosenBy +
+                       "): it passes every fragment (GL 2.1 section 4.1.5); glretrace replays with a stencil "
+                       "buffer, so its snapshot differs from the program here");
     const glm::ivec4& viewport = state_.viewport.box;
     if (viewport.x != 0 || viewport.y != 0 || viewport.z < 1 || viewport.w < 1)
         fail(call, "a viewport not at (0, 0): not supported");

@@ -39,7 +39,10 @@ nlohmann::json stateAt(const std::string& tracePath, uint64_t target, const Impo
                                   {"projection", matrixJson(m.projection, m.projectionDepth)},
                                   {"texture", matrixJson(m.texture, m.textureDepth)}}},
                     {"texture2D", {{"enabled", t.enabled}, {"binding", t.bound}}},
-                    {"displayLists", machine.displayLists()}};
+                    {"displayLists", machine.displayLists()},
+                    {"framebuffer", {{"depthBuffer", machine.framebuffer().depth},
+                                     {"stencilBuffer", machine.framebuffer().stencil},
+                                     {"chosenBy", machine.framebuffer().chosenBy}}}};
         }
         if (swap) {
             machine.endFrame();

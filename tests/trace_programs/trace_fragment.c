@@ -19,10 +19,14 @@
  * of one value, tilted quads crossing, values GL clamps. `trace_fragment logic`: GL_COLOR_LOGIC_OP with each of
  * the sixteen glLogicOp operations over colour bars, with blending on as well (the logic op wins).
  * `trace_fragment wire`: glPolygonMode GL_LINE of triangles, strips and fans, widths 1 to 3, stippled, smooth,
- * lit, flat, culled (front GL_LINE and back GL_FILL with the back faces culled), depth-tested against a quad. */
+ * lit, flat, culled (front GL_LINE and back GL_FILL with the back faces culled), depth-tested against a quad.
+ * `trace_fragment nodepth PPM [no-linear]`: a window without depth and stencil buffers, both tests on; frame 2
+ * writes its own pixels to PPM; `no-linear`: llvmpipe's linear rasterizer off. */
 #include "trace_glx.h"
 
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include <GL/glext.h>
 
@@ -92,6 +96,33 @@ static void drawClears(int frame) {
     glClear(GL_DEPTH_BUFFER_BIT);                      /* clears nothing */
     glDepthMask(GL_TRUE);
     quad(200, 20, 60, 60, -4.5f, 0.9f, 0.1f, 0.9f, 1); /* 0.725 behind 0.7: not drawn */
+}
+
+/* No depth buffer and no stencil buffer (trace_glx_depth_bits 0): both tests on pass every fragment and write
+ * nothing, a depth clear changes nothing, a colour clear alone wipes the draws before it. argv[2]: where frame
+ * 2 writes its own pixels (glretrace replays with both buffers, so its snapshot is not this program's). */
+static void drawNoDepth(int frame, int argc, char** argv) {
+    trace_frame_start();                               /* clears colour and depth, the depth test on */
+    quad(0, 0, 320, 240, 0, 1, 1, 1, 1);               /* wiped by the colour clear below */
+    glClearColor(0.2f, 0.1f, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    quad(20, 20, 120, 120, 5, 0.9f, 0.2f, 0.1f, 1);    /* near */
+    quad(60, 60, 120, 120, -5, 0.1f, 0.9f, 0.2f, 1);   /* farther, drawn over it */
+    glDepthFunc(GL_NEVER);
+    quad(100, 30, 60, 60, 0, 0.2f, 0.3f, 0.9f, 1);     /* GL_NEVER passes too */
+    glDepthFunc(GL_LESS);
+    glClearDepth(0.0);
+    glClear(GL_DEPTH_BUFFER_BIT);                      /* clears nothing */
+    glClearDepth(1.0);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_NEVER, 1, 0xFF);
+    glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE);
+    quad(180, 100, 100, 100, 1, 0.9f, 0.8f, 0.1f, 1);  /* the stencil test passes every fragment */
+    glClear(GL_STENCIL_BUFFER_BIT);                    /* clears nothing */
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    quad(200, 20, 80, 60 + 10.0f * frame, -2, 0.8f, 0.3f, 0.8f, 1);
+    glDisable(GL_STENCIL_TEST);
+    if (frame == 2 && argc > 2) trace_glx_dump(argv[2]);
 }
 
 static void drawScissor(int frame) {
@@ -396,6 +427,10 @@ static void draw(int frame, int argc, char** argv) {
         drawClears(frame);
         return;
     }
+    if (argc > 1 && argv[1][0] == 'n') {
+        drawNoDepth(frame, argc, argv);
+        return;
+    }
     trace_frame_start();
     /* A backdrop of four colours for the blends to read. */
     quad(0, 0, 160, 120, -5, 0.9f, 0.2f, 0.1f, 1.0f);
@@ -461,5 +496,9 @@ static void draw(int frame, int argc, char** argv) {
 
 int main(int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') trace_glx_stencil_bits = 8;
+    if (argc > 1 && argv[1][0] == 'n') trace_glx_depth_bits = 0;
+    /* llvmpipe draws simple draws into a window without depth and stencil buffers with its 8-bit linear
+     * rasterizer (its own rounding, docs/trace-import.md "Framebuffer"); `no-linear` turns it off. */
+    if (argc > 3 && strcmp(argv[3], "no-linear") == 0) setenv("LP_PERF", "no_rast_linear", 1);
     return trace_glx_run("trace_fragment", draw, argc, argv);
 }

@@ -1,6 +1,7 @@
 /* A GLX window for lampa's small GL 1.x trace programs: 320x240, RGBA, double-buffered, 16-bit depth (at
- * least), and an 8-bit stencil buffer where the program sets trace_glx_stencil_bits before trace_glx_run
- * (lampa draws a scene that uses no stencil without one, as the programs' framebuffers).
+ * least; none where the program sets trace_glx_depth_bits to 0 before trace_glx_run), and an 8-bit stencil
+ * buffer where it sets trace_glx_stencil_bits (lampa draws a scene that uses no stencil without one, as the
+ * programs' framebuffers).
  * Each program draws kTraceFrames frames with its draw function; the test captures it with apitrace under
  * Xvfb and compares a frame from 1 on (frame 0 can be snapshotted before the window is shown). */
 #ifndef LAMPA_TRACE_GLX_H
@@ -14,6 +15,21 @@
 
 enum { kTraceWidth = 320, kTraceHeight = 240, kTraceFrames = 3 };
 static int trace_glx_stencil_bits = 0;
+static int trace_glx_depth_bits = 16;
+
+/* The program's own pixels of the frame drawn so far (the back buffer), as a binary PPM, top row first: for a
+ * framebuffer glretrace does not replay (it always has depth and stencil buffers). glReadPixels changes no
+ * pixel, and lampa's importer takes it so. */
+static inline int trace_glx_dump(const char* path) {
+    static unsigned char rows[kTraceWidth * kTraceHeight * 3];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, kTraceWidth, kTraceHeight, GL_RGB, GL_UNSIGNED_BYTE, rows);
+    FILE* f = fopen(path, "wb");
+    if (!f) return 1;
+    fprintf(f, "P6\n%d %d\n255\n", kTraceWidth, kTraceHeight);
+    for (int y = kTraceHeight - 1; y >= 0; --y) fwrite(rows + (size_t)y * kTraceWidth * 3, 1, kTraceWidth * 3, f);
+    return fclose(f) != 0;
+}
 
 static int trace_glx_run(const char* name, void (*draw)(int frame, int argc, char** argv), int argc, char** argv) {
     Display* dpy = XOpenDisplay(NULL);
@@ -22,7 +38,7 @@ static int trace_glx_run(const char* name, void (*draw)(int frame, int argc, cha
         return 1;
     }
     int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
-                     GLX_DEPTH_SIZE, 16, GLX_STENCIL_SIZE, trace_glx_stencil_bits, None};
+                     GLX_DEPTH_SIZE, trace_glx_depth_bits, GLX_STENCIL_SIZE, trace_glx_stencil_bits, None};
     XVisualInfo* vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
     if (!vi) {
         fprintf(stderr, "%s: no visual\n", name);
