@@ -242,5 +242,52 @@ TEST(GlGroups, CallsMesaIgnoresInsideBeginChangeNothing) {
     EXPECT_EQ(t.m.state().line.width, 1.0f);
 }
 
+// The framebuffer of the program's context from its chooser call (framebuffer_config.h): a depth or stencil
+// size of 0 or absent is no buffer (GLX_RGBA and GLX_DOUBLEBUFFER take no value in glXChooseVisual's list);
+// a NULL list is every default; a list of another kind keeps both; the configuration counts at context
+// creation; without a chooser both buffers are there.
+TEST(GlMachineFramebuffer, ChooserListsDecideDepthAndStencil) {
+    const auto list = [](std::vector<int64_t> v) {
+        trace::ArrayValue a;
+        for (int64_t x : v) a.elements.push_back(s(x));
+        return trace::Value{a};
+    };
+    const auto chosen = [](const std::string& name, std::vector<trace::Value> args) {
+        trace::Call c;
+        c.no = 7;
+        c.sig = std::make_shared<trace::FunctionSig>(trace::FunctionSig{1, name, {}});
+        c.args = std::move(args);
+        return gl_import::chosenConfig(c);
+    };
+    constexpr int64_t kRgba = 4, kDouble = 5, kDepth = 12, kStencil = 13, kEglDepth = 0x3025, kEglNone = 0x3038;
+    auto v = chosen("glXChooseVisual", {u(0), u(0), list({kRgba, kDouble, kDepth, 16, 0})});
+    ASSERT_TRUE(v);
+    EXPECT_TRUE(v->depth);
+    EXPECT_FALSE(v->stencil);
+    EXPECT_EQ(v->chosenBy, "call 7 glXChooseVisual");
+    // GLX_DOUBLEBUFFER followed by the depth size: read as a boolean, not as the value of the next name.
+    v = chosen("glXChooseVisual", {u(0), u(0), list({kDouble, kDepth, 0, kStencil, 8, 0})});
+    EXPECT_FALSE(v->depth);
+    EXPECT_TRUE(v->stencil);
+    v = chosen("glXChooseFBConfig", {u(0), u(0), list({kDouble, 1, kDepth, 24, kStencil, 8, 0}), u(0)});
+    EXPECT_TRUE(v->depth && v->stencil);
+    v = chosen("glXChooseFBConfig", {u(0), u(0), trace::Value{}, u(0)});
+    EXPECT_FALSE(v->depth || v->stencil);
+    v = chosen("eglChooseConfig", {u(0), list({kEglDepth, 8, kEglNone}), u(0), u(1), u(0)});
+    EXPECT_TRUE(v->depth);
+    EXPECT_FALSE(v->stencil);
+    v = chosen("glXChooseVisual", {u(0), u(0), f(1.0)});  // not a list: both kept
+    EXPECT_TRUE(v->depth && v->stencil);
+    EXPECT_FALSE(chosen("glXCreateContext", {}));
+
+    Machine m;  // no chooser: both buffers
+    EXPECT_TRUE(m.m.framebuffer().depth && m.m.framebuffer().stencil);
+    EXPECT_EQ(m.m.framebuffer().chosenBy, "");
+    m.call("glXChooseVisual", {u(0), u(0), list({kRgba, 0})});
+    EXPECT_TRUE(m.m.framebuffer().depth) << "counts only at context creation";
+    m.call("glXCreateContext", {});
+    EXPECT_FALSE(m.m.framebuffer().depth || m.m.framebuffer().stencil);
+}
+
 }  // namespace
 }  // namespace lampa::test

@@ -432,6 +432,22 @@ TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
     lines.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(lines, "call " + std::to_string(end) +
                              " glEnd: glPolygonMode GL_FILL for front faces and GL_LINE for back faces: not supported");
+    // A stippled line that leaves the view volume (identity matrices: x = 1.5 is past the right edge) is
+    // refused at its draw; inside it, it imports.
+    for (const double x : {0.5, 1.5}) {
+        SyntheticTrace stippled;
+        stippled.start().call("glEnable", {0x0B24ull}).call("glLineStipple", {2ull, 0xF0F0ull});  // GL_LINE_STIPPLE
+        const uint64_t lineEnd = stippled.next() + 3;
+        stippled.call("glBegin", {1ull}).call("glVertex2f", {-0.5, 0.0}).call("glVertex2f", {x, 0.2});
+        stippled.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+        if (x > 1) {
+            expectRefused(stippled, "call " + std::to_string(lineEnd) +
+                                        " glEnd: a stippled line cut by the view volume's edge (GL_LINE_STIPPLE;");
+            continue;
+        }
+        const std::string trace = stippled.write(dir_ / "s.trace");
+        EXPECT_EQ(runLampa("import-trace '" + trace + "' -o '" + (dir_ / "s.gltf").string() + "' --frame 0").status, 0);
+    }
 }
 
 // A trace stopped inside its last swap (entered, never left): that swap still ends its frame, as apitrace and

@@ -755,6 +755,24 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if ((linesOrPoints && mode != PrimitiveMode::Points) || polygonMode == PolygonMode::Line) d.gl.line = state_.line;
     d.gl.polygonMode = polygonMode;
     if (mode == PrimitiveMode::Points) d.gl.point = state_.point;
+    // A stippled line that clipping cuts (a vertex outside the view volume, GL 2.1 section 2.12): llvmpipe's GL
+    // starts the pattern where the clipped line starts, lavapipe where the line does, so the dashes differ
+    // along it and the rest of its strip (measured: scenes/demo_blend_lines_stencil's helix at 512x512, 43
+    // pixels; unstippled lines agree). Refused until lampa cuts such lines itself.
+    if (d.gl.line.stipple && (mode == PrimitiveMode::Lines || mode == PrimitiveMode::LineStrip ||
+                              mode == PrimitiveMode::LineLoop || polygonMode == PolygonMode::Line)) {
+        const mesa::Matrix& mvp = projection_.back();
+        for (const ImportVertex& v : vertices_) {
+            const float p[4] = {v.position.x, v.position.y, v.position.z, 1.0f};
+            float eye[4], clip[4];
+            mesa::transformPoint(eye, modelview_.back().m, p);
+            mesa::transformPoint(clip, mvp.m, eye);
+            const float w = clip[3];
+            if (!(std::fabs(clip[0]) <= w && std::fabs(clip[1]) <= w && std::fabs(clip[2]) <= w))
+                fail(call, "a stippled line cut by the view volume's edge (GL_LINE_STIPPLE; llvmpipe restarts the "
+                           "pattern where clipping cuts the line, lavapipe does not): not supported yet");
+        }
+    }
     // A mirrored modelview (negative determinant) reverses the winding the window sees, and GL judges facing
     // there with glFrontFace as it is (GL 2.1 section 2.14.1). glTF reverses a mirrored node's winding itself
     // (glTF 2.0 3.7.4; lampa's loader, draw_rules.h frontFace), and the draw's node matrix is this modelview:

@@ -140,6 +140,7 @@ Scene makeCaptureScene(const Scene& live, TriangleRef t, CaptureKind kind, int c
     // Drawn alone: a colour clear before it changes nothing the capture reads; a depth clear is kept (the
     // depth test it passed in the render).
     if (d.clear) d.clear->color.reset();
+    if (d.clear) d.clear->stencil.reset();
     if (d.clear && !d.clear->depth) d.clear.reset();
     s.draws.push_back(std::move(d));
     syncCaptureScene(s, live, t, kind);
@@ -148,6 +149,10 @@ Scene makeCaptureScene(const Scene& live, TriangleRef t, CaptureKind kind, int c
 
 void syncCaptureScene(Scene& s, const Scene& live, TriangleRef, CaptureKind kind) {
     copyState(s, live);
+    // Drawn alone, the triangle finds none of the stencil values the render's earlier draws wrote; the ID
+    // render (stencil kept) already chose the fragment, so the capture draws it without the test.
+    s.gl.stencil = StencilState{};
+    for (NodeState& b : s.nodeStates) b.stencil.reset();
     s.texturing = kind == CaptureKind::Texel && live.texturing;
     if (kind == CaptureKind::Texel) {
         lightingOffFlat(s);

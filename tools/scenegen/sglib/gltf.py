@@ -145,11 +145,12 @@ class Document:
         return len(self.textures) - 1
 
     def mesh(self, name, parts):
-        """parts: [(Geometry, material index)]."""
+        """parts: [(Geometry, material index)]; a Geometry with a `mode` (mesh.lines) is that primitive."""
         prims = []
         for g, mat in parts:
             attrs, idx = self.geometry(g)
-            prims.append({"attributes": attrs, "indices": idx, "material": mat, "mode": TRIANGLES})
+            # A geometry's mode: triangles unless it says (lines.py: LINES 1, LINE_LOOP 2, LINE_STRIP 3).
+            prims.append({"attributes": attrs, "indices": idx, "material": mat, "mode": getattr(g, "mode", TRIANGLES)})
         self.meshes.append({"name": name, "primitives": prims})
         return len(self.meshes) - 1
 

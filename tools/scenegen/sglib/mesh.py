@@ -225,3 +225,35 @@ def rod(p0, p1, radius, segments=12):
     z = vec.cross(x, y)
     rot = ((x[0], y[0], z[0]), (x[1], y[1], z[1]), (x[2], y[2], z[2]))
     return transform(cylinder(radius, h, segments), rot, p0)
+
+
+LINES, LINE_LOOP, LINE_STRIP = 1, 2, 3
+
+
+def lines(points, indices, mode=LINES, normal=(0.0, 1.0, 0.0)):
+    """A line primitive (glTF mode LINES, LINE_LOOP or LINE_STRIP) through `points`, `indices` in the mode's
+    order; every vertex has the one `normal` (lines are lit like any vertex)."""
+    g = Geometry([tuple(map(float, p)) for p in points], [tuple(map(float, normal))] * len(points), list(indices))
+    g.mode = mode
+    return g
+
+
+def box_edges(size, center=(0.0, 0.0, 0.0)):
+    """The 12 edges of a box as LINES."""
+    hx, hy, hz = (s / 2.0 for s in size)
+    cx, cy, cz = center
+    pts = [(cx + sx * hx, cy + sy * hy, cz + sz * hz) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+    edges = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]
+    return lines(pts, [i for e in edges for i in e])
+
+
+def helix(radius, height, turns, steps, y0=0.0):
+    """A helix around +Y as one LINE_STRIP, each vertex's normal pointing away from the axis."""
+    pts, normals = [], []
+    for i in range(steps + 1):
+        a = 2.0 * math.pi * turns * i / steps
+        pts.append((radius * math.cos(a), y0 + height * i / steps, radius * math.sin(a)))
+        normals.append((math.cos(a), 0.0, math.sin(a)))
+    g = Geometry(pts, normals, list(range(steps + 1)))
+    g.mode = LINE_STRIP
+    return g

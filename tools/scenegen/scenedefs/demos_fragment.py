@@ -1,0 +1,86 @@
+"""Per-fragment state and line primitives (LAMPA_fixed_function 1.2 node blocks): a stencilled window onto
+objects that show only through it, translucent and additive blending in the program's draw order, and lines,
+as a GL 1.x program draws them."""
+from sglib import ff, mesh, vec
+from . import common
+from .spec import Spec
+
+RED = ff.face((0.85, 0.15, 0.1), specular=(0.6, 0.6, 0.6), shininess=40)
+GREEN = ff.face((0.15, 0.75, 0.25), specular=(0.4, 0.4, 0.4), shininess=20)
+GOLD = ff.face((0.8, 0.6, 0.15), specular=(0.9, 0.8, 0.5), shininess=60)
+FRAME = ff.face((0.3, 0.25, 0.2), specular=(0.2, 0.2, 0.2), shininess=10)
+GLASS = ff.face((0.3, 0.55, 0.9, 0.45), ambient=(0.1, 0.2, 0.35, 0.45), specular=(0.8, 0.8, 0.8), shininess=50)
+GLOW = ff.face((0.0, 0.0, 0.0), ambient=(0.0, 0.0, 0.0), emission=(0.35, 0.2, 0.05))
+LINE_CYAN = ff.face((0.2, 0.9, 0.9))
+LINE_WHITE = ff.face((0.95, 0.95, 0.95), specular=(0.5, 0.5, 0.5), shininess=16)
+
+# The window writes stencil 1 where it is seen and nothing else (no colour, no depth).
+WINDOW_STENCIL = {"func": "ALWAYS", "ref": 1, "depthPass": "REPLACE"}
+THROUGH_WINDOW = {"func": "EQUAL", "ref": 1, "valueMask": 255}
+NO_COLOUR = [False, False, False, False]
+OVER = {"src": "SRC_ALPHA", "dst": "ONE_MINUS_SRC_ALPHA"}
+ADD = {"src": "ONE", "dst": "ONE", "srcAlpha": "ZERO", "dstAlpha": "ONE"}  # colour added, alpha kept
+
+
+def blend_lines_stencil(doc, spec):
+    nodes = [common.floor(doc, 8, 5, 0.25)]
+    key = ff.light(doc, "key", "point", (1, 1, 1))
+    fill = ff.light(doc, "fill", "directional", (0.3, 0.35, 0.5), specular=(0, 0, 0))
+    nodes.append(ff.light_node(doc, key, "key", (-1.5, 3.0, 3.0)))
+    nodes.append(ff.light_node(doc, fill, "fill", None, (0.4, -0.7, -0.6)))
+    # 1. The window: an upright disc that writes stencil 1 only, then its frame (an ordinary opaque draw).
+    window = mesh.transform(mesh.disc(0.9, 48, 2), vec.axis_angle((1, 0, 0), 90))
+    plain = ff.material(doc, "window_stencil_only", ff.face((1, 1, 1)), double_sided=True)
+    nodes.append(doc.node("window_stencil", doc.mesh("window_stencil", [(window, plain)]), translation=(-1.3, 1.1, 0),
+                          fixed_function={"colorMask": NO_COLOUR, "depth": {"mask": False},
+                                          "stencil": WINDOW_STENCIL, "cullFace": "NONE"}))
+    frame = ff.material(doc, "window_frame_wood", FRAME)
+    ring = mesh.merge([mesh.rod((0.95 * c, 0.95 * s, 0), (0.95 * c2, 0.95 * s2, 0), 0.05, 8)
+                       for c, s, c2, s2 in _ring(24)])
+    nodes.append(doc.node("window_frame", doc.mesh("window_frame", [(ring, frame)]), translation=(-1.3, 1.1, 0)))
+    # 2. Objects behind the window, drawn only where the stencil is 1: seen through it, cut off around it.
+    red = ff.material(doc, "red_plastic", RED)
+    green = ff.material(doc, "green_plastic", GREEN)
+    for name, mat, pos, r in (("behind_red", red, (-1.7, 1.0, -1.2), 0.55), ("behind_green", green, (-0.8, 1.4, -1.8), 0.6)):
+        nodes.append(doc.node(name, doc.mesh(name, [(mesh.sphere(r, 32, 20), mat)]), translation=pos,
+                              fixed_function={"stencil": THROUGH_WINDOW}))
+    # 3. Opaque gold sphere, then translucent glass over it in the file's order (depth writes off), then an
+    #    additive glow: GL's over and add operators, no sorting.
+    gold = ff.material(doc, "gold_metal", GOLD, metallic=True)
+    nodes.append(doc.node("gold", doc.mesh("gold", [(mesh.sphere(0.45, 32, 20), gold)]), translation=(0.6, 0.46, 0.2)))
+    glass = ff.material(doc, "blue_glass", GLASS)
+    nodes.append(doc.node("glass_blend_over", doc.mesh("glass", [(mesh.box((1.4, 1.1, 0.2), (2, 2, 1)), glass)]),
+                          translation=(0.8, 0.56, 0.9), fixed_function={"blend": OVER, "depth": {"mask": False}}))
+    glow = ff.material(doc, "orange_glow", GLOW)
+    nodes.append(doc.node("glow_blend_add", doc.mesh("glow", [(mesh.sphere(0.35, 24, 16), glow)]),
+                          translation=(1.5, 1.3, 0.4), fixed_function={"blend": ADD, "depth": {"mask": False}}))
+    # 4. Lines: an unlit wire box (width 2) around the gold sphere and a lit, stippled helix.
+    cyan = ff.material(doc, "cyan_wire", LINE_CYAN)
+    nodes.append(doc.node("wire_box_lines", doc.mesh("wire_box", [(mesh.box_edges((1.0, 1.0, 1.0), (0, 0.5, 0)), cyan)]),
+                          translation=(0.6, 0.0, 0.2), fixed_function={"lighting": False, "line": {"width": 2}}))
+    white = ff.material(doc, "white_wire", LINE_WHITE)
+    nodes.append(doc.node("helix_line_strip", doc.mesh("helix", [(mesh.helix(0.35, 1.6, 4, 160, 0.05), white)]),
+                          translation=(1.95, 0.0, -0.5),
+                          fixed_function={"line": {"width": 1.5, "stipple": {"factor": 2, "pattern": 0xF0F0}}}))
+    nodes.append(common.front_camera(doc, target=(0, 0.8, 0), distance=6.0, height=2.2, yfov=45))
+    state = ff.scene_state(cull="BACK")
+    doc.scene("blend_lines_stencil", nodes, state, spec.DESCRIPTION)
+
+
+def _ring(n):
+    import math
+    for i in range(n):
+        a, b = 2 * math.pi * i / n, 2 * math.pi * (i + 1) / n
+        yield math.cos(a), math.sin(a), math.cos(b), math.sin(b)
+
+
+SCENES = [
+    Spec("demo_blend_lines_stencil", "Per-fragment state and lines in the program's draw order: a round window "
+         "that writes only the stencil buffer (no colour, no depth), a red and a green sphere behind it drawn "
+         "where the stencil is 1 (seen through the window, cut off around it), a gold sphere under a blue glass "
+         "pane blended over it (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, no depth writes) and an orange glow added "
+         "(ONE, ONE; the alpha kept: ZERO, ONE), an unlit cyan wire box of GL_LINES at width 2 and a lit white helix line strip, stippled.",
+         "Stencil, blending (over and add), colour and depth masks, lines with width and stipple "
+         "(LAMPA_fixed_function 1.2 node blocks)",
+         blend_lines_stencil),
+]
