@@ -136,6 +136,26 @@ TEST(Explain, BlendedAndMaskedDrawsAreStillNamedAndNoted) {
 // the pixel lampa render's own path (HeadlessRenderer, the same job preparation) writes, and every covering
 // vertex's CPU lighting sum equals the colour the GPU computed for it. Prints how often the CPU's own
 // interpolation reproduces the 8-bit value too (docs/explain.md says why it need not).
+// The viewer gives a draw a node block when its per-fragment state is edited (panels.cpp nodeBlock): the
+// ID scene explain renders follows the draw to its new block, so the nearest fragment is the edited render's.
+TEST(Explain, IdSceneFollowsANodeBlockAddedLive) {
+    job::JobRequest req;
+    req.scenePath = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_blend_lines_stencil.gltf";
+    Scene live = job::prepareJob(req).scene;
+    IdScene ids = makeIdScene(live);
+    size_t d = 0;
+    while (d < live.draws.size() && live.draws[d].state >= 0) ++d;
+    ASSERT_LT(d, live.draws.size()) << "a draw without a node block";
+    NodeState edited;
+    edited.depth = DepthState{false, CompareFunc::Always, false};
+    live.nodeStates.push_back(edited);
+    live.draws[d].state = int(live.nodeStates.size()) - 1;
+    syncIdScene(ids, live);
+    EXPECT_EQ(ids.scene.draws[d].state, live.draws[d].state);
+    ASSERT_EQ(ids.scene.nodeStates.size(), live.nodeStates.size());
+    EXPECT_EQ(ids.scene.nodeStates.back().depth, edited.depth);
+}
+
 TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
     const int w = 96, h = 54, perScene = 5;
     std::mt19937 rng(20261216);

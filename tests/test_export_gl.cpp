@@ -211,7 +211,7 @@ size_t rgbDiffering(const Image& a, const Image& b) {
 // demo_spot_directional (a spotlight at infinity).
 const std::vector<std::string> kLoopScenes = {"demo_state_blocks", "room",           "demo_color_material",
                                               "demo_two_side_on",  "demo_shade_flat", "demo_lighting_off",
-                                              "demo_eight_lights", "demo_spot_exponent"};
+                                              "demo_eight_lights", "demo_spot_exponent", "demo_blend_lines_stencil"};
 
 class ExportGlTraceLoop : public ::testing::TestWithParam<std::string> {};
 

@@ -210,6 +210,17 @@ TEST(GlGroups, InvalidEnumsGoThroughTheTable) {
     t.call("glScissor", {s(0), s(0), s(-1), s(4)});
     EXPECT_EQ(t.m.state().depth.func, CompareFunc::GreaterEqual);
     EXPECT_EQ(t.m.state().stencil.depthFail, StencilOp::Keep);
+    // Light and material values out of GL's ranges: GL_INVALID_VALUE, the value kept (measured on Mesa 22.3).
+    t.call("glMaterialf", {u(GL_FRONT_AND_BACK), u(GL_SHININESS), f(10)});
+    t.call("glMaterialf", {u(GL_FRONT_AND_BACK), u(GL_SHININESS), f(182)});
+    t.call("glLightf", {u(GL_LIGHT0), u(GL_SPOT_EXPONENT), f(200)});
+    t.call("glLightf", {u(GL_LIGHT0), u(GL_SPOT_CUTOFF), f(100)});
+    t.call("glLightf", {u(GL_LIGHT0), u(GL_LINEAR_ATTENUATION), f(-1)});
+    EXPECT_EQ(t.m.state().lighting.material[0].shininess, 10.0f);
+    EXPECT_EQ(t.m.state().lighting.material[1].shininess, 10.0f);
+    EXPECT_EQ(t.m.state().lighting.lights[0].spotExponent, 0.0f);
+    EXPECT_EQ(t.m.state().lighting.lights[0].spotCutoff, 180.0f);
+    EXPECT_EQ(t.m.state().lighting.lights[0].linearAttenuation, 0.0f);
     // Each said once per message, counted (two glDepthFunc calls).
     std::vector<std::string> said;
     for (const auto& w : t.m.warnings()) said.push_back(w.what + " x" + std::to_string(w.count));
@@ -218,7 +229,12 @@ TEST(GlGroups, InvalidEnumsGoThroughTheTable) {
                                               "glBlendFunc: GL_INVALID_ENUM" + tail + "1",
                                               "glLineWidth: GL_INVALID_VALUE" + tail + "1",
                                               "glStencilOp: GL_INVALID_ENUM" + tail + "1",
-                                              "glScissor: GL_INVALID_VALUE" + tail + "1"}));
+                                              "glScissor: GL_INVALID_VALUE" + tail + "1",
+                                              "glMaterialf: shininess 182 is outside [0, 128]: GL_INVALID_VALUE" + tail + "1",
+                                              "glLightf: spot exponent 200 is outside [0, 128]: GL_INVALID_VALUE" + tail + "1",
+                                              "glLightf: spot cutoff 100 is outside [0, 90] and not 180: GL_INVALID_VALUE" + tail + "1",
+                                              "glLightf: attenuation -1 is negative (attenuation factors must be >= 0): GL_INVALID_VALUE" +
+                                                  tail + "1"}));
 }
 
 // Values no scene can hold are refused by name: a NaN depth range or clear depth, an infinite polygon offset.

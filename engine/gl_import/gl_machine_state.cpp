@@ -155,13 +155,13 @@ void GlMachine::onLight(const Context& c) {
         }
         case GL_SPOT_EXPONENT: {
             const float e = scalar();
-            if (auto p = spotExponentProblem(e)) fail(call, "spot exponent " + *p + " (GL_INVALID_VALUE)");
+            if (auto p = spotExponentProblem(e)) return rejected(call, ("spot exponent " + *p + ": GL_INVALID_VALUE").c_str());
             l.spotExponent = e;
             return;
         }
         case GL_SPOT_CUTOFF: {
             const float c = scalar();
-            if (auto p = spotCutoffProblem(c)) fail(call, "spot cutoff " + *p + " (GL_INVALID_VALUE)");
+            if (auto p = spotCutoffProblem(c)) return rejected(call, ("spot cutoff " + *p + ": GL_INVALID_VALUE").c_str());
             l.spotCutoff = c;
             return;
         }
@@ -169,7 +169,7 @@ void GlMachine::onLight(const Context& c) {
         case GL_LINEAR_ATTENUATION:
         case GL_QUADRATIC_ATTENUATION: {
             const float a = scalar();
-            if (auto p = attenuationProblem(a)) fail(call, "attenuation " + *p + " (GL_INVALID_VALUE)");
+            if (auto p = attenuationProblem(a)) return rejected(call, ("attenuation " + *p + ": GL_INVALID_VALUE").c_str());
             (pname == GL_CONSTANT_ATTENUATION ? l.constantAttenuation
              : pname == GL_LINEAR_ATTENUATION ? l.linearAttenuation
                                               : l.quadraticAttenuation) = a;
@@ -237,7 +237,8 @@ void GlMachine::onMaterial(const Context& c) {
                 break;
             case GL_SHININESS: {
                 const float s = float(argValues(call, 2, 1, vec)[0]);
-                if (auto p = shininessProblem(s)) fail(call, "shininess " + *p + " (GL_INVALID_VALUE)");
+                // Rejected before either face changes (a FRONT_AND_BACK call fails at its first face).
+                if (auto p = shininessProblem(s)) return rejected(call, ("shininess " + *p + ": GL_INVALID_VALUE").c_str());
                 m.shininess = s;
                 break;
             }
@@ -434,6 +435,9 @@ void GlMachine::onDepthMask(const Context& c) { state_.depth.mask = argUInt(c.ca
 // A value GL rejects in a per-fragment or rasterisation call (GL_INVALID_ENUM: glBlendFunc(GL_NEVER, ...),
 // glDepthFunc(0); GL_INVALID_VALUE: glScissor's negative width, glLineWidth(0)) leaves the state as it was, as
 // in GL; the import says so in its warnings, once per message with a count.
+// A call GL rejects with an error (GL 2.1 section 2.5: the command has no effect besides the error);
+// measured on Mesa 22.3 for the light and material values: glMaterialf(GL_SHININESS, 182), glLightf of a spot
+// exponent 200, a cutoff 100, a negative attenuation each leave the value as it was, GL_INVALID_VALUE.
 void GlMachine::rejected(const trace::Call& call, const char* error) {
     warn(call, std::string(error) + ": the call has no effect, as in GL");
 }

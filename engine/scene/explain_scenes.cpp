@@ -94,6 +94,8 @@ IdScene makeIdScene(const Scene& live) {
 
 void syncIdScene(IdScene& ids, const Scene& live) {
     copyState(ids.scene, live);
+    // The viewer gives a draw a node block when its per-fragment state is edited: the ID draws follow.
+    for (size_t d = 0; d < ids.scene.draws.size() && d < live.draws.size(); ++d) ids.scene.draws[d].state = live.draws[d].state;
     ids.scene.texturing = false;
     lightingOffFlat(ids.scene);
 }

@@ -263,14 +263,17 @@ void CallWriter::PolygonMode(GLenum face, GLenum mode) {
     line("glPolygonMode(" + enumName(face) + ", " + enumName(mode) + ");");
 }
 void CallWriter::PointSize(GLfloat size) { line("glPointSize(" + num(size) + ");"); }
-void CallWriter::BlendFuncSeparate(GLenum, GLenum, GLenum, GLenum) {
-    throw InputError("export-gl: separate colour and alpha blend factors (glBlendFuncSeparate, GL 1.4): not exported yet");
+// GL 1.4 / 2.0 entry points: exported by libOSMesa and libGL, declared by glext.h (the program defines
+// GL_GLEXT_PROTOTYPES before gl.h).
+void CallWriter::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) {
+    line("glBlendFuncSeparate(" + enumName(srcRGB) + ", " + enumName(dstRGB) + ", " + enumName(srcAlpha) + ", " +
+         enumName(dstAlpha) + ");");
 }
-void CallWriter::BlendEquationSeparate(GLenum, GLenum) {
-    throw InputError("export-gl: a blend equation other than GL_FUNC_ADD (glBlendEquationSeparate, GL 2.0): not exported yet");
+void CallWriter::BlendEquationSeparate(GLenum rgb, GLenum alpha) {
+    line("glBlendEquationSeparate(" + enumName(rgb) + ", " + enumName(alpha) + ");");
 }
-void CallWriter::BlendColor(GLfloat, GLfloat, GLfloat, GLfloat) {
-    throw InputError("export-gl: a blend colour (glBlendColor, GL 1.4): not exported yet");
+void CallWriter::BlendColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+    line("glBlendColor(" + num(r) + ", " + num(g) + ", " + num(b) + ", " + num(a) + ");");
 }
 void CallWriter::LoadIdentity() { line("glLoadIdentity();"); }
 void CallWriter::MatrixMode(GLenum mode) { line("glMatrixMode(" + enumName(mode) + ");"); }

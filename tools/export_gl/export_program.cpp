@@ -281,6 +281,7 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "   For apitrace (it traces GLX): cc ... -DLAMPA_EXPORT_GLX scene.c -lGL -lX11 -lpng -lm, run under X.\n"
          "   Every float below reads back as exactly the value lampa used. */\n";
     s += "#define _POSIX_C_SOURCE 200112L /* setenv */\n"
+         "#define GL_GLEXT_PROTOTYPES 1 /* glBlendFuncSeparate, glBlendEquationSeparate, glBlendColor (GL 1.4, 2.0) */\n"
          "#ifdef LAMPA_EXPORT_GLX\n#include <GL/glx.h>\n#include <X11/Xlib.h>\n#else\n#include <GL/osmesa.h>\n#endif\n"
          "#include <GL/gl.h>\n#include <png.h>\n"
          "#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n\n";

@@ -102,6 +102,95 @@ void faceSection(GlMaterialFace& f) {
     ImGui::SliderFloat("shininess", &f.shininess, 0.0f, gl_limits::kMaxShininess, "%.2f", ImGuiSliderFlags_AlwaysClamp);
 }
 
+constexpr std::initializer_list<CompareFunc> kFuncs = {CompareFunc::Never,   CompareFunc::Less,     CompareFunc::Equal,
+                                                       CompareFunc::LessEqual, CompareFunc::Greater, CompareFunc::NotEqual,
+                                                       CompareFunc::GreaterEqual, CompareFunc::Always};
+constexpr std::initializer_list<BlendFactor> kDstFactors = {
+    BlendFactor::Zero,          BlendFactor::One,           BlendFactor::SrcColor,         BlendFactor::OneMinusSrcColor,
+    BlendFactor::DstColor,      BlendFactor::OneMinusDstColor, BlendFactor::SrcAlpha,      BlendFactor::OneMinusSrcAlpha,
+    BlendFactor::DstAlpha,      BlendFactor::OneMinusDstAlpha, BlendFactor::ConstantColor, BlendFactor::OneMinusConstantColor,
+    BlendFactor::ConstantAlpha, BlendFactor::OneMinusConstantAlpha};
+constexpr std::initializer_list<BlendFactor> kSrcFactors = {
+    BlendFactor::Zero,          BlendFactor::One,           BlendFactor::SrcColor,         BlendFactor::OneMinusSrcColor,
+    BlendFactor::DstColor,      BlendFactor::OneMinusDstColor, BlendFactor::SrcAlpha,      BlendFactor::OneMinusSrcAlpha,
+    BlendFactor::DstAlpha,      BlendFactor::OneMinusDstAlpha, BlendFactor::ConstantColor, BlendFactor::OneMinusConstantColor,
+    BlendFactor::ConstantAlpha, BlendFactor::OneMinusConstantAlpha, BlendFactor::SrcAlphaSaturate};
+constexpr std::initializer_list<BlendEquation> kEquations = {BlendEquation::Add, BlendEquation::Subtract,
+                                                             BlendEquation::ReverseSubtract, BlendEquation::Min,
+                                                             BlendEquation::Max};
+
+// The node block the selected draw's edits go to (LAMPA_fixed_function 1.1/1.2): its own, or a new empty one
+// (an empty block changes nothing: every field is the scene's).
+NodeState& nodeBlock(Scene& s, DrawItem& d) {
+    if (d.state < 0) {
+        s.nodeStates.emplace_back();
+        d.state = int(s.nodeStates.size()) - 1;
+    }
+    return s.nodeStates[size_t(d.state)];
+}
+
+// The selected draw's per-fragment state (LAMPA_fixed_function 1.2) as both renderers resolve it (its node
+// block, else the scene's, else glTF's rules A1-A3). Depth, blending and the alpha test are edited into the
+// draw's node block, so they act on that node's draws; the rest is shown (the window has a stencil buffer
+// only when the scene uses one, so the stencil test is not offered where it would have none).
+void fragmentSection(Scene& s, DrawItem& d, const ResolvedDraw& rd) {
+    DepthState depth = rd.depth;
+    bool edited = ImGui::Checkbox("depth test", &depth.test);
+    ImGui::SameLine(190);
+    edited |= ImGui::Checkbox("depth writes", &depth.mask);
+    edited |= enumCombo("depth func", depth.func, kFuncs);
+    if (edited) nodeBlock(s, d).depth = depth;
+
+    BlendState blend = rd.blend;
+    edited = ImGui::Checkbox("blend", &blend.enabled);
+    if (blend.enabled) {
+        const bool separate = blend.srcAlpha != blend.srcRGB || blend.dstAlpha != blend.dstRGB;
+        const BlendState before = blend;
+        edited |= enumCombo("src factor", blend.srcRGB, kSrcFactors);
+        edited |= enumCombo("dst factor", blend.dstRGB, kDstFactors);
+        if (!separate) {  // glBlendFunc sets both pairs
+            blend.srcAlpha = blend.srcRGB;
+            blend.dstAlpha = blend.dstRGB;
+        } else {
+            edited |= enumCombo("src alpha factor", blend.srcAlpha, kSrcFactors);
+            edited |= enumCombo("dst alpha factor", blend.dstAlpha, kDstFactors);
+        }
+        edited |= enumCombo("equation", blend.equationRGB, kEquations);
+        if (before.equationAlpha == before.equationRGB) blend.equationAlpha = blend.equationRGB;
+        edited |= ImGui::ColorEdit4("blend color", &blend.color[0], ImGuiColorEditFlags_Float);
+        blend.color = glm::clamp(blend.color, 0.0f, 1.0f);  // glBlendColor clamps
+    }
+    if (edited) nodeBlock(s, d).blend = blend;
+
+    AlphaTestState alpha = rd.alphaTest;
+    edited = ImGui::Checkbox("alpha test", &alpha.enabled);
+    if (alpha.enabled) {
+        edited |= enumCombo("alpha func", alpha.func, kFuncs);
+        edited |= ImGui::SliderFloat("alpha ref", &alpha.ref, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    }
+    if (edited) nodeBlock(s, d).alphaTest = alpha;
+
+    const ColorMask& m = rd.colorMask;
+    ImGui::Text("colour mask %c%c%c%c", m[0] ? 'R' : '-', m[1] ? 'G' : '-', m[2] ? 'B' : '-', m[3] ? 'A' : '-');
+    const StencilState& st = rd.stencil;
+    if (st.test)
+        ImGui::Text("stencil %s ref %d mask 0x%02x, ops %s / %s / %s, writes 0x%02x", toString(st.func), st.ref,
+                    st.valueMask & 0xFFu, toString(st.fail), toString(st.depthFail), toString(st.depthPass),
+                    st.writeMask & 0xFFu);
+    else
+        ImGui::TextDisabled("stencil off");
+    if (rd.scissor.enabled)
+        ImGui::Text("scissor box %d %d %d %d", rd.scissor.box.x, rd.scissor.box.y, rd.scissor.box.z, rd.scissor.box.w);
+    if (rd.polygonOffset.fill) ImGui::Text("polygon offset %g, %g", rd.polygonOffset.factor, rd.polygonOffset.units);
+    if (rd.depthRange.near != 0 || rd.depthRange.far != 1)
+        ImGui::Text("depth range [%g, %g]", rd.depthRange.near, rd.depthRange.far);
+    if (rd.logicOp.enabled) ImGui::Text("logic op %s (blending off)", toString(rd.logicOp.op));
+    if (rd.topology == Topology::Lines || rd.topology == Topology::LineStrip || rd.polygonMode == PolygonMode::Line)
+        ImGui::Text("line width %g%s%s", rd.line.width, rd.line.stipple ? ", stippled" : "", rd.line.smooth ? ", smooth" : "");
+    if (rd.topology == Topology::Points) ImGui::Text("point size %g", rd.point.size);
+    ImGui::TextDisabled("edits go to the node's block (not saved in the state file)");
+}
+
 void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
@@ -171,12 +260,17 @@ void materialPanel(Scene& s, UiState& ui, const FrameInfo& info) {
     }
     ImGui::EndChild();
 
-    const DrawItem& d = s.draws[size_t(ui.selectedDraw)];
+    DrawItem& d = s.draws[size_t(ui.selectedDraw)];
     const Primitive& prim = s.primitives[size_t(d.primitive)];
     const ResolvedDraw rd = resolveDraw(s, d);
     ImGui::Text("node \"%s\", %zu triangles%s", d.nodeName.c_str(), prim.indices.size() / 3, d.mirrored ? ", mirrored" : "");
     ImGui::Text("resolved: cull %s, front %s, two-side %s", toString(rd.cull), toString(rd.frontFace),
                 rd.twoSide ? "on" : "off");
+    if (ImGui::CollapsingHeader("Per-fragment (depth, blend, alpha test)")) {
+        ImGui::PushID("fragment");
+        fragmentSection(s, d, rd);
+        ImGui::PopID();
+    }
     if (prim.material < 0 || size_t(prim.material) >= s.materials.size()) {
         ImGui::TextWrapped("glTF default material (no material in the file): read-only");
         ImGui::PopItemWidth();
