@@ -132,6 +132,72 @@ TEST(Explain, BlendedAndMaskedDrawsAreStillNamedAndNoted) {
     EXPECT_EQ(ctx.validationMessages(), 0);
 }
 
+// The fragment list of a blended pixel and of a stencilled one (scenes/demo_blend_lines_stencil.gltf, 160x90):
+// each draw that covers the pixel, in draw order, its own colour there and the pixel before and after it; the
+// last step's after is the written value; the glass step is GL's blend equation of its colour over the
+// floor's (GL 2.1 section 4.1.8: C = Cs As + Cd (1 - As), A = As As + Ad (1 - As)) within 8-bit rounding; the
+// stencil-only window changes nothing and the sphere behind it replaces the background.
+TEST(Explain, FragmentsOfABlendedAndAStencilledPixel) {
+    job::JobRequest req;
+    req.scenePath = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_blend_lines_stencil.gltf";
+    req.size = glm::ivec2(160, 90);
+    req.frame.width = 160;
+    req.frame.height = 90;
+    const job::Job job = job::prepareJob(req);
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, job.scene);
+    explain::PixelExplainer ex(ctx, job.scene);
+    const auto nodes = [](const explain::PixelExplanation& e) {
+        std::vector<std::string> n;
+        for (const explain::FragmentStep& f : e.fragments) n.push_back(f.nodeName);
+        return n;
+    };
+    const explain::PixelExplanation glass = ex.explain(renderer, job.view, job.frame, 105, 60);
+    ASSERT_EQ(nodes(glass), (std::vector<std::string>{"floor", "glass_blend_over"}));
+    const explain::FragmentStep& floor = glass.fragments[0];
+    const explain::FragmentStep& over = glass.fragments[1];
+    EXPECT_TRUE(floor.changed());
+    EXPECT_EQ(over.before, floor.after);
+    EXPECT_EQ(over.after, glass.written);
+    EXPECT_TRUE(over.blend.enabled);
+    const float a = over.source.a;
+    for (int c = 0; c < 4; ++c) {
+        const float src = c < 3 ? over.source[c] * a : a * a;
+        const float expected = (src + float(over.before[c]) / 255.0f * (1.0f - a)) * 255.0f;
+        EXPECT_NEAR(float(over.after[c]), expected, 1.0f) << "channel " << c;
+    }
+    const std::string text = explainText(glass, job.scene);
+    EXPECT_NE(text.find("blend SRC_ALPHA, ONE_MINUS_SRC_ALPHA: " + std::string("(142,147,162,255) -> (102,128,175,192)")),
+              std::string::npos) << text;
+    const nlohmann::json j = explainJson(glass, job.scene);
+    EXPECT_EQ(j.at("fragments").size(), 2u);
+    const explain::PixelExplanation red = ex.explain(renderer, job.view, job.frame, 54, 37);
+    ASSERT_EQ(nodes(red), (std::vector<std::string>{"window_stencil", "behind_red"}));
+    EXPECT_FALSE(red.fragments[0].changed());
+    EXPECT_TRUE(red.fragments[0].stencil.test);
+    EXPECT_EQ(red.fragments[0].colorMask, (ColorMask{false, false, false, false}));
+    EXPECT_EQ(red.fragments[1].before, red.fragments[0].after);
+    EXPECT_EQ(red.fragments[1].after, red.written);
+    EXPECT_EQ(red.fragments[1].stencil.func, CompareFunc::Equal);
+    EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
+// An opaque scene lists no fragments (the nearest one is the written one) and renders nothing more for them.
+TEST(Explain, OpaqueScenesListNoFragments) {
+    job::JobRequest req;
+    req.scenePath = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_diffuse.gltf";
+    req.size = glm::ivec2(64, 36);
+    req.frame.width = 64;
+    req.frame.height = 36;
+    const job::Job job = job::prepareJob(req);
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, job.scene);
+    explain::PixelExplainer ex(ctx, job.scene);
+    const explain::PixelExplanation e = ex.explain(renderer, job.view, job.frame, 32, 18);
+    EXPECT_TRUE(e.fragments.empty());
+    EXPECT_EQ(explainJson(e, job.scene).at("fragments").size(), 0u);
+}
+
 // The acceptance check: on random pixels of every scene in scenes/, the written value explain reports is
 // the pixel lampa render's own path (HeadlessRenderer, the same job preparation) writes, and every covering
 // vertex's CPU lighting sum equals the colour the GPU computed for it. Prints how often the CPU's own

@@ -126,10 +126,57 @@ std::string lectureSum(const VertexLighting& v) {
     return s + " = " + bytes3(total);
 }
 
+namespace {
+
+// The per-fragment operations a draw's fragment goes through, in GL's order (GL 2.1 section 4.1: alpha test,
+// stencil test, depth test, blending or logic op, then the colour mask), where they are not GL's pass-through.
+std::string fragmentOps(const FragmentStep& f) {
+    std::string s;
+    const auto add = [&](const std::string& part) { s += (s.empty() ? "" : ", ") + part; };
+    if (f.alphaTest.enabled) add(fmt("alpha test %s %.4f", toString(f.alphaTest.func), f.alphaTest.ref));
+    if (f.stencil.test)
+        add(fmt("stencil %s ref %d mask 0x%02x, ops %s/%s/%s", toString(f.stencil.func), f.stencil.ref,
+                f.stencil.valueMask & 0xFFu, toString(f.stencil.fail), toString(f.stencil.depthFail),
+                toString(f.stencil.depthPass)));
+    add(f.depth.test ? fmt("depth %s%s", toString(f.depth.func), f.depth.mask ? "" : " (no depth writes)")
+                     : std::string("depth test off"));
+    if (f.logicOp.enabled) {
+        add(fmt("logic op %s", toString(f.logicOp.op)));
+    } else if (f.blend.enabled) {
+        const BlendState& b = f.blend;
+        std::string bl = fmt("blend %s, %s", toString(b.srcRGB), toString(b.dstRGB));
+        if (b.srcAlpha != b.srcRGB || b.dstAlpha != b.dstRGB) bl += fmt(" (alpha %s, %s)", toString(b.srcAlpha), toString(b.dstAlpha));
+        if (b.equationRGB != BlendEquation::Add || b.equationAlpha != BlendEquation::Add)
+            bl += fmt(" %s/%s", toString(b.equationRGB), toString(b.equationAlpha));
+        add(bl);
+    } else {
+        add("replaces the pixel");
+    }
+    const ColorMask& m = f.colorMask;
+    if (m != kAllChannels) add(fmt("colour mask %c%c%c%c", m[0] ? 'R' : '-', m[1] ? 'G' : '-', m[2] ? 'B' : '-', m[3] ? 'A' : '-'));
+    return s;
+}
+
+void fragmentsText(std::string& out, const PixelExplanation& e) {
+    if (e.fragments.empty() && e.fragmentsLeftOut == 0) return;
+    out += "fragments at the pixel, in draw order (each draw's own colour there; the pixel before -> after it):\n";
+    for (const FragmentStep& f : e.fragments) {
+        out += fmt("  draw %d \"%s\" [%s]: colour %s; %s: ", f.draw, f.nodeName.c_str(), f.materialName.c_str(),
+                   f4(f.source).c_str(), fragmentOps(f).c_str());
+        if (f.clearBefore) out += "cleared first, ";
+        out += bytes4(f.before) + " -> " + bytes4(f.after) +
+               (f.changed() ? "\n" : " (unchanged: a test rejected it, its mask kept the pixel, or it wrote the same value)\n");
+    }
+    if (e.fragmentsLeftOut) out += fmt("  ... and %zu more draws over it (not listed)\n", e.fragmentsLeftOut);
+}
+
+}  // namespace
+
 std::string explainText(const PixelExplanation& e, const Scene& scene) {
     std::string out = fmt("pixel (%d,%d) of %dx%d (x right, y down from the top-left, as in the PNG)\n", e.x, e.y,
                           e.width, e.height);
     out += "written (RGBA8, the render's pixel): " + bytes4(e.written) + "  float render: " + f4(e.writtenFloat) + "\n";
+    fragmentsText(out, e);
     if (!e.covered()) {
         out += "no triangle covers it: the background (glClearColor " + f4(e.background) + ")";
         return out;
@@ -177,6 +224,22 @@ nlohmann::json explainJson(const PixelExplanation& e, const Scene& scene) {
     j["written_float"] = j4(e.writtenFloat);
     j["covered"] = e.covered();
     j["alpha_note"] = e.alphaNote.empty() ? nlohmann::json() : nlohmann::json(e.alphaNote);
+    nlohmann::json fragments = nlohmann::json::array();
+    for (const FragmentStep& f : e.fragments) {
+        const ColorMask& m = f.colorMask;
+        fragments.push_back({{"draw", f.draw},
+                             {"node", f.nodeName},
+                             {"material_name", f.materialName},
+                             {"source", j4(f.source)},
+                             {"before", jb(f.before)},
+                             {"after", jb(f.after)},
+                             {"clear_before", f.clearBefore},
+                             {"operations", fragmentOps(f)},
+                             {"blend", f.blend.enabled && !f.logicOp.enabled},
+                             {"color_mask", {m[0], m[1], m[2], m[3]}}});
+    }
+    j["fragments"] = fragments;
+    j["fragments_left_out"] = e.fragmentsLeftOut;
     if (!e.covered()) {
         j["background"] = j4(e.background);
         return j;

@@ -36,6 +36,27 @@ glm::vec4 floatPixel(const ImageF& img, int x, int y) {
 // "Final Conversion"; Vulkan's UNORM rule is the same).
 uint8_t toByte(float c) { return uint8_t(std::floor(double(c) * 255.0 + 0.5)); }
 
+// Some draw of the scene changes the pixel by more than "the nearest fragment replaces it": the alpha test,
+// the stencil test, blending, a colour mask or a logic op (as resolved, glTF's BLEND and MASK rules included).
+bool combinesFragments(const Scene& scene) {
+    for (const DrawItem& d : scene.draws) {
+        const ResolvedDraw r = resolveDraw(scene, d, drawGlState(scene, d));
+        if (r.alphaTest.enabled || r.stencil.test || r.blend.enabled || r.colorMask != kAllChannels || r.logicOp.enabled)
+            return true;
+    }
+    return false;
+}
+
+// Draws [first, last) of `full` as a plan of their own (their constants copied, in order).
+void subPlan(FramePlan& out, const FramePlan& full, size_t first, size_t last) {
+    out.draws.assign(full.draws.begin() + std::ptrdiff_t(first), full.draws.begin() + std::ptrdiff_t(last));
+    out.storage.clear();
+    for (size_t i = first; i < last; ++i) out.storage.push_back(full.constants[i]);
+    out.constants = ConstantBlocks{out.storage.data(), sizeof(gpu::GpuDraw), out.storage.size(), out.storage.size()};
+    out.stencil = full.stencil;
+    out.shader = full.shader;
+}
+
 }  // namespace
 
 struct PixelExplainer::Impl {
@@ -50,6 +71,54 @@ struct PixelExplainer::Impl {
     std::array<std::unique_ptr<vk::Renderer>, 4> captureRenderers;
     FramePlan plan;       // the derived scenes' frames
     FramePlan scenePlan;  // the explained scene's frame: its GpuDraw blocks are the ones explained
+    FramePlan part;       // some of its draws (the fragment list)
+
+    // The fragment list (PixelExplanation::fragments): for each planned draw, its colour alone at the pixel
+    // (the per-fragment operations off; the missed colour where it does not cover it), and for those that
+    // cover it the frame rendered up to the draw before it and up to it.
+    void fragments(PixelExplanation& e, vk::Renderer& sceneRenderer, const ViewSetup& view, const FrameSettings& frame) {
+        const std::vector<size_t> order = drawOrder(scene, view.view);
+        const auto pixelAfter = [&](size_t drawn) {  // the frame's first `drawn` planned draws
+            subPlan(part, scenePlan, 0, drawn);
+            const Image img = bytes.render(sceneRenderer, part, frame.width, frame.height, frame.background);
+            const uint8_t* p = img.pixel(e.x, e.y);
+            return glm::u8vec4(p[0], p[1], p[2], p[3]);
+        };
+        for (size_t k = 0; k < scenePlan.draws.size() && k < order.size(); ++k) {
+            subPlan(part, scenePlan, k, k + 1);
+            PlannedDraw& alone = part.draws[0];
+            alone.depth.test = false;
+            alone.blend.enabled = false;
+            alone.colorMask = kAllChannels;
+            alone.alphaFunc = CompareFunc::Always;
+            alone.stencil = StencilState{};
+            alone.logicOp = LogicOpState{};
+            alone.clear.reset();
+            const glm::vec4 source = floatPixel(floats.renderFloat(sceneRenderer, part, frame.width, frame.height, kMissed), e.x, e.y);
+            if (source == kMissed) continue;
+            if (e.fragments.size() == PixelExplanation::kMaxFragments) {
+                ++e.fragmentsLeftOut;
+                continue;
+            }
+            const DrawItem& item = scene.draws.at(order[k]);
+            const ResolvedDraw rd = resolveDraw(scene, item, drawGlState(scene, item));
+            FragmentStep f;
+            f.draw = int(order[k]);
+            f.nodeName = item.nodeName;
+            f.materialName = rd.material ? rd.material->name : "";
+            f.source = source;
+            f.before = pixelAfter(k);
+            f.after = pixelAfter(k + 1);
+            f.clearBefore = scenePlan.draws[k].clear.has_value();
+            f.alphaTest = rd.alphaTest;
+            f.stencil = rd.stencil;
+            f.depth = rd.depth;
+            f.blend = rd.blend;
+            f.logicOp = rd.logicOp;
+            f.colorMask = rd.colorMask;
+            e.fragments.push_back(std::move(f));
+        }
+    }
 
     Impl(const vk::Context& c, const Scene& s)
         : ctx(c), scene(s), ids(makeIdScene(s)), idRenderer(c, ids.scene), bytes(c), floats(c) {}
@@ -106,6 +175,7 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
     planFrame(m.plan, m.ids.scene, view);
     const Image idImage = m.bytes.render(m.idRenderer, m.plan, frame.width, frame.height, glm::vec4(0.0f));
     e.triangle = decodeId(m.ids, idImage.pixel(x, y));
+    if (combinesFragments(scene)) m.fragments(e, sceneRenderer, view, frame);
     if (!e.covered()) {
         e.clamped = e.sum = e.background;
         e.cpuWritten = glm::u8vec4(toByte(e.background.r), toByte(e.background.g), toByte(e.background.b),
@@ -141,14 +211,14 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
         if (!e.alphaNote.empty()) break;
         const ResolvedDraw o = resolveDraw(scene, other, drawGlState(scene, other));
         if (o.alphaMode == AlphaMode::Blend)
-            e.alphaNote = "blended draws (alphaMode BLEND, rule A3) may lie in front of this one: explain does not "
-                          "model blending, so the written value can differ from this breakdown";
+            e.alphaNote = "blended draws (alphaMode BLEND, rule A3) may lie in front of this one, so the written value "
+                          "can differ from this breakdown (the fragments above show each draw's part)";
         else if (o.blend.enabled || o.colorMask != kAllChannels)
-            e.alphaNote = "blended or colour-masked draws (LAMPA_fixed_function 1.2) may lie in front of this one: "
-                          "explain models neither, so the written value can differ from this breakdown";
+            e.alphaNote = "blended or colour-masked draws (LAMPA_fixed_function 1.2) may lie in front of this one, so "
+                          "the written value can differ from this breakdown (the fragments above show each draw's part)";
         else if (o.alphaTest.enabled)
             e.alphaNote = "alpha-tested draws (alphaMode MASK, rule A2, or a 1.2 alphaTest) may lie in front of this "
-                          "one: explain treats them as opaque, so the written value can differ from this breakdown";
+                          "one: the ID render treats them as opaque (the fragments above show which passed)";
     }
 
     // 3. The corners: window positions, facing (GL 2.1 3.5.1: the sign of the window-space area).

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -38,6 +39,28 @@ struct CornerExplanation {
     glm::vec4 cpuColour{0};       // clamp(primary + secondary), what the capture shows
     std::optional<glm::vec4> gpuColour;  // the GPU's (flat capture); empty when the capture missed the pixel
     bool agrees() const { return gpuColour && *gpuColour == cpuColour; }
+};
+
+// One draw whose fragment reaches the pixel, in the frame's draw order: its own colour there and the
+// framebuffer's pixel before and after it. The colours are the GPU's (renders of the frame's draws up to this
+// one, by the same renderer as `lampa render`), so the last step's `after` is the written value by
+// construction; the state says which per-fragment operations combined them (GL 2.1 section 4.1).
+struct FragmentStep {
+    int draw = -1;  // Scene::draws index
+    std::string nodeName, materialName;
+    // The draw's fragment colour at the pixel before the per-fragment operations: the draw alone, with the
+    // alpha, stencil and depth tests, blending, logic op and colour mask off (RGBA32F, clamped as GL does).
+    glm::vec4 source{0};
+    glm::u8vec4 before{0}, after{0};  // the pixel before the draw (and its clear) and after it
+    bool clearBefore = false;          // a LAMPA_fixed_function 1.2 node clear runs right before the draw
+    // The draw's per-fragment state (scene/draw_rules.h resolveDraw).
+    AlphaTestState alphaTest;
+    StencilState stencil;
+    DepthState depth;
+    BlendState blend;
+    LogicOpState logicOp;
+    ColorMask colorMask = kAllChannels;
+    bool changed() const { return before != after; }
 };
 
 struct PixelExplanation {
@@ -69,6 +92,12 @@ struct PixelExplanation {
     // and breaks down its colour, but models neither the alpha test nor blending, so the CPU's value is not
     // the written one there. Says which; "" when every draw is opaque.
     std::string alphaNote;
+    // Every draw that covers the pixel, in draw order (coverage: its draw alone, the tests off), when some draw
+    // of the scene alpha-tests, stencils, blends, masks colour or combines bitwise (else empty: the nearest
+    // fragment is the written one). At most kMaxFragments; fragmentsLeftOut counts the rest.
+    std::vector<FragmentStep> fragments;
+    size_t fragmentsLeftOut = 0;
+    static constexpr size_t kMaxFragments = 32;
     bool covered() const { return triangle.valid(); }
     bool cpuAgrees() const { return cpuWritten == written; }
 };
