@@ -6,11 +6,13 @@
 #include <GL/gl.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "gl/gl_groups.h"
+#include "gl/mesa_matrix_ops.h"
 #include "gl_import/gl_machine.h"
 
 namespace lampa::test {
@@ -256,6 +258,52 @@ TEST(GlGroups, CallsMesaIgnoresInsideBeginChangeNothing) {
     EXPECT_NE(t.refusal("glShadeModel", {u(GL_FLAT)}), "");  // refused, naming the glBegin
     t.call("glEnd", {});
     EXPECT_EQ(t.m.state().line.width, 1.0f);
+}
+
+// The calls a draw's modelview was built by (ImportedDraw::modelviewCalls, written as the node's "modelview"):
+// from glLoadIdentity, with the flags it kept; glMultMatrix of an identity (gluLookAt's, with -0 entries) is
+// skipped as Mesa skips it; glLoadMatrix ends the chain; push and pop keep one per stack entry.
+TEST(GlMachineModelview, CallsSinceLoadIdentityWithTheFlagsItKept) {
+    Machine t;
+    t.call("glViewport", {s(0), s(0), s(64), s(48)});
+    t.call("glClear", {u(GL_COLOR_BUFFER_BIT)});
+    const auto tri = [&] {
+        t.call("glBegin", {u(GL_TRIANGLES)});
+        t.call("glVertex3f", {f(0), f(0), f(0)});
+        t.call("glVertex3f", {f(1), f(0), f(0)});
+        t.call("glVertex3f", {f(0), f(1), f(0)});
+        t.call("glEnd", {});
+        return t.m.frame().draws.back().modelviewCalls;
+    };
+    using Kind = mesa::MatrixCall::Kind;
+    t.call("glScalef", {f(1), f(1.3), f(0.9)});  // a general scale before the glLoadIdentity: its flag stays
+    t.call("glLoadIdentity", {});
+    t.call("glMultMatrixf", {trace::Value{trace::ArrayValue{{f(1), f(0), f(-0.0), f(0), f(-0.0), f(1), f(-0.0), f(0),
+                                                              f(0), f(0), f(1), f(0), f(0), f(0), f(0), f(1)}}}});
+    t.call("glTranslated", {f(-0.0), f(-0.0), f(-30)});
+    t.call("glPushMatrix", {});
+    t.call("glScalef", {f(1.1), f(1.1), f(1.1)});
+    t.call("glRotatef", {f(-3578.628), f(0), f(0), f(1)});
+    std::optional<mesa::ModelviewCalls> c = tri();
+    ASSERT_TRUE(c);
+    EXPECT_EQ(c->flags, mesa::MAT_FLAG_GENERAL_SCALE);
+    ASSERT_EQ(c->calls.size(), 3u);
+    EXPECT_EQ(c->calls[0].kind, Kind::Translate);
+    EXPECT_EQ(c->calls[2], (mesa::MatrixCall{Kind::Rotate, {-3578.628f, 0, 0, 1}}));
+    const mesa::Matrix replayed = mesa::replay(*c);
+    const mesa::Matrix& drawn = t.m.frame().draws.back().modelview;
+    EXPECT_EQ(std::memcmp(replayed.m, drawn.m, sizeof drawn.m), 0);
+    t.call("glPopMatrix", {});
+    c = tri();
+    ASSERT_TRUE(c);
+    EXPECT_EQ(c->calls.size(), 1u);  // the translate only: the pushed entry's calls are gone with it
+    t.call("glLoadMatrixf", {trace::Value{trace::ArrayValue{{f(2), f(0), f(0), f(0), f(0), f(2), f(0), f(0), f(0), f(0),
+                                                              f(2), f(0), f(0), f(0), f(0), f(1)}}}});
+    EXPECT_FALSE(tri());
+    t.call("glMatrixMode", {u(GL_PROJECTION)});
+    t.call("glLoadIdentity", {});  // the projection's: the modelview's chain stays ended
+    t.call("glMatrixMode", {u(GL_MODELVIEW)});
+    EXPECT_FALSE(tri());
 }
 
 // The framebuffer of the program's context from its chooser call (framebuffer_config.h): a depth or stencil

@@ -322,6 +322,22 @@ TEST(LoaderExtension, LogicOpIsParsed) {
     EXPECT_EQ(resolveDraw(s, s.draws[0]).logicOp, LogicOpState{});
 }
 
+// 1.2 "modelview": the flags and calls, replayed as Mesa does (mesa_matrix_ops.h); the node's matrix is not used
+// for its draws then.
+TEST(LoaderExtension, ModelviewCallsAreParsed) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene({{"modelview", {{"flags", {"GENERAL_SCALE", "ROTATION"}},
+                                                             {"calls", {{{"translate", {1, 2, 3}}}, {{"rotate", {30, 0, 0, 1}}},
+                                                                        {{"scale", {2, 2, 2}}}}}}}})
+                                  .writeGltf(dir, "modelview"));
+    ASSERT_EQ(s.draws[0].state >= 0, true);
+    const std::optional<mesa::ModelviewCalls>& m = s.nodeStates.at(size_t(s.draws[0].state)).modelview;
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->flags, mesa::MAT_FLAG_GENERAL_SCALE | mesa::MAT_FLAG_ROTATION);
+    ASSERT_EQ(m->calls.size(), 3u);
+    EXPECT_EQ(m->calls[1], (mesa::MatrixCall{mesa::MatrixCall::Kind::Rotate, {30, 0, 0, 1}}));
+}
+
 // 1.2 "depthRange": reversed ranges are GL's too.
 TEST(LoaderExtension, DepthRangeIsParsed) {
     TempDir dir;
@@ -400,6 +416,14 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"logicOp", {{"op", "XNOR"}}}}, w + ".logicOp.op: \"XNOR\" is not one of CLEAR"},
         {{{"polygonMode", "POINT"}}, w + ".polygonMode: POINT is not supported yet (FILL or LINE)"},
         {{{"polygonMode", "WIRE"}}, w + ".polygonMode: \"WIRE\" is not one of POINT"},
+        {{{"modelview", {1, 2}}}, w + ".modelview: not an object"},
+        {{{"modelview", {{"flags", {"SINGULAR"}}}}}, w + ".modelview.flags[0]: \"SINGULAR\" is not one of GENERAL"},
+        {{{"modelview", {{"flags", {"ROTATION", "ROTATION"}}}}}, w + ".modelview.flags[1]: \"ROTATION\" is listed twice"},
+        {{{"modelview", {{"calls", {{{"rotate", {1, 0, 0}}}}}}}}, w + ".modelview.calls[0].rotate: must be an array of 4 numbers"},
+        {{{"modelview", {{"calls", {{{"scale", {1, 1, 1}}, {"translate", {0, 0, 0}}}}}}}}, w + ".modelview.calls[0]: must hold exactly one"},
+        {{{"modelview", {{"calls", {{{"shear", {1, 1, 1}}}}}}}}, w + ".modelview.calls[0].shear: unknown property"},
+        {{{"modelview", {{"calls", {{{"translate", {1, "x", 1}}}}}}}}, w + ".modelview.calls[0].translate[1]"},
+        {{{"modelview", {{"calls", json(std::vector<json>(65, {{"scale", {1, 1, 1}}}))}}}}, w + ".modelview.calls: more than 64 calls"},
     };
     int n = 0;
     for (const Case& c : cases) expectRefused(nodeBlockScene(c.block).writeGltf(dir, "bad" + std::to_string(n++)), c.needle);

@@ -379,3 +379,138 @@ TEST_F(MesaMath, FixedFunctionDiffuseMatchesDerivedConstants) {
 }
 
 }  // namespace
+
+// ---- A modelview built by calls (LAMPA_fixed_function node "modelview", mesa_matrix_ops.h replay) ----------
+
+#include "gl/mesa_matrix_ops.h"
+#include "reference/gl_draw_sequence.h"
+
+namespace {
+
+// Mesa's inverse of the current modelview, read through glClipPlane (it transforms the plane by that inverse:
+// _mesa_ClipPlane, which also runs the analysis a draw would): plane e_j comes back as row j of inv^T... as
+// Mesa's _mesa_transform_vector writes it, compared entry by entry with mesa::Matrix::inv the same way.
+void readInverse(float out[16]) {
+  for (int j = 0; j < 4; ++j) {
+    GLdouble e[4] = {0, 0, 0, 0}, got[4];
+    e[j] = 1;
+    glClipPlane(GL_CLIP_PLANE0, e);
+    glGetClipPlane(GL_CLIP_PLANE0, got);
+    for (int i = 0; i < 4; ++i) out[j * 4 + i] = float(got[i]);
+  }
+}
+// The same read of a replica matrix: _mesa_transform_vector(u, v, m): u[i] = v0 m[4i] + v1 m[4i+1] + ...
+void inverseRows(float out[16], const mesa::Matrix& m) {
+  for (int j = 0; j < 4; ++j) {
+    const float v[4] = {j == 0 ? 1.0f : 0.0f, j == 1 ? 1.0f : 0.0f, j == 2 ? 1.0f : 0.0f, j == 3 ? 1.0f : 0.0f};
+    for (int i = 0; i < 4; ++i)  // the additions of _mesa_transform_vector (so that -0 reads as Mesa's)
+      out[j * 4 + i] = v[0] * m.inv[4 * i] + v[1] * m.inv[4 * i + 1] + v[2] * m.inv[4 * i + 2] + v[3] * m.inv[4 * i + 3];
+  }
+}
+
+struct RealGl {  // the entry points gl_draw_sequence.h's modelviewFlags calls, on this OSMesa context
+  void LoadMatrixf(const GLfloat* m) { glLoadMatrixf(m); }
+  void ClipPlane(GLenum p, const GLdouble* e) { glClipPlane(p, e); }
+  void Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { glRotatef(a, x, y, z); }
+  void Translatef(GLfloat x, GLfloat y, GLfloat z) { glTranslatef(x, y, z); }
+  void Scalef(GLfloat x, GLfloat y, GLfloat z) { glScalef(x, y, z); }
+  void Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { glFrustum(l, r, b, t, n, f); }
+  void MultMatrixf(const GLfloat* m) { glMultMatrixf(m); }
+};
+
+// A program's glLoadIdentity keeps the flags of the matrix before it; then glTranslate/glRotate/glScale. Real
+// Mesa (this context) builds the program's matrix; the reference's sequence (modelviewFlags: the kept flags
+// recreated, glLoadIdentity, the calls) and the replica's replay must hold the very same inverse, bit for bit.
+// For a uniform scale and a rotation the inverse routine is not the one a glLoadMatrixf of the same values gets
+// (the reason the calls are carried; beats' ball: invert_matrix_3d's uniform-scale path against its general one).
+TEST_F(MesaMath, ModelviewCallsReplayTheProgramsInverse) {
+  using Call = mesa::MatrixCall;
+  // xscreensaver beats' modelview of one ball (frame 1, call 10233), and a chain with an oblique rotation.
+  const std::vector<std::vector<Call>> chains = {
+      {{Call::Kind::Translate, {-0.0f, -0.0f, -30, 0}}, {Call::Kind::Scale, {0.71f, 0.71f, 0.71f, 0}},
+       {Call::Kind::Scale, {1, 1, 1, 0}}, {Call::Kind::Scale, {1.1f, 1.1f, 1.1f, 0}},
+       {Call::Kind::Rotate, {-3578.628f, 0, 0, 1}}, {Call::Kind::Translate, {0, 5, 0, 0}},
+       {Call::Kind::Translate, {0, 0, -5.517242f, 0}}},
+      {{Call::Kind::Translate, {30, 60, -5, 0}}, {Call::Kind::Scale, {1.1f, 1.1f, 1.1f, 0}},
+       {Call::Kind::Rotate, {-137.979f, 0, 0, 1}}, {Call::Kind::Translate, {0, 5, 0, 0}},
+       {Call::Kind::Rotate, {33.3f, 0.2f, 0.3f, 1.0f}}}};
+  struct History {
+    const char* name;
+    void (*before)();  // what the program did before its glLoadIdentity
+  };
+  const History histories[] = {
+      {"none (a new context's)", [] {}},
+      {"a loaded matrix", [] { glLoadMatrixf(std::array<float, 16>{2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1}.data()); glLoadIdentity(); }},
+      {"rotation and general scale", [] { glLoadIdentity(); glRotatef(20, 0.3f, 0.5f, 1); glScalef(1, 1.3f, 0.9f); }},
+      {"a loaded shear, analysed", [] { glLoadMatrixf(mesa::kGeneral3dMatrix); GLdouble z[4] = {0, 0, 0, 0}; glClipPlane(GL_CLIP_PLANE1, z); glTranslatef(1, 2, 3); }},
+      {"a multiplied matrix", [] { glLoadIdentity(); glMultMatrixf(std::array<float, 16>{1, 0.1f, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}.data()); }},
+      {"a frustum", [] { glLoadIdentity(); glFrustum(-1, 1, -1, 1, 1, 10); }},
+  };
+  // The replica follows the same history to know the flags glLoadIdentity keeps (as the importer does).
+  const auto replicaFlags = [](int h) {
+    mesa::Matrix m = mesa::identityMatrix();
+    switch (h) {
+      case 0: break;
+      case 1: mesa::loadf(m, std::array<float, 16>{2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1}.data()); break;
+      case 2: mesa::setIdentity(m); mesa::rotate(m, 20, 0.3f, 0.5f, 1); mesa::scale(m, 1, 1.3f, 0.9f); break;
+      case 3: mesa::loadf(m, mesa::kGeneral3dMatrix); mesa::validate(m); mesa::translate(m, 1, 2, 3); break;
+      case 4: mesa::setIdentity(m); mesa::glMultMatrixf(m, std::array<float, 16>{1, 0.1f, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}.data()); break;
+      case 5: mesa::setIdentity(m); mesa::frustum(m, -1, 1, -1, 1, 1, 10); break;
+    }
+    mesa::setIdentity(m);
+    return m.flags;
+  };
+  int loadDiffers = 0;
+  for (const std::vector<Call>& calls : chains)
+  for (int h = 0; h < 6; ++h) {
+    SCOPED_TRACE(histories[h].name);
+    glMatrixMode(GL_MODELVIEW);
+    RealGl gl;
+    lampa::reference::sequence::modelviewFlags(gl, 0);  // an identity without flags: the history's start
+    glLoadIdentity();
+    histories[h].before();
+    glLoadIdentity();
+    for (const Call& c : calls) {
+      if (c.kind == Call::Kind::Translate) glTranslatef(c.args[0], c.args[1], c.args[2]);
+      if (c.kind == Call::Kind::Scale) glScalef(c.args[0], c.args[1], c.args[2]);
+      if (c.kind == Call::Kind::Rotate) glRotatef(c.args[0], c.args[1], c.args[2], c.args[3]);
+    }
+    float program[16], programM[16];
+    glGetFloatv(GL_MODELVIEW_MATRIX, programM);
+    readInverse(program);
+    const mesa::ModelviewCalls chain{replicaFlags(h), calls};
+    EXPECT_EQ(chain.flags & ~mesa::kReplayableFlags, 0u);
+    const mesa::Matrix replayed = mesa::replay(chain);
+    float replica[16];
+    inverseRows(replica, replayed);
+    EXPECT_TRUE(sameBits(programM, replayed.m, 16));
+    EXPECT_TRUE(sameBits(program, replica, 16)) << "the replica's replay";
+    if (getenv("LAMPA_DEBUG_FLAGS"))
+      for (unsigned f = 0; f < 0x80; ++f) {
+        if ((f & mesa::kReplayableFlags) != f) continue;
+        float r2[16];
+        inverseRows(r2, mesa::replay(mesa::ModelviewCalls{f, calls}));
+        if (sameBits(program, r2, 16)) printf("history %d: flags 0x%x reproduce (replica thought 0x%x)\n", h, f, chain.flags);
+      }
+    // The reference's sequence on real Mesa, after some unrelated matrix of its own.
+    glLoadMatrixf(std::array<float, 16>{1, 0, 0, 0, 0, 3, 0, 0, 0, 0, 1, 0, 5, 0, 0, 1}.data());
+    lampa::reference::sequence::modelviewFlags(gl, chain.flags);
+    glLoadIdentity();
+    for (const Call& c : calls) {
+      if (c.kind == Call::Kind::Translate) glTranslatef(c.args[0], c.args[1], c.args[2]);
+      if (c.kind == Call::Kind::Scale) glScalef(c.args[0], c.args[1], c.args[2]);
+      if (c.kind == Call::Kind::Rotate) glRotatef(c.args[0], c.args[1], c.args[2], c.args[3]);
+    }
+    float reference[16];
+    readInverse(reference);
+    EXPECT_TRUE(sameBits(program, reference, 16)) << "the reference's sequence";
+    // What a glLoadMatrixf of the program's values gets: another inverse routine (the bits may agree where the
+    // routines' arithmetic happens to) -- which the node's matrix alone would give.
+    const mesa::Matrix loaded = mesa::analyse(programM);
+    loadDiffers += std::string(mesa::inverseKind(loaded)) != mesa::inverseKind(replayed) ||
+                   std::memcmp(loaded.inv, replayed.inv, sizeof loaded.inv) != 0;
+  }
+  EXPECT_GT(loadDiffers, 0) << "no history where the calls matter: the test proves nothing";
+}
+
+}  // namespace

@@ -108,12 +108,21 @@ size_t nodeBlocks(const nlohmann::json& doc) {
     return n;
 }
 
-// A frame whose state never changes between draws is written as before node blocks existed: no block, and no
+// A frame whose state never changes between draws is written as before node blocks existed: no block (but
+// for "modelview", the calls a draw's modelview was built by where Mesa's inverse of it depends on them), and no
 // scene `lights` (every light is the scene's).
 void expectNoBlocks(const fs::path&, const std::string& scene, const Image&) {
     nlohmann::json doc;
     std::ifstream(scene) >> doc;
-    EXPECT_EQ(nodeBlocks(doc), 0u) << scene;
+    size_t stateBlocks = 0;
+    for (const nlohmann::json& node : doc["nodes"])
+        if (node.contains("extensions") && node["extensions"].contains("LAMPA_fixed_function"))
+            for (const auto& [key, value] : node["extensions"]["LAMPA_fixed_function"].items())
+                if (key != "modelview") {
+                    ++stateBlocks;
+                    break;
+                }
+    EXPECT_EQ(stateBlocks, 0u) << scene;
     EXPECT_FALSE(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"].contains("lights")) << scene;
 }
 

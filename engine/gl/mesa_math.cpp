@@ -429,11 +429,12 @@ void mulFloats(Matrix& mat, const float m[16]) {
   matmul4(mat.m, mat.m, m);
 }
 
-void glMultMatrixf(Matrix& mat, const float m[16]) {
-  bool ident = true;  // matrix_mult() compares each entry with ==
+bool glMultMatrixf(Matrix& mat, const float m[16]) {
+  bool ident = true;  // matrix_mult() compares each entry with == (so -0 is 0)
   for (int i = 0; i < 16; i++) ident = ident && (m[i] == kIdentity[i]);
-  if (ident) return;
+  if (ident) return false;
   mulFloats(mat, m);
+  return true;
 }
 
 void multf(Matrix& mat, const float m[16], unsigned flags) {

@@ -70,7 +70,8 @@ void loadf(Matrix& mat, const float m[16]);
 // flags |= GENERAL | DIRTY.
 void mulFloats(Matrix& mat, const float m[16]);
 // _mesa_MultMatrixf's wrapper (matrix_mult in main/matrix.c): an exact identity is skipped, else mulFloats.
-void glMultMatrixf(Matrix& mat, const float m[16]);
+// Returns whether it multiplied (a skipped identity leaves the matrix and its flags as they were).
+bool glMultMatrixf(Matrix& mat, const float m[16]);
 // matrix_multf() (m_matrix.c): mat.flags |= flags | DIRTY_TYPE | DIRTY_INVERSE, then mat.m = mat.m * m with
 // matmul34 when the flags stay within MAT_FLAGS_3D, else matmul4. What glRotate/glFrustum/glOrtho end in.
 void multf(Matrix& mat, const float m[16], unsigned flags);

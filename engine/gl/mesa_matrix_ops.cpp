@@ -134,4 +134,37 @@ void ortho(Matrix& mat, float left, float right, float bottom, float top, float 
   multf(mat, m, MAT_FLAG_GENERAL_SCALE | MAT_FLAG_TRANSLATION);
 }
 
+const char* matrixFlagName(unsigned bit) {
+    switch (bit) {
+        case MAT_FLAG_GENERAL: return "GENERAL";
+        case MAT_FLAG_ROTATION: return "ROTATION";
+        case MAT_FLAG_TRANSLATION: return "TRANSLATION";
+        case MAT_FLAG_UNIFORM_SCALE: return "UNIFORM_SCALE";
+        case MAT_FLAG_GENERAL_SCALE: return "GENERAL_SCALE";
+        case MAT_FLAG_GENERAL_3D: return "GENERAL_3D";
+        case MAT_FLAG_PERSPECTIVE: return "PERSPECTIVE";
+        default: return nullptr;
+    }
+}
+
+// Unit columns, the second not orthogonal to the first, z untouched: analyse_from_scratch's 2D case finds no
+// scale (both lengths within 1e-6 of 1) and a non-zero dot product, MAT_FLAG_GENERAL_3D alone.
+const float kGeneral3dMatrix[16] = {1, 0, 0, 0, 0.6f, 0.8f, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+Matrix replay(const ModelviewCalls& chain) {
+    Matrix mat = identityMatrix();
+    mat.flags = chain.flags & kReplayableFlags;
+    setIdentity(mat);
+    for (const MatrixCall& c : chain.calls) {
+        const auto& a = c.args;
+        switch (c.kind) {
+            case MatrixCall::Kind::Translate: translate(mat, a[0], a[1], a[2]); break;
+            case MatrixCall::Kind::Rotate: rotate(mat, a[0], a[1], a[2], a[3]); break;
+            case MatrixCall::Kind::Scale: scale(mat, a[0], a[1], a[2]); break;
+        }
+    }
+    validate(mat);
+    return mat;
+}
+
 }  // namespace lampa::mesa

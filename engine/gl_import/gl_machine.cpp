@@ -52,7 +52,8 @@ GlMachine::GlMachine(std::string traceName, bool skipUnsupported, const ImportLi
       textures_(trace_, limits.maxTexelBytes, gl_import::overBudget(&ImportLimits::maxTexelBytes, limits)),
       modelview_{mesa::identityMatrix()},
       projection_{mesa::identityMatrix()},
-      texture_{mesa::identityMatrix()} {}
+      texture_{mesa::identityMatrix()},
+      modelviewCalls_{mesa::ModelviewCalls{}} {}
 
 ImportUsage GlMachine::usage() const {
     ImportUsage u = usage_;

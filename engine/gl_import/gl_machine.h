@@ -20,6 +20,7 @@
 #include "gl/gl_groups.h"
 #include "gl/gl_state.h"
 #include "gl/mesa_math.h"
+#include "gl/mesa_matrix_ops.h"
 #include "gl_import/client_arrays.h"
 #include "gl_import/framebuffer_config.h"
 #include "gl_import/import_limits.h"
@@ -50,6 +51,9 @@ struct ImportedDraw {
     GlState gl;                 // the draw's lights (eye space), light model and switches; shadeModel unused
     mesa::Matrix projection{};  // the projection at the draw
     std::shared_ptr<const Texture> texture;  // what the draw samples (GL_MODULATE); null: untextured
+    // The glTranslatef / glRotatef / glScalef calls that built `modelview` from glLoadIdentity, where it was
+    // built so (and Mesa's inverse of it then differs from glLoadMatrixf's: gltf_export writes them).
+    std::optional<mesa::ModelviewCalls> modelviewCalls;
     // glClear calls right before this draw that the scene's own start (the clear colour, depth 1) is not: a
     // clear between draws, or a first depth clear to a glClearDepth other than 1 (LAMPA_fixed_function 1.2).
     std::optional<ClearState> clear;
@@ -332,6 +336,11 @@ private:
     GlTextures textures_;
     // Matrix stacks (Mesa: MAX_MODELVIEW_STACK_DEPTH 32, MAX_PROJECTION_STACK_DEPTH 32, texture 10).
     std::vector<mesa::Matrix> modelview_, projection_, texture_;
+    // Per modelview stack entry: the calls since glLoadIdentity when only glTranslate/glRotate/glScale followed
+    // it (Mesa then inverts by the flags they set), else none (a glLoadMatrix, glMultMatrix, glFrustum, glOrtho,
+    // or more than mesa::kMaxMatrixCalls calls).
+    std::vector<std::optional<mesa::ModelviewCalls>> modelviewCalls_;
+    void recordMatrixCall(std::optional<mesa::MatrixCall> call);  // none: the chain ends
     bool collecting_ = true;
     // Which buffers this frame has cleared (a draw needs the colour buffer cleared, and the
     // depth buffer too when it reads it: GlMachine::end).

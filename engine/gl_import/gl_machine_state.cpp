@@ -45,19 +45,32 @@ void GlMachine::onMatrixMode(const Context& c) {
     state_.transform.matrixMode = *m;
 }
 
+void GlMachine::recordMatrixCall(std::optional<mesa::MatrixCall> call) {
+    if (state_.transform.matrixMode != MatrixMode::Modelview) return;
+    auto& chain = modelviewCalls_.back();
+    if (!call || (chain && chain->calls.size() >= mesa::kMaxMatrixCalls)) chain.reset();
+    else if (chain) chain->calls.push_back(*call);
+}
+
 void GlMachine::onPushMatrix(const Context& c) {
     const size_t maxDepth = state_.transform.matrixMode == MatrixMode::Texture ? kMaxTextureMatrixDepth : kMaxMatrixDepth;
     if (stack().size() >= maxDepth)
         fail(c.call, "matrix stack overflow (depth " + std::to_string(maxDepth) + ", GL_STACK_OVERFLOW)");
     stack().push_back(stack().back());
+    if (state_.transform.matrixMode == MatrixMode::Modelview) modelviewCalls_.push_back(modelviewCalls_.back());
 }
 
 void GlMachine::onPopMatrix(const Context& c) {
     if (stack().size() <= 1) fail(c.call, "matrix stack underflow (GL_STACK_UNDERFLOW)");
     stack().pop_back();
+    if (state_.transform.matrixMode == MatrixMode::Modelview) modelviewCalls_.pop_back();
 }
 
-void GlMachine::onLoadIdentity(const Context&) { mesa::setIdentity(top()); }
+void GlMachine::onLoadIdentity(const Context&) {
+    mesa::setIdentity(top());
+    // The flags glLoadIdentity keeps (it clears only the dirty bits) start the chain.
+    if (state_.transform.matrixMode == MatrixMode::Modelview) modelviewCalls_.back() = mesa::ModelviewCalls{top().flags, {}};
+}
 
 // The d forms convert each element to float first (_mesa_LoadMatrixd / _mesa_MultMatrixd).
 static std::array<float, 16> matrixArg(const trace::Call& call) {
@@ -67,22 +80,34 @@ static std::array<float, 16> matrixArg(const trace::Call& call) {
     return m;
 }
 
-void GlMachine::onLoadMatrix(const Context& c) { mesa::loadf(top(), matrixArg(c.call).data()); }
-void GlMachine::onMultMatrix(const Context& c) { mesa::glMultMatrixf(top(), matrixArg(c.call).data()); }
+void GlMachine::onLoadMatrix(const Context& c) {
+    mesa::loadf(top(), matrixArg(c.call).data());
+    recordMatrixCall(std::nullopt);
+}
+void GlMachine::onMultMatrix(const Context& c) {
+    // gluLookAt's identity rotation (xscreensaver's, with -0 entries) is skipped by Mesa: the chain goes on.
+    if (mesa::glMultMatrixf(top(), matrixArg(c.call).data())) recordMatrixCall(std::nullopt);
+}
 
 void GlMachine::onTranslate(const Context& c) {
     const std::vector<double> v = argValues(c.call, 0, 3, false);
-    mesa::translate(top(), float(v[0]), float(v[1]), float(v[2]));
+    const float x = float(v[0]), y = float(v[1]), z = float(v[2]);
+    mesa::translate(top(), x, y, z);
+    recordMatrixCall(mesa::MatrixCall{mesa::MatrixCall::Kind::Translate, {x, y, z, 0}});
 }
 
 void GlMachine::onScale(const Context& c) {
     const std::vector<double> v = argValues(c.call, 0, 3, false);
-    mesa::scale(top(), float(v[0]), float(v[1]), float(v[2]));
+    const float x = float(v[0]), y = float(v[1]), z = float(v[2]);
+    mesa::scale(top(), x, y, z);
+    recordMatrixCall(mesa::MatrixCall{mesa::MatrixCall::Kind::Scale, {x, y, z, 0}});
 }
 
 void GlMachine::onRotate(const Context& c) {
     const std::vector<double> v = argValues(c.call, 0, 4, false);
-    mesa::rotate(top(), float(v[0]), float(v[1]), float(v[2]), float(v[3]));
+    const float a = float(v[0]), x = float(v[1]), y = float(v[2]), z = float(v[3]);
+    mesa::rotate(top(), a, x, y, z);
+    recordMatrixCall(mesa::MatrixCall{mesa::MatrixCall::Kind::Rotate, {a, x, y, z}});
 }
 
 // glFrustum, glOrtho: GLdouble arguments, cast to float by _mesa_Frustum / _mesa_Ortho, which refuse bad
@@ -91,12 +116,14 @@ void GlMachine::onFrustum(const Context& c) {
     const std::vector<double> v = argValues(c.call, 0, 6, false);
     if (v[0] == v[1] || v[2] == v[3] || v[4] == v[5] || v[4] <= 0 || v[5] <= 0) fail(c.call, "invalid planes (GL_INVALID_VALUE)");
     mesa::frustum(top(), float(v[0]), float(v[1]), float(v[2]), float(v[3]), float(v[4]), float(v[5]));
+    recordMatrixCall(std::nullopt);
 }
 
 void GlMachine::onOrtho(const Context& c) {
     const std::vector<double> v = argValues(c.call, 0, 6, false);
     if (v[0] == v[1] || v[2] == v[3] || v[4] == v[5]) fail(c.call, "invalid planes (GL_INVALID_VALUE)");
     mesa::ortho(top(), float(v[0]), float(v[1]), float(v[2]), float(v[3]), float(v[4]), float(v[5]));
+    recordMatrixCall(std::nullopt);
 }
 
 void GlMachine::onEnable(const Context& c) { setSwitch(c.call, c.call.args.at(0).toUInt(), true); }
@@ -791,6 +818,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.vertices = std::move(vertices_);
     vertices_.clear();
     d.modelview = modelview_.back();
+    d.modelviewCalls = modelviewCalls_.back();
     d.material = drawMaterial();
     d.shadeModel = state_.lighting.shadeModel;
     d.colorsMatter = !state_.lighting.enabled || state_.lighting.colorMaterial.enabled;

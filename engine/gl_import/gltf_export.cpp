@@ -152,6 +152,41 @@ json alphaTestJson(const AlphaTestState& a) {
     return {{"enabled", a.enabled}, {"func", toString(a.func)}, {"ref", a.ref}};
 }
 
+// The calls that built a draw's modelview, where replaying them is what reproduces the program: Mesa inverts a
+// matrix built by glTranslate/glRotate/glScale by the flags they set (invert_matrix_3d's uniform-scale and
+// rotation paths), a glLoadMatrixf of the same values -- what a node's matrix is -- from scratch, which can be
+// another routine and a last-bit different normal matrix (measured: xscreensaver beats, 1 pixel in a frame).
+// Written when the two differ in the inverse or in the flags lighting reads, and the replay is the matrix.
+std::optional<json> modelviewCallsJson(const ImportedDraw& d) {
+    if (!d.modelviewCalls || (d.modelviewCalls->flags & ~mesa::kReplayableFlags)) return std::nullopt;
+    mesa::Matrix program = d.modelview;
+    mesa::validate(program);
+    const mesa::Matrix loaded = mesa::analyse(program.m);
+    const bool same = std::memcmp(program.inv, loaded.inv, sizeof program.inv) == 0 &&
+                      mesa::isLengthPreserving(program) == mesa::isLengthPreserving(loaded) &&
+                      mesa::hasRotation(program) == mesa::hasRotation(loaded) &&
+                      mesa::isGeneralScale(program) == mesa::isGeneralScale(loaded);
+    if (same) return std::nullopt;
+    const mesa::Matrix replayed = mesa::replay(*d.modelviewCalls);
+    if (std::memcmp(replayed.m, program.m, sizeof program.m) != 0 || std::memcmp(replayed.inv, program.inv, sizeof program.inv) != 0 ||
+        (replayed.flags & ~mesa::MAT_DIRTY) != (program.flags & ~mesa::MAT_DIRTY))
+        return std::nullopt;  // not the program's matrix after all: the node matrix stays the one truth
+    json calls = json::array(), flags = json::array();
+    for (unsigned b = 1; b <= mesa::MAT_FLAG_PERSPECTIVE; b <<= 1)
+        if (d.modelviewCalls->flags & b) flags.push_back(mesa::matrixFlagName(b));
+    for (const mesa::MatrixCall& c : d.modelviewCalls->calls) {
+        switch (c.kind) {
+            case mesa::MatrixCall::Kind::Translate: calls.push_back({{"translate", arr(c.args.data(), 3)}}); break;
+            case mesa::MatrixCall::Kind::Rotate: calls.push_back({{"rotate", arr(c.args.data(), 4)}}); break;
+            case mesa::MatrixCall::Kind::Scale: calls.push_back({{"scale", arr(c.args.data(), 3)}}); break;
+        }
+    }
+    json out = json::object();  // glTF arrays are never empty: an absent one is no flag, no call
+    if (!flags.empty()) out["flags"] = flags;
+    if (!calls.empty()) out["calls"] = calls;
+    return out;
+}
+
 // The node block of a draw whose state differs from the scene's (the first draw's): only the fields that
 // differ, so a frame without changes has no blocks. Empty: none needed.
 json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vector<int>& lights,
@@ -198,6 +233,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     }
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
         b["projectionMatrix"] = arr(d.projection.m, 16);
+    if (std::optional<json> calls = modelviewCallsJson(d)) b["modelview"] = *calls;
     return b;
 }
 

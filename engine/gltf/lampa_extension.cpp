@@ -69,6 +69,58 @@ glm::mat4 parseMatrix(const Ctx& c, const std::string& where, const json& m) {
     return p;
 }
 
+// LAMPA_fixed_function 1.2 node "modelview": "flags", the Mesa matrix flags the modelview kept at glLoadIdentity
+// (names, each once: GENERAL, ROTATION, TRANSLATION, UNIFORM_SCALE, GENERAL_SCALE, GENERAL_3D, PERSPECTIVE), and
+// "calls", the glTranslatef / glRotatef / glScalef calls after it, each an object with one of "translate"
+// [x, y, z], "rotate" [angle, x, y, z], "scale" [x, y, z]; finite floats; at most mesa::kMaxMatrixCalls.
+mesa::ModelviewCalls parseModelview(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"flags", "calls"});
+    mesa::ModelviewCalls out;
+    if (v.contains("flags")) {
+        const json& f = v["flags"];
+        if (!f.is_array()) c.fail(w + ".flags", "must be an array of flag names");
+        for (size_t i = 0; i < f.size(); ++i) {
+            const std::string fw = w + ".flags[" + std::to_string(i) + "]";
+            const std::string name = c.string(f[i], fw);
+            unsigned bit = 0;
+            for (unsigned b = 1; b <= mesa::MAT_FLAG_PERSPECTIVE; b <<= 1)
+                if ((b & mesa::kReplayableFlags) && name == mesa::matrixFlagName(b)) bit = b;
+            if (!bit) c.fail(fw, "\"" + name + "\" is not one of GENERAL, ROTATION, TRANSLATION, UNIFORM_SCALE, GENERAL_SCALE, GENERAL_3D, PERSPECTIVE");
+            if (out.flags & bit) c.fail(fw, "\"" + name + "\" is listed twice");
+            out.flags |= bit;
+        }
+    }
+    if (!v.contains("calls")) return out;
+    const json& list = v["calls"];
+    if (!list.is_array()) c.fail(w + ".calls", "must be an array of calls");
+    if (list.size() > mesa::kMaxMatrixCalls)
+        c.fail(w + ".calls", "more than " + std::to_string(mesa::kMaxMatrixCalls) + " calls");
+    for (size_t i = 0; i < list.size(); ++i) {
+        const std::string cw = w + ".calls[" + std::to_string(i) + "]";
+        const json& call = list[i];
+        c.fields(cw, call, {"translate", "rotate", "scale"});
+        if (call.size() != 1) c.fail(cw, "must hold exactly one of translate, rotate, scale");
+        mesa::MatrixCall m;
+        const auto read = [&](const char* key, size_t n) {
+            const json& a = call[key];
+            if (!a.is_array() || a.size() != n) c.fail(cw + "." + key, "must be an array of " + std::to_string(n) + " numbers");
+            for (size_t k = 0; k < n; ++k) m.args[k] = c.number(a[k], cw + "." + key + "[" + std::to_string(k) + "]");
+        };
+        if (call.contains("translate")) {
+            m.kind = mesa::MatrixCall::Kind::Translate;
+            read("translate", 3);
+        } else if (call.contains("rotate")) {
+            m.kind = mesa::MatrixCall::Kind::Rotate;
+            read("rotate", 4);
+        } else {
+            m.kind = mesa::MatrixCall::Kind::Scale;
+            read("scale", 3);
+        }
+        out.calls.push_back(m);
+    }
+    return out;
+}
+
 // LAMPA_fixed_function 1.2 "depth": glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask. A field left out keeps
 // lampa's scene rule (gl_state.h sceneDepth: the test on, GL_LESS, writes on).
 DepthState parseDepth(const Ctx& c, const std::string& w, const json& v) {
@@ -329,7 +381,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "modelview"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -361,6 +413,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("depthRange")) b.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
     if (v.contains("logicOp")) b.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
     if (v.contains("polygonMode")) b.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
+    if (v.contains("modelview")) b.modelview = parseModelview(c, w + ".modelview", v["modelview"]);
     return b;
 }
 

@@ -36,7 +36,9 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         const GlState& gl = own ? plan.nodeGl.at(size_t(d.state)) : scene.gl;
         const FrameConstants& frame = own ? plan.nodeFrames.at(size_t(d.state)) : sceneFrame;
         const ResolvedDraw rd = resolveDraw(scene, d, gl);
-        const mesa::Matrix mv = drawModelview(frame, d.world);
+        // A node block's "modelview" calls replace view x world (its flags pick Mesa's inverse: mesa_matrix_ops.h).
+        const NodeState* block = own ? &scene.nodeStates.at(size_t(d.state)) : nullptr;
+        const mesa::Matrix mv = block && block->modelview ? mesa::replay(*block->modelview) : drawModelview(frame, d.world);
         const StateKey key = makeStateKey(gl, frame.lights, rd, mv);
         key.addTo(plan.shader);
         // Without an alpha test the function stays GL_GEQUAL, the one glTF MASK uses: such draws do not rebind

@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "gl/gl_state.h"
+#include "gl/mesa_matrix_ops.h"
 #include "gl/texture.h"
 
 namespace lampa {
@@ -107,6 +108,8 @@ struct NodeState {
     std::optional<LogicOpState> logicOp;   // GL_COLOR_LOGIC_OP, glLogicOp
     std::optional<PolygonMode> polygonMode;  // glPolygonMode(GL_FRONT_AND_BACK, mode): FILL or LINE
     std::optional<ClearState> clear;  // a glClear before the node's first draw (the loader moves it to that DrawItem)
+    // 1.2 "modelview": the calls that built the draws' modelview from glLoadIdentity; replaces view x world.
+    std::optional<mesa::ModelviewCalls> modelview;
 };
 
 struct Camera {

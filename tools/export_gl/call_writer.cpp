@@ -279,6 +279,22 @@ void CallWriter::LoadIdentity() { line("glLoadIdentity();"); }
 void CallWriter::MatrixMode(GLenum mode) { line("glMatrixMode(" + enumName(mode) + ");"); }
 void CallWriter::LoadMatrixf(const GLfloat* m) { line("glLoadMatrixf(" + matrix(m) + ");"); }
 void CallWriter::MultMatrixf(const GLfloat* m) { line("glMultMatrixf(" + matrix(m) + ");"); }
+void CallWriter::Translatef(GLfloat x, GLfloat y, GLfloat z) {
+    line("glTranslatef(" + num(x) + ", " + num(y) + ", " + num(z) + ");");
+}
+void CallWriter::Rotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) {
+    line("glRotatef(" + num(angle) + ", " + num(x) + ", " + num(y) + ", " + num(z) + ");");
+}
+void CallWriter::Scalef(GLfloat x, GLfloat y, GLfloat z) { line("glScalef(" + num(x) + ", " + num(y) + ", " + num(z) + ");"); }
+// Only the reference's fixed arguments reach these (gl_draw_sequence.h modelviewFlags): small whole numbers.
+void CallWriter::Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+    line("glFrustum(" + num(GLfloat(l)) + ", " + num(GLfloat(r)) + ", " + num(GLfloat(b)) + ", " + num(GLfloat(t)) +
+         ", " + num(GLfloat(n)) + ", " + num(GLfloat(f)) + ");");
+}
+void CallWriter::ClipPlane(GLenum plane, const GLdouble* e) {
+    line("{ static const GLdouble plane[4] = {" + num(GLfloat(e[0])) + ", " + num(GLfloat(e[1])) + ", " + num(GLfloat(e[2])) +
+         ", " + num(GLfloat(e[3])) + "}; glClipPlane(" + enumName(plane) + ", plane); }");
+}
 void CallWriter::Lightfv(GLenum light, GLenum pname, const GLfloat* params) {
     const int n = pname == GL_SPOT_DIRECTION ? 3 : 4;  // GL 2.1 table 2.10
     line("glLightfv(" + enumName(light) + ", " + enumName(pname) + ", " + floats(params, n) + ");");

@@ -57,9 +57,8 @@ public:
     void LogicOp(GLenum op);
     void PolygonMode(GLenum face, GLenum mode);
     void PointSize(GLfloat size);
-    // GL 1.4/2.0 entry points a plain GL 1.x program cannot call without an extension loader: refused
-    // (InputError) until export-gl writes one (the reference calls them only for LAMPA_fixed_function 1.2
-    // blend states that need them).
+    // GL 1.4/2.0 entry points (declared by glext.h under GL_GLEXT_PROTOTYPES, which the program defines;
+    // the reference calls them only for LAMPA_fixed_function 1.2 blend states that need them).
     void BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha);
     void BlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha);
     void BlendColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
@@ -67,6 +66,11 @@ public:
     void MatrixMode(GLenum mode);
     void LoadMatrixf(const GLfloat* m);
     void MultMatrixf(const GLfloat* m);
+    void Translatef(GLfloat x, GLfloat y, GLfloat z);
+    void Rotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
+    void Scalef(GLfloat x, GLfloat y, GLfloat z);
+    void Frustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble nearVal, GLdouble farVal);
+    void ClipPlane(GLenum plane, const GLdouble* equation);
     void Lightfv(GLenum light, GLenum pname, const GLfloat* params);
     void Lightf(GLenum light, GLenum pname, GLfloat param);
     void LightModelfv(GLenum pname, const GLfloat* params);

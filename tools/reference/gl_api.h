@@ -13,6 +13,7 @@ namespace lampa::reference {
     X(GetString) X(GetError) X(GetIntegerv) X(GetFloatv) X(GetLightfv) X(GetMaterialfv) X(Finish)     \
     X(Viewport) X(ClearColor) X(Clear) X(Enable) X(Disable) X(DepthFunc) X(DepthMask) X(PixelStorei)  \
     X(ReadPixels) X(MatrixMode) X(LoadMatrixf) X(MultMatrixf) X(LoadIdentity) X(Lightfv) X(Lightf)    \
+    X(Translatef) X(Rotatef) X(Scalef) X(Frustum) X(ClipPlane)                                        \
     X(LightModelfv) X(LightModeli) X(Materialfv) X(Materialf) X(ColorMaterial) X(FrontFace)           \
     X(CullFace) X(ShadeModel) X(PointSize) X(EnableClientState) X(DisableClientState)                 \
     X(VertexPointer) X(NormalPointer) X(ColorPointer) X(DrawElements) X(DrawArrays)                   \

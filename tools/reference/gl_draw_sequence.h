@@ -269,6 +269,30 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     last.colorMask = r.colorMask;
 }
 
+// Leaves the modelview with exactly `flags` (mesa::kReplayableFlags) and no dirty bit, so that the
+// glLoadIdentity after it keeps them (Mesa's _math_matrix_set_identity clears only the dirty bits) as the
+// program's did (scene.h NodeState::modelview). First an analysis from scratch: a glLoadMatrixf (of another
+// matrix first, so that neither load is skipped as equal to the current one) and a glClipPlane of the unused
+// plane 5 to (0, 0, 0, 0), which analyses the dirty modelview (_mesa_ClipPlane) and changes nothing else (the
+// plane stays (0, 0, 0, 0), disabled): flags 0 for the identity, GENERAL_3D for mesa::kGeneral3dMatrix. Then
+// one call per further flag: each ORs in its own.
+template <class Gl>
+void modelviewFlags(Gl& gl, unsigned flags) {
+    static const GLfloat kTwo[16] = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1};
+    static const GLfloat kIdentity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    static const GLfloat kScales[16] = {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 0, 0, 0, 1};
+    static const GLdouble kZero[4] = {0, 0, 0, 0};
+    gl.LoadMatrixf(kTwo);
+    gl.LoadMatrixf((flags & mesa::MAT_FLAG_GENERAL_3D) ? mesa::kGeneral3dMatrix : kIdentity);
+    gl.ClipPlane(GL_CLIP_PLANE5, kZero);
+    if (flags & mesa::MAT_FLAG_ROTATION) gl.Rotatef(90, 0, 0, 1);
+    if (flags & mesa::MAT_FLAG_TRANSLATION) gl.Translatef(1, 0, 0);
+    if (flags & mesa::MAT_FLAG_UNIFORM_SCALE) gl.Scalef(2, 2, 2);
+    if (flags & mesa::MAT_FLAG_GENERAL_SCALE) gl.Scalef(2, 3, 4);
+    if (flags & mesa::MAT_FLAG_PERSPECTIVE) gl.Frustum(-1, 1, -1, 1, 1, 2);
+    if (flags & mesa::MAT_FLAG_GENERAL) gl.MultMatrixf(kScales);
+}
+
 template <class Gl>
 void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawItem& draw, const ViewSetup& view,
                   bool reverseFrontFace, FragmentCalls& fragment) {
@@ -315,8 +339,23 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
     else
         gl.LoadIdentity();
 
-    // Modelview = view * world, multiplied by Mesa itself (its matmul4), as the Vulkan side replicates.
+    // Modelview = view * world, multiplied by Mesa itself (its matmul4), as the Vulkan side replicates; or
+    // the node block's "modelview" calls from the identity (their flags pick Mesa's inverse).
     gl.MatrixMode(GL_MODELVIEW);
+    const NodeState* block = draw.state >= 0 ? &scene.nodeStates.at(size_t(draw.state)) : nullptr;
+    if (block && block->modelview) {
+        modelviewFlags(gl, block->modelview->flags);
+        gl.LoadIdentity();
+        for (const mesa::MatrixCall& c : block->modelview->calls) {
+            const auto& a = c.args;
+            switch (c.kind) {
+                case mesa::MatrixCall::Kind::Translate: gl.Translatef(a[0], a[1], a[2]); break;
+                case mesa::MatrixCall::Kind::Rotate: gl.Rotatef(a[0], a[1], a[2], a[3]); break;
+                case mesa::MatrixCall::Kind::Scale: gl.Scalef(a[0], a[1], a[2]); break;
+            }
+        }
+        return;
+    }
     gl.LoadMatrixf(&view.view[0][0]);
     gl.MultMatrixf(&draw.world[0][0]);
 }
