@@ -119,8 +119,8 @@ constexpr std::initializer_list<BlendEquation> kEquations = {BlendEquation::Add,
                                                              BlendEquation::ReverseSubtract, BlendEquation::Min,
                                                              BlendEquation::Max};
 
-// The node block the selected draw's edits go to (LAMPA_fixed_function 1.1/1.2): its own, or a new empty one
-// (an empty block changes nothing: every field is the scene's).
+// The node block the selected draw's edits go to (LAMPA_fixed_function 1.1/1.2): its own (shared by the node's
+// draws), or a new empty one for this draw alone (an empty block changes nothing: every field is the scene's).
 NodeState& nodeBlock(Scene& s, DrawItem& d) {
     if (d.state < 0) {
         s.nodeStates.emplace_back();
