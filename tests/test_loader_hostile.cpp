@@ -121,6 +121,19 @@ TEST(LoaderHostile, IndexValueNotLessThanVertexCountIsRefused) {
     expectRefused(b.writeGltf(dir, "oob"), "meshes[0].primitives[0].indices: index 3 at position 2 is not less than the vertex count 3");
 }
 
+// lampa's _LAMPA_NORMAL is read as three floats a vertex: a SCALAR (or normalized) accessor of the right count
+// was read past its end (found by hand with the ASan build: a heap-buffer-overflow in convertPrimitive).
+TEST(LoaderHostile, LampaNormalOfAnotherFormatIsRefused) {
+    TempDir dir;
+    GltfBuilder b;
+    const int pos = b.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    const float three[3] = {1, 2, 3};
+    const int scalar = b.accessor({{"bufferView", b.view(three, sizeof three, 34962)}, {"componentType", kF32},
+                                   {"count", 3}, {"type", "SCALAR"}});
+    b.scene({b.node({{"mesh", b.mesh({{"attributes", {{"POSITION", pos}, {"_LAMPA_NORMAL", scalar}}}})}})});
+    expectRefused(b.writeGltf(dir, "normal"), "meshes[0].primitives[0].attributes._LAMPA_NORMAL: _LAMPA_NORMAL must be a float VEC3 accessor");
+}
+
 TEST(LoaderHostile, AccessorOutsideItsBufferViewIsRefused) {
     TempDir dir;
     GltfBuilder b = triangleScene();

@@ -218,6 +218,12 @@ private:
                     const Accessor& a = m_.accessors[size_t(ai)];
                     if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) fail(ao, "vertex attributes must not use UNSIGNED_INT");
                     if (name[0] != '_') attributeFormat(ao, name, a);
+                    // lampa's own attribute (LAMPA_fixed_function 1.1 "Exact normals"), read as three floats a
+                    // vertex: any other format would be read past its end. Other application attributes are
+                    // not read.
+                    if (name == "_LAMPA_NORMAL" &&
+                        (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.normalized))
+                        fail(ao, "_LAMPA_NORMAL must be a float VEC3 accessor");
                     // An accessor shared by many primitives is read once per semantic: linear in the data.
                     if (name[0] != '_' && hasData(a) && valuesChecked_.insert({ai, name}).second) attributeValues(ao, name, ai);
                     if (count == 0) count = a.count;
