@@ -132,6 +132,11 @@ TEST(LoaderHostile, LampaNormalOfAnotherFormatIsRefused) {
                                    {"count", 3}, {"type", "SCALAR"}});
     b.scene({b.node({{"mesh", b.mesh({{"attributes", {{"POSITION", pos}, {"_LAMPA_NORMAL", scalar}}}})}})});
     expectRefused(b.writeGltf(dir, "normal"), "meshes[0].primitives[0].attributes._LAMPA_NORMAL: _LAMPA_NORMAL must be a float VEC3 accessor");
+    GltfBuilder c;  // the same for _LAMPA_COLOR, four floats a vertex
+    const int cpos = c.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    const int vec3 = c.vec3s({{1, 2, 3}, {1, 2, 3}, {1, 2, 3}});
+    c.scene({c.node({{"mesh", c.mesh({{"attributes", {{"POSITION", cpos}, {"_LAMPA_COLOR", vec3}}}})}})});
+    expectRefused(c.writeGltf(dir, "colour"), "meshes[0].primitives[0].attributes._LAMPA_COLOR: _LAMPA_COLOR must be a float VEC4 accessor");
 }
 
 TEST(LoaderHostile, AccessorOutsideItsBufferViewIsRefused) {

@@ -152,7 +152,8 @@ TEST(TracePrograms, EveryVertexNormalAndColourForm) { LAMPA_REQUIRE_RETRACE(); e
 TEST(TracePrograms, Rectangles) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_vertex_forms", "rect"); }
 // Colours outside [0, 1] (glColor and a client array; smooth, flat, a line, a point; lit without colour
 // material): each vertex clamped before interpolation as GL does. Refused before (xscreensaver crackberg,
-// cubetwist, surfaces, flurry).
+// cubetwist, surfaces, flurry). Lit under GL_COLOR_MATERIAL the colour is the material as given: written as
+// _LAMPA_COLOR beside a clamped COLOR_0 (refused before; with COLOR_0 read instead, 2,475 pixels off).
 TEST(TracePrograms, ColoursOutsideTheUnitRangeAreClampedPerVertex) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_vertex_forms", "colours");

@@ -589,7 +589,8 @@ GlState GlMachine::drawState() const {
 // interpolation (GL 2.1 section 2.14.9 with GL_CLAMP_VERTEX_COLOR's default; llvmpipe: the draw module's
 // clamp_vertex_color). With lighting off the colour is that output: clamping it here is GL's pixels, and
 // lampa's COLOR_0 is [0, 1]. Lit without colour material it is unused. Under GL_COLOR_MATERIAL it is the
-// material, unclamped (ffvertex_prog.c reads the input as it is): refused.
+// material, unclamped (ffvertex_prog.c reads the input as it is): kept as it is (gltf_export writes it as
+// _LAMPA_COLOR beside a clamped COLOR_0).
 void GlMachine::clampVertexColours(const trace::Call& call, ImportedDraw& d) const {
     const auto inside = [](const glm::vec4& c) {
         return c.r >= 0 && c.r <= 1 && c.g >= 0 && c.g <= 1 && c.b >= 0 && c.b <= 1 && c.a >= 0 && c.a <= 1;
@@ -599,8 +600,7 @@ void GlMachine::clampVertexColours(const trace::Call& call, ImportedDraw& d) con
     if (all) return;
     for (const ImportVertex& v : d.vertices)
         if (glm::any(glm::isnan(v.color))) fail(call, "a colour component that is not a number: not supported");
-    if (state_.lighting.enabled && state_.lighting.colorMaterial.enabled)
-        fail(call, "a colour component outside [0, 1] under GL_COLOR_MATERIAL (the material, unclamped): not supported");
+    if (state_.lighting.enabled && state_.lighting.colorMaterial.enabled) return;
     for (ImportVertex& v : d.vertices) v.color = glm::clamp(v.color, 0.0f, 1.0f);
 }
 

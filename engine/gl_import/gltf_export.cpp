@@ -304,9 +304,9 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
             mat = int(materials.size()) - 1;
         }
         std::vector<glm::vec3> pos, nrm, unit;
-        std::vector<glm::vec4> col;
+        std::vector<glm::vec4> col, colClamped;
         std::vector<glm::vec2> uv;
-        bool exactDiffers = false;
+        bool exactDiffers = false, colourOutside = false;
         for (const ImportVertex& v : d.vertices) {
             pos.push_back(v.position);
             nrm.push_back(v.normal);
@@ -314,12 +314,17 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
             unit.push_back(len > 0 && std::isfinite(len) ? v.normal / len : glm::vec3(0, 0, 1));
             exactDiffers = exactDiffers || unit.back() != v.normal;
             col.push_back(v.color);
+            colClamped.push_back(glm::clamp(v.color, 0.0f, 1.0f));
+            colourOutside = colourOutside || colClamped.back() != v.color;
             uv.push_back(v.texCoord);
         }
         // NORMAL must be unit (glTF 2.0 3.7.2.1); GL's own normals, any length, go in _LAMPA_NORMAL (1.1).
         json attributes = {{"POSITION", w.floats<3>(pos, "VEC3", true)}, {"NORMAL", w.floats<3>(unit, "VEC3", false)}};
         if (exactDiffers) attributes["_LAMPA_NORMAL"] = w.floats<3>(nrm, "VEC3", false);
-        if (d.colorsMatter) attributes["COLOR_0"] = w.floats<4>(col, "VEC4", false);
+        // COLOR_0 must be in [0, 1]; glColor outside it (the material under GL_COLOR_MATERIAL, unclamped) goes in
+        // _LAMPA_COLOR (1.2) beside the clamped colours.
+        if (d.colorsMatter) attributes["COLOR_0"] = w.floats<4>(colourOutside ? colClamped : col, "VEC4", false);
+        if (d.colorsMatter && colourOutside) attributes["_LAMPA_COLOR"] = w.floats<4>(col, "VEC4", false);
         if (tex >= 0) attributes["TEXCOORD_0"] = w.floats<2>(uv, "VEC2", false);
         json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)},
                      {"mode", isLineOrPoint(d.mode) ? int(toGl(d.mode)) : 4}, {"material", mat}};

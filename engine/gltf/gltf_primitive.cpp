@@ -115,7 +115,11 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
         const std::vector<float> n = readFloats(model, nrm);
         for (size_t i = 0; i < vertexCount; ++i) p.vertices[i].normal = {n[3 * i], n[3 * i + 1], n[3 * i + 2]};
     }
-    const int col = attr("COLOR_0");
+    // LAMPA_fixed_function 1.2: _LAMPA_COLOR carries glColor exactly, outside [0, 1] too (GL keeps the current
+    // colour unclamped; under GL_COLOR_MATERIAL it is the material as given), where COLOR_0 must be in [0, 1];
+    // it replaces COLOR_0.
+    const int exactColor = attr("_LAMPA_COLOR");
+    const int col = exactColor >= 0 ? exactColor : attr("COLOR_0");
     p.hasColors = col >= 0;
     if (col >= 0) {
         const std::vector<float> c = readFloats(model, col);

@@ -224,6 +224,9 @@ private:
                     if (name == "_LAMPA_NORMAL" &&
                         (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.normalized))
                         fail(ao, "_LAMPA_NORMAL must be a float VEC3 accessor");
+                    if (name == "_LAMPA_COLOR" &&
+                        (a.type != TINYGLTF_TYPE_VEC4 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.normalized))
+                        fail(ao, "_LAMPA_COLOR must be a float VEC4 accessor");
                     // An accessor shared by many primitives is read once per semantic: linear in the data.
                     if (name[0] != '_' && hasData(a) && valuesChecked_.insert({ai, name}).second) attributeValues(ao, name, ai);
                     if (count == 0) count = a.count;

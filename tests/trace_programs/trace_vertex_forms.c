@@ -46,7 +46,8 @@ static void drawRects(int frame) {
 
 /* `trace_vertex_forms colours`: colour components outside [0, 1] (GL keeps the current colour unclamped and
  * clamps each vertex's colour before interpolation, GL 2.1 section 2.14.9), immediate and from a client array,
- * smooth and flat, a line and a point; lit without colour material (the colour unused). */
+ * smooth and flat, a line and a point; lit without colour material (the colour unused); lit with colour
+ * material (the colour is the material, unclamped). */
 static void drawColours(int frame) {
     trace_frame_start();
     glBegin(GL_TRIANGLES);
@@ -84,7 +85,15 @@ static void drawColours(int frame) {
     glLightfv(GL_LIGHT0, GL_POSITION, pos);
     glNormal3f(0, 0, 1);
     glColor3f(4, 4, -4);
-    glRectf(220, 130, 310, 220);
+    glRectf(220, 130, 310, 160);
+    glEnable(GL_COLOR_MATERIAL);  /* GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE: the material is the colour */
+    glNormal3f(-0.6f, -0.3f, 0.3f);  /* nearly edge-on to the light: the lit colour stays below 1 */
+    glBegin(GL_TRIANGLES);
+    glColor3f(1.6f, 0.3f, -0.4f); glVertex2f(220, 170);
+    glColor3f(0.2f, 2.5f + 0.1f * (float)frame, 0.5f); glVertex2f(310, 170);
+    glColor4f(0.7f, -0.2f, 3.0f, 1.5f); glVertex2f(265, 225);
+    glEnd();
+    glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_LIGHTING);
 }
 
