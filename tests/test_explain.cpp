@@ -34,6 +34,16 @@ std::vector<std::string> demoScenes() {
     return out;
 }
 
+// The job `lampa explain` prepares for a scene at w x h (its first camera).
+job::Job sizedJob(const std::string& path, int w, int h) {
+    job::JobRequest req;
+    req.scenePath = path;
+    req.size = glm::ivec2(w, h);
+    req.frame.width = w;
+    req.frame.height = h;
+    return job::prepareJob(req);
+}
+
 }  // namespace
 
 TEST(Explain, LectureWorkedExamplePrintsTheSum) {
@@ -138,12 +148,7 @@ TEST(Explain, BlendedAndMaskedDrawsAreStillNamedAndNoted) {
 // floor's (GL 2.1 section 4.1.8: C = Cs As + Cd (1 - As), A = As As + Ad (1 - As)) within 8-bit rounding; the
 // stencil-only window changes nothing and the sphere behind it replaces the background.
 TEST(Explain, FragmentsOfABlendedAndAStencilledPixel) {
-    job::JobRequest req;
-    req.scenePath = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_blend_lines_stencil.gltf";
-    req.size = glm::ivec2(160, 90);
-    req.frame.width = 160;
-    req.frame.height = 90;
-    const job::Job job = job::prepareJob(req);
+    const job::Job job = sizedJob(std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_blend_lines_stencil.gltf", 160, 90);
     const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
     vk::Renderer renderer(ctx, job.scene);
     explain::PixelExplainer ex(ctx, job.scene);
@@ -184,12 +189,7 @@ TEST(Explain, FragmentsOfABlendedAndAStencilledPixel) {
 
 // An opaque scene lists no fragments (the nearest one is the written one) and renders nothing more for them.
 TEST(Explain, OpaqueScenesListNoFragments) {
-    job::JobRequest req;
-    req.scenePath = std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_diffuse.gltf";
-    req.size = glm::ivec2(64, 36);
-    req.frame.width = 64;
-    req.frame.height = 36;
-    const job::Job job = job::prepareJob(req);
+    const job::Job job = sizedJob(std::string(LAMPA_SOURCE_DIR) + "/scenes/demo_diffuse.gltf", 64, 36);
     const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
     vk::Renderer renderer(ctx, job.scene);
     explain::PixelExplainer ex(ctx, job.scene);
@@ -228,12 +228,7 @@ TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
     int pixels = 0, covered = 0, cpuEqual = 0, cpuOffByOne = 0, alphaNoted = 0, cornersEqual = 0, cornersPow = 0, corners = 0;
     for (const std::string& path : demoScenes()) {
         SCOPED_TRACE(path);
-        job::JobRequest req;
-        req.scenePath = path;
-        req.size = glm::ivec2(w, h);
-        req.frame.width = w;
-        req.frame.height = h;
-        job::Job job = job::prepareJob(req);
+        job::Job job = sizedJob(path, w, h);
         vk::HeadlessRenderer render(job.scene, {.validation = true});
         const Image rendered = render.render(job.view, job.frame);
         const vk::Context ctx(vk::ContextCreateInfo{.validation = true});

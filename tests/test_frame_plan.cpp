@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "gl/mesa_matrix_ops.h"
 #include "scene/frame_plan.h"
 #include "gltf/gltf_loader.h"
 #include "test_support.h"
@@ -78,6 +79,34 @@ TEST(FramePlan, StateKeyBitsFollowGlState) {
     EXPECT_FALSE(plan.shader.separateSpecular);
     EXPECT_EQ(plan.constants[0].flags.x & LAMPA_LIGHTING, 0);
     EXPECT_EQ(plan.constants[0].flags.z, 0);  // no lights looped over with lighting off
+}
+
+// A node block's 1.2 "modelview" calls are the draw's modelview, replayed with the flags it keeps (not the
+// node's world matrix loaded from scratch): its normal rows are the replay's inverse, and for beats' ball the
+// inverse routine a glLoadMatrixf of the same values would get is another one.
+TEST(FramePlan, ModelviewCallsReplaceTheWorldMatrix) {
+    Scene s = twoDrawScene();
+    using Call = mesa::MatrixCall;
+    NodeState b;
+    b.modelview = mesa::ModelviewCalls{0, {{Call::Kind::Translate, {-0.0f, -0.0f, -30, 0}},
+                                           {Call::Kind::Scale, {0.71f, 0.71f, 0.71f, 0}},
+                                           {Call::Kind::Scale, {1.1f, 1.1f, 1.1f, 0}},
+                                           {Call::Kind::Rotate, {-3578.628f, 0, 0, 1}},
+                                           {Call::Kind::Translate, {0, 5, 0, 0}}}};
+    s.nodeStates.push_back(b);
+    s.draws[0].state = 0;
+    const mesa::Matrix replayed = mesa::replay(*b.modelview);
+    std::memcpy(&s.draws[0].world[0][0], replayed.m, sizeof replayed.m);  // the node's matrix: their product
+    ViewSetup view = frontView(s);
+    view.view = glm::mat4(1.0f);  // an imported frame's camera: the calls are the whole modelview
+    FramePlan plan;
+    planFrame(plan, s, view);
+    float rows[16];
+    mesa::matrixRowsTransposed(rows, replayed.inv);
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(plan.constants[0].normalRows[r][c], rows[4 * r + c]) << r << "," << c;
+    EXPECT_EQ(std::memcmp(&plan.constants[0].modelview[0][0], replayed.m, sizeof replayed.m), 0);
+    EXPECT_STRNE(mesa::inverseKind(replayed), mesa::inverseKind(mesa::analyse(replayed.m)));
 }
 
 // A LAMPA_fixed_function 1.1 node block reaches only its own draw: lights, switches, culling, projection.

@@ -470,11 +470,7 @@ TEST_F(MesaMath, ModelviewCallsReplayTheProgramsInverse) {
     glLoadIdentity();
     histories[h].before();
     glLoadIdentity();
-    for (const Call& c : calls) {
-      if (c.kind == Call::Kind::Translate) glTranslatef(c.args[0], c.args[1], c.args[2]);
-      if (c.kind == Call::Kind::Scale) glScalef(c.args[0], c.args[1], c.args[2]);
-      if (c.kind == Call::Kind::Rotate) glRotatef(c.args[0], c.args[1], c.args[2], c.args[3]);
-    }
+    lampa::reference::sequence::matrixCalls(gl, calls);
     float program[16], programM[16];
     glGetFloatv(GL_MODELVIEW_MATRIX, programM);
     readInverse(program);
@@ -496,11 +492,7 @@ TEST_F(MesaMath, ModelviewCallsReplayTheProgramsInverse) {
     glLoadMatrixf(std::array<float, 16>{1, 0, 0, 0, 0, 3, 0, 0, 0, 0, 1, 0, 5, 0, 0, 1}.data());
     lampa::reference::sequence::modelviewFlags(gl, chain.flags);
     glLoadIdentity();
-    for (const Call& c : calls) {
-      if (c.kind == Call::Kind::Translate) glTranslatef(c.args[0], c.args[1], c.args[2]);
-      if (c.kind == Call::Kind::Scale) glScalef(c.args[0], c.args[1], c.args[2]);
-      if (c.kind == Call::Kind::Rotate) glRotatef(c.args[0], c.args[1], c.args[2], c.args[3]);
-    }
+    lampa::reference::sequence::matrixCalls(gl, calls);
     float reference[16];
     readInverse(reference);
     EXPECT_TRUE(sameBits(program, reference, 16)) << "the reference's sequence";

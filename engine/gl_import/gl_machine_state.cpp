@@ -459,12 +459,11 @@ void GlMachine::onDepthFunc(const Context& c) {
 
 void GlMachine::onDepthMask(const Context& c) { state_.depth.mask = argUInt(c.call, 0) != 0; }
 
-// A value GL rejects in a per-fragment or rasterisation call (GL_INVALID_ENUM: glBlendFunc(GL_NEVER, ...),
-// glDepthFunc(0); GL_INVALID_VALUE: glScissor's negative width, glLineWidth(0)) leaves the state as it was, as
-// in GL; the import says so in its warnings, once per message with a count.
-// A call GL rejects with an error (GL 2.1 section 2.5: the command has no effect besides the error);
-// measured on Mesa 22.3 for the light and material values: glMaterialf(GL_SHININESS, 182), glLightf of a spot
-// exponent 200, a cutoff 100, a negative attenuation each leave the value as it was, GL_INVALID_VALUE.
+// A value GL rejects (GL 2.1 section 2.5: the command has no effect besides the error) leaves the state as it
+// was, as in GL -- GL_INVALID_ENUM: glBlendFunc(GL_NEVER, ...), glDepthFunc(0); GL_INVALID_VALUE: glScissor's
+// negative width, glLineWidth(0), and the light and material values measured on Mesa 22.3 (glMaterialf
+// GL_SHININESS 182, glLightf of a spot exponent 200, a cutoff 100, a negative attenuation); the import says so
+// in its warnings, once per message with a count.
 void GlMachine::rejected(const trace::Call& call, const char* error) {
     warn(call, std::string(error) + ": the call has no effect, as in GL");
 }
@@ -792,12 +791,11 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // pixels; unstippled lines agree). Refused until lampa cuts such lines itself.
     if (d.gl.line.stipple && (mode == PrimitiveMode::Lines || mode == PrimitiveMode::LineStrip ||
                               mode == PrimitiveMode::LineLoop || polygonMode == PolygonMode::Line)) {
-        const mesa::Matrix& mvp = projection_.back();
         for (const ImportVertex& v : vertices_) {
             const float p[4] = {v.position.x, v.position.y, v.position.z, 1.0f};
             float eye[4], clip[4];
             mesa::transformPoint(eye, modelview_.back().m, p);
-            mesa::transformPoint(clip, mvp.m, eye);
+            mesa::transformPoint(clip, projection_.back().m, eye);
             const float w = clip[3];
             if (!(std::fabs(clip[0]) <= w && std::fabs(clip[1]) <= w && std::fabs(clip[2]) <= w))
                 fail(call, "a stippled line cut by the view volume's edge (GL_LINE_STIPPLE; llvmpipe restarts the "

@@ -323,7 +323,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         if (exactDiffers) attributes["_LAMPA_NORMAL"] = w.floats<3>(nrm, "VEC3", false);
         // COLOR_0 must be in [0, 1]; glColor outside it (the material under GL_COLOR_MATERIAL, unclamped) goes in
         // _LAMPA_COLOR (1.2) beside the clamped colours.
-        if (d.colorsMatter) attributes["COLOR_0"] = w.floats<4>(colourOutside ? colClamped : col, "VEC4", false);
+        if (d.colorsMatter) attributes["COLOR_0"] = w.floats<4>(colClamped, "VEC4", false);
         if (d.colorsMatter && colourOutside) attributes["_LAMPA_COLOR"] = w.floats<4>(col, "VEC4", false);
         if (tex >= 0) attributes["TEXCOORD_0"] = w.floats<2>(uv, "VEC2", false);
         json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)},

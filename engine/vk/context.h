@@ -48,9 +48,9 @@ public:
     bool depthClipNegativeOneToOne() const { return depthClipControl_; }
     bool bresenhamLines() const { return bresenhamLines_; }  // VK_EXT_line_rasterization's Bresenham mode
     bool wideLines() const { return wideLines_; }
-    bool smoothLines() const { return smoothLines_; }
+    bool smoothLines() const { return smoothLines_; }  // its smooth mode, stippled too (GL_LINE_SMOOTH)
     bool logicOp() const { return logicOp_; }  // the logicOp feature (GL_COLOR_LOGIC_OP)
-    bool fillModeNonSolid() const { return fillModeNonSolid_; }  // glPolygonMode GL_LINE  // its smooth mode, stippled too (GL_LINE_SMOOTH)
+    bool fillModeNonSolid() const { return fillModeNonSolid_; }  // glPolygonMode GL_LINE
 
     // Finds a memory type with `required` properties among `typeBits`. Throws DeviceError.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;

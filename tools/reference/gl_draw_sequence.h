@@ -293,6 +293,19 @@ void modelviewFlags(Gl& gl, unsigned flags) {
     if (flags & mesa::MAT_FLAG_GENERAL) gl.MultMatrixf(kScales);
 }
 
+// The calls of a node's "modelview", in order, on the current matrix.
+template <class Gl>
+void matrixCalls(Gl& gl, const std::vector<mesa::MatrixCall>& calls) {
+    for (const mesa::MatrixCall& c : calls) {
+        const auto& a = c.args;
+        switch (c.kind) {
+            case mesa::MatrixCall::Kind::Translate: gl.Translatef(a[0], a[1], a[2]); break;
+            case mesa::MatrixCall::Kind::Rotate: gl.Rotatef(a[0], a[1], a[2], a[3]); break;
+            case mesa::MatrixCall::Kind::Scale: gl.Scalef(a[0], a[1], a[2]); break;
+        }
+    }
+}
+
 template <class Gl>
 void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawItem& draw, const ViewSetup& view,
                   bool reverseFrontFace, FragmentCalls& fragment) {
@@ -346,14 +359,7 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
     if (block && block->modelview) {
         modelviewFlags(gl, block->modelview->flags);
         gl.LoadIdentity();
-        for (const mesa::MatrixCall& c : block->modelview->calls) {
-            const auto& a = c.args;
-            switch (c.kind) {
-                case mesa::MatrixCall::Kind::Translate: gl.Translatef(a[0], a[1], a[2]); break;
-                case mesa::MatrixCall::Kind::Rotate: gl.Rotatef(a[0], a[1], a[2], a[3]); break;
-                case mesa::MatrixCall::Kind::Scale: gl.Scalef(a[0], a[1], a[2]); break;
-            }
-        }
+        matrixCalls(gl, block->modelview->calls);
         return;
     }
     gl.LoadMatrixf(&view.view[0][0]);
