@@ -44,6 +44,10 @@ foreach(variant smooth flat)
   endforeach()
   string(APPEND variants_table "    {${row}},\n")
 endforeach()
+# The masked clear's quad (engine/vk/clear_pipeline.cpp).
+lampa_glslang(clear.vert clear_vert "")
+lampa_glslang(clear.frag clear_frag "")
+
 string(APPEND variants_h "struct SpirvModule { const uint32_t* code; size_t bytes; };\n"
        "struct ShaderModules { SpirvModule vertex, fragment; };\n"
        "// [flat][twoSided | textured << 1 | separateSpecular << 2 | alphaTest << 3]\n"

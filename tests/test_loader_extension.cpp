@@ -287,6 +287,14 @@ TEST(LoaderExtension, NodeClearIsTheFirstDrawsClear) {
     EXPECT_FALSE(none.draws[0].clear->color.has_value());
     EXPECT_EQ(none.draws[0].clear->depth, 0.0f);
     EXPECT_EQ(none.draws[0].clear->scissor, glm::ivec4(-3, 2, 10, 0));
+    EXPECT_EQ(s.draws[0].clear->colorMask, kAllChannels);  // every channel and bit unless the node says fewer
+    EXPECT_EQ(s.draws[0].clear->stencilMask, 0xFFu);
+    EXPECT_FALSE(s.draws[0].clear->masked());
+    const Scene masked = loadScene(nodeBlockScene({{"clear", {{"color", {0, 0, 0, 1}}, {"colorMask", {true, false, true, false}},
+                                                             {"stencil", 9}, {"stencilMask", 0xF0}}}}).writeGltf(dir, "masked"));
+    EXPECT_EQ(masked.draws[0].clear->colorMask, (ColorMask{true, false, true, false}));
+    EXPECT_EQ(masked.draws[0].clear->stencilMask, 0xF0u);
+    EXPECT_TRUE(masked.draws[0].clear->masked());
 }
 
 // 1.2 "scissor": scene and node; a node's replaces the scene's; off keeps no box.
@@ -412,9 +420,12 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"stencil", {{"ref", 256}}}}, w + ".stencil.ref"},
         {{{"stencil", {{"fail", "INCREMENT"}}}}, w + ".stencil.fail: \"INCREMENT\" is not one of KEEP"},
         {{{"clear", {{"stencil", -1}}}}, w + ".clear.stencil"},
+        {{{"clear", {{"depth", 1}, {"colorMask", {true, true, true, false}}}}}, w + ".clear.colorMask: is given without color"},
+        {{{"clear", {{"color", {0, 0, 0, 0}}, {"colorMask", {true, true}}}}}, w + ".clear.colorMask: must be an array of 4 booleans"},
+        {{{"clear", {{"stencil", 1}, {"stencilMask", 256}}}}, w + ".clear.stencilMask"},
+        {{{"clear", {{"depth", 1}, {"stencilMask", 1}}}}, w + ".clear.stencilMask: is given without stencil"},
         {{{"depthRange", {0, 1.5}}}, w + ".depthRange[1]: must be in [0, 1] (glDepthRange clamps)"},
         {{{"logicOp", {{"op", "XNOR"}}}}, w + ".logicOp.op: \"XNOR\" is not one of CLEAR"},
-        {{{"polygonMode", "POINT"}}, w + ".polygonMode: POINT is not supported yet (FILL or LINE)"},
         {{{"polygonMode", "WIRE"}}, w + ".polygonMode: \"WIRE\" is not one of POINT"},
         {{{"modelview", {1, 2}}}, w + ".modelview: not an object"},
         {{{"modelview", {{"flags", {"SINGULAR"}}}}}, w + ".modelview.flags[0]: \"SINGULAR\" is not one of GENERAL"},

@@ -228,9 +228,11 @@ TEST(TracePrograms, AlphaTestEveryFunction) { LAMPA_REQUIRE_RETRACE(); expectExa
 
 // glClear between draws (LAMPA_fixed_function 1.2 node "clear"): colour and depth (the draws before are dropped),
 // depth only, colour only (the depths stay and hide part of the next draw), depth under glDepthMask(GL_FALSE)
-// (nothing), and a first depth clear to glClearDepth(0.45). Refused before; with the clears between draws
-// ignored, 76,800 pixels off. The scene has one node per draw
-// that survives the full clear, three with a clear.
+// (nothing), a first depth clear to glClearDepth(0.45), and clears under glColorMask (some channels; none:
+// nothing; with depth in a scissor box: node clear "colorMask", the masked clear's quad in lampa's renderer).
+// Refused before; with the clears between draws ignored, 76,800 pixels off; with the masks ignored by lampa's
+// renderer (Vulkan's clear in place of the quad), 68,000. The scene has one node per draw
+// that survives the full clear, five with a clear.
 TEST(TracePrograms, ClearsBetweenDrawsAndAClearDepth) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_fragment", "clears", true, [](const fs::path&, const std::string& scene, const Image& snap) {
@@ -245,16 +247,23 @@ TEST(TracePrograms, ClearsBetweenDrawsAndAClearDepth) {
             if (ext && ext->contains("LAMPA_fixed_function") && (*ext)["LAMPA_fixed_function"].contains("clear"))
                 clears.push_back((*ext)["LAMPA_fixed_function"]["clear"]);
         }
-        EXPECT_EQ(meshNodes, 5u) << scene;  // the white quad before the full clear is gone
-        ASSERT_EQ(clears.size(), 3u) << scene;
+        EXPECT_EQ(meshNodes, 7u) << scene;  // the white quad before the full clear is gone
+        ASSERT_EQ(clears.size(), 5u) << scene;
         EXPECT_EQ(clears[0], nlohmann::json({{"depth", 0.44999998807907104}})) << scene;  // as a float
         EXPECT_EQ(clears[1], nlohmann::json({{"depth", 1.0}})) << scene;
         EXPECT_FALSE(clears[2].contains("depth")) << scene;
+        // Under glColorMask: red and blue; the clear of no channel is not there; without red, with depth, in a box.
+        EXPECT_EQ(clears[3]["colorMask"], nlohmann::json({true, false, true, false})) << scene;
+        EXPECT_EQ(clears[4]["colorMask"], nlohmann::json({false, true, true, true})) << scene;
+        EXPECT_TRUE(clears[4].contains("depth") && clears[4].contains("scissor")) << scene;
         // The colour-only clear shows where the blue quad's depth hides the grey one (GL's pixels: the snapshot).
-        const auto red = [&](int x, int y) { return int(snap.pixel(x, snap.height - 1 - y)[0]); };  // GL's y up
-        EXPECT_NEAR(red(130, 130), 76.5, 1) << "the clear colour 0.3 under the blue quad";
-        EXPECT_EQ(red(300, 220), 204) << "the grey quad elsewhere";
-        EXPECT_EQ(red(230, 50), 204) << "the quad behind the grey one, after a clear under glDepthMask(GL_FALSE)";
+        // GL's y up; green, which the clear under glColorMask(1, 0, 1, 0) keeps.
+        const auto green = [&](int x, int y) { return int(snap.pixel(x, snap.height - 1 - y)[1]); };
+        const auto red = [&](int x, int y) { return int(snap.pixel(x, snap.height - 1 - y)[0]); };
+        EXPECT_NEAR(green(130, 130), 76.5, 1) << "the clear colour 0.3 under the blue quad";
+        EXPECT_EQ(green(300, 220), 204) << "the grey quad elsewhere";
+        EXPECT_EQ(green(230, 50), 204) << "the quad behind the grey one, after a clear under glDepthMask(GL_FALSE)";
+        EXPECT_NEAR(red(230, 50), 25.5, 1) << "red cleared to 0.1 under glColorMask(1, 0, 1, 0)";
     });
 }
 
@@ -299,7 +308,8 @@ TEST(TracePrograms, SelectionAndFeedbackDrawNothing) {
 
 // GL_STENCIL_TEST (LAMPA_fixed_function 1.2 "stencil", node clear "stencil"): every operation (wrapping and
 // clamping), every function, value and write masks, a ref GL clamps to 255, the depth-fail operation, a first
-// stencil clear to 3 and a clear within a scissor box between draws: 0 pixels against the program (lavapipe's
+// stencil clear to 3, a clear within a scissor box between draws and one under glStencilMask(0xF0) (node clear
+// "stencilMask", the masked clear's quad; with the mask ignored, 250 pixels off): 0 pixels against the program (lavapipe's
 // stencil test is llvmpipe's); with the test off in lampa's pipelines, 56,960 pixels off. Refused before.
 TEST(TracePrograms, StencilEveryFunctionOperationAndMask) {
     LAMPA_REQUIRE_RETRACE();
@@ -328,8 +338,10 @@ TEST(TracePrograms, LogicOpEveryOperation) {
 // glPolygonMode GL_LINE (LAMPA_fixed_function 1.2 "polygonMode"): fans, strips and triangles as their edges,
 // widths 1 to 3, stippled, smooth and blended, lit and flat, front faces as lines with the back faces culled,
 // depth-tested behind a quad: 0 pixels (lavapipe's VK_POLYGON_MODE_LINE is llvmpipe's draw-module edges);
-// filled instead, 26,763 pixels off. Refused before.
-TEST(TracePrograms, PolygonModeLine) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "wire"); }
+// filled instead, 26,763 pixels off. GL_POINT: a strip and fans as their vertices, sizes 1 to 4 (2.5 rounded),
+// lit, flat, culled, depth-tested: 0 pixels (VK_POLYGON_MODE_POINT, each vertex placed as GL's point); filled
+// instead, 2,753 pixels off. Both refused before.
+TEST(TracePrograms, PolygonModeLineAndPoint) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "wire"); }
 
 // A binary PPM as trace_glx_dump writes it (P6, 320x240, 255), as an opaque Image; empty when unreadable.
 Image readTracePpm(const fs::path& path) {

@@ -410,6 +410,41 @@ TEST_F(TraceRefusals, AnEarlierFramesClearsAndDrawsDoNotBlockALaterFrame) {
                          " glEnd: the depth test on, and the depth buffer not cleared in this frame: not supported");
 }
 
+// A clear under glColorMask or glStencilMask keeps part of its buffer: it needs the frame's whole clear of that
+// buffer before it (else the kept part is the last frame's pixels) and a draw after it (lampa's scene runs a
+// clear before a draw: node "clear"); one of no channel clears nothing.
+TEST_F(TraceRefusals, MaskedClearsNeedAWholeClearBeforeAndADrawAfter) {
+    constexpr uint64_t kColorBit = 0x4000;
+    const auto triangle = [](SyntheticTrace& t) {
+        t.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+        t.call("glVertex2f", {0.0, 0.5}).call("glEnd");
+    };
+    SyntheticTrace after;
+    after.start();
+    triangle(after);
+    const uint64_t clear = after.call("glColorMask", {1ull, 0ull, 1ull, 1ull}).next();
+    after.call("glClear", {kColorBit});
+    const uint64_t swap = after.next();
+    after.call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(after, "call " + std::to_string(swap) + " glXSwapBuffers: the frame ends with the clear of call " +
+                             std::to_string(clear) + " (within a scissor box or under a mask) after its last draw: not supported");
+    SyntheticTrace before;  // the colour buffer not yet cleared whole in this frame
+    before.call("glXCreateContext", {0ull, 0ull, 0ull, 1ull}).call("glViewport", {0ull, 0ull, 64ull, 48ull});
+    const uint64_t masked = before.call("glColorMask", {0ull, 1ull, 1ull, 1ull}).next();
+    before.call("glClear", {kColorBit});
+    triangle(before);
+    expectRefused(before, "call " + std::to_string(masked) +
+                              " glClear: a clear under glColorMask or glStencilMask of a buffer this frame has not cleared whole: not supported");
+    SyntheticTrace none;  // no channel: nothing cleared, nothing pending at the swap
+    none.start();
+    triangle(none);
+    none.call("glColorMask", {0ull, 0ull, 0ull, 0ull}).call("glClear", {kColorBit}).call("glXSwapBuffers", {0ull, 0ull});
+    const std::string trace = none.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
+    const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
+}
+
 // Line and point state changes no pixel of the triangles lampa draws (it acts on line and point draws, and
 // GL_POINT_SMOOTH only refuses those), and glPolygonMode(GL_FILL) is the default; faces in different modes are refused.
 TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {

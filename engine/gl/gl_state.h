@@ -188,21 +188,28 @@ struct LogicOpState {
     bool operator==(const LogicOpState&) const = default;
 };
 
-// A glClear between the draws of a frame (GL 2.1 section 4.2.3), every channel written: the colour buffer to
-// `color`, the depth buffer to `depth` (glClearDepth, in [0, 1]) and/or the stencil buffer to `stencil`, within the scissor box `scissor`
-// (x, y, width, height as ScissorState's, GL_SCISSOR_TEST on) or the whole framebuffer.
+// glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
+using ColorMask = std::array<bool, 4>;
+inline constexpr ColorMask kAllChannels{true, true, true, true};
+
+// A glClear between the draws of a frame (GL 2.1 section 4.2.3): the colour buffer to `color`, the depth buffer
+// to `depth` (glClearDepth, in [0, 1]) and/or the stencil buffer to `stencil`, within the scissor box `scissor`
+// (x, y, width, height as ScissorState's, GL_SCISSOR_TEST on) or the whole framebuffer. glClear honours the
+// write masks: the colour channels `colorMask` (glColorMask) and the stencil bits `stencilMask` (glStencilMask)
+// are written, the others keep their values (the depth buffer under glDepthMask(GL_FALSE) is not named at all).
 struct ClearState {
     std::optional<glm::vec4> color;
     std::optional<float> depth;
     std::optional<int32_t> stencil;  // the stencil buffer to this value (glClearStencil, 0..255)
     std::optional<glm::ivec4> scissor;
+    ColorMask colorMask = kAllChannels;  // with `color`: the channels written
+    uint32_t stencilMask = 0xFFu;        // with `stencil`: the bits written (8-bit buffer)
 
+    // Whether a channel or bit keeps its value: such a clear is not one of the whole buffer.
+    bool masked() const { return (color && colorMask != kAllChannels) || (stencil && stencilMask != 0xFFu); }
     bool operator==(const ClearState&) const = default;
 };
 
-// glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
-using ColorMask = std::array<bool, 4>;
-inline constexpr ColorMask kAllChannels{true, true, true, true};
 
 // lampa's scene rule where a file gives no depth or blend state (docs/LAMPA_fixed_function.md rules A1-A3):
 // the depth test on with GL_LESS, depth writes except for glTF BLEND materials, which blend SRC_ALPHA /

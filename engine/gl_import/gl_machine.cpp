@@ -181,7 +181,10 @@ void GlMachine::endFrame() {
     frameCalls_ = frameListCalls_ = frameVertices_ = 0;
 }
 
-ImportedFrame GlMachine::takeFrame() {
+ImportedFrame GlMachine::takeFrame(const trace::Call& at) {
+    if (pendingClear_ && pendingClear_->color && (pendingClear_->scissor || pendingClear_->masked()))
+        fail(at, "the frame ends with the clear of call " + std::to_string(pendingClearCall_) +
+                     " (within a scissor box or under a mask) after its last draw: not supported");
     if (pendingClear_ && pendingClear_->color) {
         // A colour clear after the frame's last draw: what the frame shows is that colour alone.
         frame_.draws.clear();
@@ -298,33 +301,41 @@ void GlMachine::onClear(const Context& c) {
     if (!collecting_ || !rendering_) return;  // an earlier frame's pixels (collect()); selection or feedback
     // GL 2.1 section 4.2.3: glClear clears the buffers its mask names, honouring the masks and the scissor
     // box: under glDepthMask(GL_FALSE) the depth buffer is not cleared, as if the bit were not given
-    // (xscreensaver hypnowheel, polytopes). lampa's clears write every channel.
-    const bool color = mask & GL_COLOR_BUFFER_BIT;
+    // (xscreensaver hypnowheel, polytopes); a colour mask of no channel, or a stencil mask of no bit, the same.
+    const bool color = (mask & GL_COLOR_BUFFER_BIT) && state_.color.colorMask != ColorMask{};
     // A buffer the framebuffer does not have is not cleared (GlMachine::framebuffer_).
     const bool depth = (mask & GL_DEPTH_BUFFER_BIT) && state_.depth.mask && framebuffer_.depth;
-    // The stencil buffer (8 bits) under glStencilMask: all its bits written, or none (as if not named).
+    // The stencil buffer (8 bits) under glStencilMask: the bits the mask names are written.
     const uint32_t stencilMask = state_.stencil.writeMask & 0xFFu;
     const bool stencil = (mask & GL_STENCIL_BUFFER_BIT) && stencilMask != 0 && framebuffer_.stencil;
-    if (stencil && stencilMask != 0xFFu) fail(call, "a stencil clear under glStencilMask not all ones: not supported");
     if (!color && !depth && !stencil) return;
-    if (color && state_.color.colorMask != kAllChannels)
-        fail(call, "a clear with glColorMask not all GL_TRUE: not supported");
     const float depthValue = float(state_.depth.clear);  // Mesa stores the clear depth as a float
     ClearState next;
-    if (color) next.color = state_.color.clearColor;
+    if (color) {
+        next.color = state_.color.clearColor;
+        next.colorMask = state_.color.colorMask;
+    }
     if (depth) next.depth = depthValue;
     const int32_t stencilValue = state_.stencil.clear & 0xFF;  // GL masks it to the buffer's bits
-    if (stencil) next.stencil = stencilValue;
+    if (stencil) {
+        next.stencil = stencilValue;
+        next.stencilMask = stencilMask;
+    }
     // GL_SCISSOR_TEST limits the clear to the box, unless the box holds the whole window (the viewport at
     // (0, 0), which is the scene's framebuffer) or was never set (GL's initial box is the window's).
     if (state_.scissor.test && scissorBoxSet_) {
         const glm::ivec4 b = state_.scissor.box, v = state_.viewport.box;
         if (b.x > 0 || b.y > 0 || int64_t(b.x) + b.z < v.z || int64_t(b.y) + b.w < v.w) next.scissor = b;
     }
-    if (next.scissor) {
-        // Outside the box the buffer keeps what it held: this frame's clear and draws, or the last frame's.
-        if ((color && !colorCleared_) || (depth && !depthCleared_) || (stencil && !stencilCleared_))
-            fail(call, "a clear within the scissor box of a buffer this frame has not cleared whole: not supported");
+    if (next.scissor || next.masked()) {
+        // Outside the box, or in the channels and bits masked, the buffer keeps what it held: this frame's clear
+        // and draws, or the last frame's.
+        const bool colorKept = color && (next.scissor || next.colorMask != kAllChannels);
+        const bool stencilKept = stencil && (next.scissor || next.stencilMask != 0xFFu);
+        if ((colorKept && !colorCleared_) || (depth && next.scissor && !depthCleared_) || (stencilKept && !stencilCleared_))
+            fail(call, std::string(next.scissor ? "a clear within the scissor box" : "a clear under glColorMask or glStencilMask") +
+                       " of a buffer this frame has not cleared whole: not supported");
+        if (depth && !next.scissor) depthCleared_ = true;
         pendClear(call, next);
         return;
     }
@@ -372,19 +383,30 @@ void GlMachine::onClear(const Context& c) {
 // the buffers it names; one of the whole framebuffer replaces an earlier one it covers; anything else (two
 // boxes with no draw between) is refused.
 void GlMachine::pendClear(const trace::Call& call, const ClearState& next) {
+    pendingClearCall_ = call.no;
     if (!pendingClear_) {
         pendingClear_ = next;
         return;
     }
     ClearState& p = *pendingClear_;
-    if (p.scissor == next.scissor) {
-        if (next.color) p.color = next.color;
+    // The same box, and the same masks for a buffer both name (or the later one's masks writing everything).
+    const bool colorMerges = !p.color || !next.color || next.colorMask == kAllChannels || next.colorMask == p.colorMask;
+    const bool stencilMerges = !p.stencil || !next.stencil || next.stencilMask == 0xFFu || next.stencilMask == p.stencilMask;
+    if (p.scissor == next.scissor && colorMerges && stencilMerges) {
+        if (next.color) {
+            p.color = next.color;
+            p.colorMask = next.colorMask;
+        }
         if (next.depth) p.depth = next.depth;
-        if (next.stencil) p.stencil = next.stencil;
-    } else if (!next.scissor && (next.color || !p.color) && (next.depth || !p.depth) && (next.stencil || !p.stencil)) {
+        if (next.stencil) {
+            p.stencil = next.stencil;
+            p.stencilMask = next.stencilMask;
+        }
+    } else if (!next.scissor && !next.masked() && (next.color || !p.color) && (next.depth || !p.depth) &&
+               (next.stencil || !p.stencil)) {
         p = next;
     } else {
-        fail(call, "clears within different scissor boxes with no draw between them: not supported");
+        fail(call, "clears within different scissor boxes or under different masks with no draw between them: not supported");
     }
 }
 

@@ -126,7 +126,9 @@ public:
     void endFrame();
     // The frame collected since the last endFrame (or the start).
     const ImportedFrame& frame() const { return frame_; }
-    ImportedFrame takeFrame();
+    // Takes the frame collected so far; `at`: the call that ends it (a clear after the frame's last draw that
+    // keeps part of a buffer, within a scissor box or under a mask, is refused there).
+    ImportedFrame takeFrame(const trace::Call& at);
     bool hasContext() const { return hasContext_; }
     // The framebuffer of the program's context: whether it has depth and stencil buffers (framebuffer_config.h).
     const FramebufferConfig& framebuffer() const { return framebuffer_; }
@@ -348,6 +350,7 @@ private:
     bool stencilDrawn_ = false;  // a recorded draw of this frame has the stencil test on (its writes count)
     // The clears since the last recorded draw that the next one must run first (ImportedDraw::clear).
     std::optional<ClearState> pendingClear_;
+    uint64_t pendingClearCall_ = 0;  // the call of the latest clear in pendingClear_
     bool scissorBoxSet_ = false;
     // glRenderMode (GL 2.1 section 5.2): in GL_SELECT or GL_FEEDBACK no fragment reaches the framebuffer and
     // glClear clears nothing (Mesa's _mesa_Clear); draws keep their state effects.

@@ -391,8 +391,8 @@ void GlMachine::onColorMaterial(const Context& c) {
     colorMaterialTrack();
 }
 
-// GL_FILL is the default; GL_LINE and GL_POINT draw polygons as lines or points, which lampa does not draw:
-// refused at a draw made while either face's mode is not GL_FILL (end()).
+// GL_FILL is the default; GL_LINE and GL_POINT draw polygons as lines or points (checked at the draw:
+// drawnPolygonMode).
 void GlMachine::onPolygonMode(const Context& c) {
     const auto face = enumFromGl<Face>(argUInt(c.call, 0));
     const auto mode = enumFromGl<PolygonMode>(argUInt(c.call, 1));
@@ -604,8 +604,9 @@ void GlMachine::clampVertexColours(const trace::Call& call, ImportedDraw& d) con
 }
 
 // glPolygonMode of the faces a polygon draw shows (GL 2.1 section 3.5.4): culling leaves one face, else both
-// must agree (lampa's, as Vulkan's, is one mode for both). GL_LINE is the triangles' edges as lines (the line
-// state and llvmpipe's draw module on both sides); what it cannot carry yet is refused.
+// must agree (lampa's, as Vulkan's, is one mode for both). GL_LINE is the triangles' edges as lines, GL_POINT
+// their vertices as points (the line or point state and llvmpipe's draw module, its unfilled stage, on both
+// sides); what it cannot carry yet is refused.
 PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const {
     const std::array<PolygonMode, 2>& m = state_.polygon.mode;
     const bool cull = state_.polygon.cullEnabled;
@@ -617,11 +618,15 @@ PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode m
                        " for back faces: not supported");
     if (shown == PolygonMode::Fill) return shown;
     const std::string what = std::string("drawing with glPolygonMode GL_") + toString(shown);
-    if (shown == PolygonMode::Point) fail(call, what + ": not supported");
-    // A quad or polygon's split edges are not GL's (Mesa's edge flags hide them).
+    // A quad or polygon's split edges are not GL's (Mesa's edge flags hide them, and the points of their
+    // vertices too: draw_pipe_unfilled.c points()).
     if (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon)
         fail(call, what + " of quads or polygons: not supported");
-    if (state_.polygon.offsetLine) fail(call, what + " and GL_POLYGON_OFFSET_LINE: not supported");
+    if (shown == PolygonMode::Line && state_.polygon.offsetLine)
+        fail(call, what + " and GL_POLYGON_OFFSET_LINE: not supported");
+    if (shown == PolygonMode::Point && state_.polygon.offsetPoint)
+        fail(call, what + " and GL_POLYGON_OFFSET_POINT: not supported");
+    if (shown == PolygonMode::Point && state_.point.smooth) fail(call, what + " and GL_POINT_SMOOTH: not supported");
     if (state_.lighting.enabled && state_.lighting.model.twoSide.value_or(false))
         fail(call, what + " with two-sided lighting: not supported");
     return shown;
@@ -784,7 +789,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // draws keep GL's initial values, so that they need no node block for them.
     if ((linesOrPoints && mode != PrimitiveMode::Points) || polygonMode == PolygonMode::Line) d.gl.line = state_.line;
     d.gl.polygonMode = polygonMode;
-    if (mode == PrimitiveMode::Points) d.gl.point = state_.point;
+    if (mode == PrimitiveMode::Points || polygonMode == PolygonMode::Point) d.gl.point = state_.point;
     // A stippled line that clipping cuts (a vertex outside the view volume, GL 2.1 section 2.12): llvmpipe's GL
     // starts the pattern where the clipped line starts, lavapipe where the line does, so the dashes differ
     // along it and the rest of its strip (measured: scenes/demo_blend_lines_stencil's helix at 512x512, 43

@@ -229,6 +229,8 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
         if (d.clear->depth) c["depth"] = double(*d.clear->depth);
         if (d.clear->stencil) c["stencil"] = *d.clear->stencil;
         if (d.clear->scissor) c["scissor"] = {d.clear->scissor->x, d.clear->scissor->y, d.clear->scissor->z, d.clear->scissor->w};
+        if (d.clear->color && d.clear->colorMask != kAllChannels) c["colorMask"] = d.clear->colorMask;
+        if (d.clear->stencil && d.clear->stencilMask != 0xFFu) c["stencilMask"] = d.clear->stencilMask;
         b["clear"] = c;
     }
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)

@@ -45,7 +45,7 @@ ImportResult importTrace(const ImportRequest& req) {
             if (!machine.hasContext())
                 throw InputError(req.tracePath + ": no context-creation call before call " + std::to_string(call->no) +
                                  ": glretrace would replay nothing (no current context)");
-            r.frame = machine.takeFrame();
+            r.frame = machine.takeFrame(*call);
             r.frameNo = frameNo;
             r.lastCall = call->no;
             r.callsRead = calls;

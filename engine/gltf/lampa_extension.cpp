@@ -283,20 +283,25 @@ LogicOpState parseLogicOp(const Ctx& c, const std::string& w, const json& v) {
     return l;
 }
 
-// LAMPA_fixed_function 1.2 "polygonMode": glPolygonMode(GL_FRONT_AND_BACK, FILL or LINE); POINT is not drawn yet.
-PolygonMode parsePolygonMode(const Ctx& c, const std::string& w, const json& v) {
-    const PolygonMode m = readGlEnum<PolygonMode>(c, v, w);
-    if (m == PolygonMode::Point) c.fail(w, "POINT is not supported yet (FILL or LINE)");
-    return m;
-}
+// LAMPA_fixed_function 1.2 "polygonMode": glPolygonMode(GL_FRONT_AND_BACK, FILL, LINE or POINT).
+PolygonMode parsePolygonMode(const Ctx& c, const std::string& w, const json& v) { return readGlEnum<PolygonMode>(c, v, w); }
 
 // LAMPA_fixed_function 1.2 node "clear": glClear before the node's draws, of the colour buffer to "color"
-// (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]); one at least;
-// within the box "scissor" (GL_SCISSOR_TEST on) when given.
+// (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]) and/or the stencil
+// buffer to "stencil"; one at least; within the box "scissor" (GL_SCISSOR_TEST on) when given; the colour
+// channels "colorMask" (glColorMask) and the stencil bits "stencilMask" (glStencilMask) written, all by default.
 ClearState parseClear(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"color", "depth", "stencil", "scissor"});
+    c.fields(w, v, {"color", "depth", "stencil", "scissor", "colorMask", "stencilMask"});
     ClearState k;
     if (v.contains("stencil")) k.stencil = c.integer(v["stencil"], w + ".stencil", 0, 255);
+    if (v.contains("colorMask")) {
+        if (!v.contains("color")) c.fail(w + ".colorMask", "is given without color");
+        k.colorMask = parseColorMask(c, w + ".colorMask", v["colorMask"]);
+    }
+    if (v.contains("stencilMask")) {
+        if (!v.contains("stencil")) c.fail(w + ".stencilMask", "is given without stencil");
+        k.stencilMask = uint32_t(c.integer(v["stencilMask"], w + ".stencilMask", 0, 255));
+    }
     if (v.contains("scissor")) k.scissor = parseScissorBox(c, w + ".scissor", v["scissor"]);
     if (v.contains("color")) {
         const glm::vec4 cc = c.color(w + ".color", v["color"]);

@@ -118,10 +118,11 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     }
     r.depthRange = gl.depthRange;
     r.logicOp = gl.logicOp.enabled ? gl.logicOp : LogicOpState{};
-    // GL 2.1 section 3.5.4: a polygon in GL_LINE mode is its edges, rasterised as lines with the line state
-    // (so offset by GL_POLYGON_OFFSET_LINE, which lampa does not carry: no offset).
-    if (r.topology == Topology::Triangles && gl.polygonMode == PolygonMode::Line) {
-        r.polygonMode = PolygonMode::Line;
+    // GL 2.1 section 3.5.4: a polygon in GL_LINE mode is its edges, rasterised as lines with the line state,
+    // in GL_POINT mode its vertices, rasterised as points with the point state (so offset by
+    // GL_POLYGON_OFFSET_LINE / _POINT, which lampa does not carry: no offset).
+    if (r.topology == Topology::Triangles && gl.polygonMode != PolygonMode::Fill) {
+        r.polygonMode = gl.polygonMode;
         r.polygonOffset = PolygonOffsetState{};
     }
     return r;

@@ -31,7 +31,7 @@ struct ResolvedDraw {
     StencilState stencil;  // GL_STENCIL_TEST (1.2; ref clamped and masks cut to the 8-bit buffer; off: GL's defaults)
     DepthRange depthRange;  // glDepthRange (1.2; [0, 1] unless set)
     LogicOpState logicOp;   // GL_COLOR_LOGIC_OP (1.2; off: GL's defaults): blending is not done while it is on
-    PolygonMode polygonMode = PolygonMode::Fill;  // a triangle draw's glPolygonMode (1.2): FILL or LINE
+    PolygonMode polygonMode = PolygonMode::Fill;  // a triangle draw's glPolygonMode (1.2): FILL, LINE or POINT
 };
 
 // Rules (docs/LAMPA_fixed_function.md):

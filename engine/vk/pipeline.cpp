@@ -81,12 +81,6 @@ VkBlendFactor toVk(BlendFactor f) {
     }
 }
 
-// glColorMask (GL 2.1 section 4.2.2).
-VkColorComponentFlags colorWriteMask(const ColorMask& m) {
-    return (m[0] ? VK_COLOR_COMPONENT_R_BIT : 0u) | (m[1] ? VK_COLOR_COMPONENT_G_BIT : 0u) |
-           (m[2] ? VK_COLOR_COMPONENT_B_BIT : 0u) | (m[3] ? VK_COLOR_COMPONENT_A_BIT : 0u);
-}
-
 VkBlendOp toVk(BlendEquation e) {
     switch (e) {
         case BlendEquation::Add: return VK_BLEND_OP_ADD;
@@ -125,6 +119,12 @@ UniqueDescriptorSetLayout layoutOf(VkDevice dev, std::initializer_list<VkDescrip
 
 }  // namespace
 
+// glColorMask (GL 2.1 section 4.2.2).
+VkColorComponentFlags colorWriteMask(const ColorMask& m) {
+    return (m[0] ? VK_COLOR_COMPONENT_R_BIT : 0u) | (m[1] ? VK_COLOR_COMPONENT_G_BIT : 0u) |
+           (m[2] ? VK_COLOR_COMPONENT_B_BIT : 0u) | (m[3] ? VK_COLOR_COMPONENT_A_BIT : 0u);
+}
+
 FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDevice dev = ctx.device();
     // Set 0: the per-draw constants, binding 0 a uniform block read only for values, never for branches;
@@ -135,12 +135,16 @@ FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     textureSetLayout_ = layoutOf(dev, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT,
                                   "vkCreateDescriptorSetLayout (texture)");
     const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
-    const VkPushConstantRange raster{.stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(float) * 2};
+    // Push constants: the window size (vertex stage, fixed_function.vert Raster) and the masked clear's colour
+    // (fragment stage, clear.frag).
+    const VkPushConstantRange ranges[2] = {
+        {.stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(float) * 2},
+        {.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT, .offset = kClearColorOffset, .size = sizeof(float) * 4}};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                    .setLayoutCount = 2,
                                    .pSetLayouts = sets,
-                                   .pushConstantRangeCount = 1,
-                                   .pPushConstantRanges = &raster};
+                                   .pushConstantRangeCount = 2,
+                                   .pPushConstantRanges = ranges};
     layout_ = createUnique<UniquePipelineLayout>(dev, vkCreatePipelineLayout, lci, "vkCreatePipelineLayout");
 }
 
@@ -175,7 +179,8 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
     spec[4 + kMaxLights] = key.vertex.generic ? VK_TRUE : VK_FALSE;
     spec[5 + kMaxLights] = uint32_t(key.alphaFunc);  // CompareFunc is in GL's order, Never .. Always
-    spec[6 + kMaxLights] = key.topology == Topology::Points ? VK_TRUE : VK_FALSE;
+    const bool polygonPoints = key.polygonMode == PolygonMode::Point && ctx_.fillModeNonSolid();
+    spec[6 + kMaxLights] = key.topology == Topology::Points || polygonPoints ? VK_TRUE : VK_FALSE;
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
@@ -214,7 +219,8 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // smooth mode, which lavapipe hands llvmpipe as GL's antialiased lines (line_smooth) (measured:
     // docs/trace-import.md "Lines and points").
     // A triangle draw in glPolygonMode GL_LINE is lines too (lavapipe hands llvmpipe the polygon mode, and its
-    // draw module makes each triangle's edges lines, as for GL).
+    // draw module makes each triangle's edges lines, as for GL); in GL_POINT, its vertices points (the vertex
+    // stage places each vertex as GL's point: fixed_function.vert glPoint).
     const bool polygonLines = key.polygonMode == PolygonMode::Line && ctx_.fillModeNonSolid();
     const bool lines = key.topology == Topology::Lines || key.topology == Topology::LineStrip || polygonLines;
     VkPipelineRasterizationLineStateCreateInfoEXT lineState{
@@ -229,7 +235,9 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     if (lines && ctx_.bresenhamLines()) rsNext = &lineState;
     VkPipelineRasterizationStateCreateInfo rs{.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
                                               .pNext = rsNext,
-                                              .polygonMode = polygonLines ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL,
+                                              .polygonMode = polygonLines    ? VK_POLYGON_MODE_LINE
+                                                             : polygonPoints ? VK_POLYGON_MODE_POINT
+                                                                             : VK_POLYGON_MODE_FILL,
                                               .cullMode = VK_CULL_MODE_NONE,
                                               .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
                                               .lineWidth = 1.0f};
@@ -275,12 +283,9 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                            .pAttachments = &blend,
                                            .blendConstants = {b.color.r, b.color.g, b.color.b, b.color.a}};
     // Depth bias: GL_POLYGON_OFFSET_FILL and glPolygonOffset per draw (renderer.cpp; Vulkan 1.3 core).
-    VkDynamicState dyn[7] = {VK_DYNAMIC_STATE_VIEWPORT,   VK_DYNAMIC_STATE_SCISSOR,    VK_DYNAMIC_STATE_CULL_MODE,
-                             VK_DYNAMIC_STATE_FRONT_FACE, VK_DYNAMIC_STATE_LINE_WIDTH, VK_DYNAMIC_STATE_DEPTH_BIAS,
-                             VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE};
     VkPipelineDynamicStateCreateInfo dy{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-                                        .dynamicStateCount = 7,
-                                        .pDynamicStates = dyn};
+                                        .dynamicStateCount = uint32_t(kDynamicStates.size()),
+                                        .pDynamicStates = kDynamicStates.data()};
     VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
                                             .colorAttachmentCount = 1,
                                             .pColorAttachmentFormats = &key.colorFormat,

@@ -1,6 +1,8 @@
 // The fixed-function graphics pipeline: one layout, one pipeline per (shader variant, target formats).
 #pragma once
 
+#include <array>
+
 #include "scene/state_key.h"
 #include "vk/context.h"
 #include "vk/unique.h"
@@ -30,6 +32,28 @@ struct PipelineKey {
     bool operator==(const PipelineKey&) const = default;
 };
 
+// The state every pipeline of the renderer leaves dynamic (set per draw by renderer.cpp).
+inline constexpr std::array<VkDynamicState, 7> kDynamicStates = {
+    VK_DYNAMIC_STATE_VIEWPORT,   VK_DYNAMIC_STATE_SCISSOR,    VK_DYNAMIC_STATE_CULL_MODE,        VK_DYNAMIC_STATE_FRONT_FACE,
+    VK_DYNAMIC_STATE_LINE_WIDTH, VK_DYNAMIC_STATE_DEPTH_BIAS, VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE};
+
+// glColorMask (GL 2.1 section 4.2.2) as a colour write mask.
+VkColorComponentFlags colorWriteMask(const ColorMask& m);
+
+// A glClear under glColorMask or a partial glStencilMask (engine/vk/clear_pipeline.cpp): a quad of the clear
+// colour writing the channels `colorMask` (none: the colour buffer untouched) and, where `stencilMask` is not
+// 0, those bits of the stencil buffer set to `stencil`.
+struct ClearKey {
+    ColorMask colorMask{};
+    uint32_t stencilMask = 0;
+    uint32_t stencil = 0;
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    bool operator==(const ClearKey&) const = default;
+};
+// The fragment-stage push constant of the clear pipeline: the clear colour at this offset (shaders/clear.frag).
+inline constexpr uint32_t kClearColorOffset = 16;
+
 // Distinct specialised vertex keys one FixedFunctionPipeline compiles at most; draws with further keys use
 // the generic pipeline (VertexKey::generic). Each key is a pipeline (~2 MiB of lavapipe's and LLVM's memory,
 // ~10-15 ms to create, measured), and a file's node blocks and materials can name a key per draw.
@@ -46,6 +70,9 @@ public:
     // The vertex key a draw's pipeline uses: its own while fewer than kMaxVertexKeys distinct keys have been
     // asked for (first come, first kept), else the generic one.
     VertexKey vertexKeyFor(const VertexKey& planned);
+    // The masked clear's pipeline (clear_pipeline.cpp), created on first use. It shares layout() and the
+    // dynamic states of the draws' pipelines, so binding it disturbs none of their state but the pipeline.
+    VkPipeline clear(const ClearKey& key);
 
 private:
     const Context& ctx_;
@@ -57,6 +84,11 @@ private:
         UniquePipeline pipeline;
     };
     std::vector<Entry> pipelines_;
+    struct ClearEntry {
+        ClearKey key;
+        UniquePipeline pipeline;
+    };
+    std::vector<ClearEntry> clears_;
     std::vector<VertexKey> specialised_;  // the keys given their own pipelines, at most kMaxVertexKeys
 };
 

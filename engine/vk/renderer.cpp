@@ -224,29 +224,6 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 pipelineUs += more.elapsedUs();
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
             }
-            const VkRect2D clearBox = d.clear && d.clear->scissor ? windowRect(*d.clear->scissor, t.extent)
-                                                                   : VkRect2D{{0, 0}, t.extent};
-            if (d.clear && clearBox.extent.width > 0) {
-                // glClear between draws (GL 2.1 section 4.2.3: every channel, within the scissor box when the
-                // test is on; an empty box clears nothing): lavapipe clears with the packing llvmpipe's glClear
-                // uses (util_pack_color), as the frame's first clear.
-                VkClearAttachment att[2];
-                uint32_t n = 0;
-                if (d.clear->color) {
-                    const glm::vec4& c = *d.clear->color;
-                    att[n++] = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .colorAttachment = 0,
-                                .clearValue = {.color = {{c.r, c.g, c.b, c.a}}}};
-                }
-                if (d.clear->depth || (d.clear->stencil && stencil)) {
-                    const VkImageAspectFlags aspects = (d.clear->depth ? VK_IMAGE_ASPECT_DEPTH_BIT : 0u) |
-                                                       (d.clear->stencil && stencil ? VK_IMAGE_ASPECT_STENCIL_BIT : 0u);
-                    att[n++] = {.aspectMask = aspects,
-                                .clearValue = {.depthStencil = {d.clear->depth.value_or(1.0f),
-                                                                uint32_t(d.clear->stencil.value_or(0))}}};
-                }
-                const VkClearRect rect{.rect = clearBox, .baseArrayLayer = 0, .layerCount = 1};
-                if (n > 0) vkCmdClearAttachments(cmd, n, att, 1, &rect);
-            }
             // glDepthRange (GL 2.1 section 2.11.1) as the dynamic viewport's depth range: with depth clip control's
             // [-1, 1] lavapipe hands llvmpipe the same scale (f - n) / 2 and translate (n + f) / 2 GL's does.
             if (d.depthRange.near != vp.minDepth || d.depthRange.far != vp.maxDepth) {
@@ -269,6 +246,55 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             if (i == 0 || d.polygonOffset != plan.draws[i - 1].polygonOffset) {
                 vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.fill ? VK_TRUE : VK_FALSE);
                 vkCmdSetDepthBias(cmd, d.polygonOffset.units, 0.0f, d.polygonOffset.factor);
+            }
+            const VkRect2D clearBox = d.clear && d.clear->scissor ? windowRect(*d.clear->scissor, t.extent)
+                                                                   : VkRect2D{{0, 0}, t.extent};
+            if (d.clear && clearBox.extent.width > 0) {
+                // glClear before this draw, after its dynamic state is set (GL 2.1 section 4.2.3: within the scissor box when the test is on; an
+                // empty box clears nothing): lavapipe clears with the packing llvmpipe's glClear uses
+                // (util_pack_color), as the frame's first clear. Vulkan's clears ignore write masks: a buffer
+                // cleared under glColorMask or a partial glStencilMask is the masked clear's quad instead.
+                const ClearState& c = *d.clear;
+                const bool quadColor = c.color && c.colorMask != kAllChannels;
+                const bool quadStencil = c.stencil && stencil && c.stencilMask != 0xFFu;
+                VkClearAttachment att[2];
+                uint32_t n = 0;
+                if (c.color && !quadColor) {
+                    att[n++] = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .colorAttachment = 0,
+                                .clearValue = {.color = {{c.color->r, c.color->g, c.color->b, c.color->a}}}};
+                }
+                const bool clearStencil = c.stencil && stencil && !quadStencil;
+                if (c.depth || clearStencil) {
+                    const VkImageAspectFlags aspects = (c.depth ? VK_IMAGE_ASPECT_DEPTH_BIT : 0u) |
+                                                       (clearStencil ? VK_IMAGE_ASPECT_STENCIL_BIT : 0u);
+                    att[n++] = {.aspectMask = aspects,
+                                .clearValue = {.depthStencil = {c.depth.value_or(1.0f), uint32_t(c.stencil.value_or(0))}}};
+                }
+                const VkClearRect rect{.rect = clearBox, .baseArrayLayer = 0, .layerCount = 1};
+                if (n > 0) vkCmdClearAttachments(cmd, n, att, 1, &rect);
+                if (quadColor || quadStencil) {
+                    const ClearKey ck{.colorMask = quadColor ? c.colorMask : ColorMask{},
+                                      .stencilMask = quadStencil ? c.stencilMask : 0u,
+                                      .stencil = uint32_t(c.stencil.value_or(0)),
+                                      .colorFormat = t.colorFormat,
+                                      .depthFormat = t.depthFormat};
+                    const Stopwatch more;
+                    VkPipeline clearPipeline = pipeline_.clear(ck);
+                    pipelineUs += more.elapsedUs();
+                    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clearPipeline);
+                    const glm::vec4 colour = c.color.value_or(glm::vec4(0.0f));
+                    vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, kClearColorOffset,
+                                       sizeof colour, &colour);
+                    vkCmdSetScissor(cmd, 0, 1, &clearBox);
+                    vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+                    vkCmdSetDepthBiasEnable(cmd, VK_FALSE);
+                    vkCmdDraw(cmd, 3, 1, 0, 0);
+                    // The draw's own pipeline and dynamic state again.
+                    vkCmdSetScissor(cmd, 0, 1, &scissor);
+                    vkCmdSetCullMode(cmd, toVk(d.cull));
+                    vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.fill ? VK_TRUE : VK_FALSE);
+                    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
+                }
             }
             const uint32_t offset = uint32_t(i * drawStride_);
             const uint32_t offsets[2] = {offset, offset};  // the uniform and the storage view of block i

@@ -151,7 +151,7 @@ void trace(const uint8_t* data, size_t size) {
                     continue;
                 }
                 if (machine.hasContext()) {
-                    const gl_import::ImportedFrame frame = machine.takeFrame();
+                    const gl_import::ImportedFrame frame = machine.takeFrame(*call);
                     (void)gl_import::exportGltf(frame, {"fuzz", frameNo, call->no, machine.skipped(), machine.skippedCount()},
                                                 "fuzz.gltf", "fuzz.bin");
                 }

@@ -6,7 +6,8 @@
  * (0.5 * 255 is a tie for the 8-bit rounding), 0.6 and 1.5 (glAlphaFunc clamps it to 1), over alpha
  * gradients, lit and unlit, one function changed between draws of one frame. `trace_fragment clears`: glClear
  * between draws, of colour and depth (what was drawn is gone), of depth only, of colour only (the depths stay),
- * of depth under glDepthMask(GL_FALSE) (nothing), and a glClearDepth other than 1. `trace_fragment scissor`:
+ * of depth under glDepthMask(GL_FALSE) (nothing), a glClearDepth other than 1, and under glColorMask (some
+ * channels; none: nothing; with depth in a scissor box). `trace_fragment scissor`:
  * GL_SCISSOR_TEST per draw with boxes inside, across the window's edges, of zero width, one pixel, and
  * glScissor's GL_INVALID_VALUE (ignored); lines and points in a box; clears within a box between draws.
  * `trace_fragment offset`: GL_POLYGON_OFFSET_FILL, glPolygonOffset factors and units pulling a quad set just
@@ -14,12 +15,14 @@
  * picking`: a GL_SELECT pass (name stack, draws, a glClear, a colour and a light changed) and a GL_FEEDBACK
  * pass before the frame's own draws: they draw and clear nothing, their state changes stay. `trace_fragment
  * stencil`: the stencil test with every function and operation, masks, a ref GL clamps, the depth-fail
- * operation, a first stencil clear to 3 and one within a scissor box between draws, the values shown by
+ * operation, a first stencil clear to 3, one within a scissor box between draws and one under glStencilMask(0xF0)
+ * in a box, the values shown by
  * GL_EQUAL passes. `trace_fragment ranges`: glDepthRange halves, a reversed range with GL_GREATER, a range
  * of one value, tilted quads crossing, values GL clamps. `trace_fragment logic`: GL_COLOR_LOGIC_OP with each of
  * the sixteen glLogicOp operations over colour bars, with blending on as well (the logic op wins).
  * `trace_fragment wire`: glPolygonMode GL_LINE of triangles, strips and fans, widths 1 to 3, stippled, smooth,
- * lit, flat, culled (front GL_LINE and back GL_FILL with the back faces culled), depth-tested against a quad.
+ * lit, flat, culled (front GL_LINE and back GL_FILL with the back faces culled), depth-tested against a quad;
+ * glPolygonMode GL_POINT of strips and fans, sizes 1 to 4, lit, flat, culled, depth-tested. 
  * `trace_fragment nodepth PPM [no-linear]`: a window without depth and stencil buffers, both tests on; frame 2
  * writes its own pixels to PPM; `no-linear`: llvmpipe's linear rasterizer off. */
 #include "trace_glx.h"
@@ -96,6 +99,24 @@ static void drawClears(int frame) {
     glClear(GL_DEPTH_BUFFER_BIT);                      /* clears nothing */
     glDepthMask(GL_TRUE);
     quad(200, 20, 60, 60, -4.5f, 0.9f, 0.1f, 0.9f, 1); /* 0.725 behind 0.7: not drawn */
+    /* Clears under glColorMask: green and alpha kept; then no channel (clears nothing); then colour without
+     * red, with depth, in a scissor box (st_cb_clear.c draws both as a quad). */
+    glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+    glClearColor(0.1f, 0.9f, 0.6f + 0.05f * (float)frame, 0.5f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);                      /* clears nothing */
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    quad(20, 150, 80, 60, 2, 0.9f, 0.9f, 0.2f, 1);     /* in front of everything */
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(150, 100, 120, 90);
+    glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glClearColor(0.7f, 0.35f, 0.2f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_SCISSOR_TEST);
+    quad(130, 80, 100, 70, -4.8f, 0.3f, 0.2f, 0.9f, 1);  /* 0.74: behind the grey quad, drawn in the box only */
 }
 
 /* No depth buffer and no stencil buffer (trace_glx_depth_bits 0): both tests on pass every fragment and write
@@ -256,6 +277,14 @@ static void drawStencil(int frame) {
     stencilPass(GL_ALWAYS, 0x5A, 0xFF, GL_KEEP, GL_KEEP, GL_REPLACE);
     quad(10, 70, 60, 40, 0, 1, 1, 1, 1);
     glStencilMask(0xFF);
+    /* A clear under glStencilMask(0xF0) within a box across the function bands: 3 there becomes 0x53. */
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(200, 95, 50, 60);
+    glStencilMask(0xF0);
+    glClearStencil(0x5C);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glStencilMask(0xFF);
+    glDisable(GL_SCISSOR_TEST);
     /* The depth-fail operation: a quad behind a depth-only quad. */
     quad(80, 70, 40, 40, 2, 1, 1, 1, 1);                  /* depth only */
     stencilPass(GL_ALWAYS, 0, 0xFF, GL_KEEP, GL_INCR, GL_DECR);
@@ -384,9 +413,27 @@ static void drawWire(int frame) {
         glVertex3f(130.25f + 15.0f * (float)i, (i & 1) ? 165.25f : 230.25f, 1);  /* counter-clockwise: front */
     }
     glEnd();
+    /* GL_POINT: a strip's vertices lit and flat as points of size 3, the back faces culled. */
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+    glPointSize(3);
+    glEnable(GL_CULL_FACE);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i < 8; ++i) {
+        glNormal3f(0.2f * sinf((float)i), 0.4f * cosf((float)i), 1.0f);
+        glVertex3f(20.3f + 11.0f * (float)i + (float)frame, (i & 1) ? 100.6f : 115.2f, 2);  /* every other face culled */
+    }
+    glEnd();
     glDisable(GL_CULL_FACE);
     glShadeModel(GL_SMOOTH);
     glDisable(GL_LIGHTING);
+    /* A fan's vertices as points of size 1, 4 and 2.5 (rounded to 2), one behind the quad. */
+    glPointSize(1);
+    fanAt(270.4f, 140.3f, 25, 8, 1);
+    glPointSize(4);
+    fanAt(160.2f, 120.7f, 30, 9, -1);  /* behind the quad where they meet */
+    glPointSize(2.5f);
+    fanAt(275.6f, 140.1f, 14, 5, 1);
+    glPointSize(1);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 

@@ -178,21 +178,23 @@ void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
             gl.LineStipple(GLint(l.stippleFactor), GLushort(l.stipplePattern));
         last.line = {l.width, l.stipple, l.stipple ? l.stippleFactor : last.line.stippleFactor,
                      l.stipple ? l.stipplePattern : last.line.stipplePattern, l.smooth};
-    } else if (r.topology == Topology::Points && r.point.size != last.point.size) {
+    } else if ((r.topology == Topology::Points || r.polygonMode == PolygonMode::Point) && r.point.size != last.point.size) {
         gl.PointSize(r.point.size);
         last.point = r.point;
     }
 }
 
-// A glClear between draws (LAMPA_fixed_function 1.2 node "clear"): every channel written (glClear honours the
-// masks, GL 2.1 section 4.2.3, so they are opened first; the next draw sets its own again).
+// A glClear between draws (LAMPA_fixed_function 1.2 node "clear"): glClear honours the masks (GL 2.1 section
+// 4.2.3), so the clear's own colour and stencil masks are set first (every channel and bit unless it names
+// fewer); the next draw sets its own again.
 template <class Gl>
 void clearBetweenDraws(Gl& gl, const ClearState& c, FragmentCalls& last) {
     setScissor(gl, c.scissor ? ScissorState{true, *c.scissor} : ScissorState{}, last);  // glClear honours it
     GLbitfield mask = 0;
     if (c.color) {
-        if (last.colorMask != kAllChannels) gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        last.colorMask = kAllChannels;
+        const ColorMask& m = c.colorMask;
+        if (last.colorMask != m) gl.ColorMask(m[0], m[1], m[2], m[3]);
+        last.colorMask = m;
         gl.ClearColor(c.color->r, c.color->g, c.color->b, c.color->a);
         mask |= GL_COLOR_BUFFER_BIT;
     }
@@ -202,8 +204,8 @@ void clearBetweenDraws(Gl& gl, const ClearState& c, FragmentCalls& last) {
         mask |= GL_DEPTH_BUFFER_BIT;
     }
     if (c.stencil) {
-        if ((last.stencil.writeMask & 0xFFu) != 0xFFu) gl.StencilMask(0xFFu);
-        last.stencil.writeMask = 0xFFu;
+        if ((last.stencil.writeMask & 0xFFu) != c.stencilMask) gl.StencilMask(c.stencilMask);
+        last.stencil.writeMask = c.stencilMask;
         gl.ClearStencil(*c.stencil);
         mask |= GL_STENCIL_BUFFER_BIT;
     }

@@ -187,7 +187,8 @@ void fragmentSection(Scene& s, DrawItem& d, const ResolvedDraw& rd) {
     if (rd.logicOp.enabled) ImGui::Text("logic op %s (blending off)", toString(rd.logicOp.op));
     if (rd.topology == Topology::Lines || rd.topology == Topology::LineStrip || rd.polygonMode == PolygonMode::Line)
         ImGui::Text("line width %g%s%s", rd.line.width, rd.line.stipple ? ", stippled" : "", rd.line.smooth ? ", smooth" : "");
-    if (rd.topology == Topology::Points) ImGui::Text("point size %g", rd.point.size);
+    if (rd.topology == Topology::Points || rd.polygonMode == PolygonMode::Point) ImGui::Text("point size %g", rd.point.size);
+    if (rd.polygonMode != PolygonMode::Fill) ImGui::Text("polygon mode %s", toString(rd.polygonMode));
     ImGui::TextDisabled("edits go to the node's block (not saved in the state file)");
 }
 
