@@ -149,6 +149,44 @@ TEST(LoaderTextures, HostileImagesAreRefusedNamingTheImage) {
     }
 }
 
+// 1.2: a sampler's LAMPA_fixed_function lodBias (GL_TEXTURE_LOD_BIAS) and a texture's levels (the program's own
+// mip levels, an image each from level 1); what does not fit GL's chain is refused naming the property.
+TEST(LoaderTextures, SamplerLodBiasAndExplicitLevels) {
+    TempDir dir;
+    pngBytes(dir);  // tex.png, 2x2
+    Image one;
+    one.width = one.height = 1;
+    one.rgba = {10, 20, 30, 40};
+    writePng(dir.file("one.png"), one);
+    const json mipmapped = {{"minFilter", 9987}, {"extensions", {{"LAMPA_fixed_function", {{"lodBias", 0.6}}}}}};
+    const auto build = [&](json sampler, json levels) {
+        GltfBuilder b = texturedTriangle({{"uri", "tex.png"}}, sampler);
+        b.use("LAMPA_fixed_function");
+        b.doc["images"].push_back({{"uri", "one.png"}});
+        if (!levels.is_null()) b.doc["textures"][0]["extensions"]["LAMPA_fixed_function"]["levels"] = levels;
+        return b;
+    };
+    const Scene s = loadScene(build(mipmapped, {1}).writeGltf(dir, "levels"));
+    ASSERT_EQ(s.textures.size(), 1u);
+    const Texture& t = s.textures[0];
+    EXPECT_FLOAT_EQ(t.sampler.lodBias, 0.6f);
+    EXPECT_EQ(samplerLodBias(t.sampler), 154.0f / 256.0f);  // Mesa's nearest 1/256
+    ASSERT_EQ(t.levels.size(), 2u);
+    EXPECT_EQ(t.levels[1].pixels, one.rgba);  // the file's level, not the box filter's (114, 89, 76, 223)
+    const Scene box = loadScene(build(mipmapped, nullptr).writeGltf(dir, "box"));
+    EXPECT_EQ(box.textures[0].levels[1].pixels, (std::vector<uint8_t>{114, 89, 76, 223}));
+    const std::string w = "textures[0].extensions.LAMPA_fixed_function.levels";
+    expectRefused(build(mipmapped, {0}).writeGltf(dir, "size"), w + "[0]: images[0] is 2x2, level 1 must be 1x1");
+    expectRefused(build(mipmapped, {1, 1}).writeGltf(dir, "more"), w + ": more levels than the chain down to 1x1 has");
+    expectRefused(build(mipmapped, {7}).writeGltf(dir, "index"), w + "[0]");
+    expectRefused(build({{"minFilter", 9729}}, {1}).writeGltf(dir, "nomip"), w + ": given for a sampler without a mipmap filter");
+    json far = mipmapped;
+    far["extensions"]["LAMPA_fixed_function"]["lodBias"] = 17;
+    expectRefused(build(far, nullptr).writeGltf(dir, "far"), "samplers[0].extensions.LAMPA_fixed_function.lodBias: must be in [-16, 16]");
+    far["extensions"]["LAMPA_fixed_function"] = {{"bias", 1}};
+    expectRefused(build(far, nullptr).writeGltf(dir, "unknown"), "samplers[0].extensions.LAMPA_fixed_function.bias: unknown property");
+}
+
 // A header claiming more pixels than its file can encode is refused before stb_image decodes it: its JPEG
 // decoder allocated and filled buffers for the declared size first (a 23-byte JPEG claiming 16384x16384
 // reached 2.1 GB RSS and 3 s before "outofmem"). Linear filters, so the decoded-texture budget (1 GiB) passes.

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "gltf/gltf_loader.h"
 #include "image/image.h"
 
 #include "trace_test_support.h"
@@ -230,41 +231,57 @@ TEST_F(TraceRefusals, ClampWithLinearFilter) {
                          " glEnd: texture 0: GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
 }
 
-// GL_TEXTURE_LOD_BIAS only moves lambda: under GL_NEAREST both ways with one level it changes no texel and the
-// draw imports; with the default mag filter (GL_LINEAR, so the filters differ) it is refused at the draw.
-TEST_F(TraceRefusals, LodBiasOnlyWhereItChangesNoTexel) {
-    constexpr uint64_t kMagFilter = 0x2800, kLodBias = 0x8501;
+// GL_TEXTURE_LOD_BIAS is the sampler's (LAMPA_fixed_function 1.2 sampler lodBias), under any filters;
+// GL_TEXTURE_MAX_ANISOTROPY_EXT on a texture that is drawn is refused there, on one never drawn it changes
+// nothing.
+TEST_F(TraceRefusals, LodBiasIsTheSamplersAndAnisotropyIsRefusedWhereDrawn) {
+    constexpr uint64_t kMagFilter = 0x2800, kLodBias = 0x8501, kAnisotropy = 0x84FE;
     for (const bool sameFilters : {true, false}) {
         SyntheticTrace t;
         t.start();
+        t.call("glTexParameterf", {kTexture2D, kAnisotropy, 4.0}).call("glBindTexture", {kTexture2D, 1ull});
         texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
         if (sameFilters) t.call("glTexParameteri", {kTexture2D, kMagFilter, kNearest});
         t.call("glTexParameterf", {kTexture2D, kLodBias, 0.25});
         texturedTriangle(t);
-        const uint64_t end = t.next();
-        t.call("glEnd");
-        if (!sameFilters) {
-            expectRefused(t, "call " + std::to_string(end) + " glEnd: texture 0: GL_TEXTURE_LOD_BIAS 0.250000 with a "
-                             "mipmap filter or different minification and magnification filters: not supported yet");
-            continue;
-        }
-        t.call("glXSwapBuffers", {0ull, 0ull});
-        const auto r = runLampa("import-trace '" + t.write(dir_ / "bias.trace") + "' -o '" + (dir_ / "bias.gltf").string() + "'");
-        EXPECT_EQ(r.status, 0) << r.output;
+        t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+        const fs::path gltf = dir_ / "bias.gltf";
+        const auto r = runLampa("import-trace '" + t.write(dir_ / "bias.trace") + "' -o '" + gltf.string() + "'");
+        ASSERT_EQ(r.status, 0) << r.output;
+        nlohmann::json doc;
+        std::ifstream(gltf) >> doc;
+        EXPECT_EQ(doc["samplers"][0]["extensions"]["LAMPA_fixed_function"]["lodBias"], 0.25) << doc["samplers"];
     }
+    SyntheticTrace a;
+    a.start();
+    texImage(a, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+    a.call("glTexParameterf", {kTexture2D, kAnisotropy, 4.0});
+    texturedTriangle(a);
+    const uint64_t end = a.next();
+    a.call("glEnd");
+    expectRefused(a, "call " + std::to_string(end) + " glEnd: texture 0: GL_TEXTURE_MAX_ANISOTROPY_EXT 4.000000: not supported yet");
 }
 
-TEST_F(TraceRefusals, MipLevelsOtherThanTheBoxFilter) {
+// Mip levels other than lampa's box filter of level 0 are the program's own: LAMPA_fixed_function 1.2 texture
+// "levels", an image per level from 1.
+TEST_F(TraceRefusals, MipLevelsOtherThanTheBoxFilterAreCarried) {
     SyntheticTrace t;
     t.start();
     texImage(t, 0, 2, kTexels2x2);
     texImage(t, 1, 1, std::string(4, '\x41'))  // the box filter of four 0x40 is 0x40
         .call("glTexParameteri", {kTexture2D, kMinFilter, 0x2700ull});  // GL_NEAREST_MIPMAP_NEAREST
     texturedTriangle(t);
-    const uint64_t end = t.next();
-    t.call("glEnd");
-    expectRefused(t, "call " + std::to_string(end) +
-                         " glEnd: texture 0 level 1 differs from lampa's 2x2 box filter of level 0: explicit mip levels: not supported");
+    t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    const fs::path gltf = dir_ / "levels.gltf";
+    const auto r = runLampa("import-trace '" + t.write(dir_ / "levels.trace") + "' -o '" + gltf.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.output;
+    nlohmann::json doc;
+    std::ifstream(gltf) >> doc;
+    EXPECT_EQ(doc["textures"][0]["extensions"]["LAMPA_fixed_function"]["levels"], nlohmann::json({1})) << doc["textures"];
+    const Scene s = loadScene(gltf.string());
+    ASSERT_EQ(s.textures.size(), 1u);
+    ASSERT_EQ(s.textures[0].levels.size(), 2u);
+    EXPECT_EQ(s.textures[0].levels[1].pixels, std::vector<uint8_t>(4, 0x41));
 }
 
 TEST_F(TraceRefusals, TextureImagesAndCoordinatesLampaDoesNotCarry) {

@@ -132,7 +132,8 @@ constexpr GlName kOtherNames[] = {
     // glPixelStore, glTexParameter, glTexEnv pnames and targets (GL 2.1 sections 3.6.1, 3.8.4, 3.8.13)
     {0x0CF5, "UNPACK_ALIGNMENT"}, {0x0D05, "PACK_ALIGNMENT"}, {0x813C, "TEXTURE_BASE_LEVEL"},
     {0x813D, "TEXTURE_MAX_LEVEL"}, {0x2800, "TEXTURE_MAG_FILTER"}, {0x2801, "TEXTURE_MIN_FILTER"},
-    {0x2802, "TEXTURE_WRAP_S"}, {0x2803, "TEXTURE_WRAP_T"}, {0x2300, "TEXTURE_ENV"}, {0x2200, "TEXTURE_ENV_MODE"}};
+    {0x2802, "TEXTURE_WRAP_S"}, {0x2803, "TEXTURE_WRAP_T"}, {0x2300, "TEXTURE_ENV"}, {0x2200, "TEXTURE_ENV_MODE"},
+    {0x8501, "TEXTURE_LOD_BIAS"}};
 
 template <typename E>
 const char* nameIn(uint32_t gl) {

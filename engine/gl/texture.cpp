@@ -1,6 +1,7 @@
 #include "gl/texture.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lampa {
 namespace {
@@ -35,6 +36,11 @@ TexLevel halve(const TexLevel& src) {
 }
 
 }  // namespace
+
+float samplerLodBias(const TexSampler& s) {
+    const float clamped = std::min(std::max(s.lodBias, -16.0f), 16.0f);
+    return std::round(clamped * 256.0f) / 256.0f;
+}
 
 TexMinFilter minFilterOf(const TexSampler& s) {
     const bool linear = s.min == TexFilter::Linear;

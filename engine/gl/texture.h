@@ -20,7 +20,18 @@ struct TexSampler {
     TexFilter min = TexFilter::Linear;  // the filter within one level
     bool mipmapped = true;              // a *_MIPMAP_* minification filter
     TexFilter mip = TexFilter::Linear;  // between levels (mipmapped only)
+    // GL 1.4 GL_TEXTURE_LOD_BIAS, as the program gave it (the texture object's plus the unit's): added to
+    // lambda (GL 2.1 section 3.8.8); the sampler gets samplerLodBias() of it.
+    float lodBias = 0;
+
+    bool operator==(const TexSampler&) const = default;
 };
+
+// The bias the sampler applies: Mesa 22.3's state tracker (st_convert_sampler) clamps the sum to [-16, 16]
+// and rounds it to a multiple of 1/256 before llvmpipe's sampler sees it. Measured (trace_textures, biases 0.6
+// and -0.8 over the program's own mip levels): rounded to the nearest 1/256, 0 pixels against the program;
+// floored, 1,492 pixels; unrounded, 702.
+float samplerLodBias(const TexSampler& s);
 
 struct TexLevel {
     uint32_t width = 0, height = 0;

@@ -245,25 +245,42 @@ struct TextureWriter {
     std::vector<std::shared_ptr<const Texture>> done;
     json images = json::array(), samplers = json::array(), textures = json::array();
 
-    static bool sameSampler(const TexSampler& a, const TexSampler& b) {
-        return a.wrapS == b.wrapS && a.wrapT == b.wrapT && a.mag == b.mag && a.min == b.min &&
-               a.mipmapped == b.mipmapped && a.mip == b.mip;
+    static bool sameLevels(const Texture& a, const Texture& b) {
+        if (a.levels.size() != b.levels.size()) return false;
+        for (size_t i = 0; i < a.levels.size(); ++i)
+            if (a.levels[i].width != b.levels[i].width || a.levels[i].pixels != b.levels[i].pixels) return false;
+        return true;
+    }
+    int image(const TexLevel& l, const std::string& name, Writer& w) {
+        const std::vector<uint8_t> png = pngBytes(ImageView{int(l.width), int(l.height), l.pixels.data()});
+        images.push_back({{"name", name}, {"bufferView", w.view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
+        return int(images.size()) - 1;
     }
     int index(const std::shared_ptr<const Texture>& t, Writer& w) {
-        for (size_t i = 0; i < done.size(); ++i) {
-            const Texture& d = *done[i];
-            if (done[i] == t || (d.levels[0].pixels == t->levels[0].pixels && d.levels[0].width == t->levels[0].width &&
-                                 sameSampler(d.sampler, t->sampler)))
-                return int(i);
+        for (size_t i = 0; i < done.size(); ++i)
+            if (done[i] == t || (done[i]->sampler == t->sampler && sameLevels(*done[i], *t))) return int(i);
+        const int source = image(t->levels[0], t->name, w);
+        // Mip levels other than lampa's box filter of level 0 (the program's own, e.g. gluBuild2DMipmaps of
+        // another size chain): LAMPA_fixed_function 1.2 texture "levels", an image per level from 1.
+        json levels = json::array();
+        if (t->levels.size() > 1) {
+            const std::vector<TexLevel> built = buildMipLevels(t->levels[0]);
+            bool same = built.size() == t->levels.size();
+            for (size_t i = 1; same && i < built.size(); ++i) same = built[i].pixels == t->levels[i].pixels;
+            if (!same)
+                for (size_t i = 1; i < t->levels.size(); ++i)
+                    levels.push_back(image(t->levels[i], t->name + " level " + std::to_string(i), w));
         }
-        const TexLevel& l = t->levels[0];  // the other levels are lampa's box filter of it (gl_import/textures.cpp)
-        const std::vector<uint8_t> png = pngBytes(ImageView{int(l.width), int(l.height), l.pixels.data()});
-        images.push_back({{"name", t->name}, {"bufferView", w.view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
         const TexSampler& s = t->sampler;
         // glTF's sampler values are GL's enums (glTF 2.0 section 5.26).
-        samplers.push_back({{"magFilter", toGl(s.mag)}, {"minFilter", toGl(minFilterOf(s))},
-                            {"wrapS", toGl(s.wrapS)}, {"wrapT", toGl(s.wrapT)}});
-        textures.push_back({{"name", t->name}, {"source", images.size() - 1}, {"sampler", samplers.size() - 1}});
+        json sampler = {{"magFilter", toGl(s.mag)}, {"minFilter", toGl(minFilterOf(s))},
+                        {"wrapS", toGl(s.wrapS)}, {"wrapT", toGl(s.wrapT)}};
+        // LAMPA_fixed_function 1.2 sampler: GL_TEXTURE_LOD_BIAS, which glTF's sampler lacks.
+        if (s.lodBias != 0) sampler["extensions"]["LAMPA_fixed_function"]["lodBias"] = s.lodBias;
+        samplers.push_back(sampler);
+        json texture = {{"name", t->name}, {"source", source}, {"sampler", samplers.size() - 1}};
+        if (!levels.empty()) texture["extensions"]["LAMPA_fixed_function"]["levels"] = levels;
+        textures.push_back(texture);
         done.push_back(t);
         return int(done.size()) - 1;
     }

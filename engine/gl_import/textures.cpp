@@ -7,6 +7,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <optional>
@@ -292,9 +293,20 @@ void GlTextures::texParameter(const trace::Call& call) {
         }
         // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
         // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
-        case GL_TEXTURE_LOD_BIAS: o.lodBias = float(v); return;
+        case GL_TEXTURE_LOD_BIAS:
+            if (!std::isfinite(v)) fail(call, "a GL_TEXTURE_LOD_BIAS that is not a finite number: not supported");
+            o.lodBias = float(v);
+            o.built.reset();
+            return;
         case GL_TEXTURE_BORDER_COLOR:
         case GL_TEXTURE_PRIORITY: return;
+        // EXT_texture_filter_anisotropic: below 1 is GL_INVALID_VALUE (no effect); kept for forDraw, which
+        // refuses a drawn texture with more than 1 (xscreensaver's texfont sets it on the default texture
+        // and draws its glyph textures without).
+        case GL_TEXTURE_MAX_ANISOTROPY_EXT:
+            if (!(v >= 1)) return;
+            o.maxAnisotropy = float(v);
+            return;
         case GL_GENERATE_MIPMAP:
             if (v != 0) fail(call, "GL_GENERATE_MIPMAP: not supported");
             return;
@@ -352,13 +364,11 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
         fail(call, "a texture matrix other than the identity: not supported");
     // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
     // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
-    // GL_TEXTURE_LOD_BIAS shifts lambda (GL 2.1 section 3.8.8 with GL 1.4's bias), and lambda only picks the
-    // mipmap level and between the magnification and minification filters: with one level sampled and the
-    // same filter both ways a bias changes no texel (xscreensaver lament: 0.25 under GL_NEAREST / GL_NEAREST).
-    // lampa's samplers carry no bias, so any other case is refused.
-    if (o.lodBias != 0 && (mipmapped || sampler.min != sampler.mag))
-        fail(call, which + ": GL_TEXTURE_LOD_BIAS " + std::to_string(o.lodBias) +
-                       " with a mipmap filter or different minification and magnification filters: not supported yet");
+    if (o.maxAnisotropy > 1)
+        fail(call, which + ": GL_TEXTURE_MAX_ANISOTROPY_EXT " + std::to_string(o.maxAnisotropy) + ": not supported yet");
+    // GL_TEXTURE_LOD_BIAS shifts lambda (GL 2.1 section 3.8.8 with GL 1.4's bias): the sampler carries it
+    // (LAMPA_fixed_function 1.2 sampler lodBias; both renderers' samplers apply Mesa's clamp and 1/256 floor).
+    sampler.lodBias = o.lodBias;
     const bool linear = sampler.mag == TexFilter::Linear || sampler.min == TexFilter::Linear;
     if (linear && (o.wrapS == TexWrap::Clamp || o.wrapT == TexWrap::Clamp))
         fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
@@ -385,13 +395,14 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
     if (!mipmapped) {
         t->levels.push_back(std::move(level0));
     } else {
-        // lampa's renderers take level 0 and build the others with a 2x2 box filter (engine/gl/texture.h);
-        // the program's own levels are reproduced only where they are exactly those.
-        t->levels = buildMipLevels(std::move(level0));
-        for (size_t i = 1; i < t->levels.size(); ++i)
-            if (t->levels[i].pixels != o.levels[int(i)].rgba)
-                fail(call, which + " level " + std::to_string(i) +
-                               " differs from lampa's 2x2 box filter of level 0: explicit mip levels: not supported");
+        // Every level as the program uploaded it (the loop above checked the chain's sizes and formats); the
+        // exporter writes them as LAMPA_fixed_function 1.2 texture "levels" where they are not lampa's 2x2
+        // box filter of level 0.
+        t->levels.push_back(std::move(level0));
+        for (int i = 1; o.levels.count(i) != 0 && (t->levels.back().width > 1 || t->levels.back().height > 1); ++i) {
+            const TexImage& l = o.levels.at(i);
+            t->levels.push_back(TexLevel{l.width, l.height, l.rgba});
+        }
     }
     o.built = t;
     return t;
@@ -418,8 +429,9 @@ void GlTextures::restoreTextureBit(const Saved& s) {
     enabled_ = s.enabled;
     bound_ = s.bound;
     Object& o = bound();
-    o.lodBias = s.lodBias;
-    if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT) {
+    if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT ||
+        o.lodBias != s.lodBias) {
+        o.lodBias = s.lodBias;
         o.minFilter = s.minFilter;
         o.magFilter = s.magFilter;
         o.wrapS = s.wrapS;

@@ -86,7 +86,8 @@ private:
         TexMinFilter minFilter = TexMinFilter::NearestMipmapLinear;
         TexFilter magFilter = TexFilter::Linear;
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
-        float lodBias = 0;  // GL 1.4 GL_TEXTURE_LOD_BIAS (forDraw: only where it cannot change a texel)
+        float lodBias = 0;  // GL 1.4 GL_TEXTURE_LOD_BIAS (the draw's sampler carries it)
+        float maxAnisotropy = 1;  // GL_TEXTURE_MAX_ANISOTROPY_EXT (forDraw refuses more than 1)
         std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;

@@ -49,6 +49,11 @@ void applyLightExtension(const std::string& file, const std::string& where, cons
 std::optional<ShadeModel> parseMaterialShadeModel(const std::string& file, const std::string& where, const nlohmann::json& ext);
 // 1.1: cameras[i].extensions.LAMPA_fixed_function (projectionMatrix: 16 numbers, column-major) onto the camera.
 void applyCameraExtension(const std::string& file, const std::string& where, const nlohmann::json& ext, Camera& camera);
+// 1.2: textures[i].extensions.LAMPA_fixed_function.levels: the image indices of mip levels 1.. (each in
+// [0, imageCount)); empty when absent.
+std::vector<int> textureLevels(const std::string& file, const std::string& where, const nlohmann::json& ext, int imageCount);
+// 1.2: samplers[i].extensions.LAMPA_fixed_function (lodBias: GL_TEXTURE_LOD_BIAS, in [-16, 16]) onto the sampler.
+void applySamplerExtension(const std::string& file, const std::string& where, const nlohmann::json& ext, TexSampler& sampler);
 GlMaterial parseMaterialExtension(const std::string& file, const std::string& where, const nlohmann::json& ext);
 
 // KHR_materials_unlit on materials[i] (its JSON): the material is drawn with GL_LIGHTING off (rule U1).

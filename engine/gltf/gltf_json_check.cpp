@@ -80,6 +80,7 @@ std::string objectKind(const std::string& path) {
         {std::regex("^materials\\[\\d+\\]$"), "material"},
         {std::regex("^cameras\\[\\d+\\]$"), "camera"},
         {std::regex("^textures\\[\\d+\\]$"), "texture"},
+        {std::regex("^samplers\\[\\d+\\]$"), "sampler"},
         {std::regex("^accessors\\[\\d+\\]$"), "accessor"},
         {std::regex("^buffers\\[\\d+\\]$"), "buffer"},
         {std::regex("^bufferViews\\[\\d+\\]$"), "bufferView"},
@@ -98,7 +99,8 @@ std::string objectKind(const std::string& path) {
 bool extensionAllowedOn(const std::string& ext, const std::string& kind) {
     if (ext == "KHR_lights_punctual") return kind == "root" || kind == "node";
     if (ext == "LAMPA_fixed_function")
-        return kind == "scene" || kind == "material" || kind == "khrLight" || kind == "camera" || kind == "node";
+        return kind == "scene" || kind == "material" || kind == "khrLight" || kind == "camera" || kind == "node" ||
+               kind == "texture" || kind == "sampler";  // 1.2: texture levels, sampler lodBias
     if (ext == "KHR_mesh_quantization") return false;  // declares formats only; it has no extension objects
     if (ext == "KHR_texture_transform") return kind == "textureInfo";
     if (ext == "KHR_materials_variants") return kind == "root" || kind == "primitive";

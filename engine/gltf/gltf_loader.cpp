@@ -90,7 +90,7 @@ public:
     Converter(const gltf::SceneFile& file, const json& doc, const tinygltf::Model& model, const LoadOptions& options,
               const std::map<int, std::vector<unsigned char>>& dataImages)
         : path_(file.path), doc_(doc), model_(model), options_(options),
-          budget_{options.limits.maxVertices, options.limits.maxIndices}, textures_(file, model, dataImages, options.limits) {}
+          budget_{options.limits.maxVertices, options.limits.maxIndices}, textures_(file, doc, model, dataImages, options.limits) {}
 
     Scene run() {
         scene_.sourcePath = path_;

@@ -97,8 +97,45 @@ Texture TextureDecoder::decode(int textureIndex) {
         if (!samplerFromGl(s.magFilter < 0 ? 0 : s.magFilter, s.minFilter < 0 ? 0 : s.minFilter, s.wrapS, s.wrapT,
                            out.sampler))
             throw InputError(file_.path + ": samplers[" + std::to_string(t.sampler) + "]: a filter or wrap value glTF does not allow");
+        if (const nlohmann::json* ext = lampaExtension(doc_.at("samplers").at(size_t(t.sampler))))
+            applySamplerExtension(file_.path, "samplers[" + std::to_string(t.sampler) + "].extensions.LAMPA_fixed_function",
+                                  *ext, out.sampler);
     }
-    const std::vector<unsigned char> bytes = imageBytes(t.source, where);
+    // LAMPA_fixed_function 1.2 texture "levels": the images of levels 1.. as the program uploaded them, in
+    // place of lampa's 2x2 box filter of level 0 (both renderers then upload these very texels).
+    const std::string extWhere = "textures[" + std::to_string(textureIndex) + "].extensions.LAMPA_fixed_function";
+    const nlohmann::json* ext = lampaExtension(doc_.at("textures").at(size_t(textureIndex)));
+    const std::vector<int> levelImages = ext ? textureLevels(file_.path, extWhere, *ext, int(m_.images.size())) : std::vector<int>{};
+    if (!levelImages.empty() && !out.sampler.mipmapped)
+        throw InputError(file_.path + ": " + extWhere + ".levels: given for a sampler without a mipmap filter");
+    TexLevel base = decodeImage(t.source, where, out.sampler.mipmapped && levelImages.empty());
+    if (!out.sampler.mipmapped) {
+        out.levels.push_back(std::move(base));
+    } else if (levelImages.empty()) {
+        out.levels = buildMipLevels(std::move(base));
+    } else {
+        out.levels.push_back(std::move(base));
+        for (size_t i = 0; i < levelImages.size(); ++i) {
+            const TexLevel& above = out.levels.back();
+            const uint32_t w = std::max(1u, above.width / 2), h = std::max(1u, above.height / 2);
+            if (above.width == 1 && above.height == 1)
+                throw InputError(file_.path + ": " + extWhere + ".levels: more levels than the chain down to 1x1 has");
+            const std::string lw = "images[" + std::to_string(levelImages[i]) + "]";
+            TexLevel l = decodeImage(levelImages[i], file_.path + ": " + lw, false);
+            if (l.width != w || l.height != h)
+                throw InputError(file_.path + ": " + extWhere + ".levels[" + std::to_string(i) + "]: " + lw + " is " +
+                                 std::to_string(l.width) + "x" + std::to_string(l.height) + ", level " +
+                                 std::to_string(i + 1) + " must be " + std::to_string(w) + "x" + std::to_string(h));
+            out.levels.push_back(std::move(l));
+        }
+        if (out.levels.back().width != 1 || out.levels.back().height != 1)
+            throw InputError(file_.path + ": " + extWhere + ".levels: the chain stops above 1x1 (GL needs every level for a mipmap filter)");
+    }
+    return out;
+}
+
+TexLevel TextureDecoder::decodeImage(int imageIndex, const std::string& where, bool withChain) {
+    const std::vector<unsigned char> bytes = imageBytes(imageIndex, where);
     if (bytes.empty() || bytes.size() > size_t(INT_MAX)) throw InputError(where + ": image data is empty or too large");
     int w = 0, h = 0, comp = 0;
     if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp))
@@ -109,7 +146,7 @@ Texture TextureDecoder::decode(int textureIndex) {
     if (const std::string why = dataTooSmall(bytes, w, h); !why.empty())
         throw InputError(where + ": the header claims " + std::to_string(w) + "x" + std::to_string(h) + ": " + why);
     // RGBA8 with a full mip chain is below 4/3 of the base level; checked before decoding.
-    const uint64_t need = uint64_t(w) * uint64_t(h) * 4 * (out.sampler.mipmapped ? 4 : 3) / 3;
+    const uint64_t need = uint64_t(w) * uint64_t(h) * 4 * (withChain ? 4 : 3) / 3;
     if (need > limits_.maxTextureBytes - std::min(bytes_, limits_.maxTextureBytes))
         throw InputError(where + ": decoded textures would exceed the limit of " + std::to_string(limits_.maxTextureBytes) + " bytes " + limitHint(&LoadLimits::maxTextureBytes));
     int dw = 0, dh = 0;
@@ -117,15 +154,12 @@ Texture TextureDecoder::decode(int textureIndex) {
         stbi_load_from_memory(bytes.data(), int(bytes.size()), &dw, &dh, &comp, 4), &stbi_image_free);
     if (!px) throw InputError(where + ": cannot decode the image (" + std::string(stbi_failure_reason()) + ")");
     if (dw != w || dh != h) throw InputError(where + ": decoded size differs from the header's");
-    TexLevel base;
-    base.width = uint32_t(w);
-    base.height = uint32_t(h);
-    base.pixels.assign(px.get(), px.get() + size_t(w) * size_t(h) * 4);
-    px.reset();
-    if (out.sampler.mipmapped) out.levels = buildMipLevels(std::move(base));
-    else out.levels.push_back(std::move(base));
+    TexLevel level;
+    level.width = uint32_t(w);
+    level.height = uint32_t(h);
+    level.pixels.assign(px.get(), px.get() + size_t(w) * size_t(h) * 4);
     bytes_ += need;
-    return out;
+    return level;
 }
 
 }  // namespace lampa::gltf

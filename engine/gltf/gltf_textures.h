@@ -21,9 +21,10 @@ namespace lampa::gltf {
 class TextureDecoder {
 public:
     // dataImages: the bytes of data-uri images (index -> bytes), captured by the loader's image callback.
-    TextureDecoder(const SceneFile& file, const tinygltf::Model& model,
+    // doc: the file's JSON (for the samplers' LAMPA_fixed_function extension).
+    TextureDecoder(const SceneFile& file, const nlohmann::json& doc, const tinygltf::Model& model,
                    const std::map<int, std::vector<unsigned char>>& dataImages, const LoadLimits& limits)
-        : file_(file), m_(model), data_(dataImages), limits_(limits) {}
+        : file_(file), doc_(doc), m_(model), data_(dataImages), limits_(limits) {}
 
     // Material `material`'s baseColorTexture: its Scene::textures index (-1: none), the TEXCOORD_n set it
     // reads (its texCoord, or KHR_texture_transform's texCoord) and KHR_texture_transform's GL_TEXTURE
@@ -38,9 +39,13 @@ public:
 
 private:
     Texture decode(int textureIndex);
+    // One image as an RGBA8 level, its bytes counted against the texture budget (withChain: with the 1/3 more
+    // that lampa's mip levels built from it take).
+    TexLevel decodeImage(int imageIndex, const std::string& where, bool withChain);
     std::vector<unsigned char> imageBytes(int imageIndex, const std::string& where) const;
 
     const SceneFile& file_;
+    const nlohmann::json& doc_;
     const tinygltf::Model& m_;
     const std::map<int, std::vector<unsigned char>>& data_;
     const LoadLimits& limits_;

@@ -428,6 +428,29 @@ void applyCameraExtension(const std::string& file, const std::string& w, const j
     if (v.contains("projectionMatrix")) camera.projection = parseMatrix(c, w + ".projectionMatrix", v["projectionMatrix"]);
 }
 
+std::vector<int> textureLevels(const std::string& file, const std::string& w, const json& v, int imageCount) {
+    const Ctx c{file};
+    c.fields(w, v, {"levels"});
+    std::vector<int> out;
+    if (!v.contains("levels")) return out;
+    const json& l = v["levels"];
+    // At most 15 levels below level 0 (a 16384-texel side, Mesa's limit, halves 14 times to 1).
+    if (!l.is_array() || l.empty() || l.size() > 15) c.fail(w + ".levels", "must be an array of 1 to 15 image indices");
+    for (size_t i = 0; i < l.size(); ++i) out.push_back(c.integer(l[i], w + ".levels[" + std::to_string(i) + "]", 0, imageCount - 1));
+    return out;
+}
+
+void applySamplerExtension(const std::string& file, const std::string& w, const json& v, TexSampler& sampler) {
+    const Ctx c{file};
+    c.fields(w, v, {"lodBias"});
+    if (v.contains("lodBias")) {
+        const float b = c.number(v["lodBias"], w + ".lodBias");
+        // Mesa clamps the bias to [-16, 16] (texture.h samplerLodBias): a value past it says something else.
+        if (!(b >= -16 && b <= 16)) c.fail(w + ".lodBias", "must be in [-16, 16] (GL_TEXTURE_LOD_BIAS as llvmpipe applies it)");
+        sampler.lodBias = b;
+    }
+}
+
 std::optional<ShadeModel> parseMaterialShadeModel(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     if (!v.is_object() || !v.contains("shadeModel")) return std::nullopt;

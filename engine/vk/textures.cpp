@@ -113,7 +113,7 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
                             .addressModeU = toVk(s.wrapS),
                             .addressModeV = toVk(s.wrapT),
                             .addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT,
-                            .mipLodBias = 0.0f,
+                            .mipLodBias = samplerLodBias(s),  // GL_TEXTURE_LOD_BIAS as Mesa hands it on
                             .anisotropyEnable = VK_FALSE,
                             .maxAnisotropy = 1.0f,
                             .compareEnable = VK_FALSE,

@@ -3,15 +3,18 @@
  * alignment 4 and 1, row length and skips; nearest and linear filters, GL_REPEAT, GL_CLAMP (nearest),
  * GL_CLAMP_TO_EDGE and GL_MIRRORED_REPEAT; a gluBuild2DMipmaps texture drawn minified; a glTexImage2D compiled
  * into a display list; a deleted name bound again (no image: GL draws untextured); every glTexCoord form.
- * Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
+ * Mip levels of the program's own that are not a 2x2 box filter (each level its own pattern), sampled
+ * trilinearly with GL_TEXTURE_LOD_BIAS 0.6 and -0.8; GL_TEXTURE_MAX_ANISOTROPY_EXT on the default texture,
+ * which is never drawn with an image. Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
  * GL_CLAMP texture magnified with GL_LINEAR (blends the border colour in: refused). */
 #include <string.h>
 
 #include <GL/glu.h>
+#include <GL/glext.h>
 
 #include "trace_glx.h"
 
-enum { kTextures = 7 };
+enum { kTextures = 8 };
 static GLuint tex[kTextures];
 static GLuint list;
 static int lit, clampLinear;
@@ -86,7 +89,18 @@ static void define(void) {
     params(GL_NEAREST, GL_NEAREST, GL_REPEAT, GL_REPEAT);
     glEndList();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    /* 7: RGB 16x8 with every level uploaded by hand, none the box filter of the one above. */
+    glBindTexture(GL_TEXTURE_2D, tex[7]);
+    for (int level = 0, w = 16, h = 8; w > 0 || h > 0; ++level, w /= 2, h /= 2) {
+        const int lw = w > 0 ? w : 1, lh = h > 0 ? h : 1;
+        fill(buf, lw, lh, 3, 4, 0, 0, 0, 7 + 5 * level);
+        glTexImage2D(GL_TEXTURE_2D, level, GL_RGB, lw, lh, 0, GL_RGB, GL_UNSIGNED_BYTE, buf);
+        if (lw == 1 && lh == 1) break;
+    }
+    params(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.6f);
     glBindTexture(GL_TEXTURE_2D, 0);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 4.0f);  /* the default texture: no image */
 }
 
 /* A quad at (x, y) of size w x h with texture coordinates s0..s1, t0..t1 (glTexCoord2f), a colour per corner. */
@@ -177,6 +191,17 @@ static void draw(int frame, int argc, char** argv) {
     quad(190, 140, 30, 30, 0, 0, 1, 1);
     glBindTexture(GL_TEXTURE_2D, tex[0]);
     quad(230, 140, 40, 40, 0, 0, 1, 1);
+    glBindTexture(GL_TEXTURE_2D, tex[7]);  /* its own levels, biased: minified, tilted */
+    quad(10, 200, 60, 30, 0, 0, 9, 5);
+    glPushMatrix();
+    glTranslatef(120, 215, 0);
+    glRotatef(20, 0, 0, 1);
+    glScalef(1.0f, 0.3f, 1.0f);
+    quad(-40, -40, 80, 80, 0, 0, 11, 6);
+    glPopMatrix();
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.8f);  /* for the next quad and the next frame's */
+    quad(170, 195, 40, 40, 0, 0, 6, 3);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.6f);
     glDisable(GL_TEXTURE_2D);
     quad(280, 140, 30, 30, 0, 0, 1, 1);
 }

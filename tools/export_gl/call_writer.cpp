@@ -387,6 +387,9 @@ void CallWriter::TexParameteri(GLenum target, GLenum pname, GLint param) {
     line("glTexParameteri(" + enumName(target) + ", " + enumName(pname) + ", " +
          (isEnum ? enumName(GLenum(param)) : std::to_string(param)) + ");");
 }
+void CallWriter::TexParameterf(GLenum target, GLenum pname, GLfloat param) {
+    line("glTexParameterf(" + enumName(target) + ", " + enumName(pname) + ", " + num(param) + ");");
+}
 void CallWriter::TexEnvi(GLenum target, GLenum pname, GLint param) {
     line("glTexEnvi(" + enumName(target) + ", " + enumName(pname) + ", " + enumName(GLenum(param)) + ");");
 }

@@ -94,6 +94,7 @@ public:
     void TexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height, GLint border,
                     GLenum format, GLenum type, const void* pixels);
     void TexParameteri(GLenum target, GLenum pname, GLint param);
+    void TexParameterf(GLenum target, GLenum pname, GLfloat param);
     void TexEnvi(GLenum target, GLenum pname, GLint param);
     // checkGl (reference/gl_api.h): the program's check_gl("what").
     void check(const char* what);
