@@ -713,8 +713,14 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // compile_vertex_list, vbo_loopback_vertex_list). Measured: trace_arrays lists, list 4's quads (the list
     // split there is off in 1,274 pixels).
     const bool immediate = executingLists_.empty();
-    d.indices = drawIndices(mode, uint32_t(vertices_.size()),
-                            immediate && !indexed && state_.lighting.shadeModel == ShadeModel::Smooth);
+    const bool immediateSmooth = immediate && !indexed && state_.lighting.shadeModel == ShadeModel::Smooth;
+    std::vector<bool> clippedSegments;
+    if (immediateSmooth && mode == PrimitiveMode::Quads) {
+        std::vector<glm::vec3> positions(vertices_.size());
+        for (size_t i = 0; i < vertices_.size(); ++i) positions[i] = vertices_[i].position;
+        clippedSegments = quadSegmentsClipped(positions, modelview_.back(), projection_.back());
+    }
+    d.indices = drawIndices(mode, uint32_t(vertices_.size()), immediateSmooth, clippedSegments);
     if (d.indices.empty()) return;  // nothing drawn
     if (!collecting_ || !rendering_) {  // an earlier frame's draw (collect()), or one in GL_SELECT / GL_FEEDBACK: no pixel
         vertices_.clear();

@@ -13,8 +13,9 @@ bool isLineOrPoint(PrimitiveMode mode) {
            mode == PrimitiveMode::LineLoop;
 }
 
-std::vector<uint32_t> drawIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth) {
-    if (!isLineOrPoint(mode)) return triangleIndices(mode, count, immediateSmooth);
+std::vector<uint32_t> drawIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth,
+                                  const std::vector<bool>& clippedSegments) {
+    if (!isLineOrPoint(mode)) return triangleIndices(mode, count, immediateSmooth, clippedSegments);
     uint32_t n = count;
     if (mode == PrimitiveMode::Lines) n = count / 2 * 2;
     else if (mode != PrimitiveMode::Points && count < 2) n = 0;
@@ -34,7 +35,22 @@ void quad(std::vector<uint32_t>& out, uint32_t a, uint32_t b, uint32_t c, uint32
 
 }  // namespace
 
-std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth) {
+std::vector<bool> quadSegmentsClipped(const std::vector<glm::vec3>& positions, mesa::Matrix modelview,
+                                      mesa::Matrix projection) {
+    const mesa::Matrix mvp = mesa::modelProject(projection, modelview);
+    std::vector<bool> out((positions.size() + kQuadSegment - 1) / kQuadSegment, false);
+    for (size_t i = 0; i < positions.size(); ++i) {
+        const float p[4] = {positions[i].x, positions[i].y, positions[i].z, 1.0f};
+        float c[4];
+        mesa::transformPoint(c, mvp.m, p);
+        if (!(c[0] >= -c[3] && c[0] <= c[3] && c[1] >= -c[3] && c[1] <= c[3] && c[2] >= -c[3] && c[2] <= c[3]))
+            out[i / kQuadSegment] = true;
+    }
+    return out;
+}
+
+std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth,
+                                      const std::vector<bool>& clippedSegments) {
     std::vector<uint32_t> out;
     switch (mode) {
         // Triangles, strips and fans: the same rules as glTF's modes of the same numbers (gltf/gltf_primitive).
@@ -47,9 +63,16 @@ std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool i
             // (measured, trace_primitives.c row 2: (a, b, d), (b, c, d) is off in 1,475 pixels, (a, b, c),
             // (c, d, a) in 1); glDrawArrays the same (trace_arrays.c rows 0 and 3); in display lists (Mesa
             // compiles quads to triangles), in glDrawElements (trace_arrays.c row 2: (a, b, c), (a, c, d) is off
-            // in 1,279 pixels) and under GL_FLAT the split above is exact.
+            // in 1,279 pixels) and under GL_FLAT the split above is exact. Immediate smooth quads take the split
+            // above too in each run of 4096 vertices (from the primitive's first) that holds a vertex outside
+            // the view volume: Mesa's draw module shades a draw in such runs and sends a run that needs clipping
+            // through its pipeline, which splits quads as above (measured on OSMesa with 24 x 24 and 48 x 48
+            // grids of lit specular quads crossing the window's edge: each run follows its own clipping, one
+            // vertex 3 pixels outside suffices; trace_matrices flags: 1,313 pixels off before).
             for (uint32_t i = 0; i + 3 < count; i += 4) {
-                if (immediateSmooth) out.insert(out.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
+                const size_t segment = i / kQuadSegment;
+                const bool clipped = segment < clippedSegments.size() && clippedSegments[segment];
+                if (immediateSmooth && !clipped) out.insert(out.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
                 else quad(out, i, i + 1, i + 2, i + 3);
             }
             return out;

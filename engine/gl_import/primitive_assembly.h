@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "gl/gl_enums.h"
+#include "gl/mesa_math.h"
 
 namespace lampa::gl_import {
 
@@ -27,11 +30,21 @@ bool isLineOrPoint(PrimitiveMode mode);
 // Indices into the glBegin vertex sequence (count vertices), three per triangle, provoking vertex last.
 // Incomplete trailing primitives are dropped, as GL drops them.
 // immediateSmooth: a GL_QUADS glBegin/glEnd or glDrawArrays executed outside display lists under GL_SMOOTH,
-// which Mesa splits differently from quads in lists, quads of glDrawElements, or quads under GL_FLAT.
-std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth = false);
+// which Mesa splits differently from quads in lists, quads of glDrawElements, or quads under GL_FLAT, except
+// in the runs of kQuadSegment vertices that clipping reaches: clippedSegments[i] says whether a vertex of
+// vertices i * kQuadSegment .. (i + 1) * kQuadSegment - 1 is outside the view volume (quadSegmentsClipped).
+inline constexpr uint32_t kQuadSegment = 4096;
+std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth = false,
+                                      const std::vector<bool>& clippedSegments = {});
 // The indices a draw of `count` vertices exports: a line or point mode's vertex sequence as glTF's mode of the
 // same number reads it (GL_LINES trimmed to pairs; a strip or loop of fewer than 2 vertices draws nothing), a
 // polygon mode's triangleIndices.
-std::vector<uint32_t> drawIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth = false);
+std::vector<uint32_t> drawIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth = false,
+                                  const std::vector<bool>& clippedSegments = {});
+// Per run of kQuadSegment vertices, whether one of `positions` (object space, w = 1) is outside the view
+// volume of `modelview` and `projection` (-w <= x, y, z <= w in clip coordinates, as Mesa's draw module tests
+// each vertex it shades).
+std::vector<bool> quadSegmentsClipped(const std::vector<glm::vec3>& positions, mesa::Matrix modelview,
+                                      mesa::Matrix projection);
 
 }  // namespace lampa::gl_import

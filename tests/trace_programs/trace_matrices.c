@@ -1,8 +1,13 @@
 /* The matrix stacks: glLoadMatrix f and d, glMultMatrix f and d, push/pop, translate/rotate/scale f and d,
  * the projection from glOrtho then multiplied by a glMultMatrixd, lit quads whose normals the matrices turn.
  * `trace_matrices mirrored`: quads under mirrored modelviews (negative determinant) and not, with two-sided
- * lighting, then with back faces culled under glFrontFace GL_CCW and GL_CW (GL judges facing in the window). */
+ * lighting, then with back faces culled under glFrontFace GL_CCW and GL_CW (GL judges facing in the window).
+ * `trace_matrices clipped`: lit, normalised, specular grids of immediate GL_QUADS, some across the window's
+ * left and right edges, one inside it, and grids tilted through the near and far planes: Mesa splits the quads
+ * of a run of vertices that needs clipping along the other diagonal. */
 #include "trace_glx.h"
+
+#include <math.h>
 
 static void quad(void) {
     glBegin(GL_QUADS);
@@ -48,7 +53,60 @@ static void drawMirrored(int frame) {
     at(280, 160); glScalef(1.0f, -1.0f, 1.0f); quad();    /* mirrored, front faces culled: drawn, back lit */
 }
 
+/* An n x n grid of 2-unit quads from (-24, -24), a unit normal per vertex swept over a hemisphere. */
+static void grid(int n) {
+    glBegin(GL_QUADS);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const int c[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+            for (int k = 0; k < 4; ++k) {
+                const float u = (float)c[k][0] / (float)n - 0.5f, v = (float)c[k][1] / (float)n - 0.5f;
+                const float nx = 1.3f * u, ny = 1.1f * v, nz = 0.6f, l = sqrtf(nx * nx + ny * ny + nz * nz);
+                glNormal3f(nx / l, ny / l, nz / l);
+                glVertex3f(2.0f * (float)c[k][0] - 24.0f, 2.0f * (float)c[k][1] - 24.0f, 0.0f);
+            }
+        }
+    glEnd();
+}
+
+static void drawClipped(int frame) {
+    static const GLfloat pos[4] = {-0.3f, 0.4f, 1.0f, 0.0f};
+    static const GLfloat spec[4] = {1, 1, 1, 1}, diffuse[4] = {0.7f, 0.45f, 0.2f, 1};
+    trace_frame_start();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, spec);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
+    glMaterialf(GL_FRONT, GL_SHININESS, 60.0f);
+    for (int k = 0; k < 6; ++k) {  /* the first and last across the window's left and right edges */
+        glLoadIdentity();
+        glTranslatef(30.0f + 52.0f * (float)k, 170.0f, 0.0f);
+        glScalef(1.16f + 0.01f * (float)k, 1.16f + 0.01f * (float)k, 1.0f);
+        glRotatef(103.0f + 17.0f * (float)k + (float)frame, 0.0f, 0.0f, 1.0f);
+        grid(24);
+    }
+    glLoadIdentity();  /* inside the window: the other split */
+    glTranslatef(50.0f + 0.1f * (float)frame, 70.0f, 0.0f);
+    glScalef(0.9f, 0.9f, 1.0f);
+    glRotatef(52.0f, 0.0f, 0.0f, 1.0f);
+    grid(24);
+    for (int k = 0; k < 2; ++k) {  /* tilted through the near and far planes of glOrtho(..., -10, 10) */
+        glLoadIdentity();
+        glTranslatef(150.0f + 120.0f * (float)k, 60.0f, 0.0f);
+        glRotatef(70.0f + 5.0f * (float)k, 1.0f, 0.2f, 0.0f);
+        glScalef(0.8f, 0.8f, 0.8f);
+        grid(24);
+    }
+}
+
 static void draw(int frame, int argc, char** argv) {
+    if (argc > 1 && argv[1][0] == 'c') {
+        drawClipped(frame);
+        return;
+    }
     if (argc > 1 && argv[1][0] == 'm') {
         drawMirrored(frame);
         return;
