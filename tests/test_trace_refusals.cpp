@@ -3,6 +3,7 @@
 // blocks that replaced the refusal of state changed between draws.
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <string>
 #include <variant>
@@ -260,6 +261,20 @@ TEST_F(TraceRefusals, LodBiasIsTheSamplersAndAnisotropyIsRefusedWhereDrawn) {
     const uint64_t end = a.next();
     a.call("glEnd");
     expectRefused(a, "call " + std::to_string(end) + " glEnd: texture 0: GL_TEXTURE_MAX_ANISOTROPY_EXT 4.000000: not supported yet");
+}
+
+// A textured draw with a texture coordinate that is not a finite number is refused at the draw (it reached the
+// exported glTF before, which the loader then refused: xscreensaver splitflap).
+TEST_F(TraceRefusals, NonFiniteTextureCoordinatesOfATexturedDraw) {
+    SyntheticTrace t;
+    t.start();
+    texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+    t.call("glEnable", {kTexture2D}).call("glBegin", {kTriangles});
+    t.call("glTexCoord2f", {std::numeric_limits<double>::infinity(), 0.0}).call("glVertex2f", {0.0, 0.0});
+    t.call("glVertex2f", {0.5, 0.0}).call("glVertex2f", {0.0, 0.5});
+    const uint64_t end = t.next();
+    t.call("glEnd");
+    expectRefused(t, "call " + std::to_string(end) + " glEnd: a texture coordinate that is not a finite number: not supported");
 }
 
 // Mip levels other than lampa's box filter of level 0 are the program's own: LAMPA_fixed_function 1.2 texture

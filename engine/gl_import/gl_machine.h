@@ -219,6 +219,7 @@ private:
     void onDeleteLists(const Context& c);
     void onClear(const Context& c);
     void pendClear(const trace::Call& call, const ClearState& next);
+    std::shared_ptr<const Texture> texturedDraw(const trace::Call& call, const std::vector<ImportVertex>& vertices);
     void onClearColor(const Context& c);
     void onClearDepth(const Context& c);
     void onDrawBuffer(const Context& c);

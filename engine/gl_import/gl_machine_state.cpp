@@ -632,6 +632,17 @@ PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode m
     return shown;
 }
 
+// What a draw samples (GlTextures::forDraw); a textured draw's coordinates must be finite (glTF's accessors
+// hold finite numbers; a NaN or infinite coordinate samples no texel lampa can name: xscreensaver splitflap).
+std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, const std::vector<ImportVertex>& vertices) {
+    std::shared_ptr<const Texture> t = textures_.forDraw(call, texture_.back());
+    if (t)
+        for (const ImportVertex& v : vertices)
+            if (!std::isfinite(v.texCoord.x) || !std::isfinite(v.texCoord.y))
+                fail(call, "a texture coordinate that is not a finite number: not supported");
+    return t;
+}
+
 bool GlMachine::perVertexMaterial(ImportedDraw& d) const {
     if (state_.lighting.colorMaterial.enabled) return false;  // glMaterial of tracked channels is ignored: not modelled
     // The versions the vertices use, and which (face, channel) differs from the first one's.
@@ -852,7 +863,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if (beginMaterials_.size() == 1) {
         countDraw(call);
         countVertices(call, d.vertices.size());
-        d.texture = textures_.forDraw(call, texture_.back());
+        d.texture = texturedDraw(call, d.vertices);
         d.clear = std::exchange(pendingClear_, std::nullopt);
         stencilDrawn_ = stencilDrawn_ || d.gl.stencil.test;
         frame_.draws.push_back(std::move(d));
@@ -864,7 +875,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // triangles use, in order of first use (a triangle keeps its vertex order, so its provoking vertex).
     // Checked over every triangle before any part is recorded, so that a refusal (skipped under
     // --skip-unsupported) leaves no part of the draw behind.
-    d.texture = textures_.forDraw(call, texture_.back());
+    d.texture = texturedDraw(call, d.vertices);
     const std::vector<uint32_t> all = std::move(d.indices);
     const std::vector<ImportVertex> vertices = std::move(d.vertices);
     d.indices.clear();
