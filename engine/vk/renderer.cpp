@@ -250,10 +250,11 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             const VkRect2D clearBox = d.clear && d.clear->scissor ? windowRect(*d.clear->scissor, t.extent)
                                                                    : VkRect2D{{0, 0}, t.extent};
             if (d.clear && clearBox.extent.width > 0) {
-                // glClear before this draw, after its dynamic state is set (GL 2.1 section 4.2.3: within the scissor box when the test is on; an
-                // empty box clears nothing): lavapipe clears with the packing llvmpipe's glClear uses
-                // (util_pack_color), as the frame's first clear. Vulkan's clears ignore write masks: a buffer
-                // cleared under glColorMask or a partial glStencilMask is the masked clear's quad instead.
+                // glClear before this draw, after its dynamic state is set (GL 2.1 section 4.2.3: within the
+                // scissor box when the test is on; an empty box clears nothing): lavapipe clears with the packing
+                // llvmpipe's glClear uses (util_pack_color), as the frame's first clear. Vulkan's clears ignore
+                // write masks: a buffer cleared under glColorMask or a partial glStencilMask is the masked
+                // clear's quad instead (clear_pipeline.cpp).
                 const ClearState& c = *d.clear;
                 const bool quadColor = c.color && c.colorMask != kAllChannels;
                 const bool quadStencil = c.stencil && stencil && c.stencilMask != 0xFFu;
