@@ -110,6 +110,9 @@ for p in "${programs[@]}"; do
         rm -f "$trace"
         (cd "$out" && "$with_xvfb" -s 800x600x24 -t $((secs + 60)) timeout -s INT "$secs" \
             apitrace trace "${api[@]}" -o "$p.trace" "$bin" "${args[@]}" > "$p.capture.log" 2>&1)
+        # A hack that outlives its capture (an image grabber's forked child, a hack ignoring SIGINT) would run on
+        # for the rest of the table and slow every later capture: stopped here.
+        pkill -KILL -f "^$bin( |$)" 2>/dev/null || true
         [ -s "$trace" ] || continue
         if "$lampa" trace-info --frames "$trace" > "$out/$p.trace-info.txt" 2>&1; then readable=yes; break; fi
         echo "trace_programs.sh: $p: capture $attempt unreadable ($(tail -n 1 "$out/$p.trace-info.txt")); capturing again" >&2
