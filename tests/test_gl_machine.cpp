@@ -342,6 +342,14 @@ TEST(GlMachineFramebuffer, ChooserListsDecideDepthAndStencil) {
     EXPECT_FALSE(v->stencil);
     v = chosen("glXChooseVisual", {u(0), u(0), f(1.0)});  // not a list: both kept
     EXPECT_TRUE(v->depth && v->stencil);
+    // Alpha bits, from glXChooseVisual only (measured there): GLX_ALPHA_SIZE 0 or absent is none; the other
+    // choosers leave it unknown.
+    constexpr int64_t kAlpha = 11;
+    EXPECT_EQ(chosen("glXChooseVisual", {u(0), u(0), list({kRgba, kDepth, 16, 0})})->alpha, false);
+    EXPECT_EQ(chosen("glXChooseVisual", {u(0), u(0), list({kRgba, kAlpha, 8, 0})})->alpha, true);
+    EXPECT_EQ(chosen("glXChooseVisual", {u(0), u(0), trace::Value{}})->alpha, false);
+    EXPECT_FALSE(chosen("glXChooseFBConfig", {u(0), u(0), list({kAlpha, 8, 0}), u(0)})->alpha.has_value());
+    EXPECT_FALSE(chosen("eglChooseConfig", {u(0), list({kEglDepth, 8, kEglNone}), u(0), u(1), u(0)})->alpha.has_value());
     EXPECT_FALSE(chosen("glXCreateContext", {}));
 
     Machine m;  // no chooser: both buffers

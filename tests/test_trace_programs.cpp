@@ -219,7 +219,8 @@ TEST(TracePrograms, TextureClampWithLinearFilterIsRefusedByName) {
 
 // Client arrays (glDrawArrays, glDrawElements, glDrawRangeElements, glArrayElement; every position, colour and
 // normal type; packed, strided, interleaved, glInterleavedArrays) and glPushAttrib/glPopAttrib.
-// Blending (every factor but the destination-alpha ones, separate factors, the five equations, the blend
+// Blending (every factor, the destination-alpha ones in a window with alpha bits over a backdrop of alpha 0.3:
+// with them replaced as for a window without, 1,904 pixels off; separate factors, the five equations, the blend
 // colour), depth state (test off, all eight functions, glDepthMask) and glColorMask, per draw, as node blocks
 // (LAMPA_fixed_function 1.2).
 TEST(TracePrograms, BlendFactorsEquationsDepthFunctionsAndColorMask) {
@@ -382,7 +383,10 @@ Image readTracePpm(const fs::path& path) {
 // capture runs with it off (LP_PERF=no_rast_linear) and lampa's reference and render are 0 pixels from the
 // program; with it on every differing pixel is 1 off in a channel (33,000 here), and the import warns of it.
 // glretrace's snapshot differs by whole surfaces. With the framebuffer rule off (the tests kept as the program
-// set them), lampa is 25,200 pixels off the program.
+// set them), lampa is 25,200 pixels off the program. Without alpha bits the destination alpha reads 1: Mesa
+// replaces GL_DST_ALPHA by GL_ONE, GL_ONE_MINUS_DST_ALPHA and GL_SRC_ALPHA_SATURATE by GL_ZERO, and so does the
+// importer; without that, over a backdrop of alpha 0.3 (which lampa's buffer stores), 4,080 pixels off. The
+// linear rasterizer blends those quads otherwise (up to 153 off).
 TEST(TracePrograms, NoDepthOrStencilBuffer) {
     LAMPA_REQUIRE_RETRACE();
     const std::string pid = std::to_string(::getpid());
@@ -402,7 +406,8 @@ TEST(TracePrograms, NoDepthOrStencilBuffer) {
     ASSERT_EQ(imp.status, 0) << imp.output;
     for (const char* warning : {"the depth test on in a context without a depth buffer (call 0 glXChooseVisual)",
                                 "the stencil test on in a context without a stencil buffer",
-                                "its 8-bit linear rasterizer"})
+                                "its 8-bit linear rasterizer",
+                                "blending with GL_DST_ALPHA in a context without alpha bits (call 0 glXChooseVisual)"})
         EXPECT_NE(imp.output.find(warning), std::string::npos) << warning << "\n" << imp.output;
     ASSERT_EQ(runLampa("reference '" + scene + "' -o '" + gl + "' --convention gl").status, 0);
     ASSERT_EQ(runLampa("reference '" + scene + "' -o '" + glvk + "' --convention vulkan").status, 0);
@@ -410,10 +415,17 @@ TEST(TracePrograms, NoDepthOrStencilBuffer) {
     const Image ref = readPng(gl);
     EXPECT_EQ(rgbDiffCount(program, ref), 0u) << "reference (gl) vs the program's own pixels: " << gl;
     EXPECT_EQ(readPng(vk).rgba, readPng(glvk).rgba) << "render vs reference (vulkan): " << vk << " " << glvk;
-    // The linear rasterizer's rounding: 1 off at most, in some pixels.
-    int worst = 0;
-    for (size_t i = 0; i < ref.rgba.size(); ++i) worst = std::max(worst, std::abs(int(ref.rgba[i]) - int(programLinear.rgba[i])));
+    // The linear rasterizer's rounding: 1 off at most, in some pixels, below the blended quads (GL y 195 up);
+    // those it blends otherwise (measured: up to 153 off; the destination alpha is not read as 1 there).
+    int worst = 0, worstBlended = 0;
+    for (size_t i = 0; i < ref.rgba.size(); ++i) {
+        const int d = std::abs(int(ref.rgba[i]) - int(programLinear.rgba[i]));
+        const int glY = 239 - int(i / 4 / size_t(ref.width));  // top row first
+        int& w = glY >= 190 ? worstBlended : worst;
+        w = std::max(w, d);
+    }
     EXPECT_EQ(worst, 1) << "reference vs the program with llvmpipe's linear rasterizer";
+    EXPECT_GT(worstBlended, 1) << "the linear rasterizer now blends the destination alpha as 1?";
     const fs::path snapDir = c.dir / "snap";
     fs::create_directories(snapDir);
     const size_t at = imp.output.find("calls up to ");

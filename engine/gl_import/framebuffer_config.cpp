@@ -8,7 +8,7 @@ namespace {
 
 // GLX 1.4 (glx.h) and EGL 1.5 attribute names.
 constexpr int64_t kGlxUseGl = 1, kGlxRgba = 4, kGlxDoubleBuffer = 5, kGlxStereo = 6;
-constexpr int64_t kGlxDepthSize = 12, kGlxStencilSize = 13;
+constexpr int64_t kGlxAlphaSize = 11, kGlxDepthSize = 12, kGlxStencilSize = 13;
 constexpr int64_t kEglDepthSize = 0x3025, kEglStencilSize = 0x3026, kEglNone = 0x3038;
 
 struct Chooser {
@@ -34,8 +34,10 @@ std::optional<FramebufferConfig> chosenConfig(const trace::Call& call) {
     f.chosenBy = "call " + std::to_string(call.no) + " " + call.name();
     if (chooser->listArg >= call.args.size()) return f;
     const trace::Value& list = call.args[chooser->listArg];
+    const bool visual = chooser == &kChoosers[0];
     if (list.kind() == trace::ValueKind::Null) {  // no list: every attribute at its default, sizes 0
         f.depth = f.stencil = false;
+        if (visual) f.alpha = false;
         return f;
     }
     if (list.kind() != trace::ValueKind::Array) return f;
@@ -45,7 +47,7 @@ std::optional<FramebufferConfig> chosenConfig(const trace::Call& call) {
     } catch (const std::bad_variant_access&) {
         return f;  // not numbers: unread, both buffers kept
     }
-    int64_t depth = 0, stencil = 0;
+    int64_t depth = 0, stencil = 0, alpha = 0;
     for (size_t i = 0; i < a.size() && a[i] != chooser->end; ++i) {
         const int64_t name = a[i];
         if (chooser->booleansWithoutValue &&
@@ -55,10 +57,12 @@ std::optional<FramebufferConfig> chosenConfig(const trace::Call& call) {
         const int64_t value = a[++i];
         if (name == chooser->depthSize) depth = value;
         if (name == chooser->stencilSize) stencil = value;
+        if (visual && name == kGlxAlphaSize) alpha = value;
     }
     // GLX_DONT_CARE (-1 as a 32-bit int) and other negative sizes select nothing: taken as a buffer.
     f.depth = depth != 0;
     f.stencil = stencil != 0;
+    if (visual) f.alpha = alpha != 0;
     return f;
 }
 

@@ -737,12 +737,24 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         vertices_.clear();
         return;
     }
-    // The program's framebuffer: its visual's alpha bits are not in the trace, so blending that reads the
-    // destination alpha (GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_SRC_ALPHA_SATURATE) cannot be reproduced yet.
+    // Blending that reads the destination alpha (GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_SRC_ALPHA_SATURATE)
+    // depends on the program's colour buffer: with alpha bits lampa's RGBA8 buffer holds the alpha it wrote; without,
+    // GL reads 1 and Mesa's state tracker replaces the factors (st_atom_blend.c fix_xrgb_alpha, below: the
+    // draw carries the replaced ones). Where the trace does not say which (framebuffer_config.h), refused.
+    bool replaceDstAlpha = false;
     if (const BlendState& b = state_.color.blend; b.enabled)
         for (const BlendFactor f : {b.srcRGB, b.dstRGB, b.srcAlpha, b.dstAlpha})
-            if (f == BlendFactor::DstAlpha || f == BlendFactor::OneMinusDstAlpha || f == BlendFactor::SrcAlphaSaturate)
-                fail(call, "blending with GL_" + std::string(toString(f)) + " (the program's destination alpha): not supported yet");
+            if (f == BlendFactor::DstAlpha || f == BlendFactor::OneMinusDstAlpha || f == BlendFactor::SrcAlphaSaturate) {
+                if (!framebuffer_.alpha)
+                    fail(call, "blending with GL_" + std::string(toString(f)) +
+                                   " (the program's destination alpha; its visual's alpha bits are not in the trace): not supported yet");
+                if (!*framebuffer_.alpha) {
+                    replaceDstAlpha = true;
+                    warn(call, "blending with GL_" + std::string(toString(f)) + " in a context without alpha bits (" +
+                                   framebuffer_.chosenBy + "): the destination alpha reads 1 (GL 2.1 section 4.1.8); "
+                                   "glretrace replays with alpha bits, so its snapshot differs from the program here");
+                }
+            }
     if (!colorCleared_) fail(call, "drawing before the frame cleared its colour buffer: not supported");
     // The depth buffer is read by the depth test only (GL 2.1 section 4.1.6); not cleared in this frame it
     // holds the previous frame's values, which the scene does not have.
@@ -802,6 +814,16 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         fail(call, "the viewport changed between draws of one frame: not supported yet");
     }
     d.gl = s;
+    if (replaceDstAlpha && d.gl.blend) {
+        // st_atom_blend.c fix_xrgb_alpha: the destination alpha is 1, so DST_ALPHA is ONE, ONE_MINUS_DST_ALPHA is
+        // ZERO and SRC_ALPHA_SATURATE (min(As, 1 - Ad)) is ZERO, for all four factors.
+        const auto fix = [](BlendFactor& f) {
+            if (f == BlendFactor::DstAlpha) f = BlendFactor::One;
+            else if (f == BlendFactor::OneMinusDstAlpha || f == BlendFactor::SrcAlphaSaturate) f = BlendFactor::Zero;
+        };
+        BlendState& b = *d.gl.blend;
+        for (BlendFactor* f : {&b.srcRGB, &b.dstRGB, &b.srcAlpha, &b.dstAlpha}) fix(*f);
+    }
     // glLineWidth / glLineStipple and glPointSize for the draws they act on (GL 2.1 sections 3.3, 3.4); other
     // draws keep GL's initial values, so that they need no node block for them.
     if ((linesOrPoints && mode != PrimitiveMode::Points) || polygonMode == PolygonMode::Line) d.gl.line = state_.line;

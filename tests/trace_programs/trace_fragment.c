@@ -1,6 +1,6 @@
 #define GL_GLEXT_PROTOTYPES 1
-/* Per-fragment state: blending with every GL 1.x factor that does not read the destination alpha (the
- * traced visual has no alpha bits), glBlendFuncSeparate, glBlendEquation(Separate) and glBlendColor; the depth
+/* Per-fragment state: blending with every GL 1.x factor, the ones that read the destination alpha over a
+ * backdrop of alpha 0.3 (this mode's visual asks for alpha bits), glBlendFuncSeparate, glBlendEquation(Separate) and glBlendColor; the depth
  * test off, every depth function, glDepthMask(GL_FALSE); glColorMask; translucent, overlapping, lit and unlit
  * quads. `trace_fragment alpha`: the alpha test, each of the eight functions against references 0, 0.25, 0.5
  * (0.5 * 255 is a tie for the 8-bit rounding), 0.6 and 1.5 (glAlphaFunc clamps it to 1), over alpha
@@ -23,8 +23,9 @@
  * `trace_fragment wire`: glPolygonMode GL_LINE of triangles, strips and fans, widths 1 to 3, stippled, smooth,
  * lit, flat, culled (front GL_LINE and back GL_FILL with the back faces culled), depth-tested against a quad;
  * glPolygonMode GL_POINT of strips and fans, sizes 1 to 4, lit, flat, culled, depth-tested. 
- * `trace_fragment nodepth PPM [no-linear]`: a window without depth and stencil buffers, both tests on; frame 2
- * writes its own pixels to PPM; `no-linear`: llvmpipe's linear rasterizer off. */
+ * `trace_fragment nodepth PPM [no-linear]`: a window without depth, stencil and alpha bits, both tests on,
+ * blending with the destination-alpha factors (which read 1); frame 2 writes its own pixels to PPM;
+ * `no-linear`: llvmpipe's linear rasterizer off. */
 #include "trace_glx.h"
 
 #include <math.h>
@@ -143,6 +144,17 @@ static void drawNoDepth(int frame, int argc, char** argv) {
     glStencilFunc(GL_EQUAL, 1, 0xFF);
     quad(200, 20, 80, 60 + 10.0f * frame, -2, 0.8f, 0.3f, 0.8f, 1);
     glDisable(GL_STENCIL_TEST);
+    /* No alpha bits: the destination alpha reads 1 (Mesa replaces the factors), over a backdrop whose alpha
+     * 0.3 is not stored (lampa's RGBA8 buffer stores it: the replaced factors never read it). */
+    quad(8, 193, 160, 34, -1, 0.3f, 0.6f, 0.5f, 0.3f);
+    static const GLenum src[4] = {GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_SRC_ALPHA_SATURATE, GL_SRC_ALPHA};
+    static const GLenum dst[4] = {GL_ONE_MINUS_DST_ALPHA, GL_DST_ALPHA, GL_ONE, GL_DST_ALPHA};
+    glEnable(GL_BLEND);
+    for (int k = 0; k < 4; ++k) {
+        glBlendFunc(src[k], dst[k]);
+        quad(10.0f + 40.0f * (float)k, 195, 34, 30, 0, 0.6f, 0.5f, 0.2f + 0.1f * (float)k, 0.4f);
+    }
+    glDisable(GL_BLEND);
     if (frame == 2 && argc > 2) trace_glx_dump(argv[2]);
 }
 
@@ -501,6 +513,18 @@ static void draw(int frame, int argc, char** argv) {
     }
     glBlendEquationSeparate(GL_FUNC_ADD, GL_MAX);
     quad(170, 160, 60, 20, 1, 0.2f, 0.9f, 0.4f, 0.5f);
+    /* The destination-alpha factors over a backdrop of alpha 0.3 (written with blending off). */
+    static const GLenum kDstAlpha[3] = {GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_SRC_ALPHA_SATURATE};
+    glDisable(GL_BLEND);
+    quad(4, 124, 156, 40, -4, 0.5f, 0.6f, 0.7f, 0.3f);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) {
+            const GLenum other[4] = {GL_ZERO, GL_ONE, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA};
+            glBlendFunc(kDstAlpha[i], other[j]);
+            quad(6 + 38.0f * j, 126 + 12.0f * i, 34, 10, 0, 0.8f, 0.4f + 0.1f * i, 0.3f, 0.45f + 0.04f * frame);
+        }
     glBlendEquation(GL_FUNC_ADD);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     /* Lit and blended: a translucent material. */
@@ -544,6 +568,7 @@ static void draw(int frame, int argc, char** argv) {
 int main(int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') trace_glx_stencil_bits = 8;
     if (argc > 1 && argv[1][0] == 'n') trace_glx_depth_bits = 0;
+    if (argc == 1) trace_glx_alpha_bits = 8;  /* the blend mode reads the destination alpha */
     /* llvmpipe draws simple draws into a window without depth and stencil buffers with its 8-bit linear
      * rasterizer (its own rounding, docs/trace-import.md "Framebuffer"); `no-linear` turns it off. */
     if (argc > 3 && strcmp(argv[3], "no-linear") == 0) setenv("LP_PERF", "no_rast_linear", 1);

@@ -16,6 +16,7 @@
 enum { kTraceWidth = 320, kTraceHeight = 240, kTraceFrames = 3 };
 static int trace_glx_stencil_bits = 0;
 static int trace_glx_depth_bits = 16;
+static int trace_glx_alpha_bits = 0;  /* GLX_ALPHA_SIZE: none unless the program asks (glretrace's window has them) */
 
 /* The program's own pixels of the frame drawn so far (the back buffer), as a binary PPM, top row first: for a
  * framebuffer glretrace does not replay (it always has depth and stencil buffers). glReadPixels changes no
@@ -38,7 +39,8 @@ static int trace_glx_run(const char* name, void (*draw)(int frame, int argc, cha
         return 1;
     }
     int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
-                     GLX_DEPTH_SIZE, trace_glx_depth_bits, GLX_STENCIL_SIZE, trace_glx_stencil_bits, None};
+                     GLX_ALPHA_SIZE, trace_glx_alpha_bits, GLX_DEPTH_SIZE, trace_glx_depth_bits,
+                     GLX_STENCIL_SIZE, trace_glx_stencil_bits, None};
     XVisualInfo* vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
     if (!vi) {
         fprintf(stderr, "%s: no visual\n", name);
