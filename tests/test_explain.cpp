@@ -69,6 +69,34 @@ TEST(Explain, LectureWorkedExamplePrintsTheSum) {
     EXPECT_EQ(ctx.validationMessages(), 0);
 }
 
+// glPolygonMode GL_POINT (1.2): the lecture square drawn as its vertices' points of size 5; the pixel under a
+// point is that vertex's colour, which explain names (interpolating across the triangle instead extrapolates
+// the weights, and the CPU's value then differs from the render's).
+TEST(Explain, APointOfAPolygonDrawnAsPoints) {
+    Scene s = test::workedExampleScene();
+    s.gl.polygonMode = PolygonMode::Point;
+    s.gl.point.size = 5;
+    s.primitives[0].vertices[1].color = {0.2f, 0.9f, 0.4f, 1};  // unlit, so that the vertices differ
+    s.gl.lighting = false;
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::Renderer renderer(ctx, s);
+    explain::PixelExplainer ex(ctx, s);
+    const ViewSetup view = viewSetup(selectCamera(s, ""), 64, 64);
+    const FrameSettings frame{.width = 64, .height = 64, .background = {0, 0, 0, 1}};
+    int explained = 0;
+    for (int y = 0; y < 64 && explained < 3; ++y)
+        for (int x = 0; x < 64 && explained < 3; ++x) {
+            const explain::PixelExplanation e = ex.explain(renderer, view, frame, x, y);
+            if (!e.covered()) continue;
+            ++explained;
+            EXPECT_GE(e.pointCorner, 0) << x << "," << y;
+            EXPECT_EQ(e.cpuWritten, e.written) << explain::explainText(e, s);
+            EXPECT_NE(explain::explainText(e, s).find("glPolygonMode GL_POINT"), std::string::npos);
+        }
+    EXPECT_EQ(explained, 3) << "no point covered the scan's pixels";
+    EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
 // GL_MODULATE: a 2x2 NEAREST texture on the lit lecture square; the texel explain shows (the GPU's, from a
 // texel capture) is the texture's texel at the pixel, and primary x texel gives the written value.
 TEST(Explain, TextureModulation) {

@@ -191,7 +191,10 @@ std::string explainText(const PixelExplanation& e, const Scene& scene) {
     if (!e.alphaNote.empty()) out += "  note: " + e.alphaNote + "\n";
     for (int k = 0; k < 3; ++k) vertexText(out, e.corners[size_t(k)], k);
     out += "\n";
-    if (e.flat)
+    if (e.pointCorner >= 0)
+        out += fmt("glPolygonMode GL_POINT: the triangle's vertices drawn as points; the pixel is vertex %d's, its "
+                   "colour (weights one-hot)\n", e.pointCorner);
+    else if (e.flat)
         out += "GL_FLAT: the provoking (last) vertex's colour, weights (0, 0, 1)\n";
     else
         out += fmt("barycentric weights at the pixel centre: window space (%.6f, %.6f, %.6f), perspective-correct "
@@ -254,6 +257,7 @@ nlohmann::json explainJson(const PixelExplanation& e, const Scene& scene) {
     j["front_face"] = e.frontFace == FrontFace::CCW ? "GL_CCW" : "GL_CW";
     j["cull_face"] = cullName(e.cull);
     j["shade_model"] = e.flat ? "GL_FLAT" : "GL_SMOOTH";
+    if (e.pointCorner >= 0) j["point_vertex"] = e.pointCorner;  // glPolygonMode GL_POINT: the vertex whose point it is
     j["lighting"] = e.lighting;
     j["two_side"] = e.twoSide;
     j["separate_specular"] = e.separateSpecular;

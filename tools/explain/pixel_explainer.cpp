@@ -265,6 +265,20 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
                   e.screenWeights.z / e.corners[2].clip.w);
     pw /= (pw.x + pw.y + pw.z);
     e.weights = e.flat ? glm::vec3(0, 0, 1) : glm::vec3(pw);
+    if (rd.polygonMode == PolygonMode::Point) {
+        // GL 2.1 section 3.5.4: each vertex a point of its own colour; the one covering the pixel is the nearest.
+        double best = 1e300;
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec2 d = e.corners[size_t(k)].window - p;
+            if (glm::dot(d, d) < best) {
+                best = glm::dot(d, d);
+                e.pointCorner = k;
+            }
+        }
+        e.weights = glm::vec3(0);
+        e.weights[e.pointCorner] = 1;
+        pw = glm::dvec3(e.weights);
+    }
     e.uv = glm::vec2(pw.x) * v[0].uv + glm::vec2(pw.y) * v[1].uv + glm::vec2(pw.z) * v[2].uv;
     glm::vec4 pc[3], sc[3];
     for (int k = 0; k < 3; ++k) {

@@ -83,6 +83,9 @@ struct PixelExplanation {
     std::array<CornerExplanation, 3> corners;
     glm::dvec3 screenWeights{0};  // barycentric weights in window space (what depth uses)
     glm::vec3 weights{0};         // perspective-correct weights (GL 2.1 eq. 3.6), what colours use; flat: (0,0,1)
+    // glPolygonMode GL_POINT (1.2): the triangle is drawn as its vertices' points; the corner whose point covers
+    // the pixel (the nearest in the window), whose colour the pixel takes (weights one-hot); -1: filled.
+    int pointCorner = -1;
     glm::vec4 primary{0}, secondary{0};  // interpolated from the GPU's corner colours (CPU arithmetic)
     glm::vec4 modulated{0};       // primary x texel
     glm::vec4 sum{0};             // + secondary (GL 2.1 3.9), before the clamp
