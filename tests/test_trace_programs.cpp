@@ -141,10 +141,12 @@ TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_
 // 0 pixels (refused before; written without reversing glFrontFace the culled row is wrong).
 TEST(TracePrograms, MirroredModelviews) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", "mirrored"); }
 
-// Immediate GL_QUADS under GL_SMOOTH, lit, normalised, specular: grids across the window's left and right edges,
-// one inside, two tilted through the near and far planes. Mesa splits quads (a, b, c), (a, c, d) except in a run
-// of 4,096 vertices that needs clipping, where its draw module's pipeline splits them (a, b, d), (b, c, d)
-// (primitive_assembly.cpp): 0 pixels in frame 2; with one split for all, 1,510 pixels off. Frame 1 is 184
+// Immediate GL_QUADS under GL_SMOOTH, lit, normalised, specular: grids across the window's left and right edges
+// (the last one glBegin per quad), one inside, two tilted through the near and far planes. Mesa splits quads
+// (a, b, c), (a, c, d) except in a run of 4,096 vertices that needs clipping, where its draw module's pipeline
+// splits them (a, b, d), (b, c, d) (primitive_assembly.cpp), and it merges consecutive glBegin(GL_QUADS) pairs
+// into one primitive first (GlMachine::mergeQuads): 0 pixels in frame 2; with one split for all, 1,510 pixels
+// off; with the runs counted per glBegin, 763. Frame 1 is 184
 // pixels off: Mesa's immediate-mode vertex buffer wraps inside a primitive where earlier frames left it, and
 // the runs restart there, which lampa does not model (docs/trace-import.md).
 TEST(TracePrograms, QuadsSplitWhereClippingReaches) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", "clipped"); }

@@ -138,9 +138,22 @@ void GlMachine::skip(const trace::Call& call, uint64_t callNo, int listDepth, st
     if (skipped_.size() < kMaxSkippedListed) skipped_.push_back({call.no, std::move(what), callNo});
 }
 
+namespace {
+
+// The calls between two glBegin(GL_QUADS) ... glEnd pairs that leave Mesa's immediate mode merging them: the
+// current-attribute setters (vbo keeps them in its vertex; anything else flushes the buffered primitives).
+bool keepsQuadsMerged(const std::string& name) {
+    for (const char* prefix : {"glBegin", "glEnd", "glVertex", "glNormal", "glColor", "glTexCoord"})
+        if (name.rfind(prefix, 0) == 0) return true;
+    return false;
+}
+
+}  // namespace
+
 void GlMachine::execute(const trace::Call& call) {
     const std::string& name = call.name();
     countFrameCalls(call, 1);
+    if (mergedQuads_ && !keepsQuadsMerged(name)) mergedQuads_.reset();
     try {
         const CallEntry* entry = findCall(name);
         const bool immediate = entry ? (entry->flags & CallEntry::kImmediate) != 0 : isWindowSystem(name) || isQuery(name);
@@ -174,6 +187,7 @@ void GlMachine::execute(const trace::Call& call) {
 
 void GlMachine::endFrame() {
     frame_ = ImportedFrame{};
+    mergedQuads_.reset();
     frameState_.reset();
     colorCleared_ = depthCleared_ = stencilCleared_ = stencilDrawn_ = false;
     pendingClear_.reset();

@@ -351,6 +351,20 @@ private:
     bool stencilDrawn_ = false;  // a recorded draw of this frame has the stencil test on (its writes count)
     // The clears since the last recorded draw that the next one must run first (ImportedDraw::clear).
     std::optional<ClearState> pendingClear_;
+    // Immediate smooth GL_QUADS glBegin/glEnd pairs since the last call that ends Mesa's merge of them: Mesa's
+    // immediate mode merges consecutive ones into one primitive (vbo), whose runs of kQuadSegment vertices
+    // decide their split (primitive_assembly.h). Parts: the frame's draws, their offsets into the merged one.
+    struct MergedQuads {
+        struct Part {
+            size_t draw;
+            uint32_t offset, count;
+        };
+        std::vector<Part> parts;
+        uint32_t vertices = 0;
+        std::vector<bool> clipped;  // per run of kQuadSegment vertices of the merged primitive
+    };
+    std::optional<MergedQuads> mergedQuads_;
+    void mergeQuads(size_t draw, const std::vector<bool>& outside);
     uint64_t pendingClearCall_ = 0;  // the call of the latest clear in pendingClear_
     bool scissorBoxSet_ = false;
     // glRenderMode (GL 2.1 section 5.2): in GL_SELECT or GL_FEEDBACK no fragment reaches the framebuffer and

@@ -632,6 +632,36 @@ PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode m
     return shown;
 }
 
+// Immediate smooth quads merged with the ones before (Mesa's vbo merges consecutive glBegin(GL_QUADS) pairs
+// into one primitive; measured on OSMesa: a grid of one glBegin per quad splits as the same grid in one glBegin,
+// every quad of a clipped run the pipeline's way): the draw's vertices continue the merged primitive, and every
+// part in a run that this draw's vertices make clipped is split again (primitive_assembly.h mergedQuadIndices).
+void GlMachine::mergeQuads(size_t draw, const std::vector<bool>& outside) {
+    MergedQuads& m = mergedQuads_ ? *mergedQuads_ : mergedQuads_.emplace();
+    const uint32_t offset = m.vertices, count = uint32_t(outside.size());
+    m.parts.push_back({draw, offset, count});
+    m.vertices += count;
+    m.clipped.resize((size_t(m.vertices) + kQuadSegment - 1) / kQuadSegment, false);
+    std::vector<size_t> flipped;
+    for (uint32_t i = 0; i < count; ++i) {
+        const size_t segment = (size_t(offset) + i) / kQuadSegment;
+        if (outside[i] && !m.clipped[segment]) {
+            m.clipped[segment] = true;
+            flipped.push_back(segment);
+        }
+    }
+    // Each run turns clipped at most once, so the earlier parts are looked at no more often than there are runs.
+    const MergedQuads::Part& last = m.parts.back();
+    frame_.draws.at(last.draw).indices = mergedQuadIndices(last.offset, last.count, m.clipped);
+    if (flipped.empty()) return;
+    for (const MergedQuads::Part& p : m.parts) {
+        const size_t first = p.offset / kQuadSegment, end = (size_t(p.offset) + std::max(p.count, 1u) - 1) / kQuadSegment;
+        bool touched = false;
+        for (const size_t f : flipped) touched = touched || (f >= first && f <= end);
+        if (touched && &p != &last) frame_.draws.at(p.draw).indices = mergedQuadIndices(p.offset, p.count, m.clipped);
+    }
+}
+
 // What a draw samples (GlTextures::forDraw); a textured draw's coordinates must be finite (glTF's accessors
 // hold finite numbers; a NaN or infinite coordinate samples no texel lampa can name: xscreensaver splitflap).
 std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, const std::vector<ImportVertex>& vertices) {
@@ -732,6 +762,11 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         clippedSegments = quadSegmentsClipped(positions, modelview_.back(), projection_.back());
     }
     d.indices = drawIndices(mode, uint32_t(vertices_.size()), immediateSmooth, clippedSegments);
+    // Whether this draw joins the immediate quads Mesa merges into one primitive (mergeQuads), as a
+    // glBegin/glEnd pair; any other draw ends the merge.
+    const bool mergeable = immediateSmooth && mode == PrimitiveMode::Quads && call.name() == "glEnd" &&
+                           vertices_.size() % 4 == 0;
+    if (!mergeable) mergedQuads_.reset();
     if (d.indices.empty()) return;  // nothing drawn
     if (!collecting_ || !rendering_) {  // an earlier frame's draw (collect()), or one in GL_SELECT / GL_FEEDBACK: no pixel
         vertices_.clear();
@@ -888,9 +923,17 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         d.texture = texturedDraw(call, d.vertices);
         d.clear = std::exchange(pendingClear_, std::nullopt);
         stencilDrawn_ = stencilDrawn_ || d.gl.stencil.test;
+        std::vector<bool> outside;
+        if (mergeable) {
+            std::vector<glm::vec3> positions(d.vertices.size());
+            for (size_t i = 0; i < d.vertices.size(); ++i) positions[i] = d.vertices[i].position;
+            outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
+        }
         frame_.draws.push_back(std::move(d));
+        if (mergeable) mergeQuads(frame_.draws.size() - 1, outside);
         return;
     }
+    mergedQuads_.reset();
     // glMaterial inside glBegin: each triangle's three vertices must carry one material state (a change at a
     // primitive boundary); runs of triangles with the same state become one draw each, in GL's order, which
     // is what GL rasterises (triangles are independent once assembled). Each draw holds the vertices its

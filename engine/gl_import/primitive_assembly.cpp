@@ -35,16 +35,34 @@ void quad(std::vector<uint32_t>& out, uint32_t a, uint32_t b, uint32_t c, uint32
 
 }  // namespace
 
-std::vector<bool> quadSegmentsClipped(const std::vector<glm::vec3>& positions, mesa::Matrix modelview,
-                                      mesa::Matrix projection) {
+std::vector<bool> outsideViewVolume(const std::vector<glm::vec3>& positions, mesa::Matrix modelview, mesa::Matrix projection) {
     const mesa::Matrix mvp = mesa::modelProject(projection, modelview);
-    std::vector<bool> out((positions.size() + kQuadSegment - 1) / kQuadSegment, false);
+    std::vector<bool> out(positions.size(), false);
     for (size_t i = 0; i < positions.size(); ++i) {
         const float p[4] = {positions[i].x, positions[i].y, positions[i].z, 1.0f};
         float c[4];
         mesa::transformPoint(c, mvp.m, p);
-        if (!(c[0] >= -c[3] && c[0] <= c[3] && c[1] >= -c[3] && c[1] <= c[3] && c[2] >= -c[3] && c[2] <= c[3]))
-            out[i / kQuadSegment] = true;
+        out[i] = !(c[0] >= -c[3] && c[0] <= c[3] && c[1] >= -c[3] && c[1] <= c[3] && c[2] >= -c[3] && c[2] <= c[3]);
+    }
+    return out;
+}
+
+std::vector<bool> quadSegmentsClipped(const std::vector<glm::vec3>& positions, mesa::Matrix modelview,
+                                      mesa::Matrix projection) {
+    const std::vector<bool> outside = outsideViewVolume(positions, modelview, projection);
+    std::vector<bool> out((positions.size() + kQuadSegment - 1) / kQuadSegment, false);
+    for (size_t i = 0; i < outside.size(); ++i)
+        if (outside[i]) out[i / kQuadSegment] = true;
+    return out;
+}
+
+std::vector<uint32_t> mergedQuadIndices(uint32_t offset, uint32_t count, const std::vector<bool>& clippedSegments) {
+    std::vector<uint32_t> out;
+    out.reserve(size_t(count / 4) * 6);
+    for (uint32_t i = 0; i + 3 < count; i += 4) {
+        const size_t segment = (size_t(offset) + i) / kQuadSegment;
+        if (segment < clippedSegments.size() && clippedSegments[segment]) quad(out, i, i + 1, i + 2, i + 3);
+        else out.insert(out.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
     }
     return out;
 }

@@ -46,5 +46,11 @@ std::vector<uint32_t> drawIndices(PrimitiveMode mode, uint32_t count, bool immed
 // each vertex it shades).
 std::vector<bool> quadSegmentsClipped(const std::vector<glm::vec3>& positions, mesa::Matrix modelview,
                                       mesa::Matrix projection);
+// Per vertex, whether it is outside that view volume (the test quadSegmentsClipped counts).
+std::vector<bool> outsideViewVolume(const std::vector<glm::vec3>& positions, mesa::Matrix modelview, mesa::Matrix projection);
+// Immediate smooth GL_QUADS that Mesa merged into one primitive with the ones before (MergedQuads): the
+// indices of a draw of `count` vertices starting `offset` vertices into the merged primitive, whose runs'
+// clipping is `clippedSegments` (counted from the merged primitive's first vertex).
+std::vector<uint32_t> mergedQuadIndices(uint32_t offset, uint32_t count, const std::vector<bool>& clippedSegments);
 
 }  // namespace lampa::gl_import

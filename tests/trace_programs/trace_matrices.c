@@ -3,8 +3,9 @@
  * `trace_matrices mirrored`: quads under mirrored modelviews (negative determinant) and not, with two-sided
  * lighting, then with back faces culled under glFrontFace GL_CCW and GL_CW (GL judges facing in the window).
  * `trace_matrices clipped`: lit, normalised, specular grids of immediate GL_QUADS, some across the window's
- * left and right edges, one inside it, and grids tilted through the near and far planes: Mesa splits the quads
- * of a run of vertices that needs clipping along the other diagonal. */
+ * left and right edges (the last of them one glBegin per quad, which Mesa merges), one inside it, and grids
+ * tilted through the near and far planes: Mesa splits the quads of a run of vertices that needs clipping along
+ * the other diagonal. */
 #include "trace_glx.h"
 
 #include <math.h>
@@ -53,12 +54,17 @@ static void drawMirrored(int frame) {
     at(280, 160); glScalef(1.0f, -1.0f, 1.0f); quad();    /* mirrored, front faces culled: drawn, back lit */
 }
 
-/* An n x n grid of 2-unit quads from (-24, -24), a unit normal per vertex swept over a hemisphere. */
-static void grid(int n) {
+/* An n x n grid of 2-unit quads from (-24, -24), a unit normal per vertex swept over a hemisphere; `each`: one
+ * glBegin/glEnd per quad (Mesa merges them into one primitive). */
+static void gridOf(int n, int each) {
     glBegin(GL_QUADS);
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             const int c[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+            if (each && (i || j)) {
+                glEnd();
+                glBegin(GL_QUADS);
+            }
             for (int k = 0; k < 4; ++k) {
                 const float u = (float)c[k][0] / (float)n - 0.5f, v = (float)c[k][1] / (float)n - 0.5f;
                 const float nx = 1.3f * u, ny = 1.1f * v, nz = 0.6f, l = sqrtf(nx * nx + ny * ny + nz * nz);
@@ -68,6 +74,8 @@ static void grid(int n) {
         }
     glEnd();
 }
+
+static void grid(int n) { gridOf(n, 0); }
 
 static void drawClipped(int frame) {
     static const GLfloat pos[4] = {-0.3f, 0.4f, 1.0f, 0.0f};
@@ -86,7 +94,7 @@ static void drawClipped(int frame) {
         glTranslatef(30.0f + 52.0f * (float)k, 170.0f, 0.0f);
         glScalef(1.16f + 0.01f * (float)k, 1.16f + 0.01f * (float)k, 1.0f);
         glRotatef(103.0f + 17.0f * (float)k + (float)frame, 0.0f, 0.0f, 1.0f);
-        grid(24);
+        gridOf(24, k == 5);  /* the last one quad per glBegin: merged, the clipped run splits them all */
     }
     glLoadIdentity();  /* inside the window: the other split */
     glTranslatef(50.0f + 0.1f * (float)frame, 70.0f, 0.0f);
