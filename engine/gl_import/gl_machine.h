@@ -31,6 +31,20 @@
 
 namespace lampa::gl_import {
 
+// Immediate smooth GL_QUADS glBegin/glEnd pairs that Mesa's immediate mode merges into one primitive (vbo),
+// whose runs of kQuadSegment vertices decide their split (primitive_assembly.h). Parts: the frame's draws and
+// their offsets into the merged primitive. (At namespace scope: clang cannot construct a nested struct with
+// member initialisers inside std::optional of its enclosing class.)
+struct MergedQuads {
+    struct Part {
+        size_t draw;
+        uint32_t offset, count;
+    };
+    std::vector<Part> parts;
+    uint32_t vertices = 0;
+    std::vector<bool> clipped;  // per run of kQuadSegment vertices of the merged primitive
+};
+
 struct ImportVertex {
     glm::vec3 position{0};  // object space, as glVertex gave it (w = 1)
     glm::vec3 normal{0, 0, 1};
@@ -351,18 +365,8 @@ private:
     bool stencilDrawn_ = false;  // a recorded draw of this frame has the stencil test on (its writes count)
     // The clears since the last recorded draw that the next one must run first (ImportedDraw::clear).
     std::optional<ClearState> pendingClear_;
-    // Immediate smooth GL_QUADS glBegin/glEnd pairs since the last call that ends Mesa's merge of them: Mesa's
-    // immediate mode merges consecutive ones into one primitive (vbo), whose runs of kQuadSegment vertices
-    // decide their split (primitive_assembly.h). Parts: the frame's draws, their offsets into the merged one.
-    struct MergedQuads {
-        struct Part {
-            size_t draw;
-            uint32_t offset, count;
-        };
-        std::vector<Part> parts;
-        uint32_t vertices = 0;
-        std::vector<bool> clipped;  // per run of kQuadSegment vertices of the merged primitive
-    };
+    // Immediate smooth GL_QUADS glBegin/glEnd pairs since the last call that ends Mesa's merge of them
+    // (MergedQuads, above the class).
     std::optional<MergedQuads> mergedQuads_;
     void mergeQuads(size_t draw, const std::vector<bool>& outside);
     uint64_t pendingClearCall_ = 0;  // the call of the latest clear in pendingClear_
