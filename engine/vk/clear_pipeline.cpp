@@ -6,7 +6,6 @@
 #include <cstdint>
 
 #include "vk/buffer.h"
-#include "vk/check.h"
 #include "vk/pipeline.h"
 
 // The embedded SPIR-V (shaders/CMakeLists.txt), after <cstdint>: the generated headers include nothing.
@@ -19,12 +18,8 @@ VkPipeline FixedFunctionPipeline::clear(const ClearKey& key) {
     for (const ClearEntry& e : clears_)
         if (e.key == key) return e.pipeline;
     VkDevice dev = ctx_.device();
-    const auto module = [&](const uint32_t* code, size_t bytes) {
-        const VkShaderModuleCreateInfo ci{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = bytes, .pCode = code};
-        return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule (clear)");
-    };
-    UniqueShaderModule vert = module(spirv_clear_vert, sizeof spirv_clear_vert);
-    UniqueShaderModule frag = module(spirv_clear_frag, sizeof spirv_clear_frag);
+    UniqueShaderModule vert = makeModule(dev, spirv_clear_vert, sizeof spirv_clear_vert);
+    UniqueShaderModule frag = makeModule(dev, spirv_clear_frag, sizeof spirv_clear_frag);
     const VkPipelineShaderStageCreateInfo stages[2] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT, .module = vert, .pName = "main"},
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_FRAGMENT_BIT, .module = frag, .pName = "main"}};
@@ -60,30 +55,18 @@ VkPipeline FixedFunctionPipeline::clear(const ClearKey& key) {
     const VkPipelineColorBlendStateCreateInfo cb{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
                                                  .attachmentCount = 1,
                                                  .pAttachments = &blend};
-    const VkPipelineDynamicStateCreateInfo dy{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-                                              .dynamicStateCount = uint32_t(kDynamicStates.size()),
-                                              .pDynamicStates = kDynamicStates.data()};
-    const VkPipelineRenderingCreateInfo rendering{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-        .colorAttachmentCount = 1,
-        .pColorAttachmentFormats = &key.colorFormat,
-        .depthAttachmentFormat = key.depthFormat,
-        .stencilAttachmentFormat = hasStencil(key.depthFormat) ? key.depthFormat : VK_FORMAT_UNDEFINED};
-    const VkGraphicsPipelineCreateInfo gci{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-                                           .pNext = &rendering,
-                                           .stageCount = 2,
-                                           .pStages = stages,
-                                           .pVertexInputState = &vi,
-                                           .pInputAssemblyState = &ia,
-                                           .pViewportState = &vp,
-                                           .pRasterizationState = &rs,
-                                           .pMultisampleState = &ms,
-                                           .pDepthStencilState = &ds,
-                                           .pColorBlendState = &cb,
-                                           .pDynamicState = &dy,
-                                           .layout = layout_};
-    VkPipeline p = VK_NULL_HANDLE;
-    check(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &gci, nullptr, &p), "vkCreateGraphicsPipelines (clear)");
+    const VkPipeline p = createPipeline(dev,
+                                        {.stageCount = 2,
+                                         .pStages = stages,
+                                         .pVertexInputState = &vi,
+                                         .pInputAssemblyState = &ia,
+                                         .pViewportState = &vp,
+                                         .pRasterizationState = &rs,
+                                         .pMultisampleState = &ms,
+                                         .pDepthStencilState = &ds,
+                                         .pColorBlendState = &cb,
+                                         .layout = layout_},
+                                        key.colorFormat, key.depthFormat, "vkCreateGraphicsPipelines (clear)");
     clears_.push_back({key, UniquePipeline(dev, p)});
     return p;
 }

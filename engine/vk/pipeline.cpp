@@ -100,11 +100,6 @@ VkPrimitiveTopology toVk(Topology t) {
     }
 }
 
-UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) {
-    VkShaderModuleCreateInfo ci{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = bytes, .pCode = code};
-    return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule");
-}
-
 // A set layout with one descriptor per type, at bindings 0, 1, ...
 UniqueDescriptorSetLayout layoutOf(VkDevice dev, std::initializer_list<VkDescriptorType> types, VkShaderStageFlags stages,
                                    const char* what) {
@@ -118,6 +113,30 @@ UniqueDescriptorSetLayout layoutOf(VkDevice dev, std::initializer_list<VkDescrip
 }
 
 }  // namespace
+
+UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) {
+    VkShaderModuleCreateInfo ci{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = bytes, .pCode = code};
+    return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule");
+}
+
+VkPipeline createPipeline(VkDevice dev, VkGraphicsPipelineCreateInfo gci, VkFormat colorFormat, VkFormat depthFormat,
+                          const char* what) {
+    const VkPipelineDynamicStateCreateInfo dy{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
+                                              .dynamicStateCount = uint32_t(kDynamicStates.size()),
+                                              .pDynamicStates = kDynamicStates.data()};
+    const VkPipelineRenderingCreateInfo rendering{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+        .colorAttachmentCount = 1,
+        .pColorAttachmentFormats = &colorFormat,
+        .depthAttachmentFormat = depthFormat,
+        .stencilAttachmentFormat = hasStencil(depthFormat) ? depthFormat : VK_FORMAT_UNDEFINED};
+    gci.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+    gci.pNext = &rendering;
+    gci.pDynamicState = &dy;
+    VkPipeline p = VK_NULL_HANDLE;
+    check(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &gci, nullptr, &p), what);
+    return p;
+}
 
 // glColorMask (GL 2.1 section 4.2.2).
 VkColorComponentFlags colorWriteMask(const ColorMask& m) {
@@ -282,31 +301,20 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                            .attachmentCount = 1,
                                            .pAttachments = &blend,
                                            .blendConstants = {b.color.r, b.color.g, b.color.b, b.color.a}};
-    // Depth bias: GL_POLYGON_OFFSET_FILL and glPolygonOffset per draw (renderer.cpp; Vulkan 1.3 core).
-    VkPipelineDynamicStateCreateInfo dy{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-                                        .dynamicStateCount = uint32_t(kDynamicStates.size()),
-                                        .pDynamicStates = kDynamicStates.data()};
-    VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-                                            .colorAttachmentCount = 1,
-                                            .pColorAttachmentFormats = &key.colorFormat,
-                                            .depthAttachmentFormat = key.depthFormat,
-                                            .stencilAttachmentFormat =
-                                                hasStencil(key.depthFormat) ? key.depthFormat : VK_FORMAT_UNDEFINED};
-    VkGraphicsPipelineCreateInfo gci{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-                                     .pNext = &rendering,
-                                     .stageCount = 2,
-                                     .pStages = stages,
-                                     .pVertexInputState = &vi,
-                                     .pInputAssemblyState = &ia,
-                                     .pViewportState = &vp,
-                                     .pRasterizationState = &rs,
-                                     .pMultisampleState = &ms,
-                                     .pDepthStencilState = &ds,
-                                     .pColorBlendState = &cb,
-                                     .pDynamicState = &dy,
-                                     .layout = layout_};
-    VkPipeline p = VK_NULL_HANDLE;
-    check(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &gci, nullptr, &p), "vkCreateGraphicsPipelines");
+    // Dynamic state (kDynamicStates), the depth bias among it: GL_POLYGON_OFFSET_FILL and glPolygonOffset per
+    // draw (renderer.cpp; Vulkan 1.3 core).
+    const VkPipeline p = createPipeline(dev,
+                                        {.stageCount = 2,
+                                         .pStages = stages,
+                                         .pVertexInputState = &vi,
+                                         .pInputAssemblyState = &ia,
+                                         .pViewportState = &vp,
+                                         .pRasterizationState = &rs,
+                                         .pMultisampleState = &ms,
+                                         .pDepthStencilState = &ds,
+                                         .pColorBlendState = &cb,
+                                         .layout = layout_},
+                                        key.colorFormat, key.depthFormat, "vkCreateGraphicsPipelines");
     pipelines_.push_back({key, UniquePipeline(dev, p)});
     return p;
 }

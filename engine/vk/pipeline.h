@@ -39,6 +39,12 @@ inline constexpr std::array<VkDynamicState, 7> kDynamicStates = {
 
 // glColorMask (GL 2.1 section 4.2.2) as a colour write mask.
 VkColorComponentFlags colorWriteMask(const ColorMask& m);
+// A shader module of embedded SPIR-V.
+UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes);
+// One of the renderer's pipelines: `gci`'s stages and fixed state, with kDynamicStates and dynamic rendering
+// into a colour attachment of colorFormat and a depth (and, where it has one, stencil) attachment of depthFormat.
+VkPipeline createPipeline(VkDevice dev, VkGraphicsPipelineCreateInfo gci, VkFormat colorFormat, VkFormat depthFormat,
+                          const char* what);
 
 // A glClear under glColorMask or a partial glStencilMask (engine/vk/clear_pipeline.cpp): a quad of the clear
 // colour writing the channels `colorMask` (none: the colour buffer untouched) and, where `stencilMask` is not
