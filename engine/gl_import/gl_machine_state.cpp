@@ -755,12 +755,13 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // split there is off in 1,274 pixels).
     const bool immediate = executingLists_.empty();
     const bool immediateSmooth = immediate && !indexed && state_.lighting.shadeModel == ShadeModel::Smooth;
-    std::vector<bool> clippedSegments;
+    std::vector<bool> outside;  // immediate smooth quads: per vertex, outside the view volume
     if (immediateSmooth && mode == PrimitiveMode::Quads) {
         std::vector<glm::vec3> positions(vertices_.size());
         for (size_t i = 0; i < vertices_.size(); ++i) positions[i] = vertices_[i].position;
-        clippedSegments = quadSegmentsClipped(positions, modelview_.back(), projection_.back());
+        outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
     }
+    const std::vector<bool> clippedSegments = quadSegmentsClipped(outside);
     d.indices = drawIndices(mode, uint32_t(vertices_.size()), immediateSmooth, clippedSegments);
     // Whether this draw joins the immediate quads Mesa merges into one primitive (mergeQuads), as a
     // glBegin/glEnd pair; any other draw ends the merge.
@@ -923,12 +924,6 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         d.texture = texturedDraw(call, d.vertices);
         d.clear = std::exchange(pendingClear_, std::nullopt);
         stencilDrawn_ = stencilDrawn_ || d.gl.stencil.test;
-        std::vector<bool> outside;
-        if (mergeable) {
-            std::vector<glm::vec3> positions(d.vertices.size());
-            for (size_t i = 0; i < d.vertices.size(); ++i) positions[i] = d.vertices[i].position;
-            outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
-        }
         frame_.draws.push_back(std::move(d));
         if (mergeable) mergeQuads(frame_.draws.size() - 1, outside);
         return;

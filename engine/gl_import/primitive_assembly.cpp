@@ -47,10 +47,8 @@ std::vector<bool> outsideViewVolume(const std::vector<glm::vec3>& positions, mes
     return out;
 }
 
-std::vector<bool> quadSegmentsClipped(const std::vector<glm::vec3>& positions, mesa::Matrix modelview,
-                                      mesa::Matrix projection) {
-    const std::vector<bool> outside = outsideViewVolume(positions, modelview, projection);
-    std::vector<bool> out((positions.size() + kQuadSegment - 1) / kQuadSegment, false);
+std::vector<bool> quadSegmentsClipped(const std::vector<bool>& outside) {
+    std::vector<bool> out((outside.size() + kQuadSegment - 1) / kQuadSegment, false);
     for (size_t i = 0; i < outside.size(); ++i)
         if (outside[i]) out[i / kQuadSegment] = true;
     return out;
@@ -87,12 +85,8 @@ std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool i
             // through its pipeline, which splits quads as above (measured on OSMesa with 24 x 24 and 48 x 48
             // grids of lit specular quads crossing the window's edge: each run follows its own clipping, one
             // vertex 3 pixels outside suffices; trace_matrices flags: 1,313 pixels off before).
-            for (uint32_t i = 0; i + 3 < count; i += 4) {
-                const size_t segment = i / kQuadSegment;
-                const bool clipped = segment < clippedSegments.size() && clippedSegments[segment];
-                if (immediateSmooth && !clipped) out.insert(out.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
-                else quad(out, i, i + 1, i + 2, i + 3);
-            }
+            if (immediateSmooth) return mergedQuadIndices(0, count, clippedSegments);
+            for (uint32_t i = 0; i + 3 < count; i += 4) quad(out, i, i + 1, i + 2, i + 3);
             return out;
         case PrimitiveMode::QuadStrip:
             // Quad i of a strip is, in GL's order, (v[2i+2], v[2i], v[2i+1], v[2i+3]), provoking v[2i+3]

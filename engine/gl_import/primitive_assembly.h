@@ -41,13 +41,11 @@ std::vector<uint32_t> triangleIndices(PrimitiveMode mode, uint32_t count, bool i
 // polygon mode's triangleIndices.
 std::vector<uint32_t> drawIndices(PrimitiveMode mode, uint32_t count, bool immediateSmooth = false,
                                   const std::vector<bool>& clippedSegments = {});
-// Per run of kQuadSegment vertices, whether one of `positions` (object space, w = 1) is outside the view
-// volume of `modelview` and `projection` (-w <= x, y, z <= w in clip coordinates, as Mesa's draw module tests
-// each vertex it shades).
-std::vector<bool> quadSegmentsClipped(const std::vector<glm::vec3>& positions, mesa::Matrix modelview,
-                                      mesa::Matrix projection);
-// Per vertex, whether it is outside that view volume (the test quadSegmentsClipped counts).
+// Per vertex, whether one of `positions` (object space, w = 1) is outside the view volume of `modelview` and
+// `projection` (-w <= x, y, z <= w in clip coordinates, as Mesa's draw module tests each vertex it shades).
 std::vector<bool> outsideViewVolume(const std::vector<glm::vec3>& positions, mesa::Matrix modelview, mesa::Matrix projection);
+// Per run of kQuadSegment vertices, whether one of them is outside (`outside` per vertex).
+std::vector<bool> quadSegmentsClipped(const std::vector<bool>& outside);
 // Immediate smooth GL_QUADS that Mesa merged into one primitive with the ones before (MergedQuads): the
 // indices of a draw of `count` vertices starting `offset` vertices into the merged primitive, whose runs'
 // clipping is `clippedSegments` (counted from the merged primitive's first vertex).

@@ -291,13 +291,12 @@ void GlTextures::texParameter(const trace::Call& call) {
             (pname == GL_TEXTURE_WRAP_S ? o.wrapS : o.wrapT) = *w;
             return;
         }
-        // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
-        // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
-        case GL_TEXTURE_LOD_BIAS:
+        case GL_TEXTURE_LOD_BIAS:  // the draw's sampler carries it (forDraw)
             if (!std::isfinite(v)) fail(call, "a GL_TEXTURE_LOD_BIAS that is not a finite number: not supported");
             o.lodBias = float(v);
-            o.built.reset();
             return;
+        // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
+        // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
         case GL_TEXTURE_BORDER_COLOR:
         case GL_TEXTURE_PRIORITY: return;
         // EXT_texture_filter_anisotropic: below 1 is GL_INVALID_VALUE (no effect); kept for forDraw, which
