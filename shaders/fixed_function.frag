@@ -1,4 +1,6 @@
 #version 450
+#extension GL_GOOGLE_include_directive : require
+#include "shared/gpu_state.h"
 // GL fixed-function fragment stage with one GL_MODULATE texture unit: the interpolated colour of the face GL picks by
 // window-space winding (gl_FrontFacing), plus the secondary colour (GL_SEPARATE_SPECULAR_COLOR) added
 // after interpolation, then clamped to [0,1]. RGBA8 targets clamp on store the same way; for float
@@ -9,8 +11,8 @@
 #define SHADE
 #endif
 // The fragment variant (engine/scene/state_key.h ShaderVariant) is fixed at build time: shaders/CMakeLists.txt
-// compiles all 16 (x smooth/flat), LAMPA_VARIANT_TWO_SIDED, LAMPA_VARIANT_TEXTURED, LAMPA_VARIANT_SEPARATE_SPECULAR and
-// LAMPA_VARIANT_ALPHA_TEST each 0 or 1. A variant DECLARES only the inputs it reads: llvmpipe sets up the
+// compiles all 32 (x smooth/flat), LAMPA_VARIANT_TWO_SIDED, LAMPA_VARIANT_TEXTURED, LAMPA_VARIANT_SEPARATE_SPECULAR,
+// LAMPA_VARIANT_ALPHA_TEST and LAMPA_VARIANT_FOG each 0 or 1. A variant DECLARES only the inputs it reads: llvmpipe sets up the
 // interpolation of every declared input on every triangle, read or not (measured: on a million triangles
 // that was a third of lampa's frame, docs/performance.md), and lavapipe then drops the vertex outputs
 // nobody declares. A one-sided scene reads only the front colours, an untextured one samples nothing
@@ -45,6 +47,36 @@ layout(constant_id = 4) const bool ALPHA_TEST_UNORM8 = true;
 layout(constant_id = 17) const uint ALPHA_FUNC = 6u;
 #if LAMPA_VARIANT_ALPHA_TEST
 layout(location = 5) flat in float alphaRef;
+#endif
+
+#if LAMPA_VARIANT_FOG
+// GL_FOG (GL 2.1 section 3.10): the interpolated distance, the draw's fog constants (the vertex stage's block,
+// read for values only) and the function (specialisation constant 19): 0 no fog (a draw without GL_FOG in a
+// frame with some), 1 LINEAR, 2 EXP, 3 EXP2.
+layout(location = 6) in float fogCoord;
+layout(std140, set = 0, binding = 0) uniform DrawBlock { GpuDraw d; };
+layout(constant_id = 19) const uint FOG_MODE = 0u;
+
+// The fog Mesa 22.3 appends to the fixed-function fragment program (its NIR, ST_DEBUG=nir): the factor f from
+// STATE_FOG_PARAMS_OPTIMIZED, LINEAR z * p.x + p.y, EXP 2^-(z * p.z), EXP2 2^-((z * p.w)^2), clamped to
+// [0, 1]; then red, green and blue as fogColour * (1 - f) + c * f, each product rounded, alpha kept.
+vec4 fogged(vec4 c) {
+    precise float f;
+    if (FOG_MODE == 1u) {
+        f = fogCoord * d.fogParams.x + d.fogParams.y;
+    } else if (FOG_MODE == 2u) {
+        precise float t = fogCoord * d.fogParams.z;
+        f = exp2(-t);
+    } else {
+        precise float t = fogCoord * d.fogParams.w;
+        t = t * t;
+        f = exp2(-t);
+    }
+    f = min(max(f, 0.0), 1.0);
+    precise float g = 1.0 - f;
+    precise vec3 rgb = d.fogColor.rgb * g + c.rgb * f;
+    return vec4(rgb, c.a);
+}
 #endif
 
 #if LAMPA_VARIANT_ALPHA_TEST
@@ -90,6 +122,10 @@ void main() {
     const vec4 s = frontSecondary;
 #endif
     p = vec4(p.rgb + s.rgb, p.a);
+#endif
+#if LAMPA_VARIANT_FOG
+    // Fog acts on the colour sum, before any clamp (the program's last step; GL 2.1 section 3.10).
+    if (FOG_MODE != 0u) p = fogged(p);
 #endif
     // The fragment colour is clamped to [0,1] (GL 2.1 section 3.9; Mesa clamps fixed-function fragment
     // colours for OSMesa's float buffer too): interpolated clamped vertex colours can still come out a few

@@ -31,6 +31,7 @@ layout(location = 3) in vec2 inUV;
 const bool TWO_SIDED = LAMPA_VARIANT_TWO_SIDED != 0;  // a one-sided frame never computes the back colours
 const bool TEXTURED = LAMPA_VARIANT_TEXTURED != 0;    // an untextured one writes no texture coordinate
 const bool ALPHA_TEST = LAMPA_VARIANT_ALPHA_TEST != 0;  // some draw of the frame alpha-tests (glTF MASK)
+const bool FOG = LAMPA_VARIANT_FOG != 0;                // some draw of the frame is fogged (GL_FOG)
 
 layout(location = 0) SHADE out vec4 frontPrimary;
 #if LAMPA_VARIANT_SEPARATE_SPECULAR
@@ -61,6 +62,13 @@ vec4 texCoord;
 layout(location = 5) flat out float alphaRef;
 #else
 float alphaRef;
+#endif
+// GL_FOG's distance (Mesa's VARYING_SLOT_FOGC, build_fog with GL_EYE_PLANE_ABSOLUTE_NV, GL's GL_FRAGMENT_DEPTH):
+// |z| of the vertex in eye space, interpolated as every varying (never flat: glShadeModel flattens colours).
+#if LAMPA_VARIANT_FOG
+layout(location = 6) out float fogCoord;
+#else
+float fogCoord;
 #endif
 
 // The draw's vertex key (VertexKey): GpuDraw.flags x, y and z and each light's GpuLight.flags.x, the same
@@ -227,6 +235,16 @@ void glPoint(int width) {
     gl_Position.xy = (centre - halfSize) / scale * gl_Position.w;
 }
 
+// build_fog's distance without the lighting's eye position (get_eye_position_z): a DP4 of the position with
+// the modelview's third row, summed as Mesa's program sums a DP4, last channel first.
+float eyeZ(vec4 pos) {
+    const mat4 m = d.modelview;
+    precise float z = pos.w * m[3].z + pos.z * m[2].z;
+    z = z + pos.y * m[1].z;
+    z = z + pos.x * m[0].z;
+    return z;
+}
+
 void main() {
     const vec4 pos = vec4(inPosition, 1.0);
     gl_Position = transform4(d.mvp, pos);
@@ -240,6 +258,7 @@ void main() {
     }
     if (ALPHA_TEST) alphaRef = d.params.w;
     const int f = drawFlags();
+    if (FOG && !has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eyeZ(pos));
     if (!has(f, LAMPA_LIGHTING)) {
         // Lighting off: the vertex colour as is (clamped, as the pipeline clamps vertex colours).
         frontPrimary = clamp(inColor, 0.0, 1.0);
@@ -262,6 +281,7 @@ void main() {
         else if (has(f, LAMPA_RESCALE))
             n = n * d.params.z;
         eyePos = transform4(d.modelview, pos).xyz;
+        if (FOG && has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eyePos.z);
         if (has(f, LAMPA_LOCAL_VIEWER)) eyeHat = normalize3(eyePos);
     } else {
         // Object space (Mesa's branch when no eye coordinates are needed): the raw normal.

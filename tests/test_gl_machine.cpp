@@ -104,12 +104,12 @@ TEST(CallTable, EveryEntryIsUniqueHandledAndTypedByItsName) {
     }
     EXPECT_EQ(GlMachine::findCall("glColor4ub")->form.type, gl_import::ArgType::UByte);
     EXPECT_TRUE(GlMachine::findCall("glNormal3sv")->form.vector);
-    EXPECT_EQ(GlMachine::findCall("glFogf"), nullptr);  // not known: refused in one place
+    EXPECT_EQ(GlMachine::findCall("glTexGenf"), nullptr);  // not known: refused in one place
 }
 
 TEST(CallTable, UnknownCallsAreRefusedInOnePlace) {
     Machine t;
-    EXPECT_EQ(t.refusal("glFogf", {u(GL_FOG_DENSITY), f(0.5)}), "t.trace: call 1 glFogf: not supported");
+    EXPECT_EQ(t.refusal("glTexGenf", {u(GL_S), u(GL_TEXTURE_GEN_MODE), f(GL_SPHERE_MAP)}), "t.trace: call 1 glTexGenf: not supported");
     // GL 1.5+ buffers and GL 2.0 shaders name the feature (and are never skipped).
     EXPECT_EQ(t.refusal("glBufferDataARB", {}), "t.trace: call 2 glBufferDataARB: vertex buffer objects (GL 1.5+): not supported");
     // Queries change nothing, inside glBegin/glEnd too.
@@ -139,10 +139,10 @@ TEST(GlGroups, CapabilitiesAreDistinctAndNamed) {
 
 TEST(GlGroups, EnableRefusalsNameTheCapability) {
     Machine t;
-    EXPECT_EQ(t.refusal("glEnable", {u(GL_FOG)}), "t.trace: call 1 glEnable: GL_FOG: not supported");
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_POLYGON_STIPPLE)}), "t.trace: call 1 glEnable: GL_POLYGON_STIPPLE: not supported");
     EXPECT_EQ(t.refusal("glEnable", {u(GL_CLIP_PLANE0 + 3)}), "t.trace: call 2 glEnable: GL_CLIP_PLANE3: not supported");
     EXPECT_EQ(t.refusal("glEnable", {u(0x1234)}), "t.trace: call 3 glEnable: 0x1234: not supported");
-    EXPECT_EQ(t.refusal("glDisable", {u(GL_FOG)}), "");  // off already: nothing changes
+    EXPECT_EQ(t.refusal("glDisable", {u(GL_POLYGON_STIPPLE)}), "");  // off already: nothing changes
     EXPECT_EQ(t.refusal("glEnable", {u(GL_POINT_SMOOTH)}), "");  // refused at a point draw only
     EXPECT_TRUE(t.m.state().point.smooth);
 }

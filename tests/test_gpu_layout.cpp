@@ -32,7 +32,9 @@ TEST(GpuLayout, DrawIsStd140) {
     EXPECT_EQ(offsetof(GpuDraw, flags), 352u);
     EXPECT_EQ(offsetof(GpuDraw, lights), 368u);
     EXPECT_EQ(offsetof(GpuDraw, textureMatrix), 368u + LAMPA_MAX_LIGHTS * 128u);
-    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 64u);
+    EXPECT_EQ(offsetof(GpuDraw, fogParams), 368u + LAMPA_MAX_LIGHTS * 128u + 64u);
+    EXPECT_EQ(offsetof(GpuDraw, fogColor), 368u + LAMPA_MAX_LIGHTS * 128u + 80u);
+    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 96u);
 }
 
 }  // namespace lampa::gpu

@@ -32,15 +32,15 @@ protected:
             .call("glEnd");
     }
     static SyntheticTrace& swap(SyntheticTrace& t) { return t.call("glXSwapBuffers", {0ull, 0ull}); }
-    // Frame 0 clean (one triangle); frame 1 fogs twice (two glEnable calls) and draws antialiased points from a list.
+    // Frame 0 clean (one triangle); frame 1 turns polygon stipple on twice (two glEnable calls) and draws antialiased points from a list.
     SyntheticTrace program() {
         SyntheticTrace t;
         t.start();
         triangle(t);
         swap(t);
-        t.call("glClear", {0x4100ull}).call("glEnable", {uint64_t(GL_FOG)});
-        fogCall_ = t.next() - 1;
-        triangle(t).call("glDisable", {uint64_t(GL_FOG)}).call("glEnable", {uint64_t(GL_FOG)});
+        t.call("glClear", {0x4100ull}).call("glEnable", {uint64_t(GL_POLYGON_STIPPLE)});
+        stippleCall_ = t.next() - 1;
+        triangle(t).call("glDisable", {uint64_t(GL_POLYGON_STIPPLE)}).call("glEnable", {uint64_t(GL_POLYGON_STIPPLE)});
         t.call("glNewList", {1ull, uint64_t(GL_COMPILE_AND_EXECUTE)}).call("glEnable", {uint64_t(GL_POINT_SMOOTH)});
         linesCall_ = t.next() + 4;  // the glEnd: a point draw with GL_POINT_SMOOTH on is refused there
         triangle(t, GL_POINTS).call("glDisable", {uint64_t(GL_POINT_SMOOTH)}).call("glEndList").call("glCallList", {1ull});
@@ -50,7 +50,7 @@ protected:
         return t;
     }
     fs::path dir_;
-    uint64_t fogCall_ = 0, linesCall_ = 0, listCall_ = 0;
+    uint64_t stippleCall_ = 0, linesCall_ = 0, listCall_ = 0;
 };
 
 TEST_F(TraceCoverage, GroupsEachFramesRefusalsByFunctionAndReason) {
@@ -62,9 +62,9 @@ TEST_F(TraceCoverage, GroupsEachFramesRefusalsByFunctionAndReason) {
     const auto& r = c.frames[1].refusals;
     ASSERT_EQ(r.size(), 2u);
     EXPECT_EQ(r[0].function, "glEnable");
-    EXPECT_EQ(r[0].reason, "GL_FOG: not supported");
+    EXPECT_EQ(r[0].reason, "GL_POLYGON_STIPPLE: not supported");
     EXPECT_EQ(r[0].count, 2u);
-    EXPECT_EQ(r[0].firstCall, fogCall_);
+    EXPECT_EQ(r[0].firstCall, stippleCall_);
     // The glEnd of the antialiased points, met while the list is compiled and executed and again when it is
     // called: the second counted at the glCallList that ran it.
     EXPECT_EQ(r[1].function, "glEnd");
@@ -75,7 +75,7 @@ TEST_F(TraceCoverage, GroupsEachFramesRefusalsByFunctionAndReason) {
     EXPECT_EQ(c.frames[1].draws, 2u);
     const std::string s = gl_import::coverageSummary(c);
     EXPECT_NE(s.find("frames 0-1: "), std::string::npos) << s;
-    EXPECT_NE(s.find("glEnable: GL_FOG: not supported \u00d72 first at " + std::to_string(fogCall_)), std::string::npos) << s;
+    EXPECT_NE(s.find("glEnable: GL_POLYGON_STIPPLE: not supported \u00d72 first at " + std::to_string(stippleCall_)), std::string::npos) << s;
     EXPECT_FALSE(c.stop);
 }
 
@@ -142,14 +142,14 @@ TEST_F(TraceCoverage, TheCommandPrintsFramesAndTheSummaryAndJson) {
     EXPECT_EQ(text.status, 0) << text.output;
     EXPECT_NE(text.output.find("frame 0: "), std::string::npos) << text.output;
     EXPECT_NE(text.output.find("0 refusals"), std::string::npos) << text.output;
-    EXPECT_NE(text.output.find("  glEnable: GL_FOG: not supported \u00d72, first at call " + std::to_string(fogCall_)),
+    EXPECT_NE(text.output.find("  glEnable: GL_POLYGON_STIPPLE: not supported \u00d72, first at call " + std::to_string(stippleCall_)),
               std::string::npos) << text.output;
     EXPECT_NE(text.output.find("coverage: frames 0-1: 2 kinds of call refused in 1 frame ("), std::string::npos) << text.output;
     const CommandResult json = runCommand(std::string(LAMPA_BINARY) + " trace-info '" + trace + "' --coverage --json 2>/dev/null");
     ASSERT_EQ(json.status, 0) << json.output;
     const nlohmann::json j = nlohmann::json::parse(json.output);
     EXPECT_EQ(j["frames"].size(), 2u);
-    EXPECT_EQ(j["frames"][1]["refusals"][0]["reason"], "GL_FOG: not supported");
+    EXPECT_EQ(j["frames"][1]["refusals"][0]["reason"], "GL_POLYGON_STIPPLE: not supported");
     EXPECT_EQ(j["frames"][1]["refusals"][0]["count"], 2);
     EXPECT_TRUE(j["stop"].is_null());
 }
@@ -162,25 +162,25 @@ TEST_F(TraceCoverage, ImportTraceSaysWhatToTryNextAndGroupsWhatItSkipped) {
     const std::string cmd = std::string(LAMPA_BINARY) + " import-trace '" + trace + "' -o '" + out + "' --frame 1";
     const CommandResult refused = runCommand(cmd);
     EXPECT_EQ(refused.status, 2) << refused.output;
-    EXPECT_NE(refused.output.find("glEnable: GL_FOG: not supported (lampa import-trace --skip-unsupported skips such "
+    EXPECT_NE(refused.output.find("glEnable: GL_POLYGON_STIPPLE: not supported (lampa import-trace --skip-unsupported skips such "
                                   "calls, the scene marked approximate; lampa trace-info TRACE --coverage lists"),
               std::string::npos) << refused.output;
     const CommandResult skipped = runCommand(cmd + " --skip-unsupported");
     EXPECT_EQ(skipped.status, 0) << skipped.output;
-    EXPECT_NE(skipped.output.find("skipped, by kind: glEnable: GL_FOG: not supported \u00d72, first at call " +
-                                  std::to_string(fogCall_)), std::string::npos) << skipped.output;
+    EXPECT_NE(skipped.output.find("skipped, by kind: glEnable: GL_POLYGON_STIPPLE: not supported \u00d72, first at call " +
+                                  std::to_string(stippleCall_)), std::string::npos) << skipped.output;
     EXPECT_NE(skipped.output.find("skipped, by kind: glEnd: GL_POINT_SMOOTH: not supported \u00d72"), std::string::npos)
         << skipped.output;
 
     SyntheticTrace t;
-    t.start().call("glEnable", {uint64_t(GL_FOG)});
+    t.start().call("glEnable", {uint64_t(GL_POLYGON_STIPPLE)});
     const uint64_t blend = t.next() - 1;
     t.call("glUseProgram", {3ull});
     const std::string stopTrace = t.write(dir_ / "stop.trace");
     const CommandResult stopped = runCommand(std::string(LAMPA_BINARY) + " import-trace '" + stopTrace + "' -o '" + out +
                                              "' --skip-unsupported");
     EXPECT_EQ(stopped.status, 2) << stopped.output;
-    EXPECT_NE(stopped.output.find("shaders (GL 2.0): not supported; before it 1 calls were skipped: glEnable: GL_FOG: "
+    EXPECT_NE(stopped.output.find("shaders (GL 2.0): not supported; before it 1 calls were skipped: glEnable: GL_POLYGON_STIPPLE: "
                                   "not supported \u00d71 first at " + std::to_string(blend)),
               std::string::npos) << stopped.output;
 }
@@ -191,7 +191,7 @@ TEST_F(TraceCoverage, StateAtACallShowsEveryGroupAsGlHoldsIt) {
         .call("glPushAttrib", {uint64_t(GL_LINE_BIT)})
         .call("glLineWidth", {3.0})
         .call("glShadeModel", {uint64_t(GL_FLAT)})
-        .call("glEnable", {uint64_t(GL_FOG)});  // refused, skipped: the state shows it off
+        .call("glEnable", {uint64_t(GL_POLYGON_STIPPLE)});  // refused, skipped: the state shows it off
     const uint64_t at = t.next() - 1;
     t.call("glPopAttrib");
     const uint64_t popped = t.next() - 1;
@@ -207,7 +207,7 @@ TEST_F(TraceCoverage, StateAtACallShowsEveryGroupAsGlHoldsIt) {
     EXPECT_EQ(a["skippedCalls"], 1);
     EXPECT_EQ(a["groups"]["GL_LINE_BIT"]["lineWidth"], 3.0);
     EXPECT_EQ(a["groups"]["GL_LIGHTING_BIT"]["shadeModel"], "GL_FLAT");
-    EXPECT_EQ(a["groups"]["GL_FOG_BIT"]["fog"], false);
+    EXPECT_EQ(a["groups"]["GL_POLYGON_BIT"]["polygonStipple"], false);
     EXPECT_EQ(a["groups"]["GL_DEPTH_BUFFER_BIT"]["depthTest"], true);
     EXPECT_EQ(a["groups"]["GL_VIEWPORT_BIT"]["viewport"], nlohmann::json({0, 0, 64, 48}));
     EXPECT_EQ(a["matrices"]["modelview"]["depth"], 1);

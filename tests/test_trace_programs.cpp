@@ -441,6 +441,38 @@ TEST(TracePrograms, NoDepthOrStencilBuffer) {
     if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
 }
 
+// GL_FOG (LAMPA_fixed_function 1.2 "fog"): LINEAR, EXP and EXP2 over receding grids, unlit, lit by a
+// directional light, a positional one and a local viewer, separate specular, a GL_MODULATE texture with blending,
+// flat shading, lines and points from a display list that sets the fog, start == end, a fog colour outside
+// [0, 1], a negative density, a grid through the near plane: 0 pixels (Mesa's fog program, ST_DEBUG=nir:
+// |z_eye| per vertex, STATE_FOG_PARAMS_OPTIMIZED, exp2, the blend on the colour sum). The same scene with its
+// fog left out: 32,854 pixels off the program's. Refused before.
+TEST(TracePrograms, FogEveryModeLitAndUnlit) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_fog", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        nlohmann::json doc;
+        std::ifstream(scene) >> doc;
+        size_t fogged = 0;
+        const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
+            if (j.is_object()) {
+                if (j.contains("fog") && j["fog"].is_object()) {
+                    fogged += j["fog"].value("enabled", true) ? 1 : 0;
+                    j.erase("fog");
+                }
+                for (auto& [k, v] : j.items()) strip(v);
+            } else if (j.is_array()) {
+                for (auto& v : j) strip(v);
+            }
+        };
+        strip(doc);
+        EXPECT_GE(fogged, 6u) << scene;
+        const std::string plain = (dir / "nofog.gltf").string(), png = (dir / "nofog.png").string();
+        std::ofstream(plain) << doc.dump();
+        ASSERT_EQ(runLampa("render '" + plain + "' -o '" + png + "'").status, 0);
+        EXPECT_GT(rgbDiffCount(readPng(png), snapshot), 20000u) << "the fog changes the picture";
+    });
+}
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

@@ -133,7 +133,10 @@ constexpr GlName kOtherNames[] = {
     {0x0CF5, "UNPACK_ALIGNMENT"}, {0x0D05, "PACK_ALIGNMENT"}, {0x813C, "TEXTURE_BASE_LEVEL"},
     {0x813D, "TEXTURE_MAX_LEVEL"}, {0x2800, "TEXTURE_MAG_FILTER"}, {0x2801, "TEXTURE_MIN_FILTER"},
     {0x2802, "TEXTURE_WRAP_S"}, {0x2803, "TEXTURE_WRAP_T"}, {0x2300, "TEXTURE_ENV"}, {0x2200, "TEXTURE_ENV_MODE"},
-    {0x8501, "TEXTURE_LOD_BIAS"}};
+    {0x8501, "TEXTURE_LOD_BIAS"},
+    // glFog pnames (GL 2.1 section 3.10, table 6.10)
+    {0x0B61, "FOG_INDEX"}, {0x0B62, "FOG_DENSITY"}, {0x0B63, "FOG_START"}, {0x0B64, "FOG_END"}, {0x0B65, "FOG_MODE"},
+    {0x0B66, "FOG_COLOR"}, {0x8450, "FOG_COORD_SRC"}, {0x8451, "FOG_COORD"}, {0x8452, "FRAGMENT_DEPTH"}};
 
 template <typename E>
 const char* nameIn(uint32_t gl) {

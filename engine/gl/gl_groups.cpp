@@ -22,7 +22,7 @@ constexpr Capability kCapabilities[] = {
     {0x0B50, "LIGHTING", Use::Drawn, [](GlGroups& g) -> bool& { return g.lighting.enabled; }},
     {0x0B57, "COLOR_MATERIAL", Use::Drawn,
      [](GlGroups& g) -> bool& { return g.lighting.colorMaterial.enabled; }},
-    {0x0B60, "FOG", Use::Refused, [](GlGroups& g) -> bool& { return g.fog.enabled; }},
+    {0x0B60, "FOG", Use::Drawn, [](GlGroups& g) -> bool& { return g.fog.enabled; }},
     {0x0B71, "DEPTH_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.depth.test; }},
     {0x0B90, "STENCIL_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.stencil.test; }},
     {0x0BA1, "NORMALIZE", Use::Drawn, [](GlGroups& g) -> bool& { return g.transform.normalize; }},

@@ -121,12 +121,12 @@ struct ScissorGroup {
     bool operator==(const ScissorGroup&) const = default;
 };
 
-// GL_FOG_BIT (table 6.10).
-struct FogGroup {
-    bool enabled = false;  // GL_FOG
-    FogMode mode = FogMode::Exp;
-    float density = 1, start = 0, end = 1;
-    glm::vec4 color{0, 0, 0, 0};
+// GL_FOG_BIT (table 6.10): the per-draw part (gl_state.h FogState), glFog(GL_FOG_INDEX) (colour-index mode
+// only: no pixel of an RGBA framebuffer) and GL_FOG_COORD_SRC (whether the distance is the fragment's depth or
+// the glFogCoord attribute).
+struct FogGroup : FogState {
+    float index = 0;
+    bool coordFromAttribute = false;  // GL_FOG_COORD_SRC GL_FOG_COORD (GL's default: GL_FRAGMENT_DEPTH)
 
     bool operator==(const FogGroup&) const = default;
 };

@@ -188,6 +188,22 @@ struct LogicOpState {
     bool operator==(const LogicOpState&) const = default;
 };
 
+// GL_FOG with glFog (GL 2.1 section 3.10): the fragment's colour blended towards `color` by the factor f of the
+// fragment's distance from the eye, f = (end - z) / (end - start) (LINEAR), e^(-density z) (EXP) or
+// e^(-(density z)^2) (EXP2), clamped to [0, 1]; C = f Cr + (1 - f) Cf for red, green and blue, alpha kept.
+// The distance is |z_eye| of the vertex, interpolated (GL_FRAGMENT_DEPTH, Mesa's GL_EYE_PLANE_ABSOLUTE_NV).
+// glFog stores density >= 0 (a negative one is GL_INVALID_VALUE) and the colour clamped to [0, 1] when
+// specified. GL's initial values; the glPushAttrib group (gl_groups.h FogGroup) adds the index and the
+// coordinate source.
+struct FogState {
+    bool enabled = false;  // GL_FOG
+    FogMode mode = FogMode::Exp;
+    float density = 1, start = 0, end = 1;
+    glm::vec4 color{0, 0, 0, 0};
+
+    bool operator==(const FogState&) const = default;
+};
+
 // glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
 using ColorMask = std::array<bool, 4>;
 inline constexpr ColorMask kAllChannels{true, true, true, true};
@@ -251,6 +267,7 @@ struct GlState {
     // glPolygonMode of the faces drawn (1.2 "polygonMode"): FILL, or LINE (each triangle's edges drawn as
     // lines with the line state; GL 2.1 section 3.5.4). GL's default FILL.
     PolygonMode polygonMode = PolygonMode::Fill;
+    FogState fog;  // GL_FOG and glFog (1.2 "fog"); GL's default: off
 
     bool operator==(const GlState&) const = default;
 

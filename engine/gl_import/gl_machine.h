@@ -263,6 +263,7 @@ private:
     void onRenderMode(const Context& c);
     void onDepthRange(const Context& c);
     void onLogicOp(const Context& c);
+    void onFog(const Context& c);
     void rejected(const trace::Call& call, const char* error);
     void onStencilFunc(const Context& c);
     void onStencilOp(const Context& c);

@@ -446,6 +446,43 @@ void GlMachine::onLogicOp(const Context& c) {
     else rejected(c.call, "GL_INVALID_ENUM");
 }
 
+// glFog{if}[v] (GL 2.1 section 3.10, Mesa's fog.c): the mode, density (GL_INVALID_VALUE below 0), start, end,
+// index and coordinate source as numbers or enums in any form; the colour from glFogfv, clamped to [0, 1] (the
+// value llvmpipe's fixed-point colour buffer is fogged with: STATE_FOG_COLOR under clamped fragment colours).
+// A value GL rejects: no effect, as in GL.
+void GlMachine::onFog(const Context& c) {
+    const trace::Call& call = c.call;
+    const uint64_t pname = argUInt(call, 0);
+    const bool vec = c.entry.form.vector;
+    FogGroup& fog = state_.fog;
+    if (pname == GL_FOG_COLOR) {
+        if (!vec) return rejected(call, "GL_INVALID_ENUM");  // a colour needs the v form
+        if (c.entry.form.type != ArgType::Float) fail(call, "an integer fog colour: not supported");
+        fog.color = glm::clamp(vec4Of(argValues(call, 1, 4, true)), 0.0f, 1.0f);
+        return;
+    }
+    const double v = argValues(call, 1, 1, vec)[0];
+    switch (pname) {
+        case GL_FOG_MODE:
+            if (const auto m = enumFromGl<FogMode>(enumOfNumber(v))) fog.mode = *m;
+            else rejected(call, "GL_INVALID_ENUM");
+            return;
+        case GL_FOG_DENSITY:
+            if (v >= 0) fog.density = float(v);
+            else rejected(call, "GL_INVALID_VALUE");
+            return;
+        case GL_FOG_START: fog.start = float(v); return;
+        case GL_FOG_END: fog.end = float(v); return;
+        case GL_FOG_INDEX: fog.index = float(v); return;
+        case GL_FOG_COORD_SRC:
+            if (enumOfNumber(v) == GL_FOG_COORD) fog.coordFromAttribute = true;
+            else if (enumOfNumber(v) == GL_FRAGMENT_DEPTH) fog.coordFromAttribute = false;
+            else rejected(call, "GL_INVALID_ENUM");
+            return;
+        default: rejected(call, "GL_INVALID_ENUM");
+    }
+}
+
 void GlMachine::onRenderMode(const Context& c) {
     const uint64_t mode = argUInt(c.call, 0);
     if (mode == GL_RENDER || mode == GL_SELECT || mode == GL_FEEDBACK) rendering_ = mode == GL_RENDER;
@@ -581,6 +618,7 @@ GlState GlMachine::drawState() const {
     if (state_.stencil.test && framebuffer_.stencil) s.stencil = state_.stencil;
     s.depthRange = state_.viewport.depthRange;
     if (state_.color.logic.enabled) s.logicOp = state_.color.logic;
+    if (state_.fog.enabled) s.fog = state_.fog;  // the per-draw part (FogState)
     return s;
 }
 
@@ -798,6 +836,8 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         fail(call, "the depth test on, and the depth buffer not cleared in this frame: not supported");
     if (state_.stencil.test && framebuffer_.stencil && !stencilCleared_)
         fail(call, "the stencil test on, and the stencil buffer not cleared in this frame: not supported");
+    if (state_.fog.enabled && state_.fog.coordFromAttribute)
+        fail(call, "fog from the glFogCoord attribute (GL_FOG_COORD_SRC GL_FOG_COORD): not supported");
     // glretrace replays every trace into a window with depth and stencil buffers: where the program's has
     // none and the test is on, its snapshot is not the program's pixels (docs/trace-import.md "Framebuffer").
     if (!framebuffer_.depth)

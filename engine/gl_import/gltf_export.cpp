@@ -187,6 +187,12 @@ std::optional<json> modelviewCallsJson(const ImportedDraw& d) {
     return out;
 }
 
+// 1.2 "fog": every field, so that a block replaces the scene's fog whole.
+json fogJson(const FogState& f) {
+    return {{"enabled", f.enabled}, {"mode", toString(f.mode)}, {"density", f.density}, {"start", f.start},
+            {"end", f.end}, {"color", vec4(f.color)}};
+}
+
 // The node block of a draw whose state differs from the scene's (the first draw's): only the fields that
 // differ, so a frame without changes has no blocks. Empty: none needed.
 json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vector<int>& lights,
@@ -223,6 +229,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.depthRange != s.depthRange) b["depthRange"] = {a.depthRange.near, a.depthRange.far};
     if (a.logicOp != s.logicOp) b["logicOp"] = {{"enabled", a.logicOp.enabled}, {"op", toString(a.logicOp.op)}};
     if (a.polygonMode != s.polygonMode) b["polygonMode"] = toString(a.polygonMode);
+    if (a.fog != s.fog) b["fog"] = fogJson(a.fog);
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
         if (d.clear->color) c["color"] = vec4(*d.clear->color);
@@ -429,6 +436,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.stencil.test) sceneExt["stencil"] = stencilJson(gl.stencil);
     if (gl.depthRange != DepthRange{}) sceneExt["depthRange"] = {gl.depthRange.near, gl.depthRange.far};
     if (gl.logicOp.enabled) sceneExt["logicOp"] = {{"enabled", true}, {"op", toString(gl.logicOp.op)}};
+    if (gl.fog.enabled) sceneExt["fog"] = fogJson(gl.fog);
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

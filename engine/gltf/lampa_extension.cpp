@@ -283,6 +283,26 @@ LogicOpState parseLogicOp(const Ctx& c, const std::string& w, const json& v) {
     return l;
 }
 
+// LAMPA_fixed_function 1.2 "fog": glEnable(GL_FOG) (on unless "enabled" says false) with glFog's mode (EXP where
+// left out), density (>= 0: a negative one is GL_INVALID_VALUE), start, end (any finite numbers) and colour
+// (each in [0, 1]: glFog clamps), GL's defaults (1, 0, 1, transparent black) where left out.
+FogState parseFog(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"enabled", "mode", "density", "start", "end", "color"});
+    FogState f;
+    f.enabled = v.contains("enabled") ? c.boolean(v["enabled"], w + ".enabled") : true;
+    if (v.contains("mode")) f.mode = readGlEnum<FogMode>(c, v["mode"], w + ".mode");
+    if (v.contains("density")) f.density = c.number(v["density"], w + ".density");
+    if (v.contains("start")) f.start = c.number(v["start"], w + ".start");
+    if (v.contains("end")) f.end = c.number(v["end"], w + ".end");
+    if (f.density < 0) c.fail(w + ".density", "must not be negative (glFog's GL_INVALID_VALUE)");
+    if (v.contains("color")) {
+        f.color = c.color(w + ".color", v["color"]);
+        for (int i = 0; i < 4; ++i)
+            if (f.color[i] < 0 || f.color[i] > 1) c.fail(w + ".color[" + std::to_string(i) + "]", "must be in [0, 1] (glFog clamps)");
+    }
+    return f;
+}
+
 // LAMPA_fixed_function 1.2 "polygonMode": glPolygonMode(GL_FRONT_AND_BACK, FILL, LINE or POINT).
 PolygonMode parsePolygonMode(const Ctx& c, const std::string& w, const json& v) { return readGlEnum<PolygonMode>(c, v, w); }
 
@@ -332,7 +352,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -365,6 +385,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("depthRange")) gl.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
     if (v.contains("logicOp")) gl.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
     if (v.contains("polygonMode")) gl.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
+    if (v.contains("fog")) gl.fog = parseFog(c, w + ".fog", v["fog"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -386,7 +407,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "modelview"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "modelview"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -418,6 +439,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("depthRange")) b.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
     if (v.contains("logicOp")) b.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
     if (v.contains("polygonMode")) b.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
+    if (v.contains("fog")) b.fog = parseFog(c, w + ".fog", v["fog"]);
     if (v.contains("modelview")) b.modelview = parseModelview(c, w + ".modelview", v["modelview"]);
     return b;
 }

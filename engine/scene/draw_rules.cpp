@@ -43,6 +43,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.depthRange) gl.depthRange = *b.depthRange;
     if (b.logicOp) gl.logicOp = *b.logicOp;
     if (b.polygonMode) gl.polygonMode = *b.polygonMode;
+    if (b.fog) gl.fog = *b.fog;
     return gl;
 }
 
@@ -118,6 +119,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     }
     r.depthRange = gl.depthRange;
     r.logicOp = gl.logicOp.enabled ? gl.logicOp : LogicOpState{};
+    r.fog = gl.fog.enabled ? gl.fog : FogState{};  // off: GL's defaults, nothing blended
     // GL 2.1 section 3.5.4: a polygon in GL_LINE mode is its edges, rasterised as lines with the line state,
     // in GL_POINT mode its vertices, rasterised as points with the point state (so offset by
     // GL_POLYGON_OFFSET_LINE / _POINT, which lampa does not carry: no offset).

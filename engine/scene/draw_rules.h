@@ -32,6 +32,7 @@ struct ResolvedDraw {
     DepthRange depthRange;  // glDepthRange (1.2; [0, 1] unless set)
     LogicOpState logicOp;   // GL_COLOR_LOGIC_OP (1.2; off: GL's defaults): blending is not done while it is on
     PolygonMode polygonMode = PolygonMode::Fill;  // a triangle draw's glPolygonMode (1.2): FILL, LINE or POINT
+    FogState fog;  // GL_FOG, glFog (1.2; off: GL's defaults)
 };
 
 // Rules (docs/LAMPA_fixed_function.md):

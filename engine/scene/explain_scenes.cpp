@@ -20,7 +20,8 @@ void lightingOffFlat(Scene& s) {
 
 // The fields of the explained scene the viewer edits between frames. Every derived scene is opaque (rule A1):
 // an ID or a captured colour must be written as drawn, never alpha-tested away (A2, a 1.2 alphaTest), blended (A3 or a
-// LAMPA_fixed_function 1.2 blend), masked (a 1.2 colorMask) or combined bitwise (a 1.2 logicOp); so the ID render
+// LAMPA_fixed_function 1.2 blend), masked (a 1.2 colorMask), combined bitwise (a 1.2 logicOp) or fogged (a 1.2 fog:
+// the captures read the colours before it, explain adds the fog itself); so the ID render
 // names the nearest fragment of any draw, a blended one included. The 1.2 depth, stencil, scissor and polygon
 // mode state stays: it decides which fragment is nearest, and where there are fragments.
 void copyState(Scene& to, const Scene& from) {
@@ -29,6 +30,7 @@ void copyState(Scene& to, const Scene& from) {
     to.gl.colorMask.reset();
     to.gl.alphaTest.reset();
     to.gl.logicOp = LogicOpState{};
+    to.gl.fog = FogState{};
     to.materials = from.materials;
     for (Material& m : to.materials) m.alphaMode = AlphaMode::Opaque;
     to.nodeStates = from.nodeStates;
@@ -37,6 +39,7 @@ void copyState(Scene& to, const Scene& from) {
         b.colorMask.reset();
         b.alphaTest.reset();
         b.logicOp.reset();
+        b.fog.reset();
     }
     to.lightPool = from.lightPool;
 }

@@ -75,6 +75,17 @@ void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, co
     // glMatrixMode(GL_TEXTURE); glLoadMatrixf(M) (rule T2): the columns, as STATE_TEXTURE_MATRIX holds them.
     out.textureMatrix = key.textureMatrix ? *draw.textureMatrix : glm::mat4(1.0f);
     out.flags = key.drawFlags();
+    if (key.fog) {
+        // STATE_FOG_PARAMS_OPTIMIZED (prog_statevars.c), in its float and double steps: LINEAR's f is then one
+        // MAD, z * -1/(end - start) + end/(end - start) (1 and -end when end == start); EXP's and EXP2's
+        // exponents are 2's (density / ln 2, density / sqrt(ln 2)).
+        const FogState& fog = draw.fog;
+        const float scale = fog.end == fog.start ? 1.0f : -1.0f / (fog.end - fog.start);
+        constexpr double kLog2e = 1.4426950408889634074, kOneDivSqrtLn2 = 1.201122408786449815;
+        out.fogParams = glm::vec4(scale, fog.end * -scale, float(double(fog.density) * kLog2e),
+                                  float(double(fog.density) * kOneDivSqrtLn2));
+        out.fogColor = fog.color;
+    }
     // glPointSize, clamped (scene/draw_rules.cpp), as llvmpipe's aliased points round it (lp_setup_point.c:
     // 1/256-pixel fixed point, then to a whole pixel with halves down, at least 1): the point draw's width
     // (fixed_function.vert glPoint).

@@ -49,7 +49,8 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
                            rd.polygonMode == PolygonMode::Line;  // a polygon's edges are lines
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat, rd.depth, rd.blend,
                                          rd.colorMask, alphaFunc, key.vertexKey(), rd.topology,
-                                         lines ? rd.line : LineState{}, d.clear, rd.scissor, rd.polygonOffset, rd.stencil, rd.depthRange, rd.logicOp, rd.polygonMode});
+                                         lines ? rd.line : LineState{}, d.clear, rd.scissor, rd.polygonOffset, rd.stencil, rd.depthRange, rd.logicOp, rd.polygonMode,
+                                         rd.fog.enabled ? std::optional<FogMode>(rd.fog.mode) : std::nullopt});
         plan.stencil = plan.stencil || rd.stencil.test || (d.clear && d.clear->stencil);
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }

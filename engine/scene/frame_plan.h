@@ -41,6 +41,7 @@ struct PlannedDraw {
     DepthRange depthRange;             // glDepthRange: the dynamic viewport's depth range
     LogicOpState logicOp;              // GL_COLOR_LOGIC_OP: the pipeline's logic op
     PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode: the pipeline's polygon mode
+    std::optional<FogMode> fog;  // GL_FOG's mode (the pipeline's fog function); unset: no fog
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

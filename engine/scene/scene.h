@@ -107,6 +107,7 @@ struct NodeState {
     std::optional<DepthRange> depthRange;  // glDepthRange
     std::optional<LogicOpState> logicOp;   // GL_COLOR_LOGIC_OP, glLogicOp
     std::optional<PolygonMode> polygonMode;  // glPolygonMode(GL_FRONT_AND_BACK, mode): FILL, LINE or POINT
+    std::optional<FogState> fog;             // GL_FOG, glFog
     std::optional<ClearState> clear;  // a glClear before the node's first draw (the loader moves it to that DrawItem)
     // 1.2 "modelview": the calls that built the draws' modelview from glLoadIdentity; replaces view x world.
     std::optional<mesa::ModelviewCalls> modelview;

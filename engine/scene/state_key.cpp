@@ -61,6 +61,16 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
     k.textured = draw.texture >= 0;
     k.textureMatrix = k.textured && draw.textureMatrix != nullptr;
     k.alphaTest = draw.alphaTest.enabled;  // glTF MASK (rule A2) or the draw's 1.2 alphaTest
+    k.fog = draw.fog.enabled;
+    if (k.fog && draw.lighting) {
+        // build_lighting's get_eye_position: per enabled light, positional (VPpli = Ppli - V), or directional
+        // with a local viewer's normalised eye vector for the half vector (skipped when the shininess is 0).
+        for (int i = 0; i < kMaxLights; ++i) {
+            const int bits = k.light[size_t(i)];
+            if (bits == 0) continue;
+            if ((bits & LAMPA_LIGHT_POSITIONAL) || (k.lighting.localViewer && !k.shininessZero)) k.fogEyePosition = true;
+        }
+    }
     k.colorMaterial = colorMaterialMask(mat);
     return k;
 }
@@ -76,6 +86,7 @@ glm::ivec4 StateKey::drawFlags() const {
     if (lighting.localViewer) flags |= LAMPA_LOCAL_VIEWER;
     if (shininessZero) flags |= LAMPA_SHININESS_ZERO;
     if (textureMatrix) flags |= LAMPA_TEXTURE_MATRIX;
+    if (fogEyePosition) flags |= LAMPA_FOG_EYE_POSITION;
     return glm::ivec4(flags, colorMaterial, lighting.lightingEnabled ? lightCount : 0, 0);
 }
 
@@ -92,13 +103,15 @@ ShaderVariant emptyVariant(const GlState& gl) {
                          .twoSided = false,
                          .textured = false,
                          .separateSpecular = gl.lighting && gl.lightModel.colorControl == ColorControl::SeparateSpecular,
-                         .alphaTest = false};
+                         .alphaTest = false,
+                         .fog = false};
 }
 
 void StateKey::addTo(ShaderVariant& v) const {
     v.twoSided = v.twoSided || twoSide;
     v.textured = v.textured || textured;
     v.alphaTest = v.alphaTest || alphaTest;
+    v.fog = v.fog || fog;
     // A node block may turn separate specular on for its draws only (the scene's is in emptyVariant).
     v.separateSpecular = v.separateSpecular || (lighting.lightingEnabled && lighting.separateSpecular);
 }

@@ -13,7 +13,7 @@
 
 namespace lampa {
 
-// The variant of shaders/fixed_function.* one frame needs: which of the 2 x 16 module pairs compiled by
+// The variant of shaders/fixed_function.* one frame needs: which of the 2 x 32 module pairs compiled by
 // shaders/CMakeLists.txt (LAMPA_FLAT, LAMPA_VARIANT_*) its pipelines use.
 // All true except `flat` is always correct; fewer lets one-sided, untextured scenes use a cheaper shader.
 struct ShaderVariant {
@@ -24,6 +24,7 @@ struct ShaderVariant {
     bool separateSpecular = true;   // some draw has GL_SEPARATE_SPECULAR_COLOR with GL_LIGHTING on (the
                                     // scene, or a node block)
     bool alphaTest = true;          // some draw has GL_ALPHA_TEST (glTF MASK, a 1.2 alphaTest): LAMPA_VARIANT_ALPHA_TEST, the discard
+    bool fog = true;                // some draw has GL_FOG (a 1.2 fog): LAMPA_VARIANT_FOG, the fog coordinate and blend
     bool operator==(const ShaderVariant&) const = default;
 };
 
@@ -57,6 +58,11 @@ struct StateKey {
     bool textured = false;       // key->unit[0].texunit_really_enabled (GL_MODULATE with the base colour)
     bool textureMatrix = false;  // key->unit[0].texmat_enabled (a non-identity GL_TEXTURE matrix)
     bool alphaTest = false;      // GL_ALPHA_TEST (a fragment-stage state, not ffvertex's: here for the variant)
+    bool fog = false;            // GL_FOG: fragprog_inputs_read has VARYING_BIT_FOGC (build_fog)
+    // build_fog's distance (get_eye_position_z): the eye position when build_lighting computed one before it
+    // (an enabled positional light, or a directional one's eye vector under GL_LIGHT_MODEL_LOCAL_VIEWER with
+    // a shininess other than 0), else its own DP4.
+    bool fogEyePosition = false;
     int colorMaterial = 0;       // key->light_color_material_mask: LAMPA_CM_* bits, front 0-3, back 4-7
     int lightCount = 0;          // 1 + the highest enabled light: the shader's loop bound
     std::array<int, kMaxLights> light{};  // key->unit / light[i]: LAMPA_LIGHT_* bits, 0 when disabled

@@ -146,10 +146,11 @@ VkColorComponentFlags colorWriteMask(const ColorMask& m) {
 
 FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDevice dev = ctx.device();
-    // Set 0: the per-draw constants, binding 0 a uniform block read only for values, never for branches;
-    // binding 1 the same memory as a storage buffer, for the generic pipeline's key (shaders/fixed_function.vert).
+    // Set 0: the per-draw constants, binding 0 a uniform block read only for values, never for branches (the
+    // fragment stage reads the fog's from it); binding 1 the same memory as a storage buffer, for the generic
+    // pipeline's key (shaders/fixed_function.vert).
     setLayout_ = layoutOf(dev, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC},
-                           VK_SHADER_STAGE_VERTEX_BIT, "vkCreateDescriptorSetLayout");
+                           VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, "vkCreateDescriptorSetLayout");
     // Set 1: the texture.
     textureSetLayout_ = layoutOf(dev, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT,
                                   "vkCreateDescriptorSetLayout (texture)");
@@ -182,7 +183,8 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // The modules of the frame's variant, both stages compiled per variant (shaders/CMakeLists.txt), so that
     // they pass on and declare only the varyings the variant reads (shaders/fixed_function.frag).
     const unsigned bits = (key.shader.twoSided ? 1u : 0u) | (key.shader.textured ? 2u : 0u) |
-                          (key.shader.separateSpecular ? 4u : 0u) | (key.shader.alphaTest ? 8u : 0u);
+                          (key.shader.separateSpecular ? 4u : 0u) | (key.shader.alphaTest ? 8u : 0u) |
+                          (key.shader.fog ? 16u : 0u);
     const ShaderModules& sm = kShaderVariants[key.shader.flat ? 1 : 0][bits];
     UniqueShaderModule vert = makeModule(dev, sm.vertex.code, sm.vertex.bytes);
     UniqueShaderModule frag = makeModule(dev, sm.fragment.code, sm.fragment.bytes);
@@ -190,9 +192,10 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // compares in 8 bits, as llvmpipe does for an RGBA8 colour buffer (fixed_function.frag); ids 5..15 (int),
     // vertex stage: the draw's vertex key; id 16 (VkBool32): the generic pipeline (VertexKey::generic); id 17
     // (uint), fragment stage: glAlphaFunc's function, GL's value minus GL_NEVER; id 18 (VkBool32), vertex
-    // stage: a point draw (GL's aliased point rules, fixed_function.vert glPoint).
+    // stage: a point draw (GL's aliased point rules, fixed_function.vert glPoint); id 19 (uint), fragment stage:
+    // GL_FOG's function, 0 none, 1 LINEAR, 2 EXP, 3 EXP2 (fixed_function.frag).
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kFirstId = 4, kSpecCount = 7 + kMaxLights;
+    constexpr uint32_t kFirstId = 4, kSpecCount = 8 + kMaxLights;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
                                  uint32_t(key.vertex.lightCount)};
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
@@ -200,6 +203,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     spec[5 + kMaxLights] = uint32_t(key.alphaFunc);  // CompareFunc is in GL's order, Never .. Always
     const bool polygonPoints = key.polygonMode == PolygonMode::Point && ctx_.fillModeNonSolid();
     spec[6 + kMaxLights] = key.topology == Topology::Points || polygonPoints ? VK_TRUE : VK_FALSE;
+    spec[7 + kMaxLights] = key.fog ? 1u + uint32_t(*key.fog) : 0u;  // FogMode: Linear, Exp, Exp2
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};

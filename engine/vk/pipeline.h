@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "scene/state_key.h"
 #include "vk/context.h"
@@ -9,7 +10,7 @@
 
 namespace lampa::vk {
 
-// The frame plan's shader variant (scene/state_key.h: one of the 2 x 16 compiled module pairs; specialisation
+// The frame plan's shader variant (scene/state_key.h: one of the 2 x 32 compiled module pairs; specialisation
 // constant 4 follows the colour format), the draw's vertex key (5..15) and the formats of the target it draws into.
 struct PipelineKey {
     ShaderVariant shader;
@@ -27,6 +28,7 @@ struct PipelineKey {
     StencilState stencil;  // GL_STENCIL_TEST and its functions (scene/draw_rules.h: 8-bit ref and masks)
     LogicOpState logicOp;  // GL_COLOR_LOGIC_OP, glLogicOp
     PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode
+    std::optional<FogMode> fog;  // GL_FOG's mode (specialisation constant 19); unset: no fog
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;

@@ -45,6 +45,7 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d) {
     k.stencil = d.stencil;
     k.logicOp = d.logicOp;
     k.polygonMode = d.polygonMode;
+    k.fog = d.fog;
     return k;
 }
 

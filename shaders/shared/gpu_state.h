@@ -20,6 +20,9 @@
 #define LAMPA_SHININESS_ZERO 128    // Mesa's material_shininess_is_zero (degenerate LIT)
 #define LAMPA_TEXTURE_MATRIX 256    // Mesa's texmat_enabled: TEXCOORD through GpuDraw.textureMatrix
                                     // (KHR_texture_transform, rule T2); else passed through (MOV)
+#define LAMPA_FOG_EYE_POSITION 512  // fog's distance is |z| of the eye position Mesa's program computed for the
+                                    // lighting (get_eye_position_z, ffvertex_prog.c), else of a DP4 with the
+                                    // modelview's third row; set only for a fogged draw
 // GpuDraw.flags.y: colour-material mask, 4 bits per face (front: bits 0-3, back: bits 4-7).
 #define LAMPA_CM_EMISSION 1
 #define LAMPA_CM_AMBIENT 2
@@ -70,11 +73,14 @@ LAMPA_STRUCT(GpuDraw) {
                                // w: a point draw's width in pixels (glPointSize as llvmpipe rounds it)
     GpuLight lights[LAMPA_MAX_LIGHTS];
     mat4 textureMatrix;        // STATE_TEXTURE_MATRIX of unit 0 (columns), read under LAMPA_TEXTURE_MATRIX
+    vec4 fogParams;            // STATE_FOG_PARAMS_OPTIMIZED: -1/(end-start), end/(end-start), density/ln 2,
+                               // density/sqrt(ln 2) (fixed_function_constants.cpp), read by the fragment stage
+    vec4 fogColor;             // STATE_FOG_COLOR (GL_FOG_COLOR, clamped when specified)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 8 * 16);
-static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64);
+static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16);
 }  // namespace lampa::gpu
 #endif
 

@@ -211,6 +211,15 @@ std::string explainText(const PixelExplanation& e, const Scene& scene) {
         out += "untextured (no GL_MODULATE)\n";
     }
     if (e.separateSpecular) out += "colour sum (GL 2.1 3.9): primary x texel + secondary = " + f4(e.sum) + "\n";
+    if (e.fog) {
+        const FogState& f = *e.fog;
+        const std::string how = f.mode == FogMode::Linear ? fmt("(end - z) / (end - start), start %g, end %g", f.start, f.end)
+                                : f.mode == FogMode::Exp  ? fmt("e^(-density z), density %g", f.density)
+                                                          : fmt("e^(-(density z)^2), density %g", f.density);
+        out += fmt("fog GL_%s (GL 2.1 3.10): distance z = |z_eye| = %.6f, f = %s = %.6f; fog colour x (1 - f) + colour x f = ",
+                   toString(f.mode), e.fogDistance, how.c_str(), e.fogFactor) +
+               f4(e.fogged) + " (alpha kept)\n";
+    }
     out += "clamped to [0,1] " + f4(e.clamped) + " -> 8-bit " + bytes4(e.cpuWritten) + " (CPU)\n";
     out += "written " + bytes4(e.written) + " (GPU)" +
            (e.cpuAgrees() ? ": the CPU's value equals it"
@@ -323,6 +332,9 @@ nlohmann::json explainJson(const PixelExplanation& e, const Scene& scene) {
     }
     j["modulated"] = j4(e.modulated);
     j["sum"] = j4(e.sum);
+    if (e.fog)
+        j["fog"] = {{"mode", toString(e.fog->mode)}, {"distance", e.fogDistance}, {"factor", e.fogFactor},
+                    {"color", j4(e.fog->color)}, {"fogged", j4(e.fogged)}};
     j["clamped"] = j4(e.clamped);
     j["cpu_written"] = jb(e.cpuWritten);
     j["cpu_equals_written"] = e.cpuAgrees();

@@ -1,5 +1,6 @@
 #include "explain/pixel_explainer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -294,7 +295,26 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
     // GL_MODULATE (GL 2.1 3.8.13, table 3.22), then the colour sum (3.9) and the clamp.
     e.modulated = e.texel ? e.primary * *e.texel : e.primary;
     e.sum = e.separateSpecular ? glm::vec4(glm::vec3(e.modulated) + glm::vec3(e.secondary), e.modulated.a) : e.modulated;
-    e.clamped = glm::clamp(e.sum, 0.0f, 1.0f);
+    e.fogged = e.sum;
+    if (rd.fog.enabled) {
+        // The fog (GL 2.1 section 3.10) as the fragment stage computes it from the draw's constants: the
+        // corners' |z_eye| (the modelview's third row), perspective-correct weights even under GL_FLAT.
+        e.fog = rd.fog;
+        double z = 0;
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec4 eye = d.modelview * glm::vec4(v[size_t(k)].position, 1.0f);
+            z += pw[k] * std::fabs(double(eye.z));
+        }
+        e.fogDistance = float(z);
+        const glm::vec4 q = d.fogParams;
+        const double f = rd.fog.mode == FogMode::Linear ? z * q.x + q.y
+                         : rd.fog.mode == FogMode::Exp  ? std::exp2(-z * q.z)
+                                                        : std::exp2(-(z * q.w) * (z * q.w));
+        e.fogFactor = float(std::clamp(f, 0.0, 1.0));
+        const glm::vec3 rgb = glm::vec3(d.fogColor) * (1.0f - e.fogFactor) + glm::vec3(e.sum) * e.fogFactor;
+        e.fogged = glm::vec4(rgb, e.sum.a);
+    }
+    e.clamped = glm::clamp(e.fogged, 0.0f, 1.0f);
     e.cpuWritten = glm::u8vec4(toByte(e.clamped.r), toByte(e.clamped.g), toByte(e.clamped.b), toByte(e.clamped.a));
     return e;
 }

@@ -89,6 +89,11 @@ struct PixelExplanation {
     glm::vec4 primary{0}, secondary{0};  // interpolated from the GPU's corner colours (CPU arithmetic)
     glm::vec4 modulated{0};       // primary x texel
     glm::vec4 sum{0};             // + secondary (GL 2.1 3.9), before the clamp
+    // GL_FOG (GL 2.1 section 3.10, the draw's 1.2 fog): the distance |z_eye| interpolated (perspective-correct,
+    // never flat), the factor f, and the colour sum blended towards the fog colour (alpha kept).
+    std::optional<FogState> fog;
+    float fogDistance = 0, fogFactor = 1;
+    glm::vec4 fogged{0};          // fogColour x (1 - f) + sum x f: what is clamped
     glm::vec4 clamped{0};
     glm::u8vec4 cpuWritten{0};    // round(clamped x 255)
     // glTF alphaMode MASK / BLEND in the scene (rules A2, A3): explain names the nearest fragment of any draw

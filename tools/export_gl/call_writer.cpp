@@ -259,6 +259,11 @@ void CallWriter::DepthRange(GLclampd n, GLclampd f) {
     line("glDepthRange(" + num(GLfloat(n)) + ", " + num(GLfloat(f)) + ");");
 }
 void CallWriter::LogicOp(GLenum op) { line("glLogicOp(" + enumName(op) + ");"); }
+void CallWriter::Fogi(GLenum pname, GLint param) { line("glFogi(" + enumName(pname) + ", " + enumName(GLenum(param)) + ");"); }
+void CallWriter::Fogf(GLenum pname, GLfloat param) { line("glFogf(" + enumName(pname) + ", " + num(param) + ");"); }
+void CallWriter::Fogfv(GLenum pname, const GLfloat* params) {
+    line("glFogfv(" + enumName(pname) + ", " + floats(params, 4) + ");");
+}
 void CallWriter::PolygonMode(GLenum face, GLenum mode) {
     line("glPolygonMode(" + enumName(face) + ", " + enumName(mode) + ");");
 }

@@ -137,7 +137,24 @@ struct FragmentCalls {
     DepthRange depthRange;
     LogicOpState logicOp;
     PolygonMode polygonMode = PolygonMode::Fill;
+    FogState fog;
 };
+
+// GL 2.1 section 3.10: GL_FOG and glFog, only where they change (a scene without 1.2 fog makes no call); the
+// values are set only while fog is on (resolveDraw gives GL's defaults for a draw without it).
+template <class Gl>
+void setFog(Gl& gl, const FogState& f, FragmentCalls& last) {
+    FogState& l = last.fog;
+    if (f.enabled != l.enabled) setEnabled(gl, GL_FOG, f.enabled);
+    l.enabled = f.enabled;
+    if (!f.enabled) return;
+    if (f.mode != l.mode) gl.Fogi(GL_FOG_MODE, GLint(glEnum(f.mode)));
+    if (f.density != l.density) gl.Fogf(GL_FOG_DENSITY, f.density);
+    if (f.start != l.start) gl.Fogf(GL_FOG_START, f.start);
+    if (f.end != l.end) gl.Fogf(GL_FOG_END, f.end);
+    if (f.color != l.color) gl.Fogfv(GL_FOG_COLOR, &f.color[0]);
+    l = f;
+}
 
 // GL 2.1 section 4.1.5: GL_STENCIL_TEST, glStencilFunc, glStencilOp, glStencilMask (resolveDraw cut ref and
 // masks to the 8-bit buffer), only where they change (a scene without 1.2 stencil state makes no call).
@@ -256,6 +273,7 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
         last.logicOp.op = r.logicOp.op;
     }
     last.logicOp.enabled = r.logicOp.enabled;
+    setFog(gl, r.fog, last);
     // GL 2.1 section 3.5.4: both faces' polygon mode.
     if (r.polygonMode != last.polygonMode) gl.PolygonMode(GL_FRONT_AND_BACK, glEnum(r.polygonMode));
     last.polygonMode = r.polygonMode;
@@ -444,6 +462,15 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (fragment.logicOp.enabled) gl.Disable(GL_COLOR_LOGIC_OP);
     if (fragment.logicOp.op != LogicOp::Copy) gl.LogicOp(GL_COPY);
     if (fragment.polygonMode != PolygonMode::Fill) gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (fragment.fog.enabled) gl.Disable(GL_FOG);
+    if (fragment.fog.mode != FogMode::Exp) gl.Fogi(GL_FOG_MODE, GL_EXP);
+    if (fragment.fog.density != 1) gl.Fogf(GL_FOG_DENSITY, 1);
+    if (fragment.fog.start != 0) gl.Fogf(GL_FOG_START, 0);
+    if (fragment.fog.end != 1) gl.Fogf(GL_FOG_END, 1);
+    if (fragment.fog.color != glm::vec4(0)) {
+        const GLfloat black[4] = {0, 0, 0, 0};
+        gl.Fogfv(GL_FOG_COLOR, black);
+    }
     gl.Finish();
     checkGl(gl, "drawing the scene");
     endBlock(gl);
