@@ -66,6 +66,21 @@ void switchesSection(Scene& s) {
     overrideCombo("two-side (T)", gl.lightModel.twoSide, {true, false}, &boolName);
 }
 
+// GL_FOG and glFog (GL 2.1 section 3.10; the scene's 1.2 fog: node blocks with their own fog keep theirs).
+// Ranges as glFog takes them: a density >= 0, start and end any, the colour in [0, 1].
+void fogSection(FogState& f) {
+    ImGui::Checkbox("fog (GL_FOG)", &f.enabled);
+    if (!f.enabled) return;
+    enumCombo("mode##fog", f.mode, {FogMode::Linear, FogMode::Exp, FogMode::Exp2});
+    if (f.mode == FogMode::Linear) {
+        ImGui::DragFloat("start##fog", &f.start, 0.05f, -1e4f, 1e4f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        ImGui::DragFloat("end##fog", &f.end, 0.05f, -1e4f, 1e4f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    } else {
+        ImGui::DragFloat("density##fog", &f.density, 0.002f, 0.0f, 100.0f, "%.4f", ImGuiSliderFlags_AlwaysClamp);
+    }
+    if (ImGui::ColorEdit4("colour##fog", &f.color[0], ImGuiColorEditFlags_Float)) f.color = glm::clamp(f.color, 0.0f, 1.0f);
+}
+
 void lightModelSection(GlLightModel& lm) {
     ImGui::ColorEdit4("ambient##lm", &lm.ambient[0], kColorFlags);
     ImGui::Checkbox("local viewer (V)", &lm.localViewer);
@@ -189,6 +204,9 @@ void fragmentSection(Scene& s, DrawItem& d, const ResolvedDraw& rd) {
         ImGui::Text("line width %g%s%s", rd.line.width, rd.line.stipple ? ", stippled" : "", rd.line.smooth ? ", smooth" : "");
     if (rd.topology == Topology::Points || rd.polygonMode == PolygonMode::Point) ImGui::Text("point size %g", rd.point.size);
     if (rd.polygonMode != PolygonMode::Fill) ImGui::Text("polygon mode %s", toString(rd.polygonMode));
+    if (rd.fog.enabled)
+        ImGui::Text("fog %s%s", toString(rd.fog.mode),
+                    rd.fog.mode == FogMode::Linear ? "" : (" density " + std::to_string(rd.fog.density)).c_str());
     ImGui::TextDisabled("edits go to the node's block (not saved in the state file)");
 }
 
@@ -220,6 +238,7 @@ void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req
 
     if (ImGui::CollapsingHeader("Switches", ImGuiTreeNodeFlags_DefaultOpen)) switchesSection(s);
     if (ImGui::CollapsingHeader("Light model", ImGuiTreeNodeFlags_DefaultOpen)) lightModelSection(s.gl.lightModel);
+    if (ImGui::CollapsingHeader("Fog", s.gl.fog.enabled ? ImGuiTreeNodeFlags_DefaultOpen : 0)) fogSection(s.gl.fog);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (int i = 0; i < kMaxLights; ++i) {
             GlLight& l = s.gl.lights[size_t(i)];

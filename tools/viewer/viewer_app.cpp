@@ -20,8 +20,9 @@
 namespace lampa::viewer {
 namespace {
 
-// The clear colour of `lampa render`'s default --background, so screenshots compare.
-const glm::vec4 kBackground{0, 0, 0, 1};
+// The clear colour `lampa render` uses without --background, so screenshots compare: the scene's own (the
+// LAMPA_fixed_function 1.1 clearColor, e.g. a fog scene's or an imported program's glClearColor), else black.
+glm::vec4 background(const Scene& s) { return s.clearColor.value_or(glm::vec4{0, 0, 0, 1}); }
 
 std::string windowTitle(const Scene& s) {
     return "lampa view - " + std::filesystem::path(s.sourcePath).filename().string();
@@ -101,7 +102,7 @@ void ViewerApp::drawFrame() {
     if (explain_.active()) {  // the device is idle here, as for a screenshot
         const VkExtent2D x = target_.extent();
         explain_.update(renderer_, viewSetup(controller_.camera(), int(x.width), int(x.height)),
-                        FrameSettings{.width = int(x.width), .height = int(x.height), .background = kBackground},
+                        FrameSettings{.width = int(x.width), .height = int(x.height), .background = background(scene_)},
                         jsonText(state(), -1).text);  // the key of what was explained: any scene path
     }
     const std::optional<vk::WindowTarget::Frame> frame = target_.begin();
@@ -111,7 +112,7 @@ void ViewerApp::drawFrame() {
     const Stopwatch clock;
     planFrame(plan_, scene_, viewSetup(controller_.camera(), int(e.width), int(e.height)), renderer_.constantBlocks());
     const double planUs = clock.elapsedUs();
-    renderer_.record(frame->cmd, frame->target, plan_, kBackground);
+    renderer_.record(frame->cmd, frame->target, plan_, background(scene_));
     timing_.add(planUs, renderer_.lastRecordUs());
     imgui_.record(frame->cmd, frame->image);
     target_.present(*frame);
@@ -159,7 +160,7 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     const VkExtent2D e = target_.extent();
     const Camera& cam = controller_.camera();
     planFrame(plan_, scene_, viewSetup(cam, int(e.width), int(e.height)), renderer_.constantBlocks());
-    const Image image = capture_.render(renderer_, plan_, int(e.width), int(e.height), kBackground);
+    const Image image = capture_.render(renderer_, plan_, int(e.width), int(e.height), background(scene_));
     const std::string statePath = statePathFor(pngPath);
     // The PNG and its state file together or neither; neither may replace a file the viewer read.
     OutputFiles out;
@@ -169,7 +170,7 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     const std::string stateText = stateFileText(saveState(scene_, cam, int(e.width), int(e.height)), statePath);
     out.write(statePath, stateText);
     // The one provenance set (docs/ci.md); the state file is the one written beside the screenshot.
-    const FrameSettings shot{.width = int(e.width), .height = int(e.height), .background = kBackground};
+    const FrameSettings shot{.width = int(e.width), .height = int(e.height), .background = background(scene_)};
     job::Provenance p = job::sceneProvenance(scene_, scene_.sourcePath, cam.name, shot);
     p.renderer = "lampa view (Vulkan)";
     p.device = ctx_.info().deviceName;

@@ -74,6 +74,46 @@ def _ring(n):
         yield math.cos(a), math.sin(a), math.cos(b), math.sin(b)
 
 
+# Fog (LAMPA_fixed_function 1.2 "fog"): the scene's linear fog towards the background's colour, with node blocks
+# of EXP2 and EXP fog and one lamp left unfogged.
+FOG_GREY = (0.62, 0.66, 0.72, 1.0)
+STONE = ff.face((0.7, 0.66, 0.58), specular=(0.25, 0.25, 0.25), shininess=12)
+TEAL = ff.face((0.1, 0.6, 0.55), specular=(0.7, 0.7, 0.7), shininess=50)
+AMBER = ff.face((0.85, 0.45, 0.1), specular=(0.5, 0.5, 0.5), shininess=30)
+LAMP = ff.face((0.0, 0.0, 0.0), ambient=(0.0, 0.0, 0.0), emission=(1.0, 0.9, 0.55))
+
+
+def fog_colonnade(doc, spec):
+    nodes = [common.floor(doc, 7, 26, 0.5, center=(0, 0, -9))]
+    sun = ff.light(doc, "sun", "directional", (0.8, 0.78, 0.7), specular=(0.6, 0.6, 0.6))
+    nodes.append(ff.light_node(doc, sun, "sun", None, (-0.3, -0.8, -0.5)))
+    stone = ff.material(doc, "column_stone", STONE)
+    column = mesh.cylinder(0.28, 3.0, 24, 6)
+    for k in range(7):  # two rows receding into the fog, the scene's LINEAR fog
+        for x in (-1.8, 1.8):
+            name = "column_%s%d" % ("l" if x < 0 else "r", k)
+            nodes.append(doc.node(name, doc.mesh(name, [(column, stone)]), translation=(x, 0, -3.0 * k)))
+    teal = ff.material(doc, "teal_plastic", TEAL)
+    ball = mesh.sphere(0.4, 32, 16)
+    for k in range(4):  # EXP2: clear near, gone quickly
+        name = "ball_exp2_%d" % k
+        nodes.append(doc.node(name, doc.mesh(name, [(ball, teal)]), translation=(-0.6, 0.4, -1.0 - 4.0 * k),
+                              fixed_function={"fog": {"mode": "EXP2", "density": 0.11, "color": list(FOG_GREY)}}))
+    amber = ff.material(doc, "amber_plastic", AMBER)
+    for k in range(4):  # EXP
+        name = "ball_exp_%d" % k
+        nodes.append(doc.node(name, doc.mesh(name, [(ball, amber)]), translation=(0.6, 0.4, -2.5 - 4.0 * k),
+                              fixed_function={"fog": {"mode": "EXP", "density": 0.09, "color": list(FOG_GREY)}}))
+    lamp = ff.material(doc, "lamp_emissive", LAMP)
+    nodes.append(doc.node("lamp_unfogged", doc.mesh("lamp", [(mesh.sphere(0.25, 24, 12), lamp)]),
+                          translation=(0.0, 2.6, -16.0), fixed_function={"fog": {"enabled": False}}))
+    nodes.append(ff.camera_node(doc, "main", (0.0, 1.5, 4.0), (0.0, 1.1, -10.0), yfov_deg=50))
+    state = ff.scene_state(cull="BACK")
+    state["fog"] = {"mode": "LINEAR", "start": 3.0, "end": 22.0, "color": list(FOG_GREY)}
+    state["clearColor"] = list(FOG_GREY)
+    doc.scene("fog_colonnade", nodes, state, spec.DESCRIPTION)
+
+
 SCENES = [
     Spec("demo_blend_lines_stencil", "Per-fragment state and lines in the program's draw order: a round window "
          "that writes only the stencil buffer (no colour, no depth), a red and a green sphere behind it drawn "
@@ -83,4 +123,9 @@ SCENES = [
          "Stencil, blending (over and add), colour and depth masks, lines with width and stipple "
          "(LAMPA_fixed_function 1.2 node blocks)",
          blend_lines_stencil),
+    Spec("demo_fog", "Fog as GL 1.x draws it: a colonnade receding into the scene's linear fog (start 3, end 22) "
+         "towards the background's grey, teal balls in EXP2 fog (density 0.11) and amber ones in EXP fog (0.09) "
+         "from node blocks, and an emissive lamp at the far end with its fog off.",
+         "Fog: LINEAR, EXP, EXP2, per scene and per node (LAMPA_fixed_function 1.2 fog)",
+         fog_colonnade),
 ]
