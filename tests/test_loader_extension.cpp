@@ -330,6 +330,20 @@ TEST(LoaderExtension, LogicOpIsParsed) {
     EXPECT_EQ(resolveDraw(s, s.draws[0]).logicOp, LogicOpState{});
 }
 
+// 1.2 "fog": on unless "enabled" is false, GL's defaults (EXP, density 1, start 0, end 1, transparent black) where
+// left out; a node's block replaces the scene's fog whole, and off resolves to GL's defaults.
+TEST(LoaderExtension, FogIsParsed) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene({{"fog", {{"enabled", false}, {"mode", "LINEAR"}}}},
+                                             {{"fog", {{"mode", "EXP2"}, {"density", 0.25}, {"color", {0.5, 0.25, 1, 0}}}}})
+                                  .writeGltf(dir, "fog"));
+    EXPECT_EQ(s.gl.fog, (FogState{true, FogMode::Exp2, 0.25f, 0, 1, glm::vec4(0.5f, 0.25f, 1, 0)}));
+    EXPECT_EQ(resolveDraw(s, s.draws[0]).fog, FogState{});  // the node turns it off
+    const Scene d = loadScene(nodeBlockScene({}, {{"fog", json::object()}}).writeGltf(dir, "fogdefault"));
+    EXPECT_EQ(d.gl.fog, (FogState{.enabled = true}));
+    EXPECT_EQ(resolveDraw(d, d.draws[0]).fog, (FogState{.enabled = true}));
+}
+
 // 1.2 "modelview": the flags and calls, replayed as Mesa does (mesa_matrix_ops.h); the node's matrix is not used
 // for its draws then.
 TEST(LoaderExtension, ModelviewCallsAreParsed) {
@@ -427,6 +441,11 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"depthRange", {0, 1.5}}}, w + ".depthRange[1]: must be in [0, 1] (glDepthRange clamps)"},
         {{{"logicOp", {{"op", "XNOR"}}}}, w + ".logicOp.op: \"XNOR\" is not one of CLEAR"},
         {{{"polygonMode", "WIRE"}}, w + ".polygonMode: \"WIRE\" is not one of POINT"},
+        {{{"fog", {{"mode", "EXP3"}}}}, w + ".fog.mode: \"EXP3\" is not one of"},
+        {{{"fog", {{"density", -0.5}}}}, w + ".fog.density: must not be negative (glFog's GL_INVALID_VALUE)"},
+        {{{"fog", {{"color", {0, 0, 1.5, 1}}}}}, w + ".fog.color[2]: must be in [0, 1] (glFog clamps)"},
+        {{{"fog", {{"start", "near"}}}}, w + ".fog.start"},
+        {{{"fog", {{"index", 1}}}}, w + ".fog.index: unknown property"},
         {{{"modelview", {1, 2}}}, w + ".modelview: not an object"},
         {{{"modelview", {{"flags", {"SINGULAR"}}}}}, w + ".modelview.flags[0]: \"SINGULAR\" is not one of GENERAL"},
         {{{"modelview", {{"flags", {"ROTATION", "ROTATION"}}}}}, w + ".modelview.flags[1]: \"ROTATION\" is listed twice"},
