@@ -63,6 +63,18 @@ for tool in apitrace Xvfb jq; do
 done
 mkdir -p "$out"
 IFS=, read -r -a frame_list <<< "$frames"
+# The image hacks (gleidescope, photopile, ...) fork and exec xscreensaver-getimage (in the xscreensaver
+# package, which xscreensaver-gl does not need). Without it the forked child's execvp fails and the child exits
+# through apitrace's flush, writing its copy of the parent's trace buffer into the same file: "unknown event
+# tag 6" (measured: gleidescope, 3 captures of 3). A stand-in that grabs nothing is exec'd instead; the hack
+# draws its no-image fallback.
+stand_in=$(cd "$out" && pwd)/.stand-in
+mkdir -p "$stand_in"
+command -v xscreensaver-getimage > /dev/null || {
+    printf '#!/bin/sh\n# trace_programs.sh: a grabber that grabs nothing\nexit 1\n' > "$stand_in/xscreensaver-getimage"
+    chmod +x "$stand_in/xscreensaver-getimage"
+}
+export PATH=$stand_in:$PATH
 
 line() { printf '%s %s %s %s %s %s\n' "$@"; }
 
