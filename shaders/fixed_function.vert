@@ -245,21 +245,82 @@ float eyeZ(vec4 pos) {
     return z;
 }
 
+// A DP4 as Mesa's program sums it, last channel first (OBJECT_LINEAR and EYE_LINEAR texgen).
+float dp4(vec4 a, vec4 b) {
+    precise float r = a.w * b.w + a.z * b.z;
+    r = r + a.y * b.y;
+    r = r + a.x * b.x;
+    return r;
+}
+
+int texGenMode(int f, int shift) { return (f >> shift) & 3; }
+
+// build_sphere_texgen (ffvertex_prog.c) for s and t, as Mesa 22.3's NIR computes it (ST_DEBUG=nir): u the
+// normalised eye position, r = u - 2 (n.u) n, m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2), (s, t) = r / m + 1/2 --
+// with rz + 1 summed (-2 (n.u) nz + 1) + uz, as NIR's algebraic pass reassociated it.
+vec2 sphereMap(vec3 n, vec3 u) {
+    precise float t = dp3(n, u);
+    t = t + t;
+    precise float rx = -(t * n.x) + u.x;
+    precise float ry = -(t * n.y) + u.y;
+    precise float rz1 = -(t * n.z) + 1.0;
+    rz1 = rz1 + u.z;
+    precise float m2 = rz1 * rz1 + ry * ry;
+    m2 = m2 + rx * rx;
+    const float invM = inversesqrt(m2) * 0.5;
+    precise vec2 st = vec2(rx, ry) * invM + 0.5;
+    return st;
+}
+
 void main() {
     const vec4 pos = vec4(inPosition, 1.0);
     gl_Position = transform4(d.mvp, pos);
     gl_PointSize = 1.0;
     if (POINTS) glPoint(d.flags.w);
-    if (TEXTURED) {
-        texCoord = vec4(inUV, 0.0, 1.0);
-        // Mesa's texmat_enabled (build_texture_transform, ffvertex_prog.c): the texture matrix's columns
-        // times (s, t, 0, 1), MUL then three MADs, the same chain as the position (transform4).
-        if (has(drawFlags(), LAMPA_TEXTURE_MATRIX)) texCoord = transform4(d.textureMatrix, texCoord);
-    }
     if (ALPHA_TEST) alphaRef = d.params.w;
     const int f = drawFlags();
+    const bool lit = has(f, LAMPA_LIGHTING);
+    const int genS = TEXTURED ? texGenMode(f, LAMPA_TEXGEN_S_SHIFT) : 0;
+    const int genT = TEXTURED ? texGenMode(f, LAMPA_TEXGEN_T_SHIFT) : 0;
+    const bool sphere = genS == LAMPA_TEXGEN_SPHERE || genT == LAMPA_TEXGEN_SPHERE;
     if (FOG && !has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eyeZ(pos));
-    if (!has(f, LAMPA_LIGHTING)) {
+    // The transformed normal and the eye position, shared by the lighting and texgen as in Mesa's program
+    // (get_transformed_normal, get_eye_position, get_eye_position_normalized).
+    vec3 n = vec3(0.0);
+    vec4 eye = vec4(0.0);
+    vec3 eyeHat = vec3(0.0);
+    if (has(f, LAMPA_EYE_SPACE)) {
+        if (lit || sphere) {
+            // Eye space: N' = rows of the inverse transpose . N (three DP3s), then normalize or rescale.
+            n = vec3(dp3(inNormal, d.normalRows[0].xyz), dp3(inNormal, d.normalRows[1].xyz),
+                     dp3(inNormal, d.normalRows[2].xyz));
+            if (has(f, LAMPA_NORMALIZE))
+                n = normalize3(n);
+            else if (has(f, LAMPA_RESCALE))
+                n = n * d.params.z;
+        }
+        eye = transform4(d.modelview, pos);
+        if (FOG && has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eye.z);
+        if ((lit && has(f, LAMPA_LOCAL_VIEWER)) || sphere) eyeHat = normalize3(eye.xyz);
+    } else if (lit) {
+        // Object space (Mesa's branch when no eye coordinates are needed): the raw normal.
+        n = has(f, LAMPA_NORMALIZE) ? normalize3(inNormal) : inNormal;
+    }
+    if (TEXTURED) {
+        // build_texture_transform: the material's TEXCOORD as GL's (s, t, 0, 1), s and t generated where
+        // glTexGen is on; then Mesa's texmat_enabled: the texture matrix's columns times the result, MUL then
+        // three MADs, the same chain as the position (transform4).
+        texCoord = vec4(inUV, 0.0, 1.0);
+        const vec2 sm = sphere ? sphereMap(n, eyeHat) : vec2(0.0);
+        if (genS == LAMPA_TEXGEN_OBJECT) texCoord.x = dp4(pos, d.texGenPlanes[0]);
+        else if (genS == LAMPA_TEXGEN_EYE) texCoord.x = dp4(eye, d.texGenPlanes[0]);
+        else if (genS == LAMPA_TEXGEN_SPHERE) texCoord.x = sm.x;
+        if (genT == LAMPA_TEXGEN_OBJECT) texCoord.y = dp4(pos, d.texGenPlanes[1]);
+        else if (genT == LAMPA_TEXGEN_EYE) texCoord.y = dp4(eye, d.texGenPlanes[1]);
+        else if (genT == LAMPA_TEXGEN_SPHERE) texCoord.y = sm.y;
+        if (has(f, LAMPA_TEXTURE_MATRIX)) texCoord = transform4(d.textureMatrix, texCoord);
+    }
+    if (!lit) {
         // Lighting off: the vertex colour as is (clamped, as the pipeline clamps vertex colours).
         frontPrimary = clamp(inColor, 0.0, 1.0);
         frontSecondary = vec4(0.0, 0.0, 0.0, 1.0);
@@ -269,24 +330,7 @@ void main() {
         }
         return;
     }
-    vec3 n;
-    vec3 eyePos = vec3(0.0);
-    vec3 eyeHat = vec3(0.0);
-    if (has(f, LAMPA_EYE_SPACE)) {
-        // Eye space: N' = rows of the inverse transpose . N (three DP3s), then normalize or rescale.
-        n = vec3(dp3(inNormal, d.normalRows[0].xyz), dp3(inNormal, d.normalRows[1].xyz),
-                 dp3(inNormal, d.normalRows[2].xyz));
-        if (has(f, LAMPA_NORMALIZE))
-            n = normalize3(n);
-        else if (has(f, LAMPA_RESCALE))
-            n = n * d.params.z;
-        eyePos = transform4(d.modelview, pos).xyz;
-        if (FOG && has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eyePos.z);
-        if (has(f, LAMPA_LOCAL_VIEWER)) eyeHat = normalize3(eyePos);
-    } else {
-        // Object space (Mesa's branch when no eye coordinates are needed): the raw normal.
-        n = has(f, LAMPA_NORMALIZE) ? normalize3(inNormal) : inNormal;
-    }
+    const vec3 eyePos = eye.xyz;
     lightFace(0, 1.0, n, eyePos, eyeHat, frontPrimary, frontSecondary);
     if (!TWO_SIDED) return;
     if (has(f, LAMPA_TWO_SIDE)) {

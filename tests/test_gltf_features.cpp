@@ -129,7 +129,7 @@ TEST(GltfFeatures, TextureTransformIsTheGlTextureMatrix) {
     EXPECT_EQ(a.z, 0.0f);
     EXPECT_EQ(a.w, 1.0f);
     // Only a textured draw carries it.
-    EXPECT_NE(resolveDraw(s, s.draws[0]).textureMatrix, nullptr);
+    EXPECT_TRUE(resolveDraw(s, s.draws[0]).textureMatrix.has_value());
 }
 
 TEST(GltfFeatures, TextureTransformTexCoordPicksTheSet) {

@@ -34,7 +34,8 @@ TEST(GpuLayout, DrawIsStd140) {
     EXPECT_EQ(offsetof(GpuDraw, textureMatrix), 368u + LAMPA_MAX_LIGHTS * 128u);
     EXPECT_EQ(offsetof(GpuDraw, fogParams), 368u + LAMPA_MAX_LIGHTS * 128u + 64u);
     EXPECT_EQ(offsetof(GpuDraw, fogColor), 368u + LAMPA_MAX_LIGHTS * 128u + 80u);
-    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 96u);
+    EXPECT_EQ(offsetof(GpuDraw, texGenPlanes), 368u + LAMPA_MAX_LIGHTS * 128u + 96u);
+    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 128u);
 }
 
 }  // namespace lampa::gpu

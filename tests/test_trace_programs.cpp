@@ -473,6 +473,38 @@ TEST(TracePrograms, FogEveryModeLitAndUnlit) {
     });
 }
 
+// glTexGen and the texture matrix (LAMPA_fixed_function 1.2 node "texGen", "textureMatrix"): SPHERE_MAP unlit
+// with GL_NORMALIZE and lit with GL_RESCALE_NORMAL, s sphere-mapped with t OBJECT_LINEAR, OBJECT_LINEAR under a
+// rotated and scaled texture matrix, a projective texture matrix, EYE_LINEAR planes given under another
+// modelview in a display list inside glPushAttrib(GL_TEXTURE_BIT), linear filters: 0 pixels (Mesa's
+// build_texture_transform and build_sphere_texgen, ST_DEBUG=nir). The same scene without its texgen: 18,949
+// pixels off the program's; without its texture matrices: 6,068; with the eye planes transformed by a modelview
+// inverse not analysed first, 3,188. Refused before.
+TEST(TracePrograms, TexgenAndTextureMatrix) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_texgen", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        for (const std::string key : {"texGen", "textureMatrix"}) {
+            nlohmann::json doc;
+            std::ifstream(scene) >> doc;
+            size_t found = 0;
+            const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
+                if (j.is_object()) {
+                    found += j.erase(key);
+                    for (auto& [k, v] : j.items()) strip(v);
+                } else if (j.is_array()) {
+                    for (auto& v : j) strip(v);
+                }
+            };
+            strip(doc);
+            EXPECT_GE(found, 3u) << key << " in " << scene;
+            const std::string plain = (dir / ("no-" + key + ".gltf")).string(), png = (dir / ("no-" + key + ".png")).string();
+            std::ofstream(plain) << doc.dump();
+            ASSERT_EQ(runLampa("render '" + plain + "' -o '" + png + "'").status, 0);
+            EXPECT_GT(rgbDiffCount(readPng(png), snapshot), 3000u) << key << " changes the picture";
+        }
+    });
+}
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

@@ -209,14 +209,24 @@ TEST_F(TraceRefusals, TextureEnvironmentOtherThanModulate) {
     }
 }
 
-TEST_F(TraceRefusals, TextureMatrixOtherThanIdentity) {
+// Texgen lampa does not carry: NORMAL_MAP and REFLECTION_MAP at a textured draw, the r and q coordinates at
+// their glEnable. (The texture matrix, OBJECT_LINEAR, EYE_LINEAR and SPHERE_MAP are drawn: trace_texgen.)
+TEST_F(TraceRefusals, TexgenLampaDoesNotCarry) {
+    for (const auto& [mode, name] : std::vector<std::pair<uint64_t, std::string>>{{0x8511, "GL_NORMAL_MAP"},
+                                                                                 {0x8512, "GL_REFLECTION_MAP"}}) {
+        SyntheticTrace t;
+        t.start().call("glTexGeni", {0x2000ull, 0x2500ull, mode}).call("glEnable", {0x0C60ull});
+        texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+        texturedTriangle(t);
+        const uint64_t end = t.next();
+        t.call("glEnd");
+        expectRefused(t, "call " + std::to_string(end) + " glEnd: texgen " + name + ": not supported");
+    }
     SyntheticTrace t;
-    t.start().call("glMatrixMode", {0x1702ull}).call("glScalef", {2.0, 1.0, 1.0}).call("glMatrixMode", {0x1700ull});
-    texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
-    texturedTriangle(t);
-    const uint64_t end = t.next();
-    t.call("glEnd");
-    expectRefused(t, "call " + std::to_string(end) + " glEnd: a texture matrix other than the identity: not supported");
+    t.start();
+    const uint64_t r = t.next();
+    t.call("glEnable", {0x0C62ull});
+    expectRefused(t, "call " + std::to_string(r) + " glEnable: GL_TEXTURE_GEN_R: not supported");
 }
 
 TEST_F(TraceRefusals, ClampWithLinearFilter) {

@@ -90,6 +90,10 @@ constexpr GlEnumEntry<TexEnvMode> kTexEnvModes[] = {
     {TexEnvMode::Modulate, "MODULATE", 0x2100}, {TexEnvMode::Decal, "DECAL", 0x2101},
     {TexEnvMode::Blend, "BLEND", 0x0BE2},       {TexEnvMode::Replace, "REPLACE", 0x1E01},
     {TexEnvMode::Add, "ADD", 0x0104},           {TexEnvMode::Combine, "COMBINE", 0x8570}};
+constexpr GlEnumEntry<TexGenMode> kTexGenModes[] = {
+    {TexGenMode::ObjectLinear, "OBJECT_LINEAR", 0x2401}, {TexGenMode::EyeLinear, "EYE_LINEAR", 0x2400},
+    {TexGenMode::SphereMap, "SPHERE_MAP", 0x2402},       {TexGenMode::NormalMap, "NORMAL_MAP", 0x8511},
+    {TexGenMode::ReflectionMap, "REFLECTION_MAP", 0x8512}};
 constexpr GlEnumEntry<PixelFormat> kPixelFormats[] = {
     {PixelFormat::Red, "RED", 0x1903}, {PixelFormat::Green, "GREEN", 0x1904}, {PixelFormat::Blue, "BLUE", 0x1905},
     {PixelFormat::Alpha, "ALPHA", 0x1906}, {PixelFormat::Rgb, "RGB", 0x1907}, {PixelFormat::Rgba, "RGBA", 0x1908},
@@ -136,7 +140,10 @@ constexpr GlName kOtherNames[] = {
     {0x8501, "TEXTURE_LOD_BIAS"},
     // glFog pnames (GL 2.1 section 3.10, table 6.10)
     {0x0B61, "FOG_INDEX"}, {0x0B62, "FOG_DENSITY"}, {0x0B63, "FOG_START"}, {0x0B64, "FOG_END"}, {0x0B65, "FOG_MODE"},
-    {0x0B66, "FOG_COLOR"}, {0x8450, "FOG_COORD_SRC"}, {0x8451, "FOG_COORD"}, {0x8452, "FRAGMENT_DEPTH"}};
+    {0x0B66, "FOG_COLOR"}, {0x8450, "FOG_COORD_SRC"}, {0x8451, "FOG_COORD"}, {0x8452, "FRAGMENT_DEPTH"},
+    // glTexGen coordinates and pnames (GL 2.1 section 2.12.4)
+    {0x2000, "S"}, {0x2001, "T"}, {0x2002, "R"}, {0x2003, "Q"}, {0x2500, "TEXTURE_GEN_MODE"},
+    {0x2501, "OBJECT_PLANE"}, {0x2502, "EYE_PLANE"}};
 
 template <typename E>
 const char* nameIn(uint32_t gl) {
@@ -166,6 +173,7 @@ template <> std::span<const GlEnumEntry<TexFilter>> glEnumTable<TexFilter>() { r
 template <> std::span<const GlEnumEntry<TexMinFilter>> glEnumTable<TexMinFilter>() { return kTexMinFilters; }
 template <> std::span<const GlEnumEntry<TexTarget>> glEnumTable<TexTarget>() { return kTexTargets; }
 template <> std::span<const GlEnumEntry<TexEnvMode>> glEnumTable<TexEnvMode>() { return kTexEnvModes; }
+template <> std::span<const GlEnumEntry<TexGenMode>> glEnumTable<TexGenMode>() { return kTexGenModes; }
 template <> std::span<const GlEnumEntry<PixelFormat>> glEnumTable<PixelFormat>() { return kPixelFormats; }
 template <> std::span<const GlEnumEntry<InternalFormat>> glEnumTable<InternalFormat>() { return kInternalFormats; }
 template <> std::span<const GlEnumEntry<DataType>> glEnumTable<DataType>() { return kDataTypes; }
@@ -178,7 +186,7 @@ const char* glName(uint32_t gl) {
                             nameIn<ColorMaterialMode>, nameIn<MatrixMode>, nameIn<PolygonMode>, nameIn<CompareFunc>,
                             nameIn<StencilOp>, nameIn<BlendFactor>, nameIn<BlendEquation>, nameIn<LogicOp>,
                             nameIn<FogMode>, nameIn<TexWrap>, nameIn<TexMinFilter>, nameIn<TexTarget>,
-                            nameIn<TexEnvMode>, nameIn<PixelFormat>, nameIn<InternalFormat>, nameIn<DataType>,
+                            nameIn<TexEnvMode>, nameIn<TexGenMode>, nameIn<PixelFormat>, nameIn<InternalFormat>, nameIn<DataType>,
                             nameIn<PrimitiveMode>})
         if (const char* n = find(gl)) return n;
     if (const Capability* c = findCapability(gl)) return c->name;

@@ -57,6 +57,8 @@ enum class TexMinFilter : uint8_t {
 enum class TexTarget : uint8_t { Texture1D, Texture2D, Texture3D, CubeMap, Proxy2D };
 // glTexEnv(GL_TEXTURE_ENV_MODE) (section 3.8.13, table 3.22; ADD and COMBINE: GL 1.3).
 enum class TexEnvMode : uint8_t { Modulate, Decal, Blend, Replace, Add, Combine };
+// glTexGen(GL_TEXTURE_GEN_MODE) (section 2.12.4; NORMAL_MAP and REFLECTION_MAP: GL 1.3).
+enum class TexGenMode : uint8_t { ObjectLinear, EyeLinear, SphereMap, NormalMap, ReflectionMap };
 // glTexImage's format (section 3.6.4, table 3.6; BGR and BGRA: GL 1.2).
 enum class PixelFormat : uint8_t { Red, Green, Blue, Alpha, Rgb, Rgba, Bgr, Bgra, Luminance, LuminanceAlpha };
 // glTexImage's internalformat (section 3.8.1, tables 3.15-3.16): the base formats and the sized formats
@@ -106,6 +108,7 @@ template <> std::span<const GlEnumEntry<TexFilter>> glEnumTable<TexFilter>();
 template <> std::span<const GlEnumEntry<TexMinFilter>> glEnumTable<TexMinFilter>();
 template <> std::span<const GlEnumEntry<TexTarget>> glEnumTable<TexTarget>();
 template <> std::span<const GlEnumEntry<TexEnvMode>> glEnumTable<TexEnvMode>();
+template <> std::span<const GlEnumEntry<TexGenMode>> glEnumTable<TexGenMode>();
 template <> std::span<const GlEnumEntry<PixelFormat>> glEnumTable<PixelFormat>();
 template <> std::span<const GlEnumEntry<InternalFormat>> glEnumTable<InternalFormat>();
 template <> std::span<const GlEnumEntry<DataType>> glEnumTable<DataType>();

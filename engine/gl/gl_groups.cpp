@@ -10,6 +10,8 @@ template <size_t I>
 bool& lightSwitch(GlGroups& g) { return g.lighting.lights[I].enabled; }
 template <size_t I>
 bool& clipPlaneSwitch(GlGroups& g) { return g.transform.clipPlaneEnabled[I]; }
+template <size_t I>
+bool& texGenSwitch(GlGroups& g) { return g.texGen.coord[I].enabled; }
 
 // In GL value order; no two entries share a value (test GlGroups.CapabilitiesAreDistinctAndNamed).
 constexpr Capability kCapabilities[] = {
@@ -32,6 +34,11 @@ constexpr Capability kCapabilities[] = {
     {0x0BF2, "COLOR_LOGIC_OP", Use::Drawn, [](GlGroups& g) -> bool& { return g.color.logic.enabled; }},
     // Drawn: lampa draws with it on (LAMPA_fixed_function 1.2 "scissor").
     {0x0C11, "SCISSOR_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.scissor.test; }},
+    // Drawn for s and t (LAMPA_fixed_function 1.2 "texGen"); r and q are refused.
+    {0x0C60, "TEXTURE_GEN_S", Use::Drawn, texGenSwitch<0>},
+    {0x0C61, "TEXTURE_GEN_T", Use::Drawn, texGenSwitch<1>},
+    {0x0C62, "TEXTURE_GEN_R", Use::Refused, texGenSwitch<2>},
+    {0x0C63, "TEXTURE_GEN_Q", Use::Refused, texGenSwitch<3>},
     // NoEffect: they act on polygons drawn as points or lines (glPolygonMode), which are refused at the draw.
     {0x2A01, "POLYGON_OFFSET_POINT", Use::NoEffect, [](GlGroups& g) -> bool& { return g.polygon.offsetPoint; }},
     {0x2A02, "POLYGON_OFFSET_LINE", Use::NoEffect, [](GlGroups& g) -> bool& { return g.polygon.offsetLine; }},

@@ -131,6 +131,22 @@ struct FogGroup : FogState {
     bool operator==(const FogGroup&) const = default;
 };
 
+// glTexGen of texture unit 0 (GL 2.1 table 6.18, in GL_TEXTURE_BIT; the switches also in GL_ENABLE_BIT): per
+// coordinate s, t, r, q the switch, the mode and both planes, the eye plane as glTexGen stored it (times the
+// inverse of the modelview current then). GL's initial values.
+struct TexGenGroup {
+    struct Coord {
+        bool enabled = false;  // GL_TEXTURE_GEN_S .. _Q
+        TexGenMode mode = TexGenMode::EyeLinear;
+        glm::vec4 objectPlane{0, 0, 0, 0}, eyePlane{0, 0, 0, 0};
+        bool operator==(const Coord&) const = default;
+    };
+    std::array<Coord, 4> coord{Coord{false, TexGenMode::EyeLinear, {1, 0, 0, 0}, {1, 0, 0, 0}},
+                               Coord{false, TexGenMode::EyeLinear, {0, 1, 0, 0}, {0, 1, 0, 0}}, Coord{}, Coord{}};
+
+    bool operator==(const TexGenGroup&) const = default;
+};
+
 // GL_LINE_BIT (table 6.14): the per-draw part, all of it (gl_state.h LineState).
 struct LineGroup : LineState {
     bool operator==(const LineGroup&) const = default;
@@ -170,6 +186,7 @@ struct GlGroups {
     ColorBufferGroup color;
     ScissorGroup scissor;
     FogGroup fog;
+    TexGenGroup texGen;
     LineGroup line;
     PointGroup point;
     MultisampleGroup multisample;

@@ -204,6 +204,27 @@ struct FogState {
     bool operator==(const FogState&) const = default;
 };
 
+// glTexGen for the s and t coordinates of texture unit 0 (GL 2.1 section 2.12.4): GL_TEXTURE_GEN_S / _T, each
+// coordinate's mode and plane -- OBJECT_LINEAR's object plane (p . (x_o, y_o, z_o, w_o)) or EYE_LINEAR's eye
+// plane as glTexGen stored it (the given plane times the inverse of the modelview current then; the generated
+// coordinate is that plane . the eye position); SPHERE_MAP uses no plane. GL's initial values: off, EYE_LINEAR,
+// planes (1, 0, 0, 0) for s and (0, 1, 0, 0) for t. (r and q, NORMAL_MAP and REFLECTION_MAP: the importer
+// refuses them.)
+struct TexGenCoord {
+    bool enabled = false;
+    TexGenMode mode = TexGenMode::EyeLinear;
+    glm::vec4 plane{0, 0, 0, 0};
+
+    bool operator==(const TexGenCoord&) const = default;
+};
+struct TexGenState {
+    std::array<TexGenCoord, 2> coord{TexGenCoord{false, TexGenMode::EyeLinear, {1, 0, 0, 0}},
+                                     TexGenCoord{false, TexGenMode::EyeLinear, {0, 1, 0, 0}}};  // s, t
+    bool any() const { return coord[0].enabled || coord[1].enabled; }
+
+    bool operator==(const TexGenState&) const = default;
+};
+
 // glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
 using ColorMask = std::array<bool, 4>;
 inline constexpr ColorMask kAllChannels{true, true, true, true};
@@ -268,6 +289,10 @@ struct GlState {
     // lines with the line state; GL 2.1 section 3.5.4). GL's default FILL.
     PolygonMode polygonMode = PolygonMode::Fill;
     FogState fog;  // GL_FOG and glFog (1.2 "fog"); GL's default: off
+    TexGenState texGen;  // GL_TEXTURE_GEN_S / _T and glTexGen of unit 0 (1.2 "texGen"), textured draws only
+    // The GL_TEXTURE matrix of unit 0 (1.2 "textureMatrix", columns); unset: the identity, or the material's
+    // KHR_texture_transform (rule T2).
+    std::optional<glm::mat4> textureMatrix;
 
     bool operator==(const GlState&) const = default;
 

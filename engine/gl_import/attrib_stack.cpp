@@ -58,7 +58,10 @@ void GlMachine::onPopAttrib(const Context& c) {
         for (const Capability& cap : capabilities()) cap.field(state_) = cap.field(saved);
         textures_.restoreEnable(a.textures);  // GL_TEXTURE_2D
     }
-    if (m & GL_TEXTURE_BIT) textures_.restoreTextureBit(a.textures);
+    if (m & GL_TEXTURE_BIT) {
+        textures_.restoreTextureBit(a.textures);
+        state_.texGen = saved.texGen;  // the switches, modes and planes
+    }
     if (mesaKeepsCurrent)
         fail(c.call, "GL_CURRENT_BIT with the current colour or normal changed since glPushAttrib (Mesa 22.3 "
                      "does not always restore them): not supported");

@@ -130,6 +130,7 @@ struct CallTableBuilder {
         add("glTexImage2D", &M::onTexImage);
         family("glTexParameter", {0}, fi, &M::onTexParameter, 0);
         family("glTexEnv", {0}, fi, &M::onTexEnv, 0);
+        family("glTexGen", {0}, {{"i", ArgType::Int}, {"f", ArgType::Float}, {"d", ArgType::Double}}, &M::onTexGen, kIgn);
         add("glPixelStorei", &M::onPixelStore, kImm, {1, ArgType::Int, false});
         add("glPixelStoref", &M::onPixelStore, kImm, {1, ArgType::Float, false});
         // Client arrays (section 2.8; client_arrays.cpp).

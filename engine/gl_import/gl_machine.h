@@ -233,7 +233,7 @@ private:
     void onDeleteLists(const Context& c);
     void onClear(const Context& c);
     void pendClear(const trace::Call& call, const ClearState& next);
-    std::shared_ptr<const Texture> texturedDraw(const trace::Call& call, const std::vector<ImportVertex>& vertices);
+    std::shared_ptr<const Texture> texturedDraw(const trace::Call& call, ImportedDraw& d);
     void onClearColor(const Context& c);
     void onClearDepth(const Context& c);
     void onDrawBuffer(const Context& c);
@@ -264,6 +264,7 @@ private:
     void onDepthRange(const Context& c);
     void onLogicOp(const Context& c);
     void onFog(const Context& c);
+    void onTexGen(const Context& c);
     void rejected(const trace::Call& call, const char* error);
     void onStencilFunc(const Context& c);
     void onStencilOp(const Context& c);

@@ -5,6 +5,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <array>
 #include <utility>
@@ -483,6 +484,45 @@ void GlMachine::onFog(const Context& c) {
     }
 }
 
+// glTexGen{i,f,d}[v] (GL 2.1 section 2.12.4, Mesa's texgen.c) of texture unit 0: GL_TEXTURE_GEN_MODE (any
+// mode is kept; NORMAL_MAP and REFLECTION_MAP are refused at a draw that generates with them), GL_OBJECT_PLANE
+// as given, GL_EYE_PLANE times the inverse of the current modelview (_mesa_transform_vector: each component a
+// row of the inverse dotted with the plane, in float). A value GL rejects: no effect, as in GL.
+void GlMachine::onTexGen(const Context& c) {
+    const trace::Call& call = c.call;
+    const uint64_t coord = argUInt(call, 0), pname = argUInt(call, 1);
+    if (coord < GL_S || coord > GL_Q) return rejected(call, "GL_INVALID_ENUM");
+    // (glActiveTexture is refused: every glTexGen is unit 0's.)
+    TexGenGroup::Coord& g = state_.texGen.coord[size_t(coord - GL_S)];
+    const bool vec = c.entry.form.vector;
+    switch (pname) {
+        case GL_TEXTURE_GEN_MODE: {
+            const auto m = enumFromGl<TexGenMode>(enumOfNumber(argValues(call, 2, 1, vec)[0]));
+            if (!m || (coord == GL_Q && *m != TexGenMode::ObjectLinear && *m != TexGenMode::EyeLinear))
+                return rejected(call, "GL_INVALID_ENUM");
+            g.mode = *m;
+            return;
+        }
+        case GL_OBJECT_PLANE:
+        case GL_EYE_PLANE: {
+            if (!vec) return rejected(call, "GL_INVALID_ENUM");
+            const glm::vec4 p = vec4Of(argValues(call, 2, 4, true));
+            if (pname == GL_OBJECT_PLANE) {
+                g.objectPlane = p;
+                return;
+            }
+            // Mesa analyses a dirty modelview first (_math_matrix_analyse: its type, then the inverse).
+            mesa::Matrix mv = modelview_.back();
+            mesa::validate(mv);
+            const float* inv = mv.inv;
+            for (int i = 0; i < 4; ++i)
+                g.eyePlane[i] = p[0] * inv[4 * i] + p[1] * inv[4 * i + 1] + p[2] * inv[4 * i + 2] + p[3] * inv[4 * i + 3];
+            return;
+        }
+        default: rejected(call, "GL_INVALID_ENUM");
+    }
+}
+
 void GlMachine::onRenderMode(const Context& c) {
     const uint64_t mode = argUInt(c.call, 0);
     if (mode == GL_RENDER || mode == GL_SELECT || mode == GL_FEEDBACK) rendering_ = mode == GL_RENDER;
@@ -619,6 +659,13 @@ GlState GlMachine::drawState() const {
     s.depthRange = state_.viewport.depthRange;
     if (state_.color.logic.enabled) s.logicOp = state_.color.logic;
     if (state_.fog.enabled) s.fog = state_.fog;  // the per-draw part (FogState)
+    for (size_t k = 0; k < 2; ++k) {  // s and t: the switch, the mode and the plane it uses
+        const TexGenGroup::Coord& g = state_.texGen.coord[k];
+        if (!g.enabled) continue;
+        s.texGen.coord[k] = TexGenCoord{true, g.mode, g.mode == TexGenMode::ObjectLinear ? g.objectPlane
+                                                      : g.mode == TexGenMode::EyeLinear  ? g.eyePlane
+                                                                                         : glm::vec4(0)};
+    }
     return s;
 }
 
@@ -702,12 +749,24 @@ void GlMachine::mergeQuads(size_t draw, const std::vector<bool>& outside) {
 
 // What a draw samples (GlTextures::forDraw); a textured draw's coordinates must be finite (glTF's accessors
 // hold finite numbers; a NaN or infinite coordinate samples no texel lampa can name: xscreensaver splitflap).
-std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, const std::vector<ImportVertex>& vertices) {
-    std::shared_ptr<const Texture> t = textures_.forDraw(call, texture_.back());
-    if (t)
-        for (const ImportVertex& v : vertices)
-            if (!std::isfinite(v.texCoord.x) || !std::isfinite(v.texCoord.y))
-                fail(call, "a texture coordinate that is not a finite number: not supported");
+// A textured draw carries the GL_TEXTURE matrix (GL 2.1 section 2.11.2; Mesa's texmat_enabled: other than the
+// identity) and the texgen of s and t (drawState); NORMAL_MAP and REFLECTION_MAP texgen are refused.
+std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, ImportedDraw& d) {
+    std::shared_ptr<const Texture> t = textures_.forDraw(call);
+    if (!t) return t;
+    for (const ImportVertex& v : d.vertices)
+        if (!std::isfinite(v.texCoord.x) || !std::isfinite(v.texCoord.y))
+            fail(call, "a texture coordinate that is not a finite number: not supported");
+    const mesa::Matrix& m = texture_.back();
+    const mesa::Matrix identity = mesa::identityMatrix();
+    if (std::memcmp(m.m, identity.m, sizeof identity.m) != 0) {
+        glm::mat4 columns;
+        std::memcpy(&columns[0][0], m.m, sizeof m.m);
+        d.gl.textureMatrix = columns;
+    }
+    for (const TexGenCoord& g : d.gl.texGen.coord)
+        if (g.enabled && (g.mode == TexGenMode::NormalMap || g.mode == TexGenMode::ReflectionMap))
+            fail(call, std::string("texgen GL_") + toString(g.mode) + ": not supported");
     return t;
 }
 
@@ -961,7 +1020,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if (beginMaterials_.size() == 1) {
         countDraw(call);
         countVertices(call, d.vertices.size());
-        d.texture = texturedDraw(call, d.vertices);
+        d.texture = texturedDraw(call, d);
         d.clear = std::exchange(pendingClear_, std::nullopt);
         stencilDrawn_ = stencilDrawn_ || d.gl.stencil.test;
         frame_.draws.push_back(std::move(d));
@@ -975,7 +1034,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // triangles use, in order of first use (a triangle keeps its vertex order, so its provoking vertex).
     // Checked over every triangle before any part is recorded, so that a refusal (skipped under
     // --skip-unsupported) leaves no part of the draw behind.
-    d.texture = texturedDraw(call, d.vertices);
+    d.texture = texturedDraw(call, d);
     const std::vector<uint32_t> all = std::move(d.indices);
     const std::vector<ImportVertex> vertices = std::move(d.vertices);
     d.indices.clear();

@@ -193,6 +193,19 @@ json fogJson(const FogState& f) {
             {"end", f.end}, {"color", vec4(f.color)}};
 }
 
+// 1.2 "texGen": the coordinates generated, each with its mode and (linear modes) plane.
+json texGenJson(const TexGenState& t) {
+    json out = json::object();
+    for (size_t k = 0; k < 2; ++k) {
+        const TexGenCoord& g = t.coord[k];
+        if (!g.enabled) continue;
+        json c = {{"mode", toString(g.mode)}};
+        if (g.mode != TexGenMode::SphereMap) c["plane"] = vec4(g.plane);
+        out[k == 0 ? "s" : "t"] = c;
+    }
+    return out;
+}
+
 // The node block of a draw whose state differs from the scene's (the first draw's): only the fields that
 // differ, so a frame without changes has no blocks. Empty: none needed.
 json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vector<int>& lights,
@@ -230,6 +243,8 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.logicOp != s.logicOp) b["logicOp"] = {{"enabled", a.logicOp.enabled}, {"op", toString(a.logicOp.op)}};
     if (a.polygonMode != s.polygonMode) b["polygonMode"] = toString(a.polygonMode);
     if (a.fog != s.fog) b["fog"] = fogJson(a.fog);
+    if (a.texGen != s.texGen) b["texGen"] = texGenJson(a.texGen);
+    if (a.textureMatrix != s.textureMatrix) b["textureMatrix"] = arr(&(a.textureMatrix.value_or(glm::mat4(1.0f)))[0][0], 16);
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
         if (d.clear->color) c["color"] = vec4(*d.clear->color);
@@ -437,6 +452,8 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.depthRange != DepthRange{}) sceneExt["depthRange"] = {gl.depthRange.near, gl.depthRange.far};
     if (gl.logicOp.enabled) sceneExt["logicOp"] = {{"enabled", true}, {"op", toString(gl.logicOp.op)}};
     if (gl.fog.enabled) sceneExt["fog"] = fogJson(gl.fog);
+    if (gl.texGen.any()) sceneExt["texGen"] = texGenJson(gl.texGen);
+    if (gl.textureMatrix) sceneExt["textureMatrix"] = arr(&(*gl.textureMatrix)[0][0], 16);
 
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},

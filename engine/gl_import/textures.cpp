@@ -328,7 +328,7 @@ void GlTextures::texEnv(const trace::Call& call) {
     }
 }
 
-std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, const mesa::Matrix& textureMatrix) {
+std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     if (!enabled_) return nullptr;
     const auto found = objects_.find(bound_);
     if (found == objects_.end()) return nullptr;
@@ -356,11 +356,6 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, cons
                 return nullptr;
         }
     }
-    // The texture matrix transforms (s, t, r, q) (GL 2.1 section 2.11.2); lampa samples TEXCOORD_0 as is
-    // (KHR_texture_transform is ignored, rule T1), so only the identity is reproduced.
-    const mesa::Matrix identity = mesa::identityMatrix();
-    if (std::memcmp(textureMatrix.m, identity.m, sizeof identity.m) != 0)
-        fail(call, "a texture matrix other than the identity: not supported");
     // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
     // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
     if (o.maxAnisotropy > 1)

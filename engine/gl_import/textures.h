@@ -57,7 +57,7 @@ public:
     // 2.1 section 3.8.16: then texturing is as if disabled). Refuses (naming `call`) what lampa cannot
     // reproduce: a texture matrix other than the identity, GL_CLAMP with a linear filter, mip levels other
     // than lampa's box filter of level 0.
-    std::shared_ptr<const Texture> forDraw(const trace::Call& call, const mesa::Matrix& textureMatrix);
+    std::shared_ptr<const Texture> forDraw(const trace::Call& call);
 
     // What the attribute stacks save of texturing (GL 2.1 tables 6.20-6.22, 6.17): the GL_TEXTURE_2D switch
     // (groups enable and texture), the binding and the bound object's parameters (texture; the environment is

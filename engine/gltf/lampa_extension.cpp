@@ -303,6 +303,32 @@ FogState parseFog(const Ctx& c, const std::string& w, const json& v) {
     return f;
 }
 
+// LAMPA_fixed_function 1.2 "texGen": glTexGen of texture unit 0's s and/or t (each given coordinate on):
+// "mode" OBJECT_LINEAR, EYE_LINEAR or SPHERE_MAP, and for the linear modes "plane" (4 numbers: the object plane,
+// or the eye plane as glTexGen stored it, in eye space).
+TexGenState parseTexGen(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"s", "t"});
+    TexGenState t;
+    for (size_t k = 0; k < 2; ++k) {
+        const char* name = k == 0 ? "s" : "t";
+        if (!v.contains(name)) continue;
+        const std::string cw = w + "." + name;
+        const json& g = v[name];
+        c.fields(cw, g, {"mode", "plane"});
+        TexGenCoord& coord = t.coord[k];
+        coord.enabled = true;
+        if (!g.contains("mode")) c.fail(cw + ".mode", "missing");
+        coord.mode = readGlEnum<TexGenMode>(c, g["mode"], cw + ".mode");
+        if (coord.mode == TexGenMode::NormalMap || coord.mode == TexGenMode::ReflectionMap)
+            c.fail(cw + ".mode", "must be OBJECT_LINEAR, EYE_LINEAR or SPHERE_MAP");
+        const bool linear = coord.mode != TexGenMode::SphereMap;
+        if (linear && !g.contains("plane")) c.fail(cw + ".plane", std::string("missing: ") + toString(coord.mode) + " needs its plane");
+        if (!linear && g.contains("plane")) c.fail(cw + ".plane", "is given for SPHERE_MAP, which uses none");
+        if (linear) coord.plane = c.vec<4>(g["plane"], cw + ".plane");
+    }
+    return t;
+}
+
 // LAMPA_fixed_function 1.2 "polygonMode": glPolygonMode(GL_FRONT_AND_BACK, FILL, LINE or POINT).
 PolygonMode parsePolygonMode(const Ctx& c, const std::string& w, const json& v) { return readGlEnum<PolygonMode>(c, v, w); }
 
@@ -352,7 +378,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -386,6 +412,8 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("logicOp")) gl.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
     if (v.contains("polygonMode")) gl.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
     if (v.contains("fog")) gl.fog = parseFog(c, w + ".fog", v["fog"]);
+    if (v.contains("texGen")) gl.texGen = parseTexGen(c, w + ".texGen", v["texGen"]);
+    if (v.contains("textureMatrix")) gl.textureMatrix = parseMatrix(c, w + ".textureMatrix", v["textureMatrix"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -407,7 +435,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "modelview"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "modelview"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -440,6 +468,8 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("logicOp")) b.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
     if (v.contains("polygonMode")) b.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
     if (v.contains("fog")) b.fog = parseFog(c, w + ".fog", v["fog"]);
+    if (v.contains("texGen")) b.texGen = parseTexGen(c, w + ".texGen", v["texGen"]);
+    if (v.contains("textureMatrix")) b.textureMatrix = parseMatrix(c, w + ".textureMatrix", v["textureMatrix"]);
     if (v.contains("modelview")) b.modelview = parseModelview(c, w + ".modelview", v["modelview"]);
     return b;
 }

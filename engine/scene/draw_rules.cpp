@@ -44,6 +44,8 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.logicOp) gl.logicOp = *b.logicOp;
     if (b.polygonMode) gl.polygonMode = *b.polygonMode;
     if (b.fog) gl.fog = *b.fog;
+    if (b.texGen) gl.texGen = *b.texGen;
+    if (b.textureMatrix) gl.textureMatrix = *b.textureMatrix;
     return gl;
 }
 
@@ -96,7 +98,13 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     // glTF's rule A2 (MASK: glAlphaFunc(GL_GEQUAL, alphaCutoff)).
     if (gl.alphaTest) r.alphaTest = *gl.alphaTest;
     else if (r.alphaMode == AlphaMode::Mask) r.alphaTest = {true, CompareFunc::GreaterEqual, r.alphaCutoff};
-    if (r.texture >= 0 && r.material->textureMatrix) r.textureMatrix = &*r.material->textureMatrix;
+    // The texture matrix and texgen act on a textured draw's coordinates only (Mesa builds them for a unit the
+    // fragment program reads): the draw's GL_TEXTURE matrix (1.2) when set, else the material's
+    // KHR_texture_transform (rule T2).
+    if (r.texture >= 0) {
+        r.textureMatrix = gl.textureMatrix ? gl.textureMatrix : r.material->textureMatrix;
+        r.texGen = gl.texGen;
+    }
     // GL 2.1 sections 3.3, 3.4: an aliased line's width and point's size are clamped to the implementation's
     // range (llvmpipe's: gl/gl_limits.h), the value both renderers rasterise.
     r.topology = scene.primitives.at(size_t(draw.primitive)).topology;

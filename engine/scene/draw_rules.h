@@ -22,7 +22,8 @@ struct ResolvedDraw {
     BlendState blend = sceneBlend(false);  // glEnable(GL_BLEND), glBlendFuncSeparate, glBlendEquationSeparate, glBlendColor
     ColorMask colorMask = kAllChannels;    // glColorMask
     AlphaTestState alphaTest;              // GL_ALPHA_TEST, glAlphaFunc (rule A2 for MASK)
-    const glm::mat4* textureMatrix = nullptr;  // GL_TEXTURE matrix (KHR_texture_transform); nullptr: identity
+    std::optional<glm::mat4> textureMatrix;  // GL_TEXTURE matrix (1.2, or KHR_texture_transform); unset: identity
+    TexGenState texGen;  // glTexGen of s and t (1.2; textured draws only, else GL's defaults: off)
     Topology topology = Topology::Triangles;   // the primitive's: cull mode and two-sidedness act on triangles only
     LineState line;    // glLineWidth (clamped to GL's range), glLineStipple
     PointState point;  // glPointSize (clamped to GL's range)

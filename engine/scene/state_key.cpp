@@ -50,7 +50,6 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
         if (s.spot()) bits |= LAMPA_LIGHT_SPOT;
         k.light[size_t(i)] = bits;
     }
-    k.needEyeCoords = mesa::needEyeCoords(k.lighting, modelview);
     k.normalize = gl.normalize;
     k.rescaleNormal = gl.rescaleNormal;
     k.flat = draw.shadeModel == ShadeModel::Flat;  // the draw's: its material's 1.1 shadeModel, else the scene's
@@ -59,7 +58,18 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
     // material_shininess_is_zero: front shininess 0 and, when two-sided, back shininess 0 too.
     k.shininessZero = mat.front.shininess == 0.0f && (!draw.twoSide || mat.back.shininess == 0.0f);
     k.textured = draw.texture >= 0;
-    k.textureMatrix = k.textured && draw.textureMatrix != nullptr;
+    k.textureMatrix = k.textured && draw.textureMatrix.has_value();
+    // key->unit[0].texgen_mode0/1 (TXG_*): the coordinates glTexGen generates. EYE_LINEAR and SPHERE_MAP need
+    // eye coordinates (Mesa's TEXGEN_NEED_EYE_COORD, _mesa_update_tnl_spaces): eye-space lighting then.
+    for (size_t c = 0; c < 2; ++c) {
+        const TexGenCoord& g = draw.texGen.coord[c];
+        if (!k.textured || !g.enabled) continue;
+        k.texGen[c] = g.mode == TexGenMode::ObjectLinear ? LAMPA_TEXGEN_OBJECT
+                      : g.mode == TexGenMode::EyeLinear  ? LAMPA_TEXGEN_EYE
+                                                         : LAMPA_TEXGEN_SPHERE;
+        if (g.mode != TexGenMode::ObjectLinear) k.lighting.otherEyeCoordNeeds = true;
+    }
+    k.needEyeCoords = mesa::needEyeCoords(k.lighting, modelview);
     k.alphaTest = draw.alphaTest.enabled;  // glTF MASK (rule A2) or the draw's 1.2 alphaTest
     k.fog = draw.fog.enabled;
     if (k.fog && draw.lighting) {
@@ -87,12 +97,19 @@ glm::ivec4 StateKey::drawFlags() const {
     if (shininessZero) flags |= LAMPA_SHININESS_ZERO;
     if (textureMatrix) flags |= LAMPA_TEXTURE_MATRIX;
     if (fogEyePosition) flags |= LAMPA_FOG_EYE_POSITION;
+    flags |= texGen[0] << LAMPA_TEXGEN_S_SHIFT | texGen[1] << LAMPA_TEXGEN_T_SHIFT;
     return glm::ivec4(flags, colorMaterial, lighting.lightingEnabled ? lightCount : 0, 0);
 }
 
 VertexKey StateKey::vertexKey() const {
     const glm::ivec4 f = drawFlags();
-    if (!lighting.lightingEnabled) return VertexKey{.flags = f.x & LAMPA_TEXTURE_MATRIX};
+    if (!lighting.lightingEnabled) {
+        // Unlit, the texture coordinates alone are computed: the texture matrix, texgen and, for EYE_LINEAR and
+        // SPHERE_MAP, the eye position; SPHERE_MAP's eye-space normal is normalised or rescaled as for lighting.
+        int keep = LAMPA_TEXTURE_MATRIX | LAMPA_TEXGEN_BITS;
+        if (otherEyeCoords()) keep |= LAMPA_EYE_SPACE | LAMPA_NORMALIZE | LAMPA_RESCALE;
+        return VertexKey{.flags = f.x & keep};
+    }
     VertexKey k{.flags = f.x, .colorMaterial = f.y, .lightCount = f.z};
     for (int i = 0; i < f.z; ++i) k.light[size_t(i)] = light[size_t(i)];
     return k;

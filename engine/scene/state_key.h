@@ -57,6 +57,7 @@ struct StateKey {
     bool shininessZero = false;  // key->material_shininess_is_zero
     bool textured = false;       // key->unit[0].texunit_really_enabled (GL_MODULATE with the base colour)
     bool textureMatrix = false;  // key->unit[0].texmat_enabled (a non-identity GL_TEXTURE matrix)
+    std::array<int, 2> texGen{};  // key->unit[0].texgen_mode0/1 of s, t: 0 or LAMPA_TEXGEN_* (textured draws)
     bool alphaTest = false;      // GL_ALPHA_TEST (a fragment-stage state, not ffvertex's: here for the variant)
     bool fog = false;            // GL_FOG: fragprog_inputs_read has VARYING_BIT_FOGC (build_fog)
     // build_fog's distance (get_eye_position_z): the eye position when build_lighting computed one before it
@@ -67,6 +68,8 @@ struct StateKey {
     int lightCount = 0;          // 1 + the highest enabled light: the shader's loop bound
     std::array<int, kMaxLights> light{};  // key->unit / light[i]: LAMPA_LIGHT_* bits, 0 when disabled
 
+    // Some texgen coordinate needs eye coordinates (EYE_LINEAR, SPHERE_MAP).
+    bool otherEyeCoords() const { return lighting.otherEyeCoordNeeds; }
     // GpuDraw.flags: x the LAMPA_* bits, y the colour-material mask, z the lights to loop over.
     glm::ivec4 drawFlags() const;
     // The vertex stage's specialisation: drawFlags and the lights' bits. With GL_LIGHTING off only the

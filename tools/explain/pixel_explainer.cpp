@@ -199,6 +199,7 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
     e.cull = rd.cull;
     e.frontFace = rd.frontFace;
     e.texture = rd.texture;
+    e.texGen = rd.texGen.any();
     if (rd.alphaMode == AlphaMode::Blend && rd.blend == sceneBlend(true))
         e.alphaNote = "this draw is blended (alphaMode BLEND: glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), "
                       "rule A3) over what lies behind it; the breakdown is of its own colour, before blending";

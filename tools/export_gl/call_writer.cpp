@@ -261,6 +261,12 @@ void CallWriter::DepthRange(GLclampd n, GLclampd f) {
 void CallWriter::LogicOp(GLenum op) { line("glLogicOp(" + enumName(op) + ");"); }
 void CallWriter::Fogi(GLenum pname, GLint param) { line("glFogi(" + enumName(pname) + ", " + enumName(GLenum(param)) + ");"); }
 void CallWriter::Fogf(GLenum pname, GLfloat param) { line("glFogf(" + enumName(pname) + ", " + num(param) + ");"); }
+void CallWriter::TexGeni(GLenum coord, GLenum pname, GLint param) {
+    line("glTexGeni(" + enumName(coord) + ", " + enumName(pname) + ", " + enumName(GLenum(param)) + ");");
+}
+void CallWriter::TexGenfv(GLenum coord, GLenum pname, const GLfloat* params) {
+    line("glTexGenfv(" + enumName(coord) + ", " + enumName(pname) + ", " + floats(params, 4) + ");");
+}
 void CallWriter::Fogfv(GLenum pname, const GLfloat* params) {
     line("glFogfv(" + enumName(pname) + ", " + floats(params, 4) + ");");
 }

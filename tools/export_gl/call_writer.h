@@ -59,6 +59,8 @@ public:
     void Fogi(GLenum pname, GLint param);
     void Fogf(GLenum pname, GLfloat param);
     void Fogfv(GLenum pname, const GLfloat* params);
+    void TexGeni(GLenum coord, GLenum pname, GLint param);
+    void TexGenfv(GLenum coord, GLenum pname, const GLfloat* params);
     void PointSize(GLfloat size);
     // GL 1.4/2.0 entry points (declared by glext.h under GL_GLEXT_PROTOTYPES, which the program defines;
     // the reference calls them only for LAMPA_fixed_function 1.2 blend states that need them).

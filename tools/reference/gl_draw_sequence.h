@@ -138,6 +138,7 @@ struct FragmentCalls {
     LogicOpState logicOp;
     PolygonMode polygonMode = PolygonMode::Fill;
     FogState fog;
+    TexGenState texGen;
 };
 
 // GL 2.1 section 3.10: GL_FOG and glFog, only where they change (a scene without 1.2 fog makes no call); the
@@ -375,6 +376,22 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
     // Modelview = view * world, multiplied by Mesa itself (its matmul4), as the Vulkan side replicates; or
     // the node block's "modelview" calls from the identity (their flags pick Mesa's inverse).
     gl.MatrixMode(GL_MODELVIEW);
+    // GL 2.1 section 2.12.4: glTexGen of s and t (resolveDraw: textured draws only), every draw (a scene without
+    // texgen makes no call but the switches' disable once). The eye plane is given as stored: glTexGenfv
+    // multiplies it by the inverse of the current modelview, the identity here (exact: x 1 + 0s).
+    if (r.texGen != fragment.texGen) {
+        gl.LoadIdentity();
+        for (size_t c = 0; c < 2; ++c) {
+            const TexGenCoord& g = r.texGen.coord[c];
+            const GLenum coord = c == 0 ? GL_S : GL_T;
+            setEnabled(gl, c == 0 ? GL_TEXTURE_GEN_S : GL_TEXTURE_GEN_T, g.enabled);
+            if (!g.enabled) continue;
+            gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, GLint(glEnum(g.mode)));
+            if (g.mode == TexGenMode::ObjectLinear) gl.TexGenfv(coord, GL_OBJECT_PLANE, &g.plane[0]);
+            if (g.mode == TexGenMode::EyeLinear) gl.TexGenfv(coord, GL_EYE_PLANE, &g.plane[0]);
+        }
+        fragment.texGen = r.texGen;
+    }
     const NodeState* block = draw.state >= 0 ? &scene.nodeStates.at(size_t(draw.state)) : nullptr;
     if (block && block->modelview) {
         modelviewFlags(gl, block->modelview->flags);
@@ -463,6 +480,8 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (fragment.logicOp.op != LogicOp::Copy) gl.LogicOp(GL_COPY);
     if (fragment.polygonMode != PolygonMode::Fill) gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     if (fragment.fog.enabled) gl.Disable(GL_FOG);
+    if (fragment.texGen.coord[0].enabled) gl.Disable(GL_TEXTURE_GEN_S);
+    if (fragment.texGen.coord[1].enabled) gl.Disable(GL_TEXTURE_GEN_T);
     if (fragment.fog.mode != FogMode::Exp) gl.Fogi(GL_FOG_MODE, GL_EXP);
     if (fragment.fog.density != 1) gl.Fogf(GL_FOG_DENSITY, 1);
     if (fragment.fog.start != 0) gl.Fogf(GL_FOG_START, 0);
