@@ -104,12 +104,12 @@ TEST(CallTable, EveryEntryIsUniqueHandledAndTypedByItsName) {
     }
     EXPECT_EQ(GlMachine::findCall("glColor4ub")->form.type, gl_import::ArgType::UByte);
     EXPECT_TRUE(GlMachine::findCall("glNormal3sv")->form.vector);
-    EXPECT_EQ(GlMachine::findCall("glTexGenf"), nullptr);  // not known: refused in one place
+    EXPECT_EQ(GlMachine::findCall("glFogCoordf"), nullptr);  // not known: refused in one place
 }
 
 TEST(CallTable, UnknownCallsAreRefusedInOnePlace) {
     Machine t;
-    EXPECT_EQ(t.refusal("glTexGenf", {u(GL_S), u(GL_TEXTURE_GEN_MODE), f(GL_SPHERE_MAP)}), "t.trace: call 1 glTexGenf: not supported");
+    EXPECT_EQ(t.refusal("glFogCoordf", {f(0.5)}), "t.trace: call 1 glFogCoordf: not supported");
     // GL 1.5+ buffers and GL 2.0 shaders name the feature (and are never skipped).
     EXPECT_EQ(t.refusal("glBufferDataARB", {}), "t.trace: call 2 glBufferDataARB: vertex buffer objects (GL 1.5+): not supported");
     // Queries change nothing, inside glBegin/glEnd too.

@@ -48,9 +48,9 @@ constexpr uint64_t kTriangles = 4, kCompile = 0x1300;
 TEST_F(TraceRefusals, UnsupportedCallNamesItsNumberAndFunction) {
     SyntheticTrace t;
     t.start();
-    const uint64_t texGen = t.next();
-    t.call("glTexGenfv", {0x2000ull, 0x2501ull, std::vector<float>{1, 0, 0, 1}}).call("glXSwapBuffers", {0ull, 0ull});
-    expectRefused(t, "call " + std::to_string(texGen) + " glTexGenfv: not supported");
+    const uint64_t fogCoord = t.next();
+    t.call("glFogCoordf", {0.5}).call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "call " + std::to_string(fogCoord) + " glFogCoordf: not supported");
 }
 
 TEST_F(TraceRefusals, UnbalancedBeginEnd) {
@@ -737,21 +737,21 @@ TEST_F(TraceRefusals, AttributeStackOverflowAndUnderflow) {
 TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     SyntheticTrace t;
     t.start().call("glPushAttrib", {0x2000ull}).call("glDisable", {0x0B71ull}).call("glPopAttrib");  // depth test back on
-    const uint64_t texGen = t.next();
-    t.call("glTexGenfv", {0x2000ull, 0x2501ull, std::vector<float>{1, 0, 0, 1}});
+    const uint64_t fogCoord = t.next();
+    t.call("glFogCoordf", {0.5});
     t.call("glEnable", {0x0B10ull});  // GL_POINT_SMOOTH: antialiased points are refused at their draw
     t.call("glBegin", {0ull}).call("glVertex3f", {0.0, 0.0, 0.0}).call("glVertex3f", {1.0, 1.0, 0.0});
     const uint64_t linesEnd = t.next();
     t.call("glEnd").call("glDisable", {0x0B10ull}).call("glBegin", {kTriangles});
     for (double x : {-1.0, 1.0, 0.0}) t.call("glVertex3f", {x, x == 0.0 ? 1.0 : -1.0, 0.0});
     t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
-    expectRefused(t, "call " + std::to_string(texGen) + " glTexGenfv: not supported");
+    expectRefused(t, "call " + std::to_string(fogCoord) + " glFogCoordf: not supported");
     const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
     const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --skip-unsupported");
     ASSERT_EQ(r.status, 0) << r.output;
-    const std::string texGenLine = "call " + std::to_string(texGen) + " glTexGenfv: not supported";
+    const std::string fogCoordLine = "call " + std::to_string(fogCoord) + " glFogCoordf: not supported";
     const std::string linesLine = "call " + std::to_string(linesEnd) + " glEnd: GL_POINT_SMOOTH: not supported";
-    for (const std::string& l : {texGenLine, linesLine})
+    for (const std::string& l : {fogCoordLine, linesLine})
         EXPECT_NE(r.output.find("skipped: " + l + "\n"), std::string::npos) << l << "\n" << r.output;
     EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("approximate: 2 unsupported calls skipped"), std::string::npos) << r.output;
@@ -760,7 +760,7 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     const nlohmann::json& lampa = doc.at("asset").at("extras").at("lampa");
     EXPECT_EQ(lampa.at("approximate"), true);
     EXPECT_EQ(lampa.at("skippedCount"), 2);
-    EXPECT_EQ(lampa.at("skipped"), (nlohmann::json{texGenLine, linesLine}));
+    EXPECT_EQ(lampa.at("skipped"), (nlohmann::json{fogCoordLine, linesLine}));
     // The PNG provenance of a render of the scene says it is approximate (tEXt chunks are stored uncompressed).
     const std::string png = (dir_ / "t.png").string();
     const auto rr = runLampa("render '" + out + "' -o '" + png + "'");
@@ -771,10 +771,10 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
               std::string::npos);
     // A scene imported without skipping says nothing of the kind.
     // A frame that draws nothing is refused unless asked for (--allow-empty), naming the frame.
-    const auto refused = runLampa("import-trace '" + trace + "' -o '" + out + "' --call " + std::to_string(texGen - 1));
+    const auto refused = runLampa("import-trace '" + trace + "' -o '" + out + "' --call " + std::to_string(fogCoord - 1));
     EXPECT_EQ(refused.status, 2) << refused.output;
     EXPECT_NE(refused.output.find("draws nothing; --allow-empty writes it anyway"), std::string::npos) << refused.output;
-    const auto plain = runLampa("import-trace '" + trace + "' -o '" + out + "' --allow-empty --call " + std::to_string(texGen - 1));
+    const auto plain = runLampa("import-trace '" + trace + "' -o '" + out + "' --allow-empty --call " + std::to_string(fogCoord - 1));
     ASSERT_EQ(plain.status, 0) << plain.output;
     std::ifstream in2(out);
     EXPECT_FALSE(nlohmann::json::parse(in2).at("asset").at("extras").contains("lampa"));
