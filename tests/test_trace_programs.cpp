@@ -479,8 +479,9 @@ TEST(TracePrograms, FogEveryModeLitAndUnlit) {
 // modelview in a display list inside glPushAttrib(GL_TEXTURE_BIT), linear filters: 0 pixels (Mesa's
 // build_texture_transform and build_sphere_texgen, ST_DEBUG=nir). The same scene without its texgen: 18,949
 // pixels off the program's; without its texture matrices: 6,068; with the eye planes transformed by a modelview
-// inverse not analysed first, 3,188. Refused before.
-TEST(TracePrograms, TexgenAndTextureMatrix) {
+// inverse not analysed first, 3,188. Beside them, texels packed as GL_UNSIGNED_INT_8_8_8_8_REV (BGRA) and
+// _8_8_8_8 (RGBA): 0 pixels; the latter read as bytes, 1,376. Refused before.
+TEST(TracePrograms, TexgenTextureMatrixAndPackedTexels) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_texgen", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
         for (const std::string key : {"texGen", "textureMatrix"}) {

@@ -170,8 +170,16 @@ TexImage GlTextures::unpack(const trace::Call& call) {
     const std::optional<PixelFormat> pf = enumFromGl<PixelFormat>(format);
     const int n = pf ? formatComponents(*pf) : 0;
     if (!n) fail(call, "format " + enumName<PixelFormat>(call.args[6], format) + ": not supported");
-    if (enumFromGl<DataType>(type) != DataType::UnsignedByte)
+    // GL_UNSIGNED_BYTE, or four 8-bit components packed in a GLuint (GL 1.2 packed types, table 3.5: 4-component
+    // formats only, else GL_INVALID_OPERATION): _8_8_8_8_REV has the first component in the low byte, which on a
+    // little-endian machine (apitrace records the bytes as the program's memory holds them) is the byte order of
+    // GL_UNSIGNED_BYTE; _8_8_8_8 has it in the high byte: the bytes reversed.
+    constexpr uint64_t kPacked8888 = 0x8035, kPacked8888Rev = 0x8367;
+    const bool packed = type == kPacked8888 || type == kPacked8888Rev;
+    if (packed && n != 4) fail(call, "a packed type with a format of other than 4 components (GL_INVALID_OPERATION)");
+    if (!packed && enumFromGl<DataType>(type) != DataType::UnsignedByte)
         fail(call, "type " + enumName<DataType>(call.args[7], type) + ": not supported");
+    const bool reversed = type == kPacked8888;
     if (call.args.size() < 9 || call.args[8].kind() != trace::ValueKind::Blob)
         fail(call, "no pixels (undefined texels): not supported");
     const std::vector<uint8_t>& blob = call.args[8].asBlob();
@@ -195,7 +203,9 @@ TexImage GlTextures::unpack(const trace::Call& call) {
     img.rgba.resize(size_t(w) * size_t(h) * 4);
     for (uint64_t y = 0; y < uint64_t(h); ++y) {
         for (uint64_t x = 0; x < uint64_t(w); ++x) {
-            const uint8_t* p = blob.data() + start + y * stride + x * uint64_t(n);
+            const uint8_t* at = blob.data() + start + y * stride + x * uint64_t(n);
+            const uint8_t swapped[4] = {at[3 % n], at[2 % n], at[1 % n], at[0]};  // read only when reversed (n == 4)
+            const uint8_t* p = reversed ? swapped : at;
             // "Conversion to RGB" and the group's RGBA (GL 2.1 sections 3.6.4-3.6.5, table 3.6): missing
             // colour components are 0 and a missing alpha 1; luminance L gives R = G = B = L.
             uint8_t r = 0, g = 0, b = 0, al = 255;

@@ -2,7 +2,8 @@
  * on spheres, unlit with GL_NORMALIZE and lit with GL_RESCALE_NORMAL under a scaled modelview; GL_OBJECT_LINEAR
  * under a rotated, scaled, translated texture matrix; GL_EYE_LINEAR with its planes given under another modelview
  * than the draw's and a positional light; s sphere-mapped with t object-linear; a projective texture matrix
- * (q != 1); glTexGen in a display list; glPushAttrib(GL_TEXTURE_BIT) around a texgen change. */
+ * (q != 1); glTexGen in a display list; glPushAttrib(GL_TEXTURE_BIT) around a texgen change. Beside them, packed
+ * texels: GL_UNSIGNED_INT_8_8_8_8_REV and GL_UNSIGNED_INT_8_8_8_8. */
 #include "trace_glx.h"
 
 #include <math.h>
@@ -179,6 +180,25 @@ static void drawTexgen(int frame, int argc, char** argv) {
     glTranslatef(0.0f, 2.2f, -6.0f);
     quadGrid(1.2f, 4);
     glPopMatrix();
+
+    /* 8. Packed texels (GL 1.2): GL_BGRA as GL_UNSIGNED_INT_8_8_8_8_REV and GL_RGBA as GL_UNSIGNED_INT_8_8_8_8. */
+    static GLuint packedTex[2];
+    static GLuint words[8 * 8];
+    for (int i = 0; i < 64; ++i)
+        words[i] = 0xFF000000u | (GLuint)(((i * 29) & 255) << 16) | (GLuint)(((i * 7) & 255) << 8) | (GLuint)((i & 1) ? 230 : 40);
+    if (!packedTex[0]) glGenTextures(2, packedTex);
+    for (int k = 0; k < 2; ++k) {
+        glBindTexture(GL_TEXTURE_2D, packedTex[k]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, k == 0 ? GL_BGRA : GL_RGBA,
+                     k == 0 ? GL_UNSIGNED_INT_8_8_8_8_REV : GL_UNSIGNED_INT_8_8_8_8, words);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glPushMatrix();
+        glTranslatef(k == 0 ? -1.9f : 1.9f, 2.2f, -6.0f);
+        quadGrid(1.2f, 4);
+        glPopMatrix();
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
     glDisable(GL_TEXTURE_GEN_S);
     glDisable(GL_TEXTURE_GEN_T);
     glDisable(GL_TEXTURE_2D);
