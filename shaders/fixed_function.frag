@@ -31,8 +31,16 @@ layout(location = 3) SHADE in vec4 backSecondary;
 
 #if LAMPA_VARIANT_TEXTURED
 layout(location = 4) in vec4 texCoord;
-// GL_MODULATE texture (untextured draws bind a 1x1 white texture: x * 1.0 is exact).
+// The texture (untextured draws bind a 1x1 white texture: GL_MODULATE's x * 1.0 is exact).
 layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
+// glTexEnv's mode (specialisation constant 20, TexEnvMode's order: 0 MODULATE, 1 DECAL, 2 BLEND, 3 REPLACE,
+// 4 ADD) and the texture's components (21: bit 0 colour, bit 1 alpha; its base format, GL 2.1 table 3.15).
+layout(constant_id = 20) const uint TEX_ENV = 0u;
+layout(constant_id = 21) const uint TEX_FORMAT = 3u;
+#endif
+#if LAMPA_VARIANT_FOG || LAMPA_VARIANT_TEXTURED
+// The draw's block (the vertex stage's), read for values only: the fog's constants, GL_TEXTURE_ENV_COLOR.
+layout(std140, set = 0, binding = 0) uniform DrawBlock { GpuDraw d; };
 #endif
 
 // glTF MASK (rule A2): glEnable(GL_ALPHA_TEST), glAlphaFunc(GL_GEQUAL, alphaRef). Vulkan has no alpha test,
@@ -54,7 +62,6 @@ layout(location = 5) flat in float alphaRef;
 // read for values only) and the function (specialisation constant 19): 0 no fog (a draw without GL_FOG in a
 // frame with some), 1 LINEAR, 2 EXP, 3 EXP2.
 layout(location = 6) in float fogCoord;
-layout(std140, set = 0, binding = 0) uniform DrawBlock { GpuDraw d; };
 layout(constant_id = 19) const uint FOG_MODE = 0u;
 
 // The fog Mesa 22.3 appends to the fixed-function fragment program (its NIR, ST_DEBUG=nir): the factor f from
@@ -111,9 +118,28 @@ void main() {
     vec4 p = frontPrimary;
 #endif
 #if LAMPA_VARIANT_TEXTURED
-    // GL_MODULATE (GL 2.1 section 3.8.13, table 3.22): Cf = Cprimary * Ct, before the colour sum. The
-    // lookup is projective (s/q, t/q) as Mesa's fixed-function fragment program does it (q interpolates 1).
-    p = p * textureProj(baseColorTexture, texCoord);
+    // The texture environment (GL 2.1 section 3.8.13, tables 3.22-3.23) before the colour sum, as Mesa 22.3's
+    // fixed-function fragment program computes it (ST_DEBUG=nir). The lookup is projective (s/q, t/q) as Mesa's
+    // program does it (q interpolates 1 without a texture matrix).
+    const vec4 t = textureProj(baseColorTexture, texCoord);
+    const bool hasC = (TEX_FORMAT & 1u) != 0u, hasA = (TEX_FORMAT & 2u) != 0u;
+    if (TEX_ENV == 0u) {
+        p = p * t;  // MODULATE: Cf Ct, Af At (a component the texture lacks is stored as 1)
+    } else if (TEX_ENV == 3u) {
+        p = vec4(hasC ? t.rgb : p.rgb, hasA ? t.a : p.a);  // REPLACE: Ct, At where the texture has them
+    } else if (TEX_ENV == 1u) {
+        // DECAL (RGB, RGBA): Cf (1 - At) + Ct At, Af; for RGB, Ct.
+        precise vec3 c = t.rgb * t.a + p.rgb * (1.0 - t.a);
+        p = vec4(hasA ? c : t.rgb, p.a);
+    } else if (TEX_ENV == 4u) {
+        // ADD: Cf + Ct clamped to [0, 1], Af At.
+        const vec3 c = clamp(t.rgb + p.rgb, 0.0, 1.0);
+        p = vec4(hasC ? c : p.rgb, hasA ? t.a * p.a : p.a);
+    } else {
+        // BLEND: Cf (1 - Ct) + Cc Ct, Af At.
+        precise vec3 c = d.texEnvColor.rgb * t.rgb + p.rgb * (1.0 - t.rgb);
+        p = vec4(hasC ? c : p.rgb, hasA ? t.a * p.a : p.a);
+    }
 #endif
 #if LAMPA_VARIANT_SEPARATE_SPECULAR
 #if LAMPA_VARIANT_TWO_SIDED

@@ -506,6 +506,38 @@ TEST(TracePrograms, TexgenTextureMatrixAndPackedTexels) {
     });
 }
 
+// Texture environments (LAMPA_fixed_function 1.2 node "texEnv", texture "baseFormat"): REPLACE, MODULATE, DECAL,
+// ADD and BLEND with GL_TEXTURE_ENV_COLOR over ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB and RGBA textures
+// (DECAL of RGB and RGBA; ADD and BLEND but INTENSITY), blended over the backdrop, BLEND from a display list
+// inside glPushAttrib(GL_TEXTURE_BIT), ADD and REPLACE lit with separate specular: 0 pixels (Mesa's program,
+// ST_DEBUG=nir). The same scene with every environment MODULATE: 25,600 pixels off the program's; every texture
+// RGBA: 8,196. Refused before.
+TEST(TracePrograms, TextureEnvironmentsOfEveryBaseFormat) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_texenv", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        for (const std::string key : {"texEnv", "baseFormat"}) {
+            nlohmann::json doc;
+            std::ifstream(scene) >> doc;
+            size_t found = 0;
+            const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
+                if (j.is_object()) {
+                    found += j.erase(key);
+                    for (auto& [k, v] : j.items()) strip(v);
+                } else if (j.is_array()) {
+                    for (auto& v : j) strip(v);
+                }
+            };
+            strip(doc);
+            EXPECT_GE(found, 4u) << key << " in " << scene;
+            const std::string plain = (dir / ("no-" + key + ".gltf")).string(), png = (dir / ("no-" + key + ".png")).string();
+            std::ofstream(plain) << doc.dump();
+            const auto r = runLampa("render '" + plain + "' -o '" + png + "'");
+            ASSERT_EQ(r.status, 0) << r.output;
+            EXPECT_GT(rgbDiffCount(readPng(png), snapshot), 4000u) << key << " changes the picture";
+        }
+    });
+}
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

@@ -198,14 +198,26 @@ SyntheticTrace& texturedTriangle(SyntheticTrace& t) {
 }
 const std::string kTexels2x2(16, '\x40');
 
-TEST_F(TraceRefusals, TextureEnvironmentOtherThanModulate) {
-    for (const auto& [mode, name] : std::vector<std::pair<uint64_t, std::string>>{
-             {0x2101, "GL_DECAL"}, {0x1E01, "GL_REPLACE"}, {0x0BE2, "GL_BLEND"}, {0x0104, "GL_ADD"}}) {
+// Texture environments lampa does not draw, refused at the textured draw: GL_COMBINE; GL_DECAL of a texture other
+// than RGB or RGBA (undefined in GL); GL_ADD and GL_BLEND of an INTENSITY texture. (The other pairs are drawn:
+// trace_texenv.)
+TEST_F(TraceRefusals, TextureEnvironmentsLampaDoesNotDraw) {
+    constexpr uint64_t kLuminance = 0x1909, kIntensity = 0x8049;
+    struct Case {
+        uint64_t mode, internal;
+        std::string why;
+    };
+    for (const Case& c : std::vector<Case>{{0x8570, kRgba, "GL_COMBINE: not supported"},
+                                           {0x2101, kLuminance, "GL_DECAL of a texture other than RGB or RGBA (undefined in GL): not supported"},
+                                           {0x0104, kIntensity, "GL_ADD or GL_BLEND of an INTENSITY texture: not supported"},
+                                           {0x0BE2, kIntensity, "GL_ADD or GL_BLEND of an INTENSITY texture: not supported"}}) {
         SyntheticTrace t;
-        t.start();
-        const uint64_t env = t.next();
-        t.call("glTexEnvi", {0x2300ull, 0x2200ull, mode});
-        expectRefused(t, "call " + std::to_string(env) + " glTexEnvi: " + name + ": not supported");
+        t.start().call("glTexEnvi", {0x2300ull, 0x2200ull, c.mode});
+        texImage(t, 0, 2, kTexels2x2, c.internal).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+        texturedTriangle(t);
+        const uint64_t end = t.next();
+        t.call("glEnd");
+        expectRefused(t, "call " + std::to_string(end) + " glEnd: " + c.why);
     }
 }
 

@@ -225,6 +225,15 @@ struct TexGenState {
     bool operator==(const TexGenState&) const = default;
 };
 
+// glTexEnv of texture unit 0 (GL 2.1 section 3.8.13): GL_TEXTURE_ENV_MODE and GL_TEXTURE_ENV_COLOR (clamped to
+// [0, 1], read by GL_BLEND). GL's initial values: GL_MODULATE, transparent black.
+struct TexEnvState {
+    TexEnvMode mode = TexEnvMode::Modulate;
+    glm::vec4 color{0, 0, 0, 0};
+
+    bool operator==(const TexEnvState&) const = default;
+};
+
 // glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
 using ColorMask = std::array<bool, 4>;
 inline constexpr ColorMask kAllChannels{true, true, true, true};
@@ -290,6 +299,7 @@ struct GlState {
     PolygonMode polygonMode = PolygonMode::Fill;
     FogState fog;  // GL_FOG and glFog (1.2 "fog"); GL's default: off
     TexGenState texGen;  // GL_TEXTURE_GEN_S / _T and glTexGen of unit 0 (1.2 "texGen"), textured draws only
+    TexEnvState texEnv;  // glTexEnv of unit 0 (1.2 "texEnv"), textured draws only; GL's default GL_MODULATE
     // The GL_TEXTURE matrix of unit 0 (1.2 "textureMatrix", columns); unset: the identity, or the material's
     // KHR_texture_transform (rule T2).
     std::optional<glm::mat4> textureMatrix;

@@ -42,7 +42,29 @@ struct Texture {
     std::string name;              // "textures[N] (images[M])" for messages
     std::vector<TexLevel> levels;  // levels[0] is the image; more only when sampler.mipmapped
     TexSampler sampler;
+    // The base internal format (GL 2.1 table 3.15; LAMPA_fixed_function 1.2 texture "baseFormat"): which of R, G,
+    // B and A the texture has, the row of tables 3.22-3.23 a texture environment reads. The texels are RGBA8 with
+    // a missing component 255 (ALPHA (1, 1, 1, A), LUMINANCE (L, L, L, 1), INTENSITY (I, I, I, I), RGB (R, G, B,
+    // 1)), which GL_MODULATE multiplies by exactly; the other environments take Cf or Af for it.
+    InternalFormat baseFormat = InternalFormat::Rgba;
 };
+
+// Whether a base format has colour (R, G, B or L or I) and alpha (A or I) components (table 3.15).
+inline constexpr bool hasColour(InternalFormat f) { return f != InternalFormat::Alpha; }
+inline constexpr bool hasAlpha(InternalFormat f) {
+    return f == InternalFormat::Alpha || f == InternalFormat::LuminanceAlpha || f == InternalFormat::Intensity ||
+           f == InternalFormat::Rgba;
+}
+// GL 2.1 tables 3.22-3.23 as lampa draws them: DECAL is defined for RGB and RGBA only (undefined for the others),
+// and ADD and BLEND treat INTENSITY apart (the alpha takes It too), which lampa does not carry. The reason, or nullptr.
+inline const char* texEnvProblem(TexEnvMode mode, InternalFormat f) {
+    if (mode == TexEnvMode::Combine) return "GL_COMBINE: not supported";
+    if (mode == TexEnvMode::Decal && f != InternalFormat::Rgb && f != InternalFormat::Rgba)
+        return "GL_DECAL of a texture other than RGB or RGBA (undefined in GL): not supported";
+    if ((mode == TexEnvMode::Add || mode == TexEnvMode::Blend) && f == InternalFormat::Intensity)
+        return "GL_ADD or GL_BLEND of an INTENSITY texture: not supported";
+    return nullptr;
+}
 
 // GL_TEXTURE_MIN_FILTER's value for the sampler's min, mipmapped and mip (GL 2.1 table 3.20), and back.
 TexMinFilter minFilterOf(const TexSampler& s);

@@ -767,6 +767,9 @@ std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, 
     for (const TexGenCoord& g : d.gl.texGen.coord)
         if (g.enabled && (g.mode == TexGenMode::NormalMap || g.mode == TexGenMode::ReflectionMap))
             fail(call, std::string("texgen GL_") + toString(g.mode) + ": not supported");
+    // glTexEnv (GL 2.1 section 3.8.13) of this texture's base format, where lampa draws the pair.
+    d.gl.texEnv = textures_.env();
+    if (const char* why = texEnvProblem(d.gl.texEnv.mode, t->baseFormat)) fail(call, why);
     return t;
 }
 

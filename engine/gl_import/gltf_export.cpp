@@ -244,6 +244,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.polygonMode != s.polygonMode) b["polygonMode"] = toString(a.polygonMode);
     if (a.fog != s.fog) b["fog"] = fogJson(a.fog);
     if (a.texGen != s.texGen) b["texGen"] = texGenJson(a.texGen);
+    if (a.texEnv != s.texEnv) b["texEnv"] = {{"mode", toString(a.texEnv.mode)}, {"color", vec4(a.texEnv.color)}};
     if (a.textureMatrix != s.textureMatrix) b["textureMatrix"] = arr(&(a.textureMatrix.value_or(glm::mat4(1.0f)))[0][0], 16);
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
@@ -280,7 +281,8 @@ struct TextureWriter {
     }
     int index(const std::shared_ptr<const Texture>& t, Writer& w) {
         for (size_t i = 0; i < done.size(); ++i)
-            if (done[i] == t || (done[i]->sampler == t->sampler && sameLevels(*done[i], *t))) return int(i);
+            if (done[i] == t || (done[i]->sampler == t->sampler && done[i]->baseFormat == t->baseFormat && sameLevels(*done[i], *t)))
+                return int(i);
         const int source = image(t->levels[0], t->name, w);
         // Mip levels other than lampa's box filter of level 0 (the program's own, e.g. gluBuild2DMipmaps of
         // another size chain): LAMPA_fixed_function 1.2 texture "levels", an image per level from 1.
@@ -302,6 +304,8 @@ struct TextureWriter {
         samplers.push_back(sampler);
         json texture = {{"name", t->name}, {"source", source}, {"sampler", samplers.size() - 1}};
         if (!levels.empty()) texture["extensions"]["LAMPA_fixed_function"]["levels"] = levels;
+        // 1.2 texture "baseFormat": the components a texture environment other than GL_MODULATE reads.
+        if (t->baseFormat != InternalFormat::Rgba) texture["extensions"]["LAMPA_fixed_function"]["baseFormat"] = toString(t->baseFormat);
         textures.push_back(texture);
         done.push_back(t);
         return int(done.size()) - 1;
@@ -453,6 +457,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.logicOp.enabled) sceneExt["logicOp"] = {{"enabled", true}, {"op", toString(gl.logicOp.op)}};
     if (gl.fog.enabled) sceneExt["fog"] = fogJson(gl.fog);
     if (gl.texGen.any()) sceneExt["texGen"] = texGenJson(gl.texGen);
+    if (gl.texEnv != TexEnvState{}) sceneExt["texEnv"] = {{"mode", toString(gl.texEnv.mode)}, {"color", vec4(gl.texEnv.color)}};
     if (gl.textureMatrix) sceneExt["textureMatrix"] = arr(&(*gl.textureMatrix)[0][0], 16);
 
     json doc = {

@@ -7,6 +7,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -327,15 +328,20 @@ void GlTextures::texEnv(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0), pname = uintArg(call, 1);
     if (target != GL_TEXTURE_ENV || (pname != GL_TEXTURE_ENV_MODE && pname != GL_TEXTURE_ENV_COLOR))
         fail(call, argName(call.args[0], target) + " " + argName(call.args[1], pname) + ": not supported");
-    if (pname == GL_TEXTURE_ENV_COLOR) return;  // used by GL_BLEND only (table 3.22)
-    // lampa's renderers implement GL_MODULATE (docs/LAMPA_fixed_function.md rule T1); GL's default.
-    const uint64_t mode = enumOfNumber(scalarArg(call, 2));
-    if (mode == UINT64_MAX) fail(call, "not a texture environment mode (GL_INVALID_ENUM)");
-    if (enumFromGl<TexEnvMode>(mode) != TexEnvMode::Modulate) {
-        const trace::Value& a = call.args[2];
-        fail(call, enumName<TexEnvMode>(a.kind() == trace::ValueKind::Array && !a.asArray().empty() ? a.asArray()[0] : a, mode) +
-                       ": not supported");
+    if (pname == GL_TEXTURE_ENV_COLOR) {
+        // glTexEnv{f,i}v: four components, clamped to [0, 1] (GL 2.1 section 3.8.13); GL_BLEND reads it.
+        const trace::Value& a = call.args.at(2);
+        if (a.kind() != trace::ValueKind::Array || a.asArray().size() < 4) fail(call, "GL_TEXTURE_ENV_COLOR without 4 values (GL_INVALID_ENUM)");
+        const bool integer = a.asArray()[0].kind() != trace::ValueKind::Float && a.asArray()[0].kind() != trace::ValueKind::Double;
+        if (integer) fail(call, "an integer GL_TEXTURE_ENV_COLOR: not supported");
+        for (int i = 0; i < 4; ++i) env_.color[i] = std::clamp(float(a.asArray()[size_t(i)].toDouble()), 0.0f, 1.0f);
+        return;
     }
+    // The mode (table 3.22): every mode is kept; the draw refuses what lampa does not draw (texEnvProblem).
+    const uint64_t mode = enumOfNumber(scalarArg(call, 2));
+    const std::optional<TexEnvMode> m = mode == UINT64_MAX ? std::nullopt : enumFromGl<TexEnvMode>(mode);
+    if (!m) fail(call, "not a texture environment mode (GL_INVALID_ENUM)");
+    env_.mode = *m;
 }
 
 std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
@@ -391,6 +397,7 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
 
     auto t = std::make_shared<Texture>();
     t->name = which;
+    t->baseFormat = b.baseFormat;  // what the texture environment reads (every level has it: checked above)
     // GL_CLAMP reaches here only under nearest filters: the edge texel, as GL_CLAMP_TO_EDGE.
     sampler.wrapS = o.wrapS == TexWrap::Clamp ? TexWrap::ClampToEdge : o.wrapS;
     sampler.wrapT = o.wrapT == TexWrap::Clamp ? TexWrap::ClampToEdge : o.wrapT;
@@ -416,6 +423,7 @@ GlTextures::Saved GlTextures::save() const {
     Saved s;
     s.enabled = enabled_;
     s.bound = bound_;
+    s.env = env_;
     s.unpack = unpack_;
     if (const auto it = objects_.find(bound_); it != objects_.end()) {
         s.minFilter = it->second.minFilter;
@@ -432,6 +440,7 @@ void GlTextures::restoreTextureBit(const Saved& s) {
     // the push (to that object, which is bound again), and GL_TEXTURE_2D.
     enabled_ = s.enabled;
     bound_ = s.bound;
+    env_ = s.env;
     Object& o = bound();
     if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT ||
         o.lodBias != s.lodBias) {

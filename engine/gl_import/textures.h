@@ -69,6 +69,7 @@ public:
         TexFilter magFilter = TexFilter::Linear;
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
         float lodBias = 0;
+        TexEnvState env;  // the unit's glTexEnv
         PixelUnpack unpack;
     };
     Saved save() const;
@@ -76,6 +77,8 @@ public:
     void restoreTextureBit(const Saved& s);                        // GL_TEXTURE_BIT
     void restoreUnpack(const Saved& s) { unpack_ = s.unpack; }     // GL_CLIENT_PIXEL_STORE_BIT
 
+    // glTexEnv of the unit (GL_TEXTURE_BIT).
+    const TexEnvState& env() const { return env_; }
     // The most texel bytes held at once so far (ImportUsage::texelBytes).
     uint64_t peakBytes() const { return peakBytes_; }
 
@@ -98,6 +101,7 @@ private:
 
     std::string trace_;
     bool enabled_ = false;
+    TexEnvState env_;
     uint64_t bound_ = 0;                      // GL_TEXTURE_BINDING_2D; 0 is the default texture
     std::map<uint64_t, Object> objects_;      // by name, 0 included
     PixelUnpack unpack_;

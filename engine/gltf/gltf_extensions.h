@@ -54,6 +54,9 @@ void applyCameraExtension(const std::string& file, const std::string& where, con
 std::vector<int> textureLevels(const std::string& file, const std::string& where, const nlohmann::json& ext, int imageCount);
 // 1.2: samplers[i].extensions.LAMPA_fixed_function (lodBias: GL_TEXTURE_LOD_BIAS, in [-16, 16]) onto the sampler.
 void applySamplerExtension(const std::string& file, const std::string& where, const nlohmann::json& ext, TexSampler& sampler);
+// LAMPA_fixed_function 1.2 texture "baseFormat" (ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB, RGBA; RGBA
+// where absent): the base internal format a texture environment reads (gl/texture.h Texture::baseFormat).
+InternalFormat textureBaseFormat(const std::string& file, const std::string& where, const nlohmann::json& ext);
 GlMaterial parseMaterialExtension(const std::string& file, const std::string& where, const nlohmann::json& ext);
 
 // KHR_materials_unlit on materials[i] (its JSON): the material is drawn with GL_LIGHTING off (rule U1).

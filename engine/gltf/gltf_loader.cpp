@@ -494,6 +494,18 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
     gltf::validateModel(model, doc, gltf::ValidateOptions{path, quantization, options.limits});
     Scene scene = Converter(file, doc, model, options, dataImages).run();
     scene.inputFiles = file.inputs;
+    // LAMPA_fixed_function 1.2 texEnv: a textured draw's environment and its texture's base format must be a pair
+    // lampa draws (gl/texture.h texEnvProblem).
+    for (const DrawItem& d : scene.draws) {
+        const Primitive& p = scene.primitives.at(size_t(d.primitive));
+        const int m = p.material, t = m >= 0 && size_t(m) < scene.materials.size() ? scene.materials[size_t(m)].texture : -1;
+        if (t < 0 || size_t(t) >= scene.textures.size()) continue;
+        const NodeState* b = d.state >= 0 ? &scene.nodeStates.at(size_t(d.state)) : nullptr;
+        const TexEnvState env = b && b->texEnv ? *b->texEnv : scene.gl.texEnv;
+        if (const char* why = texEnvProblem(env.mode, scene.textures[size_t(t)].baseFormat))
+            throw InputError(path + ": node \"" + d.nodeName + "\": texEnv " + toString(env.mode) + " with textures[" +
+                             std::to_string(t) + "] of baseFormat " + toString(scene.textures[size_t(t)].baseFormat) + ": " + why);
+    }
     return scene;
 }
 

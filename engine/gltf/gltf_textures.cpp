@@ -106,6 +106,7 @@ Texture TextureDecoder::decode(int textureIndex) {
     const std::string extWhere = "textures[" + std::to_string(textureIndex) + "].extensions.LAMPA_fixed_function";
     const nlohmann::json* ext = lampaExtension(doc_.at("textures").at(size_t(textureIndex)));
     const std::vector<int> levelImages = ext ? textureLevels(file_.path, extWhere, *ext, int(m_.images.size())) : std::vector<int>{};
+    if (ext) out.baseFormat = textureBaseFormat(file_.path, extWhere, *ext);
     if (!levelImages.empty() && !out.sampler.mipmapped)
         throw InputError(file_.path + ": " + extWhere + ".levels: given for a sampler without a mipmap filter");
     TexLevel base = decodeImage(t.source, where, out.sampler.mipmapped && levelImages.empty());

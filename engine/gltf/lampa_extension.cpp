@@ -329,6 +329,21 @@ TexGenState parseTexGen(const Ctx& c, const std::string& w, const json& v) {
     return t;
 }
 
+// LAMPA_fixed_function 1.2 "texEnv": glTexEnv(GL_TEXTURE_ENV_MODE) MODULATE, REPLACE, DECAL, BLEND or ADD (MODULATE
+// where left out) and GL_TEXTURE_ENV_COLOR (each in [0, 1]: glTexEnv clamps; transparent black).
+TexEnvState parseTexEnv(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"mode", "color"});
+    TexEnvState e;
+    if (v.contains("mode")) e.mode = readGlEnum<TexEnvMode>(c, v["mode"], w + ".mode");
+    if (e.mode == TexEnvMode::Combine) c.fail(w + ".mode", "COMBINE: not supported");
+    if (v.contains("color")) {
+        e.color = c.color(w + ".color", v["color"]);
+        for (int i = 0; i < 4; ++i)
+            if (e.color[i] < 0 || e.color[i] > 1) c.fail(w + ".color[" + std::to_string(i) + "]", "must be in [0, 1] (glTexEnv clamps)");
+    }
+    return e;
+}
+
 // LAMPA_fixed_function 1.2 "polygonMode": glPolygonMode(GL_FRONT_AND_BACK, FILL, LINE or POINT).
 PolygonMode parsePolygonMode(const Ctx& c, const std::string& w, const json& v) { return readGlEnum<PolygonMode>(c, v, w); }
 
@@ -378,7 +393,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -413,6 +428,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("polygonMode")) gl.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
     if (v.contains("fog")) gl.fog = parseFog(c, w + ".fog", v["fog"]);
     if (v.contains("texGen")) gl.texGen = parseTexGen(c, w + ".texGen", v["texGen"]);
+    if (v.contains("texEnv")) gl.texEnv = parseTexEnv(c, w + ".texEnv", v["texEnv"]);
     if (v.contains("textureMatrix")) gl.textureMatrix = parseMatrix(c, w + ".textureMatrix", v["textureMatrix"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
@@ -435,7 +451,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "modelview"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "modelview"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -469,6 +485,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("polygonMode")) b.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
     if (v.contains("fog")) b.fog = parseFog(c, w + ".fog", v["fog"]);
     if (v.contains("texGen")) b.texGen = parseTexGen(c, w + ".texGen", v["texGen"]);
+    if (v.contains("texEnv")) b.texEnv = parseTexEnv(c, w + ".texEnv", v["texEnv"]);
     if (v.contains("textureMatrix")) b.textureMatrix = parseMatrix(c, w + ".textureMatrix", v["textureMatrix"]);
     if (v.contains("modelview")) b.modelview = parseModelview(c, w + ".modelview", v["modelview"]);
     return b;
@@ -482,7 +499,7 @@ void applyCameraExtension(const std::string& file, const std::string& w, const j
 
 std::vector<int> textureLevels(const std::string& file, const std::string& w, const json& v, int imageCount) {
     const Ctx c{file};
-    c.fields(w, v, {"levels"});
+    c.fields(w, v, {"levels", "baseFormat"});
     std::vector<int> out;
     if (!v.contains("levels")) return out;
     const json& l = v["levels"];
@@ -490,6 +507,15 @@ std::vector<int> textureLevels(const std::string& file, const std::string& w, co
     if (!l.is_array() || l.empty() || l.size() > 15) c.fail(w + ".levels", "must be an array of 1 to 15 image indices");
     for (size_t i = 0; i < l.size(); ++i) out.push_back(c.integer(l[i], w + ".levels[" + std::to_string(i) + "]", 0, imageCount - 1));
     return out;
+}
+
+InternalFormat textureBaseFormat(const std::string& file, const std::string& w, const json& v) {
+    const Ctx c{file};
+    if (!v.contains("baseFormat")) return InternalFormat::Rgba;
+    const InternalFormat f = readGlEnum<InternalFormat>(c, v["baseFormat"], w + ".baseFormat");
+    if (f > InternalFormat::Rgba)  // the six base formats come first (gl_enums.h)
+        c.fail(w + ".baseFormat", "must be ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB or RGBA");
+    return f;
 }
 
 void applySamplerExtension(const std::string& file, const std::string& w, const json& v, TexSampler& sampler) {

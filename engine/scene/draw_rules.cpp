@@ -45,6 +45,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.polygonMode) gl.polygonMode = *b.polygonMode;
     if (b.fog) gl.fog = *b.fog;
     if (b.texGen) gl.texGen = *b.texGen;
+    if (b.texEnv) gl.texEnv = *b.texEnv;
     if (b.textureMatrix) gl.textureMatrix = *b.textureMatrix;
     return gl;
 }
@@ -104,6 +105,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     if (r.texture >= 0) {
         r.textureMatrix = gl.textureMatrix ? gl.textureMatrix : r.material->textureMatrix;
         r.texGen = gl.texGen;
+        r.texEnv = gl.texEnv;
     }
     // GL 2.1 sections 3.3, 3.4: an aliased line's width and point's size are clamped to the implementation's
     // range (llvmpipe's: gl/gl_limits.h), the value both renderers rasterise.

@@ -74,6 +74,7 @@ void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, co
     out.params = glm::vec4(mat.front.shininess, mat.back.shininess, space.normalScaleEyespace, alphaRef);
     // glMatrixMode(GL_TEXTURE); glLoadMatrixf(M) (rule T2): the columns, as STATE_TEXTURE_MATRIX holds them.
     out.textureMatrix = key.textureMatrix ? *draw.textureMatrix : glm::mat4(1.0f);
+    out.texEnvColor = draw.texEnv.color;  // GL_BLEND's Cc (textured draws; else GL's default)
     for (size_t c = 0; c < 2; ++c)  // glTexGen's planes (STATE_TEXGEN_OBJECT_S/T, STATE_TEXGEN_EYE_S/T)
         if (key.texGen[c] == LAMPA_TEXGEN_OBJECT || key.texGen[c] == LAMPA_TEXGEN_EYE) out.texGenPlanes[c] = draw.texGen.coord[c].plane;
     out.flags = key.drawFlags();

@@ -51,6 +51,12 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
                                          rd.colorMask, alphaFunc, key.vertexKey(), rd.topology,
                                          lines ? rd.line : LineState{}, d.clear, rd.scissor, rd.polygonOffset, rd.stencil, rd.depthRange, rd.logicOp, rd.polygonMode,
                                          rd.fog.enabled ? std::optional<FogMode>(rd.fog.mode) : std::nullopt});
+        PlannedDraw& planned = plan.draws.back();
+        if (rd.texture >= 0 && rd.texEnv.mode != TexEnvMode::Modulate) {
+            const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
+            planned.texEnv = rd.texEnv.mode;
+            planned.texFormat = uint8_t((hasColour(f) ? 1 : 0) | (hasAlpha(f) ? 2 : 0));
+        }
         plan.stencil = plan.stencil || rd.stencil.test || (d.clear && d.clear->stencil);
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }

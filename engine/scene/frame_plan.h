@@ -42,6 +42,11 @@ struct PlannedDraw {
     LogicOpState logicOp;              // GL_COLOR_LOGIC_OP: the pipeline's logic op
     PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode: the pipeline's polygon mode
     std::optional<FogMode> fog;  // GL_FOG's mode (the pipeline's fog function); unset: no fog
+    // A textured draw's glTexEnv mode and its texture's components (gl/texture.h hasColour, hasAlpha: bit 0
+    // colour, bit 1 alpha), the pipeline's texture function; GL_MODULATE always with 3 (it multiplies the
+    // texels as stored, a missing component being 1).
+    TexEnvMode texEnv = TexEnvMode::Modulate;
+    uint8_t texFormat = 3;
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

@@ -193,9 +193,11 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // vertex stage: the draw's vertex key; id 16 (VkBool32): the generic pipeline (VertexKey::generic); id 17
     // (uint), fragment stage: glAlphaFunc's function, GL's value minus GL_NEVER; id 18 (VkBool32), vertex
     // stage: a point draw (GL's aliased point rules, fixed_function.vert glPoint); id 19 (uint), fragment stage:
-    // GL_FOG's function, 0 none, 1 LINEAR, 2 EXP, 3 EXP2 (fixed_function.frag).
+    // GL_FOG's function, 0 none, 1 LINEAR, 2 EXP, 3 EXP2 (fixed_function.frag); id 20 (uint), fragment stage:
+    // glTexEnv's mode, TexEnvMode's order (0 MODULATE, 1 DECAL, 2 BLEND, 3 REPLACE, 4 ADD); id 21 (uint): the
+    // texture's components, bit 0 colour, bit 1 alpha.
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kFirstId = 4, kSpecCount = 8 + kMaxLights;
+    constexpr uint32_t kFirstId = 4, kSpecCount = 10 + kMaxLights;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
                                  uint32_t(key.vertex.lightCount)};
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
@@ -204,6 +206,8 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     const bool polygonPoints = key.polygonMode == PolygonMode::Point && ctx_.fillModeNonSolid();
     spec[6 + kMaxLights] = key.topology == Topology::Points || polygonPoints ? VK_TRUE : VK_FALSE;
     spec[7 + kMaxLights] = key.fog ? 1u + uint32_t(*key.fog) : 0u;  // FogMode: Linear, Exp, Exp2
+    spec[8 + kMaxLights] = uint32_t(key.texEnv);
+    spec[9 + kMaxLights] = key.texFormat;
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};

@@ -29,6 +29,8 @@ struct PipelineKey {
     LogicOpState logicOp;  // GL_COLOR_LOGIC_OP, glLogicOp
     PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode
     std::optional<FogMode> fog;  // GL_FOG's mode (specialisation constant 19); unset: no fog
+    TexEnvMode texEnv = TexEnvMode::Modulate;  // glTexEnv (constant 20) of a texture with these components (21)
+    uint8_t texFormat = 3;
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const PipelineKey&) const = default;

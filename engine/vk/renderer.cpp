@@ -46,6 +46,8 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d) {
     k.logicOp = d.logicOp;
     k.polygonMode = d.polygonMode;
     k.fog = d.fog;
+    k.texEnv = d.texEnv;
+    k.texFormat = d.texFormat;
     return k;
 }
 

@@ -85,11 +85,12 @@ LAMPA_STRUCT(GpuDraw) {
                                // density/sqrt(ln 2) (fixed_function_constants.cpp), read by the fragment stage
     vec4 fogColor;             // STATE_FOG_COLOR (GL_FOG_COLOR, clamped when specified)
     vec4 texGenPlanes[2];      // STATE_TEXGEN of s and t: the object or eye plane their mode uses
+    vec4 texEnvColor;          // GL_TEXTURE_ENV_COLOR (GL_BLEND's Cc), read by the fragment stage
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 8 * 16);
-static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 2 * 16);
+static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 2 * 16 + 16);
 }  // namespace lampa::gpu
 #endif
 

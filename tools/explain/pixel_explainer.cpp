@@ -294,7 +294,29 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
     e.primary = pc[0] * wt.x + pc[1] * wt.y + pc[2] * wt.z;
     e.secondary = sc[0] * wt.x + sc[1] * wt.y + sc[2] * wt.z;
     // GL_MODULATE (GL 2.1 3.8.13, table 3.22), then the colour sum (3.9) and the clamp.
-    e.modulated = e.texel ? e.primary * *e.texel : e.primary;
+    // The texture environment (tables 3.22-3.23), as fixed_function.frag computes it.
+    e.texEnv = rd.texEnv.mode;
+    e.modulated = e.primary;
+    if (e.texel) {
+        const glm::vec4 t = *e.texel, p = e.primary;
+        const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
+        const bool c = hasColour(f), a = hasAlpha(f);
+        switch (rd.texEnv.mode) {
+            case TexEnvMode::Replace: e.modulated = glm::vec4(c ? glm::vec3(t) : glm::vec3(p), a ? t.a : p.a); break;
+            case TexEnvMode::Decal:
+                e.modulated = glm::vec4(a ? glm::vec3(t) * t.a + glm::vec3(p) * (1.0f - t.a) : glm::vec3(t), p.a);
+                break;
+            case TexEnvMode::Add:
+                e.modulated = glm::vec4(c ? glm::clamp(glm::vec3(t) + glm::vec3(p), 0.0f, 1.0f) : glm::vec3(p), a ? t.a * p.a : p.a);
+                break;
+            case TexEnvMode::Blend: {
+                const glm::vec3 blended = glm::vec3(rd.texEnv.color) * glm::vec3(t) + glm::vec3(p) * (1.0f - glm::vec3(t));
+                e.modulated = glm::vec4(c ? blended : glm::vec3(p), a ? t.a * p.a : p.a);
+                break;
+            }
+            default: e.modulated = p * t;
+        }
+    }
     e.sum = e.separateSpecular ? glm::vec4(glm::vec3(e.modulated) + glm::vec3(e.secondary), e.modulated.a) : e.modulated;
     e.fogged = e.sum;
     if (rd.fog.enabled) {

@@ -261,6 +261,9 @@ void CallWriter::DepthRange(GLclampd n, GLclampd f) {
 void CallWriter::LogicOp(GLenum op) { line("glLogicOp(" + enumName(op) + ");"); }
 void CallWriter::Fogi(GLenum pname, GLint param) { line("glFogi(" + enumName(pname) + ", " + enumName(GLenum(param)) + ");"); }
 void CallWriter::Fogf(GLenum pname, GLfloat param) { line("glFogf(" + enumName(pname) + ", " + num(param) + ");"); }
+void CallWriter::TexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
+    line("glTexEnvfv(" + enumName(target) + ", " + enumName(pname) + ", " + floats(params, 4) + ");");
+}
 void CallWriter::TexGeni(GLenum coord, GLenum pname, GLint param) {
     line("glTexGeni(" + enumName(coord) + ", " + enumName(pname) + ", " + enumName(GLenum(param)) + ");");
 }

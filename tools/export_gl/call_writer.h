@@ -60,6 +60,7 @@ public:
     void Fogf(GLenum pname, GLfloat param);
     void Fogfv(GLenum pname, const GLfloat* params);
     void TexGeni(GLenum coord, GLenum pname, GLint param);
+    void TexEnvfv(GLenum target, GLenum pname, const GLfloat* params);
     void TexGenfv(GLenum coord, GLenum pname, const GLfloat* params);
     void PointSize(GLfloat size);
     // GL 1.4/2.0 entry points (declared by glext.h under GL_GLEXT_PROTOTYPES, which the program defines;

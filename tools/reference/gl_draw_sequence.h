@@ -453,7 +453,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
         beginBlock(gl, Block::Draw, int(d), draw.nodeName);
         if (draw.clear) clearBetweenDraws(gl, *draw.clear, fragment);
         setDrawState(gl, scene, r, draw, view, vulkan, fragment);
-        textures.use(r.texture);  // GL_TEXTURE_2D only for textured draws
+        textures.use(r.texture, r.texEnv);  // GL_TEXTURE_2D only for textured draws
         bindVertexArrays(gl, p);
         gl.DrawElements(glMode(p.topology), GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
         endBlock(gl);

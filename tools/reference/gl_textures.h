@@ -30,8 +30,8 @@ public:
             gl.BindTexture(GL_TEXTURE_2D, names_[i]);
             for (size_t level = 0; level < t.levels.size(); ++level) {
                 const TexLevel& l = t.levels[level];
-                gl.TexImage2D(GL_TEXTURE_2D, GLint(level), GL_RGBA8, GLsizei(l.width), GLsizei(l.height), 0,
-                              GL_RGBA, GL_UNSIGNED_BYTE, l.pixels.data());
+                gl.TexImage2D(GL_TEXTURE_2D, GLint(level), internalFormat(t.baseFormat), GLsizei(l.width),
+                              GLsizei(l.height), 0, GL_RGBA, GL_UNSIGNED_BYTE, l.pixels.data());
             }
             gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
             gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(t.levels.size()) - 1);
@@ -55,8 +55,9 @@ public:
     GlTextureSet(const GlTextureSet&) = delete;
     GlTextureSet& operator=(const GlTextureSet&) = delete;
 
-    // Binds Scene::textures[index] and enables GL_TEXTURE_2D with the TEXCOORD_0 array; -1 disables both.
-    void use(int index) const {
+    // Binds Scene::textures[index] and enables GL_TEXTURE_2D with the TEXCOORD_0 array, the texture environment
+    // `env` (GL 2.1 section 3.8.13); -1 disables both.
+    void use(int index, const TexEnvState& env = {}) const {
         if (index < 0 || size_t(index) >= names_.size()) {
             gl_.Disable(GL_TEXTURE_2D);
             gl_.DisableClientState(GL_TEXTURE_COORD_ARRAY);
@@ -64,12 +65,25 @@ public:
             return;
         }
         gl_.BindTexture(GL_TEXTURE_2D, names_[size_t(index)]);
-        gl_.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        gl_.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(toGl(env.mode)));
+        if (env.mode == TexEnvMode::Blend) gl_.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, &env.color[0]);
         gl_.Enable(GL_TEXTURE_2D);
         gl_.EnableClientState(GL_TEXTURE_COORD_ARRAY);
     }
 
 private:
+    // The texels are RGBA (a missing component 255); the internal format keeps the base format's components
+    // (GL 2.1 table 3.15: L and I from R), so that a texture environment reads what the program's texture has.
+    static GLint internalFormat(InternalFormat base) {
+        switch (base) {
+            case InternalFormat::Alpha: return GL_ALPHA8;
+            case InternalFormat::Luminance: return GL_LUMINANCE8;
+            case InternalFormat::LuminanceAlpha: return GL_LUMINANCE8_ALPHA8;
+            case InternalFormat::Intensity: return GL_INTENSITY8;
+            case InternalFormat::Rgb: return GL_RGB8;
+            default: return GL_RGBA8;
+        }
+    }
     Gl& gl_;
     std::vector<GLuint> names_;
 };
