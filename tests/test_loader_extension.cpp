@@ -344,6 +344,20 @@ TEST(LoaderExtension, FogIsParsed) {
     EXPECT_EQ(resolveDraw(d, d.draws[0]).fog, (FogState{.enabled = true}));
 }
 
+// 1.2 "texEnv" and "texGen": parsed with GL's defaults where left out; texGen turns on the coordinates it names.
+TEST(LoaderExtension, TexEnvAndTexGenAreParsed) {
+    TempDir dir;
+    const Scene s = loadScene(nodeBlockScene({{"texEnv", {{"mode", "REPLACE"}}}},
+                                             {{"texEnv", {{"mode", "BLEND"}, {"color", {0.5, 0.25, 1, 0}}}},
+                                              {"texGen", {{"t", {{"mode", "OBJECT_LINEAR"}, {"plane", {1, 2, 3, 4}}}}}}})
+                                  .writeGltf(dir, "env"));
+    EXPECT_EQ(s.gl.texEnv, (TexEnvState{TexEnvMode::Blend, glm::vec4(0.5f, 0.25f, 1, 0)}));
+    EXPECT_FALSE(s.gl.texGen.coord[0].enabled);
+    EXPECT_EQ(s.gl.texGen.coord[1], (TexGenCoord{true, TexGenMode::ObjectLinear, glm::vec4(1, 2, 3, 4)}));
+    ASSERT_TRUE(s.nodeStates.back().texEnv.has_value());
+    EXPECT_EQ(*s.nodeStates.back().texEnv, (TexEnvState{TexEnvMode::Replace, glm::vec4(0)}));
+}
+
 // 1.2 "modelview": the flags and calls, replayed as Mesa does (mesa_matrix_ops.h); the node's matrix is not used
 // for its draws then.
 TEST(LoaderExtension, ModelviewCallsAreParsed) {
@@ -446,6 +460,12 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"fog", {{"color", {0, 0, 1.5, 1}}}}}, w + ".fog.color[2]: must be in [0, 1] (glFog clamps)"},
         {{{"fog", {{"start", "near"}}}}, w + ".fog.start"},
         {{{"fog", {{"index", 1}}}}, w + ".fog.index: unknown property"},
+        {{{"texEnv", {{"mode", "COMBINE"}}}}, w + ".texEnv.mode: COMBINE: not supported"},
+        {{{"texEnv", {{"color", {0, 0, 2, 0}}}}}, w + ".texEnv.color[2]: must be in [0, 1] (glTexEnv clamps)"},
+        {{{"texGen", {{"s", {{"mode", "EYE_LINEAR"}}}}}}, w + ".texGen.s.plane: missing: EYE_LINEAR needs its plane"},
+        {{{"texGen", {{"s", {{"mode", "SPHERE_MAP"}, {"plane", {1, 0, 0, 0}}}}}}}, w + ".texGen.s.plane: is given for SPHERE_MAP"},
+        {{{"texGen", {{"r", {{"mode", "SPHERE_MAP"}}}}}}, w + ".texGen.r: unknown property"},
+        {{{"textureMatrix", {1, 0, 0}}}, w + ".textureMatrix"},
         {{{"modelview", {1, 2}}}, w + ".modelview: not an object"},
         {{{"modelview", {{"flags", {"SINGULAR"}}}}}, w + ".modelview.flags[0]: \"SINGULAR\" is not one of GENERAL"},
         {{{"modelview", {{"flags", {"ROTATION", "ROTATION"}}}}}, w + ".modelview.flags[1]: \"ROTATION\" is listed twice"},
