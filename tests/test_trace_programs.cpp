@@ -511,7 +511,8 @@ TEST(TracePrograms, TexgenTextureMatrixAndPackedTexels) {
 // (DECAL of RGB and RGBA; ADD and BLEND but INTENSITY), blended over the backdrop, BLEND from a display list
 // inside glPushAttrib(GL_TEXTURE_BIT), ADD and REPLACE lit with separate specular: 0 pixels (Mesa's program,
 // ST_DEBUG=nir). The same scene with every environment MODULATE: 25,600 pixels off the program's; every texture
-// RGBA: 8,196. Refused before.
+// RGBA: 8,196. Beside them, glTexImage2D without pixels (llvmpipe zeroes the texels) filled in part by
+// glTexSubImage2D with a row length: 0 pixels. Refused before.
 TEST(TracePrograms, TextureEnvironmentsOfEveryBaseFormat) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_texenv", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {

@@ -128,6 +128,7 @@ struct CallTableBuilder {
         add("glPrioritizeTextures", &M::onNothing);         // no pixel
         add("glBindTexture", &M::onBindTexture);
         add("glTexImage2D", &M::onTexImage);
+        add("glTexSubImage2D", &M::onTexSubImage);
         family("glTexParameter", {0}, fi, &M::onTexParameter, 0);
         family("glTexEnv", {0}, fi, &M::onTexEnv, 0);
         family("glTexGen", {0}, {{"i", ArgType::Int}, {"f", ArgType::Float}, {"d", ArgType::Double}}, &M::onTexGen, kIgn);

@@ -254,6 +254,12 @@ void GlMachine::onRefused(const Context& c) { fail(c.call, "not supported"); }
 void GlMachine::onBindTexture(const Context& c) { textures_.bindTexture(c.call); }
 void GlMachine::onDeleteTextures(const Context& c) { textures_.deleteTextures(c.call); }
 void GlMachine::onTexImage(const Context& c) { textures_.texImage(c.call); }
+void GlMachine::onTexSubImage(const Context& c) {
+    // GL unpacks a listed glTexSubImage2D when the list is compiled (GL 2.1 section 5.4), which the importer
+    // does for glTexImage2D only.
+    if (c.listDepth > 0) fail(c.call, "glTexSubImage2D in a display list: not supported yet");
+    textures_.texSubImage(c.call);
+}
 void GlMachine::onTexParameter(const Context& c) { textures_.texParameter(c.call); }
 void GlMachine::onTexEnv(const Context& c) { textures_.texEnv(c.call); }
 void GlMachine::onPixelStore(const Context& c) { textures_.pixelStore(c.call, c.entry.form.type == ArgType::Float); }

@@ -159,7 +159,7 @@ void GlTextures::pixelStore(const trace::Call& call, bool floatForm) {
 
 TexImage GlTextures::unpack(const trace::Call& call) {
     // glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels).
-    const uint64_t internal = uintArg(call, 2), format = uintArg(call, 6), type = uintArg(call, 7);
+    const uint64_t internal = uintArg(call, 2);
     const int64_t w = call.args.at(3).toSInt(), h = call.args.at(4).toSInt(), border = call.args.at(5).toSInt();
     if (w < 0 || h < 0 || w > kMaxTextureSize || h > kMaxTextureSize)
         fail(call, "a size outside [0, 16384] (GL_INVALID_VALUE)");
@@ -168,9 +168,17 @@ TexImage GlTextures::unpack(const trace::Call& call) {
     const std::optional<InternalFormat> base = baseInternalFormat(internal);
     if (!base) fail(call, "internal format " + enumName<InternalFormat>(call.args[2], internal) + ": not supported");
     img.baseFormat = *base;
+    img.width = uint32_t(w);
+    img.height = uint32_t(h);
+    img.rgba = texels(call, uint32_t(w), uint32_t(h), 6, *base);
+    return img;
+}
+
+std::vector<uint8_t> GlTextures::texels(const trace::Call& call, uint32_t w, uint32_t h, size_t formatArg, InternalFormat base) {
+    const uint64_t format = uintArg(call, formatArg), type = uintArg(call, formatArg + 1);
     const std::optional<PixelFormat> pf = enumFromGl<PixelFormat>(format);
     const int n = pf ? formatComponents(*pf) : 0;
-    if (!n) fail(call, "format " + enumName<PixelFormat>(call.args[6], format) + ": not supported");
+    if (!n) fail(call, "format " + enumName<PixelFormat>(call.args[formatArg], format) + ": not supported");
     // GL_UNSIGNED_BYTE, or four 8-bit components packed in a GLuint (GL 1.2 packed types, table 3.5: 4-component
     // formats only, else GL_INVALID_OPERATION): _8_8_8_8_REV has the first component in the low byte, which on a
     // little-endian machine (apitrace records the bytes as the program's memory holds them) is the byte order of
@@ -181,12 +189,20 @@ TexImage GlTextures::unpack(const trace::Call& call) {
     if (!packed && enumFromGl<DataType>(type) != DataType::UnsignedByte)
         fail(call, "type " + enumName<DataType>(call.args[7], type) + ": not supported");
     const bool reversed = type == kPacked8888;
-    if (call.args.size() < 9 || call.args[8].kind() != trace::ValueKind::Blob)
-        fail(call, "no pixels (undefined texels): not supported");
-    const std::vector<uint8_t>& blob = call.args[8].asBlob();
-    img.width = uint32_t(w);
-    img.height = uint32_t(h);
-    if (w == 0 || h == 0) return img;
+    std::vector<uint8_t> out;
+    if (w == 0 || h == 0) return out;
+    const size_t pixelsArg = formatArg + 2;
+    if (call.args.size() <= pixelsArg || call.args[pixelsArg].kind() != trace::ValueKind::Blob) {
+        // glTexImage2D without pixels (a null pointer): GL leaves the texels undefined; llvmpipe's texture memory
+        // is zeroed (measured with glGetTexImage after dirtied allocations, 8x8 and 256x256: every byte 0), so
+        // each texel is (0, 0, 0, 0) in the base format's components (below). A glTexSubImage2D may fill it.
+        if (call.name() != "glTexImage2D") fail(call, "no pixels: not supported");
+        charge(call, uint64_t(w) * uint64_t(h) * 4);
+        out.resize(size_t(w) * size_t(h) * 4);
+        for (size_t i = 0; i < out.size(); i += 4) expand(&out[i], base, 0, 0, 0, 0);
+        return out;
+    }
+    const std::vector<uint8_t>& blob = call.args[pixelsArg].asBlob();
     // GL 2.1 section 3.6.4 "Unpacking": a row holds rowLength (or width) groups of n unsigned bytes, padded to
     // a multiple of the alignment; the image starts skipRows rows and skipPixels groups into the memory. The
     // bytes the declared size reads are checked against the blob before anything is allocated: a 16384x16384
@@ -201,7 +217,7 @@ TexImage GlTextures::unpack(const trace::Call& call) {
         fail(call, "the pixels blob holds " + std::to_string(blob.size()) + " bytes, the unpack state reads " +
                        std::to_string(end));
     charge(call, uint64_t(w) * uint64_t(h) * 4);  // RGBA8
-    img.rgba.resize(size_t(w) * size_t(h) * 4);
+    out.resize(size_t(w) * size_t(h) * 4);
     for (uint64_t y = 0; y < uint64_t(h); ++y) {
         for (uint64_t x = 0; x < uint64_t(w); ++x) {
             const uint8_t* at = blob.data() + start + y * stride + x * uint64_t(n);
@@ -223,18 +239,46 @@ TexImage GlTextures::unpack(const trace::Call& call) {
             // then multiplies by the kept ones only. lampa modulates by RGBA, so a component the format lacks
             // is 255 (x * 1.0 is exact): ALPHA (1, 1, 1, A), LUMINANCE (L, L, L, 1), LUMINANCE_ALPHA (L, L, L,
             // A), INTENSITY (I, I, I, I), RGB (R, G, B, 1).
-            uint8_t* o = img.rgba.data() + (y * uint64_t(w) + x) * 4;
-            switch (img.baseFormat) {
-                case InternalFormat::Alpha: o[0] = o[1] = o[2] = 255; o[3] = al; break;
-                case InternalFormat::Luminance: o[0] = o[1] = o[2] = r; o[3] = 255; break;
-                case InternalFormat::LuminanceAlpha: o[0] = o[1] = o[2] = r; o[3] = al; break;
-                case InternalFormat::Intensity: o[0] = o[1] = o[2] = o[3] = r; break;
-                case InternalFormat::Rgb: o[0] = r; o[1] = g; o[2] = b; o[3] = 255; break;
-                default: o[0] = r; o[1] = g; o[2] = b; o[3] = al; break;  // RGBA
-            }
+            expand(out.data() + (y * uint64_t(w) + x) * 4, base, r, g, b, al);
         }
     }
-    return img;
+    return out;
+}
+
+
+// The base internal format keeps some of a group's components (GL 2.1 table 3.15: L and I from R); GL_MODULATE
+// (table 3.22) then multiplies by the kept ones only. lampa modulates by RGBA, so a component the format lacks is
+// 255 (x * 1.0 is exact): ALPHA (1, 1, 1, A), LUMINANCE (L, L, L, 1), LUMINANCE_ALPHA (L, L, L, A), INTENSITY
+// (I, I, I, I), RGB (R, G, B, 1); the other environments read Texture::baseFormat for the missing ones.
+void GlTextures::expand(uint8_t* o, InternalFormat base, uint8_t r, uint8_t g, uint8_t b, uint8_t al) {
+    switch (base) {
+        case InternalFormat::Alpha: o[0] = o[1] = o[2] = 255; o[3] = al; break;
+        case InternalFormat::Luminance: o[0] = o[1] = o[2] = r; o[3] = 255; break;
+        case InternalFormat::LuminanceAlpha: o[0] = o[1] = o[2] = r; o[3] = al; break;
+        case InternalFormat::Intensity: o[0] = o[1] = o[2] = o[3] = r; break;
+        case InternalFormat::Rgb: o[0] = r; o[1] = g; o[2] = b; o[3] = 255; break;
+        default: o[0] = r; o[1] = g; o[2] = b; o[3] = al; break;  // RGBA
+    }
+}
+
+// glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels) (GL 2.1 section 3.8.2): the
+// rectangle of an existing level replaced, its texels converted as glTexImage2D's to the level's base format.
+void GlTextures::texSubImage(const trace::Call& call) {
+    const uint64_t target = uintArg(call, 0);
+    if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
+    const int64_t level = call.args.at(1).toSInt();
+    Object& o = bound();
+    const auto it = o.levels.find(int(level));
+    if (level < 0 || level > kMaxLevel || it == o.levels.end()) fail(call, "a level the texture does not have (GL_INVALID_OPERATION)");
+    TexImage& l = it->second;
+    const int64_t x0 = call.args.at(2).toSInt(), y0 = call.args.at(3).toSInt();
+    const int64_t w = call.args.at(4).toSInt(), h = call.args.at(5).toSInt();
+    if (w < 0 || h < 0 || x0 < 0 || y0 < 0 || x0 + w > int64_t(l.width) || y0 + h > int64_t(l.height))
+        fail(call, "a rectangle outside the level (GL_INVALID_VALUE)");
+    const std::vector<uint8_t> sub = texels(call, uint32_t(w), uint32_t(h), 6, l.baseFormat);
+    for (int64_t y = 0; y < h; ++y)
+        std::copy_n(sub.data() + size_t(y * w) * 4, size_t(w) * 4, l.rgba.data() + (size_t(y0 + y) * l.width + size_t(x0)) * 4);
+    o.built.reset();
 }
 
 void GlTextures::compile(const trace::Call& call) {

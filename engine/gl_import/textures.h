@@ -42,6 +42,7 @@ public:
     void bindTexture(const trace::Call& call);     // glBindTexture
     void deleteTextures(const trace::Call& call);  // glDeleteTextures
     void texImage(const trace::Call& call);        // glTexImage2D
+    void texSubImage(const trace::Call& call);     // glTexSubImage2D (outside display lists)
     void texParameter(const trace::Call& call);    // glTexParameter{i,f}[v]
     void texEnv(const trace::Call& call);          // glTexEnv{i,f}[v]
     void pixelStore(const trace::Call& call, bool floatForm);  // glPixelStore{i,f}: the f form rounds
@@ -95,6 +96,10 @@ private:
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
     TexImage unpack(const trace::Call& call);
+    // The w x h texels of the call's format (argument formatArg), type and pixels (the next two), unpacked and
+    // expanded to RGBA for a level of base format `base`; no pixels: glTexImage2D's zeroed texels.
+    std::vector<uint8_t> texels(const trace::Call& call, uint32_t w, uint32_t h, size_t formatArg, InternalFormat base);
+    static void expand(uint8_t* rgba, InternalFormat base, uint8_t r, uint8_t g, uint8_t b, uint8_t a);
     // `bytes` more texels are about to be held: refused over the budget, before they are allocated.
     void charge(const trace::Call& call, uint64_t bytes);
     Object& bound() { return objects_[bound_]; }

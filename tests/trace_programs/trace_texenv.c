@@ -2,7 +2,8 @@
  * GL_BLEND (with GL_TEXTURE_ENV_COLOR) over textures of every base format -- ALPHA, LUMINANCE, LUMINANCE_ALPHA,
  * INTENSITY, RGB, RGBA (DECAL of RGB and RGBA only; ADD and BLEND but INTENSITY) --, each on a quad with a colour
  * per corner and alpha below 1, blended over the backdrop so that the alpha shows; a row lit with separate
- * specular; the environment set inside a display list and restored by glPopAttrib(GL_TEXTURE_BIT). */
+ * specular; the environment set inside a display list and restored by glPopAttrib(GL_TEXTURE_BIT). Beside them,
+ * glTexImage2D without pixels filled in part by glTexSubImage2D. */
 #include "trace_glx.h"
 
 static const GLenum kFormats[6] = {GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA};
@@ -106,6 +107,24 @@ static void drawTexenv(int frame, int argc, char** argv) {
     glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_LIGHTING);
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+    /* glTexImage2D without pixels (llvmpipe's zeroed texels), then glTexSubImage2D of part of it, RGBA and
+     * LUMINANCE_ALPHA, with the unpack alignment 1 and a row length. */
+    static GLuint subTex[2];
+    if (!subTex[0]) glGenTextures(2, subTex);
+    static unsigned char sub[6 * 5 * 4];
+    for (int i = 0; i < 6 * 5 * 4; ++i) sub[i] = (unsigned char)(37 * i + 11 * frame);
+    for (int k = 0; k < 2; ++k) {
+        glBindTexture(GL_TEXTURE_2D, subTex[k]);
+        glTexImage2D(GL_TEXTURE_2D, 0, k == 0 ? GL_RGBA : GL_LUMINANCE_ALPHA, 8, 8, 0, k == 0 ? GL_RGBA : GL_LUMINANCE_ALPHA,
+                     GL_UNSIGNED_BYTE, NULL);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 6);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 1, 2, 5, 5, k == 0 ? GL_RGBA : GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, sub);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, k == 0 ? GL_REPLACE : GL_MODULATE);
+        quad(60.0f + 30.0f * (float)k, 2.0f, 14.0f);
+    }
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glDisable(GL_TEXTURE_2D);
     glDisable(GL_BLEND);
