@@ -4,8 +4,8 @@ file(MAKE_DIRECTORY ${LAMPA_SHADER_OUT})
 
 # Both stages are built once per shader variant (engine/scene/state_key.h ShaderVariant): smooth and flat
 # (LAMPA_FLAT: `flat` varyings, GL_FLAT shade model) times the variant bits 0..3 (LAMPA_VARIANT_TWO_SIDED,
-# LAMPA_VARIANT_TEXTURED, LAMPA_VARIANT_SEPARATE_SPECULAR, LAMPA_VARIANT_ALPHA_TEST, LAMPA_VARIANT_FOG; fixed_function.frag
-# says why): 2 x 2 x 32 modules, listed in shader_variants.h for engine/vk/pipeline.cpp.
+# LAMPA_VARIANT_TEXTURED, LAMPA_VARIANT_SEPARATE_SPECULAR, LAMPA_VARIANT_ALPHA_TEST, LAMPA_VARIANT_FOG, LAMPA_VARIANT_CLIP;
+# fixed_function.frag says why): 2 x 2 x 64 modules, listed in shader_variants.h for engine/vk/pipeline.cpp.
 set(LAMPA_SHADER_HEADERS)
 function(lampa_glslang src var defs)
   set(out ${LAMPA_SHADER_OUT}/${var}.h)
@@ -31,13 +31,14 @@ foreach(variant smooth flat)
     set(prefix fixed_function)
   endif()
   set(row "")
-  foreach(bits RANGE 31)
+  foreach(bits RANGE 63)
     math(EXPR two "${bits} & 1")
     math(EXPR tex "(${bits} >> 1) & 1")
     math(EXPR sep "(${bits} >> 2) & 1")
     math(EXPR alpha "(${bits} >> 3) & 1")
     math(EXPR fog "(${bits} >> 4) & 1")
-    set(vdefs "${defs};-DLAMPA_VARIANT_TWO_SIDED=${two};-DLAMPA_VARIANT_TEXTURED=${tex};-DLAMPA_VARIANT_SEPARATE_SPECULAR=${sep};-DLAMPA_VARIANT_ALPHA_TEST=${alpha};-DLAMPA_VARIANT_FOG=${fog}")
+    math(EXPR clip "(${bits} >> 5) & 1")
+    set(vdefs "${defs};-DLAMPA_VARIANT_TWO_SIDED=${two};-DLAMPA_VARIANT_TEXTURED=${tex};-DLAMPA_VARIANT_SEPARATE_SPECULAR=${sep};-DLAMPA_VARIANT_ALPHA_TEST=${alpha};-DLAMPA_VARIANT_FOG=${fog};-DLAMPA_VARIANT_CLIP=${clip}")
     lampa_glslang(fixed_function.vert ${prefix}_vert_${bits} "${vdefs}")
     lampa_glslang(fixed_function.frag ${prefix}_frag_${bits} "${vdefs}")
     string(APPEND variants_h "#include \"${prefix}_vert_${bits}.h\"\n#include \"${prefix}_frag_${bits}.h\"\n")
@@ -51,8 +52,8 @@ lampa_glslang(clear.frag clear_frag "")
 
 string(APPEND variants_h "struct SpirvModule { const uint32_t* code; size_t bytes; };\n"
        "struct ShaderModules { SpirvModule vertex, fragment; };\n"
-       "// [flat][twoSided | textured << 1 | separateSpecular << 2 | alphaTest << 3 | fog << 4]\n"
-       "static const ShaderModules kShaderVariants[2][32] = {\n${variants_table}};\n")
+       "// [flat][twoSided | textured << 1 | separateSpecular << 2 | alphaTest << 3 | fog << 4 | clip << 5]\n"
+       "static const ShaderModules kShaderVariants[2][64] = {\n${variants_table}};\n")
 file(GENERATE OUTPUT ${LAMPA_SHADER_OUT}/shader_variants.h CONTENT "${variants_h}")
 add_custom_target(lampa_shader_spirv DEPENDS ${LAMPA_SHADER_HEADERS})
 

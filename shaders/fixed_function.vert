@@ -32,6 +32,13 @@ const bool TWO_SIDED = LAMPA_VARIANT_TWO_SIDED != 0;  // a one-sided frame never
 const bool TEXTURED = LAMPA_VARIANT_TEXTURED != 0;    // an untextured one writes no texture coordinate
 const bool ALPHA_TEST = LAMPA_VARIANT_ALPHA_TEST != 0;  // some draw of the frame alpha-tests (glTF MASK)
 const bool FOG = LAMPA_VARIANT_FOG != 0;                // some draw of the frame is fogged (GL_FOG)
+// User clip planes (GL 2.1 section 2.12): some draw of the frame has them. llvmpipe's draw module clips a GL
+// program's triangles by each plane in clip space, the distance dot4(clip position, _ClipUserPlane) summed
+// x, y, z, w in C (draw_pipe_clip.c getclipdist); lavapipe's clips by gl_ClipDistance with the same clipper, so
+// the distances written here are that sum. Planes past the draw's count are never clipped by (1).
+#if LAMPA_VARIANT_CLIP
+out float gl_ClipDistance[6];
+#endif
 
 layout(location = 0) SHADE out vec4 frontPrimary;
 #if LAMPA_VARIANT_SEPARATE_SPECULAR
@@ -276,9 +283,19 @@ void main() {
     const vec4 pos = vec4(inPosition, 1.0);
     gl_Position = transform4(d.mvp, pos);
     gl_PointSize = 1.0;
+    const int f = drawFlags();
+#if LAMPA_VARIANT_CLIP
+    const int clipCount = (f >> LAMPA_CLIP_SHIFT) & 7;
+    for (int i = 0; i < 6; ++i) {
+        const vec4 q = d.clipPlanes[i], c = gl_Position;
+        precise float dist = c.x * q.x + c.y * q.y;
+        dist = dist + c.z * q.z;
+        dist = dist + c.w * q.w;
+        gl_ClipDistance[i] = i < clipCount ? dist : 1.0;
+    }
+#endif
     if (POINTS) glPoint(d.flags.w);
     if (ALPHA_TEST) alphaRef = d.params.w;
-    const int f = drawFlags();
     const bool lit = has(f, LAMPA_LIGHTING);
     const int genS = TEXTURED ? texGenMode(f, LAMPA_TEXGEN_S_SHIFT) : 0;
     const int genT = TEXTURED ? texGenMode(f, LAMPA_TEXGEN_T_SHIFT) : 0;

@@ -140,7 +140,7 @@ TEST(GlGroups, CapabilitiesAreDistinctAndNamed) {
 TEST(GlGroups, EnableRefusalsNameTheCapability) {
     Machine t;
     EXPECT_EQ(t.refusal("glEnable", {u(GL_POLYGON_STIPPLE)}), "t.trace: call 1 glEnable: GL_POLYGON_STIPPLE: not supported");
-    EXPECT_EQ(t.refusal("glEnable", {u(GL_CLIP_PLANE0 + 3)}), "t.trace: call 2 glEnable: GL_CLIP_PLANE3: not supported");
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_TEXTURE_GEN_Q)}), "t.trace: call 2 glEnable: GL_TEXTURE_GEN_Q: not supported");
     EXPECT_EQ(t.refusal("glEnable", {u(0x1234)}), "t.trace: call 3 glEnable: 0x1234: not supported");
     EXPECT_EQ(t.refusal("glDisable", {u(GL_POLYGON_STIPPLE)}), "");  // off already: nothing changes
     EXPECT_EQ(t.refusal("glEnable", {u(GL_POINT_SMOOTH)}), "");  // refused at a point draw only

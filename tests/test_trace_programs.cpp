@@ -539,6 +539,34 @@ TEST(TracePrograms, TextureEnvironmentsOfEveryBaseFormat) {
     });
 }
 
+// User clip planes (LAMPA_fixed_function 1.2 "clipPlanes"): glClipPlane under a rotated modelview, one, two and
+// three planes at once on lit grids under a perspective projection, a plane set in a display list, a plane kept
+// across a projection change, lines and points clipped, glPushAttrib(GL_TRANSFORM_BIT | GL_ENABLE_BIT): 0 pixels
+// (gl_ClipDistance as llvmpipe's draw module sums dot4(clip position, _ClipUserPlane)). The same scene without its
+// planes: 8,477 pixels off the program's. Refused before.
+TEST(TracePrograms, UserClipPlanes) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_clip", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        nlohmann::json doc;
+        std::ifstream(scene) >> doc;
+        size_t found = 0;
+        const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
+            if (j.is_object()) {
+                found += j.erase("clipPlanes");
+                for (auto& [k, v] : j.items()) strip(v);
+            } else if (j.is_array()) {
+                for (auto& v : j) strip(v);
+            }
+        };
+        strip(doc);
+        EXPECT_GE(found, 4u) << scene;
+        const std::string plain = (dir / "noclip.gltf").string(), png = (dir / "noclip.png").string();
+        std::ofstream(plain) << doc.dump();
+        ASSERT_EQ(runLampa("render '" + plain + "' -o '" + png + "'").status, 0);
+        EXPECT_GT(rgbDiffCount(readPng(png), snapshot), 4000u) << "the planes change the picture";
+    });
+}
+
 TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "offset"); }
 
 // GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP at every angle with widths 0.5 (clamped to 1) to 7, stipple factors and

@@ -72,7 +72,7 @@ struct TransformGroup {
     MatrixMode matrixMode = MatrixMode::Modelview;
     bool normalize = false, rescaleNormal = false;  // GL_NORMALIZE, GL_RESCALE_NORMAL
     std::array<bool, kMaxClipPlanes> clipPlaneEnabled{};
-    std::array<glm::dvec4, kMaxClipPlanes> clipPlanes{};
+    std::array<glm::vec4, kMaxClipPlanes> clipPlanes{};  // Mesa's EyeUserPlane (floats)
 
     bool operator==(const TransformGroup&) const = default;
 };

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <vector>
 #include <glm/glm.hpp>
 
 #include "gl/gl_enums.h"
@@ -12,6 +13,9 @@
 namespace lampa {
 
 inline constexpr int kMaxLights = 8;  // GL_MAX_LIGHTS is at least 8; lampa has exactly 8.
+// User clip planes lampa draws at once: 5 of GL's 6 (GL_MAX_CLIP_PLANES; the reference renderer keeps plane 5 for
+// its modelview analysis, tools/reference/gl_draw_sequence.h modelviewFlags).
+inline constexpr int kMaxClipPlanesDrawn = 5;
 
 // GL 2.1 §2.14.1: GL_SPOT_CUTOFF is in [0, 90] or the special 180, its default, which means "no cone" (Mesa
 // sets LIGHT_SPOT exactly when the cutoff is not 180). The one home of that rule: every "is a spotlight" asks
@@ -234,6 +238,16 @@ struct TexEnvState {
     bool operator==(const TexEnvState&) const = default;
 };
 
+// User clip planes (GL 2.1 section 2.12): GL_CLIP_PLANEi on with glClipPlane's plane as GL stored it, in eye space
+// (the given plane times the inverse of the modelview current then); a vertex is kept where plane . its eye
+// position >= 0. Only the enabled planes, in GL's index order (the clipper takes them in that order). Empty: GL's
+// default, none.
+struct ClipPlanes {
+    std::vector<glm::vec4> eyePlanes;  // at most kMaxClipPlanesDrawn
+
+    bool operator==(const ClipPlanes&) const = default;
+};
+
 // glColorMask (GL 2.1 section 4.2.2): red, green, blue, alpha written; GL's initial value writes all four.
 using ColorMask = std::array<bool, 4>;
 inline constexpr ColorMask kAllChannels{true, true, true, true};
@@ -300,6 +314,7 @@ struct GlState {
     FogState fog;  // GL_FOG and glFog (1.2 "fog"); GL's default: off
     TexGenState texGen;  // GL_TEXTURE_GEN_S / _T and glTexGen of unit 0 (1.2 "texGen"), textured draws only
     TexEnvState texEnv;  // glTexEnv of unit 0 (1.2 "texEnv"), textured draws only; GL's default GL_MODULATE
+    ClipPlanes clipPlanes;  // GL_CLIP_PLANE0..5 and glClipPlane (1.2 "clipPlanes"); GL's default: none
     // The GL_TEXTURE matrix of unit 0 (1.2 "textureMatrix", columns); unset: the identity, or the material's
     // KHR_texture_transform (rule T2).
     std::optional<glm::mat4> textureMatrix;

@@ -78,6 +78,7 @@ struct CallTableBuilder {
         add("glStencilFunc", &M::onStencilFunc, kIgn);
         add("glDepthRange", &M::onDepthRange, kIgn);
         add("glLogicOp", &M::onLogicOp, kIgn);
+        add("glClipPlane", &M::onClipPlane, kIgn);
         family("glFog", {0}, fi, &M::onFog, kIgn);
         add("glStencilOp", &M::onStencilOp, kIgn);
         add("glStencilMask", &M::onStencilMask, kIgn);

@@ -266,6 +266,7 @@ private:
     void onLogicOp(const Context& c);
     void onFog(const Context& c);
     void onTexGen(const Context& c);
+    void onClipPlane(const Context& c);
     void rejected(const trace::Call& call, const char* error);
     void onStencilFunc(const Context& c);
     void onStencilOp(const Context& c);

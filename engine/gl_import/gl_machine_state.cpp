@@ -523,6 +523,21 @@ void GlMachine::onTexGen(const Context& c) {
     }
 }
 
+// glClipPlane(plane, equation) (GL 2.1 section 2.12, Mesa's clip.c): the doubles as floats, times the inverse
+// of the current modelview (analysed first), as _mesa_transform_vector does; GL stores that eye-space plane.
+void GlMachine::onClipPlane(const Context& c) {
+    const trace::Call& call = c.call;
+    const uint64_t plane = argUInt(call, 0);
+    if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return rejected(call, "GL_INVALID_ENUM");
+    const std::vector<double> v = argValues(call, 1, 4, true);
+    const float eq[4] = {float(v[0]), float(v[1]), float(v[2]), float(v[3])};
+    mesa::Matrix mv = modelview_.back();
+    mesa::validate(mv);
+    glm::vec4& out = state_.transform.clipPlanes[size_t(plane - GL_CLIP_PLANE0)];
+    for (int i = 0; i < 4; ++i)
+        out[i] = eq[0] * mv.inv[4 * i] + eq[1] * mv.inv[4 * i + 1] + eq[2] * mv.inv[4 * i + 2] + eq[3] * mv.inv[4 * i + 3];
+}
+
 void GlMachine::onRenderMode(const Context& c) {
     const uint64_t mode = argUInt(c.call, 0);
     if (mode == GL_RENDER || mode == GL_SELECT || mode == GL_FEEDBACK) rendering_ = mode == GL_RENDER;
@@ -659,6 +674,8 @@ GlState GlMachine::drawState() const {
     s.depthRange = state_.viewport.depthRange;
     if (state_.color.logic.enabled) s.logicOp = state_.color.logic;
     if (state_.fog.enabled) s.fog = state_.fog;  // the per-draw part (FogState)
+    for (int i = 0; i < kMaxClipPlanes; ++i)  // the enabled user clip planes, in GL's order
+        if (state_.transform.clipPlaneEnabled[size_t(i)]) s.clipPlanes.eyePlanes.push_back(state_.transform.clipPlanes[size_t(i)]);
     for (size_t k = 0; k < 2; ++k) {  // s and t: the switch, the mode and the plane it uses
         const TexGenGroup::Coord& g = state_.texGen.coord[k];
         if (!g.enabled) continue;
@@ -860,6 +877,10 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         std::vector<glm::vec3> positions(vertices_.size());
         for (size_t i = 0; i < vertices_.size(); ++i) positions[i] = vertices_[i].position;
         outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
+        std::vector<glm::vec4> planes;
+        for (int i = 0; i < kMaxClipPlanes; ++i)
+            if (state_.transform.clipPlaneEnabled[size_t(i)]) planes.push_back(state_.transform.clipPlanes[size_t(i)]);
+        markOutsideClipPlanes(outside, positions, modelview_.back(), planes);
     }
     const std::vector<bool> clippedSegments = quadSegmentsClipped(outside);
     d.indices = drawIndices(mode, uint32_t(vertices_.size()), immediateSmooth, clippedSegments);
@@ -898,6 +919,8 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         fail(call, "the depth test on, and the depth buffer not cleared in this frame: not supported");
     if (state_.stencil.test && framebuffer_.stencil && !stencilCleared_)
         fail(call, "the stencil test on, and the stencil buffer not cleared in this frame: not supported");
+    if (std::count(state_.transform.clipPlaneEnabled.begin(), state_.transform.clipPlaneEnabled.end(), true) > kMaxClipPlanesDrawn)
+        fail(call, "six user clip planes at once: not supported (lampa draws 5)");
     if (state_.fog.enabled && state_.fog.coordFromAttribute)
         fail(call, "fog from the glFogCoord attribute (GL_FOG_COORD_SRC GL_FOG_COORD): not supported");
     // glretrace replays every trace into a window with depth and stencil buffers: where the program's has

@@ -244,6 +244,11 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.polygonMode != s.polygonMode) b["polygonMode"] = toString(a.polygonMode);
     if (a.fog != s.fog) b["fog"] = fogJson(a.fog);
     if (a.texGen != s.texGen) b["texGen"] = texGenJson(a.texGen);
+    if (a.clipPlanes != s.clipPlanes) {
+        json planes = json::array();
+        for (const glm::vec4& q : a.clipPlanes.eyePlanes) planes.push_back(vec4(q));
+        b["clipPlanes"] = planes;
+    }
     if (a.texEnv != s.texEnv) b["texEnv"] = {{"mode", toString(a.texEnv.mode)}, {"color", vec4(a.texEnv.color)}};
     if (a.textureMatrix != s.textureMatrix) b["textureMatrix"] = arr(&(a.textureMatrix.value_or(glm::mat4(1.0f)))[0][0], 16);
     if (d.clear) {  // 1.2: the glClear calls right before this draw
@@ -457,6 +462,11 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.logicOp.enabled) sceneExt["logicOp"] = {{"enabled", true}, {"op", toString(gl.logicOp.op)}};
     if (gl.fog.enabled) sceneExt["fog"] = fogJson(gl.fog);
     if (gl.texGen.any()) sceneExt["texGen"] = texGenJson(gl.texGen);
+    if (!gl.clipPlanes.eyePlanes.empty()) {
+        json planes = json::array();
+        for (const glm::vec4& q : gl.clipPlanes.eyePlanes) planes.push_back(vec4(q));
+        sceneExt["clipPlanes"] = planes;
+    }
     if (gl.texEnv != TexEnvState{}) sceneExt["texEnv"] = {{"mode", toString(gl.texEnv.mode)}, {"color", vec4(gl.texEnv.color)}};
     if (gl.textureMatrix) sceneExt["textureMatrix"] = arr(&(*gl.textureMatrix)[0][0], 16);
 

@@ -47,6 +47,17 @@ std::vector<bool> outsideViewVolume(const std::vector<glm::vec3>& positions, mes
     return out;
 }
 
+void markOutsideClipPlanes(std::vector<bool>& outside, const std::vector<glm::vec3>& positions, mesa::Matrix modelview,
+                           const std::vector<glm::vec4>& eyePlanes) {
+    for (size_t i = 0; i < positions.size() && !eyePlanes.empty(); ++i) {
+        const float p[4] = {positions[i].x, positions[i].y, positions[i].z, 1.0f};
+        float e[4];
+        mesa::transformPoint(e, modelview.m, p);
+        for (const glm::vec4& q : eyePlanes)
+            if (q.x * e[0] + q.y * e[1] + q.z * e[2] + q.w * e[3] < 0) outside[i] = true;
+    }
+}
+
 std::vector<bool> quadSegmentsClipped(const std::vector<bool>& outside) {
     std::vector<bool> out((outside.size() + kQuadSegment - 1) / kQuadSegment, false);
     for (size_t i = 0; i < outside.size(); ++i)

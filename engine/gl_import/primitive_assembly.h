@@ -44,6 +44,9 @@ std::vector<uint32_t> drawIndices(PrimitiveMode mode, uint32_t count, bool immed
 // Per vertex, whether one of `positions` (object space, w = 1) is outside the view volume of `modelview` and
 // `projection` (-w <= x, y, z <= w in clip coordinates, as Mesa's draw module tests each vertex it shades).
 std::vector<bool> outsideViewVolume(const std::vector<glm::vec3>& positions, mesa::Matrix modelview, mesa::Matrix projection);
+// ... and outside an enabled user clip plane (eye space), which sends the run through the clipper too.
+void markOutsideClipPlanes(std::vector<bool>& outside, const std::vector<glm::vec3>& positions, mesa::Matrix modelview,
+                           const std::vector<glm::vec4>& eyePlanes);
 // Per run of kQuadSegment vertices, whether one of them is outside (`outside` per vertex).
 std::vector<bool> quadSegmentsClipped(const std::vector<bool>& outside);
 // Immediate smooth GL_QUADS that Mesa merged into one primitive with the ones before (MergedQuads): the

@@ -344,6 +344,15 @@ TexEnvState parseTexEnv(const Ctx& c, const std::string& w, const json& v) {
     return e;
 }
 
+// LAMPA_fixed_function 1.2 "clipPlanes": the enabled user clip planes in GL's index order, at most 5, each 4
+// numbers: the plane as glClipPlane stored it (eye space).
+ClipPlanes parseClipPlanes(const Ctx& c, const std::string& w, const json& v) {
+    if (!v.is_array() || v.size() > size_t(kMaxClipPlanesDrawn)) c.fail(w, "must be an array of at most 5 planes");
+    ClipPlanes p;
+    for (size_t i = 0; i < v.size(); ++i) p.eyePlanes.push_back(c.vec<4>(v[i], w + "[" + std::to_string(i) + "]"));
+    return p;
+}
+
 // LAMPA_fixed_function 1.2 "polygonMode": glPolygonMode(GL_FRONT_AND_BACK, FILL, LINE or POINT).
 PolygonMode parsePolygonMode(const Ctx& c, const std::string& w, const json& v) { return readGlEnum<PolygonMode>(c, v, w); }
 
@@ -393,7 +402,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -429,6 +438,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("fog")) gl.fog = parseFog(c, w + ".fog", v["fog"]);
     if (v.contains("texGen")) gl.texGen = parseTexGen(c, w + ".texGen", v["texGen"]);
     if (v.contains("texEnv")) gl.texEnv = parseTexEnv(c, w + ".texEnv", v["texEnv"]);
+    if (v.contains("clipPlanes")) gl.clipPlanes = parseClipPlanes(c, w + ".clipPlanes", v["clipPlanes"]);
     if (v.contains("textureMatrix")) gl.textureMatrix = parseMatrix(c, w + ".textureMatrix", v["textureMatrix"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
@@ -451,7 +461,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "modelview"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "modelview"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -486,6 +496,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("fog")) b.fog = parseFog(c, w + ".fog", v["fog"]);
     if (v.contains("texGen")) b.texGen = parseTexGen(c, w + ".texGen", v["texGen"]);
     if (v.contains("texEnv")) b.texEnv = parseTexEnv(c, w + ".texEnv", v["texEnv"]);
+    if (v.contains("clipPlanes")) b.clipPlanes = parseClipPlanes(c, w + ".clipPlanes", v["clipPlanes"]);
     if (v.contains("textureMatrix")) b.textureMatrix = parseMatrix(c, w + ".textureMatrix", v["textureMatrix"]);
     if (v.contains("modelview")) b.modelview = parseModelview(c, w + ".modelview", v["modelview"]);
     return b;

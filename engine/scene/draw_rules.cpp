@@ -46,6 +46,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.fog) gl.fog = *b.fog;
     if (b.texGen) gl.texGen = *b.texGen;
     if (b.texEnv) gl.texEnv = *b.texEnv;
+    if (b.clipPlanes) gl.clipPlanes = *b.clipPlanes;
     if (b.textureMatrix) gl.textureMatrix = *b.textureMatrix;
     return gl;
 }
@@ -130,6 +131,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     r.depthRange = gl.depthRange;
     r.logicOp = gl.logicOp.enabled ? gl.logicOp : LogicOpState{};
     r.fog = gl.fog.enabled ? gl.fog : FogState{};  // off: GL's defaults, nothing blended
+    r.clipPlanes = gl.clipPlanes;
     // GL 2.1 section 3.5.4: a polygon in GL_LINE mode is its edges, rasterised as lines with the line state,
     // in GL_POINT mode its vertices, rasterised as points with the point state (so offset by
     // GL_POLYGON_OFFSET_LINE / _POINT, which lampa does not carry: no offset).

@@ -25,6 +25,7 @@ struct ResolvedDraw {
     std::optional<glm::mat4> textureMatrix;  // GL_TEXTURE matrix (1.2, or KHR_texture_transform); unset: identity
     TexGenState texGen;  // glTexGen of s and t (1.2; textured draws only, else GL's defaults: off)
     TexEnvState texEnv;  // glTexEnv (1.2; textured draws only, else GL's default MODULATE)
+    ClipPlanes clipPlanes;  // the enabled user clip planes in eye space (1.2)
     Topology topology = Topology::Triangles;   // the primitive's: cull mode and two-sidedness act on triangles only
     LineState line;    // glLineWidth (clamped to GL's range), glLineStipple
     PointState point;  // glPointSize (clamped to GL's range)

@@ -74,7 +74,15 @@ void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, co
     out.params = glm::vec4(mat.front.shininess, mat.back.shininess, space.normalScaleEyespace, alphaRef);
     // glMatrixMode(GL_TEXTURE); glLoadMatrixf(M) (rule T2): the columns, as STATE_TEXTURE_MATRIX holds them.
     out.textureMatrix = key.textureMatrix ? *draw.textureMatrix : glm::mat4(1.0f);
-    out.texEnvColor = draw.texEnv.color;  // GL_BLEND's Cc (textured draws; else GL's default)
+    out.texEnvColor = draw.texEnv.color;
+    // _mesa_update_clip_plane: the eye-space plane times the inverse of the projection (analysed), as
+    // _mesa_transform_vector sums it; the draw module dots it with the clip-space position.
+    for (size_t i = 0; i < draw.clipPlanes.eyePlanes.size() && i < 6; ++i) {
+        const glm::vec4& e = draw.clipPlanes.eyePlanes[i];
+        const float* inv = projection.inv;
+        for (int r = 0; r < 4; ++r)
+            out.clipPlanes[i][r] = e[0] * inv[4 * r] + e[1] * inv[4 * r + 1] + e[2] * inv[4 * r + 2] + e[3] * inv[4 * r + 3];
+    }  // GL_BLEND's Cc (textured draws; else GL's default)
     for (size_t c = 0; c < 2; ++c)  // glTexGen's planes (STATE_TEXGEN_OBJECT_S/T, STATE_TEXGEN_EYE_S/T)
         if (key.texGen[c] == LAMPA_TEXGEN_OBJECT || key.texGen[c] == LAMPA_TEXGEN_EYE) out.texGenPlanes[c] = draw.texGen.coord[c].plane;
     out.flags = key.drawFlags();

@@ -110,6 +110,7 @@ struct NodeState {
     std::optional<FogState> fog;             // GL_FOG, glFog
     std::optional<TexGenState> texGen;       // GL_TEXTURE_GEN_S / _T, glTexGen (unit 0)
     std::optional<TexEnvState> texEnv;       // glTexEnv (unit 0)
+    std::optional<ClipPlanes> clipPlanes;    // GL_CLIP_PLANEi, glClipPlane
     std::optional<glm::mat4> textureMatrix;  // the GL_TEXTURE matrix (unit 0, columns)
     std::optional<ClearState> clear;  // a glClear before the node's first draw (the loader moves it to that DrawItem)
     // 1.2 "modelview": the calls that built the draws' modelview from glLoadIdentity; replaces view x world.

@@ -1,5 +1,7 @@
 #include "scene/state_key.h"
 
+#include <algorithm>
+
 #include "gpu_state.h"  // shaders/shared: the LAMPA_* bits
 
 namespace lampa {
@@ -72,6 +74,7 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
     k.needEyeCoords = mesa::needEyeCoords(k.lighting, modelview);
     k.alphaTest = draw.alphaTest.enabled;  // glTF MASK (rule A2) or the draw's 1.2 alphaTest
     k.fog = draw.fog.enabled;
+    k.clipPlanes = int(draw.clipPlanes.eyePlanes.size());
     if (k.fog && draw.lighting) {
         // build_lighting's get_eye_position: per enabled light, positional (VPpli = Ppli - V), or directional
         // with a local viewer's normalised eye vector for the half vector (skipped when the shininess is 0).
@@ -98,6 +101,7 @@ glm::ivec4 StateKey::drawFlags() const {
     if (textureMatrix) flags |= LAMPA_TEXTURE_MATRIX;
     if (fogEyePosition) flags |= LAMPA_FOG_EYE_POSITION;
     flags |= texGen[0] << LAMPA_TEXGEN_S_SHIFT | texGen[1] << LAMPA_TEXGEN_T_SHIFT;
+    flags |= std::min(clipPlanes, 6) << LAMPA_CLIP_SHIFT;
     return glm::ivec4(flags, colorMaterial, lighting.lightingEnabled ? lightCount : 0, 0);
 }
 
@@ -108,7 +112,7 @@ VertexKey StateKey::vertexKey() const {
         // SPHERE_MAP, the eye position; SPHERE_MAP's eye-space normal is normalised or rescaled as for lighting.
         int keep = LAMPA_TEXTURE_MATRIX | LAMPA_TEXGEN_BITS;
         if (otherEyeCoords()) keep |= LAMPA_EYE_SPACE | LAMPA_NORMALIZE | LAMPA_RESCALE;
-        return VertexKey{.flags = f.x & keep};
+        return VertexKey{.flags = f.x & (keep | LAMPA_CLIP_BITS)};
     }
     VertexKey k{.flags = f.x, .colorMaterial = f.y, .lightCount = f.z};
     for (int i = 0; i < f.z; ++i) k.light[size_t(i)] = light[size_t(i)];
@@ -121,7 +125,8 @@ ShaderVariant emptyVariant(const GlState& gl) {
                          .textured = false,
                          .separateSpecular = gl.lighting && gl.lightModel.colorControl == ColorControl::SeparateSpecular,
                          .alphaTest = false,
-                         .fog = false};
+                         .fog = false,
+                         .clip = false};
 }
 
 void StateKey::addTo(ShaderVariant& v) const {
@@ -129,6 +134,7 @@ void StateKey::addTo(ShaderVariant& v) const {
     v.textured = v.textured || textured;
     v.alphaTest = v.alphaTest || alphaTest;
     v.fog = v.fog || fog;
+    v.clip = v.clip || clipPlanes > 0;
     // A node block may turn separate specular on for its draws only (the scene's is in emptyVariant).
     v.separateSpecular = v.separateSpecular || (lighting.lightingEnabled && lighting.separateSpecular);
 }

@@ -25,6 +25,7 @@ struct ShaderVariant {
                                     // scene, or a node block)
     bool alphaTest = true;          // some draw has GL_ALPHA_TEST (glTF MASK, a 1.2 alphaTest): LAMPA_VARIANT_ALPHA_TEST, the discard
     bool fog = true;                // some draw has GL_FOG (a 1.2 fog): LAMPA_VARIANT_FOG, the fog coordinate and blend
+    bool clip = true;               // some draw has user clip planes (1.2 clipPlanes): LAMPA_VARIANT_CLIP, gl_ClipDistance
     bool operator==(const ShaderVariant&) const = default;
 };
 
@@ -58,6 +59,7 @@ struct StateKey {
     bool textured = false;       // key->unit[0].texunit_really_enabled (GL_MODULATE with the base colour)
     bool textureMatrix = false;  // key->unit[0].texmat_enabled (a non-identity GL_TEXTURE matrix)
     std::array<int, 2> texGen{};  // key->unit[0].texgen_mode0/1 of s, t: 0 or LAMPA_TEXGEN_* (textured draws)
+    int clipPlanes = 0;           // the enabled user clip planes (the draw module clips by them)
     bool alphaTest = false;      // GL_ALPHA_TEST (a fragment-stage state, not ffvertex's: here for the variant)
     bool fog = false;            // GL_FOG: fragprog_inputs_read has VARYING_BIT_FOGC (build_fog)
     // build_fog's distance (get_eye_position_z): the eye position when build_lighting computed one before it

@@ -217,6 +217,7 @@ void Context::createDevice(const ContextCreateInfo& ci) {
         logicOp_ = supported.logicOp;
         core.fillModeNonSolid = supported.fillModeNonSolid;  // glPolygonMode GL_LINE
         fillModeNonSolid_ = supported.fillModeNonSolid;
+        core.shaderClipDistance = supported.shaderClipDistance;  // user clip planes (fixed_function.vert)
     }
     if (ci.pipelineStatistics) {  // only lampa bench asks: counting vertex-shader invocations
         VkPhysicalDeviceFeatures supported{};

@@ -184,7 +184,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // they pass on and declare only the varyings the variant reads (shaders/fixed_function.frag).
     const unsigned bits = (key.shader.twoSided ? 1u : 0u) | (key.shader.textured ? 2u : 0u) |
                           (key.shader.separateSpecular ? 4u : 0u) | (key.shader.alphaTest ? 8u : 0u) |
-                          (key.shader.fog ? 16u : 0u);
+                          (key.shader.fog ? 16u : 0u) | (key.shader.clip ? 32u : 0u);
     const ShaderModules& sm = kShaderVariants[key.shader.flat ? 1 : 0][bits];
     UniqueShaderModule vert = makeModule(dev, sm.vertex.code, sm.vertex.bytes);
     UniqueShaderModule frag = makeModule(dev, sm.fragment.code, sm.fragment.bytes);

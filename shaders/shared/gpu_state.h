@@ -28,6 +28,9 @@
 #define LAMPA_TEXGEN_S_SHIFT 10
 #define LAMPA_TEXGEN_T_SHIFT 12
 #define LAMPA_TEXGEN_BITS (15 << LAMPA_TEXGEN_S_SHIFT)
+// GpuDraw.flags.x bits 14-16: the number of user clip planes (GpuDraw.clipPlanes[0 .. n - 1]), 0 to 6.
+#define LAMPA_CLIP_SHIFT 14
+#define LAMPA_CLIP_BITS (7 << LAMPA_CLIP_SHIFT)
 #define LAMPA_TEXGEN_OBJECT 1  // GL_OBJECT_LINEAR: DP4(object position, object plane)
 #define LAMPA_TEXGEN_EYE 2     // GL_EYE_LINEAR: DP4(eye position, eye plane as glTexGen stored it)
 #define LAMPA_TEXGEN_SPHERE 3  // GL_SPHERE_MAP (build_sphere_texgen)
@@ -86,11 +89,12 @@ LAMPA_STRUCT(GpuDraw) {
     vec4 fogColor;             // STATE_FOG_COLOR (GL_FOG_COLOR, clamped when specified)
     vec4 texGenPlanes[2];      // STATE_TEXGEN of s and t: the object or eye plane their mode uses
     vec4 texEnvColor;          // GL_TEXTURE_ENV_COLOR (GL_BLEND's Cc), read by the fragment stage
+    vec4 clipPlanes[6];        // the user clip planes in clip space (Mesa's _ClipUserPlane), GpuDraw.flags order
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 8 * 16);
-static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 2 * 16 + 16);
+static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 2 * 16 + 16 + 6 * 16);
 }  // namespace lampa::gpu
 #endif
 

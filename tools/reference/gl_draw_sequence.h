@@ -139,6 +139,7 @@ struct FragmentCalls {
     PolygonMode polygonMode = PolygonMode::Fill;
     FogState fog;
     TexGenState texGen;
+    ClipPlanes clipPlanes;
 };
 
 // GL 2.1 section 3.10: GL_FOG and glFog, only where they change (a scene without 1.2 fog makes no call); the
@@ -392,6 +393,25 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
         }
         fragment.texGen = r.texGen;
     }
+    // GL 2.1 section 2.12: the user clip planes as GL stored them (eye space), given under the identity modelview
+    // (glClipPlane multiplies by its inverse: exact), as planes 0, 1, ... in order; at most 5 (modelviewFlags
+    // below uses plane 5). Only where they change.
+    if (r.clipPlanes != fragment.clipPlanes) {
+        gl.LoadIdentity();
+        const size_t was = fragment.clipPlanes.eyePlanes.size(), now = r.clipPlanes.eyePlanes.size();
+        for (size_t i = 0; i < std::max(was, now); ++i) {
+            const GLenum plane = GLenum(GL_CLIP_PLANE0 + i);
+            if (i >= now) {
+                gl.Disable(plane);
+                continue;
+            }
+            const glm::vec4& q = r.clipPlanes.eyePlanes[i];
+            const GLdouble eq[4] = {q.x, q.y, q.z, q.w};
+            gl.ClipPlane(plane, eq);
+            if (i >= was) gl.Enable(plane);
+        }
+        fragment.clipPlanes = r.clipPlanes;
+    }
     const NodeState* block = draw.state >= 0 ? &scene.nodeStates.at(size_t(draw.state)) : nullptr;
     if (block && block->modelview) {
         modelviewFlags(gl, block->modelview->flags);
@@ -480,6 +500,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (fragment.logicOp.op != LogicOp::Copy) gl.LogicOp(GL_COPY);
     if (fragment.polygonMode != PolygonMode::Fill) gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     if (fragment.fog.enabled) gl.Disable(GL_FOG);
+    for (size_t i = 0; i < fragment.clipPlanes.eyePlanes.size(); ++i) gl.Disable(GLenum(GL_CLIP_PLANE0 + i));
     if (fragment.texGen.coord[0].enabled) gl.Disable(GL_TEXTURE_GEN_S);
     if (fragment.texGen.coord[1].enabled) gl.Disable(GL_TEXTURE_GEN_T);
     if (fragment.fog.mode != FogMode::Exp) gl.Fogi(GL_FOG_MODE, GL_EXP);
