@@ -444,7 +444,9 @@ TEST(TracePrograms, NoDepthOrStencilBuffer) {
 // GL_FOG (LAMPA_fixed_function 1.2 "fog"): LINEAR, EXP and EXP2 over receding grids, unlit, lit by a
 // directional light, a positional one and a local viewer, separate specular, a GL_MODULATE texture with blending,
 // flat shading, lines and points from a display list that sets the fog, start == end, a fog colour outside
-// [0, 1], a negative density, a grid through the near plane: 0 pixels (Mesa's fog program, ST_DEBUG=nir:
+// [0, 1], a negative density, a grid through the near plane, one draw cut by a user clip plane (so that every
+// other draw of the frame, the near-plane grid included, writes clip distances that clip nothing): 0 pixels
+// (Mesa's fog program, ST_DEBUG=nir:
 // |z_eye| per vertex, STATE_FOG_PARAMS_OPTIMIZED, exp2, the blend on the colour sum). The same scene with its
 // fog left out: 32,854 pixels off the program's. Refused before.
 TEST(TracePrograms, FogEveryModeLitAndUnlit) {

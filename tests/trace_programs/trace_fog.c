@@ -4,8 +4,8 @@
  * eye position) --, separate specular, a GL_MODULATE texture, flat shading, lines and points, blending (the
  * alpha is not fogged), a draw with fog off between fogged ones, start == end, glFog in a display list and in
  * every argument form, a fog colour outside [0, 1] (clamped), a negative density (GL_INVALID_VALUE: no effect),
- * glHint(GL_FOG_HINT) (llvmpipe takes no hint) and a grid through the near plane (the clipper interpolates the
- * distance). */
+ * glHint(GL_FOG_HINT) (llvmpipe takes no hint), a grid through the near plane (the clipper interpolates the
+ * distance) and one draw cut by a user clip plane. */
 #include "trace_glx.h"
 
 #include <math.h>
@@ -85,10 +85,15 @@ static void drawFog(int frame, int argc, char** argv) {
     glFogi(GL_FOG_MODE, GL_EXP);
     glFogfv(GL_FOG_COLOR, wild);
     glShadeModel(GL_FLAT);
+    static const GLdouble cut[4] = {1.0, 0.0, 0.2, 2.6};  /* a user clip plane on this draw only: the frame's other
+                                                           * draws, the near-plane grid included, clip by none */
+    glClipPlane(GL_CLIP_PLANE1, cut);
+    glEnable(GL_CLIP_PLANE1);
     glPushMatrix();
     glTranslatef(0.0f, 2.6f, 0.0f);
     grid(-3.5f, -1.2f, -1.0f, -2.0f, -16.0f, 8, 0.8f);
     glPopMatrix();
+    glDisable(GL_CLIP_PLANE1);
     glShadeModel(GL_SMOOTH);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
     glDisable(GL_COLOR_MATERIAL);
