@@ -969,6 +969,9 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if (!frameState_) {
         frameState_ = s;
         frame_.gl = s;
+        // User clip planes go in node blocks only: a later draw without them would need an empty array, which
+        // glTF's JSON forbids (every array has an element).
+        frame_.gl.clipPlanes = ClipPlanes{};
         frame_.projection = projection_.back();
         frame_.viewport = glm::ivec2(viewport.z, viewport.w);
     } else if (frame_.viewport != glm::ivec2(viewport.z, viewport.w)) {

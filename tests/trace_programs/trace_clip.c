@@ -1,8 +1,8 @@
 /* User clip planes (GL 2.1 section 2.12): glClipPlane under a rotated, translated modelview (GL stores the plane
  * times its inverse), one, two and three planes at once on lit, smooth-shaded grids under a perspective projection,
  * a plane set inside a display list, planes kept across a projection change (GL re-derives their clip-space form),
- * lines and points clipped, and glPushAttrib(GL_TRANSFORM_BIT) restoring the planes and GL_ENABLE_BIT their
- * switches. */
+ * lines and points clipped, glPushAttrib(GL_TRANSFORM_BIT) restoring the planes and GL_ENABLE_BIT their
+ * switches, and a last draw with none. */
 #include "trace_glx.h"
 
 #include <math.h>
@@ -121,6 +121,11 @@ static void drawClip(int frame, int argc, char** argv) {
     glPopMatrix();
     glDisable(GL_CLIP_PLANE2);
     glDisable(GL_CLIP_PLANE3);
+    /* 5. A draw with no plane after the first ones had some (its node block says none). */
+    glPushMatrix();
+    glTranslatef(-1.9f, -1.2f, -5.0f);
+    grid(0.8f, 4);
+    glPopMatrix();
     glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_LIGHTING);
     glLineWidth(1.0f);
