@@ -1,7 +1,9 @@
-// Every compiled shader variant links (engine/vk/pipeline.cpp, shaders/CMakeLists.txt): each of the 2 x 16
+// Every compiled shader variant links (engine/vk/pipeline.cpp, shaders/CMakeLists.txt): each of the 2 x 64
 // module pairs declares its own varyings, and only the validation layer, at pipeline creation, checks that
 // a vertex stage writes exactly what its fragment stage reads. The scenes reach only some variants; this
-// creates all of them, blended and not, with a lit, an unlit and the generic vertex key, under validation.
+// creates all of them, under validation, each with one of a lit, an unlit and the generic vertex key, blended
+// or not, and the specialisations the variant's bits bring in (fog modes, texture environments, texgen, clip
+// planes), so that every variant and each of those keys links.
 #include <gtest/gtest.h>
 
 #include "test_vulkan.h"
@@ -28,24 +30,39 @@ TEST(PipelineVariants, EveryVariantLinksWithoutValidationMessages) {
     FixedFunctionPipeline pipelines(ctx);
     int created = 0;
     for (const bool flat : {false, true})
-        for (unsigned bits = 0; bits < 16; ++bits)
-            for (const bool blend : {false, true})
-                for (const VertexKey& vertex : {litKey(), VertexKey{}, VertexKey{.generic = true}}) {
-                    PipelineKey key{.shader = {.flat = flat,
-                                               .twoSided = (bits & 1u) != 0,
-                                               .textured = (bits & 2u) != 0,
-                                               .separateSpecular = (bits & 4u) != 0,
-                                               .alphaTest = (bits & 8u) != 0},
-                                    .vertex = vertex,
-                                    .depth = sceneDepth(blend),
-                                    .blend = sceneBlend(blend)};
-                    SCOPED_TRACE("flat " + std::to_string(flat) + " bits " + std::to_string(bits));
-                    const VkPipeline p = pipelines.get(key);
-                    EXPECT_NE(p, VK_NULL_HANDLE);
-                    EXPECT_EQ(pipelines.get(key), p) << "an equal key gets the pipeline already made";
-                    ++created;
-                }
-    EXPECT_EQ(created, 2 * 16 * 2 * 3);
+        for (unsigned bits = 0; bits < 64; ++bits) {
+            const bool textured = (bits & 2u) != 0, fog = (bits & 16u) != 0, clip = (bits & 32u) != 0;
+            const unsigned pick = bits % 3;
+            VertexKey vertex = pick == 0 ? litKey() : pick == 1 ? VertexKey{} : VertexKey{.generic = true};
+            if (!vertex.generic) {
+                if (clip) vertex.flags |= 3 << LAMPA_CLIP_SHIFT;
+                if (textured) vertex.flags |= LAMPA_TEXGEN_SPHERE << LAMPA_TEXGEN_S_SHIFT | LAMPA_TEXGEN_EYE << LAMPA_TEXGEN_T_SHIFT |
+                                              LAMPA_TEXTURE_MATRIX | LAMPA_EYE_SPACE;
+                if (fog) vertex.flags |= LAMPA_FOG_EYE_POSITION;
+            }
+            const bool blend = ((bits >> 1) & 1u) != 0;
+            PipelineKey key{.shader = {.flat = flat,
+                                       .twoSided = (bits & 1u) != 0,
+                                       .textured = textured,
+                                       .separateSpecular = (bits & 4u) != 0,
+                                       .alphaTest = (bits & 8u) != 0,
+                                       .fog = fog,
+                                       .clip = clip},
+                            .vertex = vertex,
+                            .depth = sceneDepth(blend),
+                            .blend = sceneBlend(blend)};
+            if (fog) key.fog = FogMode(bits % 3);
+            if (textured) {
+                key.texEnv = TexEnvMode((bits / 4) % 5);  // MODULATE, DECAL, BLEND, REPLACE, ADD
+                key.texFormat = uint8_t(1 + bits % 3);
+            }
+            SCOPED_TRACE("flat " + std::to_string(flat) + " bits " + std::to_string(bits));
+            const VkPipeline p = pipelines.get(key);
+            EXPECT_NE(p, VK_NULL_HANDLE);
+            EXPECT_EQ(pipelines.get(key), p) << "an equal key gets the pipeline already made";
+            ++created;
+        }
+    EXPECT_EQ(created, 2 * 64);
     EXPECT_EQ(ctx.validationMessages(), 0);
 }
 
