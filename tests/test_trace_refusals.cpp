@@ -257,15 +257,17 @@ TEST_F(TraceRefusals, ClampWithLinearFilter) {
 // GL_TEXTURE_LOD_BIAS is the sampler's (LAMPA_fixed_function 1.2 sampler lodBias), under any filters;
 // GL_TEXTURE_MAX_ANISOTROPY_EXT on a texture that is drawn is refused there, on one never drawn it changes
 // nothing.
-TEST_F(TraceRefusals, LodBiasIsTheSamplersAndAnisotropyIsRefusedWhereDrawn) {
+TEST_F(TraceRefusals, LodBiasAndAnisotropyAreTheSamplers) {
     constexpr uint64_t kMagFilter = 0x2800, kLodBias = 0x8501, kAnisotropy = 0x84FE;
     for (const bool sameFilters : {true, false}) {
         SyntheticTrace t;
         t.start();
+        // The default texture's anisotropy (no image: never drawn) does not reach texture 1's sampler.
         t.call("glTexParameterf", {kTexture2D, kAnisotropy, 4.0}).call("glBindTexture", {kTexture2D, 1ull});
         texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
         if (sameFilters) t.call("glTexParameteri", {kTexture2D, kMagFilter, kNearest});
         t.call("glTexParameterf", {kTexture2D, kLodBias, 0.25});
+        if (!sameFilters) t.call("glTexParameterf", {kTexture2D, kAnisotropy, 8.0});
         texturedTriangle(t);
         t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
         const fs::path gltf = dir_ / "bias.gltf";
@@ -273,16 +275,11 @@ TEST_F(TraceRefusals, LodBiasIsTheSamplersAndAnisotropyIsRefusedWhereDrawn) {
         ASSERT_EQ(r.status, 0) << r.output;
         nlohmann::json doc;
         std::ifstream(gltf) >> doc;
-        EXPECT_EQ(doc["samplers"][0]["extensions"]["LAMPA_fixed_function"]["lodBias"], 0.25) << doc["samplers"];
+        const nlohmann::json& ext = doc["samplers"][0]["extensions"]["LAMPA_fixed_function"];
+        EXPECT_EQ(ext["lodBias"], 0.25) << doc["samplers"];
+        if (sameFilters) EXPECT_FALSE(ext.contains("maxAnisotropy")) << doc["samplers"];
+        else EXPECT_EQ(ext["maxAnisotropy"], 8.0) << doc["samplers"];
     }
-    SyntheticTrace a;
-    a.start();
-    texImage(a, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
-    a.call("glTexParameterf", {kTexture2D, kAnisotropy, 4.0});
-    texturedTriangle(a);
-    const uint64_t end = a.next();
-    a.call("glEnd");
-    expectRefused(a, "call " + std::to_string(end) + " glEnd: texture 0: GL_TEXTURE_MAX_ANISOTROPY_EXT 4.000000: not supported yet");
 }
 
 // A textured draw with a texture coordinate that is not a finite number is refused at the draw (it reached the

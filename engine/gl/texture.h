@@ -23,6 +23,8 @@ struct TexSampler {
     // GL 1.4 GL_TEXTURE_LOD_BIAS, as the program gave it (the texture object's plus the unit's): added to
     // lambda (GL 2.1 section 3.8.8); the sampler gets samplerLodBias() of it.
     float lodBias = 0;
+    // EXT_texture_filter_anisotropic's GL_TEXTURE_MAX_ANISOTROPY_EXT (1.2 sampler "maxAnisotropy"): 1 is off.
+    float maxAnisotropy = 1;
 
     bool operator==(const TexSampler&) const = default;
 };

@@ -306,6 +306,7 @@ struct TextureWriter {
                         {"wrapS", toGl(s.wrapS)}, {"wrapT", toGl(s.wrapT)}};
         // LAMPA_fixed_function 1.2 sampler: GL_TEXTURE_LOD_BIAS, which glTF's sampler lacks.
         if (s.lodBias != 0) sampler["extensions"]["LAMPA_fixed_function"]["lodBias"] = s.lodBias;
+        if (s.maxAnisotropy > 1) sampler["extensions"]["LAMPA_fixed_function"]["maxAnisotropy"] = s.maxAnisotropy;
         samplers.push_back(sampler);
         json texture = {{"name", t->name}, {"source", source}, {"sampler", samplers.size() - 1}};
         if (!levels.empty()) texture["extensions"]["LAMPA_fixed_function"]["levels"] = levels;

@@ -418,8 +418,7 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     }
     // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
     // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
-    if (o.maxAnisotropy > 1)
-        fail(call, which + ": GL_TEXTURE_MAX_ANISOTROPY_EXT " + std::to_string(o.maxAnisotropy) + ": not supported yet");
+    sampler.maxAnisotropy = o.maxAnisotropy;  // EXT_texture_filter_anisotropic (1.2 sampler maxAnisotropy)
     // GL_TEXTURE_LOD_BIAS shifts lambda (GL 2.1 section 3.8.8 with GL 1.4's bias): the sampler carries it
     // (LAMPA_fixed_function 1.2 sampler lodBias; both renderers' samplers apply Mesa's clamp and 1/256 floor).
     sampler.lodBias = o.lodBias;

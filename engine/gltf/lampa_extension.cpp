@@ -531,7 +531,12 @@ InternalFormat textureBaseFormat(const std::string& file, const std::string& w, 
 
 void applySamplerExtension(const std::string& file, const std::string& w, const json& v, TexSampler& sampler) {
     const Ctx c{file};
-    c.fields(w, v, {"lodBias"});
+    c.fields(w, v, {"lodBias", "maxAnisotropy"});
+    if (v.contains("maxAnisotropy")) {
+        const float a = c.number(v["maxAnisotropy"], w + ".maxAnisotropy");
+        if (!(a >= 1 && a <= 16)) c.fail(w + ".maxAnisotropy", "must be in [1, 16] (llvmpipe's GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT)");
+        sampler.maxAnisotropy = a;
+    }
     if (v.contains("lodBias")) {
         const float b = c.number(v["lodBias"], w + ".lodBias");
         // Mesa clamps the bias to [-16, 16] (texture.h samplerLodBias): a value past it says something else.

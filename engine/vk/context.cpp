@@ -218,6 +218,7 @@ void Context::createDevice(const ContextCreateInfo& ci) {
         core.fillModeNonSolid = supported.fillModeNonSolid;  // glPolygonMode GL_LINE
         fillModeNonSolid_ = supported.fillModeNonSolid;
         core.shaderClipDistance = supported.shaderClipDistance;  // user clip planes (fixed_function.vert)
+        core.samplerAnisotropy = supported.samplerAnisotropy;    // GL_TEXTURE_MAX_ANISOTROPY_EXT (textures.cpp)
     }
     if (ci.pipelineStatistics) {  // only lampa bench asks: counting vertex-shader invocations
         VkPhysicalDeviceFeatures supported{};

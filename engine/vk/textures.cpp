@@ -114,8 +114,9 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
                             .addressModeV = toVk(s.wrapT),
                             .addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT,
                             .mipLodBias = samplerLodBias(s),  // GL_TEXTURE_LOD_BIAS as Mesa hands it on
-                            .anisotropyEnable = VK_FALSE,
-                            .maxAnisotropy = 1.0f,
+                            // GL_TEXTURE_MAX_ANISOTROPY_EXT: llvmpipe filters anisotropically, and so does lavapipe
+                            .anisotropyEnable = s.maxAnisotropy > 1 ? VK_TRUE : VK_FALSE,
+                            .maxAnisotropy = s.maxAnisotropy > 1 ? s.maxAnisotropy : 1.0f,
                             .compareEnable = VK_FALSE,
                             .minLod = 0.0f,
                             // Not 0 for a single level: Vulkan picks mag or min from the clamped lod, so

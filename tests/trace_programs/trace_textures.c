@@ -65,6 +65,7 @@ static void define(void) {
     fill(buf, 32, 32, 3, 1, 0, 0, 0, 3);
     gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 32, 32, GL_RGB, GL_UNSIGNED_BYTE, buf);
     params(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 8.0f);  /* anisotropic, on the tilted quad below */
     /* 3: LUMINANCE 4x4, GL_CLAMP with nearest filters (GL_CLAMP samples the border only when filtering linearly). */
     glBindTexture(GL_TEXTURE_2D, tex[3]);
     fill(buf, 4, 4, 1, 1, 0, 0, 0, 4);
