@@ -30,6 +30,13 @@ struct Ctx : JsonReader {
     }
     // GL accepts colours above 1 and below 0 (they are not clamped until the lighting result is).
     glm::vec4 color(const std::string& where, const json& v) const { return vec<4>(v, where); }
+    // A colour GL clamps to [0, 1] when it is specified (`call`, e.g. "glFog"): the file holds the clamped value.
+    glm::vec4 unitColor(const std::string& where, const json& v, const char* call) const {
+        const glm::vec4 c = color(where, v);
+        for (int i = 0; i < 4; ++i)
+            if (c[i] < 0 || c[i] > 1) fail(where + "[" + std::to_string(i) + "]", std::string("must be in [0, 1] (") + call + " clamps)");
+        return c;
+    }
 };
 
 GlMaterialFace parseFace(const Ctx& c, const std::string& where, const json& v) {
@@ -150,9 +157,7 @@ BlendState parseBlend(const Ctx& c, const std::string& w, const json& v) {
     b.equationAlpha = v.contains("equationAlpha") ? readGlEnum<BlendEquation>(c, v["equationAlpha"], w + ".equationAlpha")
                                                   : b.equationRGB;
     if (v.contains("color")) {
-        b.color = c.color(w + ".color", v["color"]);
-        for (int i = 0; i < 4; ++i)
-            if (b.color[i] < 0 || b.color[i] > 1) c.fail(w + ".color[" + std::to_string(i) + "]", "must be in [0, 1] (glBlendColor clamps)");
+        b.color = c.unitColor(w + ".color", v["color"], "glBlendColor");
     }
     return b;
 }
@@ -296,9 +301,7 @@ FogState parseFog(const Ctx& c, const std::string& w, const json& v) {
     if (v.contains("end")) f.end = c.number(v["end"], w + ".end");
     if (f.density < 0) c.fail(w + ".density", "must not be negative (glFog's GL_INVALID_VALUE)");
     if (v.contains("color")) {
-        f.color = c.color(w + ".color", v["color"]);
-        for (int i = 0; i < 4; ++i)
-            if (f.color[i] < 0 || f.color[i] > 1) c.fail(w + ".color[" + std::to_string(i) + "]", "must be in [0, 1] (glFog clamps)");
+        f.color = c.unitColor(w + ".color", v["color"], "glFog");
     }
     return f;
 }
@@ -337,9 +340,7 @@ TexEnvState parseTexEnv(const Ctx& c, const std::string& w, const json& v) {
     if (v.contains("mode")) e.mode = readGlEnum<TexEnvMode>(c, v["mode"], w + ".mode");
     if (e.mode == TexEnvMode::Combine) c.fail(w + ".mode", "COMBINE: not supported");
     if (v.contains("color")) {
-        e.color = c.color(w + ".color", v["color"]);
-        for (int i = 0; i < 4; ++i)
-            if (e.color[i] < 0 || e.color[i] > 1) c.fail(w + ".color[" + std::to_string(i) + "]", "must be in [0, 1] (glTexEnv clamps)");
+        e.color = c.unitColor(w + ".color", v["color"], "glTexEnv");
     }
     return e;
 }
@@ -374,9 +375,7 @@ ClearState parseClear(const Ctx& c, const std::string& w, const json& v) {
     }
     if (v.contains("scissor")) k.scissor = parseScissorBox(c, w + ".scissor", v["scissor"]);
     if (v.contains("color")) {
-        const glm::vec4 cc = c.color(w + ".color", v["color"]);
-        for (int i = 0; i < 4; ++i)
-            if (cc[i] < 0 || cc[i] > 1) c.fail(w + ".color[" + std::to_string(i) + "]", "must be in [0, 1] (glClearColor clamps)");
+        const glm::vec4 cc = c.unitColor(w + ".color", v["color"], "glClearColor");
         k.color = cc;
     }
     if (v.contains("depth")) {
@@ -449,9 +448,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
         scene.viewport = glm::ivec2(size);
     }
     if (v.contains("clearColor")) {
-        const glm::vec4 cc = c.color(w + ".clearColor", v["clearColor"]);
-        for (int i = 0; i < 4; ++i)
-            if (cc[i] < 0 || cc[i] > 1) c.fail(w + ".clearColor[" + std::to_string(i) + "]", "must be in [0, 1] (glClearColor clamps)");
+        const glm::vec4 cc = c.unitColor(w + ".clearColor", v["clearColor"], "glClearColor");
         scene.clearColor = cc;
     }
     if (v.contains("lights")) return parseLights(c, w + ".lights", v["lights"]);
