@@ -442,6 +442,31 @@ TEST(TracePrograms, NoDepthOrStencilBuffer) {
     if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
 }
 
+// The imported scene with every `key` of its extension objects left out (their state off, GL's defaults) renders
+// more than `minPixels` pixels off the program's snapshot: the feature the key carries is what makes the 0 pixels.
+// At least `minFound` such keys are in the scene.
+void expectWithoutKeyDiffers(const fs::path& dir, const std::string& scene, const Image& snapshot, const std::string& key,
+                             size_t minFound, size_t minPixels) {
+    nlohmann::json doc;
+    std::ifstream(scene) >> doc;
+    size_t found = 0;
+    const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
+        if (j.is_object()) {
+            found += j.erase(key);
+            for (auto& [k, v] : j.items()) strip(v);
+        } else if (j.is_array()) {
+            for (auto& v : j) strip(v);
+        }
+    };
+    strip(doc);
+    EXPECT_GE(found, minFound) << key << " in " << scene;
+    const std::string plain = (dir / ("no-" + key + ".gltf")).string(), png = (dir / ("no-" + key + ".png")).string();
+    std::ofstream(plain) << doc.dump();
+    const auto r = runLampa("render '" + plain + "' -o '" + png + "'");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_GT(rgbDiffCount(readPng(png), snapshot), minPixels) << key << " changes the picture";
+}
+
 // GL_FOG (LAMPA_fixed_function 1.2 "fog"): LINEAR, EXP and EXP2 over receding grids, unlit, lit by a
 // directional light, a positional one and a local viewer, separate specular, a GL_MODULATE texture with blending,
 // flat shading, lines and points from a display list that sets the fog, start == end, a fog colour outside
@@ -453,26 +478,7 @@ TEST(TracePrograms, NoDepthOrStencilBuffer) {
 TEST(TracePrograms, FogEveryModeLitAndUnlit) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_fog", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
-        nlohmann::json doc;
-        std::ifstream(scene) >> doc;
-        size_t fogged = 0;
-        const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
-            if (j.is_object()) {
-                if (j.contains("fog") && j["fog"].is_object()) {
-                    fogged += j["fog"].value("enabled", true) ? 1 : 0;
-                    j.erase("fog");
-                }
-                for (auto& [k, v] : j.items()) strip(v);
-            } else if (j.is_array()) {
-                for (auto& v : j) strip(v);
-            }
-        };
-        strip(doc);
-        EXPECT_GE(fogged, 6u) << scene;
-        const std::string plain = (dir / "nofog.gltf").string(), png = (dir / "nofog.png").string();
-        std::ofstream(plain) << doc.dump();
-        ASSERT_EQ(runLampa("render '" + plain + "' -o '" + png + "'").status, 0);
-        EXPECT_GT(rgbDiffCount(readPng(png), snapshot), 20000u) << "the fog changes the picture";
+        expectWithoutKeyDiffers(dir, scene, snapshot, "fog", 6, 20000);
     });
 }
 
@@ -487,25 +493,7 @@ TEST(TracePrograms, FogEveryModeLitAndUnlit) {
 TEST(TracePrograms, TexgenTextureMatrixAndPackedTexels) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_texgen", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
-        for (const std::string key : {"texGen", "textureMatrix"}) {
-            nlohmann::json doc;
-            std::ifstream(scene) >> doc;
-            size_t found = 0;
-            const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
-                if (j.is_object()) {
-                    found += j.erase(key);
-                    for (auto& [k, v] : j.items()) strip(v);
-                } else if (j.is_array()) {
-                    for (auto& v : j) strip(v);
-                }
-            };
-            strip(doc);
-            EXPECT_GE(found, 3u) << key << " in " << scene;
-            const std::string plain = (dir / ("no-" + key + ".gltf")).string(), png = (dir / ("no-" + key + ".png")).string();
-            std::ofstream(plain) << doc.dump();
-            ASSERT_EQ(runLampa("render '" + plain + "' -o '" + png + "'").status, 0);
-            EXPECT_GT(rgbDiffCount(readPng(png), snapshot), 3000u) << key << " changes the picture";
-        }
+        for (const char* key : {"texGen", "textureMatrix"}) expectWithoutKeyDiffers(dir, scene, snapshot, key, 3, 3000);
     });
 }
 
@@ -519,26 +507,7 @@ TEST(TracePrograms, TexgenTextureMatrixAndPackedTexels) {
 TEST(TracePrograms, TextureEnvironmentsOfEveryBaseFormat) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_texenv", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
-        for (const std::string key : {"texEnv", "baseFormat"}) {
-            nlohmann::json doc;
-            std::ifstream(scene) >> doc;
-            size_t found = 0;
-            const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
-                if (j.is_object()) {
-                    found += j.erase(key);
-                    for (auto& [k, v] : j.items()) strip(v);
-                } else if (j.is_array()) {
-                    for (auto& v : j) strip(v);
-                }
-            };
-            strip(doc);
-            EXPECT_GE(found, 4u) << key << " in " << scene;
-            const std::string plain = (dir / ("no-" + key + ".gltf")).string(), png = (dir / ("no-" + key + ".png")).string();
-            std::ofstream(plain) << doc.dump();
-            const auto r = runLampa("render '" + plain + "' -o '" + png + "'");
-            ASSERT_EQ(r.status, 0) << r.output;
-            EXPECT_GT(rgbDiffCount(readPng(png), snapshot), 4000u) << key << " changes the picture";
-        }
+        for (const char* key : {"texEnv", "baseFormat"}) expectWithoutKeyDiffers(dir, scene, snapshot, key, 4, 4000);
     });
 }
 
@@ -550,23 +519,7 @@ TEST(TracePrograms, TextureEnvironmentsOfEveryBaseFormat) {
 TEST(TracePrograms, UserClipPlanes) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_clip", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
-        nlohmann::json doc;
-        std::ifstream(scene) >> doc;
-        size_t found = 0;
-        const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
-            if (j.is_object()) {
-                found += j.erase("clipPlanes");
-                for (auto& [k, v] : j.items()) strip(v);
-            } else if (j.is_array()) {
-                for (auto& v : j) strip(v);
-            }
-        };
-        strip(doc);
-        EXPECT_GE(found, 4u) << scene;
-        const std::string plain = (dir / "noclip.gltf").string(), png = (dir / "noclip.png").string();
-        std::ofstream(plain) << doc.dump();
-        ASSERT_EQ(runLampa("render '" + plain + "' -o '" + png + "'").status, 0);
-        EXPECT_GT(rgbDiffCount(readPng(png), snapshot), 4000u) << "the planes change the picture";
+        expectWithoutKeyDiffers(dir, scene, snapshot, "clipPlanes", 4, 4000);
     });
 }
 

@@ -24,14 +24,7 @@ static void grid(float size, int n) {
 static void drawClip(int frame, int argc, char** argv) {
     (void)argc;
     (void)argv;
-    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-0.8, 0.8, -0.6, 0.6, 1.0, 30.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    trace_frame_start_frustum(30.0);
     static const GLfloat light[4] = {0.3f, 0.5f, 1.0f, 0.0f};
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);

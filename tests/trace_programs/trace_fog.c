@@ -31,14 +31,7 @@ static void grid(float x0, float x1, float y, float z0, float z1, int n, float t
 static void drawFog(int frame, int argc, char** argv) {
     (void)argc;
     (void)argv;
-    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-0.8, 0.8, -0.6, 0.6, 1.0, 40.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    trace_frame_start_frustum(40.0);
     glTranslatef(0.05f * (float)frame, 0.0f, 0.0f);
     glRotatef(9.0f, 0.3f, 1.0f, 0.2f); /* every matrix entry non-zero: DP4 and MAD chains round apart */
     glHint(GL_FOG_HINT, GL_NICEST);

@@ -66,8 +66,21 @@ static int trace_glx_run(const char* name, void (*draw)(int frame, int argc, cha
     return 0;
 }
 
+/* The start of a frame in perspective: clear colour and depth, depth test, glFrustum(-0.8, 0.8, -0.6, 0.6, 1, far)
+ * with the modelview the identity (trace_fog, trace_texgen, trace_clip). */
+static inline void trace_frame_start_frustum(double far) {
+    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-0.8, 0.8, -0.6, 0.6, 1.0, far);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
 /* The common start of a frame: clear colour and depth, depth test, an orthographic 320x240 pixel space. */
-static void trace_frame_start(void) {
+static inline void trace_frame_start(void) {
     glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);

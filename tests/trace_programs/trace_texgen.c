@@ -48,14 +48,7 @@ static void texGenMode(GLenum mode) {
 static void drawTexgen(int frame, int argc, char** argv) {
     (void)argc;
     (void)argv;
-    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-0.8, 0.8, -0.6, 0.6, 1.0, 30.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    trace_frame_start_frustum(30.0);
 
     static unsigned char texels[16 * 16 * 3];
     for (int y = 0; y < 16; ++y)
