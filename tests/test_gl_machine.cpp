@@ -361,5 +361,59 @@ TEST(GlMachineFramebuffer, ChooserListsDecideDepthAndStencil) {
     EXPECT_FALSE(m.m.framebuffer().depth || m.m.framebuffer().stencil);
 }
 
+// Which draws hold their colour per vertex (gl_import/vbo_format.h), case by case as Mesa 22.3 was measured to
+// store it (trace_vertex_forms colours shows the pixels): unlit, a colour kept out of the vertices is drawn as the
+// current colour, uninterpolated.
+TEST(GlMachineVertexFormat, ColourPerVertexWhereMesaStoresIt) {
+    Machine m;
+    m.call("glViewport", {s(0), s(0), s(64), s(64)});
+    m.call("glClear", {u(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)});
+    const auto colour = [&] { m.call("glColor3f", {f(0.1), f(0.5), f(0.3)}); };
+    const auto strip = [&](bool perVertex) {
+        m.call("glBegin", {u(GL_LINE_STRIP)});
+        for (int i = 0; i < 12; ++i) {
+            if (perVertex) colour();
+            m.call("glVertex2f", {f(i), f(i % 2)});
+        }
+        m.call("glEnd", {});
+    };
+    strip(true);
+    colour();
+    strip(false);  // colour still in the format: per vertex
+    m.call("glTranslatef", {f(0), f(0), f(0)});
+    colour();
+    strip(false);  // flushed: the current colour
+    strip(true);
+    m.call("glShadeModel", {u(GL_SMOOTH)});  // unchanged: no flush
+    m.call("glPushMatrix", {});
+    m.call("glPopMatrix", {});  // the same matrix: no flush
+    m.call("glEnable", {u(GL_CULL_FACE)});
+    m.call("glEnable", {u(GL_CULL_FACE)});
+    strip(false);  // glEnable changed the state: flushed
+    strip(true);
+    m.call("glEnable", {u(GL_CULL_FACE)});  // already on: no flush
+    strip(false);
+    m.call("glNormal3f", {f(0), f(1), f(0)});  // not in the format, more than 8 vertices buffered: a new format
+    strip(false);
+    strip(true);
+    m.call("glFlush", {});
+    strip(false);
+    m.call("glNewList", {u(1), u(GL_COMPILE)});
+    strip(true);
+    strip(false);  // merged with the strip before: per vertex
+    colour();      // a list entry of its own
+    strip(false);
+    m.call("glEndList", {});
+    m.call("glCallList", {u(1)});
+    strip(false);  // glCallList flushed the immediate vertices
+    m.call("glXSwapBuffers", {u(0), u(0)});
+    trace::Call at;
+    const gl_import::ImportedFrame frame = m.m.takeFrame(at);
+    std::vector<bool> varies;
+    for (const auto& d : frame.draws) varies.push_back(d.colorVaries);
+    EXPECT_EQ(varies, (std::vector<bool>{true, true, false, true, false, true, true, false, true, false,  // immediate
+                                         true, true, false, false}));
+}
+
 }  // namespace
 }  // namespace lampa::test

@@ -23,6 +23,7 @@ TEST(MesaQuirks, BackOnlyColourMaterialKeepsGlsRuleNotMesasUndefinedChannels) {
     turned[0][0] = -1;
     turned[2][2] = -1;
     Scene s = test::singleSurfaceScene(test::squareGrid(2, 1.0f, {0.25f, 0.75f, 1.0f, 1.0f}), m, turned);
+    s.primitives[0].hasColors = true;  // the colour is COLOR_0, a colour array (the quirk shows with one)
     s.gl.lightModel.ambient = {0, 0, 0, 1};
     s.gl.lights[0].enabled = true;  // white, directional along +z: -N.L = 1 on the back face
     const ViewSetup view = viewSetup(s.cameras[0], 32, 32);

@@ -163,7 +163,10 @@ TEST(TracePrograms, Rectangles) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_ve
 // Colours outside [0, 1] (glColor and a client array; smooth, flat, a line, a point; lit without colour
 // material): each vertex clamped before interpolation as GL does. Refused before (xscreensaver crackberg,
 // cubetwist, surfaces, flurry). Lit under GL_COLOR_MATERIAL the colour is the material as given: written as
-// _LAMPA_COLOR beside a clamped COLOR_0 (refused before; with COLOR_0 read instead, 2,475 pixels off).
+// _LAMPA_COLOR beside a clamped COLOR_0 (refused before; with COLOR_0 read instead, 2,475 pixels off). Then one
+// unlit colour on .5 of 255, in perspective, where Mesa keeps it out of the vertices or stores it per vertex
+// (gl_import/vbo_format.h; GlMachineVertexFormat has the cases): with COLOR_0 written for every draw (each colour
+// interpolated), 2,210 pixels off by 1.
 TEST(TracePrograms, ColoursOutsideTheUnitRangeAreClampedPerVertex) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_vertex_forms", "colours");

@@ -398,7 +398,7 @@ TEST_F(TraceRefusals, TexturedDrawsImportTheUnpackedTexels) {
         const nlohmann::json& prim = doc["meshes"][m]["primitives"][0];
         EXPECT_EQ(prim["attributes"].contains("TEXCOORD_0"), m < 2) << m;
         const nlohmann::json& mat = doc["materials"][prim["material"].get<size_t>()];
-        EXPECT_EQ(mat.contains("pbrMetallicRoughness"), m < 2) << m;
+        EXPECT_EQ(mat.contains("pbrMetallicRoughness") && mat["pbrMetallicRoughness"].contains("baseColorTexture"), m < 2) << m;
         if (m < 2) {
             EXPECT_EQ(mat["pbrMetallicRoughness"]["baseColorTexture"]["index"], m);
         }
@@ -579,7 +579,7 @@ TEST_F(TraceRefusals, AttributeStacksRestoreTextureState) {
     ASSERT_EQ(doc["meshes"].size(), 3u);
     const auto textureOf = [&](int m) -> nlohmann::json {
         const nlohmann::json& mat = doc["materials"][doc["meshes"][m]["primitives"][0]["material"].get<size_t>()];
-        if (!mat.contains("pbrMetallicRoughness")) return nullptr;
+        if (!mat.contains("pbrMetallicRoughness") || !mat["pbrMetallicRoughness"].contains("baseColorTexture")) return nullptr;
         return doc["textures"][mat["pbrMetallicRoughness"]["baseColorTexture"]["index"].get<size_t>()];
     };
     EXPECT_FALSE(textureOf(0).is_null());

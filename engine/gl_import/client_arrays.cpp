@@ -281,6 +281,11 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i, bool asCalls) {
         for (int k = 0; k < n; ++k) tc[k] = float(t[size_t(k)]);
         state_.current.texCoord = tc;
     }
+    if (begun_) {  // between glBegin and glEnd the enabled arrays' attributes are per-vertex ones (vbo_format.h)
+        const uint8_t attributes = (arrays_.normal.enabled ? kAttribNormal : 0) | (arrays_.color.enabled ? kAttribColor : 0) |
+                                   (arrays_.texCoord.enabled ? kAttribTexCoord : 0);
+        vbo_.attribute(attributes, true, inList());
+    }
     if (!arrays_.vertex.enabled) return;
     const auto v = fetch(arrays_.vertex, i, "vertex", failHere);
     // Vertex coordinates are not normalised (table 2.9); w must be 1 as for glVertex4.
@@ -304,6 +309,8 @@ void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::v
     const bool keepsCurrent = defining_.has_value() && compileAndExecute_;
     const CurrentGroup saved = state_.current;
     const MaterialFaces savedMaterial = state_.lighting.material;  // colour material follows the array colours only per vertex
+    // An array draw is a primitive of its own, whose per-vertex attributes are its enabled arrays (vbo_format.h).
+    vbo_.flush(inList());
     beginPrimitive(call, *mode);
     try {
         for (uint64_t e : elements) arrayVertex(call, e, listed);
@@ -318,6 +325,7 @@ void GlMachine::arrayDraw(const trace::Call& call, uint64_t glMode, const std::v
         state_.lighting.material = savedMaterial;
     }
     end(call, indexed);
+    vbo_.flush(inList());
 }
 
 }  // namespace lampa::gl_import

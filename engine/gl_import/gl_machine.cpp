@@ -188,6 +188,7 @@ void GlMachine::execute(const trace::Call& call) {
 void GlMachine::endFrame() {
     frame_ = ImportedFrame{};
     mergedQuads_.reset();
+    vbo_ = VboFormat{};  // the swap flushes
     frameState_.reset();
     colorCleared_ = depthCleared_ = stencilCleared_ = stencilDrawn_ = false;
     pendingClear_.reset();
@@ -246,7 +247,66 @@ void GlMachine::run(const trace::Call& call, const CallEntry* entry, uint64_t ca
     }
     if (query) return;  // queries change nothing
     if (!entry) refuseUnknown(call);
-    (this->*entry->handler)(Context{call, *entry, callNo, listDepth});
+    runTrackingFormat(call, *entry, callNo, listDepth);
+}
+
+namespace {
+
+bool startsWith(const std::string& name, const char* prefix) { return name.rfind(prefix, 0) == 0; }
+
+// The calls that leave Mesa's buffered immediate vertices as they are (vbo_format.h): the vertices and current
+// attributes themselves (the attribute calls act on the format in their handlers), glRect (a glBegin/glEnd of
+// its own), glPushMatrix (it changes no matrix in use).
+bool keepsVertexFormat(const std::string& n) {
+    for (const char* prefix : {"glBegin", "glEnd", "glVertex", "glColor", "glNormal", "glTexCoord", "glMaterial",
+                               "glArrayElement", "glRect", "glPushMatrix"})
+        if (startsWith(n, prefix)) return true;
+    return false;
+}
+
+// The calls that flush them whatever they change: clears, draws and finishes, the matrix operations (Mesa 22.3
+// flushes before it multiplies, even by the identity: measured, glTranslatef(0, 0, 0)), and the texture calls
+// (GlTextures' state, which the GlGroups comparison does not see).
+bool alwaysFlushes(const std::string& n) {
+    for (const char* name : {"glClear", "glFlush", "glFinish", "glCallList", "glCallLists", "glLoadIdentity",
+                             "glFrustum", "glOrtho", "glDrawArrays", "glDrawElements", "glDrawRangeElements",
+                             "glBindTexture", "glDeleteTextures"})
+        if (n == name) return true;
+    for (const char* prefix : {"glTranslate", "glRotate", "glScale", "glMultMatrix", "glTexImage", "glTexSubImage",
+                               "glTexParameter", "glTexEnv", "glPixelStore", "glCopyTex"})
+        if (startsWith(n, prefix)) return true;
+    return false;
+}
+
+bool sameTop(const std::vector<mesa::Matrix>& a, const mesa::Matrix& b) {
+    return std::memcmp(a.back().m, b.m, sizeof b.m) == 0;
+}
+
+}  // namespace
+
+void GlMachine::runTrackingFormat(const trace::Call& call, const CallEntry& entry, uint64_t callNo, int listDepth) {
+    const std::string& n = call.name();
+    const auto handle = [&] { (this->*entry.handler)(Context{call, entry, callNo, listDepth}); };
+    if (inList()) {
+        // A list's run of primitives goes on through glBegin and what lies between glBegin and glEnd only.
+        if (!begun_ && n != "glBegin") vbo_.listBoundary();
+        return handle();
+    }
+    if (keepsVertexFormat(n) || vbo_.execIdle()) return handle();
+    const bool capabilityOutsideGroups = (n == "glEnable" || n == "glDisable") && !findCapability(argUInt(call, 0));
+    if (alwaysFlushes(n) || capabilityOutsideGroups) {
+        vbo_.flush(false);
+        return handle();
+    }
+    // Any other call flushes when it changes the state: Mesa's setters return before their FLUSH_VERTICES when
+    // given the value they hold (measured: glShadeModel, glEnable of an enabled switch, glPopMatrix restoring
+    // the same matrix flush nothing).
+    const GlGroups before = state_;
+    const mesa::Matrix modelview = modelview_.back(), projection = projection_.back(), texture = texture_.back();
+    handle();
+    if (!(state_ == before) || !sameTop(modelview_, modelview) || !sameTop(projection_, projection) ||
+        !sameTop(texture_, texture))
+        vbo_.flush(false);
 }
 
 void GlMachine::onRefused(const Context& c) { fail(c.call, "not supported"); }
@@ -513,6 +573,7 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
     const std::vector<trace::Call>& calls = it->second;  // a list cannot change while it runs (no glNewList inside)
     countListCall(call, calls.size());
     executingLists_.push_back(list);
+    vbo_.listBoundary();
     for (const trace::Call& c : calls) {
         try {
             runOrSkip(c, call.no, listDepth + 1, [&] { runListed(c, call.no, listDepth + 1); });
@@ -526,6 +587,7 @@ void GlMachine::callList(const trace::Call& call, uint64_t list, int listDepth) 
         }
     }
     executingLists_.pop_back();
+    vbo_.listBoundary();
 }
 
 void GlMachine::onCallLists(const Context& c) {

@@ -27,6 +27,7 @@
 #include "gl_import/primitive_assembly.h"
 #include "gl_import/refusal.h"
 #include "gl_import/textures.h"
+#include "gl_import/vbo_format.h"
 #include "trace/trace_value.h"
 
 namespace lampa::gl_import {
@@ -62,6 +63,9 @@ struct ImportedDraw {
     GlMaterial material;
     ShadeModel shadeModel = ShadeModel::Smooth;
     bool colorsMatter = false;  // lighting off or colour material on: COLOR_0 shows
+    // Mesa stores the colour with each vertex (vbo_format.h); false: every fragment gets the current colour as it
+    // is (gltf_export then writes the one colour as the material's, without COLOR_0).
+    bool colorVaries = true;
     GlState gl;                 // the draw's lights (eye space), light model and switches; shadeModel unused
     mesa::Matrix projection{};  // the projection at the draw
     std::shared_ptr<const Texture> texture;  // what the draw samples (GL_MODULATE); null: untextured
@@ -394,6 +398,11 @@ private:
     std::optional<uint64_t> defining_;
     bool compileAndExecute_ = false;
     std::vector<uint64_t> executingLists_;
+    // Which attributes Mesa's immediate vertices and the running list's vertices store per vertex (vbo_format.h).
+    VboFormat vbo_;
+    bool inList() const { return !executingLists_.empty(); }
+    // run(): how the call acts on vbo_ around its handler.
+    void runTrackingFormat(const trace::Call& call, const CallEntry& entry, uint64_t callNo, int listDepth);
     // Client arrays and the attribute stacks (Mesa MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH: 16).
     ClientArrays arrays_;
     std::optional<uint64_t> skippedBegin_;  // a glBegin skipped under --skip-unsupported: its glEnd is skipped too

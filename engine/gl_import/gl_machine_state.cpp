@@ -283,6 +283,7 @@ void GlMachine::onMaterial(const Context& c) {
         if (lastTaken) beginMaterials_.push_back(state_.lighting.material);
         else beginMaterials_.back() = state_.lighting.material;
     }
+    vbo_.attribute(kAttribMaterial, begun_.has_value(), inList());
 }
 
 void GlMachine::colorMaterialTrack() {
@@ -323,6 +324,7 @@ void GlMachine::emitVertex(const trace::Call& call, const glm::vec3& p) {
                              std::to_string(beginCall_) + ")", &ImportLimits::maxFrameVertices);
     const CurrentGroup& cur = state_.current;
     vertices_.push_back({p, cur.normal, cur.color, glm::vec2(cur.texCoord)});
+    vbo_.vertex(inList());
     vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));
 }
 
@@ -340,6 +342,7 @@ void GlMachine::onNormal(const Context& c) {
     const CallForm& f = c.entry.form;
     const std::vector<double> v = argValues(c.call, 0, 3, f.vector);
     state_.current.normal = glm::vec3(convertComponent(f.type, v[0]), convertComponent(f.type, v[1]), convertComponent(f.type, v[2]));
+    vbo_.attribute(kAttribNormal, begun_.has_value(), inList());
 }
 
 // glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]; glColor3*: alpha 1.
@@ -350,6 +353,7 @@ void GlMachine::onColor(const Context& c) {
     for (size_t i = 0; i < f.count; ++i) colour[int(i)] = convertComponent(f.type, v[i]);
     state_.current.color = colour;  // unclamped, as GL keeps it (end() clamps the drawn vertices)
     colorMaterialTrack();
+    vbo_.attribute(kAttribColor, begun_.has_value(), inList());
 }
 
 // glTexCoord{1,2,3,4}{s,i,f,d}[v]: the current (s, t, r, q), missing t and r 0 and q 1; integers are not
@@ -362,6 +366,7 @@ void GlMachine::onTexCoord(const Context& c) {
     glm::vec4 t(0, 0, 0, 1);
     for (size_t i = 0; i < f.count; ++i) t[int(i)] = float(v[i]);
     state_.current.texCoord = t;
+    vbo_.attribute(kAttribTexCoord, begun_.has_value(), inList());
 }
 
 void GlMachine::onShadeModel(const Context& c) {
@@ -847,6 +852,7 @@ bool GlMachine::perVertexMaterial(ImportedDraw& d) const {
     d.material.colorMaterialMode = mode;
     d.material.colorMaterialFace = face;
     d.colorsMatter = true;
+    d.colorVaries = true;  // the materials vary per vertex
     return true;
 }
 
@@ -1028,6 +1034,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.material = drawMaterial();
     d.shadeModel = state_.lighting.shadeModel;
     d.colorsMatter = !state_.lighting.enabled || state_.lighting.colorMaterial.enabled;
+    d.colorVaries = (vbo_.perVertex(inList()) & kAttribColor) != 0;
     clampVertexColours(call, d);
     bool mixed = linesOrPoints && beginMaterials_.size() > 1;  // no triangle boundaries to split at
     for (size_t t = 0; !mixed && beginMaterials_.size() > 1 && t < d.indices.size(); t += 3) {

@@ -325,7 +325,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     Writer w;
     json nodes = json::array(), meshes = json::array(), materials = json::array(), lights = json::array();
     json sceneNodes = json::array();
-    std::vector<std::tuple<GlMaterial, ShadeModel, int>> materialKeys;
+    std::vector<std::tuple<GlMaterial, ShadeModel, int, std::optional<glm::vec4>>> materialKeys;
     TextureWriter tw;
     LightPool pool;
     const std::vector<int> sceneLights = pool.use(frame.gl);  // the first draw's: pool entries 0..n-1
@@ -336,10 +336,19 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         // w other than 0 or 1, a spotlight at infinity), naming the draw.
         // Material: one per distinct (glMaterial state, colour material, shade model, texture).
         const int tex = d.texture ? tw.index(d.texture, w) : -1;
+        // One colour (GlMachine: Mesa keeps it out of the vertices) of an unlit draw, in [0, 1]: the material's
+        // baseColorFactor and no COLOR_0, which both renderers draw as GL's current colour, uninterpolated
+        // (docs/LAMPA_fixed_function.md); lit, the colour is computed per vertex either way.
+        std::optional<glm::vec4> oneColour;
+        if (d.colorsMatter && !d.colorVaries && !d.gl.lighting && !d.vertices.empty()) {
+            oneColour = d.vertices.front().color;
+            for (const ImportVertex& v : d.vertices)
+                if (v.color != *oneColour || glm::clamp(v.color, 0.0f, 1.0f) != v.color) oneColour.reset();
+        }
         int mat = -1;
         for (size_t i = 0; i < materialKeys.size(); ++i)
             if (std::get<0>(materialKeys[i]) == d.material && std::get<1>(materialKeys[i]) == d.shadeModel &&
-                std::get<2>(materialKeys[i]) == tex)
+                std::get<2>(materialKeys[i]) == tex && std::get<3>(materialKeys[i]) == oneColour)
                 mat = int(i);
         if (mat < 0) {
             json ext = {{"front", face(d.material.front)}, {"back", face(d.material.back)},
@@ -351,7 +360,8 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
                                  {"extensions", {{"LAMPA_fixed_function", ext}}}});
             // GL_MODULATE with the bound texture: baseColorTexture (rule T1), TEXCOORD_0.
             if (tex >= 0) materials.back()["pbrMetallicRoughness"] = {{"baseColorTexture", {{"index", tex}}}};
-            materialKeys.push_back({d.material, d.shadeModel, tex});
+            if (oneColour) materials.back()["pbrMetallicRoughness"]["baseColorFactor"] = vec4(*oneColour);
+            materialKeys.push_back({d.material, d.shadeModel, tex, oneColour});
             mat = int(materials.size()) - 1;
         }
         std::vector<glm::vec3> pos, nrm, unit;
@@ -374,8 +384,8 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         if (exactDiffers) attributes["_LAMPA_NORMAL"] = w.floats<3>(nrm, "VEC3", false);
         // COLOR_0 must be in [0, 1]; glColor outside it (the material under GL_COLOR_MATERIAL, unclamped) goes in
         // _LAMPA_COLOR (1.2) beside the clamped colours.
-        if (d.colorsMatter) attributes["COLOR_0"] = w.floats<4>(colClamped, "VEC4", false);
-        if (d.colorsMatter && colourOutside) attributes["_LAMPA_COLOR"] = w.floats<4>(col, "VEC4", false);
+        if (d.colorsMatter && !oneColour) attributes["COLOR_0"] = w.floats<4>(colClamped, "VEC4", false);
+        if (d.colorsMatter && !oneColour && colourOutside) attributes["_LAMPA_COLOR"] = w.floats<4>(col, "VEC4", false);
         if (tex >= 0) attributes["TEXCOORD_0"] = w.floats<2>(uv, "VEC2", false);
         json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)},
                      {"mode", isLineOrPoint(d.mode) ? int(toGl(d.mode)) : 4}, {"material", mat}};

@@ -88,6 +88,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     // U1: KHR_materials_unlit is GL_LIGHTING off for the draw, as a GL program would glDisable(GL_LIGHTING)
     // around an unlit object (the same lighting-off path as a node block's `lighting: false`).
     r.lighting = gl.lighting && !r.material->unlit;
+    r.oneColour = !r.lighting && !scene.primitives.at(size_t(draw.primitive)).hasColors;
     r.alphaMode = r.material->alphaMode;
     r.alphaCutoff = r.material->alphaCutoff;
     // A3 and LAMPA_fixed_function 1.2: the draw's depth and blend state when its GL state gives one, else

@@ -16,6 +16,9 @@ struct ResolvedDraw {
     int texture = -1;  // Scene::textures index to modulate with (GL_MODULATE), -1: untextured
     ShadeModel shadeModel = ShadeModel::Smooth;
     bool lighting = true;  // GL_LIGHTING for this draw: the draw's GL state's, off for KHR_materials_unlit
+    // Lighting off and no COLOR_0: the primitive's one colour reaches every fragment as it is (GL's current
+    // colour: Mesa's fragment program reads it, nothing interpolates it), so lampa draws it flat.
+    bool oneColour = false;
     AlphaMode alphaMode = AlphaMode::Opaque;  // MASK: glAlphaFunc(GL_GEQUAL, alphaCutoff); BLEND: blended
     float alphaCutoff = 0.5f;
     DepthState depth = sceneDepth(false);  // glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask

@@ -54,7 +54,9 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
     }
     k.normalize = gl.normalize;
     k.rescaleNormal = gl.rescaleNormal;
-    k.flat = draw.shadeModel == ShadeModel::Flat;  // the draw's: its material's 1.1 shadeModel, else the scene's
+    // The draw's: its material's 1.1 shadeModel, else the scene's. A draw of one unlit colour is flat too: every
+    // vertex holds that colour, and flat gives it uninterpolated, as GL's current colour is (ResolvedDraw::oneColour).
+    k.flat = draw.shadeModel == ShadeModel::Flat || draw.oneColour;
     k.twoSide = draw.twoSide;
     const GlMaterial& mat = draw.material->gl;
     // material_shininess_is_zero: front shininess 0 and, when two-sided, back shininess 0 too.

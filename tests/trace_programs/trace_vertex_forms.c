@@ -44,10 +44,68 @@ static void drawRects(int frame) {
     glRecti(310, 230, 240, 120); /* reversed both ways: the front face again */
 }
 
+/* Part of `trace_vertex_forms colours`: lines and a triangle of one unlit colour, 0.1 and 0.5 (x 255 lands on .5, where
+ * interpolating equal colours rounds either way), in perspective. Where Mesa keeps the colour out of its vertices
+ * the fragment program reads the current colour itself (exact); where the colour is stored per vertex it is
+ * interpolated. Which one each strip gets (vbo_format.h), as measured: */
+static void oneColourStrip(int row, int perVertex, float blue) {
+    glBegin(GL_LINE_STRIP);
+    for (int i = 0; i < 24; ++i) {
+        if (perVertex) glColor3f(0.1f, 0.5f, blue);
+        glVertex3f(-6.0f + 0.9f * (float)i, 4.5f - 0.8f * (float)row + 0.2f * (float)(i % 3), -6.0f - 1.7f * (float)i);
+    }
+    glEnd();
+}
+
+static void drawOneColour(int frame) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-0.8, 0.8, -0.6, 0.6, 1.0, 100.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glDisable(GL_DEPTH_TEST);
+    const float b = 0.3f + 0.1f * (float)frame;
+    oneColourStrip(0, 1, b);                               /* per vertex */
+    glColor3f(0.1f, 0.5f, b);
+    oneColourStrip(1, 0, b);                               /* in the format still: per vertex */
+    glTranslatef(0, 0, 0);
+    glColor3f(0.1f, 0.5f, b);
+    oneColourStrip(2, 0, b);                               /* flushed: the current colour */
+    oneColourStrip(3, 1, b);
+    glShadeModel(GL_SMOOTH);                                /* unchanged: no flush */
+    glPushMatrix();
+    glPopMatrix();                                          /* the same matrix: no flush */
+    oneColourStrip(4, 0, b);                               /* per vertex */
+    glNormal3f(0, 1, 0);                                    /* not in the format, 24 buffered: a new format */
+    oneColourStrip(5, 0, b);                               /* the current colour */
+    oneColourStrip(6, 1, b);
+    glFlush();
+    oneColourStrip(7, 0, b);                               /* the current colour */
+    if (frame == 0) {
+        glNewList(1, GL_COMPILE);
+        oneColourStrip(8, 1, b);
+        oneColourStrip(9, 0, b);                           /* merged with the strip before: per vertex */
+        glColor3f(0.1f, 0.5f, b);
+        oneColourStrip(10, 0, b);                          /* after a list entry of its own: the current colour */
+        glEndList();
+    }
+    glCallList(1);
+    glColor3f(0.1f, 0.5f, b);
+    glBegin(GL_TRIANGLES);                                  /* the current colour */
+    glVertex3f(-5.0f, -4.5f, -6.0f); glVertex3f(8.0f, -5.0f, -40.0f); glVertex3f(-1.0f, -2.5f, -20.0f);
+    glEnd();
+    glBegin(GL_TRIANGLES);                                  /* per vertex */
+    glColor3f(0.1f, 0.5f, b); glVertex3f(-6.0f, -1.0f, -6.0f);
+    glColor3f(0.1f, 0.5f, b); glVertex3f(9.0f, -1.5f, -40.0f);
+    glColor3f(0.1f, 0.5f, b); glVertex3f(0.0f, 1.0f, -20.0f);
+    glEnd();
+    glEnable(GL_DEPTH_TEST);
+}
+
 /* `trace_vertex_forms colours`: colour components outside [0, 1] (GL keeps the current colour unclamped and
  * clamps each vertex's colour before interpolation, GL 2.1 section 2.14.9), immediate and from a client array,
  * smooth and flat, a line and a point; lit without colour material (the colour unused); lit with colour
- * material (the colour is the material, unclamped). */
+ * material (the colour is the material, unclamped); then drawOneColour. */
 static void drawColours(int frame) {
     trace_frame_start();
     glBegin(GL_TRIANGLES);
@@ -95,6 +153,7 @@ static void drawColours(int frame) {
     glEnd();
     glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_LIGHTING);
+    drawOneColour(frame);
 }
 
 static void draw(int frame, int argc, char** argv) {

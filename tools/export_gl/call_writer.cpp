@@ -270,6 +270,8 @@ void CallWriter::TexGeni(GLenum coord, GLenum pname, GLint param) {
 void CallWriter::TexGenfv(GLenum coord, GLenum pname, const GLfloat* params) {
     line("glTexGenfv(" + enumName(coord) + ", " + enumName(pname) + ", " + floats(params, 4) + ");");
 }
+void CallWriter::Color4fv(const GLfloat* v) { line("glColor4fv(" + floats(v, 4) + ");"); }
+
 void CallWriter::Fogfv(GLenum pname, const GLfloat* params) {
     line("glFogfv(" + enumName(pname) + ", " + floats(params, 4) + ");");
 }

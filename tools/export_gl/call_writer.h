@@ -59,6 +59,7 @@ public:
     void Fogi(GLenum pname, GLint param);
     void Fogf(GLenum pname, GLfloat param);
     void Fogfv(GLenum pname, const GLfloat* params);
+    void Color4fv(const GLfloat* v);
     void TexGeni(GLenum coord, GLenum pname, GLint param);
     void TexEnvfv(GLenum target, GLenum pname, const GLfloat* params);
     void TexGenfv(GLenum coord, GLenum pname, const GLfloat* params);

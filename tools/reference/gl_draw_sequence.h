@@ -423,13 +423,23 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
     gl.MultMatrixf(&draw.world[0][0]);
 }
 
+// A primitive without COLOR_0 has one colour (the loader's: the material's baseColorFactor, else white), drawn
+// as a GL program draws one: glColor with the colour array off. Mesa 22.3's fixed-function fragment program
+// then reads the current colour itself rather than an interpolated one (ff_fragment_shader.cpp takes the
+// current attribute for a colour no vertex array varies); lampa draws that colour flat (ResolvedDraw::oneColour).
 template <class Gl>
 void bindVertexArrays(Gl& gl, const Primitive& p) {
     constexpr GLsizei stride = sizeof(Vertex);
     const Vertex* v = p.vertices.data();
     gl.VertexPointer(3, GL_FLOAT, stride, &v->position);
     gl.NormalPointer(GL_FLOAT, stride, &v->normal);
-    gl.ColorPointer(4, GL_FLOAT, stride, &v->color);  // COLOR_0, (1,1,1,1) when absent
+    if (p.hasColors || p.vertices.empty()) {
+        gl.EnableClientState(GL_COLOR_ARRAY);
+        gl.ColorPointer(4, GL_FLOAT, stride, &v->color);  // COLOR_0
+    } else {
+        gl.DisableClientState(GL_COLOR_ARRAY);
+        gl.Color4fv(&v->color[0]);
+    }
     gl.TexCoordPointer(2, GL_FLOAT, stride, &v->uv);  // TEXCOORD_0 (offset 40); read only while texturing
 }
 
