@@ -226,6 +226,16 @@ void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
 // centres and cover exactly GL's pixels. Branch-free on `d` (see DrawBlock).
 void glPoint(int width) {
     gl_PointSize = float(width);
+    // GL 2.1 section 2.17: a point is clipped by its vertex alone, where lavapipe clips a wide point by its square
+    // (drawing the part of a point whose centre lies off the viewport, and points behind the eye). A vertex
+    // outside the view volume (Mesa's draw_cliptest: w - x < 0 or x + w < 0, the same for y and for z, which
+    // depth clip control keeps in GL's [-w, w]) goes 50 viewports away instead: nothing drawn, as GL draws
+    // nothing (measured: xscreensaver cubicgrid's 2.5-pixel points at the edges and behind the eye).
+    const vec4 c = gl_Position;
+    if (c.w - c.x < 0.0 || c.x + c.w < 0.0 || c.w - c.y < 0.0 || c.y + c.w < 0.0 || c.w - c.z < 0.0 || c.z + c.w < 0.0) {
+        gl_Position = vec4(100.0, 100.0, 0.5, 1.0);
+        return;
+    }
     const float invW = 1.0 / gl_Position.w;
     // The viewport transform (y flipped: the negative viewport height, engine/vk/renderer.cpp).
     const vec2 halfSize = 0.5 * raster.viewport;

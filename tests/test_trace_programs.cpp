@@ -535,7 +535,9 @@ TEST(TracePrograms, PolygonOffsetFactorsAndUnits) { LAMPA_REQUIRE_RETRACE(); exp
 TEST(TracePrograms, LinesEveryModeWidthAndStipple) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lines", "", true); }
 
 // GL_POINTS of sizes 0.25 (clamped to 1) to 6, 4.5 rounded as llvmpipe rounds it, fractional positions, lit with
-// two-sided lighting, from an array: 0 pixels (without fixed_function.vert's move to GL's square, 1,276).
+// two-sided lighting, from an array, wide points whose vertex lies just outside the view volume (GL clips a point
+// by its vertex; lavapipe by its square): 0 pixels (without fixed_function.vert's move to GL's square, 1,276;
+// without its clip of the vertex, 60).
 TEST(TracePrograms, PointsEverySize) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lines", "points"); }
 
 // GL_LINE_SMOOTH with blending: widths 0.5 (clamped to 1) to 4 at every angle, strips stippled and lit, a line

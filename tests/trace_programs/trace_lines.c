@@ -4,7 +4,8 @@
  * closing segment), smooth and flat shading (the provoking vertex is each segment's last), lit lines (one
  * normal per vertex), glDrawArrays and glDrawElements of lines, lines in a display list, lines under a
  * perspective projection against a depth-tested quad. `trace_lines points`: GL_POINTS with glPointSize 1,
- * 2, 3, 4.5 (rounded to 4), 6 and 0.25 (clamped to 1) at fractional positions, lit and unlit, from arrays. */
+ * 2, 3, 4.5 (rounded to 4), 6 and 0.25 (clamped to 1) at fractional positions, lit and unlit, from arrays;
+ * wide points whose vertex lies just outside the view volume (clipped) or just inside. */
 #include "trace_glx.h"
 
 #include <math.h>
@@ -175,6 +176,26 @@ static void drawPoints(int frame) {
     glVertexPointer(2, GL_FLOAT, 0, pos);
     glDrawArrays(GL_POINTS, 0, 20);
     glDisableClientState(GL_VERTEX_ARRAY);
+    /* Size 6 with the centre just off each edge (nothing drawn: GL clips a point by its vertex) and just inside. */
+    glPointSize(6.0f);
+    glColor3f(1.0f, 1.0f, 0.2f);
+    glBegin(GL_POINTS);
+    glVertex2f(-0.6f, 120.3f); glVertex2f(1.4f, 140.3f); glVertex2f(320.4f, 120.3f); glVertex2f(318.6f, 140.3f);
+    glVertex2f(100.3f, -0.7f); glVertex2f(120.3f, 1.6f); glVertex2f(100.3f, 240.5f); glVertex2f(120.3f, 238.4f);
+    glEnd();
+    /* At the eye (w = 0), behind it and beyond the far plane of a perspective projection (nothing drawn), and
+     * one inside. */
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 50.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glBegin(GL_POINTS);
+    glVertex3f(0.0f, 0.0f, 0.0f);
+    glVertex3f(0.1f, 0.05f, 2.0f);
+    glVertex3f(0.5f, 0.2f, -60.0f);
+    glVertex3f(-0.3f, 0.1f, -5.0f);
+    glEnd();
     glPointSize(1.0f);
 }
 
