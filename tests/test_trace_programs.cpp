@@ -173,15 +173,17 @@ TEST(TracePrograms, ColoursOutsideTheUnitRangeAreClampedPerVertex) {
 }
 
 // GL state changed between draws (LAMPA_fixed_function 1.1 node blocks): a moved light, a light off, lighting off,
-// glCullFace, two-side and a second projection in one frame. The blocks must matter: the same scene with them
+// glCullFace, two-side, no light enabled (refused before: the loader took `lights: []` for an empty glTF array)
+// and a second projection in one frame. The blocks must matter: the same scene with them
 // dropped differs from the program's pixels.
 TEST(TracePrograms, StateChangedBetweenDraws) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_lights_between", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
         nlohmann::json doc;
         std::ifstream(scene) >> doc;
-        // 7 patches of 6 strips: 5 drawn with another state than the first, the overlay with another projection.
-        EXPECT_EQ(nodeBlocks(doc), 36u) << scene;
+        // 8 patches of 6 strips: 6 drawn with another state than the first (one with no light: `lights` []), the
+        // overlay with another projection.
+        EXPECT_EQ(nodeBlocks(doc), 42u) << scene;
         EXPECT_EQ(doc["extensions"]["KHR_lights_punctual"]["lights"].size(), 3u) << "GL_LIGHT0 twice, GL_LIGHT1";
         EXPECT_EQ(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"]["lights"], nlohmann::json({0, 1}));
         for (nlohmann::json& n : doc["nodes"])

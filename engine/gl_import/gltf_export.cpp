@@ -428,8 +428,19 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         nodes.push_back(node);
     }
 
-    if (lights.empty() && anyLit)
-        throw InputError(info.tracePath + ": lighting on with no light enabled: not supported yet");
+    // Lighting on with no light enabled: GL sums the emission and the ambient terms alone. A file that places no
+    // light gets lampa's default light (rule D1), so this one places one, with GL_LIGHT1..7's initial values, and enables
+    // it nowhere: the scene's `lights` is [] (and so is every draw's, no node block needed).
+    const bool noLight = lights.empty() && anyLit;
+    if (noLight) {
+        const GlLight l;
+        json ext = {{"ambient", vec4(l.ambient)}, {"diffuse", vec4(l.diffuse)}, {"specular", vec4(l.specular)}};
+        lights.push_back({{"name", "unused light"}, {"type", "directional"}, {"color", {1.0, 1.0, 1.0}}, {"intensity", 1.0},
+                          {"extensions", {{"LAMPA_fixed_function", ext}}}});
+        sceneNodes.push_back(nodes.size());
+        nodes.push_back({{"name", "unused light (no light is enabled)"},
+                         {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    }
 
     // The camera: at the identity (eye space), the program's projection exactly; the glTF projection
     // beside it is only an approximation for viewers that do not read the extension.
@@ -462,6 +473,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         {"viewport", {frame.viewport.x, frame.viewport.y}}, {"clearColor", vec4(frame.clearColor)}};
     // The scene's own light set, when later draws added lights to the file (else: every light, node order).
     if (pool.lights.size() != sceneLights.size()) sceneExt["lights"] = sceneLights;
+    if (noLight) sceneExt["lights"] = json::array();
     if (gl.depth) sceneExt["depth"] = depthJson(*gl.depth);  // 1.2: only where the program's differs from lampa's rule
     if (gl.blend) sceneExt["blend"] = blendJson(*gl.blend);
     if (gl.colorMask) sceneExt["colorMask"] = *gl.colorMask;

@@ -151,12 +151,19 @@ void checkKnownExtensionValues(const std::string& where, const std::string& ext,
     }
 }
 
-// Every array of the glTF schema has minItems 1; every "extensions" value is an object of objects whose
-// names are declared in extensionsUsed. "extras" is application data and is not looked into. The
-// recursion is bounded by checkJsonDepth, which ran over the bytes before they were parsed.
+// Every array of the glTF schema has minItems 1 (LAMPA_fixed_function's `lights` aside: its schema allows [], no
+// light enabled); every "extensions" value is an object of objects whose names are declared in extensionsUsed.
+// "extras" is application data and is not looked into. The recursion is bounded by checkJsonDepth, which ran over
+// the bytes before they were parsed.
+bool mayBeEmpty(const std::string& where) {
+    const std::string lights = "LAMPA_fixed_function.lights";
+    return where.size() >= lights.size() && where.compare(where.size() - lights.size(), lights.size(), lights) == 0;
+}
+
 void walk(const std::string& f, const json& v, const std::string& where, const std::set<std::string>& used) {
     if (v.is_array()) {
-        if (v.empty()) throw InputError(f + ": " + where + ": empty array (glTF requires at least one element)");
+        if (v.empty() && !mayBeEmpty(where))
+            throw InputError(f + ": " + where + ": empty array (glTF requires at least one element)");
         for (size_t i = 0; i < v.size(); ++i) walk(f, v[i], where + "[" + std::to_string(i) + "]", used);
         return;
     }

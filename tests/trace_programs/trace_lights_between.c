@@ -1,6 +1,6 @@
 /* GL state changed between the draws of one frame: GL_LIGHT0 moved between two objects, GL_LIGHT1 disabled for
  * one object, GL_LIGHTING off for one, glCullFace(GL_FRONT) for one, GL_CULL_FACE off with
- * GL_LIGHT_MODEL_TWO_SIDE on for one, and an overlay drawn last with a second projection (glOrtho), all under a
+ * GL_LIGHT_MODEL_TWO_SIDE on for one, no light enabled for one, and an overlay drawn last with a second projection (glOrtho), all under a
  * glFrustum camera. `trace_lights_between light-w`: GL_LIGHT0's positions have w = 0.1 and 2.5 (their x, y, z
  * divided by w are the positions of the default run). */
 #include "trace_glx.h"
@@ -83,6 +83,17 @@ static void draw(int frame, int argc, char** argv) {
     patch(0);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     glEnable(GL_CULL_FACE);
+    /* Lighting on and no light enabled for one object: the emission and the ambient terms alone. */
+    static const GLfloat emission[4] = {0.15f, 0.05f, 0.3f, 1.0f};
+    glDisable(GL_LIGHT0);
+    glDisable(GL_LIGHT1);
+    glMaterialfv(GL_FRONT, GL_EMISSION, emission);
+    glLoadIdentity();
+    glTranslatef(2.45f, 0.0f, -6.0f);
+    glScalef(0.8f, 0.35f, 1.0f);
+    patch(0);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
 
     /* The overlay: a second projection, pixel space, in front of the scene. */
     glMatrixMode(GL_PROJECTION);
