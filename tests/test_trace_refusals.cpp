@@ -53,6 +53,19 @@ TEST_F(TraceRefusals, UnsupportedCallNamesItsNumberAndFunction) {
     expectRefused(t, "call " + std::to_string(fogCoord) + " glFogCoordf: not supported");
 }
 
+// A positional light whose x/w, y/w, z/w overflow the float range (a w of 1e-38: xscreensaver glsnake leaves its
+// w uninitialised) is refused at the draw, naming the light, rather than written as a position of nulls.
+TEST_F(TraceRefusals, LightPositionPastTheFloatRange) {
+    constexpr uint64_t kLighting = 0x0B50, kLight1 = 0x4001, kPosition = 0x1203;
+    SyntheticTrace t;
+    t.start().call("glEnable", {kLighting}).call("glEnable", {kLight1});
+    t.call("glLightfv", {kLight1, kPosition, std::vector<float>{0, 20, -1, 1e-38f}});
+    t.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+    const uint64_t end = t.next() + 1;
+    t.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "call " + std::to_string(end) + " glEnd: GL_LIGHT1: a position whose x/w, y/w, z/w are not finite: not supported");
+}
+
 TEST_F(TraceRefusals, UnbalancedBeginEnd) {
     SyntheticTrace a;
     a.start();

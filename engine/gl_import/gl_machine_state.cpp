@@ -971,6 +971,11 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         if (!l.enabled) continue;
         if (l.position.w == 0 && isSpotlight(l.spotCutoff))
             fail(call, "GL_LIGHT" + std::to_string(i) + ": a spotlight at infinity: not supported yet");
+        // x/w, y/w, z/w (drawState) past the float range: no position a scene can hold (a w of 1e-38 left
+        // uninitialised by xscreensaver glsnake, measured).
+        const glm::vec3 p(l.position);
+        if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)))
+            fail(call, "GL_LIGHT" + std::to_string(i) + ": a position whose x/w, y/w, z/w are not finite: not supported");
     }
     if (!frameState_) {
         frameState_ = s;
