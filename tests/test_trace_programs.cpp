@@ -206,7 +206,9 @@ TEST(TracePrograms, StateChangedBetweenDraws) {
 // GL_LIGHT0 at positions with w = 0.1 and 2.5 (homogeneous: x/w, y/w, z/w), 0 pixels; refused before.
 TEST(TracePrograms, LightPositionsWithAnyW) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lights_between", "light-w"); }
 
-// (trace_textures also has anisotropic filtering, 8, on its trilinear texture: 0 px; left out, 1,957.)
+// (trace_textures also has anisotropic filtering, 8, on its trilinear texture: 0 px; left out, 1,957. And flat
+// quads in perspective: one unlit colour, which Mesa splits as smooth quads, 8 pixels off split around the
+// provoking vertex; and a colour per corner, split around it.)
 TEST(TracePrograms, TexturesUnlit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "", true); }
 TEST(TracePrograms, TexturesLit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "lit"); }
 

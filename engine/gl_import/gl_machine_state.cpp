@@ -877,7 +877,15 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // compile_vertex_list, vbo_loopback_vertex_list). Measured: trace_arrays lists, list 4's quads (the list
     // split there is off in 1,274 pixels).
     const bool immediate = executingLists_.empty();
-    const bool immediateSmooth = immediate && !indexed && state_.lighting.shadeModel == ShadeModel::Smooth;
+    // Mesa stores the colour per vertex (vbo_format.h): else, unlit, the fragments read the current colour.
+    const bool colourVaries = (vbo_.perVertex(inList()) & kAttribColor) != 0;
+    // GL_FLAT changes Mesa's split of immediate quads only where a colour is flat-shaded: lit (the colour is the
+    // vertex stage's) or a colour stored per vertex. Flat quads of the current colour, unlit, split as smooth
+    // ones (measured with OSMesa: a textured flat quad of one colour is exact split (a, b, c), (a, c, d), off in
+    // 55 pixels split (a, b, d), (b, c, d); with a colour per vertex the other way round, 53 pixels;
+    // xscreensaver raverhoop exact since).
+    const bool flatShaded = state_.lighting.shadeModel == ShadeModel::Flat && (state_.lighting.enabled || colourVaries);
+    const bool immediateSmooth = immediate && !indexed && !flatShaded;
     std::vector<bool> outside;  // immediate smooth quads: per vertex, outside the view volume
     if (immediateSmooth && mode == PrimitiveMode::Quads) {
         std::vector<glm::vec3> positions(vertices_.size());
@@ -1039,7 +1047,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     d.material = drawMaterial();
     d.shadeModel = state_.lighting.shadeModel;
     d.colorsMatter = !state_.lighting.enabled || state_.lighting.colorMaterial.enabled;
-    d.colorVaries = (vbo_.perVertex(inList()) & kAttribColor) != 0;
+    d.colorVaries = colourVaries;
     clampVertexColours(call, d);
     bool mixed = linesOrPoints && beginMaterials_.size() > 1;  // no triangle boundaries to split at
     for (size_t t = 0; !mixed && beginMaterials_.size() > 1 && t < d.indices.size(); t += 3) {

@@ -203,6 +203,37 @@ static void draw(int frame, int argc, char** argv) {
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.8f);  /* for the next quad and the next frame's */
     quad(170, 195, 40, 40, 0, 0, 6, 3);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.6f);
+    /* Flat quads in perspective, trilinear, over the rest: one colour (unlit, Mesa splits them as smooth quads) and
+     * a colour per corner (split around the provoking vertex). */
+    glBindTexture(GL_TEXTURE_2D, tex[2]);
+    glDisable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 20.0);
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glLoadIdentity();
+    glShadeModel(GL_FLAT);
+    glTranslatef(-0.9f, -0.45f, -3.0f);
+    glRotatef(61.0f, 1.0f, 0.4f, 0.2f);
+    glColor4f(1.0f, 0.5f, 0.9f, 0.95f);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex2f(-0.7f, -0.7f);
+    glTexCoord2f(3, 0); glVertex2f(0.7f, -0.7f);
+    glTexCoord2f(3, 3); glVertex2f(0.7f, 0.7f);
+    glTexCoord2f(0, 3); glVertex2f(-0.7f, 0.7f);
+    glEnd();
+    glLoadIdentity();
+    glTranslatef(0.9f, -0.45f, -3.0f);
+    glRotatef(-55.0f, 1.0f, 0.3f, 0.1f);
+    quad(-0.7f, -0.7f, 1.4f, 1.4f, 0, 0, 3, 3);
+    glShadeModel(GL_SMOOTH);
+    glEnable(GL_DEPTH_TEST);
+    glPopMatrix();
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
     glDisable(GL_TEXTURE_2D);
     quad(280, 140, 30, 30, 0, 0, 1, 1);
 }
