@@ -396,6 +396,11 @@ TEST(GlMachineVertexFormat, ColourPerVertexWhereMesaStoresIt) {
     m.call("glNormal3f", {f(0), f(1), f(0)});  // not in the format, more than 8 vertices buffered: a new format
     strip(false);
     strip(true);
+    m.call("glBindTexture", {u(GL_TEXTURE_2D), u(0)});  // bound already: no flush (bind_texture_object returns)
+    strip(false);
+    m.call("glBindTexture", {u(GL_TEXTURE_2D), u(3)});  // another: flushed
+    strip(false);
+    strip(true);
     m.call("glFlush", {});
     strip(false);
     m.call("glNewList", {u(1), u(GL_COMPILE)});
@@ -411,8 +416,8 @@ TEST(GlMachineVertexFormat, ColourPerVertexWhereMesaStoresIt) {
     const gl_import::ImportedFrame frame = m.m.takeFrame(at);
     std::vector<bool> varies;
     for (const auto& d : frame.draws) varies.push_back(d.colorVaries);
-    EXPECT_EQ(varies, (std::vector<bool>{true, true, false, true, false, true, true, false, true, false,  // immediate
-                                         true, true, false, false}));
+    EXPECT_EQ(varies, (std::vector<bool>{true, true, false, true, false, true, true, false, true, true, false,  // immediate
+                                         true, false, true, true, false, false}));
 }
 
 }  // namespace

@@ -138,7 +138,9 @@ TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE
 TEST(TracePrograms, NestedDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lists", "", false, expectNoBlocks); }
 TEST(TracePrograms, MatrixStacks) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", "", false, expectNoBlocks); }
 // Mirrored modelviews (negative determinant) with two-sided lighting and culling under either glFrontFace:
-// 0 pixels (refused before; written without reversing glFrontFace the culled row is wrong).
+// 0 pixels (refused before; written without reversing glFrontFace the culled row is wrong). Then unlit planar
+// shadows under projective modelviews (node modelview.matrix), culled and not, from a list: 0 pixels (refused
+// before: xscreensaver antinspect, endgame exact since).
 TEST(TracePrograms, MirroredModelviews) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_matrices", "mirrored"); }
 
 // Immediate GL_QUADS under GL_SMOOTH, lit, normalised, specular: grids across the window's left and right edges

@@ -152,6 +152,7 @@ const char* matrixFlagName(unsigned bit) {
 const float kGeneral3dMatrix[16] = {1, 0, 0, 0, 0.6f, 0.8f, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 
 Matrix replay(const ModelviewCalls& chain) {
+    if (chain.matrix) return analyse(chain.matrix->data());  // glLoadMatrixf, analysed from scratch at the draw
     Matrix mat = identityMatrix();
     mat.flags = chain.flags & kReplayableFlags;
     setIdentity(mat);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "gl/mesa_math.h"
@@ -40,6 +41,9 @@ inline constexpr size_t kMaxMatrixCalls = 64;
 struct ModelviewCalls {
     unsigned flags = 0;  // MAT_FLAG_* kept at glLoadIdentity (kReplayableFlags only)
     std::vector<MatrixCall> calls;
+    // Instead of flags and calls: a projective modelview (its last row not (0, 0, 0, 1), which no glTF node matrix
+    // can hold), as Mesa held it, column-major: glLoadMatrixf of it.
+    std::optional<std::array<float, 16>> matrix;
 
     bool operator==(const ModelviewCalls&) const = default;
 };
@@ -51,7 +55,8 @@ inline constexpr unsigned kReplayableFlags = MAT_FLAG_GENERAL | MAT_FLAG_ROTATIO
 // The flag names of LAMPA_fixed_function's "modelview.flags", in bit order ("GENERAL", "ROTATION", ...).
 const char* matrixFlagName(unsigned bit);
 
-// The identity with `flags` (the glLoadIdentity of such a matrix), then `calls` in order as Mesa performs them,
+// `matrix` loaded (glLoadMatrixf) where it is given; else the identity with `flags` (the glLoadIdentity of such a
+// matrix), then `calls` in order as Mesa performs them,
 // then the validation Mesa runs before a draw (_math_matrix_analyse): the matrix, its inverse and flags as the
 // program held them. Mesa picks the inverse (and whether lighting needs eye coordinates) from the flags the
 // calls set (analyse_from_flags), not from the values: glLoadMatrixf of the same values analyses them from

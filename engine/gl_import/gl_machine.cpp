@@ -138,22 +138,9 @@ void GlMachine::skip(const trace::Call& call, uint64_t callNo, int listDepth, st
     if (skipped_.size() < kMaxSkippedListed) skipped_.push_back({call.no, std::move(what), callNo});
 }
 
-namespace {
-
-// The calls between two glBegin(GL_QUADS) ... glEnd pairs that leave Mesa's immediate mode merging them: the
-// current-attribute setters (vbo keeps them in its vertex; anything else flushes the buffered primitives).
-bool keepsQuadsMerged(const std::string& name) {
-    for (const char* prefix : {"glBegin", "glEnd", "glVertex", "glNormal", "glColor", "glTexCoord"})
-        if (name.rfind(prefix, 0) == 0) return true;
-    return false;
-}
-
-}  // namespace
-
 void GlMachine::execute(const trace::Call& call) {
     const std::string& name = call.name();
     countFrameCalls(call, 1);
-    if (mergedQuads_ && !keepsQuadsMerged(name)) mergedQuads_.reset();
     try {
         const CallEntry* entry = findCall(name);
         const bool immediate = entry ? (entry->flags & CallEntry::kImmediate) != 0 : isWindowSystem(name) || isQuery(name);
@@ -266,14 +253,14 @@ bool keepsVertexFormat(const std::string& n) {
 
 // The calls that flush them whatever they change: clears, draws and finishes, the matrix operations (Mesa 22.3
 // flushes before it multiplies, even by the identity: measured, glTranslatef(0, 0, 0)), and the texture calls
-// (GlTextures' state, which the GlGroups comparison does not see).
+// (GlTextures' state, which the GlGroups comparison does not see) but glBindTexture and GL_TEXTURE_2D's switch,
+// which flush only when they change the binding or the switch (runTrackingFormat).
 bool alwaysFlushes(const std::string& n) {
     for (const char* name : {"glClear", "glFlush", "glFinish", "glCallList", "glCallLists", "glLoadIdentity",
                              "glFrustum", "glOrtho", "glDrawArrays", "glDrawElements", "glDrawRangeElements",
-                             "glBindTexture", "glDeleteTextures"})
+                             "glDeleteTextures"})
         if (n == name) return true;
-    for (const char* prefix : {"glTranslate", "glRotate", "glScale", "glMultMatrix", "glTexImage", "glTexSubImage",
-                               "glTexParameter", "glTexEnv", "glPixelStore", "glCopyTex"})
+    for (const char* prefix : {"glTranslate", "glRotate", "glScale", "glMultMatrix"})
         if (startsWith(n, prefix)) return true;
     return false;
 }
@@ -292,21 +279,33 @@ void GlMachine::runTrackingFormat(const trace::Call& call, const CallEntry& entr
         if (!begun_ && n != "glBegin") vbo_.listBoundary();
         return handle();
     }
-    if (keepsVertexFormat(n) || vbo_.execIdle()) return handle();
-    const bool capabilityOutsideGroups = (n == "glEnable" || n == "glDisable") && !findCapability(argUInt(call, 0));
-    if (alwaysFlushes(n) || capabilityOutsideGroups) {
+    // A flush also ends Mesa's merge of consecutive immediate quads (mergedQuads_): both are its buffered vertices
+    // drawn. Nothing buffered, nothing to track.
+    if (keepsVertexFormat(n) || (vbo_.execIdle() && !mergedQuads_)) return handle();
+    const auto flush = [&] {
         vbo_.flush(false);
+        mergedQuads_.reset();
+    };
+    if (alwaysFlushes(n)) {
+        flush();
         return handle();
     }
     // Any other call flushes when it changes the state: Mesa's setters return before their FLUSH_VERTICES when
     // given the value they hold (measured: glShadeModel, glEnable of an enabled switch, glPopMatrix restoring
-    // the same matrix flush nothing).
+    // the same matrix flush nothing; glBindTexture of the bound texture returns early in bind_texture_object).
     const GlGroups before = state_;
     const mesa::Matrix modelview = modelview_.back(), projection = projection_.back(), texture = texture_.back();
+    const GlTextures::Saved textures = textures_.save();
     handle();
+    const GlTextures::Saved after = textures_.save();
+    const bool texturesChanged = after.enabled != textures.enabled || after.bound != textures.bound;
+    // The other texture calls and switches (GlTextures' state beyond the binding and GL_TEXTURE_2D): flushed.
+    const bool otherTextureCall = startsWith(n, "glTex") || startsWith(n, "glPixelStore") || startsWith(n, "glCopyTex") ||
+                                  ((n == "glEnable" || n == "glDisable") && !findCapability(argUInt(call, 0)) &&
+                                   argUInt(call, 0) != GL_TEXTURE_2D);
     if (!(state_ == before) || !sameTop(modelview_, modelview) || !sameTop(projection_, projection) ||
-        !sameTop(texture_, texture))
-        vbo_.flush(false);
+        !sameTop(texture_, texture) || texturesChanged || otherTextureCall)
+        flush();
 }
 
 void GlMachine::onRefused(const Context& c) { fail(c.call, "not supported"); }

@@ -60,6 +60,7 @@ struct ImportedDraw {
     std::vector<ImportVertex> vertices;
     std::vector<uint32_t> indices;
     mesa::Matrix modelview{};  // the modelview at the draw, as Mesa computed it
+    bool projective = false;   // its last row is not (0, 0, 0, 1): no node matrix (gltf_export: modelview.matrix)
     GlMaterial material;
     ShadeModel shadeModel = ShadeModel::Smooth;
     bool colorsMatter = false;  // lighting off or colour material on: COLOR_0 shows

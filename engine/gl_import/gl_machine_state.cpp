@@ -283,7 +283,8 @@ void GlMachine::onMaterial(const Context& c) {
         if (lastTaken) beginMaterials_.push_back(state_.lighting.material);
         else beginMaterials_.back() = state_.lighting.material;
     }
-    vbo_.attribute(kAttribMaterial, begun_.has_value(), inList());
+    // (glMaterial outside glBegin/glEnd ends the merge of immediate quads, as the importer has always taken it.)
+    if (vbo_.attribute(kAttribMaterial, begun_.has_value(), inList()) || !begun_) mergedQuads_.reset();
 }
 
 void GlMachine::colorMaterialTrack() {
@@ -342,7 +343,7 @@ void GlMachine::onNormal(const Context& c) {
     const CallForm& f = c.entry.form;
     const std::vector<double> v = argValues(c.call, 0, 3, f.vector);
     state_.current.normal = glm::vec3(convertComponent(f.type, v[0]), convertComponent(f.type, v[1]), convertComponent(f.type, v[2]));
-    vbo_.attribute(kAttribNormal, begun_.has_value(), inList());
+    if (vbo_.attribute(kAttribNormal, begun_.has_value(), inList())) mergedQuads_.reset();
 }
 
 // glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]; glColor3*: alpha 1.
@@ -353,7 +354,7 @@ void GlMachine::onColor(const Context& c) {
     for (size_t i = 0; i < f.count; ++i) colour[int(i)] = convertComponent(f.type, v[i]);
     state_.current.color = colour;  // unclamped, as GL keeps it (end() clamps the drawn vertices)
     colorMaterialTrack();
-    vbo_.attribute(kAttribColor, begun_.has_value(), inList());
+    if (vbo_.attribute(kAttribColor, begun_.has_value(), inList())) mergedQuads_.reset();
 }
 
 // glTexCoord{1,2,3,4}{s,i,f,d}[v]: the current (s, t, r, q), missing t and r 0 and q 1; integers are not
@@ -366,7 +367,7 @@ void GlMachine::onTexCoord(const Context& c) {
     glm::vec4 t(0, 0, 0, 1);
     for (size_t i = 0; i < f.count; ++i) t[int(i)] = float(v[i]);
     state_.current.texCoord = t;
-    vbo_.attribute(kAttribTexCoord, begun_.has_value(), inList());
+    if (vbo_.attribute(kAttribTexCoord, begun_.has_value(), inList())) mergedQuads_.reset();
 }
 
 void GlMachine::onShadeModel(const Context& c) {
@@ -973,7 +974,15 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // and each light as a KHR_lights_punctual node): checked here, at the draw, so that the refusal names the
     // call and --skip-unsupported skips the draw.
     const float* mv = modelview_.back().m;
-    if (mv[3] != 0 || mv[7] != 0 || mv[11] != 0 || mv[15] != 1) fail(call, "a projective modelview: not supported");
+    // A projective modelview (a planar shadow's: xscreensaver antinspect, endgame) has no node matrix; unlit, only
+    // its product with the projection matters (and the eye position's z for fog, a DP4 of it either way), which the
+    // node block's modelview.matrix gives both renderers. Lit, or sphere-mapped (the eye normal and position),
+    // refused: lampa's lighting takes an affine eye space.
+    const bool projective = mv[3] != 0 || mv[7] != 0 || mv[11] != 0 || mv[15] != 1;
+    bool sphereMap = false;
+    for (const TexGenGroup::Coord& g : state_.texGen.coord) sphereMap = sphereMap || (g.enabled && g.mode == TexGenMode::SphereMap);
+    if (projective && state_.lighting.enabled) fail(call, "a projective modelview with lighting on: not supported");
+    if (projective && sphereMap) fail(call, "a projective modelview with GL_SPHERE_MAP texgen: not supported");
     for (size_t i = 0; i < s.lights.size(); ++i) {
         const GlLight& l = s.lights[i];
         if (!l.enabled) continue;
@@ -1035,7 +1044,9 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // so the draw is written with glFrontFace reversed, and the loader's reversal gives GL's back.
     // Measured: tests/trace_programs/trace_matrices.c `mirrored` (culling and two-sided lighting), 0 pixels;
     // without the reversal, 5,457 pixels off.
-    if (glm::determinant(glm::mat3(mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10])) < 0)
+    // (A projective modelview is no node matrix: nothing to reverse; both renderers judge facing in the window.)
+    d.projective = projective;
+    if (!projective && glm::determinant(glm::mat3(mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10])) < 0)
         d.gl.frontFace = d.gl.frontFace == FrontFace::CCW ? FrontFace::CW : FrontFace::CCW;
     d.projection = projection_.back();
     d.call = call.no;

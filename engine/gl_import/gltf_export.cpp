@@ -263,7 +263,8 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     }
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
         b["projectionMatrix"] = arr(d.projection.m, 16);
-    if (std::optional<json> calls = modelviewCallsJson(d)) b["modelview"] = *calls;
+    if (d.projective) b["modelview"] = {{"matrix", arr(d.modelview.m, 16)}};  // glTF's node matrix is affine
+    else if (std::optional<json> calls = modelviewCallsJson(d)) b["modelview"] = *calls;
     return b;
 }
 
@@ -390,8 +391,8 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)},
                      {"mode", isLineOrPoint(d.mode) ? int(toGl(d.mode)) : 4}, {"material", mat}};
         meshes.push_back({{"name", "call " + std::to_string(d.call)}, {"primitives", json::array({prim})}});
-        json node = {{"name", "call " + std::to_string(d.call) + " " + modeName(d.mode)},
-                     {"mesh", meshes.size() - 1}, {"matrix", arr(d.modelview.m, 16)}};
+        json node = {{"name", "call " + std::to_string(d.call) + " " + modeName(d.mode)}, {"mesh", meshes.size() - 1}};
+        if (!d.projective) node["matrix"] = arr(d.modelview.m, 16);  // else the block's modelview.matrix
         const std::vector<int> drawLights = pool.use(d.gl);
         anyLit = anyLit || d.gl.lighting;
         const json block = nodeBlock(d, frame, drawLights, sceneLights);

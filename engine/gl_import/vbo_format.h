@@ -26,8 +26,9 @@ enum VertexAttribute : uint8_t { kAttribColor = 1, kAttribNormal = 2, kAttribTex
 
 class VboFormat {
 public:
-    // A current-attribute call (glColor, glNormal, glTexCoord, glMaterial, glArrayElement's arrays).
-    void attribute(uint8_t attributes, bool insideBegin, bool inList) {
+    // A current-attribute call (glColor, glNormal, glTexCoord, glMaterial, glArrayElement's arrays). True when it
+    // flushed the immediate vertices (the heuristic above).
+    bool attribute(uint8_t attributes, bool insideBegin, bool inList) {
         uint8_t& format = inList ? list_ : exec_;
         if (insideBegin) {
             format |= attributes;
@@ -36,7 +37,9 @@ public:
         } else if ((exec_ & attributes) != attributes && exec_ != 0 && buffered_ > 8) {
             exec_ = 0;
             buffered_ = 0;
+            return true;
         }
+        return false;
     }
     void vertex(bool inList) {
         if (!inList) ++buffered_;

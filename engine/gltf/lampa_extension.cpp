@@ -1,6 +1,7 @@
 // LAMPA_fixed_function 1.1 (docs/LAMPA_fixed_function.md): exact GL 1.x lighting parameters in glTF.
 // Every field is optional; present fields are type- and range-checked with GL's own limits, unknown
 // property names are refused (a misspelt field would otherwise silently render something else).
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <utility>
@@ -79,10 +80,21 @@ glm::mat4 parseMatrix(const Ctx& c, const std::string& where, const json& m) {
 // LAMPA_fixed_function 1.2 node "modelview": "flags", the Mesa matrix flags the modelview kept at glLoadIdentity
 // (names, each once: GENERAL, ROTATION, TRANSLATION, UNIFORM_SCALE, GENERAL_SCALE, GENERAL_3D, PERSPECTIVE), and
 // "calls", the glTranslatef / glRotatef / glScalef calls after it, each an object with one of "translate"
-// [x, y, z], "rotate" [angle, x, y, z], "scale" [x, y, z]; finite floats; at most mesa::kMaxMatrixCalls.
+// [x, y, z], "rotate" [angle, x, y, z], "scale" [x, y, z]; finite floats; at most mesa::kMaxMatrixCalls. Or,
+// alone, "matrix": a projective modelview (16 numbers, column-major, its last row not (0, 0, 0, 1)).
 mesa::ModelviewCalls parseModelview(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"flags", "calls"});
+    c.fields(w, v, {"flags", "calls", "matrix"});
     mesa::ModelviewCalls out;
+    if (v.contains("matrix")) {
+        if (v.contains("flags") || v.contains("calls")) c.fail(w + ".matrix", "goes alone, without flags or calls");
+        const glm::mat4 m = parseMatrix(c, w + ".matrix", v["matrix"]);
+        if (m[0][3] == 0 && m[1][3] == 0 && m[2][3] == 0 && m[3][3] == 1)
+            c.fail(w + ".matrix", "is not projective (its last row is 0, 0, 0, 1): the node's matrix holds it");
+        std::array<float, 16> a{};
+        for (int i = 0; i < 16; ++i) a[size_t(i)] = m[i / 4][i % 4];
+        out.matrix = a;
+        return out;
+    }
     if (v.contains("flags")) {
         const json& f = v["flags"];
         if (!f.is_array()) c.fail(w + ".flags", "must be an array of flag names");

@@ -1,7 +1,8 @@
 /* The matrix stacks: glLoadMatrix f and d, glMultMatrix f and d, push/pop, translate/rotate/scale f and d,
  * the projection from glOrtho then multiplied by a glMultMatrixd, lit quads whose normals the matrices turn.
  * `trace_matrices mirrored`: quads under mirrored modelviews (negative determinant) and not, with two-sided
- * lighting, then with back faces culled under glFrontFace GL_CCW and GL_CW (GL judges facing in the window).
+ * lighting, then with back faces culled under glFrontFace GL_CCW and GL_CW (GL judges facing in the window),
+ * then unlit planar shadows under projective modelviews.
  * `trace_matrices clipped`: lit, normalised, specular grids of immediate GL_QUADS, some across the window's
  * left and right edges (the last of them one glBegin per quad, which Mesa merges), one inside it, and grids
  * tilted through the near and far planes: Mesa splits the quads of a run of vertices that needs clipping along
@@ -52,6 +53,25 @@ static void drawMirrored(int frame) {
     glFrontFace(GL_CCW);
     glCullFace(GL_FRONT);
     at(280, 160); glScalef(1.0f, -1.0f, 1.0f); quad();    /* mirrored, front faces culled: drawn, back lit */
+    /* Row 3, unlit: planar shadows, tilted quads flattened onto z = 0 from a point light at (lx, ly, lz) by a
+     * projective modelview (its last row (0, 0, -1, lz)), culled and not, one in a display list. */
+    static const float lx = 30.0f, ly = 50.0f, lz = 40.0f;
+    static const GLfloat shadow[16] = {lz, 0, 0, 0, 0, lz, 0, 0, -lx, -ly, 0, -1, 0, 0, 0, lz};
+    glDisable(GL_LIGHTING);
+    glCullFace(GL_BACK);
+    glColor3f(0.15f, 0.1f, 0.3f);
+    at(60, 215); glMultMatrixf(shadow); glRotatef(50.0f + (float)frame, 1, 0.3f, 0); quad();
+    at(140, 215); glMultMatrixf(shadow); glRotatef(130.0f, 1, 0.3f, 0); quad();  /* seen from behind: culled */
+    glDisable(GL_CULL_FACE);
+    at(220, 215); glMultMatrixf(shadow); glRotatef(130.0f, 1, 0.3f, 0); quad();
+    if (frame == 0) {
+        glNewList(1, GL_COMPILE);
+        glMultMatrixf(shadow);
+        glRotatef(-35.0f, 0.2f, 1, 0);
+        quad();
+        glEndList();
+    }
+    at(290, 215); glCallList(1);
 }
 
 /* An n x n grid of 2-unit quads from (-24, -24), a unit normal per vertex swept over a hemisphere; `each`: one

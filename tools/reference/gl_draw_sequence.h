@@ -413,6 +413,10 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
         fragment.clipPlanes = r.clipPlanes;
     }
     const NodeState* block = draw.state >= 0 ? &scene.nodeStates.at(size_t(draw.state)) : nullptr;
+    if (block && block->modelview && block->modelview->matrix) {
+        gl.LoadMatrixf(block->modelview->matrix->data());  // a projective modelview: loaded, analysed at the draw
+        return;
+    }
     if (block && block->modelview) {
         modelviewFlags(gl, block->modelview->flags);
         gl.LoadIdentity();
