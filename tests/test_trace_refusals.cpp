@@ -350,8 +350,8 @@ TEST_F(TraceRefusals, TextureImagesAndCoordinatesLampaDoesNotCarry) {
     SyntheticTrace one;
     one.start();
     const uint64_t bind = one.next();
-    one.call("glBindTexture", {0x0DE0ull, 1ull});
-    expectRefused(one, "call " + std::to_string(bind) + " glBindTexture: GL_TEXTURE_1D: not supported");
+    one.call("glBindTexture", {0x806Full, 1ull});  // GL_TEXTURE_3D (1-D textures are drawn: trace_textures)
+    expectRefused(one, "call " + std::to_string(bind) + " glBindTexture: GL_TEXTURE_3D: not supported");
     SyntheticTrace border;
     border.start();
     const uint64_t wrap = border.next();

@@ -129,6 +129,7 @@ struct CallTableBuilder {
         add("glPrioritizeTextures", &M::onNothing);         // no pixel
         add("glBindTexture", &M::onBindTexture);
         add("glTexImage2D", &M::onTexImage);
+        add("glTexImage1D", &M::onTexImage);
         add("glTexSubImage2D", &M::onTexSubImage);
         family("glTexParameter", {0}, fi, &M::onTexParameter, 0);
         family("glTexEnv", {0}, fi, &M::onTexEnv, 0);

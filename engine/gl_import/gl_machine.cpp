@@ -151,7 +151,7 @@ void GlMachine::execute(const trace::Call& call) {
                 if (listedCalls_ + 1 > limits_.maxListedCalls)
                     overBudget(call, "display lists hold " + std::to_string(listedCalls_ + 1) + " calls",
                                &ImportLimits::maxListedCalls);
-                if (name == "glTexImage2D") textures_.compile(call);  // unpacked now (GL 2.1 section 5.4)
+                if (name == "glTexImage2D" || name == "glTexImage1D") textures_.compile(call);  // unpacked now (GL 2.1 section 5.4)
             } catch (const UnsupportedCall& e) {
                 if (!skipUnsupported_) throw;
                 skip(call, call.no, 0, withoutTraceName(e.what()));  // neither compiled nor run
@@ -298,11 +298,12 @@ void GlMachine::runTrackingFormat(const trace::Call& call, const CallEntry& entr
     const GlTextures::Saved textures = textures_.save();
     handle();
     const GlTextures::Saved after = textures_.save();
-    const bool texturesChanged = after.enabled != textures.enabled || after.bound != textures.bound;
+    const bool texturesChanged = after.enabled != textures.enabled || after.bound != textures.bound ||
+                                 after.enabled1D != textures.enabled1D || after.bound1D != textures.bound1D;
     // The other texture calls and switches (GlTextures' state beyond the binding and GL_TEXTURE_2D): flushed.
     const bool otherTextureCall = startsWith(n, "glTex") || startsWith(n, "glPixelStore") || startsWith(n, "glCopyTex") ||
                                   ((n == "glEnable" || n == "glDisable") && !findCapability(argUInt(call, 0)) &&
-                                   argUInt(call, 0) != GL_TEXTURE_2D);
+                                   argUInt(call, 0) != GL_TEXTURE_2D && argUInt(call, 0) != GL_TEXTURE_1D);
     if (!(state_ == before) || !sameTop(modelview_, modelview) || !sameTop(projection_, projection) ||
         !sameTop(texture_, texture) || texturesChanged || otherTextureCall)
         flush();

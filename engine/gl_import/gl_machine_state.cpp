@@ -132,6 +132,7 @@ void GlMachine::onDisable(const Context& c) { setSwitch(c.call, c.call.args.at(0
 
 void GlMachine::setSwitch(const trace::Call& call, uint64_t cap, bool on) {
     if (cap == GL_TEXTURE_2D) return textures_.enable(on);  // with the texture objects (textures.h)
+    if (cap == GL_TEXTURE_1D) return textures_.enable1D(on);
     const Capability* entry = findCapability(cap);
     // A capability the machine keeps no switch for, or one whose use lampa refuses, is off by default and
     // refused when enabled, so disabling it changes nothing.
@@ -790,6 +791,13 @@ std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, 
     for (const TexGenCoord& g : d.gl.texGen.coord)
         if (g.enabled && (g.mode == TexGenMode::NormalMap || g.mode == TexGenMode::ReflectionMap))
             fail(call, std::string("texgen GL_") + toString(g.mode) + ": not supported");
+    if (textures_.drewOneD()) {
+        // A 1-D texture reads s alone (GL 2.1 section 3.8): lampa's W x 1 texture at t = 0.5, its row's centre
+        // (the edge clamp, textures.cpp). A texture matrix or texgen of t could move s or need t: refused.
+        if (d.gl.textureMatrix) fail(call, "GL_TEXTURE_1D with a texture matrix: not supported");
+        if (d.gl.texGen.coord[1].enabled) fail(call, "GL_TEXTURE_1D with texgen of t: not supported");
+        for (ImportVertex& v : d.vertices) v.texCoord.y = 0.5f;
+    }
     // glTexEnv (GL 2.1 section 3.8.13) of this texture's base format, where lampa draws the pair.
     d.gl.texEnv = textures_.env();
     if (const char* why = texEnvProblem(d.gl.texEnv.mode, t->baseFormat)) fail(call, why);

@@ -116,9 +116,17 @@ void GlTextures::charge(const trace::Call& call, uint64_t bytes) {
 void GlTextures::bindTexture(const trace::Call& call) {
     // GL 2.1 section 3.8.12: binding an unused name creates a texture object with the default state.
     const uint64_t target = uintArg(call, 0);
+    const bool oneD = isTarget(target, TexTarget::Texture1D);
+    if (!oneD && !isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
+    (oneD ? bound1D_ : bound_) = uintArg(call, 1);
+    objects_[uintArg(call, 1)];
+}
+
+GlTextures::Object& GlTextures::boundFor(const trace::Call& call) {
+    const uint64_t target = uintArg(call, 0);
+    if (isTarget(target, TexTarget::Texture1D)) return objects_[bound1D_];
     if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
-    bound_ = uintArg(call, 1);
-    objects_[bound_];
+    return bound();
 }
 
 void GlTextures::deleteTextures(const trace::Call& call) {
@@ -132,6 +140,7 @@ void GlTextures::deleteTextures(const trace::Call& call) {
             for (const auto& [level, img] : it->second.levels) heldBytes_ -= img.rgba.size();
         objects_.erase(name);
         if (bound_ == name) bound_ = 0;
+        if (bound1D_ == name) bound1D_ = 0;
     }
 }
 
@@ -158,9 +167,12 @@ void GlTextures::pixelStore(const trace::Call& call, bool floatForm) {
 }
 
 TexImage GlTextures::unpack(const trace::Call& call) {
-    // glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels).
+    // glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels); glTexImage1D the
+    // same without height: a W x 1 image, unpacked as a 2-D image of one row (GL 2.1 section 3.8.2).
+    const bool oneD = call.name() == "glTexImage1D";
+    const size_t at = oneD ? 1 : 0;  // the arguments from height on sit one place earlier
     const uint64_t internal = uintArg(call, 2);
-    const int64_t w = call.args.at(3).toSInt(), h = call.args.at(4).toSInt(), border = call.args.at(5).toSInt();
+    const int64_t w = call.args.at(3).toSInt(), h = oneD ? 1 : call.args.at(4).toSInt(), border = call.args.at(5 - at).toSInt();
     if (w < 0 || h < 0 || w > kMaxTextureSize || h > kMaxTextureSize)
         fail(call, "a size outside [0, 16384] (GL_INVALID_VALUE)");
     if (border != 0) fail(call, "a texture border: not supported");
@@ -170,7 +182,7 @@ TexImage GlTextures::unpack(const trace::Call& call) {
     img.baseFormat = *base;
     img.width = uint32_t(w);
     img.height = uint32_t(h);
-    img.rgba = texels(call, uint32_t(w), uint32_t(h), 6, *base);
+    img.rgba = texels(call, uint32_t(w), uint32_t(h), 6 - at, *base);
     return img;
 }
 
@@ -196,7 +208,7 @@ std::vector<uint8_t> GlTextures::texels(const trace::Call& call, uint32_t w, uin
         // glTexImage2D without pixels (a null pointer): GL leaves the texels undefined; llvmpipe's texture memory
         // is zeroed (measured with glGetTexImage after dirtied allocations, 8x8 and 256x256: every byte 0), so
         // each texel is (0, 0, 0, 0) in the base format's components (below). A glTexSubImage2D may fill it.
-        if (call.name() != "glTexImage2D") fail(call, "no pixels: not supported");
+        if (call.name() != "glTexImage2D" && call.name() != "glTexImage1D") fail(call, "no pixels: not supported");
         charge(call, uint64_t(w) * uint64_t(h) * 4);
         out.resize(size_t(w) * size_t(h) * 4);
         for (size_t i = 0; i < out.size(); i += 4) expand(&out[i], base, 0, 0, 0, 0);
@@ -283,7 +295,8 @@ void GlTextures::texSubImage(const trace::Call& call) {
 
 void GlTextures::compile(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0);
-    if (isTarget(target, TexTarget::Proxy2D)) return;  // Mesa executes proxy uploads at once (they only query)
+    constexpr uint64_t kProxy1D = 0x8063;  // GL_PROXY_TEXTURE_1D
+    if (isTarget(target, TexTarget::Proxy2D) || target == kProxy1D) return;  // Mesa executes proxy uploads at once (they only query)
     TexImage img = unpack(call);
     heldBytes_ += img.rgba.size();
     peakBytes_ = std::max(peakBytes_, heldBytes_);
@@ -301,14 +314,17 @@ void GlTextures::forget(const std::vector<trace::Call>& calls) {
 void GlTextures::texImage(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0);
     // GL 2.1 section 3.8.1: a proxy target only checks whether the image would fit; no texture changes.
-    if (isTarget(target, TexTarget::Proxy2D)) return;
-    if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
+    constexpr uint64_t kProxy1D = 0x8063;  // GL_PROXY_TEXTURE_1D
+    if (isTarget(target, TexTarget::Proxy2D) || target == kProxy1D) return;
+    const bool oneD = call.name() == "glTexImage1D";
+    if (!isTarget(target, oneD ? TexTarget::Texture1D : TexTarget::Texture2D))
+        fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
     const int64_t level = call.args.at(1).toSInt();
     if (level < 0 || level > kMaxLevel) fail(call, "a level outside [0, 14] (GL_INVALID_VALUE)");
     const auto it = compiled_.find(call.no);
     if (it != compiled_.end()) charge(call, it->second.rgba.size());  // a copy of the list's image
     TexImage img = it != compiled_.end() ? it->second : unpack(call);
-    Object& o = bound();
+    Object& o = oneD ? objects_[bound1D_] : bound();
     TexImage& slot = o.levels[int(level)];
     heldBytes_ += img.rgba.size();
     peakBytes_ = std::max(peakBytes_, heldBytes_);
@@ -318,11 +334,10 @@ void GlTextures::texImage(const trace::Call& call) {
 }
 
 void GlTextures::texParameter(const trace::Call& call) {
-    const uint64_t target = uintArg(call, 0), pname = uintArg(call, 1);
-    if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
+    const uint64_t pname = uintArg(call, 1);
+    Object& o = boundFor(call);  // GL_TEXTURE_2D or GL_TEXTURE_1D
     const double v = scalarArg(call, 2);
     const uint64_t e = enumOfNumber(v);
-    Object& o = bound();
     o.built.reset();
     switch (pname) {
         // GL 2.1 section 3.8.4: a value outside the parameter's table is GL_INVALID_ENUM.
@@ -389,11 +404,13 @@ void GlTextures::texEnv(const trace::Call& call) {
 }
 
 std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
-    if (!enabled_) return nullptr;
-    const auto found = objects_.find(bound_);
+    // GL 2.1 section 3.8.16: GL_TEXTURE_2D on samples the 2-D texture, else GL_TEXTURE_1D on the 1-D one.
+    if (!enabled_ && !enabled1D_) return nullptr;
+    const bool oneD = !enabled_;
+    const uint64_t name = oneD ? bound1D_ : bound_;
+    const auto found = objects_.find(name);
     if (found == objects_.end()) return nullptr;
     Object& o = found->second;
-    const uint64_t name = bound_;
     const std::string which = "texture " + std::to_string(name);
     // GL 2.1 section 3.8.10 "Texture Completeness": level 0 has texels; with a mipmap filter every level down
     // to 1x1 exists with halved sizes and the same format. An incomplete texture disables texturing (3.8.16).
@@ -423,8 +440,9 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     // (LAMPA_fixed_function 1.2 sampler lodBias; both renderers' samplers apply Mesa's clamp and 1/256 floor).
     sampler.lodBias = o.lodBias;
     const bool linear = sampler.mag == TexFilter::Linear || sampler.min == TexFilter::Linear;
-    if (linear && (o.wrapS == TexWrap::Clamp || o.wrapT == TexWrap::Clamp))
+    if (linear && (o.wrapS == TexWrap::Clamp || (!oneD && o.wrapT == TexWrap::Clamp)))
         fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
+    drewOneD_ = oneD;
     if (o.built) return o.built;
 
     // The texture the draw holds (level 0 and, mipmapped, the levels lampa builds from it): counted as held
@@ -443,7 +461,8 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     t->baseFormat = b.baseFormat;  // what the texture environment reads (every level has it: checked above)
     // GL_CLAMP reaches here only under nearest filters: the edge texel, as GL_CLAMP_TO_EDGE.
     sampler.wrapS = o.wrapS == TexWrap::Clamp ? TexWrap::ClampToEdge : o.wrapS;
-    sampler.wrapT = o.wrapT == TexWrap::Clamp ? TexWrap::ClampToEdge : o.wrapT;
+    // A 1-D texture ignores t (and its wrap): one row, sampled at t = 0.5 with the edge clamp reads that row alone.
+    sampler.wrapT = oneD || o.wrapT == TexWrap::Clamp ? TexWrap::ClampToEdge : o.wrapT;
     t->sampler = sampler;
     TexLevel level0{b.width, b.height, b.rgba};
     if (!mipmapped) {
@@ -465,7 +484,9 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
 GlTextures::Saved GlTextures::save() const {
     Saved s;
     s.enabled = enabled_;
+    s.enabled1D = enabled1D_;
     s.bound = bound_;
+    s.bound1D = bound1D_;
     s.env = env_;
     s.unpack = unpack_;
     if (const auto it = objects_.find(bound_); it != objects_.end()) {
@@ -482,7 +503,9 @@ void GlTextures::restoreTextureBit(const Saved& s) {
     // GL 2.1 section 6.1.14: the texture group restores the binding and the parameters of the texture bound at
     // the push (to that object, which is bound again), and GL_TEXTURE_2D.
     enabled_ = s.enabled;
+    enabled1D_ = s.enabled1D;
     bound_ = s.bound;
+    bound1D_ = s.bound1D;
     env_ = s.env;
     Object& o = bound();
     if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT ||

@@ -41,7 +41,7 @@ public:
     // throws InputError (or UnsupportedCall, refusal.h) naming the call for what is refused.
     void bindTexture(const trace::Call& call);     // glBindTexture
     void deleteTextures(const trace::Call& call);  // glDeleteTextures
-    void texImage(const trace::Call& call);        // glTexImage2D
+    void texImage(const trace::Call& call);        // glTexImage2D, glTexImage1D
     void texSubImage(const trace::Call& call);     // glTexSubImage2D (outside display lists)
     void texParameter(const trace::Call& call);    // glTexParameter{i,f}[v]
     void texEnv(const trace::Call& call);          // glTexEnv{i,f}[v]
@@ -51,8 +51,12 @@ public:
     void compile(const trace::Call& call);
     // The list holding these calls is deleted or defined again: their compiled images go.
     void forget(const std::vector<trace::Call>& calls);
-    // glEnable/glDisable(GL_TEXTURE_2D).
+    // glEnable/glDisable(GL_TEXTURE_2D), (GL_TEXTURE_1D).
     void enable(bool on) { enabled_ = on; }
+    void enable1D(bool on) { enabled1D_ = on; }
+    // Whether the last forDraw that returned a texture gave the GL_TEXTURE_1D one (GL_TEXTURE_2D off): a W x 1
+    // texture whose t the draw must hold at 0.5 (GL 2.1 section 3.8: a 1-D texture reads s alone).
+    bool drewOneD() const { return drewOneD_; }
 
     // What a draw at `call` samples: null when GL_TEXTURE_2D is off or the bound texture is not complete (GL
     // 2.1 section 3.8.16: then texturing is as if disabled). Refuses (naming `call`) what lampa cannot
@@ -64,8 +68,8 @@ public:
     // (groups enable and texture), the binding and the bound object's parameters (texture; the environment is
     // always GL_MODULATE here), the unpack state (glPushClientAttrib's pixel-store group).
     struct Saved {
-        bool enabled = false;
-        uint64_t bound = 0;
+        bool enabled = false, enabled1D = false;
+        uint64_t bound = 0, bound1D = 0;
         TexMinFilter minFilter = TexMinFilter::NearestMipmapLinear;
         TexFilter magFilter = TexFilter::Linear;
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
@@ -74,7 +78,10 @@ public:
         PixelUnpack unpack;
     };
     Saved save() const;
-    void restoreEnable(const Saved& s) { enabled_ = s.enabled; }  // GL_ENABLE_BIT
+    void restoreEnable(const Saved& s) {  // GL_ENABLE_BIT
+        enabled_ = s.enabled;
+        enabled1D_ = s.enabled1D;
+    }
     void restoreTextureBit(const Saved& s);                        // GL_TEXTURE_BIT
     void restoreUnpack(const Saved& s) { unpack_ = s.unpack; }     // GL_CLIENT_PIXEL_STORE_BIT
 
@@ -103,11 +110,17 @@ private:
     // `bytes` more texels are about to be held: refused over the budget, before they are allocated.
     void charge(const trace::Call& call, uint64_t bytes);
     Object& bound() { return objects_[bound_]; }
+    // The object bound to the call's target (argument 0): GL_TEXTURE_2D or GL_TEXTURE_1D; refuses another.
+    Object& boundFor(const trace::Call& call);
 
     std::string trace_;
     bool enabled_ = false;
     TexEnvState env_;
     uint64_t bound_ = 0;                      // GL_TEXTURE_BINDING_2D; 0 is the default texture
+    // GL_TEXTURE_1D (GL 2.1 section 3.8): its own switch and binding, the same names; a 1-D image is lampa's
+    // W x 1 texture (glTexImage1D), sampled at t = 0.5. GL_TEXTURE_2D wins where both are on (section 3.8.16).
+    bool enabled1D_ = false, drewOneD_ = false;
+    uint64_t bound1D_ = 0;
     std::map<uint64_t, Object> objects_;      // by name, 0 included
     PixelUnpack unpack_;
     std::map<uint64_t, TexImage> compiled_;  // glTexImage2D in display lists, by call number

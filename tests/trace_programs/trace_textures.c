@@ -15,7 +15,7 @@
 #include "trace_glx.h"
 
 enum { kTextures = 8 };
-static GLuint tex[kTextures];
+static GLuint tex[kTextures], tex1d;
 static GLuint list;
 static int lit, clampLinear;
 
@@ -41,6 +41,18 @@ static void params(GLint minFilter, GLint magFilter, GLint wrapS, GLint wrapT) {
 static void define(void) {
     static unsigned char buf[64 * 64 * 4];
     glGenTextures(kTextures, tex);
+    /* A 1-D RGBA image of 37 texels (GL_TEXTURE_1D), linear, repeat; its t wrap is GL_CLAMP, which a 1-D texture
+     * ignores. */
+    glGenTextures(1, &tex1d);
+    glBindTexture(GL_TEXTURE_1D, tex1d);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int i = 0; i < 37 * 4; ++i) buf[i] = (unsigned char)((i * 97 + (i / 4) * 13) & 255);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 37, 0, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_T, GL_CLAMP);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     /* 0: RGB 6x5, default unpack alignment 4 (rows of 18 bytes padded to 20), nearest, repeat. */
     glBindTexture(GL_TEXTURE_2D, tex[0]);
     memset(buf, 0, sizeof buf);
@@ -236,6 +248,15 @@ static void draw(int frame, int argc, char** argv) {
     glMatrixMode(GL_MODELVIEW);
     glDisable(GL_TEXTURE_2D);
     quad(280, 140, 30, 30, 0, 0, 1, 1);
+    /* GL_TEXTURE_1D: s across two quads, t of any value (ignored); with GL_TEXTURE_2D on too, the 2-D texture. */
+    glEnable(GL_TEXTURE_1D);
+    glBindTexture(GL_TEXTURE_1D, tex1d);
+    quad(280, 60, 35, 30, -1.3f, 5.0f, 2.2f, -7.0f);
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    quad(280, 100, 35, 25, 0, 0, 1, 1);
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_TEXTURE_1D);
 }
 
 int main(int argc, char** argv) { return trace_glx_run("trace_textures", draw, argc, argv); }
