@@ -23,7 +23,7 @@
 #                 default: the list below
 # Output, one line per program and frame (stdout; progress and tool output go to OUTDIR/*.log):
 #   program frame status differing tieRule message
-# status: pass | fail | error | skip; differing: pixels where lampa differs from the program's snapshot (- when
+# status: pass | warn (lampa exact, the gl reference of the import not) | fail | error | skip; differing: pixels where lampa differs from the program's snapshot (- when
 # not drawn); tieRule: how many of them are tie-rule pixels (-); message: lampa's message, or, for a failure,
 # the gl-convention reference's differing pixels against the snapshot ("glVsSnapshot N"), then lampa's message.
 # Exit 0 when it ran (whatever the cases' results); 2 for bad usage or no build/lampa.
@@ -94,7 +94,7 @@ compare_trace() {
         jq -r --arg p "$label" --argjson f "$f" --arg pre "$prefix" '
             [.cases[] | select(.frame == $f)] | if length == 0 then "\($p) \($f) error - - \($pre)no case in results.json"
             else .[0] | "\($p) \($f) \(.status) \(.vsSnapshot.differing // "-") \(.snapshotTieRule.tieRulePixels // "-") " + $pre
-                + (if .status == "fail" and .glVsSnapshot != null then "glVsSnapshot \(.glVsSnapshot.differing); " else "" end)
+                + (if (.status == "fail" or .status == "warn") and .glVsSnapshot != null then "glVsSnapshot \(.glVsSnapshot.differing); " else "" end)
                 + ((.message // "") | gsub("\n"; " "))
             end' "$dir/results.json"
     done

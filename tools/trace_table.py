@@ -34,7 +34,7 @@ def main():
     rows = collections.OrderedDict()
     for line in open(sys.argv[1], encoding="utf-8", errors="replace"):
         parts = line.rstrip("\n").split(" ", 5)
-        if len(parts) < 5 or parts[2] not in ("pass", "fail", "error", "skip"):
+        if len(parts) < 5 or parts[2] not in ("pass", "warn", "fail", "error", "skip"):
             continue
         program, frame, status = parts[0], parts[1], parts[2]
         rest = parts[5] if len(parts) > 5 else ""
@@ -49,6 +49,8 @@ def main():
             totals[status] += 1
             if status == "pass":
                 cells.append("exact")
+            elif status == "warn":  # lampa exact, the gl-convention reference of the import not
+                cells.append("exact (the gl-convention reference differs)")
             elif status == "fail":
                 cells.append(f"differs {differing} px")
             elif status == "error":
@@ -64,7 +66,8 @@ def main():
         print(f"| {program} | {names} | {result} |")
     n = sum(totals.values())
     print()
-    print(f"{len(rows)} programs, {n} frames: {totals['pass']} exact, {totals['fail']} differ, "
+    print(f"{len(rows)} programs, {n} frames: {totals['pass'] + totals['warn']} exact ({totals['warn']} of them with the "
+          f"gl-convention reference differing), {totals['fail']} differ, "
           f"{totals['error']} refused or not importable, {totals['skip']} skipped.")
     print()
     print("| refusal | frames |")

@@ -237,14 +237,21 @@ void judgeSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& lampaIm
         }
     }
     r.snapshotTies = ties;
-    std::string why;
+    std::string why, lampaWhy;
+    const std::string lampaStatus = judgeLevels(compareImages(snap, masked, o.levels.tolerance), snap, masked, o.levels,
+                                                "the program's snapshot (tie-rule pixels aside)", lampaWhy);
     if (judgeLevels(*r.glVsSnapshot, snap, gl, o.levels, "the program's snapshot", why) != "pass") {
-        r.status = "fail";
-        r.message = "the import does not reproduce the program: the gl-convention reference has " + why;
+        // The import is not the program where the gl-convention reference differs from it, unless lampa itself
+        // reproduces the program (then Mesa drew the imported scene otherwise than the program's own calls:
+        // docs/exactness.md "Residual 1", its undefined channels): a warning, never a plain pass.
+        r.status = lampaStatus == "pass" ? "warn" : "fail";
+        r.message = lampaStatus == "pass"
+                        ? "lampa reproduces the program, but the gl-convention reference does not: it has " + why
+                        : "the import does not reproduce the program: the gl-convention reference has " + why;
         return;
     }
-    r.status = judgeLevels(compareImages(snap, masked, o.levels.tolerance), snap, masked, o.levels,
-                           "the program's snapshot (tie-rule pixels aside)", r.message);
+    r.status = lampaStatus;
+    r.message = lampaWhy;
 }
 
 void runReference(CaseResult& r, const std::string& scenePath, const Scene& scene, const ViewSetup& view,
