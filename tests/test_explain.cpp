@@ -254,12 +254,15 @@ TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
     const int w = 96, h = 54, perScene = 5;
     std::mt19937 rng(20261216);
     int pixels = 0, covered = 0, cpuEqual = 0, cpuOffByOne = 0, alphaNoted = 0, cornersEqual = 0, cornersPow = 0, corners = 0;
+    // One device for `render`'s pixels and one for the explainer, each scene handed over in turn (as lampa
+    // render --views does): the scenes share the devices and the pipelines, not their start-up.
+    vk::HeadlessRenderer render(vk::ContextOptions{.validation = true});
+    const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
     for (const std::string& path : demoScenes()) {
         SCOPED_TRACE(path);
         job::Job job = sizedJob(path, w, h);
-        vk::HeadlessRenderer render(job.scene, {.validation = true});
+        render.setScene(job.scene);
         const Image rendered = render.render(job.view, job.frame);
-        const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
         vk::Renderer renderer(ctx, job.scene);
         explain::PixelExplainer ex(ctx, job.scene);
         // Random pixels, and the pixel under the middle triangle of each of (up to 8) draws, so that every
