@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "test_support.h"
@@ -26,37 +27,53 @@ TEST(CorpusCli, InvalidFilesAreRefusedOrRenderedNeverCrash) {
     if (!test::haveCorpus()) GTEST_SKIP() << "skipped: corpus not found";
     std::ifstream manifest(test::corpusDir() + "/invalid/MANIFEST.tsv");
     ASSERT_TRUE(manifest) << "no MANIFEST.tsv in the corpus";
-    const fs::path out = fs::temp_directory_path() / ("lampa-corpus-cli-" + std::to_string(::getpid()) + ".png");
+    std::vector<std::string> files;
     std::string line;
     std::getline(manifest, line);  // header
-    int refused = 0, rendered = 0;
     while (std::getline(manifest, line)) {
         std::stringstream ss(line);
-        std::string file, source, wrong, expected;
+        std::string file;
         std::getline(ss, file, '\t');
-        std::getline(ss, source, '\t');
-        std::getline(ss, wrong, '\t');
-        std::getline(ss, expected, '\t');
-        const std::string path = test::corpusDir() + "/invalid/" + file;
-        if (!fs::exists(path)) continue;
-        const test::CommandResult r =
-            test::runLampa("render " + shellQuote(path) + " -o " + shellQuote(out.string()) + " --size 16x16 -q");
+        if (fs::exists(test::corpusDir() + "/invalid/" + file)) files.push_back(file);
+    }
+    // Two renders at a time, each with an output of its own: most of a refused file's time is the process's
+    // start, and the suite's other slot keeps the second core busy only part of the time.
+    struct Run {
+        test::CommandResult result;
+        bool leftOutput = false;
+    };
+    std::vector<Run> runs(files.size());
+    constexpr size_t kWorkers = 2;
+    std::vector<std::thread> workers;
+    for (size_t w = 0; w < kWorkers; ++w)
+        workers.emplace_back([&, w] {
+            const fs::path out = fs::temp_directory_path() /
+                                 ("lampa-corpus-cli-" + std::to_string(::getpid()) + "-" + std::to_string(w) + ".png");
+            for (size_t i = w; i < files.size(); i += kWorkers) {
+                const std::string path = test::corpusDir() + "/invalid/" + files[i];
+                runs[i].result = test::runLampa("render " + shellQuote(path) + " -o " + shellQuote(out.string()) +
+                                                " --size 16x16 -q");
+                runs[i].leftOutput = fs::exists(out);
+                fs::remove(out);
+            }
+        });
+    for (std::thread& t : workers) t.join();
+    int refused = 0, rendered = 0;
+    for (size_t i = 0; i < files.size(); ++i) {
+        const std::string& file = files[i];
+        const test::CommandResult& r = runs[i].result;
         ASSERT_GE(r.status, 0) << file << ": killed by a signal\n" << r.output;
-        const int code = r.status;
-        const std::string& text = r.output;
-        if (code == 2) {
+        if (r.status == 2) {
             ++refused;
-            EXPECT_NE(text.find(fs::path(path).filename().string()), std::string::npos)
-                << file << ": the message must name the file\n" << text;
-            EXPECT_FALSE(fs::exists(out)) << file << ": a refused file left an output";
+            EXPECT_NE(r.output.find(fs::path(file).filename().string()), std::string::npos)
+                << file << ": the message must name the file\n" << r.output;
+            EXPECT_FALSE(runs[i].leftOutput) << file << ": a refused file left an output";
         } else {
-            EXPECT_EQ(code, 0) << file << ": exit " << code << "\n" << text;
+            EXPECT_EQ(r.status, 0) << file << ": exit " << r.status << "\n" << r.output;
             ++rendered;
-            EXPECT_TRUE(fs::exists(out)) << file;
+            EXPECT_TRUE(runs[i].leftOutput) << file;
         }
-        fs::remove(out);
         // A file the manifest says must be refused should be refused (the loader tests list the tolerated ones).
-        (void)expected;
     }
     std::printf("corpus/invalid through lampa render: %d refused (exit 2), %d rendered (exit 0)\n", refused, rendered);
     EXPECT_GT(refused, 200);
