@@ -890,9 +890,9 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     const bool colourVaries = (vbo_.perVertex(inList()) & kAttribColor) != 0;
     // GL_FLAT changes Mesa's split of immediate quads only where a colour is flat-shaded: lit (the colour is the
     // vertex stage's) or a colour stored per vertex. Flat quads of the current colour, unlit, split as smooth
-    // ones (measured with OSMesa: a textured flat quad of one colour is exact split (a, b, c), (a, c, d), off in
-    // 55 pixels split (a, b, d), (b, c, d); with a colour per vertex the other way round, 53 pixels;
-    // xscreensaver raverhoop exact since).
+    // ones (measured with OSMesa, tools/mesa_probes/flat_quad_split.c: a textured flat quad of one colour is exact
+    // split (a, b, c), (a, c, d), off in 53 pixels split (a, b, d), (b, c, d); with a colour per vertex the other
+    // way round; xscreensaver raverhoop exact since).
     const bool flatShaded = state_.lighting.shadeModel == ShadeModel::Flat && (state_.lighting.enabled || colourVaries);
     const bool immediateSmooth = immediate && !indexed && !flatShaded;
     std::vector<bool> outside;  // immediate smooth quads: per vertex, outside the view volume
