@@ -403,6 +403,9 @@ TEST(GlMachineVertexFormat, ColourPerVertexWhereMesaStoresIt) {
     strip(true);
     m.call("glFlush", {});
     strip(false);
+    strip(true);
+    m.call("glColorMask", {u(1), u(1), u(1), u(0)});  // a state change, not a colour: flushed
+    strip(false);
     m.call("glNewList", {u(1), u(GL_COMPILE)});
     strip(true);
     strip(false);  // merged with the strip before: per vertex
@@ -417,7 +420,7 @@ TEST(GlMachineVertexFormat, ColourPerVertexWhereMesaStoresIt) {
     std::vector<bool> varies;
     for (const auto& d : frame.draws) varies.push_back(d.colorVaries);
     EXPECT_EQ(varies, (std::vector<bool>{true, true, false, true, false, true, true, false, true, true, false,  // immediate
-                                         true, false, true, true, false, false}));
+                                         true, false, true, false, true, true, false, false}));
 }
 
 }  // namespace

@@ -241,14 +241,21 @@ namespace {
 
 bool startsWith(const std::string& name, const char* prefix) { return name.rfind(prefix, 0) == 0; }
 
+// `n` is `family` followed by one of `next` (glColor4ubv: "glColor" then a digit), not a longer name that
+// shares the prefix (glColorMask, glColorMaterial, glEndList, glVertexPointer).
+bool inFamily(const std::string& n, const char* family, const char* next) {
+    const size_t k = std::strlen(family);
+    return startsWith(n, family) && n.size() > k && std::strchr(next, n[k]) != nullptr;
+}
+
 // The calls that leave Mesa's buffered immediate vertices as they are (vbo_format.h): the vertices and current
 // attributes themselves (the attribute calls act on the format in their handlers), glRect (a glBegin/glEnd of
 // its own), glPushMatrix (it changes no matrix in use).
 bool keepsVertexFormat(const std::string& n) {
-    for (const char* prefix : {"glBegin", "glEnd", "glVertex", "glColor", "glNormal", "glTexCoord", "glMaterial",
-                               "glArrayElement", "glRect", "glPushMatrix"})
-        if (startsWith(n, prefix)) return true;
-    return false;
+    if (n == "glBegin" || n == "glEnd" || n == "glArrayElement" || n == "glPushMatrix") return true;
+    for (const char* family : {"glVertex", "glColor", "glNormal", "glTexCoord"})
+        if (inFamily(n, family, "1234")) return true;
+    return inFamily(n, "glMaterial", "fi") || inFamily(n, "glRect", "sifd");
 }
 
 // The calls that flush them whatever they change: clears, draws and finishes, the matrix operations (Mesa 22.3
