@@ -791,7 +791,7 @@ std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, 
     for (const TexGenCoord& g : d.gl.texGen.coord)
         if (g.enabled && (g.mode == TexGenMode::NormalMap || g.mode == TexGenMode::ReflectionMap))
             fail(call, std::string("texgen GL_") + toString(g.mode) + ": not supported");
-    if (textures_.drewOneD()) {
+    if (textures_.samplesOneD()) {
         // A 1-D texture reads s alone (GL 2.1 section 3.8): lampa's W x 1 texture at t = 0.5, its row's centre
         // (the edge clamp, textures.cpp). A texture matrix or texgen of t could move s or need t: refused.
         if (d.gl.textureMatrix) fail(call, "GL_TEXTURE_1D with a texture matrix: not supported");

@@ -47,6 +47,8 @@ std::string argName(const trace::Value& v, uint64_t value) {
     return n.empty() ? hexName(value) : n;
 }
 bool isTarget(uint64_t value, TexTarget t) { return enumFromGl<TexTarget>(value) == t; }
+// GL_PROXY_TEXTURE_2D or GL_PROXY_TEXTURE_1D (0x8063, which TexTarget does not name).
+bool isProxy(uint64_t value) { return isTarget(value, TexTarget::Proxy2D) || value == 0x8063; }
 
 // A scalar or the first element of an array argument (the v forms).
 double scalarArg(const trace::Call& c, size_t i) {
@@ -199,7 +201,7 @@ std::vector<uint8_t> GlTextures::texels(const trace::Call& call, uint32_t w, uin
     const bool packed = type == kPacked8888 || type == kPacked8888Rev;
     if (packed && n != 4) fail(call, "a packed type with a format of other than 4 components (GL_INVALID_OPERATION)");
     if (!packed && enumFromGl<DataType>(type) != DataType::UnsignedByte)
-        fail(call, "type " + enumName<DataType>(call.args[7], type) + ": not supported");
+        fail(call, "type " + enumName<DataType>(call.args[formatArg + 1], type) + ": not supported");
     const bool reversed = type == kPacked8888;
     std::vector<uint8_t> out;
     if (w == 0 || h == 0) return out;
@@ -295,8 +297,7 @@ void GlTextures::texSubImage(const trace::Call& call) {
 
 void GlTextures::compile(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0);
-    constexpr uint64_t kProxy1D = 0x8063;  // GL_PROXY_TEXTURE_1D
-    if (isTarget(target, TexTarget::Proxy2D) || target == kProxy1D) return;  // Mesa executes proxy uploads at once (they only query)
+    if (isProxy(target)) return;  // Mesa executes proxy uploads at once (they only query)
     TexImage img = unpack(call);
     heldBytes_ += img.rgba.size();
     peakBytes_ = std::max(peakBytes_, heldBytes_);
@@ -314,8 +315,7 @@ void GlTextures::forget(const std::vector<trace::Call>& calls) {
 void GlTextures::texImage(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0);
     // GL 2.1 section 3.8.1: a proxy target only checks whether the image would fit; no texture changes.
-    constexpr uint64_t kProxy1D = 0x8063;  // GL_PROXY_TEXTURE_1D
-    if (isTarget(target, TexTarget::Proxy2D) || target == kProxy1D) return;
+    if (isProxy(target)) return;
     const bool oneD = call.name() == "glTexImage1D";
     if (!isTarget(target, oneD ? TexTarget::Texture1D : TexTarget::Texture2D))
         fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
@@ -406,7 +406,7 @@ void GlTextures::texEnv(const trace::Call& call) {
 std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     // GL 2.1 section 3.8.16: GL_TEXTURE_2D on samples the 2-D texture, else GL_TEXTURE_1D on the 1-D one.
     if (!enabled_ && !enabled1D_) return nullptr;
-    const bool oneD = !enabled_;
+    const bool oneD = samplesOneD();
     const uint64_t name = oneD ? bound1D_ : bound_;
     const auto found = objects_.find(name);
     if (found == objects_.end()) return nullptr;
@@ -442,7 +442,6 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     const bool linear = sampler.mag == TexFilter::Linear || sampler.min == TexFilter::Linear;
     if (linear && (o.wrapS == TexWrap::Clamp || (!oneD && o.wrapT == TexWrap::Clamp)))
         fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
-    drewOneD_ = oneD;
     if (o.built) return o.built;
 
     // The texture the draw holds (level 0 and, mipmapped, the levels lampa builds from it): counted as held

@@ -54,9 +54,9 @@ public:
     // glEnable/glDisable(GL_TEXTURE_2D), (GL_TEXTURE_1D).
     void enable(bool on) { enabled_ = on; }
     void enable1D(bool on) { enabled1D_ = on; }
-    // Whether the last forDraw that returned a texture gave the GL_TEXTURE_1D one (GL_TEXTURE_2D off): a W x 1
-    // texture whose t the draw must hold at 0.5 (GL 2.1 section 3.8: a 1-D texture reads s alone).
-    bool drewOneD() const { return drewOneD_; }
+    // Whether a draw samples the GL_TEXTURE_1D texture (GL_TEXTURE_2D off, GL_TEXTURE_1D on: section 3.8.16): a
+    // W x 1 texture whose t the draw must hold at 0.5 (GL 2.1 section 3.8: a 1-D texture reads s alone).
+    bool samplesOneD() const { return !enabled_ && enabled1D_; }
 
     // What a draw at `call` samples: null when GL_TEXTURE_2D is off or the bound texture is not complete (GL
     // 2.1 section 3.8.16: then texturing is as if disabled). Refuses (naming `call`) what lampa cannot
@@ -119,7 +119,7 @@ private:
     uint64_t bound_ = 0;                      // GL_TEXTURE_BINDING_2D; 0 is the default texture
     // GL_TEXTURE_1D (GL 2.1 section 3.8): its own switch and binding, the same names; a 1-D image is lampa's
     // W x 1 texture (glTexImage1D), sampled at t = 0.5. GL_TEXTURE_2D wins where both are on (section 3.8.16).
-    bool enabled1D_ = false, drewOneD_ = false;
+    bool enabled1D_ = false;
     uint64_t bound1D_ = 0;
     std::map<uint64_t, Object> objects_;      // by name, 0 included
     PixelUnpack unpack_;
