@@ -45,8 +45,7 @@ void setFrameState(Gl& gl) {
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
     gl.EnableClientState(GL_VERTEX_ARRAY);
-    gl.EnableClientState(GL_NORMAL_ARRAY);
-    gl.EnableClientState(GL_COLOR_ARRAY);
+    gl.EnableClientState(GL_NORMAL_ARRAY);  // the colour array: per primitive (bindVertexArrays)
 }
 
 // The lighting state: projection, lights, light model, switches. Set once for the scene's state, and again
