@@ -1,6 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "shared/gpu_state.h"
+#include "mesa_fma.glsl"
 // GL fixed-function fragment stage with one GL_MODULATE texture unit: the interpolated colour of the face GL picks by
 // window-space winding (gl_FrontFacing), plus the secondary colour (GL_SEPARATE_SPECULAR_COLOR) added
 // after interpolation, then clamped to [0,1]. RGBA8 targets clamp on store the same way; for float
@@ -38,10 +39,79 @@ layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
 layout(constant_id = 20) const uint TEX_ENV = 0u;
 layout(constant_id = 21) const uint TEX_FORMAT = 3u;
 #endif
-#if LAMPA_VARIANT_FOG || LAMPA_VARIANT_TEXTURED
-// The draw's block (the vertex stage's), read for values only: the fog's constants, GL_TEXTURE_ENV_COLOR.
+// The draw's block (the vertex stage's), read for values only: the fog's constants, GL_TEXTURE_ENV_COLOR,
+// GL_POINT_SMOOTH's k.
 layout(std140, set = 0, binding = 0) uniform DrawBlock { GpuDraw d; };
-#endif
+
+// GL_POINT_SMOOTH (specialisation constant 22, a point draw) as Mesa 22.3 draws it for llvmpipe: the draw
+// module's aapoint stage (draw_pipe_aapoint.c) makes each point a square 2r wide around its window position,
+// two triangles (v0 v1 v2) and (v0 v2 v3) from the corner (x - r, y - r) round, with a coordinate (s, t) from
+// -1 to 1 across it, and adds to the fragment shader (nir_lower_aapoint_fs): dist = s^2 + t^2; a fragment
+// with 1 < dist is discarded; the alpha is multiplied by (1 - dist) / (1 - k) where k >= dist, else by 1 --
+// the selection the other way round from the comment above it in Mesa, so the inner circle's alpha rises
+// (clamped to 1 by the colour buffer) and no alpha falls. Reproduced here bit for bit, measured on 898,000
+// pixels of random points against OSMesa (tools/mesa_probes/smooth_points.c): which triangle holds the pixel;
+// llvmpipe's coverage of the square from its corners snapped to 1/256 pixel (left and bottom edges in, as for
+// a GL window); each triangle's plane of s and t as llvmpipe's setup computes it (lp_state_setup.c, the
+// clockwise triangles with their first two vertices swapped) and evaluated at the pixel with fused
+// multiply-adds (lp_bld_interp.c). The point's window position comes from the vertex stage (pointWindow), in
+// the rows of a GL window from the top; lavapipe's point is one pixel wider on each side (glSmoothPoint).
+layout(constant_id = 22) const bool SMOOTH_POINTS = false;
+layout(location = 7) flat in vec4 pointWindow;
+
+// One attribute's plane over triangle (a, b, c) (positions xy, values z) as llvmpipe's setup computes it:
+// (dadx, dady, a0) with a0 the value at pixel (0, 0) -- the pixel centre offset taken from a's position.
+vec3 setupPlane(vec3 a, vec3 b, vec3 c) {
+    precise float dx01 = a.x - b.x, dy01 = a.y - b.y, dx20 = c.x - a.x, dy20 = c.y - a.y;
+    precise float ooa = 1.0 / (dx01 * dy20 - dx20 * dy01);
+    precise float dy20o = dy20 * ooa, dy01o = dy01 * ooa, dx20o = dx20 * ooa, dx01o = dx01 * ooa;
+    precise float da01 = a.z - b.z, da20 = c.z - a.z;
+    precise float dadx = da01 * dy20o - da20 * dy01o;
+    precise float dady = da20 * dx01o - da01 * dx20o;
+    precise float a0 = a.z - (dadx * (a.x - 0.5) + dady * (a.y - 0.5));
+    return vec3(dadx, dady, a0);
+}
+
+float interpolate(vec3 plane, vec2 pixel) {
+    return mesa_fma(plane.y, pixel.y, mesa_fma(plane.x, pixel.x, plane.z));
+}
+
+// The alpha factor of this fragment of a smooth point (discarding the fragments GL does not draw).
+float smoothPoint() {
+    const float r = d.smoothPoint.x, k = d.smoothPoint.y;
+    const vec2 centre = pointWindow.xy;
+    const vec2 pixel = gl_FragCoord.xy - 0.5;  // the pixel's column and row from the top
+    precise vec2 lo = centre - r, hi = centre + r;
+    // The square's coverage: llvmpipe snaps the corners, less the pixel centre, to 1/256 pixel (rounding to
+    // nearest even) and takes a pixel on the left or bottom edge in (GL's lower-left window).
+    precise vec2 loOff = lo - 0.5, hiOff = hi - 0.5;
+    const ivec2 fixedLo = ivec2(roundEven(loOff * 256.0)), fixedHi = ivec2(roundEven(hiOff * 256.0));
+    const ivec2 at = ivec2(pixel) * 256;
+    if (at.x < fixedLo.x || at.x >= fixedHi.x || at.y <= fixedLo.y || at.y > fixedHi.y) discard;
+    // (v0 v1 v2) holds the pixels right of the diagonal v0 v2, (v0 v2 v3) the others.
+    precise vec2 rel = (pixel + 0.5) - lo;
+    const bool first = rel.x > rel.y;
+    const vec2 v0 = lo, v1 = vec2(hi.x, lo.y), v2 = hi, v3 = vec2(lo.x, hi.y);
+    const float p = pointWindow.z, m = -pointWindow.z;  // 1 and -1 times the vertices' 1 / w
+    vec3 ps, pt;
+    if (first) {
+        ps = setupPlane(vec3(v1, p), vec3(v0, m), vec3(v2, p));
+        pt = setupPlane(vec3(v1, m), vec3(v0, m), vec3(v2, p));
+    } else {
+        ps = setupPlane(vec3(v2, p), vec3(v0, m), vec3(v3, m));
+        pt = setupPlane(vec3(v2, p), vec3(v0, m), vec3(v3, p));
+    }
+    // Perspective-correct, as every attribute of llvmpipe's (lp_state_setup.c apply_perspective_corr): the
+    // values times the vertices' 1 / w (the same at all four), the interpolated value times 1 / (1 / w); the
+    // constant k and 1 of the aapoint coordinate's third and fourth components go the same way.
+    const float oow = pointWindow.z, w = 1.0 / oow;
+    precise float kw = k * oow, kk = kw * w, one = oow * w;
+    const float s = interpolate(ps, pixel) * w, t = interpolate(pt, pixel) * w;
+    precise float dist = s * s + t * t;
+    if (one < dist) discard;
+    precise float coverage = (1.0 / (one - kk)) * (one - dist);
+    return kk >= dist ? coverage : one;
+}
 
 // glTF MASK (rule A2): glEnable(GL_ALPHA_TEST), glAlphaFunc(GL_GEQUAL, alphaRef). Vulkan has no alpha test,
 // so the fragment is discarded here. OSMesa's llvmpipe compares in the colour buffer's precision: for an
@@ -157,6 +227,9 @@ void main() {
     // colours for OSMesa's float buffer too): interpolated clamped vertex colours can still come out a few
     // ULP below 0 at triangle edges, and the separate-specular sum can exceed 1.
     outColor = clamp(p, 0.0, 1.0);
+    // The aapoint stage's factor multiplies the program's clamped alpha (Mesa applies it to the shader llvmpipe
+    // gets, after the colour clamp); the alpha test and the colour buffer see the product.
+    if (SMOOTH_POINTS) outColor.a = outColor.a * smoothPoint();
 #if LAMPA_VARIANT_ALPHA_TEST
     // The alpha test (GL 2.1 section 4.1.4) runs on the final fragment colour, after the colour sum.
     if (alphaRef >= 0.0) {

@@ -4,6 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared/gpu_state.h"
 #include "lighting.glsl"
+#include "mesa_fma.glsl"
 
 // The per-draw block: a uniform block read for values only. Every branch is decided by the specialisation
 // constants below (the draw's vertex key, engine/scene/state_key.h VertexKey), so after specialisation the
@@ -77,6 +78,10 @@ layout(location = 6) out float fogCoord;
 #else
 float fogCoord;
 #endif
+// GL_POINT_SMOOTH: the point's window position (xy) and 1 / w (z, the draw module's), written by smooth point draws
+// only (glSmoothPoint). The fragment stage declares it in every variant and reads it only there (one flat
+// input; lampa bench of the room unchanged, 0.89-1.08x the reference).
+layout(location = 7) flat out vec4 pointWindow;
 
 // The draw's vertex key (VertexKey): GpuDraw.flags x, y and z and each light's GpuLight.flags.x, the same
 // bits (the block keeps them for the CPU's mirror, scene/lighting_breakdown). The light loop's bound is a
@@ -102,6 +107,8 @@ layout(constant_id = 16) const bool GENERIC_KEY = false;
 // A point draw (the pipeline's topology): GL 2.1 section 3.3.1's aliased points as llvmpipe rasterises them
 // (below, glPoint).
 layout(constant_id = 18) const bool POINTS = false;
+// A point draw under GL_POINT_SMOOTH (below, glSmoothPoint; the fragment stage's smoothPoint).
+layout(constant_id = 22) const bool SMOOTH_POINTS = false;
 
 // The size of the window the viewport maps to, in pixels (the renderer pushes it per frame).
 layout(push_constant) uniform Raster { vec2 viewport; } raster;
@@ -224,18 +231,42 @@ void lightFace(int face, float side, vec3 n, vec3 eyePos, vec3 eyeHat,
 // nearest pixel corner. lavapipe draws a point as a square around its exact position (quad rasterisation), so
 // this moves the position to the centre of GL's square; the square's edges then lie half-way between pixel
 // centres and cover exactly GL's pixels. Branch-free on `d` (see DrawBlock).
-void glPoint(int width) {
-    gl_PointSize = float(width);
-    // GL 2.1 section 2.17: a point is clipped by its vertex alone, where lavapipe clips a wide point by its square
-    // (drawing the part of a point whose centre lies off the viewport, and points behind the eye). A vertex
-    // outside the view volume (Mesa's draw_cliptest: w - x < 0 or x + w < 0, the same for y and for z, which
-    // depth clip control keeps in GL's [-w, w]) goes 50 viewports away instead: nothing drawn, as GL draws
-    // nothing (measured: xscreensaver cubicgrid's 2.5-pixel points at the edges and behind the eye).
+// GL 2.1 section 2.17: a point is clipped by its vertex alone, where lavapipe clips a wide point by its square
+// (drawing the part of a point whose centre lies off the viewport, and points behind the eye). A vertex
+// outside the view volume (Mesa's draw_cliptest: w - x < 0 or x + w < 0, the same for y and for z, which
+// depth clip control keeps in GL's [-w, w]) goes 50 viewports away instead: nothing drawn, as GL draws
+// nothing (measured: xscreensaver cubicgrid's 2.5-pixel points at the edges and behind the eye).
+bool clipPoint() {
     const vec4 c = gl_Position;
     if (c.w - c.x < 0.0 || c.x + c.w < 0.0 || c.w - c.y < 0.0 || c.y + c.w < 0.0 || c.w - c.z < 0.0 || c.z + c.w < 0.0) {
         gl_Position = vec4(100.0, 100.0, 0.5, 1.0);
-        return;
+        return true;
     }
+    return false;
+}
+
+// GL_POINT_SMOOTH (GL 2.1 section 3.3.2) as llvmpipe draws it for GL: its draw module's aapoint stage turns the
+// point into a square 2r wide around the point's exact position (r = d.smoothPoint.x), and the fragment stage
+// keeps the pixels whose centres lie in the circle (fixed_function.frag smoothPoint). lavapipe's point of size
+// 2r is that square, with gl_PointCoord running 0 to 1 across it.
+void glSmoothPoint() {
+    if (clipPoint()) return;
+    // The point's window position as the draw module computes it (draw_llvm.c generate_viewport: 1 / w kept as
+    // the position's w, x times it, then a fused multiply-add with the viewport's scale and translation;
+    // mesa_fma), in GL's rows from the top (the y-down window Mesa rasterises a GL window in). The fragment
+    // stage rebuilds the two triangles from it.
+    const float invW = 1.0 / gl_Position.w;
+    const vec2 halfSize = 0.5 * raster.viewport;
+    precise float x = gl_Position.x * invW, y = gl_Position.y * invW;
+    pointWindow = vec4(mesa_fma(x, halfSize.x, halfSize.x), mesa_fma(y, -halfSize.y, halfSize.y), invW, 0.0);
+    // lavapipe's point: a square one pixel wider on each side than the aapoint square, every fragment of
+    // which the fragment stage decides.
+    gl_PointSize = 2.0 * d.smoothPoint.x + 2.0;
+}
+
+void glPoint(int width) {
+    gl_PointSize = float(width);
+    if (clipPoint()) return;
     const float invW = 1.0 / gl_Position.w;
     // The viewport transform (y flipped: the negative viewport height, engine/vk/renderer.cpp).
     const vec2 halfSize = 0.5 * raster.viewport;
@@ -304,7 +335,8 @@ void main() {
         gl_ClipDistance[i] = i < clipCount ? dist : 1.0;
     }
 #endif
-    if (POINTS) glPoint(d.flags.w);
+    if (SMOOTH_POINTS) glSmoothPoint();
+    else if (POINTS) glPoint(d.flags.w);
     if (ALPHA_TEST) alphaRef = d.params.w;
     const bool lit = has(f, LAMPA_LIGHTING);
     const int genS = TEXTURED ? texGenMode(f, LAMPA_TEXGEN_S_SHIFT) : 0;

@@ -143,7 +143,7 @@ TEST(GlGroups, EnableRefusalsNameTheCapability) {
     EXPECT_EQ(t.refusal("glEnable", {u(GL_TEXTURE_GEN_Q)}), "t.trace: call 2 glEnable: GL_TEXTURE_GEN_Q: not supported");
     EXPECT_EQ(t.refusal("glEnable", {u(0x1234)}), "t.trace: call 3 glEnable: 0x1234: not supported");
     EXPECT_EQ(t.refusal("glDisable", {u(GL_POLYGON_STIPPLE)}), "");  // off already: nothing changes
-    EXPECT_EQ(t.refusal("glEnable", {u(GL_POINT_SMOOTH)}), "");  // refused at a point draw only
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_POINT_SMOOTH)}), "");  // drawn (refused only for polygons drawn as points)
     EXPECT_TRUE(t.m.state().point.smooth);
 }
 

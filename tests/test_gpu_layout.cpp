@@ -37,7 +37,8 @@ TEST(GpuLayout, DrawIsStd140) {
     EXPECT_EQ(offsetof(GpuDraw, texGenPlanes), 368u + LAMPA_MAX_LIGHTS * 128u + 96u);
     EXPECT_EQ(offsetof(GpuDraw, texEnvColor), 368u + LAMPA_MAX_LIGHTS * 128u + 128u);
     EXPECT_EQ(offsetof(GpuDraw, clipPlanes), 368u + LAMPA_MAX_LIGHTS * 128u + 144u);
-    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 240u);
+    EXPECT_EQ(offsetof(GpuDraw, smoothPoint), 368u + LAMPA_MAX_LIGHTS * 128u + 240u);
+    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 256u);
 }
 
 }  // namespace lampa::gpu

@@ -32,7 +32,7 @@ protected:
             .call("glEnd");
     }
     static SyntheticTrace& swap(SyntheticTrace& t) { return t.call("glXSwapBuffers", {0ull, 0ull}); }
-    // Frame 0 clean (one triangle); frame 1 turns polygon stipple on twice (two glEnable calls) and draws antialiased points from a list.
+    // Frame 0 clean (one triangle); frame 1 turns polygon stipple on twice (two glEnable calls) and draws a triangle as antialiased points from a list.
     SyntheticTrace program() {
         SyntheticTrace t;
         t.start();
@@ -42,8 +42,10 @@ protected:
         stippleCall_ = t.next() - 1;
         triangle(t).call("glDisable", {uint64_t(GL_POLYGON_STIPPLE)}).call("glEnable", {uint64_t(GL_POLYGON_STIPPLE)});
         t.call("glNewList", {1ull, uint64_t(GL_COMPILE_AND_EXECUTE)}).call("glEnable", {uint64_t(GL_POINT_SMOOTH)});
-        linesCall_ = t.next() + 4;  // the glEnd: a point draw with GL_POINT_SMOOTH on is refused there
-        triangle(t, GL_POINTS).call("glDisable", {uint64_t(GL_POINT_SMOOTH)}).call("glEndList").call("glCallList", {1ull});
+        t.call("glPolygonMode", {uint64_t(GL_FRONT_AND_BACK), uint64_t(GL_POINT)});
+        linesCall_ = t.next() + 4;  // the glEnd: a triangle drawn as smooth points is refused there
+        triangle(t).call("glPolygonMode", {uint64_t(GL_FRONT_AND_BACK), uint64_t(GL_FILL)});
+        t.call("glDisable", {uint64_t(GL_POINT_SMOOTH)}).call("glEndList").call("glCallList", {1ull});
         listCall_ = t.next() - 1;
         triangle(t);  // drawn: the glEnd of the list's skipped glBegin does not take this one's glEnd
         swap(t);
@@ -65,10 +67,10 @@ TEST_F(TraceCoverage, GroupsEachFramesRefusalsByFunctionAndReason) {
     EXPECT_EQ(r[0].reason, "GL_POLYGON_STIPPLE: not supported");
     EXPECT_EQ(r[0].count, 2u);
     EXPECT_EQ(r[0].firstCall, stippleCall_);
-    // The glEnd of the antialiased points, met while the list is compiled and executed and again when it is
+    // The glEnd of the triangle drawn as antialiased points, met while the list is compiled and executed and again when it is
     // called: the second counted at the glCallList that ran it.
     EXPECT_EQ(r[1].function, "glEnd");
-    EXPECT_EQ(r[1].reason, "GL_POINT_SMOOTH: not supported");
+    EXPECT_EQ(r[1].reason, "drawing with glPolygonMode GL_POINT and GL_POINT_SMOOTH: not supported");
     EXPECT_EQ(r[1].firstCall, linesCall_);
     EXPECT_EQ(r[1].count, 2u);
     // The blended triangle (drawn opaque: its glEnable was skipped) and the last one.
@@ -169,7 +171,7 @@ TEST_F(TraceCoverage, ImportTraceSaysWhatToTryNextAndGroupsWhatItSkipped) {
     EXPECT_EQ(skipped.status, 0) << skipped.output;
     EXPECT_NE(skipped.output.find("skipped, by kind: glEnable: GL_POLYGON_STIPPLE: not supported \u00d72, first at call " +
                                   std::to_string(stippleCall_)), std::string::npos) << skipped.output;
-    EXPECT_NE(skipped.output.find("skipped, by kind: glEnd: GL_POINT_SMOOTH: not supported \u00d72"), std::string::npos)
+    EXPECT_NE(skipped.output.find("skipped, by kind: glEnd: drawing with glPolygonMode GL_POINT and GL_POINT_SMOOTH: not supported \u00d72"), std::string::npos)
         << skipped.output;
 
     SyntheticTrace t;

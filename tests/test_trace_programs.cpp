@@ -548,19 +548,24 @@ TEST(TracePrograms, PointsEverySize) { LAMPA_REQUIRE_RETRACE(); expectExact("tra
 
 // GL_LINE_SMOOTH with blending: widths 0.5 (clamped to 1) to 4 at every angle, strips stippled and lit, a line
 // depth-tested through a quad: 0 pixels with lavapipe's smooth lines (llvmpipe's antialiased GL lines); with
-// Bresenham lines instead, 10,507 pixels off. Refused before.
-TEST(TracePrograms, SmoothLinesAreLlvmpipesAntialiasedLines) {
+// Bresenham lines instead, 10,507 pixels off. Then GL_POINT_SMOOTH, blended: sizes 0.5 to 12, opaque and
+// translucent, lit, in perspective: 0 pixels with the aapoint stage rebuilt (fixed_function.frag smoothPoint).
+// Without "smooth" (lines and points aliased) the frame is far off the program's. Refused before.
+TEST(TracePrograms, SmoothLinesAndPointsAreLlvmpipesAntialiasedOnes) {
     LAMPA_REQUIRE_RETRACE();
-    expectExact("trace_lines", "smooth", false, [](const fs::path&, const std::string& scene, const Image&) {
+    expectExact("trace_lines", "smooth", false, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
         nlohmann::json doc;
         std::ifstream(scene) >> doc;
-        size_t smooth = 0;
+        size_t lines = 0, points = 0;
         for (const nlohmann::json& node : doc["nodes"]) {
             if (!node.contains("extensions") || !node["extensions"].contains("LAMPA_fixed_function")) continue;
             const nlohmann::json& block = node["extensions"]["LAMPA_fixed_function"];
-            if (block.contains("line")) smooth += block["line"].value("smooth", false);
+            if (block.contains("line")) lines += block["line"].value("smooth", false);
+            if (block.contains("point")) points += block["point"].value("smooth", false);
         }
-        EXPECT_GE(smooth, 8u) << scene;
+        EXPECT_GE(lines, 8u) << scene;
+        EXPECT_GE(points, 10u) << scene;
+        expectWithoutKeyDiffers(dir, scene, snapshot, "smooth", lines + points, 1000);
     });
 }
 

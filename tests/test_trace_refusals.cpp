@@ -761,10 +761,12 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     t.start().call("glPushAttrib", {0x2000ull}).call("glDisable", {0x0B71ull}).call("glPopAttrib");  // depth test back on
     const uint64_t fogCoord = t.next();
     t.call("glFogCoordf", {0.5});
-    t.call("glEnable", {0x0B10ull});  // GL_POINT_SMOOTH: antialiased points are refused at their draw
-    t.call("glBegin", {0ull}).call("glVertex3f", {0.0, 0.0, 0.0}).call("glVertex3f", {1.0, 1.0, 0.0});
+    t.call("glEnable", {0x0B10ull});  // GL_POINT_SMOOTH: polygons drawn as antialiased points are refused at their draw
+    t.call("glPolygonMode", {0x0408ull, 0x1B00ull});  // GL_FRONT_AND_BACK, GL_POINT
+    t.call("glBegin", {kTriangles}).call("glVertex3f", {0.0, 0.0, 0.0}).call("glVertex3f", {1.0, 1.0, 0.0});
+    t.call("glVertex3f", {0.0, 1.0, 0.0});
     const uint64_t linesEnd = t.next();
-    t.call("glEnd").call("glDisable", {0x0B10ull}).call("glBegin", {kTriangles});
+    t.call("glEnd").call("glPolygonMode", {0x0408ull, 0x1B02ull}).call("glDisable", {0x0B10ull}).call("glBegin", {kTriangles});
     for (double x : {-1.0, 1.0, 0.0}) t.call("glVertex3f", {x, x == 0.0 ? 1.0 : -1.0, 0.0});
     t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(t, "call " + std::to_string(fogCoord) + " glFogCoordf: not supported");
@@ -772,7 +774,7 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --skip-unsupported");
     ASSERT_EQ(r.status, 0) << r.output;
     const std::string fogCoordLine = "call " + std::to_string(fogCoord) + " glFogCoordf: not supported";
-    const std::string linesLine = "call " + std::to_string(linesEnd) + " glEnd: GL_POINT_SMOOTH: not supported";
+    const std::string linesLine = "call " + std::to_string(linesEnd) + " glEnd: drawing with glPolygonMode GL_POINT and GL_POINT_SMOOTH: not supported";
     for (const std::string& l : {fogCoordLine, linesLine})
         EXPECT_NE(r.output.find("skipped: " + l + "\n"), std::string::npos) << l << "\n" << r.output;
     EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;

@@ -15,7 +15,7 @@ bool& texGenSwitch(GlGroups& g) { return g.texGen.coord[I].enabled; }
 
 // In GL value order; no two entries share a value (test GlGroups.CapabilitiesAreDistinctAndNamed).
 constexpr Capability kCapabilities[] = {
-    {0x0B10, "POINT_SMOOTH", Use::NoEffect, [](GlGroups& g) -> bool& { return g.point.smooth; }},
+    {0x0B10, "POINT_SMOOTH", Use::Drawn, [](GlGroups& g) -> bool& { return g.point.smooth; }},
     {0x0B20, "LINE_SMOOTH", Use::Drawn, [](GlGroups& g) -> bool& { return g.line.smooth; }},
     {0x0B24, "LINE_STIPPLE", Use::Drawn, [](GlGroups& g) -> bool& { return g.line.stipple; }},
     {0x0B41, "POLYGON_SMOOTH", Use::Refused, [](GlGroups& g) -> bool& { return g.polygon.smooth; }},

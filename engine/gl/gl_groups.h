@@ -152,10 +152,8 @@ struct LineGroup : LineState {
     bool operator==(const LineGroup&) const = default;
 };
 
-// GL_POINT_BIT (table 6.14): the per-draw part (gl_state.h PointState) and the smoothing switch.
+// GL_POINT_BIT (table 6.14): the per-draw part, all of it (gl_state.h PointState).
 struct PointGroup : PointState {
-    bool smooth = false;  // GL_POINT_SMOOTH
-
     bool operator==(const PointGroup&) const = default;
 };
 
@@ -199,8 +197,7 @@ struct GlGroups {
 // capability names: glName and the importer's messages read it), the switch it sets, and how lampa treats it:
 //   Drawn     lampa reproduces the state the switch turns on;
 //   NoEffect  the switch changes no pixel of what lampa draws (llvmpipe does not dither; the traced visuals
-//             have no multisample buffers; GL_LINE_SMOOTH and GL_POINT_SMOOTH act only on lines and points,
-//             and a line or point draw with one on is refused at the draw);
+//             have no multisample buffers);
 //   Refused   turning it on is refused ("GL_BLEND: not supported"), so it is off at every draw lampa makes.
 struct Capability {
     enum class Use : uint8_t { Drawn, NoEffect, Refused };

@@ -133,10 +133,12 @@ struct LineState {
     bool operator==(const LineState&) const = default;
 };
 
-// The rasterisation of points (GL 2.1 section 3.3): glPointSize (positive). GL's initial value; gl_groups.h
-// PointGroup adds GL_POINT_SMOOTH.
+// The rasterisation of points (GL 2.1 section 3.3): glPointSize (positive); GL_POINT_SMOOTH (section 3.3.2,
+// antialiased points: the pixels whose centres lie in the point's circle, the alpha as llvmpipe's draw module
+// computes it, shaders/fixed_function.frag smoothPoint). GL's initial values.
 struct PointState {
     float size = 1;
+    bool smooth = false;  // GL_POINT_SMOOTH
 
     bool operator==(const PointState&) const = default;
 };

@@ -965,9 +965,6 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if (viewport.x != 0 || viewport.y != 0 || viewport.z < 1 || viewport.w < 1)
         fail(call, "a viewport not at (0, 0): not supported");
     const bool linesOrPoints = isLineOrPoint(mode);
-    // Antialiased points (coverage as alpha) are not drawn yet: Vulkan has no smooth points (lines: lavapipe's
-    // smooth mode is llvmpipe's GL_LINE_SMOOTH, docs/trace-import.md "Lines and points").
-    if (mode == PrimitiveMode::Points && state_.point.smooth) fail(call, "GL_POINT_SMOOTH: not supported");
     const PolygonMode polygonMode = linesOrPoints ? PolygonMode::Fill : drawnPolygonMode(call, mode);
 
     // The state of this draw (lights as glLight stored them, switches, light model); the exporter writes the

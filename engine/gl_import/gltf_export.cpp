@@ -235,7 +235,11 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
         if (a.line.smooth) l["smooth"] = true;
         b["line"] = l;
     }
-    if (a.point != s.point) b["point"] = {{"size", a.point.size}};  // 1.2: glPointSize
+    if (a.point != s.point) {  // 1.2: a point draw's glPointSize, GL_POINT_SMOOTH
+        json p = {{"size", a.point.size}};
+        if (a.point.smooth) p["smooth"] = true;
+        b["point"] = p;
+    }
     if (a.scissor != s.scissor) b["scissor"] = scissorJson(a.scissor);
     if (a.polygonOffset != s.polygonOffset) b["polygonOffset"] = polygonOffsetJson(a.polygonOffset);
     if (a.stencil != s.stencil) b["stencil"] = stencilJson(a.stencil);

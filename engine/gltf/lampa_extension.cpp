@@ -218,10 +218,12 @@ LineState parseLine(const Ctx& c, const std::string& w, const json& v) {
     return l;
 }
 
-// LAMPA_fixed_function 1.2 "point": glPointSize(size) (positive; clamped by the renderers as GL does).
+// LAMPA_fixed_function 1.2 "point": glPointSize(size) (positive; clamped by the renderers as GL does);
+// "smooth": glEnable(GL_POINT_SMOOTH).
 PointState parsePoint(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"size"});
+    c.fields(w, v, {"size", "smooth"});
     PointState p;
+    if (v.contains("smooth")) p.smooth = c.boolean(v["smooth"], w + ".smooth");  // GL_POINT_SMOOTH
     if (v.contains("size")) {
         p.size = c.number(v["size"], w + ".size");
         if (!(p.size > 0)) c.fail(w + ".size", "must be positive (glPointSize)");

@@ -102,6 +102,15 @@ void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, co
     // (fixed_function.vert glPoint).
     const int fixedSize = int(std::lrint(double(draw.point.size) * 256.0));
     out.flags.w = std::max(1, (fixedSize + 127) >> 8);
+    if (draw.point.smooth) {
+        // GL_POINT_SMOOTH as llvmpipe's draw module draws it (draw_pipe_aapoint.c aapoint_first_point, in its
+        // float steps): the radius is half the size, 1 for sizes up to 2; k, where the coverage starts to fall,
+        // is (1 - 1/r)^2 of the squared distance, computed 1 - 2/r + 1/r^2.
+        const float radius = draw.point.size <= 2.0f ? 1.0f : 0.5f * draw.point.size;
+        float k = 1.0f / radius;
+        k = 1.0f - 2.0f * k + k * k;
+        out.smoothPoint = glm::vec4(radius, k, 0, 0);
+    }
 
     for (int i = 0; i < key.lightCount; ++i) {
         if (key.light[size_t(i)] == 0) continue;  // disabled

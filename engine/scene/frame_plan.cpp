@@ -52,6 +52,7 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
                                          lines ? rd.line : LineState{}, d.clear, rd.scissor, rd.polygonOffset, rd.stencil, rd.depthRange, rd.logicOp, rd.polygonMode,
                                          rd.fog.enabled ? std::optional<FogMode>(rd.fog.mode) : std::nullopt});
         PlannedDraw& planned = plan.draws.back();
+        planned.smoothPoints = rd.topology == Topology::Points && rd.point.smooth;  // POINTS primitives only
         if (rd.texture >= 0 && rd.texEnv.mode != TexEnvMode::Modulate) {
             const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
             planned.texEnv = rd.texEnv.mode;

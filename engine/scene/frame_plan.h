@@ -47,6 +47,8 @@ struct PlannedDraw {
     // texels as stored, a missing component being 1).
     TexEnvMode texEnv = TexEnvMode::Modulate;
     uint8_t texFormat = 3;
+    // A point draw under GL_POINT_SMOOTH (the pipeline's antialiased points; the radius is in the constants).
+    bool smoothPoints = false;
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

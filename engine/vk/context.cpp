@@ -219,6 +219,9 @@ void Context::createDevice(const ContextCreateInfo& ci) {
         fillModeNonSolid_ = supported.fillModeNonSolid;
         core.shaderClipDistance = supported.shaderClipDistance;  // user clip planes (fixed_function.vert)
         core.samplerAnisotropy = supported.samplerAnisotropy;    // GL_TEXTURE_MAX_ANISOTROPY_EXT (textures.cpp)
+        // llvmpipe's fused multiply-adds (shaders/mesa_fma.glsl: in double), which every fragment stage holds.
+        if (!supported.shaderFloat64) throw DeviceError(info_.deviceName + " has no shaderFloat64 (shaders/mesa_fma.glsl)");
+        core.shaderFloat64 = VK_TRUE;
     }
     if (ci.pipelineStatistics) {  // only lampa bench asks: counting vertex-shader invocations
         VkPhysicalDeviceFeatures supported{};

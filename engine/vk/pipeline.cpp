@@ -195,9 +195,10 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // stage: a point draw (GL's aliased point rules, fixed_function.vert glPoint); id 19 (uint), fragment stage:
     // GL_FOG's function, 0 none, 1 LINEAR, 2 EXP, 3 EXP2 (fixed_function.frag); id 20 (uint), fragment stage:
     // glTexEnv's mode, TexEnvMode's order (0 MODULATE, 1 DECAL, 2 BLEND, 3 REPLACE, 4 ADD); id 21 (uint): the
-    // texture's components, bit 0 colour, bit 1 alpha.
+    // texture's components, bit 0 colour, bit 1 alpha; id 22 (VkBool32), both stages: GL_POINT_SMOOTH's points
+    // (fixed_function.vert glSmoothPoint, fixed_function.frag smoothPoint).
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kFirstId = 4, kSpecCount = 10 + kMaxLights;
+    constexpr uint32_t kFirstId = 4, kSpecCount = 11 + kMaxLights;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
                                  uint32_t(key.vertex.lightCount)};
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
@@ -208,6 +209,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     spec[7 + kMaxLights] = key.fog ? 1u + uint32_t(*key.fog) : 0u;  // FogMode: Linear, Exp, Exp2
     spec[8 + kMaxLights] = uint32_t(key.texEnv);
     spec[9 + kMaxLights] = key.texFormat;
+    spec[10 + kMaxLights] = key.smoothPoints && key.topology == Topology::Points ? VK_TRUE : VK_FALSE;
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};

@@ -48,6 +48,7 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d) {
     k.fog = d.fog;
     k.texEnv = d.texEnv;
     k.texFormat = d.texFormat;
+    k.smoothPoints = d.smoothPoints;
     return k;
 }
 

@@ -90,11 +90,12 @@ LAMPA_STRUCT(GpuDraw) {
     vec4 texGenPlanes[2];      // STATE_TEXGEN of s and t: the object or eye plane their mode uses
     vec4 texEnvColor;          // GL_TEXTURE_ENV_COLOR (GL_BLEND's Cc), read by the fragment stage
     vec4 clipPlanes[6];        // the user clip planes in clip space (Mesa's _ClipUserPlane), GpuDraw.flags order
+    vec4 smoothPoint;          // GL_POINT_SMOOTH: x the radius r, y draw_pipe_aapoint.c's k = (1 - 1/r)^2
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 8 * 16);
-static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 2 * 16 + 16 + 6 * 16);
+static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 2 * 16 + 16 + 6 * 16 + 16);
 }  // namespace lampa::gpu
 #endif
 

@@ -201,7 +201,7 @@ static void drawPoints(int frame) {
 
 /* `trace_lines smooth`: GL_LINE_SMOOTH with source-alpha blending (GL 2.1 section 3.4.2: coverage as alpha),
  * every angle at widths 0.5, 1, 1.5, 2.5 and 4 over two backdrops, smooth strips, stippled and lit, and a
- * smooth line depth-tested against a quad. */
+ * smooth line depth-tested against a quad; then GL_POINT_SMOOTH's points, blended (section 3.3.2). */
 static void drawSmooth(int frame) {
     trace_frame_start();
     glColor3f(0.3f, 0.3f, 0.5f);
@@ -245,8 +245,53 @@ static void drawSmooth(int frame) {
     glVertex3f(90, 205, 0); glVertex3f(160, 230, 2);  /* through the quad */
     glEnd();
     glLineWidth(1);
-    glDisable(GL_BLEND);
     glDisable(GL_LINE_SMOOTH);
+    /* GL_POINT_SMOOTH (section 3.3.2): sizes 0.5 to 12 at fractional positions, opaque and translucent (llvmpipe
+     * raises the alpha of the inner circle: docs/trace-import.md "Lines and points"), lit, and in perspective. */
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_POINT_SMOOTH);
+    static const float sizes[8] = {0.5f, 1.0f, 2.0f, 2.5f, 3.0f, 4.5f, 7.3f, 12.0f};
+    for (int s = 0; s < 8; ++s) {
+        glPointSize(sizes[s]);
+        glBegin(GL_POINTS);
+        for (int k = 0; k < 6; ++k) {
+            glColor4f(1.0f, 0.15f * (float)k, 0.12f * (float)s, k < 3 ? 1.0f : 0.6f);
+            glVertex2f(14.0f + 38.0f * (float)s + 0.37f * (float)k + 0.013f * (float)frame,
+                       96.0f + 14.0f * (float)k + 0.29f * (float)s);
+        }
+        glEnd();
+    }
+    glEnable(GL_LIGHTING);
+    glPointSize(5.0f);
+    glBegin(GL_POINTS);
+    for (int k = 0; k < 10; ++k) {
+        glNormal3f(cosf((float)k), sinf((float)k), 0.4f);
+        glVertex2f(20.0f + 18.0f * (float)k + 0.3f, 14.1f + 0.55f * (float)k);
+    }
+    glEnd();
+    glDisable(GL_LIGHTING);
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 50.0);
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glLoadIdentity();
+    glPointSize(6.5f);
+    glBegin(GL_POINTS);
+    for (int k = 0; k < 8; ++k) {
+        glColor4f(0.2f, 1.0f, 0.5f, 0.7f);
+        glVertex3f(-0.8f + 0.21f * (float)k, -0.5f + 0.03f * (float)k, -2.0f - 0.7f * (float)k);
+    }
+    glEnd();
+    glPopMatrix();
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+    glPointSize(1.0f);
+    glDisable(GL_POINT_SMOOTH);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
 }
 
 static void draw(int frame, int argc, char** argv) {

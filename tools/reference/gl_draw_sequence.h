@@ -196,9 +196,13 @@ void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
             gl.LineStipple(GLint(l.stippleFactor), GLushort(l.stipplePattern));
         last.line = {l.width, l.stipple, l.stipple ? l.stippleFactor : last.line.stippleFactor,
                      l.stipple ? l.stipplePattern : last.line.stipplePattern, l.smooth};
-    } else if ((r.topology == Topology::Points || r.polygonMode == PolygonMode::Point) && r.point.size != last.point.size) {
-        gl.PointSize(r.point.size);
-        last.point = r.point;
+    } else if (r.topology == Topology::Points || r.polygonMode == PolygonMode::Point) {
+        if (r.point.size != last.point.size) gl.PointSize(r.point.size);
+        // GL_POINT_SMOOTH (section 3.3.2) for point primitives only: polygons drawn as points stay aliased in
+        // both renderers (LAMPA_fixed_function.md "point").
+        const bool smooth = r.topology == Topology::Points && r.point.smooth;
+        if (smooth != last.point.smooth) setEnabled(gl, GL_POINT_SMOOTH, smooth);
+        last.point = {r.point.size, smooth};
     }
 }
 
@@ -504,6 +508,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (fragment.point.size != 1) gl.PointSize(1);
     // The 1.2 state back to GL's defaults where a draw changed it (the context draws further frames).
     if (fragment.line.smooth) gl.Disable(GL_LINE_SMOOTH);
+    if (fragment.point.smooth) gl.Disable(GL_POINT_SMOOTH);
     setScissor(gl, ScissorState{}, fragment);
     setStencil(gl, StencilState{}, fragment);
     if (fragment.polygonOffset.fill) gl.Disable(GL_POLYGON_OFFSET_FILL);

@@ -202,7 +202,7 @@ void fragmentSection(Scene& s, DrawItem& d, const ResolvedDraw& rd) {
     if (rd.logicOp.enabled) ImGui::Text("logic op %s (blending off)", toString(rd.logicOp.op));
     if (rd.topology == Topology::Lines || rd.topology == Topology::LineStrip || rd.polygonMode == PolygonMode::Line)
         ImGui::Text("line width %g%s%s", rd.line.width, rd.line.stipple ? ", stippled" : "", rd.line.smooth ? ", smooth" : "");
-    if (rd.topology == Topology::Points || rd.polygonMode == PolygonMode::Point) ImGui::Text("point size %g", rd.point.size);
+    if (rd.topology == Topology::Points || rd.polygonMode == PolygonMode::Point) ImGui::Text("point size %g%s", rd.point.size, rd.point.smooth && rd.topology == Topology::Points ? ", smooth" : "");
     if (rd.polygonMode != PolygonMode::Fill) ImGui::Text("polygon mode %s", toString(rd.polygonMode));
     if (rd.fog.enabled)
         ImGui::Text("fog %s%s", toString(rd.fog.mode),
