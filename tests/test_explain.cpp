@@ -258,13 +258,14 @@ TEST(Explain, WrittenValueIsTheRenderedPixelOnEveryDemoScene) {
     // render --views does): the scenes share the devices and the pipelines, not their start-up.
     vk::HeadlessRenderer render(vk::ContextOptions{.validation = true});
     const vk::Context ctx(vk::ContextCreateInfo{.validation = true});
+    vk::FixedFunctionPipeline pipelines(ctx);  // the explain side's renderers share one pipeline set too
     for (const std::string& path : demoScenes()) {
         SCOPED_TRACE(path);
         job::Job job = sizedJob(path, w, h);
         render.setScene(job.scene);
         const Image rendered = render.render(job.view, job.frame);
-        vk::Renderer renderer(ctx, job.scene);
-        explain::PixelExplainer ex(ctx, job.scene);
+        vk::Renderer renderer(ctx, pipelines, job.scene);
+        explain::PixelExplainer ex(ctx, pipelines, job.scene);
         // Random pixels, and the pixel under the middle triangle of each of (up to 8) draws, so that every
         // material of a demo is explained, not only those the random pixels hit.
         std::vector<glm::ivec2> picks;

@@ -63,6 +63,8 @@ void subPlan(FramePlan& out, const FramePlan& full, size_t first, size_t last) {
 struct PixelExplainer::Impl {
     const vk::Context& ctx;
     const Scene& scene;
+    std::unique_ptr<vk::FixedFunctionPipeline> ownPipelines;  // unless the caller shares theirs
+    vk::FixedFunctionPipeline& pipelines;
     IdScene ids;
     vk::Renderer idRenderer;
     vk::Offscreen bytes, floats;  // one target format each, so neither reallocates between passes
@@ -121,8 +123,10 @@ struct PixelExplainer::Impl {
         }
     }
 
-    Impl(const vk::Context& c, const Scene& s)
-        : ctx(c), scene(s), ids(makeIdScene(s)), idRenderer(c, ids.scene), bytes(c), floats(c) {}
+    Impl(const vk::Context& c, vk::FixedFunctionPipeline* shared, const Scene& s)
+        : ctx(c), scene(s), ownPipelines(shared ? nullptr : std::make_unique<vk::FixedFunctionPipeline>(c)),
+          pipelines(shared ? *shared : *ownPipelines), ids(makeIdScene(s)), idRenderer(c, pipelines, ids.scene), bytes(c),
+          floats(c) {}
 
     // Builds (once per triangle) and re-syncs the capture scene `slot`, draws it, reads the pixel.
     std::optional<glm::vec4> capture(size_t slot, TriangleRef t, const ViewSetup& view, const FrameSettings& frame,
@@ -130,7 +134,7 @@ struct PixelExplainer::Impl {
         const CaptureKind kind = slot == 3 ? CaptureKind::Texel : CaptureKind::Vertex;
         if (!captureScenes[slot]) {
             captureScenes[slot] = std::make_unique<Scene>(makeCaptureScene(scene, t, kind, int(slot)));
-            captureRenderers[slot] = std::make_unique<vk::Renderer>(ctx, *captureScenes[slot]);
+            captureRenderers[slot] = std::make_unique<vk::Renderer>(ctx, pipelines, *captureScenes[slot]);
         } else {
             syncCaptureScene(*captureScenes[slot], scene, t, kind);
         }
@@ -143,7 +147,10 @@ struct PixelExplainer::Impl {
 };
 
 PixelExplainer::PixelExplainer(const vk::Context& ctx, const Scene& scene)
-    : impl_(std::make_unique<Impl>(ctx, scene)) {}
+    : impl_(std::make_unique<Impl>(ctx, nullptr, scene)) {}
+
+PixelExplainer::PixelExplainer(const vk::Context& ctx, vk::FixedFunctionPipeline& pipelines, const Scene& scene)
+    : impl_(std::make_unique<Impl>(ctx, &pipelines, scene)) {}
 
 PixelExplainer::~PixelExplainer() = default;
 

@@ -118,6 +118,9 @@ struct PixelExplanation {
 class PixelExplainer {
 public:
     PixelExplainer(const vk::Context& ctx, const Scene& scene);
+    // The same with its renderers' pipelines taken from `pipelines` (shared with the caller's renderers and
+    // other explainers on the context: each pipeline is compiled once); `pipelines` must outlive it.
+    PixelExplainer(const vk::Context& ctx, vk::FixedFunctionPipeline& pipelines, const Scene& scene);
     ~PixelExplainer();
     PixelExplainer(const PixelExplainer&) = delete;
     PixelExplainer& operator=(const PixelExplainer&) = delete;
