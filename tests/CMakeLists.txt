@@ -5,7 +5,9 @@ include(GoogleTest)
 file(GLOB LAMPA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(lampa_tests ${LAMPA_TEST_SOURCES})
 target_include_directories(lampa_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools)
-target_link_libraries(lampa_tests PRIVATE lampa_viewer lampa_explain lampa_vk lampa_reference lampa_compare GTest::gtest_main)
+# test_mesa_math.cpp calls GL itself, so the test binary links libOSMesa (lampa opens it at run time).
+target_link_libraries(lampa_tests PRIVATE lampa_viewer lampa_explain lampa_vk lampa_reference lampa_compare PkgConfig::OSMESA
+                      GTest::gtest_main)
 target_compile_definitions(lampa_tests PRIVATE
   LAMPA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LAMPA_BINARY="$<TARGET_FILE:lampa>"

@@ -2,7 +2,10 @@
 file(GLOB LAMPA_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
 add_library(lampa_reference STATIC ${LAMPA_REFERENCE_SOURCES})
 target_include_directories(lampa_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lampa_reference PUBLIC lampa_core PkgConfig::OSMESA PkgConfig::EGL)
+# libOSMesa is opened at run time (reference/osmesa_library.h: linking it costs every process LLVM's start-up);
+# only its header is used here.
+target_include_directories(lampa_reference PUBLIC ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(lampa_reference PUBLIC lampa_core PkgConfig::EGL ${CMAKE_DL_LIBS})
 
 # lampa export-gl (tools/export_gl): a scene as a C program making the reference's GL calls (as text; no GL).
 file(GLOB LAMPA_EXPORT_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export_gl/*.cpp)

@@ -1,17 +1,16 @@
 // OSMesa backend: a compatibility-profile 4.5 context (4.5 for glClipControl) drawing into a client
 // buffer of RGBA unsigned bytes or RGBA floats.
-#include <GL/osmesa.h>
-
 #include <cstdint>
 #include <vector>
 
 #include "io/error.h"
 #include "reference/gl_context.h"
+#include "reference/osmesa_library.h"
 
 namespace lampa::reference {
 namespace {
 
-void* osmesaProc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+void* osmesaProc(const char* name) { return reinterpret_cast<void*>(osMesa().getProcAddress(name)); }
 
 class OsMesaContext final : public GlContext {
 public:
@@ -22,14 +21,14 @@ public:
             bindTarget(1, 1, TargetFormat::Rgba8, false);
             api_.load(osmesaProc, "osmesa");
         } catch (...) {
-            OSMesaDestroyContext(contexts_[0]);
+            osMesa().destroyContext(contexts_[0]);
             throw;
         }
     }
     ~OsMesaContext() override {
-        OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+        osMesa().makeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
         for (OSMesaContext c : contexts_)
-            if (c) OSMesaDestroyContext(c);
+            if (c) osMesa().destroyContext(c);
     }
 
     void bindTarget(int width, int height, TargetFormat format, bool stencil) override {
@@ -43,14 +42,14 @@ public:
         // The stencil one made on first use (OSMesa's depth and stencil bits are the context's).
         if (!contexts_[stencil]) contexts_[stencil] = create(8);
         const OSMesaContext context = contexts_[stencil];
-        if (OSMesaGetCurrentContext() == context && bound_ == Binding{buffer_.data(), type, width, height}) return;
+        if (osMesa().getCurrentContext() == context && bound_ == Binding{buffer_.data(), type, width, height}) return;
         // operator new aligns the buffer for floats as well.
-        if (!OSMesaMakeCurrent(context, buffer_.data(), type, width, height))
+        if (!osMesa().makeCurrent(context, buffer_.data(), type, width, height))
             throw DeviceError("osmesa: OSMesaMakeCurrent failed for a " + std::to_string(width) + "x" +
                               std::to_string(height) + (type == GL_FLOAT ? " GL_FLOAT" : " GL_UNSIGNED_BYTE") +
                               " buffer");
         // Row 0 of the client buffer is the bottom row, as glReadPixels reports it (OSMesa's default).
-        OSMesaPixelStore(OSMESA_Y_UP, 1);
+        osMesa().pixelStore(OSMESA_Y_UP, 1);
         bound_ = {buffer_.data(), type, width, height};
     }
     GlBackend backend() const override { return GlBackend::OSMesa; }
@@ -68,7 +67,7 @@ private:
         const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, stencilBits,
                                OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
                                OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
-        OSMesaContext c = OSMesaCreateContextAttribs(attribs, nullptr);
+        OSMesaContext c = osMesa().createContextAttribs(attribs, nullptr);
         if (!c) throw DeviceError("osmesa: cannot create a GL 4.5 compatibility-profile context (libosmesa6)");
         return c;
     }
