@@ -342,13 +342,15 @@ TEST(GlMachineFramebuffer, ChooserListsDecideDepthAndStencil) {
     EXPECT_FALSE(v->stencil);
     v = chosen("glXChooseVisual", {u(0), u(0), f(1.0)});  // not a list: both kept
     EXPECT_TRUE(v->depth && v->stencil);
-    // Alpha bits, from glXChooseVisual only (measured there): GLX_ALPHA_SIZE 0 or absent is none; the other
-    // choosers leave it unknown.
-    constexpr int64_t kAlpha = 11;
+    // Alpha bits: glXChooseVisual's GLX_ALPHA_SIZE 0 or absent is none (measured there); the other choosers
+    // take a size as a minimum, so a positive one has alpha bits and 0 or absent leaves it unknown.
+    constexpr int64_t kAlpha = 11, kEglAlpha = 0x3021;
     EXPECT_EQ(chosen("glXChooseVisual", {u(0), u(0), list({kRgba, kDepth, 16, 0})})->alpha, false);
     EXPECT_EQ(chosen("glXChooseVisual", {u(0), u(0), list({kRgba, kAlpha, 8, 0})})->alpha, true);
     EXPECT_EQ(chosen("glXChooseVisual", {u(0), u(0), trace::Value{}})->alpha, false);
-    EXPECT_FALSE(chosen("glXChooseFBConfig", {u(0), u(0), list({kAlpha, 8, 0}), u(0)})->alpha.has_value());
+    EXPECT_EQ(chosen("glXChooseFBConfig", {u(0), u(0), list({kAlpha, 8, 0}), u(0)})->alpha, true);
+    EXPECT_FALSE(chosen("glXChooseFBConfig", {u(0), u(0), list({kAlpha, 0, 0}), u(0)})->alpha.has_value());
+    EXPECT_EQ(chosen("eglChooseConfig", {u(0), list({kEglAlpha, 8, kEglDepth, 8, kEglNone}), u(0), u(1), u(0)})->alpha, true);
     EXPECT_FALSE(chosen("eglChooseConfig", {u(0), list({kEglDepth, 8, kEglNone}), u(0), u(1), u(0)})->alpha.has_value());
     EXPECT_FALSE(chosen("glXCreateContext", {}));
 

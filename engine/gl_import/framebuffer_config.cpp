@@ -9,18 +9,18 @@ namespace {
 // GLX 1.4 (glx.h) and EGL 1.5 attribute names.
 constexpr int64_t kGlxUseGl = 1, kGlxRgba = 4, kGlxDoubleBuffer = 5, kGlxStereo = 6;
 constexpr int64_t kGlxAlphaSize = 11, kGlxDepthSize = 12, kGlxStencilSize = 13;
-constexpr int64_t kEglDepthSize = 0x3025, kEglStencilSize = 0x3026, kEglNone = 0x3038;
+constexpr int64_t kEglAlphaSize = 0x3021, kEglDepthSize = 0x3025, kEglStencilSize = 0x3026, kEglNone = 0x3038;
 
 struct Chooser {
     const char* name;
     size_t listArg;
-    int64_t depthSize, stencilSize, end;
+    int64_t alphaSize, depthSize, stencilSize, end;
     bool booleansWithoutValue;  // glXChooseVisual: GLX_USE_GL, GLX_RGBA, GLX_DOUBLEBUFFER, GLX_STEREO stand alone
 };
 constexpr Chooser kChoosers[] = {
-    {"glXChooseVisual", 2, kGlxDepthSize, kGlxStencilSize, 0, true},
-    {"glXChooseFBConfig", 2, kGlxDepthSize, kGlxStencilSize, 0, false},
-    {"eglChooseConfig", 1, kEglDepthSize, kEglStencilSize, kEglNone, false},
+    {"glXChooseVisual", 2, kGlxAlphaSize, kGlxDepthSize, kGlxStencilSize, 0, true},
+    {"glXChooseFBConfig", 2, kGlxAlphaSize, kGlxDepthSize, kGlxStencilSize, 0, false},
+    {"eglChooseConfig", 1, kEglAlphaSize, kEglDepthSize, kEglStencilSize, kEglNone, false},
 };
 
 }  // namespace
@@ -57,12 +57,16 @@ std::optional<FramebufferConfig> chosenConfig(const trace::Call& call) {
         const int64_t value = a[++i];
         if (name == chooser->depthSize) depth = value;
         if (name == chooser->stencilSize) stencil = value;
-        if (visual && name == kGlxAlphaSize) alpha = value;
+        if (name == chooser->alphaSize) alpha = value;
     }
     // GLX_DONT_CARE (-1 as a 32-bit int) and other negative sizes select nothing: taken as a buffer.
     f.depth = depth != 0;
     f.stencil = stencil != 0;
+    // glXChooseVisual: 0 or absent is none (measured); glXChooseFBConfig and eglChooseConfig take the size as a
+    // minimum that every configuration they return meets (GLX 1.4 section 3.3.3, EGL 1.5 section 3.4.1), so a
+    // positive one has alpha bits and 0 says nothing (the sort ignores alpha then).
     if (visual) f.alpha = alpha != 0;
+    else if (alpha > 0) f.alpha = true;
     return f;
 }
 

@@ -14,9 +14,10 @@ namespace lampa::gl_import {
 struct FramebufferConfig {
     bool depth = true;    // a depth buffer
     bool stencil = true;  // a stencil buffer
-    // Whether the colour buffer has alpha bits (Mesa's alphaBits); unset: not known from the trace. Read from
-    // glXChooseVisual only, where it was measured (Mesa 22.3 under Xvfb: without GLX_ALPHA_SIZE, or 0, the
-    // visual is 24-bit with GL_ALPHA_BITS 0; glretrace's own window has alpha bits).
+    // Whether the colour buffer has alpha bits (Mesa's alphaBits); unset: not known from the trace. From
+    // glXChooseVisual (measured: Mesa 22.3 under Xvfb, without GLX_ALPHA_SIZE, or 0, the visual is 24-bit with
+    // GL_ALPHA_BITS 0; glretrace's own window has alpha bits), and from a positive alpha size asked of
+    // glXChooseFBConfig or eglChooseConfig (a minimum every configuration they return meets).
     std::optional<bool> alpha;
     // The call that chose it; empty: none in the trace, taken to have both (as glretrace's window does).
     std::string chosenBy;  // "call 0 glXChooseVisual"
