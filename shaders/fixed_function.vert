@@ -110,8 +110,9 @@ layout(constant_id = 18) const bool POINTS = false;
 // A point draw under GL_POINT_SMOOTH (below, glSmoothPoint; the fragment stage's smoothPoint).
 layout(constant_id = 22) const bool SMOOTH_POINTS = false;
 
-// The size of the window the viewport maps to, in pixels (the renderer pushes it per frame).
-layout(push_constant) uniform Raster { vec2 viewport; } raster;
+// The draw's viewport transform as lavapipe computes it from the VkViewport (renderer.cpp): window = ndc * scale
+// + translate, in the target's rows from the top (scale.y is negative: GL's y-up window).
+layout(push_constant) uniform Raster { vec2 scale, translate; } raster;
 layout(std430, set = 0, binding = 1) readonly buffer DrawKeyBlock { GpuDraw dk; };
 
 int drawFlags() { return GENERIC_KEY ? dk.flags.x : DRAW_FLAGS; }
@@ -256,9 +257,9 @@ void glSmoothPoint() {
     // mesa_fma), in GL's rows from the top (the y-down window Mesa rasterises a GL window in). The fragment
     // stage rebuilds the two triangles from it.
     const float invW = 1.0 / gl_Position.w;
-    const vec2 halfSize = 0.5 * raster.viewport;
     precise float x = gl_Position.x * invW, y = gl_Position.y * invW;
-    pointWindow = vec4(mesa_fma(x, halfSize.x, halfSize.x), mesa_fma(y, -halfSize.y, halfSize.y), invW, 0.0);
+    pointWindow = vec4(mesa_fma(x, raster.scale.x, raster.translate.x), mesa_fma(y, raster.scale.y, raster.translate.y),
+                       invW, 0.0);
     // lavapipe's point: a square one pixel wider on each side than the aapoint square, every fragment of
     // which the fragment stage decides.
     gl_PointSize = 2.0 * d.smoothPoint.x + 2.0;
@@ -269,9 +270,7 @@ void glPoint(int width) {
     if (clipPoint()) return;
     const float invW = 1.0 / gl_Position.w;
     // The viewport transform (y flipped: the negative viewport height, engine/vk/renderer.cpp).
-    const vec2 halfSize = 0.5 * raster.viewport;
-    const vec2 scale = vec2(halfSize.x, -halfSize.y);
-    const vec2 window = gl_Position.xy * invW * scale + halfSize;
+    const vec2 window = gl_Position.xy * invW * raster.scale + raster.translate;
     // No 1/256 y adjustment: with lavapipe's fixed top-left triangle rule lampa breaks every edge tie as Mesa
     // does for an upper-left origin (the vulkan-convention reference, docs/exactness.md); a GL window's
     // bottom-left rule moves a point whose framebuffer y is a whole (even widths: half) pixel one row (a
@@ -280,7 +279,7 @@ void glPoint(int width) {
     const int even = 1 - (width & 1);
     const ivec2 first = ((fixedPos + 128 * even) >> 8) - (width - 1 + even) / 2;  // GL's lowest pixel
     const vec2 centre = vec2(first) + 0.5 * float(width);
-    gl_Position.xy = (centre - halfSize) / scale * gl_Position.w;
+    gl_Position.xy = (centre - raster.translate) / raster.scale * gl_Position.w;
 }
 
 // build_fog's distance without the lighting's eye position (get_eye_position_z): a DP4 of the position with

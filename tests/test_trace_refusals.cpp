@@ -159,7 +159,8 @@ SyntheticTrace& triangle(SyntheticTrace& t) {
 }
 
 // State changed between draws is written as node blocks (LAMPA_fixed_function 1.1), only where it differs from
-// the first draw's; a moved light is a second light; the viewport changing is still refused.
+// the first draw's; a moved light is a second light; a draw in another viewport has a "viewport" block, and a
+// viewport reaching past the window grows the scene's framebuffer as glretrace grows its drawable.
 TEST_F(TraceRefusals, StateChangedBetweenDrawsBecomesNodeBlocks) {
     constexpr uint64_t kLighting = 0x0B50, kLight0 = 0x4000, kPosition = 0x1203, kProjection = 0x1701, kModelview = 0x1700;
     SyntheticTrace t;
@@ -188,12 +189,34 @@ TEST_F(TraceRefusals, StateChangedBetweenDrawsBecomesNodeBlocks) {
     fs::remove(out);
     fs::remove(dir_ / "t.bin");
 
+    // Frame 0 grows the drawable at its second glViewport (refused there: glretrace resizes it mid-frame);
+    // frame 1, the same calls, draws into the grown one.
     SyntheticTrace v;
     v.start();
-    triangle(v).call("glViewport", {0ull, 0ull, 32ull, 24ull});
-    const uint64_t end = v.next() + 5;  // the second triangle's glEnd
-    triangle(v).call("glXSwapBuffers", {0ull, 0ull});
-    expectRefused(v, "call " + std::to_string(end) + " glEnd: the viewport changed between draws of one frame: not supported yet");
+    uint64_t grown = 0;
+    for (int frame = 0; frame < 2; ++frame) {
+        if (frame == 1) v.call("glClear", {0x4100ull});
+        triangle(v).call("glViewport", {8ull, 4ull, 32ull, 24ull});
+        triangle(v).call("glViewport", {40ull, 0ull, 32ull, 24ull});
+        if (frame == 0) grown = v.next() + 5;  // the third triangle's glEnd
+        triangle(v).call("glViewport", {0ull, 0ull, 64ull, 48ull});
+        triangle(v).call("glXSwapBuffers", {0ull, 0ull});
+    }
+    const std::string vtrace = v.write(dir_ / "v.trace");
+    const auto refusedGrowth = runLampa("import-trace '" + vtrace + "' -o '" + out + "' --frame 0");
+    EXPECT_EQ(refusedGrowth.status, 2);
+    EXPECT_NE(refusedGrowth.output.find("call " + std::to_string(grown) + " glEnd: glretrace's drawable grew within the frame"),
+              std::string::npos) << refusedGrowth.output;
+    const auto vr = runLampa("import-trace '" + vtrace + "' -o '" + out + "' --frame 1");
+    ASSERT_EQ(vr.status, 0) << vr.output;
+    nlohmann::json vdoc;
+    std::ifstream(out) >> vdoc;
+    EXPECT_EQ(vdoc["scenes"][0]["extensions"]["LAMPA_fixed_function"]["viewport"], nlohmann::json({72, 48}));
+    std::vector<nlohmann::json> boxes;
+    for (const nlohmann::json& node : vdoc["nodes"])
+        if (node.contains("extensions")) boxes.push_back(node["extensions"]["LAMPA_fixed_function"].value("viewport", nlohmann::json()));
+    EXPECT_EQ(boxes, (std::vector<nlohmann::json>{{0, 0, 64, 48}, {8, 4, 32, 24}, {40, 0, 32, 24}, {0, 0, 64, 48}}));
+    EXPECT_EQ(runLampa("render '" + out + "' -o '" + (dir_ / "v.png").string() + "'").status, 0);
 }
 
 // Textures (docs/trace-import.md "Textures"): a draw with GL_TEXTURE_2D on and a complete 2x2 RGBA texture.

@@ -306,6 +306,9 @@ struct GlState {
     LineState line;
     PointState point;
     ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (LAMPA_fixed_function 1.2 "scissor"); GL's default: off
+    // glViewport(x, y, width, height) of the draws, window pixels from the lower left (1.2 node "viewport");
+    // unset: (0, 0) and the framebuffer's size (the scene's "viewport").
+    std::optional<glm::ivec4> viewport;
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL, glPolygonOffset (1.2 "polygonOffset"); off
     StencilState stencil;  // GL_STENCIL_TEST and its functions (1.2 "stencil"); GL's default: off
     DepthRange depthRange;  // glDepthRange (1.2 "depthRange"); GL's default [0, 1]

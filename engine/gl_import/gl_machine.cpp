@@ -197,7 +197,7 @@ ImportedFrame GlMachine::takeFrame(const trace::Call& at) {
         // draw) carries the state at its last call, so that its scene still has a camera and a size.
         frame_.gl = drawState();
         frame_.projection = projection_.back();
-        frame_.viewport = glm::ivec2(state_.viewport.box.z, state_.viewport.box.w);
+        frame_.viewport = framebufferSize().value_or(glm::ivec2(state_.viewport.box.z, state_.viewport.box.w));
     }
     ImportedFrame f = std::move(frame_);
     endFrame();
@@ -408,11 +408,12 @@ void GlMachine::onClear(const Context& c) {
         next.stencil = stencilValue;
         next.stencilMask = stencilMask;
     }
-    // GL_SCISSOR_TEST limits the clear to the box, unless the box holds the whole window (the viewport at
-    // (0, 0), which is the scene's framebuffer) or was never set (GL's initial box is the window's).
+    // GL_SCISSOR_TEST limits the clear to the box, unless the box holds the whole window (the scene's
+    // framebuffer) or was never set (GL's initial box is the window's).
     if (state_.scissor.test && scissorBoxSet_) {
-        const glm::ivec4 b = state_.scissor.box, v = state_.viewport.box;
-        if (b.x > 0 || b.y > 0 || int64_t(b.x) + b.z < v.z || int64_t(b.y) + b.w < v.w) next.scissor = b;
+        const glm::ivec4 b = state_.scissor.box;
+        const glm::ivec2 v = framebufferSize().value_or(glm::ivec2(state_.viewport.box.z, state_.viewport.box.w));
+        if (b.x > 0 || b.y > 0 || int64_t(b.x) + b.z < v.x || int64_t(b.y) + b.w < v.y) next.scissor = b;
     }
     if (next.scissor || next.masked()) {
         // Outside the box, or in the channels and bits masked, the buffer keeps what it held: this frame's clear
@@ -503,7 +504,13 @@ void GlMachine::onDrawBuffer(const Context& c) {
 
 void GlMachine::onViewport(const Context& c) {
     const auto i = [&](size_t k) { return int(c.call.args.at(k).toSInt()); };
-    state_.viewport.box = glm::ivec4(i(0), i(1), i(2), i(3));
+    const glm::ivec4 box(i(0), i(1), i(2), i(3));
+    state_.viewport.box = box;
+    if (box.z > 0 && box.w > 0) {  // glretrace ignores viewports without an area
+        const glm::ivec2 reach(int(std::clamp<int64_t>(int64_t(box.x) + box.z, 0, 1 << 30)),
+                               int(std::clamp<int64_t>(int64_t(box.y) + box.w, 0, 1 << 30)));
+        drawable_ = glm::max(drawable_.value_or(glm::ivec2(0)), reach);
+    }
 }
 
 void GlMachine::onNewList(const Context& c) {

@@ -379,10 +379,17 @@ private:
     std::optional<MergedQuads> mergedQuads_;
     void mergeQuads(size_t draw, const std::vector<bool>& outside);
     uint64_t pendingClearCall_ = 0;  // the call of the latest clear in pendingClear_
-    bool scissorBoxSet_ = false;
+    bool scissorBoxSet_ = false;  // glScissor called: the box is the program's, not the window's (unknown)
+    // The drawable glretrace replays into, whose pixels the snapshots are: it grows to hold every viewport
+    // so far (apitrace's glretrace_ws.cpp updateDrawable, called by its glViewport with x + width, y + height;
+    // the first is the fake glViewport apitrace writes after MakeCurrent with the window's size). A viewport
+    // reaching past the program's window draws there in the replay; lampa draws the replay. Unset before any
+    // glViewport with an area.
+    std::optional<glm::ivec2> drawable_;
+    std::optional<glm::ivec2> framebufferSize() const { return drawable_; }
     // glRenderMode (GL 2.1 section 5.2): in GL_SELECT or GL_FEEDBACK no fragment reaches the framebuffer and
     // glClear clears nothing (Mesa's _mesa_Clear); draws keep their state effects.
-    bool rendering_ = true;  // glScissor called: the box is the program's, not the window's (unknown)
+    bool rendering_ = true;
     // glBegin in progress.
     std::optional<PrimitiveMode> begun_;
     uint64_t beginCall_ = 0;

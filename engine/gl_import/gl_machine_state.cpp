@@ -961,9 +961,16 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         warn(call, "the stencil test on in a context without a stencil buffer (" + framebuffer_.chosenBy +
                        "): it passes every fragment (GL 2.1 section 4.1.5); glretrace replays with a stencil "
                        "buffer, so its snapshot differs from the program here");
-    const glm::ivec4& viewport = state_.viewport.box;
-    if (viewport.x != 0 || viewport.y != 0 || viewport.z < 1 || viewport.w < 1)
-        fail(call, "a viewport not at (0, 0): not supported");
+    // glViewport (GL 2.1 section 2.11.1): the window's size is the scene's framebuffer; a draw in another box
+    // gets a node block "viewport". Mesa clamps the size to GL_MAX_VIEWPORT_DIMS (16384).
+    const glm::ivec4 viewport(state_.viewport.box.x, state_.viewport.box.y, std::min(state_.viewport.box.z, 16384),
+                              std::min(state_.viewport.box.w, 16384));
+    const std::optional<glm::ivec2> window = framebufferSize();
+    if (viewport.z < 1 || viewport.w < 1 || !window || window->x < 1 || window->y < 1)
+        fail(call, "an empty viewport: not supported");
+    if (window->x > 16384 || window->y > 16384) fail(call, "a drawable over 16384 pixels: not supported");
+    if (std::abs(viewport.x) > 16384 || std::abs(viewport.y) > 16384)
+        fail(call, "a viewport origin beyond 16384 pixels: not supported");
     const bool linesOrPoints = isLineOrPoint(mode);
     const PolygonMode polygonMode = linesOrPoints ? PolygonMode::Fill : drawnPolygonMode(call, mode);
 
@@ -1006,11 +1013,14 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         // glTF's JSON forbids (every array has an element).
         frame_.gl.clipPlanes = ClipPlanes{};
         frame_.projection = projection_.back();
-        frame_.viewport = glm::ivec2(viewport.z, viewport.w);
-    } else if (frame_.viewport != glm::ivec2(viewport.z, viewport.w)) {
-        fail(call, "the viewport changed between draws of one frame: not supported yet");
+        frame_.viewport = *window;
+    } else if (frame_.viewport != *window) {
+        fail(call, "glretrace's drawable grew within the frame (a viewport reaching past it; the replay resizes its "
+                   "window there): not supported");
     }
     d.gl = s;
+    // A viewport other than the whole window: the draw's own (a node block; the scene's state never holds one).
+    if (viewport != glm::ivec4(0, 0, window->x, window->y)) d.gl.viewport = viewport;
     if (replaceDstAlpha && d.gl.blend) {
         // st_atom_blend.c fix_xrgb_alpha: the destination alpha is 1, so DST_ALPHA is ONE, ONE_MINUS_DST_ALPHA is
         // ZERO and SRC_ALPHA_SATURATE (min(As, 1 - Ad)) is ZERO, for all four factors.

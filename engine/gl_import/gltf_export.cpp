@@ -241,6 +241,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
         b["point"] = p;
     }
     if (a.scissor != s.scissor) b["scissor"] = scissorJson(a.scissor);
+    if (a.viewport && a.viewport != s.viewport) b["viewport"] = {a.viewport->x, a.viewport->y, a.viewport->z, a.viewport->w};
     if (a.polygonOffset != s.polygonOffset) b["polygonOffset"] = polygonOffsetJson(a.polygonOffset);
     if (a.stencil != s.stencil) b["stencil"] = stencilJson(a.stencil);
     if (a.depthRange != s.depthRange) b["depthRange"] = {a.depthRange.near, a.depthRange.far};

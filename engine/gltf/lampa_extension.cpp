@@ -242,6 +242,18 @@ glm::ivec4 parseScissorBox(const Ctx& c, const std::string& w, const json& v) {
     return b;
 }
 
+// LAMPA_fixed_function 1.2 node "viewport": glViewport(x, y, width, height) in window pixels from the lower
+// left; width and height in [1, 16384] (GL clamps to GL_MAX_VIEWPORT_DIMS, Mesa's 16384; Vulkan has no empty
+// viewport), x and y in [-16384, 16384] (inside Vulkan's viewport bounds).
+glm::ivec4 parseViewportBox(const Ctx& c, const std::string& w, const json& v) {
+    if (!v.is_array() || v.size() != 4) c.fail(w, "must be an array of 4 integers [x, y, width, height]");
+    constexpr int kMax = 16384;
+    glm::ivec4 b;
+    for (int i = 0; i < 4; ++i)
+        b[i] = c.integer(v[size_t(i)], w + "[" + std::to_string(i) + "]", i < 2 ? -kMax : 1, kMax);
+    return b;
+}
+
 // LAMPA_fixed_function 1.2 "scissor": glEnable(GL_SCISSOR_TEST) (on unless "enabled" says false) with
 // glScissor(box); a box is needed when it is on.
 ScissorState parseScissor(const Ctx& c, const std::string& w, const json& v) {
@@ -472,7 +484,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "modelview"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "viewport", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "modelview"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -499,6 +511,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("point")) b.point = parsePoint(c, w + ".point", v["point"]);
     if (v.contains("clear")) b.clear = parseClear(c, w + ".clear", v["clear"]);
     if (v.contains("scissor")) b.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
+    if (v.contains("viewport")) b.viewport = parseViewportBox(c, w + ".viewport", v["viewport"]);
     if (v.contains("polygonOffset")) b.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);
     if (v.contains("stencil")) b.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
     if (v.contains("depthRange")) b.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);

@@ -38,6 +38,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.line) gl.line = *b.line;
     if (b.point) gl.point = *b.point;
     if (b.scissor) gl.scissor = *b.scissor;
+    if (b.viewport) gl.viewport = *b.viewport;
     if (b.polygonOffset) gl.polygonOffset = *b.polygonOffset;
     if (b.stencil) gl.stencil = *b.stencil;
     if (b.depthRange) gl.depthRange = *b.depthRange;
@@ -117,6 +118,7 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     r.point = gl.point;
     r.point.size = std::clamp(r.point.size, gl_limits::kMinPointSize, gl_limits::kMaxPointSize);
     r.scissor = gl.scissor;
+    r.viewport = gl.viewport;
     // GL 2.1 section 3.5.5: the offset acts on polygons (filled: the only polygon mode drawn), not on lines
     // and points.
     if (r.topology == Topology::Triangles && gl.polygonOffset.fill) r.polygonOffset = gl.polygonOffset;

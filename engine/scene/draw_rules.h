@@ -33,6 +33,7 @@ struct ResolvedDraw {
     LineState line;    // glLineWidth (clamped to GL's range), glLineStipple
     PointState point;  // glPointSize (clamped to GL's range)
     ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (1.2; GL's default: off)
+    std::optional<glm::ivec4> viewport;  // glViewport (1.2 node "viewport"); unset: the whole framebuffer
     PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL for a triangle draw (1.2; off: all zero)
     StencilState stencil;  // GL_STENCIL_TEST (1.2; ref clamped and masks cut to the 8-bit buffer; off: GL's defaults)
     DepthRange depthRange;  // glDepthRange (1.2; [0, 1] unless set)

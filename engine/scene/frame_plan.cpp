@@ -53,6 +53,7 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
                                          rd.fog.enabled ? std::optional<FogMode>(rd.fog.mode) : std::nullopt});
         PlannedDraw& planned = plan.draws.back();
         planned.smoothPoints = rd.topology == Topology::Points && rd.point.smooth;  // POINTS primitives only
+        planned.viewport = rd.viewport;
         if (rd.texture >= 0 && rd.texEnv.mode != TexEnvMode::Modulate) {
             const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
             planned.texEnv = rd.texEnv.mode;

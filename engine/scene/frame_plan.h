@@ -49,6 +49,8 @@ struct PlannedDraw {
     uint8_t texFormat = 3;
     // A point draw under GL_POINT_SMOOTH (the pipeline's antialiased points; the radius is in the constants).
     bool smoothPoints = false;
+    // glViewport (window pixels from the lower left): the draw's dynamic viewport; unset: the whole target.
+    std::optional<glm::ivec4> viewport;
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

@@ -102,6 +102,7 @@ struct NodeState {
     std::optional<LineState> line;    // glLineWidth, glLineStipple (line primitives only)
     std::optional<PointState> point;  // glPointSize (point primitives only)
     std::optional<ScissorState> scissor;  // GL_SCISSOR_TEST, glScissor
+    std::optional<glm::ivec4> viewport;   // glViewport(x, y, width, height)
     std::optional<PolygonOffsetState> polygonOffset;  // GL_POLYGON_OFFSET_FILL, glPolygonOffset
     std::optional<StencilState> stencil;  // GL_STENCIL_TEST, glStencilFunc, glStencilOp, glStencilMask
     std::optional<DepthRange> depthRange;  // glDepthRange

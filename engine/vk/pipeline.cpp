@@ -155,10 +155,10 @@ FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     textureSetLayout_ = layoutOf(dev, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT,
                                   "vkCreateDescriptorSetLayout (texture)");
     const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
-    // Push constants: the window size (vertex stage, fixed_function.vert Raster) and the masked clear's colour
-    // (fragment stage, clear.frag).
+    // Push constants: the draw's viewport transform (vertex stage, fixed_function.vert Raster) and the masked
+    // clear's colour (fragment stage, clear.frag).
     const VkPushConstantRange ranges[2] = {
-        {.stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(float) * 2},
+        {.stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(float) * 4},
         {.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT, .offset = kClearColorOffset, .size = sizeof(float) * 4}};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                    .setLayoutCount = 2,

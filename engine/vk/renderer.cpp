@@ -1,6 +1,7 @@
 #include "vk/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 #include "scene/frame_timing.h"
@@ -50,6 +51,21 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d) {
     k.texFormat = d.texFormat;
     k.smoothPoints = d.smoothPoints;
     return k;
+}
+
+// glViewport(x, y, width, height) (GL 2.1 section 2.11.1; unset: the whole target) as a Vulkan viewport: GL's
+// window has y up, and a negative height keeps GL's clip convention and winding (its y is the box's bottom
+// edge in Vulkan's top-down rows).
+VkViewport glViewport(const std::optional<glm::ivec4>& box, VkExtent2D e, const DepthRange& depth) {
+    const glm::ivec4 b = box.value_or(glm::ivec4(0, 0, int(e.width), int(e.height)));
+    return VkViewport{float(b.x), float(int64_t(e.height) - b.y), float(b.z), -float(b.w), depth.near, depth.far};
+}
+
+// The viewport transform lavapipe derives from `vp` (lvp_execute.c: scale = size / 2, translate = origin +
+// size / 2), pushed for fixed_function.vert's points (Raster).
+std::array<float, 4> viewportTransform(const VkViewport& vp) {
+    const float sx = 0.5f * vp.width, sy = 0.5f * vp.height;
+    return {sx, sy, sx + vp.x, sy + vp.y};
 }
 
 // A GL window box (x, y, width, height, y from the bottom row: glScissor's) as the framebuffer rectangle it
@@ -197,12 +213,12 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         VkPipeline bound = pipeline_.get(key);
         pipelineUs = creation.elapsedUs();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
-        // GL's window has y up: a negative viewport height keeps GL's clip convention and winding.
-        VkViewport vp{0.0f, float(t.extent.height), float(t.extent.width), -float(t.extent.height), 0.0f, 1.0f};
+        // The first draw's viewport (set again below wherever a draw's differs).
+        VkViewport vp = glViewport(plan.draws.front().viewport, t.extent, plan.draws.front().depthRange);
         VkRect2D scissor{{0, 0}, t.extent};
         vkCmdSetViewport(cmd, 0, 1, &vp);
-        const float window[2] = {float(t.extent.width), float(t.extent.height)};  // fixed_function.vert Raster
-        vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof window, window);
+        std::array<float, 4> raster = viewportTransform(vp);  // fixed_function.vert Raster
+        vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof raster, raster.data());
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         VkDeviceSize zero = 0;
         VkBuffer vb = vertices_.buffer;
@@ -228,12 +244,18 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 pipelineUs += more.elapsedUs();
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
             }
-            // glDepthRange (GL 2.1 section 2.11.1) as the dynamic viewport's depth range: with depth clip control's
-            // [-1, 1] lavapipe hands llvmpipe the same scale (f - n) / 2 and translate (n + f) / 2 GL's does.
-            if (d.depthRange.near != vp.minDepth || d.depthRange.far != vp.maxDepth) {
-                vp.minDepth = d.depthRange.near;
-                vp.maxDepth = d.depthRange.far;
+            // glViewport and glDepthRange (GL 2.1 section 2.11.1) as the dynamic viewport: with depth clip
+            // control's [-1, 1] lavapipe hands llvmpipe the same scale (f - n) / 2 and translate (n + f) / 2 GL's
+            // does.
+            const VkViewport viewport = glViewport(d.viewport, t.extent, d.depthRange);
+            if (std::memcmp(&viewport, &vp, sizeof vp) != 0) {
+                vp = viewport;
                 vkCmdSetViewport(cmd, 0, 1, &vp);
+                const std::array<float, 4> r = viewportTransform(vp);
+                if (r != raster) {
+                    raster = r;
+                    vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof raster, raster.data());
+                }
             }
             // GL_SCISSOR_TEST (GL 2.1 section 4.1.2) as the dynamic scissor: the framebuffer without the test.
             const VkRect2D box = d.scissor.enabled ? windowRect(d.scissor.box, t.extent) : VkRect2D{{0, 0}, t.extent};
@@ -293,8 +315,12 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                     vkCmdSetScissor(cmd, 0, 1, &clearBox);
                     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
                     vkCmdSetDepthBiasEnable(cmd, VK_FALSE);
+                    // glClear ignores the viewport (GL 2.1 section 4.2.3): the quad covers the whole target.
+                    const VkViewport whole = glViewport(std::nullopt, t.extent, DepthRange{});
+                    vkCmdSetViewport(cmd, 0, 1, &whole);
                     vkCmdDraw(cmd, 3, 1, 0, 0);
                     // The draw's own pipeline and dynamic state again.
+                    vkCmdSetViewport(cmd, 0, 1, &vp);
                     vkCmdSetScissor(cmd, 0, 1, &scissor);
                     vkCmdSetCullMode(cmd, toVk(d.cull));
                     vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.fill ? VK_TRUE : VK_FALSE);

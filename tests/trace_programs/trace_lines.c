@@ -5,7 +5,8 @@
  * normal per vertex), glDrawArrays and glDrawElements of lines, lines in a display list, lines under a
  * perspective projection against a depth-tested quad. `trace_lines points`: GL_POINTS with glPointSize 1,
  * 2, 3, 4.5 (rounded to 4), 6 and 0.25 (clamped to 1) at fractional positions, lit and unlit, from arrays;
- * wide points whose vertex lies just outside the view volume (clipped) or just inside. */
+ * wide points whose vertex lies just outside the view volume (clipped) or just inside; then a triangle, points,
+ * smooth points and a line strip through two viewports inside the window, a masked glClear between them. */
 #include "trace_glx.h"
 
 #include <math.h>
@@ -196,6 +197,43 @@ static void drawPoints(int frame) {
     glVertex3f(0.5f, 0.2f, -60.0f);
     glVertex3f(-0.3f, 0.1f, -5.0f);
     glEnd();
+    /* Two viewports inside the window (GL 2.1 section 2.11.1): a triangle, points, smooth points and a line
+     * strip through each box, and between them a glClear under glColorMask, which ignores the viewport. */
+    glDisable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 100.0, 0.0, 80.0, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    for (int v = 0; v < 2; ++v) {
+        if (v == 0) glViewport(10, 150, 130, 80);
+        else glViewport(171, 23, 140, 85);
+        glColor3f(0.3f, 0.6f + 0.2f * (float)v, 0.9f);
+        glBegin(GL_TRIANGLES);
+        glVertex2f(5.0f, 5.0f); glVertex2f(60.3f, 12.7f); glVertex2f(30.1f, 70.9f);
+        glEnd();
+        glColor3f(1.0f, 0.9f, 0.3f);
+        glPointSize(4.0f);
+        glBegin(GL_POINTS);
+        for (int k = 0; k < 6; ++k) glVertex2f(70.0f + 4.1f * (float)k, 10.0f + 9.3f * (float)k);
+        glEnd();
+        glEnable(GL_POINT_SMOOTH);
+        glPointSize(5.5f);
+        glBegin(GL_POINTS);
+        for (int k = 0; k < 5; ++k) glVertex2f(85.0f + 2.3f * (float)k, 60.0f - 7.7f * (float)k);
+        glEnd();
+        glDisable(GL_POINT_SMOOTH);
+        glBegin(GL_LINE_STRIP);
+        for (int k = 0; k < 5; ++k) glVertex2f(5.0f + 20.0f * (float)k, 40.0f + 13.0f * (float)(k % 2));
+        glEnd();
+        if (v == 0) {
+            glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glClearColor(0.5f, 0.0f, 0.0f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        }
+    }
+    glViewport(0, 0, kTraceWidth, kTraceHeight);
+    glEnable(GL_DEPTH_TEST);
     glPointSize(1.0f);
 }
 

@@ -139,6 +139,8 @@ struct FragmentCalls {
     FogState fog;
     TexGenState texGen;
     ClipPlanes clipPlanes;
+    // glViewport as last set, and the frame's whole target (the viewport at its start and of a draw without one).
+    glm::ivec4 viewport{0}, frame{0};
 };
 
 // GL 2.1 section 3.10: GL_FOG and glFog, only where they change (a scene without 1.2 fog makes no call); the
@@ -268,6 +270,11 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     const ColorMask& m = r.colorMask;
     if (m != last.colorMask) gl.ColorMask(m[0], m[1], m[2], m[3]);
     setScissor(gl, r.scissor, last);
+    // glViewport (1.2 node "viewport", GL 2.1 section 2.11.1): GL's window box in both conventions, as the
+    // scissor's; only where it changes.
+    const glm::ivec4 viewport = r.viewport.value_or(last.frame);
+    if (viewport != last.viewport) gl.Viewport(viewport.x, viewport.y, viewport.z, viewport.w);
+    last.viewport = viewport;
     setStencil(gl, r.stencil, last);
     if (r.depthRange != last.depthRange) gl.DepthRange(r.depthRange.near, r.depthRange.far);  // section 2.11.1
     last.depthRange = r.depthRange;
@@ -477,6 +484,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     checkGl(gl, "setting the frame's lighting state");
     const GlTextureSet<Gl> textures(gl, scene.textures);
     FragmentCalls fragment;
+    fragment.viewport = fragment.frame = glm::ivec4(0, 0, settings.width, settings.height);
     // Draws in the frame's order (scene/draw_rules.h drawOrder: the depth-first node order, depth ties
     // depend on it; glTF BLEND draws last, back to front), as the Vulkan plan.
     for (const size_t d : drawOrder(scene, view.view)) {
@@ -510,6 +518,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (fragment.line.smooth) gl.Disable(GL_LINE_SMOOTH);
     if (fragment.point.smooth) gl.Disable(GL_POINT_SMOOTH);
     setScissor(gl, ScissorState{}, fragment);
+    if (fragment.viewport != fragment.frame) gl.Viewport(0, 0, fragment.frame.z, fragment.frame.w);
     setStencil(gl, StencilState{}, fragment);
     if (fragment.polygonOffset.fill) gl.Disable(GL_POLYGON_OFFSET_FILL);
     if (fragment.polygonOffset.factor != 0 || fragment.polygonOffset.units != 0) gl.PolygonOffset(0, 0);
