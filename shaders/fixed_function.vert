@@ -269,8 +269,11 @@ void glPoint(int width) {
     gl_PointSize = float(width);
     if (clipPoint()) return;
     const float invW = 1.0 / gl_Position.w;
-    // The viewport transform (y flipped: the negative viewport height, engine/vk/renderer.cpp).
-    const vec2 window = gl_Position.xy * invW * raster.scale + raster.translate;
+    // The viewport transform as the draw module computes it (x / w, then a fused multiply-add: mesa_fma; y
+    // flipped: the negative viewport height, engine/vk/renderer.cpp). Separately rounded, one of xscreensaver
+    // cubicgrid's 2.5-pixel points landed a pixel off at a 1/256 tie.
+    precise vec2 ndc = gl_Position.xy * invW;
+    const vec2 window = vec2(mesa_fma(ndc.x, raster.scale.x, raster.translate.x), mesa_fma(ndc.y, raster.scale.y, raster.translate.y));
     // No 1/256 y adjustment: with lavapipe's fixed top-left triangle rule lampa breaks every edge tie as Mesa
     // does for an upper-left origin (the vulkan-convention reference, docs/exactness.md); a GL window's
     // bottom-left rule moves a point whose framebuffer y is a whole (even widths: half) pixel one row (a
