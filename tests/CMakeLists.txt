@@ -1,13 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test binary; every tests/*.cpp is part of it.
+# One test binary with every tests/*.cpp but test_mesa_math.cpp, which calls GL itself and so links libOSMesa:
+# it is a binary of its own (lampa_mesa_tests), so that the ~540 test processes of the first do not each run
+# LLVM's start-up (18 ms; lampa opens libOSMesa at run time, tools/reference/osmesa_library.h).
 file(GLOB LAMPA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM LAMPA_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_mesa_math.cpp)
 add_executable(lampa_tests ${LAMPA_TEST_SOURCES})
 target_include_directories(lampa_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools)
-# test_mesa_math.cpp calls GL itself, so the test binary links libOSMesa (lampa opens it at run time).
-target_link_libraries(lampa_tests PRIVATE lampa_viewer lampa_explain lampa_vk lampa_reference lampa_compare PkgConfig::OSMESA
+target_link_libraries(lampa_tests PRIVATE lampa_viewer lampa_explain lampa_vk lampa_reference lampa_compare
                       GTest::gtest_main)
+add_executable(lampa_mesa_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_mesa_math.cpp)
+target_include_directories(lampa_mesa_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools)
+target_link_libraries(lampa_mesa_tests PRIVATE lampa_reference PkgConfig::OSMESA GTest::gtest_main)
 target_compile_definitions(lampa_tests PRIVATE
   LAMPA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LAMPA_BINARY="$<TARGET_FILE:lampa>"
@@ -39,6 +44,10 @@ endif()
 # TIMEOUT: a test that hangs fails by name after 10 minutes (the slowest, under ASan, takes about 4) instead
 # of holding the whole run until CI's limit.
 gtest_discover_tests(lampa_tests
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 600
+  DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(lampa_mesa_tests
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
