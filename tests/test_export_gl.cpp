@@ -59,6 +59,10 @@ fs::path workDir(const std::string& name) {
     return dir;
 }
 
+// The linker's check of libOSMesa's own undefined symbols loads LLVM's symbol tables: 0.33 s of a 0.5 s build
+// (measured on demo_diffuse's program); the program links the same without it.
+const std::string kFastLink = " -Wl,--unresolved-symbols=ignore-in-shared-libs";
+
 size_t rgbaDiffering(const Image& a, const Image& b) {
     size_t n = 0;
     for (size_t p = 0; p < size_t(a.width) * size_t(a.height); ++p)
@@ -72,7 +76,7 @@ Image exportedImage(const std::string& scene, const std::string& camera, const f
     const auto exp = runLampa("export-gl '" + scene + "' -o '" + c + "' --size " + kSize +
                               (camera.empty() ? "" : " --camera '" + camera + "'"));
     EXPECT_EQ(exp.status, 0) << exp.output;
-    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 '" + c + "' -o '" + exe + "' -lOSMesa -lpng -lm");
+    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 '" + c + "' -o '" + exe + "' -lOSMesa -lpng -lm" + kFastLink);
     EXPECT_EQ(cc.status, 0) << "the exported program does not compile cleanly:\n" << cc.output;
     const auto run = runCommand("'" + exe + "' '" + png + "'");
     EXPECT_EQ(run.status, 0) << run.output;
@@ -122,8 +126,9 @@ TEST_P(ExportGl, ProgramDrawsTheReferenceImage) {
 INSTANTIATE_TEST_SUITE_P(Scenes, ExportGl, ::testing::ValuesIn(projectScenes()), testName);
 
 // No scene in scenes/ has a texture: the corpus models with images (MANIFEST `images` > 0, `main` column) check
-// the texture calls (every mip level as glTexImage2D, filters, wraps), at their default camera. A program over
-// 16 MB of C (large textures: each texel byte is written as "0xNN,") is not compiled, to keep the test modest.
+// the texture calls (every mip level as glTexImage2D, filters, wraps), at their default camera. Every one is
+// compiled: the texels are base64 text (the largest, AlphaBlendModeTest, 41 MB of C, builds in about 1.5 s); a
+// program over 64 MB would fail the test rather than be skipped.
 std::vector<std::string> texturedCorpusModels() {
     std::vector<std::string> out;
     std::ifstream in(test::corpusDir() + "/valid/MANIFEST.tsv");
@@ -173,11 +178,7 @@ TEST_P(ExportGlCorpus, TexturedProgramDrawsTheReferenceImage) {
     const std::string c = (dir / "scene.c").string();
     const auto exp = runLampa("export-gl '" + path + "' -o '" + c + "' --size " + kSize);
     ASSERT_EQ(exp.status, 0) << exp.output;
-    if (fs::file_size(c) > (16u << 20)) {
-        std::printf("    %s: %ju bytes of C, not compiled\n", path.c_str(), uintmax_t(fs::file_size(c)));
-        fs::remove_all(dir);
-        GTEST_SKIP() << "program over 16 MB";
-    }
+    ASSERT_LE(fs::file_size(c), 64u << 20) << path << ": the program is over 64 MB of C";
     const Image exported = exportedImage(path, "", dir);
     ASSERT_EQ(exported.width, 256);
     reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
@@ -224,7 +225,7 @@ TEST_P(ExportGlTraceLoop, ImportedCaptureIsTheSameScene) {
     const std::string exe = (dir / "scene-glx").string(), trace = (dir / "scene.trace").string(),
                       imported = (dir / "f2.gltf").string();
     const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 -DLAMPA_EXPORT_GLX '" + (dir / "scene.c").string() +
-                               "' -o '" + exe + "' -lGL -lX11 -lpng -lm");
+                               "' -o '" + exe + "' -lGL -lX11 -lpng -lm" + kFastLink);
     ASSERT_EQ(cc.status, 0) << cc.output;
     const auto cap = runCommand(test::withXvfb("800x600x24") + "apitrace trace -o '" + trace + "' '" + exe +
                                 "' '" + (dir / "glx.png").string() + "'");
@@ -306,7 +307,7 @@ TEST(ExportGlCli, TheLargestSizeWritesAProgramThatLinks) {
     EXPECT_NE(text.find("#define WIDTH 16384\n#define HEIGHT 16384\n"), std::string::npos);
     for (const char* sized : {"[WIDTH", "[HEIGHT", "WIDTH * HEIGHT * 4]", "16384 * 4", "16384]"})
         EXPECT_EQ(text.find(sized), std::string::npos) << "an array sized by --size: " << sized;
-    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 '" + c + "' -o '" + exe + "' -lOSMesa -lpng -lm");
+    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 '" + c + "' -o '" + exe + "' -lOSMesa -lpng -lm" + kFastLink);
     EXPECT_EQ(cc.status, 0) << "the program does not build:\n" << cc.output;
     if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }

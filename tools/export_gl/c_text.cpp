@@ -1,6 +1,7 @@
 #include "export_gl/c_text.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 
@@ -72,6 +73,34 @@ std::string stringLiteralText(std::string_view text) {
         }
     }
     return out;
+}
+
+void appendBase64Literal(std::string& out, const unsigned char* bytes, size_t n) {
+    static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    size_t column = 0;
+    const auto put = [&](char c) {
+        if (column == 0) out += "    \"";
+        out += c;
+        if (++column == kBase64Line) {
+            out += "\"\n";
+            column = 0;
+        }
+    };
+    for (size_t i = 0; i < n; i += 3) {
+        const uint32_t v = uint32_t(bytes[i]) << 16 | (i + 1 < n ? uint32_t(bytes[i + 1]) << 8 : 0u) |
+                           (i + 2 < n ? uint32_t(bytes[i + 2]) : 0u);
+        put(kAlphabet[(v >> 18) & 63]);
+        put(kAlphabet[(v >> 12) & 63]);
+        put(i + 1 < n ? kAlphabet[(v >> 6) & 63] : '=');
+        put(i + 2 < n ? kAlphabet[v & 63] : '=');
+    }
+    if (column != 0) out += "\"\n";
+    if (n == 0) out += "    \"\"\n";
+}
+
+size_t base64TextBytes(size_t n) {
+    const size_t chars = 4 * ((n + 2) / 3), lines = (chars + kBase64Line - 1) / kBase64Line;
+    return n == 0 ? 7 : chars + 7 * lines;  // each line: 4 spaces, two quotes, a newline
 }
 
 }  // namespace lampa::export_gl

@@ -22,4 +22,11 @@ std::string identifierPart(std::string_view text, size_t limit = 32);
 // `text` as a C string literal's contents (quotes and backslashes escaped, non-printables as \ooo).
 std::string stringLiteralText(std::string_view text);
 
+// `bytes` as base64 (RFC 4648's alphabet, '=' padding) in C string literals of kBase64Line characters, one per
+// line, indented 4, appended to `out` (a C compiler reads such a literal ten times faster than the same bytes
+// as a list of numbers: docs/export-gl.md "Size"). base64TextBytes is the text appended, exactly.
+inline constexpr size_t kBase64Line = 76;
+void appendBase64Literal(std::string& out, const unsigned char* bytes, size_t n);
+size_t base64TextBytes(size_t n);
+
 }  // namespace lampa::export_gl

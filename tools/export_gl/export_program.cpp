@@ -13,7 +13,36 @@ namespace {
 
 // The parts of the program that do not depend on the scene: the OSMesa context (as the reference's
 // osmesa_context.cpp makes it), the error check, the readback and the PNG writer.
-const char* kSupport = R"(/* ---- Support: GL errors, the OSMesa context, the readback, the PNG file. ---- */
+const char* kSupport = R"(/* ---- Support: the data, GL errors, the OSMesa context, the readback, the PNG file. ---- */
+
+/* `bytes` bytes of base64 text (RFC 4648, '=' padded) into `out`; exit 3 if the text holds another count. */
+static void decode_base64(const char *text, void *out, size_t bytes)
+{
+    unsigned char *o = (unsigned char *)out;
+    size_t n = 0;
+    unsigned bits = 0, value = 0;
+    for (; *text && *text != '='; ++text) {
+        const char c = *text;
+        unsigned d;
+        if (c >= 'A' && c <= 'Z') d = (unsigned)(c - 'A');
+        else if (c >= 'a' && c <= 'z') d = (unsigned)(c - 'a') + 26;
+        else if (c >= '0' && c <= '9') d = (unsigned)(c - '0') + 52;
+        else if (c == '+') d = 62;
+        else if (c == '/') d = 63;
+        else break;
+        value = ((value << 6) | d) & 0xFFFFu;
+        bits += 6;
+        if (bits >= 8) {
+            bits -= 8;
+            if (n == bytes) break;
+            o[n++] = (unsigned char)(value >> bits);
+        }
+    }
+    if (n != bytes) {
+        fprintf(stderr, "corrupt data: %lu bytes of %lu\n", (unsigned long)n, (unsigned long)bytes);
+        exit(3);
+    }
+}
 
 static void check_gl(const char *what)
 {
@@ -141,46 +170,56 @@ static int write_png(const char *path, const GLubyte *rgba)
 }
 )";
 
-// The data functions append to the program's text (one copy of the largest array's text, not two).
+// The data functions append to the program's text (one copy of the largest array's text, not two). Vertices,
+// indices and texels are the bytes lampa holds, as base64 (c_text.h appendBase64Literal) that load_data decodes
+// into the arrays at the start: a compiler reads that text ten times faster than lists of numbers.
 void appendVertexData(std::string& s, const Scene& scene, int k) {
     const Primitive& p = scene.primitives[size_t(k)];
-    const std::string what = scene.sourcePath + ": primitive " + std::to_string(k) + " (vertex data)";
+    const std::string name = "primitive" + std::to_string(k);
     s += "/* Primitive " + std::to_string(k) + ": " + std::to_string(p.vertices.size()) + " vertices, " +
-         std::to_string(p.indices.size() / 3) + " triangles. */\n";
-    s += "static const struct vertex primitive" + std::to_string(k) + "_vertices[" +
-         std::to_string(p.vertices.size()) + "] = {\n";
-    const auto vec = [&](const float* v, int n) {
-        std::string t = "{";
-        for (int i = 0; i < n; ++i) t += (i ? ", " : "") + floatLiteral(v[i], what);
-        return t + "}";
-    };
-    for (const Vertex& v : p.vertices)
-        s += "    {" + vec(&v.position[0], 3) + ", " + vec(&v.normal[0], 3) + ", " + vec(&v.color[0], 4) + ", " +
-             vec(&v.uv[0], 2) + "},\n";
-    s += "};\n";
-    s += "static const GLuint primitive" + std::to_string(k) + "_indices[" + std::to_string(p.indices.size()) +
-         "] = {";
-    for (size_t i = 0; i < p.indices.size(); ++i) {
-        if (i % 3 == 0) s += (i % 24 == 0) ? "\n    " : "  ";
-        s += std::to_string(p.indices[i]) + ",";
-        if (i % 3 != 2) s += " ";
-    }
-    s += "\n};\n\n";
+         std::to_string(p.indices.size() / 3) + " triangles (load_data fills both arrays). */\n";
+    s += "static struct vertex " + name + "_vertices[" + std::to_string(p.vertices.size()) + "];\n";
+    s += "static GLuint " + name + "_indices[" + std::to_string(p.indices.size()) + "];\n";
+    s += "static const char " + name + "_vertices_base64[] =\n";
+    appendBase64Literal(s, reinterpret_cast<const unsigned char*>(p.vertices.data()), p.vertices.size() * sizeof(Vertex));
+    s += "    ;\nstatic const char " + name + "_indices_base64[] =\n";
+    appendBase64Literal(s, reinterpret_cast<const unsigned char*>(p.indices.data()), p.indices.size() * sizeof(uint32_t));
+    s += "    ;\n\n";
 }
 
 void appendTexelData(std::string& s, const Scene& scene, int t, int level) {
     const TexLevel& l = scene.textures[size_t(t)].levels[size_t(level)];
+    const std::string name = "texture" + std::to_string(t) + "_level" + std::to_string(level);
     s += "/* Texture " + std::to_string(t) + " level " + std::to_string(level) + ": " + std::to_string(l.width) +
-         "x" + std::to_string(l.height) + " RGBA8, rows from v = 0 (the image's top row) on. */\n";
-    s += "static const GLubyte texture" + std::to_string(t) + "_level" + std::to_string(level) + "[" +
-         std::to_string(l.pixels.size()) + "] = {";
-    char buf[8];
-    for (size_t i = 0; i < l.pixels.size(); ++i) {
-        if (i % 16 == 0) s += "\n    ";
-        std::snprintf(buf, sizeof buf, "0x%02x,", l.pixels[i]);
-        s += buf;
+         "x" + std::to_string(l.height) + " RGBA8, rows from v = 0 (the image's top row) on (load_data fills it). */\n";
+    s += "static GLubyte " + name + "[" + std::to_string(l.pixels.size()) + "];\n";
+    s += "static const char " + name + "_base64[] =\n";
+    appendBase64Literal(s, l.pixels.data(), l.pixels.size());
+    s += "    ;\n\n";
+}
+
+// load_data: every array above from its base64 text, after checking that this machine stores floats and
+// integers in the byte order of the machine that wrote them.
+std::string loadDataFunction(const Scene& scene, const CallWriter& writer) {
+    std::string s = "/* The data arrays from their base64 text (lampa's bytes: IEEE-754 floats and 32-bit indices in the\n"
+                    "   byte order of the machine that exported the scene). */\n"
+                    "static void load_data(void)\n{\n"
+                    "    const GLuint one = 1;\n"
+                    "    if (*(const unsigned char *)&one != DATA_LITTLE_ENDIAN) {\n"
+                    "        fprintf(stderr, \"the data was exported on a machine of the other byte order\\n\");\n"
+                    "        exit(3);\n"
+                    "    }\n";
+    for (int k : writer.primitivesUsed()) {
+        const std::string name = "primitive" + std::to_string(k);
+        s += "    decode_base64(" + name + "_vertices_base64, " + name + "_vertices, sizeof " + name + "_vertices);\n";
+        s += "    decode_base64(" + name + "_indices_base64, " + name + "_indices, sizeof " + name + "_indices);\n";
     }
-    s += "\n};\n\n";
+    for (const auto& [t, l] : writer.textureLevelsUsed()) {
+        const std::string name = "texture" + std::to_string(t) + "_level" + std::to_string(l);
+        s += "    decode_base64(" + name + "_base64, " + name + ", sizeof " + name + ");\n";
+    }
+    (void)scene;
+    return s + "}\n\n";
 }
 
 std::string matrixData(const CallWriter::NamedMatrix& m) {
@@ -194,30 +233,16 @@ std::string matrixData(const CallWriter::NamedMatrix& m) {
     return s + "};\n\n";
 }
 
-// The size budget: an upper bound of the text the functions above write, from the scene's counts alone (no
-// float is formatted), so that an oversized program is refused at once and the text is reserved in one piece.
-// Floats at their longest ("-1.17549435e-38f": 9 significant digits, a sign, an exponent, the suffix); index and
-// texel text exactly; headers and comments generously.
+// The size budget: the text the functions above write, from the scene's counts alone (the data's base64 text
+// exactly; headers, comments and matrices generously), so that an oversized program is refused at once and the
+// text is reserved in one piece. Matrices at their longest float ("-1.17549435e-38f": 9 significant digits, a
+// sign, an exponent, the suffix).
 constexpr uint64_t kMaxFloatLiteralBytes = 16;
-// "    {{x, y, z}, {x, y, z}, {r, g, b, a}, {u, v}},\n" (appendVertexData).
-constexpr uint64_t kVertexLineBytes = 5 + (3 * kMaxFloatLiteralBytes + 6) + 2 + (3 * kMaxFloatLiteralBytes + 6) + 2 +
-                                      (4 * kMaxFloatLiteralBytes + 8) + 2 + (2 * kMaxFloatLiteralBytes + 4) + 3;
-constexpr uint64_t kHeaderBytes = 512;  // a comment and a declaration (per primitive, texture level, matrix)
+constexpr uint64_t kHeaderBytes = 512;  // comments, declarations and load_data's lines (per primitive, texture level, matrix)
 
 struct ProgramEstimate {
     uint64_t bytes = 0, vertices = 0, indices = 0, texelBytes = 0;
 };
-
-uint64_t indexTextBytes(const std::vector<uint32_t>& indices) {  // appendVertexData's index lines, exactly
-    uint64_t n = 0;
-    for (size_t i = 0; i < indices.size(); ++i) {
-        if (i % 3 == 0) n += (i % 24 == 0) ? 5 : 2;
-        uint64_t digits = 1;
-        for (uint32_t v = indices[i]; v >= 10; v /= 10) ++digits;
-        n += digits + 1 + (i % 3 != 2 ? 1 : 0);
-    }
-    return n;
-}
 
 ProgramEstimate estimateProgram(const Scene& scene, const CallWriter& writer, const ExportInfo& info) {
     ProgramEstimate e;
@@ -229,12 +254,13 @@ ProgramEstimate estimateProgram(const Scene& scene, const CallWriter& writer, co
         const Primitive& p = scene.primitives[size_t(k)];
         e.vertices += p.vertices.size();
         e.indices += p.indices.size();
-        e.bytes += kHeaderBytes + p.vertices.size() * kVertexLineBytes + indexTextBytes(p.indices);
+        e.bytes += 2 * kHeaderBytes + base64TextBytes(p.vertices.size() * sizeof(Vertex)) +
+                   base64TextBytes(p.indices.size() * sizeof(uint32_t));
     }
     for (const auto& [t, l] : writer.textureLevelsUsed()) {
         const uint64_t n = scene.textures[size_t(t)].levels[size_t(l)].pixels.size();
         e.texelBytes += n;
-        e.bytes += kHeaderBytes + 5 * n + 5 * ((n + 15) / 16);  // "0xNN," each, "\n    " every 16
+        e.bytes += kHeaderBytes + base64TextBytes(n);
     }
     return e;
 }
@@ -279,7 +305,8 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "       cc -std=c99 -Wall -Wextra -O2 scene.c -o scene -lOSMesa -lpng -lm\n"
          "       ./scene out.png\n"
          "   For apitrace (it traces GLX): cc ... -DLAMPA_EXPORT_GLX scene.c -lGL -lX11 -lpng -lm, run under X.\n"
-         "   Every float below reads back as exactly the value lampa used. */\n";
+         "   Every float below reads back as exactly the value lampa used; the vertices, indices and texels are\n"
+         "   lampa's own bytes, as base64 text that load_data decodes. */\n";
     s += "#define _POSIX_C_SOURCE 200112L /* setenv */\n"
          "#define GL_GLEXT_PROTOTYPES 1 /* glBlendFuncSeparate, glBlendEquationSeparate, glBlendColor (GL 1.4, 2.0) */\n"
          "#ifdef LAMPA_EXPORT_GLX\n#include <GL/glx.h>\n#include <X11/Xlib.h>\n#else\n#include <GL/osmesa.h>\n#endif\n"
@@ -287,11 +314,15 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n\n";
     s += "#define WIDTH " + w + "\n#define HEIGHT " + h + "\n";
     // The reference's framebuffer: an 8-bit stencil buffer only for a scene that uses it (usesStencil).
-    s += std::string("#define STENCIL_BITS ") + (usesStencil(scene) ? "8" : "0") + "\n\n";
+    s += std::string("#define STENCIL_BITS ") + (usesStencil(scene) ? "8" : "0") + "\n";
+    const uint32_t one = 1;
+    s += std::string("#define DATA_LITTLE_ENDIAN ") + (*reinterpret_cast<const unsigned char*>(&one) == 1 ? "1" : "0") +
+         " /* the byte order of the data's floats and integers */\n\n";
     s += "/* One vertex as lampa holds it (48 bytes, interleaved): the arrays below are GL client arrays with this\n"
          "   stride. color is COLOR_0, (1, 1, 1, 1) when the glTF primitive has none; uv is TEXCOORD_0. */\n"
          "struct vertex {\n    GLfloat position[3];\n    GLfloat normal[3];\n    GLfloat color[4];\n"
-         "    GLfloat uv[2];\n};\n\n";
+         "    GLfloat uv[2];\n};\n"
+         "typedef char vertex_is_48_bytes[sizeof(struct vertex) == 48 ? 1 : -1];\n\n";
     s += "/* ---- Data: matrices, geometry, texels. ---- */\n\n";
     for (const auto& m : writer.matricesUsed()) s += matrixData(m);
     for (int k : writer.primitivesUsed()) appendVertexData(s, scene, k);
@@ -299,6 +330,7 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
     if (writer.textureNameCount() > 0)
         s += "static GLuint texture_names[" + std::to_string(writer.textureNameCount()) + "];\n\n";
     s += kSupport;
+    s += loadDataFunction(scene, writer);
     s += "\n/* ---- The GL calls, in the reference renderer's order (tools/reference/gl_draw_sequence.h). ---- */\n\n";
     for (const CFunction& f : writer.functions()) s += functionText(f);
     s += "/* The whole frame: every call of `lampa reference --convention gl`, in its order. */\n"
@@ -307,6 +339,7 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
          "    const char *out = argc > 1 ? argv[1] : \"scene.png\";\n"
          "    GLubyte *image = allocate_image(\"the image\"); /* the PNG's pixels, top row first */\n"
          "    int status;\n"
+         "    load_data();\n"
          "#ifdef LAMPA_EXPORT_GLX\n"
          "    struct glx_window w;\n"
          "    int frame;\n"
