@@ -145,6 +145,8 @@ TEST(GlGroups, EnableRefusalsNameTheCapability) {
     EXPECT_EQ(t.refusal("glDisable", {u(GL_POLYGON_STIPPLE)}), "");  // off already: nothing changes
     EXPECT_EQ(t.refusal("glEnable", {u(GL_POINT_SMOOTH)}), "");  // drawn (refused only for polygons drawn as points)
     EXPECT_TRUE(t.m.state().point.smooth);
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_AUTO_NORMAL)}), "");  // evaluators only, which are refused themselves
+    EXPECT_TRUE(t.m.state().eval.autoNormal);
 }
 
 TEST(GlGroups, PopAttribRestoresTheGroupsOfItsMaskOnly) {

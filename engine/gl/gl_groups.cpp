@@ -39,6 +39,9 @@ constexpr Capability kCapabilities[] = {
     {0x0C61, "TEXTURE_GEN_T", Use::Drawn, texGenSwitch<1>},
     {0x0C62, "TEXTURE_GEN_R", Use::Refused, texGenSwitch<2>},
     {0x0C63, "TEXTURE_GEN_Q", Use::Refused, texGenSwitch<3>},
+    // NoEffect: it acts on evaluators only (GL 2.1 section 5.1), whose calls are refused (xscreensaver bubble3d turns
+    // it on and draws with glBegin alone).
+    {0x0D80, "AUTO_NORMAL", Use::NoEffect, [](GlGroups& g) -> bool& { return g.eval.autoNormal; }},
     // NoEffect: they act on polygons drawn as points or lines (glPolygonMode), which are refused at the draw.
     {0x2A01, "POLYGON_OFFSET_POINT", Use::NoEffect, [](GlGroups& g) -> bool& { return g.polygon.offsetPoint; }},
     {0x2A02, "POLYGON_OFFSET_LINE", Use::NoEffect, [](GlGroups& g) -> bool& { return g.polygon.offsetLine; }},

@@ -164,6 +164,14 @@ struct MultisampleGroup {
     bool operator==(const MultisampleGroup&) const = default;
 };
 
+// GL_EVAL_BIT (table 6.23): of the evaluators' state, the switch GL_AUTO_NORMAL (evaluators themselves, glMap*,
+// glEvalCoord*, glEvalMesh*, are refused; the switch alone changes nothing drawn).
+struct EvalGroup {
+    bool autoNormal = false;  // GL_AUTO_NORMAL
+
+    bool operator==(const EvalGroup&) const = default;
+};
+
 // GL_LIST_BIT (table 6.46).
 struct ListGroup {
     uint32_t base = 0;  // glListBase
@@ -188,6 +196,7 @@ struct GlGroups {
     LineGroup line;
     PointGroup point;
     MultisampleGroup multisample;
+    EvalGroup eval;
     ListGroup list;
 
     bool operator==(const GlGroups&) const = default;
@@ -197,7 +206,7 @@ struct GlGroups {
 // capability names: glName and the importer's messages read it), the switch it sets, and how lampa treats it:
 //   Drawn     lampa reproduces the state the switch turns on;
 //   NoEffect  the switch changes no pixel of what lampa draws (llvmpipe does not dither; the traced visuals
-//             have no multisample buffers);
+//             have no multisample buffers; GL_AUTO_NORMAL acts on evaluators only, which are refused);
 //   Refused   turning it on is refused ("GL_BLEND: not supported"), so it is off at every draw lampa makes.
 struct Capability {
     enum class Use : uint8_t { Drawn, NoEffect, Refused };

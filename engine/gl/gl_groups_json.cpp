@@ -86,6 +86,7 @@ json groupsJson(const GlGroups& g) {
                          {"lineStippleRepeat", g.line.stippleFactor}, {"lineStipplePattern", g.line.stipplePattern}}},
         {"GL_POINT_BIT", {{"pointSize", g.point.size}, {"pointSmooth", g.point.smooth}}},
         {"GL_MULTISAMPLE_BIT", {{"multisample", g.multisample.enabled}}},
+        {"GL_EVAL_BIT", {{"autoNormal", g.eval.autoNormal}}},
         {"GL_LIST_BIT", {{"listBase", g.list.base}}},
     };
 }

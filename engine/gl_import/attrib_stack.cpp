@@ -52,6 +52,7 @@ void GlMachine::onPopAttrib(const Context& c) {
     if (m & GL_LINE_BIT) state_.line = saved.line;
     if (m & GL_POINT_BIT) state_.point = saved.point;
     if (m & GL_MULTISAMPLE_BIT) state_.multisample = saved.multisample;
+    if (m & GL_EVAL_BIT) state_.eval = saved.eval;
     if (m & GL_LIST_BIT) state_.list = saved.list;
     if (m & GL_ENABLE_BIT) {
         // Every glEnable switch, from gl/gl_groups.cpp's one list of them.
