@@ -839,12 +839,16 @@ bool GlMachine::perVertexMaterial(ImportedDraw& d) const {
                            mode == ColorMaterialMode::AmbientAndDiffuse ? channels[1]
                            : mode == ColorMaterialMode::Specular ? channels[2] : channels[3];
     // Each vertex's value of the tracked channel(s), the same on both faces where both are tracked, and inside
-    // [0, 1] as a colour (lampa's colours are; the importer refuses others).
+    // [0, 1] as a colour (lampa's colours are; the importer refuses others) -- but for alpha: the lit vertex's
+    // alpha is the diffuse material's, passed through and clamped to [0, 1] (GL 2.1 section 2.14.1;
+    // ffvertex_prog.c takes it unchanged into the clamped output), and the other channels' alphas are unused,
+    // so an alpha outside is clamped first with the same result (xscreensaver sonar fades a strip to -0.0185).
     std::vector<glm::vec4> colour(d.vertices.size());
     std::vector<bool> seen(d.vertices.size(), false);
     for (const uint32_t i : d.indices) {
         const MaterialFaces& m = beginMaterials_.at(vertexMaterial_.at(i));
-        const glm::vec4 v = m[from].*source;
+        glm::vec4 v = m[from].*source;
+        v.a = std::clamp(v.a, 0.0f, 1.0f);  // NaN stays NaN and is refused below
         if (mode == ColorMaterialMode::AmbientAndDiffuse && m[from].ambient != m[from].diffuse) return false;
         if (face == Face::FrontAndBack && (m[0].*source != m[1].*source ||
                                            (mode == ColorMaterialMode::AmbientAndDiffuse && m[0].ambient != m[1].ambient)))

@@ -72,6 +72,18 @@ static void drawPerVertex(int frame) {
     }
     glEnd();
     glLineWidth(1.0f);
+    /* Per-vertex alphas from 1.2 down to -0.34, blended (xscreensaver sonar fades a strip below 0): the lit alpha
+     * is the diffuse material's, clamped. */
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 0; i < 8; ++i) {
+        const GLfloat m[4] = {0.6f, 0.3f + 0.05f * (float)i, 0.2f, 1.2f - 0.22f * (float)i};
+        glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, m);
+        vtx(260.0f + 8.0f * (float)(i / 2), 90.0f + ((i & 1) ? 30.0f : 0.0f));
+    }
+    glEnd();
+    glDisable(GL_BLEND);
     /* Lighting off: the material is unused, the colours show. */
     glDisable(GL_LIGHTING);
     perVertexStrip(200.0f, 10.0f, GL_FRONT, GL_AMBIENT_AND_DIFFUSE, frame);
