@@ -331,6 +331,19 @@ TEST_F(TraceBudgets, TexelsHeld) {
                      "(LAMPA_MAX_TRACE_TEXEL_BYTES=N raises it)", "LAMPA_MAX_TRACE_TEXEL_BYTES=4000");
     EXPECT_EQ(runCommand("LAMPA_MAX_TRACE_TEXEL_BYTES=4096 " + std::string(LAMPA_BINARY) + " import-trace '" +
                          d.write(dir_ / "t.trace") + "' -o '" + out() + "'").status, 0);
+    // A parameter set to the value it holds before each draw changes nothing: one texture for all ten draws
+    // (held 2048; xscreensaver gibson sets its filters and wraps before every draw).
+    SyntheticTrace same;
+    same.start().call("glTexParameteri", {kTexture2D, kMinFilter, kNearest}).call("glEnable", {kTexture2D});
+    same.call("glTexImage2D", {kTexture2D, 0ull, kRgba, 16ull, 16ull, 0ull, kRgba, kUbyte, Blob{texels}});
+    for (int i = 0; i < 10; ++i) {
+        same.call("glTexParameteri", {kTexture2D, kMagFilter, kLinear});
+        triangle(same);
+    }
+    same.call("glXSwapBuffers", {0ull, 0ull});
+    const auto r = runCommand("LAMPA_MAX_TRACE_TEXEL_BYTES=2048 " + std::string(LAMPA_BINARY) + " import-trace '" +
+                              same.write(dir_ / "same.trace") + "' -o '" + out() + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
 }
 
 // A budget hit is not "not supported": --skip-unsupported does not skip it. A variable that is not a whole

@@ -8,6 +8,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -338,7 +339,18 @@ void GlTextures::texParameter(const trace::Call& call) {
     Object& o = boundFor(call);  // GL_TEXTURE_2D or GL_TEXTURE_1D
     const double v = scalarArg(call, 2);
     const uint64_t e = enumOfNumber(v);
-    o.built.reset();
+    // The draw's texture is built again only where a parameter changes: a program setting the same ones
+    // before every draw (xscreensaver gibson: 1,408 glTexParameteri a run) built, and held, a copy each time.
+    struct RebuildIfChanged {
+        Object& o;
+        const std::tuple<TexMinFilter, TexFilter, TexWrap, TexWrap, float, float> before = sampler(o);
+        static std::tuple<TexMinFilter, TexFilter, TexWrap, TexWrap, float, float> sampler(const Object& x) {
+            return {x.minFilter, x.magFilter, x.wrapS, x.wrapT, x.lodBias, x.maxAnisotropy};
+        }
+        ~RebuildIfChanged() {
+            if (sampler(o) != before) o.built.reset();
+        }
+    } rebuild{o};
     switch (pname) {
         // GL 2.1 section 3.8.4: a value outside the parameter's table is GL_INVALID_ENUM.
         case GL_TEXTURE_MIN_FILTER: {
