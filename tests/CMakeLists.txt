@@ -43,13 +43,26 @@ if(LAMPA_LVP_ICD)
 endif()
 # TIMEOUT: a test that hangs fails by name after 10 minutes (the slowest, under ASan, takes about 4) instead
 # of holding the whole run until CI's limit.
+# Labels: `ctest -L fast` is the quick loop (about 40 s with -j2 on 2 cores: every unit, loader, agreement, CLI
+# and refusal test), `ctest -L slow` the rest (captures of GL programs, export-gl builds, the viewer, the corpus
+# and mutation sweeps); every test has one of the two, and plain `ctest` runs both (docs/performance.md).
+set(LAMPA_SLOW_SUITES TracePrograms ViewerSoak ViewerCli ExportGl ExportGlCorpus ExportGlTraceLoop CorpusCli
+    CorpusAgreement HostileGenerator Explain TraceImport TraceCompare TraceCapture)
+list(TRANSFORM LAMPA_SLOW_SUITES REPLACE "(.+)" "*\\1.*")
+list(JOIN LAMPA_SLOW_SUITES ":" LAMPA_SLOW_FILTER)
 gtest_discover_tests(lampa_tests
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-  PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 600
+  TEST_FILTER "-${LAMPA_SLOW_FILTER}" TEST_LIST lampa_fast_tests
+  PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 600 LABELS fast
+  DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(lampa_tests
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  TEST_FILTER "${LAMPA_SLOW_FILTER}" TEST_LIST lampa_slow_tests
+  PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 600 LABELS slow
   DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(lampa_mesa_tests
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-  PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 600
+  PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 600 LABELS fast
   DISCOVERY_TIMEOUT 60)
 
 # Scene generator consistency, generator unit checks, Khronos glTF-Validator over scenes/.

@@ -5,3 +5,4 @@ add_test(NAME scenes_generator_unit COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/
 # without them the script exits 77 and ctest shows the test as skipped.
 add_test(NAME scenes_gltf_validator COMMAND bash ${PROJECT_SOURCE_DIR}/tools/scenegen/validate.sh)
 set_tests_properties(scenes_gltf_validator PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(scenes_match_generator scenes_generator_unit scenes_gltf_validator PROPERTIES LABELS fast)
