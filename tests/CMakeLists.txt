@@ -43,7 +43,7 @@ if(LAMPA_LVP_ICD)
 endif()
 # TIMEOUT: a test that hangs fails by name after 10 minutes (the slowest, under ASan, takes about 4) instead
 # of holding the whole run until CI's limit.
-# Labels: `ctest -L fast` is the quick loop (about 40 s with -j2 on 2 cores: every unit, loader, agreement, CLI
+# Labels: `ctest -L fast` is the quick loop (59.5 s with -j2 on 2 cores, measured: every unit, loader, agreement, CLI
 # and refusal test), `ctest -L slow` the rest (captures of GL programs, export-gl builds, the viewer, the corpus
 # and mutation sweeps); every test has one of the two, and plain `ctest` runs both (docs/performance.md).
 set(LAMPA_SLOW_SUITES TracePrograms ViewerSoak ViewerCli ExportGl ExportGlCorpus ExportGlTraceLoop CorpusCli
