@@ -10,7 +10,8 @@
 #     -o OUTDIR   where traces and compare folders go (default trace-programs-out)
 #     -f FRAMES   frames to compare, comma-separated, from 0 (default 1,2,5; frame 0's snapshot is unreliable
 #                 under Xvfb)
-#     -t SECONDS  how long each program runs under apitrace before SIGINT (default 3)
+#     -t SECONDS  how long each program runs under apitrace before SIGINT (default 3; a capture with fewer
+#                 frames than the last one compared is made once more, four times as long)
 #     -n N        refusal chain: after a refusal of a top-level state call (not glBegin/glEnd, a vertex
 #                 attribute, a GL 2+ call or a call inside a display list), drop every call of that name (of glClear, glEnable,
 #                 glDisable: with those arguments) with `apitrace trim`
@@ -63,6 +64,11 @@ for tool in apitrace Xvfb jq; do
 done
 mkdir -p "$out"
 IFS=, read -r -a frame_list <<< "$frames"
+last_frame=0
+for f in "${frame_list[@]}"; do
+    [[ $f =~ ^[0-9]+$ ]] || { echo "trace_programs.sh: -f $frames: frames are numbers from 0" >&2; exit 2; }
+    [ "$f" -gt "$last_frame" ] && last_frame=$f
+done
 # The image hacks (gleidescope, photopile, ...) fork and exec xscreensaver-getimage (in the xscreensaver
 # package, which xscreensaver-gl does not need). Without it the forked child's execvp fails and the child exits
 # through apitrace's flush, writing its copy of the parent's trace buffer into the same file: "unknown event
@@ -117,16 +123,27 @@ for p in "${programs[@]}"; do
     # Run in OUTDIR: a hack's forked child (gflux's, gleidescope's screen grabber) writes a trace of its own
     # into the working directory. A capture that lampa cannot read (apitrace itself then says "unknown event":
     # the program was stopped while a forked child wrote to the same file) is made again, three tries in all.
-    readable=no
-    for attempt in 1 2 3; do
+    # A readable capture with too few frames (a hack slow to draw its first: squirtorus drew none in 3 s) is
+    # made once more, four times as long.
+    readable=no cap=$secs
+    for attempt in 1 2 3 4; do
         rm -f "$trace"
-        (cd "$out" && "$with_xvfb" -s 800x600x24 -t $((secs + 60)) timeout -s INT "$secs" \
+        (cd "$out" && "$with_xvfb" -s 800x600x24 -t $((cap + 60)) timeout -s INT "$cap" \
             apitrace trace "${api[@]}" -o "$p.trace" "$bin" "${args[@]}" > "$p.capture.log" 2>&1)
         # A hack that outlives its capture (an image grabber's forked child, a hack ignoring SIGINT) would run on
         # for the rest of the table and slow every later capture: stopped here.
         pkill -KILL -f "^$bin( |$)" 2>/dev/null || true
         [ -s "$trace" ] || continue
-        if "$lampa" trace-info --frames "$trace" > "$out/$p.trace-info.txt" 2>&1; then readable=yes; break; fi
+        if "$lampa" trace-info --frames "$trace" > "$out/$p.trace-info.txt" 2>&1; then
+            readable=yes
+            got=$(sed -n 's/^frames: \([0-9]*\).*/\1/p' "$out/$p.trace-info.txt" | head -n 1)
+            if [ "$cap" = "$secs" ] && [ "${got:-0}" -le "$last_frame" ]; then
+                echo "trace_programs.sh: $p: $got frames in $cap s; capturing again for $((cap * 4)) s" >&2
+                cap=$((cap * 4))
+                continue
+            fi
+            break
+        fi
         echo "trace_programs.sh: $p: capture $attempt unreadable ($(tail -n 1 "$out/$p.trace-info.txt")); capturing again" >&2
     done
     if [ ! -s "$trace" ]; then
