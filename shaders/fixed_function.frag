@@ -92,7 +92,8 @@ float smoothPoint() {
     precise vec2 rel = (pixel + 0.5) - lo;
     const bool first = rel.x > rel.y;
     const vec2 v0 = lo, v1 = vec2(hi.x, lo.y), v2 = hi, v3 = vec2(lo.x, hi.y);
-    const float p = pointWindow.z, m = -pointWindow.z;  // 1 and -1 times the vertices' 1 / w
+    const float oow = pointWindow.z;  // the vertices' 1 / w, the same at all four
+    const float p = oow, m = -oow;     // s and t of 1 and -1, perspective-corrected (below)
     vec3 ps, pt;
     if (first) {
         ps = setupPlane(vec3(v1, p), vec3(v0, m), vec3(v2, p));
@@ -104,7 +105,7 @@ float smoothPoint() {
     // Perspective-correct, as every attribute of llvmpipe's (lp_state_setup.c apply_perspective_corr): the
     // values times the vertices' 1 / w (the same at all four), the interpolated value times 1 / (1 / w); the
     // constant k and 1 of the aapoint coordinate's third and fourth components go the same way.
-    const float oow = pointWindow.z, w = 1.0 / oow;
+    const float w = 1.0 / oow;
     precise float kw = k * oow, kk = kw * w, one = oow * w;
     const float s = interpolate(ps, pixel) * w, t = interpolate(pt, pixel) * w;
     precise float dist = s * s + t * t;

@@ -246,22 +246,23 @@ bool clipPoint() {
     return false;
 }
 
+// The point's window position as the draw module computes it (draw_llvm.c generate_viewport: 1 / w kept as the
+// position's w, x times it, then a fused multiply-add with the viewport's scale and translation: mesa_fma), in
+// the target's rows from the top (y flipped: the negative viewport height, engine/vk/renderer.cpp). Separately
+// rounded, one of xscreensaver cubicgrid's 2.5-pixel points landed a pixel off at a 1/256 tie.
+vec2 pointWindowPosition(float invW) {
+    precise vec2 ndc = gl_Position.xy * invW;
+    return vec2(mesa_fma(ndc.x, raster.scale.x, raster.translate.x), mesa_fma(ndc.y, raster.scale.y, raster.translate.y));
+}
+
 // GL_POINT_SMOOTH (GL 2.1 section 3.3.2) as llvmpipe draws it for GL: its draw module's aapoint stage turns the
-// point into a square 2r wide around the point's exact position (r = d.smoothPoint.x), and the fragment stage
-// keeps the pixels whose centres lie in the circle (fixed_function.frag smoothPoint). lavapipe's point of size
-// 2r is that square, with gl_PointCoord running 0 to 1 across it.
+// point into a square 2r wide around the point's window position (r = d.smoothPoint.x), two triangles the
+// fragment stage rebuilds from that position (fixed_function.frag smoothPoint). lavapipe's point is a square
+// one pixel wider on each side, every fragment of which the fragment stage decides.
 void glSmoothPoint() {
     if (clipPoint()) return;
-    // The point's window position as the draw module computes it (draw_llvm.c generate_viewport: 1 / w kept as
-    // the position's w, x times it, then a fused multiply-add with the viewport's scale and translation;
-    // mesa_fma), in GL's rows from the top (the y-down window Mesa rasterises a GL window in). The fragment
-    // stage rebuilds the two triangles from it.
     const float invW = 1.0 / gl_Position.w;
-    precise float x = gl_Position.x * invW, y = gl_Position.y * invW;
-    pointWindow = vec4(mesa_fma(x, raster.scale.x, raster.translate.x), mesa_fma(y, raster.scale.y, raster.translate.y),
-                       invW, 0.0);
-    // lavapipe's point: a square one pixel wider on each side than the aapoint square, every fragment of
-    // which the fragment stage decides.
+    pointWindow = vec4(pointWindowPosition(invW), invW, 0.0);
     gl_PointSize = 2.0 * d.smoothPoint.x + 2.0;
 }
 
@@ -269,11 +270,7 @@ void glPoint(int width) {
     gl_PointSize = float(width);
     if (clipPoint()) return;
     const float invW = 1.0 / gl_Position.w;
-    // The viewport transform as the draw module computes it (x / w, then a fused multiply-add: mesa_fma; y
-    // flipped: the negative viewport height, engine/vk/renderer.cpp). Separately rounded, one of xscreensaver
-    // cubicgrid's 2.5-pixel points landed a pixel off at a 1/256 tie.
-    precise vec2 ndc = gl_Position.xy * invW;
-    const vec2 window = vec2(mesa_fma(ndc.x, raster.scale.x, raster.translate.x), mesa_fma(ndc.y, raster.scale.y, raster.translate.y));
+    const vec2 window = pointWindowPosition(invW);
     // No 1/256 y adjustment: with lavapipe's fixed top-left triangle rule lampa breaks every edge tie as Mesa
     // does for an upper-left origin (the vulkan-convention reference, docs/exactness.md); a GL window's
     // bottom-left rule moves a point whose framebuffer y is a whole (even widths: half) pixel one row (a
