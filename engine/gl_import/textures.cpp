@@ -8,11 +8,11 @@
 #include <GL/glext.h>
 
 #include <algorithm>
-#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <optional>
+#include <tuple>
 
 #include "io/error.h"
 
@@ -339,31 +339,25 @@ void GlTextures::texParameter(const trace::Call& call) {
     Object& o = boundFor(call);  // GL_TEXTURE_2D or GL_TEXTURE_1D
     const double v = scalarArg(call, 2);
     const uint64_t e = enumOfNumber(v);
-    // The draw's texture is built again only where a parameter changes: a program setting the same ones
+    // The draw's texture is built again only where a parameter changes (below): a program setting the same ones
     // before every draw (xscreensaver gibson: 1,408 glTexParameteri a run) built, and held, a copy each time.
-    struct RebuildIfChanged {
-        Object& o;
-        const std::tuple<TexMinFilter, TexFilter, TexWrap, TexWrap, float, float> before = sampler(o);
-        static std::tuple<TexMinFilter, TexFilter, TexWrap, TexWrap, float, float> sampler(const Object& x) {
-            return {x.minFilter, x.magFilter, x.wrapS, x.wrapT, x.lodBias, x.maxAnisotropy};
-        }
-        ~RebuildIfChanged() {
-            if (sampler(o) != before) o.built.reset();
-        }
-    } rebuild{o};
+    const auto sampler = [](const Object& x) {
+        return std::tuple(x.minFilter, x.magFilter, x.wrapS, x.wrapT, x.lodBias, x.maxAnisotropy);
+    };
+    const auto before = sampler(o);
     switch (pname) {
         // GL 2.1 section 3.8.4: a value outside the parameter's table is GL_INVALID_ENUM.
         case GL_TEXTURE_MIN_FILTER: {
             const std::optional<TexMinFilter> f = enumFromGl<TexMinFilter>(e);
             if (!f) fail(call, "not a minification filter (GL_INVALID_ENUM)");
             o.minFilter = *f;
-            return;
+            break;
         }
         case GL_TEXTURE_MAG_FILTER: {
             const std::optional<TexFilter> f = enumFromGl<TexFilter>(e);
             if (!f) fail(call, "not a magnification filter (GL_INVALID_ENUM)");
             o.magFilter = *f;
-            return;
+            break;
         }
         case GL_TEXTURE_WRAP_S:
         case GL_TEXTURE_WRAP_T: {
@@ -371,28 +365,29 @@ void GlTextures::texParameter(const trace::Call& call) {
             if (w == TexWrap::ClampToBorder) fail(call, "GL_CLAMP_TO_BORDER: not supported");
             if (!w) fail(call, "not a wrap mode (GL_INVALID_ENUM)");
             (pname == GL_TEXTURE_WRAP_S ? o.wrapS : o.wrapT) = *w;
-            return;
+            break;
         }
         case GL_TEXTURE_LOD_BIAS:  // the draw's sampler carries it (forDraw)
             if (!std::isfinite(v)) fail(call, "a GL_TEXTURE_LOD_BIAS that is not a finite number: not supported");
             o.lodBias = float(v);
-            return;
+            break;
         // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
         // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
         case GL_TEXTURE_BORDER_COLOR:
-        case GL_TEXTURE_PRIORITY: return;
+        case GL_TEXTURE_PRIORITY: break;
         // EXT_texture_filter_anisotropic: below 1 is GL_INVALID_VALUE (no effect); kept for forDraw, which
         // refuses a drawn texture with more than 1 (xscreensaver's texfont sets it on the default texture
         // and draws its glyph textures without).
         case GL_TEXTURE_MAX_ANISOTROPY_EXT:
-            if (!(v >= 1)) return;
+            if (!(v >= 1)) break;
             o.maxAnisotropy = float(v);
-            return;
+            break;
         case GL_GENERATE_MIPMAP:
             if (v != 0) fail(call, "GL_GENERATE_MIPMAP: not supported");
-            return;
+            break;
         default: fail(call, argName(call.args[1], pname) + ": not supported");
     }
+    if (sampler(o) != before) o.built.reset();
 }
 
 void GlTextures::texEnv(const trace::Call& call) {
