@@ -197,7 +197,7 @@ ImportedFrame GlMachine::takeFrame(const trace::Call& at) {
         // draw) carries the state at its last call, so that its scene still has a camera and a size.
         frame_.gl = drawState();
         frame_.projection = projection_.back();
-        frame_.viewport = framebufferSize().value_or(glm::ivec2(state_.viewport.box.z, state_.viewport.box.w));
+        frame_.viewport = drawable_.value_or(glm::ivec2(state_.viewport.box.z, state_.viewport.box.w));
     }
     ImportedFrame f = std::move(frame_);
     endFrame();
@@ -412,7 +412,7 @@ void GlMachine::onClear(const Context& c) {
     // framebuffer) or was never set (GL's initial box is the window's).
     if (state_.scissor.test && scissorBoxSet_) {
         const glm::ivec4 b = state_.scissor.box;
-        const glm::ivec2 v = framebufferSize().value_or(glm::ivec2(state_.viewport.box.z, state_.viewport.box.w));
+        const glm::ivec2 v = drawable_.value_or(glm::ivec2(state_.viewport.box.z, state_.viewport.box.w));
         if (b.x > 0 || b.y > 0 || int64_t(b.x) + b.z < v.x || int64_t(b.y) + b.w < v.y) next.scissor = b;
     }
     if (next.scissor || next.masked()) {

@@ -386,7 +386,6 @@ private:
     // reaching past the program's window draws there in the replay; lampa draws the replay. Unset before any
     // glViewport with an area.
     std::optional<glm::ivec2> drawable_;
-    std::optional<glm::ivec2> framebufferSize() const { return drawable_; }
     // glRenderMode (GL 2.1 section 5.2): in GL_SELECT or GL_FEEDBACK no fragment reaches the framebuffer and
     // glClear clears nothing (Mesa's _mesa_Clear); draws keep their state effects.
     bool rendering_ = true;

@@ -969,7 +969,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // gets a node block "viewport". Mesa clamps the size to GL_MAX_VIEWPORT_DIMS (16384).
     const glm::ivec4 viewport(state_.viewport.box.x, state_.viewport.box.y, std::min(state_.viewport.box.z, 16384),
                               std::min(state_.viewport.box.w, 16384));
-    const std::optional<glm::ivec2> window = framebufferSize();
+    const std::optional<glm::ivec2> window = drawable_;
     if (viewport.z < 1 || viewport.w < 1 || !window || window->x < 1 || window->y < 1)
         fail(call, "an empty viewport: not supported");
     if (window->x > 16384 || window->y > 16384) fail(call, "a drawable over 16384 pixels: not supported");
