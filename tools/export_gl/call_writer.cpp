@@ -91,9 +91,15 @@ std::string CallWriter::arrayPointer(const void* p, const char* what, GLsizei st
                             : offset == offsetof(Vertex, uv)     ? "uv"
                                                                  : nullptr;
         if (!field) break;
-        return "primitive" + std::to_string(k) + "_vertices[0]." + field;
+        return primitiveArrayName(int(k)) + "_vertices[0]." + field;
     }
     throw std::logic_error(std::string("export-gl: ") + what + " points into no primitive's vertices");
+}
+
+std::string primitiveArrayName(int primitive) { return "primitive" + std::to_string(primitive); }
+
+std::string textureLevelArrayName(int texture, int level) {
+    return "texture" + std::to_string(texture) + "_level" + std::to_string(level);
 }
 
 std::string CallWriter::textureName(GLuint name) const {
@@ -360,7 +366,7 @@ void CallWriter::DrawElements(GLenum mode, GLsizei count, GLenum type, const voi
             // The mode by the primitive-mode table: GL_POINTS and GL_LINES share 0 and 1 with GL_ZERO, GL_ONE.
             const std::optional<PrimitiveMode> m = enumFromGl<PrimitiveMode>(mode);
             line("glDrawElements(" + (m ? std::string("GL_") + toString(*m) : enumName(mode)) + ", " + std::to_string(count) + ", " + enumName(type) +
-                 ", primitive" + std::to_string(k) + "_indices);");
+                 ", " + primitiveArrayName(int(k)) + "_indices);");
             return;
         }
     throw std::logic_error("export-gl: glDrawElements of indices of no primitive");
@@ -392,8 +398,8 @@ void CallWriter::TexImage2D(GLenum target, GLint level, GLint internalFormat, GL
                 levels_.insert({int(t), int(l)});
                 line("glTexImage2D(" + enumName(target) + ", " + std::to_string(level) + ", " +
                      enumName(GLenum(internalFormat)) + ", " + std::to_string(width) + ", " + std::to_string(height) +
-                     ", " + std::to_string(border) + ", " + enumName(format) + ", " + enumName(type) + ", texture" +
-                     std::to_string(t) + "_level" + std::to_string(l) + ");");
+                     ", " + std::to_string(border) + ", " + enumName(format) + ", " + enumName(type) + ", " +
+                     textureLevelArrayName(int(t), int(l)) + ");");
                 return;
             }
     throw std::logic_error("export-gl: glTexImage2D of pixels of no texture level");

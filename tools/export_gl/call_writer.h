@@ -25,6 +25,11 @@ struct CFunction {
     std::string body;     // statements, each line indented by 4 and ending in '\n'
 };
 
+// The program's names of a primitive's arrays ("primitiveK", then _vertices, _indices) and of a texture level's
+// ("textureT_levelL"): the calls, the data and load_data name them alike.
+std::string primitiveArrayName(int primitive);
+std::string textureLevelArrayName(int texture, int level);
+
 class CallWriter {
 public:
     // `scene` and `view` must be the objects the sequence draws (pointers into them are recognised).

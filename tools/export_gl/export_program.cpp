@@ -175,7 +175,7 @@ static int write_png(const char *path, const GLubyte *rgba)
 // into the arrays at the start: a compiler reads that text ten times faster than lists of numbers.
 void appendVertexData(std::string& s, const Scene& scene, int k) {
     const Primitive& p = scene.primitives[size_t(k)];
-    const std::string name = "primitive" + std::to_string(k);
+    const std::string name = primitiveArrayName(k);
     s += "/* Primitive " + std::to_string(k) + ": " + std::to_string(p.vertices.size()) + " vertices, " +
          std::to_string(p.indices.size() / 3) + " triangles (load_data fills both arrays). */\n";
     s += "static struct vertex " + name + "_vertices[" + std::to_string(p.vertices.size()) + "];\n";
@@ -189,7 +189,7 @@ void appendVertexData(std::string& s, const Scene& scene, int k) {
 
 void appendTexelData(std::string& s, const Scene& scene, int t, int level) {
     const TexLevel& l = scene.textures[size_t(t)].levels[size_t(level)];
-    const std::string name = "texture" + std::to_string(t) + "_level" + std::to_string(level);
+    const std::string name = textureLevelArrayName(t, level);
     s += "/* Texture " + std::to_string(t) + " level " + std::to_string(level) + ": " + std::to_string(l.width) +
          "x" + std::to_string(l.height) + " RGBA8, rows from v = 0 (the image's top row) on (load_data fills it). */\n";
     s += "static GLubyte " + name + "[" + std::to_string(l.pixels.size()) + "];\n";
@@ -200,7 +200,7 @@ void appendTexelData(std::string& s, const Scene& scene, int t, int level) {
 
 // load_data: every array above from its base64 text, after checking that this machine stores floats and
 // integers in the byte order of the machine that wrote them.
-std::string loadDataFunction(const Scene& scene, const CallWriter& writer) {
+std::string loadDataFunction(const CallWriter& writer) {
     std::string s = "/* The data arrays from their base64 text (lampa's bytes: IEEE-754 floats and 32-bit indices in the\n"
                     "   byte order of the machine that exported the scene). */\n"
                     "static void load_data(void)\n{\n"
@@ -210,15 +210,14 @@ std::string loadDataFunction(const Scene& scene, const CallWriter& writer) {
                     "        exit(3);\n"
                     "    }\n";
     for (int k : writer.primitivesUsed()) {
-        const std::string name = "primitive" + std::to_string(k);
+        const std::string name = primitiveArrayName(k);
         s += "    decode_base64(" + name + "_vertices_base64, " + name + "_vertices, sizeof " + name + "_vertices);\n";
         s += "    decode_base64(" + name + "_indices_base64, " + name + "_indices, sizeof " + name + "_indices);\n";
     }
     for (const auto& [t, l] : writer.textureLevelsUsed()) {
-        const std::string name = "texture" + std::to_string(t) + "_level" + std::to_string(l);
+        const std::string name = textureLevelArrayName(t, l);
         s += "    decode_base64(" + name + "_base64, " + name + ", sizeof " + name + ");\n";
     }
-    (void)scene;
     return s + "}\n\n";
 }
 
@@ -330,7 +329,7 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
     if (writer.textureNameCount() > 0)
         s += "static GLuint texture_names[" + std::to_string(writer.textureNameCount()) + "];\n\n";
     s += kSupport;
-    s += loadDataFunction(scene, writer);
+    s += loadDataFunction(writer);
     s += "\n/* ---- The GL calls, in the reference renderer's order (tools/reference/gl_draw_sequence.h). ---- */\n\n";
     for (const CFunction& f : writer.functions()) s += functionText(f);
     s += "/* The whole frame: every call of `lampa reference --convention gl`, in its order. */\n"
