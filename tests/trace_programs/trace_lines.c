@@ -134,6 +134,17 @@ static void drawLines(int frame) {
     glLineWidth(1.0f);
 }
 
+/* `count` points of size 5 in a row from (20.3, y), each with its own normal (for the lit points). */
+static void litPointRow(int count, float y) {
+    glPointSize(5.0f);
+    glBegin(GL_POINTS);
+    for (int k = 0; k < count; ++k) {
+        glNormal3f(cosf((float)k), sinf((float)k), 0.4f);
+        glVertex2f(20.0f + 18.0f * (float)k + 0.3f, y + 0.55f * (float)k);
+    }
+    glEnd();
+}
+
 static void drawPoints(int frame) {
     trace_frame_start();
     static const float sizes[6] = {1.0f, 2.0f, 3.0f, 4.5f, 6.0f, 0.25f};
@@ -156,13 +167,7 @@ static void drawPoints(int frame) {
     glEnable(GL_LIGHT0);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
     glLightfv(GL_LIGHT0, GL_POSITION, light);
-    glPointSize(5.0f);
-    glBegin(GL_POINTS);
-    for (int k = 0; k < 16; ++k) {
-        glNormal3f(cosf((float)k), sinf((float)k), 0.4f);
-        glVertex2f(20.0f + 18.0f * (float)k + 0.3f, 100.1f + 0.55f * (float)k);
-    }
-    glEnd();
+    litPointRow(16, 100.1f);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     glDisable(GL_LIGHTING);
     /* From an array, size 3. */
@@ -300,13 +305,7 @@ static void drawSmooth(int frame) {
         glEnd();
     }
     glEnable(GL_LIGHTING);
-    glPointSize(5.0f);
-    glBegin(GL_POINTS);
-    for (int k = 0; k < 10; ++k) {
-        glNormal3f(cosf((float)k), sinf((float)k), 0.4f);
-        glVertex2f(20.0f + 18.0f * (float)k + 0.3f, 14.1f + 0.55f * (float)k);
-    }
-    glEnd();
+    litPointRow(10, 14.1f);
     glDisable(GL_LIGHTING);
     glMatrixMode(GL_PROJECTION);
     glPushMatrix();
