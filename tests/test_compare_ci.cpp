@@ -47,7 +47,7 @@ nlohmann::json fakeCase(const std::string& name, const std::string& image, int w
     nlohmann::json c = nlohmann::json::object();
     for (const char* k : {"camera", "cameraIndex", "float", "frame", "glVsSnapshot", "glVsVulkanReference", "golden",
                           "goldenUpdate", "importedScene", "message", "snapshotTieRule", "tieRule", "tieRulePixels",
-                          "traceCall", "vsGl", "vsGolden", "vsSnapshot", "vsVulkan"})
+                          "traceCall", "vsGl", "vsGolden", "vsSnapshot", "vsVulkan", "coverage", "approximate"})
         c[k] = nullptr;
     c["name"] = name;
     c["scene"] = name + ".gltf";
@@ -68,7 +68,7 @@ nlohmann::json fakeCase(const std::string& name, const std::string& image, int w
 
 // Shard K/N of a run of `total` cases, at --size 2x2.
 nlohmann::json fakeShard(size_t k, size_t n, size_t total, const std::vector<nlohmann::json>& cases) {
-    return {{"schemaVersion", 2},
+    return {{"schemaVersion", 3},
             {"tool", "lampa compare"},
             {"lampaVersion", "0.1.0"},
             {"mode", "golden"},
@@ -78,6 +78,8 @@ nlohmann::json fakeShard(size_t k, size_t n, size_t total, const std::vector<nlo
             {"goldenDir", "goldens"},
             {"trace", nullptr},
             {"snapshotter", nullptr},
+            {"coverage", nullptr},
+            {"skipUnsupported", false},
             {"tolerance", 0},
             {"maxFraction", 0.0},
             {"warnTolerance", 0},
@@ -86,7 +88,8 @@ nlohmann::json fakeShard(size_t k, size_t n, size_t total, const std::vector<nlo
             {"background", nullptr},
             {"float", false},
             {"shard", {{"index", k}, {"count", n}, {"totalCases", total}}},
-            {"summary", {{"cases", cases.size()}, {"pass", cases.size()}, {"warn", 0}, {"fail", 0}, {"error", 0}}},
+            {"summary", {{"cases", cases.size()}, {"pass", cases.size()}, {"warn", 0}, {"fail", 0}, {"error", 0},
+                         {"approximate", 0}}},
             {"cases", cases}};
 }
 
@@ -156,7 +159,7 @@ TEST_F(CompareCi, GoldenRoundTripMissingChangedAndResized) {
     EXPECT_NE(junit.find("<failure message=\"1 pixels over tolerance 0"), std::string::npos) << junit;
     EXPECT_NE(junit.find("tests=\"5\" failures=\"1\" errors=\"0\""), std::string::npos) << junit;
     const nlohmann::json j = results("o3");
-    EXPECT_EQ(j["schemaVersion"], 2);
+    EXPECT_EQ(j["schemaVersion"], 3);
     EXPECT_EQ(j["summary"]["fail"], 1);
     EXPECT_EQ(j["cases"][0]["name"], "demo_diffuse-s0-main");
     EXPECT_EQ(j["cases"][0]["vsGolden"]["maxDelta"]["any"]["x"], 7);

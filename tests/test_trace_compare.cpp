@@ -60,9 +60,16 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
             EXPECT_TRUE(fs::is_regular_file(out / c["images"][img].get<std::string>())) << img;
         const std::string scene = (out / c["importedScene"].get<std::string>()).string();
         EXPECT_TRUE(fs::is_regular_file(scene));
-        // The imported scene in the case folder renders as `lampa render` would (its .bin beside it).
+        // The imported scene in the case folder renders as `lampa render` would (its .bin beside it); the case's
+        // lampa.png is that image as it was judged, RGB (every alpha 255, as the snapshot's).
         EXPECT_EQ(runLampa("render '" + scene + "' -o '" + (dir / "again.png").string() + "' -q").status, 0);
-        EXPECT_EQ(readPng((dir / "again.png").string()).rgba, readPng((out / c["images"]["lampa"].get<std::string>()).string()).rgba);
+        Image again = readPng((dir / "again.png").string());
+        for (size_t i = 3; i < again.rgba.size(); i += 4) again.rgba[i] = 255;
+        EXPECT_EQ(again.rgba, readPng((out / c["images"]["lampa"].get<std::string>()).string()).rgba);
+        EXPECT_TRUE(c["approximate"].is_null());
+        ASSERT_TRUE(c["coverage"].is_object());
+        EXPECT_EQ(c["coverage"]["refusals"].size(), 0u);
+        EXPECT_EQ(c["coverage"]["frame"], c["frame"]);
         TextChunks text;
         const Image snap = readPng((out / c["images"]["snapshot"].get<std::string>()).string(), &text);
         bool glretrace = false;

@@ -58,7 +58,7 @@ std::string kindsText(const std::vector<RefusalKind>& kinds) {
     return s;
 }
 
-Coverage traceCoverage(const std::string& tracePath, const ImportLimits& limits) {
+Coverage traceCoverage(const std::string& tracePath, const ImportLimits& limits, std::optional<uint64_t> lastFrame) {
     auto reader = trace::TraceReader::openFile(tracePath);
     GlMachine machine(tracePath, /*skipUnsupported=*/true, limits);
     Coverage c;
@@ -103,6 +103,7 @@ Coverage traceCoverage(const std::string& tracePath, const ImportLimits& limits)
         if (swap) {
             finishFrame(call->no);
             machine.endFrame();
+            if (lastFrame && c.frames.size() > *lastFrame) return c;
         }
     }
     if (started) finishFrame(g.frame.firstCall + g.frame.calls - 1);  // calls after the last swap

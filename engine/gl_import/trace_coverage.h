@@ -46,7 +46,9 @@ std::vector<RefusalKind> groupSkipped(const std::vector<SkippedCall>& skipped);
 std::string kindsText(const std::vector<RefusalKind>& kinds);
 
 // Throws InputError only for a trace the reader cannot read; what GlMachine refuses is in the result.
-Coverage traceCoverage(const std::string& tracePath, const ImportLimits& limits = {});
+// `lastFrame`: stop reading once that frame is done (compare TRACE needs no frame past its last one).
+Coverage traceCoverage(const std::string& tracePath, const ImportLimits& limits = {},
+                       std::optional<uint64_t> lastFrame = std::nullopt);
 
 // "frames 0-1904: 0 refusals" or "frames 0-3: 2 kinds of call refused in 3 frames (glEnable: GL_BLEND x12
 // first at 43, ...)", and the stop when there is one.

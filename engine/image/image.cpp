@@ -56,7 +56,7 @@ void readFromMemory(png_structp png, png_bytep out, png_size_t n) {
 // Reads the header and sets up the conversion to 8-bit RGBA.
 // `rawBytes` receives the size of the filtered image data the header promises (before any transform).
 bool decodeHeader(png_structp png, png_infop info, MemoryReader* source, png_uint_32* width, png_uint_32* height,
-                  uint64_t* rawBytes) {
+                  uint64_t* rawBytes, bool* alpha) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_set_read_fn(png, source, readFromMemory);
     png_set_sig_bytes(png, 8);
@@ -70,8 +70,8 @@ bool decodeHeader(png_structp png, png_infop info, MemoryReader* source, png_uin
     if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
     if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
     if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
-    if (!(type & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS))
-        png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+    *alpha = (type & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS);
+    if (!*alpha) png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
     png_set_interlace_handling(png);
     png_read_update_info(png, info);
     return true;
@@ -108,7 +108,7 @@ Image decodePng(const std::vector<unsigned char>& file, const std::string& path,
     Image img;
     png_uint_32 w = 0, h = 0;
     uint64_t rawBytes = 0;
-    bool ok = decodeHeader(png, info, &source, &w, &h, &rawBytes);
+    bool ok = decodeHeader(png, info, &source, &w, &h, &rawBytes, &img.fileAlpha);
     std::string refusal;
     // Checked before the pixels are allocated: the header alone must not make us allocate gigabytes.
     // Deflate expands at most 1032:1 (RFC 1951: a 258-byte match costs at least 2 bits), so a file of N

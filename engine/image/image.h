@@ -11,6 +11,9 @@ namespace lampa {
 struct Image {
     int width = 0, height = 0;
     std::vector<uint8_t> rgba;  // width*height*4, top row first
+    // False when read from a PNG with no alpha channel (RGB or grey without tRNS; its alpha here is 255): what
+    // compare's --channels default looks at. True for every image lampa makes.
+    bool fileAlpha = true;
     uint8_t* pixel(int x, int y) { return rgba.data() + (size_t(y) * width + x) * 4; }
     const uint8_t* pixel(int x, int y) const { return rgba.data() + (size_t(y) * width + x) * 4; }
 };
@@ -25,11 +28,12 @@ struct ImageF {
 struct ImageView {
     int width = 0, height = 0;
     const uint8_t* rgba = nullptr;
+    bool alpha = true;  // false: written as an RGB PNG (the image read from one, Image::fileAlpha)
 };
 
 using TextChunks = std::vector<std::pair<std::string, std::string>>;
 
-// The bytes of a PNG file of the image (8-bit RGBA, text in tEXt, or iTXt when not plain ASCII), encoded
+// The bytes of a PNG file of the image (8-bit RGBA, or RGB for an image read from an RGB file; text in tEXt, or iTXt when not plain ASCII), encoded
 // on every core. Throws OutputError. Defined in png_encode.cpp with writePng (png_encode.h includes this
 // header, never the other way round).
 std::vector<uint8_t> pngBytes(const ImageView& image, const TextChunks& text = {});

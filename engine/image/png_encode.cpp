@@ -29,17 +29,22 @@ Band deflateBand(const ImageView& image, int firstRow, int endRow, bool last) {
     // SUB filter on every row; lossless either way.
     z_stream z{};
     if (deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK) throw OutputError("PNG: deflateInit2 failed");
-    const size_t rowBytes = size_t(image.width) * 4;
-    std::vector<uint8_t> row(rowBytes + 1);
+    const size_t bpp = image.alpha ? 4 : 3;  // bytes a pixel: RGBA, or RGB (colour type 6 or 2)
+    const size_t rowBytes = size_t(image.width) * bpp;
+    std::vector<uint8_t> row(rowBytes + 1), packed(image.alpha ? 0 : rowBytes);
     Band b;
     b.deflated.resize(deflateBound(&z, uLong((rowBytes + 1) * size_t(endRow - firstRow))) + 16);
     z.next_out = b.deflated.data();
     z.avail_out = uInt(b.deflated.size());
     for (int y = firstRow; y < endRow; ++y) {
-        const uint8_t* src = image.rgba + size_t(y) * rowBytes;
+        const uint8_t* src = image.rgba + size_t(y) * size_t(image.width) * 4;
+        if (!image.alpha) {
+            for (size_t x = 0; x < size_t(image.width); ++x) std::memcpy(packed.data() + 3 * x, src + 4 * x, 3);
+            src = packed.data();
+        }
         row[0] = 1;  // PNG filter type 1 (Sub): each byte minus the same channel of the pixel to its left
-        std::memcpy(row.data() + 1, src, std::min<size_t>(4, rowBytes));
-        for (size_t i = 4; i < rowBytes; ++i) row[i + 1] = uint8_t(src[i] - src[i - 4]);
+        std::memcpy(row.data() + 1, src, std::min<size_t>(bpp, rowBytes));
+        for (size_t i = bpp; i < rowBytes; ++i) row[i + 1] = uint8_t(src[i] - src[i - bpp]);
         b.adler = adler32(b.adler, row.data(), uInt(row.size()));
         b.filtered += row.size();
         z.next_in = row.data();
@@ -114,7 +119,8 @@ std::vector<uint8_t> encodePng(const ImageView& image, const TextChunks& text, i
     const uint32_t w = uint32_t(image.width), h = uint32_t(image.height);
     // Width, height, then 8 bits, RGBA, deflate, adaptive filtering, no interlace.
     const uint8_t ihdr[13] = {uint8_t(w >> 24), uint8_t(w >> 16), uint8_t(w >> 8), uint8_t(w),
-                              uint8_t(h >> 24), uint8_t(h >> 16), uint8_t(h >> 8), uint8_t(h), 8, 6, 0, 0, 0};
+                              uint8_t(h >> 24), uint8_t(h >> 16), uint8_t(h >> 8), uint8_t(h), 8,
+                              uint8_t(image.alpha ? 6 : 2), 0, 0, 0};
     chunk(out, "IHDR", ihdr, sizeof ihdr);
     for (const auto& [key, value] : text) {
         if (key.empty() || key.size() > 79 || !plainAscii(key) || key.find('\n') != std::string::npos)
@@ -160,13 +166,13 @@ std::vector<uint8_t> pngBytes(const ImageView& image, const TextChunks& text) {
 std::vector<uint8_t> pngBytes(const Image& image, const TextChunks& text) {
     if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
         throw OutputError("internal: image has no pixels");
-    return pngBytes(ImageView{image.width, image.height, image.rgba.data()}, text);
+    return pngBytes(ImageView{image.width, image.height, image.rgba.data(), image.fileAlpha}, text);
 }
 
 void writePng(const std::string& path, const Image& image, const TextChunks& text) {
     if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
         throw OutputError(path + ": internal: image has no pixels");
-    writePng(path, ImageView{image.width, image.height, image.rgba.data()}, text);
+    writePng(path, ImageView{image.width, image.height, image.rgba.data(), image.fileAlpha}, text);
 }
 
 void writePng(const std::string& path, const ImageView& image, const TextChunks& text) {

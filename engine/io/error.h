@@ -49,6 +49,7 @@ inline constexpr int kBadInput = 2;   // usage or input error
 inline constexpr int kDevice = 3;     // device, driver or display failure
 inline constexpr int kOutput = 4;     // output could not be written
 inline constexpr int kSizeMismatch = 5;  // compare: the two images (or a render and its golden) differ in size
+inline constexpr int kApproximate = 6;   // compare: no whole scene failed, but a scene is approximate (calls skipped)
 inline constexpr int kInternal = 70;  // unexpected internal error (a bug)
 }  // namespace exit_code
 

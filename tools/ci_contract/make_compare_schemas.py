@@ -7,7 +7,7 @@ import json
 import os
 import sys
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 D = "https://json-schema.org/draft/2020-12/schema"
 
 
@@ -47,6 +47,11 @@ defs = {
     "floatDiff": obj({"pixels": NAT, "bitIdentical": NAT, "percentBitIdentical": NUM, "maxAbs": NUM,
                       "maxUlp": NAT, "maxUlpAt": nullable(obj({"x": NAT, "y": NAT}))}),
     "pixel": obj({"x": NAT, "y": NAT, "delta": {"type": "array", "items": INT, "minItems": 4, "maxItems": 4}}),
+    "coverage": obj({"frame": NAT, "firstCall": NAT, "lastCall": NAT, "calls": NAT, "draws": NAT,
+                     "refusals": {"type": "array", "items": obj({"function": STR, "reason": STR, "count": NAT,
+                                                                  "firstCall": NAT})},
+                     "unlistedRefusals": NAT},
+                    "Trace mode: what lampa refuses or skips in the frame (lampa trace-info --coverage)."),
 }
 ref = lambda name: {"$ref": "#/$defs/" + name}
 diff_or_null = nullable(ref("imageDiff"))
@@ -62,6 +67,8 @@ case = obj({
     "traceCall": nullable(NAT), "importedScene": nullable(STR),
     "vsSnapshot": diff_or_null, "glVsSnapshot": diff_or_null, "snapshotTieRule": nullable(ref("tieRule")),
     "tieRulePixels": nullable({"type": "array", "items": ref("pixel"), "maxItems": 1000}),
+    "coverage": nullable(ref("coverage")),
+    "approximate": nullable(dict(STR, description="The scene skipped calls (--skip-unsupported): never a plain pass.")),
     "timingsMs": obj({k: nullable(NUM) for k in ["lampa", "referenceGl", "referenceVulkan"]}),
     "validationMessages": NAT,
     "images": obj({k: nullable(STR) for k in ["lampa", "referenceGl", "referenceVulkan", "diffGl", "diffVulkan",
@@ -76,6 +83,7 @@ results = obj({
     "device": obj({k: nullable(STR) for k in ["vulkan", "vulkanDriver", "reference", "GL_RENDERER", "GL_VERSION"]}),
     "convention": nullable({"enum": ["both", "gl", "vulkan"]}),
     "goldenDir": nullable(STR), "trace": nullable(STR), "snapshotter": nullable(STR),
+    "coverage": nullable(STR), "skipUnsupported": BOOL,
     "tolerance": {"type": "integer", "minimum": 0, "maximum": 255},
     "maxFraction": {"type": "number", "minimum": 0, "maximum": 1},
     "warnTolerance": {"type": "integer", "minimum": 0, "maximum": 255},
@@ -87,7 +95,7 @@ results = obj({
     "float": BOOL,
     "shard": obj({"index": {"type": "integer", "minimum": 1}, "count": {"type": "integer", "minimum": 1},
                   "totalCases": NAT}),
-    "summary": obj({k: NAT for k in ["cases", "pass", "warn", "fail", "error"]}),
+    "summary": obj({k: NAT for k in ["cases", "pass", "warn", "fail", "error", "approximate"]}),
     "cases": {"type": "array", "items": ref("case")},
 })
 results.update({"$schema": D, "$id": "https://lampa.invalid/schema/compare-results.schema.json",
@@ -96,7 +104,7 @@ results.update({"$schema": D, "$id": "https://lampa.invalid/schema/compare-resul
 image_props = dict(image_diff_props)
 image_props.update({
     "schemaVersion": {"const": SCHEMA_VERSION}, "tool": {"const": "lampa compare"}, "lampaVersion": STR,
-    "a": STR, "b": STR, "maxFraction": {"type": "number", "minimum": 0, "maximum": 1},
+    "a": STR, "b": STR, "channels": {"enum": ["rgb", "rgba"]}, "maxFraction": {"type": "number", "minimum": 0, "maximum": 1},
     "warnTolerance": {"type": "integer", "minimum": 0, "maximum": 255},
     "warnFraction": {"type": "number", "minimum": 0, "maximum": 1},
     "status": {"enum": ["pass", "warn", "fail"]}, "pass": BOOL, "message": nullable(STR),

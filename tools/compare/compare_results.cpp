@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/error.h"
+
 namespace lampa::compare {
 namespace {
 
@@ -25,6 +27,26 @@ nlohmann::json textOrNull(const std::string& s) { return s.empty() ? nlohmann::j
 }  // namespace
 
 const char* lampaVersion() { return LAMPA_VERSION; }
+
+int SuiteOutcome::exitCode() const {
+    if (error) return exit_code::kBadInput;
+    if (sizeMismatch) return exit_code::kSizeMismatch;
+    if (failedExact) return exit_code::kDifferent;
+    if (approximate) return exit_code::kApproximate;
+    return exit_code::kOk;
+}
+
+SuiteOutcome outcomeOf(const std::vector<CaseResult>& cases) {
+    SuiteOutcome s;
+    s.cases = cases.size();
+    for (const CaseResult& c : cases) {
+        (c.status == "pass" ? s.pass : c.status == "warn" ? s.warn : c.status == "fail" ? s.fail : s.error)++;
+        s.sizeMismatch += c.sizeMismatch;
+        s.approximate += !c.approximate.empty();
+        s.failedExact += c.status == "fail" && c.approximate.empty();
+    }
+    return s;
+}
 
 const ImageDiff* CaseResult::judged() const {
     if (vsSnapshot) return &*vsSnapshot;
@@ -101,7 +123,9 @@ nlohmann::json toJson(const CaseResult& c) {
                      {"importedScene", textOrNull(c.importedScene)},
                      {"vsSnapshot", diffOrNull(c.vsSnapshot)},
                      {"glVsSnapshot", diffOrNull(c.glVsSnapshot)},
-                     {"snapshotTieRule", diffOrNull(c.snapshotTies)}};
+                     {"snapshotTieRule", diffOrNull(c.snapshotTies)},
+                     {"coverage", diffOrNull(c.coverage)},
+                     {"approximate", textOrNull(c.approximate)}};
     if (c.vsSnapshot) {
         nlohmann::json ties = nlohmann::json::array();
         for (const PixelDelta& p : c.tiePixels)
@@ -121,13 +145,18 @@ nlohmann::json toJson(const CaseResult& c) {
     return j;
 }
 
+nlohmann::json toJson(const gl_import::FrameCoverage& f) {
+    nlohmann::json kinds = nlohmann::json::array();
+    for (const gl_import::RefusalKind& k : f.refusals)
+        kinds.push_back({{"function", k.function}, {"reason", k.reason}, {"count", k.count}, {"firstCall", k.firstCall}});
+    return {{"frame", f.frame}, {"firstCall", f.firstCall}, {"lastCall", f.lastCall}, {"calls", f.calls},
+            {"draws", f.draws}, {"refusals", kinds}, {"unlistedRefusals", f.unlisted}};
+}
+
 nlohmann::json resultsJson(const RunInfo& run, const std::vector<CaseResult>& cases) {
-    size_t pass = 0, warn = 0, fail = 0, error = 0;
     nlohmann::json list = nlohmann::json::array();
-    for (const CaseResult* c : worstFirst(cases)) {
-        list.push_back(toJson(*c));
-        (c->status == "pass" ? pass : c->status == "warn" ? warn : c->status == "fail" ? fail : error)++;
-    }
+    for (const CaseResult* c : worstFirst(cases)) list.push_back(toJson(*c));
+    const SuiteOutcome s = outcomeOf(cases);
     const bool golden = run.mode == "golden";
     return {{"schemaVersion", kResultsSchemaVersion},
             {"tool", "lampa compare"},
@@ -143,6 +172,8 @@ nlohmann::json resultsJson(const RunInfo& run, const std::vector<CaseResult>& ca
             {"goldenDir", textOrNull(run.goldenDir)},
             {"trace", textOrNull(run.trace)},
             {"snapshotter", textOrNull(run.snapshotter)},
+            {"coverage", textOrNull(run.coverage)},
+            {"skipUnsupported", run.skipUnsupported},
             {"tolerance", run.tolerance},
             {"maxFraction", run.maxFraction},
             {"warnTolerance", run.warnTolerance},
@@ -152,7 +183,8 @@ nlohmann::json resultsJson(const RunInfo& run, const std::vector<CaseResult>& ca
             {"background", orNull(run.background)},
             {"float", run.floatCompared},
             {"shard", {{"index", run.shard.index + 1}, {"count", run.shard.count}, {"totalCases", run.totalCases}}},
-            {"summary", {{"cases", cases.size()}, {"pass", pass}, {"warn", warn}, {"fail", fail}, {"error", error}}},
+            {"summary", {{"cases", cases.size()}, {"pass", s.pass}, {"warn", s.warn}, {"fail", s.fail}, {"error", s.error},
+                         {"approximate", s.approximate}}},
             {"cases", list}};
 }
 

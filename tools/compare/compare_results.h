@@ -11,12 +11,14 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/case_list.h"
+#include "gl_import/trace_coverage.h"
 #include "image/image_compare.h"
 
 namespace lampa::compare {
 
 // results.json and the two-PNG JSON: bumped when a key changes meaning or goes away (adding keys does not).
-inline constexpr int kResultsSchemaVersion = 2;
+// 3: "status" of a case whose scene is approximate is never "pass" (see CaseResult::approximate).
+inline constexpr int kResultsSchemaVersion = 3;
 // Pixels named one by one in a case's JSON (tie-rule pixels of trace mode).
 inline constexpr size_t kNamedPixels = 1000;
 
@@ -43,6 +45,11 @@ struct CaseResult {
     std::optional<TieRuleCounts> snapshotTies; // lampa's differences from the snapshot, classified
     std::vector<PixelDelta> tiePixels;         // the tie-rule pixels, each named (at most kNamedPixels)
     std::optional<uint64_t> traceCall;         // the frame's last call (its swap)
+    // Trace mode: what lampa refuses or skips in this frame (trace-info --coverage's rows for it).
+    std::optional<gl_import::FrameCoverage> coverage;
+    // The scene is approximate (import-trace / compare TRACE --skip-unsupported skipped calls): Scene::approximate.
+    // Such a case is never a plain pass: its pixels are judged, a "pass" is reported as "warn" (docs/ci.md).
+    std::string approximate;
 
     std::optional<double> lampaMs, referenceGlMs, referenceVulkanMs;
     int validationMessages = 0;
@@ -66,6 +73,8 @@ struct RunInfo {
     std::string goldenDir;   // golden mode
     std::string trace;       // trace mode: the apitrace file
     std::string snapshotter; // trace mode: how the snapshots were taken (the glretrace command)
+    std::string coverage;    // trace mode: trace-info --coverage's summary line over the frames read
+    bool skipUnsupported = false;  // trace mode: --skip-unsupported (refused calls skipped, scenes approximate)
     int tolerance = 0, warnTolerance = 0;
     double maxFraction = 0, warnFraction = 0;
     // The frame every case was drawn with, when the command line fixed it: --size, --background (unset:
@@ -77,10 +86,23 @@ struct RunInfo {
     size_t totalCases = 0;   // cases of the whole run (every shard)
 };
 
+// A run's counts and its exit code, from its cases (a run, or the shards merged).
+struct SuiteOutcome {
+    size_t cases = 0, pass = 0, warn = 0, fail = 0, error = 0, sizeMismatch = 0;
+    size_t approximate = 0;   // cases of approximate scenes (whatever their status)
+    size_t failedExact = 0;   // failed cases whose scene is not approximate
+    // The documented exit code (docs/ci.md): 2 when any case is an error, else 5 when a golden's size differs,
+    // else 1 when a case of a whole (not approximate) scene failed, else 6 when any scene is approximate (its
+    // pixels are no verdict on the program), else 0.
+    int exitCode() const;
+};
+SuiteOutcome outcomeOf(const std::vector<CaseResult>& cases);
+
 nlohmann::json toJson(const ImageDiff& d);
 nlohmann::json toJson(const TieRuleCounts& t);
 nlohmann::json toJson(const FloatDiff& d);
 nlohmann::json toJson(const CaseResult& c);
+nlohmann::json toJson(const gl_import::FrameCoverage& f);
 nlohmann::json resultsJson(const RunInfo& run, const std::vector<CaseResult>& cases);
 const char* lampaVersion();
 

@@ -172,7 +172,8 @@ FileId checkImageFile(const fs::path& shardDir, const std::string& rel, const st
 constexpr const char* kRunSettings[] = {"/lampaVersion", "/mode", "/convention", "/goldenDir", "/trace",
                                         "/tolerance", "/maxFraction", "/warnTolerance", "/warnFraction",
                                         "/size", "/background", "/float", "/device/reference",
-                                        "/device/GL_VERSION", "/shard/count", "/shard/totalCases"};
+                                        "/device/GL_VERSION", "/shard/count", "/shard/totalCases",
+                                        "/skipUnsupported"};
 
 // The value at `pointer`, null when absent (a results.json of an older lampa has no "size").
 json settingOf(const json& doc, const char* pointer) {
@@ -230,6 +231,23 @@ CaseResult caseFromJson(const json& j, const std::string& where) {
     c.vsSnapshot = optionalDiff(r, "vsSnapshot");
     c.glVsSnapshot = optionalDiff(r, "glVsSnapshot");
     c.snapshotTies = optionalTies(r, "snapshotTieRule");
+    c.approximate = r.str("approximate");
+    if (!r.isNull("coverage")) {
+        const Reader f = r.sub("coverage");
+        gl_import::FrameCoverage fc;
+        fc.frame = f.typed<uint64_t>("frame");
+        fc.firstCall = f.typed<uint64_t>("firstCall");
+        fc.lastCall = f.typed<uint64_t>("lastCall");
+        fc.calls = f.typed<uint64_t>("calls");
+        fc.draws = f.typed<uint64_t>("draws");
+        fc.unlisted = f.typed<uint64_t>("unlistedRefusals");
+        for (const json& k : f.at("refusals")) {
+            const Reader kr(k, where + ".coverage.refusals");
+            fc.refusals.push_back({kr.typed<std::string>("function"), kr.typed<std::string>("reason"),
+                                   kr.typed<uint64_t>("count"), kr.typed<uint64_t>("firstCall")});
+        }
+        c.coverage = fc;
+    }
     if (!r.isNull("tieRulePixels"))
         for (const json& p : r.at("tieRulePixels")) c.tiePixels.push_back(pixelFrom(p, where + ".tieRulePixels"));
     const Reader t = r.sub("timingsMs");
@@ -267,6 +285,8 @@ RunInfo runInfoFromJson(const json& j, const std::string& where) {
     run.goldenDir = r.str("goldenDir");
     run.trace = r.str("trace");
     run.snapshotter = r.str("snapshotter");
+    run.coverage = r.str("coverage");
+    run.skipUnsupported = r.typed<bool>("skipUnsupported");
     run.tolerance = r.typed<int>("tolerance");
     run.maxFraction = r.typed<double>("maxFraction");
     run.warnTolerance = r.typed<int>("warnTolerance");
@@ -415,12 +435,7 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
         if (!(read == c.id)) throw InputError(c.from + ": changed while the merge read it (another file now)");
         outputs.write((out / c.to).string(), bytes);
     }
-    SuiteOutcome s;
-    s.cases = cases.size();
-    for (const CaseResult& c : cases) {
-        (c.status == "pass" ? s.pass : c.status == "warn" ? s.warn : c.status == "fail" ? s.fail : s.error)++;
-        s.sizeMismatch += c.sizeMismatch;
-    }
+    const SuiteOutcome s = outcomeOf(cases);
     outputs.write(resultsPath, jsonFileText(resultsJson(*run, cases), 2, resultsPath));
     outputs.write(reportPath, reportHtml(*run, cases, std::filesystem::path(reportPath).parent_path().string()));
     if (!junitPath.empty()) outputs.write(junitPath, junitXml(*run, cases));

@@ -96,6 +96,26 @@ std::string num(double v, const char* fmt) {
     return buf;
 }
 
+// An approximate scene's case (calls skipped): a badge beside its status wherever the status is shown.
+std::string approximateBadge(const std::string& why) {
+    if (why.empty()) return "";
+    return " <span class=\"badge\" title=\"" + escape(why) + "\">approximate</span>";
+}
+
+// Trace mode: what lampa refuses or skips in the frame, one line per kind (trace-info --coverage's rows).
+std::string coverageText(const gl_import::FrameCoverage& f) {
+    std::string t = "coverage of frame " + std::to_string(f.frame) + " (calls " + std::to_string(f.firstCall) + "-" +
+                    std::to_string(f.lastCall) + "): " + std::to_string(f.calls) + " calls, " + std::to_string(f.draws) +
+                    " draws lampa imports, ";
+    if (f.refusals.empty() && !f.unlisted) return t + "nothing refused or skipped\n";
+    t += std::to_string(f.refusals.size()) + (f.refusals.size() == 1 ? " kind" : " kinds") + " of call refused or skipped:\n";
+    for (const gl_import::RefusalKind& k : f.refusals)
+        t += "  " + escape(k.function) + ": " + escape(k.reason) + " \u00d7" + std::to_string(k.count) + ", first at call " +
+             std::to_string(k.firstCall) + "\n";
+    if (f.unlisted) t += "  and " + std::to_string(f.unlisted) + " more, not listed\n";
+    return t;
+}
+
 std::string summaryTable(const std::vector<const CaseResult*>& cases) {
     std::string h = "<table id=\"summary\"><thead><tr><th data-k=\"0\">case</th><th data-k=\"1\">status</th>"
                     "<th data-k=\"2\">differing pixels</th><th data-k=\"3\">max delta</th><th data-k=\"4\">PSNR dB</th>"
@@ -103,7 +123,7 @@ std::string summaryTable(const std::vector<const CaseResult*>& cases) {
     for (const CaseResult* c : cases) {
         const ImageDiff* d = c->judged();
         h += "<tr class=\"" + escape(c->status) + "\"><td><a href=\"" + fragmentUrl(c->name) + "\">" + escape(c->name) +
-             "</a></td><td>" + escape(c->status) + "</td>";
+             "</a></td><td>" + escape(c->status) + approximateBadge(c->approximate) + "</td>";
         if (d)
             h += "<td>" + std::to_string(d->differing) + "</td><td>" + std::to_string(d->any.delta) + "</td><td>" +
                  (std::isinf(d->psnr) ? std::string("&infin;") : num(d->psnr, "%.1f")) + "</td>";
@@ -141,9 +161,8 @@ std::string goldenLink(const CaseResult& c, const std::string& reportDir) {
 }  // namespace
 
 std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases, const std::string& reportDir) {
-    size_t pass = 0, warn = 0, fail = 0, error = 0;
-    for (const CaseResult& c : cases)
-        (c.status == "pass" ? pass : c.status == "warn" ? warn : c.status == "fail" ? fail : error)++;
+    const SuiteOutcome counts = outcomeOf(cases);
+    const size_t pass = counts.pass, warn = counts.warn, fail = counts.fail, error = counts.error;
     const bool golden = run.mode == "golden";
     std::string h =
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>lampa compare</title><style>\n"
@@ -159,9 +178,14 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases,
         "padding:2px 6px;font:12px monospace}#summary th{cursor:pointer;background:#eee}"
         "tr.fail td:nth-child(2),tr.error td:nth-child(2){color:#a11;font-weight:bold}tr.warn td:nth-child(2){color:#8a5d00}"
         ".legend span{display:inline-block;padding:0 .5em;margin-right:.2em;font:12px monospace}"
+        ".badge{display:inline-block;padding:0 .4em;border-radius:3px;background:#8a5d00;color:#fff;font:bold 11px "
+        "sans-serif;vertical-align:middle}"
         "</style></head><body>\n<h1>lampa compare</h1>\n<p>";
     h += std::to_string(pass) + " pass, " + std::to_string(warn) + " warn, " + std::to_string(fail) + " fail, " +
          std::to_string(error) + " error of " + std::to_string(cases.size()) + " cases";
+    if (counts.approximate)
+        h += " (" + std::to_string(counts.approximate) + approximateBadge("calls skipped") +
+             ": scenes with skipped calls, --skip-unsupported; their pixels are no verdict on the program)";
     if (run.shard.count > 1)
         h += " (shard " + std::to_string(run.shard.index + 1) + "/" + std::to_string(run.shard.count) + " of " +
              std::to_string(run.totalCases) + ")";
@@ -177,6 +201,9 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases,
     if (!golden)
         h += "<br>Reference: " + escape(run.referenceRenderer) + ", " + escape(run.glRenderer) + ", " +
              escape(run.glVersion);
+    if (!run.coverage.empty())
+        h += "<br>Coverage (lampa trace-info --coverage): " + escape(run.coverage) +
+             (run.skipUnsupported ? "<br>--skip-unsupported: refused calls were skipped" : "");
     h += "</p>\n<p>show: <button onclick=\"show('all')\">all</button> <button onclick=\"show('bad')\">failures only"
          "</button> <button onclick=\"show('pass')\">pass</button> <button onclick=\"show('warn')\">warn</button> "
          "<button onclick=\"show('fail')\">fail</button> <button onclick=\"show('error')\">error</button> "
@@ -199,7 +226,7 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases,
     for (const CaseResult* c : sorted) {
         ++n;
         h += "<div class=\"case " + escape(c->status) + "\" id=\"" + escape(c->name) + "\"><h2>" + escape(c->status) +
-             ": " + escape(c->name) + "</h2>\n";
+             ": " + escape(c->name) + approximateBadge(c->approximate) + "</h2>\n";
         std::string nums = "scene " + escape(c->key.scene);
         if (c->key.sceneIndex) nums += " [" + std::to_string(*c->key.sceneIndex) + "]";
         if (!c->key.camera.empty()) nums += ", camera \"" + escape(c->key.camera) + "\"";
@@ -208,6 +235,7 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases,
         if (c->traceCall) nums += "frame " + std::to_string(c->key.frame.value_or(0)) + ", up to call " +
                                   std::to_string(*c->traceCall) + (c->importedScene.empty() ? "" : ", imported as " +
                                   escape(c->importedScene)) + "\n";
+        if (c->coverage) nums += coverageText(*c->coverage);
         if (c->vsSnapshot) nums += diffSummary("lampa vs snapshot (RGB)        ", *c->vsSnapshot) + "\n";
         if (c->glVsSnapshot) nums += diffSummary("reference gl vs snapshot (RGB) ", *c->glVsSnapshot) + "\n";
         if (c->snapshotTies) {

@@ -175,6 +175,27 @@ Image opaque(Image img) {
     return img;
 }
 
+// A snapshot kept in the case folder as snapshot.png, with the provenance of every PNG the suite writes.
+void keepSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& snap, const fs::path& caseDir,
+                  const fs::path& out, OutputFiles& outputs) {
+    job::Provenance p;
+    p.source = tf.tracePath;
+    p.camera = "frame " + std::to_string(tf.frame) + ", call " + std::to_string(tf.lastCall);
+    p.width = snap.width;
+    p.height = snap.height;
+    p.renderer = "glretrace (the program's own calls, Mesa llvmpipe)";
+    outputs.write((caseDir / "snapshot.png").string(), job::provenancePng(snap, p));
+    r.snapshotPng = (caseDir / "snapshot.png").lexically_relative(out).generic_string();
+}
+
+// A case of an approximate scene (calls skipped by --skip-unsupported) is never a plain pass: its pixels are
+// judged as any case's, a pass is reported as a warning, and the message says so first (docs/ci.md).
+void markApproximate(CaseResult& r) {
+    if (r.approximate.empty() || r.status == "error") return;
+    if (r.status == "pass") r.status = "warn";
+    r.message = "approximate: " + r.approximate + (r.message.empty() ? std::string() : "; " + r.message);
+}
+
 // Trace mode: lampa's image judged against the program's own pixels. A pixel where lampa differs from the
 // snapshot is a tie-rule pixel when the gl-convention reference has the snapshot's colour there and the
 // vulkan-convention one has lampa's (the two conventions split an edge tie differently: exactness-notes);
@@ -195,6 +216,7 @@ void judgeSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& lampaIm
         return;
     }
     const Image snap = opaque(readPng(tf.snapshotPath));
+    keepSnapshot(r, tf, snap, caseDir, out, outputs);
     if (snap.width != lampaImage.width || snap.height != lampaImage.height) {
         r.status = "fail";
         r.sizeMismatch = true;
@@ -209,9 +231,6 @@ void judgeSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& lampaIm
     p.camera = "frame " + std::to_string(tf.frame) + ", call " + std::to_string(tf.lastCall);
     p.width = snap.width;
     p.height = snap.height;
-    p.renderer = "glretrace (the program's own calls, Mesa llvmpipe)";
-    outputs.write((caseDir / "snapshot.png").string(), job::provenancePng(snap, p));
-    r.snapshotPng = (caseDir / "snapshot.png").lexically_relative(out).generic_string();
     p.renderer = "lampa compare (diff vs the program's snapshot)";
     outputs.write((caseDir / "diff-snapshot.png").string(), job::provenancePng(diffHeatmap(snap, lampa), p));
     r.diffSnapshotPng = (caseDir / "diff-snapshot.png").lexically_relative(out).generic_string();
@@ -260,6 +279,9 @@ void runReference(CaseResult& r, const std::string& scenePath, const Scene& scen
                   const fs::path& caseDir, const fs::path& out, OutputFiles& outputs) {
     using reference::ClipConvention;
     const bool wantGl = o.convention != "vulkan", wantVk = o.convention != "gl";
+    // Trace mode compares RGB (a snapshot has no alpha): every image of the case is written and compared opaque,
+    // so that the report shows each side as it was judged.
+    const bool rgbOnly = o.traceFrames.count(scenePath) > 0;
     const auto save = [&](const char* name, const Image& img, const TextChunks& text, std::string& field) {
         outputs.write((caseDir / name).string(), pngBytes(img, text));
         field = (caseDir / name).lexically_relative(out).generic_string();
@@ -279,6 +301,7 @@ void runReference(CaseResult& r, const std::string& scenePath, const Scene& scen
         const auto t0 = std::chrono::steady_clock::now();
         image = ref.render(scene, view, frame, c);
         ms = msSince(t0);
+        if (rgbOnly) image = opaque(std::move(image));
         save(name, image, refText(c), pngField);
         diff = compareImages(image, lampaImage, o.levels.tolerance);
         save(diffName, diffHeatmap(image, lampaImage), refText(c, true), diffField);
@@ -324,11 +347,17 @@ void printSummary(const std::vector<CaseResult>& results, const SuiteOutcome& s,
         }
         if (r->floatVsReference) std::printf(", float %.3f%% identical", r->floatVsReference->percentIdentical());
         if (!r->goldenUpdate.empty()) std::printf(" [golden %s]", r->goldenUpdate.c_str());
+        if (r->coverage && !r->coverage->refusals.empty())
+            std::printf(" [refused or skipped in the frame: %s]", gl_import::kindsText(r->coverage->refusals).c_str());
         if (!r->message.empty()) std::printf(" (%s)", r->message.c_str());
         std::printf("\n");
     }
     std::printf("%zu cases: %zu pass, %zu warn, %zu fail, %zu error; %s, %s\n", s.cases, s.pass, s.warn, s.fail,
                 s.error, resultsPath.c_str(), reportPath.c_str());
+    if (s.approximate)
+        std::printf("approximate: %zu of %zu cases draw scenes with skipped calls (--skip-unsupported): their pixels are "
+                    "no verdict on the program (exit 6 unless a whole scene failed); see \"approximate\" in %s\n",
+                    s.approximate, s.cases, resultsPath.c_str());
     if (s.error) {
         std::printf("error cases (exit 2):\n");
         for (const CaseResult& r : results)
@@ -337,13 +366,6 @@ void printSummary(const std::vector<CaseResult>& results, const SuiteOutcome& s,
 }
 
 }  // namespace
-
-int SuiteOutcome::exitCode() const {
-    if (error) return exit_code::kBadInput;
-    if (sizeMismatch) return exit_code::kSizeMismatch;
-    if (fail) return exit_code::kDifferent;
-    return exit_code::kOk;
-}
 
 std::string judgeLevels(const ImageDiff& d, const Image& a, const Image& b, const Levels& levels,
                         const std::string& against, std::string& why) {
@@ -411,6 +433,8 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     RunInfo run;
     run.mode = golden ? "golden" : !o.traceFrames.empty() ? "trace" : "reference";
     run.snapshotter = o.snapshotter;
+    run.coverage = o.coverage;
+    run.skipUnsupported = o.skipUnsupported;
     if (!o.traceFrames.empty()) run.trace = o.traceFrames.begin()->second.tracePath;
     run.goldenDir = o.goldenDir;
     run.convention = o.convention;
@@ -449,12 +473,25 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
             r.key = pc.key;
             if (golden) r.goldenPath = goldenPathOf(o.goldenDir, r.name);
             progress.step(r.name);
+            const fs::path caseDir = out / r.name;
+            const auto tf = o.traceFrames.find(l.path);
+            if (tf != o.traceFrames.end()) {
+                r.traceCall = tf->second.lastCall;
+                r.coverage = tf->second.coverage;
+            }
             if (!l.job) {
                 r.message = l.error;
+                // A refused frame still shows the program's own pixels (and, in r.coverage, what was refused).
+                if (tf != o.traceFrames.end() && !tf->second.snapshotPath.empty()) {
+                    folders.create(caseDir.string());
+                    keepSnapshot(r, tf->second, opaque(readPng(tf->second.snapshotPath)), caseDir, out, outputs);
+                }
                 results.push_back(std::move(r));
                 continue;
             }
-            const fs::path caseDir = out / r.name;
+            // "yes: lampa import-trace --skip-unsupported skipped 252 calls" (Scene::approximate) -> its reason.
+            r.approximate = l.job->scene.approximate;
+            if (r.approximate.starts_with("yes: ")) r.approximate.erase(0, 5);
             try {
                 if (rendererScene != pc.loaded) {
                     renderer.reset();
@@ -470,7 +507,8 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
                 const FrameSettings& frame = l.job->frame;
                 const ViewSetup view = viewSetup(pc.camera, frame.width, frame.height);
                 const auto t0 = std::chrono::steady_clock::now();
-                const Image lampaImage = renderer->render(view, frame);
+                Image lampaImage = renderer->render(view, frame);
+                if (tf != o.traceFrames.end()) lampaImage = opaque(std::move(lampaImage));  // RGB, as judged
                 r.lampaMs = msSince(t0);
                 r.width = lampaImage.width;
                 r.height = lampaImage.height;
@@ -483,6 +521,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
                 else
                     runReference(r, l.path, l.job->scene, view, lampaImage, frame, *renderer, *ref, o, caseDir, out, outputs);
                 r.validationMessages = renderer->validationMessageCount();
+                markApproximate(r);
             } catch (const OutputError&) {
                 throw;
             } catch (const OutputClash&) {
@@ -495,12 +534,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
         }
     }
 
-    SuiteOutcome s;
-    s.cases = results.size();
-    for (const CaseResult& r : results) {
-        (r.status == "pass" ? s.pass : r.status == "warn" ? s.warn : r.status == "fail" ? s.fail : s.error)++;
-        s.sizeMismatch += r.sizeMismatch;
-    }
+    const SuiteOutcome s = outcomeOf(results);
     outputs.write(resultsPath, jsonFileText(resultsJson(run, results), 2, resultsPath));
     outputs.write(reportPath, reportHtml(run, results, fs::path(reportPath).parent_path().string()));
     if (!o.junitPath.empty()) outputs.write(o.junitPath, junitXml(run, results));

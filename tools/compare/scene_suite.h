@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,8 @@
 #include <glm/glm.hpp>
 
 #include "compare/case_list.h"
+#include "compare/compare_results.h"
+#include "gl_import/trace_coverage.h"
 #include "scene/frame_settings.h"
 #include "gltf/gltf_loader.h"
 #include "image/image_compare.h"
@@ -38,6 +41,7 @@ struct TraceFrameCase {
     uint64_t frame = 0, lastCall = 0;
     std::string importError;   // the import was refused: the case is an error with this message
     std::string snapshotPath;  // glretrace's PNG of the frame ("" when it has none: the case is an error)
+    std::optional<gl_import::FrameCoverage> coverage;  // what lampa refuses or skips in the frame
     // The imported files, copied into the case's folder: {name in the case folder, path now}.
     std::vector<std::pair<std::string, std::string>> sceneFiles;
 };
@@ -64,14 +68,9 @@ struct SuiteOptions {
     // the gl-convention reference must match the snapshot within the levels too (the import is exact).
     std::map<std::string, TraceFrameCase> traceFrames;
     std::string snapshotter;  // how the snapshots were taken, for results.json
+    std::string coverage;     // trace mode: the coverage summary line of the frames read
+    bool skipUnsupported = false;  // trace mode: --skip-unsupported (the imported scenes may be approximate)
     bool display = false;     // trace mode: an X display is named (the CLI: DISPLAY); else glretrace runs under xvfb-run
-};
-
-struct SuiteOutcome {
-    size_t cases = 0, pass = 0, warn = 0, fail = 0, error = 0, sizeMismatch = 0;
-    // The documented exit code: 2 when any case is an error, else 5 when a golden's size differs, else 1
-    // when any case failed, else 0.
-    int exitCode() const;
 };
 
 // Runs this shard's cases, writes the run's files, prints one line per case (worst first) and a summary to

@@ -15,6 +15,7 @@
 #include "io/error.h"
 #include "io/output_files.h"
 #include "gl_import/gltf_export.h"
+#include "gl_import/trace_coverage.h"
 #include "gl_import/trace_import.h"
 #include "trace/trace_frames.h"
 #include "trace/trace_reader.h"
@@ -58,6 +59,12 @@ bool capturedOnEgl(const std::string& tracePath) {
     return false;
 }
 
+std::string frameListText(const std::vector<uint64_t>& frames) {
+    std::string s;
+    for (uint64_t f : frames) s += (s.empty() ? "" : ",") + std::to_string(f);
+    return s;
+}
+
 std::string joined(const std::vector<std::string>& argv) {
     std::string s;
     for (const std::string& a : argv) s += (s.empty() ? "" : " ") + (a.find(' ') == std::string::npos ? a : "'" + a + "'");
@@ -86,7 +93,13 @@ std::vector<uint64_t> parseFrameList(const std::string& text) {
     return out;
 }
 
-SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint64_t>& frames, SuiteOptions o) {
+std::vector<uint64_t> defaultFrames(const std::string& tracePath, uint64_t count) {
+    if (count == 0) throw InputError(tracePath + ": the trace has no complete frame (no swap call): nothing to compare");
+    std::set<uint64_t> pick{std::min<uint64_t>(1, count - 1), count / 2, count - 1};
+    return {pick.begin(), pick.end()};
+}
+
+SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> frames, SuiteOptions o) {
     // The run's outputs are checked before any work (the suite declares them again when it writes them);
     // --out goes again if the run fails (io/created_folders.h).
     CreatedFolders outFolder;
@@ -105,11 +118,22 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
         index = trace::indexFrames(reader);
     }
     const size_t count = index.frames.size();
+    if (frames.empty()) frames = defaultFrames(tracePath, count);
     for (uint64_t f : frames)
         if (f >= count)
             throw InputError(tracePath + ": --frames " + std::to_string(f) + ": the trace has " + std::to_string(count) +
                              " frames" + (count ? " (0.." + std::to_string(count - 1) + ")" : std::string()));
 
+    std::fprintf(stderr, "lampa compare: frames %s\n", frameListText(frames).c_str());
+    // What lampa refuses or skips in each frame (trace-info --coverage), read up to the last frame compared.
+    std::vector<gl_import::FrameCoverage> coverage;
+    {
+        const gl_import::Coverage cov =
+            gl_import::traceCoverage(tracePath, o.importLimits, *std::max_element(frames.begin(), frames.end()));
+        o.coverage = gl_import::coverageSummary(cov);
+        std::fprintf(stderr, "lampa compare: coverage: %s\n", o.coverage.c_str());
+        coverage = cov.frames;
+    }
     WorkFolder work;
     int widest = 800, tallest = 600;
     const std::string stem = fs::path(tracePath).stem().string();
@@ -120,10 +144,17 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
         const std::string name = stem + "-f" + std::to_string(f);
         const fs::path gltf = dir / (name + ".gltf"), bin = dir / (name + ".bin");
         TraceFrameCase c{.tracePath = tracePath, .frame = f, .lastCall = index.frames[f].lastCall};
+        if (f < coverage.size()) c.coverage = coverage[f];
         try {
-            const gl_import::ImportResult r = gl_import::importTrace({tracePath, f, std::nullopt, false, o.importLimits});
-            const gl_import::GltfFiles files =
-                gl_import::exportGltf(r.frame, {tracePath, r.frameNo, r.lastCall}, gltf.string(), bin.filename().string());
+            const gl_import::ImportResult r =
+                gl_import::importTrace({tracePath, f, std::nullopt, o.skipUnsupported, o.importLimits});
+            if (r.skippedCount)
+                std::fprintf(stderr, "lampa compare: frame %llu: approximate: %llu calls skipped (%s)\n",
+                             static_cast<unsigned long long>(f), static_cast<unsigned long long>(r.skippedCount),
+                             gl_import::kindsText(gl_import::groupSkipped(r.skipped)).c_str());
+            const gl_import::GltfFiles files = gl_import::exportGltf(
+                r.frame, {tracePath, r.frameNo, r.lastCall, r.skipped, r.skippedCount}, gltf.string(),
+                bin.filename().string());
             writeOutputFile(gltf.string(), std::span(reinterpret_cast<const unsigned char*>(files.json.data()),
                                                      files.json.size()));
             writeOutputFile(bin.string(), std::span<const unsigned char>(files.buffer.data(), files.buffer.size()));
@@ -159,6 +190,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
     for (uint64_t f : frames) calls += (calls.empty() ? "" : ",") + std::to_string(index.frames[f].lastCall);
     const fs::path snapDir = work.path() / "snapshots";
     fs::create_directories(snapDir);
+    // Refused frames are snapshotted too: their cases show the program's own pixels beside the refusal.
     std::vector<std::string> argv = {egl ? "eglretrace" : "glretrace", "-s", snapDir.string() + "/", "-S", calls,
                                      tracePath};
     if (!programInPath(egl ? "eglretrace" : "glretrace"))
@@ -170,10 +202,15 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint6
         xvfb.emplace(widest, tallest);
         env.push_back("DISPLAY=" + xvfb->name());
     }
+    // As results.json and the report quote it: the snapshots' folder is the run's temporary one (gone after it);
+    // each frame's snapshot is kept as CASE/snapshot.png in --out.
+    std::vector<std::string> shown = argv;
+    shown[2] = "TMP/";
     o.snapshotter = (xvfb ? "DISPLAY=" + xvfb->name() + " (Xvfb -screen 0 " + std::to_string(widest) + "x" +
                                 std::to_string(tallest) + "x24) "
                           : std::string()) +
-                    "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe " + joined(argv);
+                    "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe " + joined(shown) +
+                    " (TMP: a temporary folder; each frame's snapshot is kept as CASE/snapshot.png)";
     std::fprintf(stderr, "lampa compare: snapshotting %zu frames: %s\n", frames.size(), o.snapshotter.c_str());
     const ProgramResult replay = runProgram(argv, env);
     for (auto& [path, c] : o.traceFrames) {

@@ -16,8 +16,14 @@ namespace lampa::compare {
 // "0,10,20" -> {0, 10, 20}; UsageError naming --frames for anything else (empty items, signs, duplicates).
 std::vector<uint64_t> parseFrameList(const std::string& text);
 
+// The frames compared when --frames is not given: 1 (frame 0 is often drawn before the window is shown), a
+// middle one and the last complete one, as many of them as differ; frame 0 alone in a one-frame trace.
+std::vector<uint64_t> defaultFrames(const std::string& tracePath, uint64_t frameCount);
+
 // Throws InputError for a malformed trace or a frame past its end (saying how many frames it has),
 // DeviceError when glretrace cannot run; a frame that cannot be imported is an error case, not a throw.
-SuiteOutcome runTraceSuite(const std::string& tracePath, const std::vector<uint64_t>& frames, SuiteOptions options);
+// `frames` empty: defaultFrames. options.skipUnsupported: frames are imported skipping what lampa refuses
+// (their scenes approximate, compare's exit 6).
+SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> frames, SuiteOptions options);
 
 }  // namespace lampa::compare

@@ -39,6 +39,10 @@ void warnIfNotPng(const std::string& path);
 
 void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes = "");
 
+// "lampa: approximate: ..." on stderr when the scene is an import that skipped calls (Scene::approximate):
+// render, reference and explain draw it as any scene, and say so whatever -q says (docs/trace-import.md).
+void noteApproximate(const Scene& scene, const std::string& scenePath);
+
 // Flushes stdout and stderr and ends the process without running destructors or atexit handlers, for a
 // command whose work is complete (its output files closed). Reports nothing and does not return.
 [[noreturn]] void endProcess(int code);

@@ -53,8 +53,13 @@ void printDiff(FILE* out, const char* label, const ImageDiff& d) {
 
 // ---- Two PNGs -------------------------------------------------------------------------------------------
 
+// The alpha of every pixel 255: --channels rgb.
+void dropAlpha(Image& img) {
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+}
+
 int compareImagesCommand(const std::string& pathA, const std::string& pathB, const std::string& jsonOut,
-                         const std::string& diffOut, const compare::Levels& levels) {
+                         const std::string& diffOut, const compare::Levels& levels, std::string channels) {
     // Outputs checked first, written together at the end or not at all (io/output_files.h); "-" (stdout)
     // is written last, once every file is in place.
     const bool jsonToStdout = jsonOut == "-";
@@ -64,13 +69,25 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
     if (!diffOut.empty()) outputs.declare(diffOut, "--diff");
     if (!jsonOut.empty() && !jsonToStdout) outputs.declare(jsonOut, "--json");
     const PngReadLimits pngLimits{.maxPixels = limitsFromEnvironment().imagePixels};
-    const Image a = readPng(pathA, nullptr, pngLimits);
-    const Image b = readPng(pathB, nullptr, pngLimits);
+    Image a = readPng(pathA, nullptr, pngLimits);
+    Image b = readPng(pathB, nullptr, pngLimits);
+    FILE* text = jsonToStdout ? stderr : stdout;  // the JSON owns stdout when it goes there
+    // --channels: rgba when both files have alpha; rgb, and said so, when one has none (a glretrace snapshot):
+    // its alpha would read as 255 and every transparent pixel of the other would differ.
+    if (channels == "auto") {
+        channels = a.fileAlpha && b.fileAlpha ? "rgba" : "rgb";
+        if (channels == "rgb")
+            std::fprintf(text, "comparing RGB: %s has no alpha channel (--channels rgba compares alpha too, read as 255)\n",
+                         (a.fileAlpha ? pathB : pathA).c_str());
+    }
+    if (channels == "rgb") {
+        dropAlpha(a);
+        dropAlpha(b);
+    }
     const ImageDiff d = compareImages(a, b, levels.tolerance, pathA + " vs " + pathB);
     std::string why;
     const std::string status = compare::judgeLevels(d, a, b, levels, pathA, why);
-    FILE* text = jsonToStdout ? stderr : stdout;  // the JSON owns stdout when it goes there
-    std::fprintf(text, "%s vs %s: ", pathA.c_str(), pathB.c_str());
+    std::fprintf(text, "%s vs %s (%s): ", pathA.c_str(), pathB.c_str(), channels.c_str());
     printDiff(text, "", d);
     const auto first = differingPixels(a, b, 10);
     for (const PixelDelta& p : first)
@@ -98,6 +115,7 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
         j.update(compare::toJson(d));
         j["a"] = pathA;
         j["b"] = pathB;
+        j["channels"] = channels;
         j["maxFraction"] = levels.maxFraction;
         j["warnTolerance"] = levels.warnTolerance;
         j["warnFraction"] = levels.warnFraction;
@@ -127,9 +145,17 @@ int compare(int argc, char** argv) {
     app.add_option("inputs", inputs, "A.png B.png, one or more scenes (.gltf / .glb), or one apitrace capture (.trace)")
         ->required();
     std::string frames;
-    app.add_option("--frames", frames, "trace mode: frames to snapshot, import and compare, from 0 (0,10,20); default 0");
+    app.add_option("--frames", frames, "trace mode: frames to snapshot, import and compare, from 0 (0,10,20); default: "
+                                       "1, a middle one and the last");
+    app.add_flag("--skip-unsupported", o.skipUnsupported,
+                 "trace mode: import each frame skipping the calls lampa does not reproduce (as import-trace "
+                 "--skip-unsupported): the cases are approximate, never a plain pass (exit 6)");
     app.add_option("--json", jsonOut, "PNG mode: write the metrics as JSON (- for stdout)");
     app.add_option("--diff", diffOut, "PNG mode: write a heatmap PNG (dimmed A, differing pixels coloured)");
+    std::string channels = "auto";
+    app.add_option("--channels", channels,
+                   "PNG mode: rgb or rgba; default rgba when both PNGs have alpha, else rgb (a snapshot has none)")
+        ->check(CLI::IsMember({"rgb", "rgba"}));
     app.add_option("--tolerance", o.levels.tolerance, "per-channel delta (1/255) a pixel may have and still match")
         ->check(CLI::Range(0, 255))
         ->capture_default_str();
@@ -166,7 +192,8 @@ int compare(int argc, char** argv) {
     app.add_flag("--float", o.floatTarget, "scene mode: also compare RGBA32F renders bit for bit");
     setFooter(app, "0 ok (identical, within the tolerance, or only warnings), 1 different (scene mode: a case failed),\n"
                    "2 bad usage or bad input (scene mode: a case could not be loaded or rendered), 3 device failure,\n"
-                   "4 output not writable, 5 sizes differ (scene mode: a golden of another size); docs/ci.md",
+                   "4 output not writable, 5 sizes differ (scene mode: a golden of another size), 6 approximate (no\n"
+                   "whole scene failed, but a scene skipped calls: import-trace / compare --skip-unsupported); docs/ci.md",
               "Every output must be a regular file or a new path and no input; a failed run leaves all as they were.");
     if (!parseArguments(app, "compare", argc, argv)) return exit_code::kOk;
     o.levels.maxFraction = parseFraction("--max-fraction", maxFraction);
@@ -177,7 +204,7 @@ int compare(int argc, char** argv) {
                          "fail levels (--tolerance, --max-fraction)");
     if (merge) {
         for (const char* opt : {"--scene", "--golden", "--update-golden", "--shard", "--shard-count", "--json", "--diff",
-                                "--frames", "--size", "--camera", "--float"})
+                                "--frames", "--skip-unsupported", "--size", "--camera", "--float"})
             if (app.count(opt)) throw UsageError(std::string("compare --merge: ") + opt + " is for the shard runs");
         if (!app.count("--out")) throw UsageError("compare --merge: --out DIR is needed (the merged folder)");
         return compare::mergeShardResults(inputs, o.outDir, o.junitPath).exitCode();
@@ -196,21 +223,24 @@ int compare(int argc, char** argv) {
     }
     size_t sceneCount = 0, traceCount = 0;
     for (const std::string& in : inputs) sceneCount += isScenePath(in), traceCount += isTracePath(in);
-    if (traceCount == 0 && app.count("--frames")) throw UsageError("compare: --frames is for trace mode (one .trace file)");
+    for (const char* opt : {"--frames", "--skip-unsupported"})
+        if (traceCount == 0 && app.count(opt))
+            throw UsageError(std::string("compare: ") + opt + " is for trace mode (one .trace file)");
     if (traceCount && (traceCount != 1 || inputs.size() != 1))
         throw UsageError("compare: trace mode takes one apitrace capture (.trace) and nothing else");
     if (sceneCount == 0 && traceCount == 0) {
         if (inputs.size() != 2) throw UsageError("compare: expected two PNG files (A.png B.png) or scene files");
         for (const char* opt : {"--scene", "--golden", "--update-golden", "--junit", "--shard"})
             if (app.count(opt)) throw UsageError(std::string("compare: ") + opt + " is for scene mode (scene files)");
-        return compareImagesCommand(inputs[0], inputs[1], jsonOut, diffOut, o.levels);
+        return compareImagesCommand(inputs[0], inputs[1], jsonOut, diffOut, o.levels, channels);
     }
     if (sceneCount + traceCount != inputs.size()) throw UsageError("compare: do not mix PNG files and scene files");
     if (traceCount)
         for (const char* opt : {"--scene", "--camera", "--convention"})
             if (app.count(opt)) throw UsageError(std::string("compare: ") + opt + " is not for trace mode");
-    if (!jsonOut.empty() || !diffOut.empty())
-        throw UsageError("compare: --json / --diff are for two PNGs; scene mode writes DIR/results.json");
+    if (!jsonOut.empty() || !diffOut.empty() || app.count("--channels"))
+        throw UsageError("compare: --json / --diff / --channels are for two PNGs; scene mode writes DIR/results.json "
+                         "(trace mode compares RGB)");
     if (o.updateGolden && o.goldenDir.empty()) throw UsageError("compare: --update-golden needs --golden DIR");
     if (!shard.empty()) o.shard = compare::parseShard(shard);
     parseSize(size, o.frame.width, o.frame.height);
@@ -226,7 +256,8 @@ int compare(int argc, char** argv) {
     o.sizeGiven = app.count("--size") > 0;
     o.backgroundGiven = app.count("--background") > 0;
     if (traceCount)
-        return compare::runTraceSuite(inputs[0], compare::parseFrameList(frames.empty() ? "0" : frames), o).exitCode();
+        return compare::runTraceSuite(inputs[0], frames.empty() ? std::vector<uint64_t>{} : compare::parseFrameList(frames),
+                                      o).exitCode();
     return compare::runSceneSuite(inputs, o).exitCode();
 }
 

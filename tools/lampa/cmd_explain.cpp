@@ -60,6 +60,7 @@ int explainPixel(int argc, char** argv) {
     if (!jsonOut.empty() && !jsonToStdout) outputs.declare(jsonOut, "--json");
 
     job::Job job = job::prepareJob(request);
+    noteApproximate(job.scene, request.scenePath);
     if (xy.x >= job.frame.width || xy.y >= job.frame.height)
         throw UsageError("--pixel " + pixel + " is outside the " + std::to_string(job.frame.width) + "x" +
                          std::to_string(job.frame.height) + " frame");

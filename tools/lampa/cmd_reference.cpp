@@ -76,6 +76,7 @@ int reference(int argc, char** argv) {
                 renderer.rendererText(clip).c_str(), job.camera.name.c_str());
     if (!floatOut.empty()) std::printf("%s: RGBA32F\n", floatOut.c_str());
     if (!vertexOut.empty()) std::printf("%s: %zu vertices\n", vertexOut.c_str(), vertexCount);
+    noteApproximate(scene, request.scenePath);
     return exit_code::kOk;
 }
 

@@ -105,6 +105,7 @@ int render(int argc, char** argv) {
     if (!quiet)
         std::printf("lampa: wrote %s (%dx%d, camera \"%s\", %s, %s)\n", out.c_str(), job.frame.width,
                     job.frame.height, cam.name.c_str(), dev.deviceName.c_str(), dev.driverInfo.c_str());
+    noteApproximate(job.scene, request.scenePath);
     // The PNG is written and renamed: the process may end here. The OS reclaims the device, the JIT code
     // and LLVM faster than their teardown does (measured ~5 ms of a ~70 ms run). With validation on, the
     // full teardown still runs, so that the layer keeps checking every object's lifetime.

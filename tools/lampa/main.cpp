@@ -32,7 +32,8 @@ const char* kUsage =
     "  lampa --version             version\n"
     "\n"
     "exit codes: 0 ok, 1 images differ (compare), 2 bad usage or bad input,\n"
-    "            3 device/driver/display failure, 4 output not writable, 70 internal error\n";
+    "            3 device/driver/display failure, 4 output not writable,\n"
+    "            5 sizes differ (compare), 6 approximate: calls were skipped (compare), 70 internal error\n";
 
 // lavapipe's ICD manifest for this machine's architecture: Mesa installs one per architecture,
 // /usr/share/vulkan/icd.d/lvp_icd.<uname -m>.json (x86_64, aarch64, i686, ...). When that name is absent and

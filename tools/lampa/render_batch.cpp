@@ -11,6 +11,7 @@
 
 #include "io/error.h"
 #include "io/file_names.h"
+#include "lampa/cli_common.h"
 #include "io/output_files.h"
 #include "job/provenance.h"
 #include "lampa/progress_line.h"
@@ -142,6 +143,7 @@ size_t renderViews(const std::vector<ViewRequest>& views, bool quiet, job::Job* 
         // The renderer keeps the scene by reference: it takes the scene in its final place. (The previous
         // scene went just before; the previous renderer draws nothing more and is replaced now.)
         loaded = std::move(next);
+        noteApproximate(loaded->scene, first.scenePath);
         renderer->setScene(loaded->scene);
         // What a state file replaces, restored before each view (views of one scene are independent).
         const GlState gl0 = loaded->scene.gl;
