@@ -1,11 +1,15 @@
 #include "compare/run_program.h"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <optional>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -45,7 +49,10 @@ bool programInPath(const std::string& name) {
     return false;
 }
 
-ProgramResult runProgram(const std::vector<std::string>& argv, const std::vector<std::string>& environment) {
+ProgramResult runProgram(const std::vector<std::string>& argv, const std::vector<std::string>& environment,
+                         const StopPolicy& policy, bool* stopped) {
+    if (stopped) *stopped = false;
+    const bool watched = policy.seconds > 0 || policy.stopWhen;
     ProgramResult r;
     int fds[2];
     if (argv.empty() || ::pipe2(fds, O_CLOEXEC) != 0) return r;
@@ -61,9 +68,16 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::vector
     std::vector<char*> envp;
     for (const std::string& e : envStrings) envp.push_back(const_cast<char*>(e.c_str()));
     envp.push_back(nullptr);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    if (watched) {  // its own process group, so that the stop reaches what it starts (apitrace's program)
+        posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+        posix_spawnattr_setpgroup(&attr, 0);
+    }
     pid_t pid = -1;
-    const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), envp.data());
+    const int spawned = posix_spawnp(&pid, args[0], &actions, &attr, args.data(), envp.data());
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
     ::close(fds[1]);
     if (spawned != 0) {
         ::close(fds[0]);
@@ -72,7 +86,26 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::vector
         return r;
     }
     char buf[8192];
+    const auto start = std::chrono::steady_clock::now();
+    std::optional<std::chrono::steady_clock::time_point> interrupted;  // when SIGINT went to the group
     for (;;) {
+        if (watched) {
+            pollfd p{fds[0], POLLIN, 0};
+            const int ready = ::poll(&p, 1, 250);
+            if (ready < 0 && errno == EINTR) continue;
+            const auto now = std::chrono::steady_clock::now();
+            if (!interrupted && ((policy.seconds > 0 && std::chrono::duration<double>(now - start).count() >= policy.seconds) ||
+                                 (policy.stopWhen && policy.stopWhen()))) {
+                ::kill(-pid, SIGINT);
+                interrupted = now;
+                if (stopped) *stopped = true;
+            } else if (interrupted && now - *interrupted > std::chrono::seconds(15)) {
+                break;  // something outside the group holds the pipe open: stop reading, reap the program
+            } else if (interrupted && now - *interrupted > std::chrono::seconds(10)) {
+                ::kill(-pid, SIGKILL);
+            }
+            if (ready == 0) continue;
+        }
         const ssize_t n = ::read(fds[0], buf, sizeof buf);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) break;

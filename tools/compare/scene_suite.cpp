@@ -535,6 +535,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     }
 
     const SuiteOutcome s = outcomeOf(results);
+    for (const auto& [name, from] : o.copies) outputs.write((out / name).string(), readFile(from, uint64_t(1) << 34));
     outputs.write(resultsPath, jsonFileText(resultsJson(run, results), 2, resultsPath));
     outputs.write(reportPath, reportHtml(run, results, fs::path(reportPath).parent_path().string()));
     if (!o.junitPath.empty()) outputs.write(o.junitPath, junitXml(run, results));

@@ -69,6 +69,8 @@ struct SuiteOptions {
     std::map<std::string, TraceFrameCase> traceFrames;
     std::string snapshotter;  // how the snapshots were taken, for results.json
     std::string coverage;     // trace mode: the coverage summary line of the frames read
+    // Files copied into --out with the run's own ({name in --out, file now}): compare --program's capture.
+    std::vector<std::pair<std::string, std::string>> copies;
     bool skipUnsupported = false;  // trace mode: --skip-unsupported (the imported scenes may be approximate)
     bool display = false;     // trace mode: an X display is named (the CLI: DISPLAY); else glretrace runs under xvfb-run
 };

@@ -11,6 +11,7 @@
 
 #include "compare/run_program.h"
 #include "compare/virtual_display.h"
+#include "compare/work_folder.h"
 #include "io/created_folders.h"
 #include "io/error.h"
 #include "io/output_files.h"
@@ -24,27 +25,6 @@ namespace lampa::compare {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A private folder under the system temporary folder for the run's intermediate files (glretrace's
-// snapshots, the imported scenes before the suite copies them into DIR); removed however the run ends.
-class WorkFolder {
-public:
-    WorkFolder() {
-        std::string templ = (fs::temp_directory_path() / "lampa-trace-XXXXXX").string();
-        if (!::mkdtemp(templ.data())) throw OutputError(templ + ": cannot create a temporary folder");
-        path_ = templ;
-    }
-    ~WorkFolder() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    WorkFolder(const WorkFolder&) = delete;
-    WorkFolder& operator=(const WorkFolder&) = delete;
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
 
 // The window-system API of the capture: the first glX* or egl* call says which retracer replays it.
 bool capturedOnEgl(const std::string& tracePath) {
@@ -99,7 +79,11 @@ std::vector<uint64_t> defaultFrames(const std::string& tracePath, uint64_t count
     return {pick.begin(), pick.end()};
 }
 
-SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> frames, SuiteOptions o) {
+SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> frames, SuiteOptions o,
+                           const std::string& keepAs) {
+    // The trace as the results name it: the file given, or its copy in --out.
+    const std::string shownTrace = keepAs.empty() ? tracePath : (fs::path(o.outDir) / keepAs).string();
+    if (!keepAs.empty()) o.copies.push_back({keepAs, tracePath});
     // The run's outputs are checked before any work (the suite declares them again when it writes them);
     // --out goes again if the run fails (io/created_folders.h).
     CreatedFolders outFolder;
@@ -143,7 +127,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> f
         fs::create_directories(dir);
         const std::string name = stem + "-f" + std::to_string(f);
         const fs::path gltf = dir / (name + ".gltf"), bin = dir / (name + ".bin");
-        TraceFrameCase c{.tracePath = tracePath, .frame = f, .lastCall = index.frames[f].lastCall};
+        TraceFrameCase c{.tracePath = shownTrace, .frame = f, .lastCall = index.frames[f].lastCall};
         if (f < coverage.size()) c.coverage = coverage[f];
         try {
             const gl_import::ImportResult r =
@@ -153,7 +137,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> f
                              static_cast<unsigned long long>(f), static_cast<unsigned long long>(r.skippedCount),
                              gl_import::kindsText(gl_import::groupSkipped(r.skipped)).c_str());
             const gl_import::GltfFiles files = gl_import::exportGltf(
-                r.frame, {tracePath, r.frameNo, r.lastCall, r.skipped, r.skippedCount}, gltf.string(),
+                r.frame, {shownTrace, r.frameNo, r.lastCall, r.skipped, r.skippedCount}, gltf.string(),
                 bin.filename().string());
             writeOutputFile(gltf.string(), std::span(reinterpret_cast<const unsigned char*>(files.json.data()),
                                                      files.json.size()));
@@ -167,6 +151,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> f
             tallest = std::max(tallest, r.frame.viewport.y);
         } catch (const InputError& e) {
             c.importError = e.what();
+            if (c.importError.starts_with(tracePath)) c.importError.replace(0, tracePath.size(), shownTrace);
         }
         o.traceFrames[gltf.string()] = std::move(c);
     }
@@ -206,6 +191,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> f
     // each frame's snapshot is kept as CASE/snapshot.png in --out.
     std::vector<std::string> shown = argv;
     shown[2] = "TMP/";
+    shown.back() = shownTrace;
     o.snapshotter = (xvfb ? "DISPLAY=" + xvfb->name() + " (Xvfb -screen 0 " + std::to_string(widest) + "x" +
                                 std::to_string(tallest) + "x24) "
                           : std::string()) +

@@ -24,6 +24,9 @@ std::vector<uint64_t> defaultFrames(const std::string& tracePath, uint64_t frame
 // DeviceError when glretrace cannot run; a frame that cannot be imported is an error case, not a throw.
 // `frames` empty: defaultFrames. options.skipUnsupported: frames are imported skipping what lampa refuses
 // (their scenes approximate, compare's exit 6).
-SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> frames, SuiteOptions options);
+// `keepAs`: compare --program's capture, a temporary file, is copied into --out under this name, and the
+// results name that copy.
+SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> frames, SuiteOptions options,
+                           const std::string& keepAs = "");
 
 }  // namespace lampa::compare

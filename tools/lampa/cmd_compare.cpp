@@ -1,5 +1,6 @@
 // lampa compare: two PNGs (metrics, heatmap, JSON), or scenes rendered by lampa (Vulkan) and by the GL
 // reference in both clip conventions, with results.json and report.html (the suite: compare/scene_suite.h).
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -12,8 +13,10 @@
 
 #include "compare/compare_results.h"
 #include "compare/merge_results.h"
+#include "compare/program_capture.h"
 #include "compare/scene_suite.h"
 #include "compare/trace_suite.h"
+#include "compare/work_folder.h"
 #include "io/error.h"
 #include "io/json_text.h"
 #include "image/image_compare.h"
@@ -142,8 +145,11 @@ int compare(int argc, char** argv) {
     std::vector<std::string> inputs;
     std::string jsonOut, diffOut, size = "512x512", backend = "osmesa", background = "0,0,0,1";
     compare::SuiteOptions o;
-    app.add_option("inputs", inputs, "A.png B.png, one or more scenes (.gltf / .glb), or one apitrace capture (.trace)")
-        ->required();
+    app.add_option("inputs", inputs, "A.png B.png, one or more scenes (.gltf / .glb), or one apitrace capture (.trace)");
+    std::string program;
+    app.add_option("--program", program,
+                   "trace mode without a trace: capture \"PROGRAM ARGS\" first (as lampa capture, the frames asked "
+                   "for), keep the capture in --out, compare it");
     std::string frames;
     app.add_option("--frames", frames, "trace mode: frames to snapshot, import and compare, from 0 (0,10,20); default: "
                                        "1, a middle one and the last");
@@ -204,7 +210,7 @@ int compare(int argc, char** argv) {
                          "fail levels (--tolerance, --max-fraction)");
     if (merge) {
         for (const char* opt : {"--scene", "--golden", "--update-golden", "--shard", "--shard-count", "--json", "--diff",
-                                "--frames", "--skip-unsupported", "--size", "--camera", "--float"})
+                                "--frames", "--skip-unsupported", "--program", "--size", "--camera", "--float"})
             if (app.count(opt)) throw UsageError(std::string("compare --merge: ") + opt + " is for the shard runs");
         if (!app.count("--out")) throw UsageError("compare --merge: --out DIR is needed (the merged folder)");
         return compare::mergeShardResults(inputs, o.outDir, o.junitPath).exitCode();
@@ -221,12 +227,16 @@ int compare(int argc, char** argv) {
             throw UsageError("compare: JOB_COMPLETION_INDEX=" + text + ": expected 0.." + std::to_string(shardCount - 1));
         shard = std::to_string(k + 1) + "/" + std::to_string(shardCount);
     }
-    size_t sceneCount = 0, traceCount = 0;
+    if (!program.empty() && !inputs.empty())
+        throw UsageError("compare: --program captures the trace itself: give no inputs with it");
+    if (program.empty() && inputs.empty())
+        throw UsageError("compare: inputs are required (A.png B.png, scenes, or one .trace), or --program \"PROGRAM ARGS\"");
+    size_t sceneCount = 0, traceCount = program.empty() ? 0 : 1;
     for (const std::string& in : inputs) sceneCount += isScenePath(in), traceCount += isTracePath(in);
     for (const char* opt : {"--frames", "--skip-unsupported"})
         if (traceCount == 0 && app.count(opt))
             throw UsageError(std::string("compare: ") + opt + " is for trace mode (one .trace file)");
-    if (traceCount && (traceCount != 1 || inputs.size() != 1))
+    if (traceCount && program.empty() && (traceCount != 1 || inputs.size() != 1))
         throw UsageError("compare: trace mode takes one apitrace capture (.trace) and nothing else");
     if (sceneCount == 0 && traceCount == 0) {
         if (inputs.size() != 2) throw UsageError("compare: expected two PNG files (A.png B.png) or scene files");
@@ -234,7 +244,8 @@ int compare(int argc, char** argv) {
             if (app.count(opt)) throw UsageError(std::string("compare: ") + opt + " is for scene mode (scene files)");
         return compareImagesCommand(inputs[0], inputs[1], jsonOut, diffOut, o.levels, channels);
     }
-    if (sceneCount + traceCount != inputs.size()) throw UsageError("compare: do not mix PNG files and scene files");
+    if (program.empty() && sceneCount + traceCount != inputs.size())
+        throw UsageError("compare: do not mix PNG files and scene files");
     if (traceCount)
         for (const char* opt : {"--scene", "--camera", "--convention"})
             if (app.count(opt)) throw UsageError(std::string("compare: ") + opt + " is not for trace mode");
@@ -255,9 +266,23 @@ int compare(int argc, char** argv) {
     o.importLimits = importLimitsFromEnvironment();
     o.sizeGiven = app.count("--size") > 0;
     o.backgroundGiven = app.count("--background") > 0;
-    if (traceCount)
-        return compare::runTraceSuite(inputs[0], frames.empty() ? std::vector<uint64_t>{} : compare::parseFrameList(frames),
-                                      o).exitCode();
+    const std::vector<uint64_t> frameList = frames.empty() ? std::vector<uint64_t>{} : compare::parseFrameList(frames);
+    if (!program.empty()) {
+        // Captured into a temporary folder, compared, and kept in --out with the run's files (compare/program_capture.h).
+        compare::CaptureRequest capture{.program = compare::splitCommandLine(program)};
+        const std::string name = std::filesystem::path(capture.program[0]).filename().string() + ".trace";
+        compare::WorkFolder work;
+        capture.tracePath = (work.path() / name).string();
+        capture.display = o.display;
+        // Frame f is complete with f + 1 swaps; without --frames, 10 frames (the default frames are 1, 5 and 9).
+        capture.frames = frameList.empty() ? 10 : *std::max_element(frameList.begin(), frameList.end()) + 1;
+        const compare::CaptureResult c = compare::captureProgram(capture);
+        std::fprintf(stderr, "lampa compare: captured %llu frames, %llu calls (%s) in %.1f s\n",
+                     static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.calls), c.api.c_str(),
+                     c.seconds);
+        return compare::runTraceSuite(capture.tracePath, frameList, o, name).exitCode();
+    }
+    if (traceCount) return compare::runTraceSuite(inputs[0], frameList, o).exitCode();
     return compare::runSceneSuite(inputs, o).exitCode();
 }
 

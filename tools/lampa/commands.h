@@ -13,5 +13,6 @@ int importTrace(int argc, char** argv);  // cmd_import_trace.cpp
 int bench(int argc, char** argv);        // cmd_bench.cpp
 int exportGl(int argc, char** argv);     // cmd_export_gl.cpp
 int explainPixel(int argc, char** argv);  // cmd_explain.cpp
+int capture(int argc, char** argv);       // cmd_capture.cpp
 
 }  // namespace lampa::cli

@@ -23,6 +23,7 @@ const char* kUsage =
     "  compare A.png B.png         compare two images; or: compare SCENE... --out DIR\n"
     "  view SCENE                  open the interactive viewer\n"
     "  explain SCENE --pixel X,Y   why a pixel of `render` has its colour: the lighting sum term by term\n"
+    "  capture -o T.trace -- PROG  trace a GL program with apitrace (under Xvfb without a display)\n"
     "  trace-info TRACE            frames and calls of an apitrace trace (--dump: exact values)\n"
     "  import-trace TRACE -o S.gltf  a GL 1.x program's frame (apitrace capture) as a glTF scene\n"
     "  bench SCENE...              time per frame against the reference, in one interleaved run\n"
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
         if (cmd == "import-trace") return cli::importTrace(argc - 1, argv + 1);
         if (cmd == "bench") return cli::bench(argc - 1, argv + 1);
         if (cmd == "export-gl") return cli::exportGl(argc - 1, argv + 1);
+        if (cmd == "capture") return cli::capture(argc - 1, argv + 1);
         std::fprintf(stderr, "lampa: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return exit_code::kBadInput;
     } catch (const UsageError& e) {
