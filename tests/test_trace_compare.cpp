@@ -25,15 +25,19 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
     const fs::path dir = fs::temp_directory_path() / ("lampa-trace-compare-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
-    const std::string t = (dir / "gears.trace").string();
-    captureGlxgears(t, 2);
-    ASSERT_TRUE(fs::exists(t));
-
-    // No DISPLAY: the command starts its own virtual X server for glretrace.
+    // From the program to its report in one command (issue 21 item 6): compare --program captures glxgears
+    // (lampa capture's rules: no DISPLAY, so a private X server; GLX; stopped after the frames asked for) and keeps
+    // the capture in --out, which the later runs here read.
     const fs::path out = dir / "out";
-    const auto run = runCommand("env -u DISPLAY " + std::string(LAMPA_BINARY) + " compare '" + t +
-                                "' --frames 1,2 --out '" + out.string() + "'");
+    const auto run = runCommand("env -u DISPLAY " + std::string(LAMPA_BINARY) +
+                                " compare --program 'glxgears -geometry 320x240' --frames 1,2 --out '" + out.string() + "'");
     ASSERT_EQ(run.status, 0) << run.output;
+    const std::string t = (out / "glxgears.trace").string();
+    ASSERT_TRUE(fs::is_regular_file(t)) << run.output;
+    {
+        auto reader = trace::TraceReader::openFile(t);
+        EXPECT_EQ(trace::indexFrames(reader).frames.size(), 3u) << "cut to the frames compared (0-2)";
+    }
     EXPECT_NE(run.output.find("2 cases: 2 pass"), std::string::npos) << run.output;
     std::ifstream in(out / "results.json");
     const nlohmann::json j = nlohmann::json::parse(in);
@@ -49,7 +53,7 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
     for (const nlohmann::json& c : j["cases"]) {
         SCOPED_TRACE(c["name"].get<std::string>());
         EXPECT_EQ(c["status"], "pass");
-        EXPECT_EQ(c["name"].get<std::string>().rfind("gears-s0-program-f", 0), 0u);
+        EXPECT_EQ(c["name"].get<std::string>().rfind("glxgears-s0-program-f", 0), 0u);
         // The import is exact: the gl-convention reference is the program's pixels.
         EXPECT_EQ(c["glVsSnapshot"]["differing"], 0);
         // lampa (Vulkan) differs from the program only where the two conventions split a tie, each named.
@@ -86,7 +90,7 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
     // A size other than the program's cannot match its pixels: exit 5 (sizes differ), said per case.
     const auto sized = runLampa("compare '" + t + "' --frames 1 --size 64x48 --out '" + (dir / "sized").string() + "'");
     EXPECT_EQ(sized.status, 5) << sized.output;
-    EXPECT_NE(sized.output.find("fail  gears-s0-program-f1:"), std::string::npos) << sized.output;  // not "pass"
+    EXPECT_NE(sized.output.find("fail  glxgears-s0-program-f1:"), std::string::npos) << sized.output;  // not "pass"
     EXPECT_NE(sized.output.find("(the snapshot is 320x240, lampa drew 64x48)"), std::string::npos) << sized.output;
 
     // A frame past the end says how many frames there are; nothing is written.
@@ -99,11 +103,11 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
     const std::string g = (dir / "goldens").string();
     EXPECT_EQ(runLampa("compare '" + t + "' --frames 1 --golden '" + g + "' --update-golden --out '" + (dir / "g1").string() + "'")
                   .status, 0);
-    EXPECT_TRUE(fs::is_regular_file(dir / "goldens" / "gears-s0-program-f1.png"));
+    EXPECT_TRUE(fs::is_regular_file(dir / "goldens" / "glxgears-s0-program-f1.png"));
     const auto judged = runLampa("compare '" + t + "' --frames 1,2 --golden '" + g + "' --out '" + (dir / "g2").string() + "'");
     EXPECT_EQ(judged.status, 1) << judged.output;
-    EXPECT_NE(judged.output.find("pass  gears-s0-program-f1"), std::string::npos) << judged.output;
-    EXPECT_NE(judged.output.find("gears-s0-program-f2.png is missing"), std::string::npos) << judged.output;
+    EXPECT_NE(judged.output.find("pass  glxgears-s0-program-f1"), std::string::npos) << judged.output;
+    EXPECT_NE(judged.output.find("glxgears-s0-program-f2.png is missing"), std::string::npos) << judged.output;
     EXPECT_EQ(runLampa("compare '" + t + "' --frames 1 --camera 0 --out '" + (dir / "c").string() + "'").status, 2);
     fs::remove_all(dir);
 }
