@@ -47,7 +47,7 @@ endif()
 # and refusal test), `ctest -L slow` the rest (captures of GL programs, export-gl builds, the viewer, the corpus
 # and mutation sweeps); every test has one of the two, and plain `ctest` runs both (docs/performance.md).
 set(LAMPA_SLOW_SUITES TracePrograms ViewerSoak ViewerCli ExportGl ExportGlCorpus ExportGlTraceLoop CorpusCli
-    CorpusAgreement HostileGenerator Explain TraceImport TraceCompare TraceCapture TracePorting)
+    CorpusAgreement HostileGenerator Explain TraceImport TraceCompare TraceCapture TracePorting DocBlocks)
 list(TRANSFORM LAMPA_SLOW_SUITES REPLACE "(.+)" "*\\1.*")
 list(JOIN LAMPA_SLOW_SUITES ":" LAMPA_SLOW_FILTER)
 gtest_discover_tests(lampa_tests
