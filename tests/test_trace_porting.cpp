@@ -1,7 +1,7 @@
 // The porting user's day (issue 21), driven on one program of our own that lampa takes only in part
 // (tests/trace_programs/trace_partial.c: blending, a wide line strip and points, which lampa reproduces, and an
 // evaluator patch, which it refuses): `lampa capture`, `trace-info --coverage`, `compare TRACE` (default frames;
-// the refused frames still show the program's snapshot and coverage), `compare --skip-unsupported` (approximate
+// the refused frames still show the program's snapshot and coverage), `trace-info --state-at`, `compare --skip-unsupported` (approximate
 // everywhere: results.json, the console, the report's badge; exit 6, never a pass), `render` of the approximate
 // scene, `compare A.png B.png` against an RGB snapshot (RGB by default, said so), and the report in headless
 // Chromium. One capture serves every step.
@@ -57,6 +57,18 @@ TEST(TracePorting, CaptureCoveragePartialCompareAndReport) {
     EXPECT_EQ(covText.find("GL_BLEND"), std::string::npos) << "blending is reproduced, not refused: " << covText;
     EXPECT_EQ(covText.find("GL_LINE_STRIP"), std::string::npos) << covText;
 
+    // 2b. The GL state at a call, as qapitrace shows it: at the first glLineWidth, the blend function set before it
+    //     (blending itself off again) and the line width.
+    const auto dump = runLampa("trace-info '" + trace + "' --dump");
+    std::smatch lw;
+    ASSERT_TRUE(std::regex_search(dump.output, lw, std::regex(R"((\d+) glLineWidth\(width = 3\))"))) << dump.output;
+    const auto at = runLampa("trace-info '" + trace + "' --state-at " + lw[1].str());
+    ASSERT_EQ(at.status, 0) << at.output;
+    const nlohmann::json state = nlohmann::json::parse(at.output.substr(at.output.find('{')));
+    EXPECT_EQ(state["groups"]["GL_COLOR_BUFFER_BIT"]["blendSrcRGB"], "GL_SRC_ALPHA") << at.output;
+    EXPECT_EQ(state["groups"]["GL_COLOR_BUFFER_BIT"]["blend"], false) << at.output;
+    EXPECT_EQ(state["groups"]["GL_LINE_BIT"]["lineWidth"], 3.0) << at.output;
+
     // 3. compare without --skip-unsupported: the default frames (1 and 2 of a 3-frame trace) are refused, each
     //    case an error that still shows the program's snapshot and the frame's coverage.
     const fs::path refused = dir / "refused";
@@ -76,6 +88,12 @@ TEST(TracePorting, CaptureCoveragePartialCompareAndReport) {
         EXPECT_EQ(c["coverage"]["refusals"].size(), 4u) << c["coverage"].dump();
     }
     EXPECT_EQ(j1["cases"][0]["frame"].get<int>() + j1["cases"][1]["frame"].get<int>(), 3) << "frames 1 and 2";
+    {
+        std::ifstream in(refused / "report.html");
+        const std::string html{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        EXPECT_NE(html.find("Vulkan: not started (no case was drawn)"), std::string::npos) << "not \"Vulkan: ()\"";
+        EXPECT_NE(html.find("snapshot.png"), std::string::npos);
+    }
 
     // 4. compare --skip-unsupported: approximate everywhere, exit 6, no case a pass.
     const fs::path partial = dir / "partial";

@@ -197,7 +197,8 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases,
                  : "the " + escape(run.convention == "gl" ? "gl" : "vulkan") + "-convention reference") +
          ", tolerance " + std::to_string(run.tolerance) + ", max fraction " + num(run.maxFraction, "%g") +
          " (warn: " + std::to_string(run.warnTolerance) + ", " + num(run.warnFraction, "%g") + ").<br>Vulkan: " +
-         escape(run.vulkanDevice) + " (" + escape(run.vulkanDriver) + ")";
+         (run.vulkanDevice.empty() ? std::string("not started (no case was drawn)")
+                                   : escape(run.vulkanDevice) + " (" + escape(run.vulkanDriver) + ")");
     if (!golden)
         h += "<br>Reference: " + escape(run.referenceRenderer) + ", " + escape(run.glRenderer) + ", " +
              escape(run.glVersion);
