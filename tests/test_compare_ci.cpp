@@ -414,7 +414,9 @@ TEST_F(CompareCi, MergeRefusesImagePathsThatClash) {
 TEST_F(CompareCi, AFailedMergeLeavesNothingBehind) {
     writeShard("s1", fakeShard(1, 2, 2, {fakeCase("a", "a/lampa.png")}));
     writeShard("s2", fakeShard(2, 2, 2, {fakeCase("b", "b/lampa.png")}));
-    // Inputs fine, an output that cannot be written (its folder is missing): exit 4 after --out was made.
+    // Inputs fine, an output that cannot be written (its folder would be inside a file): exit 4 after --out was
+    // made. (A missing folder is made: io/output_files.h.)
+    std::ofstream(path("missing")) << "a file, not a folder";
     auto m = merge({"s1", "s2"}, "new/deep/out", "--junit " + quoted(path("missing/junit.xml")));
     EXPECT_EQ(m.status, 4) << m.output;
     EXPECT_FALSE(fs::exists(path("new"))) << m.output;

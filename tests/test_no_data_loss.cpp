@@ -126,8 +126,10 @@ TEST_F(NoDataLoss, DirectoriesAndSpecialFilesAreRefused) {
 }
 
 TEST_F(NoDataLoss, AFailedRunLeavesEveryOutputAsItWas) {
-    // reference: the PNG would succeed, the float output cannot: neither is written, the old PNG stays.
+    // reference: the PNG would succeed, the float output cannot (its folder "missing" is a file): neither is
+    // written, the old PNG stays.
     std::ofstream(path("r.png")) << "old";
+    std::ofstream(path("missing")) << "a file, not a folder";
     auto r = runLampa("reference " + scene_ + " --size 16x16 -o " + path("r.png") + " --float " +
                       path("missing/f.bin"));
     EXPECT_EQ(r.status, 4) << r.output;
@@ -136,6 +138,15 @@ TEST_F(NoDataLoss, AFailedRunLeavesEveryOutputAsItWas) {
                  path("missing/v.tsv"));
     EXPECT_EQ(r.status, 4) << r.output;
     EXPECT_FALSE(fs::exists(path("r2.png")));
+    // A missing folder on an output's way is made (the one rule of every command), and goes again when the run
+    // fails: here the PNG's folders, when the float output cannot be written.
+    r = runLampa("reference " + scene_ + " --size 16x16 -o " + path("made/deep/r.png") + " --float " +
+                 path("missing/f.bin"));
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_FALSE(fs::exists(path("made"))) << r.output;
+    r = runLampa("reference " + scene_ + " --size 16x16 -o " + path("made/deep/r.png"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::is_regular_file(path("made/deep/r.png"))) << r.output;
     // compare: the diff would succeed, the JSON cannot.
     const std::string a = png("a.png");
     r = runLampa("compare " + a + " " + a + " --diff " + path("d.png") + " --json " + path("missing/x.json"));
@@ -152,6 +163,7 @@ TEST_F(NoDataLoss, AFailedRunLeavesEveryOutputAsItWas) {
 // mode; a folder that was there stays (io/created_folders.h).
 TEST_F(NoDataLoss, AFailedSuiteLeavesNoFolderItMade) {
     fs::create_directories(path("g"));
+    std::ofstream(path("missing")) << "a file, not a folder";  // so "missing/j.xml" cannot be written
     auto r = runLampa("compare " + path("nope.gltf") + " --golden " + path("g") + " --out " + path("new/out") +
                       " --junit " + path("missing/j.xml"));
     EXPECT_EQ(r.status, 4) << r.output;

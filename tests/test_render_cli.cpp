@@ -102,8 +102,20 @@ TEST_F(RenderCli, UsageErrorsAreExitTwo) {
 }
 
 TEST_F(RenderCli, UnwritableOutputIsExitFour) {
-    const CliResult r = runLampa("render " + room() + " -o " + path("no/such/dir/a.png") + " --size 32x32");
+    std::ofstream(path("file")) << "a file, not a folder";
+    const CliResult r = runLampa("render " + room() + " -o " + path("file/a.png") + " --size 32x32");
     EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_NE(r.output.find("file/a.png"), std::string::npos) << r.output;
+}
+
+// One rule for missing output folders in every command (issue 23 item 1): they are made, as compare --out's.
+TEST_F(RenderCli, MissingOutputFoldersAreMade) {
+    const CliResult r = runLampa("render " + room() + " -o " + path("no/such/dir/a.png") + " --size 32x32");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::is_regular_file(path("no/such/dir/a.png")));
+    const CliResult all = runLampa("render " + room() + " --camera all -o " + path("shots/room.png") + " --size 32x32");
+    EXPECT_EQ(all.status, 0) << all.output;
+    EXPECT_TRUE(fs::is_regular_file(path("shots/room-door.png"))) << all.output;
 }
 
 TEST_F(RenderCli, HelpAndVersion) {

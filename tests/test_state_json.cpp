@@ -240,7 +240,8 @@ TEST(StateJson, FilesRoundTripAndNameThePath) {
         EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     }
     EXPECT_THROW(readStateFile((dir / "missing.json").string()), InputError);
-    EXPECT_THROW(writeStateFile((dir / "no" / "such" / "dir.json").string(), state), OutputError);
+    std::ofstream(dir / "file") << "a file, not a folder";
+    EXPECT_THROW(writeStateFile((dir / "file" / "dir.json").string(), state), OutputError);
     std::filesystem::remove_all(dir);
 }
 

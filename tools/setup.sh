@@ -14,7 +14,7 @@ PACKAGES=(libxml2-utils
   libglfw3-dev libimgui-dev
   libosmesa6-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libgtest-dev libbenchmark-dev
-  xvfb xauth python3-jsonschema python3-yaml chromium
+  xvfb xauth python3-jsonschema python3-yaml chromium jq
   apitrace apitrace-tracers mesa-utils libsnappy-dev libx11-dev
   clang libclang-rt-14-dev
 )

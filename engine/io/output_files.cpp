@@ -88,7 +88,7 @@ void OutputFiles::addInput(const FileId& id, Input in) {
 }
 
 // The output rules (header comment): the path itself or what its symlink names must be a regular file or
-// missing, in an existing folder, and no input.
+// missing, in a folder (declare made it when it was missing), and no input.
 void OutputFiles::check(const Entry& e) const {
     struct stat st {};
     if (::stat(e.target.c_str(), &st) != 0) {
@@ -123,6 +123,10 @@ void OutputFiles::declare(const std::string& path, const std::string& role) {
         e.target = realPath(path);
         if (e.target.empty()) throw OutputError(path + ": is a symbolic link to a missing file");
     }
+    // Missing folders on the way are made (the one rule of every command: render -o shots/room.png as
+    // compare --out DIR), and removed again unless the command commits.
+    if (struct stat ds {}; ::stat(folderOf(e.target).c_str(), &ds) != 0 && errno == ENOENT)
+        folders_.create(folderOf(e.target));
     check(e);
     // Two outputs naming one file, the second would silently replace the first: the same canonical path,
     // or (for files that exist) the same device and inode, so hard links count.
@@ -191,6 +195,7 @@ void OutputFiles::commit() {
         e.temp.clear();
     }
     committed_ = true;
+    folders_.keep();
 }
 
 void writeOutputFile(const std::string& path, std::span<const unsigned char> bytes) {

@@ -1,6 +1,7 @@
 // Every file a command writes goes through one OutputFiles (docs/reliability.md, "No data loss"):
 //  - an output path is checked before any work: it must be missing or a regular file (a symlink to one is
-//    written through), in a folder that exists (else OutputError, exit 4);
+//    written through); the folders on its way that are missing are made then (a path through a file is
+//    OutputError, exit 4), and removed again when the command does not commit (io/created_folders.h);
 //  - outputs are checked by identity (device and inode; the canonical path for a file not yet there)
 //    against every input of the run and every other output: a clash is OutputClash (exit 2) naming both
 //    roles ("--junit out.xml is the same file as the golden goldens/x.png"). Each check is a lookup in a
@@ -19,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "io/created_folders.h"
 #include "io/file_access.h"
 
 namespace lampa {
@@ -69,6 +71,7 @@ private:
     std::map<std::string, size_t> byCanonical_;  // canonical target path -> entry
     std::map<IdKey, size_t> byId_;               // existing target file -> entry
     bool committed_ = false;
+    CreatedFolders folders_;  // made by declare(); destroyed after the temporaries are discarded
 };
 
 // One output file, written all or nothing (the convenience for commands with one output).
