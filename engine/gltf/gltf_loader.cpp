@@ -13,6 +13,7 @@
 #include "io/error.h"
 #include "gl/gl_mapping.h"
 #include "gltf/gltf_extensions.h"
+#include "gltf/gltf_value_agreement.h"
 #include "gltf/gltf_files.h"
 #include "gltf/gltf_json_check.h"
 #include "gltf/gltf_primitive.h"
@@ -171,6 +172,8 @@ private:
             if (const json* ext = gltf::lampaExtension(j)) {
                 const std::string where = "materials[" + std::to_string(i) + "].extensions.LAMPA_fixed_function";
                 mat.gl = gltf::parseMaterialExtension(path_, where, *ext);
+                for (std::string& w : gltf::materialDisagreements(path_, "materials[" + std::to_string(i) + "]", j, *ext, mat.gl))
+                    scene_.warnings.push_back(std::move(w));
                 mat.shadeModel = gltf::parseMaterialShadeModel(path_, where, *ext);
                 // Exact GL values: COLOR_0 is glColor as stored; without COLOR_0, glColor is the base colour
                 // (what lighting-off and colour material show), as the extension spec says.
@@ -360,9 +363,15 @@ private:
             GlLight l = mapping::lightFromKhr(k);
             glm::vec3 dir(0, 0, -1);
             const json& lightJson = doc_.at("extensions").at("KHR_lights_punctual").at("lights").at(size_t(ln.light));
-            if (const json* ext = gltf::lampaExtension(lightJson))
-                gltf::applyLightExtension(path_, "extensions.KHR_lights_punctual.lights[" + std::to_string(ln.light) +
-                                                  "].extensions.LAMPA_fixed_function", *ext, l, dir);
+            if (const json* ext = gltf::lampaExtension(lightJson)) {
+                const std::string where = "extensions.KHR_lights_punctual.lights[" + std::to_string(ln.light) + "]";
+                const GlLight mapped = l;
+                gltf::applyLightExtension(path_, where + ".extensions.LAMPA_fixed_function", *ext, l, dir);
+                // Said once per light, not per node placing it.
+                if (instances[size_t(ln.light)] == 0)
+                    for (std::string& w : gltf::lightDisagreements(path_, where, lightJson, *ext, mapped, l))
+                        scene_.warnings.push_back(std::move(w));
+            }
             const glm::dmat3 r(ln.world);
             l.spotDirection = glm::vec3(r * glm::dvec3(dir));
             if (k.type == KhrLight::Type::Directional)

@@ -42,7 +42,7 @@ def material(doc, name, front, back=None, color_material=None, double_sided=Fals
         ext["colorMaterial"] = {"face": color_material[0], "mode": color_material[1]}
     has_specular = any(c > 0 for c in front["specular"][:3])
     roughness = math.sqrt(2.0 / (front["shininess"] + 2.0)) if has_specular else 1.0
-    pbr = {"baseColorFactor": [_clamp01(c) for c in front["diffuse"][:3]] + [1.0],
+    pbr = {"baseColorFactor": [_clamp01(c) for c in front["diffuse"]],  # M1: = GL_DIFFUSE (one truth per value)
            "metallicFactor": 1.0 if metallic else 0.0,
            "roughnessFactor": max(0.05, min(1.0, roughness))}
     m = {"name": name, "pbrMetallicRoughness": pbr}
@@ -57,25 +57,49 @@ def material(doc, name, front, back=None, color_material=None, double_sided=Fals
 
 # --- lights ----------------------------------------------------------------------------------------------
 
+def _spot_inner_cone(exponent, outer):
+    """The innerConeAngle that KHR's mapping to GL (rule L5: cos((inner + outer) / 2)^e = 0.5) turns into this
+    exponent, or None when KHR cannot say it (exponent 0, or a cone it would need wider than the outer one)."""
+    if not exponent:
+        return None
+    inner = 2.0 * math.acos(0.5 ** (1.0 / exponent)) - outer
+    return inner if 0.0 <= inner < outer else None
+
+
 def light(doc, name, kind, diffuse, specular=None, ambient=(0, 0, 0), attenuation=None, cutoff=None,
           exponent=None, spot_direction=None):
     """A KHR_lights_punctual light ('point', 'spot', 'directional') carrying the exact GL colours.
-    cutoff/exponent: GL_SPOT_CUTOFF (degrees) / GL_SPOT_EXPONENT; a spot light needs a cutoff in (0, 90]."""
-    khr = {"name": name, "type": kind, "color": [_clamp01(c) for c in rgba(diffuse)[:3]], "intensity": 1.0}
-    ext = {"ambient": rgba(ambient), "diffuse": rgba(diffuse),
+    cutoff/exponent: GL_SPOT_CUTOFF (degrees) / GL_SPOT_EXPONENT; a spot light needs a cutoff in (0, 90].
+    One truth per value (docs/LAMPA_fixed_function.md): the KHR fields say what they can, equal to the GL values
+    through rules L1-L6 (a field KHR cannot make equal is left out, at its default); the extension holds the
+    exact GL values."""
+    diffuse, attenuation = rgba(diffuse), [float(k) for k in (attenuation or (1.0, 0.0, 0.0))]
+    khr = {"name": name, "type": kind}
+    brightest = max(diffuse[:3])
+    if kind == "directional" and brightest > 1.0:
+        khr["color"], khr["intensity"] = [c / brightest for c in diffuse[:3]], brightest  # L2: color x intensity
+    elif brightest <= 1.0:
+        khr["color"] = [_clamp01(c) for c in diffuse[:3]]  # L2 (intensity 1) / L3: color
+        if kind != "directional" and attenuation[:2] == [1.0, 0.0] and attenuation[2] > 0.0:
+            khr["intensity"] = Exact(1.0 / attenuation[2])  # L3: attenuation (1, 0, 1 / intensity)
+    ext = {"ambient": rgba(ambient), "diffuse": diffuse,
            "specular": rgba(specular if specular is not None else diffuse)}
     if kind == "spot":
         if cutoff is None or not 0 < cutoff <= 90:
             raise ValueError(f"{name}: a spot light needs a cutoff in (0, 90]")
-        khr["spot"] = {"innerConeAngle": 0.0, "outerConeAngle": math.radians(cutoff)}
+        outer = math.radians(cutoff)
+        khr["spot"] = {"outerConeAngle": Exact(outer)}
+        inner = _spot_inner_cone(exponent, outer)
+        if inner is not None:
+            khr["spot"]["innerConeAngle"] = Exact(inner)
     if cutoff is not None:
         ext["spotCutoff"] = float(cutoff)
         ext["spotExponent"] = float(exponent or 0.0)
     if spot_direction is not None:
         ext["spotDirection"] = [float(c) for c in vec.normalize(spot_direction)]
     if kind != "directional":
-        ext["attenuation"] = [float(k) for k in (attenuation or (1.0, 0.0, 0.0))]
-    elif attenuation is not None:
+        ext["attenuation"] = attenuation
+    elif attenuation != [1.0, 0.0, 0.0]:
         raise ValueError(f"{name}: GL ignores attenuation on directional lights; leave it out")
     khr["extensions"] = {EXT: ext}
     doc.lights.append(khr)
