@@ -177,13 +177,26 @@ TEST_F(CompareCi, GoldenRoundTripMissingChangedAndResized) {
     writePng(g, blank(4, 4));
     r = runLampa(suite("--golden " + path("g") + " --out " + path("o5")));
     EXPECT_EQ(r.status, 5) << r.output;
-    // An orphan is listed, not removed.
+    // Orphans are not removed: one line says how many (issue 23: 38 lines for one scene before), --verbose lists
+    // each; -q leaves out the passing cases and the summary.
     fs::copy_file(g, path("g/gone-s0-main.png"));
+    fs::copy_file(g, path("g/gone-s1-main.png"));
     r = runLampa(suite("--golden " + path("g") + " --update-golden --out " + path("o6")));
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("[golden changed]"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("2 goldens in " + path("g") + " name no case of this run (not removed; --verbose lists them)"),
+              std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("orphaned golden (no case names it"), std::string::npos) << r.output;
+    r = runLampa(suite("--golden " + path("g") + " --verbose --out " + path("o7")));
+    EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("orphaned golden (no case names it; not removed): " + path("g/gone-s0-main.png")),
               std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("orphaned golden (no case names it; not removed): " + path("g/gone-s1-main.png")),
+              std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(path("g/gone-s0-main.png")));
+    r = runLampa(suite("--golden " + path("g") + " -q --out " + path("o8")));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output, "") << "-q: nothing for a run that passed";
 }
 
 TEST_F(CompareCi, AnErrorCaseExitsTwoWithFixedKeys) {

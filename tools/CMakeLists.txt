@@ -70,3 +70,11 @@ target_include_directories(lampa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lampa PRIVATE lampa_viewer lampa_explain lampa_vk lampa_reference lampa_export_gl lampa_compare lampa_job lampa_cli_common lampa_trace lampa_gl_import CLI11::CLI11)
 target_compile_definitions(lampa PRIVATE LAMPA_VERSION="${PROJECT_VERSION}")
 set_target_properties(lampa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# lampa --version names the commit: generated/lampa_commit.h, rewritten at each build when the commit changes.
+add_custom_target(lampa_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/lampa_commit.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lampa/commit_header.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/lampa_commit.h
+  COMMENT "lampa commit header")
+add_dependencies(lampa lampa_commit_header)
+target_include_directories(lampa PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -137,7 +137,8 @@ CaptureResult captureProgram(const CaptureRequest& request) {
                               lastSize = size;
                               return summarize(request.tracePath).frames >= request.frames;
                           }};
-        std::fprintf(stderr, "lampa capture: tracing %s with apitrace (%s)%s, until %llu frames or %g s\n",
+        if (!request.quiet)
+            std::fprintf(stderr, "lampa capture: tracing %s with apitrace (%s)%s, until %llu frames or %g s\n",
                      request.program[0].c_str(), egl ? "EGL" : "GLX",
                      xvfb ? (" on a private X server " + xvfb->name()).c_str() : "",
                      static_cast<unsigned long long>(request.frames), request.seconds);

@@ -21,6 +21,7 @@ struct CaptureRequest {
     double seconds = 60;               // ... or after this long, whichever comes first
     bool display = false;              // an X display is named (DISPLAY): no Xvfb
     int width = 1280, height = 1024;   // the Xvfb screen
+    bool quiet = false;                // no progress line
 };
 
 struct CaptureResult {

@@ -41,9 +41,10 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 // "[3/12] case" on stderr: rewritten in place on a terminal, one line each otherwise.
 class Progress {
 public:
-    explicit Progress(size_t total) : total_(total), tty_(::isatty(::fileno(stderr)) != 0) {}
+    Progress(size_t total, bool quiet) : total_(total), tty_(::isatty(::fileno(stderr)) != 0), quiet_(quiet) {}
     void step(const std::string& name) {
         ++done_;
+        if (quiet_) return;
         const std::string line = "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] " + name;
         if (tty_)
             std::fprintf(stderr, "\r\033[K%s ...", line.c_str());
@@ -51,14 +52,14 @@ public:
             std::fprintf(stderr, "%s\n", line.c_str());
     }
     ~Progress() {
-        if (tty_ && done_) std::fputc('\n', stderr);
+        if (tty_ && done_ && !quiet_) std::fputc('\n', stderr);
     }
     Progress(const Progress&) = delete;
     Progress& operator=(const Progress&) = delete;
 
 private:
     size_t total_, done_ = 0;
-    bool tty_;
+    bool tty_, quiet_;
 };
 
 // One scene of one file, loaded (or not).
@@ -332,8 +333,9 @@ void runReference(CaseResult& r, const std::string& scenePath, const Scene& scen
 }
 
 void printSummary(const std::vector<CaseResult>& results, const SuiteOutcome& s, const std::string& resultsPath,
-                  const std::string& reportPath) {
+                  const std::string& reportPath, bool quiet) {
     for (const CaseResult* r : worstFirst(results)) {
+        if (quiet && (r->status == "pass" || r->status == "warn")) continue;
         std::printf("%-5s %s", r->status.c_str(), r->name.c_str());
         if (const ImageDiff* d = r->judged())
             std::printf(": differing %zu, max %d", d->differing, d->any.delta);
@@ -352,13 +354,14 @@ void printSummary(const std::vector<CaseResult>& results, const SuiteOutcome& s,
         if (!r->message.empty()) std::printf(" (%s)", r->message.c_str());
         std::printf("\n");
     }
-    std::printf("%zu cases: %zu pass, %zu warn, %zu fail, %zu error; %s, %s\n", s.cases, s.pass, s.warn, s.fail,
-                s.error, resultsPath.c_str(), reportPath.c_str());
-    if (s.approximate)
+    if (!quiet)
+        std::printf("%zu cases: %zu pass, %zu warn, %zu fail, %zu error; %s, %s\n", s.cases, s.pass, s.warn, s.fail,
+                    s.error, resultsPath.c_str(), reportPath.c_str());
+    if (s.approximate)  // said also with -q: an approximate run is never a plain pass
         std::printf("approximate: %zu of %zu cases draw scenes with skipped calls (--skip-unsupported): their pixels are "
                     "no verdict on the program (exit 6 unless a whole scene failed); see \"approximate\" in %s\n",
                     s.approximate, s.cases, resultsPath.c_str());
-    if (s.error) {
+    if (s.error && !quiet) {
         std::printf("error cases (exit 2):\n");
         for (const CaseResult& r : results)
             if (r.status == "error") std::printf("  %s: %s\n", r.name.c_str(), r.message.c_str());
@@ -461,7 +464,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     for (size_t i = 0; i < order.size(); ++i) mine += o.shard.contains(i);
     std::vector<CaseResult> results;
     {
-        Progress progress(mine);
+        Progress progress(mine, o.quiet);
         std::optional<vk::HeadlessRenderer> renderer;  // one per scene, reused for its cameras
         size_t rendererScene = SIZE_MAX;
         for (size_t i = 0; i < order.size(); ++i) {
@@ -541,11 +544,17 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     if (!o.junitPath.empty()) outputs.write(o.junitPath, junitXml(run, results));
     outputs.commit();
     folders.keep();
-    printSummary(results, s, resultsPath, reportPath);
-    if (golden) {
-        std::vector<std::string> allNames(names);
-        for (const std::string& orphan : orphanedGoldens(o.goldenDir, allNames))
-            std::printf("orphaned golden (no case names it; not removed): %s\n", orphan.c_str());
+    printSummary(results, s, resultsPath, reportPath, o.quiet);
+    if (golden && !o.quiet) {
+        // Goldens no case of the run names (another suite's, or a scene gone): one line, or each with --verbose.
+        const std::vector<std::string> orphans = orphanedGoldens(o.goldenDir, names);
+        if (o.verbose)
+            for (const std::string& orphan : orphans)
+                std::printf("orphaned golden (no case names it; not removed): %s\n", orphan.c_str());
+        else if (!orphans.empty())
+            std::printf("%zu golden%s in %s name%s no case of this run (not removed; --verbose lists them), e.g. %s\n",
+                        orphans.size(), orphans.size() == 1 ? "" : "s", o.goldenDir.c_str(),
+                        orphans.size() == 1 ? "s" : "", orphans.front().c_str());
     }
     return s;
 }

@@ -73,6 +73,8 @@ struct SuiteOptions {
     std::vector<std::pair<std::string, std::string>> copies;
     bool skipUnsupported = false;  // trace mode: --skip-unsupported (the imported scenes may be approximate)
     bool display = false;     // trace mode: an X display is named (the CLI: DISPLAY); else glretrace runs under xvfb-run
+    bool quiet = false;       // -q: no progress line, no summary line, no line for a passing or warning case
+    bool verbose = false;     // --verbose: every golden no case names (else one line saying how many)
 };
 
 // Runs this shard's cases, writes the run's files, prints one line per case (worst first) and a summary to

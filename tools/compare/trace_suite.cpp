@@ -95,7 +95,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> f
         check.declare((fs::path(o.outDir) / "report.html").string(), "the report (--out)");
         if (!o.junitPath.empty()) check.declare(o.junitPath, "--junit");
     }
-    std::fprintf(stderr, "lampa compare: indexing the frames of %s\n", tracePath.c_str());
+    if (!o.quiet) std::fprintf(stderr, "lampa compare: indexing the frames of %s\n", tracePath.c_str());
     trace::FrameIndex index;
     {
         auto reader = trace::TraceReader::openFile(tracePath);
@@ -108,21 +108,21 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> f
             throw InputError(tracePath + ": --frames " + std::to_string(f) + ": the trace has " + std::to_string(count) +
                              " frames" + (count ? " (0.." + std::to_string(count - 1) + ")" : std::string()));
 
-    std::fprintf(stderr, "lampa compare: frames %s\n", frameListText(frames).c_str());
+    if (!o.quiet) std::fprintf(stderr, "lampa compare: frames %s\n", frameListText(frames).c_str());
     // What lampa refuses or skips in each frame (trace-info --coverage), read up to the last frame compared.
     std::vector<gl_import::FrameCoverage> coverage;
     {
         const gl_import::Coverage cov =
             gl_import::traceCoverage(tracePath, o.importLimits, *std::max_element(frames.begin(), frames.end()));
         o.coverage = gl_import::coverageSummary(cov);
-        std::fprintf(stderr, "lampa compare: coverage: %s\n", o.coverage.c_str());
+        if (!o.quiet) std::fprintf(stderr, "lampa compare: coverage: %s\n", o.coverage.c_str());
         coverage = cov.frames;
     }
     WorkFolder work;
     int widest = 800, tallest = 600;
     const std::string stem = fs::path(tracePath).stem().string();
     for (uint64_t f : frames) {
-        std::fprintf(stderr, "lampa compare: importing frame %llu\n", static_cast<unsigned long long>(f));
+        if (!o.quiet) std::fprintf(stderr, "lampa compare: importing frame %llu\n", static_cast<unsigned long long>(f));
         const fs::path dir = work.path() / ("f" + std::to_string(f));
         fs::create_directories(dir);
         const std::string name = stem + "-f" + std::to_string(f);
@@ -133,7 +133,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> f
             const gl_import::ImportResult r =
                 gl_import::importTrace({tracePath, f, std::nullopt, o.skipUnsupported, o.importLimits});
             if (r.skippedCount)
-                std::fprintf(stderr, "lampa compare: frame %llu: approximate: %llu calls skipped (%s)\n",
+                if (!o.quiet) std::fprintf(stderr, "lampa compare: frame %llu: approximate: %llu calls skipped (%s)\n",
                              static_cast<unsigned long long>(f), static_cast<unsigned long long>(r.skippedCount),
                              gl_import::kindsText(gl_import::groupSkipped(r.skipped)).c_str());
             const gl_import::GltfFiles files = gl_import::exportGltf(
@@ -197,7 +197,7 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> f
                           : std::string()) +
                     "LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe " + joined(shown) +
                     " (TMP: a temporary folder; each frame's snapshot is kept as CASE/snapshot.png)";
-    std::fprintf(stderr, "lampa compare: snapshotting %zu frames: %s\n", frames.size(), o.snapshotter.c_str());
+    if (!o.quiet) std::fprintf(stderr, "lampa compare: snapshotting %zu frames: %s\n", frames.size(), o.snapshotter.c_str());
     const ProgramResult replay = runProgram(argv, env);
     for (auto& [path, c] : o.traceFrames) {
         std::string call = std::to_string(c.lastCall);

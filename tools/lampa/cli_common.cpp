@@ -134,8 +134,12 @@ void noteApproximate(const Scene& scene, const std::string& scenePath) {
                  scenePath.c_str(), why.c_str());
 }
 
-void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes) {
-    app.footer("Exit codes: " + exitCodes + "." + (notes.empty() ? "" : "\n" + notes));
+void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes,
+               const std::vector<std::string>& examples) {
+    std::string text = "Exit codes: " + exitCodes + "." + (notes.empty() ? "" : "\n" + notes);
+    text += examples.size() == 1 ? "\nExample:" : "\nExamples:";
+    for (const std::string& e : examples) text += "\n  " + e;
+    app.footer(text);
 }
 
 double parseFraction(const std::string& option, const std::string& text) {
@@ -185,6 +189,7 @@ void addJobOptions(CLI::App& app, JobOptions& o, const std::string& cameraExtra)
     app.add_option("--background", o.background, "clear colour R,G,B[,A] in [0,1] or #rrggbb[aa]")->capture_default_str();
     app.add_option("--state", o.request.statePath,
                    "apply a state saved by lampa view (camera, GL state, materials; size unless --size)");
+    app.add_flag("-q,--quiet", o.quiet, "no summary line, no progress line (warnings and errors are still said)");
 }
 
 void fillJobRequest(const CLI::App& app, JobOptions& o) {

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -20,14 +21,15 @@ namespace lampa::cli {
 // <command> --help)", exit 2. `command` is the subcommand's name, e.g. "render".
 [[nodiscard]] bool parseArguments(CLI::App& app, const std::string& command, int argc, char** argv);
 // The view options render, reference, explain and export-gl share, declared once by addJobOptions: --size,
-// --camera, --scene, --background, --state. The raw strings stay here until fillJobRequest parses them.
+// --camera, --scene, --background, --state, -q. The raw strings stay here until fillJobRequest parses them.
 struct JobOptions {
     job::JobRequest request;
     std::string size = "1280x720";
     std::string background = "0,0,0,1";
     int sceneIndex = -1;
+    bool quiet = false;  // -q: no summary line, no progress line (warnings and errors are still said)
 };
-// Declares the five options (in that order) on `app`. `cameraExtra`: what this command's --camera takes
+// Declares the six options (in that order) on `app`. `cameraExtra`: what this command's --camera takes
 // besides an index, a name and 'auto' (render: ", or 'all' (one image per camera)").
 void addJobOptions(CLI::App& app, JobOptions& o, const std::string& cameraExtra = "");
 // After parseArguments: the options and the LAMPA_MAX_* limits into o.request (job/render_job.h). Throws
@@ -37,7 +39,9 @@ void fillJobRequest(const CLI::App& app, JobOptions& o);
 // A warning on stderr when an output PNG's name does not end in .png (the file is a PNG all the same).
 void warnIfNotPng(const std::string& path);
 
-void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes = "");
+// `examples`: command lines printed under "Examples:" (every command's help shows at least one).
+void setFooter(CLI::App& app, const std::string& exitCodes, const std::string& notes,
+               const std::vector<std::string>& examples);
 
 // "lampa: approximate: ..." on stderr when the scene is an import that skipped calls (Scene::approximate):
 // render, reference and explain draw it as any scene, and say so whatever -q says (docs/trace-import.md).

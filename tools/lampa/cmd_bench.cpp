@@ -33,7 +33,8 @@ int bench(int argc, char** argv) {
     app.add_option("--camera", o.camera, "one camera (index or name) instead of every camera of each scene");
     app.add_option("--json", jsonOut, "also write the results as JSON (schema lampa-bench/1)");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable",
-              "Prints ratios first: absolute times drift on shared machines, ratios of one interleaved run hold.");
+              "Prints ratios first: absolute times drift on shared machines, ratios of one interleaved run hold.",
+              {"lampa bench scenes/room.gltf --size 1280x720 --json bench.json"});
     if (!parseArguments(app, "bench", argc, argv)) return exit_code::kOk;
     parseSize(size, o.width, o.height);
     if (o.frames < 1) throw UsageError("bench: --frames must be at least 1 (got " + std::to_string(o.frames) + ")");

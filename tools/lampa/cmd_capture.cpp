@@ -36,11 +36,12 @@ int capture(int argc, char** argv) {
         ->required();
     setFooter(app, "0 ok, 2 bad usage, no such program, or no readable trace with a complete frame,\n"
                    "3 apitrace or Xvfb missing or failing, 4 output not writable",
-              "Without DISPLAY the program runs on a private Xvfb server. A program that ends by itself ends the capture.\n"
-              "Example: lampa capture -o gears.trace --frames 5 -- glxgears -geometry 320x240");
+              "Without DISPLAY the program runs on a private Xvfb server. A program that ends by itself ends the capture.",
+              {"lampa capture -o gears.trace --frames 5 -- glxgears -geometry 320x240"});
     if (!parseArguments(app, "capture", argc, argv)) return exit_code::kOk;
     if (!frames->count() && seconds->count()) request.frames = uint64_t(1) << 40;  // --seconds alone: only time
     request.display = x11DisplayFromEnvironment();
+    request.quiet = quiet;
     OutputFiles outputs;  // checked before the program runs, written once the trace is complete
     outputs.declare(out, "-o");
     compare::WorkFolder work;

@@ -62,7 +62,7 @@ void dropAlpha(Image& img) {
 }
 
 int compareImagesCommand(const std::string& pathA, const std::string& pathB, const std::string& jsonOut,
-                         const std::string& diffOut, const compare::Levels& levels, std::string channels) {
+                         const std::string& diffOut, const compare::Levels& levels, std::string channels, bool quiet) {
     // Outputs checked first, written together at the end or not at all (io/output_files.h); "-" (stdout)
     // is written last, once every file is in place.
     const bool jsonToStdout = jsonOut == "-";
@@ -77,12 +77,8 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
     FILE* text = jsonToStdout ? stderr : stdout;  // the JSON owns stdout when it goes there
     // --channels: rgba when both files have alpha; rgb, and said so, when one has none (a glretrace snapshot):
     // its alpha would read as 255 and every transparent pixel of the other would differ.
-    if (channels == "auto") {
-        channels = a.fileAlpha && b.fileAlpha ? "rgba" : "rgb";
-        if (channels == "rgb")
-            std::fprintf(text, "comparing RGB: %s has no alpha channel (--channels rgba compares alpha too, read as 255)\n",
-                         (a.fileAlpha ? pathB : pathA).c_str());
-    }
+    const bool defaultChannels = channels == "auto";
+    if (defaultChannels) channels = a.fileAlpha && b.fileAlpha ? "rgba" : "rgb";
     if (channels == "rgb") {
         dropAlpha(a);
         dropAlpha(b);
@@ -90,18 +86,25 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
     const ImageDiff d = compareImages(a, b, levels.tolerance, pathA + " vs " + pathB);
     std::string why;
     const std::string status = compare::judgeLevels(d, a, b, levels, pathA, why);
-    std::fprintf(text, "%s vs %s (%s): ", pathA.c_str(), pathB.c_str(), channels.c_str());
-    printDiff(text, "", d);
+    // -q: nothing unless the images are different (then all of it, as without -q).
+    if (quiet && status != "fail") text = nullptr;
+    if (text && defaultChannels && channels == "rgb")
+        std::fprintf(text, "comparing RGB: %s has no alpha channel (--channels rgba compares alpha too, read as 255)\n",
+                     (a.fileAlpha ? pathB : pathA).c_str());
     const auto first = differingPixels(a, b, 10);
-    for (const PixelDelta& p : first)
-        std::fprintf(text, "  (%d,%d): A %d,%d,%d,%d B %d,%d,%d,%d delta %+d,%+d,%+d,%+d\n", p.x, p.y,
-                     a.pixel(p.x, p.y)[0], a.pixel(p.x, p.y)[1], a.pixel(p.x, p.y)[2], a.pixel(p.x, p.y)[3],
-                     b.pixel(p.x, p.y)[0], b.pixel(p.x, p.y)[1], b.pixel(p.x, p.y)[2], b.pixel(p.x, p.y)[3],
-                     p.delta[0], p.delta[1], p.delta[2], p.delta[3]);
-    if (d.differing > first.size()) std::fprintf(text, "  ... and %zu more\n", d.differing - first.size());
-    std::fprintf(text, "result: %s%s%s\n",
-                 d.differing == 0 ? "identical" : status == "fail" ? "DIFFERENT" : "within tolerance",
-                 status == "warn" ? ", WARNING: " : "", status == "warn" ? why.c_str() : "");
+    if (text) {
+        std::fprintf(text, "%s vs %s (%s): ", pathA.c_str(), pathB.c_str(), channels.c_str());
+        printDiff(text, "", d);
+        for (const PixelDelta& p : first)
+            std::fprintf(text, "  (%d,%d): A %d,%d,%d,%d B %d,%d,%d,%d delta %+d,%+d,%+d,%+d\n", p.x, p.y,
+                         a.pixel(p.x, p.y)[0], a.pixel(p.x, p.y)[1], a.pixel(p.x, p.y)[2], a.pixel(p.x, p.y)[3],
+                         b.pixel(p.x, p.y)[0], b.pixel(p.x, p.y)[1], b.pixel(p.x, p.y)[2], b.pixel(p.x, p.y)[3],
+                         p.delta[0], p.delta[1], p.delta[2], p.delta[3]);
+        if (d.differing > first.size()) std::fprintf(text, "  ... and %zu more\n", d.differing - first.size());
+        std::fprintf(text, "result: %s%s%s\n",
+                     d.differing == 0 ? "identical" : status == "fail" ? "DIFFERENT" : "within tolerance",
+                     status == "warn" ? ", WARNING: " : "", status == "warn" ? why.c_str() : "");
+    }
     if (!diffOut.empty()) {
         job::Provenance p;
         p.renderer = "lampa compare (diff)";
@@ -185,7 +188,10 @@ int compare(int argc, char** argv) {
         ->check(CLI::Range(size_t(1), size_t(1) << 20));
     bool merge = false;
     app.add_flag("--merge", merge, "join the --out folders of a sharded run (the inputs) into one --out folder");
-    app.add_option("--size", size, "scene mode: image size WxH")->capture_default_str();
+    app.add_option("--size", size, "scene mode: image size WxH (why 512x512: below)")->capture_default_str();
+    app.add_flag("-q,--quiet", o.quiet,
+                 "no progress line, no summary line, no line for a passing case (failures and errors are still said)");
+    app.add_flag("-v,--verbose", o.verbose, "golden mode: list every golden no case names (default: one line)");
     app.add_option("--camera", o.camera, "scene mode: camera index or name, or all")->capture_default_str();
     app.add_option("--out", o.outDir, "scene mode: output folder (results.json, report.html, images)")
         ->capture_default_str();
@@ -200,7 +206,13 @@ int compare(int argc, char** argv) {
                    "2 bad usage or bad input (scene mode: a case could not be loaded or rendered), 3 device failure,\n"
                    "4 output not writable, 5 sizes differ (scene mode: a golden of another size), 6 approximate (no\n"
                    "whole scene failed, but a scene skipped calls: import-trace / compare --skip-unsupported); docs/ci.md",
-              "Every output must be a regular file or a new path and no input; a failed run leaves all as they were.");
+              "Every output must be a regular file or a new path and no input (missing folders are made); a failed run\n"
+              "leaves all as they were. Scene mode draws 512x512 by default (--size): small images keep a suite of many\n"
+              "scenes fast; render's 1280x720 is the viewer's window. A 1.1 scene's own viewport wins unless --size is given.",
+              {"lampa compare room.png room-gl.png --diff diff.png",
+               "lampa compare scenes/*.gltf --out report/   # then open report/report.html",
+               "lampa compare scenes/*.gltf --golden goldens --junit junit.xml --out ci/",
+               "lampa compare --program \"glxgears -geometry 320x240\" --out gears/"});
     if (!parseArguments(app, "compare", argc, argv)) return exit_code::kOk;
     o.levels.maxFraction = parseFraction("--max-fraction", maxFraction);
     o.levels.warnTolerance = warnTolerance < 0 ? o.levels.tolerance : warnTolerance;
@@ -242,7 +254,7 @@ int compare(int argc, char** argv) {
         if (inputs.size() != 2) throw UsageError("compare: expected two PNG files (A.png B.png) or scene files");
         for (const char* opt : {"--scene", "--golden", "--update-golden", "--junit", "--shard"})
             if (app.count(opt)) throw UsageError(std::string("compare: ") + opt + " is for scene mode (scene files)");
-        return compareImagesCommand(inputs[0], inputs[1], jsonOut, diffOut, o.levels, channels);
+        return compareImagesCommand(inputs[0], inputs[1], jsonOut, diffOut, o.levels, channels, o.quiet);
     }
     if (program.empty() && sceneCount + traceCount != inputs.size())
         throw UsageError("compare: do not mix PNG files and scene files");
@@ -274,10 +286,12 @@ int compare(int argc, char** argv) {
         compare::WorkFolder work;
         capture.tracePath = (work.path() / name).string();
         capture.display = o.display;
+        capture.quiet = o.quiet;
         // Frame f is complete with f + 1 swaps; without --frames, 10 frames (the default frames are 1, 5 and 9).
         capture.frames = frameList.empty() ? 10 : *std::max_element(frameList.begin(), frameList.end()) + 1;
         const compare::CaptureResult c = compare::captureProgram(capture);
-        std::fprintf(stderr, "lampa compare: captured %llu frames, %llu calls (%s) in %.1f s\n",
+        if (!o.quiet)
+            std::fprintf(stderr, "lampa compare: captured %llu frames, %llu calls (%s) in %.1f s\n",
                      static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.calls), c.api.c_str(),
                      c.seconds);
         return compare::runTraceSuite(capture.tracePath, frameList, o, name).exitCode();

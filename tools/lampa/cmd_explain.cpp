@@ -48,7 +48,9 @@ int explainPixel(int argc, char** argv) {
     addJobOptions(app, options);  // as lampa render's
     app.add_option("--json", jsonOut, "write the breakdown as JSON to this file (- for stdout; the text then goes to stderr)");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable",
-              "The value written is the pixel of `lampa render` with the same options, bit for bit (docs/explain.md).");
+              "The value written is the pixel of `lampa render` with the same options, bit for bit (docs/explain.md).",
+              {"lampa explain scenes/demo_lecture_example.gltf --pixel 640,360",
+               "lampa explain scenes/room.gltf --camera door --pixel 320,240 --json - 2>/dev/null | jq .written"});
     if (!parseArguments(app, "explain", argc, argv)) return exit_code::kOk;
     const glm::ivec2 xy = parsePixel(pixel);
     fillJobRequest(app, options);

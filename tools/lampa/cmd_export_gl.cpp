@@ -30,7 +30,9 @@ int exportGl(int argc, char** argv) {
               "256 MiB), 4 output not writable",
               "The program makes the reference's GL calls in its order (gl clip convention, OSMesa): its PNG equals\n"
               "lampa reference --convention gl bit for bit. The output must be a regular file or a new path and no "
-              "input.");
+              "input.",
+              {"lampa export-gl scenes/room.gltf -o room.c --size 640x360 && cc -std=c99 room.c -o room -lOSMesa -lpng -lm "
+               "&& ./room room.png"});
     if (!parseArguments(app, "export-gl", argc, argv)) return exit_code::kOk;
     fillJobRequest(app, options);
     const export_gl::ExportLimits limits = exportLimitsFromEnvironment();  // before any work
@@ -46,8 +48,9 @@ int exportGl(int argc, char** argv) {
         limits);
     outputs.write(out, program);
     outputs.commit();
-    std::printf("%s: %dx%d, camera \"%s\", %zu bytes of C\n", out.c_str(), job.frame.width, job.frame.height,
-                job.camera.name.c_str(), program.size());
+    if (!options.quiet)
+        std::printf("%s: %dx%d, camera \"%s\", %zu bytes of C\n", out.c_str(), job.frame.width, job.frame.height,
+                    job.camera.name.c_str(), program.size());
     return exit_code::kOk;
 }
 

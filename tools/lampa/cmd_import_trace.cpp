@@ -9,6 +9,7 @@
 
 #include "io/error.h"
 #include "io/output_files.h"
+#include "lampa/cli_common.h"
 #include "gl_import/gltf_export.h"
 #include "gl_import/trace_coverage.h"
 #include "gl_import/trace_import.h"
@@ -36,8 +37,10 @@ int importTrace(int argc, char** argv) {
     app.add_flag("--skip-unsupported", skipUnsupported,
                  "skip calls lampa does not reproduce (each listed on stderr) instead of refusing the trace; the "
                  "scene is marked approximate. Malformed input and GL 1.5+/2.0 programs are still refused");
-    app.footer("Exit codes: 0 ok, 2 bad usage, a malformed trace or a call lampa cannot reproduce (named),\n"
-               "4 output not writable. The .gltf and its .bin are written together, or neither.");
+    setFooter(app, "0 ok, 2 bad usage, a malformed trace or a call lampa cannot reproduce (named),\n"
+                   "4 output not writable", "The .gltf and its .bin are written together, or neither.",
+              {"lampa import-trace gears.trace -o gears.gltf --frame 1",
+               "lampa import-trace partial.trace -o partial.gltf --frame 1 --skip-unsupported   # approximate"});
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {

@@ -37,7 +37,9 @@ int reference(int argc, char** argv) {
     app.add_option("--vertex-dump", vertexOut,
                    "also write every vertex's lit front colour (TSV, GL_POINTS into a float target)");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 no GL context or a GL call failed, 4 output not writable",
-              "Every output must be a regular file or a new path and no input; a failed run leaves all as they were.");
+              "Every output must be a regular file or a new path and no input; a failed run leaves all as they were.",
+              {"lampa reference scenes/room.gltf -o room-gl.png --camera door",
+               "lampa reference scenes/room.gltf -o room-gl.png --convention gl --vertex-dump colours.tsv"});
     if (!parseArguments(app, "reference", argc, argv)) return exit_code::kOk;
     fillJobRequest(app, options);
     const reference::ClipConvention clip = reference::parseConvention(convention);
@@ -72,10 +74,12 @@ int reference(int argc, char** argv) {
         vertexCount = colors.size();
     }
     outputs.commit();
-    std::printf("%s: %dx%d, %s, camera \"%s\"\n", out.c_str(), job.frame.width, job.frame.height,
-                renderer.rendererText(clip).c_str(), job.camera.name.c_str());
-    if (!floatOut.empty()) std::printf("%s: RGBA32F\n", floatOut.c_str());
-    if (!vertexOut.empty()) std::printf("%s: %zu vertices\n", vertexOut.c_str(), vertexCount);
+    if (!options.quiet) {
+        std::printf("%s: %dx%d, %s, camera \"%s\"\n", out.c_str(), job.frame.width, job.frame.height,
+                    renderer.rendererText(clip).c_str(), job.camera.name.c_str());
+        if (!floatOut.empty()) std::printf("%s: RGBA32F\n", floatOut.c_str());
+        if (!vertexOut.empty()) std::printf("%s: %zu vertices\n", vertexOut.c_str(), vertexCount);
+    }
     noteApproximate(scene, request.scenePath);
     return exit_code::kOk;
 }

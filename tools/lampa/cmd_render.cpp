@@ -47,15 +47,17 @@ int render(int argc, char** argv) {
     std::string out;
     JobOptions options;
     job::JobRequest& request = options.request;
-    bool quiet = false;
     std::string viewsPath;
     app.add_option("scene", request.scenePath, "glTF scene (.gltf or .glb); not with --views");
     app.add_option("-o,--output", out, "output PNG path (with --camera all: a pattern, {camera} and {index} replaced)");
     app.add_option("--views", viewsPath, "render every view of a JSON list ({scene, camera or state, size, output}) with one device");
     addJobOptions(app, options, ", or 'all' (one image per camera)");
-    app.add_flag("-q,--quiet", quiet, "no summary line, no progress line");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable",
-              "The output must be a regular file or a new path and no input; a failed run leaves it as it was.");
+              "The output must be a regular file or a new path and no input; a failed run leaves it as it was. Its\n"
+              "missing folders are made. --size defaults to 1280x720 (the viewer's window; a 1.1 scene's own viewport\n"
+              "wins unless --size is given).",
+              {"lampa render scenes/room.gltf -o room.png --camera door",
+               "lampa render scenes/room.gltf --camera all -o shots/room.png   # shots/room-door.png, ..."});
     if (!parseArguments(app, "render", argc, argv)) return exit_code::kOk;
     fillJobRequest(app, options);
     request.budget = imageBudget(limitsFromEnvironment(), kRenderBytesPerPixel);
@@ -63,7 +65,7 @@ int render(int argc, char** argv) {
         if (!request.scenePath.empty() || !out.empty() || app.count("--camera") || app.count("--state") || app.count("--scene"))
             throw UsageError("render: --views takes no SCENE, -o, --camera, --state or --scene: each view names its own "
                              "(--size and --background are the views' defaults)");
-        renderViews(readViewsFile(viewsPath, request), quiet, nullptr, viewsPath);
+        renderViews(readViewsFile(viewsPath, request), options.quiet, nullptr, viewsPath);
         endProcess(exit_code::kOk);
     }
     if (request.scenePath.empty()) throw UsageError("render: SCENE is required (or --views VIEWS.json)");
@@ -75,7 +77,7 @@ int render(int argc, char** argv) {
         job::JobRequest first = request;
         first.camera = "";
         job::Job job = job::prepareJob(first);
-        renderViews(cameraViews(job.scene, request, out), quiet, &job);
+        renderViews(cameraViews(job.scene, request, out), options.quiet, &job);
         endProcess(exit_code::kOk);
     }
     // The output is checked before any work and written only at the end (io/output_files.h).
@@ -102,7 +104,7 @@ int render(int argc, char** argv) {
     outputs.write(out, job::provenancePng(image, renderProvenance(dev, request, job)));
     outputs.commit();
     timer.mark("png");
-    if (!quiet)
+    if (!options.quiet)
         std::printf("lampa: wrote %s (%dx%d, camera \"%s\", %s, %s)\n", out.c_str(), job.frame.width,
                     job.frame.height, cam.name.c_str(), dev.deviceName.c_str(), dev.driverInfo.c_str());
     noteApproximate(job.scene, request.scenePath);

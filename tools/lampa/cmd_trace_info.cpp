@@ -94,7 +94,8 @@ int traceInfo(int argc, char** argv) {
     coverageOpt->excludes(stateOpt)->excludes(dumpOpt);
     stateOpt->excludes(dumpOpt);
     setFooter(app, "0 ok (--coverage: also when calls are refused: the report says so), 2 bad usage or a malformed "
-                   "trace (the message names the file and the call)");
+                   "trace (the message names the file and the call)", "",
+              {"lampa trace-info gears.trace --coverage", "lampa trace-info gears.trace --state-at 1392 | jq .groups.GL_LIGHTING_BIT"});
     if (!parseArguments(app, "trace-info", argc, argv)) return exit_code::kOk;
     if (json && !coverage) throw UsageError("trace-info: --json goes with --coverage (--state-at always prints JSON)");
     if (stateOpt->count()) {

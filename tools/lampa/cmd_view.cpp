@@ -35,7 +35,9 @@ int view(int argc, char** argv) {
     setFooter(app,
               "0 ok, 2 bad usage or bad input or no display, 3 device failure (or any Vulkan validation\n"
               "message when LAMPA_VALIDATION=1), 4 output not writable",
-              "Controls: docs/viewer.md, or H in the window.");
+              "Controls: docs/viewer.md, or H in the window.",
+              {"lampa view scenes/room.gltf --camera door",
+               "tools/with_xvfb.sh lampa view scenes/room.gltf --frames 3 --screenshot shot.png   # headless"});
     if (!parseArguments(app, "view", argc, argv)) return exit_code::kOk;
     if (app.count("--scene")) c.job.sceneIndex = sceneIndex;  // absent: the default scene; a negative one is refused
     c.job.limits = loadLimitsFromEnvironment();

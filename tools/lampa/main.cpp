@@ -11,6 +11,9 @@
 
 #include "io/error.h"
 #include "lampa/commands.h"
+#include "lampa_commit.h"
+#include "reference/reference_renderer.h"
+#include "vk/context.h"
 
 namespace {
 
@@ -30,7 +33,7 @@ const char* kUsage =
     "  export-gl SCENE -o S.c      the scene as a standalone GL 1.x C program (OSMesa) drawing the reference\n"
     "\n"
     "  lampa <command> --help      options of a command\n"
-    "  lampa --version             version\n"
+    "  lampa --version             version, commit, Vulkan driver and GL reference\n"
     "\n"
     "exit codes: 0 ok, 1 images differ (compare), 2 bad usage or bad input,\n"
     "            3 device/driver/display failure, 4 output not writable,\n"
@@ -66,6 +69,28 @@ void preferLavapipe() {
     if (!lvp.empty()) setenv("VK_DRIVER_FILES", lvp.c_str(), 0);
 }
 
+// lampa --version: the release and commit, then the Vulkan device and driver lampa would draw with and the GL
+// reference's renderer (each "unavailable: why" when it cannot start; still exit 0).
+int printVersion() {
+    using namespace lampa;
+    std::printf("lampa %s (commit %s)\n", LAMPA_VERSION, LAMPA_COMMIT);
+    try {
+        const vk::Context context(vk::ContextCreateInfo{});
+        const vk::DeviceInfo& d = context.info();
+        std::printf("Vulkan: %s, driver %s %s, API %s\n", d.deviceName.c_str(), d.driverName.c_str(),
+                    d.driverInfo.c_str(), d.apiVersion.c_str());
+    } catch (const std::exception& e) {
+        std::printf("Vulkan: unavailable: %s\n", e.what());
+    }
+    try {
+        const reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
+        std::printf("GL reference (OSMesa): %s, %s\n", ref.info().glRenderer.c_str(), ref.info().glVersion.c_str());
+    } catch (const std::exception& e) {
+        std::printf("GL reference (OSMesa): unavailable: %s\n", e.what());
+    }
+    return exit_code::kOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,11 +104,8 @@ int main(int argc, char** argv) {
         std::fputs(kUsage, stdout);
         return exit_code::kOk;
     }
-    if (cmd == "--version") {
-        std::printf("lampa %s\n", LAMPA_VERSION);
-        return exit_code::kOk;
-    }
     preferLavapipe();
+    if (cmd == "--version") return printVersion();
     try {
         if (cmd == "render") return cli::render(argc - 1, argv + 1);
         if (cmd == "reference") return cli::reference(argc - 1, argv + 1);
