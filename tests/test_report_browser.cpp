@@ -43,6 +43,10 @@ const char* const kProbe = R"(<script>
  if(img) img.click();
  out.flipAfter=img?img.getAttribute('src'):null;
  out.flipB=img?img.dataset.b:null;
+ var slider=document.querySelector('.onion input');
+ out.onionBefore=slider?slider.parentNode.querySelector('img.top').style.opacity:null;
+ if(slider){slider.value=100;slider.dispatchEvent(new Event('input'));}
+ out.onionAfter=slider?slider.parentNode.querySelector('img.top').style.opacity:null;
  var pre=document.createElement('pre');pre.id='probe';pre.textContent=JSON.stringify(out);document.body.appendChild(pre);
 })();
 </script>)";
@@ -127,6 +131,18 @@ TEST_F(ReportBrowser, ChromiumShowsEveryCaseFiltersSortsAndFlips) {
     ASSERT_FALSE(probe.at("flipBefore").is_null()) << probeText;
     EXPECT_NE(probe.at("flipBefore"), probe.at("flipAfter")) << probeText;
     EXPECT_EQ(probe.at("flipAfter"), probe.at("flipB")) << probeText;
+    // The onion skin's slider sets lampa's opacity over the other image (issue 23 item 7).
+    EXPECT_EQ(probe.at("onionBefore"), "0.5") << probeText;
+    EXPECT_EQ(probe.at("onionAfter"), "1") << probeText;
+    // A failed golden says the command that accepts the render.
+    std::smatch accept;
+    ASSERT_TRUE(std::regex_search(run.output, accept, std::regex("to accept the render as the golden: lampa (compare [^)\n]*)")))
+        << run.output;
+    const test::CommandResult accepted = test::runLampa(accept[1].str());
+    EXPECT_EQ(accepted.status, 0) << accept[1].str() << "\n" << accepted.output;
+    EXPECT_NE(accepted.output.find("[golden changed]"), std::string::npos) << accepted.output;
+    const test::CommandResult again = test::runLampa("compare " + suite + " --out " + (dir_ / "again").string());
+    EXPECT_EQ(again.output.find("fail "), std::string::npos) << "the accepted golden now passes:\n" << again.output;
 }
 
 }  // namespace

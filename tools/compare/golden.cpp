@@ -19,6 +19,29 @@ bool samePixels(const Image& a, const Image& b) {
 
 std::string sizeText(const Image& i) { return std::to_string(i.width) + "x" + std::to_string(i.height); }
 
+// A word as a shell reads it: as it is when it is plain, else in single quotes.
+std::string shellWord(const std::string& w) {
+    const bool plain = !w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                                                         "_-./,:=+@%") == std::string::npos;
+    if (plain) return w;
+    std::string q = "'";
+    for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// The one command that writes this case's golden from this render (a missing or changed one accepted): the case's
+// scene (or trace frame), scene index, camera and size, and the run's goldens.
+std::string acceptCommand(const CaseResult& r, const SuiteOptions& o) {
+    std::string c = "lampa compare " + shellWord(r.key.scene);
+    if (r.key.frame) c += " --frames " + std::to_string(*r.key.frame);
+    else {
+        if (r.key.sceneIndex) c += " --scene " + std::to_string(*r.key.sceneIndex);
+        c += " --camera " + shellWord(r.key.cameraIndex ? std::to_string(*r.key.cameraIndex) : std::string("auto"));
+    }
+    if (o.sizeGiven) c += " --size " + std::to_string(o.frame.width) + "x" + std::to_string(o.frame.height);
+    return c + " --golden " + shellWord(o.goldenDir) + " --update-golden --out " + shellWord(o.outDir + "-accept");
+}
+
 }  // namespace
 
 std::string goldenPathOf(const std::string& goldenDir, const std::string& caseName) {
@@ -52,8 +75,7 @@ void judgeGolden(CaseResult& r, const Image& lampaImage, const TextChunks& prove
     }
     if (!exists) {
         r.status = "fail";
-        r.message = "golden " + r.goldenPath + " is missing (lampa compare --golden " + o.goldenDir +
-                    " --update-golden writes it)";
+        r.message = "golden " + r.goldenPath + " is missing; to write it: " + acceptCommand(r, o);
         return;
     }
     outputs.addInput(r.goldenPath, "the golden of case " + r.name);
@@ -61,7 +83,8 @@ void judgeGolden(CaseResult& r, const Image& lampaImage, const TextChunks& prove
     if (golden.width != lampaImage.width || golden.height != lampaImage.height) {
         r.status = "fail";
         r.sizeMismatch = true;
-        r.message = "golden " + r.goldenPath + " is " + sizeText(golden) + ", the render " + sizeText(lampaImage);
+        r.message = "golden " + r.goldenPath + " is " + sizeText(golden) + ", the render " + sizeText(lampaImage) +
+                    "; to accept the render: " + acceptCommand(r, o);
         return;
     }
     r.vsGolden = compareImages(golden, lampaImage, o.levels.tolerance, r.goldenPath);
@@ -72,6 +95,7 @@ void judgeGolden(CaseResult& r, const Image& lampaImage, const TextChunks& prove
     outputs.write(diff.string(), pngBytes(diffHeatmap(golden, lampaImage), diffText));
     r.diffGoldenPng = diff.lexically_relative(outDir).generic_string();
     r.status = judgeLevels(*r.vsGolden, golden, lampaImage, o.levels, "the golden " + r.goldenPath, r.message);
+    if (r.status == "fail") r.message += "; to accept the render as the golden: " + acceptCommand(r, o);
 }
 
 std::vector<std::string> orphanedGoldens(const std::string& goldenDir, const std::vector<std::string>& caseNames) {

@@ -144,6 +144,7 @@ document.querySelectorAll('#summary th').forEach(function(th){th.onclick=functio
  rows.sort(function(x,y){var a=x.cells[k].textContent,c=y.cells[k].textContent,na=parseFloat(a),nc=parseFloat(c);
   var r=(isNaN(na)||isNaN(nc))?a.localeCompare(c):na-nc;return r*dir;});
  var tb=document.querySelector('#summary tbody');rows.forEach(function(r){tb.appendChild(r);});};});
+function onion(r){r.parentNode.querySelector('img.top').style.opacity=r.value/100;}
 function flip(id){var e=document.getElementById(id);var a=e.dataset.a,b=e.dataset.b;e.src=(e.getAttribute('src')==a)?b:a;}
 </script>
 )";
@@ -169,7 +170,7 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases,
         "body{font:14px sans-serif;margin:1em;background:#fafafa}"
         ".case{border:1px solid #ccc;background:#fff;margin:0 0 1em;padding:.5em}"
         ".pass h2{color:#176117}.warn h2{color:#8a5d00}.fail h2{color:#a11}.error h2{color:#a11;font-style:italic}"
-        "h2{font-size:15px;margin:.2em 0}figure{display:inline-block;margin:0 .5em 0 0;text-align:center}"
+        "h2{font-size:15px;margin:.2em 0}figure{display:inline-block;margin:0 .5em 0 0;text-align:center;vertical-align:top}"
         "img{width:256px;image-rendering:pixelated;border:1px solid #999;background:#888}"
         ".crop{width:128px;height:128px;image-rendering:pixelated;border:1px solid #999;background-repeat:no-repeat;"
         "background-color:#888}.crops{font-size:12px;margin:.3em 0}"
@@ -178,6 +179,8 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases,
         "padding:2px 6px;font:12px monospace}#summary th{cursor:pointer;background:#eee}"
         "tr.fail td:nth-child(2),tr.error td:nth-child(2){color:#a11;font-weight:bold}tr.warn td:nth-child(2){color:#8a5d00}"
         ".legend span{display:inline-block;padding:0 .5em;margin-right:.2em;font:12px monospace}"
+        ".stack{position:relative;display:inline-block}.stack img.top{position:absolute;left:0;top:0}"
+        ".onion input{display:block;width:256px}"
         ".badge{display:inline-block;padding:0 .4em;border-radius:3px;background:#8a5d00;color:#fff;font:bold 11px "
         "sans-serif;vertical-align:middle}"
         "</style></head><body>\n<h1>lampa compare</h1>\n<p>";
@@ -282,6 +285,12 @@ std::string reportHtml(const RunInfo& run, const std::vector<CaseResult>& cases,
                  "\" data-b=\"" + fileUrl(ref) + "\" onclick=\"flip('" + id + "')\" alt=\"A/B\"><figcaption>A/B: click "
                  "to flip lampa / " + std::string(other) +
                  "</figcaption></figure>";
+            // Onion skin: lampa over the other image, its opacity on a slider (0: the other, 100: lampa).
+            h += "<figure class=\"onion\"><div class=\"stack\"><img src=\"" + fileUrl(ref) + "\" alt=\"" + other +
+                 "\"><img class=\"top\" src=\"" + fileUrl(c->lampaPng) + "\" alt=\"lampa (onion skin)\" style=\"opacity:0.5\">"
+                 "</div><input type=\"range\" min=\"0\" max=\"100\" value=\"50\" aria-label=\"onion skin\" "
+                 "oninput=\"onion(this)\"><figcaption>onion skin: " + std::string(other) + " &larr; &rarr; lampa</figcaption>"
+                 "</figure>";
         }
         if (!c->snapshotPng.empty())  // trace mode: snapshot | lampa | heat map first
             h += figure(c->snapshotPng, "snapshot (the program, glretrace)") + figure(c->lampaPng, "lampa") +
