@@ -1,6 +1,7 @@
 // `lampa explain` (tools/explain, docs/explain.md): the value it explains is the pixel `lampa render` writes,
 // bit for bit, on random pixels of every demo scene; the lecture's worked example prints its sum term by
 // term; the GPU's per-vertex colours (flat captures) equal the CPU's lighting sum (scene/lighting_breakdown.h).
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -66,6 +67,18 @@ TEST(Explain, LectureWorkedExamplePrintsTheSum) {
         EXPECT_TRUE(c.agrees()) << "GPU vertex colour differs from the CPU's";
     }
     EXPECT_EQ(e.cpuWritten, e.written) << text;
+    // The short form (explain's default, the viewer's panel; issue 23 item 4): each term labelled, the light by
+    // its scene name and GL index, in a few lines; the full derivation stays for --verbose.
+    const std::string brief = explain::explainShortText(e, s);
+    const std::string light = s.lightNames.empty() || s.lightNames[0].empty() ? "GL_LIGHT0"
+                                                                              : "\"" + s.lightNames[0] + "\" (GL_LIGHT0)";
+    EXPECT_NE(brief.find("vertex 0: (40,30,110) = " + light + " [ambient (0,0,30) + diffuse (20,0,30) + specular (20,30,50)]"),
+              std::string::npos) << brief;
+    EXPECT_NE(brief.find("vertex 1: the same"), std::string::npos) << brief;
+    EXPECT_NE(brief.find("(40,30,110,255) = the written value"), std::string::npos) << brief;
+    const auto lines = [](const std::string& t) { return std::count(t.begin(), t.end(), '\n') + 1; };
+    EXPECT_LE(lines(brief), 12) << brief;
+    EXPECT_GE(lines(text), 3 * lines(brief)) << "the verbose form is the full derivation";
     EXPECT_EQ(ctx.validationMessages(), 0);
 }
 

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -92,6 +93,30 @@ TEST_F(ViewerCli, ScreenshotEqualsRender) {
     const CliResult s = run(lampa() + " render " + room() + " --state " + path("view.json") + " -q -o " + path("state.png"));
     ASSERT_EQ(s.status, 0) << s.output;
     expectSamePixels(path("view.png"), path("state.png"));
+}
+
+// --screenshot-ui saves the window as shown (issue 23 item 5): the panels are in it, opaque, and the scene between
+// them is the scene --screenshot saves (the same render under the panels' gap).
+TEST_F(ViewerCli, ScreenshotUiHasThePanelsAndTheSceneBetweenThem) {
+    if (!haveXvfb()) GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb)";
+    const CliResult v = runViewer(room() + " --camera door --size 1280x720 --frames 2 --screenshot " + path("scene.png") +
+                                  " --screenshot-ui " + path("ui.png"));
+    ASSERT_EQ(v.status, 0) << v.output;
+    const Image scene = readPng(path("scene.png")), ui = readPng(path("ui.png"));
+    ASSERT_EQ(ui.width, 1280);
+    ASSERT_EQ(ui.height, 720);
+    ASSERT_EQ(scene.width, 1280);
+    // The middle of the window (between the two 340-wide panels) is the scene, pixel for pixel (RGB).
+    size_t same = 0, total = 0;
+    for (int y = 200; y < 520; ++y)
+        for (int x = 400; x < 880; ++x, ++total)
+            same += std::equal(ui.pixel(x, y), ui.pixel(x, y) + 3, scene.pixel(x, y));
+    EXPECT_EQ(same, total);
+    // The left panel covers its strip with ImGui's opaque dark background: not the scene there.
+    size_t covered = 0;
+    for (int y = 300; y < 400; ++y) covered += !std::equal(ui.pixel(5 + 300, y), ui.pixel(5 + 300, y) + 3, scene.pixel(305, y));
+    EXPECT_GT(covered, 50u);
+    EXPECT_EQ(ui.pixel(640, 360)[3], 255);
 }
 
 TEST_F(ViewerCli, EditedStateStartsTheViewerAndReproducesThroughRender) {

@@ -70,7 +70,8 @@ bool Swapchain::recreate(VkExtent2D size) {
     uint32_t count = std::max(minImageCount_, caps.minImageCount + 1);
     if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount);
     VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-    if (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    transferSource_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
+    if (transferSource_) usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     VkCompositeAlphaFlagBitsKHR alpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
     if (!(caps.supportedCompositeAlpha & alpha)) alpha = VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR;
 

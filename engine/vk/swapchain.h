@@ -54,6 +54,8 @@ public:
     uint32_t imageCount() const { return uint32_t(images_.size()); }
     uint32_t minImageCount() const { return minImageCount_; }
     VkImage image(uint32_t i) const { return images_[i]; }
+    // The images can be copied from (TRANSFER_SRC usage, when the surface allows it): a screenshot with the UI.
+    bool transferSource() const { return transferSource_; }
     VkImageView view(uint32_t i) const { return views_[i]; }
     VkSemaphore renderFinished(uint32_t i) const { return renderFinished_[i]; }
     // Increments on every recreate, so owners of per-image objects (framebuffers, depth) know to rebuild.
@@ -72,6 +74,7 @@ private:
     std::vector<UniqueImageView> views_;
     std::vector<UniqueSemaphore> renderFinished_;
     bool needsRecreate_ = false;
+    bool transferSource_ = false;
     uint64_t generation_ = 0;
 };
 

@@ -1,5 +1,10 @@
 #include "vk/window_target.h"
 
+#include <string>
+
+#include "io/error.h"
+#include "vk/barrier.h"
+
 namespace lampa::vk {
 
 WindowTarget::WindowTarget(const Context& ctx, VkSurfaceKHR surface, bool stencil)
@@ -47,6 +52,43 @@ std::optional<WindowTarget::Frame> WindowTarget::begin() {
                             depth_.view, depth_.format, swapchain_.extent(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
     f.cmd = commands_.begin();
     return f;
+}
+
+Image WindowTarget::presentAndRead(const Frame& f) {
+    const VkFormat format = swapchain_.format();
+    const bool bgra = format == VK_FORMAT_B8G8R8A8_UNORM || format == VK_FORMAT_B8G8R8A8_SRGB;
+    if (!bgra && format != VK_FORMAT_R8G8B8A8_UNORM && format != VK_FORMAT_R8G8B8A8_SRGB)
+        throw DeviceError("screenshot of the window: swapchain format " + std::to_string(int(format)) + " is not 8-bit RGBA");
+    if (!swapchain_.transferSource())
+        throw DeviceError("screenshot of the window: its swapchain images cannot be copied (no TRANSFER_SRC usage)");
+    const VkExtent2D e = swapchain_.extent();
+    const VkDeviceSize bytes = VkDeviceSize(e.width) * e.height * 4;
+    if (readback_.size != bytes)
+        readback_ = createBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    // The overlay left the image PRESENT_SRC_KHR: copied from TRANSFER_SRC, then back for the present.
+    const VkImage image = swapchain_.image(f.image);
+    imageBarrier(f.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                                   .imageExtent = {e.width, e.height, 1}};
+    vkCmdCopyImageToBuffer(f.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &region);
+    imageBarrier(f.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
+    bufferBarrier(f.cmd, readback_.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    present(f);
+    commands_.wait();
+    Image out{int(e.width), int(e.height), std::vector<uint8_t>(size_t(bytes))};
+    const auto* src = static_cast<const uint8_t*>(readback_.mapped);
+    for (size_t i = 0; i < size_t(bytes); i += 4) {
+        out.rgba[i + 0] = src[i + (bgra ? 2 : 0)];
+        out.rgba[i + 1] = src[i + 1];
+        out.rgba[i + 2] = src[i + (bgra ? 0 : 2)];
+        out.rgba[i + 3] = 255;  // the window as shown: opaque
+    }
+    return out;
 }
 
 void WindowTarget::present(const Frame& f) {

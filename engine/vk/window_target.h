@@ -7,6 +7,7 @@
 
 #include <optional>
 
+#include "image/image.h"
 #include "vk/buffer.h"
 #include "vk/commands.h"
 #include "vk/renderer.h"
@@ -39,6 +40,10 @@ public:
     // Submits the frame (after the acquire; signals the image's render-finished semaphore) and presents.
     // The overlay must have left the image PRESENT_SRC_KHR.
     void present(const Frame& frame);
+    // The same, then the presented image read back as RGBA8, top row first: the window as shown, its overlay
+    // (the viewer's panels) included (--screenshot-ui). Waits for the frame. Throws DeviceError when the
+    // swapchain's images cannot be copied (no TRANSFER_SRC usage) or are not an 8-bit RGBA/BGRA format.
+    Image presentAndRead(const Frame& frame);
     // Waits until the last frame has finished.
     void wait();
 
@@ -53,6 +58,7 @@ private:
     VkFormat depthFormat_;
     Image2D depth_;
     uint64_t depthGeneration_ = 0;
+    Buffer readback_;  // presentAndRead's, made at its first use, remade for another size
     UniqueSemaphore acquired_;
     Commands commands_;  // last: its destructor waits for the frame before anything above goes
 };

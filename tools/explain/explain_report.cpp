@@ -229,6 +229,82 @@ std::string explainText(const PixelExplanation& e, const Scene& scene) {
     return out;
 }
 
+namespace {
+
+// "name (GL_LIGHTi)", or "GL_LIGHTi" for a light the scene does not name.
+std::string lightLabel(const Scene& scene, int light) {
+    const std::string name = size_t(light) < scene.lightNames.size() ? scene.lightNames[size_t(light)] : std::string();
+    return name.empty() ? fmt("GL_LIGHT%d", light) : "\"" + name + "\" (GL_LIGHT" + std::to_string(light) + ")";
+}
+
+// One vertex's colour as the lecture adds it, each non-zero term named: "(23,5,3) = scene ambient (17,3,3) +
+// "ceiling_light" (GL_LIGHT0) ambient (6,1,1)"; a light that adds nothing is said so, with why.
+std::string vertexShort(const CornerExplanation& c, const Scene& scene) {
+    const VertexLighting& v = c.lighting;
+    if (!v.lighting) return "lighting off: the vertex colour " + bytes3(glm::vec3(v.primary));
+    std::string s;
+    const auto add = [&](const std::string& label, glm::vec3 t) {
+        if (bytes3(t) != "(0,0,0)") s += (s.empty() ? "" : " + ") + label + " " + bytes3(t);
+    };
+    add("emission", v.emission);
+    add("scene ambient", v.sceneAmbient);
+    std::string dark;
+    for (const LightTerm& t : v.lights) {
+        const std::string label = lightLabel(scene, t.light);
+        std::string terms;  // this light's non-zero terms
+        for (const auto& [name, value] : {std::pair<const char*, glm::vec3>{"ambient", t.ambient}, {"diffuse", t.diffuse},
+                                          {t.specularSeparate ? "specular (secondary)" : "specular", t.specular}})
+            if (bytes3(value) != "(0,0,0)") terms += (terms.empty() ? "" : " + ") + std::string(name) + " " + bytes3(value);
+        if (!terms.empty()) s += (s.empty() ? "" : " + ") + label + " [" + terms + "]";
+        else
+            dark += (dark.empty() ? "" : ", ") + label + (t.spot && t.spotFactor == 0 ? " (outside its spot cone)"
+                                                          : t.nDotL <= 0                 ? " (faces away: N.L <= 0)"
+                                                                                         : " (attenuated to 0)");
+    }
+    glm::vec3 total = glm::vec3(v.primary);
+    if (!v.lights.empty() && v.lights.front().specularSeparate) total = glm::clamp(total + glm::vec3(v.secondary), 0.0f, 1.0f);
+    std::string out = bytes3(total) + " = " + (s.empty() ? std::string("(0,0,0)") : s);
+    if (bytes3(glm::vec3(v.primarySum)) != bytes3(glm::vec3(v.primary))) out += ", clamped";
+    if (!dark.empty()) out += "; nothing from " + dark;
+    return out + (v.face == 0 ? "" : " [back face: -N, back material]");
+}
+
+}  // namespace
+
+std::string explainShortText(const PixelExplanation& e, const Scene& scene) {
+    std::string out = fmt("pixel (%d,%d) of %dx%d: written %s\n", e.x, e.y, e.width, e.height, bytes4(e.written).c_str());
+    fragmentsText(out, e);
+    if (!e.covered()) {
+        out += "no triangle covers it: the background (glClearColor " + f4(e.background) + ")";
+        return out;
+    }
+    out += fmt("draw %d \"%s\" [%s], triangle %d: %s-facing, %s, %s\n", e.triangle.draw, e.nodeName.c_str(),
+               e.materialName.c_str(), e.triangle.triangle, e.frontFacing ? "front" : "back",
+               e.flat ? "GL_FLAT" : "GL_SMOOTH", e.lighting ? "lighting on" : "lighting off");
+    out += "vertex colours, each term in 8-bit units (rounded each, so the sum may be 1 off the total):\n";
+    std::string previous;
+    for (int k = 0; k < 3; ++k) {
+        const std::string v = vertexShort(e.corners[size_t(k)], scene);
+        out += fmt("vertex %d: ", k) + (v == previous ? std::string("the same") : v) + "\n";
+        previous = v;
+    }
+    if (e.pointCorner >= 0)
+        out += fmt("drawn as points (glPolygonMode GL_POINT): vertex %d's colour", e.pointCorner);
+    else if (e.flat)
+        out += "GL_FLAT: vertex 2's colour (the provoking vertex)";
+    else
+        out += fmt("interpolated with weights (%.3f, %.3f, %.3f)", e.weights.x, e.weights.y, e.weights.z);
+    out += " -> " + f4(e.primary) + "\n";
+    if (e.texture >= 0)
+        out += fmt("texture %d, GL_%s: texel ", e.texture, toString(e.texEnv)) +
+               (e.texel ? f4(*e.texel) : std::string("(not captured)")) + " -> " + f4(e.modulated) + "\n";
+    if (e.fog) out += fmt("fog GL_%s, f = %.6f -> ", toString(e.fog->mode), e.fogFactor) + f4(e.fogged) + "\n";
+    out += "clamped and rounded to 8 bits: " + bytes4(e.cpuWritten) + (e.cpuAgrees() ? " = the written value" :
+           " (the written value is the GPU's: " + bytes4(e.written) + ")") + "\n";
+    out += "(--verbose: every vertex's sum term by term, N.L, N.H, attenuation and spot factors)";
+    return out;
+}
+
 nlohmann::json explainJson(const PixelExplanation& e, const Scene& scene) {
     nlohmann::json j;
     j["pixel"] = {e.x, e.y};

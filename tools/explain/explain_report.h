@@ -11,8 +11,12 @@
 
 namespace lampa::explain {
 
-// The breakdown as text lines (no trailing newline after the last one).
+// The breakdown as text lines (no trailing newline after the last one): the full derivation (explain --verbose).
 std::string explainText(const PixelExplanation& e, const Scene& scene);
+// The short form (explain's default, the viewer's panel): the pixel, the draw and triangle, each vertex's colour
+// as its labelled terms (each light by its scene name and GL index), the interpolation, texture and fog when
+// they apply, and the written value.
+std::string explainShortText(const PixelExplanation& e, const Scene& scene);
 nlohmann::json explainJson(const PixelExplanation& e, const Scene& scene);
 
 // The lecture's form of one vertex's sum in 8-bit units: every non-zero term (per light diffuse,

@@ -47,6 +47,8 @@ int explainPixel(int argc, char** argv) {
     app.add_option("--pixel", pixel, "X,Y: column and row from the top-left, as in the PNG")->required();
     addJobOptions(app, options);  // as lampa render's
     app.add_option("--json", jsonOut, "write the breakdown as JSON to this file (- for stdout; the text then goes to stderr)");
+    bool verbose = false;
+    app.add_flag("-v,--verbose", verbose, "the full derivation: every vertex's sum term by term, N.L, N.H, attenuation and spot (default: the short form)");
     setFooter(app, "0 ok, 2 bad usage or bad input, 3 device failure, 4 output not writable",
               "The value written is the pixel of `lampa render` with the same options, bit for bit (docs/explain.md).",
               {"lampa explain scenes/demo_lecture_example.gltf --pixel 640,360",
@@ -75,7 +77,7 @@ int explainPixel(int argc, char** argv) {
         throw DeviceError(std::to_string(ctx.validationMessages()) + " Vulkan validation message(s)");
     FILE* text = jsonToStdout ? stderr : stdout;
     std::fprintf(text, "lampa explain: %s, camera \"%s\"\n%s\n", request.scenePath.c_str(), job.camera.name.c_str(),
-                 explain::explainText(e, job.scene).c_str());
+                 (verbose ? explain::explainText(e, job.scene) : explain::explainShortText(e, job.scene)).c_str());
     if (!jsonOut.empty()) {
         nlohmann::json j{{"tool", "lampa explain"}, {"scene", request.scenePath}, {"camera", job.camera.name}};
         j.update(explain::explainJson(e, job.scene));

@@ -30,7 +30,9 @@ int view(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_option("--screenshot", c.viewer.screenshotPath,
                    "on exit, save the last frame without the UI as PNG, and its state beside it as .json");
-    app.add_option("--screenshot-dir", c.viewer.screenshotDir, "folder for F12 / P screenshots")->capture_default_str();
+    app.add_option("--screenshot-dir", c.viewer.screenshotDir, "folder for F12 / P / U screenshots")->capture_default_str();
+    app.add_option("--screenshot-ui", c.viewer.screenshotUiPath,
+                   "on exit, save the window as shown, its panels included, as PNG (one more frame is drawn for it)");
     app.add_flag("--self-test", c.viewer.selfTest, "scripted resizes and every toggle (for tests)")->group("");
     setFooter(app,
               "0 ok, 2 bad usage or bad input or no display, 3 device failure (or any Vulkan validation\n"

@@ -28,7 +28,7 @@ bool ExplainPanel::update(vk::Renderer& sceneRenderer, const ViewSetup& view, co
     }
     if (!explainer_) explainer_ = std::make_unique<explain::PixelExplainer>(ctx_, scene_);
     last_ = explainer_->explain(sceneRenderer, view, frame, pixel_->x, pixel_->y);
-    text_ = explain::explainText(*last_, scene_);
+    text_ = explain::explainShortText(*last_, scene_);  // the short form; lampa explain --verbose has the rest
     error_.clear();
     ++updates_;
     // One line per explanation on stderr: what tests/test_viewer.cpp checks against `lampa render`.
@@ -46,16 +46,19 @@ void ExplainPanel::draw(float sx, float sy) {
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     dl->AddCircle(c, 7.0f, IM_COL32(0, 0, 0, 255), 16, 3.0f);
     dl->AddCircle(c, 7.0f, IM_COL32(255, 255, 0, 255), 16, 1.5f);
-    // Beside the pixel, not over it: to its right when the window fits there, else to its left.
-    const ImVec2 size(640, 520), display = ImGui::GetIO().DisplaySize;
+    // Between the two side panels (340 wide each, panels.cpp), at the bottom, or at the top when the pixel is
+    // in the bottom part: beside the other panels and never over the pixel.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const float side = 350.0f, width = std::max(360.0f, display.x - 2 * side - 10.0f), height = 230.0f;
     if (place_) {
-        float x = c.x + 24.0f;
-        if (x + size.x > display.x) x = std::max(0.0f, c.x - 24.0f - size.x);
-        ImGui::SetNextWindowPos(ImVec2(x, std::max(0.0f, std::min(c.y - 60.0f, display.y - size.y))));
+        const float x = std::min(side, std::max(0.0f, display.x - width));
+        const float y = c.y > display.y - height - 20.0f ? 10.0f : display.y - height - 10.0f;
+        ImGui::SetNextWindowPos(ImVec2(x, y));
+        ImGui::SetNextWindowSize(ImVec2(width, height));
         place_ = false;
     }
-    ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowBgAlpha(0.92f);
+    if (foldChanged_) ImGui::SetNextWindowCollapsed(folded_, ImGuiCond_Always);
+    foldChanged_ = false;
     if (ImGui::Begin("Explain pixel (X / Ctrl+click)", &open_)) {
         if (!error_.empty()) {
             ImGui::TextUnformatted(error_.c_str());
@@ -67,8 +70,10 @@ void ExplainPanel::draw(float sx, float sy) {
             ImGui::Text("pixel %d,%d written (%d,%d,%d,%d) %s", e.x, e.y, e.written.r, e.written.g, e.written.b,
                         e.written.a, e.cpuAgrees() ? "= the CPU's sum" : "(CPU differs, see below)");
             ImGui::Separator();
-            ImGui::BeginChild("##breakdown", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
+            ImGui::BeginChild("##breakdown", ImVec2(0, 0), false);
+            ImGui::PushTextWrapPos(0.0f);  // wrapped at the panel's edge: no line is cut off
             ImGui::TextUnformatted(text_.c_str());
+            ImGui::PopTextWrapPos();
             ImGui::EndChild();
         } else {
             ImGui::TextUnformatted("explaining at the next frame...");

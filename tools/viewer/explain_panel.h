@@ -30,6 +30,11 @@ public:
                 const std::string& fingerprint);
     // The ImGui window (inside the frame's ImGui::NewFrame/Render) and a marker on the picked pixel.
     void draw(float windowScaleX, float windowScaleY);
+    // M: folded to its title bar with the other panels, or unfolded (from the next draw).
+    void fold(bool folded) {
+        folded_ = folded;
+        foldChanged_ = true;
+    }
     const std::optional<explain::PixelExplanation>& last() const { return last_; }
 
 private:
@@ -41,6 +46,7 @@ private:
     std::string text_, fingerprint_, error_;
     bool open_ = true;
     bool place_ = true;  // move the window beside the newly picked pixel
+    bool folded_ = false, foldChanged_ = false;
     int updates_ = 0;
 };
 

@@ -76,6 +76,10 @@ void ImGuiLayer::init(const Window& window, const vk::Swapchain& swapchain) {
     io.IniFilename = nullptr;  // never write imgui.ini into the working directory
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 4.0f;
+    // Opaque panels: no scene text shows through them, and lavapipe draws no blended window background.
+    for (ImGuiCol c : {ImGuiCol_WindowBg, ImGuiCol_ChildBg, ImGuiCol_PopupBg, ImGuiCol_TitleBg, ImGuiCol_TitleBgActive,
+                       ImGuiCol_TitleBgCollapsed, ImGuiCol_MenuBarBg})
+        ImGui::GetStyle().Colors[c].w = 1.0f;
     const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
     std::error_code ec;
     if (std::filesystem::is_regular_file(kFont, ec)) io.Fonts->AddFontFromFileTTF(kFont, 15.0f);

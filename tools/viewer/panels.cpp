@@ -13,7 +13,7 @@ namespace lampa::viewer {
 namespace {
 
 constexpr ImGuiColorEditFlags kColorFlags = ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR;
-constexpr float kPanelWidth = 410.0f;
+constexpr float kPanelWidth = 340.0f;  // two panels leave about half of a 1280-wide window to the scene
 
 template <typename E>
 bool enumCombo(const char* label, E& value, std::initializer_list<E> values) {
@@ -213,7 +213,8 @@ void fragmentSection(Scene& s, DrawItem& d, const ResolvedDraw& rd) {
 void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
-    ImGui::Begin("GL state");
+    if (ui.collapseChanged) ImGui::SetNextWindowCollapsed(ui.collapsed, ImGuiCond_Always);
+    ImGui::Begin("GL state (M: fold all)");
     ImGui::PushItemWidth(ImGui::GetFontSize() * -10.0f);  // leave room for the labels
     ImGui::Text("%.2f ms/frame (%.0f fps)  %dx%d", ui.frameMs, ui.frameMs > 0 ? 1000.0f / ui.frameMs : 0.0f,
                 info.width, info.height);
@@ -260,6 +261,7 @@ void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req
 void materialPanel(Scene& s, UiState& ui, const FrameInfo& info) {
     ImGui::SetNextWindowPos(ImVec2(float(info.width) - kPanelWidth - 10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
+    if (ui.collapseChanged) ImGui::SetNextWindowCollapsed(ui.collapsed, ImGuiCond_Always);
     ImGui::Begin("Object / material");
     ImGui::PushItemWidth(ImGui::GetFontSize() * -10.0f);
     if (s.draws.empty()) {
@@ -319,12 +321,11 @@ void materialPanel(Scene& s, UiState& ui, const FrameInfo& info) {
 
 void helpOverlay(const Scene& s, UiState& ui, const FrameInfo& info) {
     ImGui::SetNextWindowPos(ImVec2(float(info.width) * 0.5f, float(info.height) * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowBgAlpha(0.9f);
     ImGui::Begin("Help (H / F1)", &ui.showHelp, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::TextUnformatted("left drag: orbit   right / middle drag: pan   wheel: zoom");
     ImGui::TextUnformatted("W A S D: fly   Q / E: down / up   Home: back to the selected camera");
     ImGui::TextUnformatted("1..9: file cameras   0: auto camera   F12 or P: screenshot + state");
-    ImGui::TextUnformatted("Tab: hide panels   H / F1: this help   Esc: quit");
+    ImGui::TextUnformatted("Tab: hide panels   M: fold / unfold every panel   H / F1: this help   Esc: quit");
     ImGui::TextUnformatted("X or Ctrl+click: explain the pixel under the cursor (docs/explain.md)");
     ImGui::Separator();
     if (ImGui::BeginTable("keys", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
@@ -357,6 +358,7 @@ PanelRequests drawPanels(Scene& scene, UiState& ui, const FrameInfo& info) {
         ImGui::End();
     }
     if (ui.showHelp) helpOverlay(scene, ui, info);
+    ui.collapseChanged = false;
     return req;
 }
 

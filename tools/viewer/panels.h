@@ -13,6 +13,8 @@ inline constexpr int kAutoCamera = -1;  // camera choice "auto" (the auto-fit ca
 struct UiState {
     bool showPanels = true;
     bool showHelp = false;
+    bool collapsed = false;       // M: every panel folded to its title bar (a narrow strip)
+    bool collapseChanged = false; // M was pressed: the panels take `collapsed` at the next frame
     int selectedDraw = 0;
     int camera = kAutoCamera;  // index into Scene::cameras, or kAutoCamera
     float frameMs = 0;         // smoothed CPU frame time

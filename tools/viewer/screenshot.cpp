@@ -13,11 +13,11 @@ std::string statePathFor(const std::string& pngPath) {
     return p.string();
 }
 
-std::string nextScreenshotPath(const std::string& dir, const std::string& scenePath) {
+std::string nextScreenshotPath(const std::string& dir, const std::string& scenePath, const std::string& suffix) {
     const std::string stem = std::filesystem::path(scenePath).stem().string();
     for (int i = 1; i < 100000; ++i) {
         char name[64];
-        std::snprintf(name, sizeof name, "-%04d.png", i);
+        std::snprintf(name, sizeof name, "-%04d%s.png", i, suffix.c_str());
         const std::filesystem::path p = std::filesystem::path(dir) / ("lampa-" + stem + name);
         std::error_code ec;
         if (!std::filesystem::exists(p, ec)) return p.string();

@@ -13,6 +13,7 @@ namespace lampa::viewer {
 std::string statePathFor(const std::string& pngPath);
 
 // A fresh name in `dir`: lampa-<scene stem>-0001.png, -0002.png, ... (the first that does not exist).
-std::string nextScreenshotPath(const std::string& dir, const std::string& scenePath);
+// `suffix` after the number: "-ui" for the window as shown (lampa-room-0001-ui.png).
+std::string nextScreenshotPath(const std::string& dir, const std::string& scenePath, const std::string& suffix = "");
 
 }  // namespace lampa::viewer

@@ -30,8 +30,8 @@ SelfTest::SelfTest(int width, int height, int cameraCount, int startCamera) {
     // Every switch, pressed until it is back at its start value.
     for (const ToggleKey& t : toggleKeys())
         for (int i = 0; i < t.cycle; ++i) actions_.push_back({K::Key, t.key, t.withModifier ? GLFW_MOD_SHIFT : 0});
-    // UI keys: help on and off, panels off and on.
-    for (int key : {GLFW_KEY_H, GLFW_KEY_H, GLFW_KEY_F1, GLFW_KEY_F1, GLFW_KEY_TAB, GLFW_KEY_TAB})
+    // UI keys: help on and off, panels off and on, folded and unfolded.
+    for (int key : {GLFW_KEY_H, GLFW_KEY_H, GLFW_KEY_F1, GLFW_KEY_F1, GLFW_KEY_TAB, GLFW_KEY_TAB, GLFW_KEY_M, GLFW_KEY_M})
         actions_.push_back({K::Key, key, 0});
     // Cameras: auto and the file's (1..9), then back to the start choice.
     if (startCamera >= -1) {

@@ -75,7 +75,7 @@ FrameInfo ViewerApp::frameInfo() const {
     return fi;
 }
 
-void ViewerApp::drawFrame() {
+void ViewerApp::drawFrame(const std::string& shownPath) {
     const auto now = std::chrono::steady_clock::now();
     const float seconds = std::chrono::duration<float>(now - lastFrame_).count();
     lastFrame_ = now;
@@ -115,7 +115,13 @@ void ViewerApp::drawFrame() {
     renderer_.record(frame->cmd, frame->target, plan_, background(scene_));
     timing_.add(planUs, renderer_.lastRecordUs());
     imgui_.record(frame->cmd, frame->image);
-    target_.present(*frame);
+    std::string shown = shownPath;
+    if (shownRequested_ && shown.empty()) shown = nextScreenshotPath(options_.screenshotDir, scene_.sourcePath, "-ui");
+    shownRequested_ = false;
+    if (shown.empty())
+        target_.present(*frame);
+    else
+        saveShown(shown, target_.presentAndRead(*frame));
     ++framesDrawn_;
 }
 
@@ -145,6 +151,10 @@ int ViewerApp::run() {
     if (!options_.screenshotPath.empty()) {
         if (!target_.valid()) throw OutputError(options_.screenshotPath + ": the window has no size (minimised)");
         saveScreenshot(options_.screenshotPath);
+    }
+    if (!options_.screenshotUiPath.empty()) {  // one frame more, read back as presented
+        if (!target_.valid()) throw OutputError(options_.screenshotUiPath + ": the window has no size (minimised)");
+        drawFrame(options_.screenshotUiPath);
     }
     if (ctx_.validationMessages() > 0)
         throw DeviceError("view: " + std::to_string(ctx_.validationMessages()) + " Vulkan validation message(s)");
@@ -184,6 +194,24 @@ void ViewerApp::saveScreenshot(const std::string& pngPath) {
     std::fflush(stdout);
 }
 
+// The window as shown, its panels included (U, --screenshot-ui): a picture of the viewer, not of the scene, so no
+// state file (F12's screenshot is the one `lampa render --state` reproduces).
+void ViewerApp::saveShown(const std::string& pngPath, const Image& image) {
+    OutputFiles out;
+    out.addInputs(options_.inputFiles);
+    out.declare(pngPath, "the window's screenshot");
+    const FrameSettings shot{.width = image.width, .height = image.height, .background = background(scene_)};
+    job::Provenance p = job::sceneProvenance(scene_, scene_.sourcePath, controller_.camera().name, shot);
+    p.renderer = "lampa view (the window as shown, panels included)";
+    p.device = ctx_.info().deviceName;
+    p.driver = ctx_.info().driverName + " " + ctx_.info().driverInfo;
+    out.write(pngPath, job::provenancePng(image, p));
+    out.commit();
+    lastScreenshot_ = pngPath;
+    std::printf("lampa: wrote %s (the window as shown, %dx%d)\n", pngPath.c_str(), image.width, image.height);
+    std::fflush(stdout);
+}
+
 void ViewerApp::selectCamera(int choice) {
     if (choice != kAutoCamera && (choice < 0 || size_t(choice) >= scene_.cameras.size())) return;
     selectedCamera_ = choice == kAutoCamera ? autoFitCamera(scene_) : scene_.cameras[size_t(choice)];
@@ -203,7 +231,13 @@ void ViewerApp::pressKey(int key, int mods) {
     else if (key == GLFW_KEY_HOME) controller_.reset(selectedCamera_);
     else if (key == GLFW_KEY_H || key == GLFW_KEY_F1) ui_.showHelp = !ui_.showHelp;
     else if (key == GLFW_KEY_TAB) ui_.showPanels = !ui_.showPanels;
+    else if (key == GLFW_KEY_M) {  // fold every panel to its title bar, or unfold them (explain's too)
+        ui_.collapsed = !ui_.collapsed;
+        ui_.collapseChanged = true;
+        explain_.fold(ui_.collapsed);
+    }
     else if (key == GLFW_KEY_F12 || key == GLFW_KEY_P) screenshotRequested_ = true;
+    else if (key == GLFW_KEY_U) shownRequested_ = true;
     else if (key == GLFW_KEY_X) {
         double x = 0, y = 0;
         glfwGetCursorPos(window_.handle(), &x, &y);
@@ -297,6 +331,11 @@ int runViewer(const ViewCommand& c) {
         check.addInputs(o.inputFiles);
         check.declare(o.screenshotPath, "--screenshot");
         check.declare(statePathFor(o.screenshotPath), "its state file");
+    }
+    if (!o.screenshotUiPath.empty()) {
+        OutputFiles check;
+        check.addInputs(o.inputFiles);
+        check.declare(o.screenshotUiPath, "--screenshot-ui");
     }
     GlfwLibrary glfw(o.displayNamed);  // throws UsageError without a display
     ViewerApp app(glfw, job.scene, job.camera, choice, o);

@@ -33,6 +33,7 @@ struct ViewerOptions {
     int frames = 0;              // > 0: draw this many frames, then exit (automation)
     std::string screenshotPath;  // saved (with its .json state) when the viewer exits
     std::string screenshotDir = ".";  // where F12 / P screenshots go
+    std::string screenshotUiPath;     // --screenshot-ui: the window as shown (panels included) when the viewer exits
     bool selfTest = false;       // scripted resizes and every toggle (tests/viewer)
     int rssEvery = 0;            // > 0: every N frames, once the frame is done, print VmRSS to stderr (soak tests)
     bool validation = false;     // the Khronos validation layer; any message makes the run fail (the CLI: LAMPA_VALIDATION=1)
@@ -76,7 +77,9 @@ private:
     void onCursorEnter(bool entered) override;
 
     bool prepareSwapchain();
-    void drawFrame();
+    // `shownPath`: also save the window as presented (panels included) there.
+    void drawFrame(const std::string& shownPath = "");
+    void saveShown(const std::string& pngPath, const Image& image);
     void selectCamera(int choice);
     void flyFromKeys(float seconds);
     void reportResidentSize();
@@ -100,6 +103,7 @@ private:
     std::optional<SelfTest> selfTest_;
     std::string lastScreenshot_;
     bool screenshotRequested_ = false;
+    bool shownRequested_ = false;  // U: save the window as shown at the next frame
     int dragButton_ = -1;
     double lastX_ = 0, lastY_ = 0;
     int framesDrawn_ = 0;
