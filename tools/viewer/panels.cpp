@@ -259,7 +259,10 @@ void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req
 }
 
 void materialPanel(Scene& s, UiState& ui, const FrameInfo& info) {
-    ImGui::SetNextWindowPos(ImVec2(float(info.width) - kPanelWidth - 10, 10), ImGuiCond_FirstUseEver);
+    // Kept against the right edge: placed again whenever the window's width changes.
+    ImGui::SetNextWindowPos(ImVec2(float(info.width) - kPanelWidth - 10, 10),
+                            ui.placedForWidth == info.width ? ImGuiCond_FirstUseEver : ImGuiCond_Always);
+    ui.placedForWidth = info.width;
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
     if (ui.collapseChanged) ImGui::SetNextWindowCollapsed(ui.collapsed, ImGuiCond_Always);
     ImGui::Begin("Object / material");

@@ -15,6 +15,7 @@ struct UiState {
     bool showHelp = false;
     bool collapsed = false;       // M: every panel folded to its title bar (a narrow strip)
     bool collapseChanged = false; // M was pressed: the panels take `collapsed` at the next frame
+    int placedForWidth = 0;       // the window width the right-hand panel was last placed for
     int selectedDraw = 0;
     int camera = kAutoCamera;  // index into Scene::cameras, or kAutoCamera
     float frameMs = 0;         // smoothed CPU frame time
