@@ -46,6 +46,7 @@ TEST(DocBlocks, Ci) { expectPageRuns("docs/ci.md", false); }
 TEST(DocBlocks, Explain) { expectPageRuns("docs/explain.md", true); }
 TEST(DocBlocks, ExportGl) { expectPageRuns("docs/export-gl.md", true); }
 TEST(DocBlocks, Viewer) { expectPageRuns("docs/viewer.md", true); }
+TEST(DocBlocks, Room) { expectPageRuns("docs/room.md", false); }
 // Measurements of many minutes (sh-long): their syntax.
 TEST(DocBlocks, PerformanceAndReliability) {
     expectPageRuns("docs/performance.md", false);
@@ -76,7 +77,7 @@ TEST(DocBlocks, TraceImportWalkthrough) {
 TEST(DocBlocks, EveryPageIsCovered) {
     const std::set<std::string> covered = {"README.md", "docs/ci.md", "docs/explain.md", "docs/export-gl.md",
                                            "docs/viewer.md", "docs/performance.md", "docs/reliability.md",
-                                           "docs/trace-import.md"};
+                                           "docs/trace-import.md", "docs/room.md"};
     std::vector<fs::path> pages = {fs::path(LAMPA_SOURCE_DIR) / "README.md"};
     for (const auto& e : fs::directory_iterator(fs::path(LAMPA_SOURCE_DIR) / "docs"))
         if (e.path().extension() == ".md") pages.push_back(e.path());

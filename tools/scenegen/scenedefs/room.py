@@ -59,9 +59,10 @@ def _shell(doc, m):
     return nodes
 
 
-def _table(doc, m):
+def _table(doc, m, top_cells=(64, 36)):
+    """top_cells: the table top's quads along x and z (per-vertex lighting: the spot pool's edge follows them)."""
     tw, td = TABLE_SIZE
-    top = mesh.box((tw, 0.04, td), (64, 1, 36), center=(0, TABLE_TOP_Y - 0.02, 0))
+    top = mesh.box((tw, 0.04, td), (top_cells[0], 1, top_cells[1]), center=(0, TABLE_TOP_Y - 0.02, 0))
     legs = [mesh.box((0.06, TABLE_TOP_Y - 0.04, 0.06), (1, 4, 1), omit=("-y",),   # no faces on the floor plane
                      center=(sx * (tw / 2 - 0.08), (TABLE_TOP_Y - 0.04) / 2, sz * (td / 2 - 0.08)))
             for sx in (-1, 1) for sz in (-1, 1)]
@@ -114,10 +115,10 @@ def _table_lamp(doc, m):
     return node, (sx, shade_bottom + 0.05, sz)
 
 
-def _build(doc, spec):
+def _build(doc, spec, top_cells=(64, 36)):
     m = _materials(doc)
     nodes = _shell(doc, m)
-    nodes.append(_table(doc, m))
+    nodes.append(_table(doc, m, top_cells))
     chair = _chair_mesh(doc, m)
     tx, tz = TABLE_C
     nodes.append(doc.node("chair_north", chair, translation=(tx - 0.25, 0, tz - 0.62)))
@@ -142,6 +143,13 @@ def _build(doc, spec):
     doc.scene("room", nodes, state, spec.DESCRIPTION)
 
 
+FINE_NAME = "room_fine_table"
+FINE_DESCRIPTION = ("The room with its table top tessellated three times finer (192 x 108 quads instead of 64 x 36): "
+                    "per-vertex lighting samples the spotlight at each vertex, so the pool's saw-toothed edge follows "
+                    "the mesh and grows smoother and rounder with more vertices (docs/room.md).")
+
 SCENES = [Spec(NAME, DESCRIPTION, "Default scene: ceiling point light with distance attenuation, table-lamp "
                "spotlight pool, materials per object (matte, wood, fabric, plastic, brushed metal, emissive)",
-               _build)]
+               _build),
+          Spec(FINE_NAME, FINE_DESCRIPTION, "Gouraud shading and tessellation: the same spot pool on a finer table top",
+               lambda doc, spec: _build(doc, spec, top_cells=(192, 108)))]
