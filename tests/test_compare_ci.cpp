@@ -199,6 +199,43 @@ TEST_F(CompareCi, GoldenRoundTripMissingChangedAndResized) {
     EXPECT_EQ(r.output, "") << "-q: nothing for a run that passed";
 }
 
+// --out holds only the latest run (issue 23 item 3): a run into a folder holding an earlier one replaces it whole
+// (no junit.xml or case folder of the earlier run left beside the new results.json); a failed run leaves the
+// earlier one as it was; an input inside that folder is refused; a folder of other files is written into.
+TEST_F(CompareCi, OutHoldsOnlyTheLatestRun) {
+    const std::string out = path("out");
+    auto r = runLampa("compare " + scene("demo_cull.gltf") + " " + scene("demo_diffuse.gltf") + " --size 48x32 --out " +
+                      out + " --junit " + out + "/junit.xml -q");
+    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_TRUE(fs::exists(path("out/junit.xml")));
+    ASSERT_TRUE(fs::is_directory(path("out/demo_cull-s0-main")));
+    r = runLampa("compare " + scene("demo_diffuse.gltf") + " --size 48x32 --out " + out + " -q");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_FALSE(fs::exists(path("out/junit.xml"))) << "the earlier run's junit.xml stayed";
+    EXPECT_FALSE(fs::exists(path("out/demo_cull-s0-main"))) << "the earlier run's case stayed";
+    EXPECT_TRUE(fs::is_regular_file(path("out/demo_diffuse-s0-main/lampa.png")));
+    EXPECT_EQ(results("out")["cases"].size(), 1u);
+    for (const auto& e : fs::directory_iterator(dir_))
+        EXPECT_EQ(e.path().filename().string().find(".lampa-"), std::string::npos) << "left behind: " << e.path();
+    // A run that fails (its --junit cannot be written) leaves the earlier run as it was.
+    std::ofstream(path("file")) << "a file, not a folder";
+    const std::string before = test::fileText(path("out/results.json"));
+    r = runLampa("compare " + scene("demo_cull.gltf") + " --size 48x32 --out " + out + " --junit " + path("file/j.xml"));
+    EXPECT_EQ(r.status, 4) << r.output;
+    EXPECT_EQ(test::fileText(path("out/results.json")), before);
+    // An input inside the folder the run would replace is refused before any work.
+    fs::copy_file(scene("demo_diffuse.gltf"), path("out/copy.gltf"));
+    r = runLampa("compare " + path("out/copy.gltf") + " --out " + out);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("which holds an earlier run that this one replaces whole"), std::string::npos) << r.output;
+    // A folder without results.json is not a run's: its files stay.
+    fs::create_directories(path("mine"));
+    std::ofstream(path("mine/notes.txt")) << "mine";
+    r = runLampa("compare " + scene("demo_diffuse.gltf") + " --size 48x32 --out " + path("mine") + " -q");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(test::fileText(path("mine/notes.txt")), "mine");
+}
+
 TEST_F(CompareCi, AnErrorCaseExitsTwoWithFixedKeys) {
     const auto r = runLampa("compare " + scene("demo_diffuse.gltf") + " " + path("missing.gltf") +
                             " --size 32x32 --golden " + path("g") + " --update-golden --out " + path("o"));
@@ -602,9 +639,10 @@ TEST_F(CompareCi, ReportNamesAreTextAndLinksAreRelativeFiles) {
     const std::set<std::string> tags = {"html", "head", "meta", "title", "/title", "style", "h1", "/h1", "/style", "/head", "body",
         "p", "/p", "br", "button", "/button", "table", "thead", "tr", "th", "/th", "/tr", "/thead", "tbody",
         "td", "/td", "a", "/a", "/tbody", "/table", "span", "/span", "div", "h2", "/h2", "/div", "figure", "img",
-        "figcaption", "/figcaption", "/figure", "script", "/script", "/body", "/html"};
+        "figcaption", "/figcaption", "/figure", "script", "/script", "/body", "/html", "input"};
     const std::set<std::string> attributes = {"charset", "class", "id", "href", "src", "alt", "style", "data-a",
-                                              "data-b", "data-k", "onclick"};
+                                              "data-b", "data-k", "onclick", "type", "min", "max", "value",
+                                              "aria-label", "oninput", "title"};
     const std::regex url(R"(^(\./)?(\.\./)*[A-Za-z0-9%._~-]+(/[A-Za-z0-9%._~-]+)*$)");
     size_t links = 0, crops = 0;
     const std::string script = html.substr(html.find("<script>"));
@@ -618,6 +656,7 @@ TEST_F(CompareCi, ReportNamesAreTextAndLinksAreRelativeFiles) {
                 ++links;
                 EXPECT_TRUE(std::regex_match(value, url)) << name << "=" << value;
             }
+            if (name == "oninput") EXPECT_EQ(value, "onion(this)");  // the onion skin's slider, no case text
             if (name == "onclick") {
                 EXPECT_TRUE(std::regex_match(value, std::regex(R"(^(show|flip)\('[a-z0-9]+'\)$)"))) << value;
             }

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "compare/junit_xml.h"
+#include "compare/replaced_folder.h"
 #include "io/created_folders.h"
 #include "io/error.h"
 #include "io/file_access.h"
@@ -424,23 +425,33 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
     // As an unsharded run: cases in name order (then worst first where they are listed), shard 1/1.
     std::sort(cases.begin(), cases.end(), [](const CaseResult& a, const CaseResult& b) { return a.name < b.name; });
     run->shard = {};
-    folders.create(outDir);
-    outputs.declare(resultsPath, "the merged results (--out)");
-    outputs.declare(reportPath, "the merged report (--out)");
-    if (!junitPath.empty()) outputs.declare(junitPath, "--junit");
+    // --out holds only the merged run: an earlier run there is replaced whole (compare/replaced_folder.h).
+    ReplacedFolder replaced(outDir);
+    for (const std::string& dir : shardDirs)
+        if (replaced.contains(dir))
+            throw UsageError("compare --merge: the shard folder " + dir + " is inside --out " + outDir +
+                             ", which holds an earlier run that this one replaces whole: give another --out");
+    const fs::path target(replaced.writeTo());
+    const std::string junit = replaced.map(junitPath), results = (target / "results.json").string(),
+                      report = (target / "report.html").string();
+    folders.create(target.string());
+    outputs.declare(results, "the merged results (--out)");
+    outputs.declare(report, "the merged report (--out)");
+    if (!junit.empty()) outputs.declare(junit, "--junit");
     for (const Copy& c : copies) {
-        folders.create((out / c.to).parent_path().string());
+        folders.create((target / c.to).parent_path().string());
         FileId read;
         std::vector<unsigned char> bytes = readFile(c.from, kMaxImageBytes, &read);
         if (!(read == c.id)) throw InputError(c.from + ": changed while the merge read it (another file now)");
-        outputs.write((out / c.to).string(), bytes);
+        outputs.write((target / c.to).string(), bytes);
     }
     const SuiteOutcome s = outcomeOf(cases);
-    outputs.write(resultsPath, jsonFileText(resultsJson(*run, cases), 2, resultsPath));
-    outputs.write(reportPath, reportHtml(*run, cases, std::filesystem::path(reportPath).parent_path().string()));
-    if (!junitPath.empty()) outputs.write(junitPath, junitXml(*run, cases));
+    outputs.write(results, jsonFileText(resultsJson(*run, cases), 2, resultsPath));
+    outputs.write(report, reportHtml(*run, cases, std::filesystem::path(report).parent_path().string()));
+    if (!junit.empty()) outputs.write(junit, junitXml(*run, cases));
     outputs.commit();
     folders.keep();
+    replaced.commit();
     std::printf("merged %zu shards: %zu cases: %zu pass, %zu warn, %zu fail, %zu error; %s, %s\n", shardDirs.size(),
                 s.cases, s.pass, s.warn, s.fail, s.error, resultsPath.c_str(), reportPath.c_str());
     return s;

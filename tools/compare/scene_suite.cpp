@@ -16,6 +16,7 @@
 #include "compare/compare_results.h"
 #include "compare/golden.h"
 #include "compare/junit_xml.h"
+#include "compare/replaced_folder.h"
 #include "scene/camera.h"
 #include "io/created_folders.h"
 #include "io/error.h"
@@ -389,8 +390,19 @@ std::string judgeLevels(const ImageDiff& d, const Image& a, const Image& b, cons
 }
 
 SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOptions& o) {
-    const fs::path out(o.outDir);
+    // --out holds only this run: an earlier run there is replaced whole at the end (compare/replaced_folder.h).
+    ReplacedFolder replaced(o.outDir);
+    const fs::path out(replaced.writeTo());
+    const std::string junitPath = replaced.map(o.junitPath);
+    const auto notInsideOut = [&](const std::string& path, const char* role) {
+        if (replaced.contains(path))
+            throw UsageError(std::string(role) + " " + path + " is inside --out " + o.outDir +
+                             ", which holds an earlier run that this one replaces whole: give another --out");
+    };
+    for (const std::string& path : scenes) notInsideOut(path, "the scene");
+    for (const auto& [scene, frame] : o.traceFrames) notInsideOut(frame.tracePath, "the trace");
     const bool golden = !o.goldenDir.empty();
+    if (golden) notInsideOut(o.goldenDir, "--golden");
     if (golden) {
         std::error_code dirEc;
         if (o.updateGolden) fs::create_directories(o.goldenDir, dirEc);
@@ -399,8 +411,11 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     // The folders the run makes (--out, each case's) go again when it fails (io/created_folders.h);
     // declared first, so that the temporaries are removed before them.
     CreatedFolders folders;
-    folders.create(o.outDir);
+    folders.create(out.string());
     const std::string resultsPath = (out / "results.json").string(), reportPath = (out / "report.html").string();
+    // As the console names them: in --out, where they are once the run is in place.
+    const std::string shownResults = (fs::path(o.outDir) / "results.json").string(),
+                      shownReport = (fs::path(o.outDir) / "report.html").string();
     // Every file of the run (images, goldens, results.json, report.html, JUnit) is written at the end,
     // together, or none is (io/output_files.h); no scene may be replaced by one.
     OutputFiles outputs;
@@ -408,7 +423,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     for (const auto& [scene, frame] : o.traceFrames) outputs.addInput(frame.tracePath, "the trace");
     outputs.declare(resultsPath, "the results (--out)");
     outputs.declare(reportPath, "the report (--out)");
-    if (!o.junitPath.empty()) outputs.declare(o.junitPath, "--junit");
+    if (!junitPath.empty()) outputs.declare(junitPath, "--junit");
 
     // Every scene of every shard is loaded, so that every shard sees the same sorted case list.
     const std::vector<Loaded> loaded = loadAll(scenes, o, outputs);
@@ -541,10 +556,11 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     for (const auto& [name, from] : o.copies) outputs.write((out / name).string(), readFile(from, uint64_t(1) << 34));
     outputs.write(resultsPath, jsonFileText(resultsJson(run, results), 2, resultsPath));
     outputs.write(reportPath, reportHtml(run, results, fs::path(reportPath).parent_path().string()));
-    if (!o.junitPath.empty()) outputs.write(o.junitPath, junitXml(run, results));
+    if (!junitPath.empty()) outputs.write(junitPath, junitXml(run, results));
     outputs.commit();
     folders.keep();
-    printSummary(results, s, resultsPath, reportPath, o.quiet);
+    replaced.commit();
+    printSummary(results, s, shownResults, shownReport, o.quiet);
     if (golden && !o.quiet) {
         // Goldens no case of the run names (another suite's, or a scene gone): one line, or each with --verbose.
         const std::vector<std::string> orphans = orphanedGoldens(o.goldenDir, names);
