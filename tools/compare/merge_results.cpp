@@ -425,7 +425,10 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
     // As an unsharded run: cases in name order (then worst first where they are listed), shard 1/1.
     std::sort(cases.begin(), cases.end(), [](const CaseResult& a, const CaseResult& b) { return a.name < b.name; });
     run->shard = {};
-    // --out holds only the merged run: an earlier run there is replaced whole (compare/replaced_folder.h).
+    // --out holds only the merged run: an earlier run there is replaced whole (compare/replaced_folder.h). Its
+    // files as they are now are checked first: one that is an input (a hard link to a shard's file) is refused.
+    outputs.declare(resultsPath, "the merged results (--out)");
+    outputs.declare(reportPath, "the merged report (--out)");
     ReplacedFolder replaced(outDir);
     for (const std::string& dir : shardDirs)
         if (replaced.contains(dir))
@@ -435,8 +438,10 @@ SuiteOutcome mergeShardResults(const std::vector<std::string>& shardDirs, const 
     const std::string junit = replaced.map(junitPath), results = (target / "results.json").string(),
                       report = (target / "report.html").string();
     folders.create(target.string());
-    outputs.declare(results, "the merged results (--out)");
-    outputs.declare(report, "the merged report (--out)");
+    if (replaced.replacing()) {
+        outputs.declare(results, "the merged results (--out)");
+        outputs.declare(report, "the merged report (--out)");
+    }
     if (!junit.empty()) outputs.declare(junit, "--junit");
     for (const Copy& c : copies) {
         folders.create((target / c.to).parent_path().string());

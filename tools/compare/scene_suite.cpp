@@ -423,6 +423,11 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
     for (const auto& [scene, frame] : o.traceFrames) outputs.addInput(frame.tracePath, "the trace");
     outputs.declare(resultsPath, "the results (--out)");
     outputs.declare(reportPath, "the report (--out)");
+    // The earlier run's files, when the run replaces one, are checked too: one that is an input is refused.
+    if (replaced.replacing()) {
+        outputs.declare(shownResults, "the earlier run's results (--out)");
+        outputs.declare(shownReport, "the earlier run's report (--out)");
+    }
     if (!junitPath.empty()) outputs.declare(junitPath, "--junit");
 
     // Every scene of every shard is loaded, so that every shard sees the same sorted case list.
