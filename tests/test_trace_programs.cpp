@@ -91,6 +91,8 @@ void expectExact(const std::string& program, const std::string& args = "", bool 
     ASSERT_EQ(runLampa("reference '" + scene + "' -o '" + glvk + "' --convention vulkan").status, 0);
     const auto r = runLampa("render '" + scene + "' -o '" + vk + "'");
     ASSERT_EQ(r.status, 0) << r.output;
+    // An imported scene carries no glTF value that contradicts its LAMPA_fixed_function one (one truth per value).
+    EXPECT_EQ(r.output.find("one truth per value"), std::string::npos) << r.output;
     const Image snapshot = readPng(png.string()), ref = readPng(gl), refVk = readPng(glvk), lampa = readPng(vk);
     ASSERT_EQ(snapshot.width, 320);
     ASSERT_EQ(snapshot.height, 240);

@@ -326,6 +326,15 @@ struct TextureWriter {
 
 }  // namespace
 
+namespace {
+json extensionsUsed(bool lights, bool unlit) {
+    json used{"LAMPA_fixed_function"};
+    if (lights) used.push_back("KHR_lights_punctual");
+    if (unlit) used.push_back("KHR_materials_unlit");
+    return used;
+}
+}  // namespace
+
 GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const std::string& gltfPath,
                      const std::string& binName) {
     Writer w;
@@ -336,6 +345,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     LightPool pool;
     const std::vector<int> sceneLights = pool.use(frame.gl);  // the first draw's: pool entries 0..n-1
     bool anyLit = false;
+    bool unlitUsed = false;  // a material carries KHR_materials_unlit
 
     for (const ImportedDraw& d : frame.draws) {
         // GlMachine::end refused the modelviews and lights this file cannot carry (mirrored, projective; a light
@@ -366,7 +376,14 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
                                  {"extensions", {{"LAMPA_fixed_function", ext}}}});
             // GL_MODULATE with the bound texture: baseColorTexture (rule T1), TEXCOORD_0.
             if (tex >= 0) materials.back()["pbrMetallicRoughness"] = {{"baseColorTexture", {{"index", tex}}}};
-            if (oneColour) materials.back()["pbrMetallicRoughness"]["baseColorFactor"] = vec4(*oneColour);
+            if (oneColour) {
+                // Drawn unlit only (the key holds the colour of unlit draws alone): KHR_materials_unlit says so to
+                // any glTF reader, and the base colour is then the colour shown, not GL_DIFFUSE (one truth per
+                // value, gltf/gltf_value_agreement.h). Lighting is off for these draws either way (node blocks).
+                materials.back()["pbrMetallicRoughness"]["baseColorFactor"] = vec4(*oneColour);
+                materials.back()["extensions"]["KHR_materials_unlit"] = json::object();
+                unlitUsed = true;
+            }
             materialKeys.push_back({d.material, d.shadeModel, tex, oneColour});
             mat = int(materials.size()) - 1;
         }
@@ -502,7 +519,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "lampa import-trace"},
                    {"extras", {{"trace", info.tracePath}, {"frame", info.frame}, {"lastCall", info.lastCall}}}}},
-        {"extensionsUsed", lights.empty() ? json{"LAMPA_fixed_function"} : json{"LAMPA_fixed_function", "KHR_lights_punctual"}},
+        {"extensionsUsed", extensionsUsed(!lights.empty(), unlitUsed)},
         {"extensionsRequired", {"LAMPA_fixed_function"}},
         {"scene", 0},
         {"scenes", {{{"name", "frame " + std::to_string(info.frame)}, {"nodes", sceneNodes},

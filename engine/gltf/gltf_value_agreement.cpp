@@ -97,7 +97,9 @@ std::vector<std::string> materialDisagreements(const std::string& file, const st
     const json* pbr = has(material, "pbrMetallicRoughness") ? &material.at("pbrMetallicRoughness") : nullptr;
     const bool tracksDiffuse = gl.colorMaterialMode == ColorMaterialMode::Diffuse ||
                                gl.colorMaterialMode == ColorMaterialMode::AmbientAndDiffuse;
-    if (pbr && has(*pbr, "baseColorFactor") && has(*front, "diffuse") && !tracksDiffuse) {
+    // KHR_materials_unlit: the base colour is the colour shown (lighting off, rule U1), GL_DIFFUSE unused.
+    const bool unlit = has(material, "extensions") && has(material.at("extensions"), "KHR_materials_unlit");
+    if (pbr && has(*pbr, "baseColorFactor") && has(*front, "diffuse") && !tracksDiffuse && !unlit) {
         glm::vec4 base;
         if (numbers(pbr->at("baseColorFactor"), base)) {
             if (!same(base, gl.front.diffuse))
