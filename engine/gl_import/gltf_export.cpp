@@ -444,8 +444,9 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
             ext["spotDirection"] = arr(&l.spotDirection[0], 3);  // node without rotation: taken as is
             node["translation"] = arr(&l.position[0], 3);
         }
+        // KHR's colour and intensity are left at their defaults, not stated: the GL values are the extension's, and
+        // a stated KHR value would contradict them (one truth per value, gltf/gltf_value_agreement.h).
         lights.push_back({{"name", name}, {"type", directional ? "directional" : "point"},
-                          {"color", {1.0, 1.0, 1.0}}, {"intensity", 1.0},
                           {"extensions", {{"LAMPA_fixed_function", ext}}}});
         sceneNodes.push_back(nodes.size());
         nodes.push_back(node);
@@ -458,7 +459,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (noLight) {
         const GlLight l;
         json ext = {{"ambient", vec4(l.ambient)}, {"diffuse", vec4(l.diffuse)}, {"specular", vec4(l.specular)}};
-        lights.push_back({{"name", "unused light"}, {"type", "directional"}, {"color", {1.0, 1.0, 1.0}}, {"intensity", 1.0},
+        lights.push_back({{"name", "unused light"}, {"type", "directional"},
                           {"extensions", {{"LAMPA_fixed_function", ext}}}});
         sceneNodes.push_back(nodes.size());
         nodes.push_back({{"name", "unused light (no light is enabled)"},
