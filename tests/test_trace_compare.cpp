@@ -87,6 +87,13 @@ TEST(TraceCompare, GlxgearsFramesAgainstTheProgramsPixels) {
     EXPECT_NE(html.find("snapshot (the program, glretrace)"), std::string::npos);
     EXPECT_NE(html.find("the program's own pixels"), std::string::npos);
 
+    // The kept capture is an input inside --out, which another run there would replace whole: refused at once.
+    const auto inside = runLampa("compare '" + t + "' --frames 1 --out '" + out.string() + "'");
+    EXPECT_EQ(inside.status, 2) << inside.output;
+    EXPECT_NE(inside.output.find("which holds an earlier run that this one replaces whole"), std::string::npos)
+        << inside.output;
+    EXPECT_TRUE(fs::is_regular_file(t));
+
     // A size other than the program's cannot match its pixels: exit 5 (sizes differ), said per case.
     const auto sized = runLampa("compare '" + t + "' --frames 1 --size 64x48 --out '" + (dir / "sized").string() + "'");
     EXPECT_EQ(sized.status, 5) << sized.output;

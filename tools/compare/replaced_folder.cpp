@@ -39,13 +39,19 @@ bool inside(const fs::path& path, const fs::path& dir) {
     return !rel.empty() && *rel.begin() != "..";
 }
 
+// A folder of an earlier run: a real folder (not a link) with a results.json.
+bool holdsRun(const std::string& dir) {
+    std::error_code ec;
+    return fs::is_directory(dir, ec) && !fs::is_symlink(fs::symlink_status(dir, ec)) &&
+           fs::is_regular_file(fs::path(dir) / "results.json", ec);
+}
+
 }  // namespace
 
+bool insideReplacedRun(const std::string& dir, const std::string& path) { return holdsRun(dir) && inside(path, dir); }
+
 ReplacedFolder::ReplacedFolder(const std::string& dir) : dir_(dir) {
-    std::error_code ec;
-    const fs::path results = fs::path(dir) / "results.json";
-    if (fs::is_directory(dir, ec) && !fs::is_symlink(fs::symlink_status(dir, ec)) && fs::is_regular_file(results, ec))
-        staging_ = sibling(dir, ".lampa-new-", true);
+    if (holdsRun(dir)) staging_ = sibling(dir, ".lampa-new-", true);
 }
 
 ReplacedFolder::~ReplacedFolder() {

@@ -9,6 +9,10 @@
 
 namespace lampa::compare {
 
+// Whether a run into `dir` would replace an earlier run there and `path` lies inside it (an input the swap would
+// remove): what a command refuses before any work.
+bool insideReplacedRun(const std::string& dir, const std::string& path);
+
 class ReplacedFolder {
 public:
     // Throws OutputError when the folder beside DIR cannot be made.

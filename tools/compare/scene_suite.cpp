@@ -400,7 +400,12 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
                              ", which holds an earlier run that this one replaces whole: give another --out");
     };
     for (const std::string& path : scenes) notInsideOut(path, "the scene");
-    for (const auto& [scene, frame] : o.traceFrames) notInsideOut(frame.tracePath, "the trace");
+    for (const auto& [scene, frame] : o.traceFrames) {
+        // compare --program's capture is named by its copy in --out, which this run writes: not an input there.
+        bool copy = false;
+        for (const auto& [name, from] : o.copies) copy = copy || frame.tracePath == (fs::path(o.outDir) / name).string();
+        if (!copy) notInsideOut(frame.tracePath, "the trace");
+    }
     const bool golden = !o.goldenDir.empty();
     if (golden) notInsideOut(o.goldenDir, "--golden");
     if (golden) {

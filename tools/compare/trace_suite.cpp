@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include "compare/replaced_folder.h"
 #include "compare/run_program.h"
 #include "compare/virtual_display.h"
 #include "compare/work_folder.h"
@@ -86,6 +87,9 @@ SuiteOutcome runTraceSuite(const std::string& tracePath, std::vector<uint64_t> f
     if (!keepAs.empty()) o.copies.push_back({keepAs, tracePath});
     // The run's outputs are checked before any work (the suite declares them again when it writes them);
     // --out goes again if the run fails (io/created_folders.h).
+    if (keepAs.empty() && insideReplacedRun(o.outDir, tracePath))
+        throw UsageError("the trace " + tracePath + " is inside --out " + o.outDir +
+                         ", which holds an earlier run that this one replaces whole: give another --out");
     CreatedFolders outFolder;
     outFolder.create(o.outDir);
     {
