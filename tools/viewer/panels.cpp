@@ -81,6 +81,16 @@ void fogSection(FogState& f) {
     if (ImGui::ColorEdit4("colour##fog", &f.color[0], ImGuiColorEditFlags_Float)) f.color = glm::clamp(f.color, 0.0f, 1.0f);
 }
 
+// glTexEnv of texture unit 0 (GL 2.1 section 3.8.13, tables 3.22 / 3.23; the scene's 1.2 texEnv: node blocks with
+// their own keep theirs): the environment mode and GL_TEXTURE_ENV_COLOR, which GL_BLEND uses. GL_COMBINE is not
+// drawn yet (issue 20), so it is not offered.
+void texEnvSection(TexEnvState& t) {
+    enumCombo("mode##texenv", t.mode, {TexEnvMode::Modulate, TexEnvMode::Decal, TexEnvMode::Blend, TexEnvMode::Replace,
+                                       TexEnvMode::Add});
+    if (ImGui::ColorEdit4("colour##texenv", &t.color[0], ImGuiColorEditFlags_Float)) t.color = glm::clamp(t.color, 0.0f, 1.0f);
+    ImGui::TextDisabled("textured draws of unit 0; a node's own texEnv block keeps its own");
+}
+
 void lightModelSection(GlLightModel& lm) {
     ImGui::ColorEdit4("ambient##lm", &lm.ambient[0], kColorFlags);
     ImGui::Checkbox("local viewer (V)", &lm.localViewer);
@@ -240,6 +250,7 @@ void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req
     if (ImGui::CollapsingHeader("Switches", ImGuiTreeNodeFlags_DefaultOpen)) switchesSection(s);
     if (ImGui::CollapsingHeader("Light model", ImGuiTreeNodeFlags_DefaultOpen)) lightModelSection(s.gl.lightModel);
     if (ImGui::CollapsingHeader("Fog", s.gl.fog.enabled ? ImGuiTreeNodeFlags_DefaultOpen : 0)) fogSection(s.gl.fog);
+    if (!s.textures.empty() && ImGui::CollapsingHeader("Texture environment (unit 0)")) texEnvSection(s.gl.texEnv);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (int i = 0; i < kMaxLights; ++i) {
             GlLight& l = s.gl.lights[size_t(i)];
