@@ -88,7 +88,9 @@ void texEnvSection(TexEnvState& t) {
     enumCombo("mode##texenv", t.mode, {TexEnvMode::Modulate, TexEnvMode::Decal, TexEnvMode::Blend, TexEnvMode::Replace,
                                        TexEnvMode::Add});
     if (ImGui::ColorEdit4("colour##texenv", &t.color[0], ImGuiColorEditFlags_Float)) t.color = glm::clamp(t.color, 0.0f, 1.0f);
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("textured draws of unit 0; a node's own texEnv block keeps its own");
+    ImGui::PopTextWrapPos();
 }
 
 void lightModelSection(GlLightModel& lm) {
