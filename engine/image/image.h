@@ -18,6 +18,13 @@ struct Image {
     const uint8_t* pixel(int x, int y) const { return rgba.data() + (size_t(y) * width + x) * 4; }
 };
 
+// The image with every alpha 255, its colours as they are: an RGB comparison (a snapshot has no alpha; compare's
+// --channels rgb; trace mode).
+inline Image opaque(Image img) {
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    return img;
+}
+
 struct ImageF {
     int width = 0, height = 0;
     std::vector<float> rgba;  // width*height*4, top row first

@@ -54,21 +54,6 @@ uint64_t fileSize(const std::string& path) {
     return ::stat(path.c_str(), &st) == 0 ? uint64_t(st.st_size) : 0;
 }
 
-// PROGRAM as exec would find it: a path when it has a slash, else the first executable of that name in PATH.
-std::optional<std::string> resolveProgram(const std::string& name) {
-    if (name.find('/') != std::string::npos)
-        return ::access(name.c_str(), X_OK) == 0 && !fs::is_directory(name) ? std::optional(name) : std::nullopt;
-    const char* path = std::getenv("PATH");
-    const std::string p = path ? path : "/usr/bin:/bin";
-    for (size_t start = 0; start <= p.size();) {
-        const size_t end = std::min(p.find(':', start), p.size());
-        const fs::path candidate = fs::path(p.substr(start, end - start)) / name;
-        if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate.string();
-        start = end + 1;
-    }
-    return std::nullopt;
-}
-
 // The API to try first: EGL for a program that links libEGL (xscreensaver 6's hacks), else GLX.
 bool linksEgl(const std::string& program) {
     const ProgramResult r = runProgram({"ldd", program});
@@ -108,7 +93,7 @@ std::vector<std::string> splitCommandLine(const std::string& text) {
 
 CaptureResult captureProgram(const CaptureRequest& request) {
     if (request.program.empty() || request.program[0].empty()) throw UsageError("capture: no program named");
-    const std::optional<std::string> program = resolveProgram(request.program[0]);
+    const std::optional<std::string> program = findProgram(request.program[0]);
     if (!program) throw UsageError("capture: " + request.program[0] + ": no such program (not in PATH, or not executable)");
     if (!programInPath("apitrace"))
         throw DeviceError("capture: apitrace not found (Debian packages apitrace and apitrace-tracers)");

@@ -36,17 +36,20 @@ std::vector<std::string> childEnvironment(const std::vector<std::string>& extra)
 }
 }  // namespace
 
-bool programInPath(const std::string& name) {
+std::optional<std::string> findProgram(const std::string& name) {
+    const auto runnable = [](const std::filesystem::path& p) {
+        return ::access(p.c_str(), X_OK) == 0 && !std::filesystem::is_directory(p);
+    };
+    if (name.find('/') != std::string::npos) return runnable(name) ? std::optional(name) : std::nullopt;
     const char* path = std::getenv("PATH");
-    std::string p = path ? path : "/usr/bin:/bin";
-    size_t start = 0;
-    while (start <= p.size()) {
+    const std::string p = path ? path : "/usr/bin:/bin";
+    for (size_t start = 0; start <= p.size();) {
         const size_t end = std::min(p.find(':', start), p.size());
         const std::filesystem::path candidate = std::filesystem::path(p.substr(start, end - start)) / name;
-        if (::access(candidate.c_str(), X_OK) == 0 && !std::filesystem::is_directory(candidate)) return true;
+        if (runnable(candidate)) return candidate.string();
         start = end + 1;
     }
-    return false;
+    return std::nullopt;
 }
 
 ProgramResult runProgram(const std::vector<std::string>& argv, const std::vector<std::string>& environment,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,10 @@ struct StopPolicy {
 ProgramResult runProgram(const std::vector<std::string>& argv, const std::vector<std::string>& environment = {},
                          const StopPolicy& policy = {}, bool* stopped = nullptr);
 
+// `name` as exec would find it: the path itself when it has a slash, else the first executable of that name
+// in PATH (a folder does not count); nullopt when there is none.
+std::optional<std::string> findProgram(const std::string& name);
 // Whether `name` is an executable in PATH.
-bool programInPath(const std::string& name);
+inline bool programInPath(const std::string& name) { return findProgram(name).has_value(); }
 
 }  // namespace lampa::compare

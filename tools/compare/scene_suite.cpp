@@ -171,12 +171,6 @@ TextChunks lampaProvenance(const vk::DeviceInfo& dev, const Scene& scene, const 
     return job::provenanceText(p);
 }
 
-// The image with every alpha 255: a glretrace snapshot is RGB, so trace mode compares RGB.
-Image opaque(Image img) {
-    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
-    return img;
-}
-
 // A snapshot kept in the case folder as snapshot.png, with the provenance of every PNG the suite writes.
 void keepSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& snap, const fs::path& caseDir,
                   const fs::path& out, OutputFiles& outputs) {

@@ -56,11 +56,6 @@ void printDiff(FILE* out, const char* label, const ImageDiff& d) {
 
 // ---- Two PNGs -------------------------------------------------------------------------------------------
 
-// The alpha of every pixel 255: --channels rgb.
-void dropAlpha(Image& img) {
-    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
-}
-
 int compareImagesCommand(const std::string& pathA, const std::string& pathB, const std::string& jsonOut,
                          const std::string& diffOut, const compare::Levels& levels, std::string channels, bool quiet) {
     // Outputs checked first, written together at the end or not at all (io/output_files.h); "-" (stdout)
@@ -79,9 +74,9 @@ int compareImagesCommand(const std::string& pathA, const std::string& pathB, con
     // its alpha would read as 255 and every transparent pixel of the other would differ.
     const bool defaultChannels = channels == "auto";
     if (defaultChannels) channels = a.fileAlpha && b.fileAlpha ? "rgba" : "rgb";
-    if (channels == "rgb") {
-        dropAlpha(a);
-        dropAlpha(b);
+    if (channels == "rgb") {  // every alpha 255 (image/image.h opaque)
+        a = opaque(std::move(a));
+        b = opaque(std::move(b));
     }
     const ImageDiff d = compareImages(a, b, levels.tolerance, pathA + " vs " + pathB);
     std::string why;
