@@ -165,6 +165,12 @@ struct Scene {
     // Every file the loader read (the scene file, its buffers and images): no output may replace one of
     // them (io/output_files.h).
     std::vector<FileId> inputFiles;
+
+    // Why the scene is approximate, without the provenance's "yes: " ("lampa import-trace --skip-unsupported
+    // skipped 8 calls"); "" for a whole scene. What compare's results and the commands' notes say.
+    std::string approximateReason() const {
+        return approximate.rfind("yes: ", 0) == 0 ? approximate.substr(5) : approximate;
+    }
 };
 
 // The default material (glTF's default material, mapped: docs/LAMPA_fixed_function.md).

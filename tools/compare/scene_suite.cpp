@@ -511,9 +511,7 @@ SuiteOutcome runSceneSuite(const std::vector<std::string>& scenes, const SuiteOp
                 results.push_back(std::move(r));
                 continue;
             }
-            // "yes: lampa import-trace --skip-unsupported skipped 252 calls" (Scene::approximate) -> its reason.
-            r.approximate = l.job->scene.approximate;
-            if (r.approximate.starts_with("yes: ")) r.approximate.erase(0, 5);
+            r.approximate = l.job->scene.approximateReason();
             try {
                 if (rendererScene != pc.loaded) {
                     renderer.reset();

@@ -127,8 +127,7 @@ void warnIfNotPng(const std::string& path) {
 
 void noteApproximate(const Scene& scene, const std::string& scenePath) {
     if (scene.approximate.empty()) return;
-    std::string why = scene.approximate;
-    if (why.starts_with("yes: ")) why.erase(0, 5);
+    const std::string why = scene.approximateReason();
     std::fprintf(stderr, "lampa: approximate: %s: %s, not the whole program (the calls are listed in its "
                          "asset.extras.lampa.skipped; lampa trace-info TRACE --coverage groups them)\n",
                  scenePath.c_str(), why.c_str());
