@@ -33,6 +33,15 @@ std::string text(const glm::vec<N, float>& v) {
 
 bool has(const json& o, const char* key) { return o.is_object() && o.contains(key); }
 
+// The one warning: "FILE: WHERE.FIELD gives GL_X VALUE, EXT.FIELD gives VALUE: the extension's value is drawn ...".
+std::string disagreement(const std::string& file, const std::string& where, const std::string& gltfField,
+                         const std::string& gltfValue, const std::string& ext, const std::string& extField,
+                         const std::string& extValue, const char* glName) {
+    return file + ": " + where + "." + gltfField + " gives " + glName + " " + gltfValue + ", " + ext + "." + extField +
+           " gives " + extValue + ": the extension's value is drawn (one truth per value: make them agree, or leave "
+           "the glTF field out)";
+}
+
 // A JSON array of N numbers (the validator checked the types of what is drawn; this is read again, so it checks).
 template <int N>
 bool numbers(const json& a, glm::vec<N, float>& out) {
@@ -52,9 +61,7 @@ std::vector<std::string> lightDisagreements(const std::string& file, const std::
     const std::string e = where + ".extensions.LAMPA_fixed_function";
     const auto differ = [&](const std::string& gltfField, const std::string& gltfValue, const std::string& extField,
                             const std::string& extValue, const char* glName) {
-        out.push_back(file + ": " + where + "." + gltfField + " gives " + glName + " " + gltfValue + ", " + e + "." +
-                      extField + " gives " + extValue + ": the extension's value is drawn (one truth per value: make "
-                      "them agree, or leave the glTF field out)");
+        out.push_back(disagreement(file, where, gltfField, gltfValue, e, extField, extValue, glName));
     };
     const bool directional = khr.value("type", "") == "directional";
     // L2/L3: the diffuse colour comes from color (and, for a directional light, intensity).
@@ -88,9 +95,7 @@ std::vector<std::string> materialDisagreements(const std::string& file, const st
     if (!front) return out;
     const auto differ = [&](const std::string& gltfField, const std::string& gltfValue, const std::string& extField,
                             const std::string& extValue, const char* glName) {
-        out.push_back(file + ": " + where + "." + gltfField + " gives " + glName + " " + gltfValue + ", " + e + "." +
-                      extField + " gives " + extValue + ": the extension's value is drawn (one truth per value: make "
-                      "them agree, or leave the glTF field out)");
+        out.push_back(disagreement(file, where, gltfField, gltfValue, e, extField, extValue, glName));
     };
     // M1: the diffuse colour is baseColorFactor. With colour material the vertex colour (baseColorFactor without
     // COLOR_0) replaces the extension's diffuse in GL too: nothing to disagree.
