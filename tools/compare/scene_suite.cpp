@@ -171,15 +171,22 @@ TextChunks lampaProvenance(const vk::DeviceInfo& dev, const Scene& scene, const 
     return job::provenanceText(p);
 }
 
-// A snapshot kept in the case folder as snapshot.png, with the provenance of every PNG the suite writes.
-void keepSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& snap, const fs::path& caseDir,
-                  const fs::path& out, OutputFiles& outputs) {
+// The one provenance set (job/provenance.h) of a trace frame's PNGs: the trace, the frame and its swap call, the
+// snapshot's size, and what made the image.
+job::Provenance frameProvenance(const TraceFrameCase& tf, const Image& snap, const std::string& renderer) {
     job::Provenance p;
     p.source = tf.tracePath;
     p.camera = "frame " + std::to_string(tf.frame) + ", call " + std::to_string(tf.lastCall);
     p.width = snap.width;
     p.height = snap.height;
-    p.renderer = "glretrace (the program's own calls, Mesa llvmpipe)";
+    p.renderer = renderer;
+    return p;
+}
+
+// A snapshot kept in the case folder as snapshot.png.
+void keepSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& snap, const fs::path& caseDir,
+                  const fs::path& out, OutputFiles& outputs) {
+    const job::Provenance p = frameProvenance(tf, snap, "glretrace (the program's own calls, Mesa llvmpipe)");
     outputs.write((caseDir / "snapshot.png").string(), job::provenancePng(snap, p));
     r.snapshotPng = (caseDir / "snapshot.png").lexically_relative(out).generic_string();
 }
@@ -221,13 +228,7 @@ void judgeSnapshot(CaseResult& r, const TraceFrameCase& tf, const Image& lampaIm
         return;
     }
     const Image lampa = opaque(lampaImage), gl = opaque(refGl), vk = opaque(refVk);
-    // The one provenance set (job/provenance.h), as on every other PNG the suite writes.
-    job::Provenance p;
-    p.source = tf.tracePath;
-    p.camera = "frame " + std::to_string(tf.frame) + ", call " + std::to_string(tf.lastCall);
-    p.width = snap.width;
-    p.height = snap.height;
-    p.renderer = "lampa compare (diff vs the program's snapshot)";
+    const job::Provenance p = frameProvenance(tf, snap, "lampa compare (diff vs the program's snapshot)");
     outputs.write((caseDir / "diff-snapshot.png").string(), job::provenancePng(diffHeatmap(snap, lampa), p));
     r.diffSnapshotPng = (caseDir / "diff-snapshot.png").lexically_relative(out).generic_string();
     r.vsSnapshot = compareImages(snap, lampa, o.levels.tolerance);
