@@ -32,11 +32,7 @@ constexpr int kPatchLeft = 199, kPatchRight = 301;
 
 #ifdef LAMPA_TRACE_PROGRAM_DIR
 TEST(TracePorting, CaptureCoveragePartialCompareAndReport) {
-    LAMPA_REQUIRE_CAPTURE_TOOLS();
-    if (runCommand("command -v glretrace >/dev/null").status != 0) {
-        if (underCi()) FAIL() << "glretrace (apitrace) not installed (CI=true)";
-        GTEST_SKIP() << "skipped: glretrace (apitrace) not installed";
-    }
+    LAMPA_REQUIRE_RETRACE();
     const fs::path dir = fs::temp_directory_path() / ("lampa-porting-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);

@@ -128,12 +128,6 @@ void expectNoBlocks(const fs::path&, const std::string& scene, const Image&) {
     EXPECT_FALSE(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"].contains("lights")) << scene;
 }
 
-#define LAMPA_REQUIRE_RETRACE()                                                                  \
-    LAMPA_REQUIRE_CAPTURE_TOOLS();                                                               \
-    if (runCommand("command -v glretrace >/dev/null").status != 0) {                             \
-        if (underCi()) FAIL() << "glretrace (apitrace) not installed (CI=true)";                 \
-        GTEST_SKIP() << "skipped: glretrace (apitrace) not installed";                           \
-    }
 
 // Triangles, strips, fans, quads, quad strips, polygons; smooth and flat; immediate and in display lists.
 TEST(TracePrograms, EveryTrianglePrimitiveSmoothAndFlat) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_primitives", "", false, expectNoBlocks); }

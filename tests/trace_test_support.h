@@ -153,6 +153,14 @@ inline bool captureToolsPresent(std::string* why) {
         }                                                                        \
     } while (0)
 
+// The capture tools and glretrace (the snapshots): skipped without them, a failure under CI=true.
+#define LAMPA_REQUIRE_RETRACE()                                                                  \
+    LAMPA_REQUIRE_CAPTURE_TOOLS();                                                               \
+    if (::lampa::test::runCommand("command -v glretrace >/dev/null").status != 0) {                             \
+        if (::lampa::test::underCi()) FAIL() << "glretrace (apitrace) not installed (CI=true)";                 \
+        GTEST_SKIP() << "skipped: glretrace (apitrace) not installed";                           \
+    }
+
 // Captures glxgears (320x240, stopped with SIGINT after `seconds`, so the trace ends on whole calls) into
 // `tracePath` under Xvfb, as docs/trace-import.md says a user captures a GLX program.
 // A busy machine (ctest -j2 beside builds) can start glxgears so slowly that `seconds` end before apitrace
