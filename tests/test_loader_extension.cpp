@@ -387,10 +387,20 @@ TEST(LoaderExtension, PolygonOffsetIsParsedAndActsOnTriangles) {
     TempDir dir;
     const Scene s = loadScene(nodeBlockScene(json::object(), {{"polygonOffset", {{"factor", -1.5}, {"units", -2}}}})
                                   .writeGltf(dir, "offset"));
-    EXPECT_EQ(s.gl.polygonOffset, (PolygonOffsetState{true, -1.5f, -2.0f}));
-    EXPECT_EQ(resolveDraw(s, s.draws[0]).polygonOffset, (PolygonOffsetState{true, -1.5f, -2.0f}));
+    const PolygonOffsetState fill{.fill = true, .factor = -1.5f, .units = -2.0f};
+    EXPECT_EQ(s.gl.polygonOffset, fill);
+    EXPECT_EQ(resolveDraw(s, s.draws[0]).polygonOffset, fill);
     const Scene off = loadScene(nodeBlockScene({{"polygonOffset", {{"enabled", false}, {"units", 3}}}}).writeGltf(dir, "off"));
     EXPECT_EQ(resolveDraw(off, off.draws[0]).polygonOffset, PolygonOffsetState{});
+    // GL 2.1 section 3.5.5: each polygon mode has its own switch; a LINE-mode draw is offset by "line" alone.
+    const json lineOnly = {{"enabled", false}, {"line", true}, {"units", 3}};
+    const Scene lines = loadScene(nodeBlockScene({{"polygonMode", "LINE"}, {"polygonOffset", lineOnly}}).writeGltf(dir, "line"));
+    const PolygonOffsetState line{.line = true, .units = 3.0f};
+    EXPECT_EQ(resolveDraw(lines, lines.draws[0]).polygonOffset, line);
+    const Scene filled = loadScene(nodeBlockScene({{"polygonOffset", lineOnly}}).writeGltf(dir, "fill_not_line"));
+    EXPECT_EQ(resolveDraw(filled, filled.draws[0]).polygonOffset, PolygonOffsetState{});
+    const Scene lineFill = loadScene(nodeBlockScene({{"polygonMode", "LINE"}, {"polygonOffset", {{"units", 3}}}}).writeGltf(dir, "line_fill"));
+    EXPECT_EQ(resolveDraw(lineFill, lineFill.draws[0]).polygonOffset, PolygonOffsetState{});
 }
 
 TEST(LoaderExtension, SceneLightsPickTheScenesSetInOrder) {
@@ -448,7 +458,7 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"scissor", {{"box", {0, 0.5, 1, 4}}}}}, w + ".scissor.box[1]"},
         {{{"scissor", {{"test", true}}}}, w + ".scissor.test: unknown property"},
         {{{"polygonOffset", {{"factor", "1"}}}}, w + ".polygonOffset.factor"},
-        {{{"polygonOffset", {{"line", true}}}}, w + ".polygonOffset.line: unknown property"},
+        {{{"polygonOffset", {{"line", 1}}}}, w + ".polygonOffset.line: not a boolean"},
         {{{"stencil", {{"ref", 256}}}}, w + ".stencil.ref"},
         {{{"stencil", {{"fail", "INCREMENT"}}}}, w + ".stencil.fail: \"INCREMENT\" is not one of KEEP"},
         {{{"clear", {{"stencil", -1}}}}, w + ".clear.stencil"},

@@ -362,6 +362,14 @@ TEST(TracePrograms, LogicOpEveryOperation) {
 // instead, 2,753 pixels off. Both refused before.
 TEST(TracePrograms, PolygonModeLineAndPoint) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "wire"); }
 
+// GL_POLYGON_OFFSET_LINE and _POINT (1.2 "polygonOffset" "line", "point"): fans drawn as lines and as points
+// pulled in front of a coplanar quad, flat (units) and tilted (factor), GL_POLYGON_OFFSET_FILL beside them not
+// acting on lines; two-sided lighting of triangles drawn as lines and points, front and back faces each in its
+// material: 0 pixels (lavapipe's depth bias acts on polygons in every mode through llvmpipe's draw-module
+// offset stage, and its unfilled stage passes each triangle's facing on to the lines and points). Measured on
+// frame 1 with the scene edited: without the line and point switches 551 pixels off, one-sided 376.
+TEST(TracePrograms, PolygonOffsetAndTwoSidedEdges) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "edges"); }
+
 // A binary PPM as trace_glx_dump writes it (P6, 320x240, 255), as an opaque Image; empty when unreadable.
 Image readTracePpm(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);

@@ -42,9 +42,9 @@ constexpr Capability kCapabilities[] = {
     // NoEffect: it acts on evaluators only (GL 2.1 section 5.1), whose calls are refused (xscreensaver bubble3d turns
     // it on and draws with glBegin alone).
     {0x0D80, "AUTO_NORMAL", Use::NoEffect, [](GlGroups& g) -> bool& { return g.eval.autoNormal; }},
-    // NoEffect: they act on polygons drawn as points or lines (glPolygonMode), which are refused at the draw.
-    {0x2A01, "POLYGON_OFFSET_POINT", Use::NoEffect, [](GlGroups& g) -> bool& { return g.polygon.offsetPoint; }},
-    {0x2A02, "POLYGON_OFFSET_LINE", Use::NoEffect, [](GlGroups& g) -> bool& { return g.polygon.offsetLine; }},
+    // They act on polygons drawn as points or lines (glPolygonMode).
+    {0x2A01, "POLYGON_OFFSET_POINT", Use::Drawn, [](GlGroups& g) -> bool& { return g.polygon.offset.point; }},
+    {0x2A02, "POLYGON_OFFSET_LINE", Use::Drawn, [](GlGroups& g) -> bool& { return g.polygon.offset.line; }},
     {0x3000, "CLIP_PLANE0", Use::Drawn, clipPlaneSwitch<0>},
     {0x3001, "CLIP_PLANE1", Use::Drawn, clipPlaneSwitch<1>},
     {0x3002, "CLIP_PLANE2", Use::Drawn, clipPlaneSwitch<2>},

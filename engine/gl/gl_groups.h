@@ -60,8 +60,7 @@ struct PolygonGroup {
     FrontFace frontFace = FrontFace::CCW;
     std::array<PolygonMode, 2> mode{PolygonMode::Fill, PolygonMode::Fill};  // [0] front, [1] back
     bool smooth = false, stipple = false;  // GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE
-    PolygonOffsetState offset;  // GL_POLYGON_OFFSET_FILL, glPolygonOffset (gl_state.h)
-    bool offsetLine = false, offsetPoint = false;  // GL_POLYGON_OFFSET_LINE, _POINT
+    PolygonOffsetState offset;  // GL_POLYGON_OFFSET_FILL / _LINE / _POINT, glPolygonOffset (gl_state.h)
 
     bool operator==(const PolygonGroup&) const = default;
 };

@@ -153,13 +153,22 @@ struct ScissorState {
     bool operator==(const ScissorState&) const = default;
 };
 
-// GL_POLYGON_OFFSET_FILL with glPolygonOffset(factor, units) (GL 2.1 section 3.5.5): a filled polygon's
-// window z moved by factor x its maximum depth slope + units x the depth buffer's smallest resolvable
-// difference. GL's initial value: off, 0, 0. (GL_POLYGON_OFFSET_LINE / _POINT act on polygons drawn as lines
-// or points, which glPolygonMode other than GL_FILL makes: not drawn yet.)
+// GL_POLYGON_OFFSET_FILL / _LINE / _POINT with glPolygonOffset(factor, units) (GL 2.1 section 3.5.5): a
+// polygon's window z moved by factor x its maximum depth slope + units x the depth buffer's smallest
+// resolvable difference, when the switch of the mode it is drawn in (glPolygonMode) is on; the offset is the
+// polygon's, so its edges or vertices drawn as lines or points carry it, lines and points drawn as such never.
+// GL's initial value: all off, 0, 0.
 struct PolygonOffsetState {
-    bool fill = false;  // GL_POLYGON_OFFSET_FILL
+    bool fill = false;   // GL_POLYGON_OFFSET_FILL
+    bool line = false;   // GL_POLYGON_OFFSET_LINE
+    bool point = false;  // GL_POLYGON_OFFSET_POINT
     float factor = 0, units = 0;
+
+    // Whether a polygon drawn in `mode` is offset.
+    bool enabledFor(PolygonMode mode) const {
+        return mode == PolygonMode::Fill ? fill : mode == PolygonMode::Line ? line : point;
+    }
+    bool any() const { return fill || line || point; }
 
     bool operator==(const PolygonOffsetState&) const = default;
 };

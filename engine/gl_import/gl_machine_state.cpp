@@ -674,7 +674,7 @@ GlState GlMachine::drawState() const {
     // GL_SCISSOR_TEST with the program's glScissor box; before any glScissor the box is the window's (GL's
     // initial value, Mesa's at the first MakeCurrent), which the scene's framebuffer is: no limit.
     if (state_.scissor.test && scissorBoxSet_) s.scissor = ScissorState{true, state_.scissor.box};
-    if (state_.polygon.offset.fill) s.polygonOffset = state_.polygon.offset;  // filled polygons (the only mode drawn)
+    if (state_.polygon.offset.any()) s.polygonOffset = state_.polygon.offset;  // each mode's switch (drawIndices' draws)
     // The program's 8-bit stencil buffer (docs/trace-import.md); without one the test passes and nothing is
     // written (GL 2.1 section 4.1.5), which is the test off.
     if (state_.stencil.test && framebuffer_.stencil) s.stencil = state_.stencil;
@@ -731,13 +731,7 @@ PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode m
     // vertices too: draw_pipe_unfilled.c points()).
     if (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon)
         fail(call, what + " of quads or polygons: not supported");
-    if (shown == PolygonMode::Line && state_.polygon.offsetLine)
-        fail(call, what + " and GL_POLYGON_OFFSET_LINE: not supported");
-    if (shown == PolygonMode::Point && state_.polygon.offsetPoint)
-        fail(call, what + " and GL_POLYGON_OFFSET_POINT: not supported");
     if (shown == PolygonMode::Point && state_.point.smooth) fail(call, what + " and GL_POINT_SMOOTH: not supported");
-    if (state_.lighting.enabled && state_.lighting.model.twoSide.value_or(false))
-        fail(call, what + " with two-sided lighting: not supported");
     return shown;
 }
 

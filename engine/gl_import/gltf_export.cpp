@@ -123,10 +123,13 @@ json scissorJson(const ScissorState& s) {
     return j;
 }
 
-// 1.2 "polygonOffset": GL_POLYGON_OFFSET_FILL and, when on, glPolygonOffset's factor and units.
+// 1.2 "polygonOffset": GL_POLYGON_OFFSET_FILL, _LINE and _POINT where on and, when one is, glPolygonOffset's
+// factor and units.
 json polygonOffsetJson(const PolygonOffsetState& o) {
     json j = {{"enabled", o.fill}};
-    if (o.fill) {
+    if (o.line) j["line"] = true;
+    if (o.point) j["point"] = true;
+    if (o.any()) {
         j["factor"] = o.factor;
         j["units"] = o.units;
     }
@@ -503,7 +506,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
     if (gl.colorMask) sceneExt["colorMask"] = *gl.colorMask;
     if (gl.alphaTest) sceneExt["alphaTest"] = alphaTestJson(*gl.alphaTest);
     if (gl.scissor.enabled) sceneExt["scissor"] = scissorJson(gl.scissor);
-    if (gl.polygonOffset.fill) sceneExt["polygonOffset"] = polygonOffsetJson(gl.polygonOffset);
+    if (gl.polygonOffset.any()) sceneExt["polygonOffset"] = polygonOffsetJson(gl.polygonOffset);
     if (gl.stencil.test) sceneExt["stencil"] = stencilJson(gl.stencil);
     if (gl.depthRange != DepthRange{}) sceneExt["depthRange"] = {gl.depthRange.near, gl.depthRange.far};
     if (gl.logicOp.enabled) sceneExt["logicOp"] = {{"enabled", true}, {"op", toString(gl.logicOp.op)}};

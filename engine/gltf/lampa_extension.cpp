@@ -266,15 +266,18 @@ ScissorState parseScissor(const Ctx& c, const std::string& w, const json& v) {
     return s;
 }
 
-// LAMPA_fixed_function 1.2 "polygonOffset": glEnable(GL_POLYGON_OFFSET_FILL) (on unless "enabled" says false)
-// with glPolygonOffset(factor, units), any finite numbers.
+// LAMPA_fixed_function 1.2 "polygonOffset": glEnable(GL_POLYGON_OFFSET_FILL) (on unless "enabled" says false),
+// GL_POLYGON_OFFSET_LINE ("line") and GL_POLYGON_OFFSET_POINT ("point", both off unless true) with
+// glPolygonOffset(factor, units), any finite numbers.
 PolygonOffsetState parsePolygonOffset(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"enabled", "factor", "units"});
+    c.fields(w, v, {"enabled", "line", "point", "factor", "units"});
     PolygonOffsetState o;
     o.fill = v.contains("enabled") ? c.boolean(v["enabled"], w + ".enabled") : true;
+    if (v.contains("line")) o.line = c.boolean(v["line"], w + ".line");
+    if (v.contains("point")) o.point = c.boolean(v["point"], w + ".point");
     if (v.contains("factor")) o.factor = float(c.number(v["factor"], w + ".factor"));
     if (v.contains("units")) o.units = float(c.number(v["units"], w + ".units"));
-    if (!o.fill) o.factor = o.units = 0;  // off: the values matter not
+    if (!o.any()) o.factor = o.units = 0;  // off: the values matter not
     return o;
 }
 

@@ -119,9 +119,6 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     r.point.size = std::clamp(r.point.size, gl_limits::kMinPointSize, gl_limits::kMaxPointSize);
     r.scissor = gl.scissor;
     r.viewport = gl.viewport;
-    // GL 2.1 section 3.5.5: the offset acts on polygons (filled: the only polygon mode drawn), not on lines
-    // and points.
-    if (r.topology == Topology::Triangles && gl.polygonOffset.fill) r.polygonOffset = gl.polygonOffset;
     // GL 2.1 section 4.1.5 with an 8-bit stencil buffer: ref clamped to [0, 255], the masks' low 8 bits.
     r.stencil = gl.stencil;
     if (r.stencil.test) {
@@ -136,12 +133,12 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     r.fog = gl.fog.enabled ? gl.fog : FogState{};  // off: GL's defaults, nothing blended
     r.clipPlanes = gl.clipPlanes;
     // GL 2.1 section 3.5.4: a polygon in GL_LINE mode is its edges, rasterised as lines with the line state,
-    // in GL_POINT mode its vertices, rasterised as points with the point state (so offset by
-    // GL_POLYGON_OFFSET_LINE / _POINT, which lampa does not carry: no offset).
-    if (r.topology == Topology::Triangles && gl.polygonMode != PolygonMode::Fill) {
-        r.polygonMode = gl.polygonMode;
-        r.polygonOffset = PolygonOffsetState{};
-    }
+    // in GL_POINT mode its vertices, rasterised as points with the point state.
+    if (r.topology == Topology::Triangles) r.polygonMode = gl.polygonMode;
+    // GL 2.1 section 3.5.5: the offset acts on polygons, in the mode they are drawn in when that mode's switch
+    // is on (GL_POLYGON_OFFSET_FILL, _LINE, _POINT), never on lines and points drawn as such. The resolved
+    // draw keeps the switches as GL has them (the reference sets all three) and is offset by enabledFor.
+    if (r.topology == Topology::Triangles && gl.polygonOffset.enabledFor(r.polygonMode)) r.polygonOffset = gl.polygonOffset;
     return r;
 }
 

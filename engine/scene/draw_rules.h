@@ -34,7 +34,7 @@ struct ResolvedDraw {
     PointState point;  // glPointSize (clamped to GL's range)
     ScissorState scissor;  // GL_SCISSOR_TEST, glScissor (1.2; GL's default: off)
     std::optional<glm::ivec4> viewport;  // glViewport (1.2 node "viewport"); unset: the whole framebuffer
-    PolygonOffsetState polygonOffset;  // GL_POLYGON_OFFSET_FILL for a triangle draw (1.2; off: all zero)
+    PolygonOffsetState polygonOffset;  // a triangle draw offset in its polygon mode (1.2; else all zero)
     StencilState stencil;  // GL_STENCIL_TEST (1.2; ref clamped and masks cut to the 8-bit buffer; off: GL's defaults)
     DepthRange depthRange;  // glDepthRange (1.2; [0, 1] unless set)
     LogicOpState logicOp;   // GL_COLOR_LOGIC_OP (1.2; off: GL's defaults): blending is not done while it is on
@@ -58,7 +58,8 @@ struct ResolvedDraw {
 // - line, point: the draw's GL state's (1.2; GL's defaults unless set), width and size clamped to llvmpipe's
 //   range (gl/gl_limits.h), as GL clamps them at rasterisation.
 // - scissor: the draw's GL state's (1.2; off unless set).
-// - polygonOffset: the draw's GL state's (1.2) for triangles; lines and points are never offset.
+// - polygonOffset: the draw's GL state's (1.2) for triangles whose polygon mode's switch is on; lines and
+//   points drawn as such are never offset.
 // - stencil: the draw's GL state's (1.2), for lampa's 8-bit stencil buffer.
 // - alphaTest: the draw's GL state's (1.2) when set; unset, rule A2: glAlphaFunc(GL_GEQUAL, alphaCutoff) for
 //   MASK, off otherwise.

@@ -270,7 +270,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             // the same equation (lavapipe hands both to llvmpipe's offset code as GL's offset_scale/_units).
             // Set where it changes (dynamic state must be set before the frame's first draw).
             if (i == 0 || d.polygonOffset != plan.draws[i - 1].polygonOffset) {
-                vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.fill ? VK_TRUE : VK_FALSE);
+                vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.any() ? VK_TRUE : VK_FALSE);
                 vkCmdSetDepthBias(cmd, d.polygonOffset.units, 0.0f, d.polygonOffset.factor);
             }
             const VkRect2D clearBox = d.clear && d.clear->scissor ? windowRect(*d.clear->scissor, t.extent)
@@ -323,7 +323,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                     vkCmdSetViewport(cmd, 0, 1, &vp);
                     vkCmdSetScissor(cmd, 0, 1, &scissor);
                     vkCmdSetCullMode(cmd, toVk(d.cull));
-                    vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.fill ? VK_TRUE : VK_FALSE);
+                    vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.any() ? VK_TRUE : VK_FALSE);
                     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
                 }
             }

@@ -22,7 +22,10 @@
  * the sixteen glLogicOp operations over colour bars, with blending on as well (the logic op wins).
  * `trace_fragment wire`: glPolygonMode GL_LINE of triangles, strips and fans, widths 1 to 3, stippled, smooth,
  * lit, flat, culled (front GL_LINE and back GL_FILL with the back faces culled), depth-tested against a quad;
- * glPolygonMode GL_POINT of strips and fans, sizes 1 to 4, lit, flat, culled, depth-tested. 
+ * glPolygonMode GL_POINT of strips and fans, sizes 1 to 4, lit, flat, culled, depth-tested.
+ * `trace_fragment edges`: GL_POLYGON_OFFSET_LINE and _POINT pulling polygons drawn as lines and points in front
+ * of a coplanar quad (GL_POLYGON_OFFSET_FILL, which does not act on them, beside), flat and tilted; two-sided
+ * lighting of triangles drawn as lines and points, front and back faces in their own materials.
  * `trace_fragment nodepth PPM [no-linear]`: a window without depth, stencil and alpha bits, both tests on,
  * blending with the destination-alpha factors (which read 1); frame 2 writes its own pixels to PPM;
  * `no-linear`: llvmpipe's linear rasterizer off. */
@@ -449,6 +452,72 @@ static void drawWire(int frame) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
+static void fanAtZ(float cx, float cy, float r, int n, float z, float tilt) {
+    glBegin(GL_TRIANGLE_FAN);
+    glColor3f(1, 1, 1);
+    glVertex3f(cx, cy, z);
+    for (int i = 0; i <= n; ++i) {
+        const float a = 0.3f + 6.2831853f * (float)i / (float)n;
+        glColor3f(0.5f + 0.5f * cosf(a), 0.5f + 0.5f * sinf(a), 0.4f);
+        glVertex3f(cx + r * cosf(a), cy + r * sinf(a), z + tilt * r * cosf(a));
+    }
+    glEnd();
+}
+
+static void drawEdges(int frame) {
+    trace_frame_start();
+    /* Offset of polygons drawn as lines and points, against a filled quad in their plane (flat, then tilted
+     * in x: the factor's slope term), which the depth test GL_LESS would otherwise let win. */
+    for (int k = 0; k < 2; ++k) {
+        const float y = 10 + 60.0f * (float)k, tilt = 0.02f * (float)k;
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glColor3f(0.3f, 0.3f, 0.35f);
+        glBegin(GL_QUADS);
+        glVertex3f(5, y, -tilt * 75); glVertex3f(155, y, tilt * 75); glVertex3f(155, y + 55, tilt * 75); glVertex3f(5, y + 55, -tilt * 75);
+        glEnd();
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glPolygonOffset(k ? -1.0f : 0.0f, k ? 0.0f : -2.0f - (float)frame);
+        glEnable(GL_POLYGON_OFFSET_LINE);
+        fanAtZ(30.3f, y + 27.4f, 22, 7, tilt * (30.3f - 80), tilt);
+        glDisable(GL_POLYGON_OFFSET_LINE);
+        glEnable(GL_POLYGON_OFFSET_FILL);  /* not the lines' switch: they stay behind */
+        fanAtZ(80.2f, y + 27.1f, 22, 7, tilt * (80.2f - 80), tilt);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+        glPointSize(3);
+        glEnable(GL_POLYGON_OFFSET_POINT);
+        fanAtZ(130.4f, y + 27.3f, 20, 9, tilt * (130.4f - 80), tilt);
+        glDisable(GL_POLYGON_OFFSET_POINT);
+        glPointSize(1);
+    }
+    glPolygonOffset(0, 0);
+    /* Two-sided lighting of triangles drawn as lines and as points: each face in its own material. */
+    static const GLfloat pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    static const GLfloat front[4] = {0.9f, 0.4f, 0.2f, 1.0f}, back[4] = {0.2f, 0.5f, 0.9f, 1.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, front);
+    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
+    glNormal3f(0.2f, 0.1f, 1.0f);
+    for (int m = 0; m < 2; ++m) {
+        glPolygonMode(GL_FRONT_AND_BACK, m ? GL_POINT : GL_LINE);
+        glPointSize(m ? 4.0f : 1.0f);
+        glLineWidth(m ? 1.0f : 2.0f);
+        const float x = 170 + 75.0f * (float)m + (float)frame;
+        glBegin(GL_TRIANGLES);
+        glVertex3f(x, 10.3f, 1); glVertex3f(x + 60, 20.6f, 1); glVertex3f(x + 20, 70.2f, 1);      /* counter-clockwise: front */
+        glVertex3f(x + 5, 80.4f, 1); glVertex3f(x + 25, 140.7f, 1); glVertex3f(x + 65, 95.1f, 1); /* clockwise: back */
+        glEnd();
+    }
+    glPointSize(1);
+    glLineWidth(1);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glDisable(GL_LIGHTING);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') {
         drawStencil(frame);
@@ -476,6 +545,10 @@ static void draw(int frame, int argc, char** argv) {
     }
     if (argc > 1 && argv[1][0] == 'l') {
         drawLogic(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 'e') {
+        drawEdges(frame);
         return;
     }
     if (argc > 1 && argv[1][0] == 'w') {

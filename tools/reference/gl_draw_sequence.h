@@ -289,13 +289,15 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     // GL 2.1 section 3.5.4: both faces' polygon mode.
     if (r.polygonMode != last.polygonMode) gl.PolygonMode(GL_FRONT_AND_BACK, glEnum(r.polygonMode));
     last.polygonMode = r.polygonMode;
-    // GL 2.1 section 3.5.5: GL_POLYGON_OFFSET_FILL with glPolygonOffset, only where they change.
+    // GL 2.1 section 3.5.5: GL_POLYGON_OFFSET_FILL, _LINE and _POINT with glPolygonOffset, only where they change.
     const PolygonOffsetState& o = r.polygonOffset;
     if (o.fill != last.polygonOffset.fill) setEnabled(gl, GL_POLYGON_OFFSET_FILL, o.fill);
-    if (o.fill && (o.factor != last.polygonOffset.factor || o.units != last.polygonOffset.units))
+    if (o.line != last.polygonOffset.line) setEnabled(gl, GL_POLYGON_OFFSET_LINE, o.line);
+    if (o.point != last.polygonOffset.point) setEnabled(gl, GL_POLYGON_OFFSET_POINT, o.point);
+    if (o.any() && (o.factor != last.polygonOffset.factor || o.units != last.polygonOffset.units))
         gl.PolygonOffset(o.factor, o.units);
-    if (o.fill) last.polygonOffset = o;
-    else last.polygonOffset.fill = false;
+    if (o.any()) last.polygonOffset = o;
+    else last.polygonOffset.fill = last.polygonOffset.line = last.polygonOffset.point = false;
     last.depth = r.depth;
     last.blend = r.blend;
     last.colorMask = r.colorMask;
@@ -521,6 +523,8 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (fragment.viewport != fragment.frame) gl.Viewport(0, 0, fragment.frame.z, fragment.frame.w);
     setStencil(gl, StencilState{}, fragment);
     if (fragment.polygonOffset.fill) gl.Disable(GL_POLYGON_OFFSET_FILL);
+    if (fragment.polygonOffset.line) gl.Disable(GL_POLYGON_OFFSET_LINE);
+    if (fragment.polygonOffset.point) gl.Disable(GL_POLYGON_OFFSET_POINT);
     if (fragment.polygonOffset.factor != 0 || fragment.polygonOffset.units != 0) gl.PolygonOffset(0, 0);
     if (fragment.depthRange != DepthRange{}) gl.DepthRange(0, 1);
     if (fragment.logicOp.enabled) gl.Disable(GL_COLOR_LOGIC_OP);

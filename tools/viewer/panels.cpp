@@ -208,7 +208,7 @@ void fragmentSection(Scene& s, DrawItem& d, const ResolvedDraw& rd) {
         ImGui::TextDisabled("stencil off");
     if (rd.scissor.enabled)
         ImGui::Text("scissor box %d %d %d %d", rd.scissor.box.x, rd.scissor.box.y, rd.scissor.box.z, rd.scissor.box.w);
-    if (rd.polygonOffset.fill) ImGui::Text("polygon offset %g, %g", rd.polygonOffset.factor, rd.polygonOffset.units);
+    if (rd.polygonOffset.any()) ImGui::Text("polygon offset %g, %g", rd.polygonOffset.factor, rd.polygonOffset.units);
     if (rd.depthRange.near != 0 || rd.depthRange.far != 1)
         ImGui::Text("depth range [%g, %g]", rd.depthRange.near, rd.depthRange.far);
     if (rd.logicOp.enabled) ImGui::Text("logic op %s (blending off)", toString(rd.logicOp.op));
