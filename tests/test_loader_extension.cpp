@@ -403,6 +403,33 @@ TEST(LoaderExtension, PolygonOffsetIsParsedAndActsOnTriangles) {
     EXPECT_EQ(resolveDraw(lineFill, lineFill.draws[0]).polygonOffset, PolygonOffsetState{});
 }
 
+// 1.2 node "primitiveMode": the node's triangles as Mesa's split of quads ((a, b, d), (b, c, d)) or of one polygon
+// ((v[i+1], v[i+2], v0)), kept with the GL primitive's vertex order for the reference; anything else refused by name.
+TEST(LoaderExtension, PrimitiveModeIsTheSplitOfQuadsOrAPolygon) {
+    TempDir dir;
+    const auto sceneOf = [&](const std::string& mode, const std::vector<uint32_t>& idx) {
+        GltfBuilder b;
+        b.use("LAMPA_fixed_function");
+        const int pos = b.positions({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5f, 1.5f, 0}});
+        const int nrm = b.positions(std::vector<glm::vec3>(5, glm::vec3(0, 0, 1)));  // normals: the vertices stay shared
+        const int mesh = b.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", b.indices(idx, 5125)}});
+        b.doc["scenes"] = {{{"nodes", {b.node({{"mesh", mesh}, {"extensions", {{"LAMPA_fixed_function", {{"primitiveMode", mode}}}}}})}}}};
+        b.doc["scene"] = 0;
+        return b.writeGltf(dir, mode + std::to_string(idx.size()) + "_" + std::to_string(idx[1]));
+    };
+    const Scene quads = loadScene(sceneOf("QUADS", {0, 1, 3, 1, 2, 3}));
+    EXPECT_EQ(quads.draws.at(0).primitiveMode, PrimitiveMode::Quads);
+    EXPECT_EQ(quads.draws.at(0).glIndices, (std::vector<uint32_t>{0, 1, 2, 3}));
+    const Scene polygon = loadScene(sceneOf("POLYGON", {1, 2, 0, 2, 4, 0, 4, 3, 0}));
+    EXPECT_EQ(polygon.draws.at(0).glIndices, (std::vector<uint32_t>{0, 1, 2, 4, 3}));
+    const std::string w = "nodes[0].extensions.LAMPA_fixed_function.primitiveMode";
+    expectRefused(sceneOf("QUADS", {0, 1, 3}), w + ": QUADS needs pairs of triangles (3 indices)");
+    expectRefused(sceneOf("QUADS", {0, 1, 2, 0, 2, 3}), w + ": triangles 0 and 1 are not a quad (a, b, d), (b, c, d)");
+    expectRefused(sceneOf("POLYGON", {1, 2, 0, 2, 4, 3}), w + ": triangle 1 does not end at the polygon's first vertex");
+    expectRefused(sceneOf("POLYGON", {1, 2, 0, 3, 4, 0}), w + ": triangle 1 does not start at the previous one's second vertex");
+    expectRefused(sceneOf("LINES", {0, 1, 3}), w + ": not TRIANGLES, QUADS or POLYGON");
+}
+
 TEST(LoaderExtension, SceneLightsPickTheScenesSetInOrder) {
     TempDir dir;
     const Scene s = loadScene(nodeBlockScene(json::object(), {{"lights", {1}}}).writeGltf(dir, "scene_lights"));

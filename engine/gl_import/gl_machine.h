@@ -76,6 +76,9 @@ struct ImportedDraw {
     // glClear calls right before this draw that the scene's own start (the clear colour, depth 1) is not: a
     // clear between draws, or a first depth clear to a glClearDepth other than 1 (LAMPA_fixed_function 1.2).
     std::optional<ClearState> clear;
+    // Quads (and quad strips) or a polygon drawn in glPolygonMode GL_LINE / GL_POINT: the GL primitive the
+    // triangles are Mesa's split of (1.2 node "primitiveMode"); TRIANGLES otherwise.
+    PrimitiveMode split = PrimitiveMode::Triangles;
 };
 
 // What a frame drew, and the state it drew it with.
@@ -331,6 +334,7 @@ private:
     // vertex colours replaced by their materials); false where more varies (gl_machine_state.cpp end()).
     bool perVertexMaterial(ImportedDraw& d) const;
     PolygonMode drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const;
+    PolygonMode shownPolygonMode() const;
     void clampVertexColours(const trace::Call& call, ImportedDraw& d) const;
     // Client arrays and array draws (client_arrays.cpp).
     // typeOk: the array's types (GL 2.1 table 2.4); minSize: its fewest components.

@@ -712,25 +712,47 @@ void GlMachine::clampVertexColours(const trace::Call& call, ImportedDraw& d) con
     for (ImportVertex& v : d.vertices) v.color = glm::clamp(v.color, 0.0f, 1.0f);
 }
 
+// The glPolygonMode of the faces a polygon draw shows (GL 2.1 section 3.5.4): the back faces' when culling
+// leaves only them, else the front faces' (drawnPolygonMode checks that both agree).
+PolygonMode GlMachine::shownPolygonMode() const {
+    const std::array<PolygonMode, 2>& m = state_.polygon.mode;
+    const bool cull = state_.polygon.cullEnabled;
+    if (cull && state_.polygon.cullFace == Face::FrontAndBack) return PolygonMode::Fill;  // nothing drawn
+    return cull && state_.polygon.cullFace == Face::Front ? m[1] : m[0];
+}
+
 // glPolygonMode of the faces a polygon draw shows (GL 2.1 section 3.5.4): culling leaves one face, else both
 // must agree (lampa's, as Vulkan's, is one mode for both). GL_LINE is the triangles' edges as lines, GL_POINT
 // their vertices as points (the line or point state and llvmpipe's draw module, its unfilled stage, on both
-// sides); what it cannot carry yet is refused.
+// sides); quads and polygons show only their own edges (the node's 1.2 "primitiveMode": Mesa's edge flags,
+// drawn by shaders/unfilled.geom). What it cannot carry yet is refused.
 PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const {
     const std::array<PolygonMode, 2>& m = state_.polygon.mode;
     const bool cull = state_.polygon.cullEnabled;
-    PolygonMode shown = m[0];
-    if (cull && state_.polygon.cullFace == Face::FrontAndBack) return PolygonMode::Fill;  // nothing drawn
-    if (cull && state_.polygon.cullFace == Face::Front) shown = m[1];
-    else if (!cull && m[0] != m[1])
+    const PolygonMode shown = shownPolygonMode();
+    if (!cull && m[0] != m[1])
         fail(call, std::string("glPolygonMode GL_") + toString(m[0]) + " for front faces and GL_" + toString(m[1]) +
                        " for back faces: not supported");
     if (shown == PolygonMode::Fill) return shown;
     const std::string what = std::string("drawing with glPolygonMode GL_") + toString(shown);
-    // A quad or polygon's split edges are not GL's (Mesa's edge flags hide them, and the points of their
-    // vertices too: draw_pipe_unfilled.c points()).
-    if (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon)
-        fail(call, what + " of quads or polygons: not supported");
+    if (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon) {
+        // lampa's geometry stage draws each triangle's edges as lines of their own, restarting the stipple
+        // pattern where GL's continues around the quad or polygon (draw_decompose_tmp.h resets it at the first
+        // triangle only).
+        if (shown == PolygonMode::Line && state_.line.stipple)
+            fail(call, what + " of quads or polygons with GL_LINE_STIPPLE: not supported");
+        // GL clips the polygon, then draws its edges (and draws the edges clipping makes against a user clip
+        // plane, draw_pipe_clip.c); lampa's lines and points are clipped as such: only unclipped ones agree.
+        std::vector<glm::vec3> positions(vertices_.size());
+        for (size_t i = 0; i < vertices_.size(); ++i) positions[i] = vertices_[i].position;
+        std::vector<bool> outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
+        std::vector<glm::vec4> planes;
+        for (int i = 0; i < kMaxClipPlanes; ++i)
+            if (state_.transform.clipPlaneEnabled[size_t(i)]) planes.push_back(state_.transform.clipPlanes[size_t(i)]);
+        markOutsideClipPlanes(outside, positions, modelview_.back(), planes);
+        for (const bool o : outside)
+            if (o) fail(call, what + " of quads or polygons that clipping cuts (a vertex outside the view volume or a clip plane): not supported");
+    }
     if (shown == PolygonMode::Point && state_.point.smooth) fail(call, what + " and GL_POINT_SMOOTH: not supported");
     return shown;
 }
@@ -892,7 +914,11 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // split (a, b, c), (a, c, d), off in 53 pixels split (a, b, d), (b, c, d); with a colour per vertex the other
     // way round; xscreensaver raverhoop exact since).
     const bool flatShaded = state_.lighting.shadeModel == ShadeModel::Flat && (state_.lighting.enabled || colourVaries);
-    const bool immediateSmooth = immediate && !indexed && !flatShaded;
+    // Quads drawn as lines or points go through Mesa's draw pipeline, which splits every quad the one way
+    // (draw_decompose_tmp.h: (a, b, d), (b, c, d)) and never merges them (the split is the edges' shape).
+    const bool unfilled = (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon) &&
+                          shownPolygonMode() != PolygonMode::Fill;
+    const bool immediateSmooth = immediate && !indexed && !flatShaded && !unfilled;
     std::vector<bool> outside;  // immediate smooth quads: per vertex, outside the view volume
     if (immediateSmooth && mode == PrimitiveMode::Quads) {
         std::vector<glm::vec3> positions(vertices_.size());
@@ -1096,6 +1122,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         d.texture = texturedDraw(call, d);
         d.clear = std::exchange(pendingClear_, std::nullopt);
         stencilDrawn_ = stencilDrawn_ || d.gl.stencil.test;
+        if (unfilled) d.split = mode == PrimitiveMode::Polygon ? PrimitiveMode::Polygon : PrimitiveMode::Quads;
         frame_.draws.push_back(std::move(d));
         if (mergeable) mergeQuads(frame_.draws.size() - 1, outside);
         return;
@@ -1117,8 +1144,12 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     for (size_t t = 0; t < all.size(); t += 3) {
         const uint32_t version = vertexMaterial_[all[t]];
         if (t == 0 || vertexMaterial_[all[t - 3]] != version) {
+            // Quads drawn as lines or points: each part must hold whole quads (a polygon, all of it).
+            if (unfilled && t > 0 && (mode == PrimitiveMode::Polygon || (t / 3) % 2 != 0))
+                fail(call, "glMaterial inside a quad or polygon drawn with glPolygonMode GL_LINE or GL_POINT: not supported");
             countDraw(call);
             ImportedDraw next = d;
+            if (unfilled) next.split = mode == PrimitiveMode::Polygon ? PrimitiveMode::Polygon : PrimitiveMode::Quads;
             const MaterialFaces& m = beginMaterials_[version];
             next.material.front = m[0];
             next.material.back = m[1];

@@ -271,6 +271,8 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     }
     if (std::memcmp(d.projection.m, frame.projection.m, sizeof d.projection.m) != 0)
         b["projectionMatrix"] = arr(d.projection.m, 16);
+    // 1.2 "primitiveMode": the quads or polygon a GL_LINE / GL_POINT draw's triangles split.
+    if (d.split != PrimitiveMode::Triangles) b["primitiveMode"] = toString(d.split);
     if (d.projective) b["modelview"] = {{"matrix", arr(d.modelview.m, 16)}};  // glTF's node matrix is affine
     else if (std::optional<json> calls = modelviewCallsJson(d)) b["modelview"] = *calls;
     return b;

@@ -17,6 +17,7 @@
 #include "gltf/gltf_files.h"
 #include "gltf/gltf_json_check.h"
 #include "gltf/gltf_primitive.h"
+#include "scene/polygon_split.h"
 #include "gltf/gltf_textures.h"
 #include "gltf/gltf_validate.h"
 
@@ -323,6 +324,17 @@ private:
             for (int prim : meshPrimitives(n.mesh)) scene_.draws.push_back(DrawItem{prim, wf, mirrored, n.name, state});
             // 1.2 "clear": before the node's first draw only (a second would wipe the first's pixels).
             if (state >= 0 && first < scene_.draws.size()) scene_.draws[first].clear = scene_.nodeStates[size_t(state)].clear;
+            // 1.2 "primitiveMode": each of the node's triangle primitives must be that primitive's split.
+            const std::optional<PrimitiveMode> split = state >= 0 ? scene_.nodeStates[size_t(state)].primitiveMode : std::nullopt;
+            for (size_t k = first; split && k < scene_.draws.size(); ++k) {
+                const Primitive& p = scene_.primitives.at(size_t(scene_.draws[k].primitive));
+                const std::string where = nodeStateWhere_.at(size_t(state)) + ".primitiveMode";
+                if (p.topology != Topology::Triangles && *split != PrimitiveMode::Triangles)
+                    throw InputError(path_ + ": " + where + ": the node's mesh has a primitive of lines or points");
+                if (const auto problem = splitProblem(p.indices, *split)) throw InputError(path_ + ": " + where + ": " + *problem);
+                scene_.draws[k].primitiveMode = *split;
+                if (*split != PrimitiveMode::Triangles) scene_.draws[k].glIndices = unsplitIndices(p.indices, *split);
+            }
         }
         if (n.camera >= 0) camera(n, wf);
         const int light = gltf::nodeLight(path_, doc_, size_t(index), khrLights_.size());

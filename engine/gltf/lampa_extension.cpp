@@ -487,7 +487,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "viewport", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "modelview"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "viewport", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "modelview", "primitiveMode"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -526,6 +526,12 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("clipPlanes")) b.clipPlanes = parseClipPlanes(c, w + ".clipPlanes", v["clipPlanes"]);
     if (v.contains("textureMatrix")) b.textureMatrix = parseMatrix(c, w + ".textureMatrix", v["textureMatrix"]);
     if (v.contains("modelview")) b.modelview = parseModelview(c, w + ".modelview", v["modelview"]);
+    if (v.contains("primitiveMode")) {
+        b.primitiveMode = readGlEnum<PrimitiveMode>(c, v["primitiveMode"], w + ".primitiveMode");
+        if (*b.primitiveMode != PrimitiveMode::Quads && *b.primitiveMode != PrimitiveMode::Polygon &&
+            *b.primitiveMode != PrimitiveMode::Triangles)
+            c.fail(w + ".primitiveMode", "not TRIANGLES, QUADS or POLYGON (the primitives whose triangles are a polygon's split)");
+    }
     return b;
 }
 

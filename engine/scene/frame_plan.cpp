@@ -54,6 +54,7 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         PlannedDraw& planned = plan.draws.back();
         planned.smoothPoints = rd.topology == Topology::Points && rd.point.smooth;  // POINTS primitives only
         planned.viewport = rd.viewport;
+        if (rd.polygonMode != PolygonMode::Fill) planned.primitiveMode = d.primitiveMode;
         if (rd.texture >= 0 && rd.texEnv.mode != TexEnvMode::Modulate) {
             const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
             planned.texEnv = rd.texEnv.mode;

@@ -41,6 +41,7 @@ struct PlannedDraw {
     DepthRange depthRange;             // glDepthRange: the dynamic viewport's depth range
     LogicOpState logicOp;              // GL_COLOR_LOGIC_OP: the pipeline's logic op
     PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode: the pipeline's polygon mode
+
     std::optional<FogMode> fog;  // GL_FOG's mode (the pipeline's fog function); unset: no fog
     // A textured draw's glTexEnv mode and its texture's components (gl/texture.h hasColour, hasAlpha: bit 0
     // colour, bit 1 alpha), the pipeline's texture function; GL_MODULATE always with 3 (it multiplies the
@@ -51,6 +52,9 @@ struct PlannedDraw {
     bool smoothPoints = false;
     // glViewport (window pixels from the lower left): the draw's dynamic viewport; unset: the whole target.
     std::optional<glm::ivec4> viewport;
+    // The GL primitive a LINE or POINT mode draw's triangles split (DrawItem::primitiveMode): QUADS or POLYGON
+    // draw only the primitive's edges (the geometry stage); TRIANGLES otherwise and for filled draws.
+    PrimitiveMode primitiveMode = PrimitiveMode::Triangles;
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

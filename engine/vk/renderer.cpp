@@ -46,6 +46,7 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d) {
     k.stencil = d.stencil;
     k.logicOp = d.logicOp;
     k.polygonMode = d.polygonMode;
+    k.unfilledEdges = d.polygonMode != PolygonMode::Fill && d.primitiveMode != PrimitiveMode::Triangles;
     k.fog = d.fog;
     k.texEnv = d.texEnv;
     k.texFormat = d.texFormat;
@@ -218,7 +219,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         VkRect2D scissor{{0, 0}, t.extent};
         vkCmdSetViewport(cmd, 0, 1, &vp);
         std::array<float, 4> raster = viewportTransform(vp);  // fixed_function.vert Raster
-        vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof raster, raster.data());
+        vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, 0, sizeof raster, raster.data());
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         VkDeviceSize zero = 0;
         VkBuffer vb = vertices_.buffer;
@@ -254,7 +255,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 const std::array<float, 4> r = viewportTransform(vp);
                 if (r != raster) {
                     raster = r;
-                    vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof raster, raster.data());
+                    vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, 0, sizeof raster, raster.data());
                 }
             }
             // GL_SCISSOR_TEST (GL 2.1 section 4.1.2) as the dynamic scissor: the framebuffer without the test.
@@ -310,7 +311,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                     pipelineUs += more.elapsedUs();
                     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clearPipeline);
                     const glm::vec4 colour = c.color.value_or(glm::vec4(0.0f));
-                    vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, kClearColorOffset,
+                    vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, kClearColorOffset,
                                        sizeof colour, &colour);
                     vkCmdSetScissor(cmd, 0, 1, &clearBox);
                     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
@@ -333,6 +334,18 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             // GL_MODULATE with the material's base colour texture; untextured draws get the 1x1 white one.
             const VkDescriptorSet tex = textures_.set(d.texture);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 1, 1, &tex, 0, nullptr);
+            if (key.unfilledEdges) {
+                // Quads or a polygon drawn as lines or points: which triangles are culled and how their edges
+                // are flagged (shaders/unfilled.geom; the draw's dynamic cull mode and front face do not reach
+                // the lines and points the geometry stage makes).
+                const gpu::GpuEdges e{.cull = (d.cull == CullMode::Front || d.cull == CullMode::FrontAndBack ? 1u : 0u) |
+                                              (d.cull == CullMode::Back || d.cull == CullMode::FrontAndBack ? 2u : 0u),
+                                      .frontCcw = d.frontFace == FrontFace::CCW ? 1u : 0u,
+                                      .split = d.primitiveMode == PrimitiveMode::Quads ? 1u : 2u,
+                                      .triangles = r.indexCount / 3,
+                                      .pointWidth = plan.constants[i].flags.w};
+                vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, LAMPA_PUSH_EDGES_OFFSET, sizeof e, &e);
+            }
             vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
         }
     }

@@ -25,7 +25,8 @@
  * glPolygonMode GL_POINT of strips and fans, sizes 1 to 4, lit, flat, culled, depth-tested.
  * `trace_fragment edges`: GL_POLYGON_OFFSET_LINE and _POINT pulling polygons drawn as lines and points in front
  * of a coplanar quad (GL_POLYGON_OFFSET_FILL, which does not act on them, beside), flat and tilted; two-sided
- * lighting of triangles drawn as lines and points, front and back faces in their own materials.
+ * lighting of triangles drawn as lines and points, front and back faces in their own materials; quads, a twisted
+ * quad strip and polygons drawn as lines and as points (their own edges only), lit two-sided, flat, culled.
  * `trace_fragment nodepth PPM [no-linear]`: a window without depth, stencil and alpha bits, both tests on,
  * blending with the destination-alpha factors (which read 1); frame 2 writes its own pixels to PPM;
  * `no-linear`: llvmpipe's linear rasterizer off. */
@@ -513,6 +514,74 @@ static void drawEdges(int frame) {
     }
     glPointSize(1);
     glLineWidth(1);
+    /* Quads, a quad strip and polygons as lines and points: only their own edges (Mesa's edge flags), the
+     * strip twisted so that some of its quads face away (two-sided: the back material), lit, smooth and flat,
+     * back faces culled. */
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 0; i <= 8; ++i) {
+        const float t = 0.45f * (float)i + 0.2f * (float)frame, x = 12.3f + 17.0f * (float)i;
+        glNormal3f(0.3f * sinf(t), 0.2f, cosf(t));
+        glVertex3f(x + 6.0f * sinf(t), 150.2f + 12.0f * cosf(t), 1);
+        glVertex3f(x - 6.0f * sinf(t), 190.4f - 12.0f * cosf(t), 1);
+    }
+    glEnd();
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glLineWidth(2);
+    glShadeModel(GL_FLAT);
+    glBegin(GL_QUADS);
+    for (int i = 0; i < 3; ++i) {
+        const float x = 170.4f + 30.0f * (float)i;
+        glNormal3f(0.3f * (float)i, 0.1f, 1); glVertex3f(x, 150.3f, 1);
+        glNormal3f(-0.2f, 0.4f, 1); glVertex3f(x + 24, 152.6f, 1);
+        glNormal3f(0.1f, -0.3f, 1); glVertex3f(x + 20, 178.1f, 1);
+        glNormal3f(0.5f, 0.2f, 1); glVertex3f(x + 2, 175.7f, 1);
+    }
+    glEnd();
+    glShadeModel(GL_SMOOTH);
+    glLineWidth(1);
+    glDisable(GL_LIGHTING);
+    glEnable(GL_CULL_FACE);
+    glBegin(GL_POLYGON);  /* counter-clockwise: drawn */
+    for (int i = 0; i < 7; ++i) {
+        const float a = 0.4f + 0.8975979f * (float)i;
+        glColor3f(0.5f + 0.5f * cosf(a), 0.6f, 0.5f + 0.5f * sinf(a));
+        glVertex3f(280.2f + 25.0f * cosf(a), 165.3f + 25.0f * sinf(a), 1);
+    }
+    glEnd();
+    glBegin(GL_POLYGON);  /* clockwise: culled */
+    for (int i = 0; i < 5; ++i) {
+        const float a = -1.2566371f * (float)i;
+        glVertex3f(280.2f + 12.0f * cosf(a), 165.3f + 12.0f * sinf(a), 1);
+    }
+    glEnd();
+    glDisable(GL_CULL_FACE);
+    /* As points: quads and a polygon, size 3, unlit and lit two-sided. */
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+    glPointSize(3);
+    glBegin(GL_QUADS);
+    for (int i = 0; i < 4; ++i) {
+        const float x = 12.2f + 26.0f * (float)i + (float)frame;
+        glColor3f(1, 0.3f * (float)i, 0.2f);
+        glVertex3f(x, 205.3f, 1); glVertex3f(x + 20, 205.6f, 1); glVertex3f(x + 20, 228.1f, 1); glVertex3f(x, 227.7f, 1);
+    }
+    glEnd();
+    glEnable(GL_LIGHTING);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glNormal3f(0.2f, 0.3f, 1.0f);
+    glBegin(GL_POLYGON);  /* clockwise: the back material */
+    for (int i = 0; i < 6; ++i) {
+        const float a = -1.0471976f * (float)i;
+        glVertex3f(160.3f + 20.0f * cosf(a), 215.4f + 20.0f * sinf(a), 1);
+    }
+    glEnd();
+    glBegin(GL_POLYGON);  /* counter-clockwise: the front one */
+    for (int i = 0; i < 6; ++i) {
+        const float a = 1.0471976f * (float)i;
+        glVertex3f(215.6f + 20.0f * cosf(a), 215.2f + 20.0f * sinf(a), 1);
+    }
+    glEnd();
+    glPointSize(1);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     glDisable(GL_LIGHTING);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);

@@ -97,6 +97,7 @@ std::string CallWriter::arrayPointer(const void* p, const char* what, GLsizei st
 }
 
 std::string primitiveArrayName(int primitive) { return "primitive" + std::to_string(primitive); }
+std::string drawIndicesName(int draw) { return "draw" + std::to_string(draw) + "_gl_indices"; }
 
 std::string textureLevelArrayName(int texture, int level) {
     return "texture" + std::to_string(texture) + "_level" + std::to_string(level);
@@ -367,6 +368,14 @@ void CallWriter::DrawElements(GLenum mode, GLsizei count, GLenum type, const voi
             const std::optional<PrimitiveMode> m = enumFromGl<PrimitiveMode>(mode);
             line("glDrawElements(" + (m ? std::string("GL_") + toString(*m) : enumName(mode)) + ", " + std::to_string(count) + ", " + enumName(type) +
                  ", " + primitiveArrayName(int(k)) + "_indices);");
+            return;
+        }
+    for (size_t k = 0; k < scene_.draws.size(); ++k)
+        if (!scene_.draws[k].glIndices.empty() && scene_.draws[k].glIndices.data() == indices) {
+            drawIndices_.insert(int(k));  // a node's quads or polygon (1.2 "primitiveMode")
+            const std::optional<PrimitiveMode> m = enumFromGl<PrimitiveMode>(mode);
+            line("glDrawElements(" + (m ? std::string("GL_") + toString(*m) : enumName(mode)) + ", " + std::to_string(count) + ", " +
+                 enumName(type) + ", " + drawIndicesName(int(k)) + ");");
             return;
         }
     throw std::logic_error("export-gl: glDrawElements of indices of no primitive");

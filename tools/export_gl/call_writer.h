@@ -28,6 +28,8 @@ struct CFunction {
 // The program's names of a primitive's arrays ("primitiveK", then _vertices, _indices) and of a texture level's
 // ("textureT_levelL"): the calls, the data and load_data name them alike.
 std::string primitiveArrayName(int primitive);
+// The array of a draw's GL primitive order (DrawItem::glIndices: quads or a polygon): "draw3_gl_indices".
+std::string drawIndicesName(int draw);
 std::string textureLevelArrayName(int texture, int level);
 
 class CallWriter {
@@ -119,6 +121,7 @@ public:
     const std::vector<CFunction>& functions() const { return functions_; }  // in order of first use
     const std::string& mainBody() const { return main_; }  // function calls and statements outside blocks
     const std::set<int>& primitivesUsed() const { return primitives_; }
+    const std::set<int>& drawIndicesUsed() const { return drawIndices_; }  // draws drawn by their glIndices
     const std::set<std::pair<int, int>>& textureLevelsUsed() const { return levels_; }  // (texture, level)
     // Named matrices the statements refer to: (name, comment, the 16 floats, column-major).
     struct NamedMatrix {
@@ -150,6 +153,7 @@ private:
     std::set<std::string> names_;
     std::string main_;
     std::set<int> primitives_;
+    std::set<int> drawIndices_;
     std::set<std::pair<int, int>> levels_;
     std::vector<NamedMatrix> matrices_;      // every matrix that may be named
     std::vector<NamedMatrix> matricesUsed_;  // those used, in order of first use

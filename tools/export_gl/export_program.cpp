@@ -187,6 +187,18 @@ void appendVertexData(std::string& s, const Scene& scene, int k) {
     s += "    ;\n\n";
 }
 
+// A draw's quads or polygon in GL's vertex order (DrawItem::glIndices), the indices its glDrawElements reads.
+void appendDrawIndexData(std::string& s, const Scene& scene, int d) {
+    const std::vector<uint32_t>& ix = scene.draws[size_t(d)].glIndices;
+    const std::string name = drawIndicesName(d);
+    s += "/* Draw " + std::to_string(d) + ": its primitive's vertices as GL_" + toString(scene.draws[size_t(d)].primitiveMode) +
+         " (load_data fills it). */\n";
+    s += "static GLuint " + name + "[" + std::to_string(ix.size()) + "];\n";
+    s += "static const char " + name + "_base64[] =\n";
+    appendBase64Literal(s, reinterpret_cast<const unsigned char*>(ix.data()), ix.size() * sizeof(uint32_t));
+    s += "    ;\n\n";
+}
+
 void appendTexelData(std::string& s, const Scene& scene, int t, int level) {
     const TexLevel& l = scene.textures[size_t(t)].levels[size_t(level)];
     const std::string name = textureLevelArrayName(t, level);
@@ -213,6 +225,10 @@ std::string loadDataFunction(const CallWriter& writer) {
         const std::string name = primitiveArrayName(k);
         s += "    decode_base64(" + name + "_vertices_base64, " + name + "_vertices, sizeof " + name + "_vertices);\n";
         s += "    decode_base64(" + name + "_indices_base64, " + name + "_indices, sizeof " + name + "_indices);\n";
+    }
+    for (int d : writer.drawIndicesUsed()) {
+        const std::string name = drawIndicesName(d);
+        s += "    decode_base64(" + name + "_base64, " + name + ", sizeof " + name + ");\n";
     }
     for (const auto& [t, l] : writer.textureLevelsUsed()) {
         const std::string name = textureLevelArrayName(t, l);
@@ -255,6 +271,11 @@ ProgramEstimate estimateProgram(const Scene& scene, const CallWriter& writer, co
         e.indices += p.indices.size();
         e.bytes += 2 * kHeaderBytes + base64TextBytes(p.vertices.size() * sizeof(Vertex)) +
                    base64TextBytes(p.indices.size() * sizeof(uint32_t));
+    }
+    for (int d : writer.drawIndicesUsed()) {
+        const size_t n = scene.draws[size_t(d)].glIndices.size();
+        e.indices += n;
+        e.bytes += kHeaderBytes + base64TextBytes(n * sizeof(uint32_t));
     }
     for (const auto& [t, l] : writer.textureLevelsUsed()) {
         const uint64_t n = scene.textures[size_t(t)].levels[size_t(l)].pixels.size();
@@ -325,6 +346,7 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
     s += "/* ---- Data: matrices, geometry, texels. ---- */\n\n";
     for (const auto& m : writer.matricesUsed()) s += matrixData(m);
     for (int k : writer.primitivesUsed()) appendVertexData(s, scene, k);
+    for (int d : writer.drawIndicesUsed()) appendDrawIndexData(s, scene, d);
     for (const auto& [t, l] : writer.textureLevelsUsed()) appendTexelData(s, scene, t, l);
     if (writer.textureNameCount() > 0)
         s += "static GLuint texture_names[" + std::to_string(writer.textureNameCount()) + "];\n\n";

@@ -502,7 +502,13 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
         setDrawState(gl, scene, r, draw, view, vulkan, fragment);
         textures.use(r.texture, r.texEnv);  // GL_TEXTURE_2D only for textured draws
         bindVertexArrays(gl, p);
-        gl.DrawElements(glMode(p.topology), GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
+        // LAMPA_fixed_function 1.2 node "primitiveMode": the quads or polygon the triangles split, drawn as
+        // such, so that GL itself leaves out the split's inner edges in GL_LINE and GL_POINT mode.
+        if (draw.primitiveMode == PrimitiveMode::Quads || draw.primitiveMode == PrimitiveMode::Polygon)
+            gl.DrawElements(draw.primitiveMode == PrimitiveMode::Quads ? GL_QUADS : GL_POLYGON,
+                            GLsizei(draw.glIndices.size()), GL_UNSIGNED_INT, draw.glIndices.data());
+        else
+            gl.DrawElements(glMode(p.topology), GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
         endBlock(gl);
     }
     beginBlock(gl, Block::Finish, -1, std::string());
