@@ -2,7 +2,7 @@
 set(LAMPA_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${LAMPA_SHADER_OUT})
 
-# Both stages (and the geometry stage of unfilled quads and polygons, for lines and for points) are built once per shader variant (engine/scene/state_key.h ShaderVariant): smooth and flat
+# Both stages are built once per shader variant (engine/scene/state_key.h ShaderVariant): smooth and flat
 # (LAMPA_FLAT: `flat` varyings, GL_FLAT shade model) times the variant bits 0..3 (LAMPA_VARIANT_TWO_SIDED,
 # LAMPA_VARIANT_TEXTURED, LAMPA_VARIANT_SEPARATE_SPECULAR, LAMPA_VARIANT_ALPHA_TEST, LAMPA_VARIANT_FOG, LAMPA_VARIANT_CLIP;
 # fixed_function.frag says why): 2 x 2 x 64 modules, listed in shader_variants.h for engine/vk/pipeline.cpp.
@@ -41,13 +41,8 @@ foreach(variant smooth flat)
     set(vdefs "${defs};-DLAMPA_VARIANT_TWO_SIDED=${two};-DLAMPA_VARIANT_TEXTURED=${tex};-DLAMPA_VARIANT_SEPARATE_SPECULAR=${sep};-DLAMPA_VARIANT_ALPHA_TEST=${alpha};-DLAMPA_VARIANT_FOG=${fog};-DLAMPA_VARIANT_CLIP=${clip}")
     lampa_glslang(fixed_function.vert ${prefix}_vert_${bits} "${vdefs}")
     lampa_glslang(fixed_function.frag ${prefix}_frag_${bits} "${vdefs}")
-    # The geometry stage of quads and polygons in glPolygonMode GL_LINE and GL_POINT (unfilled.geom).
-    lampa_glslang(unfilled.geom ${prefix}_lines_${bits} "${vdefs};-DLAMPA_UNFILLED_POINTS=0")
-    lampa_glslang(unfilled.geom ${prefix}_points_${bits} "${vdefs};-DLAMPA_UNFILLED_POINTS=1")
     string(APPEND variants_h "#include \"${prefix}_vert_${bits}.h\"\n#include \"${prefix}_frag_${bits}.h\"\n")
-    string(APPEND variants_h "#include \"${prefix}_lines_${bits}.h\"\n#include \"${prefix}_points_${bits}.h\"\n")
-    string(APPEND row "{{spirv_${prefix}_vert_${bits}, sizeof spirv_${prefix}_vert_${bits}}, {spirv_${prefix}_frag_${bits}, sizeof spirv_${prefix}_frag_${bits}}, ")
-    string(APPEND row "{spirv_${prefix}_lines_${bits}, sizeof spirv_${prefix}_lines_${bits}}, {spirv_${prefix}_points_${bits}, sizeof spirv_${prefix}_points_${bits}}}, ")
+    string(APPEND row "{{spirv_${prefix}_vert_${bits}, sizeof spirv_${prefix}_vert_${bits}}, {spirv_${prefix}_frag_${bits}, sizeof spirv_${prefix}_frag_${bits}}}, ")
   endforeach()
   string(APPEND variants_table "    {${row}},\n")
 endforeach()
@@ -56,7 +51,7 @@ lampa_glslang(clear.vert clear_vert "")
 lampa_glslang(clear.frag clear_frag "")
 
 string(APPEND variants_h "struct SpirvModule { const uint32_t* code; size_t bytes; };\n"
-       "struct ShaderModules { SpirvModule vertex, fragment, edgeLines, edgePoints; };\n"
+       "struct ShaderModules { SpirvModule vertex, fragment; };\n"
        "// [flat][twoSided | textured << 1 | separateSpecular << 2 | alphaTest << 3 | fog << 4 | clip << 5]\n"
        "static const ShaderModules kShaderVariants[2][64] = {\n${variants_table}};\n")
 file(GENERATE OUTPUT ${LAMPA_SHADER_OUT}/shader_variants.h CONTENT "${variants_h}")

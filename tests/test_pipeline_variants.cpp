@@ -1,10 +1,9 @@
 // Every compiled shader variant links (engine/vk/pipeline.cpp, shaders/CMakeLists.txt): each of the 2 x 64
-// module sets declares its own varyings, and only the validation layer, at pipeline creation, checks that
+// module pairs declares its own varyings, and only the validation layer, at pipeline creation, checks that
 // a vertex stage writes exactly what its fragment stage reads. The scenes reach only some variants; this
 // creates all of them, under validation, each with one of a lit, an unlit and the generic vertex key, blended
 // or not, and the specialisations the variant's bits bring in (fog modes, texture environments, texgen, clip
-// planes), so that every variant and each of those keys links; and each variant's geometry stage of quads and
-// polygons drawn as lines and as points.
+// planes), so that every variant and each of those keys links.
 #include <gtest/gtest.h>
 
 #include "test_vulkan.h"
@@ -62,18 +61,8 @@ TEST(PipelineVariants, EveryVariantLinksWithoutValidationMessages) {
             EXPECT_NE(p, VK_NULL_HANDLE);
             EXPECT_EQ(pipelines.get(key), p) << "an equal key gets the pipeline already made";
             ++created;
-            // The variant's geometry stage of quads and polygons drawn as lines or as points (unfilled.geom),
-            // between the same vertex and fragment stages: lines under one shade model, points under the other,
-            // so that each of the 64 interfaces links in both (half the pipelines, each ~25 ms).
-            if (ctx.geometryShader()) {
-                PipelineKey edges = key;
-                edges.polygonMode = ((bits + (flat ? 1u : 0u)) & 1u) != 0 ? PolygonMode::Point : PolygonMode::Line;
-                edges.unfilledEdges = true;
-                EXPECT_NE(pipelines.get(edges), VK_NULL_HANDLE);
-                ++created;
-            }
         }
-    EXPECT_EQ(created, 2 * 64 * 2);
+    EXPECT_EQ(created, 2 * 64);
     EXPECT_EQ(ctx.validationMessages(), 0);
 }
 

@@ -368,8 +368,9 @@ TEST(TracePrograms, PolygonModeLineAndPoint) { LAMPA_REQUIRE_RETRACE(); expectEx
 // material: 0 pixels (lavapipe's depth bias acts on polygons in every mode through llvmpipe's draw-module
 // offset stage, and its unfilled stage passes each triangle's facing on to the lines and points). Measured on
 // frame 1 with the scene edited: without the line and point switches 551 pixels off, one-sided 376. Quads, a
-// twisted quad strip and polygons as lines and points, lit two-sided, flat, back faces culled (1.2 node
-// "primitiveMode", shaders/unfilled.geom): 0 pixels; without "primitiveMode" (every triangle edge) 616 off.
+// twisted quad strip and polygons as lines and points, lit two-sided, 2 wide, back faces culled (1.2 node
+// "primitiveMode", scene/polygon_split.h unfilledIndices): 0 pixels; without "primitiveMode" (every triangle
+// edge) 625 off, one-sided 1,095.
 TEST(TracePrograms, PolygonOffsetAndTwoSidedEdges) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "edges"); }
 
 // A binary PPM as trace_glx_dump writes it (P6, 320x240, 255), as an opaque Image; empty when unreadable.

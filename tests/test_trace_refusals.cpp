@@ -554,6 +554,36 @@ TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
     lines.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
     expectRefused(lines, "call " + std::to_string(end) +
                              " glEnd: glPolygonMode GL_FILL for front faces and GL_LINE for back faces: not supported");
+    // Quads drawn as lines: under GL_FLAT, with GL_LINE_STIPPLE, GL_POLYGON_OFFSET_LINE or a vertex outside the
+    // view volume refused (lampa's lines are not GL's there); a plain one imports.
+    const struct {
+        const char* on;  // the call before glBegin
+        uint64_t arg;
+        double x;  // the quad's right edge (identity matrices: 1.5 is past the window's)
+        const char* refusal;
+    } quads[] = {{"glShadeModel", 0x1D00, 0.5, "under glShadeModel(GL_FLAT)"},
+                 {"glEnable", 0x0B24, 0.5, "with GL_LINE_STIPPLE"},
+                 {"glEnable", 0x2A02, 0.5, "with GL_POLYGON_OFFSET_LINE"},
+                 {"glShadeModel", 0x1D01, 1.5, "that clipping cuts"},
+                 {"glShadeModel", 0x1D01, 0.5, nullptr}};
+    for (const auto& q : quads) {
+        SyntheticTrace quad;
+        quad.start().call("glPolygonMode", {kFrontAndBack, kLine}).call(q.on, {q.arg});
+        const uint64_t quadEnd = quad.next() + 5;
+        quad.call("glBegin", {0x0007ull}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {q.x, 0.0});
+        quad.call("glVertex2f", {q.x, 0.5}).call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+        if (q.refusal) {
+            expectRefused(quad, "call " + std::to_string(quadEnd) + " glEnd: drawing with glPolygonMode GL_LINE of quads or polygons " +
+                                    q.refusal);
+            continue;
+        }
+        const std::string qt = quad.write(dir_ / "quad.trace"), qo = (dir_ / "quad.gltf").string();
+        const auto qr = runLampa("import-trace '" + qt + "' -o '" + qo + "' --frame 0");
+        ASSERT_EQ(qr.status, 0) << qr.output;
+        std::ifstream in(qo);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_NE(text.find("\"primitiveMode\": \"QUADS\""), std::string::npos) << text.substr(0, 2000);
+    }
     // A stippled line that leaves the view volume (identity matrices: x = 1.5 is past the right edge) is
     // refused at its draw; inside it, it imports.
     for (const double x : {0.5, 1.5}) {

@@ -725,7 +725,7 @@ PolygonMode GlMachine::shownPolygonMode() const {
 // must agree (lampa's, as Vulkan's, is one mode for both). GL_LINE is the triangles' edges as lines, GL_POINT
 // their vertices as points (the line or point state and llvmpipe's draw module, its unfilled stage, on both
 // sides); quads and polygons show only their own edges (the node's 1.2 "primitiveMode": Mesa's edge flags,
-// drawn by shaders/unfilled.geom). What it cannot carry yet is refused.
+// listed by scene/polygon_split.h unfilledIndices). What it cannot carry yet is refused.
 PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const {
     const std::array<PolygonMode, 2>& m = state_.polygon.mode;
     const bool cull = state_.polygon.cullEnabled;
@@ -736,11 +736,18 @@ PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode m
     if (shown == PolygonMode::Fill) return shown;
     const std::string what = std::string("drawing with glPolygonMode GL_") + toString(shown);
     if (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon) {
-        // lampa's geometry stage draws each triangle's edges as lines of their own, restarting the stipple
-        // pattern where GL's continues around the quad or polygon (draw_decompose_tmp.h resets it at the first
-        // triangle only).
+        // lampa draws the edges as a list of lines, restarting the stipple pattern where GL's continues around
+        // the quad or polygon (draw_decompose_tmp.h resets it at the first triangle only).
         if (shown == PolygonMode::Line && state_.line.stipple)
             fail(call, what + " of quads or polygons with GL_LINE_STIPPLE: not supported");
+        // GL_FLAT: GL gives every edge and point of a triangle its provoking vertex's colours (draw_pipe_flatshade.c
+        // before the unfilled stage); lampa's lines and points take their own vertices' (measured: trace_fragment
+        // edges with its lit quads flat, 444 pixels off).
+        if (state_.lighting.shadeModel == ShadeModel::Flat)
+            fail(call, what + " of quads or polygons under glShadeModel(GL_FLAT): not supported");
+        // The offset is the triangle's (its depth slope), which lampa's lines and points do not have.
+        if (state_.polygon.offset.enabledFor(shown))
+            fail(call, what + " of quads or polygons with GL_POLYGON_OFFSET_" + toString(shown) + ": not supported");
         // GL clips the polygon, then draws its edges (and draws the edges clipping makes against a user clip
         // plane, draw_pipe_clip.c); lampa's lines and points are clipped as such: only unclipped ones agree.
         std::vector<glm::vec3> positions(vertices_.size());

@@ -53,7 +53,7 @@ struct PlannedDraw {
     // glViewport (window pixels from the lower left): the draw's dynamic viewport; unset: the whole target.
     std::optional<glm::ivec4> viewport;
     // The GL primitive a LINE or POINT mode draw's triangles split (DrawItem::primitiveMode): QUADS or POLYGON
-    // draw only the primitive's edges (the geometry stage); TRIANGLES otherwise and for filled draws.
+    // draw only the primitive's edges (renderer.cpp, unfilledIndices); TRIANGLES otherwise and for filled draws.
     PrimitiveMode primitiveMode = PrimitiveMode::Triangles;
 };
 

@@ -217,9 +217,6 @@ void Context::createDevice(const ContextCreateInfo& ci) {
         logicOp_ = supported.logicOp;
         core.fillModeNonSolid = supported.fillModeNonSolid;  // glPolygonMode GL_LINE
         fillModeNonSolid_ = supported.fillModeNonSolid;
-        // glPolygonMode GL_LINE / GL_POINT of quads and polygons (pipeline.cpp, shaders/unfilled.geom).
-        geometryShader_ = supported.geometryShader && supported.shaderTessellationAndGeometryPointSize;
-        core.geometryShader = core.shaderTessellationAndGeometryPointSize = geometryShader_ ? VK_TRUE : VK_FALSE;
         core.shaderClipDistance = supported.shaderClipDistance;  // user clip planes (fixed_function.vert)
         core.samplerAnisotropy = supported.samplerAnisotropy;    // GL_TEXTURE_MAX_ANISOTROPY_EXT (textures.cpp)
         // llvmpipe's fused multiply-adds (shaders/mesa_fma.glsl: in double), which every fragment stage holds.

@@ -51,8 +51,6 @@ public:
     bool smoothLines() const { return smoothLines_; }  // its smooth mode, stippled too (GL_LINE_SMOOTH)
     bool logicOp() const { return logicOp_; }  // the logicOp feature (GL_COLOR_LOGIC_OP)
     bool fillModeNonSolid() const { return fillModeNonSolid_; }  // glPolygonMode GL_LINE
-    // The geometry stage, with gl_PointSize (shaders/unfilled.geom: quads and polygons drawn as lines or points).
-    bool geometryShader() const { return geometryShader_; }
 
     // Finds a memory type with `required` properties among `typeBits`. Throws DeviceError.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -94,7 +92,6 @@ private:
     bool smoothLines_ = false;
     bool logicOp_ = false;
     bool fillModeNonSolid_ = false;
-    bool geometryShader_ = false;
     std::atomic<int> messages_{0};
     bool validating_ = false;
     StartupTimes startup_;

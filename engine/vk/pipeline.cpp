@@ -155,10 +155,9 @@ FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     textureSetLayout_ = layoutOf(dev, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT,
                                   "vkCreateDescriptorSetLayout (texture)");
     const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
-    // Push constants, one range for every stage (gpu_state.h LAMPA_PUSH_*): the draw's viewport transform
-    // (fixed_function.vert Raster, unfilled.geom), the masked clear's colour (clear.frag) and an unfilled quad
-    // or polygon draw's edges (unfilled.geom).
-    const VkPushConstantRange range{.stageFlags = kPushStages, .offset = 0, .size = LAMPA_PUSH_SIZE};
+    // Push constants, one range for both stages (pipeline.h kPushStages): the draw's viewport transform and
+    // back-colour vertices (fixed_function.vert Raster) and the masked clear's colour (clear.frag).
+    const VkPushConstantRange range{.stageFlags = kPushStages, .offset = 0, .size = kPushSize};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                    .setLayoutCount = 2,
                                    .pSetLayouts = sets,
@@ -187,13 +186,6 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     const ShaderModules& sm = kShaderVariants[key.shader.flat ? 1 : 0][bits];
     UniqueShaderModule vert = makeModule(dev, sm.vertex.code, sm.vertex.bytes);
     UniqueShaderModule frag = makeModule(dev, sm.fragment.code, sm.fragment.bytes);
-    // Quads and polygons drawn as lines or points: the geometry stage of the variant draws their edges (or
-    // the edges' first vertices) from filled triangles (shaders/unfilled.geom).
-    const bool edges = key.unfilledEdges && key.polygonMode != PolygonMode::Fill;
-    if (edges && !ctx_.geometryShader())
-        throw DeviceError("the Vulkan device has no geometryShader (glPolygonMode GL_LINE / GL_POINT of quads and polygons)");
-    const SpirvModule& gm = key.polygonMode == PolygonMode::Point ? sm.edgePoints : sm.edgeLines;
-    UniqueShaderModule geom = edges ? makeModule(dev, gm.code, gm.bytes) : UniqueShaderModule{};
     // Specialisation constants, 4 bytes each, ids 4..17: id 4 (VkBool32), fragment stage: the alpha test
     // compares in 8 bits, as llvmpipe does for an RGBA8 colour buffer (fixed_function.frag); ids 5..15 (int),
     // vertex stage: the draw's vertex key; id 16 (VkBool32): the generic pipeline (VertexKey::generic); id 17
@@ -210,7 +202,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
     spec[4 + kMaxLights] = key.vertex.generic ? VK_TRUE : VK_FALSE;
     spec[5 + kMaxLights] = uint32_t(key.alphaFunc);  // CompareFunc is in GL's order, Never .. Always
-    const bool polygonPoints = key.polygonMode == PolygonMode::Point && ctx_.fillModeNonSolid() && !edges;
+    const bool polygonPoints = key.polygonMode == PolygonMode::Point && ctx_.fillModeNonSolid();
     spec[6 + kMaxLights] = key.topology == Topology::Points || polygonPoints ? VK_TRUE : VK_FALSE;
     spec[7 + kMaxLights] = key.fog ? 1u + uint32_t(*key.fog) : 0u;  // FogMode: Linear, Exp, Exp2
     spec[8 + kMaxLights] = uint32_t(key.texEnv);
@@ -219,13 +211,11 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
-    VkPipelineShaderStageCreateInfo stages[3] = {
+    VkPipelineShaderStageCreateInfo stages[2] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT,
          .module = vert, .pName = "main", .pSpecializationInfo = &si},
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-         .module = frag, .pName = "main", .pSpecializationInfo = &si},
-        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_GEOMETRY_BIT,
-         .module = geom, .pName = "main"}};
+         .module = frag, .pName = "main", .pSpecializationInfo = &si}};
     VkVertexInputBindingDescription vb{.binding = 0, .stride = sizeof(Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
     VkVertexInputAttributeDescription attrs[4] = {
         {.location = 0, .binding = 0, .format = VK_FORMAT_R32G32B32_SFLOAT, .offset = offsetof(Vertex, position)},
@@ -258,9 +248,8 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // A triangle draw in glPolygonMode GL_LINE is lines too (lavapipe hands llvmpipe the polygon mode, and its
     // draw module makes each triangle's edges lines, as for GL); in GL_POINT, its vertices points (the vertex
     // stage places each vertex as GL's point: fixed_function.vert glPoint).
-    const bool polygonLines = key.polygonMode == PolygonMode::Line && ctx_.fillModeNonSolid() && !edges;
-    const bool lines = key.topology == Topology::Lines || key.topology == Topology::LineStrip || polygonLines ||
-                       (edges && key.polygonMode == PolygonMode::Line);
+    const bool polygonLines = key.polygonMode == PolygonMode::Line && ctx_.fillModeNonSolid();
+    const bool lines = key.topology == Topology::Lines || key.topology == Topology::LineStrip || polygonLines;
     VkPipelineRasterizationLineStateCreateInfoEXT lineState{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT,
         .pNext = ctx_.provokingVertexLast() ? &provoking : nullptr,
@@ -323,7 +312,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // Dynamic state (kDynamicStates), the depth bias among it: GL_POLYGON_OFFSET_FILL and glPolygonOffset per
     // draw (renderer.cpp; Vulkan 1.3 core).
     const VkPipeline p = createPipeline(dev,
-                                        {.stageCount = edges ? 3u : 2u,
+                                        {.stageCount = 2,
                                          .pStages = stages,
                                          .pVertexInputState = &vi,
                                          .pInputAssemblyState = &ia,

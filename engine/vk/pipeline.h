@@ -4,7 +4,6 @@
 #include <array>
 #include <optional>
 
-#include "gpu_state.h"  // shaders/shared: the push-constant layout
 #include "scene/state_key.h"
 #include "vk/context.h"
 #include "vk/unique.h"
@@ -29,9 +28,6 @@ struct PipelineKey {
     StencilState stencil;  // GL_STENCIL_TEST and its functions (scene/draw_rules.h: 8-bit ref and masks)
     LogicOpState logicOp;  // GL_COLOR_LOGIC_OP, glLogicOp
     PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode
-    // GL_LINE / GL_POINT of quads or a polygon (PlannedDraw::primitiveMode): the geometry stage draws their
-    // edges (shaders/unfilled.geom) instead of Vulkan's polygon mode, which draws every triangle's.
-    bool unfilledEdges = false;
     std::optional<FogMode> fog;  // GL_FOG's mode (specialisation constant 19); unset: no fog
     TexEnvMode texEnv = TexEnvMode::Modulate;  // glTexEnv (constant 20) of a texture with these components (21)
     uint8_t texFormat = 3;
@@ -66,11 +62,15 @@ struct ClearKey {
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     bool operator==(const ClearKey&) const = default;
 };
-// The push constants' one range, every stage (shaders/shared/gpu_state.h LAMPA_PUSH_*): the clear pipeline's
-// colour at kClearColorOffset (shaders/clear.frag), the edges of an unfilled quad or polygon draw after it.
-inline constexpr uint32_t kClearColorOffset = LAMPA_PUSH_CLEAR_OFFSET;
-inline constexpr VkShaderStageFlags kPushStages =
-    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+// The push constants, one range for both stages: the draw's viewport transform at 0 (fixed_function.vert
+// Raster), the clear pipeline's colour at kClearColorOffset (shaders/clear.frag), and at kBackFromOffset the
+// first vertex the vertex stage gives the back colours (fixed_function.vert backFrom: the copies of a quads or
+// polygon draw in GL_LINE / GL_POINT mode; kNoBackFrom otherwise).
+inline constexpr uint32_t kClearColorOffset = 16;
+inline constexpr uint32_t kBackFromOffset = 32;
+inline constexpr uint32_t kPushSize = 36;
+inline constexpr int32_t kNoBackFrom = 0x7FFFFFFF;
+inline constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
 // Distinct specialised vertex keys one FixedFunctionPipeline compiles at most; draws with further keys use
 // the generic pipeline (VertexKey::generic). Each key is a pipeline (~2 MiB of lavapipe's and LLVM's memory,

@@ -5,6 +5,8 @@
 #include <cstring>
 
 #include "scene/frame_timing.h"
+#include "scene/lighting_breakdown.h"
+#include "scene/polygon_split.h"
 #include "vk/barrier.h"
 #include "vk/buffer.h"
 #include "vk/check.h"
@@ -46,7 +48,12 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d) {
     k.stencil = d.stencil;
     k.logicOp = d.logicOp;
     k.polygonMode = d.polygonMode;
-    k.unfilledEdges = d.polygonMode != PolygonMode::Fill && d.primitiveMode != PrimitiveMode::Triangles;
+    // Quads or a polygon in GL_LINE / GL_POINT mode: their edges or vertices as lines or points (record draws
+    // the indices scene/polygon_split.h unfilledIndices lists).
+    if (d.polygonMode != PolygonMode::Fill && d.primitiveMode != PrimitiveMode::Triangles) {
+        k.topology = d.polygonMode == PolygonMode::Line ? Topology::Lines : Topology::Points;
+        k.polygonMode = PolygonMode::Fill;
+    }
     k.fog = d.fog;
     k.texEnv = d.texEnv;
     k.texFormat = d.texFormat;
@@ -90,12 +97,26 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline& pipelines, const S
 Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scene& scene)
     : ctx_(ctx), ownPipeline_(shared ? nullptr : std::make_unique<FixedFunctionPipeline>(ctx)),
       pipeline_(shared ? *shared : *ownPipeline_), textures_(ctx, scene.textures, pipeline_.textureSetLayout()) {
-    // Geometry: all primitives in one vertex and one index buffer, uploaded once.
+    // Geometry: all primitives in one vertex and one index buffer, uploaded once; after them a copy of the
+    // vertices of each primitive a draw shows as quads or a polygon in GL_LINE / GL_POINT mode (the vertex stage
+    // gives a copy the back colours: fixed_function.vert backFrom).
     size_t vcount = 0, icount = 0;
     for (const Primitive& p : scene.primitives) {
         vcount += p.vertices.size();
         icount += p.indices.size();
     }
+    unfilled_.assign(scene.primitives.size(), -1);
+    for (const DrawItem& d : scene.draws) {
+        if (d.primitiveMode == PrimitiveMode::Triangles || d.primitive < 0 || size_t(d.primitive) >= scene.primitives.size())
+            continue;
+        const Primitive& p = scene.primitives[size_t(d.primitive)];
+        edgeCapacity_ += p.indices.size() * 2;  // at most three edges (six indices) per triangle
+        if (unfilled_[size_t(d.primitive)] >= 0) continue;
+        unfilled_[size_t(d.primitive)] = int(unfilledSources_.size());
+        unfilledSources_.push_back({p.vertices, p.indices, uint32_t(vcount)});
+        vcount += p.vertices.size();
+    }
+    if (edgeCapacity_ > 0) edges_ = createBuffer(ctx, edgeCapacity_ * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     vertices_ = createBuffer(ctx, std::max<size_t>(vcount, 1) * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     indices_ = createBuffer(ctx, std::max<size_t>(icount, 1) * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     auto* vdst = static_cast<Vertex*>(vertices_.mapped);
@@ -108,6 +129,7 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scen
         vo += p.vertices.size();
         io += p.indices.size();
     }
+    for (const UnfilledSource& u : unfilledSources_) std::copy(u.vertices.begin(), u.vertices.end(), vdst + u.backBase);
 
     // One GpuDraw per draw item, at the device's dynamic-offset alignment, in one buffer seen twice: a uniform
     // block (its values decide no branch) and, for the generic pipeline's key, a storage buffer
@@ -220,6 +242,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         vkCmdSetViewport(cmd, 0, 1, &vp);
         std::array<float, 4> raster = viewportTransform(vp);  // fixed_function.vert Raster
         vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, 0, sizeof raster, raster.data());
+        vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, kBackFromOffset, sizeof kNoBackFrom, &kNoBackFrom);
+        size_t edgesUsed = 0;
+        std::vector<uint32_t> edgeIndices;
+        std::vector<glm::vec4> clip;
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         VkDeviceSize zero = 0;
         VkBuffer vb = vertices_.buffer;
@@ -334,19 +360,35 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             // GL_MODULATE with the material's base colour texture; untextured draws get the 1x1 white one.
             const VkDescriptorSet tex = textures_.set(d.texture);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 1, 1, &tex, 0, nullptr);
-            if (key.unfilledEdges) {
-                // Quads or a polygon drawn as lines or points: which triangles are culled and how their edges
-                // are flagged (shaders/unfilled.geom; the draw's dynamic cull mode and front face do not reach
-                // the lines and points the geometry stage makes).
-                const gpu::GpuEdges e{.cull = (d.cull == CullMode::Front || d.cull == CullMode::FrontAndBack ? 1u : 0u) |
-                                              (d.cull == CullMode::Back || d.cull == CullMode::FrontAndBack ? 2u : 0u),
-                                      .frontCcw = d.frontFace == FrontFace::CCW ? 1u : 0u,
-                                      .split = d.primitiveMode == PrimitiveMode::Quads ? 1u : 2u,
-                                      .triangles = r.indexCount / 3,
-                                      .pointWidth = plan.constants[i].flags.w};
-                vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, LAMPA_PUSH_EDGES_OFFSET, sizeof e, &e);
+            const int source = d.primitiveMode != PrimitiveMode::Triangles && d.polygonMode != PolygonMode::Fill
+                                   ? unfilled_.at(size_t(d.primitive)) : -1;
+            if (source < 0) {
+                vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
+                continue;
             }
-            vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
+            // Quads or a polygon in GL_LINE / GL_POINT mode: this frame's edges or vertices from the clip
+            // positions the vertex stage computes (scene/lighting_breakdown.h clipPosition), indexed from the
+            // vertex buffer's start, a back face's into the copy whose vertices get the back colours.
+            const UnfilledSource& u = unfilledSources_[size_t(source)];
+            clip.resize(u.vertices.size());
+            for (size_t v = 0; v < u.vertices.size(); ++v) clip[v] = clipPosition(plan.constants[i], u.vertices[v]);
+            edgeIndices.clear();
+            unfilledIndices(edgeIndices, clip, u.triangles, d.primitiveMode, d.polygonMode == PolygonMode::Line,
+                            WindowMapping{raster[0], raster[1], raster[2], raster[3]},
+                            d.cull == CullMode::Front || d.cull == CullMode::FrontAndBack,
+                            d.cull == CullMode::Back || d.cull == CullMode::FrontAndBack, d.frontFace == FrontFace::CCW,
+                            uint32_t(r.vertexOffset), u.backBase);
+            if (edgeIndices.empty()) continue;
+            if (edgesUsed + edgeIndices.size() > edgeCapacity_)
+                throw DeviceError("internal: more edge indices than the renderer reserved");
+            std::copy(edgeIndices.begin(), edgeIndices.end(), static_cast<uint32_t*>(edges_.mapped) + edgesUsed);
+            const int32_t backFrom = int32_t(u.backBase);
+            vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, kBackFromOffset, sizeof backFrom, &backFrom);
+            vkCmdBindIndexBuffer(cmd, edges_.buffer, 0, VK_INDEX_TYPE_UINT32);
+            vkCmdDrawIndexed(cmd, uint32_t(edgeIndices.size()), 1, uint32_t(edgesUsed), 0, 0);
+            vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+            vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, kBackFromOffset, sizeof kNoBackFrom, &kNoBackFrom);
+            edgesUsed += edgeIndices.size();
         }
     }
     vkCmdEndRendering(cmd);

@@ -54,6 +54,14 @@ private:
         uint32_t firstIndex = 0, indexCount = 0;
         int32_t vertexOffset = 0;
     };
+    // A primitive some draw shows as quads or a polygon in GL_LINE / GL_POINT mode (DrawItem::primitiveMode):
+    // its positions and triangles for the edges of each frame (scene/polygon_split.h unfilledIndices), and
+    // where a copy of its vertices starts in the vertex buffer (a back face's vertices: the back colours).
+    struct UnfilledSource {
+        std::vector<Vertex> vertices;
+        std::vector<uint32_t> triangles;
+        uint32_t backBase = 0;
+    };
     Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scene& scene);
     const Context& ctx_;
     std::unique_ptr<FixedFunctionPipeline> ownPipeline_;  // null when shared
@@ -61,6 +69,10 @@ private:
     TextureSet textures_;
     Buffer vertices_, indices_, drawData_;  // drawData_: one GpuDraw per draw (uniform buffer)
     std::vector<PrimitiveRange> ranges_;
+    std::vector<int> unfilled_;             // per primitive: its unfilledSources_ index, -1 none
+    std::vector<UnfilledSource> unfilledSources_;
+    Buffer edges_;                          // the frame's edge indices of such draws (host-visible, rewritten each record)
+    size_t edgeCapacity_ = 0;               // indices edges_ holds
     size_t drawCapacity_ = 0;  // GpuDraw blocks drawData_ holds (one per scene draw)
     VkDeviceSize drawStride_ = 0;
     double lastRecordUs_ = 0, lastPipelineUs_ = 0;

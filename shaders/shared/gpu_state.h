@@ -46,7 +46,6 @@
 #define LAMPA_LIGHT_ATTENUATED 8    // attenuation != (1,0,0)
 
 #ifdef __cplusplus
-#include <cstdint>
 #include <glm/glm.hpp>
 namespace lampa::gpu {
 using vec4 = glm::vec4;
@@ -94,22 +93,7 @@ LAMPA_STRUCT(GpuDraw) {
     vec4 smoothPoint;          // GL_POINT_SMOOTH: x the radius r, y draw_pipe_aapoint.c's k = (1 - 1/r)^2
 };
 
-// The push constants, one range for every stage (engine/vk/pipeline.cpp): bytes 0-15 the draw's viewport
-// transform (fixed_function.vert Raster: scale, translate), 16-31 the masked clear's colour (clear.frag),
-// from LAMPA_PUSH_EDGES_OFFSET a GpuEdges (unfilled.geom, quads and polygons drawn as lines or points).
-#define LAMPA_PUSH_CLEAR_OFFSET 16
-#define LAMPA_PUSH_EDGES_OFFSET 32
-#define LAMPA_PUSH_SIZE 52
 #ifdef __cplusplus
-// unfilled.geom's Raster members from LAMPA_PUSH_EDGES_OFFSET, in order.
-struct GpuEdges {
-    uint32_t cull = 0;        // bit 0: front faces culled, bit 1: back faces
-    uint32_t frontCcw = 1;    // glFrontFace(GL_CCW), flipped for a mirrored node
-    uint32_t split = 0;       // 1: quads, 2: one polygon (scene/polygon_split.h)
-    uint32_t triangles = 0;   // the draw's triangles (a polygon's last one has its closing edge)
-    int32_t pointWidth = 1;   // GL_POINT mode: GpuDraw.flags.w
-};
-static_assert(sizeof(GpuEdges) == LAMPA_PUSH_SIZE - LAMPA_PUSH_EDGES_OFFSET);
 static_assert(sizeof(GpuLight) == 8 * 16);
 static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 2 * 16 + 16 + 6 * 16 + 16);
 }  // namespace lampa::gpu

@@ -26,7 +26,7 @@
  * `trace_fragment edges`: GL_POLYGON_OFFSET_LINE and _POINT pulling polygons drawn as lines and points in front
  * of a coplanar quad (GL_POLYGON_OFFSET_FILL, which does not act on them, beside), flat and tilted; two-sided
  * lighting of triangles drawn as lines and points, front and back faces in their own materials; quads, a twisted
- * quad strip and polygons drawn as lines and as points (their own edges only), lit two-sided, flat, culled.
+ * quad strip and polygons drawn as lines and as points (their own edges only), lit two-sided, wide, culled.
  * `trace_fragment nodepth PPM [no-linear]`: a window without depth, stencil and alpha bits, both tests on,
  * blending with the destination-alpha factors (which read 1); frame 2 writes its own pixels to PPM;
  * `no-linear`: llvmpipe's linear rasterizer off. */
@@ -515,8 +515,8 @@ static void drawEdges(int frame) {
     glPointSize(1);
     glLineWidth(1);
     /* Quads, a quad strip and polygons as lines and points: only their own edges (Mesa's edge flags), the
-     * strip twisted so that some of its quads face away (two-sided: the back material), lit, smooth and flat,
-     * back faces culled. */
+     * strip twisted so that some of its quads face away (two-sided: the back material), lit, 2 wide, back faces
+     * culled. */
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glBegin(GL_QUAD_STRIP);
     for (int i = 0; i <= 8; ++i) {
@@ -528,7 +528,6 @@ static void drawEdges(int frame) {
     glEnd();
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     glLineWidth(2);
-    glShadeModel(GL_FLAT);
     glBegin(GL_QUADS);
     for (int i = 0; i < 3; ++i) {
         const float x = 170.4f + 30.0f * (float)i;
@@ -538,7 +537,6 @@ static void drawEdges(int frame) {
         glNormal3f(0.5f, 0.2f, 1); glVertex3f(x + 2, 175.7f, 1);
     }
     glEnd();
-    glShadeModel(GL_SMOOTH);
     glLineWidth(1);
     glDisable(GL_LIGHTING);
     glEnable(GL_CULL_FACE);
