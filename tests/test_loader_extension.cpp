@@ -403,6 +403,24 @@ TEST(LoaderExtension, PolygonOffsetIsParsedAndActsOnTriangles) {
     EXPECT_EQ(resolveDraw(lineFill, lineFill.draws[0]).polygonOffset, PolygonOffsetState{});
 }
 
+// 1.2 "polygonMode" per face: {"front", "back"} (FILL where left out); culling leaves one face's mode.
+TEST(LoaderExtension, PolygonModePerFace) {
+    TempDir dir;
+    const Scene both = loadScene(nodeBlockScene({{"polygonMode", {{"back", "LINE"}}}, {"cullFace", "NONE"}}).writeGltf(dir, "faces"));
+    const ResolvedDraw r = resolveDraw(both, both.draws[0]);
+    EXPECT_EQ(r.polygonMode, PolygonMode::Fill);
+    EXPECT_EQ(r.backPolygonMode, PolygonMode::Line);
+    EXPECT_TRUE(r.mixedPolygonModes());
+    const Scene culled = loadScene(nodeBlockScene({{"polygonMode", {{"front", "POINT"}, {"back", "LINE"}}}, {"cullFace", "BACK"}})
+                                       .writeGltf(dir, "culled"));
+    const ResolvedDraw c = resolveDraw(culled, culled.draws[0]);
+    EXPECT_EQ(c.polygonMode, PolygonMode::Point);
+    EXPECT_EQ(c.backPolygonMode, PolygonMode::Point);
+    const std::string w = meshNodePath(nodeBlockScene(nullptr));
+    expectRefused(nodeBlockScene({{"polygonMode", {{"side", "LINE"}}}}).writeGltf(dir, "bad_face"), w + ".polygonMode.side: unknown property");
+    expectRefused(nodeBlockScene({{"polygonMode", {{"back", "LINES"}}}}).writeGltf(dir, "bad_mode"), w + ".polygonMode.back");
+}
+
 // 1.2 node "primitiveMode": the node's triangles as Mesa's split of quads ((a, b, d), (b, c, d)) or of one polygon
 // ((v[i+1], v[i+2], v0)), kept with the GL primitive's vertex order for the reference; anything else refused by name.
 TEST(LoaderExtension, PrimitiveModeIsTheSplitOfQuadsOrAPolygon) {

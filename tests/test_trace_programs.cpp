@@ -373,6 +373,12 @@ TEST(TracePrograms, PolygonModeLineAndPoint) { LAMPA_REQUIRE_RETRACE(); expectEx
 // edge) 625 off, one-sided 1,095.
 TEST(TracePrograms, PolygonOffsetAndTwoSidedEdges) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "edges"); }
 
+// Front and back faces in different polygon modes without culling (1.2 "polygonMode" {"front", "back"}):
+// twisted triangle and quad strips FILL / LINE (1 and 2 wide), LINE / POINT lit two-sided, POINT / FILL:
+// 0 pixels (each run of consecutive faces of one mode drawn in its mode, in GL's order); every face in the
+// front mode instead, 12,930 pixels off.
+TEST(TracePrograms, PolygonModesPerFace) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "faces"); }
+
 // A binary PPM as trace_glx_dump writes it (P6, 320x240, 255), as an opaque Image; empty when unreadable.
 Image readTracePpm(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);

@@ -546,14 +546,28 @@ TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
     ASSERT_EQ(r.status, 0) << r.output;
     fs::remove(out);
     fs::remove(dir_ / "t.bin");
-    SyntheticTrace lines;  // GL_LINE set and set back before a draw: fine; a draw while it is GL_LINE: refused
-    lines.start().call("glPolygonMode", {kFrontAndBack, kLine}).call("glPolygonMode", {kFrontAndBack, kFill});
-    lines.call("glPolygonMode", {0x0405ull, kLine});  // GL_BACK
-    const uint64_t end = lines.next() + 4;
-    lines.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
-    lines.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
-    expectRefused(lines, "call " + std::to_string(end) +
-                             " glEnd: glPolygonMode GL_FILL for front faces and GL_LINE for back faces: not supported");
+    // Faces in two modes import (1.2 "polygonMode" {"front", "back"}); under a polygon offset they are refused
+    // (Mesa decides the offset of the whole batch from its first triangle's mode).
+    for (const bool offset : {false, true}) {
+        SyntheticTrace lines;
+        lines.start().call("glPolygonMode", {kFrontAndBack, kLine}).call("glPolygonMode", {kFrontAndBack, kFill});
+        lines.call("glPolygonMode", {0x0405ull, kLine});  // GL_BACK
+        if (offset) lines.call("glEnable", {0x8037ull});  // GL_POLYGON_OFFSET_FILL
+        const uint64_t end = lines.next() + 4;
+        lines.call("glBegin", {kTriangles}).call("glVertex2f", {0.0, 0.0}).call("glVertex2f", {0.5, 0.0});
+        lines.call("glVertex2f", {0.0, 0.5}).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+        if (offset) {
+            expectRefused(lines, "call " + std::to_string(end) +
+                                     " glEnd: glPolygonMode GL_FILL for front faces and GL_LINE for back faces under a polygon offset: not supported");
+            continue;
+        }
+        const std::string lt = lines.write(dir_ / "faces.trace"), lo = (dir_ / "faces.gltf").string();
+        const auto lr = runLampa("import-trace '" + lt + "' -o '" + lo + "' --frame 0");
+        ASSERT_EQ(lr.status, 0) << lr.output;
+        std::ifstream in(lo);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_NE(text.find("\"back\": \"LINE\""), std::string::npos) << text.substr(0, 3000);
+    }
     // Quads drawn as lines: under GL_FLAT, with GL_LINE_STIPPLE, GL_POLYGON_OFFSET_LINE or a vertex outside the
     // view volume refused (lampa's lines are not GL's there); a plain one imports.
     const struct {

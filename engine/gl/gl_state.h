@@ -322,9 +322,11 @@ struct GlState {
     StencilState stencil;  // GL_STENCIL_TEST and its functions (1.2 "stencil"); GL's default: off
     DepthRange depthRange;  // glDepthRange (1.2 "depthRange"); GL's default [0, 1]
     LogicOpState logicOp;   // GL_COLOR_LOGIC_OP, glLogicOp (1.2 "logicOp"); GL's default: off
-    // glPolygonMode of the faces drawn (1.2 "polygonMode"): FILL, or LINE (each triangle's edges drawn as
-    // lines with the line state; GL 2.1 section 3.5.4). GL's default FILL.
+    // glPolygonMode (1.2 "polygonMode") of front faces and of back faces: FILL, LINE (each triangle's edges
+    // drawn as lines with the line state) or POINT (its vertices as points; GL 2.1 section 3.5.4). GL's
+    // default FILL for both.
     PolygonMode polygonMode = PolygonMode::Fill;
+    PolygonMode backPolygonMode = PolygonMode::Fill;
     FogState fog;  // GL_FOG and glFog (1.2 "fog"); GL's default: off
     TexGenState texGen;  // GL_TEXTURE_GEN_S / _T and glTexGen of unit 0 (1.2 "texGen"), textured draws only
     TexEnvState texEnv;  // glTexEnv of unit 0 (1.2 "texEnv"), textured draws only; GL's default GL_MODULATE

@@ -333,7 +333,7 @@ private:
     // glMaterial between the vertices of draw `d` as GL_COLOR_MATERIAL of the one channel that varies (its
     // vertex colours replaced by their materials); false where more varies (gl_machine_state.cpp end()).
     bool perVertexMaterial(ImportedDraw& d) const;
-    PolygonMode drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const;
+    std::pair<PolygonMode, PolygonMode> drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const;
     PolygonMode shownPolygonMode() const;
     void clampVertexColours(const trace::Call& call, ImportedDraw& d) const;
     // Client arrays and array draws (client_arrays.cpp).

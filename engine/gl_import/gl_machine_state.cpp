@@ -721,47 +721,57 @@ PolygonMode GlMachine::shownPolygonMode() const {
     return cull && state_.polygon.cullFace == Face::Front ? m[1] : m[0];
 }
 
-// glPolygonMode of the faces a polygon draw shows (GL 2.1 section 3.5.4): culling leaves one face, else both
-// must agree (lampa's, as Vulkan's, is one mode for both). GL_LINE is the triangles' edges as lines, GL_POINT
+// glPolygonMode of the faces a polygon draw shows (GL 2.1 section 3.5.4), front and back: culling leaves one
+// face, whose mode both get. GL_LINE is the triangles' edges as lines, GL_POINT
 // their vertices as points (the line or point state and llvmpipe's draw module, its unfilled stage, on both
 // sides); quads and polygons show only their own edges (the node's 1.2 "primitiveMode": Mesa's edge flags,
 // listed by scene/polygon_split.h unfilledIndices). What it cannot carry yet is refused.
-PolygonMode GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const {
+std::pair<PolygonMode, PolygonMode> GlMachine::drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const {
     const std::array<PolygonMode, 2>& m = state_.polygon.mode;
     const bool cull = state_.polygon.cullEnabled;
-    const PolygonMode shown = shownPolygonMode();
-    if (!cull && m[0] != m[1])
-        fail(call, std::string("glPolygonMode GL_") + toString(m[0]) + " for front faces and GL_" + toString(m[1]) +
-                       " for back faces: not supported");
-    if (shown == PolygonMode::Fill) return shown;
-    const std::string what = std::string("drawing with glPolygonMode GL_") + toString(shown);
-    if (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon) {
-        // lampa draws the edges as a list of lines, restarting the stipple pattern where GL's continues around
-        // the quad or polygon (draw_decompose_tmp.h resets it at the first triangle only).
-        if (shown == PolygonMode::Line && state_.line.stipple)
-            fail(call, what + " of quads or polygons with GL_LINE_STIPPLE: not supported");
-        // GL_FLAT: GL gives every edge and point of a triangle its provoking vertex's colours (draw_pipe_flatshade.c
-        // before the unfilled stage); lampa's lines and points take their own vertices' (measured: trace_fragment
-        // edges with its lit quads flat, 444 pixels off).
-        if (state_.lighting.shadeModel == ShadeModel::Flat)
-            fail(call, what + " of quads or polygons under glShadeModel(GL_FLAT): not supported");
-        // The offset is the triangle's (its depth slope), which lampa's lines and points do not have.
-        if (state_.polygon.offset.enabledFor(shown))
-            fail(call, what + " of quads or polygons with GL_POLYGON_OFFSET_" + toString(shown) + ": not supported");
-        // GL clips the polygon, then draws its edges (and draws the edges clipping makes against a user clip
-        // plane, draw_pipe_clip.c); lampa's lines and points are clipped as such: only unclipped ones agree.
-        std::vector<glm::vec3> positions(vertices_.size());
-        for (size_t i = 0; i < vertices_.size(); ++i) positions[i] = vertices_[i].position;
-        std::vector<bool> outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
-        std::vector<glm::vec4> planes;
-        for (int i = 0; i < kMaxClipPlanes; ++i)
-            if (state_.transform.clipPlaneEnabled[size_t(i)]) planes.push_back(state_.transform.clipPlanes[size_t(i)]);
-        markOutsideClipPlanes(outside, positions, modelview_.back(), planes);
-        for (const bool o : outside)
-            if (o) fail(call, what + " of quads or polygons that clipping cuts (a vertex outside the view volume or a clip plane): not supported");
+    // Without culling each face in its own mode (lampa draws each run of faces in its mode, in GL's order:
+    // engine/vk/renderer.cpp); with it, the shown face's.
+    const std::pair<PolygonMode, PolygonMode> drawn = cull ? std::pair{shownPolygonMode(), shownPolygonMode()} : std::pair{m[0], m[1]};
+    // Faces in two modes under a polygon offset: Mesa's draw module decides whether to offset from the mode of
+    // the first triangle after its pipeline was last flushed and then offsets every triangle or none
+    // (draw_pipe_offset.c offset_first_tri; measured: trace_fragment faces, GL_POLYGON_OFFSET_POINT offset its
+    // filled back faces too, GL_POLYGON_OFFSET_FILL none of them), which a draw alone does not tell.
+    if (drawn.first != drawn.second && state_.polygon.offset.any())
+        fail(call, std::string("glPolygonMode GL_") + toString(drawn.first) + " for front faces and GL_" + toString(drawn.second) +
+                       " for back faces under a polygon offset: not supported");
+    for (const PolygonMode shown : {drawn.first, drawn.second}) {
+        if (shown == PolygonMode::Fill) continue;
+        const std::string what = std::string("drawing with glPolygonMode GL_") + toString(shown);
+        if (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon) {
+            // lampa draws the edges as a list of lines, restarting the stipple pattern where GL's continues
+            // around the quad or polygon (draw_decompose_tmp.h resets it at the first triangle only).
+            if (shown == PolygonMode::Line && state_.line.stipple)
+                fail(call, what + " of quads or polygons with GL_LINE_STIPPLE: not supported");
+            // GL_FLAT: GL gives every edge and point of a triangle its provoking vertex's colours
+            // (draw_pipe_flatshade.c before the unfilled stage); lampa's lines and points take their own
+            // vertices' (measured: trace_fragment edges with its lit quads flat, 444 pixels off).
+            if (state_.lighting.shadeModel == ShadeModel::Flat)
+                fail(call, what + " of quads or polygons under glShadeModel(GL_FLAT): not supported");
+            // The offset is the triangle's (its depth slope), which lampa's lines and points do not have.
+            if (state_.polygon.offset.enabledFor(shown))
+                fail(call, what + " of quads or polygons with GL_POLYGON_OFFSET_" + toString(shown) + ": not supported");
+            // GL clips the polygon, then draws its edges (and draws the edges clipping makes against a user
+            // clip plane, draw_pipe_clip.c); lampa's lines and points are clipped as such: only unclipped ones
+            // agree.
+            std::vector<glm::vec3> positions(vertices_.size());
+            for (size_t i = 0; i < vertices_.size(); ++i) positions[i] = vertices_[i].position;
+            std::vector<bool> outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
+            std::vector<glm::vec4> planes;
+            for (int i = 0; i < kMaxClipPlanes; ++i)
+                if (state_.transform.clipPlaneEnabled[size_t(i)]) planes.push_back(state_.transform.clipPlanes[size_t(i)]);
+            markOutsideClipPlanes(outside, positions, modelview_.back(), planes);
+            for (const bool o : outside)
+                if (o)
+                    fail(call, what + " of quads or polygons that clipping cuts (a vertex outside the view volume or a clip plane): not supported");
+        }
+        if (shown == PolygonMode::Point && state_.point.smooth) fail(call, what + " and GL_POINT_SMOOTH: not supported");
     }
-    if (shown == PolygonMode::Point && state_.point.smooth) fail(call, what + " and GL_POINT_SMOOTH: not supported");
-    return shown;
+    return drawn;
 }
 
 // Immediate smooth quads merged with the ones before (Mesa's vbo merges consecutive glBegin(GL_QUADS) pairs
@@ -923,8 +933,11 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     const bool flatShaded = state_.lighting.shadeModel == ShadeModel::Flat && (state_.lighting.enabled || colourVaries);
     // Quads drawn as lines or points go through Mesa's draw pipeline, which splits every quad the one way
     // (draw_decompose_tmp.h: (a, b, d), (b, c, d)) and never merges them (the split is the edges' shape).
+    const std::array<PolygonMode, 2>& modes = state_.polygon.mode;
+    const bool someUnfilled = state_.polygon.cullEnabled ? shownPolygonMode() != PolygonMode::Fill
+                                                         : modes[0] != PolygonMode::Fill || modes[1] != PolygonMode::Fill;
     const bool unfilled = (mode == PrimitiveMode::Quads || mode == PrimitiveMode::QuadStrip || mode == PrimitiveMode::Polygon) &&
-                          shownPolygonMode() != PolygonMode::Fill;
+                          someUnfilled;
     const bool immediateSmooth = immediate && !indexed && !flatShaded && !unfilled;
     std::vector<bool> outside;  // immediate smooth quads: per vertex, outside the view volume
     if (immediateSmooth && mode == PrimitiveMode::Quads) {
@@ -1003,7 +1016,9 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     if (std::abs(viewport.x) > 16384 || std::abs(viewport.y) > 16384)
         fail(call, "a viewport origin beyond 16384 pixels: not supported");
     const bool linesOrPoints = isLineOrPoint(mode);
-    const PolygonMode polygonMode = linesOrPoints ? PolygonMode::Fill : drawnPolygonMode(call, mode);
+    const auto [polygonMode, backPolygonMode] =
+        linesOrPoints ? std::pair{PolygonMode::Fill, PolygonMode::Fill} : drawnPolygonMode(call, mode);
+    const bool anyLine = polygonMode == PolygonMode::Line || backPolygonMode == PolygonMode::Line;
 
     // The state of this draw (lights as glLight stored them, switches, light model); the exporter writes the
     // first draw's as the scene's and a node block where a later draw's differs (LAMPA_fixed_function 1.1).
@@ -1064,15 +1079,17 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     }
     // glLineWidth / glLineStipple and glPointSize for the draws they act on (GL 2.1 sections 3.3, 3.4); other
     // draws keep GL's initial values, so that they need no node block for them.
-    if ((linesOrPoints && mode != PrimitiveMode::Points) || polygonMode == PolygonMode::Line) d.gl.line = state_.line;
+    if ((linesOrPoints && mode != PrimitiveMode::Points) || anyLine) d.gl.line = state_.line;
     d.gl.polygonMode = polygonMode;
-    if (mode == PrimitiveMode::Points || polygonMode == PolygonMode::Point) d.gl.point = state_.point;
+    d.gl.backPolygonMode = backPolygonMode;
+    if (mode == PrimitiveMode::Points || polygonMode == PolygonMode::Point || backPolygonMode == PolygonMode::Point)
+        d.gl.point = state_.point;
     // A stippled line that clipping cuts (a vertex outside the view volume, GL 2.1 section 2.12): llvmpipe's GL
     // starts the pattern where the clipped line starts, lavapipe where the line does, so the dashes differ
     // along it and the rest of its strip (measured: scenes/demo_blend_lines_stencil's helix at 512x512, 43
     // pixels; unstippled lines agree). Refused until lampa cuts such lines itself.
     if (d.gl.line.stipple && (mode == PrimitiveMode::Lines || mode == PrimitiveMode::LineStrip ||
-                              mode == PrimitiveMode::LineLoop || polygonMode == PolygonMode::Line)) {
+                              mode == PrimitiveMode::LineLoop || anyLine)) {
         for (const ImportVertex& v : vertices_) {
             const float p[4] = {v.position.x, v.position.y, v.position.z, 1.0f};
             float eye[4], clip[4];

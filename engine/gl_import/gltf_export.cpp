@@ -123,6 +123,12 @@ json scissorJson(const ScissorState& s) {
     return j;
 }
 
+// 1.2 "polygonMode": one mode for both faces, or {"front", "back"}.
+json polygonModeJson(const GlState& g) {
+    if (g.polygonMode == g.backPolygonMode) return toString(g.polygonMode);
+    return {{"front", toString(g.polygonMode)}, {"back", toString(g.backPolygonMode)}};
+}
+
 // 1.2 "polygonOffset": GL_POLYGON_OFFSET_FILL, _LINE and _POINT where on and, when one is, glPolygonOffset's
 // factor and units.
 json polygonOffsetJson(const PolygonOffsetState& o) {
@@ -249,7 +255,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
     if (a.stencil != s.stencil) b["stencil"] = stencilJson(a.stencil);
     if (a.depthRange != s.depthRange) b["depthRange"] = {a.depthRange.near, a.depthRange.far};
     if (a.logicOp != s.logicOp) b["logicOp"] = {{"enabled", a.logicOp.enabled}, {"op", toString(a.logicOp.op)}};
-    if (a.polygonMode != s.polygonMode) b["polygonMode"] = toString(a.polygonMode);
+    if (a.polygonMode != s.polygonMode || a.backPolygonMode != s.backPolygonMode) b["polygonMode"] = polygonModeJson(a);
     if (a.fog != s.fog) b["fog"] = fogJson(a.fog);
     if (a.texGen != s.texGen) b["texGen"] = texGenJson(a.texGen);
     if (a.clipPlanes != s.clipPlanes) {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <initializer_list>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -383,8 +384,17 @@ ClipPlanes parseClipPlanes(const Ctx& c, const std::string& w, const json& v) {
     return p;
 }
 
-// LAMPA_fixed_function 1.2 "polygonMode": glPolygonMode(GL_FRONT_AND_BACK, FILL, LINE or POINT).
-PolygonMode parsePolygonMode(const Ctx& c, const std::string& w, const json& v) { return readGlEnum<PolygonMode>(c, v, w); }
+// LAMPA_fixed_function 1.2 "polygonMode": glPolygonMode(GL_FRONT_AND_BACK, FILL, LINE or POINT), or an object
+// {"front": mode, "back": mode} (glPolygonMode(GL_FRONT, ...), glPolygonMode(GL_BACK, ...); FILL where left out).
+std::pair<PolygonMode, PolygonMode> parsePolygonMode(const Ctx& c, const std::string& w, const json& v) {
+    if (!v.is_object()) {
+        const PolygonMode m = readGlEnum<PolygonMode>(c, v, w);
+        return {m, m};
+    }
+    c.fields(w, v, {"front", "back"});
+    return {v.contains("front") ? readGlEnum<PolygonMode>(c, v["front"], w + ".front") : PolygonMode::Fill,
+            v.contains("back") ? readGlEnum<PolygonMode>(c, v["back"], w + ".back") : PolygonMode::Fill};
+}
 
 // LAMPA_fixed_function 1.2 node "clear": glClear before the node's draws, of the colour buffer to "color"
 // (glClearColor, each in [0, 1]) and/or the depth buffer to "depth" (glClearDepth, in [0, 1]) and/or the stencil
@@ -462,7 +472,8 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("stencil")) gl.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
     if (v.contains("depthRange")) gl.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
     if (v.contains("logicOp")) gl.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
-    if (v.contains("polygonMode")) gl.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
+    if (v.contains("polygonMode"))
+        std::tie(gl.polygonMode, gl.backPolygonMode) = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
     if (v.contains("fog")) gl.fog = parseFog(c, w + ".fog", v["fog"]);
     if (v.contains("texGen")) gl.texGen = parseTexGen(c, w + ".texGen", v["texGen"]);
     if (v.contains("texEnv")) gl.texEnv = parseTexEnv(c, w + ".texEnv", v["texEnv"]);
@@ -519,7 +530,11 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("stencil")) b.stencil = parseStencil(c, w + ".stencil", v["stencil"]);
     if (v.contains("depthRange")) b.depthRange = parseDepthRange(c, w + ".depthRange", v["depthRange"]);
     if (v.contains("logicOp")) b.logicOp = parseLogicOp(c, w + ".logicOp", v["logicOp"]);
-    if (v.contains("polygonMode")) b.polygonMode = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
+    if (v.contains("polygonMode")) {
+        const auto [front, back] = parsePolygonMode(c, w + ".polygonMode", v["polygonMode"]);
+        b.polygonMode = front;
+        b.backPolygonMode = back;
+    }
     if (v.contains("fog")) b.fog = parseFog(c, w + ".fog", v["fog"]);
     if (v.contains("texGen")) b.texGen = parseTexGen(c, w + ".texGen", v["texGen"]);
     if (v.contains("texEnv")) b.texEnv = parseTexEnv(c, w + ".texEnv", v["texEnv"]);

@@ -44,6 +44,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.depthRange) gl.depthRange = *b.depthRange;
     if (b.logicOp) gl.logicOp = *b.logicOp;
     if (b.polygonMode) gl.polygonMode = *b.polygonMode;
+    if (b.backPolygonMode) gl.backPolygonMode = *b.backPolygonMode;
     if (b.fog) gl.fog = *b.fog;
     if (b.texGen) gl.texGen = *b.texGen;
     if (b.texEnv) gl.texEnv = *b.texEnv;
@@ -133,12 +134,21 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
     r.fog = gl.fog.enabled ? gl.fog : FogState{};  // off: GL's defaults, nothing blended
     r.clipPlanes = gl.clipPlanes;
     // GL 2.1 section 3.5.4: a polygon in GL_LINE mode is its edges, rasterised as lines with the line state,
-    // in GL_POINT mode its vertices, rasterised as points with the point state.
-    if (r.topology == Topology::Triangles) r.polygonMode = gl.polygonMode;
+    // in GL_POINT mode its vertices, rasterised as points with the point state, each face in its own mode;
+    // where culling leaves one face, the draw is in that face's mode.
+    if (r.topology == Topology::Triangles) {
+        r.polygonMode = gl.polygonMode;
+        r.backPolygonMode = gl.backPolygonMode;
+        if (r.cull == CullMode::Back) r.backPolygonMode = r.polygonMode;
+        if (r.cull == CullMode::Front) r.polygonMode = r.backPolygonMode;
+        if (r.cull == CullMode::FrontAndBack) r.polygonMode = r.backPolygonMode = PolygonMode::Fill;  // nothing drawn
+    }
     // GL 2.1 section 3.5.5: the offset acts on polygons, in the mode they are drawn in when that mode's switch
     // is on (GL_POLYGON_OFFSET_FILL, _LINE, _POINT), never on lines and points drawn as such. The resolved
-    // draw keeps the switches as GL has them (the reference sets all three) and is offset by enabledFor.
-    if (r.topology == Topology::Triangles && gl.polygonOffset.enabledFor(r.polygonMode)) r.polygonOffset = gl.polygonOffset;
+    // draw keeps the switches as GL has them (the reference sets all three) and is offset by enabledFor (a
+    // draw of two modes: each face by its own, engine/vk/renderer.cpp).
+    if (r.topology == Topology::Triangles && (gl.polygonOffset.enabledFor(r.polygonMode) || gl.polygonOffset.enabledFor(r.backPolygonMode)))
+        r.polygonOffset = gl.polygonOffset;
     return r;
 }
 

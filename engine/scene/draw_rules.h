@@ -38,7 +38,11 @@ struct ResolvedDraw {
     StencilState stencil;  // GL_STENCIL_TEST (1.2; ref clamped and masks cut to the 8-bit buffer; off: GL's defaults)
     DepthRange depthRange;  // glDepthRange (1.2; [0, 1] unless set)
     LogicOpState logicOp;   // GL_COLOR_LOGIC_OP (1.2; off: GL's defaults): blending is not done while it is on
-    PolygonMode polygonMode = PolygonMode::Fill;  // a triangle draw's glPolygonMode (1.2): FILL, LINE or POINT
+    // A triangle draw's glPolygonMode (1.2) of its front and its back faces, each FILL, LINE or POINT; the
+    // same where culling leaves one face (that face's).
+    PolygonMode polygonMode = PolygonMode::Fill;
+    PolygonMode backPolygonMode = PolygonMode::Fill;
+    bool mixedPolygonModes() const { return polygonMode != backPolygonMode; }
     FogState fog;  // GL_FOG, glFog (1.2; off: GL's defaults)
 };
 

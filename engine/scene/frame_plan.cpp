@@ -46,7 +46,7 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         const CompareFunc alphaFunc = rd.alphaTest.enabled ? rd.alphaTest.func : CompareFunc::GreaterEqual;
         // Line state only for lines, so that triangle and point draws never differ in it.
         const bool lines = rd.topology == Topology::Lines || rd.topology == Topology::LineStrip ||
-                           rd.polygonMode == PolygonMode::Line;  // a polygon's edges are lines
+                           rd.polygonMode == PolygonMode::Line || rd.backPolygonMode == PolygonMode::Line;  // a polygon's edges are lines
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat, rd.depth, rd.blend,
                                          rd.colorMask, alphaFunc, key.vertexKey(), rd.topology,
                                          lines ? rd.line : LineState{}, d.clear, rd.scissor, rd.polygonOffset, rd.stencil, rd.depthRange, rd.logicOp, rd.polygonMode,
@@ -54,7 +54,8 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         PlannedDraw& planned = plan.draws.back();
         planned.smoothPoints = rd.topology == Topology::Points && rd.point.smooth;  // POINTS primitives only
         planned.viewport = rd.viewport;
-        if (rd.polygonMode != PolygonMode::Fill) planned.primitiveMode = d.primitiveMode;
+        planned.backPolygonMode = rd.backPolygonMode;
+        if (rd.polygonMode != PolygonMode::Fill || rd.backPolygonMode != PolygonMode::Fill) planned.primitiveMode = d.primitiveMode;
         if (rd.texture >= 0 && rd.texEnv.mode != TexEnvMode::Modulate) {
             const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
             planned.texEnv = rd.texEnv.mode;

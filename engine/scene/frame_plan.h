@@ -40,7 +40,7 @@ struct PlannedDraw {
     StencilState stencil;              // GL_STENCIL_TEST: the pipeline's stencil state
     DepthRange depthRange;             // glDepthRange: the dynamic viewport's depth range
     LogicOpState logicOp;              // GL_COLOR_LOGIC_OP: the pipeline's logic op
-    PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode: the pipeline's polygon mode
+    PolygonMode polygonMode = PolygonMode::Fill;  // glPolygonMode: the pipeline's polygon mode (front faces')
 
     std::optional<FogMode> fog;  // GL_FOG's mode (the pipeline's fog function); unset: no fog
     // A textured draw's glTexEnv mode and its texture's components (gl/texture.h hasColour, hasAlpha: bit 0
@@ -55,6 +55,8 @@ struct PlannedDraw {
     // The GL primitive a LINE or POINT mode draw's triangles split (DrawItem::primitiveMode): QUADS or POLYGON
     // draw only the primitive's edges (renderer.cpp, unfilledIndices); TRIANGLES otherwise and for filled draws.
     PrimitiveMode primitiveMode = PrimitiveMode::Triangles;
+    // The back faces' (ResolvedDraw): where it differs, the renderer draws each run of faces in its mode.
+    PolygonMode backPolygonMode = PolygonMode::Fill;
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given

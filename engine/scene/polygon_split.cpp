@@ -1,6 +1,8 @@
 #include "scene/polygon_split.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace lampa {
 
@@ -48,32 +50,37 @@ static float windowCoordinate(float c, float invW, float scale, float translate)
     return std::fma(c * invW, scale, translate);
 }
 
+int triangleFace(const std::vector<glm::vec4>& clip, const std::vector<uint32_t>& triangles, size_t t,
+                 const WindowMapping& window, bool frontCcw) {
+    float x[3], y[3];
+    for (int k = 0; k < 3; ++k) {
+        const glm::vec4& c = clip.at(triangles[3 * t + size_t(k)]);
+        const float invW = 1.0f / c.w;
+        x[k] = windowCoordinate(c.x, invW, window.scaleX, window.translateX);
+        y[k] = windowCoordinate(c.y, invW, window.scaleY, window.translateY);
+    }
+    // det = ex * fy - ey * fx, e = v0 - v2, f = v1 - v2 (each product rounded: no contraction in this build);
+    // det < 0 is counter-clockwise.
+    const float ex = x[0] - x[2], ey = y[0] - y[2], fx = x[1] - x[2], fy = y[1] - y[2];
+    const float a = ex * fy, b = ey * fx;
+    const float det = a - b;
+    if (!(det < 0.0f || det > 0.0f)) return 0;
+    return (det < 0.0f) == frontCcw ? 1 : -1;
+}
+
 void unfilledIndices(std::vector<uint32_t>& out, const std::vector<glm::vec4>& clip, const std::vector<uint32_t>& triangles,
                      PrimitiveMode mode, bool lines, const WindowMapping& window, bool cullFront, bool cullBack,
-                     bool frontCcw, uint32_t base, uint32_t backBase) {
-    const size_t count = triangles.size() / 3;
-    for (size_t t = 0; t < count; ++t) {
+                     bool frontCcw, uint32_t base, uint32_t backBase, size_t first, size_t count) {
+    const size_t total = triangles.size() / 3, end = count > total - std::min(first, total) ? total : first + count;
+    for (size_t t = first; t < end; ++t) {
         const uint32_t v[3] = {triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]};
-        float x[3], y[3];
-        for (int k = 0; k < 3; ++k) {
-            const glm::vec4& c = clip.at(v[k]);
-            const float invW = 1.0f / c.w;
-            x[k] = windowCoordinate(c.x, invW, window.scaleX, window.translateX);
-            y[k] = windowCoordinate(c.y, invW, window.scaleY, window.translateY);
-        }
-        // draw_pipe_cull.c: det = ex * fy - ey * fx, e = v0 - v2, f = v1 - v2 (each product rounded: no
-        // contraction in this build); zero or not a number drops the triangle; det < 0 is counter-clockwise.
-        const float ex = x[0] - x[2], ey = y[0] - y[2], fx = x[1] - x[2], fy = y[1] - y[2];
-        const float a = ex * fy, b = ey * fx;
-        const float det = a - b;
-        if (!(det < 0.0f || det > 0.0f)) continue;
-        const bool front = (det < 0.0f) == frontCcw;
-        if (front ? cullFront : cullBack) continue;
+        const int face = triangleFace(clip, triangles, t, window, frontCcw);
+        if (face == 0 || (face > 0 ? cullFront : cullBack)) continue;
         // The edges that are the primitive's (bit k: from vertex k to k + 1 mod 3): draw_decompose_tmp.h.
         unsigned flags = 7;
         if (mode == PrimitiveMode::Quads) flags = t % 2 == 0 ? 5u : 3u;  // (a, b, d): ab, da; (b, c, d): bc, cd
-        else if (mode == PrimitiveMode::Polygon) flags = 1u | (t == 0 ? 4u : 0u) | (t + 1 == count ? 2u : 0u);
-        const uint32_t at = front ? base : backBase;
+        else if (mode == PrimitiveMode::Polygon) flags = 1u | (t == 0 ? 4u : 0u) | (t + 1 == total ? 2u : 0u);
+        const uint32_t at = face > 0 ? base : backBase;
         if (lines) {
             for (const int k : {2, 0, 1})
                 if ((flags >> k) & 1u) out.insert(out.end(), {at + v[k], at + v[(k + 1) % 3]});

@@ -6,6 +6,7 @@
 // renderer draws the edges unfilledIndices lists.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -38,6 +39,10 @@ struct WindowMapping {
 // `out`.
 void unfilledIndices(std::vector<uint32_t>& out, const std::vector<glm::vec4>& clip, const std::vector<uint32_t>& triangles,
                      PrimitiveMode mode, bool lines, const WindowMapping& window, bool cullFront, bool cullBack,
-                     bool frontCcw, uint32_t base, uint32_t backBase);
+                     bool frontCcw, uint32_t base, uint32_t backBase, size_t first = 0, size_t count = SIZE_MAX);
+// Triangle t's face as the draw module decides it (draw_pipe_cull.c): +1 front, -1 back, 0 none (a zero or
+// not-a-number window determinant: GL draws nothing of it in GL_LINE / GL_POINT mode, nor filled).
+int triangleFace(const std::vector<glm::vec4>& clip, const std::vector<uint32_t>& triangles, size_t t,
+                 const WindowMapping& window, bool frontCcw);
 
 }  // namespace lampa

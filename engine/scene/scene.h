@@ -114,7 +114,8 @@ struct NodeState {
     std::optional<StencilState> stencil;  // GL_STENCIL_TEST, glStencilFunc, glStencilOp, glStencilMask
     std::optional<DepthRange> depthRange;  // glDepthRange
     std::optional<LogicOpState> logicOp;   // GL_COLOR_LOGIC_OP, glLogicOp
-    std::optional<PolygonMode> polygonMode;  // glPolygonMode(GL_FRONT_AND_BACK, mode): FILL, LINE or POINT
+    std::optional<PolygonMode> polygonMode;      // glPolygonMode(GL_FRONT, mode): FILL, LINE or POINT
+    std::optional<PolygonMode> backPolygonMode;  // glPolygonMode(GL_BACK, mode)
     std::optional<FogState> fog;             // GL_FOG, glFog
     std::optional<TexGenState> texGen;       // GL_TEXTURE_GEN_S / _T, glTexGen (unit 0)
     std::optional<TexEnvState> texEnv;       // glTexEnv (unit 0)

@@ -37,7 +37,8 @@ LineState stippleOnly(LineState l) {
 
 // The draw's per-fragment and rasterisation state in a pipeline key (the vertex key and formats stay `k`'s):
 // the one place a PlannedDraw's fields map to the pipeline, for the frame's first bind and every later one.
-PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d) {
+// The draw's pipeline for faces drawn in `mode` (its front faces' unless a draw of two modes says).
+PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d, PolygonMode mode) {
     k.shader.flat = d.flat;
     k.depth = d.depth;
     k.blend = d.blend;
@@ -47,11 +48,11 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d) {
     k.line = stippleOnly(d.line);
     k.stencil = d.stencil;
     k.logicOp = d.logicOp;
-    k.polygonMode = d.polygonMode;
+    k.polygonMode = mode;
     // Quads or a polygon in GL_LINE / GL_POINT mode: their edges or vertices as lines or points (record draws
     // the indices scene/polygon_split.h unfilledIndices lists).
-    if (d.polygonMode != PolygonMode::Fill && d.primitiveMode != PrimitiveMode::Triangles) {
-        k.topology = d.polygonMode == PolygonMode::Line ? Topology::Lines : Topology::Points;
+    if (mode != PolygonMode::Fill && d.primitiveMode != PrimitiveMode::Triangles) {
+        k.topology = mode == PolygonMode::Line ? Topology::Lines : Topology::Points;
         k.polygonMode = PolygonMode::Fill;
     }
     k.fog = d.fog;
@@ -107,8 +108,11 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scen
     }
     unfilled_.assign(scene.primitives.size(), -1);
     for (const DrawItem& d : scene.draws) {
-        if (d.primitiveMode == PrimitiveMode::Triangles || d.primitive < 0 || size_t(d.primitive) >= scene.primitives.size())
-            continue;
+        if (d.primitive < 0 || size_t(d.primitive) >= scene.primitives.size()) continue;
+        const GlState gl = drawGlState(scene, d);
+        const bool mixed = gl.polygonMode != gl.backPolygonMode;
+        const bool unfilled = gl.polygonMode != PolygonMode::Fill || gl.backPolygonMode != PolygonMode::Fill;
+        if (!mixed && !(unfilled && d.primitiveMode != PrimitiveMode::Triangles)) continue;
         const Primitive& p = scene.primitives[size_t(d.primitive)];
         edgeCapacity_ += p.indices.size() * 2;  // at most three edges (six indices) per triangle
         if (unfilled_[size_t(d.primitive)] >= 0) continue;
@@ -230,7 +234,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         const Stopwatch creation;  // a new variant compiles its shaders: not part of a frame's CPU cost
         PipelineKey key = withDrawState(
             PipelineKey{.shader = plan.shader, .colorFormat = t.colorFormat, .depthFormat = t.depthFormat},
-            plan.draws.front());
+            plan.draws.front(), plan.draws.front().polygonMode);
         VertexKey planned = plan.draws.front().vertex;  // the last draw's key as planned, before the budget
         key.vertex = pipeline_.vertexKeyFor(planned);
         VkPipeline bound = pipeline_.get(key);
@@ -263,7 +267,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                     rebind = true;
                 }
             }
-            const PipelineKey want = withDrawState(key, d);
+            const PipelineKey want = withDrawState(key, d, d.polygonMode);
             if (!(want == key) || rebind) {
                 key = want;
                 const Stopwatch more;
@@ -360,35 +364,75 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             // GL_MODULATE with the material's base colour texture; untextured draws get the 1x1 white one.
             const VkDescriptorSet tex = textures_.set(d.texture);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 1, 1, &tex, 0, nullptr);
-            const int source = d.primitiveMode != PrimitiveMode::Triangles && d.polygonMode != PolygonMode::Fill
-                                   ? unfilled_.at(size_t(d.primitive)) : -1;
+            const bool mixed = d.polygonMode != d.backPolygonMode;
+            const bool unfilled = d.polygonMode != PolygonMode::Fill || d.backPolygonMode != PolygonMode::Fill;
+            const int source = mixed || (unfilled && d.primitiveMode != PrimitiveMode::Triangles) ? unfilled_.at(size_t(d.primitive)) : -1;
             if (source < 0) {
                 vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
                 continue;
             }
-            // Quads or a polygon in GL_LINE / GL_POINT mode: this frame's edges or vertices from the clip
-            // positions the vertex stage computes (scene/lighting_breakdown.h clipPosition), indexed from the
-            // vertex buffer's start, a back face's into the copy whose vertices get the back colours.
+            // Quads or a polygon in GL_LINE / GL_POINT mode, or faces in two modes (glPolygonMode(GL_FRONT, ...)
+            // and (GL_BACK, ...) without culling): this frame's indices from the clip positions the vertex stage
+            // computes (scene/lighting_breakdown.h clipPosition), indexed from the vertex buffer's start, in
+            // runs of consecutive triangles of one mode, each drawn in GL's order with that mode's pipeline and
+            // offset: a filled run or a run of triangles as Vulkan's polygon mode draws them, or a quads or
+            // polygon run's edges or points (unfilledIndices), a back face's into the copy whose vertices get the
+            // back colours.
             const UnfilledSource& u = unfilledSources_[size_t(source)];
             clip.resize(u.vertices.size());
             for (size_t v = 0; v < u.vertices.size(); ++v) clip[v] = clipPosition(plan.constants[i], u.vertices[v]);
-            edgeIndices.clear();
-            unfilledIndices(edgeIndices, clip, u.triangles, d.primitiveMode, d.polygonMode == PolygonMode::Line,
-                            WindowMapping{raster[0], raster[1], raster[2], raster[3]},
-                            d.cull == CullMode::Front || d.cull == CullMode::FrontAndBack,
-                            d.cull == CullMode::Back || d.cull == CullMode::FrontAndBack, d.frontFace == FrontFace::CCW,
-                            uint32_t(r.vertexOffset), u.backBase);
-            if (edgeIndices.empty()) continue;
-            if (edgesUsed + edgeIndices.size() > edgeCapacity_)
-                throw DeviceError("internal: more edge indices than the renderer reserved");
-            std::copy(edgeIndices.begin(), edgeIndices.end(), static_cast<uint32_t*>(edges_.mapped) + edgesUsed);
-            const int32_t backFrom = int32_t(u.backBase);
-            vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, kBackFromOffset, sizeof backFrom, &backFrom);
-            vkCmdBindIndexBuffer(cmd, edges_.buffer, 0, VK_INDEX_TYPE_UINT32);
-            vkCmdDrawIndexed(cmd, uint32_t(edgeIndices.size()), 1, uint32_t(edgesUsed), 0, 0);
+            const WindowMapping window{raster[0], raster[1], raster[2], raster[3]};
+            const bool ccw = d.frontFace == FrontFace::CCW;
+            const size_t triangles = u.triangles.size() / 3;
+            size_t first = 0;
+            int face = 1;
+            while (first < triangles) {
+                // The run: the faces of `face`'s mode from `first` on (a zero-area triangle, which no mode draws,
+                // joins the run it is in).
+                size_t end = first;
+                if (mixed) {
+                    for (; end < triangles; ++end) {
+                        const int f = triangleFace(clip, u.triangles, end, window, ccw);
+                        if (end == first && f != 0) face = f;
+                        else if (f != 0 && f != face) break;
+                    }
+                } else {
+                    end = triangles;
+                }
+                const PolygonMode mode = face > 0 ? d.polygonMode : d.backPolygonMode;
+                edgeIndices.clear();
+                const bool edgesOfQuads = mode != PolygonMode::Fill && d.primitiveMode != PrimitiveMode::Triangles;
+                if (edgesOfQuads) {
+                    unfilledIndices(edgeIndices, clip, u.triangles, d.primitiveMode, mode == PolygonMode::Line, window,
+                                    d.cull == CullMode::Front || d.cull == CullMode::FrontAndBack,
+                                    d.cull == CullMode::Back || d.cull == CullMode::FrontAndBack, ccw, uint32_t(r.vertexOffset),
+                                    u.backBase, first, end - first);
+                } else {
+                    for (size_t k = 3 * first; k < 3 * end; ++k) edgeIndices.push_back(uint32_t(r.vertexOffset) + u.triangles[k]);
+                }
+                first = end;
+                if (edgeIndices.empty()) continue;
+                if (edgesUsed + edgeIndices.size() > edgeCapacity_)
+                    throw DeviceError("internal: more edge indices than the renderer reserved");
+                std::copy(edgeIndices.begin(), edgeIndices.end(), static_cast<uint32_t*>(edges_.mapped) + edgesUsed);
+                const PipelineKey runKey = withDrawState(key, d, mode);
+                if (!(runKey == key)) {
+                    key = runKey;
+                    const Stopwatch more;
+                    bound = pipeline_.get(key);
+                    pipelineUs += more.elapsedUs();
+                    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
+                }
+                if (mixed) vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.enabledFor(mode) ? VK_TRUE : VK_FALSE);
+                const int32_t backFrom = edgesOfQuads ? int32_t(u.backBase) : kNoBackFrom;
+                vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, kBackFromOffset, sizeof backFrom, &backFrom);
+                vkCmdBindIndexBuffer(cmd, edges_.buffer, 0, VK_INDEX_TYPE_UINT32);
+                vkCmdDrawIndexed(cmd, uint32_t(edgeIndices.size()), 1, uint32_t(edgesUsed), 0, 0);
+                edgesUsed += edgeIndices.size();
+            }
             vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
             vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, kBackFromOffset, sizeof kNoBackFrom, &kNoBackFrom);
-            edgesUsed += edgeIndices.size();
+            if (mixed) vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.any() ? VK_TRUE : VK_FALSE);
         }
     }
     vkCmdEndRendering(cmd);

@@ -27,6 +27,8 @@
  * of a coplanar quad (GL_POLYGON_OFFSET_FILL, which does not act on them, beside), flat and tilted; two-sided
  * lighting of triangles drawn as lines and points, front and back faces in their own materials; quads, a twisted
  * quad strip and polygons drawn as lines and as points (their own edges only), lit two-sided, wide, culled.
+ * `trace_fragment faces`: front and back faces in different polygon modes without culling (FILL and LINE,
+ * LINE and POINT lit two-sided, POINT and FILL), twisted triangle and quad strips.
  * `trace_fragment nodepth PPM [no-linear]`: a window without depth, stencil and alpha bits, both tests on,
  * blending with the destination-alpha factors (which read 1); frame 2 writes its own pixels to PPM;
  * `no-linear`: llvmpipe's linear rasterizer off. */
@@ -585,6 +587,66 @@ static void drawEdges(int frame) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
+/* A strip of `n` quads twisting about its long axis (x), so that its faces turn from front to back and back. */
+static void twistedStrip(GLenum mode, float x0, float y, float half, int n, float phase) {
+    glBegin(mode);
+    for (int i = 0; i <= n; ++i) {
+        const float t = phase + 0.5f * (float)i, x = x0 + 14.0f * (float)i;
+        glColor3f(0.5f + 0.5f * cosf(t), 0.4f, 0.5f + 0.5f * sinf(t));
+        glNormal3f(0.2f, -sinf(t), cosf(t));
+        glVertex3f(x + 0.3f, y + half * cosf(t) + 0.2f, 0.3f * half * sinf(t));  /* z within glOrtho's -10..10 */
+        glVertex3f(x + 0.3f, y - half * cosf(t) + 0.2f, -0.3f * half * sinf(t));
+    }
+    glEnd();
+}
+
+static void drawFaces(int frame) {
+    trace_frame_start();
+    const float phase = 0.15f * (float)frame;
+    /* Front faces filled, back faces as lines (1 and 2 wide): a triangle strip and a quad strip. */
+    glPolygonMode(GL_FRONT, GL_FILL);
+    glPolygonMode(GL_BACK, GL_LINE);
+    twistedStrip(GL_TRIANGLE_STRIP, 10, 200, 25, 20, phase);
+    glLineWidth(2);
+    twistedStrip(GL_QUAD_STRIP, 10, 140, 25, 20, phase + 1.0f);
+    glLineWidth(1);
+    /* Front faces as lines, back faces as points, lit two-sided. */
+    static const GLfloat pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    static const GLfloat front[4] = {0.9f, 0.4f, 0.2f, 1.0f}, back[4] = {0.2f, 0.5f, 0.9f, 1.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, front);
+    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
+    glPolygonMode(GL_FRONT, GL_LINE);
+    glPolygonMode(GL_BACK, GL_POINT);
+    glPointSize(3);
+    twistedStrip(GL_QUAD_STRIP, 10, 80, 22, 20, phase + 2.0f);
+    glPointSize(1);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glDisable(GL_LIGHTING);
+    /* Front faces as points, back faces filled, over a quad. */
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glColor3f(0.3f, 0.3f, 0.35f);
+    glBegin(GL_QUADS);
+    glVertex3f(5, 5, 0); glVertex3f(315, 5, 0); glVertex3f(315, 45, 0); glVertex3f(5, 45, 0);
+    glEnd();
+    glPolygonMode(GL_FRONT, GL_POINT);
+    glPolygonMode(GL_BACK, GL_FILL);
+    glPointSize(2);
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 8; ++i) {
+        const float x = 12.2f + 38.0f * (float)i;
+        glColor3f(0.9f, 0.2f + 0.1f * (float)i, 0.3f);
+        if (i % 2) { glVertex3f(x, 10.3f, 1); glVertex3f(x + 15, 40.6f, 1); glVertex3f(x + 30, 12.1f, 1); }  /* clockwise */
+        else { glVertex3f(x, 10.3f, 1); glVertex3f(x + 30, 12.1f, 1); glVertex3f(x + 15, 40.6f, 1); }
+    }
+    glEnd();
+    glPointSize(1);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') {
         drawStencil(frame);
@@ -612,6 +674,10 @@ static void draw(int frame, int argc, char** argv) {
     }
     if (argc > 1 && argv[1][0] == 'l') {
         drawLogic(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 'f') {
+        drawFaces(frame);
         return;
     }
     if (argc > 1 && argv[1][0] == 'e') {

@@ -135,7 +135,7 @@ struct FragmentCalls {
     StencilState stencil;
     DepthRange depthRange;
     LogicOpState logicOp;
-    PolygonMode polygonMode = PolygonMode::Fill;
+    PolygonMode polygonMode = PolygonMode::Fill, backPolygonMode = PolygonMode::Fill;
     FogState fog;
     TexGenState texGen;
     ClipPlanes clipPlanes;
@@ -189,7 +189,8 @@ void setScissor(Gl& gl, const ScissorState& s, FragmentCalls& last) {
 // triangles makes exactly the calls it always made.
 template <class Gl>
 void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
-    if (r.topology == Topology::Lines || r.topology == Topology::LineStrip || r.polygonMode == PolygonMode::Line) {
+    if (r.topology == Topology::Lines || r.topology == Topology::LineStrip || r.polygonMode == PolygonMode::Line ||
+        r.backPolygonMode == PolygonMode::Line) {
         const LineState& l = r.line;
         if (l.width != last.line.width) gl.LineWidth(l.width);
         if (l.stipple != last.line.stipple) setEnabled(gl, GL_LINE_STIPPLE, l.stipple);
@@ -198,7 +199,8 @@ void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
             gl.LineStipple(GLint(l.stippleFactor), GLushort(l.stipplePattern));
         last.line = {l.width, l.stipple, l.stipple ? l.stippleFactor : last.line.stippleFactor,
                      l.stipple ? l.stipplePattern : last.line.stipplePattern, l.smooth};
-    } else if (r.topology == Topology::Points || r.polygonMode == PolygonMode::Point) {
+    }
+    if (r.topology == Topology::Points || r.polygonMode == PolygonMode::Point || r.backPolygonMode == PolygonMode::Point) {
         if (r.point.size != last.point.size) gl.PointSize(r.point.size);
         // GL_POINT_SMOOTH (section 3.3.2) for point primitives only: polygons drawn as points stay aliased in
         // both renderers (LAMPA_fixed_function.md "point").
@@ -287,8 +289,10 @@ void setFragmentState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
     last.logicOp.enabled = r.logicOp.enabled;
     setFog(gl, r.fog, last);
     // GL 2.1 section 3.5.4: both faces' polygon mode.
-    if (r.polygonMode != last.polygonMode) gl.PolygonMode(GL_FRONT_AND_BACK, glEnum(r.polygonMode));
+    if (r.polygonMode != last.polygonMode) gl.PolygonMode(GL_FRONT, glEnum(r.polygonMode));
+    if (r.backPolygonMode != last.backPolygonMode) gl.PolygonMode(GL_BACK, glEnum(r.backPolygonMode));
     last.polygonMode = r.polygonMode;
+    last.backPolygonMode = r.backPolygonMode;
     // GL 2.1 section 3.5.5: GL_POLYGON_OFFSET_FILL, _LINE and _POINT with glPolygonOffset, only where they change.
     const PolygonOffsetState& o = r.polygonOffset;
     if (o.fill != last.polygonOffset.fill) setEnabled(gl, GL_POLYGON_OFFSET_FILL, o.fill);
@@ -535,7 +539,8 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     if (fragment.depthRange != DepthRange{}) gl.DepthRange(0, 1);
     if (fragment.logicOp.enabled) gl.Disable(GL_COLOR_LOGIC_OP);
     if (fragment.logicOp.op != LogicOp::Copy) gl.LogicOp(GL_COPY);
-    if (fragment.polygonMode != PolygonMode::Fill) gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (fragment.polygonMode != PolygonMode::Fill || fragment.backPolygonMode != PolygonMode::Fill)
+        gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     if (fragment.fog.enabled) gl.Disable(GL_FOG);
     for (size_t i = 0; i < fragment.clipPlanes.eyePlanes.size(); ++i) gl.Disable(GLenum(GL_CLIP_PLANE0 + i));
     if (fragment.texGen.coord[0].enabled) gl.Disable(GL_TEXTURE_GEN_S);

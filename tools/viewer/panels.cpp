@@ -215,7 +215,8 @@ void fragmentSection(Scene& s, DrawItem& d, const ResolvedDraw& rd) {
     if (rd.topology == Topology::Lines || rd.topology == Topology::LineStrip || rd.polygonMode == PolygonMode::Line)
         ImGui::Text("line width %g%s%s", rd.line.width, rd.line.stipple ? ", stippled" : "", rd.line.smooth ? ", smooth" : "");
     if (rd.topology == Topology::Points || rd.polygonMode == PolygonMode::Point) ImGui::Text("point size %g%s", rd.point.size, rd.point.smooth && rd.topology == Topology::Points ? ", smooth" : "");
-    if (rd.polygonMode != PolygonMode::Fill) ImGui::Text("polygon mode %s", toString(rd.polygonMode));
+    if (rd.mixedPolygonModes()) ImGui::Text("polygon mode %s front, %s back", toString(rd.polygonMode), toString(rd.backPolygonMode));
+    else if (rd.polygonMode != PolygonMode::Fill) ImGui::Text("polygon mode %s", toString(rd.polygonMode));
     if (rd.fog.enabled)
         ImGui::Text("fog %s%s", toString(rd.fog.mode),
                     rd.fog.mode == FogMode::Linear ? "" : (" density " + std::to_string(rd.fog.density)).c_str());
