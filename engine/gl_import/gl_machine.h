@@ -335,6 +335,7 @@ private:
     bool perVertexMaterial(ImportedDraw& d) const;
     std::pair<PolygonMode, PolygonMode> drawnPolygonMode(const trace::Call& call, PrimitiveMode mode) const;
     PolygonMode shownPolygonMode() const;
+    std::vector<bool> verticesClipped() const;
     void clampVertexColours(const trace::Call& call, ImportedDraw& d) const;
     // Client arrays and array draws (client_arrays.cpp).
     // typeOk: the array's types (GL 2.1 table 2.4); minSize: its fewest components.

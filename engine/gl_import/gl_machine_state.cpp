@@ -712,6 +712,19 @@ void GlMachine::clampVertexColours(const trace::Call& call, ImportedDraw& d) con
     for (ImportVertex& v : d.vertices) v.color = glm::clamp(v.color, 0.0f, 1.0f);
 }
 
+// Per vertex of the draw being assembled, whether it is outside the view volume or an enabled user clip plane
+// (Mesa's draw module then sends its triangles through the clipper).
+std::vector<bool> GlMachine::verticesClipped() const {
+    std::vector<glm::vec3> positions(vertices_.size());
+    for (size_t i = 0; i < vertices_.size(); ++i) positions[i] = vertices_[i].position;
+    std::vector<bool> outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
+    std::vector<glm::vec4> planes;
+    for (int i = 0; i < kMaxClipPlanes; ++i)
+        if (state_.transform.clipPlaneEnabled[size_t(i)]) planes.push_back(state_.transform.clipPlanes[size_t(i)]);
+    markOutsideClipPlanes(outside, positions, modelview_.back(), planes);
+    return outside;
+}
+
 // The glPolygonMode of the faces a polygon draw shows (GL 2.1 section 3.5.4): the back faces' when culling
 // leaves only them, else the front faces' (drawnPolygonMode checks that both agree).
 PolygonMode GlMachine::shownPolygonMode() const {
@@ -758,14 +771,7 @@ std::pair<PolygonMode, PolygonMode> GlMachine::drawnPolygonMode(const trace::Cal
             // GL clips the polygon, then draws its edges (and draws the edges clipping makes against a user
             // clip plane, draw_pipe_clip.c); lampa's lines and points are clipped as such: only unclipped ones
             // agree.
-            std::vector<glm::vec3> positions(vertices_.size());
-            for (size_t i = 0; i < vertices_.size(); ++i) positions[i] = vertices_[i].position;
-            std::vector<bool> outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
-            std::vector<glm::vec4> planes;
-            for (int i = 0; i < kMaxClipPlanes; ++i)
-                if (state_.transform.clipPlaneEnabled[size_t(i)]) planes.push_back(state_.transform.clipPlanes[size_t(i)]);
-            markOutsideClipPlanes(outside, positions, modelview_.back(), planes);
-            for (const bool o : outside)
+            for (const bool o : verticesClipped())
                 if (o)
                     fail(call, what + " of quads or polygons that clipping cuts (a vertex outside the view volume or a clip plane): not supported");
         }
@@ -940,15 +946,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
                           someUnfilled;
     const bool immediateSmooth = immediate && !indexed && !flatShaded && !unfilled;
     std::vector<bool> outside;  // immediate smooth quads: per vertex, outside the view volume
-    if (immediateSmooth && mode == PrimitiveMode::Quads) {
-        std::vector<glm::vec3> positions(vertices_.size());
-        for (size_t i = 0; i < vertices_.size(); ++i) positions[i] = vertices_[i].position;
-        outside = outsideViewVolume(positions, modelview_.back(), projection_.back());
-        std::vector<glm::vec4> planes;
-        for (int i = 0; i < kMaxClipPlanes; ++i)
-            if (state_.transform.clipPlaneEnabled[size_t(i)]) planes.push_back(state_.transform.clipPlanes[size_t(i)]);
-        markOutsideClipPlanes(outside, positions, modelview_.back(), planes);
-    }
+    if (immediateSmooth && mode == PrimitiveMode::Quads) outside = verticesClipped();
     const std::vector<bool> clippedSegments = quadSegmentsClipped(outside);
     d.indices = drawIndices(mode, uint32_t(vertices_.size()), immediateSmooth, clippedSegments);
     // Whether this draw joins the immediate quads Mesa merges into one primitive (mergeQuads), as a
