@@ -46,7 +46,8 @@ Captured capture(const std::string& program, const std::string& args = "") {
     c.dir = fs::temp_directory_path() / ("lampa-program-" + program + "-" + std::to_string(::getpid()));
     fs::create_directories(c.dir);
     c.trace = (c.dir / (program + ".trace")).string();
-    const auto r = runCommand(withXvfb("800x600x24") + "apitrace trace -o '" + c.trace + "' '" +
+    const std::string api = program.find("egl") != std::string::npos ? "--api egl " : "";  // an EGL program
+    const auto r = runCommand(withXvfb("800x600x24") + "apitrace trace " + api + "-o '" + c.trace + "' '" +
                               LAMPA_TRACE_PROGRAM_DIR "/" + program + "' " + args);
     EXPECT_TRUE(fs::exists(c.trace)) << r.output;
     return c;
@@ -378,6 +379,18 @@ TEST(TracePrograms, PolygonOffsetAndTwoSidedEdges) { LAMPA_REQUIRE_RETRACE(); ex
 // 0 pixels (each run of consecutive faces of one mode drawn in its mode, in GL's order); every face in the
 // front mode instead, 12,930 pixels off.
 TEST(TracePrograms, PolygonModesPerFace) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_fragment", "faces"); }
+
+// Frames that draw before they clear (a fade over the previous frame's pixels, quads added to them), in a GLX
+// and in an EGL window: frame 2 is imported with frames 1 and 2's draws, frame 1 starting black, as glretrace's
+// window holds nothing of frame 0 after the first swap and keeps its pixels from then on: 0 pixels (refused
+// before; frame 2 alone from black: 4,000 pixels off in the EGL program). xscreensaver flurry exact since.
+TEST(TracePrograms, FramesDrawnOverThePreviousOnes) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_fragment", "trails");
+#ifdef LAMPA_TRACE_EGL_PROGRAM
+    expectExact("trace_egl_trails");
+#endif
+}
 
 // A binary PPM as trace_glx_dump writes it (P6, 320x240, 255), as an opaque Image; empty when unreadable.
 Image readTracePpm(const fs::path& path) {

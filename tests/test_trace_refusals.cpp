@@ -486,7 +486,8 @@ TEST_F(TraceRefusals, AnEarlierFramesClearsAndDrawsDoNotBlockALaterFrame) {
     c.call("glVertex2f", {0.5, 0.0}).call("glVertex2f", {0.0, 0.5});
     const uint64_t endC = c.next();
     c.call("glEnd");
-    expectRefused(c, "call " + std::to_string(endC) + " glEnd: drawing before the frame cleared its colour buffer: not supported");
+    expectRefused(c, "call " + std::to_string(endC) +
+                         " glEnd: drawing before the first frame cleared its colour buffer (the window's first pixels): not supported");
     SyntheticTrace m;  // under glDepthMask(GL_FALSE) glClear leaves the depth buffer as it was
     begin(m);
     m.call("glDepthMask", {0ull}).call("glClear", {0x4100ull}).call("glEnable", {kDepthTest});

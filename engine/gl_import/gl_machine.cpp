@@ -173,12 +173,16 @@ void GlMachine::execute(const trace::Call& call) {
 }
 
 void GlMachine::endFrame() {
-    frame_ = ImportedFrame{};
     mergedQuads_.reset();
     vbo_ = VboFormat{};  // the swap flushes
-    frameState_.reset();
-    colorCleared_ = depthCleared_ = stencilCleared_ = stencilDrawn_ = false;
-    pendingClear_.reset();
+    frameDrawn_ = false;
+    // Carried frames (carryFrames): the next frame continues this one's pixels, draws, clears and pending clear.
+    if (!(carrying_ && collecting_)) {
+        frame_ = ImportedFrame{};
+        frameState_.reset();
+        colorCleared_ = depthCleared_ = stencilCleared_ = stencilDrawn_ = false;
+        pendingClear_.reset();
+    }
     ++frameNo_;
     frameCalls_ = frameListCalls_ = frameVertices_ = 0;
 }
@@ -385,7 +389,17 @@ void GlMachine::onClearDepth(const Context& c) {
 void GlMachine::onClear(const Context& c) {
     const trace::Call& call = c.call;
     const uint64_t mask = argUInt(call, 0);
-    if (!collecting_ || !rendering_) return;  // an earlier frame's pixels (collect()); selection or feedback
+    if (!collecting_ || !rendering_) {  // an earlier frame's pixels (collect()); selection or feedback
+        // Of an earlier frame only whether it clears its whole colour buffer before its first draw (startFrame_).
+        if (rendering_ && (mask & GL_COLOR_BUFFER_BIT) && state_.color.colorMask == kAllChannels) {
+            const glm::ivec4 b = state_.scissor.box;
+            const glm::ivec2 v = drawable_.value_or(glm::ivec2(state_.viewport.box.z, state_.viewport.box.w));
+            const bool whole = !(state_.scissor.test && scissorBoxSet_) ||
+                               (b.x <= 0 && b.y <= 0 && int64_t(b.x) + b.z >= v.x && int64_t(b.y) + b.w >= v.y);
+            if (whole) colorCleared_ = true;
+        }
+        return;
+    }
     // GL 2.1 section 4.2.3: glClear clears the buffers its mask names, honouring the masks and the scissor
     // box: under glDepthMask(GL_FALSE) the depth buffer is not cleared, as if the bit were not given
     // (xscreensaver hypnowheel, polytopes); a colour mask of no channel, or a stencil mask of no bit, the same.

@@ -158,6 +158,13 @@ public:
     // the frame's own colour-and-depth clear first), so an earlier frame's clears and draws cannot change the
     // imported frame and what lampa would refuse in them does not apply; the state they set still does.
     void collect(bool on) { collecting_ = on; }
+    // On for the frames from an earlier one to the one imported, when the latter draws before it clears: after
+    // the first swap glretrace's window keeps its pixels from frame to frame, so the scene is every draw and
+    // clear since that frame's start (importTrace's second pass; EarlierFramesNeeded says from which frame).
+    void carryFrames(bool on) { carrying_ = on; }
+    // Whether a collected frame that draws before its clear, after a frame it can start from, is signalled
+    // (EarlierFramesNeeded: importTrace's first pass) or taken as importable (coverage and state queries).
+    void signalEarlierFrames(bool on) { signalEarlier_ = on; }
     // The skipped calls (the first kMaxSkippedListed of them) and how many there were.
     const std::vector<SkippedCall>& skipped() const { return skipped_; }
     uint64_t skippedCount() const { return skippedCount_; }
@@ -373,6 +380,12 @@ private:
     std::vector<std::optional<mesa::ModelviewCalls>> modelviewCalls_;
     void recordMatrixCall(std::optional<mesa::MatrixCall> call);  // none: the chain ends
     bool collecting_ = true;
+    bool carrying_ = false;       // carryFrames
+    bool signalEarlier_ = false;  // signalEarlierFrames
+    bool frameDrawn_ = false;     // the current frame has drawn (startFrame_ is decided)
+    // The last frame so far whose pixels start from nothing earlier: its first draw came after its whole colour
+    // clear, or it is frame 1, which starts black (glretrace's window after the first swap).
+    std::optional<uint64_t> startFrame_;
     // Which buffers this frame has cleared (a draw needs the colour buffer cleared, and the
     // depth buffer too when it reads it: GlMachine::end).
     bool colorCleared_ = false, depthCleared_ = false, stencilCleared_ = false;

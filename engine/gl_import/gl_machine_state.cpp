@@ -15,6 +15,7 @@
 #include "gl/mesa_matrix_ops.h"
 #include "gl_import/call_args.h"
 #include "gl_import/gl_machine.h"
+#include "gl_import/refusal.h"
 
 namespace lampa::gl_import {
 namespace {
@@ -955,6 +956,10 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
                            vertices_.size() % 4 == 0;
     if (!mergeable) mergedQuads_.reset();
     if (d.indices.empty()) return;  // nothing drawn
+    if (rendering_ && !frameDrawn_) {  // the frame's first draw: does its picture start from nothing earlier?
+        frameDrawn_ = true;
+        if (colorCleared_ || frameNo_ == 1) startFrame_ = frameNo_;
+    }
     if (!collecting_ || !rendering_) {  // an earlier frame's draw (collect()), or one in GL_SELECT / GL_FEEDBACK: no pixel
         vertices_.clear();
         return;
@@ -977,7 +982,23 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
                                    "glretrace replays with alpha bits, so its snapshot differs from the program here");
                 }
             }
-    if (!colorCleared_) fail(call, "drawing before the frame cleared its colour buffer: not supported");
+    // Drawing before the frame clears its colour buffer (GLX and EGL windows alike; measured with
+    // tests/trace_programs trace_fragment trails and trace_egl_trails against the programs' own pixels): frame
+    // 1 starts black, which the scene's clear colour (0, 0, 0, 0) is (glretrace's window after the first swap
+    // holds nothing of frame 0); a later frame starts from the previous frame's pixels, so importTrace collects
+    // every frame from the last one that starts from nothing earlier (EarlierFramesNeeded, carryFrames). The
+    // first frame's are the window's first contents, which GL leaves undefined.
+    if (!colorCleared_) {
+        if (frameNo_ == 0) fail(call, "drawing before the first frame cleared its colour buffer (the window's first pixels): not supported");
+        if (frameNo_ == 1 || (carrying_ && startFrame_ && *startFrame_ == frameNo_)) {
+            colorCleared_ = true;  // frame 1: black
+            frame_.clearColor = glm::vec4(0.0f);
+        } else if (signalEarlier_ && !carrying_ && startFrame_) {
+            throw EarlierFramesNeeded(*startFrame_);
+        } else if (!startFrame_) {
+            fail(call, "drawing before the frame cleared its colour buffer: not supported");
+        }
+    }
     // The depth buffer is read by the depth test only (GL 2.1 section 4.1.6); not cleared in this frame it
     // holds the previous frame's values, which the scene does not have.
     if (state_.depth.test && framebuffer_.depth && !depthCleared_)

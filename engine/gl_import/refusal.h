@@ -14,6 +14,13 @@ struct UnsupportedCall : InputError {
     using InputError::InputError;
 };
 
+// The imported frame draws before it clears and starts from earlier frames' pixels (GlMachine::carryFrames):
+// to be imported again collecting from `frame` on (importTrace catches it).
+struct EarlierFramesNeeded {
+    uint64_t frame = 0;
+    explicit EarlierFramesNeeded(uint64_t f) : frame(f) {}
+};
+
 // Throws `message` (the whole text: "TRACE: call N glFoo: reason") as UnsupportedCall or InputError by the
 // rule above, applied to `reason`.
 [[noreturn]] inline void refuse(const std::string& message, const std::string& reason) {

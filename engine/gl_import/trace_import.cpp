@@ -1,5 +1,6 @@
 #include "gl_import/trace_import.h"
 
+#include "gl_import/refusal.h"
 #include "gl_import/trace_coverage.h"
 #include "io/error.h"
 #include "trace/trace_frames.h"
@@ -13,15 +14,20 @@ constexpr const char* kNextSteps =
     " (lampa import-trace --skip-unsupported skips such calls, the scene marked approximate; lampa trace-info "
     "TRACE --coverage lists every call lampa would refuse, frame by frame)";
 
-}  // namespace
-
-ImportResult importTrace(const ImportRequest& req) {
+// One pass over the trace up to the frame (or call) asked for, collecting the frame alone, or every frame from
+// `carryFrom` on (GlMachine::carryFrames).
+ImportResult importPass(const ImportRequest& req, std::optional<uint64_t> carryFrom) {
     auto reader = trace::TraceReader::openFile(req.tracePath);
     GlMachine machine(req.tracePath, req.skipUnsupported, req.limits);
     const uint64_t targetFrame = req.frame.value_or(0);
     ImportResult r;
     uint64_t frameNo = 0, calls = 0;
-    machine.collect(req.call.has_value() || frameNo == targetFrame);
+    const auto collects = [&](uint64_t f) {
+        return req.call.has_value() || f == targetFrame || (carryFrom && f >= *carryFrom && f <= targetFrame);
+    };
+    machine.carryFrames(carryFrom.has_value());
+    machine.signalEarlierFrames(!carryFrom);
+    machine.collect(collects(frameNo));
     while (auto call = reader.next()) {
         ++calls;
         const bool swap = trace::endsFrame(call->name());
@@ -58,7 +64,7 @@ ImportResult importTrace(const ImportRequest& req) {
         if (swap) {
             machine.endFrame();
             ++frameNo;
-            machine.collect(req.call.has_value() || frameNo == targetFrame);
+            machine.collect(collects(frameNo));
         }
     }
     // A trace cut inside an event (the program was killed before apitrace flushed) is read up to the cut.
@@ -69,6 +75,28 @@ ImportResult importTrace(const ImportRequest& req) {
     throw InputError(req.tracePath + ": --frame " + std::to_string(targetFrame) + ": the trace has " +
                      std::to_string(frameNo) + " frames" +
                      (frameNo ? " (0.." + std::to_string(frameNo - 1) + ")" : std::string()) + cut);
+}
+
+}  // namespace
+
+ImportResult importTrace(const ImportRequest& req) {
+    try {
+        return importPass(req, std::nullopt);
+    } catch (const EarlierFramesNeeded& e) {
+        if (req.call)
+            throw InputError(req.tracePath + ": --call " + std::to_string(*req.call) +
+                             ": its frame draws before it clears, starting from the pixels of frames " + std::to_string(e.frame) +
+                             " on: not supported with --call (import the frame with --frame)");
+        // The frame draws before it clears: again, with every draw and clear from frame e.frame on, whose pixels
+        // the window keeps from frame to frame.
+        ImportResult r = importPass(req, e.frame);
+        r.warnings.push_back({"frame " + std::to_string(r.frameNo) +
+                                  " draws before it clears its colour buffer: imported with the draws and clears of frames " +
+                                  std::to_string(e.frame) + " on, whose pixels it starts from (glretrace's window keeps "
+                                  "them from one swap to the next)",
+                              r.lastCall, 1});
+        return r;
+    }
 }
 
 }  // namespace lampa::gl_import

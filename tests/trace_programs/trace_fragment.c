@@ -28,7 +28,8 @@
  * lighting of triangles drawn as lines and points, front and back faces in their own materials; quads, a twisted
  * quad strip and polygons drawn as lines and as points (their own edges only), lit two-sided, wide, culled.
  * `trace_fragment faces`: front and back faces in different polygon modes without culling (FILL and LINE,
- * LINE and POINT lit two-sided, POINT and FILL), twisted triangle and quad strips.
+ * LINE and POINT lit two-sided, POINT and FILL), twisted triangle and quad strips. `trace_fragment trails`:
+ * frames after the first draw over the previous frame's pixels without clearing (a fade, moving quads added).
  * `trace_fragment nodepth PPM [no-linear]`: a window without depth, stencil and alpha bits, both tests on,
  * blending with the destination-alpha factors (which read 1); frame 2 writes its own pixels to PPM;
  * `no-linear`: llvmpipe's linear rasterizer off. */
@@ -647,6 +648,34 @@ static void drawFaces(int frame) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
+/* Frames that draw before they clear (xscreensaver flurry's fade): frame 0 clears and draws, each later frame
+ * draws over the previous frame's pixels -- a translucent black rectangle that dims them, then a quad that moves
+ * -- and frame 2 clears only a scissor box of depth mid-way. */
+static void drawTrails(int frame) {
+    if (frame == 0) {
+        trace_frame_start();
+    } else {
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glOrtho(0.0, kTraceWidth, 0.0, kTraceHeight, -10.0, 10.0);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+    }
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor4f(0, 0, 0, 0.3f);
+    glRectf(0, 0, kTraceWidth, kTraceHeight);
+    glDisable(GL_BLEND);
+    const float x = 20.3f + 60.0f * (float)frame;
+    quad(x, 60.2f, 50, 40, 0, 0.9f, 0.5f - 0.2f * (float)frame, 0.2f, 1);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    quad(x + 10, 140.6f, 50, 40, 0, 0.2f, 0.3f, 0.5f, 1);  /* added to what earlier frames left */
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+}
+
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') {
         drawStencil(frame);
@@ -674,6 +703,10 @@ static void draw(int frame, int argc, char** argv) {
     }
     if (argc > 1 && argv[1][0] == 'l') {
         drawLogic(frame);
+        return;
+    }
+    if (argc > 1 && argv[1][0] == 't') {
+        drawTrails(frame);
         return;
     }
     if (argc > 1 && argv[1][0] == 'f') {
