@@ -176,15 +176,17 @@ void GlMachine::endFrame() {
     mergedQuads_.reset();
     vbo_ = VboFormat{};  // the swap flushes
     frameDrawn_ = false;
-    // Carried frames (carryFrames): the next frame continues this one's pixels, draws, clears and pending clear.
+    // Carried frames (carryFrames): the next frame continues this one's pixels, draws, clears and pending clear,
+    // and the draw and vertex budgets count the scene they make together.
     if (!(carrying_ && collecting_)) {
         frame_ = ImportedFrame{};
         frameState_.reset();
         colorCleared_ = depthCleared_ = stencilCleared_ = stencilDrawn_ = false;
         pendingClear_.reset();
+        frameVertices_ = 0;
     }
     ++frameNo_;
-    frameCalls_ = frameListCalls_ = frameVertices_ = 0;
+    frameCalls_ = frameListCalls_ = 0;
 }
 
 ImportedFrame GlMachine::takeFrame(const trace::Call& at) {
