@@ -40,6 +40,13 @@ protected:
         EXPECT_FALSE(fs::exists(out));
         EXPECT_FALSE(fs::exists(dir_ / "t.bin"));
     }
+    // Imports frame 0 and expects it to succeed: the scene's glTF text.
+    std::string importedText(const SyntheticTrace& t, const std::string& name) {
+        const std::string trace = t.write(dir_ / (name + ".trace")), out = (dir_ / (name + ".gltf")).string();
+        const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+        EXPECT_EQ(r.status, 0) << r.output;
+        return fileText(out);
+    }
     fs::path dir_;
 };
 
@@ -562,11 +569,7 @@ TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
                                      " glEnd: glPolygonMode GL_FILL for front faces and GL_LINE for back faces under a polygon offset: not supported");
             continue;
         }
-        const std::string lt = lines.write(dir_ / "faces.trace"), lo = (dir_ / "faces.gltf").string();
-        const auto lr = runLampa("import-trace '" + lt + "' -o '" + lo + "' --frame 0");
-        ASSERT_EQ(lr.status, 0) << lr.output;
-        std::ifstream in(lo);
-        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string text = importedText(lines, "faces");
         EXPECT_NE(text.find("\"back\": \"LINE\""), std::string::npos) << text.substr(0, 3000);
     }
     // Quads drawn as lines: under GL_FLAT, with GL_LINE_STIPPLE, GL_POLYGON_OFFSET_LINE or a vertex outside the
@@ -592,11 +595,7 @@ TEST_F(TraceRefusals, LineAndPointStateAndFilledPolygonModeChangeNothing) {
                                     q.refusal);
             continue;
         }
-        const std::string qt = quad.write(dir_ / "quad.trace"), qo = (dir_ / "quad.gltf").string();
-        const auto qr = runLampa("import-trace '" + qt + "' -o '" + qo + "' --frame 0");
-        ASSERT_EQ(qr.status, 0) << qr.output;
-        std::ifstream in(qo);
-        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string text = importedText(quad, "quad");
         EXPECT_NE(text.find("\"primitiveMode\": \"QUADS\""), std::string::npos) << text.substr(0, 2000);
     }
     // A stippled line that leaves the view volume (identity matrices: x = 1.5 is past the right edge) is

@@ -1,7 +1,6 @@
-/* Frames that draw before they clear, in an EGL window (xscreensaver flurry's fade, which xscreensaver draws
- * through EGL): frame 0 clears and draws, each later frame draws over the previous frame's pixels -- a
- * translucent black rectangle that dims them, then a quad that moves and one added to what is there. glretrace
- * keeps an EGL window's back buffer across eglSwapBuffers, so frame N is every draw since frame 0's clear.
+/* Frames that draw before they clear (trace_trails.h), in an EGL window (xscreensaver flurry draws through EGL):
+ * glretrace's window holds nothing of frame 0 after the first swap and keeps its pixels from then on, as a GLX
+ * window does (trace_fragment trails).
  * Usage: trace_egl_trails (320x240, 3 frames, under an X server). */
 #include <EGL/egl.h>
 #include <GL/gl.h>
@@ -9,37 +8,9 @@
 #include <X11/Xutil.h>
 #include <stdio.h>
 
+#include "trace_trails.h"
+
 enum { kWidth = 320, kHeight = 240, kFrames = 3 };
-
-static void quad(float x, float y, float w, float h, float r, float g, float b) {
-    glColor4f(r, g, b, 1);
-    glBegin(GL_QUADS);
-    glVertex2f(x, y); glVertex2f(x + w, y); glVertex2f(x + w, y + h); glVertex2f(x, y + h);
-    glEnd();
-}
-
-static void draw(int frame) {
-    if (frame == 0) {
-        glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    }
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, kWidth, 0.0, kHeight, -10.0, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glColor4f(0, 0, 0, 0.3f);
-    glRectf(0, 0, kWidth, kHeight);
-    glDisable(GL_BLEND);
-    const float x = 20.3f + 60.0f * (float)frame;
-    quad(x, 60.2f, 50, 40, 0.9f, 0.5f - 0.2f * (float)frame, 0.2f);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
-    quad(x + 10, 140.6f, 50, 40, 0.2f, 0.3f, 0.5f);
-    glDisable(GL_BLEND);
-}
 
 int main(void) {
     Display* dpy = XOpenDisplay(NULL);
@@ -84,7 +55,7 @@ int main(void) {
     }
     glViewport(0, 0, kWidth, kHeight);
     for (int frame = 0; frame < kFrames; ++frame) {
-        draw(frame);
+        trace_trails_draw(frame, kWidth, kHeight);
         eglSwapBuffers(egl, surface);
     }
     eglMakeCurrent(egl, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

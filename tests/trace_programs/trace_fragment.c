@@ -34,6 +34,7 @@
  * blending with the destination-alpha factors (which read 1); frame 2 writes its own pixels to PPM;
  * `no-linear`: llvmpipe's linear rasterizer off. */
 #include "trace_glx.h"
+#include "trace_trails.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -456,6 +457,18 @@ static void drawWire(int frame) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
+/* A directional light, two-sided lighting on, an orange front material and a blue back one. */
+static void twoSidedLight(void) {
+    static const GLfloat pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    static const GLfloat front[4] = {0.9f, 0.4f, 0.2f, 1.0f}, back[4] = {0.2f, 0.5f, 0.9f, 1.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, front);
+    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
+}
+
 static void fanAtZ(float cx, float cy, float r, int n, float z, float tilt) {
     glBegin(GL_TRIANGLE_FAN);
     glColor3f(1, 1, 1);
@@ -496,14 +509,7 @@ static void drawEdges(int frame) {
     }
     glPolygonOffset(0, 0);
     /* Two-sided lighting of triangles drawn as lines and as points: each face in its own material. */
-    static const GLfloat pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
-    static const GLfloat front[4] = {0.9f, 0.4f, 0.2f, 1.0f}, back[4] = {0.2f, 0.5f, 0.9f, 1.0f};
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, front);
-    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
+    twoSidedLight();
     glNormal3f(0.2f, 0.1f, 1.0f);
     for (int m = 0; m < 2; ++m) {
         glPolygonMode(GL_FRONT_AND_BACK, m ? GL_POINT : GL_LINE);
@@ -612,14 +618,7 @@ static void drawFaces(int frame) {
     twistedStrip(GL_QUAD_STRIP, 10, 140, 25, 20, phase + 1.0f);
     glLineWidth(1);
     /* Front faces as lines, back faces as points, lit two-sided. */
-    static const GLfloat pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
-    static const GLfloat front[4] = {0.9f, 0.4f, 0.2f, 1.0f}, back[4] = {0.2f, 0.5f, 0.9f, 1.0f};
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, front);
-    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
+    twoSidedLight();
     glPolygonMode(GL_FRONT, GL_LINE);
     glPolygonMode(GL_BACK, GL_POINT);
     glPointSize(3);
@@ -648,33 +647,6 @@ static void drawFaces(int frame) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
-/* Frames that draw before they clear (xscreensaver flurry's fade): frame 0 clears and draws, each later frame
- * draws over the previous frame's pixels -- a translucent black rectangle that dims them, then a quad that moves
- * -- and frame 2 clears only a scissor box of depth mid-way. */
-static void drawTrails(int frame) {
-    if (frame == 0) {
-        trace_frame_start();
-    } else {
-        glMatrixMode(GL_PROJECTION);
-        glLoadIdentity();
-        glOrtho(0.0, kTraceWidth, 0.0, kTraceHeight, -10.0, 10.0);
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
-    }
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glColor4f(0, 0, 0, 0.3f);
-    glRectf(0, 0, kTraceWidth, kTraceHeight);
-    glDisable(GL_BLEND);
-    const float x = 20.3f + 60.0f * (float)frame;
-    quad(x, 60.2f, 50, 40, 0, 0.9f, 0.5f - 0.2f * (float)frame, 0.2f, 1);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
-    quad(x + 10, 140.6f, 50, 40, 0, 0.2f, 0.3f, 0.5f, 1);  /* added to what earlier frames left */
-    glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
-}
 
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && argv[1][0] == 's' && argv[1][1] == 't') {
@@ -706,7 +678,7 @@ static void draw(int frame, int argc, char** argv) {
         return;
     }
     if (argc > 1 && argv[1][0] == 't') {
-        drawTrails(frame);
+        trace_trails_draw(frame, kTraceWidth, kTraceHeight);
         return;
     }
     if (argc > 1 && argv[1][0] == 'f') {
