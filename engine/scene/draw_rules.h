@@ -43,6 +43,15 @@ struct ResolvedDraw {
     PolygonMode polygonMode = PolygonMode::Fill;
     PolygonMode backPolygonMode = PolygonMode::Fill;
     bool mixedPolygonModes() const { return polygonMode != backPolygonMode; }
+    // Whether the draw rasterises lines (a line primitive, or a face in GL_LINE mode) or points (the same), so
+    // that its line or point state applies.
+    bool drawsLines() const {
+        return topology == Topology::Lines || topology == Topology::LineStrip || polygonMode == PolygonMode::Line ||
+               backPolygonMode == PolygonMode::Line;
+    }
+    bool drawsPoints() const {
+        return topology == Topology::Points || polygonMode == PolygonMode::Point || backPolygonMode == PolygonMode::Point;
+    }
     FogState fog;  // GL_FOG, glFog (1.2; off: GL's defaults)
 };
 

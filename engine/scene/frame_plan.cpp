@@ -45,8 +45,7 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         // the pipeline (their reference, -1, turns the test off: fixed_function_constants.cpp).
         const CompareFunc alphaFunc = rd.alphaTest.enabled ? rd.alphaTest.func : CompareFunc::GreaterEqual;
         // Line state only for lines, so that triangle and point draws never differ in it.
-        const bool lines = rd.topology == Topology::Lines || rd.topology == Topology::LineStrip ||
-                           rd.polygonMode == PolygonMode::Line || rd.backPolygonMode == PolygonMode::Line;  // a polygon's edges are lines
+        const bool lines = rd.drawsLines();  // a polygon's edges are lines
         plan.draws.push_back(PlannedDraw{d.primitive, rd.cull, rd.frontFace, rd.texture, key.flat, rd.depth, rd.blend,
                                          rd.colorMask, alphaFunc, key.vertexKey(), rd.topology,
                                          lines ? rd.line : LineState{}, d.clear, rd.scissor, rd.polygonOffset, rd.stencil, rd.depthRange, rd.logicOp, rd.polygonMode,

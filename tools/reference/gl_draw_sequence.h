@@ -189,8 +189,7 @@ void setScissor(Gl& gl, const ScissorState& s, FragmentCalls& last) {
 // triangles makes exactly the calls it always made.
 template <class Gl>
 void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
-    if (r.topology == Topology::Lines || r.topology == Topology::LineStrip || r.polygonMode == PolygonMode::Line ||
-        r.backPolygonMode == PolygonMode::Line) {
+    if (r.drawsLines()) {
         const LineState& l = r.line;
         if (l.width != last.line.width) gl.LineWidth(l.width);
         if (l.stipple != last.line.stipple) setEnabled(gl, GL_LINE_STIPPLE, l.stipple);
@@ -200,7 +199,7 @@ void setLineAndPointState(Gl& gl, const ResolvedDraw& r, FragmentCalls& last) {
         last.line = {l.width, l.stipple, l.stipple ? l.stippleFactor : last.line.stippleFactor,
                      l.stipple ? l.stipplePattern : last.line.stipplePattern, l.smooth};
     }
-    if (r.topology == Topology::Points || r.polygonMode == PolygonMode::Point || r.backPolygonMode == PolygonMode::Point) {
+    if (r.drawsPoints()) {
         if (r.point.size != last.point.size) gl.PointSize(r.point.size);
         // GL_POINT_SMOOTH (section 3.3.2) for point primitives only: polygons drawn as points stay aliased in
         // both renderers (LAMPA_fixed_function.md "point").

@@ -212,9 +212,9 @@ void fragmentSection(Scene& s, DrawItem& d, const ResolvedDraw& rd) {
     if (rd.depthRange.near != 0 || rd.depthRange.far != 1)
         ImGui::Text("depth range [%g, %g]", rd.depthRange.near, rd.depthRange.far);
     if (rd.logicOp.enabled) ImGui::Text("logic op %s (blending off)", toString(rd.logicOp.op));
-    if (rd.topology == Topology::Lines || rd.topology == Topology::LineStrip || rd.polygonMode == PolygonMode::Line)
+    if (rd.drawsLines())
         ImGui::Text("line width %g%s%s", rd.line.width, rd.line.stipple ? ", stippled" : "", rd.line.smooth ? ", smooth" : "");
-    if (rd.topology == Topology::Points || rd.polygonMode == PolygonMode::Point) ImGui::Text("point size %g%s", rd.point.size, rd.point.smooth && rd.topology == Topology::Points ? ", smooth" : "");
+    if (rd.drawsPoints()) ImGui::Text("point size %g%s", rd.point.size, rd.point.smooth && rd.topology == Topology::Points ? ", smooth" : "");
     if (rd.mixedPolygonModes()) ImGui::Text("polygon mode %s front, %s back", toString(rd.polygonMode), toString(rd.backPolygonMode));
     else if (rd.polygonMode != PolygonMode::Fill) ImGui::Text("polygon mode %s", toString(rd.polygonMode));
     if (rd.fog.enabled)
