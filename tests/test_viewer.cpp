@@ -9,9 +9,14 @@
 #include <array>
 #include <cstdio>
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "image/image.h"
 #include "scene/state_json.h"
@@ -140,6 +145,61 @@ TEST_F(ViewerCli, EditedStateStartsTheViewerAndReproducesThroughRender) {
     const nlohmann::json saved = readStateFile(path("view.json"));
     EXPECT_EQ(saved["gl"], state["gl"]);
     EXPECT_FALSE(saved.contains("overrides")) << "state version 2 keeps cull face and two-side in gl";
+}
+
+// A frame where neither the state nor the panels changed draws and presents nothing (issue 24 item 1); a camera
+// that turns every frame (--orbit) redraws the scene every frame. LAMPA_TIMING prints the counts.
+TEST_F(ViewerCli, UnchangedFramesDrawNothingAndAMovingCameraRedrawsEveryFrame) {
+    if (!haveXvfb()) GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb)";
+    auto counts = [](const std::string& output) {
+        std::array<int, 4> c{-1, -1, -1, -1};
+        const size_t at = output.find("lampa: view: ");
+        if (at != std::string::npos)
+            std::sscanf(output.c_str() + at, "lampa: view: %d frames: %d drew the scene, %d the panels alone, %d unchanged",
+                        &c[0], &c[1], &c[2], &c[3]);
+        return c;
+    };
+    const CliResult still = runViewer(room() + " --size 160x90 --frames 20", "LAMPA_TIMING=1");
+    ASSERT_EQ(still.status, 0) << still.output;
+    const std::array<int, 4> s = counts(still.output);
+    EXPECT_EQ(s[0], 20) << still.output;
+    EXPECT_EQ(s[1], 1) << still.output;  // the first frame only
+    EXPECT_LE(s[2], 2) << still.output;  // the frame time shown settles, then nothing changes
+    EXPECT_EQ(s[1] + s[2] + s[3], 20) << still.output;
+    const CliResult moving = runViewer(room() + " --size 160x90 --frames 10 --orbit 2", "LAMPA_TIMING=1");
+    ASSERT_EQ(moving.status, 0) << moving.output;
+    const std::array<int, 4> m = counts(moving.output);
+    EXPECT_EQ(m[0], 10) << moving.output;
+    EXPECT_EQ(m[1], 10) << moving.output;
+}
+
+// lampa bench --viewer (issue 24): without a display it starts its own Xvfb, prints its ratios first and writes the
+// JSON it documents; the still frames drew no scene. A report, never a gate on speed.
+TEST_F(ViewerCli, BenchViewerPrintsRatiosFirstAndWritesItsJson) {
+    if (!haveXvfb()) GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb)";
+    const CliResult r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + lampa() + " bench --viewer " + room() +
+                            " --size 160x90 --frames 2 --warmup 1 --json " + path("viewer.json"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const size_t head = r.output.find("lampa bench --viewer: "), ratio = r.output.find("move/scene"),
+                 scene = r.output.find("  scene ");
+    ASSERT_NE(head, std::string::npos) << r.output;
+    EXPECT_LT(head, ratio) << r.output;
+    EXPECT_LT(ratio, scene) << r.output;
+    EXPECT_NE(r.output.find("display Xvfb :"), std::string::npos) << r.output;
+    std::ifstream in(path("viewer.json"));
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["schema"], "lampa-bench-viewer/1");
+    EXPECT_EQ(j["width"], 160);
+    EXPECT_EQ(j["height"], 90);
+    for (const char* k : {"scene_only", "move", "panels", "still"}) {
+        EXPECT_GT(j[k]["median_ms"].get<double>(), 0) << k;
+        EXPECT_EQ(j[k]["block_ms"].size(), j["blocks"].get<size_t>()) << k;
+    }
+    EXPECT_GT(j["move_over_scene"].get<double>(), 0);
+    EXPECT_EQ(j["still_draws"]["scene"], 0);
+    EXPECT_EQ(j["still_draws"]["frames"], 2 * j["blocks"].get<int>());
+    const CliResult two = run(lampa() + " bench --viewer " + room() + " " + room());
+    EXPECT_EQ(two.status, 2) << two.output;
 }
 
 TEST_F(ViewerCli, BadStateFileIsAnInputError) {

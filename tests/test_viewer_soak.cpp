@@ -1,5 +1,6 @@
-// `lampa view` memory soak (issue 11): 2,000 frames of the room under a private Xvfb (tools/with_xvfb.sh) with
-// the validation layer on, the viewer's VmRSS sampled from /proc while it runs. After warm-up the resident
+// `lampa view` memory soak (issue 11): 2,000 frames of the room under a private Xvfb (tools/with_xvfb.sh), the
+// camera turning every frame (--orbit: the viewer draws nothing in a frame where nothing changed, so a still
+// camera would soak nothing), with the validation layer on, the viewer's VmRSS sampled from /proc while it runs. After warm-up the resident
 // size must stay flat: Mesa 22.3's lavapipe used to compile and keep a vertex shader per uniform-buffer bind,
 // ~4.6 MiB per frame here.
 // Skipped when Xvfb is missing, like tests/test_viewer.cpp.
@@ -126,7 +127,7 @@ TEST(ViewerSoak, RoomRssStaysFlatOver2000Frames) {
     const std::string marker = dir.string();
     const std::string command = "LAMPA_VALIDATION=1 " + test::withXvfb("1280x1024x24", 600) + std::string(LAMPA_BINARY) +
                                 " view " + LAMPA_SOURCE_DIR + "/scenes/room.gltf --size 320x240 --frames " +
-                                std::to_string(kFrames) + " --rss-every 50 --screenshot-dir " + marker;
+                                std::to_string(kFrames) + " --orbit 0.3 --rss-every 50 --screenshot-dir " + marker;
     SoakRun run;
     const Clock::time_point start = Clock::now();
     for (int attempt = 0; attempt < 3; ++attempt) {  // Xvfb can fail to start on a loaded machine

@@ -56,6 +56,8 @@ public:
     VkImage image(uint32_t i) const { return images_[i]; }
     // The images can be copied from (TRANSFER_SRC usage, when the surface allows it): a screenshot with the UI.
     bool transferSource() const { return transferSource_; }
+    // The images can be copied into (TRANSFER_DST usage, when the surface allows it): the viewer's kept scene image.
+    bool transferDestination() const { return transferDestination_; }
     VkImageView view(uint32_t i) const { return views_[i]; }
     VkSemaphore renderFinished(uint32_t i) const { return renderFinished_[i]; }
     // Increments on every recreate, so owners of per-image objects (framebuffers, depth) know to rebuild.
@@ -75,6 +77,7 @@ private:
     std::vector<UniqueSemaphore> renderFinished_;
     bool needsRecreate_ = false;
     bool transferSource_ = false;
+    bool transferDestination_ = false;
     uint64_t generation_ = 0;
 };
 

@@ -37,6 +37,10 @@ bool WindowTarget::prepare(VkExtent2D fb) {
     if (depthGeneration_ != swapchain_.generation()) {
         depth_ = createImage(ctx_, swapchain_.extent(), depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                              depthAspects(depthFormat_));
+        if (keepsScene())  // the same format as the swapchain's: the same pipelines, a plain copy
+            scene_ = createImage(ctx_, swapchain_.extent(), swapchain_.format(),
+                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                 VK_IMAGE_ASPECT_COLOR_BIT);
         depthGeneration_ = swapchain_.generation();
     }
     return true;
@@ -48,10 +52,33 @@ std::optional<WindowTarget::Frame> WindowTarget::begin() {
     if (!index) return std::nullopt;
     Frame f;
     f.image = *index;
-    f.target = RenderTarget{swapchain_.image(*index), swapchain_.view(*index), swapchain_.format(), depth_.image,
-                            depth_.view, depth_.format, swapchain_.extent(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    if (keepsScene())
+        f.target = RenderTarget{scene_.image, scene_.view, scene_.format, depth_.image, depth_.view, depth_.format,
+                                swapchain_.extent(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+    else
+        f.target = RenderTarget{swapchain_.image(*index), swapchain_.view(*index), swapchain_.format(), depth_.image,
+                                depth_.view, depth_.format, swapchain_.extent(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
     f.cmd = commands_.begin();
     return f;
+}
+
+void WindowTarget::showScene(const Frame& f) {
+    if (!keepsScene()) return;
+    // The kept image is TRANSFER_SRC since the Renderer's record that drew it, this frame or an earlier one, whose
+    // final barrier orders its colour writes before every later copy on the queue.
+    const VkImage image = swapchain_.image(f.image);
+    imageBarrier(f.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    const VkExtent2D e = swapchain_.extent();
+    const VkImageCopy region{.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                             .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                             .extent = {e.width, e.height, 1}};
+    vkCmdCopyImage(f.cmd, scene_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   1, &region);
+    imageBarrier(f.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
 Image WindowTarget::presentAndRead(const Frame& f) {

@@ -1,6 +1,8 @@
 // The window's render target, next to the offscreen one (vk/offscreen.h): a swapchain on the caller's
 // surface (vk/swapchain.h), a depth image the size of its images, the acquire semaphore and the frame's
-// commands (vk/commands.h). One frame in flight: the Renderer writes its per-draw constants into one
+// commands (vk/commands.h), and where the surface allows copies into its images, a kept scene image: the scene
+// is drawn there and copied into each frame's swapchain image, so a frame whose scene did not change copies it
+// again instead of drawing it (the viewer's unchanged frames). One frame in flight: the Renderer writes its per-draw constants into one
 // host-visible buffer at record time, so the previous frame must be finished first. The viewer keeps
 // only its UI and input; the window itself (GLFW) stays outside the engine.
 #pragma once
@@ -30,13 +32,23 @@ public:
     bool prepare(VkExtent2D framebufferSize);
 
     struct Frame {
-        VkCommandBuffer cmd = VK_NULL_HANDLE;  // recording; the scene, then any overlay
+        VkCommandBuffer cmd = VK_NULL_HANDLE;  // recording; the scene, then showScene, then any overlay
         uint32_t image = 0;                    // the swapchain image index
-        RenderTarget target;                   // left COLOR_ATTACHMENT_OPTIMAL for an overlay pass
+        // Where the scene is drawn: the kept scene image (keepsScene()), else the swapchain image itself.
+        RenderTarget target;
     };
     // Waits for the previous frame, acquires the next image and begins the commands. nullopt: the
     // swapchain is out of date (prepare recreates it next time).
     std::optional<Frame> begin();
+    // Puts the scene into the frame's swapchain image and leaves it COLOR_ATTACHMENT_OPTIMAL for the overlay: a
+    // copy of the kept scene image, drawn this frame or an earlier one (nothing to do without one: the scene was
+    // drawn into the swapchain image).
+    void showScene(const Frame& frame);
+    // A scene drawn into the kept image stays there until the swapchain is recreated (a new size): sceneKept()
+    // says whether the kept image holds one drawn since; markSceneKept() is called once one was recorded.
+    bool keepsScene() const { return swapchain_.transferDestination(); }
+    bool sceneKept() const { return keepsScene() && sceneGeneration_ == swapchain_.generation(); }
+    void markSceneKept() { sceneGeneration_ = swapchain_.generation(); }
     // Submits the frame (after the acquire; signals the image's render-finished semaphore) and presents.
     // The overlay must have left the image PRESENT_SRC_KHR.
     void present(const Frame& frame);
@@ -57,7 +69,9 @@ private:
     Swapchain swapchain_;
     VkFormat depthFormat_;
     Image2D depth_;
+    Image2D scene_;  // the kept scene image (keepsScene()), the swapchain's size and format
     uint64_t depthGeneration_ = 0;
+    uint64_t sceneGeneration_ = 0;  // the swapchain generation the kept image's scene was drawn for (0: none)
     Buffer readback_;  // presentAndRead's, made at its first use, remade for another size
     UniqueSemaphore acquired_;
     Commands commands_;  // last: its destructor waits for the frame before anything above goes

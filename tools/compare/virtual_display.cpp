@@ -34,7 +34,7 @@ void stop(pid_t pid) {
 
 VirtualDisplay::VirtualDisplay(int width, int height) {
     if (!programInPath("Xvfb"))
-        throw DeviceError("lampa compare: no DISPLAY and no Xvfb to replay the trace under (install xvfb, or run "
+        throw DeviceError("lampa: no DISPLAY and no Xvfb to start (install xvfb, or run "
                           "under a display)");
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) throw DeviceError(std::string("lampa compare: pipe: ") + std::strerror(errno));

@@ -25,7 +25,11 @@ int view(int argc, char** argv) {
     int sceneIndex = -1;
     app.add_option("--scene", sceneIndex, "scene index in the file (default: the file's default scene)");
     app.add_option("--state", c.job.statePath, "start from a saved state (camera, GL state, materials, size)");
-    CLI::Option* frames = app.add_option("--frames", c.viewer.frames, "draw this many frames, then exit (automation)");
+    CLI::Option* frames = app.add_option("--frames", c.viewer.frames,
+                                         "run this many frames, then exit (automation; a frame where nothing changed "
+                                         "draws nothing)");
+    app.add_option("--orbit", c.viewer.orbitDegrees,
+                   "turn the camera about its target by this many degrees every frame (a camera move without input)");
     app.add_option("--rss-every", c.viewer.rssEvery, "print the resident size to stderr every N frames (soak tests)")
         ->check(CLI::PositiveNumber);
     app.add_option("--screenshot", c.viewer.screenshotPath,

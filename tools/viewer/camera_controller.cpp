@@ -54,6 +54,11 @@ void CameraController::orbit(float dx, float dy) {
     rebuild();
 }
 
+void CameraController::spin(float radians) {
+    yaw_ += radians;
+    rebuild();
+}
+
 void CameraController::pan(float dx, float dy) {
     const glm::vec3 x = glm::normalize(glm::vec3(camera_.world[0])), y = glm::normalize(glm::vec3(camera_.world[1]));
     const float unitsPerPixel = distance_ * 0.0015f;

@@ -18,6 +18,7 @@ public:
     void orbit(float dxPixels, float dyPixels);  // left drag
     void pan(float dxPixels, float dyPixels);    // right / middle drag
     void zoom(float scrollSteps);                // wheel: closer for positive steps
+    void spin(float radians);                    // about the target, as a drag to the left turns (--orbit)
     // Fly in camera axes (x right, y up, z backward), `seconds` of movement at the scene-scaled speed.
     void fly(float right, float up, float backward, float seconds);
 

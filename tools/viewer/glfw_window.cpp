@@ -55,6 +55,7 @@ Window::Window(const GlfwLibrary&, int width, int height, const std::string& tit
     glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int x, int y) { events(w).onFramebufferSize(x, y); });
     glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int f) { events(w).onFocus(f != 0); });
     glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int e) { events(w).onCursorEnter(e != 0); });
+    glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { events(w).onRefresh(); });
 }
 
 Window::~Window() {

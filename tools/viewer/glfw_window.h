@@ -23,6 +23,8 @@ public:
     virtual void onFramebufferSize(int width, int height) = 0;
     virtual void onFocus(bool focused) = 0;
     virtual void onCursorEnter(bool entered) = 0;
+    // The window system lost the window's pixels (exposed after being covered): present a frame again.
+    virtual void onRefresh() = 0;
 };
 
 // glfwInit. Throws UsageError (exit code 2) when there is no display, naming the reason GLFW gives (and

@@ -1,5 +1,6 @@
 #include "viewer/imgui_layer.h"
 
+#include <cstring>
 #include <filesystem>
 
 #include <imgui.h>
@@ -15,6 +16,23 @@ namespace {
 void checkImGuiVk(VkResult r) {
     if (r != VK_SUCCESS) vk::check(r, "Dear ImGui Vulkan backend");
 }
+
+// 64-bit FNV-1a over whole words where it can (the panels' draw data is a few hundred KiB a frame).
+struct Fingerprint {
+    uint64_t h = 0xcbf29ce484222325ull;
+    void word(uint64_t w) { h = (h ^ w) * 0x100000001b3ull; }
+    void bytes(const void* data, size_t n) {
+        const auto* p = static_cast<const uint8_t*>(data);
+        size_t i = 0;
+        for (; i + 8 <= n; i += 8) {
+            uint64_t w;
+            std::memcpy(&w, p + i, 8);
+            word(w);
+        }
+        for (; i < n; ++i) word(p[i]);
+        word(n);
+    }
+};
 
 }  // namespace
 
@@ -155,6 +173,29 @@ void ImGuiLayer::record(VkCommandBuffer cmd, uint32_t index) {
     vkCmdBeginRenderPass(cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
     ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
     vkCmdEndRenderPass(cmd);
+}
+
+uint64_t ImGuiLayer::drawDataFingerprint() {
+    const ImDrawData* d = ImGui::GetDrawData();
+    Fingerprint f;
+    if (!d || !d->Valid) return f.h;
+    f.bytes(&d->DisplayPos, sizeof d->DisplayPos);
+    f.bytes(&d->DisplaySize, sizeof d->DisplaySize);
+    f.bytes(&d->FramebufferScale, sizeof d->FramebufferScale);
+    for (int i = 0; i < d->CmdListsCount; ++i) {
+        const ImDrawList* list = d->CmdLists[i];
+        f.bytes(list->VtxBuffer.Data, size_t(list->VtxBuffer.Size) * sizeof(ImDrawVert));
+        f.bytes(list->IdxBuffer.Data, size_t(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
+        for (const ImDrawCmd& c : list->CmdBuffer) {
+            f.bytes(&c.ClipRect, sizeof c.ClipRect);
+            f.word(uint64_t(reinterpret_cast<uintptr_t>(c.TextureId)));
+            f.word(c.VtxOffset);
+            f.word(c.IdxOffset);
+            f.word(c.ElemCount);
+            f.word(c.UserCallback != nullptr);
+        }
+    }
+    return f.h;
 }
 
 bool ImGuiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }

@@ -24,6 +24,9 @@ public:
     // Records the overlay pass on swapchain image `index` (already COLOR_ATTACHMENT_OPTIMAL); leaves it
     // PRESENT_SRC_KHR. Call ImGui::Render() first. Rebuilds framebuffers after a swapchain recreate.
     void record(VkCommandBuffer cmd, uint32_t index);
+    // A fingerprint of what ImGui::Render() produced (every draw list's vertices, indices and commands): equal
+    // fingerprints draw equal panels, so a frame whose fingerprint and scene did not change need not be drawn.
+    static uint64_t drawDataFingerprint();
 
     bool wantsMouse() const;
     bool wantsKeyboard() const;

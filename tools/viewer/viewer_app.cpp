@@ -75,12 +75,16 @@ FrameInfo ViewerApp::frameInfo() const {
     return fi;
 }
 
-void ViewerApp::drawFrame(const std::string& shownPath) {
+FrameWork ViewerApp::drawFrame(const std::string& shownPath) {
     const auto now = std::chrono::steady_clock::now();
     const float seconds = std::chrono::duration<float>(now - lastFrame_).count();
     lastFrame_ = now;
-    ui_.frameMs = ui_.frameMs == 0 ? seconds * 1000.0f : 0.9f * ui_.frameMs + 0.1f * seconds * 1000.0f;
+    // The time shown is that of frames drawing the scene back to back (a camera move, an edit): after a frame
+    // that drew less, the time since says how long the viewer waited for input.
+    if (lastWork_ == FrameWork::Scene)
+        ui_.frameMs = ui_.frameMs == 0 ? seconds * 1000.0f : 0.9f * ui_.frameMs + 0.1f * seconds * 1000.0f;
     flyFromKeys(std::min(seconds, 0.1f));
+    if (options_.orbitDegrees != 0) controller_.spin(glm::radians(options_.orbitDegrees));
 
     imgui_.newFrame();
     const PanelRequests req = drawPanels(scene_, ui_, frameInfo());
@@ -99,30 +103,71 @@ void ViewerApp::drawFrame(const std::string& shownPath) {
         screenshotRequested_ = false;
         saveScreenshot(nextScreenshotPath(options_.screenshotDir, scene_.sourcePath));
     }
+    // What the scene image shows is a function of the full state (a state file reproduces it through `lampa
+    // render --state`), so equal state text means an equal scene.
+    const std::string sceneState = jsonText(state(), -1).text;
     if (explain_.active()) {  // the device is idle here, as for a screenshot
         const VkExtent2D x = target_.extent();
         explain_.update(renderer_, viewSetup(controller_.camera(), int(x.width), int(x.height)),
                         FrameSettings{.width = int(x.width), .height = int(x.height), .background = background(scene_)},
-                        jsonText(state(), -1).text);  // the key of what was explained: any scene path
+                        sceneState);  // the key of what was explained: any scene path
     }
-    const std::optional<vk::WindowTarget::Frame> frame = target_.begin();
-    if (!frame) return;  // out of date: recreated on the next frame
-
-    const VkExtent2D e = target_.extent();
-    const Stopwatch clock;
-    planFrame(plan_, scene_, viewSetup(controller_.camera(), int(e.width), int(e.height)), renderer_.constantBlocks());
-    const double planUs = clock.elapsedUs();
-    renderer_.record(frame->cmd, frame->target, plan_, background(scene_));
-    timing_.add(planUs, renderer_.lastRecordUs());
-    imgui_.record(frame->cmd, frame->image);
     std::string shown = shownPath;
     if (shownRequested_ && shown.empty()) shown = nextScreenshotPath(options_.screenshotDir, scene_.sourcePath, "-ui");
     shownRequested_ = false;
+    const uint64_t panels = ImGuiLayer::drawDataFingerprint();
+    const bool sceneChanged = !target_.sceneKept() || sceneState != keptScene_;
+    if (!sceneChanged && panels == shownPanels_ && shown.empty() && !refresh_) return FrameWork::Unchanged;
+
+    const std::optional<vk::WindowTarget::Frame> frame = target_.begin();
+    if (!frame) return FrameWork::Unchanged;  // out of date: recreated on the next frame
+
+    if (sceneChanged) {
+        const VkExtent2D e = target_.extent();
+        const Stopwatch clock;
+        planFrame(plan_, scene_, viewSetup(controller_.camera(), int(e.width), int(e.height)), renderer_.constantBlocks());
+        const double planUs = clock.elapsedUs();
+        renderer_.record(frame->cmd, frame->target, plan_, background(scene_));
+        timing_.add(planUs, renderer_.lastRecordUs());
+        target_.markSceneKept();
+        keptScene_ = sceneState;
+    }
+    target_.showScene(*frame);
+    imgui_.record(frame->cmd, frame->image);
     if (shown.empty())
         target_.present(*frame);
     else
         saveShown(shown, target_.presentAndRead(*frame));
-    ++framesDrawn_;
+    shownPanels_ = panels;
+    refresh_ = false;
+    return sceneChanged ? FrameWork::Scene : FrameWork::Panels;
+}
+
+FrameWork ViewerApp::frame() {
+    // Waiting for input when the last frame drew nothing keeps the window responsive (an event ends the wait;
+    // a frame at least every 1/60 s for ImGui's timed effects) without spinning a core. Automation (--frames)
+    // never waits.
+    constexpr double kIdleSeconds = 1.0 / 60.0;
+    if (lastWork_ == FrameWork::Unchanged && options_.frames == 0)
+        glfwWaitEventsTimeout(kIdleSeconds);
+    else
+        glfwPollEvents();
+    if (!prepareSwapchain()) return lastWork_ = FrameWork::Unchanged;
+    lastWork_ = drawFrame();
+    ++counts_.frames;
+    switch (lastWork_) {
+        case FrameWork::Scene: ++counts_.scene; break;
+        case FrameWork::Panels: ++counts_.panels; break;
+        case FrameWork::Unchanged: ++counts_.unchanged; break;
+    }
+    return lastWork_;
+}
+
+void ViewerApp::renderSceneOffscreen() {
+    target_.wait();
+    const VkExtent2D e = target_.extent();
+    planFrame(plan_, scene_, viewSetup(controller_.camera(), int(e.width), int(e.height)), renderer_.constantBlocks());
+    (void)capture_.render(renderer_, plan_, int(e.width), int(e.height), background(scene_));
 }
 
 // Soak tests read the resident size at the same point of every reported frame (after the device finished
@@ -133,19 +178,19 @@ void ViewerApp::reportResidentSize() {
     std::string line;
     while (std::getline(status, line))
         if (line.rfind("VmRSS:", 0) == 0) {
-            std::fprintf(stderr, "lampa: view: frame %d VmRSS %ld KiB\n", framesDrawn_, std::stol(line.substr(6)));
+            std::fprintf(stderr, "lampa: view: frame %d VmRSS %ld KiB\n", counts_.frames, std::stol(line.substr(6)));
             break;
         }
 }
 
 int ViewerApp::run() {
     while (!window_.shouldClose()) {
-        glfwPollEvents();
-        if (!prepareSwapchain()) continue;
-        drawFrame();
+        const int before = counts_.frames;
+        frame();
+        if (counts_.frames == before) continue;  // no swapchain (a minimised window)
         const bool scripted = selfTest_ && selfTest_->step(*this);
-        if (options_.rssEvery > 0 && framesDrawn_ % options_.rssEvery == 0) reportResidentSize();
-        if (options_.frames > 0 && framesDrawn_ >= options_.frames && !scripted) break;
+        if (options_.rssEvery > 0 && counts_.frames % options_.rssEvery == 0) reportResidentSize();
+        if (options_.frames > 0 && counts_.frames >= options_.frames && !scripted) break;
     }
     target_.wait();
     if (!options_.screenshotPath.empty()) {
@@ -156,6 +201,9 @@ int ViewerApp::run() {
         if (!target_.valid()) throw OutputError(options_.screenshotUiPath + ": the window has no size (minimised)");
         drawFrame(options_.screenshotUiPath);
     }
+    if (options_.timing)
+        std::fprintf(stderr, "lampa: view: %d frames: %d drew the scene, %d the panels alone, %d unchanged (nothing drawn)\n",
+                     counts_.frames, counts_.scene, counts_.panels, counts_.unchanged);
     if (ctx_.validationMessages() > 0)
         throw DeviceError("view: " + std::to_string(ctx_.validationMessages()) + " Vulkan validation message(s)");
     return 0;

@@ -30,7 +30,8 @@ namespace lampa::viewer {
 struct ViewerOptions {
     int width = 1280, height = 720;  // the window's first size
     std::vector<FileId> inputFiles;  // every file the viewer read: no screenshot may replace one
-    int frames = 0;              // > 0: draw this many frames, then exit (automation)
+    int frames = 0;              // > 0: run this many frames (drawn or unchanged), then exit (automation)
+    float orbitDegrees = 0;      // != 0: the camera turns about its target by this much every frame (--orbit)
     std::string screenshotPath;  // saved (with its .json state) when the viewer exits
     std::string screenshotDir = ".";  // where F12 / P screenshots go
     std::string screenshotUiPath;     // --screenshot-ui: the window as shown (panels included) when the viewer exits
@@ -39,6 +40,17 @@ struct ViewerOptions {
     bool validation = false;     // the Khronos validation layer; any message makes the run fail (the CLI: LAMPA_VALIDATION=1)
     bool timing = false;         // the mean plan+record time on stderr at the end (the CLI: LAMPA_TIMING)
     bool displayNamed = true;    // DISPLAY or WAYLAND_DISPLAY set (the CLI reads them): no hint when no window opens
+};
+
+// What one frame of the viewer drew. It draws only what changed: the scene into the kept scene image when the
+// state (GL state, materials, camera, size) differs from the kept one's, the panels when their draw data
+// differs from the last presented (vk/window_target.h); a frame where neither changed draws and presents
+// nothing, and the window keeps showing the last one.
+enum class FrameWork { Unchanged, Panels, Scene };
+
+// Counts over a run (LAMPA_TIMING prints them; `lampa bench --viewer` reads them).
+struct FrameCounts {
+    int frames = 0, scene = 0, panels = 0, unchanged = 0;
 };
 
 class ViewerApp : private WindowEvents {
@@ -50,6 +62,18 @@ public:
     // Runs until the window closes (or --frames are drawn). Returns the exit code; throws DeviceError when
     // validation is on and any validation message appeared.
     int run();
+    // One frame: events polled, the panels built, what changed drawn and presented (`lampa bench --viewer`).
+    FrameWork frame();
+    // The scene alone drawn and read back as `lampa render` does, from the viewer's camera (bench --viewer).
+    void renderSceneOffscreen();
+    const FrameCounts& counts() const { return counts_; }
+    // bench --viewer's controls: the per-frame turn, a turn now, the next frame's panels redrawn, the device idle.
+    void setOrbit(float degrees) { options_.orbitDegrees = degrees; }
+    void turnCamera(float degrees) { controller_.spin(glm::radians(degrees)); }
+    void redrawPanels() { refresh_ = true; }
+    void waitIdle() { target_.wait(); }
+    const vk::Context& context() const { return ctx_; }
+    VkExtent2D windowExtent() const { return window_.framebufferSize(); }
 
     // The paths keys and the self-test share.
     void pressKey(int key, int mods);
@@ -75,10 +99,11 @@ private:
     void onFramebufferSize(int, int) override {}
     void onFocus(bool focused) override;
     void onCursorEnter(bool entered) override;
+    void onRefresh() override { refresh_ = true; }
 
     bool prepareSwapchain();
     // `shownPath`: also save the window as presented (panels included) there.
-    void drawFrame(const std::string& shownPath = "");
+    FrameWork drawFrame(const std::string& shownPath = "");
     void saveShown(const std::string& pngPath, const Image& image);
     void selectCamera(int choice);
     void flyFromKeys(float seconds);
@@ -106,7 +131,11 @@ private:
     bool shownRequested_ = false;  // U: save the window as shown at the next frame
     int dragButton_ = -1;
     double lastX_ = 0, lastY_ = 0;
-    int framesDrawn_ = 0;
+    FrameCounts counts_;
+    FrameWork lastWork_ = FrameWork::Scene;
+    std::string keptScene_;      // the state text of the scene in the kept image (target_.sceneKept())
+    uint64_t shownPanels_ = 0;   // the draw-data fingerprint of the panels last presented
+    bool refresh_ = true;        // present the next frame whatever changed (the first one, an expose)
     std::chrono::steady_clock::time_point lastFrame_;
 };
 
