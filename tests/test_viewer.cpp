@@ -111,16 +111,20 @@ TEST_F(ViewerCli, ScreenshotUiHasThePanelsAndTheSceneBetweenThem) {
     ASSERT_EQ(ui.width, 1280);
     ASSERT_EQ(ui.height, 720);
     ASSERT_EQ(scene.width, 1280);
-    // The middle of the window (between the two 340-wide panels) is the scene, pixel for pixel (RGB).
+    // The side panels (340 wide) are docked at the window's edges and the scene is drawn only between them
+    // (viewer/scene_area.h): every pixel of that gap, full height, is the scene's, pixel for pixel (RGB).
     size_t same = 0, total = 0;
-    for (int y = 200; y < 520; ++y)
-        for (int x = 400; x < 880; ++x, ++total)
+    for (int y = 0; y < 720; ++y)
+        for (int x = 340; x < 940; ++x, ++total)
             same += std::equal(ui.pixel(x, y), ui.pixel(x, y) + 3, scene.pixel(x, y));
     EXPECT_EQ(same, total);
-    // The left panel covers its strip with ImGui's opaque dark background: not the scene there.
+    // The panels cover their strips with ImGui's opaque dark background: not the scene there.
     size_t covered = 0;
-    for (int y = 300; y < 400; ++y) covered += !std::equal(ui.pixel(5 + 300, y), ui.pixel(5 + 300, y) + 3, scene.pixel(305, y));
-    EXPECT_GT(covered, 50u);
+    for (int y = 300; y < 400; ++y) {
+        covered += !std::equal(ui.pixel(305, y), ui.pixel(305, y) + 3, scene.pixel(305, y));
+        covered += !std::equal(ui.pixel(975, y), ui.pixel(975, y) + 3, scene.pixel(975, y));
+    }
+    EXPECT_GT(covered, 100u);
     EXPECT_EQ(ui.pixel(640, 360)[3], 255);
 }
 

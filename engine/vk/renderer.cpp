@@ -88,6 +88,15 @@ VkRect2D windowRect(const glm::ivec4& b, VkExtent2D e) {
     return VkRect2D{{int32_t(x0), int32_t(H - y1)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
 }
 
+// `r` cut to `area` ({0, 0, 0, 0} when they do not meet).
+VkRect2D within(const VkRect2D& r, const VkRect2D& area) {
+    const int64_t x0 = std::max<int64_t>(r.offset.x, area.offset.x), y0 = std::max<int64_t>(r.offset.y, area.offset.y);
+    const int64_t x1 = std::min<int64_t>(int64_t(r.offset.x) + r.extent.width, int64_t(area.offset.x) + area.extent.width);
+    const int64_t y1 = std::min<int64_t>(int64_t(r.offset.y) + r.extent.height, int64_t(area.offset.y) + area.extent.height);
+    if (x1 <= x0 || y1 <= y0) return VkRect2D{{0, 0}, {0, 0}};
+    return VkRect2D{{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+}
+
 }  // namespace
 
 Renderer::Renderer(const Context& ctx, const Scene& scene) : Renderer(ctx, nullptr, scene) {}
@@ -190,6 +199,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         throw DeviceError("internal: a plan written into the per-draw buffer at another stride");
     }
 
+    const VkRect2D area = drawnArea(t);  // every scissor and clear below is cut to it
     imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
             VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
@@ -216,7 +226,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                                     .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
                                     .clearValue = {.depthStencil = {1.0f, 0}}};
     VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-                       .renderArea = {{0, 0}, t.extent},
+                       .renderArea = area,
                        .layerCount = 1,
                        .colorAttachmentCount = 1,
                        .pColorAttachments = &color,
@@ -242,7 +252,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
         // The first draw's viewport (set again below wherever a draw's differs).
         VkViewport vp = glViewport(plan.draws.front().viewport, t.extent, plan.draws.front().depthRange);
-        VkRect2D scissor{{0, 0}, t.extent};
+        VkRect2D scissor = area;
         vkCmdSetViewport(cmd, 0, 1, &vp);
         std::array<float, 4> raster = viewportTransform(vp);  // fixed_function.vert Raster
         vkCmdPushConstants(cmd, pipeline_.layout(), kPushStages, 0, sizeof raster, raster.data());
@@ -289,7 +299,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 }
             }
             // GL_SCISSOR_TEST (GL 2.1 section 4.1.2) as the dynamic scissor: the framebuffer without the test.
-            const VkRect2D box = d.scissor.enabled ? windowRect(d.scissor.box, t.extent) : VkRect2D{{0, 0}, t.extent};
+            const VkRect2D box = within(d.scissor.enabled ? windowRect(d.scissor.box, t.extent) : VkRect2D{{0, 0}, t.extent}, area);
             if (std::memcmp(&box, &scissor, sizeof box) != 0) {
                 scissor = box;
                 vkCmdSetScissor(cmd, 0, 1, &scissor);
@@ -304,8 +314,8 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.any() ? VK_TRUE : VK_FALSE);
                 vkCmdSetDepthBias(cmd, d.polygonOffset.units, 0.0f, d.polygonOffset.factor);
             }
-            const VkRect2D clearBox = d.clear && d.clear->scissor ? windowRect(*d.clear->scissor, t.extent)
-                                                                   : VkRect2D{{0, 0}, t.extent};
+            const VkRect2D clearBox = within(d.clear && d.clear->scissor ? windowRect(*d.clear->scissor, t.extent)
+                                                                          : VkRect2D{{0, 0}, t.extent}, area);
             if (d.clear && clearBox.extent.width > 0) {
                 // glClear before this draw, after its dynamic state is set (GL 2.1 section 4.2.3: within the
                 // scissor box when the test is on; an empty box clears nothing): lavapipe clears with the packing

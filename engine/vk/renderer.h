@@ -26,7 +26,16 @@ struct RenderTarget {
     VkExtent2D extent{};
     // Layout the colour image is left in (TRANSFER_SRC for readback, COLOR_ATTACHMENT for an overlay pass).
     VkImageLayout finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    // The part of the image drawn (the render area; every scissor and clear is cut to it): its pixels are those of
+    // the whole image drawn, the rest is left undefined. An empty extent: the whole image. The viewer's scene
+    // leaves out what its opaque panels cover.
+    VkRect2D area{};
 };
+
+// A target's area as drawn: `area`, or the whole extent when it is empty.
+inline VkRect2D drawnArea(const RenderTarget& t) {
+    return t.area.extent.width == 0 || t.area.extent.height == 0 ? VkRect2D{{0, 0}, t.extent} : t.area;
+}
 
 class Renderer {
 public:

@@ -62,17 +62,19 @@ std::optional<WindowTarget::Frame> WindowTarget::begin() {
     return f;
 }
 
-void WindowTarget::showScene(const Frame& f) {
+void WindowTarget::showScene(const Frame& f, VkRect2D area) {
     if (!keepsScene()) return;
     // The kept image is TRANSFER_SRC since the Renderer's record that drew it, this frame or an earlier one, whose
     // final barrier orders its colour writes before every later copy on the queue.
     const VkImage image = swapchain_.image(f.image);
     imageBarrier(f.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                  VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    const VkExtent2D e = swapchain_.extent();
+    const VkRect2D a = drawnArea(RenderTarget{.extent = swapchain_.extent(), .area = area});
     const VkImageCopy region{.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                             .srcOffset = {a.offset.x, a.offset.y, 0},
                              .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-                             .extent = {e.width, e.height, 1}};
+                             .dstOffset = {a.offset.x, a.offset.y, 0},
+                             .extent = {a.extent.width, a.extent.height, 1}};
     vkCmdCopyImage(f.cmd, scene_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    1, &region);
     imageBarrier(f.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,

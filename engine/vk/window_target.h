@@ -41,9 +41,10 @@ public:
     // swapchain is out of date (prepare recreates it next time).
     std::optional<Frame> begin();
     // Puts the scene into the frame's swapchain image and leaves it COLOR_ATTACHMENT_OPTIMAL for the overlay: a
-    // copy of the kept scene image, drawn this frame or an earlier one (nothing to do without one: the scene was
-    // drawn into the swapchain image).
-    void showScene(const Frame& frame);
+    // copy of `area` of the kept scene image (the area it was drawn in; empty: all of it), drawn this frame or an
+    // earlier one; the rest of the image is undefined, for the overlay to cover. Nothing to do without a kept
+    // image: the scene was drawn into the swapchain image.
+    void showScene(const Frame& frame, VkRect2D area = {});
     // A scene drawn into the kept image stays there until the swapchain is recreated (a new size): sceneKept()
     // says whether the kept image holds one drawn since; markSceneKept() is called once one was recorded.
     bool keepsScene() const { return swapchain_.transferDestination(); }

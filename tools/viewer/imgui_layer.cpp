@@ -93,8 +93,9 @@ void ImGuiLayer::init(const Window& window, const vk::Swapchain& swapchain) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // never write imgui.ini into the working directory
     ImGui::StyleColorsDark();
-    ImGui::GetStyle().WindowRounding = 4.0f;
-    // Opaque panels: no scene text shows through them, and lavapipe draws no blended window background.
+    // Opaque panels with square corners: no scene shows through them anywhere inside their rectangle, so the scene
+    // is drawn only outside them (viewer/scene_area.h).
+    ImGui::GetStyle().WindowRounding = 0.0f;
     for (ImGuiCol c : {ImGuiCol_WindowBg, ImGuiCol_ChildBg, ImGuiCol_PopupBg, ImGuiCol_TitleBg, ImGuiCol_TitleBgActive,
                        ImGuiCol_TitleBgCollapsed, ImGuiCol_MenuBarBg})
         ImGui::GetStyle().Colors[c].w = 1.0f;

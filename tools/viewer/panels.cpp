@@ -223,11 +223,26 @@ void fragmentSection(Scene& s, DrawItem& d, const ResolvedDraw& rd) {
     ImGui::TextDisabled("edits go to the node's block (not saved in the state file)");
 }
 
+// The side panels are docked against the window's left and right edges, full height, and placed again whenever
+// the window's size changes: the scene is drawn only between them (viewer/scene_area.h). They can be moved.
+ImGuiCond placement(const UiState& ui, const FrameInfo& info) {
+    return ui.placedForWidth == info.width && ui.placedForHeight == info.height ? ImGuiCond_FirstUseEver : ImGuiCond_Always;
+}
+
+// The current window, when it is shown whole (not folded to its title bar): opaque (imgui_layer.cpp's style).
+void reportOpaque(PanelRequests& req) {
+    if (ImGui::IsWindowCollapsed()) return;
+    const ImVec2 p = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    req.opaque.emplace_back(p.x, p.y, p.x + size.x, p.y + size.y);
+}
+
 void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req) {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
+    const ImGuiCond place = placement(ui, info);
+    ImGui::SetNextWindowPos(ImVec2(0, 0), place);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height)), place);
     if (ui.collapseChanged) ImGui::SetNextWindowCollapsed(ui.collapsed, ImGuiCond_Always);
     ImGui::Begin("GL state (M: fold all)");
+    reportOpaque(req);
     ImGui::PushItemWidth(ImGui::GetFontSize() * -10.0f);  // leave room for the labels
     ImGui::Text("%.2f ms/frame (%.0f fps)  %dx%d", ui.frameMs, ui.frameMs > 0 ? 1000.0f / ui.frameMs : 0.0f,
                 info.width, info.height);
@@ -272,14 +287,13 @@ void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req
     ImGui::End();
 }
 
-void materialPanel(Scene& s, UiState& ui, const FrameInfo& info) {
-    // Kept against the right edge: placed again whenever the window's width changes.
-    ImGui::SetNextWindowPos(ImVec2(float(info.width) - kPanelWidth - 10, 10),
-                            ui.placedForWidth == info.width ? ImGuiCond_FirstUseEver : ImGuiCond_Always);
-    ui.placedForWidth = info.width;
-    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height) - 20), ImGuiCond_FirstUseEver);
+void materialPanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req) {
+    const ImGuiCond place = placement(ui, info);
+    ImGui::SetNextWindowPos(ImVec2(float(info.width) - kPanelWidth, 0), place);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(info.height)), place);
     if (ui.collapseChanged) ImGui::SetNextWindowCollapsed(ui.collapsed, ImGuiCond_Always);
     ImGui::Begin("Object / material");
+    reportOpaque(req);
     ImGui::PushItemWidth(ImGui::GetFontSize() * -10.0f);
     if (s.draws.empty()) {
         ImGui::TextDisabled("the scene has no draws");
@@ -366,7 +380,9 @@ PanelRequests drawPanels(Scene& scene, UiState& ui, const FrameInfo& info) {
     PanelRequests req;
     if (ui.showPanels) {
         statePanel(scene, ui, info, req);
-        materialPanel(scene, ui, info);
+        materialPanel(scene, ui, info, req);
+        ui.placedForWidth = info.width;
+        ui.placedForHeight = info.height;
     } else {
         ImGui::SetNextWindowPos(ImVec2(10, 10));
         ImGui::SetNextWindowBgAlpha(0.5f);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
 
@@ -15,7 +16,7 @@ struct UiState {
     bool showHelp = false;
     bool collapsed = false;       // M: every panel folded to its title bar (a narrow strip)
     bool collapseChanged = false; // M was pressed: the panels take `collapsed` at the next frame
-    int placedForWidth = 0;       // the window width the right-hand panel was last placed for
+    int placedForWidth = 0, placedForHeight = 0;  // the window size the side panels were last placed for
     int selectedDraw = 0;
     int camera = kAutoCamera;  // index into Scene::cameras, or kAutoCamera
     float frameMs = 0;         // smoothed CPU frame time
@@ -26,6 +27,9 @@ struct PanelRequests {
     bool screenshot = false;
     bool selectCamera = false;
     int camera = kAutoCamera;
+    // The panels drawn opaquely this frame, (x0, y0, x1, y1) in window coordinates: the scene under them is hidden
+    // (viewer/scene_area.h).
+    std::vector<glm::vec4> opaque;
 };
 
 struct FrameInfo {

@@ -14,6 +14,7 @@
 #include "io/sha256.h"
 #include "scene/state_json.h"
 #include "job/provenance.h"
+#include "viewer/scene_area.h"
 #include "viewer/toggles.h"
 #include "vk/check.h"
 
@@ -115,8 +116,22 @@ FrameWork ViewerApp::drawFrame(const std::string& shownPath) {
     std::string shown = shownPath;
     if (shownRequested_ && shown.empty()) shown = nextScreenshotPath(options_.screenshotDir, scene_.sourcePath, "-ui");
     shownRequested_ = false;
+    // The scene is drawn only where the opaque panels leave it visible; the area is part of what the kept image holds.
+    VkRect2D area{};
+    {
+        int ww = 0, wh = 0;
+        glfwGetWindowSize(window_.handle(), &ww, &wh);
+        const VkExtent2D fb = target_.extent();
+        const float sx = ww > 0 ? float(fb.width) / float(ww) : 1.0f, sy = wh > 0 ? float(fb.height) / float(wh) : 1.0f;
+        std::vector<glm::vec4> opaque;
+        for (const glm::vec4& r : req.opaque) opaque.emplace_back(r.x * sx, r.y * sy, r.z * sx, r.w * sy);
+        area = uncoveredBox(fb, opaque);
+    }
+    const std::string sceneKey = sceneState + " area " + std::to_string(area.offset.x) + "," +
+                                 std::to_string(area.offset.y) + "," + std::to_string(area.extent.width) + "," +
+                                 std::to_string(area.extent.height);
     const uint64_t panels = ImGuiLayer::drawDataFingerprint();
-    const bool sceneChanged = !target_.sceneKept() || sceneState != keptScene_;
+    const bool sceneChanged = !target_.sceneKept() || sceneKey != keptScene_;
     if (!sceneChanged && panels == shownPanels_ && shown.empty() && !refresh_) return FrameWork::Unchanged;
 
     const std::optional<vk::WindowTarget::Frame> frame = target_.begin();
@@ -127,12 +142,14 @@ FrameWork ViewerApp::drawFrame(const std::string& shownPath) {
         const Stopwatch clock;
         planFrame(plan_, scene_, viewSetup(controller_.camera(), int(e.width), int(e.height)), renderer_.constantBlocks());
         const double planUs = clock.elapsedUs();
-        renderer_.record(frame->cmd, frame->target, plan_, background(scene_));
+        vk::RenderTarget target = frame->target;
+        target.area = area;
+        renderer_.record(frame->cmd, target, plan_, background(scene_));
         timing_.add(planUs, renderer_.lastRecordUs());
         target_.markSceneKept();
-        keptScene_ = sceneState;
+        keptScene_ = sceneKey;
     }
-    target_.showScene(*frame);
+    target_.showScene(*frame, area);
     imgui_.record(frame->cmd, frame->image);
     if (shown.empty())
         target_.present(*frame);

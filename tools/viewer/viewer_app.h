@@ -133,7 +133,7 @@ private:
     double lastX_ = 0, lastY_ = 0;
     FrameCounts counts_;
     FrameWork lastWork_ = FrameWork::Scene;
-    std::string keptScene_;      // the state text of the scene in the kept image (target_.sceneKept())
+    std::string keptScene_;      // the state text and area of the scene in the kept image (target_.sceneKept())
     uint64_t shownPanels_ = 0;   // the draw-data fingerprint of the panels last presented
     bool refresh_ = true;        // present the next frame whatever changed (the first one, an expose)
     std::chrono::steady_clock::time_point lastFrame_;
