@@ -200,7 +200,8 @@ TEST(TracePrograms, StateChangedBetweenDraws) {
 // and skips; nearest and linear filters; repeat, clamp, clamp-to-edge, mirrored repeat; gluBuild2DMipmaps
 // minified; an image compiled into a display list; a deleted name bound again; every glTexCoord form; mip
 // levels of the program's own with GL_TEXTURE_LOD_BIAS 0.6 and -0.8 (1.2 texture levels, sampler lodBias: with
-// the bias ignored by lampa's sampler, or the levels replaced by lampa's box filter, 5,318 pixels off each).
+// the bias ignored by lampa's sampler, or the levels replaced by lampa's box filter, 5,318 pixels off each);
+// GL_GENERATE_MIPMAP's levels derived as Mesa's blit does (with lampa's box filter instead: 2,903 pixels off).
 // Unlit (vertex colours modulated) and lit; the imported scene passes the glTF validator.
 // GL_LIGHT0 at positions with w = 0.1 and 2.5 (homogeneous: x/w, y/w, z/w), 0 pixels; refused before.
 TEST(TracePrograms, LightPositionsWithAnyW) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_lights_between", "light-w"); }

@@ -258,7 +258,7 @@ TEST_F(TraceRefusals, TextureEnvironmentsLampaDoesNotDraw) {
         t.start().call("glTexEnvi", {0x2300ull, 0x2200ull, c.mode});
         texImage(t, 0, 2, kTexels2x2, c.internal).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
         texturedTriangle(t);
-        const uint64_t end = t.next();
+        const uint64_t end = t.next();  // texturedTriangle: 8 calls, then its glEnd
         t.call("glEnd");
         expectRefused(t, "call " + std::to_string(end) + " glEnd: " + c.why);
     }
@@ -273,7 +273,7 @@ TEST_F(TraceRefusals, TexgenLampaDoesNotCarry) {
         t.start().call("glTexGeni", {0x2000ull, 0x2500ull, mode}).call("glEnable", {0x0C60ull});
         texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
         texturedTriangle(t);
-        const uint64_t end = t.next();
+        const uint64_t end = t.next();  // texturedTriangle: 8 calls, then its glEnd
         t.call("glEnd");
         expectRefused(t, "call " + std::to_string(end) + " glEnd: texgen " + name + ": not supported");
     }
@@ -399,6 +399,30 @@ TEST_F(TraceRefusals, TextureImagesAndCoordinatesLampaDoesNotCarry) {
     const uint64_t env = negative.next();
     negative.call("glTexEnvf", {0x2300ull, 0x2200ull, -1e30});  // GL_TEXTURE_ENV GL_TEXTURE_ENV_MODE
     expectRefused(negative, "call " + std::to_string(env) + " glTexEnvf: not a texture environment mode (GL_INVALID_ENUM)");
+}
+
+// GL_GENERATE_MIPMAP derives the levels below 0 when level 0 changes (trace_textures draws them, 0 pixels); those of
+// an odd size are not reproduced, refused by name where a mipmapped draw samples them, and not where none does.
+TEST_F(TraceRefusals, GeneratedMipmapsOfAnOddSizeAreRefusedWhereSampled) {
+    constexpr uint64_t kGenerateMipmap = 0x8191;
+    for (const bool mipmapped : {true, false}) {
+        SyntheticTrace t;
+        t.start().call("glTexParameteri", {kTexture2D, kGenerateMipmap, 1ull});
+        const uint64_t image = t.next();
+        texImage(t, 0, 3, std::string(36, '\x50'));
+        if (!mipmapped) t.call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+        const uint64_t end = t.next();  // texturedTriangle: 8 calls, then its glEnd
+        texturedTriangle(t).call("glEnd");
+        if (mipmapped) {
+            expectRefused(t, "call " + std::to_string(end + 8) + " glEnd: texture 0: GL_GENERATE_MIPMAP of a 3x3 level at call " + std::to_string(image) +
+                                 ": Mesa's blit halves an odd size with weights lampa does not reproduce: not supported");
+        } else {
+            t.call("glXSwapBuffers", {0ull, 0ull});
+            const std::string trace = t.write(dir_ / "odd.trace"), out = (dir_ / "odd.gltf").string();
+            const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --frame 0");
+            EXPECT_EQ(r.status, 0) << r.output;
+        }
+    }
 }
 
 // Not a refusal: what a textured draw imports as. RGB rows padded to the default unpack alignment 4, GL's row 0

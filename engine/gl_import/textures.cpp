@@ -116,6 +116,53 @@ void GlTextures::charge(const trace::Call& call, uint64_t bytes) {
         fail(call, std::to_string(heldBytes_ + bytes) + " bytes of texels held, " + overBudget_);
 }
 
+// GL 1.4 section 3.8.8 (GL_GENERATE_MIPMAP): a change to the base level's texels recomputes every level below it,
+// "derived from the base level array"; the filter is the implementation's. Mesa 22.3's st_generate_mipmap on
+// llvmpipe blits each level from the one above with a linear filter (util_gen_mipmap), whose weights halving an
+// even size are exactly 1/2: measured with glGetTexImage of every level (RGBA, RGB, ALPHA, LUMINANCE,
+// LUMINANCE_ALPHA; 8x8 to 64x32, 1-texel rows and columns included), each texel is the rounded mean of the rounded
+// means of its two horizontal pairs, ((a + b + 1) / 2 + (c + d + 1) / 2 + 1) / 2, in every channel — not lampa's
+// box filter, (a + b + c + d + 2) / 4 (24 of 256 channels of an 8x8 level differ). An odd size above 1 is halved
+// with other weights (5x3: 8 channels off by up to 78), which are not reproduced: refused by name.
+void GlTextures::generateMipmaps(const trace::Call& call, Object& o) {
+    o.unreproducedMipmaps.clear();
+    o.built.reset();
+    if (o.levels.count(0) == 0) return;
+    for (int level = 1; level <= kMaxLevel; ++level) {
+        const TexImage& src = o.levels.at(level - 1);
+        if (src.width <= 1 && src.height <= 1) break;
+        if ((src.width > 1 && src.width % 2 != 0) || (src.height > 1 && src.height % 2 != 0)) {
+            // Refused when a mipmapped draw samples them (a texture drawn without a mipmap filter never reads them).
+            o.unreproducedMipmaps = "GL_GENERATE_MIPMAP of a " + std::to_string(src.width) + "x" +
+                                    std::to_string(src.height) + " level at call " + std::to_string(call.no) +
+                                    ": Mesa's blit halves an odd size with weights lampa does not reproduce: not supported";
+            return;
+        }
+        TexImage next;
+        next.width = std::max(1u, src.width / 2);
+        next.height = std::max(1u, src.height / 2);
+        next.baseFormat = src.baseFormat;
+        const TexImage* old = o.levels.count(level) ? &o.levels.at(level) : nullptr;
+        const uint64_t bytes = uint64_t(next.width) * next.height * 4;
+        charge(call, bytes);
+        next.rgba.resize(size_t(bytes));
+        auto at = [&](uint32_t x, uint32_t y, int c) -> unsigned {
+            return src.rgba[(size_t(std::min(y, src.height - 1)) * src.width + std::min(x, src.width - 1)) * 4 + size_t(c)];
+        };
+        for (uint32_t y = 0; y < next.height; ++y)
+            for (uint32_t x = 0; x < next.width; ++x)
+                for (int c = 0; c < 4; ++c) {
+                    const unsigned top = (at(2 * x, 2 * y, c) + at(2 * x + 1, 2 * y, c) + 1) / 2;
+                    const unsigned bottom = (at(2 * x, 2 * y + 1, c) + at(2 * x + 1, 2 * y + 1, c) + 1) / 2;
+                    next.rgba[(size_t(y) * next.width + x) * 4 + size_t(c)] = uint8_t((top + bottom + 1) / 2);
+                }
+        heldBytes_ += bytes;
+        peakBytes_ = std::max(peakBytes_, heldBytes_);
+        if (old) heldBytes_ -= old->rgba.size();
+        o.levels[level] = std::move(next);
+    }
+}
+
 void GlTextures::bindTexture(const trace::Call& call) {
     // GL 2.1 section 3.8.12: binding an unused name creates a texture object with the default state.
     const uint64_t target = uintArg(call, 0);
@@ -294,6 +341,7 @@ void GlTextures::texSubImage(const trace::Call& call) {
     for (int64_t y = 0; y < h; ++y)
         std::copy_n(sub.data() + size_t(y * w) * 4, size_t(w) * 4, l.rgba.data() + (size_t(y0 + y) * l.width + size_t(x0)) * 4);
     o.built.reset();
+    if (level == 0 && o.generateMipmap) generateMipmaps(call, o);
 }
 
 void GlTextures::compile(const trace::Call& call) {
@@ -332,6 +380,7 @@ void GlTextures::texImage(const trace::Call& call) {
     heldBytes_ -= slot.rgba.size();
     slot = std::move(img);
     o.built.reset();
+    if (level == 0 && o.generateMipmap) generateMipmaps(call, o);
 }
 
 void GlTextures::texParameter(const trace::Call& call) {
@@ -382,8 +431,8 @@ void GlTextures::texParameter(const trace::Call& call) {
             if (!(v >= 1)) break;
             o.maxAnisotropy = float(v);
             break;
-        case GL_GENERATE_MIPMAP:
-            if (v != 0) fail(call, "GL_GENERATE_MIPMAP: not supported");
+        case GL_GENERATE_MIPMAP:  // takes effect at the next change of level 0 (generateMipmaps)
+            o.generateMipmap = v != 0;
             break;
         default: fail(call, argName(call.args[1], pname) + ": not supported");
     }
@@ -429,6 +478,7 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     sampler.mag = o.magFilter;
     setMinFilter(sampler, o.minFilter);
     const bool mipmapped = sampler.mipmapped;
+    if (mipmapped && !o.unreproducedMipmaps.empty()) fail(call, which + ": " + o.unreproducedMipmaps);
     if (mipmapped) {
         uint32_t w = b.width, h = b.height;
         for (int level = 1; w > 1 || h > 1; ++level) {

@@ -99,6 +99,8 @@ private:
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
         float lodBias = 0;  // GL 1.4 GL_TEXTURE_LOD_BIAS (the draw's sampler carries it)
         float maxAnisotropy = 1;  // GL_TEXTURE_MAX_ANISOTROPY_EXT (forDraw refuses more than 1)
+        bool generateMipmap = false;  // GL 1.4 GL_GENERATE_MIPMAP: a change to level 0 rebuilds the levels below it
+        std::string unreproducedMipmaps;  // why the levels Mesa generated are not known (forDraw refuses them)
         std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
@@ -109,6 +111,8 @@ private:
     static void expand(uint8_t* rgba, InternalFormat base, uint8_t r, uint8_t g, uint8_t b, uint8_t a);
     // `bytes` more texels are about to be held: refused over the budget, before they are allocated.
     void charge(const trace::Call& call, uint64_t bytes);
+    // GL_GENERATE_MIPMAP after `call` changed level 0 of `o`: every level below it rebuilt as Mesa does.
+    void generateMipmaps(const trace::Call& call, Object& o);
     Object& bound() { return objects_[bound_]; }
     // The object bound to the call's target (argument 0): GL_TEXTURE_2D or GL_TEXTURE_1D; refuses another.
     Object& boundFor(const trace::Call& call);

@@ -5,7 +5,9 @@
  * into a display list; a deleted name bound again (no image: GL draws untextured); every glTexCoord form.
  * Mip levels of the program's own that are not a 2x2 box filter (each level its own pattern), sampled
  * trilinearly with GL_TEXTURE_LOD_BIAS 0.6 and -0.8; GL_TEXTURE_MAX_ANISOTROPY_EXT on the default texture,
- * which is never drawn with an image. Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
+ * which is never drawn with an image. GL_GENERATE_MIPMAP (GL 1.4): a 32x16 RGBA image whose levels Mesa derives,
+ * derived again after a glTexSubImage2D of level 0, drawn minified and trilinear; a 7x5 one (odd: lampa does not
+ * reproduce those levels) drawn without a mipmap filter, so never read. Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
  * GL_CLAMP texture magnified with GL_LINEAR (blends the border colour in: refused). */
 #include <string.h>
 
@@ -14,7 +16,7 @@
 
 #include "trace_glx.h"
 
-enum { kTextures = 8 };
+enum { kTextures = 10 };
 static GLuint tex[kTextures], tex1d;
 static GLuint list;
 static int lit, clampLinear;
@@ -112,6 +114,21 @@ static void define(void) {
     }
     params(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.6f);
+    /* 8: GL_GENERATE_MIPMAP: the levels below 0 derived by Mesa at the glTexImage2D, and again at the
+     * glTexSubImage2D of level 0. */
+    glBindTexture(GL_TEXTURE_2D, tex[8]);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    fill(buf, 32, 16, 4, 4, 0, 0, 0, 11);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 32, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    fill(buf, 8, 8, 4, 4, 0, 0, 0, 12);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    params(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
+    /* 9: GL_GENERATE_MIPMAP of a 7x5 luminance image, filtered without mipmaps. */
+    glBindTexture(GL_TEXTURE_2D, tex[9]);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    fill(buf, 7, 5, 1, 4, 0, 0, 0, 13);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 7, 5, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, buf);
+    params(GL_LINEAR, GL_NEAREST, GL_REPEAT, GL_REPEAT);
     glBindTexture(GL_TEXTURE_2D, 0);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 4.0f);  /* the default texture: no image */
 }
@@ -255,8 +272,16 @@ static void draw(int frame, int argc, char** argv) {
     glEnable(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, tex[0]);
     quad(280, 100, 35, 25, 0, 0, 1, 1);
-    glDisable(GL_TEXTURE_2D);
     glDisable(GL_TEXTURE_1D);
+    /* The derived levels (texture 8) minified over two quads, and texture 9 magnified. */
+    glDisable(GL_DEPTH_TEST);
+    glBindTexture(GL_TEXTURE_2D, tex[8]);
+    quad(222, 182, 44, 44, 0, 0, 5, 7);
+    quad(268, 182, 22, 44, 0, 0, 9, 4);
+    glBindTexture(GL_TEXTURE_2D, tex[9]);
+    quad(292, 182, 26, 44, 0, 0, 1, 1);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_TEXTURE_2D);
 }
 
 int main(int argc, char** argv) { return trace_glx_run("trace_textures", draw, argc, argv); }
