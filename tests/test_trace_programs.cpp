@@ -211,6 +211,10 @@ TEST(TracePrograms, LightPositionsWithAnyW) { LAMPA_REQUIRE_RETRACE(); expectExa
 // provoking vertex; and a colour per corner, split around it.)
 TEST(TracePrograms, TexturesUnlit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "", true); }
 TEST(TracePrograms, TexturesLit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "lit"); }
+// Sized internal formats (docs/trace-import.md "Sized internal formats"): the texels kept in the bits Mesa keeps
+// (RGBA4, RGBA2, RGB4, RGB5 and a sub-image of it, RGB5_A1, R3_G3_B2, LUMINANCE4_ALPHA4; 8 for ALPHA4, LUMINANCE4,
+// LUMINANCE6_ALPHA2, INTENSITY4), nearest and linear, an RGBA4 texture's derived levels trilinear.
+TEST(TracePrograms, TexturesOfSizedInternalFormats) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "formats"); }
 
 // GL_CLAMP magnified with GL_LINEAR blends the border colour in; carried as GL_CLAMP_TO_EDGE it was 2,347 pixels
 // off (max 111; docs/trace-import.md), so it is refused by name.

@@ -364,7 +364,7 @@ TEST_F(TraceRefusals, MipLevelsOtherThanTheBoxFilterAreCarried) {
 TEST_F(TraceRefusals, TextureImagesAndCoordinatesLampaDoesNotCarry) {
     struct Case { std::string want; uint64_t internal = kRgba, type = kUbyte; std::string texels = kTexels2x2; };
     for (const Case& c : {Case{"type GL_UNSIGNED_SHORT: not supported", kRgba, 0x1403},
-                          Case{"internal format GL_RGBA4: not supported", 0x8056},
+                          Case{"internal format 0x805a: not supported", 0x805A},  // GL_RGBA12: more than 8 bits
                           Case{"the pixels blob holds 15 bytes, the unpack state reads 16", kRgba, kUbyte, std::string(15, 'x')}}) {
         SyntheticTrace t;
         t.start();
@@ -423,6 +423,15 @@ TEST_F(TraceRefusals, GeneratedMipmapsOfAnOddSizeAreRefusedWhereSampled) {
             EXPECT_EQ(r.status, 0) << r.output;
         }
     }
+    // Levels of an RGB5 texture (5 bits a component) are derived by Mesa's blit with other roundings: refused too.
+    SyntheticTrace t;
+    t.start().call("glTexParameteri", {kTexture2D, kGenerateMipmap, 1ull});
+    const uint64_t image = t.next();
+    texImage(t, 0, 2, kTexels2x2, 0x8050);  // GL_RGB5
+    const uint64_t end = t.next();
+    texturedTriangle(t).call("glEnd");
+    expectRefused(t, "call " + std::to_string(end + 8) + " glEnd: texture 0: GL_GENERATE_MIPMAP of a texture kept in 5 bits "
+                     "a component (call " + std::to_string(image) + "): Mesa's blit rounds its levels otherwise: not supported");
 }
 
 // Not a refusal: what a textured draw imports as. RGB rows padded to the default unpack alignment 4, GL's row 0

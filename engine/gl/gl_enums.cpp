@@ -107,7 +107,11 @@ constexpr GlEnumEntry<InternalFormat> kInternalFormats[] = {
     {InternalFormat::Luminance8Alpha8, "LUMINANCE8_ALPHA8", 0x8045}, {InternalFormat::Intensity8, "INTENSITY8", 0x804B},
     {InternalFormat::Rgb8, "RGB8", 0x8051}, {InternalFormat::Rgba8, "RGBA8", 0x8058},
     {InternalFormat::R3G3B2, "R3_G3_B2", 0x2A10}, {InternalFormat::Rgb5, "RGB5", 0x8050},
-    {InternalFormat::Rgba4, "RGBA4", 0x8056}, {InternalFormat::Rgb5A1, "RGB5_A1", 0x8057}};
+    {InternalFormat::Rgba4, "RGBA4", 0x8056}, {InternalFormat::Rgb5A1, "RGB5_A1", 0x8057},
+    {InternalFormat::Alpha4, "ALPHA4", 0x803B}, {InternalFormat::Luminance4, "LUMINANCE4", 0x803F},
+    {InternalFormat::Luminance4Alpha4, "LUMINANCE4_ALPHA4", 0x8043},
+    {InternalFormat::Luminance6Alpha2, "LUMINANCE6_ALPHA2", 0x8044}, {InternalFormat::Intensity4, "INTENSITY4", 0x804A},
+    {InternalFormat::Rgb4, "RGB4", 0x804F}, {InternalFormat::Rgba2, "RGBA2", 0x8055}};
 constexpr GlEnumEntry<DataType> kDataTypes[] = {
     {DataType::Byte, "BYTE", 0x1400}, {DataType::UnsignedByte, "UNSIGNED_BYTE", 0x1401},
     {DataType::Short, "SHORT", 0x1402}, {DataType::UnsignedShort, "UNSIGNED_SHORT", 0x1403},

@@ -65,7 +65,7 @@ enum class PixelFormat : uint8_t { Red, Green, Blue, Alpha, Rgb, Rgba, Bgr, Bgra
 // the importer accepts (8 bits per component) or names in a refusal.
 enum class InternalFormat : uint8_t {
     Alpha, Luminance, LuminanceAlpha, Intensity, Rgb, Rgba, Alpha8, Luminance8, Luminance8Alpha8, Intensity8, Rgb8,
-    Rgba8, R3G3B2, Rgb5, Rgba4, Rgb5A1
+    Rgba8, R3G3B2, Rgb5, Rgba4, Rgb5A1, Alpha4, Luminance4, Luminance4Alpha4, Luminance6Alpha2, Intensity4, Rgb4, Rgba2
 };
 // The data types of pixels (table 3.5) and of vertex arrays and indices (sections 2.8, table 2.2).
 enum class DataType : uint8_t { Byte, UnsignedByte, Short, UnsignedShort, Int, UnsignedInt, Float };

@@ -67,8 +67,8 @@ uint64_t uintArg(const trace::Call& c, size_t i) {
 }
 
 // GL 2.1 tables 3.15-3.16: the base internal format of an unsigned-byte glTexImage2D internalformat (1-4: GL
-// 1.0's component counts); nullopt for those lampa refuses (fewer than 8 bits per component, compressed,
-// depth, sRGB: Mesa may store other values).
+// 1.0's component counts); nullopt for those lampa refuses (more than 8 bits per component, compressed, depth,
+// sRGB: Mesa may store and filter other values). The sized ones with fewer bits keep fewer (storedBits).
 std::optional<InternalFormat> baseInternalFormat(uint64_t internal) {
     using F = InternalFormat;
     switch (internal) {
@@ -87,9 +87,54 @@ std::optional<InternalFormat> baseInternalFormat(uint64_t internal) {
         case F::Rgba: case F::Rgba8: return F::Rgba;
         case F::Alpha: case F::Alpha8: return F::Alpha;
         case F::Intensity: case F::Intensity8: return F::Intensity;
-        case F::R3G3B2: case F::Rgb5: case F::Rgba4: case F::Rgb5A1: break;
+        case F::Alpha4: return F::Alpha;
+        case F::Luminance4: return F::Luminance;
+        case F::Luminance4Alpha4: case F::Luminance6Alpha2: return F::LuminanceAlpha;
+        case F::Intensity4: return F::Intensity;
+        case F::R3G3B2: case F::Rgb4: case F::Rgb5: return F::Rgb;
+        case F::Rgba2: case F::Rgba4: case F::Rgb5A1: return F::Rgba;
     }
     return std::nullopt;
+}
+
+// GL 2.1 section 3.8.1: a sized internal format asks for a resolution, the implementation chooses its own. Mesa
+// 22.3 on llvmpipe (st_choose_format: the first format of the list that llvmpipe samples) keeps, measured by
+// glGetTexLevelParameter sizes and by drawing a 256-texel gradient of every component with GL_REPLACE and
+// GL_NEAREST: RGBA2, RGBA4 and RGB4 4 bits a component, RGB5 5, RGB5_A1 5 and 1, R3_G3_B2 3, 3 and 2,
+// LUMINANCE4_ALPHA4 4 and 4; ALPHA4, LUMINANCE4, LUMINANCE6_ALPHA2 and INTENSITY4 all 8 (A8, L8, L8A8, I8).
+StoredBits storedBits(uint64_t internal) {
+    using F = InternalFormat;
+    switch (enumFromGl<F>(internal).value_or(F::Rgba)) {
+        case F::Rgba2: case F::Rgba4: return {4, 4, 4, 4};
+        case F::Rgb4: return {4, 4, 4, 8};
+        case F::Rgb5: return {5, 5, 5, 8};
+        case F::Rgb5A1: return {5, 5, 5, 1};
+        case F::R3G3B2: return {3, 3, 2, 8};
+        case F::Luminance4Alpha4: return {4, 4, 4, 4};  // L is R, G and B here (expand)
+        default: return {};
+    }
+}
+
+// A component v kept in n bits: rounded, q = (v (2^n - 1) + 127) / 255, then sampled as q's bits repeated to fill
+// 8 (util_format's unpack: 4 bits q * 17, 5 bits (q << 3) | (q >> 2)), which the gradient drawn above showed for
+// every format; linear filtering of such a texture equals that of an 8-bit texture of those values (the same
+// gradient drawn GL_LINEAR a quarter texel off the centres: 0 channels differ).
+uint8_t keepBits(uint8_t v, unsigned n) {
+    if (n >= 8) return v;
+    const unsigned max = (1u << n) - 1, q = (unsigned(v) * max + 127) / 255;
+    unsigned out = 0;
+    for (int shift = 8 - int(n); shift > -int(n); shift -= int(n)) out |= shift >= 0 ? q << shift : q >> -shift;
+    return uint8_t(out & 255);
+}
+
+void keepBits(std::vector<uint8_t>& rgba, const StoredBits& b) {
+    if (b.r >= 8 && b.g >= 8 && b.b >= 8 && b.a >= 8) return;
+    for (size_t i = 0; i + 3 < rgba.size(); i += 4) {
+        rgba[i] = keepBits(rgba[i], b.r);
+        rgba[i + 1] = keepBits(rgba[i + 1], b.g);
+        rgba[i + 2] = keepBits(rgba[i + 2], b.b);
+        rgba[i + 3] = keepBits(rgba[i + 3], b.a);
+    }
 }
 
 // Components per pixel of an unpack format (GL 2.1 table 3.6); 0 for formats lampa refuses (RED, GREEN, BLUE).
@@ -128,6 +173,17 @@ void GlTextures::generateMipmaps(const trace::Call& call, Object& o) {
     o.unreproducedMipmaps.clear();
     o.built.reset();
     if (o.levels.count(0) == 0) return;
+    // A level kept in 4 bits a component is derived exactly as above, then kept in 4 bits (RGBA4: every level of a
+    // 32x16 image measured); in 5, 3, 2 or 1 bits the blit's levels differ (RGB5: 25 of 2,048 channels of level 1,
+    // R3_G3_B2: 44; rounding the mean of the pairs, or the float mean, to those bits gives 24-47): not reproduced.
+    const StoredBits& b = o.levels.at(0).bits;
+    for (const uint8_t n : {b.r, b.g, b.b, b.a})
+        if (n != 8 && n != 4) {
+            o.unreproducedMipmaps = "GL_GENERATE_MIPMAP of a texture kept in " + std::to_string(n) +
+                                    " bits a component (call " + std::to_string(call.no) +
+                                    "): Mesa's blit rounds its levels otherwise: not supported";
+            return;
+        }
     for (int level = 1; level <= kMaxLevel; ++level) {
         const TexImage& src = o.levels.at(level - 1);
         if (src.width <= 1 && src.height <= 1) break;
@@ -142,6 +198,7 @@ void GlTextures::generateMipmaps(const trace::Call& call, Object& o) {
         next.width = std::max(1u, src.width / 2);
         next.height = std::max(1u, src.height / 2);
         next.baseFormat = src.baseFormat;
+        next.bits = src.bits;
         const TexImage* old = o.levels.count(level) ? &o.levels.at(level) : nullptr;
         const uint64_t bytes = uint64_t(next.width) * next.height * 4;
         charge(call, bytes);
@@ -156,6 +213,7 @@ void GlTextures::generateMipmaps(const trace::Call& call, Object& o) {
                     const unsigned bottom = (at(2 * x, 2 * y + 1, c) + at(2 * x + 1, 2 * y + 1, c) + 1) / 2;
                     next.rgba[(size_t(y) * next.width + x) * 4 + size_t(c)] = uint8_t((top + bottom + 1) / 2);
                 }
+        keepBits(next.rgba, next.bits);  // the blit writes into a level of the same format
         heldBytes_ += bytes;
         peakBytes_ = std::max(peakBytes_, heldBytes_);
         if (old) heldBytes_ -= old->rgba.size();
@@ -233,6 +291,8 @@ TexImage GlTextures::unpack(const trace::Call& call) {
     img.width = uint32_t(w);
     img.height = uint32_t(h);
     img.rgba = texels(call, uint32_t(w), uint32_t(h), 6 - at, *base);
+    img.bits = storedBits(internal);
+    keepBits(img.rgba, img.bits);
     return img;
 }
 
@@ -337,7 +397,8 @@ void GlTextures::texSubImage(const trace::Call& call) {
     const int64_t w = call.args.at(4).toSInt(), h = call.args.at(5).toSInt();
     if (w < 0 || h < 0 || x0 < 0 || y0 < 0 || x0 + w > int64_t(l.width) || y0 + h > int64_t(l.height))
         fail(call, "a rectangle outside the level (GL_INVALID_VALUE)");
-    const std::vector<uint8_t> sub = texels(call, uint32_t(w), uint32_t(h), 6, l.baseFormat);
+    std::vector<uint8_t> sub = texels(call, uint32_t(w), uint32_t(h), 6, l.baseFormat);
+    keepBits(sub, l.bits);
     for (int64_t y = 0; y < h; ++y)
         std::copy_n(sub.data() + size_t(y * w) * 4, size_t(w) * 4, l.rgba.data() + (size_t(y0 + y) * l.width + size_t(x0)) * 4);
     o.built.reset();

@@ -25,9 +25,15 @@ struct PixelUnpack {
 // One glTexImage2D level as the texture holds it: width x height texels converted to RGBA8 such that
 // GL_MODULATE with them equals GL_MODULATE with the program's base internal format (see convertImage), rows in
 // GL's order (row 0 is t = 0, which is glTF's v = 0: the first row of the PNG).
+// The bits Mesa keeps of each component of a texel (textures.cpp storedBits): R, G, B (L and I too) and A.
+struct StoredBits {
+    uint8_t r = 8, g = 8, b = 8, a = 8;
+};
+
 struct TexImage {
     uint32_t width = 0, height = 0;
     InternalFormat baseFormat = InternalFormat::Rgba;  // a base format: Alpha, Luminance, LuminanceAlpha, Intensity, Rgb, Rgba
+    StoredBits bits;  // the sized internal format's (every texel of the level, sub-images and derived levels too)
     std::vector<uint8_t> rgba;
 };
 

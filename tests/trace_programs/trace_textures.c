@@ -7,7 +7,10 @@
  * trilinearly with GL_TEXTURE_LOD_BIAS 0.6 and -0.8; GL_TEXTURE_MAX_ANISOTROPY_EXT on the default texture,
  * which is never drawn with an image. GL_GENERATE_MIPMAP (GL 1.4): a 32x16 RGBA image whose levels Mesa derives,
  * derived again after a glTexSubImage2D of level 0, drawn minified and trilinear; a 7x5 one (odd: lampa does not
- * reproduce those levels) drawn without a mipmap filter, so never read. Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
+ * reproduce those levels) drawn without a mipmap filter, so never read. Argument "formats": only textures of the
+ * sized internal formats Mesa keeps in fewer bits (RGBA4, RGBA2, RGB4, RGB5 with a sub-image, RGB5_A1, R3_G3_B2,
+ * LUMINANCE4_ALPHA4; and ALPHA4, LUMINANCE4, LUMINANCE6_ALPHA2, INTENSITY4, which it keeps in 8), nearest and
+ * linear, and an RGBA4 one with GL_GENERATE_MIPMAP drawn trilinear. Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
  * GL_CLAMP texture magnified with GL_LINEAR (blends the border colour in: refused). */
 #include <string.h>
 
@@ -19,7 +22,12 @@
 enum { kTextures = 10 };
 static GLuint tex[kTextures], tex1d;
 static GLuint list;
-static int lit, clampLinear;
+static int lit, clampLinear, formats;
+enum { kFormats = 12 };
+static GLuint fmtTex[kFormats];
+static const GLenum kSized[kFormats] = {GL_RGBA4, GL_RGBA2, GL_RGB4, GL_RGB5, GL_RGB5_A1, GL_R3_G3_B2,
+                                        GL_LUMINANCE4_ALPHA4, GL_ALPHA4, GL_LUMINANCE4, GL_LUMINANCE6_ALPHA2,
+                                        GL_INTENSITY4, GL_RGBA4};
 
 static unsigned char texel(int x, int y, int c, int seed) { return (unsigned char)((x * 67 + y * 29 + c * 101 + seed * 13 + ((x ^ y) & 1) * 120) & 255); }
 
@@ -129,6 +137,23 @@ static void define(void) {
     fill(buf, 7, 5, 1, 4, 0, 0, 0, 13);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 7, 5, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, buf);
     params(GL_LINEAR, GL_NEAREST, GL_REPEAT, GL_REPEAT);
+    /* The sized formats: a 16x16 RGBA image each (smooth ramps and the checker of texel()), even ones nearest, odd
+     * ones linear; RGB5 gets a sub-image; the last (RGBA4) derives its levels and is drawn trilinear. */
+    glGenTextures(kFormats, fmtTex);
+    for (int i = 0; i < kFormats; ++i) {
+        glBindTexture(GL_TEXTURE_2D, fmtTex[i]);
+        if (i == kFormats - 1) glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+        fill(buf, 16, 16, 4, 4, 0, 0, 0, 20 + i);
+        glTexImage2D(GL_TEXTURE_2D, 0, (GLint)kSized[i], 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+        if (kSized[i] == GL_RGB5) {
+            fill(buf, 5, 3, 3, 1, 0, 0, 0, 40);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 3, 6, 5, 3, GL_RGB, GL_UNSIGNED_BYTE, buf);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        }
+        const GLint f = i % 2 ? GL_LINEAR : GL_NEAREST;
+        params(i == kFormats - 1 ? GL_LINEAR_MIPMAP_LINEAR : f, f, GL_REPEAT, GL_REPEAT);
+    }
     glBindTexture(GL_TEXTURE_2D, 0);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 4.0f);  /* the default texture: no image */
 }
@@ -183,8 +208,23 @@ static void forms(void) {
 static void draw(int frame, int argc, char** argv) {
     lit = argc > 1 && strcmp(argv[1], "lit") == 0;
     clampLinear = argc > 1 && strcmp(argv[1], "clamp-linear") == 0;
+    formats = argc > 1 && strcmp(argv[1], "formats") == 0;
     trace_frame_start();
     if (frame == 0) define();
+    if (formats) {
+        /* Each format magnified over a 70x52 quad (a texel about 4 pixels) in a 4 x 3 grid, GL_MODULATE of the
+         * corner colours; the mipmapped one minified. */
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glEnable(GL_TEXTURE_2D);
+        for (int i = 0; i < kFormats; ++i) {
+            glBindTexture(GL_TEXTURE_2D, fmtTex[i]);
+            const float x = 8.0f + (float)(i % 4) * 78.0f, y = 10.0f + (float)(i / 4) * 76.0f;
+            if (i == kFormats - 1) quad(x, y, 70, 60, 0, 0, 9, 7);
+            else quad(x, y, 70, 60, 0.05f, 0.1f, 1.1f, 0.95f);
+        }
+        glDisable(GL_TEXTURE_2D);
+        return;
+    }
     if (lit) {
         static const GLfloat pos[4] = {0.3f, 0.5f, 1.0f, 0.0f}, diffuse[4] = {0.9f, 0.85f, 0.7f, 1.0f};
         static const GLfloat mat[4] = {0.8f, 0.9f, 1.0f, 1.0f};
