@@ -215,6 +215,8 @@ TEST(TracePrograms, TexturesLit) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_t
 // (RGBA4, RGBA2, RGB4, RGB5 and a sub-image of it, RGB5_A1, R3_G3_B2, LUMINANCE4_ALPHA4; 8 for ALPHA4, LUMINANCE4,
 // LUMINANCE6_ALPHA2, INTENSITY4), nearest and linear, an RGBA4 texture's derived levels trilinear.
 TEST(TracePrograms, TexturesOfSizedInternalFormats) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "formats"); }
+// Every pixel type of GL 1.x (docs/trace-import.md "Pixel types"), random texels, drawn GL_REPLACE.
+TEST(TracePrograms, TexturesOfEveryPixelType) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "types"); }
 
 // GL_CLAMP magnified with GL_LINEAR blends the border colour in; carried as GL_CLAMP_TO_EDGE it was 2,347 pixels
 // off (max 111; docs/trace-import.md), so it is refused by name.

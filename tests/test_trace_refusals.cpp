@@ -363,7 +363,8 @@ TEST_F(TraceRefusals, MipLevelsOtherThanTheBoxFilterAreCarried) {
 
 TEST_F(TraceRefusals, TextureImagesAndCoordinatesLampaDoesNotCarry) {
     struct Case { std::string want; uint64_t internal = kRgba, type = kUbyte; std::string texels = kTexels2x2; };
-    for (const Case& c : {Case{"type GL_UNSIGNED_SHORT: not supported", kRgba, 0x1403},
+    for (const Case& c : {Case{"type GL_UNSIGNED_SHORT into a texture kept in fewer than 8 bits a component: not supported", 0x8056, 0x1403},
+                          Case{"type 0x140b: not supported", kRgba, 0x140B},  // GL_HALF_FLOAT (GL 3.0)
                           Case{"internal format 0x805a: not supported", 0x805A},  // GL_RGBA12: more than 8 bits
                           Case{"the pixels blob holds 15 bytes, the unpack state reads 16", kRgba, kUbyte, std::string(15, 'x')}}) {
         SyntheticTrace t;

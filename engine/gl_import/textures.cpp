@@ -137,6 +137,107 @@ void keepBits(std::vector<uint8_t>& rgba, const StoredBits& b) {
     }
 }
 
+constexpr uint64_t kUnsignedByte = 0x1401;
+
+// A pixel group in memory (GL 2.1 section 3.6.4, tables 3.5 and 3.8): its bytes, and for a packed type the
+// components it packs (0: one element per component). nullopt: a type lampa does not unpack.
+struct PixelGroup {
+    uint64_t bytes = 0;
+    int packedComponents = 0;
+};
+std::optional<PixelGroup> pixelGroup(uint64_t type, int n) {
+    const uint64_t k = uint64_t(n);
+    switch (type) {
+        case 0x1400: case 0x1401: return PixelGroup{k, 0};      // GL_BYTE, GL_UNSIGNED_BYTE
+        case 0x1402: case 0x1403: return PixelGroup{2 * k, 0};  // GL_SHORT, GL_UNSIGNED_SHORT
+        case 0x1404: case 0x1405: case 0x1406: return PixelGroup{4 * k, 0};  // GL_INT, GL_UNSIGNED_INT, GL_FLOAT
+        case 0x8032: case 0x8362: return PixelGroup{1, 3};  // _BYTE_3_3_2, _2_3_3_REV
+        case 0x8363: case 0x8364: return PixelGroup{2, 3};  // _SHORT_5_6_5, _REV
+        case 0x8033: case 0x8365: case 0x8034: case 0x8366: return PixelGroup{2, 4};  // 4_4_4_4, 5_5_5_1 and _REVs
+        case 0x8035: case 0x8367: case 0x8036: case 0x8368: return PixelGroup{4, 4};  // 8_8_8_8, 10_10_10_2 and _REVs
+        default: return std::nullopt;
+    }
+}
+
+// A field of n bits as 8: its bits repeated (q * 17 for 4 bits, (q << 3) | (q >> 2) for 5), as Mesa 22.3
+// unpacks every packed type of 6 bits or fewer into an 8-bit texture; 10 bits are rounded, (q 255 + 511) / 1023.
+uint8_t fieldTo8(uint32_t q, unsigned n) {
+    if (n == 10) return uint8_t((uint64_t(q) * 510 + 1023) / 2046);
+    unsigned out = 0;
+    for (int shift = 8 - int(n); shift > -int(n); shift -= int(n)) out |= shift >= 0 ? q << shift : q >> -shift;
+    return uint8_t(out & 255);
+}
+
+// The n components of one group of `type` at `at` (little-endian: apitrace records the bytes as the program's
+// memory held them), each as the 8 bits Mesa 22.3 stores in an 8-bit texture. Measured on OSMesa with
+// glTexImage2D into GL_RGBA8 and glGetTexImage of every value of the 8- and 16-bit types and of the 10-bit
+// fields, and of values beside every rounding boundary of the 32-bit ones and of floats: unsigned integers of b
+// bits are rounded, (v 255 + (2^b - 1) / 2) / (2^b - 1); signed ones are max(c / (2^(b-1) - 1), -1) (the newer
+// rule, not GL 2.1's (2c + 1) / (2^b - 1): 64 of 65,536 shorts tell them apart) clamped to 0, then rounded;
+// floats are clamped to [0, 1] (NaN: 0), multiplied by 255 in single precision and rounded half to even (add 0.5
+// and truncate: 130 of 5,804 off); the packed types as fieldTo8.
+void decodeGroup(uint64_t type, const uint8_t* at, int n, uint8_t out[4]) {
+    auto le16 = [&](int i) { return uint32_t(at[2 * i]) | uint32_t(at[2 * i + 1]) << 8; };
+    auto le32 = [&](int i) {
+        uint32_t v;
+        std::memcpy(&v, at + 4 * i, 4);
+        return v;
+    };
+    auto fields = [&](uint32_t v, std::initializer_list<std::pair<int, unsigned>> f) {  // (shift, bits), in order
+        int i = 0;
+        for (const auto& [shift, bits] : f) out[i++] = fieldTo8((v >> shift) & ((1u << bits) - 1), bits);
+    };
+    switch (type) {
+        case 0x1401: std::copy_n(at, n, out); return;
+        case 0x1400:
+            for (int i = 0; i < n; ++i) {
+                const int c = int8_t(at[i]);
+                out[i] = c <= 0 ? 0 : uint8_t((c * 510 + 127) / 254);
+            }
+            return;
+        case 0x1403:
+            for (int i = 0; i < n; ++i) out[i] = uint8_t((le16(i) * 255 + 32767) / 65535);
+            return;
+        case 0x1402:
+            for (int i = 0; i < n; ++i) {
+                const int c = int16_t(le16(i));
+                out[i] = c <= 0 ? 0 : uint8_t((int64_t(c) * 510 + 32767) / 65534);
+            }
+            return;
+        case 0x1405:
+            for (int i = 0; i < n; ++i) out[i] = uint8_t((uint64_t(le32(i)) * 510 + 4294967295ull) / 8589934590ull);
+            return;
+        case 0x1404:
+            for (int i = 0; i < n; ++i) {
+                const int64_t c = int32_t(le32(i));
+                out[i] = c <= 0 ? 0 : uint8_t((uint64_t(c) * 510 + 2147483647ull) / 4294967294ull);
+            }
+            return;
+        case 0x1406:
+            for (int i = 0; i < n; ++i) {
+                float f;
+                std::memcpy(&f, at + 4 * i, 4);
+                f = std::isnan(f) ? 0.0f : std::min(std::max(f, 0.0f), 1.0f);
+                const float scaled = f * 255.0f;  // single precision, as Mesa's _mesa_float_to_unorm
+                out[i] = uint8_t(std::nearbyint(scaled));
+            }
+            return;
+        case 0x8032: fields(at[0], {{5, 3}, {2, 3}, {0, 2}}); return;
+        case 0x8362: fields(at[0], {{0, 3}, {3, 3}, {6, 2}}); return;
+        case 0x8363: fields(le16(0), {{11, 5}, {5, 6}, {0, 5}}); return;
+        case 0x8364: fields(le16(0), {{0, 5}, {5, 6}, {11, 5}}); return;
+        case 0x8033: fields(le16(0), {{12, 4}, {8, 4}, {4, 4}, {0, 4}}); return;
+        case 0x8365: fields(le16(0), {{0, 4}, {4, 4}, {8, 4}, {12, 4}}); return;
+        case 0x8034: fields(le16(0), {{11, 5}, {6, 5}, {1, 5}, {0, 1}}); return;
+        case 0x8366: fields(le16(0), {{0, 5}, {5, 5}, {10, 5}, {15, 1}}); return;
+        case 0x8035: fields(le32(0), {{24, 8}, {16, 8}, {8, 8}, {0, 8}}); return;   // the first in the high byte
+        case 0x8367: fields(le32(0), {{0, 8}, {8, 8}, {16, 8}, {24, 8}}); return;   // the bytes' own order
+        case 0x8036: fields(le32(0), {{22, 10}, {12, 10}, {2, 10}, {0, 2}}); return;
+        case 0x8368: fields(le32(0), {{0, 10}, {10, 10}, {20, 10}, {30, 2}}); return;
+        default: return;
+    }
+}
+
 // Components per pixel of an unpack format (GL 2.1 table 3.6); 0 for formats lampa refuses (RED, GREEN, BLUE).
 int formatComponents(PixelFormat format) {
     switch (format) {
@@ -290,27 +391,32 @@ TexImage GlTextures::unpack(const trace::Call& call) {
     img.baseFormat = *base;
     img.width = uint32_t(w);
     img.height = uint32_t(h);
-    img.rgba = texels(call, uint32_t(w), uint32_t(h), 6 - at, *base);
     img.bits = storedBits(internal);
+    img.rgba = texels(call, uint32_t(w), uint32_t(h), 6 - at, *base, img.bits);
     keepBits(img.rgba, img.bits);
     return img;
 }
 
-std::vector<uint8_t> GlTextures::texels(const trace::Call& call, uint32_t w, uint32_t h, size_t formatArg, InternalFormat base) {
+std::vector<uint8_t> GlTextures::texels(const trace::Call& call, uint32_t w, uint32_t h, size_t formatArg, InternalFormat base,
+                                        const StoredBits& kept) {
     const uint64_t format = uintArg(call, formatArg), type = uintArg(call, formatArg + 1);
     const std::optional<PixelFormat> pf = enumFromGl<PixelFormat>(format);
     const int n = pf ? formatComponents(*pf) : 0;
     if (!n) fail(call, "format " + enumName<PixelFormat>(call.args[formatArg], format) + ": not supported");
-    // GL_UNSIGNED_BYTE, or four 8-bit components packed in a GLuint (GL 1.2 packed types, table 3.5: 4-component
-    // formats only, else GL_INVALID_OPERATION): _8_8_8_8_REV has the first component in the low byte, which on a
-    // little-endian machine (apitrace records the bytes as the program's memory holds them) is the byte order of
-    // GL_UNSIGNED_BYTE; _8_8_8_8 has it in the high byte: the bytes reversed.
-    constexpr uint64_t kPacked8888 = 0x8035, kPacked8888Rev = 0x8367;
-    const bool packed = type == kPacked8888 || type == kPacked8888Rev;
-    if (packed && n != 4) fail(call, "a packed type with a format of other than 4 components (GL_INVALID_OPERATION)");
-    if (!packed && enumFromGl<DataType>(type) != DataType::UnsignedByte)
-        fail(call, "type " + enumName<DataType>(call.args[formatArg + 1], type) + ": not supported");
-    const bool reversed = type == kPacked8888;
+    // The group's bytes and its components as 8 bits (pixelGroup, decodeGroup above); a packed type needs a format
+    // of its own component count (GL 2.1 table 3.8, else GL_INVALID_OPERATION).
+    const std::optional<PixelGroup> group = pixelGroup(type, n);
+    if (!group) fail(call, "type " + enumName<DataType>(call.args[formatArg + 1], type) + ": not supported");
+    if (group->packedComponents != 0 && group->packedComponents != n)
+        fail(call, "a packed type with a format of other than " + std::to_string(group->packedComponents) +
+                       " components (GL_INVALID_OPERATION)");
+    if (group->packedComponents == 3 && *pf != PixelFormat::Rgb)
+        fail(call, "a 3-component packed type with " + enumName<PixelFormat>(call.args[formatArg], format) + ": not supported");
+    // Kept in fewer bits (storedBits): measured from unsigned bytes only (another type's conversion may round once).
+    const bool bytes = type == kUnsignedByte || type == 0x8035 || type == 0x8367;  // also 8_8_8_8 and its _REV
+    if (!bytes && (kept.r < 8 || kept.g < 8 || kept.b < 8 || kept.a < 8))
+        fail(call, "type " + enumName<DataType>(call.args[formatArg + 1], type) +
+                       " into a texture kept in fewer than 8 bits a component: not supported");
     std::vector<uint8_t> out;
     if (w == 0 || h == 0) return out;
     const size_t pixelsArg = formatArg + 2;
@@ -331,9 +437,12 @@ std::vector<uint8_t> GlTextures::texels(const trace::Call& call, uint32_t w, uin
     // image with a 16-byte blob is refused here, not after 1 GiB of texels.
     const uint64_t rowGroups = uint64_t(unpack_.rowLength > 0 ? unpack_.rowLength : w);
     const uint64_t a = uint64_t(unpack_.alignment);
-    const uint64_t stride = (rowGroups * uint64_t(n) + a - 1) / a * a;
-    const uint64_t start = uint64_t(unpack_.skipRows) * stride + uint64_t(unpack_.skipPixels) * uint64_t(n);
-    const uint64_t end = start + uint64_t(h - 1) * stride + uint64_t(w) * uint64_t(n);
+    // Rows of elements of size s pad to the alignment when s < a; when s >= a a row of whole elements is already a
+    // multiple of a (s and a are powers of two): one formula for both (GL 2.1 equation 3.13).
+    const uint64_t g = group->bytes;
+    const uint64_t stride = (rowGroups * g + a - 1) / a * a;
+    const uint64_t start = uint64_t(unpack_.skipRows) * stride + uint64_t(unpack_.skipPixels) * g;
+    const uint64_t end = start + uint64_t(h - 1) * stride + uint64_t(w) * g;
     if (unpack_.skipRows > kMaxTextureSize * 64 || unpack_.skipPixels > kMaxTextureSize * 64 ||
         unpack_.rowLength > kMaxTextureSize * 64 || end > blob.size())
         fail(call, "the pixels blob holds " + std::to_string(blob.size()) + " bytes, the unpack state reads " +
@@ -342,9 +451,8 @@ std::vector<uint8_t> GlTextures::texels(const trace::Call& call, uint32_t w, uin
     out.resize(size_t(w) * size_t(h) * 4);
     for (uint64_t y = 0; y < uint64_t(h); ++y) {
         for (uint64_t x = 0; x < uint64_t(w); ++x) {
-            const uint8_t* at = blob.data() + start + y * stride + x * uint64_t(n);
-            const uint8_t swapped[4] = {at[3 % n], at[2 % n], at[1 % n], at[0]};  // read only when reversed (n == 4)
-            const uint8_t* p = reversed ? swapped : at;
+            uint8_t p[4];
+            decodeGroup(type, blob.data() + start + y * stride + x * g, n, p);
             // "Conversion to RGB" and the group's RGBA (GL 2.1 sections 3.6.4-3.6.5, table 3.6): missing
             // colour components are 0 and a missing alpha 1; luminance L gives R = G = B = L.
             uint8_t r = 0, g = 0, b = 0, al = 255;
@@ -397,7 +505,7 @@ void GlTextures::texSubImage(const trace::Call& call) {
     const int64_t w = call.args.at(4).toSInt(), h = call.args.at(5).toSInt();
     if (w < 0 || h < 0 || x0 < 0 || y0 < 0 || x0 + w > int64_t(l.width) || y0 + h > int64_t(l.height))
         fail(call, "a rectangle outside the level (GL_INVALID_VALUE)");
-    std::vector<uint8_t> sub = texels(call, uint32_t(w), uint32_t(h), 6, l.baseFormat);
+    std::vector<uint8_t> sub = texels(call, uint32_t(w), uint32_t(h), 6, l.baseFormat, l.bits);
     keepBits(sub, l.bits);
     for (int64_t y = 0; y < h; ++y)
         std::copy_n(sub.data() + size_t(y * w) * 4, size_t(w) * 4, l.rgba.data() + (size_t(y0 + y) * l.width + size_t(x0)) * 4);

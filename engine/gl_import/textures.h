@@ -112,8 +112,9 @@ private:
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
     TexImage unpack(const trace::Call& call);
     // The w x h texels of the call's format (argument formatArg), type and pixels (the next two), unpacked and
-    // expanded to RGBA for a level of base format `base`; no pixels: glTexImage2D's zeroed texels.
-    std::vector<uint8_t> texels(const trace::Call& call, uint32_t w, uint32_t h, size_t formatArg, InternalFormat base);
+    // expanded to RGBA for a level of base format `base` kept in `kept` bits; no pixels: glTexImage2D's zeroed texels.
+    std::vector<uint8_t> texels(const trace::Call& call, uint32_t w, uint32_t h, size_t formatArg, InternalFormat base,
+                                const StoredBits& kept);
     static void expand(uint8_t* rgba, InternalFormat base, uint8_t r, uint8_t g, uint8_t b, uint8_t a);
     // `bytes` more texels are about to be held: refused over the budget, before they are allocated.
     void charge(const trace::Call& call, uint64_t bytes);

@@ -10,7 +10,9 @@
  * reproduce those levels) drawn without a mipmap filter, so never read. Argument "formats": only textures of the
  * sized internal formats Mesa keeps in fewer bits (RGBA4, RGBA2, RGB4, RGB5 with a sub-image, RGB5_A1, R3_G3_B2,
  * LUMINANCE4_ALPHA4; and ALPHA4, LUMINANCE4, LUMINANCE6_ALPHA2, INTENSITY4, which it keeps in 8), nearest and
- * linear, and an RGBA4 one with GL_GENERATE_MIPMAP drawn trilinear. Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
+ * linear, and an RGBA4 one with GL_GENERATE_MIPMAP drawn trilinear. Argument "types": one 16x16 texture per pixel
+ * type of GL 1.x (bytes, shorts and ints signed and unsigned, floats in and out of [0, 1], every packed type),
+ * random values, drawn nearest. Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
  * GL_CLAMP texture magnified with GL_LINEAR (blends the border colour in: refused). */
 #include <string.h>
 
@@ -22,7 +24,18 @@
 enum { kTextures = 10 };
 static GLuint tex[kTextures], tex1d;
 static GLuint list;
-static int lit, clampLinear, formats;
+static int lit, clampLinear, formats, types;
+enum { kTypes = 18 };
+static GLuint typeTex[kTypes];
+static const GLenum kTypeList[kTypes] = {GL_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT,
+                                         GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_SHORT_5_6_5,
+                                         GL_UNSIGNED_SHORT_5_6_5_REV, GL_UNSIGNED_SHORT_4_4_4_4,
+                                         GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_5_5_5_1,
+                                         GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_UNSIGNED_INT_8_8_8_8,
+                                         GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_INT_10_10_10_2,
+                                         GL_UNSIGNED_INT_2_10_10_10_REV};
+static unsigned lcg = 12345u;
+static unsigned nextRandom(void) { lcg = lcg * 1664525u + 1013904223u; return lcg; }
 enum { kFormats = 12 };
 static GLuint fmtTex[kFormats];
 static const GLenum kSized[kFormats] = {GL_RGBA4, GL_RGBA2, GL_RGB4, GL_RGB5, GL_RGB5_A1, GL_R3_G3_B2,
@@ -154,6 +167,28 @@ static void define(void) {
         const GLint f = i % 2 ? GL_LINEAR : GL_NEAREST;
         params(i == kFormats - 1 ? GL_LINEAR_MIPMAP_LINEAR : f, f, GL_REPEAT, GL_REPEAT);
     }
+    /* The pixel types: 16x16 texels of random bits (floats: random values in [-0.25, 1.25) and some not finite),
+     * RGB for the 3-component packed types, RGBA else. */
+    glGenTextures(kTypes, typeTex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int i = 0; i < kTypes; ++i) {
+        static unsigned char bytes[16 * 16 * 4 * 4];
+        const GLenum type = kTypeList[i];
+        const int three = type == GL_UNSIGNED_BYTE_3_3_2 || type == GL_UNSIGNED_BYTE_2_3_3_REV ||
+                          type == GL_UNSIGNED_SHORT_5_6_5 || type == GL_UNSIGNED_SHORT_5_6_5_REV;
+        for (size_t b = 0; b < sizeof bytes; ++b) bytes[b] = (unsigned char)(nextRandom() >> 23);
+        if (type == GL_FLOAT) {
+            float* f = (float*)bytes;
+            for (int k = 0; k < 16 * 16 * 4; ++k) f[k] = -0.25f + (float)(nextRandom() >> 8) / 16777216.0f * 1.5f;
+            f[5] = 1.0f / 0.0f;
+            f[9] = -1.0f / 0.0f;
+            f[13] = 0.0f / 0.0f;
+        }
+        glBindTexture(GL_TEXTURE_2D, typeTex[i]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, three ? GL_RGB : GL_RGBA, type, bytes);
+        params(GL_NEAREST, GL_NEAREST, GL_REPEAT, GL_REPEAT);
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glBindTexture(GL_TEXTURE_2D, 0);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 4.0f);  /* the default texture: no image */
 }
@@ -209,8 +244,20 @@ static void draw(int frame, int argc, char** argv) {
     lit = argc > 1 && strcmp(argv[1], "lit") == 0;
     clampLinear = argc > 1 && strcmp(argv[1], "clamp-linear") == 0;
     formats = argc > 1 && strcmp(argv[1], "formats") == 0;
+    types = argc > 1 && strcmp(argv[1], "types") == 0;
     trace_frame_start();
     if (frame == 0) define();
+    if (types) {
+        /* A 6 x 3 grid, GL_REPLACE: the texels as stored. */
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+        glEnable(GL_TEXTURE_2D);
+        for (int i = 0; i < kTypes; ++i) {
+            glBindTexture(GL_TEXTURE_2D, typeTex[i]);
+            quad(4.0f + (float)(i % 6) * 52.0f, 6.0f + (float)(i / 6) * 78.0f, 48, 72, 0, 0, 1, 1);
+        }
+        glDisable(GL_TEXTURE_2D);
+        return;
+    }
     if (formats) {
         /* Each format magnified over a 70x52 quad (a texel about 4 pixels) in a 4 x 3 grid, GL_MODULATE of the
          * corner colours; the mipmapped one minified. */
