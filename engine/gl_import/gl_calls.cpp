@@ -131,6 +131,10 @@ struct CallTableBuilder {
         add("glTexImage2D", &M::onTexImage);
         add("glTexImage1D", &M::onTexImage);
         add("glTexSubImage2D", &M::onTexSubImage);
+        // GL 3.0 / EXT_framebuffer_object, which GL 1.x programs use where present (xscreensaver glslideshow): not
+        // compiled into display lists (Mesa's dlist.c saves no GenerateMipmap).
+        add("glGenerateMipmap", &M::onGenerateMipmap, kImm);
+        add("glGenerateMipmapEXT", &M::onGenerateMipmap, kImm);
         family("glTexParameter", {0}, fi, &M::onTexParameter, 0);
         family("glTexEnv", {0}, fi, &M::onTexEnv, 0);
         family("glTexGen", {0}, {{"i", ArgType::Int}, {"f", ArgType::Float}, {"d", ArgType::Double}}, &M::onTexGen, kIgn);

@@ -333,6 +333,7 @@ void GlMachine::onTexSubImage(const Context& c) {
     if (c.listDepth > 0) fail(c.call, "glTexSubImage2D in a display list: not supported yet");
     textures_.texSubImage(c.call);
 }
+void GlMachine::onGenerateMipmap(const Context& c) { textures_.generateMipmap(c.call); }
 void GlMachine::onTexParameter(const Context& c) { textures_.texParameter(c.call); }
 void GlMachine::onTexEnv(const Context& c) { textures_.texEnv(c.call); }
 void GlMachine::onPixelStore(const Context& c) { textures_.pixelStore(c.call, c.entry.form.type == ArgType::Float); }

@@ -235,6 +235,7 @@ private:
     void onDeleteTextures(const Context& c);
     void onTexImage(const Context& c);
     void onTexSubImage(const Context& c);
+    void onGenerateMipmap(const Context& c);
     void onTexParameter(const Context& c);
     void onTexEnv(const Context& c);
     void onPixelStore(const Context& c);

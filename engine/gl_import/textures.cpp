@@ -322,6 +322,12 @@ void GlTextures::generateMipmaps(const trace::Call& call, Object& o) {
     }
 }
 
+// glGenerateMipmap (GL 3.0 section 3.8.8; EXT_framebuffer_object): the same derivation as GL_GENERATE_MIPMAP's,
+// once, from level 0 as it is (Mesa's _mesa_generate_mipmap -> st_generate_mipmap, the same blit).
+void GlTextures::generateMipmap(const trace::Call& call) {
+    generateMipmaps(call, boundFor(call));
+}
+
 void GlTextures::bindTexture(const trace::Call& call) {
     // GL 2.1 section 3.8.12: binding an unused name creates a texture object with the default state.
     const uint64_t target = uintArg(call, 0);

@@ -48,7 +48,8 @@ public:
     void bindTexture(const trace::Call& call);     // glBindTexture
     void deleteTextures(const trace::Call& call);  // glDeleteTextures
     void texImage(const trace::Call& call);        // glTexImage2D, glTexImage1D
-    void texSubImage(const trace::Call& call);     // glTexSubImage2D (outside display lists)
+    void texSubImage(const trace::Call& call);
+    void generateMipmap(const trace::Call& call);  // glGenerateMipmap(target): the levels below 0 derived now     // glTexSubImage2D (outside display lists)
     void texParameter(const trace::Call& call);    // glTexParameter{i,f}[v]
     void texEnv(const trace::Call& call);          // glTexEnv{i,f}[v]
     void pixelStore(const trace::Call& call, bool floatForm);  // glPixelStore{i,f}: the f form rounds

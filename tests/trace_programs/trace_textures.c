@@ -7,7 +7,7 @@
  * trilinearly with GL_TEXTURE_LOD_BIAS 0.6 and -0.8; GL_TEXTURE_MAX_ANISOTROPY_EXT on the default texture,
  * which is never drawn with an image. GL_GENERATE_MIPMAP (GL 1.4): a 32x16 RGBA image whose levels Mesa derives,
  * derived again after a glTexSubImage2D of level 0, drawn minified and trilinear; a 7x5 one (odd: lampa does not
- * reproduce those levels) drawn without a mipmap filter, so never read. Argument "formats": only textures of the
+ * reproduce those levels) drawn without a mipmap filter, so never read; glGenerateMipmap of a 16x8 one. Argument "formats": only textures of the
  * sized internal formats Mesa keeps in fewer bits (RGBA4, RGBA2, RGB4, RGB5 with a sub-image, RGB5_A1, R3_G3_B2,
  * LUMINANCE4_ALPHA4; and ALPHA4, LUMINANCE4, LUMINANCE6_ALPHA2, INTENSITY4, which it keeps in 8), nearest and
  * linear, and an RGBA4 one with GL_GENERATE_MIPMAP drawn trilinear. Argument "types": one 16x16 texture per pixel
@@ -21,7 +21,9 @@
 
 #include "trace_glx.h"
 
-enum { kTextures = 10 };
+#include <GL/glx.h>
+
+enum { kTextures = 11 };
 static GLuint tex[kTextures], tex1d;
 static GLuint list;
 static int lit, clampLinear, formats, types;
@@ -144,6 +146,16 @@ static void define(void) {
     fill(buf, 8, 8, 4, 4, 0, 0, 0, 12);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, buf);
     params(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
+    /* 10: glGenerateMipmap (GL 3.0, EXT_framebuffer_object: found through glXGetProcAddress) of a 16x8 image. */
+    {
+        typedef void (*GenerateMipmap)(GLenum);
+        const GenerateMipmap generate = (GenerateMipmap)glXGetProcAddress((const GLubyte*)"glGenerateMipmap");
+        glBindTexture(GL_TEXTURE_2D, tex[10]);
+        fill(buf, 16, 8, 4, 4, 0, 0, 0, 14);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+        if (generate) generate(GL_TEXTURE_2D);
+        params(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
+    }
     /* 9: GL_GENERATE_MIPMAP of a 7x5 luminance image, filtered without mipmaps. */
     glBindTexture(GL_TEXTURE_2D, tex[9]);
     glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
@@ -367,6 +379,8 @@ static void draw(int frame, int argc, char** argv) {
     quad(268, 182, 22, 44, 0, 0, 9, 4);
     glBindTexture(GL_TEXTURE_2D, tex[9]);
     quad(292, 182, 26, 44, 0, 0, 1, 1);
+    glBindTexture(GL_TEXTURE_2D, tex[10]);
+    quad(222, 228, 96, 10, 0, 0, 12, 1);
     glEnable(GL_DEPTH_TEST);
     glDisable(GL_TEXTURE_2D);
 }
