@@ -11,8 +11,9 @@ cd "$(dirname "$0")/.."
 dir=${1:-build-asan}
 echo "check_sanitize: building with ASan + UBSan in $dir/"
 # Debug at -O0 -g1: the quickest sanitized build to compile (the tests spend their time in lavapipe).
+source tools/ccache_env.sh
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" -DCMAKE_C_FLAGS_DEBUG="-O0 -g1" \
-  -DLAMPA_SANITIZE=ON >/dev/null
+  -DLAMPA_SANITIZE=ON "${lampa_launcher[@]}" >/dev/null
 ninja -C "$dir" -j "${JOBS:-2}" >/dev/null
 echo "check_sanitize: running every test with the sanitizers"
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:detect_odr_violation=0 \

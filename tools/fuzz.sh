@@ -23,10 +23,9 @@ if ! command -v clang++ >/dev/null; then
   exit 2
 fi
 echo "fuzz: building ${targets[*]} with clang in $dir/"
-launcher=()  # ccache when present: a rebuild after a small change is quick
-command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+source tools/ccache_env.sh  # ccache when present: a rebuild after a small change is quick
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DLAMPA_FUZZ=ON "${launcher[@]}" >/dev/null
+  -DCMAKE_CXX_COMPILER=clang++ -DLAMPA_FUZZ=ON "${lampa_launcher[@]}" >/dev/null
 ninja -C "$dir" -j "${JOBS:-2}" $(printf 'fuzz_%s ' "${targets[@]}") >/dev/null
 
 seed() {  # seed TARGET FILE...: copies files into the target's corpus under content names

@@ -16,7 +16,7 @@ PACKAGES=(libxml2-utils
   libgtest-dev libbenchmark-dev
   xvfb xauth python3-jsonschema python3-yaml chromium jq
   apitrace apitrace-tracers mesa-utils libsnappy-dev libx11-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev ccache
 )
 
 if [ "${LAMPA_SKIP_APT:-0}" != "1" ]; then
@@ -40,7 +40,8 @@ if [ "${LAMPA_SKIP_APT:-0}" != "1" ]; then
 fi
 
 echo "setup: configuring and building (build/)"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${LAMPA_BUILD_TYPE:-Release}" >/dev/null
+source tools/ccache_env.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${LAMPA_BUILD_TYPE:-Release}" "${lampa_launcher[@]}" >/dev/null
 ninja -C build
 
 echo "setup: rendering the default room"
