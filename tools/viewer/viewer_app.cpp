@@ -89,12 +89,8 @@ FrameWork ViewerApp::drawFrame(const std::string& shownPath) {
 
     imgui_.newFrame();
     const PanelRequests req = drawPanels(scene_, ui_, frameInfo());
-    {
-        int ww = 0, wh = 0;
-        glfwGetWindowSize(window_.handle(), &ww, &wh);
-        const VkExtent2D fb = target_.extent();
-        explain_.draw(ww > 0 ? float(fb.width) / float(ww) : 1.0f, wh > 0 ? float(fb.height) / float(wh) : 1.0f);
-    }
+    const glm::vec2 scale = framebufferScale(target_.extent());
+    explain_.draw(scale.x, scale.y);
     ImGui::Render();
     if (req.selectCamera) selectCamera(req.camera);
     if (req.screenshot) screenshotRequested_ = true;
@@ -117,16 +113,9 @@ FrameWork ViewerApp::drawFrame(const std::string& shownPath) {
     if (shownRequested_ && shown.empty()) shown = nextScreenshotPath(options_.screenshotDir, scene_.sourcePath, "-ui");
     shownRequested_ = false;
     // The scene is drawn only where the opaque panels leave it visible; the area is part of what the kept image holds.
-    VkRect2D area{};
-    {
-        int ww = 0, wh = 0;
-        glfwGetWindowSize(window_.handle(), &ww, &wh);
-        const VkExtent2D fb = target_.extent();
-        const float sx = ww > 0 ? float(fb.width) / float(ww) : 1.0f, sy = wh > 0 ? float(fb.height) / float(wh) : 1.0f;
-        std::vector<glm::vec4> opaque;
-        for (const glm::vec4& r : req.opaque) opaque.emplace_back(r.x * sx, r.y * sy, r.z * sx, r.w * sy);
-        area = uncoveredBox(fb, opaque);
-    }
+    std::vector<glm::vec4> opaque;  // in framebuffer pixels
+    for (const glm::vec4& r : req.opaque) opaque.push_back(r * glm::vec4(scale, scale));
+    const VkRect2D area = uncoveredBox(target_.extent(), opaque);
     const std::string sceneKey = sceneState + " area " + std::to_string(area.offset.x) + "," +
                                  std::to_string(area.offset.y) + "," + std::to_string(area.extent.width) + "," +
                                  std::to_string(area.extent.height);
@@ -311,12 +300,16 @@ void ViewerApp::pressKey(int key, int mods) {
     else if (key == GLFW_KEY_ESCAPE) window_.requestClose();
 }
 
-void ViewerApp::explainAt(double x, double y) {
+glm::vec2 ViewerApp::framebufferScale(VkExtent2D fb) const {
     int ww = 0, wh = 0;
     glfwGetWindowSize(window_.handle(), &ww, &wh);
+    return {ww > 0 ? float(fb.width) / float(ww) : 1.0f, wh > 0 ? float(fb.height) / float(wh) : 1.0f};
+}
+
+void ViewerApp::explainAt(double x, double y) {
     const VkExtent2D fb = window_.framebufferSize();
-    const double sx = ww > 0 ? double(fb.width) / ww : 1.0, sy = wh > 0 ? double(fb.height) / wh : 1.0;
-    const int px = int(x * sx), py = int(y * sy);
+    const glm::vec2 scale = framebufferScale(fb);
+    const int px = int(x * double(scale.x)), py = int(y * double(scale.y));
     if (px >= 0 && py >= 0 && px < int(fb.width) && py < int(fb.height)) explain_.pick(px, py);
 }
 

@@ -110,6 +110,8 @@ private:
     void reportResidentSize();
     void saveScreenshot(const std::string& pngPath);
     FrameInfo frameInfo() const;
+    // Framebuffer pixels per window coordinate (a HiDPI window has more than one), for a framebuffer of size fb.
+    glm::vec2 framebufferScale(VkExtent2D fb) const;
 
     Scene& scene_;
     ViewerOptions options_;
