@@ -616,6 +616,16 @@ void GlTextures::texParameter(const trace::Call& call) {
 
 void GlTextures::texEnv(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0), pname = uintArg(call, 1);
+    // GL 1.4 section 3.8.8: the unit's own bias, glTexEnv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, b), is
+    // added to the texture object's (forDraw).
+    if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS) {
+        const double v = scalarArg(call, 2);
+        if (!std::isfinite(v)) fail(call, "a GL_TEXTURE_LOD_BIAS that is not a finite number: not supported");
+        if (float(v) != unitLodBias_)
+            for (auto& [name, o] : objects_) o.built.reset();  // every built sampler carried the old sum
+        unitLodBias_ = float(v);
+        return;
+    }
     if (target != GL_TEXTURE_ENV || (pname != GL_TEXTURE_ENV_MODE && pname != GL_TEXTURE_ENV_COLOR))
         fail(call, argName(call.args[0], target) + " " + argName(call.args[1], pname) + ": not supported");
     if (pname == GL_TEXTURE_ENV_COLOR) {
@@ -668,9 +678,13 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
     // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
     sampler.maxAnisotropy = o.maxAnisotropy;  // EXT_texture_filter_anisotropic (1.2 sampler maxAnisotropy)
-    // GL_TEXTURE_LOD_BIAS shifts lambda (GL 2.1 section 3.8.8 with GL 1.4's bias): the sampler carries it
-    // (LAMPA_fixed_function 1.2 sampler lodBias; both renderers' samplers apply Mesa's clamp and 1/256 floor).
-    sampler.lodBias = o.lodBias;
+    // GL_TEXTURE_LOD_BIAS shifts lambda (GL 2.1 section 3.8.8 with GL 1.4's bias): the texture object's plus the
+    // unit's. Mesa keeps each quantized to 1/256 (util_quantize_lod_bias, clamped to [-16, 16]) and adds the two
+    // (st_convert_sampler): measured, 0.6 + 0.35 draws as 154/256 + 90/256, not as 0.95 rounded (1,000 pixels off
+    // by 1). The sampler carries the sum (LAMPA_fixed_function 1.2 sampler lodBias; both renderers' samplers apply
+    // Mesa's clamp and 1/256 rounding, which leave such a sum as it is).
+    auto quantized = [](float b) { return std::round(std::clamp(b, -16.0f, 16.0f) * 256.0f) / 256.0f; };
+    sampler.lodBias = unitLodBias_ == 0 ? o.lodBias : quantized(o.lodBias) + quantized(unitLodBias_);
     const bool linear = sampler.mag == TexFilter::Linear || sampler.min == TexFilter::Linear;
     if (linear && (o.wrapS == TexWrap::Clamp || (!oneD && o.wrapT == TexWrap::Clamp)))
         fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
@@ -719,6 +733,7 @@ GlTextures::Saved GlTextures::save() const {
     s.bound = bound_;
     s.bound1D = bound1D_;
     s.env = env_;
+    s.unitLodBias = unitLodBias_;
     s.unpack = unpack_;
     if (const auto it = objects_.find(bound_); it != objects_.end()) {
         s.minFilter = it->second.minFilter;
@@ -738,6 +753,9 @@ void GlTextures::restoreTextureBit(const Saved& s) {
     bound_ = s.bound;
     bound1D_ = s.bound1D;
     env_ = s.env;
+    if (unitLodBias_ != s.unitLodBias)
+        for (auto& [name, x] : objects_) x.built.reset();
+    unitLodBias_ = s.unitLodBias;
     Object& o = bound();
     if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT ||
         o.lodBias != s.lodBias) {

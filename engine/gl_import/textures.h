@@ -82,6 +82,7 @@ public:
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
         float lodBias = 0;
         TexEnvState env;  // the unit's glTexEnv
+        float unitLodBias = 0;  // the unit's GL_TEXTURE_LOD_BIAS (GL_TEXTURE_FILTER_CONTROL)
         PixelUnpack unpack;
     };
     Saved save() const;
@@ -128,6 +129,7 @@ private:
     std::string trace_;
     bool enabled_ = false;
     TexEnvState env_;
+    float unitLodBias_ = 0;  // glTexEnv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS): added to every texture's
     uint64_t bound_ = 0;                      // GL_TEXTURE_BINDING_2D; 0 is the default texture
     // GL_TEXTURE_1D (GL 2.1 section 3.8): its own switch and binding, the same names; a 1-D image is lampa's
     // W x 1 texture (glTexImage1D), sampled at t = 0.5. GL_TEXTURE_2D wins where both are on (section 3.8.16).

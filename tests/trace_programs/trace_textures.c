@@ -5,7 +5,8 @@
  * into a display list; a deleted name bound again (no image: GL draws untextured); every glTexCoord form.
  * Mip levels of the program's own that are not a 2x2 box filter (each level its own pattern), sampled
  * trilinearly with GL_TEXTURE_LOD_BIAS 0.6 and -0.8; GL_TEXTURE_MAX_ANISOTROPY_EXT on the default texture,
- * which is never drawn with an image. GL_GENERATE_MIPMAP (GL 1.4): a 32x16 RGBA image whose levels Mesa derives,
+ * which is never drawn with an image; the unit's GL_TEXTURE_LOD_BIAS (glTexEnv GL_TEXTURE_FILTER_CONTROL) 0.35 on
+ * one quad, inside glPushAttrib(GL_TEXTURE_BIT). GL_GENERATE_MIPMAP (GL 1.4): a 32x16 RGBA image whose levels Mesa derives,
  * derived again after a glTexSubImage2D of level 0, drawn minified and trilinear; a 7x5 one (odd: lampa does not
  * reproduce those levels) drawn without a mipmap filter, so never read; glGenerateMipmap of a 16x8 one. Argument "formats": only textures of the
  * sized internal formats Mesa keeps in fewer bits (RGBA4, RGBA2, RGB4, RGB5 with a sub-image, RGB5_A1, R3_G3_B2,
@@ -322,12 +323,17 @@ static void draw(int frame, int argc, char** argv) {
     quad(230, 140, 40, 40, 0, 0, 1, 1);
     glBindTexture(GL_TEXTURE_2D, tex[7]);  /* its own levels, biased: minified, tilted */
     quad(10, 200, 60, 30, 0, 0, 9, 5);
+    /* The unit's own LOD bias (GL_TEXTURE_FILTER_CONTROL), added to the texture's, inside a pushed texture group
+     * that restores it to 0 for everything after. */
+    glPushAttrib(GL_TEXTURE_BIT);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.35f);
     glPushMatrix();
     glTranslatef(120, 215, 0);
     glRotatef(20, 0, 0, 1);
     glScalef(1.0f, 0.3f, 1.0f);
     quad(-40, -40, 80, 80, 0, 0, 11, 6);
     glPopMatrix();
+    glPopAttrib();
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.8f);  /* for the next quad and the next frame's */
     quad(170, 195, 40, 40, 0, 0, 6, 3);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.6f);
