@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <tuple>
 #include <variant>
 #include <vector>
 
@@ -433,6 +434,25 @@ TEST_F(TraceRefusals, GeneratedMipmapsOfAnOddSizeAreRefusedWhereSampled) {
     texturedTriangle(t).call("glEnd");
     expectRefused(t, "call " + std::to_string(end + 8) + " glEnd: texture 0: GL_GENERATE_MIPMAP of a texture kept in 5 bits "
                      "a component (call " + std::to_string(image) + "): Mesa's blit rounds its levels otherwise: not supported");
+}
+
+// GL 1.2's level and LOD range: drawn where it changes nothing (trace_textures), refused by name where it restricts
+// the levels or the LOD of the texture drawn: a 2x2 texture (levels 0 and 1) with MAX_LEVEL 0, or MIN_LOD 0.5.
+TEST_F(TraceRefusals, LevelAndLodRangesThatRestrictTheTextureAreRefused) {
+    constexpr uint64_t kMaxLevel = 0x813D, kMinLod = 0x813A;
+    for (const auto& [pname, value, want] : std::vector<std::tuple<uint64_t, double, std::string>>{
+             {kMaxLevel, 0.0, "MAX_LEVEL 0, MIN_LOD -1000, MAX_LOD 1000"},
+             {kMinLod, 0.5, "MAX_LEVEL 1000, MIN_LOD 0.5, MAX_LOD 1000"}}) {
+        SyntheticTrace t;
+        t.start();
+        texImage(t, 0, 2, kTexels2x2);
+        texImage(t, 1, 1, std::string(4, '\x20'));
+        t.call("glTexParameterf", {kTexture2D, pname, value});
+        const uint64_t end = t.next();  // texturedTriangle: 8 calls, then its glEnd
+        texturedTriangle(t).call("glEnd");
+        expectRefused(t, "call " + std::to_string(end + 8) + " glEnd: texture 0: GL_TEXTURE_BASE_LEVEL 0, " + want +
+                             " restrict the levels or the LOD of a 2x2 texture: not supported");
+    }
 }
 
 // Not a refusal: what a textured draw imports as. RGB rows padded to the default unpack alignment 4, GL's row 0

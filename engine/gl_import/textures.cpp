@@ -595,6 +595,18 @@ void GlTextures::texParameter(const trace::Call& call) {
             if (!std::isfinite(v)) fail(call, "a GL_TEXTURE_LOD_BIAS that is not a finite number: not supported");
             o.lodBias = float(v);
             break;
+        // GL 1.2 section 3.8.7 (table 3.19): a negative level is GL_INVALID_VALUE (no effect); forDraw checks that
+        // the range changes nothing for the texture drawn.
+        case GL_TEXTURE_BASE_LEVEL:
+        case GL_TEXTURE_MAX_LEVEL:
+            if (!(v >= 0)) break;
+            (pname == GL_TEXTURE_BASE_LEVEL ? o.baseLevel : o.maxLevel) = std::floor(v);
+            break;
+        case GL_TEXTURE_MIN_LOD:
+        case GL_TEXTURE_MAX_LOD:
+            if (std::isnan(v)) fail(call, "a LOD that is not a number: not supported");
+            (pname == GL_TEXTURE_MIN_LOD ? o.minLod : o.maxLod) = v;
+            break;
         // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
         // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
         case GL_TEXTURE_BORDER_COLOR:
@@ -664,6 +676,23 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     setMinFilter(sampler, o.minFilter);
     const bool mipmapped = sampler.mipmapped;
     if (mipmapped && !o.unreproducedMipmaps.empty()) fail(call, which + ": " + o.unreproducedMipmaps);
+    // GL 1.2 section 3.8.8: lambda is clamped to [MIN_LOD, MAX_LOD] and the levels sampled are BASE_LEVEL..MAX_LEVEL.
+    // Drawn where that changes nothing: base 0; the last level (q, the 1x1 one) at or below MAX_LEVEL; MIN_LOD <= 0
+    // (a negative lambda already magnifies, and a clamped 0 still does: c is 0 or 0.5); MAX_LOD >= q and >= 1 (a
+    // larger lambda selects level q anyway, or minification without mipmaps). Anything else refused by name.
+    {
+        const double q = std::floor(std::log2(double(std::max(b.width, b.height))));
+        auto num = [](double v) {
+            char t[32];
+            std::snprintf(t, sizeof t, "%g", v);
+            return std::string(t);
+        };
+        if (o.baseLevel != 0 || (mipmapped && o.maxLevel < q) || o.minLod > 0 || o.maxLod < std::max(q, 1.0))
+            fail(call, which + ": GL_TEXTURE_BASE_LEVEL " + std::to_string(int64_t(o.baseLevel)) + ", MAX_LEVEL " +
+                           std::to_string(int64_t(o.maxLevel)) + ", MIN_LOD " + num(o.minLod) + ", MAX_LOD " +
+                           num(o.maxLod) + " restrict the levels or the LOD of a " + std::to_string(b.width) + "x" +
+                           std::to_string(b.height) + " texture: not supported");
+    }
     if (mipmapped) {
         uint32_t w = b.width, h = b.height;
         for (int level = 1; w > 1 || h > 1; ++level) {
@@ -741,6 +770,7 @@ GlTextures::Saved GlTextures::save() const {
         s.wrapS = it->second.wrapS;
         s.wrapT = it->second.wrapT;
         s.lodBias = it->second.lodBias;
+        s.levelRange = {it->second.baseLevel, it->second.maxLevel, it->second.minLod, it->second.maxLod};
     }
     return s;
 }
@@ -757,6 +787,10 @@ void GlTextures::restoreTextureBit(const Saved& s) {
         for (auto& [name, x] : objects_) x.built.reset();
     unitLodBias_ = s.unitLodBias;
     Object& o = bound();
+    o.baseLevel = s.levelRange[0];
+    o.maxLevel = s.levelRange[1];
+    o.minLod = s.levelRange[2];
+    o.maxLod = s.levelRange[3];
     if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT ||
         o.lodBias != s.lodBias) {
         o.lodBias = s.lodBias;

@@ -5,6 +5,7 @@
 // (OpenGL 2.1 sections 3.6 and 3.8). No global state.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -81,6 +82,7 @@ public:
         TexFilter magFilter = TexFilter::Linear;
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
         float lodBias = 0;
+        std::array<double, 4> levelRange{0, 1000, -1000, 1000};  // BASE_LEVEL, MAX_LEVEL, MIN_LOD, MAX_LOD
         TexEnvState env;  // the unit's glTexEnv
         float unitLodBias = 0;  // the unit's GL_TEXTURE_LOD_BIAS (GL_TEXTURE_FILTER_CONTROL)
         PixelUnpack unpack;
@@ -108,6 +110,8 @@ private:
         float lodBias = 0;  // GL 1.4 GL_TEXTURE_LOD_BIAS (the draw's sampler carries it)
         float maxAnisotropy = 1;  // GL_TEXTURE_MAX_ANISOTROPY_EXT (forDraw refuses more than 1)
         bool generateMipmap = false;  // GL 1.4 GL_GENERATE_MIPMAP: a change to level 0 rebuilds the levels below it
+        // GL 1.2's level and LOD range (table 6.20 defaults); forDraw draws the values that change nothing.
+        double baseLevel = 0, maxLevel = 1000, minLod = -1000, maxLod = 1000;
         std::string unreproducedMipmaps;  // why the levels Mesa generated are not known (forDraw refuses them)
         std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
     };

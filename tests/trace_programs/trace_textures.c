@@ -6,7 +6,8 @@
  * Mip levels of the program's own that are not a 2x2 box filter (each level its own pattern), sampled
  * trilinearly with GL_TEXTURE_LOD_BIAS 0.6 and -0.8; GL_TEXTURE_MAX_ANISOTROPY_EXT on the default texture,
  * which is never drawn with an image; the unit's GL_TEXTURE_LOD_BIAS (glTexEnv GL_TEXTURE_FILTER_CONTROL) 0.35 on
- * one quad, inside glPushAttrib(GL_TEXTURE_BIT). GL_GENERATE_MIPMAP (GL 1.4): a 32x16 RGBA image whose levels Mesa derives,
+ * one quad, inside glPushAttrib(GL_TEXTURE_BIT); GL_TEXTURE_BASE_LEVEL / MAX_LEVEL / MIN_LOD / MAX_LOD at values
+ * that change nothing. GL_GENERATE_MIPMAP (GL 1.4): a 32x16 RGBA image whose levels Mesa derives,
  * derived again after a glTexSubImage2D of level 0, drawn minified and trilinear; a 7x5 one (odd: lampa does not
  * reproduce those levels) drawn without a mipmap filter, so never read; glGenerateMipmap of a 16x8 one. Argument "formats": only textures of the
  * sized internal formats Mesa keeps in fewer bits (RGBA4, RGBA2, RGB4, RGB5 with a sub-image, RGB5_A1, R3_G3_B2,
@@ -104,6 +105,11 @@ static void define(void) {
     gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 32, 32, GL_RGB, GL_UNSIGNED_BYTE, buf);
     params(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 8.0f);  /* anisotropic, on the tilted quad below */
+    /* GL 1.2's level and LOD range at values that change nothing for a 32x32 chain (levels 0..5). */
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 5);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 0.0f);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 9.0f);
     /* 3: LUMINANCE 4x4, GL_CLAMP with nearest filters (GL_CLAMP samples the border only when filtering linearly). */
     glBindTexture(GL_TEXTURE_2D, tex[3]);
     fill(buf, 4, 4, 1, 1, 0, 0, 0, 4);
