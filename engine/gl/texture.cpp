@@ -37,10 +37,12 @@ TexLevel halve(const TexLevel& src) {
 
 }  // namespace
 
-float samplerLodBias(const TexSampler& s) {
-    const float clamped = std::min(std::max(s.lodBias, -16.0f), 16.0f);
+float quantizedLodBias(float bias) {
+    const float clamped = std::min(std::max(bias, -16.0f), 16.0f);
     return std::round(clamped * 256.0f) / 256.0f;
 }
+
+float samplerLodBias(const TexSampler& s) { return quantizedLodBias(s.lodBias); }
 
 TexMinFilter minFilterOf(const TexSampler& s) {
     const bool linear = s.min == TexFilter::Linear;

@@ -34,6 +34,8 @@ struct TexSampler {
 // and -0.8 over the program's own mip levels): rounded to the nearest 1/256, 0 pixels against the program;
 // floored, 1,492 pixels; unrounded, 702.
 float samplerLodBias(const TexSampler& s);
+// One bias so clamped and rounded (Mesa's util_quantize_lod_bias): samplerLodBias is this of the sampler's.
+float quantizedLodBias(float bias);
 
 struct TexLevel {
     uint32_t width = 0, height = 0;

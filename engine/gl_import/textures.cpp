@@ -115,16 +115,21 @@ StoredBits storedBits(uint64_t internal) {
     }
 }
 
-// A component v kept in n bits: rounded, q = (v (2^n - 1) + 127) / 255, then sampled as q's bits repeated to fill
-// 8 (util_format's unpack: 4 bits q * 17, 5 bits (q << 3) | (q >> 2)), which the gradient drawn above showed for
-// every format; linear filtering of such a texture equals that of an 8-bit texture of those values (the same
-// gradient drawn GL_LINEAR a quarter texel off the centres: 0 channels differ).
-uint8_t keepBits(uint8_t v, unsigned n) {
-    if (n >= 8) return v;
-    const unsigned max = (1u << n) - 1, q = (unsigned(v) * max + 127) / 255;
+// A field of n <= 8 bits as 8: its bits repeated to fill them (q * 17 for 4 bits, (q << 3) | (q >> 2) for 5), as
+// util_format unpacks a small field into 8 bits: Mesa's packed pixel types and the texels it keeps in fewer bits.
+uint8_t replicateBits(unsigned q, unsigned n) {
     unsigned out = 0;
     for (int shift = 8 - int(n); shift > -int(n); shift -= int(n)) out |= shift >= 0 ? q << shift : q >> -shift;
     return uint8_t(out & 255);
+}
+
+// A component v kept in n bits: rounded, q = (v (2^n - 1) + 127) / 255, then sampled as q's bits repeated
+// (replicateBits), which the gradient drawn above showed for every format; linear filtering of such a texture
+// equals that of an 8-bit texture of those values (the same gradient drawn GL_LINEAR a quarter texel off the
+// centres: 0 channels differ).
+uint8_t keepBits(uint8_t v, unsigned n) {
+    if (n >= 8) return v;
+    return replicateBits((unsigned(v) * ((1u << n) - 1) + 127) / 255, n);
 }
 
 void keepBits(std::vector<uint8_t>& rgba, const StoredBits& b) {
@@ -159,13 +164,10 @@ std::optional<PixelGroup> pixelGroup(uint64_t type, int n) {
     }
 }
 
-// A field of n bits as 8: its bits repeated (q * 17 for 4 bits, (q << 3) | (q >> 2) for 5), as Mesa 22.3
-// unpacks every packed type of 6 bits or fewer into an 8-bit texture; 10 bits are rounded, (q 255 + 511) / 1023.
+// A packed field of n bits as 8, as Mesa 22.3 unpacks it into an 8-bit texture: 6 bits or fewer repeated
+// (replicateBits), 10 bits rounded, (q 255 + 511) / 1023.
 uint8_t fieldTo8(uint32_t q, unsigned n) {
-    if (n == 10) return uint8_t((uint64_t(q) * 510 + 1023) / 2046);
-    unsigned out = 0;
-    for (int shift = 8 - int(n); shift > -int(n); shift -= int(n)) out |= shift >= 0 ? q << shift : q >> -shift;
-    return uint8_t(out & 255);
+    return n == 10 ? uint8_t((uint64_t(q) * 510 + 1023) / 2046) : replicateBits(q, n);
 }
 
 // The n components of one group of `type` at `at` (little-endian: apitrace records the bytes as the program's
@@ -399,7 +401,6 @@ TexImage GlTextures::unpack(const trace::Call& call) {
     img.height = uint32_t(h);
     img.bits = storedBits(internal);
     img.rgba = texels(call, uint32_t(w), uint32_t(h), 6 - at, *base, img.bits);
-    keepBits(img.rgba, img.bits);
     return img;
 }
 
@@ -478,6 +479,7 @@ std::vector<uint8_t> GlTextures::texels(const trace::Call& call, uint32_t w, uin
             expand(out.data() + (y * uint64_t(w) + x) * 4, base, r, g, b, al);
         }
     }
+    keepBits(out, kept);  // (the zeroed texels above need none: 0 and 255 keep in any number of bits)
     return out;
 }
 
@@ -511,8 +513,7 @@ void GlTextures::texSubImage(const trace::Call& call) {
     const int64_t w = call.args.at(4).toSInt(), h = call.args.at(5).toSInt();
     if (w < 0 || h < 0 || x0 < 0 || y0 < 0 || x0 + w > int64_t(l.width) || y0 + h > int64_t(l.height))
         fail(call, "a rectangle outside the level (GL_INVALID_VALUE)");
-    std::vector<uint8_t> sub = texels(call, uint32_t(w), uint32_t(h), 6, l.baseFormat, l.bits);
-    keepBits(sub, l.bits);
+    const std::vector<uint8_t> sub = texels(call, uint32_t(w), uint32_t(h), 6, l.baseFormat, l.bits);
     for (int64_t y = 0; y < h; ++y)
         std::copy_n(sub.data() + size_t(y * w) * 4, size_t(w) * 4, l.rgba.data() + (size_t(y0 + y) * l.width + size_t(x0)) * 4);
     o.built.reset();
@@ -600,12 +601,12 @@ void GlTextures::texParameter(const trace::Call& call) {
         case GL_TEXTURE_BASE_LEVEL:
         case GL_TEXTURE_MAX_LEVEL:
             if (!(v >= 0)) break;
-            (pname == GL_TEXTURE_BASE_LEVEL ? o.baseLevel : o.maxLevel) = std::floor(v);
+            (pname == GL_TEXTURE_BASE_LEVEL ? o.levelRange.baseLevel : o.levelRange.maxLevel) = std::floor(v);
             break;
         case GL_TEXTURE_MIN_LOD:
         case GL_TEXTURE_MAX_LOD:
             if (std::isnan(v)) fail(call, "a LOD that is not a number: not supported");
-            (pname == GL_TEXTURE_MIN_LOD ? o.minLod : o.maxLod) = v;
+            (pname == GL_TEXTURE_MIN_LOD ? o.levelRange.minLod : o.levelRange.maxLod) = v;
             break;
         // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
         // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
@@ -687,10 +688,11 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
             std::snprintf(t, sizeof t, "%g", v);
             return std::string(t);
         };
-        if (o.baseLevel != 0 || (mipmapped && o.maxLevel < q) || o.minLod > 0 || o.maxLod < std::max(q, 1.0))
-            fail(call, which + ": GL_TEXTURE_BASE_LEVEL " + std::to_string(int64_t(o.baseLevel)) + ", MAX_LEVEL " +
-                           std::to_string(int64_t(o.maxLevel)) + ", MIN_LOD " + num(o.minLod) + ", MAX_LOD " +
-                           num(o.maxLod) + " restrict the levels or the LOD of a " + std::to_string(b.width) + "x" +
+        const LevelRange& l = o.levelRange;
+        if (l.baseLevel != 0 || (mipmapped && l.maxLevel < q) || l.minLod > 0 || l.maxLod < std::max(q, 1.0))
+            fail(call, which + ": GL_TEXTURE_BASE_LEVEL " + std::to_string(int64_t(l.baseLevel)) + ", MAX_LEVEL " +
+                           std::to_string(int64_t(l.maxLevel)) + ", MIN_LOD " + num(l.minLod) + ", MAX_LOD " +
+                           num(l.maxLod) + " restrict the levels or the LOD of a " + std::to_string(b.width) + "x" +
                            std::to_string(b.height) + " texture: not supported");
     }
     if (mipmapped) {
@@ -712,8 +714,8 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     // (st_convert_sampler): measured, 0.6 + 0.35 draws as 154/256 + 90/256, not as 0.95 rounded (1,000 pixels off
     // by 1). The sampler carries the sum (LAMPA_fixed_function 1.2 sampler lodBias; both renderers' samplers apply
     // Mesa's clamp and 1/256 rounding, which leave such a sum as it is).
-    auto quantized = [](float b) { return std::round(std::clamp(b, -16.0f, 16.0f) * 256.0f) / 256.0f; };
-    sampler.lodBias = unitLodBias_ == 0 ? o.lodBias : quantized(o.lodBias) + quantized(unitLodBias_);
+    // Without a unit bias the object's stays as the program gave it (the samplers quantize it the same way).
+    sampler.lodBias = unitLodBias_ == 0 ? o.lodBias : quantizedLodBias(o.lodBias) + quantizedLodBias(unitLodBias_);
     const bool linear = sampler.mag == TexFilter::Linear || sampler.min == TexFilter::Linear;
     if (linear && (o.wrapS == TexWrap::Clamp || (!oneD && o.wrapT == TexWrap::Clamp)))
         fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
@@ -770,7 +772,7 @@ GlTextures::Saved GlTextures::save() const {
         s.wrapS = it->second.wrapS;
         s.wrapT = it->second.wrapT;
         s.lodBias = it->second.lodBias;
-        s.levelRange = {it->second.baseLevel, it->second.maxLevel, it->second.minLod, it->second.maxLod};
+        s.levelRange = it->second.levelRange;
     }
     return s;
 }
@@ -787,10 +789,7 @@ void GlTextures::restoreTextureBit(const Saved& s) {
         for (auto& [name, x] : objects_) x.built.reset();
     unitLodBias_ = s.unitLodBias;
     Object& o = bound();
-    o.baseLevel = s.levelRange[0];
-    o.maxLevel = s.levelRange[1];
-    o.minLod = s.levelRange[2];
-    o.maxLod = s.levelRange[3];
+    o.levelRange = s.levelRange;
     if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT ||
         o.lodBias != s.lodBias) {
         o.lodBias = s.lodBias;

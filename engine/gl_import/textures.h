@@ -5,7 +5,6 @@
 // (OpenGL 2.1 sections 3.6 and 3.8). No global state.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -23,14 +22,19 @@ struct PixelUnpack {
     int64_t alignment = 4, rowLength = 0, skipRows = 0, skipPixels = 0;
 };
 
-// One glTexImage2D level as the texture holds it: width x height texels converted to RGBA8 such that
-// GL_MODULATE with them equals GL_MODULATE with the program's base internal format (see convertImage), rows in
-// GL's order (row 0 is t = 0, which is glTF's v = 0: the first row of the PNG).
 // The bits Mesa keeps of each component of a texel (textures.cpp storedBits): R, G, B (L and I too) and A.
 struct StoredBits {
     uint8_t r = 8, g = 8, b = 8, a = 8;
 };
 
+// GL 1.2's level and LOD range of a texture object (table 6.20 defaults): BASE_LEVEL, MAX_LEVEL, MIN_LOD, MAX_LOD.
+struct LevelRange {
+    double baseLevel = 0, maxLevel = 1000, minLod = -1000, maxLod = 1000;
+};
+
+// One glTexImage2D level as the texture holds it: width x height texels converted to RGBA8 such that
+// GL_MODULATE with them equals GL_MODULATE with the program's base internal format (see convertImage), rows in
+// GL's order (row 0 is t = 0, which is glTF's v = 0: the first row of the PNG).
 struct TexImage {
     uint32_t width = 0, height = 0;
     InternalFormat baseFormat = InternalFormat::Rgba;  // a base format: Alpha, Luminance, LuminanceAlpha, Intensity, Rgb, Rgba
@@ -49,8 +53,8 @@ public:
     void bindTexture(const trace::Call& call);     // glBindTexture
     void deleteTextures(const trace::Call& call);  // glDeleteTextures
     void texImage(const trace::Call& call);        // glTexImage2D, glTexImage1D
-    void texSubImage(const trace::Call& call);
-    void generateMipmap(const trace::Call& call);  // glGenerateMipmap(target): the levels below 0 derived now     // glTexSubImage2D (outside display lists)
+    void texSubImage(const trace::Call& call);     // glTexSubImage2D (outside display lists)
+    void generateMipmap(const trace::Call& call);  // glGenerateMipmap(EXT): the levels below 0 derived now
     void texParameter(const trace::Call& call);    // glTexParameter{i,f}[v]
     void texEnv(const trace::Call& call);          // glTexEnv{i,f}[v]
     void pixelStore(const trace::Call& call, bool floatForm);  // glPixelStore{i,f}: the f form rounds
@@ -82,7 +86,7 @@ public:
         TexFilter magFilter = TexFilter::Linear;
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
         float lodBias = 0;
-        std::array<double, 4> levelRange{0, 1000, -1000, 1000};  // BASE_LEVEL, MAX_LEVEL, MIN_LOD, MAX_LOD
+        LevelRange levelRange;  // the bound object's
         TexEnvState env;  // the unit's glTexEnv
         float unitLodBias = 0;  // the unit's GL_TEXTURE_LOD_BIAS (GL_TEXTURE_FILTER_CONTROL)
         PixelUnpack unpack;
@@ -110,15 +114,15 @@ private:
         float lodBias = 0;  // GL 1.4 GL_TEXTURE_LOD_BIAS (the draw's sampler carries it)
         float maxAnisotropy = 1;  // GL_TEXTURE_MAX_ANISOTROPY_EXT (forDraw refuses more than 1)
         bool generateMipmap = false;  // GL 1.4 GL_GENERATE_MIPMAP: a change to level 0 rebuilds the levels below it
-        // GL 1.2's level and LOD range (table 6.20 defaults); forDraw draws the values that change nothing.
-        double baseLevel = 0, maxLevel = 1000, minLod = -1000, maxLod = 1000;
+        LevelRange levelRange;  // forDraw draws the values that change nothing
         std::string unreproducedMipmaps;  // why the levels Mesa generated are not known (forDraw refuses them)
         std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
     TexImage unpack(const trace::Call& call);
     // The w x h texels of the call's format (argument formatArg), type and pixels (the next two), unpacked and
-    // expanded to RGBA for a level of base format `base` kept in `kept` bits; no pixels: glTexImage2D's zeroed texels.
+    // expanded to RGBA for a level of base format `base` and kept in `kept` bits; no pixels: glTexImage2D's zeroed
+    // texels.
     std::vector<uint8_t> texels(const trace::Call& call, uint32_t w, uint32_t h, size_t formatArg, InternalFormat base,
                                 const StoredBits& kept);
     static void expand(uint8_t* rgba, InternalFormat base, uint8_t r, uint8_t g, uint8_t b, uint8_t a);
