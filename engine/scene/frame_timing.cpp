@@ -5,6 +5,13 @@
 
 namespace lampa {
 
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 FrameTiming::FrameTiming(std::string who, Report report, bool on)
     : who_(std::move(who)), report_(report), on_(on) {}
 

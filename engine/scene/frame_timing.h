@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 namespace lampa {
 
@@ -20,6 +21,10 @@ public:
 private:
     std::chrono::steady_clock::time_point start_;
 };
+
+// The median of timing samples (the mean of the middle two for an even count; 0 for none): the benchmarks'
+// statistic (compare/bench_run.cpp, viewer/viewer_bench.cpp).
+double median(std::vector<double> samples);
 
 class FrameTiming {
 public:

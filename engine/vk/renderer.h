@@ -32,10 +32,11 @@ struct RenderTarget {
     VkRect2D area{};
 };
 
-// A target's area as drawn: `area`, or the whole extent when it is empty.
-inline VkRect2D drawnArea(const RenderTarget& t) {
-    return t.area.extent.width == 0 || t.area.extent.height == 0 ? VkRect2D{{0, 0}, t.extent} : t.area;
+// An area as drawn in an image of `extent`: `area`, or the whole extent when it is empty.
+inline VkRect2D drawnArea(VkExtent2D extent, const VkRect2D& area) {
+    return area.extent.width == 0 || area.extent.height == 0 ? VkRect2D{{0, 0}, extent} : area;
 }
+inline VkRect2D drawnArea(const RenderTarget& t) { return drawnArea(t.extent, t.area); }
 
 class Renderer {
 public:

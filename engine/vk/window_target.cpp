@@ -69,7 +69,7 @@ void WindowTarget::showScene(const Frame& f, VkRect2D area) {
     const VkImage image = swapchain_.image(f.image);
     imageBarrier(f.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                  VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    const VkRect2D a = drawnArea(RenderTarget{.extent = swapchain_.extent(), .area = area});
+    const VkRect2D a = drawnArea(swapchain_.extent(), area);
     const VkImageCopy region{.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                              .srcOffset = {a.offset.x, a.offset.y, 0},
                              .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},

@@ -29,13 +29,6 @@ double peakRssMib() {
     return 0;
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 Stat statOf(const std::vector<double>& ms) {
     return {median(ms), ms.empty() ? 0 : *std::min_element(ms.begin(), ms.end())};
 }

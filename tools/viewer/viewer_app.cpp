@@ -169,11 +169,11 @@ FrameWork ViewerApp::frame() {
     return lastWork_;
 }
 
-void ViewerApp::renderSceneOffscreen() {
+Image ViewerApp::renderScene() {
     target_.wait();
     const VkExtent2D e = target_.extent();
     planFrame(plan_, scene_, viewSetup(controller_.camera(), int(e.width), int(e.height)), renderer_.constantBlocks());
-    (void)capture_.render(renderer_, plan_, int(e.width), int(e.height), background(scene_));
+    return capture_.render(renderer_, plan_, int(e.width), int(e.height), background(scene_));
 }
 
 // Soak tests read the resident size at the same point of every reported frame (after the device finished
@@ -223,8 +223,7 @@ nlohmann::json ViewerApp::state() const {
 void ViewerApp::saveScreenshot(const std::string& pngPath) {
     const VkExtent2D e = target_.extent();
     const Camera& cam = controller_.camera();
-    planFrame(plan_, scene_, viewSetup(cam, int(e.width), int(e.height)), renderer_.constantBlocks());
-    const Image image = capture_.render(renderer_, plan_, int(e.width), int(e.height), background(scene_));
+    const Image image = renderScene();
     const std::string statePath = statePathFor(pngPath);
     // The PNG and its state file together or neither; neither may replace a file the viewer read.
     OutputFiles out;

@@ -64,8 +64,9 @@ public:
     int run();
     // One frame: events polled, the panels built, what changed drawn and presented (`lampa bench --viewer`).
     FrameWork frame();
-    // The scene alone drawn and read back as `lampa render` does, from the viewer's camera (bench --viewer).
-    void renderSceneOffscreen();
+    // The scene alone drawn and read back as `lampa render` does, from the viewer's camera (F12's screenshot,
+    // bench --viewer's scene frames).
+    Image renderScene();
     const FrameCounts& counts() const { return counts_; }
     // bench --viewer's controls: the per-frame turn, a turn now, the next frame's panels redrawn, the device idle.
     void setOrbit(float degrees) { options_.orbitDegrees = degrees; }

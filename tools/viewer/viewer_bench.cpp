@@ -1,32 +1,22 @@
 #include "viewer/viewer_bench.h"
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <functional>
 
 #include "io/error.h"
 #include "job/render_job.h"
+#include "scene/frame_timing.h"
 
 namespace lampa::viewer {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // Mean ms per frame of `frames` calls of `one`, the device idle at both ends.
 double timeBlock(ViewerApp& app, int frames, const std::function<void()>& one) {
     app.waitIdle();
-    const auto start = Clock::now();
+    const Stopwatch clock;
     for (int i = 0; i < frames; ++i) one();
     app.waitIdle();
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count() / frames;
+    return clock.elapsedUs() / 1000.0 / frames;
 }
 
 std::string ms(double v) {
@@ -49,7 +39,7 @@ ViewerBenchResult runViewerBench(const ViewCommand& c, const ViewerBenchOptions&
 
     auto sceneFrame = [&] {
         app.turnCamera(bo.orbitDegrees);
-        app.renderSceneOffscreen();
+        (void)app.renderScene();
     };
     auto moveFrame = [&] {
         app.setOrbit(bo.orbitDegrees);
