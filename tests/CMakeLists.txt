@@ -65,6 +65,10 @@ gtest_discover_tests(lampa_mesa_tests
   PROPERTIES ENVIRONMENT "${LAMPA_TEST_ENV}" TIMEOUT 600 LABELS fast
   DISCOVERY_TIMEOUT 60)
 
+# The scripts .ci/run and the README start run under bash (tests/scripts/check_shells.sh).
+add_test(NAME scripts_run_under_bash COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/check_shells.sh)
+set_tests_properties(scripts_run_under_bash PROPERTIES LABELS fast TIMEOUT 60)
+
 # Scene generator consistency, generator unit checks, Khronos glTF-Validator over scenes/.
 add_subdirectory(scenes)
 

@@ -1,4 +1,4 @@
-#!/bin/sh
+#!/usr/bin/env bash
 # Builds lampa and its tests with AddressSanitizer + UndefinedBehaviorSanitizer and runs the WHOLE ctest
 # suite with them (docs/reliability.md): every in-process test, and every `lampa` the tests start (itself
 # sanitized). Any ASan error or UBSan report fails the run.
