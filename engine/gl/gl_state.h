@@ -281,6 +281,17 @@ struct ClearState {
     bool operator==(const ClearState&) const = default;
 };
 
+// glCopyTexSubImage2D(GL_TEXTURE_2D, 0, offset.x, offset.y, box.x, box.y, box.z, box.w) (GL 2.1 section 3.8.2):
+// the colour buffer's box (window pixels from the lower left: x, y, width, height) written into level 0 of
+// `texture` (a Scene::textures index) from texel `offset`, each pixel converted to the texture's base format as
+// glTexImage2D converts RGBA (table 3.15: L and I take R). LAMPA_fixed_function 1.2 node "copies".
+struct TextureCopy {
+    int texture = -1;
+    glm::ivec2 offset{0};
+    glm::ivec4 box{0};
+    bool operator==(const TextureCopy&) const = default;
+};
+
 
 // lampa's scene rule where a file gives no depth or blend state (docs/LAMPA_fixed_function.md rules A1-A3):
 // the depth test on with GL_LESS, depth writes except for glTF BLEND materials, which blend SRC_ALPHA /

@@ -51,6 +51,10 @@ struct Texture {
     // a missing component 255 (ALPHA (1, 1, 1, A), LUMINANCE (L, L, L, 1), INTENSITY (I, I, I, I), RGB (R, G, B,
     // 1)), which GL_MODULATE multiplies by exactly; the other environments take Cf or Af for it.
     InternalFormat baseFormat = InternalFormat::Rgba;
+    // Some node copies framebuffer pixels into level 0 (1.2 node "copies", gl_state.h TextureCopy): the copied
+    // texels are the framebuffer's RGBA, so the renderers read the texture through its base format (Vulkan: the
+    // view's swizzle, e.g. LUMINANCE (R, R, R, 1); GL: the internal format) rather than the stored layout above.
+    bool copyTarget = false;
 };
 
 // Whether a base format has colour (R, G, B or L or I) and alpha (A or I) components (table 3.15).

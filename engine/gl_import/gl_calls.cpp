@@ -131,6 +131,8 @@ struct CallTableBuilder {
         add("glTexImage2D", &M::onTexImage);
         add("glTexImage1D", &M::onTexImage);
         add("glTexSubImage2D", &M::onTexSubImage);
+        add("glCopyTexImage2D", &M::onCopyTexImage);
+        add("glCopyTexSubImage2D", &M::onCopyTexImage);
         // GL 3.0 / EXT_framebuffer_object, which GL 1.x programs use where present (xscreensaver glslideshow): not
         // compiled into display lists (Mesa's dlist.c saves no GenerateMipmap).
         add("glGenerateMipmap", &M::onGenerateMipmap, kImm);

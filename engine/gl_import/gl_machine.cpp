@@ -183,8 +183,11 @@ void GlMachine::endFrame() {
         frameState_.reset();
         colorCleared_ = depthCleared_ = stencilCleared_ = stencilDrawn_ = false;
         pendingClear_.reset();
+        pendingCopies_.clear();
+        frameCopies_ = false;
         frameVertices_ = 0;
     }
+    textures_.endFrame();
     ++frameNo_;
     frameCalls_ = frameListCalls_ = 0;
 }
@@ -327,6 +330,20 @@ void GlMachine::onRefused(const Context& c) { fail(c.call, "not supported"); }
 void GlMachine::onBindTexture(const Context& c) { textures_.bindTexture(c.call); }
 void GlMachine::onDeleteTextures(const Context& c) { textures_.deleteTextures(c.call); }
 void GlMachine::onTexImage(const Context& c) { textures_.texImage(c.call); }
+// glCopyTexImage2D, glCopyTexSubImage2D (GL 2.1 section 3.8.2; textures.cpp copyTexImage): in the imported frame,
+// the copy runs before its next draw; it reads what this frame drew (the scene's pixels), so the frame must have
+// cleared its colour buffer first (else the pixels are an earlier frame's) and no clear may wait between it and
+// an earlier draw. Of an earlier frame, the texels are unknown: GlTextures refuses a draw that samples them.
+void GlMachine::onCopyTexImage(const Context& c) {
+    const bool alphaKept = framebuffer_.alpha.value_or(false);
+    std::shared_ptr<FramebufferCopy> copy = textures_.copyTexImage(c.call, alphaKept);
+    if (!copy || !collecting_ || !rendering_) return;
+    if (!colorCleared_) fail(c.call, "a copy of pixels this frame has not drawn (no clear of its colour buffer before it): not supported");
+    if (pendingClear_) fail(c.call, "a copy after the clear of call " + std::to_string(pendingClearCall_) + " with no draw between them: not supported");
+    frameCopies_ = true;
+    pendingCopies_.push_back(std::move(copy));
+}
+
 void GlMachine::onTexSubImage(const Context& c) {
     // GL unpacks a listed glTexSubImage2D when the list is compiled (GL 2.1 section 5.4), which the importer
     // does for glTexImage2D only.
@@ -447,6 +464,16 @@ void GlMachine::onClear(const Context& c) {
     // A clear of colour and depth (or of colour alone, without a depth buffer) leaves nothing of the draws
     // before it unless they wrote stencil values it keeps.
     const bool wipes = color && (depth || !framebuffer_.depth) && (stencil || !stencilDrawn_);
+    if (!pendingCopies_.empty() && frame_.draws.empty())  // the copy would read the scene's start, which this changes
+        fail(call, "a clear after the framebuffer copy of call " + std::to_string(pendingCopies_.back()->call) +
+                       " before the frame's first draw: not supported");
+    if (frameCopies_ && !frame_.draws.empty()) {
+        // The draws before it made the pixels a copy took: they stay, and the clear is one between draws.
+        if (depth) depthCleared_ = true;
+        if (color) colorCleared_ = true;
+        pendClear(call, next);
+        return;
+    }
     if (frame_.draws.empty() || wipes) {
         // Before the frame's first draw, or a clear of both buffers that leaves nothing of the draws before
         // it (they are dropped): the scene starts from this clear. lampa's scene starts from the clear colour

@@ -76,6 +76,8 @@ struct ImportedDraw {
     // glClear calls right before this draw that the scene's own start (the clear colour, depth 1) is not: a
     // clear between draws, or a first depth clear to a glClearDepth other than 1 (LAMPA_fixed_function 1.2).
     std::optional<ClearState> clear;
+    // glCopyTexImage2D / glCopyTexSubImage2D calls right before this draw, before its clear (1.2 node "copies").
+    std::vector<std::shared_ptr<FramebufferCopy>> copies;
     // Quads (and quad strips) or a polygon drawn in glPolygonMode GL_LINE / GL_POINT: the GL primitive the
     // triangles are Mesa's split of (1.2 node "primitiveMode"); TRIANGLES otherwise.
     PrimitiveMode split = PrimitiveMode::Triangles;
@@ -235,6 +237,7 @@ private:
     void onDeleteTextures(const Context& c);
     void onTexImage(const Context& c);
     void onTexSubImage(const Context& c);
+    void onCopyTexImage(const Context& c);
     void onGenerateMipmap(const Context& c);
     void onTexParameter(const Context& c);
     void onTexEnv(const Context& c);
@@ -393,6 +396,9 @@ private:
     bool stencilDrawn_ = false;  // a recorded draw of this frame has the stencil test on (its writes count)
     // The clears since the last recorded draw that the next one must run first (ImportedDraw::clear).
     std::optional<ClearState> pendingClear_;
+    // Copies from the colour buffer since the last draw of the imported frame (the next draw runs them first).
+    std::vector<std::shared_ptr<FramebufferCopy>> pendingCopies_;
+    bool frameCopies_ = false;  // the imported frame has copied from its colour buffer
     // Immediate smooth GL_QUADS glBegin/glEnd pairs since the last call that ends Mesa's merge of them
     // (MergedQuads, above the class).
     std::optional<MergedQuads> mergedQuads_;

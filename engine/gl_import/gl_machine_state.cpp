@@ -1164,6 +1164,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         countVertices(call, d.vertices.size());
         d.texture = texturedDraw(call, d);
         d.clear = std::exchange(pendingClear_, std::nullopt);
+        d.copies = std::exchange(pendingCopies_, {});
         stencilDrawn_ = stencilDrawn_ || d.gl.stencil.test;
         if (unfilled) d.split = mode == PrimitiveMode::Polygon ? PrimitiveMode::Polygon : PrimitiveMode::Quads;
         frame_.draws.push_back(std::move(d));
@@ -1197,6 +1198,7 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
             next.material.front = m[0];
             next.material.back = m[1];
             next.clear = std::exchange(pendingClear_, std::nullopt);  // the first part runs the clears
+            next.copies = std::exchange(pendingCopies_, {});
             stencilDrawn_ = stencilDrawn_ || next.gl.stencil.test;
             frame_.draws.push_back(std::move(next));
             ++part;

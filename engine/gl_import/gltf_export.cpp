@@ -303,7 +303,9 @@ struct TextureWriter {
     }
     int index(const std::shared_ptr<const Texture>& t, Writer& w) {
         for (size_t i = 0; i < done.size(); ++i)
-            if (done[i] == t || (done[i]->sampler == t->sampler && done[i]->baseFormat == t->baseFormat && sameLevels(*done[i], *t)))
+            // A copy target is its own texture (its texels are the copies'), whatever its image holds.
+            if (done[i] == t || (!t->copyTarget && !done[i]->copyTarget && done[i]->sampler == t->sampler &&
+                                 done[i]->baseFormat == t->baseFormat && sameLevels(*done[i], *t)))
                 return int(i);
         const int source = image(t->levels[0], t->name, w);
         // Mip levels other than lampa's box filter of level 0 (the program's own, e.g. gluBuild2DMipmaps of
@@ -428,7 +430,14 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         if (!d.projective) node["matrix"] = arr(d.modelview.m, 16);  // else the block's modelview.matrix
         const std::vector<int> drawLights = pool.use(d.gl);
         anyLit = anyLit || d.gl.lighting;
-        const json block = nodeBlock(d, frame, drawLights, sceneLights);
+        json block = nodeBlock(d, frame, drawLights, sceneLights);
+        // 1.2 "copies": each copy into every texture sampled while its texels are part of the object.
+        json copies = json::array();
+        for (const auto& c : d.copies)
+            for (const auto& target : c->targets)
+                copies.push_back({{"texture", tw.index(target, w)}, {"offset", {c->offset.x, c->offset.y}},
+                                  {"box", {c->box.x, c->box.y, c->box.z, c->box.w}}});
+        if (!copies.empty()) block["copies"] = copies;
         if (!block.empty()) node["extensions"] = {{"LAMPA_fixed_function", block}};
         sceneNodes.push_back(nodes.size());
         nodes.push_back(node);

@@ -513,6 +513,9 @@ void GlTextures::texSubImage(const trace::Call& call) {
     const int64_t w = call.args.at(4).toSInt(), h = call.args.at(5).toSInt();
     if (w < 0 || h < 0 || x0 < 0 || y0 < 0 || x0 + w > int64_t(l.width) || y0 + h > int64_t(l.height))
         fail(call, "a rectangle outside the level (GL_INVALID_VALUE)");
+    if (level == 0 && !o.copies.empty())
+        fail(call, "glTexSubImage2D over texels copied from the framebuffer (call " + std::to_string(o.copies.front()->call) +
+                       "): not supported");
     const std::vector<uint8_t> sub = texels(call, uint32_t(w), uint32_t(h), 6, l.baseFormat, l.bits);
     for (int64_t y = 0; y < h; ++y)
         std::copy_n(sub.data() + size_t(y * w) * 4, size_t(w) * 4, l.rgba.data() + (size_t(y0 + y) * l.width + size_t(x0)) * 4);
@@ -556,7 +559,90 @@ void GlTextures::texImage(const trace::Call& call) {
     heldBytes_ -= slot.rgba.size();
     slot = std::move(img);
     o.built.reset();
+    if (level == 0) {  // the copied texels are gone
+        o.copies.clear();
+        o.earlierCopy = 0;
+    }
     if (level == 0 && o.generateMipmap) generateMipmaps(call, o);
+}
+
+// glCopyTexImage2D(target, level, internalformat, x, y, width, height, border) and glCopyTexSubImage2D(target,
+// level, xoffset, yoffset, x, y, width, height) (GL 2.1 section 3.8.2): the colour buffer's pixels, converted
+// to the base internal format as glTexImage2D converts RGBA (table 3.15: L and I take R; measured on Mesa 22.3
+// with glGetTexImage: RGBA (51, 102, 153, 204) gives L 51, I 51, LA 51/204). glCopyTexImage2D defines level 0 (its
+// texels zeros until the copy runs), glCopyTexSubImage2D writes into it. The copy itself runs in the scene,
+// before the next draw (FramebufferCopy); the texels here stay zeros (or the image's) and only the renderers
+// see the copied ones. Level 0 only, internal formats of 8 bits; the box's pixels outside the framebuffer are
+// undefined in GL and both renderers leave those texels.
+std::shared_ptr<FramebufferCopy> GlTextures::copyTexImage(const trace::Call& call, bool alphaKept) {
+    const bool sub = call.name() == "glCopyTexSubImage2D";
+    const uint64_t target = uintArg(call, 0);
+    if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
+    const int64_t level = call.args.at(1).toSInt();
+    if (level != 0) fail(call, "a copy into level " + std::to_string(level) + ": not supported (level 0 only)");
+    Object& o = bound();
+    auto copy = std::make_shared<FramebufferCopy>();
+    copy->call = call.no;
+    const size_t box = sub ? 4 : 3;  // x, y, width, height
+    copy->box = glm::ivec4(int(call.args.at(box).toSInt()), int(call.args.at(box + 1).toSInt()),
+                           int(std::clamp<int64_t>(call.args.at(box + 2).toSInt(), -1, kMaxTextureSize + 1)),
+                           int(std::clamp<int64_t>(call.args.at(box + 3).toSInt(), -1, kMaxTextureSize + 1)));
+    if (copy->box.z < 0 || copy->box.w < 0 || copy->box.z > kMaxTextureSize || copy->box.w > kMaxTextureSize)
+        fail(call, "a size outside [0, 16384] (GL_INVALID_VALUE)");
+    if (copy->box.x < 0 || copy->box.y < 0 || copy->box.x > kMaxTextureSize || copy->box.y > kMaxTextureSize)
+        fail(call, "a box outside the window (its pixels are undefined): not supported");
+    if (!sub) {
+        if (call.args.at(7).toSInt() != 0) fail(call, "a texture border: not supported");
+        const uint64_t internal = uintArg(call, 2);
+        const std::optional<InternalFormat> base = baseInternalFormat(internal);
+        // glCopyTexImage2D takes no component count (1-4) for a format: GL_INVALID_ENUM.
+        if (!base || internal <= 4) fail(call, "internal format " + enumName<InternalFormat>(call.args[2], internal) + ": not supported");
+        const StoredBits bits = storedBits(internal);
+        if (bits.r < 8 || bits.g < 8 || bits.b < 8 || bits.a < 8)
+            fail(call, "internal format " + enumName<InternalFormat>(call.args[2], internal) + " (kept in fewer bits): not supported");
+        TexImage img;
+        img.baseFormat = *base;
+        img.width = uint32_t(copy->box.z);
+        img.height = uint32_t(copy->box.w);
+        charge(call, uint64_t(img.width) * img.height * 4);
+        img.rgba.resize(size_t(img.width) * img.height * 4);
+        for (size_t i = 0; i < img.rgba.size(); i += 4) expand(&img.rgba[i], *base, 0, 0, 0, 0);
+        TexImage& slot = o.levels[0];
+        heldBytes_ += img.rgba.size();
+        peakBytes_ = std::max(peakBytes_, heldBytes_);
+        heldBytes_ -= slot.rgba.size();
+        slot = std::move(img);
+        o.copies.clear();
+        o.earlierCopy = 0;
+    } else {
+        const auto it = o.levels.find(0);
+        if (it == o.levels.end()) fail(call, "a level the texture does not have (GL_INVALID_OPERATION)");
+        copy->offset = glm::ivec2(int(std::clamp<int64_t>(call.args.at(2).toSInt(), -1, kMaxTextureSize + 1)),
+                                  int(std::clamp<int64_t>(call.args.at(3).toSInt(), -1, kMaxTextureSize + 1)));
+        if (copy->offset.x < 0 || copy->offset.y < 0 || int64_t(copy->offset.x) + copy->box.z > int64_t(it->second.width) ||
+            int64_t(copy->offset.y) + copy->box.w > int64_t(it->second.height))
+            fail(call, "a rectangle outside the level (GL_INVALID_VALUE)");
+        if (it->second.bits.r < 8 || it->second.bits.g < 8 || it->second.bits.b < 8 || it->second.bits.a < 8)
+            fail(call, "a copy into a texture kept in fewer bits: not supported");
+        // A copy of the whole level leaves nothing of an earlier frame's copy.
+        if (copy->box.z == int(it->second.width) && copy->box.w == int(it->second.height)) o.earlierCopy = 0;
+    }
+    const TexImage& l = o.levels.at(0);
+    if (hasAlpha(l.baseFormat) && !alphaKept)
+        fail(call, "a copy of alpha from a colour buffer whose alpha bits the trace does not give (or which has none): "
+                   "not supported");
+    if (o.generateMipmap) o.unreproducedMipmaps = "mip levels GL_GENERATE_MIPMAP derived from texels copied from the framebuffer: not supported";
+    o.built.reset();
+    if (copy->box.z == 0 || copy->box.w == 0) return nullptr;
+    o.copies.push_back(copy);
+    return copy;
+}
+
+void GlTextures::endFrame() {
+    for (auto& [name, o] : objects_) {
+        if (!o.copies.empty() && o.earlierCopy == 0) o.earlierCopy = o.copies.front()->call;
+        o.copies.clear();
+    }
 }
 
 void GlTextures::texParameter(const trace::Call& call) {
@@ -677,6 +763,12 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     setMinFilter(sampler, o.minFilter);
     const bool mipmapped = sampler.mipmapped;
     if (mipmapped && !o.unreproducedMipmaps.empty()) fail(call, which + ": " + o.unreproducedMipmaps);
+    if (o.earlierCopy != 0)
+        fail(call, which + ": texels copied from the framebuffer in an earlier frame (call " + std::to_string(o.earlierCopy) +
+                       "), which the scene does not have: not supported");
+    if (mipmapped && !o.copies.empty())
+        fail(call, which + ": mip levels of a texture copied from the framebuffer (call " + std::to_string(o.copies.front()->call) +
+                       "): not supported");
     // GL 1.2 section 3.8.8: lambda is clamped to [MIN_LOD, MAX_LOD] and the levels sampled are BASE_LEVEL..MAX_LEVEL.
     // Drawn where that changes nothing: base 0; the last level (q, the 1x1 one) at or below MAX_LEVEL; MIN_LOD <= 0
     // (a negative lambda already magnifies, and a clamped 0 still does: c is 0 or 0.5); MAX_LOD >= q and >= 1 (a
@@ -753,6 +845,8 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
             t->levels.push_back(TexLevel{l.width, l.height, l.rgba});
         }
     }
+    t->copyTarget = !o.copies.empty();
+    for (const auto& c : o.copies) c->targets.push_back(t);  // each copy writes into this texture too
     o.built = t;
     return t;
 }

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "gl/mesa_math.h"
 #include "gl/texture.h"
 #include "trace/trace_value.h"
@@ -42,6 +44,17 @@ struct TexImage {
     std::vector<uint8_t> rgba;
 };
 
+// A glCopyTexImage2D / glCopyTexSubImage2D of the imported frame (GL 2.1 section 3.8.2): the colour buffer's box
+// (window pixels from the lower left) copied into level 0 of a texture at the offset, once the draws before it
+// have drawn. Each texture a draw samples while these texels are part of the object is a target (forDraw adds
+// it): the scene copies the box into every one (gltf_export: node "copies").
+struct FramebufferCopy {
+    uint64_t call = 0;
+    glm::ivec2 offset{0};
+    glm::ivec4 box{0};
+    std::vector<std::shared_ptr<const Texture>> targets;
+};
+
 class GlTextures {
 public:
     // maxHeldBytes: the texel budget (ImportLimits::maxTexelBytes); overBudget ends the message of a hit one.
@@ -55,6 +68,12 @@ public:
     void texImage(const trace::Call& call);        // glTexImage2D, glTexImage1D
     void texSubImage(const trace::Call& call);     // glTexSubImage2D (outside display lists)
     void generateMipmap(const trace::Call& call);  // glGenerateMipmap(EXT): the levels below 0 derived now
+    // glCopyTexImage2D, glCopyTexSubImage2D into the bound 2-D texture; `alphaKept`: the colour buffer keeps the
+    // alpha lampa's does (the program's visual has alpha bits: framebuffer_config.h). The copy to make before the
+    // frame's next draw.
+    std::shared_ptr<FramebufferCopy> copyTexImage(const trace::Call& call, bool alphaKept);
+    // A swap: the copies of the frame that ends are an earlier frame's pixels from now on, which no scene has.
+    void endFrame();
     void texParameter(const trace::Call& call);    // glTexParameter{i,f}[v]
     void texEnv(const trace::Call& call);          // glTexEnv{i,f}[v]
     void pixelStore(const trace::Call& call, bool floatForm);  // glPixelStore{i,f}: the f form rounds
@@ -117,6 +136,10 @@ private:
         LevelRange levelRange;  // forDraw draws the values that change nothing
         std::string unreproducedMipmaps;  // why the levels Mesa generated are not known (forDraw refuses them)
         std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
+        // The copies of this frame whose texels level 0 holds (forDraw makes its textures their targets), and the
+        // call of a copy of an earlier frame whose texels it holds (0: none; forDraw refuses those).
+        std::vector<std::shared_ptr<FramebufferCopy>> copies;
+        uint64_t earlierCopy = 0;
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
     TexImage unpack(const trace::Call& call);

@@ -324,6 +324,8 @@ private:
             for (int prim : meshPrimitives(n.mesh)) scene_.draws.push_back(DrawItem{prim, wf, mirrored, n.name, state});
             // 1.2 "clear": before the node's first draw only (a second would wipe the first's pixels).
             if (state >= 0 && first < scene_.draws.size()) scene_.draws[first].clear = scene_.nodeStates[size_t(state)].clear;
+            // 1.2 "copies": likewise, before the clear.
+            if (state >= 0 && first < scene_.draws.size()) scene_.draws[first].copies = copies(state);
             // 1.2 "primitiveMode": each of the node's triangle primitives must be that primitive's split.
             const std::optional<PrimitiveMode> split = state >= 0 ? scene_.nodeStates[size_t(state)].primitiveMode : std::nullopt;
             for (size_t k = first; split && k < scene_.draws.size(); ++k) {
@@ -339,6 +341,35 @@ private:
         if (n.camera >= 0) camera(n, wf);
         const int light = gltf::nodeLight(path_, doc_, size_t(index), khrLights_.size());
         if (light >= 0) lightNodes_.push_back({light, index, world});
+    }
+
+    // A node block's 1.2 "copies" as Scene::textures indices: each texture must exist, and the copy land inside its
+    // level 0 (GL_INVALID_VALUE) of a texture sampled without mip levels (the copy writes level 0 only); a copy
+    // into a texture no material samples changes no pixel and is left out.
+    std::vector<TextureCopy> copies(int state) {
+        std::vector<TextureCopy> out;
+        const std::vector<TextureCopy>& given = scene_.nodeStates.at(size_t(state)).copies;
+        for (size_t i = 0; i < given.size(); ++i) {
+            const std::string where = nodeStateWhere_.at(size_t(state)) + ".copies[" + std::to_string(i) + "]";
+            TextureCopy c = given[i];
+            if (size_t(c.texture) >= model_.textures.size())
+                throw InputError(path_ + ": " + where + ".texture: " + std::to_string(c.texture) + " is not a texture (the file has " +
+                                 std::to_string(model_.textures.size()) + ")");
+            c.texture = textures_.sceneIndex(c.texture);
+            if (c.texture < 0) continue;
+            Texture& t = scene_.textures.at(size_t(c.texture));
+            const TexLevel& l = t.levels.at(0);
+            if (int64_t(c.offset.x) + c.box.z > int64_t(l.width) || int64_t(c.offset.y) + c.box.w > int64_t(l.height))
+                throw InputError(path_ + ": " + where + ": the copy of " + std::to_string(c.box.z) + "x" + std::to_string(c.box.w) +
+                                 " at offset (" + std::to_string(c.offset.x) + ", " + std::to_string(c.offset.y) + ") does not fit in " +
+                                 t.name + " (" + std::to_string(l.width) + "x" + std::to_string(l.height) + ")");
+            if (t.sampler.mipmapped)
+                throw InputError(path_ + ": " + where + ": " + t.name +
+                                 " is sampled with mip levels, which a copy into level 0 does not change: not supported");
+            t.copyTarget = true;
+            out.push_back(c);
+        }
+        return out;
     }
 
     void camera(const tinygltf::Node& n, const glm::mat4& world) {

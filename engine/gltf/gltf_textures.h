@@ -36,6 +36,12 @@ public:
         std::optional<glm::mat4> matrix;
     };
     BaseColor baseColorTexture(size_t material, const nlohmann::json& materialJson, std::vector<Texture>& textures);
+    // The Scene::textures index of glTF texture `textureIndex` (a material's, decoded above), or -1: no material
+    // samples it.
+    int sceneIndex(int textureIndex) const {
+        const auto it = done_.find(textureIndex);
+        return it == done_.end() ? -1 : it->second;
+    }
 
 private:
     Texture decode(int textureIndex);

@@ -426,6 +426,35 @@ ClearState parseClear(const Ctx& c, const std::string& w, const json& v) {
     return k;
 }
 
+// LAMPA_fixed_function 1.2 node "copies": glCopyTexSubImage2D calls before the node's draws (before its clear), in
+// order, each {"texture": glTF texture index, "offset": [xoffset, yoffset] (default [0, 0]), "box": [x, y, width,
+// height]} (window pixels from the lower left, inside Vulkan's image bounds); at most 64. The loader checks the
+// texture and that the copy lands inside its level 0 (GL_INVALID_VALUE otherwise).
+std::vector<TextureCopy> parseCopies(const Ctx& c, const std::string& w, const json& v) {
+    if (!v.is_array() || v.empty() || v.size() > 64) c.fail(w, "must be an array of 1 to 64 copies");
+    std::vector<TextureCopy> copies;
+    constexpr int kMax = 16384;
+    for (size_t i = 0; i < v.size(); ++i) {
+        const std::string cw = w + "[" + std::to_string(i) + "]";
+        const json& e = v[i];
+        c.fields(cw, e, {"texture", "offset", "box"});
+        if (!e.contains("texture") || !e.contains("box")) c.fail(cw, "needs texture and box");
+        TextureCopy t;
+        t.texture = c.integer(e["texture"], cw + ".texture", 0, 1 << 30);
+        const json& box = e["box"];
+        if (!box.is_array() || box.size() != 4) c.fail(cw + ".box", "must be an array of 4 integers [x, y, width, height]");
+        for (int k = 0; k < 4; ++k)
+            t.box[k] = c.integer(box[size_t(k)], cw + ".box[" + std::to_string(k) + "]", k < 2 ? 0 : 1, kMax);
+        if (e.contains("offset")) {
+            const json& o = e["offset"];
+            if (!o.is_array() || o.size() != 2) c.fail(cw + ".offset", "must be an array of 2 integers [xoffset, yoffset]");
+            for (int k = 0; k < 2; ++k) t.offset[k] = c.integer(o[size_t(k)], cw + ".offset[" + std::to_string(k) + "]", 0, kMax);
+        }
+        copies.push_back(t);
+    }
+    return copies;
+}
+
 }  // namespace
 
 const json* lampaExtension(const json& obj) {
@@ -498,7 +527,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "viewport", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "modelview", "primitiveMode"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "viewport", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "modelview", "primitiveMode", "copies"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -524,6 +553,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("line")) b.line = parseLine(c, w + ".line", v["line"]);
     if (v.contains("point")) b.point = parsePoint(c, w + ".point", v["point"]);
     if (v.contains("clear")) b.clear = parseClear(c, w + ".clear", v["clear"]);
+    if (v.contains("copies")) b.copies = parseCopies(c, w + ".copies", v["copies"]);
     if (v.contains("scissor")) b.scissor = parseScissor(c, w + ".scissor", v["scissor"]);
     if (v.contains("viewport")) b.viewport = parseViewportBox(c, w + ".viewport", v["viewport"]);
     if (v.contains("polygonOffset")) b.polygonOffset = parsePolygonOffset(c, w + ".polygonOffset", v["polygonOffset"]);

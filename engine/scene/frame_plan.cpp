@@ -9,6 +9,7 @@ namespace lampa {
 void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination) {
     plan.draws.clear();
     plan.stencil = false;
+    plan.copies = false;
     plan.draws.reserve(scene.draws.size());  // one allocation on the first frame, none after
     if (!destination.base) {
         // fillDraw writes every byte of a block, so the blocks of earlier frames are reused as they are.
@@ -54,6 +55,8 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         planned.smoothPoints = rd.topology == Topology::Points && rd.point.smooth;  // POINTS primitives only
         planned.viewport = rd.viewport;
         planned.backPolygonMode = rd.backPolygonMode;
+        planned.copies = d.copies;
+        plan.copies = plan.copies || !d.copies.empty();
         if (rd.polygonMode != PolygonMode::Fill || rd.backPolygonMode != PolygonMode::Fill) planned.primitiveMode = d.primitiveMode;
         if (rd.texture >= 0 && rd.texEnv.mode != TexEnvMode::Modulate) {
             const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;

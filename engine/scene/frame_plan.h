@@ -57,6 +57,8 @@ struct PlannedDraw {
     PrimitiveMode primitiveMode = PrimitiveMode::Triangles;
     // The back faces' (ResolvedDraw): where it differs, the renderer draws each run of faces in its mode.
     PolygonMode backPolygonMode = PolygonMode::Fill;
+    // glCopyTexSubImage2D calls right before this draw, before its clear (1.2 node "copies"), in order.
+    std::vector<TextureCopy> copies;
 };
 
 // Where a plan's GPU constants are: block i at base + i * stride. By default the plan's own storage; given
@@ -77,6 +79,9 @@ struct FramePlan {
     std::vector<PlannedDraw> draws;
     // Some draw uses the stencil buffer (scene/draw_rules.h usesStencil): the target's depth format has one.
     bool stencil = false;
+    // Some draw copies framebuffer pixels into a texture (PlannedDraw::copies): the renderer ends and resumes its
+    // rendering there, keeping the depth and stencil buffers.
+    bool copies = false;
     ConstantBlocks constants;  // constants[i] is draws[i]'s block
     ShaderVariant shader;      // the one pipeline variant every draw of the frame uses
     std::vector<gpu::GpuDraw> storage;  // the blocks when planFrame is given no destination

@@ -78,6 +78,9 @@ struct DrawItem {
     int state = -1;  // Scene::nodeStates index: the node's LAMPA_fixed_function 1.1 state block; -1: none
     // LAMPA_fixed_function 1.2 node "clear": a glClear right before this draw (the node's first draw only).
     std::optional<ClearState> clear;
+    // LAMPA_fixed_function 1.2 node "copies": framebuffer pixels copied into textures right before this draw,
+    // before its clear (the node's first draw only), in order.
+    std::vector<TextureCopy> copies;
     // LAMPA_fixed_function 1.2 node "primitiveMode": the GL primitive the node's triangles are Mesa's split of
     // (QUADS: pairs (a, b, d), (b, c, d) of quads (a, b, c, d); POLYGON: (v[i+1], v[i+2], v0) of one polygon),
     // whose inner edges glPolygonMode GL_LINE / GL_POINT does not draw; TRIANGLES: every edge is the polygon's.
@@ -122,6 +125,7 @@ struct NodeState {
     std::optional<ClipPlanes> clipPlanes;    // GL_CLIP_PLANEi, glClipPlane
     std::optional<glm::mat4> textureMatrix;  // the GL_TEXTURE matrix (unit 0, columns)
     std::optional<ClearState> clear;  // a glClear before the node's first draw (the loader moves it to that DrawItem)
+    std::vector<TextureCopy> copies;  // glCopyTexSubImage2D calls before it (the loader moves them likewise)
     std::optional<PrimitiveMode> primitiveMode;  // 1.2: QUADS or POLYGON (the loader copies it to the node's draws)
     // 1.2 "modelview": the calls that built the draws' modelview from glLoadIdentity; replaces view x world.
     std::optional<mesa::ModelviewCalls> modelview;

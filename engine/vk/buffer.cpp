@@ -43,7 +43,7 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
 }
 
 Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkImageAspectFlags aspect, uint32_t mipLevels) {
+                    VkImageAspectFlags aspect, uint32_t mipLevels, VkComponentMapping swizzle) {
     VkDevice dev = ctx.device();
     Image2D img;
     img.format = format;
@@ -65,6 +65,7 @@ Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
                               .image = img.image,
                               .viewType = VK_IMAGE_VIEW_TYPE_2D,
                               .format = format,
+                              .components = swizzle,
                               .subresourceRange = {aspect, 0, mipLevels, 0, 1}};
     img.view = createUnique<UniqueImageView>(dev, vkCreateImageView, vci, "vkCreateImageView");
     return img;

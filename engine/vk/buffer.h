@@ -26,8 +26,9 @@ struct Image2D {
 };
 
 // A device-local 2D image with `mipLevels` levels and a view of all of them.
+// `swizzle`: the view's component mapping (identity by default).
 Image2D createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkImageAspectFlags aspect, uint32_t mipLevels = 1);
+                    VkImageAspectFlags aspect, uint32_t mipLevels = 1, VkComponentMapping swizzle = {});
 
 // The depth format closest to the reference's 24-bit depth buffer that the device supports; with `stencil`,
 // one with an 8-bit stencil buffer too where the device has one (else the stencil test has no buffer).

@@ -223,7 +223,8 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                                     .imageView = t.depthView,
                                     .imageLayout = depthLayout,
                                     .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-                                    .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                    // kept where the rendering ends and resumes around a framebuffer copy
+                                    .storeOp = plan.copies ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE,
                                     .clearValue = {.depthStencil = {1.0f, 0}}};
     VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                        .renderArea = area,
@@ -313,6 +314,20 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             if (i == 0 || d.polygonOffset != plan.draws[i - 1].polygonOffset) {
                 vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.any() ? VK_TRUE : VK_FALSE);
                 vkCmdSetDepthBias(cmd, d.polygonOffset.units, 0.0f, d.polygonOffset.factor);
+            }
+            if (!d.copies.empty()) {
+                // glCopyTexSubImage2D before this draw and its clear (1.2 node "copies"): the rendering resumes
+                // after the copies with every buffer as it was (bound pipeline and dynamic state are the command
+                // buffer's and stay).
+                vkCmdEndRendering(cmd);
+                copyToTextures(cmd, t, d.copies);
+                VkRenderingAttachmentInfo loadColor = color, loadDepth = depth;
+                loadColor.loadOp = loadDepth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+                VkRenderingInfo resume = ri;
+                resume.pColorAttachments = &loadColor;
+                resume.pDepthAttachment = &loadDepth;
+                resume.pStencilAttachment = stencil ? &loadDepth : nullptr;
+                vkCmdBeginRendering(cmd, &resume);
             }
             const VkRect2D clearBox = within(d.clear && d.clear->scissor ? windowRect(*d.clear->scissor, t.extent)
                                                                           : VkRect2D{{0, 0}, t.extent}, area);
@@ -457,6 +472,42 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
     }
     lastRecordUs_ = clock.elapsedUs() - pipelineUs;
     lastPipelineUs_ = pipelineUs;
+}
+
+// GL 2.1 section 3.8.2 glCopyTexSubImage2D: each box of the colour buffer (window pixels from the lower left) into
+// level 0 of its texture at the offset, row for row (texture row 0 is the box's lowest row, the image's rows run
+// top down: the blit flips them), the part of the box inside the framebuffer (GL leaves the rest undefined: its
+// texels are kept). A blit of equal sizes with the nearest filter moves each 8-bit value unchanged (and from
+// B8G8R8A8 to R8G8B8A8 by channel); the texture's view reads it through its base format (textures.cpp).
+void Renderer::copyToTextures(VkCommandBuffer cmd, const RenderTarget& t, const std::vector<TextureCopy>& copies) {
+    imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    const int64_t w = t.extent.width, h = t.extent.height;
+    for (const TextureCopy& c : copies) {
+        const int64_t x0 = std::max<int64_t>(c.box.x, 0), y0 = std::max<int64_t>(c.box.y, 0);
+        const int64_t x1 = std::min<int64_t>(int64_t(c.box.x) + c.box.z, w), y1 = std::min<int64_t>(int64_t(c.box.y) + c.box.w, h);
+        const VkExtent2D size = textures_.extent(c.texture);
+        const int64_t tx = c.offset.x + (x0 - c.box.x), ty = c.offset.y + (y0 - c.box.y);
+        if (x1 <= x0 || y1 <= y0 || tx + (x1 - x0) > int64_t(size.width) || ty + (y1 - y0) > int64_t(size.height)) continue;
+        const VkImage image = textures_.image(c.texture);
+        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        VkImageBlit blit{.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                         .srcOffsets = {{int32_t(x0), int32_t(h - y0), 0}, {int32_t(x1), int32_t(h - y1), 1}},
+                         .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                         .dstOffsets = {{int32_t(tx), int32_t(ty), 0}, {int32_t(tx + (x1 - x0)), int32_t(ty + (y1 - y0)), 1}}};
+        vkCmdBlitImage(cmd, t.color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                       &blit, VK_FILTER_NEAREST);
+        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    }
+    imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
 }  // namespace lampa::vk

@@ -73,6 +73,8 @@ private:
         uint32_t backBase = 0;
     };
     Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scene& scene);
+    // glCopyTexSubImage2D of each copy from the colour image (outside a rendering) into its texture.
+    void copyToTextures(VkCommandBuffer cmd, const RenderTarget& t, const std::vector<TextureCopy>& copies);
     const Context& ctx_;
     std::unique_ptr<FixedFunctionPipeline> ownPipeline_;  // null when shared
     FixedFunctionPipeline& pipeline_;

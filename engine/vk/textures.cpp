@@ -23,6 +23,23 @@ VkSamplerAddressMode toVk(TexWrap w) {
 
 VkFilter toVk(TexFilter f) { return f == TexFilter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
 
+// A copy target's view (Texture::copyTarget): its texels are the framebuffer's RGBA, read through the base
+// format as GL 2.1 table 3.15 takes RGBA into it and section 3.8.13 expands it back (ALPHA (1, 1, 1, A),
+// LUMINANCE (R, R, R, 1), LUMINANCE_ALPHA (R, R, R, A), INTENSITY (R, R, R, R), RGB (R, G, B, 1)). Filtering is per
+// component, so the swizzle after it equals the texture GL holds.
+VkComponentMapping baseFormatSwizzle(InternalFormat f) {
+    constexpr VkComponentSwizzle R = VK_COMPONENT_SWIZZLE_R, G = VK_COMPONENT_SWIZZLE_G, B = VK_COMPONENT_SWIZZLE_B,
+                                 A = VK_COMPONENT_SWIZZLE_A, one = VK_COMPONENT_SWIZZLE_ONE;
+    switch (f) {
+        case InternalFormat::Alpha: return {one, one, one, A};
+        case InternalFormat::Luminance: return {R, R, R, one};
+        case InternalFormat::LuminanceAlpha: return {R, R, R, A};
+        case InternalFormat::Intensity: return {R, R, R, R};
+        case InternalFormat::Rgb: return {R, G, B, one};
+        default: return {R, G, B, A};
+    }
+}
+
 Texture whiteTexture() {
     Texture t;
     t.name = "white";
@@ -75,7 +92,8 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
     if (levels == 0) throw DeviceError("texture " + t.name + " has no levels");
     GpuTexture g;
     g.image = createImage(ctx_, {t.levels[0].width, t.levels[0].height}, VK_FORMAT_R8G8B8A8_UNORM,
-                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT, levels);
+                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT, levels,
+                          t.copyTarget ? baseFormatSwizzle(t.baseFormat) : VkComponentMapping{});
     VkImage img = g.image.image;
 
     // Staging: every level, tightly packed, one after the other.

@@ -17,6 +17,9 @@ public:
     TextureSet(const Context& ctx, const std::vector<Texture>& textures, VkDescriptorSetLayout layout);
     // The set for Scene::textures[index]; index -1 gives the white texture.
     VkDescriptorSet set(int index) const { return sets_[size_t(index + 1)]; }
+    // Scene::textures[index]'s image and its level 0's size (a framebuffer copy's destination, renderer.cpp).
+    VkImage image(int index) const { return textures_.at(size_t(index + 1)).image.image; }
+    VkExtent2D extent(int index) const { return textures_.at(size_t(index + 1)).image.extent; }
 
 private:
     struct GpuTexture {

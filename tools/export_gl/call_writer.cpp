@@ -399,6 +399,12 @@ void CallWriter::PixelStorei(GLenum pname, GLint param) {
 void CallWriter::BindTexture(GLenum target, GLuint texture) {
     line("glBindTexture(" + enumName(target) + ", " + textureName(texture) + ");");
 }
+void CallWriter::CopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                                   GLsizei width, GLsizei height) {
+    line("glCopyTexSubImage2D(" + enumName(target) + ", " + std::to_string(level) + ", " + std::to_string(xoffset) + ", " +
+         std::to_string(yoffset) + ", " + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(width) + ", " +
+         std::to_string(height) + ");");
+}
 void CallWriter::TexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
                             GLint border, GLenum format, GLenum type, const void* pixels) {
     for (size_t t = 0; t < scene_.textures.size(); ++t)

@@ -105,6 +105,8 @@ public:
     void DeleteTextures(GLsizei n, const GLuint* textures);
     void PixelStorei(GLenum pname, GLint param);
     void BindTexture(GLenum target, GLuint texture);
+    void CopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width,
+                           GLsizei height);
     void TexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height, GLint border,
                     GLenum format, GLenum type, const void* pixels);
     void TexParameteri(GLenum target, GLenum pname, GLint param);

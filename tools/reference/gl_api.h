@@ -17,7 +17,7 @@ namespace lampa::reference {
     X(LightModelfv) X(LightModeli) X(Materialfv) X(Materialf) X(ColorMaterial) X(FrontFace)           \
     X(CullFace) X(ShadeModel) X(PointSize) X(EnableClientState) X(DisableClientState)                 \
     X(VertexPointer) X(NormalPointer) X(ColorPointer) X(DrawElements) X(DrawArrays)                   \
-    X(TexCoordPointer) X(GenTextures) X(DeleteTextures) X(BindTexture) X(TexImage2D) X(TexParameteri) X(TexParameterf) \
+    X(TexCoordPointer) X(GenTextures) X(DeleteTextures) X(BindTexture) X(TexImage2D) X(CopyTexSubImage2D) X(TexParameteri) X(TexParameterf) \
     X(TexEnvi) X(AlphaFunc) X(BlendFunc) X(ColorMask) X(LineWidth) X(LineStipple) X(ClearDepth) X(Scissor) X(PolygonOffset) X(StencilFunc) X(StencilOp) X(StencilMask) X(ClearStencil) X(DepthRange) X(LogicOp) X(PolygonMode) X(Fogi) X(Fogf) X(Fogfv) X(TexGeni) X(TexGenfv) X(TexEnvfv) X(Color4fv) \
     E(ClipControl, PFNGLCLIPCONTROLPROC) /* GL 4.5 */                                                 \
     E(BlendFuncSeparate, PFNGLBLENDFUNCSEPARATEPROC) E(BlendEquationSeparate, PFNGLBLENDEQUATIONSEPARATEPROC) \

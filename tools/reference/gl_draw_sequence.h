@@ -501,6 +501,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
                          draw.state);
         const ResolvedDraw r = resolveDraw(scene, draw, state);
         beginBlock(gl, Block::Draw, int(d), draw.nodeName);
+        for (const TextureCopy& c : draw.copies) textures.copy(c, settings.width, settings.height);
         if (draw.clear) clearBetweenDraws(gl, *draw.clear, fragment);
         setDrawState(gl, scene, r, draw, view, vulkan, fragment);
         textures.use(r.texture, r.texEnv);  // GL_TEXTURE_2D only for textured draws

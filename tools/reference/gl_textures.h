@@ -6,6 +6,7 @@
 // as C text (docs/export-gl.md), so the exported program and the reference make one sequence of calls.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,20 @@ public:
         if (env.mode == TexEnvMode::Blend) gl_.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, &env.color[0]);
         gl_.Enable(GL_TEXTURE_2D);
         gl_.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+    }
+
+    // GL 2.1 section 3.8.2 (1.2 node "copies"): glCopyTexSubImage2D of the copy's box, the part inside the
+    // `width` x `height` framebuffer (as the Vulkan renderer copies it). Its window coordinates are the scissor
+    // box's, which both conventions take as they are (setScissor).
+    void copy(const TextureCopy& c, GLint width, GLint height) const {
+        if (c.texture < 0 || size_t(c.texture) >= names_.size()) return;
+        const GLint x0 = std::max(c.box.x, 0), y0 = std::max(c.box.y, 0);
+        const GLint x1 = GLint(std::min<int64_t>(int64_t(c.box.x) + c.box.z, width));
+        const GLint y1 = GLint(std::min<int64_t>(int64_t(c.box.y) + c.box.w, height));
+        if (x1 <= x0 || y1 <= y0) return;
+        gl_.BindTexture(GL_TEXTURE_2D, names_[size_t(c.texture)]);
+        gl_.CopyTexSubImage2D(GL_TEXTURE_2D, 0, c.offset.x + (x0 - c.box.x), c.offset.y + (y0 - c.box.y), x0, y0, x1 - x0, y1 - y0);
+        gl_.BindTexture(GL_TEXTURE_2D, 0);
     }
 
 private:
