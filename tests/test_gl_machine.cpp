@@ -365,6 +365,58 @@ TEST(GlMachineFramebuffer, ChooserListsDecideDepthAndStencil) {
     EXPECT_FALSE(m.m.framebuffer().depth || m.m.framebuffer().stencil);
 }
 
+// glCopyTexImage2D / glCopyTexSubImage2D (gl_machine.cpp onCopyTexImage, textures.cpp copyTexImage): what the
+// scene cannot carry is refused by name, and a frame's copies reach the draw after them.
+TEST(GlMachineCopies, RefusalsNameWhatTheSceneCannotCarry) {
+    const auto copy = [](uint64_t format, int64_t size) {
+        return std::vector<trace::Value>{u(GL_TEXTURE_2D), s(0), u(format), s(0), s(0), s(size), s(size), s(0)};
+    };
+    const auto quad = [](Machine& m) {
+        m.call("glBegin", {u(GL_QUADS)});
+        m.call("glVertex2f", {f(0), f(0)});
+        m.call("glVertex2f", {f(1), f(0)});
+        m.call("glVertex2f", {f(1), f(1)});
+        m.call("glVertex2f", {f(0), f(1)});
+        m.call("glEnd", {});
+    };
+    constexpr size_t npos = std::string::npos;
+    Machine m;  // no chooser: the colour buffer's alpha bits are not known
+    m.m.collect(true);
+    m.call("glViewport", {s(0), s(0), s(320), s(240)});
+    m.call("glBindTexture", {u(GL_TEXTURE_2D), u(1)});
+    EXPECT_NE(m.refusal("glCopyTexImage2D", copy(GL_LUMINANCE, 8)).find("a copy of pixels this frame has not drawn"), npos);
+    m.call("glClear", {u(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)});
+    EXPECT_NE(m.refusal("glCopyTexImage2D", copy(GL_RGBA, 8)).find("alpha bits the trace does not give"), npos);
+    EXPECT_NE(m.refusal("glCopyTexImage2D", copy(3, 8)).find("internal format 0x0003: not supported"), npos);
+    EXPECT_NE(m.refusal("glCopyTexImage2D", copy(GL_RGBA4, 8)).find("kept in fewer bits"), npos);
+    EXPECT_NE(m.refusal("glCopyTexImage2D", {u(GL_TEXTURE_2D), s(1), u(GL_RGB), s(0), s(0), s(8), s(8), s(0)}).find("level 1"), npos);
+    m.call("glCopyTexImage2D", copy(GL_LUMINANCE, 8));
+    EXPECT_NE(m.refusal("glCopyTexSubImage2D", {u(GL_TEXTURE_2D), s(0), s(4), s(4), s(0), s(0), s(8), s(8)}).find("GL_INVALID_VALUE"), npos);
+    m.call("glTexParameteri", {u(GL_TEXTURE_2D), u(GL_TEXTURE_MIN_FILTER), s(GL_NEAREST)});
+    m.call("glEnable", {u(GL_TEXTURE_2D)});
+    quad(m);  // samples the copy of this frame
+    ASSERT_EQ(m.m.frame().draws.size(), 1u);
+    ASSERT_EQ(m.m.frame().draws[0].copies.size(), 1u);
+    ASSERT_EQ(m.m.frame().draws[0].copies[0]->targets.size(), 1u);
+    EXPECT_EQ(m.m.frame().draws[0].copies[0]->targets[0], m.m.frame().draws[0].texture);
+    EXPECT_TRUE(m.m.frame().draws[0].texture->copyTarget);
+    // A clear of both buffers after a copy keeps the draws that made its pixels: it is a clear between draws.
+    m.call("glClear", {u(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)});
+    quad(m);
+    ASSERT_EQ(m.m.frame().draws.size(), 2u);
+    EXPECT_TRUE(m.m.frame().draws[1].clear && m.m.frame().draws[1].clear->color);
+    m.call("glXSwapBuffers", {});
+    // The next frame: the texels are an earlier frame's pixels, which no scene holds.
+    m.m.endFrame();
+    m.call("glClear", {u(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)});
+    m.call("glBegin", {u(GL_QUADS)});
+    m.call("glVertex2f", {f(0), f(0)});
+    m.call("glVertex2f", {f(1), f(0)});
+    m.call("glVertex2f", {f(1), f(1)});
+    m.call("glVertex2f", {f(0), f(1)});
+    EXPECT_NE(m.refusal("glEnd", {}).find("texture 1: texels copied from the framebuffer in an earlier frame"), npos);
+}
+
 // Which draws hold their colour per vertex (gl_import/vbo_format.h), case by case as Mesa 22.3 was measured to
 // store it (trace_vertex_forms colours shows the pixels): unlit, a colour kept out of the vertices is drawn as the
 // current colour, uninterpolated.

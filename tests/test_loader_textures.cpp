@@ -212,3 +212,41 @@ TEST(LoaderTextures, AHeaderClaimingMoreThanItsDataIsRefusedBeforeDecoding) {
                                               "more than the " + std::to_string(png.size()) + " bytes of the PNG can hold");
     }
 }
+
+// 1.2 node "copies" (glCopyTexSubImage2D between draws): the node's first draw carries them, the glTF texture
+// index becomes the scene's and marks it a copy target; what GL rejects or lampa cannot copy is refused by name.
+TEST(LoaderTextures, NodeCopiesReachTheFirstDrawAndAreChecked) {
+    TempDir dir;
+    pngBytes(dir);
+    const json nearest = {{"magFilter", 9728}, {"minFilter", 9728}};
+    const auto withCopies = [&](json copies, json sampler) {
+        GltfBuilder b = texturedTriangle({{"uri", "tex.png"}}, sampler);
+        for (json& n : b.doc["nodes"])
+            if (n.contains("mesh")) n["extensions"]["LAMPA_fixed_function"]["copies"] = copies;
+        b.doc["extensionsUsed"] = {"LAMPA_fixed_function"};
+        b.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 1;  // drawn (texturedTriangle's has none)
+        return b;
+    };
+    const std::string file = withCopies(json::array({{{"texture", 0}, {"offset", {1, 0}}, {"box", {3, 4, 1, 2}}}}), nearest).writeGltf(dir, "copy");
+    const Scene s = loadScene(file);
+    ASSERT_EQ(s.draws.size(), 1u);
+    ASSERT_EQ(s.draws[0].copies.size(), 1u);
+    EXPECT_EQ(s.draws[0].copies[0], (TextureCopy{0, glm::ivec2(1, 0), glm::ivec4(3, 4, 1, 2)}));
+    EXPECT_TRUE(s.textures[0].copyTarget);
+    const auto refusal = [&](json copies, json sampler, const std::string& name) {
+        try {
+            loadScene(withCopies(copies, sampler).writeGltf(dir, name));
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    EXPECT_NE(refusal(json::array({{{"texture", 1}, {"box", {0, 0, 1, 1}}}}), nearest, "t1").find("copies[0].texture: 1 is not a texture"),
+              std::string::npos);
+    EXPECT_NE(refusal(json::array({{{"texture", 0}, {"offset", {1, 1}}, {"box", {0, 0, 2, 1}}}}), nearest, "big").find("does not fit in"),
+              std::string::npos);
+    EXPECT_NE(refusal(json::array({{{"texture", 0}, {"box", {0, 0, 1, 1}}}}), nullptr, "mip").find("sampled with mip levels"), std::string::npos);
+    EXPECT_NE(refusal(json::array({{{"texture", 0}, {"box", {-1, 0, 1, 1}}}}), nearest, "neg").find("copies[0].box[0]"), std::string::npos);
+    EXPECT_NE(refusal(json::array({{{"box", {0, 0, 1, 1}}}}), nearest, "notex").find("needs texture and box"), std::string::npos);
+    EXPECT_NE(refusal(json::array(), nearest, "empty").find("copies: empty array"), std::string::npos);
+}

@@ -218,6 +218,11 @@ TEST(TracePrograms, TexturesOfSizedInternalFormats) { LAMPA_REQUIRE_RETRACE(); e
 // Every pixel type of GL 1.x (docs/trace-import.md "Pixel types"), random texels, drawn GL_REPLACE.
 TEST(TracePrograms, TexturesOfEveryPixelType) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "types"); }
 
+// Textures copied from the frame's own pixels (docs/trace-import.md "Copies from the framebuffer"):
+// glCopyTexImage2D in seven internal formats, glCopyTexSubImage2D into an uploaded image and twice into one texture
+// with a draw between, the picture drawn after a clear of both buffers (the draws before it stay for the copies).
+TEST(TracePrograms, TexturesCopiedFromTheFramebuffer) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "copies"); }
+
 // GL_CLAMP magnified with GL_LINEAR blends the border colour in; carried as GL_CLAMP_TO_EDGE it was 2,347 pixels
 // off (max 111; docs/trace-import.md), so it is refused by name.
 TEST(TracePrograms, TextureClampWithLinearFilterIsRefusedByName) {

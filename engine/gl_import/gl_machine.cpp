@@ -335,11 +335,13 @@ void GlMachine::onTexImage(const Context& c) { textures_.texImage(c.call); }
 // cleared its colour buffer first (else the pixels are an earlier frame's) and no clear may wait between it and
 // an earlier draw. Of an earlier frame, the texels are unknown: GlTextures refuses a draw that samples them.
 void GlMachine::onCopyTexImage(const Context& c) {
-    const bool alphaKept = framebuffer_.alpha.value_or(false);
-    std::shared_ptr<FramebufferCopy> copy = textures_.copyTexImage(c.call, alphaKept);
-    if (!copy || !collecting_ || !rendering_) return;
-    if (!colorCleared_) fail(c.call, "a copy of pixels this frame has not drawn (no clear of its colour buffer before it): not supported");
-    if (pendingClear_) fail(c.call, "a copy after the clear of call " + std::to_string(pendingClearCall_) + " with no draw between them: not supported");
+    const bool imported = collecting_ && rendering_;  // checked before the texture changes (a refusal leaves none)
+    if (imported && !colorCleared_)
+        fail(c.call, "a copy of pixels this frame has not drawn (no clear of its colour buffer before it): not supported");
+    if (imported && pendingClear_)
+        fail(c.call, "a copy after the clear of call " + std::to_string(pendingClearCall_) + " with no draw between them: not supported");
+    std::shared_ptr<FramebufferCopy> copy = textures_.copyTexImage(c.call, framebuffer_.alpha.value_or(false));
+    if (!copy || !imported) return;
     frameCopies_ = true;
     pendingCopies_.push_back(std::move(copy));
 }

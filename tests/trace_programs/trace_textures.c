@@ -15,7 +15,11 @@
  * linear, and an RGBA4 one with GL_GENERATE_MIPMAP drawn trilinear. Argument "types": one 16x16 texture per pixel
  * type of GL 1.x (bytes, shorts and ints signed and unsigned, floats in and out of [0, 1], every packed type),
  * random values, drawn nearest. Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
- * GL_CLAMP texture magnified with GL_LINEAR (blends the border colour in: refused). */
+ * GL_CLAMP texture magnified with GL_LINEAR (blends the border colour in: refused). Argument "copies" (a window
+ * with alpha bits): textures copied from the frame's own pixels: a scene of coloured quads (alpha 0.6 on some)
+ * in the lower left, glCopyTexImage2D of it as RGBA, RGB, LUMINANCE, ALPHA, LUMINANCE_ALPHA, INTENSITY and
+ * RGB8, glCopyTexSubImage2D into an uploaded image, and into one texture twice with a draw sampling it between;
+ * then a clear of both buffers and the copies drawn GL_REPLACE (nearest, and one linear), GL_MODULATE blended. */
 #include <string.h>
 
 #include <GL/glu.h>
@@ -259,12 +263,88 @@ static void forms(void) {
 #undef Q
 }
 
+/* The lower-left 96x64 pixels the copies read: four overlapping quads, two with alpha 0.6 written as is. */
+static void copySource(float shift) {
+    glDisable(GL_TEXTURE_2D);
+    glBegin(GL_QUADS);
+    glColor4f(0.9f, 0.2f, 0.1f, 1.0f); glVertex2f(0, 0); glVertex2f(60, 0); glVertex2f(60, 40); glVertex2f(0, 40);
+    glColor4f(0.1f, 0.8f, 0.3f, 0.6f); glVertex2f(30 + shift, 10); glVertex2f(96, 10); glVertex2f(96, 64); glVertex2f(30 + shift, 64);
+    glColor4f(0.2f, 0.3f, 0.95f, 0.6f); glVertex2f(5, 30); glVertex2f(50, 24); glVertex2f(44, 60); glVertex2f(8, 64);
+    glEnd();
+    glBegin(GL_TRIANGLES);
+    glColor4f(1.0f, 0.9f, 0.2f, 0.8f); glVertex2f(70, 2); glColor4f(0.5f, 0.1f, 0.7f, 0.3f); glVertex2f(94, 30);
+    glColor4f(0.0f, 1.0f, 1.0f, 1.0f); glVertex2f(62 - shift, 50);
+    glEnd();
+}
+
+static void copies(int frame) {
+    enum { kCopyTextures = 9 };
+    static GLuint ct[kCopyTextures];
+    static const GLenum kCopyFormats[7] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB8};
+    static unsigned char img[64 * 64 * 4];
+    if (frame == 0) {
+        glGenTextures(kCopyTextures, ct);
+        for (int i = 0; i < kCopyTextures; ++i) {
+            glBindTexture(GL_TEXTURE_2D, ct[i]);
+            params(GL_NEAREST, i == 1 ? GL_LINEAR : GL_NEAREST, GL_REPEAT, GL_REPEAT);
+        }
+    }
+    /* 7: an uploaded image the sub-copy goes into; 8: the one copied into twice. Uploaded every frame: what the
+     * last frame copied into them is gone (a draw sampling it would be refused: the scene has no earlier frame). */
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    fill(img, 64, 64, 4, 4, 0, 0, 0, 7);
+    glBindTexture(GL_TEXTURE_2D, ct[7]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glBindTexture(GL_TEXTURE_2D, ct[8]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glDisable(GL_DEPTH_TEST);
+    copySource(0);
+    for (int i = 0; i < 7; ++i) {
+        glBindTexture(GL_TEXTURE_2D, ct[i]);
+        if (i == 0) glCopyTexImage2D(GL_TEXTURE_2D, 0, kCopyFormats[i], 0, 0, 96, 64, 0);
+        else glCopyTexImage2D(GL_TEXTURE_2D, 0, kCopyFormats[i], 2 * i, i, 64, 32, 0);
+    }
+    glBindTexture(GL_TEXTURE_2D, ct[7]);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 16, 8, 4, 4, 40, 24);
+    glBindTexture(GL_TEXTURE_2D, ct[8]);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 32, 32);
+    /* Drawn over the source: texture 8 after its first copy, then the source moved and copied again. */
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    quad(100, 0, 64, 64, 0, 0, 1, 1);
+    copySource(12);
+    glBindTexture(GL_TEXTURE_2D, ct[8]);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 32, 32, 24, 20, 32, 32);
+    /* The picture: every copy, on a cleared frame. */
+    glClearColor(0.3f, 0.25f, 0.2f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_TEXTURE_2D);
+    for (int i = 0; i < kCopyTextures; ++i) {
+        glBindTexture(GL_TEXTURE_2D, ct[i]);
+        const float x = 4.0f + (float)(i % 4) * 79.0f, y = 4.0f + (float)(i / 4) * 78.0f;
+        if (i == 1) quad(x, y, 75, 74, 0.1f, 0.05f, 0.6f, 0.9f);  /* magnified, linear */
+        else quad(x, y, 75, 74, 0, 0, 1, 1);
+    }
+    /* GL_MODULATE blended by the copied alpha over the RGBA copy. */
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glEnable(GL_BLEND);
+    glBindTexture(GL_TEXTURE_2D, ct[0]);
+    quad(250, 170, 66, 66, 0, 0, 1, 1);
+    glDisable(GL_BLEND);
+    glDisable(GL_TEXTURE_2D);
+}
+
 static void draw(int frame, int argc, char** argv) {
     lit = argc > 1 && strcmp(argv[1], "lit") == 0;
     clampLinear = argc > 1 && strcmp(argv[1], "clamp-linear") == 0;
     formats = argc > 1 && strcmp(argv[1], "formats") == 0;
     types = argc > 1 && strcmp(argv[1], "types") == 0;
     trace_frame_start();
+    if (argc > 1 && strcmp(argv[1], "copies") == 0) {
+        copies(frame);
+        return;
+    }
     if (frame == 0) define();
     if (types) {
         /* A 6 x 3 grid, GL_REPLACE: the texels as stored. */
@@ -397,4 +477,7 @@ static void draw(int frame, int argc, char** argv) {
     glDisable(GL_TEXTURE_2D);
 }
 
-int main(int argc, char** argv) { return trace_glx_run("trace_textures", draw, argc, argv); }
+int main(int argc, char** argv) {
+    if (argc > 1 && strcmp(argv[1], "copies") == 0) trace_glx_alpha_bits = 8;  /* the copies read alpha */
+    return trace_glx_run("trace_textures", draw, argc, argv);
+}
