@@ -88,6 +88,7 @@ IdScene makeIdScene(const Scene& live) {
         DrawItem di = item;
         di.primitive = int(s.primitives.size());
         if (di.clear && di.clear->color) di.clear->color = glm::vec4(0);  // a clear between draws: background ID 0
+        di.copies.clear();  // the ID render samples no texture
         s.primitives.push_back(std::move(p));
         s.draws.push_back(std::move(di));
     }
@@ -147,6 +148,7 @@ Scene makeCaptureScene(const Scene& live, TriangleRef t, CaptureKind kind, int c
     if (d.clear) d.clear->color.reset();
     if (d.clear) d.clear->stencil.reset();
     if (d.clear && !d.clear->depth) d.clear.reset();
+    d.copies.clear();  // drawn alone there are no pixels to copy (explain captures no texel of a copy target)
     s.draws.push_back(std::move(d));
     syncCaptureScene(s, live, t, kind);
     return s;

@@ -262,7 +262,9 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
         m.captured = t;
     }
     for (size_t k = 0; k < 3; ++k) e.corners[k].gpuColour = m.capture(k, t, view, frame, x, y);
-    if (e.texture >= 0) e.texel = m.capture(3, t, view, frame, x, y);
+    // A texture copied from the framebuffer between draws (1.2 node "copies") holds the render's own pixels, which a
+    // capture drawn alone does not have: its texel is not captured.
+    if (e.texture >= 0 && !scene.textures.at(size_t(e.texture)).copyTarget) e.texel = m.capture(3, t, view, frame, x, y);
 
     // 5. Interpolation at the pixel centre: window-space weights, then perspective-correct (GL 2.1 eq. 3.6).
     const glm::dvec2 p(x + 0.5, y + 0.5);
