@@ -38,6 +38,10 @@ layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
 // 4 ADD) and the texture's components (21: bit 0 colour, bit 1 alpha; its base format, GL 2.1 table 3.15).
 layout(constant_id = 20) const uint TEX_ENV = 0u;
 layout(constant_id = 21) const uint TEX_FORMAT = 3u;
+// GL_COMBINE (TEX_ENV 5; GL 1.3, GL 2.1 section 3.8.13 tables 3.24-3.25): 23 the functions and scales, 24 the
+// sources and operands, packed as engine/vk/pipeline.cpp combineFunctions / combineArguments say.
+layout(constant_id = 23) const uint COMBINE_FUNCS = 0u;
+layout(constant_id = 24) const uint COMBINE_ARGS = 0u;
 #endif
 // The draw's block (the vertex stage's), read for values only: the fog's constants, GL_TEXTURE_ENV_COLOR,
 // GL_POINT_SMOOTH's k.
@@ -58,6 +62,64 @@ layout(std140, set = 0, binding = 0) uniform DrawBlock { GpuDraw d; };
 // the rows of a GL window from the top; lavapipe's point is one pixel wider on each side (glSmoothPoint).
 layout(constant_id = 22) const bool SMOOTH_POINTS = false;
 layout(location = 7) flat in vec4 pointWindow;
+
+#if LAMPA_VARIANT_TEXTURED
+// GL_COMBINE as Mesa 22.3's fixed-function fragment program builds it (ff_fragment_shader.cpp emit_texenv,
+// emit_combine, emit_combine_source), operation for operation. An argument: its source (0 the texel, 1
+// GL_TEXTURE_ENV_COLOR, 2 and 3 the primary colour: PRIMARY_COLOR, and PREVIOUS of unit 0) under its operand
+// (0 the colour, 1 one minus it, 2 its alpha, 3 one minus its alpha).
+vec4 combineArgument(uint source, uint operand, vec4 t, vec4 p) {
+    const vec4 s = source == 0u ? t : source == 1u ? d.texEnvColor : p;
+    precise vec4 r = s;
+    if (operand == 1u) r = 1.0 - s;
+    else if (operand == 2u) r = vec4(s.a);
+    else if (operand == 3u) r = vec4(1.0 - s.a);
+    return r;
+}
+// One function of the three arguments (CombineFunc's order): REPLACE a0, MODULATE a0 a1, ADD a0 + a1, ADD_SIGNED
+// (a0 + -0.5) + a1, INTERPOLATE a0 a2 + a1 (1 - a2), SUBTRACT a0 - a1, DOT3_RGB(A) x . y of x = a0 2 + -1, y = a1 2
+// + -1 summed (x.b y.b + x.g y.g) + x.r y.r -- the order Mesa's program has once NIR has reassociated Mesa's
+// (a0 + a1) + -0.5 and lowered its dot product (read with ST_DEBUG=nir; the other orders are 1 off in 8 pixels of
+// trace_texenv combine).
+vec4 combineFunction(uint f, vec4 a0, vec4 a1, vec4 a2) {
+    precise vec4 r = a0;
+    if (f == 1u) r = a0 * a1;
+    else if (f == 2u) r = a0 + a1;
+    else if (f == 3u) r = (a0 + -0.5) + a1;
+    else if (f == 4u) r = a0 * a2 + a1 * (1.0 - a2);
+    else if (f == 5u) r = a0 - a1;
+    else if (f >= 6u) {
+        precise vec3 x = a0.rgb * 2.0 + -1.0, y = a1.rgb * 2.0 + -1.0;
+        precise float dp = (x.b * y.b + x.g * y.g) + x.r * y.r;
+        r = vec4(dp);
+    }
+    return r;
+}
+// ADD, ADD_SIGNED, SUBTRACT and the dot products are clamped (Mesa's need_saturate) unless a scale follows, which
+// clamps after it.
+bool combineClamps(uint f) { return f == 2u || f == 3u || f == 5u || f >= 6u; }
+vec4 combine(vec4 t, vec4 p) {
+    const uint rgbFunc = COMBINE_FUNCS & 7u, alphaFunc = (COMBINE_FUNCS >> 3) & 7u;
+    const uint rgbShift = (COMBINE_FUNCS >> 6) & 3u, alphaShift = (COMBINE_FUNCS >> 8) & 3u;
+    vec4 a[6];
+    for (uint i = 0u; i < 3u; ++i) {
+        a[i] = combineArgument((COMBINE_ARGS >> (2u * i)) & 3u, (COMBINE_ARGS >> (6u + 2u * i)) & 3u, t, p);
+        a[3u + i] = combineArgument((COMBINE_ARGS >> (12u + 2u * i)) & 3u, (COMBINE_ARGS >> (18u + 2u * i)) & 3u, t, p);
+    }
+    vec4 c = combineFunction(rgbFunc, a[0], a[1], a[2]);
+    if (rgbShift == 0u && combineClamps(rgbFunc)) c = clamp(c, 0.0, 1.0);
+    if (rgbFunc != 7u) {  // DOT3_RGBA: the alpha is the dot product too
+        float alpha = combineFunction(alphaFunc, a[3], a[4], a[5]).a;
+        if (alphaShift == 0u && combineClamps(alphaFunc)) alpha = clamp(alpha, 0.0, 1.0);
+        c.a = alpha;
+    }
+    if (rgbShift != 0u || alphaShift != 0u) {
+        precise vec4 scaled = c * vec4(vec3(float(1u << rgbShift)), float(1u << alphaShift));
+        c = clamp(scaled, 0.0, 1.0);
+    }
+    return c;
+}
+#endif
 
 // One attribute's plane over triangle (a, b, c) (positions xy, values z) as llvmpipe's setup computes it:
 // (dadx, dady, a0) with a0 the value at pixel (0, 0) -- the pixel centre offset taken from a's position.
@@ -194,7 +256,11 @@ void main() {
     // program does it (q interpolates 1 without a texture matrix).
     const vec4 t = textureProj(baseColorTexture, texCoord);
     const bool hasC = (TEX_FORMAT & 1u) != 0u, hasA = (TEX_FORMAT & 2u) != 0u;
-    if (TEX_ENV == 0u) {
+    if (TEX_ENV == 5u) {
+        // COMBINE: the texel as GL's sampler returns it for the base format (GL 2.1 table 3.21: a missing colour
+        // is 0, a missing alpha 1), the primary colour as PREVIOUS and PRIMARY_COLOR.
+        p = combine(vec4(hasC ? t.rgb : vec3(0.0), hasA ? t.a : 1.0), p);
+    } else if (TEX_ENV == 0u) {
         p = p * t;  // MODULATE: Cf Ct, Af At (a component the texture lacks is stored as 1)
     } else if (TEX_ENV == 3u) {
         p = vec4(hasC ? t.rgb : p.rgb, hasA ? t.a : p.a);  // REPLACE: Ct, At where the texture has them

@@ -544,6 +544,16 @@ TEST(TracePrograms, TexgenTextureMatrixAndPackedTexels) {
     });
 }
 
+// GL 1.3 GL_COMBINE (docs/trace-import.md "GL_COMBINE"): 24 combiner states (every function, source, operand and
+// scale) over textures of every base format, one set and restored by glPopAttrib; the node blocks' combine state
+// left out, the picture differs.
+TEST(TracePrograms, TextureCombinerFunctionsSourcesOperandsAndScales) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_texenv", "combine", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        expectWithoutKeyDiffers(dir, scene, snapshot, "combine", 20, 1000);
+    });
+}
+
 // Texture environments (LAMPA_fixed_function 1.2 node "texEnv", texture "baseFormat"): REPLACE, MODULATE, DECAL,
 // ADD and BLEND with GL_TEXTURE_ENV_COLOR over ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB and RGBA textures
 // (DECAL of RGB and RGBA; ADD and BLEND but INTENSITY), blended over the backdrop, BLEND from a display list

@@ -90,6 +90,17 @@ constexpr GlEnumEntry<TexEnvMode> kTexEnvModes[] = {
     {TexEnvMode::Modulate, "MODULATE", 0x2100}, {TexEnvMode::Decal, "DECAL", 0x2101},
     {TexEnvMode::Blend, "BLEND", 0x0BE2},       {TexEnvMode::Replace, "REPLACE", 0x1E01},
     {TexEnvMode::Add, "ADD", 0x0104},           {TexEnvMode::Combine, "COMBINE", 0x8570}};
+constexpr GlEnumEntry<CombineFunc> kCombineFuncs[] = {
+    {CombineFunc::Replace, "REPLACE", 0x1E01},        {CombineFunc::Modulate, "MODULATE", 0x2100},
+    {CombineFunc::Add, "ADD", 0x0104},                {CombineFunc::AddSigned, "ADD_SIGNED", 0x8574},
+    {CombineFunc::Interpolate, "INTERPOLATE", 0x8575}, {CombineFunc::Subtract, "SUBTRACT", 0x84E7},
+    {CombineFunc::Dot3Rgb, "DOT3_RGB", 0x86AE},       {CombineFunc::Dot3Rgba, "DOT3_RGBA", 0x86AF}};
+constexpr GlEnumEntry<CombineSource> kCombineSources[] = {
+    {CombineSource::Texture, "TEXTURE", 0x1702}, {CombineSource::Constant, "CONSTANT", 0x8576},
+    {CombineSource::PrimaryColor, "PRIMARY_COLOR", 0x8577}, {CombineSource::Previous, "PREVIOUS", 0x8578}};
+constexpr GlEnumEntry<CombineOperand> kCombineOperands[] = {
+    {CombineOperand::SrcColor, "SRC_COLOR", 0x0300}, {CombineOperand::OneMinusSrcColor, "ONE_MINUS_SRC_COLOR", 0x0301},
+    {CombineOperand::SrcAlpha, "SRC_ALPHA", 0x0302}, {CombineOperand::OneMinusSrcAlpha, "ONE_MINUS_SRC_ALPHA", 0x0303}};
 constexpr GlEnumEntry<TexGenMode> kTexGenModes[] = {
     {TexGenMode::ObjectLinear, "OBJECT_LINEAR", 0x2401}, {TexGenMode::EyeLinear, "EYE_LINEAR", 0x2400},
     {TexGenMode::SphereMap, "SPHERE_MAP", 0x2402},       {TexGenMode::NormalMap, "NORMAL_MAP", 0x8511},
@@ -142,6 +153,11 @@ constexpr GlName kOtherNames[] = {
     {0x813D, "TEXTURE_MAX_LEVEL"}, {0x2800, "TEXTURE_MAG_FILTER"}, {0x2801, "TEXTURE_MIN_FILTER"},
     {0x2802, "TEXTURE_WRAP_S"}, {0x2803, "TEXTURE_WRAP_T"}, {0x2300, "TEXTURE_ENV"}, {0x2200, "TEXTURE_ENV_MODE"},
     {0x8501, "TEXTURE_LOD_BIAS"}, {0x2201, "TEXTURE_ENV_COLOR"},
+    // GL_COMBINE's pnames (GL 1.3; GL 2.1 table 3.24-3.25); the operands are BlendFactor's names
+    {0x8571, "COMBINE_RGB"}, {0x8572, "COMBINE_ALPHA"}, {0x8573, "RGB_SCALE"}, {0x0D1C, "ALPHA_SCALE"},
+    {0x8580, "SOURCE0_RGB"}, {0x8581, "SOURCE1_RGB"}, {0x8582, "SOURCE2_RGB"}, {0x8588, "SOURCE0_ALPHA"},
+    {0x8589, "SOURCE1_ALPHA"}, {0x858A, "SOURCE2_ALPHA"}, {0x8590, "OPERAND0_RGB"}, {0x8591, "OPERAND1_RGB"},
+    {0x8592, "OPERAND2_RGB"}, {0x8598, "OPERAND0_ALPHA"}, {0x8599, "OPERAND1_ALPHA"}, {0x859A, "OPERAND2_ALPHA"},
     // glFog pnames (GL 2.1 section 3.10, table 6.10)
     {0x0B61, "FOG_INDEX"}, {0x0B62, "FOG_DENSITY"}, {0x0B63, "FOG_START"}, {0x0B64, "FOG_END"}, {0x0B65, "FOG_MODE"},
     {0x0B66, "FOG_COLOR"}, {0x8450, "FOG_COORD_SRC"}, {0x8451, "FOG_COORD"}, {0x8452, "FRAGMENT_DEPTH"},
@@ -177,6 +193,9 @@ template <> std::span<const GlEnumEntry<TexFilter>> glEnumTable<TexFilter>() { r
 template <> std::span<const GlEnumEntry<TexMinFilter>> glEnumTable<TexMinFilter>() { return kTexMinFilters; }
 template <> std::span<const GlEnumEntry<TexTarget>> glEnumTable<TexTarget>() { return kTexTargets; }
 template <> std::span<const GlEnumEntry<TexEnvMode>> glEnumTable<TexEnvMode>() { return kTexEnvModes; }
+template <> std::span<const GlEnumEntry<CombineFunc>> glEnumTable<CombineFunc>() { return kCombineFuncs; }
+template <> std::span<const GlEnumEntry<CombineSource>> glEnumTable<CombineSource>() { return kCombineSources; }
+template <> std::span<const GlEnumEntry<CombineOperand>> glEnumTable<CombineOperand>() { return kCombineOperands; }
 template <> std::span<const GlEnumEntry<TexGenMode>> glEnumTable<TexGenMode>() { return kTexGenModes; }
 template <> std::span<const GlEnumEntry<PixelFormat>> glEnumTable<PixelFormat>() { return kPixelFormats; }
 template <> std::span<const GlEnumEntry<InternalFormat>> glEnumTable<InternalFormat>() { return kInternalFormats; }
@@ -190,7 +209,7 @@ const char* glName(uint32_t gl) {
                             nameIn<ColorMaterialMode>, nameIn<MatrixMode>, nameIn<PolygonMode>, nameIn<CompareFunc>,
                             nameIn<StencilOp>, nameIn<BlendFactor>, nameIn<BlendEquation>, nameIn<LogicOp>,
                             nameIn<FogMode>, nameIn<TexWrap>, nameIn<TexMinFilter>, nameIn<TexTarget>,
-                            nameIn<TexEnvMode>, nameIn<TexGenMode>, nameIn<PixelFormat>, nameIn<InternalFormat>, nameIn<DataType>,
+                            nameIn<TexEnvMode>, nameIn<CombineFunc>, nameIn<CombineSource>, nameIn<TexGenMode>, nameIn<PixelFormat>, nameIn<InternalFormat>, nameIn<DataType>,
                             nameIn<PrimitiveMode>})
         if (const char* n = find(gl)) return n;
     if (const Capability* c = findCapability(gl)) return c->name;

@@ -57,6 +57,11 @@ enum class TexMinFilter : uint8_t {
 enum class TexTarget : uint8_t { Texture1D, Texture2D, Texture3D, CubeMap, Proxy2D };
 // glTexEnv(GL_TEXTURE_ENV_MODE) (section 3.8.13, table 3.22; ADD and COMBINE: GL 1.3).
 enum class TexEnvMode : uint8_t { Modulate, Decal, Blend, Replace, Add, Combine };
+// GL 1.3 GL_COMBINE (section 3.8.13, tables 3.24-3.25): GL_COMBINE_RGB / _ALPHA's function, GL_SOURCEn_RGB / _ALPHA's
+// source and GL_OPERANDn_RGB / _ALPHA's operand of a unit's combiner.
+enum class CombineFunc : uint8_t { Replace, Modulate, Add, AddSigned, Interpolate, Subtract, Dot3Rgb, Dot3Rgba };
+enum class CombineSource : uint8_t { Texture, Constant, PrimaryColor, Previous };
+enum class CombineOperand : uint8_t { SrcColor, OneMinusSrcColor, SrcAlpha, OneMinusSrcAlpha };
 // glTexGen(GL_TEXTURE_GEN_MODE) (section 2.12.4; NORMAL_MAP and REFLECTION_MAP: GL 1.3).
 enum class TexGenMode : uint8_t { ObjectLinear, EyeLinear, SphereMap, NormalMap, ReflectionMap };
 // glTexImage's format (section 3.6.4, table 3.6; BGR and BGRA: GL 1.2).
@@ -108,6 +113,9 @@ template <> std::span<const GlEnumEntry<TexFilter>> glEnumTable<TexFilter>();
 template <> std::span<const GlEnumEntry<TexMinFilter>> glEnumTable<TexMinFilter>();
 template <> std::span<const GlEnumEntry<TexTarget>> glEnumTable<TexTarget>();
 template <> std::span<const GlEnumEntry<TexEnvMode>> glEnumTable<TexEnvMode>();
+template <> std::span<const GlEnumEntry<CombineFunc>> glEnumTable<CombineFunc>();
+template <> std::span<const GlEnumEntry<CombineSource>> glEnumTable<CombineSource>();
+template <> std::span<const GlEnumEntry<CombineOperand>> glEnumTable<CombineOperand>();
 template <> std::span<const GlEnumEntry<TexGenMode>> glEnumTable<TexGenMode>();
 template <> std::span<const GlEnumEntry<PixelFormat>> glEnumTable<PixelFormat>();
 template <> std::span<const GlEnumEntry<InternalFormat>> glEnumTable<InternalFormat>();

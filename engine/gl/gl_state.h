@@ -242,9 +242,24 @@ struct TexGenState {
 
 // glTexEnv of texture unit 0 (GL 2.1 section 3.8.13): GL_TEXTURE_ENV_MODE and GL_TEXTURE_ENV_COLOR (clamped to
 // [0, 1], read by GL_BLEND). GL's initial values: GL_MODULATE, transparent black.
+// GL 1.3 GL_COMBINE's state of a unit (GL 2.1 section 3.8.13, tables 3.24-3.25), GL's initial values: MODULATE
+// of (TEXTURE, PREVIOUS, CONSTANT) with operands (SRC_COLOR, SRC_COLOR, SRC_ALPHA) for RGB and SRC_ALPHA for alpha,
+// scales 1. Only the first GL_COMBINE_* arguments a function reads matter (table 3.24).
+struct CombineState {
+    CombineFunc rgb = CombineFunc::Modulate, alpha = CombineFunc::Modulate;
+    std::array<CombineSource, 3> rgbSource{CombineSource::Texture, CombineSource::Previous, CombineSource::Constant};
+    std::array<CombineSource, 3> alphaSource{CombineSource::Texture, CombineSource::Previous, CombineSource::Constant};
+    std::array<CombineOperand, 3> rgbOperand{CombineOperand::SrcColor, CombineOperand::SrcColor, CombineOperand::SrcAlpha};
+    std::array<CombineOperand, 3> alphaOperand{CombineOperand::SrcAlpha, CombineOperand::SrcAlpha, CombineOperand::SrcAlpha};
+    float rgbScale = 1, alphaScale = 1;  // GL_RGB_SCALE, GL_ALPHA_SCALE: 1, 2 or 4
+
+    bool operator==(const CombineState&) const = default;
+};
+
 struct TexEnvState {
     TexEnvMode mode = TexEnvMode::Modulate;
     glm::vec4 color{0, 0, 0, 0};
+    CombineState combine;  // GL_COMBINE's (read when mode is Combine)
 
     bool operator==(const TexEnvState&) const = default;
 };

@@ -66,7 +66,6 @@ inline constexpr bool hasAlpha(InternalFormat f) {
 // GL 2.1 tables 3.22-3.23 as lampa draws them: DECAL is defined for RGB and RGBA only (undefined for the others),
 // and ADD and BLEND treat INTENSITY apart (the alpha takes It too), which lampa does not carry. The reason, or nullptr.
 inline const char* texEnvProblem(TexEnvMode mode, InternalFormat f) {
-    if (mode == TexEnvMode::Combine) return "GL_COMBINE: not supported";
     if (mode == TexEnvMode::Decal && f != InternalFormat::Rgb && f != InternalFormat::Rgba)
         return "GL_DECAL of a texture other than RGB or RGBA (undefined in GL): not supported";
     if ((mode == TexEnvMode::Add || mode == TexEnvMode::Blend) && f == InternalFormat::Intensity)

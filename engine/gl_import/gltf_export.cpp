@@ -217,6 +217,31 @@ json texGenJson(const TexGenState& t) {
 
 // The node block of a draw whose state differs from the scene's (the first draw's): only the fields that
 // differ, so a frame without changes has no blocks. Empty: none needed.
+// LAMPA_fixed_function 1.2 "texEnv": the mode and colour; with COMBINE the combiner's state (GL_COMBINE is the only
+// mode that reads it; the values GL's initial ones are left out).
+json texEnvJson(const TexEnvState& e) {
+    json j = {{"mode", toString(e.mode)}, {"color", vec4(e.color)}};
+    if (e.mode != TexEnvMode::Combine) return j;
+    const CombineState& k = e.combine;
+    const CombineState initial;
+    json c = json::object();
+    if (k.rgb != initial.rgb) c["rgb"] = toString(k.rgb);
+    if (k.alpha != initial.alpha) c["alpha"] = toString(k.alpha);
+    const auto names = [](const auto& a) {
+        json out = json::array();
+        for (const auto& x : a) out.push_back(toString(x));
+        return out;
+    };
+    if (k.rgbSource != initial.rgbSource) c["rgbSources"] = names(k.rgbSource);
+    if (k.alphaSource != initial.alphaSource) c["alphaSources"] = names(k.alphaSource);
+    if (k.rgbOperand != initial.rgbOperand) c["rgbOperands"] = names(k.rgbOperand);
+    if (k.alphaOperand != initial.alphaOperand) c["alphaOperands"] = names(k.alphaOperand);
+    if (k.rgbScale != 1) c["rgbScale"] = k.rgbScale;
+    if (k.alphaScale != 1) c["alphaScale"] = k.alphaScale;
+    if (!c.empty()) j["combine"] = c;
+    return j;
+}
+
 json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vector<int>& lights,
                const std::vector<int>& sceneLights) {
     const GlState& a = d.gl;
@@ -263,7 +288,7 @@ json nodeBlock(const ImportedDraw& d, const ImportedFrame& frame, const std::vec
         for (const glm::vec4& q : a.clipPlanes.eyePlanes) planes.push_back(vec4(q));
         b["clipPlanes"] = planes;
     }
-    if (a.texEnv != s.texEnv) b["texEnv"] = {{"mode", toString(a.texEnv.mode)}, {"color", vec4(a.texEnv.color)}};
+    if (a.texEnv != s.texEnv) b["texEnv"] = texEnvJson(a.texEnv);
     if (a.textureMatrix != s.textureMatrix) b["textureMatrix"] = arr(&(a.textureMatrix.value_or(glm::mat4(1.0f)))[0][0], 16);
     if (d.clear) {  // 1.2: the glClear calls right before this draw
         json c = json::object();
@@ -534,7 +559,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         for (const glm::vec4& q : gl.clipPlanes.eyePlanes) planes.push_back(vec4(q));
         sceneExt["clipPlanes"] = planes;
     }
-    if (gl.texEnv != TexEnvState{}) sceneExt["texEnv"] = {{"mode", toString(gl.texEnv.mode)}, {"color", vec4(gl.texEnv.color)}};
+    if (gl.texEnv != TexEnvState{}) sceneExt["texEnv"] = texEnvJson(gl.texEnv);
     if (gl.textureMatrix) sceneExt["textureMatrix"] = arr(&(*gl.textureMatrix)[0][0], 16);
 
     json doc = {

@@ -713,6 +713,50 @@ void GlTextures::texParameter(const trace::Call& call) {
     if (sampler(o) != before) o.built.reset();
 }
 
+// GL 1.3 GL_COMBINE's parameters (GL 2.1 section 3.8.13, tables 3.24-3.25): the functions (DOT3 for RGB only), the
+// sources (GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS; GL_TEXTUREn of ARB_texture_env_crossbar
+// refused), the operands (SRC_ALPHA and ONE_MINUS_SRC_ALPHA only for alpha), the scales 1, 2 or 4. A value GL
+// rejects (GL_INVALID_ENUM, GL_INVALID_VALUE) is refused by name. Whether `pname` is one of them.
+bool GlTextures::combineParameter(const trace::Call& call, uint64_t pname) {
+    CombineState& k = env_.combine;
+    const double v = scalarArg(call, 2);
+    if (pname == GL_RGB_SCALE || pname == GL_ALPHA_SCALE) {
+        if (v != 1 && v != 2 && v != 4) fail(call, "a scale other than 1, 2 or 4 (GL_INVALID_VALUE)");
+        (pname == GL_RGB_SCALE ? k.rgbScale : k.alphaScale) = float(v);
+        return true;
+    }
+    const uint64_t value = enumOfNumber(v);
+    const auto bad = [&](const char* what) {
+        fail(call, enumName<CombineFunc>(call.args[2], value) + ": not " + what + " (GL_INVALID_ENUM)");
+    };
+    if (pname == GL_COMBINE_RGB || pname == GL_COMBINE_ALPHA) {
+        const std::optional<CombineFunc> f = value == UINT64_MAX ? std::nullopt : enumFromGl<CombineFunc>(value);
+        const bool rgb = pname == GL_COMBINE_RGB;
+        if (!f || (!rgb && (*f == CombineFunc::Dot3Rgb || *f == CombineFunc::Dot3Rgba))) bad(rgb ? "a GL_COMBINE_RGB function" : "a GL_COMBINE_ALPHA function");
+        (rgb ? k.rgb : k.alpha) = *f;
+        return true;
+    }
+    if (pname >= GL_SOURCE0_RGB && pname <= GL_SOURCE2_ALPHA && (pname <= GL_SOURCE2_RGB || pname >= GL_SOURCE0_ALPHA)) {
+        const std::optional<CombineSource> src = value == UINT64_MAX ? std::nullopt : enumFromGl<CombineSource>(value);
+        if (!src) {
+            if (value >= 0x84C0 && value <= 0x84DF) fail(call, "GL_TEXTUREn as a combiner source (ARB_texture_env_crossbar): not supported");
+            bad("a combiner source");
+        }
+        const bool rgb = pname <= GL_SOURCE2_RGB;
+        (rgb ? k.rgbSource : k.alphaSource)[size_t(pname - (rgb ? GL_SOURCE0_RGB : GL_SOURCE0_ALPHA))] = *src;
+        return true;
+    }
+    if (pname >= GL_OPERAND0_RGB && pname <= GL_OPERAND2_ALPHA && (pname <= GL_OPERAND2_RGB || pname >= GL_OPERAND0_ALPHA)) {
+        const std::optional<CombineOperand> op = value == UINT64_MAX ? std::nullopt : enumFromGl<CombineOperand>(value);
+        const bool rgb = pname <= GL_OPERAND2_RGB;
+        if (!op || (!rgb && (*op == CombineOperand::SrcColor || *op == CombineOperand::OneMinusSrcColor)))
+            bad(rgb ? "an RGB operand" : "an alpha operand");
+        (rgb ? k.rgbOperand : k.alphaOperand)[size_t(pname - (rgb ? GL_OPERAND0_RGB : GL_OPERAND0_ALPHA))] = *op;
+        return true;
+    }
+    return false;
+}
+
 void GlTextures::texEnv(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0), pname = uintArg(call, 1);
     // GL 1.4 section 3.8.8: the unit's own bias, glTexEnv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, b), is
@@ -725,6 +769,7 @@ void GlTextures::texEnv(const trace::Call& call) {
         unitLodBias_ = float(v);
         return;
     }
+    if (target == GL_TEXTURE_ENV && combineParameter(call, pname)) return;
     if (target != GL_TEXTURE_ENV || (pname != GL_TEXTURE_ENV_MODE && pname != GL_TEXTURE_ENV_COLOR))
         fail(call, argName(call.args[0], target) + " " + argName(call.args[1], pname) + ": not supported");
     if (pname == GL_TEXTURE_ENV_COLOR) {

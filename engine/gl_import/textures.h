@@ -142,6 +142,7 @@ private:
         uint64_t earlierCopy = 0;
     };
     [[noreturn]] void fail(const trace::Call& call, const std::string& what) const;
+    bool combineParameter(const trace::Call& call, uint64_t pname);  // glTexEnv of a GL_COMBINE parameter
     TexImage unpack(const trace::Call& call);
     // The w x h texels of the call's format (argument formatArg), type and pixels (the next two), unpacked and
     // expanded to RGBA for a level of base format `base` and kept in `kept` bits; no pixels: glTexImage2D's zeroed

@@ -364,11 +364,46 @@ TexGenState parseTexGen(const Ctx& c, const std::string& w, const json& v) {
 
 // LAMPA_fixed_function 1.2 "texEnv": glTexEnv(GL_TEXTURE_ENV_MODE) MODULATE, REPLACE, DECAL, BLEND or ADD (MODULATE
 // where left out) and GL_TEXTURE_ENV_COLOR (each in [0, 1]: glTexEnv clamps; transparent black).
+// With COMBINE, "combine": GL 1.3's combiner (tables 3.24-3.25), GL's initial values where left out: "rgb" and
+// "alpha" functions (DOT3_RGB and DOT3_RGBA for rgb only), "rgbSources" / "alphaSources" (TEXTURE, CONSTANT,
+// PRIMARY_COLOR, PREVIOUS) and "rgbOperands" / "alphaOperands" (SRC_COLOR, ONE_MINUS_SRC_COLOR, SRC_ALPHA,
+// ONE_MINUS_SRC_ALPHA; the alpha ones SRC_ALPHA or ONE_MINUS_SRC_ALPHA), 3 each, "rgbScale" / "alphaScale" 1, 2 or 4.
+CombineState parseCombine(const Ctx& c, const std::string& w, const json& v) {
+    c.fields(w, v, {"rgb", "alpha", "rgbSources", "alphaSources", "rgbOperands", "alphaOperands", "rgbScale", "alphaScale"});
+    CombineState k;
+    if (v.contains("rgb")) k.rgb = readGlEnum<CombineFunc>(c, v["rgb"], w + ".rgb");
+    if (v.contains("alpha")) k.alpha = readGlEnum<CombineFunc>(c, v["alpha"], w + ".alpha");
+    if (k.alpha == CombineFunc::Dot3Rgb || k.alpha == CombineFunc::Dot3Rgba) c.fail(w + ".alpha", "DOT3 is an RGB function only");
+    const auto three = [&](const char* name, auto& out) {
+        if (!v.contains(name)) return;
+        const std::string aw = w + "." + name;
+        if (!v[name].is_array() || v[name].size() != 3) c.fail(aw, "must be an array of 3 names");
+        for (size_t i = 0; i < 3; ++i) out[i] = readGlEnum<typename std::decay_t<decltype(out)>::value_type>(c, v[name][i], aw + "[" + std::to_string(i) + "]");
+    };
+    three("rgbSources", k.rgbSource);
+    three("alphaSources", k.alphaSource);
+    three("rgbOperands", k.rgbOperand);
+    three("alphaOperands", k.alphaOperand);
+    for (size_t i = 0; i < 3; ++i)
+        if (k.alphaOperand[i] == CombineOperand::SrcColor || k.alphaOperand[i] == CombineOperand::OneMinusSrcColor)
+            c.fail(w + ".alphaOperands[" + std::to_string(i) + "]", "must be SRC_ALPHA or ONE_MINUS_SRC_ALPHA");
+    for (const char* name : {"rgbScale", "alphaScale"}) {
+        if (!v.contains(name)) continue;
+        const float s = c.number(v[name], w + "." + name);
+        if (s != 1 && s != 2 && s != 4) c.fail(w + "." + name, "must be 1, 2 or 4");
+        (std::string(name) == "rgbScale" ? k.rgbScale : k.alphaScale) = s;
+    }
+    return k;
+}
+
 TexEnvState parseTexEnv(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"mode", "color"});
+    c.fields(w, v, {"mode", "color", "combine"});
     TexEnvState e;
     if (v.contains("mode")) e.mode = readGlEnum<TexEnvMode>(c, v["mode"], w + ".mode");
-    if (e.mode == TexEnvMode::Combine) c.fail(w + ".mode", "COMBINE: not supported");
+    if (v.contains("combine")) {
+        if (e.mode != TexEnvMode::Combine) c.fail(w + ".combine", "is given without mode COMBINE");
+        e.combine = parseCombine(c, w + ".combine", v["combine"]);
+    }
     if (v.contains("color")) {
         e.color = c.unitColor(w + ".color", v["color"], "glTexEnv");
     }

@@ -61,6 +61,7 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         if (rd.texture >= 0 && rd.texEnv.mode != TexEnvMode::Modulate) {
             const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
             planned.texEnv = rd.texEnv.mode;
+            if (rd.texEnv.mode == TexEnvMode::Combine) planned.combine = rd.texEnv.combine;
             planned.texFormat = uint8_t((hasColour(f) ? 1 : 0) | (hasAlpha(f) ? 2 : 0));
         }
         plan.stencil = plan.stencil || rd.stencil.test || (d.clear && d.clear->stencil);

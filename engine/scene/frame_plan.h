@@ -48,6 +48,7 @@ struct PlannedDraw {
     // texels as stored, a missing component being 1).
     TexEnvMode texEnv = TexEnvMode::Modulate;
     uint8_t texFormat = 3;
+    CombineState combine;  // GL_COMBINE's (texEnv Combine only; GL's initial otherwise)
     // A point draw under GL_POINT_SMOOTH (the pipeline's antialiased points; the radius is in the constants).
     bool smoothPoints = false;
     // glViewport (window pixels from the lower left): the draw's dynamic viewport; unset: the whole target.

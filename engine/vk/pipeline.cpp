@@ -11,6 +11,23 @@
 namespace lampa::vk {
 namespace {
 
+// GL_COMBINE's state as fixed_function.frag's specialisation constants 23 and 24 (read back there, combine()):
+// 23: bits 0-2 the RGB function, 3-5 the alpha function (CombineFunc's order), 6-7 and 8-9 log2 of GL_RGB_SCALE and
+// GL_ALPHA_SCALE; 24: two bits each, from bit 0: the three RGB sources, the three RGB operands, the three alpha
+// sources, the three alpha operands (CombineSource's and CombineOperand's order).
+uint32_t scaleShift(float scale) { return scale == 4 ? 2u : scale == 2 ? 1u : 0u; }
+uint32_t combineFunctions(const CombineState& c) {
+    return uint32_t(c.rgb) | uint32_t(c.alpha) << 3 | scaleShift(c.rgbScale) << 6 | scaleShift(c.alphaScale) << 8;
+}
+uint32_t combineArguments(const CombineState& c) {
+    uint32_t v = 0;
+    for (size_t i = 0; i < 3; ++i) {
+        v |= uint32_t(c.rgbSource[i]) << (2 * i) | uint32_t(c.rgbOperand[i]) << (6 + 2 * i);
+        v |= uint32_t(c.alphaSource[i]) << (12 + 2 * i) | uint32_t(c.alphaOperand[i]) << (18 + 2 * i);
+    }
+    return v;
+}
+
 // GL's per-fragment enums as Vulkan's (the Vulkan spec's tables match GL 2.1 tables 4.1-4.2 one for one).
 VkCompareOp toVk(CompareFunc f) {
     switch (f) {
@@ -196,7 +213,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // texture's components, bit 0 colour, bit 1 alpha; id 22 (VkBool32), both stages: GL_POINT_SMOOTH's points
     // (fixed_function.vert glSmoothPoint, fixed_function.frag smoothPoint).
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kFirstId = 4, kSpecCount = 11 + kMaxLights;
+    constexpr uint32_t kFirstId = 4, kSpecCount = 13 + kMaxLights;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
                                  uint32_t(key.vertex.lightCount)};
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
@@ -208,6 +225,8 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     spec[8 + kMaxLights] = uint32_t(key.texEnv);
     spec[9 + kMaxLights] = key.texFormat;
     spec[10 + kMaxLights] = key.smoothPoints && key.topology == Topology::Points ? VK_TRUE : VK_FALSE;
+    spec[11 + kMaxLights] = combineFunctions(key.combine);
+    spec[12 + kMaxLights] = combineArguments(key.combine);
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};

@@ -31,6 +31,7 @@ struct PipelineKey {
     std::optional<FogMode> fog;  // GL_FOG's mode (specialisation constant 19); unset: no fog
     TexEnvMode texEnv = TexEnvMode::Modulate;  // glTexEnv (constant 20) of a texture with these components (21)
     uint8_t texFormat = 3;
+    CombineState combine;  // GL_COMBINE (constants 23, 24; texEnv Combine only)
     bool smoothPoints = false;  // GL_POINT_SMOOTH of a point draw (specialisation constant 22)
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;

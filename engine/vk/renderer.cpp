@@ -58,6 +58,7 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d, PolygonMode mode)
     k.fog = d.fog;
     k.texEnv = d.texEnv;
     k.texFormat = d.texFormat;
+    k.combine = d.combine;
     k.smoothPoints = d.smoothPoints;
     return k;
 }

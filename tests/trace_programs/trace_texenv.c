@@ -3,7 +3,12 @@
  * INTENSITY, RGB, RGBA (DECAL of RGB and RGBA only; ADD and BLEND but INTENSITY) --, each on a quad with a colour
  * per corner and alpha below 1, blended over the backdrop so that the alpha shows; a row lit with separate
  * specular; the environment set inside a display list and restored by glPopAttrib(GL_TEXTURE_BIT). Beside them,
- * glTexImage2D without pixels filled in part by glTexSubImage2D. */
+ * glTexImage2D without pixels filled in part by glTexSubImage2D. Argument "combine": GL 1.3's GL_COMBINE, 24 combiner
+ * states (every RGB and alpha function, every source and operand, the scales 1, 2 and 4; the alpha operands
+ * SRC_ALPHA and ONE_MINUS_SRC_ALPHA) over textures of every base format in turn, blended over the backdrop; the
+ * combiner set in part inside glPushAttrib(GL_TEXTURE_BIT) and restored by the pop. */
+#include <string.h>
+
 #include "trace_glx.h"
 
 static const GLenum kFormats[6] = {GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA};
@@ -55,9 +60,85 @@ static void row(GLenum mode, float y) {
     }
 }
 
+/* One GL_COMBINE state: the RGB and alpha functions, their sources and operands, the scales. */
+struct Combiner {
+    GLenum rgb, alpha, src[3], opr[3], asrc[3], aopr[3];
+    GLint rgbScale, alphaScale;
+};
+#define T GL_TEXTURE
+#define K GL_CONSTANT
+#define P GL_PRIMARY_COLOR
+#define V GL_PREVIOUS
+#define C GL_SRC_COLOR
+#define NC GL_ONE_MINUS_SRC_COLOR
+#define A GL_SRC_ALPHA
+#define NA GL_ONE_MINUS_SRC_ALPHA
+static const struct Combiner kCombiners[24] = {
+    {GL_REPLACE, GL_REPLACE, {T, V, K}, {C, C, A}, {T, V, K}, {A, A, A}, 1, 1},
+    {GL_MODULATE, GL_MODULATE, {T, V, K}, {C, C, A}, {T, V, K}, {A, A, A}, 1, 1},
+    {GL_MODULATE, GL_MODULATE, {T, P, K}, {C, C, A}, {T, P, K}, {A, A, A}, 2, 1},
+    {GL_ADD, GL_ADD, {T, K, P}, {C, C, A}, {T, K, P}, {A, A, A}, 1, 1},
+    {GL_ADD, GL_REPLACE, {T, P, K}, {NC, C, A}, {P, T, K}, {NA, A, A}, 1, 2},
+    {GL_ADD_SIGNED, GL_ADD_SIGNED, {T, V, K}, {C, C, A}, {T, V, K}, {A, A, A}, 1, 1},
+    {GL_ADD_SIGNED, GL_MODULATE, {T, P, K}, {C, C, A}, {T, K, P}, {A, A, A}, 4, 2},
+    {GL_INTERPOLATE, GL_INTERPOLATE, {T, K, P}, {C, C, A}, {T, K, P}, {A, A, A}, 1, 1},
+    {GL_INTERPOLATE, GL_INTERPOLATE, {T, P, T}, {C, C, A}, {K, T, P}, {A, NA, A}, 2, 1},
+    {GL_INTERPOLATE, GL_REPLACE, {K, T, V}, {C, NC, NC}, {V, T, K}, {A, A, A}, 1, 4},
+    {GL_SUBTRACT, GL_SUBTRACT, {T, P, K}, {C, C, A}, {T, P, K}, {A, A, A}, 1, 1},
+    {GL_SUBTRACT, GL_SUBTRACT, {P, T, K}, {C, A, A}, {K, T, P}, {A, NA, A}, 2, 2},
+    {GL_DOT3_RGB, GL_MODULATE, {T, P, K}, {C, C, A}, {T, P, K}, {A, A, A}, 1, 1},
+    {GL_DOT3_RGB, GL_REPLACE, {T, K, P}, {C, C, A}, {P, K, T}, {A, A, A}, 2, 1},
+    {GL_DOT3_RGBA, GL_MODULATE, {T, P, K}, {C, C, A}, {T, P, K}, {A, A, A}, 1, 1},
+    {GL_DOT3_RGBA, GL_MODULATE, {T, K, P}, {NC, C, A}, {T, P, K}, {A, A, A}, 1, 4},
+    {GL_REPLACE, GL_REPLACE, {T, V, K}, {A, C, A}, {T, V, K}, {NA, A, A}, 1, 1},
+    {GL_REPLACE, GL_REPLACE, {K, V, K}, {NC, C, A}, {K, V, K}, {NA, A, A}, 4, 1},
+    {GL_MODULATE, GL_ADD, {T, T, K}, {C, A, A}, {T, T, K}, {A, A, A}, 1, 1},
+    {GL_MODULATE, GL_MODULATE, {P, K, T}, {NC, NA, A}, {P, K, T}, {NA, NA, A}, 2, 2},
+    {GL_ADD, GL_ADD_SIGNED, {V, K, T}, {C, C, A}, {V, K, T}, {A, A, A}, 2, 1},
+    {GL_ADD_SIGNED, GL_INTERPOLATE, {T, T, P}, {C, NC, A}, {T, K, P}, {A, A, NA}, 1, 1},
+    {GL_INTERPOLATE, GL_SUBTRACT, {T, V, K}, {C, C, NC}, {V, T, K}, {A, A, A}, 1, 1},
+    {GL_SUBTRACT, GL_ADD, {K, T, P}, {NC, NC, A}, {K, T, P}, {NA, NA, A}, 4, 4}};
+#undef T
+#undef K
+#undef P
+#undef V
+#undef C
+#undef NC
+#undef A
+#undef NA
+
+static void useCombiner(const struct Combiner* c) {
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, (GLint)c->rgb);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, (GLint)c->alpha);
+    for (int i = 0; i < 3; ++i) {
+        glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB + i, (GLint)c->src[i]);
+        glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB + i, (GLint)c->opr[i]);
+        glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA + i, (GLint)c->asrc[i]);
+        glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA + i, (GLint)c->aopr[i]);
+    }
+    glTexEnvi(GL_TEXTURE_ENV, GL_RGB_SCALE, c->rgbScale);
+    glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, (GLfloat)c->alphaScale);
+}
+
+static void drawCombine(void) {
+    static const GLfloat envColour[4] = {0.7f, 0.3f, 0.55f, 0.45f};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, envColour);
+    for (int i = 0; i < 24; ++i) {
+        /* The last row's combiners set inside glPushAttrib(GL_TEXTURE_BIT), the pop restoring the one before. */
+        if (i == 20) glPushAttrib(GL_TEXTURE_BIT);
+        useCombiner(&kCombiners[i]);
+        glBindTexture(GL_TEXTURE_2D, tex[(i + i / 6) % 6]);
+        quad(8.0f + 52.0f * (float)(i % 6), 8.0f + 58.0f * (float)(i / 6), 44.0f);
+    }
+    glPopAttrib();
+    glBindTexture(GL_TEXTURE_2D, tex[5]);
+    quad(290.0f, 210.0f, 24.0f);  /* kCombiners[19] again: restored by the pop */
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+}
+
 static void drawTexenv(int frame, int argc, char** argv) {
-    (void)argc;
-    (void)argv;
+    const int combine = argc > 1 && strcmp(argv[1], "combine") == 0;
     glClearColor(0.15f, 0.25f, 0.35f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
@@ -69,6 +150,12 @@ static void drawTexenv(int frame, int argc, char** argv) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_TEXTURE_2D);
+    if (combine) {
+        drawCombine();
+        glDisable(GL_TEXTURE_2D);
+        glDisable(GL_BLEND);
+        return;
+    }
     static const GLfloat envColour[4] = {0.9f, 0.2f, 0.6f, 0.4f};
     glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, envColour);
     row(GL_REPLACE, 196.0f);

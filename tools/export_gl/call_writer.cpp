@@ -428,7 +428,8 @@ void CallWriter::TexParameterf(GLenum target, GLenum pname, GLfloat param) {
     line("glTexParameterf(" + enumName(target) + ", " + enumName(pname) + ", " + num(param) + ");");
 }
 void CallWriter::TexEnvi(GLenum target, GLenum pname, GLint param) {
-    line("glTexEnvi(" + enumName(target) + ", " + enumName(pname) + ", " + enumName(GLenum(param)) + ");");
+    const bool number = pname == GL_RGB_SCALE || pname == GL_ALPHA_SCALE;  // 1, 2 or 4, not enums
+    line("glTexEnvi(" + enumName(target) + ", " + enumName(pname) + ", " + (number ? std::to_string(param) : enumName(GLenum(param))) + ");");
 }
 void CallWriter::check(const char* what) { line("check_gl(\"" + stringLiteralText(what) + "\");"); }
 

@@ -69,7 +69,22 @@ public:
         }
         gl_.BindTexture(GL_TEXTURE_2D, names_[size_t(index)]);
         gl_.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(toGl(env.mode)));
-        if (env.mode == TexEnvMode::Blend) gl_.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, &env.color[0]);
+        if (env.mode == TexEnvMode::Blend || env.mode == TexEnvMode::Combine)
+            gl_.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, &env.color[0]);
+        if (env.mode == TexEnvMode::Combine) {
+            // GL 1.3 GL_COMBINE (GL 2.1 tables 3.24-3.25): the functions, the three sources and operands of each, the scales.
+            const CombineState& k = env.combine;
+            gl_.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GLint(toGl(k.rgb)));
+            gl_.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GLint(toGl(k.alpha)));
+            for (int i = 0; i < 3; ++i) {
+                gl_.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB + i, GLint(toGl(k.rgbSource[size_t(i)])));
+                gl_.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA + i, GLint(toGl(k.alphaSource[size_t(i)])));
+                gl_.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB + i, GLint(toGl(k.rgbOperand[size_t(i)])));
+                gl_.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA + i, GLint(toGl(k.alphaOperand[size_t(i)])));
+            }
+            gl_.TexEnvi(GL_TEXTURE_ENV, GL_RGB_SCALE, GLint(k.rgbScale));
+            gl_.TexEnvi(GL_TEXTURE_ENV, GL_ALPHA_SCALE, GLint(k.alphaScale));
+        }
         gl_.Enable(GL_TEXTURE_2D);
         gl_.EnableClientState(GL_TEXTURE_COORD_ARRAY);
     }
