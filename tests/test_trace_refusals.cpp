@@ -251,8 +251,7 @@ TEST_F(TraceRefusals, TextureEnvironmentsLampaDoesNotDraw) {
         uint64_t mode, internal;
         std::string why;
     };
-    for (const Case& c : std::vector<Case>{{0x8570, kRgba, "GL_COMBINE: not supported"},
-                                           {0x2101, kLuminance, "GL_DECAL of a texture other than RGB or RGBA (undefined in GL): not supported"},
+    for (const Case& c : std::vector<Case>{{0x2101, kLuminance, "GL_DECAL of a texture other than RGB or RGBA (undefined in GL): not supported"},
                                            {0x0104, kIntensity, "GL_ADD or GL_BLEND of an INTENSITY texture: not supported"},
                                            {0x0BE2, kIntensity, "GL_ADD or GL_BLEND of an INTENSITY texture: not supported"}}) {
         SyntheticTrace t;
@@ -262,6 +261,25 @@ TEST_F(TraceRefusals, TextureEnvironmentsLampaDoesNotDraw) {
         const uint64_t end = t.next();  // texturedTriangle: 8 calls, then its glEnd
         t.call("glEnd");
         expectRefused(t, "call " + std::to_string(end) + " glEnd: " + c.why);
+    }
+}
+
+// GL_COMBINE's parameters GL rejects, and ARB_texture_env_crossbar's GL_TEXTUREn sources (multitexture), refused at
+// the glTexEnv naming them. (The combiner itself is drawn: trace_texenv combine.)
+TEST_F(TraceRefusals, CombinerParametersLampaDoesNotCarry) {
+    struct Case {
+        uint64_t pname, value;
+        std::string why;
+    };
+    for (const Case& c : std::vector<Case>{{0x8580, 0x84C1, "GL_TEXTUREn as a combiner source (ARB_texture_env_crossbar): not supported"},
+                                           {0x8572, 0x86AE, "GL_DOT3_RGB: not a GL_COMBINE_ALPHA function (GL_INVALID_ENUM)"},
+                                           {0x8598, 0x0300, "GL_SRC_COLOR: not an alpha operand (GL_INVALID_ENUM)"},
+                                           {0x8573, 3, "a scale other than 1, 2 or 4 (GL_INVALID_VALUE)"}}) {
+        SyntheticTrace t;
+        t.start();
+        const uint64_t at = t.next();
+        t.call("glTexEnvi", {0x2300ull, c.pname, c.value});
+        expectRefused(t, "call " + std::to_string(at) + " glTexEnvi: " + c.why);
     }
 }
 

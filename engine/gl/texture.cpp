@@ -83,4 +83,52 @@ std::vector<TexLevel> buildMipLevels(TexLevel base) {
     return levels;
 }
 
+namespace {
+glm::vec4 combineArgument(CombineSource s, CombineOperand o, const glm::vec4& t, const glm::vec4& p, const glm::vec4& k) {
+    const glm::vec4 v = s == CombineSource::Texture ? t : s == CombineSource::Constant ? k : p;
+    switch (o) {
+        case CombineOperand::OneMinusSrcColor: return 1.0f - v;
+        case CombineOperand::SrcAlpha: return glm::vec4(v.a);
+        case CombineOperand::OneMinusSrcAlpha: return glm::vec4(1.0f - v.a);
+        default: return v;
+    }
+}
+glm::vec4 combineFunction(CombineFunc f, const glm::vec4& a0, const glm::vec4& a1, const glm::vec4& a2) {
+    switch (f) {
+        case CombineFunc::Modulate: return a0 * a1;
+        case CombineFunc::Add: return a0 + a1;
+        case CombineFunc::AddSigned: return (a0 + -0.5f) + a1;
+        case CombineFunc::Interpolate: return a0 * a2 + a1 * (1.0f - a2);
+        case CombineFunc::Subtract: return a0 - a1;
+        case CombineFunc::Dot3Rgb:
+        case CombineFunc::Dot3Rgba: {
+            const glm::vec3 x = glm::vec3(a0) * 2.0f + -1.0f, y = glm::vec3(a1) * 2.0f + -1.0f;
+            return glm::vec4((x.z * y.z + x.y * y.y) + x.x * y.x);
+        }
+        default: return a0;
+    }
+}
+bool combineClamps(CombineFunc f) {
+    return f == CombineFunc::Add || f == CombineFunc::AddSigned || f == CombineFunc::Subtract || f == CombineFunc::Dot3Rgb ||
+           f == CombineFunc::Dot3Rgba;
+}
+}  // namespace
+
+glm::vec4 combineColour(const CombineState& c, const glm::vec4& t, const glm::vec4& p, const glm::vec4& k) {
+    glm::vec4 a[6];
+    for (size_t i = 0; i < 3; ++i) {
+        a[i] = combineArgument(c.rgbSource[i], c.rgbOperand[i], t, p, k);
+        a[3 + i] = combineArgument(c.alphaSource[i], c.alphaOperand[i], t, p, k);
+    }
+    glm::vec4 out = combineFunction(c.rgb, a[0], a[1], a[2]);
+    if (c.rgbScale == 1 && combineClamps(c.rgb)) out = glm::clamp(out, 0.0f, 1.0f);
+    if (c.rgb != CombineFunc::Dot3Rgba) {
+        float alpha = combineFunction(c.alpha, a[3], a[4], a[5]).a;
+        if (c.alphaScale == 1 && combineClamps(c.alpha)) alpha = std::clamp(alpha, 0.0f, 1.0f);
+        out.a = alpha;
+    }
+    if (c.rgbScale != 1 || c.alphaScale != 1) out = glm::clamp(out * glm::vec4(glm::vec3(c.rgbScale), c.alphaScale), 0.0f, 1.0f);
+    return out;
+}
+
 }  // namespace lampa

@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "gl/gl_enums.h"
+#include "gl/gl_state.h"
 
 namespace lampa {
 
@@ -72,6 +75,11 @@ inline const char* texEnvProblem(TexEnvMode mode, InternalFormat f) {
         return "GL_ADD or GL_BLEND of an INTENSITY texture: not supported";
     return nullptr;
 }
+
+// GL_COMBINE of one unit (GL 2.1 section 3.8.13, tables 3.24-3.25) on the CPU, for explain: the texel as the base
+// format gives it (a missing colour 0, a missing alpha 1), the previous colour (unit 0: the primary colour) and
+// GL_TEXTURE_ENV_COLOR, in the operation order of fixed_function.frag's combine() (Mesa 22.3's program).
+glm::vec4 combineColour(const CombineState& c, const glm::vec4& texel, const glm::vec4& previous, const glm::vec4& constant);
 
 // GL_TEXTURE_MIN_FILTER's value for the sampler's min, mipmapped and mip (GL 2.1 table 3.20), and back.
 TexMinFilter minFilterOf(const TexSampler& s);

@@ -727,7 +727,8 @@ bool GlTextures::combineParameter(const trace::Call& call, uint64_t pname) {
     }
     const uint64_t value = enumOfNumber(v);
     const auto bad = [&](const char* what) {
-        fail(call, enumName<CombineFunc>(call.args[2], value) + ": not " + what + " (GL_INVALID_ENUM)");
+        const char* name = glName(uint32_t(value));
+        fail(call, (name ? std::string("GL_") + name : argName(call.args[2], value)) + ": not " + what + " (GL_INVALID_ENUM)");
     };
     if (pname == GL_COMBINE_RGB || pname == GL_COMBINE_ALPHA) {
         const std::optional<CombineFunc> f = value == UINT64_MAX ? std::nullopt : enumFromGl<CombineFunc>(value);

@@ -323,6 +323,10 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
                 e.modulated = glm::vec4(c ? blended : glm::vec3(p), a ? t.a * p.a : p.a);
                 break;
             }
+            case TexEnvMode::Combine:
+                e.modulated = combineColour(rd.texEnv.combine, glm::vec4(c ? glm::vec3(t) : glm::vec3(0.0f), a ? t.a : 1.0f), p,
+                                            rd.texEnv.color);
+                break;
             default: e.modulated = p * t;
         }
     }

@@ -82,8 +82,8 @@ void fogSection(FogState& f) {
 }
 
 // glTexEnv of texture unit 0 (GL 2.1 section 3.8.13, tables 3.22 / 3.23; the scene's 1.2 texEnv: node blocks with
-// their own keep theirs): the environment mode and GL_TEXTURE_ENV_COLOR, which GL_BLEND uses. GL_COMBINE is not
-// drawn yet (issue 20), so it is not offered.
+// their own keep theirs): the environment mode and GL_TEXTURE_ENV_COLOR, which GL_BLEND uses. GL_COMBINE (a scene's
+// combiner state, drawn) is not offered: the panel edits no combiner.
 void texEnvSection(TexEnvState& t) {
     enumCombo("mode##texenv", t.mode, {TexEnvMode::Modulate, TexEnvMode::Decal, TexEnvMode::Blend, TexEnvMode::Replace,
                                        TexEnvMode::Add});
