@@ -544,3 +544,32 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
     GltfBuilder scene = nodeBlockScene(nullptr, {{"lights", {3}}});
     expectRefused(scene.writeGltf(dir, "scene"), "scenes[0].extensions.LAMPA_fixed_function.lights[0]: light 3 does not exist");
 }
+
+// 1.2 texEnv "combine" (GL 1.3 GL_COMBINE): GL's initial values where left out; what GL rejects is refused by name.
+TEST(LoaderExtension, TexEnvCombineIsParsedWithGlsDefaults) {
+    TempDir dir;
+    const json combine = {{"rgb", "DOT3_RGBA"}, {"alphaSources", {"CONSTANT", "TEXTURE", "PREVIOUS"}},
+                          {"alphaOperands", {"ONE_MINUS_SRC_ALPHA", "SRC_ALPHA", "SRC_ALPHA"}}, {"rgbScale", 4}};
+    const Scene s = loadScene(nodeBlockScene({}, {{"texEnv", {{"mode", "COMBINE"}, {"combine", combine}}}}).writeGltf(dir, "combine"));
+    ASSERT_EQ(s.gl.texEnv.mode, TexEnvMode::Combine);
+    CombineState want;
+    want.rgb = CombineFunc::Dot3Rgba;
+    want.alphaSource = {CombineSource::Constant, CombineSource::Texture, CombineSource::Previous};
+    want.alphaOperand = {CombineOperand::OneMinusSrcAlpha, CombineOperand::SrcAlpha, CombineOperand::SrcAlpha};
+    want.rgbScale = 4;
+    EXPECT_EQ(s.gl.texEnv.combine, want);
+    const auto refusal = [&](json texEnv, const std::string& name) {
+        try {
+            loadScene(nodeBlockScene({}, {{"texEnv", texEnv}}).writeGltf(dir, name));
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    EXPECT_NE(refusal({{"mode", "MODULATE"}, {"combine", {{"rgb", "ADD"}}}}, "nocombine").find("without mode COMBINE"), std::string::npos);
+    EXPECT_NE(refusal({{"mode", "COMBINE"}, {"combine", {{"alpha", "DOT3_RGB"}}}}, "dot3").find("DOT3 is an RGB function only"), std::string::npos);
+    EXPECT_NE(refusal({{"mode", "COMBINE"}, {"combine", {{"alphaOperands", {"SRC_COLOR", "SRC_ALPHA", "SRC_ALPHA"}}}}}, "op")
+                  .find("alphaOperands[0]: must be SRC_ALPHA or ONE_MINUS_SRC_ALPHA"), std::string::npos);
+    EXPECT_NE(refusal({{"mode", "COMBINE"}, {"combine", {{"rgbScale", 3}}}}, "scale").find("rgbScale: must be 1, 2 or 4"), std::string::npos);
+    EXPECT_NE(refusal({{"mode", "COMBINE"}, {"combine", {{"rgbSources", {"TEXTURE"}}}}}, "short").find("must be an array of 3 names"), std::string::npos);
+}
