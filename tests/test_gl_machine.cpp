@@ -110,8 +110,8 @@ TEST(CallTable, EveryEntryIsUniqueHandledAndTypedByItsName) {
 TEST(CallTable, UnknownCallsAreRefusedInOnePlace) {
     Machine t;
     EXPECT_EQ(t.refusal("glFogCoordf", {f(0.5)}), "t.trace: call 1 glFogCoordf: not supported");
-    // GL 1.5+ buffers and GL 2.0 shaders name the feature (and are never skipped).
-    EXPECT_EQ(t.refusal("glBufferDataARB", {}), "t.trace: call 2 glBufferDataARB: vertex buffer objects (GL 1.5+): not supported");
+    // Mapped buffers and GL 2.0 shaders name the feature (and are never skipped).
+    EXPECT_EQ(t.refusal("glMapBufferARB", {}), "t.trace: call 2 glMapBufferARB: mapped buffer objects (glMapBuffer): not supported");
     // Queries change nothing, inside glBegin/glEnd too.
     EXPECT_EQ(t.refusal("glGetFloatv", {u(GL_MODELVIEW_MATRIX)}), "");
 }
@@ -415,6 +415,20 @@ TEST(GlMachineCopies, RefusalsNameWhatTheSceneCannotCarry) {
     m.call("glVertex2f", {f(1), f(1)});
     m.call("glVertex2f", {f(0), f(1)});
     EXPECT_NE(m.refusal("glEnd", {}).find("texture 1: texels copied from the framebuffer in an earlier frame"), npos);
+}
+
+// GL 1.5 buffer objects (client_arrays.cpp): bounded, checked against the trace's bytes, glMapBuffer refused.
+TEST(GlMachineBuffers, SizesAndRangesAreCheckedBeforeAnythingIsHeld) {
+    constexpr size_t npos = std::string::npos;
+    Machine m;
+    EXPECT_NE(m.refusal("glBufferData", {u(GL_ARRAY_BUFFER), s(16), trace::Value{}, u(GL_STATIC_DRAW)}).find("no buffer bound"), npos);
+    m.call("glBindBuffer", {u(GL_ARRAY_BUFFER), u(3)});
+    EXPECT_NE(m.refusal("glBufferData", {u(GL_ARRAY_BUFFER), s(int64_t(1) << 40), trace::Value{}, u(GL_STATIC_DRAW)}).find("MiB in all"), npos);
+    EXPECT_NE(m.refusal("glBufferData", {u(GL_ARRAY_BUFFER), s(-1), trace::Value{}, u(GL_STATIC_DRAW)}).find("GL_INVALID_VALUE"), npos);
+    m.call("glBufferData", {u(GL_ARRAY_BUFFER), s(16), trace::Value{}, u(GL_STATIC_DRAW)});
+    EXPECT_NE(m.refusal("glBufferSubData", {u(GL_ARRAY_BUFFER), s(12), s(8), trace::Value{trace::BlobValue{std::vector<uint8_t>(8)}}}).find("outside the buffer"), npos);
+    EXPECT_NE(m.refusal("glMapBuffer", {u(GL_ARRAY_BUFFER), u(GL_WRITE_ONLY)}).find("mapped buffer objects (glMapBuffer): not supported"), npos);
+    EXPECT_NE(m.refusal("glBindBuffer", {u(GL_PIXEL_UNPACK_BUFFER), u(4)}).find("buffer target"), npos);
 }
 
 // Which draws hold their colour per vertex (gl_import/vbo_format.h), case by case as Mesa 22.3 was measured to

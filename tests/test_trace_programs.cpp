@@ -625,20 +625,10 @@ TEST(TracePrograms, ClientArraysAndAttributeStacks) { LAMPA_REQUIRE_RETRACE(); e
 // colour restored after them, it was off in 2,254 pixels.
 TEST(TracePrograms, ClientArrayDrawsInDisplayLists) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays", "lists"); }
 
-// A vertex buffer object (GL 1.5): refused naming the glBindBuffer, with and without --skip-unsupported.
-TEST(TracePrograms, VertexBufferObjectsAreRefusedByName) {
-    LAMPA_REQUIRE_CAPTURE_TOOLS();
-    const Captured c = capture("trace_arrays", "vbo");
-    ASSERT_TRUE(fs::exists(c.trace));
-    const std::string out = (c.dir / "x.gltf").string();
-    for (const char* flag : {"", " --skip-unsupported"}) {
-        const auto r = runLampa("import-trace '" + c.trace + "' -o '" + out + "' --frame 1" + flag);
-        EXPECT_EQ(r.status, 2) << r.output;
-        EXPECT_NE(r.output.find(" glBindBuffer: vertex buffer objects (GL 1.5+): not supported"), std::string::npos) << r.output;
-        EXPECT_FALSE(fs::exists(out));
-    }
-    if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
-}
+// GL 1.5 buffer objects as the source of vertex arrays and indices (docs/trace-import.md "Buffer objects"):
+// interleaved vertices at offsets, glBufferSubData between draws, an element buffer at an offset, a buffer
+// defined without data, client memory again, a deleted and recreated buffer.
+TEST(TracePrograms, VertexArraysFromBufferObjects) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_arrays", "vbo"); }
 
 #endif
 

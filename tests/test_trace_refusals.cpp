@@ -859,8 +859,8 @@ TEST_F(TraceRefusals, BufferObjectsAndShadersEvenWithSkipUnsupported) {
         SyntheticTrace vbo;
         vbo.start();
         const uint64_t bind = vbo.next();
-        vbo.call("glBindBuffer", {0x8892ull, 1ull}).call("glVertexPointer", {3ull, kFloat, 0ull, 0ull});
-        expectRefused(vbo, "call " + std::to_string(bind) + " glBindBuffer: vertex buffer objects (GL 1.5+): not supported", flag);
+        vbo.call("glMapBuffer", {0x8892ull, 0x88B9ull}).call("glVertexPointer", {3ull, kFloat, 0ull, 0ull});
+        expectRefused(vbo, "call " + std::to_string(bind) + " glMapBuffer: mapped buffer objects (glMapBuffer): not supported", flag);
         SyntheticTrace shader;
         shader.start();
         const uint64_t use = shader.next();

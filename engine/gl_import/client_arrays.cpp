@@ -8,9 +8,11 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <limits>
+#include <span>
 
 #include "io/error.h"
 #include "gl_import/gl_machine.h"
@@ -111,7 +113,9 @@ std::array<double, 4> fetch(const ClientArray& a, uint64_t i, const char* what, 
     const size_t size = typeBytes(a.type);
     const uint64_t stride = a.stride ? uint64_t(a.stride) : size * uint64_t(a.size);  // 0: tightly packed
     if (i > std::numeric_limits<uint32_t>::max()) fail(std::string(what) + " element " + std::to_string(i) + " is past 2^32 - 1");
-    const uint64_t offset = i * stride, bytes = a.bytes ? a.bytes->size() : 0;  // < 2^32 * 2^31: no overflow
+    const uint64_t bytes = a.bytes ? a.bytes->size() : 0;
+    if (a.offset > bytes) fail(std::string(what) + " array's buffer offset " + std::to_string(a.offset) + " is past its " + std::to_string(bytes) + " bytes");
+    const uint64_t offset = a.offset + i * stride;  // < 2^48 + 2^32 * 2^31: no overflow
     if (!a.bytes || offset + size * uint64_t(a.size) > bytes)
         fail(std::string(what) + " element " + std::to_string(i) + " (bytes " + std::to_string(offset) + ".." +
              std::to_string(offset + size * uint64_t(a.size)) + ") is past the " + std::to_string(bytes) +
@@ -128,14 +132,80 @@ void GlMachine::onUseProgram(const Context& c) {
         throw InputError(trace_ + ": call " + std::to_string(c.call.no) + " " + c.call.name() + ": shaders (GL 2.0): not supported");
 }
 
+// GL 1.5 buffer objects (GL 2.1 section 2.9) as the source of vertex arrays and indices: glBindBuffer of
+// GL_ARRAY_BUFFER (the gl*Pointer calls then take an offset into it, section 2.9.1) and GL_ELEMENT_ARRAY_BUFFER
+// (glDrawElements' indices an offset into it, 2.9.2); glBufferData defines a buffer's bytes (null data: zeros,
+// llvmpipe's fresh memory), glBufferSubData replaces some; a draw reads them as they are at the draw. Buffer 0
+// unbinds: client memory again. Other targets (pixel buffers) and glMapBuffer are refused by name.
 void GlMachine::onBindBuffer(const Context& c) {
-    // Buffer 0 unbinds: client memory again (GL 2.1 section 2.9).
     const uint64_t target = c.call.args.at(0).toUInt(), buffer = c.call.args.at(1).toUInt();
-    if (buffer != 0)
-        throw InputError(trace_ + ": call " + std::to_string(c.call.no) + " " + c.call.name() +
-                         ": vertex buffer objects (GL 1.5+): not supported");
-    if (target == GL_ARRAY_BUFFER) arrays_.arrayBuffer = 0;
-    if (target == GL_ELEMENT_ARRAY_BUFFER) arrays_.elementArrayBuffer = 0;
+    if (target == GL_ARRAY_BUFFER) arrays_.arrayBuffer = buffer;
+    else if (target == GL_ELEMENT_ARRAY_BUFFER) arrays_.elementArrayBuffer = buffer;
+    else if (buffer != 0) fail(c.call, "buffer target " + typeName(target) + ": not supported");
+}
+
+std::shared_ptr<std::vector<uint8_t>>& GlMachine::boundBuffer(const trace::Call& call) {
+    const uint64_t target = call.args.at(0).toUInt();
+    const uint64_t name = target == GL_ARRAY_BUFFER ? arrays_.arrayBuffer : target == GL_ELEMENT_ARRAY_BUFFER ? arrays_.elementArrayBuffer : 0;
+    if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) fail(call, "buffer target " + typeName(target) + ": not supported");
+    if (name == 0) fail(call, "no buffer bound to the target (GL_INVALID_OPERATION)");
+    return buffers_[name];
+}
+
+void GlMachine::onBufferData(const Context& c) {
+    // glBufferData(target, size, data, usage)
+    std::shared_ptr<std::vector<uint8_t>>& b = boundBuffer(c.call);
+    const int64_t size = c.call.args.at(1).toSInt();
+    if (size < 0) fail(c.call, "a negative size (GL_INVALID_VALUE)");
+    const trace::Value& data = c.call.args.at(2);
+    const bool blob = data.kind() == trace::ValueKind::Blob;
+    if (blob && data.asBlob().size() < uint64_t(size))
+        fail(c.call, "the data blob holds " + std::to_string(data.asBlob().size()) + " bytes, the size is " + std::to_string(size));
+    const uint64_t held = bufferBytes_ - (b ? b->size() : 0);
+    if (uint64_t(size) > kMaxBufferBytes - held)
+        fail(c.call, "buffers of more than " + std::to_string(kMaxBufferBytes >> 20) + " MiB in all: not supported");
+    // A new store (GL: the old one is gone), so that nothing else holds these bytes.
+    auto bytes = std::make_shared<std::vector<uint8_t>>(size_t(size), uint8_t(0));
+    if (blob) std::copy_n(data.asBlob().begin(), size_t(size), bytes->begin());
+    bufferBytes_ = held + uint64_t(size);
+    b = std::move(bytes);
+}
+
+void GlMachine::onBufferSubData(const Context& c) {
+    // glBufferSubData(target, offset, size, data)
+    std::shared_ptr<std::vector<uint8_t>>& b = boundBuffer(c.call);
+    const int64_t offset = c.call.args.at(1).toSInt(), size = c.call.args.at(2).toSInt();
+    const trace::Value& data = c.call.args.at(3);
+    if (!b || offset < 0 || size < 0 || uint64_t(offset) > b->size() || uint64_t(size) > b->size() - uint64_t(offset))
+        fail(c.call, "a range outside the buffer's data (GL_INVALID_VALUE)");
+    if (data.kind() != trace::ValueKind::Blob || data.asBlob().size() < uint64_t(size))
+        fail(c.call, "the data is not in the trace");
+    std::copy_n(data.asBlob().begin(), size_t(size), b->begin() + offset);
+}
+
+void GlMachine::onDeleteBuffers(const Context& c) {
+    // glDeleteBuffers(n, names): a bound one is unbound (GL 2.1 section 2.9); the arrays that took it keep the name
+    // and read nothing from then on.
+    const trace::Value& names = c.call.args.at(1);
+    if (names.kind() != trace::ValueKind::Array) return;
+    for (const trace::Value& v : names.asArray()) {
+        const uint64_t name = v.toUInt();
+        if (name == 0) continue;
+        if (const auto it = buffers_.find(name); it != buffers_.end()) {
+            if (it->second) bufferBytes_ -= it->second->size();
+            buffers_.erase(it);
+        }
+        if (arrays_.arrayBuffer == name) arrays_.arrayBuffer = 0;
+        if (arrays_.elementArrayBuffer == name) arrays_.elementArrayBuffer = 0;
+    }
+}
+
+void GlMachine::bindArrayBuffers(const trace::Call&) {
+    for (ClientArray* a : {&arrays_.vertex, &arrays_.normal, &arrays_.color, &arrays_.texCoord}) {
+        if (a->buffer == 0) continue;
+        const auto it = buffers_.find(a->buffer);
+        a->bytes = it == buffers_.end() ? nullptr : it->second;
+    }
 }
 
 void GlMachine::onEnableClientState(const Context& c) { setClientState(c.call, true); }
@@ -179,6 +249,7 @@ void GlMachine::onTexCoordPointer(const Context& c) {
 }
 
 void GlMachine::onArrayElement(const Context& c) {
+    bindArrayBuffers(c.call);
     const int64_t i = c.call.args.at(0).toSInt();
     if (i < 0) fail(c.call, "a negative element (GL_INVALID_VALUE)");
     arrayVertex(c.call, uint64_t(i), true);
@@ -186,6 +257,7 @@ void GlMachine::onArrayElement(const Context& c) {
 
 void GlMachine::onDrawArrays(const Context& c) {
     const trace::Call& call = c.call;
+    bindArrayBuffers(call);
     const auto arg = [&](size_t i) -> const trace::Value& { return call.args.at(i); };
     const int64_t first = arg(1).toSInt(), count = arg(2).toSInt();
     if (first < 0 || count < 0) fail(call, "a negative first or count (GL_INVALID_VALUE)");
@@ -210,6 +282,7 @@ void GlMachine::onDrawElements(const Context& c) { drawElements(c.call, 1); }
 void GlMachine::onDrawRangeElements(const Context& c) { drawElements(c.call, 3); }
 
 void GlMachine::drawElements(const trace::Call& call, size_t at) {
+    bindArrayBuffers(call);
     const auto arg = [&](size_t i) -> const trace::Value& { return call.args.at(i); };
     if (at == 3 && arg(2).toUInt() < arg(1).toUInt()) fail(call, "end < start (GL_INVALID_VALUE)");
     const int64_t count = arg(at).toSInt();
@@ -220,9 +293,20 @@ void GlMachine::drawElements(const trace::Call& call, size_t at) {
     if (uint64_t(count) > limits_.maxFrameVertices)  // before the elements are listed
         overBudget(call, std::to_string(count) + " vertices in one draw", &ImportLimits::maxFrameVertices);
     const trace::Value& v = arg(at + 2);
-    if (v.kind() != trace::ValueKind::Blob)
-        fail(call, "the indices are not in the trace (no blob; an element buffer offset?)");
-    const std::vector<uint8_t>& b = v.asBlob();
+    // With an element array buffer bound the indices argument is an offset into it (GL 2.1 section 2.9.2).
+    std::shared_ptr<const std::vector<uint8_t>> fromBuffer;
+    uint64_t start = 0;
+    if (arrays_.elementArrayBuffer != 0) {
+        const auto it = buffers_.find(arrays_.elementArrayBuffer);
+        if (it == buffers_.end() || !it->second) fail(call, "the element array buffer has no data");
+        fromBuffer = it->second;
+        start = v.isNull() ? 0 : v.toUInt();
+        if (start > fromBuffer->size()) fail(call, "the indices' offset is past the element array buffer's " + std::to_string(fromBuffer->size()) + " bytes");
+    } else if (v.kind() != trace::ValueKind::Blob) {
+        fail(call, "the indices are not in the trace (no blob)");
+    }
+    const std::vector<uint8_t>& whole = fromBuffer ? *fromBuffer : v.asBlob();
+    const std::span<const uint8_t> b(whole.data() + start, whole.size() - start);
     const size_t size = typeBytes(type);
     if (b.size() / size < uint64_t(count))
         fail(call, "reads " + std::to_string(count) + " indices (" + std::to_string(uint64_t(count) * size) +
@@ -244,9 +328,17 @@ void GlMachine::arrayPointer(const trace::Call& call, ClientArray& a, int size, 
     a.stride = stride;
     a.pointerCall = call.no;
     // The fake calls apitrace writes before a draw carry the array's bytes; any other pointer (one the program
-    // set that no draw read, NULL) holds none.
-    if (p.kind() == trace::ValueKind::Blob) a.bytes = std::make_shared<const std::vector<uint8_t>>(p.asBlob());
-    else a.bytes.reset();
+    // set that no draw read, NULL) holds none. With an array buffer bound, the pointer is an offset into it.
+    a.buffer = arrays_.arrayBuffer;
+    a.offset = 0;
+    if (a.buffer != 0) {
+        a.offset = std::min<uint64_t>(p.isNull() ? 0 : p.toUInt(), uint64_t(1) << 48);  // NULL: offset 0
+        a.bytes.reset();
+    } else if (p.kind() == trace::ValueKind::Blob) {
+        a.bytes = std::make_shared<const std::vector<uint8_t>>(p.asBlob());
+    } else {
+        a.bytes.reset();
+    }
 }
 
 

@@ -30,6 +30,9 @@ struct ClientArray {
     int64_t stride = 0;        // as given; 0: tightly packed
     std::shared_ptr<const std::vector<uint8_t>> bytes;  // the last pointer call's blob; null: none given
     uint64_t pointerCall = 0;  // that call's number (for messages)
+    // GL 1.5: the array buffer bound at the pointer call (0: client memory) and the pointer as an offset into it;
+    // a draw reads that buffer's bytes as they are then (GlMachine::bindArrayBuffers).
+    uint64_t buffer = 0, offset = 0;
 };
 
 struct ClientArrays {

@@ -155,8 +155,11 @@ struct CallTableBuilder {
         for (const char* n : {"glDrawRangeElements", "glDrawRangeElementsEXT"}) add(n, &M::onDrawRangeElements, E::kArrayDraw);
         for (const char* n : {"glClientActiveTexture", "glClientActiveTextureARB"}) add(n, &M::onClientActiveTexture, kImm);
         for (const char* n : {"glBindBuffer", "glBindBufferARB"}) add(n, &M::onBindBuffer, kImm);
-        for (const char* n : {"glGenBuffers", "glGenBuffersARB", "glDeleteBuffers", "glDeleteBuffersARB"})
-            add(n, &M::onNothing, kImm);  // names only: no pixel
+        for (const char* n : {"glGenBuffers", "glGenBuffersARB"}) add(n, &M::onNothing, kImm);  // names only: no pixel
+        for (const char* n : {"glDeleteBuffers", "glDeleteBuffersARB"}) add(n, &M::onDeleteBuffers, kImm);
+        // GL 1.5 buffer objects (section 2.9): not compiled into display lists (section 5.4).
+        for (const char* n : {"glBufferData", "glBufferDataARB"}) add(n, &M::onBufferData, kImm);
+        for (const char* n : {"glBufferSubData", "glBufferSubDataARB"}) add(n, &M::onBufferSubData, kImm);
         for (const char* n : {"glUseProgram", "glUseProgramObjectARB"}) add(n, &M::onUseProgram);
         // Known and refused: they change pixels or the frame's meaning in ways lampa does not reproduce. They
         // are immediate (GL 2.1 section 5.4), so a list being defined does not hide them.

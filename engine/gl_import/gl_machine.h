@@ -316,6 +316,13 @@ private:
     void onPopClientAttrib(const Context& c);
     void onUseProgram(const Context& c);
     void onBindBuffer(const Context& c);
+    void onBufferData(const Context& c);     // glBufferData(ARB)
+    void onBufferSubData(const Context& c);  // glBufferSubData(ARB)
+    void onDeleteBuffers(const Context& c);  // glDeleteBuffers(ARB)
+    // The buffer bound to the call's target (argument 0): GL_ARRAY_BUFFER or GL_ELEMENT_ARRAY_BUFFER, not 0.
+    std::shared_ptr<std::vector<uint8_t>>& boundBuffer(const trace::Call& call);
+    // Before an array draw: each enabled array sourced from a buffer reads its bytes as they are now.
+    void bindArrayBuffers(const trace::Call& call);
     void onEnableClientState(const Context& c);
     void onDisableClientState(const Context& c);
     void setClientState(const trace::Call& call, bool on);
@@ -437,6 +444,11 @@ private:
     void runTrackingFormat(const trace::Call& call, const CallEntry& entry, uint64_t callNo, int listDepth);
     // Client arrays and the attribute stacks (Mesa MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH: 16).
     ClientArrays arrays_;
+    // GL 1.5 buffer objects by name: their bytes (glBufferData, glBufferSubData), all of them at most
+    // kMaxBufferBytes (bounded memory: a declared size is refused before it is allocated).
+    std::map<uint64_t, std::shared_ptr<std::vector<uint8_t>>> buffers_;
+    uint64_t bufferBytes_ = 0;
+    static constexpr uint64_t kMaxBufferBytes = uint64_t(256) << 20;
     std::optional<uint64_t> skippedBegin_;  // a glBegin skipped under --skip-unsupported: its glEnd is skipped too
     std::vector<ServerAttribs> attribStack_;
     std::vector<ClientAttribs> clientAttribStack_;

@@ -5,7 +5,7 @@
  * glPopAttrib (and glPushClientAttrib) around state changes that would break the frame if they were not
  * undone. Lighting on (GL_LIGHT0, colour material), so that colours and normals from the arrays both show.
  * The frame's lights and switches are the same at every draw (per-draw state is not imported yet).
- * `trace_arrays vbo` draws one triangle from a vertex buffer object instead (lampa refuses GL 1.5 buffers);
+ * `trace_arrays vbo` draws from GL 1.5 buffer objects instead (drawFromBuffer);
  * `trace_arrays lists` draws arrays compiled into display lists (drawLists). */
 #define GL_GLEXT_PROTOTYPES 1
 #include <string.h>
@@ -182,21 +182,82 @@ static void cellArrayElement(GLenum mode, float x, float y) {
 
 static const GLenum kModes[6] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON};
 
-static void drawFromBuffer(void) {
-    static const GLfloat v[] = {10, 10, 0, 100, 10, 0, 50, 90, 0};
-    static GLuint buffer = 0;
+/* `trace_arrays vbo`: GL 1.5 buffer objects as the source of the arrays and indices. One buffer holds interleaved
+ * vertices (float positions, unsigned-byte colours, float normals: a stride and offsets), another GLshort
+ * positions after 16 bytes of padding; an element buffer holds unsigned-short indices at an offset. Drawn with
+ * glDrawArrays, glDrawElements and glDrawRangeElements, lit with colour material; glBufferSubData changes colours
+ * between two draws of the same buffer; a buffer defined with no data and filled by glBufferSubData; client
+ * memory again after glBindBuffer(0); a deleted buffer recreated under its name each frame. */
+struct BufferVertex {
+    GLfloat position[3];
+    GLubyte colour[4];
+    GLfloat normal[3];
+};
+
+static void drawFromBuffer(int frame) {
+    static GLuint buffers[4];
     trace_frame_start();
-    if (!buffer) {
-        glGenBuffers(1, &buffer);
-        glBindBuffer(GL_ARRAY_BUFFER, buffer);
-        glBufferData(GL_ARRAY_BUFFER, sizeof v, v, GL_STATIC_DRAW);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    if (frame == 0) glGenBuffers(4, buffers);
+    struct BufferVertex v[12];
+    for (int k = 0; k < 12; ++k) {
+        const float x = 20.0f + 24.0f * (float)(k % 6), y = 30.0f + 50.0f * (float)(k / 6) + (float)((k * 7) % 11);
+        v[k] = (struct BufferVertex){{x, y, 0.0f}, {(GLubyte)(40 + 18 * k), (GLubyte)(220 - 15 * k), (GLubyte)(90 + 11 * k), 255},
+                                     {0.2f * (float)(k % 3) - 0.2f, 0.1f * (float)(k % 4), 1.0f}};
     }
-    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+    glBufferData(GL_ARRAY_BUFFER, sizeof v, v, GL_STATIC_DRAW);
     glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, (const void*)0);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, sizeof(struct BufferVertex), (const void*)0);
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(struct BufferVertex), (const void*)(3 * sizeof(GLfloat)));
+    glNormalPointer(GL_FLOAT, sizeof(struct BufferVertex), (const void*)(3 * sizeof(GLfloat) + 4));
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 12);
+    /* New colours for the first six vertices, the same buffer drawn again higher up. */
+    for (int k = 0; k < 6; ++k) {
+        const GLubyte c[4] = {(GLubyte)(250 - 30 * k), (GLubyte)(60 + 25 * k), 200, 255};
+        glBufferSubData(GL_ARRAY_BUFFER, (GLintptr)(k * sizeof(struct BufferVertex) + 3 * sizeof(GLfloat)), 4, c);
+    }
+    glPushMatrix();
+    glTranslatef(160.0f, 0.0f, 0.0f);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 6);
+    glPopMatrix();
+    /* Indices from an element buffer, 6 bytes in. */
+    static const GLushort indices[] = {0xFFFF, 0xFFFF, 0xFFFF, 0, 6, 1, 7, 2, 8, 3, 9, 4, 10, 5, 11};
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof indices, indices, GL_STATIC_DRAW);
+    glPushMatrix();
+    glTranslatef(0.0f, 120.0f, 0.0f);
+    glDrawElements(GL_QUAD_STRIP, 12, GL_UNSIGNED_SHORT, (const void*)6);
+    glTranslatef(160.0f, 0.0f, 0.0f);
+    glDrawRangeElements(GL_TRIANGLES, 0, 11, 9, GL_UNSIGNED_SHORT, (const void*)8);
+    glPopMatrix();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    /* GLshort positions 16 bytes into a buffer defined without data and filled by glBufferSubData. */
+    const GLshort tri[6] = {250, 10, 310, 20, 280, 70};
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[2]);
+    glBufferData(GL_ARRAY_BUFFER, 16 + sizeof tri, NULL, GL_DYNAMIC_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 16, sizeof tri, tri);
+    glVertexPointer(2, GL_SHORT, 0, (const void*)16);
+    glColor3f(0.9f, 0.7f, 0.2f);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    /* Client memory again. */
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    static const GLfloat client[] = {250, 90, 310, 100, 280, 150};
+    glVertexPointer(2, GL_FLOAT, 0, client);
+    glColor3f(0.3f, 0.8f, 0.9f);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisableClientState(GL_VERTEX_ARRAY);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    /* Deleted: next frame's glBufferData gives the name a new store. */
+    glDeleteBuffers(1, &buffers[2]);
+    glDisable(GL_COLOR_MATERIAL);
+    glDisable(GL_LIGHTING);
 }
 
 /* `trace_arrays lists`: array draws compiled into display lists (GL 2.1 section 5.4: the arrays are read when
@@ -274,7 +335,7 @@ static void drawLists(int frame) {
 
 static void draw(int frame, int argc, char** argv) {
     if (argc > 1 && strcmp(argv[1], "vbo") == 0) {
-        drawFromBuffer();
+        drawFromBuffer(frame);
         return;
     }
     if (argc > 1 && strcmp(argv[1], "lists") == 0) {
