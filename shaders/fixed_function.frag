@@ -42,6 +42,9 @@ layout(constant_id = 21) const uint TEX_FORMAT = 3u;
 // sources and operands, packed as engine/vk/pipeline.cpp combineFunctions / combineArguments say.
 layout(constant_id = 23) const uint COMBINE_FUNCS = 0u;
 layout(constant_id = 24) const uint COMBINE_ARGS = 0u;
+// GL_CLAMP (GL 2.1 section 3.8.7) of the texture's s (bit 0) and t (bit 1): the coordinate clamped to [0, 1], then
+// sampled with a border (the sampler's CLAMP_TO_BORDER), which at 0 and 1 blends the border in as GL's does.
+layout(constant_id = 25) const uint TEX_CLAMP = 0u;
 #endif
 // The draw's block (the vertex stage's), read for values only: the fog's constants, GL_TEXTURE_ENV_COLOR,
 // GL_POINT_SMOOTH's k.
@@ -254,7 +257,17 @@ void main() {
     // The texture environment (GL 2.1 section 3.8.13, tables 3.22-3.23) before the colour sum, as Mesa 22.3's
     // fixed-function fragment program computes it (ST_DEBUG=nir). The lookup is projective (s/q, t/q) as Mesa's
     // program does it (q interpolates 1 without a texture matrix).
-    const vec4 t = textureProj(baseColorTexture, texCoord);
+    vec4 t;
+    if (TEX_CLAMP != 0u) {
+        // Mesa's division (a reciprocal and a product), the clamp llvmpipe's GL_CLAMP applies (scaling the clamped
+        // coordinate by the size equals clamping the scaled one), the lookup without a projector.
+        precise vec2 st = texCoord.xy * (1.0 / texCoord.w);
+        if ((TEX_CLAMP & 1u) != 0u) st.x = clamp(st.x, 0.0, 1.0);
+        if ((TEX_CLAMP & 2u) != 0u) st.y = clamp(st.y, 0.0, 1.0);
+        t = texture(baseColorTexture, st);
+    } else {
+        t = textureProj(baseColorTexture, texCoord);
+    }
     const bool hasC = (TEX_FORMAT & 1u) != 0u, hasA = (TEX_FORMAT & 2u) != 0u;
     if (TEX_ENV == 5u) {
         // COMBINE: the texel as GL's sampler returns it for the base format (GL 2.1 table 3.21: a missing colour

@@ -519,7 +519,7 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"fog", {{"color", {0, 0, 1.5, 1}}}}}, w + ".fog.color[2]: must be in [0, 1] (glFog clamps)"},
         {{{"fog", {{"start", "near"}}}}, w + ".fog.start"},
         {{{"fog", {{"index", 1}}}}, w + ".fog.index: unknown property"},
-        {{{"texEnv", {{"mode", "COMBINE"}}}}, w + ".texEnv.mode: COMBINE: not supported"},
+        {{{"texEnv", {{"mode", "COMBINE"}, {"combine", {{"alpha", "DOT3_RGBA"}}}}}}, w + ".texEnv.combine.alpha: DOT3 is an RGB function only"},
         {{{"texEnv", {{"color", {0, 0, 2, 0}}}}}, w + ".texEnv.color[2]: must be in [0, 1] (glTexEnv clamps)"},
         {{{"texGen", {{"s", {{"mode", "EYE_LINEAR"}}}}}}, w + ".texGen.s.plane: missing: EYE_LINEAR needs its plane"},
         {{{"texGen", {{"s", {{"mode", "SPHERE_MAP"}, {"plane", {1, 0, 0, 0}}}}}}}, w + ".texGen.s.plane: is given for SPHERE_MAP"},

@@ -223,19 +223,10 @@ TEST(TracePrograms, TexturesOfEveryPixelType) { LAMPA_REQUIRE_RETRACE(); expectE
 // with a draw between, the picture drawn after a clear of both buffers (the draws before it stay for the copies).
 TEST(TracePrograms, TexturesCopiedFromTheFramebuffer) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "copies"); }
 
-// GL_CLAMP magnified with GL_LINEAR blends the border colour in; carried as GL_CLAMP_TO_EDGE it was 2,347 pixels
-// off (max 111; docs/trace-import.md), so it is refused by name.
-TEST(TracePrograms, TextureClampWithLinearFilterIsRefusedByName) {
-    LAMPA_REQUIRE_CAPTURE_TOOLS();
-    const Captured c = capture("trace_textures", "clamp-linear");
-    ASSERT_TRUE(fs::exists(c.trace));
-    const std::string out = (c.dir / "x.gltf").string();
-    const auto r = runLampa("import-trace '" + c.trace + "' -o '" + out + "' --frame 2");
-    EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find("glEnd: texture 4: GL_CLAMP with a linear filter: not supported"), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(out));
-    fs::remove_all(c.dir);
-}
+// GL_CLAMP with GL_LINEAR blends the border colour in (docs/trace-import.md "GL_CLAMP with linear filters"): carried
+// as the sampler's GL_CLAMP, the coordinate clamped by the fragment stage and sampled with Vulkan's border. Carried as
+// GL_CLAMP_TO_EDGE it was 2,347 pixels off (max 111).
+TEST(TracePrograms, TextureClampWithLinearFilters) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "clamp-linear"); }
 #endif
 
 // Client arrays (glDrawArrays, glDrawElements, glDrawRangeElements, glArrayElement; every position, colour and

@@ -264,6 +264,29 @@ TEST_F(TraceRefusals, TextureEnvironmentsLampaDoesNotDraw) {
     }
 }
 
+// GL_CLAMP with a linear filter is drawn (trace_textures clamp-linear) where both filters are GL_LINEAR without mip
+// levels and the texture is not ALPHA; the rest is refused at the draw (gl/texture.h clampProblem).
+TEST_F(TraceRefusals, ClampWithLinearFiltersLampaDoesNotDraw) {
+    constexpr uint64_t kAlpha = 0x1906, kLinear = 0x2601, kMagFilter = 0x2800, kWrapS = 0x2802, kClamp = 0x2900;
+    struct Case {
+        uint64_t internal, minFilter;
+        std::string why;
+    };
+    for (const Case& c : std::vector<Case>{{kRgba, kNearest, "GL_CLAMP with other than GL_LINEAR for both filters (no mip levels): not supported"},
+                                           {kAlpha, kLinear, "GL_CLAMP of an ALPHA texture: not supported"}}) {
+        SyntheticTrace t;
+        t.start();
+        texImage(t, 0, 2, kTexels2x2, c.internal)
+            .call("glTexParameteri", {kTexture2D, kMinFilter, c.minFilter})
+            .call("glTexParameteri", {kTexture2D, kMagFilter, kLinear})
+            .call("glTexParameteri", {kTexture2D, kWrapS, kClamp});
+        texturedTriangle(t);
+        const uint64_t end = t.next();
+        t.call("glEnd");
+        expectRefused(t, "call " + std::to_string(end) + " glEnd: texture 0: " + c.why);
+    }
+}
+
 // GL_COMBINE's parameters GL rejects, and ARB_texture_env_crossbar's GL_TEXTUREn sources (multitexture), refused at
 // the glTexEnv naming them. (The combiner itself is drawn: trace_texenv combine.)
 TEST_F(TraceRefusals, CombinerParametersLampaDoesNotCarry) {
@@ -301,19 +324,6 @@ TEST_F(TraceRefusals, TexgenLampaDoesNotCarry) {
     const uint64_t r = t.next();
     t.call("glEnable", {0x0C62ull});
     expectRefused(t, "call " + std::to_string(r) + " glEnable: GL_TEXTURE_GEN_R: not supported");
-}
-
-TEST_F(TraceRefusals, ClampWithLinearFilter) {
-    SyntheticTrace t;
-    t.start();
-    texImage(t, 0, 2, kTexels2x2)
-        .call("glTexParameteri", {kTexture2D, kMinFilter, kNearest})
-        .call("glTexParameteri", {kTexture2D, 0x2802ull, 0x2900ull});  // GL_TEXTURE_WRAP_S GL_CLAMP; mag GL_LINEAR
-    texturedTriangle(t);
-    const uint64_t end = t.next();
-    t.call("glEnd");
-    expectRefused(t, "call " + std::to_string(end) +
-                         " glEnd: texture 0: GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
 }
 
 // GL_TEXTURE_LOD_BIAS is the sampler's (LAMPA_fixed_function 1.2 sampler lodBias), under any filters;

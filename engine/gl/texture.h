@@ -81,6 +81,18 @@ inline const char* texEnvProblem(TexEnvMode mode, InternalFormat f) {
 // GL_TEXTURE_ENV_COLOR, in the operation order of fixed_function.frag's combine() (Mesa 22.3's program).
 glm::vec4 combineColour(const CombineState& c, const glm::vec4& texel, const glm::vec4& previous, const glm::vec4& constant);
 
+// GL_CLAMP (GL 2.1 section 3.8.7) as lampa draws it: with GL_LINEAR for both filters and no mip levels, the
+// default border colour and a base format other than ALPHA (textures.cpp: the border is then one of Vulkan's own
+// border colours; with two filters or levels the clamped coordinate would change lambda). The reason, or nullptr.
+inline const char* clampProblem(const Texture& t) {
+    const TexSampler& s = t.sampler;
+    if (s.wrapS != TexWrap::Clamp && s.wrapT != TexWrap::Clamp) return nullptr;
+    if (s.mag != TexFilter::Linear || s.min != TexFilter::Linear || s.mipmapped)
+        return "GL_CLAMP with other than GL_LINEAR for both filters (no mip levels): not supported";
+    if (t.baseFormat == InternalFormat::Alpha) return "GL_CLAMP of an ALPHA texture: not supported";
+    return nullptr;
+}
+
 // GL_TEXTURE_MIN_FILTER's value for the sampler's min, mipmapped and mip (GL 2.1 table 3.20), and back.
 TexMinFilter minFilterOf(const TexSampler& s);
 void setMinFilter(TexSampler& s, TexMinFilter f);

@@ -346,8 +346,12 @@ struct TextureWriter {
         }
         const TexSampler& s = t->sampler;
         // glTF's sampler values are GL's enums (glTF 2.0 section 5.26).
+        // GL_CLAMP, which glTF lacks: CLAMP_TO_EDGE for other viewers, the extension's "CLAMP" for lampa.
+        const auto gltfWrap = [](TexWrap w) { return toGl(w == TexWrap::Clamp ? TexWrap::ClampToEdge : w); };
         json sampler = {{"magFilter", toGl(s.mag)}, {"minFilter", toGl(minFilterOf(s))},
-                        {"wrapS", toGl(s.wrapS)}, {"wrapT", toGl(s.wrapT)}};
+                        {"wrapS", gltfWrap(s.wrapS)}, {"wrapT", gltfWrap(s.wrapT)}};
+        if (s.wrapS == TexWrap::Clamp) sampler["extensions"]["LAMPA_fixed_function"]["wrapS"] = "CLAMP";
+        if (s.wrapT == TexWrap::Clamp) sampler["extensions"]["LAMPA_fixed_function"]["wrapT"] = "CLAMP";
         // LAMPA_fixed_function 1.2 sampler: GL_TEXTURE_LOD_BIAS, which glTF's sampler lacks.
         if (s.lodBias != 0) sampler["extensions"]["LAMPA_fixed_function"]["lodBias"] = s.lodBias;
         if (s.maxAnisotropy > 1) sampler["extensions"]["LAMPA_fixed_function"]["maxAnisotropy"] = s.maxAnisotropy;

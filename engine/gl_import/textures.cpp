@@ -854,9 +854,18 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     // Mesa's clamp and 1/256 rounding, which leave such a sum as it is).
     // Without a unit bias the object's stays as the program gave it (the samplers quantize it the same way).
     sampler.lodBias = unitLodBias_ == 0 ? o.lodBias : quantizedLodBias(o.lodBias) + quantizedLodBias(unitLodBias_);
+    // GL_CLAMP (GL 2.1 section 3.8.7): under nearest filters the edge texel, as GL_CLAMP_TO_EDGE; with linear ones
+    // GL blends the border colour in, which the scene carries as the sampler's GL_CLAMP where lampa draws it
+    // (gl/texture.h clampProblem), else it is refused.
     const bool linear = sampler.mag == TexFilter::Linear || sampler.min == TexFilter::Linear;
-    if (linear && (o.wrapS == TexWrap::Clamp || (!oneD && o.wrapT == TexWrap::Clamp)))
-        fail(call, which + ": GL_CLAMP with a linear filter: not supported (GL blends the border colour in)");
+    const bool clampS = o.wrapS == TexWrap::Clamp, clampT = !oneD && o.wrapT == TexWrap::Clamp;
+    if (linear && (clampS || clampT)) {
+        Texture probe;
+        probe.sampler = sampler;
+        probe.sampler.wrapS = TexWrap::Clamp;
+        probe.baseFormat = b.baseFormat;
+        if (const char* why = clampProblem(probe)) fail(call, which + ": " + why + " (GL blends the border colour in)");
+    }
     if (o.built) return o.built;
 
     // The texture the draw holds (level 0 and, mipmapped, the levels lampa builds from it): counted as held
@@ -873,10 +882,10 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     auto t = std::make_shared<Texture>();
     t->name = which;
     t->baseFormat = b.baseFormat;  // what the texture environment reads (every level has it: checked above)
-    // GL_CLAMP reaches here only under nearest filters: the edge texel, as GL_CLAMP_TO_EDGE.
-    sampler.wrapS = o.wrapS == TexWrap::Clamp ? TexWrap::ClampToEdge : o.wrapS;
+    // GL_CLAMP under nearest filters: the edge texel, as GL_CLAMP_TO_EDGE; under linear ones GL_CLAMP itself.
+    sampler.wrapS = clampS && !linear ? TexWrap::ClampToEdge : o.wrapS;
     // A 1-D texture ignores t (and its wrap): one row, sampled at t = 0.5 with the edge clamp reads that row alone.
-    sampler.wrapT = oneD || o.wrapT == TexWrap::Clamp ? TexWrap::ClampToEdge : o.wrapT;
+    sampler.wrapT = oneD || (o.wrapT == TexWrap::Clamp && !linear) ? TexWrap::ClampToEdge : o.wrapT;
     t->sampler = sampler;
     TexLevel level0{b.width, b.height, b.rgba};
     if (!mipmapped) {

@@ -107,6 +107,7 @@ Texture TextureDecoder::decode(int textureIndex) {
     const nlohmann::json* ext = lampaExtension(doc_.at("textures").at(size_t(textureIndex)));
     const std::vector<int> levelImages = ext ? textureLevels(file_.path, extWhere, *ext, int(m_.images.size())) : std::vector<int>{};
     if (ext) out.baseFormat = textureBaseFormat(file_.path, extWhere, *ext);
+    if (const char* why = clampProblem(out)) throw InputError(file_.path + ": textures[" + std::to_string(textureIndex) + "]: " + why);
     if (!levelImages.empty() && !out.sampler.mipmapped)
         throw InputError(file_.path + ": " + extWhere + ".levels: given for a sampler without a mipmap filter");
     TexLevel base = decodeImage(t.source, where, out.sampler.mipmapped && levelImages.empty());

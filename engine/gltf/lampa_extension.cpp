@@ -644,7 +644,13 @@ InternalFormat textureBaseFormat(const std::string& file, const std::string& w, 
 
 void applySamplerExtension(const std::string& file, const std::string& w, const json& v, TexSampler& sampler) {
     const Ctx c{file};
-    c.fields(w, v, {"lodBias", "maxAnisotropy"});
+    c.fields(w, v, {"lodBias", "maxAnisotropy", "wrapS", "wrapT"});
+    // GL 1.x GL_CLAMP, which glTF's wraps lack: "CLAMP" here (the glTF wrap beside it CLAMP_TO_EDGE for other viewers).
+    for (const char* axis : {"wrapS", "wrapT"}) {
+        if (!v.contains(axis)) continue;
+        if (readGlEnum<TexWrap>(c, v[axis], w + "." + axis) != TexWrap::Clamp) c.fail(w + "." + axis, "must be CLAMP (glTF's own wraps are the sampler's)");
+        (std::string(axis) == "wrapS" ? sampler.wrapS : sampler.wrapT) = TexWrap::Clamp;
+    }
     if (v.contains("maxAnisotropy")) {
         const float a = c.number(v["maxAnisotropy"], w + ".maxAnisotropy");
         if (!(a >= 1 && a <= 16)) c.fail(w + ".maxAnisotropy", "must be in [1, 16] (llvmpipe's GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT)");

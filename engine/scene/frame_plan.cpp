@@ -58,6 +58,10 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         planned.copies = d.copies;
         plan.copies = plan.copies || !d.copies.empty();
         if (rd.polygonMode != PolygonMode::Fill || rd.backPolygonMode != PolygonMode::Fill) planned.primitiveMode = d.primitiveMode;
+        if (rd.texture >= 0) {
+            const TexSampler& ts = scene.textures.at(size_t(rd.texture)).sampler;
+            planned.texClamp = uint8_t((ts.wrapS == TexWrap::Clamp ? 1 : 0) | (ts.wrapT == TexWrap::Clamp ? 2 : 0));
+        }
         if (rd.texture >= 0 && rd.texEnv.mode != TexEnvMode::Modulate) {
             const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
             planned.texEnv = rd.texEnv.mode;

@@ -49,6 +49,7 @@ struct PlannedDraw {
     TexEnvMode texEnv = TexEnvMode::Modulate;
     uint8_t texFormat = 3;
     CombineState combine;  // GL_COMBINE's (texEnv Combine only; GL's initial otherwise)
+    uint8_t texClamp = 0;  // the texture's GL_CLAMP axes (bit 0 s, bit 1 t): the fragment stage clamps them
     // A point draw under GL_POINT_SMOOTH (the pipeline's antialiased points; the radius is in the constants).
     bool smoothPoints = false;
     // glViewport (window pixels from the lower left): the draw's dynamic viewport; unset: the whole target.

@@ -213,7 +213,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // texture's components, bit 0 colour, bit 1 alpha; id 22 (VkBool32), both stages: GL_POINT_SMOOTH's points
     // (fixed_function.vert glSmoothPoint, fixed_function.frag smoothPoint).
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kFirstId = 4, kSpecCount = 13 + kMaxLights;
+    constexpr uint32_t kFirstId = 4, kSpecCount = 14 + kMaxLights;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
                                  uint32_t(key.vertex.lightCount)};
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
@@ -227,6 +227,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     spec[10 + kMaxLights] = key.smoothPoints && key.topology == Topology::Points ? VK_TRUE : VK_FALSE;
     spec[11 + kMaxLights] = combineFunctions(key.combine);
     spec[12 + kMaxLights] = combineArguments(key.combine);
+    spec[13 + kMaxLights] = key.texClamp;
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};

@@ -32,6 +32,7 @@ struct PipelineKey {
     TexEnvMode texEnv = TexEnvMode::Modulate;  // glTexEnv (constant 20) of a texture with these components (21)
     uint8_t texFormat = 3;
     CombineState combine;  // GL_COMBINE (constants 23, 24; texEnv Combine only)
+    uint8_t texClamp = 0;  // GL_CLAMP axes of the texture (constant 25)
     bool smoothPoints = false;  // GL_POINT_SMOOTH of a point draw (specialisation constant 22)
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;

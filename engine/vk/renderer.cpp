@@ -59,6 +59,7 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d, PolygonMode mode)
     k.texEnv = d.texEnv;
     k.texFormat = d.texFormat;
     k.combine = d.combine;
+    k.texClamp = d.texClamp;
     k.smoothPoints = d.smoothPoints;
     return k;
 }

@@ -13,10 +13,10 @@ VkSamplerAddressMode toVk(TexWrap w) {
         case TexWrap::Repeat: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
         case TexWrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
         case TexWrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
-        // Never in a Texture (gl/texture.h): the importer turns GL_CLAMP under nearest filters into
-        // ClampToEdge and refuses the rest; glTF has neither.
-        case TexWrap::Clamp:
-        case TexWrap::ClampToBorder: break;
+        // GL_CLAMP: the coordinate clamped to [0, 1] by the fragment stage (fixed_function.frag TEX_CLAMP), then
+        // the border blended in as GL's linear filter does at s = 0 and 1 (gl/texture.h clampProblem).
+        case TexWrap::Clamp: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+        case TexWrap::ClampToBorder: break;  // never in a Texture
     }
     return VK_SAMPLER_ADDRESS_MODE_REPEAT;
 }
@@ -141,6 +141,10 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
                             // maxLod 0 would always magnify; GL decides from the unclamped lod (measured:
                             // non-mipmapped textures with min != mag differed until this was levels).
                             .maxLod = float(levels),
+                            // GL_CLAMP's border: GL's default (0, 0, 0, 0) in the base format (RGB and LUMINANCE
+                            // have no alpha: 1), as the texels are stored (gl/texture.h Texture).
+                            .borderColor = hasAlpha(t.baseFormat) ? VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK
+                                                                  : VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK,
                             .unnormalizedCoordinates = VK_FALSE};
     g.sampler = createUnique<UniqueSampler>(dev, vkCreateSampler, sci, "vkCreateSampler");
     return g;

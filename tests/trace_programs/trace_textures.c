@@ -15,7 +15,7 @@
  * linear, and an RGBA4 one with GL_GENERATE_MIPMAP drawn trilinear. Argument "types": one 16x16 texture per pixel
  * type of GL 1.x (bytes, shorts and ints signed and unsigned, floats in and out of [0, 1], every packed type),
  * random values, drawn nearest. Argument "lit": the same quads lit by GL_LIGHT0 (the frame holds one lighting state); "clamp-linear": the
- * GL_CLAMP texture magnified with GL_LINEAR (blends the border colour in: refused). Argument "copies" (a window
+ * GL_CLAMP texture filtered with GL_LINEAR (blends the border colour in). Argument "copies" (a window
  * with alpha bits): textures copied from the frame's own pixels: a scene of coloured quads (alpha 0.6 on some)
  * in the lower left, glCopyTexImage2D of it as RGBA, RGB, LUMINANCE, ALPHA, LUMINANCE_ALPHA, INTENSITY and
  * RGB8, glCopyTexSubImage2D into an uploaded image, and into one texture twice with a draw sampling it between;
@@ -118,7 +118,7 @@ static void define(void) {
     glBindTexture(GL_TEXTURE_2D, tex[3]);
     fill(buf, 4, 4, 1, 1, 0, 0, 0, 4);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 4, 4, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, buf);
-    params(GL_NEAREST, clampLinear ? GL_LINEAR : GL_NEAREST, GL_CLAMP, GL_CLAMP);
+    params(clampLinear ? GL_LINEAR : GL_NEAREST, clampLinear ? GL_LINEAR : GL_NEAREST, GL_CLAMP, GL_CLAMP);
     /* 5: ALPHA 4x4 (GL_MODULATE keeps the colour, scales alpha), mirrored repeat, mag linear, min nearest. */
     glBindTexture(GL_TEXTURE_2D, tex[5]);
     fill(buf, 4, 4, 1, 1, 0, 0, 0, 5);
