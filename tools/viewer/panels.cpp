@@ -82,11 +82,12 @@ void fogSection(FogState& f) {
 }
 
 // glTexEnv of texture unit 0 (GL 2.1 section 3.8.13, tables 3.22 / 3.23; the scene's 1.2 texEnv: node blocks with
-// their own keep theirs): the environment mode and GL_TEXTURE_ENV_COLOR, which GL_BLEND uses. GL_COMBINE (a scene's
-// combiner state, drawn) is not offered: the panel edits no combiner.
+// their own keep theirs): the environment mode and GL_TEXTURE_ENV_COLOR, which GL_BLEND and GL_COMBINE's CONSTANT
+// use. GL_COMBINE draws the scene's combiner state (GL's initial one, MODULATE, where the scene has none); the panel
+// does not edit the combiner itself.
 void texEnvSection(TexEnvState& t) {
     enumCombo("mode##texenv", t.mode, {TexEnvMode::Modulate, TexEnvMode::Decal, TexEnvMode::Blend, TexEnvMode::Replace,
-                                       TexEnvMode::Add});
+                                       TexEnvMode::Add, TexEnvMode::Combine});
     if (ImGui::ColorEdit4("colour##texenv", &t.color[0], ImGuiColorEditFlags_Float)) t.color = glm::clamp(t.color, 0.0f, 1.0f);
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("textured draws of unit 0; a node's own texEnv block keeps its own");
