@@ -429,6 +429,11 @@ TEST(GlMachineBuffers, SizesAndRangesAreCheckedBeforeAnythingIsHeld) {
     EXPECT_NE(m.refusal("glBufferSubData", {u(GL_ARRAY_BUFFER), s(12), s(8), trace::Value{trace::BlobValue{std::vector<uint8_t>(8)}}}).find("outside the buffer"), npos);
     EXPECT_NE(m.refusal("glMapBuffer", {u(GL_ARRAY_BUFFER), u(GL_WRITE_ONLY)}).find("mapped buffer objects (glMapBuffer): not supported"), npos);
     EXPECT_NE(m.refusal("glBindBuffer", {u(GL_PIXEL_UNPACK_BUFFER), u(4)}).find("buffer target"), npos);
+    // An array draw from a buffer compiled into a list (GL copies the contents at compile time): refused there.
+    m.call("glEnableClientState", {u(GL_VERTEX_ARRAY)});
+    m.call("glVertexPointer", {s(2), u(GL_FLOAT), s(0), trace::Value{}});
+    m.call("glNewList", {u(1), u(GL_COMPILE)});
+    EXPECT_NE(m.refusal("glDrawArrays", {u(GL_TRIANGLES), s(0), s(3)}).find("from buffer objects compiled into a display list"), npos);
 }
 
 // Which draws hold their colour per vertex (gl_import/vbo_format.h), case by case as Mesa 22.3 was measured to

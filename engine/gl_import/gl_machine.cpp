@@ -152,6 +152,13 @@ void GlMachine::execute(const trace::Call& call) {
                     overBudget(call, "display lists hold " + std::to_string(listedCalls_ + 1) + " calls",
                                &ImportLimits::maxListedCalls);
                 if (name == "glTexImage2D" || name == "glTexImage1D") textures_.compile(call);  // unpacked now (GL 2.1 section 5.4)
+                // An array draw compiled into a list copies the arrays' contents now (section 5.4); from buffer objects
+                // the importer reads them at the draw, which could be later contents: refused.
+                if (entry && (entry->flags & CallEntry::kArrayDraw) &&
+                    (arrays_.elementArrayBuffer != 0 || (arrays_.vertex.enabled && arrays_.vertex.buffer != 0) ||
+                     (arrays_.normal.enabled && arrays_.normal.buffer != 0) || (arrays_.color.enabled && arrays_.color.buffer != 0) ||
+                     (arrays_.texCoord.enabled && arrays_.texCoord.buffer != 0)))
+                    fail(call, "an array draw from buffer objects compiled into a display list: not supported");
             } catch (const UnsupportedCall& e) {
                 if (!skipUnsupported_) throw;
                 skip(call, call.no, 0, withoutTraceName(e.what()));  // neither compiled nor run
