@@ -250,3 +250,30 @@ TEST(LoaderTextures, NodeCopiesReachTheFirstDrawAndAreChecked) {
     EXPECT_NE(refusal(json::array({{{"box", {0, 0, 1, 1}}}}), nearest, "notex").find("needs texture and box"), std::string::npos);
     EXPECT_NE(refusal(json::array(), nearest, "empty").find("copies: empty array"), std::string::npos);
 }
+
+// 1.2 texture "maxLevel" (GL_TEXTURE_MAX_LEVEL): the chain stops there; past the 1x1 level or without a mipmap
+// filter it is refused by name.
+TEST(LoaderTextures, MaxLevelStopsTheChain) {
+    TempDir dir;
+    pngBytes(dir);
+    const auto withMaxLevel = [&](int maxLevel, json sampler) {
+        GltfBuilder b = texturedTriangle({{"uri", "tex.png"}}, sampler);
+        b.doc["textures"][0]["extensions"]["LAMPA_fixed_function"]["maxLevel"] = maxLevel;
+        b.doc["extensionsUsed"] = {"LAMPA_fixed_function"};
+        return b;
+    };
+    const Scene s = loadScene(withMaxLevel(0, nullptr).writeGltf(dir, "max0"));
+    ASSERT_EQ(s.textures.size(), 1u);
+    EXPECT_EQ(s.textures[0].levels.size(), 1u);  // the 2x2 level alone, under the default mipmap filter
+    const auto refusal = [&](int maxLevel, json sampler, const std::string& name) {
+        try {
+            loadScene(withMaxLevel(maxLevel, sampler).writeGltf(dir, name));
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    EXPECT_NE(refusal(2, nullptr, "past").find("maxLevel: past the chain's 1x1 level 1"), std::string::npos);
+    EXPECT_NE(refusal(0, {{"magFilter", 9728}, {"minFilter", 9728}}, "nomip").find("maxLevel: given for a sampler without a mipmap filter"),
+              std::string::npos);
+}

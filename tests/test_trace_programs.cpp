@@ -221,6 +221,10 @@ TEST(TracePrograms, TexturesOfEveryPixelType) { LAMPA_REQUIRE_RETRACE(); expectE
 // Textures copied from the frame's own pixels (docs/trace-import.md "Copies from the framebuffer"):
 // glCopyTexImage2D in seven internal formats, glCopyTexSubImage2D into an uploaded image and twice into one texture
 // with a draw between, the picture drawn after a clear of both buffers (the draws before it stay for the copies).
+// GL_TEXTURE_BASE_LEVEL and GL_TEXTURE_MAX_LEVEL (docs/trace-import.md "Level ranges"): the scene's texture starts
+// at the base level and stops at the maximum one (1.2 texture maxLevel).
+TEST(TracePrograms, TextureLevelRanges) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "ranges"); }
+
 TEST(TracePrograms, TexturesCopiedFromTheFramebuffer) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "copies"); }
 
 // GL_CLAMP with GL_LINEAR blends the border colour in (docs/trace-import.md "GL_CLAMP with linear filters"): carried

@@ -467,10 +467,12 @@ TEST_F(TraceRefusals, GeneratedMipmapsOfAnOddSizeAreRefusedWhereSampled) {
 // GL 1.2's level and LOD range: drawn where it changes nothing (trace_textures), refused by name where it restricts
 // the levels or the LOD of the texture drawn: a 2x2 texture (levels 0 and 1) with MAX_LEVEL 0, or MIN_LOD 0.5.
 TEST_F(TraceRefusals, LevelAndLodRangesThatRestrictTheTextureAreRefused) {
-    constexpr uint64_t kMaxLevel = 0x813D, kMinLod = 0x813A;
+    // GL_TEXTURE_MIN_LOD / MAX_LOD that clamp lambda (BASE_LEVEL and MAX_LEVEL are drawn: trace_textures ranges),
+    // and a base level other than 0 with generated levels.
+    constexpr uint64_t kMinLod = 0x813A, kMaxLod = 0x813B;
     for (const auto& [pname, value, want] : std::vector<std::tuple<uint64_t, double, std::string>>{
-             {kMaxLevel, 0.0, "MAX_LEVEL 0, MIN_LOD -1000, MAX_LOD 1000"},
-             {kMinLod, 0.5, "MAX_LEVEL 1000, MIN_LOD 0.5, MAX_LOD 1000"}}) {
+             {kMaxLod, 0.5, "GL_TEXTURE_MIN_LOD -1000, MAX_LOD 0.5"},
+             {kMinLod, 0.5, "GL_TEXTURE_MIN_LOD 0.5, MAX_LOD 1000"}}) {
         SyntheticTrace t;
         t.start();
         texImage(t, 0, 2, kTexels2x2);
@@ -478,8 +480,8 @@ TEST_F(TraceRefusals, LevelAndLodRangesThatRestrictTheTextureAreRefused) {
         t.call("glTexParameterf", {kTexture2D, pname, value});
         const uint64_t end = t.next();  // texturedTriangle: 8 calls, then its glEnd
         texturedTriangle(t).call("glEnd");
-        expectRefused(t, "call " + std::to_string(end + 8) + " glEnd: texture 0: GL_TEXTURE_BASE_LEVEL 0, " + want +
-                             " restrict the levels or the LOD of a 2x2 texture: not supported");
+        expectRefused(t, "call " + std::to_string(end + 8) + " glEnd: texture 0: " + want +
+                             " restrict the LOD of a 2x2 base level: not supported");
     }
 }
 

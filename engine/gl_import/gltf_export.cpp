@@ -335,14 +335,19 @@ struct TextureWriter {
         const int source = image(t->levels[0], t->name, w);
         // Mip levels other than lampa's box filter of level 0 (the program's own, e.g. gluBuild2DMipmaps of
         // another size chain): LAMPA_fixed_function 1.2 texture "levels", an image per level from 1.
+        // A chain that stops above 1x1 (GL_TEXTURE_MAX_LEVEL): 1.2 texture "maxLevel", the last level's number.
         json levels = json::array();
+        std::optional<size_t> maxLevel;
         if (t->levels.size() > 1) {
             const std::vector<TexLevel> built = buildMipLevels(t->levels[0]);
-            bool same = built.size() == t->levels.size();
-            for (size_t i = 1; same && i < built.size(); ++i) same = built[i].pixels == t->levels[i].pixels;
+            if (t->levels.size() < built.size()) maxLevel = t->levels.size() - 1;
+            bool same = built.size() >= t->levels.size();
+            for (size_t i = 1; same && i < t->levels.size(); ++i) same = built[i].pixels == t->levels[i].pixels;
             if (!same)
                 for (size_t i = 1; i < t->levels.size(); ++i)
                     levels.push_back(image(t->levels[i], t->name + " level " + std::to_string(i), w));
+        } else if (t->sampler.mipmapped && (t->levels[0].width > 1 || t->levels[0].height > 1)) {
+            maxLevel = 0;
         }
         const TexSampler& s = t->sampler;
         // glTF's sampler values are GL's enums (glTF 2.0 section 5.26).
@@ -358,6 +363,7 @@ struct TextureWriter {
         samplers.push_back(sampler);
         json texture = {{"name", t->name}, {"source", source}, {"sampler", samplers.size() - 1}};
         if (!levels.empty()) texture["extensions"]["LAMPA_fixed_function"]["levels"] = levels;
+        if (maxLevel) texture["extensions"]["LAMPA_fixed_function"]["maxLevel"] = *maxLevel;
         // 1.2 texture "baseFormat": the components a texture environment other than GL_MODULATE reads.
         if (t->baseFormat != InternalFormat::Rgba) texture["extensions"]["LAMPA_fixed_function"]["baseFormat"] = toString(t->baseFormat);
         textures.push_back(texture);

@@ -798,10 +798,15 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     if (found == objects_.end()) return nullptr;
     Object& o = found->second;
     const std::string which = "texture " + std::to_string(name);
-    // GL 2.1 section 3.8.10 "Texture Completeness": level 0 has texels; with a mipmap filter every level down
-    // to 1x1 exists with halved sizes and the same format. An incomplete texture disables texturing (3.8.16).
-    const auto base = o.levels.find(0);
-    if (base == o.levels.end() || base->second.width == 0 || base->second.height == 0) return nullptr;
+    // GL 2.1 section 3.8.10 "Texture Completeness" with GL 1.2's level range: the base level (GL_TEXTURE_BASE_LEVEL)
+    // has texels; with a mipmap filter every level from it down to 1x1 or to GL_TEXTURE_MAX_LEVEL exists with halved
+    // sizes and the same format. An incomplete texture disables texturing (3.8.16).
+    const LevelRange& range = o.levelRange;
+    if (range.baseLevel != std::floor(range.baseLevel) || range.maxLevel != std::floor(range.maxLevel))
+        fail(call, which + ": a level range that is not whole numbers: not supported");
+    const int baseLevel = int(std::clamp(range.baseLevel, 0.0, 1000.0));
+    const auto base = o.levels.find(baseLevel);
+    if (base == o.levels.end() || base->second.width == 0 || base->second.height == 0 || range.maxLevel < baseLevel) return nullptr;
     const TexImage& b = base->second;
     // The sampler the draw gets: GL's filters (table 3.20 splits the minification filter), the wraps below.
     TexSampler sampler;
@@ -819,23 +824,31 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     // Drawn where that changes nothing: base 0; the last level (q, the 1x1 one) at or below MAX_LEVEL; MIN_LOD <= 0
     // (a negative lambda already magnifies, and a clamped 0 still does: c is 0 or 0.5); MAX_LOD >= q and >= 1 (a
     // larger lambda selects level q anyway, or minification without mipmaps). Anything else refused by name.
+    // The levels drawn: from the base level to the 1x1 one or GL_TEXTURE_MAX_LEVEL (GL 1.2 section 3.8.8): the
+    // scene's texture holds them from its level 0 (lambda is computed from the base level's size, as llvmpipe's
+    // sampler view starts there), its chain stopping at the maximum level (1.2 texture "maxLevel").
+    const double q = std::floor(std::log2(double(std::max(b.width, b.height))));
+    const int lastLevel = mipmapped ? int(std::min(range.maxLevel, baseLevel + q)) : baseLevel;
     {
-        const double q = std::floor(std::log2(double(std::max(b.width, b.height))));
         auto num = [](double v) {
             char t[32];
             std::snprintf(t, sizeof t, "%g", v);
             return std::string(t);
         };
-        const LevelRange& l = o.levelRange;
-        if (l.baseLevel != 0 || (mipmapped && l.maxLevel < q) || l.minLod > 0 || l.maxLod < std::max(q, 1.0))
-            fail(call, which + ": GL_TEXTURE_BASE_LEVEL " + std::to_string(int64_t(l.baseLevel)) + ", MAX_LEVEL " +
-                           std::to_string(int64_t(l.maxLevel)) + ", MIN_LOD " + num(l.minLod) + ", MAX_LOD " +
-                           num(l.maxLod) + " restrict the levels or the LOD of a " + std::to_string(b.width) + "x" +
-                           std::to_string(b.height) + " texture: not supported");
+        // GL_TEXTURE_MIN_LOD / MAX_LOD clamp lambda: drawn where that changes nothing (MIN_LOD <= 0: a negative
+        // lambda already magnifies and a clamped 0 still does; MAX_LOD at or past the last level drawn and >= 1).
+        const double levels = lastLevel - baseLevel;
+        if (range.minLod > 0 || range.maxLod < std::max(levels, 1.0))
+            fail(call, which + ": GL_TEXTURE_MIN_LOD " + num(range.minLod) + ", MAX_LOD " + num(range.maxLod) +
+                           " restrict the LOD of a " + std::to_string(b.width) + "x" + std::to_string(b.height) +
+                           " base level: not supported");
+        if (baseLevel != 0 && (o.generateMipmap || !o.copies.empty()))
+            fail(call, which + ": GL_TEXTURE_BASE_LEVEL " + std::to_string(baseLevel) +
+                           " with generated mip levels or framebuffer copies (into level 0): not supported");
     }
     if (mipmapped) {
         uint32_t w = b.width, h = b.height;
-        for (int level = 1; w > 1 || h > 1; ++level) {
+        for (int level = baseLevel + 1; level <= lastLevel; ++level) {
             w = std::max(1u, w / 2);
             h = std::max(1u, h / 2);
             const auto l = o.levels.find(level);
@@ -887,18 +900,12 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     // A 1-D texture ignores t (and its wrap): one row, sampled at t = 0.5 with the edge clamp reads that row alone.
     sampler.wrapT = oneD || (o.wrapT == TexWrap::Clamp && !linear) ? TexWrap::ClampToEdge : o.wrapT;
     t->sampler = sampler;
-    TexLevel level0{b.width, b.height, b.rgba};
-    if (!mipmapped) {
-        t->levels.push_back(std::move(level0));
-    } else {
-        // Every level as the program uploaded it (the loop above checked the chain's sizes and formats); the
-        // exporter writes them as LAMPA_fixed_function 1.2 texture "levels" where they are not lampa's 2x2
-        // box filter of level 0.
-        t->levels.push_back(std::move(level0));
-        for (int i = 1; o.levels.count(i) != 0 && (t->levels.back().width > 1 || t->levels.back().height > 1); ++i) {
-            const TexImage& l = o.levels.at(i);
-            t->levels.push_back(TexLevel{l.width, l.height, l.rgba});
-        }
+    // Every level drawn, from the base level, as the program uploaded it (the loop above checked the chain's sizes
+    // and formats); the exporter writes them as LAMPA_fixed_function 1.2 texture "levels" where they are not
+    // lampa's 2x2 box filter of the first, and "maxLevel" where the chain stops above 1x1.
+    for (int i = baseLevel; i <= lastLevel; ++i) {
+        const TexImage& l = o.levels.at(i);
+        t->levels.push_back(TexLevel{l.width, l.height, l.rgba});
     }
     t->copyTarget = !o.copies.empty();
     for (const auto& c : o.copies) c->targets.push_back(t);  // each copy writes into this texture too

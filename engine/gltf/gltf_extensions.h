@@ -57,6 +57,8 @@ void applySamplerExtension(const std::string& file, const std::string& where, co
 // LAMPA_fixed_function 1.2 texture "baseFormat" (ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB, RGBA; RGBA
 // where absent): the base internal format a texture environment reads (gl/texture.h Texture::baseFormat).
 InternalFormat textureBaseFormat(const std::string& file, const std::string& where, const nlohmann::json& ext);
+// 1.2 texture "maxLevel" (GL_TEXTURE_MAX_LEVEL): the chain's last level when it stops above 1x1.
+std::optional<int> textureMaxLevel(const std::string& file, const std::string& where, const nlohmann::json& ext);
 GlMaterial parseMaterialExtension(const std::string& file, const std::string& where, const nlohmann::json& ext);
 
 // KHR_materials_unlit on materials[i] (its JSON): the material is drawn with GL_LIGHTING off (rule U1).

@@ -110,11 +110,20 @@ Texture TextureDecoder::decode(int textureIndex) {
     if (const char* why = clampProblem(out)) throw InputError(file_.path + ": textures[" + std::to_string(textureIndex) + "]: " + why);
     if (!levelImages.empty() && !out.sampler.mipmapped)
         throw InputError(file_.path + ": " + extWhere + ".levels: given for a sampler without a mipmap filter");
+    const std::optional<int> maxLevel = ext ? textureMaxLevel(file_.path, extWhere, *ext) : std::nullopt;
+    if (maxLevel && !out.sampler.mipmapped)
+        throw InputError(file_.path + ": " + extWhere + ".maxLevel: given for a sampler without a mipmap filter");
+    if (maxLevel && !levelImages.empty() && size_t(*maxLevel) != levelImages.size())
+        throw InputError(file_.path + ": " + extWhere + ".maxLevel: " + std::to_string(*maxLevel) + " with " +
+                         std::to_string(levelImages.size()) + " levels below level 0 (they must be as many)");
     TexLevel base = decodeImage(t.source, where, out.sampler.mipmapped && levelImages.empty());
     if (!out.sampler.mipmapped) {
         out.levels.push_back(std::move(base));
     } else if (levelImages.empty()) {
         out.levels = buildMipLevels(std::move(base));
+        if (maxLevel && size_t(*maxLevel) + 1 > out.levels.size())
+            throw InputError(file_.path + ": " + extWhere + ".maxLevel: past the chain's 1x1 level " + std::to_string(out.levels.size() - 1));
+        if (maxLevel) out.levels.resize(size_t(*maxLevel) + 1);  // GL_TEXTURE_MAX_LEVEL: the chain stops there
     } else {
         out.levels.push_back(std::move(base));
         for (size_t i = 0; i < levelImages.size(); ++i) {
@@ -130,8 +139,8 @@ Texture TextureDecoder::decode(int textureIndex) {
                                  std::to_string(i + 1) + " must be " + std::to_string(w) + "x" + std::to_string(h));
             out.levels.push_back(std::move(l));
         }
-        if (out.levels.back().width != 1 || out.levels.back().height != 1)
-            throw InputError(file_.path + ": " + extWhere + ".levels: the chain stops above 1x1 (GL needs every level for a mipmap filter)");
+        if (!maxLevel && (out.levels.back().width != 1 || out.levels.back().height != 1))
+            throw InputError(file_.path + ": " + extWhere + ".levels: the chain stops above 1x1 (GL needs every level for a mipmap filter; maxLevel says where it stops)");
     }
     return out;
 }

@@ -623,7 +623,7 @@ void applyCameraExtension(const std::string& file, const std::string& w, const j
 
 std::vector<int> textureLevels(const std::string& file, const std::string& w, const json& v, int imageCount) {
     const Ctx c{file};
-    c.fields(w, v, {"levels", "baseFormat"});
+    c.fields(w, v, {"levels", "baseFormat", "maxLevel"});
     std::vector<int> out;
     if (!v.contains("levels")) return out;
     const json& l = v["levels"];
@@ -631,6 +631,14 @@ std::vector<int> textureLevels(const std::string& file, const std::string& w, co
     if (!l.is_array() || l.empty() || l.size() > 15) c.fail(w + ".levels", "must be an array of 1 to 15 image indices");
     for (size_t i = 0; i < l.size(); ++i) out.push_back(c.integer(l[i], w + ".levels[" + std::to_string(i) + "]", 0, imageCount - 1));
     return out;
+}
+
+// 1.2 texture "maxLevel": GL_TEXTURE_MAX_LEVEL of a chain that stops above 1x1 (the level number of its last
+// level, 0 to 14); absent: the chain goes down to 1x1.
+std::optional<int> textureMaxLevel(const std::string& file, const std::string& w, const json& v) {
+    const Ctx c{file};
+    if (!v.contains("maxLevel")) return std::nullopt;
+    return c.integer(v["maxLevel"], w + ".maxLevel", 0, 14);
 }
 
 InternalFormat textureBaseFormat(const std::string& file, const std::string& w, const json& v) {

@@ -263,6 +263,39 @@ static void forms(void) {
 #undef Q
 }
 
+/* Argument "ranges": GL 1.2's GL_TEXTURE_BASE_LEVEL and GL_TEXTURE_MAX_LEVEL over 32x32 chains whose every level
+ * is its own pattern (uploaded by hand), drawn trilinear and minified at several scales: base level 1; maximum
+ * level 2 with only levels 0-2 uploaded; base 1 and maximum 3; base 2 without a mipmap filter. */
+static void ranges(int frame) {
+    static GLuint rt[4];
+    static unsigned char img[32 * 32 * 4];
+    if (frame == 0) {
+        glGenTextures(4, rt);
+        for (int k = 0; k < 4; ++k) {
+            glBindTexture(GL_TEXTURE_2D, rt[k]);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            for (int level = 0, size = 32; size >= 1; ++level, size /= 2) {
+                if (k == 1 && level > 2) break;  /* GL_TEXTURE_MAX_LEVEL 2: levels 0-2 complete the texture */
+                fill(img, size, size, 4, 1, 0, 0, 0, 20 + 7 * level + 3 * k);
+                glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+            }
+            params(k == 3 ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
+            if (k == 0 || k == 2 || k == 3) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, k == 3 ? 2 : 1);
+            if (k == 1 || k == 2) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, k == 1 ? 2 : 3);
+        }
+    }
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    for (int k = 0; k < 4; ++k) {
+        glBindTexture(GL_TEXTURE_2D, rt[k]);
+        for (int j = 0; j < 4; ++j) {
+            const float size = 70.0f / (float)(1 << j), x = 6.0f + 78.0f * (float)k, y = 6.0f + (float)(j * 60);
+            quad(x, y, size, size * 0.7f, 0, 0, 3.0f + (float)j * 2.5f, 2.0f + (float)j * 1.5f);
+        }
+    }
+    glDisable(GL_TEXTURE_2D);
+}
+
 /* The lower-left 96x64 pixels the copies read: four overlapping quads, two with alpha 0.6 written as is. */
 static void copySource(float shift) {
     glDisable(GL_TEXTURE_2D);
@@ -343,6 +376,10 @@ static void draw(int frame, int argc, char** argv) {
     trace_frame_start();
     if (argc > 1 && strcmp(argv[1], "copies") == 0) {
         copies(frame);
+        return;
+    }
+    if (argc > 1 && strcmp(argv[1], "ranges") == 0) {
+        ranges(frame);
         return;
     }
     if (frame == 0) define();
