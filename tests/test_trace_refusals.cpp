@@ -466,22 +466,21 @@ TEST_F(TraceRefusals, GeneratedMipmapsOfAnOddSizeAreRefusedWhereSampled) {
 
 // GL 1.2's level and LOD range: drawn where it changes nothing (trace_textures), refused by name where it restricts
 // the levels or the LOD of the texture drawn: a 2x2 texture (levels 0 and 1) with MAX_LEVEL 0, or MIN_LOD 0.5.
-TEST_F(TraceRefusals, LevelAndLodRangesThatRestrictTheTextureAreRefused) {
-    // GL_TEXTURE_MIN_LOD / MAX_LOD that clamp lambda (BASE_LEVEL and MAX_LEVEL are drawn: trace_textures ranges),
-    // and a base level other than 0 with generated levels.
+TEST_F(TraceRefusals, LodRangesGlLeavesUndefinedAreRefused) {
+    // GL_TEXTURE_MIN_LOD / MAX_LOD are the sampler's (trace_textures ranges); a maximum below the minimum (undefined
+    // in GL) and values past what GL's sampler holds are refused at the draw.
     constexpr uint64_t kMinLod = 0x813A, kMaxLod = 0x813B;
-    for (const auto& [pname, value, want] : std::vector<std::tuple<uint64_t, double, std::string>>{
-             {kMaxLod, 0.5, "GL_TEXTURE_MIN_LOD -1000, MAX_LOD 0.5"},
-             {kMinLod, 0.5, "GL_TEXTURE_MIN_LOD 0.5, MAX_LOD 1000"}}) {
+    for (const auto& [minLod, maxLod, want] : std::vector<std::tuple<double, double, std::string>>{
+             {1.6, 0.4, "GL_TEXTURE_MAX_LOD 0.4 below MIN_LOD 1.6 (undefined in GL): not supported"},
+             {0.0, 5000.0, "GL_TEXTURE_MIN_LOD 0, MAX_LOD 5000 outside [-1000, 1000]: not supported"}}) {
         SyntheticTrace t;
         t.start();
         texImage(t, 0, 2, kTexels2x2);
         texImage(t, 1, 1, std::string(4, '\x20'));
-        t.call("glTexParameterf", {kTexture2D, pname, value});
+        t.call("glTexParameterf", {kTexture2D, kMinLod, minLod}).call("glTexParameterf", {kTexture2D, kMaxLod, maxLod});
         const uint64_t end = t.next();  // texturedTriangle: 8 calls, then its glEnd
         texturedTriangle(t).call("glEnd");
-        expectRefused(t, "call " + std::to_string(end + 8) + " glEnd: texture 0: " + want +
-                             " restrict the LOD of a 2x2 base level: not supported");
+        expectRefused(t, "call " + std::to_string(end + 8) + " glEnd: texture 0: " + want);
     }
 }
 

@@ -28,6 +28,9 @@ struct TexSampler {
     float lodBias = 0;
     // EXT_texture_filter_anisotropic's GL_TEXTURE_MAX_ANISOTROPY_EXT (1.2 sampler "maxAnisotropy"): 1 is off.
     float maxAnisotropy = 1;
+    // GL 1.2 GL_TEXTURE_MIN_LOD / MAX_LOD (1.2 sampler "minLod", "maxLod"): lambda clamped to them (GL 2.1 section
+    // 3.8.8); GL's defaults -1000 and 1000 clamp nothing.
+    float minLod = -1000, maxLod = 1000;
 
     bool operator==(const TexSampler&) const = default;
 };

@@ -360,6 +360,8 @@ struct TextureWriter {
         // LAMPA_fixed_function 1.2 sampler: GL_TEXTURE_LOD_BIAS, which glTF's sampler lacks.
         if (s.lodBias != 0) sampler["extensions"]["LAMPA_fixed_function"]["lodBias"] = s.lodBias;
         if (s.maxAnisotropy > 1) sampler["extensions"]["LAMPA_fixed_function"]["maxAnisotropy"] = s.maxAnisotropy;
+        if (s.minLod != -1000) sampler["extensions"]["LAMPA_fixed_function"]["minLod"] = s.minLod;
+        if (s.maxLod != 1000) sampler["extensions"]["LAMPA_fixed_function"]["maxLod"] = s.maxLod;
         samplers.push_back(sampler);
         json texture = {{"name", t->name}, {"source", source}, {"sampler", samplers.size() - 1}};
         if (!levels.empty()) texture["extensions"]["LAMPA_fixed_function"]["levels"] = levels;

@@ -835,13 +835,17 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
             std::snprintf(t, sizeof t, "%g", v);
             return std::string(t);
         };
-        // GL_TEXTURE_MIN_LOD / MAX_LOD clamp lambda: drawn where that changes nothing (MIN_LOD <= 0: a negative
-        // lambda already magnifies and a clamped 0 still does; MAX_LOD at or past the last level drawn and >= 1).
-        const double levels = lastLevel - baseLevel;
-        if (range.minLod > 0 || range.maxLod < std::max(levels, 1.0))
+        // GL_TEXTURE_MIN_LOD / MAX_LOD clamp lambda (the sampler's minLod / maxLod, handed to llvmpipe as
+        // Mesa's state tracker does: vk/textures.cpp); values GL's sampler could not hold are refused.
+        if (!std::isfinite(range.minLod) || !std::isfinite(range.maxLod) || std::abs(range.minLod) > 1000 ||
+            std::abs(range.maxLod) > 1000)
             fail(call, which + ": GL_TEXTURE_MIN_LOD " + num(range.minLod) + ", MAX_LOD " + num(range.maxLod) +
-                           " restrict the LOD of a " + std::to_string(b.width) + "x" + std::to_string(b.height) +
-                           " base level: not supported");
+                           " outside [-1000, 1000]: not supported");
+        // A maximum below the minimum (GL leaves the result undefined; measured: Mesa's llvmpipe does not draw it as
+        // lavapipe draws the two swapped, 1,548 pixels of trace_textures ranges off): refused.
+        if (range.maxLod < std::max(range.minLod, 0.0))
+            fail(call, which + ": GL_TEXTURE_MAX_LOD " + num(range.maxLod) + " below MIN_LOD " + num(range.minLod) +
+                           " (undefined in GL): not supported");
         if (baseLevel != 0 && (o.generateMipmap || !o.copies.empty()))
             fail(call, which + ": GL_TEXTURE_BASE_LEVEL " + std::to_string(baseLevel) +
                            " with generated mip levels or framebuffer copies (into level 0): not supported");
@@ -860,6 +864,8 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
     // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
     sampler.maxAnisotropy = o.maxAnisotropy;  // EXT_texture_filter_anisotropic (1.2 sampler maxAnisotropy)
+    sampler.minLod = float(range.minLod);      // GL 1.2 (1.2 sampler minLod, maxLod)
+    sampler.maxLod = float(range.maxLod);
     // GL_TEXTURE_LOD_BIAS shifts lambda (GL 2.1 section 3.8.8 with GL 1.4's bias): the texture object's plus the
     // unit's. Mesa keeps each quantized to 1/256 (util_quantize_lod_bias, clamped to [-16, 16]) and adds the two
     // (st_convert_sampler): measured, 0.6 + 0.35 draws as 154/256 + 90/256, not as 0.95 rounded (1,000 pixels off

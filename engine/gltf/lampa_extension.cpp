@@ -652,7 +652,12 @@ InternalFormat textureBaseFormat(const std::string& file, const std::string& w, 
 
 void applySamplerExtension(const std::string& file, const std::string& w, const json& v, TexSampler& sampler) {
     const Ctx c{file};
-    c.fields(w, v, {"lodBias", "maxAnisotropy", "wrapS", "wrapT"});
+    c.fields(w, v, {"lodBias", "maxAnisotropy", "wrapS", "wrapT", "minLod", "maxLod"});
+    // GL 1.2 GL_TEXTURE_MIN_LOD / MAX_LOD: any finite numbers (GL's defaults -1000 and 1000).
+    if (v.contains("minLod")) sampler.minLod = c.number(v["minLod"], w + ".minLod");
+    if (v.contains("maxLod")) sampler.maxLod = c.number(v["maxLod"], w + ".maxLod");
+    if (!(std::abs(sampler.minLod) <= 1000 && std::abs(sampler.maxLod) <= 1000)) c.fail(w, "minLod and maxLod must be in [-1000, 1000]");
+    if (sampler.maxLod < std::max(sampler.minLod, 0.0f)) c.fail(w + ".maxLod", "must not be below minLod (nor below 0): GL leaves that undefined");
     // GL 1.x GL_CLAMP, which glTF's wraps lack: "CLAMP" here (the glTF wrap beside it CLAMP_TO_EDGE for other viewers).
     for (const char* axis : {"wrapS", "wrapT"}) {
         if (!v.contains(axis)) continue;

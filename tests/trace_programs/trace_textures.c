@@ -265,13 +265,15 @@ static void forms(void) {
 
 /* Argument "ranges": GL 1.2's GL_TEXTURE_BASE_LEVEL and GL_TEXTURE_MAX_LEVEL over 32x32 chains whose every level
  * is its own pattern (uploaded by hand), drawn trilinear and minified at several scales: base level 1; maximum
- * level 2 with only levels 0-2 uploaded; base 1 and maximum 3; base 2 without a mipmap filter. */
+ * level 2 with only levels 0-2 uploaded; base 1 and maximum 3; base 2 without a mipmap filter. Beside them
+ * GL_TEXTURE_MIN_LOD / MAX_LOD: MIN_LOD 1.3, MAX_LOD 0.7, MIN_LOD 0.2 with MAX_LOD 1.1, and
+ * MIN_LOD 0.5 without a mipmap filter, min GL_NEAREST and mag GL_LINEAR (the clamp makes every pixel minify). */
 static void ranges(int frame) {
-    static GLuint rt[4];
+    static GLuint rt[8];
     static unsigned char img[32 * 32 * 4];
     if (frame == 0) {
-        glGenTextures(4, rt);
-        for (int k = 0; k < 4; ++k) {
+        glGenTextures(8, rt);
+        for (int k = 0; k < 8; ++k) {
             glBindTexture(GL_TEXTURE_2D, rt[k]);
             glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
             for (int level = 0, size = 32; size >= 1; ++level, size /= 2) {
@@ -279,18 +281,26 @@ static void ranges(int frame) {
                 fill(img, size, size, 4, 1, 0, 0, 0, 20 + 7 * level + 3 * k);
                 glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
             }
-            params(k == 3 ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
+            params(k == 3 ? GL_LINEAR : k == 7 ? GL_NEAREST : GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
             if (k == 0 || k == 2 || k == 3) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, k == 3 ? 2 : 1);
             if (k == 1 || k == 2) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, k == 1 ? 2 : 3);
+            if (k == 4) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 1.3f);
+            if (k == 5) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 0.7f);
+            if (k == 6) {
+                glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 0.2f);
+                glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 1.1f);
+            }
+            if (k == 7) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 0.5f);
         }
     }
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 8; ++k) {
         glBindTexture(GL_TEXTURE_2D, rt[k]);
         for (int j = 0; j < 4; ++j) {
-            const float size = 70.0f / (float)(1 << j), x = 6.0f + 78.0f * (float)k, y = 6.0f + (float)(j * 60);
-            quad(x, y, size, size * 0.7f, 0, 0, 3.0f + (float)j * 2.5f, 2.0f + (float)j * 1.5f);
+            /* Four columns of four scales; the LOD textures in the right halves of the columns, magnified too. */
+            const float size = 36.0f / (float)(1 << j), x = 4.0f + 39.0f * (float)k, y = 6.0f + (float)(j * 60);
+            quad(x, y, size, size * 1.2f, 0, 0, (k >= 4 ? 0.4f : 2.0f) + (float)j * 2.5f, (k >= 4 ? 0.3f : 1.5f) + (float)j * 1.5f);
         }
     }
     glDisable(GL_TEXTURE_2D);

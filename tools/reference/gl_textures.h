@@ -43,6 +43,8 @@ public:
             gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(toGl(t.sampler.wrapT)));
             // GL 1.4 GL_TEXTURE_LOD_BIAS (LAMPA_fixed_function 1.2 sampler lodBias), where the scene gives one.
             if (t.sampler.lodBias != 0) gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, t.sampler.lodBias);
+            if (t.sampler.minLod != -1000) gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, t.sampler.minLod);
+            if (t.sampler.maxLod != 1000) gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, t.sampler.maxLod);
             if (t.sampler.maxAnisotropy > 1)
                 gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, t.sampler.maxAnisotropy);
             endBlock(gl);
