@@ -272,14 +272,18 @@ TEST_F(TraceRefusals, ClampWithLinearFiltersLampaDoesNotDraw) {
         uint64_t internal, minFilter;
         std::string why;
     };
+    constexpr uint64_t kBorderColor = 0x1004;
     for (const Case& c : std::vector<Case>{{kRgba, kNearest, "GL_CLAMP with other than GL_LINEAR for both filters (no mip levels): not supported"},
-                                           {kAlpha, kLinear, "GL_CLAMP of an ALPHA texture: not supported"}}) {
+                                           {kAlpha, kLinear, "GL_CLAMP of an ALPHA texture: not supported"},
+                                           {kRgba, kLinear, "GL_CLAMP with a GL_TEXTURE_BORDER_COLOR other than (0, 0, 0, 0): not supported"}}) {
         SyntheticTrace t;
         t.start();
         texImage(t, 0, 2, kTexels2x2, c.internal)
             .call("glTexParameteri", {kTexture2D, kMinFilter, c.minFilter})
             .call("glTexParameteri", {kTexture2D, kMagFilter, kLinear})
             .call("glTexParameteri", {kTexture2D, kWrapS, kClamp});
+        if (c.why.find("BORDER") != std::string::npos)
+            t.call("glTexParameterfv", {kTexture2D, kBorderColor, std::vector<float>{0, 0, 0.5f, 1}});
         texturedTriangle(t);
         const uint64_t end = t.next();
         t.call("glEnd");
@@ -466,6 +470,23 @@ TEST_F(TraceRefusals, GeneratedMipmapsOfAnOddSizeAreRefusedWhereSampled) {
 
 // GL 1.2's level and LOD range: drawn where it changes nothing (trace_textures), refused by name where it restricts
 // the levels or the LOD of the texture drawn: a 2x2 texture (levels 0 and 1) with MAX_LEVEL 0, or MIN_LOD 0.5.
+// Not a refusal: a level range set between two draws of one texture gives the second draw its own texture (the
+// object's built texture is made again when any sampler or range parameter changes).
+TEST_F(TraceRefusals, ABaseLevelSetBetweenDrawsGivesTheSecondItsOwnTexture) {
+    constexpr uint64_t kNearestMipmapNearest = 0x2700, kBaseLevel = 0x813C;
+    SyntheticTrace t;
+    t.start();
+    texImage(t, 0, 2, kTexels2x2);
+    texImage(t, 1, 1, std::string(4, '\x20'));
+    t.call("glTexParameteri", {kTexture2D, kMinFilter, kNearestMipmapNearest});
+    texturedTriangle(t).call("glEnd");
+    t.call("glTexParameteri", {kTexture2D, kBaseLevel, 1ull});
+    texturedTriangle(t).call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+    const nlohmann::json doc = nlohmann::json::parse(importedText(t, "base"));
+    ASSERT_EQ(doc["textures"].size(), 2u) << doc.dump();
+    EXPECT_EQ(doc["images"].size(), 3u);  // the 2x2 chain (its own 1x1 level: two images) and the 1x1 level alone
+}
+
 TEST_F(TraceRefusals, LodRangesGlLeavesUndefinedAreRefused) {
     // GL_TEXTURE_MIN_LOD / MAX_LOD are the sampler's (trace_textures ranges); a maximum below the minimum (undefined
     // in GL) and values past what GL's sampler holds are refused at the draw.

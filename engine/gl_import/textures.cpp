@@ -653,7 +653,7 @@ void GlTextures::texParameter(const trace::Call& call) {
     // The draw's texture is built again only where a parameter changes (below): a program setting the same ones
     // before every draw (xscreensaver gibson: 1,408 glTexParameteri a run) built, and held, a copy each time.
     const auto sampler = [](const Object& x) {
-        return std::tuple(x.minFilter, x.magFilter, x.wrapS, x.wrapT, x.lodBias, x.maxAnisotropy);
+        return std::tuple(x.minFilter, x.magFilter, x.wrapS, x.wrapT, x.lodBias, x.maxAnisotropy, x.levelRange, x.customBorder);
     };
     const auto before = sampler(o);
     switch (pname) {
@@ -682,8 +682,8 @@ void GlTextures::texParameter(const trace::Call& call) {
             if (!std::isfinite(v)) fail(call, "a GL_TEXTURE_LOD_BIAS that is not a finite number: not supported");
             o.lodBias = float(v);
             break;
-        // GL 1.2 section 3.8.7 (table 3.19): a negative level is GL_INVALID_VALUE (no effect); forDraw checks that
-        // the range changes nothing for the texture drawn.
+        // GL 1.2 section 3.8.7 (table 3.19): a negative level is GL_INVALID_VALUE (no effect); forDraw draws the
+        // range (the levels from the base one, the sampler's LOD clamp).
         case GL_TEXTURE_BASE_LEVEL:
         case GL_TEXTURE_MAX_LEVEL:
             if (!(v >= 0)) break;
@@ -694,9 +694,16 @@ void GlTextures::texParameter(const trace::Call& call) {
             if (std::isnan(v)) fail(call, "a LOD that is not a number: not supported");
             (pname == GL_TEXTURE_MIN_LOD ? o.levelRange.minLod : o.levelRange.maxLod) = v;
             break;
-        // No effect here: the border colour is sampled only by GL_CLAMP with a linear filter and
-        // GL_CLAMP_TO_BORDER (both refused); priorities only steer residency.
-        case GL_TEXTURE_BORDER_COLOR:
+        // The border colour is sampled only by GL_CLAMP with a linear filter (drawn with GL's default border, so
+        // forDraw refuses another) and GL_CLAMP_TO_BORDER (refused); priorities only steer residency.
+        case GL_TEXTURE_BORDER_COLOR: {
+            const trace::Value& a = call.args.at(2);
+            if (a.kind() != trace::ValueKind::Array || a.asArray().size() < 4) break;  // no colour: GL_INVALID_ENUM
+            bool custom = false;
+            for (size_t i = 0; i < 4; ++i) custom = custom || a.asArray()[i].toDouble() != 0;
+            o.customBorder = custom;
+            break;
+        }
         case GL_TEXTURE_PRIORITY: break;
         // EXT_texture_filter_anisotropic: below 1 is GL_INVALID_VALUE (no effect); kept for forDraw, which
         // refuses a drawn texture with more than 1 (xscreensaver's texfont sets it on the default texture
@@ -820,10 +827,6 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     if (mipmapped && !o.copies.empty())
         fail(call, which + ": mip levels of a texture copied from the framebuffer (call " + std::to_string(o.copies.front()->call) +
                        "): not supported");
-    // GL 1.2 section 3.8.8: lambda is clamped to [MIN_LOD, MAX_LOD] and the levels sampled are BASE_LEVEL..MAX_LEVEL.
-    // Drawn where that changes nothing: base 0; the last level (q, the 1x1 one) at or below MAX_LEVEL; MIN_LOD <= 0
-    // (a negative lambda already magnifies, and a clamped 0 still does: c is 0 or 0.5); MAX_LOD >= q and >= 1 (a
-    // larger lambda selects level q anyway, or minification without mipmaps). Anything else refused by name.
     // The levels drawn: from the base level to the 1x1 one or GL_TEXTURE_MAX_LEVEL (GL 1.2 section 3.8.8): the
     // scene's texture holds them from its level 0 (lambda is computed from the base level's size, as llvmpipe's
     // sampler view starts there), its chain stopping at the maximum level (1.2 texture "maxLevel").
@@ -861,8 +864,6 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
                 return nullptr;
         }
     }
-    // GL_CLAMP clamps s and t to [0, 1]: a nearest lookup then picks the edge texel, as GL_CLAMP_TO_EDGE does,
-    // but a linear one blends in the border colour (GL 2.1 section 3.8.7), which lampa's samplers lack.
     sampler.maxAnisotropy = o.maxAnisotropy;  // EXT_texture_filter_anisotropic (1.2 sampler maxAnisotropy)
     sampler.minLod = float(range.minLod);      // GL 1.2 (1.2 sampler minLod, maxLod)
     sampler.maxLod = float(range.maxLod);
@@ -884,6 +885,7 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
         probe.sampler.wrapS = TexWrap::Clamp;
         probe.baseFormat = b.baseFormat;
         if (const char* why = clampProblem(probe)) fail(call, which + ": " + why + " (GL blends the border colour in)");
+        if (o.customBorder) fail(call, which + ": GL_CLAMP with a GL_TEXTURE_BORDER_COLOR other than (0, 0, 0, 0): not supported");
     }
     if (o.built) return o.built;
 
@@ -935,6 +937,7 @@ GlTextures::Saved GlTextures::save() const {
         s.wrapT = it->second.wrapT;
         s.lodBias = it->second.lodBias;
         s.levelRange = it->second.levelRange;
+        s.customBorder = it->second.customBorder;
     }
     return s;
 }
@@ -951,9 +954,10 @@ void GlTextures::restoreTextureBit(const Saved& s) {
         for (auto& [name, x] : objects_) x.built.reset();
     unitLodBias_ = s.unitLodBias;
     Object& o = bound();
-    o.levelRange = s.levelRange;
     if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT ||
-        o.lodBias != s.lodBias) {
+        o.lodBias != s.lodBias || !(o.levelRange == s.levelRange) || o.customBorder != s.customBorder) {
+        o.levelRange = s.levelRange;
+        o.customBorder = s.customBorder;
         o.lodBias = s.lodBias;
         o.minFilter = s.minFilter;
         o.magFilter = s.magFilter;

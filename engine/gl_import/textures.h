@@ -1,7 +1,7 @@
 // GL 1.x texturing for lampa import-trace: texture objects (glGenTextures, glBindTexture, glDeleteTextures),
-// glTexImage2D of unsigned-byte images read with the glPixelStore unpack state, glTexParameter, glTexEnv
-// (GL_MODULATE only), glEnable(GL_TEXTURE_2D), and what a draw samples: a lampa Texture (RGBA8 levels + the
-// sampler) equal, under GL_MODULATE, to the program's texture, or none. Each block names the GL rule it follows
+// glTexImage2D of every GL 1.x pixel type read with the glPixelStore unpack state, glTexSubImage2D, copies from the
+// framebuffer, glTexParameter, glTexEnv (every environment, GL_COMBINE), glEnable(GL_TEXTURE_2D), and what a draw
+// samples: a lampa Texture (RGBA8 levels + the sampler) equal to the program's texture, or none. Each block names the GL rule it follows
 // (OpenGL 2.1 sections 3.6 and 3.8). No global state.
 #pragma once
 
@@ -32,6 +32,7 @@ struct StoredBits {
 // GL 1.2's level and LOD range of a texture object (table 6.20 defaults): BASE_LEVEL, MAX_LEVEL, MIN_LOD, MAX_LOD.
 struct LevelRange {
     double baseLevel = 0, maxLevel = 1000, minLod = -1000, maxLod = 1000;
+    bool operator==(const LevelRange&) const = default;
 };
 
 // One glTexImage2D level as the texture holds it: width x height texels converted to RGBA8 such that
@@ -91,8 +92,8 @@ public:
 
     // What a draw at `call` samples: null when GL_TEXTURE_2D is off or the bound texture is not complete (GL
     // 2.1 section 3.8.16: then texturing is as if disabled). Refuses (naming `call`) what lampa cannot
-    // reproduce: a texture matrix other than the identity, GL_CLAMP with a linear filter, mip levels other
-    // than lampa's box filter of level 0.
+    // reproduce (GL_CLAMP that gl/texture.h clampProblem names or with another border, LOD ranges GL leaves
+    // undefined, mip levels Mesa derived that lampa does not reproduce, texels copied in an earlier frame).
     std::shared_ptr<const Texture> forDraw(const trace::Call& call);
 
     // What the attribute stacks save of texturing (GL 2.1 tables 6.20-6.22, 6.17): the GL_TEXTURE_2D switch
@@ -106,6 +107,7 @@ public:
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
         float lodBias = 0;
         LevelRange levelRange;  // the bound object's
+        bool customBorder = false;
         TexEnvState env;  // the unit's glTexEnv
         float unitLodBias = 0;  // the unit's GL_TEXTURE_LOD_BIAS (GL_TEXTURE_FILTER_CONTROL)
         PixelUnpack unpack;
@@ -133,7 +135,9 @@ private:
         float lodBias = 0;  // GL 1.4 GL_TEXTURE_LOD_BIAS (the draw's sampler carries it)
         float maxAnisotropy = 1;  // GL_TEXTURE_MAX_ANISOTROPY_EXT (forDraw refuses more than 1)
         bool generateMipmap = false;  // GL 1.4 GL_GENERATE_MIPMAP: a change to level 0 rebuilds the levels below it
-        LevelRange levelRange;  // forDraw draws the values that change nothing
+        LevelRange levelRange;  // GL 1.2's level and LOD range (forDraw: the levels drawn, the sampler's LOD clamp)
+        // GL_TEXTURE_BORDER_COLOR other than GL's (0, 0, 0, 0): forDraw refuses it where GL_CLAMP samples it.
+        bool customBorder = false;
         std::string unreproducedMipmaps;  // why the levels Mesa generated are not known (forDraw refuses them)
         std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
         // The copies of this frame whose texels level 0 holds (forDraw makes its textures their targets), and the
