@@ -103,6 +103,20 @@ void expectExact(const std::string& program, const std::string& args = "", bool 
     if (!::testing::Test::HasFailure()) fs::remove_all(c.dir);
 }
 
+// export-gl of an imported scene (docs/export-gl.md): the program compiles cleanly and draws the program's own
+// pixels (the calls of 1.2 state export-gl writes: copies, combiners, level and LOD ranges).
+void expectExportedProgramDrawsTheSnapshot(const fs::path& dir, const std::string& scene, const Image& snapshot) {
+    const std::string c = (dir / "exported.c").string(), exe = (dir / "exported").string(), png = (dir / "exported.png").string();
+    const auto exp = runLampa("export-gl '" + scene + "' -o '" + c + "' --size 320x240");
+    ASSERT_EQ(exp.status, 0) << exp.output;
+    const auto cc = runCommand("cc -std=c99 -Wall -Wextra -Werror -O0 '" + c + "' -o '" + exe +
+                               "' -lOSMesa -lpng -lm -Wl,--unresolved-symbols=ignore-in-shared-libs");
+    ASSERT_EQ(cc.status, 0) << "the exported program does not compile cleanly:\n" << cc.output;
+    const auto run = runCommand("'" + exe + "' '" + png + "'");
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_EQ(rgbDiffCount(readPng(png), snapshot), 0u) << "exported program vs the program's snapshot: " << png;
+}
+
 // Node state blocks in an imported scene (LAMPA_fixed_function 1.1), counted.
 size_t nodeBlocks(const nlohmann::json& doc) {
     size_t n = 0;
@@ -223,9 +237,15 @@ TEST(TracePrograms, TexturesOfEveryPixelType) { LAMPA_REQUIRE_RETRACE(); expectE
 // with a draw between, the picture drawn after a clear of both buffers (the draws before it stay for the copies).
 // GL_TEXTURE_BASE_LEVEL and GL_TEXTURE_MAX_LEVEL (docs/trace-import.md "Level ranges"): the scene's texture starts
 // at the base level and stops at the maximum one (1.2 texture maxLevel).
-TEST(TracePrograms, TextureLevelRanges) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "ranges"); }
+TEST(TracePrograms, TextureLevelRanges) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_textures", "ranges", false, expectExportedProgramDrawsTheSnapshot);
+}
 
-TEST(TracePrograms, TexturesCopiedFromTheFramebuffer) { LAMPA_REQUIRE_RETRACE(); expectExact("trace_textures", "copies"); }
+TEST(TracePrograms, TexturesCopiedFromTheFramebuffer) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_textures", "copies", false, expectExportedProgramDrawsTheSnapshot);
+}
 
 // GL_CLAMP with GL_LINEAR blends the border colour in (docs/trace-import.md "GL_CLAMP with linear filters"): carried
 // as the sampler's GL_CLAMP, the coordinate clamped by the fragment stage and sampled with Vulkan's border. Carried as
@@ -546,6 +566,7 @@ TEST(TracePrograms, TextureCombinerFunctionsSourcesOperandsAndScales) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_texenv", "combine", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
         expectWithoutKeyDiffers(dir, scene, snapshot, "combine", 20, 1000);
+        expectExportedProgramDrawsTheSnapshot(dir, scene, snapshot);
     });
 }
 
