@@ -240,8 +240,6 @@ struct TexGenState {
     bool operator==(const TexGenState&) const = default;
 };
 
-// glTexEnv of texture unit 0 (GL 2.1 section 3.8.13): GL_TEXTURE_ENV_MODE and GL_TEXTURE_ENV_COLOR (clamped to
-// [0, 1], read by GL_BLEND). GL's initial values: GL_MODULATE, transparent black.
 // GL 1.3 GL_COMBINE's state of a unit (GL 2.1 section 3.8.13, tables 3.24-3.25), GL's initial values: MODULATE
 // of (TEXTURE, PREVIOUS, CONSTANT) with operands (SRC_COLOR, SRC_COLOR, SRC_ALPHA) for RGB and SRC_ALPHA for alpha,
 // scales 1. Only the first GL_COMBINE_* arguments a function reads matter (table 3.24).
@@ -256,6 +254,9 @@ struct CombineState {
     bool operator==(const CombineState&) const = default;
 };
 
+// glTexEnv of texture unit 0 (GL 2.1 section 3.8.13): GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR (clamped to
+// [0, 1], read by GL_BLEND and GL_COMBINE's CONSTANT) and the combiner. GL's initial values: GL_MODULATE, transparent
+// black.
 struct TexEnvState {
     TexEnvMode mode = TexEnvMode::Modulate;
     glm::vec4 color{0, 0, 0, 0};

@@ -59,14 +59,13 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         plan.copies = plan.copies || !d.copies.empty();
         if (rd.polygonMode != PolygonMode::Fill || rd.backPolygonMode != PolygonMode::Fill) planned.primitiveMode = d.primitiveMode;
         if (rd.texture >= 0) {
-            const TexSampler& ts = scene.textures.at(size_t(rd.texture)).sampler;
-            planned.texClamp = uint8_t((ts.wrapS == TexWrap::Clamp ? 1 : 0) | (ts.wrapT == TexWrap::Clamp ? 2 : 0));
-        }
-        if (rd.texture >= 0 && rd.texEnv.mode != TexEnvMode::Modulate) {
-            const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
-            planned.texEnv = rd.texEnv.mode;
-            if (rd.texEnv.mode == TexEnvMode::Combine) planned.combine = rd.texEnv.combine;
-            planned.texFormat = uint8_t((hasColour(f) ? 1 : 0) | (hasAlpha(f) ? 2 : 0));
+            const Texture& tex = scene.textures.at(size_t(rd.texture));
+            planned.texClamp = uint8_t((tex.sampler.wrapS == TexWrap::Clamp ? 1 : 0) | (tex.sampler.wrapT == TexWrap::Clamp ? 2 : 0));
+            if (rd.texEnv.mode != TexEnvMode::Modulate) {
+                planned.texEnv = rd.texEnv.mode;
+                if (rd.texEnv.mode == TexEnvMode::Combine) planned.combine = rd.texEnv.combine;
+                planned.texFormat = uint8_t((hasColour(tex.baseFormat) ? 1 : 0) | (hasAlpha(tex.baseFormat) ? 2 : 0));
+            }
         }
         plan.stencil = plan.stencil || rd.stencil.test || (d.clear && d.clear->stencil);
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);

@@ -211,7 +211,9 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // GL_FOG's function, 0 none, 1 LINEAR, 2 EXP, 3 EXP2 (fixed_function.frag); id 20 (uint), fragment stage:
     // glTexEnv's mode, TexEnvMode's order (0 MODULATE, 1 DECAL, 2 BLEND, 3 REPLACE, 4 ADD); id 21 (uint): the
     // texture's components, bit 0 colour, bit 1 alpha; id 22 (VkBool32), both stages: GL_POINT_SMOOTH's points
-    // (fixed_function.vert glSmoothPoint, fixed_function.frag smoothPoint).
+    // (fixed_function.vert glSmoothPoint, fixed_function.frag smoothPoint); ids 23, 24 (uint), fragment stage:
+    // GL_COMBINE's functions and arguments (combineFunctions, combineArguments above); id 25 (uint): the texture's
+    // GL_CLAMP axes (fixed_function.frag TEX_CLAMP).
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
     constexpr uint32_t kFirstId = 4, kSpecCount = 14 + kMaxLights;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),

@@ -137,11 +137,10 @@ TextureSet::GpuTexture TextureSet::upload(const Texture& t) {
                             .maxAnisotropy = s.maxAnisotropy > 1 ? s.maxAnisotropy : 1.0f,
                             .compareEnable = VK_FALSE,
                             // GL_TEXTURE_MIN_LOD / MAX_LOD as Mesa's state tracker hands them to llvmpipe
-                            // (st_convert_sampler: the minimum at least 0); GL's defaults clamp nothing, where the
-                            // maximum is the level count: not 0
-                            // for a single level, since Vulkan picks mag or min from the clamped lod and maxLod 0
-                            // would always magnify (measured: non-mipmapped textures with min != mag differed
-                            // until this was levels).
+                            // (st_convert_sampler: the minimum at least 0). GL's default maximum clamps nothing:
+                            // the level count then, not 0 for a single level, since Vulkan picks mag or min from
+                            // the clamped lod and maxLod 0 would always magnify (measured: non-mipmapped textures
+                            // with min != mag differed until this was levels).
                             .minLod = std::max(s.minLod, 0.0f),  // the loader refuses a maximum below it
                             .maxLod = s.maxLod >= 1000 ? float(levels) : s.maxLod,
                             // GL_CLAMP's border: GL's default (0, 0, 0, 0) in the base format (RGB and LUMINANCE
