@@ -303,7 +303,7 @@ float dp4(vec4 a, vec4 b) {
     return r;
 }
 
-int texGenMode(int f, int shift) { return (f >> shift) & 3; }
+int texGenMode(int f, int c) { return (f >> (LAMPA_TEXGEN_SHIFT + 3 * c)) & 7; }
 
 // build_sphere_texgen (ffvertex_prog.c) for s and t, as Mesa 22.3's NIR computes it (ST_DEBUG=nir): u the
 // normalised eye position, r = u - 2 (n.u) n, m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2), (s, t) = r / m + 1/2 --
@@ -320,6 +320,24 @@ vec2 sphereMap(vec3 n, vec3 u) {
     const float invM = inversesqrt(m2) * 0.5;
     precise vec2 st = vec2(rx, ry) * invM + 0.5;
     return st;
+}
+
+// build_reflect_texgen (ffvertex_prog.c): r = u - 2 (n.u) n, as MAD(-(2 n.u), n, u) unfused.
+vec3 reflectionMap(vec3 n, vec3 u) {
+    precise float t = dp3(n, u);
+    t = t + t;
+    precise vec3 r = -(t * n) + u;
+    return r;
+}
+
+// One coordinate of build_texture_transform's texgen: `c` 0..3 (s, t, r, q), `mode` a LAMPA_TEXGEN_* value.
+float generated(int c, int mode, vec4 pos, vec4 eye, vec2 sm, vec3 refl, vec3 n, float given) {
+    if (mode == LAMPA_TEXGEN_OBJECT) return dp4(pos, d.texGenPlanes[c]);
+    if (mode == LAMPA_TEXGEN_EYE) return dp4(eye, d.texGenPlanes[c]);
+    if (mode == LAMPA_TEXGEN_SPHERE) return sm[min(c, 1)];
+    if (mode == LAMPA_TEXGEN_REFLECTION) return refl[min(c, 2)];
+    if (mode == LAMPA_TEXGEN_NORMAL) return n[min(c, 2)];
+    return given;
 }
 
 void main() {
@@ -341,9 +359,12 @@ void main() {
     else if (POINTS) glPoint(d.flags.w);
     if (ALPHA_TEST) alphaRef = d.params.w;
     const bool lit = has(f, LAMPA_LIGHTING);
-    const int genS = TEXTURED ? texGenMode(f, LAMPA_TEXGEN_S_SHIFT) : 0;
-    const int genT = TEXTURED ? texGenMode(f, LAMPA_TEXGEN_T_SHIFT) : 0;
-    const bool sphere = genS == LAMPA_TEXGEN_SPHERE || genT == LAMPA_TEXGEN_SPHERE;
+    ivec4 gen = ivec4(0);
+    if (TEXTURED)
+        for (int c = 0; c < 4; ++c) gen[c] = texGenMode(f, c);
+    const bool sphere = any(equal(gen, ivec4(LAMPA_TEXGEN_SPHERE)));
+    const bool reflection = any(equal(gen, ivec4(LAMPA_TEXGEN_REFLECTION)));
+    const bool needsNormal = sphere || reflection || any(equal(gen, ivec4(LAMPA_TEXGEN_NORMAL)));
     if (FOG && !has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eyeZ(pos));
     // The transformed normal and the eye position, shared by the lighting and texgen as in Mesa's program
     // (get_transformed_normal, get_eye_position, get_eye_position_normalized).
@@ -351,7 +372,7 @@ void main() {
     vec4 eye = vec4(0.0);
     vec3 eyeHat = vec3(0.0);
     if (has(f, LAMPA_EYE_SPACE)) {
-        if (lit || sphere) {
+        if (lit || needsNormal) {
             // Eye space: N' = rows of the inverse transpose . N (three DP3s), then normalize or rescale.
             n = vec3(dp3(inNormal, d.normalRows[0].xyz), dp3(inNormal, d.normalRows[1].xyz),
                      dp3(inNormal, d.normalRows[2].xyz));
@@ -362,23 +383,19 @@ void main() {
         }
         eye = transform4(d.modelview, pos);
         if (FOG && has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eye.z);
-        if ((lit && has(f, LAMPA_LOCAL_VIEWER)) || sphere) eyeHat = normalize3(eye.xyz);
+        if ((lit && has(f, LAMPA_LOCAL_VIEWER)) || sphere || reflection) eyeHat = normalize3(eye.xyz);
     } else if (lit) {
         // Object space (Mesa's branch when no eye coordinates are needed): the raw normal.
         n = has(f, LAMPA_NORMALIZE) ? normalize3(inNormal) : inNormal;
     }
     if (TEXTURED) {
-        // build_texture_transform: the material's TEXCOORD as GL's (s, t, 0, 1), s and t generated where
+        // build_texture_transform: the material's TEXCOORD as GL's (s, t, 0, 1), each coordinate generated where
         // glTexGen is on; then Mesa's texmat_enabled: the texture matrix's columns times the result, MUL then
         // three MADs, the same chain as the position (transform4).
-        texCoord = vec4(inUV, 0.0, 1.0);
+        const vec4 given = vec4(inUV, 0.0, 1.0);
         const vec2 sm = sphere ? sphereMap(n, eyeHat) : vec2(0.0);
-        if (genS == LAMPA_TEXGEN_OBJECT) texCoord.x = dp4(pos, d.texGenPlanes[0]);
-        else if (genS == LAMPA_TEXGEN_EYE) texCoord.x = dp4(eye, d.texGenPlanes[0]);
-        else if (genS == LAMPA_TEXGEN_SPHERE) texCoord.x = sm.x;
-        if (genT == LAMPA_TEXGEN_OBJECT) texCoord.y = dp4(pos, d.texGenPlanes[1]);
-        else if (genT == LAMPA_TEXGEN_EYE) texCoord.y = dp4(eye, d.texGenPlanes[1]);
-        else if (genT == LAMPA_TEXGEN_SPHERE) texCoord.y = sm.y;
+        const vec3 refl = reflection ? reflectionMap(n, eyeHat) : vec3(0.0);
+        for (int c = 0; c < 4; ++c) texCoord[c] = generated(c, gen[c], pos, eye, sm, refl, n, given[c]);
         if (has(f, LAMPA_TEXTURE_MATRIX)) texCoord = transform4(d.textureMatrix, texCoord);
     }
     if (!lit) {

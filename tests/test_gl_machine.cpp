@@ -140,13 +140,33 @@ TEST(GlGroups, CapabilitiesAreDistinctAndNamed) {
 TEST(GlGroups, EnableRefusalsNameTheCapability) {
     Machine t;
     EXPECT_EQ(t.refusal("glEnable", {u(GL_POLYGON_STIPPLE)}), "t.trace: call 1 glEnable: GL_POLYGON_STIPPLE: not supported");
-    EXPECT_EQ(t.refusal("glEnable", {u(GL_TEXTURE_GEN_Q)}), "t.trace: call 2 glEnable: GL_TEXTURE_GEN_Q: not supported");
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_LINE_SMOOTH)}), "");  // drawn
     EXPECT_EQ(t.refusal("glEnable", {u(0x1234)}), "t.trace: call 3 glEnable: 0x1234: not supported");
     EXPECT_EQ(t.refusal("glDisable", {u(GL_POLYGON_STIPPLE)}), "");  // off already: nothing changes
     EXPECT_EQ(t.refusal("glEnable", {u(GL_POINT_SMOOTH)}), "");  // drawn (refused only for polygons drawn as points)
     EXPECT_TRUE(t.m.state().point.smooth);
     EXPECT_EQ(t.refusal("glEnable", {u(GL_AUTO_NORMAL)}), "");  // evaluators only, which are refused themselves
     EXPECT_TRUE(t.m.state().eval.autoNormal);
+    EXPECT_EQ(t.refusal("glEnable", {u(GL_TEXTURE_GEN_Q)}), "");  // drawn (1.2 texGen q)
+    EXPECT_TRUE(t.m.state().texGen.coord[3].enabled);
+}
+
+// glTexGen's modes per coordinate as Mesa's texgen.c takes them (GL 2.1 section 2.12.4): SPHERE_MAP for s and t,
+// REFLECTION_MAP and NORMAL_MAP for s, t and r; the others are GL_INVALID_ENUM, the mode kept.
+TEST(GlGroups, TexGenModesPerCoordinate) {
+    Machine t;
+    t.call("glTexGeni", {u(GL_R), u(GL_TEXTURE_GEN_MODE), s(GL_REFLECTION_MAP)});
+    t.call("glTexGeni", {u(GL_T), u(GL_TEXTURE_GEN_MODE), s(GL_NORMAL_MAP)});
+    t.call("glTexGeni", {u(GL_R), u(GL_TEXTURE_GEN_MODE), s(GL_SPHERE_MAP)});
+    t.call("glTexGeni", {u(GL_Q), u(GL_TEXTURE_GEN_MODE), s(GL_NORMAL_MAP)});
+    t.call("glTexGeni", {u(GL_Q), u(GL_TEXTURE_GEN_MODE), s(GL_OBJECT_LINEAR)});
+    const auto& c = t.m.state().texGen.coord;
+    EXPECT_EQ(c[1].mode, TexGenMode::NormalMap);
+    EXPECT_EQ(c[2].mode, TexGenMode::ReflectionMap);
+    EXPECT_EQ(c[3].mode, TexGenMode::ObjectLinear);
+    ASSERT_EQ(t.m.warnings().size(), 1u);
+    EXPECT_EQ(t.m.warnings()[0].what, "glTexGeni: GL_INVALID_ENUM: the call has no effect, as in GL");
+    EXPECT_EQ(t.m.warnings()[0].count, 2);
 }
 
 TEST(GlGroups, PopAttribRestoresTheGroupsOfItsMaskOnly) {

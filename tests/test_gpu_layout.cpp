@@ -35,10 +35,10 @@ TEST(GpuLayout, DrawIsStd140) {
     EXPECT_EQ(offsetof(GpuDraw, fogParams), 368u + LAMPA_MAX_LIGHTS * 128u + 64u);
     EXPECT_EQ(offsetof(GpuDraw, fogColor), 368u + LAMPA_MAX_LIGHTS * 128u + 80u);
     EXPECT_EQ(offsetof(GpuDraw, texGenPlanes), 368u + LAMPA_MAX_LIGHTS * 128u + 96u);
-    EXPECT_EQ(offsetof(GpuDraw, texEnvColor), 368u + LAMPA_MAX_LIGHTS * 128u + 128u);
-    EXPECT_EQ(offsetof(GpuDraw, clipPlanes), 368u + LAMPA_MAX_LIGHTS * 128u + 144u);
-    EXPECT_EQ(offsetof(GpuDraw, smoothPoint), 368u + LAMPA_MAX_LIGHTS * 128u + 240u);
-    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 256u);
+    EXPECT_EQ(offsetof(GpuDraw, texEnvColor), 368u + LAMPA_MAX_LIGHTS * 128u + 160u);
+    EXPECT_EQ(offsetof(GpuDraw, clipPlanes), 368u + LAMPA_MAX_LIGHTS * 128u + 176u);
+    EXPECT_EQ(offsetof(GpuDraw, smoothPoint), 368u + LAMPA_MAX_LIGHTS * 128u + 272u);
+    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 288u);
 }
 
 }  // namespace lampa::gpu

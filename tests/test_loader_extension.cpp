@@ -349,11 +349,15 @@ TEST(LoaderExtension, TexEnvAndTexGenAreParsed) {
     TempDir dir;
     const Scene s = loadScene(nodeBlockScene({{"texEnv", {{"mode", "REPLACE"}}}},
                                              {{"texEnv", {{"mode", "BLEND"}, {"color", {0.5, 0.25, 1, 0}}}},
-                                              {"texGen", {{"t", {{"mode", "OBJECT_LINEAR"}, {"plane", {1, 2, 3, 4}}}}}}})
+                                              {"texGen", {{"t", {{"mode", "OBJECT_LINEAR"}, {"plane", {1, 2, 3, 4}}}},
+                                                          {"r", {{"mode", "REFLECTION_MAP"}}},
+                                                          {"q", {{"mode", "EYE_LINEAR"}, {"plane", {0, 0, 1, 2}}}}}}})
                                   .writeGltf(dir, "env"));
     EXPECT_EQ(s.gl.texEnv, (TexEnvState{TexEnvMode::Blend, glm::vec4(0.5f, 0.25f, 1, 0)}));
     EXPECT_FALSE(s.gl.texGen.coord[0].enabled);
     EXPECT_EQ(s.gl.texGen.coord[1], (TexGenCoord{true, TexGenMode::ObjectLinear, glm::vec4(1, 2, 3, 4)}));
+    EXPECT_EQ(s.gl.texGen.coord[2], (TexGenCoord{true, TexGenMode::ReflectionMap, glm::vec4(0)}));
+    EXPECT_EQ(s.gl.texGen.coord[3], (TexGenCoord{true, TexGenMode::EyeLinear, glm::vec4(0, 0, 1, 2)}));
     ASSERT_TRUE(s.nodeStates.back().texEnv.has_value());
     EXPECT_EQ(*s.nodeStates.back().texEnv, (TexEnvState{TexEnvMode::Replace, glm::vec4(0)}));
 }
@@ -523,7 +527,10 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"texEnv", {{"color", {0, 0, 2, 0}}}}}, w + ".texEnv.color[2]: must be in [0, 1] (glTexEnv clamps)"},
         {{{"texGen", {{"s", {{"mode", "EYE_LINEAR"}}}}}}, w + ".texGen.s.plane: missing: EYE_LINEAR needs its plane"},
         {{{"texGen", {{"s", {{"mode", "SPHERE_MAP"}, {"plane", {1, 0, 0, 0}}}}}}}, w + ".texGen.s.plane: is given for SPHERE_MAP"},
-        {{{"texGen", {{"r", {{"mode", "SPHERE_MAP"}}}}}}, w + ".texGen.r: unknown property"},
+        {{{"texGen", {{"r", {{"mode", "SPHERE_MAP"}}}}}}, w + ".texGen.r.mode: SPHERE_MAP is for s and t only"},
+        {{{"texGen", {{"q", {{"mode", "NORMAL_MAP"}}}}}}, w + ".texGen.q.mode: NORMAL_MAP is for s, t and r only"},
+        {{{"texGen", {{"r", {{"mode", "REFLECTION_MAP"}, {"plane", {1, 0, 0, 0}}}}}}}, w + ".texGen.r.plane: is given for REFLECTION_MAP"},
+        {{{"texGen", {{"p", {{"mode", "OBJECT_LINEAR"}}}}}}, w + ".texGen.p: unknown property"},
         {{{"textureMatrix", {1, 0, 0}}}, w + ".textureMatrix"},
         {{{"modelview", {1, 2}}}, w + ".modelview: not an object"},
         {{{"modelview", {{"flags", {"SINGULAR"}}}}}, w + ".modelview.flags[0]: \"SINGULAR\" is not one of GENERAL"},

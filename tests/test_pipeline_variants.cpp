@@ -36,8 +36,10 @@ TEST(PipelineVariants, EveryVariantLinksWithoutValidationMessages) {
             VertexKey vertex = pick == 0 ? litKey() : pick == 1 ? VertexKey{} : VertexKey{.generic = true};
             if (!vertex.generic) {
                 if (clip) vertex.flags |= 3 << LAMPA_CLIP_SHIFT;
-                if (textured) vertex.flags |= LAMPA_TEXGEN_SPHERE << LAMPA_TEXGEN_S_SHIFT | LAMPA_TEXGEN_EYE << LAMPA_TEXGEN_T_SHIFT |
-                                              LAMPA_TEXTURE_MATRIX | LAMPA_EYE_SPACE;
+                if (textured) vertex.flags |= LAMPA_TEXGEN_SPHERE << LAMPA_TEXGEN_SHIFT | LAMPA_TEXGEN_EYE << (LAMPA_TEXGEN_SHIFT + 3) |
+                                              LAMPA_TEXGEN_REFLECTION << (LAMPA_TEXGEN_SHIFT + 6) |
+                                              LAMPA_TEXGEN_OBJECT << (LAMPA_TEXGEN_SHIFT + 9) | LAMPA_TEXTURE_MATRIX |
+                                              LAMPA_EYE_SPACE;
                 if (fog) vertex.flags |= LAMPA_FOG_EYE_POSITION;
             }
             const bool blend = ((bits >> 1) & 1u) != 0;

@@ -559,6 +559,19 @@ TEST(TracePrograms, TexgenTextureMatrixAndPackedTexels) {
     });
 }
 
+// glTexGen of r and q and GL 1.3's REFLECTION_MAP and NORMAL_MAP (1.2 "texGen" r, q): reflection-mapped s and t
+// unlit with GL_NORMALIZE, s t r normal-mapped and reflection-mapped (local viewer) under a texture matrix that turns
+// r into s and t, a projector (s, t, q EYE_LINEAR), r OBJECT_LINEAR moved into s, s t q of three modes in one draw
+// inside glPushAttrib: 0 pixels (Mesa's build_reflect_texgen). Refused before.
+TEST(TracePrograms, TexgenOfRAndQReflectionAndNormalMaps) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_texgen", "maps", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        // r and q are keys of texGen alone in this scene: each left out, the picture differs.
+        for (const char* key : {"r", "q"}) expectWithoutKeyDiffers(dir, scene, snapshot, key, 2, 1000);
+        expectExportedProgramDrawsTheSnapshot(dir, scene, snapshot);
+    });
+}
+
 // GL 1.3 GL_COMBINE (docs/trace-import.md "GL_COMBINE"): 24 combiner states (every function, source, operand and
 // scale) over textures of every base format, one set and restored by glPopAttrib; the node blocks' combine state
 // left out, the picture differs.

@@ -310,24 +310,20 @@ TEST_F(TraceRefusals, CombinerParametersLampaDoesNotCarry) {
     }
 }
 
-// Texgen lampa does not carry: NORMAL_MAP and REFLECTION_MAP at a textured draw, the r and q coordinates at
-// their glEnable. (The texture matrix, OBJECT_LINEAR, EYE_LINEAR and SPHERE_MAP are drawn: trace_texgen.)
+// Texgen lampa does not carry: modes from the eye normal (SPHERE_MAP, REFLECTION_MAP, NORMAL_MAP) under a
+// projective modelview, texgen of q with a 1-D texture. (Every mode of s, t, r and q is drawn: trace_texgen.)
 TEST_F(TraceRefusals, TexgenLampaDoesNotCarry) {
     for (const auto& [mode, name] : std::vector<std::pair<uint64_t, std::string>>{{0x8511, "GL_NORMAL_MAP"},
                                                                                  {0x8512, "GL_REFLECTION_MAP"}}) {
         SyntheticTrace t;
-        t.start().call("glTexGeni", {0x2000ull, 0x2500ull, mode}).call("glEnable", {0x0C60ull});
+        t.start().call("glTexGeni", {0x2002ull, 0x2500ull, mode}).call("glEnable", {0x0C62ull});
+        t.call("glLoadMatrixf", {std::vector<float>{1, 0, 0, 0.25f, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}});
         texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
         texturedTriangle(t);
         const uint64_t end = t.next();  // texturedTriangle: 8 calls, then its glEnd
         t.call("glEnd");
-        expectRefused(t, "call " + std::to_string(end) + " glEnd: texgen " + name + ": not supported");
+        expectRefused(t, "call " + std::to_string(end) + " glEnd: a projective modelview with " + name + " texgen: not supported");
     }
-    SyntheticTrace t;
-    t.start();
-    const uint64_t r = t.next();
-    t.call("glEnable", {0x0C62ull});
-    expectRefused(t, "call " + std::to_string(r) + " glEnable: GL_TEXTURE_GEN_R: not supported");
 }
 
 // GL_TEXTURE_LOD_BIAS is the sampler's (LAMPA_fixed_function 1.2 sampler lodBias), under any filters;

@@ -34,11 +34,11 @@ constexpr Capability kCapabilities[] = {
     {0x0BF2, "COLOR_LOGIC_OP", Use::Drawn, [](GlGroups& g) -> bool& { return g.color.logic.enabled; }},
     // Drawn: lampa draws with it on (LAMPA_fixed_function 1.2 "scissor").
     {0x0C11, "SCISSOR_TEST", Use::Drawn, [](GlGroups& g) -> bool& { return g.scissor.test; }},
-    // Drawn for s and t (LAMPA_fixed_function 1.2 "texGen"); r and q are refused.
+    // Drawn for s, t, r and q (LAMPA_fixed_function 1.2 "texGen").
     {0x0C60, "TEXTURE_GEN_S", Use::Drawn, texGenSwitch<0>},
     {0x0C61, "TEXTURE_GEN_T", Use::Drawn, texGenSwitch<1>},
-    {0x0C62, "TEXTURE_GEN_R", Use::Refused, texGenSwitch<2>},
-    {0x0C63, "TEXTURE_GEN_Q", Use::Refused, texGenSwitch<3>},
+    {0x0C62, "TEXTURE_GEN_R", Use::Drawn, texGenSwitch<2>},
+    {0x0C63, "TEXTURE_GEN_Q", Use::Drawn, texGenSwitch<3>},
     // NoEffect: it acts on evaluators only (GL 2.1 section 5.1), whose calls are refused (xscreensaver bubble3d turns
     // it on and draws with glBegin alone).
     {0x0D80, "AUTO_NORMAL", Use::NoEffect, [](GlGroups& g) -> bool& { return g.eval.autoNormal; }},

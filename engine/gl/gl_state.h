@@ -219,12 +219,12 @@ struct FogState {
     bool operator==(const FogState&) const = default;
 };
 
-// glTexGen for the s and t coordinates of texture unit 0 (GL 2.1 section 2.12.4): GL_TEXTURE_GEN_S / _T, each
-// coordinate's mode and plane -- OBJECT_LINEAR's object plane (p . (x_o, y_o, z_o, w_o)) or EYE_LINEAR's eye
+// glTexGen for the s, t, r and q coordinates of texture unit 0 (GL 2.1 section 2.12.4): GL_TEXTURE_GEN_S .. _Q,
+// each coordinate's mode and plane -- OBJECT_LINEAR's object plane (p . (x_o, y_o, z_o, w_o)) or EYE_LINEAR's eye
 // plane as glTexGen stored it (the given plane times the inverse of the modelview current then; the generated
-// coordinate is that plane . the eye position); SPHERE_MAP uses no plane. GL's initial values: off, EYE_LINEAR,
-// planes (1, 0, 0, 0) for s and (0, 1, 0, 0) for t. (r and q, NORMAL_MAP and REFLECTION_MAP: the importer
-// refuses them.)
+// coordinate is that plane . the eye position); SPHERE_MAP (s and t only), REFLECTION_MAP and NORMAL_MAP (s, t
+// and r only; GL 1.3) use no plane. GL's initial values: off, EYE_LINEAR, planes (1, 0, 0, 0) for s,
+// (0, 1, 0, 0) for t and zero for r and q.
 struct TexGenCoord {
     bool enabled = false;
     TexGenMode mode = TexGenMode::EyeLinear;
@@ -233,9 +233,14 @@ struct TexGenCoord {
     bool operator==(const TexGenCoord&) const = default;
 };
 struct TexGenState {
-    std::array<TexGenCoord, 2> coord{TexGenCoord{false, TexGenMode::EyeLinear, {1, 0, 0, 0}},
-                                     TexGenCoord{false, TexGenMode::EyeLinear, {0, 1, 0, 0}}};  // s, t
-    bool any() const { return coord[0].enabled || coord[1].enabled; }
+    std::array<TexGenCoord, 4> coord{TexGenCoord{false, TexGenMode::EyeLinear, {1, 0, 0, 0}},
+                                     TexGenCoord{false, TexGenMode::EyeLinear, {0, 1, 0, 0}}, TexGenCoord{},
+                                     TexGenCoord{}};  // s, t, r, q
+    bool any() const {
+        for (const TexGenCoord& c : coord)
+            if (c.enabled) return true;
+        return false;
+    }
 
     bool operator==(const TexGenState&) const = default;
 };
@@ -355,7 +360,7 @@ struct GlState {
     PolygonMode polygonMode = PolygonMode::Fill;
     PolygonMode backPolygonMode = PolygonMode::Fill;
     FogState fog;  // GL_FOG and glFog (1.2 "fog"); GL's default: off
-    TexGenState texGen;  // GL_TEXTURE_GEN_S / _T and glTexGen of unit 0 (1.2 "texGen"), textured draws only
+    TexGenState texGen;  // GL_TEXTURE_GEN_S .. _Q and glTexGen of unit 0 (1.2 "texGen"), textured draws only
     TexEnvState texEnv;  // glTexEnv of unit 0 (1.2 "texEnv"), textured draws only; GL's default GL_MODULATE
     ClipPlanes clipPlanes;  // GL_CLIP_PLANE0..5 and glClipPlane (1.2 "clipPlanes"); GL's default: none
     // The GL_TEXTURE matrix of unit 0 (1.2 "textureMatrix", columns); unset: the identity, or the material's

@@ -492,8 +492,8 @@ void GlMachine::onFog(const Context& c) {
     }
 }
 
-// glTexGen{i,f,d}[v] (GL 2.1 section 2.12.4, Mesa's texgen.c) of texture unit 0: GL_TEXTURE_GEN_MODE (any
-// mode is kept; NORMAL_MAP and REFLECTION_MAP are refused at a draw that generates with them), GL_OBJECT_PLANE
+// glTexGen{i,f,d}[v] (GL 2.1 section 2.12.4, Mesa's texgen.c) of texture unit 0: GL_TEXTURE_GEN_MODE (SPHERE_MAP
+// for s and t only, REFLECTION_MAP and NORMAL_MAP for s, t and r, as texgen.c accepts them), GL_OBJECT_PLANE
 // as given, GL_EYE_PLANE times the inverse of the current modelview (_mesa_transform_vector: each component a
 // row of the inverse dotted with the plane, in float). A value GL rejects: no effect, as in GL.
 void GlMachine::onTexGen(const Context& c) {
@@ -506,7 +506,8 @@ void GlMachine::onTexGen(const Context& c) {
     switch (pname) {
         case GL_TEXTURE_GEN_MODE: {
             const auto m = enumFromGl<TexGenMode>(enumOfNumber(argValues(call, 2, 1, vec)[0]));
-            if (!m || (coord == GL_Q && *m != TexGenMode::ObjectLinear && *m != TexGenMode::EyeLinear))
+            const bool linear = m && (*m == TexGenMode::ObjectLinear || *m == TexGenMode::EyeLinear);
+            if (!m || (coord == GL_Q && !linear) || (coord == GL_R && *m == TexGenMode::SphereMap))
                 return rejected(call, "GL_INVALID_ENUM");
             g.mode = *m;
             return;
@@ -684,7 +685,7 @@ GlState GlMachine::drawState() const {
     if (state_.fog.enabled) s.fog = state_.fog;  // the per-draw part (FogState)
     for (int i = 0; i < kMaxClipPlanes; ++i)  // the enabled user clip planes, in GL's order
         if (state_.transform.clipPlaneEnabled[size_t(i)]) s.clipPlanes.eyePlanes.push_back(state_.transform.clipPlanes[size_t(i)]);
-    for (size_t k = 0; k < 2; ++k) {  // s and t: the switch, the mode and the plane it uses
+    for (size_t k = 0; k < 4; ++k) {  // s, t, r, q: the switch, the mode and the plane it uses
         const TexGenGroup::Coord& g = state_.texGen.coord[k];
         if (!g.enabled) continue;
         s.texGen.coord[k] = TexGenCoord{true, g.mode, g.mode == TexGenMode::ObjectLinear ? g.objectPlane
@@ -814,7 +815,7 @@ void GlMachine::mergeQuads(size_t draw, const std::vector<bool>& outside) {
 // What a draw samples (GlTextures::forDraw); a textured draw's coordinates must be finite (glTF's accessors
 // hold finite numbers; a NaN or infinite coordinate samples no texel lampa can name: xscreensaver splitflap).
 // A textured draw carries the GL_TEXTURE matrix (GL 2.1 section 2.11.2; Mesa's texmat_enabled: other than the
-// identity) and the texgen of s and t (drawState); NORMAL_MAP and REFLECTION_MAP texgen are refused.
+// identity) and the texgen of s, t, r and q (drawState).
 std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, ImportedDraw& d) {
     std::shared_ptr<const Texture> t = textures_.forDraw(call);
     if (!t) return t;
@@ -828,14 +829,12 @@ std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, 
         std::memcpy(&columns[0][0], m.m, sizeof m.m);
         d.gl.textureMatrix = columns;
     }
-    for (const TexGenCoord& g : d.gl.texGen.coord)
-        if (g.enabled && (g.mode == TexGenMode::NormalMap || g.mode == TexGenMode::ReflectionMap))
-            fail(call, std::string("texgen GL_") + toString(g.mode) + ": not supported");
     if (textures_.samplesOneD()) {
         // A 1-D texture reads s alone (GL 2.1 section 3.8): lampa's W x 1 texture at t = 0.5, its row's centre
-        // (the edge clamp, textures.cpp). A texture matrix or texgen of t could move s or need t: refused.
+        // (the edge clamp, textures.cpp). A texture matrix or texgen of t or q could move s or need t: refused.
         if (d.gl.textureMatrix) fail(call, "GL_TEXTURE_1D with a texture matrix: not supported");
         if (d.gl.texGen.coord[1].enabled) fail(call, "GL_TEXTURE_1D with texgen of t: not supported");
+        if (d.gl.texGen.coord[3].enabled) fail(call, "GL_TEXTURE_1D with texgen of q: not supported");
         for (ImportVertex& v : d.vertices) v.texCoord.y = 0.5f;
     }
     // glTexEnv (GL 2.1 section 3.8.13) of this texture's base format, where lampa draws the pair.
@@ -1053,13 +1052,13 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     const float* mv = modelview_.back().m;
     // A projective modelview (a planar shadow's: xscreensaver antinspect, endgame) has no node matrix; unlit, only
     // its product with the projection matters (and the eye position's z for fog, a DP4 of it either way), which the
-    // node block's modelview.matrix gives both renderers. Lit, or sphere-mapped (the eye normal and position),
-    // refused: lampa's lighting takes an affine eye space.
+    // node block's modelview.matrix gives both renderers. Lit, or with texgen from the eye normal (SPHERE_MAP,
+    // REFLECTION_MAP, NORMAL_MAP), refused: lampa's lighting takes an affine eye space.
     const bool projective = mv[3] != 0 || mv[7] != 0 || mv[11] != 0 || mv[15] != 1;
-    bool sphereMap = false;
-    for (const TexGenGroup::Coord& g : state_.texGen.coord) sphereMap = sphereMap || (g.enabled && g.mode == TexGenMode::SphereMap);
     if (projective && state_.lighting.enabled) fail(call, "a projective modelview with lighting on: not supported");
-    if (projective && sphereMap) fail(call, "a projective modelview with GL_SPHERE_MAP texgen: not supported");
+    for (const TexGenGroup::Coord& g : state_.texGen.coord)
+        if (projective && g.enabled && g.mode != TexGenMode::ObjectLinear && g.mode != TexGenMode::EyeLinear)
+            fail(call, std::string("a projective modelview with GL_") + toString(g.mode) + " texgen: not supported");
     for (size_t i = 0; i < s.lights.size(); ++i) {
         const GlLight& l = s.lights[i];
         if (!l.enabled) continue;

@@ -205,12 +205,13 @@ json fogJson(const FogState& f) {
 // 1.2 "texGen": the coordinates generated, each with its mode and (linear modes) plane.
 json texGenJson(const TexGenState& t) {
     json out = json::object();
-    for (size_t k = 0; k < 2; ++k) {
+    static constexpr const char* kNames[4] = {"s", "t", "r", "q"};
+    for (size_t k = 0; k < 4; ++k) {
         const TexGenCoord& g = t.coord[k];
         if (!g.enabled) continue;
         json c = {{"mode", toString(g.mode)}};
-        if (g.mode != TexGenMode::SphereMap) c["plane"] = vec4(g.plane);
-        out[k == 0 ? "s" : "t"] = c;
+        if (g.mode == TexGenMode::ObjectLinear || g.mode == TexGenMode::EyeLinear) c["plane"] = vec4(g.plane);
+        out[kNames[k]] = c;
     }
     return out;
 }

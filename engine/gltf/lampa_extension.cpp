@@ -336,14 +336,16 @@ FogState parseFog(const Ctx& c, const std::string& w, const json& v) {
     return f;
 }
 
-// LAMPA_fixed_function 1.2 "texGen": glTexGen of texture unit 0's s and/or t (each given coordinate on):
-// "mode" OBJECT_LINEAR, EYE_LINEAR or SPHERE_MAP, and for the linear modes "plane" (4 numbers: the object plane,
-// or the eye plane as glTexGen stored it, in eye space).
+// LAMPA_fixed_function 1.2 "texGen": glTexGen of texture unit 0's s, t, r and/or q (each given coordinate on):
+// "mode" OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP (s and t only), REFLECTION_MAP or NORMAL_MAP (s, t and r only: GL
+// 2.1 section 2.12.4 makes the others GL_INVALID_ENUM), and for the linear modes "plane" (4 numbers: the object
+// plane, or the eye plane as glTexGen stored it, in eye space).
 TexGenState parseTexGen(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"s", "t"});
+    c.fields(w, v, {"s", "t", "r", "q"});
     TexGenState t;
-    for (size_t k = 0; k < 2; ++k) {
-        const char* name = k == 0 ? "s" : "t";
+    static constexpr const char* kNames[4] = {"s", "t", "r", "q"};
+    for (size_t k = 0; k < 4; ++k) {
+        const char* name = kNames[k];
         if (!v.contains(name)) continue;
         const std::string cw = w + "." + name;
         const json& g = v[name];
@@ -352,11 +354,12 @@ TexGenState parseTexGen(const Ctx& c, const std::string& w, const json& v) {
         coord.enabled = true;
         if (!g.contains("mode")) c.fail(cw + ".mode", "missing");
         coord.mode = readGlEnum<TexGenMode>(c, g["mode"], cw + ".mode");
-        if (coord.mode == TexGenMode::NormalMap || coord.mode == TexGenMode::ReflectionMap)
-            c.fail(cw + ".mode", "must be OBJECT_LINEAR, EYE_LINEAR or SPHERE_MAP");
-        const bool linear = coord.mode != TexGenMode::SphereMap;
+        if (coord.mode == TexGenMode::SphereMap && k >= 2) c.fail(cw + ".mode", "SPHERE_MAP is for s and t only");
+        if ((coord.mode == TexGenMode::NormalMap || coord.mode == TexGenMode::ReflectionMap) && k == 3)
+            c.fail(cw + ".mode", std::string(toString(coord.mode)) + " is for s, t and r only");
+        const bool linear = coord.mode == TexGenMode::ObjectLinear || coord.mode == TexGenMode::EyeLinear;
         if (linear && !g.contains("plane")) c.fail(cw + ".plane", std::string("missing: ") + toString(coord.mode) + " needs its plane");
-        if (!linear && g.contains("plane")) c.fail(cw + ".plane", "is given for SPHERE_MAP, which uses none");
+        if (!linear && g.contains("plane")) c.fail(cw + ".plane", std::string("is given for ") + toString(coord.mode) + ", which uses none");
         if (linear) coord.plane = c.vec<4>(g["plane"], cw + ".plane");
     }
     return t;

@@ -26,7 +26,7 @@ struct ResolvedDraw {
     ColorMask colorMask = kAllChannels;    // glColorMask
     AlphaTestState alphaTest;              // GL_ALPHA_TEST, glAlphaFunc (rule A2 for MASK)
     std::optional<glm::mat4> textureMatrix;  // GL_TEXTURE matrix (1.2, or KHR_texture_transform); unset: identity
-    TexGenState texGen;  // glTexGen of s and t (1.2; textured draws only, else GL's defaults: off)
+    TexGenState texGen;  // glTexGen of s, t, r and q (1.2; textured draws only, else GL's defaults: off)
     TexEnvState texEnv;  // glTexEnv (1.2; textured draws only, else GL's default MODULATE)
     ClipPlanes clipPlanes;  // the enabled user clip planes in eye space (1.2)
     Topology topology = Topology::Triangles;   // the primitive's: cull mode and two-sidedness act on triangles only

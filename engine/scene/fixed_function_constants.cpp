@@ -83,7 +83,7 @@ void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, co
         for (int r = 0; r < 4; ++r)
             out.clipPlanes[i][r] = e[0] * inv[4 * r] + e[1] * inv[4 * r + 1] + e[2] * inv[4 * r + 2] + e[3] * inv[4 * r + 3];
     }  // GL_BLEND's Cc (textured draws; else GL's default)
-    for (size_t c = 0; c < 2; ++c)  // glTexGen's planes (STATE_TEXGEN_OBJECT_S/T, STATE_TEXGEN_EYE_S/T)
+    for (size_t c = 0; c < 4; ++c)  // glTexGen's planes (STATE_TEXGEN_OBJECT_S..Q, STATE_TEXGEN_EYE_S..Q)
         if (key.texGen[c] == LAMPA_TEXGEN_OBJECT || key.texGen[c] == LAMPA_TEXGEN_EYE) out.texGenPlanes[c] = draw.texGen.coord[c].plane;
     out.flags = key.drawFlags();
     if (key.fog) {

@@ -120,7 +120,7 @@ struct NodeState {
     std::optional<PolygonMode> polygonMode;      // glPolygonMode(GL_FRONT, mode): FILL, LINE or POINT
     std::optional<PolygonMode> backPolygonMode;  // glPolygonMode(GL_BACK, mode)
     std::optional<FogState> fog;             // GL_FOG, glFog
-    std::optional<TexGenState> texGen;       // GL_TEXTURE_GEN_S / _T, glTexGen (unit 0)
+    std::optional<TexGenState> texGen;       // GL_TEXTURE_GEN_S .. _Q, glTexGen (unit 0)
     std::optional<TexEnvState> texEnv;       // glTexEnv (unit 0)
     std::optional<ClipPlanes> clipPlanes;    // GL_CLIP_PLANEi, glClipPlane
     std::optional<glm::mat4> textureMatrix;  // the GL_TEXTURE matrix (unit 0, columns)

@@ -63,14 +63,16 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
     k.shininessZero = mat.front.shininess == 0.0f && (!draw.twoSide || mat.back.shininess == 0.0f);
     k.textured = draw.texture >= 0;
     k.textureMatrix = k.textured && draw.textureMatrix.has_value();
-    // key->unit[0].texgen_mode0/1 (TXG_*): the coordinates glTexGen generates. EYE_LINEAR and SPHERE_MAP need
-    // eye coordinates (Mesa's TEXGEN_NEED_EYE_COORD, _mesa_update_tnl_spaces): eye-space lighting then.
-    for (size_t c = 0; c < 2; ++c) {
+    // key->unit[0].texgen_mode0..3 (TXG_*): the coordinates glTexGen generates. Every mode but OBJECT_LINEAR
+    // needs eye coordinates (Mesa's TEXGEN_NEED_EYE_COORD, _mesa_update_tnl_spaces): eye-space lighting then.
+    for (size_t c = 0; c < 4; ++c) {
         const TexGenCoord& g = draw.texGen.coord[c];
         if (!k.textured || !g.enabled) continue;
-        k.texGen[c] = g.mode == TexGenMode::ObjectLinear ? LAMPA_TEXGEN_OBJECT
-                      : g.mode == TexGenMode::EyeLinear  ? LAMPA_TEXGEN_EYE
-                                                         : LAMPA_TEXGEN_SPHERE;
+        k.texGen[c] = g.mode == TexGenMode::ObjectLinear    ? LAMPA_TEXGEN_OBJECT
+                      : g.mode == TexGenMode::EyeLinear     ? LAMPA_TEXGEN_EYE
+                      : g.mode == TexGenMode::SphereMap     ? LAMPA_TEXGEN_SPHERE
+                      : g.mode == TexGenMode::ReflectionMap ? LAMPA_TEXGEN_REFLECTION
+                                                            : LAMPA_TEXGEN_NORMAL;
         if (g.mode != TexGenMode::ObjectLinear) k.lighting.otherEyeCoordNeeds = true;
     }
     k.needEyeCoords = mesa::needEyeCoords(k.lighting, modelview);
@@ -102,7 +104,7 @@ glm::ivec4 StateKey::drawFlags() const {
     if (shininessZero) flags |= LAMPA_SHININESS_ZERO;
     if (textureMatrix) flags |= LAMPA_TEXTURE_MATRIX;
     if (fogEyePosition) flags |= LAMPA_FOG_EYE_POSITION;
-    flags |= texGen[0] << LAMPA_TEXGEN_S_SHIFT | texGen[1] << LAMPA_TEXGEN_T_SHIFT;
+    for (int c = 0; c < 4; ++c) flags |= texGen[size_t(c)] << (LAMPA_TEXGEN_SHIFT + 3 * c);
     flags |= std::min(clipPlanes, 6) << LAMPA_CLIP_SHIFT;
     return glm::ivec4(flags, colorMaterial, lighting.lightingEnabled ? lightCount : 0, 0);
 }
@@ -110,8 +112,9 @@ glm::ivec4 StateKey::drawFlags() const {
 VertexKey StateKey::vertexKey() const {
     const glm::ivec4 f = drawFlags();
     if (!lighting.lightingEnabled) {
-        // Unlit, the texture coordinates alone are computed: the texture matrix, texgen and, for EYE_LINEAR and
-        // SPHERE_MAP, the eye position; SPHERE_MAP's eye-space normal is normalised or rescaled as for lighting.
+        // Unlit, the texture coordinates alone are computed: the texture matrix, texgen and, for every mode but
+        // OBJECT_LINEAR, the eye position; the eye-space normal of SPHERE_MAP, REFLECTION_MAP and NORMAL_MAP is
+        // normalised or rescaled as for lighting.
         int keep = LAMPA_TEXTURE_MATRIX | LAMPA_TEXGEN_BITS;
         if (otherEyeCoords()) keep |= LAMPA_EYE_SPACE | LAMPA_NORMALIZE | LAMPA_RESCALE;
         return VertexKey{.flags = f.x & (keep | LAMPA_CLIP_BITS)};

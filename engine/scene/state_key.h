@@ -58,7 +58,7 @@ struct StateKey {
     bool shininessZero = false;  // key->material_shininess_is_zero
     bool textured = false;       // key->unit[0].texunit_really_enabled (GL_MODULATE with the base colour)
     bool textureMatrix = false;  // key->unit[0].texmat_enabled (a non-identity GL_TEXTURE matrix)
-    std::array<int, 2> texGen{};  // key->unit[0].texgen_mode0/1 of s, t: 0 or LAMPA_TEXGEN_* (textured draws)
+    std::array<int, 4> texGen{};  // key->unit[0].texgen_mode0..3 of s, t, r, q: 0 or LAMPA_TEXGEN_* (textured draws)
     int clipPlanes = 0;           // the enabled user clip planes (the draw module clips by them)
     bool alphaTest = false;      // GL_ALPHA_TEST (a fragment-stage state, not ffvertex's: here for the variant)
     bool fog = false;            // GL_FOG: fragprog_inputs_read has VARYING_BIT_FOGC (build_fog)

@@ -23,17 +23,19 @@
 #define LAMPA_FOG_EYE_POSITION 512  // fog's distance is |z| of the eye position Mesa's program computed for the
                                     // lighting (get_eye_position_z, ffvertex_prog.c), else of a DP4 with the
                                     // modelview's third row; set only for a fogged draw
-// GpuDraw.flags.x bits 10-11 (s) and 12-13 (t): glTexGen's mode of the coordinate (key->unit[0].texgen_mode0/1),
-// 0 none (the TEXCOORD as given), or one of these; the planes are GpuDraw.texGenPlanes.
-#define LAMPA_TEXGEN_S_SHIFT 10
-#define LAMPA_TEXGEN_T_SHIFT 12
-#define LAMPA_TEXGEN_BITS (15 << LAMPA_TEXGEN_S_SHIFT)
 // GpuDraw.flags.x bits 14-16: the number of user clip planes (GpuDraw.clipPlanes[0 .. n - 1]), 0 to 6.
 #define LAMPA_CLIP_SHIFT 14
 #define LAMPA_CLIP_BITS (7 << LAMPA_CLIP_SHIFT)
-#define LAMPA_TEXGEN_OBJECT 1  // GL_OBJECT_LINEAR: DP4(object position, object plane)
-#define LAMPA_TEXGEN_EYE 2     // GL_EYE_LINEAR: DP4(eye position, eye plane as glTexGen stored it)
-#define LAMPA_TEXGEN_SPHERE 3  // GL_SPHERE_MAP (build_sphere_texgen)
+// GpuDraw.flags.x bits 17-28, three per coordinate s, t, r, q (LAMPA_TEXGEN_SHIFT + 3 c): glTexGen's mode of the
+// coordinate (key->unit[0].texgen_mode0..3), 0 none (the TEXCOORD as given), or one of these; the planes are
+// GpuDraw.texGenPlanes.
+#define LAMPA_TEXGEN_SHIFT 17
+#define LAMPA_TEXGEN_BITS (4095 << LAMPA_TEXGEN_SHIFT)
+#define LAMPA_TEXGEN_OBJECT 1      // GL_OBJECT_LINEAR: DP4(object position, object plane)
+#define LAMPA_TEXGEN_EYE 2         // GL_EYE_LINEAR: DP4(eye position, eye plane as glTexGen stored it)
+#define LAMPA_TEXGEN_SPHERE 3      // GL_SPHERE_MAP (build_sphere_texgen), s and t
+#define LAMPA_TEXGEN_REFLECTION 4  // GL_REFLECTION_MAP (build_reflect_texgen), s, t and r
+#define LAMPA_TEXGEN_NORMAL 5      // GL_NORMAL_MAP: the transformed normal, s, t and r
 // GpuDraw.flags.y: colour-material mask, 4 bits per face (front: bits 0-3, back: bits 4-7).
 #define LAMPA_CM_EMISSION 1
 #define LAMPA_CM_AMBIENT 2
@@ -87,7 +89,7 @@ LAMPA_STRUCT(GpuDraw) {
     vec4 fogParams;            // STATE_FOG_PARAMS_OPTIMIZED: -1/(end-start), end/(end-start), density/ln 2,
                                // density/sqrt(ln 2) (fixed_function_constants.cpp), read by the fragment stage
     vec4 fogColor;             // STATE_FOG_COLOR (GL_FOG_COLOR, clamped when specified)
-    vec4 texGenPlanes[2];      // STATE_TEXGEN of s and t: the object or eye plane their mode uses
+    vec4 texGenPlanes[4];      // STATE_TEXGEN of s, t, r, q: the object or eye plane their mode uses
     vec4 texEnvColor;          // GL_TEXTURE_ENV_COLOR (GL_BLEND's Cc), read by the fragment stage
     vec4 clipPlanes[6];        // the user clip planes in clip space (Mesa's _ClipUserPlane), GpuDraw.flags order
     vec4 smoothPoint;          // GL_POINT_SMOOTH: x the radius r, y draw_pipe_aapoint.c's k = (1 - 1/r)^2
@@ -95,7 +97,7 @@ LAMPA_STRUCT(GpuDraw) {
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 8 * 16);
-static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 2 * 16 + 16 + 6 * 16 + 16);
+static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 4 * 16 + 16 + 6 * 16 + 16);
 }  // namespace lampa::gpu
 #endif
 

@@ -3,10 +3,16 @@
  * under a rotated, scaled, translated texture matrix; GL_EYE_LINEAR with its planes given under another modelview
  * than the draw's and a positional light; s sphere-mapped with t object-linear; a projective texture matrix
  * (q != 1); glTexGen in a display list; glPushAttrib(GL_TEXTURE_BIT) around a texgen change. Beside them, packed
- * texels: GL_UNSIGNED_INT_8_8_8_8_REV and GL_UNSIGNED_INT_8_8_8_8. */
+ * texels: GL_UNSIGNED_INT_8_8_8_8_REV and GL_UNSIGNED_INT_8_8_8_8.
+ * Mode "maps": the r and q coordinates and GL 1.3's GL_REFLECTION_MAP and GL_NORMAL_MAP: reflection-mapped s and t
+ * unlit with GL_NORMALIZE; s, t, r normal-mapped, lit with GL_RESCALE_NORMAL, under a texture matrix that turns r
+ * into s and t; s, t, r reflection-mapped under a local viewer and a positional light; a projector (s, t and q
+ * EYE_LINEAR: the lookup divides by q); r OBJECT_LINEAR moved into s by the texture matrix; s OBJECT_LINEAR, t
+ * NORMAL_MAP and q OBJECT_LINEAR in one draw; r and q switched inside glPushAttrib(GL_ENABLE_BIT | GL_TEXTURE_BIT). */
 #include "trace_glx.h"
 
 #include <math.h>
+#include <string.h>
 
 static void sphere(float radius, int slices, int stacks) {
     for (int j = 0; j < stacks; ++j) {
@@ -45,9 +51,162 @@ static void texGenMode(GLenum mode) {
     glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, (GLint)mode);
 }
 
+static void texImageChecker(void) {
+    static unsigned char texels[16 * 16 * 3];
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            unsigned char* p = texels + 3 * (16 * y + x);
+            const int c = ((x >> 2) ^ (y >> 2)) & 1;
+            p[0] = (unsigned char)(c ? 240 : 40 + 12 * x);
+            p[1] = (unsigned char)(c ? 200 : 30 + 10 * y);
+            p[2] = (unsigned char)(c ? 60 : 220);
+        }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+}
+
+static void textureMatrix(float angle, float x, float y, float z) {
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    if (angle != 0.0f) {
+        glTranslatef(0.5f, 0.5f, 0.0f);
+        glRotatef(angle, x, y, z);
+        glScalef(0.5f, 0.5f, 0.5f);
+    }
+    glMatrixMode(GL_MODELVIEW);
+}
+
+static void drawMaps(int frame) {
+    trace_frame_start_frustum(30.0);
+    texImageChecker();
+    glEnable(GL_TEXTURE_2D);
+    const float spin = 20.0f + 7.0f * (float)frame;
+
+    /* 1. Reflection map of s and t, unlit, GL_NORMALIZE under a non-uniform scale. */
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_NORMALIZE);
+    glPushMatrix();
+    glTranslatef(-1.6f, 0.9f, -5.0f);
+    glRotatef(spin, 0.3f, 1.0f, 0.1f);
+    glScalef(1.2f, 0.9f, 1.0f);
+    sphere(0.7f, 24, 12);
+    glPopMatrix();
+    glDisable(GL_NORMALIZE);
+
+    /* 2. Normal map of s, t and r, lit by a directional light, GL_RESCALE_NORMAL; the texture matrix turns r into
+     *    s and t. */
+    static const GLfloat dir[4] = {0.4f, 0.7f, 0.6f, 0.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, dir);
+    glEnable(GL_COLOR_MATERIAL);
+    glEnable(GL_RESCALE_NORMAL);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+    glEnable(GL_TEXTURE_GEN_R);
+    textureMatrix(35.0f, 1.0f, 0.4f, 0.0f);
+    glPushMatrix();
+    glTranslatef(0.0f, 0.9f, -5.0f);
+    glRotatef(-spin, 1.0f, 0.2f, 0.0f);
+    glScalef(0.8f, 0.8f, 0.8f);
+    sphere(0.9f, 24, 12);
+    glPopMatrix();
+    glDisable(GL_RESCALE_NORMAL);
+
+    /* 3. Reflection map of s, t and r under a local viewer and a positional light, the texture matrix as above. */
+    static const GLfloat point[4] = {1.0f, 2.0f, -3.0f, 1.0f};
+    glLightfv(GL_LIGHT0, GL_POSITION, point);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glPushMatrix();
+    glTranslatef(1.6f, 0.9f, -5.0f);
+    glRotatef(spin, 0.0f, 1.0f, 0.4f);
+    sphere(0.7f, 20, 10);
+    glPopMatrix();
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
+    glDisable(GL_TEXTURE_GEN_R);
+    glDisable(GL_COLOR_MATERIAL);
+    glDisable(GL_LIGHTING);
+    textureMatrix(0.0f, 0.0f, 0.0f, 0.0f);
+
+    /* 4. A projector: s, t and q EYE_LINEAR, the planes given under another modelview; the lookup divides by q. */
+    static const GLfloat eyeS[4] = {0.6f, 0.0f, 0.3f, 0.5f}, eyeT[4] = {0.0f, 0.8f, 0.1f, 0.4f};
+    static const GLfloat eyeQ[4] = {0.1f, 0.05f, -0.2f, 0.3f};
+    glPushMatrix();
+    glRotatef(10.0f, 0.0f, 1.0f, 0.0f);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGenfv(GL_S, GL_EYE_PLANE, eyeS);
+    glTexGenfv(GL_T, GL_EYE_PLANE, eyeT);
+    glTexGenfv(GL_Q, GL_EYE_PLANE, eyeQ);
+    glPopMatrix();
+    glEnable(GL_TEXTURE_GEN_Q);
+    glPushMatrix();
+    glTranslatef(-1.7f, -0.9f, -5.5f);
+    glRotatef(-25.0f, 1.0f, 0.0f, 0.0f);
+    quadGrid(1.6f, 8);
+    glPopMatrix();
+    glDisable(GL_TEXTURE_GEN_Q);
+    glDisable(GL_TEXTURE_GEN_S);
+    glDisable(GL_TEXTURE_GEN_T);
+
+    /* 5. r OBJECT_LINEAR, s and t the TEXCOORD's; the texture matrix moves r into s. */
+    static const GLfloat objR[4] = {0.5f, 0.3f, 0.9f, 0.1f};
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGenfv(GL_R, GL_OBJECT_PLANE, objR);
+    glEnable(GL_TEXTURE_GEN_R);
+    textureMatrix(40.0f, 0.0f, 1.0f, 0.2f);
+    glPushMatrix();
+    glTranslatef(0.0f, -0.9f, -5.0f);
+    glRotatef(spin, 0.2f, 1.0f, 0.0f);
+    sphere(0.7f, 20, 10);
+    glPopMatrix();
+    textureMatrix(0.0f, 0.0f, 0.0f, 0.0f);
+    glDisable(GL_TEXTURE_GEN_R);
+
+    /* 6. s OBJECT_LINEAR, t NORMAL_MAP, q OBJECT_LINEAR in one draw, switched inside
+     *    glPushAttrib(GL_ENABLE_BIT | GL_TEXTURE_BIT) (popped: all off again). */
+    static const GLfloat objS[4] = {0.7f, 0.2f, 0.0f, 0.1f}, objQ[4] = {0.05f, 0.1f, 0.0f, 1.2f};
+    glPushAttrib(GL_ENABLE_BIT | GL_TEXTURE_BIT);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGenfv(GL_S, GL_OBJECT_PLANE, objS);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+    glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGenfv(GL_Q, GL_OBJECT_PLANE, objQ);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_Q);
+    glPushMatrix();
+    glTranslatef(1.7f, -0.9f, -5.5f);
+    glRotatef(-25.0f, 1.0f, 0.0f, 0.0f);
+    glRotatef(spin, 0.0f, 0.0f, 1.0f);
+    quadGrid(1.6f, 8);
+    glPopMatrix();
+    glPopAttrib();
+
+    /* 7. After the pop: the TEXCOORD as given, a small sphere at the top. */
+    glPushMatrix();
+    glTranslatef(0.0f, 2.2f, -6.0f);
+    sphere(0.5f, 16, 8);
+    glPopMatrix();
+    glDisable(GL_TEXTURE_2D);
+}
+
 static void drawTexgen(int frame, int argc, char** argv) {
-    (void)argc;
-    (void)argv;
+    if (argc > 1 && strcmp(argv[1], "maps") == 0) {
+        drawMaps(frame);
+        return;
+    }
     trace_frame_start_frustum(30.0);
 
     static unsigned char texels[16 * 16 * 3];

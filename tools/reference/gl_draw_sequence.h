@@ -392,15 +392,15 @@ void setDrawState(Gl& gl, const Scene& scene, const ResolvedDraw& r, const DrawI
     // Modelview = view * world, multiplied by Mesa itself (its matmul4), as the Vulkan side replicates; or
     // the node block's "modelview" calls from the identity (their flags pick Mesa's inverse).
     gl.MatrixMode(GL_MODELVIEW);
-    // GL 2.1 section 2.12.4: glTexGen of s and t (resolveDraw: textured draws only), every draw (a scene without
+    // GL 2.1 section 2.12.4: glTexGen of s, t, r and q (resolveDraw: textured draws only), every draw (a scene without
     // texgen makes no call but the switches' disable once). The eye plane is given as stored: glTexGenfv
     // multiplies it by the inverse of the current modelview, the identity here (exact: x 1 + 0s).
     if (r.texGen != fragment.texGen) {
         gl.LoadIdentity();
-        for (size_t c = 0; c < 2; ++c) {
+        for (size_t c = 0; c < 4; ++c) {
             const TexGenCoord& g = r.texGen.coord[c];
-            const GLenum coord = c == 0 ? GL_S : GL_T;
-            setEnabled(gl, c == 0 ? GL_TEXTURE_GEN_S : GL_TEXTURE_GEN_T, g.enabled);
+            const GLenum coord = GLenum(GL_S + c);  // GL_S, GL_T, GL_R, GL_Q
+            setEnabled(gl, GLenum(GL_TEXTURE_GEN_S + c), g.enabled);
             if (!g.enabled) continue;
             gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, GLint(glEnum(g.mode)));
             if (g.mode == TexGenMode::ObjectLinear) gl.TexGenfv(coord, GL_OBJECT_PLANE, &g.plane[0]);
@@ -543,8 +543,8 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
         gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     if (fragment.fog.enabled) gl.Disable(GL_FOG);
     for (size_t i = 0; i < fragment.clipPlanes.eyePlanes.size(); ++i) gl.Disable(GLenum(GL_CLIP_PLANE0 + i));
-    if (fragment.texGen.coord[0].enabled) gl.Disable(GL_TEXTURE_GEN_S);
-    if (fragment.texGen.coord[1].enabled) gl.Disable(GL_TEXTURE_GEN_T);
+    for (size_t c = 0; c < 4; ++c)
+        if (fragment.texGen.coord[c].enabled) gl.Disable(GLenum(GL_TEXTURE_GEN_S + c));
     if (fragment.fog.mode != FogMode::Exp) gl.Fogi(GL_FOG_MODE, GL_EXP);
     if (fragment.fog.density != 1) gl.Fogf(GL_FOG_DENSITY, 1);
     if (fragment.fog.start != 0) gl.Fogf(GL_FOG_START, 0);
