@@ -19,6 +19,7 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec4 inColor;
 layout(location = 3) in vec2 inUV;
+layout(location = 4) in float inFogCoord;  // _LAMPA_FOG_COORD (glFogCoord), 0 where a primitive has none
 
 #ifdef LAMPA_FLAT
 #define SHADE flat
@@ -365,7 +366,8 @@ void main() {
     const bool sphere = any(equal(gen, ivec4(LAMPA_TEXGEN_SPHERE)));
     const bool reflection = any(equal(gen, ivec4(LAMPA_TEXGEN_REFLECTION)));
     const bool needsNormal = sphere || reflection || any(equal(gen, ivec4(LAMPA_TEXGEN_NORMAL)));
-    if (FOG && !has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eyeZ(pos));
+    if (FOG && has(f, LAMPA_FOG_COORD)) fogCoord = abs(inFogCoord);  // build_fog: ABS of VERT_ATTRIB_FOG
+    else if (FOG && !has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eyeZ(pos));
     // The transformed normal and the eye position, shared by the lighting and texgen as in Mesa's program
     // (get_transformed_normal, get_eye_position, get_eye_position_normalized).
     vec3 n = vec3(0.0);

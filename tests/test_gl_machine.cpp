@@ -100,16 +100,19 @@ TEST(CallTable, EveryEntryIsUniqueHandledAndTypedByItsName) {
         const size_t digit = e->name.find_first_of("1234");
         if (e->form.count > 0 && e->form.count <= 4 && digit != std::string::npos && e->name != "glCallLists")
             EXPECT_EQ(e->name[digit] - '0', e->form.count) << e->name;
-        if (e->form.vector && e->form.count <= 4) EXPECT_EQ(e->name.back(), 'v') << e->name;
+        // A vector form's name ends in v, before an extension suffix (glFogCoordfvEXT).
+        std::string core = e->name;
+        if (core.size() > 3 && core.compare(core.size() - 3, 3, "EXT") == 0) core.resize(core.size() - 3);
+        if (e->form.vector && e->form.count <= 4) EXPECT_EQ(core.back(), 'v') << e->name;
     }
     EXPECT_EQ(GlMachine::findCall("glColor4ub")->form.type, gl_import::ArgType::UByte);
     EXPECT_TRUE(GlMachine::findCall("glNormal3sv")->form.vector);
-    EXPECT_EQ(GlMachine::findCall("glFogCoordf"), nullptr);  // not known: refused in one place
+    EXPECT_EQ(GlMachine::findCall("glSecondaryColor3f"), nullptr);  // not known: refused in one place
 }
 
 TEST(CallTable, UnknownCallsAreRefusedInOnePlace) {
     Machine t;
-    EXPECT_EQ(t.refusal("glFogCoordf", {f(0.5)}), "t.trace: call 1 glFogCoordf: not supported");
+    EXPECT_EQ(t.refusal("glSecondaryColor3f", {f(0.5), f(0.5), f(0.5)}), "t.trace: call 1 glSecondaryColor3f: not supported");
     // Mapped buffers and GL 2.0 shaders name the feature (and are never skipped).
     EXPECT_EQ(t.refusal("glMapBufferARB", {}), "t.trace: call 2 glMapBufferARB: mapped buffer objects (glMapBuffer): not supported");
     // Queries change nothing, inside glBegin/glEnd too.

@@ -342,6 +342,10 @@ TEST(LoaderExtension, FogIsParsed) {
     const Scene d = loadScene(nodeBlockScene({}, {{"fog", json::object()}}).writeGltf(dir, "fogdefault"));
     EXPECT_EQ(d.gl.fog, (FogState{.enabled = true}));
     EXPECT_EQ(resolveDraw(d, d.draws[0]).fog, (FogState{.enabled = true}));
+    const Scene c = loadScene(nodeBlockScene({}, {{"fog", {{"coordSource", "FOG_COORD"}}}}).writeGltf(dir, "fogcoord"));
+    EXPECT_EQ(c.gl.fog, (FogState{.enabled = true, .fromCoord = true}));
+    EXPECT_FALSE(c.primitives[0].hasFogCoords);  // no _LAMPA_FOG_COORD: every vertex's coordinate is 0
+    EXPECT_EQ(c.primitives[0].vertices[0].fogCoord, 0.0f);
 }
 
 // 1.2 "texEnv" and "texGen": parsed with GL's defaults where left out; texGen turns on the coordinates it names.
@@ -523,6 +527,7 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"fog", {{"color", {0, 0, 1.5, 1}}}}}, w + ".fog.color[2]: must be in [0, 1] (glFog clamps)"},
         {{{"fog", {{"start", "near"}}}}, w + ".fog.start"},
         {{{"fog", {{"index", 1}}}}, w + ".fog.index: unknown property"},
+        {{{"fog", {{"coordSource", "DEPTH"}}}}, w + ".fog.coordSource: must be FRAGMENT_DEPTH or FOG_COORD"},
         {{{"texEnv", {{"mode", "COMBINE"}, {"combine", {{"alpha", "DOT3_RGBA"}}}}}}, w + ".texEnv.combine.alpha: DOT3 is an RGB function only"},
         {{{"texEnv", {{"color", {0, 0, 2, 0}}}}}, w + ".texEnv.color[2]: must be in [0, 1] (glTexEnv clamps)"},
         {{{"texGen", {{"s", {{"mode", "EYE_LINEAR"}}}}}}, w + ".texGen.s.plane: missing: EYE_LINEAR needs its plane"},

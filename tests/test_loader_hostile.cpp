@@ -137,6 +137,18 @@ TEST(LoaderHostile, LampaNormalOfAnotherFormatIsRefused) {
     const int vec3 = c.vec3s({{1, 2, 3}, {1, 2, 3}, {1, 2, 3}});
     c.scene({c.node({{"mesh", c.mesh({{"attributes", {{"POSITION", cpos}, {"_LAMPA_COLOR", vec3}}}})}})});
     expectRefused(c.writeGltf(dir, "colour"), "meshes[0].primitives[0].attributes._LAMPA_COLOR: _LAMPA_COLOR must be a float VEC4 accessor");
+    GltfBuilder f;  // _LAMPA_FOG_COORD: one float a vertex, finite (as every float accessor)
+    const int fpos = f.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    const int fvec3 = f.vec3s({{1, 2, 3}, {1, 2, 3}, {1, 2, 3}});
+    f.scene({f.node({{"mesh", f.mesh({{"attributes", {{"POSITION", fpos}, {"_LAMPA_FOG_COORD", fvec3}}}})}})});
+    expectRefused(f.writeGltf(dir, "fogvec"), "meshes[0].primitives[0].attributes._LAMPA_FOG_COORD: _LAMPA_FOG_COORD must be a float SCALAR accessor");
+    GltfBuilder n;
+    const int npos = n.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    const float coords[3] = {1, std::numeric_limits<float>::infinity(), 3};
+    const int ncoord = n.accessor({{"bufferView", n.view(coords, sizeof coords, 34962)}, {"componentType", kF32},
+                                   {"count", 3}, {"type", "SCALAR"}});
+    n.scene({n.node({{"mesh", n.mesh({{"attributes", {{"POSITION", npos}, {"_LAMPA_FOG_COORD", ncoord}}}})}})});
+    expectRefused(n.writeGltf(dir, "foginf"), "accessors[1]: element 1 is not a finite number");
 }
 
 TEST(LoaderHostile, AccessorOutsideItsBufferViewIsRefused) {

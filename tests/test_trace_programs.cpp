@@ -544,6 +544,20 @@ TEST(TracePrograms, FogEveryModeLitAndUnlit) {
     });
 }
 
+// GL 1.4's fog coordinate (LAMPA_fixed_function 1.2 fog "coordSource" FOG_COORD, attribute _LAMPA_FOG_COORD):
+// glFogCoordf per vertex (negative values too), one current coordinate for a draw, glFogCoordd / fv in a display
+// list, a GL_FOG_COORD_ARRAY under glDrawArrays and glDrawElements lit by a positional light, LINEAR, EXP, EXP2,
+// GL_FRAGMENT_DEPTH again inside glPushAttrib(GL_FOG_BIT), which Mesa's pop keeps (attrib.c restores every glFog
+// value but GL_FOG_COORD_SRC; restored as GL says, 1,865 pixels off): 0 pixels (build_fog's FDM_FROM_ARRAY: ABS
+// of the attribute). Refused before.
+TEST(TracePrograms, FogFromTheFogCoordinate) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_fog", "coord", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        expectWithoutKeyDiffers(dir, scene, snapshot, "coordSource", 3, 2000);
+        expectExportedProgramDrawsTheSnapshot(dir, scene, snapshot);
+    });
+}
+
 // glTexGen and the texture matrix (LAMPA_fixed_function 1.2 node "texGen", "textureMatrix"): SPHERE_MAP unlit
 // with GL_NORMALIZE and lit with GL_RESCALE_NORMAL, s sphere-mapped with t OBJECT_LINEAR, OBJECT_LINEAR under a
 // rotated and scaled texture matrix, a projective texture matrix, EYE_LINEAR planes given under another

@@ -56,9 +56,9 @@ constexpr uint64_t kTriangles = 4, kCompile = 0x1300;
 TEST_F(TraceRefusals, UnsupportedCallNamesItsNumberAndFunction) {
     SyntheticTrace t;
     t.start();
-    const uint64_t fogCoord = t.next();
-    t.call("glFogCoordf", {0.5}).call("glXSwapBuffers", {0ull, 0ull});
-    expectRefused(t, "call " + std::to_string(fogCoord) + " glFogCoordf: not supported");
+    const uint64_t secondary = t.next();
+    t.call("glSecondaryColor3f", {0.5, 0.5, 0.5}).call("glXSwapBuffers", {0ull, 0ull});
+    expectRefused(t, "call " + std::to_string(secondary) + " glSecondaryColor3f: not supported");
 }
 
 // A positional light whose x/w, y/w, z/w overflow the float range (a w of 1e-38: xscreensaver glsnake leaves its
@@ -926,8 +926,8 @@ TEST_F(TraceRefusals, AttributeStackOverflowAndUnderflow) {
 TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     SyntheticTrace t;
     t.start().call("glPushAttrib", {0x2000ull}).call("glDisable", {0x0B71ull}).call("glPopAttrib");  // depth test back on
-    const uint64_t fogCoord = t.next();
-    t.call("glFogCoordf", {0.5});
+    const uint64_t secondary = t.next();
+    t.call("glSecondaryColor3f", {0.5, 0.5, 0.5});
     t.call("glEnable", {0x0B10ull});  // GL_POINT_SMOOTH: polygons drawn as antialiased points are refused at their draw
     t.call("glPolygonMode", {0x0408ull, 0x1B00ull});  // GL_FRONT_AND_BACK, GL_POINT
     t.call("glBegin", {kTriangles}).call("glVertex3f", {0.0, 0.0, 0.0}).call("glVertex3f", {1.0, 1.0, 0.0});
@@ -936,13 +936,13 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     t.call("glEnd").call("glPolygonMode", {0x0408ull, 0x1B02ull}).call("glDisable", {0x0B10ull}).call("glBegin", {kTriangles});
     for (double x : {-1.0, 1.0, 0.0}) t.call("glVertex3f", {x, x == 0.0 ? 1.0 : -1.0, 0.0});
     t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
-    expectRefused(t, "call " + std::to_string(fogCoord) + " glFogCoordf: not supported");
+    expectRefused(t, "call " + std::to_string(secondary) + " glSecondaryColor3f: not supported");
     const std::string trace = t.write(dir_ / "t.trace"), out = (dir_ / "t.gltf").string();
     const auto r = runLampa("import-trace '" + trace + "' -o '" + out + "' --skip-unsupported");
     ASSERT_EQ(r.status, 0) << r.output;
-    const std::string fogCoordLine = "call " + std::to_string(fogCoord) + " glFogCoordf: not supported";
+    const std::string secondaryLine = "call " + std::to_string(secondary) + " glSecondaryColor3f: not supported";
     const std::string linesLine = "call " + std::to_string(linesEnd) + " glEnd: drawing with glPolygonMode GL_POINT and GL_POINT_SMOOTH: not supported";
-    for (const std::string& l : {fogCoordLine, linesLine})
+    for (const std::string& l : {secondaryLine, linesLine})
         EXPECT_NE(r.output.find("skipped: " + l + "\n"), std::string::npos) << l << "\n" << r.output;
     EXPECT_NE(r.output.find("1 draws"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("approximate: 2 unsupported calls skipped"), std::string::npos) << r.output;
@@ -951,7 +951,7 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
     const nlohmann::json& lampa = doc.at("asset").at("extras").at("lampa");
     EXPECT_EQ(lampa.at("approximate"), true);
     EXPECT_EQ(lampa.at("skippedCount"), 2);
-    EXPECT_EQ(lampa.at("skipped"), (nlohmann::json{fogCoordLine, linesLine}));
+    EXPECT_EQ(lampa.at("skipped"), (nlohmann::json{secondaryLine, linesLine}));
     // The PNG provenance of a render of the scene says it is approximate (tEXt chunks are stored uncompressed).
     const std::string png = (dir_ / "t.png").string();
     const auto rr = runLampa("render '" + out + "' -o '" + png + "'");
@@ -962,10 +962,10 @@ TEST_F(TraceRefusals, SkipUnsupportedListsEverySkippedCall) {
               std::string::npos);
     // A scene imported without skipping says nothing of the kind.
     // A frame that draws nothing is refused unless asked for (--allow-empty), naming the frame.
-    const auto refused = runLampa("import-trace '" + trace + "' -o '" + out + "' --call " + std::to_string(fogCoord - 1));
+    const auto refused = runLampa("import-trace '" + trace + "' -o '" + out + "' --call " + std::to_string(secondary - 1));
     EXPECT_EQ(refused.status, 2) << refused.output;
     EXPECT_NE(refused.output.find("draws nothing; --allow-empty writes it anyway"), std::string::npos) << refused.output;
-    const auto plain = runLampa("import-trace '" + trace + "' -o '" + out + "' --allow-empty --call " + std::to_string(fogCoord - 1));
+    const auto plain = runLampa("import-trace '" + trace + "' -o '" + out + "' --allow-empty --call " + std::to_string(secondary - 1));
     ASSERT_EQ(plain.status, 0) << plain.output;
     std::ifstream in2(out);
     EXPECT_FALSE(nlohmann::json::parse(in2).at("asset").at("extras").contains("lampa"));

@@ -26,6 +26,7 @@ struct CurrentGroup {
     glm::vec4 color{1, 1, 1, 1};
     glm::vec3 normal{0, 0, 1};
     glm::vec4 texCoord{0, 0, 0, 1};  // s, t, r, q
+    float fogCoord = 0;              // glFogCoord (GL 1.4; GL_CURRENT_BIT)
 
     bool operator==(const CurrentGroup&) const = default;
 };
@@ -120,12 +121,10 @@ struct ScissorGroup {
     bool operator==(const ScissorGroup&) const = default;
 };
 
-// GL_FOG_BIT (table 6.10): the per-draw part (gl_state.h FogState), glFog(GL_FOG_INDEX) (colour-index mode
-// only: no pixel of an RGBA framebuffer) and GL_FOG_COORD_SRC (whether the distance is the fragment's depth or
-// the glFogCoord attribute).
+// GL_FOG_BIT (table 6.10): the per-draw part (gl_state.h FogState, GL_FOG_COORD_SRC included) and
+// glFog(GL_FOG_INDEX) (colour-index mode only: no pixel of an RGBA framebuffer).
 struct FogGroup : FogState {
     float index = 0;
-    bool coordFromAttribute = false;  // GL_FOG_COORD_SRC GL_FOG_COORD (GL's default: GL_FRAGMENT_DEPTH)
 
     bool operator==(const FogGroup&) const = default;
 };

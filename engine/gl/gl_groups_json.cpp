@@ -81,7 +81,7 @@ json groupsJson(const GlGroups& g) {
         {"GL_SCISSOR_BIT", {{"scissorTest", g.scissor.test}, {"scissorBox", vec(g.scissor.box)}}},
         {"GL_FOG_BIT", {{"fog", g.fog.enabled}, {"fogMode", gl(g.fog.mode)}, {"fogDensity", g.fog.density},
                         {"fogStart", g.fog.start}, {"fogEnd", g.fog.end}, {"fogColor", vec(g.fog.color)}, {"fogIndex", g.fog.index},
-                        {"fogCoordSrc", g.fog.coordFromAttribute ? "GL_FOG_COORD" : "GL_FRAGMENT_DEPTH"}}},
+                        {"fogCoordSrc", g.fog.fromCoord ? "GL_FOG_COORD" : "GL_FRAGMENT_DEPTH"}}},
         {"GL_LINE_BIT", {{"lineWidth", g.line.width}, {"lineSmooth", g.line.smooth}, {"lineStipple", g.line.stipple},
                          {"lineStippleRepeat", g.line.stippleFactor}, {"lineStipplePattern", g.line.stipplePattern}}},
         {"GL_POINT_BIT", {{"pointSize", g.point.size}, {"pointSmooth", g.point.smooth}}},

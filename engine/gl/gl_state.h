@@ -206,15 +206,17 @@ struct LogicOpState {
 // GL_FOG with glFog (GL 2.1 section 3.10): the fragment's colour blended towards `color` by the factor f of the
 // fragment's distance from the eye, f = (end - z) / (end - start) (LINEAR), e^(-density z) (EXP) or
 // e^(-(density z)^2) (EXP2), clamped to [0, 1]; C = f Cr + (1 - f) Cf for red, green and blue, alpha kept.
-// The distance is |z_eye| of the vertex, interpolated (GL_FRAGMENT_DEPTH, Mesa's GL_EYE_PLANE_ABSOLUTE_NV).
-// glFog stores density >= 0 (a negative one is GL_INVALID_VALUE) and the colour clamped to [0, 1] when
-// specified. GL's initial values; the glPushAttrib group (gl_groups.h FogGroup) adds the index and the
-// coordinate source.
+// The distance is |z_eye| of the vertex, interpolated (GL_FRAGMENT_DEPTH, Mesa's GL_EYE_PLANE_ABSOLUTE_NV), or,
+// under GL_FOG_COORD_SRC GL_FOG_COORD (GL 1.4), |the vertex's glFogCoord| (Mesa's FDM_FROM_ARRAY: ABS of the
+// attribute; the scene's _LAMPA_FOG_COORD, 0 where a primitive has none). glFog stores density >= 0 (a negative
+// one is GL_INVALID_VALUE) and the colour clamped to [0, 1] when specified. GL's initial values; the glPushAttrib
+// group (gl_groups.h FogGroup) adds the index.
 struct FogState {
     bool enabled = false;  // GL_FOG
     FogMode mode = FogMode::Exp;
     float density = 1, start = 0, end = 1;
     glm::vec4 color{0, 0, 0, 0};
+    bool fromCoord = false;  // GL_FOG_COORD_SRC GL_FOG_COORD (GL's default: GL_FRAGMENT_DEPTH)
 
     bool operator==(const FogState&) const = default;
 };

@@ -97,15 +97,14 @@ bool* clientSwitch(ClientArrays& a, uint64_t array) {
         case GL_NORMAL_ARRAY: return &a.normal.enabled;
         case GL_COLOR_ARRAY: return &a.color.enabled;
         case GL_TEXTURE_COORD_ARRAY: return &a.texCoord.enabled;
+        case GL_FOG_COORD_ARRAY: return &a.fogCoord.enabled;
         case GL_SECONDARY_COLOR_ARRAY: return &a.otherEnabled[0];
-        case GL_FOG_COORD_ARRAY: return &a.otherEnabled[1];
-        case GL_EDGE_FLAG_ARRAY: return &a.otherEnabled[2];
-        case GL_INDEX_ARRAY: return &a.otherEnabled[3];
+        case GL_EDGE_FLAG_ARRAY: return &a.otherEnabled[1];
+        case GL_INDEX_ARRAY: return &a.otherEnabled[2];
         default: return nullptr;
     }
 }
-constexpr const char* kOtherArrayNames[4] = {"GL_SECONDARY_COLOR_ARRAY", "GL_FOG_COORD_ARRAY", "GL_EDGE_FLAG_ARRAY",
-                                             "GL_INDEX_ARRAY"};
+constexpr const char* kOtherArrayNames[3] = {"GL_SECONDARY_COLOR_ARRAY", "GL_EDGE_FLAG_ARRAY", "GL_INDEX_ARRAY"};
 
 // Element i of array `a` as doubles; fails naming the call when the trace does not hold it.
 template <class Fail>
@@ -201,7 +200,7 @@ void GlMachine::onDeleteBuffers(const Context& c) {
 }
 
 void GlMachine::bindArrayBuffers(const trace::Call&) {
-    for (ClientArray* a : {&arrays_.vertex, &arrays_.normal, &arrays_.color, &arrays_.texCoord}) {
+    for (ClientArray* a : {&arrays_.vertex, &arrays_.normal, &arrays_.color, &arrays_.texCoord, &arrays_.fogCoord}) {
         if (a->buffer == 0) continue;
         const auto it = buffers_.find(a->buffer);
         a->bytes = it == buffers_.end() ? nullptr : it->second;
@@ -247,6 +246,12 @@ void GlMachine::onTexCoordPointer(const Context& c) {
     const uint64_t type = a.at(1).toUInt();
     arrayPointer(c.call, arrays_.texCoord, int(a.at(0).toSInt()), type, a.at(2).toSInt(), 3, shortIntFloatDouble(type), 1);
 }
+// glFogCoordPointer(type, stride, pointer) (GL 1.4): one GL_FLOAT or GL_DOUBLE a vertex.
+void GlMachine::onFogCoordPointer(const Context& c) {
+    const auto& a = c.call.args;
+    const uint64_t type = a.at(0).toUInt();
+    arrayPointer(c.call, arrays_.fogCoord, 1, type, a.at(1).toSInt(), 2, type == GL_FLOAT || type == GL_DOUBLE, 1);
+}
 
 void GlMachine::onArrayElement(const Context& c) {
     bindArrayBuffers(c.call);
@@ -272,6 +277,7 @@ void GlMachine::onDrawArrays(const Context& c) {
         if (arrays_.normal.enabled) fetch(arrays_.normal, last, "normal", failHere);
         if (arrays_.color.enabled) fetch(arrays_.color, last, "colour", failHere);
         if (arrays_.texCoord.enabled) fetch(arrays_.texCoord, last, "texture coordinate", failHere);
+        if (arrays_.fogCoord.enabled) fetch(arrays_.fogCoord, last, "fog coordinate", failHere);
     }
     std::vector<uint64_t> elements(static_cast<size_t>(count));
     for (size_t k = 0; k < elements.size(); ++k) elements[k] = uint64_t(first) + k;
@@ -350,7 +356,7 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i, bool asCalls) {
     const auto component = [asCalls](double c, uint64_t type) {
         return asCalls ? asCallComponent(c, type) : normalised(c, type);
     };
-    for (size_t k = 0; k < 4; ++k)
+    for (size_t k = 0; k < 3; ++k)
         if (arrays_.otherEnabled[k]) fail(call, std::string(kOtherArrayNames[k]) + ": not supported");
     if (arrays_.normal.enabled) {
         const auto v = fetch(arrays_.normal, i, "normal", failHere);
@@ -373,9 +379,10 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i, bool asCalls) {
         for (int k = 0; k < n; ++k) tc[k] = float(t[size_t(k)]);
         state_.current.texCoord = tc;
     }
+    if (arrays_.fogCoord.enabled) state_.current.fogCoord = float(fetch(arrays_.fogCoord, i, "fog coordinate", failHere)[0]);
     if (begun_) {  // between glBegin and glEnd the enabled arrays' attributes are per-vertex ones (vbo_format.h)
         const uint8_t attributes = (arrays_.normal.enabled ? kAttribNormal : 0) | (arrays_.color.enabled ? kAttribColor : 0) |
-                                   (arrays_.texCoord.enabled ? kAttribTexCoord : 0);
+                                   (arrays_.texCoord.enabled ? kAttribTexCoord : 0) | (arrays_.fogCoord.enabled ? kAttribFogCoord : 0);
         vbo_.attribute(attributes, true, inList());
     }
     if (!arrays_.vertex.enabled) return;

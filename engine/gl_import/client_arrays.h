@@ -37,8 +37,9 @@ struct ClientArray {
 
 struct ClientArrays {
     ClientArray vertex, normal, color, texCoord;
-    // Arrays lampa does not draw (secondary colour, fog coordinate, edge flag, colour index): their switch.
-    bool otherEnabled[4] = {false, false, false, false};
+    ClientArray fogCoord{.size = 1};  // GL 1.4 GL_FOG_COORD_ARRAY (glFogCoordPointer)
+    // Arrays lampa does not draw (secondary colour, edge flag, colour index): their switch.
+    bool otherEnabled[3] = {false, false, false};
     uint64_t arrayBuffer = 0, elementArrayBuffer = 0;  // glBindBuffer bindings (only 0 is drawn)
 };
 

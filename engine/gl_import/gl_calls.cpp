@@ -46,6 +46,11 @@ struct CallTableBuilder {
         family("glNormal", {3}, bsifd, &M::onNormal, kIn);
         family("glColor", {3, 4}, colour, &M::onColor, kIn);
         family("glTexCoord", {1, 2, 3, 4}, sifd, &M::onTexCoord, kIn);
+        for (const char* ext : {"", "EXT"})  // GL 1.4 (EXT_fog_coord): glFogCoord{f,d}[v]
+            for (const auto& [suffix, type] : fd) {
+                add(std::string("glFogCoord") + suffix + ext, &M::onFogCoord, kIn, {1, type, false});
+                add(std::string("glFogCoord") + suffix + "v" + ext, &M::onFogCoord, kIn, {1, type, true});
+            }
         family("glRect", {0}, sifd, &M::onRect, 0);  // section 2.10
         // Lighting (section 2.14).
         family("glMaterial", {0}, fi, &M::onMaterial, kIn);
@@ -149,6 +154,7 @@ struct CallTableBuilder {
         add("glNormalPointer", &M::onNormalPointer, kImm);
         add("glColorPointer", &M::onColorPointer, kImm);
         add("glTexCoordPointer", &M::onTexCoordPointer, kImm);
+        for (const char* n : {"glFogCoordPointer", "glFogCoordPointerEXT"}) add(n, &M::onFogCoordPointer, kImm);
         for (const char* n : {"glArrayElement", "glArrayElementEXT"}) add(n, &M::onArrayElement, kIn | E::kArrayDraw);
         for (const char* n : {"glDrawArrays", "glDrawArraysEXT"}) add(n, &M::onDrawArrays, E::kArrayDraw);
         add("glDrawElements", &M::onDrawElements, E::kArrayDraw);

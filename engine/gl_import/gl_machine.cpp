@@ -157,7 +157,8 @@ void GlMachine::execute(const trace::Call& call) {
                 if (entry && (entry->flags & CallEntry::kArrayDraw) &&
                     (arrays_.elementArrayBuffer != 0 || (arrays_.vertex.enabled && arrays_.vertex.buffer != 0) ||
                      (arrays_.normal.enabled && arrays_.normal.buffer != 0) || (arrays_.color.enabled && arrays_.color.buffer != 0) ||
-                     (arrays_.texCoord.enabled && arrays_.texCoord.buffer != 0)))
+                     (arrays_.texCoord.enabled && arrays_.texCoord.buffer != 0) ||
+                     (arrays_.fogCoord.enabled && arrays_.fogCoord.buffer != 0)))
                     fail(call, "an array draw from buffer objects compiled into a display list: not supported");
             } catch (const UnsupportedCall& e) {
                 if (!skipUnsupported_) throw;

@@ -51,6 +51,7 @@ struct ImportVertex {
     glm::vec3 normal{0, 0, 1};
     glm::vec4 color{1, 1, 1, 1};
     glm::vec2 texCoord{0, 0};  // glTexCoord's s, t (r ignored by 2D textures, q = 1)
+    float fogCoord = 0;        // glFogCoord (GL 1.4), read by fog under GL_FOG_COORD_SRC GL_FOG_COORD
 };
 
 // One glBegin/glEnd, as a triangle list whose last vertex per triangle is GL's provoking vertex.
@@ -310,6 +311,7 @@ private:
     void onNormal(const Context& c);
     void onColor(const Context& c);
     void onTexCoord(const Context& c);
+    void onFogCoord(const Context& c);
     void onPushAttrib(const Context& c);
     void onPopAttrib(const Context& c);
     void onPushClientAttrib(const Context& c);
@@ -331,6 +333,7 @@ private:
     void onNormalPointer(const Context& c);
     void onColorPointer(const Context& c);
     void onTexCoordPointer(const Context& c);
+    void onFogCoordPointer(const Context& c);
     void onArrayElement(const Context& c);
     void onDrawArrays(const Context& c);
     void onDrawElements(const Context& c);       // glDrawElements(mode, count, type, indices)

@@ -326,7 +326,7 @@ void GlMachine::emitVertex(const trace::Call& call, const glm::vec3& p) {
         overBudget(call, std::to_string(vertices_.size() + 1) + " vertices in one glBegin (call " +
                              std::to_string(beginCall_) + ")", &ImportLimits::maxFrameVertices);
     const CurrentGroup& cur = state_.current;
-    vertices_.push_back({p, cur.normal, cur.color, glm::vec2(cur.texCoord)});
+    vertices_.push_back({p, cur.normal, cur.color, glm::vec2(cur.texCoord), cur.fogCoord});
     vbo_.vertex(inList());
     vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));
 }
@@ -357,6 +357,13 @@ void GlMachine::onColor(const Context& c) {
     state_.current.color = colour;  // unclamped, as GL keeps it (end() clamps the drawn vertices)
     colorMaterialTrack();
     if (vbo_.attribute(kAttribColor, begun_.has_value(), inList())) mergedQuads_.reset();
+}
+
+// glFogCoord{f,d}[v] (GL 1.4 section 2.7, and EXT_fog_coord's): the current fog coordinate, as given (not
+// clamped or normalised); read by fog under GL_FOG_COORD_SRC GL_FOG_COORD (FogState::fromCoord).
+void GlMachine::onFogCoord(const Context& c) {
+    state_.current.fogCoord = float(argValues(c.call, 0, 1, c.entry.form.vector)[0]);
+    if (vbo_.attribute(kAttribFogCoord, begun_.has_value(), inList())) mergedQuads_.reset();
 }
 
 // glTexCoord{1,2,3,4}{s,i,f,d}[v]: the current (s, t, r, q), missing t and r 0 and q 1; integers are not
@@ -484,8 +491,8 @@ void GlMachine::onFog(const Context& c) {
         case GL_FOG_END: fog.end = float(v); return;
         case GL_FOG_INDEX: fog.index = float(v); return;
         case GL_FOG_COORD_SRC:
-            if (enumOfNumber(v) == GL_FOG_COORD) fog.coordFromAttribute = true;
-            else if (enumOfNumber(v) == GL_FRAGMENT_DEPTH) fog.coordFromAttribute = false;
+            if (enumOfNumber(v) == GL_FOG_COORD) fog.fromCoord = true;
+            else if (enumOfNumber(v) == GL_FRAGMENT_DEPTH) fog.fromCoord = false;
             else rejected(call, "GL_INVALID_ENUM");
             return;
         default: rejected(call, "GL_INVALID_ENUM");
@@ -1006,8 +1013,6 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
         fail(call, "the stencil test on, and the stencil buffer not cleared in this frame: not supported");
     if (std::count(state_.transform.clipPlaneEnabled.begin(), state_.transform.clipPlaneEnabled.end(), true) > kMaxClipPlanesDrawn)
         fail(call, "six user clip planes at once: not supported (lampa draws 5)");
-    if (state_.fog.enabled && state_.fog.coordFromAttribute)
-        fail(call, "fog from the glFogCoord attribute (GL_FOG_COORD_SRC GL_FOG_COORD): not supported");
     // glretrace replays every trace into a window with depth and stencil buffers: where the program's has
     // none and the test is on, its snapshot is not the program's pixels (docs/trace-import.md "Framebuffer").
     if (!framebuffer_.depth)

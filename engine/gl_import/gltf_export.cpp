@@ -198,8 +198,10 @@ std::optional<json> modelviewCallsJson(const ImportedDraw& d) {
 
 // 1.2 "fog": every field, so that a block replaces the scene's fog whole.
 json fogJson(const FogState& f) {
-    return {{"enabled", f.enabled}, {"mode", toString(f.mode)}, {"density", f.density}, {"start", f.start},
-            {"end", f.end}, {"color", vec4(f.color)}};
+    json j = {{"enabled", f.enabled}, {"mode", toString(f.mode)}, {"density", f.density}, {"start", f.start},
+              {"end", f.end}, {"color", vec4(f.color)}};
+    if (f.fromCoord) j["coordSource"] = "FOG_COORD";
+    return j;
 }
 
 // 1.2 "texGen": the coordinates generated, each with its mode and (linear modes) plane.
@@ -441,6 +443,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         std::vector<glm::vec3> pos, nrm, unit;
         std::vector<glm::vec4> col, colClamped;
         std::vector<glm::vec2> uv;
+        std::vector<glm::vec1> fogCoords;
         bool exactDiffers = false, colourOutside = false;
         for (const ImportVertex& v : d.vertices) {
             pos.push_back(v.position);
@@ -452,6 +455,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
             colClamped.push_back(glm::clamp(v.color, 0.0f, 1.0f));
             colourOutside = colourOutside || colClamped.back() != v.color;
             uv.push_back(v.texCoord);
+            fogCoords.push_back(glm::vec1(v.fogCoord));
         }
         // NORMAL must be unit (glTF 2.0 3.7.2.1); GL's own normals, any length, go in _LAMPA_NORMAL (1.1).
         json attributes = {{"POSITION", w.floats<3>(pos, "VEC3", true)}, {"NORMAL", w.floats<3>(unit, "VEC3", false)}};
@@ -461,6 +465,8 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         if (d.colorsMatter && !oneColour) attributes["COLOR_0"] = w.floats<4>(colClamped, "VEC4", false);
         if (d.colorsMatter && !oneColour && colourOutside) attributes["_LAMPA_COLOR"] = w.floats<4>(col, "VEC4", false);
         if (tex >= 0) attributes["TEXCOORD_0"] = w.floats<2>(uv, "VEC2", false);
+        // 1.2: glFogCoord, where fog reads it (GL_FOG_COORD_SRC GL_FOG_COORD).
+        if (d.gl.fog.enabled && d.gl.fog.fromCoord) attributes["_LAMPA_FOG_COORD"] = w.floats<1>(fogCoords, "SCALAR", false);
         json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)},
                      {"mode", isLineOrPoint(d.mode) ? int(toGl(d.mode)) : 4}, {"material", mat}};
         meshes.push_back({{"name", "call " + std::to_string(d.call)}, {"primitives", json::array({prim})}});

@@ -22,7 +22,7 @@
 
 namespace lampa::gl_import {
 
-enum VertexAttribute : uint8_t { kAttribColor = 1, kAttribNormal = 2, kAttribTexCoord = 4, kAttribMaterial = 8 };
+enum VertexAttribute : uint8_t { kAttribColor = 1, kAttribNormal = 2, kAttribTexCoord = 4, kAttribMaterial = 8, kAttribFogCoord = 16 };
 
 class VboFormat {
 public:

@@ -128,6 +128,14 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
             p.vertices[i].color = glm::vec4(c[nc * i], c[nc * i + 1], c[nc * i + 2], nc == 4 ? c[nc * i + 3] : 1.0f);
     }
     for (Vertex& v : p.vertices) v.color *= colorFactor;
+    // LAMPA_fixed_function 1.2: _LAMPA_FOG_COORD carries glFogCoord, the distance fog reads under GL_FOG_COORD_SRC
+    // GL_FOG_COORD (0 where left out, as GL's initial current fog coordinate).
+    const int fogCoord = attr("_LAMPA_FOG_COORD");
+    p.hasFogCoords = fogCoord >= 0;
+    if (fogCoord >= 0) {
+        const std::vector<float> f = readFloats(model, fogCoord);
+        for (size_t i = 0; i < vertexCount; ++i) p.vertices[i].fogCoord = f[i];  // finite: gltf_validate.cpp
+    }
     // The set the material's base colour texture reads (its texCoord, or KHR_texture_transform's); other
     // sets (TEXCOORD_1 for a light map, ...) are not used and not read.
     const int uv = attr(("TEXCOORD_" + std::to_string(texCoordSet)).c_str());

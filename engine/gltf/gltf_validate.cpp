@@ -227,6 +227,9 @@ private:
                     if (name == "_LAMPA_COLOR" &&
                         (a.type != TINYGLTF_TYPE_VEC4 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.normalized))
                         fail(ao, "_LAMPA_COLOR must be a float VEC4 accessor");
+                    if (name == "_LAMPA_FOG_COORD" &&
+                        (a.type != TINYGLTF_TYPE_SCALAR || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.normalized))
+                        fail(ao, "_LAMPA_FOG_COORD must be a float SCALAR accessor");
                     // An accessor shared by many primitives is read once per semantic: linear in the data.
                     if (name[0] != '_' && hasData(a) && valuesChecked_.insert({ai, name}).second) attributeValues(ao, name, ai);
                     if (count == 0) count = a.count;

@@ -320,9 +320,10 @@ LogicOpState parseLogicOp(const Ctx& c, const std::string& w, const json& v) {
 
 // LAMPA_fixed_function 1.2 "fog": glEnable(GL_FOG) (on unless "enabled" says false) with glFog's mode (EXP where
 // left out), density (>= 0: a negative one is GL_INVALID_VALUE), start, end (any finite numbers) and colour
-// (each in [0, 1]: glFog clamps), GL's defaults (1, 0, 1, transparent black) where left out.
+// (each in [0, 1]: glFog clamps), GL's defaults (1, 0, 1, transparent black) where left out; "coordSource"
+// FRAGMENT_DEPTH (GL's default) or FOG_COORD (GL_FOG_COORD_SRC: the primitives' _LAMPA_FOG_COORD).
 FogState parseFog(const Ctx& c, const std::string& w, const json& v) {
-    c.fields(w, v, {"enabled", "mode", "density", "start", "end", "color"});
+    c.fields(w, v, {"enabled", "mode", "density", "start", "end", "color", "coordSource"});
     FogState f;
     f.enabled = v.contains("enabled") ? c.boolean(v["enabled"], w + ".enabled") : true;
     if (v.contains("mode")) f.mode = readGlEnum<FogMode>(c, v["mode"], w + ".mode");
@@ -332,6 +333,11 @@ FogState parseFog(const Ctx& c, const std::string& w, const json& v) {
     if (f.density < 0) c.fail(w + ".density", "must not be negative (glFog's GL_INVALID_VALUE)");
     if (v.contains("color")) {
         f.color = c.unitColor(w + ".color", v["color"], "glFog");
+    }
+    if (v.contains("coordSource")) {
+        const json& s = v["coordSource"];
+        if (s == "FOG_COORD") f.fromCoord = true;
+        else if (s != "FRAGMENT_DEPTH") c.fail(w + ".coordSource", "must be FRAGMENT_DEPTH or FOG_COORD");
     }
     return f;
 }

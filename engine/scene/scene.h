@@ -24,8 +24,9 @@ struct Vertex {
     glm::vec3 normal{0, 0, 1};
     glm::vec4 color{1, 1, 1, 1};  // COLOR_0 (glColor), else (1,1,1,1)
     glm::vec2 uv{0};  // the TEXCOORD_n set the material's base colour texture reads (TEXCOORD_0 by default)
+    float fogCoord = 0;  // _LAMPA_FOG_COORD (glFogCoord), read by fog under GL_FOG_COORD_SRC GL_FOG_COORD; else 0
 };
-static_assert(sizeof(Vertex) == 48);
+static_assert(sizeof(Vertex) == 52);
 
 // What a primitive's indices list (GL 2.1 section 2.6.1, as both renderers draw it). A glTF LINE_LOOP is a
 // LineStrip whose last index is its first (GL's closing segment, with GL's provoking vertex and the stipple
@@ -39,6 +40,7 @@ struct Primitive {
     Topology topology = Topology::Triangles;
     int material = -1;              // index into Scene::materials; -1: the default material
     bool hasColors = false;         // COLOR_0 present
+    bool hasFogCoords = false;      // _LAMPA_FOG_COORD present
 };
 
 struct Mesh {

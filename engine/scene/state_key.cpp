@@ -78,8 +78,9 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
     k.needEyeCoords = mesa::needEyeCoords(k.lighting, modelview);
     k.alphaTest = draw.alphaTest.enabled;  // glTF MASK (rule A2) or the draw's 1.2 alphaTest
     k.fog = draw.fog.enabled;
+    k.fogFromCoord = k.fog && draw.fog.fromCoord;
     k.clipPlanes = int(draw.clipPlanes.eyePlanes.size());
-    if (k.fog && draw.lighting) {
+    if (k.fog && !k.fogFromCoord && draw.lighting) {
         // build_lighting's get_eye_position: per enabled light, positional (VPpli = Ppli - V), or directional
         // with a local viewer's normalised eye vector for the half vector (skipped when the shininess is 0).
         for (int i = 0; i < kMaxLights; ++i) {
@@ -104,6 +105,7 @@ glm::ivec4 StateKey::drawFlags() const {
     if (shininessZero) flags |= LAMPA_SHININESS_ZERO;
     if (textureMatrix) flags |= LAMPA_TEXTURE_MATRIX;
     if (fogEyePosition) flags |= LAMPA_FOG_EYE_POSITION;
+    if (fogFromCoord) flags |= LAMPA_FOG_COORD;
     for (int c = 0; c < 4; ++c) flags |= texGen[size_t(c)] << (LAMPA_TEXGEN_SHIFT + 3 * c);
     flags |= std::min(clipPlanes, 6) << LAMPA_CLIP_SHIFT;
     return glm::ivec4(flags, colorMaterial, lighting.lightingEnabled ? lightCount : 0, 0);
@@ -117,7 +119,7 @@ VertexKey StateKey::vertexKey() const {
         // normalised or rescaled as for lighting.
         int keep = LAMPA_TEXTURE_MATRIX | LAMPA_TEXGEN_BITS;
         if (otherEyeCoords()) keep |= LAMPA_EYE_SPACE | LAMPA_NORMALIZE | LAMPA_RESCALE;
-        return VertexKey{.flags = f.x & (keep | LAMPA_CLIP_BITS)};
+        return VertexKey{.flags = f.x & (keep | LAMPA_CLIP_BITS | LAMPA_FOG_COORD)};
     }
     VertexKey k{.flags = f.x, .colorMaterial = f.y, .lightCount = f.z};
     for (int i = 0; i < f.z; ++i) k.light[size_t(i)] = light[size_t(i)];

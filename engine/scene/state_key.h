@@ -66,6 +66,7 @@ struct StateKey {
     // (an enabled positional light, or a directional one's eye vector under GL_LIGHT_MODEL_LOCAL_VIEWER with
     // a shininess other than 0), else its own DP4.
     bool fogEyePosition = false;
+    bool fogFromCoord = false;   // GL_FOG_COORD_SRC GL_FOG_COORD: build_fog's FDM_FROM_ARRAY, ABS of the attribute
     int colorMaterial = 0;       // key->light_color_material_mask: LAMPA_CM_* bits, front 0-3, back 4-7
     int lightCount = 0;          // 1 + the highest enabled light: the shader's loop bound
     std::array<int, kMaxLights> light{};  // key->unit / light[i]: LAMPA_LIGHT_* bits, 0 when disabled

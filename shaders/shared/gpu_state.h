@@ -23,6 +23,8 @@
 #define LAMPA_FOG_EYE_POSITION 512  // fog's distance is |z| of the eye position Mesa's program computed for the
                                     // lighting (get_eye_position_z, ffvertex_prog.c), else of a DP4 with the
                                     // modelview's third row; set only for a fogged draw
+#define LAMPA_FOG_COORD 1024        // fog's distance is |the vertex's fog coordinate| (GL_FOG_COORD_SRC GL_FOG_COORD,
+                                    // build_fog's FDM_FROM_ARRAY); set only for a fogged draw
 // GpuDraw.flags.x bits 14-16: the number of user clip planes (GpuDraw.clipPlanes[0 .. n - 1]), 0 to 6.
 #define LAMPA_CLIP_SHIFT 14
 #define LAMPA_CLIP_BITS (7 << LAMPA_CLIP_SHIFT)

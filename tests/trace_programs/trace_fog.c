@@ -5,10 +5,17 @@
  * alpha is not fogged), a draw with fog off between fogged ones, start == end, glFog in a display list and in
  * every argument form, a fog colour outside [0, 1] (clamped), a negative density (GL_INVALID_VALUE: no effect),
  * glHint(GL_FOG_HINT) (llvmpipe takes no hint), a grid through the near plane (the clipper interpolates the
- * distance) and one draw cut by a user clip plane. */
+ * distance) and one draw cut by a user clip plane.
+ * Mode "coord": GL 1.4's fog coordinate (GL_FOG_COORD_SRC GL_FOG_COORD): glFogCoordf per vertex in immediate mode
+ * (negative values: the distance is their absolute value), glFogCoordd / glFogCoordfv in a display list, one
+ * current coordinate for a whole draw, a GL_FOG_COORD_ARRAY drawn with glDrawArrays and glDrawElements under a
+ * positional light, EXP and EXP2, and GL_FRAGMENT_DEPTH again inside glPushAttrib(GL_FOG_BIT) (Mesa 22.3's pop
+ * does not restore GL_FOG_COORD_SRC: the grid after it is fogged by its depth). */
+#define GL_GLEXT_PROTOTYPES 1
 #include "trace_glx.h"
 
 #include <math.h>
+#include <string.h>
 
 /* A grid of quads from z0 to z1 (eye space, the modelview is a translation), as triangle strips, coloured by
  * position, a normal per vertex tilted towards +z. */
@@ -28,9 +35,113 @@ static void grid(float x0, float x1, float y, float z0, float z1, int n, float t
     }
 }
 
+/* The grid above with a fog coordinate per vertex, glFogCoordf of a value that runs from -c0 to c1 across it. */
+static void coordGrid(float x0, float x1, float y, float z0, float z1, int n, float c0, float c1) {
+    for (int j = 0; j < n; ++j) {
+        glBegin(GL_TRIANGLE_STRIP);
+        for (int i = 0; i <= n; ++i) {
+            for (int k = 0; k < 2; ++k) {
+                const float u = (float)i / (float)n, v = (float)(j + k) / (float)n;
+                glColor4f(0.3f + 0.7f * u, 0.9f - 0.6f * v, 0.4f + 0.3f * u * v, 1.0f);
+                glNormal3f(0.2f * (u - 0.5f), 1.0f, 0.3f + v);
+                glFogCoordf(-c0 + (c0 + c1) * (0.6f * u + 0.4f * v * v));
+                glVertex3f(x0 + (x1 - x0) * u, y + 0.15f * sinf(7.0f * u + 3.0f * v), z0 + (z1 - z0) * v);
+            }
+        }
+        glEnd();
+    }
+}
+
+static void drawFogCoords(int frame) {
+    trace_frame_start_frustum(40.0);
+    glTranslatef(0.05f * (float)frame, 0.0f, 0.0f);
+    glRotatef(9.0f, 0.3f, 1.0f, 0.2f);
+    static const GLfloat fogColour[4] = {0.7f, 0.6f, 0.5f, 1.0f};
+    glFogfv(GL_FOG_COLOR, fogColour);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+
+    /* LINEAR from per-vertex coordinates, some negative, some past the end. */
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 0.5f);
+    glFogf(GL_FOG_END, 6.0f);
+    coordGrid(-2.2f, -0.8f, -0.9f, -2.5f, -7.0f, 6, 3.0f, 8.0f);
+
+    /* One current coordinate for a whole draw (set before glBegin), EXP. */
+    glFogi(GL_FOG_MODE, GL_EXP);
+    glFogf(GL_FOG_DENSITY, 0.35f);
+    glFogCoordf(2.5f);
+    grid(-0.6f, 0.6f, -0.9f, -2.5f, -7.0f, 4, 0.5f);
+
+    /* glFogCoordd and glFogCoordfv from a display list, EXP2. */
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glFogi(GL_FOG_MODE, GL_EXP2);
+    glFogf(GL_FOG_DENSITY, 0.3f);
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 6; ++i) {
+        const GLfloat c = 0.7f * (float)i;
+        glColor3f(0.2f + 0.1f * (float)i, 0.8f, 0.3f);
+        if (i & 1) glFogCoordfv(&c);
+        else glFogCoordd(-(GLdouble)c);
+        glVertex3f(0.8f + 0.3f * (float)(i % 3), 0.1f + 0.4f * (float)(i / 3) + 0.2f * (float)(i % 2), -3.0f - 0.5f * (float)i);
+    }
+    glEnd();
+    glEndList();
+    glCallList(list);
+    glDeleteLists(list, 1);
+
+    /* A GL_FOG_COORD_ARRAY, lit by a positional light: glDrawArrays, then glDrawElements. */
+    static GLfloat positions[24 * 3], normals[24 * 3], coords[24];
+    for (int i = 0; i < 24; ++i) {
+        const float a = 0.5f * (float)i, r = 0.3f + 0.05f * (float)i;
+        positions[3 * i] = 1.5f + r * cosf(a);
+        positions[3 * i + 1] = -0.6f + r * sinf(a);
+        positions[3 * i + 2] = -3.0f - 0.15f * (float)i;
+        normals[3 * i] = 0.2f * cosf(a);
+        normals[3 * i + 1] = 0.3f;
+        normals[3 * i + 2] = 1.0f;
+        coords[i] = 0.4f * (float)i - 2.0f;
+    }
+    static const GLfloat point[4] = {1.0f, 2.0f, 1.0f, 1.0f};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, point);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor3f(0.9f, 0.7f, 0.2f);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_FOG_COORD_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions);
+    glNormalPointer(GL_FLOAT, 0, normals);
+    glFogCoordPointer(GL_FLOAT, 0, coords);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 12);
+    static const GLushort indices[9] = {12, 13, 14, 15, 16, 17, 18, 19, 23};
+    glDrawElements(GL_TRIANGLES, 9, GL_UNSIGNED_SHORT, indices);
+    glDisableClientState(GL_FOG_COORD_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisable(GL_COLOR_MATERIAL);
+    glDisable(GL_LIGHTING);
+
+    /* GL_FRAGMENT_DEPTH again inside glPushAttrib(GL_FOG_BIT); the pop restores the mode and its values but, in
+     * Mesa 22.3, not GL_FOG_COORD_SRC (attrib.c): the last grid is fogged by its depth, EXP2. */
+    glPushAttrib(GL_FOG_BIT);
+    glFogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 1.0f);
+    glFogf(GL_FOG_END, 9.0f);
+    grid(-2.2f, -0.8f, 0.6f, -2.5f, -7.0f, 4, 0.5f);
+    glPopAttrib();
+    coordGrid(-0.6f, 0.6f, 0.6f, -2.5f, -7.0f, 4, 1.0f, 5.0f);
+    glDisable(GL_FOG);
+}
+
 static void drawFog(int frame, int argc, char** argv) {
-    (void)argc;
-    (void)argv;
+    if (argc > 1 && strcmp(argv[1], "coord") == 0) {
+        drawFogCoords(frame);
+        return;
+    }
     trace_frame_start_frustum(40.0);
     glTranslatef(0.05f * (float)frame, 0.0f, 0.0f);
     glRotatef(9.0f, 0.3f, 1.0f, 0.2f); /* every matrix entry non-zero: DP4 and MAD chains round apart */

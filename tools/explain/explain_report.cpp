@@ -217,8 +217,9 @@ std::string explainText(const PixelExplanation& e, const Scene& scene) {
         const std::string how = f.mode == FogMode::Linear ? fmt("(end - z) / (end - start), start %g, end %g", f.start, f.end)
                                 : f.mode == FogMode::Exp  ? fmt("e^(-density z), density %g", f.density)
                                                           : fmt("e^(-(density z)^2), density %g", f.density);
-        out += fmt("fog GL_%s (GL 2.1 3.10): distance z = |z_eye| = %.6f, f = %s = %.6f; fog colour x (1 - f) + colour x f = ",
-                   toString(f.mode), e.fogDistance, how.c_str(), e.fogFactor) +
+        out += fmt("fog GL_%s (GL 2.1 3.10): distance z = %s = %.6f, f = %s = %.6f; fog colour x (1 - f) + colour x f = ",
+                   toString(f.mode), f.fromCoord ? "|glFogCoord| (GL_FOG_COORD_SRC GL_FOG_COORD)" : "|z_eye|", e.fogDistance,
+                   how.c_str(), e.fogFactor) +
                f4(e.fogged) + " (alpha kept)\n";
     }
     out += "clamped to [0,1] " + f4(e.clamped) + " -> 8-bit " + bytes4(e.cpuWritten) + " (CPU)\n";

@@ -334,12 +334,13 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
     e.fogged = e.sum;
     if (rd.fog.enabled) {
         // The fog (GL 2.1 section 3.10) as the fragment stage computes it from the draw's constants: the
-        // corners' |z_eye| (the modelview's third row), perspective-correct weights even under GL_FLAT.
+        // corners' |z_eye| (the modelview's third row), or their |fog coordinate| under GL_FOG_COORD_SRC
+        // GL_FOG_COORD, perspective-correct weights even under GL_FLAT.
         e.fog = rd.fog;
         double z = 0;
         for (int k = 0; k < 3; ++k) {
             const glm::vec4 eye = d.modelview * glm::vec4(v[size_t(k)].position, 1.0f);
-            z += pw[k] * std::fabs(double(eye.z));
+            z += pw[k] * std::fabs(double(rd.fog.fromCoord ? v[size_t(k)].fogCoord : eye.z));
         }
         e.fogDistance = float(z);
         const glm::vec4 q = d.fogParams;

@@ -89,6 +89,7 @@ std::string CallWriter::arrayPointer(const void* p, const char* what, GLsizei st
                             : offset == offsetof(Vertex, normal) ? "normal"
                             : offset == offsetof(Vertex, color)  ? "color"
                             : offset == offsetof(Vertex, uv)     ? "uv"
+                            : offset == offsetof(Vertex, fogCoord) ? "fog_coord"
                                                                  : nullptr;
         if (!field) break;
         return primitiveArrayName(int(k)) + "_vertices[0]." + field;
@@ -356,6 +357,10 @@ void CallWriter::ColorPointer(GLint size, GLenum type, GLsizei stride, const voi
     line("glColorPointer(" + std::to_string(size) + ", " + enumName(type) + ", sizeof(struct vertex), " +
          arrayPointer(pointer, "glColorPointer", stride) + ");");
 }
+void CallWriter::FogCoordPointer(GLenum type, GLsizei stride, const void* pointer) {
+    line("glFogCoordPointer(" + enumName(type) + ", sizeof(struct vertex), &" + arrayPointer(pointer, "glFogCoordPointer", stride) + ");");
+}
+void CallWriter::FogCoordf(GLfloat coord) { line("glFogCoordf(" + num(coord) + ");"); }
 void CallWriter::TexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* pointer) {
     line("glTexCoordPointer(" + std::to_string(size) + ", " + enumName(type) + ", sizeof(struct vertex), " +
          arrayPointer(pointer, "glTexCoordPointer", stride) + ");");

@@ -99,6 +99,8 @@ public:
     void NormalPointer(GLenum type, GLsizei stride, const void* pointer);
     void ColorPointer(GLint size, GLenum type, GLsizei stride, const void* pointer);
     void TexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* pointer);
+    void FogCoordPointer(GLenum type, GLsizei stride, const void* pointer);  // GL 1.4
+    void FogCoordf(GLfloat coord);                                          // GL 1.4
     void DrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices);
     void Finish();
     void GenTextures(GLsizei n, GLuint* textures);

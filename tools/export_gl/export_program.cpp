@@ -338,11 +338,12 @@ std::string exportProgram(const Scene& scene, const ViewSetup& view, const Frame
     const uint32_t one = 1;
     s += std::string("#define DATA_LITTLE_ENDIAN ") + (*reinterpret_cast<const unsigned char*>(&one) == 1 ? "1" : "0") +
          " /* the byte order of the data's floats and integers */\n\n";
-    s += "/* One vertex as lampa holds it (48 bytes, interleaved): the arrays below are GL client arrays with this\n"
-         "   stride. color is COLOR_0, (1, 1, 1, 1) when the glTF primitive has none; uv is TEXCOORD_0. */\n"
+    s += "/* One vertex as lampa holds it (52 bytes, interleaved): the arrays below are GL client arrays with this\n"
+         "   stride. color is COLOR_0, (1, 1, 1, 1) when the glTF primitive has none; uv is TEXCOORD_0; fog_coord is\n"
+         "   _LAMPA_FOG_COORD (glFogCoord), 0 when the primitive has none. */\n"
          "struct vertex {\n    GLfloat position[3];\n    GLfloat normal[3];\n    GLfloat color[4];\n"
-         "    GLfloat uv[2];\n};\n"
-         "typedef char vertex_is_48_bytes[sizeof(struct vertex) == 48 ? 1 : -1];\n\n";
+         "    GLfloat uv[2];\n    GLfloat fog_coord;\n};\n"
+         "typedef char vertex_is_52_bytes[sizeof(struct vertex) == 52 ? 1 : -1];\n\n";
     s += "/* ---- Data: matrices, geometry, texels. ---- */\n\n";
     for (const auto& m : writer.matricesUsed()) s += matrixData(m);
     for (int k : writer.primitivesUsed()) appendVertexData(s, scene, k);

@@ -22,6 +22,7 @@ namespace lampa::reference {
     E(ClipControl, PFNGLCLIPCONTROLPROC) /* GL 4.5 */                                                 \
     E(BlendFuncSeparate, PFNGLBLENDFUNCSEPARATEPROC) E(BlendEquationSeparate, PFNGLBLENDEQUATIONSEPARATEPROC) \
     E(BlendColor, PFNGLBLENDCOLORPROC) /* GL 1.4, 2.0, 1.4 */                                         \
+    E(FogCoordPointer, PFNGLFOGCOORDPOINTERPROC) E(FogCoordf, PFNGLFOGCOORDFPROC) /* GL 1.4 */         \
     E(GenFramebuffers, PFNGLGENFRAMEBUFFERSPROC) E(DeleteFramebuffers, PFNGLDELETEFRAMEBUFFERSPROC)   \
     E(BindFramebuffer, PFNGLBINDFRAMEBUFFERPROC) E(CheckFramebufferStatus, PFNGLCHECKFRAMEBUFFERSTATUSPROC) \
     E(FramebufferRenderbuffer, PFNGLFRAMEBUFFERRENDERBUFFERPROC)                                      \

@@ -156,6 +156,7 @@ void setFog(Gl& gl, const FogState& f, FragmentCalls& last) {
     if (f.start != l.start) gl.Fogf(GL_FOG_START, f.start);
     if (f.end != l.end) gl.Fogf(GL_FOG_END, f.end);
     if (f.color != l.color) gl.Fogfv(GL_FOG_COLOR, &f.color[0]);
+    if (f.fromCoord != l.fromCoord) gl.Fogi(GL_FOG_COORD_SRC, f.fromCoord ? GL_FOG_COORD : GL_FRAGMENT_DEPTH);
     l = f;
 }
 
@@ -462,6 +463,20 @@ void bindVertexArrays(Gl& gl, const Primitive& p) {
     gl.TexCoordPointer(2, GL_FLOAT, stride, &v->uv);  // TEXCOORD_0 (offset 40); read only while texturing
 }
 
+// GL 1.4 section 3.10: a primitive's _LAMPA_FOG_COORD as the GL_FOG_COORD_ARRAY, on for its draw only (a scene
+// without fog coordinates makes no call); a primitive without them under GL_FOG_COORD_SRC GL_FOG_COORD reads
+// GL's current fog coordinate, set to 0 (the Vulkan side's Vertex::fogCoord).
+template <class Gl>
+void bindFogCoords(Gl& gl, const Primitive& p, const FogState& fog, bool on) {
+    if (p.hasFogCoords && !p.vertices.empty()) {
+        if (on) gl.FogCoordPointer(GL_FLOAT, GLsizei(sizeof(Vertex)), &p.vertices.data()->fogCoord);
+        if (on) gl.EnableClientState(GL_FOG_COORD_ARRAY);
+        else gl.DisableClientState(GL_FOG_COORD_ARRAY);
+    } else if (on && fog.enabled && fog.fromCoord) {
+        gl.FogCoordf(0.0f);
+    }
+}
+
 inline const Primitive& primitiveOf(const Scene& scene, const DrawItem& draw) {
     if (draw.primitive < 0 || size_t(draw.primitive) >= scene.primitives.size())
         throw InputError(scene.sourcePath + ": draw of node \"" + draw.nodeName + "\" names primitive " +
@@ -506,6 +521,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
         setDrawState(gl, scene, r, draw, view, vulkan, fragment);
         textures.use(r.texture, r.texEnv);  // GL_TEXTURE_2D only for textured draws
         bindVertexArrays(gl, p);
+        bindFogCoords(gl, p, r.fog, true);
         // LAMPA_fixed_function 1.2 node "primitiveMode": the quads or polygon the triangles split, drawn as
         // such, so that GL itself leaves out the split's inner edges in GL_LINE and GL_POINT mode.
         if (draw.primitiveMode == PrimitiveMode::Quads || draw.primitiveMode == PrimitiveMode::Polygon)
@@ -513,6 +529,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
                             GLsizei(draw.glIndices.size()), GL_UNSIGNED_INT, draw.glIndices.data());
         else
             gl.DrawElements(glMode(p.topology), GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
+        bindFogCoords(gl, p, r.fog, false);
         endBlock(gl);
     }
     beginBlock(gl, Block::Finish, -1, std::string());
@@ -546,6 +563,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
     for (size_t c = 0; c < 4; ++c)
         if (fragment.texGen.coord[c].enabled) gl.Disable(GLenum(GL_TEXTURE_GEN_S + c));
     if (fragment.fog.mode != FogMode::Exp) gl.Fogi(GL_FOG_MODE, GL_EXP);
+    if (fragment.fog.fromCoord) gl.Fogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
     if (fragment.fog.density != 1) gl.Fogf(GL_FOG_DENSITY, 1);
     if (fragment.fog.start != 0) gl.Fogf(GL_FOG_START, 0);
     if (fragment.fog.end != 1) gl.Fogf(GL_FOG_END, 1);
