@@ -31,18 +31,19 @@ struct Machine {
     std::map<std::string, std::shared_ptr<trace::FunctionSig>> sigs;
 
     Machine() { call("glXCreateContext", {}); }
-    void call(const std::string& name, std::vector<trace::Value> args) {
+    void call(const std::string& name, std::vector<trace::Value> args, std::optional<trace::Value> ret = std::nullopt) {
         auto& sig = sigs[name];
         if (!sig) sig = std::make_shared<trace::FunctionSig>(trace::FunctionSig{sigs.size(), name, {}});
         trace::Call c;
         c.no = no++;
         c.sig = sig;
         c.args = std::move(args);
+        if (ret) c.ret = *ret, c.hasRet = true;
         m.execute(c);
     }
-    std::string refusal(const std::string& name, std::vector<trace::Value> args) {
+    std::string refusal(const std::string& name, std::vector<trace::Value> args, std::optional<trace::Value> ret = std::nullopt) {
         try {
-            call(name, std::move(args));
+            call(name, std::move(args), std::move(ret));
         } catch (const InputError& e) {
             return e.what();
         }
@@ -113,8 +114,8 @@ TEST(CallTable, EveryEntryIsUniqueHandledAndTypedByItsName) {
 TEST(CallTable, UnknownCallsAreRefusedInOnePlace) {
     Machine t;
     EXPECT_EQ(t.refusal("glSecondaryColor3f", {f(0.5), f(0.5), f(0.5)}), "t.trace: call 1 glSecondaryColor3f: not supported");
-    // Mapped buffers and GL 2.0 shaders name the feature (and are never skipped).
-    EXPECT_EQ(t.refusal("glMapBufferARB", {}), "t.trace: call 2 glMapBufferARB: mapped buffer objects (glMapBuffer): not supported");
+    // GL 2.0 shaders and GL 3.0 vertex array objects name the feature (and are never skipped).
+    EXPECT_EQ(t.refusal("glBindVertexArray", {u(1)}), "t.trace: call 2 glBindVertexArray: vertex array objects (GL 3.0): not supported");
     // Queries change nothing, inside glBegin/glEnd too.
     EXPECT_EQ(t.refusal("glGetFloatv", {u(GL_MODELVIEW_MATRIX)}), "");
 }
@@ -440,7 +441,7 @@ TEST(GlMachineCopies, RefusalsNameWhatTheSceneCannotCarry) {
     EXPECT_NE(m.refusal("glEnd", {}).find("texture 1: texels copied from the framebuffer in an earlier frame"), npos);
 }
 
-// GL 1.5 buffer objects (client_arrays.cpp): bounded, checked against the trace's bytes, glMapBuffer refused.
+// GL 1.5 buffer objects (client_arrays.cpp): bounded, checked against the trace's bytes.
 TEST(GlMachineBuffers, SizesAndRangesAreCheckedBeforeAnythingIsHeld) {
     constexpr size_t npos = std::string::npos;
     Machine m;
@@ -450,13 +451,43 @@ TEST(GlMachineBuffers, SizesAndRangesAreCheckedBeforeAnythingIsHeld) {
     EXPECT_NE(m.refusal("glBufferData", {u(GL_ARRAY_BUFFER), s(-1), trace::Value{}, u(GL_STATIC_DRAW)}).find("GL_INVALID_VALUE"), npos);
     m.call("glBufferData", {u(GL_ARRAY_BUFFER), s(16), trace::Value{}, u(GL_STATIC_DRAW)});
     EXPECT_NE(m.refusal("glBufferSubData", {u(GL_ARRAY_BUFFER), s(12), s(8), trace::Value{trace::BlobValue{std::vector<uint8_t>(8)}}}).find("outside the buffer"), npos);
-    EXPECT_NE(m.refusal("glMapBuffer", {u(GL_ARRAY_BUFFER), u(GL_WRITE_ONLY)}).find("mapped buffer objects (glMapBuffer): not supported"), npos);
     EXPECT_NE(m.refusal("glBindBuffer", {u(GL_PIXEL_UNPACK_BUFFER), u(4)}).find("buffer target"), npos);
     // An array draw from a buffer compiled into a list (GL copies the contents at compile time): refused there.
     m.call("glEnableClientState", {u(GL_VERTEX_ARRAY)});
     m.call("glVertexPointer", {s(2), u(GL_FLOAT), s(0), trace::Value{}});
     m.call("glNewList", {u(1), u(GL_COMPILE)});
     EXPECT_NE(m.refusal("glDrawArrays", {u(GL_TRIANGLES), s(0), s(3)}).find("from buffer objects compiled into a display list"), npos);
+}
+
+// glMapBuffer / glMapBufferRange as apitrace records them (the returned pointer, then fake memcpy calls of what the
+// program wrote): each write lands in the mapped range; GL's errors and writes lampa cannot place are refused.
+TEST(GlMachineBuffers, MappedBuffersTakeApitracesCopies) {
+    constexpr size_t npos = std::string::npos;
+    const auto blob = [](size_t n) { return trace::Value{trace::BlobValue{std::vector<uint8_t>(n, 7)}}; };
+    Machine m;
+    m.call("glBindBuffer", {u(GL_ARRAY_BUFFER), u(3)});
+    EXPECT_NE(m.refusal("glMapBuffer", {u(GL_ARRAY_BUFFER), u(GL_WRITE_ONLY)}, u(0x1000)).find("a buffer without data (GL_INVALID_OPERATION)"), npos);
+    m.call("glBufferData", {u(GL_ARRAY_BUFFER), s(16), trace::Value{}, u(GL_STATIC_DRAW)});
+    m.call("glMapBuffer", {u(GL_ARRAY_BUFFER), u(GL_WRITE_ONLY)});  // no pointer returned (a failed map): nothing mapped
+    EXPECT_NE(m.refusal("memcpy", {u(0x1000), blob(4), u(4)}).find("a copy into memory that no mapped buffer holds: not supported"), npos);
+    EXPECT_NE(m.refusal("glUnmapBuffer", {u(GL_ARRAY_BUFFER)}).find("not mapped (GL_INVALID_OPERATION)"), npos);
+    EXPECT_NE(m.refusal("glMapBufferRange", {u(GL_ARRAY_BUFFER), s(8), s(16), u(GL_MAP_WRITE_BIT)}, u(0x1008)).find("outside the buffer's data"), npos);
+    // Mapped at 0x1000: copies inside the 16 bytes land; one past the end, or a second map, is refused.
+    m.call("glMapBuffer", {u(GL_ARRAY_BUFFER), u(GL_WRITE_ONLY)}, u(0x1000));
+    EXPECT_EQ(m.refusal("memcpy", {u(0x1004), blob(12), u(12)}), "");
+    EXPECT_NE(m.refusal("memcpy", {u(0x1008), blob(12), u(12)}).find("no mapped buffer holds"), npos);
+    EXPECT_NE(m.refusal("memcpy", {u(0x1000), blob(2), u(4)}).find("the bytes are not in the trace"), npos);
+    EXPECT_NE(m.refusal("glMapBuffer", {u(GL_ARRAY_BUFFER), u(GL_WRITE_ONLY)}, u(0x2000)).find("mapped already"), npos);
+    // Drawing from it while mapped is GL_INVALID_OPERATION.
+    m.call("glEnableClientState", {u(GL_VERTEX_ARRAY)});
+    m.call("glVertexPointer", {s(2), u(GL_FLOAT), s(0), trace::Value{}});
+    EXPECT_NE(m.refusal("glDrawArrays", {u(GL_TRIANGLES), s(0), s(2)}).find("an array in a mapped buffer (GL_INVALID_OPERATION)"), npos);
+    m.call("glUnmapBuffer", {u(GL_ARRAY_BUFFER)});
+    // A read-only mapping takes no write; glBufferData's new store unmaps.
+    m.call("glMapBufferRange", {u(GL_ARRAY_BUFFER), s(8), s(8), u(GL_MAP_READ_BIT)}, u(0x3008));
+    EXPECT_NE(m.refusal("memcpy", {u(0x3008), blob(4), u(4)}).find("mapped GL_READ_ONLY: not supported"), npos);
+    m.call("glBufferData", {u(GL_ARRAY_BUFFER), s(16), trace::Value{}, u(GL_STATIC_DRAW)});
+    EXPECT_NE(m.refusal("glUnmapBuffer", {u(GL_ARRAY_BUFFER)}).find("not mapped"), npos);
 }
 
 // Which draws hold their colour per vertex (gl_import/vbo_format.h), case by case as Mesa 22.3 was measured to

@@ -887,8 +887,8 @@ TEST_F(TraceRefusals, BufferObjectsAndShadersEvenWithSkipUnsupported) {
         SyntheticTrace vbo;
         vbo.start();
         const uint64_t bind = vbo.next();
-        vbo.call("glMapBuffer", {0x8892ull, 0x88B9ull}).call("glVertexPointer", {3ull, kFloat, 0ull, 0ull});
-        expectRefused(vbo, "call " + std::to_string(bind) + " glMapBuffer: mapped buffer objects (glMapBuffer): not supported", flag);
+        vbo.call("glBindVertexArray", {1ull}).call("glVertexPointer", {3ull, kFloat, 0ull, 0ull});
+        expectRefused(vbo, "call " + std::to_string(bind) + " glBindVertexArray: vertex array objects (GL 3.0): not supported", flag);
         SyntheticTrace shader;
         shader.start();
         const uint64_t use = shader.next();

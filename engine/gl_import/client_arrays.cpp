@@ -135,7 +135,10 @@ void GlMachine::onUseProgram(const Context& c) {
 // GL_ARRAY_BUFFER (the gl*Pointer calls then take an offset into it, section 2.9.1) and GL_ELEMENT_ARRAY_BUFFER
 // (glDrawElements' indices an offset into it, 2.9.2); glBufferData defines a buffer's bytes (null data: zeros,
 // llvmpipe's fresh memory), glBufferSubData replaces some; a draw reads them as they are at the draw. Buffer 0
-// unbinds: client memory again. Other targets (pixel buffers) and glMapBuffer are refused by name.
+// unbinds: client memory again. glMapBuffer / glMapBufferRange as apitrace records them: the returned pointer,
+// then one fake memcpy(dest, blob, n) per write into the mapping, before glUnmapBuffer (or
+// glFlushMappedBufferRange); the importer writes each into the buffer's bytes. Other targets (pixel buffers) are
+// refused by name.
 void GlMachine::onBindBuffer(const Context& c) {
     const uint64_t target = c.call.args.at(0).toUInt(), buffer = c.call.args.at(1).toUInt();
     if (target == GL_ARRAY_BUFFER) arrays_.arrayBuffer = buffer;
@@ -163,7 +166,8 @@ void GlMachine::onBufferData(const Context& c) {
     const uint64_t held = bufferBytes_ - (b ? b->size() : 0);
     if (uint64_t(size) > kMaxBufferBytes - held)
         fail(c.call, "buffers of more than " + std::to_string(kMaxBufferBytes >> 20) + " MiB in all: not supported");
-    // A new store (GL: the old one is gone), so that nothing else holds these bytes.
+    // A new store (GL: the old one is gone, its mapping with it), so that nothing else holds these bytes.
+    mappings_.erase(c.call.args.at(0).toUInt() == GL_ARRAY_BUFFER ? arrays_.arrayBuffer : arrays_.elementArrayBuffer);
     auto bytes = std::make_shared<std::vector<uint8_t>>(size_t(size), uint8_t(0));
     if (blob) std::copy_n(data.asBlob().begin(), size_t(size), bytes->begin());
     bufferBytes_ = held + uint64_t(size);
@@ -182,6 +186,53 @@ void GlMachine::onBufferSubData(const Context& c) {
     std::copy_n(data.asBlob().begin(), size_t(size), b->begin() + offset);
 }
 
+// glMapBuffer(target, access) maps the whole buffer; glMapBufferRange(target, offset, length, access) a range
+// (GL 2.1 section 2.9, GL 3.0's range form). The pointer is the call's return value; a failed map (NULL) maps
+// nothing. Mapping a mapped buffer is GL_INVALID_OPERATION.
+void GlMachine::onMapBuffer(const Context& c) {
+    const trace::Call& call = c.call;
+    const uint64_t name = call.args.at(0).toUInt() == GL_ARRAY_BUFFER ? arrays_.arrayBuffer : arrays_.elementArrayBuffer;
+    std::shared_ptr<std::vector<uint8_t>>& b = boundBuffer(call);
+    if (!b) fail(call, "a buffer without data (GL_INVALID_OPERATION)");
+    if (mappings_.count(name)) fail(call, "the buffer is mapped already (GL_INVALID_OPERATION)");
+    if (!call.hasRet || call.ret.isNull()) return;
+    BufferMapping m{.pointer = call.ret.toUInt(), .offset = 0, .length = b->size(), .write = true};
+    if (call.name() == "glMapBufferRange") {
+        const int64_t offset = call.args.at(1).toSInt(), length = call.args.at(2).toSInt();
+        if (offset < 0 || length < 0 || uint64_t(offset) > b->size() || uint64_t(length) > b->size() - uint64_t(offset))
+            fail(call, "a range outside the buffer's data (GL_INVALID_VALUE)");
+        m.offset = uint64_t(offset);
+        m.length = uint64_t(length);
+        m.write = (call.args.at(3).toUInt() & GL_MAP_WRITE_BIT) != 0;
+    } else {
+        m.write = call.args.at(1).toUInt() != GL_READ_ONLY;
+    }
+    mappings_[name] = m;
+}
+
+void GlMachine::onUnmapBuffer(const Context& c) {
+    const uint64_t name = c.call.args.at(0).toUInt() == GL_ARRAY_BUFFER ? arrays_.arrayBuffer : arrays_.elementArrayBuffer;
+    boundBuffer(c.call);
+    if (!mappings_.erase(name)) fail(c.call, "the buffer is not mapped (GL_INVALID_OPERATION)");
+}
+
+// memcpy(dest, src, n): apitrace's fake call for bytes the program wrote into a mapping (`src` the blob of them).
+// They land in the buffer mapped at `dest`; anywhere else, or into a read-only mapping, is refused.
+void GlMachine::onMemcpy(const Context& c) {
+    const trace::Call& call = c.call;
+    const uint64_t dest = call.args.at(0).toUInt(), n = call.args.at(2).toUInt();
+    const trace::Value& src = call.args.at(1);
+    if (src.kind() != trace::ValueKind::Blob || src.asBlob().size() < n) fail(call, "the bytes are not in the trace");
+    for (auto& [name, m] : mappings_) {
+        if (dest < m.pointer || dest - m.pointer > m.length || n > m.length - (dest - m.pointer)) continue;
+        if (!m.write) fail(call, "a write into a buffer mapped GL_READ_ONLY: not supported");
+        std::vector<uint8_t>& bytes = *buffers_.at(name);
+        std::copy_n(src.asBlob().begin(), size_t(n), bytes.begin() + ptrdiff_t(m.offset + (dest - m.pointer)));
+        return;
+    }
+    fail(call, "a copy into memory that no mapped buffer holds: not supported");
+}
+
 void GlMachine::onDeleteBuffers(const Context& c) {
     // glDeleteBuffers(n, names): a bound one is unbound (GL 2.1 section 2.9); the arrays that took it keep the name
     // and read nothing from then on.
@@ -194,14 +245,19 @@ void GlMachine::onDeleteBuffers(const Context& c) {
             if (it->second) bufferBytes_ -= it->second->size();
             buffers_.erase(it);
         }
+        mappings_.erase(name);  // deleting a mapped buffer unmaps it (GL 2.1 section 2.9)
         if (arrays_.arrayBuffer == name) arrays_.arrayBuffer = 0;
         if (arrays_.elementArrayBuffer == name) arrays_.elementArrayBuffer = 0;
     }
 }
 
-void GlMachine::bindArrayBuffers(const trace::Call&) {
+void GlMachine::bindArrayBuffers(const trace::Call& call) {
+    // Drawing from a mapped buffer is GL_INVALID_OPERATION (GL 2.1 section 2.9.3): Mesa draws nothing.
+    if (arrays_.elementArrayBuffer != 0 && mappings_.count(arrays_.elementArrayBuffer))
+        fail(call, "indices from a mapped buffer (GL_INVALID_OPERATION)");
     for (ClientArray* a : {&arrays_.vertex, &arrays_.normal, &arrays_.color, &arrays_.texCoord, &arrays_.fogCoord}) {
         if (a->buffer == 0) continue;
+        if (a->enabled && mappings_.count(a->buffer)) fail(call, "an array in a mapped buffer (GL_INVALID_OPERATION)");
         const auto it = buffers_.find(a->buffer);
         a->bytes = it == buffers_.end() ? nullptr : it->second;
     }

@@ -166,6 +166,10 @@ struct CallTableBuilder {
         // GL 1.5 buffer objects (section 2.9): not compiled into display lists (section 5.4).
         for (const char* n : {"glBufferData", "glBufferDataARB"}) add(n, &M::onBufferData, kImm);
         for (const char* n : {"glBufferSubData", "glBufferSubDataARB"}) add(n, &M::onBufferSubData, kImm);
+        for (const char* n : {"glMapBuffer", "glMapBufferARB", "glMapBufferRange"}) add(n, &M::onMapBuffer, kImm);
+        for (const char* n : {"glUnmapBuffer", "glUnmapBufferARB"}) add(n, &M::onUnmapBuffer, kImm);
+        add("glFlushMappedBufferRange", &M::onNothing, kImm);  // the bytes come in the memcpy before it
+        add("memcpy", &M::onMemcpy, kImm);  // apitrace's record of the program's writes into a mapping
         for (const char* n : {"glUseProgram", "glUseProgramObjectARB"}) add(n, &M::onUseProgram);
         // Known and refused: they change pixels or the frame's meaning in ways lampa does not reproduce. They
         // are immediate (GL 2.1 section 5.4), so a list being defined does not hide them.

@@ -32,8 +32,6 @@ bool isQuery(const std::string& n) { return n.starts_with("glGet") || n.starts_w
 // GL 1.5+ buffer objects and GL 2.0 shaders (and their ARB forms): a program built on them is not a GL 1.x
 // fixed-function program; the name of the feature, or nullptr.
 const char* gl2Feature(const std::string& n) {
-    // apitrace records what a program writes into a mapped buffer as memcpy calls lampa does not read.
-    if (n.starts_with("glMapBuffer")) return "mapped buffer objects (glMapBuffer)";  // glMapBufferRange too
     if (n.starts_with("glCreateShader") || n.starts_with("glShaderSource") || n.starts_with("glCompileShader") ||
         n.starts_with("glCreateProgram") || n.starts_with("glLinkProgram") || n.starts_with("glAttachShader") ||
         n.starts_with("glAttachObject") || n.starts_with("glVertexAttribPointer") ||

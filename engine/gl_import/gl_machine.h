@@ -321,6 +321,9 @@ private:
     void onBufferData(const Context& c);     // glBufferData(ARB)
     void onBufferSubData(const Context& c);  // glBufferSubData(ARB)
     void onDeleteBuffers(const Context& c);  // glDeleteBuffers(ARB)
+    void onMapBuffer(const Context& c);      // glMapBuffer(ARB), glMapBufferRange
+    void onUnmapBuffer(const Context& c);    // glUnmapBuffer(ARB)
+    void onMemcpy(const Context& c);         // apitrace's fake memcpy into a mapped buffer
     // The buffer bound to the call's target (argument 0): GL_ARRAY_BUFFER or GL_ELEMENT_ARRAY_BUFFER, not 0.
     std::shared_ptr<std::vector<uint8_t>>& boundBuffer(const trace::Call& call);
     // Before an array draw: each enabled array sourced from a buffer reads its bytes as they are now.
@@ -452,6 +455,13 @@ private:
     std::map<uint64_t, std::shared_ptr<std::vector<uint8_t>>> buffers_;
     uint64_t bufferBytes_ = 0;
     static constexpr uint64_t kMaxBufferBytes = uint64_t(256) << 20;
+    // The buffers mapped now (glMapBuffer, glMapBufferRange), by name: the program's pointer to the mapped range,
+    // the range's offset in the buffer and its length, and whether it may be written.
+    struct BufferMapping {
+        uint64_t pointer = 0, offset = 0, length = 0;
+        bool write = false;
+    };
+    std::map<uint64_t, BufferMapping> mappings_;
     std::optional<uint64_t> skippedBegin_;  // a glBegin skipped under --skip-unsupported: its glEnd is skipped too
     std::vector<ServerAttribs> attribStack_;
     std::vector<ClientAttribs> clientAttribStack_;

@@ -187,7 +187,9 @@ static const GLenum kModes[6] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FA
  * positions after 16 bytes of padding; an element buffer holds unsigned-short indices at an offset. Drawn with
  * glDrawArrays, glDrawElements and glDrawRangeElements, lit with colour material; glBufferSubData changes colours
  * between two draws of the same buffer; a buffer defined with no data and filled by glBufferSubData; client
- * memory again after glBindBuffer(0); a deleted buffer recreated under its name each frame. */
+ * memory again after glBindBuffer(0); a deleted buffer recreated under its name each frame. Mapped buffers:
+ * glMapBuffer(GL_WRITE_ONLY) filled whole, glMapBufferRange of one vertex with GL_MAP_FLUSH_EXPLICIT_BIT between two
+ * draws, indices written through a mapped element buffer (GL_READ_WRITE). */
 struct BufferVertex {
     GLfloat position[3];
     GLubyte colour[4];
@@ -256,6 +258,43 @@ static void drawFromBuffer(int frame) {
     glDisableClientState(GL_VERTEX_ARRAY);
     /* Deleted: next frame's glBufferData gives the name a new store. */
     glDeleteBuffers(1, &buffers[2]);
+    /* Mapped: positions written through glMapBuffer, one vertex moved through glMapBufferRange and drawn again,
+     * indices through a mapped element buffer. */
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[3]);
+    glBufferData(GL_ARRAY_BUFFER, 8 * sizeof(GLfloat), NULL, GL_DYNAMIC_DRAW);
+    GLfloat* p = (GLfloat*)glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY);
+    const GLfloat mapped[8] = {20, 200, 80 + (float)frame, 204, 50, 236, 100, 230};
+    memcpy(p, mapped, sizeof mapped);
+    glUnmapBuffer(GL_ARRAY_BUFFER);
+    glVertexPointer(2, GL_FLOAT, 0, (const void*)0);
+    glColor3f(0.9f, 0.3f, 0.5f);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    GLfloat* q = (GLfloat*)glMapBufferRange(GL_ARRAY_BUFFER, 2 * sizeof(GLfloat), 2 * sizeof(GLfloat),
+                                            GL_MAP_WRITE_BIT | GL_MAP_FLUSH_EXPLICIT_BIT);
+    q[0] = 140.0f;
+    q[1] = 210.0f;
+    glFlushMappedBufferRange(GL_ARRAY_BUFFER, 0, 2 * sizeof(GLfloat));
+    glUnmapBuffer(GL_ARRAY_BUFFER);
+    glPushMatrix();
+    glTranslatef(10.0f, 0.0f, 0.0f);
+    glColor3f(0.4f, 0.9f, 0.3f);
+    glDrawArrays(GL_LINE_LOOP, 0, 3);
+    glPopMatrix();
+    static const GLubyte mappedIndices[3] = {1, 2, 3};
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, 4, NULL, GL_DYNAMIC_DRAW);
+    GLubyte* ip = (GLubyte*)glMapBuffer(GL_ELEMENT_ARRAY_BUFFER, GL_READ_WRITE);
+    memcpy(ip, mappedIndices, sizeof mappedIndices);
+    glUnmapBuffer(GL_ELEMENT_ARRAY_BUFFER);
+    glPushMatrix();
+    glTranslatef(150.0f, 0.0f, 0.0f);
+    glColor3f(0.2f, 0.5f, 0.9f);
+    glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, (const void*)0);
+    glPopMatrix();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glDisableClientState(GL_VERTEX_ARRAY);
     glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_LIGHTING);
 }
