@@ -324,6 +324,19 @@ TEST_F(TraceRefusals, TexgenLampaDoesNotCarry) {
         t.call("glEnd");
         expectRefused(t, "call " + std::to_string(end) + " glEnd: a projective modelview with " + name + " texgen: not supported");
     }
+    // glTexCoord3's r under a texture matrix that reads it: the scene's TEXCOORD has no r (texgen of r, or a
+    // matrix with a zero third column, draws; trace_texgen maps).
+    for (const bool rGenerated : {false, true}) {
+        SyntheticTrace t;
+        t.start().call("glMatrixMode", {0x1702ull}).call("glRotatef", {30.0, 1.0, 0.0, 0.0}).call("glMatrixMode", {0x1700ull});
+        if (rGenerated) t.call("glTexGeni", {0x2002ull, 0x2500ull, 0x2401ull}).call("glEnable", {0x0C62ull});
+        texImage(t, 0, 2, kTexels2x2).call("glTexParameteri", {kTexture2D, kMinFilter, kNearest});
+        texturedTriangle(t).call("glTexCoord3f", {0.5, 0.5, 0.25}).call("glVertex2f", {0.5, 0.5}).call("glVertex2f", {0.6, 0.5});
+        const uint64_t end = t.next();
+        t.call("glEnd").call("glXSwapBuffers", {0ull, 0ull});
+        if (rGenerated) EXPECT_NE(importedText(t, "rgen").find("\"OBJECT_LINEAR\""), std::string::npos);
+        else expectRefused(t, "call " + std::to_string(end) + " glEnd: a texture coordinate r other than 0 under a texture matrix that reads it: not supported");
+    }
 }
 
 // GL_TEXTURE_LOD_BIAS is the sampler's (LAMPA_fixed_function 1.2 sampler lodBias), under any filters;

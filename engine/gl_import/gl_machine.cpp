@@ -374,6 +374,7 @@ void GlMachine::onBegin(const Context& c) {
 void GlMachine::beginPrimitive(const trace::Call& call, PrimitiveMode mode) {
     begun_ = mode;
     beginCall_ = call.no;
+    texCoordR_ = false;
     vertices_.clear();
     vertexMaterial_.clear();
     beginMaterials_.assign(1, state_.lighting.material);

@@ -430,6 +430,7 @@ private:
     // glBegin in progress.
     std::optional<PrimitiveMode> begun_;
     uint64_t beginCall_ = 0;
+    bool texCoordR_ = false;  // a vertex of the primitive being assembled has glTexCoord's r other than 0
     std::vector<ImportVertex> vertices_;
     using MaterialFaces = std::array<GlMaterialFace, 2>;
     std::vector<MaterialFaces> beginMaterials_;  // [0]: at glBegin; one more per glMaterial inside it

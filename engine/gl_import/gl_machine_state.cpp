@@ -327,6 +327,7 @@ void GlMachine::emitVertex(const trace::Call& call, const glm::vec3& p) {
                              std::to_string(beginCall_) + ")", &ImportLimits::maxFrameVertices);
     const CurrentGroup& cur = state_.current;
     vertices_.push_back({p, cur.normal, cur.color, glm::vec2(cur.texCoord), cur.fogCoord});
+    texCoordR_ = texCoordR_ || cur.texCoord.z != 0;
     vbo_.vertex(inList());
     vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));
 }
@@ -835,6 +836,10 @@ std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, 
         glm::mat4 columns;
         std::memcpy(&columns[0][0], m.m, sizeof m.m);
         d.gl.textureMatrix = columns;
+        // The scene's TEXCOORD holds s and t, its r is GL's 0: a given r reaches the lookup through the matrix's
+        // third column unless texgen of r replaces it.
+        if (texCoordR_ && !d.gl.texGen.coord[2].enabled && columns[2] != glm::vec4(0))
+            fail(call, "a texture coordinate r other than 0 under a texture matrix that reads it: not supported");
     }
     if (textures_.samplesOneD()) {
         // A 1-D texture reads s alone (GL 2.1 section 3.8): lampa's W x 1 texture at t = 0.5, its row's centre
