@@ -411,7 +411,8 @@ nlohmann::json explainJson(const PixelExplanation& e, const Scene& scene) {
     j["modulated"] = j4(e.modulated);
     j["sum"] = j4(e.sum);
     if (e.fog)
-        j["fog"] = {{"mode", toString(e.fog->mode)}, {"distance", e.fogDistance}, {"factor", e.fogFactor},
+        j["fog"] = {{"mode", toString(e.fog->mode)}, {"coordSource", e.fog->fromCoord ? "FOG_COORD" : "FRAGMENT_DEPTH"},
+                    {"distance", e.fogDistance}, {"factor", e.fogFactor},
                     {"color", j4(e.fog->color)}, {"fogged", j4(e.fogged)}};
     j["clamped"] = j4(e.clamped);
     j["cpu_written"] = jb(e.cpuWritten);
