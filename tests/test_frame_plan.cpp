@@ -149,7 +149,8 @@ TEST(FramePlan, NodeBlockAppliesToItsOwnDrawOnly) {
 // The vertex stage branches on the draw's vertex key (specialisation constants), the CPU's mirror of the
 // lighting (scene/lighting_breakdown, lampa explain) on the block's flags: both must be the same bits, or
 // `lampa explain` would describe another shader than the one that drew. Every draw of every scene in
-// scenes/, lit and unlit; unlit draws all share one key (only the texture-matrix bit is read).
+// scenes/, lit and unlit; an unlit draw's key keeps only what its texture coordinates, clip distances and fog
+// coordinate read (the texture matrix, texgen and, for texgen from the eye, eye space with the normal's scaling).
 TEST(FramePlan, VertexKeyIsTheBlocksFlags) {
     int lit = 0, unlit = 0;
     for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(LAMPA_SOURCE_DIR) / "scenes")) {
@@ -164,7 +165,12 @@ TEST(FramePlan, VertexKeyIsTheBlocksFlags) {
                 const VertexKey& k = plan.draws[i].vertex;
                 const gpu::GpuDraw& d = plan.constants[i];
                 if (!(d.flags.x & LAMPA_LIGHTING)) {
-                    EXPECT_EQ(k, VertexKey{.flags = d.flags.x & LAMPA_TEXTURE_MATRIX});
+                    int keep = LAMPA_TEXTURE_MATRIX | LAMPA_TEXGEN_BITS | LAMPA_CLIP_BITS | LAMPA_FOG_COORD;
+                    for (int c = 0; c < 4; ++c) {
+                        const int mode = (d.flags.x >> (LAMPA_TEXGEN_SHIFT + 3 * c)) & 7;
+                        if (mode != 0 && mode != LAMPA_TEXGEN_OBJECT) keep |= LAMPA_EYE_SPACE | LAMPA_NORMALIZE | LAMPA_RESCALE;
+                    }
+                    EXPECT_EQ(k, VertexKey{.flags = d.flags.x & keep});
                     ++unlit;
                     continue;
                 }

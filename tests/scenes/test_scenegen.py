@@ -17,7 +17,7 @@ sys.path.insert(0, os.path.join(ROOT, "tools", "scenegen"))
 from sglib import mesh, vec  # noqa: E402
 import generate  # noqa: E402
 
-SCENE_KEYS = {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace", "lights",
+SCENE_KEYS = {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace", "lights", "texGen",
               "fog", "clearColor"}
 NODE_KEYS = {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
              "projectionMatrix",  # LAMPA_fixed_function 1.1 node blocks

@@ -1,8 +1,11 @@
 """Per-fragment state and line primitives (LAMPA_fixed_function 1.2 node blocks): a stencilled window onto
 objects that show only through it, translucent and additive blending in the program's draw order, and lines,
 as a GL 1.x program draws them."""
+import math
+
 from sglib import ff, mesh, vec
 from . import common
+from .demos_gltf import png_rgba
 from .spec import Spec
 
 RED = ff.face((0.85, 0.15, 0.1), specular=(0.6, 0.6, 0.6), shininess=40)
@@ -114,6 +117,62 @@ def fog_colonnade(doc, spec):
     doc.scene("fog_colonnade", nodes, state, spec.DESCRIPTION)
 
 
+# Sphere mapping (LAMPA_fixed_function 1.2 "texGen" SPHERE_MAP): the scene's texgen makes every textured draw read
+# its texture at GL's sphere-map coordinates of the eye normal, so a 32x32 picture of a sky over dark ground
+# becomes a chrome-like reflection that follows the camera.
+CHROME = ff.face((0.85, 0.85, 0.9), ambient=(0.25, 0.25, 0.28), specular=(1.0, 1.0, 1.0), shininess=90)
+COPPER = ff.face((0.95, 0.6, 0.4), ambient=(0.3, 0.18, 0.12), specular=(0.9, 0.7, 0.5), shininess=50)
+
+
+def sky_map(x, y):
+    """A sphere-map image: a sky paling towards the horizon above dark green ground, a white sun upper left, all
+    inside the unit disc a sphere map covers (black around it). Row y is GL's t = (y + 0.5) / 32 (glTF's image
+    row 0 is texture row 0), and a sphere map's t grows with the reflection's y: the sky is in the last rows."""
+    u, v = (x + 0.5) / 16.0 - 1.0, (y + 0.5) / 16.0 - 1.0
+    r = math.hypot(u, v)
+    if r > 1.0:
+        return (0, 0, 0, 255)
+    if math.hypot(u + 0.35, v - 0.45) < 0.18:
+        return (255, 250, 225, 255)
+    if v > -0.1:
+        t = min(1.0, (v + 0.1) / 1.1)
+        return (int(200 - 150 * t), int(220 - 110 * t), int(245 - 40 * t), 255)
+    return (int(40 + 30 * r), int(70 + 40 * r), int(35 + 10 * r), 255)
+
+
+def with_sphere_uvs(g):
+    """TEXCOORD_0 from the direction of each vertex (for viewers without texgen; lampa generates s and t)."""
+    g.uvs = []
+    for p in g.positions:
+        length = math.sqrt(sum(c * c for c in p)) or 1.0
+        g.uvs.append((0.5 + math.atan2(p[2], p[0]) / (2 * math.pi), 0.5 - math.asin(max(-1.0, min(1.0, p[1] / length))) / math.pi))
+    return g
+
+
+def textured(doc, name, face, texture):
+    m = ff.material(doc, name, face)
+    doc.materials[m]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": texture}
+    return m
+
+
+def sphere_mapped(doc, spec):
+    nodes = [common.floor(doc, 8, 5, 0.25)]
+    key = ff.light(doc, "key", "directional", (0.9, 0.9, 0.85), specular=(1, 1, 1))
+    nodes.append(ff.light_node(doc, key, "key", None, (-0.4, -0.8, -0.45)))
+    sky = doc.texture("sky_sphere_map", png_rgba(32, 32, sky_map), mag_filter=9729, min_filter=9729)
+    chrome = textured(doc, "chrome_sphere_mapped", CHROME, sky)
+    copper = textured(doc, "copper_sphere_mapped", COPPER, sky)
+    ball = with_sphere_uvs(mesh.sphere(0.55, 48, 32))
+    nodes.append(doc.node("chrome_ball", doc.mesh("chrome_ball", [(ball, chrome)]), translation=(-1.3, 0.55, 0.0)))
+    nodes.append(doc.node("copper_ball", doc.mesh("copper_ball", [(ball, copper)]), translation=(0.0, 0.55, -0.3)))
+    can = with_sphere_uvs(mesh.cylinder(0.4, 1.1, 48, 8))
+    nodes.append(doc.node("chrome_can", doc.mesh("chrome_can", [(can, chrome)]), translation=(1.3, 0.0, 0.0)))
+    nodes.append(common.front_camera(doc, target=(0, 0.5, 0), distance=4.6, height=1.6, yfov=45))
+    state = ff.scene_state(cull="BACK", normalize=True)
+    state["texGen"] = {"s": {"mode": "SPHERE_MAP"}, "t": {"mode": "SPHERE_MAP"}}
+    doc.scene("sphere_mapped", nodes, state, spec.DESCRIPTION)
+
+
 SCENES = [
     Spec("demo_blend_lines_stencil", "Per-fragment state and lines in the program's draw order: a round window "
          "that writes only the stencil buffer (no colour, no depth), a red and a green sphere behind it drawn "
@@ -128,4 +187,9 @@ SCENES = [
          "from node blocks, and an emissive lamp at the far end with its fog off.",
          "Fog: LINEAR, EXP, EXP2, per scene and per node (LAMPA_fixed_function 1.2 fog)",
          fog_colonnade),
+    Spec("demo_sphere_map", "Sphere mapping as GL 1.x draws it: a chrome ball, a copper ball and a chrome can "
+         "whose texture, a small picture of a sky over dark ground with a sun, is read at glTexGen GL_SPHERE_MAP "
+         "coordinates of the eye normal (GL_MODULATE with the lit colour), so the reflection moves with the camera.",
+         "Sphere-map texgen (LAMPA_fixed_function 1.2 texGen SPHERE_MAP) with lighting",
+         sphere_mapped),
 ]
