@@ -99,7 +99,7 @@ public:
         return accessor({{"bufferView", v}, {"componentType", componentType}, {"count", idx.size()}, {"type", "SCALAR"}});
     }
     int mesh(json primitive) {
-        doc["meshes"].push_back({{"primitives", {std::move(primitive)}}});
+        doc["meshes"].push_back({{"primitives", json::array({std::move(primitive)})}});
         return int(doc["meshes"].size() - 1);
     }
     int node(json n) {
@@ -126,7 +126,7 @@ public:
     std::string writeGltf(const TempDir& dir, const std::string& name) {
         json d = doc;
         if (!bin.empty()) {
-            d["buffers"] = {{{"uri", name + ".bin"}, {"byteLength", bin.size()}}};
+            d["buffers"] = json::array({{{"uri", name + ".bin"}, {"byteLength", bin.size()}}});
             dir.write(name + ".bin", std::string(bin.begin(), bin.end()));
         }
         dir.write(name + ".gltf", d.dump());
@@ -135,7 +135,7 @@ public:
     std::string writeEmbedded(const TempDir& dir, const std::string& name) {
         json d = doc;
         if (!bin.empty())
-            d["buffers"] = {{{"uri", "data:application/octet-stream;base64," + base64(bin)}, {"byteLength", bin.size()}}};
+            d["buffers"] = json::array({{{"uri", "data:application/octet-stream;base64," + base64(bin)}, {"byteLength", bin.size()}}});
         dir.write(name + ".gltf", d.dump());
         return dir.file(name + ".gltf");
     }
@@ -143,7 +143,7 @@ public:
         json d = doc;
         std::vector<unsigned char> b = bin;
         while (b.size() % 4) b.push_back(0);
-        if (!bin.empty()) d["buffers"] = {{{"byteLength", bin.size()}}};
+        if (!bin.empty()) d["buffers"] = json::array({{{"byteLength", bin.size()}}});
         std::string j = d.dump();
         while (j.size() % 4) j += ' ';
         std::string out;

@@ -40,7 +40,7 @@ GltfBuilder featureTriangle(json material) {
                              {"material", 0}});
     json m = {{"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.6, 0.4, 1.0}}}}};
     m.update(material, true);
-    b.doc["materials"] = {m};
+    b.doc["materials"] = json::array({m});
     b.scene({b.node({{"mesh", mesh}})});
     return b;
 }
@@ -52,8 +52,8 @@ void addTexture(GltfBuilder& b, json transform = nullptr) {
         0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x06, 0x00, 0x00, 0x00, 0x1f, 0x15, 0xc4, 0x89, 0x00, 0x00, 0x00,
         0x0d, 0x49, 0x44, 0x41, 0x54, 0x78, 0xda, 0x63, 0xf8, 0xff, 0xff, 0xff, 0x7f, 0x00, 0x09, 0xfb, 0x03, 0xfd,
         0x05, 0x43, 0x45, 0xca, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
-    b.doc["images"] = {{{"uri", "data:image/png;base64," + test::base64(std::vector<unsigned char>(std::begin(kPng), std::end(kPng)))}}};
-    b.doc["textures"] = {{{"source", 0}}};
+    b.doc["images"] = json::array({{{"uri", "data:image/png;base64," + test::base64(std::vector<unsigned char>(std::begin(kPng), std::end(kPng)))}}});
+    b.doc["textures"] = json::array({{{"source", 0}}});
     json info = {{"index", 0}};
     if (!transform.is_null()) {
         info["extensions"] = {{"KHR_texture_transform", transform}};

@@ -277,7 +277,7 @@ TEST(LoaderLights, MoreThanEightLightsWarnAndDrop) {
     TempDir dir;
     GltfBuilder b;
     b.use("KHR_lights_punctual");
-    b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}}};
+    b.doc["extensions"]["KHR_lights_punctual"]["lights"] = json::array({{{"type", "point"}}});
     std::vector<int> roots = {b.node({{"mesh", b.triangleMesh()}})};
     for (int i = 0; i < 10; ++i) roots.push_back(b.node({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}}));
     b.scene(roots);
@@ -322,7 +322,7 @@ TEST(LoaderMaterials, PbrFactorsMapByTheDocumentedRules) {
 TEST(LoaderMaterials, MaterialsDoubleSidedAndVertexColours) {
     TempDir dir;
     GltfBuilder b;
-    b.doc["materials"] = {{{"name", "red"}, {"doubleSided", true}, {"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0, 1}}}}}};
+    b.doc["materials"] = json::array({{{"name", "red"}, {"doubleSided", true}, {"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0, 1}}}}}});
     const int pos = b.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     const std::vector<uint8_t> rgba = {255, 255, 255, 255, 0, 255, 0, 255, 0, 0, 255, 128};
     const int cv = b.view(rgba.data(), rgba.size(), 34962);

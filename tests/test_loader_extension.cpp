@@ -15,10 +15,10 @@ GltfBuilder extensionScene(json sceneExt, json lightExt, json materialExt) {
     b.use("LAMPA_fixed_function");
     json light = {{"type", "spot"}, {"spot", {{"outerConeAngle", 0.5}}}};
     if (!lightExt.is_null()) light["extensions"]["LAMPA_fixed_function"] = lightExt;
-    b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {light};
+    b.doc["extensions"]["KHR_lights_punctual"]["lights"] = json::array({light});
     json mat = {{"name", "m"}, {"doubleSided", true}};
     if (!materialExt.is_null()) mat["extensions"]["LAMPA_fixed_function"] = materialExt;
-    b.doc["materials"] = {mat};
+    b.doc["materials"] = json::array({mat});
     const int mesh = b.triangleMesh({{"material", 0}});
     const float s = std::sqrt(0.5f);
     const int lightNode = b.node({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}},
@@ -439,7 +439,7 @@ TEST(LoaderExtension, PrimitiveModeIsTheSplitOfQuadsOrAPolygon) {
         const int pos = b.positions({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5f, 1.5f, 0}});
         const int nrm = b.positions(std::vector<glm::vec3>(5, glm::vec3(0, 0, 1)));  // normals: the vertices stay shared
         const int mesh = b.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", b.indices(idx, 5125)}});
-        b.doc["scenes"] = {{{"nodes", {b.node({{"mesh", mesh}, {"extensions", {{"LAMPA_fixed_function", {{"primitiveMode", mode}}}}}})}}}};
+        b.doc["scenes"] = json::array({{{"nodes", {b.node({{"mesh", mesh}, {"extensions", {{"LAMPA_fixed_function", {{"primitiveMode", mode}}}}}})}}}});
         b.doc["scene"] = 0;
         return b.writeGltf(dir, mode + std::to_string(idx.size()) + "_" + std::to_string(idx[1]));
     };

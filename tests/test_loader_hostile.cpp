@@ -22,7 +22,7 @@ GltfBuilder triangleScene() {
 std::string withBufferUri(const TempDir& dir, const std::string& name, const std::string& uri, size_t len = 36) {
     GltfBuilder b = triangleScene();
     json d = b.doc;
-    d["buffers"] = {{{"uri", uri}, {"byteLength", len}}};
+    d["buffers"] = json::array({{{"uri", uri}, {"byteLength", len}}});
     dir.write(name, d.dump());
     return dir.file(name);
 }
@@ -273,12 +273,12 @@ TEST(LoaderHostile, BadKhrLightValuesAreRefused) {
     for (const auto& [light, needle] : cases) {
         GltfBuilder b = triangleScene();
         b.use("KHR_lights_punctual");
-        b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {light};
+        b.doc["extensions"]["KHR_lights_punctual"]["lights"] = json::array({light});
         expectRefused(b.writeGltf(dir, "l" + std::to_string(n++)), needle);
     }
     GltfBuilder b = triangleScene();
     b.use("KHR_lights_punctual");
-    b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}}};
+    b.doc["extensions"]["KHR_lights_punctual"]["lights"] = json::array({{{"type", "point"}}});
     b.doc["nodes"][0]["extensions"]["KHR_lights_punctual"]["light"] = 3;
     expectRefused(b.writeGltf(dir, "lref"), "nodes[0].extensions.KHR_lights_punctual.light: refers to extensions.KHR_lights_punctual.lights[3], which does not exist");
 }

@@ -41,7 +41,7 @@ GltfBuilder triangleScene() {
 // the root's opening brace: lets a test write nesting no JSON library here would build (or survive).
 std::string withRawMember(GltfBuilder& b, const std::string& member) {
     json d = b.doc;
-    d["buffers"] = {{{"uri", "data:application/octet-stream;base64," + base64(b.bin)}, {"byteLength", b.bin.size()}}};
+    d["buffers"] = json::array({{{"uri", "data:application/octet-stream;base64," + base64(b.bin)}, {"byteLength", b.bin.size()}}});
     std::string text = d.dump();
     return "{" + member + "," + text.substr(1);
 }
@@ -124,7 +124,7 @@ TEST(LoaderLimits, DeepExtensionsAndNodeExtrasAreRefused) {
     // Deep inside an array element: the path names the element.
     GltfBuilder c = triangleScene();
     json d = c.doc;
-    d["buffers"] = {{{"uri", "data:application/octet-stream;base64," + base64(c.bin)}, {"byteLength", c.bin.size()}}};
+    d["buffers"] = json::array({{{"uri", "data:application/octet-stream;base64," + base64(c.bin)}, {"byteLength", c.bin.size()}}});
     std::string text = d.dump();
     const std::string node = "{\"mesh\":0}";
     text.replace(text.find(node), node.size(), "{\"mesh\":0,\"extras\":" + nestedArrays(1000000) + "}");
@@ -136,7 +136,7 @@ TEST(LoaderLimits, DeepArraysInAGlbJsonChunkAreRefused) {
     TempDir dir;
     GltfBuilder b = triangleScene();
     json d = b.doc;
-    d["buffers"] = {{{"byteLength", b.bin.size()}}};
+    d["buffers"] = json::array({{{"byteLength", b.bin.size()}}});
     const std::string text = "{\"extras\":" + nestedArrays(1000000) + "," + d.dump().substr(1);
     const std::string path = writeRawGlb(dir, "t.glb", text, b.bin);
     expectRefused(path, "extras[0][0][0]...: 65 levels of JSON nesting exceed the limit of 64");
@@ -247,7 +247,7 @@ TEST(LoaderLimits, MillionPrimitivesInOneMeshAreRefusedQuickly) {
     const int pos = b.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     json prims = json::array();
     for (int i = 0; i < 1000000; ++i) prims.push_back({{"attributes", {{"POSITION", pos}}}});
-    b.doc["meshes"] = {{{"primitives", std::move(prims)}}};
+    b.doc["meshes"] = json::array({{{"primitives", std::move(prims)}}});
     b.scene({b.node({{"mesh", 0}})});
     const std::string path = b.writeGltf(dir, "prims");
     const double s = secondsOf([&] { expectRefused(path, "meshes: 1000000 mesh primitives exceed the limit of 100000 (LAMPA_MAX_PRIMITIVES=N raises it)"); });
@@ -281,20 +281,20 @@ GltfBuilder everything() {
     const int tView = b.view(times.data(), 8);
     const int in = b.accessor({{"bufferView", tView}, {"componentType", kF32}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}});
     const int out = b.vec3s({{0, 0, 0}, {1, 0, 0}});
-    b.doc["samplers"] = {json::object()};
-    b.doc["images"] = {{{"uri", "data:image/png;base64,"}}};
-    b.doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
-    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-    b.doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}};
+    b.doc["samplers"] = json::array({json::object()});
+    b.doc["images"] = json::array({{{"uri", "data:image/png;base64,"}}});
+    b.doc["textures"] = json::array({{{"source", 0}, {"sampler", 0}}});
+    b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+    b.doc["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}});
     const int mesh = b.mesh({{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", tex}}}, {"indices", ind}, {"material", 0}});
     b.use("KHR_lights_punctual");
-    b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}}};
+    b.doc["extensions"]["KHR_lights_punctual"]["lights"] = json::array({{{"type", "point"}}});
     const int child = b.node({{"camera", 0}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
     b.scene({b.node({{"mesh", mesh}, {"children", {child}}})});
     json animation;
-    animation["samplers"] = {{{"input", in}, {"output", out}}};
-    animation["channels"] = {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}}};
-    b.doc["animations"] = {animation};
+    animation["samplers"] = json::array({{{"input", in}, {"output", out}}});
+    animation["channels"] = json::array({{{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}}});
+    b.doc["animations"] = json::array({animation});
     return b;
 }
 

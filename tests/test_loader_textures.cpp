@@ -31,14 +31,14 @@ GltfBuilder texturedTriangle(json image, json sampler = nullptr) {
     const int uvAcc = b.accessor({{"bufferView", uvView}, {"componentType", kF32}, {"count", 3}, {"type", "VEC2"}});
     json prim = {{"attributes", {{"TEXCOORD_0", uvAcc}}}, {"material", 0}};
     const int mesh = b.triangleMesh(prim);
-    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
     json tex = {{"source", 0}};
     if (!sampler.is_null()) {
-        b.doc["samplers"] = {sampler};
+        b.doc["samplers"] = json::array({sampler});
         tex["sampler"] = 0;
     }
-    b.doc["textures"] = {tex};
-    b.doc["images"] = {image};
+    b.doc["textures"] = json::array({tex});
+    b.doc["images"] = json::array({image});
     b.scene({b.node({{"mesh", mesh}})});
     return b;
 }

@@ -192,7 +192,7 @@ TEST_F(TraceRefusals, StateChangedBetweenDrawsBecomesNodeBlocks) {
     EXPECT_EQ(block(3)["projectionMatrix"].size(), 16u);
     EXPECT_EQ(block(3)["projectionMatrix"][0], 1.0);
     EXPECT_EQ(doc["extensions"]["KHR_lights_punctual"]["lights"].size(), 2u);  // GL_LIGHT0 before and after
-    EXPECT_EQ(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"]["lights"], nlohmann::json({0}));
+    EXPECT_EQ(doc["scenes"][0]["extensions"]["LAMPA_fixed_function"]["lights"], nlohmann::json::array({0}));
     EXPECT_EQ(runLampa("render '" + out + "' -o '" + (dir_ / "t.png").string() + "'").status, 0);
     fs::remove(out);
     fs::remove(dir_ / "t.bin");
