@@ -24,8 +24,8 @@ if ! command -v clang++ >/dev/null; then
 fi
 echo "fuzz: building ${targets[*]} with clang in $dir/"
 source tools/ccache_env.sh  # ccache when present: a rebuild after a small change is quick
-cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DLAMPA_FUZZ=ON "${lampa_launcher[@]}" >/dev/null
+source tools/sanitized_build.sh  # the build tools/check_sanitize.sh makes whole (after it, nothing to build here)
+sanitized_configure "$dir"
 ninja -C "$dir" -j "${JOBS:-2}" $(printf 'fuzz_%s ' "${targets[@]}") >/dev/null
 
 seed() {  # seed TARGET FILE...: copies files into the target's corpus under content names
