@@ -208,21 +208,7 @@ static void drawTexgen(int frame, int argc, char** argv) {
         return;
     }
     trace_frame_start_frustum(30.0);
-
-    static unsigned char texels[16 * 16 * 3];
-    for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 16; ++x) {
-            unsigned char* p = texels + 3 * (16 * y + x);
-            const int c = ((x >> 2) ^ (y >> 2)) & 1;
-            p[0] = (unsigned char)(c ? 240 : 40 + 12 * x);
-            p[1] = (unsigned char)(c ? 200 : 30 + 10 * y);
-            p[2] = (unsigned char)(c ? 60 : 220);
-        }
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    texImageChecker();
     glEnable(GL_TEXTURE_2D);
     const float spin = 20.0f + 7.0f * (float)frame;
 
