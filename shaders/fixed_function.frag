@@ -68,11 +68,11 @@ layout(location = 7) flat in vec4 pointWindow;
 
 #if LAMPA_VARIANT_TEXTURED
 // GL_COMBINE as Mesa 22.3's fixed-function fragment program builds it (ff_fragment_shader.cpp emit_texenv,
-// emit_combine, emit_combine_source), operation for operation. An argument: its source (0 the texel, 1
-// GL_TEXTURE_ENV_COLOR, 2 and 3 the primary colour: PRIMARY_COLOR, and PREVIOUS of unit 0) under its operand
-// (0 the colour, 1 one minus it, 2 its alpha, 3 one minus its alpha).
-vec4 combineArgument(uint source, uint operand, vec4 t, vec4 p) {
-    const vec4 s = source == 0u ? t : source == 1u ? d.texEnvColor : p;
+// emit_combine, emit_combine_source), operation for operation. An argument: its source (0 the texel, 1 the unit's
+// GL_TEXTURE_ENV_COLOR, 2 PRIMARY_COLOR, the fragment's colour, 3 PREVIOUS, the unit before's result -- the primary
+// colour for unit 0) under its operand (0 the colour, 1 one minus it, 2 its alpha, 3 one minus its alpha).
+vec4 combineArgument(uint source, uint operand, vec4 t, vec4 k, vec4 primary, vec4 previous) {
+    const vec4 s = source == 0u ? t : source == 1u ? k : source == 2u ? primary : previous;
     precise vec4 r = s;
     if (operand == 1u) r = 1.0 - s;
     else if (operand == 2u) r = vec4(s.a);
@@ -101,14 +101,10 @@ vec4 combineFunction(uint f, vec4 a0, vec4 a1, vec4 a2) {
 // ADD, ADD_SIGNED, SUBTRACT and the dot products are clamped (Mesa's need_saturate) unless a scale follows, which
 // clamps after it.
 bool combineClamps(uint f) { return f == 2u || f == 3u || f == 5u || f >= 6u; }
-vec4 combine(vec4 t, vec4 p) {
-    const uint rgbFunc = COMBINE_FUNCS & 7u, alphaFunc = (COMBINE_FUNCS >> 3) & 7u;
-    const uint rgbShift = (COMBINE_FUNCS >> 6) & 3u, alphaShift = (COMBINE_FUNCS >> 8) & 3u;
-    vec4 a[6];
-    for (uint i = 0u; i < 3u; ++i) {
-        a[i] = combineArgument((COMBINE_ARGS >> (2u * i)) & 3u, (COMBINE_ARGS >> (6u + 2u * i)) & 3u, t, p);
-        a[3u + i] = combineArgument((COMBINE_ARGS >> (12u + 2u * i)) & 3u, (COMBINE_ARGS >> (18u + 2u * i)) & 3u, t, p);
-    }
+// `funcs` as specialisation constant 23 packs them; a[0 .. 2] the RGB arguments, a[3 .. 5] the alpha ones.
+vec4 combineOf(uint funcs, vec4 a[6]) {
+    const uint rgbFunc = funcs & 7u, alphaFunc = (funcs >> 3) & 7u;
+    const uint rgbShift = (funcs >> 6) & 3u, alphaShift = (funcs >> 8) & 3u;
     vec4 c = combineFunction(rgbFunc, a[0], a[1], a[2]);
     if (rgbShift == 0u && combineClamps(rgbFunc)) c = clamp(c, 0.0, 1.0);
     if (rgbFunc != 7u) {  // DOT3_RGBA: the alpha is the dot product too
@@ -121,6 +117,108 @@ vec4 combine(vec4 t, vec4 p) {
         c = clamp(scaled, 0.0, 1.0);
     }
     return c;
+}
+// Unit 0's GL_COMBINE (constants 23, 24: two bits per source and operand), PREVIOUS and PRIMARY_COLOR both p.
+vec4 combine(vec4 t, vec4 p) {
+    vec4 a[6];
+    for (uint i = 0u; i < 3u; ++i) {
+        a[i] = combineArgument((COMBINE_ARGS >> (2u * i)) & 3u, (COMBINE_ARGS >> (6u + 2u * i)) & 3u, t, d.texEnvColor, p, p);
+        a[3u + i] = combineArgument((COMBINE_ARGS >> (12u + 2u * i)) & 3u, (COMBINE_ARGS >> (18u + 2u * i)) & 3u, t,
+                                    d.texEnvColor, p, p);
+    }
+    return combineOf(COMBINE_FUNCS, a);
+}
+
+// The environments but GL_COMBINE (GL 2.1 tables 3.22-3.23) of a unit whose texel is t, previous colour p, texture
+// components `format` (bit 0 colour, bit 1 alpha) and GL_TEXTURE_ENV_COLOR k; env in TexEnvMode's order.
+vec4 environment(uint env, uint format, vec4 t, vec4 p, vec4 k) {
+    const bool hasC = (format & 1u) != 0u, hasA = (format & 2u) != 0u;
+    if (env == 0u) return p * t;  // MODULATE: Cf Ct, Af At (a component the texture lacks is stored as 1)
+    if (env == 3u) return vec4(hasC ? t.rgb : p.rgb, hasA ? t.a : p.a);  // REPLACE: Ct, At where the texture has them
+    if (env == 1u) {
+        // DECAL (RGB, RGBA): Cf (1 - At) + Ct At, Af; for RGB, Ct.
+        precise vec3 c = t.rgb * t.a + p.rgb * (1.0 - t.a);
+        return vec4(hasA ? c : t.rgb, p.a);
+    }
+    if (env == 4u) {
+        // ADD: Cf + Ct clamped to [0, 1], Af At.
+        const vec3 c = clamp(t.rgb + p.rgb, 0.0, 1.0);
+        return vec4(hasC ? c : p.rgb, hasA ? t.a * p.a : p.a);
+    }
+    // BLEND: Cf (1 - Ct) + Cc Ct, Af At.
+    precise vec3 c = k.rgb * t.rgb + p.rgb * (1.0 - t.rgb);
+    return vec4(hasC ? c : p.rgb, hasA ? t.a * p.a : p.a);
+}
+
+// A texel of a texture sampled at (s, t, q) projectively; under GL_CLAMP (bit 0 s, bit 1 t) Mesa's division, the
+// clamp, the lookup without a projector (unit 0's below says why).
+vec4 texel(sampler2D tex, vec4 coord, uint clampAxes) {
+    if (clampAxes == 0u) return textureProj(tex, coord);
+    precise vec2 st = coord.xy * (1.0 / coord.w);
+    if ((clampAxes & 1u) != 0u) st.x = clamp(st.x, 0.0, 1.0);
+    if ((clampAxes & 2u) != 0u) st.y = clamp(st.y, 0.0, 1.0);
+    return texture(tex, st);
+}
+#endif
+
+#if LAMPA_VARIANT_UNITS
+// GL 1.3 multitexture: texture units 1 .. 7 after unit 0, in order (GL 2.1 section 3.8.13: each unit's PREVIOUS the
+// unit before's result, PRIMARY_COLOR the fragment's colour), as Mesa's program chains them (emit_texenv per unit).
+// Each unit's coordinates, its texture (set 2) and three specialisation constants from 30 on (engine/vk/pipeline.cpp
+// unitConstants): bit 0 on, 1-3 the environment, 4-5 the components, 6-7 GL_CLAMP's axes, 8-17 GL_COMBINE's
+// functions; the RGB and the alpha arguments, 4 bits per source (0 .. 2) then per operand.
+layout(location = 8) in vec4 unitCoord[LAMPA_MAX_UNITS - 1];
+layout(set = 2, binding = 0) uniform sampler2D unitTextures[LAMPA_MAX_UNITS - 1];
+layout(constant_id = 30) const uint UNIT1_MODE = 0u;
+layout(constant_id = 31) const uint UNIT1_RGB = 0u;
+layout(constant_id = 32) const uint UNIT1_ALPHA = 0u;
+layout(constant_id = 33) const uint UNIT2_MODE = 0u;
+layout(constant_id = 34) const uint UNIT2_RGB = 0u;
+layout(constant_id = 35) const uint UNIT2_ALPHA = 0u;
+layout(constant_id = 36) const uint UNIT3_MODE = 0u;
+layout(constant_id = 37) const uint UNIT3_RGB = 0u;
+layout(constant_id = 38) const uint UNIT3_ALPHA = 0u;
+layout(constant_id = 39) const uint UNIT4_MODE = 0u;
+layout(constant_id = 40) const uint UNIT4_RGB = 0u;
+layout(constant_id = 41) const uint UNIT4_ALPHA = 0u;
+layout(constant_id = 42) const uint UNIT5_MODE = 0u;
+layout(constant_id = 43) const uint UNIT5_RGB = 0u;
+layout(constant_id = 44) const uint UNIT5_ALPHA = 0u;
+layout(constant_id = 45) const uint UNIT6_MODE = 0u;
+layout(constant_id = 46) const uint UNIT6_RGB = 0u;
+layout(constant_id = 47) const uint UNIT6_ALPHA = 0u;
+layout(constant_id = 48) const uint UNIT7_MODE = 0u;
+layout(constant_id = 49) const uint UNIT7_RGB = 0u;
+layout(constant_id = 50) const uint UNIT7_ALPHA = 0u;
+
+uvec3 unitConstants(int u) {
+    switch (u) {
+        case 0: return uvec3(UNIT1_MODE, UNIT1_RGB, UNIT1_ALPHA);
+        case 1: return uvec3(UNIT2_MODE, UNIT2_RGB, UNIT2_ALPHA);
+        case 2: return uvec3(UNIT3_MODE, UNIT3_RGB, UNIT3_ALPHA);
+        case 3: return uvec3(UNIT4_MODE, UNIT4_RGB, UNIT4_ALPHA);
+        case 4: return uvec3(UNIT5_MODE, UNIT5_RGB, UNIT5_ALPHA);
+        case 5: return uvec3(UNIT6_MODE, UNIT6_RGB, UNIT6_ALPHA);
+        default: return uvec3(UNIT7_MODE, UNIT7_RGB, UNIT7_ALPHA);
+    }
+}
+
+// Unit u + 1 applied to `previous`; `primary` the fragment's colour.
+vec4 applyUnit(int u, vec4 previous, vec4 primary) {
+    const uvec3 c = unitConstants(u);
+    if ((c.x & 1u) == 0u) return previous;  // off: the colour passes on
+    const uint env = (c.x >> 1) & 7u, format = (c.x >> 4) & 3u;
+    const vec4 t = texel(unitTextures[u], unitCoord[u], (c.x >> 6) & 3u);
+    const vec4 k = d.units[u].texEnvColor;
+    if (env != 5u) return environment(env, format, t, previous, k);
+    const bool hasC = (format & 1u) != 0u, hasA = (format & 2u) != 0u;
+    const vec4 tt = vec4(hasC ? t.rgb : vec3(0.0), hasA ? t.a : 1.0);
+    vec4 a[6];
+    for (uint i = 0u; i < 3u; ++i) {
+        a[i] = combineArgument((c.y >> (4u * i)) & 15u, (c.y >> (12u + 4u * i)) & 15u, tt, k, primary, previous);
+        a[3u + i] = combineArgument((c.z >> (4u * i)) & 15u, (c.z >> (12u + 4u * i)) & 15u, tt, k, primary, previous);
+    }
+    return combineOf(c.x >> 8, a);
 }
 #endif
 
@@ -257,39 +355,21 @@ void main() {
     // The texture environment (GL 2.1 section 3.8.13, tables 3.22-3.23) before the colour sum, as Mesa 22.3's
     // fixed-function fragment program computes it (ST_DEBUG=nir). The lookup is projective (s/q, t/q) as Mesa's
     // program does it (q interpolates 1 without a texture matrix).
-    vec4 t;
-    if (TEX_CLAMP != 0u) {
-        // Mesa's division (a reciprocal and a product), the clamp llvmpipe's GL_CLAMP applies (scaling the clamped
-        // coordinate by the size equals clamping the scaled one), the lookup without a projector.
-        precise vec2 st = texCoord.xy * (1.0 / texCoord.w);
-        if ((TEX_CLAMP & 1u) != 0u) st.x = clamp(st.x, 0.0, 1.0);
-        if ((TEX_CLAMP & 2u) != 0u) st.y = clamp(st.y, 0.0, 1.0);
-        t = texture(baseColorTexture, st);
-    } else {
-        t = textureProj(baseColorTexture, texCoord);
-    }
-    const bool hasC = (TEX_FORMAT & 1u) != 0u, hasA = (TEX_FORMAT & 2u) != 0u;
+    // Under GL_CLAMP: Mesa's division (a reciprocal and a product), the clamp llvmpipe's GL_CLAMP applies (scaling
+    // the clamped coordinate by the size equals clamping the scaled one), the lookup without a projector.
+    const vec4 t = texel(baseColorTexture, texCoord, TEX_CLAMP);
+    const vec4 primary = p;
     if (TEX_ENV == 5u) {
         // COMBINE: the texel as GL's sampler returns it for the base format (GL 2.1 table 3.21: a missing colour
         // is 0, a missing alpha 1), the primary colour as PREVIOUS and PRIMARY_COLOR.
+        const bool hasC = (TEX_FORMAT & 1u) != 0u, hasA = (TEX_FORMAT & 2u) != 0u;
         p = combine(vec4(hasC ? t.rgb : vec3(0.0), hasA ? t.a : 1.0), p);
-    } else if (TEX_ENV == 0u) {
-        p = p * t;  // MODULATE: Cf Ct, Af At (a component the texture lacks is stored as 1)
-    } else if (TEX_ENV == 3u) {
-        p = vec4(hasC ? t.rgb : p.rgb, hasA ? t.a : p.a);  // REPLACE: Ct, At where the texture has them
-    } else if (TEX_ENV == 1u) {
-        // DECAL (RGB, RGBA): Cf (1 - At) + Ct At, Af; for RGB, Ct.
-        precise vec3 c = t.rgb * t.a + p.rgb * (1.0 - t.a);
-        p = vec4(hasA ? c : t.rgb, p.a);
-    } else if (TEX_ENV == 4u) {
-        // ADD: Cf + Ct clamped to [0, 1], Af At.
-        const vec3 c = clamp(t.rgb + p.rgb, 0.0, 1.0);
-        p = vec4(hasC ? c : p.rgb, hasA ? t.a * p.a : p.a);
     } else {
-        // BLEND: Cf (1 - Ct) + Cc Ct, Af At.
-        precise vec3 c = d.texEnvColor.rgb * t.rgb + p.rgb * (1.0 - t.rgb);
-        p = vec4(hasC ? c : p.rgb, hasA ? t.a * p.a : p.a);
+        p = environment(TEX_ENV, TEX_FORMAT, t, p, d.texEnvColor);
     }
+#if LAMPA_VARIANT_UNITS
+    for (int u = 0; u < LAMPA_MAX_UNITS - 1; ++u) p = applyUnit(u, p, primary);
+#endif
 #endif
 #if LAMPA_VARIANT_SEPARATE_SPECULAR
 #if LAMPA_VARIANT_TWO_SIDED

@@ -20,6 +20,18 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec4 inColor;
 layout(location = 3) in vec2 inUV;
 layout(location = 4) in float inFogCoord;  // _LAMPA_FOG_COORD (glFogCoord), 0 where a primitive has none
+#if LAMPA_VARIANT_UNITS
+// GL 1.3 multitexture: each vertex's TEXCOORD_0 .. 7 sets (binding 1, engine/vk/renderer.cpp), which texture units
+// 1 .. 7 read as their vertex key says (LAMPA_UNIT_SET_SHIFT).
+layout(location = 5) in vec2 inSet0;
+layout(location = 6) in vec2 inSet1;
+layout(location = 7) in vec2 inSet2;
+layout(location = 8) in vec2 inSet3;
+layout(location = 9) in vec2 inSet4;
+layout(location = 10) in vec2 inSet5;
+layout(location = 11) in vec2 inSet6;
+layout(location = 12) in vec2 inSet7;
+#endif
 
 #ifdef LAMPA_FLAT
 #define SHADE flat
@@ -83,6 +95,10 @@ float fogCoord;
 // only (glSmoothPoint). The fragment stage declares it in every variant and reads it only there (one flat
 // input; lampa bench of the room unchanged, 0.89-1.08x the reference).
 layout(location = 7) flat out vec4 pointWindow;
+// Texture units 1 .. 7 (LAMPA_VARIANT_UNITS): each one's coordinates, as unit 0's texCoord.
+#if LAMPA_VARIANT_UNITS
+layout(location = 8) out vec4 unitCoord[LAMPA_MAX_UNITS - 1];
+#endif
 
 // The draw's vertex key (VertexKey): GpuDraw.flags x, y and z and each light's GpuLight.flags.x, the same
 // bits (the block keeps them for the CPU's mirror, scene/lighting_breakdown). The light loop's bound is a
@@ -105,6 +121,14 @@ layout(constant_id = 15) const int LIGHT7 = 0;
 // the same memory (binding 1). lavapipe never inlines storage-buffer loads (issue 11); the values still come
 // from the uniform block. Slower per vertex, the same arithmetic, so the same pixels.
 layout(constant_id = 16) const bool GENERIC_KEY = false;
+// Texture units 1 .. 7: the vertex key's GpuUnit.flags.x of each (0: off).
+layout(constant_id = 51) const int UNIT1 = 0;
+layout(constant_id = 52) const int UNIT2 = 0;
+layout(constant_id = 53) const int UNIT3 = 0;
+layout(constant_id = 54) const int UNIT4 = 0;
+layout(constant_id = 55) const int UNIT5 = 0;
+layout(constant_id = 56) const int UNIT6 = 0;
+layout(constant_id = 57) const int UNIT7 = 0;
 // A point draw (the pipeline's topology): GL 2.1 section 3.3.1's aliased points as llvmpipe rasterises them
 // (below, glPoint).
 layout(constant_id = 18) const bool POINTS = false;
@@ -135,6 +159,24 @@ int lightFlags(int i) {
         case 6: return LIGHT6;
         default: return LIGHT7;
     }
+}
+
+// Unit u + 1's bits (u 0 .. 6).
+int unitFlags(int u) {
+#if LAMPA_VARIANT_UNITS
+    if (GENERIC_KEY) return dk.units[u].flags.x;
+    switch (u) {
+        case 0: return UNIT1;
+        case 1: return UNIT2;
+        case 2: return UNIT3;
+        case 3: return UNIT4;
+        case 4: return UNIT5;
+        case 5: return UNIT6;
+        default: return UNIT7;
+    }
+#else
+    return 0;
+#endif
 }
 
 bool has(int bits, int bit) { return (bits & bit) != 0; }
@@ -331,10 +373,11 @@ vec3 reflectionMap(vec3 n, vec3 u) {
     return r;
 }
 
-// One coordinate of build_texture_transform's texgen: `c` 0..3 (s, t, r, q), `mode` a LAMPA_TEXGEN_* value.
-float generated(int c, int mode, vec4 pos, vec4 eye, vec2 sm, vec3 refl, vec3 n, float given) {
-    if (mode == LAMPA_TEXGEN_OBJECT) return dp4(pos, d.texGenPlanes[c]);
-    if (mode == LAMPA_TEXGEN_EYE) return dp4(eye, d.texGenPlanes[c]);
+// One coordinate of build_texture_transform's texgen: `c` 0..3 (s, t, r, q), `mode` a LAMPA_TEXGEN_* value, `plane`
+// the unit's plane of the coordinate.
+float generated(int c, int mode, vec4 pos, vec4 eye, vec2 sm, vec3 refl, vec3 n, float given, vec4 plane) {
+    if (mode == LAMPA_TEXGEN_OBJECT) return dp4(pos, plane);
+    if (mode == LAMPA_TEXGEN_EYE) return dp4(eye, plane);
     if (mode == LAMPA_TEXGEN_SPHERE) return sm[min(c, 1)];
     if (mode == LAMPA_TEXGEN_REFLECTION) return refl[min(c, 2)];
     if (mode == LAMPA_TEXGEN_NORMAL) return n[min(c, 2)];
@@ -363,9 +406,17 @@ void main() {
     ivec4 gen = ivec4(0);
     if (TEXTURED)
         for (int c = 0; c < 4; ++c) gen[c] = texGenMode(f, c);
-    const bool sphere = any(equal(gen, ivec4(LAMPA_TEXGEN_SPHERE)));
-    const bool reflection = any(equal(gen, ivec4(LAMPA_TEXGEN_REFLECTION)));
-    const bool needsNormal = sphere || reflection || any(equal(gen, ivec4(LAMPA_TEXGEN_NORMAL)));
+    bool sphere = any(equal(gen, ivec4(LAMPA_TEXGEN_SPHERE)));
+    bool reflection = any(equal(gen, ivec4(LAMPA_TEXGEN_REFLECTION)));
+    bool needsNormal = sphere || reflection || any(equal(gen, ivec4(LAMPA_TEXGEN_NORMAL)));
+    // The units' modes share the eye normal and position (Mesa's program computes each once).
+    for (int u = 0; u < LAMPA_MAX_UNITS - 1; ++u)
+        for (int c = 0; c < 4; ++c) {
+            const int mode = (unitFlags(u) >> (3 * c)) & 7;
+            sphere = sphere || mode == LAMPA_TEXGEN_SPHERE;
+            reflection = reflection || mode == LAMPA_TEXGEN_REFLECTION;
+            needsNormal = needsNormal || sphere || reflection || mode == LAMPA_TEXGEN_NORMAL;
+        }
     if (FOG && has(f, LAMPA_FOG_COORD)) fogCoord = abs(inFogCoord);  // build_fog: ABS of VERT_ATTRIB_FOG
     else if (FOG && !has(f, LAMPA_FOG_EYE_POSITION)) fogCoord = abs(eyeZ(pos));
     // The transformed normal and the eye position, shared by the lighting and texgen as in Mesa's program
@@ -397,8 +448,26 @@ void main() {
         const vec4 given = vec4(inUV, 0.0, 1.0);
         const vec2 sm = sphere ? sphereMap(n, eyeHat) : vec2(0.0);
         const vec3 refl = reflection ? reflectionMap(n, eyeHat) : vec3(0.0);
-        for (int c = 0; c < 4; ++c) texCoord[c] = generated(c, gen[c], pos, eye, sm, refl, n, given[c]);
+        for (int c = 0; c < 4; ++c) texCoord[c] = generated(c, gen[c], pos, eye, sm, refl, n, given[c], d.texGenPlanes[c]);
         if (has(f, LAMPA_TEXTURE_MATRIX)) texCoord = transform4(d.textureMatrix, texCoord);
+#if LAMPA_VARIANT_UNITS
+        // Units 1 .. 7, the same steps with each unit's TEXCOORD set, modes, planes and matrix (build_texture_transform
+        // per unit).
+        const vec2 sets[8] = vec2[8](inSet0, inSet1, inSet2, inSet3, inSet4, inSet5, inSet6, inSet7);
+        for (int u = 0; u < LAMPA_MAX_UNITS - 1; ++u) {
+            const int uf = unitFlags(u);
+            if (!has(uf, LAMPA_UNIT_ON)) {
+                unitCoord[u] = vec4(0.0, 0.0, 0.0, 1.0);
+                continue;
+            }
+            const vec4 unitGiven = vec4(sets[(uf >> LAMPA_UNIT_SET_SHIFT) & 7], 0.0, 1.0);
+            vec4 tc;
+            for (int c = 0; c < 4; ++c)
+                tc[c] = generated(c, (uf >> (3 * c)) & 7, pos, eye, sm, refl, n, unitGiven[c], d.units[u].texGenPlanes[c]);
+            if (has(uf, LAMPA_UNIT_MATRIX)) tc = transform4(d.units[u].textureMatrix, tc);
+            unitCoord[u] = tc;
+        }
+#endif
     }
     if (!lit) {
         // Lighting off: the vertex colour as is (clamped, as the pipeline clamps vertex colours).

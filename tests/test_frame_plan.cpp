@@ -164,13 +164,19 @@ TEST(FramePlan, VertexKeyIsTheBlocksFlags) {
                 SCOPED_TRACE(entry.path().filename().string() + " draw " + std::to_string(i));
                 const VertexKey& k = plan.draws[i].vertex;
                 const gpu::GpuDraw& d = plan.constants[i];
+                // Texture units past 0: the key's bits are the units' block flags, lit or not.
+                std::array<int, kMaxTextureUnits - 1> units{};
+                for (size_t u = 0; u < units.size(); ++u) units[u] = d.units[u].flags.x;
+                EXPECT_EQ(k.units, units);
                 if (!(d.flags.x & LAMPA_LIGHTING)) {
                     int keep = LAMPA_TEXTURE_MATRIX | LAMPA_TEXGEN_BITS | LAMPA_CLIP_BITS | LAMPA_FOG_COORD;
                     for (int c = 0; c < 4; ++c) {
                         const int mode = (d.flags.x >> (LAMPA_TEXGEN_SHIFT + 3 * c)) & 7;
-                        if (mode != 0 && mode != LAMPA_TEXGEN_OBJECT) keep |= LAMPA_EYE_SPACE | LAMPA_NORMALIZE | LAMPA_RESCALE;
+                        int unitMode = 0;  // a unit's texgen from the eye needs eye space too
+                        for (const int bits : units) unitMode |= (bits >> (3 * c)) & 7 ? ((bits >> (3 * c)) & 7) != LAMPA_TEXGEN_OBJECT : 0;
+                        if ((mode != 0 && mode != LAMPA_TEXGEN_OBJECT) || unitMode) keep |= LAMPA_EYE_SPACE | LAMPA_NORMALIZE | LAMPA_RESCALE;
                     }
-                    EXPECT_EQ(k, VertexKey{.flags = d.flags.x & keep});
+                    EXPECT_EQ(k, (VertexKey{.flags = d.flags.x & keep, .units = units}));
                     ++unlit;
                     continue;
                 }

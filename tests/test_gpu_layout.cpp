@@ -38,7 +38,11 @@ TEST(GpuLayout, DrawIsStd140) {
     EXPECT_EQ(offsetof(GpuDraw, texEnvColor), 368u + LAMPA_MAX_LIGHTS * 128u + 160u);
     EXPECT_EQ(offsetof(GpuDraw, clipPlanes), 368u + LAMPA_MAX_LIGHTS * 128u + 176u);
     EXPECT_EQ(offsetof(GpuDraw, smoothPoint), 368u + LAMPA_MAX_LIGHTS * 128u + 272u);
-    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 288u);
+    EXPECT_EQ(offsetof(GpuDraw, units), 368u + LAMPA_MAX_LIGHTS * 128u + 288u);
+    EXPECT_EQ(offsetof(GpuUnit, texGenPlanes), 64u);
+    EXPECT_EQ(offsetof(GpuUnit, texEnvColor), 128u);
+    EXPECT_EQ(offsetof(GpuUnit, flags), 144u);
+    EXPECT_EQ(sizeof(GpuDraw), 368u + LAMPA_MAX_LIGHTS * 128u + 288u + (LAMPA_MAX_UNITS - 1) * 160u);
 }
 
 }  // namespace lampa::gpu

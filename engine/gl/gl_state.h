@@ -272,6 +272,23 @@ struct TexEnvState {
     bool operator==(const TexEnvState&) const = default;
 };
 
+// GL 1.3 multitexture (GL 2.1 sections 2.7, 3.8.13, 3.8.16): texture units past unit 0, in order (unit 1 first).
+// Unit 0 is the draw's own texture (the material's base colour texture) with GlState's texEnv, texGen and
+// textureMatrix; a unit here has its own texture (a Scene::textures index; -1: the unit is off, GL_TEXTURE_2D
+// disabled there), the TEXCOORD_n set its coordinates come from, its glTexEnv, glTexGen and GL_TEXTURE matrix.
+// GL applies the units in order, each environment's PREVIOUS the unit before's result (section 3.8.13). lampa
+// draws as many units as llvmpipe offers a GL 1.x program (Mesa's MAX_TEXTURE_COORD_UNITS, 8).
+inline constexpr int kMaxTextureUnits = 8;
+struct TextureUnit {
+    int texture = -1;   // Scene::textures index; -1: off
+    int texCoord = 0;   // TEXCOORD_n (0..kMaxTextureUnits - 1)
+    TexEnvState env;
+    TexGenState texGen;
+    std::optional<glm::mat4> matrix;  // unset: the identity
+
+    bool operator==(const TextureUnit&) const = default;
+};
+
 // User clip planes (GL 2.1 section 2.12): GL_CLIP_PLANEi on with glClipPlane's plane as GL stored it, in eye space
 // (the given plane times the inverse of the modelview current then); a vertex is kept where plane . its eye
 // position >= 0. Only the enabled planes, in GL's index order (the clipper takes them in that order). Empty: GL's
@@ -368,6 +385,8 @@ struct GlState {
     // The GL_TEXTURE matrix of unit 0 (1.2 "textureMatrix", columns); unset: the identity, or the material's
     // KHR_texture_transform (rule T2).
     std::optional<glm::mat4> textureMatrix;
+    // Texture units 1 .. kMaxTextureUnits - 1 (1.2 "textureUnits"); empty: GL's default, only unit 0.
+    std::vector<TextureUnit> textureUnits;
 
     bool operator==(const GlState&) const = default;
 

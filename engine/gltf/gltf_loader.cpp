@@ -17,6 +17,7 @@
 #include "gltf/gltf_files.h"
 #include "gltf/gltf_json_check.h"
 #include "gltf/gltf_primitive.h"
+#include "scene/draw_rules.h"
 #include "scene/polygon_split.h"
 #include "gltf/gltf_textures.h"
 #include "gltf/gltf_validate.h"
@@ -103,8 +104,10 @@ public:
         khrLights_ = gltf::parseKhrLights(path_, doc_);
         for (size_t n = 0; n < model_.nodes.size(); ++n) {  // all, not just drawn ones
             gltf::nodeLight(path_, doc_, n, khrLights_.size());
-            if (const json* ext = gltf::lampaExtension(doc_.at("nodes").at(n)))
-                gltf::parseNodeExtension(path_, "nodes[" + std::to_string(n) + "].extensions.LAMPA_fixed_function", *ext);
+            if (const json* ext = gltf::lampaExtension(doc_.at("nodes").at(n))) {
+                const NodeState b = gltf::parseNodeExtension(path_, "nodes[" + std::to_string(n) + "].extensions.LAMPA_fixed_function", *ext);
+                if (b.textureUnits) addUnitSets(*b.textureUnits);
+            }
         }
         const int sceneIndex = chooseScene();
         scene_.sceneIndex = sceneIndex;
@@ -118,6 +121,8 @@ public:
         if (sceneExt)
             sceneLights_ = gltf::applySceneExtension(
                 path_, "scenes[" + std::to_string(sceneIndex) + "].extensions.LAMPA_fixed_function", *sceneExt, scene_);
+        addUnitSets(scene_.gl.textureUnits);
+        mapUnitTextures(scene_.gl.textureUnits, "scenes[" + std::to_string(sceneIndex) + "].extensions.LAMPA_fixed_function");
         if (sceneIndex >= 0) checkDrawBudget(sceneIndex);
         if (sceneIndex >= 0) walk(model_.scenes[size_t(sceneIndex)].nodes);
         else scene_.warnings.push_back(path_ + ": the file has no scenes; nothing to draw");
@@ -235,7 +240,7 @@ private:
             const glm::vec4 factor = p.material >= 0 ? colorFactor_[size_t(p.material)] : glm::vec4(1);
             const std::string where = path_ + ": meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(pi) + "]";
             const int uvSet = p.material >= 0 ? texCoordSet_[size_t(p.material)] : 0;
-            std::optional<Primitive> prim = gltf::convertPrimitive(model_, p, where, factor, uvSet, budget_, scene_.warnings);
+            std::optional<Primitive> prim = gltf::convertPrimitive(model_, p, where, factor, uvSet, budget_, scene_.warnings, unitSets_);
             if (!prim) continue;
             prim->material = p.material;
             if (prim->hasColors && !ext) prim->material = colorMaterialFor(p.material);
@@ -315,6 +320,7 @@ private:
         if (const json* ext = gltf::lampaExtension(doc_.at("nodes").at(size_t(index)))) {
             const std::string where = "nodes[" + std::to_string(index) + "].extensions.LAMPA_fixed_function";
             scene_.nodeStates.push_back(gltf::parseNodeExtension(path_, where, *ext));
+            if (scene_.nodeStates.back().textureUnits) mapUnitTextures(*scene_.nodeStates.back().textureUnits, where);
             nodeStateWhere_.push_back(where);
             state = int(scene_.nodeStates.size()) - 1;
         }
@@ -341,6 +347,24 @@ private:
         if (n.camera >= 0) camera(n, wf);
         const int light = gltf::nodeLight(path_, doc_, size_t(index), khrLights_.size());
         if (light >= 0) lightNodes_.push_back({light, index, world});
+    }
+
+    // 1.2 "textureUnits": the TEXCOORD_n sets they read (loaded with the primitives), their textures as Scene::textures
+    // indices (each must be one of the file's textures).
+    void addUnitSets(const std::vector<TextureUnit>& units) {
+        for (const TextureUnit& u : units)
+            if (u.texture >= 0) unitSets_ |= 1u << u.texCoord;
+    }
+    void mapUnitTextures(std::vector<TextureUnit>& units, const std::string& where) {
+        for (size_t i = 0; i < units.size(); ++i) {
+            TextureUnit& u = units[i];
+            if (u.texture < 0) continue;
+            if (size_t(u.texture) >= model_.textures.size())
+                throw InputError(path_ + ": " + where + ".textureUnits[" + std::to_string(i) + "].texture.index: " +
+                                 std::to_string(u.texture) + " is not a texture (the file has " +
+                                 std::to_string(model_.textures.size()) + ")");
+            u.texture = textures_.texture(u.texture, scene_.textures);
+        }
     }
 
     // A node block's 1.2 "copies" as Scene::textures indices: each texture must exist, and the copy land inside its
@@ -515,6 +539,7 @@ private:
     std::vector<glm::vec4> baseColor_;    // per material: glColor when a primitive has no COLOR_0
     std::vector<bool> fromExtension_;
     std::vector<int> texCoordSet_;        // per material: the TEXCOORD_n its base colour texture reads
+    uint32_t unitSets_ = 0;               // bit n: a texture unit past 0 reads TEXCOORD_n
     std::map<int, int> colorVariant_;
     std::map<int, int> meshMap_;
     gltf::TextureDecoder textures_;
@@ -557,6 +582,20 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
         if (const char* why = texEnvProblem(env.mode, scene.textures[size_t(t)].baseFormat))
             throw InputError(path + ": node \"" + d.nodeName + "\": texEnv " + toString(env.mode) + " with textures[" +
                              std::to_string(t) + "] of baseFormat " + toString(scene.textures[size_t(t)].baseFormat) + ": " + why);
+    }
+    // ... and each texture unit past 0's environment with its texture (the same rule).
+    bool units = !scene.gl.textureUnits.empty();
+    for (const NodeState& b : scene.nodeStates) units = units || b.textureUnits;
+    for (const DrawItem& d : units ? scene.draws : std::vector<DrawItem>{}) {
+        const GlState gl = drawGlState(scene, d);
+        for (size_t i = 0; i < gl.textureUnits.size(); ++i) {
+            const TextureUnit& u = gl.textureUnits[i];
+            if (u.texture < 0 || size_t(u.texture) >= scene.textures.size()) continue;
+            if (const char* why = texEnvProblem(u.env.mode, scene.textures[size_t(u.texture)].baseFormat))
+                throw InputError(path + ": node \"" + d.nodeName + "\": textureUnits[" + std::to_string(i) + "].texEnv " +
+                                 toString(u.env.mode) + " with baseFormat " +
+                                 toString(scene.textures[size_t(u.texture)].baseFormat) + ": " + why);
+        }
     }
     return scene;
 }

@@ -78,6 +78,14 @@ void makeFlatNormals(Primitive& p) {
             flat.push_back(x);
         }
     }
+    for (std::vector<glm::vec2>& set : p.texCoordSets) {  // the units' sets, un-shared the same way
+        if (set.empty()) continue;
+        std::vector<glm::vec2> out;
+        out.reserve(flat.size());
+        for (size_t t = 0; t + 2 < p.indices.size(); t += 3)
+            for (int k = 0; k < 3; ++k) out.push_back(set[p.indices[t + size_t(k)]]);
+        set = std::move(out);
+    }
     p.vertices = std::move(flat);
     p.indices.resize(p.vertices.size());
     for (size_t i = 0; i < p.indices.size(); ++i) p.indices[i] = uint32_t(i);
@@ -85,7 +93,8 @@ void makeFlatNormals(Primitive& p) {
 
 std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& src,
                                           const std::string& where, const glm::vec4& colorFactor,
-                                          int texCoordSet, PrimitiveBudget& budget, std::vector<std::string>& warnings) {
+                                          int texCoordSet, PrimitiveBudget& budget, std::vector<std::string>& warnings,
+                                          uint32_t unitSets) {
     if (src.mode < TINYGLTF_MODE_POINTS || src.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
         warnings.push_back(where + ": mode " + modeName(src.mode) + " is not drawn (not a glTF primitive mode)");
         return std::nullopt;
@@ -142,6 +151,16 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
     if (uv >= 0) {
         const std::vector<float> t = readFloats(model, uv);
         for (size_t i = 0; i < vertexCount; ++i) p.vertices[i].uv = {t[2 * i], t[2 * i + 1]};
+    }
+    // The sets texture units past 0 read (LAMPA_fixed_function 1.2 textureUnits), where the primitive has them.
+    for (int n = 0; n < kMaxTextureUnits; ++n) {
+        if (!(unitSets & (1u << n))) continue;
+        const int set = attr(("TEXCOORD_" + std::to_string(n)).c_str());
+        if (set < 0) continue;
+        if (p.texCoordSets.size() <= size_t(n)) p.texCoordSets.resize(size_t(n) + 1);
+        const std::vector<float> t = readFloats(model, set);
+        p.texCoordSets[size_t(n)].resize(vertexCount);
+        for (size_t i = 0; i < vertexCount; ++i) p.texCoordSets[size_t(n)][i] = {t[2 * i], t[2 * i + 1]};
     }
 
     // The sequence the mode walks: the index accessor, or 0..n-1 for a non-indexed draw.

@@ -40,8 +40,10 @@ struct PrimitiveBudget {
 // Reads a validated primitive. Returns nullopt (and adds a warning) for a mode that is none of glTF's
 // seven or a primitive without POSITION. vertexColorFactor multiplies COLOR_0 (or white when
 // absent): glTF's baseColorFactor for mapped materials, 1 when LAMPA_fixed_function gives the material.
+// unitSets: bit n set, TEXCOORD_n is read into Primitive::texCoordSets (texture units past 0 read it).
 std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
                                           const std::string& where, const glm::vec4& vertexColorFactor,
-                                          int texCoordSet, PrimitiveBudget& budget, std::vector<std::string>& warnings);
+                                          int texCoordSet, PrimitiveBudget& budget, std::vector<std::string>& warnings,
+                                          uint32_t unitSets = 0);
 
 }  // namespace lampa::gltf

@@ -36,6 +36,13 @@ public:
         std::optional<glm::mat4> matrix;
     };
     BaseColor baseColorTexture(size_t material, const nlohmann::json& materialJson, std::vector<Texture>& textures);
+    // The Scene::textures index of glTF texture `textureIndex` (valid), decoded now if no material has it yet: a
+    // texture unit past 0 samples it (LAMPA_fixed_function 1.2 textureUnits).
+    int texture(int textureIndex, std::vector<Texture>& textures) {
+        if (auto it = done_.find(textureIndex); it != done_.end()) return it->second;
+        textures.push_back(decode(textureIndex));
+        return done_[textureIndex] = int(textures.size() - 1);
+    }
     // The Scene::textures index of glTF texture `textureIndex` (a material's, decoded above), or -1: no material
     // samples it.
     int sceneIndex(int textureIndex) const {

@@ -405,6 +405,37 @@ CombineState parseCombine(const Ctx& c, const std::string& w, const json& v) {
     return k;
 }
 
+TexEnvState parseTexEnv(const Ctx& c, const std::string& w, const json& v);
+
+// LAMPA_fixed_function 1.2 "textureUnits": GL 1.3's texture units 1, 2, ... in order, at most kMaxTextureUnits - 1.
+// Each: "texture" {"index": a glTF texture, "texCoord": the TEXCOORD_n set its coordinates come from (0 .. 7,
+// default 0)} -- left out, the unit is off --, "texEnv", "texGen" and "textureMatrix" as unit 0's. The texture
+// index is the file's (the loader checks and maps it).
+std::vector<TextureUnit> parseTextureUnits(const Ctx& c, const std::string& w, const json& v) {
+    if (!v.is_array() || v.size() > size_t(kMaxTextureUnits - 1))
+        c.fail(w, "must be an array of at most " + std::to_string(kMaxTextureUnits - 1) + " texture units (units 1 .. " +
+                      std::to_string(kMaxTextureUnits - 1) + ")");
+    std::vector<TextureUnit> units;
+    for (size_t i = 0; i < v.size(); ++i) {
+        const std::string uw = w + "[" + std::to_string(i) + "]";
+        const json& e = v[i];
+        c.fields(uw, e, {"texture", "texEnv", "texGen", "textureMatrix"});
+        TextureUnit u;
+        if (e.contains("texture")) {
+            const json& t = e["texture"];
+            c.fields(uw + ".texture", t, {"index", "texCoord"});
+            if (!t.contains("index")) c.fail(uw + ".texture.index", "missing");
+            u.texture = c.integer(t["index"], uw + ".texture.index", 0, 1 << 30);
+            if (t.contains("texCoord")) u.texCoord = c.integer(t["texCoord"], uw + ".texture.texCoord", 0, kMaxTextureUnits - 1);
+        }
+        if (e.contains("texEnv")) u.env = parseTexEnv(c, uw + ".texEnv", e["texEnv"]);
+        if (e.contains("texGen")) u.texGen = parseTexGen(c, uw + ".texGen", e["texGen"]);
+        if (e.contains("textureMatrix")) u.matrix = parseMatrix(c, uw + ".textureMatrix", e["textureMatrix"]);
+        units.push_back(u);
+    }
+    return units;
+}
+
 TexEnvState parseTexEnv(const Ctx& c, const std::string& w, const json& v) {
     c.fields(w, v, {"mode", "color", "combine"});
     TexEnvState e;
@@ -513,7 +544,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
                                                    Scene& scene) {
     const Ctx c{file};
     c.fields(w, v, {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeModel", "frontFace", "cullFace",
-                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes"});
+                    "viewport", "clearColor", "lights", "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "textureUnits"});
     // scene.gl is the scene's starting state (mapping::sceneStartState); present fields replace it.
     GlState& gl = scene.gl;
     if (v.contains("lighting")) gl.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -552,6 +583,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
     if (v.contains("texEnv")) gl.texEnv = parseTexEnv(c, w + ".texEnv", v["texEnv"]);
     if (v.contains("clipPlanes")) gl.clipPlanes = parseClipPlanes(c, w + ".clipPlanes", v["clipPlanes"]);
     if (v.contains("textureMatrix")) gl.textureMatrix = parseMatrix(c, w + ".textureMatrix", v["textureMatrix"]);
+    if (v.contains("textureUnits")) gl.textureUnits = parseTextureUnits(c, w + ".textureUnits", v["textureUnits"]);
     // 1.1: the framebuffer an imported program drew into, and its glClearColor.
     if (v.contains("viewport")) {
         const glm::vec2 size = c.vec<2>(v["viewport"], w + ".viewport");
@@ -571,7 +603,7 @@ std::optional<std::vector<int>> applySceneExtension(const std::string& file, con
 NodeState parseNodeExtension(const std::string& file, const std::string& w, const json& v) {
     const Ctx c{file};
     c.fields(w, v, {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
-                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "viewport", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "modelview", "primitiveMode", "copies"});
+                    "projectionMatrix", "depth", "blend", "colorMask", "alphaTest", "line", "point", "clear", "scissor", "viewport", "polygonOffset", "stencil", "depthRange", "logicOp", "polygonMode", "fog", "texGen", "textureMatrix", "texEnv", "clipPlanes", "modelview", "primitiveMode", "copies", "textureUnits"});
     NodeState b;
     if (v.contains("lights")) b.lights = parseLights(c, w + ".lights", v["lights"]);  // KHR indices for now
     if (v.contains("lighting")) b.lighting = c.boolean(v["lighting"], w + ".lighting");
@@ -614,6 +646,7 @@ NodeState parseNodeExtension(const std::string& file, const std::string& w, cons
     if (v.contains("texEnv")) b.texEnv = parseTexEnv(c, w + ".texEnv", v["texEnv"]);
     if (v.contains("clipPlanes")) b.clipPlanes = parseClipPlanes(c, w + ".clipPlanes", v["clipPlanes"]);
     if (v.contains("textureMatrix")) b.textureMatrix = parseMatrix(c, w + ".textureMatrix", v["textureMatrix"]);
+    if (v.contains("textureUnits")) b.textureUnits = parseTextureUnits(c, w + ".textureUnits", v["textureUnits"]);
     if (v.contains("modelview")) b.modelview = parseModelview(c, w + ".modelview", v["modelview"]);
     if (v.contains("primitiveMode")) {
         b.primitiveMode = readGlEnum<PrimitiveMode>(c, v["primitiveMode"], w + ".primitiveMode");

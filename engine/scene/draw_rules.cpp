@@ -50,6 +50,7 @@ GlState drawGlState(const Scene& scene, const NodeState& b) {
     if (b.texEnv) gl.texEnv = *b.texEnv;
     if (b.clipPlanes) gl.clipPlanes = *b.clipPlanes;
     if (b.textureMatrix) gl.textureMatrix = *b.textureMatrix;
+    if (b.textureUnits) gl.textureUnits = *b.textureUnits;
     return gl;
 }
 
@@ -111,6 +112,14 @@ ResolvedDraw resolveDraw(const Scene& scene, const DrawItem& draw, const GlState
         r.texGen = gl.texGen;
         r.texEnv = gl.texEnv;
     }
+    // GL 1.3 multitexture: the units past 0 whose texture is valid and GL_TEXTURE_2D on (Scene::texturing); a unit
+    // whose texture is not is off (section 3.8.16: as if disabled). Trailing units that are off are left out.
+    for (const TextureUnit& u : gl.textureUnits) {
+        TextureUnit unit = u;
+        if (!scene.texturing || u.texture < 0 || size_t(u.texture) >= scene.textures.size()) unit = TextureUnit{};
+        r.units.push_back(unit);
+    }
+    while (!r.units.empty() && r.units.back().texture < 0) r.units.pop_back();
     // GL 2.1 sections 3.3, 3.4: an aliased line's width and point's size are clamped to the implementation's
     // range (llvmpipe's: gl/gl_limits.h), the value both renderers rasterise.
     r.topology = scene.primitives.at(size_t(draw.primitive)).topology;

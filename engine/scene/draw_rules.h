@@ -28,6 +28,10 @@ struct ResolvedDraw {
     std::optional<glm::mat4> textureMatrix;  // GL_TEXTURE matrix (1.2, or KHR_texture_transform); unset: identity
     TexGenState texGen;  // glTexGen of s, t, r and q (1.2; textured draws only, else GL's defaults: off)
     TexEnvState texEnv;  // glTexEnv (1.2; textured draws only, else GL's default MODULATE)
+    // Texture units 1.. (1.2 textureUnits): units[i] is unit i + 1; an off unit has texture -1; none after the last
+    // one on.
+    std::vector<TextureUnit> units;
+    bool multitextured() const { return !units.empty(); }
     ClipPlanes clipPlanes;  // the enabled user clip planes in eye space (1.2)
     Topology topology = Topology::Triangles;   // the primitive's: cull mode and two-sidedness act on triangles only
     LineState line;    // glLineWidth (clamped to GL's range), glLineStipple

@@ -85,6 +85,19 @@ void fillDraw(gpu::GpuDraw& out, const GlState& gl, const ResolvedDraw& draw, co
     }  // GL_BLEND's Cc (textured draws; else GL's default)
     for (size_t c = 0; c < 4; ++c)  // glTexGen's planes (STATE_TEXGEN_OBJECT_S..Q, STATE_TEXGEN_EYE_S..Q)
         if (key.texGen[c] == LAMPA_TEXGEN_OBJECT || key.texGen[c] == LAMPA_TEXGEN_EYE) out.texGenPlanes[c] = draw.texGen.coord[c].plane;
+    // Units past 0: each one's texture matrix, texgen planes and GL_TEXTURE_ENV_COLOR, as unit 0's above.
+    for (size_t i = 0; i < key.units.size(); ++i) {
+        if (key.units[i] == 0) continue;  // zero, as memset left it
+        gpu::GpuUnit& u = out.units[i];
+        const TextureUnit& unit = draw.units[i];
+        u.flags = glm::ivec4(key.units[i], 0, 0, 0);
+        u.textureMatrix = unit.matrix ? *unit.matrix : glm::mat4(1.0f);
+        u.texEnvColor = unit.env.color;
+        for (size_t c = 0; c < 4; ++c) {
+            const int mode = (key.units[i] >> (3 * c)) & 7;
+            if (mode == LAMPA_TEXGEN_OBJECT || mode == LAMPA_TEXGEN_EYE) u.texGenPlanes[c] = unit.texGen.coord[c].plane;
+        }
+    }
     out.flags = key.drawFlags();
     if (key.fog) {
         // STATE_FOG_PARAMS_OPTIMIZED (prog_statevars.c), in its float and double steps: LINEAR's f is then one

@@ -5,6 +5,34 @@
 #include "scene/fixed_function_constants.h"
 
 namespace lampa {
+namespace {
+
+// A texture's GL_CLAMP axes (bit 0 s, bit 1 t) and its components (bit 0 colour, bit 1 alpha).
+uint8_t clampAxes(const Texture& tex) {
+    return uint8_t((tex.sampler.wrapS == TexWrap::Clamp ? 1 : 0) | (tex.sampler.wrapT == TexWrap::Clamp ? 2 : 0));
+}
+uint8_t components(const Texture& tex) {
+    return uint8_t((hasColour(tex.baseFormat) ? 1 : 0) | (hasAlpha(tex.baseFormat) ? 2 : 0));
+}
+
+// Texture units past 0: their functions and textures, as unit 0's below (GL_MODULATE with 3 components: it
+// multiplies the texels as stored, a missing component being 1).
+void planUnits(PlannedDraw& planned, const Scene& scene, const ResolvedDraw& rd) {
+    for (size_t i = 0; i < rd.units.size() && i < planned.units.size(); ++i) {
+        const TextureUnit& u = rd.units[i];
+        if (u.texture < 0) continue;
+        const Texture& tex = scene.textures.at(size_t(u.texture));
+        UnitFunction& f = planned.units[i];
+        f.on = true;
+        f.clamp = clampAxes(tex);
+        f.env = u.env.mode;
+        if (u.env.mode == TexEnvMode::Combine) f.combine = u.env.combine;
+        if (u.env.mode != TexEnvMode::Modulate) f.format = components(tex);
+        planned.unitTextures[i] = u.texture;
+    }
+}
+
+}  // namespace
 
 void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, ConstantBlocks destination) {
     plan.draws.clear();
@@ -60,13 +88,14 @@ void planFrame(FramePlan& plan, const Scene& scene, const ViewSetup& view, Const
         if (rd.polygonMode != PolygonMode::Fill || rd.backPolygonMode != PolygonMode::Fill) planned.primitiveMode = d.primitiveMode;
         if (rd.texture >= 0) {
             const Texture& tex = scene.textures.at(size_t(rd.texture));
-            planned.texClamp = uint8_t((tex.sampler.wrapS == TexWrap::Clamp ? 1 : 0) | (tex.sampler.wrapT == TexWrap::Clamp ? 2 : 0));
+            planned.texClamp = clampAxes(tex);
             if (rd.texEnv.mode != TexEnvMode::Modulate) {
                 planned.texEnv = rd.texEnv.mode;
                 if (rd.texEnv.mode == TexEnvMode::Combine) planned.combine = rd.texEnv.combine;
-                planned.texFormat = uint8_t((hasColour(tex.baseFormat) ? 1 : 0) | (hasAlpha(tex.baseFormat) ? 2 : 0));
+                planned.texFormat = components(tex);
             }
         }
+        planUnits(planned, scene, rd);
         plan.stencil = plan.stencil || rd.stencil.test || (d.clear && d.clear->stencil);
         fillDraw(plan.constants[plan.constants.count++], gl, rd, mv, frame, key);
     }

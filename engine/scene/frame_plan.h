@@ -50,6 +50,9 @@ struct PlannedDraw {
     uint8_t texFormat = 3;
     CombineState combine;  // GL_COMBINE's (texEnv Combine only; GL's initial otherwise)
     uint8_t texClamp = 0;  // the texture's GL_CLAMP axes (bit 0 s, bit 1 t): the fragment stage clamps them
+    // Texture units 1..: each one's function (the pipeline's) and texture (Scene::textures index, -1: off).
+    std::array<UnitFunction, kMaxTextureUnits - 1> units{};
+    std::array<int, kMaxTextureUnits - 1> unitTextures = {-1, -1, -1, -1, -1, -1, -1};
     // A point draw under GL_POINT_SMOOTH (the pipeline's antialiased points; the radius is in the constants).
     bool smoothPoints = false;
     // glViewport (window pixels from the lower left): the draw's dynamic viewport; unset: the whole target.

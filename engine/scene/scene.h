@@ -41,6 +41,10 @@ struct Primitive {
     int material = -1;              // index into Scene::materials; -1: the default material
     bool hasColors = false;         // COLOR_0 present
     bool hasFogCoords = false;      // _LAMPA_FOG_COORD present
+    // The TEXCOORD_n sets texture units past unit 0 read (GlState::textureUnits), by n, one per vertex; empty
+    // where the primitive has no such set or no unit reads it (the unit then reads (0, 0), GL's initial current
+    // coordinate).
+    std::vector<std::vector<glm::vec2>> texCoordSets;
 };
 
 struct Mesh {
@@ -126,6 +130,7 @@ struct NodeState {
     std::optional<TexEnvState> texEnv;       // glTexEnv (unit 0)
     std::optional<ClipPlanes> clipPlanes;    // GL_CLIP_PLANEi, glClipPlane
     std::optional<glm::mat4> textureMatrix;  // the GL_TEXTURE matrix (unit 0, columns)
+    std::optional<std::vector<TextureUnit>> textureUnits;  // units 1.. (replaces the scene's whole list)
     std::optional<ClearState> clear;  // a glClear before the node's first draw (the loader moves it to that DrawItem)
     std::vector<TextureCopy> copies;  // glCopyTexSubImage2D calls before it (the loader moves them likewise)
     std::optional<PrimitiveMode> primitiveMode;  // 1.2: QUADS or POLYGON (the loader copies it to the node's draws)

@@ -63,17 +63,30 @@ StateKey makeStateKey(const GlState& gl, const std::array<mesa::LightSource, kMa
     k.shininessZero = mat.front.shininess == 0.0f && (!draw.twoSide || mat.back.shininess == 0.0f);
     k.textured = draw.texture >= 0;
     k.textureMatrix = k.textured && draw.textureMatrix.has_value();
-    // key->unit[0].texgen_mode0..3 (TXG_*): the coordinates glTexGen generates. Every mode but OBJECT_LINEAR
-    // needs eye coordinates (Mesa's TEXGEN_NEED_EYE_COORD, _mesa_update_tnl_spaces): eye-space lighting then.
+    // key->unit[i].texgen_mode0..3 (TXG_*): the coordinates glTexGen generates. Every mode but OBJECT_LINEAR
+    // needs eye coordinates (Mesa's TEXGEN_NEED_EYE_COORD, _mesa_update_tnl_spaces, for any unit): eye-space
+    // lighting then.
+    auto texGenMode = [&](const TexGenCoord& g) {
+        if (g.mode != TexGenMode::ObjectLinear) k.lighting.otherEyeCoordNeeds = true;
+        return g.mode == TexGenMode::ObjectLinear    ? LAMPA_TEXGEN_OBJECT
+               : g.mode == TexGenMode::EyeLinear     ? LAMPA_TEXGEN_EYE
+               : g.mode == TexGenMode::SphereMap     ? LAMPA_TEXGEN_SPHERE
+               : g.mode == TexGenMode::ReflectionMap ? LAMPA_TEXGEN_REFLECTION
+                                                     : LAMPA_TEXGEN_NORMAL;
+    };
     for (size_t c = 0; c < 4; ++c) {
         const TexGenCoord& g = draw.texGen.coord[c];
-        if (!k.textured || !g.enabled) continue;
-        k.texGen[c] = g.mode == TexGenMode::ObjectLinear    ? LAMPA_TEXGEN_OBJECT
-                      : g.mode == TexGenMode::EyeLinear     ? LAMPA_TEXGEN_EYE
-                      : g.mode == TexGenMode::SphereMap     ? LAMPA_TEXGEN_SPHERE
-                      : g.mode == TexGenMode::ReflectionMap ? LAMPA_TEXGEN_REFLECTION
-                                                            : LAMPA_TEXGEN_NORMAL;
-        if (g.mode != TexGenMode::ObjectLinear) k.lighting.otherEyeCoordNeeds = true;
+        if (k.textured && g.enabled) k.texGen[c] = texGenMode(g);
+    }
+    // Units past 0 (texunit_really_enabled): their texgen, texture matrix and TEXCOORD set.
+    for (size_t i = 0; i < draw.units.size() && i < k.units.size(); ++i) {
+        const TextureUnit& u = draw.units[i];
+        if (u.texture < 0) continue;
+        int bits = LAMPA_UNIT_ON | (u.texCoord & 7) << LAMPA_UNIT_SET_SHIFT;
+        if (u.matrix) bits |= LAMPA_UNIT_MATRIX;
+        for (size_t c = 0; c < 4; ++c)
+            if (u.texGen.coord[c].enabled) bits |= texGenMode(u.texGen.coord[c]) << (3 * c);
+        k.units[i] = bits;
     }
     k.needEyeCoords = mesa::needEyeCoords(k.lighting, modelview);
     k.alphaTest = draw.alphaTest.enabled;  // glTF MASK (rule A2) or the draw's 1.2 alphaTest
@@ -119,9 +132,9 @@ VertexKey StateKey::vertexKey() const {
         // normalised or rescaled as for lighting.
         int keep = LAMPA_TEXTURE_MATRIX | LAMPA_TEXGEN_BITS;
         if (otherEyeCoords()) keep |= LAMPA_EYE_SPACE | LAMPA_NORMALIZE | LAMPA_RESCALE;
-        return VertexKey{.flags = f.x & (keep | LAMPA_CLIP_BITS | LAMPA_FOG_COORD)};
+        return VertexKey{.flags = f.x & (keep | LAMPA_CLIP_BITS | LAMPA_FOG_COORD), .units = units};
     }
-    VertexKey k{.flags = f.x, .colorMaterial = f.y, .lightCount = f.z};
+    VertexKey k{.flags = f.x, .colorMaterial = f.y, .lightCount = f.z, .units = units};
     for (int i = 0; i < f.z; ++i) k.light[size_t(i)] = light[size_t(i)];
     return k;
 }
@@ -133,7 +146,8 @@ ShaderVariant emptyVariant(const GlState& gl) {
                          .separateSpecular = gl.lighting && gl.lightModel.colorControl == ColorControl::SeparateSpecular,
                          .alphaTest = false,
                          .fog = false,
-                         .clip = false};
+                         .clip = false,
+                         .units = false};
 }
 
 void StateKey::addTo(ShaderVariant& v) const {
@@ -142,6 +156,9 @@ void StateKey::addTo(ShaderVariant& v) const {
     v.alphaTest = v.alphaTest || alphaTest;
     v.fog = v.fog || fog;
     v.clip = v.clip || clipPlanes > 0;
+    const bool anyUnit = units != decltype(units){};
+    v.units = v.units || anyUnit;
+    v.textured = v.textured || anyUnit;  // the units' stage follows unit 0's (white where unit 0 is off)
     // A node block may turn separate specular on for its draws only (the scene's is in emptyVariant).
     v.separateSpecular = v.separateSpecular || (lighting.lightingEnabled && lighting.separateSpecular);
 }

@@ -26,6 +26,9 @@ struct ShaderVariant {
     bool alphaTest = true;          // some draw has GL_ALPHA_TEST (glTF MASK, a 1.2 alphaTest): LAMPA_VARIANT_ALPHA_TEST, the discard
     bool fog = true;                // some draw has GL_FOG (a 1.2 fog): LAMPA_VARIANT_FOG, the fog coordinate and blend
     bool clip = true;               // some draw has user clip planes (1.2 clipPlanes): LAMPA_VARIANT_CLIP, gl_ClipDistance
+    // some draw samples a texture unit past 0 (1.2 textureUnits): LAMPA_VARIANT_UNITS, the units' coordinates and
+    // textures; always with `textured`
+    bool units = true;
     bool operator==(const ShaderVariant&) const = default;
 };
 
@@ -40,10 +43,24 @@ struct VertexKey {
     int colorMaterial = 0;  // GpuDraw.flags.y
     int lightCount = 0;     // GpuDraw.flags.z: the lights to loop over
     std::array<int, kMaxLights> light{};  // GpuLight.flags.x: the LAMPA_LIGHT_* bits, 0 when disabled
+    // Texture units 1.. (GpuUnit.flags.x: texgen modes, texture matrix, TEXCOORD set, on), 0 when off.
+    std::array<int, kMaxTextureUnits - 1> units{};
     // The renderer's fallback past its budget of specialised keys (vk::kMaxVertexKeys): the shader reads the
     // bits above from the block at run time; the other fields are then zero. Never made by vertexKey.
     bool generic = false;
     bool operator==(const VertexKey&) const = default;
+};
+
+// A texture unit past 0 as the fragment stage's pipeline takes it (vk::PipelineKey::units; shaders/fixed_function.frag
+// applyUnit): on, its glTexEnv mode, its texture's components (bit 0 colour, bit 1 alpha), GL_COMBINE's state
+// (Combine only) and its texture's GL_CLAMP axes. Built by frame_plan.cpp planUnits, the only place.
+struct UnitFunction {
+    bool on = false;
+    TexEnvMode env = TexEnvMode::Modulate;
+    uint8_t format = 3;
+    CombineState combine;
+    uint8_t clamp = 0;
+    bool operator==(const UnitFunction&) const = default;
 };
 
 struct StateKey {
@@ -70,6 +87,9 @@ struct StateKey {
     int colorMaterial = 0;       // key->light_color_material_mask: LAMPA_CM_* bits, front 0-3, back 4-7
     int lightCount = 0;          // 1 + the highest enabled light: the shader's loop bound
     std::array<int, kMaxLights> light{};  // key->unit / light[i]: LAMPA_LIGHT_* bits, 0 when disabled
+    // key->unit[1..]: per texture unit past 0, its GpuUnit.flags.x bits (texgen_mode0..3, texmat_enabled, the
+    // TEXCOORD set, texunit_really_enabled), 0 when off.
+    std::array<int, kMaxTextureUnits - 1> units{};
 
     // Some texgen coordinate needs eye coordinates (EYE_LINEAR, SPHERE_MAP).
     bool otherEyeCoords() const { return lighting.otherEyeCoordNeeds; }

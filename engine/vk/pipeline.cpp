@@ -1,6 +1,8 @@
 #include "vk/pipeline.h"
 
+#include <algorithm>
 #include <initializer_list>
+#include <iterator>
 #include <vector>
 
 #include "scene/scene.h"
@@ -26,6 +28,22 @@ uint32_t combineArguments(const CombineState& c) {
         v |= uint32_t(c.alphaSource[i]) << (12 + 2 * i) | uint32_t(c.alphaOperand[i]) << (18 + 2 * i);
     }
     return v;
+}
+
+// A texture unit past 0 as fixed_function.frag's specialisation constants 30 + 3 (u - 1) .. 32 + 3 (u - 1) (read
+// back there, applyUnit): the first bit 0 on, bits 1-3 glTexEnv's mode (TexEnvMode's order), 4-5 the texture's
+// components, 6-7 its GL_CLAMP axes, 8-17 GL_COMBINE's functions and scales (combineFunctions); the second and third
+// the RGB and the alpha arguments, 4 bits each from bit 0: the three sources (CombineSource's order), then the three
+// operands.
+std::array<uint32_t, 3> unitConstants(const UnitFunction& u) {
+    if (!u.on) return {0u, 0u, 0u};
+    uint32_t rgb = 0, alpha = 0;
+    for (size_t i = 0; i < 3; ++i) {
+        rgb |= uint32_t(u.combine.rgbSource[i]) << (4 * i) | uint32_t(u.combine.rgbOperand[i]) << (12 + 4 * i);
+        alpha |= uint32_t(u.combine.alphaSource[i]) << (4 * i) | uint32_t(u.combine.alphaOperand[i]) << (12 + 4 * i);
+    }
+    return {1u | uint32_t(u.env) << 1 | uint32_t(u.format) << 4 | uint32_t(u.clamp) << 6 | combineFunctions(u.combine) << 8,
+            rgb, alpha};
 }
 
 // GL's per-fragment enums as Vulkan's (the Vulkan spec's tables match GL 2.1 tables 4.1-4.2 one for one).
@@ -171,12 +189,22 @@ FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     // Set 1: the texture.
     textureSetLayout_ = layoutOf(dev, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT,
                                   "vkCreateDescriptorSetLayout (texture)");
-    const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
+    // Set 2: the textures of units 1 .. 7 (GL 1.3 multitexture; bound by multitextured frames only).
+    const VkDescriptorSetLayoutBinding units{.binding = 0,
+                                             .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                             .descriptorCount = kMaxTextureUnits - 1,
+                                             .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT};
+    const VkDescriptorSetLayoutCreateInfo uci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                              .bindingCount = 1,
+                                              .pBindings = &units};
+    unitsSetLayout_ = createUnique<UniqueDescriptorSetLayout>(dev, vkCreateDescriptorSetLayout, uci,
+                                                             "vkCreateDescriptorSetLayout (texture units)");
+    const VkDescriptorSetLayout sets[3] = {setLayout_, textureSetLayout_, unitsSetLayout_};
     // Push constants, one range for both stages (pipeline.h kPushStages): the draw's viewport transform and
     // back-colour vertices (fixed_function.vert Raster) and the masked clear's colour (clear.frag).
     const VkPushConstantRange range{.stageFlags = kPushStages, .offset = 0, .size = kPushSize};
     VkPipelineLayoutCreateInfo lci{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                   .setLayoutCount = 2,
+                                   .setLayoutCount = 3,
                                    .pSetLayouts = sets,
                                    .pushConstantRangeCount = 1,
                                    .pPushConstantRanges = &range};
@@ -200,7 +228,9 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     const unsigned bits = (key.shader.twoSided ? 1u : 0u) | (key.shader.textured ? 2u : 0u) |
                           (key.shader.separateSpecular ? 4u : 0u) | (key.shader.alphaTest ? 8u : 0u) |
                           (key.shader.fog ? 16u : 0u) | (key.shader.clip ? 32u : 0u);
-    const ShaderModules& sm = kShaderVariants[key.shader.flat ? 1 : 0][bits];
+    // The units' variant exists textured only (shaders/CMakeLists.txt: kUnitVariants, by the other bits).
+    const ShaderModules& sm = key.shader.units ? kUnitVariants[key.shader.flat ? 1 : 0][bits >> 2 << 1 | (bits & 1u)]
+                                               : kShaderVariants[key.shader.flat ? 1 : 0][bits];
     UniqueShaderModule vert = makeModule(dev, sm.vertex.code, sm.vertex.bytes);
     UniqueShaderModule frag = makeModule(dev, sm.fragment.code, sm.fragment.bytes);
     // Specialisation constants, 4 bytes each, ids 4..17: id 4 (VkBool32), fragment stage: the alpha test
@@ -213,9 +243,10 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     // texture's components, bit 0 colour, bit 1 alpha; id 22 (VkBool32), both stages: GL_POINT_SMOOTH's points
     // (fixed_function.vert glSmoothPoint, fixed_function.frag smoothPoint); ids 23, 24 (uint), fragment stage:
     // GL_COMBINE's functions and arguments (combineFunctions, combineArguments above); id 25 (uint): the texture's
-    // GL_CLAMP axes (fixed_function.frag TEX_CLAMP).
+    // GL_CLAMP axes (fixed_function.frag TEX_CLAMP); ids 26 .. 29 unused; ids 30 .. 50 (uint), fragment stage: three
+    // per texture unit 1 .. 7 (unitConstants above); ids 51 .. 57 (int), vertex stage: the vertex key's units.
     const VkBool32 unorm8 = key.colorFormat == VK_FORMAT_R8G8B8A8_UNORM || key.colorFormat == VK_FORMAT_B8G8R8A8_UNORM;
-    constexpr uint32_t kFirstId = 4, kSpecCount = 14 + kMaxLights;
+    constexpr uint32_t kFirstId = 4, kSpecCount = 54;
     uint32_t spec[kSpecCount] = {unorm8, uint32_t(key.vertex.flags), uint32_t(key.vertex.colorMaterial),
                                  uint32_t(key.vertex.lightCount)};
     for (int i = 0; i < kMaxLights; ++i) spec[4 + i] = uint32_t(key.vertex.light[size_t(i)]);
@@ -230,6 +261,12 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
     spec[11 + kMaxLights] = combineFunctions(key.combine);
     spec[12 + kMaxLights] = combineArguments(key.combine);
     spec[13 + kMaxLights] = key.texClamp;
+    for (size_t u = 0; u < key.units.size(); ++u) {
+        const std::array<uint32_t, 3> c = unitConstants(key.units[u]);
+        for (size_t j = 0; j < 3; ++j) spec[26 + 3 * u + j] = c[j];
+        spec[47 + u] = uint32_t(key.vertex.units[u]);
+    }
+    static_assert(47 + kMaxTextureUnits - 1 == kSpecCount);
     VkSpecializationMapEntry entries[kSpecCount];
     for (uint32_t i = 0; i < kSpecCount; ++i) entries[i] = {kFirstId + i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     const VkSpecializationInfo si{.mapEntryCount = kSpecCount, .pMapEntries = entries, .dataSize = sizeof spec, .pData = spec};
@@ -245,11 +282,18 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
         {.location = 2, .binding = 0, .format = VK_FORMAT_R32G32B32A32_SFLOAT, .offset = offsetof(Vertex, color)},
         {.location = 3, .binding = 0, .format = VK_FORMAT_R32G32_SFLOAT, .offset = offsetof(Vertex, uv)},
         {.location = 4, .binding = 0, .format = VK_FORMAT_R32_SFLOAT, .offset = offsetof(Vertex, fogCoord)}};
+    // The units' variant: binding 1, the TEXCOORD_0 .. 7 sets of each vertex (renderer.cpp unitCoords_), at 5 .. 12.
+    VkVertexInputBindingDescription bindings[2] = {
+        vb, {.binding = 1, .stride = sizeof(glm::vec2) * kMaxTextureUnits, .inputRate = VK_VERTEX_INPUT_RATE_VERTEX}};
+    VkVertexInputAttributeDescription allAttrs[5 + kMaxTextureUnits];
+    std::copy(std::begin(attrs), std::end(attrs), allAttrs);
+    for (uint32_t n = 0; n < uint32_t(kMaxTextureUnits); ++n)
+        allAttrs[5 + n] = {.location = 5 + n, .binding = 1, .format = VK_FORMAT_R32G32_SFLOAT, .offset = uint32_t(sizeof(glm::vec2)) * n};
     VkPipelineVertexInputStateCreateInfo vi{.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
-                                            .vertexBindingDescriptionCount = 1,
-                                            .pVertexBindingDescriptions = &vb,
-                                            .vertexAttributeDescriptionCount = 5,
-                                            .pVertexAttributeDescriptions = attrs};
+                                            .vertexBindingDescriptionCount = key.shader.units ? 2u : 1u,
+                                            .pVertexBindingDescriptions = bindings,
+                                            .vertexAttributeDescriptionCount = key.shader.units ? 5u + kMaxTextureUnits : 5u,
+                                            .pVertexAttributeDescriptions = allAttrs};
     VkPipelineInputAssemblyStateCreateInfo ia{.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
                                               .topology = toVk(key.topology)};
     // GL clip z in [-1,1]: the viewport maps it as glDepthRange(0,1) does.

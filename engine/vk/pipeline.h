@@ -33,6 +33,7 @@ struct PipelineKey {
     uint8_t texFormat = 3;
     CombineState combine;  // GL_COMBINE (constants 23, 24; texEnv Combine only)
     uint8_t texClamp = 0;  // GL_CLAMP axes of the texture (constant 25)
+    std::array<UnitFunction, kMaxTextureUnits - 1> units{};  // texture units 1.. (constants 30 .. 50)
     bool smoothPoints = false;  // GL_POINT_SMOOTH of a point draw (specialisation constant 22)
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
@@ -85,6 +86,7 @@ public:
     VkPipelineLayout layout() const { return layout_; }
     VkDescriptorSetLayout setLayout() const { return setLayout_; }
     VkDescriptorSetLayout textureSetLayout() const { return textureSetLayout_; }  // set 1: the texture
+    VkDescriptorSetLayout unitsSetLayout() const { return unitsSetLayout_; }  // set 2: texture units 1 .. 7
     // Created on first use; cull mode, front face, line width, viewport and scissor are dynamic state.
     VkPipeline get(const PipelineKey& key);
     // The vertex key a draw's pipeline uses: its own while fewer than kMaxVertexKeys distinct keys have been
@@ -98,6 +100,7 @@ private:
     const Context& ctx_;
     UniqueDescriptorSetLayout setLayout_;
     UniqueDescriptorSetLayout textureSetLayout_;
+    UniqueDescriptorSetLayout unitsSetLayout_;
     UniquePipelineLayout layout_;
     struct Entry {
         PipelineKey key;

@@ -60,6 +60,7 @@ PipelineKey withDrawState(PipelineKey k, const PlannedDraw& d, PolygonMode mode)
     k.texFormat = d.texFormat;
     k.combine = d.combine;
     k.texClamp = d.texClamp;
+    k.units = d.units;
     k.smoothPoints = d.smoothPoints;
     return k;
 }
@@ -99,6 +100,17 @@ VkRect2D within(const VkRect2D& r, const VkRect2D& area) {
     return VkRect2D{{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
 }
 
+// The draws with texture units past 0 (GL 1.3 multitexture): each may name its own textures, plus the set of white
+// ones a draw with texturing off binds.
+size_t unitSetsNeeded(const Scene& scene) {
+    bool any = !scene.gl.textureUnits.empty();
+    for (const NodeState& b : scene.nodeStates) any = any || (b.textureUnits && !b.textureUnits->empty());
+    if (!any) return 0;
+    size_t n = 1;
+    for (const DrawItem& d : scene.draws) n += drawGlState(scene, d).textureUnits.empty() ? 0 : 1;
+    return n;
+}
+
 }  // namespace
 
 Renderer::Renderer(const Context& ctx, const Scene& scene) : Renderer(ctx, nullptr, scene) {}
@@ -108,7 +120,7 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline& pipelines, const S
 
 Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scene& scene)
     : ctx_(ctx), ownPipeline_(shared ? nullptr : std::make_unique<FixedFunctionPipeline>(ctx)),
-      pipeline_(shared ? *shared : *ownPipeline_), textures_(ctx, scene.textures, pipeline_.textureSetLayout()) {
+      pipeline_(shared ? *shared : *ownPipeline_), textures_(ctx, scene.textures, pipeline_.textureSetLayout(), pipeline_.unitsSetLayout(), unitSetsNeeded(scene)) {
     // Geometry: all primitives in one vertex and one index buffer, uploaded once; after them a copy of the
     // vertices of each primitive a draw shows as quads or a polygon in GL_LINE / GL_POINT mode (the vertex stage
     // gives a copy the back colours: fixed_function.vert backFrom).
@@ -145,6 +157,21 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scen
         io += p.indices.size();
     }
     for (const UnfilledSource& u : unfilledSources_) std::copy(u.vertices.begin(), u.vertices.end(), vdst + u.backBase);
+    // Texture units past 0: every vertex's TEXCOORD_0 .. 7 sets beside the vertex buffer (binding 1, the same
+    // indices), zero where a primitive has no such set; only for a scene that has such units.
+    if (unitSetsNeeded(scene) > 0) {
+        using Sets = std::array<glm::vec2, kMaxTextureUnits>;
+        unitCoords_ = createBuffer(ctx, std::max<size_t>(vcount, 1) * sizeof(Sets), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        auto* sdst = static_cast<Sets*>(unitCoords_.mapped);
+        std::fill(sdst, sdst + std::max<size_t>(vcount, 1), Sets{});
+        auto fill = [&](const Primitive& p, size_t base) {
+            for (size_t n = 0; n < p.texCoordSets.size() && n < size_t(kMaxTextureUnits); ++n)
+                for (size_t v = 0; v < p.texCoordSets[n].size() && v < p.vertices.size(); ++v) sdst[base + v][n] = p.texCoordSets[n][v];
+        };
+        for (size_t i = 0; i < scene.primitives.size(); ++i) fill(scene.primitives[i], size_t(ranges_[i].vertexOffset));
+        for (size_t i = 0; i < scene.primitives.size(); ++i)
+            if (unfilled_[i] >= 0) fill(scene.primitives[i], unfilledSources_[size_t(unfilled_[i])].backBase);
+    }
 
     // One GpuDraw per draw item, at the device's dynamic-offset alignment, in one buffer seen twice: a uniform
     // block (its values decide no branch) and, for the generic pipeline's key, a storage buffer
@@ -267,6 +294,11 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         VkDeviceSize zero = 0;
         VkBuffer vb = vertices_.buffer;
         vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+        if (plan.shader.units) {
+            if (!unitCoords_.buffer) throw DeviceError("internal: a plan with texture units past 0 for a scene without them");
+            VkBuffer ub = unitCoords_.buffer;
+            vkCmdBindVertexBuffers(cmd, 1, 1, &ub, &zero);
+        }
         vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
         for (size_t i = 0; i < plan.draws.size(); ++i) {
             const PlannedDraw& d = plan.draws[i];
@@ -391,6 +423,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             // GL_MODULATE with the material's base colour texture; untextured draws get the 1x1 white one.
             const VkDescriptorSet tex = textures_.set(d.texture);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 1, 1, &tex, 0, nullptr);
+            if (plan.shader.units) {  // units 1 .. 7: their textures, white where a unit is off
+                const VkDescriptorSet units = textures_.unitsSet(d.unitTextures);
+                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 2, 1, &units, 0, nullptr);
+            }
             const bool mixed = d.polygonMode != d.backPolygonMode;
             const bool unfilled = d.polygonMode != PolygonMode::Fill || d.backPolygonMode != PolygonMode::Fill;
             const int source = mixed || (unfilled && d.primitiveMode != PrimitiveMode::Triangles) ? unfilled_.at(size_t(d.primitive)) : -1;

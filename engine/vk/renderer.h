@@ -80,6 +80,7 @@ private:
     FixedFunctionPipeline& pipeline_;
     TextureSet textures_;
     Buffer vertices_, indices_, drawData_;  // drawData_: one GpuDraw per draw (uniform buffer)
+    Buffer unitCoords_;  // per vertex its TEXCOORD_0 .. 7 sets (binding 1), for scenes with texture units past 0
     std::vector<PrimitiveRange> ranges_;
     std::vector<int> unfilled_;             // per primitive: its unfilledSources_ index, -1 none
     std::vector<UnfilledSource> unfilledSources_;

@@ -52,8 +52,9 @@ Texture whiteTexture() {
 
 }  // namespace
 
-TextureSet::TextureSet(const Context& ctx, const std::vector<Texture>& textures, VkDescriptorSetLayout layout)
-    : ctx_(ctx), commands_(ctx, "textures") {
+TextureSet::TextureSet(const Context& ctx, const std::vector<Texture>& textures, VkDescriptorSetLayout layout,
+                       VkDescriptorSetLayout unitsLayout, size_t unitSets)
+    : ctx_(ctx), commands_(ctx, "textures"), unitsLayout_(unitsLayout), unitSetCapacity_(unitSets) {
     VkDevice dev = ctx.device();
     textures_.push_back(upload(whiteTexture()));
     for (const Texture& t : textures) textures_.push_back(upload(t));
@@ -84,6 +85,42 @@ TextureSet::TextureSet(const Context& ctx, const std::vector<Texture>& textures,
                                .pImageInfo = &ii};
         vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
     }
+}
+
+VkDescriptorSet TextureSet::unitsSet(const UnitTextures& textures) {
+    for (const auto& [key, set] : unitSets_)
+        if (key == textures) return set;
+    if (unitSets_.size() >= unitSetCapacity_) throw DeviceError("internal: more texture-unit sets than the scene has draws");
+    VkDevice dev = ctx_.device();
+    if (!unitsPool_) {
+        const uint32_t n = uint32_t(unitSetCapacity_);
+        VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = n * uint32_t(textures.size())};
+        VkDescriptorPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                       .maxSets = n,
+                                       .poolSizeCount = 1,
+                                       .pPoolSizes = &size};
+        unitsPool_ = createUnique<UniqueDescriptorPool>(dev, vkCreateDescriptorPool, pci, "vkCreateDescriptorPool (texture units)");
+    }
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                   .descriptorPool = unitsPool_,
+                                   .descriptorSetCount = 1,
+                                   .pSetLayouts = &unitsLayout_};
+    check(vkAllocateDescriptorSets(dev, &ai, &set), "vkAllocateDescriptorSets (texture units)");
+    std::array<VkDescriptorImageInfo, kMaxTextureUnits - 1> ii{};
+    for (size_t u = 0; u < ii.size(); ++u) {
+        const GpuTexture& t = textures_.at(size_t(textures[u] + 1));
+        ii[u] = {.sampler = t.sampler, .imageView = t.image.view, .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    }
+    VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                           .dstSet = set,
+                           .dstBinding = 0,
+                           .descriptorCount = uint32_t(ii.size()),
+                           .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           .pImageInfo = ii.data()};
+    vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+    unitSets_.push_back({textures, set});
+    return set;
 }
 
 TextureSet::GpuTexture TextureSet::upload(const Texture& t) {

@@ -38,6 +38,13 @@
 #define LAMPA_TEXGEN_SPHERE 3      // GL_SPHERE_MAP (build_sphere_texgen), s and t
 #define LAMPA_TEXGEN_REFLECTION 4  // GL_REFLECTION_MAP (build_reflect_texgen), s, t and r
 #define LAMPA_TEXGEN_NORMAL 5      // GL_NORMAL_MAP: the transformed normal, s, t and r
+// GpuUnit.flags.x, a texture unit past 0 (GL 1.3 multitexture; the vertex key's units[i]): bits 0-11 glTexGen's mode
+// of s, t, r, q (3 bits each, LAMPA_TEXGEN_* values), LAMPA_UNIT_MATRIX, the TEXCOORD_n set in bits 13-15,
+// LAMPA_UNIT_ON.
+#define LAMPA_MAX_UNITS 8
+#define LAMPA_UNIT_MATRIX 4096
+#define LAMPA_UNIT_SET_SHIFT 13
+#define LAMPA_UNIT_ON 65536
 // GpuDraw.flags.y: colour-material mask, 4 bits per face (front: bits 0-3, back: bits 4-7).
 #define LAMPA_CM_EMISSION 1
 #define LAMPA_CM_AMBIENT 2
@@ -72,6 +79,14 @@ LAMPA_STRUCT(GpuLight) {
     ivec4 flags;         // x: LAMPA_LIGHT_* bits
 };
 
+// A texture unit past unit 0 (GL 1.3 multitexture): what unit 0 keeps in GpuDraw's own members.
+LAMPA_STRUCT(GpuUnit) {
+    mat4 textureMatrix;   // the unit's STATE_TEXTURE_MATRIX (columns), read under LAMPA_UNIT_MATRIX
+    vec4 texGenPlanes[4]; // the unit's STATE_TEXGEN of s, t, r, q
+    vec4 texEnvColor;     // the unit's GL_TEXTURE_ENV_COLOR
+    ivec4 flags;          // x: the GpuUnit.flags.x bits above (the vertex key's for the generic pipeline)
+};
+
 LAMPA_STRUCT(GpuDraw) {
     mat4 mvp;            // STATE_MVP_MATRIX: Mesa's matmul4(projection, modelview); GL clip convention
     mat4 modelview;      // STATE_MODELVIEW_MATRIX (columns, for the eye-space position)
@@ -95,11 +110,14 @@ LAMPA_STRUCT(GpuDraw) {
     vec4 texEnvColor;          // GL_TEXTURE_ENV_COLOR (GL_BLEND's Cc), read by the fragment stage
     vec4 clipPlanes[6];        // the user clip planes in clip space (Mesa's _ClipUserPlane), GpuDraw.flags order
     vec4 smoothPoint;          // GL_POINT_SMOOTH: x the radius r, y draw_pipe_aapoint.c's k = (1 - 1/r)^2
+    GpuUnit units[LAMPA_MAX_UNITS - 1];  // texture units 1 .. 7
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 8 * 16);
-static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 4 * 16 + 16 + 6 * 16 + 16);
+static_assert(sizeof(GpuUnit) == 64 + 6 * 16);
+static_assert(sizeof(GpuDraw) == 3 * 64 + 11 * 16 + LAMPA_MAX_LIGHTS * 128 + 64 + 2 * 16 + 4 * 16 + 16 + 6 * 16 + 16 +
+                                     (LAMPA_MAX_UNITS - 1) * sizeof(GpuUnit));
 }  // namespace lampa::gpu
 #endif
 

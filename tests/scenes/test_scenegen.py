@@ -22,7 +22,7 @@ SCENE_KEYS = {"lighting", "lightModel", "normalize", "rescaleNormal", "shadeMode
 NODE_KEYS = {"lights", "lighting", "lightModel", "normalize", "rescaleNormal", "frontFace", "cullFace",
              "projectionMatrix",  # LAMPA_fixed_function 1.1 node blocks
              "depth", "blend", "colorMask", "alphaTest", "line", "point", "scissor", "polygonOffset", "stencil",
-             "depthRange", "logicOp", "polygonMode", "clear", "fog"}  # 1.2
+             "depthRange", "logicOp", "polygonMode", "clear", "fog", "textureUnits"}  # 1.2
 LIGHT_MODEL_KEYS = {"ambient", "localViewer", "twoSide", "colorControl"}
 LIGHT_KEYS = {"ambient", "diffuse", "specular", "spotCutoff", "spotExponent", "spotDirection", "attenuation"}
 FACE_KEYS = {"ambient", "diffuse", "specular", "emission", "shininess"}

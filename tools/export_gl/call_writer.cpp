@@ -98,6 +98,7 @@ std::string CallWriter::arrayPointer(const void* p, const char* what, GLsizei st
 }
 
 std::string primitiveArrayName(int primitive) { return "primitive" + std::to_string(primitive); }
+std::string texCoordSetName(int primitive, int set) { return primitiveArrayName(primitive) + "_texcoord" + std::to_string(set); }
 std::string drawIndicesName(int draw) { return "draw" + std::to_string(draw) + "_gl_indices"; }
 
 std::string textureLevelArrayName(int texture, int level) {
@@ -361,7 +362,26 @@ void CallWriter::FogCoordPointer(GLenum type, GLsizei stride, const void* pointe
     line("glFogCoordPointer(" + enumName(type) + ", sizeof(struct vertex), &" + arrayPointer(pointer, "glFogCoordPointer", stride) + ");");
 }
 void CallWriter::FogCoordf(GLfloat coord) { line("glFogCoordf(" + num(coord) + ");"); }
+void CallWriter::ActiveTexture(GLenum unit) { line("glActiveTexture(GL_TEXTURE0 + " + std::to_string(unit - GL_TEXTURE0) + ");"); }
+void CallWriter::ClientActiveTexture(GLenum unit) {
+    line("glClientActiveTexture(GL_TEXTURE0 + " + std::to_string(unit - GL_TEXTURE0) + ");");
+}
+void CallWriter::MultiTexCoord4f(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
+    line("glMultiTexCoord4f(GL_TEXTURE0 + " + std::to_string(unit - GL_TEXTURE0) + ", " + num(s) + ", " + num(t) + ", " + num(r) +
+         ", " + num(q) + ");");
+}
+void CallWriter::PushMatrix() { line("glPushMatrix();"); }
+void CallWriter::PopMatrix() { line("glPopMatrix();"); }
 void CallWriter::TexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* pointer) {
+    // A texture unit's TEXCOORD set past the vertex struct (Primitive::texCoordSets, tightly packed): its own array.
+    for (size_t k = 0; stride == 0 && k < scene_.primitives.size(); ++k)
+        for (size_t n = 0; n < scene_.primitives[k].texCoordSets.size(); ++n)
+            if (!scene_.primitives[k].texCoordSets[n].empty() && scene_.primitives[k].texCoordSets[n].data() == pointer) {
+                primitives_.insert(int(k));
+                line("glTexCoordPointer(" + std::to_string(size) + ", " + enumName(type) + ", 0, " +
+                     texCoordSetName(int(k), int(n)) + ");");
+                return;
+            }
     line("glTexCoordPointer(" + std::to_string(size) + ", " + enumName(type) + ", sizeof(struct vertex), " +
          arrayPointer(pointer, "glTexCoordPointer", stride) + ");");
 }

@@ -28,6 +28,8 @@ struct CFunction {
 // The program's names of a primitive's arrays ("primitiveK", then _vertices, _indices) and of a texture level's
 // ("textureT_levelL"): the calls, the data and load_data name them alike.
 std::string primitiveArrayName(int primitive);
+// A primitive's TEXCOORD_n set read by a texture unit past 0 (Primitive::texCoordSets): "primitiveK_texcoordN".
+std::string texCoordSetName(int primitive, int set);
 // The array of a draw's GL primitive order (DrawItem::glIndices: quads or a polygon): "draw3_gl_indices".
 std::string drawIndicesName(int draw);
 std::string textureLevelArrayName(int texture, int level);
@@ -95,6 +97,11 @@ public:
     void FrontFace(GLenum mode);
     void CullFace(GLenum mode);
     void ShadeModel(GLenum mode);
+    void ActiveTexture(GLenum unit);        // GL 1.3 multitexture: GL_TEXTURE0 + n
+    void ClientActiveTexture(GLenum unit);
+    void MultiTexCoord4f(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+    void PushMatrix();
+    void PopMatrix();
     void VertexPointer(GLint size, GLenum type, GLsizei stride, const void* pointer);
     void NormalPointer(GLenum type, GLsizei stride, const void* pointer);
     void ColorPointer(GLint size, GLenum type, GLsizei stride, const void* pointer);
@@ -125,6 +132,7 @@ public:
     const std::vector<CFunction>& functions() const { return functions_; }  // in order of first use
     const std::string& mainBody() const { return main_; }  // function calls and statements outside blocks
     const std::set<int>& primitivesUsed() const { return primitives_; }
+    const Scene& scene() const { return scene_; }
     const std::set<int>& drawIndicesUsed() const { return drawIndices_; }  // draws drawn by their glIndices
     const std::set<std::pair<int, int>>& textureLevelsUsed() const { return levels_; }  // (texture, level)
     // Named matrices the statements refer to: (name, comment, the 16 floats, column-major).

@@ -184,7 +184,18 @@ void appendVertexData(std::string& s, const Scene& scene, int k) {
     appendBase64Literal(s, reinterpret_cast<const unsigned char*>(p.vertices.data()), p.vertices.size() * sizeof(Vertex));
     s += "    ;\nstatic const char " + name + "_indices_base64[] =\n";
     appendBase64Literal(s, reinterpret_cast<const unsigned char*>(p.indices.data()), p.indices.size() * sizeof(uint32_t));
-    s += "    ;\n\n";
+    s += "    ;\n";
+    for (size_t n = 0; n < p.texCoordSets.size(); ++n) {  // the sets texture units past 0 read
+        const std::vector<glm::vec2>& set = p.texCoordSets[n];
+        if (set.empty()) continue;
+        const std::string sn = texCoordSetName(k, int(n));
+        s += "/* Its TEXCOORD_" + std::to_string(n) + " (a texture unit past 0 reads it). */\n";
+        s += "static GLfloat " + sn + "[" + std::to_string(set.size()) + "][2];\n";
+        s += "static const char " + sn + "_base64[] =\n";
+        appendBase64Literal(s, reinterpret_cast<const unsigned char*>(set.data()), set.size() * sizeof(glm::vec2));
+        s += "    ;\n";
+    }
+    s += "\n";
 }
 
 // A draw's quads or polygon in GL's vertex order (DrawItem::glIndices), the indices its glDrawElements reads.
@@ -225,6 +236,12 @@ std::string loadDataFunction(const CallWriter& writer) {
         const std::string name = primitiveArrayName(k);
         s += "    decode_base64(" + name + "_vertices_base64, " + name + "_vertices, sizeof " + name + "_vertices);\n";
         s += "    decode_base64(" + name + "_indices_base64, " + name + "_indices, sizeof " + name + "_indices);\n";
+        const std::vector<std::vector<glm::vec2>>& sets = writer.scene().primitives[size_t(k)].texCoordSets;
+        for (size_t n = 0; n < sets.size(); ++n)
+            if (!sets[n].empty()) {
+                const std::string sn = texCoordSetName(k, int(n));
+                s += "    decode_base64(" + sn + "_base64, " + sn + ", sizeof " + sn + ");\n";
+            }
     }
     for (int d : writer.drawIndicesUsed()) {
         const std::string name = drawIndicesName(d);
@@ -271,6 +288,8 @@ ProgramEstimate estimateProgram(const Scene& scene, const CallWriter& writer, co
         e.indices += p.indices.size();
         e.bytes += 2 * kHeaderBytes + base64TextBytes(p.vertices.size() * sizeof(Vertex)) +
                    base64TextBytes(p.indices.size() * sizeof(uint32_t));
+        for (const std::vector<glm::vec2>& set : p.texCoordSets)
+            if (!set.empty()) e.bytes += 2 * kHeaderBytes + base64TextBytes(set.size() * sizeof(glm::vec2));
     }
     for (int d : writer.drawIndicesUsed()) {
         const size_t n = scene.draws[size_t(d)].glIndices.size();

@@ -13,7 +13,7 @@ namespace lampa::reference {
     X(GetString) X(GetError) X(GetIntegerv) X(GetFloatv) X(GetLightfv) X(GetMaterialfv) X(Finish)     \
     X(Viewport) X(ClearColor) X(Clear) X(Enable) X(Disable) X(DepthFunc) X(DepthMask) X(PixelStorei)  \
     X(ReadPixels) X(MatrixMode) X(LoadMatrixf) X(MultMatrixf) X(LoadIdentity) X(Lightfv) X(Lightf)    \
-    X(Translatef) X(Rotatef) X(Scalef) X(Frustum) X(ClipPlane)                                        \
+    X(Translatef) X(Rotatef) X(Scalef) X(Frustum) X(ClipPlane) X(PushMatrix) X(PopMatrix)             \
     X(LightModelfv) X(LightModeli) X(Materialfv) X(Materialf) X(ColorMaterial) X(FrontFace)           \
     X(CullFace) X(ShadeModel) X(PointSize) X(EnableClientState) X(DisableClientState)                 \
     X(VertexPointer) X(NormalPointer) X(ColorPointer) X(DrawElements) X(DrawArrays)                   \
@@ -23,6 +23,7 @@ namespace lampa::reference {
     E(BlendFuncSeparate, PFNGLBLENDFUNCSEPARATEPROC) E(BlendEquationSeparate, PFNGLBLENDEQUATIONSEPARATEPROC) \
     E(BlendColor, PFNGLBLENDCOLORPROC) /* GL 1.4, 2.0, 1.4 */                                         \
     E(FogCoordPointer, PFNGLFOGCOORDPOINTERPROC) E(FogCoordf, PFNGLFOGCOORDFPROC) /* GL 1.4 */         \
+    X(ActiveTexture) X(ClientActiveTexture) X(MultiTexCoord4f) /* GL 1.3, declared by Mesa's gl.h */  \
     E(GenFramebuffers, PFNGLGENFRAMEBUFFERSPROC) E(DeleteFramebuffers, PFNGLDELETEFRAMEBUFFERSPROC)   \
     E(BindFramebuffer, PFNGLBINDFRAMEBUFFERPROC) E(CheckFramebufferStatus, PFNGLCHECKFRAMEBUFFERSTATUSPROC) \
     E(FramebufferRenderbuffer, PFNGLFRAMEBUFFERRENDERBUFFERPROC)                                      \

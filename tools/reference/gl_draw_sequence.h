@@ -139,6 +139,7 @@ struct FragmentCalls {
     FogState fog;
     TexGenState texGen;
     ClipPlanes clipPlanes;
+    size_t units = 0;  // texture units past 0 the last draw set up (setTextureUnits)
     // glViewport as last set, and the frame's whole target (the viewport at its start and of a draw without one).
     glm::ivec4 viewport{0}, frame{0};
 };
@@ -477,6 +478,50 @@ void bindFogCoords(Gl& gl, const Primitive& p, const FogState& fog, bool on) {
     }
 }
 
+// GL 1.3 multitexture: texture units 1 .. of the draw (resolveDraw), each with glActiveTexture: its texture and
+// environment (GlTextureSet::use), glTexGen (planes given under the identity modelview, as unit 0's), its GL_TEXTURE
+// matrix, and its TEXCOORD set as that unit's coordinate array (glClientActiveTexture), or GL's initial current
+// coordinate (0, 0, 0, 1) where the primitive has none. Units the previous draw used and this one does not are
+// turned off. A scene without such units makes no call.
+template <class Gl, class Textures>
+void setTextureUnits(Gl& gl, const Textures& textures, const Primitive& p, const ResolvedDraw& r, FragmentCalls& last) {
+    const size_t n = std::max(r.units.size(), last.units);
+    if (n == 0) return;
+    for (size_t i = 0; i < n; ++i) {
+        const GLenum unit = GLenum(GL_TEXTURE1 + i);
+        gl.ActiveTexture(unit);
+        gl.ClientActiveTexture(unit);
+        const TextureUnit u = i < r.units.size() ? r.units[i] : TextureUnit{};
+        textures.use(u.texture, u.env);
+        gl.PushMatrix();
+        gl.LoadIdentity();
+        for (size_t c = 0; c < 4; ++c) {
+            const TexGenCoord& g = u.texGen.coord[c];
+            const GLenum coord = GLenum(GL_S + c);
+            setEnabled(gl, GLenum(GL_TEXTURE_GEN_S + c), u.texture >= 0 && g.enabled);
+            if (u.texture < 0 || !g.enabled) continue;
+            gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, GLint(glEnum(g.mode)));
+            if (g.mode == TexGenMode::ObjectLinear) gl.TexGenfv(coord, GL_OBJECT_PLANE, &g.plane[0]);
+            if (g.mode == TexGenMode::EyeLinear) gl.TexGenfv(coord, GL_EYE_PLANE, &g.plane[0]);
+        }
+        gl.PopMatrix();
+        gl.MatrixMode(GL_TEXTURE);
+        if (u.matrix) gl.LoadMatrixf(&(*u.matrix)[0][0]);
+        else gl.LoadIdentity();
+        gl.MatrixMode(GL_MODELVIEW);
+        const size_t set = size_t(u.texCoord);
+        if (u.texture >= 0 && set < p.texCoordSets.size() && !p.texCoordSets[set].empty()) {
+            gl.TexCoordPointer(2, GL_FLOAT, 0, p.texCoordSets[set].data());
+        } else {
+            gl.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+            gl.MultiTexCoord4f(unit, 0, 0, 0, 1);
+        }
+    }
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.ClientActiveTexture(GL_TEXTURE0);
+    last.units = r.units.size();
+}
+
 inline const Primitive& primitiveOf(const Scene& scene, const DrawItem& draw) {
     if (draw.primitive < 0 || size_t(draw.primitive) >= scene.primitives.size())
         throw InputError(scene.sourcePath + ": draw of node \"" + draw.nodeName + "\" names primitive " +
@@ -521,6 +566,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
         setDrawState(gl, scene, r, draw, view, vulkan, fragment);
         textures.use(r.texture, r.texEnv);  // GL_TEXTURE_2D only for textured draws
         bindVertexArrays(gl, p);
+        setTextureUnits(gl, textures, p, r, fragment);
         bindFogCoords(gl, p, r.fog, true);
         // LAMPA_fixed_function 1.2 node "primitiveMode": the quads or polygon the triangles split, drawn as
         // such, so that GL itself leaves out the split's inner edges in GL_LINE and GL_POINT mode.
@@ -533,6 +579,7 @@ void drawSceneCalls(Gl& gl, const Scene& scene, const ViewSetup& view, const GlD
         endBlock(gl);
     }
     beginBlock(gl, Block::Finish, -1, std::string());
+    setTextureUnits(gl, textures, Primitive{}, ResolvedDraw{}, fragment);
     textures.use(-1);
     gl.Disable(GL_BLEND);
     gl.Disable(GL_ALPHA_TEST);

@@ -173,6 +173,49 @@ def sphere_mapped(doc, spec):
     doc.scene("sphere_mapped", nodes, state, spec.DESCRIPTION)
 
 
+# Multitexture (LAMPA_fixed_function 1.2 "textureUnits", GL 1.3): a brick wall whose bricks (TEXCOORD_0, repeated)
+# are modulated on unit 1 by a light map (TEXCOORD_1 across the wall: a warm pool of light) -- the classic GL 1.x
+# light-mapping pass in one draw --, and a checkered ball with the sky sphere map added on unit 1 (unit 1's texgen
+# SPHERE_MAP, GL_ADD), its highlights from the reflection.
+def brick(x, y):
+    mortar = y % 8 == 0 or (x + (4 if (y // 8) % 2 else 0)) % 16 == 0
+    return (200, 195, 185, 255) if mortar else (150 + (x * 7 + y * 3) % 30, 60 + (x * 5) % 20, 45, 255)
+
+
+def light_map(x, y):
+    u, v = (x + 0.5) / 32.0 - 0.5, (y + 0.5) / 32.0 - 0.35
+    g = max(0.15, 1.0 - 2.2 * math.hypot(u, v))
+    return (int(255 * g), int(235 * g), int(190 * g), 255)
+
+
+def checker(x, y):
+    return (230, 230, 235, 255) if ((x // 4) + (y // 4)) % 2 == 0 else (40, 60, 150, 255)
+
+
+def multitextured(doc, spec):
+    nodes = [common.floor(doc, 8, 5, 0.25)]
+    key = ff.light(doc, "key", "directional", (0.9, 0.9, 0.85), specular=(1, 1, 1))
+    nodes.append(ff.light_node(doc, key, "key", None, (-0.3, -0.7, -0.65)))
+    bricks = doc.texture("bricks", png_rgba(32, 32, brick), mag_filter=9729, min_filter=9729)
+    lights = doc.texture("light_map", png_rgba(32, 32, light_map), mag_filter=9729, min_filter=9729)
+    sky = doc.texture("sky_sphere_map", png_rgba(32, 32, sky_map), mag_filter=9729, min_filter=9729)
+    squares = doc.texture("checker", png_rgba(32, 32, checker), mag_filter=9729, min_filter=9729)
+    wall_face = textured(doc, "light_mapped_bricks", ff.face((1, 1, 1), ambient=(0.6, 0.6, 0.6)), bricks)
+    ball_face = textured(doc, "checkered_chrome", CHROME, squares)
+    wall = mesh.patch((-2.0, 0.0, -1.0), (4.0, 0.0, 0.0), (0.0, 2.4, 0.0), 8, 6, uvs=True)
+    wall.uvs1 = list(wall.uvs)
+    wall.uvs = [(3.0 * u, 2.0 * v) for u, v in wall.uvs]  # the bricks repeated, the light map once
+    lit_by_map = {"textureUnits": [{"texture": {"index": lights, "texCoord": 1}}]}
+    nodes.append(doc.node("light_mapped_wall", doc.mesh("light_mapped_wall", [(wall, wall_face)]), fixed_function=lit_by_map))
+    ball = with_sphere_uvs(mesh.sphere(0.55, 48, 32))
+    reflecting = {"textureUnits": [{"texture": {"index": sky}, "texEnv": {"mode": "ADD"},
+                                    "texGen": {"s": {"mode": "SPHERE_MAP"}, "t": {"mode": "SPHERE_MAP"}}}]}
+    nodes.append(doc.node("reflecting_ball", doc.mesh("reflecting_ball", [(ball, ball_face)]), translation=(0.9, 0.55, 0.4),
+                          fixed_function=reflecting))
+    nodes.append(common.front_camera(doc, target=(0, 0.8, 0), distance=4.8, height=1.4, yfov=45))
+    doc.scene("multitextured", nodes, ff.scene_state(cull="BACK", normalize=True), spec.DESCRIPTION)
+
+
 SCENES = [
     Spec("demo_blend_lines_stencil", "Per-fragment state and lines in the program's draw order: a round window "
          "that writes only the stencil buffer (no colour, no depth), a red and a green sphere behind it drawn "
@@ -192,4 +235,9 @@ SCENES = [
          "coordinates of the eye normal (GL_MODULATE with the lit colour), so the reflection moves with the camera.",
          "Sphere-map texgen (LAMPA_fixed_function 1.2 texGen SPHERE_MAP) with lighting",
          sphere_mapped),
+    Spec("demo_multitexture", "Multitexture as GL 1.3 draws it: a brick wall whose bricks (TEXCOORD_0, repeated) are "
+         "modulated on texture unit 1 by a light map (TEXCOORD_1: a warm pool of light), and a checkered ball with a "
+         "sky sphere map added on unit 1 (its texgen SPHERE_MAP, GL_ADD), both lit.",
+         "Texture units past 0 (LAMPA_fixed_function 1.2 textureUnits): a light map, a sphere map added",
+         multitextured),
 ]

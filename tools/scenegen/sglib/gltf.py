@@ -120,6 +120,8 @@ class Document:
                 attrs["COLOR_0"] = self._float_accessor(g.colors, "VEC4")
             if getattr(g, "uvs", None) is not None:
                 attrs["TEXCOORD_0"] = self._float_accessor(g.uvs, "VEC2")
+            if getattr(g, "uvs1", None) is not None:  # a second set (a light map's, LAMPA_fixed_function textureUnits)
+                attrs["TEXCOORD_1"] = self._float_accessor(g.uvs1, "VEC2")
             self._geometry_cache[key] = (g, attrs, self._index_accessor(g.indices, g.vertex_count()))
         _, attrs, idx = self._geometry_cache[key]
         return dict(attrs), idx
