@@ -101,9 +101,10 @@ TEST(CallTable, EveryEntryIsUniqueHandledAndTypedByItsName) {
         const size_t digit = e->name.find_first_of("1234");
         if (e->form.count > 0 && e->form.count <= 4 && digit != std::string::npos && e->name != "glCallLists")
             EXPECT_EQ(e->name[digit] - '0', e->form.count) << e->name;
-        // A vector form's name ends in v, before an extension suffix (glFogCoordfvEXT).
+        // A vector form's name ends in v, before an extension suffix (glFogCoordfvEXT, glMultiTexCoord2fvARB).
         std::string core = e->name;
-        if (core.size() > 3 && core.compare(core.size() - 3, 3, "EXT") == 0) core.resize(core.size() - 3);
+        for (const char* ext : {"EXT", "ARB"})
+            if (core.size() > 3 && core.compare(core.size() - 3, 3, ext) == 0) core.resize(core.size() - 3);
         if (e->form.vector && e->form.count <= 4) EXPECT_EQ(core.back(), 'v') << e->name;
     }
     EXPECT_EQ(GlMachine::findCall("glColor4ub")->form.type, gl_import::ArgType::UByte);

@@ -597,6 +597,22 @@ TEST(TracePrograms, TextureCombinerFunctionsSourcesOperandsAndScales) {
     });
 }
 
+// GL 1.3 multitexture (LAMPA_fixed_function 1.2 "textureUnits"; docs/trace-import.md "Multitexture"): two units
+// MODULATE over RGB, LUMINANCE and LUMINANCE_ALPHA textures; unit 1 REPLACE, DECAL, BLEND with its own
+// GL_TEXTURE_ENV_COLOR, ADD; GL_COMBINE on unit 1 (INTERPOLATE, ADD_SIGNED scaled, MODULATE of CONSTANT) reading
+// PREVIOUS and PRIMARY_COLOR; three and four units in one draw; unit 0 off under unit 1; unit 1's OBJECT_LINEAR and
+// SPHERE_MAP texgen and its texture matrix; a texture coordinate array per unit (glClientActiveTexture);
+// glPushAttrib(GL_TEXTURE_BIT) restoring unit 1 and the active unit; glActiveTexture and glMultiTexCoord in a display
+// list; lit rows with colour material: 0 pixels against the program, the exported program too. The units left out:
+// the picture differs.
+TEST(TracePrograms, MultitextureUnitsEnvironmentsTexgenAndArrays) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_texenv", "units", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        expectWithoutKeyDiffers(dir, scene, snapshot, "textureUnits", 15, 10000);
+        expectExportedProgramDrawsTheSnapshot(dir, scene, snapshot);
+    });
+}
+
 // Texture environments (LAMPA_fixed_function 1.2 node "texEnv", texture "baseFormat"): REPLACE, MODULATE, DECAL,
 // ADD and BLEND with GL_TEXTURE_ENV_COLOR over ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB and RGBA textures
 // (DECAL of RGB and RGBA; ADD and BLEND but INTENSITY), blended over the backdrop, BLEND from a display list

@@ -27,6 +27,12 @@ struct CurrentGroup {
     glm::vec3 normal{0, 0, 1};
     glm::vec4 texCoord{0, 0, 0, 1};  // s, t, r, q
     float fogCoord = 0;              // glFogCoord (GL 1.4; GL_CURRENT_BIT)
+    // glMultiTexCoord of texture units 1 .. 7 (GL 1.3; unit 0's is texCoord).
+    std::array<glm::vec4, kMaxTextureUnits - 1> unitTexCoord = [] {
+        std::array<glm::vec4, kMaxTextureUnits - 1> a;
+        a.fill(glm::vec4(0, 0, 0, 1));
+        return a;
+    }();
 
     bool operator==(const CurrentGroup&) const = default;
 };
@@ -190,7 +196,8 @@ struct GlGroups {
     ColorBufferGroup color;
     ScissorGroup scissor;
     FogGroup fog;
-    TexGenGroup texGen;
+    TexGenGroup texGen;  // texture unit 0's
+    std::array<TexGenGroup, kMaxTextureUnits - 1> unitTexGen;  // texture units 1 .. 7 (GL 1.3), the same state each
     LineGroup line;
     PointGroup point;
     MultisampleGroup multisample;

@@ -64,11 +64,15 @@ void GlMachine::onPopAttrib(const Context& c) {
     if (m & GL_ENABLE_BIT) {
         // Every glEnable switch, from gl/gl_groups.cpp's one list of them.
         for (const Capability& cap : capabilities()) cap.field(state_) = cap.field(saved);
-        textures_.restoreEnable(a.textures);  // GL_TEXTURE_2D
+        // Units 1 .. 7's GL_TEXTURE_GEN_S .. _Q (unit 0's are in the list above) and every unit's GL_TEXTURE_2D.
+        for (size_t u = 0; u < state_.unitTexGen.size(); ++u)
+            for (size_t k = 0; k < 4; ++k) state_.unitTexGen[u].coord[k].enabled = saved.unitTexGen[u].coord[k].enabled;
+        textures_.restoreEnable(a.textures);
     }
     if (m & GL_TEXTURE_BIT) {
         textures_.restoreTextureBit(a.textures);
-        state_.texGen = saved.texGen;  // the switches, modes and planes
+        state_.texGen = saved.texGen;  // the switches, modes and planes, of every unit
+        state_.unitTexGen = saved.unitTexGen;
     }
     if (mesaKeepsCurrent)
         fail(c.call, "GL_CURRENT_BIT with the current colour or normal changed since glPushAttrib (Mesa 22.3 "

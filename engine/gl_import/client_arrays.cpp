@@ -96,7 +96,7 @@ bool* clientSwitch(ClientArrays& a, uint64_t array) {
         case GL_VERTEX_ARRAY: return &a.vertex.enabled;
         case GL_NORMAL_ARRAY: return &a.normal.enabled;
         case GL_COLOR_ARRAY: return &a.color.enabled;
-        case GL_TEXTURE_COORD_ARRAY: return &a.texCoord.enabled;
+        case GL_TEXTURE_COORD_ARRAY: return &a.activeTexCoord().enabled;  // glClientActiveTexture's unit
         case GL_FOG_COORD_ARRAY: return &a.fogCoord.enabled;
         case GL_SECONDARY_COLOR_ARRAY: return &a.otherEnabled[0];
         case GL_EDGE_FLAG_ARRAY: return &a.otherEnabled[1];
@@ -255,7 +255,9 @@ void GlMachine::bindArrayBuffers(const trace::Call& call) {
     // Drawing from a mapped buffer is GL_INVALID_OPERATION (GL 2.1 section 2.9.3): Mesa draws nothing.
     if (arrays_.elementArrayBuffer != 0 && mappings_.count(arrays_.elementArrayBuffer))
         fail(call, "indices from a mapped buffer (GL_INVALID_OPERATION)");
-    for (ClientArray* a : {&arrays_.vertex, &arrays_.normal, &arrays_.color, &arrays_.texCoord, &arrays_.fogCoord}) {
+    std::vector<ClientArray*> all = {&arrays_.vertex, &arrays_.normal, &arrays_.color, &arrays_.texCoord, &arrays_.fogCoord};
+    for (ClientArray& u : arrays_.unitTexCoord) all.push_back(&u);
+    for (ClientArray* a : all) {
         if (a->buffer == 0) continue;
         if (a->enabled && mappings_.count(a->buffer)) fail(call, "an array in a mapped buffer (GL_INVALID_OPERATION)");
         const auto it = buffers_.find(a->buffer);
@@ -272,8 +274,12 @@ void GlMachine::setClientState(const trace::Call& call, bool on) {
     *s = on;
 }
 
+// glClientActiveTexture(GL_TEXTURE0 + i) (GL 1.3): the unit whose coordinate array the calls below name; a unit
+// past llvmpipe's 8 is GL_INVALID_ENUM (no effect).
 void GlMachine::onClientActiveTexture(const Context& c) {
-    if (c.call.args.at(0).toUInt() != GL_TEXTURE0) fail(c.call, "texture units other than GL_TEXTURE0: not supported");
+    const uint64_t unit = c.call.args.at(0).toUInt();
+    if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + kMaxTextureUnits) return rejected(c.call, "GL_INVALID_ENUM");
+    arrays_.clientActive = size_t(unit - GL_TEXTURE0);
 }
 
 // gl*Pointer(size, type, stride, pointer); glNormalPointer has no size (3). GL 2.1 section 2.8, table 2.4, and
@@ -300,7 +306,7 @@ void GlMachine::onColorPointer(const Context& c) {
 void GlMachine::onTexCoordPointer(const Context& c) {
     const auto& a = c.call.args;
     const uint64_t type = a.at(1).toUInt();
-    arrayPointer(c.call, arrays_.texCoord, int(a.at(0).toSInt()), type, a.at(2).toSInt(), 3, shortIntFloatDouble(type), 1);
+    arrayPointer(c.call, arrays_.activeTexCoord(), int(a.at(0).toSInt()), type, a.at(2).toSInt(), 3, shortIntFloatDouble(type), 1);
 }
 // glFogCoordPointer(type, stride, pointer) (GL 1.4): one GL_FLOAT or GL_DOUBLE a vertex.
 void GlMachine::onFogCoordPointer(const Context& c) {
@@ -333,6 +339,8 @@ void GlMachine::onDrawArrays(const Context& c) {
         if (arrays_.normal.enabled) fetch(arrays_.normal, last, "normal", failHere);
         if (arrays_.color.enabled) fetch(arrays_.color, last, "colour", failHere);
         if (arrays_.texCoord.enabled) fetch(arrays_.texCoord, last, "texture coordinate", failHere);
+        for (const ClientArray& u : arrays_.unitTexCoord)
+            if (u.enabled) fetch(u, last, "texture coordinate", failHere);
         if (arrays_.fogCoord.enabled) fetch(arrays_.fogCoord, last, "fog coordinate", failHere);
     }
     std::vector<uint64_t> elements(static_cast<size_t>(count));
@@ -434,6 +442,14 @@ void GlMachine::arrayVertex(const trace::Call& call, uint64_t i, bool asCalls) {
         glm::vec4 tc(0, 0, 0, 1);
         for (int k = 0; k < n; ++k) tc[k] = float(t[size_t(k)]);
         state_.current.texCoord = tc;
+    }
+    for (size_t u = 0; u < arrays_.unitTexCoord.size(); ++u) {  // units 1 .. 7 the same way (GL 1.3)
+        const ClientArray& a = arrays_.unitTexCoord[u];
+        if (!a.enabled) continue;
+        const auto t = fetch(a, i, "texture coordinate", failHere);
+        glm::vec4 tc(0, 0, 0, 1);
+        for (int k = 0; k < a.size; ++k) tc[k] = float(t[size_t(k)]);
+        setUnitTexCoord(call, u + 1, tc);
     }
     if (arrays_.fogCoord.enabled) state_.current.fogCoord = float(fetch(arrays_.fogCoord, i, "fog coordinate", failHere)[0]);
     if (begun_) {  // between glBegin and glEnd the enabled arrays' attributes are per-vertex ones (vbo_format.h)

@@ -36,7 +36,12 @@ struct ClientArray {
 };
 
 struct ClientArrays {
-    ClientArray vertex, normal, color, texCoord;
+    ClientArray vertex, normal, color, texCoord;  // texCoord: unit 0's
+    // GL 1.3: the texture coordinate arrays of units 1 .. 7, and glClientActiveTexture's unit, which
+    // glTexCoordPointer and GL_TEXTURE_COORD_ARRAY name (GL_CLIENT_VERTEX_ARRAY_BIT).
+    std::array<ClientArray, kMaxTextureUnits - 1> unitTexCoord;
+    size_t clientActive = 0;
+    ClientArray& activeTexCoord() { return clientActive == 0 ? texCoord : unitTexCoord[clientActive - 1]; }
     ClientArray fogCoord{.size = 1};  // GL 1.4 GL_FOG_COORD_ARRAY (glFogCoordPointer)
     // Arrays lampa does not draw (secondary colour, edge flag, colour index): their switch.
     bool otherEnabled[3] = {false, false, false};

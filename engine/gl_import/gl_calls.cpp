@@ -46,6 +46,15 @@ struct CallTableBuilder {
         family("glNormal", {3}, bsifd, &M::onNormal, kIn);
         family("glColor", {3, 4}, colour, &M::onColor, kIn);
         family("glTexCoord", {1, 2, 3, 4}, sifd, &M::onTexCoord, kIn);
+        // GL 1.3 multitexture (and ARB_multitexture's names): the unit's coordinate, the active unit.
+        for (const char* ext : {"", "ARB"})
+            for (int n : {1, 2, 3, 4})
+                for (const auto& [suffix, type] : sifd) {
+                    const std::string base = "glMultiTexCoord" + std::to_string(n) + suffix;
+                    add(base + ext, &M::onMultiTexCoord, kIn, {uint8_t(n), type, false});
+                    add(base + "v" + ext, &M::onMultiTexCoord, kIn, {uint8_t(n), type, true});
+                }
+        for (const char* n : {"glActiveTexture", "glActiveTextureARB"}) add(n, &M::onActiveTexture);
         for (const char* ext : {"", "EXT"})  // GL 1.4 (EXT_fog_coord): glFogCoord{f,d}[v]
             for (const auto& [suffix, type] : fd) {
                 add(std::string("glFogCoord") + suffix + ext, &M::onFogCoord, kIn, {1, type, false});

@@ -50,8 +50,10 @@ GlMachine::GlMachine(std::string traceName, bool skipUnsupported, const ImportLi
       textures_(trace_, limits.maxTexelBytes, gl_import::overBudget(&ImportLimits::maxTexelBytes, limits)),
       modelview_{mesa::identityMatrix()},
       projection_{mesa::identityMatrix()},
-      texture_{mesa::identityMatrix()},
-      modelviewCalls_{mesa::ModelviewCalls{}} {}
+      texture_{},
+      modelviewCalls_{mesa::ModelviewCalls{}} {
+    for (std::vector<mesa::Matrix>& t : texture_) t.assign(1, mesa::identityMatrix());
+}
 
 ImportUsage GlMachine::usage() const {
     ImportUsage u = usage_;
@@ -268,7 +270,7 @@ bool inFamily(const std::string& n, const char* family, const char* next) {
 // its own), glPushMatrix (it changes no matrix in use).
 bool keepsVertexFormat(const std::string& n) {
     if (n == "glBegin" || n == "glEnd" || n == "glArrayElement" || n == "glPushMatrix") return true;
-    for (const char* family : {"glVertex", "glColor", "glNormal", "glTexCoord"})
+    for (const char* family : {"glVertex", "glColor", "glNormal", "glTexCoord", "glMultiTexCoord"})
         if (inFamily(n, family, "1234")) return true;
     return inFamily(n, "glMaterial", "fi") || inFamily(n, "glRect", "sifd");
 }
@@ -316,18 +318,23 @@ void GlMachine::runTrackingFormat(const trace::Call& call, const CallEntry& entr
     // given the value they hold (measured: glShadeModel, glEnable of an enabled switch, glPopMatrix restoring
     // the same matrix flush nothing; glBindTexture of the bound texture returns early in bind_texture_object).
     const GlGroups before = state_;
-    const mesa::Matrix modelview = modelview_.back(), projection = projection_.back(), texture = texture_.back();
+    const size_t unit = textures_.active();
+    const mesa::Matrix modelview = modelview_.back(), projection = projection_.back(), texture = texture_[unit].back();
     const GlTextures::Saved textures = textures_.save();
     handle();
     const GlTextures::Saved after = textures_.save();
-    const bool texturesChanged = after.enabled != textures.enabled || after.bound != textures.bound ||
-                                 after.enabled1D != textures.enabled1D || after.bound1D != textures.bound1D;
+    bool texturesChanged = after.active != textures.active;
+    for (size_t u = 0; u < after.units.size(); ++u) {
+        const GlTextures::Unit &a = after.units[u], &b = textures.units[u];
+        texturesChanged = texturesChanged || a.enabled != b.enabled || a.bound != b.bound || a.enabled1D != b.enabled1D ||
+                          a.bound1D != b.bound1D;
+    }
     // The other texture calls and switches (GlTextures' state beyond the binding and GL_TEXTURE_2D): flushed.
     const bool otherTextureCall = startsWith(n, "glTex") || startsWith(n, "glPixelStore") || startsWith(n, "glCopyTex") ||
                                   ((n == "glEnable" || n == "glDisable") && !findCapability(argUInt(call, 0)) &&
                                    argUInt(call, 0) != GL_TEXTURE_2D && argUInt(call, 0) != GL_TEXTURE_1D);
     if (!(state_ == before) || !sameTop(modelview_, modelview) || !sameTop(projection_, projection) ||
-        !sameTop(texture_, texture) || texturesChanged || otherTextureCall)
+        !sameTop(texture_[unit], texture) || texturesChanged || otherTextureCall)
         flush();
 }
 
@@ -375,6 +382,7 @@ void GlMachine::beginPrimitive(const trace::Call& call, PrimitiveMode mode) {
     begun_ = mode;
     beginCall_ = call.no;
     texCoordR_ = false;
+    unitTexCoordR_ = 0;
     vertices_.clear();
     vertexMaterial_.clear();
     beginMaterials_.assign(1, state_.lighting.material);

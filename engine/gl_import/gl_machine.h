@@ -51,6 +51,7 @@ struct ImportVertex {
     glm::vec3 normal{0, 0, 1};
     glm::vec4 color{1, 1, 1, 1};
     glm::vec2 texCoord{0, 0};  // glTexCoord's s, t (r ignored by 2D textures, q = 1)
+    std::array<glm::vec2, kMaxTextureUnits - 1> unitTexCoord{};  // glMultiTexCoord of units 1 .. 7 (s, t)
     float fogCoord = 0;        // glFogCoord (GL 1.4), read by fog under GL_FOG_COORD_SRC GL_FOG_COORD
 };
 
@@ -71,6 +72,9 @@ struct ImportedDraw {
     GlState gl;                 // the draw's lights (eye space), light model and switches; shadeModel unused
     mesa::Matrix projection{};  // the projection at the draw
     std::shared_ptr<const Texture> texture;  // what the draw samples (GL_MODULATE); null: untextured
+    // GL 1.3: what units 1 .. gl.textureUnits.size() sample (null: the unit is off); gl.textureUnits holds their
+    // state, its texture indices unset (gltf_export names the textures).
+    std::vector<std::shared_ptr<const Texture>> unitTextures;
     // The glTranslatef / glRotatef / glScalef calls that built `modelview` from glLoadIdentity, where it was
     // built so (and Mesa's inverse of it then differs from glLoadMatrixf's: gltf_export writes them).
     std::optional<mesa::ModelviewCalls> modelviewCalls;
@@ -193,7 +197,8 @@ public:
         size_t modelviewDepth, projectionDepth, textureDepth;
     };
     Matrices matrices() const {
-        return {modelview_.back(), projection_.back(), texture_.back(), modelview_.size(), projection_.size(), texture_.size()};
+        const std::vector<mesa::Matrix>& t = texture_[textures_.active()];
+        return {modelview_.back(), projection_.back(), t.back(), modelview_.size(), projection_.size(), t.size()};
     }
     // The texture state the attribute stacks save (binding, the bound object's parameters, unpack).
     GlTextures::Saved textureState() const { return textures_.save(); }
@@ -255,6 +260,7 @@ private:
     void onClear(const Context& c);
     void pendClear(const trace::Call& call, const ClearState& next);
     std::shared_ptr<const Texture> texturedDraw(const trace::Call& call, ImportedDraw& d);
+    void texturedUnits(const trace::Call& call, ImportedDraw& d);
     void onClearColor(const Context& c);
     void onClearDepth(const Context& c);
     void onDrawBuffer(const Context& c);
@@ -311,6 +317,12 @@ private:
     void onNormal(const Context& c);
     void onColor(const Context& c);
     void onTexCoord(const Context& c);
+    void onMultiTexCoord(const Context& c);   // glMultiTexCoord{1,2,3,4}{s,i,f,d}[v](ARB) (GL 1.3)
+    void onActiveTexture(const Context& c);   // glActiveTexture(ARB)
+    // Unit `unit`'s current texture coordinate (GL 1.3; unit 0: glTexCoord's); q must be 1.
+    void setUnitTexCoord(const trace::Call& call, size_t unit, const glm::vec4& t);
+    // The glTexGen state of the active texture unit.
+    TexGenGroup& texGenGroup();
     void onFogCoord(const Context& c);
     void onPushAttrib(const Context& c);
     void onPopAttrib(const Context& c);
@@ -390,7 +402,9 @@ private:
     GlGroups state_;
     GlTextures textures_;
     // Matrix stacks (Mesa: MAX_MODELVIEW_STACK_DEPTH 32, MAX_PROJECTION_STACK_DEPTH 32, texture 10).
-    std::vector<mesa::Matrix> modelview_, projection_, texture_;
+    std::vector<mesa::Matrix> modelview_, projection_;
+    // One GL_TEXTURE stack per texture unit (GL 1.3; glMatrixMode(GL_TEXTURE) names the active unit's).
+    std::array<std::vector<mesa::Matrix>, kMaxTextureUnits> texture_;
     // Per modelview stack entry: the calls since glLoadIdentity when only glTranslate/glRotate/glScale followed
     // it (Mesa then inverts by the flags they set), else none (a glLoadMatrix, glMultMatrix, glFrustum, glOrtho,
     // or more than mesa::kMaxMatrixCalls calls).
@@ -431,6 +445,8 @@ private:
     std::optional<PrimitiveMode> begun_;
     uint64_t beginCall_ = 0;
     bool texCoordR_ = false;  // a vertex of the primitive being assembled has glTexCoord's r other than 0
+    // ... and for units 1 .. 7, glMultiTexCoord's r, per unit (bit u - 1)
+    uint32_t unitTexCoordR_ = 0;
     std::vector<ImportVertex> vertices_;
     using MaterialFaces = std::array<GlMaterialFace, 2>;
     std::vector<MaterialFaces> beginMaterials_;  // [0]: at glBegin; one more per glMaterial inside it

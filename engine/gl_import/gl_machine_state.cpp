@@ -36,7 +36,7 @@ std::string hexName(uint64_t cap) {
 std::vector<mesa::Matrix>& GlMachine::stack() {
     switch (state_.transform.matrixMode) {
         case MatrixMode::Projection: return projection_;
-        case MatrixMode::Texture: return texture_;
+        case MatrixMode::Texture: return texture_[textures_.active()];
         default: return modelview_;
     }
 }
@@ -134,6 +134,11 @@ void GlMachine::onDisable(const Context& c) { setSwitch(c.call, c.call.args.at(0
 void GlMachine::setSwitch(const trace::Call& call, uint64_t cap, bool on) {
     if (cap == GL_TEXTURE_2D) return textures_.enable(on);  // with the texture objects (textures.h)
     if (cap == GL_TEXTURE_1D) return textures_.enable1D(on);
+    // GL_TEXTURE_GEN_S .. _Q are the active unit's (GL 1.3): unit 0's through the capability table, the others here.
+    if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q && textures_.active() != 0) {
+        texGenGroup().coord[size_t(cap - GL_TEXTURE_GEN_S)].enabled = on;
+        return;
+    }
     const Capability* entry = findCapability(cap);
     // A capability the machine keeps no switch for, or one whose use lampa refuses, is off by default and
     // refused when enabled, so disabling it changes nothing.
@@ -326,7 +331,12 @@ void GlMachine::emitVertex(const trace::Call& call, const glm::vec3& p) {
         overBudget(call, std::to_string(vertices_.size() + 1) + " vertices in one glBegin (call " +
                              std::to_string(beginCall_) + ")", &ImportLimits::maxFrameVertices);
     const CurrentGroup& cur = state_.current;
-    vertices_.push_back({p, cur.normal, cur.color, glm::vec2(cur.texCoord), cur.fogCoord});
+    ImportVertex v{p, cur.normal, cur.color, glm::vec2(cur.texCoord), {}, cur.fogCoord};
+    for (size_t u = 0; u < cur.unitTexCoord.size(); ++u) {
+        v.unitTexCoord[u] = glm::vec2(cur.unitTexCoord[u]);
+        if (cur.unitTexCoord[u].z != 0) unitTexCoordR_ |= 1u << u;
+    }
+    vertices_.push_back(v);
     texCoordR_ = texCoordR_ || cur.texCoord.z != 0;
     vbo_.vertex(inList());
     vertexMaterial_.push_back(uint32_t(beginMaterials_.size() - 1));
@@ -373,11 +383,29 @@ void GlMachine::onFogCoord(const Context& c) {
 void GlMachine::onTexCoord(const Context& c) {
     const CallForm& f = c.entry.form;
     const std::vector<double> v = argValues(c.call, 0, f.count, f.vector);
-    if (f.count == 4 && float(v[3]) != 1.0f) fail(c.call, "a texture coordinate q other than 1: not supported");
     glm::vec4 t(0, 0, 0, 1);
     for (size_t i = 0; i < f.count; ++i) t[int(i)] = float(v[i]);
-    state_.current.texCoord = t;
+    setUnitTexCoord(c.call, 0, t);
     if (vbo_.attribute(kAttribTexCoord, begun_.has_value(), inList())) mergedQuads_.reset();
+}
+
+// glMultiTexCoord{1,2,3,4}{s,i,f,d}[v](target, ...) (GL 1.3): unit target - GL_TEXTURE0's current coordinate, as
+// glTexCoord's for unit 0; a unit past 7 is GL_INVALID_ENUM (no effect).
+void GlMachine::onMultiTexCoord(const Context& c) {
+    const CallForm& f = c.entry.form;
+    const uint64_t unit = argUInt(c.call, 0);
+    if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + kMaxTextureUnits) return rejected(c.call, "GL_INVALID_ENUM");
+    const std::vector<double> v = argValues(c.call, 1, f.count, f.vector);
+    glm::vec4 t(0, 0, 0, 1);
+    for (size_t i = 0; i < f.count; ++i) t[int(i)] = float(v[i]);
+    setUnitTexCoord(c.call, size_t(unit - GL_TEXTURE0), t);
+    if (vbo_.attribute(kAttribTexCoord, begun_.has_value(), inList())) mergedQuads_.reset();
+}
+
+void GlMachine::setUnitTexCoord(const trace::Call& call, size_t unit, const glm::vec4& t) {
+    if (t.w != 1.0f) fail(call, "a texture coordinate q other than 1: not supported");
+    if (unit == 0) state_.current.texCoord = t;
+    else state_.current.unitTexCoord[unit - 1] = t;
 }
 
 void GlMachine::onShadeModel(const Context& c) {
@@ -500,7 +528,21 @@ void GlMachine::onFog(const Context& c) {
     }
 }
 
-// glTexGen{i,f,d}[v] (GL 2.1 section 2.12.4, Mesa's texgen.c) of texture unit 0: GL_TEXTURE_GEN_MODE (SPHERE_MAP
+TexGenGroup& GlMachine::texGenGroup() {
+    const size_t u = textures_.active();
+    return u == 0 ? state_.texGen : state_.unitTexGen[u - 1];
+}
+
+// glActiveTexture(GL_TEXTURE0 + i) (GL 1.3): the unit glTexEnv, glBindTexture, glTexImage, glTexParameter,
+// GL_TEXTURE_2D, glTexGen and the GL_TEXTURE matrix stack act on; i < 8 (llvmpipe's units for GL 1.x), else
+// GL_INVALID_ENUM (no effect).
+void GlMachine::onActiveTexture(const Context& c) {
+    const uint64_t unit = argUInt(c.call, 0);
+    if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + kMaxTextureUnits) return rejected(c.call, "GL_INVALID_ENUM");
+    textures_.setActive(size_t(unit - GL_TEXTURE0));
+}
+
+// glTexGen{i,f,d}[v] (GL 2.1 section 2.12.4, Mesa's texgen.c) of the active texture unit: GL_TEXTURE_GEN_MODE (SPHERE_MAP
 // for s and t only, REFLECTION_MAP and NORMAL_MAP for s, t and r, as texgen.c accepts them), GL_OBJECT_PLANE
 // as given, GL_EYE_PLANE times the inverse of the current modelview (_mesa_transform_vector: each component a
 // row of the inverse dotted with the plane, in float). A value GL rejects: no effect, as in GL.
@@ -508,8 +550,7 @@ void GlMachine::onTexGen(const Context& c) {
     const trace::Call& call = c.call;
     const uint64_t coord = argUInt(call, 0), pname = argUInt(call, 1);
     if (coord < GL_S || coord > GL_Q) return rejected(call, "GL_INVALID_ENUM");
-    // (glActiveTexture is refused: every glTexGen is unit 0's.)
-    TexGenGroup::Coord& g = state_.texGen.coord[size_t(coord - GL_S)];
+    TexGenGroup::Coord& g = texGenGroup().coord[size_t(coord - GL_S)];  // the active unit's
     const bool vec = c.entry.form.vector;
     switch (pname) {
         case GL_TEXTURE_GEN_MODE: {
@@ -825,12 +866,13 @@ void GlMachine::mergeQuads(size_t draw, const std::vector<bool>& outside) {
 // A textured draw carries the GL_TEXTURE matrix (GL 2.1 section 2.11.2; Mesa's texmat_enabled: other than the
 // identity) and the texgen of s, t, r and q (drawState).
 std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, ImportedDraw& d) {
+    texturedUnits(call, d);
     std::shared_ptr<const Texture> t = textures_.forDraw(call);
     if (!t) return t;
     for (const ImportVertex& v : d.vertices)
         if (!std::isfinite(v.texCoord.x) || !std::isfinite(v.texCoord.y))
             fail(call, "a texture coordinate that is not a finite number: not supported");
-    const mesa::Matrix& m = texture_.back();
+    const mesa::Matrix& m = texture_[0].back();
     const mesa::Matrix identity = mesa::identityMatrix();
     if (std::memcmp(m.m, identity.m, sizeof identity.m) != 0) {
         glm::mat4 columns;
@@ -853,6 +895,48 @@ std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, 
     d.gl.texEnv = textures_.env();
     if (const char* why = texEnvProblem(d.gl.texEnv.mode, t->baseFormat)) fail(call, why);
     return t;
+}
+
+// GL 1.3 multitexture: units 1 .. 7 that sample a texture at this draw (GlTextures::forDraw of each), with the
+// unit's glTexEnv, glTexGen and GL_TEXTURE matrix, in d.gl.textureUnits (their textures in d.unitTextures, the
+// TEXCOORD set the unit's own number: gltf_export writes unit u's coordinates as TEXCOORD_u). Units past the last
+// one on are left out. What unit 0 refuses is refused for each (coordinates that are not finite, an r other than 0
+// under a matrix that reads it, an environment and format lampa does not draw); and 1-D textures past unit 0.
+void GlMachine::texturedUnits(const trace::Call& call, ImportedDraw& d) {
+    for (size_t u = 1; u < size_t(kMaxTextureUnits); ++u) {
+        std::shared_ptr<const Texture> t = textures_.forDraw(call, u);
+        if (!t) continue;
+        const std::string unit = "texture unit " + std::to_string(u) + ": ";
+        if (textures_.samplesOneD(u)) fail(call, unit + "GL_TEXTURE_1D past unit 0: not supported");
+        for (const ImportVertex& v : d.vertices)
+            if (!std::isfinite(v.unitTexCoord[u - 1].x) || !std::isfinite(v.unitTexCoord[u - 1].y))
+                fail(call, unit + "a texture coordinate that is not a finite number: not supported");
+        TextureUnit tu;
+        tu.texCoord = int(u);
+        tu.env = textures_.env(u);
+        if (const char* why = texEnvProblem(tu.env.mode, t->baseFormat)) fail(call, unit + why);
+        const TexGenGroup& gen = state_.unitTexGen[u - 1];
+        for (size_t k = 0; k < 4; ++k) {
+            const TexGenGroup::Coord& g = gen.coord[k];
+            if (!g.enabled) continue;
+            tu.texGen.coord[k] = TexGenCoord{true, g.mode, g.mode == TexGenMode::ObjectLinear ? g.objectPlane
+                                                           : g.mode == TexGenMode::EyeLinear  ? g.eyePlane
+                                                                                              : glm::vec4(0)};
+        }
+        const mesa::Matrix& m = texture_[u].back();
+        const mesa::Matrix identity = mesa::identityMatrix();
+        if (std::memcmp(m.m, identity.m, sizeof identity.m) != 0) {
+            glm::mat4 columns;
+            std::memcpy(&columns[0][0], m.m, sizeof m.m);
+            tu.matrix = columns;
+            if ((unitTexCoordR_ >> (u - 1) & 1) && !tu.texGen.coord[2].enabled && columns[2] != glm::vec4(0))
+                fail(call, unit + "a texture coordinate r other than 0 under a texture matrix that reads it: not supported");
+        }
+        d.gl.textureUnits.resize(u);
+        d.unitTextures.resize(u);
+        d.gl.textureUnits[u - 1] = tu;
+        d.unitTextures[u - 1] = t;
+    }
 }
 
 bool GlMachine::perVertexMaterial(ImportedDraw& d) const {
@@ -1066,9 +1150,10 @@ void GlMachine::end(const trace::Call& call, bool indexed) {
     // REFLECTION_MAP, NORMAL_MAP), refused: lampa's lighting takes an affine eye space.
     const bool projective = mv[3] != 0 || mv[7] != 0 || mv[11] != 0 || mv[15] != 1;
     if (projective && state_.lighting.enabled) fail(call, "a projective modelview with lighting on: not supported");
-    for (const TexGenGroup::Coord& g : state_.texGen.coord)
-        if (projective && g.enabled && g.mode != TexGenMode::ObjectLinear && g.mode != TexGenMode::EyeLinear)
-            fail(call, std::string("a projective modelview with GL_") + toString(g.mode) + " texgen: not supported");
+    for (size_t u = 0; u < size_t(kMaxTextureUnits); ++u)  // every unit's texgen
+        for (const TexGenGroup::Coord& g : (u == 0 ? state_.texGen : state_.unitTexGen[u - 1]).coord)
+            if (projective && g.enabled && g.mode != TexGenMode::ObjectLinear && g.mode != TexGenMode::EyeLinear)
+                fail(call, std::string("a projective modelview with GL_") + toString(g.mode) + " texgen: not supported");
     for (size_t i = 0; i < s.lights.size(); ++i) {
         const GlLight& l = s.lights[i];
         if (!l.enabled) continue;

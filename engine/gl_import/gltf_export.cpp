@@ -467,6 +467,34 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
         if (tex >= 0) attributes["TEXCOORD_0"] = w.floats<2>(uv, "VEC2", false);
         // 1.2: glFogCoord, where fog reads it (GL_FOG_COORD_SRC GL_FOG_COORD).
         if (d.gl.fog.enabled && d.gl.fog.fromCoord) attributes["_LAMPA_FOG_COORD"] = w.floats<1>(fogCoords, "SCALAR", false);
+        // 1.2 "textureUnits" (GL 1.3 multitexture): unit u's coordinates as TEXCOORD_u, its texture, environment,
+        // texgen and matrix; a unit that is off (between units that are on) as an empty entry.
+        json units = json::array();
+        for (size_t i = 0; i < d.gl.textureUnits.size(); ++i) {
+            const TextureUnit& u = d.gl.textureUnits[i];
+            json e = json::object();
+            if (i < d.unitTextures.size() && d.unitTextures[i]) {
+                std::vector<glm::vec2> set;
+                for (const ImportVertex& v : d.vertices) set.push_back(v.unitTexCoord[i]);
+                attributes["TEXCOORD_" + std::to_string(u.texCoord)] = w.floats<2>(set, "VEC2", false);
+                e["texture"] = {{"index", tw.index(d.unitTextures[i], w)}, {"texCoord", u.texCoord}};
+                if (u.env != TexEnvState{}) e["texEnv"] = texEnvJson(u.env);
+                if (u.texGen.any()) e["texGen"] = texGenJson(u.texGen);
+                if (u.matrix) e["textureMatrix"] = arr(&(*u.matrix)[0][0], 16);
+            }
+            units.push_back(e);
+        }
+        // glTF numbers the TEXCOORD sets without gaps (a unit past an off one, or unit 0 off): the sets below the
+        // highest written are written too, each unit's coordinates as the program gave them (read by no unit).
+        int highest = -1;
+        for (int k = 0; k < kMaxTextureUnits; ++k)
+            if (attributes.contains("TEXCOORD_" + std::to_string(k))) highest = k;
+        for (int k = 0; k < highest; ++k) {
+            if (attributes.contains("TEXCOORD_" + std::to_string(k))) continue;
+            std::vector<glm::vec2> set;
+            for (const ImportVertex& v : d.vertices) set.push_back(k == 0 ? v.texCoord : v.unitTexCoord[size_t(k - 1)]);
+            attributes["TEXCOORD_" + std::to_string(k)] = w.floats<2>(set, "VEC2", false);
+        }
         json prim = {{"attributes", attributes}, {"indices", w.indices(d.indices)},
                      {"mode", isLineOrPoint(d.mode) ? int(toGl(d.mode)) : 4}, {"material", mat}};
         meshes.push_back({{"name", "call " + std::to_string(d.call)}, {"primitives", json::array({prim})}});
@@ -482,6 +510,7 @@ GltfFiles exportGltf(const ImportedFrame& frame, const ExportInfo& info, const s
                 copies.push_back({{"texture", tw.index(target, w)}, {"offset", {c->offset.x, c->offset.y}},
                                   {"box", {c->box.x, c->box.y, c->box.z, c->box.w}}});
         if (!copies.empty()) block["copies"] = copies;
+        if (!units.empty()) block["textureUnits"] = units;  // the scene's list is empty: the node's replaces it
         if (!block.empty()) node["extensions"] = {{"LAMPA_fixed_function", block}};
         sceneNodes.push_back(nodes.size());
         nodes.push_back(node);

@@ -38,7 +38,7 @@ nlohmann::json stateAt(const std::string& tracePath, uint64_t target, const Impo
                     {"matrices", {{"modelview", matrixJson(m.modelview, m.modelviewDepth)},
                                   {"projection", matrixJson(m.projection, m.projectionDepth)},
                                   {"texture", matrixJson(m.texture, m.textureDepth)}}},
-                    {"texture2D", {{"enabled", t.enabled}, {"binding", t.bound}}},
+                    {"texture2D", {{"enabled", t.units[0].enabled}, {"binding", t.units[0].bound}}},
                     {"displayLists", machine.displayLists()},
                     {"framebuffer", {{"depthBuffer", machine.framebuffer().depth},
                                      {"stencilBuffer", machine.framebuffer().stencil},

@@ -335,13 +335,13 @@ void GlTextures::bindTexture(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0);
     const bool oneD = isTarget(target, TexTarget::Texture1D);
     if (!oneD && !isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
-    (oneD ? bound1D_ : bound_) = uintArg(call, 1);
+    (oneD ? unit().bound1D : unit().bound) = uintArg(call, 1);
     objects_[uintArg(call, 1)];
 }
 
 GlTextures::Object& GlTextures::boundFor(const trace::Call& call) {
     const uint64_t target = uintArg(call, 0);
-    if (isTarget(target, TexTarget::Texture1D)) return objects_[bound1D_];
+    if (isTarget(target, TexTarget::Texture1D)) return objects_[unit().bound1D];
     if (!isTarget(target, TexTarget::Texture2D)) fail(call, enumName<TexTarget>(call.args[0], target) + ": not supported");
     return bound();
 }
@@ -356,8 +356,10 @@ void GlTextures::deleteTextures(const trace::Call& call) {
         if (const auto it = objects_.find(name); it != objects_.end())
             for (const auto& [level, img] : it->second.levels) heldBytes_ -= img.rgba.size();
         objects_.erase(name);
-        if (bound_ == name) bound_ = 0;
-        if (bound1D_ == name) bound1D_ = 0;
+        for (Unit& u : units_) {  // every unit's binding of it reverts to 0
+            if (u.bound == name) u.bound = 0;
+            if (u.bound1D == name) u.bound1D = 0;
+        }
     }
 }
 
@@ -552,7 +554,7 @@ void GlTextures::texImage(const trace::Call& call) {
     const auto it = compiled_.find(call.no);
     if (it != compiled_.end()) charge(call, it->second.rgba.size());  // a copy of the list's image
     TexImage img = it != compiled_.end() ? it->second : unpack(call);
-    Object& o = oneD ? objects_[bound1D_] : bound();
+    Object& o = oneD ? objects_[unit().bound1D] : bound();
     TexImage& slot = o.levels[int(level)];
     heldBytes_ += img.rgba.size();
     peakBytes_ = std::max(peakBytes_, heldBytes_);
@@ -725,7 +727,7 @@ void GlTextures::texParameter(const trace::Call& call) {
 // refused), the operands (SRC_ALPHA and ONE_MINUS_SRC_ALPHA only for alpha), the scales 1, 2 or 4. A value GL
 // rejects (GL_INVALID_ENUM, GL_INVALID_VALUE) is refused by name. Whether `pname` is one of them.
 bool GlTextures::combineParameter(const trace::Call& call, uint64_t pname) {
-    CombineState& k = env_.combine;
+    CombineState& k = unit().env.combine;
     const double v = scalarArg(call, 2);
     if (pname == GL_RGB_SCALE || pname == GL_ALPHA_SCALE) {
         if (v != 1 && v != 2 && v != 4) fail(call, "a scale other than 1, 2 or 4 (GL_INVALID_VALUE)");
@@ -772,9 +774,7 @@ void GlTextures::texEnv(const trace::Call& call) {
     if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS) {
         const double v = scalarArg(call, 2);
         if (!std::isfinite(v)) fail(call, "a GL_TEXTURE_LOD_BIAS that is not a finite number: not supported");
-        if (float(v) != unitLodBias_)
-            for (auto& [name, o] : objects_) o.built.reset();  // every built sampler carried the old sum
-        unitLodBias_ = float(v);
+        unit().lodBias = float(v);  // a texture built with another unit bias is built again (forDraw)
         return;
     }
     if (target == GL_TEXTURE_ENV && combineParameter(call, pname)) return;
@@ -786,21 +786,23 @@ void GlTextures::texEnv(const trace::Call& call) {
         if (a.kind() != trace::ValueKind::Array || a.asArray().size() < 4) fail(call, "GL_TEXTURE_ENV_COLOR without 4 values (GL_INVALID_ENUM)");
         const bool integer = a.asArray()[0].kind() != trace::ValueKind::Float && a.asArray()[0].kind() != trace::ValueKind::Double;
         if (integer) fail(call, "an integer GL_TEXTURE_ENV_COLOR: not supported");
-        for (int i = 0; i < 4; ++i) env_.color[i] = std::clamp(float(a.asArray()[size_t(i)].toDouble()), 0.0f, 1.0f);
+        for (int i = 0; i < 4; ++i) unit().env.color[i] = std::clamp(float(a.asArray()[size_t(i)].toDouble()), 0.0f, 1.0f);
         return;
     }
     // The mode (table 3.22): every mode is kept; the draw refuses what lampa does not draw (texEnvProblem).
     const uint64_t mode = enumOfNumber(scalarArg(call, 2));
     const std::optional<TexEnvMode> m = mode == UINT64_MAX ? std::nullopt : enumFromGl<TexEnvMode>(mode);
     if (!m) fail(call, "not a texture environment mode (GL_INVALID_ENUM)");
-    env_.mode = *m;
+    unit().env.mode = *m;
 }
 
-std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
+std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, size_t u) {
     // GL 2.1 section 3.8.16: GL_TEXTURE_2D on samples the 2-D texture, else GL_TEXTURE_1D on the 1-D one.
-    if (!enabled_ && !enabled1D_) return nullptr;
-    const bool oneD = samplesOneD();
-    const uint64_t name = oneD ? bound1D_ : bound_;
+    const Unit& unit = units_.at(u);
+    if (!unit.enabled && !unit.enabled1D) return nullptr;
+    const bool oneD = samplesOneD(u);
+    const uint64_t name = oneD ? unit.bound1D : unit.bound;
+    const float unitBias = unit.lodBias;
     const auto found = objects_.find(name);
     if (found == objects_.end()) return nullptr;
     Object& o = found->second;
@@ -873,7 +875,7 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     // by 1). The sampler carries the sum (LAMPA_fixed_function 1.2 sampler lodBias; both renderers' samplers apply
     // Mesa's clamp and 1/256 rounding, which leave such a sum as it is).
     // Without a unit bias the object's stays as the program gave it (the samplers quantize it the same way).
-    sampler.lodBias = unitLodBias_ == 0 ? o.lodBias : quantizedLodBias(o.lodBias) + quantizedLodBias(unitLodBias_);
+    sampler.lodBias = unitBias == 0 ? o.lodBias : quantizedLodBias(o.lodBias) + quantizedLodBias(unitBias);
     // GL_CLAMP (GL 2.1 section 3.8.7): under nearest filters the edge texel, as GL_CLAMP_TO_EDGE; with linear ones
     // GL blends the border colour in, which the scene carries as the sampler's GL_CLAMP where lampa draws it
     // (gl/texture.h clampProblem), else it is refused.
@@ -887,7 +889,7 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
         if (const char* why = clampProblem(probe)) fail(call, which + ": " + why + " (GL blends the border colour in)");
         if (o.customBorder) fail(call, which + ": GL_CLAMP with a GL_TEXTURE_BORDER_COLOR other than (0, 0, 0, 0): not supported");
     }
-    if (o.built) return o.built;
+    if (o.built && o.builtBias == unitBias) return o.built;
 
     // The texture the draw holds (level 0 and, mipmapped, the levels lampa builds from it): counted as held
     // for as long as the import runs (the frame's draws keep it).
@@ -918,51 +920,41 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call) {
     t->copyTarget = !o.copies.empty();
     for (const auto& c : o.copies) c->targets.push_back(t);  // each copy writes into this texture too
     o.built = t;
+    o.builtBias = unitBias;
     return t;
 }
 
 GlTextures::Saved GlTextures::save() const {
     Saved s;
-    s.enabled = enabled_;
-    s.enabled1D = enabled1D_;
-    s.bound = bound_;
-    s.bound1D = bound1D_;
-    s.env = env_;
-    s.unitLodBias = unitLodBias_;
+    s.units = units_;
+    s.active = active_;
     s.unpack = unpack_;
-    if (const auto it = objects_.find(bound_); it != objects_.end()) {
-        s.minFilter = it->second.minFilter;
-        s.magFilter = it->second.magFilter;
-        s.wrapS = it->second.wrapS;
-        s.wrapT = it->second.wrapT;
-        s.lodBias = it->second.lodBias;
-        s.levelRange = it->second.levelRange;
-        s.customBorder = it->second.customBorder;
-    }
+    for (size_t u = 0; u < units_.size(); ++u)
+        if (const auto it = objects_.find(units_[u].bound); it != objects_.end()) {
+            const Object& o = it->second;
+            s.boundParams[u] = {o.minFilter, o.magFilter, o.wrapS, o.wrapT, o.lodBias, o.levelRange, o.customBorder};
+        }
     return s;
 }
 
 void GlTextures::restoreTextureBit(const Saved& s) {
-    // GL 2.1 section 6.1.14: the texture group restores the binding and the parameters of the texture bound at
-    // the push (to that object, which is bound again), and GL_TEXTURE_2D.
-    enabled_ = s.enabled;
-    enabled1D_ = s.enabled1D;
-    bound_ = s.bound;
-    bound1D_ = s.bound1D;
-    env_ = s.env;
-    if (unitLodBias_ != s.unitLodBias)
-        for (auto& [name, x] : objects_) x.built.reset();
-    unitLodBias_ = s.unitLodBias;
-    Object& o = bound();
-    if (o.minFilter != s.minFilter || o.magFilter != s.magFilter || o.wrapS != s.wrapS || o.wrapT != s.wrapT ||
-        o.lodBias != s.lodBias || !(o.levelRange == s.levelRange) || o.customBorder != s.customBorder) {
-        o.levelRange = s.levelRange;
-        o.customBorder = s.customBorder;
-        o.lodBias = s.lodBias;
-        o.minFilter = s.minFilter;
-        o.magFilter = s.magFilter;
-        o.wrapS = s.wrapS;
-        o.wrapT = s.wrapT;
+    // GL 2.1 section 6.1.14: the texture group restores every unit's switches, binding and environment, the
+    // parameters of the texture each unit had bound at the push (to that object, which is bound again), and the
+    // active unit (GL 1.3).
+    units_ = s.units;
+    active_ = s.active;
+    for (size_t u = 0; u < units_.size(); ++u) {
+        Object& o = objects_[units_[u].bound];
+        const ObjectParams& p = s.boundParams[u];
+        const ObjectParams now{o.minFilter, o.magFilter, o.wrapS, o.wrapT, o.lodBias, o.levelRange, o.customBorder};
+        if (now == p) continue;
+        o.minFilter = p.minFilter;
+        o.magFilter = p.magFilter;
+        o.wrapS = p.wrapS;
+        o.wrapT = p.wrapT;
+        o.lodBias = p.lodBias;
+        o.levelRange = p.levelRange;
+        o.customBorder = p.customBorder;
         o.built.reset();
     }
 }

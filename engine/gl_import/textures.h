@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -83,45 +84,63 @@ public:
     void compile(const trace::Call& call);
     // The list holding these calls is deleted or defined again: their compiled images go.
     void forget(const std::vector<trace::Call>& calls);
-    // glEnable/glDisable(GL_TEXTURE_2D), (GL_TEXTURE_1D).
-    void enable(bool on) { enabled_ = on; }
-    void enable1D(bool on) { enabled1D_ = on; }
-    // Whether a draw samples the GL_TEXTURE_1D texture (GL_TEXTURE_2D off, GL_TEXTURE_1D on: section 3.8.16): a
+    // GL 1.3 glActiveTexture(GL_TEXTURE0 + unit): the unit the texture calls below act on (unit < kMaxTextureUnits,
+    // the caller checks).
+    void setActive(size_t unit) { active_ = unit; }
+    size_t active() const { return active_; }
+    // glEnable/glDisable(GL_TEXTURE_2D), (GL_TEXTURE_1D) of the active unit.
+    void enable(bool on) { unit().enabled = on; }
+    void enable1D(bool on) { unit().enabled1D = on; }
+    // Whether a draw samples unit `u`'s GL_TEXTURE_1D texture (GL_TEXTURE_2D off, GL_TEXTURE_1D on: section 3.8.16): a
     // W x 1 texture whose t the draw must hold at 0.5 (GL 2.1 section 3.8: a 1-D texture reads s alone).
-    bool samplesOneD() const { return !enabled_ && enabled1D_; }
+    bool samplesOneD(size_t u = 0) const { return !units_[u].enabled && units_[u].enabled1D; }
 
-    // What a draw at `call` samples: null when GL_TEXTURE_2D is off or the bound texture is not complete (GL
-    // 2.1 section 3.8.16: then texturing is as if disabled). Refuses (naming `call`) what lampa cannot
+    // What a draw at `call` samples on unit `u`: null when GL_TEXTURE_2D is off or the bound texture is not complete
+    // (GL 2.1 section 3.8.16: then texturing is as if disabled). Refuses (naming `call`) what lampa cannot
     // reproduce (GL_CLAMP that gl/texture.h clampProblem names or with another border, LOD ranges GL leaves
     // undefined, mip levels Mesa derived that lampa does not reproduce, texels copied in an earlier frame).
-    std::shared_ptr<const Texture> forDraw(const trace::Call& call);
+    std::shared_ptr<const Texture> forDraw(const trace::Call& call, size_t u = 0);
 
-    // What the attribute stacks save of texturing (GL 2.1 tables 6.20-6.22, 6.17): the GL_TEXTURE_2D switch
-    // (groups enable and texture), the binding and the bound object's parameters (texture; the environment is
-    // always GL_MODULATE here), the unpack state (glPushClientAttrib's pixel-store group).
-    struct Saved {
+    // One texture unit's state (GL 2.1 table 6.20, per unit): GL_TEXTURE_2D and GL_TEXTURE_1D, their bindings,
+    // glTexEnv and the unit's GL_TEXTURE_LOD_BIAS (GL_TEXTURE_FILTER_CONTROL).
+    struct Unit {
         bool enabled = false, enabled1D = false;
-        uint64_t bound = 0, bound1D = 0;
+        uint64_t bound = 0, bound1D = 0;  // GL_TEXTURE_BINDING_2D / _1D; 0 is the default texture
+        TexEnvState env;
+        float lodBias = 0;  // added to every texture's (forDraw)
+        bool operator==(const Unit&) const = default;
+    };
+    // The parameters of a texture object that glPushAttrib(GL_TEXTURE_BIT) saves for the one bound.
+    struct ObjectParams {
         TexMinFilter minFilter = TexMinFilter::NearestMipmapLinear;
         TexFilter magFilter = TexFilter::Linear;
         TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
         float lodBias = 0;
-        LevelRange levelRange;  // the bound object's
+        LevelRange levelRange;
         bool customBorder = false;
-        TexEnvState env;  // the unit's glTexEnv
-        float unitLodBias = 0;  // the unit's GL_TEXTURE_LOD_BIAS (GL_TEXTURE_FILTER_CONTROL)
+        bool operator==(const ObjectParams&) const = default;
+    };
+    // What the attribute stacks save of texturing (GL 2.1 tables 6.20-6.22, 6.17): every unit's switches (groups
+    // enable and texture), bindings and environment, the parameters of each unit's bound 2-D object and the active
+    // unit (texture), the unpack state (glPushClientAttrib's pixel-store group).
+    struct Saved {
+        std::array<Unit, kMaxTextureUnits> units;
+        std::array<ObjectParams, kMaxTextureUnits> boundParams;
+        size_t active = 0;
         PixelUnpack unpack;
     };
     Saved save() const;
     void restoreEnable(const Saved& s) {  // GL_ENABLE_BIT
-        enabled_ = s.enabled;
-        enabled1D_ = s.enabled1D;
+        for (size_t u = 0; u < units_.size(); ++u) {
+            units_[u].enabled = s.units[u].enabled;
+            units_[u].enabled1D = s.units[u].enabled1D;
+        }
     }
     void restoreTextureBit(const Saved& s);                        // GL_TEXTURE_BIT
     void restoreUnpack(const Saved& s) { unpack_ = s.unpack; }     // GL_CLIENT_PIXEL_STORE_BIT
 
-    // glTexEnv of the unit (GL_TEXTURE_BIT).
-    const TexEnvState& env() const { return env_; }
+    // glTexEnv of unit `u` (GL_TEXTURE_BIT).
+    const TexEnvState& env(size_t u = 0) const { return units_[u].env; }
     // The most texel bytes held at once so far (ImportUsage::texelBytes).
     uint64_t peakBytes() const { return peakBytes_; }
 
@@ -140,6 +159,7 @@ private:
         bool customBorder = false;
         std::string unreproducedMipmaps;  // why the levels Mesa generated are not known (forDraw refuses them)
         std::shared_ptr<const Texture> built;  // forDraw's result until the object changes
+        float builtBias = 0;                   // the unit's GL_TEXTURE_LOD_BIAS `built` was built with
         // The copies of this frame whose texels level 0 holds (forDraw makes its textures their targets), and the
         // call of a copy of an earlier frame whose texels it holds (0: none; forDraw refuses those).
         std::vector<std::shared_ptr<FramebufferCopy>> copies;
@@ -158,19 +178,18 @@ private:
     void charge(const trace::Call& call, uint64_t bytes);
     // GL_GENERATE_MIPMAP after `call` changed level 0 of `o`: every level below it rebuilt as Mesa does.
     void generateMipmaps(const trace::Call& call, Object& o);
-    Object& bound() { return objects_[bound_]; }
+    Object& bound() { return objects_[unit().bound]; }
+    Unit& unit() { return units_[active_]; }
+    const Unit& unit() const { return units_[active_]; }
     // The object bound to the call's target (argument 0): GL_TEXTURE_2D or GL_TEXTURE_1D; refuses another.
     Object& boundFor(const trace::Call& call);
 
     std::string trace_;
-    bool enabled_ = false;
-    TexEnvState env_;
-    float unitLodBias_ = 0;  // glTexEnv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS): added to every texture's
-    uint64_t bound_ = 0;                      // GL_TEXTURE_BINDING_2D; 0 is the default texture
-    // GL_TEXTURE_1D (GL 2.1 section 3.8): its own switch and binding, the same names; a 1-D image is lampa's
-    // W x 1 texture (glTexImage1D), sampled at t = 0.5. GL_TEXTURE_2D wins where both are on (section 3.8.16).
-    bool enabled1D_ = false;
-    uint64_t bound1D_ = 0;
+    // The texture units (GL 1.3): unit 0 first; the active one (glActiveTexture) takes the unit calls. A 1-D image
+    // is lampa's W x 1 texture (glTexImage1D), sampled at t = 0.5; GL_TEXTURE_2D wins where both are on (section
+    // 3.8.16).
+    std::array<Unit, kMaxTextureUnits> units_;
+    size_t active_ = 0;
     std::map<uint64_t, Object> objects_;      // by name, 0 included
     PixelUnpack unpack_;
     std::map<uint64_t, TexImage> compiled_;  // glTexImage2D in display lists, by call number

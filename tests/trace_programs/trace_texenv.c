@@ -290,7 +290,7 @@ static void drawUnits(void) {
     static const struct {
         int texture;
         GLenum mode;
-    } kUnit1Envs[4] = {{kUnitRgb2, GL_REPLACE}, {kUnitRgba, GL_DECAL}, {kUnitLum, GL_BLEND}, {kUnitIntensity, GL_ADD}};
+    } kUnit1Envs[4] = {{kUnitRgb2, GL_REPLACE}, {kUnitRgba, GL_DECAL}, {kUnitLum, GL_BLEND}, {kUnitLumAlpha, GL_ADD}};
     for (int i = 0; i < 4; ++i) {
         unitUse(1, kUnit1Envs[i].texture, kUnit1Envs[i].mode);
         unitsQuad(unitX(2 + i), 192.0f, 2);
@@ -305,10 +305,10 @@ static void drawUnits(void) {
         unitsQuad(unitX(i), 146.0f, 2);
     }
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    /* Three units (MODULATE, ADD, MODULATE), then four (MODULATE, ADD, MODULATE of ALPHA, BLEND by unit 3's
+    /* Three units (MODULATE, MODULATE of INTENSITY, MODULATE), then four (MODULATE, ADD, MODULATE of ALPHA, BLEND by unit 3's
      * colour), each unit with its own coordinates. */
     unitUse(0, kUnitRgb, GL_MODULATE);
-    unitUse(1, kUnitIntensity, GL_ADD);
+    unitUse(1, kUnitIntensity, GL_MODULATE);
     unitUse(2, kUnitLum, GL_MODULATE);
     unitsQuad(unitX(3), 146.0f, 3);
     unitUse(0, kUnitRgba, GL_MODULATE);
@@ -407,7 +407,7 @@ static void drawUnits(void) {
         list = glGenLists(1);
         glNewList(list, GL_COMPILE);
         glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D, unitTex[kUnitIntensity]);
+        glBindTexture(GL_TEXTURE_2D, unitTex[kUnitAlpha]);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
         unitsQuad(unitX(2), 54.0f, 2);
         glActiveTexture(GL_TEXTURE0);
@@ -424,7 +424,7 @@ static void drawUnits(void) {
     glLightfv(GL_LIGHT0, GL_POSITION, light);
     glEnable(GL_COLOR_MATERIAL);
     static const int kLitTextures[3][2] = {
-        {kUnitRgb, kUnitLum}, {kUnitRgba, kUnitIntensity}, {kUnitLumAlpha, kUnitRgb2}};
+        {kUnitRgb, kUnitLum}, {kUnitRgba, kUnitRgb2}, {kUnitLumAlpha, kUnitIntensity}};
     static const GLenum kLitModes[3] = {GL_MODULATE, GL_ADD, GL_MODULATE};
     for (int i = 0; i < 3; ++i) {
         unitUse(0, kLitTextures[i][0], GL_MODULATE);
