@@ -84,8 +84,9 @@ std::vector<TexLevel> buildMipLevels(TexLevel base) {
 }
 
 namespace {
-glm::vec4 combineArgument(CombineSource s, CombineOperand o, const glm::vec4& t, const glm::vec4& p, const glm::vec4& k) {
-    const glm::vec4 v = s == CombineSource::Texture ? t : s == CombineSource::Constant ? k : p;
+glm::vec4 combineArgument(CombineSource s, CombineOperand o, const glm::vec4& t, const glm::vec4& p, const glm::vec4& k,
+                          const glm::vec4& primary) {
+    const glm::vec4 v = s == CombineSource::Texture ? t : s == CombineSource::Constant ? k : s == CombineSource::PrimaryColor ? primary : p;
     switch (o) {
         case CombineOperand::OneMinusSrcColor: return 1.0f - v;
         case CombineOperand::SrcAlpha: return glm::vec4(v.a);
@@ -115,10 +116,15 @@ bool combineClamps(CombineFunc f) {
 }  // namespace
 
 glm::vec4 combineColour(const CombineState& c, const glm::vec4& t, const glm::vec4& p, const glm::vec4& k) {
+    return combineColour(c, t, p, k, p);
+}
+
+glm::vec4 combineColour(const CombineState& c, const glm::vec4& t, const glm::vec4& p, const glm::vec4& k,
+                        const glm::vec4& primary) {
     glm::vec4 a[6];
     for (size_t i = 0; i < 3; ++i) {
-        a[i] = combineArgument(c.rgbSource[i], c.rgbOperand[i], t, p, k);
-        a[3 + i] = combineArgument(c.alphaSource[i], c.alphaOperand[i], t, p, k);
+        a[i] = combineArgument(c.rgbSource[i], c.rgbOperand[i], t, p, k, primary);
+        a[3 + i] = combineArgument(c.alphaSource[i], c.alphaOperand[i], t, p, k, primary);
     }
     glm::vec4 out = combineFunction(c.rgb, a[0], a[1], a[2]);
     if (c.rgbScale == 1 && combineClamps(c.rgb)) out = glm::clamp(out, 0.0f, 1.0f);
@@ -129,6 +135,24 @@ glm::vec4 combineColour(const CombineState& c, const glm::vec4& t, const glm::ve
     }
     if (c.rgbScale != 1 || c.alphaScale != 1) out = glm::clamp(out * glm::vec4(glm::vec3(c.rgbScale), c.alphaScale), 0.0f, 1.0f);
     return out;
+}
+
+glm::vec4 environmentColour(const TexEnvState& env, InternalFormat f, const glm::vec4& t, const glm::vec4& p,
+                            const glm::vec4& primary) {
+    const bool c = hasColour(f), a = hasAlpha(f);
+    switch (env.mode) {
+        case TexEnvMode::Replace: return glm::vec4(c ? glm::vec3(t) : glm::vec3(p), a ? t.a : p.a);
+        case TexEnvMode::Decal: return glm::vec4(a ? glm::vec3(t) * t.a + glm::vec3(p) * (1.0f - t.a) : glm::vec3(t), p.a);
+        case TexEnvMode::Add:
+            return glm::vec4(c ? glm::clamp(glm::vec3(t) + glm::vec3(p), 0.0f, 1.0f) : glm::vec3(p), a ? t.a * p.a : p.a);
+        case TexEnvMode::Blend: {
+            const glm::vec3 blended = glm::vec3(env.color) * glm::vec3(t) + glm::vec3(p) * (1.0f - glm::vec3(t));
+            return glm::vec4(c ? blended : glm::vec3(p), a ? t.a * p.a : p.a);
+        }
+        case TexEnvMode::Combine:
+            return combineColour(env.combine, glm::vec4(c ? glm::vec3(t) : glm::vec3(0.0f), a ? t.a : 1.0f), p, env.color, primary);
+        default: return p * t;
+    }
 }
 
 }  // namespace lampa

@@ -83,6 +83,14 @@ inline const char* texEnvProblem(TexEnvMode mode, InternalFormat f) {
 // format gives it (a missing colour 0, a missing alpha 1), the previous colour (unit 0: the primary colour) and
 // GL_TEXTURE_ENV_COLOR, in the operation order of fixed_function.frag's combine() (Mesa 22.3's program).
 glm::vec4 combineColour(const CombineState& c, const glm::vec4& texel, const glm::vec4& previous, const glm::vec4& constant);
+// ... of a unit past 0, whose PRIMARY_COLOR (`primary`, the fragment's colour) is not its PREVIOUS.
+glm::vec4 combineColour(const CombineState& c, const glm::vec4& texel, const glm::vec4& previous, const glm::vec4& constant,
+                        const glm::vec4& primary);
+// One unit's texture environment (GL 2.1 tables 3.22-3.25) on the CPU, for explain, as fixed_function.frag's
+// environment() and combine compute it: the texel of a texture of base format `f` (as stored: a missing component
+// 1), the previous colour, the fragment's primary colour (GL_COMBINE's PRIMARY_COLOR).
+glm::vec4 environmentColour(const TexEnvState& env, InternalFormat f, const glm::vec4& texel, const glm::vec4& previous,
+                            const glm::vec4& primary);
 
 // GL_CLAMP (GL 2.1 section 3.8.7) as lampa draws it: with GL_LINEAR for both filters and no mip levels, the
 // default border colour and a base format other than ALPHA (textures.cpp: the border is then one of Vulkan's own

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "io/error.h"
+#include "scene/draw_rules.h"
 
 namespace lampa {
 namespace {
@@ -137,6 +138,15 @@ Scene makeCaptureScene(const Scene& live, TriangleRef t, CaptureKind kind, int c
         // Vertex capture: a cyclic rotation that ends in `corner` (GL's provoking vertex is the last one).
         Vertex x = kind == CaptureKind::Vertex ? v[size_t((corner + 1 + k) % 3)] : v[size_t(k)];
         if (kind == CaptureKind::Texel) x.color = glm::vec4(1.0f);
+        if (kind == CaptureKind::Texel && corner > 0) {
+            // Unit `corner`'s coordinates as unit 0's: its TEXCOORD set ((0, 0) where the primitive has none).
+            const Primitive& src = primitiveOf(live, t.draw);
+            const GlState gl = drawGlState(live, live.draws.at(size_t(t.draw)));
+            const size_t set = size_t(corner) <= gl.textureUnits.size() ? size_t(gl.textureUnits[size_t(corner) - 1].texCoord) : 0;
+            const uint32_t index = src.indices.at(3 * size_t(t.triangle) + size_t(k));
+            x.uv = set < src.texCoordSets.size() && index < src.texCoordSets[set].size() ? src.texCoordSets[set][index]
+                                                                                          : glm::vec2(0.0f);
+        }
         p.vertices.push_back(x);
         p.indices.push_back(uint32_t(k));
     }
@@ -150,12 +160,36 @@ Scene makeCaptureScene(const Scene& live, TriangleRef t, CaptureKind kind, int c
     if (d.clear && !d.clear->depth) d.clear.reset();
     d.copies.clear();  // drawn alone there are no pixels to copy (explain captures no texel of a copy target)
     s.draws.push_back(std::move(d));
-    syncCaptureScene(s, live, t, kind);
+    syncCaptureScene(s, live, t, kind, corner);
     return s;
 }
 
-void syncCaptureScene(Scene& s, const Scene& live, TriangleRef, CaptureKind kind) {
+void syncCaptureScene(Scene& s, const Scene& live, TriangleRef t, CaptureKind kind, int corner) {
     copyState(s, live);
+    if (kind == CaptureKind::Texel) {
+        // One unit's texel alone: GL_MODULATE of a white colour is the texel as stored, the other units off.
+        const GlState gl = drawGlState(live, live.draws.at(size_t(t.draw)));
+        std::optional<TextureUnit> unit;
+        if (corner > 0 && size_t(corner) <= gl.textureUnits.size()) unit = gl.textureUnits[size_t(corner) - 1];
+        auto only = [&](auto& state) {
+            state.texEnv = TexEnvState{};
+            state.textureUnits = std::vector<TextureUnit>{};
+            if (!unit) return;
+            state.texGen = unit->texGen;
+            state.textureMatrix = unit->matrix ? unit->matrix : std::optional<glm::mat4>(glm::mat4(1.0f));
+        };
+        only(s.gl);
+        for (NodeState& b : s.nodeStates) only(b);
+        if (unit && !s.primitives.empty()) {
+            int& m = s.primitives[0].material;
+            if (m < 0 || size_t(m) >= s.materials.size()) {  // the default material, textured here
+                s.materials.push_back(defaultMaterial());
+                m = int(s.materials.size()) - 1;
+            }
+            s.materials[size_t(m)].texture = unit->texture;
+            s.materials[size_t(m)].textureMatrix.reset();
+        }
+    }
     // Drawn alone, the triangle finds none of the stencil values the render's earlier draws wrote; the ID
     // render (stencil kept) already chose the fragment, so the capture draws it without the test.
     s.gl.stencil = StencilState{};

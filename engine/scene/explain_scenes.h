@@ -42,8 +42,10 @@ TriangleRef decodeId(const IdScene& ids, const uint8_t rgba[4]);
 enum class CaptureKind { Vertex, Texel };
 // One-triangle capture scenes (corner 0..2 for a vertex capture; ignored for a texel capture), synced
 // from `live` by syncCaptureScene, as for the ID scene.
+// Texel: `corner` is the texture unit whose texel is captured (0: the material's; u > 0: unit u, drawn as unit 0
+// with its texture, TEXCOORD set, texgen and matrix, GL_MODULATE of white; the other units off).
 Scene makeCaptureScene(const Scene& live, TriangleRef t, CaptureKind kind, int corner);
-void syncCaptureScene(Scene& capture, const Scene& live, TriangleRef t, CaptureKind kind);
+void syncCaptureScene(Scene& capture, const Scene& live, TriangleRef t, CaptureKind kind, int corner = 0);
 
 // The three vertices of a triangle, in its primitive's index order.
 std::array<Vertex, 3> triangleVertices(const Scene& scene, TriangleRef t);

@@ -70,8 +70,9 @@ struct PixelExplainer::Impl {
     vk::Offscreen bytes, floats;  // one target format each, so neither reallocates between passes
     // The last triangle's capture scenes (stable addresses: their renderers refer to them).
     TriangleRef captured;
-    std::array<std::unique_ptr<Scene>, 4> captureScenes;  // corners 0..2, then the texel capture
-    std::array<std::unique_ptr<vk::Renderer>, 4> captureRenderers;
+    // Corners 0..2, then the texel captures of unit 0, 1, ... (GL 1.3 multitexture: one per unit).
+    std::array<std::unique_ptr<Scene>, 3 + kMaxTextureUnits> captureScenes;
+    std::array<std::unique_ptr<vk::Renderer>, 3 + kMaxTextureUnits> captureRenderers;
     FramePlan plan;       // the derived scenes' frames
     FramePlan scenePlan;  // the explained scene's frame: its GpuDraw blocks are the ones explained
     FramePlan part;       // some of its draws (the fragment list)
@@ -131,12 +132,14 @@ struct PixelExplainer::Impl {
     // Builds (once per triangle) and re-syncs the capture scene `slot`, draws it, reads the pixel.
     std::optional<glm::vec4> capture(size_t slot, TriangleRef t, const ViewSetup& view, const FrameSettings& frame,
                                      int x, int y) {
-        const CaptureKind kind = slot == 3 ? CaptureKind::Texel : CaptureKind::Vertex;
+        // Slots 0 .. 2 a corner's colour, 3 unit 0's texel, 4 + i unit i + 1's texel.
+        const CaptureKind kind = slot >= 3 ? CaptureKind::Texel : CaptureKind::Vertex;
+        const int unitOrCorner = slot >= 3 ? int(slot) - 3 : int(slot);
         if (!captureScenes[slot]) {
-            captureScenes[slot] = std::make_unique<Scene>(makeCaptureScene(scene, t, kind, int(slot)));
+            captureScenes[slot] = std::make_unique<Scene>(makeCaptureScene(scene, t, kind, unitOrCorner));
             captureRenderers[slot] = std::make_unique<vk::Renderer>(ctx, pipelines, *captureScenes[slot]);
         } else {
-            syncCaptureScene(*captureScenes[slot], scene, t, kind);
+            syncCaptureScene(*captureScenes[slot], scene, t, kind, unitOrCorner);
         }
         planFrame(plan, *captureScenes[slot], view);
         const ImageF img = floats.renderFloat(*captureRenderers[slot], plan, frame.width, frame.height, kMissed);
@@ -306,29 +309,24 @@ PixelExplanation PixelExplainer::explain(vk::Renderer& sceneRenderer, const View
     // The texture environment (tables 3.22-3.23), as fixed_function.frag computes it.
     e.texEnv = rd.texEnv.mode;
     e.modulated = e.primary;
-    if (e.texel) {
-        const glm::vec4 t = *e.texel, p = e.primary;
-        const InternalFormat f = scene.textures.at(size_t(rd.texture)).baseFormat;
-        const bool c = hasColour(f), a = hasAlpha(f);
-        switch (rd.texEnv.mode) {
-            case TexEnvMode::Replace: e.modulated = glm::vec4(c ? glm::vec3(t) : glm::vec3(p), a ? t.a : p.a); break;
-            case TexEnvMode::Decal:
-                e.modulated = glm::vec4(a ? glm::vec3(t) * t.a + glm::vec3(p) * (1.0f - t.a) : glm::vec3(t), p.a);
-                break;
-            case TexEnvMode::Add:
-                e.modulated = glm::vec4(c ? glm::clamp(glm::vec3(t) + glm::vec3(p), 0.0f, 1.0f) : glm::vec3(p), a ? t.a * p.a : p.a);
-                break;
-            case TexEnvMode::Blend: {
-                const glm::vec3 blended = glm::vec3(rd.texEnv.color) * glm::vec3(t) + glm::vec3(p) * (1.0f - glm::vec3(t));
-                e.modulated = glm::vec4(c ? blended : glm::vec3(p), a ? t.a * p.a : p.a);
-                break;
-            }
-            case TexEnvMode::Combine:
-                e.modulated = combineColour(rd.texEnv.combine, glm::vec4(c ? glm::vec3(t) : glm::vec3(0.0f), a ? t.a : 1.0f), p,
-                                            rd.texEnv.color);
-                break;
-            default: e.modulated = p * t;
-        }
+    if (e.texel) e.modulated = environmentColour(rd.texEnv, scene.textures.at(size_t(rd.texture)).baseFormat, *e.texel,
+                                                 e.primary, e.primary);
+    e.firstUnit = e.modulated;
+    // GL 1.3 multitexture: units 1 .. in order, each environment on the unit before's result (PREVIOUS), with the
+    // primary colour as PRIMARY_COLOR, each unit's texel captured as unit 0's.
+    for (size_t u = 0; u < rd.units.size(); ++u) {
+        const TextureUnit& unit = rd.units[u];
+        if (unit.texture < 0) continue;
+        PixelExplanation::UnitTerm term;
+        term.unit = int(u + 1);
+        term.texture = unit.texture;
+        term.env = unit.env.mode;
+        if (!scene.textures.at(size_t(unit.texture)).copyTarget) term.texel = m.capture(4 + u, t, view, frame, x, y);
+        if (term.texel)
+            e.modulated = environmentColour(unit.env, scene.textures.at(size_t(unit.texture)).baseFormat, *term.texel,
+                                            e.modulated, e.primary);
+        term.result = e.modulated;
+        e.units.push_back(term);
     }
     e.sum = e.separateSpecular ? glm::vec4(glm::vec3(e.modulated) + glm::vec3(e.secondary), e.modulated.a) : e.modulated;
     e.fogged = e.sum;

@@ -89,7 +89,16 @@ struct PixelExplanation {
     // the pixel (the nearest in the window), whose colour the pixel takes (weights one-hot); -1: filled.
     int pointCorner = -1;
     glm::vec4 primary{0}, secondary{0};  // interpolated from the GPU's corner colours (CPU arithmetic)
-    glm::vec4 modulated{0};       // primary x texel
+    // GL 1.3 multitexture: the units past 0 that sample a texture, in order, each with the colour after it.
+    struct UnitTerm {
+        int unit = 0, texture = -1;
+        TexEnvMode env = TexEnvMode::Modulate;
+        std::optional<glm::vec4> texel;  // the unit's filtered texel (its own capture)
+        glm::vec4 result{0};             // the colour after this unit's environment
+    };
+    std::vector<UnitTerm> units;
+    glm::vec4 firstUnit{0};       // the colour after unit 0's environment
+    glm::vec4 modulated{0};       // primary x texel (after every unit's environment)
     glm::vec4 sum{0};             // + secondary (GL 2.1 3.9), before the clamp
     // GL_FOG (GL 2.1 section 3.10, the draw's 1.2 fog): the distance |z_eye| interpolated (perspective-correct,
     // never flat), the factor f, and the colour sum blended towards the fog colour (alpha kept).
