@@ -85,13 +85,42 @@ void fogSection(FogState& f) {
 // their own keep theirs): the environment mode and GL_TEXTURE_ENV_COLOR, which GL_BLEND and GL_COMBINE's CONSTANT
 // use. GL_COMBINE draws the scene's combiner state (GL's initial one, MODULATE, where the scene has none); the panel
 // does not edit the combiner itself.
-void texEnvSection(TexEnvState& t) {
+void texEnvSection(TexEnvState& t, const char* note = "textured draws of unit 0; a node's own texEnv block keeps its own") {
     enumCombo("mode##texenv", t.mode, {TexEnvMode::Modulate, TexEnvMode::Decal, TexEnvMode::Blend, TexEnvMode::Replace,
                                        TexEnvMode::Add, TexEnvMode::Combine});
     if (ImGui::ColorEdit4("colour##texenv", &t.color[0], ImGuiColorEditFlags_Float)) t.color = glm::clamp(t.color, 0.0f, 1.0f);
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("textured draws of unit 0; a node's own texEnv block keeps its own");
+    ImGui::TextDisabled("%s", note);
     ImGui::PopTextWrapPos();
+}
+
+// GL 1.3 multitexture: the environment of each texture unit past 0 that the scene or a node block has (1.2
+// textureUnits), edited in every block that has the unit (a node's units replace the scene's, so each holds its
+// own): the mode and GL_TEXTURE_ENV_COLOR; the shown values are the first block's.
+void textureUnitsSection(Scene& s) {
+    std::vector<std::vector<TextureUnit>*> lists;
+    if (!s.gl.textureUnits.empty()) lists.push_back(&s.gl.textureUnits);
+    for (NodeState& b : s.nodeStates)
+        if (b.textureUnits && !b.textureUnits->empty()) lists.push_back(&*b.textureUnits);
+    size_t units = 0;
+    for (const auto* l : lists) units = std::max(units, l->size());
+    for (size_t u = 0; u < units; ++u) {
+        TexEnvState* shown = nullptr;
+        for (auto* l : lists)
+            if (u < l->size() && (*l)[u].texture >= 0) shown = &(*l)[u].env;
+        if (!shown) continue;
+        ImGui::PushID(int(u));
+        ImGui::Text("unit %d", int(u + 1));
+        TexEnvState edited = *shown;
+        texEnvSection(edited, "every block with this unit");
+        if (!(edited == *shown))
+            for (auto* l : lists)
+                if (u < l->size() && (*l)[u].texture >= 0) {
+                    (*l)[u].env.mode = edited.mode;
+                    (*l)[u].env.color = edited.color;
+                }
+        ImGui::PopID();
+    }
 }
 
 void lightModelSection(GlLightModel& lm) {
@@ -270,6 +299,7 @@ void statePanel(Scene& s, UiState& ui, const FrameInfo& info, PanelRequests& req
     if (ImGui::CollapsingHeader("Light model", ImGuiTreeNodeFlags_DefaultOpen)) lightModelSection(s.gl.lightModel);
     if (ImGui::CollapsingHeader("Fog", s.gl.fog.enabled ? ImGuiTreeNodeFlags_DefaultOpen : 0)) fogSection(s.gl.fog);
     if (!s.textures.empty() && ImGui::CollapsingHeader("Texture environment (unit 0)")) texEnvSection(s.gl.texEnv);
+    if (!s.textures.empty() && ImGui::CollapsingHeader("Texture units 1..")) textureUnitsSection(s);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (int i = 0; i < kMaxLights; ++i) {
             GlLight& l = s.gl.lights[size_t(i)];
