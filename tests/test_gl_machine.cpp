@@ -174,6 +174,41 @@ TEST(GlGroups, TexGenModesPerCoordinate) {
     EXPECT_EQ(t.m.warnings()[0].count, 2);
 }
 
+// GL 1.3 multitexture: glActiveTexture picks the unit glTexGen, GL_TEXTURE_GEN_* and the texture matrix stack act on;
+// a unit past llvmpipe's 8 is GL_INVALID_ENUM (no effect, one warning); glPushAttrib(GL_TEXTURE_BIT) restores every
+// unit's texgen and the active unit, GL_ENABLE_BIT every unit's switches.
+TEST(GlGroups, TextureUnitsHaveTheirOwnTexgenAndTheActiveOneIsRestored) {
+    Machine t;
+    t.call("glActiveTexture", {u(GL_TEXTURE2)});
+    t.call("glTexGeni", {u(GL_S), u(GL_TEXTURE_GEN_MODE), s(GL_SPHERE_MAP)});
+    t.call("glEnable", {u(GL_TEXTURE_GEN_S)});
+    t.call("glActiveTexture", {u(GL_TEXTURE0 + 8)});  // no effect
+    EXPECT_EQ(t.m.state().unitTexGen[1].coord[0].mode, TexGenMode::SphereMap);
+    EXPECT_TRUE(t.m.state().unitTexGen[1].coord[0].enabled);
+    EXPECT_FALSE(t.m.state().texGen.coord[0].enabled);  // unit 0's untouched
+    EXPECT_EQ(t.m.state().texGen.coord[0].mode, TexGenMode::EyeLinear);
+    EXPECT_EQ(t.m.textureState().active, 2u);
+    ASSERT_EQ(t.m.warnings().size(), 1u);
+    EXPECT_EQ(t.m.warnings()[0].what, "glActiveTexture: GL_INVALID_ENUM: the call has no effect, as in GL");
+    t.call("glPushAttrib", {u(GL_TEXTURE_BIT | GL_ENABLE_BIT)});
+    t.call("glDisable", {u(GL_TEXTURE_GEN_S)});
+    t.call("glTexGeni", {u(GL_S), u(GL_TEXTURE_GEN_MODE), s(GL_OBJECT_LINEAR)});
+    t.call("glActiveTexture", {u(GL_TEXTURE1)});
+    t.call("glEnable", {u(GL_TEXTURE_2D)});
+    EXPECT_TRUE(t.m.textureState().units[1].enabled);
+    t.call("glPopAttrib", {});
+    EXPECT_EQ(t.m.textureState().active, 2u);
+    EXPECT_FALSE(t.m.textureState().units[1].enabled);
+    EXPECT_TRUE(t.m.state().unitTexGen[1].coord[0].enabled);
+    EXPECT_EQ(t.m.state().unitTexGen[1].coord[0].mode, TexGenMode::SphereMap);
+    // The texture matrix stacks are per unit: unit 2's is the one glMatrixMode(GL_TEXTURE) names now.
+    t.call("glMatrixMode", {u(GL_TEXTURE)});
+    t.call("glScalef", {f(2), f(2), f(2)});
+    EXPECT_EQ(t.m.matrices().texture.m[0], 2.0f);
+    t.call("glActiveTexture", {u(GL_TEXTURE0)});
+    EXPECT_EQ(t.m.matrices().texture.m[0], 1.0f);
+}
+
 TEST(GlGroups, PopAttribRestoresTheGroupsOfItsMaskOnly) {
     Machine t;
     t.call("glPushAttrib", {u(GL_LINE_BIT | GL_COLOR_BUFFER_BIT)});

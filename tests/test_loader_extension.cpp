@@ -366,6 +366,40 @@ TEST(LoaderExtension, TexEnvAndTexGenAreParsed) {
     EXPECT_EQ(*s.nodeStates.back().texEnv, (TexEnvState{TexEnvMode::Replace, glm::vec4(0)}));
 }
 
+// 1.2 "textureUnits" (GL 1.3 multitexture): units 1.. with their texture (the file's index, read as a Scene::textures
+// one), TEXCOORD set, environment, texgen and matrix; GL's defaults where left out; an entry without a texture is a
+// unit that is off; a node's list replaces the scene's.
+TEST(LoaderExtension, TextureUnitsAreParsed) {
+    TempDir dir;
+    const std::string path = (std::filesystem::path(LAMPA_SOURCE_DIR) / "scenes" / "demo_multitexture.gltf").string();
+    const Scene s = loadScene(path);
+    ASSERT_EQ(s.draws.size(), 3u);
+    const ResolvedDraw wall = resolveDraw(s, s.draws[1]), ball = resolveDraw(s, s.draws[2]);
+    ASSERT_EQ(wall.units.size(), 1u);
+    EXPECT_EQ(wall.units[0].texCoord, 1);
+    EXPECT_EQ(wall.units[0].env, TexEnvState{});
+    EXPECT_FALSE(wall.units[0].texGen.any());
+    ASSERT_GE(wall.units[0].texture, 0);
+    EXPECT_EQ(s.textures.at(size_t(wall.units[0].texture)).name.find("images[1]") != std::string::npos, true);
+    // The light map's TEXCOORD_1 is read (unit 1 names it); the ball's unit reads no set (texgen) and TEXCOORD_0.
+    const Primitive& wallPrim = s.primitives.at(size_t(s.draws[1].primitive));
+    ASSERT_GT(wallPrim.texCoordSets.size(), 1u);
+    EXPECT_EQ(wallPrim.texCoordSets[1].size(), wallPrim.vertices.size());
+    ASSERT_EQ(ball.units.size(), 1u);
+    EXPECT_EQ(ball.units[0].env.mode, TexEnvMode::Add);
+    EXPECT_TRUE(ball.units[0].texGen.coord[0].enabled && ball.units[0].texGen.coord[1].enabled);
+    EXPECT_EQ(ball.units[0].texGen.coord[1].mode, TexGenMode::SphereMap);
+    EXPECT_TRUE(resolveDraw(s, s.draws[0]).units.empty());  // the floor: none
+    // An entry without a texture: that unit off; texturing off: every unit off.
+    const Scene off = loadScene(nodeBlockScene({{"textureUnits", {json::object()}}}).writeGltf(dir, "off"));
+    ASSERT_TRUE(off.nodeStates.back().textureUnits.has_value());
+    EXPECT_EQ(off.nodeStates.back().textureUnits->size(), 1u);
+    EXPECT_TRUE(resolveDraw(off, off.draws[0]).units.empty());
+    Scene untextured = loadScene(path);
+    untextured.texturing = false;
+    EXPECT_TRUE(resolveDraw(untextured, untextured.draws[1]).units.empty());
+}
+
 // 1.2 "modelview": the flags and calls, replayed as Mesa does (mesa_matrix_ops.h); the node's matrix is not used
 // for its draws then.
 TEST(LoaderExtension, ModelviewCallsAreParsed) {
@@ -537,6 +571,14 @@ TEST(LoaderExtension, NodeBlockBadValuesAreRefusedByName) {
         {{{"texGen", {{"r", {{"mode", "REFLECTION_MAP"}, {"plane", {1, 0, 0, 0}}}}}}}, w + ".texGen.r.plane: is given for REFLECTION_MAP"},
         {{{"texGen", {{"p", {{"mode", "OBJECT_LINEAR"}}}}}}, w + ".texGen.p: unknown property"},
         {{{"textureMatrix", {1, 0, 0}}}, w + ".textureMatrix"},
+        {{{"textureUnits", json::object()}}, w + ".textureUnits: must be an array of at most 7 texture units"},
+        {{{"textureUnits", json(std::vector<json>(8, json::object()))}}, w + ".textureUnits: must be an array of at most 7"},
+        {{{"textureUnits", {{{"texture", {{"texCoord", 1}}}}}}}, w + ".textureUnits[0].texture.index: missing"},
+        {{{"textureUnits", {{{"texture", {{"index", 0}, {"texCoord", 8}}}}}}}, w + ".textureUnits[0].texture.texCoord"},
+        {{{"textureUnits", {{{"texture", {{"index", 7}}}}}}}, w + ".textureUnits[0].texture.index: 7 is not a texture"},
+        {{{"textureUnits", {{{"texEnv", {{"mode", "SUBTRACT"}}}}}}}, w + ".textureUnits[0].texEnv.mode"},
+        {{{"textureUnits", {{{"texGen", {{"q", {{"mode", "SPHERE_MAP"}}}}}}}}}, w + ".textureUnits[0].texGen.q.mode"},
+        {{{"textureUnits", {{{"sampler", 0}}}}}, w + ".textureUnits[0].sampler: unknown property"},
         {{{"modelview", {1, 2}}}, w + ".modelview: not an object"},
         {{{"modelview", {{"flags", {"SINGULAR"}}}}}, w + ".modelview.flags[0]: \"SINGULAR\" is not one of GENERAL"},
         {{{"modelview", {{"flags", {"ROTATION", "ROTATION"}}}}}, w + ".modelview.flags[1]: \"ROTATION\" is listed twice"},
