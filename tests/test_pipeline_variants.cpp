@@ -65,6 +65,38 @@ TEST(PipelineVariants, EveryVariantLinksWithoutValidationMessages) {
             ++created;
         }
     EXPECT_EQ(created, 2 * 64);
+    // The texture units' variants (LAMPA_VARIANT_UNITS, always textured): a spread of their 2 x 32, each with units
+    // 1 .. 7 in turn on with every environment, GL_COMBINE, GL_CLAMP, texgen, a texture matrix and a TEXCOORD set.
+    for (const bool flat : {false, true})
+        for (const unsigned ubits : {0u, 5u, 10u, 15u, 19u, 21u, 26u, 31u}) {
+            const bool fog = (ubits & 8u) != 0, clip = (ubits & 16u) != 0;
+            VertexKey vertex = ubits % 3 == 0 ? litKey() : ubits % 3 == 1 ? VertexKey{} : VertexKey{.generic = true};
+            PipelineKey key{.shader = {.flat = flat,
+                                       .twoSided = (ubits & 1u) != 0,
+                                       .textured = true,
+                                       .separateSpecular = (ubits & 2u) != 0,
+                                       .alphaTest = (ubits & 4u) != 0,
+                                       .fog = fog,
+                                       .clip = clip,
+                                       .units = true},
+                            .vertex = vertex};
+            if (fog) key.fog = FogMode(ubits % 3);
+            for (size_t u = 0; u < key.units.size(); ++u) {
+                if ((u + ubits) % 4 == 3) continue;  // some units off between units on
+                UnitFunction& f = key.units[u];
+                f.on = true;
+                f.env = TexEnvMode((u + ubits) % 6);  // MODULATE, DECAL, BLEND, REPLACE, ADD, COMBINE
+                f.format = uint8_t(1 + (u + ubits) % 3);
+                f.clamp = uint8_t(u % 4);
+                f.combine.rgb = CombineFunc(u % 8);
+                f.combine.rgbSource = {CombineSource::Previous, CombineSource::PrimaryColor, CombineSource::Constant};
+                if (!key.vertex.generic)
+                    key.vertex.units[u] = LAMPA_UNIT_ON | int(u) << LAMPA_UNIT_SET_SHIFT |
+                                          (u % 2 ? LAMPA_UNIT_MATRIX : 0) | (u % 3 == 0 ? LAMPA_TEXGEN_SPHERE | LAMPA_TEXGEN_SPHERE << 3 : 0);
+            }
+            SCOPED_TRACE("units flat " + std::to_string(flat) + " bits " + std::to_string(ubits));
+            EXPECT_NE(pipelines.get(key), VK_NULL_HANDLE);
+        }
     EXPECT_EQ(ctx.validationMessages(), 0);
 }
 
