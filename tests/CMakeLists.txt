@@ -87,7 +87,7 @@ if(OpenGL_GLX_FOUND AND X11_FOUND)
   target_compile_definitions(lampa_tests PRIVATE LAMPA_TRACE_VALUES_PROGRAM="$<TARGET_FILE:trace_values>")
   # One program per group of GL 1.x calls (docs/trace-import.md), all in the directory of trace_values.
   foreach(program trace_primitives trace_lists trace_matrices trace_materials trace_vertex_forms
-                  trace_lights_between trace_arrays trace_fragment trace_lines trace_fog trace_texgen trace_texenv trace_clip
+                  trace_lights_between trace_arrays trace_fragment trace_lines trace_fog trace_texgen trace_texenv trace_clip trace_pixels
                   trace_partial)
     add_executable(${program} trace_programs/${program}.c)
     target_link_libraries(${program} PRIVATE OpenGL::GL OpenGL::GLX X11::X11 m)

@@ -101,10 +101,12 @@ TEST(CallTable, EveryEntryIsUniqueHandledAndTypedByItsName) {
         const size_t digit = e->name.find_first_of("1234");
         if (e->form.count > 0 && e->form.count <= 4 && digit != std::string::npos && e->name != "glCallLists")
             EXPECT_EQ(e->name[digit] - '0', e->form.count) << e->name;
-        // A vector form's name ends in v, before an extension suffix (glFogCoordfvEXT, glMultiTexCoord2fvARB).
+        // A vector form's name ends in v, before an extension suffix (glFogCoordfvEXT, glMultiTexCoord2fvARB,
+        // glWindowPos2ivMESA).
         std::string core = e->name;
-        for (const char* ext : {"EXT", "ARB"})
-            if (core.size() > 3 && core.compare(core.size() - 3, 3, ext) == 0) core.resize(core.size() - 3);
+        for (const std::string ext : {"EXT", "ARB", "MESA"})
+            if (core.size() > ext.size() && core.compare(core.size() - ext.size(), ext.size(), ext) == 0)
+                core.resize(core.size() - ext.size());
         if (e->form.vector && e->form.count <= 4) EXPECT_EQ(core.back(), 'v') << e->name;
     }
     EXPECT_EQ(GlMachine::findCall("glColor4ub")->form.type, gl_import::ArgType::UByte);
@@ -207,6 +209,37 @@ TEST(GlGroups, TextureUnitsHaveTheirOwnTexgenAndTheActiveOneIsRestored) {
     EXPECT_EQ(t.m.matrices().texture.m[0], 2.0f);
     t.call("glActiveTexture", {u(GL_TEXTURE0)});
     EXPECT_EQ(t.m.matrices().texture.m[0], 1.0f);
+}
+
+// glBitmap (pixel_rectangles.cpp): what its quad cannot carry is refused by name, before anything is drawn; the raster
+// position moves by xmove / ymove, also where it is invalid (outside the view volume: nothing drawn).
+TEST(GlGroups, BitmapsRefuseWhatTheirQuadCannotCarry) {
+    Machine t;
+    t.call("glViewport", {s(0), s(0), s(64), s(64)});
+    t.call("glClear", {u(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)});
+    t.call("glPixelStorei", {u(GL_UNPACK_ALIGNMENT), s(1)});  // rows of 1 byte (8 bits)
+    const trace::Value bits{trace::BlobValue{std::vector<uint8_t>(8, 0xFF)}};
+    auto bitmap = [&](int64_t w, int64_t h) {
+        return t.refusal("glBitmap", {s(w), s(h), f(0), f(0), f(3), f(1), bits});
+    };
+    t.call("glEnable", {u(GL_DEPTH_TEST)});
+    EXPECT_NE(bitmap(8, 8).find("glBitmap: a bitmap with the depth test on: not supported"), std::string::npos);
+    t.call("glDisable", {u(GL_DEPTH_TEST)});
+    EXPECT_NE(bitmap(8, 9).find("a bitmap of 8x9 needs 9 bytes; the trace holds 8"), std::string::npos);
+    t.call("glEnable", {u(GL_LIGHTING)});
+    t.call("glRasterPos2i", {s(0), s(0)});
+    t.call("glDisable", {u(GL_LIGHTING)});
+    EXPECT_NE(bitmap(8, 8).find("a raster position set with lighting on"), std::string::npos);
+    t.call("glRasterPos3f", {f(5), f(0), f(0)});  // outside: invalid
+    EXPECT_FALSE(t.m.state().current.rasterValid);
+    EXPECT_EQ(bitmap(8, 8), "");  // draws nothing, moves the position
+    EXPECT_EQ(t.m.frame().draws.size(), 0u);
+    t.call("glRasterPos2f", {f(0.25), f(-0.5)});  // the identity projection: the viewport's centre
+    EXPECT_TRUE(t.m.state().current.rasterValid);
+    EXPECT_EQ(t.m.state().current.rasterPos, glm::vec4(40, 16, 0.5f, 1));
+    EXPECT_EQ(bitmap(8, 8), "");
+    EXPECT_EQ(t.m.frame().draws.size(), 1u);
+    EXPECT_EQ(t.m.state().current.rasterPos, glm::vec4(43, 17, 0.5f, 1));
 }
 
 TEST(GlGroups, PopAttribRestoresTheGroupsOfItsMaskOnly) {

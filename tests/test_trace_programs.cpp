@@ -597,6 +597,19 @@ TEST(TracePrograms, TextureCombinerFunctionsSourcesOperandsAndScales) {
     });
 }
 
+// Pixel rectangles (docs/trace-import.md "Bitmaps"): glBitmap text at glRasterPos2i advanced by xmove, glyphs in
+// display lists called by glCallLists, 13-pixel rows at alignments 1 and 4, GL_UNPACK_LSB_FIRST, row length and skips,
+// xorig / yorig with fractional raster positions, glWindowPos2i, a raster position under a perspective projection and
+// one outside the view volume, blending, a scissor box and a colour mask over bitmaps: 0 pixels against the program,
+// the exported program too. Without the alpha test that keeps a bitmap's 1 bits, the picture differs.
+TEST(TracePrograms, BitmapsAtRasterPositions) {
+    LAMPA_REQUIRE_RETRACE();
+    expectExact("trace_pixels", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
+        expectWithoutKeyDiffers(dir, scene, snapshot, "alphaTest", 1, 1000);
+        expectExportedProgramDrawsTheSnapshot(dir, scene, snapshot);
+    });
+}
+
 // GL 1.3 multitexture (LAMPA_fixed_function 1.2 "textureUnits"; docs/trace-import.md "Multitexture"): two units
 // MODULATE over RGB, LUMINANCE and LUMINANCE_ALPHA textures; unit 1 REPLACE, DECAL, BLEND with its own
 // GL_TEXTURE_ENV_COLOR, ADD; GL_COMBINE on unit 1 (INTERPOLATE, ADD_SIGNED scaled, MODULATE of CONSTANT) reading

@@ -27,6 +27,12 @@ struct CurrentGroup {
     glm::vec3 normal{0, 0, 1};
     glm::vec4 texCoord{0, 0, 0, 1};  // s, t, r, q
     float fogCoord = 0;              // glFogCoord (GL 1.4; GL_CURRENT_BIT)
+    // The current raster position (GL 2.1 section 2.13): window x, y, z, w (clip w), whether it is valid, its colour
+    // (the current colour when glRasterPos / glWindowPos set it, lighting off), whether lighting was on then.
+    glm::vec4 rasterPos{0, 0, 0, 1};
+    bool rasterValid = true;
+    glm::vec4 rasterColor{1, 1, 1, 1};
+    bool rasterLit = false;
     // glMultiTexCoord of texture units 1 .. 7 (GL 1.3; unit 0's is texCoord).
     std::array<glm::vec4, kMaxTextureUnits - 1> unitTexCoord = [] {
         std::array<glm::vec4, kMaxTextureUnits - 1> a;

@@ -55,6 +55,16 @@ struct CallTableBuilder {
                     add(base + "v" + ext, &M::onMultiTexCoord, kIn, {uint8_t(n), type, true});
                 }
         for (const char* n : {"glActiveTexture", "glActiveTextureARB"}) add(n, &M::onActiveTexture);
+        // Pixel rectangles (GL 2.1 sections 2.13, 3.7; pixel_rectangles.cpp): the raster position, glBitmap.
+        family("glRasterPos", {2, 3, 4}, sifd, &M::onRasterPos, 0);
+        for (const char* ext : {"", "ARB", "MESA"})
+            for (int n : {2, 3})
+                for (const auto& [suffix, type] : sifd) {
+                    const std::string base = "glWindowPos" + std::to_string(n) + suffix;
+                    add(base + ext, &M::onWindowPos, 0, {uint8_t(n), type, false});
+                    add(base + "v" + ext, &M::onWindowPos, 0, {uint8_t(n), type, true});
+                }
+        add("glBitmap", &M::onBitmap);
         for (const char* ext : {"", "EXT"})  // GL 1.4 (EXT_fog_coord): glFogCoord{f,d}[v]
             for (const auto& [suffix, type] : fd) {
                 add(std::string("glFogCoord") + suffix + ext, &M::onFogCoord, kIn, {1, type, false});

@@ -152,6 +152,7 @@ void GlMachine::execute(const trace::Call& call) {
                     overBudget(call, "display lists hold " + std::to_string(listedCalls_ + 1) + " calls",
                                &ImportLimits::maxListedCalls);
                 if (name == "glTexImage2D" || name == "glTexImage1D") textures_.compile(call);  // unpacked now (GL 2.1 section 5.4)
+                if (name == "glBitmap") compiledBitmaps_[call.no] = textures_.unpackState();  // likewise
                 // An array draw compiled into a list copies the arrays' contents now (section 5.4); from buffer objects
                 // the importer reads them at the draw, which could be later contents: refused.
                 if (entry && (entry->flags & CallEntry::kArrayDraw) &&
@@ -182,6 +183,7 @@ void GlMachine::execute(const trace::Call& call) {
 
 void GlMachine::endFrame() {
     mergedQuads_.reset();
+    bitmapBytes_ = 0;
     vbo_ = VboFormat{};  // the swap flushes
     frameDrawn_ = false;
     // Carried frames (carryFrames): the next frame continues this one's pixels, draws, clears and pending clear,
@@ -607,7 +609,10 @@ void GlMachine::onDeleteLists(const Context& c) {
 
 void GlMachine::forgetList(const std::vector<trace::Call>& calls) {
     textures_.forget(calls);
-    for (const trace::Call& c : calls) compiledArrays_.erase(c.no);
+    for (const trace::Call& c : calls) {
+        compiledArrays_.erase(c.no);
+        compiledBitmaps_.erase(c.no);
+    }
     listedCalls_ -= calls.size();
 }
 

@@ -260,6 +260,12 @@ private:
     void onClear(const Context& c);
     void pendClear(const trace::Call& call, const ClearState& next);
     std::shared_ptr<const Texture> texturedDraw(const trace::Call& call, ImportedDraw& d);
+    // While glBitmap records its quad (pixel_rectangles.cpp): the bitmap's mask as a texture, which the draw
+    // samples in place of unit 0's.
+    std::shared_ptr<const Texture> bitmapTexture_;
+    // glBitmap calls compiled into display lists: the unpack state at compile time (GL 2.1 section 5.4), by call.
+    std::map<uint64_t, PixelUnpack> compiledBitmaps_;
+    uint64_t bitmapBytes_ = 0;  // the RGBA8 bytes of this frame's bitmaps (bounded by ImportLimits::maxTexelBytes)
     void texturedUnits(const trace::Call& call, ImportedDraw& d);
     void onClearColor(const Context& c);
     void onClearDepth(const Context& c);
@@ -318,6 +324,10 @@ private:
     void onColor(const Context& c);
     void onTexCoord(const Context& c);
     void onMultiTexCoord(const Context& c);   // glMultiTexCoord{1,2,3,4}{s,i,f,d}[v](ARB) (GL 1.3)
+    // Pixel rectangles (pixel_rectangles.cpp): the raster position and glBitmap.
+    void onRasterPos(const Context& c);   // glRasterPos{2,3,4}{s,i,f,d}[v]
+    void onWindowPos(const Context& c);   // glWindowPos{2,3}{s,i,f,d}[v](ARB, MESA) (GL 1.4)
+    void onBitmap(const Context& c);      // glBitmap
     void onActiveTexture(const Context& c);   // glActiveTexture(ARB)
     // Unit `unit`'s current texture coordinate (GL 1.3; unit 0: glTexCoord's); q must be 1.
     void setUnitTexCoord(const trace::Call& call, size_t unit, const glm::vec4& t);

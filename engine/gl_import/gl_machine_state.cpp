@@ -866,6 +866,7 @@ void GlMachine::mergeQuads(size_t draw, const std::vector<bool>& outside) {
 // A textured draw carries the GL_TEXTURE matrix (GL 2.1 section 2.11.2; Mesa's texmat_enabled: other than the
 // identity) and the texgen of s, t, r and q (drawState).
 std::shared_ptr<const Texture> GlMachine::texturedDraw(const trace::Call& call, ImportedDraw& d) {
+    if (bitmapTexture_) return bitmapTexture_;  // glBitmap's quad: its mask, GL_MODULATE, no unit past 0 (pixel_rectangles.cpp)
     texturedUnits(call, d);
     std::shared_ptr<const Texture> t = textures_.forDraw(call);
     if (!t) return t;

@@ -365,7 +365,8 @@ void GlTextures::deleteTextures(const trace::Call& call) {
 
 void GlTextures::pixelStore(const trace::Call& call, bool floatForm) {
     // GL 2.1 section 3.6.1, table 3.1: only the unpack state that reads a 2D image matters; the pack state,
-    // byte swapping (unsigned bytes have no byte order), LSB-first (bitmaps) and 3D image state change nothing.
+    // byte swapping (unsigned bytes have no byte order) and 3D image state change nothing; LSB-first orders a
+    // bitmap's bits (glBitmap).
     const uint64_t pname = uintArg(call, 0);
     const double v = scalarArg(call, 1);
     if (!(v >= 0)) fail(call, "a negative value (GL_INVALID_VALUE)");
@@ -381,6 +382,7 @@ void GlTextures::pixelStore(const trace::Call& call, bool floatForm) {
         case GL_UNPACK_ROW_LENGTH: unpack_.rowLength = i; return;
         case GL_UNPACK_SKIP_ROWS: unpack_.skipRows = i; return;
         case GL_UNPACK_SKIP_PIXELS: unpack_.skipPixels = i; return;
+        case GL_UNPACK_LSB_FIRST: unpack_.lsbFirst = i != 0; return;
         default: return;
     }
 }

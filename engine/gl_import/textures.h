@@ -23,6 +23,7 @@ namespace lampa::gl_import {
 // GL's pixel unpack state (glPixelStorei GL_UNPACK_*; GL 2.1 table 3.1).
 struct PixelUnpack {
     int64_t alignment = 4, rowLength = 0, skipRows = 0, skipPixels = 0;
+    bool lsbFirst = false;  // GL_UNPACK_LSB_FIRST: a bitmap's bits from the least significant one (glBitmap)
 };
 
 // The bits Mesa keeps of each component of a texel (textures.cpp storedBits): R, G, B (L and I too) and A.
@@ -138,6 +139,7 @@ public:
     }
     void restoreTextureBit(const Saved& s);                        // GL_TEXTURE_BIT
     void restoreUnpack(const Saved& s) { unpack_ = s.unpack; }     // GL_CLIENT_PIXEL_STORE_BIT
+    const PixelUnpack& unpackState() const { return unpack_; }  // what glBitmap reads
 
     // glTexEnv of unit `u` (GL_TEXTURE_BIT).
     const TexEnvState& env(size_t u = 0) const { return units_[u].env; }
