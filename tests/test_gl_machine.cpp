@@ -213,7 +213,7 @@ TEST(GlGroups, TextureUnitsHaveTheirOwnTexgenAndTheActiveOneIsRestored) {
 
 // glBitmap (pixel_rectangles.cpp): what its quad cannot carry is refused by name, before anything is drawn; the raster
 // position moves by xmove / ymove, also where it is invalid (outside the view volume: nothing drawn).
-TEST(GlGroups, BitmapsRefuseWhatTheirQuadCannotCarry) {
+TEST(GlGroups, BitmapsAndDrawPixelsRefuseWhatTheirQuadCannotCarry) {
     Machine t;
     t.call("glViewport", {s(0), s(0), s(64), s(64)});
     t.call("glClear", {u(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)});
@@ -240,6 +240,18 @@ TEST(GlGroups, BitmapsRefuseWhatTheirQuadCannotCarry) {
     EXPECT_EQ(bitmap(8, 8), "");
     EXPECT_EQ(t.m.frame().draws.size(), 1u);
     EXPECT_EQ(t.m.state().current.rasterPos, glm::vec4(43, 17, 0.5f, 1));
+    // glDrawPixels: colour pixels only, no flipped zoom; an image drawn as one quad.
+    const std::string depth = t.refusal("glDrawPixels", {s(2), s(2), u(GL_DEPTH_COMPONENT), u(GL_FLOAT), bits});
+    EXPECT_NE(depth.find("glDrawPixels: glDrawPixels of "), std::string::npos) << depth;
+    EXPECT_NE(depth.find(" pixels: not supported"), std::string::npos) << depth;
+    t.call("glPixelZoom", {f(-1), f(1)});
+    EXPECT_NE(t.refusal("glDrawPixels", {s(2), s(2), u(GL_RGBA), u(GL_UNSIGNED_BYTE), bits}).find("a negative glPixelZoom"),
+              std::string::npos);
+    t.call("glPixelZoom", {f(1), f(1)});
+    EXPECT_NE(t.refusal("glDrawPixels", {s(2), s(2), u(GL_RGBA), u(GL_UNSIGNED_BYTE), bits}).find("the unpack state reads 16"),
+              std::string::npos);
+    EXPECT_EQ(t.refusal("glDrawPixels", {s(2), s(1), u(GL_RGBA), u(GL_UNSIGNED_BYTE), bits}), "");
+    EXPECT_EQ(t.m.frame().draws.size(), 2u);
 }
 
 TEST(GlGroups, PopAttribRestoresTheGroupsOfItsMaskOnly) {

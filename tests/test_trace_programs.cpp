@@ -600,9 +600,12 @@ TEST(TracePrograms, TextureCombinerFunctionsSourcesOperandsAndScales) {
 // Pixel rectangles (docs/trace-import.md "Bitmaps"): glBitmap text at glRasterPos2i advanced by xmove, glyphs in
 // display lists called by glCallLists, 13-pixel rows at alignments 1 and 4, GL_UNPACK_LSB_FIRST, row length and skips,
 // xorig / yorig with fractional raster positions, glWindowPos2i, a raster position under a perspective projection and
-// one outside the view volume, blending, a scissor box and a colour mask over bitmaps: 0 pixels against the program,
-// the exported program too. Without the alpha test that keeps a bitmap's 1 bits, the picture differs.
-TEST(TracePrograms, BitmapsAtRasterPositions) {
+// one outside the view volume, blending, a scissor box and a colour mask over bitmaps; glDrawPixels of RGBA, RGB,
+// LUMINANCE and 5_6_5 pixels at alignments 1, 2, 4 and 8, blended, zoomed by 2 and 1.5 at a fractional raster
+// position (Mesa rounds it; without, 72 pixels differ), under the program's alpha test, from a display list: 0 pixels
+// against the program, the exported program too. Without the alpha test that keeps a bitmap's 1 bits, the picture
+// differs.
+TEST(TracePrograms, BitmapsAndDrawPixelsAtRasterPositions) {
     LAMPA_REQUIRE_RETRACE();
     expectExact("trace_pixels", "", true, [](const fs::path& dir, const std::string& scene, const Image& snapshot) {
         expectWithoutKeyDiffers(dir, scene, snapshot, "alphaTest", 1, 1000);

@@ -65,6 +65,8 @@ struct CallTableBuilder {
                     add(base + "v" + ext, &M::onWindowPos, 0, {uint8_t(n), type, true});
                 }
         add("glBitmap", &M::onBitmap);
+        add("glDrawPixels", &M::onDrawPixels);
+        add("glPixelZoom", &M::onPixelZoom);
         for (const char* ext : {"", "EXT"})  // GL 1.4 (EXT_fog_coord): glFogCoord{f,d}[v]
             for (const auto& [suffix, type] : fd) {
                 add(std::string("glFogCoord") + suffix + ext, &M::onFogCoord, kIn, {1, type, false});

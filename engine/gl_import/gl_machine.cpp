@@ -152,7 +152,7 @@ void GlMachine::execute(const trace::Call& call) {
                     overBudget(call, "display lists hold " + std::to_string(listedCalls_ + 1) + " calls",
                                &ImportLimits::maxListedCalls);
                 if (name == "glTexImage2D" || name == "glTexImage1D") textures_.compile(call);  // unpacked now (GL 2.1 section 5.4)
-                if (name == "glBitmap") compiledBitmaps_[call.no] = textures_.unpackState();  // likewise
+                if (name == "glBitmap" || name == "glDrawPixels") compiledBitmaps_[call.no] = textures_.unpackState();  // likewise
                 // An array draw compiled into a list copies the arrays' contents now (section 5.4); from buffer objects
                 // the importer reads them at the draw, which could be later contents: refused.
                 if (entry && (entry->flags & CallEntry::kArrayDraw) &&

@@ -265,7 +265,8 @@ private:
     std::shared_ptr<const Texture> bitmapTexture_;
     // glBitmap calls compiled into display lists: the unpack state at compile time (GL 2.1 section 5.4), by call.
     std::map<uint64_t, PixelUnpack> compiledBitmaps_;
-    uint64_t bitmapBytes_ = 0;  // the RGBA8 bytes of this frame's bitmaps (bounded by ImportLimits::maxTexelBytes)
+    uint64_t bitmapBytes_ = 0;  // the RGBA8 bytes of this frame's pixel rectangles (bounded by ImportLimits::maxTexelBytes)
+    glm::vec2 pixelZoom_{1, 1};  // glPixelZoom (GL_PIXEL_MODE_BIT: not in the attribute stacks here)
     void texturedUnits(const trace::Call& call, ImportedDraw& d);
     void onClearColor(const Context& c);
     void onClearDepth(const Context& c);
@@ -328,6 +329,15 @@ private:
     void onRasterPos(const Context& c);   // glRasterPos{2,3,4}{s,i,f,d}[v]
     void onWindowPos(const Context& c);   // glWindowPos{2,3}{s,i,f,d}[v](ARB, MESA) (GL 1.4)
     void onBitmap(const Context& c);      // glBitmap
+    void onDrawPixels(const Context& c);  // glDrawPixels
+    void onPixelZoom(const Context& c);   // glPixelZoom
+    // The quad of a pixel rectangle at window (x, y), w x h texels of `texture` zoomed by `zoom`, drawn through
+    // glBegin/glEnd's path in `colour` under GL_MODULATE; `mask`: glBitmap's alpha test GREATER 0.
+    // tieBias: added to the texture coordinates (glDrawPixels' zoom ties).
+    void windowQuad(const trace::Call& call, glm::vec2 at, glm::vec2 size, std::shared_ptr<const Texture> texture,
+                    const glm::vec4& colour, bool mask, glm::vec2 tieBias = glm::vec2(0.0f));
+    // The frame's pixel rectangles' bytes, refused past ImportLimits::maxTexelBytes before they are made.
+    void chargePixels(const trace::Call& call, uint64_t bytes);
     void onActiveTexture(const Context& c);   // glActiveTexture(ARB)
     // Unit `unit`'s current texture coordinate (GL 1.3; unit 0: glTexCoord's); q must be 1.
     void setUnitTexCoord(const trace::Call& call, size_t unit, const glm::vec4& t);

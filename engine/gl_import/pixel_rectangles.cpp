@@ -8,6 +8,7 @@
 
 #include <GL/gl.h>
 
+#include "gl/gl_enums.h"
 #include "gl/mesa_matrix_ops.h"
 #include "gl_import/call_args.h"
 #include "gl_import/gl_machine.h"
@@ -108,11 +109,7 @@ void GlMachine::onBitmap(const Context& c) {
     if (state_.color.alphaTest) fail(call, "a bitmap with the alpha test on: not supported");
     if (cur.rasterColor.a <= 0) fail(call, "a bitmap of a raster colour whose alpha is 0: not supported");
     if (!drawable_) fail(call, "a bitmap before any glViewport (the window's size is not known): not supported");
-    // Bounded memory: each bitmap's mask is an RGBA8 texture of the frame, charged with the texels' budget.
-    if (bitmapBytes_ + uint64_t(w * h * 4) > limits_.maxTexelBytes)
-        overBudget(call, std::to_string(bitmapBytes_ + uint64_t(w * h * 4)) + " bytes of bitmaps in one frame",
-                   &ImportLimits::maxTexelBytes);
-    bitmapBytes_ += uint64_t(w * h * 4);
+    chargePixels(call, uint64_t(w * h * 4));  // bounded memory: each mask is an RGBA8 texture of the frame
     auto tex = std::make_shared<Texture>();
     tex->name = "bitmap (call " + std::to_string(call.no) + ")";
     tex->sampler.mag = TexFilter::Nearest;
@@ -128,16 +125,34 @@ void GlMachine::onBitmap(const Context& c) {
             level.pixels[size_t((y * w + x) * 4 + 3)] = (byte >> shift) & 1 ? 255 : 0;
         }
     tex->levels.push_back(std::move(level));
-    // The quad, drawn through glBegin/glEnd's path with the state above, which is the program's again after it.
-    const int x0 = int(std::floor(raster.x + 1e-4f - float(moves[0]))), y0 = int(std::floor(raster.y + 1e-4f - float(moves[1])));
+    const float x0 = std::floor(raster.x + 1e-4f - float(moves[0])), y0 = std::floor(raster.y + 1e-4f - float(moves[1]));
+    windowQuad(call, glm::vec2(x0, y0), glm::vec2(float(w), float(h)), tex, cur.rasterColor, true);
+    move();
+}
+
+void GlMachine::chargePixels(const trace::Call& call, uint64_t bytes) {
+    if (bitmapBytes_ + bytes > limits_.maxTexelBytes)
+        overBudget(call, std::to_string(bitmapBytes_ + bytes) + " bytes of pixel rectangles in one frame", &ImportLimits::maxTexelBytes);
+    bitmapBytes_ += bytes;
+}
+
+// The quad of a pixel rectangle: its corners at window `at` and `at + size` under an orthographic projection of the
+// drawable, texture coordinates (0, 0) to (1, 1) (GL_NEAREST reads the texel whose rectangle holds the pixel
+// centre), unlit in `colour`, GL_MODULATE; filled, not culled, offset or clipped (a pixel rectangle's fragments are
+// not polygons'); `mask`: the alpha test GREATER 0 (glBitmap's 0 bits), else the program's. Every other
+// per-fragment state is the program's; the program's state comes back after the quad.
+void GlMachine::windowQuad(const trace::Call& call, glm::vec2 at, glm::vec2 size, std::shared_ptr<const Texture> texture,
+                           const glm::vec4& colour, bool mask, glm::vec2 tieBias) {
     const GlGroups saved = state_;
     const size_t unit = textures_.active();
     textures_.setActive(0);
     state_.lighting.enabled = false;
-    state_.current.color = cur.rasterColor;
-    state_.color.alphaTest = true;
-    state_.color.alphaFunc = CompareFunc::Greater;
-    state_.color.alphaRef = 0;
+    state_.current.color = colour;
+    if (mask) {
+        state_.color.alphaTest = true;
+        state_.color.alphaFunc = CompareFunc::Greater;
+        state_.color.alphaRef = 0;
+    }
     state_.polygon.cullEnabled = false;
     state_.polygon.mode = {PolygonMode::Fill, PolygonMode::Fill};
     state_.polygon.offset = PolygonOffsetState{};
@@ -150,7 +165,7 @@ void GlMachine::onBitmap(const Context& c) {
     projection_.push_back(mesa::identityMatrix());
     mesa::ortho(projection_.back(), 0.0f, float(window.x), 0.0f, float(window.y), -1.0f, 1.0f);
     texture_[0].push_back(mesa::identityMatrix());
-    bitmapTexture_ = tex;
+    bitmapTexture_ = std::move(texture);
     struct Restore {
         GlMachine& m;
         GlGroups groups;
@@ -165,19 +180,82 @@ void GlMachine::onBitmap(const Context& c) {
             m.bitmapTexture_.reset();
         }
     } restore{*this, saved, unit};
-    vbo_.flush(inList());  // a bitmap is drawn at once: Mesa flushes the vertices before it
+    vbo_.flush(inList());  // a pixel rectangle is drawn at once: Mesa flushes the vertices before it
     mergedQuads_.reset();
     beginPrimitive(call, PrimitiveMode::Quads);
-    const float x1 = float(x0 + w), y1 = float(y0 + h);
-    const glm::vec2 corners[4] = {{float(x0), float(y0)}, {x1, float(y0)}, {x1, y1}, {float(x0), y1}};
+    const glm::vec2 far = at + size;
+    const glm::vec2 corners[4] = {at, {far.x, at.y}, far, {at.x, far.y}};
     const glm::vec2 st[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     for (int k = 0; k < 4; ++k) {
-        state_.current.texCoord = glm::vec4(st[k], 0, 1);
+        state_.current.texCoord = glm::vec4(st[k] + tieBias, 0, 1);
         emitVertex(call, glm::vec3(corners[k], 0.0f));
     }
     end(call);
-    move();
-    restore.groups.current.rasterPos = cur.rasterPos;  // the move outlives the quad's state
+}
+
+// glPixelZoom(xfactor, yfactor) (GL 2.1 section 3.6.5): glDrawPixels' zoom.
+void GlMachine::onPixelZoom(const Context& c) {
+    const float x = float(argNum(c.call, 0)), y = float(argNum(c.call, 1));
+    if (!std::isfinite(x) || !std::isfinite(y)) fail(c.call, "a zoom that is not a finite number: not supported");
+    pixelZoom_ = glm::vec2(x, y);
+}
+
+// glDrawPixels(width, height, format, type, pixels) (GL 2.1 sections 3.6.4-3.6.5) of colour pixels at a valid
+// raster position: each group's fragment at the window pixels whose centres lie in its rectangle, (x_r + zx n,
+// y_r + zy m) to (x_r + zx (n + 1), y_r + zy (m + 1)) with (x_r, y_r) rounded to whole pixels as Mesa does, coloured by the group as GL converts it to RGBA (every GL 1.x
+// type, through the unpack state; compiled into a display list with the state of its compilation). The scene
+// carries it as the quad of the image in window coordinates, textured by the image (GL_NEAREST, GL_MODULATE of
+// white: the pixel's colour exactly), through the program's per-fragment state, its alpha test included. Refused by
+// name: a negative zoom (a flipped image), formats other than RGB, RGBA, LUMINANCE and LUMINANCE_ALPHA (colour index,
+// depth, stencil, single components, BGR(A)), and, at the call, texturing, fog and the depth test (a rectangle's
+// fragments are textured, fogged and depth-tested at the raster position). glPixelTransfer and glPixelMap are not in
+// the call table (refused), so the transfer is GL's identity.
+void GlMachine::onDrawPixels(const Context& c) {
+    const trace::Call& call = c.call;
+    const int64_t w = call.args.at(0).toSInt(), h = call.args.at(1).toSInt();
+    if (w < 0 || h < 0) return rejected(call, "GL_INVALID_VALUE");
+    const CurrentGroup& cur = state_.current;
+    if (!cur.rasterValid || w == 0 || h == 0 || !rendering_) return;
+    if (w > 16384 || h > 16384) fail(call, "an image over 16384 pixels: not supported");
+    const uint64_t format = argUInt(call, 2);
+    if (format != GL_RGB && format != GL_RGBA && format != GL_LUMINANCE && format != GL_LUMINANCE_ALPHA) {
+        std::string name = call.args[2].kind() == trace::ValueKind::Enum ? std::string(call.args[2].asEnum().sig->nameOf(int64_t(format))) : "";
+        if (name.empty()) name = glName(uint32_t(format)) ? std::string("GL_") + glName(uint32_t(format)) : std::to_string(format);
+        fail(call, "glDrawPixels of " + name + " pixels: not supported");
+    }
+    if (pixelZoom_.x < 0 || pixelZoom_.y < 0) fail(call, "a negative glPixelZoom (a flipped image): not supported");
+    for (size_t u = 0; u < size_t(kMaxTextureUnits); ++u)
+        if (textures_.forDraw(call, u)) fail(call, "glDrawPixels with texturing on (its fragments are textured): not supported");
+    if (state_.fog.enabled) fail(call, "glDrawPixels with GL_FOG on: not supported");
+    if (state_.depth.test) fail(call, "glDrawPixels with the depth test on: not supported");
+    if (!drawable_) fail(call, "glDrawPixels before any glViewport (the window's size is not known): not supported");
+    if (pixelZoom_.x == 0 || pixelZoom_.y == 0) return;  // no pixel centre lies in an empty rectangle
+    chargePixels(call, uint64_t(w * h * 4));
+    const auto listed = compiledBitmaps_.find(call.no);
+    const PixelUnpack now = textures_.unpackState();
+    if (inList() && listed != compiledBitmaps_.end()) textures_.setUnpackState(listed->second);
+    std::vector<uint8_t> rgba;
+    try {
+        rgba = textures_.drawPixelsImage(call, uint32_t(w), uint32_t(h));
+    } catch (...) {
+        textures_.setUnpackState(now);
+        throw;
+    }
+    textures_.setUnpackState(now);
+    auto tex = std::make_shared<Texture>();
+    tex->name = "pixels (call " + std::to_string(call.no) + ")";
+    tex->sampler.mag = TexFilter::Nearest;
+    tex->sampler.min = TexFilter::Nearest;
+    tex->sampler.mipmapped = false;
+    tex->sampler.wrapS = tex->sampler.wrapT = TexWrap::ClampToEdge;
+    tex->levels.push_back(TexLevel{uint32_t(w), uint32_t(h), std::move(rgba)});
+    // Mesa 22.3's _mesa_DrawPixels rounds the raster position to whole pixels first (lroundf; measured: a 1.5 zoom at
+    // (250.3, 95.6) lands a column further than GL's rectangles from the exact position would).
+    const glm::vec2 at(float(std::lround(cur.rasterPos.x)), float(std::lround(cur.rasterPos.y)));
+    // A zoom that puts a pixel centre on a group's edge gives it to the group above, as GL's half-open rectangles (and
+    // Mesa's exact coordinates) do, where the interpolated coordinate would fall a hair short: 1/1024 texel on.
+    const glm::vec2 bias(1.0f / (1024.0f * float(w)), 1.0f / (1024.0f * float(h)));
+    windowQuad(call, at, glm::vec2(float(w) * pixelZoom_.x, float(h) * pixelZoom_.y), tex, glm::vec4(1.0f), false, bias);
 }
 
 }  // namespace lampa::gl_import

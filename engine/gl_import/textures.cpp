@@ -492,6 +492,13 @@ std::vector<uint8_t> GlTextures::texels(const trace::Call& call, uint32_t w, uin
 // (table 3.22) then multiplies by the kept ones only. lampa modulates by RGBA, so a component the format lacks is
 // 255 (x * 1.0 is exact): ALPHA (1, 1, 1, A), LUMINANCE (L, L, L, 1), LUMINANCE_ALPHA (L, L, L, A), INTENSITY
 // (I, I, I, I), RGB (R, G, B, 1); the other environments read Texture::baseFormat for the missing ones.
+std::vector<uint8_t> GlTextures::drawPixelsImage(const trace::Call& call, uint32_t w, uint32_t h) {
+    if (call.args.size() < 5 || call.args[4].kind() != trace::ValueKind::Blob) fail(call, "no pixels: not supported");
+    std::vector<uint8_t> rgba = texels(call, w, h, 2, InternalFormat::Rgba, StoredBits{});
+    // texels() checked it against the texel budget (charge holds nothing); the frame's pixel rectangles are bounded apart.
+    return rgba;
+}
+
 void GlTextures::expand(uint8_t* o, InternalFormat base, uint8_t r, uint8_t g, uint8_t b, uint8_t al) {
     switch (base) {
         case InternalFormat::Alpha: o[0] = o[1] = o[2] = 255; o[3] = al; break;

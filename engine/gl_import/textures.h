@@ -140,6 +140,11 @@ public:
     void restoreTextureBit(const Saved& s);                        // GL_TEXTURE_BIT
     void restoreUnpack(const Saved& s) { unpack_ = s.unpack; }     // GL_CLIENT_PIXEL_STORE_BIT
     const PixelUnpack& unpackState() const { return unpack_; }  // what glBitmap reads
+    void setUnpackState(const PixelUnpack& p) { unpack_ = p; }   // a display list's call unpacks as compiled
+    // glDrawPixels(width, height, format, type, pixels)'s image as RGBA8 (GL 2.1 section 3.6.4-3.6.5: every GL 1.x
+    // type, missing colour components 0, a missing alpha 1, luminance as R = G = B), rows from the bottom; not
+    // held (the caller bounds it), refused naming the call as glTexImage2D's pixels are.
+    std::vector<uint8_t> drawPixelsImage(const trace::Call& call, uint32_t w, uint32_t h);
 
     // glTexEnv of unit `u` (GL_TEXTURE_BIT).
     const TexEnvState& env(size_t u = 0) const { return units_[u].env; }

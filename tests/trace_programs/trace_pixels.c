@@ -5,7 +5,7 @@
  * with GL_UNPACK_SKIP_PIXELS / _ROWS; xorig / yorig moving the image; a raster position under a perspective
  * projection (a label in 3-D), one outside the view volume (nothing drawn, the moves still move nothing: the
  * position is invalid); glWindowPos2i; a translucent colour blended, a scissor box and a colour mask over
- * bitmaps; lit quads drawn between them. */
+ * bitmaps; lit quads drawn between them. Beside them glDrawPixels (drawImages). */
 #include "trace_glx.h"
 
 #include <GL/glext.h>
@@ -42,6 +42,67 @@ static void wide(unsigned char out[9][2], int lsb) {
             out[y][b] = byte;
         }
     }
+}
+
+/* glDrawPixels: an RGBA image of unsigned bytes (alpha varying, blended), RGB rows of 7 pixels at alignment 4, a
+ * LUMINANCE one, RGB in GL_UNSIGNED_SHORT_5_6_5, glPixelZoom 2 and 1.5, a fractional raster position, the program's
+ * own alpha test, an image compiled into a display list (unpacked then, drawn later under another alignment). */
+static void drawImages(void) {
+    static unsigned char rgba[12][10][4], rgb[9][8][3], lum[8][11];
+    static unsigned short packed[6][6];
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 10; ++x) {
+            rgba[y][x][0] = (unsigned char)(25 * x), rgba[y][x][1] = (unsigned char)(20 * y);
+            rgba[y][x][2] = (unsigned char)(255 - 20 * x), rgba[y][x][3] = (unsigned char)(60 + 16 * y);
+        }
+    for (int y = 0; y < 9; ++y)
+        for (int x = 0; x < 8; ++x) rgb[y][x][0] = (unsigned char)(30 * y), rgb[y][x][1] = (unsigned char)(200 - 25 * x), rgb[y][x][2] = 90;
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 11; ++x) lum[y][x] = (unsigned char)(((x ^ y) & 1) ? 240 : 40 + 10 * x);
+    for (int y = 0; y < 6; ++y)
+        for (int x = 0; x < 6; ++x) packed[y][x] = (unsigned short)((5 * x) << 11 | (10 * y) << 5 | (31 - 4 * x));
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, kTraceWidth, 0, kTraceHeight, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glRasterPos2i(220, 130);
+    glDrawPixels(10, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    glDisable(GL_BLEND);
+    glRasterPos2i(240, 130);
+    glDrawPixels(11, 8, GL_LUMINANCE, GL_UNSIGNED_BYTE, lum);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  /* rows of 24 bytes: already a multiple of 4 */
+    glRasterPos2i(260, 130);
+    glDrawPixels(8, 9, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glRasterPos2i(280, 130);
+    glDrawPixels(6, 6, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, packed);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelZoom(2.0f, 2.0f);
+    glRasterPos2i(220, 95);
+    glDrawPixels(10, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    glPixelZoom(1.5f, 1.5f);
+    glRasterPos2f(250.3f, 95.6f);
+    glDrawPixels(11, 8, GL_LUMINANCE, GL_UNSIGNED_BYTE, lum);
+    glPixelZoom(1.0f, 1.0f);
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.5f);
+    glRasterPos2i(280, 95);
+    glDrawPixels(10, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    glDisable(GL_ALPHA_TEST);
+    static GLuint list;
+    if (!list) {
+        list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        glDrawPixels(8, 9, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+        glEndList();
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 8);  /* the list's image was unpacked at alignment 1 */
+    glRasterPos2i(300, 95);
+    glCallList(list);
 }
 
 static void drawPixels(int frame, int argc, char** argv) {
@@ -158,6 +219,7 @@ static void drawPixels(int frame, int argc, char** argv) {
     glColor3f(1.0f, 1.0f, 1.0f);
     text(160, 40, "8888");
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    drawImages();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
