@@ -240,6 +240,12 @@ TEST(GlGroups, BitmapsAndDrawPixelsRefuseWhatTheirQuadCannotCarry) {
     EXPECT_EQ(bitmap(8, 8), "");
     EXPECT_EQ(t.m.frame().draws.size(), 1u);
     EXPECT_EQ(t.m.state().current.rasterPos, glm::vec4(43, 17, 0.5f, 1));
+    // Values the quad cannot stand on (found by reading the code for the fuzzer's cases): refused by name.
+    EXPECT_NE(t.refusal("glBitmap", {s(8), s(8), f(std::nan("")), f(0), f(0), f(0), bits}).find("an xorig or yorig"),
+              std::string::npos);
+    t.call("glWindowPos2f", {f(1e30), f(0)});
+    EXPECT_NE(bitmap(8, 8).find("a raster position that is not a finite number within 2^24 pixels"), std::string::npos);
+    t.call("glWindowPos2i", {s(40), s(16)});
     // glDrawPixels: colour pixels only, no flipped zoom; an image drawn as one quad.
     const std::string depth = t.refusal("glDrawPixels", {s(2), s(2), u(GL_DEPTH_COMPONENT), u(GL_FLOAT), bits});
     EXPECT_NE(depth.find("glDrawPixels: glDrawPixels of "), std::string::npos) << depth;

@@ -338,6 +338,7 @@ private:
                     const glm::vec4& colour, bool mask, glm::vec2 tieBias = glm::vec2(0.0f));
     // The frame's pixel rectangles' bytes, refused past ImportLimits::maxTexelBytes before they are made.
     void chargePixels(const trace::Call& call, uint64_t bytes);
+    void checkRasterPosition(const trace::Call& call) const;  // finite and within 2^24 pixels, or refused
     void onActiveTexture(const Context& c);   // glActiveTexture(ARB)
     // Unit `unit`'s current texture coordinate (GL 1.3; unit 0: glTexCoord's); q must be 1.
     void setUnitTexCoord(const trace::Call& call, size_t unit, const glm::vec4& t);

@@ -90,6 +90,9 @@ void GlMachine::onBitmap(const Context& c) {
     };
     if (!cur.rasterValid || w == 0 || h == 0 || !rendering_) return move();
     if (w > 16384 || h > 16384) fail(call, "a bitmap over 16384 pixels: not supported");
+    checkRasterPosition(call);
+    if (!std::isfinite(moves[0]) || !std::isfinite(moves[1]) || std::fabs(moves[0]) > 16777216.0 || std::fabs(moves[1]) > 16777216.0)
+        fail(call, "an xorig or yorig that is not a finite number within 2^24 pixels: not supported");
     // The bits, as the unpack state says.
     const auto listed = compiledBitmaps_.find(call.no);
     const PixelUnpack unpack = inList() && listed != compiledBitmaps_.end() ? listed->second : textures_.unpackState();
@@ -128,6 +131,14 @@ void GlMachine::onBitmap(const Context& c) {
     const float x0 = std::floor(raster.x + 1e-4f - float(moves[0])), y0 = std::floor(raster.y + 1e-4f - float(moves[1]));
     windowQuad(call, glm::vec2(x0, y0), glm::vec2(float(w), float(h)), tex, cur.rasterColor, true);
     move();
+}
+
+// A raster position the quad can stand on: finite, within 2^24 pixels of the window (a float's whole numbers).
+void GlMachine::checkRasterPosition(const trace::Call& call) const {
+    const glm::vec4& p = state_.current.rasterPos;
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(p[i]) || std::fabs(p[i]) > 16777216.0f)
+            fail(call, "a raster position that is not a finite number within 2^24 pixels: not supported");
 }
 
 void GlMachine::chargePixels(const trace::Call& call, uint64_t bytes) {
@@ -217,6 +228,7 @@ void GlMachine::onDrawPixels(const Context& c) {
     const CurrentGroup& cur = state_.current;
     if (!cur.rasterValid || w == 0 || h == 0 || !rendering_) return;
     if (w > 16384 || h > 16384) fail(call, "an image over 16384 pixels: not supported");
+    checkRasterPosition(call);
     const uint64_t format = argUInt(call, 2);
     if (format != GL_RGB && format != GL_RGBA && format != GL_LUMINANCE && format != GL_LUMINANCE_ALPHA) {
         std::string name = call.args[2].kind() == trace::ValueKind::Enum ? std::string(call.args[2].asEnum().sig->nameOf(int64_t(format))) : "";
