@@ -2,20 +2,26 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 
 namespace lampa::gltf {
 namespace {
 
-double readComponent(const unsigned char* p, int componentType) {
-    switch (componentType) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { uint8_t v; std::memcpy(&v, p, 1); return v; }
-        case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return v; }
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
-        default: return 0;
+// count elements of component type T, each `cols` columns of `rows` components, from `base` on (element e at
+// e * stride, column c at c * colStride), as doubles (every glTF component type converts exactly). One loop per type:
+// the loaders read every accessor through here (validation and conversion), so no per-component dispatch.
+template <class T>
+void readTyped(const unsigned char* base, uint64_t stride, int cols, int rows, uint64_t colStride, uint64_t count,
+               double* out) {
+    for (uint64_t e = 0; e < count; ++e) {
+        const unsigned char* element = base + e * stride;
+        for (int c = 0; c < cols; ++c)
+            for (int r = 0; r < rows; ++r) {
+                T v;
+                std::memcpy(&v, element + uint64_t(c) * colStride + uint64_t(r) * sizeof(T), sizeof(T));
+                *out++ = double(v);
+            }
     }
 }
 
@@ -39,11 +45,15 @@ void readElements(const tinygltf::Model& model, int viewIndex, uint64_t byteOffs
     int cols = 0, rows = 0;
     uint64_t colStride = 0;
     columns(componentType, type, cols, rows, colStride);
-    const int cs = componentSize(componentType);
-    for (uint64_t e = 0; e < count; ++e)
-        for (int c = 0; c < cols; ++c)
-            for (int r = 0; r < rows; ++r)
-                *out++ = readComponent(base + e * stride + uint64_t(c) * colStride + uint64_t(r) * cs, componentType);
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: return readTyped<int8_t>(base, stride, cols, rows, colStride, count, out);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return readTyped<uint8_t>(base, stride, cols, rows, colStride, count, out);
+        case TINYGLTF_COMPONENT_TYPE_SHORT: return readTyped<int16_t>(base, stride, cols, rows, colStride, count, out);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return readTyped<uint16_t>(base, stride, cols, rows, colStride, count, out);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return readTyped<uint32_t>(base, stride, cols, rows, colStride, count, out);
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return readTyped<float>(base, stride, cols, rows, colStride, count, out);
+        default: std::fill(out, out + count * uint64_t(cols) * uint64_t(rows), 0.0);  // not a glTF type: zeros, as before
+    }
 }
 
 }  // namespace
