@@ -322,15 +322,10 @@ void GlMachine::runTrackingFormat(const trace::Call& call, const CallEntry& entr
     const GlGroups before = state_;
     const size_t unit = textures_.active();
     const mesa::Matrix modelview = modelview_.back(), projection = projection_.back(), texture = texture_[unit].back();
-    const GlTextures::Saved textures = textures_.save();
+    const GlTextures::Bindings textures = textures_.bindings();
     handle();
-    const GlTextures::Saved after = textures_.save();
-    bool texturesChanged = after.active != textures.active;
-    for (size_t u = 0; u < after.units.size(); ++u) {
-        const GlTextures::Unit &a = after.units[u], &b = textures.units[u];
-        texturesChanged = texturesChanged || a.enabled != b.enabled || a.bound != b.bound || a.enabled1D != b.enabled1D ||
-                          a.bound1D != b.bound1D;
-    }
+    // A unit's switches, bindings, environment or the active unit changed (a glTexEnv flushes anyway, below).
+    const bool texturesChanged = !(textures_.bindings() == textures);
     // The other texture calls and switches (GlTextures' state beyond the binding and GL_TEXTURE_2D): flushed.
     const bool otherTextureCall = startsWith(n, "glTex") || startsWith(n, "glPixelStore") || startsWith(n, "glCopyTex") ||
                                   ((n == "glEnable" || n == "glDisable") && !findCapability(argUInt(call, 0)) &&

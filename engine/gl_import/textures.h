@@ -131,6 +131,14 @@ public:
         PixelUnpack unpack;
     };
     Saved save() const;
+    // The units and the active one alone (no object lookups): what GlMachine compares around each call for Mesa's
+    // flush (gl_machine.cpp runTrackingFormat).
+    struct Bindings {
+        std::array<Unit, kMaxTextureUnits> units;
+        size_t active = 0;
+        bool operator==(const Bindings&) const = default;
+    };
+    Bindings bindings() const { return {units_, active_}; }
     void restoreEnable(const Saved& s) {  // GL_ENABLE_BIT
         for (size_t u = 0; u < units_.size(); ++u) {
             units_[u].enabled = s.units[u].enabled;

@@ -159,7 +159,7 @@ Renderer::Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scen
     for (const UnfilledSource& u : unfilledSources_) std::copy(u.vertices.begin(), u.vertices.end(), vdst + u.backBase);
     // Texture units past 0: every vertex's TEXCOORD_0 .. 7 sets beside the vertex buffer (binding 1, the same
     // indices), zero where a primitive has no such set; only for a scene that has such units.
-    if (unitSetsNeeded(scene) > 0) {
+    if (textures_.hasUnits()) {
         using Sets = std::array<glm::vec2, kMaxTextureUnits>;
         unitCoords_ = createBuffer(ctx, std::max<size_t>(vcount, 1) * sizeof(Sets), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
         auto* sdst = static_cast<Sets*>(unitCoords_.mapped);

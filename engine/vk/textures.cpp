@@ -88,8 +88,7 @@ TextureSet::TextureSet(const Context& ctx, const std::vector<Texture>& textures,
 }
 
 VkDescriptorSet TextureSet::unitsSet(const UnitTextures& textures) {
-    for (const auto& [key, set] : unitSets_)
-        if (key == textures) return set;
+    if (const auto it = unitSets_.find(textures); it != unitSets_.end()) return it->second;
     if (unitSets_.size() >= unitSetCapacity_) throw DeviceError("internal: more texture-unit sets than the scene has draws");
     VkDevice dev = ctx_.device();
     if (!unitsPool_) {
@@ -119,7 +118,7 @@ VkDescriptorSet TextureSet::unitsSet(const UnitTextures& textures) {
                            .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                            .pImageInfo = ii.data()};
     vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
-    unitSets_.push_back({textures, set});
+    unitSets_.emplace(textures, set);
     return set;
 }
 

@@ -5,7 +5,7 @@
 #pragma once
 
 #include <array>
-#include <utility>
+#include <map>
 #include <vector>
 
 #include "scene/scene.h"
@@ -27,6 +27,7 @@ public:
     VkDescriptorSet set(int index) const { return sets_[size_t(index + 1)]; }
     // Set 2 for units 1 .. 7 sampling `textures`, written on first use.
     VkDescriptorSet unitsSet(const UnitTextures& textures);
+    bool hasUnits() const { return unitSetCapacity_ > 0; }  // the scene has texture units past 0
     // Scene::textures[index]'s image and its level 0's size (a framebuffer copy's destination, renderer.cpp).
     VkImage image(int index) const { return textures_.at(size_t(index + 1)).image.image; }
     VkExtent2D extent(int index) const { return textures_.at(size_t(index + 1)).image.extent; }
@@ -46,7 +47,7 @@ private:
     VkDescriptorSetLayout unitsLayout_ = VK_NULL_HANDLE;
     size_t unitSetCapacity_ = 0;
     UniqueDescriptorPool unitsPool_;
-    std::vector<std::pair<UnitTextures, VkDescriptorSet>> unitSets_;
+    std::map<UnitTextures, VkDescriptorSet> unitSets_;  // looked up per draw per frame
 };
 
 }  // namespace lampa::vk
