@@ -14,6 +14,22 @@
 #include "gl_import/gl_machine.h"
 
 namespace lampa::gl_import {
+namespace {
+
+// A pixel rectangle's texels as the texture its quad samples: one level, GL_NEAREST (a texel per pixel centre),
+// clamped to the edge.
+std::shared_ptr<const Texture> rectangleTexture(std::string name, TexLevel level) {
+    auto tex = std::make_shared<Texture>();
+    tex->name = std::move(name);
+    tex->sampler.mag = TexFilter::Nearest;
+    tex->sampler.min = TexFilter::Nearest;
+    tex->sampler.mipmapped = false;
+    tex->sampler.wrapS = tex->sampler.wrapT = TexWrap::ClampToEdge;
+    tex->levels.push_back(std::move(level));
+    return tex;
+}
+
+}  // namespace
 
 // glRasterPos{2,3,4}{s,i,f,d}[v] (GL 2.1 section 2.13): the position transformed as a vertex (the modelview, then
 // the projection, as Mesa's program does: the product of the two times the position), clip-tested against the
@@ -113,12 +129,6 @@ void GlMachine::onBitmap(const Context& c) {
     if (cur.rasterColor.a <= 0) fail(call, "a bitmap of a raster colour whose alpha is 0: not supported");
     if (!drawable_) fail(call, "a bitmap before any glViewport (the window's size is not known): not supported");
     chargePixels(call, uint64_t(w * h * 4));  // bounded memory: each mask is an RGBA8 texture of the frame
-    auto tex = std::make_shared<Texture>();
-    tex->name = "bitmap (call " + std::to_string(call.no) + ")";
-    tex->sampler.mag = TexFilter::Nearest;
-    tex->sampler.min = TexFilter::Nearest;
-    tex->sampler.mipmapped = false;
-    tex->sampler.wrapS = tex->sampler.wrapT = TexWrap::ClampToEdge;
     TexLevel level{uint32_t(w), uint32_t(h), std::vector<uint8_t>(size_t(w * h * 4), 255)};
     for (int64_t y = 0; y < h; ++y)
         for (int64_t x = 0; x < w; ++x) {
@@ -127,7 +137,7 @@ void GlMachine::onBitmap(const Context& c) {
             const int shift = unpack.lsbFirst ? int(bit % 8) : 7 - int(bit % 8);
             level.pixels[size_t((y * w + x) * 4 + 3)] = (byte >> shift) & 1 ? 255 : 0;
         }
-    tex->levels.push_back(std::move(level));
+    const std::shared_ptr<const Texture> tex = rectangleTexture("bitmap (call " + std::to_string(call.no) + ")", std::move(level));
     const float x0 = std::floor(raster.x + 1e-4f - float(moves[0])), y0 = std::floor(raster.y + 1e-4f - float(moves[1]));
     windowQuad(call, glm::vec2(x0, y0), glm::vec2(float(w), float(h)), tex, cur.rasterColor, true);
     move();
@@ -254,13 +264,8 @@ void GlMachine::onDrawPixels(const Context& c) {
         throw;
     }
     textures_.setUnpackState(now);
-    auto tex = std::make_shared<Texture>();
-    tex->name = "pixels (call " + std::to_string(call.no) + ")";
-    tex->sampler.mag = TexFilter::Nearest;
-    tex->sampler.min = TexFilter::Nearest;
-    tex->sampler.mipmapped = false;
-    tex->sampler.wrapS = tex->sampler.wrapT = TexWrap::ClampToEdge;
-    tex->levels.push_back(TexLevel{uint32_t(w), uint32_t(h), std::move(rgba)});
+    const std::shared_ptr<const Texture> tex =
+        rectangleTexture("pixels (call " + std::to_string(call.no) + ")", TexLevel{uint32_t(w), uint32_t(h), std::move(rgba)});
     // Mesa 22.3's _mesa_DrawPixels rounds the raster position to whole pixels first (lroundf; measured: a 1.5 zoom at
     // (250.3, 95.6) lands a column further than GL's rectangles from the exact position would).
     const glm::vec2 at(float(std::lround(cur.rasterPos.x)), float(std::lround(cur.rasterPos.y)));

@@ -933,16 +933,20 @@ std::shared_ptr<const Texture> GlTextures::forDraw(const trace::Call& call, size
     return t;
 }
 
+namespace {
+template <class O>
+GlTextures::ObjectParams paramsOf(const O& o) {
+    return {o.minFilter, o.magFilter, o.wrapS, o.wrapT, o.lodBias, o.levelRange, o.customBorder};
+}
+}  // namespace
+
 GlTextures::Saved GlTextures::save() const {
     Saved s;
     s.units = units_;
     s.active = active_;
     s.unpack = unpack_;
     for (size_t u = 0; u < units_.size(); ++u)
-        if (const auto it = objects_.find(units_[u].bound); it != objects_.end()) {
-            const Object& o = it->second;
-            s.boundParams[u] = {o.minFilter, o.magFilter, o.wrapS, o.wrapT, o.lodBias, o.levelRange, o.customBorder};
-        }
+        if (const auto it = objects_.find(units_[u].bound); it != objects_.end()) s.boundParams[u] = paramsOf(it->second);
     return s;
 }
 
@@ -955,8 +959,7 @@ void GlTextures::restoreTextureBit(const Saved& s) {
     for (size_t u = 0; u < units_.size(); ++u) {
         Object& o = objects_[units_[u].bound];
         const ObjectParams& p = s.boundParams[u];
-        const ObjectParams now{o.minFilter, o.magFilter, o.wrapS, o.wrapT, o.lodBias, o.levelRange, o.customBorder};
-        if (now == p) continue;
+        if (paramsOf(o) == p) continue;
         o.minFilter = p.minFilter;
         o.magFilter = p.magFilter;
         o.wrapS = p.wrapS;

@@ -19,6 +19,15 @@ static const unsigned char kGlyphs[12][7] = {
     {0x70, 0x88, 0x88, 0x70, 0x88, 0x88, 0x70}, {0x60, 0x10, 0x08, 0x78, 0x88, 0x88, 0x70},
     {0x88, 0x88, 0xF8, 0x88, 0x88, 0x50, 0x20}, {0xF0, 0x88, 0x88, 0xF0, 0x88, 0x88, 0xF0}};
 
+/* An orthographic projection of the window's pixels, the identity modelview. */
+static void windowProjection(void) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, kTraceWidth, 0, kTraceHeight, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
 static void text(int x, int y, const char* s) {
     glRasterPos2i(x, y);
     for (; *s; ++s) {
@@ -61,11 +70,7 @@ static void drawImages(void) {
         for (int x = 0; x < 11; ++x) lum[y][x] = (unsigned char)(((x ^ y) & 1) ? 240 : 40 + 10 * x);
     for (int y = 0; y < 6; ++y)
         for (int x = 0; x < 6; ++x) packed[y][x] = (unsigned short)((5 * x) << 11 | (10 * y) << 5 | (31 - 4 * x));
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, kTraceWidth, 0, kTraceHeight, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    windowProjection();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -114,11 +119,7 @@ static void drawPixels(int frame, int argc, char** argv) {
     if (!windowPos2i) windowPos2i = (PFNGLWINDOWPOS2IPROC)glXGetProcAddress((const GLubyte*)"glWindowPos2i");
     glClearColor(0.1f, 0.12f, 0.15f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, kTraceWidth, 0, kTraceHeight, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    windowProjection();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     /* Text in three colours, one raster position per line. */
     glColor3f(1.0f, 1.0f, 0.3f);
@@ -200,11 +201,7 @@ static void drawPixels(int frame, int argc, char** argv) {
     glRasterPos3f(5.0f, 0.0f, 0.0f);  /* outside the view volume: invalid, nothing drawn */
     glBitmap(5, 7, 0.0f, 0.0f, 6.0f, 0.0f, kGlyphs[1]);
     /* Blending, a scissor box and a colour mask over bitmaps (back in window coordinates). */
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, kTraceWidth, 0, kTraceHeight, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    windowProjection();
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glColor4f(1.0f, 1.0f, 1.0f, 0.5f);
