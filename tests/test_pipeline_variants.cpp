@@ -6,6 +6,17 @@
 // planes), so that every variant and each of those keys links.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "gltf/gltf_loader.h"
+#include "reference/reference_renderer.h"
+#include "scene/camera.h"
+#include "test_support.h"
 #include "test_vulkan.h"
 #include "gpu_state.h"
 #include "vk/context.h"
@@ -111,6 +122,54 @@ TEST(PipelineVariants, KeysPastTheBudgetAreGeneric) {
     EXPECT_EQ(pipelines.vertexKeyFor(nth(0)), nth(0));
     EXPECT_EQ(pipelines.vertexKeyFor(nth(kMaxVertexKeys - 1)), nth(kMaxVertexKeys - 1));
     EXPECT_EQ(pipelines.vertexKeyFor(nth(kMaxVertexKeys + 5)), VertexKey{.generic = true});
+}
+
+// The depth and stencil tests, blending, the colour write mask and the logic op as dynamic state
+// (FixedFunctionPipeline::setDrawState, one pipeline for draws that differ only in them) draw the pixels that
+// pipelines holding that state draw (a device without VK_EXT_extended_dynamic_state3, ContextOptions
+// dynamicOutput off) and the reference's: the blend / stencil demo with a logic op, a write mask, a blend colour
+// and depth functions added to its draws, one after another.
+TEST(PipelineVariants, DynamicAndPipelineHeldOutputStateDrawTheSamePixels) {
+    namespace fs = std::filesystem;
+    const fs::path src = fs::path(LAMPA_SOURCE_DIR) / "scenes";
+    nlohmann::json doc;
+    std::ifstream(src / "demo_blend_lines_stencil.gltf") >> doc;
+    auto block = [&](const std::string& node) -> nlohmann::json& {
+        for (nlohmann::json& n : doc["nodes"])
+            if (n["name"] == node) return n["extensions"]["LAMPA_fixed_function"];
+        throw std::runtime_error("no node " + node);
+    };
+    block("floor")["depth"] = {{"func", "LEQUAL"}};
+    block("gold")["logicOp"] = {{"op", "XOR"}};
+    block("behind_green")["colorMask"] = nlohmann::json::array({true, false, true, true});
+    block("glow_blend_add")["blend"] = {{"src", "CONSTANT_COLOR"}, {"dst", "ONE_MINUS_SRC_COLOR"},
+                                        {"equation", "FUNC_REVERSE_SUBTRACT"}, {"color", {0.25, 0.5, 0.75, 1.0}}};
+    block("wire_box_lines")["depth"] = {{"func", "ALWAYS"}, {"mask", false}};
+    const fs::path dir = fs::temp_directory_path() / ("lampa-dynamic-output-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    fs::copy_file(src / "demo_blend_lines_stencil.bin", dir / "demo_blend_lines_stencil.bin", fs::copy_options::overwrite_existing);
+    const std::string path = (dir / "changed.gltf").string();
+    std::ofstream(path) << doc.dump();
+    const Scene changed = loadScene(path), original = loadScene((src / "demo_blend_lines_stencil.gltf").string());
+    const int w = 160, h = 120;
+    const ViewSetup view = viewSetup(changed.cameras.at(0), w, h);
+    const FrameSettings frame{.width = w, .height = h};
+    auto render = [&](const Scene& scene, bool dynamicOutput) {
+        HeadlessRenderer r(scene, ContextOptions{.validation = test::validationFromEnvironment(), .dynamicOutput = dynamicOutput});
+        const Image img = r.render(view, frame);
+        EXPECT_EQ(r.validationMessageCount(), 0) << "Vulkan validation messages";
+        return img;
+    };
+    const Image dynamic = render(changed, true), held = render(changed, false), before = render(original, true);
+    reference::ReferenceRenderer ref(reference::GlBackend::OSMesa);
+    const Image gl = ref.render(changed, view, frame, reference::ClipConvention::Vulkan);
+    EXPECT_EQ(dynamic.rgba, held.rgba) << "dynamic state vs the pipelines' own";
+    EXPECT_EQ(dynamic.rgba, gl.rgba) << "vs the reference";
+    size_t changedPixels = 0;
+    for (size_t i = 0; i < before.rgba.size(); i += 4)
+        if (std::memcmp(&before.rgba[i], &dynamic.rgba[i], 4) != 0) ++changedPixels;
+    EXPECT_GT(changedPixels, 500u) << "the added state changes the picture";
+    fs::remove_all(dir);
 }
 
 }  // namespace

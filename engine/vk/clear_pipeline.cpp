@@ -66,6 +66,7 @@ VkPipeline FixedFunctionPipeline::clear(const ClearKey& key) {
                                          .pDepthStencilState = &ds,
                                          .pColorBlendState = &cb,
                                          .layout = layout_},
+                                        std::vector<VkDynamicState>(kDynamicStates.begin(), kDynamicStates.end()),
                                         key.colorFormat, key.depthFormat, "vkCreateGraphicsPipelines (clear)");
     clears_.push_back({key, UniquePipeline(dev, p)});
     return p;

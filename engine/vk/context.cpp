@@ -196,6 +196,36 @@ void Context::createDevice(const ContextCreateInfo& ci) {
         smoothLines_ = query.smoothLines && query.stippledSmoothLines;
         line.smoothLines = line.stippledSmoothLines = smoothLines_ ? VK_TRUE : VK_FALSE;
     }
+    // Blending, the write mask and the logic op as dynamic state (pipeline.h FixedFunctionPipeline): the
+    // draws of a frame that differ only in them share a pipeline (lavapipe compiles each pipeline's shaders
+    // anew: ~10 ms each, measured), as GL's programs change that state between draws.
+    VkPhysicalDeviceExtendedDynamicState3FeaturesEXT eds3{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_FEATURES_EXT};
+    VkPhysicalDeviceExtendedDynamicState2FeaturesEXT eds2{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_2_FEATURES_EXT};
+    bool dynamicOutput = false;
+    if (ci.dynamicOutput && hasExtension(available, VK_EXT_EXTENDED_DYNAMIC_STATE_3_EXTENSION_NAME) &&
+        hasExtension(available, VK_EXT_EXTENDED_DYNAMIC_STATE_2_EXTENSION_NAME)) {
+        VkPhysicalDeviceExtendedDynamicState3FeaturesEXT q3{.sType = eds3.sType};
+        VkPhysicalDeviceExtendedDynamicState2FeaturesEXT q2{.sType = eds2.sType, .pNext = &q3};
+        VkPhysicalDeviceFeatures2 f2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &q2};
+        vkGetPhysicalDeviceFeatures2(physical_, &f2);
+        VkPhysicalDeviceFeatures supported{};
+        vkGetPhysicalDeviceFeatures(physical_, &supported);
+        dynamicOutput = q3.extendedDynamicState3ColorBlendEnable && q3.extendedDynamicState3ColorBlendEquation &&
+                        q3.extendedDynamicState3ColorWriteMask && q3.extendedDynamicState3LogicOpEnable &&
+                        q2.extendedDynamicState2LogicOp && supported.logicOp;
+    }
+    if (dynamicOutput) {
+        eds3.extendedDynamicState3ColorBlendEnable = eds3.extendedDynamicState3ColorBlendEquation = VK_TRUE;
+        eds3.extendedDynamicState3ColorWriteMask = eds3.extendedDynamicState3LogicOpEnable = VK_TRUE;
+        eds2.extendedDynamicState2LogicOp = VK_TRUE;
+        eds3.pNext = chain;
+        eds2.pNext = &eds3;
+        chain = &eds2;
+        deviceExts.push_back(VK_EXT_EXTENDED_DYNAMIC_STATE_3_EXTENSION_NAME);
+        deviceExts.push_back(VK_EXT_EXTENDED_DYNAMIC_STATE_2_EXTENSION_NAME);
+    }
     if (ci.swapchain) {
         if (!hasExtension(available, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
             throw DeviceError(info_.deviceName + " cannot present (no VK_KHR_swapchain)");
@@ -245,6 +275,16 @@ void Context::createDevice(const ContextCreateInfo& ci) {
     check(vkCreateDevice(physical_, &dci, ci.allocator, &device), "vkCreateDevice");
     device_ = UniqueDevice(device, ci.allocator);
     vkGetDeviceQueue(device, queueFamily_, 0, &queue_);
+    if (dynamicOutput) {
+        auto fn = [&](const char* name) { return vkGetDeviceProcAddr(device, name); };
+        DynamicOutput d;
+        d.setBlendEnable = reinterpret_cast<PFN_vkCmdSetColorBlendEnableEXT>(fn("vkCmdSetColorBlendEnableEXT"));
+        d.setBlendEquation = reinterpret_cast<PFN_vkCmdSetColorBlendEquationEXT>(fn("vkCmdSetColorBlendEquationEXT"));
+        d.setWriteMask = reinterpret_cast<PFN_vkCmdSetColorWriteMaskEXT>(fn("vkCmdSetColorWriteMaskEXT"));
+        d.setLogicOpEnable = reinterpret_cast<PFN_vkCmdSetLogicOpEnableEXT>(fn("vkCmdSetLogicOpEnableEXT"));
+        d.setLogicOp = reinterpret_cast<PFN_vkCmdSetLogicOpEXT>(fn("vkCmdSetLogicOpEXT"));
+        if (d.setBlendEnable && d.setBlendEquation && d.setWriteMask && d.setLogicOpEnable && d.setLogicOp) dynamicOutput_ = d;
+    }
 }
 
 Context::~Context() {

@@ -22,6 +22,7 @@ struct ContextCreateInfo {
     std::vector<const char*> instanceExtensions; // e.g. from glfwGetRequiredInstanceExtensions
     bool swapchain = false;                      // enable VK_KHR_swapchain on the device
     bool pipelineStatistics = false;             // enable pipelineStatisticsQuery (lampa bench --vertex-count)
+    bool dynamicOutput = true;                   // blending etc. as dynamic state where the device has it (tests: off)
     // For tests: host allocation callbacks for the instance, messenger and device (a leak counter), and a
     // step after which the constructor throws DeviceError as if the next step had failed.
     const VkAllocationCallbacks* allocator = nullptr;
@@ -51,6 +52,17 @@ public:
     bool smoothLines() const { return smoothLines_; }  // its smooth mode, stippled too (GL_LINE_SMOOTH)
     bool logicOp() const { return logicOp_; }  // the logicOp feature (GL_COLOR_LOGIC_OP)
     bool fillModeNonSolid() const { return fillModeNonSolid_; }  // glPolygonMode GL_LINE
+    // Blending, the colour write mask and the logic op as dynamic state (VK_EXT_extended_dynamic_state3's
+    // colour blend enable, equation and write mask and logic op enable, _state2's logic op, with the logicOp
+    // feature): null where the device lacks any of them, and the pipelines then hold that state themselves.
+    struct DynamicOutput {
+        PFN_vkCmdSetColorBlendEnableEXT setBlendEnable = nullptr;
+        PFN_vkCmdSetColorBlendEquationEXT setBlendEquation = nullptr;
+        PFN_vkCmdSetColorWriteMaskEXT setWriteMask = nullptr;
+        PFN_vkCmdSetLogicOpEnableEXT setLogicOpEnable = nullptr;
+        PFN_vkCmdSetLogicOpEXT setLogicOp = nullptr;
+    };
+    const DynamicOutput* dynamicOutput() const { return dynamicOutput_.setLogicOp ? &dynamicOutput_ : nullptr; }
 
     // Finds a memory type with `required` properties among `typeBits`. Throws DeviceError.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -92,6 +104,7 @@ private:
     bool smoothLines_ = false;
     bool logicOp_ = false;
     bool fillModeNonSolid_ = false;
+    DynamicOutput dynamicOutput_;
     std::atomic<int> messages_{0};
     bool validating_ = false;
     StartupTimes startup_;

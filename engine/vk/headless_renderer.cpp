@@ -25,7 +25,7 @@ struct HeadlessRenderer::Impl {
     FrameTimes last;
 
     explicit Impl(const ContextOptions& o)
-        : ctx(ContextCreateInfo{.validation = o.validation, .pipelineStatistics = o.pipelineStatistics}),
+        : ctx(ContextCreateInfo{.validation = o.validation, .pipelineStatistics = o.pipelineStatistics, .dynamicOutput = o.dynamicOutput}),
           pipelines(ctx), offscreen(ctx),
           timing("render", FrameTiming::Report::EachFrame, o.timing) {}
 

@@ -21,6 +21,7 @@ struct ContextOptions {
     bool needSurface = false; // instance extensions for a GLFW window (viewer)
     bool pipelineStatistics = false;  // allow vertexInvocations (lampa bench --vertex-count)
     bool timing = false;      // each frame's plan+record time on stderr (scene/frame_timing.h; the CLI: LAMPA_TIMING)
+    bool dynamicOutput = true;  // blending etc. as dynamic state where the device has it (vk/context.h; tests: off)
 };
 
 struct DeviceInfo {

@@ -154,11 +154,11 @@ UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes) 
     return createUnique<UniqueShaderModule>(dev, vkCreateShaderModule, ci, "vkCreateShaderModule");
 }
 
-VkPipeline createPipeline(VkDevice dev, VkGraphicsPipelineCreateInfo gci, VkFormat colorFormat, VkFormat depthFormat,
-                          const char* what) {
+VkPipeline createPipeline(VkDevice dev, VkGraphicsPipelineCreateInfo gci, const std::vector<VkDynamicState>& dynamic,
+                          VkFormat colorFormat, VkFormat depthFormat, const char* what) {
     const VkPipelineDynamicStateCreateInfo dy{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-                                              .dynamicStateCount = uint32_t(kDynamicStates.size()),
-                                              .pDynamicStates = kDynamicStates.data()};
+                                              .dynamicStateCount = uint32_t(dynamic.size()),
+                                              .pDynamicStates = dynamic.data()};
     const VkPipelineRenderingCreateInfo rendering{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
         .colorAttachmentCount = 1,
@@ -181,6 +181,9 @@ VkColorComponentFlags colorWriteMask(const ColorMask& m) {
 
 FixedFunctionPipeline::FixedFunctionPipeline(const Context& ctx) : ctx_(ctx) {
     VkDevice dev = ctx.device();
+    dynamic_.assign(kDynamicStates.begin(), kDynamicStates.end());
+    dynamic_.insert(dynamic_.end(), kDepthStencilDynamicStates.begin(), kDepthStencilDynamicStates.end());
+    if (ctx.dynamicOutput()) dynamic_.insert(dynamic_.end(), kOutputDynamicStates.begin(), kOutputDynamicStates.end());
     // Set 0: the per-draw constants, binding 0 a uniform block read only for values, never for branches (the
     // fragment stage reads the fog's from it); binding 1 the same memory as a storage buffer, for the generic
     // pipeline's key (shaders/fixed_function.vert).
@@ -219,7 +222,59 @@ VertexKey FixedFunctionPipeline::vertexKeyFor(const VertexKey& planned) {
     return planned;
 }
 
-VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
+PipelineKey FixedFunctionPipeline::pipelinePart(PipelineKey key) const {
+    const PipelineKey defaults;
+    key.depth = defaults.depth;
+    key.stencil = defaults.stencil;
+    key.blend.color = defaults.blend.color;
+    if (ctx_.dynamicOutput()) {
+        key.blend = defaults.blend;
+        key.colorMask = defaults.colorMask;
+        key.logicOp = defaults.logicOp;
+    }
+    return key;
+}
+
+void FixedFunctionPipeline::setDrawState(VkCommandBuffer cmd, const PipelineKey& key) const {
+    // GL 2.1 section 4.1.6: glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask (with the test off GL writes no
+    // depth either, as Vulkan).
+    vkCmdSetDepthTestEnable(cmd, key.depth.test ? VK_TRUE : VK_FALSE);
+    vkCmdSetDepthWriteEnable(cmd, key.depth.mask ? VK_TRUE : VK_FALSE);
+    vkCmdSetDepthCompareOp(cmd, toVk(key.depth.func));
+    // GL 2.1 section 4.1.5: the stencil test, one set of state for both faces (GL 1.x); lavapipe tests and
+    // updates with llvmpipe's depth-stencil code, the one GL's stencil test reaches.
+    const StencilState& st = key.stencil;
+    vkCmdSetStencilTestEnable(cmd, st.test && hasStencil(key.depthFormat) ? VK_TRUE : VK_FALSE);
+    vkCmdSetStencilOp(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, toVk(st.fail), toVk(st.depthPass), toVk(st.depthFail),
+                      toVk(st.func));
+    vkCmdSetStencilCompareMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, st.valueMask);
+    vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, st.writeMask);
+    vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, uint32_t(st.ref));
+    // GL 2.1 section 4.1.8: glBlendColor.
+    const BlendState& b = key.blend;
+    const float constants[4] = {b.color.r, b.color.g, b.color.b, b.color.a};
+    vkCmdSetBlendConstants(cmd, constants);
+    const Context::DynamicOutput* out = ctx_.dynamicOutput();
+    if (!out) return;  // the pipeline holds blending, the write mask and the logic op (get)
+    // GL 2.1 section 4.1.8: glBlendFuncSeparate, glBlendEquationSeparate; section 4.2.2 glColorMask; section
+    // 4.1.10 GL_COLOR_LOGIC_OP in place of blending (Vulkan too ignores blending under a logic op).
+    const VkBool32 enable = b.enabled ? VK_TRUE : VK_FALSE;
+    out->setBlendEnable(cmd, 0, 1, &enable);
+    const VkColorBlendEquationEXT equation{.srcColorBlendFactor = toVk(b.srcRGB),
+                                           .dstColorBlendFactor = toVk(b.dstRGB),
+                                           .colorBlendOp = toVk(b.equationRGB),
+                                           .srcAlphaBlendFactor = toVk(b.srcAlpha),
+                                           .dstAlphaBlendFactor = toVk(b.dstAlpha),
+                                           .alphaBlendOp = toVk(b.equationAlpha)};
+    out->setBlendEquation(cmd, 0, 1, &equation);
+    const VkColorComponentFlags mask = colorWriteMask(key.colorMask);
+    out->setWriteMask(cmd, 0, 1, &mask);
+    out->setLogicOpEnable(cmd, key.logicOp.enabled ? VK_TRUE : VK_FALSE);
+    out->setLogicOp(cmd, toVk(key.logicOp.op));
+}
+
+VkPipeline FixedFunctionPipeline::get(const PipelineKey& drawKey) {
+    const PipelineKey key = pipelinePart(drawKey);
     for (const Entry& e : pipelines_)
         if (e.key == key) return e.pipeline;
     VkDevice dev = ctx_.device();
@@ -337,10 +392,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                               .lineWidth = 1.0f};
     VkPipelineMultisampleStateCreateInfo ms{.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
                                             .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
-    // GL 2.1 section 4.1.6: glEnable(GL_DEPTH_TEST), glDepthFunc, glDepthMask (with the test off GL writes no
-    // depth either, as Vulkan).
-    // GL 2.1 section 4.1.5: the stencil test, one set of state for both faces (GL 1.x); lavapipe tests and
-    // updates with llvmpipe's depth-stencil code, the one GL's stencil test reaches.
+    // The depth and stencil tests: dynamic state (setDrawState holds their GL rules); pipelinePart's defaults.
     const StencilState& st = key.stencil;
     const VkStencilOpState face{.failOp = toVk(st.fail),
                                 .passOp = toVk(st.depthPass),
@@ -356,8 +408,9 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                              .stencilTestEnable = st.test && hasStencil(key.depthFormat) ? VK_TRUE : VK_FALSE,
                                              .front = face,
                                              .back = face};
-    // GL 2.1 section 4.1.8: glBlendFuncSeparate, glBlendEquationSeparate, glBlendColor. lavapipe blends with
-    // llvmpipe's blend code, the one OSMesa's blending reaches (same formats, same factors).
+    // Blending and the logic op: held here only where the device cannot make them dynamic (setDrawState holds
+    // their GL rules). lavapipe blends with llvmpipe's blend code, the one OSMesa's blending reaches (same
+    // formats, same factors), and combines with its logic-op code.
     const BlendState& b = key.blend;
     VkPipelineColorBlendAttachmentState blend{.blendEnable = b.enabled ? VK_TRUE : VK_FALSE,
                                               .srcColorBlendFactor = toVk(b.srcRGB),
@@ -367,8 +420,6 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                               .dstAlphaBlendFactor = toVk(b.dstAlpha),
                                               .alphaBlendOp = toVk(b.equationAlpha),
                                               .colorWriteMask = colorWriteMask(key.colorMask)};
-    // GL 2.1 section 4.1.10: GL_COLOR_LOGIC_OP in place of blending (Vulkan too ignores blending under a
-    // logic op); lavapipe combines with llvmpipe's logic-op code.
     const bool logic = key.logicOp.enabled && ctx_.logicOp();
     VkPipelineColorBlendStateCreateInfo cb{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
                                            .logicOpEnable = logic ? VK_TRUE : VK_FALSE,
@@ -376,8 +427,9 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                            .attachmentCount = 1,
                                            .pAttachments = &blend,
                                            .blendConstants = {b.color.r, b.color.g, b.color.b, b.color.a}};
-    // Dynamic state (kDynamicStates), the depth bias among it: GL_POLYGON_OFFSET_FILL and glPolygonOffset per
-    // draw (renderer.cpp; Vulkan 1.3 core).
+    // Dynamic state (dynamic_), the depth bias among it: GL_POLYGON_OFFSET_FILL and glPolygonOffset per
+    // draw (renderer.cpp; Vulkan 1.3 core); the depth and stencil state above and, where the device has it,
+    // the blend state are pipelinePart's defaults here and set by setDrawState.
     const VkPipeline p = createPipeline(dev,
                                         {.stageCount = 2,
                                          .pStages = stages,
@@ -389,7 +441,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& key) {
                                          .pDepthStencilState = &ds,
                                          .pColorBlendState = &cb,
                                          .layout = layout_},
-                                        key.colorFormat, key.depthFormat, "vkCreateGraphicsPipelines");
+                                        dynamic_, key.colorFormat, key.depthFormat, "vkCreateGraphicsPipelines");
     pipelines_.push_back({key, UniquePipeline(dev, p)});
     return p;
 }

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "scene/state_key.h"
 #include "vk/context.h"
@@ -44,15 +45,26 @@ struct PipelineKey {
 inline constexpr std::array<VkDynamicState, 7> kDynamicStates = {
     VK_DYNAMIC_STATE_VIEWPORT,   VK_DYNAMIC_STATE_SCISSOR,    VK_DYNAMIC_STATE_CULL_MODE,        VK_DYNAMIC_STATE_FRONT_FACE,
     VK_DYNAMIC_STATE_LINE_WIDTH, VK_DYNAMIC_STATE_DEPTH_BIAS, VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE};
+// The draws' pipelines also leave the depth and stencil tests and the blend colour dynamic (Vulkan 1.3 core),
+// and where the device has them (Context::dynamicOutput) blending, the colour write mask and the logic op:
+// FixedFunctionPipeline::setDrawState sets them.
+inline constexpr std::array<VkDynamicState, 9> kDepthStencilDynamicStates = {
+    VK_DYNAMIC_STATE_DEPTH_TEST_ENABLE,    VK_DYNAMIC_STATE_DEPTH_WRITE_ENABLE, VK_DYNAMIC_STATE_DEPTH_COMPARE_OP,
+    VK_DYNAMIC_STATE_STENCIL_TEST_ENABLE,  VK_DYNAMIC_STATE_STENCIL_OP,         VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK,
+    VK_DYNAMIC_STATE_STENCIL_WRITE_MASK,   VK_DYNAMIC_STATE_STENCIL_REFERENCE,  VK_DYNAMIC_STATE_BLEND_CONSTANTS};
+inline constexpr std::array<VkDynamicState, 5> kOutputDynamicStates = {
+    VK_DYNAMIC_STATE_COLOR_BLEND_ENABLE_EXT, VK_DYNAMIC_STATE_COLOR_BLEND_EQUATION_EXT,
+    VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT,   VK_DYNAMIC_STATE_LOGIC_OP_ENABLE_EXT, VK_DYNAMIC_STATE_LOGIC_OP_EXT};
 
 // glColorMask (GL 2.1 section 4.2.2) as a colour write mask.
 VkColorComponentFlags colorWriteMask(const ColorMask& m);
 // A shader module of embedded SPIR-V.
 UniqueShaderModule makeModule(VkDevice dev, const uint32_t* code, size_t bytes);
-// One of the renderer's pipelines: `gci`'s stages and fixed state, with kDynamicStates and dynamic rendering
-// into a colour attachment of colorFormat and a depth (and, where it has one, stencil) attachment of depthFormat.
-VkPipeline createPipeline(VkDevice dev, VkGraphicsPipelineCreateInfo gci, VkFormat colorFormat, VkFormat depthFormat,
-                          const char* what);
+// One of the renderer's pipelines: `gci`'s stages and fixed state, with `dynamic` (kDynamicStates and more) and
+// dynamic rendering into a colour attachment of colorFormat and a depth (and, where it has one, stencil)
+// attachment of depthFormat.
+VkPipeline createPipeline(VkDevice dev, VkGraphicsPipelineCreateInfo gci, const std::vector<VkDynamicState>& dynamic,
+                          VkFormat colorFormat, VkFormat depthFormat, const char* what);
 
 // A glClear under glColorMask or a partial glStencilMask (engine/vk/clear_pipeline.cpp): a quad of the clear
 // colour writing the channels `colorMask` (none: the colour buffer untouched) and, where `stencilMask` is not
@@ -87,17 +99,27 @@ public:
     VkDescriptorSetLayout setLayout() const { return setLayout_; }
     VkDescriptorSetLayout textureSetLayout() const { return textureSetLayout_; }  // set 1: the texture
     VkDescriptorSetLayout unitsSetLayout() const { return unitsSetLayout_; }  // set 2: texture units 1 .. 7
-    // Created on first use; cull mode, front face, line width, viewport and scissor are dynamic state.
+    // Created on first use; cull mode, front face, line width, viewport and scissor are dynamic state, and so
+    // are the depth and stencil tests, the blend colour and (Context::dynamicOutput) blending, the write mask
+    // and the logic op: keys that differ only in those get one pipeline. After binding it, setDrawState.
     VkPipeline get(const PipelineKey& key);
+    // The key's dynamic per-fragment state (above) into `cmd`: after binding get(key)'s pipeline, whenever the
+    // key changed, and again after a pipeline that holds that state itself (the masked clear's).
+    void setDrawState(VkCommandBuffer cmd, const PipelineKey& key) const;
     // The vertex key a draw's pipeline uses: its own while fewer than kMaxVertexKeys distinct keys have been
     // asked for (first come, first kept), else the generic one.
     VertexKey vertexKeyFor(const VertexKey& planned);
-    // The masked clear's pipeline (clear_pipeline.cpp), created on first use. It shares layout() and the
-    // dynamic states of the draws' pipelines, so binding it disturbs none of their state but the pipeline.
+    // The masked clear's pipeline (clear_pipeline.cpp), created on first use. It shares layout() and
+    // kDynamicStates with the draws' pipelines and holds its own depth, stencil and blend state: after it, the
+    // draw's pipeline is bound again and setDrawState.
     VkPipeline clear(const ClearKey& key);
 
 private:
+    // The key a pipeline is made and found by: the dynamic state left at its defaults.
+    PipelineKey pipelinePart(PipelineKey key) const;
+
     const Context& ctx_;
+    std::vector<VkDynamicState> dynamic_;  // the draws' pipelines' dynamic state
     UniqueDescriptorSetLayout setLayout_;
     UniqueDescriptorSetLayout textureSetLayout_;
     UniqueDescriptorSetLayout unitsSetLayout_;

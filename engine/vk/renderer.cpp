@@ -280,6 +280,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         VkPipeline bound = pipeline_.get(key);
         pipelineUs = creation.elapsedUs();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
+        pipeline_.setDrawState(cmd, key);
         // The first draw's viewport (set again below wherever a draw's differs).
         VkViewport vp = glViewport(plan.draws.front().viewport, t.extent, plan.draws.front().depthRange);
         VkRect2D scissor = area;
@@ -316,9 +317,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
             if (!(want == key) || rebind) {
                 key = want;
                 const Stopwatch more;
-                bound = pipeline_.get(key);
+                const VkPipeline p = pipeline_.get(key);
                 pipelineUs += more.elapsedUs();
-                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
+                if (p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
+                pipeline_.setDrawState(cmd, key);
             }
             // glViewport and glDepthRange (GL 2.1 section 2.11.1) as the dynamic viewport: with depth clip
             // control's [-1, 1] lavapipe hands llvmpipe the same scale (f - n) / 2 and translate (n + f) / 2 GL's
@@ -415,6 +417,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                     vkCmdSetCullMode(cmd, toVk(d.cull));
                     vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.any() ? VK_TRUE : VK_FALSE);
                     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
+                    pipeline_.setDrawState(cmd, key);  // the clear's pipeline held its own
                 }
             }
             const uint32_t offset = uint32_t(i * drawStride_);
@@ -482,9 +485,10 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
                 if (!(runKey == key)) {
                     key = runKey;
                     const Stopwatch more;
-                    bound = pipeline_.get(key);
+                    const VkPipeline p = pipeline_.get(key);
                     pipelineUs += more.elapsedUs();
-                    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
+                    if (p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
+                    pipeline_.setDrawState(cmd, key);
                 }
                 if (mixed) vkCmdSetDepthBiasEnable(cmd, d.polygonOffset.enabledFor(mode) ? VK_TRUE : VK_FALSE);
                 const int32_t backFrom = edgesOfQuads ? int32_t(u.backBase) : kNoBackFrom;
