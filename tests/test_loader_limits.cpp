@@ -181,9 +181,34 @@ TEST(LoaderLimits, ChainOf100000NodesLoadsCorrectlyInLinearTimeWhenAllowed) {
     EXPECT_FLOAT_EQ(s.draws[0].world[3].x, 99999.0f);
 }
 
+// A builder's file with its one array element "@" replaced by n elements written as text: a DOM of a million
+// objects, copied and dumped, took as long as the load the tests time (2.5 s, 20 s under ASan).
+std::string writeSpliced(GltfBuilder& b, const TempDir& dir, const std::string& name, size_t n,
+                         const std::function<std::string(size_t)>& element) {
+    std::string text = test::fileText(b.writeGltf(dir, name));
+    const std::string placeholder = "[\"@\"]";
+    const size_t at = text.find(placeholder);
+    if (at == std::string::npos) throw std::runtime_error("writeSpliced: no placeholder");
+    std::string list = "[";
+    list.reserve(n * 48);
+    for (size_t i = 0; i < n; ++i) list += (i ? "," : "") + element(i);
+    list += "]";
+    text.replace(at, placeholder.size(), list);
+    dir.write(name + ".gltf", text);
+    return dir.file(name + ".gltf");
+}
+
 TEST(LoaderLimits, MillionNodesAreRefusedByTheNodeLimitQuickly) {
     TempDir dir;
-    const std::string path = chain(1000000).writeGltf(dir, "chain");
+    GltfBuilder b;  // chain(1000000), spliced
+    const std::string mesh = std::to_string(b.triangleMesh());
+    b.doc["nodes"] = json::array({"@"});
+    b.scene({0});
+    const size_t n = 1000000;
+    const std::string path = writeSpliced(b, dir, "chain", n, [&](size_t i) {
+        return std::string("{\"translation\":[") + (i == 0 ? "0.0" : "1.0") + ",0.0,0.0]," +
+               (i + 1 < n ? "\"children\":[" + std::to_string(i + 1) + "]}" : "\"mesh\":" + mesh + "}");
+    });
     const double s = secondsOf([&] { expectRefused(path, ": 1000000 nodes exceed the limit of 100000 (LAMPA_MAX_NODES=N raises it)"); });
     EXPECT_LT(s, kQuickSeconds);
 }
@@ -245,11 +270,10 @@ TEST(LoaderLimits, MillionPrimitivesInOneMeshAreRefusedQuickly) {
     TempDir dir;
     GltfBuilder b;
     const int pos = b.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
-    json prims = json::array();
-    for (int i = 0; i < 1000000; ++i) prims.push_back({{"attributes", {{"POSITION", pos}}}});
-    b.doc["meshes"] = json::array({{{"primitives", std::move(prims)}}});
+    b.doc["meshes"] = json::array({{{"primitives", json::array({"@"})}}});
     b.scene({b.node({{"mesh", 0}})});
-    const std::string path = b.writeGltf(dir, "prims");
+    const std::string prim = "{\"attributes\":{\"POSITION\":" + std::to_string(pos) + "}}";
+    const std::string path = writeSpliced(b, dir, "prims", 1000000, [&](size_t) { return prim; });
     const double s = secondsOf([&] { expectRefused(path, "meshes: 1000000 mesh primitives exceed the limit of 100000 (LAMPA_MAX_PRIMITIVES=N raises it)"); });
     EXPECT_LT(s, kQuickSeconds);
 }

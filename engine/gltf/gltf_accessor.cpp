@@ -107,6 +107,12 @@ std::vector<uint64_t> readSparseIndices(const tinygltf::Model& model, const tiny
     return out;
 }
 
+void readAccessorRange(const tinygltf::Model& model, int index, uint64_t first, uint64_t count, double* out) {
+    const tinygltf::Accessor& a = model.accessors[size_t(index)];
+    const uint64_t stride = elementStride(model, a);
+    readElements(model, a.bufferView, a.byteOffset + first * stride, stride, a.componentType, a.type, count, out);
+}
+
 std::vector<double> readAccessorRaw(const tinygltf::Model& model, int index) {
     const tinygltf::Accessor& a = model.accessors[size_t(index)];
     const uint64_t nc = uint64_t(componentCount(a.type));

@@ -459,6 +459,17 @@ void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits
         for (size_t i = 0; i < it->size(); ++i)
             if (!(*it)[i].is_object()) throw InputError(f + ": " + key + "[" + std::to_string(i) + "]: not an object");
     }
+    // Limits on what the rest of the load works through, before the walks over every object below and before
+    // tinygltf parses it (each count is linear).
+    if (auto nodes = doc.find("nodes"); nodes != doc.end() && nodes->size() > limits.maxNodes)
+        throw InputError(f + ": " + overLimit(&LoadLimits::maxNodes, nodes->size(), limits));
+    if (auto meshes = doc.find("meshes"); meshes != doc.end()) {
+        uint64_t primitives = 0;
+        for (const json& m : *meshes)
+            if (auto p = m.find("primitives"); p != m.end() && p->is_array()) primitives += p->size();
+        if (primitives > limits.maxPrimitives)
+            throw InputError(f + ": meshes: " + overLimit(&LoadLimits::maxPrimitives, primitives, limits));
+    }
     const std::set<std::string> used = stringSet(f, doc, "extensionsUsed");
     const std::set<std::string> required = stringSet(f, doc, "extensionsRequired");
     for (const std::string& r : required) {
@@ -470,16 +481,6 @@ void checkDocument(const SceneFile& s, const json& doc, const LoadLimits& limits
         throw InputError(f + ": extensionsUsed: KHR_mesh_quantization must also be in extensionsRequired (its spec says so)");
     walk(f, doc, "", used);
     IndexCheck(f, doc).run();
-    // Limits on what the rest of the load works through, before tinygltf parses it (each count is linear).
-    if (auto nodes = doc.find("nodes"); nodes != doc.end() && nodes->size() > limits.maxNodes)
-        throw InputError(f + ": " + overLimit(&LoadLimits::maxNodes, nodes->size(), limits));
-    if (auto meshes = doc.find("meshes"); meshes != doc.end()) {
-        uint64_t primitives = 0;
-        for (const json& m : *meshes)
-            if (auto p = m.find("primitives"); p != m.end() && p->is_array()) primitives += p->size();
-        if (primitives > limits.maxPrimitives)
-            throw InputError(f + ": meshes: " + overLimit(&LoadLimits::maxPrimitives, primitives, limits));
-    }
     if (auto acc = doc.find("accessors"); acc != doc.end())
         for (size_t i = 0; i < acc->size(); ++i)
             if ((*acc)[i].contains("byteOffset") && !(*acc)[i].contains("bufferView"))

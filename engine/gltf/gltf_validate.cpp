@@ -139,20 +139,20 @@ private:
     // Every value of every accessor: floats finite, values within the declared min/max.
     void data(const std::string& o, size_t i) const {
         const Accessor& a = m_.accessors[i];
-        const std::vector<double> v = readAccessorRaw(m_, int(i));
         const size_t nc = size_t(componentCount(a.type));
         const bool isFloat = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-        for (size_t k = 0; k < v.size(); ++k) {
-            if (isFloat && !std::isfinite(v[k]))
-                fail(o, "element " + std::to_string(k / nc) + " is not a finite number");
-            const size_t c = k % nc;
-            // Exporters round min/max when writing JSON: allow a float a relative slack of 1e-5.
-            const double slack = isFloat ? 1e-5 * std::max(1.0, std::fabs(v[k])) : 0.0;
-            if (!a.minValues.empty() && v[k] < a.minValues[c] - slack)
-                fail(o, "element " + std::to_string(k / nc) + " is below accessor.min");
-            if (!a.maxValues.empty() && v[k] > a.maxValues[c] + slack)
-                fail(o, "element " + std::to_string(k / nc) + " is above accessor.max");
-        }
+        if (!isFloat && a.minValues.empty() && a.maxValues.empty()) return;  // integers are finite: nothing to check
+        forEachElement(m_, int(i), [&](uint64_t e, const double* v) {
+            for (size_t c = 0; c < nc; ++c) {
+                if (isFloat && !std::isfinite(v[c])) fail(o, "element " + std::to_string(e) + " is not a finite number");
+                // Exporters round min/max when writing JSON: allow a float a relative slack of 1e-5.
+                const double slack = isFloat ? 1e-5 * std::max(1.0, std::fabs(v[c])) : 0.0;
+                if (!a.minValues.empty() && v[c] < a.minValues[c] - slack)
+                    fail(o, "element " + std::to_string(e) + " is below accessor.min");
+                if (!a.maxValues.empty() && v[c] > a.maxValues[c] + slack)
+                    fail(o, "element " + std::to_string(e) + " is above accessor.max");
+            }
+        });
     }
 
     // An accessor without bufferView or sparse reads as zeros: glTF's placeholder, no data to check.
@@ -269,25 +269,26 @@ private:
     void attributeValues(const std::string& o, const std::string& name, int ai) const {
         const Accessor& a = m_.accessors[size_t(ai)];
         const bool isFloat = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-        const std::vector<double> v = readAccessorRaw(m_, ai);
         const size_t nc = size_t(componentCount(a.type));
-        auto value = [&](size_t k) { return a.normalized ? normalizedValue(v[k], a.componentType) : v[k]; };
-        for (size_t e = 0; e < a.count; ++e) {
-            const size_t b = e * nc;
-            if ((name == "NORMAL" || name == "TANGENT") && (isFloat || a.normalized)) {
-                const double len = std::sqrt(value(b) * value(b) + value(b + 1) * value(b + 1) + value(b + 2) * value(b + 2));
+        const bool unit = (name == "NORMAL" || name == "TANGENT") && (isFloat || a.normalized);
+        const bool colour = name.starts_with("COLOR_") && isFloat, weights = name.starts_with("WEIGHTS_");
+        if (!unit && !colour && !weights) return;
+        forEachElement(m_, ai, [&](uint64_t e, const double* v) {
+            auto value = [&](size_t c) { return a.normalized ? normalizedValue(v[c], a.componentType) : v[c]; };
+            if (unit) {
+                const double len = std::sqrt(value(0) * value(0) + value(1) * value(1) + value(2) * value(2));
                 const double tol = isFloat ? 1e-2 : 2e-2;
                 if (std::fabs(len - 1.0) > tol) fail(o, "element " + std::to_string(e) + " is not a unit vector");
-                if (name == "TANGENT" && std::fabs(std::fabs(value(b + 3)) - 1.0) > 1e-3)
+                if (name == "TANGENT" && std::fabs(std::fabs(value(3)) - 1.0) > 1e-3)
                     fail(o, "element " + std::to_string(e) + ": tangent w must be 1 or -1");
             }
-            if (name.starts_with("COLOR_") && isFloat)
+            if (colour)
                 for (size_t c = 0; c < nc; ++c)
-                    if (v[b + c] < 0 || v[b + c] > 1) fail(o, "element " + std::to_string(e) + ": colour outside [0, 1]");
-            if (name.starts_with("WEIGHTS_"))
+                    if (v[c] < 0 || v[c] > 1) fail(o, "element " + std::to_string(e) + ": colour outside [0, 1]");
+            if (weights)
                 for (size_t c = 0; c < nc; ++c)
-                    if (value(b + c) < 0) fail(o, "element " + std::to_string(e) + ": negative weight");
-        }
+                    if (value(c) < 0) fail(o, "element " + std::to_string(e) + ": negative weight");
+        });
     }
 
     // Index accessors: unsigned SCALAR, not normalized, tightly packed, and every value < vertex count
@@ -305,15 +306,22 @@ private:
             if (v.byteStride != 0) fail(o, "index data must be tightly packed (bufferView has byteStride)");
             if (v.target == TINYGLTF_TARGET_ARRAY_BUFFER) fail(o, "index data in an ARRAY_BUFFER bufferView");
         }
-        const std::vector<double> values = readAccessorRaw(m_, ai);
         const double restart = ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ? 255.0 : ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 65535.0 : 4294967295.0;
-        for (size_t k = 0; k < values.size(); ++k)
-            if (values[k] == restart)
-                fail(o, "index at position " + std::to_string(k) + " is the primitive-restart value " + std::to_string(uint64_t(restart)));
-        for (size_t k = 0; k < values.size(); ++k)
-            if (values[k] >= double(vertexCount))
-                fail(o, "index " + std::to_string(uint64_t(values[k])) + " at position " + std::to_string(k) +
-                            " is not less than the vertex count " + std::to_string(vertexCount));
+        // One pass; a restart value anywhere is reported before an index out of range.
+        std::optional<uint64_t> restartAt, rangeAt;
+        double outOfRange = 0;
+        forEachElement(m_, ai, [&](uint64_t k, const double* v) {
+            if (*v == restart && !restartAt) restartAt = k;
+            if (*v >= double(vertexCount) && !rangeAt) {
+                rangeAt = k;
+                outOfRange = *v;
+            }
+        });
+        if (restartAt)
+            fail(o, "index at position " + std::to_string(*restartAt) + " is the primitive-restart value " + std::to_string(uint64_t(restart)));
+        if (rangeAt)
+            fail(o, "index " + std::to_string(uint64_t(outOfRange)) + " at position " + std::to_string(*rangeAt) +
+                        " is not less than the vertex count " + std::to_string(vertexCount));
     }
 
     void nodes() {
