@@ -35,14 +35,14 @@ stop() {
 }
 trap stop EXIT
 display=
-for _ in $(seq 600); do  # 60 s at most
+for _ in $(seq 3000); do  # 60 s at most, polled every 20 ms (Xvfb is ready after 20-60 ms here)
     display=$(grep -m1 -x '[0-9][0-9]*' "$dir/display" 2>/dev/null)
     [ -n "$display" ] && break
     if ! kill -0 "$xvfb" 2>/dev/null; then
         echo "with_xvfb: Xvfb failed to start: $(tail -n 3 "$dir/log")" >&2
         exit 3
     fi
-    sleep 0.1
+    sleep 0.02
 done
 if [ -z "$display" ]; then
     echo "with_xvfb: Xvfb gave no display within 60 s: $(tail -n 3 "$dir/log")" >&2
