@@ -40,15 +40,21 @@ struct Captured {
     std::string trace;
 };
 
-// Captures PROGRAM ARGS (it draws 3 frames and exits); empty trace when the tools are missing.
-Captured capture(const std::string& program, const std::string& args = "") {
+// Captures PROGRAM ARGS (it draws 3 frames and exits); empty trace when the tools are missing. `snapshots`:
+// then, on the same Xvfb (one server start fewer per test), glretrace writes the replayed frame at each frame's
+// end into c.dir/snap/, named by the frame's last call (glretrace -S frame).
+Captured capture(const std::string& program, const std::string& args = "", bool snapshots = false) {
     Captured c;
     c.dir = fs::temp_directory_path() / ("lampa-program-" + program + "-" + std::to_string(::getpid()));
     fs::create_directories(c.dir);
     c.trace = (c.dir / (program + ".trace")).string();
     const std::string api = program.find("egl") != std::string::npos ? "--api egl " : "";  // an EGL program
-    const auto r = runCommand(withXvfb("800x600x24") + "apitrace trace " + api + "-o '" + c.trace + "' '" +
-                              LAMPA_TRACE_PROGRAM_DIR "/" + program + "' " + args);
+    std::string run = "apitrace trace " + api + "-o '" + c.trace + "' '" + LAMPA_TRACE_PROGRAM_DIR "/" + program + "' " + args;
+    if (snapshots) {
+        fs::create_directories(c.dir / "snap");
+        run = "sh -c \"" + run + " && glretrace -s '" + (c.dir / "snap").string() + "/' -S frame '" + c.trace + "'\"";
+    }
+    const auto r = runCommand(withXvfb("800x600x24") + run);
     EXPECT_TRUE(fs::exists(c.trace)) << r.output;
     return c;
 }
@@ -70,7 +76,7 @@ void expectValidGltf(const std::string& scene) {
 void expectExact(const std::string& program, const std::string& args = "", bool validate = false,
                  const AfterExact& after = {}) {
     SCOPED_TRACE(program + " " + args);
-    const Captured c = capture(program, args);
+    const Captured c = capture(program, args, true);
     ASSERT_TRUE(fs::exists(c.trace));
     const std::string scene = (c.dir / "f2.gltf").string();
     const auto imp = runLampa("import-trace '" + c.trace + "' -o '" + scene + "' --frame 2");
@@ -79,12 +85,9 @@ void expectExact(const std::string& program, const std::string& args = "", bool 
     const size_t at = imp.output.find("calls up to ");
     ASSERT_NE(at, std::string::npos) << imp.output;
     const std::string swap = std::to_string(std::stoull(imp.output.substr(at + 12)));
-    const fs::path snapDir = c.dir / "snap";
-    fs::create_directories(snapDir);
-    const auto snap = runCommand(withXvfb("800x600x24") + "glretrace -s '" + snapDir.string() +
-                                 "/' -S " + swap + " '" + c.trace + "'");
-    const fs::path png = snapDir / (std::string(10 - swap.size(), '0') + swap + ".png");
-    ASSERT_TRUE(fs::exists(png)) << snap.output;
+    // glretrace's snapshot at frame 2's last call (the capture's -S frame).
+    const fs::path png = c.dir / "snap" / (std::string(10 - swap.size(), '0') + swap + ".png");
+    ASSERT_TRUE(fs::exists(png)) << "no snapshot " << png;
     const std::string gl = (c.dir / "gl.png").string(), glvk = (c.dir / "glvk.png").string(),
                       vk = (c.dir / "vk.png").string();
     const auto rg = runLampa("reference '" + scene + "' -o '" + gl + "' --convention gl");
