@@ -561,6 +561,7 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
     }
     gltf::checkDocument(file, doc, options.limits);
     gltf::parseKhrLights(path, doc);  // validated here too: tinygltf's own light parsing names no object
+    if (options.documentChecked) options.documentChecked();
     const bool quantization = doc.contains("extensionsRequired") && [&] {
         for (const json& e : doc["extensionsRequired"])
             if (e == "KHR_mesh_quantization") return true;

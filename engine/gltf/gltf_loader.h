@@ -2,6 +2,7 @@
 // use (docs/loader.md).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -15,6 +16,10 @@ struct LoadOptions {
     // scenes (a negative one is refused, never taken for "the default").
     std::optional<int> sceneIndex;
     LoadLimits limits;
+    // Called once the document's own checks passed (the JSON, its structure, indices, limits, extensions:
+    // what refuses most bad files), before the buffers, images and geometry are read: a caller loading on
+    // another thread starts its costlier work (a Vulkan device) from here (tools/job/render_job.cpp).
+    std::function<void()> documentChecked;
 };
 
 // Throws InputError whose message starts with the file name and names the object, e.g.

@@ -48,10 +48,29 @@ Job prepareJob(const JobRequest& r, const std::function<void()>& meanwhile) {
     Job job;
     if (meanwhile) {
         // Two cores: the scene loads (JSON, buffers, textures) while `meanwhile` runs here. A bad file is mostly refused
-        // by the JSON and structure checks, within a millisecond: that refusal comes before `meanwhile` (a device
-        // start costs ~40 ms; measured: CorpusCli's 397 refused renders), at most a millisecond later for a good one.
-        std::future<Scene> loading = std::async(std::launch::async, [&] { return loadScene(r.scenePath, lo); });
-        if (loading.wait_for(std::chrono::milliseconds(1)) == std::future_status::ready) {
+        // by the document's own checks (LoadOptions::documentChecked), a millisecond or two in: `meanwhile` (a
+        // device start costs ~40 ms, more under the validation layer; measured: CorpusCli's 397 refused renders)
+        // waits for them, at most kDocumentWait (a document of millions of objects), and then runs beside the rest
+        // of the load.
+        constexpr auto kDocumentWait = std::chrono::milliseconds(20);
+        std::promise<bool> checkedPromise;  // true: the checks passed; false: the file was refused by them
+        std::future<bool> checked = checkedPromise.get_future();
+        bool told = false;  // the loading thread's alone
+        LoadOptions withSignal = lo;
+        withSignal.documentChecked = [&] {
+            told = true;
+            checkedPromise.set_value(true);
+        };
+        std::future<Scene> loading = std::async(std::launch::async, [&] {
+            try {
+                return loadScene(r.scenePath, withSignal);
+            } catch (...) {
+                if (!told) checkedPromise.set_value(false);
+                throw;
+            }
+        });
+        const bool refusedEarly = checked.wait_for(kDocumentWait) == std::future_status::ready && !checked.get();
+        if (refusedEarly || loading.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
             job.scene = loading.get();  // throws for a refused file, before anything has started
             meanwhile();
             printWarnings(job.scene);
