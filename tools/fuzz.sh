@@ -35,8 +35,9 @@ seed() {  # seed TARGET FILE...: copies files into the target's corpus under con
     cp "$f" "$dir/corpus/$t/seed-$(sha1sum "$f" | cut -c1-16)"
   done
 }
-status=0
-for t in "${targets[@]}"; do
+# One target: seeds, the run, its report (stdout), 1 when it crashed or failed.
+fuzz_one() {
+  local t=$1
   mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t"
   seed "$t" tests/fuzz/regressions/"$t"/* tests/fuzz/seeds/"$t"/*
   case $t in
@@ -94,9 +95,26 @@ PY
   done
   echo "fuzz: $t runs=$runs cov=$cov ft=$ft corpus=$(ls "$dir/corpus/$t" | wc -l) crashes=$found"
   if [ $rc -ne 0 ] || [ $found -ne 0 ]; then
-    echo "fuzz: $t FAILED (exit $rc); the input is in tests/fuzz/regressions/$t/, the log in $log:" >&2
-    grep -E 'ERROR|SUMMARY|==[0-9]+==' "$log" | head -20 >&2 || true
-    status=1
+    echo "fuzz: $t FAILED (exit $rc); the input is in tests/fuzz/regressions/$t/, the log in $log:"
+    grep -E 'ERROR|SUMMARY|==[0-9]+==' "$log" | head -20 || true
+    return 1
   fi
+}
+
+# The targets JOBS at a time (each fuzzer is one process on one core; every run takes its `seconds`), each
+# report printed whole, in order.
+status=0
+jobs_max=${JOBS:-2}
+for ((first = 0; first < ${#targets[@]}; first += jobs_max)); do
+  batch=("${targets[@]:first:jobs_max}")
+  pids=()
+  for t in "${batch[@]}"; do
+    fuzz_one "$t" > "$dir/fuzz-$t.report" 2>&1 &
+    pids+=($!)
+  done
+  for i in "${!batch[@]}"; do
+    wait "${pids[$i]}" || status=1
+    cat "$dir/fuzz-${batch[$i]}.report"
+  done
 done
 exit $status
