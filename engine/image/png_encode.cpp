@@ -33,9 +33,22 @@ Band deflateBand(const ImageView& image, int firstRow, int endRow, bool last) {
     const size_t rowBytes = size_t(image.width) * bpp;
     std::vector<uint8_t> row(rowBytes + 1), packed(image.alpha ? 0 : rowBytes);
     Band b;
-    b.deflated.resize(deflateBound(&z, uLong((rowBytes + 1) * size_t(endRow - firstRow))) + 16);
-    z.next_out = b.deflated.data();
-    z.avail_out = uInt(b.deflated.size());
+    // The output grows as it fills, from a sixteenth of zlib's worst case (a frame's PNG is far smaller than
+    // its pixels): the worst case for every band at once was 3.7 MB of a 1280x720 render's peak memory.
+    const size_t bound = deflateBound(&z, uLong((rowBytes + 1) * size_t(endRow - firstRow))) + 16;
+    b.deflated.resize(std::max<size_t>(size_t(64) << 10, bound / 16));
+    size_t used = 0;
+    // deflate until it has room left over: then all the output this call owes is written.
+    const auto deflateAll = [&](int flush) {
+        for (;;) {
+            z.next_out = b.deflated.data() + used;
+            z.avail_out = uInt(b.deflated.size() - used);
+            const int r = deflate(&z, flush);
+            used = b.deflated.size() - z.avail_out;
+            if (r == Z_STREAM_ERROR || z.avail_out != 0) return r;
+            b.deflated.resize(b.deflated.size() * 2);
+        }
+    };
     for (int y = firstRow; y < endRow; ++y) {
         const uint8_t* src = image.rgba + size_t(y) * size_t(image.width) * 4;
         if (!image.alpha) {
@@ -50,13 +63,13 @@ Band deflateBand(const ImageView& image, int firstRow, int endRow, bool last) {
         z.next_in = row.data();
         z.avail_in = uInt(row.size());
         const int flush = y + 1 < endRow ? Z_NO_FLUSH : (last ? Z_FINISH : Z_SYNC_FLUSH);
-        const int r = deflate(&z, flush);
+        const int r = deflateAll(flush);
         if (r == Z_STREAM_ERROR || z.avail_in != 0 || (flush == Z_FINISH && r != Z_STREAM_END)) {
             deflateEnd(&z);
             throw OutputError("PNG: deflate failed");
         }
     }
-    b.deflated.resize(b.deflated.size() - z.avail_out);
+    b.deflated.resize(used);
     deflateEnd(&z);
     return b;
 }
