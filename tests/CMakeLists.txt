@@ -13,10 +13,12 @@ target_link_libraries(lampa_tests PRIVATE lampa_viewer lampa_explain lampa_vk la
 add_executable(lampa_mesa_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_mesa_math.cpp)
 target_include_directories(lampa_mesa_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(lampa_mesa_tests PRIVATE lampa_reference PkgConfig::OSMESA GTest::gtest_main)
-target_compile_definitions(lampa_tests PRIVATE
-  LAMPA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  LAMPA_BINARY="$<TARGET_FILE:lampa>"
-  LAMPA_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
+# The build's paths, for test_paths.cpp alone (tests/test_paths.h: the other test files then hash the same in
+# every clone, and ccache finds them).
+set(LAMPA_TEST_PATHS
+  LAMPA_PATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LAMPA_PATH_BINARY="$<TARGET_FILE:lampa>"
+  LAMPA_PATH_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
 add_dependencies(lampa_tests lampa)
 
 # Tests run on lavapipe with the Khronos validation layer on; any validation message fails a test
@@ -84,7 +86,7 @@ if(OpenGL_GLX_FOUND AND X11_FOUND)
   target_compile_options(trace_values PRIVATE ${LAMPA_UNSANITIZED})
   target_link_options(trace_values PRIVATE ${LAMPA_UNSANITIZED})
   add_dependencies(lampa_tests trace_values)
-  target_compile_definitions(lampa_tests PRIVATE LAMPA_TRACE_VALUES_PROGRAM="$<TARGET_FILE:trace_values>")
+  list(APPEND LAMPA_TEST_PATHS LAMPA_PATH_TRACE_VALUES_PROGRAM="$<TARGET_FILE:trace_values>")
   # One program per group of GL 1.x calls (docs/trace-import.md), all in the directory of trace_values.
   foreach(program trace_primitives trace_lists trace_matrices trace_materials trace_vertex_forms
                   trace_lights_between trace_arrays trace_fragment trace_lines trace_fog trace_texgen trace_texenv trace_clip trace_pixels
@@ -114,11 +116,14 @@ if(OpenGL_GLX_FOUND AND X11_FOUND)
     add_dependencies(lampa_tests trace_textures)
     target_compile_definitions(lampa_tests PRIVATE LAMPA_TRACE_TEXTURES_PROGRAM=1)
   endif()
-  target_compile_definitions(lampa_tests PRIVATE LAMPA_TRACE_PROGRAM_DIR="$<TARGET_FILE_DIR:trace_values>")
+  list(APPEND LAMPA_TEST_PATHS LAMPA_PATH_TRACE_PROGRAM_DIR="$<TARGET_FILE_DIR:trace_values>")
+  target_compile_definitions(lampa_tests PRIVATE LAMPA_HAVE_TRACE_PROGRAMS=1)
 else()
+  list(APPEND LAMPA_TEST_PATHS LAMPA_PATH_TRACE_PROGRAM_DIR="" LAMPA_PATH_TRACE_VALUES_PROGRAM="")
   message(STATUS "trace tests: libGL/GLX or X11 development files missing; the capture tests will skip")
 endif()
 target_link_libraries(lampa_tests PRIVATE lampa_trace lampa_gl_import)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp PROPERTIES COMPILE_DEFINITIONS "${LAMPA_TEST_PATHS}")
 
 # The fuzz targets' entry functions, built into the test binary too: tests/test_fuzz_regressions.cpp replays
 # every kept fuzz input (tests/fuzz/regressions/) through them; the trace mutator's model is tested there too

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <gtest/gtest.h>
+
+#include "test_paths.h"
 #include <unistd.h>
 
 #include <cstring>

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "test_paths.h"
 #include "io/error.h"
 #include "gltf/gltf_loader.h"
 

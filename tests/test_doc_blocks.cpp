@@ -19,8 +19,8 @@ namespace fs = std::filesystem;
 
 CommandResult runDocBlocks(const std::string& page, const fs::path& scratch) {
     const std::string build = fs::path(LAMPA_BINARY).parent_path().string();
-    return runCommand("python3 '" LAMPA_SOURCE_DIR "/tools/ci_contract/run_doc_blocks.py' '" LAMPA_SOURCE_DIR "' '" +
-                      build + "' '" LAMPA_SOURCE_DIR "/" + page + "' '" + scratch.string() + "'");
+    return runCommand((std::string("python3 '") + LAMPA_SOURCE_DIR + "/tools/ci_contract/run_doc_blocks.py' '" + LAMPA_SOURCE_DIR + "' '") +
+                      build + (std::string("' '") + LAMPA_SOURCE_DIR + "/") + page + "' '" + scratch.string() + "'");
 }
 
 // A page whose blocks need only the build (and, for capture and the viewer's headless run, Xvfb and apitrace).

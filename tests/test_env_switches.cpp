@@ -50,10 +50,10 @@ TEST(EnvSwitches, TheLibraryReadsNoEnvironment) {
 TEST(EnvSwitches, TheCliTurnsValidationOnFromTheEnvironment) {
     const fs::path out = fs::path(testing::TempDir()) / "lampa_env_validation.png";
     const std::string args = " render " + room() + " --size 32x24 -q -o " + out.string();
-    const test::CommandResult on = test::runCommand("LAMPA_VALIDATION=1 VK_LAYER_PATH=/nonexistent " LAMPA_BINARY + args);
+    const test::CommandResult on = test::runCommand((std::string("LAMPA_VALIDATION=1 VK_LAYER_PATH=/nonexistent ") + LAMPA_BINARY) + args);
     EXPECT_EQ(on.status, 3) << on.output;
     EXPECT_NE(on.output.find("validation requested"), std::string::npos) << on.output;
-    const test::CommandResult off = test::runCommand("LAMPA_VALIDATION=0 VK_LAYER_PATH=/nonexistent " LAMPA_BINARY + args);
+    const test::CommandResult off = test::runCommand((std::string("LAMPA_VALIDATION=0 VK_LAYER_PATH=/nonexistent ") + LAMPA_BINARY) + args);
     EXPECT_EQ(off.status, 0) << off.output;
     fs::remove(out);
 }
@@ -62,7 +62,7 @@ TEST(EnvSwitches, TheCliTurnsValidationOnFromTheEnvironment) {
 TEST(EnvSwitches, TheCliPrintsTimingsFromTheEnvironment) {
     const fs::path out = fs::path(testing::TempDir()) / "lampa_env_timing.png";
     const std::string args = " render " + room() + " --size 32x24 -q -o " + out.string();
-    const test::CommandResult r = test::runCommand("LAMPA_TIMING=1 " LAMPA_BINARY + args);
+    const test::CommandResult r = test::runCommand((std::string("LAMPA_TIMING=1 ") + LAMPA_BINARY) + args);
     ASSERT_EQ(r.status, 0) << r.output;
     size_t at = 0;
     for (const char* line : {"lampa: timing: load+device ", "lampa: timing: upload ", "lampa: timing: render plan+record ",
@@ -71,7 +71,7 @@ TEST(EnvSwitches, TheCliPrintsTimingsFromTheEnvironment) {
         EXPECT_NE(found, std::string::npos) << line << " missing or out of order in:\n" << r.output;
         if (found != std::string::npos) at = found;
     }
-    const test::CommandResult quiet = test::runCommand("env -u LAMPA_TIMING " LAMPA_BINARY + args);
+    const test::CommandResult quiet = test::runCommand((std::string("env -u LAMPA_TIMING ") + LAMPA_BINARY) + args);
     EXPECT_EQ(quiet.output.find("timing:"), std::string::npos) << quiet.output;
     fs::remove(out);
 }

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_paths.h"
 #include "fuzz/fuzz_targets.h"
 
 namespace lampa {

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "test_paths.h"
 #include "gl/gl_groups.h"
 #include "gl/mesa_matrix_ops.h"
 #include "gl_import/gl_machine.h"

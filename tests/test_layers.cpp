@@ -3,6 +3,8 @@
 // the file, the line and both folders.
 #include <gtest/gtest.h>
 
+#include "test_paths.h"
+
 #include <filesystem>
 #include <fstream>
 #include <map>

@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "test_paths.h"
 #include "scene/camera.h"
 #include "image/image.h"
 #include "scene/scene.h"
@@ -100,7 +101,7 @@ inline CommandResult runCommand(const std::string& command) {
 // screen WxHxDEPTH, the command stopped after `seconds` (exit 124). Not `xvfb-run -a`: under -j2 it can race
 // another test for a display number, and Debian 12's can wait forever for a ready signal it already had.
 inline std::string withXvfb(const std::string& screen, int seconds = 300) {
-    return "bash '" LAMPA_SOURCE_DIR "/tools/with_xvfb.sh' -s " + screen + " -t " + std::to_string(seconds) + " ";
+    return (std::string("bash '") + LAMPA_SOURCE_DIR + "/tools/with_xvfb.sh' -s ") + screen + " -t " + std::to_string(seconds) + " ";
 }
 
 // `build/lampa ARGS` (the binary under test).

@@ -61,7 +61,7 @@ TEST(TraceCapture, ValuesProgramExactBitsNamesAndFrames) {
     LAMPA_REQUIRE_CAPTURE_TOOLS();
     const fs::path dir = scratchDir("values");
     const std::string tracePath = (dir / "T.trace").string();
-    const auto cap = runCommand(withXvfb("1280x1024x24") + "apitrace trace -o '" + tracePath + "' '" LAMPA_TRACE_VALUES_PROGRAM "'");
+    const auto cap = runCommand(withXvfb("1280x1024x24") + "apitrace trace -o '" + tracePath + (std::string("' '") + LAMPA_TRACE_VALUES_PROGRAM + "'"));
     ASSERT_EQ(cap.status, 0) << cap.output;
 
     auto reader = trace::TraceReader::openFile(tracePath);

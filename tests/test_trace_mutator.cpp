@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "test_paths.h"
 #include "fuzz/fuzz_targets.h"
 #include "fuzz/trace_model.h"
 #include "fuzz/trace_mutator.h"

@@ -40,7 +40,7 @@ TEST(TracePorting, CaptureCoveragePartialCompareAndReport) {
 
     // 1. lampa capture: no DISPLAY (a private X server), GLX, the program ends by itself after its 3 frames.
     const auto cap = runCommand("env -u DISPLAY " + std::string(LAMPA_BINARY) + " capture -o '" + trace + "' -- '" +
-                                LAMPA_TRACE_PROGRAM_DIR "/trace_partial'");
+                                (std::string(LAMPA_TRACE_PROGRAM_DIR) + "/trace_partial'"));
     ASSERT_EQ(cap.status, 0) << cap.output;
     EXPECT_NE(cap.output.find("(3 frames, "), std::string::npos) << cap.output;
     EXPECT_NE(cap.output.find("GLX, the program ended"), std::string::npos) << cap.output;
@@ -102,8 +102,7 @@ TEST(TracePorting, CaptureCoveragePartialCompareAndReport) {
     EXPECT_EQ(j2["summary"]["approximate"], 2);
     EXPECT_EQ(j2["summary"]["pass"], 0);
     if (runCommand("python3 -c 'import jsonschema'").status == 0 || underCi()) {
-        const auto v = runCommand("python3 '" LAMPA_SOURCE_DIR "/tools/ci_contract/validate_json.py' '" LAMPA_SOURCE_DIR
-                                  "/docs/schema/compare-results.schema.json' '" + (partial / "results.json").string() + "'");
+        const auto v = runCommand((std::string("python3 '") + LAMPA_SOURCE_DIR + "/tools/ci_contract/validate_json.py' '" + LAMPA_SOURCE_DIR + "/docs/schema/compare-results.schema.json' '") + (partial / "results.json").string() + "'");
         EXPECT_EQ(v.status, 0) << v.output;
     }
     std::string importedScene;

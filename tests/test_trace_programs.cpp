@@ -49,7 +49,7 @@ Captured capture(const std::string& program, const std::string& args = "", bool 
     fs::create_directories(c.dir);
     c.trace = (c.dir / (program + ".trace")).string();
     const std::string api = program.find("egl") != std::string::npos ? "--api egl " : "";  // an EGL program
-    std::string run = "apitrace trace " + api + "-o '" + c.trace + "' '" + LAMPA_TRACE_PROGRAM_DIR "/" + program + "' " + args;
+    std::string run = "apitrace trace " + api + "-o '" + c.trace + "' '" + (std::string(LAMPA_TRACE_PROGRAM_DIR) + "/") + program + "' " + args;
     if (snapshots) {
         fs::create_directories(c.dir / "snap");
         run = "sh -c \"" + run + " && glretrace -s '" + (c.dir / "snap").string() + "/' -S frame '" + c.trace + "'\"";
@@ -65,7 +65,7 @@ using AfterExact = std::function<void(const fs::path& dir, const std::string& sc
 // The Khronos glTF-Validator (tools/scenegen/validate.sh, as the scenes_gltf_validator test runs it) finds no
 // error in an imported scene; skipped when the validator cannot be installed (outside CI).
 void expectValidGltf(const std::string& scene) {
-    const auto v = runCommand("bash '" LAMPA_SOURCE_DIR "/tools/scenegen/validate.sh' '" + scene + "'");
+    const auto v = runCommand((std::string("bash '") + LAMPA_SOURCE_DIR + "/tools/scenegen/validate.sh' '") + scene + "'");
     if (v.status == 77 && !underCi()) return;
     EXPECT_EQ(v.status, 0) << v.output;
     EXPECT_NE(v.output.find("ok "), std::string::npos) << v.output;
@@ -462,7 +462,7 @@ TEST(TracePrograms, NoDepthOrStencilBuffer) {
                    linear = fs::temp_directory_path() / ("lampa-nodepth-linear-" + pid + ".ppm");
     const Captured c = capture("trace_fragment", "nodepth '" + own.string() + "' no-linear");
     ASSERT_TRUE(fs::exists(c.trace));
-    runCommand(withXvfb("800x600x24") + "'" LAMPA_TRACE_PROGRAM_DIR "/trace_fragment' nodepth '" + linear.string() + "'");
+    runCommand(withXvfb("800x600x24") + (std::string("'") + LAMPA_TRACE_PROGRAM_DIR + "/trace_fragment' nodepth '") + linear.string() + "'");
     const Image program = readTracePpm(own), programLinear = readTracePpm(linear);
     fs::remove(own);
     fs::remove(linear);

@@ -1,5 +1,9 @@
 #include "fuzz/fuzz_targets.h"
 
+#ifndef LAMPA_SOURCE_DIR  // the fuzz executables define it (tests/fuzz/CMakeLists.txt); lampa_tests has test_paths.cpp
+#include "test_paths.h"
+#endif
+
 #include <unistd.h>
 
 #include <filesystem>
