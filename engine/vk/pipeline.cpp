@@ -392,22 +392,9 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& drawKey) {
                                               .lineWidth = 1.0f};
     VkPipelineMultisampleStateCreateInfo ms{.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
                                             .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
-    // The depth and stencil tests: dynamic state (setDrawState holds their GL rules); pipelinePart's defaults.
-    const StencilState& st = key.stencil;
-    const VkStencilOpState face{.failOp = toVk(st.fail),
-                                .passOp = toVk(st.depthPass),
-                                .depthFailOp = toVk(st.depthFail),
-                                .compareOp = toVk(st.func),
-                                .compareMask = st.valueMask,
-                                .writeMask = st.writeMask,
-                                .reference = uint32_t(st.ref)};
-    VkPipelineDepthStencilStateCreateInfo ds{.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
-                                             .depthTestEnable = key.depth.test ? VK_TRUE : VK_FALSE,
-                                             .depthWriteEnable = key.depth.mask ? VK_TRUE : VK_FALSE,
-                                             .depthCompareOp = toVk(key.depth.func),
-                                             .stencilTestEnable = st.test && hasStencil(key.depthFormat) ? VK_TRUE : VK_FALSE,
-                                             .front = face,
-                                             .back = face};
+    // The depth and stencil tests are dynamic state on every device (Vulkan 1.3; setDrawState holds their GL
+    // rules): nothing of them is the pipeline's.
+    const VkPipelineDepthStencilStateCreateInfo ds{.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     // Blending and the logic op: held here only where the device cannot make them dynamic (setDrawState holds
     // their GL rules). lavapipe blends with llvmpipe's blend code, the one OSMesa's blending reaches (same
     // formats, same factors), and combines with its logic-op code.
@@ -428,8 +415,8 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& drawKey) {
                                            .pAttachments = &blend,
                                            .blendConstants = {b.color.r, b.color.g, b.color.b, b.color.a}};
     // Dynamic state (dynamic_), the depth bias among it: GL_POLYGON_OFFSET_FILL and glPolygonOffset per
-    // draw (renderer.cpp; Vulkan 1.3 core); the depth and stencil state above and, where the device has it,
-    // the blend state are pipelinePart's defaults here and set by setDrawState.
+    // draw (renderer.cpp; Vulkan 1.3 core); the depth and stencil state and, where the device has it, the blend
+    // state are set by setDrawState (pipelinePart leaves them out of the key).
     const VkPipeline p = createPipeline(dev,
                                         {.stageCount = 2,
                                          .pStages = stages,
