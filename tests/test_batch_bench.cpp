@@ -177,8 +177,9 @@ TEST_F(BatchCli, BenchPrintsRatiosFirstAndWritesItsJson) {
     EXPECT_EQ(j["cases"].size(), 4u);     // + the demo's one camera
     ASSERT_EQ(j["startup"].size(), 2u);
     for (const char* k : {"load_ms", "instance_ms", "device_ms", "upload_ms", "pipeline_ms", "first_frame_ms",
-                          "readback_ms", "encode_ms", "reference_first_frame_ms"})
+                          "encode_ms", "reference_first_frame_ms"})
         EXPECT_GT(j["startup"][0][k].get<double>(), 0) << k;
+    EXPECT_GE(j["startup"][0]["readback_ms"].get<double>(), 0) << "0: the colour image read in place";
     EXPECT_GT(j["peak_rss_mib"]["process"].get<double>(), j["peak_rss_mib"]["lampa"].get<double>() * 0.99);
     const CliResult bad = runLampa("bench " + scene("room.gltf") + " --frames 0");
     EXPECT_EQ(bad.status, 2) << bad.output;

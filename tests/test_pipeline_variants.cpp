@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -170,6 +171,30 @@ TEST(PipelineVariants, DynamicAndPipelineHeldOutputStateDrawTheSamePixels) {
         if (std::memcmp(&before.rgba[i], &dynamic.rgba[i], 4) != 0) ++changedPixels;
     EXPECT_GT(changedPixels, 500u) << "the added state changes the picture";
     fs::remove_all(dir);
+}
+
+// The colour image read in place (a mapped linear image, vk/offscreen.h) holds the pixels the optimal image
+// copied to a readback buffer holds, 8-bit and float, and a width whose rows the device pads (161 pixels:
+// lavapipe's rows are 64-byte multiples) takes the copy.
+TEST(PipelineVariants, ColourReadInPlaceEqualsTheCopiedReadback) {
+    const Scene scene = loadScene(LAMPA_SOURCE_DIR + "/scenes/room.gltf");
+    auto renderer = [&](bool inPlace) {
+        return std::make_unique<HeadlessRenderer>(scene, ContextOptions{.validation = test::validationFromEnvironment(), .readInPlace = inPlace});
+    };
+    const std::unique_ptr<HeadlessRenderer> inPlace = renderer(true), copied = renderer(false);
+    for (const int w : {160, 161}) {
+        const ViewSetup view = viewSetup(scene.cameras.at(0), w, 120);
+        const FrameSettings frame{.width = w, .height = 120};
+        const Image a = inPlace->render(view, frame), b = copied->render(view, frame);
+        EXPECT_EQ(a.rgba, b.rgba) << w << " pixels wide";
+        EXPECT_EQ(inPlace->renderFloat(view, frame).rgba, copied->renderFloat(view, frame).rgba) << w << " pixels wide, float";
+        (void)inPlace->render(view, frame);
+        (void)copied->render(view, frame);
+        EXPECT_GT(copied->timeReadbackUs(), 0.0) << "the copy is timed";
+        if (w == 160) EXPECT_EQ(inPlace->timeReadbackUs(), 0.0) << "read in place: nothing copied";
+        else EXPECT_GT(inPlace->timeReadbackUs(), 0.0) << "padded rows: copied";
+    }
+    EXPECT_EQ(inPlace->validationMessageCount() + copied->validationMessageCount(), 0) << "Vulkan validation messages";
 }
 
 }  // namespace

@@ -291,9 +291,14 @@ Context::~Context() {
     if (device_.get()) vkDeviceWaitIdle(device_.get());  // then the members go: device, messenger, instance
 }
 
-uint32_t Context::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
+std::optional<uint32_t> Context::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
     for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
         if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & required) == required) return i;
+    return std::nullopt;
+}
+
+uint32_t Context::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
+    if (const std::optional<uint32_t> i = findMemoryType(typeBits, required)) return *i;
     throw DeviceError("no Vulkan memory type with the required properties");
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,7 +65,9 @@ public:
     };
     const DynamicOutput* dynamicOutput() const { return dynamicOutput_.setLogicOp ? &dynamicOutput_ : nullptr; }
 
-    // Finds a memory type with `required` properties among `typeBits`. Throws DeviceError.
+    // A memory type with `required` properties among `typeBits`: nullopt where there is none, or (memoryType)
+    // DeviceError.
+    std::optional<uint32_t> findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
 
     // Validation messages seen (warnings and errors; each is also printed to stderr).

@@ -26,7 +26,7 @@ struct HeadlessRenderer::Impl {
 
     explicit Impl(const ContextOptions& o)
         : ctx(ContextCreateInfo{.validation = o.validation, .pipelineStatistics = o.pipelineStatistics, .dynamicOutput = o.dynamicOutput}),
-          pipelines(ctx), offscreen(ctx),
+          pipelines(ctx), offscreen(ctx, o.readInPlace),
           timing("render", FrameTiming::Report::EachFrame, o.timing) {}
 
     // Plans the frame, lets `draw(renderer, plan)` record and submit it, and counts its CPU time.

@@ -22,6 +22,7 @@ struct ContextOptions {
     bool pipelineStatistics = false;  // allow vertexInvocations (lampa bench --vertex-count)
     bool timing = false;      // each frame's plan+record time on stderr (scene/frame_timing.h; the CLI: LAMPA_TIMING)
     bool dynamicOutput = true;  // blending etc. as dynamic state where the device has it (vk/context.h; tests: off)
+    bool readInPlace = true;    // pixels read from a mapped linear colour image where the device can (vk/offscreen.h; tests: off)
 };
 
 struct DeviceInfo {
@@ -61,7 +62,7 @@ public:
 
     // Draws the scene (its current GL state and materials) from `view` into an RGBA8 target.
     Image render(const ViewSetup& view, const FrameSettings& settings);
-    // Same, the pixels left in the mapped readback buffer (no copy): valid until the next render call or
+    // Same, the pixels left in the mapped colour image or readback buffer (no copy): valid until the next render call or
     // the renderer's end. `lampa render` encodes its PNG straight from there.
     ImageView renderInPlace(const ViewSetup& view, const FrameSettings& settings);
     // Same into an RGBA32F target (the sensitive detector for float drift).
@@ -73,7 +74,8 @@ public:
 
     StartupTimes startupTimes() const;
     FrameTimes lastFrameTimes() const;
-    // The last render's image copied to the readback buffer again, alone, timed (microseconds).
+    // The last render's image copied to the readback buffer again, alone, timed (microseconds); 0 where it is read
+    // in place (vk/offscreen.h).
     double timeReadbackUs();
 
     DeviceInfo deviceInfo() const;

@@ -23,8 +23,8 @@ ImageT copied(const void* pixels, int w, int h) {
 
 }  // namespace
 
-Offscreen::Offscreen(const Context& ctx)
-    : ctx_(ctx), depthFormat_(pickDepthFormat(ctx)), stencilFormat_(pickDepthFormat(ctx, true)), commands_(ctx, "offscreen") {}
+Offscreen::Offscreen(const Context& ctx, bool readInPlace)
+    : ctx_(ctx), readInPlace_(readInPlace), depthFormat_(pickDepthFormat(ctx)), stencilFormat_(pickDepthFormat(ctx, true)), commands_(ctx, "offscreen") {}
 
 Offscreen::Target& Offscreen::targetFor(int w, int h, VkFormat format, VkFormat depthFormat) {
     if (target_ && target_->color.extent.width == uint32_t(w) && target_->color.extent.height == uint32_t(h) &&
@@ -33,11 +33,16 @@ Offscreen::Target& Offscreen::targetFor(int w, int h, VkFormat format, VkFormat 
     target_.reset();  // the previous target's memory goes before the new one is allocated
     Target t;
     const VkExtent2D e{uint32_t(w), uint32_t(h)};
-    t.color = createImage(ctx_, e, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                          VK_IMAGE_ASPECT_COLOR_BIT);
-    t.depth = createImage(ctx_, e, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, depthAspects(depthFormat));
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     const VkDeviceSize texel = format == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4;
-    t.readback = createBuffer(ctx_, VkDeviceSize(w) * h * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    std::optional<Image2D> host = readInPlace_ ? createHostImage(ctx_, e, format, usage, texel) : std::nullopt;
+    if (host) {
+        t.color = std::move(*host);
+    } else {
+        t.color = createImage(ctx_, e, format, usage, VK_IMAGE_ASPECT_COLOR_BIT);
+        t.readback = createBuffer(ctx_, VkDeviceSize(w) * h * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    }
+    t.depth = createImage(ctx_, e, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, depthAspects(depthFormat));
     target_ = std::move(t);
     return *target_;
 }
@@ -49,33 +54,32 @@ const void* Offscreen::draw(Renderer& renderer, const FramePlan& plan, int w, in
     commands_.wait();  // a target about to be replaced may not be in use
     Target& t = targetFor(w, h, format, plan.stencil ? stencilFormat_ : depthFormat_);  // the scene's buffers
     const VkCommandBuffer cmd = commands_.begin();
+    const bool inPlace = t.color.mapped != nullptr;
     const RenderTarget rt{t.color.image, t.color.view, t.color.format, t.depth.image, t.depth.view, t.depth.format,
-                          t.color.extent, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
-    renderer.record(cmd, rt, plan, bg);
-    VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-                             .imageExtent = {uint32_t(w), uint32_t(h), 1}};
-    vkCmdCopyImageToBuffer(cmd, t.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.readback.buffer, 1, &region);
-    // The copy's writes become visible to the host's reads of the mapped buffer.
-    bufferBarrier(cmd, t.readback.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+                          t.color.extent, inPlace ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+    renderer.record(cmd, rt, plan, bg);  // a mapped image's writes are made visible to the host there
+    if (!inPlace) recordReadback(cmd, t);
     const Stopwatch device;
     commands_.submit();
     commands_.wait();
     lastSubmitWaitUs_ = device.elapsedUs();
-    return t.readback.mapped;
+    return t.pixels();
+}
+
+void Offscreen::recordReadback(VkCommandBuffer cmd, const Target& t) {
+    VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                             .imageExtent = {t.color.extent.width, t.color.extent.height, 1}};
+    vkCmdCopyImageToBuffer(cmd, t.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.readback.buffer, 1, &region);
+    // The copy's writes become visible to the host's reads of the mapped buffer.
+    bufferBarrier(cmd, t.readback.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
 double Offscreen::timeReadbackUs() {
     if (!target_) throw DeviceError("internal: Offscreen::timeReadbackUs before a render");
-    Target& t = *target_;
+    if (target_->color.mapped) return 0;  // read in place: nothing to copy
     const Stopwatch clock;
-    commands_.runOnce([&](VkCommandBuffer cmd) {
-        VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-                                 .imageExtent = {t.color.extent.width, t.color.extent.height, 1}};
-        vkCmdCopyImageToBuffer(cmd, t.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.readback.buffer, 1, &region);
-        bufferBarrier(cmd, t.readback.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-    });
+    commands_.runOnce([&](VkCommandBuffer cmd) { recordReadback(cmd, *target_); });
     return clock.elapsedUs();
 }
 

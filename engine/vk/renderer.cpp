@@ -507,10 +507,11 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
 
     if (t.finalLayout != VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL) {
         const bool transfer = t.finalLayout == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        const bool host = t.finalLayout == VK_IMAGE_LAYOUT_GENERAL;
         imageBarrier(cmd, t.color, VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, t.finalLayout,
                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                transfer ? VK_PIPELINE_STAGE_2_COPY_BIT : VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT,
-                transfer ? VK_ACCESS_2_TRANSFER_READ_BIT : 0);
+                transfer ? VK_PIPELINE_STAGE_2_COPY_BIT : host ? VK_PIPELINE_STAGE_2_HOST_BIT : VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT,
+                transfer ? VK_ACCESS_2_TRANSFER_READ_BIT : host ? VK_ACCESS_2_HOST_READ_BIT : 0);
     }
     lastRecordUs_ = clock.elapsedUs() - pipelineUs;
     lastPipelineUs_ = pipelineUs;

@@ -24,7 +24,8 @@ struct RenderTarget {
     VkImageView depthView = VK_NULL_HANDLE;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     VkExtent2D extent{};
-    // Layout the colour image is left in (TRANSFER_SRC for readback, COLOR_ATTACHMENT for an overlay pass).
+    // Layout the colour image is left in: TRANSFER_SRC for a copy to a readback buffer, GENERAL for the host's
+    // reads of a mapped linear image (its writes made visible to the host), COLOR_ATTACHMENT for an overlay pass.
     VkImageLayout finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     // The part of the image drawn (the render area; every scissor and clear is cut to it): its pixels are those of
     // the whole image drawn, the rest is left undefined. An empty extent: the whole image. The viewer's scene
