@@ -1,8 +1,10 @@
 #include "vk/pipeline.h"
 
 #include <algorithm>
+#include <exception>
 #include <initializer_list>
 #include <iterator>
+#include <thread>
 #include <vector>
 
 #include "scene/scene.h"
@@ -273,10 +275,49 @@ void FixedFunctionPipeline::setDrawState(VkCommandBuffer cmd, const PipelineKey&
     out->setLogicOp(cmd, toVk(key.logicOp.op));
 }
 
-VkPipeline FixedFunctionPipeline::get(const PipelineKey& drawKey) {
-    const PipelineKey key = pipelinePart(drawKey);
+VkPipeline FixedFunctionPipeline::find(const PipelineKey& key) const {
     for (const Entry& e : pipelines_)
         if (e.key == key) return e.pipeline;
+    return VK_NULL_HANDLE;
+}
+
+VkPipeline FixedFunctionPipeline::get(const PipelineKey& drawKey) {
+    const PipelineKey key = pipelinePart(drawKey);
+    if (const VkPipeline p = find(key)) return p;
+    pipelines_.push_back({key, build(key)});
+    return pipelines_.back().pipeline;
+}
+
+void FixedFunctionPipeline::prepare(const std::vector<PipelineKey>& drawKeys) {
+    std::vector<PipelineKey> missing;
+    for (const PipelineKey& k : drawKeys) {
+        const PipelineKey key = pipelinePart(k);
+        if (!find(key) && std::find(missing.begin(), missing.end(), key) == missing.end()) missing.push_back(key);
+    }
+    if (missing.size() < 2) return;  // one is made by get where the draw needs it
+    // lavapipe compiles each pipeline's shaders within vkCreateGraphicsPipelines, and two calls on two threads
+    // run side by side (Vulkan's pipeline creation is free-threaded): at most one thread per core, each
+    // taking every n-th key.
+    const size_t threads = std::min<size_t>(missing.size(), std::max(1u, std::min(4u, std::thread::hardware_concurrency())));
+    std::vector<UniquePipeline> made(missing.size());
+    std::vector<std::exception_ptr> failed(threads);
+    auto work = [&](size_t first) {
+        try {
+            for (size_t i = first; i < missing.size(); i += threads) made[i] = build(missing[i]);
+        } catch (...) {
+            failed[first] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : failed)
+        if (e) std::rethrow_exception(e);
+    for (size_t i = 0; i < missing.size(); ++i) pipelines_.push_back({missing[i], std::move(made[i])});
+}
+
+UniquePipeline FixedFunctionPipeline::build(const PipelineKey& key) const {
     VkDevice dev = ctx_.device();
     // The modules of the frame's variant, both stages compiled per variant (shaders/CMakeLists.txt), so that
     // they pass on and declare only the varyings the variant reads (shaders/fixed_function.frag).
@@ -429,8 +470,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& drawKey) {
                                          .pColorBlendState = &cb,
                                          .layout = layout_},
                                         dynamic_, key.colorFormat, key.depthFormat, "vkCreateGraphicsPipelines");
-    pipelines_.push_back({key, UniquePipeline(dev, p)});
-    return p;
+    return UniquePipeline(dev, p);
 }
 
 }  // namespace lampa::vk

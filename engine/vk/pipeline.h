@@ -103,6 +103,11 @@ public:
     // are the depth and stencil tests, the blend colour and (Context::dynamicOutput) blending, the write mask
     // and the logic op: keys that differ only in those get one pipeline. After binding it, setDrawState.
     VkPipeline get(const PipelineKey& key);
+    // Makes the pipelines of `keys` that do not exist yet, side by side on up to one thread per core, so that
+    // a frame's first draws find them (Renderer::record asks before its first frame). Only a speed-up: get
+    // makes any key it finds missing.
+    void prepare(const std::vector<PipelineKey>& keys);
+    size_t size() const { return pipelines_.size(); }  // the draws' pipelines made so far
     // The key's dynamic per-fragment state (above) into `cmd`: after binding get(key)'s pipeline, whenever the
     // key changed, and again after a pipeline that holds that state itself (the masked clear's).
     void setDrawState(VkCommandBuffer cmd, const PipelineKey& key) const;
@@ -117,6 +122,11 @@ public:
 private:
     // The key a pipeline is made and found by: the dynamic state left at its defaults.
     PipelineKey pipelinePart(PipelineKey key) const;
+    // The pipeline made for a key (pipelinePart's), or VK_NULL_HANDLE.
+    VkPipeline find(const PipelineKey& key) const;
+    // A new pipeline for a key (pipelinePart's); reads only the context and the layouts (prepare calls it on
+    // several threads at once).
+    UniquePipeline build(const PipelineKey& key) const;
 
     const Context& ctx_;
     std::vector<VkDynamicState> dynamic_;  // the draws' pipelines' dynamic state

@@ -266,6 +266,12 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         vkCmdResetQueryPool(cmd, statistics_, 0, 1);
         vkCmdBeginQuery(cmd, statistics_, 0, 0);
     }
+    const size_t pipelinesBefore = pipeline_.size();
+    if (prepare_ && !plan.draws.empty()) {
+        const Stopwatch creation;
+        pipeline_.prepare(drawKeys(plan, t));
+        pipelineUs += creation.elapsedUs();
+    }
     vkCmdBeginRendering(cmd, &ri);
     if (!plan.draws.empty()) {
         // glShadeModel may differ per draw (a material's LAMPA_fixed_function 1.1 shadeModel), glTF BLEND
@@ -278,7 +284,7 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
         VertexKey planned = plan.draws.front().vertex;  // the last draw's key as planned, before the budget
         key.vertex = pipeline_.vertexKeyFor(planned);
         VkPipeline bound = pipeline_.get(key);
-        pipelineUs = creation.elapsedUs();
+        pipelineUs += creation.elapsedUs();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
         pipeline_.setDrawState(cmd, key);
         // The first draw's viewport (set again below wherever a draw's differs).
@@ -515,6 +521,18 @@ void Renderer::record(VkCommandBuffer cmd, const RenderTarget& t, const FramePla
     }
     lastRecordUs_ = clock.elapsedUs() - pipelineUs;
     lastPipelineUs_ = pipelineUs;
+    prepare_ = pipeline_.size() != pipelinesBefore;
+}
+
+std::vector<PipelineKey> Renderer::drawKeys(const FramePlan& plan, const RenderTarget& t) {
+    std::vector<PipelineKey> keys;
+    keys.reserve(plan.draws.size());
+    PipelineKey base{.shader = plan.shader, .colorFormat = t.colorFormat, .depthFormat = t.depthFormat};
+    for (const PlannedDraw& d : plan.draws) {
+        base.vertex = pipeline_.vertexKeyFor(d.vertex);  // in draw order, as the loop asks: the same budget
+        keys.push_back(withDrawState(base, d, d.polygonMode));
+    }
+    return keys;
 }
 
 // GL 2.1 section 3.8.2 glCopyTexSubImage2D: each box of the colour buffer (window pixels from the lower left) into

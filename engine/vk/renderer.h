@@ -76,6 +76,9 @@ private:
     Renderer(const Context& ctx, FixedFunctionPipeline* shared, const Scene& scene);
     // glCopyTexSubImage2D of each copy from the colour image (outside a rendering) into its texture.
     void copyToTextures(VkCommandBuffer cmd, const RenderTarget& t, const std::vector<TextureCopy>& copies);
+    // The pipeline keys of the plan's draws as record's loop forms them (each draw's faces in its own mode; a
+    // two-mode draw's other mode is left to FixedFunctionPipeline::get), for FixedFunctionPipeline::prepare.
+    std::vector<PipelineKey> drawKeys(const FramePlan& plan, const RenderTarget& t);
     const Context& ctx_;
     std::unique_ptr<FixedFunctionPipeline> ownPipeline_;  // null when shared
     FixedFunctionPipeline& pipeline_;
@@ -90,6 +93,9 @@ private:
     size_t drawCapacity_ = 0;  // GpuDraw blocks drawData_ holds (one per scene draw)
     VkDeviceSize drawStride_ = 0;
     double lastRecordUs_ = 0, lastPipelineUs_ = 0;
+    // Whether record first makes the plan's missing pipelines side by side: on the first record and after one
+    // that made pipelines (a new state); a frame like the last one makes none and skips that walk.
+    bool prepare_ = true;
     VkQueryPool statistics_ = VK_NULL_HANDLE;
     UniqueDescriptorPool pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
