@@ -197,5 +197,32 @@ TEST(PipelineVariants, ColourReadInPlaceEqualsTheCopiedReadback) {
     EXPECT_EQ(inPlace->validationMessageCount() + copied->validationMessageCount(), 0) << "Vulkan validation messages";
 }
 
+// prepare makes the missing pipelines of a key list side by side (duplicates and keys already made once), and
+// get then finds each of them; under validation, with no message from the threads.
+TEST(PipelineVariants, PrepareMakesEachMissingKeyOnceAndGetFindsThem) {
+    const Context ctx(ContextCreateInfo{.validation = test::validationFromEnvironment()});
+    FixedFunctionPipeline pipelines(ctx);
+    std::vector<PipelineKey> keys;
+    for (int lights = 1; lights <= 4; ++lights) {
+        PipelineKey k{.vertex = litKey()};
+        k.vertex.lightCount = lights;
+        keys.push_back(k);
+    }
+    const VkPipeline first = pipelines.get(keys[0]);
+    ASSERT_EQ(pipelines.size(), 1u);
+    std::vector<PipelineKey> asked = keys;
+    asked.push_back(keys[2]);
+    asked.push_back(keys[2]);
+    asked[3].blend = sceneBlend(true);  // dynamic state only: the same pipeline as keys[3] where blending is dynamic
+    pipelines.prepare(asked);
+    EXPECT_EQ(pipelines.size(), 4u) << "keys 1, 2 and the blended 3 made once each";
+    EXPECT_EQ(pipelines.get(keys[0]), first);
+    for (const PipelineKey& k : asked) EXPECT_NE(pipelines.get(k), VK_NULL_HANDLE);
+    EXPECT_EQ(pipelines.size(), 4u) << "get made nothing: prepare had made every key";
+    (void)pipelines.get(keys[3]);
+    EXPECT_EQ(pipelines.size(), ctx.dynamicOutput() ? 4u : 5u) << "key 3 unblended: the blended one's pipeline where blending is dynamic";
+    EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
 }  // namespace
 }  // namespace lampa::vk
