@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf/gltf_loader.h"
+#include "io/idle_cores.h"
 #include "reference/reference_renderer.h"
 #include "scene/camera.h"
 #include "test_support.h"
@@ -222,6 +223,19 @@ TEST(PipelineVariants, PrepareMakesEachMissingKeyOnceAndGetFindsThem) {
     (void)pipelines.get(keys[3]);
     EXPECT_EQ(pipelines.size(), ctx.dynamicOutput() ? 4u : 5u) << "key 3 unblended: the blended one's pipeline where blending is dynamic";
     EXPECT_EQ(ctx.validationMessages(), 0);
+}
+
+// prepare's thread count: the cores less the other runnable threads /proc/loadavg counts (its own reading
+// thread is one of them), at least 1; the cores where the text does not parse.
+TEST(IdleCores, TheCoresLessTheOtherRunnableThreads) {
+    EXPECT_EQ(idleCores("0.10 0.20 0.30 1/116 12203\n", 2), 2u);
+    EXPECT_EQ(idleCores("2.41 2.45 2.45 2/116 12203\n", 2), 1u);
+    EXPECT_EQ(idleCores("2.41 2.45 2.45 5/116 12203\n", 2), 1u);
+    EXPECT_EQ(idleCores("1.00 1.00 1.00 2/300 99\n", 4), 3u);
+    EXPECT_EQ(idleCores("1.00 1.00 1.00 0/300 99\n", 4), 4u);
+    EXPECT_EQ(idleCores("garbage", 4), 4u);
+    EXPECT_EQ(idleCores(nullptr, 0), 1u);
+    EXPECT_GE(idleCores(), 1u);
 }
 
 }  // namespace

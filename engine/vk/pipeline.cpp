@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "io/idle_cores.h"
 #include "scene/scene.h"
 #include "shader_variants.h"
 #include "vk/buffer.h"
@@ -296,9 +297,10 @@ void FixedFunctionPipeline::prepare(const std::vector<PipelineKey>& drawKeys) {
     }
     if (missing.size() < 2) return;  // one is made by get where the draw needs it
     // lavapipe compiles each pipeline's shaders within vkCreateGraphicsPipelines, and two calls on two threads
-    // run side by side (Vulkan's pipeline creation is free-threaded): at most one thread per core, each
-    // taking every n-th key.
-    const size_t threads = std::min<size_t>(missing.size(), std::max(1u, std::min(4u, std::thread::hardware_concurrency())));
+    // run side by side (Vulkan's pipeline creation is free-threaded): one thread per idle core, at most 4,
+    // each taking every n-th key. On a machine already busy, the keys are made here one after another (more
+    // threads than cores only contended: the suite under ctest -j2 took ~9 % more CPU).
+    const size_t threads = std::min<size_t>(missing.size(), std::min(4u, idleCores()));
     std::vector<UniquePipeline> made(missing.size());
     std::vector<std::exception_ptr> failed(threads);
     auto work = [&](size_t first) {
