@@ -298,8 +298,8 @@ void FixedFunctionPipeline::prepare(const std::vector<PipelineKey>& drawKeys) {
     if (missing.size() < 2) return;  // one is made by get where the draw needs it
     // lavapipe compiles each pipeline's shaders within vkCreateGraphicsPipelines, and two calls on two threads
     // run side by side (Vulkan's pipeline creation is free-threaded): one thread per idle core, at most 4,
-    // each taking every n-th key. On a machine already busy, the keys are made here one after another (more
-    // threads than cores only contended: the suite under ctest -j2 took ~9 % more CPU).
+    // each taking every n-th key. On a machine already busy (ctest -j2 on 2 cores) the keys are made here one
+    // after another: threads beyond the idle cores could only take time from the processes running there.
     const size_t threads = std::min<size_t>(missing.size(), std::min(4u, idleCores()));
     std::vector<UniquePipeline> made(missing.size());
     std::vector<std::exception_ptr> failed(threads);
