@@ -23,6 +23,9 @@
 #include "gpu_state.h"
 #include "vk/context.h"
 #include "vk/pipeline.h"
+#include "scene/frame_plan.h"
+#include "vk/renderer.h"
+#include "vk/offscreen.h"
 
 namespace lampa::vk {
 namespace {
@@ -236,6 +239,30 @@ TEST(IdleCores, TheCoresLessTheOtherRunnableThreads) {
     EXPECT_EQ(idleCores("garbage", 4), 4u);
     EXPECT_EQ(idleCores(nullptr, 0), 1u);
     EXPECT_GE(idleCores(), 1u);
+}
+
+// Renderer::record prepares a frame's pipelines from Renderer::drawKeys before its loop binds them: on every
+// scene, the loop finds each key already made (a key it formed differently would be made again by get; a frame
+// of one key is made by get alone).
+TEST(PipelineVariants, TheFramesPreparedKeysAreTheKeysItsDrawsBind) {
+    const Context ctx(ContextCreateInfo{.validation = test::validationFromEnvironment()});
+    int multiKey = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(LAMPA_SOURCE_DIR + "/scenes")) {
+        if (entry.path().extension() != ".gltf") continue;
+        SCOPED_TRACE(entry.path().filename().string());
+        const Scene scene = loadScene(entry.path().string());
+        FixedFunctionPipeline pipelines(ctx);
+        Renderer renderer(ctx, pipelines, scene);
+        Offscreen offscreen(ctx);
+        const ViewSetup view = viewSetup(scene.cameras.empty() ? autoFitCamera(scene) : scene.cameras.front(), 64, 48);
+        FramePlan plan;
+        planFrame(plan, scene, view, renderer.constantBlocks());
+        (void)offscreen.render(renderer, plan, 64, 48, glm::vec4(0.0f));
+        EXPECT_EQ(pipelines.madeByGet(), pipelines.size() == 1 ? 1u : 0u) << pipelines.size() << " pipelines";
+        multiKey += pipelines.size() > 1;
+    }
+    EXPECT_GT(multiKey, 3) << "scenes whose first frame needs several pipelines";
+    EXPECT_EQ(ctx.validationMessages(), 0);
 }
 
 }  // namespace

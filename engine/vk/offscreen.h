@@ -45,9 +45,9 @@ private:
         const void* pixels() const { return color.mapped ? color.mapped : readback.mapped; }
     };
     Target& targetFor(int width, int height, VkFormat format, VkFormat depthFormat);
-    // Records the draw (and the copy to the readback buffer), submits, waits; returns the mapped pixels.
     // The copy of the colour image (TRANSFER_SRC) to the readback buffer, visible to the host after the submit.
     static void recordReadback(VkCommandBuffer cmd, const Target& t);
+    // Records the draw (and the copy to the readback buffer), submits, waits; returns the mapped pixels.
     const void* draw(Renderer& renderer, const FramePlan& plan, int width, int height, const glm::vec4& background,
                      VkFormat format);
 

@@ -286,6 +286,7 @@ VkPipeline FixedFunctionPipeline::get(const PipelineKey& drawKey) {
     const PipelineKey key = pipelinePart(drawKey);
     if (const VkPipeline p = find(key)) return p;
     pipelines_.push_back({key, build(key)});
+    ++madeByGet_;
     return pipelines_.back().pipeline;
 }
 

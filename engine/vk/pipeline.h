@@ -103,11 +103,14 @@ public:
     // are the depth and stencil tests, the blend colour and (Context::dynamicOutput) blending, the write mask
     // and the logic op: keys that differ only in those get one pipeline. After binding it, setDrawState.
     VkPipeline get(const PipelineKey& key);
-    // Makes the pipelines of `keys` that do not exist yet, side by side on up to one thread per core, so that
+    // Makes the pipelines of `keys` that do not exist yet, side by side on one thread per idle core, so that
     // a frame's first draws find them (Renderer::record asks before its first frame). Only a speed-up: get
     // makes any key it finds missing.
     void prepare(const std::vector<PipelineKey>& keys);
     size_t size() const { return pipelines_.size(); }  // the draws' pipelines made so far
+    // Of those, the ones get made because no prepare had (tests: a frame's first record leaves none to get but
+    // a two-mode draw's other mode, so Renderer::drawKeys forms the keys its loop binds).
+    size_t madeByGet() const { return madeByGet_; }
     // The key's dynamic per-fragment state (above) into `cmd`: after binding get(key)'s pipeline, whenever the
     // key changed, and again after a pipeline that holds that state itself (the masked clear's).
     void setDrawState(VkCommandBuffer cmd, const PipelineKey& key) const;
@@ -139,6 +142,7 @@ private:
         UniquePipeline pipeline;
     };
     std::vector<Entry> pipelines_;
+    size_t madeByGet_ = 0;
     struct ClearEntry {
         ClearKey key;
         UniquePipeline pipeline;
